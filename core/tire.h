@@ -1,0 +1,224 @@
+/*
+ * tire.h - rigid-ring tire on Bekker/Wong-Reece soil, stepped at a fixed tick.
+ *
+ * The one header a firmware build includes. Freestanding C99: no libc, no
+ * allocation, no static mutable state; the caller owns every struct.
+ *
+ * Conventions (README "Conventions"): SI units, x forward, z up, rotation
+ * positive in the rolling direction, soil angles from the downward vertical
+ * and positive towards the entry side. Forces reported are those the soil
+ * exerts on the tread ring.
+ *
+ * Numeric type: float by default (Cortex-M4F/M7 class). Define
+ * TIRE_REAL_DOUBLE=1 for the whole build to get double (host reference).
+ */
+#ifndef TIRE_H
+#define TIRE_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#ifndef TIRE_REAL_DOUBLE
+#define TIRE_REAL_DOUBLE 0
+#endif
+
+#if TIRE_REAL_DOUBLE
+typedef double tire_real_t;
+#else
+typedef float tire_real_t;
+#endif
+
+/* Converts a literal to the build's real type without -Wdouble-promotion noise. */
+#define TIRE_R(x) ((tire_real_t)(x))
+
+/* Version of the core API; bumped on any change of a public struct. */
+#define TIRE_VERSION_MAJOR 1
+#define TIRE_VERSION_MINOR 0
+
+/* Negative return codes (0 is success), in the style of libcanard. */
+#define TIRE_OK 0
+#define TIRE_ERR_ARGUMENT (-1) /* NULL pointer or uninitialised model */
+#define TIRE_ERR_CONFIG (-2)   /* wheel, soil, link or tick out of range */
+#define TIRE_ERR_LINK (-3)     /* the spring-damper map failed */
+
+/* Status word bits reported with every output (README "Status bits"). */
+#define TIRE_STATUS_INPUT_NONFINITE (1UL << 0U) /* an input was NaN/Inf: last valid value held */
+#define TIRE_STATUS_INPUT_RANGE (1UL << 1U)     /* an input was outside its range: clamped */
+#define TIRE_STATUS_LOCKED_WHEEL (1UL << 2U)    /* wheel speed ~0 while moving: skid, slip -1 */
+#define TIRE_STATUS_STANDSTILL (1UL << 3U)      /* ground and rim speed ~0: slip regularised */
+#define TIRE_STATUS_LIFTOFF (1UL << 4U)         /* ring above the soil: soil forces are zero */
+#define TIRE_STATUS_SLIP_SATURATED (1UL << 5U)  /* slip clamped to +-1 (spin-out or skid) */
+#define TIRE_STATUS_SINKAGE_LIMIT (1UL << 6U)   /* sinkage clamped to the wheel radius */
+#define TIRE_STATUS_STATE_RESET (1UL << 7U)     /* state diverged: re-initialised at equilibrium */
+#define TIRE_STATUS_FALLBACK (1UL << 8U)        /* wheel speed invalid: rim spin from drive torque */
+#define TIRE_STATUS_LINK_ENVELOPE (1UL << 9U)   /* spring-damper input outside its envelope */
+
+/* Input ranges outside which inputs are clamped (TIRE_STATUS_INPUT_RANGE). */
+#define TIRE_LOAD_MAX_N TIRE_R(60000.0)       /* tractor axle share, issue 4 bus range */
+#define TIRE_SPEED_MAX_MPS TIRE_R(30.0)       /* 108 km/h: beyond any field vehicle */
+#define TIRE_WHEEL_SPEED_MAX_RADPS TIRE_R(100.0)
+#define TIRE_PRESSURE_MIN_KPA TIRE_R(10.0)
+#define TIRE_PRESSURE_MAX_KPA TIRE_R(600.0)
+#define TIRE_TORQUE_MAX_NM TIRE_R(20000.0)
+/* Below this circumferential or ground speed slip is regularised (README "Slip"). */
+#define TIRE_SLIP_SPEED_REG_MPS TIRE_R(0.05)
+
+/* ---------------------------------------------------------------- soil --- */
+
+typedef enum {
+    TIRE_SOIL_LETE = 0,    /* LETE sand */
+    TIRE_SOIL_DRY_SAND,    /* dry sand (LLL) */
+    TIRE_SOIL_SANDY_LOAM,  /* sandy loam 15 % moisture (LLL) */
+    TIRE_SOIL_CLAYEY_SOIL, /* clayey soil 38 % (Thailand) */
+    TIRE_SOIL_CLAY_LOAM,   /* North Gower clayey loam 46 % */
+    TIRE_SOIL_COUNT
+} tire_soil_id_t;
+
+/* Bekker pressure-sinkage and Janosi-Hanamoto shear parameters (DESIGN.md 2). */
+typedef struct {
+    tire_real_t exponent_n;        /* n, dimensionless */
+    tire_real_t k_c;               /* cohesive modulus, N/m^(n+1) */
+    tire_real_t k_phi;             /* frictional modulus, N/m^(n+2) */
+    tire_real_t cohesion_pa;       /* c */
+    tire_real_t friction_rad;      /* internal friction angle phi */
+    tire_real_t shear_modulus_m;   /* K, shear deformation modulus */
+    tire_real_t c1;                /* theta_m = (c1 + c2 s) theta_1 (Wong-Reece) */
+    tire_real_t c2;
+    tire_real_t rebound_ratio;     /* lambda: exit angle theta_2 = -acos(1 - lambda h / R) */
+    tire_real_t damping_ns_per_m;  /* normal damping of the ring on the soil, no effect at rest */
+} tire_soil_t;
+
+/* Preset soil set by id, or NULL for an unknown id. Points into const data. */
+const tire_soil_t *tire_soil_preset(tire_soil_id_t id);
+/* Short name ("lete", "dry_sand", ...) of a preset, or NULL. */
+const char *tire_soil_name(tire_soil_id_t id);
+
+/* --------------------------------------------------------------- wheel --- */
+
+/* Rigid-ring geometry and inertia (paper Table 1). */
+typedef struct {
+    tire_real_t rim_mass_kg;           /* m_A */
+    tire_real_t rim_inertia_kgm2;      /* I_A */
+    tire_real_t ring_mass_kg;          /* m_B */
+    tire_real_t ring_inertia_kgm2;     /* I_B */
+    tire_real_t radius_m;              /* R, free radius of the tread ring */
+    tire_real_t width_m;               /* b */
+} tire_wheel_t;
+
+/* ------------------------------------------------- spring-damper link --- */
+
+/* Motion of the tread ring relative to the rim: ring minus rim. */
+typedef struct {
+    tire_real_t q[3];         /* dx m, dz m, dtheta rad */
+    tire_real_t u[3];         /* d(dx)/dt m/s, d(dz)/dt m/s, d(dtheta)/dt rad/s */
+    tire_real_t pressure_kpa; /* inflation pressure, gauge */
+} tire_link_state_t;
+
+/* Link forces on the rim (the ring gets the opposite) and their Jacobian. */
+typedef struct {
+    tire_real_t force[3];   /* F_Ax N, F_Az N, M_A N*m */
+    tire_real_t d_dq[3][3]; /* d force[i] / d q[j] */
+    tire_real_t d_du[3][3]; /* d force[i] / d u[j] */
+    uint32_t status;        /* TIRE_STATUS_* bits the map raises (envelope) */
+} tire_link_result_t;
+
+/* A spring-damper map: returns TIRE_OK or a negative code. */
+typedef int8_t (*tire_link_eval_fn)(const void *context,
+                                    const tire_link_state_t *state,
+                                    tire_link_result_t *result);
+
+typedef struct {
+    tire_link_eval_fn eval;
+    const void *context; /* model data the map reads; never written */
+} tire_link_t;
+
+/* Coefficients of the linear link (the paper's "dynamic tire model"). */
+typedef struct {
+    tire_real_t stiffness[3]; /* k_x N/m, k_z N/m, k_theta N*m/rad */
+    tire_real_t damping[3];   /* c_x N*s/m, c_z N*s/m, c_theta N*m*s/rad */
+} tire_link_linear_t;
+
+/* Table 1 coefficients of the paper. */
+extern const tire_link_linear_t tire_link_table1;
+
+/* A linear link over caller-owned coefficients (kept by pointer). */
+tire_link_t tire_link_linear(const tire_link_linear_t *coefficients);
+
+/* -------------------------------------------------------------- model --- */
+
+typedef struct {
+    tire_wheel_t wheel;
+    tire_soil_t soil;
+    tire_link_t link;
+    tire_real_t tick_s; /* fixed step, 1e-4 .. 1e-2 s */
+} tire_config_t;
+
+/* Inputs of one tick. Rig mode prescribes v and slip (tire_input_from_slip);
+ * vehicle mode passes the measured values. */
+typedef struct {
+    tire_real_t ground_speed_mps;  /* v of the axle, forward positive */
+    tire_real_t wheel_speed_radps; /* omega of the rim, rolling direction positive */
+    tire_real_t load_n;            /* W, vertical load the axle puts on the rim, >= 0 */
+    tire_real_t pressure_kpa;      /* inflation pressure, gauge */
+    tire_real_t drive_torque_nm;   /* M on the rim; read only when drive_torque_valid */
+    bool drive_torque_valid;
+} tire_input_t;
+
+/* Outputs of one tick: soil forces on the ring. */
+typedef struct {
+    tire_real_t drawbar_pull_n;               /* F_gx */
+    tire_real_t vertical_force_n;             /* F_gz */
+    tire_real_t wheel_torque_nm;              /* M_g, soil moment resisting rotation */
+    tire_real_t motion_resistance_n;          /* R_c */
+    tire_real_t rolling_resistance_torque_nm; /* R * R_c */
+    tire_real_t sinkage_m;                    /* h */
+    tire_real_t slip;                         /* s = 1 - v / (omega R), ring, regularised */
+    uint32_t status;                          /* TIRE_STATUS_* */
+} tire_output_t;
+
+/* Number of integrator states (README "Integrator"). */
+#define TIRE_STATE_COUNT 9U
+
+/* Model state: owned by the caller, written only by tire_* functions. */
+typedef struct {
+    tire_config_t config;
+    tire_real_t y[TIRE_STATE_COUNT];
+    tire_input_t last_valid;       /* held for inputs that arrive non-finite */
+    bool started;                  /* false until the first tick placed the ring */
+    uint32_t magic;                /* set by tire_init: guards against uninitialised use */
+} tire_model_t;
+
+/* Table 1 wheel, LETE sand, linear Table 1 link, 1 ms tick. */
+void tire_config_default(tire_config_t *config);
+
+/* Validates config and resets the model; TIRE_OK or a negative code. */
+int8_t tire_init(tire_model_t *model, const tire_config_t *config);
+
+/* Runtime switches (CAN command): keep the motion state, validate the new part. */
+int8_t tire_set_soil(tire_model_t *model, const tire_soil_t *soil);
+int8_t tire_set_link(tire_model_t *model, tire_link_t link);
+
+/* Rig-mode helper: fills input for ground speed v and slip s (s < 1). */
+int8_t tire_input_from_slip(const tire_model_t *model, tire_real_t ground_speed_mps,
+                            tire_real_t slip, tire_real_t load_n, tire_real_t pressure_kpa,
+                            tire_input_t *input);
+
+/* Advances one tick. Never produces NaN/Inf in output; see status bits. */
+int8_t tire_step(tire_model_t *model, const tire_input_t *input, tire_output_t *output);
+
+/* Quasi-static rigid-wheel solution: the sinkage at which the soil carries
+ * vertical_force_n at slip s, and the forces there (status: LIFTOFF or
+ * SINKAGE_LIMIT when the force is out of reach). */
+int8_t tire_rigid_equilibrium(const tire_wheel_t *wheel, const tire_soil_t *soil,
+                              tire_real_t vertical_force_n, tire_real_t slip,
+                              tire_output_t *output);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* TIRE_H */

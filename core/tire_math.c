@@ -1,0 +1,323 @@
+/*
+ * tire_math.c - elementary functions for the core, float or double.
+ *
+ * Each function reduces its argument to a small interval and evaluates a
+ * truncated series there. The series length is chosen per type so that the
+ * truncation error is below the type's rounding error (README "Math functions").
+ */
+#include "tire_math.h"
+
+#include <float.h>
+
+#if TIRE_REAL_DOUBLE
+typedef uint64_t tire_bits_t;
+#define TIRE_MANT_BITS 52U
+#define TIRE_EXP_BIAS 1023
+#define TIRE_EXP_MASK 0x7FFU
+#define TIRE_REAL_MAX DBL_MAX
+#define TIRE_EXP_TERMS 13U  /* r^13/13! < 2^-53 for |r| <= ln2/2 */
+#define TIRE_LOG_TERMS 10U  /* t^20/21 < 2^-53 for |t| <= 0.1716 */
+#define TIRE_TRIG_TERMS 9U  /* (pi/4)^18/18! < 2^-53 */
+#define TIRE_ATAN_TERMS 13U /* t^26/27 < 2^-53 for |t| <= tan(pi/12) */
+#define TIRE_SQRT_NEWTON 4U
+#else
+typedef uint32_t tire_bits_t;
+#define TIRE_MANT_BITS 23U
+#define TIRE_EXP_BIAS 127
+#define TIRE_EXP_MASK 0xFFU
+#define TIRE_REAL_MAX FLT_MAX
+#define TIRE_EXP_TERMS 8U
+#define TIRE_LOG_TERMS 5U
+#define TIRE_TRIG_TERMS 5U
+#define TIRE_ATAN_TERMS 7U
+#define TIRE_SQRT_NEWTON 3U
+#endif
+
+/* Underflow/overflow thresholds of e^x: ln of the smallest normal and the largest finite value. */
+#define TIRE_EXP_MIN_ARG (TIRE_R(-0.6931471805599453) * (tire_real_t)(TIRE_EXP_BIAS - 1))
+#define TIRE_EXP_MAX_ARG (TIRE_R(0.6931471805599453) * (tire_real_t)TIRE_EXP_BIAS)
+
+#define TIRE_LN2 TIRE_R(0.6931471805599453094)
+/* Cody-Waite split of ln 2 and pi/2: the high parts have trailing zero bits,
+ * so k * hi is exact for the k the model reaches. */
+#define TIRE_LN2_HI TIRE_R(0.693145751953125)
+#define TIRE_LN2_LO TIRE_R(1.4286068202862268e-06)
+#define TIRE_PIO2_HI TIRE_R(1.5707963705062866211)
+#define TIRE_PIO2_LO TIRE_R(-4.371139006309477e-08)
+#define TIRE_SQRT2 TIRE_R(1.4142135623730950488)
+#define TIRE_TAN_PI12 TIRE_R(0.26794919243112270647)
+#define TIRE_SQRT3 TIRE_R(1.7320508075688772935)
+
+/* MISRA C:2012 Rule 19.2 deviation: a union reads the IEEE-754 bits of a real
+ * without libc (memcpy); both members have the same size (static assert below). */
+typedef union {
+    tire_real_t real;
+    tire_bits_t bits;
+} tire_real_bits_t;
+
+typedef char tire_assert_bits_size[(sizeof(tire_real_t) == sizeof(tire_bits_t)) ? 1 : -1];
+
+static tire_bits_t bits_of(tire_real_t x)
+{
+    tire_real_bits_t u;
+    u.real = x;
+    return u.bits;
+}
+
+static tire_real_t real_of(tire_bits_t b)
+{
+    tire_real_bits_t u;
+    u.bits = b;
+    return u.real;
+}
+
+static int32_t exponent_field(tire_real_t x)
+{
+    return (int32_t)((bits_of(x) >> TIRE_MANT_BITS) & (tire_bits_t)TIRE_EXP_MASK);
+}
+
+/* 2^k for k in the normal range; the caller guarantees the range. */
+static tire_real_t pow2i(int32_t k)
+{
+    return real_of((tire_bits_t)(uint32_t)(k + TIRE_EXP_BIAS) << TIRE_MANT_BITS);
+}
+
+/* Round to nearest integer for |x| < 2^30, ties away from zero. */
+static int32_t round_to_i32(tire_real_t x)
+{
+    return (x >= TIRE_R(0.0)) ? (int32_t)(x + TIRE_R(0.5)) : -(int32_t)(TIRE_R(0.5) - x);
+}
+
+bool tire_isfinite(tire_real_t x)
+{
+    return exponent_field(x) != (int32_t)TIRE_EXP_MASK;
+}
+
+tire_real_t tire_fabs(tire_real_t x)
+{
+    return (x < TIRE_R(0.0)) ? -x : x;
+}
+
+tire_real_t tire_fmin(tire_real_t a, tire_real_t b)
+{
+    return (b < a) ? b : a;
+}
+
+tire_real_t tire_fmax(tire_real_t a, tire_real_t b)
+{
+    return (b > a) ? b : a;
+}
+
+tire_real_t tire_clamp(tire_real_t x, tire_real_t lo, tire_real_t hi)
+{
+    tire_real_t r = lo; /* NaN fails both comparisons below and stays at lo */
+    if (x > lo) {
+        r = (x < hi) ? x : hi;
+    }
+    return r;
+}
+
+tire_real_t tire_exp(tire_real_t x)
+{
+    tire_real_t result;
+    if (!tire_isfinite(x)) {
+        result = (x > TIRE_R(0.0)) ? TIRE_REAL_MAX : TIRE_R(0.0);
+    } else if (x < TIRE_EXP_MIN_ARG) {
+        result = TIRE_R(0.0); /* below the smallest normal: flushed, like FTZ hardware */
+    } else if (x > TIRE_EXP_MAX_ARG) {
+        result = TIRE_REAL_MAX;
+    } else {
+        const int32_t k = round_to_i32(x / TIRE_LN2);
+        const tire_real_t kr = (tire_real_t)k;
+        const tire_real_t r = (x - (kr * TIRE_LN2_HI)) - (kr * TIRE_LN2_LO);
+        /* Horner form of sum r^i / i! for i = 0 .. TIRE_EXP_TERMS. */
+        tire_real_t p = TIRE_R(1.0);
+        for (uint32_t i = TIRE_EXP_TERMS; i > 0U; i--) {
+            p = TIRE_R(1.0) + ((r * p) / (tire_real_t)i);
+        }
+        /* 2^k may leave the normal range at the limits: scale in two halves. */
+        const int32_t k_half = k / 2;
+        result = (p * pow2i(k_half)) * pow2i(k - k_half);
+    }
+    return result;
+}
+
+tire_real_t tire_log(tire_real_t x)
+{
+    tire_real_t result;
+    if (!(x > TIRE_R(0.0))) {
+        result = -TIRE_REAL_MAX;
+    } else if (!tire_isfinite(x)) {
+        result = TIRE_REAL_MAX;
+    } else {
+        int32_t e_adjust = 0;
+        tire_real_t xn = x;
+        if (exponent_field(xn) == 0) { /* subnormal: scale into the normal range */
+            xn *= pow2i((int32_t)TIRE_MANT_BITS);
+            e_adjust = -(int32_t)TIRE_MANT_BITS;
+        }
+        const int32_t e_field = exponent_field(xn);
+        tire_bits_t b = bits_of(xn);
+        b &= ~((tire_bits_t)TIRE_EXP_MASK << TIRE_MANT_BITS);
+        b |= (tire_bits_t)(uint32_t)TIRE_EXP_BIAS << TIRE_MANT_BITS;
+        tire_real_t m = real_of(b); /* mantissa in [1, 2) */
+        int32_t e = (e_field - TIRE_EXP_BIAS) + e_adjust;
+        if (m > TIRE_SQRT2) {
+            m *= TIRE_R(0.5);
+            e += 1;
+        }
+        /* log m = 2 atanh t, t = (m - 1) / (m + 1), |t| <= 0.1716 */
+        const tire_real_t t = (m - TIRE_R(1.0)) / (m + TIRE_R(1.0));
+        const tire_real_t t2 = t * t;
+        tire_real_t s = TIRE_R(0.0);
+        for (uint32_t i = TIRE_LOG_TERMS; i > 0U; i--) {
+            s = (TIRE_R(1.0) / (tire_real_t)((2U * i) + 1U)) + (t2 * s);
+        }
+        s = TIRE_R(1.0) + (t2 * s);
+        result = ((tire_real_t)e * TIRE_LN2) + (TIRE_R(2.0) * t * s);
+    }
+    return result;
+}
+
+tire_real_t tire_pow(tire_real_t x, tire_real_t y)
+{
+    return (x > TIRE_R(0.0)) ? tire_exp(y * tire_log(x)) : TIRE_R(0.0);
+}
+
+tire_real_t tire_sqrt(tire_real_t x)
+{
+    tire_real_t result = TIRE_R(0.0);
+    if (!tire_isfinite(x)) {
+        result = (x > TIRE_R(0.0)) ? x : TIRE_R(0.0);
+    } else if (x > TIRE_R(0.0)) {
+        int32_t e_adjust = 0;
+        tire_real_t xn = x;
+        if (exponent_field(xn) == 0) {
+            xn *= pow2i((int32_t)TIRE_MANT_BITS);
+            e_adjust = -(int32_t)TIRE_MANT_BITS; /* even: halves exactly */
+        }
+        int32_t e = (exponent_field(xn) - TIRE_EXP_BIAS) + e_adjust;
+        tire_bits_t b = bits_of(xn);
+        b &= ~((tire_bits_t)TIRE_EXP_MASK << TIRE_MANT_BITS);
+        b |= (tire_bits_t)(uint32_t)TIRE_EXP_BIAS << TIRE_MANT_BITS;
+        tire_real_t m = real_of(b); /* [1, 2) */
+        if ((e % 2) != 0) {
+            m *= TIRE_R(2.0); /* x = m 2^e with e even and m in [1, 4) */
+            e -= 1;
+        }
+        /* Chord of sqrt on [1, 4] lifted by 0.04: within 4 % there; each Newton
+         * step squares the relative error (4e-2, 8e-4, 3e-7, 5e-14, ...). */
+        tire_real_t r = TIRE_R(0.7066666666666667) + (m / TIRE_R(3.0));
+        for (uint32_t i = 0U; i < TIRE_SQRT_NEWTON; i++) {
+            r = TIRE_R(0.5) * (r + (m / r));
+        }
+        result = r * pow2i(e / 2);
+    }
+    return result;
+}
+
+/* Reduces x to r in [-pi/4, pi/4] with x = r + quadrant * pi/2. */
+static tire_real_t reduce_quadrant(tire_real_t x, uint32_t *quadrant)
+{
+    const int32_t k = round_to_i32(x * (TIRE_R(2.0) / TIRE_PI));
+    const tire_real_t kr = (tire_real_t)k;
+    *quadrant = (uint32_t)k & 3U;
+    return (x - (kr * TIRE_PIO2_HI)) - (kr * TIRE_PIO2_LO);
+}
+
+/* Taylor series of sin and cos on [-pi/4, pi/4]. */
+static tire_real_t sin_reduced(tire_real_t r)
+{
+    const tire_real_t r2 = r * r;
+    tire_real_t p = TIRE_R(1.0);
+    for (uint32_t i = TIRE_TRIG_TERMS; i > 0U; i--) {
+        p = TIRE_R(1.0) - ((r2 * p) / (tire_real_t)((2U * i) * ((2U * i) + 1U)));
+    }
+    return r * p;
+}
+
+static tire_real_t cos_reduced(tire_real_t r)
+{
+    const tire_real_t r2 = r * r;
+    tire_real_t p = TIRE_R(1.0);
+    for (uint32_t i = TIRE_TRIG_TERMS; i > 0U; i--) {
+        p = TIRE_R(1.0) - ((r2 * p) / (tire_real_t)(((2U * i) - 1U) * (2U * i)));
+    }
+    return p;
+}
+
+/* Both functions share the quadrant table: sin(x + q pi/2) and cos = sin(x + pi/2). */
+static tire_real_t sin_quadrant(tire_real_t r, uint32_t quadrant)
+{
+    tire_real_t result;
+    switch (quadrant & 3U) {
+    case 0U:
+        result = sin_reduced(r);
+        break;
+    case 1U:
+        result = cos_reduced(r);
+        break;
+    case 2U:
+        result = -sin_reduced(r);
+        break;
+    default:
+        result = -cos_reduced(r);
+        break;
+    }
+    return result;
+}
+
+/* Beyond this |x| the reduction loses all digits; the model never goes near it. */
+#define TIRE_TRIG_MAX_ARG TIRE_R(1.0e5)
+
+tire_real_t tire_sin(tire_real_t x)
+{
+    uint32_t quadrant = 0U;
+    const tire_real_t xs = tire_clamp(x, -TIRE_TRIG_MAX_ARG, TIRE_TRIG_MAX_ARG);
+    const tire_real_t r = reduce_quadrant(xs, &quadrant);
+    return sin_quadrant(r, quadrant);
+}
+
+tire_real_t tire_cos(tire_real_t x)
+{
+    uint32_t quadrant = 0U;
+    const tire_real_t xs = tire_clamp(x, -TIRE_TRIG_MAX_ARG, TIRE_TRIG_MAX_ARG);
+    const tire_real_t r = reduce_quadrant(xs, &quadrant);
+    return sin_quadrant(r, quadrant + 1U);
+}
+
+/* atan for t >= 0: reflect at 1, shift by pi/6 past tan(pi/12), then series. */
+static tire_real_t atan_nonneg(tire_real_t t)
+{
+    tire_real_t offset = TIRE_R(0.0);
+    tire_real_t sign = TIRE_R(1.0);
+    tire_real_t a = t;
+    if (a > TIRE_R(1.0)) {
+        a = TIRE_R(1.0) / a;
+        offset = TIRE_PI / TIRE_R(2.0);
+        sign = TIRE_R(-1.0);
+    }
+    tire_real_t shift = TIRE_R(0.0);
+    if (a > TIRE_TAN_PI12) {
+        a = ((a * TIRE_SQRT3) - TIRE_R(1.0)) / (a + TIRE_SQRT3);
+        shift = TIRE_PI / TIRE_R(6.0);
+    }
+    const tire_real_t a2 = a * a;
+    tire_real_t p = TIRE_R(0.0);
+    for (uint32_t i = TIRE_ATAN_TERMS; i > 0U; i--) {
+        p = (TIRE_R(1.0) / (tire_real_t)((2U * i) + 1U)) - (a2 * p);
+    }
+    const tire_real_t atan_a = a * (TIRE_R(1.0) - (a2 * p));
+    return offset + (sign * (shift + atan_a));
+}
+
+tire_real_t tire_acos(tire_real_t x)
+{
+    const tire_real_t c = tire_clamp(x, TIRE_R(-1.0), TIRE_R(1.0));
+    tire_real_t result = TIRE_PI;
+    if (c > TIRE_R(-1.0)) {
+        /* acos c = 2 atan sqrt((1 - c) / (1 + c)): accurate near c = 1 (small sinkage) */
+        result = TIRE_R(2.0) * atan_nonneg(tire_sqrt((TIRE_R(1.0) - c) / (TIRE_R(1.0) + c)));
+    }
+    return result;
+}

@@ -1,0 +1,12 @@
+#include "harness.h"
+#include "suites.h"
+#include "tire.h"
+
+#include <stdio.h>
+
+int main(void)
+{
+    printf("core tests, %s build\n", TIRE_REAL_DOUBLE ? "double" : "float");
+    suite_math();
+    return th_finish();
+}

@@ -1,0 +1,7 @@
+/* Test suites; tests/main.c runs them in this order on host and target. */
+#ifndef TESTS_SUITES_H
+#define TESTS_SUITES_H
+
+void suite_math(void);
+
+#endif

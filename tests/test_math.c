@@ -1,0 +1,131 @@
+/* Error of the core's elementary functions against the host libm over the
+ * ranges the model uses (README "Math functions" lists the bounds). */
+#include "harness.h"
+#include "suites.h"
+#include "tire_math.h"
+
+#include <math.h>
+#include <stdio.h>
+
+#if TIRE_REAL_DOUBLE
+#define BOUND(f32, f64) (f64)
+#else
+#define BOUND(f32, f64) (f32)
+#endif
+
+enum { SAMPLES = 20001 };
+
+typedef tire_real_t (*unary_fn)(tire_real_t);
+typedef double (*libm_fn)(double);
+
+/* Max error of f against ref on [lo, hi]: relative when rel, else absolute
+ * where |ref| <= 1 and relative beyond (the rounding of large results). */
+static double max_error(unary_fn f, libm_fn ref, double lo, double hi, bool rel)
+{
+    double worst = 0.0;
+    for (int i = 0; i < SAMPLES; i++) {
+        const tire_real_t x = (tire_real_t)(lo + ((hi - lo) * i) / (SAMPLES - 1));
+        const double want = ref((double)x); /* reference at the rounded argument */
+        const double got = (double)f(x);
+        double err = fabs(got - want);
+        if (rel || (fabs(want) > 1.0)) {
+            err /= fabs(want);
+        }
+        if (!(err <= worst)) { /* also catches NaN */
+            worst = err;
+        }
+    }
+    return worst;
+}
+
+static void report(const char *name, double err, const char *kind, double lo, double hi, double bound)
+{
+    printf("     %-5s max %s error %.2e on [%g, %g] (bound %.1e)\n", name, kind, err, lo, hi, bound);
+    TH_CHECK(err <= bound);
+}
+
+static void test_exp(void)
+{
+    report("exp", max_error(tire_exp, exp, -80.0, 80.0, true), "rel", -80.0, 80.0,
+           BOUND(3e-7, 5e-15));
+    TH_NEAR(tire_exp(TIRE_R(-1e6)), 0.0, 0.0);
+    TH_CHECK(tire_isfinite(tire_exp(TIRE_R(1e6))));
+    TH_NEAR(tire_exp(TIRE_R(0.0)), 1.0, 0.0);
+}
+
+static void test_log(void)
+{
+    report("log", max_error(tire_log, log, 1e-6, 1.0, false), "abs", 1e-6, 1.0, BOUND(1.5e-7, 5e-16));
+    report("log", max_error(tire_log, log, 1.0, 1e4, false), "abs", 1.0, 1e4, BOUND(1.5e-7, 5e-16));
+    TH_CHECK(tire_isfinite(tire_log(TIRE_R(0.0))));
+    TH_CHECK(tire_log(TIRE_R(-1.0)) < TIRE_R(-1e30));
+    TH_NEAR(tire_log(TIRE_R(1.0)), 0.0, 0.0);
+}
+
+/* The soil exponents of DESIGN.md section 2 on the base range (cos t - cos t1) in [0, 1]. */
+static void test_pow(void)
+{
+    static const double exponents[] = {0.5, 0.7, 0.73, 0.793, 1.1};
+    double worst = 0.0;
+    for (unsigned e = 0; e < sizeof exponents / sizeof exponents[0]; e++) {
+        for (int i = 1; i < SAMPLES; i++) {
+            const double base = pow(10.0, -8.0 + (8.0 * i) / (SAMPLES - 1));
+            const tire_real_t b = (tire_real_t)base;
+            const tire_real_t n = (tire_real_t)exponents[e];
+            const double want = pow((double)b, (double)n);
+            const double err = fabs((double)tire_pow(b, n) - want) / want;
+            worst = (err > worst) ? err : worst;
+        }
+    }
+    report("pow", worst, "rel", 1e-8, 1.0, BOUND(4e-6, 1e-14));
+    TH_NEAR(tire_pow(TIRE_R(0.0), TIRE_R(0.5)), 0.0, 0.0);
+    TH_NEAR(tire_pow(TIRE_R(-1.0), TIRE_R(0.5)), 0.0, 0.0);
+}
+
+static void test_sqrt(void)
+{
+    report("sqrt", max_error(tire_sqrt, sqrt, 1e-10, 1.0, true), "rel", 1e-10, 1.0, BOUND(1.2e-7, 3e-16));
+    report("sqrt", max_error(tire_sqrt, sqrt, 1.0, 1e6, true), "rel", 1.0, 1e6, BOUND(1.2e-7, 3e-16));
+    TH_NEAR(tire_sqrt(TIRE_R(-4.0)), 0.0, 0.0);
+    TH_NEAR(tire_sqrt(TIRE_R(0.0)), 0.0, 0.0);
+    const tire_real_t tiny = TIRE_R(1e-40); /* subnormal in float */
+    TH_REL(tire_sqrt(tiny), sqrt((double)tiny), 3e-7);
+}
+
+static void test_trig(void)
+{
+    report("sin", max_error(tire_sin, sin, -7.0, 7.0, false), "abs", -7.0, 7.0, BOUND(1.5e-7, 5e-16));
+    report("cos", max_error(tire_cos, cos, -7.0, 7.0, false), "abs", -7.0, 7.0, BOUND(1.5e-7, 5e-16));
+    report("acos", max_error(tire_acos, acos, -1.0, 1.0, false), "abs", -1.0, 1.0, BOUND(5e-7, 1e-15));
+    /* Small sinkage: theta_1 = acos(1 - h / R) for h down to 1 um. */
+    report("acos", max_error(tire_acos, acos, 0.99999, 0.9999999, true), "rel", 0.99999, 0.9999999,
+           BOUND(3e-7, 1e-15));
+    TH_NEAR(tire_acos(TIRE_R(2.0)), 0.0, 0.0);
+    TH_NEAR(tire_acos(TIRE_R(-2.0)), 3.14159265358979, 1e-6);
+}
+
+static void test_nonfinite(void)
+{
+    const tire_real_t inf = TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30);
+    const tire_real_t nan = inf - inf;
+    TH_CHECK(!tire_isfinite(inf));
+    TH_CHECK(!tire_isfinite(nan));
+    TH_CHECK(tire_isfinite(TIRE_R(1e-30)));
+    TH_CHECK(tire_isfinite(tire_exp(nan)));
+    TH_CHECK(tire_isfinite(tire_log(nan)));
+    TH_CHECK(tire_isfinite(tire_sin(nan)));
+    TH_CHECK(tire_isfinite(tire_cos(inf)));
+    TH_CHECK(tire_isfinite(tire_acos(nan)));
+    TH_CHECK(tire_isfinite(tire_sqrt(nan)));
+    TH_NEAR(tire_clamp(nan, TIRE_R(1.0), TIRE_R(2.0)), 1.0, 0.0);
+}
+
+void suite_math(void)
+{
+    th_run("math: exp", test_exp);
+    th_run("math: log", test_log);
+    th_run("math: pow on the soil exponents", test_pow);
+    th_run("math: sqrt", test_sqrt);
+    th_run("math: sin, cos, acos", test_trig);
+    th_run("math: non-finite arguments give finite results", test_nonfinite);
+}
