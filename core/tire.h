@@ -96,6 +96,9 @@ typedef struct {
 const tire_soil_t *tire_soil_preset(tire_soil_id_t id);
 /* Short name ("lete", "dry_sand", ...) of a preset, or NULL. */
 const char *tire_soil_name(tire_soil_id_t id);
+/* True when every field of a custom soil is finite and in its range
+ * (README "Custom soil"); k = k_c / b + k_phi must still come out positive. */
+bool tire_soil_is_valid(const tire_soil_t *soil);
 
 /* --------------------------------------------------------------- wheel --- */
 

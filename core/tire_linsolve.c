@@ -1,0 +1,58 @@
+/*
+ * tire_linsolve.c - Gaussian elimination with partial pivoting, sized for the
+ * 9-state integrator (about 270 multiply-adds a solve).
+ */
+#include "tire_linsolve.h"
+
+#include "tire_math.h"
+
+/* Pivots below this are treated as singular: far under any diagonal of
+ * I - hJ, which is >= 1 for the dissipative ring model. */
+#define TIRE_PIVOT_MIN TIRE_R(1.0e-12)
+
+bool tire_solve_dense(tire_real_t a[TIRE_STATE_COUNT][TIRE_STATE_COUNT], tire_real_t b[TIRE_STATE_COUNT])
+{
+    bool ok = true;
+    const uint32_t n = TIRE_STATE_COUNT;
+    for (uint32_t col = 0U; (col < n) && ok; col++) {
+        uint32_t pivot = col;
+        for (uint32_t row = col + 1U; row < n; row++) {
+            if (tire_fabs(a[row][col]) > tire_fabs(a[pivot][col])) {
+                pivot = row;
+            }
+        }
+        if (!(tire_fabs(a[pivot][col]) > TIRE_PIVOT_MIN)) { /* also rejects NaN */
+            ok = false;
+        } else {
+            if (pivot != col) {
+                for (uint32_t k = 0U; k < n; k++) {
+                    const tire_real_t t = a[col][k];
+                    a[col][k] = a[pivot][k];
+                    a[pivot][k] = t;
+                }
+                const tire_real_t t = b[col];
+                b[col] = b[pivot];
+                b[pivot] = t;
+            }
+            const tire_real_t inv = TIRE_R(1.0) / a[col][col];
+            for (uint32_t row = col + 1U; row < n; row++) {
+                const tire_real_t factor = a[row][col] * inv;
+                if (tire_fabs(factor) > TIRE_R(0.0)) { /* most of J is zero: skip empty rows */
+                    for (uint32_t k = col; k < n; k++) {
+                        a[row][k] -= factor * a[col][k];
+                    }
+                    b[row] -= factor * b[col];
+                }
+            }
+        }
+    }
+    for (uint32_t i = n; ok && (i > 0U); i--) {
+        const uint32_t row = i - 1U;
+        tire_real_t acc = b[row];
+        for (uint32_t k = row + 1U; k < n; k++) {
+            acc -= a[row][k] * b[k];
+        }
+        b[row] = acc / a[row][row];
+    }
+    return ok;
+}

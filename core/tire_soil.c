@@ -1,0 +1,68 @@
+/*
+ * tire_soil.c - the preset soil sets and the check of custom ones.
+ *
+ * Values: DESIGN.md section 2 (Wong, Theory of Ground Vehicles, Table 2.3,
+ * and public terramechanics code). k_c in N/m^(n+1), k_phi in N/m^(n+2).
+ */
+#include "tire.h"
+
+#include <stddef.h>
+
+#include "tire_math.h"
+
+#define DEG TIRE_R(0.017453292519943295) /* rad per degree */
+
+/* Normal damping of the ring on the soil: about 0.8 of critical for the whole
+ * wheel (12.8 kg) bouncing on the soil's tangent stiffness at nominal load
+ * (~2.5e5 N/m, LETE, 4.4 kN). Not in the paper; zero effect at steady state. */
+#define SOIL_DAMPING_NS_PER_M TIRE_R(3000.0)
+
+static const tire_soil_t soil_presets[TIRE_SOIL_COUNT] = {
+    /*   n        k_c              k_phi              c                phi           K              c1          c2 */
+    {TIRE_R(0.793), TIRE_R(102e3), TIRE_R(5301e3), TIRE_R(1.3e3), TIRE_R(31.1) * DEG, TIRE_R(0.012),
+     TIRE_R(0.43), TIRE_R(0.32), TIRE_R(0.0), SOIL_DAMPING_NS_PER_M},
+    {TIRE_R(1.1), TIRE_R(0.99e3), TIRE_R(1528.43e3), TIRE_R(1.04e3), TIRE_R(28.0) * DEG, TIRE_R(0.025),
+     TIRE_R(0.18), TIRE_R(0.32), TIRE_R(0.0), SOIL_DAMPING_NS_PER_M},
+    {TIRE_R(0.7), TIRE_R(5.27e3), TIRE_R(1515.04e3), TIRE_R(1.72e3), TIRE_R(29.0) * DEG, TIRE_R(0.025),
+     TIRE_R(0.43), TIRE_R(0.32), TIRE_R(0.0), SOIL_DAMPING_NS_PER_M},
+    {TIRE_R(0.5), TIRE_R(13.19e3), TIRE_R(692.15e3), TIRE_R(4.14e3), TIRE_R(13.0) * DEG, TIRE_R(0.006),
+     TIRE_R(0.43), TIRE_R(0.32), TIRE_R(0.0), SOIL_DAMPING_NS_PER_M},
+    {TIRE_R(0.73), TIRE_R(41.6e3), TIRE_R(2471e3), TIRE_R(6.1e3), TIRE_R(26.6) * DEG, TIRE_R(0.025),
+     TIRE_R(0.43), TIRE_R(0.32), TIRE_R(0.0), SOIL_DAMPING_NS_PER_M},
+};
+
+static const char *const soil_names[TIRE_SOIL_COUNT] = {
+    "lete", "dry_sand", "sandy_loam", "clayey_soil", "clay_loam",
+};
+
+const tire_soil_t *tire_soil_preset(tire_soil_id_t id)
+{
+    return ((uint32_t)id < (uint32_t)TIRE_SOIL_COUNT) ? &soil_presets[id] : NULL;
+}
+
+const char *tire_soil_name(tire_soil_id_t id)
+{
+    return ((uint32_t)id < (uint32_t)TIRE_SOIL_COUNT) ? soil_names[id] : NULL;
+}
+
+/* x is finite and inside [lo, hi]. */
+static bool in_range(tire_real_t x, tire_real_t lo, tire_real_t hi)
+{
+    return tire_isfinite(x) && (x >= lo) && (x <= hi);
+}
+
+bool tire_soil_is_valid(const tire_soil_t *soil)
+{
+    /* Ranges wide enough for any published Bekker set, narrow enough to keep
+     * the stress formulas finite: n in (0, 2], friction below 60 deg. */
+    return (soil != NULL) && in_range(soil->exponent_n, TIRE_R(0.05), TIRE_R(2.0)) &&
+           in_range(soil->k_c, TIRE_R(-1e7), TIRE_R(1e9)) &&
+           in_range(soil->k_phi, TIRE_R(-1e9), TIRE_R(1e11)) &&
+           in_range(soil->cohesion_pa, TIRE_R(0.0), TIRE_R(1e6)) &&
+           in_range(soil->friction_rad, TIRE_R(0.0), TIRE_R(60.0) * DEG) &&
+           in_range(soil->shear_modulus_m, TIRE_R(1e-4), TIRE_R(1.0)) &&
+           in_range(soil->c1, TIRE_R(0.0), TIRE_R(1.0)) &&
+           in_range(soil->c2, TIRE_R(-1.0), TIRE_R(1.0)) &&
+           in_range(soil->rebound_ratio, TIRE_R(0.0), TIRE_R(1.0)) &&
+           in_range(soil->damping_ns_per_m, TIRE_R(0.0), TIRE_R(1e6));
+}

@@ -1,0 +1,129 @@
+/*
+ * tire_terrain.c - contact arc, stresses and their quadrature (DESIGN.md 2).
+ */
+#include "tire_terrain.h"
+
+#include "tire_math.h"
+
+/* Gauss-Legendre, 8 nodes on [-1, 1]: the positive half (nodes are symmetric). */
+#define TIRE_GL_HALF 4U
+static const tire_real_t gl_node[TIRE_GL_HALF] = {
+    TIRE_R(0.1834346424956498), TIRE_R(0.5255324099163290),
+    TIRE_R(0.7966664774136267), TIRE_R(0.9602898564975363)};
+static const tire_real_t gl_weight[TIRE_GL_HALF] = {
+    TIRE_R(0.3626837833783620), TIRE_R(0.3137066458778873),
+    TIRE_R(0.2223810344533745), TIRE_R(0.1012285362903763)};
+
+/* Below this width (rad) a sub-arc carries no measurable force and is skipped:
+ * it also guards the division by theta_m - theta_2. */
+#define TIRE_ARC_MIN_RAD TIRE_R(1.0e-6)
+
+void tire_contact_setup(const tire_wheel_t *wheel, const tire_soil_t *soil, tire_real_t sinkage_m,
+                        tire_real_t slip, tire_contact_t *contact)
+{
+    const tire_real_t r = wheel->radius_m;
+    const tire_real_t h = tire_clamp(sinkage_m, TIRE_R(0.0), r);
+    contact->radius_m = r;
+    contact->width_m = wheel->width_m;
+    contact->theta1_rad = tire_acos(TIRE_R(1.0) - (h / r));
+    contact->theta2_rad = -tire_acos(TIRE_R(1.0) - ((soil->rebound_ratio * h) / r));
+    contact->thetam_rad = tire_clamp((soil->c1 + (soil->c2 * slip)) * contact->theta1_rad,
+                                     contact->theta2_rad, contact->theta1_rad);
+    contact->cos_theta1 = tire_cos(contact->theta1_rad);
+    contact->sin_theta1 = tire_sin(contact->theta1_rad);
+    contact->exponent_n = soil->exponent_n;
+    contact->stress_scale =
+        ((soil->k_c / wheel->width_m) + soil->k_phi) * tire_pow(r, soil->exponent_n);
+    contact->cohesion_pa = soil->cohesion_pa;
+    contact->tan_phi = tire_sin(soil->friction_rad) / tire_cos(soil->friction_rad);
+    contact->inv_shear_modulus = TIRE_R(1.0) / soil->shear_modulus_m;
+    contact->slip = slip;
+}
+
+void tire_contact_stress(const tire_contact_t *contact, tire_real_t theta_rad, tire_stress_t *stress)
+{
+    const tire_real_t t1 = contact->theta1_rad;
+    const tire_real_t t2 = contact->theta2_rad;
+    const tire_real_t tm = contact->thetam_rad;
+    /* The rear arc maps linearly onto the front one (Wong-Reece). */
+    tire_real_t equivalent = theta_rad;
+    if ((theta_rad < tm) && ((tm - t2) > TIRE_ARC_MIN_RAD)) {
+        equivalent = t1 - (((theta_rad - t2) * (t1 - tm)) / (tm - t2));
+    }
+    const tire_real_t base = tire_fmax(tire_cos(equivalent) - contact->cos_theta1, TIRE_R(0.0));
+    const tire_real_t sigma = contact->stress_scale * tire_pow(base, contact->exponent_n);
+
+    const tire_real_t r = contact->radius_m;
+    const tire_real_t arc = contact->sin_theta1 - tire_sin(theta_rad);
+    const tire_real_t j = r * ((t1 - theta_rad) - ((TIRE_R(1.0) - contact->slip) * arc));
+    const tire_real_t decay = tire_exp(-tire_fabs(j) * contact->inv_shear_modulus);
+    const tire_real_t tau_max = contact->cohesion_pa + (sigma * contact->tan_phi);
+    const tire_real_t mobilised = TIRE_R(1.0) - decay;
+    stress->sigma_pa = sigma;
+    stress->tau_pa = (j < TIRE_R(0.0)) ? (-tau_max * mobilised) : (tau_max * mobilised);
+    /* d tau / d j = tau_max e^(-|j|/K) / K for either sign of j; d j / d s = R arc. */
+    stress->dtau_dslip_pa = tau_max * decay * contact->inv_shear_modulus * r * arc;
+}
+
+/* Adds the integrand at theta with weight w (rad) to the force sums. */
+static void accumulate(const tire_contact_t *contact, tire_real_t theta, tire_real_t w,
+                       tire_terrain_forces_t *sum)
+{
+    tire_stress_t st;
+    tire_contact_stress(contact, theta, &st);
+    const tire_real_t c = tire_cos(theta);
+    const tire_real_t s = tire_sin(theta);
+    sum->fx_n += w * ((st.tau_pa * c) - (st.sigma_pa * s));
+    sum->fz_n += w * ((st.sigma_pa * c) + (st.tau_pa * s));
+    sum->moment_nm += w * st.tau_pa;
+    sum->resistance_n += w * (st.sigma_pa * s);
+    sum->dfx_dslip_n += w * (st.dtau_dslip_pa * c);
+    sum->dfz_dslip_n += w * (st.dtau_dslip_pa * s);
+    sum->dmoment_dslip_nm += w * st.dtau_dslip_pa;
+}
+
+/* Integrates over the sub-arc between `end` (where the stress vanishes like
+ * (theta - end)^n) and theta_m. theta = end + (theta_m - end) u^2 removes the
+ * root singularity, so 8 Gauss nodes reach 0.1 % (tests/test_terrain.c). */
+static void integrate_arc(const tire_contact_t *contact, tire_real_t end, tire_terrain_forces_t *sum)
+{
+    const tire_real_t span = contact->thetam_rad - end;
+    if (tire_fabs(span) > TIRE_ARC_MIN_RAD) {
+        for (uint32_t i = 0U; i < TIRE_GL_HALF; i++) {
+            for (uint32_t side = 0U; side < 2U; side++) {
+                const tire_real_t x = (side == 0U) ? gl_node[i] : -gl_node[i];
+                const tire_real_t u = TIRE_R(0.5) * (TIRE_R(1.0) + x); /* [0, 1] */
+                /* d theta = 2 span u du, du = dx / 2 */
+                const tire_real_t w = gl_weight[i] * span * u;
+                accumulate(contact, end + (span * u * u), tire_fabs(w), sum);
+            }
+        }
+    }
+}
+
+void tire_terrain_forces(const tire_wheel_t *wheel, const tire_soil_t *soil, tire_real_t sinkage_m,
+                         tire_real_t slip, tire_terrain_forces_t *forces)
+{
+    forces->fx_n = TIRE_R(0.0);
+    forces->fz_n = TIRE_R(0.0);
+    forces->moment_nm = TIRE_R(0.0);
+    forces->resistance_n = TIRE_R(0.0);
+    forces->dfx_dslip_n = TIRE_R(0.0);
+    forces->dfz_dslip_n = TIRE_R(0.0);
+    forces->dmoment_dslip_nm = TIRE_R(0.0);
+    if (sinkage_m > TIRE_R(0.0)) {
+        tire_contact_t contact;
+        tire_contact_setup(wheel, soil, sinkage_m, slip, &contact);
+        integrate_arc(&contact, contact.theta1_rad, forces);
+        integrate_arc(&contact, contact.theta2_rad, forces);
+        /* F = R b int(stress) d theta; M_g = R^2 b int(tau) d theta (paper eq. 3). */
+        const tire_real_t rb = wheel->radius_m * wheel->width_m;
+        forces->fx_n *= rb;
+        forces->fz_n *= rb;
+        forces->resistance_n *= rb;
+        forces->dfx_dslip_n *= rb;
+        forces->dfz_dslip_n *= rb;
+        forces->moment_nm *= rb * wheel->radius_m;
+        forces->dmoment_dslip_nm *= rb * wheel->radius_m;
+    }
+}
