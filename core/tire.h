@@ -157,7 +157,7 @@ typedef struct {
     tire_wheel_t wheel;
     tire_soil_t soil;
     tire_link_t link;
-    tire_real_t tick_s; /* fixed step, 1e-4 .. 1e-2 s */
+    tire_real_t tick_s; /* fixed step, 1e-5 .. 1e-2 s */
 } tire_config_t;
 
 /* Inputs of one tick. Rig mode prescribes v and slip (tire_input_from_slip);

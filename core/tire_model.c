@@ -71,7 +71,7 @@ static bool soil_fits_wheel(const tire_soil_t *soil, const tire_wheel_t *wheel)
 
 static bool tick_is_valid(tire_real_t tick_s)
 {
-    return tire_isfinite(tick_s) && (tick_s >= TIRE_R(1.0e-4)) && (tick_s <= TIRE_R(1.0e-2));
+    return tire_isfinite(tick_s) && (tick_s >= TIRE_R(1.0e-5)) && (tick_s <= TIRE_R(1.0e-2));
 }
 
 void tire_config_default(tire_config_t *config)
@@ -269,7 +269,8 @@ static int8_t evaluate(const tire_model_t *model, const tire_real_t y[TIRE_STATE
     tire_link_state_t ls;
     tire_link_result_t lr;
     link_state(y, d, &ls);
-    if (model->config.link.eval(model->config.link.context, &ls, &lr) != TIRE_OK) {
+    if ((model->config.link.eval(model->config.link.context, &ls, &lr) != TIRE_OK) ||
+        !tire_isfinite(lr.force[0] + lr.force[1] + lr.force[2])) {
         return TIRE_ERR_LINK;
     }
     soil_out->status = lr.status;
@@ -460,6 +461,10 @@ int8_t tire_step(tire_model_t *model, const tire_input_t *input, tire_output_t *
     uint32_t status = 0U;
     const drive_t d = check_inputs(model, input, &status);
     int8_t rc = TIRE_OK;
+    if (model->started && !state_is_sane(model)) {
+        status |= TIRE_STATUS_STATE_RESET; /* corrupted since the last tick */
+        model->started = false;
+    }
     if (!model->started) {
         rc = place_at_equilibrium(model, &d);
         model->started = true;

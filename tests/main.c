@@ -8,5 +8,7 @@ int main(void)
 {
     printf("core tests, %s build\n", TIRE_REAL_DOUBLE ? "double" : "float");
     suite_math();
+    suite_terrain();
+    suite_model();
     return th_finish();
 }

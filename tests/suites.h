@@ -3,5 +3,7 @@
 #define TESTS_SUITES_H
 
 void suite_math(void);
+void suite_terrain(void);
+void suite_model(void);
 
 #endif

@@ -1,0 +1,197 @@
+/* Terrain forces: quadrature against a 2000-panel reference sum, the
+ * DESIGN.md scale check, edge cases of the contact arc, slip partials. */
+#include "harness.h"
+#include "suites.h"
+#include "tire_math.h"
+#include "tire_terrain.h"
+
+#include <math.h>
+#include <stdio.h>
+
+enum { REF_PANELS = 2000 };
+
+typedef struct {
+    double fx, fz, moment, resistance;
+} sums_t;
+
+/* Composite Simpson with REF_PANELS panels on [a, b] of the four integrands. */
+static void simpson(const tire_contact_t *c, double a, double b, sums_t *s)
+{
+    const double h = (b - a) / REF_PANELS;
+    for (int i = 0; i <= REF_PANELS; i++) {
+        const double w = ((i == 0) || (i == REF_PANELS)) ? 1.0 : ((i % 2) ? 4.0 : 2.0);
+        const double theta = a + (h * i);
+        tire_stress_t st;
+        tire_contact_stress(c, (tire_real_t)theta, &st);
+        const double sg = (double)st.sigma_pa;
+        const double tu = (double)st.tau_pa;
+        s->fx += w * h / 3.0 * ((tu * cos(theta)) - (sg * sin(theta)));
+        s->fz += w * h / 3.0 * ((sg * cos(theta)) + (tu * sin(theta)));
+        s->moment += w * h / 3.0 * tu;
+        s->resistance += w * h / 3.0 * (sg * sin(theta));
+    }
+}
+
+static void reference_forces(const tire_wheel_t *wheel, const tire_soil_t *soil, tire_real_t h,
+                             tire_real_t slip, sums_t *out)
+{
+    tire_contact_t c;
+    tire_contact_setup(wheel, soil, h, slip, &c);
+    sums_t s = {0.0, 0.0, 0.0, 0.0};
+    simpson(&c, (double)c.theta2_rad, (double)c.thetam_rad, &s); /* split at the kink */
+    simpson(&c, (double)c.thetam_rad, (double)c.theta1_rad, &s);
+    const double rb = (double)wheel->radius_m * (double)wheel->width_m;
+    out->fx = s.fx * rb;
+    out->fz = s.fz * rb;
+    out->moment = s.moment * rb * (double)wheel->radius_m;
+    out->resistance = s.resistance * rb;
+}
+
+/* 0.1 % of |ref|; drawbar pull and torque can cross zero, so their floor is
+ * 0.1 % of the gross thrust M_g / R and of M_g. */
+static void test_quadrature(void)
+{
+    static const double loads_n[] = {2000.0, 4420.0, 8000.0};
+    static const double slips[] = {-0.2, 0.2, 0.5};
+    tire_config_t cfg;
+    tire_config_default(&cfg);
+    double worst = 0.0;
+    for (int id = 0; id < (int)TIRE_SOIL_COUNT; id++) {
+        const tire_soil_t *soil = tire_soil_preset((tire_soil_id_t)id);
+        for (unsigned i = 0; i < 3; i++) {
+            for (unsigned j = 0; j < 3; j++) {
+                tire_output_t eq;
+                TH_CHECK(tire_rigid_equilibrium(&cfg.wheel, soil, (tire_real_t)loads_n[i],
+                                                (tire_real_t)slips[j], &eq) == TIRE_OK);
+                TH_CHECK(eq.status == 0U);
+                tire_terrain_forces_t f;
+                tire_terrain_forces(&cfg.wheel, soil, eq.sinkage_m, (tire_real_t)slips[j], &f);
+                sums_t ref;
+                reference_forces(&cfg.wheel, soil, eq.sinkage_m, (tire_real_t)slips[j], &ref);
+                const double thrust = fabs(ref.moment) / (double)cfg.wheel.radius_m;
+                const double e[4] = {
+                    fabs((double)f.fz_n - ref.fz) / fabs(ref.fz),
+                    fabs((double)f.fx_n - ref.fx) / fmax(fabs(ref.fx), thrust),
+                    fabs((double)f.moment_nm - ref.moment) / fabs(ref.moment),
+                    fabs((double)f.resistance_n - ref.resistance) / fabs(ref.resistance),
+                };
+                for (unsigned k = 0; k < 4; k++) {
+                    if (!(e[k] <= 1e-3)) {
+                        printf("  %s %g N slip %g: integral %u error %.3g\n", tire_soil_name((tire_soil_id_t)id),
+                               loads_n[i], slips[j], k, e[k]);
+                    }
+                    TH_CHECK(e[k] <= 1e-3);
+                    worst = fmax(worst, e[k]);
+                }
+            }
+        }
+    }
+    printf("     quadrature: worst relative error %.2e vs %d-panel Simpson (5 soils x 3 loads x 3 slips)\n",
+           worst, REF_PANELS);
+}
+
+/* DESIGN.md 2: LETE, 4420 N, s = 0.2: ~23 mm, ~0.94 kN, ~0.62 kN m. */
+static void test_scale_check(void)
+{
+    tire_config_t cfg;
+    tire_config_default(&cfg);
+    tire_output_t eq;
+    TH_CHECK(tire_rigid_equilibrium(&cfg.wheel, tire_soil_preset(TIRE_SOIL_LETE), TIRE_R(4420.0),
+                                    TIRE_R(0.2), &eq) == TIRE_OK);
+    TH_REL(eq.sinkage_m, 0.023, 0.03);
+    TH_REL(eq.drawbar_pull_n, 940.0, 0.03);
+    TH_REL(eq.wheel_torque_nm, 620.0, 0.03);
+    TH_REL(eq.vertical_force_n, 4420.0, 1e-5);
+    TH_REL(eq.rolling_resistance_torque_nm, (double)eq.motion_resistance_n * 0.35785, 1e-6);
+}
+
+static void test_contact_edges(void)
+{
+    tire_config_t cfg;
+    tire_config_default(&cfg);
+    tire_soil_t soil = *tire_soil_preset(TIRE_SOIL_LETE);
+    tire_terrain_forces_t f;
+    /* Lift-off: zero forces. */
+    tire_terrain_forces(&cfg.wheel, &soil, TIRE_R(-0.01), TIRE_R(0.2), &f);
+    TH_NEAR(f.fz_n, 0.0, 0.0);
+    TH_NEAR(f.fx_n, 0.0, 0.0);
+    TH_NEAR(f.moment_nm, 0.0, 0.0);
+    /* Sinkage beyond the radius is clamped to theta_1 = pi/2: finite. */
+    tire_terrain_forces(&cfg.wheel, &soil, TIRE_R(1.0), TIRE_R(0.2), &f);
+    TH_CHECK(tire_isfinite(f.fz_n) && (f.fz_n > TIRE_R(1e4)));
+    /* theta_m on theta_2: rear arc vanishes, no division by zero. */
+    soil.c1 = TIRE_R(0.0);
+    soil.c2 = TIRE_R(0.0);
+    tire_terrain_forces(&cfg.wheel, &soil, TIRE_R(0.02), TIRE_R(0.2), &f);
+    TH_CHECK(tire_isfinite(f.fz_n) && tire_isfinite(f.fx_n) && (f.fz_n > TIRE_R(0.0)));
+    /* Rebound widens the arc behind the bottom: more vertical force. */
+    soil = *tire_soil_preset(TIRE_SOIL_LETE);
+    tire_terrain_forces_t no_rebound;
+    tire_terrain_forces(&cfg.wheel, &soil, TIRE_R(0.02), TIRE_R(0.2), &no_rebound);
+    soil.rebound_ratio = TIRE_R(0.3);
+    tire_terrain_forces(&cfg.wheel, &soil, TIRE_R(0.02), TIRE_R(0.2), &f);
+    TH_CHECK(f.fz_n > no_rebound.fz_n);
+    /* Full slip range: finite everywhere. */
+    soil = *tire_soil_preset(TIRE_SOIL_CLAYEY_SOIL);
+    for (int i = -10; i <= 10; i++) {
+        tire_terrain_forces(&cfg.wheel, &soil, TIRE_R(0.03), (tire_real_t)i / TIRE_R(10.0), &f);
+        TH_CHECK(tire_isfinite(f.fx_n) && tire_isfinite(f.moment_nm) && tire_isfinite(f.dfx_dslip_n));
+    }
+}
+
+/* The slip partials feed the integrator's Jacobian: check them by central
+ * differences with c2 = 0 (theta_m then does not move with slip). */
+static void test_slip_partials(void)
+{
+    tire_config_t cfg;
+    tire_config_default(&cfg);
+    for (int id = 0; id < (int)TIRE_SOIL_COUNT; id++) {
+        tire_soil_t soil = *tire_soil_preset((tire_soil_id_t)id);
+        soil.c2 = TIRE_R(0.0);
+        const tire_real_t ds = TIRE_R(1e-3);
+        for (int i = -2; i <= 5; i++) {
+            const tire_real_t s = (tire_real_t)i / TIRE_R(10.0);
+            tire_terrain_forces_t f;
+            tire_terrain_forces_t lo;
+            tire_terrain_forces_t hi;
+            tire_terrain_forces(&cfg.wheel, &soil, TIRE_R(0.03), s, &f);
+            tire_terrain_forces(&cfg.wheel, &soil, TIRE_R(0.03), s - ds, &lo);
+            tire_terrain_forces(&cfg.wheel, &soil, TIRE_R(0.03), s + ds, &hi);
+            const double scale = fabs((double)f.dmoment_dslip_nm) + 1.0;
+            TH_NEAR(f.dmoment_dslip_nm, (double)(hi.moment_nm - lo.moment_nm) / (2.0 * (double)ds), 0.02 * scale);
+            TH_NEAR(f.dfx_dslip_n * cfg.wheel.radius_m, (double)(hi.fx_n - lo.fx_n) * (double)cfg.wheel.radius_m / (2.0 * (double)ds),
+                    0.02 * scale);
+            TH_NEAR(f.dfz_dslip_n * cfg.wheel.radius_m, (double)(hi.fz_n - lo.fz_n) * (double)cfg.wheel.radius_m / (2.0 * (double)ds),
+                    0.02 * scale);
+        }
+    }
+}
+
+static void test_soil_presets(void)
+{
+    for (int id = 0; id < (int)TIRE_SOIL_COUNT; id++) {
+        TH_CHECK(tire_soil_is_valid(tire_soil_preset((tire_soil_id_t)id)));
+        TH_CHECK(tire_soil_name((tire_soil_id_t)id) != NULL);
+    }
+    TH_CHECK(tire_soil_preset(TIRE_SOIL_COUNT) == NULL);
+    TH_CHECK(tire_soil_name(TIRE_SOIL_COUNT) == NULL);
+    TH_CHECK(!tire_soil_is_valid(NULL));
+    tire_soil_t bad = *tire_soil_preset(TIRE_SOIL_LETE);
+    bad.shear_modulus_m = TIRE_R(0.0);
+    TH_CHECK(!tire_soil_is_valid(&bad));
+    bad = *tire_soil_preset(TIRE_SOIL_LETE);
+    bad.exponent_n = TIRE_R(0.0) / TIRE_R(0.0) ;
+    TH_CHECK(!tire_soil_is_valid(&bad));
+    /* LETE n and phi as in DESIGN.md 2 */
+    TH_REL(tire_soil_preset(TIRE_SOIL_LETE)->exponent_n, 0.793, 1e-6);
+    TH_REL(tire_soil_preset(TIRE_SOIL_LETE)->friction_rad, 31.1 * 3.14159265358979 / 180.0, 1e-6);
+}
+
+void suite_terrain(void)
+{
+    th_run("terrain: 8+8 Gauss nodes within 0.1 % of the reference", test_quadrature);
+    th_run("terrain: DESIGN.md scale check (LETE, 4420 N, s = 0.2)", test_scale_check);
+    th_run("terrain: lift-off, deep sinkage, theta_m = theta_2, rebound", test_contact_edges);
+    th_run("terrain: slip partials match central differences", test_slip_partials);
+    th_run("terrain: soil presets and custom-soil check", test_soil_presets);
+}

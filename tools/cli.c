@@ -1,0 +1,69 @@
+#include "cli.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+bool cli_number(const char *text, double *value, char *msg, size_t msg_size)
+{
+    char *end = NULL;
+    errno = 0;
+    const double v = strtod(text, &end);
+    if ((end == text) || (*end != '\0') || (errno == ERANGE) || !isfinite(v)) {
+        snprintf(msg, msg_size, "'%s' is not a finite number", text);
+        return false;
+    }
+    *value = v;
+    return true;
+}
+
+bool cli_range(const char *text, cli_range_t *range, char *msg, size_t msg_size)
+{
+    char buf[128];
+    if (strlen(text) >= sizeof buf) {
+        snprintf(msg, msg_size, "range '%.20s...' is too long", text);
+        return false;
+    }
+    strcpy(buf, text);
+    char *first = strchr(buf, ':');
+    if (first == NULL) {
+        range->step = 0.0;
+        range->count = 1U;
+        return cli_number(buf, &range->start, msg, msg_size);
+    }
+    char *second = strchr(first + 1, ':');
+    if (second == NULL) {
+        snprintf(msg, msg_size, "range '%s' must be start:stop:step", text);
+        return false;
+    }
+    *first = '\0';
+    *second = '\0';
+    double start = 0.0;
+    double stop = 0.0;
+    double step = 0.0;
+    if (!cli_number(buf, &start, msg, msg_size) || !cli_number(first + 1, &stop, msg, msg_size) ||
+        !cli_number(second + 1, &step, msg, msg_size)) {
+        return false;
+    }
+    if (!(step > 0.0) || (stop < start)) {
+        snprintf(msg, msg_size, "range '%s' needs step > 0 and stop >= start", text);
+        return false;
+    }
+    /* Both ends included: tolerate rounding of (stop - start) / step. */
+    const double n = floor(((stop - start) / step) + 1e-9) + 1.0;
+    if (n > (double)CLI_RANGE_MAX) {
+        snprintf(msg, msg_size, "range '%s' has more than %u points", text, CLI_RANGE_MAX);
+        return false;
+    }
+    range->start = start;
+    range->step = step;
+    range->count = (size_t)n;
+    return true;
+}
+
+double cli_range_value(const cli_range_t *range, size_t i)
+{
+    return range->start + ((double)i * range->step);
+}

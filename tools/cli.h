@@ -1,0 +1,25 @@
+/*
+ * cli.h - argument and number parsing shared by the host tools. Every error
+ * names what was wrong; the tools print it and exit with status 2.
+ */
+#ifndef CLI_H
+#define CLI_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#define CLI_RANGE_MAX 10000U /* points in one start:stop:step range */
+
+typedef struct {
+    double start;
+    double step; /* 0 for a single value */
+    size_t count;
+} cli_range_t;
+
+/* A whole-string finite number; false (and msg) otherwise. */
+bool cli_number(const char *text, double *value, char *msg, size_t msg_size);
+/* "v" or "start:stop:step" with both ends included, step > 0, stop >= start. */
+bool cli_range(const char *text, cli_range_t *range, char *msg, size_t msg_size);
+double cli_range_value(const cli_range_t *range, size_t i);
+
+#endif /* CLI_H */

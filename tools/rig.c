@@ -1,0 +1,53 @@
+#include "rig.h"
+
+/* |a - b| relative to the larger of |b| and 1 % of the vertical force, so a
+ * force that crosses zero does not read as a large drift. */
+static tire_real_t relative_change(tire_real_t a, tire_real_t b, tire_real_t scale)
+{
+    const tire_real_t diff = (a > b) ? (a - b) : (b - a);
+    const tire_real_t mag = (b < TIRE_R(0.0)) ? -b : b;
+    const tire_real_t floor = TIRE_R(0.01) * scale;
+    return diff / ((mag > floor) ? mag : floor);
+}
+
+static tire_real_t max3(tire_real_t a, tire_real_t b, tire_real_t c)
+{
+    const tire_real_t ab = (a > b) ? a : b;
+    return (ab > c) ? ab : c;
+}
+
+int8_t rig_step_response(const tire_config_t *config, const rig_point_t *from, const rig_point_t *to,
+                         tire_real_t duration_s, rig_result_t *result)
+{
+    tire_model_t model;
+    tire_input_t input;
+    int8_t rc = tire_init(&model, config);
+    result->status_union = 0U;
+    if (rc == TIRE_OK) {
+        rc = tire_input_from_slip(&model, from->ground_speed_mps, from->slip, from->load_n,
+                                  from->pressure_kpa, &input);
+    }
+    if (rc == TIRE_OK) {
+        rc = tire_step(&model, &input, &result->final);
+    }
+    if (rc == TIRE_OK) {
+        rc = tire_input_from_slip(&model, to->ground_speed_mps, to->slip, to->load_n, to->pressure_kpa,
+                                  &input);
+    }
+    const uint32_t ticks = (uint32_t)((duration_s / config->tick_s) + TIRE_R(0.5));
+    const uint32_t tail = ticks - (ticks / 10U);
+    tire_output_t mark = result->final;
+    for (uint32_t k = 0U; (k < ticks) && (rc == TIRE_OK); k++) {
+        if (k == tail) {
+            mark = result->final;
+        }
+        rc = tire_step(&model, &input, &result->final);
+        result->status_union |= result->final.status;
+    }
+    const tire_output_t *o = &result->final;
+    const tire_real_t scale = o->vertical_force_n;
+    result->drift = max3(relative_change(o->drawbar_pull_n, mark.drawbar_pull_n, scale),
+                         relative_change(o->wheel_torque_nm, mark.wheel_torque_nm, scale * config->wheel.radius_m),
+                         relative_change(o->sinkage_m, mark.sinkage_m, config->wheel.radius_m));
+    return rc;
+}

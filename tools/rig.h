@@ -1,0 +1,29 @@
+/*
+ * rig.h - the soil-bin procedure: hold a rig point (ground speed, slip, load,
+ * pressure) and step the model until it settles. Pure C99 over the core, so
+ * the simulator, the reference generator and the target tests share it.
+ */
+#ifndef RIG_H
+#define RIG_H
+
+#include "tire.h"
+
+typedef struct {
+    tire_real_t ground_speed_mps;
+    tire_real_t slip;
+    tire_real_t load_n;
+    tire_real_t pressure_kpa;
+} rig_point_t;
+
+typedef struct {
+    tire_output_t final;      /* outputs of the last tick */
+    tire_real_t drift;        /* largest relative change of the forces over the last 10 % */
+    uint32_t status_union;    /* OR of every tick's status */
+} rig_result_t;
+
+/* Places the wheel at the equilibrium of `from`, then holds `to` for
+ * duration_s at the config's tick. Returns TIRE_OK or the core's code. */
+int8_t rig_step_response(const tire_config_t *config, const rig_point_t *from, const rig_point_t *to,
+                         tire_real_t duration_s, rig_result_t *result);
+
+#endif /* RIG_H */

@@ -1,0 +1,540 @@
+/*
+ * tire-sim - host simulator for the tire model.
+ *
+ *   tire-sim sweep     steady-state rig sweeps (paper figures 6-8), CSV out
+ *   tire-sim run       steps a vehicle-mode scenario CSV, outputs per tick
+ *   tire-sim reference steady-state reference table for the core tests (gen/)
+ *
+ * Built twice: build/tire-sim over the float core (what the ECU runs) and
+ * build/f64/tire-sim over the double core (the reference).
+ */
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+#include "rig.h"
+#include "tire.h"
+
+#define SIM_EXIT_USAGE 2
+#define SIM_EXIT_FAILURE 1
+#define SIM_WHEELS_MAX 4U
+
+static const char usage[] =
+    "usage: tire-sim sweep --soil ID --load RANGE --slip RANGE [options]\n"
+    "       tire-sim run --scenario FILE [options]\n"
+    "       tire-sim reference [--out FILE]      (double build only)\n"
+    "\n"
+    "RANGE is a value or start:stop:step, both ends included (SI units).\n"
+    "\n"
+    "common options:\n"
+    "  --soil ID          lete | dry_sand | sandy_loam | clayey_soil | clay_loam (default lete)\n"
+    "  --soil-set K=V     override one soil parameter, repeatable; K is one of\n"
+    "                     n k_c k_phi c_pa phi_deg K_m c1 c2 rebound damping\n"
+    "  --model NAME       spring-damper map: baseline (default)\n"
+    "  --tick-ms T        fixed step in ms, 0.1 .. 10 (default 1)\n"
+    "sweep options:\n"
+    "  --speed V          ground speed m/s (default 1)\n"
+    "  --pressure P       inflation pressure kPa (default 110)\n"
+    "  --settle-s S       simulated seconds per point (default 1)\n"
+    "run options:\n"
+    "  --scenario FILE    CSV: t_s,wheel,ground_speed_mps,wheel_speed_radps,load_N,pressure_kPa,\n"
+    "                     drive_torque_Nm (empty torque = not available); '-' reads stdin\n"
+    "  --until-s T        keep stepping after the last row up to time T\n"
+    "\n"
+    "sweep prints: soil,model,load_N,slip,sinkage_m,drawbar_pull_N,torque_Nm,motion_resistance_N,vertical_force_N\n"
+    "run prints:   t_s,wheel,drawbar_pull_N,vertical_force_N,torque_Nm,motion_resistance_N,\n"
+    "              rolling_resistance_torque_Nm,sinkage_m,slip,status\n";
+
+typedef struct {
+    const char *command;
+    tire_soil_id_t soil_id;
+    tire_soil_t soil;
+    const char *model;
+    double tick_ms;
+    const char *load;
+    const char *slip;
+    double speed_mps;
+    double pressure_kpa;
+    double settle_s;
+    const char *scenario;
+    double until_s;
+    const char *out;
+} sim_options_t;
+
+static void die_usage(const char *fmt, const char *arg)
+{
+    fprintf(stderr, "tire-sim: ");
+    fprintf(stderr, fmt, arg);
+    fprintf(stderr, "\n(try 'tire-sim --help')\n");
+    exit(SIM_EXIT_USAGE);
+}
+
+static double number_arg(const char *option, const char *text)
+{
+    char msg[160];
+    double v = 0.0;
+    if (!cli_number(text, &v, msg, sizeof msg)) {
+        fprintf(stderr, "tire-sim: %s: %s\n", option, msg);
+        exit(SIM_EXIT_USAGE);
+    }
+    return v;
+}
+
+static bool soil_by_name(const char *name, tire_soil_id_t *id)
+{
+    for (int i = 0; i < (int)TIRE_SOIL_COUNT; i++) {
+        if (strcmp(name, tire_soil_name((tire_soil_id_t)i)) == 0) {
+            *id = (tire_soil_id_t)i;
+            return true;
+        }
+    }
+    return false;
+}
+
+/* --soil-set K=V: the keys and the field each one sets. */
+static void soil_set(tire_soil_t *soil, const char *assignment)
+{
+    const char *eq = strchr(assignment, '=');
+    if (eq == NULL) {
+        die_usage("--soil-set needs KEY=VALUE, got '%s'", assignment);
+    }
+    char key[32];
+    const size_t len = (size_t)(eq - assignment);
+    if (len >= sizeof key) {
+        die_usage("--soil-set: unknown key in '%s'", assignment);
+    }
+    memcpy(key, assignment, len);
+    key[len] = '\0';
+    const tire_real_t v = (tire_real_t)number_arg("--soil-set", eq + 1);
+    static const struct {
+        const char *key;
+        size_t offset;
+    } fields[] = {
+        {"n", offsetof(tire_soil_t, exponent_n)},
+        {"k_c", offsetof(tire_soil_t, k_c)},
+        {"k_phi", offsetof(tire_soil_t, k_phi)},
+        {"c_pa", offsetof(tire_soil_t, cohesion_pa)},
+        {"phi_deg", offsetof(tire_soil_t, friction_rad)},
+        {"K_m", offsetof(tire_soil_t, shear_modulus_m)},
+        {"c1", offsetof(tire_soil_t, c1)},
+        {"c2", offsetof(tire_soil_t, c2)},
+        {"rebound", offsetof(tire_soil_t, rebound_ratio)},
+        {"damping", offsetof(tire_soil_t, damping_ns_per_m)},
+    };
+    for (size_t i = 0; i < sizeof fields / sizeof fields[0]; i++) {
+        if (strcmp(key, fields[i].key) == 0) {
+            tire_real_t *field = (tire_real_t *)(void *)((char *)soil + fields[i].offset);
+            *field = (strcmp(key, "phi_deg") == 0) ? (v * TIRE_R(0.017453292519943295)) : v;
+            return;
+        }
+    }
+    die_usage("--soil-set: unknown key '%s' (see --help)", key);
+}
+
+static void parse_options(int argc, char **argv, sim_options_t *o)
+{
+    memset(o, 0, sizeof *o);
+    o->soil_id = TIRE_SOIL_LETE;
+    o->model = "baseline";
+    o->tick_ms = 1.0;
+    o->speed_mps = 1.0;
+    o->pressure_kpa = 110.0;
+    o->settle_s = 1.0;
+    o->until_s = 0.0;
+    if (argc < 2) {
+        fputs(usage, stderr);
+        exit(SIM_EXIT_USAGE);
+    }
+    o->command = argv[1];
+    if ((strcmp(o->command, "--help") == 0) || (strcmp(o->command, "-h") == 0) ||
+        (strcmp(o->command, "help") == 0)) {
+        fputs(usage, stdout);
+        exit(0);
+    }
+    /* Soil overrides apply after --soil whatever their order on the line. */
+    const char *overrides[32];
+    size_t n_overrides = 0;
+    for (int i = 2; i < argc; i++) {
+        const char *opt = argv[i];
+        if ((strcmp(opt, "--help") == 0) || (strcmp(opt, "-h") == 0)) {
+            fputs(usage, stdout);
+            exit(0);
+        }
+        if (i + 1 >= argc) {
+            die_usage("option '%s' needs a value", opt);
+        }
+        const char *val = argv[++i];
+        if (strcmp(opt, "--soil") == 0) {
+            if (!soil_by_name(val, &o->soil_id)) {
+                die_usage("unknown soil '%s' (lete, dry_sand, sandy_loam, clayey_soil, clay_loam)", val);
+            }
+        } else if (strcmp(opt, "--soil-set") == 0) {
+            if (n_overrides == sizeof overrides / sizeof overrides[0]) {
+                die_usage("too many --soil-set options%s", "");
+            }
+            overrides[n_overrides++] = val;
+        } else if (strcmp(opt, "--model") == 0) {
+            o->model = val;
+        } else if (strcmp(opt, "--tick-ms") == 0) {
+            o->tick_ms = number_arg(opt, val);
+        } else if (strcmp(opt, "--load") == 0) {
+            o->load = val;
+        } else if (strcmp(opt, "--slip") == 0) {
+            o->slip = val;
+        } else if (strcmp(opt, "--speed") == 0) {
+            o->speed_mps = number_arg(opt, val);
+        } else if (strcmp(opt, "--pressure") == 0) {
+            o->pressure_kpa = number_arg(opt, val);
+        } else if (strcmp(opt, "--settle-s") == 0) {
+            o->settle_s = number_arg(opt, val);
+        } else if (strcmp(opt, "--scenario") == 0) {
+            o->scenario = val;
+        } else if (strcmp(opt, "--until-s") == 0) {
+            o->until_s = number_arg(opt, val);
+        } else if (strcmp(opt, "--out") == 0) {
+            o->out = val;
+        } else {
+            die_usage("unknown option '%s'", opt);
+        }
+    }
+    o->soil = *tire_soil_preset(o->soil_id);
+    for (size_t i = 0; i < n_overrides; i++) {
+        soil_set(&o->soil, overrides[i]);
+    }
+    if (!tire_soil_is_valid(&o->soil)) {
+        die_usage("soil parameters out of range%s (README \"Custom soil\")", "");
+    }
+}
+
+/* Config for the options: wheel of Table 1, the chosen soil, link and tick. */
+static void make_config(const sim_options_t *o, tire_config_t *config)
+{
+    tire_config_default(config);
+    config->soil = o->soil;
+    if (strcmp(o->model, "baseline") != 0) {
+        die_usage("unknown model '%s' (available: baseline)", o->model);
+    }
+    config->link = tire_link_linear(&tire_link_table1);
+    if (!(o->tick_ms >= 0.1) || !(o->tick_ms <= 10.0)) {
+        die_usage("--tick-ms must be within 0.1 .. 10, got %s", "out of range");
+    }
+    config->tick_s = (tire_real_t)(o->tick_ms * 1e-3);
+    if (tire_init(&(tire_model_t){0}, config) != TIRE_OK) {
+        die_usage("configuration rejected by the core%s", "");
+    }
+}
+
+static int cmd_sweep(const sim_options_t *o)
+{
+    char msg[160];
+    cli_range_t loads;
+    cli_range_t slips;
+    if (o->load == NULL || o->slip == NULL) {
+        die_usage("sweep needs --load and --slip%s", "");
+    }
+    if (!cli_range(o->load, &loads, msg, sizeof msg)) {
+        die_usage("--load: %s", msg);
+    }
+    if (!cli_range(o->slip, &slips, msg, sizeof msg)) {
+        die_usage("--slip: %s", msg);
+    }
+    if (loads.start < 0.0 || cli_range_value(&loads, loads.count - 1U) > 60000.0) {
+        die_usage("--load must stay within 0 .. 60000 N%s", "");
+    }
+    if (slips.start < -1.0 || cli_range_value(&slips, slips.count - 1U) >= 1.0) {
+        die_usage("--slip must stay within -1 .. <1%s", "");
+    }
+    if (!(o->speed_mps > 0.0) || o->speed_mps > 30.0 || !(o->settle_s > 0.0) || o->settle_s > 100.0) {
+        die_usage("--speed must be in (0, 30] m/s and --settle-s in (0, 100] s%s", "");
+    }
+    tire_config_t config;
+    make_config(o, &config);
+    printf("soil,model,load_N,slip,sinkage_m,drawbar_pull_N,torque_Nm,motion_resistance_N,vertical_force_N\n");
+    int rc = 0;
+    for (size_t i = 0; i < loads.count; i++) {
+        for (size_t j = 0; j < slips.count; j++) {
+            const rig_point_t p = {(tire_real_t)o->speed_mps, (tire_real_t)cli_range_value(&slips, j),
+                                   (tire_real_t)cli_range_value(&loads, i), (tire_real_t)o->pressure_kpa};
+            rig_result_t r;
+            if (rig_step_response(&config, &p, &p, (tire_real_t)o->settle_s, &r) != TIRE_OK) {
+                fprintf(stderr, "tire-sim: model failed at load %g N, slip %g\n", (double)p.load_n,
+                        (double)p.slip);
+                return SIM_EXIT_FAILURE;
+            }
+            if (r.drift > TIRE_R(1e-3)) {
+                fprintf(stderr, "tire-sim: warning: load %g N, slip %g not settled (drift %.2g); raise --settle-s\n",
+                        (double)p.load_n, (double)p.slip, (double)r.drift);
+                rc = SIM_EXIT_FAILURE;
+            }
+            const tire_output_t *f = &r.final;
+            printf("%s,%s,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", tire_soil_name(o->soil_id), o->model,
+                   (double)p.load_n, (double)p.slip, (double)f->sinkage_m, (double)f->drawbar_pull_n,
+                   (double)f->wheel_torque_nm, (double)f->motion_resistance_n, (double)f->vertical_force_n);
+        }
+    }
+    return rc;
+}
+
+/* ------------------------------------------------------------- run --- */
+
+typedef struct {
+    double t_s;
+    unsigned wheel;
+    tire_input_t input;
+} scenario_row_t;
+
+typedef struct {
+    FILE *file;
+    const char *name;
+    unsigned line;
+    char buf[512];
+} scenario_reader_t;
+
+static const char scenario_header[] =
+    "t_s,wheel,ground_speed_mps,wheel_speed_radps,load_N,pressure_kPa,drive_torque_Nm";
+
+static void scenario_fail(const scenario_reader_t *r, const char *what)
+{
+    fprintf(stderr, "tire-sim: %s:%u: %s\n", r->name, r->line, what);
+    exit(SIM_EXIT_FAILURE);
+}
+
+/* Numbers in a scenario may be nan/inf on purpose: the core must flag them. */
+static double scenario_field(const scenario_reader_t *r, char *text, const char *column)
+{
+    char *end = NULL;
+    errno = 0;
+    const double v = strtod(text, &end);
+    if (end == text || *end != '\0') {
+        char msg[160];
+        snprintf(msg, sizeof msg, "column %s: '%s' is not a number", column, text);
+        scenario_fail(r, msg);
+    }
+    return v;
+}
+
+/* Next data row; false at end of file. Skips blank lines and # comments. */
+static bool scenario_next(scenario_reader_t *r, scenario_row_t *row)
+{
+    static const char *const columns[] = {"t_s", "wheel", "ground_speed_mps", "wheel_speed_radps",
+                                          "load_N", "pressure_kPa", "drive_torque_Nm"};
+    while (fgets(r->buf, sizeof r->buf, r->file) != NULL) {
+        r->line++;
+        size_t len = strlen(r->buf);
+        if (len + 1 == sizeof r->buf && r->buf[len - 1] != '\n') {
+            scenario_fail(r, "line too long");
+        }
+        while (len > 0 && (r->buf[len - 1] == '\n' || r->buf[len - 1] == '\r')) {
+            r->buf[--len] = '\0';
+        }
+        if (len == 0 || r->buf[0] == '#') {
+            continue;
+        }
+        char *fields[8];
+        size_t n = 0;
+        char *p = r->buf;
+        fields[n++] = p;
+        while ((p = strchr(p, ',')) != NULL) {
+            *p++ = '\0';
+            if (n == 8) {
+                break;
+            }
+            fields[n++] = p;
+        }
+        if (n != 7) {
+            char msg[96];
+            snprintf(msg, sizeof msg, "expected 7 columns, found %s%zu", (n == 8) ? "more than " : "", n == 8 ? 7 : n);
+            scenario_fail(r, msg);
+        }
+        row->t_s = scenario_field(r, fields[0], columns[0]);
+        const double wheel = scenario_field(r, fields[1], columns[1]);
+        if (!(wheel >= 0.0 && wheel < SIM_WHEELS_MAX) || (wheel - floor(wheel)) > 0.0) {
+            scenario_fail(r, "column wheel: must be 0, 1, 2 or 3");
+        }
+        if (!isfinite(row->t_s) || row->t_s < 0.0) {
+            scenario_fail(r, "column t_s: must be a finite time >= 0");
+        }
+        row->wheel = (unsigned)wheel;
+        row->input.ground_speed_mps = (tire_real_t)scenario_field(r, fields[2], columns[2]);
+        row->input.wheel_speed_radps = (tire_real_t)scenario_field(r, fields[3], columns[3]);
+        row->input.load_n = (tire_real_t)scenario_field(r, fields[4], columns[4]);
+        row->input.pressure_kpa = (tire_real_t)scenario_field(r, fields[5], columns[5]);
+        row->input.drive_torque_valid = fields[6][0] != '\0';
+        row->input.drive_torque_nm =
+            row->input.drive_torque_valid ? (tire_real_t)scenario_field(r, fields[6], columns[6]) : TIRE_R(0.0);
+        return true;
+    }
+    if (ferror(r->file)) {
+        scenario_fail(r, strerror(errno));
+    }
+    return false;
+}
+
+static int cmd_run(const sim_options_t *o)
+{
+    if (o->scenario == NULL) {
+        die_usage("run needs --scenario FILE%s", "");
+    }
+    tire_config_t config;
+    make_config(o, &config);
+    scenario_reader_t r = {NULL, o->scenario, 0U, {0}};
+    r.file = (strcmp(o->scenario, "-") == 0) ? stdin : fopen(o->scenario, "r");
+    if (r.file == NULL) {
+        fprintf(stderr, "tire-sim: cannot open scenario '%s': %s\n", o->scenario, strerror(errno));
+        return SIM_EXIT_FAILURE;
+    }
+    /* Header line must match exactly: a misordered column would be silent. */
+    if (fgets(r.buf, sizeof r.buf, r.file) == NULL) {
+        r.line = 1;
+        scenario_fail(&r, "empty file, expected the header line");
+    }
+    r.line = 1;
+    r.buf[strcspn(r.buf, "\r\n")] = '\0';
+    if (strcmp(r.buf, scenario_header) != 0) {
+        fprintf(stderr, "tire-sim: %s:1: header must be exactly\n  %s\n", o->scenario, scenario_header);
+        return SIM_EXIT_FAILURE;
+    }
+    tire_model_t models[SIM_WHEELS_MAX];
+    tire_input_t current[SIM_WHEELS_MAX];
+    bool active[SIM_WHEELS_MAX] = {false, false, false, false};
+    for (unsigned w = 0; w < SIM_WHEELS_MAX; w++) {
+        (void)tire_init(&models[w], &config);
+    }
+    printf("t_s,wheel,drawbar_pull_N,vertical_force_N,torque_Nm,motion_resistance_N,"
+           "rolling_resistance_torque_Nm,sinkage_m,slip,status\n");
+    const double tick = o->tick_ms * 1e-3;
+    scenario_row_t next;
+    bool have_next = scenario_next(&r, &next);
+    double last_t = -1.0;
+    /* Tick k happens at t = k * tick with the newest rows whose t_s <= t (zero-order hold). */
+    for (unsigned long k = 0;; k++) {
+        const double t = (double)k * tick;
+        while (have_next && next.t_s <= t + (0.5e-3 * tick)) {
+            if (next.t_s < last_t) {
+                scenario_fail(&r, "column t_s: times must not decrease");
+            }
+            last_t = next.t_s;
+            current[next.wheel] = next.input;
+            active[next.wheel] = true;
+            have_next = scenario_next(&r, &next);
+        }
+        if (!have_next && t > fmax(last_t, o->until_s) + (0.5e-3 * tick)) {
+            break;
+        }
+        for (unsigned w = 0; w < SIM_WHEELS_MAX; w++) {
+            if (!active[w]) {
+                continue;
+            }
+            tire_output_t out;
+            const int8_t rc = tire_step(&models[w], &current[w], &out);
+            if (rc != TIRE_OK) {
+                fprintf(stderr, "tire-sim: t=%.6f wheel %u: core returned %d\n", t, w, rc);
+            }
+            printf("%.6f,%u,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%lu\n", t, w, (double)out.drawbar_pull_n,
+                   (double)out.vertical_force_n, (double)out.wheel_torque_nm, (double)out.motion_resistance_n,
+                   (double)out.rolling_resistance_torque_nm, (double)out.sinkage_m, (double)out.slip,
+                   (unsigned long)out.status);
+        }
+    }
+    if (r.file != stdin) {
+        fclose(r.file);
+    }
+    return 0;
+}
+
+/* ------------------------------------------------------- reference --- */
+
+/* The grid and procedure of gen/tire_reference.h: from rest at 2 kN and zero
+ * slip, step to each point and hold 1.5 s (slow mode ~70 ms, DESIGN.md 1). */
+static const double ref_loads_n[] = {2000.0, 4420.0, 8000.0};
+static const double ref_slips[] = {-0.2, 0.2, 0.5};
+#define REF_TICK_S 5e-5
+#define REF_HOLD_S 4.0
+#define REF_FROM_LOAD_N 2000.0
+#define REF_SPEED_MPS 1.0
+#define REF_PRESSURE_KPA 110.0
+
+static int cmd_reference(const sim_options_t *o)
+{
+    if (!TIRE_REAL_DOUBLE) {
+        fprintf(stderr, "tire-sim: reference needs the double build (build/f64/tire-sim)\n");
+        return SIM_EXIT_USAGE;
+    }
+    char tmp[4096];
+    FILE *out = stdout;
+    if (o->out != NULL) {
+        snprintf(tmp, sizeof tmp, "%s.tmp", o->out);
+        out = fopen(tmp, "w");
+        if (out == NULL) {
+            fprintf(stderr, "tire-sim: cannot write '%s': %s\n", tmp, strerror(errno));
+            return SIM_EXIT_FAILURE;
+        }
+    }
+    fprintf(out,
+            "/* Generated by `tire-sim reference` (double core, tick %g ms): do not edit.\n"
+            " * Steady state after a step from %g N / slip 0 to each point, held %g s,\n"
+            " * ground speed %g m/s, linear Table 1 link. Regenerate: make gen. */\n"
+            "#ifndef TIRE_REFERENCE_H\n#define TIRE_REFERENCE_H\n\n"
+            "#define TIRE_REF_FROM_LOAD_N %.1f\n#define TIRE_REF_HOLD_S %.2f\n"
+            "#define TIRE_REF_SPEED_MPS %.2f\n#define TIRE_REF_PRESSURE_KPA %.1f\n\n"
+            "typedef struct {\n    int soil;\n    double load_n, slip;\n"
+            "    double sinkage_m, drawbar_pull_n, wheel_torque_nm, motion_resistance_n, vertical_force_n;\n"
+            "} tire_ref_steady_t;\n\nstatic const tire_ref_steady_t tire_ref_steady[] = {\n",
+            REF_TICK_S * 1e3, REF_FROM_LOAD_N, REF_HOLD_S, REF_SPEED_MPS, REF_FROM_LOAD_N, REF_HOLD_S,
+            REF_SPEED_MPS, REF_PRESSURE_KPA);
+    tire_config_t config;
+    tire_config_default(&config);
+    config.tick_s = (tire_real_t)REF_TICK_S;
+    for (int s = 0; s < (int)TIRE_SOIL_COUNT; s++) {
+        config.soil = *tire_soil_preset((tire_soil_id_t)s);
+        for (size_t i = 0; i < sizeof ref_loads_n / sizeof ref_loads_n[0]; i++) {
+            for (size_t j = 0; j < sizeof ref_slips / sizeof ref_slips[0]; j++) {
+                const rig_point_t from = {REF_SPEED_MPS, 0.0, REF_FROM_LOAD_N, REF_PRESSURE_KPA};
+                const rig_point_t to = {REF_SPEED_MPS, (tire_real_t)ref_slips[j], (tire_real_t)ref_loads_n[i],
+                                        REF_PRESSURE_KPA};
+                rig_result_t r;
+                const int8_t rc = rig_step_response(&config, &from, &to, (tire_real_t)REF_HOLD_S, &r);
+                if (rc != TIRE_OK || (double)r.drift > 1e-5) {
+                    fprintf(stderr, "tire-sim: reference point %s %g N %g failed (core %d, drift %.3g)\n",
+                            tire_soil_name((tire_soil_id_t)s), ref_loads_n[i], ref_slips[j], rc, (double)r.drift);
+                    return SIM_EXIT_FAILURE;
+                }
+                const tire_output_t *f = &r.final;
+                fprintf(out, "    {%d, %.1f, %.2f, %.6e, %.6e, %.6e, %.6e, %.6e}, /* %s */\n", s, ref_loads_n[i],
+                        ref_slips[j], (double)f->sinkage_m, (double)f->drawbar_pull_n,
+                        (double)f->wheel_torque_nm, (double)f->motion_resistance_n,
+                        (double)f->vertical_force_n, tire_soil_name((tire_soil_id_t)s));
+            }
+        }
+        fprintf(stderr, "tire-sim: reference %s done\n", tire_soil_name((tire_soil_id_t)s));
+    }
+    fprintf(out, "};\n\n#endif /* TIRE_REFERENCE_H */\n");
+    if (o->out != NULL) {
+        if (fclose(out) != 0 || rename(tmp, o->out) != 0) {
+            fprintf(stderr, "tire-sim: cannot write '%s': %s\n", o->out, strerror(errno));
+            remove(tmp);
+            return SIM_EXIT_FAILURE;
+        }
+    }
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    sim_options_t o;
+    parse_options(argc, argv, &o);
+    if (strcmp(o.command, "sweep") == 0) {
+        return cmd_sweep(&o);
+    }
+    if (strcmp(o.command, "run") == 0) {
+        return cmd_run(&o);
+    }
+    if (strcmp(o.command, "reference") == 0) {
+        return cmd_reference(&o);
+    }
+    die_usage("unknown command '%s' (sweep, run, reference)", o.command);
+    return SIM_EXIT_USAGE;
+}
