@@ -79,3 +79,8 @@ clean:
 	rm -rf $(BUILD)
 
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
+
+# The README's main job: needs no CAN hardware.
+.PHONY: demo
+demo: $(BUILD)/tire-sim
+	BUILD=$(BUILD) bash tools/demo.sh

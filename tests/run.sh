@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# The whole test suite (make test): core unit tests in the float and double
+# builds, the freestanding cross-build check, the simulator CLI, gen-check.
+# Each part prints "N passed, N failed" last; this adds them up.
+set -u
+BUILD=${BUILD:-build}
+export BUILD
+total_passed=0
+total_failed=0
+run_part() { # name, command...
+    local name=$1
+    shift
+    echo "== $name"
+    local log
+    log=$(mktemp)
+    "$@" 2>&1 | tee "$log"
+    local st=${PIPESTATUS[0]}
+    local line
+    line=$(grep -E '^[0-9]+ passed, [0-9]+ failed$' "$log" | tail -1)
+    rm -f "$log"
+    if [ -z "$line" ]; then
+        echo "FAIL $name: no summary line (exit $st)"
+        total_failed=$((total_failed + 1))
+        return
+    fi
+    local p=${line%% passed*}
+    local f=${line#*, }
+    f=${f%% failed*}
+    # A part that exits non-zero with no failure counted still counts as one failure.
+    if [ "$st" -ne 0 ] && [ "$f" -eq 0 ]; then f=1; echo "FAIL $name: exit $st"; fi
+    total_passed=$((total_passed + p))
+    total_failed=$((total_failed + f))
+}
+gen_check() {
+    if make --no-print-directory -s gen-check BUILD="$BUILD"; then echo "ok   gen: gen/ reproduces from the generator"; echo "1 passed, 0 failed"
+    else echo "FAIL gen: gen/ differs from a fresh generation (make gen)"; echo "0 passed, 1 failed"; fi
+}
+run_part "core unit tests, float" "$BUILD/test-core-f32"
+run_part "core unit tests, double" "$BUILD/test-core-f64"
+run_part "core as freestanding Cortex-M4F code" bash tests/check_freestanding.sh
+run_part "tire-sim command line" bash tests/test_cli.sh
+run_part "generated tables" gen_check
+echo "$total_passed passed, $total_failed failed"
+[ "$total_failed" -eq 0 ]

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Debian packages the build, the tests and the figures need (run as root).
+set -eu
+packages="build-essential gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi gnuplot-nox"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends $packages >/dev/null
+echo "install-deps: $packages"
