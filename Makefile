@@ -25,7 +25,7 @@ objs = $(patsubst %.c,$(BUILD)/$(1)/%.o,$(2))
 .PHONY: all test figures gen gen-check cross-core clean help
 .DEFAULT_GOAL := all
 
-all: $(BUILD)/tire-sim $(BUILD)/f64/tire-sim $(BUILD)/test-core-f32 $(BUILD)/test-core-f64
+all: $(BUILD)/tire-sim $(BUILD)/f64/tire-sim $(BUILD)/tire-datagen $(BUILD)/test-core-f32 $(BUILD)/test-core-f64
 
 help:
 	@echo "make all | test | figures | gen | gen-check | cross-core | clean   (BUILD=$(BUILD))"
@@ -46,6 +46,10 @@ $(BUILD)/libtire-f64.a: $(call objs,f64,$(CORE_SRC))
 $(BUILD)/tire-sim: $(call objs,f32,tools/tire-sim.c $(TOOL_SRC)) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
 $(BUILD)/f64/tire-sim: $(call objs,f64,tools/tire-sim.c $(TOOL_SRC)) $(BUILD)/libtire-f64.a
+	$(CC) $(OPT) $^ -lm -o $@
+
+# Host-only tools run over the double core: they produce data and tables.
+$(BUILD)/tire-datagen: $(call objs,f64,tools/tire-datagen.c tools/cli.c tools/rng.c tools/sidewall.c) $(BUILD)/libtire-f64.a
 	$(CC) $(OPT) $^ -lm -o $@
 
 $(BUILD)/test-core-f32: $(call objs,f32,$(TEST_SRC) tools/rig.c) $(BUILD)/libtire-f32.a

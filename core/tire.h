@@ -213,6 +213,10 @@ int8_t tire_input_from_slip(const tire_model_t *model, tire_real_t ground_speed_
 /* Advances one tick. Never produces NaN/Inf in output; see status bits. */
 int8_t tire_step(tire_model_t *model, const tire_input_t *input, tire_output_t *output);
 
+/* The link's motion after the last tick (ring minus rim), for logging and
+ * for recording training data. */
+int8_t tire_link_state_now(const tire_model_t *model, tire_link_state_t *state);
+
 /* Quasi-static rigid-wheel solution: the sinkage at which the soil carries
  * vertical_force_n at slip s, and the forces there (status: LIFTOFF or
  * SINKAGE_LIMIT when the force is out of reach). */

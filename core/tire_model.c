@@ -425,6 +425,19 @@ static int8_t place_at_equilibrium(tire_model_t *model, const drive_t *d)
     return rc;
 }
 
+int8_t tire_link_state_now(const tire_model_t *model, tire_link_state_t *state)
+{
+    int8_t rc = TIRE_ERR_ARGUMENT;
+    if (model_is_ready(model) && (state != NULL)) {
+        drive_t d = {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), false};
+        d.v_mps = model->last_valid.ground_speed_mps; /* the speed the last tick used */
+        d.pressure_kpa = model->last_valid.pressure_kpa;
+        link_state(model->y, &d, state);
+        rc = TIRE_OK;
+    }
+    return rc;
+}
+
 static bool state_is_sane(const tire_model_t *model)
 {
     const tire_real_t *y = model->y;
