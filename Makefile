@@ -12,7 +12,7 @@ OPT ?= -O2 -g
 CFLAGS_ALL = $(WARNINGS) $(OPT) -MMD -MP -Icore -Igen -Itools -Itests $(CFLAGS)
 ARM_FLAGS := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -ffreestanding
 
-CORE_SRC := $(wildcard core/*.c)
+CORE_SRC := $(wildcard core/*.c) gen/tire_lssvm_model.c
 TOOL_SRC := tools/cli.c tools/rig.c
 TEST_SRC := $(wildcard tests/*.c)
 
@@ -25,7 +25,7 @@ objs = $(patsubst %.c,$(BUILD)/$(1)/%.o,$(2))
 .PHONY: all test figures gen gen-check cross-core clean help
 .DEFAULT_GOAL := all
 
-all: $(BUILD)/tire-sim $(BUILD)/f64/tire-sim $(BUILD)/tire-datagen $(BUILD)/test-core-f32 $(BUILD)/test-core-f64
+all: $(BUILD)/tire-sim $(BUILD)/f64/tire-sim $(BUILD)/tire-datagen $(BUILD)/tire-train $(BUILD)/test-core-f32 $(BUILD)/test-core-f64
 
 help:
 	@echo "make all | test | figures | gen | gen-check | cross-core | clean   (BUILD=$(BUILD))"
@@ -52,6 +52,15 @@ $(BUILD)/f64/tire-sim: $(call objs,f64,tools/tire-sim.c $(TOOL_SRC)) $(BUILD)/li
 $(BUILD)/tire-datagen: $(call objs,f64,tools/tire-datagen.c tools/cli.c tools/rng.c tools/sidewall.c) $(BUILD)/libtire-f64.a
 	$(CC) $(OPT) $^ -lm -o $@
 
+TRAIN_SRC := tools/tire-train.c tools/cli.c tools/rng.c tools/dataset.c tools/linalg.c tools/lssvm.c tools/swarm.c
+# The trainer's numerics: -O3 vectorises the axpy loops; no -ffast-math, no
+# -march=native, so the same bytes come out on every x86-64 machine.
+$(BUILD)/train/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_ALL) -O3 -pthread -c $< -o $@
+$(BUILD)/tire-train: $(patsubst %.c,$(BUILD)/train/%.o,$(TRAIN_SRC))
+	$(CC) $(OPT) -pthread $^ -lm -o $@
+
 $(BUILD)/test-core-f32: $(call objs,f32,$(TEST_SRC) tools/rig.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
 $(BUILD)/test-core-f64: $(call objs,f64,$(TEST_SRC) tools/rig.c) $(BUILD)/libtire-f64.a
@@ -65,16 +74,28 @@ test: all
 cross-core:
 	BUILD=$(BUILD) ARM_CC=$(ARM_CC) bash tests/check_freestanding.sh
 
-# Generated tables in gen/ (committed; gen-check proves they reproduce).
-gen: $(BUILD)/f64/tire-sim
-	$(BUILD)/f64/tire-sim reference --out gen/tire_reference.h
+# Generated tables in gen/ (committed). The default model's exact recipe:
+# data from tire-datagen (seed 1), HPSO-LSSVM with 64 support vectors.
+DATAGEN_ARGS := --samples 3000 --test-samples 1000 --seed 1
+TRAIN_ARGS := --max-sv 64 --cv kfold:5 --optimizer hpso --particles 20 --iterations 500 --seed 1 --quiet
 
-gen-check: $(BUILD)/f64/tire-sim
-	@mkdir -p $(BUILD)/gen-check
-	$(BUILD)/f64/tire-sim reference --out $(BUILD)/gen-check/tire_reference.h
+# gen_into(DIR): regenerate every table of gen/ into DIR.
+define gen_into
+	@mkdir -p $(1) $(BUILD)/data
+	$(BUILD)/tire-datagen $(DATAGEN_ARGS) --out $(BUILD)/data/train.csv --test-out $(BUILD)/data/test.csv
+	$(BUILD)/tire-train --data $(BUILD)/data/train.csv --test $(BUILD)/data/test.csv $(TRAIN_ARGS) --emit $(1)
+	$(BUILD)/f64/tire-sim reference --out $(1)/tire_reference.h
+endef
+
+gen: $(BUILD)/tire-datagen $(BUILD)/tire-train $(BUILD)/f64/tire-sim
+	$(call gen_into,gen)
+
+gen-check: $(BUILD)/tire-datagen $(BUILD)/tire-train $(BUILD)/f64/tire-sim
+	$(call gen_into,$(BUILD)/gen-check)
+	diff -u gen/tire_lssvm_model.c $(BUILD)/gen-check/tire_lssvm_model.c
+	diff -u gen/tire_lssvm_vectors.h $(BUILD)/gen-check/tire_lssvm_vectors.h
 	diff -u gen/tire_reference.h $(BUILD)/gen-check/tire_reference.h
 	@echo "gen-check: gen/ reproduces"
-
 
 figures: $(BUILD)/tire-sim
 	BUILD=$(BUILD) GNUPLOT=$(GNUPLOT) bash tools/figures.sh

@@ -1,0 +1,80 @@
+/*
+ * tire_lssvm.h - the pretrained LSSVM spring-damper map (paper eq. 7-8):
+ * evaluation in floating point and in integer fixed point, with the analytic
+ * Jacobian the ring integrator needs, and as a tire_link_t.
+ *
+ *   y_o(x) = b_o + sum_j alpha_jo exp(-|u(x) - u_j|^2),  u_i(x) = (x_i - offset_i) gain_i
+ *
+ * u is the input in kernel units: z-score / (sigma sqrt 2), so the kernel is
+ * the paper's exp(-|z - z_j|^2 / (2 sigma^2)) with sigma in z-score units.
+ * Inputs x = (dx m, dz m, dtheta rad, d(dx)/dt m/s, d(dz)/dt m/s,
+ * d(dtheta)/dt rad/s, p kPa); outputs (F_Ax N, F_Az N, M_A N m) on the rim.
+ * The tables come from tools/tire-train (gen/).
+ */
+#ifndef TIRE_LSSVM_H
+#define TIRE_LSSVM_H
+
+#include "tire.h"
+
+#define TIRE_LSSVM_IN 7U
+#define TIRE_LSSVM_OUT 3U
+
+/* Q formats of the fixed-point API (value = integer * 2^-frac). */
+#define TIRE_LSSVM_Q_POS_FRAC 24U  /* dx, dz (m), dtheta (rad): Q7.24, +-128 */
+#define TIRE_LSSVM_Q_RATE_FRAC 20U /* rates (m/s, rad/s): Q11.20, +-2048 */
+#define TIRE_LSSVM_Q_P_FRAC 8U     /* pressure (kPa): Q23.8 */
+#define TIRE_LSSVM_Q_OUT_FRAC 15U  /* F_Ax, F_Az (N), M_A (N m): Q16.15, +-65536 */
+#define TIRE_LSSVM_Q_JAC_FRAC 11U  /* Jacobian (N/m, N s/m, ...): Q20.11, +-1048576 */
+#define TIRE_LSSVM_Q_U_FRAC 20U    /* internal: kernel-unit inputs and prototypes, Q11.20 */
+
+typedef struct {
+    /* floating point (tire_real_t) */
+    uint32_t sv_count;
+    const tire_real_t *sv;    /* sv_count x 7, kernel units */
+    const tire_real_t *alpha; /* sv_count x 3, output units */
+    tire_real_t bias[TIRE_LSSVM_OUT];
+    tire_real_t in_offset[TIRE_LSSVM_IN];
+    tire_real_t in_gain[TIRE_LSSVM_IN];
+    tire_real_t env_lo[TIRE_LSSVM_IN]; /* training envelope, physical units */
+    tire_real_t env_hi[TIRE_LSSVM_IN];
+    /* fixed point */
+    const int32_t *sv_q;       /* sv_count x 7, Q11.20 */
+    const int32_t *alpha_q;    /* sv_count x 3, alpha_frac[o] fractional bits */
+    uint8_t alpha_frac[TIRE_LSSVM_OUT];
+    int32_t bias_q[TIRE_LSSVM_OUT];          /* Q16.15 */
+    int32_t in_offset_q[TIRE_LSSVM_IN];      /* input Q format */
+    int32_t in_gain_q[TIRE_LSSVM_IN];        /* u_q = ((x_q - offset_q) gain_q) >> in_shift */
+    uint8_t in_shift[TIRE_LSSVM_IN];
+    int32_t env_lo_q[TIRE_LSSVM_IN];
+    int32_t env_hi_q[TIRE_LSSVM_IN];
+    int32_t jac_mul[TIRE_LSSVM_OUT][TIRE_LSSVM_IN]; /* J_q = ((S >> 20) jac_mul) >> jac_shift */
+    uint8_t jac_shift[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
+    /* provenance */
+    tire_real_t gamma;
+    tire_real_t sigma;          /* z-score units, K = exp(-|z - z'|^2 / (2 sigma^2)) */
+    uint32_t train_rows;
+    uint32_t cv_folds;          /* train_rows: leave-one-out */
+    tire_real_t cv_mse;         /* on z-scored outputs */
+    tire_real_t fixed_bound[TIRE_LSSVM_OUT]; /* stated |fixed - double| bound, output units */
+} tire_lssvm_t;
+
+/* Float evaluation. x outside the envelope is clamped to it and flagged with
+ * TIRE_STATUS_LINK_ENVELOPE in *status. jac (d y_o / d x_i) may be NULL. */
+int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], tire_real_t y[TIRE_LSSVM_OUT],
+                       tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status);
+
+/* Integer-only evaluation: x_q in the input Q formats above, y_q in Q16.15,
+ * jac_q (may be NULL) in Q20.11. Saturates, never wraps. */
+int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
+                         int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status);
+
+/* The map as the ring model's link, on the float path or on the fixed-point
+ * path (converted at the boundary). Outside the envelope the map is held at
+ * the boundary and continued with the Table 1 stiffness and damping. */
+tire_link_t tire_link_lssvm(const tire_lssvm_t *model);
+tire_link_t tire_link_lssvm_q(const tire_lssvm_t *model);
+
+/* The committed model in gen/ (tools/tire-train --emit gen). */
+extern const tire_lssvm_t tire_lssvm_default;
+
+#endif /* TIRE_LSSVM_H */

@@ -1,0 +1,187 @@
+#include "dataset.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+const char dataset_header[] = "dx_m,dz_m,dtheta_rad,dvx_mps,dvz_mps,domega_radps,p_kpa,Fx_N,Fz_N,M_Nm";
+
+static const char *const column_names[DATASET_COLUMNS] = {
+    "dx_m", "dz_m", "dtheta_rad", "dvx_mps", "dvz_mps", "domega_radps", "p_kpa", "Fx_N", "Fz_N", "M_Nm"};
+
+static uint64_t fnv1a(uint64_t h, const char *s, size_t n)
+{
+    for (size_t i = 0; i < n; i++) {
+        h ^= (unsigned char)s[i];
+        h *= 0x100000001B3ULL;
+    }
+    return h;
+}
+
+typedef struct {
+    double x[7];
+    size_t line;
+} row_ref_t;
+
+/* Orders rows by their seven inputs, then by line. */
+static int cmp_inputs(const void *a, const void *b)
+{
+    const row_ref_t *ra = a;
+    const row_ref_t *rb = b;
+    const double *xa = ra->x;
+    const double *xb = rb->x;
+    for (int i = 0; i < 7; i++) {
+        if (xa[i] < xb[i]) {
+            return -1;
+        }
+        if (xa[i] > xb[i]) {
+            return 1;
+        }
+    }
+    return (ra->line < rb->line) ? -1 : (ra->line > rb->line);
+}
+
+bool dataset_load(const char *path, dataset_t *ds, char *err, size_t err_size)
+{
+    ds->n = 0;
+    ds->rows = NULL;
+    ds->hash = 0xCBF29CE484222325ULL;
+    FILE *f = fopen(path, "r");
+    if (f == NULL) {
+        snprintf(err, err_size, "%s: cannot open: %s", path, strerror(errno));
+        return false;
+    }
+    char buf[1024];
+    size_t cap = 0;
+    size_t line = 0;
+    size_t *lines = NULL;
+    bool ok = true;
+    while (ok && fgets(buf, sizeof buf, f) != NULL) {
+        line++;
+        size_t len = strlen(buf);
+        ds->hash = fnv1a(ds->hash, buf, len);
+        if (len + 1 == sizeof buf && buf[len - 1] != '\n') {
+            snprintf(err, err_size, "%s:%zu: line longer than %zu characters", path, line, sizeof buf - 2);
+            ok = false;
+            break;
+        }
+        while (len > 0 && (buf[len - 1] == '\n' || buf[len - 1] == '\r')) {
+            buf[--len] = '\0';
+        }
+        if (line == 1) {
+            if (strcmp(buf, dataset_header) != 0) {
+                snprintf(err, err_size, "%s:1: header must be exactly '%s'", path, dataset_header);
+                ok = false;
+            }
+            continue;
+        }
+        if (len == 0) {
+            continue; /* a trailing blank line */
+        }
+        if (ds->n == cap) {
+            cap = cap ? cap * 2 : 1024;
+            double *rows = realloc(ds->rows, cap * DATASET_COLUMNS * sizeof *rows);
+            size_t *ln = realloc(lines, cap * sizeof *ln);
+            if (rows == NULL || ln == NULL) {
+                free(rows ? rows : ds->rows);
+                free(ln ? ln : lines);
+                ds->rows = NULL;
+                lines = NULL;
+                snprintf(err, err_size, "%s:%zu: out of memory", path, line);
+                ok = false;
+                break;
+            }
+            ds->rows = rows;
+            lines = ln;
+        }
+        double *row = &ds->rows[ds->n * DATASET_COLUMNS];
+        char *p = buf;
+        for (size_t c = 0; c < DATASET_COLUMNS && ok; c++) {
+            char *end = NULL;
+            errno = 0;
+            const double v = strtod(p, &end);
+            const char sep = (c + 1 < DATASET_COLUMNS) ? ',' : '\0';
+            if (end == p || (*end != sep && !(sep == '\0' && *end == '\0'))) {
+                if (*end == '\0' && c + 1 < DATASET_COLUMNS) {
+                    snprintf(err, err_size, "%s:%zu: %zu columns, expected %u", path, line, c + 1, DATASET_COLUMNS);
+                } else if (end != p && *end == ',' && sep == '\0') {
+                    snprintf(err, err_size, "%s:%zu: more than %u columns", path, line, DATASET_COLUMNS);
+                } else {
+                    snprintf(err, err_size, "%s:%zu: column %s: not a number", path, line, column_names[c]);
+                }
+                ok = false;
+            } else if (!isfinite(v) || errno == ERANGE) {
+                snprintf(err, err_size, "%s:%zu: column %s: not a finite number", path, line, column_names[c]);
+                ok = false;
+            } else {
+                row[c] = v;
+                p = end + 1;
+            }
+        }
+        if (ok) {
+            lines[ds->n] = line;
+            ds->n++;
+        }
+    }
+    if (ok && ferror(f)) {
+        snprintf(err, err_size, "%s: read error: %s", path, strerror(errno));
+        ok = false;
+    }
+    fclose(f);
+    if (ok && line == 0) {
+        snprintf(err, err_size, "%s:1: empty file, expected the header", path);
+        ok = false;
+    }
+    if (ok && ds->n < DATASET_MIN_ROWS) {
+        snprintf(err, err_size, "%s:%zu: %zu data rows, need at least %u", path, line, ds->n, DATASET_MIN_ROWS);
+        ok = false;
+    }
+    for (size_t c = 0; ok && c < DATASET_COLUMNS; c++) {
+        double lo = INFINITY;
+        double hi = -INFINITY;
+        for (size_t i = 0; i < ds->n; i++) {
+            lo = fmin(lo, ds->rows[(i * DATASET_COLUMNS) + c]);
+            hi = fmax(hi, ds->rows[(i * DATASET_COLUMNS) + c]);
+        }
+        if (!(hi > lo)) {
+            snprintf(err, err_size, "%s: column %s is constant (%g): it cannot be scaled", path, column_names[c], lo);
+            ok = false;
+        }
+    }
+    if (ok) {
+        /* Identical inputs make two kernel rows equal (singular K). */
+        row_ref_t *refs = malloc(ds->n * sizeof *refs);
+        if (refs == NULL) {
+            snprintf(err, err_size, "%s: out of memory", path);
+            ok = false;
+        } else {
+            for (size_t i = 0; i < ds->n; i++) {
+                memcpy(refs[i].x, &ds->rows[i * DATASET_COLUMNS], sizeof refs[i].x);
+                refs[i].line = lines[i];
+            }
+            qsort(refs, ds->n, sizeof *refs, cmp_inputs);
+            for (size_t i = 1; i < ds->n && ok; i++) {
+                if (memcmp(refs[i].x, refs[i - 1].x, sizeof refs[i].x) == 0) {
+                    snprintf(err, err_size, "%s:%zu: same inputs as line %zu (duplicate rows make the kernel matrix singular)",
+                             path, refs[i].line, refs[i - 1].line);
+                    ok = false;
+                }
+            }
+            free(refs);
+        }
+    }
+    free(lines);
+    if (!ok) {
+        dataset_free(ds);
+    }
+    return ok;
+}
+
+void dataset_free(dataset_t *ds)
+{
+    free(ds->rows);
+    ds->rows = NULL;
+    ds->n = 0;
+}
