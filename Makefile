@@ -12,7 +12,9 @@ OPT ?= -O2 -g
 CFLAGS_ALL = $(WARNINGS) $(OPT) -MMD -MP -Icore -Igen -Itools -Itests $(CFLAGS)
 ARM_FLAGS := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -ffreestanding
 
-CORE_SRC := $(wildcard core/*.c) gen/tire_lssvm_model.c
+CORE_SRC := $(wildcard core/*.c)
+# The committed model: part of the product library, never of the tools that generate it.
+GEN_SRC := gen/tire_lssvm_model.c
 TOOL_SRC := tools/cli.c tools/rig.c
 TEST_SRC := $(wildcard tests/*.c)
 
@@ -38,9 +40,12 @@ $(BUILD)/f64/%.o: %.c
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_ALL) $(f64_DEF) -c $< -o $@
 
-$(BUILD)/libtire-f32.a: $(call objs,f32,$(CORE_SRC))
+$(BUILD)/libtire-f32.a: $(call objs,f32,$(CORE_SRC) $(GEN_SRC))
 	$(AR) rcs $@ $^
-$(BUILD)/libtire-f64.a: $(call objs,f64,$(CORE_SRC))
+$(BUILD)/libtire-f64.a: $(call objs,f64,$(CORE_SRC) $(GEN_SRC))
+	$(AR) rcs $@ $^
+# Core without the generated model: what the generators link.
+$(BUILD)/libtire-core-f64.a: $(call objs,f64,$(CORE_SRC))
 	$(AR) rcs $@ $^
 
 $(BUILD)/tire-sim: $(call objs,f32,tools/tire-sim.c $(TOOL_SRC)) $(BUILD)/libtire-f32.a
@@ -49,7 +54,7 @@ $(BUILD)/f64/tire-sim: $(call objs,f64,tools/tire-sim.c $(TOOL_SRC)) $(BUILD)/li
 	$(CC) $(OPT) $^ -lm -o $@
 
 # Host-only tools run over the double core: they produce data and tables.
-$(BUILD)/tire-datagen: $(call objs,f64,tools/tire-datagen.c tools/cli.c tools/rng.c tools/sidewall.c) $(BUILD)/libtire-f64.a
+$(BUILD)/tire-datagen: $(call objs,f64,tools/tire-datagen.c tools/cli.c tools/rng.c tools/sidewall.c) $(BUILD)/libtire-core-f64.a
 	$(CC) $(OPT) $^ -lm -o $@
 
 TRAIN_SRC := tools/tire-train.c tools/cli.c tools/rng.c tools/dataset.c tools/linalg.c tools/lssvm.c tools/swarm.c
@@ -57,8 +62,8 @@ TRAIN_SRC := tools/tire-train.c tools/cli.c tools/rng.c tools/dataset.c tools/li
 # -march=native, so the same bytes come out on every x86-64 machine.
 $(BUILD)/train/%.o: %.c
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS_ALL) -O3 -pthread -c $< -o $@
-$(BUILD)/tire-train: $(patsubst %.c,$(BUILD)/train/%.o,$(TRAIN_SRC))
+	$(CC) $(CFLAGS_ALL) $(f64_DEF) -O3 -pthread -c $< -o $@
+$(BUILD)/tire-train: $(patsubst %.c,$(BUILD)/train/%.o,$(TRAIN_SRC)) $(BUILD)/libtire-core-f64.a
 	$(CC) $(OPT) -pthread $^ -lm -o $@
 
 $(BUILD)/test-core-f32: $(call objs,f32,$(TEST_SRC) tools/rig.c) $(BUILD)/libtire-f32.a
@@ -84,13 +89,14 @@ define gen_into
 	@mkdir -p $(1) $(BUILD)/data
 	$(BUILD)/tire-datagen $(DATAGEN_ARGS) --out $(BUILD)/data/train.csv --test-out $(BUILD)/data/test.csv
 	$(BUILD)/tire-train --data $(BUILD)/data/train.csv --test $(BUILD)/data/test.csv $(TRAIN_ARGS) --emit $(1)
+	$(MAKE) --no-print-directory $(BUILD)/f64/tire-sim
 	$(BUILD)/f64/tire-sim reference --out $(1)/tire_reference.h
 endef
 
-gen: $(BUILD)/tire-datagen $(BUILD)/tire-train $(BUILD)/f64/tire-sim
+gen: $(BUILD)/tire-datagen $(BUILD)/tire-train
 	$(call gen_into,gen)
 
-gen-check: $(BUILD)/tire-datagen $(BUILD)/tire-train $(BUILD)/f64/tire-sim
+gen-check: $(BUILD)/tire-datagen $(BUILD)/tire-train
 	$(call gen_into,$(BUILD)/gen-check)
 	diff -u gen/tire_lssvm_model.c $(BUILD)/gen-check/tire_lssvm_model.c
 	diff -u gen/tire_lssvm_vectors.h $(BUILD)/gen-check/tire_lssvm_vectors.h

@@ -66,6 +66,13 @@ static uint32_t input_frac(uint32_t i)
     return frac;
 }
 
+/* Smoothstep weight of the kernel map: 1 up to far, 0 from 2 far. */
+static tire_real_t blend_weight(tire_real_t t, tire_real_t far)
+{
+    const tire_real_t s = tire_clamp(((TIRE_R(2.0) * far) - t) / far, TIRE_R(0.0), TIRE_R(1.0));
+    return s * s * (TIRE_R(3.0) - (TIRE_R(2.0) * s));
+}
+
 int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], tire_real_t y[TIRE_LSSVM_OUT],
                        tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status)
 {
@@ -73,17 +80,19 @@ int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM
         return TIRE_ERR_ARGUMENT;
     }
     tire_real_t u[TIRE_LSSVM_IN];
+    tire_real_t xc[TIRE_LSSVM_IN];
     bool inside[TIRE_LSSVM_IN];
     uint32_t st = 0U;
     for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-        const tire_real_t xc = tire_clamp(x[i], model->env_lo[i], model->env_hi[i]);
+        xc[i] = tire_clamp(x[i], model->env_lo[i], model->env_hi[i]);
         inside[i] = tire_isfinite(x[i]) && (x[i] >= model->env_lo[i]) && (x[i] <= model->env_hi[i]);
         if (!inside[i]) {
             st |= TIRE_STATUS_LINK_ENVELOPE;
         }
-        u[i] = (xc - model->in_offset[i]) * model->in_gain[i];
+        u[i] = (xc[i] - model->in_offset[i]) * model->in_gain[i];
     }
     tire_real_t acc[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
+    tire_real_t t_min = TIRE_R(1.0e30);
     for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
         y[o] = model->bias[o];
         for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
@@ -99,6 +108,7 @@ int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM
             d[i] = u[i] - sv[i];
             t += d[i] * d[i];
         }
+        t_min = tire_fmin(t_min, t);
         const tire_real_t k = tire_exp(-t);
         for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
             const tire_real_t w = k * alpha[o];
@@ -110,12 +120,31 @@ int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM
             }
         }
     }
-    if (jac != NULL) {
-        /* d/dx_i exp(-|u - u_j|^2) = -2 (u_i - u_ji) gain_i K_j; zero where x is clamped. */
-        for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+    const tire_real_t w = blend_weight(t_min, model->far_t);
+    if (w < TIRE_R(1.0)) {
+        st |= TIRE_STATUS_LINK_ENVELOPE;
+    }
+    for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+        const tire_real_t lin = (model->fallback[o][0] * xc[o]) + (model->fallback[o][1] * xc[3U + o]);
+        y[o] = (w * y[o]) + ((TIRE_R(1.0) - w) * lin);
+        /* Beyond the box the link keeps the Table 1 stiffness and damping: a
+         * map that held its boundary force would lose its damping there and
+         * let the ring ring (limit cycles after kN load jumps, measured). */
+        const bool q_out = tire_isfinite(x[o]) && !inside[o];
+        const bool r_out = tire_isfinite(x[3U + o]) && !inside[3U + o];
+        if (q_out) {
+            y[o] += model->fallback[o][0] * (x[o] - xc[o]);
+        }
+        if (r_out) {
+            y[o] += model->fallback[o][1] * (x[3U + o] - xc[3U + o]);
+        }
+        if (jac != NULL) {
+            /* d/dx_i exp(-|u - u_j|^2) = -2 (u_i - u_ji) gain_i K_j; zero where x is clamped. */
             for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-                jac[o][i] = inside[i] ? (TIRE_R(-2.0) * model->in_gain[i] * acc[o][i]) : TIRE_R(0.0);
+                jac[o][i] = inside[i] ? (w * TIRE_R(-2.0) * model->in_gain[i] * acc[o][i]) : TIRE_R(0.0);
             }
+            jac[o][o] += q_out ? model->fallback[o][0] : ((TIRE_R(1.0) - w) * model->fallback[o][0]);
+            jac[o][3U + o] += r_out ? model->fallback[o][1] : ((TIRE_R(1.0) - w) * model->fallback[o][1]);
         }
     }
     *status = st;
@@ -154,6 +183,23 @@ static uint32_t exp_neg_q30(uint64_t t_q40)
     return (k == 0U) ? v : (uint32_t)(((uint64_t)v + (1ULL << (k - 1U))) >> k);
 }
 
+/* Smoothstep weight in Q15 for t, far in Q40 (32-bit division on Q20 values). */
+static int64_t blend_weight_q15(uint64_t t, uint64_t far)
+{
+    int64_t w = 32768;
+    if (t >= (2U * far)) {
+        w = 0;
+    } else if (t > far) {
+        const uint32_t den = (uint32_t)(far >> 20U);
+        const uint32_t num = (uint32_t)(((2U * far) - t) >> 20U);
+        const int64_t s = (den > 0U) ? (int64_t)(((uint64_t)num << 15U) / den) : 0; /* Q15 */
+        w = (s * s * ((3 * 32768) - (2 * s))) >> 30U;
+    } else {
+        /* near the data: the kernel map alone */
+    }
+    return w;
+}
+
 int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
                          int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status)
 {
@@ -163,20 +209,23 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
     int32_t u[TIRE_LSSVM_IN];
     bool inside[TIRE_LSSVM_IN];
     uint32_t st = 0U;
+    int32_t xc_q[TIRE_LSSVM_IN];
     for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
         int32_t xc = x_q[i];
         inside[i] = (xc >= model->env_lo_q[i]) && (xc <= model->env_hi_q[i]);
+        const uint32_t sh = model->in_shift[i];
         if (!inside[i]) {
             st |= TIRE_STATUS_LINK_ENVELOPE;
             xc = (xc < model->env_lo_q[i]) ? model->env_lo_q[i] : model->env_hi_q[i];
         }
+        xc_q[i] = xc;
         /* The generator sized gain and shift so the envelope maps inside +-2^30. */
         const int64_t scaled = ((int64_t)xc - (int64_t)model->in_offset_q[i]) * (int64_t)model->in_gain_q[i];
-        const uint32_t sh = model->in_shift[i];
         u[i] = (int32_t)shift_right_floor(scaled + ((int64_t)1 << (sh - 1U)), sh);
     }
     int64_t acc[TIRE_LSSVM_OUT] = {0, 0, 0};
     int64_t sum[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
+    uint64_t t_min = UINT64_MAX / 4U;
     for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
         for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
             sum[o][i] = 0;
@@ -192,8 +241,11 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
             near = (d[i] <= Q_D_MAX) && (d[i] >= -Q_D_MAX);
             t += (uint64_t)((int64_t)d[i] * (int64_t)d[i]);
         }
+        if (near && (t < t_min)) {
+            t_min = t;
+        }
         if (!near || (t > Q_T_MAX)) {
-            continue; /* a zero kernel in Q15 */
+            continue; /* a zero kernel in Q30 */
         }
         const int64_t k = (int64_t)exp_neg_q30(t);
         for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
@@ -207,6 +259,10 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
             }
         }
     }
+    const int64_t w = blend_weight_q15(t_min, model->far_t_q);
+    if (w < 32768) {
+        st |= TIRE_STATUS_LINK_ENVELOPE;
+    }
     for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
         const uint32_t af = model->alpha_frac[o];
         int64_t v = acc[o];
@@ -216,13 +272,36 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
         } else {
             v *= (int64_t)1 << (TIRE_LSSVM_Q_OUT_FRAC - af);
         }
-        y_q[o] = saturate_i32(v + (int64_t)model->bias_q[o]);
+        v += (int64_t)model->bias_q[o];
+        /* fallback link on the clamped input: |x_q mul| < 2^54, result within +-2^40 */
+        int64_t lin = 0;
+        for (uint32_t k = 0U; k < 2U; k++) {
+            lin += shift_right_floor((int64_t)xc_q[o + (3U * k)] * (int64_t)model->fallback_mul[o][k],
+                                     model->fallback_shift[o][k]);
+        }
+        /* y = w v + (1 - w) lin; |v| < 2^31 and |lin| < 2^41 keep the products in int64 */
+        int64_t blended = (w == 32768) ? v : shift_right_floor((w * v) + ((32768 - w) * lin), 15U);
+        for (uint32_t k = 0U; k < 2U; k++) { /* beyond the box: Table 1 slopes, as the float path */
+            const uint32_t i = o + (3U * k);
+            if (!inside[i]) {
+                blended += shift_right_floor(((int64_t)x_q[i] - (int64_t)xc_q[i]) * (int64_t)model->fallback_mul[o][k],
+                                             model->fallback_shift[o][k]);
+            }
+        }
+        y_q[o] = saturate_i32(blended);
         if (jac_q != NULL) {
             for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
                 const int64_t jv = shift_right_floor(shift_right_floor(sum[o][i], 20U) * (int64_t)model->jac_mul[o][i],
                                                      model->jac_shift[o][i]);
-                jac_q[o][i] = inside[i] ? saturate_i32(jv) : 0;
+                jac_q[o][i] = inside[i] ? saturate_i32(shift_right_floor(w * jv, 15U)) : 0;
             }
+            const int64_t wl = 32768 - w;
+            const int64_t kq = inside[o] ? shift_right_floor(wl * model->fallback_jac_q[o][0], 15U)
+                                         : (int64_t)model->fallback_jac_q[o][0];
+            const int64_t cq = inside[3U + o] ? shift_right_floor(wl * model->fallback_jac_q[o][1], 15U)
+                                              : (int64_t)model->fallback_jac_q[o][1];
+            jac_q[o][o] = saturate_i32((int64_t)jac_q[o][o] + kq);
+            jac_q[o][3U + o] = saturate_i32((int64_t)jac_q[o][3U + o] + cq);
         }
     }
     *status = st;
@@ -230,25 +309,6 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
 }
 
 /* ----------------------------------------------------------- links --- */
-
-/* Table 1 stiffness and damping continue the map beyond the envelope:
- * force += c (x - x_clamped) on the matching axis, c on the diagonal. */
-static void continue_beyond(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], tire_link_result_t *r)
-{
-    for (uint32_t i = 0U; i < 6U; i++) {
-        const tire_real_t xc = tire_clamp(x[i], model->env_lo[i], model->env_hi[i]);
-        if (tire_isfinite(x[i]) && ((x[i] < model->env_lo[i]) || (x[i] > model->env_hi[i]))) {
-            const uint32_t axis = i % 3U;
-            const tire_real_t c = (i < 3U) ? tire_link_table1.stiffness[axis] : tire_link_table1.damping[axis];
-            r->force[axis] += c * (x[i] - xc);
-            if (i < 3U) {
-                r->d_dq[axis][axis] = c;
-            } else {
-                r->d_du[axis][axis] = c;
-            }
-        }
-    }
-}
 
 static void link_input(const tire_link_state_t *s, tire_real_t x[TIRE_LSSVM_IN])
 {
@@ -286,7 +346,6 @@ static int8_t link_lssvm_eval(const void *context, const tire_link_state_t *stat
         rc = tire_lssvm_eval(model, x, y, jac, &st);
         if (rc == TIRE_OK) {
             link_result(y, jac, st, result);
-            continue_beyond(model, x, result);
         }
     }
     return rc;
@@ -342,7 +401,6 @@ static int8_t link_lssvm_q_eval(const void *context, const tire_link_state_t *st
                 }
             }
             link_result(y, jac, st, result);
-            continue_beyond(model, x, result);
         }
     }
     return rc;

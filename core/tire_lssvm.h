@@ -3,8 +3,15 @@
  * evaluation in floating point and in integer fixed point, with the analytic
  * Jacobian the ring integrator needs, and as a tire_link_t.
  *
- *   y_o(x) = b_o + sum_j alpha_jo exp(-|u(x) - u_j|^2),  u_i(x) = (x_i - offset_i) gain_i
+ *   y_o(x) = b_o + sum_j alpha_jo exp(-|u(x) - u_j|^2),  u_i(x) = (clamp(x_i) - offset_i) gain_i
  *
+ * Inputs are clamped to the training envelope box. Inside it, away from the
+ * data, an RBF map decays to its bias and loses its stiffness, which lets the
+ * ring model run away; so the map is blended into the paper's linear Table 1
+ * link (k q + c u) by the distance to the nearest support vector, t = min_j
+ * |u - u_j|^2: weight 1 for t <= far_t, smoothstep to 0 at 2 far_t. Beyond
+ * the box the map is continued with the Table 1 stiffness and damping.
+ * TIRE_STATUS_LINK_ENVELOPE: an input outside the box or a blend weight < 1.
  * u is the input in kernel units: z-score / (sigma sqrt 2), so the kernel is
  * the paper's exp(-|z - z_j|^2 / (2 sigma^2)) with sigma in z-score units.
  * Inputs x = (dx m, dz m, dtheta rad, d(dx)/dt m/s, d(dz)/dt m/s,
@@ -37,6 +44,8 @@ typedef struct {
     tire_real_t in_gain[TIRE_LSSVM_IN];
     tire_real_t env_lo[TIRE_LSSVM_IN]; /* training envelope, physical units */
     tire_real_t env_hi[TIRE_LSSVM_IN];
+    tire_real_t fallback[TIRE_LSSVM_OUT][2]; /* k_o, c_o of the linear fallback link */
+    tire_real_t far_t;                     /* distance^2 (kernel units) where the blend starts */
     /* fixed point */
     const int32_t *sv_q;       /* sv_count x 7, Q11.20 */
     const int32_t *alpha_q;    /* sv_count x 3, alpha_frac[o] fractional bits */
@@ -49,6 +58,10 @@ typedef struct {
     int32_t env_hi_q[TIRE_LSSVM_IN];
     int32_t jac_mul[TIRE_LSSVM_OUT][TIRE_LSSVM_IN]; /* J_q = ((S >> 20) jac_mul) >> jac_shift */
     uint8_t jac_shift[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
+    int32_t fallback_mul[TIRE_LSSVM_OUT][2]; /* fallback in Q16.15: (x_q mul) >> shift */
+    uint8_t fallback_shift[TIRE_LSSVM_OUT][2];
+    int32_t fallback_jac_q[TIRE_LSSVM_OUT][2]; /* k_o, c_o in Q20.11 */
+    uint64_t far_t_q;                        /* far_t in Q40 */
     /* provenance */
     tire_real_t gamma;
     tire_real_t sigma;          /* z-score units, K = exp(-|z - z'|^2 / (2 sigma^2)) */
@@ -58,19 +71,18 @@ typedef struct {
     tire_real_t fixed_bound[TIRE_LSSVM_OUT]; /* stated |fixed - double| bound, output units */
 } tire_lssvm_t;
 
-/* Float evaluation. x outside the envelope is clamped to it and flagged with
- * TIRE_STATUS_LINK_ENVELOPE in *status. jac (d y_o / d x_i) may be NULL. */
+/* Float evaluation, blended as above; jac (d y_o / d x_i, without the blend
+ * weight's own slope) may be NULL. */
 int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], tire_real_t y[TIRE_LSSVM_OUT],
                        tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status);
 
-/* Integer-only evaluation: x_q in the input Q formats above, y_q in Q16.15,
- * jac_q (may be NULL) in Q20.11. Saturates, never wraps. */
+/* Integer-only evaluation of the same blended map: x_q in the input Q formats
+ * above, y_q in Q16.15, jac_q (may be NULL) in Q20.11. Saturates, never wraps. */
 int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
                          int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status);
 
 /* The map as the ring model's link, on the float path or on the fixed-point
- * path (converted at the boundary). Outside the envelope the map is held at
- * the boundary and continued with the Table 1 stiffness and damping. */
+ * path (converted at the boundary). */
 tire_link_t tire_link_lssvm(const tire_lssvm_t *model);
 tire_link_t tire_link_lssvm_q(const tire_lssvm_t *model);
 

@@ -10,5 +10,6 @@ int main(void)
     suite_math();
     suite_terrain();
     suite_model();
+    suite_lssvm();
     return th_finish();
 }

@@ -68,7 +68,20 @@ check "--help prints usage" bash -c "'$SIM' --help | grep -q 'usage: tire-sim sw
 check "no arguments: usage, exit 2" expect 2 'usage' -- "$SIM"
 check "unknown command" expect 2 "unknown command 'fly'" -- "$SIM" fly
 check "unknown soil" expect 2 "unknown soil 'mud'" -- "$SIM" sweep --soil mud --load 1 --slip 0
-check "unknown model" expect 2 "unknown model 'lssvm'.*available: baseline" -- "$SIM" sweep --load 4000 --slip 0.2 --model lssvm
+check "unknown model" expect 2 "unknown model 'svm'.*available: baseline, lssvm, lssvm-q" -- "$SIM" sweep --load 4000 --slip 0.2 --model svm
+
+lssvm_every_soil() { # the trained map: same steady state as the baseline (README "Known limits")
+    for soil in lete dry_sand sandy_loam clayey_soil clay_loam; do
+        for model in lssvm lssvm-q; do
+            "$SIM" sweep --soil $soil --model $model --load 2000:8000:3000 --slip -0.2:0.6:0.4 >"$tmp/l.csv" || return 1
+            "$SIM" sweep --soil $soil --model baseline --load 2000:8000:3000 --slip -0.2:0.6:0.4 >"$tmp/b.csv" || return 1
+            paste -d, "$tmp/l.csv" "$tmp/b.csv" | awk -F, -v m=$model 'NR>1 { n++; if ($2 != m) bad=1;
+                for (i = 5; i <= 9; i++) { d = $i - $(i+9); if (d < 0) d = -d; s = ($(i+9) < 0 ? -$(i+9) : $(i+9)) + 1;
+                if (d / s > 1e-3) bad=1 } } END { exit (n != 9 || bad) }' || { echo "$soil $model differs"; return 1; }
+        done
+    done
+}
+check "sweep --model lssvm and lssvm-q on every soil" lssvm_every_soil
 check "reversed range" expect 2 'stop >= start' -- "$SIM" sweep --load 8000:2000:500 --slip 0.2
 check "zero step" expect 2 'step > 0' -- "$SIM" sweep --load 2000:8000:0 --slip 0.2
 check "non-number" expect 2 "'abc' is not a finite number" -- "$SIM" sweep --load abc --slip 0.2

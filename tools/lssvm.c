@@ -452,21 +452,6 @@ bool lssvm_fit(const lssvm_data_t *d, const double *centers, size_t m, double ga
     return ok;
 }
 
-void lssvm_predict(const double *sv, size_t m, const double *coef, const double bias[LSSVM_OUT], double sigma,
-                   const double x[LSSVM_IN], double y[LSSVM_OUT])
-{
-    const double inv_2s2 = 1.0 / (2.0 * sigma * sigma);
-    for (size_t o = 0; o < LSSVM_OUT; o++) {
-        y[o] = bias[o];
-    }
-    for (size_t j = 0; j < m; j++) {
-        const double k = kernel(x, &sv[j * LSSVM_IN], inv_2s2);
-        for (size_t o = 0; o < LSSVM_OUT; o++) {
-            y[o] += k * coef[(j * LSSVM_OUT) + o];
-        }
-    }
-}
-
 void lssvm_kmeans(const lssvm_data_t *d, size_t m, rng_t *r, double *centers)
 {
     const size_t n = d->n;

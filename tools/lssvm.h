@@ -49,10 +49,6 @@ double lssvm_cv_mse(const lssvm_data_t *d, const double *centers, size_t m, doub
 bool lssvm_fit(const lssvm_data_t *d, const double *centers, size_t m, double gamma, double sigma,
                double *coef, double bias[LSSVM_OUT]);
 
-/* y = sum_j coef_j K(x, sv_j) + bias for one scaled input row. */
-void lssvm_predict(const double *sv, size_t m, const double *coef, const double bias[LSSVM_OUT],
-                   double sigma, const double x[LSSVM_IN], double y[LSSVM_OUT]);
-
 /* m prototypes: k-means++ seeding and 25 Lloyd iterations in scaled input space. */
 void lssvm_kmeans(const lssvm_data_t *d, size_t m, rng_t *r, double *centers);
 

@@ -2,11 +2,12 @@
  * tire-datagen - training and test data for the spring-damper map from the
  * reference sidewall model (DESIGN.md section 3).
  *
- * The inputs are states the ring model really visits: random rig and
- * vehicle-mode manoeuvres (load and slip steps, pitch-like load oscillation)
- * on all five soils and 60-240 kPa are stepped at 1 ms on the sidewall link,
- * the link state is recorded every 4 ms, and each drawn state is perturbed so
- * the map also sees its neighbourhood. Outputs are the sidewall forces plus
+ * The inputs are states the ring model really visits: the steady states of
+ * the rig sweeps (all five soils, 60-240 kPa, 1-8 kN, slip -0.3..0.6; a
+ * tenth of the rows) and random rig and vehicle-mode manoeuvres (load and
+ * slip ramps, pitch-like load oscillation) stepped at 1 ms on the sidewall
+ * link with the link state recorded every 4 ms. Each drawn state is perturbed
+ * so the map also sees its neighbourhood. Outputs are the sidewall forces plus
  * Gaussian noise of 1 % of each output's standard deviation. Test data come
  * from manoeuvres that the training data never saw. Seeded: same bytes on
  * every run and platform with IEEE-754 double and a correctly rounded libm.
@@ -61,9 +62,13 @@ static void record_run(rng_t *r, state_t *pool)
     const double slip0 = -0.3 + (0.9 * rng_uniform(r));
     const double load1 = 1000.0 + (7000.0 * rng_uniform(r));
     const double slip1 = -0.3 + (0.9 * rng_uniform(r));
-    const int oscillate = rng_uniform(r) < 0.4; /* else a step */
+    const int oscillate = rng_uniform(r) < 0.4; /* else a ramp */
     const double amp = 0.1 + (0.3 * rng_uniform(r));
     const double freq = 0.5 + (3.5 * rng_uniform(r));
+    /* Loads and slips change over 30-150 ms, as a vehicle's do: an
+     * instantaneous kN step would fill the data with 1 ms transients no
+     * vehicle input produces. */
+    const double ramp_s = 0.03 + (0.12 * rng_uniform(r));
     size_t n = 0;
     for (unsigned k = 0; k < RUN_TICKS; k++) {
         const double t = k * 1e-3;
@@ -75,6 +80,10 @@ static void record_run(rng_t *r, state_t *pool)
         } else if (oscillate) {
             load = load0 * (1.0 + (amp * sin(6.283185307179586 * freq * t)));
             slip = slip0 + ((slip1 - slip0) * 0.5 * (1.0 - cos(6.283185307179586 * freq * 0.5 * t)));
+        } else if (t < ramp_s) {
+            const double w = 0.5 * (1.0 - cos(3.141592653589793 * t / ramp_s)); /* raised cosine */
+            load = load0 + ((load1 - load0) * w);
+            slip = slip0 + ((slip1 - slip0) * w);
         }
         tire_input_t in;
         tire_output_t out;
@@ -93,12 +102,55 @@ static void record_run(rng_t *r, state_t *pool)
     }
 }
 
-/* n rows drawn from pool, perturbed, with noisy sidewall outputs. */
-static void draw(rng_t *r, const state_t *pool, size_t pool_n, const double spread[7], size_t n,
-                 double noise, double *rows)
+/* The steady states of the paper's rig sweeps: every soil, 60-240 kPa,
+ * 1-8 kN, slip -0.3..0.6. Random manoeuvres rarely reach these corners
+ * (8 kN braking needs 5 kN through the link). Returns the count. */
+#define SWEEP_PRESSURES 4U
+#define SWEEP_LOADS 8U
+#define SWEEP_SLIPS 10U
+#define SWEEP_STATES (TIRE_SOIL_COUNT * SWEEP_PRESSURES * SWEEP_LOADS * SWEEP_SLIPS)
+static size_t record_sweeps(state_t *pool)
+{
+    static const double pressures[SWEEP_PRESSURES] = {60.0, 110.0, 170.0, 240.0};
+    size_t n = 0;
+    for (unsigned soil = 0; soil < TIRE_SOIL_COUNT; soil++) {
+        for (unsigned ip = 0; ip < SWEEP_PRESSURES; ip++) {
+            for (unsigned il = 0; il < SWEEP_LOADS; il++) {
+                for (unsigned is = 0; is < SWEEP_SLIPS; is++) {
+                    tire_config_t cfg;
+                    tire_config_default(&cfg);
+                    cfg.soil = *tire_soil_preset((tire_soil_id_t)soil);
+                    cfg.link = sidewall_link();
+                    tire_model_t m;
+                    tire_input_t in;
+                    tire_output_t out;
+                    tire_link_state_t ls;
+                    (void)tire_init(&m, &cfg);
+                    (void)tire_input_from_slip(&m, TIRE_R(1.0), (tire_real_t)(-0.3 + (0.1 * is)),
+                                               (tire_real_t)(1000.0 * (il + 1)), (tire_real_t)pressures[ip], &in);
+                    (void)tire_step(&m, &in, &out); /* placed at its static equilibrium */
+                    (void)tire_link_state_now(&m, &ls);
+                    for (int i = 0; i < 3; i++) {
+                        pool[n].x[i] = (double)ls.q[i];
+                        pool[n].x[3 + i] = (double)ls.u[i];
+                    }
+                    pool[n].x[6] = pressures[ip];
+                    n++;
+                }
+            }
+        }
+    }
+    return n;
+}
+
+/* n rows drawn from pool (a fraction `first_share` from its first first_n
+ * states, the rest from the others), perturbed, with noisy sidewall outputs. */
+static void draw(rng_t *r, const state_t *pool, size_t first_n, double first_share, size_t pool_n,
+                 const double spread[7], size_t n, double noise, double *rows)
 {
     for (size_t i = 0; i < n; i++) {
-        const state_t *s = &pool[rng_below(r, pool_n)];
+        const bool first = (first_n > 0) && (rng_uniform(r) < first_share);
+        const state_t *s = first ? &pool[rng_below(r, first_n)] : &pool[first_n + rng_below(r, pool_n - first_n)];
         double *row = &rows[i * 10];
         for (int d = 0; d < 6; d++) {
             row[d] = s->x[d] + (0.1 * spread[d] * rng_normal(r));
@@ -231,7 +283,8 @@ int main(int argc, char **argv)
     /* Manoeuvres: enough that each drawn state is rarely drawn twice. */
     const size_t runs_train = 60 + (n_train / 25);
     const size_t runs_test = (n_test > 0) ? (20 + (n_test / 25)) : 0;
-    state_t *pool = malloc((runs_train + runs_test) * STATES_PER_RUN * sizeof *pool);
+    /* pool: [rig-sweep steady states][training manoeuvres][test manoeuvres] */
+    state_t *pool = malloc((SWEEP_STATES + ((runs_train + runs_test) * STATES_PER_RUN)) * sizeof *pool);
     double *rows = malloc((n_train + n_test) * 10 * sizeof *rows);
     if (pool == NULL || rows == NULL) {
         fprintf(stderr, "tire-datagen: out of memory\n");
@@ -239,19 +292,21 @@ int main(int argc, char **argv)
     }
     rng_t r;
     rng_seed(&r, seed);
+    const size_t sweeps = record_sweeps(pool);
     for (size_t k = 0; k < runs_train + runs_test; k++) {
-        record_run(&r, &pool[k * STATES_PER_RUN]);
+        record_run(&r, &pool[sweeps + (k * STATES_PER_RUN)]);
         if ((k + 1) % 100 == 0) {
             fprintf(stderr, "tire-datagen: %zu/%zu manoeuvres\n", k + 1, runs_train + runs_test);
         }
     }
-    const size_t pool_train = runs_train * STATES_PER_RUN;
+    const size_t pool_train = sweeps + (runs_train * STATES_PER_RUN);
     double spread[7];
-    pool_spread(pool, pool_train, spread);
-    draw(&r, pool, pool_train, spread, n_train, noise, rows);
+    pool_spread(&pool[sweeps], pool_train - sweeps, spread); /* the manoeuvres' spread of states */
+    /* a tenth of the training rows around the sweep states */
+    draw(&r, pool, sweeps, 0.1, pool_train, spread, n_train, noise, rows);
     int rc = write_csv(out, rows, n_train);
     if (rc == 0 && n_test > 0) {
-        draw(&r, &pool[pool_train], runs_test * STATES_PER_RUN, spread, n_test, noise, &rows[n_train * 10]);
+        draw(&r, &pool[pool_train], 0, 0.0, runs_test * STATES_PER_RUN, spread, n_test, noise, &rows[n_train * 10]);
         rc = write_csv(test_out, &rows[n_train * 10], n_test);
     }
     if (rc == 0) {

@@ -17,6 +17,7 @@
 #include "cli.h"
 #include "rig.h"
 #include "tire.h"
+#include "tire_lssvm.h"
 
 #define SIM_EXIT_USAGE 2
 #define SIM_EXIT_FAILURE 1
@@ -33,7 +34,8 @@ static const char usage[] =
     "  --soil ID          lete | dry_sand | sandy_loam | clayey_soil | clay_loam (default lete)\n"
     "  --soil-set K=V     override one soil parameter, repeatable; K is one of\n"
     "                     n k_c k_phi c_pa phi_deg K_m c1 c2 rebound damping\n"
-    "  --model NAME       spring-damper map: baseline (default)\n"
+    "  --model NAME       spring-damper map: baseline (linear Table 1, default), lssvm (the\n"
+    "                     trained map of gen/, float), lssvm-q (the same map in fixed point)\n"
     "  --tick-ms T        fixed step in ms, 0.1 .. 10 (default 1)\n"
     "sweep options:\n"
     "  --speed V          ground speed m/s (default 1)\n"
@@ -43,6 +45,7 @@ static const char usage[] =
     "  --scenario FILE    CSV: t_s,wheel,ground_speed_mps,wheel_speed_radps,load_N,pressure_kPa,\n"
     "                     drive_torque_Nm (empty torque = not available); '-' reads stdin\n"
     "  --until-s T        keep stepping after the last row up to time T\n"
+    "  --with-link        append link_dx_m,link_dz_m,link_dtheta_rad (ring minus rim) to each row\n"
     "\n"
     "sweep prints: soil,model,load_N,slip,sinkage_m,drawbar_pull_N,torque_Nm,motion_resistance_N,vertical_force_N\n"
     "run prints:   t_s,wheel,drawbar_pull_N,vertical_force_N,torque_Nm,motion_resistance_N,\n"
@@ -62,6 +65,7 @@ typedef struct {
     const char *scenario;
     double until_s;
     const char *out;
+    bool with_link;
 } sim_options_t;
 
 static void die_usage(const char *fmt, const char *arg)
@@ -163,6 +167,10 @@ static void parse_options(int argc, char **argv, sim_options_t *o)
             fputs(usage, stdout);
             exit(0);
         }
+        if (strcmp(opt, "--with-link") == 0) {
+            o->with_link = true;
+            continue;
+        }
         if (i + 1 >= argc) {
             die_usage("option '%s' needs a value", opt);
         }
@@ -214,10 +222,15 @@ static void make_config(const sim_options_t *o, tire_config_t *config)
 {
     tire_config_default(config);
     config->soil = o->soil;
-    if (strcmp(o->model, "baseline") != 0) {
-        die_usage("unknown model '%s' (available: baseline)", o->model);
+    if (strcmp(o->model, "baseline") == 0) {
+        config->link = tire_link_linear(&tire_link_table1);
+    } else if (strcmp(o->model, "lssvm") == 0) {
+        config->link = tire_link_lssvm(&tire_lssvm_default);
+    } else if (strcmp(o->model, "lssvm-q") == 0) {
+        config->link = tire_link_lssvm_q(&tire_lssvm_default);
+    } else {
+        die_usage("unknown model '%s' (available: baseline, lssvm, lssvm-q)", o->model);
     }
-    config->link = tire_link_linear(&tire_link_table1);
     if (!(o->tick_ms >= 0.1) || !(o->tick_ms <= 10.0)) {
         die_usage("--tick-ms must be within 0.1 .. 10, got %s", "out of range");
     }
@@ -404,7 +417,8 @@ static int cmd_run(const sim_options_t *o)
         (void)tire_init(&models[w], &config);
     }
     printf("t_s,wheel,drawbar_pull_N,vertical_force_N,torque_Nm,motion_resistance_N,"
-           "rolling_resistance_torque_Nm,sinkage_m,slip,status\n");
+           "rolling_resistance_torque_Nm,sinkage_m,slip,status%s\n",
+           o->with_link ? ",link_dx_m,link_dz_m,link_dtheta_rad" : "");
     const double tick = o->tick_ms * 1e-3;
     scenario_row_t next;
     bool have_next = scenario_next(&r, &next);
@@ -433,10 +447,16 @@ static int cmd_run(const sim_options_t *o)
             if (rc != TIRE_OK) {
                 fprintf(stderr, "tire-sim: t=%.6f wheel %u: core returned %d\n", t, w, rc);
             }
-            printf("%.6f,%u,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%lu\n", t, w, (double)out.drawbar_pull_n,
+            printf("%.6f,%u,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%lu", t, w, (double)out.drawbar_pull_n,
                    (double)out.vertical_force_n, (double)out.wheel_torque_nm, (double)out.motion_resistance_n,
                    (double)out.rolling_resistance_torque_nm, (double)out.sinkage_m, (double)out.slip,
                    (unsigned long)out.status);
+            if (o->with_link) {
+                tire_link_state_t ls;
+                (void)tire_link_state_now(&models[w], &ls);
+                printf(",%.6g,%.6g,%.6g", (double)ls.q[0], (double)ls.q[1], (double)ls.q[2]);
+            }
+            putchar('\n');
         }
     }
     if (r.file != stdin) {

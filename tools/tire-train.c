@@ -24,12 +24,14 @@
 #include "lssvm.h"
 #include "rng.h"
 #include "swarm.h"
+#include "tire.h"
+#include "tire_lssvm.h"
 
 #define TRAINER_VERSION "tire-train 1.0"
 #define EXIT_USAGE 2
-/* Search box (README "Training"): gamma 0.1 .. 1e6, sigma 0.05 .. 20 z-units. */
+/* Search box (README "Training"): gamma 0.1 .. 1e4, sigma 0.05 .. 20 z-units. */
 #define LOG_GAMMA_LO -1.0
-#define LOG_GAMMA_HI 6.0
+#define LOG_GAMMA_HI 4.0
 #define LOG_SIGMA_LO -1.3
 #define LOG_SIGMA_HI 1.3
 #define VECTOR_COUNT 48U
@@ -290,29 +292,46 @@ typedef struct {
     double r2[LSSVM_OUT];
 } accuracy_t;
 
+/* Physical inputs to physical outputs. */
 typedef void (*predict_fn)(const void *model, const double x[LSSVM_IN], double y[LSSVM_OUT]);
 
-static void accuracy(const dataset_t *test, const scaling_t *s, predict_fn predict, const void *model, accuracy_t *a)
+/* The core's envelope verdict on a row: outside the box or in the blend. */
+static const tire_lssvm_t *envelope_model;
+static bool row_flagged(const double *row)
+{
+    double y[LSSVM_OUT];
+    uint32_t st = 0U;
+    (void)tire_lssvm_eval(envelope_model, row, y, NULL, &st);
+    return st != 0U;
+}
+
+/* Over the rows of test (all, or only those the core does not flag). */
+static void accuracy(const dataset_t *test, predict_fn predict, const void *model, bool inside_only, accuracy_t *a)
 {
     double sse[LSSVM_OUT] = {0, 0, 0};
     double mean[LSSVM_OUT] = {0, 0, 0};
     double sst[LSSVM_OUT] = {0, 0, 0};
+    size_t used = 0;
     for (size_t i = 0; i < test->n; i++) {
-        for (size_t o = 0; o < LSSVM_OUT; o++) {
-            mean[o] += test->rows[(i * DATASET_COLUMNS) + LSSVM_IN + o] / (double)test->n;
+        if (!inside_only || !row_flagged(&test->rows[i * DATASET_COLUMNS])) {
+            used++;
+            for (size_t o = 0; o < LSSVM_OUT; o++) {
+                mean[o] += test->rows[(i * DATASET_COLUMNS) + LSSVM_IN + o];
+            }
         }
+    }
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        mean[o] /= (double)used;
     }
     for (size_t i = 0; i < test->n; i++) {
         const double *row = &test->rows[i * DATASET_COLUMNS];
-        double z[LSSVM_IN];
-        double y[LSSVM_OUT];
-        for (size_t c = 0; c < LSSVM_IN; c++) {
-            z[c] = (row[c] - s->mean[c]) / s->sd[c];
+        if (inside_only && row_flagged(row)) {
+            continue;
         }
-        predict(model, z, y);
+        double y[LSSVM_OUT];
+        predict(model, row, y);
         for (size_t o = 0; o < LSSVM_OUT; o++) {
-            const double yhat = s->mean[LSSVM_IN + o] + (s->sd[LSSVM_IN + o] * y[o]);
-            const double e = row[LSSVM_IN + o] - yhat;
+            const double e = row[LSSVM_IN + o] - y[o];
             const double dm = row[LSSVM_IN + o] - mean[o];
             sse[o] += e * e;
             sst[o] += dm * dm;
@@ -324,23 +343,18 @@ static void accuracy(const dataset_t *test, const scaling_t *s, predict_fn predi
     }
 }
 
-typedef struct {
-    const double *sv;
-    size_t m;
-    const double *coef;
-    double bias[LSSVM_OUT];
-    double sigma;
-} kernel_model_t;
-
-static void predict_kernel(const void *model, const double x[LSSVM_IN], double y[LSSVM_OUT])
+/* The map exactly as the firmware evaluates it: the core's float path on the
+ * emitted tables (double build), envelope clamp and fallback blend included. */
+static void predict_core(const void *model, const double x[LSSVM_IN], double y[LSSVM_OUT])
 {
-    const kernel_model_t *k = model;
-    lssvm_predict(k->sv, k->m, k->coef, k->bias, k->sigma, x, y);
+    uint32_t st = 0U;
+    (void)tire_lssvm_eval(model, x, y, NULL, &st);
 }
 
 /* Best affine map on the scaled data: least squares through the normal equations. */
 typedef struct {
     double w[LSSVM_IN + 1][LSSVM_OUT];
+    const scaling_t *scaling;
 } linear_model_t;
 
 static bool fit_linear(const lssvm_data_t *d, linear_model_t *lin)
@@ -373,11 +387,13 @@ static bool fit_linear(const lssvm_data_t *d, linear_model_t *lin)
 static void predict_linear(const void *model, const double x[LSSVM_IN], double y[LSSVM_OUT])
 {
     const linear_model_t *lin = model;
+    const scaling_t *s = lin->scaling;
     for (size_t o = 0; o < LSSVM_OUT; o++) {
-        y[o] = lin->w[LSSVM_IN][o];
+        double v = lin->w[LSSVM_IN][o];
         for (size_t c = 0; c < LSSVM_IN; c++) {
-            y[o] += lin->w[c][o] * x[c];
+            v += lin->w[c][o] * ((x[c] - s->mean[c]) / s->sd[c]);
         }
+        y[o] = s->mean[LSSVM_IN + o] + (s->sd[LSSVM_IN + o] * v);
     }
 }
 
@@ -428,6 +444,12 @@ typedef struct {
     int32_t hi_q[LSSVM_IN];
     int32_t jac_mul[LSSVM_OUT][LSSVM_IN];
     int jac_shift[LSSVM_OUT][LSSVM_IN];
+    double fallback[LSSVM_OUT][2];
+    int32_t fallback_mul[LSSVM_OUT][2];
+    int fallback_shift[LSSVM_OUT][2];
+    int32_t fallback_jac_q[LSSVM_OUT][2];
+    double far_t;
+    unsigned long long far_t_q;
     double bound[LSSVM_OUT];
 } tables_t;
 
@@ -436,8 +458,33 @@ static bool fits_i32(double v)
     return v > -2147483648.0 && v < 2147483647.0;
 }
 
+/* Twice the largest distance (in kernel units, squared: 4x) from a training
+ * row to its nearest support vector other than itself: beyond it an input is
+ * farther from the data than any training row was. */
+static double far_threshold(const lssvm_data_t *d, const double *sv_z, size_t m, bool dense, double sigma)
+{
+    double worst = 0.0;
+    for (size_t i = 0; i < d->n; i++) {
+        double best = INFINITY;
+        for (size_t j = 0; j < m; j++) {
+            if (dense && j == i) {
+                continue;
+            }
+            double s2 = 0.0;
+            for (size_t k = 0; k < LSSVM_IN; k++) {
+                const double dd = d->x[(i * LSSVM_IN) + k] - sv_z[(j * LSSVM_IN) + k];
+                s2 += dd * dd;
+            }
+            best = fmin(best, s2);
+        }
+        worst = fmax(worst, best);
+    }
+    return 4.0 * worst / (2.0 * sigma * sigma);
+}
+
 static bool build_tables(const scaling_t *s, const double *sv_z, size_t m, const double *coef,
-                         const double bias[LSSVM_OUT], double sigma, tables_t *t, char *err, size_t err_size)
+                         const double bias[LSSVM_OUT], double sigma, double far_t, tables_t *t, char *err,
+                         size_t err_size)
 {
     t->m = m;
     t->sv_u = malloc(m * LSSVM_IN * sizeof *t->sv_u);
@@ -516,7 +563,21 @@ static bool build_tables(const scaling_t *s, const double *sv_z, size_t m, const
             }
         }
         t->bound[o] = (asum * FIXED_KERNEL_EPS) + ((double)(m + 1) * ldexp(1.0, -af)) + ldexp(1.0, -OUT_FRAC);
+        /* fallback link k_o q_o + c_o r_o (Table 1): q in Q24, r in Q20, F in Q15 */
+        t->fallback[o][0] = (double)tire_link_table1.stiffness[o];
+        t->fallback[o][1] = (double)tire_link_table1.damping[o];
+        for (size_t k = 0; k < 2; k++) {
+            const int frac = input_frac[o + (3 * k)];
+            if (!mantissa_shift(t->fallback[o][k] * ldexp(1.0, OUT_FRAC - frac), &t->fallback_mul[o][k], &t->fallback_shift[o][k]) ||
+                !fits_i32(ldexp(t->fallback[o][k], JAC_FRAC))) {
+                snprintf(err, err_size, "fallback coefficient %g has no Q representation", t->fallback[o][k]);
+                return false;
+            }
+            t->fallback_jac_q[o][k] = (int32_t)llround(ldexp(t->fallback[o][k], JAC_FRAC));
+        }
     }
+    t->far_t = far_t;
+    t->far_t_q = (unsigned long long)llround(ldexp(far_t, 40));
     return true;
 }
 
@@ -607,6 +668,51 @@ static void print_provenance(FILE *f, const provenance_t *p)
             p->gamma, p->sigma, 2.0 * p->sigma * p->sigma, 1.0 / (2.0 * p->sigma * p->sigma));
 }
 
+/* A core model over the tables (double build: tire_real_t is double). */
+static void core_view(const tables_t *t, const provenance_t *p, tire_lssvm_t *c)
+{
+    memset(c, 0, sizeof *c);
+    c->sv_count = (uint32_t)t->m;
+    c->sv = t->sv_u;
+    c->alpha = t->alpha;
+    c->sv_q = t->sv_q;
+    c->alpha_q = t->alpha_q;
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        c->bias[o] = t->bias[o];
+        c->alpha_frac[o] = (uint8_t)t->alpha_frac[o];
+        c->bias_q[o] = t->bias_q[o];
+        c->fixed_bound[o] = t->bound[o];
+        for (size_t k = 0; k < 2; k++) {
+            c->fallback[o][k] = t->fallback[o][k];
+            c->fallback_mul[o][k] = t->fallback_mul[o][k];
+            c->fallback_shift[o][k] = (uint8_t)t->fallback_shift[o][k];
+            c->fallback_jac_q[o][k] = t->fallback_jac_q[o][k];
+        }
+        for (size_t i = 0; i < LSSVM_IN; i++) {
+            c->jac_mul[o][i] = t->jac_mul[o][i];
+            c->jac_shift[o][i] = (uint8_t)t->jac_shift[o][i];
+        }
+    }
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        c->in_offset[i] = t->offset[i];
+        c->in_gain[i] = t->gain[i];
+        c->env_lo[i] = t->lo[i];
+        c->env_hi[i] = t->hi[i];
+        c->in_offset_q[i] = t->offset_q[i];
+        c->in_gain_q[i] = t->gain_q[i];
+        c->in_shift[i] = (uint8_t)t->shift[i];
+        c->env_lo_q[i] = t->lo_q[i];
+        c->env_hi_q[i] = t->hi_q[i];
+    }
+    c->far_t = t->far_t;
+    c->far_t_q = t->far_t_q;
+    c->gamma = p->gamma;
+    c->sigma = p->sigma;
+    c->train_rows = (uint32_t)p->ds->n;
+    c->cv_folds = (uint32_t)p->folds;
+    c->cv_mse = p->cv_mse;
+}
+
 static bool emit_model(const char *dir, const tables_t *t, const provenance_t *p)
 {
     char path[4096];
@@ -635,8 +741,13 @@ static bool emit_model(const char *dir, const tables_t *t, const provenance_t *p
     print_vec_r(f, t->lo, LSSVM_IN);
     fprintf(f, ",\n    ");
     print_vec_r(f, t->hi, LSSVM_IN);
-    fprintf(f, ",\n    sv_q,\n    alpha_q,\n    {%dU, %dU, %dU},\n    ", t->alpha_frac[0], t->alpha_frac[1],
-            t->alpha_frac[2]);
+    fprintf(f, ",\n    {");
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        fprintf(f, "%s", o ? ", " : "");
+        print_vec_r(f, t->fallback[o], 2);
+    }
+    fprintf(f, "},\n    TIRE_R(%.17g),\n    sv_q,\n    alpha_q,\n    {%dU, %dU, %dU},\n    ", t->far_t, t->alpha_frac[0],
+            t->alpha_frac[1], t->alpha_frac[2]);
     print_vec_i(f, t->bias_q, LSSVM_OUT);
     fprintf(f, ",\n    ");
     print_vec_i(f, t->offset_q, LSSVM_IN);
@@ -663,7 +774,22 @@ static bool emit_model(const char *dir, const tables_t *t, const provenance_t *p
         }
         fprintf(f, "}");
     }
-    fprintf(f, "},\n    TIRE_R(%.17g),\n    TIRE_R(%.17g),\n    %zuU,\n    %zuU,\n    TIRE_R(%.17g),\n    ", p->gamma,
+    fprintf(f, "},\n    {");
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        fprintf(f, "%s", o ? ", " : "");
+        print_vec_i(f, t->fallback_mul[o], 2);
+    }
+    fprintf(f, "},\n    {");
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        fprintf(f, "%s{%dU, %dU}", o ? ", " : "", t->fallback_shift[o][0], t->fallback_shift[o][1]);
+    }
+    fprintf(f, "},\n    {");
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        fprintf(f, "%s", o ? ", " : "");
+        print_vec_i(f, t->fallback_jac_q[o], 2);
+    }
+    fprintf(f, "},\n    %lluULL", t->far_t_q);
+    fprintf(f, ",\n    TIRE_R(%.17g),\n    TIRE_R(%.17g),\n    %zuU,\n    %zuU,\n    TIRE_R(%.17g),\n    ", p->gamma,
             p->sigma, p->ds->n, p->folds, p->cv_mse);
     print_vec_r(f, t->bound, LSSVM_OUT);
     fprintf(f, ",\n};\n");
@@ -685,27 +811,30 @@ static bool emit_vectors(const char *dir, const tables_t *t, const dataset_t *sr
     if (f == NULL) {
         return false;
     }
-    const size_t n = (src->n < VECTOR_COUNT) ? src->n : VECTOR_COUNT;
-    fprintf(f, "/*\n * tire_lssvm_vectors.h - test vectors for core/tire_lssvm.c: %zu held-out inputs and the\n"
-               " * prediction of the emitted tables in double on the host.\n *\n", n);
-    print_provenance(f, p);
-    fprintf(f, " */\n#ifndef TIRE_LSSVM_VECTORS_H\n#define TIRE_LSSVM_VECTORS_H\n\n#define TIRE_LSSVM_VECTOR_COUNT %zuU\n\n"
-               "static const double tire_lssvm_vector_x[%zu][7] = {\n", n, n);
-    double (*y)[LSSVM_OUT] = malloc(n * sizeof *y);
-    if (y == NULL) {
+    /* Rows inside the envelope and near the data, where the core's map is the
+     * kernel sum alone (no fallback blend), in file order. */
+    double (*y)[LSSVM_OUT] = malloc(VECTOR_COUNT * sizeof *y);
+    const double **rows = malloc(VECTOR_COUNT * sizeof *rows);
+    if (y == NULL || rows == NULL) {
+        free(y);
+        free(rows);
         fclose(f);
         remove(tmp);
         return false;
     }
-    for (size_t v = 0; v < n; v++) {
-        const double *x = &src->rows[v * DATASET_COLUMNS];
-        /* y = b + sum alpha_j exp(-|u - u_j|^2), exactly the core's formula in double */
+    size_t n = 0;
+    for (size_t r = 0; r < src->n && n < VECTOR_COUNT; r++) {
+        const double *x = &src->rows[r * DATASET_COLUMNS];
+        bool inside = true;
         double u[LSSVM_IN];
         for (size_t i = 0; i < LSSVM_IN; i++) {
-            u[i] = (fmin(t->hi[i], fmax(t->lo[i], x[i])) - t->offset[i]) * t->gain[i];
+            inside = inside && x[i] >= t->lo[i] && x[i] <= t->hi[i];
+            u[i] = (x[i] - t->offset[i]) * t->gain[i];
         }
+        /* y = b + sum alpha_j exp(-|u - u_j|^2), exactly the core's formula in double */
+        double t_min = INFINITY;
         for (size_t o = 0; o < LSSVM_OUT; o++) {
-            y[v][o] = t->bias[o];
+            y[n][o] = t->bias[o];
         }
         for (size_t j = 0; j < t->m; j++) {
             double d2 = 0.0;
@@ -713,11 +842,23 @@ static bool emit_vectors(const char *dir, const tables_t *t, const dataset_t *sr
                 const double d = u[i] - t->sv_u[(j * LSSVM_IN) + i];
                 d2 += d * d;
             }
+            t_min = fmin(t_min, d2);
             const double k = exp(-d2);
             for (size_t o = 0; o < LSSVM_OUT; o++) {
-                y[v][o] += k * t->alpha[(j * LSSVM_OUT) + o];
+                y[n][o] += k * t->alpha[(j * LSSVM_OUT) + o];
             }
         }
+        if (inside && t_min < 0.9 * t->far_t) { /* margin: float and fixed agree it is near */
+            rows[n++] = x;
+        }
+    }
+    fprintf(f, "/*\n * tire_lssvm_vectors.h - test vectors for core/tire_lssvm.c: %zu held-out inputs inside the\n"
+               " * envelope and near the data, and the prediction of the emitted tables in double on the host.\n *\n", n);
+    print_provenance(f, p);
+    fprintf(f, " */\n#ifndef TIRE_LSSVM_VECTORS_H\n#define TIRE_LSSVM_VECTORS_H\n\n#define TIRE_LSSVM_VECTOR_COUNT %zuU\n\n"
+               "static const double tire_lssvm_vector_x[%zu][7] = {\n", n, n);
+    for (size_t v = 0; v < n; v++) {
+        const double *x = rows[v];
         fprintf(f, "    {%.17g, %.17g, %.17g, %.17g, %.17g, %.17g, %.17g},\n", x[0], x[1], x[2], x[3], x[4], x[5], x[6]);
     }
     fprintf(f, "};\n\nstatic const double tire_lssvm_vector_y[%zu][3] = {\n", n);
@@ -726,6 +867,7 @@ static bool emit_vectors(const char *dir, const tables_t *t, const dataset_t *sr
     }
     fprintf(f, "};\n\n#endif /* TIRE_LSSVM_VECTORS_H */\n");
     free(y);
+    free(rows);
     if (fclose(f) != 0) {
         fprintf(stderr, "tire-train: cannot write '%s'\n", tmp);
         remove(tmp);
@@ -864,42 +1006,56 @@ int main(int argc, char **argv)
         return 1;
     }
     const double *sv_z = opt.max_sv ? centers : x;
+    tables_t tb;
+    memset(&tb, 0, sizeof tb);
+    const provenance_t prov = {&opt, &ds, gamma, sigma, sr.fitness, folds, sr.evaluations};
+    const double far_t = far_threshold(&ctx.data, sv_z, m, opt.max_sv == 0, sigma);
+    if (!build_tables(&sc, sv_z, m, coef, bias, sigma, far_t, &tb, err, sizeof err)) {
+        fprintf(stderr, "tire-train: cannot build the tables: %s\n", err);
+        return 1;
+    }
+    tire_lssvm_t core_model;
+    core_view(&tb, &prov, &core_model);
     if (test.n > 0) {
-        const kernel_model_t km = {sv_z, m, coef, {bias[0], bias[1], bias[2]}, sigma};
         linear_model_t lin;
-        accuracy_t a_k;
-        accuracy_t a_l;
-        accuracy(&test, &sc, predict_kernel, &km, &a_k);
+        lin.scaling = &sc;
+        accuracy_t a_k[2];
+        accuracy_t a_l[2];
         if (!fit_linear(&ctx.data, &lin)) {
             fprintf(stderr, "tire-train: the linear reference fit failed\n");
             return 1;
         }
-        accuracy(&test, &sc, predict_linear, &lin, &a_l);
+        envelope_model = &core_model;
+        size_t flagged = 0;
+        for (size_t i = 0; i < test.n; i++) {
+            flagged += row_flagged(&test.rows[i * DATASET_COLUMNS]) ? 1U : 0U;
+        }
+        for (int inside = 0; inside < 2; inside++) {
+            accuracy(&test, predict_core, &core_model, inside != 0, &a_k[inside]);
+            accuracy(&test, predict_linear, &lin, inside != 0, &a_l[inside]);
+        }
         static const char *const names[] = {"Fx", "Fz", "M"};
-        printf("test_rows        %zu from %s\n", test.n, opt.test);
+        printf("test_rows        %zu from %s; %zu outside the envelope or away from the data\n", test.n, opt.test, flagged);
         for (size_t o = 0; o < LSSVM_OUT; o++) {
-            printf("test_%-2s          lssvm nrmse %.4f r2 %.5f | linear nrmse %.4f r2 %.5f\n", names[o], a_k.nrmse[o],
-                   a_k.r2[o], a_l.nrmse[o], a_l.r2[o]);
+            printf("test_%-2s          lssvm nrmse %.4f r2 %.5f | linear nrmse %.4f r2 %.5f\n", names[o], a_k[0].nrmse[o],
+                   a_k[0].r2[o], a_l[0].nrmse[o], a_l[0].r2[o]);
+        }
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            printf("inside_%-2s        lssvm nrmse %.4f r2 %.5f | linear nrmse %.4f r2 %.5f\n", names[o], a_k[1].nrmse[o],
+                   a_k[1].r2[o], a_l[1].nrmse[o], a_l[1].r2[o]);
         }
     }
+    printf("fixed_bound      %.4g N, %.4g N, %.4g N m\n", tb.bound[0], tb.bound[1], tb.bound[2]);
     if (opt.emit != NULL) {
-        tables_t tb;
-        memset(&tb, 0, sizeof tb);
-        const provenance_t prov = {&opt, &ds, gamma, sigma, sr.fitness, folds, sr.evaluations};
-        bool ok = build_tables(&sc, sv_z, m, coef, bias, sigma, &tb, err, sizeof err);
-        if (!ok) {
-            fprintf(stderr, "tire-train: cannot emit: %s\n", err);
-        }
-        ok = ok && emit_model(opt.emit, &tb, &prov) && emit_vectors(opt.emit, &tb, test.n ? &test : &ds, &prov);
+        bool ok = emit_model(opt.emit, &tb, &prov) && emit_vectors(opt.emit, &tb, test.n ? &test : &ds, &prov);
         ok = ok && commit_emit(opt.emit);
         if (!ok) {
             discard_emit(opt.emit);
             return 1;
         }
-        printf("fixed_bound      %.4g N, %.4g N, %.4g N m\nemitted          %s/tire_lssvm_model.c, %s/tire_lssvm_vectors.h\n",
-               tb.bound[0], tb.bound[1], tb.bound[2], opt.emit, opt.emit);
-        free_tables(&tb);
+        printf("emitted          %s/tire_lssvm_model.c, %s/tire_lssvm_vectors.h\n", opt.emit, opt.emit);
     }
+    free_tables(&tb);
     free(coef);
     free(perm);
     free(x);

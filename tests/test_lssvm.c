@@ -1,0 +1,323 @@
+/* The LSSVM spring-damper map in core: float and fixed-point evaluation
+ * against the host's double prediction (gen/tire_lssvm_vectors.h), the
+ * fixed-point bound inside and outside the envelope, the Jacobians, and the
+ * map driving the ring model. */
+#include "harness.h"
+#include "rig.h"
+#include "suites.h"
+#include "tire_lssvm.h"
+#include "tire_lssvm_vectors.h"
+#include "tire_math.h"
+
+#include <math.h>
+#include <stdio.h>
+
+static const tire_lssvm_t *const model = &tire_lssvm_default;
+static const unsigned frac_in[7] = {TIRE_LSSVM_Q_POS_FRAC, TIRE_LSSVM_Q_POS_FRAC, TIRE_LSSVM_Q_POS_FRAC,
+                                    TIRE_LSSVM_Q_RATE_FRAC, TIRE_LSSVM_Q_RATE_FRAC, TIRE_LSSVM_Q_RATE_FRAC,
+                                    TIRE_LSSVM_Q_P_FRAC};
+
+/* Rounding of the float path: sum |alpha_j| K_j carries the cancellation, so
+ * the tolerance scales with sum |alpha| (float: 2^-22 of it; double: 2^-48). */
+static double float_tolerance(unsigned o)
+{
+    double sum = 0.0;
+    for (uint32_t j = 0; j < model->sv_count; j++) {
+        sum += fabs((double)model->alpha[(j * 3U) + o]);
+    }
+    return sum * (TIRE_REAL_DOUBLE ? 0x1p-48 : 0x1p-22) + 1e-9;
+}
+
+static int32_t to_q(double x, unsigned frac)
+{
+    const double v = ldexp(x, (int)frac);
+    return (v >= 2147483647.0) ? INT32_MAX : (v <= -2147483648.0) ? INT32_MIN : (int32_t)llround(v);
+}
+
+static void test_float_vectors(void)
+{
+    double worst[3] = {0, 0, 0};
+    for (unsigned v = 0; v < TIRE_LSSVM_VECTOR_COUNT; v++) {
+        tire_real_t x[7];
+        tire_real_t y[3];
+        uint32_t st = 0U;
+        for (unsigned i = 0; i < 7; i++) {
+            x[i] = (tire_real_t)tire_lssvm_vector_x[v][i];
+        }
+        TH_CHECK(tire_lssvm_eval(model, x, y, NULL, &st) == TIRE_OK);
+        for (unsigned o = 0; o < 3; o++) {
+            const double e = fabs((double)y[o] - tire_lssvm_vector_y[v][o]);
+            TH_CHECK(e <= float_tolerance(o));
+            worst[o] = fmax(worst[o], e);
+        }
+    }
+    printf("     float path vs host double: max |error| %.3g N, %.3g N, %.3g N m (tolerance %.3g, %.3g, %.3g)\n",
+           worst[0], worst[1], worst[2], float_tolerance(0), float_tolerance(1), float_tolerance(2));
+}
+
+/* Fixed point vs the host double on the vectors, within the stated bound. */
+static void test_fixed_vectors(void)
+{
+    double worst[3] = {0, 0, 0};
+    for (unsigned v = 0; v < TIRE_LSSVM_VECTOR_COUNT; v++) {
+        int32_t xq[7];
+        int32_t yq[3];
+        uint32_t st = 0U;
+        for (unsigned i = 0; i < 7; i++) {
+            xq[i] = to_q(tire_lssvm_vector_x[v][i], frac_in[i]);
+        }
+        TH_CHECK(tire_lssvm_eval_q(model, xq, yq, NULL, &st) == TIRE_OK);
+        for (unsigned o = 0; o < 3; o++) {
+            const double e = fabs(ldexp((double)yq[o], -15) - tire_lssvm_vector_y[v][o]);
+            TH_CHECK(e <= (double)model->fixed_bound[o]);
+            worst[o] = fmax(worst[o], e);
+        }
+    }
+    printf("     fixed path vs host double: max |error| %.3g N, %.3g N, %.3g N m (stated bound %.3g, %.3g, %.3g)\n",
+           worst[0], worst[1], worst[2], (double)model->fixed_bound[0], (double)model->fixed_bound[1],
+           (double)model->fixed_bound[2]);
+}
+
+static uint32_t rng_state = 0x2468ACE1U;
+static double uniform(void)
+{
+    rng_state ^= rng_state << 13;
+    rng_state ^= rng_state >> 17;
+    rng_state ^= rng_state << 5;
+    return (double)rng_state / 4294967296.0;
+}
+
+/* Random inputs in and far outside the envelope: fixed agrees with float
+ * within bound + float tolerance, flags what is outside, never wraps. */
+static void test_fixed_random(void)
+{
+    double worst_in = 0.0;
+    unsigned flagged = 0;
+    unsigned outside = 0;
+    for (unsigned k = 0; k < 20000; k++) {
+        const bool far = (k % 4U) == 3U;
+        tire_real_t x[7];
+        int32_t xq[7];
+        bool beyond = false;
+        for (unsigned i = 0; i < 7; i++) {
+            const double lo = (double)model->env_lo[i];
+            const double hi = (double)model->env_hi[i];
+            const double span = hi - lo;
+            double v = lo + (span * uniform());
+            if (far && uniform() < 0.5) {
+                v = lo + (span * ((uniform() * 2000.0) - 1000.0)); /* up to 1000 spans away */
+            }
+            xq[i] = to_q(v, frac_in[i]);
+            x[i] = (tire_real_t)ldexp((double)xq[i], -(int)frac_in[i]); /* the same input on both paths */
+            beyond = beyond || (xq[i] < model->env_lo_q[i]) || (xq[i] > model->env_hi_q[i]);
+        }
+        int32_t yq[3];
+        tire_real_t y[3];
+        uint32_t st_q = 0U;
+        uint32_t st_f = 0U; /* may differ from st_q by rounding at the blend threshold */
+        TH_CHECK(tire_lssvm_eval_q(model, xq, yq, NULL, &st_q) == TIRE_OK);
+        TH_CHECK(tire_lssvm_eval(model, x, y, NULL, &st_f) == TIRE_OK);
+        outside += beyond ? 1U : 0U;
+        flagged += ((st_q & TIRE_STATUS_LINK_ENVELOPE) != 0U) ? 1U : 0U;
+        /* outside the box is always flagged; inside it, so is the blend zone */
+        TH_CHECK(!beyond || ((st_q & TIRE_STATUS_LINK_ENVELOPE) != 0U));
+        for (unsigned o = 0; o < 3; o++) {
+            /* the fixed output saturates at the Q16.15 range: so does the reference */
+            const double ref = fmax(-65536.0, fmin(65535.99997, (double)y[o]));
+            const double e = fabs(ldexp((double)yq[o], -15) - ref);
+            /* The float envelope is rounded into the Q grid: allow its slope over one LSB. */
+            const double tol = (double)model->fixed_bound[o] + float_tolerance(o) + 1e-3;
+            if (!(e <= tol)) {
+                printf("  random %u output %u: fixed %g float %g\n", k, o, ldexp((double)yq[o], -15), (double)y[o]);
+            }
+            TH_CHECK(e <= tol);
+            if (!beyond) {
+                worst_in = fmax(worst_in, e / (double)model->fixed_bound[o]);
+            }
+        }
+    }
+    TH_CHECK(outside > 2000U);
+    TH_CHECK(flagged >= outside);
+    printf("     fixed vs float on 20000 random inputs (%u outside the envelope, %u flagged): worst %.2f of the bound\n",
+           outside, flagged, worst_in);
+    /* Extreme integers: the Table 1 link's sign, saturated, never wrapped.
+     * q and rates of one axis share a sign here, so k q + c u cannot cancel. */
+    static const int32_t ext[2][7] = {{INT32_MAX, INT32_MIN, INT32_MAX, INT32_MAX, INT32_MIN, INT32_MAX, INT32_MAX},
+                                      {INT32_MIN, INT32_MAX, INT32_MIN, INT32_MIN, INT32_MAX, INT32_MIN, INT32_MIN}};
+    for (unsigned k = 0; k < 2; k++) {
+        int32_t yq[3];
+        uint32_t st = 0U;
+        TH_CHECK(tire_lssvm_eval_q(model, ext[k], yq, NULL, &st) == TIRE_OK);
+        TH_CHECK((st & TIRE_STATUS_LINK_ENVELOPE) != 0U);
+        for (unsigned o = 0; o < 3; o++) {
+            TH_CHECK(yq[o] == ((ext[k][o] > 0) ? INT32_MAX : INT32_MIN));
+        }
+    }
+}
+
+/* Analytic Jacobian vs central differences (float path), and the fixed-point
+ * Jacobian vs the float one. */
+static void test_jacobians(void)
+{
+    double worst_fd = 0.0;
+    double worst_q = 0.0;
+    for (unsigned v = 0; v < TIRE_LSSVM_VECTOR_COUNT; v += 3) {
+        tire_real_t x[7];
+        tire_real_t y[3];
+        tire_real_t jac[3][7];
+        uint32_t st = 0U;
+        int32_t xq[7];
+        for (unsigned i = 0; i < 7; i++) {
+            x[i] = (tire_real_t)tire_lssvm_vector_x[v][i];
+            xq[i] = to_q((double)x[i], frac_in[i]);
+        }
+        TH_CHECK(tire_lssvm_eval(model, x, y, jac, &st) == TIRE_OK);
+        if (st != 0U) {
+            continue; /* on the envelope boundary the one-sided slope is zero */
+        }
+        int32_t yq[3];
+        int32_t jq[3][7];
+        TH_CHECK(tire_lssvm_eval_q(model, xq, yq, jq, &st) == TIRE_OK);
+        for (unsigned i = 0; i < 7; i++) {
+            const double span = (double)(model->env_hi[i] - model->env_lo[i]);
+            const double h = span * (TIRE_REAL_DOUBLE ? 1e-6 : 3e-3);
+            tire_real_t xp[7];
+            tire_real_t xm[7];
+            tire_real_t yp[3];
+            tire_real_t ym[3];
+            for (unsigned k = 0; k < 7; k++) {
+                xp[k] = x[k];
+                xm[k] = x[k];
+            }
+            xp[i] = (tire_real_t)((double)x[i] + h);
+            xm[i] = (tire_real_t)((double)x[i] - h);
+            uint32_t sp = 0U;
+            uint32_t sm = 0U;
+            (void)tire_lssvm_eval(model, xp, yp, NULL, &sp);
+            (void)tire_lssvm_eval(model, xm, ym, NULL, &sm);
+            if ((sp | sm) != 0U) {
+                continue; /* a step across the envelope or into the blend */
+            }
+            for (unsigned o = 0; o < 3; o++) {
+                const double fd = ((double)yp[o] - (double)ym[o]) / ((double)xp[i] - (double)xm[i]);
+                /* scale: the output's spread over the envelope span of this input */
+                const double scale = fabs(fd) + (float_tolerance(o) * 4.0 / h) + 1e-3 / span;
+                const double e_fd = fabs((double)jac[o][i] - fd) / scale;
+                const double e_q = fabs(ldexp((double)jq[o][i], -11) - (double)jac[o][i]) /
+                                   (fabs((double)jac[o][i]) + 2.0 * (double)model->fixed_bound[o] / span + 1.0);
+                /* float: differences of float sums limit the check; the fixed
+                 * Jacobian feeds only the implicit step, where a few % suffice. */
+                if (!TH_CHECK(e_fd <= (TIRE_REAL_DOUBLE ? 1e-4 : 5e-2))) {
+                    printf("  vector %u output %u input %u: analytic %g, differences %g\n", v, o, i, (double)jac[o][i], fd);
+                }
+                TH_CHECK(e_q <= 5e-2);
+                worst_fd = fmax(worst_fd, e_fd);
+                worst_q = fmax(worst_q, e_q);
+            }
+        }
+    }
+    printf("     Jacobian: analytic vs central differences worst %.2e, fixed vs float worst %.2e (relative)\n", worst_fd,
+           worst_q);
+}
+
+static void test_api(void)
+{
+    tire_real_t x[7] = {0};
+    tire_real_t y[3];
+    int32_t xq[7] = {0};
+    int32_t yq[3];
+    uint32_t st = 0U;
+    TH_CHECK(tire_lssvm_eval(NULL, x, y, NULL, &st) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_lssvm_eval(model, NULL, y, NULL, &st) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_lssvm_eval_q(model, xq, NULL, NULL, &st) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_lssvm_eval_q(model, xq, yq, NULL, NULL) == TIRE_ERR_ARGUMENT);
+    /* NaN inputs: clamped (NaN maps to the lower edge) and flagged, output finite. */
+    const volatile tire_real_t zero = TIRE_R(0.0);
+    for (unsigned i = 0; i < 7; i++) {
+        x[i] = zero / zero;
+    }
+    TH_CHECK(tire_lssvm_eval(model, x, y, NULL, &st) == TIRE_OK);
+    TH_CHECK((st & TIRE_STATUS_LINK_ENVELOPE) != 0U);
+    TH_CHECK(tire_isfinite(y[0]) && tire_isfinite(y[1]) && tire_isfinite(y[2]));
+    TH_CHECK(model->sv_count >= 16U && model->sv_count <= 256U);
+    TH_CHECK(model->gamma > TIRE_R(0.0) && model->sigma > TIRE_R(0.0));
+}
+
+/* Far from the data the link is the Table 1 linear link, and the way there
+ * is continuous: walk dz from the middle of the envelope to far outside. */
+static void test_link_fallback(void)
+{
+    const tire_link_t links[2] = {tire_link_lssvm(model), tire_link_lssvm_q(model)};
+    for (unsigned l = 0; l < 2; l++) {
+        tire_link_state_t s = {{TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0)}, {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0)},
+                               TIRE_R(110.0)};
+        for (unsigned i = 0; i < 3; i++) {
+            s.q[i] = TIRE_R(0.5) * (model->env_lo[i] + model->env_hi[i]);
+        }
+        const double z0 = (double)s.q[1];
+        /* past 2 far_t outside the box: the blend weight is zero there */
+        const double z1 = (double)model->env_hi[1] + (sqrt(2.5 * (double)model->far_t) / (double)model->in_gain[1]);
+        const unsigned steps = 400;
+        double prev = 0.0;
+        double worst_jump = 0.0;
+        tire_link_result_t r;
+        for (unsigned k = 0; k <= steps; k++) {
+            s.q[1] = (tire_real_t)(z0 + ((z1 - z0) * k / steps));
+            TH_CHECK(links[l].eval(links[l].context, &s, &r) == TIRE_OK);
+            if (k > 0) {
+                worst_jump = fmax(worst_jump, fabs((double)r.force[1] - prev));
+            }
+            prev = (double)r.force[1];
+        }
+        /* one step is 2.51e5 N/m x (z1 - z0) / steps at Table 1 stiffness */
+        const double step_force = 2.51e5 * (z1 - z0) / steps;
+        TH_CHECK(worst_jump < 10.0 * step_force);
+        /* at the far end: exactly the linear link */
+        TH_CHECK((r.status & TIRE_STATUS_LINK_ENVELOPE) != 0U);
+        TH_NEAR(r.force[1], 2.51e5 * z1, 1e-3 * 2.51e5 * z1 + 1.0);
+        TH_REL(r.d_dq[1][1], 2.51e5, 1e-3);
+        TH_REL(r.d_du[2][2], 1.73e3, 1e-3);
+    }
+}
+
+/* The ring model on the LSSVM link (float and fixed): stable at 1/2/5 ms
+ * after hard steps, and at steady state the soil forces are those of the
+ * rigid wheel at the same load and slip (README "Known limits"). */
+static void test_model_on_lssvm(void)
+{
+    static const double ticks[] = {0.001, 0.002, 0.005};
+    for (unsigned l = 0; l < 2; l++) {
+        for (unsigned t = 0; t < 3; t++) {
+            for (int id = 0; id < (int)TIRE_SOIL_COUNT; id++) {
+                tire_config_t cfg;
+                tire_config_default(&cfg);
+                cfg.tick_s = (tire_real_t)ticks[t];
+                cfg.soil = *tire_soil_preset((tire_soil_id_t)id);
+                cfg.link = (l == 0U) ? tire_link_lssvm(model) : tire_link_lssvm_q(model);
+                const rig_point_t from = {TIRE_R(1.0), TIRE_R(0.0), TIRE_R(2000.0), TIRE_R(110.0)};
+                const rig_point_t to = {TIRE_R(1.0), TIRE_R(0.3), TIRE_R(6000.0), TIRE_R(160.0)};
+                rig_result_t r;
+                TH_CHECK(rig_step_response(&cfg, &from, &to, TIRE_R(4.0), &r) == TIRE_OK);
+                TH_CHECK((r.status_union & TIRE_STATUS_STATE_RESET) == 0U);
+                TH_CHECK(r.drift < TIRE_R(1e-3));
+                tire_output_t eq;
+                TH_CHECK(tire_rigid_equilibrium(&cfg.wheel, &cfg.soil, r.final.vertical_force_n, r.final.slip, &eq) ==
+                         TIRE_OK);
+                TH_REL(r.final.sinkage_m, (double)eq.sinkage_m, 1e-2);
+                TH_REL(r.final.vertical_force_n, 6000.0 + (12.8 * 9.80665), 2e-3);
+                TH_NEAR(r.final.slip, 0.3, 1e-3);
+            }
+        }
+    }
+}
+
+void suite_lssvm(void)
+{
+    th_run("lssvm: float path matches the host double on the generated vectors", test_float_vectors);
+    th_run("lssvm: fixed path within the stated bound on the generated vectors", test_fixed_vectors);
+    th_run("lssvm: fixed path on random inputs inside and far outside the envelope", test_fixed_random);
+    th_run("lssvm: analytic and fixed-point Jacobians", test_jacobians);
+    th_run("lssvm: API errors and NaN inputs", test_api);
+    th_run("lssvm: link blends continuously into Table 1 away from the data", test_link_fallback);
+    th_run("lssvm: ring model on the LSSVM link, float and fixed, at 1/2/5 ms", test_model_on_lssvm);
+}

@@ -1,0 +1,134 @@
+#!/usr/bin/env bash
+# tire-datagen and tire-train from the outside: exact CV equals naive CV,
+# determinism across runs and thread counts, bad input named by file and
+# line, nothing emitted unless the run succeeds.
+set -u
+BUILD=${BUILD:-build}
+GEN="$BUILD/tire-datagen"
+TRAIN="$BUILD/tire-train"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+passed=0
+failed=0
+check() {
+    local name=$1
+    shift
+    if "$@" >"$tmp/check.log" 2>&1; then
+        passed=$((passed + 1)); echo "ok   train: $name"
+    else
+        failed=$((failed + 1)); echo "FAIL train: $name"; sed 's/^/  /' "$tmp/check.log" | head -20
+    fi
+}
+expect() { # STATUS PATTERN -- command
+    local want=$1 pattern=$2
+    shift 3
+    "$@" >"$tmp/out" 2>"$tmp/err"
+    local got=$?
+    if [ "$got" -ne "$want" ]; then echo "exit $got, wanted $want: $*"; cat "$tmp/err"; return 1; fi
+    grep -qE "$pattern" "$tmp/err" || { echo "stderr lacks /$pattern/:"; cat "$tmp/err"; return 1; }
+}
+
+"$GEN" --samples 300 --test-samples 100 --seed 7 --out "$tmp/d.csv" --test-out "$tmp/t.csv" 2>/dev/null
+head -201 "$tmp/d.csv" >"$tmp/d200.csv"
+
+datagen_shape() {
+    [ "$(head -1 "$tmp/d.csv")" = "dx_m,dz_m,dtheta_rad,dvx_mps,dvz_mps,domega_radps,p_kpa,Fx_N,Fz_N,M_Nm" ] || return 1
+    [ "$(wc -l <"$tmp/d.csv")" -eq 301 ] && [ "$(wc -l <"$tmp/t.csv")" -eq 101 ] || return 1
+    # pressures inside 60..240 kPa, loads positive on average
+    awk -F, 'NR>1 { if ($7 < 60 || $7 > 240) exit 1; s += $9 } END { exit !(s / (NR-1) > 1000) }' "$tmp/d.csv"
+}
+check "datagen: header, row counts, envelope" datagen_shape
+datagen_repro() {
+    "$GEN" --samples 300 --test-samples 100 --seed 7 --out "$tmp/d2.csv" --test-out "$tmp/t2.csv" 2>/dev/null || return 1
+    cmp "$tmp/d.csv" "$tmp/d2.csv" && cmp "$tmp/t.csv" "$tmp/t2.csv" || return 1
+    "$GEN" --samples 300 --test-samples 0 --seed 8 --out "$tmp/d3.csv" 2>/dev/null || return 1
+    ! cmp -s "$tmp/d.csv" "$tmp/d3.csv"
+}
+check "datagen: same seed same bytes, other seed other data" datagen_repro
+check "datagen: bad option" expect 2 "unknown option '--rows'" -- "$GEN" --rows 5
+check "datagen: test rows need a file" expect 2 'needs --test-out' -- "$GEN" --out "$tmp/x.csv"
+
+# exact CV (one factorisation) = naive CV (retraining per fold), relative 1e-9
+cv_equal() { # args: tire-train options
+    "$TRAIN" --data "$tmp/d200.csv" --fixed 100,1 --check-cv --quiet "$@" 2>/dev/null >"$tmp/cv.txt" || return 1
+    awk '/^cv_check/ { found=1; d=$NF; print; exit !(d + 0 <= 1e-9) } END { if (!found) exit 1 }' "$tmp/cv.txt"
+}
+check "exact = naive CV, dense, kfold:5" cv_equal --cv kfold:5
+check "exact = naive CV, dense, kfold:10" cv_equal --cv kfold:10
+check "exact = naive CV, dense, leave-one-out" cv_equal --cv loo
+check "exact = naive CV, fixed-size 16 SV, kfold:5" cv_equal --cv kfold:5 --max-sv 16
+check "exact = naive CV, fixed-size 16 SV, leave-one-out" cv_equal --cv loo --max-sv 16
+
+determinism() {
+    mkdir -p "$tmp/e1" "$tmp/e2" "$tmp/e3"
+    "$TRAIN" --data "$tmp/d.csv" --max-sv 16 --iterations 8 --threads 1 --quiet --emit "$tmp/e1" >/dev/null 2>&1 || return 1
+    "$TRAIN" --data "$tmp/d.csv" --max-sv 16 --iterations 8 --threads 2 --quiet --emit "$tmp/e2" >/dev/null 2>&1 || return 1
+    "$TRAIN" --data "$tmp/d.csv" --max-sv 16 --iterations 8 --threads 2 --quiet --seed 2 --emit "$tmp/e3" >/dev/null 2>&1 || return 1
+    cmp "$tmp/e1/tire_lssvm_model.c" "$tmp/e2/tire_lssvm_model.c" && cmp "$tmp/e1/tire_lssvm_vectors.h" "$tmp/e2/tire_lssvm_vectors.h" || return 1
+    ! cmp -s "$tmp/e1/tire_lssvm_model.c" "$tmp/e3/tire_lssvm_model.c"
+}
+check "emitted tables identical for 1 and 2 threads, differ for another seed" determinism
+
+progress() {
+    "$TRAIN" --data "$tmp/d.csv" --max-sv 16 --iterations 3 2>"$tmp/p.err" >"$tmp/p.out" || return 1
+    [ "$(grep -cE '^  it +[0-9]+  evals +[0-9]+  best [0-9.e+-]+  gamma [0-9.e+-]+  sigma [0-9.e+-]+ .* s$' "$tmp/p.err")" -eq 3 ] || { cat "$tmp/p.err"; return 1; }
+    grep -q '^cv_mse' "$tmp/p.out"
+}
+check "progress: one line per iteration with best, gamma, sigma, evaluations, elapsed" progress
+
+optimizers() {
+    for o in hpso pso grid; do
+        "$TRAIN" --data "$tmp/d200.csv" --max-sv 16 --optimizer $o --budget 64 --quiet 2>/dev/null >"$tmp/o.txt" || return 1
+        awk '/^evaluations/ { exit !($2 <= 64 && $2 >= 60) }' "$tmp/o.txt" || { echo "$o"; cat "$tmp/o.txt"; return 1; }
+    done
+}
+check "hpso, pso and grid keep the evaluation budget" optimizers
+
+accuracy() { # LSSVM beats the best linear map on held-out manoeuvres
+    "$GEN" --samples 1500 --test-samples 500 --seed 7 --out "$tmp/a.csv" --test-out "$tmp/at.csv" 2>/dev/null || return 1
+    "$TRAIN" --data "$tmp/a.csv" --test "$tmp/at.csv" --max-sv 48 --iterations 10 --quiet 2>/dev/null >"$tmp/a.txt" || return 1
+    awk '/^test_/ { n++; if (!($4 < 0.7 * $10)) bad=1; print } END { exit (n != 3 || bad) }' "$tmp/a.txt"
+}
+check "held-out NRMSE: LSSVM below 0.7 x the best linear map on every output" accuracy
+
+h='dx_m,dz_m,dtheta_rad,dvx_mps,dvz_mps,domega_radps,p_kpa,Fx_N,Fz_N,M_Nm'
+mk() { # name, then the line to append after 30 good rows
+    { head -31 "$tmp/d.csv"; printf '%s\n' "$2"; } >"$tmp/$1.csv"
+}
+mk cols '0.001,0.01,0.001,0,0,0,110,1,2'
+check "bad CSV: missing columns" expect 1 'cols.csv:32: 9 columns, expected 10' -- "$TRAIN" --data "$tmp/cols.csv" --quiet
+mk extra '0.001,0.01,0.001,0,0,0,110,1,2,3,4'
+check "bad CSV: extra columns" expect 1 'extra.csv:32: more than 10 columns' -- "$TRAIN" --data "$tmp/extra.csv" --quiet
+mk word '0.001,0.01,abc,0,0,0,110,1,2,3'
+check "bad CSV: not a number" expect 1 'word.csv:32: column dtheta_rad: not a number' -- "$TRAIN" --data "$tmp/word.csv" --quiet
+mk nan '0.001,0.01,0.001,0,0,nan,110,1,2,3'
+check "bad CSV: NaN" expect 1 'nan.csv:32: column domega_radps: not a finite number' -- "$TRAIN" --data "$tmp/nan.csv" --quiet
+mk inf '0.001,0.01,0.001,0,0,0,110,1,inf,3'
+check "bad CSV: Inf" expect 1 'inf.csv:32: column Fz_N: not a finite number' -- "$TRAIN" --data "$tmp/inf.csv" --quiet
+head -11 "$tmp/d.csv" >"$tmp/few.csv"
+check "bad CSV: too few rows" expect 1 'few.csv:11: 10 data rows, need at least 20' -- "$TRAIN" --data "$tmp/few.csv" --quiet
+awk -F, -v OFS=, 'NR>1 { $7 = 110 } 1' "$tmp/d200.csv" >"$tmp/const.csv"
+check "bad CSV: constant column" expect 1 'column p_kpa is constant' -- "$TRAIN" --data "$tmp/const.csv" --quiet
+{ head -31 "$tmp/d.csv"; sed -n 5p "$tmp/d.csv" | awk -F, -v OFS=, '{ $8 = $8 + 1; print }'; } >"$tmp/dup.csv"
+check "bad CSV: duplicate inputs" expect 1 'dup.csv:32: same inputs as line 5' -- "$TRAIN" --data "$tmp/dup.csv" --quiet
+{ echo "dx,dz"; tail -n +2 "$tmp/d200.csv"; } >"$tmp/hdr.csv"
+check "bad CSV: header" expect 1 'hdr.csv:1: header must be exactly' -- "$TRAIN" --data "$tmp/hdr.csv" --quiet
+check "missing file" expect 1 "/nonexistent.csv: cannot open" -- "$TRAIN" --data /nonexistent.csv
+check "no --data" expect 2 'data FILE is required' -- "$TRAIN"
+check "bad --cv" expect 2 'kfold:K or loo' -- "$TRAIN" --data "$tmp/d.csv" --cv 5
+check "bad optimizer" expect 2 "unknown optimizer 'ga'" -- "$TRAIN" --data "$tmp/d.csv" --optimizer ga
+check "--max-sv beyond the data" expect 1 'max-sv 200 needs at least 400 rows' -- "$TRAIN" --data "$tmp/d.csv" --max-sv 200
+
+untouched() { # a failing run leaves the emit folder as it was, without temporaries
+    mkdir -p "$tmp/keep"
+    echo original >"$tmp/keep/tire_lssvm_model.c"
+    "$TRAIN" --data "$tmp/nan.csv" --quiet --emit "$tmp/keep" >/dev/null 2>&1 && return 1
+    [ "$(cat "$tmp/keep/tire_lssvm_model.c")" = original ] && [ "$(ls "$tmp/keep" | wc -l)" -eq 1 ] || return 1
+    # an unwritable target fails cleanly too
+    "$TRAIN" --data "$tmp/d200.csv" --fixed 10,1 --max-sv 8 --quiet --emit /nonexistent/dir >/dev/null 2>"$tmp/e.err" && return 1
+    grep -q "cannot write '/nonexistent/dir/tire_lssvm_model.c.tmp'" "$tmp/e.err"
+}
+check "nothing emitted unless the run succeeds" untouched
+
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
