@@ -183,16 +183,21 @@ static uint32_t exp_neg_q30(uint64_t t_q40)
     return (k == 0U) ? v : (uint32_t)(((uint64_t)v + (1ULL << (k - 1U))) >> k);
 }
 
-/* Smoothstep weight in Q15 for t, far in Q40 (32-bit division on Q20 values). */
+/* Smoothstep weight in Q15 for t, far in Q40. One 32-bit division (the
+ * hardware UDIV of Cortex-M3/M4), only inside the blend zone. */
 static int64_t blend_weight_q15(uint64_t t, uint64_t far)
 {
     int64_t w = 32768;
     if (t >= (2U * far)) {
         w = 0;
     } else if (t > far) {
-        const uint32_t den = (uint32_t)(far >> 20U);
-        const uint32_t num = (uint32_t)(((2U * far) - t) >> 20U);
-        const int64_t s = (den > 0U) ? (int64_t)(((uint64_t)num << 15U) / den) : 0; /* Q15 */
+        uint64_t num = (2U * far) - t; /* < far */
+        uint64_t den = far;
+        while (den >= (1ULL << 16U)) { /* keeps num << 15 inside 32 bits */
+            den >>= 1U;
+            num >>= 1U;
+        }
+        const int64_t s = (den > 0U) ? (int64_t)(((uint32_t)num << 15U) / (uint32_t)den) : 0; /* Q15 */
         w = (s * s * ((3 * 32768) - (2 * s))) >> 30U;
     } else {
         /* near the data: the kernel map alone */

@@ -27,7 +27,7 @@ if ! command -v "$ARM_CC" >/dev/null 2>&1; then
 else
     flags="-std=c99 -pedantic -Wall -Wextra -Wconversion -Wdouble-promotion -Wfloat-equal -Wshadow -Wcast-align -Wundef -Wstrict-prototypes -Werror -O2 -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -ffreestanding"
     ok=0
-    for src in core/*.c; do
+    for src in core/*.c gen/tire_lssvm_model.c; do
         "$ARM_CC" $flags -Icore -Igen -c "$src" -o "$out/$(basename "${src%.c}").o" || ok=1
     done
     result "core: builds for Cortex-M4F (-ffreestanding)" $ok

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite (make test): core unit tests in the float and double
-# builds, the freestanding cross-build check, the simulator CLI, gen-check.
+# builds, the freestanding cross-build check, the simulator CLI, the data
+# generator and trainer, gen-check.
 # Each part prints "N passed, N failed" last; this adds them up.
 set -u
 BUILD=${BUILD:-build}
@@ -39,6 +40,7 @@ run_part "core unit tests, float" "$BUILD/test-core-f32"
 run_part "core unit tests, double" "$BUILD/test-core-f64"
 run_part "core as freestanding Cortex-M4F code" bash tests/check_freestanding.sh
 run_part "tire-sim command line" bash tests/test_cli.sh
+run_part "tire-datagen and tire-train" bash tests/test_train.sh
 run_part "generated tables" gen_check
 echo "$total_passed passed, $total_failed failed"
 [ "$total_failed" -eq 0 ]

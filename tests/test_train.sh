@@ -87,7 +87,7 @@ check "hpso, pso and grid keep the evaluation budget" optimizers
 accuracy() { # LSSVM beats the best linear map on held-out manoeuvres
     "$GEN" --samples 1500 --test-samples 500 --seed 7 --out "$tmp/a.csv" --test-out "$tmp/at.csv" 2>/dev/null || return 1
     "$TRAIN" --data "$tmp/a.csv" --test "$tmp/at.csv" --max-sv 48 --iterations 10 --quiet 2>/dev/null >"$tmp/a.txt" || return 1
-    awk '/^test_/ { n++; if (!($4 < 0.7 * $10)) bad=1; print } END { exit (n != 3 || bad) }' "$tmp/a.txt"
+    awk '/^test_(Fx|Fz|M) / { n++; if (!($4 < 0.7 * $10)) bad=1; print } END { exit (n != 3 || bad) }' "$tmp/a.txt"
 }
 check "held-out NRMSE: LSSVM below 0.7 x the best linear map on every output" accuracy
 
