@@ -111,6 +111,15 @@ clean:
 
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
 
+# Benchmarks (not timed tests): one Markdown report, docs/benchmarks.md.
+$(BUILD)/bench-core: $(call objs,f32,tools/bench-core.c) $(BUILD)/libtire-f32.a
+	$(CC) $(OPT) $^ -lm -o $@
+$(BUILD)/bench-linalg: $(patsubst %.c,$(BUILD)/train/%.o,tools/bench-linalg.c tools/linalg.c tools/rng.c)
+	$(CC) $(OPT) $^ -lm -o $@
+.PHONY: bench
+bench: all $(BUILD)/bench-core $(BUILD)/bench-linalg
+	BUILD=$(BUILD) bash tools/bench.sh
+
 # The README's main job: needs no CAN hardware.
 .PHONY: demo
 demo: $(BUILD)/tire-sim

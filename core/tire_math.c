@@ -57,6 +57,11 @@ typedef union {
 
 typedef char tire_assert_bits_size[(sizeof(tire_real_t) == sizeof(tire_bits_t)) ? 1 : -1];
 
+/* 1/i for the series coefficients (no division in the loops); index 0 unused.
+ * The longest use is the double build's atan: 1 / (2 * 13 + 1). */
+static const tire_real_t inv_int[28] = {
+    TIRE_R(0.0), TIRE_R(1), TIRE_R(0.5), TIRE_R(0.33333333333333331), TIRE_R(0.25), TIRE_R(0.20000000000000001), TIRE_R(0.16666666666666666), TIRE_R(0.14285714285714285), TIRE_R(0.125), TIRE_R(0.1111111111111111), TIRE_R(0.10000000000000001), TIRE_R(0.090909090909090912), TIRE_R(0.083333333333333329), TIRE_R(0.076923076923076927), TIRE_R(0.071428571428571425), TIRE_R(0.066666666666666666), TIRE_R(0.0625), TIRE_R(0.058823529411764705), TIRE_R(0.055555555555555552), TIRE_R(0.052631578947368418), TIRE_R(0.050000000000000003), TIRE_R(0.047619047619047616), TIRE_R(0.045454545454545456), TIRE_R(0.043478260869565216), TIRE_R(0.041666666666666664), TIRE_R(0.040000000000000001), TIRE_R(0.038461538461538464), TIRE_R(0.037037037037037035)};
+
 static tire_bits_t bits_of(tire_real_t x)
 {
     tire_real_bits_t u;
@@ -133,7 +138,7 @@ tire_real_t tire_exp(tire_real_t x)
         /* Horner form of sum r^i / i! for i = 0 .. TIRE_EXP_TERMS. */
         tire_real_t p = TIRE_R(1.0);
         for (uint32_t i = TIRE_EXP_TERMS; i > 0U; i--) {
-            p = TIRE_R(1.0) + ((r * p) / (tire_real_t)i);
+            p = TIRE_R(1.0) + (r * p * inv_int[i]);
         }
         /* 2^k may leave the normal range at the limits: scale in two halves. */
         const int32_t k_half = k / 2;
@@ -171,7 +176,7 @@ tire_real_t tire_log(tire_real_t x)
         const tire_real_t t2 = t * t;
         tire_real_t s = TIRE_R(0.0);
         for (uint32_t i = TIRE_LOG_TERMS; i > 0U; i--) {
-            s = (TIRE_R(1.0) / (tire_real_t)((2U * i) + 1U)) + (t2 * s);
+            s = inv_int[(2U * i) + 1U] + (t2 * s);
         }
         s = TIRE_R(1.0) + (t2 * s);
         result = ((tire_real_t)e * TIRE_LN2) + (TIRE_R(2.0) * t * s);
@@ -231,7 +236,7 @@ static tire_real_t sin_reduced(tire_real_t r)
     const tire_real_t r2 = r * r;
     tire_real_t p = TIRE_R(1.0);
     for (uint32_t i = TIRE_TRIG_TERMS; i > 0U; i--) {
-        p = TIRE_R(1.0) - ((r2 * p) / (tire_real_t)((2U * i) * ((2U * i) + 1U)));
+        p = TIRE_R(1.0) - (r2 * p * inv_int[2U * i] * inv_int[(2U * i) + 1U]);
     }
     return r * p;
 }
@@ -241,7 +246,7 @@ static tire_real_t cos_reduced(tire_real_t r)
     const tire_real_t r2 = r * r;
     tire_real_t p = TIRE_R(1.0);
     for (uint32_t i = TIRE_TRIG_TERMS; i > 0U; i--) {
-        p = TIRE_R(1.0) - ((r2 * p) / (tire_real_t)(((2U * i) - 1U) * (2U * i)));
+        p = TIRE_R(1.0) - (r2 * p * inv_int[(2U * i) - 1U] * inv_int[2U * i]);
     }
     return p;
 }
@@ -305,7 +310,7 @@ static tire_real_t atan_nonneg(tire_real_t t)
     const tire_real_t a2 = a * a;
     tire_real_t p = TIRE_R(0.0);
     for (uint32_t i = TIRE_ATAN_TERMS; i > 0U; i--) {
-        p = (TIRE_R(1.0) / (tire_real_t)((2U * i) + 1U)) - (a2 * p);
+        p = inv_int[(2U * i) + 1U] - (a2 * p);
     }
     const tire_real_t atan_a = a * (TIRE_R(1.0) - (a2 * p));
     return offset + (sign * (shift + atan_a));

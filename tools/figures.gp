@@ -34,3 +34,38 @@ set ylabel 'drawbar pull F_gx (N)'
 set key bottom right
 plot for [s in soils] data.'/slip_'.s.'.csv' using 4:6 every ::1 with linespoints title label(s)
 unset multiplot
+
+# Baseline vs LSSVM link (paper Fig. 6-8 comparison)
+set output 'docs/figures/models.png'
+set terminal pngcairo size 1500,460 font 'DejaVu Sans,10' noenhanced
+set multiplot layout 1,3 title 'Baseline (Table 1) vs LSSVM spring-damper link, LETE sand: at steady state the soil decides'
+set key top left
+set xlabel 'axle load W (N), slip 0.2'
+set ylabel 'drawbar pull F_gx (N)'
+plot data.'/model_load_baseline.csv' using 3:6 every ::1 with lines lw 2 title 'baseline', \
+     data.'/model_load_lssvm.csv' using 3:6 every ::1 with points pt 6 ps 1.2 title 'LSSVM'
+set ylabel 'sinkage h (mm)'
+plot data.'/model_load_baseline.csv' using 3:($5*1000) every ::1 with lines lw 2 title 'baseline', \
+     data.'/model_load_lssvm.csv' using 3:($5*1000) every ::1 with points pt 6 ps 1.2 title 'LSSVM'
+set xlabel 'slip s, 4000 N'
+set ylabel 'wheel torque M_g (N*m)'
+plot data.'/model_slip_baseline.csv' using 4:7 every ::1 with lines lw 2 title 'baseline', \
+     data.'/model_slip_lssvm.csv' using 4:7 every ::1 with points pt 6 ps 1.2 title 'LSSVM'
+unset multiplot
+
+# Transient: where the link differs
+set output 'docs/figures/transient.png'
+set terminal pngcairo size 1100,460 font 'DejaVu Sans,10' noenhanced
+set multiplot layout 1,2 title '3 Hz load oscillation 4 +- 1.5 kN, slip 0.2, LETE: the LSSVM link stiffens with inflation pressure'
+set key bottom left
+set xlabel 'time (s)'
+set ylabel 'vertical link deflection dz (mm)'
+plot data.'/wobble_baseline_60.csv' using 1:($12*1000) every ::1 with lines lw 2 dt 2 title 'baseline, 60 kPa', \
+     data.'/wobble_baseline_240.csv' using 1:($12*1000) every ::1 with lines lw 1 title 'baseline, 240 kPa', \
+     data.'/wobble_lssvm_60.csv' using 1:($12*1000) every ::1 with lines lw 2 title 'LSSVM, 60 kPa', \
+     data.'/wobble_lssvm_240.csv' using 1:($12*1000) every ::1 with lines lw 2 title 'LSSVM, 240 kPa'
+set ylabel 'vertical soil force F_gz (N)'
+plot data.'/wobble_baseline_60.csv' using 1:4 every ::1 with lines lw 2 dt 2 title 'baseline, 60 kPa', \
+     data.'/wobble_lssvm_60.csv' using 1:4 every ::1 with lines lw 2 title 'LSSVM, 60 kPa', \
+     data.'/wobble_lssvm_240.csv' using 1:4 every ::1 with lines lw 2 title 'LSSVM, 240 kPa'
+unset multiplot
