@@ -269,13 +269,14 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
         st |= TIRE_STATUS_LINK_ENVELOPE;
     }
     for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-        const uint32_t af = model->alpha_frac[o];
+        /* acc is in 2^-alpha_frac units, alpha_frac in [-16, 40] (generator) */
+        const int32_t af = (int32_t)model->alpha_frac[o];
         int64_t v = acc[o];
-        if (af > TIRE_LSSVM_Q_OUT_FRAC) {
-            const uint32_t sh = af - TIRE_LSSVM_Q_OUT_FRAC;
+        if (af > (int32_t)TIRE_LSSVM_Q_OUT_FRAC) {
+            const uint32_t sh = (uint32_t)(af - (int32_t)TIRE_LSSVM_Q_OUT_FRAC);
             v = shift_right_floor(v + ((int64_t)1 << (sh - 1U)), sh);
         } else {
-            v *= (int64_t)1 << (TIRE_LSSVM_Q_OUT_FRAC - af);
+            v *= (int64_t)1 << (uint32_t)((int32_t)TIRE_LSSVM_Q_OUT_FRAC - af);
         }
         v += (int64_t)model->bias_q[o];
         /* fallback link on the clamped input: |x_q mul| < 2^54, result within +-2^40 */

@@ -48,8 +48,8 @@ typedef struct {
     tire_real_t far_t;                     /* distance^2 (kernel units) where the blend starts */
     /* fixed point */
     const int32_t *sv_q;       /* sv_count x 7, Q11.20 */
-    const int32_t *alpha_q;    /* sv_count x 3, alpha_frac[o] fractional bits */
-    uint8_t alpha_frac[TIRE_LSSVM_OUT];
+    const int32_t *alpha_q;    /* sv_count x 3, alpha_frac[o] fractional bits (may be < 0) */
+    int8_t alpha_frac[TIRE_LSSVM_OUT];
     int32_t bias_q[TIRE_LSSVM_OUT];          /* Q16.15 */
     int32_t in_offset_q[TIRE_LSSVM_IN];      /* input Q format */
     int32_t in_gain_q[TIRE_LSSVM_IN];        /* u_q = ((x_q - offset_q) gain_q) >> in_shift */

@@ -62,25 +62,34 @@ say "|---|---|---|"
 tail -n +2 "$work/chol.csv" | while IFS=, read -r n s g; do say "| $n | $s | $g |"; done
 say ""
 
-# one fitness evaluation: tire-train --fixed; prints search_seconds and cv_mse
-one_eval() { # data, extra options...
+# Seconds per fitness evaluation (a 16-point grid, search time only) and the
+# CV MSE at one point, for the exact path and the naive one.
+per_eval() { # data, extra options...
+    local data=$1
+    shift
+    "$TRAIN" --data "$data" --optimizer grid --budget 16 --quiet --threads 1 "$@" 2>/dev/null >"$work/one.txt"
+    awk '$1 == "search_seconds" { s = $2 } $1 == "evaluations" { n = $2 } END { printf "%.4f", s / n }' "$work/one.txt"
+}
+one_mse() {
     local data=$1
     shift
     "$TRAIN" --data "$data" --fixed 100,2 --quiet --threads 1 "$@" 2>/dev/null >"$work/one.txt"
-    echo "$(field search_seconds "$work/one.txt") $(field cv_mse "$work/one.txt")"
+    field cv_mse "$work/one.txt"
 }
 step "exact vs naive CV"
-say "## Exact CV vs naive retraining, one fitness evaluation (gamma 100, sigma 2), one thread"
+say "## Exact CV vs naive retraining: seconds per fitness evaluation (16-point grid), one thread"
 say ""
-say "| model | rows | CV | exact s | naive s | naive / exact | relative fitness difference |"
+say "| model | rows | CV | exact s | naive s | naive / exact | relative fitness difference at gamma 100, sigma 2 |"
 say "|---|---|---|---|---|---|---|"
 cv_row() { # label, data, rows, cv, extra...
     local label=$1 data=$2 rows=$3 cv=$4
     shift 4
-    read -r te fe <<<"$(one_eval "$data" --cv "$cv" "$@")"
-    read -r tn fn <<<"$(one_eval "$data" --cv "$cv" --naive-cv "$@")"
-    local diff
-    diff=$(awk -v a="$fe" -v b="$fn" 'BEGIN { d = (a - b) / b; if (d < 0) d = -d; printf "%.1e", d }')
+    local te tn fe fn diff
+    te=$(per_eval "$data" --cv "$cv" "$@")
+    tn=$(per_eval "$data" --cv "$cv" --naive-cv "$@")
+    fe=$(one_mse "$data" --cv "$cv" "$@")
+    fn=$(one_mse "$data" --cv "$cv" --naive-cv "$@")
+    diff=$(awk -v a="$fe" -v b="$fn" 'BEGIN { d = (a - b) / b; if (d < 0) d = -d; if (d == 0) print "< 1e-9 (all printed digits agree)"; else printf "%.1e", d }')
     say "| $label | $rows | $cv | $te | $tn | $(ratio "$tn" "$te") | $diff |"
 }
 cv_row dense "$work/d1000.csv" 1000 kfold:5
@@ -89,6 +98,12 @@ cv_row dense "$work/d400.csv" 400 loo
 cv_row "fixed-size, 64 SV" "$work/d3000.csv" 3000 kfold:5 --max-sv 64
 cv_row "fixed-size, 64 SV" "$work/d3000.csv" 3000 kfold:10 --max-sv 64
 cv_row "fixed-size, 64 SV" "$work/d400.csv" 400 loo --max-sv 64
+say ""
+say "Dense: the exact path costs one Cholesky, one triangular inverse and the"
+say "fold blocks of H^-1, about as much as five retrainings on 80 % of the rows,"
+say "so for 5 folds the gain is small; it grows with the fold count (leave-one-out:"
+say "two factorisations instead of N). Fixed-size: the exact path sums per-fold"
+say "Gram matrices once, the naive one rebuilds them per fold."
 say ""
 
 step "training time"
@@ -101,20 +116,22 @@ train_time() { # data, threads, extra...
     t1=$(date +%s.%N)
     awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.1f", b - a }'
 }
-say "## Training time (whole tire-train run, HPSO, 64 support vectors, 5-fold exact CV)"
+say "## Training time (HPSO, 64 support vectors, 5-fold exact CV)"
 say ""
-say "| rows | evaluations | threads | seconds |"
-say "|---|---|---|---|"
+say "| rows | evaluations | threads | whole run s | search s |"
+say "|---|---|---|---|---|"
 t=$(train_time "$work/d3000.csv" "$(nproc)" --max-sv 64 --iterations 500)
-say "| 3000 (the default model's recipe) | $(field evaluations "$work/tt.txt") | $(nproc) | $t |"
+say "| 3000 (the default model's recipe) | $(field evaluations "$work/tt.txt") | $(nproc) | $t | $(field search_seconds "$work/tt.txt") |"
 t=$(train_time "$work/d2000.csv" "$(nproc)" --max-sv 64 --budget 400)
-say "| 2000 | $(field evaluations "$work/tt.txt") | $(nproc) | $t |"
+say "| 2000 | $(field evaluations "$work/tt.txt") | $(nproc) | $t | $(field search_seconds "$work/tt.txt") |"
 t1=$(train_time "$work/d20000.csv" 1 --max-sv 64 --budget 400)
-say "| 20000 | $(field evaluations "$work/tt.txt") | 1 | $t1 |"
+s1=$(field search_seconds "$work/tt.txt")
+say "| 20000 | $(field evaluations "$work/tt.txt") | 1 | $t1 | $s1 |"
 t2=$(train_time "$work/d20000.csv" "$(nproc)" --max-sv 64 --budget 400)
-say "| 20000 | $(field evaluations "$work/tt.txt") | $(nproc) | $t2 |"
+s2=$(field search_seconds "$work/tt.txt")
+say "| 20000 | $(field evaluations "$work/tt.txt") | $(nproc) | $t2 | $s2 |"
 say ""
-say "Thread scaling at 20000 rows: $(ratio "$t1" "$t2") x with $(nproc) threads (same result bytes)."
+say "Thread scaling of the search at 20000 rows: $(ratio "$s1" "$s2") x with $(nproc) threads (same result bytes)."
 say "A dense LSSVM on 20000 rows would need a 20000 x 20000 Cholesky per candidate"
 say "(2.7 TFLOP); the fixed-size form costs O(N M^2) per candidate instead."
 say ""

@@ -9,8 +9,8 @@
 /* Ridge on the prototype weights: the regulariser is beta^T (K_cc + ridge I)
  * beta / gamma. The RKHS norm beta^T K_cc beta alone leaves beta free along
  * K_cc's near-null directions, and at the wide sigma the CV prefers the
- * weights then grow to +-1e6 N and cancel; 1e-3 keeps them ~30x smaller for
- * a 1.5 % larger CV error (measured, README "Training"). */
+ * weights then grow and cancel; 1e-3 cut the fixed-point bound 4.6x for a
+ * 1.6 % larger CV error (measured, README "Trainer"). */
 #define FIXED_RIDGE 1e-3
 
 static double sqdist(const double *a, const double *b)

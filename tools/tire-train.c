@@ -541,7 +541,7 @@ static bool build_tables(const scaling_t *s, const double *sv_z, size_t m, const
         /* |alpha_q| < 2^23 keeps K alpha in int32 (core/tire_lssvm.c) */
         int af = (amax > 0.0) ? (int)floor(log2((ldexp(1.0, 23) - 1.0) / amax)) : 30;
         af = (af > 40) ? 40 : af;
-        if (af < 0) {
+        if (af < -16) {
             snprintf(err, err_size, "output %zu: |alpha| up to %g does not fit the fixed-point format", o, amax);
             return false;
         }
@@ -679,7 +679,7 @@ static void core_view(const tables_t *t, const provenance_t *p, tire_lssvm_t *c)
     c->alpha_q = t->alpha_q;
     for (size_t o = 0; o < LSSVM_OUT; o++) {
         c->bias[o] = t->bias[o];
-        c->alpha_frac[o] = (uint8_t)t->alpha_frac[o];
+        c->alpha_frac[o] = (int8_t)t->alpha_frac[o];
         c->bias_q[o] = t->bias_q[o];
         c->fixed_bound[o] = t->bound[o];
         for (size_t k = 0; k < 2; k++) {
@@ -746,7 +746,7 @@ static bool emit_model(const char *dir, const tables_t *t, const provenance_t *p
         fprintf(f, "%s", o ? ", " : "");
         print_vec_r(f, t->fallback[o], 2);
     }
-    fprintf(f, "},\n    TIRE_R(%.17g),\n    sv_q,\n    alpha_q,\n    {%dU, %dU, %dU},\n    ", t->far_t, t->alpha_frac[0],
+    fprintf(f, "},\n    TIRE_R(%.17g),\n    sv_q,\n    alpha_q,\n    {%d, %d, %d},\n    ", t->far_t, t->alpha_frac[0],
             t->alpha_frac[1], t->alpha_frac[2]);
     print_vec_i(f, t->bias_q, LSSVM_OUT);
     fprintf(f, ",\n    ");
@@ -954,13 +954,13 @@ int main(int argc, char **argv)
     }
     scale_rows(&ds, &sc, perm, x, y);
     fitness_ctx_t ctx = {{ds.n, x, y}, NULL, 0, {folds, opt.naive}};
-    struct timespec t0;
-    clock_gettime(CLOCK_MONOTONIC, &t0);
     if (opt.max_sv > 0) {
         lssvm_kmeans(&ctx.data, opt.max_sv, &rng, centers);
         ctx.centers = centers;
         ctx.m = opt.max_sv;
     }
+    struct timespec t0; /* the search alone: no loading, scaling or prototypes */
+    clock_gettime(CLOCK_MONOTONIC, &t0);
     const char *kind = (opt.kind == SWARM_HPSO) ? "hpso" : (opt.kind == SWARM_PSO) ? "pso" : "grid";
     fprintf(stderr, "tire-train: %zu rows from %s, %s model, %s CV %s, %s, %u threads\n", ds.n, opt.data,
             opt.max_sv ? "fixed-size" : "dense", opt.naive ? "naive" : "exact",
@@ -991,7 +991,7 @@ int main(int argc, char **argv)
            (opt.kind == SWARM_HPSO && !opt.fixed) ? (sr.merged ? ", merged" : ", two groups") : "");
     printf("cv_mse           %.9e (%s, %zu folds)\ngamma            %.9g\nsigma            %.9g (z-units)\n", sr.fitness,
            opt.naive ? "naive" : "exact", folds, gamma, sigma);
-    printf("search_seconds   %.2f\n", search_s);
+    printf("search_seconds   %.4f\n", search_s);
     if (opt.check) {
         const lssvm_cv_t other = {folds, !opt.naive};
         const double alt = lssvm_cv_mse(&ctx.data, ctx.centers, ctx.m, gamma, sigma, &other);
