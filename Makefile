@@ -27,7 +27,7 @@ objs = $(patsubst %.c,$(BUILD)/$(1)/%.o,$(2))
 .PHONY: all test figures gen gen-check cross-core clean help
 .DEFAULT_GOAL := all
 
-all: $(BUILD)/tire-sim $(BUILD)/f64/tire-sim $(BUILD)/tire-datagen $(BUILD)/tire-train $(BUILD)/test-core-f32 $(BUILD)/test-core-f64
+all: $(BUILD)/tire-sim $(BUILD)/f64/tire-sim $(BUILD)/tire-datagen $(BUILD)/tire-train $(BUILD)/tire-dbc $(BUILD)/test-core-f32 $(BUILD)/test-core-f64
 
 help:
 	@echo "make all | test | figures | gen | gen-check | cross-core | clean   (BUILD=$(BUILD))"
@@ -56,6 +56,9 @@ $(BUILD)/f64/tire-sim: $(call objs,f64,tools/tire-sim.c $(TOOL_SRC)) $(BUILD)/li
 # Host-only tools run over the double core: they produce data and tables.
 $(BUILD)/tire-datagen: $(call objs,f64,tools/tire-datagen.c tools/cli.c tools/rng.c tools/sidewall.c) $(BUILD)/libtire-core-f64.a
 	$(CC) $(OPT) $^ -lm -o $@
+
+$(BUILD)/tire-dbc: $(call objs,f64,tools/tire-dbc.c) $(BUILD)/libtire-core-f64.a
+	$(CC) $(OPT) $^ -o $@
 
 TRAIN_SRC := tools/tire-train.c tools/cli.c tools/rng.c tools/dataset.c tools/linalg.c tools/lssvm.c tools/swarm.c
 # The trainer's numerics: -O3 vectorises the axpy loops; no -ffast-math, no
@@ -91,16 +94,18 @@ define gen_into
 	$(BUILD)/tire-train --data $(BUILD)/data/train.csv --test $(BUILD)/data/test.csv $(TRAIN_ARGS) --emit $(1)
 	$(MAKE) --no-print-directory $(BUILD)/f64/tire-sim
 	$(BUILD)/f64/tire-sim reference --out $(1)/tire_reference.h
+	$(BUILD)/tire-dbc $(1)/tire.dbc
 endef
 
-gen: $(BUILD)/tire-datagen $(BUILD)/tire-train
+gen: $(BUILD)/tire-datagen $(BUILD)/tire-train $(BUILD)/tire-dbc
 	$(call gen_into,gen)
 
-gen-check: $(BUILD)/tire-datagen $(BUILD)/tire-train
+gen-check: $(BUILD)/tire-datagen $(BUILD)/tire-train $(BUILD)/tire-dbc
 	$(call gen_into,$(BUILD)/gen-check)
 	diff -u gen/tire_lssvm_model.c $(BUILD)/gen-check/tire_lssvm_model.c
 	diff -u gen/tire_lssvm_vectors.h $(BUILD)/gen-check/tire_lssvm_vectors.h
 	diff -u gen/tire_reference.h $(BUILD)/gen-check/tire_reference.h
+	diff -u gen/tire.dbc $(BUILD)/gen-check/tire.dbc
 	@echo "gen-check: gen/ reproduces"
 
 figures: $(BUILD)/tire-sim

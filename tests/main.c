@@ -11,5 +11,6 @@ int main(void)
     suite_terrain();
     suite_model();
     suite_lssvm();
+    suite_can();
     return th_finish();
 }

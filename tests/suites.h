@@ -6,5 +6,6 @@ void suite_math(void);
 void suite_terrain(void);
 void suite_model(void);
 void suite_lssvm(void);
+void suite_can(void);
 
 #endif

@@ -1,0 +1,213 @@
+/*
+ * tire_can.c - message tables, identifiers, E2E protection, pack/unpack.
+ */
+#include "tire_can.h"
+
+#include "tire_math.h"
+
+#define NA2 0xFF00U   /* 2-byte "not available" (J1939-71) */
+#define ERR2 0xFE00U  /* 2-byte "error" */
+#define MAX2 0xFAFFU  /* largest valid 2-byte raw value */
+#define NA1 0xFFU
+#define ERR1 0xFEU
+#define MAX1 0xFAU
+#define PF_PROPRIETARY_B 0xFFU
+
+/* Resolutions chosen for a tractor wheel (README "CAN"): loads to 64 kN,
+ * torques to +-32 kN m, wheel speeds to +-132 rad/s, ground speed +-32 m/s. */
+const tire_can_message_t tire_can_messages[TIRE_MSG_COUNT] = {
+    {"TireWheelState", 0x10U, 0x00U, true, false, 10U, 3U,
+     {{"WheelSpeed", "rad/s", 2U, 2U, TIRE_R(0.004), TIRE_R(-125.0)},
+      {"GroundSpeed", "m/s", 4U, 2U, TIRE_R(0.001), TIRE_R(-32.0)},
+      {"VerticalLoad", "N", 6U, 2U, TIRE_R(1.0), TIRE_R(0.0)}}},
+    {"TireWheelAux", 0x14U, 0x04U, true, false, 10U, 2U,
+     {{"DriveTorque", "N.m", 2U, 2U, TIRE_R(1.0), TIRE_R(-32000.0)},
+      {"InflationPressure", "kPa", 4U, 1U, TIRE_R(4.0), TIRE_R(0.0)}}},
+    {"TireForces", 0x20U, 0x10U, true, true, 10U, 3U,
+     {{"DrawbarPull", "N", 2U, 2U, TIRE_R(1.0), TIRE_R(-32000.0)},
+      {"VerticalForce", "N", 4U, 2U, TIRE_R(1.0), TIRE_R(0.0)},
+      {"WheelTorque", "N.m", 6U, 2U, TIRE_R(1.0), TIRE_R(-32000.0)}}},
+    {"TireResistance", 0x24U, 0x14U, true, true, 10U, 4U,
+     {{"RollingResistanceTorque", "N.m", 2U, 2U, TIRE_R(0.5), TIRE_R(0.0)},
+      {"Sinkage", "m", 4U, 2U, TIRE_R(0.00001), TIRE_R(0.0)},
+      {"Slip", "", 6U, 1U, TIRE_R(0.01), TIRE_R(-1.25)},
+      {"Status", "", 7U, 1U, TIRE_R(1.0), TIRE_R(0.0)}}},
+    {"TireNodeStatus", 0x30U, 0x20U, false, true, 100U, 3U,
+     {{"Value0", "", 2U, 2U, TIRE_R(1.0), TIRE_R(0.0)},
+      {"Value1", "", 4U, 2U, TIRE_R(1.0), TIRE_R(0.0)},
+      {"Value2", "", 6U, 2U, TIRE_R(1.0), TIRE_R(0.0)}}},
+    {"TireCommand", 0x40U, 0x21U, false, false, 0U, 2U,
+     {{"SoilId", "", 2U, 1U, TIRE_R(1.0), TIRE_R(0.0)},
+      {"LinkModel", "", 3U, 1U, TIRE_R(1.0), TIRE_R(0.0)}}},
+};
+
+const char *const tire_can_status_names[TIRE_NODE_VALUES] = {
+    "UptimeS", "DeadlineMisses", "TxDrops",
+    "RxAccepted", "RxBadCrc", "RxBadCounter",
+    "RxBadLength", "RxUnknownId", "StaleEvents",
+    "TicksMod64k", "ActiveSoil", "ActiveLinkModel",
+};
+
+void tire_can_ids_default(tire_can_ids_t *ids)
+{
+    if (ids != NULL) {
+        ids->j1939 = true;
+        ids->priority = 6U;          /* J1939 default for proprietary messages */
+        ids->source_address = 0x8AU; /* a free address in the J1939 self-configurable range */
+        ids->base_id = 0x300U;
+    }
+}
+
+static uint32_t index_of(tire_msg_t msg, uint32_t wheel)
+{
+    return tire_can_messages[msg].per_wheel ? (wheel % TIRE_CAN_WHEELS) : 0U;
+}
+
+uint16_t tire_can_data_id(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel)
+{
+    const tire_can_message_t *m = &tire_can_messages[msg];
+    const uint32_t k = index_of(msg, wheel);
+    return ids->j1939 ? (uint16_t)((PF_PROPRIETARY_B << 8U) | (m->pgn_ext + k))
+                      : (uint16_t)((ids->base_id + m->id11_offset + k) & 0x7FFU);
+}
+
+uint32_t tire_can_id(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel)
+{
+    const uint32_t data_id = tire_can_data_id(ids, msg, wheel);
+    uint32_t id = data_id;
+    if (ids->j1939) {
+        /* priority(3) EDP(1)=0 DP(1)=0 PF(8) PS(8) SA(8) */
+        id = ((uint32_t)(ids->priority & 7U) << 26U) | (data_id << 8U) | ids->source_address;
+    }
+    return id;
+}
+
+bool tire_can_classify(const tire_can_ids_t *ids, uint32_t id, bool extended, tire_msg_t *msg, uint32_t *wheel)
+{
+    bool found = false;
+    if (ids->j1939 == extended) {
+        for (uint32_t m = 0U; (m < (uint32_t)TIRE_MSG_COUNT) && !found; m++) {
+            const uint32_t count = tire_can_messages[m].per_wheel ? TIRE_CAN_WHEELS : 1U;
+            for (uint32_t k = 0U; (k < count) && !found; k++) {
+                const uint32_t data_id = tire_can_data_id(ids, (tire_msg_t)m, k);
+                /* J1939: the PGN, whatever the priority and source address */
+                const bool match = ids->j1939 ? ((((id >> 8U) & 0x3FFFFU)) == data_id) : (id == data_id);
+                if (match) {
+                    *msg = (tire_msg_t)m;
+                    *wheel = k;
+                    found = true;
+                }
+            }
+        }
+    }
+    return found;
+}
+
+uint8_t tire_crc8(const uint8_t *data, size_t length)
+{
+    uint8_t crc = 0xFFU;
+    for (size_t i = 0U; i < length; i++) {
+        crc ^= data[i];
+        for (uint32_t b = 0U; b < 8U; b++) {
+            crc = ((crc & 0x80U) != 0U) ? (uint8_t)((uint8_t)(crc << 1U) ^ 0x1DU) : (uint8_t)(crc << 1U);
+        }
+    }
+    return (uint8_t)(crc ^ 0xFFU);
+}
+
+/* CRC over the data ID (low byte, high byte) and payload bytes 1..7. */
+static uint8_t frame_crc(uint16_t data_id, const uint8_t data[TIRE_CAN_DLC])
+{
+    uint8_t buf[9];
+    buf[0] = (uint8_t)(data_id & 0xFFU);
+    buf[1] = (uint8_t)(data_id >> 8U);
+    for (uint32_t i = 1U; i < TIRE_CAN_DLC; i++) {
+        buf[i + 1U] = data[i];
+    }
+    return tire_crc8(buf, sizeof buf);
+}
+
+void tire_can_pack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, uint8_t counter, uint8_t page,
+                   const tire_real_t *values, const bool *available, uint8_t data[TIRE_CAN_DLC], bool *saturated)
+{
+    const tire_can_message_t *m = &tire_can_messages[msg];
+    bool sat = false;
+    for (uint32_t i = 0U; i < TIRE_CAN_DLC; i++) {
+        data[i] = 0xFFU; /* unused bytes and bits: J1939 "not available" */
+    }
+    data[1] = (uint8_t)(((uint32_t)page << 4U) | (counter & 0x0FU));
+    for (uint32_t s = 0U; s < m->signal_count; s++) {
+        const tire_can_signal_t *sig = &m->signals[s];
+        const uint32_t max = (sig->bytes == 2U) ? MAX2 : MAX1;
+        uint32_t raw = (sig->bytes == 2U) ? NA2 : NA1;
+        if ((available == NULL) || available[s]) {
+            const tire_real_t v = values[s];
+            if (!tire_isfinite(v)) {
+                raw = (sig->bytes == 2U) ? ERR2 : ERR1;
+            } else {
+                const tire_real_t scaled = ((v - sig->offset) / sig->factor) + TIRE_R(0.5);
+                if (scaled < TIRE_R(0.0)) {
+                    raw = 0U;
+                    sat = sat || (scaled < TIRE_R(-0.5));
+                } else if (scaled >= (tire_real_t)max + TIRE_R(1.0)) {
+                    raw = max;
+                    sat = true;
+                } else {
+                    raw = (uint32_t)scaled;
+                }
+            }
+        }
+        data[sig->start_byte] = (uint8_t)(raw & 0xFFU);
+        if (sig->bytes == 2U) {
+            data[sig->start_byte + 1U] = (uint8_t)(raw >> 8U);
+        }
+    }
+    data[0] = frame_crc(tire_can_data_id(ids, msg, wheel), data);
+    if (saturated != NULL) {
+        *saturated = sat;
+    }
+}
+
+tire_rx_result_t tire_can_unpack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, const uint8_t *data,
+                                 uint8_t dlc, tire_e2e_rx_t *e2e, tire_real_t *values, tire_sig_state_t *states)
+{
+    tire_rx_result_t result = TIRE_RX_OK;
+    if (dlc != TIRE_CAN_DLC) {
+        result = TIRE_RX_BAD_LENGTH;
+    } else if (frame_crc(tire_can_data_id(ids, msg, wheel), data) != data[0]) {
+        result = TIRE_RX_BAD_CRC;
+    } else {
+        const uint8_t counter = data[1] & 0x0FU;
+        if (e2e->synced) {
+            const uint8_t delta = (uint8_t)((counter - e2e->counter) & 0x0FU);
+            if (delta == 0U) {
+                result = TIRE_RX_REPEATED;
+            } else if (delta > TIRE_CAN_MAX_DELTA) {
+                result = TIRE_RX_COUNTER_JUMP;
+                e2e->counter = counter; /* resync on the next frame in sequence */
+            } else {
+                e2e->counter = counter;
+            }
+        } else {
+            e2e->synced = true;
+            e2e->counter = counter;
+        }
+    }
+    if (result == TIRE_RX_OK) {
+        const tire_can_message_t *m = &tire_can_messages[msg];
+        for (uint32_t s = 0U; s < m->signal_count; s++) {
+            const tire_can_signal_t *sig = &m->signals[s];
+            uint32_t raw = data[sig->start_byte];
+            tire_sig_state_t st = TIRE_SIG_VALID;
+            if (sig->bytes == 2U) {
+                raw |= (uint32_t)data[sig->start_byte + 1U] << 8U;
+                st = (raw >= NA2) ? TIRE_SIG_NOT_AVAILABLE : ((raw > MAX2) ? TIRE_SIG_ERROR : TIRE_SIG_VALID);
+            } else {
+                st = (raw >= NA1) ? TIRE_SIG_NOT_AVAILABLE : ((raw > MAX1) ? TIRE_SIG_ERROR : TIRE_SIG_VALID);
+            }
+            states[s] = st;
+            values[s] = (st == TIRE_SIG_VALID) ? (((tire_real_t)raw * sig->factor) + sig->offset) : TIRE_R(0.0);
+        }
+    }
+    return result;
+}

@@ -1,0 +1,139 @@
+/*
+ * tire_can.h - the tire-force node's CAN messages: identifiers (SAE J1939
+ * proprietary B, or classic 11-bit), table-driven pack/unpack of every
+ * signal, end-to-end protection (4-bit alive counter and CRC8, AUTOSAR E2E
+ * profile 1 style with the SAE J1850 polynomial). No OS calls, no allocation;
+ * both ports use it. gen/tire.dbc describes the same tables.
+ *
+ * Every payload is 8 bytes, little-endian (Intel):
+ *   byte 0   CRC8 over the data ID (the identifier's PGN or 11-bit ID, low
+ *            byte then high byte) and bytes 1..7
+ *   byte 1   bits 0-3 alive counter, bits 4-7 page (node status) or 0xF
+ *   byte 2.. signals, see tire_can_messages in tire_can.c and README "CAN"
+ * Raw values of 2-byte signals from 0xFE00 are "error", from 0xFF00 "not
+ * available"; of 1-byte signals 0xFE and 0xFF (SAE J1939-71).
+ */
+#ifndef TIRE_CAN_H
+#define TIRE_CAN_H
+
+#include <stddef.h>
+
+#include "tire.h"
+
+#define TIRE_CAN_WHEELS 4U
+#define TIRE_CAN_DLC 8U
+#define TIRE_CAN_SIGNALS_MAX 6U
+
+typedef enum {
+    TIRE_MSG_WHEEL_STATE = 0, /* in:  wheel speed, ground speed, vertical load */
+    TIRE_MSG_WHEEL_AUX,       /* in:  drive torque, inflation pressure */
+    TIRE_MSG_FORCES,          /* out: drawbar pull, vertical force, wheel torque */
+    TIRE_MSG_RESISTANCE,      /* out: rolling-resistance torque, sinkage, slip, status */
+    TIRE_MSG_NODE_STATUS,     /* out: health counters, 4 pages */
+    TIRE_MSG_COMMAND,         /* in:  soil set and spring-damper model */
+    TIRE_MSG_COUNT
+} tire_msg_t;
+
+/* State of one decoded signal. */
+typedef enum { TIRE_SIG_VALID = 0, TIRE_SIG_ERROR, TIRE_SIG_NOT_AVAILABLE } tire_sig_state_t;
+
+typedef struct {
+    const char *name;   /* DBC signal name */
+    const char *unit;
+    uint8_t start_byte; /* 2..7 */
+    uint8_t bytes;      /* 1 or 2 */
+    tire_real_t factor; /* physical = raw * factor + offset */
+    tire_real_t offset;
+} tire_can_signal_t;
+
+typedef struct {
+    const char *name;       /* DBC message name */
+    uint8_t pgn_ext;        /* proprietary B group extension (PGN 0xFF00 | ext), wheel 0 */
+    uint8_t id11_offset;    /* 11-bit scheme: base + offset (+ wheel) */
+    bool per_wheel;         /* one message per wheel: wheel index added to both */
+    bool node_to_vehicle;   /* sent by the node (else received) */
+    uint16_t cycle_ms;      /* nominal cycle (0: on event) */
+    uint8_t signal_count;
+    tire_can_signal_t signals[TIRE_CAN_SIGNALS_MAX];
+} tire_can_message_t;
+
+extern const tire_can_message_t tire_can_messages[TIRE_MSG_COUNT];
+
+/* Status byte of TIRE_MSG_RESISTANCE (README "CAN"). */
+#define TIRE_CAN_STATUS_STALE (1U << 0U)        /* no valid wheel state for 3 cycles: outputs n/a */
+#define TIRE_CAN_STATUS_IMPLAUSIBLE (1U << 1U)  /* inputs error/n-a or clamped by the core */
+#define TIRE_CAN_STATUS_ENVELOPE (1U << 2U)     /* spring-damper map out of its envelope */
+#define TIRE_CAN_STATUS_SATURATED (1U << 3U)    /* a value beyond its signal range was saturated */
+#define TIRE_CAN_STATUS_FALLBACK (1U << 4U)     /* core fallback (torque-driven rim) or state reset */
+#define TIRE_CAN_STATUS_SLIP_LIMIT (1U << 5U)   /* locked wheel, standstill, slip saturated, lift-off */
+
+/* Node status pages (byte 1 bits 4-7): three 16-bit counters each,
+ * saturating at 64255. Names as in the DBC. */
+#define TIRE_CAN_STATUS_PAGES 4U
+typedef enum {
+    TIRE_NODE_UPTIME_S = 0, TIRE_NODE_DEADLINE_MISSES, TIRE_NODE_TX_DROPS,
+    TIRE_NODE_RX_ACCEPTED, TIRE_NODE_RX_BAD_CRC, TIRE_NODE_RX_BAD_COUNTER,
+    TIRE_NODE_RX_BAD_LENGTH, TIRE_NODE_RX_UNKNOWN_ID, TIRE_NODE_STALE_EVENTS,
+    TIRE_NODE_TICKS_MOD_64K, TIRE_NODE_SOIL_ID, TIRE_NODE_LINK_MODEL,
+    TIRE_NODE_VALUES
+} tire_node_value_t;
+extern const char *const tire_can_status_names[TIRE_NODE_VALUES];
+
+/* Identifier scheme. */
+typedef struct {
+    bool j1939;             /* 29-bit J1939 (default) or 11-bit */
+    uint8_t priority;       /* J1939 priority 0..7 (default 6) */
+    uint8_t source_address; /* the node's J1939 source address */
+    uint16_t base_id;       /* 11-bit scheme: first identifier */
+} tire_can_ids_t;
+
+void tire_can_ids_default(tire_can_ids_t *ids);
+
+/* Identifier of a message (wheel ignored for node messages); bit 31 clear:
+ * the port marks extended frames itself. */
+uint32_t tire_can_id(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel);
+
+/* Which message an identifier carries; false for foreign identifiers. J1939
+ * frames are matched by PGN, from any source address. */
+bool tire_can_classify(const tire_can_ids_t *ids, uint32_t id, bool extended, tire_msg_t *msg, uint32_t *wheel);
+
+/* Data ID for the CRC: the PGN (J1939) or the 11-bit identifier. */
+uint16_t tire_can_data_id(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel);
+
+/* CRC8, SAE J1850 polynomial 0x1D, init 0xFF, final xor 0xFF (check value
+ * 0x4B for "123456789"). */
+uint8_t tire_crc8(const uint8_t *data, size_t length);
+
+/* Packs physical values (one per signal; NaN/Inf as "error", a value marked
+ * not available in `available` as such) with counter and CRC. Values beyond
+ * a signal's range are saturated; *saturated tells whether any was. */
+void tire_can_pack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, uint8_t counter, uint8_t page,
+                   const tire_real_t *values, const bool *available, uint8_t data[TIRE_CAN_DLC], bool *saturated);
+
+/* Why a received frame was rejected. */
+typedef enum {
+    TIRE_RX_OK = 0,
+    TIRE_RX_BAD_LENGTH,
+    TIRE_RX_BAD_CRC,
+    TIRE_RX_REPEATED,      /* same alive counter as the last accepted frame */
+    TIRE_RX_COUNTER_JUMP,  /* counter advanced by more than TIRE_CAN_MAX_DELTA */
+    TIRE_RX_UNKNOWN_ID,
+    TIRE_RX_REASONS
+} tire_rx_result_t;
+
+/* Counter advance accepted (one lost frame tolerated). */
+#define TIRE_CAN_MAX_DELTA 2U
+
+/* Receiver state for one message stream: the last accepted counter. */
+typedef struct {
+    bool synced;
+    uint8_t counter;
+} tire_e2e_rx_t;
+
+/* Checks length, CRC and counter of a received payload and, when it passes,
+ * unpacks the physical values and signal states. A counter jump resyncs: the
+ * next frame in sequence after it is accepted. */
+tire_rx_result_t tire_can_unpack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, const uint8_t *data,
+                                 uint8_t dlc, tire_e2e_rx_t *e2e, tire_real_t *values, tire_sig_state_t *states);
+
+#endif /* TIRE_CAN_H */

@@ -1,0 +1,166 @@
+/* The CAN codec: CRC check value, identifiers, pack/unpack round trips,
+ * J1939 error / not-available values, E2E counter and CRC checks. */
+#include "harness.h"
+#include "suites.h"
+#include "tire_can.h"
+#include "tire_math.h"
+
+#include <math.h>
+#include <stdio.h>
+
+static void test_crc(void)
+{
+    const uint8_t check[9] = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};
+    TH_CHECK(tire_crc8(check, sizeof check) == 0x4BU); /* DESIGN.md 5 */
+    TH_CHECK(tire_crc8(check, 0) == 0x00U);            /* init 0xFF xor 0xFF */
+}
+
+static void test_ids(void)
+{
+    tire_can_ids_t ids;
+    tire_can_ids_default(&ids);
+    /* priority 6, PGN 0xFF10 + wheel, SA 0x8A */
+    TH_CHECK(tire_can_id(&ids, TIRE_MSG_WHEEL_STATE, 2) == 0x18FF128AUL);
+    TH_CHECK(tire_can_id(&ids, TIRE_MSG_NODE_STATUS, 3) == 0x18FF308AUL);
+    for (uint32_t m = 0; m < (uint32_t)TIRE_MSG_COUNT; m++) {
+        for (uint32_t w = 0; w < TIRE_CAN_WHEELS; w++) {
+            tire_msg_t got = TIRE_MSG_COUNT;
+            uint32_t gw = 99;
+            const uint32_t id = tire_can_id(&ids, (tire_msg_t)m, w);
+            TH_CHECK(tire_can_classify(&ids, id, true, &got, &gw));
+            TH_CHECK(got == (tire_msg_t)m);
+            TH_CHECK(gw == (tire_can_messages[m].per_wheel ? w : 0U));
+            /* any source address and priority: the PGN decides */
+            TH_CHECK(tire_can_classify(&ids, (id & 0x03FFFF00U) | 0x27U, true, &got, &gw));
+            TH_CHECK(!tire_can_classify(&ids, id, false, &got, &gw)); /* J1939 IDs are extended */
+        }
+    }
+    tire_msg_t got;
+    uint32_t gw;
+    TH_CHECK(!tire_can_classify(&ids, 0x18FE6F8AUL, true, &got, &gw)); /* another PGN */
+    TH_CHECK(!tire_can_classify(&ids, 0x18FF508AUL, true, &got, &gw)); /* proprietary B, not ours */
+    /* 11-bit scheme */
+    ids.j1939 = false;
+    ids.base_id = 0x300U;
+    TH_CHECK(tire_can_id(&ids, TIRE_MSG_FORCES, 1) == 0x311UL);
+    TH_CHECK(tire_can_id(&ids, TIRE_MSG_COMMAND, 0) == 0x321UL);
+    for (uint32_t m = 0; m < (uint32_t)TIRE_MSG_COUNT; m++) {
+        const uint32_t id = tire_can_id(&ids, (tire_msg_t)m, 3);
+        TH_CHECK(tire_can_classify(&ids, id, false, &got, &gw) && got == (tire_msg_t)m);
+        TH_CHECK(!tire_can_classify(&ids, id, true, &got, &gw));
+    }
+}
+
+static uint32_t rng_state = 0x1234567U;
+static double uniform(void)
+{
+    rng_state ^= rng_state << 13;
+    rng_state ^= rng_state >> 17;
+    rng_state ^= rng_state << 5;
+    return (double)rng_state / 4294967296.0;
+}
+
+/* Every signal of every message: random in-range values come back within
+ * half a resolution step. */
+static void test_round_trip(void)
+{
+    tire_can_ids_t ids;
+    tire_can_ids_default(&ids);
+    for (uint32_t m = 0; m < (uint32_t)TIRE_MSG_COUNT; m++) {
+        const tire_can_message_t *msg = &tire_can_messages[m];
+        for (unsigned k = 0; k < 200; k++) {
+            tire_real_t v[TIRE_CAN_SIGNALS_MAX];
+            for (unsigned s = 0; s < msg->signal_count; s++) {
+                const double max_raw = (msg->signals[s].bytes == 2U) ? 64255.0 : 250.0;
+                v[s] = (tire_real_t)((double)msg->signals[s].offset + ((double)msg->signals[s].factor * max_raw * uniform()));
+            }
+            uint8_t data[8];
+            bool sat = true;
+            const uint32_t wheel = k % 4U;
+            tire_can_pack(&ids, (tire_msg_t)m, wheel, (uint8_t)k, 0xFU, v, NULL, data, &sat);
+            TH_CHECK(!sat);
+            tire_e2e_rx_t e2e = {false, 0};
+            tire_real_t out[TIRE_CAN_SIGNALS_MAX];
+            tire_sig_state_t st[TIRE_CAN_SIGNALS_MAX];
+            TH_CHECK(tire_can_unpack(&ids, (tire_msg_t)m, wheel, data, 8, &e2e, out, st) == TIRE_RX_OK);
+            for (unsigned s = 0; s < msg->signal_count; s++) {
+                TH_CHECK(st[s] == TIRE_SIG_VALID);
+                TH_NEAR(out[s], v[s], 0.5 * (double)msg->signals[s].factor * 1.0001 + 1e-6 * fabs((double)v[s]));
+            }
+        }
+    }
+}
+
+static void test_special_values(void)
+{
+    tire_can_ids_t ids;
+    tire_can_ids_default(&ids);
+    const volatile tire_real_t zero = TIRE_R(0.0);
+    tire_real_t v[3] = {zero / zero, TIRE_R(100.0), TIRE_R(1e9)}; /* NaN, valid, beyond range */
+    const bool avail[3] = {true, false, true};
+    uint8_t data[8];
+    bool sat = false;
+    tire_can_pack(&ids, TIRE_MSG_FORCES, 0, 5, 0xFU, v, avail, data, &sat);
+    TH_CHECK(sat);
+    TH_CHECK(data[2] == 0x00U && data[3] == 0xFEU); /* error */
+    TH_CHECK(data[4] == 0x00U && data[5] == 0xFFU); /* not available */
+    TH_CHECK(data[6] == 0xFFU && data[7] == 0xFAU); /* saturated to the largest valid raw */
+    TH_CHECK((data[1] & 0x0FU) == 5U);
+    tire_e2e_rx_t e2e = {false, 0};
+    tire_real_t out[3];
+    tire_sig_state_t st[3];
+    TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_FORCES, 0, data, 8, &e2e, out, st) == TIRE_RX_OK);
+    TH_CHECK(st[0] == TIRE_SIG_ERROR && st[1] == TIRE_SIG_NOT_AVAILABLE && st[2] == TIRE_SIG_VALID);
+    TH_NEAR(out[2], 64255.0 - 32000.0, 0.0);
+    /* 1-byte signal: slip beyond range saturates low */
+    tire_real_t r[4] = {TIRE_R(10.0), TIRE_R(0.01), TIRE_R(-3.0), TIRE_R(5.0)};
+    tire_can_pack(&ids, TIRE_MSG_RESISTANCE, 1, 0, 0xFU, r, NULL, data, &sat);
+    TH_CHECK(sat && data[6] == 0U && data[7] == 5U);
+}
+
+static void test_e2e(void)
+{
+    tire_can_ids_t ids;
+    tire_can_ids_default(&ids);
+    const tire_real_t v[3] = {TIRE_R(3.0), TIRE_R(1.0), TIRE_R(4000.0)};
+    uint8_t data[8];
+    tire_real_t out[3];
+    tire_sig_state_t st[3];
+    tire_e2e_rx_t e2e = {false, 0};
+    tire_can_pack(&ids, TIRE_MSG_WHEEL_STATE, 0, 14, 0xFU, v, NULL, data, NULL);
+    TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_WHEEL_STATE, 0, data, 8, &e2e, out, st) == TIRE_RX_OK);
+    TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_WHEEL_STATE, 0, data, 8, &e2e, out, st) == TIRE_RX_REPEATED);
+    TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_WHEEL_STATE, 0, data, 7, &e2e, out, st) == TIRE_RX_BAD_LENGTH);
+    /* every single-bit corruption of bytes 1..7 (and of the CRC) is caught */
+    unsigned caught = 0;
+    for (unsigned bit = 0; bit < 64; bit++) {
+        uint8_t bad[8];
+        for (unsigned i = 0; i < 8; i++) {
+            bad[i] = data[i];
+        }
+        bad[bit / 8U] ^= (uint8_t)(1U << (bit % 8U));
+        tire_e2e_rx_t fresh = {false, 0};
+        caught += (tire_can_unpack(&ids, TIRE_MSG_WHEEL_STATE, 0, bad, 8, &fresh, out, st) == TIRE_RX_BAD_CRC) ? 1U : 0U;
+    }
+    TH_CHECK(caught == 64U);
+    /* the data ID is in the CRC: wheel 0's frame is no good as wheel 1's */
+    tire_e2e_rx_t other = {false, 0};
+    TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_WHEEL_STATE, 1, data, 8, &other, out, st) == TIRE_RX_BAD_CRC);
+    /* counters: 14 -> 15 -> 1 (one lost, wraps) ok, -> 5 jump, -> 6 resynced */
+    static const uint8_t seq[] = {15, 1, 5, 6, 6, 8};
+    static const tire_rx_result_t want[] = {TIRE_RX_OK, TIRE_RX_OK, TIRE_RX_COUNTER_JUMP, TIRE_RX_OK, TIRE_RX_REPEATED,
+                                            TIRE_RX_OK};
+    for (unsigned k = 0; k < sizeof seq; k++) {
+        tire_can_pack(&ids, TIRE_MSG_WHEEL_STATE, 0, seq[k], 0xFU, v, NULL, data, NULL);
+        TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_WHEEL_STATE, 0, data, 8, &e2e, out, st) == want[k]);
+    }
+}
+
+void suite_can(void)
+{
+    th_run("can: CRC8 SAE J1850 check value 0x4B", test_crc);
+    th_run("can: J1939 and 11-bit identifiers round-trip", test_ids);
+    th_run("can: every signal packs and unpacks within half a step", test_round_trip);
+    th_run("can: error, not-available and saturated raw values", test_special_values);
+    th_run("can: E2E: CRC over data ID, length, repeated and jumping counters", test_e2e);
+}
