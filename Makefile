@@ -15,7 +15,7 @@ ARM_FLAGS := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -ffreest
 CORE_SRC := $(wildcard core/*.c)
 # The committed model: part of the product library, never of the tools that generate it.
 GEN_SRC := gen/tire_lssvm_model.c
-TOOL_SRC := tools/cli.c tools/rig.c
+TOOL_SRC := tools/cli.c tools/rig.c tools/scenario.c
 TEST_SRC := $(wildcard tests/*.c)
 
 # Two numeric variants of everything: f32 (float, the product) and f64 (double, the reference).

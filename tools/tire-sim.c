@@ -16,12 +16,13 @@
 
 #include "cli.h"
 #include "rig.h"
+#include "scenario.h"
 #include "tire.h"
 #include "tire_lssvm.h"
 
 #define SIM_EXIT_USAGE 2
 #define SIM_EXIT_FAILURE 1
-#define SIM_WHEELS_MAX 4U
+#define SIM_WHEELS_MAX SCENARIO_WHEELS
 
 static const char usage[] =
     "usage: tire-sim sweep --soil ID --load RANGE --slip RANGE [options]\n"
@@ -293,99 +294,6 @@ static int cmd_sweep(const sim_options_t *o)
 
 /* ------------------------------------------------------------- run --- */
 
-typedef struct {
-    double t_s;
-    unsigned wheel;
-    tire_input_t input;
-} scenario_row_t;
-
-typedef struct {
-    FILE *file;
-    const char *name;
-    unsigned line;
-    char buf[512];
-} scenario_reader_t;
-
-static const char scenario_header[] =
-    "t_s,wheel,ground_speed_mps,wheel_speed_radps,load_N,pressure_kPa,drive_torque_Nm";
-
-static void scenario_fail(const scenario_reader_t *r, const char *what)
-{
-    fprintf(stderr, "tire-sim: %s:%u: %s\n", r->name, r->line, what);
-    exit(SIM_EXIT_FAILURE);
-}
-
-/* Numbers in a scenario may be nan/inf on purpose: the core must flag them. */
-static double scenario_field(const scenario_reader_t *r, char *text, const char *column)
-{
-    char *end = NULL;
-    errno = 0;
-    const double v = strtod(text, &end);
-    if (end == text || *end != '\0') {
-        char msg[160];
-        snprintf(msg, sizeof msg, "column %s: '%s' is not a number", column, text);
-        scenario_fail(r, msg);
-    }
-    return v;
-}
-
-/* Next data row; false at end of file. Skips blank lines and # comments. */
-static bool scenario_next(scenario_reader_t *r, scenario_row_t *row)
-{
-    static const char *const columns[] = {"t_s", "wheel", "ground_speed_mps", "wheel_speed_radps",
-                                          "load_N", "pressure_kPa", "drive_torque_Nm"};
-    while (fgets(r->buf, sizeof r->buf, r->file) != NULL) {
-        r->line++;
-        size_t len = strlen(r->buf);
-        if (len + 1 == sizeof r->buf && r->buf[len - 1] != '\n') {
-            scenario_fail(r, "line too long");
-        }
-        while (len > 0 && (r->buf[len - 1] == '\n' || r->buf[len - 1] == '\r')) {
-            r->buf[--len] = '\0';
-        }
-        if (len == 0 || r->buf[0] == '#') {
-            continue;
-        }
-        char *fields[8];
-        size_t n = 0;
-        char *p = r->buf;
-        fields[n++] = p;
-        while ((p = strchr(p, ',')) != NULL) {
-            *p++ = '\0';
-            if (n == 8) {
-                break;
-            }
-            fields[n++] = p;
-        }
-        if (n != 7) {
-            char msg[96];
-            snprintf(msg, sizeof msg, "expected 7 columns, found %s%zu", (n == 8) ? "more than " : "", n == 8 ? 7 : n);
-            scenario_fail(r, msg);
-        }
-        row->t_s = scenario_field(r, fields[0], columns[0]);
-        const double wheel = scenario_field(r, fields[1], columns[1]);
-        if (!(wheel >= 0.0 && wheel < SIM_WHEELS_MAX) || (wheel - floor(wheel)) > 0.0) {
-            scenario_fail(r, "column wheel: must be 0, 1, 2 or 3");
-        }
-        if (!isfinite(row->t_s) || row->t_s < 0.0) {
-            scenario_fail(r, "column t_s: must be a finite time >= 0");
-        }
-        row->wheel = (unsigned)wheel;
-        row->input.ground_speed_mps = (tire_real_t)scenario_field(r, fields[2], columns[2]);
-        row->input.wheel_speed_radps = (tire_real_t)scenario_field(r, fields[3], columns[3]);
-        row->input.load_n = (tire_real_t)scenario_field(r, fields[4], columns[4]);
-        row->input.pressure_kpa = (tire_real_t)scenario_field(r, fields[5], columns[5]);
-        row->input.drive_torque_valid = fields[6][0] != '\0';
-        row->input.drive_torque_nm =
-            row->input.drive_torque_valid ? (tire_real_t)scenario_field(r, fields[6], columns[6]) : TIRE_R(0.0);
-        return true;
-    }
-    if (ferror(r->file)) {
-        scenario_fail(r, strerror(errno));
-    }
-    return false;
-}
-
 static int cmd_run(const sim_options_t *o)
 {
     if (o->scenario == NULL) {
@@ -393,21 +301,8 @@ static int cmd_run(const sim_options_t *o)
     }
     tire_config_t config;
     make_config(o, &config);
-    scenario_reader_t r = {NULL, o->scenario, 0U, {0}};
-    r.file = (strcmp(o->scenario, "-") == 0) ? stdin : fopen(o->scenario, "r");
-    if (r.file == NULL) {
-        fprintf(stderr, "tire-sim: cannot open scenario '%s': %s\n", o->scenario, strerror(errno));
-        return SIM_EXIT_FAILURE;
-    }
-    /* Header line must match exactly: a misordered column would be silent. */
-    if (fgets(r.buf, sizeof r.buf, r.file) == NULL) {
-        r.line = 1;
-        scenario_fail(&r, "empty file, expected the header line");
-    }
-    r.line = 1;
-    r.buf[strcspn(r.buf, "\r\n")] = '\0';
-    if (strcmp(r.buf, scenario_header) != 0) {
-        fprintf(stderr, "tire-sim: %s:1: header must be exactly\n  %s\n", o->scenario, scenario_header);
+    scenario_reader_t r;
+    if (!scenario_open(&r, o->scenario, "tire-sim")) {
         return SIM_EXIT_FAILURE;
     }
     tire_model_t models[SIM_WHEELS_MAX];
@@ -427,9 +322,6 @@ static int cmd_run(const sim_options_t *o)
     for (unsigned long k = 0;; k++) {
         const double t = (double)k * tick;
         while (have_next && next.t_s <= t + (0.5e-3 * tick)) {
-            if (next.t_s < last_t) {
-                scenario_fail(&r, "column t_s: times must not decrease");
-            }
             last_t = next.t_s;
             current[next.wheel] = next.input;
             active[next.wheel] = true;
@@ -459,9 +351,7 @@ static int cmd_run(const sim_options_t *o)
             putchar('\n');
         }
     }
-    if (r.file != stdin) {
-        fclose(r.file);
-    }
+    scenario_close(&r);
     return 0;
 }
 
