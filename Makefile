@@ -27,7 +27,7 @@ objs = $(patsubst %.c,$(BUILD)/$(1)/%.o,$(2))
 .PHONY: all test figures gen gen-check cross-core clean help
 .DEFAULT_GOAL := all
 
-all: $(BUILD)/tire-sim $(BUILD)/f64/tire-sim $(BUILD)/tire-datagen $(BUILD)/tire-train $(BUILD)/tire-dbc $(BUILD)/test-core-f32 $(BUILD)/test-core-f64
+all: $(BUILD)/tire-sim $(BUILD)/f64/tire-sim $(BUILD)/tire-datagen $(BUILD)/tire-train $(BUILD)/tire-dbc $(BUILD)/tirenode $(BUILD)/tireplay $(BUILD)/tire-candecode $(BUILD)/test-core-f32 $(BUILD)/test-core-f64
 
 help:
 	@echo "make all | test | figures | gen | gen-check | cross-core | clean   (BUILD=$(BUILD))"
@@ -55,6 +55,14 @@ $(BUILD)/f64/tire-sim: $(call objs,f64,tools/tire-sim.c $(TOOL_SRC)) $(BUILD)/li
 
 # Host-only tools run over the double core: they produce data and tables.
 $(BUILD)/tire-datagen: $(call objs,f64,tools/tire-datagen.c tools/cli.c tools/rng.c tools/sidewall.c) $(BUILD)/libtire-core-f64.a
+	$(CC) $(OPT) $^ -lm -o $@
+
+# The Linux SocketCAN port (float core, as on the vehicle).
+$(BUILD)/tirenode: $(call objs,f32,port/linux-socketcan/tirenode.c tools/cli.c) $(BUILD)/libtire-f32.a
+	$(CC) $(OPT) $^ -lm -o $@
+$(BUILD)/tireplay: $(call objs,f32,port/linux-socketcan/tireplay.c tools/scenario.c) $(BUILD)/libtire-f32.a
+	$(CC) $(OPT) $^ -lm -o $@
+$(BUILD)/tire-candecode: $(call objs,f32,tools/tire-candecode.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
 
 $(BUILD)/tire-dbc: $(call objs,f64,tools/tire-dbc.c) $(BUILD)/libtire-core-f64.a

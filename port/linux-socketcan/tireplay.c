@@ -1,0 +1,136 @@
+/*
+ * tireplay - plays a vehicle-mode scenario CSV (tools/scenario.h) onto a CAN
+ * bus as TireWheelState and TireWheelAux frames, with alive counters and
+ * CRC, at the scenario's timing (absolute CLOCK_MONOTONIC deadlines).
+ */
+#define _GNU_SOURCE
+
+#include <errno.h>
+#include <linux/can.h>
+#include <net/if.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/socket.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "scenario.h"
+#include "tire_can.h"
+
+static const char usage[] =
+    "usage: tireplay --scenario FILE [--iface NAME] [--ids j1939|11bit] [--sa N] [--base-id N]\n"
+    "  --scenario FILE   t_s,wheel,ground_speed_mps,wheel_speed_radps,load_N,pressure_kPa,drive_torque_Nm\n"
+    "  --iface NAME      CAN interface (default vcan0)\n"
+    "  --ids             identifier scheme of the node (default j1939)\n"
+    "  --sa N            J1939 source address of the player (default 0x27)\n"
+    "  --base-id N       11-bit scheme: the node's first identifier (default 0x300)\n";
+
+static unsigned long parse_uint(const char *opt, const char *text, unsigned long max)
+{
+    char *end = NULL;
+    errno = 0;
+    const unsigned long v = strtoul(text, &end, 0);
+    if (end == text || *end != '\0' || errno != 0 || v > max) {
+        fprintf(stderr, "tireplay: %s: '%s' is not a number in 0 .. %lu\n", opt, text, max);
+        exit(2);
+    }
+    return v;
+}
+
+int main(int argc, char **argv)
+{
+    const char *scenario = NULL;
+    const char *iface = "vcan0";
+    tire_can_ids_t ids;
+    tire_can_ids_default(&ids);
+    ids.source_address = 0x27U;
+    for (int i = 1; i < argc; i++) {
+        if (strcmp(argv[i], "--help") == 0) {
+            fputs(usage, stdout);
+            return 0;
+        }
+        if (i + 1 >= argc) {
+            fprintf(stderr, "tireplay: option '%s' needs a value\n%s", argv[i], usage);
+            return 2;
+        }
+        const char *opt = argv[i];
+        const char *val = argv[++i];
+        if (strcmp(opt, "--scenario") == 0) {
+            scenario = val;
+        } else if (strcmp(opt, "--iface") == 0) {
+            iface = val;
+        } else if (strcmp(opt, "--ids") == 0) {
+            ids.j1939 = (strcmp(val, "11bit") != 0);
+        } else if (strcmp(opt, "--sa") == 0) {
+            ids.source_address = (uint8_t)parse_uint(opt, val, 253);
+        } else if (strcmp(opt, "--base-id") == 0) {
+            ids.base_id = (uint16_t)parse_uint(opt, val, 0x7C0);
+        } else {
+            fprintf(stderr, "tireplay: unknown option '%s'\n%s", opt, usage);
+            return 2;
+        }
+    }
+    if (scenario == NULL) {
+        fprintf(stderr, "tireplay: --scenario FILE is required\n%s", usage);
+        return 2;
+    }
+    scenario_reader_t r;
+    if (!scenario_open(&r, scenario, "tireplay")) {
+        return 1;
+    }
+    const int s = socket(PF_CAN, SOCK_RAW, CAN_RAW);
+    if (s < 0) {
+        fprintf(stderr, "tireplay: no CAN in this kernel (socket: %s)\n", strerror(errno));
+        return 1;
+    }
+    struct sockaddr_can addr;
+    memset(&addr, 0, sizeof addr);
+    addr.can_family = AF_CAN;
+    addr.can_ifindex = (int)if_nametoindex(iface);
+    if (addr.can_ifindex == 0 || bind(s, (struct sockaddr *)&addr, sizeof addr) != 0) {
+        fprintf(stderr, "tireplay: cannot use interface '%s': %s\n", iface, strerror(errno));
+        return 1;
+    }
+    uint8_t counter[SCENARIO_WHEELS][2] = {{0}};
+    struct timespec start;
+    clock_gettime(CLOCK_MONOTONIC, &start);
+    scenario_row_t row;
+    unsigned long frames = 0;
+    unsigned long drops = 0;
+    while (scenario_next(&r, &row)) {
+        /* sleep until start + t_s */
+        struct timespec at = start;
+        const long long ns = (long long)(row.t_s * 1e9);
+        at.tv_sec += (time_t)(ns / 1000000000LL);
+        at.tv_nsec += (long)(ns % 1000000000LL);
+        if (at.tv_nsec >= 1000000000L) {
+            at.tv_sec++;
+            at.tv_nsec -= 1000000000L;
+        }
+        while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &at, NULL) == EINTR) {
+        }
+        const tire_input_t *in = &row.input;
+        const tire_real_t state[3] = {in->wheel_speed_radps, in->ground_speed_mps, in->load_n};
+        const tire_real_t aux[2] = {in->drive_torque_nm, in->pressure_kpa};
+        const bool aux_avail[2] = {in->drive_torque_valid, true};
+        struct can_frame f[2];
+        memset(f, 0, sizeof f);
+        tire_can_pack(&ids, TIRE_MSG_WHEEL_STATE, row.wheel, counter[row.wheel][0]++, 0xFU, state, NULL, f[0].data, NULL);
+        tire_can_pack(&ids, TIRE_MSG_WHEEL_AUX, row.wheel, counter[row.wheel][1]++, 0xFU, aux, aux_avail, f[1].data, NULL);
+        for (unsigned k = 0; k < 2; k++) {
+            const uint32_t id = tire_can_id(&ids, k == 0 ? TIRE_MSG_WHEEL_STATE : TIRE_MSG_WHEEL_AUX, row.wheel);
+            f[k].can_id = ids.j1939 ? (id | CAN_EFF_FLAG) : id;
+            f[k].can_dlc = TIRE_CAN_DLC;
+            if (write(s, &f[k], sizeof f[k]) == (ssize_t)sizeof f[k]) {
+                frames++;
+            } else {
+                drops++; /* ENOBUFS under a flood: the next row brings fresh values */
+            }
+        }
+    }
+    scenario_close(&r);
+    close(s);
+    fprintf(stderr, "tireplay: %lu frames sent, %lu not sent\n", frames, drops);
+    return 0;
+}
