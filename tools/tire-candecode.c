@@ -16,13 +16,39 @@ int main(int argc, char **argv)
 {
     tire_can_ids_t ids;
     tire_can_ids_default(&ids);
+    /* --encode MESSAGE WHEEL COUNTER V...: one frame in cansend syntax (tests
+     * craft good frames with it and corrupt them on purpose). */
+    if (argc >= 5 && strcmp(argv[1], "--encode") == 0) {
+        for (unsigned m = 0; m < (unsigned)TIRE_MSG_COUNT; m++) {
+            if (strcmp(argv[2], tire_can_messages[m].name) == 0) {
+                tire_real_t v[TIRE_CAN_SIGNALS_MAX] = {0};
+                bool avail[TIRE_CAN_SIGNALS_MAX];
+                for (unsigned s = 0; s < TIRE_CAN_SIGNALS_MAX; s++) {
+                    avail[s] = (5 + (int)s < argc) && strcmp(argv[5 + s], "na") != 0;
+                    v[s] = avail[s] ? (tire_real_t)strtod(argv[5 + s], NULL) : TIRE_R(0.0);
+                }
+                const uint32_t wheel = (uint32_t)strtoul(argv[3], NULL, 0);
+                uint8_t data[8];
+                tire_can_pack(&ids, (tire_msg_t)m, wheel, (uint8_t)strtoul(argv[4], NULL, 0), 0xFU, v, avail, data, NULL);
+                printf("%08X#", (unsigned)tire_can_id(&ids, (tire_msg_t)m, wheel) & 0x1FFFFFFFU);
+                for (unsigned k = 0; k < 8; k++) {
+                    printf("%02X", data[k]);
+                }
+                printf("\n");
+                return 0;
+            }
+        }
+        fprintf(stderr, "tire-candecode: unknown message '%s'\n", argv[2]);
+        return 2;
+    }
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--11bit") == 0) {
             ids.j1939 = false;
         } else if (strcmp(argv[i], "--base-id") == 0 && i + 1 < argc) {
             ids.base_id = (uint16_t)strtoul(argv[++i], NULL, 0);
         } else {
-            fprintf(stderr, "usage: tire-candecode [--11bit] [--base-id N] < candump.log\n");
+            fprintf(stderr, "usage: tire-candecode [--11bit] [--base-id N] < candump.log\n"
+                            "       tire-candecode --encode MESSAGE WHEEL COUNTER VALUE... (na: not available)\n");
             return 2;
         }
     }

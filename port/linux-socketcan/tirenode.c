@@ -38,6 +38,7 @@
 #define STATUS_PERIOD_MS 100U
 #define NOMINAL_PRESSURE_KPA TIRE_R(110.0) /* until the first TireWheelAux (README "CAN") */
 #define LOG_BUFFER 65536U
+#define CATCH_UP 20U /* ticks stepped at most per wake-up */
 
 static const char usage[] =
     "usage: tirenode [options]\n"
@@ -641,10 +642,14 @@ int main(int argc, char **argv)
             } else if (fd == tfd) {
                 uint64_t expirations = 0;
                 if (read(tfd, &expirations, sizeof expirations) == (ssize_t)sizeof expirations && expirations > 0U) {
-                    n->counts[TIRE_NODE_DEADLINE_MISSES] += expirations - 1U; /* ticks that came late */
-                    tick(n);
-                    if (max_ticks > 0U && n->ticks >= max_ticks) {
-                        running = false;
+                    /* A late wake-up is a deadline miss; the missed ticks are caught
+                     * up (at most CATCH_UP) so the model's time keeps to the bus's. */
+                    n->counts[TIRE_NODE_DEADLINE_MISSES] += expirations - 1U;
+                    drain_socket(n); /* frames that came while the tick was late belong to it */
+                    const uint64_t steps = (expirations < CATCH_UP) ? expirations : CATCH_UP;
+                    for (uint64_t k = 0; k < steps && running; k++) {
+                        tick(n);
+                        running = !(max_ticks > 0U && n->ticks >= max_ticks);
                     }
                 }
             } else if (fd == sfd) {

@@ -63,7 +63,8 @@ host_vcan_ready() {
         # concurrent runs never delete it under each other's feet.
         [ "$(id -u)" = 0 ] || return 1
         local mp; mp=$(find_tool modprobe) && "$mp" -q vcan 2>/dev/null
-        "$ip" link add dev vcan0 type vcan 2>/dev/null || return 1
+        "$ip" link add dev vcan0 type vcan 2>/dev/null ||
+            "$ip" link show dev vcan0 >/dev/null 2>&1 || return 1  # lost a race?
     fi
     "$ip" -o link show dev vcan0 2>/dev/null | grep -q '[<,]UP[,>]' && return 0
     "$ip" link set dev vcan0 up 2>/dev/null
@@ -72,8 +73,15 @@ host_vcan_ready() {
 if host_vcan_ready; then
     export UML_RUN_MODE=host
     start=$SECONDS
-    timeout -k 5 "$timeout_s" "$@"
-    rc=$?
+    # Background + wait, so bash's "Killed" notice can be silenced; stdin is
+    # /dev/null, as in the UML guest. Forward INT/TERM to the command.
+    timeout -k 5 "$timeout_s" "$@" </dev/null &
+    cmd_pid=$!
+    trap 'kill -TERM "$cmd_pid" 2>/dev/null' INT TERM HUP
+    while :; do
+        { wait "$cmd_pid"; rc=$?; } 2>/dev/null
+        kill -0 "$cmd_pid" 2>/dev/null || break  # wait was cut short by a trap
+    done
     # -k escalates to SIGKILL (status 137) if COMMAND ignores SIGTERM.
     if [ "$rc" = 137 ] && [ $((SECONDS - start)) -ge "$timeout_s" ]; then rc=124; fi
     [ "$rc" = 124 ] && echo "$prog: timeout after ${timeout_s}s" >&2
