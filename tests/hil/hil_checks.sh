@@ -73,10 +73,13 @@ wait $flood 2>/dev/null
 wait $play
 mark play2_end
 sleep 0.3
-ip link set vcan0 down
+ip link set vcan0 down   # candump ends here ("network is down"): a second capture follows
 sleep 0.5
 ip link set vcan0 up
 mark link_up
+wait $dump 2>/dev/null
+candump -L -t A vcan0,18FF1000:00FFF000,18FF2000:00FFF000,18FF3000:00FFF000,18FF4000:00FFF000 >"$tmp/bus2.log" 2>/dev/null &
+dump=$!
 sleep 0.2
 mark play3_start
 "$BUILD/tireplay" --scenario "$tmp/steady15.csv" 2>"$tmp/play3.err"
@@ -89,7 +92,7 @@ sleep 0.2
 kill $dump 2>/dev/null
 wait $dump 2>/dev/null
 
-"$BUILD/tire-candecode" <"$tmp/bus.log" >"$tmp/bus.csv"
+cat "$tmp/bus.log" "$tmp/bus2.log" | "$BUILD/tire-candecode" >"$tmp/bus.csv"
 summary=$(grep 'tirenode: exit' "$tmp/node.err" || true)
 echo "  $summary"
 stat_of() { echo "$summary" | grep -oE "[0-9]+ $1" | grep -oE '^[0-9]+'; }
