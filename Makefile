@@ -27,7 +27,7 @@ objs = $(patsubst %.c,$(BUILD)/$(1)/%.o,$(2))
 .PHONY: all test figures gen gen-check cross-core clean help
 .DEFAULT_GOAL := all
 
-all: $(BUILD)/tire-sim $(BUILD)/f64/tire-sim $(BUILD)/tire-datagen $(BUILD)/tire-train $(BUILD)/tire-dbc $(BUILD)/tirenode $(BUILD)/tireplay $(BUILD)/tire-candecode $(BUILD)/test-core-f32 $(BUILD)/test-core-f64
+all: $(BUILD)/tire-sim $(BUILD)/f64/tire-sim $(BUILD)/tire-datagen $(BUILD)/tire-train $(BUILD)/tire-dbc $(BUILD)/tirenode $(BUILD)/tireplay $(BUILD)/tire-candecode $(BUILD)/test-dbc $(BUILD)/test-core-f32 $(BUILD)/test-core-f64
 
 help:
 	@echo "make all | test | figures | gen | gen-check | cross-core | clean   (BUILD=$(BUILD))"
@@ -81,6 +81,15 @@ $(BUILD)/test-core-f32: $(call objs,f32,$(TEST_SRC) tools/rig.c) $(BUILD)/libtir
 	$(CC) $(OPT) $^ -lm -o $@
 $(BUILD)/test-core-f64: $(call objs,f64,$(TEST_SRC) tools/rig.c) $(BUILD)/libtire-f64.a
 	$(CC) $(OPT) $^ -lm -o $@
+
+$(BUILD)/test-dbc: $(call objs,f32,tests/host/test_dbc.c tests/harness.c) $(BUILD)/libtire-f32.a
+	$(CC) $(OPT) $^ -lm -o $@
+
+# Hardware-in-the-loop: the node on vcan0, inside User-Mode Linux where the
+# kernel has no CAN (README "Hardware-in-the-loop").
+.PHONY: hil
+hil: $(BUILD)/tirenode $(BUILD)/tireplay $(BUILD)/tire-candecode $(BUILD)/tire-sim
+	BUILD=$(BUILD) tests/hil/uml-run.sh --timeout 300 -- bash tests/hil/hil_checks.sh
 
 # The README's test command.
 test: all

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite (make test): core unit tests in the float and double
 # builds, the freestanding cross-build check, the simulator CLI, the data
-# generator and trainer, gen-check.
+# generator and trainer, gen-check, the DBC against the codec, and the
+# hardware-in-the-loop checks of the CAN node on vcan0.
 # Each part prints "N passed, N failed" last; this adds them up.
 set -u
 BUILD=${BUILD:-build}
@@ -42,5 +43,7 @@ run_part "core as freestanding Cortex-M4F code" bash tests/check_freestanding.sh
 run_part "tire-sim command line" bash tests/test_cli.sh
 run_part "tire-datagen and tire-train" bash tests/test_train.sh
 run_part "generated tables" gen_check
+run_part "CAN database against the codec" "$BUILD/test-dbc" gen/tire.dbc
+run_part "hardware-in-the-loop on vcan0" tests/hil/uml-run.sh --timeout 300 -- bash tests/hil/hil_checks.sh
 echo "$total_passed passed, $total_failed failed"
 [ "$total_failed" -eq 0 ]

@@ -1,0 +1,266 @@
+/*
+ * test-dbc - proves that a DBC file and the codec agree: parses every BO_,
+ * SG_ and GenMsgCycleTime of the file, then for every message packs random
+ * values with the codec and reads them back through the DBC's bit layout,
+ * and builds frames through the DBC and unpacks them with the codec.
+ * Host only (reads a file). Last line "N passed, N failed".
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "harness.h"
+#include "tire_can.h"
+
+#define MAX_MSGS 64
+#define MAX_SIGS 16
+
+typedef struct {
+    char name[48];
+    int mux; /* -1: plain, -2: multiplexer, else page */
+    unsigned start;
+    unsigned length;
+    bool little_endian;
+    bool is_signed;
+    double factor;
+    double offset;
+} dbc_signal_t;
+
+typedef struct {
+    unsigned long id;
+    char name[48];
+    unsigned dlc;
+    unsigned cycle_ms;
+    bool has_cycle;
+    unsigned nsig;
+    dbc_signal_t sig[MAX_SIGS];
+} dbc_message_t;
+
+static dbc_message_t msgs[MAX_MSGS];
+static unsigned nmsgs;
+static const char *dbc_path;
+
+static bool parse(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    if (f == NULL) {
+        printf("cannot open %s\n", path);
+        return false;
+    }
+    char line[512];
+    dbc_message_t *cur = NULL;
+    while (fgets(line, sizeof line, f) != NULL) {
+        unsigned long id;
+        char name[48];
+        unsigned dlc;
+        char sender[48];
+        if (sscanf(line, "BO_ %lu %47[^:]: %u %47s", &id, name, &dlc, sender) == 4 && nmsgs < MAX_MSGS) {
+            cur = &msgs[nmsgs++];
+            memset(cur, 0, sizeof *cur);
+            cur->id = id;
+            snprintf(cur->name, sizeof cur->name, "%s", name);
+            cur->dlc = dlc;
+            continue;
+        }
+        if (strncmp(line, " SG_ ", 5) == 0 && cur != NULL && cur->nsig < MAX_SIGS) {
+            dbc_signal_t *s = &cur->sig[cur->nsig];
+            char mux[8] = "";
+            char layout[64];
+            /* " SG_ Name [M|mN] : start|len@1+ (f,o) ..." */
+            char *colon = strchr(line, ':');
+            if (colon == NULL) {
+                continue;
+            }
+            *colon = '\0';
+            if (sscanf(line + 5, "%47s %7s", s->name, mux) < 1) {
+                continue;
+            }
+            s->mux = (mux[0] == 'M') ? -2 : ((mux[0] == 'm') ? atoi(mux + 1) : -1);
+            char order;
+            char sign;
+            if (sscanf(colon + 1, " %u|%u@%c%c (%lf,%lf) %63s", &s->start, &s->length, &order, &sign, &s->factor,
+                       &s->offset, layout) < 6) {
+                continue;
+            }
+            s->little_endian = (order == '1');
+            s->is_signed = (sign == '-');
+            cur->nsig++;
+            continue;
+        }
+        unsigned cycle;
+        if (sscanf(line, "BA_ \"GenMsgCycleTime\" BO_ %lu %u;", &id, &cycle) == 2) {
+            for (unsigned m = 0; m < nmsgs; m++) {
+                if (msgs[m].id == id) {
+                    msgs[m].cycle_ms = cycle;
+                    msgs[m].has_cycle = true;
+                }
+            }
+        }
+    }
+    fclose(f);
+    return nmsgs > 0;
+}
+
+static uint64_t raw_get(const uint8_t data[8], const dbc_signal_t *s)
+{
+    uint64_t v = 0;
+    for (unsigned b = 0; b < s->length; b++) {
+        const unsigned bit = s->start + b; /* Intel: bit k of the little-endian 64-bit payload */
+        v |= (uint64_t)((data[bit / 8] >> (bit % 8)) & 1U) << b;
+    }
+    return v;
+}
+
+static void raw_set(uint8_t data[8], const dbc_signal_t *s, uint64_t v)
+{
+    for (unsigned b = 0; b < s->length; b++) {
+        const unsigned bit = s->start + b;
+        data[bit / 8] = (uint8_t)((data[bit / 8] & ~(1U << (bit % 8))) | (((v >> b) & 1U) << (bit % 8)));
+    }
+}
+
+static const dbc_signal_t *find(const dbc_message_t *m, const char *name)
+{
+    for (unsigned k = 0; k < m->nsig; k++) {
+        if (strcmp(m->sig[k].name, name) == 0) {
+            return &m->sig[k];
+        }
+    }
+    return NULL;
+}
+
+/* The codec's name of signal s of message msg (node status: by page). */
+static const char *codec_name(tire_msg_t msg, unsigned page, unsigned s)
+{
+    return (msg == TIRE_MSG_NODE_STATUS) ? tire_can_status_names[(page * 3U) + s] : tire_can_messages[msg].signals[s].name;
+}
+
+static uint32_t rng_state = 0x9E3779B9U;
+static double uniform(void)
+{
+    rng_state ^= rng_state << 13;
+    rng_state ^= rng_state >> 17;
+    rng_state ^= rng_state << 5;
+    return (double)rng_state / 4294967296.0;
+}
+
+static void test_structure(void)
+{
+    tire_can_ids_t ids;
+    tire_can_ids_default(&ids);
+    unsigned expected = 0;
+    for (unsigned m = 0; m < (unsigned)TIRE_MSG_COUNT; m++) {
+        expected += tire_can_messages[m].per_wheel ? TIRE_CAN_WHEELS : 1U;
+    }
+    TH_CHECK(nmsgs == expected);
+    for (unsigned k = 0; k < nmsgs; k++) {
+        const dbc_message_t *d = &msgs[k];
+        tire_msg_t msg;
+        uint32_t wheel;
+        TH_CHECK((d->id & 0x80000000UL) != 0U); /* 29-bit IDs carry bit 31 */
+        if (!TH_CHECK(tire_can_classify(&ids, (uint32_t)(d->id & 0x1FFFFFFFUL), true, &msg, &wheel))) {
+            printf("  %s: id %lx is not the codec's\n", d->name, d->id);
+            continue;
+        }
+        TH_CHECK(d->dlc == TIRE_CAN_DLC);
+        TH_CHECK(d->has_cycle && d->cycle_ms == tire_can_messages[msg].cycle_ms);
+        const dbc_signal_t *crc = find(d, "Crc");
+        const dbc_signal_t *ctr = find(d, "Counter");
+        TH_CHECK(crc != NULL && crc->start == 0 && crc->length == 8);
+        TH_CHECK(ctr != NULL && ctr->start == 8 && ctr->length == 4);
+        const unsigned pages = (msg == TIRE_MSG_NODE_STATUS) ? TIRE_CAN_STATUS_PAGES : 1U;
+        for (unsigned page = 0; page < pages; page++) {
+            for (unsigned s = 0; s < tire_can_messages[msg].signal_count; s++) {
+                const dbc_signal_t *ds = find(d, codec_name(msg, page, s));
+                if (!TH_CHECK(ds != NULL)) {
+                    printf("  %s: signal %s missing\n", d->name, codec_name(msg, page, s));
+                    continue;
+                }
+                const tire_can_signal_t *cs = &tire_can_messages[msg].signals[s];
+                TH_CHECK(ds->little_endian && !ds->is_signed);
+                TH_CHECK(ds->start == cs->start_byte * 8U && ds->length == cs->bytes * 8U);
+                TH_REL(ds->factor, (double)cs->factor, 1e-6);
+                TH_NEAR(ds->offset, (double)cs->offset, 1e-6 * fabs((double)cs->offset));
+                TH_CHECK(ds->mux == ((msg == TIRE_MSG_NODE_STATUS) ? (int)page : -1));
+            }
+        }
+    }
+}
+
+/* Codec packs, the DBC reads; the DBC builds, the codec unpacks. */
+static void test_values(void)
+{
+    tire_can_ids_t ids;
+    tire_can_ids_default(&ids);
+    unsigned checked = 0;
+    for (unsigned k = 0; k < nmsgs; k++) {
+        const dbc_message_t *d = &msgs[k];
+        tire_msg_t msg;
+        uint32_t wheel;
+        if (!tire_can_classify(&ids, (uint32_t)(d->id & 0x1FFFFFFFUL), true, &msg, &wheel)) {
+            continue;
+        }
+        const tire_can_message_t *cm = &tire_can_messages[msg];
+        const unsigned pages = (msg == TIRE_MSG_NODE_STATUS) ? TIRE_CAN_STATUS_PAGES : 1U;
+        for (unsigned rep = 0; rep < 100; rep++) {
+            const unsigned page = rep % pages;
+            tire_real_t v[TIRE_CAN_SIGNALS_MAX];
+            for (unsigned s = 0; s < cm->signal_count; s++) {
+                const double max_raw = (cm->signals[s].bytes == 2U) ? 64255.0 : 250.0;
+                v[s] = (tire_real_t)((double)cm->signals[s].offset + (double)cm->signals[s].factor * floor(max_raw * uniform()));
+            }
+            uint8_t data[8];
+            const uint8_t counter = (uint8_t)(rep & 15U);
+            tire_can_pack(&ids, msg, wheel, counter, (msg == TIRE_MSG_NODE_STATUS) ? (uint8_t)page : 0xFU, v, NULL, data, NULL);
+            TH_CHECK(raw_get(data, find(d, "Counter")) == counter);
+            if (msg == TIRE_MSG_NODE_STATUS) {
+                TH_CHECK(raw_get(data, find(d, "Page")) == page);
+            }
+            /* DBC reading of the codec's frame */
+            for (unsigned s = 0; s < cm->signal_count; s++) {
+                const dbc_signal_t *ds = find(d, codec_name(msg, page, s));
+                const double phys = ((double)raw_get(data, ds) * ds->factor) + ds->offset;
+                TH_NEAR(phys, (double)v[s], 0.5 * ds->factor + 1e-6 * fabs((double)v[s]));
+            }
+            /* DBC building, codec unpacking: same layout, CRC as the DBC comment says */
+            uint8_t built[8];
+            memset(built, 0xFF, sizeof built);
+            raw_set(built, find(d, "Counter"), counter);
+            if (msg == TIRE_MSG_NODE_STATUS) {
+                raw_set(built, find(d, "Page"), page);
+            }
+            for (unsigned s = 0; s < cm->signal_count; s++) {
+                const dbc_signal_t *ds = find(d, codec_name(msg, page, s));
+                raw_set(built, ds, (uint64_t)llround(((double)v[s] - ds->offset) / ds->factor));
+            }
+            const uint16_t data_id = (uint16_t)((d->id >> 8) & 0xFFFFU); /* the PGN */
+            uint8_t crc_in[9] = {(uint8_t)(data_id & 0xFFU), (uint8_t)(data_id >> 8)};
+            memcpy(&crc_in[2], &built[1], 7);
+            raw_set(built, find(d, "Crc"), tire_crc8(crc_in, sizeof crc_in));
+            tire_e2e_rx_t e2e = {false, 0};
+            tire_real_t out[TIRE_CAN_SIGNALS_MAX];
+            tire_sig_state_t st[TIRE_CAN_SIGNALS_MAX];
+            TH_CHECK(tire_can_unpack(&ids, msg, wheel, built, 8, &e2e, out, st) == TIRE_RX_OK);
+            for (unsigned s = 0; s < cm->signal_count; s++) {
+                TH_CHECK(st[s] == TIRE_SIG_VALID);
+                TH_NEAR(out[s], (double)v[s], 0.5 * (double)cm->signals[s].factor + 1e-6 * fabs((double)v[s]));
+            }
+            checked++;
+        }
+    }
+    printf("     %u frames through both the DBC and the codec\n", checked);
+}
+
+int main(int argc, char **argv)
+{
+    dbc_path = (argc > 1) ? argv[1] : "gen/tire.dbc";
+    if (!parse(dbc_path)) {
+        printf("FAIL dbc: cannot parse %s\n0 passed, 1 failed\n", dbc_path);
+        return 1;
+    }
+    printf("dbc: %u messages in %s\n", nmsgs, dbc_path);
+    th_run("dbc: every message and signal of the codec, same IDs, layout, scaling, cycle", test_structure);
+    th_run("dbc: codec-packed frames read through the DBC and DBC-built frames unpacked by the codec", test_values);
+    return th_finish();
+}
