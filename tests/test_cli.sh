@@ -135,5 +135,12 @@ check "run: wheel index" expect 1 'w.csv:2: column wheel: must be 0, 1, 2 or 3' 
 check "run: empty file" expect 1 'empty.csv:1: empty file' -- "$SIM" run --scenario "$tmp/empty.csv"
 check "run: missing file" expect 1 "cannot open scenario '/nonexistent.csv'" -- "$SIM" run --scenario /nonexistent.csv
 
+readme_table() { # the README's message table is the codec's (tire-dbc --markdown)
+    "$BUILD/tire-dbc" --markdown >"$tmp/table.md" || return 1
+    sed -n '/<!-- messages: tire-dbc --markdown -->/,/<!-- \/messages -->/p' README.md | sed '1d;$d' >"$tmp/readme.md"
+    diff -u "$tmp/table.md" "$tmp/readme.md"
+}
+check "README message table matches tire-dbc --markdown" readme_table
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

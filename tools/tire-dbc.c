@@ -25,10 +25,53 @@ static void signal_line(FILE *f, const char *name, const char *mux, unsigned sta
             lo, hi, unit, receiver);
 }
 
+/* The README's message table, from the same tables (tests compare it). */
+static void markdown(void)
+{
+    tire_can_ids_t ids;
+    tire_can_ids_default(&ids);
+    printf("| message | J1939 PGN (11-bit ID) | direction | cycle | signal | bytes | resolution | offset | unit |\n");
+    printf("|---|---|---|---|---|---|---|---|---|\n");
+    for (unsigned m = 0; m < (unsigned)TIRE_MSG_COUNT; m++) {
+        const tire_can_message_t *msg = &tire_can_messages[m];
+        char pgn[48];
+        if (msg->per_wheel) {
+            snprintf(pgn, sizeof pgn, "0x%04X-0x%04X (base+0x%02X-0x%02X)", (unsigned)tire_can_data_id(&ids, (tire_msg_t)m, 0),
+                     (unsigned)tire_can_data_id(&ids, (tire_msg_t)m, 3), (unsigned)msg->id11_offset,
+                     (unsigned)msg->id11_offset + 3U);
+        } else {
+            snprintf(pgn, sizeof pgn, "0x%04X (base+0x%02X)", (unsigned)tire_can_data_id(&ids, (tire_msg_t)m, 0),
+                     (unsigned)msg->id11_offset);
+        }
+        const unsigned n = (m == (unsigned)TIRE_MSG_NODE_STATUS) ? (unsigned)TIRE_NODE_VALUES : msg->signal_count;
+        for (unsigned k = 0; k < n; k++) {
+            const tire_can_signal_t *s = &msg->signals[k % 3U];
+            char name[64];
+            if (m == (unsigned)TIRE_MSG_NODE_STATUS) {
+                snprintf(name, sizeof name, "%s (page %u)", tire_can_status_names[k], k / 3U);
+            } else {
+                snprintf(name, sizeof name, "%s", msg->signals[k].name);
+                s = &msg->signals[k];
+            }
+            char cycle[16];
+            snprintf(cycle, sizeof cycle, msg->cycle_ms ? "%u ms" : "event", msg->cycle_ms);
+            printf("| %s | %s | %s | %s | %s | %u-%u | %.10g | %.10g | %s |\n", k == 0 ? msg->name : "",
+                   k == 0 ? pgn : "", k == 0 ? (msg->node_to_vehicle ? "node to vehicle" : "vehicle to node") : "",
+                   k == 0 ? cycle : "", name, s->start_byte, s->start_byte + s->bytes - 1U, (double)s->factor,
+                   (double)s->offset, s->unit);
+        }
+    }
+}
+
 int main(int argc, char **argv)
 {
+    if (argc == 2 && strcmp(argv[1], "--markdown") == 0) {
+        markdown();
+        return 0;
+    }
     if (argc != 2 || strcmp(argv[1], "--help") == 0) {
-        fprintf(stderr, "usage: tire-dbc OUT.dbc   (writes OUT.dbc.tmp, then renames)\n");
+        fprintf(stderr, "usage: tire-dbc OUT.dbc   (writes OUT.dbc.tmp, then renames)\n"
+                        "       tire-dbc --markdown (the README's message table)\n");
         return argc == 2 ? 0 : 2;
     }
     char tmp[4096];
