@@ -63,6 +63,14 @@ static void markdown(void)
     }
 }
 
+/* DBC identifier (bit 31 marks 29 bits) of message m for wheel w: the
+ * node's address on its outputs, the vehicle's on the inputs. */
+static unsigned long dbc_id(const tire_can_ids_t *node, const tire_can_ids_t *vehicle, unsigned m, unsigned w)
+{
+    const tire_can_ids_t *ids = tire_can_messages[m].node_to_vehicle ? node : vehicle;
+    return (unsigned long)tire_can_id(ids, (tire_msg_t)m, w) | 0x80000000UL;
+}
+
 int main(int argc, char **argv)
 {
     if (argc == 2 && strcmp(argv[1], "--markdown") == 0) {
@@ -91,8 +99,7 @@ int main(int argc, char **argv)
         const tire_can_message_t *msg = &tire_can_messages[m];
         const unsigned count = msg->per_wheel ? TIRE_CAN_WHEELS : 1U;
         for (unsigned w = 0; w < count; w++) {
-            const tire_can_ids_t *ids = msg->node_to_vehicle ? &node : &vehicle;
-            const unsigned long id = (unsigned long)tire_can_id(ids, (tire_msg_t)m, w) | 0x80000000UL;
+            const unsigned long id = dbc_id(&node, &vehicle, m, w);
             const char *sender = msg->node_to_vehicle ? "TireNode" : "Vehicle";
             const char *receiver = msg->node_to_vehicle ? "Vehicle" : "TireNode";
             char name[64];
@@ -130,17 +137,16 @@ int main(int argc, char **argv)
         const tire_can_message_t *msg = &tire_can_messages[m];
         const unsigned count = msg->per_wheel ? TIRE_CAN_WHEELS : 1U;
         for (unsigned w = 0; w < count; w++) {
-            const tire_can_ids_t *ids = msg->node_to_vehicle ? &node : &vehicle;
-            const unsigned long id = (unsigned long)tire_can_id(ids, (tire_msg_t)m, w) | 0x80000000UL;
+            const unsigned long id = dbc_id(&node, &vehicle, m, w);
             fprintf(f, "BA_ \"GenMsgCycleTime\" BO_ %lu %u;\nBA_ \"VFrameFormat\" BO_ %lu 3;\n", id, msg->cycle_ms, id);
         }
     }
     for (unsigned w = 0; w < TIRE_CAN_WHEELS; w++) {
-        const unsigned long id = (unsigned long)tire_can_id(&node, TIRE_MSG_RESISTANCE, w) | 0x80000000UL;
+        const unsigned long id = dbc_id(&node, &vehicle, (unsigned)TIRE_MSG_RESISTANCE, w);
         fprintf(f, "CM_ SG_ %lu Status \"bit 0 input stale (outputs not available), 1 input implausible, "
                    "2 spring-damper map out of envelope, 3 saturated, 4 fallback active, 5 slip limit\";\n", id);
     }
-    const unsigned long cmd = (unsigned long)tire_can_id(&vehicle, TIRE_MSG_COMMAND, 0) | 0x80000000UL;
+    const unsigned long cmd = dbc_id(&node, &vehicle, (unsigned)TIRE_MSG_COMMAND, 0);
     fprintf(f, "VAL_ %lu SoilId 0 \"lete\" 1 \"dry_sand\" 2 \"sandy_loam\" 3 \"clayey_soil\" 4 \"clay_loam\" 255 \"no change\" ;\n", cmd);
     fprintf(f, "VAL_ %lu LinkModel 0 \"baseline\" 1 \"lssvm\" 2 \"lssvm_q\" 255 \"no change\" ;\n", cmd);
     if (fclose(f) != 0 || rename(tmp, argv[1]) != 0) {

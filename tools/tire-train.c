@@ -876,31 +876,25 @@ static bool emit_vectors(const char *dir, const tables_t *t, const dataset_t *sr
     return true;
 }
 
-/* Renames both temporary files into place, only after both were written. */
-static bool commit_emit(const char *dir)
+static const char *const emitted[] = {"tire_lssvm_model.c", "tire_lssvm_vectors.h"};
+
+/* Renames the temporary files into place (commit) or removes them. */
+static bool finish_emit(const char *dir, bool commit)
 {
-    static const char *const names[] = {"tire_lssvm_model.c", "tire_lssvm_vectors.h"};
-    for (size_t i = 0; i < 2; i++) {
+    bool ok = true;
+    for (size_t i = 0; i < sizeof emitted / sizeof emitted[0]; i++) {
         char path[4096];
         char tmp[4200];
-        snprintf(path, sizeof path, "%s/%s", dir, names[i]);
+        snprintf(path, sizeof path, "%s/%s", dir, emitted[i]);
         snprintf(tmp, sizeof tmp, "%s.tmp", path);
-        if (rename(tmp, path) != 0) {
+        if (!commit) {
+            remove(tmp);
+        } else if (ok && rename(tmp, path) != 0) {
             fprintf(stderr, "tire-train: cannot move '%s' into place: %s\n", tmp, strerror(errno));
-            return false;
+            ok = false;
         }
     }
-    return true;
-}
-
-static void discard_emit(const char *dir)
-{
-    static const char *const names[] = {"tire_lssvm_model.c.tmp", "tire_lssvm_vectors.h.tmp"};
-    for (size_t i = 0; i < 2; i++) {
-        char path[4096];
-        snprintf(path, sizeof path, "%s/%s", dir, names[i]);
-        remove(path);
-    }
+    return ok;
 }
 
 /* ---------------------------------------------------------- main --- */
@@ -1048,9 +1042,9 @@ int main(int argc, char **argv)
     printf("fixed_bound      %.4g N, %.4g N, %.4g N m\n", tb.bound[0], tb.bound[1], tb.bound[2]);
     if (opt.emit != NULL) {
         bool ok = emit_model(opt.emit, &tb, &prov) && emit_vectors(opt.emit, &tb, test.n ? &test : &ds, &prov);
-        ok = ok && commit_emit(opt.emit);
+        ok = ok && finish_emit(opt.emit, true);
         if (!ok) {
-            discard_emit(opt.emit);
+            (void)finish_emit(opt.emit, false);
             return 1;
         }
         printf("emitted          %s/tire_lssvm_model.c, %s/tire_lssvm_vectors.h\n", opt.emit, opt.emit);
