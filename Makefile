@@ -91,8 +91,50 @@ $(BUILD)/test-dbc: $(call objs,f32,tests/host/test_dbc.c tests/harness.c) $(BUIL
 hil: $(BUILD)/tirenode $(BUILD)/tireplay $(BUILD)/tire-candecode $(BUILD)/tire-sim
 	BUILD=$(BUILD) tests/hil/uml-run.sh --timeout 300 -- bash tests/hil/hil_checks.sh
 
+# ---------------------------------------------------------------- targets ---
+# Cortex-M images (port/bare-metal): the unit tests, the golden scenario and
+# the cost benchmark for the M4F (mps2-an386), and the same for an M3 without
+# FPU (mps2-an385, soft float, fixed-point link in its firmware).
+M4_FLAGS := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard
+M3_FLAGS := -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
+TARGET_CFLAGS := -std=c99 -O2 -g -ffunction-sections -fdata-sections -fstack-usage -Icore -Igen -Itools -Itests \
+                 -Iport/bare-metal -I$(BUILD)/target
+TARGET_LDFLAGS := -T port/bare-metal/mps2_an386.ld --specs=rdimon.specs -Wl,--gc-sections -lm
+BM := port/bare-metal
+FW_SRC := $(CORE_SRC) $(GEN_SRC) $(BM)/firmware.c $(BM)/mock_can.c $(BM)/startup.c
+TARGET_TEST_SRC := $(CORE_SRC) $(GEN_SRC) $(TEST_SRC) tools/rig.c $(BM)/startup.c
+
+$(BUILD)/target/golden_scenario.h: tools/scenarios/field_pass.csv
+	@mkdir -p $(dir $@)
+	awk -F, 'NR > 1 && $$1 !~ /^#/ && $$1 >= 2.0 && $$1 < 2.6 { n++; rows = rows sprintf("    {%d, %d, %s, %s, %s, %s},\n", int(($$1 - 2.0) * 1000 + 0.5) + 1, $$2, $$3, $$4, $$5, $$6) } \
+	  END { print "/* generated from tools/scenarios/field_pass.csv, 2.0-2.6 s: tick, wheel, v, omega, load, pressure */"; \
+	        print "typedef struct { unsigned tick; unsigned wheel; double v, omega, load, pressure; } golden_row_t;"; \
+	        printf "#define GOLDEN_ROWS %dU\nstatic const golden_row_t golden_rows[GOLDEN_ROWS] = {\n%s};\n", n, rows }' $< >$@
+
+$(BUILD)/target/test-core-m4.elf: $(TARGET_TEST_SRC) $(BM)/mps2_an386.ld
+	@mkdir -p $(BUILD)/target/su-test
+	cd $(BUILD)/target/su-test && $(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS:-I%=-I$(CURDIR)/%) $(addprefix $(CURDIR)/,$(TARGET_TEST_SRC)) \
+	    -T $(CURDIR)/$(BM)/mps2_an386.ld --specs=rdimon.specs -Wl,--gc-sections -lm -o $(CURDIR)/$@
+$(BUILD)/target/golden-m4.elf: $(FW_SRC) $(BM)/golden_main.c $(BM)/port_mps2.c $(BUILD)/target/golden_scenario.h
+	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(FW_SRC) $(BM)/golden_main.c $(BM)/port_mps2.c $(TARGET_LDFLAGS) -o $@
+$(BUILD)/target/bench-m4.elf: $(FW_SRC) $(BM)/bench_main.c $(BM)/port_bench.c $(BUILD)/target/golden_scenario.h
+	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BM)/port_bench.c $(TARGET_LDFLAGS) -o $@
+$(BUILD)/target/bench-m3.elf: $(FW_SRC) $(BM)/bench_main.c $(BM)/port_bench.c $(BUILD)/target/golden_scenario.h
+	$(ARM_CC) $(M3_FLAGS) $(TARGET_CFLAGS) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BM)/port_bench.c $(TARGET_LDFLAGS) -o $@
+$(BUILD)/target/golden-host: $(FW_SRC:$(BM)/startup.c=) $(BM)/golden_main.c $(BM)/port_host.c $(BUILD)/target/golden_scenario.h
+	$(CC) -std=c99 -O2 -Icore -Igen -Iport/bare-metal -I$(BUILD)/target $(filter %.c,$^) -lm -o $@
+
+TARGET_IMAGES := $(BUILD)/target/test-core-m4.elf $(BUILD)/target/golden-m4.elf $(BUILD)/target/bench-m4.elf \
+                 $(BUILD)/target/bench-m3.elf
+.PHONY: cross test-target size
+cross: $(TARGET_IMAGES) $(BUILD)/target/golden-host
+test-target: cross
+	BUILD=$(BUILD) bash tests/target/run_target.sh
+size: cross
+	BUILD=$(BUILD) bash tests/target/size.sh
+
 # The README's test command.
-test: all
+test: all cross
 	BUILD=$(BUILD) ARM_CC=$(ARM_CC) bash tests/run.sh
 
 # Core as firmware: Cortex-M4F, freestanding, linked with -nostdlib (README "Porting").

@@ -1,0 +1,115 @@
+/*
+ * bench_main.c - per-tick cost on the emulated target, counted in
+ * instructions: run under `qemu-system-arm -icount shift=0`, where virtual
+ * time advances one step per instruction, and read SysTick, calibrated
+ * against a loop of known length. Prints instructions per call for the SD
+ * map, the soil quadrature and a whole firmware tick (4 wheels).
+ */
+#include <stdio.h>
+
+#include "firmware.h"
+#include "mock_can.h"
+#include "tire_lssvm.h"
+#include "tire_port.h"
+#include "tire_terrain.h"
+
+#define SYST_CSR (*(volatile uint32_t *)0xE000E010UL)
+#define SYST_RVR (*(volatile uint32_t *)0xE000E014UL)
+#define SYST_CVR (*(volatile uint32_t *)0xE000E018UL)
+
+static volatile uint32_t wraps;
+void SysTick_Handler(void);
+void SysTick_Handler(void)
+{
+    wraps++;
+}
+
+/* SysTick counts since start (24-bit down-counter plus wraps). */
+static uint64_t counts(void)
+{
+    uint32_t w;
+    uint32_t v;
+    do {
+        w = wraps;
+        v = SYST_CVR;
+    } while (w != wraps);
+    return ((uint64_t)w * 0x1000000ULL) + (0xFFFFFFUL - v);
+}
+
+/* 2 instructions an iteration: subs, bne. */
+static void spin(uint32_t n)
+{
+    __asm volatile("1: subs %0, %0, #1\n bne 1b" : "+r"(n) : : "cc");
+}
+
+static fw_state_t fw;
+
+static double per_call(uint64_t c, uint32_t calls, double instr_per_count)
+{
+    return (double)c * instr_per_count / (double)calls;
+}
+
+int main(void)
+{
+    SYST_RVR = 0xFFFFFFUL;
+    SYST_CVR = 0U;
+    SYST_CSR = 0x7U;
+    while (SYST_CVR == 0U) { /* the first reload happens on the first SysTick clock */
+    }
+    uint64_t t0 = counts();
+    spin(2000000U);
+    const uint64_t cal = counts() - t0;
+    const double instr_per_count = 4000000.0 / (double)cal;
+    printf("bench: calibration: 4000000 instructions = %lu SysTick counts\n", (unsigned long)cal);
+
+    /* the SD map alone: LSSVM float and fixed, value + Jacobian */
+    tire_real_t x[7] = {TIRE_R(0.001), TIRE_R(0.015), TIRE_R(-0.01), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(140.0)};
+    tire_real_t y[3];
+    tire_real_t jac[3][7];
+    int32_t xq[7] = {16777, 251658, -167772, 0, 0, 0, 35840};
+    int32_t yq[3];
+    int32_t jq[3][7];
+    uint32_t st;
+    t0 = counts();
+    for (uint32_t k = 0; k < 200U; k++) {
+        x[0] = TIRE_R(0.001) + (TIRE_R(1e-6) * (tire_real_t)k);
+        (void)tire_lssvm_eval(&tire_lssvm_default, x, y, jac, &st);
+    }
+    const double eval_f = per_call(counts() - t0, 200U, instr_per_count);
+    t0 = counts();
+    for (uint32_t k = 0; k < 200U; k++) {
+        xq[0] = 16777 + (int32_t)k;
+        (void)tire_lssvm_eval_q(&tire_lssvm_default, xq, yq, jq, &st);
+    }
+    const double eval_q = per_call(counts() - t0, 200U, instr_per_count);
+    /* the soil quadrature alone */
+    tire_config_t cfg;
+    tire_config_default(&cfg);
+    tire_terrain_forces_t tf;
+    t0 = counts();
+    for (uint32_t k = 0; k < 200U; k++) {
+        tire_terrain_forces(&cfg.wheel, &cfg.soil, TIRE_R(0.02) + (TIRE_R(1e-6) * (tire_real_t)k), TIRE_R(0.15), &tf);
+    }
+    const double soil = per_call(counts() - t0, 200U, instr_per_count);
+    printf("bench: instructions per call: lssvm_eval %.0f, lssvm_eval_q %.0f, terrain %.0f (%lu support vectors)\n",
+           eval_f, eval_q, soil, (unsigned long)tire_lssvm_default.sv_count);
+    /* whole firmware ticks, 4 wheels, on the golden scenario */
+    static const fw_link_t links[3] = {FW_LINK_BASELINE, FW_LINK_LSSVM, FW_LINK_LSSVM_Q};
+    static const char *const names[3] = {"baseline", "lssvm", "lssvm_q"};
+    for (unsigned l = 0; l < 3U; l++) {
+        mock_can_reset("tx");
+        (void)fw_init(&fw, links[l]);
+        for (unsigned k = 0; k < 50U; k++) { /* warm-up: wheels placed, inputs flowing */
+            mock_can_tick();
+            fw_tick(&fw);
+        }
+        t0 = counts();
+        for (unsigned k = 0; k < 400U; k++) {
+            mock_can_tick();
+            fw_tick(&fw);
+        }
+        printf("bench: instructions per tick, %u wheels, %s link: %.0f\n", (unsigned)FW_WHEELS, names[l],
+               per_call(counts() - t0, 400U, instr_per_count));
+    }
+    return 0;
+}

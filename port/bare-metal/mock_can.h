@@ -1,0 +1,15 @@
+/* mock_can.h - a scripted CAN peer for the emulated target and the host:
+ * plays golden_scenario.h into the receive queue at its ticks (packed by the
+ * codec as a vehicle would) and prints every transmitted frame. */
+#ifndef MOCK_CAN_H
+#define MOCK_CAN_H
+
+#include <stdint.h>
+
+/* Restarts the script; tag prefixes the printed TX lines. */
+void mock_can_reset(const char *tag);
+/* Advances the script's clock by one tick (the platform's wait_tick calls it). */
+void mock_can_tick(void);
+uint32_t mock_can_now(void);
+
+#endif

@@ -1,0 +1,18 @@
+/* port_bench.c - tire_port.h for the cost benchmark: CAN through the scripted
+ * peer with transmissions discarded (no semihosting in the measurement). */
+#include "mock_can.h"
+#include "tire_port.h"
+
+void tire_port_wait_tick(void)
+{
+    mock_can_tick();
+}
+
+void tire_port_watchdog_kick(void)
+{
+}
+
+uint32_t tire_port_time_us(void)
+{
+    return mock_can_now() * 1000U;
+}

@@ -1,0 +1,17 @@
+/* port_host.c - tire_port.h on the host: ticks as fast as the loop runs. */
+#include "mock_can.h"
+#include "tire_port.h"
+
+void tire_port_wait_tick(void)
+{
+    mock_can_tick();
+}
+
+void tire_port_watchdog_kick(void)
+{
+}
+
+uint32_t tire_port_time_us(void)
+{
+    return mock_can_now() * 1000U;
+}

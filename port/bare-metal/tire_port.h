@@ -1,0 +1,37 @@
+/*
+ * tire_port.h - the hardware boundary of the reference firmware: what an
+ * integrator implements for their MCU (README "Porting"). No vendor HAL
+ * behind it in this project; port_mps2.c runs it on QEMU's mps2-an386 with a
+ * scripted CAN peer, port_host.c runs the same firmware on the host.
+ */
+#ifndef TIRE_PORT_H
+#define TIRE_PORT_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+typedef struct {
+    uint32_t id;   /* 11 or 29 bits */
+    bool extended;
+    uint8_t dlc;
+    uint8_t data[8];
+} tire_port_frame_t;
+
+/* Queues a frame for transmission without blocking: 0, or < 0 when the
+ * controller's mailboxes are full (the firmware keeps the newest value). */
+int tire_port_can_send(const tire_port_frame_t *frame);
+
+/* Next received frame, false when none is waiting (call from the main loop;
+ * an RX interrupt would fill the queue this reads). */
+bool tire_port_can_receive(tire_port_frame_t *frame);
+
+/* Blocks until the next tick of the fixed-rate timer (SysTick). */
+void tire_port_wait_tick(void);
+
+/* Called once after every complete tick. */
+void tire_port_watchdog_kick(void);
+
+/* Monotonic microseconds (wraps). */
+uint32_t tire_port_time_us(void);
+
+#endif
