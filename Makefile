@@ -181,7 +181,7 @@ $(BUILD)/bench-core: $(call objs,f32,tools/bench-core.c) $(BUILD)/libtire-f32.a
 $(BUILD)/bench-linalg: $(patsubst %.c,$(BUILD)/train/%.o,tools/bench-linalg.c tools/linalg.c tools/rng.c)
 	$(CC) $(OPT) $^ -lm -o $@
 .PHONY: bench
-bench: all $(BUILD)/bench-core $(BUILD)/bench-linalg
+bench: all cross $(BUILD)/bench-core $(BUILD)/bench-linalg
 	BUILD=$(BUILD) bash tools/bench.sh
 
 # The README's main job: needs no CAN hardware.

@@ -53,6 +53,30 @@ while IFS=, read -r name what ns; do
 done <"$work/core.csv"
 say ""
 
+step "target instruction counts"
+say "## Cost on the emulated targets (QEMU -icount, instructions; repeatable)"
+say ""
+say "port/bare-metal/bench_main.c, firmware tick = receive + step + send for 4 wheels at 1 ms."
+say "Cycles on a real part are estimated as instructions x 1.25 (a guess for FPU code with"
+say "flash wait states, not a measurement); CPU load for 4 wheels at 1 kHz on 168 MHz."
+say ""
+say "| target | lssvm_eval | lssvm_eval_q | terrain quadrature | tick baseline | tick LSSVM | tick LSSVM fixed | est. load, LSSVM float (fixed) |"
+say "|---|---|---|---|---|---|---|---|"
+for t in "m4 mps2-an386 Cortex-M4F" "m3 mps2-an385 Cortex-M3_soft_float"; do
+    set -- $t
+    timeout 600 qemu-system-arm -M "$2" -nographic -icount shift=0 -semihosting-config enable=on,target=native \
+        -kernel "$BUILD/target/bench-$1.elf" >"$work/target-$1.txt" 2>&1 || true
+    say "$(awk -v name="${3//_/ }" '
+        /instructions per call/ { split($0, a, /lssvm_eval |, lssvm_eval_q |, terrain | \(/); e = a[2]; q = a[3]; tq = a[4] }
+        /baseline link/ { b = $NF } /lssvm link/ { l = $NF } /lssvm_q link/ { f = $NF }
+        END { printf "| %s | %s | %s | %s | %s | %s | %s | %.0f %% (%.0f %%) |", name, e, q, tq, b, l, f,
+              l * 1.25 * 1000 / 168e6 * 100, f * 1.25 * 1000 / 168e6 * 100 }' "$work/target-$1.txt")"
+done
+say ""
+say "DESIGN.md section 5 budgets 4 200 cycles per wheel-tick (10 % of a 168 MHz M4F for 4"
+say "wheels at 1 kHz); the figures above are per tick for 4 wheels."
+say ""
+
 step "Cholesky"
 "$BUILD/bench-linalg" 500 1000 2000 >"$work/chol.csv"
 say "## Blocked Cholesky (tools/linalg.c), one thread"
