@@ -117,11 +117,11 @@ $(BUILD)/target/test-core-m4.elf: $(TARGET_TEST_SRC) $(BM)/mps2_an386.ld
 	    -T $(CURDIR)/$(BM)/mps2_an386.ld --specs=rdimon.specs -Wl,--gc-sections -lm -o $(CURDIR)/$@
 $(BUILD)/target/golden-m4.elf: $(FW_SRC) $(BM)/golden_main.c $(BM)/port_mps2.c $(BUILD)/target/golden_scenario.h
 	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(FW_SRC) $(BM)/golden_main.c $(BM)/port_mps2.c $(TARGET_LDFLAGS) -o $@
-$(BUILD)/target/bench-m4.elf: $(FW_SRC) $(BM)/bench_main.c $(BM)/port_bench.c $(BUILD)/target/golden_scenario.h
-	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BM)/port_bench.c $(TARGET_LDFLAGS) -o $@
-$(BUILD)/target/bench-m3.elf: $(FW_SRC) $(BM)/bench_main.c $(BM)/port_bench.c $(BUILD)/target/golden_scenario.h
-	$(ARM_CC) $(M3_FLAGS) $(TARGET_CFLAGS) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BM)/port_bench.c $(TARGET_LDFLAGS) -o $@
-$(BUILD)/target/golden-host: $(FW_SRC:$(BM)/startup.c=) $(BM)/golden_main.c $(BM)/port_host.c $(BUILD)/target/golden_scenario.h
+$(BUILD)/target/bench-m4.elf: $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h
+	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(TARGET_LDFLAGS) -o $@
+$(BUILD)/target/bench-m3.elf: $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h
+	$(ARM_CC) $(M3_FLAGS) $(TARGET_CFLAGS) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(TARGET_LDFLAGS) -o $@
+$(BUILD)/target/golden-host: $(FW_SRC:$(BM)/startup.c=) $(BM)/golden_main.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h
 	$(CC) -std=c99 -O2 -Icore -Igen -Iport/bare-metal -I$(BUILD)/target $(filter %.c,$^) -lm -o $@
 
 TARGET_IMAGES := $(BUILD)/target/test-core-m4.elf $(BUILD)/target/golden-m4.elf $(BUILD)/target/bench-m4.elf \

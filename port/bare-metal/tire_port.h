@@ -2,7 +2,7 @@
  * tire_port.h - the hardware boundary of the reference firmware: what an
  * integrator implements for their MCU (README "Porting"). No vendor HAL
  * behind it in this project; port_mps2.c runs it on QEMU's mps2-an386 with a
- * scripted CAN peer, port_host.c runs the same firmware on the host.
+ * scripted CAN peer, port_free.c runs the same firmware free-running (host, benchmark).
  */
 #ifndef TIRE_PORT_H
 #define TIRE_PORT_H

@@ -1,5 +1,5 @@
-/* port_bench.c - tire_port.h for the cost benchmark: CAN through the scripted
- * peer with transmissions discarded (no semihosting in the measurement). */
+/* port_free.c - tire_port.h with a free-running tick (as fast as the loop
+ * runs): the host build of the firmware and the cost benchmark on the target. */
 #include "mock_can.h"
 #include "tire_port.h"
 
