@@ -133,8 +133,18 @@ test-target: cross
 size: cross
 	BUILD=$(BUILD) bash tests/target/size.sh
 
+# The host suite again under AddressSanitizer + UndefinedBehaviorSanitizer
+# (float division by zero included), in its own build tree.
+SAN_OPT := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined,float-divide-by-zero -fno-sanitize-recover=all
+SAN_BINS := test-core-f32 test-core-f64 test-dbc tire-sim f64/tire-sim tire-datagen tire-train tire-dbc
+.PHONY: sanitize-build sanitize
+sanitize-build:
+	$(MAKE) --no-print-directory BUILD=$(BUILD)/asan OPT="$(SAN_OPT)" $(addprefix $(BUILD)/asan/,$(SAN_BINS))
+sanitize: sanitize-build
+	BUILD=$(BUILD)/asan bash tests/sanitize.sh
+
 # The README's test command.
-test: all cross
+test: all cross sanitize-build
 	BUILD=$(BUILD) ARM_CC=$(ARM_CC) bash tests/run.sh
 
 # Core as firmware: Cortex-M4F, freestanding, linked with -nostdlib (README "Porting").

@@ -210,6 +210,11 @@ int8_t tire_input_from_slip(const tire_model_t *model, tire_real_t ground_speed_
                             tire_real_t slip, tire_real_t load_n, tire_real_t pressure_kpa,
                             tire_input_t *input);
 
+/* A quiet NaN and +Inf built from their bits (no 0/0, which an FPU trap or a
+ * sanitizer would catch): a NaN input means "no valid value this tick". */
+tire_real_t tire_nan(void);
+tire_real_t tire_inf(void);
+
 /* Advances one tick. Never produces NaN/Inf in output; see status bits. */
 int8_t tire_step(tire_model_t *model, const tire_input_t *input, tire_output_t *output);
 

@@ -107,9 +107,10 @@ uint8_t tire_crc8(const uint8_t *data, size_t length)
 {
     uint8_t crc = 0xFFU;
     for (size_t i = 0U; i < length; i++) {
-        crc ^= data[i];
+        crc = (uint8_t)(crc ^ data[i]);
         for (uint32_t b = 0U; b < 8U; b++) {
-            crc = ((crc & 0x80U) != 0U) ? (uint8_t)((uint8_t)(crc << 1U) ^ 0x1DU) : (uint8_t)(crc << 1U);
+            const uint32_t shifted = ((uint32_t)crc << 1U) & 0xFFU;
+            crc = (uint8_t)(((crc & 0x80U) != 0U) ? (shifted ^ 0x1DU) : shifted);
         }
     }
     return (uint8_t)(crc ^ 0xFFU);

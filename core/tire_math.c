@@ -93,6 +93,17 @@ static int32_t round_to_i32(tire_real_t x)
     return (x >= TIRE_R(0.0)) ? (int32_t)(x + TIRE_R(0.5)) : -(int32_t)(TIRE_R(0.5) - x);
 }
 
+tire_real_t tire_inf(void)
+{
+    return real_of((tire_bits_t)TIRE_EXP_MASK << TIRE_MANT_BITS);
+}
+
+tire_real_t tire_nan(void)
+{
+    /* exponent all ones, top mantissa bit set: quiet NaN */
+    return real_of(((tire_bits_t)TIRE_EXP_MASK << TIRE_MANT_BITS) | ((tire_bits_t)1U << (TIRE_MANT_BITS - 1U)));
+}
+
 bool tire_isfinite(tire_real_t x)
 {
     return exponent_field(x) != (int32_t)TIRE_EXP_MASK;

@@ -95,8 +95,7 @@ static void test_special_values(void)
 {
     tire_can_ids_t ids;
     tire_can_ids_default(&ids);
-    const volatile tire_real_t zero = TIRE_R(0.0);
-    tire_real_t v[3] = {zero / zero, TIRE_R(100.0), TIRE_R(1e9)}; /* NaN, valid, beyond range */
+    tire_real_t v[3] = {tire_nan(), TIRE_R(100.0), TIRE_R(1e9)}; /* NaN, valid, beyond range */
     const bool avail[3] = {true, false, true};
     uint8_t data[8];
     bool sat = false;

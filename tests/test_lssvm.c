@@ -237,9 +237,8 @@ static void test_api(void)
     TH_CHECK(tire_lssvm_eval_q(model, xq, NULL, NULL, &st) == TIRE_ERR_ARGUMENT);
     TH_CHECK(tire_lssvm_eval_q(model, xq, yq, NULL, NULL) == TIRE_ERR_ARGUMENT);
     /* NaN inputs: clamped (NaN maps to the lower edge) and flagged, output finite. */
-    const volatile tire_real_t zero = TIRE_R(0.0);
     for (unsigned i = 0; i < 7; i++) {
-        x[i] = zero / zero;
+        x[i] = tire_nan();
     }
     TH_CHECK(tire_lssvm_eval(model, x, y, NULL, &st) == TIRE_OK);
     TH_CHECK((st & TIRE_STATUS_LINK_ENVELOPE) != 0U);

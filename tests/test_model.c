@@ -231,14 +231,12 @@ static void test_paper_trends(void)
 
 static tire_real_t nan_value(void)
 {
-    volatile tire_real_t zero = TIRE_R(0.0);
-    return zero / zero;
+    return tire_nan();
 }
 
 static tire_real_t inf_value(void)
 {
-    volatile tire_real_t zero = TIRE_R(0.0);
-    return TIRE_R(1.0) / zero;
+    return tire_inf();
 }
 
 /* A model at steady state (LETE, 4 kN, s = 0.2) and its output. */

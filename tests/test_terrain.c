@@ -180,7 +180,7 @@ static void test_soil_presets(void)
     bad.shear_modulus_m = TIRE_R(0.0);
     TH_CHECK(!tire_soil_is_valid(&bad));
     bad = *tire_soil_preset(TIRE_SOIL_LETE);
-    bad.exponent_n = TIRE_R(0.0) / TIRE_R(0.0) ;
+    bad.exponent_n = tire_nan();
     TH_CHECK(!tire_soil_is_valid(&bad));
     /* LETE n and phi as in DESIGN.md 2 */
     TH_REL(tire_soil_preset(TIRE_SOIL_LETE)->exponent_n, 0.793, 1e-6);

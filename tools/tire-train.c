@@ -904,38 +904,46 @@ int main(int argc, char **argv)
     train_options_t opt;
     parse(argc, argv, &opt);
     char err[512];
-    dataset_t ds;
+    dataset_t ds = {0, NULL, 0};
     dataset_t test = {0, NULL, 0};
+    size_t *perm = NULL;
+    double *x = NULL;
+    double *y = NULL;
+    double *centers = NULL;
+    double *coef = NULL;
+    tables_t tb;
+    memset(&tb, 0, sizeof tb);
+    int rc = 1;
     if (!dataset_load(opt.data, &ds, err, sizeof err)) {
         fprintf(stderr, "tire-train: %s\n", err);
-        return 1;
+        goto done;
     }
     if (opt.test != NULL && !dataset_load(opt.test, &test, err, sizeof err)) {
         fprintf(stderr, "tire-train: %s\n", err);
-        return 1;
+        goto done;
     }
     const size_t folds = (opt.folds == 0) ? ds.n : opt.folds;
     if (ds.n < 2 * folds && opt.folds != 0) {
         fprintf(stderr, "tire-train: %s: %zu rows are too few for %zu folds\n", opt.data, ds.n, folds);
-        return 1;
+        goto done;
     }
     if (opt.max_sv > ds.n / 2) {
         fprintf(stderr, "tire-train: --max-sv %zu needs at least %zu rows, %s has %zu\n", opt.max_sv, 2 * opt.max_sv,
                 opt.data, ds.n);
-        return 1;
+        goto done;
     }
     scaling_t sc;
     compute_scaling(&ds, &sc);
     /* One seeded shuffle fixes the folds for every candidate. */
     rng_t rng;
     rng_seed(&rng, opt.seed);
-    size_t *perm = malloc(ds.n * sizeof *perm);
-    double *x = malloc(ds.n * LSSVM_IN * sizeof *x);
-    double *y = malloc(ds.n * LSSVM_OUT * sizeof *y);
-    double *centers = (opt.max_sv > 0) ? malloc(opt.max_sv * LSSVM_IN * sizeof *centers) : NULL;
+    perm = malloc(ds.n * sizeof *perm);
+    x = malloc(ds.n * LSSVM_IN * sizeof *x);
+    y = malloc(ds.n * LSSVM_OUT * sizeof *y);
+    centers = (opt.max_sv > 0) ? malloc(opt.max_sv * LSSVM_IN * sizeof *centers) : NULL;
     if (perm == NULL || x == NULL || y == NULL || (opt.max_sv > 0 && centers == NULL)) {
         fprintf(stderr, "tire-train: out of memory for %zu rows\n", ds.n);
-        return 1;
+        goto done;
     }
     for (size_t i = 0; i < ds.n; i++) {
         perm[i] = i;
@@ -978,7 +986,7 @@ int main(int argc, char **argv)
     const double search_s = seconds_since(&t0);
     if (!isfinite(sr.fitness)) {
         fprintf(stderr, "tire-train: no candidate could be factorised: the data are degenerate\n");
-        return 1;
+        goto done;
     }
     printf("optimizer        %s\nevaluations      %zu (best after %zu)\niterations       %zu%s\n", opt.fixed ? "none" : kind,
            sr.evaluations, sr.evaluations_to_best, sr.iterations,
@@ -993,20 +1001,18 @@ int main(int argc, char **argv)
                fabs(alt - sr.fitness) / sr.fitness);
     }
     const size_t m = opt.max_sv ? opt.max_sv : ds.n;
-    double *coef = malloc(m * LSSVM_OUT * sizeof *coef);
+    coef = malloc(m * LSSVM_OUT * sizeof *coef);
     double bias[LSSVM_OUT];
     if (coef == NULL || !lssvm_fit(&ctx.data, ctx.centers, ctx.m, gamma, sigma, coef, bias)) {
         fprintf(stderr, "tire-train: the final fit failed (gamma %g, sigma %g)\n", gamma, sigma);
-        return 1;
+        goto done;
     }
     const double *sv_z = opt.max_sv ? centers : x;
-    tables_t tb;
-    memset(&tb, 0, sizeof tb);
     const provenance_t prov = {&opt, &ds, gamma, sigma, sr.fitness, folds, sr.evaluations};
     const double far_t = far_threshold(&ctx.data, sv_z, m, opt.max_sv == 0, sigma);
     if (!build_tables(&sc, sv_z, m, coef, bias, sigma, far_t, &tb, err, sizeof err)) {
         fprintf(stderr, "tire-train: cannot build the tables: %s\n", err);
-        return 1;
+        goto done;
     }
     tire_lssvm_t core_model;
     core_view(&tb, &prov, &core_model);
@@ -1017,7 +1023,7 @@ int main(int argc, char **argv)
         accuracy_t a_l[2];
         if (!fit_linear(&ctx.data, &lin)) {
             fprintf(stderr, "tire-train: the linear reference fit failed\n");
-            return 1;
+            goto done;
         }
         envelope_model = &core_model;
         size_t flagged = 0;
@@ -1045,10 +1051,12 @@ int main(int argc, char **argv)
         ok = ok && finish_emit(opt.emit, true);
         if (!ok) {
             (void)finish_emit(opt.emit, false);
-            return 1;
+            goto done;
         }
         printf("emitted          %s/tire_lssvm_model.c, %s/tire_lssvm_vectors.h\n", opt.emit, opt.emit);
     }
+    rc = 0;
+done:
     free_tables(&tb);
     free(coef);
     free(perm);
@@ -1057,5 +1065,5 @@ int main(int argc, char **argv)
     free(centers);
     dataset_free(&ds);
     dataset_free(&test);
-    return 0;
+    return rc;
 }

@@ -53,7 +53,7 @@ static void receive(fw_state_t *fw, const tire_port_frame_t *f)
     }
     fw->rx_accepted++;
     tire_input_t *in = &fw->input[w];
-    const tire_real_t nan = TIRE_R(0.0) / TIRE_R(0.0); /* error / n-a: the core holds the last value */
+    const tire_real_t nan = tire_nan(); /* error / n-a: the core holds the last value */
     if (k == 0U) {
         in->wheel_speed_radps = (st[0] == TIRE_SIG_VALID) ? v[0] : nan;
         in->ground_speed_mps = (st[1] == TIRE_SIG_VALID) ? v[1] : nan;

@@ -376,7 +376,7 @@ static void handle_frame(node_t *n, const struct can_frame *f)
     wheel_t *wh = &n->wheel[w];
     if (msg == TIRE_MSG_WHEEL_STATE) {
         /* error / not available: NaN, which the core flags and replaces by the last valid value */
-        const tire_real_t nan = TIRE_R(0.0) / TIRE_R(0.0);
+        const tire_real_t nan = tire_nan();
         wh->input.wheel_speed_radps = (st[0] == TIRE_SIG_VALID) ? v[0] : nan;
         wh->input.ground_speed_mps = (st[1] == TIRE_SIG_VALID) ? v[1] : nan;
         wh->input.load_n = (st[2] == TIRE_SIG_VALID) ? v[2] : nan;
