@@ -143,6 +143,12 @@ sanitize-build:
 sanitize: sanitize-build
 	BUILD=$(BUILD)/asan bash tests/sanitize.sh
 
+# libFuzzer targets (tests/fuzz): bounded in make test, longer with FUZZ_SECONDS=600 make fuzz.
+FUZZ_SECONDS ?= 60
+.PHONY: fuzz
+fuzz:
+	BUILD=$(BUILD) FUZZ_SECONDS=$(FUZZ_SECONDS) bash tests/fuzz/run.sh
+
 # The README's test command.
 test: all cross sanitize-build
 	BUILD=$(BUILD) ARM_CC=$(ARM_CC) bash tests/run.sh

@@ -45,6 +45,7 @@ run_part "tire-datagen and tire-train" bash tests/test_train.sh
 run_part "generated tables" gen_check
 run_part "CAN database against the codec" "$BUILD/test-dbc" gen/tire.dbc
 run_part "host suite under ASan + UBSan" env BUILD="$BUILD/asan" bash tests/sanitize.sh
+run_part "bounded fuzzing (10 s a target)" env FUZZ_SECONDS=10 bash tests/fuzz/run.sh
 run_part "emulated Cortex-M4F (QEMU)" bash tests/target/run_target.sh
 run_part "target footprint" bash tests/target/size.sh
 run_part "hardware-in-the-loop on vcan0" tests/hil/uml-run.sh --timeout 300 -- bash tests/hil/hil_checks.sh

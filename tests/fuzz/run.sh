@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Bounded fuzzing (libFuzzer, ASan + UBSan): every target for FUZZ_SECONDS
+# (default 10) from its seed corpus in tests/fuzz/corpus/. New inputs go to
+# $BUILD/fuzz/corpus-*; a crash leaves its input in $BUILD/fuzz/ and fails.
+set -u
+BUILD=${BUILD:-build}
+FUZZ_SECONDS=${FUZZ_SECONDS:-10}
+CLANG=${CLANG:-clang}
+passed=0
+failed=0
+if ! command -v "$CLANG" >/dev/null; then
+    echo "FAIL fuzz: $CLANG not found: install the Debian packages clang libclang-rt-14-dev"
+    echo "0 passed, 1 failed"
+    exit 1
+fi
+out="$BUILD/fuzz"
+mkdir -p "$out"
+for t in frame step csv lssvm_q; do
+    bin="$out/fuzz_$t"
+    if ! "$CLANG" -fsanitize=fuzzer,address,undefined,float-divide-by-zero -fno-sanitize-recover=all -std=c99 -O1 -g \
+        -Icore -Igen -Itools core/*.c gen/tire_lssvm_model.c tools/dataset.c "tests/fuzz/fuzz_$t.c" -lm -o "$bin" 2>"$out/build_$t.log"; then
+        failed=$((failed + 1)); echo "FAIL fuzz: $t does not build (libFuzzer: Debian package libclang-rt-14-dev)"; head -5 "$out/build_$t.log"
+        continue
+    fi
+    mkdir -p "$out/corpus-$t"
+    if (cd "$out" && "./fuzz_$t" -max_total_time="$FUZZ_SECONDS" -print_final_stats=1 "corpus-$t" "$OLDPWD/tests/fuzz/corpus/$t") \
+        >"$out/run_$t.log" 2>&1; then
+        passed=$((passed + 1))
+        echo "ok   fuzz: $t, $(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$out/run_$t.log" | grep -oE '[0-9]+$') inputs in ${FUZZ_SECONDS} s, no finding"
+    else
+        failed=$((failed + 1)); echo "FAIL fuzz: $t found a crash (input saved in $out):"; grep -E 'ERROR|SUMMARY|Test unit written' "$out/run_$t.log" | head -5
+    fi
+done
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
