@@ -145,7 +145,9 @@ sanitize: sanitize-build
 
 # libFuzzer targets (tests/fuzz): bounded in make test, longer with FUZZ_SECONDS=600 make fuzz.
 FUZZ_SECONDS ?= 60
-.PHONY: fuzz
+.PHONY: lint fuzz
+lint:
+	bash tests/lint/run.sh
 fuzz:
 	BUILD=$(BUILD) FUZZ_SECONDS=$(FUZZ_SECONDS) bash tests/fuzz/run.sh
 

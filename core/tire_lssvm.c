@@ -100,8 +100,8 @@ int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM
         }
     }
     for (uint32_t j = 0U; j < model->sv_count; j++) {
-        const tire_real_t *sv = &model->sv[j * TIRE_LSSVM_IN];
-        const tire_real_t *alpha = &model->alpha[j * TIRE_LSSVM_OUT];
+        const tire_real_t *sv = &model->sv[(size_t)j * TIRE_LSSVM_IN];
+        const tire_real_t *alpha = &model->alpha[(size_t)j * TIRE_LSSVM_OUT];
         tire_real_t d[TIRE_LSSVM_IN];
         tire_real_t t = TIRE_R(0.0);
         for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
@@ -198,7 +198,7 @@ static int64_t blend_weight_q15(uint64_t t, uint64_t far)
             num >>= 1U;
         }
         const int64_t s = (den > 0U) ? (int64_t)(((uint32_t)num << 15U) / (uint32_t)den) : 0; /* Q15 */
-        w = (s * s * ((3 * 32768) - (2 * s))) >> 30U;
+        w = (s * s * ((int64_t)(3 * 32768) - (2 * s))) >> 30U;
     } else {
         /* near the data: the kernel map alone */
     }
@@ -237,7 +237,7 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
         }
     }
     for (uint32_t j = 0U; j < model->sv_count; j++) {
-        const int32_t *sv = &model->sv_q[j * TIRE_LSSVM_IN];
+        const int32_t *sv = &model->sv_q[(size_t)j * TIRE_LSSVM_IN];
         int32_t d[TIRE_LSSVM_IN];
         uint64_t t = 0U; /* Q40 */
         bool near = true;

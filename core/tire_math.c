@@ -8,6 +8,7 @@
 #include "tire_math.h"
 
 #include <float.h>
+#include <stddef.h>
 
 #if TIRE_REAL_DOUBLE
 typedef uint64_t tire_bits_t;
@@ -247,7 +248,8 @@ static tire_real_t sin_reduced(tire_real_t r)
     const tire_real_t r2 = r * r;
     tire_real_t p = TIRE_R(1.0);
     for (uint32_t i = TIRE_TRIG_TERMS; i > 0U; i--) {
-        p = TIRE_R(1.0) - (r2 * p * inv_int[2U * i] * inv_int[(2U * i) + 1U]);
+        const size_t k = (size_t)2U * i;
+        p = TIRE_R(1.0) - (r2 * p * inv_int[k] * inv_int[k + 1U]);
     }
     return r * p;
 }
@@ -257,7 +259,8 @@ static tire_real_t cos_reduced(tire_real_t r)
     const tire_real_t r2 = r * r;
     tire_real_t p = TIRE_R(1.0);
     for (uint32_t i = TIRE_TRIG_TERMS; i > 0U; i--) {
-        p = TIRE_R(1.0) - (r2 * p * inv_int[(2U * i) - 1U] * inv_int[2U * i]);
+        const size_t k = (size_t)2U * i;
+        p = TIRE_R(1.0) - (r2 * p * inv_int[k - 1U] * inv_int[k]);
     }
     return p;
 }
