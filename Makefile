@@ -145,6 +145,12 @@ sanitize: sanitize-build
 
 # libFuzzer targets (tests/fuzz): bounded in make test, longer with FUZZ_SECONDS=600 make fuzz.
 FUZZ_SECONDS ?= 60
+# Soak: the node for SOAK_SECONDS under random faults on vcan0 (UML where needed).
+SOAK_SECONDS ?= 120
+.PHONY: soak
+soak: $(BUILD)/tirenode $(BUILD)/tireplay $(BUILD)/tire-candecode
+	BUILD=$(BUILD) UML_PASS_ENV=SOAK_SECONDS SOAK_SECONDS=$(SOAK_SECONDS) tests/hil/uml-run.sh --timeout $$(( $(SOAK_SECONDS) + 120 )) -- bash tests/hil/soak.sh
+
 .PHONY: lint fuzz
 lint:
 	bash tests/lint/run.sh

@@ -51,5 +51,7 @@ run_part "bounded fuzzing (10 s a target)" env FUZZ_SECONDS=10 bash tests/fuzz/r
 run_part "emulated Cortex-M4F (QEMU)" bash tests/target/run_target.sh
 run_part "target footprint" bash tests/target/size.sh
 run_part "hardware-in-the-loop on vcan0" tests/hil/uml-run.sh --timeout 300 -- bash tests/hil/hil_checks.sh
+run_part "soak: 120 s of random faults on vcan0" env UML_PASS_ENV=SOAK_SECONDS SOAK_SECONDS=120 \
+    tests/hil/uml-run.sh --timeout 300 -- bash tests/hil/soak.sh
 echo "$total_passed passed, $total_failed failed"
 [ "$total_failed" -eq 0 ]
