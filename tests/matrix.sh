@@ -5,6 +5,7 @@
 set -u
 BUILD=${BUILD:-build}
 passed=0
+mkdir -p "$BUILD/matrix"
 failed=0
 for cc in gcc clang; do
     command -v $cc >/dev/null || { echo "FAIL matrix: $cc missing (Debian packages gcc, clang)"; failed=$((failed + 1)); continue; }

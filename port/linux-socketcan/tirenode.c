@@ -158,6 +158,16 @@ static void parse(int argc, char **argv, node_options_t *o)
             o->rt = true;
             continue;
         }
+        static const char *const valued[] = {"--iface", "--tick-ms", "--out-ms", "--input-ms", "--wheels", "--soil",
+                                             "--model", "--ids", "--sa", "--priority", "--base-id", "--log",
+                                             "--duration-s"};
+        bool known = false;
+        for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++) {
+            known = known || (strcmp(opt, valued[k]) == 0);
+        }
+        if (!known) {
+            die("unknown option '%s' (try --help)", opt, EXIT_USAGE);
+        }
         if (i + 1 >= argc) {
             die("option '%s' needs a value (try --help)", opt, EXIT_USAGE);
         }

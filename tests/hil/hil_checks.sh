@@ -166,5 +166,19 @@ echo "  node frames: $bad_crc bad CRC, $jumps counter jumps, $(stat_of 'dropped'
 result "every node frame passes the CRC; counter jumps only at counted transmit drops" $?
 for f in play1 play2 play3; do sed "s/^/  $f: /" "$tmp/$f.err"; done
 
+# bad options and environments of the node: a message and a non-zero exit each
+bad_opts() {
+    "$BUILD/tirenode" --bogus 2>"$tmp/e1"; [ $? -eq 2 ] && grep -q "unknown option '--bogus'" "$tmp/e1" || return 1
+    "$BUILD/tirenode" --tick-ms 50 2>"$tmp/e2"; [ $? -eq 2 ] && grep -q 'not a whole number in 1 .. 10' "$tmp/e2" || return 1
+    "$BUILD/tirenode" --iface nosuch0 2>"$tmp/e3"; [ $? -eq 1 ] && grep -q "no interface 'nosuch0'" "$tmp/e3" || return 1
+    "$BUILD/tirenode" --help | grep -q 'usage: tirenode' || return 1
+    if command -v setpriv >/dev/null; then # --rt without the capabilities
+        setpriv --reuid=65534 --regid=65534 --clear-groups "$BUILD/tirenode" --rt --duration-s 0.1 2>"$tmp/e4"
+        [ $? -eq 1 ] && grep -q -- '--rt: SCHED_FIFO not permitted' "$tmp/e4" || return 1
+    fi
+}
+bad_opts
+result "bad options, a missing interface and --rt without permission give a message and an exit status" $?
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
