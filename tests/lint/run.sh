@@ -24,8 +24,15 @@ tidy=$(clang-tidy --quiet --checks='-*,bugprone-*,cert-*,misc-no-recursion,reada
 test -z "$tidy"
 st=$?
 result "clang-tidy (bugprone, cert, no-recursion, braces): $(echo -n "$tidy" | grep -c .) findings" $st
-misra=$(cppcheck --addon=misra --std=c99 -q -Icore -Igen core/*.c 2>&1 | grep -oE 'misra-c2012-[0-9]+\.[0-9]+' | sort | uniq -c |
-        awk '{ print $2, $1 }')
+misra_raw=$(cppcheck --addon=misra --std=c99 -q -Icore -Igen core/*.c 2>&1)
+if echo "$misra_raw" | grep -qiE 'python|addon.*(fail|error)'; then
+    echo "  $(echo "$misra_raw" | grep -iE 'python|addon' | head -2)"
+    echo "FAIL lint: the MISRA addon did not run (it needs the Debian package python3)"
+    echo "$passed passed, $((failed + 1)) failed"
+    exit 1
+fi
+misra=$(echo "$misra_raw" | grep -oE 'misra-c2012-[0-9]+\.[0-9]+' | sort | uniq -c | awk '{ print $2, $1 }')
+[ -n "$misra" ] || { echo "FAIL lint: the MISRA addon reported nothing at all: did it run?"; echo "$passed passed, $((failed + 1)) failed"; exit 1; }
 total=$(echo "$misra" | awk '{ s += $2 } END { print s + 0 }')
 grown=$(echo "$misra" | awk 'NR == FNR { base[$1] = $2; next } { if (!($1 in base) || $2 > base[$1]) print $1 " " $2 " (baseline " ($1 in base ? base[$1] : 0) ")" }' \
         tests/lint/misra_baseline.txt -)
