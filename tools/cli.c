@@ -67,3 +67,18 @@ double cli_range_value(const cli_range_t *range, size_t i)
 {
     return range->start + ((double)i * range->step);
 }
+
+double cli_option_number(const char *prog, const char *opt, const char *text, double lo, double hi)
+{
+    char msg[160];
+    double v = 0.0;
+    if (!cli_number(text, &v, msg, sizeof msg)) {
+        fprintf(stderr, "%s: %s: %s\n", prog, opt, msg);
+        exit(2);
+    }
+    if (v < lo || v > hi) {
+        fprintf(stderr, "%s: %s: %g is outside %g .. %g\n", prog, opt, v, lo, hi);
+        exit(2);
+    }
+    return v;
+}

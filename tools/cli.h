@@ -22,4 +22,8 @@ bool cli_number(const char *text, double *value, char *msg, size_t msg_size);
 bool cli_range(const char *text, cli_range_t *range, char *msg, size_t msg_size);
 double cli_range_value(const cli_range_t *range, size_t i);
 
+/* The number an option's text gives, inside [lo, hi]; otherwise prints
+ * "PROG: OPT: what" and exits with status 2 (a usage error). */
+double cli_option_number(const char *prog, const char *opt, const char *text, double lo, double hi);
+
 #endif /* CLI_H */

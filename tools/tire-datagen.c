@@ -226,14 +226,7 @@ static int write_csv(const char *path, const double *rows, size_t n)
 
 static double option_number(const char *opt, const char *text, double lo, double hi)
 {
-    char msg[160];
-    double v = 0.0;
-    if (!cli_number(text, &v, msg, sizeof msg) || v < lo || v > hi) {
-        fprintf(stderr, "tire-datagen: %s: %s (allowed %g .. %g)\n", opt,
-                cli_number(text, &v, msg, sizeof msg) ? "out of range" : msg, lo, hi);
-        exit(EXIT_USAGE);
-    }
-    return v;
+    return cli_option_number("tire-datagen", opt, text, lo, hi);
 }
 
 int main(int argc, char **argv)

@@ -9,6 +9,7 @@
  * build/f64/tire-sim over the double core (the reference).
  */
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -79,13 +80,7 @@ static void die_usage(const char *fmt, const char *arg)
 
 static double number_arg(const char *option, const char *text)
 {
-    char msg[160];
-    double v = 0.0;
-    if (!cli_number(text, &v, msg, sizeof msg)) {
-        fprintf(stderr, "tire-sim: %s: %s\n", option, msg);
-        exit(SIM_EXIT_USAGE);
-    }
-    return v;
+    return cli_option_number("tire-sim", option, text, -DBL_MAX, DBL_MAX); /* ranges checked by the command */
 }
 
 static bool soil_by_name(const char *name, tire_soil_id_t *id)

@@ -109,17 +109,7 @@ static void fail_usage(const char *what, const char *arg)
 
 static double number(const char *opt, const char *text, double lo, double hi)
 {
-    char msg[160];
-    double v = 0.0;
-    if (!cli_number(text, &v, msg, sizeof msg)) {
-        fprintf(stderr, "tire-train: %s: %s\n", opt, msg);
-        exit(EXIT_USAGE);
-    }
-    if (v < lo || v > hi) {
-        fprintf(stderr, "tire-train: %s: %g is outside %g .. %g\n", opt, v, lo, hi);
-        exit(EXIT_USAGE);
-    }
-    return v;
+    return cli_option_number("tire-train", opt, text, lo, hi);
 }
 
 static void parse(int argc, char **argv, train_options_t *o)
