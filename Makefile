@@ -200,7 +200,7 @@ clean:
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
 
 # Benchmarks (not timed tests): one Markdown report, docs/benchmarks.md.
-$(BUILD)/bench-core: $(call objs,f32,tools/bench-core.c) $(BUILD)/libtire-f32.a
+$(BUILD)/bench-core: $(call objs,f32,tools/bench-core.c tools/bench-lssvm-ref.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
 $(BUILD)/bench-linalg: $(patsubst %.c,$(BUILD)/train/%.o,tools/bench-linalg.c tools/linalg.c tools/rng.c)
 	$(CC) $(OPT) $^ -lm -o $@

@@ -1,19 +1,25 @@
 /*
  * bench-core - per-call cost of the core on the host: the LSSVM map (float
- * and fixed point, value + Jacobian) and one model tick per wheel on the
- * baseline and LSSVM links.
+ * and fixed point, value + Jacobian, and the plain double reference of
+ * bench-lssvm-ref.c) and one model tick per wheel on the baseline and LSSVM
+ * links.
  *
- *   bench-core time             ns per call, best of 7 repetitions
+ *   bench-core time             ns per call, best of 7 rounds over all cases
  *   bench-core count WHAT N     run WHAT N times (for instruction counts
  *                               under callgrind: the difference of two N)
+ *   bench-core accuracy         largest differences of the core's float and
+ *                               fixed-point maps from the double reference
+ *                               over the test vectors
  */
 #define _POSIX_C_SOURCE 200809L
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
+#include "bench-lssvm-ref.h"
 #include "tire.h"
 #include "tire_lssvm.h"
 #include "tire_lssvm_vectors.h"
@@ -53,6 +59,16 @@ static void run_eval_q(unsigned n)
         const double *v = tire_lssvm_vector_x[k % TIRE_LSSVM_VECTOR_COUNT];
         const int32_t x[7] = {q(v[0], 24), q(v[1], 24), q(v[2], 24), q(v[3], 20), q(v[4], 20), q(v[5], 20), q(v[6], 8)};
         (void)tire_lssvm_eval_q(&tire_lssvm_default, x, y, jac, &st);
+        sink = (tire_real_t)(y[1] + jac[1][1]);
+    }
+}
+
+static void run_eval_ref(unsigned n)
+{
+    double y[3];
+    double jac[3][7];
+    for (unsigned k = 0; k < n; k++) {
+        lssvm_ref_eval(&tire_lssvm_default, tire_lssvm_vector_x[k % TIRE_LSSVM_VECTOR_COUNT], y, jac);
         sink = (tire_real_t)(y[1] + jac[1][1]);
     }
 }
@@ -100,6 +116,7 @@ typedef struct {
 static const case_t cases[] = {
     {"eval", "LSSVM map float (value + Jacobian)", run_eval, 20000},
     {"eval_q", "LSSVM map fixed point (value + Jacobian)", run_eval_q, 20000},
+    {"eval_ref", "LSSVM map in plain double with libm exp (value + Jacobian)", run_eval_ref, 20000},
     {"step_baseline", "model tick on the baseline link", run_step_baseline, 20000},
     {"step_lssvm", "model tick on the LSSVM link (float)", run_step_lssvm, 20000},
     {"step_lssvm_q", "model tick on the LSSVM link (fixed)", run_step_lssvm_q, 20000},
@@ -112,22 +129,123 @@ static double now_s(void)
     return (double)t.tv_sec + (1e-9 * (double)t.tv_nsec);
 }
 
+/* Largest |a - ref| per output over the vectors, and of the Jacobian relative
+ * to each entry's largest |ref| over the vectors. */
+typedef struct {
+    double y[3];
+    double jac;
+} diff_t;
+
+static void diff_update(diff_t *d, const double y[3], const double ref[3])
+{
+    for (int o = 0; o < 3; o++) {
+        d->y[o] = fmax(d->y[o], fabs(y[o] - ref[o]));
+    }
+}
+
+static void diff_print(const char *what, const diff_t *d)
+{
+    printf("%s,%.3g,%.3g,%.3g,", what, d->y[0], d->y[1], d->y[2]);
+    if (isnan(d->jac)) {
+        printf("-\n"); /* not compared */
+    } else {
+        printf("%.2g\n", d->jac);
+    }
+}
+
+static int accuracy(void)
+{
+    static double ref_y[TIRE_LSSVM_VECTOR_COUNT][3];
+    static double ref_j[TIRE_LSSVM_VECTOR_COUNT][3][7];
+    double scale[3][7] = {{0.0}};
+    for (unsigned v = 0; v < TIRE_LSSVM_VECTOR_COUNT; v++) {
+        lssvm_ref_eval(&tire_lssvm_default, tire_lssvm_vector_x[v], ref_y[v], ref_j[v]);
+        for (int o = 0; o < 3; o++) {
+            for (int i = 0; i < 7; i++) {
+                scale[o][i] = fmax(scale[o][i], fabs(ref_j[v][o][i]));
+            }
+        }
+    }
+    diff_t fl = {{0.0, 0.0, 0.0}, 0.0};
+    diff_t fx = {{0.0, 0.0, 0.0}, 0.0};
+    diff_t rt = {{0.0, 0.0, 0.0}, 0.0};
+    diff_t ft = {{0.0, 0.0, 0.0}, 0.0};
+    unsigned flagged = 0;
+    for (unsigned v = 0; v < TIRE_LSSVM_VECTOR_COUNT; v++) {
+        const double *xv = tire_lssvm_vector_x[v];
+        tire_real_t x[7];
+        int32_t x_q[7];
+        for (int i = 0; i < 7; i++) {
+            x[i] = (tire_real_t)xv[i];
+            x_q[i] = q(xv[i], i < 3 ? 24 : (i < 6 ? 20 : 8));
+        }
+        tire_real_t y[3];
+        tire_real_t jac[3][7];
+        int32_t y_q[3];
+        int32_t jac_q[3][7];
+        uint32_t st = 0U;
+        uint32_t st_q = 0U;
+        if (tire_lssvm_eval(&tire_lssvm_default, x, y, jac, &st) != TIRE_OK ||
+            tire_lssvm_eval_q(&tire_lssvm_default, x_q, y_q, jac_q, &st_q) != TIRE_OK) {
+            fprintf(stderr, "bench-core: evaluation failed\n");
+            return 1;
+        }
+        flagged += (st != 0U || st_q != 0U) ? 1U : 0U;
+        double yf[3];
+        double yx[3];
+        for (int o = 0; o < 3; o++) {
+            yf[o] = (double)y[o];
+            yx[o] = ldexp((double)y_q[o], -(int)TIRE_LSSVM_Q_OUT_FRAC);
+            for (int i = 0; i < 7; i++) {
+                const double s = (scale[o][i] > 0.0) ? scale[o][i] : 1.0;
+                fl.jac = fmax(fl.jac, fabs((double)jac[o][i] - ref_j[v][o][i]) / s);
+                fx.jac = fmax(fx.jac, fabs(ldexp((double)jac_q[o][i], -(int)TIRE_LSSVM_Q_JAC_FRAC) - ref_j[v][o][i]) / s);
+            }
+        }
+        diff_update(&fl, yf, ref_y[v]);
+        diff_update(&fx, yx, ref_y[v]);
+        diff_update(&rt, ref_y[v], tire_lssvm_vector_y[v]);
+        diff_update(&ft, yf, tire_lssvm_vector_y[v]);
+    }
+    printf("what,F_Ax,F_Az,M_A,jacobian\n");
+    diff_print("float_vs_ref", &fl);
+    diff_print("fixed_vs_ref", &fx);
+    /* the trainer's prediction from its double tables (values only): what
+     * storing the tables in float costs, and the float core's total */
+    rt.jac = NAN;
+    ft.jac = NAN;
+    diff_print("ref_vs_trained", &rt);
+    diff_print("float_vs_trained", &ft);
+    printf("vectors,%u\nenvelope_flagged,%u\n", (unsigned)TIRE_LSSVM_VECTOR_COUNT, flagged);
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     const size_t n_cases = sizeof cases / sizeof cases[0];
     if (argc == 2 && strcmp(argv[1], "time") == 0) {
-        printf("case,what,ns_per_call\n");
+        /* the repetitions go round all cases, so a load on the shared
+         * machine falls on every case alike */
+        double best[sizeof cases / sizeof cases[0]];
         for (size_t c = 0; c < n_cases; c++) {
-            double best = 1e30;
-            for (int rep = 0; rep < 7; rep++) {
+            best[c] = 1e30;
+        }
+        for (int rep = 0; rep < 7; rep++) {
+            for (size_t c = 0; c < n_cases; c++) {
                 const double t0 = now_s();
                 cases[c].run(cases[c].n);
                 const double dt = (now_s() - t0) / cases[c].n;
-                best = (dt < best) ? dt : best;
+                best[c] = (dt < best[c]) ? dt : best[c];
             }
-            printf("%s,%s,%.1f\n", cases[c].name, cases[c].what, best * 1e9);
+        }
+        printf("case,what,ns_per_call\n");
+        for (size_t c = 0; c < n_cases; c++) {
+            printf("%s,%s,%.1f\n", cases[c].name, cases[c].what, best[c] * 1e9);
         }
         return 0;
+    }
+    if (argc == 2 && strcmp(argv[1], "accuracy") == 0) {
+        return accuracy();
     }
     if (argc == 4 && strcmp(argv[1], "count") == 0) {
         for (size_t c = 0; c < n_cases; c++) {
@@ -137,7 +255,7 @@ int main(int argc, char **argv)
             }
         }
     }
-    fprintf(stderr, "usage: bench-core time | bench-core count CASE N\n  cases:");
+    fprintf(stderr, "usage: bench-core time | bench-core count CASE N | bench-core accuracy\n  cases:");
     for (size_t c = 0; c < n_cases; c++) {
         fprintf(stderr, " %s", cases[c].name);
     }

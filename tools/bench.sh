@@ -41,6 +41,7 @@ say "|---|---|---|---|"
 base_ns=$(awk -F, '$1 == "step_baseline" { print $3 }' "$work/core.csv")
 have_vg=0
 command -v valgrind >/dev/null && have_vg=1
+: >"$work/core-ir.txt"
 while IFS=, read -r name what ns; do
     [ "$name" = case ] && continue
     ir="(valgrind missing)"
@@ -49,8 +50,46 @@ while IFS=, read -r name what ns; do
         n2=$(valgrind --tool=callgrind --callgrind-out-file=/dev/null "$BUILD/bench-core" count "$name" 3000 2>&1 | awk '/Collected/ { print $NF }')
         ir=$(awk -v a="$n1" -v b="$n2" 'BEGIN { printf "%.0f", (b - a) / 2000 }')
     fi
+    echo "$name $ir" >>"$work/core-ir.txt"
+    [ "$name" = eval_ref ] && continue # not core: in the next table
     say "| $what | $ns | $ir | $(ratio "$ns" "$base_ns") |"
 done <"$work/core.csv"
+say ""
+
+step "LSSVM map against a double-precision reference"
+"$BUILD/bench-core" accuracy >"$work/accuracy.csv"
+ns_of() { awk -F, -v k="$1" '$1 == k { print $3 }' "$work/core.csv"; }
+acc() { awk -F, -v k="$1" '$1 == k { print $2 " / " $3 " / " $4 }' "$work/accuracy.csv"; }
+acc_jac() { awk -F, -v k="$1" '$1 == k { print $5 }' "$work/accuracy.csv"; }
+ref_ns=$(ns_of eval_ref)
+ref_ir=$(field eval_ref "$work/core-ir.txt")
+vs_ref_ir() { if [ "$have_vg" = 1 ]; then ratio "$(field "$1" "$work/core-ir.txt")" "$ref_ir"; else echo "-"; fi; }
+flagged=$(awk -F, '$1 == "envelope_flagged" { print $2 }' "$work/accuracy.csv")
+nvec=$(awk -F, '$1 == "vectors" { print $2 }' "$work/accuracy.csv")
+say "## LSSVM map: the core against a plain double-precision reference (host, value + Jacobian)"
+say ""
+say "The reference (tools/bench-lssvm-ref.c) is the same map written the obvious way, in"
+say "double with libm's exp, from the core's float tables read as double: u = (x - offset) gain,"
+say "y = b + sum_j alpha_j exp(-|u - u_j|^2), Jacobian -2 gain_i sum_j alpha_j k_j (u_i - u_ji)."
+say "It leaves out what tire_lssvm_eval adds around that: the clamp to the envelope box, the"
+say "nearest-support-vector distance and blend weight, and the Table 1 fallback term. Those do"
+say "not change the result on these inputs (they raised TIRE_STATUS_LINK_ENVELOPE on $flagged of"
+say "$nvec), but the core pays for them. Inputs: the $nvec held-out vectors of gen/tire_lssvm_vectors.h"
+say "(inside the envelope, near the data), cycled over 20000 calls per repetition; ns from the same"
+say "run of \`bench-core time\` as the table above (best of 7 rounds over all cases), instructions from callgrind."
+say "The fixed-point map gets the same inputs converted to its Q formats."
+say ""
+say "| evaluation | ns per call | instructions per call | time vs reference | instructions vs reference | largest difference from the reference, F_Ax N / F_Az N / M_A N m | Jacobian: largest difference / largest value of that entry |"
+say "|---|---|---|---|---|---|---|"
+say "| core float, tire_lssvm_eval (float, the core's exp, clamp and blend) | $(ns_of eval) | $(field eval "$work/core-ir.txt") | $(ratio "$(ns_of eval)" "$ref_ns") | $(vs_ref_ir eval) | $(acc float_vs_ref) | $(acc_jac float_vs_ref) |"
+say "| core fixed point, tire_lssvm_eval_q (integers, table exp, clamp and blend) | $(ns_of eval_q) | $(field eval_q "$work/core-ir.txt") | $(ratio "$(ns_of eval_q)" "$ref_ns") | $(vs_ref_ir eval_q) | $(acc fixed_vs_ref) | $(acc_jac fixed_vs_ref) |"
+say "| reference: double, libm exp, kernel sum only | $ref_ns | $ref_ir | 1.00 | 1.00 | 0 | 0 |"
+say ""
+say "Against the trainer's prediction from its double tables (tire_lssvm_vector_y, values only),"
+say "the reference differs by $(acc ref_vs_trained) (the rounding of the tables to float) and the"
+say "float core by $(acc float_vs_trained). Reproduce: \`make bench\`, or \`build/bench-core time\`,"
+say "\`build/bench-core accuracy\` and \`valgrind --tool=callgrind build/bench-core count eval_ref N\`"
+say "at N = 1000 and 3000 (instructions per call: the difference / 2000)."
 say ""
 
 step "target instruction counts"
@@ -75,6 +114,37 @@ done
 say ""
 say "DESIGN.md section 5 budgets 4 200 cycles per wheel-tick (10 % of a 168 MHz M4F for 4"
 say "wheels at 1 kHz); the figures above are per tick for 4 wheels."
+say ""
+
+step "flash, RAM and stack per target"
+say "## Flash, RAM and stack per target (static, from the build; $(arm-none-eabi-gcc --version | head -1))"
+say ""
+say "tests/target/size.sh, the figures \`make size\` checks for the M4F (budgets: core + model 32768 B"
+say "of flash with nothing in RAM, firmware state 2048 B, stack 2048 B). Core + model: core/*.c and"
+say "gen/tire_lssvm_model.c compiled for the target at -O2 -ffunction-sections and linked relocatably;"
+say "text is .text + .rodata (flash). On the M3 the core calls libgcc's soft-float routines: they are"
+say "in the image's figure, not in this one. Image: build/target/bench-T.elf (firmware.c, bench_main.c,"
+say "the free-running port, newlib with semihosting stdio; --gc-sections): flash = text + data (the"
+say ".data initialisers), RAM = data + bss, without the 64 KiB the linker script leaves for the stack"
+say "and the heap. Firmware state: fw_state_t for 4 wheels in that image. Stack: the deepest path from"
+say "fw_tick in GCC's call graph (-fcallgraph-info=su) with the link's indirect calls added, over all"
+say "three links; routines without call-graph information (memcpy, libgcc) count 0, exception entry is"
+say "not included. Reproduce: \`make cross\`, then \`bash tests/target/size.sh --values m4\` (or m3)."
+say ""
+say "| target | core + model flash (B), data / bss | image flash (B) | firmware state, 4 wheels (B) | image RAM (B) | worst-case stack, tick path (B) |"
+say "|---|---|---|---|---|---|"
+for t in "m4 Cortex-M4F_hard_float_(fpv4-sp-d16)" "m3 Cortex-M3_soft_float"; do
+    set -- $t
+    BUILD="$BUILD" bash tests/target/size.sh --values "$1" >"$work/size-$1.txt"
+    say "$(awk -v name="${2//_/ }" '{ v[$1] = $2 }
+        END { printf "| %s | %d, %d / %d | %d | %d | %d | %d |", name, v["core_text"], v["core_data"], v["core_bss"],
+              v["img_text"] + v["img_data"], v["fw_bytes"], v["img_data"] + v["img_bss"], v["stack"] }' "$work/size-$1.txt")"
+done
+say ""
+for t in "m4 Cortex-M4F" "m3 Cortex-M3"; do
+    set -- $t
+    say "Deepest tick path, $2 (bytes per frame): $(sed -n 's/^stack_path //p' "$work/size-$1.txt")."
+done
 say ""
 
 step "Cholesky"
@@ -190,7 +260,7 @@ for m in 16 32 64 128; do
     nr=$(awk '/^inside_/ { printf "%s%s", sep, $4; sep = " / " }' "$work/m.txt")
     fb=$(awk '/^fixed_bound/ { print $2 " / " $4 " / " $6 }' "$work/m.txt")
     # cost of this M: the same bench, linked against this model
-    ${CC:-cc} -O2 -std=c99 -Icore -I"$work/m$m" -Itools tools/bench-core.c core/*.c "$work/m$m/tire_lssvm_model.c" -lm -o "$work/bench-m$m"
+    ${CC:-cc} -O2 -std=c99 -Icore -I"$work/m$m" -Itools tools/bench-core.c tools/bench-lssvm-ref.c core/*.c "$work/m$m/tire_lssvm_model.c" -lm -o "$work/bench-m$m"
     ns=$("$work/bench-m$m" time | awk -F, '$1 == "eval" { print $3 }')
     say "| $m | $(field cv_mse "$work/m.txt") | $nr | $fb | $ns |"
 done

@@ -2,66 +2,109 @@
 # make size: flash and RAM of the Cortex-M images, and the worst-case stack
 # of the tick path from GCC's call graph (-fcallgraph-info=su) with the
 # indirect calls through tire_link_t added by hand. Checked against budgets.
+#
+#   size.sh                 the Cortex-M4F checks (make size, make test)
+#   size.sh --values T      the same figures for target T (m4: Cortex-M4F hard
+#                           float, m3: Cortex-M3 soft float) as "key value"
+#                           lines, no checks (make bench's report)
 set -u
 BUILD=${BUILD:-build}
 ARM_CC=${ARM_CC:-arm-none-eabi-gcc}
-out="$BUILD/target/callgraph"
-rm -rf "$out"
-mkdir -p "$out"
 STACK_BUDGET=2048      # bytes for fw_tick and everything below it
 CORE_FLASH_BUDGET=32768 # core + the 64-SV model, M4F -O2
 FW_RAM_BUDGET=2048     # the firmware's state for 4 wheels
+root=$(pwd)
+
+# The Makefile's M4_FLAGS and M3_FLAGS.
+target_flags() {
+    case $1 in
+    m4) echo "-mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard" ;;
+    m3) echo "-mcpu=cortex-m3 -mthumb -mfloat-abi=soft" ;;
+    *) return 1 ;;
+    esac
+}
+
+# measure TARGET IMAGE: sets stack, stack_path (the deepest tick path),
+# core_text, core_data, core_bss (core + model, linked relocatably),
+# fw_bytes (the firmware state "fw" in IMAGE), img_text, img_data, img_bss.
+# Returns 1 when the call-graph build fails.
+measure() {
+    local t=$1 image=$2 flags srcs out="$BUILD/target/callgraph/$1"
+    flags=$(target_flags "$t") || return 1
+    rm -rf "$out"
+    mkdir -p "$out"
+    srcs=$(ls core/*.c gen/tire_lssvm_model.c port/bare-metal/firmware.c)
+    (cd "$out" && for f in $srcs; do
+        "$ARM_CC" $flags -std=c99 -O2 -ffunction-sections \
+            -fcallgraph-info=su -I"$root/core" -I"$root/gen" -I"$root/port/bare-metal" -c "$root/$f" || exit 1
+    done) || return 1
+    # nodes: title -> static bytes; edges; function pointers of tire_link_t added as edges
+    stack=$(cat "$out"/*.ci | awk '
+        /^node:/ {
+            t = $0; sub(/.*title: "/, "", t); sub(/".*/, "", t)
+            if (match($0, /[0-9]+ bytes/)) { b = substr($0, RSTART, RLENGTH); sub(/ bytes/, "", b); bytes[t] = b }
+            short = t; sub(/.*:/, "", short); name[short] = t
+        }
+        /^edge:/ {
+            s = $0; sub(/.*sourcename: "/, "", s); sub(/".*/, "", s)
+            d = $0; sub(/.*targetname: "/, "", d); sub(/".*/, "", d)
+            adj[s] = adj[s] " " d
+        }
+        function resolve(t,   short) { if (t in bytes) return t; short = t; sub(/.*:/, "", short); return (short in name) ? name[short] : t }
+        function depth(t, seen,   n, parts, i, best, d, r) {
+            t = resolve(t)
+            if (t in memo) return memo[t]
+            if (index(seen, "|" t "|")) return 0
+            best = 0; via[t] = ""
+            n = split(adj[t], parts, " ")
+            for (i = 1; i <= n; i++) { d = depth(parts[i], seen "|" t "|"); if (d > best) { best = d; via[t] = resolve(parts[i]) } }
+            memo[t] = best + bytes[t]
+            return memo[t]
+        }
+        END {
+            # indirect calls: the integrator calls the link through tire_link_t
+            split("link_linear_eval link_lssvm_eval link_lssvm_q_eval", links, " ")
+            for (c in name) if (c == "evaluate" || c == "link_deflection") for (k in links) adj[name[c]] = adj[name[c]] " " name[links[k]]
+            total = depth("fw_tick", "")
+            printf "%d", total
+            t = resolve("fw_tick"); path = ""
+            while (t != "") { s = t; sub(/.*:/, "", s); path = path (path == "" ? "" : " > ") s " " bytes[t]; t = via[t] }
+            print " " path > "/dev/stderr"
+        }' 2>"$out/path.txt")
+    stack_path=$(sed 's/^ *//' "$out/path.txt")
+    arm-none-eabi-ld -r "$out"/tire_*.o -o "$out/core.o"
+    read -r core_text core_data core_bss _ <<<"$(arm-none-eabi-size "$out/core.o" | tail -1)"
+    local fw_hex
+    fw_hex=$(arm-none-eabi-nm -S "$image" | awk '$4 == "fw" { print $2 }')
+    fw_bytes=$((16#${fw_hex:-0}))
+    read -r img_text img_data img_bss _ <<<"$(arm-none-eabi-size "$image" | tail -1)"
+}
+
+if [ "${1:-}" = --values ]; then
+    t=${2:-}
+    measure "$t" "$BUILD/target/bench-$t.elf" || { echo "size.sh: cannot measure target '$t'" >&2; exit 1; }
+    echo "image $BUILD/target/bench-$t.elf"
+    echo "core_text $core_text"
+    echo "core_data $core_data"
+    echo "core_bss $core_bss"
+    echo "img_text $img_text"
+    echo "img_data $img_data"
+    echo "img_bss $img_bss"
+    echo "fw_bytes $fw_bytes"
+    echo "stack $stack"
+    echo "stack_path $stack_path"
+    exit 0
+fi
+
 passed=0
 failed=0
 result() { if [ "$2" -eq 0 ]; then passed=$((passed + 1)); echo "ok   size: $1"; else failed=$((failed + 1)); echo "FAIL size: $1"; fi; }
-root=$(pwd)
-srcs=$(ls core/*.c gen/tire_lssvm_model.c port/bare-metal/firmware.c)
-(cd "$out" && for f in $srcs; do
-    "$ARM_CC" -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -std=c99 -O2 -ffunction-sections \
-        -fcallgraph-info=su -I"$root/core" -I"$root/gen" -I"$root/port/bare-metal" -c "$root/$f" || exit 1
-done) || { echo "FAIL size: cannot compile for the call graph"; echo "0 passed, 1 failed"; exit 1; }
-# nodes: title -> static bytes; edges; function pointers of tire_link_t added as edges
-stack=$(cat "$out"/*.ci | awk '
-    /^node:/ {
-        t = $0; sub(/.*title: "/, "", t); sub(/".*/, "", t)
-        if (match($0, /[0-9]+ bytes/)) { b = substr($0, RSTART, RLENGTH); sub(/ bytes/, "", b); bytes[t] = b }
-        short = t; sub(/.*:/, "", short); name[short] = t
-    }
-    /^edge:/ {
-        s = $0; sub(/.*sourcename: "/, "", s); sub(/".*/, "", s)
-        d = $0; sub(/.*targetname: "/, "", d); sub(/".*/, "", d)
-        adj[s] = adj[s] " " d
-    }
-    function resolve(t,   short) { if (t in bytes) return t; short = t; sub(/.*:/, "", short); return (short in name) ? name[short] : t }
-    function depth(t, seen,   n, parts, i, best, d, r) {
-        t = resolve(t)
-        if (t in memo) return memo[t]
-        if (index(seen, "|" t "|")) return 0
-        best = 0; via[t] = ""
-        n = split(adj[t], parts, " ")
-        for (i = 1; i <= n; i++) { d = depth(parts[i], seen "|" t "|"); if (d > best) { best = d; via[t] = resolve(parts[i]) } }
-        memo[t] = best + bytes[t]
-        return memo[t]
-    }
-    END {
-        # indirect calls: the integrator calls the link through tire_link_t
-        split("link_linear_eval link_lssvm_eval link_lssvm_q_eval", links, " ")
-        for (c in name) if (c == "evaluate" || c == "link_deflection") for (k in links) adj[name[c]] = adj[name[c]] " " name[links[k]]
-        total = depth("fw_tick", "")
-        printf "%d", total
-        t = resolve("fw_tick"); path = ""
-        while (t != "") { s = t; sub(/.*:/, "", s); path = path (path == "" ? "" : " > ") s " " bytes[t]; t = via[t] }
-        print " " path > "/dev/stderr"
-    }' 2>"$out/path.txt")
-echo "  worst tick path: $(cat "$out/path.txt")"
+measure m4 "$BUILD/target/golden-m4.elf" || { echo "FAIL size: cannot compile for the call graph"; echo "0 passed, 1 failed"; exit 1; }
+echo "  worst tick path:  $stack_path"
 [ "$stack" -le "$STACK_BUDGET" ]
 result "stack of the tick path: $stack bytes (budget $STACK_BUDGET)" $?
-arm-none-eabi-ld -r "$out"/tire_*.o -o "$out/core.o"
-read -r text data bss _ <<<"$(arm-none-eabi-size "$out/core.o" | tail -1)"
-[ "$text" -le "$CORE_FLASH_BUDGET" ] && [ "$data" -eq 0 ] && [ "$bss" -eq 0 ]
-result "core + 64-SV model on the M4F: flash $text bytes (budget $CORE_FLASH_BUDGET), data $data, bss $bss" $?
-fw_hex=$(arm-none-eabi-nm -S "$BUILD/target/golden-m4.elf" | awk '$4 == "fw" { print $2 }')
-fw_bytes=$((16#${fw_hex:-0}))
+[ "$core_text" -le "$CORE_FLASH_BUDGET" ] && [ "$core_data" -eq 0 ] && [ "$core_bss" -eq 0 ]
+result "core + 64-SV model on the M4F: flash $core_text bytes (budget $CORE_FLASH_BUDGET), data $core_data, bss $core_bss" $?
 [ -n "$fw_bytes" ] && [ "$fw_bytes" -le "$FW_RAM_BUDGET" ]
 result "firmware state for 4 wheels: $fw_bytes bytes of RAM (budget $FW_RAM_BUDGET)" $?
 echo "  images (text = flash, data + bss = RAM; they include newlib's semihosting stdio):"

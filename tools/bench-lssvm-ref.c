@@ -1,0 +1,47 @@
+/*
+ * bench-lssvm-ref.c - the LSSVM map in double with libm's exp (see the header).
+ */
+#include "bench-lssvm-ref.h"
+
+#include <math.h>
+#include <stddef.h>
+
+void lssvm_ref_eval(const tire_lssvm_t *model, const double x[TIRE_LSSVM_IN], double y[TIRE_LSSVM_OUT],
+                    double jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN])
+{
+    /* input normalisation: z-score / (sigma sqrt 2), one offset and gain per input */
+    double u[TIRE_LSSVM_IN];
+    for (size_t i = 0; i < TIRE_LSSVM_IN; i++) {
+        u[i] = (x[i] - (double)model->in_offset[i]) * (double)model->in_gain[i];
+    }
+    /* alpha and bias are in output units: the output de-normalisation is in them */
+    double sum[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
+    for (size_t o = 0; o < TIRE_LSSVM_OUT; o++) {
+        y[o] = (double)model->bias[o];
+        for (size_t i = 0; i < TIRE_LSSVM_IN; i++) {
+            sum[o][i] = 0.0;
+        }
+    }
+    for (size_t j = 0; j < model->sv_count; j++) {
+        double d[TIRE_LSSVM_IN];
+        double t = 0.0;
+        for (size_t i = 0; i < TIRE_LSSVM_IN; i++) {
+            d[i] = u[i] - (double)model->sv[(j * TIRE_LSSVM_IN) + i];
+            t += d[i] * d[i];
+        }
+        const double k = exp(-t);
+        for (size_t o = 0; o < TIRE_LSSVM_OUT; o++) {
+            const double w = (double)model->alpha[(j * TIRE_LSSVM_OUT) + o] * k;
+            y[o] += w;
+            for (size_t i = 0; i < TIRE_LSSVM_IN; i++) {
+                sum[o][i] += w * d[i];
+            }
+        }
+    }
+    /* d/dx_i exp(-|u - u_j|^2) = -2 (u_i - u_ji) gain_i exp(-|u - u_j|^2) */
+    for (size_t o = 0; o < TIRE_LSSVM_OUT; o++) {
+        for (size_t i = 0; i < TIRE_LSSVM_IN; i++) {
+            jac[o][i] = -2.0 * (double)model->in_gain[i] * sum[o][i];
+        }
+    }
+}
