@@ -36,7 +36,9 @@ typedef float tire_real_t;
 #define TIRE_R(x) ((tire_real_t)(x))
 
 /* Version of the core API; bumped on any change of a public struct. */
+/* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
 #define TIRE_VERSION_MAJOR 1
+/* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
 #define TIRE_VERSION_MINOR 0
 
 /* Negative return codes (0 is success), in the style of libcanard. */

@@ -5,13 +5,16 @@
 
 #include "tire_math.h"
 
-#define NA2 0xFF00U   /* 2-byte "not available" (J1939-71) */
-#define ERR2 0xFE00U  /* 2-byte "error" */
-#define MAX2 0xFAFFU  /* largest valid 2-byte raw value */
-#define NA1 0xFFU
-#define ERR1 0xFEU
-#define MAX1 0xFAU
-#define PF_PROPRIETARY_B 0xFFU
+/* Raw limits as uint32_t, the type of every raw value here (MISRA C:2012 10.x). */
+#define NA2 ((uint32_t)0xFF00U)  /* 2-byte "not available" (J1939-71) */
+#define ERR2 ((uint32_t)0xFE00U) /* 2-byte "error" */
+#define MAX2 ((uint32_t)0xFAFFU) /* largest valid 2-byte raw value */
+#define NA1 ((uint32_t)0xFFU)
+#define ERR1 ((uint32_t)0xFEU)
+#define MAX1 ((uint32_t)0xFAU)
+#define PF_PROPRIETARY_B ((uint32_t)0xFFU)
+/* Fills the unused signal slots of a message (MISRA C:2012 9.3: no partial initialiser). */
+#define NO_SIGNAL {"", "", 0U, 0U, TIRE_R(0.0), TIRE_R(0.0)}
 
 /* Resolutions chosen for a tractor wheel (README "CAN"): loads to 64 kN,
  * torques to +-32 kN m, wheel speeds to +-132 rad/s, ground speed +-32 m/s. */
@@ -19,14 +22,14 @@ const tire_can_message_t tire_can_messages[TIRE_MSG_COUNT] = {
     {"TireWheelState", 0x10U, 0x00U, true, false, 10U, 3U,
      {{"WheelSpeed", "rad/s", 2U, 2U, TIRE_R(0.004), TIRE_R(-125.0)},
       {"GroundSpeed", "m/s", 4U, 2U, TIRE_R(0.001), TIRE_R(-32.0)},
-      {"VerticalLoad", "N", 6U, 2U, TIRE_R(1.0), TIRE_R(0.0)}}},
+      {"VerticalLoad", "N", 6U, 2U, TIRE_R(1.0), TIRE_R(0.0)}, NO_SIGNAL}},
     {"TireWheelAux", 0x14U, 0x04U, true, false, 10U, 2U,
      {{"DriveTorque", "N.m", 2U, 2U, TIRE_R(1.0), TIRE_R(-32000.0)},
-      {"InflationPressure", "kPa", 4U, 1U, TIRE_R(4.0), TIRE_R(0.0)}}},
+      {"InflationPressure", "kPa", 4U, 1U, TIRE_R(4.0), TIRE_R(0.0)}, NO_SIGNAL, NO_SIGNAL}},
     {"TireForces", 0x20U, 0x10U, true, true, 10U, 3U,
      {{"DrawbarPull", "N", 2U, 2U, TIRE_R(1.0), TIRE_R(-32000.0)},
       {"VerticalForce", "N", 4U, 2U, TIRE_R(1.0), TIRE_R(0.0)},
-      {"WheelTorque", "N.m", 6U, 2U, TIRE_R(1.0), TIRE_R(-32000.0)}}},
+      {"WheelTorque", "N.m", 6U, 2U, TIRE_R(1.0), TIRE_R(-32000.0)}, NO_SIGNAL}},
     {"TireResistance", 0x24U, 0x14U, true, true, 10U, 4U,
      {{"RollingResistanceTorque", "N.m", 2U, 2U, TIRE_R(0.5), TIRE_R(0.0)},
       {"Sinkage", "m", 4U, 2U, TIRE_R(0.00001), TIRE_R(0.0)},
@@ -35,10 +38,10 @@ const tire_can_message_t tire_can_messages[TIRE_MSG_COUNT] = {
     {"TireNodeStatus", 0x30U, 0x20U, false, true, 100U, 3U,
      {{"Value0", "", 2U, 2U, TIRE_R(1.0), TIRE_R(0.0)},
       {"Value1", "", 4U, 2U, TIRE_R(1.0), TIRE_R(0.0)},
-      {"Value2", "", 6U, 2U, TIRE_R(1.0), TIRE_R(0.0)}}},
+      {"Value2", "", 6U, 2U, TIRE_R(1.0), TIRE_R(0.0)}, NO_SIGNAL}},
     {"TireCommand", 0x40U, 0x21U, false, false, 0U, 2U,
      {{"SoilId", "", 2U, 1U, TIRE_R(1.0), TIRE_R(0.0)},
-      {"LinkModel", "", 3U, 1U, TIRE_R(1.0), TIRE_R(0.0)}}},
+      {"LinkModel", "", 3U, 1U, TIRE_R(1.0), TIRE_R(0.0)}, NO_SIGNAL, NO_SIGNAL}},
 };
 
 const char *const tire_can_status_names[TIRE_NODE_VALUES] = {
@@ -60,14 +63,18 @@ void tire_can_ids_default(tire_can_ids_t *ids)
 
 static uint32_t index_of(tire_msg_t msg, uint32_t wheel)
 {
-    return tire_can_messages[msg].per_wheel ? (wheel % TIRE_CAN_WHEELS) : 0U;
+    uint32_t index = 0U;
+    if (tire_can_messages[msg].per_wheel) {
+        index = wheel % TIRE_CAN_WHEELS;
+    }
+    return index;
 }
 
 uint16_t tire_can_data_id(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel)
 {
     const tire_can_message_t *m = &tire_can_messages[msg];
     const uint32_t k = index_of(msg, wheel);
-    return ids->j1939 ? (uint16_t)((PF_PROPRIETARY_B << 8U) | (m->pgn_ext + k))
+    return ids->j1939 ? (uint16_t)((PF_PROPRIETARY_B << 8U) | ((uint32_t)m->pgn_ext + k))
                       : (uint16_t)((ids->base_id + m->id11_offset + k) & 0x7FFU);
 }
 
@@ -103,6 +110,7 @@ bool tire_can_classify(const tire_can_ids_t *ids, uint32_t id, bool extended, ti
     return found;
 }
 
+/* cppcheck-suppress misra-c2012-8.7 ; deviation D1: public API, called from outside core/ */
 uint8_t tire_crc8(const uint8_t *data, size_t length)
 {
     uint8_t crc = 0xFFU;
@@ -199,12 +207,16 @@ tire_rx_result_t tire_can_unpack(const tire_can_ids_t *ids, tire_msg_t msg, uint
         for (uint32_t s = 0U; s < m->signal_count; s++) {
             const tire_can_signal_t *sig = &m->signals[s];
             uint32_t raw = data[sig->start_byte];
-            tire_sig_state_t st = TIRE_SIG_VALID;
+            tire_sig_state_t st;
             if (sig->bytes == 2U) {
                 raw |= (uint32_t)data[sig->start_byte + 1U] << 8U;
-                st = (raw >= NA2) ? TIRE_SIG_NOT_AVAILABLE : ((raw > MAX2) ? TIRE_SIG_ERROR : TIRE_SIG_VALID);
+            }
+            if (raw >= ((sig->bytes == 2U) ? NA2 : NA1)) {
+                st = TIRE_SIG_NOT_AVAILABLE;
+            } else if (raw > ((sig->bytes == 2U) ? MAX2 : MAX1)) {
+                st = TIRE_SIG_ERROR;
             } else {
-                st = (raw >= NA1) ? TIRE_SIG_NOT_AVAILABLE : ((raw > MAX1) ? TIRE_SIG_ERROR : TIRE_SIG_VALID);
+                st = TIRE_SIG_VALID;
             }
             states[s] = st;
             values[s] = (st == TIRE_SIG_VALID) ? (((tire_real_t)raw * sig->factor) + sig->offset) : TIRE_R(0.0);

@@ -22,7 +22,7 @@
 
 #define TIRE_CAN_WHEELS 4U
 #define TIRE_CAN_DLC 8U
-#define TIRE_CAN_SIGNALS_MAX 6U
+#define TIRE_CAN_SIGNALS_MAX 4U /* the most any message has (TireResistance) */
 
 typedef enum {
     TIRE_MSG_WHEEL_STATE = 0, /* in:  wheel speed, ground speed, vertical load */
@@ -59,17 +59,25 @@ typedef struct {
 
 extern const tire_can_message_t tire_can_messages[TIRE_MSG_COUNT];
 
-/* Status byte of TIRE_MSG_RESISTANCE (README "CAN"). */
-#define TIRE_CAN_STATUS_STALE (1U << 0U)        /* no valid wheel state for 3 cycles: outputs n/a */
-#define TIRE_CAN_STATUS_IMPLAUSIBLE (1U << 1U)  /* inputs error/n-a or clamped by the core */
-#define TIRE_CAN_STATUS_ENVELOPE (1U << 2U)     /* spring-damper map out of its envelope */
-#define TIRE_CAN_STATUS_SATURATED (1U << 3U)    /* a value beyond its signal range was saturated */
-#define TIRE_CAN_STATUS_FALLBACK (1U << 4U)     /* core fallback (torque-driven rim) or state reset */
-#define TIRE_CAN_STATUS_SLIP_LIMIT (1U << 5U)   /* locked wheel, standstill, slip saturated, lift-off */
+/* Status byte of TIRE_MSG_RESISTANCE (README "CAN"); set by the ports. */
+/* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
+#define TIRE_CAN_STATUS_STALE (1U << 0U) /* no valid wheel state for 3 cycles: outputs n/a */
+/* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
+#define TIRE_CAN_STATUS_IMPLAUSIBLE (1U << 1U) /* inputs error/n-a or clamped by the core */
+/* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
+#define TIRE_CAN_STATUS_ENVELOPE (1U << 2U) /* spring-damper map out of its envelope */
+/* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
+#define TIRE_CAN_STATUS_SATURATED (1U << 3U) /* a value beyond its signal range was saturated */
+/* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
+#define TIRE_CAN_STATUS_FALLBACK (1U << 4U) /* core fallback (torque-driven rim) or state reset */
+/* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
+#define TIRE_CAN_STATUS_SLIP_LIMIT (1U << 5U) /* locked wheel, standstill, slip saturated, lift-off */
 
 /* Node status pages (byte 1 bits 4-7): three 16-bit counters each,
  * saturating at 64255. Names as in the DBC. */
+/* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
 #define TIRE_CAN_STATUS_PAGES 4U
+/* cppcheck-suppress misra-c2012-2.4 ; deviation D6: the addon names an untagged enum and calls it unused */
 typedef enum {
     TIRE_NODE_UPTIME_S = 0, TIRE_NODE_DEADLINE_MISSES, TIRE_NODE_TX_DROPS,
     TIRE_NODE_RX_ACCEPTED, TIRE_NODE_RX_BAD_CRC, TIRE_NODE_RX_BAD_COUNTER,

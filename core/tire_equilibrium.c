@@ -22,14 +22,9 @@ static tire_real_t residual(const tire_wheel_t *wheel, const tire_soil_t *soil, 
     return forces->fz_n - target;
 }
 
-int8_t tire_rigid_equilibrium(const tire_wheel_t *wheel, const tire_soil_t *soil,
-                              tire_real_t vertical_force_n, tire_real_t slip,
-                              tire_output_t *output)
+static void rigid_equilibrium(const tire_wheel_t *wheel, const tire_soil_t *soil, tire_real_t vertical_force_n,
+                              tire_real_t slip, tire_output_t *output)
 {
-    if ((wheel == NULL) || (soil == NULL) || (output == NULL) || !tire_isfinite(vertical_force_n) ||
-        !tire_isfinite(slip)) {
-        return TIRE_ERR_ARGUMENT;
-    }
     const tire_real_t s = tire_clamp(slip, TIRE_R(-1.0), TIRE_R(1.0));
     const tire_real_t target = vertical_force_n;
     tire_terrain_forces_t forces;
@@ -80,5 +75,17 @@ int8_t tire_rigid_equilibrium(const tire_wheel_t *wheel, const tire_soil_t *soil
     output->sinkage_m = h;
     output->slip = s;
     output->status = status;
-    return TIRE_OK;
+}
+
+int8_t tire_rigid_equilibrium(const tire_wheel_t *wheel, const tire_soil_t *soil,
+                              tire_real_t vertical_force_n, tire_real_t slip,
+                              tire_output_t *output)
+{
+    int8_t rc = TIRE_ERR_ARGUMENT;
+    if ((wheel != NULL) && (soil != NULL) && (output != NULL) && tire_isfinite(vertical_force_n) &&
+        tire_isfinite(slip)) {
+        rigid_equilibrium(wheel, soil, vertical_force_n, slip, output);
+        rc = TIRE_OK;
+    }
+    return rc;
 }

@@ -15,8 +15,7 @@ const tire_link_linear_t tire_link_table1 = {
 static int8_t link_linear_eval(const void *context, const tire_link_state_t *state,
                                tire_link_result_t *result)
 {
-    /* MISRA C:2012 Rule 11.5 deviation: the context is the coefficient struct
-     * tire_link_linear() stored; the interface carries it as const void *. */
+    /* cppcheck-suppress misra-c2012-11.5 ; deviation D3: context is the struct tire_link_linear() stored */
     const tire_link_linear_t *lin = (const tire_link_linear_t *)context;
     int8_t rc = TIRE_ERR_ARGUMENT;
     if ((lin != NULL) && (state != NULL) && (result != NULL)) {

@@ -14,43 +14,8 @@
 #define Q_D_MAX 4862046            /* sqrt(21.5) * 2^20 */
 #define Q_LOG2E_Q28 387270501ULL   /* log2(e) * 2^28 */
 #define Q_KERNEL_FRAC 30U
+#define SMOOTH_THREE_Q15 ((uint64_t)98304U) /* 3 in Q15: smoothstep s^2 (3 - 2 s) */
 
-/* 2^(-i/256) in Q30, i = 0..256: exp(-t) = 2^-(k + f) by this table with
- * linear interpolation (error <= 9.2e-7 relative) and a shift by k. */
-static const uint32_t exp2_q30[257] = {
-    1073741824U, 1070838486U, 1067942999U, 1065055341U, 1062175491U, 1059303428U, 1056439131U, 1053582579U,
-    1050733751U, 1047892626U, 1045059183U, 1042233401U, 1039415261U, 1036604740U, 1033801819U, 1031006477U,
-    1028218693U, 1025438448U, 1022665720U, 1019900489U, 1017142735U, 1014392438U, 1011649578U, 1008914134U,
-    1006186087U, 1003465416U, 1000752102U, 998046124U, 995347464U, 992656100U, 989972014U, 987295185U,
-    984625594U, 981963222U, 979308048U, 976660054U, 974019220U, 971385527U, 968758955U, 966139485U,
-    963527098U, 960921775U, 958323496U, 955732243U, 953147997U, 950570738U, 948000448U, 945437108U,
-    942880699U, 940331203U, 937788600U, 935252872U, 932724001U, 930201967U, 927686753U, 925178340U,
-    922676710U, 920181844U, 917693724U, 915212331U, 912737649U, 910269657U, 907808339U, 905353676U,
-    902905651U, 900464244U, 898029440U, 895601218U, 893179563U, 890764456U, 888355878U, 885953814U,
-    883558244U, 881169153U, 878786521U, 876410331U, 874040567U, 871677210U, 869320244U, 866969651U,
-    864625413U, 862287515U, 859955938U, 857630665U, 855311680U, 852998965U, 850692504U, 848392279U,
-    846098274U, 843810471U, 841528855U, 839253408U, 836984114U, 834720956U, 832463917U, 830212982U,
-    827968132U, 825729353U, 823496627U, 821269938U, 819049271U, 816834607U, 814625932U, 812423229U,
-    810226483U, 808035676U, 805850792U, 803671817U, 801498734U, 799331526U, 797170178U, 795014675U,
-    792865000U, 790721137U, 788583072U, 786450787U, 784324269U, 782203500U, 780088465U, 777979150U,
-    775875538U, 773777614U, 771685363U, 769598769U, 767517817U, 765442492U, 763372778U, 761308661U,
-    759250125U, 757197155U, 755149737U, 753107854U, 751071493U, 749040637U, 747015274U, 744995386U,
-    742980960U, 740971982U, 738968435U, 736970306U, 734977579U, 732990241U, 731008277U, 729031671U,
-    727060411U, 725094480U, 723133865U, 721178552U, 719228525U, 717283772U, 715344277U, 713410026U,
-    711481005U, 709557200U, 707638598U, 705725183U, 703816941U, 701913860U, 700015924U, 698123120U,
-    696235434U, 694352853U, 692475362U, 690602947U, 688735596U, 686873293U, 685016026U, 683163781U,
-    681316545U, 679474303U, 677637043U, 675804750U, 673977412U, 672155015U, 670337545U, 668524990U,
-    666717336U, 664914570U, 663116678U, 661323648U, 659535466U, 657752119U, 655973594U, 654199878U,
-    652430958U, 650666822U, 648907455U, 647152846U, 645402981U, 643657847U, 641917433U, 640181724U,
-    638450708U, 636724373U, 635002706U, 633285695U, 631573326U, 629865587U, 628162466U, 626463950U,
-    624770026U, 623080683U, 621395908U, 619715688U, 618040012U, 616368866U, 614702239U, 613040119U,
-    611382493U, 609729349U, 608080675U, 606436459U, 604796689U, 603161352U, 601530438U, 599903933U,
-    598281827U, 596664106U, 595050760U, 593441776U, 591837143U, 590236848U, 588640881U, 587049229U,
-    585461881U, 583878825U, 582300049U, 580725543U, 579155293U, 577589290U, 576027521U, 574469975U,
-    572916640U, 571367506U, 569822560U, 568281792U, 566745190U, 565212742U, 563684439U, 562160268U,
-    560640218U, 559124278U, 557612438U, 556104685U, 554601009U, 553101399U, 551605844U, 550114332U,
-    548626854U, 547143398U, 545663953U, 544188508U, 542717053U, 541249576U, 539786068U, 538326517U,
-    536870912U};
 
 /* Input Q fractional bits by index. */
 static uint32_t input_frac(uint32_t i)
@@ -73,12 +38,9 @@ static tire_real_t blend_weight(tire_real_t t, tire_real_t far)
     return s * s * (TIRE_R(3.0) - (TIRE_R(2.0) * s));
 }
 
-int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], tire_real_t y[TIRE_LSSVM_OUT],
-                       tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status)
+static void eval_real(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], tire_real_t y[TIRE_LSSVM_OUT],
+                      tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status)
 {
-    if ((model == NULL) || (x == NULL) || (y == NULL) || (status == NULL)) {
-        return TIRE_ERR_ARGUMENT;
-    }
     tire_real_t u[TIRE_LSSVM_IN];
     tire_real_t xc[TIRE_LSSVM_IN];
     bool inside[TIRE_LSSVM_IN];
@@ -148,13 +110,40 @@ int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM
         }
     }
     *status = st;
-    return TIRE_OK;
+}
+
+/* cppcheck-suppress misra-c2012-8.7 ; deviation D1: public API, called from outside core/ */
+int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], tire_real_t y[TIRE_LSSVM_OUT],
+                       tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status)
+{
+    int8_t rc = TIRE_ERR_ARGUMENT;
+    if ((model != NULL) && (x != NULL) && (y != NULL) && (status != NULL)) {
+        eval_real(model, x, y, jac, status);
+        rc = TIRE_OK;
+    }
+    return rc;
 }
 
 /* Floor shift of a signed value (portable: >> of negatives is implementation-defined). */
 static int64_t shift_right_floor(int64_t v, uint32_t s)
 {
-    return (v >= 0) ? (int64_t)((uint64_t)v >> s) : -(int64_t)(((uint64_t)(-(v + 1)) >> s) + 1U);
+    int64_t r;
+    if (v >= 0) {
+        const uint64_t q = (uint64_t)v >> s;
+        r = (int64_t)q;
+    } else {
+        const uint64_t q = ((uint64_t)(-(v + 1)) >> s) + 1U; /* -(v + 1) cannot overflow */
+        r = -(int64_t)q;
+    }
+    return r;
+}
+
+/* Round-to-nearest shift, s >= 1. */
+static int64_t shift_right_round(int64_t v, uint32_t s)
+{
+    const uint32_t below = s - 1U;
+    const uint64_t half = ((uint64_t)1U) << below;
+    return shift_right_floor(v + (int64_t)half, s);
 }
 
 static int32_t saturate_i32(int64_t v)
@@ -163,7 +152,7 @@ static int32_t saturate_i32(int64_t v)
     if (v > (int64_t)INT32_MAX) {
         r = INT32_MAX;
     } else if (v < (int64_t)INT32_MIN) {
-        r = INT32_MIN;
+        r = (int32_t)INT32_MIN;
     } else {
         /* in range */
     }
@@ -173,14 +162,57 @@ static int32_t saturate_i32(int64_t v)
 /* exp(-t) in Q30 for t in Q40, t <= Q_T_MAX. */
 static uint32_t exp_neg_q30(uint64_t t_q40)
 {
+    /* 2^(-i/256) in Q30, i = 0..256: exp(-t) = 2^-(k + f) by this table with
+     * linear interpolation (error <= 9.2e-7 relative) and a shift by k. */
+    static const uint32_t exp2_q30[257] = {
+        1073741824U, 1070838486U, 1067942999U, 1065055341U, 1062175491U, 1059303428U, 1056439131U, 1053582579U,
+        1050733751U, 1047892626U, 1045059183U, 1042233401U, 1039415261U, 1036604740U, 1033801819U, 1031006477U,
+        1028218693U, 1025438448U, 1022665720U, 1019900489U, 1017142735U, 1014392438U, 1011649578U, 1008914134U,
+        1006186087U, 1003465416U, 1000752102U, 998046124U, 995347464U, 992656100U, 989972014U, 987295185U,
+        984625594U, 981963222U, 979308048U, 976660054U, 974019220U, 971385527U, 968758955U, 966139485U,
+        963527098U, 960921775U, 958323496U, 955732243U, 953147997U, 950570738U, 948000448U, 945437108U,
+        942880699U, 940331203U, 937788600U, 935252872U, 932724001U, 930201967U, 927686753U, 925178340U,
+        922676710U, 920181844U, 917693724U, 915212331U, 912737649U, 910269657U, 907808339U, 905353676U,
+        902905651U, 900464244U, 898029440U, 895601218U, 893179563U, 890764456U, 888355878U, 885953814U,
+        883558244U, 881169153U, 878786521U, 876410331U, 874040567U, 871677210U, 869320244U, 866969651U,
+        864625413U, 862287515U, 859955938U, 857630665U, 855311680U, 852998965U, 850692504U, 848392279U,
+        846098274U, 843810471U, 841528855U, 839253408U, 836984114U, 834720956U, 832463917U, 830212982U,
+        827968132U, 825729353U, 823496627U, 821269938U, 819049271U, 816834607U, 814625932U, 812423229U,
+        810226483U, 808035676U, 805850792U, 803671817U, 801498734U, 799331526U, 797170178U, 795014675U,
+        792865000U, 790721137U, 788583072U, 786450787U, 784324269U, 782203500U, 780088465U, 777979150U,
+        775875538U, 773777614U, 771685363U, 769598769U, 767517817U, 765442492U, 763372778U, 761308661U,
+        759250125U, 757197155U, 755149737U, 753107854U, 751071493U, 749040637U, 747015274U, 744995386U,
+        742980960U, 740971982U, 738968435U, 736970306U, 734977579U, 732990241U, 731008277U, 729031671U,
+        727060411U, 725094480U, 723133865U, 721178552U, 719228525U, 717283772U, 715344277U, 713410026U,
+        711481005U, 709557200U, 707638598U, 705725183U, 703816941U, 701913860U, 700015924U, 698123120U,
+        696235434U, 694352853U, 692475362U, 690602947U, 688735596U, 686873293U, 685016026U, 683163781U,
+        681316545U, 679474303U, 677637043U, 675804750U, 673977412U, 672155015U, 670337545U, 668524990U,
+        666717336U, 664914570U, 663116678U, 661323648U, 659535466U, 657752119U, 655973594U, 654199878U,
+        652430958U, 650666822U, 648907455U, 647152846U, 645402981U, 643657847U, 641917433U, 640181724U,
+        638450708U, 636724373U, 635002706U, 633285695U, 631573326U, 629865587U, 628162466U, 626463950U,
+        624770026U, 623080683U, 621395908U, 619715688U, 618040012U, 616368866U, 614702239U, 613040119U,
+        611382493U, 609729349U, 608080675U, 606436459U, 604796689U, 603161352U, 601530438U, 599903933U,
+        598281827U, 596664106U, 595050760U, 593441776U, 591837143U, 590236848U, 588640881U, 587049229U,
+        585461881U, 583878825U, 582300049U, 580725543U, 579155293U, 577589290U, 576027521U, 574469975U,
+        572916640U, 571367506U, 569822560U, 568281792U, 566745190U, 565212742U, 563684439U, 562160268U,
+        560640218U, 559124278U, 557612438U, 556104685U, 554601009U, 553101399U, 551605844U, 550114332U,
+        548626854U, 547143398U, 545663953U, 544188508U, 542717053U, 541249576U, 539786068U, 538326517U,
+        536870912U};
     const uint64_t y = ((t_q40 >> 16U) * Q_LOG2E_Q28) >> 28U; /* t log2(e) in Q24 */
     const uint32_t k = (uint32_t)(y >> 24U);
     const uint32_t f = (uint32_t)(y & 0xFFFFFFU);
     const uint32_t idx = f >> 16U;
-    const uint64_t fr = f & 0xFFFFU;
+    const uint32_t fr = f & 0xFFFFU;
     const uint32_t hi = exp2_q30[idx];
     const uint32_t v = hi - (uint32_t)((((uint64_t)hi - exp2_q30[idx + 1U]) * fr) >> 16U);
-    return (k == 0U) ? v : (uint32_t)(((uint64_t)v + (1ULL << (k - 1U))) >> k);
+    uint32_t r = v;
+    if (k > 0U) {
+        const uint32_t below = k - 1U;
+        const uint64_t half = ((uint64_t)1U) << below;
+        const uint64_t rounded = ((uint64_t)v + half) >> k;
+        r = (uint32_t)rounded;
+    }
+    return r;
 }
 
 /* Smoothstep weight in Q15 for t, far in Q40. One 32-bit division (the
@@ -197,20 +229,20 @@ static int64_t blend_weight_q15(uint64_t t, uint64_t far)
             den >>= 1U;
             num >>= 1U;
         }
-        const int64_t s = (den > 0U) ? (int64_t)(((uint32_t)num << 15U) / (uint32_t)den) : 0; /* Q15 */
-        w = (s * s * ((int64_t)(3 * 32768) - (2 * s))) >> 30U;
+        const uint32_t num15 = (uint32_t)num << 15U;
+        const uint32_t s15 = (den > 0U) ? (num15 / (uint32_t)den) : 0U; /* Q15, <= 2^15 */
+        const uint64_t s = s15;
+        const uint64_t smooth = (s * s * (SMOOTH_THREE_Q15 - (2U * s))) >> 30U;
+        w = (int64_t)smooth;
     } else {
         /* near the data: the kernel map alone */
     }
     return w;
 }
 
-int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
-                         int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status)
+static void eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
+                   int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status)
 {
-    if ((model == NULL) || (x_q == NULL) || (y_q == NULL) || (status == NULL) || (model->sv_q == NULL)) {
-        return TIRE_ERR_ARGUMENT;
-    }
     int32_t u[TIRE_LSSVM_IN];
     bool inside[TIRE_LSSVM_IN];
     uint32_t st = 0U;
@@ -226,7 +258,7 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
         xc_q[i] = xc;
         /* The generator sized gain and shift so the envelope maps inside +-2^30. */
         const int64_t scaled = ((int64_t)xc - (int64_t)model->in_offset_q[i]) * (int64_t)model->in_gain_q[i];
-        u[i] = (int32_t)shift_right_floor(scaled + ((int64_t)1 << (sh - 1U)), sh);
+        u[i] = (int32_t)shift_right_round(scaled, sh);
     }
     int64_t acc[TIRE_LSSVM_OUT] = {0, 0, 0};
     int64_t sum[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
@@ -244,7 +276,8 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
         for (uint32_t i = 0U; (i < TIRE_LSSVM_IN) && near; i++) {
             d[i] = u[i] - sv[i];
             near = (d[i] <= Q_D_MAX) && (d[i] >= -Q_D_MAX);
-            t += (uint64_t)((int64_t)d[i] * (int64_t)d[i]);
+            const int64_t square = (int64_t)d[i] * (int64_t)d[i];
+            t += (uint64_t)square;
         }
         if (near && (t < t_min)) {
             t_min = t;
@@ -272,11 +305,13 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
         /* acc is in 2^-alpha_frac units, alpha_frac in [-16, 40] (generator) */
         const int32_t af = (int32_t)model->alpha_frac[o];
         int64_t v = acc[o];
-        if (af > (int32_t)TIRE_LSSVM_Q_OUT_FRAC) {
-            const uint32_t sh = (uint32_t)(af - (int32_t)TIRE_LSSVM_Q_OUT_FRAC);
-            v = shift_right_floor(v + ((int64_t)1 << (sh - 1U)), sh);
+        const int32_t excess = af - (int32_t)TIRE_LSSVM_Q_OUT_FRAC;
+        if (excess > 0) {
+            v = shift_right_round(v, (uint32_t)excess);
         } else {
-            v *= (int64_t)1 << (uint32_t)((int32_t)TIRE_LSSVM_Q_OUT_FRAC - af);
+            const uint32_t up = (uint32_t)(-excess);
+            const uint64_t mul = ((uint64_t)1U) << up;
+            v *= (int64_t)mul;
         }
         v += (int64_t)model->bias_q[o];
         /* fallback link on the clamped input: |x_q mul| < 2^54, result within +-2^40 */
@@ -311,7 +346,18 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
         }
     }
     *status = st;
-    return TIRE_OK;
+}
+
+/* cppcheck-suppress misra-c2012-8.7 ; deviation D1: public API, called from outside core/ */
+int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
+                         int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status)
+{
+    int8_t rc = TIRE_ERR_ARGUMENT;
+    if ((model != NULL) && (x_q != NULL) && (y_q != NULL) && (status != NULL) && (model->sv_q != NULL)) {
+        eval_q(model, x_q, y_q, jac_q, status);
+        rc = TIRE_OK;
+    }
+    return rc;
 }
 
 /* ----------------------------------------------------------- links --- */
@@ -340,7 +386,7 @@ static void link_result(const tire_real_t y[TIRE_LSSVM_OUT], tire_real_t jac[TIR
 
 static int8_t link_lssvm_eval(const void *context, const tire_link_state_t *state, tire_link_result_t *result)
 {
-    /* MISRA C:2012 Rule 11.5 deviation: context is the model tire_link_lssvm() stored. */
+    /* cppcheck-suppress misra-c2012-11.5 ; deviation D3: context is the model tire_link_lssvm() stored */
     const tire_lssvm_t *model = (const tire_lssvm_t *)context;
     int8_t rc = TIRE_ERR_ARGUMENT;
     if ((state != NULL) && (result != NULL)) {
@@ -357,15 +403,22 @@ static int8_t link_lssvm_eval(const void *context, const tire_link_state_t *stat
     return rc;
 }
 
+/* 2^frac for frac < 32, exact in float. */
+static tire_real_t pow2_real(uint32_t frac)
+{
+    const uint32_t p = ((uint32_t)1U) << frac;
+    return (tire_real_t)p;
+}
+
 /* Rounds x 2^frac to int32, saturating (NaN gives 0). */
 static int32_t to_q(tire_real_t x, uint32_t frac)
 {
-    const tire_real_t scaled = x * (tire_real_t)(1UL << frac);
+    const tire_real_t scaled = x * pow2_real(frac);
     int32_t q = 0;
     if (scaled >= TIRE_R(2147483520.0)) {
         q = INT32_MAX;
     } else if (scaled <= TIRE_R(-2147483520.0)) {
-        q = INT32_MIN;
+        q = (int32_t)INT32_MIN;
     } else if (tire_isfinite(scaled)) {
         q = (int32_t)((scaled >= TIRE_R(0.0)) ? (scaled + TIRE_R(0.5)) : (scaled - TIRE_R(0.5)));
     } else {
@@ -376,7 +429,7 @@ static int32_t to_q(tire_real_t x, uint32_t frac)
 
 static int8_t link_lssvm_q_eval(const void *context, const tire_link_state_t *state, tire_link_result_t *result)
 {
-    /* MISRA C:2012 Rule 11.5 deviation: as above. */
+    /* cppcheck-suppress misra-c2012-11.5 ; deviation D3: context is the model tire_link_lssvm_q() stored */
     const tire_lssvm_t *model = (const tire_lssvm_t *)context;
     int8_t rc = TIRE_ERR_ARGUMENT;
     if ((state != NULL) && (result != NULL)) {
@@ -393,8 +446,8 @@ static int8_t link_lssvm_q_eval(const void *context, const tire_link_state_t *st
         if (rc == TIRE_OK) {
             tire_real_t y[TIRE_LSSVM_OUT];
             tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
-            const tire_real_t out_lsb = TIRE_R(1.0) / (tire_real_t)(1UL << TIRE_LSSVM_Q_OUT_FRAC);
-            const tire_real_t jac_lsb = TIRE_R(1.0) / (tire_real_t)(1UL << TIRE_LSSVM_Q_JAC_FRAC);
+            const tire_real_t out_lsb = TIRE_R(1.0) / pow2_real(TIRE_LSSVM_Q_OUT_FRAC);
+            const tire_real_t jac_lsb = TIRE_R(1.0) / pow2_real(TIRE_LSSVM_Q_JAC_FRAC);
             for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
                 y[o] = (tire_real_t)y_q[o] * out_lsb;
                 for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {

@@ -32,7 +32,7 @@
 #define TIRE_LSSVM_Q_P_FRAC 8U     /* pressure (kPa): Q23.8 */
 #define TIRE_LSSVM_Q_OUT_FRAC 15U  /* F_Ax, F_Az (N), M_A (N m): Q16.15, +-65536 */
 #define TIRE_LSSVM_Q_JAC_FRAC 11U  /* Jacobian (N/m, N s/m, ...): Q20.11, +-1048576 */
-#define TIRE_LSSVM_Q_U_FRAC 20U    /* internal: kernel-unit inputs and prototypes, Q11.20 */
+/* Internally, inputs in kernel units and the prototypes (sv_q) are Q11.20. */
 
 typedef struct {
     /* floating point (tire_real_t) */

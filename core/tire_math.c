@@ -15,6 +15,8 @@ typedef uint64_t tire_bits_t;
 #define TIRE_MANT_BITS 52U
 #define TIRE_EXP_BIAS 1023
 #define TIRE_EXP_MASK 0x7FFU
+#define TIRE_EXP_MIN_ARG TIRE_R(-708.39641853226410622) /* -1022 ln 2: ln of the smallest normal */
+#define TIRE_EXP_MAX_ARG TIRE_R(709.08956571282405153)  /* 1023 ln 2: below ln of the largest finite */
 #define TIRE_REAL_MAX DBL_MAX
 #define TIRE_EXP_TERMS 13U  /* r^13/13! < 2^-53 for |r| <= ln2/2 */
 #define TIRE_LOG_TERMS 10U  /* t^20/21 < 2^-53 for |t| <= 0.1716 */
@@ -26,6 +28,8 @@ typedef uint32_t tire_bits_t;
 #define TIRE_MANT_BITS 23U
 #define TIRE_EXP_BIAS 127
 #define TIRE_EXP_MASK 0xFFU
+#define TIRE_EXP_MIN_ARG TIRE_R(-87.336544750553108987) /* -126 ln 2: ln of the smallest normal */
+#define TIRE_EXP_MAX_ARG TIRE_R(88.029691931113054295)  /* 127 ln 2: below ln of the largest finite */
 #define TIRE_REAL_MAX FLT_MAX
 #define TIRE_EXP_TERMS 8U
 #define TIRE_LOG_TERMS 5U
@@ -34,9 +38,6 @@ typedef uint32_t tire_bits_t;
 #define TIRE_SQRT_NEWTON 3U
 #endif
 
-/* Underflow/overflow thresholds of e^x: ln of the smallest normal and the largest finite value. */
-#define TIRE_EXP_MIN_ARG (TIRE_R(-0.6931471805599453) * (tire_real_t)(TIRE_EXP_BIAS - 1))
-#define TIRE_EXP_MAX_ARG (TIRE_R(0.6931471805599453) * (tire_real_t)TIRE_EXP_BIAS)
 
 #define TIRE_LN2 TIRE_R(0.6931471805599453094)
 /* Cody-Waite split of ln 2 and pi/2: the high parts have trailing zero bits,
@@ -49,13 +50,15 @@ typedef uint32_t tire_bits_t;
 #define TIRE_TAN_PI12 TIRE_R(0.26794919243112270647)
 #define TIRE_SQRT3 TIRE_R(1.7320508075688772935)
 
-/* MISRA C:2012 Rule 19.2 deviation: a union reads the IEEE-754 bits of a real
- * without libc (memcpy); both members have the same size (static assert below). */
+/* A union reads the IEEE-754 bits of a real without libc (memcpy); both
+ * members have the same size (static assert below). */
+/* cppcheck-suppress misra-c2012-19.2 ; deviation D4: bit access to a real */
 typedef union {
     tire_real_t real;
     tire_bits_t bits;
 } tire_real_bits_t;
 
+/* cppcheck-suppress misra-c2012-2.3 ; deviation D5: a C99 static assert is an unused type */
 typedef char tire_assert_bits_size[(sizeof(tire_real_t) == sizeof(tire_bits_t)) ? 1 : -1];
 
 /* 1/i for the series coefficients (no division in the loops); index 0 unused.
@@ -65,27 +68,30 @@ static const tire_real_t inv_int[28] = {
 
 static tire_bits_t bits_of(tire_real_t x)
 {
-    tire_real_bits_t u;
+    tire_real_bits_t u; /* cppcheck-suppress misra-c2012-19.2 ; deviation D4 */
     u.real = x;
     return u.bits;
 }
 
 static tire_real_t real_of(tire_bits_t b)
 {
-    tire_real_bits_t u;
+    tire_real_bits_t u; /* cppcheck-suppress misra-c2012-19.2 ; deviation D4 */
     u.bits = b;
     return u.real;
 }
 
 static int32_t exponent_field(tire_real_t x)
 {
-    return (int32_t)((bits_of(x) >> TIRE_MANT_BITS) & (tire_bits_t)TIRE_EXP_MASK);
+    const tire_bits_t field = (bits_of(x) >> TIRE_MANT_BITS) & (tire_bits_t)TIRE_EXP_MASK;
+    return (int32_t)field;
 }
 
 /* 2^k for k in the normal range; the caller guarantees the range. */
 static tire_real_t pow2i(int32_t k)
 {
-    return real_of((tire_bits_t)(uint32_t)(k + TIRE_EXP_BIAS) << TIRE_MANT_BITS);
+    const int32_t biased = k + TIRE_EXP_BIAS;
+    const tire_bits_t field = (tire_bits_t)(uint32_t)biased;
+    return real_of(field << TIRE_MANT_BITS);
 }
 
 /* Round to nearest integer for |x| < 2^30, ties away from zero. */
@@ -159,6 +165,7 @@ tire_real_t tire_exp(tire_real_t x)
     return result;
 }
 
+/* cppcheck-suppress misra-c2012-8.7 ; deviation D1: public API, called from outside core/ */
 tire_real_t tire_log(tire_real_t x)
 {
     tire_real_t result;
@@ -201,6 +208,7 @@ tire_real_t tire_pow(tire_real_t x, tire_real_t y)
     return (x > TIRE_R(0.0)) ? tire_exp(y * tire_log(x)) : TIRE_R(0.0);
 }
 
+/* cppcheck-suppress misra-c2012-8.7 ; deviation D1: public API, called from outside core/ */
 tire_real_t tire_sqrt(tire_real_t x)
 {
     tire_real_t result = TIRE_R(0.0);
@@ -229,6 +237,8 @@ tire_real_t tire_sqrt(tire_real_t x)
             r = TIRE_R(0.5) * (r + (m / r));
         }
         result = r * pow2i(e / 2);
+    } else {
+        /* zero, negative: 0 */
     }
     return result;
 }

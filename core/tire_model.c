@@ -18,6 +18,7 @@
 #define GRAVITY_MPS2 TIRE_R(9.80665)
 
 /* Integrator state layout (README "Integrator"). */
+/* cppcheck-suppress misra-c2012-2.4 ; deviation D6: the addon names an untagged enum and calls it unused */
 enum {
     Y_DX = 0,   /* ring minus rim, longitudinal, m */
     Y_DZ = 1,   /* ring minus rim, vertical, m */
@@ -215,7 +216,11 @@ static drive_t check_inputs(tire_model_t *model, const tire_input_t *in, uint32_
     }
     const tire_real_t rim_speed = d.omega_radps * model->config.wheel.radius_m;
     if (rim_speed < TIRE_SLIP_SPEED_REG_MPS) {
-        *status |= (d.v_mps < TIRE_SLIP_SPEED_REG_MPS) ? TIRE_STATUS_STANDSTILL : TIRE_STATUS_LOCKED_WHEEL;
+        if (d.v_mps < TIRE_SLIP_SPEED_REG_MPS) {
+            *status |= TIRE_STATUS_STANDSTILL;
+        } else {
+            *status |= TIRE_STATUS_LOCKED_WHEEL;
+        }
     }
     return d;
 }
@@ -258,22 +263,17 @@ static void link_state(const tire_real_t y[TIRE_STATE_COUNT], const drive_t *d, 
  * An approximate J keeps Rosenbrock-Euler stable and leaves its fixed point
  * (the steady state) exact.
  */
-static int8_t evaluate(const tire_model_t *model, const tire_real_t y[TIRE_STATE_COUNT], const drive_t *d,
-                       tire_real_t f[TIRE_STATE_COUNT], tire_real_t jac[TIRE_STATE_COUNT][TIRE_STATE_COUNT],
-                       soil_eval_t *soil_out)
+/* The soil and ring part of f and J, given the link's forces at y. */
+static void evaluate_soil_and_ring(const tire_model_t *model, const tire_real_t y[TIRE_STATE_COUNT], const drive_t *d,
+                                   const tire_link_state_t *ls, const tire_link_result_t *lr,
+                                   tire_real_t f[TIRE_STATE_COUNT],
+                                   tire_real_t jac[TIRE_STATE_COUNT][TIRE_STATE_COUNT], soil_eval_t *soil_out)
 {
     const tire_wheel_t *w = &model->config.wheel;
     const tire_soil_t *soil = &model->config.soil;
     const tire_real_t r = w->radius_m;
 
-    tire_link_state_t ls;
-    tire_link_result_t lr;
-    link_state(y, d, &ls);
-    if ((model->config.link.eval(model->config.link.context, &ls, &lr) != TIRE_OK) ||
-        !tire_isfinite(lr.force[0] + lr.force[1] + lr.force[2])) {
-        return TIRE_ERR_LINK;
-    }
-    soil_out->status = lr.status;
+    soil_out->status = lr->status;
 
     /* Soil */
     tire_real_t ds_dv = TIRE_R(0.0);
@@ -315,15 +315,15 @@ static int8_t evaluate(const tire_model_t *model, const tire_real_t y[TIRE_STATE
     const tire_real_t inv_ib = TIRE_R(1.0) / w->ring_inertia_kgm2;
     const tire_real_t inv_ma = TIRE_R(1.0) / w->rim_mass_kg;
     const tire_real_t inv_ia = TIRE_R(1.0) / w->rim_inertia_kgm2;
-    f[Y_DX] = ls.u[0];
-    f[Y_DZ] = ls.u[1];
-    f[Y_DTH] = ls.u[2];
+    f[Y_DX] = ls->u[0];
+    f[Y_DZ] = ls->u[1];
+    f[Y_DTH] = ls->u[2];
     f[Y_ZB] = y[Y_VBZ];
-    f[Y_VBX] = (tf->fx_n - lr.force[0]) * inv_mb;
-    f[Y_VBZ] = ((fz - lr.force[1]) * inv_mb) - GRAVITY_MPS2;
-    f[Y_WB] = (-lr.force[2] - tf->moment_nm) * inv_ib;
-    f[Y_VAZ] = ((lr.force[1] - d->load_n) * inv_ma) - GRAVITY_MPS2;
-    f[Y_WA] = d->rim_spin_free ? ((lr.force[2] + d->torque_nm) * inv_ia) : TIRE_R(0.0);
+    f[Y_VBX] = (tf->fx_n - lr->force[0]) * inv_mb;
+    f[Y_VBZ] = ((fz - lr->force[1]) * inv_mb) - GRAVITY_MPS2;
+    f[Y_WB] = (-lr->force[2] - tf->moment_nm) * inv_ib;
+    f[Y_VAZ] = ((lr->force[1] - d->load_n) * inv_ma) - GRAVITY_MPS2;
+    f[Y_WA] = d->rim_spin_free ? ((lr->force[2] + d->torque_nm) * inv_ia) : TIRE_R(0.0);
 
     /* J */
     for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
@@ -343,14 +343,14 @@ static int8_t evaluate(const tire_model_t *model, const tire_real_t y[TIRE_STATE
         for (uint32_t k = 0U; k < TIRE_STATE_COUNT; k++) {
             dlink[i][k] = TIRE_R(0.0);
         }
-        dlink[i][Y_DX] = lr.d_dq[i][0];
-        dlink[i][Y_DZ] = lr.d_dq[i][1];
-        dlink[i][Y_DTH] = lr.d_dq[i][2];
-        dlink[i][Y_VBX] = lr.d_du[i][0];
-        dlink[i][Y_VBZ] = lr.d_du[i][1];
-        dlink[i][Y_VAZ] = -lr.d_du[i][1];
-        dlink[i][Y_WB] = lr.d_du[i][2];
-        dlink[i][Y_WA] = -lr.d_du[i][2];
+        dlink[i][Y_DX] = lr->d_dq[i][0];
+        dlink[i][Y_DZ] = lr->d_dq[i][1];
+        dlink[i][Y_DTH] = lr->d_dq[i][2];
+        dlink[i][Y_VBX] = lr->d_du[i][0];
+        dlink[i][Y_VBZ] = lr->d_du[i][1];
+        dlink[i][Y_VAZ] = -lr->d_du[i][1];
+        dlink[i][Y_WB] = lr->d_du[i][2];
+        dlink[i][Y_WA] = -lr->d_du[i][2];
     }
     for (uint32_t k = 0U; k < TIRE_STATE_COUNT; k++) {
         jac[Y_VBX][k] = -dlink[0][k] * inv_mb;
@@ -370,7 +370,22 @@ static int8_t evaluate(const tire_model_t *model, const tire_real_t y[TIRE_STATE
     jac[Y_WB][Y_ZB] += dscale_dh * tf->moment_nm * inv_ib;
     jac[Y_WB][Y_VBX] -= tf->dmoment_dslip_nm * ds_dv * inv_ib;
     jac[Y_WB][Y_WB] -= tf->dmoment_dslip_nm * ds_dw * inv_ib;
-    return TIRE_OK;
+}
+
+static int8_t evaluate(const tire_model_t *model, const tire_real_t y[TIRE_STATE_COUNT], const drive_t *d,
+                       tire_real_t f[TIRE_STATE_COUNT], tire_real_t jac[TIRE_STATE_COUNT][TIRE_STATE_COUNT],
+                       soil_eval_t *soil_out)
+{
+    tire_link_state_t ls;
+    tire_link_result_t lr;
+    int8_t rc = TIRE_ERR_LINK;
+    link_state(y, d, &ls);
+    if ((model->config.link.eval(model->config.link.context, &ls, &lr) == TIRE_OK) &&
+        tire_isfinite(lr.force[0] + lr.force[1] + lr.force[2])) {
+        evaluate_soil_and_ring(model, y, d, &ls, &lr, f, jac, soil_out);
+        rc = TIRE_OK;
+    }
+    return rc;
 }
 
 /* Newton on one link axis: the deflection q at which force[axis] = target. */
@@ -466,11 +481,8 @@ static void write_output(const tire_model_t *model, const soil_eval_t *se, uint3
     out->status = status | se->status;
 }
 
-int8_t tire_step(tire_model_t *model, const tire_input_t *input, tire_output_t *output)
+static int8_t step_checked(tire_model_t *model, const tire_input_t *input, tire_output_t *output)
 {
-    if (!model_is_ready(model) || (input == NULL) || (output == NULL)) {
-        return TIRE_ERR_ARGUMENT;
-    }
     uint32_t status = 0U;
     const drive_t d = check_inputs(model, input, &status);
     int8_t rc = TIRE_OK;
@@ -535,6 +547,15 @@ int8_t tire_step(tire_model_t *model, const tire_input_t *input, tire_output_t *
         output->slip = TIRE_R(0.0);
         output->status = status | TIRE_STATUS_STATE_RESET;
         model->started = false;
+    }
+    return rc;
+}
+
+int8_t tire_step(tire_model_t *model, const tire_input_t *input, tire_output_t *output)
+{
+    int8_t rc = TIRE_ERR_ARGUMENT;
+    if (model_is_ready(model) && (input != NULL) && (output != NULL)) {
+        rc = step_checked(model, input, output);
     }
     return rc;
 }

@@ -17,31 +17,30 @@
  * (~2.5e5 N/m, LETE, 4.4 kN). Not in the paper; zero effect at steady state. */
 #define SOIL_DAMPING_NS_PER_M TIRE_R(3000.0)
 
-static const tire_soil_t soil_presets[TIRE_SOIL_COUNT] = {
-    /*   n        k_c              k_phi              c                phi           K              c1          c2 */
-    {TIRE_R(0.793), TIRE_R(102e3), TIRE_R(5301e3), TIRE_R(1.3e3), TIRE_R(31.1) * DEG, TIRE_R(0.012),
-     TIRE_R(0.43), TIRE_R(0.32), TIRE_R(0.0), SOIL_DAMPING_NS_PER_M},
-    {TIRE_R(1.1), TIRE_R(0.99e3), TIRE_R(1528.43e3), TIRE_R(1.04e3), TIRE_R(28.0) * DEG, TIRE_R(0.025),
-     TIRE_R(0.18), TIRE_R(0.32), TIRE_R(0.0), SOIL_DAMPING_NS_PER_M},
-    {TIRE_R(0.7), TIRE_R(5.27e3), TIRE_R(1515.04e3), TIRE_R(1.72e3), TIRE_R(29.0) * DEG, TIRE_R(0.025),
-     TIRE_R(0.43), TIRE_R(0.32), TIRE_R(0.0), SOIL_DAMPING_NS_PER_M},
-    {TIRE_R(0.5), TIRE_R(13.19e3), TIRE_R(692.15e3), TIRE_R(4.14e3), TIRE_R(13.0) * DEG, TIRE_R(0.006),
-     TIRE_R(0.43), TIRE_R(0.32), TIRE_R(0.0), SOIL_DAMPING_NS_PER_M},
-    {TIRE_R(0.73), TIRE_R(41.6e3), TIRE_R(2471e3), TIRE_R(6.1e3), TIRE_R(26.6) * DEG, TIRE_R(0.025),
-     TIRE_R(0.43), TIRE_R(0.32), TIRE_R(0.0), SOIL_DAMPING_NS_PER_M},
-};
-
-static const char *const soil_names[TIRE_SOIL_COUNT] = {
-    "lete", "dry_sand", "sandy_loam", "clayey_soil", "clay_loam",
-};
 
 const tire_soil_t *tire_soil_preset(tire_soil_id_t id)
 {
+    static const tire_soil_t soil_presets[TIRE_SOIL_COUNT] = {
+        /*   n        k_c              k_phi              c                phi           K              c1          c2 */
+        {TIRE_R(0.793), TIRE_R(102e3), TIRE_R(5301e3), TIRE_R(1.3e3), TIRE_R(31.1) * DEG, TIRE_R(0.012),
+         TIRE_R(0.43), TIRE_R(0.32), TIRE_R(0.0), SOIL_DAMPING_NS_PER_M},
+        {TIRE_R(1.1), TIRE_R(0.99e3), TIRE_R(1528.43e3), TIRE_R(1.04e3), TIRE_R(28.0) * DEG, TIRE_R(0.025),
+         TIRE_R(0.18), TIRE_R(0.32), TIRE_R(0.0), SOIL_DAMPING_NS_PER_M},
+        {TIRE_R(0.7), TIRE_R(5.27e3), TIRE_R(1515.04e3), TIRE_R(1.72e3), TIRE_R(29.0) * DEG, TIRE_R(0.025),
+         TIRE_R(0.43), TIRE_R(0.32), TIRE_R(0.0), SOIL_DAMPING_NS_PER_M},
+        {TIRE_R(0.5), TIRE_R(13.19e3), TIRE_R(692.15e3), TIRE_R(4.14e3), TIRE_R(13.0) * DEG, TIRE_R(0.006),
+         TIRE_R(0.43), TIRE_R(0.32), TIRE_R(0.0), SOIL_DAMPING_NS_PER_M},
+        {TIRE_R(0.73), TIRE_R(41.6e3), TIRE_R(2471e3), TIRE_R(6.1e3), TIRE_R(26.6) * DEG, TIRE_R(0.025),
+         TIRE_R(0.43), TIRE_R(0.32), TIRE_R(0.0), SOIL_DAMPING_NS_PER_M},
+    };
     return ((uint32_t)id < (uint32_t)TIRE_SOIL_COUNT) ? &soil_presets[id] : NULL;
 }
 
 const char *tire_soil_name(tire_soil_id_t id)
 {
+    static const char *const soil_names[TIRE_SOIL_COUNT] = {
+        "lete", "dry_sand", "sandy_loam", "clayey_soil", "clay_loam",
+    };
     return ((uint32_t)id < (uint32_t)TIRE_SOIL_COUNT) ? soil_names[id] : NULL;
 }
 

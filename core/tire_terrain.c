@@ -7,17 +7,12 @@
 
 /* Gauss-Legendre, 8 nodes on [-1, 1]: the positive half (nodes are symmetric). */
 #define TIRE_GL_HALF 4U
-static const tire_real_t gl_node[TIRE_GL_HALF] = {
-    TIRE_R(0.1834346424956498), TIRE_R(0.5255324099163290),
-    TIRE_R(0.7966664774136267), TIRE_R(0.9602898564975363)};
-static const tire_real_t gl_weight[TIRE_GL_HALF] = {
-    TIRE_R(0.3626837833783620), TIRE_R(0.3137066458778873),
-    TIRE_R(0.2223810344533745), TIRE_R(0.1012285362903763)};
 
 /* Below this width (rad) a sub-arc carries no measurable force and is skipped:
  * it also guards the division by theta_m - theta_2. */
 #define TIRE_ARC_MIN_RAD TIRE_R(1.0e-6)
 
+/* cppcheck-suppress misra-c2012-8.7 ; deviation D2: external for tests/test_terrain.c */
 void tire_contact_setup(const tire_wheel_t *wheel, const tire_soil_t *soil, tire_real_t sinkage_m,
                         tire_real_t slip, tire_contact_t *contact)
 {
@@ -40,6 +35,7 @@ void tire_contact_setup(const tire_wheel_t *wheel, const tire_soil_t *soil, tire
     contact->slip = slip;
 }
 
+/* cppcheck-suppress misra-c2012-8.7 ; deviation D2: external for tests/test_terrain.c */
 void tire_contact_stress(const tire_contact_t *contact, tire_real_t theta_rad, tire_stress_t *stress)
 {
     const tire_real_t t1 = contact->theta1_rad;
@@ -60,7 +56,8 @@ void tire_contact_stress(const tire_contact_t *contact, tire_real_t theta_rad, t
     const tire_real_t tau_max = contact->cohesion_pa + (sigma * contact->tan_phi);
     const tire_real_t mobilised = TIRE_R(1.0) - decay;
     stress->sigma_pa = sigma;
-    stress->tau_pa = (j < TIRE_R(0.0)) ? (-tau_max * mobilised) : (tau_max * mobilised);
+    const tire_real_t tau = tau_max * mobilised;
+    stress->tau_pa = (j < TIRE_R(0.0)) ? -tau : tau;
     /* d tau / d j = tau_max e^(-|j|/K) / K for either sign of j; d j / d s = R arc. */
     stress->dtau_dslip_pa = tau_max * decay * contact->inv_shear_modulus * r * arc;
 }
@@ -87,6 +84,12 @@ static void accumulate(const tire_contact_t *contact, tire_real_t theta, tire_re
  * root singularity, so 8 Gauss nodes reach 0.1 % (tests/test_terrain.c). */
 static void integrate_arc(const tire_contact_t *contact, tire_real_t end, tire_terrain_forces_t *sum)
 {
+    static const tire_real_t gl_node[TIRE_GL_HALF] = {
+        TIRE_R(0.1834346424956498), TIRE_R(0.5255324099163290),
+        TIRE_R(0.7966664774136267), TIRE_R(0.9602898564975363)};
+    static const tire_real_t gl_weight[TIRE_GL_HALF] = {
+        TIRE_R(0.3626837833783620), TIRE_R(0.3137066458778873),
+        TIRE_R(0.2223810344533745), TIRE_R(0.1012285362903763)};
     const tire_real_t span = contact->thetam_rad - end;
     if (tire_fabs(span) > TIRE_ARC_MIN_RAD) {
         for (uint32_t i = 0U; i < TIRE_GL_HALF; i++) {

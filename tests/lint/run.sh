@@ -2,9 +2,10 @@
 # make lint: static analysis of core/ (and the generated model).
 #   cppcheck (warning, style, performance, portability): zero findings
 #   clang-tidy bugprone-*, cert-*, misc-no-recursion, readability-braces-*: zero
-#   cppcheck's MISRA C:2012 addon: not yet zero; the findings per rule may not
-#   grow beyond tests/lint/misra_baseline.txt (README "Static analysis")
+#   cppcheck's MISRA C:2012 addon with rule texts: zero findings besides the
+#   deviations of docs/misra-deviations.md, each suppressed at its line
 set -u
+BUILD=${BUILD:-build}
 passed=0
 failed=0
 result() { if [ "$2" -eq 0 ]; then passed=$((passed + 1)); echo "ok   lint: $1"; else failed=$((failed + 1)); echo "FAIL lint: $1"; fi; }
@@ -24,21 +25,39 @@ tidy=$(clang-tidy --quiet --checks='-*,bugprone-*,cert-*,misc-no-recursion,reada
 test -z "$tidy"
 st=$?
 result "clang-tidy (bugprone, cert, no-recursion, braces): $(echo -n "$tidy" | grep -c .) findings" $st
-misra_raw=$(cppcheck --addon=misra --std=c99 -q -Icore -Igen core/*.c 2>&1)
-if echo "$misra_raw" | grep -qiE 'python|addon.*(fail|error)'; then
-    echo "  $(echo "$misra_raw" | grep -iE 'python|addon' | head -2)"
+mkdir -p "$BUILD/lint"
+printf '{ "script": "misra.py", "args": ["--rule-texts=%s/tests/lint/misra_rules.txt"] }\n' "$PWD" >"$BUILD/lint/misra.json"
+misra_raw=$(cppcheck --addon="$BUILD/lint/misra.json" --inline-suppr --enable=information --std=c99 -q -Icore -Igen \
+            --template='{file}:{line}: {id}: {message}' core/*.c 2>&1 | grep -v missingIncludeSystem)
+if echo "$misra_raw" | grep -qiE 'python|addon.*(fail|error)|rule-texts'; then
+    echo "  $(echo "$misra_raw" | grep -iE 'python|addon|rule-texts' | head -2)"
     echo "FAIL lint: the MISRA addon did not run (it needs the Debian package python3)"
     echo "$passed passed, $((failed + 1)) failed"
     exit 1
 fi
-misra=$(echo "$misra_raw" | grep -oE 'misra-c2012-[0-9]+\.[0-9]+' | sort | uniq -c | awk '{ print $2, $1 }')
-[ -n "$misra" ] || { echo "FAIL lint: the MISRA addon reported nothing at all: did it run?"; echo "$passed passed, $((failed + 1)) failed"; exit 1; }
-total=$(echo "$misra" | awk '{ s += $2 } END { print s + 0 }')
-grown=$(echo "$misra" | awk 'NR == FNR { base[$1] = $2; next } { if (!($1 in base) || $2 > base[$1]) print $1 " " $2 " (baseline " ($1 in base ? base[$1] : 0) ")" }' \
-        tests/lint/misra_baseline.txt -)
-[ -z "$grown" ] || echo "$grown" | sed 's/^/  more than the baseline: /'
-test -z "$grown"
+findings=$(echo "$misra_raw" | grep -E 'misra-c2012-|unmatchedSuppression')
+[ -z "$findings" ] || echo "$findings" | sed 's/^/  /'
+test -z "$findings"
 st=$?
-result "MISRA C:2012 (cppcheck addon): $total findings, none beyond the baseline of $(awk '{ s += $2 } END { print s }' tests/lint/misra_baseline.txt) (not yet zero)" $st
+result "MISRA C:2012 (cppcheck addon, rule texts given): $(echo -n "$findings" | grep -c .) findings or stale suppressions" $st
+# Every suppression names a deviation of docs/misra-deviations.md that lists
+# its rule, and no Mandatory rule is deviated.
+bad=""
+count=0
+while IFS= read -r hit; do
+    count=$((count + 1))
+    rule=$(echo "$hit" | sed -nE 's/.*cppcheck-suppress misra-c2012-([0-9]+\.[0-9]+) ; deviation (D[0-9]+).*/\1/p')
+    dev=$(echo "$hit" | sed -nE 's/.*cppcheck-suppress misra-c2012-([0-9]+\.[0-9]+) ; deviation (D[0-9]+).*/\2/p')
+    row=$(grep -E "^\| $dev \|" docs/misra-deviations.md)
+    if [ -z "$rule" ] || [ -z "$row" ] || ! echo "$row" | cut -d'|' -f3 | grep -qE "(^|[ ,])$rule([ ,]|$)"; then
+        bad="$bad\n  $hit"
+    elif grep -A1 -E "^Rule $rule " tests/lint/misra_rules.txt | head -1 | grep -q Mandatory; then
+        bad="$bad\n  $hit (Mandatory rule)"
+    fi
+done < <(grep -nE 'cppcheck-suppress' core/*.c core/*.h)
+[ -z "$bad" ] || printf '%b\n' "$bad"
+test -z "$bad"
+st=$?
+result "MISRA deviations: $count suppressions, each at its line and listed in docs/misra-deviations.md" $st
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]
