@@ -25,7 +25,7 @@ expect() { # STATUS PATTERN -- command
     "$@" >"$tmp/out" 2>"$tmp/err"
     local got=$?
     if [ "$got" -ne "$want" ]; then echo "exit $got, wanted $want: $*"; cat "$tmp/err"; return 1; fi
-    grep -qE "$pattern" "$tmp/err" || { echo "stderr lacks /$pattern/:"; cat "$tmp/err"; return 1; }
+    grep -qE -e "$pattern" "$tmp/err" || { echo "stderr lacks /$pattern/:"; cat "$tmp/err"; return 1; }
 }
 
 "$GEN" --samples 300 --test-samples 100 --seed 7 --out "$tmp/d.csv" --test-out "$tmp/t.csv" 2>/dev/null
@@ -47,6 +47,19 @@ datagen_repro() {
 check "datagen: same seed same bytes, other seed other data" datagen_repro
 check "datagen: bad option" expect 2 "unknown option '--rows'" -- "$GEN" --rows 5
 check "datagen: test rows need a file" expect 2 'needs --test-out' -- "$GEN" --out "$tmp/x.csv"
+check "datagen: option without value" expect 2 "option '--seed' needs a value" -- "$GEN" --seed
+check "datagen: not a number" expect 2 "--samples: 'abc' is not a finite number" -- "$GEN" --samples abc
+check "datagen: too few samples" expect 2 '--samples: 5 is outside 10 .. 1e\+06' -- "$GEN" --samples 5
+check "datagen: fractional count" expect 2 "--samples: '10.5' is not a whole number" -- "$GEN" --samples 10.5 --test-samples 0
+check "datagen: noise out of range" expect 2 '--noise: 2 is outside 0 .. 1' -- "$GEN" --noise 2
+check "datagen: one file for both sets" expect 2 "--out and --test-out must be different files, both are '.*same.csv'" -- "$GEN" --samples 20 --test-samples 20 --out "$tmp/same.csv" --test-out "$tmp/same.csv"
+check "datagen: stdout for both sets" expect 2 "--out and --test-out must be different files, both are '-'" -- "$GEN" --samples 20 --test-samples 20 --test-out -
+datagen_unwritable() { # an unwritable test file: neither file is written
+    "$GEN" --samples 20 --test-samples 20 --out "$tmp/g1.csv" --test-out /nonexistent/dir/g2.csv 2>"$tmp/g.err" && return 1
+    grep -q "tire-datagen: cannot write '/nonexistent/dir/g2.csv.tmp'" "$tmp/g.err" || { cat "$tmp/g.err"; return 1; }
+    [ ! -e "$tmp/g1.csv" ] && [ ! -e "$tmp/g1.csv.tmp" ]
+}
+check "datagen: unwritable output, nothing written" datagen_unwritable
 
 # exact CV (one factorisation) = naive CV (retraining per fold), relative 1e-9
 cv_equal() { # args: tire-train options
@@ -118,6 +131,27 @@ check "no --data" expect 2 'data FILE is required' -- "$TRAIN"
 check "bad --cv" expect 2 'kfold:K or loo' -- "$TRAIN" --data "$tmp/d.csv" --cv 5
 check "bad optimizer" expect 2 "unknown optimizer 'ga'" -- "$TRAIN" --data "$tmp/d.csv" --optimizer ga
 check "--max-sv beyond the data" expect 1 'max-sv 200 needs at least 400 rows' -- "$TRAIN" --data "$tmp/d.csv" --max-sv 200
+: >"$tmp/empty.csv"
+check "bad CSV: empty file" expect 1 'empty.csv:1: empty file, expected the header' -- "$TRAIN" --data "$tmp/empty.csv" --quiet
+echo "$h" >"$tmp/hdronly.csv"
+check "bad CSV: header only" expect 1 'hdronly.csv:1: 0 data rows, need at least 20' -- "$TRAIN" --data "$tmp/hdronly.csv" --quiet
+mk emptyfield '0.001,,0.001,0,0,0,110,1,2,3'
+check "bad CSV: empty field" expect 1 'emptyfield.csv:32: column dz_m: not a number' -- "$TRAIN" --data "$tmp/emptyfield.csv" --quiet
+mk long "$(printf '%01100d' 1)"
+check "bad CSV: line too long" expect 1 'long.csv:32: line longer than 1022 characters' -- "$TRAIN" --data "$tmp/long.csv" --quiet
+mkdir -p "$tmp/adir"
+check "bad CSV: a directory" expect 1 'adir: read error: Is a directory' -- "$TRAIN" --data "$tmp/adir" --quiet
+check "bad --test CSV, named" expect 1 'nan.csv:32: column domega_radps: not a finite number' -- "$TRAIN" --data "$tmp/d200.csv" --test "$tmp/nan.csv" --quiet
+head -41 "$tmp/d.csv" >"$tmp/d40.csv"
+check "too few rows for the folds" expect 1 'd40.csv: 40 rows are too few for 50 folds' -- "$TRAIN" --data "$tmp/d40.csv" --cv kfold:50 --quiet
+check "unknown option" expect 2 "unknown option '--bogus'" -- "$TRAIN" --data "$tmp/d.csv" --bogus 1
+check "option without value" expect 2 "option '--data' needs a value" -- "$TRAIN" --data
+check "option not a number" expect 2 "--iterations: 'abc' is not a finite number" -- "$TRAIN" --data "$tmp/d.csv" --iterations abc
+check "option out of range" expect 2 '--threads: 0 is outside 1 .. 64' -- "$TRAIN" --data "$tmp/d.csv" --threads 0
+check "fractional count" expect 2 "--max-sv: '2.5' is not a whole number" -- "$TRAIN" --data "$tmp/d.csv" --max-sv 2.5
+check "fractional folds" expect 2 "--cv: '5.5' is not a whole number" -- "$TRAIN" --data "$tmp/d.csv" --cv kfold:5.5
+check "--fixed without a comma" expect 2 "--fixed takes GAMMA,SIGMA, not '10'" -- "$TRAIN" --data "$tmp/d.csv" --fixed 10
+check "--fixed out of range" expect 2 '--fixed: 0 is outside 1e-06 .. 1e\+12' -- "$TRAIN" --data "$tmp/d.csv" --fixed 0,1
 
 untouched() { # a failing run leaves the emit folder as it was, without temporaries
     mkdir -p "$tmp/keep"
@@ -126,7 +160,12 @@ untouched() { # a failing run leaves the emit folder as it was, without temporar
     [ "$(cat "$tmp/keep/tire_lssvm_model.c")" = original ] && [ "$(ls "$tmp/keep" | wc -l)" -eq 1 ] || return 1
     # an unwritable target fails cleanly too
     "$TRAIN" --data "$tmp/d200.csv" --fixed 10,1 --max-sv 8 --quiet --emit /nonexistent/dir >/dev/null 2>"$tmp/e.err" && return 1
-    grep -q "cannot write '/nonexistent/dir/tire_lssvm_model.c.tmp'" "$tmp/e.err"
+    grep -q "cannot write '/nonexistent/dir/tire_lssvm_model.c.tmp'" "$tmp/e.err" || return 1
+    # an emit target that is a file, not a folder: exit 1, the file untouched
+    echo original >"$tmp/afile"
+    "$TRAIN" --data "$tmp/d200.csv" --fixed 10,1 --max-sv 8 --quiet --emit "$tmp/afile" >/dev/null 2>"$tmp/e.err"
+    [ $? -eq 1 ] && grep -q "cannot write '.*afile/tire_lssvm_model.c.tmp': Not a directory" "$tmp/e.err" || return 1
+    [ "$(cat "$tmp/afile")" = original ]
 }
 check "nothing emitted unless the run succeeds" untouched
 

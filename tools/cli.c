@@ -82,3 +82,13 @@ double cli_option_number(const char *prog, const char *opt, const char *text, do
     }
     return v;
 }
+
+double cli_option_whole(const char *prog, const char *opt, const char *text, double lo, double hi)
+{
+    const double v = cli_option_number(prog, opt, text, lo, hi);
+    if ((v - floor(v)) > 0.0) {
+        fprintf(stderr, "%s: %s: '%s' is not a whole number\n", prog, opt, text);
+        exit(2);
+    }
+    return v;
+}

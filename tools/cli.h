@@ -25,5 +25,8 @@ double cli_range_value(const cli_range_t *range, size_t i);
 /* The number an option's text gives, inside [lo, hi]; otherwise prints
  * "PROG: OPT: what" and exits with status 2 (a usage error). */
 double cli_option_number(const char *prog, const char *opt, const char *text, double lo, double hi);
+/* The same for counts: also exits with "PROG: OPT: 'TEXT' is not a whole
+ * number" when the value has a fractional part. */
+double cli_option_whole(const char *prog, const char *opt, const char *text, double lo, double hi);
 
 #endif /* CLI_H */

@@ -193,12 +193,18 @@ static void pool_spread(const state_t *pool, size_t n, double spread[7])
     }
 }
 
-/* Writes rows to path (tmp + rename: never a half-written file) or stdout. */
+static bool to_stdout(const char *path)
+{
+    return (path == NULL) || (strcmp(path, "-") == 0);
+}
+
+/* Writes rows to path.tmp (put in place by commit_csv: never a half-written
+ * file) or to stdout. */
 static int write_csv(const char *path, const double *rows, size_t n)
 {
     char tmp[4096];
     FILE *f = stdout;
-    if (path != NULL && strcmp(path, "-") != 0) {
+    if (!to_stdout(path)) {
         snprintf(tmp, sizeof tmp, "%s.tmp", path);
         f = fopen(tmp, "w");
         if (f == NULL) {
@@ -213,12 +219,32 @@ static int write_csv(const char *path, const double *rows, size_t n)
                 row[5], row[6], row[7], row[8], row[9]);
     }
     if (f != stdout) {
-        if (fclose(f) != 0 || rename(tmp, path) != 0) {
-            fprintf(stderr, "tire-datagen: cannot write '%s': %s\n", path, strerror(errno));
+        if (fclose(f) != 0) {
+            fprintf(stderr, "tire-datagen: cannot write '%s': %s\n", tmp, strerror(errno));
             remove(tmp);
             return 1;
         }
     } else if (fflush(f) != 0) {
+        return 1;
+    }
+    return 0;
+}
+
+/* Renames path.tmp into place (keep) or removes it. */
+static int commit_csv(const char *path, bool keep)
+{
+    if (to_stdout(path)) {
+        return 0;
+    }
+    char tmp[4096];
+    snprintf(tmp, sizeof tmp, "%s.tmp", path);
+    if (!keep) {
+        remove(tmp);
+        return 0;
+    }
+    if (rename(tmp, path) != 0) {
+        fprintf(stderr, "tire-datagen: cannot write '%s': %s\n", path, strerror(errno));
+        remove(tmp);
         return 1;
     }
     return 0;
@@ -249,11 +275,11 @@ int main(int argc, char **argv)
         }
         const char *val = argv[++i];
         if (strcmp(opt, "--samples") == 0) {
-            n_train = (size_t)option_number(opt, val, 10, 1e6);
+            n_train = (size_t)cli_option_whole("tire-datagen", opt, val, 10, 1e6);
         } else if (strcmp(opt, "--test-samples") == 0) {
-            n_test = (size_t)option_number(opt, val, 0, 1e6);
+            n_test = (size_t)cli_option_whole("tire-datagen", opt, val, 0, 1e6);
         } else if (strcmp(opt, "--seed") == 0) {
-            seed = (uint64_t)option_number(opt, val, 0, 9007199254740992.0);
+            seed = (uint64_t)cli_option_whole("tire-datagen", opt, val, 0, 9007199254740992.0);
         } else if (strcmp(opt, "--noise") == 0) {
             noise = option_number(opt, val, 0, 1);
         } else if (strcmp(opt, "--out") == 0) {
@@ -272,6 +298,12 @@ int main(int argc, char **argv)
             fprintf(stderr, "tire-datagen: --test-samples needs --test-out FILE (or --test-samples 0)\n");
             return EXIT_USAGE;
         }
+    }
+    /* One destination for both sets would hold the test rows only (or two CSVs in one). */
+    if (n_test > 0 && (to_stdout(out) ? to_stdout(test_out) : (strcmp(out, test_out) == 0))) {
+        fprintf(stderr, "tire-datagen: --out and --test-out must be different files, both are '%s'\n",
+                to_stdout(out) ? "-" : out);
+        return EXIT_USAGE;
     }
     /* Manoeuvres: enough that each drawn state is rarely drawn twice. */
     const size_t runs_train = 60 + (n_train / 25);
@@ -301,6 +333,14 @@ int main(int argc, char **argv)
     if (rc == 0 && n_test > 0) {
         draw(&r, &pool[pool_train], 0, 0.0, runs_test * STATES_PER_RUN, spread, n_test, noise, &rows[n_train * 10]);
         rc = write_csv(test_out, &rows[n_train * 10], n_test);
+    }
+    /* Both files or neither. */
+    if (rc == 0) {
+        rc = commit_csv(out, true);
+        rc = (rc == 0 && n_test > 0) ? commit_csv(test_out, true) : rc;
+    } else {
+        (void)commit_csv(out, false);
+        (void)commit_csv(n_test > 0 ? test_out : NULL, false);
     }
     if (rc == 0) {
         fprintf(stderr, "tire-datagen: %zu training rows from %zu manoeuvres, %zu test rows from %zu others, seed %llu\n",

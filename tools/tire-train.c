@@ -112,6 +112,11 @@ static double number(const char *opt, const char *text, double lo, double hi)
     return cli_option_number("tire-train", opt, text, lo, hi);
 }
 
+static double whole(const char *opt, const char *text, double lo, double hi)
+{
+    return cli_option_whole("tire-train", opt, text, lo, hi);
+}
+
 static void parse(int argc, char **argv, train_options_t *o)
 {
     memset(o, 0, sizeof *o);
@@ -149,12 +154,12 @@ static void parse(int argc, char **argv, train_options_t *o)
         } else if (strcmp(opt, "--test") == 0) {
             o->test = val;
         } else if (strcmp(opt, "--max-sv") == 0) {
-            o->max_sv = (size_t)number(opt, val, 0, 4096);
+            o->max_sv = (size_t)whole(opt, val, 0, 4096);
         } else if (strcmp(opt, "--cv") == 0) {
             if (strcmp(val, "loo") == 0) {
                 o->folds = 0;
             } else if (strncmp(val, "kfold:", 6) == 0) {
-                o->folds = (size_t)number(opt, val + 6, 2, 100);
+                o->folds = (size_t)whole(opt, val + 6, 2, 100);
             } else {
                 fail_usage("--cv takes kfold:K or loo, not '%s'", val);
             }
@@ -169,11 +174,11 @@ static void parse(int argc, char **argv, train_options_t *o)
                 fail_usage("unknown optimizer '%s' (hpso, pso, grid)", val);
             }
         } else if (strcmp(opt, "--particles") == 0) {
-            o->particles = (size_t)number(opt, val, 4, 1000);
+            o->particles = (size_t)whole(opt, val, 4, 1000);
         } else if (strcmp(opt, "--iterations") == 0) {
-            o->iterations = (size_t)number(opt, val, 1, 100000);
+            o->iterations = (size_t)whole(opt, val, 1, 100000);
         } else if (strcmp(opt, "--budget") == 0) {
-            o->budget = (size_t)number(opt, val, 4, 1e7);
+            o->budget = (size_t)whole(opt, val, 4, 1e7);
         } else if (strcmp(opt, "--target") == 0) {
             o->target = number(opt, val, 0, 1e9);
         } else if (strcmp(opt, "--fixed") == 0) {
@@ -187,9 +192,9 @@ static void parse(int argc, char **argv, train_options_t *o)
             o->fixed_gamma = number(opt, g, 1e-6, 1e12);
             o->fixed_sigma = number(opt, comma + 1, 1e-4, 1e4);
         } else if (strcmp(opt, "--seed") == 0) {
-            o->seed = (uint64_t)number(opt, val, 0, 9007199254740992.0);
+            o->seed = (uint64_t)whole(opt, val, 0, 9007199254740992.0);
         } else if (strcmp(opt, "--threads") == 0) {
-            o->threads = (unsigned)number(opt, val, 1, 64);
+            o->threads = (unsigned)whole(opt, val, 1, 64);
         } else if (strcmp(opt, "--emit") == 0) {
             o->emit = val;
         } else {
