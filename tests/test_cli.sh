@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # tire-sim from the outside: CSV shapes, physical numbers, every bad argument
-# and bad scenario file gets its message and exit status.
+# and bad scenario file gets its message and exit status; the same for the
+# bad input of tireplay (all of it caught before the bus), tire-candecode and
+# tire-dbc (README "Bad input: what each program answers").
 set -u
 BUILD=${BUILD:-build}
 SIM="$BUILD/tire-sim"
@@ -24,7 +26,7 @@ expect() {
     "$@" >"$tmp/out" 2>"$tmp/err"
     local got=$?
     if [ "$got" -ne "$want" ]; then echo "exit $got, wanted $want: $*"; cat "$tmp/err"; return 1; fi
-    grep -qE "$pattern" "$tmp/err" || { echo "stderr lacks /$pattern/: $(cat "$tmp/err")"; return 1; }
+    grep -qE -e "$pattern" "$tmp/err" || { echo "stderr lacks /$pattern/: $(cat "$tmp/err")"; return 1; }
 }
 
 header='soil,model,load_N,slip,sinkage_m,drawbar_pull_N,torque_Nm,motion_resistance_N,vertical_force_N'
@@ -94,6 +96,16 @@ check "tick out of range" expect 2 'tick-ms' -- "$SIM" sweep --load 4000 --slip 
 check "bad soil override" expect 2 "unknown key 'q'" -- "$SIM" sweep --load 4000 --slip 0.2 --soil-set q=1
 check "soil override out of range" expect 2 'out of range' -- "$SIM" sweep --load 4000 --slip 0.2 --soil-set K_m=0
 check "reference refuses the float build" expect 2 'double build' -- "$SIM" reference
+check "range without a step" expect 2 "range '1:2' must be start:stop:step" -- "$SIM" sweep --load 1:2 --slip 0.2
+check "range of too many points" expect 2 "range '0:60000:1' has more than 10000 points" -- "$SIM" sweep --load 0:60000:1 --slip 0.2
+check "soil override without =" expect 2 "--soil-set needs KEY=VALUE, got 'k_phi'" -- "$SIM" sweep --load 4000 --slip 0.2 --soil-set k_phi
+check "soil override not a number" expect 2 "--soil-set: 'abc' is not a finite number" -- "$SIM" sweep --load 4000 --slip 0.2 --soil-set k_phi=abc
+check "speed of 0" expect 2 '--speed must be in \(0, 30\] m/s' -- "$SIM" sweep --load 4000 --slip 0.2 --speed 0
+check "settle time of 0" expect 2 '--settle-s in \(0, 100\] s' -- "$SIM" sweep --load 4000 --slip 0.2 --settle-s 0
+check "pressure the core would clamp" expect 2 '--pressure must be within 10 .. 600 kPa' -- "$SIM" sweep --load 4000 --slip 0.2 --pressure 5000
+check "run without a scenario" expect 2 'run needs --scenario FILE' -- "$SIM" run
+check "run: --until-s beyond a day" expect 2 '--until-s: 1e\+300 is outside 0 .. 86400' -- timeout 10 "$SIM" run --scenario tools/scenarios/field_pass.csv --until-s 1e300
+check "reference: unwritable output" expect 1 "cannot write '/nonexistent/dir/r.h.tmp'" -- "$BUILD/f64/tire-sim" reference --out /nonexistent/dir/r.h
 
 scen_header='t_s,wheel,ground_speed_mps,wheel_speed_radps,load_N,pressure_kPa,drive_torque_Nm'
 run_scenario() {
@@ -134,6 +146,83 @@ check "run: wheel index" expect 1 'w.csv:2: column wheel: must be 0, 1, 2 or 3' 
 : >"$tmp/empty.csv"
 check "run: empty file" expect 1 'empty.csv:1: empty file' -- "$SIM" run --scenario "$tmp/empty.csv"
 check "run: missing file" expect 1 "cannot open scenario '/nonexistent.csv'" -- "$SIM" run --scenario /nonexistent.csv
+printf '%s\n-0.5,0,1,3.5,4000,110,\n' "$scen_header" >"$tmp/neg.csv"
+check "run: negative time" expect 1 'neg.csv:2: column t_s: must be a time in 0 .. 86400 s' -- "$SIM" run --scenario "$tmp/neg.csv"
+printf '%s\nnan,0,1,3.5,4000,110,\n' "$scen_header" >"$tmp/tnan.csv"
+check "run: NaN time" expect 1 'tnan.csv:2: column t_s: must be a time in 0 .. 86400 s' -- "$SIM" run --scenario "$tmp/tnan.csv"
+printf '%s\n0,0,1,3.5,4000,110,\n1e300,0,1,3.5,4000,110,\n' "$scen_header" >"$tmp/late.csv"
+check "run: time beyond a day (was endless)" expect 1 'late.csv:3: column t_s: must be a time in 0 .. 86400 s' -- timeout 10 "$SIM" run --scenario "$tmp/late.csv"
+printf '%s\n0,1.5,1,3.5,4000,110,\n' "$scen_header" >"$tmp/wf.csv"
+check "run: fractional wheel index" expect 1 'wf.csv:2: column wheel: must be 0, 1, 2 or 3' -- "$SIM" run --scenario "$tmp/wf.csv"
+printf '%s\n0,0,1,3.5,4000,110,x\n' "$scen_header" >"$tmp/tq.csv"
+check "run: bad torque (empty is 'not available', text is not)" expect 1 "tq.csv:2: column drive_torque_Nm: 'x' is not a number" -- "$SIM" run --scenario "$tmp/tq.csv"
+{ echo "$scen_header"; printf '0,0,1,3.5,4000,110,%0600d\n' 1; } >"$tmp/long.csv"
+check "run: line too long" expect 1 'long.csv:2: line too long' -- "$SIM" run --scenario "$tmp/long.csv"
+printf '%s\n# a comment, no rows\n' "$scen_header" >"$tmp/norows.csv"
+check "run: header but no rows" expect 1 'norows.csv:2: no data rows after the header' -- "$SIM" run --scenario "$tmp/norows.csv"
+mkdir -p "$tmp/adir"
+check "run: a directory" expect 1 'adir:1: Is a directory' -- "$SIM" run --scenario "$tmp/adir"
+printf '%s\n0,0,1,3.5,1e6,110,\n' "$scen_header" >"$tmp/big.csv"
+run_range() { # load of 1 MN: accepted, clamped by the core to 60 kN and flagged (bit 1)
+    "$SIM" run --scenario "$tmp/big.csv" --until-s 0.01 >"$tmp/big.out" || return 1
+    awk -F, 'NR > 1 { n++; if (int($10 / 2) % 2 != 1 || $4 > 60200) exit 1 } END { exit !(n == 11) }' "$tmp/big.out"
+}
+check "run: out-of-range input is clamped and flagged in status (bit 1)" run_range
+
+# tireplay: options and the whole scenario are checked before the bus is opened
+PLAY="$BUILD/tireplay"
+check "tireplay: no scenario" expect 2 'tireplay: --scenario FILE is required' -- "$PLAY"
+check "tireplay: unknown option" expect 2 "tireplay: unknown option '--bogus'" -- "$PLAY" --bogus 1
+check "tireplay: option without value" expect 2 "tireplay: option '--iface' needs a value" -- "$PLAY" --scenario "$tmp/n.csv" --iface
+check "tireplay: unknown identifier scheme" expect 2 "tireplay: --ids takes j1939 or 11bit, not 'foo'" -- "$PLAY" --scenario tools/scenarios/field_pass.csv --ids foo
+check "tireplay: source address out of range" expect 2 "tireplay: --sa: '300' is not a number in 0 .. 253" -- "$PLAY" --scenario tools/scenarios/field_pass.csv --sa 300
+check "tireplay: base id out of range" expect 2 "tireplay: --base-id: '0x7FF' is not a number in 0 .. 1984" -- "$PLAY" --scenario tools/scenarios/field_pass.csv --base-id 0x7FF
+check "tireplay: missing scenario" expect 1 "tireplay: cannot open scenario '/nonexistent.csv'" -- "$PLAY" --scenario /nonexistent.csv
+check "tireplay: wrong header" expect 1 'tireplay: .*h.csv:1: header must be exactly' -- "$PLAY" --scenario "$tmp/h.csv"
+check "tireplay: bad row, before any frame" expect 1 "tireplay: .*n.csv:3: column wheel_speed_radps: 'x3' is not a number" -- "$PLAY" --scenario "$tmp/n.csv" --iface nosuch0
+check "tireplay: decreasing time, before any frame" expect 1 'tireplay: .*t.csv:3: column t_s: times must not decrease' -- "$PLAY" --scenario "$tmp/t.csv" --iface nosuch0
+check "tireplay: no rows" expect 1 'tireplay: .*norows.csv:2: no data rows after the header' -- "$PLAY" --scenario "$tmp/norows.csv" --iface nosuch0
+
+# tire-candecode: a line that is not a candump -L frame is named, skipped, exit 1 at the end
+DEC="$BUILD/tire-candecode"
+decode() { printf '%s\n' "$@" | "$DEC"; }
+good=$("$DEC" --encode TireForces 0 3 100 4000 50)
+check "candecode: not a candump line" expect 1 "stdin:1: not a candump -L line" -- decode 'garbage'
+check "candecode: frame without #" expect 1 "stdin:1: frame without '#'" -- decode '(1.0) vcan0 18FF208A'
+check "candecode: identifier length" expect 1 'stdin:1: identifier must have 3 \(11-bit\) or 8 \(29-bit\) hex digits' -- decode '(1.0) vcan0 1234#00'
+check "candecode: identifier not hex" expect 1 'stdin:1: identifier is not hexadecimal' -- decode '(1.0) vcan0 XYZ#00'
+check "candecode: 11-bit identifier too large" expect 1 'stdin:1: 11-bit identifier above 7FF' -- decode '(1.0) vcan0 800#00'
+check "candecode: data not hex" expect 1 'stdin:1: data is not hexadecimal' -- decode '(1.0) vcan0 18FF208A#ZZF3647DA00F327D'
+check "candecode: odd data digits" expect 1 'stdin:1: odd number of hex digits in the data' -- decode '(1.0) vcan0 18FF208A#05F3647DA00F327'
+check "candecode: more than 8 bytes" expect 1 'stdin:1: more than 8 data bytes' -- decode '(1.0) vcan0 18FF208A#05F3647DA00F327D00'
+check "candecode: CAN FD frame" expect 1 'stdin:1: CAN FD frame: not decoded' -- decode '(1.0) vcan0 18FF208A##005F3647DA00F327D'
+check "candecode: text after the frame" expect 1 'stdin:1: unexpected text after the frame' -- decode "(1.0) vcan0 $good junk"
+check "candecode: line too long" expect 1 'stdin:1: line longer than 254 characters' -- decode "(1.0) vcan0 18FF208A#$(printf '%0300d' 0)"
+decode_around() { # good frames around bad lines are still decoded; 12 bad lines: 10 named and a count
+    { echo "(1.0) vcan0 $good"; for k in $(seq 12); do echo "garbage $k"; done; echo; echo "(2.0) vcan0 $good R"; } | "$DEC" >"$tmp/dec.csv" 2>"$tmp/dec.err"
+    [ $? -eq 1 ] || { echo "exit status not 1"; return 1; }
+    [ "$(grep -c '^[12].000000,TireForces,0,' "$tmp/dec.csv")" -eq 2 ] || { cat "$tmp/dec.csv"; return 1; }
+    [ "$(grep -c 'not a candump -L line' "$tmp/dec.err")" -eq 10 ] && grep -q '^tire-candecode: 12 bad lines in all (the first 10 shown)$' "$tmp/dec.err" || { cat "$tmp/dec.err"; return 1; }
+    decode "(1.0) vcan0 $good" "(1.5) vcan0 123#R" >/dev/null # a clean log: exit 0
+}
+check "candecode: good lines around bad ones decoded, 10 named, a count, exit 1" decode_around
+check "candecode: unknown option" expect 2 "tire-candecode: unknown option '--bogus'" -- "$DEC" --bogus
+check "candecode: bad --base-id" expect 2 "tire-candecode: --base-id: 'abc' is not a number in 0 .. 0x7C0" -- "$DEC" --base-id abc
+check "candecode: --encode unknown message" expect 2 "tire-candecode: unknown message 'TireFoo'" -- "$DEC" --encode TireFoo 0 0 1
+check "candecode: --encode wheel out of range" expect 2 "--encode TireForces: wheel '4' is not a number in 0 .. 3" -- "$DEC" --encode TireForces 4 0 1
+check "candecode: --encode counter out of range" expect 2 "--encode TireForces: counter '16' is not a number in 0 .. 15" -- "$DEC" --encode TireForces 0 16 1
+check "candecode: --encode value not a number" expect 2 "--encode TireForces: value 'abc' is not a number \(or na\)" -- "$DEC" --encode TireForces 0 1 abc
+check "candecode: --encode too many values" expect 2 '--encode TireForces: 4 values, the message has 3 signals' -- "$DEC" --encode TireForces 0 1 1 2 3 4
+
+# tire-dbc
+dbc_option() { # an option it does not know is not taken for the output file name
+    local dbc
+    dbc="$(cd "$BUILD" && pwd)/tire-dbc"
+    (cd "$tmp" && "$dbc" --bogus 2>"$tmp/dbc.err"; [ $? -eq 2 ]) || return 1
+    grep -q "tire-dbc: unknown option '--bogus'" "$tmp/dbc.err" && [ ! -e "$tmp/--bogus" ] && [ ! -e "$tmp/--bogus.tmp" ]
+}
+check "tire-dbc: unknown option, no file written" dbc_option
+check "tire-dbc: unwritable output" expect 1 "tire-dbc: cannot write '/nonexistent/dir/t.dbc.tmp'" -- "$BUILD/tire-dbc" /nonexistent/dir/t.dbc
 
 readme_table() { # the README's message table is the codec's (tire-dbc --markdown)
     "$BUILD/tire-dbc" --markdown >"$tmp/table.md" || return 1

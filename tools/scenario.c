@@ -66,13 +66,14 @@ bool scenario_next(scenario_reader_t *r, scenario_row_t *row)
         if (!(wheel >= 0.0 && wheel < SCENARIO_WHEELS) || (wheel - floor(wheel)) > 0.0) {
             scenario_fail(r, "column wheel: must be 0, 1, 2 or 3");
         }
-        if (!isfinite(row->t_s) || row->t_s < 0.0) {
-            scenario_fail(r, "column t_s: must be a finite time >= 0");
+        if (!(row->t_s >= 0.0 && row->t_s <= SCENARIO_T_MAX_S)) {
+            scenario_fail(r, "column t_s: must be a time in 0 .. 86400 s");
         }
         if (row->t_s < r->last_t) {
             scenario_fail(r, "column t_s: times must not decrease");
         }
         r->last_t = row->t_s;
+        r->rows++;
         row->wheel = (unsigned)wheel;
         row->input.ground_speed_mps = (tire_real_t)scenario_field(r, fields[2], columns[2]);
         row->input.wheel_speed_radps = (tire_real_t)scenario_field(r, fields[3], columns[3]);
@@ -85,6 +86,9 @@ bool scenario_next(scenario_reader_t *r, scenario_row_t *row)
     }
     if (ferror(r->file)) {
         scenario_fail(r, strerror(errno));
+    }
+    if (r->rows == 0U) {
+        scenario_fail(r, "no data rows after the header");
     }
     return false;
 }
@@ -104,7 +108,7 @@ bool scenario_open(scenario_reader_t *r, const char *path, const char *prog)
     /* The header must match exactly: a misordered column would be silent. */
     r->line = 1;
     if (fgets(r->buf, sizeof r->buf, r->file) == NULL) {
-        scenario_fail(r, "empty file, expected the header line");
+        scenario_fail(r, ferror(r->file) ? strerror(errno) : "empty file, expected the header line");
     }
     r->buf[strcspn(r->buf, "\r\n")] = '\0';
     if (strcmp(r->buf, scenario_header) != 0) {

@@ -3,8 +3,9 @@
  * CAN scenario player:
  *   t_s,wheel,ground_speed_mps,wheel_speed_radps,load_N,pressure_kPa,drive_torque_Nm
  * wheel 0-3, times non-decreasing, empty torque = not available, '#'
- * comments. nan/inf are accepted on purpose (to exercise the checks down
- * the line). Errors print "PROG: FILE:LINE: what" and exit with status 1.
+ * comments, t_s in 0 .. SCENARIO_T_MAX_S, at least one data row. nan/inf
+ * are accepted on purpose in the inputs (to exercise the checks down the
+ * line). Errors print "PROG: FILE:LINE: what" and exit with status 1.
  */
 #ifndef SCENARIO_H
 #define SCENARIO_H
@@ -15,6 +16,7 @@
 #include "tire.h"
 
 #define SCENARIO_WHEELS 4U
+#define SCENARIO_T_MAX_S 86400.0 /* one day: later times are taken for garbage */
 
 typedef struct {
     double t_s;
@@ -28,6 +30,7 @@ typedef struct {
     const char *prog;
     unsigned line;
     double last_t;
+    unsigned long rows; /* data rows read so far */
     char buf[512];
 } scenario_reader_t;
 

@@ -3,82 +3,253 @@
  * into CSV, one row per known frame, with the receiver's E2E verdict:
  *   t_s,message,wheel,e2e,counter,page,signal values (na / err where raw says so)
  * Used by the hardware-in-the-loop tests to read the node's outputs.
+ *
+ * A line that is not a classic candump -L frame, "(TIME) IFACE ID#DATA"
+ * (ID 3 or 8 hex digits, DATA up to 8 bytes in hex or R, optionally " R" /
+ * " T" after it), is named on stderr as "stdin:LINE: what" (the first 10),
+ * skipped, and makes the exit status 1 once the whole log is decoded.
  */
+#include <ctype.h>
+#include <errno.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "tire_can.h"
 
+#define BAD_LINES_SHOWN 10UL
+
 static const char *const verdicts[TIRE_RX_REASONS] = {"ok", "bad_length", "bad_crc", "repeated", "counter_jump", "unknown"};
+
+static const char usage[] = "usage: tire-candecode [--11bit] [--base-id N] < candump.log\n"
+                            "       tire-candecode --encode MESSAGE WHEEL COUNTER VALUE... (na: not available)\n";
+
+/* A whole-string unsigned number (decimal or 0x hex) in 0 .. max. */
+static bool parse_uint(const char *text, unsigned long max, unsigned long *value)
+{
+    char *end = NULL;
+    errno = 0;
+    if (!isdigit((unsigned char)text[0])) {
+        return false;
+    }
+    const unsigned long v = strtoul(text, &end, 0);
+    if (*end != '\0' || errno != 0 || v > max) {
+        return false;
+    }
+    *value = v;
+    return true;
+}
+
+static int hex_digit(char c)
+{
+    if (c >= '0' && c <= '9') {
+        return c - '0';
+    }
+    if (c >= 'a' && c <= 'f') {
+        return c - 'a' + 10;
+    }
+    if (c >= 'A' && c <= 'F') {
+        return c - 'A' + 10;
+    }
+    return -1;
+}
+
+/* --encode MESSAGE WHEEL COUNTER V...: one frame in cansend syntax (tests
+ * craft good frames with it and corrupt them on purpose). */
+static int encode(const tire_can_ids_t *ids, int argc, char **argv)
+{
+    for (unsigned m = 0; m < (unsigned)TIRE_MSG_COUNT; m++) {
+        const tire_can_message_t *msg = &tire_can_messages[m];
+        if (strcmp(argv[2], msg->name) != 0) {
+            continue;
+        }
+        const unsigned long max_wheel = msg->per_wheel ? (TIRE_CAN_WHEELS - 1U) : 0UL;
+        unsigned long wheel = 0;
+        unsigned long counter = 0;
+        if (!parse_uint(argv[3], max_wheel, &wheel)) {
+            fprintf(stderr, "tire-candecode: --encode %s: wheel '%s' is not a number in 0 .. %lu\n", msg->name, argv[3],
+                    max_wheel);
+            return 2;
+        }
+        if (!parse_uint(argv[4], 15UL, &counter)) {
+            fprintf(stderr, "tire-candecode: --encode %s: counter '%s' is not a number in 0 .. 15\n", msg->name, argv[4]);
+            return 2;
+        }
+        if (argc - 5 > (int)msg->signal_count) {
+            fprintf(stderr, "tire-candecode: --encode %s: %d values, the message has %u signals\n", msg->name, argc - 5,
+                    (unsigned)msg->signal_count);
+            return 2;
+        }
+        tire_real_t v[TIRE_CAN_SIGNALS_MAX] = {0};
+        bool avail[TIRE_CAN_SIGNALS_MAX] = {false};
+        for (int s = 0; s + 5 < argc; s++) {
+            const char *text = argv[5 + s];
+            if (strcmp(text, "na") == 0) {
+                continue;
+            }
+            char *end = NULL;
+            const double x = strtod(text, &end); /* nan and inf pack as "error" */
+            if (end == text || *end != '\0') {
+                fprintf(stderr, "tire-candecode: --encode %s: value '%s' is not a number (or na)\n", msg->name, text);
+                return 2;
+            }
+            v[s] = (tire_real_t)x;
+            avail[s] = true;
+        }
+        uint8_t data[8];
+        tire_can_pack(ids, (tire_msg_t)m, (uint32_t)wheel, (uint8_t)counter, 0xFU, v, avail, data, NULL);
+        printf("%08X#", (unsigned)tire_can_id(ids, (tire_msg_t)m, (uint32_t)wheel) & 0x1FFFFFFFU);
+        for (unsigned k = 0; k < 8; k++) {
+            printf("%02X", data[k]);
+        }
+        printf("\n");
+        return 0;
+    }
+    fprintf(stderr, "tire-candecode: unknown message '%s'\n", argv[2]);
+    return 2;
+}
+
+/* Parses one candump -L line; NULL when it is a frame, else what is wrong. */
+static const char *parse_line(const char *line, double *t, uint32_t *id, bool *ext, uint8_t data[8], uint8_t *dlc)
+{
+    char iface[32];
+    char frame[64];
+    int used = 0;
+    if (sscanf(line, " (%lf) %31s %63s%n", t, iface, frame, &used) != 3 || !isfinite(*t)) {
+        return "not a candump -L line '(TIME) IFACE ID#DATA'";
+    }
+    const char *rest = line + used;
+    if (*rest != '\0' && !isspace((unsigned char)*rest)) {
+        return "frame longer than 63 characters";
+    }
+    while (isspace((unsigned char)*rest)) {
+        rest++;
+    }
+    if ((*rest == 'R' || *rest == 'T') && (rest[1] == '\0' || isspace((unsigned char)rest[1]))) {
+        rest++; /* candump -x: received or transmitted */
+        while (isspace((unsigned char)*rest)) {
+            rest++;
+        }
+    }
+    if (*rest != '\0') {
+        return "unexpected text after the frame";
+    }
+    const char *hash = strchr(frame, '#');
+    if (hash == NULL) {
+        return "frame without '#'";
+    }
+    const size_t id_len = (size_t)(hash - frame);
+    if (id_len != 3U && id_len != 8U) {
+        return "identifier must have 3 (11-bit) or 8 (29-bit) hex digits";
+    }
+    uint32_t v = 0;
+    for (size_t i = 0; i < id_len; i++) {
+        const int d = hex_digit(frame[i]);
+        if (d < 0) {
+            return "identifier is not hexadecimal";
+        }
+        v = (v << 4U) | (uint32_t)d;
+    }
+    if (id_len == 3U && v > 0x7FFU) {
+        return "11-bit identifier above 7FF";
+    }
+    *id = v;
+    *ext = (id_len == 8U);
+    const char *p = hash + 1;
+    *dlc = 0;
+    if (p[0] == '#') {
+        return "CAN FD frame: not decoded (the node's bus is classic CAN)";
+    }
+    if (p[0] == 'R') { /* remote frame, optionally with its length digit */
+        return (p[1] == '\0' || (isdigit((unsigned char)p[1]) && p[2] == '\0')) ? NULL : "bad remote frame";
+    }
+    const size_t n = strlen(p);
+    if ((n % 2U) != 0U) {
+        return "odd number of hex digits in the data";
+    }
+    if (n > 16U) {
+        return "more than 8 data bytes";
+    }
+    for (size_t i = 0; i < n / 2U; i++) {
+        const int hi = hex_digit(p[2U * i]);
+        const int lo = hex_digit(p[(2U * i) + 1U]);
+        if (hi < 0 || lo < 0) {
+            return "data is not hexadecimal";
+        }
+        data[i] = (uint8_t)((hi << 4) | lo);
+    }
+    *dlc = (uint8_t)(n / 2U);
+    return NULL;
+}
 
 int main(int argc, char **argv)
 {
     tire_can_ids_t ids;
     tire_can_ids_default(&ids);
-    /* --encode MESSAGE WHEEL COUNTER V...: one frame in cansend syntax (tests
-     * craft good frames with it and corrupt them on purpose). */
     if (argc >= 5 && strcmp(argv[1], "--encode") == 0) {
-        for (unsigned m = 0; m < (unsigned)TIRE_MSG_COUNT; m++) {
-            if (strcmp(argv[2], tire_can_messages[m].name) == 0) {
-                tire_real_t v[TIRE_CAN_SIGNALS_MAX] = {0};
-                bool avail[TIRE_CAN_SIGNALS_MAX];
-                for (unsigned s = 0; s < TIRE_CAN_SIGNALS_MAX; s++) {
-                    avail[s] = (5 + (int)s < argc) && strcmp(argv[5 + s], "na") != 0;
-                    v[s] = avail[s] ? (tire_real_t)strtod(argv[5 + s], NULL) : TIRE_R(0.0);
-                }
-                const uint32_t wheel = (uint32_t)strtoul(argv[3], NULL, 0);
-                uint8_t data[8];
-                tire_can_pack(&ids, (tire_msg_t)m, wheel, (uint8_t)strtoul(argv[4], NULL, 0), 0xFU, v, avail, data, NULL);
-                printf("%08X#", (unsigned)tire_can_id(&ids, (tire_msg_t)m, wheel) & 0x1FFFFFFFU);
-                for (unsigned k = 0; k < 8; k++) {
-                    printf("%02X", data[k]);
-                }
-                printf("\n");
-                return 0;
-            }
-        }
-        fprintf(stderr, "tire-candecode: unknown message '%s'\n", argv[2]);
-        return 2;
+        return encode(&ids, argc, argv);
     }
     for (int i = 1; i < argc; i++) {
+        unsigned long base = 0;
         if (strcmp(argv[i], "--11bit") == 0) {
             ids.j1939 = false;
         } else if (strcmp(argv[i], "--base-id") == 0 && i + 1 < argc) {
-            ids.base_id = (uint16_t)strtoul(argv[++i], NULL, 0);
+            if (!parse_uint(argv[++i], 0x7C0UL, &base)) {
+                fprintf(stderr, "tire-candecode: --base-id: '%s' is not a number in 0 .. 0x7C0\n", argv[i]);
+                return 2;
+            }
+            ids.base_id = (uint16_t)base;
+        } else if (strcmp(argv[i], "--help") == 0) {
+            fputs(usage, stdout);
+            return 0;
+        } else if (strcmp(argv[i], "--base-id") == 0 || strcmp(argv[i], "--encode") == 0) {
+            fprintf(stderr, "tire-candecode: %s needs %s\n%s", argv[i],
+                    (argv[i][2] == 'b') ? "a value" : "MESSAGE WHEEL COUNTER", usage);
+            return 2;
         } else {
-            fprintf(stderr, "usage: tire-candecode [--11bit] [--base-id N] < candump.log\n"
-                            "       tire-candecode --encode MESSAGE WHEEL COUNTER VALUE... (na: not available)\n");
+            fprintf(stderr, "tire-candecode: unknown option '%s'\n%s", argv[i], usage);
             return 2;
         }
     }
     static tire_e2e_rx_t e2e[TIRE_MSG_COUNT][TIRE_CAN_WHEELS];
     char line[256];
+    unsigned long line_no = 0;
+    unsigned long bad = 0;
+    bool continued = false; /* the rest of an overlong line */
     printf("t_s,message,wheel,e2e,counter,page,v0,v1,v2,v3\n");
     while (fgets(line, sizeof line, stdin) != NULL) {
+        const bool whole = (strchr(line, '\n') != NULL) || feof(stdin);
+        if (continued) {
+            continued = !whole;
+            continue;
+        }
+        line_no++;
+        const char *what = NULL;
         double t = 0.0;
-        char iface[32];
-        char frame[64];
-        if (sscanf(line, " (%lf) %31s %63s", &t, iface, frame) != 3) {
-            continue;
-        }
-        char *hash = strchr(frame, '#');
-        if (hash == NULL) {
-            continue;
-        }
-        *hash = '\0';
-        const bool ext = strlen(frame) > 3U;
-        const uint32_t id = (uint32_t)strtoul(frame, NULL, 16);
+        uint32_t id = 0;
+        bool ext = false;
         uint8_t data[8];
         uint8_t dlc = 0;
-        for (const char *p = hash + 1; p[0] != '\0' && p[1] != '\0' && p[0] != '\n' && dlc < 8U; p += 2) {
-            char hex[3] = {p[0], p[1], '\0'};
-            data[dlc++] = (uint8_t)strtoul(hex, NULL, 16);
+        if (!whole) {
+            what = "line longer than 254 characters";
+            continued = true;
+        } else if (line[strspn(line, " \t\r\n")] == '\0') {
+            continue; /* blank */
+        } else {
+            what = parse_line(line, &t, &id, &ext, data, &dlc);
+        }
+        if (what != NULL) {
+            bad++;
+            if (bad <= BAD_LINES_SHOWN) {
+                fprintf(stderr, "tire-candecode: stdin:%lu: %s\n", line_no, what);
+            }
+            continue;
         }
         tire_msg_t msg;
         uint32_t wheel;
         if (!tire_can_classify(&ids, id, ext, &msg, &wheel)) {
-            continue;
+            continue; /* another node's frame, or an error frame */
         }
         tire_real_t v[TIRE_CAN_SIGNALS_MAX];
         tire_sig_state_t st[TIRE_CAN_SIGNALS_MAX];
@@ -96,5 +267,12 @@ int main(int argc, char **argv)
         }
         printf("\n");
     }
-    return 0;
+    if (ferror(stdin)) {
+        fprintf(stderr, "tire-candecode: stdin:%lu: %s\n", line_no + 1UL, strerror(errno));
+        return 1;
+    }
+    if (bad > BAD_LINES_SHOWN) {
+        fprintf(stderr, "tire-candecode: %lu bad lines in all (the first %lu shown)\n", bad, BAD_LINES_SHOWN);
+    }
+    return (bad > 0U) ? 1 : 0;
 }

@@ -77,6 +77,10 @@ int main(int argc, char **argv)
         markdown();
         return 0;
     }
+    if (argc == 2 && argv[1][0] == '-' && strcmp(argv[1], "--help") != 0) {
+        fprintf(stderr, "tire-dbc: unknown option '%s' (try --help)\n", argv[1]);
+        return 2;
+    }
     if (argc != 2 || strcmp(argv[1], "--help") == 0) {
         fprintf(stderr, "usage: tire-dbc OUT.dbc   (writes OUT.dbc.tmp, then renames)\n"
                         "       tire-dbc --markdown (the README's message table)\n");

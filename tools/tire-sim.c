@@ -197,7 +197,7 @@ static void parse_options(int argc, char **argv, sim_options_t *o)
         } else if (strcmp(opt, "--scenario") == 0) {
             o->scenario = val;
         } else if (strcmp(opt, "--until-s") == 0) {
-            o->until_s = number_arg(opt, val);
+            o->until_s = cli_option_number("tire-sim", opt, val, 0.0, SCENARIO_T_MAX_S);
         } else if (strcmp(opt, "--out") == 0) {
             o->out = val;
         } else {
@@ -258,6 +258,10 @@ static int cmd_sweep(const sim_options_t *o)
     }
     if (!(o->speed_mps > 0.0) || o->speed_mps > 30.0 || !(o->settle_s > 0.0) || o->settle_s > 100.0) {
         die_usage("--speed must be in (0, 30] m/s and --settle-s in (0, 100] s%s", "");
+    }
+    /* The core would clamp it and only the status bits, not printed here, would say so. */
+    if (!(o->pressure_kpa >= (double)TIRE_PRESSURE_MIN_KPA) || !(o->pressure_kpa <= (double)TIRE_PRESSURE_MAX_KPA)) {
+        die_usage("--pressure must be within 10 .. 600 kPa%s", "");
     }
     tire_config_t config;
     make_config(o, &config);

@@ -61,6 +61,10 @@ int main(int argc, char **argv)
         } else if (strcmp(opt, "--iface") == 0) {
             iface = val;
         } else if (strcmp(opt, "--ids") == 0) {
+            if (strcmp(val, "j1939") != 0 && strcmp(val, "11bit") != 0) {
+                fprintf(stderr, "tireplay: --ids takes j1939 or 11bit, not '%s'\n", val);
+                return 2;
+            }
             ids.j1939 = (strcmp(val, "11bit") != 0);
         } else if (strcmp(opt, "--sa") == 0) {
             ids.source_address = (uint8_t)parse_uint(opt, val, 253);
@@ -75,13 +79,34 @@ int main(int argc, char **argv)
         fprintf(stderr, "tireplay: --scenario FILE is required\n%s", usage);
         return 2;
     }
+    /* The whole file is read and checked before the first frame: a bad row
+     * stops the player with its line, never half-way through a run. */
     scenario_reader_t r;
     if (!scenario_open(&r, scenario, "tireplay")) {
         return 1;
     }
+    scenario_row_t *rows = NULL;
+    size_t n_rows = 0;
+    size_t cap = 0;
+    scenario_row_t next;
+    while (scenario_next(&r, &next)) {
+        if (n_rows == cap) {
+            cap = (cap != 0U) ? (2U * cap) : 1024U;
+            scenario_row_t *grown = realloc(rows, cap * sizeof *grown);
+            if (grown == NULL) {
+                fprintf(stderr, "tireplay: %s: out of memory at line %u\n", scenario, r.line);
+                free(rows);
+                return 1;
+            }
+            rows = grown;
+        }
+        rows[n_rows++] = next;
+    }
+    scenario_close(&r);
     const int s = socket(PF_CAN, SOCK_RAW, CAN_RAW);
     if (s < 0) {
         fprintf(stderr, "tireplay: no CAN in this kernel (socket: %s)\n", strerror(errno));
+        free(rows);
         return 1;
     }
     struct sockaddr_can addr;
@@ -90,15 +115,17 @@ int main(int argc, char **argv)
     addr.can_ifindex = (int)if_nametoindex(iface);
     if (addr.can_ifindex == 0 || bind(s, (struct sockaddr *)&addr, sizeof addr) != 0) {
         fprintf(stderr, "tireplay: cannot use interface '%s': %s\n", iface, strerror(errno));
+        free(rows);
+        close(s);
         return 1;
     }
     uint8_t counter[SCENARIO_WHEELS][2] = {{0}};
     struct timespec start;
     clock_gettime(CLOCK_MONOTONIC, &start);
-    scenario_row_t row;
     unsigned long frames = 0;
     unsigned long drops = 0;
-    while (scenario_next(&r, &row)) {
+    for (size_t i = 0; i < n_rows; i++) {
+        const scenario_row_t row = rows[i];
         /* sleep until start + t_s */
         struct timespec at = start;
         const long long ns = (long long)(row.t_s * 1e9);
@@ -129,7 +156,7 @@ int main(int argc, char **argv)
             }
         }
     }
-    scenario_close(&r);
+    free(rows);
     close(s);
     fprintf(stderr, "tireplay: %lu frames sent, %lu not sent\n", frames, drops);
     return 0;
