@@ -209,7 +209,7 @@ static void parse_options(int argc, char **argv, sim_options_t *o)
         soil_set(&o->soil, overrides[i]);
     }
     if (!tire_soil_is_valid(&o->soil)) {
-        die_usage("soil parameters out of range%s (README \"Custom soil\")", "");
+        die_usage("soil parameters out of range%s: tire_soil_is_valid() rejects them", "");
     }
 }
 
@@ -228,7 +228,9 @@ static void make_config(const sim_options_t *o, tire_config_t *config)
         die_usage("unknown model '%s' (available: baseline, lssvm, lssvm-q)", o->model);
     }
     if (!(o->tick_ms >= 0.1) || !(o->tick_ms <= 10.0)) {
-        die_usage("--tick-ms must be within 0.1 .. 10, got %s", "out of range");
+        char got[32];
+        snprintf(got, sizeof got, "%g", o->tick_ms);
+        die_usage("--tick-ms must be within 0.1 .. 10, got %s", got);
     }
     config->tick_s = (tire_real_t)(o->tick_ms * 1e-3);
     if (tire_init(&(tire_model_t){0}, config) != TIRE_OK) {
