@@ -38,6 +38,164 @@ static tire_real_t blend_weight(tire_real_t t, tire_real_t far)
     return s * s * (TIRE_R(3.0) - (TIRE_R(2.0) * s));
 }
 
+/* Support vectors per block of the kernel sum: their weighted kernels (3 per
+ * vector) and differences (7 per vector), 320 B of stack in float. */
+#define KERNEL_BLOCK 8U
+
+/* For n support vectors from sv (alpha: their weights): the differences
+ * d[j][i] = u_i - sv_ji, the weighted kernels w[j][o] = exp(-t_j) alpha_jo with
+ * t_j = |u - sv_j|^2, added to y[o] in the order j = 0, 1, ...; returns
+ * min(t_min, min_j t_j). Written out over the 7 inputs and 3 outputs so that
+ * they stay in registers. */
+static tire_real_t kernel_block(const tire_real_t *sv, const tire_real_t *alpha, const tire_real_t u[TIRE_LSSVM_IN],
+                                uint32_t n, tire_real_t w[KERNEL_BLOCK * TIRE_LSSVM_OUT],
+                                tire_real_t d[KERNEL_BLOCK * TIRE_LSSVM_IN], tire_real_t y[TIRE_LSSVM_OUT],
+                                tire_real_t t_min)
+{
+    const tire_real_t u0 = u[0];
+    const tire_real_t u1 = u[1];
+    const tire_real_t u2 = u[2];
+    const tire_real_t u3 = u[3];
+    const tire_real_t u4 = u[4];
+    const tire_real_t u5 = u[5];
+    const tire_real_t u6 = u[6];
+    tire_real_t y0 = y[0];
+    tire_real_t y1 = y[1];
+    tire_real_t y2 = y[2];
+    tire_real_t m = t_min;
+    for (uint32_t j = 0U; j < n; j++) {
+        const tire_real_t *s = &sv[(size_t)j * TIRE_LSSVM_IN];
+        const tire_real_t *a = &alpha[(size_t)j * TIRE_LSSVM_OUT];
+        tire_real_t *dj = &d[(size_t)j * TIRE_LSSVM_IN];
+        tire_real_t *wj = &w[(size_t)j * TIRE_LSSVM_OUT];
+        const tire_real_t d0 = u0 - s[0];
+        const tire_real_t d1 = u1 - s[1];
+        const tire_real_t d2 = u2 - s[2];
+        const tire_real_t d3 = u3 - s[3];
+        const tire_real_t d4 = u4 - s[4];
+        const tire_real_t d5 = u5 - s[5];
+        const tire_real_t d6 = u6 - s[6];
+        dj[0] = d0;
+        dj[1] = d1;
+        dj[2] = d2;
+        dj[3] = d3;
+        dj[4] = d4;
+        dj[5] = d5;
+        dj[6] = d6;
+        /* in index order; 0 + d0^2 = d0^2 exactly, so this is the sum from 0 */
+        const tire_real_t t =
+            ((((((d0 * d0) + (d1 * d1)) + (d2 * d2)) + (d3 * d3)) + (d4 * d4)) + (d5 * d5)) + (d6 * d6);
+        m = (t < m) ? t : m;
+        const tire_real_t k = tire_exp_neg(t);
+        const tire_real_t w0 = k * a[0];
+        const tire_real_t w1 = k * a[1];
+        const tire_real_t w2 = k * a[2];
+        wj[0] = w0;
+        wj[1] = w1;
+        wj[2] = w2;
+        y0 += w0;
+        y1 += w1;
+        y2 += w2;
+    }
+    y[0] = y0;
+    y[1] = y1;
+    y[2] = y2;
+    return m;
+}
+
+/* Adds the block's terms w_jo d_ji to the Jacobian sums acc[o][i], j in
+ * order: inputs 0-3 of all outputs first (12 sums), then inputs 4-6 (9 sums),
+ * so that each group's sums stay in registers. */
+static void jacobian_block(const tire_real_t w[KERNEL_BLOCK * TIRE_LSSVM_OUT],
+                           const tire_real_t d[KERNEL_BLOCK * TIRE_LSSVM_IN], uint32_t n,
+                           tire_real_t acc[TIRE_LSSVM_OUT][TIRE_LSSVM_IN])
+{
+    tire_real_t a00 = acc[0][0];
+    tire_real_t a01 = acc[0][1];
+    tire_real_t a02 = acc[0][2];
+    tire_real_t a03 = acc[0][3];
+    tire_real_t a10 = acc[1][0];
+    tire_real_t a11 = acc[1][1];
+    tire_real_t a12 = acc[1][2];
+    tire_real_t a13 = acc[1][3];
+    tire_real_t a20 = acc[2][0];
+    tire_real_t a21 = acc[2][1];
+    tire_real_t a22 = acc[2][2];
+    tire_real_t a23 = acc[2][3];
+    for (uint32_t j = 0U; j < n; j++) {
+        const tire_real_t *wj = &w[(size_t)j * TIRE_LSSVM_OUT];
+        const tire_real_t *dj = &d[(size_t)j * TIRE_LSSVM_IN];
+        const tire_real_t w0 = wj[0];
+        const tire_real_t w1 = wj[1];
+        const tire_real_t w2 = wj[2];
+        const tire_real_t d0 = dj[0];
+        const tire_real_t d1 = dj[1];
+        const tire_real_t d2 = dj[2];
+        const tire_real_t d3 = dj[3];
+        a00 += w0 * d0;
+        a01 += w0 * d1;
+        a02 += w0 * d2;
+        a03 += w0 * d3;
+        a10 += w1 * d0;
+        a11 += w1 * d1;
+        a12 += w1 * d2;
+        a13 += w1 * d3;
+        a20 += w2 * d0;
+        a21 += w2 * d1;
+        a22 += w2 * d2;
+        a23 += w2 * d3;
+    }
+    acc[0][0] = a00;
+    acc[0][1] = a01;
+    acc[0][2] = a02;
+    acc[0][3] = a03;
+    acc[1][0] = a10;
+    acc[1][1] = a11;
+    acc[1][2] = a12;
+    acc[1][3] = a13;
+    acc[2][0] = a20;
+    acc[2][1] = a21;
+    acc[2][2] = a22;
+    acc[2][3] = a23;
+    tire_real_t a04 = acc[0][4];
+    tire_real_t a05 = acc[0][5];
+    tire_real_t a06 = acc[0][6];
+    tire_real_t a14 = acc[1][4];
+    tire_real_t a15 = acc[1][5];
+    tire_real_t a16 = acc[1][6];
+    tire_real_t a24 = acc[2][4];
+    tire_real_t a25 = acc[2][5];
+    tire_real_t a26 = acc[2][6];
+    for (uint32_t j = 0U; j < n; j++) {
+        const tire_real_t *wj = &w[(size_t)j * TIRE_LSSVM_OUT];
+        const tire_real_t *dj = &d[(size_t)j * TIRE_LSSVM_IN];
+        const tire_real_t w0 = wj[0];
+        const tire_real_t w1 = wj[1];
+        const tire_real_t w2 = wj[2];
+        const tire_real_t d4 = dj[4];
+        const tire_real_t d5 = dj[5];
+        const tire_real_t d6 = dj[6];
+        a04 += w0 * d4;
+        a05 += w0 * d5;
+        a06 += w0 * d6;
+        a14 += w1 * d4;
+        a15 += w1 * d5;
+        a16 += w1 * d6;
+        a24 += w2 * d4;
+        a25 += w2 * d5;
+        a26 += w2 * d6;
+    }
+    acc[0][4] = a04;
+    acc[0][5] = a05;
+    acc[0][6] = a06;
+    acc[1][4] = a14;
+    acc[1][5] = a15;
+    acc[1][6] = a16;
+    acc[2][4] = a24;
+    acc[2][5] = a25;
+    acc[2][6] = a26;
+}
+
 static void eval_real(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], tire_real_t y[TIRE_LSSVM_OUT],
                       tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status)
 {
@@ -61,25 +219,21 @@ static void eval_real(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_
             acc[o][i] = TIRE_R(0.0);
         }
     }
-    for (uint32_t j = 0U; j < model->sv_count; j++) {
-        const tire_real_t *sv = &model->sv[(size_t)j * TIRE_LSSVM_IN];
-        const tire_real_t *alpha = &model->alpha[(size_t)j * TIRE_LSSVM_OUT];
-        tire_real_t d[TIRE_LSSVM_IN];
-        tire_real_t t = TIRE_R(0.0);
-        for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-            d[i] = u[i] - sv[i];
-            t += d[i] * d[i];
-        }
-        t_min = tire_fmin(t_min, t);
-        const tire_real_t k = tire_exp(-t);
-        for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-            const tire_real_t w = k * alpha[o];
-            y[o] += w;
-            if (jac != NULL) {
-                for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-                    acc[o][i] += w * d[i];
-                }
-            }
+    /* Block by block: the kernels and differences of up to 8 support vectors,
+     * then the Jacobian sums over them. Written as one pass over j, the 21
+     * sums, 7 differences and 3 weights did not fit the registers and stayed
+     * in memory (about 380 instructions per support vector on the M4F). Every
+     * sum still adds its terms in the order j = 0, 1, ...: the result is that
+     * of the single pass. */
+    tire_real_t wb[KERNEL_BLOCK * TIRE_LSSVM_OUT];
+    tire_real_t db[KERNEL_BLOCK * TIRE_LSSVM_IN];
+    for (uint32_t j0 = 0U; j0 < model->sv_count; j0 += KERNEL_BLOCK) {
+        const uint32_t left = model->sv_count - j0;
+        const uint32_t n = (left < KERNEL_BLOCK) ? left : KERNEL_BLOCK;
+        t_min = kernel_block(&model->sv[(size_t)j0 * TIRE_LSSVM_IN], &model->alpha[(size_t)j0 * TIRE_LSSVM_OUT], u, n,
+                             wb, db, y, t_min);
+        if (jac != NULL) {
+            jacobian_block(wb, db, n, acc);
         }
     }
     const tire_real_t w = blend_weight(t_min, model->far_t);

@@ -165,6 +165,49 @@ tire_real_t tire_exp(tire_real_t x)
     return result;
 }
 
+#if !TIRE_REAL_DOUBLE
+/* Above this t, e^-t is below the smallest normal float (e^-87.34 = 2^-126):
+ * flushed to 0 like tire_exp. Below it, k = round(t log2 e) <= 126, so 2^-k is
+ * a normal float built from its exponent bits. */
+#define TIRE_EXP_NEG_MAX TIRE_R(87.0)
+#define TIRE_LOG2E TIRE_R(1.4426950408889634074)
+#endif
+
+/* e^-t for t >= 0 (t <= 0 gives 1, NaN gives 0), for the kernels and stresses
+ * where the argument is known to be a finite non-positive exponent. Float:
+ * t = (k + f) ln 2 with |r| = |t - k ln 2| <= ln2/2, e^-r by its Taylor series
+ * to r^7 (truncation (ln2/2)^8 / 8! = 5.2e-9 absolute, 7.3e-9 relative, an
+ * eighth of float's 2^-24), times 2^-k from its exponent bits: no division, no
+ * loop, no branch but the range test. Measured against the host's double exp
+ * on [0, 87]: tests/test_math.c. Double: tire_exp(-t), exactly as before. */
+tire_real_t tire_exp_neg(tire_real_t t)
+{
+#if TIRE_REAL_DOUBLE
+    return tire_exp(-t);
+#else
+    tire_real_t result = TIRE_R(0.0);
+    if (t < TIRE_EXP_NEG_MAX) { /* false for NaN */
+        const tire_real_t tc = (t > TIRE_R(0.0)) ? t : TIRE_R(0.0);
+        /* tc log2 e + 0.5 >= 0: truncation rounds to nearest */
+        const tire_real_t kx = (tc * TIRE_LOG2E) + TIRE_R(0.5);
+        const int32_t k = (int32_t)kx;
+        const tire_real_t kr = (tire_real_t)k;
+        const tire_real_t r = (tc - (kr * TIRE_LN2_HI)) - (kr * TIRE_LN2_LO);
+        /* sum (-r)^i / i!, i = 0 .. 7, Horner form */
+        tire_real_t p = TIRE_R(1.98412698412698413e-4); /* 1/7! */
+        p = TIRE_R(1.38888888888888889e-3) - (r * p);   /* 1/6! */
+        p = TIRE_R(8.33333333333333333e-3) - (r * p);   /* 1/5! */
+        p = TIRE_R(4.16666666666666667e-2) - (r * p);   /* 1/4! */
+        p = TIRE_R(0.166666666666666667) - (r * p);     /* 1/3! */
+        p = TIRE_R(0.5) - (r * p);
+        p = TIRE_R(1.0) - (r * p);
+        p = TIRE_R(1.0) - (r * p);
+        result = p * pow2i(-k);
+    }
+    return result;
+#endif
+}
+
 /* cppcheck-suppress misra-c2012-8.7 ; deviation D1: public API, called from outside core/ */
 tire_real_t tire_log(tire_real_t x)
 {

@@ -23,6 +23,9 @@ tire_real_t tire_clamp(tire_real_t x, tire_real_t lo, tire_real_t hi);
 
 /* e^x; 0 below the underflow limit, the largest finite value above overflow. */
 tire_real_t tire_exp(tire_real_t x);
+/* e^-t for t >= 0, the same as tire_exp(-t) in double; in float a shorter
+ * form for the kernel sums and soil stresses (t <= 0 gives 1, NaN 0). */
+tire_real_t tire_exp_neg(tire_real_t t);
 /* Natural logarithm; x <= 0 gives the most negative finite value. */
 tire_real_t tire_log(tire_real_t x);
 /* x^y for x > 0; 0 for x <= 0 (the soil formulas clamp the base at 0). */
