@@ -10,6 +10,12 @@
  * I - hJ, which is >= 1 for the dissipative ring model. */
 #define TIRE_PIVOT_MIN TIRE_R(1.0e-12)
 
+/* |x|, here so that the pivot search and the row test do not call out. */
+static tire_real_t magnitude(tire_real_t x)
+{
+    return (x < TIRE_R(0.0)) ? -x : x;
+}
+
 bool tire_solve_dense(tire_real_t a[TIRE_STATE_COUNT][TIRE_STATE_COUNT], tire_real_t b[TIRE_STATE_COUNT])
 {
     bool ok = true;
@@ -17,11 +23,11 @@ bool tire_solve_dense(tire_real_t a[TIRE_STATE_COUNT][TIRE_STATE_COUNT], tire_re
     for (uint32_t col = 0U; (col < n) && ok; col++) {
         uint32_t pivot = col;
         for (uint32_t row = col + 1U; row < n; row++) {
-            if (tire_fabs(a[row][col]) > tire_fabs(a[pivot][col])) {
+            if (magnitude(a[row][col]) > magnitude(a[pivot][col])) {
                 pivot = row;
             }
         }
-        if (!(tire_fabs(a[pivot][col]) > TIRE_PIVOT_MIN)) { /* also rejects NaN */
+        if (!(magnitude(a[pivot][col]) > TIRE_PIVOT_MIN)) { /* also rejects NaN */
             ok = false;
         } else {
             if (pivot != col) {
@@ -37,7 +43,7 @@ bool tire_solve_dense(tire_real_t a[TIRE_STATE_COUNT][TIRE_STATE_COUNT], tire_re
             const tire_real_t inv = TIRE_R(1.0) / a[col][col];
             for (uint32_t row = col + 1U; row < n; row++) {
                 const tire_real_t factor = a[row][col] * inv;
-                if (tire_fabs(factor) > TIRE_R(0.0)) { /* most of J is zero: skip empty rows */
+                if (magnitude(factor) > TIRE_R(0.0)) { /* most of J is zero: skip empty rows */
                     for (uint32_t k = col; k < n; k++) {
                         a[row][k] -= factor * a[col][k];
                     }

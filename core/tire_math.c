@@ -140,6 +140,7 @@ tire_real_t tire_clamp(tire_real_t x, tire_real_t lo, tire_real_t hi)
     return r;
 }
 
+/* cppcheck-suppress misra-c2012-8.7 ; deviation D1: public API, called from outside core/ */
 tire_real_t tire_exp(tire_real_t x)
 {
     tire_real_t result;
@@ -208,7 +209,6 @@ tire_real_t tire_exp_neg(tire_real_t t)
 #endif
 }
 
-/* cppcheck-suppress misra-c2012-8.7 ; deviation D1: public API, called from outside core/ */
 tire_real_t tire_log(tire_real_t x)
 {
     tire_real_t result;
@@ -296,6 +296,7 @@ static tire_real_t reduce_quadrant(tire_real_t x, uint32_t *quadrant)
 }
 
 /* Taylor series of sin and cos on [-pi/4, pi/4]. */
+#if TIRE_REAL_DOUBLE
 static tire_real_t sin_reduced(tire_real_t r)
 {
     const tire_real_t r2 = r * r;
@@ -317,6 +318,33 @@ static tire_real_t cos_reduced(tire_real_t r)
     }
     return p;
 }
+
+#else
+/* Float: the same series written out with the coefficients 1/i! as constants
+ * (no loop, no table loads). sin to r^9: the first term left out is
+ * (pi/4)^11 / 11! = 1.8e-9, cos to r^10: (pi/4)^12 / 12! = 1.2e-10, both far
+ * under float's 2^-24 = 6.0e-8 (tests/test_math.c measures the result). */
+static tire_real_t sin_reduced(tire_real_t r)
+{
+    const tire_real_t r2 = r * r;
+    tire_real_t p = TIRE_R(2.75573192239858907e-6);   /* 1/9! */
+    p = TIRE_R(1.98412698412698413e-4) - (r2 * p);    /* 1/7! */
+    p = TIRE_R(8.33333333333333333e-3) - (r2 * p);    /* 1/5! */
+    p = TIRE_R(0.166666666666666667) - (r2 * p);      /* 1/3! */
+    return r - ((r * r2) * p);
+}
+
+static tire_real_t cos_reduced(tire_real_t r)
+{
+    const tire_real_t r2 = r * r;
+    tire_real_t p = TIRE_R(2.75573192239858907e-7);   /* 1/10! */
+    p = TIRE_R(2.48015873015873016e-5) - (r2 * p);    /* 1/8! */
+    p = TIRE_R(1.38888888888888889e-3) - (r2 * p);    /* 1/6! */
+    p = TIRE_R(4.16666666666666667e-2) - (r2 * p);    /* 1/4! */
+    p = TIRE_R(0.5) - (r2 * p);
+    return TIRE_R(1.0) - (r2 * p);
+}
+#endif
 
 /* Both functions share the quadrant table: sin(x + q pi/2) and cos = sin(x + pi/2). */
 static tire_real_t sin_quadrant(tire_real_t r, uint32_t quadrant)
@@ -356,6 +384,17 @@ tire_real_t tire_cos(tire_real_t x)
     const tire_real_t xs = tire_clamp(x, -TIRE_TRIG_MAX_ARG, TIRE_TRIG_MAX_ARG);
     const tire_real_t r = reduce_quadrant(xs, &quadrant);
     return sin_quadrant(r, quadrant + 1U);
+}
+
+/* sin and cos of one angle with one range reduction: the same values as
+ * tire_sin(x) and tire_cos(x). */
+void tire_sincos(tire_real_t x, tire_real_t *sin_x, tire_real_t *cos_x)
+{
+    uint32_t quadrant = 0U;
+    const tire_real_t xs = tire_clamp(x, -TIRE_TRIG_MAX_ARG, TIRE_TRIG_MAX_ARG);
+    const tire_real_t r = reduce_quadrant(xs, &quadrant);
+    *sin_x = sin_quadrant(r, quadrant);
+    *cos_x = sin_quadrant(r, quadrant + 1U);
 }
 
 /* atan for t >= 0: reflect at 1, shift by pi/6 past tan(pi/12), then series. */

@@ -34,6 +34,8 @@ tire_real_t tire_pow(tire_real_t x, tire_real_t y);
 tire_real_t tire_sqrt(tire_real_t x);
 tire_real_t tire_sin(tire_real_t x);
 tire_real_t tire_cos(tire_real_t x);
+/* Both at once, one range reduction: the values of tire_sin and tire_cos. */
+void tire_sincos(tire_real_t x, tire_real_t *sin_x, tire_real_t *cos_x);
 /* Arc cosine in [0, pi]; the argument is clamped into [-1, 1]. */
 tire_real_t tire_acos(tire_real_t x);
 

@@ -35,8 +35,16 @@ void tire_contact_setup(const tire_wheel_t *wheel, const tire_soil_t *soil, tire
     contact->slip = slip;
 }
 
-/* cppcheck-suppress misra-c2012-8.7 ; deviation D2: external for tests/test_terrain.c */
-void tire_contact_stress(const tire_contact_t *contact, tire_real_t theta_rad, tire_stress_t *stress)
+/* x^n for x in [0, 1] and n > 0: tire_pow(x, n) written as e^-t with
+ * t = -n log x >= 0 (the same value in double, the shorter e^-t in float). */
+static tire_real_t pow_unit(tire_real_t x, tire_real_t n)
+{
+    return (x > TIRE_R(0.0)) ? tire_exp_neg(-(n * tire_log(x))) : TIRE_R(0.0);
+}
+
+/* The stresses at theta, given sin theta. */
+static void stress_at(const tire_contact_t *contact, tire_real_t theta_rad, tire_real_t sin_theta,
+                      tire_stress_t *stress)
 {
     const tire_real_t t1 = contact->theta1_rad;
     const tire_real_t t2 = contact->theta2_rad;
@@ -46,13 +54,15 @@ void tire_contact_stress(const tire_contact_t *contact, tire_real_t theta_rad, t
     if ((theta_rad < tm) && ((tm - t2) > TIRE_ARC_MIN_RAD)) {
         equivalent = t1 - (((theta_rad - t2) * (t1 - tm)) / (tm - t2));
     }
+    /* cos equivalent - cos theta_1 <= 1 - cos theta_1 <= 1 (theta_1 in [0, pi/2]) */
     const tire_real_t base = tire_fmax(tire_cos(equivalent) - contact->cos_theta1, TIRE_R(0.0));
-    const tire_real_t sigma = contact->stress_scale * tire_pow(base, contact->exponent_n);
+    const tire_real_t sigma = contact->stress_scale * pow_unit(base, contact->exponent_n);
 
     const tire_real_t r = contact->radius_m;
-    const tire_real_t arc = contact->sin_theta1 - tire_sin(theta_rad);
+    const tire_real_t arc = contact->sin_theta1 - sin_theta;
     const tire_real_t j = r * ((t1 - theta_rad) - ((TIRE_R(1.0) - contact->slip) * arc));
-    const tire_real_t decay = tire_exp(-tire_fabs(j) * contact->inv_shear_modulus);
+    /* e^(-|j| / K); -(|j| / K) is exactly -|j| / K */
+    const tire_real_t decay = tire_exp_neg(tire_fabs(j) * contact->inv_shear_modulus);
     const tire_real_t tau_max = contact->cohesion_pa + (sigma * contact->tan_phi);
     const tire_real_t mobilised = TIRE_R(1.0) - decay;
     stress->sigma_pa = sigma;
@@ -62,14 +72,21 @@ void tire_contact_stress(const tire_contact_t *contact, tire_real_t theta_rad, t
     stress->dtau_dslip_pa = tau_max * decay * contact->inv_shear_modulus * r * arc;
 }
 
+/* External for tests/test_terrain.c (D2); the core itself uses stress_at. */
+void tire_contact_stress(const tire_contact_t *contact, tire_real_t theta_rad, tire_stress_t *stress)
+{
+    stress_at(contact, theta_rad, tire_sin(theta_rad), stress);
+}
+
 /* Adds the integrand at theta with weight w (rad) to the force sums. */
 static void accumulate(const tire_contact_t *contact, tire_real_t theta, tire_real_t w,
                        tire_terrain_forces_t *sum)
 {
     tire_stress_t st;
-    tire_contact_stress(contact, theta, &st);
-    const tire_real_t c = tire_cos(theta);
-    const tire_real_t s = tire_sin(theta);
+    tire_real_t s = TIRE_R(0.0);
+    tire_real_t c = TIRE_R(0.0);
+    tire_sincos(theta, &s, &c);
+    stress_at(contact, theta, s, &st);
     sum->fx_n += w * ((st.tau_pa * c) - (st.sigma_pa * s));
     sum->fz_n += w * ((st.sigma_pa * c) + (st.tau_pa * s));
     sum->moment_nm += w * st.tau_pa;
