@@ -62,7 +62,7 @@ $(BUILD)/tirenode: $(call objs,f32,port/linux-socketcan/tirenode.c tools/cli.c) 
 	$(CC) $(OPT) $^ -lm -o $@
 $(BUILD)/tireplay: $(call objs,f32,port/linux-socketcan/tireplay.c tools/scenario.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
-$(BUILD)/tire-candecode: $(call objs,f32,tools/tire-candecode.c) $(BUILD)/libtire-f32.a
+$(BUILD)/tire-candecode: $(call objs,f32,tools/tire-candecode.c tools/candump.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
 
 $(BUILD)/tire-dbc: $(call objs,f64,tools/tire-dbc.c) $(BUILD)/libtire-core-f64.a

@@ -11,11 +11,11 @@
  */
 #include <ctype.h>
 #include <errno.h>
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "candump.h"
 #include "tire_can.h"
 
 #define BAD_LINES_SHOWN 10UL
@@ -39,20 +39,6 @@ static bool parse_uint(const char *text, unsigned long max, unsigned long *value
     }
     *value = v;
     return true;
-}
-
-static int hex_digit(char c)
-{
-    if (c >= '0' && c <= '9') {
-        return c - '0';
-    }
-    if (c >= 'a' && c <= 'f') {
-        return c - 'a' + 10;
-    }
-    if (c >= 'A' && c <= 'F') {
-        return c - 'A' + 10;
-    }
-    return -1;
 }
 
 /* --encode MESSAGE WHEEL COUNTER V...: one frame in cansend syntax (tests
@@ -110,79 +96,6 @@ static int encode(const tire_can_ids_t *ids, int argc, char **argv)
     return 2;
 }
 
-/* Parses one candump -L line; NULL when it is a frame, else what is wrong. */
-static const char *parse_line(const char *line, double *t, uint32_t *id, bool *ext, uint8_t data[8], uint8_t *dlc)
-{
-    char iface[32];
-    char frame[64];
-    int used = 0;
-    if (sscanf(line, " (%lf) %31s %63s%n", t, iface, frame, &used) != 3 || !isfinite(*t)) {
-        return "not a candump -L line '(TIME) IFACE ID#DATA'";
-    }
-    const char *rest = line + used;
-    if (*rest != '\0' && !isspace((unsigned char)*rest)) {
-        return "frame longer than 63 characters";
-    }
-    while (isspace((unsigned char)*rest)) {
-        rest++;
-    }
-    if ((*rest == 'R' || *rest == 'T') && (rest[1] == '\0' || isspace((unsigned char)rest[1]))) {
-        rest++; /* candump -x: received or transmitted */
-        while (isspace((unsigned char)*rest)) {
-            rest++;
-        }
-    }
-    if (*rest != '\0') {
-        return "unexpected text after the frame";
-    }
-    const char *hash = strchr(frame, '#');
-    if (hash == NULL) {
-        return "frame without '#'";
-    }
-    const size_t id_len = (size_t)(hash - frame);
-    if (id_len != 3U && id_len != 8U) {
-        return "identifier must have 3 (11-bit) or 8 (29-bit) hex digits";
-    }
-    uint32_t v = 0;
-    for (size_t i = 0; i < id_len; i++) {
-        const int d = hex_digit(frame[i]);
-        if (d < 0) {
-            return "identifier is not hexadecimal";
-        }
-        v = (v << 4U) | (uint32_t)d;
-    }
-    if (id_len == 3U && v > 0x7FFU) {
-        return "11-bit identifier above 7FF";
-    }
-    *id = v;
-    *ext = (id_len == 8U);
-    const char *p = hash + 1;
-    *dlc = 0;
-    if (p[0] == '#') {
-        return "CAN FD frame: not decoded (the node's bus is classic CAN)";
-    }
-    if (p[0] == 'R') { /* remote frame, optionally with its length digit */
-        return (p[1] == '\0' || (isdigit((unsigned char)p[1]) && p[2] == '\0')) ? NULL : "bad remote frame";
-    }
-    const size_t n = strlen(p);
-    if ((n % 2U) != 0U) {
-        return "odd number of hex digits in the data";
-    }
-    if (n > 16U) {
-        return "more than 8 data bytes";
-    }
-    for (size_t i = 0; i < n / 2U; i++) {
-        const int hi = hex_digit(p[2U * i]);
-        const int lo = hex_digit(p[(2U * i) + 1U]);
-        if (hi < 0 || lo < 0) {
-            return "data is not hexadecimal";
-        }
-        data[i] = (uint8_t)((hi << 4) | lo);
-    }
-    *dlc = (uint8_t)(n / 2U);
-    return NULL;
-}
-
 int main(int argc, char **argv)
 {
     tire_can_ids_t ids;
@@ -226,18 +139,14 @@ int main(int argc, char **argv)
         }
         line_no++;
         const char *what = NULL;
-        double t = 0.0;
-        uint32_t id = 0;
-        bool ext = false;
-        uint8_t data[8];
-        uint8_t dlc = 0;
+        candump_frame_t f = {0};
         if (!whole) {
             what = "line longer than 254 characters";
             continued = true;
         } else if (line[strspn(line, " \t\r\n")] == '\0') {
             continue; /* blank */
         } else {
-            what = parse_line(line, &t, &id, &ext, data, &dlc);
+            what = candump_parse_line(line, &f);
         }
         if (what != NULL) {
             bad++;
@@ -248,14 +157,14 @@ int main(int argc, char **argv)
         }
         tire_msg_t msg;
         uint32_t wheel;
-        if (!tire_can_classify(&ids, id, ext, &msg, &wheel)) {
+        if (!tire_can_classify(&ids, f.id, f.extended, &msg, &wheel)) {
             continue; /* another node's frame, or an error frame */
         }
         tire_real_t v[TIRE_CAN_SIGNALS_MAX];
         tire_sig_state_t st[TIRE_CAN_SIGNALS_MAX];
-        const tire_rx_result_t r = tire_can_unpack(&ids, msg, wheel, data, dlc, &e2e[msg][wheel], v, st);
-        printf("%.6f,%s,%u,%s,%u,%u", t, tire_can_messages[msg].name, (unsigned)wheel, verdicts[r],
-               dlc > 1 ? data[1] & 0x0FU : 0U, dlc > 1 ? (unsigned)(data[1] >> 4) : 0U);
+        const tire_rx_result_t r = tire_can_unpack(&ids, msg, wheel, f.data, f.dlc, &e2e[msg][wheel], v, st);
+        printf("%.6f,%s,%u,%s,%u,%u", f.t_s, tire_can_messages[msg].name, (unsigned)wheel, verdicts[r],
+               f.dlc > 1 ? f.data[1] & 0x0FU : 0U, f.dlc > 1 ? (unsigned)(f.data[1] >> 4) : 0U);
         for (unsigned s = 0; s < 4; s++) {
             if (r != TIRE_RX_OK || s >= tire_can_messages[msg].signal_count) {
                 printf(",");

@@ -1,0 +1,41 @@
+/* libFuzzer target: the candump -L line parser (tools/candump.c) of
+ * tire-candecode on arbitrary bytes. A line it accepts must survive a round
+ * trip: printed back in candump -L syntax, it parses to the same frame. */
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "candump.h"
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    char line[256];
+    const size_t n = (size < sizeof line) ? size : sizeof line - 1U;
+    memcpy(line, data, n);
+    line[n] = '\0';
+    candump_frame_t f;
+    if (candump_parse_line(line, &f) == NULL) {
+        if (f.dlc > 8U || (!f.extended && f.id > 0x7FFU)) {
+            abort();
+        }
+        char again[128];
+        int used = snprintf(again, sizeof again, "(0.0) vcan0 %0*X#", f.extended ? 8 : 3, (unsigned)f.id);
+        for (unsigned i = 0; i < f.dlc; i++) {
+            used += snprintf(again + used, sizeof again - (size_t)used, "%02X", f.data[i]);
+        }
+        candump_frame_t g;
+        const int remote = (f.dlc == 0U) && (strstr(line, "#R") != NULL);
+        if (remote) {
+            (void)snprintf(again + used, sizeof again - (size_t)used, "R");
+        }
+        if (candump_parse_line(again, &g) != NULL || g.id != f.id || g.extended != f.extended || g.dlc != f.dlc ||
+            memcmp(g.data, f.data, f.dlc) != 0) {
+            abort();
+        }
+    }
+    return 0;
+}
