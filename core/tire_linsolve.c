@@ -16,11 +16,11 @@ static tire_real_t magnitude(tire_real_t x)
     return (x < TIRE_R(0.0)) ? -x : x;
 }
 
-bool tire_solve_dense(tire_real_t a[TIRE_STATE_COUNT][TIRE_STATE_COUNT], tire_real_t b[TIRE_STATE_COUNT])
+bool tire_solve_dense(uint32_t first, tire_real_t a[TIRE_STATE_COUNT][TIRE_STATE_COUNT], tire_real_t b[TIRE_STATE_COUNT])
 {
     bool ok = true;
     const uint32_t n = TIRE_STATE_COUNT;
-    for (uint32_t col = 0U; (col < n) && ok; col++) {
+    for (uint32_t col = first; (col < n) && ok; col++) {
         uint32_t pivot = col;
         for (uint32_t row = col + 1U; row < n; row++) {
             if (magnitude(a[row][col]) > magnitude(a[pivot][col])) {
@@ -52,7 +52,7 @@ bool tire_solve_dense(tire_real_t a[TIRE_STATE_COUNT][TIRE_STATE_COUNT], tire_re
             }
         }
     }
-    for (uint32_t i = n; ok && (i > 0U); i--) {
+    for (uint32_t i = n; ok && (i > first); i--) {
         const uint32_t row = i - 1U;
         tire_real_t acc = b[row];
         for (uint32_t k = row + 1U; k < n; k++) {

@@ -5,7 +5,9 @@
 #include "tire.h"
 
 /* Solves A x = b in place (b becomes x) by Gaussian elimination with partial
- * pivoting; A is destroyed. Returns false for a (numerically) singular A. */
-bool tire_solve_dense(tire_real_t a[TIRE_STATE_COUNT][TIRE_STATE_COUNT], tire_real_t b[TIRE_STATE_COUNT]);
+ * pivoting, on the trailing block of rows and columns first .. 8 of a and b
+ * (first = 0: the whole system); that block of A is destroyed, the rest is
+ * not touched. Returns false for a (numerically) singular block. */
+bool tire_solve_dense(uint32_t first, tire_real_t a[TIRE_STATE_COUNT][TIRE_STATE_COUNT], tire_real_t b[TIRE_STATE_COUNT]);
 
 #endif /* TIRE_LINSOLVE_H */

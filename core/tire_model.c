@@ -481,6 +481,41 @@ static void write_output(const tire_model_t *model, const soil_eval_t *se, uint3
     out->status = status | se->status;
 }
 
+/* Solves (I - h J) dy = h f in place (a = I - h J, b = h f). */
+static bool solve_step(tire_real_t a[TIRE_STATE_COUNT][TIRE_STATE_COUNT], tire_real_t b[TIRE_STATE_COUNT])
+{
+#if TIRE_REAL_DOUBLE
+    /* the reference build: the plain 9 x 9 elimination */
+    return tire_solve_dense(0U, a, b);
+#else
+    /* Rows Y_DX .. Y_ZB are the kinematics dq = h u, dz_B = h v_Bz
+     * (evaluate_soil_and_ring): a unit diagonal and, besides it, nonzeros only
+     * in the six entries used below. Eliminating them first (the pivot block
+     * is the identity, so no pivoting is needed for it) leaves the 5 x 5
+     * system of the velocities, I - h J_vv - h J_vq (h J_qv), which is
+     * solved with partial pivoting; then dq = h f_q - A_qv dv. About a
+     * third of the work of the 9 x 9 elimination. */
+    for (uint32_t v = (uint32_t)Y_VBX; v < TIRE_STATE_COUNT; v++) {
+        tire_real_t *row = a[v];
+        row[Y_VBX] -= row[Y_DX] * a[Y_DX][Y_VBX];
+        row[Y_VBZ] -= row[Y_DZ] * a[Y_DZ][Y_VBZ];
+        row[Y_VAZ] -= row[Y_DZ] * a[Y_DZ][Y_VAZ];
+        row[Y_WB] -= row[Y_DTH] * a[Y_DTH][Y_WB];
+        row[Y_WA] -= row[Y_DTH] * a[Y_DTH][Y_WA];
+        row[Y_VBZ] -= row[Y_ZB] * a[Y_ZB][Y_VBZ];
+        b[v] -= (((row[Y_DX] * b[Y_DX]) + (row[Y_DZ] * b[Y_DZ])) + (row[Y_DTH] * b[Y_DTH])) + (row[Y_ZB] * b[Y_ZB]);
+    }
+    const bool ok = tire_solve_dense((uint32_t)Y_VBX, a, b);
+    if (ok) {
+        b[Y_DX] -= a[Y_DX][Y_VBX] * b[Y_VBX];
+        b[Y_DZ] -= (a[Y_DZ][Y_VBZ] * b[Y_VBZ]) + (a[Y_DZ][Y_VAZ] * b[Y_VAZ]);
+        b[Y_DTH] -= (a[Y_DTH][Y_WB] * b[Y_WB]) + (a[Y_DTH][Y_WA] * b[Y_WA]);
+        b[Y_ZB] -= a[Y_ZB][Y_VBZ] * b[Y_VBZ];
+    }
+    return ok;
+#endif
+}
+
 static int8_t step_checked(tire_model_t *model, const tire_input_t *input, tire_output_t *output)
 {
     uint32_t status = 0U;
@@ -513,7 +548,7 @@ static int8_t step_checked(tire_model_t *model, const tire_input_t *input, tire_
             a[i][i] += TIRE_R(1.0);
             f[i] *= h;
         }
-        const bool solved = tire_solve_dense(a, f);
+        const bool solved = solve_step(a, f);
         if (solved) {
             for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
                 model->y[i] += f[i];

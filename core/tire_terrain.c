@@ -24,8 +24,7 @@ void tire_contact_setup(const tire_wheel_t *wheel, const tire_soil_t *soil, tire
     contact->theta2_rad = -tire_acos(TIRE_R(1.0) - ((soil->rebound_ratio * h) / r));
     contact->thetam_rad = tire_clamp((soil->c1 + (soil->c2 * slip)) * contact->theta1_rad,
                                      contact->theta2_rad, contact->theta1_rad);
-    contact->cos_theta1 = tire_cos(contact->theta1_rad);
-    contact->sin_theta1 = tire_sin(contact->theta1_rad);
+    tire_sincos(contact->theta1_rad, &contact->sin_theta1, &contact->cos_theta1);
     contact->exponent_n = soil->exponent_n;
     contact->stress_scale =
         ((soil->k_c / wheel->width_m) + soil->k_phi) * tire_pow(r, soil->exponent_n);
@@ -42,20 +41,21 @@ static tire_real_t pow_unit(tire_real_t x, tire_real_t n)
     return (x > TIRE_R(0.0)) ? tire_exp_neg(-(n * tire_log(x))) : TIRE_R(0.0);
 }
 
-/* The stresses at theta, given sin theta. */
+/* The stresses at theta, given sin theta and cos theta. */
 static void stress_at(const tire_contact_t *contact, tire_real_t theta_rad, tire_real_t sin_theta,
-                      tire_stress_t *stress)
+                      tire_real_t cos_theta, tire_stress_t *stress)
 {
     const tire_real_t t1 = contact->theta1_rad;
     const tire_real_t t2 = contact->theta2_rad;
     const tire_real_t tm = contact->thetam_rad;
-    /* The rear arc maps linearly onto the front one (Wong-Reece). */
-    tire_real_t equivalent = theta_rad;
+    /* The rear arc maps linearly onto the front one (Wong-Reece); on the front
+     * arc the angle is its own equivalent and its cosine is known. */
+    tire_real_t cos_equivalent = cos_theta;
     if ((theta_rad < tm) && ((tm - t2) > TIRE_ARC_MIN_RAD)) {
-        equivalent = t1 - (((theta_rad - t2) * (t1 - tm)) / (tm - t2));
+        cos_equivalent = tire_cos(t1 - (((theta_rad - t2) * (t1 - tm)) / (tm - t2)));
     }
     /* cos equivalent - cos theta_1 <= 1 - cos theta_1 <= 1 (theta_1 in [0, pi/2]) */
-    const tire_real_t base = tire_fmax(tire_cos(equivalent) - contact->cos_theta1, TIRE_R(0.0));
+    const tire_real_t base = tire_fmax(cos_equivalent - contact->cos_theta1, TIRE_R(0.0));
     const tire_real_t sigma = contact->stress_scale * pow_unit(base, contact->exponent_n);
 
     const tire_real_t r = contact->radius_m;
@@ -75,7 +75,10 @@ static void stress_at(const tire_contact_t *contact, tire_real_t theta_rad, tire
 /* External for tests/test_terrain.c (D2); the core itself uses stress_at. */
 void tire_contact_stress(const tire_contact_t *contact, tire_real_t theta_rad, tire_stress_t *stress)
 {
-    stress_at(contact, theta_rad, tire_sin(theta_rad), stress);
+    tire_real_t s = TIRE_R(0.0);
+    tire_real_t c = TIRE_R(0.0);
+    tire_sincos(theta_rad, &s, &c);
+    stress_at(contact, theta_rad, s, c, stress);
 }
 
 /* Adds the integrand at theta with weight w (rad) to the force sums. */
@@ -86,7 +89,7 @@ static void accumulate(const tire_contact_t *contact, tire_real_t theta, tire_re
     tire_real_t s = TIRE_R(0.0);
     tire_real_t c = TIRE_R(0.0);
     tire_sincos(theta, &s, &c);
-    stress_at(contact, theta, s, &st);
+    stress_at(contact, theta, s, c, &st);
     sum->fx_n += w * ((st.tau_pa * c) - (st.sigma_pa * s));
     sum->fz_n += w * ((st.sigma_pa * c) + (st.tau_pa * s));
     sum->moment_nm += w * st.tau_pa;
