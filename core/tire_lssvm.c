@@ -445,8 +445,12 @@ static void eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], 
             const int64_t p = shift_right_floor(k * (int64_t)model->alpha_q[(j * TIRE_LSSVM_OUT) + o], Q_KERNEL_FRAC);
             acc[o] += p;
             if (jac_q != NULL) {
+                /* k <= 2^30 and |alpha_q| < 2^23, so |p| < 2^23: as int32 the
+                 * products below are 32 x 32 -> 64-bit multiply-adds (one
+                 * SMLAL each on the M3/M4 instead of a 64 x 64 multiply). */
+                const int32_t p32 = (int32_t)p;
                 for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-                    sum[o][i] += p * (int64_t)d[i];
+                    sum[o][i] += (int64_t)p32 * (int64_t)d[i];
                 }
             }
         }
