@@ -38,9 +38,13 @@ static tire_real_t blend_weight(tire_real_t t, tire_real_t far)
     return s * s * (TIRE_R(3.0) - (TIRE_R(2.0) * s));
 }
 
-/* Support vectors per block of the kernel sum: their weighted kernels (3 per
- * vector) and differences (7 per vector), 320 B of stack in float. */
+/* Support vectors per block of the kernel sums. Float: their weighted
+ * kernels (3 per vector) and differences (7 per vector), 320 B of stack.
+ * Fixed point: the same in int32 for 4 vectors, 160 B; 8 measured 1080
+ * instructions fewer per evaluation on the M4F but put the tick path's stack
+ * at 1948 B of the 2048 B budget (1788 B with 4). */
 #define KERNEL_BLOCK 8U
+#define Q_KERNEL_BLOCK 4U
 
 /* For n support vectors from sv (alpha: their weights): the differences
  * d[j][i] = u_i - sv_ji, the weighted kernels w[j][o] = exp(-t_j) alpha_jo with
@@ -394,6 +398,45 @@ static int64_t blend_weight_q15(uint64_t t, uint64_t far)
     return w;
 }
 
+/* Adds sum[o][i] += p[j][o] d[j][i] over the n kernels of a block: per output,
+ * inputs 0-3 and then 4-6, so that each group's 64-bit sums stay in
+ * registers. */
+static void jacobian_block_q(const int32_t p[Q_KERNEL_BLOCK * TIRE_LSSVM_OUT], const int32_t d[Q_KERNEL_BLOCK * TIRE_LSSVM_IN],
+                             uint32_t n, int64_t sum[TIRE_LSSVM_OUT][TIRE_LSSVM_IN])
+{
+    for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+        int64_t s0 = sum[o][0];
+        int64_t s1 = sum[o][1];
+        int64_t s2 = sum[o][2];
+        int64_t s3 = sum[o][3];
+        for (uint32_t j = 0U; j < n; j++) {
+            const int64_t pj = p[(j * TIRE_LSSVM_OUT) + o];
+            const int32_t *dj = &d[(size_t)j * TIRE_LSSVM_IN];
+            s0 += pj * (int64_t)dj[0];
+            s1 += pj * (int64_t)dj[1];
+            s2 += pj * (int64_t)dj[2];
+            s3 += pj * (int64_t)dj[3];
+        }
+        sum[o][0] = s0;
+        sum[o][1] = s1;
+        sum[o][2] = s2;
+        sum[o][3] = s3;
+        int64_t s4 = sum[o][4];
+        int64_t s5 = sum[o][5];
+        int64_t s6 = sum[o][6];
+        for (uint32_t j = 0U; j < n; j++) {
+            const int64_t pj = p[(j * TIRE_LSSVM_OUT) + o];
+            const int32_t *dj = &d[(size_t)j * TIRE_LSSVM_IN];
+            s4 += pj * (int64_t)dj[4];
+            s5 += pj * (int64_t)dj[5];
+            s6 += pj * (int64_t)dj[6];
+        }
+        sum[o][4] = s4;
+        sum[o][5] = s5;
+        sum[o][6] = s6;
+    }
+}
+
 static void eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
                    int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status)
 {
@@ -422,9 +465,15 @@ static void eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], 
             sum[o][i] = 0;
         }
     }
+    /* The kernels that are not zero are collected by blocks of 4 (weights
+     * and differences), and each block's Jacobian terms added with the sums
+     * in registers (jacobian_block_q). Integer sums: exact in any order. */
+    int32_t pb[Q_KERNEL_BLOCK * TIRE_LSSVM_OUT];
+    int32_t db[Q_KERNEL_BLOCK * TIRE_LSSVM_IN];
+    uint32_t nb = 0U;
     for (uint32_t j = 0U; j < model->sv_count; j++) {
         const int32_t *sv = &model->sv_q[(size_t)j * TIRE_LSSVM_IN];
-        int32_t d[TIRE_LSSVM_IN];
+        int32_t *d = &db[(size_t)nb * TIRE_LSSVM_IN];
         uint64_t t = 0U; /* Q40 */
         bool near = true;
         for (uint32_t i = 0U; (i < TIRE_LSSVM_IN) && near; i++) {
@@ -444,16 +493,21 @@ static void eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], 
             /* K alpha in alpha_frac units; |alpha_q| < 2^23 keeps it in int32. */
             const int64_t p = shift_right_floor(k * (int64_t)model->alpha_q[(j * TIRE_LSSVM_OUT) + o], Q_KERNEL_FRAC);
             acc[o] += p;
-            if (jac_q != NULL) {
-                /* k <= 2^30 and |alpha_q| < 2^23, so |p| < 2^23: as int32 the
-                 * products below are 32 x 32 -> 64-bit multiply-adds (one
-                 * SMLAL each on the M3/M4 instead of a 64 x 64 multiply). */
-                const int32_t p32 = (int32_t)p;
-                for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-                    sum[o][i] += (int64_t)p32 * (int64_t)d[i];
-                }
-            }
+            /* k <= 2^30 and |alpha_q| < 2^23, so |p| < 2^23: as int32 the
+             * Jacobian products are 32 x 32 -> 64-bit multiply-adds (one
+             * SMLAL each on the M3/M4 instead of a 64 x 64 multiply). */
+            pb[(nb * TIRE_LSSVM_OUT) + o] = (int32_t)p;
         }
+        nb++;
+        if (nb == Q_KERNEL_BLOCK) {
+            if (jac_q != NULL) {
+                jacobian_block_q(pb, db, nb, sum);
+            }
+            nb = 0U;
+        }
+    }
+    if ((jac_q != NULL) && (nb > 0U)) {
+        jacobian_block_q(pb, db, nb, sum);
     }
     const int64_t w = blend_weight_q15(t_min, model->far_t_q);
     if (w < 32768) {
@@ -602,22 +656,23 @@ static int8_t link_lssvm_q_eval(const void *context, const tire_link_state_t *st
         }
         rc = tire_lssvm_eval_q(model, x_q, y_q, jac_q, &st);
         if (rc == TIRE_OK) {
-            tire_real_t y[TIRE_LSSVM_OUT];
-            tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
-            const tire_real_t out_lsb = TIRE_R(1.0) / pow2_real(TIRE_LSSVM_Q_OUT_FRAC);
-            const tire_real_t jac_lsb = TIRE_R(1.0) / pow2_real(TIRE_LSSVM_Q_JAC_FRAC);
-            for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-                y[o] = (tire_real_t)y_q[o] * out_lsb;
-                for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-                    jac[o][i] = (tire_real_t)jac_q[o][i] * jac_lsb;
-                }
-            }
             for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
                 if (!tire_isfinite(x[i])) {
                     st |= TIRE_STATUS_LINK_ENVELOPE;
                 }
             }
-            link_result(y, jac, st, result);
+            /* straight into the result (no float copy of y and jac on the stack:
+             * this is the deepest frame of the tick path) */
+            const tire_real_t out_lsb = TIRE_R(1.0) / pow2_real(TIRE_LSSVM_Q_OUT_FRAC);
+            const tire_real_t jac_lsb = TIRE_R(1.0) / pow2_real(TIRE_LSSVM_Q_JAC_FRAC);
+            for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+                result->force[o] = (tire_real_t)y_q[o] * out_lsb;
+                for (uint32_t i = 0U; i < 3U; i++) {
+                    result->d_dq[o][i] = (tire_real_t)jac_q[o][i] * jac_lsb;
+                    result->d_du[o][i] = (tire_real_t)jac_q[o][3U + i] * jac_lsb;
+                }
+            }
+            result->status = st;
         }
     }
     return rc;
