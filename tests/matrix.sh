@@ -2,6 +2,7 @@
 # Compiler matrix of the core and its unit tests: gcc and clang, -O0 and -O2,
 # 64-bit and -m32, all warnings as errors (float and double builds are the
 # two binaries of every cell). Each cell builds into its own tree and runs.
+# Then the host tools with both compilers at -O2 (64-bit), warnings as errors.
 set -u
 BUILD=${BUILD:-build}
 passed=0
@@ -36,6 +37,27 @@ for cc in gcc clang; do
             fi
         done
     done
+done
+# The host tools (tools/, port/linux-socketcan/) with both compilers at -O2,
+# 64-bit, warnings as errors, into the -O2 -m64 cell's tree (its core reused);
+# one sweep point shows the binary runs.
+tools_bins="tire-sim f64/tire-sim tire-datagen tire-train tire-dbc tire-candecode tirenode tireplay"
+for cc in gcc clang; do
+    command -v $cc >/dev/null || continue # said above
+    dir="$BUILD/matrix/$cc-O2-m64"
+    name="$cc -O2 -m64 host tools"
+    mkdir -p "$dir"
+    if ! make --no-print-directory -s CC=$cc BUILD="$dir" OPT="-O2 -g" $(for b in $tools_bins; do echo "$dir/$b"; done) \
+        >"$dir-tools.log" 2>&1; then
+        failed=$((failed + 1)); echo "FAIL matrix: $name do not build"
+        grep -E 'error|cannot find' "$dir-tools.log" | head -3
+        continue
+    fi
+    if [ "$("$dir/tire-sim" sweep --load 4000 --slip 0.2 2>&1 | wc -l)" -eq 2 ]; then
+        passed=$((passed + 1)); echo "ok   matrix: $name: $(echo $tools_bins | wc -w) programs build, tire-sim sweep runs"
+    else
+        failed=$((failed + 1)); echo "FAIL matrix: $name: tire-sim sweep"; "$dir/tire-sim" sweep --load 4000 --slip 0.2 2>&1 | head -3
+    fi
 done
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

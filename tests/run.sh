@@ -45,7 +45,7 @@ run_part "tire-datagen and tire-train" bash tests/test_train.sh
 run_part "generated tables" gen_check
 run_part "CAN database against the codec" "$BUILD/test-dbc" gen/tire.dbc
 run_part "static analysis of core/" bash tests/lint/run.sh
-run_part "compiler matrix (gcc, clang; -O0, -O2; -m64, -m32)" bash tests/matrix.sh
+run_part "compiler matrix (gcc, clang; -O0, -O2; -m64, -m32; host tools)" bash tests/matrix.sh
 run_part "host suite under ASan + UBSan" env BUILD="$BUILD/asan" bash tests/sanitize.sh
 run_part "bounded fuzzing (10 s a target)" env FUZZ_SECONDS=10 bash tests/fuzz/run.sh
 run_part "emulated Cortex-M4F (QEMU)" bash tests/target/run_target.sh

@@ -105,6 +105,15 @@ check "settle time of 0" expect 2 '--settle-s in \(0, 100\] s' -- "$SIM" sweep -
 check "pressure the core would clamp" expect 2 '--pressure must be within 10 .. 600 kPa' -- "$SIM" sweep --load 4000 --slip 0.2 --pressure 5000
 check "run without a scenario" expect 2 'run needs --scenario FILE' -- "$SIM" run
 check "run: --until-s beyond a day" expect 2 '--until-s: 1e\+300 is outside 0 .. 86400' -- timeout 10 "$SIM" run --scenario tools/scenarios/field_pass.csv --until-s 1e300
+# an option of another command is named, not ignored (sweep --scenario used to run the sweep)
+check "option of another command: sweep --scenario" expect 2 "^tire-sim: --scenario is an option of 'run', not of 'sweep'$" -- "$SIM" sweep --load 4000 --slip 0.2 --scenario x.csv
+check "option of another command: sweep --with-link" expect 2 "^tire-sim: --with-link is an option of 'run', not of 'sweep'$" -- "$SIM" sweep --load 4000 --slip 0.2 --with-link
+check "option of another command: run --slip" expect 2 "^tire-sim: --slip is an option of 'sweep', not of 'run'$" -- timeout 10 "$SIM" run --scenario tools/scenarios/field_pass.csv --slip 0.2
+check "option of another command: run --out" expect 2 "^tire-sim: --out is an option of 'reference', not of 'run'$" -- timeout 10 "$SIM" run --scenario tools/scenarios/field_pass.csv --out "$tmp/o"
+check "option of another command: reference --load" expect 2 "^tire-sim: --load is an option of 'sweep', not of 'reference'$" -- timeout 10 "$BUILD/f64/tire-sim" reference --load 4000
+check "option of another command: reference --soil" expect 2 "^tire-sim: --soil is an option of 'sweep' and 'run', not of 'reference'$" -- timeout 10 "$BUILD/f64/tire-sim" reference --soil lete --out "$tmp/r.h"
+check "unknown option without a value" expect 2 "unknown option '--lode'" -- "$SIM" sweep --load 4000 --slip 0.2 --lode
+check "unknown command before its options" expect 2 "unknown command 'fly'" -- "$SIM" fly --load 4000
 check "reference: unwritable output" expect 1 "cannot write '/nonexistent/dir/r.h.tmp'" -- "$BUILD/f64/tire-sim" reference --out /nonexistent/dir/r.h
 
 scen_header='t_s,wheel,ground_speed_mps,wheel_speed_radps,load_N,pressure_kPa,drive_torque_Nm'

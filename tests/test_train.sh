@@ -169,5 +169,33 @@ untouched() { # a failing run leaves the emit folder as it was, without temporar
 }
 check "nothing emitted unless the run succeeds" untouched
 
+emit_checked_first() { # an unwritable --emit is found before the search, not after it
+    # a search of many minutes (100000 iterations): it must not start
+    timeout 20 "$TRAIN" --data "$tmp/d.csv" --iterations 100000 --threads 1 --quiet --emit /nonexistent/dir \
+        >"$tmp/e.out" 2>"$tmp/e.err"
+    local rc=$?
+    [ $rc -eq 1 ] || { echo "exit $rc, wanted 1"; cat "$tmp/e.err"; return 1; }
+    grep -qx "tire-train: cannot write '/nonexistent/dir/tire_lssvm_model.c.tmp': No such file or directory (--emit checked before the search)" \
+        "$tmp/e.err" || { cat "$tmp/e.err"; return 1; }
+    [ ! -s "$tmp/e.out" ] && ! grep -q 'rows from' "$tmp/e.err" || { echo "the run started"; return 1; }
+    # a folder in the way of the second file: refused before anything is written (the first
+    # file used to be replaced, then the second rename failed)
+    mkdir -p "$tmp/inway/tire_lssvm_vectors.h"
+    echo original >"$tmp/inway/tire_lssvm_model.c"
+    timeout 20 "$TRAIN" --data "$tmp/d.csv" --iterations 100000 --threads 1 --quiet --emit "$tmp/inway" \
+        >"$tmp/e.out" 2>"$tmp/e.err"
+    rc=$?
+    [ $rc -eq 1 ] || { echo "exit $rc, wanted 1"; cat "$tmp/e.err"; return 1; }
+    grep -q "cannot replace '.*inway/tire_lssvm_vectors.h': Is a directory (--emit checked before the search)" \
+        "$tmp/e.err" || { cat "$tmp/e.err"; return 1; }
+    [ "$(cat "$tmp/inway/tire_lssvm_model.c")" = original ] && [ "$(ls -A "$tmp/inway" | wc -l)" -eq 2 ] || return 1
+    # the check leaves a writable folder as it was: a leftover temporary is not touched
+    mkdir -p "$tmp/left"
+    echo leftover >"$tmp/left/tire_lssvm_model.c.tmp"
+    "$TRAIN" --data "$tmp/nan.csv" --quiet --emit "$tmp/left" >/dev/null 2>&1 && return 1
+    [ "$(cat "$tmp/left/tire_lssvm_model.c.tmp")" = leftover ] && [ "$(ls -A "$tmp/left" | wc -l)" -eq 1 ]
+}
+check "unwritable --emit found before the search, nothing written" emit_checked_first
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

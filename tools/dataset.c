@@ -139,8 +139,8 @@ bool dataset_load(const char *path, dataset_t *ds, char *err, size_t err_size)
         ok = false;
     }
     for (size_t c = 0; ok && c < DATASET_COLUMNS; c++) {
-        double lo = INFINITY;
-        double hi = -INFINITY;
+        double lo = (double)INFINITY;
+        double hi = -(double)INFINITY;
         for (size_t i = 0; i < ds->n; i++) {
             lo = fmin(lo, ds->rows[(i * DATASET_COLUMNS) + c]);
             hi = fmax(hi, ds->rows[(i * DATASET_COLUMNS) + c]);

@@ -100,7 +100,7 @@ static double dense_cv_fast(const lssvm_data_t *d, double gamma, double inv_2s2,
     double *eta = malloc(n * sizeof *eta);
     double bias[LSSVM_OUT];
     double s = 0.0;
-    double mse = INFINITY;
+    double mse = (double)INFINITY;
     if (h == NULL || alpha == NULL || eta == NULL) {
         goto out;
     }
@@ -492,7 +492,7 @@ void lssvm_kmeans(const lssvm_data_t *d, size_t m, rng_t *r, double *centers)
     }
     for (int it = 0; it < 25; it++) {
         for (size_t i = 0; i < n; i++) {
-            double best = INFINITY;
+            double best = (double)INFINITY;
             for (size_t c = 0; c < m; c++) {
                 const double dd = sqdist(&d->x[i * LSSVM_IN], &centers[c * LSSVM_IN]);
                 if (dd < best) {

@@ -48,7 +48,7 @@ static void *batch_worker(void *arg)
     for (size_t i = b->first; i < b->n; i += b->stride) {
         b->ps[i].f = b->fitness(b->context, b->ps[i].x);
         if (isnan(b->ps[i].f)) { /* NaN ranks last */
-            b->ps[i].f = INFINITY;
+            b->ps[i].f = (double)INFINITY;
         }
     }
     return NULL;
@@ -136,7 +136,7 @@ static void init_particle(const swarm_options_t *o, rng_t *r, particle_t *p)
         p->x[d] = o->lo[d] + (span * rng_uniform(r));
         p->v[d] = VMAX_FRACTION * span * ((2.0 * rng_uniform(r)) - 1.0);
     }
-    p->pf = INFINITY;
+    p->pf = (double)INFINITY;
     p->c1 = C1_START;
     p->c2 = C2_START;
 }
@@ -180,8 +180,8 @@ static const particle_t *group_best(const particle_t *ps, size_t n)
 static void adapt_coefficients(particle_t *ps, size_t n)
 {
     double mean = 0.0;
-    double fmax_ = -INFINITY;
-    double fmin_ = INFINITY;
+    double fmax_ = -(double)INFINITY;
+    double fmin_ = (double)INFINITY;
     size_t finite = 0;
     for (size_t i = 0; i < n; i++) {
         if (isfinite(ps[i].f)) {
@@ -218,9 +218,9 @@ static void run_hpso(run_t *run, rng_t *r, particle_t *ps, size_t n)
     particle_t *g1 = ps;
     particle_t *g2 = &ps[n1];
     const size_t n2 = n - n1;
-    double best1 = INFINITY;
-    double best2 = INFINITY;
-    double best_all = INFINITY;
+    double best1 = (double)INFINITY;
+    double best2 = (double)INFINITY;
+    double best_all = (double)INFINITY;
     size_t stall1 = 0;
     size_t stall2 = 0;
     size_t stall = 0;
@@ -328,7 +328,7 @@ static void run_grid(run_t *run)
         for (size_t c = 0; c < side; c++) {
             ps[c].x[0] = o->lo[0] + ((o->hi[0] - o->lo[0]) * (double)c / (double)(side - 1));
             ps[c].x[1] = o->lo[1] + ((o->hi[1] - o->lo[1]) * (double)row / (double)(side - 1));
-            ps[c].pf = INFINITY;
+            ps[c].pf = (double)INFINITY;
         }
         evaluate(run, ps, side);
         run->res->iterations = row + 1;
@@ -340,7 +340,7 @@ static void run_grid(run_t *run)
 void swarm_optimize(const swarm_options_t *opt, swarm_fitness_fn fitness, void *context, swarm_result_t *result)
 {
     memset(result, 0, sizeof *result);
-    result->fitness = INFINITY;
+    result->fitness = (double)INFINITY;
     run_t run = {opt, fitness, context, result, opt->budget ? opt->budget : opt->particles * (opt->iterations + 1), {0, 0}};
     clock_gettime(CLOCK_MONOTONIC, &run.start);
     if (opt->kind == SWARM_GRID) {

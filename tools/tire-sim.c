@@ -32,7 +32,7 @@ static const char usage[] =
     "\n"
     "RANGE is a value or start:stop:step, both ends included (SI units).\n"
     "\n"
-    "common options:\n"
+    "common options (sweep and run):\n"
     "  --soil ID          lete | dry_sand | sandy_loam | clayey_soil | clay_loam (default lete)\n"
     "  --soil-set K=V     override one soil parameter, repeatable; K is one of\n"
     "                     n k_c k_phi c_pa phi_deg K_m c1 c2 rebound damping\n"
@@ -134,6 +134,80 @@ static void soil_set(tire_soil_t *soil, const char *assignment)
     die_usage("--soil-set: unknown key '%s' (see --help)", key);
 }
 
+/* Which command each option belongs to: an option of another command is an
+ * error, not silently ignored (sweep --scenario used to run the sweep). */
+enum { CMD_SWEEP = 1, CMD_RUN = 2, CMD_REFERENCE = 4 };
+
+static const struct {
+    const char *name;
+    unsigned commands;
+    bool flag; /* takes no value */
+} sim_option_table[] = {
+    {"--soil", CMD_SWEEP | CMD_RUN, false},     {"--soil-set", CMD_SWEEP | CMD_RUN, false},
+    {"--model", CMD_SWEEP | CMD_RUN, false},    {"--tick-ms", CMD_SWEEP | CMD_RUN, false},
+    {"--load", CMD_SWEEP, false},               {"--slip", CMD_SWEEP, false},
+    {"--speed", CMD_SWEEP, false},              {"--pressure", CMD_SWEEP, false},
+    {"--settle-s", CMD_SWEEP, false},           {"--scenario", CMD_RUN, false},
+    {"--until-s", CMD_RUN, false},              {"--with-link", CMD_RUN, true},
+    {"--out", CMD_REFERENCE, false},
+};
+
+static unsigned command_bit(const char *command)
+{
+    if (strcmp(command, "sweep") == 0) {
+        return CMD_SWEEP;
+    }
+    if (strcmp(command, "run") == 0) {
+        return CMD_RUN;
+    }
+    if (strcmp(command, "reference") == 0) {
+        return CMD_REFERENCE;
+    }
+    die_usage("unknown command '%s' (sweep, run, reference)", command);
+    return 0;
+}
+
+/* "'sweep'", "'sweep' and 'run'": the commands an option belongs to. */
+static void command_names(unsigned commands, char *out, size_t size)
+{
+    static const char *const names[] = {"sweep", "run", "reference"};
+    size_t len = 0;
+    out[0] = '\0';
+    unsigned left = commands;
+    for (unsigned i = 0; i < 3U; i++) {
+        if ((commands & (1U << i)) == 0U) {
+            continue;
+        }
+        left &= ~(1U << i);
+        const char *sep = (len == 0) ? "" : (left == 0U) ? " and " : ", ";
+        const int w = snprintf(out + len, size - len, "%s'%s'", sep, names[i]);
+        if (w < 0 || (size_t)w >= size - len) {
+            return;
+        }
+        len += (size_t)w;
+    }
+}
+
+/* Checks that opt is an option of the command; returns whether it is a flag. */
+static bool option_of(const char *opt, const char *command, unsigned command_bits)
+{
+    for (size_t i = 0; i < sizeof sim_option_table / sizeof sim_option_table[0]; i++) {
+        if (strcmp(opt, sim_option_table[i].name) != 0) {
+            continue;
+        }
+        if ((sim_option_table[i].commands & command_bits) == 0U) {
+            char owners[64];
+            char msg[160];
+            command_names(sim_option_table[i].commands, owners, sizeof owners);
+            snprintf(msg, sizeof msg, "%s is an option of %s, not of '%s'", opt, owners, command);
+            die_usage("%s", msg);
+        }
+        return sim_option_table[i].flag;
+    }
+    die_usage("unknown option '%s'", opt);
+    return false;
+}
+
 static void parse_options(int argc, char **argv, sim_options_t *o)
 {
     memset(o, 0, sizeof *o);
@@ -154,6 +228,7 @@ static void parse_options(int argc, char **argv, sim_options_t *o)
         fputs(usage, stdout);
         exit(0);
     }
+    const unsigned command_bits = command_bit(o->command);
     /* Soil overrides apply after --soil whatever their order on the line. */
     const char *overrides[32];
     size_t n_overrides = 0;
@@ -163,7 +238,7 @@ static void parse_options(int argc, char **argv, sim_options_t *o)
             fputs(usage, stdout);
             exit(0);
         }
-        if (strcmp(opt, "--with-link") == 0) {
+        if (option_of(opt, o->command, command_bits)) { /* the one flag, --with-link */
             o->with_link = true;
             continue;
         }

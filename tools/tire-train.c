@@ -11,12 +11,15 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
+
+#include <sys/stat.h>
 
 #include "cli.h"
 #include "dataset.h"
@@ -230,8 +233,8 @@ static void compute_scaling(const dataset_t *ds, scaling_t *s)
     for (size_t c = 0; c < DATASET_COLUMNS; c++) {
         double mean = 0.0;
         double sq = 0.0;
-        s->lo[c] = INFINITY;
-        s->hi[c] = -INFINITY;
+        s->lo[c] = (double)INFINITY;
+        s->hi[c] = -(double)INFINITY;
         for (size_t i = 0; i < ds->n; i++) {
             const double v = ds->rows[(i * DATASET_COLUMNS) + c];
             mean += v;
@@ -460,7 +463,7 @@ static double far_threshold(const lssvm_data_t *d, const double *sv_z, size_t m,
 {
     double worst = 0.0;
     for (size_t i = 0; i < d->n; i++) {
-        double best = INFINITY;
+        double best = (double)INFINITY;
         for (size_t j = 0; j < m; j++) {
             if (dense && j == i) {
                 continue;
@@ -827,7 +830,7 @@ static bool emit_vectors(const char *dir, const tables_t *t, const dataset_t *sr
             u[i] = (x[i] - t->offset[i]) * t->gain[i];
         }
         /* y = b + sum alpha_j exp(-|u - u_j|^2), exactly the core's formula in double */
-        double t_min = INFINITY;
+        double t_min = (double)INFINITY;
         for (size_t o = 0; o < LSSVM_OUT; o++) {
             y[n][o] = t->bias[o];
         }
@@ -892,12 +895,50 @@ static bool finish_emit(const char *dir, bool commit)
     return ok;
 }
 
+/* Before the search (which can take long): every temporary of --emit DIR can
+ * be created and every target can be replaced. A temporary made here is
+ * removed again; one left over from an earlier run is opened, not changed. */
+static bool emit_writable(const char *dir)
+{
+    for (size_t i = 0; i < sizeof emitted / sizeof emitted[0]; i++) {
+        char path[4096];
+        char tmp[4200];
+        snprintf(path, sizeof path, "%s/%s", dir, emitted[i]);
+        snprintf(tmp, sizeof tmp, "%s.tmp", path);
+        bool made = true;
+        int fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL, 0666);
+        if (fd < 0 && errno == EEXIST) {
+            made = false;
+            fd = open(tmp, O_WRONLY);
+        }
+        if (fd < 0) {
+            fprintf(stderr, "tire-train: cannot write '%s': %s (--emit checked before the search)\n", tmp,
+                    strerror(errno));
+            return false;
+        }
+        (void)close(fd);
+        if (made) {
+            (void)remove(tmp);
+        }
+        struct stat st;
+        if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
+            fprintf(stderr, "tire-train: cannot replace '%s': Is a directory (--emit checked before the search)\n",
+                    path);
+            return false;
+        }
+    }
+    return true;
+}
+
 /* ---------------------------------------------------------- main --- */
 
 int main(int argc, char **argv)
 {
     train_options_t opt;
     parse(argc, argv, &opt);
+    if (opt.emit != NULL && !emit_writable(opt.emit)) {
+        return 1;
+    }
     char err[512];
     dataset_t ds = {0, NULL, 0};
     dataset_t test = {0, NULL, 0};
