@@ -41,9 +41,8 @@ static tire_real_t pow_unit(tire_real_t x, tire_real_t n)
     return (x > TIRE_R(0.0)) ? tire_exp_neg(-(n * tire_log(x))) : TIRE_R(0.0);
 }
 
-/* The stresses at theta, given sin theta and cos theta. */
-static void stress_at(const tire_contact_t *contact, tire_real_t theta_rad, tire_real_t sin_theta,
-                      tire_real_t cos_theta, tire_stress_t *stress)
+/* The normal stress at theta, given cos theta. */
+static tire_real_t normal_stress(const tire_contact_t *contact, tire_real_t theta_rad, tire_real_t cos_theta)
 {
     const tire_real_t t1 = contact->theta1_rad;
     const tire_real_t t2 = contact->theta2_rad;
@@ -56,11 +55,16 @@ static void stress_at(const tire_contact_t *contact, tire_real_t theta_rad, tire
     }
     /* cos equivalent - cos theta_1 <= 1 - cos theta_1 <= 1 (theta_1 in [0, pi/2]) */
     const tire_real_t base = tire_fmax(cos_equivalent - contact->cos_theta1, TIRE_R(0.0));
-    const tire_real_t sigma = contact->stress_scale * pow_unit(base, contact->exponent_n);
+    return contact->stress_scale * pow_unit(base, contact->exponent_n);
+}
 
+/* The stresses at theta, given sin theta and the normal stress there. */
+static void stress_at(const tire_contact_t *contact, tire_real_t theta_rad, tire_real_t sin_theta,
+                      tire_real_t sigma, tire_stress_t *stress)
+{
     const tire_real_t r = contact->radius_m;
     const tire_real_t arc = contact->sin_theta1 - sin_theta;
-    const tire_real_t j = r * ((t1 - theta_rad) - ((TIRE_R(1.0) - contact->slip) * arc));
+    const tire_real_t j = r * ((contact->theta1_rad - theta_rad) - ((TIRE_R(1.0) - contact->slip) * arc));
     /* e^(-|j| / K); -(|j| / K) is exactly -|j| / K */
     const tire_real_t decay = tire_exp_neg(tire_fabs(j) * contact->inv_shear_modulus);
     const tire_real_t tau_max = contact->cohesion_pa + (sigma * contact->tan_phi);
@@ -78,31 +82,17 @@ void tire_contact_stress(const tire_contact_t *contact, tire_real_t theta_rad, t
     tire_real_t s = TIRE_R(0.0);
     tire_real_t c = TIRE_R(0.0);
     tire_sincos(theta_rad, &s, &c);
-    stress_at(contact, theta_rad, s, c, stress);
-}
-
-/* Adds the integrand at theta with weight w (rad) to the force sums. */
-static void accumulate(const tire_contact_t *contact, tire_real_t theta, tire_real_t w,
-                       tire_terrain_forces_t *sum)
-{
-    tire_stress_t st;
-    tire_real_t s = TIRE_R(0.0);
-    tire_real_t c = TIRE_R(0.0);
-    tire_sincos(theta, &s, &c);
-    stress_at(contact, theta, s, c, &st);
-    sum->fx_n += w * ((st.tau_pa * c) - (st.sigma_pa * s));
-    sum->fz_n += w * ((st.sigma_pa * c) + (st.tau_pa * s));
-    sum->moment_nm += w * st.tau_pa;
-    sum->resistance_n += w * (st.sigma_pa * s);
-    sum->dfx_dslip_n += w * (st.dtau_dslip_pa * c);
-    sum->dfz_dslip_n += w * (st.dtau_dslip_pa * s);
-    sum->dmoment_dslip_nm += w * st.dtau_dslip_pa;
+    stress_at(contact, theta_rad, s, normal_stress(contact, theta_rad, c), stress);
 }
 
 /* Integrates over the sub-arc between `end` (where the stress vanishes like
  * (theta - end)^n) and theta_m. theta = end + (theta_m - end) u^2 removes the
- * root singularity, so 8 Gauss nodes reach 0.1 % (tests/test_terrain.c). */
-static void integrate_arc(const tire_contact_t *contact, tire_real_t end, tire_terrain_forces_t *sum)
+ * root singularity, so 8 Gauss nodes reach 0.1 % (tests/test_terrain.c).
+ * sigma[] holds the normal stress of each node: computed and stored, or, with
+ * reuse_sigma, taken from the front arc's node of the same u (below).
+ * Returns whether the arc was wide enough to integrate. */
+static bool integrate_arc(const tire_contact_t *contact, tire_real_t end, tire_real_t sigma[2U * TIRE_GL_HALF],
+                          bool reuse_sigma, tire_terrain_forces_t *sum)
 {
     static const tire_real_t gl_node[TIRE_GL_HALF] = {
         TIRE_R(0.1834346424956498), TIRE_R(0.5255324099163290),
@@ -111,17 +101,35 @@ static void integrate_arc(const tire_contact_t *contact, tire_real_t end, tire_t
         TIRE_R(0.3626837833783620), TIRE_R(0.3137066458778873),
         TIRE_R(0.2223810344533745), TIRE_R(0.1012285362903763)};
     const tire_real_t span = contact->thetam_rad - end;
-    if (tire_fabs(span) > TIRE_ARC_MIN_RAD) {
+    const bool wide = tire_fabs(span) > TIRE_ARC_MIN_RAD;
+    if (wide) {
         for (uint32_t i = 0U; i < TIRE_GL_HALF; i++) {
             for (uint32_t side = 0U; side < 2U; side++) {
+                const uint32_t node = (2U * i) + side;
                 const tire_real_t x = (side == 0U) ? gl_node[i] : -gl_node[i];
                 const tire_real_t u = TIRE_R(0.5) * (TIRE_R(1.0) + x); /* [0, 1] */
                 /* d theta = 2 span u du, du = dx / 2 */
-                const tire_real_t w = gl_weight[i] * span * u;
-                accumulate(contact, end + (span * u * u), tire_fabs(w), sum);
+                const tire_real_t w = tire_fabs(gl_weight[i] * span * u);
+                const tire_real_t theta = end + (span * u * u);
+                tire_real_t s = TIRE_R(0.0);
+                tire_real_t c = TIRE_R(0.0);
+                tire_sincos(theta, &s, &c);
+                if (!reuse_sigma) {
+                    sigma[node] = normal_stress(contact, theta, c);
+                }
+                tire_stress_t st;
+                stress_at(contact, theta, s, sigma[node], &st);
+                sum->fx_n += w * ((st.tau_pa * c) - (st.sigma_pa * s));
+                sum->fz_n += w * ((st.sigma_pa * c) + (st.tau_pa * s));
+                sum->moment_nm += w * st.tau_pa;
+                sum->resistance_n += w * (st.sigma_pa * s);
+                sum->dfx_dslip_n += w * (st.dtau_dslip_pa * c);
+                sum->dfz_dslip_n += w * (st.dtau_dslip_pa * s);
+                sum->dmoment_dslip_nm += w * st.dtau_dslip_pa;
             }
         }
     }
+    return wide;
 }
 
 void tire_terrain_forces(const tire_wheel_t *wheel, const tire_soil_t *soil, tire_real_t sinkage_m,
@@ -137,8 +145,21 @@ void tire_terrain_forces(const tire_wheel_t *wheel, const tire_soil_t *soil, tir
     if (sinkage_m > TIRE_R(0.0)) {
         tire_contact_t contact;
         tire_contact_setup(wheel, soil, sinkage_m, slip, &contact);
-        integrate_arc(&contact, contact.theta1_rad, forces);
-        integrate_arc(&contact, contact.theta2_rad, forces);
+        tire_real_t sigma[2U * TIRE_GL_HALF];
+        const bool front = integrate_arc(&contact, contact.theta1_rad, sigma, false, forces);
+        /* The rear node of parameter u maps (Wong-Reece) to the equivalent
+         * angle theta_1 - (theta_1 - theta_m) u^2, which is the front node of
+         * the same u: the same normal stress. The float build takes it from
+         * the front arc (saving a cos, log and exp per rear node; the mapped
+         * angle differs by rounding only); the double reference computes it
+         * through the mapping, as it always has. */
+#if TIRE_REAL_DOUBLE
+        const bool reuse = false;
+        (void)front;
+#else
+        const bool reuse = front;
+#endif
+        (void)integrate_arc(&contact, contact.theta2_rad, sigma, reuse, forces);
         /* F = R b int(stress) d theta; M_g = R^2 b int(tau) d theta (paper eq. 3). */
         const tire_real_t rb = wheel->radius_m * wheel->width_m;
         forces->fx_n *= rb;
