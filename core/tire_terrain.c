@@ -29,7 +29,10 @@ void tire_contact_setup(const tire_wheel_t *wheel, const tire_soil_t *soil, tire
     contact->stress_scale =
         ((soil->k_c / wheel->width_m) + soil->k_phi) * tire_pow(r, soil->exponent_n);
     contact->cohesion_pa = soil->cohesion_pa;
-    contact->tan_phi = tire_sin(soil->friction_rad) / tire_cos(soil->friction_rad);
+    tire_real_t sin_phi = TIRE_R(0.0);
+    tire_real_t cos_phi = TIRE_R(1.0);
+    tire_sincos(soil->friction_rad, &sin_phi, &cos_phi);
+    contact->tan_phi = sin_phi / cos_phi;
     contact->inv_shear_modulus = TIRE_R(1.0) / soil->shear_modulus_m;
     contact->slip = slip;
 }
@@ -101,15 +104,24 @@ static bool integrate_arc(const tire_contact_t *contact, tire_real_t end, tire_r
         TIRE_R(0.3626837833783620), TIRE_R(0.3137066458778873),
         TIRE_R(0.2223810344533745), TIRE_R(0.1012285362903763)};
     const tire_real_t span = contact->thetam_rad - end;
-    const bool wide = tire_fabs(span) > TIRE_ARC_MIN_RAD;
+    const bool wide = (span > TIRE_ARC_MIN_RAD) || (span < -TIRE_ARC_MIN_RAD); /* |span| > min */
     if (wide) {
+        /* the sums as locals (registers), the same additions in the same order */
+        tire_real_t fx = sum->fx_n;
+        tire_real_t fz = sum->fz_n;
+        tire_real_t moment = sum->moment_nm;
+        tire_real_t resistance = sum->resistance_n;
+        tire_real_t dfx = sum->dfx_dslip_n;
+        tire_real_t dfz = sum->dfz_dslip_n;
+        tire_real_t dmoment = sum->dmoment_dslip_nm;
         for (uint32_t i = 0U; i < TIRE_GL_HALF; i++) {
             for (uint32_t side = 0U; side < 2U; side++) {
                 const uint32_t node = (2U * i) + side;
                 const tire_real_t x = (side == 0U) ? gl_node[i] : -gl_node[i];
                 const tire_real_t u = TIRE_R(0.5) * (TIRE_R(1.0) + x); /* [0, 1] */
                 /* d theta = 2 span u du, du = dx / 2 */
-                const tire_real_t w = tire_fabs(gl_weight[i] * span * u);
+                const tire_real_t wv = gl_weight[i] * span * u;
+                const tire_real_t w = (wv < TIRE_R(0.0)) ? -wv : wv;
                 const tire_real_t theta = end + (span * u * u);
                 tire_real_t s = TIRE_R(0.0);
                 tire_real_t c = TIRE_R(0.0);
@@ -119,15 +131,22 @@ static bool integrate_arc(const tire_contact_t *contact, tire_real_t end, tire_r
                 }
                 tire_stress_t st;
                 stress_at(contact, theta, s, sigma[node], &st);
-                sum->fx_n += w * ((st.tau_pa * c) - (st.sigma_pa * s));
-                sum->fz_n += w * ((st.sigma_pa * c) + (st.tau_pa * s));
-                sum->moment_nm += w * st.tau_pa;
-                sum->resistance_n += w * (st.sigma_pa * s);
-                sum->dfx_dslip_n += w * (st.dtau_dslip_pa * c);
-                sum->dfz_dslip_n += w * (st.dtau_dslip_pa * s);
-                sum->dmoment_dslip_nm += w * st.dtau_dslip_pa;
+                fx += w * ((st.tau_pa * c) - (st.sigma_pa * s));
+                fz += w * ((st.sigma_pa * c) + (st.tau_pa * s));
+                moment += w * st.tau_pa;
+                resistance += w * (st.sigma_pa * s);
+                dfx += w * (st.dtau_dslip_pa * c);
+                dfz += w * (st.dtau_dslip_pa * s);
+                dmoment += w * st.dtau_dslip_pa;
             }
         }
+        sum->fx_n = fx;
+        sum->fz_n = fz;
+        sum->moment_nm = moment;
+        sum->resistance_n = resistance;
+        sum->dfx_dslip_n = dfx;
+        sum->dfz_dslip_n = dfz;
+        sum->dmoment_dslip_nm = dmoment;
     }
     return wide;
 }
