@@ -325,8 +325,9 @@ static void evaluate_soil_and_ring(const tire_model_t *model, const tire_real_t 
     f[Y_VAZ] = ((lr->force[1] - d->load_n) * inv_ma) - GRAVITY_MPS2;
     f[Y_WA] = d->rim_spin_free ? ((lr->force[2] + d->torque_nm) * inv_ia) : TIRE_R(0.0);
 
-    /* J */
-    for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
+    /* J: rows Y_DX .. Y_ZB are set here, rows Y_VBX .. Y_WA are written
+     * whole by the loop over k below. */
+    for (uint32_t i = 0U; i < (uint32_t)Y_VBX; i++) {
         for (uint32_t k = 0U; k < TIRE_STATE_COUNT; k++) {
             jac[i][k] = TIRE_R(0.0);
         }
@@ -340,9 +341,7 @@ static void evaluate_soil_and_ring(const tire_model_t *model, const tire_real_t 
     /* Link partials dF_i/dy: q_j is state j; u_0 = vBx - v, u_1 = vBz - vAz, u_2 = wB - wA. */
     tire_real_t dlink[3][TIRE_STATE_COUNT];
     for (uint32_t i = 0U; i < 3U; i++) {
-        for (uint32_t k = 0U; k < TIRE_STATE_COUNT; k++) {
-            dlink[i][k] = TIRE_R(0.0);
-        }
+        dlink[i][Y_ZB] = TIRE_R(0.0); /* the only entry not set below */
         dlink[i][Y_DX] = lr->d_dq[i][0];
         dlink[i][Y_DZ] = lr->d_dq[i][1];
         dlink[i][Y_DTH] = lr->d_dq[i][2];
@@ -481,22 +480,44 @@ static void write_output(const tire_model_t *model, const soil_eval_t *se, uint3
     out->status = status | se->status;
 }
 
-/* Solves (I - h J) dy = h f in place (a = I - h J, b = h f). */
-static bool solve_step(tire_real_t a[TIRE_STATE_COUNT][TIRE_STATE_COUNT], tire_real_t b[TIRE_STATE_COUNT])
+/* Solves (I - h J) dy = h f: a holds J and is destroyed, b holds f and
+ * becomes dy. */
+static bool solve_step(tire_real_t a[TIRE_STATE_COUNT][TIRE_STATE_COUNT], tire_real_t h, tire_real_t b[TIRE_STATE_COUNT])
 {
 #if TIRE_REAL_DOUBLE
     /* the reference build: the plain 9 x 9 elimination */
+    for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
+        for (uint32_t k = 0U; k < TIRE_STATE_COUNT; k++) {
+            a[i][k] = -h * a[i][k];
+        }
+        a[i][i] += TIRE_R(1.0);
+        b[i] *= h;
+    }
     return tire_solve_dense(0U, a, b);
 #else
     /* Rows Y_DX .. Y_ZB are the kinematics dq = h u, dz_B = h v_Bz
-     * (evaluate_soil_and_ring): a unit diagonal and, besides it, nonzeros only
-     * in the six entries used below. Eliminating them first (the pivot block
-     * is the identity, so no pivoting is needed for it) leaves the 5 x 5
-     * system of the velocities, I - h J_vv - h J_vq (h J_qv), which is
-     * solved with partial pivoting; then dq = h f_q - A_qv dv. About a
-     * third of the work of the 9 x 9 elimination. */
+     * (evaluate_soil_and_ring): in I - h J a unit diagonal and, besides it,
+     * nonzeros only in the six entries used below. Eliminating them first
+     * (the pivot block is the identity, so no pivoting is needed for it)
+     * leaves the 5 x 5 system of the velocities, I - h J_vv - h J_vq (h J_qv),
+     * which is solved with partial pivoting; then dq = h f_q - A_qv dv. About
+     * a third of the work of the 9 x 9 elimination. The entries of I - h J
+     * are formed as in the 9 x 9 form, only those that are used. */
+    for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
+        b[i] *= h;
+    }
+    a[Y_DX][Y_VBX] = -h * a[Y_DX][Y_VBX];
+    a[Y_DZ][Y_VBZ] = -h * a[Y_DZ][Y_VBZ];
+    a[Y_DZ][Y_VAZ] = -h * a[Y_DZ][Y_VAZ];
+    a[Y_DTH][Y_WB] = -h * a[Y_DTH][Y_WB];
+    a[Y_DTH][Y_WA] = -h * a[Y_DTH][Y_WA];
+    a[Y_ZB][Y_VBZ] = -h * a[Y_ZB][Y_VBZ];
     for (uint32_t v = (uint32_t)Y_VBX; v < TIRE_STATE_COUNT; v++) {
         tire_real_t *row = a[v];
+        for (uint32_t k = 0U; k < TIRE_STATE_COUNT; k++) {
+            row[k] = -h * row[k];
+        }
+        row[v] += TIRE_R(1.0);
         row[Y_VBX] -= row[Y_DX] * a[Y_DX][Y_VBX];
         row[Y_VBZ] -= row[Y_DZ] * a[Y_DZ][Y_VBZ];
         row[Y_VAZ] -= row[Y_DZ] * a[Y_DZ][Y_VAZ];
@@ -539,16 +560,8 @@ static int8_t step_checked(tire_model_t *model, const tire_input_t *input, tire_
         rc = evaluate(model, model->y, &d, f, a, &se);
     }
     if (rc == TIRE_OK) {
-        /* (I - h J) dy = h f */
-        const tire_real_t h = model->config.tick_s;
-        for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
-            for (uint32_t k = 0U; k < TIRE_STATE_COUNT; k++) {
-                a[i][k] = -h * a[i][k];
-            }
-            a[i][i] += TIRE_R(1.0);
-            f[i] *= h;
-        }
-        const bool solved = solve_step(a, f);
+        /* (I - h J) dy = h f, J in a */
+        const bool solved = solve_step(a, model->config.tick_s, f);
         if (solved) {
             for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
                 model->y[i] += f[i];
