@@ -14,6 +14,8 @@
 #define Q_D_MAX 4862046            /* sqrt(21.5) * 2^20 */
 #define Q_LOG2E_Q28 387270501ULL   /* log2(e) * 2^28 */
 #define Q_KERNEL_FRAC 30U
+#define Q_BIAS_62 0x4000000000000000ULL /* 2^62 */
+#define Q_BIAS_32 0x100000000ULL        /* 2^62 >> Q_KERNEL_FRAC */
 #define SMOOTH_THREE_Q15 ((uint64_t)98304U) /* 3 in Q15: smoothstep s^2 (3 - 2 s) */
 
 
@@ -398,6 +400,16 @@ static int64_t blend_weight_q15(uint64_t t, uint64_t far)
     return w;
 }
 
+/* floor(v / 2^30) for |v| < 2^62 without a branch: v + 2^62 is positive, so
+ * its unsigned shift is the floor, and 2^62 / 2^30 = 2^32 comes off exactly.
+ * The same value as shift_right_floor(v, Q_KERNEL_FRAC). */
+static int64_t kernel_weight_q(int64_t v)
+{
+    const uint64_t biased = (uint64_t)(v + (int64_t)Q_BIAS_62);
+    const uint64_t q = biased >> Q_KERNEL_FRAC;
+    return (int64_t)q - (int64_t)Q_BIAS_32;
+}
+
 /* Adds sum[o][i] += p[j][o] d[j][i] over the n kernels of a block: per output,
  * inputs 0-3 and then 4-6, so that each group's 64-bit sums stay in
  * registers. */
@@ -491,7 +503,7 @@ static void eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], 
         const int64_t k = (int64_t)exp_neg_q30(t);
         for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
             /* K alpha in alpha_frac units; |alpha_q| < 2^23 keeps it in int32. */
-            const int64_t p = shift_right_floor(k * (int64_t)model->alpha_q[(j * TIRE_LSSVM_OUT) + o], Q_KERNEL_FRAC);
+            const int64_t p = kernel_weight_q(k * (int64_t)model->alpha_q[(j * TIRE_LSSVM_OUT) + o]);
             acc[o] += p;
             /* k <= 2^30 and |alpha_q| < 2^23, so |p| < 2^23: as int32 the
              * Jacobian products are 32 x 32 -> 64-bit multiply-adds (one
