@@ -405,7 +405,8 @@ static int64_t blend_weight_q15(uint64_t t, uint64_t far)
  * The same value as shift_right_floor(v, Q_KERNEL_FRAC). */
 static int64_t kernel_weight_q(int64_t v)
 {
-    const uint64_t biased = (uint64_t)(v + (int64_t)Q_BIAS_62);
+    const int64_t positive = v + (int64_t)Q_BIAS_62;
+    const uint64_t biased = (uint64_t)positive;
     const uint64_t q = biased >> Q_KERNEL_FRAC;
     return (int64_t)q - (int64_t)Q_BIAS_32;
 }
