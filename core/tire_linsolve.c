@@ -30,8 +30,11 @@ bool tire_solve_dense(uint32_t first, tire_real_t a[TIRE_STATE_COUNT][TIRE_STATE
         if (!(magnitude(a[pivot][col]) > TIRE_PIVOT_MIN)) { /* also rejects NaN */
             ok = false;
         } else {
+            /* Entries left of col, and the column below the pivot after its
+             * elimination, are never read again: the swap and the row
+             * updates skip them. */
             if (pivot != col) {
-                for (uint32_t k = 0U; k < n; k++) {
+                for (uint32_t k = col; k < n; k++) {
                     const tire_real_t t = a[col][k];
                     a[col][k] = a[pivot][k];
                     a[pivot][k] = t;
@@ -44,7 +47,7 @@ bool tire_solve_dense(uint32_t first, tire_real_t a[TIRE_STATE_COUNT][TIRE_STATE
             for (uint32_t row = col + 1U; row < n; row++) {
                 const tire_real_t factor = a[row][col] * inv;
                 if (magnitude(factor) > TIRE_R(0.0)) { /* most of J is zero: skip empty rows */
-                    for (uint32_t k = col; k < n; k++) {
+                    for (uint32_t k = col + 1U; k < n; k++) {
                         a[row][k] -= factor * a[col][k];
                     }
                     b[row] -= factor * b[col];
