@@ -180,7 +180,9 @@ tire_real_t tire_exp(tire_real_t x)
  * to r^7 (truncation (ln2/2)^8 / 8! = 5.2e-9 absolute, 7.3e-9 relative, an
  * eighth of float's 2^-24), times 2^-k from its exponent bits: no division, no
  * loop, no branch but the range test. Measured against the host's double exp
- * on [0, 87]: tests/test_math.c. Double: tire_exp(-t), exactly as before. */
+ * at 8.7 million points t = i 1e-5 of [0, 87): at most 1.02e-7 relative
+ * (1.7 float ulp; tire_exp: 9.1e-8, tests/test_math.c). Double: tire_exp(-t),
+ * exactly as before. */
 tire_real_t tire_exp_neg(tire_real_t t)
 {
 #if TIRE_REAL_DOUBLE
