@@ -38,7 +38,6 @@ typedef uint32_t tire_bits_t;
 #define TIRE_SQRT_NEWTON 3U
 #endif
 
-
 #define TIRE_LN2 TIRE_R(0.6931471805599453094)
 /* Cody-Waite split of ln 2 and pi/2: the high parts have trailing zero bits,
  * so k * hi is exact for the k the model reaches. */
@@ -167,10 +166,10 @@ tire_real_t tire_exp(tire_real_t x)
 }
 
 #if !TIRE_REAL_DOUBLE
-/* Above this t, e^-t is below the smallest normal float (e^-87.34 = 2^-126):
+/* From this t on, e^-t is below the smallest normal float (e^-87.34 = 2^-126):
  * flushed to 0 like tire_exp. Below it, k = round(t log2 e) <= 126, so 2^-k is
  * a normal float built from its exponent bits. */
-#define TIRE_EXP_NEG_MAX TIRE_R(87.0)
+#define TIRE_EXP_NEG_MAX (-TIRE_EXP_MIN_ARG)
 #define TIRE_LOG2E TIRE_R(1.4426950408889634074)
 #endif
 
@@ -182,11 +181,12 @@ tire_real_t tire_exp(tire_real_t x)
  * loop, no branch but the range test. Measured against the host's double exp
  * at 8.7 million points t = i 1e-5 of [0, 87): at most 1.02e-7 relative
  * (1.7 float ulp; tire_exp: 9.1e-8, tests/test_math.c). Double: tire_exp(-t),
- * exactly as before. */
+ * the same value for the t >= 0 the core passes. */
 tire_real_t tire_exp_neg(tire_real_t t)
 {
 #if TIRE_REAL_DOUBLE
-    return tire_exp(-t);
+    const tire_real_t tc = (t < TIRE_R(0.0)) ? TIRE_R(0.0) : t; /* NaN stays NaN: tire_exp gives 0 */
+    return tire_exp(-tc);
 #else
     tire_real_t result = TIRE_R(0.0);
     if (t < TIRE_EXP_NEG_MAX) { /* false for NaN */

@@ -53,6 +53,30 @@ static void test_exp(void)
     TH_NEAR(tire_exp(TIRE_R(0.0)), 1.0, 0.0);
 }
 
+static tire_real_t exp_neg_core(tire_real_t t)
+{
+    return tire_exp_neg(t);
+}
+
+static double exp_neg_libm(double t)
+{
+    return exp(-t);
+}
+
+/* e^-t of the kernels and stresses: the whole range where the float result is
+ * normal (README "Math functions"). */
+static void test_exp_neg(void)
+{
+    report("exp-", max_error(exp_neg_core, exp_neg_libm, 0.0, 87.0, true), "rel", 0.0, 87.0,
+           BOUND(1.5e-7, 5e-15));
+    TH_NEAR(tire_exp_neg(TIRE_R(0.0)), 1.0, 0.0);
+    TH_NEAR(tire_exp_neg(TIRE_R(-3.0)), 1.0, 0.0); /* t <= 0 gives 1 */
+    TH_NEAR(tire_exp_neg(TIRE_R(1e6)), 0.0, 0.0);
+    /* normal up to the smallest normal float, e^-87.34 = 2^-126, flushed beyond */
+    TH_REL(tire_exp_neg(TIRE_R(87.3)), exp(-(double)TIRE_R(87.3)), 1.5e-7);
+    TH_NEAR(tire_exp_neg(TIRE_R(88.0)), BOUND(0.0, exp(-88.0)), BOUND(0.0, 1e-52));
+}
+
 static void test_log(void)
 {
     report("log", max_error(tire_log, log, 1e-6, 1.0, false), "abs", 1e-6, 1.0, BOUND(1.5e-7, 5e-16));
@@ -104,6 +128,23 @@ static void test_trig(void)
     TH_NEAR(tire_acos(TIRE_R(-2.0)), 3.14159265358979, 1e-6);
 }
 
+/* One range reduction for both: each agrees with libm as tire_sin and tire_cos do. */
+static void test_sincos(void)
+{
+    double worst_sin = 0.0;
+    double worst_cos = 0.0;
+    for (int i = 0; i < SAMPLES; i++) {
+        const tire_real_t x = (tire_real_t)(-7.0 + (14.0 * i) / (SAMPLES - 1));
+        tire_real_t s = TIRE_R(2.0);
+        tire_real_t c = TIRE_R(2.0);
+        tire_sincos(x, &s, &c);
+        worst_sin = fmax(worst_sin, fabs((double)s - sin((double)x)));
+        worst_cos = fmax(worst_cos, fabs((double)c - cos((double)x)));
+    }
+    report("sin*", worst_sin, "abs", -7.0, 7.0, BOUND(1.5e-7, 5e-16));
+    report("cos*", worst_cos, "abs", -7.0, 7.0, BOUND(1.5e-7, 5e-16));
+}
+
 static void test_nonfinite(void)
 {
     const tire_real_t inf = TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30);
@@ -112,6 +153,12 @@ static void test_nonfinite(void)
     TH_CHECK(!tire_isfinite(nan));
     TH_CHECK(tire_isfinite(TIRE_R(1e-30)));
     TH_CHECK(tire_isfinite(tire_exp(nan)));
+    TH_NEAR(tire_exp_neg(nan), 0.0, 0.0);
+    TH_NEAR(tire_exp_neg(inf), 0.0, 0.0);
+    tire_real_t s = TIRE_R(0.0);
+    tire_real_t c = TIRE_R(0.0);
+    tire_sincos(nan, &s, &c);
+    TH_CHECK(tire_isfinite(s) && tire_isfinite(c));
     TH_CHECK(tire_isfinite(tire_log(nan)));
     TH_CHECK(tire_isfinite(tire_sin(nan)));
     TH_CHECK(tire_isfinite(tire_cos(inf)));
@@ -123,9 +170,11 @@ static void test_nonfinite(void)
 void suite_math(void)
 {
     th_run("math: exp", test_exp);
+    th_run("math: e^-t of the kernels and stresses", test_exp_neg);
     th_run("math: log", test_log);
     th_run("math: pow on the soil exponents", test_pow);
     th_run("math: sqrt", test_sqrt);
     th_run("math: sin, cos, acos", test_trig);
+    th_run("math: sin and cos from one reduction", test_sincos);
     th_run("math: non-finite arguments give finite results", test_nonfinite);
 }
