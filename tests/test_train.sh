@@ -63,14 +63,24 @@ check "datagen: unwritable output, nothing written" datagen_unwritable
 
 # exact CV (one factorisation) = naive CV (retraining per fold), relative 1e-9
 cv_equal() { # args: tire-train options
-    "$TRAIN" --data "$tmp/d200.csv" --fixed 100,1 --check-cv --quiet "$@" 2>/dev/null >"$tmp/cv.txt" || return 1
-    awk '/^cv_check/ { found=1; d=$NF; print; exit !(d + 0 <= 1e-9) } END { if (!found) exit 1 }' "$tmp/cv.txt"
+    cv_within 1e-9 100,1 "$@"
+}
+cv_within() { # bound, gamma,sigma, tire-train options
+    local bound=$1 point=$2
+    shift 2
+    "$TRAIN" --data "$tmp/d200.csv" --fixed "$point" --check-cv --quiet "$@" 2>/dev/null >"$tmp/cv.txt" || return 1
+    awk -v b="$bound" '/^cv_check/ { found=1; d=$NF; print; exit !(d + 0 <= b + 0) } END { if (!found) exit 1 }' "$tmp/cv.txt"
 }
 check "exact = naive CV, dense, kfold:5" cv_equal --cv kfold:5
 check "exact = naive CV, dense, kfold:10" cv_equal --cv kfold:10
 check "exact = naive CV, dense, leave-one-out" cv_equal --cv loo
 check "exact = naive CV, fixed-size 16 SV, kfold:5" cv_equal --cv kfold:5 --max-sv 16
 check "exact = naive CV, fixed-size 16 SV, leave-one-out" cv_equal --cv loo --max-sv 16
+# At the default model's corner (gamma 1e4, a wide kernel) the fixed-size
+# Gram matrix is ill-conditioned and the exact path's per-fold subtraction of
+# Gram sums loses digits: measured 1.8e-6 relative (64 SV), 1e-5 allowed.
+check "exact = naive CV, fixed-size 64 SV at gamma 1e4, sigma 15: within 1e-5" cv_within 1e-5 10000,15 --cv kfold:5 --max-sv 64
+check "exact = naive CV, dense at gamma 1e4, sigma 15: within 1e-9" cv_within 1e-9 10000,15 --cv kfold:5
 
 determinism() {
     mkdir -p "$tmp/e1" "$tmp/e2" "$tmp/e3"

@@ -164,26 +164,31 @@ per_eval() { # data, extra options...
     "$TRAIN" --data "$data" --optimizer grid --budget 16 --quiet --threads 1 "$@" 2>/dev/null >"$work/one.txt"
     awk '$1 == "search_seconds" { s = $2 } $1 == "evaluations" { n = $2 } END { printf "%.4f", s / n }' "$work/one.txt"
 }
-one_mse() {
+# The largest relative difference between the exact and the naive CV MSE over
+# three points from a tight to a wide kernel (tire-train --check-cv).
+cv_difference() { # data, extra options...
     local data=$1
     shift
-    "$TRAIN" --data "$data" --fixed 100,2 --quiet --threads 1 "$@" 2>/dev/null >"$work/one.txt"
-    field cv_mse "$work/one.txt"
+    local worst=0 gs d
+    for gs in 1,0.5 100,2 10000,15; do
+        "$TRAIN" --data "$data" --fixed "$gs" --check-cv --quiet --threads 1 "$@" 2>/dev/null >"$work/one.txt"
+        d=$(awk '$1 == "cv_check" { print $NF }' "$work/one.txt")
+        worst=$(awk -v a="$worst" -v b="${d:-nan}" 'BEGIN { if (b != b + 0) print "nan"; else print (b > a) ? b : a }')
+    done
+    awk -v d="$worst" 'BEGIN { if (d == 0) print "0 (all digits agree)"; else printf "%.1e", d }'
 }
 step "exact vs naive CV"
 say "## Exact CV vs naive retraining: seconds per fitness evaluation (16-point grid), one thread"
 say ""
-say "| model | rows | CV | exact s | naive s | naive / exact | relative fitness difference at gamma 100, sigma 2 |"
+say "| model | rows | CV | exact s | naive s | naive / exact | largest relative CV MSE difference, exact vs naive, at (gamma, sigma) = (1, 0.5), (100, 2), (1e4, 15) |"
 say "|---|---|---|---|---|---|---|"
 cv_row() { # label, data, rows, cv, extra...
     local label=$1 data=$2 rows=$3 cv=$4
     shift 4
-    local te tn fe fn diff
+    local te tn diff
     te=$(per_eval "$data" --cv "$cv" "$@")
     tn=$(per_eval "$data" --cv "$cv" --naive-cv "$@")
-    fe=$(one_mse "$data" --cv "$cv" "$@")
-    fn=$(one_mse "$data" --cv "$cv" --naive-cv "$@")
-    diff=$(awk -v a="$fe" -v b="$fn" 'BEGIN { d = (a - b) / b; if (d < 0) d = -d; if (d == 0) print "< 1e-9 (all printed digits agree)"; else printf "%.1e", d }')
+    diff=$(cv_difference "$data" --cv "$cv" "$@")
     say "| $label | $rows | $cv | $te | $tn | $(ratio "$tn" "$te") | $diff |"
 }
 cv_row dense "$work/d1000.csv" 1000 kfold:5
@@ -198,6 +203,9 @@ say "fold blocks of H^-1, about as much as five retrainings on 80 % of the rows,
 say "so for 5 folds the gain is small; it grows with the fold count (leave-one-out:"
 say "two factorisations instead of N). Fixed-size: the exact path sums per-fold"
 say "Gram matrices once, the naive one rebuilds them per fold."
+say "The difference column is tire-train --check-cv at three points; it is largest for"
+say "the fixed-size model at gamma 1e4 and a wide kernel (the default model's corner), where"
+say "the Gram matrix is ill-conditioned and the exact path subtracts per-fold Gram sums."
 say ""
 
 step "training time"
