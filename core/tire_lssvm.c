@@ -111,7 +111,10 @@ static tire_real_t kernel_block(const tire_real_t *sv, const tire_real_t *alpha,
 
 /* Adds the block's terms w_jo d_ji to the Jacobian sums acc[o][i], j in
  * order: inputs 0-3 of all outputs first (12 sums), then inputs 4-6 (9 sums),
- * so that each group's sums stay in registers. */
+ * so that each group's sums stay in registers. Written out on purpose: one
+ * helper looping over a 3 x 4 group with constant bounds measured 21-23 k
+ * instructions per evaluation on the M4F instead of 12.3 k (GCC -O2 kept its
+ * sums in memory). */
 static void jacobian_block(const tire_real_t w[KERNEL_BLOCK * TIRE_LSSVM_OUT],
                            const tire_real_t d[KERNEL_BLOCK * TIRE_LSSVM_IN], uint32_t n,
                            tire_real_t acc[TIRE_LSSVM_OUT][TIRE_LSSVM_IN])
