@@ -42,9 +42,9 @@ static tire_real_t blend_weight(tire_real_t t, tire_real_t far)
 
 /* Support vectors per block of the kernel sums. Float: their weighted
  * kernels (3 per vector) and differences (7 per vector), 320 B of stack.
- * Fixed point: the same in int32 for 4 vectors, 160 B; 8 measured 1080
- * instructions fewer per evaluation on the M4F but put the tick path's stack
- * at 1948 B of the 2048 B budget (1788 B with 4). */
+ * Fixed point: the same in int32 for 4 vectors, 160 B. When this was chosen,
+ * 8 measured 1080 instructions fewer per evaluation on the M4F, but put the
+ * tick path's stack 160 B higher (1948 B of the 2048 B budget). */
 #define KERNEL_BLOCK 8U
 #define Q_KERNEL_BLOCK 4U
 
@@ -692,6 +692,40 @@ static int8_t link_lssvm_q_eval(const void *context, const tire_link_state_t *st
         }
     }
     return rc;
+}
+
+/* Ranges of tire-train's fixed-point tables (tools/tire-train.c: mantissas
+ * below 2^23, alpha_frac from the alpha magnitudes) that eval_q relies on:
+ * with k <= 2^30, |k alpha_q| < 2^53, so the weight fits int32 after the Q30
+ * shift; shifts stay within int64. */
+#define Q_ALPHA_LIMIT 8388608L /* 2^23 */
+#define Q_ALPHA_FRAC_MIN (-16)
+#define Q_ALPHA_FRAC_MAX 40
+#define Q_SHIFT_MAX 62U
+
+static bool shift_ok(uint32_t s)
+{
+    return (s >= 1U) && (s <= Q_SHIFT_MAX);
+}
+
+bool tire_lssvm_q_is_valid(const tire_lssvm_t *model)
+{
+    bool ok = (model != NULL) && (model->sv_q != NULL) && (model->alpha_q != NULL) && (model->sv_count > 0U);
+    for (uint32_t k = 0U; ok && (k < (model->sv_count * TIRE_LSSVM_OUT)); k++) {
+        const int32_t a = model->alpha_q[k];
+        ok = (a < Q_ALPHA_LIMIT) && (a > -Q_ALPHA_LIMIT);
+    }
+    for (uint32_t o = 0U; ok && (o < TIRE_LSSVM_OUT); o++) {
+        ok = ((int32_t)model->alpha_frac[o] >= Q_ALPHA_FRAC_MIN) && ((int32_t)model->alpha_frac[o] <= Q_ALPHA_FRAC_MAX) &&
+             shift_ok(model->fallback_shift[o][0]) && shift_ok(model->fallback_shift[o][1]);
+        for (uint32_t i = 0U; ok && (i < TIRE_LSSVM_IN); i++) {
+            ok = shift_ok(model->jac_shift[o][i]);
+        }
+    }
+    for (uint32_t i = 0U; ok && (i < TIRE_LSSVM_IN); i++) {
+        ok = shift_ok(model->in_shift[i]);
+    }
+    return ok;
 }
 
 tire_link_t tire_link_lssvm(const tire_lssvm_t *model)

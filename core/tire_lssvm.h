@@ -48,8 +48,8 @@ typedef struct {
     tire_real_t far_t;                     /* distance^2 (kernel units) where the blend starts */
     /* fixed point */
     const int32_t *sv_q;       /* sv_count x 7, Q11.20 */
-    const int32_t *alpha_q;    /* sv_count x 3, alpha_frac[o] fractional bits (may be < 0) */
-    int8_t alpha_frac[TIRE_LSSVM_OUT];
+    const int32_t *alpha_q;    /* sv_count x 3, alpha_frac[o] fractional bits (may be < 0); |alpha_q| < 2^23 */
+    int8_t alpha_frac[TIRE_LSSVM_OUT]; /* -16 .. 40 */
     int32_t bias_q[TIRE_LSSVM_OUT];          /* Q16.15 */
     int32_t in_offset_q[TIRE_LSSVM_IN];      /* input Q format */
     int32_t in_gain_q[TIRE_LSSVM_IN];        /* u_q = ((x_q - offset_q) gain_q) >> in_shift */
@@ -80,6 +80,11 @@ int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM
  * above, y_q in Q16.15, jac_q (may be NULL) in Q20.11. Saturates, never wraps. */
 int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
                          int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status);
+
+/* Whether the fixed-point tables keep the ranges tire_lssvm_eval_q relies on
+ * (|alpha_q| < 2^23, alpha_frac in -16 .. 40, shifts 1 .. 62): tire-train's
+ * tables do; check a model built elsewhere once, before tire_link_lssvm_q(). */
+bool tire_lssvm_q_is_valid(const tire_lssvm_t *model);
 
 /* The map as the ring model's link, on the float path or on the fixed-point
  * path (converted at the boundary). */

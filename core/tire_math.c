@@ -180,7 +180,7 @@ tire_real_t tire_exp(tire_real_t x)
  * eighth of float's 2^-24), times 2^-k from its exponent bits: no division, no
  * loop, no branch but the range test. Measured against the host's double exp
  * at 8.7 million points t = i 1e-5 of [0, 87): at most 1.02e-7 relative
- * (1.7 float ulp; tire_exp: 9.1e-8, tests/test_math.c). Double: tire_exp(-t),
+ * (1.7 float ulp; tire_exp(-t) at the same points: 9.5e-8). Double: tire_exp(-t),
  * the same value for the t >= 0 the core passes. */
 tire_real_t tire_exp_neg(tire_real_t t)
 {

@@ -326,7 +326,9 @@ static void evaluate_soil_and_ring(const tire_model_t *model, const tire_real_t 
     f[Y_WA] = d->rim_spin_free ? ((lr->force[2] + d->torque_nm) * inv_ia) : TIRE_R(0.0);
 
     /* J: rows Y_DX .. Y_ZB are set here, rows Y_VBX .. Y_WA are written
-     * whole by the loop over k below. */
+     * whole by the loop over k below. The float step (solve_step) reads only
+     * these six entries of rows Y_DX .. Y_ZB: a term added to those rows must
+     * be added there too, or the float build drops it. */
     for (uint32_t i = 0U; i < (uint32_t)Y_VBX; i++) {
         for (uint32_t k = 0U; k < TIRE_STATE_COUNT; k++) {
             jac[i][k] = TIRE_R(0.0);

@@ -221,8 +221,13 @@ static void test_jacobians(void)
             }
         }
     }
-    printf("     Jacobian: analytic vs central differences worst %.2e, fixed vs float worst %.2e (relative)\n", worst_fd,
-           worst_q);
+    if (TIRE_REAL_DOUBLE) {
+        printf("     Jacobian: analytic vs central differences worst %.2e, fixed vs float worst %.2e (relative)\n",
+               worst_fd, worst_q);
+    } else {
+        printf("     Jacobian: fixed vs float worst %.2e (relative); analytic vs differences checked in the double build\n",
+               worst_q);
+    }
 }
 
 static void test_api(void)
@@ -245,6 +250,30 @@ static void test_api(void)
     TH_CHECK(tire_isfinite(y[0]) && tire_isfinite(y[1]) && tire_isfinite(y[2]));
     TH_CHECK(model->sv_count >= 16U && model->sv_count <= 256U);
     TH_CHECK(model->gamma > TIRE_R(0.0) && model->sigma > TIRE_R(0.0));
+}
+
+/* The fixed-point path's preconditions: the generated tables keep them, a
+ * weight of 2^23 or a zero shift is refused. */
+static void test_q_ranges(void)
+{
+    static int32_t alpha_q[256U * 3U];
+    TH_CHECK(tire_lssvm_q_is_valid(model));
+    TH_CHECK(!tire_lssvm_q_is_valid(NULL));
+    tire_lssvm_t copy = *model;
+    for (unsigned k = 0; k < model->sv_count * 3U; k++) {
+        alpha_q[k] = model->alpha_q[k];
+    }
+    copy.alpha_q = alpha_q;
+    TH_CHECK(tire_lssvm_q_is_valid(&copy));
+    alpha_q[5] = 8388608; /* 2^23 */
+    TH_CHECK(!tire_lssvm_q_is_valid(&copy));
+    alpha_q[5] = -8388607;
+    TH_CHECK(tire_lssvm_q_is_valid(&copy));
+    copy.in_shift[2] = 0U;
+    TH_CHECK(!tire_lssvm_q_is_valid(&copy));
+    copy = *model;
+    copy.alpha_frac[1] = 41;
+    TH_CHECK(!tire_lssvm_q_is_valid(&copy));
 }
 
 /* Walk dz from the middle of the envelope to far outside it: the force is
@@ -356,6 +385,7 @@ void suite_lssvm(void)
     th_run("lssvm: fixed path on random inputs inside and far outside the envelope", test_fixed_random);
     th_run("lssvm: analytic and fixed-point Jacobians", test_jacobians);
     th_run("lssvm: API errors and NaN inputs", test_api);
+    th_run("lssvm: fixed-point table ranges", test_q_ranges);
     th_run("lssvm: link continuous out of the envelope, Table 1 stiffness beyond", test_link_fallback);
     th_run("lssvm: ring model on the LSSVM link, float and fixed, 1/2/5 ms, ramped and jumped", test_model_on_lssvm);
 }
