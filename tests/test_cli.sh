@@ -207,6 +207,16 @@ check "candecode: more than 8 bytes" expect 1 'stdin:1: more than 8 data bytes' 
 check "candecode: CAN FD frame" expect 1 'stdin:1: CAN FD frame: not decoded' -- decode '(1.0) vcan0 18FF208A##005F3647DA00F327D'
 check "candecode: text after the frame" expect 1 'stdin:1: unexpected text after the frame' -- decode "(1.0) vcan0 $good junk"
 check "candecode: line too long" expect 1 'stdin:1: line longer than 254 characters' -- decode "(1.0) vcan0 18FF208A#$(printf '%0300d' 0)"
+check "candecode: identifier above 29 bits (not an error frame)" expect 1 'stdin:1: identifier above 3FFFFFFF' -- decode '(1.0) vcan0 58FF208A#00'
+decode_remote() { # a remote request for a known PGN, an error frame: skipped, no bad_length row, exit 0
+    decode "(1.0) vcan0 18FF208A#R" "(1.1) vcan0 18FF208A#R8" "(1.2) vcan0 38FF208A#$(printf '%s' "$good" | cut -d'#' -f2)" \
+        "(1.3) vcan0 $good" >"$tmp/rem.csv" 2>"$tmp/rem.err" || { echo "exit $?"; cat "$tmp/rem.err"; return 1; }
+    [ ! -s "$tmp/rem.err" ] || { cat "$tmp/rem.err"; return 1; }
+    ! grep -q bad_length "$tmp/rem.csv" || { cat "$tmp/rem.csv"; return 1; }
+    # the header and the one data frame only
+    [ "$(wc -l <"$tmp/rem.csv")" -eq 2 ] && grep -q '^1.300000,TireForces,0,ok,' "$tmp/rem.csv" || { cat "$tmp/rem.csv"; return 1; }
+}
+check "candecode: remote and error frames of a known PGN skipped, no bad_length, exit 0" decode_remote
 decode_around() { # good frames around bad lines are still decoded; 12 bad lines: 10 named and a count
     { echo "(1.0) vcan0 $good"; for k in $(seq 12); do echo "garbage $k"; done; echo; echo "(2.0) vcan0 $good R"; } | "$DEC" >"$tmp/dec.csv" 2>"$tmp/dec.err"
     [ $? -eq 1 ] || { echo "exit status not 1"; return 1; }

@@ -60,6 +60,37 @@ datagen_unwritable() { # an unwritable test file: neither file is written
     [ ! -e "$tmp/g1.csv" ] && [ ! -e "$tmp/g1.csv.tmp" ]
 }
 check "datagen: unwritable output, nothing written" datagen_unwritable
+datagen_dir_in_way() { # a folder in the way of --test-out: refused before the training file is replaced
+    "$GEN" --samples 20 --test-samples 0 --seed 3 --out "$tmp/keep.csv" 2>/dev/null || return 1
+    local before
+    before=$(cksum <"$tmp/keep.csv")
+    mkdir -p "$tmp/inway.csv"
+    "$GEN" --samples 20 --test-samples 20 --out "$tmp/keep.csv" --test-out "$tmp/inway.csv" 2>"$tmp/g.err"
+    local rc=$?
+    [ $rc -eq 1 ] || { echo "exit $rc, wanted 1"; cat "$tmp/g.err"; return 1; }
+    grep -qx "tire-datagen: cannot replace '.*inway.csv': Is a directory (checked before anything is written)" \
+        "$tmp/g.err" || { cat "$tmp/g.err"; return 1; }
+    [ "$(cksum <"$tmp/keep.csv")" = "$before" ] || { echo "the training file was replaced"; return 1; }
+    [ ! -e "$tmp/keep.csv.tmp" ] && [ ! -e "$tmp/inway.csv.tmp" ] && [ -d "$tmp/inway.csv" ]
+}
+check "datagen: a folder in the way of --test-out, the training file untouched" datagen_dir_in_way
+datagen_one_file() { # one file under two names: refused whether it exists yet or not
+    local gen
+    gen="$(cd "$(dirname "$GEN")" && pwd)/tire-datagen"
+    (cd "$tmp" && "$gen" --samples 20 --test-samples 20 --out one.csv --test-out ./one.csv) 2>"$tmp/g.err"
+    [ $? -eq 2 ] && grep -q "must be different files, 'one.csv' and './one.csv' are one file" "$tmp/g.err" || { cat "$tmp/g.err"; return 1; }
+    [ ! -e "$tmp/one.csv" ] || return 1
+    echo original >"$tmp/one.csv"
+    ln -s one.csv "$tmp/link.csv"
+    "$GEN" --samples 20 --test-samples 20 --out "$tmp/one.csv" --test-out "$tmp/./one.csv" 2>"$tmp/g.err"
+    [ $? -eq 2 ] && grep -q "are one file" "$tmp/g.err" || { cat "$tmp/g.err"; return 1; }
+    "$GEN" --samples 20 --test-samples 20 --out "$tmp/one.csv" --test-out "$tmp/link.csv" 2>"$tmp/g.err"
+    [ $? -eq 2 ] && grep -q "are one file" "$tmp/g.err" || { cat "$tmp/g.err"; return 1; }
+    "$GEN" --samples 20 --test-samples 20 --out "$tmp/one" --test-out "$tmp/one.tmp" 2>"$tmp/g.err"
+    [ $? -eq 2 ] && grep -q "must not be each other's temporary" "$tmp/g.err" || { cat "$tmp/g.err"; return 1; }
+    [ "$(cat "$tmp/one.csv")" = original ]
+}
+check "datagen: --out a.csv --test-out ./a.csv (or a link to it) refused" datagen_one_file
 
 # exact CV (one factorisation) = naive CV (retraining per fold), relative 1e-9
 cv_equal() { # args: tire-train options

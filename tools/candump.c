@@ -29,6 +29,8 @@ const char *candump_parse_line(const char *line, candump_frame_t *f)
     char iface[32];
     char frame[64];
     int used = 0;
+    f->remote = false;
+    f->dlc = 0;
     if (sscanf(line, " (%lf) %31s %63s%n", t, iface, frame, &used) != 3 || !isfinite(*t)) {
         return "not a candump -L line '(TIME) IFACE ID#DATA'";
     }
@@ -67,14 +69,17 @@ const char *candump_parse_line(const char *line, candump_frame_t *f)
     if (id_len == 3U && v > 0x7FFU) {
         return "11-bit identifier above 7FF";
     }
+    if (v > 0x3FFFFFFFU) {
+        return "identifier above 3FFFFFFF (29 bits, and bit 29 for an error frame)";
+    }
     f->id = v;
     f->extended = (id_len == 8U);
     const char *p = hash + 1;
-    f->dlc = 0;
     if (p[0] == '#') {
         return "CAN FD frame: not decoded (the node's bus is classic CAN)";
     }
     if (p[0] == 'R') { /* remote frame, optionally with its length digit */
+        f->remote = true;
         return (p[1] == '\0' || (isdigit((unsigned char)p[1]) && p[2] == '\0')) ? NULL : "bad remote frame";
     }
     const size_t n = strlen(p);

@@ -8,6 +8,12 @@
  * (ID 3 or 8 hex digits, DATA up to 8 bytes in hex or R, optionally " R" /
  * " T" after it), is named on stderr as "stdin:LINE: what" (the first 10),
  * skipped, and makes the exit status 1 once the whole log is decoded.
+ *
+ * Rows are data frames only: a remote frame ("ID#R", a request that carries
+ * no signals and no E2E header) and an error frame (bit 29 of an 8-digit
+ * ID) are skipped silently, like another node's frames; they are not bad
+ * lines. (A remote frame used to be unpacked as a 0-byte data frame and
+ * printed as bad_length.)
  */
 #include <ctype.h>
 #include <errno.h>
@@ -155,10 +161,13 @@ int main(int argc, char **argv)
             }
             continue;
         }
+        if (f.remote || ((f.id & CANDUMP_ERR_FLAG) != 0U)) {
+            continue; /* a remote request or an error frame: no signals to decode */
+        }
         tire_msg_t msg;
         uint32_t wheel;
         if (!tire_can_classify(&ids, f.id, f.extended, &msg, &wheel)) {
-            continue; /* another node's frame, or an error frame */
+            continue; /* another node's frame */
         }
         tire_real_t v[TIRE_CAN_SIGNALS_MAX];
         tire_sig_state_t st[TIRE_CAN_SIGNALS_MAX];

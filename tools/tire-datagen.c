@@ -250,6 +250,17 @@ static int commit_csv(const char *path, bool keep)
     return 0;
 }
 
+/* Whether path (unless stdout) can be written through path.tmp and replaced. */
+static bool replaceable(const char *path)
+{
+    if (to_stdout(path)) {
+        return true;
+    }
+    char tmp[4096];
+    snprintf(tmp, sizeof tmp, "%s.tmp", path);
+    return cli_replaceable("tire-datagen", path, tmp, "checked before anything is written");
+}
+
 static double option_number(const char *opt, const char *text, double lo, double hi)
 {
     return cli_option_number("tire-datagen", opt, text, lo, hi);
@@ -304,6 +315,28 @@ int main(int argc, char **argv)
         fprintf(stderr, "tire-datagen: --out and --test-out must be different files, both are '%s'\n",
                 to_stdout(out) ? "-" : out);
         return EXIT_USAGE;
+    }
+    if (n_test > 0 && !to_stdout(out) && !to_stdout(test_out)) {
+        char out_tmp[4096];
+        char test_tmp[4096];
+        snprintf(out_tmp, sizeof out_tmp, "%s.tmp", out);
+        snprintf(test_tmp, sizeof test_tmp, "%s.tmp", test_out);
+        if (cli_same_file(out, test_out)) {
+            fprintf(stderr, "tire-datagen: --out and --test-out must be different files, '%s' and '%s' are one file\n",
+                    out, test_out);
+            return EXIT_USAGE;
+        }
+        if (cli_same_file(out_tmp, test_out) || cli_same_file(test_tmp, out)) {
+            fprintf(stderr, "tire-datagen: --out and --test-out must not be each other's temporary FILE.tmp ('%s', '%s')\n",
+                    out, test_out);
+            return EXIT_USAGE;
+        }
+    }
+    /* Both files or neither: every target is checked before a row is written
+     * (a directory in the way of --test-out used to be found only after the
+     * training file had been replaced). */
+    if (!replaceable(out) || (n_test > 0 && !replaceable(test_out))) {
+        return 1;
     }
     /* Manoeuvres: enough that each drawn state is rarely drawn twice. */
     const size_t runs_train = 60 + (n_train / 25);

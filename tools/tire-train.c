@@ -11,15 +11,12 @@
 #define _POSIX_C_SOURCE 200809L
 
 #include <errno.h>
-#include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 #include <unistd.h>
-
-#include <sys/stat.h>
 
 #include "cli.h"
 #include "dataset.h"
@@ -905,25 +902,7 @@ static bool emit_writable(const char *dir)
         char tmp[4200];
         snprintf(path, sizeof path, "%s/%s", dir, emitted[i]);
         snprintf(tmp, sizeof tmp, "%s.tmp", path);
-        bool made = true;
-        int fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL, 0666);
-        if (fd < 0 && errno == EEXIST) {
-            made = false;
-            fd = open(tmp, O_WRONLY);
-        }
-        if (fd < 0) {
-            fprintf(stderr, "tire-train: cannot write '%s': %s (--emit checked before the search)\n", tmp,
-                    strerror(errno));
-            return false;
-        }
-        (void)close(fd);
-        if (made) {
-            (void)remove(tmp);
-        }
-        struct stat st;
-        if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
-            fprintf(stderr, "tire-train: cannot replace '%s': Is a directory (--emit checked before the search)\n",
-                    path);
+        if (!cli_replaceable("tire-train", path, tmp, "--emit checked before the search")) {
             return false;
         }
     }
