@@ -109,7 +109,8 @@ check "exact = naive CV, fixed-size 16 SV, kfold:5" cv_equal --cv kfold:5 --max-
 check "exact = naive CV, fixed-size 16 SV, leave-one-out" cv_equal --cv loo --max-sv 16
 # At the default model's corner (gamma 1e4, a wide kernel) the fixed-size
 # Gram matrix is ill-conditioned and the exact path's per-fold subtraction of
-# Gram sums loses digits: measured 1.8e-6 relative (64 SV), 1e-5 allowed.
+# Gram sums loses digits: 5.6e-7 relative on this data (64 SV), 5.5e-6 at
+# 3000 rows (docs/benchmarks.md); 1e-5 allowed.
 check "exact = naive CV, fixed-size 64 SV at gamma 1e4, sigma 15: within 1e-5" cv_within 1e-5 10000,15 --cv kfold:5 --max-sv 64
 check "exact = naive CV, dense at gamma 1e4, sigma 15: within 1e-9" cv_within 1e-9 10000,15 --cv kfold:5
 
