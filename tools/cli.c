@@ -98,11 +98,10 @@ double cli_option_whole(const char *prog, const char *opt, const char *text, dou
     return v;
 }
 
-bool cli_replaceable(const char *prog, const char *path, const char *tmp, const char *note)
+bool cli_replaceable(const char *prog, const char *path, const char *note)
 {
-    const char *open_paren = (note != NULL) ? " (" : "";
-    const char *text = (note != NULL) ? note : "";
-    const char *close_paren = (note != NULL) ? ")" : "";
+    char tmp[4200];
+    snprintf(tmp, sizeof tmp, "%s.tmp", path);
     bool made = true;
     int fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL, 0666);
     if (fd < 0 && errno == EEXIST) {
@@ -110,7 +109,7 @@ bool cli_replaceable(const char *prog, const char *path, const char *tmp, const 
         fd = open(tmp, O_WRONLY);
     }
     if (fd < 0) {
-        fprintf(stderr, "%s: cannot write '%s': %s%s%s%s\n", prog, tmp, strerror(errno), open_paren, text, close_paren);
+        fprintf(stderr, "%s: cannot write '%s': %s (%s)\n", prog, tmp, strerror(errno), note);
         return false;
     }
     (void)close(fd);
@@ -119,7 +118,7 @@ bool cli_replaceable(const char *prog, const char *path, const char *tmp, const 
     }
     struct stat st;
     if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
-        fprintf(stderr, "%s: cannot replace '%s': Is a directory%s%s%s\n", prog, path, open_paren, text, close_paren);
+        fprintf(stderr, "%s: cannot replace '%s': Is a directory (%s)\n", prog, path, note);
         return false;
     }
     return true;

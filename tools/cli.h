@@ -30,11 +30,11 @@ double cli_option_number(const char *prog, const char *opt, const char *text, do
 double cli_option_whole(const char *prog, const char *opt, const char *text, double lo, double hi);
 
 /* Whether renaming TMP onto PATH can succeed, checked before anything is
- * written: TMP can be created (a TMP already there is left as it was, one
- * made here is removed again) and PATH is not a directory. Otherwise prints
- * "PROG: cannot write 'TMP': why" or "PROG: cannot replace 'PATH': Is a
- * directory", followed by " (NOTE)" unless NOTE is NULL, and returns false. */
-bool cli_replaceable(const char *prog, const char *path, const char *tmp, const char *note);
+ * written: TMP = PATH.tmp can be created (a TMP already there is left as it
+ * was, one made here is removed again) and PATH is not a directory. Otherwise
+ * prints "PROG: cannot write 'TMP': why (NOTE)" or "PROG: cannot replace
+ * 'PATH': Is a directory (NOTE)" and returns false. */
+bool cli_replaceable(const char *prog, const char *path, const char *note);
 /* Whether two output paths name one file: the same text; the same device
  * and inode when both exist ("a.csv" and "./a.csv", a symbolic link, a hard
  * link); the same name in the same directory when neither exists yet. */

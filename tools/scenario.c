@@ -67,7 +67,9 @@ bool scenario_next(scenario_reader_t *r, scenario_row_t *row)
             scenario_fail(r, "column wheel: must be 0, 1, 2 or 3");
         }
         if (!(row->t_s >= 0.0 && row->t_s <= SCENARIO_T_MAX_S)) {
-            scenario_fail(r, "column t_s: must be a time in 0 .. 86400 s");
+            char msg[64];
+            snprintf(msg, sizeof msg, "column t_s: must be a time in 0 .. %g s", SCENARIO_T_MAX_S);
+            scenario_fail(r, msg);
         }
         if (row->t_s < r->last_t) {
             scenario_fail(r, "column t_s: times must not decrease");

@@ -253,12 +253,7 @@ static int commit_csv(const char *path, bool keep)
 /* Whether path (unless stdout) can be written through path.tmp and replaced. */
 static bool replaceable(const char *path)
 {
-    if (to_stdout(path)) {
-        return true;
-    }
-    char tmp[4096];
-    snprintf(tmp, sizeof tmp, "%s.tmp", path);
-    return cli_replaceable("tire-datagen", path, tmp, "checked before anything is written");
+    return to_stdout(path) || cli_replaceable("tire-datagen", path, "checked before anything is written");
 }
 
 static double option_number(const char *opt, const char *text, double lo, double hi)

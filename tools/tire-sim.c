@@ -70,12 +70,6 @@ typedef struct {
     bool with_link;
 } sim_options_t;
 
-static void die_usage_plain(const char *msg)
-{
-    fprintf(stderr, "tire-sim: %s\n(try 'tire-sim --help')\n", msg);
-    exit(SIM_EXIT_USAGE);
-}
-
 /* fmt holds one %s, for arg. */
 static void die_usage(const char *fmt, const char *arg)
 {
@@ -291,7 +285,7 @@ static void parse_options(int argc, char **argv, sim_options_t *o)
         soil_set(&o->soil, overrides[i]);
     }
     if (!tire_soil_is_valid(&o->soil)) {
-        die_usage_plain("soil parameters out of range: tire_soil_is_valid() rejects them");
+        die_usage("%s", "soil parameters out of range: tire_soil_is_valid() rejects them");
     }
 }
 

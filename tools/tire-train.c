@@ -899,10 +899,8 @@ static bool emit_writable(const char *dir)
 {
     for (size_t i = 0; i < sizeof emitted / sizeof emitted[0]; i++) {
         char path[4096];
-        char tmp[4200];
         snprintf(path, sizeof path, "%s/%s", dir, emitted[i]);
-        snprintf(tmp, sizeof tmp, "%s.tmp", path);
-        if (!cli_replaceable("tire-train", path, tmp, "--emit checked before the search")) {
+        if (!cli_replaceable("tire-train", path, "--emit checked before the search")) {
             return false;
         }
     }
