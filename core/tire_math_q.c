@@ -1,7 +1,110 @@
 /*
- * tire_math_q.c - elementary functions in integer fixed point (tire_fixed.h).
+ * tire_math_q.c - elementary functions in integer fixed point (tire_fixed.h,
+ * docs/fixed-point.md). Tables hold exact values rounded to their Q format;
+ * every product is one of the 16 x 16 -> 32-bit forms of tire_fixed.h.
  */
 #include "tire_fixed.h"
+
+#define Q_ONE_U 0x40000000U        /* 1.0 in Q30 */
+#define Q_LOG_ONE ((int32_t)67108864) /* 1.0 in Q26 */
+#define Q_LOG2E_Q31 3098164009U    /* log2(e) 2^31 */
+#define Q_TWO_OVER_PI_Q32 2734261102U /* (2 / pi) 2^32 */
+#define Q_TWO_PI_Q23 52707179U     /* (2 pi) 2^23: a table step's remainder to radians */
+#define Q_SIXTH_Q18 43691U         /* 2^18 / 6, rounded */
+/* 1 / (K_16 sqrt 2): K_16 = prod_{i<16} sqrt(1 + 2^-2i) = 1.64676025786545 is
+ * the CORDIC gain after 16 rotations, sqrt 2 the length of the vector acos
+ * rotates; in Q32. */
+#define Q_CORDIC_INV_GAIN_Q32 1844227468U
+#define Q_CORDIC_STEPS 16U
+/* acos takes its series below 1 - x = 2^-7 (t < 0.125 rad) */
+#define Q_ACOS_SERIES_MAX 0x800000U
+#define Q_SQRT2_Q31 3037000500U  /* sqrt(2) 2^31 */
+#define Q_TWELFTH_Q32 357913941U /* 2^32 / 12 */
+#define Q_3_160_Q32 80530637U    /* (3 / 160) 2^32 */
+/* y at and beyond which 2^-y is below half a Q30 LSB: 2^-31.5 2^30 = 0.35 */
+#define Q_EXP2_ZERO_Y 0x1F800000U
+
+/* d fr 2^-16 rounded down, exactly, for d < 2^23 and fr < 2^16, from two
+ * 32-bit products: d fr = (d (fr >> 8)) 2^8 + d (fr & 255). */
+static uint32_t interp16(uint32_t d, uint32_t fr)
+{
+    const uint32_t high = d * (fr >> 8U);
+    const uint32_t low = (d * (fr & 0xFFU)) >> 8U;
+    return (high + low) >> 8U;
+}
+
+/* The shift that brings the highest set bit of x > 0 to bit 31, by halving
+ * steps (ARMv6-M has no count-leading-zeros instruction). */
+static uint32_t leading_zeros(uint32_t x)
+{
+    uint32_t v = x;
+    uint32_t n = 0U;
+    if (v < 0x10000U) {
+        v <<= 16U;
+        n += 16U;
+    }
+    if (v < 0x1000000U) {
+        v <<= 8U;
+        n += 8U;
+    }
+    if (v < 0x10000000U) {
+        v <<= 4U;
+        n += 4U;
+    }
+    if (v < 0x40000000U) {
+        v <<= 2U;
+        n += 2U;
+    }
+    if (v < 0x80000000U) {
+        n += 1U;
+    }
+    return n;
+}
+
+int32_t tire_q_gain_apply(int32_t x, tire_q_gain_t g, bool *sat)
+{
+    uint32_t p = tire_q_umulhi(tire_q_abs(x), g.mant);
+    if (p == 0U) {
+        /* zero stays zero */
+    } else if (g.shift >= 0) {
+        const uint32_t s = (uint32_t)g.shift;
+        if ((s >= 31U) || (p > (0x7FFFFFFFU >> s))) {
+            p = 0x7FFFFFFFU;
+            *sat = true;
+        } else {
+            p <<= s;
+        }
+    } else {
+        const uint32_t s = (uint32_t)(-g.shift);
+        p = ((s >= 32U) ? 0U : (p >> s));
+    }
+    return tire_q_signed(p, x < 0, sat);
+}
+
+int32_t tire_q_div(int32_t num, int32_t den, uint32_t frac, bool *sat)
+{
+    const uint64_t n = tire_q_abs(num);
+    const uint64_t d = tire_q_abs(den);
+    const bool negative = (num < 0) != (den < 0);
+    uint32_t m = 0U;
+    if (d == 0U) {
+        m = 0x7FFFFFFFU;
+        *sat = true;
+        if (n == 0U) {
+            m = 0U;
+        }
+    } else {
+        const uint32_t f = (frac > 32U) ? 32U : frac;
+        const uint64_t q = ((n << f) + (d >> 1U)) / d; /* n < 2^31, so n 2^f < 2^63 */
+        if (q > 0x7FFFFFFFU) {
+            m = 0x7FFFFFFFU;
+            *sat = true;
+        } else {
+            m = (uint32_t)q;
+        }
+    }
+    return tire_q_signed(m, negative, sat);
+}
 
 /* 2^-y, y = k + f: the table gives 2^-f, the shift by k rounds to nearest. */
 uint32_t tire_q_exp2_neg(uint32_t y_q24)
@@ -60,4 +163,270 @@ uint32_t tire_q_exp2_neg(uint32_t y_q24)
         /* 2^-f itself */
     }
     return r;
+}
+
+uint32_t tire_q_exp_neg(uint32_t t_q24)
+{
+    /* t log2 e in Q23 (< 2^32 for any t < 256), then Q24 unless 2^-y is 0 */
+    const uint32_t y_q23 = tire_q_umulhi(t_q24, Q_LOG2E_Q31);
+    return (y_q23 >= (Q_EXP2_ZERO_Y >> 1U)) ? 0U : tire_q_exp2_neg(y_q23 << 1U);
+}
+
+int32_t tire_q_log2(uint32_t x, uint32_t frac)
+{
+    /* log2(1 + i/256) in Q30, i = 0..256 */
+    static const uint32_t log2_q30[257] = {
+        0U, 6039314U, 12055174U, 18047761U, 24017256U, 29963836U, 35887675U, 41788947U,
+        47667823U, 53524472U, 59359063U, 65171760U, 70962728U, 76732128U, 82480119U, 88206862U,
+        93912511U, 99597222U, 105261148U, 110904440U, 116527248U, 122129721U, 127712004U, 133274244U,
+        138816582U, 144339162U, 149842124U, 155325606U, 160789745U, 166234679U, 171660541U, 177067464U,
+        182455581U, 187825021U, 193175914U, 198508388U, 203822568U, 209118580U, 214396548U, 219656594U,
+        224898839U, 230123404U, 235330407U, 240519966U, 245692198U, 250847218U, 255985140U, 261106077U,
+        266210141U, 271297442U, 276368092U, 281422197U, 286459867U, 291481207U, 296486323U, 301475319U,
+        306448299U, 311405366U, 316346620U, 321272163U, 326182095U, 331076513U, 335955515U, 340819199U,
+        345667660U, 350500993U, 355319292U, 360122651U, 364911162U, 369684916U, 374444004U, 379188517U,
+        383918542U, 388634168U, 393335482U, 398022572U, 402695523U, 407354420U, 411999347U, 416630388U,
+        421247625U, 425851141U, 430441017U, 435017334U, 439580170U, 444129607U, 448665721U, 453188592U,
+        457698295U, 462194908U, 466678506U, 471149164U, 475606957U, 480051959U, 484484242U, 488903880U,
+        493310944U, 497705506U, 502087636U, 506457405U, 510814882U, 515160136U, 519493235U, 523814248U,
+        528123241U, 532420281U, 536705435U, 540978767U, 545240343U, 549490228U, 553728485U, 557955178U,
+        562170370U, 566374123U, 570566499U, 574747559U, 578917365U, 583075977U, 587223455U, 591359858U,
+        595485245U, 599599675U, 603703206U, 607795895U, 611877800U, 615948977U, 620009483U, 624059373U,
+        628098702U, 632127527U, 636145900U, 640153876U, 644151509U, 648138853U, 652115959U, 656082880U,
+        660039669U, 663986377U, 667923055U, 671849754U, 675766525U, 679673418U, 683570481U, 687457766U,
+        691335320U, 695203192U, 699061430U, 702910083U, 706749198U, 710578822U, 714399001U, 718209783U,
+        722011213U, 725803337U, 729586201U, 733359850U, 737124328U, 740879680U, 744625951U, 748363183U,
+        752091421U, 755810707U, 759521085U, 763222597U, 766915285U, 770599192U, 774274358U, 777940826U,
+        781598637U, 785247830U, 788888448U, 792520529U, 796144114U, 799759243U, 803365955U, 806964289U,
+        810554283U, 814135978U, 817709409U, 821274617U, 824831638U, 828380510U, 831921271U, 835453956U,
+        838978604U, 842495250U, 846003931U, 849504683U, 852997541U, 856482542U, 859959719U, 863429109U,
+        866890747U, 870344666U, 873790901U, 877229486U, 880660455U, 884083842U, 887499680U, 890908003U,
+        894308843U, 897702233U, 901088206U, 904466794U, 907838029U, 911201944U, 914558569U, 917907937U,
+        921250079U, 924585025U, 927912807U, 931233456U, 934547002U, 937853475U, 941152905U, 944445323U,
+        947730758U, 951009239U, 954280797U, 957545460U, 960803257U, 964054218U, 967298370U, 970535742U,
+        973766362U, 976990259U, 980207461U, 983417995U, 986621888U, 989819169U, 993009864U, 996194001U,
+        999371606U, 1002542707U, 1005707329U, 1008865499U, 1012017244U, 1015162589U, 1018301561U, 1021434185U,
+        1024560487U, 1027680492U, 1030794226U, 1033901713U, 1037002979U, 1040098049U, 1043186948U, 1046269699U,
+        1049346328U, 1052416858U, 1055481314U, 1058539720U, 1061592099U, 1064638476U, 1067678873U, 1070713315U,
+        1073741824U};
+    int32_t result = (int32_t)INT32_MIN;
+    if (x > 0U) {
+        const uint32_t z = leading_zeros(x);
+        const uint32_t m = x << z; /* [2^31, 2^32): 1.f with 31 bits of f */
+        const uint32_t idx = (m >> 23U) & 0xFFU;
+        const uint32_t fr = (m >> 7U) & 0xFFFFU;
+        const uint32_t lo = log2_q30[idx];
+        const uint32_t frac_q30 = lo + interp16(log2_q30[idx + 1U] - lo, fr); /* < 2^30 */
+        const int32_t whole = (31 - (int32_t)z) - (int32_t)frac;
+        const uint32_t frac_q26 = frac_q30 >> 4U;
+        result = (whole * Q_LOG_ONE) + (int32_t)frac_q26;
+    }
+    return result;
+}
+
+uint32_t tire_q_pow_unit(uint32_t x_q30, uint32_t n_q30)
+{
+    uint32_t r = 0U;
+    if (x_q30 >= Q_ONE_U) {
+        r = Q_ONE_U;
+    } else if (x_q30 > 0U) {
+        const int32_t log_x = tire_q_log2(x_q30, TIRE_Q_UNIT_FRAC); /* in [-30, 0) */
+        const uint32_t minus_log = (uint32_t)(-log_x);              /* Q26, < 2^31 */
+        r = tire_q_exp2_neg(tire_q_umulhi(minus_log, n_q30));      /* Q26 Q30 2^-32 = Q24 */
+    } else {
+        /* 0^n = 0 */
+    }
+    return r;
+}
+
+/* Q31 (unsigned, <= 2^31 + a few LSB of rounding) to Q30, rounded, at most 1.0. */
+static uint32_t unit_q31_to_q30(int64_t v)
+{
+    int64_t c = v;
+    if (c < 0) {
+        c = 0;
+    } else if (c > (int64_t)0x80000000U) {
+        c = (int64_t)0x80000000U;
+    } else {
+        /* in range */
+    }
+    return ((uint32_t)c + 1U) >> 1U;
+}
+
+void tire_q_sincos(int32_t theta_q29, int32_t *sin_q30, int32_t *cos_q30)
+{
+    /* sin(i pi/256) in Q31, i = 0..128; cos(i pi/256) is entry 128 - i */
+    static const uint32_t sin_q31[129] = {
+        0U, 26352928U, 52701887U, 79042909U, 105372028U, 131685278U, 157978697U, 184248325U,
+        210490206U, 236700388U, 262874923U, 289009871U, 315101295U, 341145265U, 367137861U, 393075166U,
+        418953276U, 444768294U, 470516330U, 496193509U, 521795963U, 547319836U, 572761285U, 598116479U,
+        623381598U, 648552838U, 673626408U, 698598533U, 723465451U, 748223418U, 772868706U, 797397602U,
+        821806413U, 846091463U, 870249095U, 894275671U, 918167572U, 941921200U, 965532978U, 988999351U,
+        1012316784U, 1035481766U, 1058490808U, 1081340445U, 1104027237U, 1126547765U, 1148898640U, 1171076495U,
+        1193077991U, 1214899813U, 1236538675U, 1257991320U, 1279254516U, 1300325060U, 1321199781U, 1341875533U,
+        1362349204U, 1382617710U, 1402678000U, 1422527051U, 1442161874U, 1461579514U, 1480777044U, 1499751576U,
+        1518500250U, 1537020244U, 1555308768U, 1573363068U, 1591180426U, 1608758157U, 1626093616U, 1643184191U,
+        1660027308U, 1676620432U, 1692961062U, 1709046739U, 1724875040U, 1740443581U, 1755750017U, 1770792044U,
+        1785567396U, 1800073849U, 1814309216U, 1828271356U, 1841958164U, 1855367581U, 1868497586U, 1881346202U,
+        1893911494U, 1906191570U, 1918184581U, 1929888720U, 1941302225U, 1952423377U, 1963250501U, 1973781967U,
+        1984016189U, 1993951625U, 2003586779U, 2012920201U, 2021950484U, 2030676269U, 2039096241U, 2047209133U,
+        2055013723U, 2062508835U, 2069693342U, 2076566160U, 2083126254U, 2089372638U, 2095304370U, 2100920556U,
+        2106220352U, 2111202959U, 2115867626U, 2120213651U, 2124240380U, 2127947206U, 2131333572U, 2134398966U,
+        2137142927U, 2139565043U, 2141664948U, 2143442326U, 2144896910U, 2146028480U, 2146836866U, 2147321946U,
+        2147483648U};
+    uint32_t a = tire_q_abs(theta_q29);
+    if (a > 0x7FFFFFFFU) {
+        a = 0x7FFFFFFFU; /* theta = -4 rad: 1 LSB in, so that a << 1 below fits */
+    }
+    /* |theta| (2/pi) in Q30: quadrant in the integer bits, table step in the
+     * next 7, the remainder r in the low 23 (units of 2^-30 quadrant) */
+    const uint32_t p = tire_q_umulhi(a << 1U, Q_TWO_OVER_PI_Q32);
+    const uint32_t quadrant = p >> 30U;
+    const uint32_t idx = (p >> 23U) & 0x7FU;
+    const uint32_t rem = p & 0x7FFFFFU;
+    /* b = r pi/2 2^-30 rad in Q32, below pi/256 */
+    const uint32_t b = tire_q_umulhi(rem << 9U, Q_TWO_PI_Q23);
+    const uint32_t half_b2 = tire_q_umulhi(b, b) >> 1U; /* 1 - cos b, Q32; b^4/24 < 1e-9 left out */
+    /* b^3/6 < 3.1e-7 needs few bits: 16-bit products of b in Q22 */
+    const uint32_t b22 = b >> 10U;
+    const uint32_t b2_q28 = (b22 * b22) >> 16U;
+    const uint32_t b3_q34 = (b2_q28 * b22) >> 16U;
+    const uint32_t sin_b = b - ((b3_q34 * Q_SIXTH_Q18) >> 20U); /* Q32; b^5/120 < 3e-12 left out */
+    const uint32_t sa = sin_q31[idx];
+    const uint32_t ca = sin_q31[128U - idx];
+    /* sin(a + b) = sin a cos b + cos a sin b, cos(a + b) = cos a cos b - sin a sin b */
+    const int64_t s31 = ((int64_t)sa - (int64_t)tire_q_umulhi(sa, half_b2)) + (int64_t)tire_q_umulhi(ca, sin_b);
+    const int64_t c31 = ((int64_t)ca - (int64_t)tire_q_umulhi(ca, half_b2)) - (int64_t)tire_q_umulhi(sa, sin_b);
+    const int32_t s = (int32_t)unit_q31_to_q30(s31);
+    const int32_t c = (int32_t)unit_q31_to_q30(c31);
+    int32_t sv = s;
+    int32_t cv = c;
+    if (quadrant == 1U) {
+        sv = c;
+        cv = -s;
+    } else if (quadrant >= 2U) { /* |theta| < 4 < 3 pi/2: never the fourth quadrant */
+        sv = -s;
+        cv = -c;
+    } else {
+        /* first quadrant */
+    }
+    *sin_q30 = ((theta_q29 < 0) ? -sv : sv);
+    *cos_q30 = cv;
+}
+
+/* sqrt(x) = s 2^-e for x > 0 in UQ2.30, with s in [0.707, 1.414) in Q30
+ * (within 6 LSB): the full relative precision at any magnitude of x. */
+static uint32_t sqrt_norm(uint32_t x_q30, int32_t *e)
+{
+    /* 1 / sqrt(m) in Q30 at the middle of [i/16, (i+1)/16), i = 8..31:
+     * within 3 % of 1/sqrt on its interval */
+    static const uint32_t rsqrt_seed_q30[24] = {
+        1473161629U, 1393471397U, 1325455684U, 1266516759U, 1214800200U, 1168942037U, 1127913670U, 1090922784U,
+        1057347856U, 1026693558U, 998559613U, 972618566U, 948599586U, 926276469U, 905458609U, 885984104U,
+        867714429U, 850530263U, 834328203U, 819018128U, 804521086U, 790767575U, 777696137U, 765252196U};
+    /* x = m 4^-e with m in [0.5, 2) (Q30): even shifts keep sqrt exact in 2^-e */
+    uint32_t m = x_q30;
+    if (m >= 0x80000000U) {
+        m >>= 2U;
+        *e = -1;
+    } else {
+        const uint32_t z = leading_zeros(m) - 1U; /* brings the top bit to 30 */
+        const uint32_t pairs = z / 2U;             /* top bit to 30 or 29 */
+        m <<= 2U * pairs;
+        *e = (int32_t)pairs;
+    }
+    uint32_t r = rsqrt_seed_q30[(m >> 26U) - 8U];
+    /* r <- r (3 - m r^2) / 2: the relative error e becomes about 1.5 e^2
+     * (3e-2, 1.4e-3, 3e-6, then Q30 rounding) */
+    for (uint32_t i = 0U; i < 3U; i++) {
+        uint32_t r2 = tire_q_umulhi(r << 1U, r << 1U); /* Q30, <= 2 */
+        if (r2 > 0x7FFFFFFFU) {
+            r2 = 0x7FFFFFFFU; /* 2.0 exactly at m = 0.5: keeps r2 << 1 in range */
+        }
+        const uint32_t mr2 = tire_q_umulhi(m << 1U, r2 << 1U); /* Q30, near 1 */
+        const uint32_t h = (3U * Q_ONE_U) - mr2;                /* (3 - m r^2) in Q30 */
+        r = tire_q_umulhi(r << 1U, h);                          /* Q31 Q30 2^-32: Q29 of r h, Q30 of r h / 2 */
+    }
+    return tire_q_umulhi(m << 1U, r << 1U); /* sqrt m = m / sqrt m, Q30 */
+}
+
+/* x 2^-sh rounded to nearest, for sh <= 31. */
+static uint32_t shift_round(uint32_t x, uint32_t sh)
+{
+    return (sh == 0U) ? x : ((x >> sh) + ((x >> (sh - 1U)) & 1U));
+}
+
+uint32_t tire_q_sqrt(uint32_t x_q30)
+{
+    uint32_t result = 0U;
+    if (x_q30 > 0U) {
+        int32_t e = 0;
+        const uint32_t s = sqrt_norm(x_q30, &e);
+        if (e < 0) {
+            result = s << 1U;
+        } else {
+            result = shift_round(s, (uint32_t)e);
+        }
+    }
+    return result;
+}
+
+int32_t tire_q_acos(int32_t x_q30)
+{
+    /* atan(2^-i) in Q30, i = 0..15 */
+    static const uint32_t atan_q30[Q_CORDIC_STEPS] = {
+        843314857U, 497837829U, 263043837U, 133525159U, 67021687U, 33543516U, 16775851U, 8388437U,
+        4194283U, 2097149U, 1048576U, 524288U, 262144U, 131072U, 65536U, 32768U};
+    int32_t xc = x_q30;
+    if (xc > (int32_t)Q_ONE_U) {
+        xc = (int32_t)Q_ONE_U;
+    } else if (xc < -(int32_t)Q_ONE_U) {
+        xc = -(int32_t)Q_ONE_U;
+    } else {
+        /* in [-1, 1] */
+    }
+    /* 1 - x and 1 + x exactly (both in [0, 2], Q30, as unsigned) */
+    const uint32_t one_minus = Q_ONE_U - (uint32_t)xc;
+    const uint32_t one_plus = Q_ONE_U + (uint32_t)xc;
+    int32_t half_angle = 0; /* t/2 in Q30 */
+    if (one_minus < Q_ACOS_SERIES_MAX) {
+        /* t = 2 asin(sqrt(d/2)) = sqrt(2 d) (1 + d/12 + 3 d^2/160 + ...), d = 1 - x
+         * < 2^-7: the next term, 5 d^3/896, is below 2e-9 relative. d is
+         * exact and sqrt keeps its relative precision, so t does too. */
+        if (one_minus > 0U) {
+            int32_t e = 0;
+            const uint32_t s = sqrt_norm(one_minus, &e); /* sqrt d = s 2^-e, e >= 4 here */
+            const uint32_t d_q38 = one_minus << 8U;       /* < 2^31 */
+            const uint32_t corr_q38 = tire_q_umulhi(d_q38, Q_TWELFTH_Q32) +
+                                      (tire_q_umulhi(tire_q_umulhi(d_q38, d_q38), Q_3_160_Q32) >> 6U);
+            const uint32_t root2_s = tire_q_umulhi(s << 1U, Q_SQRT2_Q31);          /* sqrt 2 s in Q30 */
+            const uint32_t t_q30 = root2_s + tire_q_umulhi(root2_s, corr_q38 >> 6U); /* (1 + corr) */
+            half_angle = (int32_t)shift_round(t_q30, (uint32_t)e + 1U); /* t 2^-e in Q29 = t/2 in Q30 */
+        }
+    } else {
+        /* (sqrt(1 + x), sqrt(1 - x)) = sqrt 2 (cos(t/2), sin(t/2)): rotate it
+         * onto the x axis; y is kept as magnitude and sign. */
+        uint32_t vx = tire_q_sqrt(one_plus);
+        uint32_t vy = tire_q_sqrt(one_minus);
+        bool y_negative = false;
+        for (uint32_t i = 0U; i < Q_CORDIC_STEPS; i++) {
+            const uint32_t dx = shift_round(vy, i);
+            const uint32_t dy = shift_round(vx, i);
+            /* rotation by -sign(y) atan(2^-i): x += |y| 2^-i, y -= sign(y) x 2^-i */
+            const int32_t step = (int32_t)atan_q30[i];
+            half_angle += (y_negative ? -step : step);
+            vx += dx;
+            if (vy >= dy) {
+                vy -= dy;
+            } else {
+                vy = dy - vy;
+                y_negative = !y_negative;
+            }
+        }
+        /* The angle left is below atan(2^-15): y / x, and x = K_16 sqrt 2 (the
+         * vector's length times the gain), to 1e-14 rad. */
+        const int32_t rest = (int32_t)tire_q_umulhi(vy, Q_CORDIC_INV_GAIN_Q32);
+        half_angle += (y_negative ? -rest : rest);
+    }
+    return half_angle; /* t/2 in Q30 is t in Q29 */
 }
