@@ -32,7 +32,7 @@
 #define TIRE_Q_FORCE_FRAC 15U   /* forces N, moments N m: Q16.15, +-65536 (the LSSVM map's output) */
 #define TIRE_Q_DSLIP_FRAC 11U   /* slip partials N, N m per unit slip: Q20.11 (the map's Jacobian) */
 
-#define TIRE_Q_ONE_UNIT (1L << 30) /* 1.0 in Q30 */
+#define TIRE_Q_ONE 0x40000000U /* 1.0 in Q30 */
 
 /* A positive constant factor for one product: x * value = umulhi(x, mant)
  * shifted left by shift (right when negative). mant in [2^31, 2^32) carries

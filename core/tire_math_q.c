@@ -5,8 +5,6 @@
  */
 #include "tire_fixed.h"
 
-#define Q_ONE_U 0x40000000U        /* 1.0 in Q30 */
-#define Q_LOG_ONE ((int32_t)67108864) /* 1.0 in Q26 */
 #define Q_LOG2E_Q31 3098164009U    /* log2(e) 2^31 */
 #define Q_TWO_OVER_PI_Q32 2734261102U /* (2 / pi) 2^32 */
 #define Q_TWO_PI_Q23 52707179U     /* (2 pi) 2^23: a table step's remainder to radians */
@@ -145,7 +143,7 @@ uint32_t tire_q_exp2_neg(uint32_t y_q24)
         560640218U, 559124278U, 557612438U, 556104685U, 554601009U, 553101399U, 551605844U, 550114332U,
         548626854U, 547143398U, 545663953U, 544188508U, 542717053U, 541249576U, 539786068U, 538326517U,
         536870912U};
-    const uint32_t k = y_q24 >> 24U;
+    const uint32_t k = y_q24 >> TIRE_Q_EXP_ARG_FRAC;
     const uint32_t f = y_q24 & 0xFFFFFFU;
     const uint32_t idx = f >> 16U;
     const uint32_t fr = f & 0xFFFFU;
@@ -218,8 +216,9 @@ int32_t tire_q_log2(uint32_t x, uint32_t frac)
         const uint32_t lo = log2_q30[idx];
         const uint32_t frac_q30 = lo + interp16(log2_q30[idx + 1U] - lo, fr); /* < 2^30 */
         const int32_t whole = (31 - (int32_t)z) - (int32_t)frac;
-        const uint32_t frac_q26 = frac_q30 >> 4U;
-        result = (whole * Q_LOG_ONE) + (int32_t)frac_q26;
+        const uint32_t frac_q26 = frac_q30 >> (30U - TIRE_Q_LOG_FRAC);
+        const uint32_t one_q26 = 1UL << TIRE_Q_LOG_FRAC;
+        result = (whole * (int32_t)one_q26) + (int32_t)frac_q26;
     }
     return result;
 }
@@ -227,8 +226,8 @@ int32_t tire_q_log2(uint32_t x, uint32_t frac)
 uint32_t tire_q_pow_unit(uint32_t x_q30, uint32_t n_q30)
 {
     uint32_t r = 0U;
-    if (x_q30 >= Q_ONE_U) {
-        r = Q_ONE_U;
+    if (x_q30 >= TIRE_Q_ONE) {
+        r = TIRE_Q_ONE;
     } else if (x_q30 > 0U) {
         const int32_t log_x = tire_q_log2(x_q30, TIRE_Q_UNIT_FRAC); /* in [-30, 0) */
         const uint32_t minus_log = (uint32_t)(-log_x);              /* Q26, < 2^31 */
@@ -280,7 +279,7 @@ void tire_q_sincos(int32_t theta_q29, int32_t *sin_q30, int32_t *cos_q30)
     }
     /* |theta| (2/pi) in Q30: quadrant in the integer bits, table step in the
      * next 7, the remainder r in the low 23 (units of 2^-30 quadrant) */
-    const uint32_t p = tire_q_umulhi(a << 1U, Q_TWO_OVER_PI_Q32);
+    const uint32_t p = tire_q_umulhi(a << (TIRE_Q_UNIT_FRAC - TIRE_Q_ANGLE_FRAC), Q_TWO_OVER_PI_Q32);
     const uint32_t quadrant = p >> 30U;
     const uint32_t idx = (p >> 23U) & 0x7FU;
     const uint32_t rem = p & 0x7FFFFFU;
@@ -344,7 +343,7 @@ static uint32_t sqrt_norm(uint32_t x_q30, int32_t *e)
             r2 = 0x7FFFFFFFU; /* 2.0 exactly at m = 0.5: keeps r2 << 1 in range */
         }
         const uint32_t mr2 = tire_q_umulhi(m << 1U, r2 << 1U); /* Q30, near 1 */
-        const uint32_t h = (3U * Q_ONE_U) - mr2;                /* (3 - m r^2) in Q30 */
+        const uint32_t h = (3U * TIRE_Q_ONE) - mr2;                /* (3 - m r^2) in Q30 */
         r = tire_q_umulhi(r << 1U, h);                          /* Q31 Q30 2^-32: Q29 of r h, Q30 of r h / 2 */
     }
     return tire_q_umulhi(m << 1U, r << 1U); /* sqrt m = m / sqrt m, Q30 */
@@ -378,16 +377,16 @@ int32_t tire_q_acos(int32_t x_q30)
         843314857U, 497837829U, 263043837U, 133525159U, 67021687U, 33543516U, 16775851U, 8388437U,
         4194283U, 2097149U, 1048576U, 524288U, 262144U, 131072U, 65536U, 32768U};
     int32_t xc = x_q30;
-    if (xc > (int32_t)Q_ONE_U) {
-        xc = (int32_t)Q_ONE_U;
-    } else if (xc < -(int32_t)Q_ONE_U) {
-        xc = -(int32_t)Q_ONE_U;
+    if (xc > (int32_t)TIRE_Q_ONE) {
+        xc = (int32_t)TIRE_Q_ONE;
+    } else if (xc < -(int32_t)TIRE_Q_ONE) {
+        xc = -(int32_t)TIRE_Q_ONE;
     } else {
         /* in [-1, 1] */
     }
     /* 1 - x and 1 + x exactly (both in [0, 2], Q30, as unsigned) */
-    const uint32_t one_minus = Q_ONE_U - (uint32_t)xc;
-    const uint32_t one_plus = Q_ONE_U + (uint32_t)xc;
+    const uint32_t one_minus = TIRE_Q_ONE - (uint32_t)xc;
+    const uint32_t one_plus = TIRE_Q_ONE + (uint32_t)xc;
     int32_t half_angle = 0; /* t/2 in Q30 */
     if (one_minus < Q_ACOS_SERIES_MAX) {
         /* t = 2 asin(sqrt(d/2)) = sqrt(2 d) (1 + d/12 + 3 d^2/160 + ...), d = 1 - x

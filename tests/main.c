@@ -13,5 +13,6 @@ int main(void)
     suite_lssvm();
     suite_can();
     suite_fixed();
+    suite_terrain_q();
     return th_finish();
 }

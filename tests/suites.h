@@ -8,5 +8,6 @@ void suite_model(void);
 void suite_lssvm(void);
 void suite_can(void);
 void suite_fixed(void);
+void suite_terrain_q(void);
 
 #endif
