@@ -115,9 +115,14 @@ static inline int32_t tire_q_sat32(int64_t v, bool *sat)
 /* x * g for a signed x (rounded towards zero after the product's floor). */
 int32_t tire_q_gain_apply(int32_t x, tire_q_gain_t g, bool *sat);
 
-/* num / den in Q(frac) for num, den in one Q format: rounded to nearest,
- * saturated (den = 0 saturates towards the sign of num; 0 / 0 is 0 and
- * sets *sat). One 64 / 64-bit division (the C library's on ARMv6-M). */
+/* floor(num / den) for den > 0 and a quotient below 2^32 (the caller's
+ * guarantee), by 32 shift-and-subtract steps: ARMv6-M has no divide
+ * instruction, and the core links without a library division. */
+uint32_t tire_q_udiv(uint64_t num, uint32_t den);
+
+/* num / den in Q(frac) for num, den in one Q format and frac <= 32:
+ * rounded to nearest, saturated (den = 0 saturates towards the sign of
+ * num; 0 / 0 is 0 and sets *sat). */
 int32_t tire_q_div(int32_t num, int32_t den, uint32_t frac, bool *sat);
 
 /* ------------------------------------------- elementary functions --- */

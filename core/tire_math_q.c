@@ -79,26 +79,44 @@ int32_t tire_q_gain_apply(int32_t x, tire_q_gain_t g, bool *sat)
     return tire_q_signed(p, x < 0, sat);
 }
 
+uint32_t tire_q_udiv(uint64_t num, uint32_t den)
+{
+    uint64_t rem = num;
+    uint64_t d = (uint64_t)den << 31U;
+    uint32_t bit = 0x80000000U;
+    uint32_t q = 0U;
+    for (uint32_t i = 0U; i < 32U; i++) {
+        if (rem >= d) {
+            rem -= d;
+            q |= bit;
+        }
+        d >>= 1U;
+        bit >>= 1U;
+    }
+    return q;
+}
+
 int32_t tire_q_div(int32_t num, int32_t den, uint32_t frac, bool *sat)
 {
-    const uint64_t n = tire_q_abs(num);
-    const uint64_t d = tire_q_abs(den);
+    const uint32_t n = tire_q_abs(num);
+    const uint32_t d = tire_q_abs(den);
     const bool negative = (num < 0) != (den < 0);
-    uint32_t m = 0U;
-    if (d == 0U) {
-        m = 0x7FFFFFFFU;
+    uint32_t m = 0x7FFFFFFFU;
+    const uint32_t f = (frac > 32U) ? 32U : frac;
+    const uint64_t scaled = (uint64_t)n << f; /* n <= 2^31: below 2^64 */
+    if ((d == 0U) && (n == 0U)) {
+        m = 0U;
         *sat = true;
-        if (n == 0U) {
-            m = 0U;
-        }
+    } else if ((d == 0U) || ((scaled >> 31U) >= d)) {
+        *sat = true; /* the quotient is at least 2^31 */
     } else {
-        const uint32_t f = (frac > 32U) ? 32U : frac;
-        const uint64_t q = ((n << f) + (d >> 1U)) / d; /* n < 2^31, so n 2^f < 2^63 */
+        /* + d/2 rounds to nearest; the rounded quotient is at most 2^31 - 1 + 1 */
+        const uint32_t half = d >> 1U;
+        const uint32_t q = tire_q_udiv(scaled + (uint64_t)half, d);
         if (q > 0x7FFFFFFFU) {
-            m = 0x7FFFFFFFU;
             *sat = true;
         } else {
-            m = (uint32_t)q;
+            m = q;
         }
     }
     return tire_q_signed(m, negative, sat);

@@ -73,14 +73,26 @@ static pf_t pf_make(uint64_t v, int32_t e)
 
 static pf_t pf_mul(pf_t a, pf_t b)
 {
-    return pf_make((uint64_t)a.m * b.m, a.e + b.e);
+    return pf_make(tire_q_umulhi_round(a.m, b.m), (a.e + b.e) + 32);
 }
 
-/* a / b for b != 0. */
+/* a / b for b != 0: (a.m 2^31) / b.m is below 2^32. */
 static pf_t pf_div(pf_t a, pf_t b)
 {
-    const uint64_t num = (uint64_t)a.m << 32U;
-    return pf_make(num / b.m, (a.e - b.e) - 32);
+    return pf_make(tire_q_udiv((uint64_t)a.m << 31U, b.m), (a.e - b.e) - 31);
+}
+
+/* p 2^frac truncated, for p 2^frac < 2^63. */
+static uint64_t pf_to_u64(pf_t p, int32_t frac)
+{
+    const int32_t up = p.e + frac;
+    uint64_t v = p.m;
+    if (up >= 0) {
+        v <<= (uint32_t)up;
+    } else {
+        v = (up <= -32) ? 0U : (v >> (uint32_t)(-up));
+    }
+    return v;
 }
 
 /* The gain that multiplies a Q(in) value by p into Q(out). */
@@ -146,15 +158,15 @@ int8_t tire_terrain_q_setup(const tire_wheel_q_t *wheel, const tire_soil_q_t *so
                             within(soil->c2_q30, -(int32_t)TIRE_Q_ONE, (int32_t)TIRE_Q_ONE) &&
                             within(soil->rebound_q30, 0, (int32_t)TIRE_Q_ONE) &&
                             within(soil->damping_q8, 0, Q_COHESION_MAX);
-        /* k = k_c / b + k_phi in Q4 (N/m^(n+2)): |k_c| 2^31 < 2^62 */
+        /* k = k_c / b + k_phi in Q4 (N/m^(n+2)): |k_c / b| < 2^31 / 0.01 < 2^38 */
         int64_t k_q4 = 0;
+        const pf_t r = pf_make((uint64_t)(uint32_t)wheel->radius_q27, -27);
+        const pf_t b = pf_make((uint64_t)(uint32_t)wheel->width_q27, -27);
         if (ranges) {
-            k_q4 = (((int64_t)soil->k_c * (int64_t)2147483648) / (int64_t)wheel->width_q27) +
-                   ((int64_t)soil->k_phi * 16);
+            const uint64_t kc_b = pf_to_u64(pf_div(pf_make(tire_q_abs(soil->k_c), 0), b), 4);
+            k_q4 = ((soil->k_c < 0) ? -(int64_t)kc_b : (int64_t)kc_b) + ((int64_t)soil->k_phi * 16);
         }
         if (k_q4 > 0) {
-            const pf_t r = pf_make((uint64_t)(uint32_t)wheel->radius_q27, -27);
-            const pf_t b = pf_make((uint64_t)(uint32_t)wheel->width_q27, -27);
             const pf_t shear_k = pf_make((uint64_t)(uint32_t)soil->shear_modulus_q30, -30);
             /* R^n = 2^(n log2 R) */
             const int32_t log2_r = tire_q_log2((uint32_t)wheel->radius_q27, TIRE_Q_LENGTH_FRAC); /* Q26, [-4.4, 2.4] */

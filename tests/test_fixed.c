@@ -72,6 +72,14 @@ static void test_products(void)
         const uint32_t c16 = (c > 0x10000U) ? 0x10000U : c;
         r16_exact = r16_exact && (tire_q_umul16_round(a, c16) == (uint32_t)((((uint64_t)a * c16) + 0x8000U) >> 16U));
     }
+    bool div_exact = true;
+    for (int i = 0; i < SAMPLES; i++) {
+        const uint32_t den = operand() | 1U;
+        const uint64_t num = ((uint64_t)operand() * den) + (next_u32() % den); /* quotient below 2^32 */
+        div_exact = div_exact && (tire_q_udiv(num, den) == (uint32_t)(num / den));
+    }
+    TH_CHECK(div_exact);
+    TH_CHECK(tire_q_udiv(0xFFFFFFFEFFFFFFFFULL, 0xFFFFFFFFU) == 0xFFFFFFFFU);
     printf("     umulhi at most %u below the floor of a b 2^-32 on %d pairs\n", (unsigned)worst_hi, PRODUCTS);
     TH_CHECK(!hi_above && (worst_hi <= 2U));
     TH_CHECK(round_exact);
@@ -294,7 +302,7 @@ static void test_lssvm_q_bits(void)
 
 void suite_fixed(void)
 {
-    th_run("fixed: the three products against exact 64-bit ones", test_products);
+    th_run("fixed: the products and the division step against exact 64-bit ones", test_products);
     th_run("fixed: saturation, gains, division", test_saturation);
     th_run("fixed: 2^-y and e^-t", test_exp);
     th_run("fixed: log2 and x^n on the soil exponents", test_log_pow);
