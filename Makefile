@@ -124,12 +124,33 @@ $(BUILD)/target/bench-m3.elf: $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(B
 $(BUILD)/target/golden-host: $(FW_SRC:$(BM)/startup.c=) $(BM)/golden_main.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h
 	$(CC) -std=c99 -O2 -Icore -Igen -Iport/bare-metal -I$(BUILD)/target $(filter %.c,$^) -lm -o $@
 
+# Cortex-M0 (QEMU microbit, nRF51: ARMv6-M, no FPU, no long multiply, 256 KiB
+# flash, 16 KiB RAM; docs/fixed-point.md): the fixed-point suites (tests/main.c
+# with TESTS_FIXED_ONLY, the double core as their reference) and their host
+# twin, and the integer-only benchmark of the soil path.
+M0_FLAGS := -mcpu=cortex-m0 -mthumb -mfloat-abi=soft
+M0_LDFLAGS := -T $(CURDIR)/$(BM)/nrf51.ld --specs=rdimon.specs -Wl,--gc-sections
+FIXED_TEST_SRC := tests/main.c tests/harness.c tests/test_fixed.c tests/test_terrain_q.c tests/test_lssvm.c tools/rig.c
+$(BUILD)/target/test-fixed-m0.elf: $(CORE_SRC) $(GEN_SRC) $(FIXED_TEST_SRC) $(BM)/startup_m0.c $(BM)/nrf51.ld
+	@mkdir -p $(BUILD)/target/su-m0-test
+	cd $(BUILD)/target/su-m0-test && $(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS:-I%=-I$(CURDIR)/%) -DTIRE_REAL_DOUBLE=1 -DTESTS_FIXED_ONLY=1 \
+	    $(addprefix $(CURDIR)/,$(CORE_SRC) $(GEN_SRC) $(FIXED_TEST_SRC) $(BM)/startup_m0.c) $(M0_LDFLAGS) -lm -o $(CURDIR)/$@
+$(BUILD)/target/bench-m0.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_m0.c $(BM)/startup_m0.c $(BM)/nrf51.ld
+	@mkdir -p $(BUILD)/target/su-m0-bench
+	cd $(BUILD)/target/su-m0-bench && $(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS:-I%=-I$(CURDIR)/%) \
+	    $(addprefix $(CURDIR)/,$(CORE_SRC) $(GEN_SRC) $(BM)/bench_m0.c $(BM)/startup_m0.c) $(M0_LDFLAGS) -o $(CURDIR)/$@
+$(BUILD)/test-fixed-f64: $(FIXED_TEST_SRC) $(BUILD)/libtire-f64.a
+	$(CC) $(WARNINGS) $(OPT) -Icore -Igen -Itools -Itests $(CFLAGS) $(f64_DEF) -DTESTS_FIXED_ONLY=1 $^ -lm -o $@
+M0_IMAGES := $(BUILD)/target/test-fixed-m0.elf $(BUILD)/target/bench-m0.elf
+
 TARGET_IMAGES := $(BUILD)/target/test-core-m4.elf $(BUILD)/target/golden-m4.elf $(BUILD)/target/bench-m4.elf \
                  $(BUILD)/target/bench-m3.elf
-.PHONY: cross test-target size
-cross: $(TARGET_IMAGES) $(BUILD)/target/golden-host
+.PHONY: cross test-target test-m0 size
+cross: $(TARGET_IMAGES) $(BUILD)/target/golden-host $(M0_IMAGES) $(BUILD)/test-fixed-f64
 test-target: cross
 	BUILD=$(BUILD) bash tests/target/run_target.sh
+test-m0: $(M0_IMAGES) $(BUILD)/test-fixed-f64
+	BUILD=$(BUILD) ARM_CC=$(ARM_CC) bash tests/target/run_m0.sh
 size: cross
 	BUILD=$(BUILD) bash tests/target/size.sh
 

@@ -112,6 +112,10 @@ static inline int32_t tire_q_sat32(int64_t v, bool *sat)
     return r;
 }
 
+/* The shift that brings the highest set bit of x to bit 31 (32 for x = 0),
+ * in five halving steps: ARMv6-M has no count-leading-zeros instruction. */
+uint32_t tire_q_leading_zeros(uint32_t x);
+
 /* x * g for a signed x (rounded towards zero after the product's floor). */
 int32_t tire_q_gain_apply(int32_t x, tire_q_gain_t g, bool *sat);
 
@@ -127,10 +131,16 @@ int32_t tire_q_div(int32_t num, int32_t den, uint32_t frac, bool *sat);
 
 /* ------------------------------------------- elementary functions --- */
 
-/* 2^-y in Q30 for y in UQ8.24: a 257-entry table of 2^(-i/256) with linear
+/* 2^-y in Q30 for y in UQ8.24: a table of 2^(-i/256) with linear
  * interpolation, shifted by the integer part. 0 for y >= 31.5 (below half
- * an LSB). Relative error 9.2e-7 before the shift's rounding. */
+ * an LSB). Relative error 9.2e-7 before the shift's rounding: the LSSVM
+ * map's kernels. */
 uint32_t tire_q_exp2_neg(uint32_t y_q24);
+
+/* The same with quadratic interpolation (the table's second difference):
+ * relative error 1.4e-9, for the soil, where 1 - 2^-y must keep its
+ * relative precision at small y. */
+uint32_t tire_q_exp2_neg_fine(uint32_t y_q24);
 
 /* e^-t in Q30 for t in UQ8.24 (t >= 0): 2^-(t log2 e). */
 uint32_t tire_q_exp_neg(uint32_t t_q24);

@@ -14,11 +14,10 @@
  * rotates; in Q32. */
 #define Q_CORDIC_INV_GAIN_Q32 1844227468U
 #define Q_CORDIC_STEPS 16U
-/* acos takes its series below 1 - x = 2^-7 (t < 0.125 rad) */
-#define Q_ACOS_SERIES_MAX 0x800000U
+/* acos takes its series below 1 - x = 2^-3 (t < 0.505 rad: sinkage up to
+ * R / 8), CORDIC beyond */
+#define Q_ACOS_SERIES_MAX 0x8000000U
 #define Q_SQRT2_Q31 3037000500U  /* sqrt(2) 2^31 */
-#define Q_TWELFTH_Q32 357913941U /* 2^32 / 12 */
-#define Q_3_160_Q32 80530637U    /* (3 / 160) 2^32 */
 /* y at and beyond which 2^-y is below half a Q30 LSB: 2^-31.5 2^30 = 0.35 */
 #define Q_EXP2_ZERO_Y 0x1F800000U
 
@@ -31,30 +30,32 @@ static uint32_t interp16(uint32_t d, uint32_t fr)
     return (high + low) >> 8U;
 }
 
-/* The shift that brings the highest set bit of x > 0 to bit 31, by halving
- * steps (ARMv6-M has no count-leading-zeros instruction). */
-static uint32_t leading_zeros(uint32_t x)
+uint32_t tire_q_leading_zeros(uint32_t x)
 {
     uint32_t v = x;
     uint32_t n = 0U;
-    if (v < 0x10000U) {
-        v <<= 16U;
-        n += 16U;
-    }
-    if (v < 0x1000000U) {
-        v <<= 8U;
-        n += 8U;
-    }
-    if (v < 0x10000000U) {
-        v <<= 4U;
-        n += 4U;
-    }
-    if (v < 0x40000000U) {
-        v <<= 2U;
-        n += 2U;
-    }
-    if (v < 0x80000000U) {
-        n += 1U;
+    if (v == 0U) {
+        n = 32U;
+    } else {
+        if (v < 0x10000U) {
+            v <<= 16U;
+            n += 16U;
+        }
+        if (v < 0x1000000U) {
+            v <<= 8U;
+            n += 8U;
+        }
+        if (v < 0x10000000U) {
+            v <<= 4U;
+            n += 4U;
+        }
+        if (v < 0x40000000U) {
+            v <<= 2U;
+            n += 2U;
+        }
+        if (v < 0x80000000U) {
+            n += 1U;
+        }
     }
     return n;
 }
@@ -122,12 +123,21 @@ int32_t tire_q_div(int32_t num, int32_t den, uint32_t frac, bool *sat)
     return tire_q_signed(m, negative, sat);
 }
 
-/* 2^-y, y = k + f: the table gives 2^-f, the shift by k rounds to nearest. */
-uint32_t tire_q_exp2_neg(uint32_t y_q24)
+/* s (1 - s) / 2 in Q16 for s = fr 2^-16, fr < 2^16: the weight of the
+ * second difference in quadratic (Newton forward) interpolation. */
+static uint32_t second_weight(uint32_t fr)
 {
-    /* 2^(-i/256) in Q30, i = 0..256, with linear interpolation (error <=
-     * 9.2e-7 relative). */
-    static const uint32_t exp2_q30[257] = {
+    return (fr * (0x10000U - fr)) >> 17U;
+}
+
+/* 2^-y, y = k + f: the table gives 2^-f, the shift by k rounds to nearest.
+ * quadratic adds the second difference of the table: the map's kernels
+ * (tire_lssvm.c) use the linear form, the soil the quadratic one. */
+static uint32_t exp2_neg_table(uint32_t y_q24, bool quadratic)
+{
+    /* 2^(-i/256) in Q30, i = 0..257: linear interpolation is within 9.2e-7
+     * relative, quadratic within 1.4e-9. */
+    static const uint32_t exp2_q30[258] = {
         1073741824U, 1070838486U, 1067942999U, 1065055341U, 1062175491U, 1059303428U, 1056439131U, 1053582579U,
         1050733751U, 1047892626U, 1045059183U, 1042233401U, 1039415261U, 1036604740U, 1033801819U, 1031006477U,
         1028218693U, 1025438448U, 1022665720U, 1019900489U, 1017142735U, 1014392438U, 1011649578U, 1008914134U,
@@ -160,38 +170,54 @@ uint32_t tire_q_exp2_neg(uint32_t y_q24)
         572916640U, 571367506U, 569822560U, 568281792U, 566745190U, 565212742U, 563684439U, 562160268U,
         560640218U, 559124278U, 557612438U, 556104685U, 554601009U, 553101399U, 551605844U, 550114332U,
         548626854U, 547143398U, 545663953U, 544188508U, 542717053U, 541249576U, 539786068U, 538326517U,
-        536870912U};
+        536870912U, 535419243U};
     const uint32_t k = y_q24 >> TIRE_Q_EXP_ARG_FRAC;
     const uint32_t f = y_q24 & 0xFFFFFFU;
     const uint32_t idx = f >> 16U;
     const uint32_t fr = f & 0xFFFFU;
     const uint32_t hi = exp2_q30[idx];
-    const uint32_t v = hi - (uint32_t)((((uint64_t)hi - exp2_q30[idx + 1U]) * fr) >> 16U);
+    const uint32_t mid = exp2_q30[idx + 1U];
+    /* the table's steps are below 2^22 */
+    uint32_t v = hi - interp16(hi - mid, fr);
+    if (quadratic) {
+        const uint32_t second = (hi - mid) - (mid - exp2_q30[idx + 2U]); /* > 0, < 2^13 */
+        v -= (second * second_weight(fr)) >> 16U;
+    }
     uint32_t r = v;
     if (k >= 32U) {
         r = 0U; /* v < 2^31: the rounded shift below would give 0 too */
     } else if (k > 0U) {
+        /* v <= 2^30 and half <= 2^30: the sum fits 32 bits */
         const uint32_t below = k - 1U;
-        const uint64_t half = ((uint64_t)1U) << below;
-        const uint64_t rounded = ((uint64_t)v + half) >> k;
-        r = (uint32_t)rounded;
+        const uint32_t half = (uint32_t)1U << below;
+        r = (v + half) >> k;
     } else {
         /* 2^-f itself */
     }
     return r;
 }
 
+uint32_t tire_q_exp2_neg(uint32_t y_q24)
+{
+    return exp2_neg_table(y_q24, false);
+}
+
+uint32_t tire_q_exp2_neg_fine(uint32_t y_q24)
+{
+    return exp2_neg_table(y_q24, true);
+}
+
 uint32_t tire_q_exp_neg(uint32_t t_q24)
 {
     /* t log2 e in Q23 (< 2^32 for any t < 256), then Q24 unless 2^-y is 0 */
     const uint32_t y_q23 = tire_q_umulhi(t_q24, Q_LOG2E_Q31);
-    return (y_q23 >= (Q_EXP2_ZERO_Y >> 1U)) ? 0U : tire_q_exp2_neg(y_q23 << 1U);
+    return (y_q23 >= (Q_EXP2_ZERO_Y >> 1U)) ? 0U : tire_q_exp2_neg_fine(y_q23 << 1U);
 }
 
 int32_t tire_q_log2(uint32_t x, uint32_t frac)
 {
     /* log2(1 + i/256) in Q30, i = 0..256 */
-    static const uint32_t log2_q30[257] = {
+    static const uint32_t log2_q30[258] = {
         0U, 6039314U, 12055174U, 18047761U, 24017256U, 29963836U, 35887675U, 41788947U,
         47667823U, 53524472U, 59359063U, 65171760U, 70962728U, 76732128U, 82480119U, 88206862U,
         93912511U, 99597222U, 105261148U, 110904440U, 116527248U, 122129721U, 127712004U, 133274244U,
@@ -224,15 +250,19 @@ int32_t tire_q_log2(uint32_t x, uint32_t frac)
         999371606U, 1002542707U, 1005707329U, 1008865499U, 1012017244U, 1015162589U, 1018301561U, 1021434185U,
         1024560487U, 1027680492U, 1030794226U, 1033901713U, 1037002979U, 1040098049U, 1043186948U, 1046269699U,
         1049346328U, 1052416858U, 1055481314U, 1058539720U, 1061592099U, 1064638476U, 1067678873U, 1070713315U,
-        1073741824U};
+        1073741824U, 1076764424U};
     int32_t result = (int32_t)INT32_MIN;
     if (x > 0U) {
-        const uint32_t z = leading_zeros(x);
+        const uint32_t z = tire_q_leading_zeros(x);
         const uint32_t m = x << z; /* [2^31, 2^32): 1.f with 31 bits of f */
         const uint32_t idx = (m >> 23U) & 0xFFU;
         const uint32_t fr = (m >> 7U) & 0xFFFFU;
         const uint32_t lo = log2_q30[idx];
-        const uint32_t frac_q30 = lo + interp16(log2_q30[idx + 1U] - lo, fr); /* < 2^30 */
+        const uint32_t mid = log2_q30[idx + 1U];
+        /* quadratic interpolation: log2 is concave, the second difference
+         * negative (below 2^15 in magnitude) */
+        const uint32_t second = (mid - lo) - (log2_q30[idx + 2U] - mid);
+        const uint32_t frac_q30 = (lo + interp16(mid - lo, fr)) + ((second * second_weight(fr)) >> 16U); /* < 2^30 */
         const int32_t whole = (31 - (int32_t)z) - (int32_t)frac;
         const uint32_t frac_q26 = frac_q30 >> (30U - TIRE_Q_LOG_FRAC);
         const uint32_t one_q26 = 1UL << TIRE_Q_LOG_FRAC;
@@ -249,25 +279,32 @@ uint32_t tire_q_pow_unit(uint32_t x_q30, uint32_t n_q30)
     } else if (x_q30 > 0U) {
         const int32_t log_x = tire_q_log2(x_q30, TIRE_Q_UNIT_FRAC); /* in [-30, 0) */
         const uint32_t minus_log = (uint32_t)(-log_x);              /* Q26, < 2^31 */
-        r = tire_q_exp2_neg(tire_q_umulhi(minus_log, n_q30));      /* Q26 Q30 2^-32 = Q24 */
+        r = tire_q_exp2_neg_fine(tire_q_umulhi(minus_log, n_q30)); /* Q26 Q30 2^-32 = Q24 */
     } else {
         /* 0^n = 0 */
     }
     return r;
 }
 
-/* Q31 (unsigned, <= 2^31 + a few LSB of rounding) to Q30, rounded, at most 1.0. */
-static uint32_t unit_q31_to_q30(int64_t v)
+/* a c 2^-31 for a < 2^32 and c < 2^16, at most 1 below the exact floor:
+ * two 16 x 16 products. */
+static uint32_t mul_small_q31(uint32_t a, uint32_t c)
 {
-    int64_t c = v;
-    if (c < 0) {
-        c = 0;
-    } else if (c > (int64_t)0x80000000U) {
-        c = (int64_t)0x80000000U;
-    } else {
-        /* in range */
+    return (((a >> 16U) * c) + (((a & 0xFFFFU) * c) >> 16U)) >> 15U;
+}
+
+/* Q31 value v = base - minus + plus (as unsigned, v within [0, 2^31] up to
+ * rounding) to Q30, rounded and clamped into [0, 1]. */
+static int32_t unit_q30(uint32_t base, uint32_t minus, uint32_t plus)
+{
+    const uint32_t up = base + plus; /* < 2^31 + 2^26 */
+    uint32_t v = 0U;
+    if (up > minus) {
+        v = up - minus;
     }
-    return ((uint32_t)c + 1U) >> 1U;
+    const uint32_t c = (v > 0x80000000U) ? 0x80000000U : v;
+    const uint32_t rounded = (c + 1U) >> 1U;
+    return (int32_t)rounded;
 }
 
 void tire_q_sincos(int32_t theta_q29, int32_t *sin_q30, int32_t *cos_q30)
@@ -293,35 +330,50 @@ void tire_q_sincos(int32_t theta_q29, int32_t *sin_q30, int32_t *cos_q30)
         2147483648U};
     uint32_t a = tire_q_abs(theta_q29);
     if (a > 0x7FFFFFFFU) {
-        a = 0x7FFFFFFFU; /* theta = -4 rad: 1 LSB in, so that a << 1 below fits */
+        a = 0x7FFFFFFFU; /* theta = -4 rad: 1 LSB in, so that the shift below fits */
     }
-    /* |theta| (2/pi) in Q30: quadrant in the integer bits, table step in the
-     * next 7, the remainder r in the low 23 (units of 2^-30 quadrant) */
-    const uint32_t p = tire_q_umulhi(a << (TIRE_Q_UNIT_FRAC - TIRE_Q_ANGLE_FRAC), Q_TWO_OVER_PI_Q32);
-    const uint32_t quadrant = p >> 30U;
-    const uint32_t idx = (p >> 23U) & 0x7FU;
-    const uint32_t rem = p & 0x7FFFFFU;
-    /* b = r pi/2 2^-30 rad in Q32, below pi/256 */
-    const uint32_t b = tire_q_umulhi(rem << 9U, Q_TWO_PI_Q23);
-    const uint32_t half_b2 = tire_q_umulhi(b, b) >> 1U; /* 1 - cos b, Q32; b^4/24 < 1e-9 left out */
-    /* b^3/6 < 3.1e-7 needs few bits: 16-bit products of b in Q22 */
+    /* |theta| (2/pi) in Q30: the quadrant in the integer bits, then the
+     * nearest table step a (7 bits) and the remainder r, |r| <= half a step */
+    const uint32_t p = tire_q_umulhi_round(a << (TIRE_Q_UNIT_FRAC - TIRE_Q_ANGLE_FRAC), Q_TWO_OVER_PI_Q32);
+    const uint32_t f = p & 0x3FFFFFFFU;
+    const uint32_t idx = (f + 0x400000U) >> 23U; /* 0..128 */
+    const uint32_t step = idx << 23U;
+    const bool r_negative = f < step;
+    uint32_t r = f - step; /* |r| <= 2^22 */
+    if (r_negative) {
+        r = step - f;
+    }
+    /* |b| = r pi/2 2^-30 rad in Q32, at most pi/512 */
+    const uint32_t b = tire_q_umulhi(r << 9U, Q_TWO_PI_Q23);
+    const uint32_t half_b2 = tire_q_umulhi(b, b) >> 2U; /* 1 - cos b in Q31, < 2^16; b^4/24 < 6e-11 left out */
+    /* b^3/6 < 3.9e-8 needs few bits: 16-bit products of b in Q22 */
     const uint32_t b22 = b >> 10U;
     const uint32_t b2_q28 = (b22 * b22) >> 16U;
     const uint32_t b3_q34 = (b2_q28 * b22) >> 16U;
-    const uint32_t sin_b = b - ((b3_q34 * Q_SIXTH_Q18) >> 20U); /* Q32; b^5/120 < 3e-12 left out */
+    const uint32_t sin_b = b - ((b3_q34 * Q_SIXTH_Q18) >> 20U); /* Q32; b^5/120 < 1e-13 left out */
     const uint32_t sa = sin_q31[idx];
     const uint32_t ca = sin_q31[128U - idx];
-    /* sin(a + b) = sin a cos b + cos a sin b, cos(a + b) = cos a cos b - sin a sin b */
-    const int64_t s31 = ((int64_t)sa - (int64_t)tire_q_umulhi(sa, half_b2)) + (int64_t)tire_q_umulhi(ca, sin_b);
-    const int64_t c31 = ((int64_t)ca - (int64_t)tire_q_umulhi(ca, half_b2)) - (int64_t)tire_q_umulhi(sa, sin_b);
-    const int32_t s = (int32_t)unit_q31_to_q30(s31);
-    const int32_t c = (int32_t)unit_q31_to_q30(c31);
+    /* sin(a +- b) = sin a cos b +- cos a sin b, cos(a +- b) = cos a cos b -+ sin a sin b */
+    const uint32_t ca_sb = tire_q_umulhi(ca, sin_b);
+    const uint32_t sa_sb = tire_q_umulhi(sa, sin_b);
+    const uint32_t sa_hb = mul_small_q31(sa, half_b2);
+    const uint32_t ca_hb = mul_small_q31(ca, half_b2);
+    int32_t s = 0;
+    int32_t c = 0;
+    if (r_negative) {
+        s = unit_q30(sa, sa_hb + ca_sb, 0U);
+        c = unit_q30(ca, ca_hb, sa_sb);
+    } else {
+        s = unit_q30(sa, sa_hb, ca_sb);
+        c = unit_q30(ca, ca_hb + sa_sb, 0U);
+    }
+    const uint32_t quadrant = p >> 30U; /* |theta| < 4 < 3 pi/2: never the fourth */
     int32_t sv = s;
     int32_t cv = c;
     if (quadrant == 1U) {
         sv = c;
         cv = -s;
-    } else if (quadrant >= 2U) { /* |theta| < 4 < 3 pi/2: never the fourth quadrant */
+    } else if (quadrant >= 2U) {
         sv = -s;
         cv = -c;
     } else {
@@ -347,7 +399,7 @@ static uint32_t sqrt_norm(uint32_t x_q30, int32_t *e)
         m >>= 2U;
         *e = -1;
     } else {
-        const uint32_t z = leading_zeros(m) - 1U; /* brings the top bit to 30 */
+        const uint32_t z = tire_q_leading_zeros(m) - 1U; /* brings the top bit to 30 */
         const uint32_t pairs = z / 2U;             /* top bit to 30 or 29 */
         m <<= 2U * pairs;
         *e = (int32_t)pairs;
@@ -407,17 +459,23 @@ int32_t tire_q_acos(int32_t x_q30)
     const uint32_t one_plus = TIRE_Q_ONE + (uint32_t)xc;
     int32_t half_angle = 0; /* t/2 in Q30 */
     if (one_minus < Q_ACOS_SERIES_MAX) {
-        /* t = 2 asin(sqrt(d/2)) = sqrt(2 d) (1 + d/12 + 3 d^2/160 + ...), d = 1 - x
-         * < 2^-7: the next term, 5 d^3/896, is below 2e-9 relative. d is
-         * exact and sqrt keeps its relative precision, so t does too. */
+        /* t = 2 asin(q), q = sqrt(d/2), d = 1 - x < 2^-3: asin(q) = q sum_k
+         * c_k (q^2)^k with c_k = (2k)! / (4^k (k!)^2 (2k + 1)), to k = 6 (the
+         * next term is below 6e-11 relative). d is exact and sqrt keeps its
+         * relative precision, so t does too. */
+        static const uint32_t asin_c_q32[6] = {715827883U, 322122547U, 191739611U,
+                                              130489458U, 96087692U,  74529556U};
         if (one_minus > 0U) {
             int32_t e = 0;
-            const uint32_t s = sqrt_norm(one_minus, &e); /* sqrt d = s 2^-e, e >= 4 here */
-            const uint32_t d_q38 = one_minus << 8U;       /* < 2^31 */
-            const uint32_t corr_q38 = tire_q_umulhi(d_q38, Q_TWELFTH_Q32) +
-                                      (tire_q_umulhi(tire_q_umulhi(d_q38, d_q38), Q_3_160_Q32) >> 6U);
-            const uint32_t root2_s = tire_q_umulhi(s << 1U, Q_SQRT2_Q31);          /* sqrt 2 s in Q30 */
-            const uint32_t t_q30 = root2_s + tire_q_umulhi(root2_s, corr_q38 >> 6U); /* (1 + corr) */
+            const uint32_t s = sqrt_norm(one_minus, &e); /* sqrt d = s 2^-e, e >= 2 here */
+            const uint32_t q2_q32 = one_minus << 1U;      /* d / 2 in Q32, < 2^28 */
+            uint32_t poly = asin_c_q32[5];
+            for (uint32_t k = 5U; k > 0U; k--) {
+                poly = asin_c_q32[k - 1U] + tire_q_umulhi(q2_q32, poly);
+            }
+            const uint32_t corr_q32 = tire_q_umulhi(q2_q32, poly);                  /* sum over k >= 1 */
+            const uint32_t root2_s = tire_q_umulhi(s << 1U, Q_SQRT2_Q31);           /* sqrt 2 s in Q30 */
+            const uint32_t t_q30 = root2_s + tire_q_umulhi(root2_s, corr_q32);       /* (1 + corr) */
             half_angle = (int32_t)shift_round(t_q30, (uint32_t)e + 1U); /* t 2^-e in Q29 = t/2 in Q30 */
         }
     } else {

@@ -5,15 +5,20 @@
  * The algorithm is tire_terrain.c's: theta = end + (theta_m - end) u^2 on
  * each sub-arc with the 8 Gauss-Legendre nodes in u, and the rear node of
  * parameter u taking the normal stress of the front node of the same u (its
- * Wong-Reece equivalent angle). Formats of the intermediate values:
- *   angles, spans, offsets     Q29 (Q30 where an operand needs the bit)
- *   node weights w             Q30 (sum over an arc = its span <= pi)
- *   sigma / (k R^n)            Q30 in [0, 1]; Q28 in the sums
- *   tau / (k R^n), tau_max     Q28, below 5.8 (c / kR^n <= 4, tan phi <= 1.74)
- *   j / R                      Q28 in [-4, pi]
- *   D = tau_max e^(-|j|/K) arc Q27, below 11.6 (d tau / d s = k R^n R / K D)
- *   sums of w (tau, sigma) (cos, sin, 1)   Q26: |sum| <= pi (5.8 + 1) < 32
- *   sums of w D (cos, sin, 1)              Q25: |sum| <= pi 11.6 < 64
+ * Wong-Reece equivalent angle).
+ *
+ * Stresses are carried in a unit of k R^n 2^-e chosen per evaluation (e in
+ * [-5, 30]): the largest normal stress, (1 - cos theta_1)^n k R^n, is then
+ * between 1/2 and 1 unit and the cohesion at most 1/4, so the stresses use
+ * the full width of their formats at any sinkage; e comes back in the
+ * final gains. Formats of the intermediate values:
+ *   angles, spans, offsets       Q29
+ *   node weights w               Q29 (the weights of an arc add up to its span <= pi)
+ *   sigma                        Q30 in [0, 1] units
+ *   tau_max = c + sigma tan phi  Q30, below 2 units (c <= 1/4, tan phi <= tan 60 deg)
+ *   j / R                        Q28 in [-4, pi]
+ *   D = tau_max e^(-|j|/K) arc   Q29, below 4 units (d tau / d s = (R / K) D)
+ *   sums of w tau, w sigma, w D (times cos, sin or 1): Q27, |sum| <= pi 4 < 16
  * so no sum can overflow; only the final gains (to N and N m) saturate.
  */
 #include "tire_terrain_q.h"
@@ -23,6 +28,12 @@
 /* Gauss-Legendre with 8 nodes (the float quadrature's): the tables are in
  * tire_terrain_q_forces. */
 #define Q_NODES 8U
+
+/* The sums' format (file comment). */
+#define Q_SUM_FRAC 27
+
+/* The largest stress scale exponent: 2^30 times finer than k R^n. */
+#define Q_SCALE_EXP_MAX 30
 
 /* Below this width a sub-arc is skipped, as in the float quadrature: 1e-6
  * rad in Q29. */
@@ -184,16 +195,16 @@ int8_t tire_terrain_q_setup(const tire_wheel_q_t *wheel, const tire_soil_q_t *so
                 terrain->radius_q27 = wheel->radius_q27;
                 terrain->inv_radius = pf_gain(pf_div(one, r), 27, 30);
                 terrain->exponent_n_q30 = (uint32_t)soil->exponent_n_q30;
-                terrain->tan_phi_q30 = (uint32_t)soil->tan_phi_q30;
+                terrain->tan_phi_q31 = (uint32_t)soil->tan_phi_q30 << 1U;
                 terrain->cohesion_rel_q28 = cohesion_rel;
                 terrain->c1_q30 = soil->c1_q30;
                 terrain->c2_q30 = soil->c2_q30;
                 terrain->rebound_q30 = (uint32_t)soil->rebound_q30;
                 terrain->shear_rate = pf_gain(pf_mul(r_over_k, pf_make(Q_LOG2E_Q31, -31)), 28, 24);
-                terrain->force = pf_gain(rb_stress, 26, (int32_t)TIRE_Q_FORCE_FRAC);
-                terrain->moment = pf_gain(r2b_stress, 26, (int32_t)TIRE_Q_FORCE_FRAC);
-                terrain->dforce = pf_gain(pf_mul(rb_stress, r_over_k), 25, (int32_t)TIRE_Q_DSLIP_FRAC);
-                terrain->dmoment = pf_gain(pf_mul(r2b_stress, r_over_k), 25, (int32_t)TIRE_Q_DSLIP_FRAC);
+                terrain->force = pf_gain(rb_stress, Q_SUM_FRAC, (int32_t)TIRE_Q_FORCE_FRAC);
+                terrain->moment = pf_gain(r2b_stress, Q_SUM_FRAC, (int32_t)TIRE_Q_FORCE_FRAC);
+                terrain->dforce = pf_gain(pf_mul(rb_stress, r_over_k), Q_SUM_FRAC, (int32_t)TIRE_Q_DSLIP_FRAC);
+                terrain->dmoment = pf_gain(pf_mul(r2b_stress, r_over_k), Q_SUM_FRAC, (int32_t)TIRE_Q_DSLIP_FRAC);
                 rc = TIRE_OK;
             }
         }
@@ -203,7 +214,10 @@ int8_t tire_terrain_q_setup(const tire_wheel_q_t *wheel, const tire_soil_q_t *so
 
 /* ------------------------------------------------------- quadrature --- */
 
-/* The contact arc of one evaluation. */
+/* The contact arc of one evaluation, and its stress scale: stresses are
+ * carried in units of k R^n 2^-e, with e chosen per evaluation so that the
+ * largest normal stress, (1 - cos theta_1)^n k R^n, is in [1/2, 1] of the
+ * unit (at most 2^30 times finer than k R^n) and cohesion at most 1/4 of it. */
 typedef struct {
     int32_t theta1_q29;
     int32_t theta2_q29;
@@ -211,9 +225,11 @@ typedef struct {
     uint32_t sin_theta1_q30;
     uint32_t cos_theta1_q30;
     uint32_t one_minus_slip_q30; /* [0, 2] */
+    int32_t scale_exp;           /* e, in [-5, 30] */
+    uint32_t cohesion_q30;       /* c / (k R^n 2^-e), at most 1/4 */
 } contact_q_t;
 
-/* Running sums (formats in the file comment). */
+/* Running sums, Q27 (formats in the file comment). */
 typedef struct {
     int32_t fx;
     int32_t fz;
@@ -243,6 +259,27 @@ static uint32_t gain_clamped(uint32_t x, tire_q_gain_t g, uint32_t limit)
     return (p > limit) ? limit : p;
 }
 
+/* sum g 2^-e, saturated. */
+static int32_t gain_apply_scaled(int32_t sum, tire_q_gain_t g, int32_t e, bool *sat)
+{
+    const tire_q_gain_t scaled = {g.mant, g.shift - e};
+    return tire_q_gain_apply(sum, scaled, sat);
+}
+
+/* x 2^e for a magnitude x and e in [-31, 31], where the result fits. */
+static uint32_t scale_by(uint32_t x, int32_t e)
+{
+    uint32_t r = 0U;
+    if (e >= 0) {
+        r = x << (uint32_t)e;
+    } else if (e > -32) {
+        r = x >> (uint32_t)(-e);
+    } else {
+        /* below the last bit */
+    }
+    return r;
+}
+
 /* sin or cos (Q30, |v| <= 1) as a Q16 factor magnitude in [0, 2^16]. */
 static uint32_t factor_q16(int32_t v_q30)
 {
@@ -255,10 +292,10 @@ static int32_t with_sign(uint32_t magnitude, bool negative)
     return negative ? -v : v;
 }
 
-/* One node: sin and cos of its angle theta, its weight w (Q30), the normal stress
- * sigma / (k R^n) (Q30) and theta_1 - theta (Q29, >= 0). */
+/* One node: sin and cos of its angle theta, its weight w (Q29), the normal
+ * stress sigma (Q30, in the evaluation's unit) and theta_1 - theta (Q29). */
 static void add_node(const tire_terrain_q_t *t, const contact_q_t *c, int32_t sin_q30, int32_t cos_q30,
-                     uint32_t w_q30, uint32_t sigma_q30, uint32_t back_q29, sums_q_t *sum)
+                     uint32_t w_q29, uint32_t sigma_q30, uint32_t back_q29, sums_q_t *sum)
 {
     /* arc = sin theta_1 - sin theta >= 0 (theta <= theta_1 <= pi/2), Q30 in [0, 2] */
     const uint32_t s1 = c->sin_theta1_q30;
@@ -276,25 +313,29 @@ static void add_node(const tire_terrain_q_t *t, const contact_q_t *c, int32_t si
         j_mag_q28 = slip_arc_q28 - back_q28;
     }
     /* e^(-|j| / K) = 2^-(|j|/R R log2(e) / K) */
-    const uint32_t decay_q30 = tire_q_exp2_neg(gain_clamped(j_mag_q28, t->shear_rate, Q_EXP_ZERO_Y));
-    /* tau_max = c + sigma tan phi; tau = tau_max (1 - decay) sign(j) */
-    const uint32_t tau_max_q28 = t->cohesion_rel_q28 + tire_q_umulhi(sigma_q30, t->tan_phi_q30);
-    const uint32_t tau_q28 = tire_q_umulhi(tau_max_q28 << 1U, (TIRE_Q_ONE - decay_q30) << 1U);
-    /* D = tau_max decay arc: d tau / d s = (k R^n) (R / K) D for either sign of j */
-    const uint32_t d_q27 = tire_q_umulhi(tire_q_umulhi(tau_max_q28 << 1U, decay_q30 << 1U) << 1U, arc_q30);
-    const uint32_t w_sigma = tire_q_umulhi_round(w_q30, sigma_q30 >> 2U); /* Q26 */
-    const uint32_t w_tau = tire_q_umulhi_round(w_q30, tau_q28);          /* Q26 */
-    const uint32_t w_d = tire_q_umulhi_round(w_q30, d_q27);              /* Q25 */
+    const uint32_t decay_q30 = tire_q_exp2_neg_fine(gain_clamped(j_mag_q28, t->shear_rate, Q_EXP_ZERO_Y));
+    /* tau_max = c + sigma tan phi < 2, tau = tau_max (1 - decay) sign(j), and
+     * D = tau_max decay arc < 4 for d tau / d s = (R / K) D (either sign of j) */
+    const uint32_t tau_max_q30 = c->cohesion_q30 + tire_q_umulhi(sigma_q30 << 1U, t->tan_phi_q31);
+    /* 1 - decay is exact, so tau keeps its relative precision where j is small */
+    const uint32_t tau_q30 = tire_q_umulhi(tau_max_q30 << 1U, (TIRE_Q_ONE - decay_q30) << 1U);
+    const uint32_t tau_decay_q30 = tire_q_umulhi(tau_max_q30 << 1U, decay_q30 << 1U);
+    const uint32_t d_q29 = tire_q_umulhi(tau_decay_q30 << 1U, arc_q30);
+    /* the terms in Q27, rounded: truncation's bias, added over 16 nodes,
+     * measured 4 times the error of rounding in M_g */
+    const uint32_t w_sigma = tire_q_umulhi_round(w_q29, sigma_q30);
+    const uint32_t w_tau = tire_q_umulhi_round(w_q29, tau_q30);
+    const uint32_t w_d = tire_q_umulhi_round(w_q29 << 1U, d_q29);
     const uint32_t cf = factor_q16(cos_q30); /* cos >= 0 on the arc */
     const uint32_t sf = factor_q16(sin_q30);
     const bool s_negative = sin_q30 < 0;
+    const int32_t w_sigma_sin = with_sign(tire_q_umul16_round(w_sigma, sf), s_negative);
     /* fx += w (tau cos - sigma sin), fz += w (sigma cos + tau sin) */
-    sum->fx += with_sign(tire_q_umul16_round(w_tau, cf), j_negative) -
-               with_sign(tire_q_umul16_round(w_sigma, sf), s_negative);
+    sum->fx += with_sign(tire_q_umul16_round(w_tau, cf), j_negative) - w_sigma_sin;
     sum->fz += (int32_t)tire_q_umul16_round(w_sigma, cf) +
                with_sign(tire_q_umul16_round(w_tau, sf), j_negative != s_negative);
     sum->moment += with_sign(w_tau, j_negative);
-    sum->resistance += with_sign(tire_q_umul16_round(w_sigma, sf), s_negative);
+    sum->resistance += w_sigma_sin;
     sum->dfx += (int32_t)tire_q_umul16_round(w_d, cf);
     sum->dfz += with_sign(tire_q_umul16_round(w_d, sf), s_negative);
     sum->dmoment += (int32_t)w_d;
@@ -318,11 +359,11 @@ static void setup_contact(const tire_terrain_q_t *t, int32_t sinkage_q27, int32_
     c->one_minus_slip_q30 = TIRE_Q_ONE - (uint32_t)s;
     /* theta_m = (c1 + c2 s) theta_1, clamped into [theta_2, theta_1] */
     const uint32_t c2s_q29 = tire_q_umulhi(tire_q_abs(t->c2_q30) << 1U, tire_q_abs(s) << 1U) >> 1U;
-    const int32_t c2s = with_sign(c2s_q29, (t->c2_q30 < 0) != (s < 0));
+    const int32_t c2s = (int32_t)with_sign(c2s_q29, (t->c2_q30 < 0) != (s < 0));
     const int32_t a_q29 = (t->c1_q30 / 2) + c2s; /* c1 + c2 s in [-1, 2] */
     /* Q29 a times theta_1 in Q31 gives Q28 */
     const uint32_t tm_q28 = tire_q_umulhi(tire_q_abs(a_q29), (uint32_t)c->theta1_q29 << 2U);
-    int32_t tm = with_sign(tm_q28 << 1U, a_q29 < 0);
+    int32_t tm = (int32_t)with_sign(tm_q28 << 1U, a_q29 < 0);
     tm = (tm > c->theta1_q29) ? c->theta1_q29 : tm;
     tm = (tm < c->theta2_q29) ? c->theta2_q29 : tm;
     c->thetam_q29 = tm;
@@ -331,6 +372,19 @@ static void setup_contact(const tire_terrain_q_t *t, int32_t sinkage_q27, int32_
     tire_q_sincos(c->theta1_q29, &s1, &c1);
     c->sin_theta1_q30 = (uint32_t)s1;
     c->cos_theta1_q30 = (uint32_t)c1;
+    /* the stress unit: e from the largest normal stress and the cohesion */
+    const uint32_t sigma_max = tire_q_pow_unit(TIRE_Q_ONE - c->cos_theta1_q30, t->exponent_n_q30);
+    int32_t e = Q_SCALE_EXP_MAX;
+    if (sigma_max > 0U) {
+        e = (int32_t)tire_q_leading_zeros(sigma_max) - 2; /* sigma_max 2^e in [2^29, 2^30] */
+    }
+    if (t->cohesion_rel_q28 > 0U) {
+        const int32_t e_c = (int32_t)tire_q_leading_zeros(t->cohesion_rel_q28) - 6; /* c 2^e <= 1/4 */
+        e = (e_c < e) ? e_c : e;
+    }
+    e = (e > Q_SCALE_EXP_MAX) ? Q_SCALE_EXP_MAX : e;
+    c->scale_exp = e;
+    c->cohesion_q30 = scale_by(t->cohesion_rel_q28, e + 2);
 }
 
 void tire_terrain_q_forces(const tire_terrain_q_t *terrain, int32_t sinkage_q27, int32_t slip_q30,
@@ -345,52 +399,54 @@ void tire_terrain_q_forces(const tire_terrain_q_t *terrain, int32_t sinkage_q27,
     static const uint32_t node_wu_q32[Q_NODES] = {921726940U, 635988048U, 1027720510U, 319639275U,
                                                   858015387U, 97103883U,  426140799U,  8632454U};
     sums_q_t sum = {0, 0, 0, 0, 0, 0, 0};
+    int32_t e = 0;
     if (sinkage_q27 > 0) {
         contact_q_t c;
         setup_contact(terrain, sinkage_q27, slip_q30, &c);
-        /* front arc [theta_m, theta_1]: theta = theta_1 - span u^2 */
+        e = c.scale_exp;
+        /* front arc [theta_m, theta_1]: theta = theta_1 - span u^2; rear arc
+         * [theta_2, theta_m]: theta = theta_2 + span u^2, with the normal
+         * stress of the front node of the same u. One loop over both, so that
+         * add_node is inlined once. */
         const int32_t front_q29 = c.theta1_q29 - c.thetam_q29;
-        const uint32_t span_f = (uint32_t)front_q29; /* Q29, >= 0 */
-        const bool front = span_f > Q_ARC_MIN;
-        uint32_t sigma[Q_NODES];
-        for (uint32_t i = 0U; i < Q_NODES; i++) {
-            const uint32_t back = (tire_q_umulhi(span_f << 1U, node_u2_q32[i]) + 1U) >> 1U; /* Q29 */
-            const int32_t theta = c.theta1_q29 - (int32_t)back;
-            int32_t s = 0;
-            int32_t co = 0;
-            tire_q_sincos(theta, &s, &co);
-            /* sigma / (k R^n) = (cos theta - cos theta_1)^n, the base clamped at 0 */
-            const uint32_t base = (co > (int32_t)c.cos_theta1_q30) ? ((uint32_t)co - c.cos_theta1_q30) : 0U;
-            sigma[i] = tire_q_pow_unit(base, terrain->exponent_n_q30);
-            if (front) {
-                add_node(terrain, &c, s, co, tire_q_umulhi(span_f << 1U, node_wu_q32[i]), sigma[i], back, &sum);
-            }
-        }
-        /* rear arc [theta_2, theta_m]: theta = theta_2 + span u^2, the
-         * normal stress of the front node of the same u */
         const int32_t rear_q29 = c.thetam_q29 - c.theta2_q29;
+        const int32_t total_q29 = c.theta1_q29 - c.theta2_q29;
+        const uint32_t span_f = (uint32_t)front_q29; /* Q29, >= 0 */
         const uint32_t span_r = (uint32_t)rear_q29;
-        if (span_r > Q_ARC_MIN) {
-            const int32_t total_q29 = c.theta1_q29 - c.theta2_q29;
-            const uint32_t total = (uint32_t)total_q29;
-            for (uint32_t i = 0U; i < Q_NODES; i++) {
-                const uint32_t fwd = (tire_q_umulhi(span_r << 1U, node_u2_q32[i]) + 1U) >> 1U;
-                const int32_t theta = c.theta2_q29 + (int32_t)fwd;
+        const uint32_t total = (uint32_t)total_q29;
+        const bool front_wide = span_f > Q_ARC_MIN;
+        const bool rear_wide = span_r > Q_ARC_MIN;
+        uint32_t sigma[Q_NODES];
+        for (uint32_t k = 0U; k < (2U * Q_NODES); k++) {
+            const bool on_front = k < Q_NODES;
+            const uint32_t i = on_front ? k : (k - Q_NODES);
+            const uint32_t span = on_front ? span_f : span_r;
+            if (on_front || rear_wide) {
+                const uint32_t offset = (tire_q_umulhi(span << 1U, node_u2_q32[i]) + 1U) >> 1U; /* Q29 */
+                const int32_t theta = on_front ? (c.theta1_q29 - (int32_t)offset) : (c.theta2_q29 + (int32_t)offset);
                 int32_t s = 0;
                 int32_t co = 0;
                 tire_q_sincos(theta, &s, &co);
-                add_node(terrain, &c, s, co, tire_q_umulhi(span_r << 1U, node_wu_q32[i]), sigma[i], total - fwd,
-                         &sum);
+                if (on_front) {
+                    /* sigma = (cos theta - cos theta_1)^n (k R^n), the base clamped at 0 */
+                    const uint32_t base = (co > (int32_t)c.cos_theta1_q30) ? ((uint32_t)co - c.cos_theta1_q30) : 0U;
+                    const uint32_t sigma_unit = scale_by(tire_q_pow_unit(base, terrain->exponent_n_q30), e);
+                    sigma[i] = (sigma_unit > TIRE_Q_ONE) ? TIRE_Q_ONE : sigma_unit;
+                }
+                if (!on_front || front_wide) {
+                    const uint32_t back = on_front ? offset : (total - offset); /* theta_1 - theta */
+                    add_node(terrain, &c, s, co, tire_q_umulhi(span, node_wu_q32[i]), sigma[i], back, &sum);
+                }
             }
         }
     }
     bool sat = false;
-    forces->fx_q15 = tire_q_gain_apply(sum.fx, terrain->force, &sat);
-    forces->fz_q15 = tire_q_gain_apply(sum.fz, terrain->force, &sat);
-    forces->resistance_q15 = tire_q_gain_apply(sum.resistance, terrain->force, &sat);
-    forces->moment_q15 = tire_q_gain_apply(sum.moment, terrain->moment, &sat);
-    forces->dfx_dslip_q11 = tire_q_gain_apply(sum.dfx, terrain->dforce, &sat);
-    forces->dfz_dslip_q11 = tire_q_gain_apply(sum.dfz, terrain->dforce, &sat);
-    forces->dmoment_dslip_q11 = tire_q_gain_apply(sum.dmoment, terrain->dmoment, &sat);
+    forces->fx_q15 = gain_apply_scaled(sum.fx, terrain->force, e, &sat);
+    forces->fz_q15 = gain_apply_scaled(sum.fz, terrain->force, e, &sat);
+    forces->resistance_q15 = gain_apply_scaled(sum.resistance, terrain->force, e, &sat);
+    forces->moment_q15 = gain_apply_scaled(sum.moment, terrain->moment, e, &sat);
+    forces->dfx_dslip_q11 = gain_apply_scaled(sum.dfx, terrain->dforce, e, &sat);
+    forces->dfz_dslip_q11 = gain_apply_scaled(sum.dfz, terrain->dforce, e, &sat);
+    forces->dmoment_dslip_q11 = gain_apply_scaled(sum.dmoment, terrain->dmoment, e, &sat);
     forces->saturated = sat;
 }

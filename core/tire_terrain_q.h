@@ -50,15 +50,15 @@ typedef struct {
     int32_t radius_q27;
     tire_q_gain_t inv_radius;  /* sinkage (Q27) to h / R (Q30) */
     uint32_t exponent_n_q30;
-    uint32_t tan_phi_q30;
+    uint32_t tan_phi_q31;
     uint32_t cohesion_rel_q28; /* c / (k R^n), at most 4 */
     int32_t c1_q30;
     int32_t c2_q30;
     uint32_t rebound_q30;
     tire_q_gain_t shear_rate;  /* |j| / R (Q28) to |j| log2(e) / K (Q24) */
-    tire_q_gain_t force;       /* force sums (Q26) to N (Q15): R b k R^n */
-    tire_q_gain_t moment;      /* moment sum (Q26) to N m (Q15): R^2 b k R^n */
-    tire_q_gain_t dforce;      /* slip-partial sums (Q25) to N (Q11): R b k R^n R / K */
+    tire_q_gain_t force;       /* force sums (Q27) to N (Q15): R b k R^n */
+    tire_q_gain_t moment;      /* moment sum (Q27) to N m (Q15): R^2 b k R^n */
+    tire_q_gain_t dforce;      /* slip-partial sums (Q27) to N (Q11): R b k R^n R / K */
     tire_q_gain_t dmoment;     /* R^2 b k R^n R / K, to N m (Q11) */
 } tire_terrain_q_t;
 

@@ -239,15 +239,15 @@ static void test_trig(void)
     }
     report("acos", worst, "abs", 4e-8);
     /* the entry angle of small sinkage: theta_1 = acos(1 - h/R), h/R from 1e-7
-     * to 1e-2; the angle's own Q29 rounding (half an LSB) taken off */
+     * to 1/8 (the series); the angle's own Q29 rounding (half an LSB) taken off */
     worst = 0.0;
     for (int i = 0; i < SAMPLES; i++) {
-        const int32_t rho = (int32_t)q_from(pow(10.0, -7.0 + ((5.0 * i) / (SAMPLES - 1))), 30U);
+        const int32_t rho = (int32_t)q_from(pow(10.0, -7.0 + ((6.09691 * i) / (SAMPLES - 1))), 30U);
         const double want = acos(1.0 - q_value((double)rho, 30U));
         const double err = fabs(q_value((double)tire_q_acos((int32_t)0x40000000 - rho), 29U) - want) - 0x1p-30;
         worst = fmax(worst, err / want);
     }
-    report("acos", worst, "rel (x >= 0.99)", 5e-8);
+    report("acos", worst, "rel (x >= 7/8)", 5e-9);
     TH_CHECK(tire_q_acos(0x40000000) == 0);
     TH_CHECK(tire_q_acos(INT32_MAX) == 0);
     TH_NEAR(q_value((double)tire_q_acos(-INT32_MAX), 29U), acos(-1.0), 4e-8);
