@@ -127,10 +127,10 @@ $(BUILD)/target/golden-host: $(FW_SRC:$(BM)/startup.c=) $(BM)/golden_main.c $(BM
 # Cortex-M0 (QEMU microbit, nRF51: ARMv6-M, no FPU, no long multiply, 256 KiB
 # flash, 16 KiB RAM; docs/fixed-point.md): the fixed-point suites (tests/main.c
 # with TESTS_FIXED_ONLY, the double core as their reference) and their host
-# twin, and the integer-only benchmark of the soil path.
+# twin, and the integer-only benchmark of the soil path (tests/target/run_m0.sh).
 M0_FLAGS := -mcpu=cortex-m0 -mthumb -mfloat-abi=soft
 M0_LDFLAGS := -T $(CURDIR)/$(BM)/nrf51.ld --specs=rdimon.specs -Wl,--gc-sections
-FIXED_TEST_SRC := tests/main.c tests/harness.c tests/test_fixed.c tests/test_terrain_q.c tests/test_lssvm.c tools/rig.c
+FIXED_TEST_SRC := tests/main.c tests/harness.c tests/test_fixed.c tests/test_terrain_q.c
 $(BUILD)/target/test-fixed-m0.elf: $(CORE_SRC) $(GEN_SRC) $(FIXED_TEST_SRC) $(BM)/startup_m0.c $(BM)/nrf51.ld
 	@mkdir -p $(BUILD)/target/su-m0-test
 	cd $(BUILD)/target/su-m0-test && $(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS:-I%=-I$(CURDIR)/%) -DTIRE_REAL_DOUBLE=1 -DTESTS_FIXED_ONLY=1 \

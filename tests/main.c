@@ -4,8 +4,10 @@
 
 #include <stdio.h>
 
-/* TESTS_FIXED_ONLY=1: the fixed-point suites and the LSSVM map's (the
- * Cortex-M0 image and its host twin, tests/target/run_m0.sh). */
+/* TESTS_FIXED_ONLY=1: the fixed-point suites alone (the Cortex-M0 image and
+ * its host twin, tests/target/run_m0.sh). The LSSVM suite is left out there:
+ * its float ring-model case takes some 6 minutes in soft double on the
+ * emulated M0; the map's fixed-point bits are pinned in suite_fixed. */
 #ifndef TESTS_FIXED_ONLY
 #define TESTS_FIXED_ONLY 0
 #endif
@@ -18,9 +20,7 @@ int main(void)
     suite_math();
     suite_terrain();
     suite_model();
-#endif
     suite_lssvm();
-#if !TESTS_FIXED_ONLY
     suite_can();
 #endif
     suite_fixed();

@@ -49,6 +49,7 @@ run_part "compiler matrix (gcc, clang; -O0, -O2; -m64, -m32; host tools)" bash t
 run_part "host suite under ASan + UBSan" env BUILD="$BUILD/asan" bash tests/sanitize.sh
 run_part "bounded fuzzing (10 s a target)" env FUZZ_SECONDS=10 bash tests/fuzz/run.sh
 run_part "emulated Cortex-M4F (QEMU)" bash tests/target/run_target.sh
+run_part "emulated Cortex-M0 (QEMU microbit): fixed-point suites, no floating-point routine" bash tests/target/run_m0.sh
 run_part "target footprint" bash tests/target/size.sh
 run_part "hardware-in-the-loop on vcan0" tests/hil/uml-run.sh --timeout 300 -- bash tests/hil/hil_checks.sh
 run_part "soak: 120 s of random faults on vcan0" env UML_PASS_ENV=SOAK_SECONDS SOAK_SECONDS=120 \
