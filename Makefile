@@ -129,16 +129,20 @@ $(BUILD)/target/golden-host: $(FW_SRC:$(BM)/startup.c=) $(BM)/golden_main.c $(BM
 # with TESTS_FIXED_ONLY, the double core as their reference) and their host
 # twin, and the integer-only benchmark of the soil path (tests/target/run_m0.sh).
 M0_FLAGS := -mcpu=cortex-m0 -mthumb -mfloat-abi=soft
-M0_LDFLAGS := -T $(CURDIR)/$(BM)/nrf51.ld --specs=rdimon.specs -Wl,--gc-sections
+M0_LDFLAGS := -T $(BM)/nrf51.ld --specs=rdimon.specs -Wl,--gc-sections
 FIXED_TEST_SRC := tests/main.c tests/harness.c tests/test_fixed.c tests/test_terrain_q.c
 $(BUILD)/target/test-fixed-m0.elf: $(CORE_SRC) $(GEN_SRC) $(FIXED_TEST_SRC) $(BM)/startup_m0.c $(BM)/nrf51.ld
-	@mkdir -p $(BUILD)/target/su-m0-test
-	cd $(BUILD)/target/su-m0-test && $(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS:-I%=-I$(CURDIR)/%) -DTIRE_REAL_DOUBLE=1 -DTESTS_FIXED_ONLY=1 \
-	    $(addprefix $(CURDIR)/,$(CORE_SRC) $(GEN_SRC) $(FIXED_TEST_SRC) $(BM)/startup_m0.c) $(M0_LDFLAGS) -lm -o $(CURDIR)/$@
-$(BUILD)/target/bench-m0.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_m0.c $(BM)/startup_m0.c $(BM)/nrf51.ld
-	@mkdir -p $(BUILD)/target/su-m0-bench
-	cd $(BUILD)/target/su-m0-bench && $(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS:-I%=-I$(CURDIR)/%) \
-	    $(addprefix $(CURDIR)/,$(CORE_SRC) $(GEN_SRC) $(BM)/bench_m0.c $(BM)/startup_m0.c) $(M0_LDFLAGS) -o $(CURDIR)/$@
+	@mkdir -p $(dir $@)
+	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) -DTIRE_REAL_DOUBLE=1 -DTESTS_FIXED_ONLY=1 $(filter %.c,$^) $(M0_LDFLAGS) -lm -o $@
+$(BUILD)/target/bench-m0.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $(BM)/startup_m0.c $(BM)/nrf51.ld
+	@mkdir -p $(dir $@)
+	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(filter %.c,$^) $(M0_LDFLAGS) -o $@
+# The same benchmark on the M3 (soft float, long multiply, divide) and the
+# M4F, for comparison: make bench-fixed.
+$(BUILD)/target/bench-fixed-m3.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $(BM)/startup.c
+	$(ARM_CC) $(M3_FLAGS) $(TARGET_CFLAGS) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
+$(BUILD)/target/bench-fixed-m4.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $(BM)/startup.c
+	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
 $(BUILD)/test-fixed-f64: $(FIXED_TEST_SRC) $(BUILD)/libtire-f64.a
 	$(CC) $(WARNINGS) $(OPT) -Icore -Igen -Itools -Itests $(CFLAGS) $(f64_DEF) -DTESTS_FIXED_ONLY=1 $^ -lm -o $@
 M0_IMAGES := $(BUILD)/target/test-fixed-m0.elf $(BUILD)/target/bench-m0.elf
@@ -151,6 +155,10 @@ test-target: cross
 	BUILD=$(BUILD) bash tests/target/run_target.sh
 test-m0: $(M0_IMAGES) $(BUILD)/test-fixed-f64
 	BUILD=$(BUILD) ARM_CC=$(ARM_CC) bash tests/target/run_m0.sh
+.PHONY: bench-fixed
+bench-fixed: $(BUILD)/target/bench-m0.elf $(BUILD)/target/bench-fixed-m3.elf $(BUILD)/target/bench-fixed-m4.elf
+	@for m in "microbit bench-m0" "mps2-an385 bench-fixed-m3" "mps2-an386 bench-fixed-m4"; do set -- $$m; echo "$$2 (QEMU -M $$1, -icount shift=0):"; \
+	    qemu-system-arm -M $$1 -nographic -semihosting-config enable=on,target=native -icount shift=0 -kernel $(BUILD)/target/$$2.elf; done
 size: cross
 	BUILD=$(BUILD) bash tests/target/size.sh
 

@@ -3,17 +3,17 @@
  * core (docs/fixed-point.md): the Q format of each quantity, saturating
  * helpers, and the elementary functions the soil model needs.
  *
- * A value in Qf is the integer times 2^-f. Every function here works on
- * int32_t/uint32_t alone (products through 16 x 16 -> 32-bit multiplies,
- * so an ARMv6-M core without a long multiply needs no library call), never
- * wraps, and gives the same bits on every C99 target. Functions that can
- * leave their output range saturate and set *sat (never clear it), so one
- * flag per tick can become a status bit.
+ * A value in Qf is the integer times 2^-f. Products go through 16 x 16 ->
+ * 32-bit multiplies, so an ARMv6-M core without a long multiply needs no
+ * library routine, and division is by shift and subtract: nothing here
+ * calls a floating-point or division routine, nothing wraps, and the bits
+ * are the same on every C99 target. Functions that can leave their output
+ * range saturate and set *sat (never clear it), so that one flag per tick
+ * can become a status bit.
  *
  * Errors below are the largest measured against the host's double libm by
- * tests/test_fixed.c over the stated range (docs/fixed-point.md lists them
- * with the argument grids). Constant time: no loop depends on the argument
- * except where stated.
+ * tests/test_fixed.c on the grids of docs/fixed-point.md. No loop depends
+ * on the argument: every function takes a bounded number of steps.
  */
 #ifndef TIRE_FIXED_H
 #define TIRE_FIXED_H
@@ -116,7 +116,8 @@ static inline int32_t tire_q_sat32(int64_t v, bool *sat)
  * in five halving steps: ARMv6-M has no count-leading-zeros instruction. */
 uint32_t tire_q_leading_zeros(uint32_t x);
 
-/* x * g for a signed x (rounded towards zero after the product's floor). */
+/* x * g for a signed x, saturated: the magnitude is rounded down (the
+ * product's floor, then the shift's). */
 int32_t tire_q_gain_apply(int32_t x, tire_q_gain_t g, bool *sat);
 
 /* floor(num / den) for den > 0 and a quotient below 2^32 (the caller's
@@ -131,42 +132,51 @@ int32_t tire_q_div(int32_t num, int32_t den, uint32_t frac, bool *sat);
 
 /* ------------------------------------------- elementary functions --- */
 
-/* 2^-y in Q30 for y in UQ8.24: a table of 2^(-i/256) with linear
- * interpolation, shifted by the integer part. 0 for y >= 31.5 (below half
- * an LSB). Relative error 9.2e-7 before the shift's rounding: the LSSVM
- * map's kernels. */
+/* y = 31.5 in Q24: from here on 2^-y is below half a Q30 LSB (0.35), and
+ * both forms below give 0. */
+#define TIRE_Q_EXP2_ZERO_Y 0x1F800000U
+
+/* 2^-y in Q30 for y in UQ8.24: a 258-entry table of 2^(-i/256) with linear
+ * interpolation, then a rounded shift by the integer part; 0 from
+ * TIRE_Q_EXP2_ZERO_Y on. Relative error 9.25e-7 (the chord's; 973 LSB at
+ * y = 0): the LSSVM map's kernels, whose bits it keeps. */
 uint32_t tire_q_exp2_neg(uint32_t y_q24);
 
 /* The same with quadratic interpolation (the table's second difference):
- * relative error 1.4e-9, for the soil, where 1 - 2^-y must keep its
- * relative precision at small y. */
+ * within 3.5 LSB (1.1e-8 relative for y <= 4), for the soil, where
+ * 1 - 2^-y must keep its relative precision at small y. */
 uint32_t tire_q_exp2_neg_fine(uint32_t y_q24);
 
-/* e^-t in Q30 for t in UQ8.24 (t >= 0): 2^-(t log2 e). */
+/* e^-t in Q30 for t in UQ8.24: 2^-(t log2 e) by the quadratic form,
+ * 0 from t = 22 on. Within 23 LSB (2.9e-8 relative for t <= 2.8). */
 uint32_t tire_q_exp_neg(uint32_t t_q24);
 
-/* log2 of x 2^-frac for x > 0 (frac <= 31), in Q26: the leading bit's
- * position and a 257-entry table of log2(1 + i/256) with linear
- * interpolation. x = 0 gives INT32_MIN. */
+/* log2 of x 2^-frac for x > 0 and frac <= 31, in Q26: the leading bit's
+ * position and a 258-entry table of log2(1 + i/256) with quadratic
+ * interpolation. Within 2.6e-8 for x from 2^-30 to 2; 0 gives INT32_MIN. */
 int32_t tire_q_log2(uint32_t x, uint32_t frac);
 
 /* x^n in Q30 for x in [0, 1] (Q30, larger x taken as 1) and n in (0, 2)
- * (Q30): 2^-(n (-log2 x)). x = 0 gives 0. */
+ * (Q30): 2^-(n (-log2 x)); 0^n = 0. For n = 0.3 .. 1.3 and x from 1e-8:
+ * within 34 LSB, 4.2e-8 relative where x^n >= 1/16. */
 uint32_t tire_q_pow_unit(uint32_t x_q30, uint32_t n_q30);
 
-/* sin and cos in Q30 of theta in Q29 (any int32, |theta| < 4 rad): a
- * 129-entry quarter-wave table of sin(i pi/256) and the angle-addition
- * formulas with the remainder's Taylor terms. */
+/* sin and cos in Q30 of theta in Q29 (any int32, |theta| <= 4 rad): the
+ * nearest step of a 129-entry quarter-wave table of sin(i pi/256) and the
+ * angle-addition formulas with the remainder's Taylor terms. Within 3.2e-9
+ * (3.4 LSB). */
 void tire_q_sincos(int32_t theta_q29, int32_t *sin_q30, int32_t *cos_q30);
 
-/* sqrt(x) in Q30 for x in UQ2.30 (x < 4): normalised to [0.5, 2), seeded
- * from a 24-entry table of 1/sqrt and refined by three Newton steps. */
+/* sqrt(x) in Q30 for x in UQ2.30 (x < 4): normalised to [0.5, 2) by even
+ * shifts, seeded from a 24-entry table of 1/sqrt and refined by three Newton
+ * steps. Within 5.5 LSB, 3.3e-9 relative for x >= 1/4. */
 uint32_t tire_q_sqrt(uint32_t x_q30);
 
-/* acos(x) in Q29, in [0, pi], for x in Q30 clamped into [-1, 1]: the
- * angle of (x, sqrt((1 - x)(1 + x))) by 16 CORDIC rotations and the
- * remainder's first-order term. 1 - x is formed exactly, so the entry
- * angle of a small sinkage keeps its relative accuracy. */
+/* acos(x) in Q29, in [0, pi], for x in Q30 clamped into [-1, 1]. 1 - x is
+ * formed exactly: below 1/8 the arcsine series of sqrt((1 - x)/2) keeps the
+ * relative accuracy of the small angles a small sinkage gives (4.5e-9 plus
+ * the output's half LSB); above it, 16 CORDIC rotations of (sqrt(1 + x),
+ * sqrt(1 - x)) and the remainder's first-order term. Within 1.05e-8. */
 int32_t tire_q_acos(int32_t x_q30);
 
 #endif /* TIRE_FIXED_H */

@@ -5,7 +5,8 @@
  */
 #include "tire_fixed.h"
 
-#define Q_LOG2E_Q31 3098164009U    /* log2(e) 2^31 */
+#define Q_LOG2E_MINUS1_Q32 1901360723U /* (log2(e) - 1) 2^32 */
+#define Q_EXP_NEG_ZERO_T 0x16000000U     /* t = 22 in Q24: e^-22 2^30 = 0.3 rounds to 0 */
 #define Q_TWO_OVER_PI_Q32 2734261102U /* (2 / pi) 2^32 */
 #define Q_TWO_PI_Q23 52707179U     /* (2 pi) 2^23: a table step's remainder to radians */
 #define Q_SIXTH_Q18 43691U         /* 2^18 / 6, rounded */
@@ -18,8 +19,6 @@
  * R / 8), CORDIC beyond */
 #define Q_ACOS_SERIES_MAX 0x8000000U
 #define Q_SQRT2_Q31 3037000500U  /* sqrt(2) 2^31 */
-/* y at and beyond which 2^-y is below half a Q30 LSB: 2^-31.5 2^30 = 0.35 */
-#define Q_EXP2_ZERO_Y 0x1F800000U
 
 /* d fr 2^-16 rounded down, exactly, for d < 2^23 and fr < 2^16, from two
  * 32-bit products: d fr = (d (fr >> 8)) 2^8 + d (fr & 255). */
@@ -209,9 +208,12 @@ uint32_t tire_q_exp2_neg_fine(uint32_t y_q24)
 
 uint32_t tire_q_exp_neg(uint32_t t_q24)
 {
-    /* t log2 e in Q23 (< 2^32 for any t < 256), then Q24 unless 2^-y is 0 */
-    const uint32_t y_q23 = tire_q_umulhi(t_q24, Q_LOG2E_Q31);
-    return (y_q23 >= (Q_EXP2_ZERO_Y >> 1U)) ? 0U : tire_q_exp2_neg_fine(y_q23 << 1U);
+    /* y = t log2 e = t + t (log2 e - 1) in Q24, below 31.8 for t < 22 */
+    uint32_t r = 0U;
+    if (t_q24 < Q_EXP_NEG_ZERO_T) {
+        r = tire_q_exp2_neg_fine(t_q24 + tire_q_umulhi_round(t_q24, Q_LOG2E_MINUS1_Q32));
+    }
+    return r;
 }
 
 int32_t tire_q_log2(uint32_t x, uint32_t frac)
@@ -259,10 +261,13 @@ int32_t tire_q_log2(uint32_t x, uint32_t frac)
         const uint32_t fr = (m >> 7U) & 0xFFFFU;
         const uint32_t lo = log2_q30[idx];
         const uint32_t mid = log2_q30[idx + 1U];
-        /* quadratic interpolation: log2 is concave, the second difference
-         * negative (below 2^15 in magnitude) */
-        const uint32_t second = (mid - lo) - (log2_q30[idx + 2U] - mid);
-        const uint32_t frac_q30 = (lo + interp16(mid - lo, fr)) + ((second * second_weight(fr)) >> 16U); /* < 2^30 */
+        /* quadratic interpolation (log2 is concave: the second difference is
+         * negative, below 2^15 in magnitude), and the 7 bits of m below fr
+         * along the step's slope (d < 2^23: d 127 < 2^30) */
+        const uint32_t d = mid - lo;
+        const uint32_t second = d - (log2_q30[idx + 2U] - mid);
+        const uint32_t below = (d * (m & 0x7FU)) >> 23U;
+        const uint32_t frac_q30 = ((lo + interp16(d, fr)) + below) + ((second * second_weight(fr)) >> 16U); /* < 2^30 */
         const int32_t whole = (31 - (int32_t)z) - (int32_t)frac;
         const uint32_t frac_q26 = frac_q30 >> (30U - TIRE_Q_LOG_FRAC);
         const uint32_t one_q26 = 1UL << TIRE_Q_LOG_FRAC;
@@ -279,7 +284,7 @@ uint32_t tire_q_pow_unit(uint32_t x_q30, uint32_t n_q30)
     } else if (x_q30 > 0U) {
         const int32_t log_x = tire_q_log2(x_q30, TIRE_Q_UNIT_FRAC); /* in [-30, 0) */
         const uint32_t minus_log = (uint32_t)(-log_x);              /* Q26, < 2^31 */
-        r = tire_q_exp2_neg_fine(tire_q_umulhi(minus_log, n_q30)); /* Q26 Q30 2^-32 = Q24 */
+        r = tire_q_exp2_neg_fine(tire_q_umulhi_round(minus_log, n_q30)); /* Q26 Q30 2^-32 = Q24 */
     } else {
         /* 0^n = 0 */
     }

@@ -40,8 +40,6 @@
 #define Q_ARC_MIN 537U
 
 #define Q_LOG2E_Q31 3098164009U /* log2(e) 2^31 */
-/* y beyond which 2^-y is 0 in Q30 (tire_q_exp2_neg): 31.5 in Q24 */
-#define Q_EXP_ZERO_Y 0x1F800000U
 
 /* Setup ranges (tire_terrain_q.h) in their Q formats. */
 #define Q_RADIUS_MIN 6710886   /* 0.05 m in Q27 */
@@ -313,7 +311,7 @@ static void add_node(const tire_terrain_q_t *t, const contact_q_t *c, int32_t si
         j_mag_q28 = slip_arc_q28 - back_q28;
     }
     /* e^(-|j| / K) = 2^-(|j|/R R log2(e) / K) */
-    const uint32_t decay_q30 = tire_q_exp2_neg_fine(gain_clamped(j_mag_q28, t->shear_rate, Q_EXP_ZERO_Y));
+    const uint32_t decay_q30 = tire_q_exp2_neg_fine(gain_clamped(j_mag_q28, t->shear_rate, TIRE_Q_EXP2_ZERO_Y));
     /* tau_max = c + sigma tan phi < 2, tau = tau_max (1 - decay) sign(j), and
      * D = tau_max decay arc < 4 for d tau / d s = (R / K) D (either sign of j) */
     const uint32_t tau_max_q30 = c->cohesion_q30 + tire_q_umulhi(sigma_q30 << 1U, t->tan_phi_q31);

@@ -98,6 +98,10 @@ static void test_saturation(void)
     sat = false;
     TH_CHECK(tire_q_signed(12U, true, &sat) == -12 && !sat);
     TH_CHECK(tire_q_abs((int32_t)INT32_MIN) == 0x80000000U);
+    TH_CHECK(tire_q_leading_zeros(0U) == 32U);
+    TH_CHECK(tire_q_leading_zeros(1U) == 31U);
+    TH_CHECK(tire_q_leading_zeros(0x00012345U) == 15U);
+    TH_CHECK(tire_q_leading_zeros(0x80000000U) == 0U);
     /* gains: 3 = 0.75 2^2 (mant 0.75 2^32), applied to +-1000 */
     const tire_q_gain_t three = {0xC0000000U, 2};
     TH_CHECK(tire_q_gain_apply(1000, three, &sat) == 3000 && !sat);
@@ -151,6 +155,21 @@ static void test_exp(void)
     }
     report("2^-y", worst_rel, "rel (y <= 4)", 9.5e-7);
     report("2^-y", worst_abs, "abs (LSB)", 1000.0);
+    worst_rel = 0.0;
+    worst_abs = 0.0;
+    for (int i = 0; i < SAMPLES; i++) {
+        const uint32_t y = (uint32_t)(((uint64_t)i * (32U << 24U)) / (SAMPLES - 1));
+        const double want = exp2(-q_value((double)y, 24U));
+        const double got = q_value((double)tire_q_exp2_neg_fine(y), 30U);
+        worst_abs = fmax(worst_abs, fabs(got - want) * 0x1p30);
+        if (want >= 0x1p-4) {
+            worst_rel = fmax(worst_rel, fabs(got - want) / want);
+        }
+    }
+    report("2^-y fine", worst_rel, "rel (y <= 4)", 1.5e-8);
+    report("2^-y fine", worst_abs, "abs (LSB)", 4.0);
+    TH_CHECK(tire_q_exp2_neg_fine(0U) == 0x40000000U);
+    TH_CHECK(tire_q_exp2_neg_fine(0xFFFFFFFFU) == 0U);
     TH_CHECK(tire_q_exp2_neg(0U) == 0x40000000U);
     TH_CHECK(tire_q_exp2_neg(31U << 24U) == 1U);
     TH_CHECK(tire_q_exp2_neg(63U << 23U) == 0U);
@@ -166,9 +185,10 @@ static void test_exp(void)
             worst_rel = fmax(worst_rel, fabs(got - want) / want);
         }
     }
-    report("e^-t", worst_rel, "rel (t <= 2.8)", 1.2e-6);
-    report("e^-t", worst_abs, "abs (LSB)", 1200.0);
+    report("e^-t", worst_rel, "rel (t <= 2.8)", 4e-8);
+    report("e^-t", worst_abs, "abs (LSB)", 32.0);
     TH_CHECK(tire_q_exp_neg(0xFFFFFFFFU) == 0U);
+    TH_CHECK(tire_q_exp_neg(0U) == 0x40000000U);
 }
 
 static void test_log_pow(void)
@@ -182,7 +202,7 @@ static void test_log_pow(void)
         const double want = log2(q_value((double)x, 30U));
         worst = fmax(worst, fabs(q_value((double)tire_q_log2(x, 30U), 26U) - want));
     }
-    report("log2", worst, "abs", 3.0e-6);
+    report("log2", worst, "abs", 4e-8);
     TH_CHECK(tire_q_log2(0U, 0U) == INT32_MIN);
     TH_CHECK(tire_q_log2(1U, 0U) == 0);
     TH_CHECK(tire_q_log2(1U, 31U) == -31 * (1 << 26));
@@ -202,8 +222,8 @@ static void test_log_pow(void)
             }
         }
     }
-    report("x^n", worst, "rel (x^n >= 1/16)", 4.0e-6);
-    report("x^n", worst_abs, "abs (LSB)", 4000.0);
+    report("x^n", worst, "rel (x^n >= 1/16)", 6e-8);
+    report("x^n", worst_abs, "abs (LSB)", 48.0);
     TH_CHECK(tire_q_pow_unit(0U, q_from(0.5, 30U)) == 0U);
     TH_CHECK(tire_q_pow_unit(0x40000000U, q_from(0.5, 30U)) == 0x40000000U);
     TH_CHECK(tire_q_pow_unit(0x7FFFFFFFU, q_from(1.3, 30U)) == 0x40000000U);
@@ -223,8 +243,8 @@ static void test_trig(void)
         worst_s = fmax(worst_s, fabs(q_value((double)s, 30U) - sin(t)));
         worst_c = fmax(worst_c, fabs(q_value((double)c, 30U) - cos(t)));
     }
-    report("sin", worst_s, "abs", 8e-9);
-    report("cos", worst_c, "abs", 8e-9);
+    report("sin", worst_s, "abs", 4e-9);
+    report("cos", worst_c, "abs", 4e-9);
     int32_t s = 1;
     int32_t c = 0;
     tire_q_sincos(0, &s, &c);
@@ -237,7 +257,7 @@ static void test_trig(void)
         const int32_t x = (int32_t)floor((-1.0 + ((2.0 * i) / (SAMPLES - 1))) * 0x1p30 + 0.5);
         worst = fmax(worst, fabs(q_value((double)tire_q_acos(x), 29U) - acos(q_value((double)x, 30U))));
     }
-    report("acos", worst, "abs", 4e-8);
+    report("acos", worst, "abs", 1.4e-8);
     /* the entry angle of small sinkage: theta_1 = acos(1 - h/R), h/R from 1e-7
      * to 1/8 (the series); the angle's own Q29 rounding (half an LSB) taken off */
     worst = 0.0;
@@ -247,7 +267,7 @@ static void test_trig(void)
         const double err = fabs(q_value((double)tire_q_acos((int32_t)0x40000000 - rho), 29U) - want) - 0x1p-30;
         worst = fmax(worst, err / want);
     }
-    report("acos", worst, "rel (x >= 7/8)", 5e-9);
+    report("acos", worst, "rel (x >= 7/8)", 6e-9);
     TH_CHECK(tire_q_acos(0x40000000) == 0);
     TH_CHECK(tire_q_acos(INT32_MAX) == 0);
     TH_NEAR(q_value((double)tire_q_acos(-INT32_MAX), 29U), acos(-1.0), 4e-8);
@@ -264,7 +284,7 @@ static void test_trig(void)
             worst = fmax(worst, fabs(got - want) / want);
         }
     }
-    report("sqrt", worst, "rel (x >= 1/4)", 1e-8);
+    report("sqrt", worst, "rel (x >= 1/4)", 4.5e-9);
     report("sqrt", worst_abs, "abs (LSB)", 8.0);
     TH_CHECK(tire_q_sqrt(0U) == 0U);
     TH_CHECK(tire_q_sqrt(0x40000000U) == 0x40000000U);
@@ -303,7 +323,7 @@ static void test_lssvm_q_bits(void)
 void suite_fixed(void)
 {
     th_run("fixed: the products and the division step against exact 64-bit ones", test_products);
-    th_run("fixed: saturation, gains, division", test_saturation);
+    th_run("fixed: saturation, leading zeros, gains, division", test_saturation);
     th_run("fixed: 2^-y and e^-t", test_exp);
     th_run("fixed: log2 and x^n on the soil exponents", test_log_pow);
     th_run("fixed: sin, cos, acos, sqrt", test_trig);

@@ -250,7 +250,7 @@ static void test_bits(void)
         }
     }
     printf("     tire_terrain_q_forces checksum %08lx over 5 x 40 x 21 points\n", (unsigned long)h);
-    TH_CHECK(h == 0xCF73B376U);
+    TH_CHECK(h == 0x0E51A9BDU);
 }
 
 void suite_terrain_q(void)

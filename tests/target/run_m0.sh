@@ -44,7 +44,7 @@ result "fixed-point suites on the emulated Cortex-M0: '$line' (host: '$host_line
 run "$BUILD/target/bench-m0.elf" -icount shift=0 >"$tmp/bench.txt" 2>&1
 st=$?
 sed 's/^/  /' "$tmp/bench.txt"
-[ "$st" -eq 0 ] && grep -qE '^bench-m0: instructions per call: terrain_q [0-9]+' "$tmp/bench.txt"
+[ "$st" -eq 0 ] && grep -qE '^bench-fixed: instructions per call: terrain_q [0-9]+' "$tmp/bench.txt"
 result "bench-m0.elf runs under -icount shift=0 (exit status $st)" $?
 
 # 3. libgcc's floating-point routines: the EABI ones (__aeabi_f*, __aeabi_d*,

@@ -1,12 +1,14 @@
 /*
- * bench_m0.c - cost of the integer soil path on an emulated Cortex-M0,
- * counted in instructions: run under `qemu-system-arm -M microbit -icount
- * shift=0`, where virtual time advances one step per instruction, and read
- * SysTick, calibrated against a loop of known length (as bench_main.c does
- * on the M4F). The image is integer-only by design: integer arithmetic and
- * iprintf, so that tests/target/run_m0.sh can check it links no
- * floating-point routine. Prints instructions per call of the soil
- * quadrature, its setup, the fixed-point LSSVM map and the primitives.
+ * bench_fixed.c - cost of the integer soil path on an emulated Cortex-M,
+ * counted in instructions: run under `qemu-system-arm -icount shift=0`,
+ * where virtual time advances one step per instruction, and read SysTick,
+ * calibrated against a loop of known length (as bench_main.c does). Built
+ * for the Cortex-M0 (bench-m0.elf, QEMU microbit), the M3 and the M4F
+ * (make bench-fixed). The image is integer-only by design: integer
+ * arithmetic and iprintf, so that tests/target/run_m0.sh can check that the
+ * M0 image links no floating-point routine. Prints instructions per call of
+ * the soil quadrature, its setup, the fixed-point LSSVM map and the
+ * primitives.
  */
 #include <stdint.h>
 #include <stdio.h>
@@ -73,7 +75,7 @@ int main(void)
     uint64_t t0 = counts();
     spin(CALIBRATION_LOOPS);
     calibration = counts() - t0;
-    iprintf("bench-m0: calibration: %lu instructions = %lu SysTick counts\n", (unsigned long)(2U * CALIBRATION_LOOPS),
+    iprintf("bench-fixed: calibration: %lu instructions = %lu SysTick counts\n", (unsigned long)(2U * CALIBRATION_LOOPS),
             (unsigned long)calibration);
 
     /* Table 1 wheel, LETE sand; about the sinkage of 4.4 kN at slip 0.2 (23 mm) */
@@ -91,7 +93,7 @@ int main(void)
         sink_i = f.fz_q15;
     }
     const unsigned long quadrature = per_call(counts() - t0, 200U);
-    iprintf("bench-m0: instructions per call: terrain_q %lu (16 nodes), terrain_q_setup %lu; F_gz %ld N\n", quadrature,
+    iprintf("bench-fixed: instructions per call: terrain_q %lu (16 nodes), terrain_q_setup %lu; F_gz %ld N\n", quadrature,
             setup, (long)(f.fz_q15 / 32768));
 
     int32_t xq[7] = {16777, 251658, -167772, 0, 0, 0, 35840};
@@ -112,7 +114,7 @@ int main(void)
         sink_i = yq[0];
     }
     const unsigned long map_value = per_call(counts() - t0, 50U);
-    iprintf("bench-m0: instructions per call: lssvm_eval_q %lu with the Jacobian, %lu without (%lu support vectors)\n",
+    iprintf("bench-fixed: instructions per call: lssvm_eval_q %lu with the Jacobian, %lu without (%lu support vectors)\n",
             map, map_value, (unsigned long)tire_lssvm_default.sv_count);
 
     int32_t s = 0;
@@ -143,7 +145,7 @@ int main(void)
         sink_u = tire_q_sqrt(700000000U + (k * 1000U));
     }
     const unsigned long root = per_call(counts() - t0, 200U);
-    iprintf("bench-m0: instructions per call: sincos %lu, pow_unit %lu, exp2_neg %lu, acos %lu, sqrt %lu\n", sincos,
+    iprintf("bench-fixed: instructions per call: sincos %lu, pow_unit %lu, exp2_neg %lu, acos %lu, sqrt %lu\n", sincos,
             power, exp2, arccos, root);
     return 0;
 }
