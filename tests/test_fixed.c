@@ -2,6 +2,7 @@
  * over their stated ranges (docs/fixed-point.md lists the bounds), the
  * products against exact 64-bit references, saturation, and checksums that
  * pin the integer results bit for bit on every target. */
+#include "checksum.h"
 #include "harness.h"
 #include "suites.h"
 #include "tire_fixed.h"
@@ -140,53 +141,53 @@ static void test_saturation(void)
     report("div", worst, "abs (LSB)", 0.5 + 1e-6);
 }
 
+/* The largest error of f against ref on n points of [0, hi] (Q24 in, Q30
+ * out): absolute in Q30 LSB, and relative where ref >= 1/16. */
+typedef uint32_t (*q24_fn)(uint32_t);
+static void exp_errors(q24_fn f, double (*ref)(double), double hi, double *rel, double *abs_lsb)
+{
+    *rel = 0.0;
+    *abs_lsb = 0.0;
+    for (int i = 0; i < SAMPLES; i++) {
+        const uint32_t x = (uint32_t)floor(ldexp(hi, 24) * i / (SAMPLES - 1));
+        const double want = ref(q_value((double)x, 24U));
+        const double err = fabs(q_value((double)f(x), 30U) - want);
+        *abs_lsb = fmax(*abs_lsb, err * 0x1p30);
+        if (want >= 0x1p-4) {
+            *rel = fmax(*rel, err / want);
+        }
+    }
+}
+
+static double ref_exp2_neg(double y)
+{
+    return exp2(-y);
+}
+
+static double ref_exp_neg(double t)
+{
+    return exp(-t);
+}
+
 static void test_exp(void)
 {
-    double worst_rel = 0.0;
-    double worst_abs = 0.0;
-    for (int i = 0; i < SAMPLES; i++) {
-        const uint32_t y = (uint32_t)(((uint64_t)i * (32U << 24U)) / (SAMPLES - 1));
-        const double want = exp2(-q_value((double)y, 24U));
-        const double got = q_value((double)tire_q_exp2_neg(y), 30U);
-        worst_abs = fmax(worst_abs, fabs(got - want) * 0x1p30);
-        if (want >= 0x1p-4) {
-            worst_rel = fmax(worst_rel, fabs(got - want) / want);
-        }
-    }
-    report("2^-y", worst_rel, "rel (y <= 4)", 9.5e-7);
-    report("2^-y", worst_abs, "abs (LSB)", 1000.0);
-    worst_rel = 0.0;
-    worst_abs = 0.0;
-    for (int i = 0; i < SAMPLES; i++) {
-        const uint32_t y = (uint32_t)(((uint64_t)i * (32U << 24U)) / (SAMPLES - 1));
-        const double want = exp2(-q_value((double)y, 24U));
-        const double got = q_value((double)tire_q_exp2_neg_fine(y), 30U);
-        worst_abs = fmax(worst_abs, fabs(got - want) * 0x1p30);
-        if (want >= 0x1p-4) {
-            worst_rel = fmax(worst_rel, fabs(got - want) / want);
-        }
-    }
-    report("2^-y fine", worst_rel, "rel (y <= 4)", 1.5e-8);
-    report("2^-y fine", worst_abs, "abs (LSB)", 4.0);
+    double rel = 0.0;
+    double lsb = 0.0;
+    exp_errors(tire_q_exp2_neg, ref_exp2_neg, 32.0, &rel, &lsb);
+    report("2^-y", rel, "rel (y <= 4)", 9.5e-7);
+    report("2^-y", lsb, "abs (LSB)", 1000.0);
+    exp_errors(tire_q_exp2_neg_fine, ref_exp2_neg, 32.0, &rel, &lsb);
+    report("2^-y fine", rel, "rel (y <= 4)", 1.5e-8);
+    report("2^-y fine", lsb, "abs (LSB)", 4.0);
+    exp_errors(tire_q_exp_neg, ref_exp_neg, 24.0, &rel, &lsb);
+    report("e^-t", rel, "rel (t <= 2.8)", 4e-8);
+    report("e^-t", lsb, "abs (LSB)", 32.0);
     TH_CHECK(tire_q_exp2_neg_fine(0U) == 0x40000000U);
     TH_CHECK(tire_q_exp2_neg_fine(0xFFFFFFFFU) == 0U);
     TH_CHECK(tire_q_exp2_neg(0U) == 0x40000000U);
     TH_CHECK(tire_q_exp2_neg(31U << 24U) == 1U);
     TH_CHECK(tire_q_exp2_neg(63U << 23U) == 0U);
     TH_CHECK(tire_q_exp2_neg(0xFFFFFFFFU) == 0U);
-    worst_rel = 0.0;
-    worst_abs = 0.0;
-    for (int i = 0; i < SAMPLES; i++) {
-        const uint32_t t = (uint32_t)(((uint64_t)i * (24U << 24U)) / (SAMPLES - 1));
-        const double want = exp(-q_value((double)t, 24U));
-        const double got = q_value((double)tire_q_exp_neg(t), 30U);
-        worst_abs = fmax(worst_abs, fabs(got - want) * 0x1p30);
-        if (want >= 0x1p-4) {
-            worst_rel = fmax(worst_rel, fabs(got - want) / want);
-        }
-    }
-    report("e^-t", worst_rel, "rel (t <= 2.8)", 4e-8);
-    report("e^-t", worst_abs, "abs (LSB)", 32.0);
     TH_CHECK(tire_q_exp_neg(0xFFFFFFFFU) == 0U);
     TH_CHECK(tire_q_exp_neg(0U) == 0x40000000U);
 }
@@ -295,7 +296,7 @@ static void test_trig(void)
 static void test_lssvm_q_bits(void)
 {
     const tire_lssvm_t *m = &tire_lssvm_default;
-    uint32_t h = 2166136261U;
+    uint32_t h = CHECKSUM_START;
     rng = 0x2545F491U;
     for (int n = 0; n < 2000; n++) {
         int32_t x[TIRE_LSSVM_IN];
@@ -309,12 +310,10 @@ static void test_lssvm_q_bits(void)
         uint32_t st = 0U;
         TH_CHECK(tire_lssvm_eval_q(m, x, y, jac, &st) == TIRE_OK);
         for (unsigned o = 0; o < TIRE_LSSVM_OUT; o++) {
-            h = (h ^ (uint32_t)y[o]) * 16777619U;
-            for (unsigned i = 0; i < TIRE_LSSVM_IN; i++) {
-                h = (h ^ (uint32_t)jac[o][i]) * 16777619U;
-            }
+            h = checksum_words(checksum_words(h, &y[o], 1U), jac[o], TIRE_LSSVM_IN);
         }
-        h = (h ^ st) * 16777619U;
+        const int32_t status = (int32_t)st;
+        h = checksum_words(h, &status, 1U);
     }
     printf("     lssvm_eval_q checksum %08lx over 2000 inputs\n", (unsigned long)h);
     TH_CHECK(h == 0x46CD303AU);

@@ -2,6 +2,7 @@
  * of the same build (double in test-core-f64: the reference), on all five
  * soils at the rigid-wheel sinkage of 2-8 kN and slips 0.05-0.6, its edge
  * cases, its saturation, and a checksum that pins its bits on every target. */
+#include "checksum.h"
 #include "harness.h"
 #include "suites.h"
 #include "tire_math.h"
@@ -233,7 +234,7 @@ static void test_saturation(void)
 static void test_bits(void)
 {
     const tire_wheel_q_t w = {to_q(0.35785, 27U), to_q(0.235, 27U)}; /* Table 1, the same bits in both builds */
-    uint32_t h = 2166136261U;
+    uint32_t h = CHECKSUM_START;
     for (int id = 0; id < (int)TIRE_SOIL_COUNT; id++) {
         tire_terrain_q_t tq;
         TH_CHECK(tire_terrain_q_setup(&w, tire_soil_q_preset((tire_soil_id_t)id), &tq) == TIRE_OK);
@@ -243,9 +244,7 @@ static void test_bits(void)
                 tire_terrain_q_forces(&tq, hi * 250000 + si, si * 100000000, &q);
                 const int32_t v[7] = {q.fx_q15, q.fz_q15, q.moment_q15, q.resistance_q15, q.dfx_dslip_q11,
                                       q.dfz_dslip_q11, q.dmoment_dslip_q11};
-                for (unsigned k = 0; k < 7U; k++) {
-                    h = (h ^ (uint32_t)v[k]) * 16777619U;
-                }
+                h = checksum_words(h, v, 7U);
             }
         }
     }
