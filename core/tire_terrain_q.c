@@ -45,7 +45,7 @@
 #define Q_RADIUS_MIN 6710886   /* 0.05 m in Q27 */
 #define Q_LENGTH_MAX 671088640 /* 5 m */
 #define Q_WIDTH_MIN 1342177    /* 0.01 m */
-#define Q_COHESION_MAX 256000000 /* 1e6 Pa in Q8 */
+#define Q_1E6_Q8 256000000   /* 1e6 in Q8: cohesion (Pa) and damping (N s/m) at most */
 #define Q_TAN_PHI_MAX 1859775393 /* tan 60 deg in Q30 */
 #define Q_SHEAR_MODULUS_MIN 107374 /* 1e-4 m in Q30 */
 #define Q_COHESION_REL_MAX 0x40000000U /* 4 in Q28 */
@@ -160,13 +160,13 @@ int8_t tire_terrain_q_setup(const tire_wheel_q_t *wheel, const tire_soil_q_t *so
         const bool ranges = within(wheel->radius_q27, Q_RADIUS_MIN, Q_LENGTH_MAX - 1) &&
                             within(wheel->width_q27, Q_WIDTH_MIN, Q_LENGTH_MAX - 1) &&
                             within(soil->exponent_n_q30, 1, INT32_MAX) &&
-                            within(soil->cohesion_q8, 0, Q_COHESION_MAX) &&
+                            within(soil->cohesion_q8, 0, Q_1E6_Q8) &&
                             within(soil->tan_phi_q30, 0, Q_TAN_PHI_MAX) &&
                             within(soil->shear_modulus_q30, Q_SHEAR_MODULUS_MIN, (int32_t)TIRE_Q_ONE) &&
                             within(soil->c1_q30, 0, (int32_t)TIRE_Q_ONE) &&
                             within(soil->c2_q30, -(int32_t)TIRE_Q_ONE, (int32_t)TIRE_Q_ONE) &&
                             within(soil->rebound_q30, 0, (int32_t)TIRE_Q_ONE) &&
-                            within(soil->damping_q8, 0, Q_COHESION_MAX);
+                            within(soil->damping_q8, 0, Q_1E6_Q8);
         /* k = k_c / b + k_phi in Q4 (N/m^(n+2)): |k_c / b| < 2^31 / 0.01 < 2^38 */
         int64_t k_q4 = 0;
         const pf_t r = pf_make((uint64_t)(uint32_t)wheel->radius_q27, -27);

@@ -6,9 +6,10 @@
  * (docs/fixed-point.md). No floating-point operation anywhere.
  *
  * Stresses are carried in units of the soil's reference stress k R^n
- * (k = k_c / b + k_phi): sigma / (k R^n) = (cos theta - cos theta_1)^n is in
- * [0, 1] for every soil, and the magnitude k R^n comes back once, in the
- * gains that turn the sums into newtons.
+ * (k = k_c / b + k_phi), where sigma / (k R^n) = (cos theta - cos theta_1)^n
+ * is in [0, 1] for every soil, refined per evaluation by a power of two that
+ * brings the arc's largest stress near the unit; the magnitude comes back
+ * once, in the gains that turn the sums into newtons.
  *
  * Use: tire_terrain_q_setup() once per wheel and soil (it validates the
  * soil's ranges and precomputes every per-soil constant, tan phi included),
