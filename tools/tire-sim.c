@@ -38,7 +38,7 @@ static const char usage[] =
     "                     n k_c k_phi c_pa phi_deg K_m c1 c2 rebound damping\n"
     "  --model NAME       spring-damper map: baseline (linear Table 1, default), lssvm (the\n"
     "                     trained map of gen/, float), lssvm-q (the same map in fixed point)\n"
-    "  --tick-ms T        fixed step in ms, 0.1 .. 10 (default 1)\n"
+    "  --tick-ms T        fixed step in ms, 0.05 .. 10 (default 1)\n"
     "sweep options:\n"
     "  --speed V          ground speed m/s (default 1)\n"
     "  --pressure P       inflation pressure kPa (default 110)\n"
@@ -303,10 +303,10 @@ static void make_config(const sim_options_t *o, tire_config_t *config)
     } else {
         die_usage("unknown model '%s' (available: baseline, lssvm, lssvm-q)", o->model);
     }
-    if (!(o->tick_ms >= 0.1) || !(o->tick_ms <= 10.0)) {
+    if (!(o->tick_ms >= 0.05) || !(o->tick_ms <= 10.0)) {
         char got[32];
         snprintf(got, sizeof got, "%g", o->tick_ms);
-        die_usage("--tick-ms must be within 0.1 .. 10, got %s", got);
+        die_usage("--tick-ms must be within 0.05 .. 10, got %s", got);
     }
     config->tick_s = (tire_real_t)(o->tick_ms * 1e-3);
     if (tire_init(&(tire_model_t){0}, config) != TIRE_OK) {
