@@ -37,7 +37,7 @@ typedef float tire_real_t;
 
 /* Version of the core API; bumped on any change of a public struct. */
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
-#define TIRE_VERSION_MAJOR 2 /* 2.0: TIRE_CAN_SIGNALS_MAX 6 -> 4, TIRE_LSSVM_Q_U_FRAC removed */
+#define TIRE_VERSION_MAJOR 3 /* 3.0: the link's with_jacobian, refresh and stagger in the config, the step matrix in the model */
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
 #define TIRE_VERSION_MINOR 0
 
@@ -66,6 +66,9 @@ typedef float tire_real_t;
 #define TIRE_PRESSURE_MIN_KPA TIRE_R(10.0)
 #define TIRE_PRESSURE_MAX_KPA TIRE_R(600.0)
 #define TIRE_TORQUE_MAX_NM TIRE_R(20000.0)
+/* Default time between refreshes of the step's Jacobian (docs/design.md
+ * "Integrator": the measured choice). */
+#define TIRE_REFRESH_DEFAULT_S TIRE_R(0.008)
 /* Below this circumferential or ground speed slip is regularised (README "Slip"). */
 #define TIRE_SLIP_SPEED_REG_MPS TIRE_R(0.05)
 
@@ -131,9 +134,14 @@ typedef struct {
     uint32_t status;        /* TIRE_STATUS_* bits the map raises (envelope) */
 } tire_link_result_t;
 
-/* A spring-damper map: returns TIRE_OK or a negative code. */
+/* A spring-damper map: returns TIRE_OK or a negative code. It always writes
+ * force and status; d_dq and d_du only with with_jacobian (the integrator asks
+ * for them when it refreshes its step matrix, docs/design.md "Integrator"):
+ * they become that matrix, so they must have the physical signs of a spring
+ * and a damper (a map's slope far from its data may not, tire_lssvm.h). */
 typedef int8_t (*tire_link_eval_fn)(const void *context,
                                     const tire_link_state_t *state,
+                                    bool with_jacobian,
                                     tire_link_result_t *result);
 
 typedef struct {
@@ -160,6 +168,17 @@ typedef struct {
     tire_soil_t soil;
     tire_link_t link;
     tire_real_t tick_s; /* fixed step, 1e-5 .. 1e-2 s */
+    /* The step's Jacobian and its factorisation are refreshed every
+     * refresh_s (rounded to whole ticks, at least one; 0: every tick) and
+     * reused in between (Rosenbrock-W, docs/design.md "Integrator"), and at
+     * once when the contact, the slip saturation or the rim's drive changes. */
+    tire_real_t refresh_s;
+    /* A node with several wheels staggers their refreshes: wheel
+     * stagger_index of stagger_count refreshes at tick index * period /
+     * count of each period, so every tick costs about the same. 0 of 1 for a
+     * single wheel. */
+    uint8_t stagger_index;
+    uint8_t stagger_count;
 } tire_config_t;
 
 /* Inputs of one tick. Rig mode prescribes v and slip (tire_input_from_slip);
@@ -185,19 +204,52 @@ typedef struct {
     uint32_t status;                          /* TIRE_STATUS_* */
 } tire_output_t;
 
-/* Number of integrator states (README "Integrator"). */
+/* The constants of a wheel on a soil that the contact arc needs, computed
+ * once per configuration (tire_init, tire_set_soil) instead of every tick.
+ * Internal: written and read by the core only. */
+typedef struct {
+    tire_real_t radius_m;
+    tire_real_t width_m;
+    tire_real_t stress_scale;      /* (k_c / b + k_phi) R^n, Pa */
+    tire_real_t exponent_n;
+    tire_real_t cohesion_pa;
+    tire_real_t tan_phi;
+    tire_real_t inv_shear_modulus; /* 1 / K, 1/m */
+    tire_real_t c1;
+    tire_real_t c2;
+    tire_real_t rebound_ratio;
+} tire_soil_consts_t;
+
+/* Number of integrator states (docs/design.md "Integrator"): 4 positions
+ * (link deflections, ring height) and 5 velocities. */
 #define TIRE_STATE_COUNT 9U
+#define TIRE_VELOCITY_COUNT 5U
+
+/* The frozen step: the velocity increments of a tick are dv = M f(y), M
+ * from the Jacobian of the last refresh (docs/design.md "Integrator").
+ * Internal: written and read by the core only. */
+typedef struct {
+    tire_real_t m[TIRE_VELOCITY_COUNT][TIRE_STATE_COUNT];
+    uint16_t period;    /* ticks between scheduled refreshes */
+    uint16_t countdown; /* ticks to the next scheduled refresh */
+    uint8_t regime;     /* contact, slip saturation and rim drive at the last refresh */
+    bool valid;         /* m holds the factorisation of a refresh */
+} tire_step_matrix_t;
 
 /* Model state: owned by the caller, written only by tire_* functions. */
 typedef struct {
     tire_config_t config;
+    tire_soil_consts_t soil_consts; /* of config.wheel and config.soil */
+    tire_real_t inv_mass[4];        /* 1 / m_B, 1 / I_B, 1 / m_A, 1 / I_A */
     tire_real_t y[TIRE_STATE_COUNT];
+    tire_step_matrix_t step;
     tire_input_t last_valid;       /* held for inputs that arrive non-finite */
     bool started;                  /* false until the first tick placed the ring */
     uint32_t magic;                /* set by tire_init: guards against uninitialised use */
 } tire_model_t;
 
-/* Table 1 wheel, LETE sand, linear Table 1 link, 1 ms tick. */
+/* Table 1 wheel, LETE sand, linear Table 1 link, 1 ms tick, Jacobian
+ * refreshed every TIRE_REFRESH_DEFAULT_S, a single wheel (0 of 1). */
 void tire_config_default(tire_config_t *config);
 
 /* Validates config and resets the model; TIRE_OK or a negative code. */

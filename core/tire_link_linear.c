@@ -12,7 +12,7 @@ const tire_link_linear_t tire_link_table1 = {
     {TIRE_R(1.4e4), TIRE_R(1.26e4), TIRE_R(1.73e3)},
 };
 
-static int8_t link_linear_eval(const void *context, const tire_link_state_t *state,
+static int8_t link_linear_eval(const void *context, const tire_link_state_t *state, bool with_jacobian,
                                tire_link_result_t *result)
 {
     /* cppcheck-suppress misra-c2012-11.5 ; deviation D3: context is the struct tire_link_linear() stored */
@@ -21,7 +21,7 @@ static int8_t link_linear_eval(const void *context, const tire_link_state_t *sta
     if ((lin != NULL) && (state != NULL) && (result != NULL)) {
         for (uint32_t i = 0U; i < 3U; i++) {
             result->force[i] = (lin->stiffness[i] * state->q[i]) + (lin->damping[i] * state->u[i]);
-            for (uint32_t j = 0U; j < 3U; j++) {
+            for (uint32_t j = 0U; with_jacobian && (j < 3U); j++) {
                 result->d_dq[i][j] = (i == j) ? lin->stiffness[i] : TIRE_R(0.0);
                 result->d_du[i][j] = (i == j) ? lin->damping[i] : TIRE_R(0.0);
             }

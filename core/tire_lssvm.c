@@ -205,6 +205,65 @@ static void jacobian_block(const tire_real_t w[KERNEL_BLOCK * TIRE_LSSVM_OUT],
     acc[2][6] = a26;
 }
 
+/* One support vector of the value pass: t = |u - sv|^2 (in index order,
+ * 0 + d0^2 = d0^2 exactly), the weighted kernels w[o] = exp(-t) alpha_o added
+ * to y0..y2; returns t. Inline: the plain loop, the value pass and the
+ * Jacobian pass all run these operations, so they agree to the bit. */
+static inline tire_real_t kernel_term(const tire_real_t *sv, const tire_real_t *alpha, const tire_real_t u[TIRE_LSSVM_IN],
+                                      tire_real_t w[TIRE_LSSVM_OUT], tire_real_t *y0, tire_real_t *y1, tire_real_t *y2)
+{
+    const tire_real_t d0 = u[0] - sv[0];
+    const tire_real_t d1 = u[1] - sv[1];
+    const tire_real_t d2 = u[2] - sv[2];
+    const tire_real_t d3 = u[3] - sv[3];
+    const tire_real_t d4 = u[4] - sv[4];
+    const tire_real_t d5 = u[5] - sv[5];
+    const tire_real_t d6 = u[6] - sv[6];
+    const tire_real_t t =
+        ((((((d0 * d0) + (d1 * d1)) + (d2 * d2)) + (d3 * d3)) + (d4 * d4)) + (d5 * d5)) + (d6 * d6);
+    const tire_real_t k = tire_exp_neg_inline(t);
+    w[0] = k * alpha[0];
+    w[1] = k * alpha[1];
+    w[2] = k * alpha[2];
+    *y0 += w[0];
+    *y1 += w[1];
+    *y2 += w[2];
+    return t;
+}
+
+/* The value pass: y[o] += sum_j exp(-t_j) alpha_jo over every support vector,
+ * j in order. Returns whether some t_j <= far (then the blend weight is 1 and
+ * t_min is not needed); otherwise *t_min is min_j t_j. The test t <= far is
+ * made only until it first holds (the second loop runs without it). */
+static bool kernel_sum(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN], tire_real_t y[TIRE_LSSVM_OUT],
+                       tire_real_t *t_min)
+{
+    const tire_real_t far = model->far_t;
+    tire_real_t y0 = y[0];
+    tire_real_t y1 = y[1];
+    tire_real_t y2 = y[2];
+    tire_real_t m = TIRE_R(1.0e30);
+    tire_real_t w[TIRE_LSSVM_OUT];
+    const uint32_t n = model->sv_count;
+    uint32_t j = 0U;
+    bool near = false;
+    for (; (j < n) && !near; j++) {
+        const tire_real_t t = kernel_term(&model->sv[(size_t)j * TIRE_LSSVM_IN], &model->alpha[(size_t)j * TIRE_LSSVM_OUT],
+                                          u, w, &y0, &y1, &y2);
+        m = (t < m) ? t : m;
+        near = (t <= far);
+    }
+    for (; j < n; j++) {
+        (void)kernel_term(&model->sv[(size_t)j * TIRE_LSSVM_IN], &model->alpha[(size_t)j * TIRE_LSSVM_OUT], u, w, &y0,
+                          &y1, &y2);
+    }
+    y[0] = y0;
+    y[1] = y1;
+    y[2] = y2;
+    *t_min = m;
+    return near;
+}
+
 static void eval_real(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], tire_real_t y[TIRE_LSSVM_OUT],
                       tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status)
 {
@@ -236,6 +295,11 @@ static void eval_real(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_
      * of the single pass. */
     tire_real_t wb[KERNEL_BLOCK * TIRE_LSSVM_OUT];
     tire_real_t db[KERNEL_BLOCK * TIRE_LSSVM_IN];
+    if (jac == NULL) {
+        if (kernel_sum(model, u, y, &t_min)) {
+            t_min = TIRE_R(0.0);
+        }
+    } else
     for (uint32_t j0 = 0U; j0 < model->sv_count; j0 += KERNEL_BLOCK) {
         const uint32_t left = model->sv_count - j0;
         const uint32_t n = (left < KERNEL_BLOCK) ? left : KERNEL_BLOCK;
@@ -604,7 +668,7 @@ static void link_result(const tire_real_t y[TIRE_LSSVM_OUT], tire_real_t jac[TIR
 {
     for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
         r->force[o] = y[o];
-        for (uint32_t i = 0U; i < 3U; i++) {
+        for (uint32_t i = 0U; (jac != NULL) && (i < 3U); i++) {
             r->d_dq[o][i] = jac[o][i];
             r->d_du[o][i] = jac[o][3U + i];
         }
@@ -612,7 +676,8 @@ static void link_result(const tire_real_t y[TIRE_LSSVM_OUT], tire_real_t jac[TIR
     r->status = status;
 }
 
-static int8_t link_lssvm_eval(const void *context, const tire_link_state_t *state, tire_link_result_t *result)
+static int8_t link_lssvm_eval(const void *context, const tire_link_state_t *state, bool with_jacobian,
+                              tire_link_result_t *result)
 {
     /* cppcheck-suppress misra-c2012-11.5 ; deviation D3: context is the model tire_link_lssvm() stored */
     const tire_lssvm_t *model = (const tire_lssvm_t *)context;
@@ -623,9 +688,9 @@ static int8_t link_lssvm_eval(const void *context, const tire_link_state_t *stat
         tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
         uint32_t st = 0U;
         link_input(state, x);
-        rc = tire_lssvm_eval(model, x, y, jac, &st);
+        rc = tire_lssvm_eval(model, x, y, with_jacobian ? jac : NULL, &st);
         if (rc == TIRE_OK) {
-            link_result(y, jac, st, result);
+            link_result(y, with_jacobian ? jac : NULL, st, result);
         }
     }
     return rc;
@@ -655,7 +720,8 @@ static int32_t to_q(tire_real_t x, uint32_t frac)
     return q;
 }
 
-static int8_t link_lssvm_q_eval(const void *context, const tire_link_state_t *state, tire_link_result_t *result)
+static int8_t link_lssvm_q_eval(const void *context, const tire_link_state_t *state, bool with_jacobian,
+                                tire_link_result_t *result)
 {
     /* cppcheck-suppress misra-c2012-11.5 ; deviation D3: context is the model tire_link_lssvm_q() stored */
     const tire_lssvm_t *model = (const tire_lssvm_t *)context;
@@ -670,7 +736,7 @@ static int8_t link_lssvm_q_eval(const void *context, const tire_link_state_t *st
         for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
             x_q[i] = to_q(x[i], input_frac(i));
         }
-        rc = tire_lssvm_eval_q(model, x_q, y_q, jac_q, &st);
+        rc = tire_lssvm_eval_q(model, x_q, y_q, with_jacobian ? jac_q : NULL, &st);
         if (rc == TIRE_OK) {
             for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
                 if (!tire_isfinite(x[i])) {
@@ -683,7 +749,7 @@ static int8_t link_lssvm_q_eval(const void *context, const tire_link_state_t *st
             const tire_real_t jac_lsb = TIRE_R(1.0) / pow2_real(TIRE_LSSVM_Q_JAC_FRAC);
             for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
                 result->force[o] = (tire_real_t)y_q[o] * out_lsb;
-                for (uint32_t i = 0U; i < 3U; i++) {
+                for (uint32_t i = 0U; with_jacobian && (i < 3U); i++) {
                     result->d_dq[o][i] = (tire_real_t)jac_q[o][i] * jac_lsb;
                     result->d_du[o][i] = (tire_real_t)jac_q[o][3U + i] * jac_lsb;
                 }

@@ -11,29 +11,21 @@
 #include <stddef.h>
 
 #if TIRE_REAL_DOUBLE
-typedef uint64_t tire_bits_t;
-#define TIRE_MANT_BITS 52U
 #define TIRE_EXP_BIAS 1023
-#define TIRE_EXP_MASK 0x7FFU
 #define TIRE_EXP_MIN_ARG TIRE_R(-708.39641853226410622) /* -1022 ln 2: ln of the smallest normal */
 #define TIRE_EXP_MAX_ARG TIRE_R(709.08956571282405153)  /* 1023 ln 2: below ln of the largest finite */
 #define TIRE_REAL_MAX DBL_MAX
 #define TIRE_EXP_TERMS 13U  /* r^13/13! < 2^-53 for |r| <= ln2/2 */
 #define TIRE_LOG_TERMS 10U  /* t^20/21 < 2^-53 for |t| <= 0.1716 */
-#define TIRE_TRIG_TERMS 9U  /* (pi/4)^18/18! < 2^-53 */
 #define TIRE_ATAN_TERMS 13U /* t^26/27 < 2^-53 for |t| <= tan(pi/12) */
 #define TIRE_SQRT_NEWTON 4U
 #else
-typedef uint32_t tire_bits_t;
-#define TIRE_MANT_BITS 23U
 #define TIRE_EXP_BIAS 127
-#define TIRE_EXP_MASK 0xFFU
 #define TIRE_EXP_MIN_ARG TIRE_R(-87.336544750553108987) /* -126 ln 2: ln of the smallest normal */
 #define TIRE_EXP_MAX_ARG TIRE_R(88.029691931113054295)  /* 127 ln 2: below ln of the largest finite */
 #define TIRE_REAL_MAX FLT_MAX
 #define TIRE_EXP_TERMS 8U
 #define TIRE_LOG_TERMS 5U
-#define TIRE_TRIG_TERMS 5U
 #define TIRE_ATAN_TERMS 7U
 #define TIRE_SQRT_NEWTON 3U
 #endif
@@ -49,20 +41,12 @@ typedef uint32_t tire_bits_t;
 #define TIRE_TAN_PI12 TIRE_R(0.26794919243112270647)
 #define TIRE_SQRT3 TIRE_R(1.7320508075688772935)
 
-/* A union reads the IEEE-754 bits of a real without libc (memcpy); both
- * members have the same size (static assert below). */
-/* cppcheck-suppress misra-c2012-19.2 ; deviation D4: bit access to a real */
-typedef union {
-    tire_real_t real;
-    tire_bits_t bits;
-} tire_real_bits_t;
-
 /* cppcheck-suppress misra-c2012-2.3 ; deviation D5: a C99 static assert is an unused type */
 typedef char tire_assert_bits_size[(sizeof(tire_real_t) == sizeof(tire_bits_t)) ? 1 : -1];
 
 /* 1/i for the series coefficients (no division in the loops); index 0 unused.
  * The longest use is the double build's atan: 1 / (2 * 13 + 1). */
-static const tire_real_t inv_int[28] = {
+const tire_real_t tire_inv_int[28] = {
     TIRE_R(0.0), TIRE_R(1), TIRE_R(0.5), TIRE_R(0.33333333333333331), TIRE_R(0.25), TIRE_R(0.20000000000000001), TIRE_R(0.16666666666666666), TIRE_R(0.14285714285714285), TIRE_R(0.125), TIRE_R(0.1111111111111111), TIRE_R(0.10000000000000001), TIRE_R(0.090909090909090912), TIRE_R(0.083333333333333329), TIRE_R(0.076923076923076927), TIRE_R(0.071428571428571425), TIRE_R(0.066666666666666666), TIRE_R(0.0625), TIRE_R(0.058823529411764705), TIRE_R(0.055555555555555552), TIRE_R(0.052631578947368418), TIRE_R(0.050000000000000003), TIRE_R(0.047619047619047616), TIRE_R(0.045454545454545456), TIRE_R(0.043478260869565216), TIRE_R(0.041666666666666664), TIRE_R(0.040000000000000001), TIRE_R(0.038461538461538464), TIRE_R(0.037037037037037035)};
 
 static tire_bits_t bits_of(tire_real_t x)
@@ -110,35 +94,6 @@ tire_real_t tire_nan(void)
     return real_of(((tire_bits_t)TIRE_EXP_MASK << TIRE_MANT_BITS) | ((tire_bits_t)1U << (TIRE_MANT_BITS - 1U)));
 }
 
-bool tire_isfinite(tire_real_t x)
-{
-    return exponent_field(x) != (int32_t)TIRE_EXP_MASK;
-}
-
-tire_real_t tire_fabs(tire_real_t x)
-{
-    return (x < TIRE_R(0.0)) ? -x : x;
-}
-
-tire_real_t tire_fmin(tire_real_t a, tire_real_t b)
-{
-    return (b < a) ? b : a;
-}
-
-tire_real_t tire_fmax(tire_real_t a, tire_real_t b)
-{
-    return (b > a) ? b : a;
-}
-
-tire_real_t tire_clamp(tire_real_t x, tire_real_t lo, tire_real_t hi)
-{
-    tire_real_t r = lo; /* NaN fails both comparisons below and stays at lo */
-    if (x > lo) {
-        r = (x < hi) ? x : hi;
-    }
-    return r;
-}
-
 /* cppcheck-suppress misra-c2012-8.7 ; deviation D1: public API, called from outside core/ */
 tire_real_t tire_exp(tire_real_t x)
 {
@@ -156,7 +111,7 @@ tire_real_t tire_exp(tire_real_t x)
         /* Horner form of sum r^i / i! for i = 0 .. TIRE_EXP_TERMS. */
         tire_real_t p = TIRE_R(1.0);
         for (uint32_t i = TIRE_EXP_TERMS; i > 0U; i--) {
-            p = TIRE_R(1.0) + (r * p * inv_int[i]);
+            p = TIRE_R(1.0) + (r * p * tire_inv_int[i]);
         }
         /* 2^k may leave the normal range at the limits: scale in two halves. */
         const int32_t k_half = k / 2;
@@ -166,49 +121,24 @@ tire_real_t tire_exp(tire_real_t x)
 }
 
 #if !TIRE_REAL_DOUBLE
-/* From this t on, e^-t is below the smallest normal float (e^-87.34 = 2^-126):
- * flushed to 0 like tire_exp. Below it, k = round(t log2 e) <= 126, so 2^-k is
- * a normal float built from its exponent bits. */
-#define TIRE_EXP_NEG_MAX (-TIRE_EXP_MIN_ARG)
-#define TIRE_LOG2E TIRE_R(1.4426950408889634074)
+/* Entry i: the bits of the float nearest 2^(-i/64), plus i << 17; the shift
+ * of round(y) in tire_exp_neg_inline takes i << 17 off again and (n div 64)
+ * << 23 off the exponent. tests/test_math.c recomputes every entry. */
+const uint32_t tire_exp2_neg64[64] = {
+    0x3F800000U, 0x3F7F3E0CU, 0x3F7E83B3U, 0x3F7DD0DFU, 0x3F7D257DU, 0x3F7C8177U, 0x3F7BE4BAU, 0x3F7B4F30U,
+    0x3F7AC0C7U, 0x3F7A396AU, 0x3F79B907U, 0x3F793F89U, 0x3F78CCDFU, 0x3F7860F5U, 0x3F77FBB8U, 0x3F779D16U,
+    0x3F7744FDU, 0x3F76F35BU, 0x3F76A81EU, 0x3F766334U, 0x3F76248CU, 0x3F75EC15U, 0x3F75B9BEU, 0x3F758D75U,
+    0x3F75672AU, 0x3F7546CDU, 0x3F752C4DU, 0x3F75179AU, 0x3F7508A4U, 0x3F74FF5BU, 0x3F74FBAFU, 0x3F74FD92U,
+    0x3F7504F3U, 0x3F7511C4U, 0x3F7523F6U, 0x3F753B79U, 0x3F75583FU, 0x3F757A3AU, 0x3F75A15BU, 0x3F75CD94U,
+    0x3F75FED7U, 0x3F763516U, 0x3F767043U, 0x3F76B051U, 0x3F76F532U, 0x3F773EDAU, 0x3F778D3AU, 0x3F77E046U,
+    0x3F7837F0U, 0x3F78942DU, 0x3F78F4F0U, 0x3F795A2BU, 0x3F79C3D3U, 0x3F7A31DCU, 0x3F7AA43AU, 0x3F7B1ADFU,
+    0x3F7B95C2U, 0x3F7C14D5U, 0x3F7C980FU, 0x3F7D1F62U, 0x3F7DAAC3U, 0x3F7E3A29U, 0x3F7ECD87U, 0x3F7F64D2U,
+};
 #endif
 
-/* e^-t for t >= 0 (t <= 0 gives 1, NaN gives 0), for the kernels and stresses
- * where the argument is known to be a finite non-positive exponent. Float:
- * t = (k + f) ln 2 with |r| = |t - k ln 2| <= ln2/2, e^-r by its Taylor series
- * to r^7 (truncation (ln2/2)^8 / 8! = 5.2e-9 absolute, 7.3e-9 relative, an
- * eighth of float's 2^-24), times 2^-k from its exponent bits: no division, no
- * loop, no branch but the range test. Measured against the host's double exp
- * at 8.7 million points t = i 1e-5 of [0, 87): at most 1.02e-7 relative
- * (1.7 float ulp; tire_exp(-t) at the same points: 9.5e-8). Double: tire_exp(-t),
- * the same value for the t >= 0 the core passes. */
 tire_real_t tire_exp_neg(tire_real_t t)
 {
-#if TIRE_REAL_DOUBLE
-    const tire_real_t tc = (t < TIRE_R(0.0)) ? TIRE_R(0.0) : t; /* NaN stays NaN: tire_exp gives 0 */
-    return tire_exp(-tc);
-#else
-    tire_real_t result = TIRE_R(0.0);
-    if (t < TIRE_EXP_NEG_MAX) { /* false for NaN */
-        const tire_real_t tc = (t > TIRE_R(0.0)) ? t : TIRE_R(0.0);
-        /* tc log2 e + 0.5 >= 0: truncation rounds to nearest */
-        const tire_real_t kx = (tc * TIRE_LOG2E) + TIRE_R(0.5);
-        const int32_t k = (int32_t)kx;
-        const tire_real_t kr = (tire_real_t)k;
-        const tire_real_t r = (tc - (kr * TIRE_LN2_HI)) - (kr * TIRE_LN2_LO);
-        /* sum (-r)^i / i!, i = 0 .. 7, Horner form */
-        tire_real_t p = TIRE_R(1.98412698412698413e-4); /* 1/7! */
-        p = TIRE_R(1.38888888888888889e-3) - (r * p);   /* 1/6! */
-        p = TIRE_R(8.33333333333333333e-3) - (r * p);   /* 1/5! */
-        p = TIRE_R(4.16666666666666667e-2) - (r * p);   /* 1/4! */
-        p = TIRE_R(0.166666666666666667) - (r * p);     /* 1/3! */
-        p = TIRE_R(0.5) - (r * p);
-        p = TIRE_R(1.0) - (r * p);
-        p = TIRE_R(1.0) - (r * p);
-        result = p * pow2i(-k);
-    }
-    return result;
-#endif
+    return tire_exp_neg_inline(t);
 }
 
 tire_real_t tire_log(tire_real_t x)
@@ -240,7 +170,7 @@ tire_real_t tire_log(tire_real_t x)
         const tire_real_t t2 = t * t;
         tire_real_t s = TIRE_R(0.0);
         for (uint32_t i = TIRE_LOG_TERMS; i > 0U; i--) {
-            s = inv_int[(2U * i) + 1U] + (t2 * s);
+            s = tire_inv_int[(2U * i) + 1U] + (t2 * s);
         }
         s = TIRE_R(1.0) + (t2 * s);
         result = ((tire_real_t)e * TIRE_LN2) + (TIRE_R(2.0) * t * s);
@@ -297,54 +227,24 @@ static tire_real_t reduce_quadrant(tire_real_t x, uint32_t *quadrant)
     return (x - (kr * TIRE_PIO2_HI)) - (kr * TIRE_PIO2_LO);
 }
 
-/* Taylor series of sin and cos on [-pi/4, pi/4]. */
+/* The series of sin and 1 - cos on [-pi/4, pi/4] are tire_sin_series and
+ * tire_vers_series (tire_math.h); cos r = 1 - (1 - cos r) in float, and its own
+ * Horner loop in double. */
 #if TIRE_REAL_DOUBLE
-static tire_real_t sin_reduced(tire_real_t r)
-{
-    const tire_real_t r2 = r * r;
-    tire_real_t p = TIRE_R(1.0);
-    for (uint32_t i = TIRE_TRIG_TERMS; i > 0U; i--) {
-        const size_t k = (size_t)2U * i;
-        p = TIRE_R(1.0) - (r2 * p * inv_int[k] * inv_int[k + 1U]);
-    }
-    return r * p;
-}
-
 static tire_real_t cos_reduced(tire_real_t r)
 {
     const tire_real_t r2 = r * r;
     tire_real_t p = TIRE_R(1.0);
     for (uint32_t i = TIRE_TRIG_TERMS; i > 0U; i--) {
         const size_t k = (size_t)2U * i;
-        p = TIRE_R(1.0) - (r2 * p * inv_int[k - 1U] * inv_int[k]);
+        p = TIRE_R(1.0) - (r2 * p * tire_inv_int[k - 1U] * tire_inv_int[k]);
     }
     return p;
 }
-
 #else
-/* Float: the same series written out with the coefficients 1/i! as constants
- * (no loop, no table loads). sin to r^9: the first term left out is
- * (pi/4)^11 / 11! = 1.8e-9, cos to r^10: (pi/4)^12 / 12! = 1.2e-10, both far
- * under float's 2^-24 = 6.0e-8 (tests/test_math.c measures the result). */
-static tire_real_t sin_reduced(tire_real_t r)
-{
-    const tire_real_t r2 = r * r;
-    tire_real_t p = TIRE_R(2.75573192239858907e-6);   /* 1/9! */
-    p = TIRE_R(1.98412698412698413e-4) - (r2 * p);    /* 1/7! */
-    p = TIRE_R(8.33333333333333333e-3) - (r2 * p);    /* 1/5! */
-    p = TIRE_R(0.166666666666666667) - (r2 * p);      /* 1/3! */
-    return r - ((r * r2) * p);
-}
-
 static tire_real_t cos_reduced(tire_real_t r)
 {
-    const tire_real_t r2 = r * r;
-    tire_real_t p = TIRE_R(2.75573192239858907e-7);   /* 1/10! */
-    p = TIRE_R(2.48015873015873016e-5) - (r2 * p);    /* 1/8! */
-    p = TIRE_R(1.38888888888888889e-3) - (r2 * p);    /* 1/6! */
-    p = TIRE_R(4.16666666666666667e-2) - (r2 * p);    /* 1/4! */
-    p = TIRE_R(0.5) - (r2 * p);
-    return TIRE_R(1.0) - (r2 * p);
+    return TIRE_R(1.0) - tire_vers_series(r);
 }
 #endif
 
@@ -354,13 +254,13 @@ static tire_real_t sin_quadrant(tire_real_t r, uint32_t quadrant)
     tire_real_t result;
     switch (quadrant & 3U) {
     case 0U:
-        result = sin_reduced(r);
+        result = tire_sin_series(r);
         break;
     case 1U:
         result = cos_reduced(r);
         break;
     case 2U:
-        result = -sin_reduced(r);
+        result = -tire_sin_series(r);
         break;
     default:
         result = -cos_reduced(r);
@@ -418,7 +318,7 @@ static tire_real_t atan_nonneg(tire_real_t t)
     const tire_real_t a2 = a * a;
     tire_real_t p = TIRE_R(0.0);
     for (uint32_t i = TIRE_ATAN_TERMS; i > 0U; i--) {
-        p = inv_int[(2U * i) + 1U] - (a2 * p);
+        p = tire_inv_int[(2U * i) + 1U] - (a2 * p);
     }
     const tire_real_t atan_a = a * (TIRE_R(1.0) - (a2 * p));
     return offset + (sign * (shift + atan_a));

@@ -12,19 +12,99 @@
 
 #define TIRE_PI TIRE_R(3.14159265358979323846)
 
-/* True unless x is NaN or +-Inf (bit test: safe under -ffast-math too). */
-bool tire_isfinite(tire_real_t x);
+#if TIRE_REAL_DOUBLE
+typedef uint64_t tire_bits_t;
+#define TIRE_MANT_BITS 52U
+#define TIRE_EXP_MASK 0x7FFU
+#else
+typedef uint32_t tire_bits_t;
+#define TIRE_MANT_BITS 23U
+#define TIRE_EXP_MASK 0xFFU
+#endif
+/* A union reads the IEEE-754 bits of a real without libc (memcpy); both
+ * members have the same size (static assert in tire_math.c). */
+/* cppcheck-suppress misra-c2012-19.2 ; deviation D4: bit access to a real */
+typedef union {
+    tire_real_t real;
+    tire_bits_t bits;
+} tire_real_bits_t;
 
-tire_real_t tire_fabs(tire_real_t x);
-tire_real_t tire_fmin(tire_real_t a, tire_real_t b);
-tire_real_t tire_fmax(tire_real_t a, tire_real_t b);
+/* The small helpers are inline: the tick calls them in its inner loops. */
+
+/* True unless x is NaN or +-Inf (bit test: safe under -ffast-math too). */
+static inline bool tire_isfinite(tire_real_t x)
+{
+    tire_real_bits_t u; /* cppcheck-suppress misra-c2012-19.2 ; deviation D4 */
+    u.real = x;
+    return ((u.bits >> TIRE_MANT_BITS) & (tire_bits_t)TIRE_EXP_MASK) != (tire_bits_t)TIRE_EXP_MASK;
+}
+
+static inline tire_real_t tire_fabs(tire_real_t x)
+{
+    return (x < TIRE_R(0.0)) ? -x : x;
+}
+
+static inline tire_real_t tire_fmax(tire_real_t a, tire_real_t b)
+{
+    return (b > a) ? b : a;
+}
+
 /* lo <= hi assumed; NaN maps to lo. */
-tire_real_t tire_clamp(tire_real_t x, tire_real_t lo, tire_real_t hi);
+static inline tire_real_t tire_clamp(tire_real_t x, tire_real_t lo, tire_real_t hi)
+{
+    tire_real_t r = lo; /* NaN fails both comparisons below and stays at lo */
+    if (x > lo) {
+        r = (x < hi) ? x : hi;
+    }
+    return r;
+}
 
 /* e^x; 0 below the underflow limit, the largest finite value above overflow. */
 tire_real_t tire_exp(tire_real_t x);
-/* e^-t for t >= 0, the same as tire_exp(-t) in double; in float a shorter
- * form for the kernel sums and soil stresses (t <= 0 gives 1, NaN 0). */
+
+#if !TIRE_REAL_DOUBLE
+/* 2^(-i/64) for i = 0 .. 63 as float bits, plus i << 17 (tire_exp_neg_inline). */
+extern const uint32_t tire_exp2_neg64[64];
+/* From here on e^-t is below the smallest normal float (e^-87.34 = 2^-126): 0. */
+#define TIRE_EXP_NEG_MAX TIRE_R(87.336544750553108987)
+#endif
+
+/* e^-t for t >= 0 (t <= 0 gives 1; NaN and t beyond 87.34 give 0), inline for
+ * the kernel sums and the soil stresses, where it is called most.
+ * Double: tire_exp(-t). Float: with n = round(64 t log2 e), e^-t = 2^(-n/64)
+ * e^-x, x = t - n ln2 / 64 in [-ln2/128, ln2/128]; 2^(-n/64) is the table
+ * entry n mod 64 with (n div 64) taken off its exponent, e^-x = 1 - x + x^2/2
+ * (truncation x^3/6 <= 2.6e-8 relative). The argument is reduced as y = 64 t
+ * log2 e, whose rounding costs t 6e-8 relative: the absolute error stays
+ * below 2.2e-8 (at t = 1), no larger than that of the t the callers compute
+ * (README "Math functions" has the measured error). 16 instructions on the
+ * M4F, against 37 for the Cody-Waite form with a 7th-order series it replaced. */
+static inline tire_real_t tire_exp_neg_inline(tire_real_t t)
+{
+#if TIRE_REAL_DOUBLE
+    const tire_real_t tc = (t < TIRE_R(0.0)) ? TIRE_R(0.0) : t; /* NaN stays NaN: tire_exp gives 0 */
+    return tire_exp(-tc);
+#else
+    tire_real_t result = TIRE_R(0.0);
+    if (t < TIRE_EXP_NEG_MAX) { /* false for NaN */
+        const tire_real_t tc = (t > TIRE_R(0.0)) ? t : TIRE_R(0.0);
+        const tire_real_t y = tc * TIRE_R(92.332482616893656); /* 64 log2 e */
+        /* 1.5 * 2^23 + y puts round(y) (< 2^15 here) into the low mantissa bits */
+        const tire_real_t m = y + TIRE_R(12582912.0);
+        const tire_real_t n = m - TIRE_R(12582912.0); /* round(y), exactly */
+        const tire_real_t x = (y - n) * TIRE_R(0.010830424696249146); /* ln2 / 64 */
+        tire_real_bits_t u; /* cppcheck-suppress misra-c2012-19.2 ; deviation D4 */
+        u.real = m;
+        /* (m's bits) << 17 is round(y) << 17: the bits of 1.5 * 2^23 shift out */
+        const uint32_t n_bits = u.bits;
+        u.bits = tire_exp2_neg64[n_bits & 63U] - (n_bits << 17U);
+        const tire_real_t p = x * ((TIRE_R(0.5) * x) - TIRE_R(1.0));
+        result = u.real + (u.real * p);
+    }
+    return result;
+#endif
+}
+/* The same as tire_exp_neg_inline, as a function. */
 tire_real_t tire_exp_neg(tire_real_t t);
 /* Natural logarithm; x <= 0 gives the most negative finite value. */
 tire_real_t tire_log(tire_real_t x);
@@ -36,6 +116,77 @@ tire_real_t tire_sin(tire_real_t x);
 tire_real_t tire_cos(tire_real_t x);
 /* Both at once, one range reduction: the values of tire_sin and tire_cos. */
 void tire_sincos(tire_real_t x, tire_real_t *sin_x, tire_real_t *cos_x);
+/* 1/i for the series coefficients (no division in the loops); index 0 unused. */
+extern const tire_real_t tire_inv_int[28];
+
+#define TIRE_PIO4 TIRE_R(0.78539816339744830962)
+
+#if TIRE_REAL_DOUBLE
+#define TIRE_TRIG_TERMS 9U /* (pi/4)^18/18! < 2^-53 */
+/* Taylor series of sin on [-pi/4, pi/4]. */
+static inline tire_real_t tire_sin_series(tire_real_t r)
+{
+    const tire_real_t r2 = r * r;
+    tire_real_t p = TIRE_R(1.0);
+    for (uint32_t i = TIRE_TRIG_TERMS; i > 0U; i--) {
+        const uint32_t k = 2U * i;
+        p = TIRE_R(1.0) - (r2 * p * tire_inv_int[k] * tire_inv_int[k + 1U]);
+    }
+    return r * p;
+}
+
+/* 1 - cos r on [-pi/4, pi/4] from the cos series without its leading 1. */
+static inline tire_real_t tire_vers_series(tire_real_t r)
+{
+    const tire_real_t r2 = r * r;
+    tire_real_t p = TIRE_R(1.0);
+    for (uint32_t i = TIRE_TRIG_TERMS; i > 1U; i--) {
+        const uint32_t k = 2U * i;
+        p = TIRE_R(1.0) - (r2 * p * tire_inv_int[k - 1U] * tire_inv_int[k]);
+    }
+    return r2 * p * TIRE_R(0.5);
+}
+#else
+/* Float: the series written out with the coefficients 1/i! as constants (no
+ * loop, no table loads). sin to r^9: the first term left out is
+ * (pi/4)^11 / 11! = 1.8e-9, 1 - cos to r^10: (pi/4)^12 / 12! = 1.2e-10, both
+ * far under float's 2^-24 = 6.0e-8 (tests/test_math.c measures the result). */
+static inline tire_real_t tire_sin_series(tire_real_t r)
+{
+    const tire_real_t r2 = r * r;
+    tire_real_t p = TIRE_R(2.75573192239858907e-6);   /* 1/9! */
+    p = TIRE_R(1.98412698412698413e-4) - (r2 * p);    /* 1/7! */
+    p = TIRE_R(8.33333333333333333e-3) - (r2 * p);    /* 1/5! */
+    p = TIRE_R(0.166666666666666667) - (r2 * p);      /* 1/3! */
+    return r - ((r * r2) * p);
+}
+
+static inline tire_real_t tire_vers_series(tire_real_t r)
+{
+    const tire_real_t r2 = r * r;
+    tire_real_t p = TIRE_R(2.75573192239858907e-7);   /* 1/10! */
+    p = TIRE_R(2.48015873015873016e-5) - (r2 * p);    /* 1/8! */
+    p = TIRE_R(1.38888888888888889e-3) - (r2 * p);    /* 1/6! */
+    p = TIRE_R(4.16666666666666667e-2) - (r2 * p);    /* 1/4! */
+    p = TIRE_R(0.5) - (r2 * p);
+    return r2 * p;
+}
+#endif
+
+/* sin x and 1 - cos x, the second without cancellation for small x (the
+ * contact arc's angles measured from its ends, tire_terrain.c): on [-pi/4,
+ * pi/4] straight from the series, beyond it through tire_sincos. */
+static inline void tire_sin_vers(tire_real_t x, tire_real_t *sin_x, tire_real_t *vers_x)
+{
+    if ((x <= TIRE_PIO4) && (x >= -TIRE_PIO4)) {
+        *sin_x = tire_sin_series(x);
+        *vers_x = tire_vers_series(x);
+    } else {
+        tire_real_t c = TIRE_R(1.0);
+        tire_sincos(x, sin_x, &c);
+        *vers_x = TIRE_R(1.0) - c;
+    }
+}
 /* Arc cosine in [0, pi]; the argument is clamped into [-1, 1]. */
 tire_real_t tire_acos(tire_real_t x);
 

@@ -1,10 +1,12 @@
 /*
  * tire_model.c - rim + tread ring dynamics (paper eq. 1-3) stepped at a fixed
- * tick with a linearly implicit (Rosenbrock-Euler) integrator.
+ * tick with a linearly implicit Euler step whose matrix is refreshed only now
+ * and then (Rosenbrock-W, docs/design.md "Integrator").
  *
- * The rim-ring link is stiff (fast eigenvalue ~ -5.8e3 1/s, DESIGN.md 1) and
- * the soil's slip sensitivity becomes stiff at low speed, so each tick solves
- * (I - h J) dy = h f(y) with the analytic Jacobian J of link and soil.
+ * The rim-ring link is stiff (fast eigenvalue ~ -5.8e3 1/s) and the soil's
+ * slip sensitivity becomes stiff at low speed, so each tick solves
+ * (I - h W) dy = h f(y), W the Jacobian of link and soil at the last refresh.
+ * The fixed point of the step is the exact steady state whatever W is.
  */
 #include "tire.h"
 
@@ -45,14 +47,26 @@ typedef struct {
     bool rim_spin_free; /* fallback: omega invalid, integrate the rim from the torque */
 } drive_t;
 
-/* Soil side of one evaluation. */
+/* Soil side of one evaluation, and what the Jacobian needs of it. */
 typedef struct {
     tire_terrain_forces_t f;
     tire_real_t fz_total_n; /* static + normal damping, clamped >= 0 */
     tire_real_t sinkage_m;
     tire_real_t slip;
+    tire_real_t ds_dv;      /* d s / d v_Bx */
+    tire_real_t ds_dw;      /* d s / d omega_B */
+    tire_real_t dscale_dh;  /* d ln F / d h, the rigid-wheel scaling */
+    tire_real_t dfz_dvz;    /* d F_gz / d v_Bz: the normal damping while the soil pushes */
+    bool fz_clamped;        /* F_gz clamped at 0: no soil partials */
     uint32_t status;
 } soil_eval_t;
+
+/* Regime bits: the structure of the Jacobian changes with them, so a change
+ * refreshes the step matrix at once. */
+#define REGIME_CONTACT 1U     /* ring below the surface */
+#define REGIME_SATURATED 2U   /* slip clamped to +-1 */
+#define REGIME_SLOW 4U        /* ring circumference speed below the slip regularisation */
+#define REGIME_RIM_FREE 8U    /* rim spin integrated from the drive torque */
 
 static bool wheel_is_valid(const tire_wheel_t *w)
 {
@@ -75,6 +89,14 @@ static bool tick_is_valid(tire_real_t tick_s)
     return tire_isfinite(tick_s) && (tick_s >= TIRE_R(1.0e-5)) && (tick_s <= TIRE_R(1.0e-2));
 }
 
+/* A refresh time of up to a minute, and a wheel index within its node. */
+static bool schedule_is_valid(const tire_config_t *config)
+{
+    return tire_isfinite(config->refresh_s) && (config->refresh_s >= TIRE_R(0.0)) &&
+           (config->refresh_s <= TIRE_R(60.0)) && (config->stagger_count > 0U) &&
+           (config->stagger_index < config->stagger_count);
+}
+
 void tire_config_default(tire_config_t *config)
 {
     if (config != NULL) {
@@ -87,13 +109,29 @@ void tire_config_default(tire_config_t *config)
         config->wheel.width_m = TIRE_R(0.235);
         config->soil = *tire_soil_preset(TIRE_SOIL_LETE);
         config->link = tire_link_linear(&tire_link_table1);
-        config->tick_s = TIRE_R(0.001); /* DESIGN.md 5 */
+        config->tick_s = TIRE_R(0.001); /* docs/design.md "Numbers" */
+        config->refresh_s = TIRE_REFRESH_DEFAULT_S;
+        config->stagger_index = 0U;
+        config->stagger_count = 1U;
     }
 }
 
 static bool model_is_ready(const tire_model_t *model)
 {
     return (model != NULL) && (model->magic == TIRE_MODEL_MAGIC);
+}
+
+/* The per-configuration part of the model: the soil's contact constants and
+ * the inverse masses, so that the tick divides by nothing of the config. */
+static void derive(tire_model_t *model)
+{
+    const tire_wheel_t *w = &model->config.wheel;
+    tire_soil_consts(w, &model->config.soil, &model->soil_consts);
+    model->inv_mass[0] = TIRE_R(1.0) / w->ring_mass_kg;
+    model->inv_mass[1] = TIRE_R(1.0) / w->ring_inertia_kgm2;
+    model->inv_mass[2] = TIRE_R(1.0) / w->rim_mass_kg;
+    model->inv_mass[3] = TIRE_R(1.0) / w->rim_inertia_kgm2;
+    model->step.valid = false; /* the Jacobian depends on all of it */
 }
 
 int8_t tire_init(tire_model_t *model, const tire_config_t *config)
@@ -103,8 +141,17 @@ int8_t tire_init(tire_model_t *model, const tire_config_t *config)
         rc = TIRE_ERR_CONFIG;
         model->magic = 0U;
         if (wheel_is_valid(&config->wheel) && soil_fits_wheel(&config->soil, &config->wheel) &&
-            (config->link.eval != NULL) && tick_is_valid(config->tick_s)) {
+            (config->link.eval != NULL) && tick_is_valid(config->tick_s) && schedule_is_valid(config)) {
             model->config = *config;
+            derive(model);
+            /* Whole ticks between scheduled refreshes, at least 1; this wheel's
+             * phase within the period spreads a node's refreshes evenly. */
+            const tire_real_t ticks = (config->refresh_s / config->tick_s) + TIRE_R(0.5);
+            const uint32_t period = (ticks < TIRE_R(1.0)) ? 1U : ((ticks > TIRE_R(65535.0)) ? 65535U : (uint32_t)ticks);
+            model->step.period = (uint16_t)period;
+            model->step.countdown =
+                (uint16_t)(((uint32_t)config->stagger_index * period) / (uint32_t)config->stagger_count);
+            model->step.regime = 0U;
             for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
                 model->y[i] = TIRE_R(0.0);
             }
@@ -112,7 +159,7 @@ int8_t tire_init(tire_model_t *model, const tire_config_t *config)
             model->last_valid.ground_speed_mps = TIRE_R(0.0);
             model->last_valid.wheel_speed_radps = TIRE_R(0.0);
             model->last_valid.load_n = TIRE_R(0.0);
-            model->last_valid.pressure_kpa = TIRE_R(110.0); /* nominal, DESIGN.md 3 */
+            model->last_valid.pressure_kpa = TIRE_R(110.0); /* nominal, docs/design.md "Link" */
             model->last_valid.drive_torque_nm = TIRE_R(0.0);
             model->last_valid.drive_torque_valid = false;
             model->started = false;
@@ -130,6 +177,7 @@ int8_t tire_set_soil(tire_model_t *model, const tire_soil_t *soil)
         rc = TIRE_ERR_CONFIG;
         if (soil_fits_wheel(soil, &model->config.wheel)) {
             model->config.soil = *soil;
+            derive(model);
             rc = TIRE_OK;
         }
     }
@@ -143,6 +191,7 @@ int8_t tire_set_link(tire_model_t *model, tire_link_t link)
         rc = TIRE_ERR_CONFIG;
         if (link.eval != NULL) {
             model->config.link = link;
+            model->step.valid = false;
             rc = TIRE_OK;
         }
     }
@@ -257,134 +306,181 @@ static void link_state(const tire_real_t y[TIRE_STATE_COUNT], const drive_t *d, 
     ls->pressure_kpa = d->pressure_kpa;
 }
 
-/*
- * f(y) and J = df/dy. Soil partials: slip exactly (at fixed theta_m); sinkage
- * by d F / d h ~ (n + 1/2) F / h, the Bekker rigid-wheel scaling F ~ h^(n+1/2).
- * An approximate J keeps Rosenbrock-Euler stable and leaves its fixed point
- * (the steady state) exact.
- */
-/* The soil and ring part of f and J, given the link's forces at y. */
-static void evaluate_soil_and_ring(const tire_model_t *model, const tire_real_t y[TIRE_STATE_COUNT], const drive_t *d,
-                                   const tire_link_state_t *ls, const tire_link_result_t *lr,
-                                   tire_real_t f[TIRE_STATE_COUNT],
-                                   tire_real_t jac[TIRE_STATE_COUNT][TIRE_STATE_COUNT], soil_eval_t *soil_out)
+/* The soil forces at y: sinkage from the ring height, slip of the ring,
+ * normal damping, the clamp F_gz >= 0; with partials, what the Jacobian needs. */
+static void soil_evaluate(const tire_model_t *model, const tire_real_t y[TIRE_STATE_COUNT], bool partials,
+                          soil_eval_t *se)
 {
-    const tire_wheel_t *w = &model->config.wheel;
-    const tire_soil_t *soil = &model->config.soil;
-    const tire_real_t r = w->radius_m;
-
-    soil_out->status = lr->status;
-
-    /* Soil */
-    tire_real_t ds_dv = TIRE_R(0.0);
-    tire_real_t ds_dw = TIRE_R(0.0);
-    soil_out->slip = ring_slip(y[Y_VBX], y[Y_WB], r, &ds_dv, &ds_dw, &soil_out->status);
+    const tire_real_t r = model->config.wheel.radius_m;
+    const tire_real_t damping = model->config.soil.damping_ns_per_m;
+    se->status = 0U;
+    se->slip = ring_slip(y[Y_VBX], y[Y_WB], r, &se->ds_dv, &se->ds_dw, &se->status);
     tire_real_t h = r - y[Y_ZB];
     if (h > r) {
         h = r;
-        soil_out->status |= TIRE_STATUS_SINKAGE_LIMIT;
+        se->status |= TIRE_STATUS_SINKAGE_LIMIT;
     }
-    tire_real_t dscale_dh = TIRE_R(0.0); /* d ln F / d h */
+    se->dscale_dh = TIRE_R(0.0);
     if (h > TIRE_R(0.0)) {
-        dscale_dh = (soil->exponent_n + TIRE_R(0.5)) / h;
+        /* d ln F / d h ~ (n + 1/2) / h: the Bekker rigid-wheel scaling F ~ h^(n + 1/2) */
+        se->dscale_dh = (model->soil_consts.exponent_n + TIRE_R(0.5)) / h;
     } else {
         h = TIRE_R(0.0);
-        soil_out->status |= TIRE_STATUS_LIFTOFF;
+        se->status |= TIRE_STATUS_LIFTOFF;
     }
-    soil_out->sinkage_m = h;
-    tire_terrain_forces(w, soil, h, soil_out->slip, &soil_out->f);
-    const tire_terrain_forces_t *tf = &soil_out->f;
-    tire_real_t fz = tf->fz_n;
-    tire_real_t dfz_dvz = TIRE_R(0.0);
+    se->sinkage_m = h;
+    tire_terrain_forces(&model->soil_consts, h, se->slip, partials, &se->f);
+    tire_real_t fz = se->f.fz_n;
+    se->dfz_dvz = TIRE_R(0.0);
     if (h > TIRE_R(0.0)) {
-        fz -= soil->damping_ns_per_m * y[Y_VBZ];
-        dfz_dvz = -soil->damping_ns_per_m;
+        fz -= damping * y[Y_VBZ];
+        se->dfz_dvz = -damping;
     }
-    tire_real_t dfz_dh = dscale_dh * tf->fz_n;
-    tire_real_t dfz_ds = tf->dfz_dslip_n;
-    if (fz < TIRE_R(0.0)) { /* the soil only pushes */
-        fz = TIRE_R(0.0);
-        dfz_dvz = TIRE_R(0.0);
-        dfz_dh = TIRE_R(0.0);
-        dfz_ds = TIRE_R(0.0);
-    }
-    soil_out->fz_total_n = fz;
+    se->fz_clamped = fz < TIRE_R(0.0); /* the soil only pushes */
+    se->fz_total_n = se->fz_clamped ? TIRE_R(0.0) : fz;
+}
 
-    /* f(y): paper eq. 1-2 with the rim's x and spin prescribed (or spin free). */
-    const tire_real_t inv_mb = TIRE_R(1.0) / w->ring_mass_kg;
-    const tire_real_t inv_ib = TIRE_R(1.0) / w->ring_inertia_kgm2;
-    const tire_real_t inv_ma = TIRE_R(1.0) / w->rim_mass_kg;
-    const tire_real_t inv_ia = TIRE_R(1.0) / w->rim_inertia_kgm2;
+/* f(y): paper eq. 1-2 with the rim's x and spin prescribed (or spin free). */
+static void derivatives(const tire_model_t *model, const tire_real_t y[TIRE_STATE_COUNT], const drive_t *d,
+                        const tire_link_state_t *ls, const tire_link_result_t *lr, const soil_eval_t *se,
+                        tire_real_t f[TIRE_STATE_COUNT])
+{
+    const tire_real_t inv_mb = model->inv_mass[0];
+    const tire_real_t inv_ib = model->inv_mass[1];
+    const tire_real_t inv_ma = model->inv_mass[2];
     f[Y_DX] = ls->u[0];
     f[Y_DZ] = ls->u[1];
     f[Y_DTH] = ls->u[2];
     f[Y_ZB] = y[Y_VBZ];
-    f[Y_VBX] = (tf->fx_n - lr->force[0]) * inv_mb;
-    f[Y_VBZ] = ((fz - lr->force[1]) * inv_mb) - GRAVITY_MPS2;
-    f[Y_WB] = (-lr->force[2] - tf->moment_nm) * inv_ib;
+    f[Y_VBX] = (se->f.fx_n - lr->force[0]) * inv_mb;
+    f[Y_VBZ] = ((se->fz_total_n - lr->force[1]) * inv_mb) - GRAVITY_MPS2;
+    f[Y_WB] = (-lr->force[2] - se->f.moment_nm) * inv_ib;
     f[Y_VAZ] = ((lr->force[1] - d->load_n) * inv_ma) - GRAVITY_MPS2;
-    f[Y_WA] = d->rim_spin_free ? ((lr->force[2] + d->torque_nm) * inv_ia) : TIRE_R(0.0);
+    f[Y_WA] = d->rim_spin_free ? ((lr->force[2] + d->torque_nm) * model->inv_mass[3]) : TIRE_R(0.0);
+}
 
-    /* J: rows Y_DX .. Y_ZB are set here, rows Y_VBX .. Y_WA are written
-     * whole by the loop over k below. The float step (solve_step) reads only
-     * these six entries of rows Y_DX .. Y_ZB: a term added to those rows must
-     * be added there too, or the float build drops it. */
-    for (uint32_t i = 0U; i < (uint32_t)Y_VBX; i++) {
-        for (uint32_t k = 0U; k < TIRE_STATE_COUNT; k++) {
-            jac[i][k] = TIRE_R(0.0);
-        }
-    }
-    jac[Y_DX][Y_VBX] = TIRE_R(1.0);
-    jac[Y_DZ][Y_VBZ] = TIRE_R(1.0);
-    jac[Y_DZ][Y_VAZ] = TIRE_R(-1.0);
-    jac[Y_DTH][Y_WB] = TIRE_R(1.0);
-    jac[Y_DTH][Y_WA] = TIRE_R(-1.0);
-    jac[Y_ZB][Y_VBZ] = TIRE_R(1.0);
+/*
+ * The velocity rows of J = df/dy (the position rows are the kinematics dq =
+ * u, dz_B = v_Bz). Link partials from the link; soil partials: slip exactly
+ * (at fixed theta_m), sinkage by d F / d h ~ (n + 1/2) F / h. An approximate J
+ * keeps the step stable and leaves its fixed point (the steady state) exact.
+ */
+static void velocity_jacobian(const tire_model_t *model, const drive_t *d, const tire_link_result_t *lr,
+                              const soil_eval_t *se, tire_real_t jv[TIRE_VELOCITY_COUNT][TIRE_STATE_COUNT])
+{
+    const tire_real_t inv_mb = model->inv_mass[0];
+    const tire_real_t inv_ib = model->inv_mass[1];
+    const tire_real_t inv_ma = model->inv_mass[2];
+    const tire_real_t inv_ia = d->rim_spin_free ? model->inv_mass[3] : TIRE_R(0.0);
     /* Link partials dF_i/dy: q_j is state j; u_0 = vBx - v, u_1 = vBz - vAz, u_2 = wB - wA. */
     tire_real_t dlink[3][TIRE_STATE_COUNT];
     for (uint32_t i = 0U; i < 3U; i++) {
-        dlink[i][Y_ZB] = TIRE_R(0.0); /* the only entry not set below */
         dlink[i][Y_DX] = lr->d_dq[i][0];
         dlink[i][Y_DZ] = lr->d_dq[i][1];
         dlink[i][Y_DTH] = lr->d_dq[i][2];
+        dlink[i][Y_ZB] = TIRE_R(0.0);
         dlink[i][Y_VBX] = lr->d_du[i][0];
         dlink[i][Y_VBZ] = lr->d_du[i][1];
-        dlink[i][Y_VAZ] = -lr->d_du[i][1];
         dlink[i][Y_WB] = lr->d_du[i][2];
+        dlink[i][Y_VAZ] = -lr->d_du[i][1];
         dlink[i][Y_WA] = -lr->d_du[i][2];
     }
     for (uint32_t k = 0U; k < TIRE_STATE_COUNT; k++) {
-        jac[Y_VBX][k] = -dlink[0][k] * inv_mb;
-        jac[Y_VBZ][k] = -dlink[1][k] * inv_mb;
-        jac[Y_WB][k] = -dlink[2][k] * inv_ib;
-        jac[Y_VAZ][k] = dlink[1][k] * inv_ma;
-        jac[Y_WA][k] = d->rim_spin_free ? (dlink[2][k] * inv_ia) : TIRE_R(0.0);
+        jv[0][k] = -dlink[0][k] * inv_mb;
+        jv[1][k] = -dlink[1][k] * inv_mb;
+        jv[2][k] = -dlink[2][k] * inv_ib;
+        jv[3][k] = dlink[1][k] * inv_ma;
+        jv[4][k] = dlink[2][k] * inv_ia;
     }
-    /* Soil partials: h = R - zB, s = s(vBx, wB). */
-    jac[Y_VBX][Y_ZB] -= dscale_dh * tf->fx_n * inv_mb;
-    jac[Y_VBX][Y_VBX] += tf->dfx_dslip_n * ds_dv * inv_mb;
-    jac[Y_VBX][Y_WB] += tf->dfx_dslip_n * ds_dw * inv_mb;
-    jac[Y_VBZ][Y_ZB] -= dfz_dh * inv_mb;
-    jac[Y_VBZ][Y_VBZ] += dfz_dvz * inv_mb;
-    jac[Y_VBZ][Y_VBX] += dfz_ds * ds_dv * inv_mb;
-    jac[Y_VBZ][Y_WB] += dfz_ds * ds_dw * inv_mb;
-    jac[Y_WB][Y_ZB] += dscale_dh * tf->moment_nm * inv_ib;
-    jac[Y_WB][Y_VBX] -= tf->dmoment_dslip_nm * ds_dv * inv_ib;
-    jac[Y_WB][Y_WB] -= tf->dmoment_dslip_nm * ds_dw * inv_ib;
+    /* Soil partials: h = R - zB, s = s(vBx, wB); none while F_gz is clamped. */
+    const tire_terrain_forces_t *tf = &se->f;
+    const tire_real_t dfz_dh = se->fz_clamped ? TIRE_R(0.0) : (se->dscale_dh * tf->fz_n);
+    const tire_real_t dfz_ds = se->fz_clamped ? TIRE_R(0.0) : tf->dfz_dslip_n;
+    const tire_real_t dfz_dvz = se->fz_clamped ? TIRE_R(0.0) : se->dfz_dvz;
+    jv[0][Y_ZB] -= se->dscale_dh * tf->fx_n * inv_mb;
+    jv[0][Y_VBX] += tf->dfx_dslip_n * se->ds_dv * inv_mb;
+    jv[0][Y_WB] += tf->dfx_dslip_n * se->ds_dw * inv_mb;
+    jv[1][Y_ZB] -= dfz_dh * inv_mb;
+    jv[1][Y_VBZ] += dfz_dvz * inv_mb;
+    jv[1][Y_VBX] += dfz_ds * se->ds_dv * inv_mb;
+    jv[1][Y_WB] += dfz_ds * se->ds_dw * inv_mb;
+    jv[2][Y_ZB] += se->dscale_dh * tf->moment_nm * inv_ib;
+    jv[2][Y_VBX] -= tf->dmoment_dslip_nm * se->ds_dv * inv_ib;
+    jv[2][Y_WB] -= tf->dmoment_dslip_nm * se->ds_dw * inv_ib;
 }
 
-static int8_t evaluate(const tire_model_t *model, const tire_real_t y[TIRE_STATE_COUNT], const drive_t *d,
-                       tire_real_t f[TIRE_STATE_COUNT], tire_real_t jac[TIRE_STATE_COUNT][TIRE_STATE_COUNT],
-                       soil_eval_t *soil_out)
+/*
+ * The step matrix from J: (I - h J) dy = h f with the position rows
+ * eliminated. Positions q = (dx, dz, dtheta, z_B), velocities v; the
+ * kinematics are dq = h (f_q + K dv) with K the 0/+-1 map of v to q-rates.
+ * Then S dv = h f_v + h^2 J_vq f_q with S = I - h J_vv - h^2 J_vq K (5 x 5),
+ * and M = S^-1 [h^2 J_vq | h I] in state order (dv = M f). Returns false for a
+ * singular S.
+ */
+static bool refresh_step(tire_model_t *model, tire_real_t jv[TIRE_VELOCITY_COUNT][TIRE_STATE_COUNT])
 {
+    const tire_real_t h = model->config.tick_s;
+    const tire_real_t h2 = h * h;
+    tire_real_t sm[TIRE_VELOCITY_COUNT][TIRE_VELOCITY_COUNT];
+    tire_real_t (*m)[TIRE_STATE_COUNT] = model->step.m;
+    for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
+        const tire_real_t *j = jv[r];
+        /* J_vq K, column by velocity: dx <- vBx, dz <- vBz - vAz, dtheta <- wB - wA, zB <- vBz */
+        const tire_real_t jk[TIRE_VELOCITY_COUNT] = {j[Y_DX], j[Y_DZ] + j[Y_ZB], j[Y_DTH], -j[Y_DZ], -j[Y_DTH]};
+        for (uint32_t c = 0U; c < TIRE_VELOCITY_COUNT; c++) {
+            sm[r][c] = (-h * j[(uint32_t)Y_VBX + c]) - (h2 * jk[c]);
+            m[r][(uint32_t)Y_VBX + c] = TIRE_R(0.0);
+        }
+        sm[r][r] += TIRE_R(1.0);
+        m[r][(uint32_t)Y_VBX + r] = h;
+        for (uint32_t k = 0U; k < (uint32_t)Y_VBX; k++) {
+            m[r][k] = h2 * j[k];
+        }
+    }
+    return tire_solve_step(sm, m);
+}
+
+/* dy = (I - h W)^-1 h f(y) from the step matrix: the velocities by M, then
+ * the positions by the kinematics. */
+static void apply_step(const tire_model_t *model, const tire_real_t f[TIRE_STATE_COUNT],
+                       tire_real_t dy[TIRE_STATE_COUNT])
+{
+    const tire_real_t h = model->config.tick_s;
+    for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
+        const tire_real_t *m = model->step.m[r];
+        tire_real_t acc = m[0] * f[0];
+        for (uint32_t k = 1U; k < TIRE_STATE_COUNT; k++) {
+            acc += m[k] * f[k];
+        }
+        dy[(uint32_t)Y_VBX + r] = acc;
+    }
+    dy[Y_DX] = h * (f[Y_DX] + dy[Y_VBX]);
+    dy[Y_DZ] = h * ((f[Y_DZ] + dy[Y_VBZ]) - dy[Y_VAZ]);
+    dy[Y_DTH] = h * ((f[Y_DTH] + dy[Y_WB]) - dy[Y_WA]);
+    dy[Y_ZB] = h * (f[Y_ZB] + dy[Y_VBZ]);
+}
+
+/* f(y), and on a refresh the step matrix from J(y). */
+static int8_t evaluate(tire_model_t *model, const drive_t *d, bool refresh, tire_real_t f[TIRE_STATE_COUNT],
+                       soil_eval_t *se)
+{
+    const tire_real_t *y = model->y;
     tire_link_state_t ls;
     tire_link_result_t lr;
     int8_t rc = TIRE_ERR_LINK;
     link_state(y, d, &ls);
-    if ((model->config.link.eval(model->config.link.context, &ls, &lr) == TIRE_OK) &&
+    if ((model->config.link.eval(model->config.link.context, &ls, refresh, &lr) == TIRE_OK) &&
         tire_isfinite(lr.force[0] + lr.force[1] + lr.force[2])) {
-        evaluate_soil_and_ring(model, y, d, &ls, &lr, f, jac, soil_out);
+        soil_evaluate(model, y, refresh, se);
+        se->status |= lr.status;
+        derivatives(model, y, d, &ls, &lr, se, f);
         rc = TIRE_OK;
+        if (refresh) {
+            tire_real_t jv[TIRE_VELOCITY_COUNT][TIRE_STATE_COUNT];
+            velocity_jacobian(model, d, &lr, se, jv);
+            model->step.valid = refresh_step(model, jv);
+            rc = model->step.valid ? TIRE_OK : TIRE_ERR_LINK;
+        }
     }
     return rc;
 }
@@ -398,7 +494,7 @@ static int8_t link_deflection(const tire_model_t *model, const drive_t *d, tire_
         tire_link_state_t ls;
         tire_link_result_t lr;
         link_state(y, d, &ls);
-        rc = model->config.link.eval(model->config.link.context, &ls, &lr);
+        rc = model->config.link.eval(model->config.link.context, &ls, true, &lr);
         const tire_real_t slope = lr.d_dq[axis][axis];
         if ((rc == TIRE_OK) && (slope > TIRE_R(0.0))) {
             const tire_real_t step = (lr.force[axis] - target) / slope;
@@ -409,7 +505,8 @@ static int8_t link_deflection(const tire_model_t *model, const drive_t *d, tire_
 }
 
 /* Places the wheel at the static equilibrium of the current inputs: ring at
- * the quasi-static sinkage, link deflected to carry load, pull and torque. */
+ * the quasi-static sinkage, link deflected to carry load, pull and torque.
+ * The step matrix is refreshed on the next evaluation. */
 static int8_t place_at_equilibrium(tire_model_t *model, const drive_t *d)
 {
     const tire_wheel_t *w = &model->config.wheel;
@@ -421,7 +518,8 @@ static int8_t place_at_equilibrium(tire_model_t *model, const drive_t *d)
     const tire_real_t slip = ring_slip(d->v_mps, d->omega_radps, r, &ds_dv, &ds_dw, &unused);
     const tire_real_t weight = (w->rim_mass_kg + w->ring_mass_kg) * GRAVITY_MPS2;
     tire_output_t eq;
-    int8_t rc = tire_rigid_equilibrium(w, &model->config.soil, d->load_n + weight, slip, &eq);
+    /* load and slip are finite here (check_inputs, ring_slip) */
+    tire_rigid_equilibrium_consts(&model->soil_consts, d->load_n + weight, slip, &eq);
     for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
         y[i] = TIRE_R(0.0);
     }
@@ -429,15 +527,14 @@ static int8_t place_at_equilibrium(tire_model_t *model, const drive_t *d)
     y[Y_VBX] = d->v_mps;
     y[Y_WB] = d->omega_radps;
     y[Y_WA] = d->omega_radps;
-    if (rc == TIRE_OK) {
-        rc = link_deflection(model, d, y, 1U, Y_DZ, d->load_n + (w->rim_mass_kg * GRAVITY_MPS2));
-    }
+    int8_t rc = link_deflection(model, d, y, 1U, Y_DZ, d->load_n + (w->rim_mass_kg * GRAVITY_MPS2));
     if (rc == TIRE_OK) {
         rc = link_deflection(model, d, y, 0U, Y_DX, eq.drawbar_pull_n);
     }
     if (rc == TIRE_OK) {
         rc = link_deflection(model, d, y, 2U, Y_DTH, -eq.wheel_torque_nm);
     }
+    model->step.valid = false;
     return rc;
 }
 
@@ -482,62 +579,41 @@ static void write_output(const tire_model_t *model, const soil_eval_t *se, uint3
     out->status = status | se->status;
 }
 
-/* Solves (I - h J) dy = h f: a holds J and is destroyed, b holds f and
- * becomes dy. */
-static bool solve_step(tire_real_t a[TIRE_STATE_COUNT][TIRE_STATE_COUNT], tire_real_t h, tire_real_t b[TIRE_STATE_COUNT])
+/* The regime of y (REGIME_*), from the state alone: decided before the
+ * evaluation, which computes the Jacobian only on a refresh. */
+static uint8_t regime_of(const tire_model_t *model, const drive_t *d)
 {
-#if TIRE_REAL_DOUBLE
-    /* the reference build: the plain 9 x 9 elimination */
-    for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
-        for (uint32_t k = 0U; k < TIRE_STATE_COUNT; k++) {
-            a[i][k] = -h * a[i][k];
-        }
-        a[i][i] += TIRE_R(1.0);
-        b[i] *= h;
+    const tire_real_t *y = model->y;
+    const tire_real_t r = model->config.wheel.radius_m;
+    uint32_t st = 0U;
+    tire_real_t ds_dv = TIRE_R(0.0);
+    tire_real_t ds_dw = TIRE_R(0.0);
+    (void)ring_slip(y[Y_VBX], y[Y_WB], r, &ds_dv, &ds_dw, &st);
+    uint32_t g = (y[Y_ZB] < r) ? REGIME_CONTACT : 0U;
+    g |= ((st & TIRE_STATUS_SLIP_SATURATED) != 0U) ? REGIME_SATURATED : 0U;
+    g |= (tire_fabs(y[Y_WB] * r) > TIRE_SLIP_SPEED_REG_MPS) ? 0U : REGIME_SLOW;
+    g |= d->rim_spin_free ? REGIME_RIM_FREE : 0U;
+    return (uint8_t)g;
+}
+
+/* Whether this tick refreshes the step matrix: on its turn in the wheel's
+ * schedule, when the regime changed since the last refresh, or when there is
+ * no valid matrix. The schedule advances every tick whatever happens. */
+static bool refresh_due(tire_model_t *model, uint8_t regime)
+{
+    tire_step_matrix_t *s = &model->step;
+    bool scheduled = false;
+    if (s->countdown == 0U) {
+        scheduled = true;
+        s->countdown = (uint16_t)(s->period - 1U);
+    } else {
+        s->countdown = (uint16_t)(s->countdown - 1U);
     }
-    return tire_solve_dense(0U, a, b);
-#else
-    /* Rows Y_DX .. Y_ZB are the kinematics dq = h u, dz_B = h v_Bz
-     * (evaluate_soil_and_ring): in I - h J a unit diagonal and, besides it,
-     * nonzeros only in the six entries used below. Eliminating them first
-     * (the pivot block is the identity, so no pivoting is needed for it)
-     * leaves the 5 x 5 system of the velocities, I - h J_vv - h J_vq (h J_qv),
-     * which is solved with partial pivoting; then dq = h f_q - A_qv dv. On
-     * the M4F (QEMU -icount) this took 1.56 k instructions less per step
-     * than the 9 x 9 elimination. The entries of I - h J are formed as in
-     * the 9 x 9 form, only those that are used. */
-    for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
-        b[i] *= h;
+    const bool due = scheduled || !s->valid || (regime != s->regime);
+    if (due) {
+        s->regime = regime;
     }
-    a[Y_DX][Y_VBX] = -h * a[Y_DX][Y_VBX];
-    a[Y_DZ][Y_VBZ] = -h * a[Y_DZ][Y_VBZ];
-    a[Y_DZ][Y_VAZ] = -h * a[Y_DZ][Y_VAZ];
-    a[Y_DTH][Y_WB] = -h * a[Y_DTH][Y_WB];
-    a[Y_DTH][Y_WA] = -h * a[Y_DTH][Y_WA];
-    a[Y_ZB][Y_VBZ] = -h * a[Y_ZB][Y_VBZ];
-    for (uint32_t v = (uint32_t)Y_VBX; v < TIRE_STATE_COUNT; v++) {
-        tire_real_t *row = a[v];
-        for (uint32_t k = 0U; k < TIRE_STATE_COUNT; k++) {
-            row[k] = -h * row[k];
-        }
-        row[v] += TIRE_R(1.0);
-        row[Y_VBX] -= row[Y_DX] * a[Y_DX][Y_VBX];
-        row[Y_VBZ] -= row[Y_DZ] * a[Y_DZ][Y_VBZ];
-        row[Y_VAZ] -= row[Y_DZ] * a[Y_DZ][Y_VAZ];
-        row[Y_WB] -= row[Y_DTH] * a[Y_DTH][Y_WB];
-        row[Y_WA] -= row[Y_DTH] * a[Y_DTH][Y_WA];
-        row[Y_VBZ] -= row[Y_ZB] * a[Y_ZB][Y_VBZ];
-        b[v] -= (((row[Y_DX] * b[Y_DX]) + (row[Y_DZ] * b[Y_DZ])) + (row[Y_DTH] * b[Y_DTH])) + (row[Y_ZB] * b[Y_ZB]);
-    }
-    const bool ok = tire_solve_dense((uint32_t)Y_VBX, a, b);
-    if (ok) {
-        b[Y_DX] -= a[Y_DX][Y_VBX] * b[Y_VBX];
-        b[Y_DZ] -= (a[Y_DZ][Y_VBZ] * b[Y_VBZ]) + (a[Y_DZ][Y_VAZ] * b[Y_VAZ]);
-        b[Y_DTH] -= (a[Y_DTH][Y_WB] * b[Y_WB]) + (a[Y_DTH][Y_WA] * b[Y_WA]);
-        b[Y_ZB] -= a[Y_ZB][Y_VBZ] * b[Y_VBZ];
-    }
-    return ok;
-#endif
+    return due;
 }
 
 static int8_t step_checked(tire_model_t *model, const tire_input_t *input, tire_output_t *output)
@@ -557,24 +633,21 @@ static int8_t step_checked(tire_model_t *model, const tire_input_t *input, tire_
         model->y[Y_WA] = d.omega_radps;
     }
     tire_real_t f[TIRE_STATE_COUNT];
-    tire_real_t a[TIRE_STATE_COUNT][TIRE_STATE_COUNT];
     soil_eval_t se;
     if (rc == TIRE_OK) {
-        rc = evaluate(model, model->y, &d, f, a, &se);
+        rc = evaluate(model, &d, refresh_due(model, regime_of(model, &d)), f, &se);
     }
     if (rc == TIRE_OK) {
-        /* (I - h J) dy = h f, J in a */
-        const bool solved = solve_step(a, model->config.tick_s, f);
-        if (solved) {
-            for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
-                model->y[i] += f[i];
-            }
+        tire_real_t dy[TIRE_STATE_COUNT];
+        apply_step(model, f, dy);
+        for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
+            model->y[i] += dy[i];
         }
-        if (!solved || !state_is_sane(model)) {
+        if (!state_is_sane(model)) {
             status |= TIRE_STATUS_STATE_RESET;
             rc = place_at_equilibrium(model, &d);
             if (rc == TIRE_OK) {
-                rc = evaluate(model, model->y, &d, f, a, &se);
+                rc = evaluate(model, &d, true, f, &se);
             }
         }
     }

@@ -1,158 +1,254 @@
 /*
- * tire_terrain.c - contact arc, stresses and their quadrature (DESIGN.md 2).
+ * tire_terrain.c - contact arc, stresses and their quadrature (docs/design.md "Soil").
+ *
+ * Every angle of the arc is measured from the end of its sub-arc: theta =
+ * theta_1 - delta on the front arc [theta_m, theta_1], theta = theta_2 + delta
+ * on the rear one. sin delta and 1 - cos delta come from short series, and the
+ * quantities the stresses need follow by the angle-addition formulas without
+ * cancellation: cos theta - cos theta_1 (the Bekker base) and sin theta_1 -
+ * sin theta (the shear displacement). No range reduction per node, and no
+ * loss of digits at the arc's ends where the stress vanishes.
  */
 #include "tire_terrain.h"
 
 #include "tire_math.h"
 
-/* Gauss-Legendre, 8 nodes on [-1, 1]: the positive half (nodes are symmetric). */
-#define TIRE_GL_HALF 4U
+/* Gauss-Legendre with 8 nodes x_i, weights w_i (+-0.1834346424956498 /
+ * 0.3626837833783620, +-0.5255324099163290 / 0.3137066458778873,
+ * +-0.7966664774136267 / 0.2223810344533745, +-0.9602898564975363 /
+ * 0.1012285362903763), mapped to u = (1 + x) / 2 in [0, 1]: the tables hold
+ * u_i^2 (theta = end + span u^2 removes the (theta - end)^n root singularity of
+ * the stress) and w_i u_i, the weight of d theta = 2 span u du with du = dx / 2
+ * (sum 1 = the integral of 2 u over [0, 1]); in increasing u. */
+#define TIRE_GL_NODES 8U
 
 /* Below this width (rad) a sub-arc carries no measurable force and is skipped:
  * it also guards the division by theta_m - theta_2. */
 #define TIRE_ARC_MIN_RAD TIRE_R(1.0e-6)
 
-/* cppcheck-suppress misra-c2012-8.7 ; deviation D2: external for tests/test_terrain.c */
-void tire_contact_setup(const tire_wheel_t *wheel, const tire_soil_t *soil, tire_real_t sinkage_m,
-                        tire_real_t slip, tire_contact_t *contact)
+/* cppcheck-suppress misra-c2012-8.7 ; deviation D1: internal API, called from tire_model.c and the tests */
+void tire_soil_consts(const tire_wheel_t *wheel, const tire_soil_t *soil, tire_soil_consts_t *consts)
 {
     const tire_real_t r = wheel->radius_m;
-    const tire_real_t h = tire_clamp(sinkage_m, TIRE_R(0.0), r);
-    contact->radius_m = r;
-    contact->width_m = wheel->width_m;
-    contact->theta1_rad = tire_acos(TIRE_R(1.0) - (h / r));
-    contact->theta2_rad = -tire_acos(TIRE_R(1.0) - ((soil->rebound_ratio * h) / r));
-    contact->thetam_rad = tire_clamp((soil->c1 + (soil->c2 * slip)) * contact->theta1_rad,
-                                     contact->theta2_rad, contact->theta1_rad);
-    tire_sincos(contact->theta1_rad, &contact->sin_theta1, &contact->cos_theta1);
-    contact->exponent_n = soil->exponent_n;
-    contact->stress_scale =
-        ((soil->k_c / wheel->width_m) + soil->k_phi) * tire_pow(r, soil->exponent_n);
-    contact->cohesion_pa = soil->cohesion_pa;
+    consts->radius_m = r;
+    consts->width_m = wheel->width_m;
+    consts->stress_scale = ((soil->k_c / wheel->width_m) + soil->k_phi) * tire_pow(r, soil->exponent_n);
+    consts->exponent_n = soil->exponent_n;
+    consts->cohesion_pa = soil->cohesion_pa;
     tire_real_t sin_phi = TIRE_R(0.0);
     tire_real_t cos_phi = TIRE_R(1.0);
     tire_sincos(soil->friction_rad, &sin_phi, &cos_phi);
-    contact->tan_phi = sin_phi / cos_phi;
-    contact->inv_shear_modulus = TIRE_R(1.0) / soil->shear_modulus_m;
+    consts->tan_phi = sin_phi / cos_phi;
+    consts->inv_shear_modulus = TIRE_R(1.0) / soil->shear_modulus_m;
+    consts->c1 = soil->c1;
+    consts->c2 = soil->c2;
+    consts->rebound_ratio = soil->rebound_ratio;
+}
+
+/* cppcheck-suppress misra-c2012-8.7 ; deviation D2: external for tests/test_terrain.c */
+void tire_contact_setup(const tire_soil_consts_t *consts, tire_real_t sinkage_m, tire_real_t slip,
+                        tire_contact_t *contact)
+{
+    const tire_real_t r = consts->radius_m;
+    const tire_real_t h = tire_clamp(sinkage_m, TIRE_R(0.0), r);
+    contact->k = consts;
+    contact->theta1_rad = tire_acos(TIRE_R(1.0) - (h / r));
+    contact->theta2_rad = TIRE_R(0.0);
+    contact->sin_theta2 = TIRE_R(0.0);
+    contact->cos_theta2 = TIRE_R(1.0);
+    if (consts->rebound_ratio > TIRE_R(0.0)) {
+        contact->theta2_rad = -tire_acos(TIRE_R(1.0) - ((consts->rebound_ratio * h) / r));
+        tire_sincos(contact->theta2_rad, &contact->sin_theta2, &contact->cos_theta2);
+    }
+    contact->thetam_rad = tire_clamp((consts->c1 + (consts->c2 * slip)) * contact->theta1_rad, contact->theta2_rad,
+                                     contact->theta1_rad);
+    tire_sincos(contact->theta1_rad, &contact->sin_theta1, &contact->cos_theta1);
     contact->slip = slip;
 }
 
 /* x^n for x in [0, 1] and n > 0: tire_pow(x, n) written as e^-t with
  * t = -n log x >= 0 (the same value in double, the shorter e^-t in float). */
-static tire_real_t pow_unit(tire_real_t x, tire_real_t n)
+static inline tire_real_t pow_unit(tire_real_t x, tire_real_t n)
 {
-    return (x > TIRE_R(0.0)) ? tire_exp_neg(-(n * tire_log(x))) : TIRE_R(0.0);
+    return (x > TIRE_R(0.0)) ? tire_exp_neg_inline(-(n * tire_log(x))) : TIRE_R(0.0);
 }
 
-/* The normal stress at theta, given cos theta. */
-static tire_real_t normal_stress(const tire_contact_t *contact, tire_real_t theta_rad, tire_real_t cos_theta)
+/* An angle of the arc: sin theta, cos theta and sin theta_1 - sin theta. */
+typedef struct {
+    tire_real_t sin_theta;
+    tire_real_t cos_theta;
+    tire_real_t arc; /* sin theta_1 - sin theta */
+} arc_angle_t;
+
+/* theta = theta_1 - delta (front arc). Returns the Bekker base cos theta -
+ * cos theta_1 = sin theta_1 sin delta - cos theta_1 (1 - cos delta). */
+static inline tire_real_t front_angle(const tire_contact_t *c, tire_real_t delta, arc_angle_t *a)
+{
+    tire_real_t sd = TIRE_R(0.0);
+    tire_real_t vd = TIRE_R(0.0);
+    tire_sin_vers(delta, &sd, &vd);
+    a->arc = (c->sin_theta1 * vd) + (c->cos_theta1 * sd);
+    a->sin_theta = c->sin_theta1 - a->arc;
+    const tire_real_t base = (c->sin_theta1 * sd) - (c->cos_theta1 * vd);
+    a->cos_theta = c->cos_theta1 + base;
+    return base;
+}
+
+/* theta = theta_2 + delta (rear arc). */
+static inline void rear_angle(const tire_contact_t *c, tire_real_t delta, arc_angle_t *a)
+{
+    tire_real_t sd = TIRE_R(0.0);
+    tire_real_t vd = TIRE_R(0.0);
+    tire_sin_vers(delta, &sd, &vd);
+    a->sin_theta = (c->sin_theta2 - (c->sin_theta2 * vd)) + (c->cos_theta2 * sd);
+    a->cos_theta = (c->cos_theta2 - (c->cos_theta2 * vd)) - (c->sin_theta2 * sd);
+    a->arc = c->sin_theta1 - a->sin_theta;
+}
+
+/* Bekker normal stress for base cos theta_e - cos theta_1, theta_e the
+ * equivalent front angle (Wong-Reece). base <= 1 - cos theta_1 <= 1. */
+static inline tire_real_t normal_stress(const tire_contact_t *c, tire_real_t base)
+{
+    return c->k->stress_scale * pow_unit(tire_fmax(base, TIRE_R(0.0)), c->k->exponent_n);
+}
+
+/* Janosi-Hanamoto shear at an angle with theta_1 - theta = opening, normal stress sigma. */
+static inline void shear(const tire_contact_t *c, tire_real_t opening, const arc_angle_t *a, tire_real_t sigma,
+                  tire_stress_t *stress)
+{
+    const tire_soil_consts_t *k = c->k;
+    const tire_real_t r = k->radius_m;
+    /* j = R [(theta_1 - theta) - (1 - s)(sin theta_1 - sin theta)] */
+    const tire_real_t j = r * (opening - ((TIRE_R(1.0) - c->slip) * a->arc));
+    /* e^(-|j| / K); -(|j| / K) is exactly -|j| / K */
+    const tire_real_t decay = tire_exp_neg_inline(tire_fabs(j) * k->inv_shear_modulus);
+    const tire_real_t tau_max = k->cohesion_pa + (sigma * k->tan_phi);
+    const tire_real_t tau = tau_max - (tau_max * decay);
+    stress->sigma_pa = sigma;
+    stress->tau_pa = (j < TIRE_R(0.0)) ? -tau : tau;
+    /* d tau / d j = tau_max e^(-|j|/K) / K for either sign of j; d j / d s = R (sin theta_1 - sin theta). */
+    stress->dtau_dslip_pa = tau_max * decay * k->inv_shear_modulus * r * a->arc;
+}
+
+/* External for tests/test_terrain.c (D2); the quadrature composes the same
+ * front_angle, rear_angle, normal_stress and shear. */
+void tire_contact_stress(const tire_contact_t *contact, tire_real_t theta_rad, tire_stress_t *stress)
 {
     const tire_real_t t1 = contact->theta1_rad;
     const tire_real_t t2 = contact->theta2_rad;
     const tire_real_t tm = contact->thetam_rad;
-    /* The rear arc maps linearly onto the front one (Wong-Reece); on the front
-     * arc the angle is its own equivalent and its cosine is known. */
-    tire_real_t cos_equivalent = cos_theta;
-    if ((theta_rad < tm) && ((tm - t2) > TIRE_ARC_MIN_RAD)) {
-        cos_equivalent = tire_cos(t1 - (((theta_rad - t2) * (t1 - tm)) / (tm - t2)));
+    arc_angle_t a;
+    if ((theta_rad >= tm) || !((tm - t2) > TIRE_ARC_MIN_RAD)) {
+        const tire_real_t base = front_angle(contact, t1 - theta_rad, &a);
+        shear(contact, t1 - theta_rad, &a, normal_stress(contact, base), stress);
+    } else {
+        /* the rear arc maps linearly onto the front one: delta_front = delta (t1 - tm) / (tm - t2) */
+        const tire_real_t delta = theta_rad - t2;
+        arc_angle_t front;
+        const tire_real_t base = front_angle(contact, (delta * (t1 - tm)) / (tm - t2), &front);
+        rear_angle(contact, delta, &a);
+        shear(contact, t1 - theta_rad, &a, normal_stress(contact, base), stress);
     }
-    /* cos equivalent - cos theta_1 <= 1 - cos theta_1 <= 1 (theta_1 in [0, pi/2]) */
-    const tire_real_t base = tire_fmax(cos_equivalent - contact->cos_theta1, TIRE_R(0.0));
-    return contact->stress_scale * pow_unit(base, contact->exponent_n);
 }
 
-/* The stresses at theta, given sin theta and the normal stress there. */
-static void stress_at(const tire_contact_t *contact, tire_real_t theta_rad, tire_real_t sin_theta,
-                      tire_real_t sigma, tire_stress_t *stress)
+/* The seven sums of the quadrature over one sub-arc, before the factors |span| R b. */
+typedef struct {
+    tire_real_t fx;
+    tire_real_t fz;
+    tire_real_t moment;
+    tire_real_t resistance;
+    tire_real_t dfx;
+    tire_real_t dfz;
+    tire_real_t dmoment;
+} arc_sums_t;
+
+static inline void add_node(tire_real_t weight, const arc_angle_t *a, const tire_stress_t *st, bool partials, arc_sums_t *s)
 {
-    const tire_real_t r = contact->radius_m;
-    const tire_real_t arc = contact->sin_theta1 - sin_theta;
-    const tire_real_t j = r * ((contact->theta1_rad - theta_rad) - ((TIRE_R(1.0) - contact->slip) * arc));
-    /* e^(-|j| / K); -(|j| / K) is exactly -|j| / K */
-    const tire_real_t decay = tire_exp_neg(tire_fabs(j) * contact->inv_shear_modulus);
-    const tire_real_t tau_max = contact->cohesion_pa + (sigma * contact->tan_phi);
-    const tire_real_t mobilised = TIRE_R(1.0) - decay;
-    stress->sigma_pa = sigma;
-    const tire_real_t tau = tau_max * mobilised;
-    stress->tau_pa = (j < TIRE_R(0.0)) ? -tau : tau;
-    /* d tau / d j = tau_max e^(-|j|/K) / K for either sign of j; d j / d s = R arc. */
-    stress->dtau_dslip_pa = tau_max * decay * contact->inv_shear_modulus * r * arc;
+    const tire_real_t ws = weight * st->sigma_pa;
+    const tire_real_t wt = weight * st->tau_pa;
+    const tire_real_t ws_sin = ws * a->sin_theta;
+    s->fx += (wt * a->cos_theta) - ws_sin;
+    s->fz += (ws * a->cos_theta) + (wt * a->sin_theta);
+    s->moment += wt;
+    s->resistance += ws_sin;
+    if (partials) {
+        const tire_real_t wd = weight * st->dtau_dslip_pa;
+        s->dfx += wd * a->cos_theta;
+        s->dfz += wd * a->sin_theta;
+        s->dmoment += wd;
+    }
 }
 
-/* External for tests/test_terrain.c (D2); the core itself uses stress_at. */
-void tire_contact_stress(const tire_contact_t *contact, tire_real_t theta_rad, tire_stress_t *stress)
+static void add_arc(tire_real_t factor, const arc_sums_t *s, bool partials, tire_terrain_forces_t *f)
 {
-    tire_real_t s = TIRE_R(0.0);
-    tire_real_t c = TIRE_R(0.0);
-    tire_sincos(theta_rad, &s, &c);
-    stress_at(contact, theta_rad, s, normal_stress(contact, theta_rad, c), stress);
+    f->fx_n += factor * s->fx;
+    f->fz_n += factor * s->fz;
+    f->moment_nm += factor * s->moment;
+    f->resistance_n += factor * s->resistance;
+    if (partials) {
+        f->dfx_dslip_n += factor * s->dfx;
+        f->dfz_dslip_n += factor * s->dfz;
+        f->dmoment_dslip_nm += factor * s->dmoment;
+    }
 }
 
-/* Integrates over the sub-arc between `end` (where the stress vanishes like
- * (theta - end)^n) and theta_m. theta = end + (theta_m - end) u^2 removes the
- * root singularity, so 8 Gauss nodes reach 0.1 % (tests/test_terrain.c).
- * sigma[] holds the normal stress of each node: computed and stored, or, with
- * reuse_sigma, taken from the front arc's node of the same u (below).
- * Returns whether the arc was wide enough to integrate. */
-static bool integrate_arc(const tire_contact_t *contact, tire_real_t end, tire_real_t sigma[2U * TIRE_GL_HALF],
-                          bool reuse_sigma, tire_terrain_forces_t *sum)
+/* Integrates both sub-arcs: delta = (theta_1 - theta_m) u_i^2 on the front,
+ * (theta_m - theta_2) u_i^2 on the rear, 8 Gauss nodes each. The rear node of
+ * parameter u maps (Wong-Reece) to the equivalent angle theta_1 - (theta_1 -
+ * theta_m) u^2, the front node of the same u: it takes that node's normal
+ * stress. */
+static void integrate(const tire_contact_t *c, bool partials, tire_terrain_forces_t *f)
 {
-    static const tire_real_t gl_node[TIRE_GL_HALF] = {
-        TIRE_R(0.1834346424956498), TIRE_R(0.5255324099163290),
-        TIRE_R(0.7966664774136267), TIRE_R(0.9602898564975363)};
-    static const tire_real_t gl_weight[TIRE_GL_HALF] = {
-        TIRE_R(0.3626837833783620), TIRE_R(0.3137066458778873),
-        TIRE_R(0.2223810344533745), TIRE_R(0.1012285362903763)};
-    const tire_real_t span = contact->thetam_rad - end;
-    const bool wide = (span > TIRE_ARC_MIN_RAD) || (span < -TIRE_ARC_MIN_RAD); /* |span| > min */
-    if (wide) {
-        /* the sums as locals (registers), the same additions in the same order */
-        tire_real_t fx = sum->fx_n;
-        tire_real_t fz = sum->fz_n;
-        tire_real_t moment = sum->moment_nm;
-        tire_real_t resistance = sum->resistance_n;
-        tire_real_t dfx = sum->dfx_dslip_n;
-        tire_real_t dfz = sum->dfz_dslip_n;
-        tire_real_t dmoment = sum->dmoment_dslip_nm;
-        for (uint32_t i = 0U; i < TIRE_GL_HALF; i++) {
-            for (uint32_t side = 0U; side < 2U; side++) {
-                const uint32_t node = (2U * i) + side;
-                const tire_real_t x = (side == 0U) ? gl_node[i] : -gl_node[i];
-                const tire_real_t u = TIRE_R(0.5) * (TIRE_R(1.0) + x); /* [0, 1] */
-                /* d theta = 2 span u du, du = dx / 2 */
-                const tire_real_t wv = gl_weight[i] * span * u;
-                const tire_real_t w = (wv < TIRE_R(0.0)) ? -wv : wv;
-                const tire_real_t theta = end + (span * u * u);
-                tire_real_t s = TIRE_R(0.0);
-                tire_real_t c = TIRE_R(0.0);
-                tire_sincos(theta, &s, &c);
-                if (!reuse_sigma) {
-                    sigma[node] = normal_stress(contact, theta, c);
-                }
-                tire_stress_t st;
-                stress_at(contact, theta, s, sigma[node], &st);
-                fx += w * ((st.tau_pa * c) - (st.sigma_pa * s));
-                fz += w * ((st.sigma_pa * c) + (st.tau_pa * s));
-                moment += w * st.tau_pa;
-                resistance += w * (st.sigma_pa * s);
-                dfx += w * (st.dtau_dslip_pa * c);
-                dfz += w * (st.dtau_dslip_pa * s);
-                dmoment += w * st.dtau_dslip_pa;
-            }
+    static const tire_real_t node_u2[TIRE_GL_NODES] = {
+        TIRE_R(3.9422387424656747e-04), TIRE_R(1.0336130351845793e-02), TIRE_R(5.6279873509951617e-02),
+        TIRE_R(1.6669474576905183e-01), TIRE_R(3.5012938826470152e-01), TIRE_R(5.8181228342628055e-01),
+        TIRE_R(8.0700260776547250e-01), TIRE_R(9.6068408037178277e-01)};
+    static const tire_real_t node_wu[TIRE_GL_NODES] = {
+        TIRE_R(2.0098998513176126e-03), TIRE_R(2.2608759545903124e-02), TIRE_R(7.4421818131456333e-02),
+        TIRE_R(1.4807750661769115e-01), TIRE_R(2.1460627676067059e-01), TIRE_R(2.3928482774643073e-01),
+        TIRE_R(1.9977227490747121e-01), TIRE_R(9.9218636439059080e-02)};
+    const tire_real_t t1 = c->theta1_rad;
+    const tire_real_t front_span = t1 - c->thetam_rad;
+    const tire_real_t rear_span = c->thetam_rad - c->theta2_rad;
+    tire_real_t sigma[TIRE_GL_NODES];
+    arc_sums_t front = {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0)};
+    arc_sums_t rear = front;
+    /* the front nodes' normal stress is needed by the rear arc even where
+     * the front arc itself is too narrow to integrate */
+    for (uint32_t i = 0U; i < TIRE_GL_NODES; i++) {
+        const tire_real_t delta = front_span * node_u2[i];
+        arc_angle_t a;
+        const tire_real_t base = front_angle(c, delta, &a);
+        sigma[i] = normal_stress(c, base);
+        tire_stress_t st;
+        shear(c, delta, &a, sigma[i], &st);
+        add_node(node_wu[i], &a, &st, partials, &front);
+    }
+    if (rear_span > TIRE_ARC_MIN_RAD) {
+        const tire_real_t opening = t1 - c->theta2_rad;
+        for (uint32_t i = 0U; i < TIRE_GL_NODES; i++) {
+            const tire_real_t delta = rear_span * node_u2[i];
+            arc_angle_t a;
+            rear_angle(c, delta, &a);
+            tire_stress_t st;
+            shear(c, opening - delta, &a, sigma[i], &st);
+            add_node(node_wu[i], &a, &st, partials, &rear);
         }
-        sum->fx_n = fx;
-        sum->fz_n = fz;
-        sum->moment_nm = moment;
-        sum->resistance_n = resistance;
-        sum->dfx_dslip_n = dfx;
-        sum->dfz_dslip_n = dfz;
-        sum->dmoment_dslip_nm = dmoment;
     }
-    return wide;
+    /* F = R b int(stress) d theta, M_g = R^2 b int(tau) d theta (paper eq. 3) */
+    const tire_real_t rb = c->k->radius_m * c->k->width_m;
+    if (front_span > TIRE_ARC_MIN_RAD) {
+        add_arc(rb * front_span, &front, partials, f);
+    }
+    if (rear_span > TIRE_ARC_MIN_RAD) {
+        add_arc(rb * rear_span, &rear, partials, f);
+    }
+    f->moment_nm *= c->k->radius_m;
+    f->dmoment_dslip_nm *= c->k->radius_m;
 }
 
-void tire_terrain_forces(const tire_wheel_t *wheel, const tire_soil_t *soil, tire_real_t sinkage_m,
-                         tire_real_t slip, tire_terrain_forces_t *forces)
+void tire_terrain_forces(const tire_soil_consts_t *consts, tire_real_t sinkage_m, tire_real_t slip, bool slip_partials,
+                         tire_terrain_forces_t *forces)
 {
     forces->fx_n = TIRE_R(0.0);
     forces->fz_n = TIRE_R(0.0);
@@ -163,30 +259,7 @@ void tire_terrain_forces(const tire_wheel_t *wheel, const tire_soil_t *soil, tir
     forces->dmoment_dslip_nm = TIRE_R(0.0);
     if (sinkage_m > TIRE_R(0.0)) {
         tire_contact_t contact;
-        tire_contact_setup(wheel, soil, sinkage_m, slip, &contact);
-        tire_real_t sigma[2U * TIRE_GL_HALF];
-        const bool front = integrate_arc(&contact, contact.theta1_rad, sigma, false, forces);
-        /* The rear node of parameter u maps (Wong-Reece) to the equivalent
-         * angle theta_1 - (theta_1 - theta_m) u^2, which is the front node of
-         * the same u: the same normal stress. The float build takes it from
-         * the front arc (saving a cos, log and exp per rear node; the mapped
-         * angle differs by rounding only); the double reference computes it
-         * through the mapping, as it always has. */
-#if TIRE_REAL_DOUBLE
-        const bool reuse = false;
-        (void)front;
-#else
-        const bool reuse = front;
-#endif
-        (void)integrate_arc(&contact, contact.theta2_rad, sigma, reuse, forces);
-        /* F = R b int(stress) d theta; M_g = R^2 b int(tau) d theta (paper eq. 3). */
-        const tire_real_t rb = wheel->radius_m * wheel->width_m;
-        forces->fx_n *= rb;
-        forces->fz_n *= rb;
-        forces->resistance_n *= rb;
-        forces->dfx_dslip_n *= rb;
-        forces->dfz_dslip_n *= rb;
-        forces->moment_nm *= rb * wheel->radius_m;
-        forces->dmoment_dslip_nm *= rb * wheel->radius_m;
+        tire_contact_setup(consts, sinkage_m, slip, &contact);
+        integrate(&contact, slip_partials, forces);
     }
 }

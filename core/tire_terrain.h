@@ -1,5 +1,5 @@
 /*
- * tire_terrain.h - soil forces on a rigid ring (DESIGN.md section 2).
+ * tire_terrain.h - soil forces on a rigid ring (docs/design.md "Soil").
  *
  * Bekker pressure-sinkage, Wong-Reece normal stress distribution and
  * Janosi-Hanamoto shear, integrated over the contact arc [theta_2, theta_1].
@@ -10,20 +10,16 @@
 
 #include "tire.h"
 
-/* Contact geometry and soil constants for one sinkage and slip. */
+/* Contact geometry for one sinkage and slip, and the constants it uses. */
 typedef struct {
-    tire_real_t radius_m;
-    tire_real_t width_m;
+    const tire_soil_consts_t *k;
     tire_real_t theta1_rad;   /* entry angle */
     tire_real_t theta2_rad;   /* exit angle, <= 0 */
     tire_real_t thetam_rad;   /* angle of maximum normal stress */
     tire_real_t cos_theta1;
     tire_real_t sin_theta1;
-    tire_real_t stress_scale; /* (k_c / b + k_phi) R^n, Pa */
-    tire_real_t exponent_n;
-    tire_real_t cohesion_pa;
-    tire_real_t tan_phi;
-    tire_real_t inv_shear_modulus; /* 1 / K, 1/m */
+    tire_real_t cos_theta2;
+    tire_real_t sin_theta2;
     tire_real_t slip;
 } tire_contact_t;
 
@@ -45,15 +41,26 @@ typedef struct {
     tire_real_t dmoment_dslip_nm;
 } tire_terrain_forces_t;
 
-/* Sets up the contact for sinkage h in (0, R] and slip s in [-1, 1]. */
-void tire_contact_setup(const tire_wheel_t *wheel, const tire_soil_t *soil, tire_real_t sinkage_m,
-                        tire_real_t slip, tire_contact_t *contact);
+/* The per-configuration constants of a wheel on a soil (tire_init and
+ * tire_set_soil call this once; the tick only reads them). */
+void tire_soil_consts(const tire_wheel_t *wheel, const tire_soil_t *soil, tire_soil_consts_t *consts);
 
-/* Stresses at angle theta in [theta_2, theta_1]. */
+/* Sets up the contact for sinkage h in (0, R] and slip s in [-1, 1]. */
+void tire_contact_setup(const tire_soil_consts_t *consts, tire_real_t sinkage_m, tire_real_t slip,
+                        tire_contact_t *contact);
+
+/* Stresses at angle theta in [theta_2, theta_1], through the same formulas as
+ * the quadrature's nodes. */
 void tire_contact_stress(const tire_contact_t *contact, tire_real_t theta_rad, tire_stress_t *stress);
 
-/* Forces for sinkage h and slip s; zero for h <= 0 (lift-off). */
-void tire_terrain_forces(const tire_wheel_t *wheel, const tire_soil_t *soil, tire_real_t sinkage_m,
-                         tire_real_t slip, tire_terrain_forces_t *forces);
+/* Forces for sinkage h and slip s; zero for h <= 0 (lift-off). The slip
+ * partials are computed only with slip_partials (the Jacobian refresh), and
+ * are left zero otherwise. */
+void tire_terrain_forces(const tire_soil_consts_t *consts, tire_real_t sinkage_m, tire_real_t slip, bool slip_partials,
+                         tire_terrain_forces_t *forces);
+
+/* tire_rigid_equilibrium on the per-configuration constants (tire_equilibrium.c). */
+void tire_rigid_equilibrium_consts(const tire_soil_consts_t *consts, tire_real_t vertical_force_n, tire_real_t slip,
+                                   tire_output_t *output);
 
 #endif /* TIRE_TERRAIN_H */

@@ -296,7 +296,7 @@ static void test_link_fallback(void)
         tire_link_result_t r;
         for (unsigned k = 0; k <= steps; k++) {
             s.q[1] = (tire_real_t)(z0 + ((z1 - z0) * k / steps));
-            TH_CHECK(links[l].eval(links[l].context, &s, &r) == TIRE_OK);
+            TH_CHECK(links[l].eval(links[l].context, &s, true, &r) == TIRE_OK);
             if (k > 0) {
                 worst_jump = fmax(worst_jump, fabs((double)r.force[1] - prev));
             }
@@ -309,7 +309,7 @@ static void test_link_fallback(void)
         TH_CHECK((r.status & TIRE_STATUS_LINK_ENVELOPE) != 0U);
         tire_link_result_t edge;
         s.q[1] = model->env_hi[1];
-        TH_CHECK(links[l].eval(links[l].context, &s, &edge) == TIRE_OK);
+        TH_CHECK(links[l].eval(links[l].context, &s, true, &edge) == TIRE_OK);
         TH_NEAR(r.force[1] - edge.force[1], 2.51e5 * (z1 - (double)model->env_hi[1]),
                 1e-3 * 2.51e5 * z1 + 2.0 * (double)model->fixed_bound[1]);
         TH_REL(r.d_dq[1][1], 2.51e5, 1e-3);

@@ -63,18 +63,45 @@ static double exp_neg_libm(double t)
     return exp(-t);
 }
 
-/* e^-t of the kernels and stresses: the whole range where the float result is
- * normal (README "Math functions"). */
+/* e^-t of the kernels and stresses. Float: relative error near the kernels'
+ * range [0, 1], and relative to 1 + t on the whole range where the result is
+ * normal: the reduction rounds y = 64 t log2 e, which costs t 6e-8 relative
+ * (README "Math functions"). */
+static double exp_neg_scaled_error(void)
+{
+    double worst = 0.0;
+    for (int i = 0; i < SAMPLES; i++) {
+        const tire_real_t t = (tire_real_t)((87.0 * i) / (SAMPLES - 1));
+        const double want = exp(-(double)t);
+        const double err = fabs((double)tire_exp_neg(t) - want) / (want * (1.0 + (double)t));
+        worst = (err <= worst) ? worst : err; /* NaN counts */
+    }
+    return worst;
+}
+
 static void test_exp_neg(void)
 {
-    report("exp-", max_error(exp_neg_core, exp_neg_libm, 0.0, 87.0, true), "rel", 0.0, 87.0,
-           BOUND(1.5e-7, 5e-15));
+    report("exp-", max_error(exp_neg_core, exp_neg_libm, 0.0, 1.0, true), "rel", 0.0, 1.0,
+           BOUND(2e-7, 5e-15));
+    printf("     exp-  max relative error / (1 + t) %.2e on [0, 87] (bound %.1e)\n", exp_neg_scaled_error(),
+           BOUND(1.2e-7, 5e-15));
+    TH_CHECK(exp_neg_scaled_error() <= BOUND(1.2e-7, 5e-15));
     TH_NEAR(tire_exp_neg(TIRE_R(0.0)), 1.0, 0.0);
     TH_NEAR(tire_exp_neg(TIRE_R(-3.0)), 1.0, 0.0); /* t <= 0 gives 1 */
     TH_NEAR(tire_exp_neg(TIRE_R(1e6)), 0.0, 0.0);
     /* normal up to the smallest normal float, e^-87.34 = 2^-126, flushed beyond */
-    TH_REL(tire_exp_neg(TIRE_R(87.3)), exp(-(double)TIRE_R(87.3)), 1.5e-7);
+    TH_REL(tire_exp_neg(TIRE_R(87.3)), exp(-(double)TIRE_R(87.3)), BOUND(88.3 * 1.2e-7, 5e-15));
     TH_NEAR(tire_exp_neg(TIRE_R(88.0)), BOUND(0.0, exp(-88.0)), BOUND(0.0, 1e-52));
+#if !TIRE_REAL_DOUBLE
+    /* the table of the float form: the bits of the float nearest 2^(-i/64), plus i << 17 */
+    unsigned wrong = 0U;
+    for (unsigned i = 0U; i < 64U; i++) {
+        tire_real_bits_t b; /* the union of tire_math.h */
+        b.real = (tire_real_t)exp2(-(double)i / 64.0);
+        wrong += (tire_exp2_neg64[i] == b.bits + (i << 17U)) ? 0U : 1U;
+    }
+    TH_CHECK(wrong == 0U);
+#endif
 }
 
 static void test_log(void)

@@ -428,17 +428,20 @@ static void test_torque_fallback(void)
     TH_REL(o.wheel_torque_nm, 100.0, 1e-2);
 }
 
-static int8_t failing_link(const void *context, const tire_link_state_t *state, tire_link_result_t *result)
+static int8_t failing_link(const void *context, const tire_link_state_t *state, bool with_jacobian,
+                           tire_link_result_t *result)
 {
     (void)context;
     (void)state;
+    (void)with_jacobian;
     (void)result;
     return TIRE_ERR_LINK;
 }
 
-static int8_t nan_link(const void *context, const tire_link_state_t *state, tire_link_result_t *result)
+static int8_t nan_link(const void *context, const tire_link_state_t *state, bool with_jacobian,
+                       tire_link_result_t *result)
 {
-    const int8_t rc = tire_link_linear(&tire_link_table1).eval(&tire_link_table1, state, result);
+    const int8_t rc = tire_link_linear(&tire_link_table1).eval(&tire_link_table1, state, with_jacobian, result);
     (void)context;
     result->force[0] = nan_value();
     return rc;
@@ -561,14 +564,14 @@ static void test_linear_link(void)
     const tire_link_t link = tire_link_linear(&tire_link_table1);
     const tire_link_state_t st = {{TIRE_R(0.001), TIRE_R(0.01), TIRE_R(-0.02)}, {TIRE_R(0.1), TIRE_R(-0.2), TIRE_R(0.3)}, TIRE_R(110.0)};
     tire_link_result_t r;
-    TH_CHECK(link.eval(link.context, &st, &r) == TIRE_OK);
+    TH_CHECK(link.eval(link.context, &st, true, &r) == TIRE_OK);
     TH_REL(r.force[0], 2.86e5 * 0.001 + 1.4e4 * 0.1, 1e-6);
     TH_REL(r.force[1], 2.51e5 * 0.01 - 1.26e4 * 0.2, 1e-5);
     TH_REL(r.force[2], -3.49e4 * 0.02 + 1.73e3 * 0.3, 1e-6);
     TH_REL(r.d_dq[1][1], 2.51e5, 1e-7);
     TH_NEAR(r.d_dq[0][1], 0.0, 0.0);
     TH_REL(r.d_du[2][2], 1.73e3, 1e-7);
-    TH_CHECK(link.eval(NULL, &st, &r) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(link.eval(NULL, &st, true, &r) == TIRE_ERR_ARGUMENT);
 }
 
 void suite_model(void)

@@ -10,6 +10,15 @@
 
 enum { REF_PANELS = 2000 };
 
+/* The core's quadrature with its slip partials, for a wheel and soil. */
+static void terrain_forces(const tire_wheel_t *wheel, const tire_soil_t *soil, tire_real_t h, tire_real_t slip,
+                           tire_terrain_forces_t *f)
+{
+    tire_soil_consts_t k;
+    tire_soil_consts(wheel, soil, &k);
+    tire_terrain_forces(&k, h, slip, true, f);
+}
+
 typedef struct {
     double fx, fz, moment, resistance;
 } sums_t;
@@ -35,8 +44,10 @@ static void simpson(const tire_contact_t *c, double a, double b, sums_t *s)
 static void reference_forces(const tire_wheel_t *wheel, const tire_soil_t *soil, tire_real_t h,
                              tire_real_t slip, sums_t *out)
 {
+    tire_soil_consts_t k;
+    tire_soil_consts(wheel, soil, &k);
     tire_contact_t c;
-    tire_contact_setup(wheel, soil, h, slip, &c);
+    tire_contact_setup(&k, h, slip, &c);
     sums_t s = {0.0, 0.0, 0.0, 0.0};
     simpson(&c, (double)c.theta2_rad, (double)c.thetam_rad, &s); /* split at the kink */
     simpson(&c, (double)c.thetam_rad, (double)c.theta1_rad, &s);
@@ -65,7 +76,7 @@ static void test_quadrature(void)
                                                 (tire_real_t)slips[j], &eq) == TIRE_OK);
                 TH_CHECK(eq.status == 0U);
                 tire_terrain_forces_t f;
-                tire_terrain_forces(&cfg.wheel, soil, eq.sinkage_m, (tire_real_t)slips[j], &f);
+                terrain_forces(&cfg.wheel, soil, eq.sinkage_m, (tire_real_t)slips[j], &f);
                 sums_t ref;
                 reference_forces(&cfg.wheel, soil, eq.sinkage_m, (tire_real_t)slips[j], &ref);
                 const double thrust = fabs(ref.moment) / (double)cfg.wheel.radius_m;
@@ -112,29 +123,29 @@ static void test_contact_edges(void)
     tire_soil_t soil = *tire_soil_preset(TIRE_SOIL_LETE);
     tire_terrain_forces_t f;
     /* Lift-off: zero forces. */
-    tire_terrain_forces(&cfg.wheel, &soil, TIRE_R(-0.01), TIRE_R(0.2), &f);
+    terrain_forces(&cfg.wheel, &soil, TIRE_R(-0.01), TIRE_R(0.2), &f);
     TH_NEAR(f.fz_n, 0.0, 0.0);
     TH_NEAR(f.fx_n, 0.0, 0.0);
     TH_NEAR(f.moment_nm, 0.0, 0.0);
     /* Sinkage beyond the radius is clamped to theta_1 = pi/2: finite. */
-    tire_terrain_forces(&cfg.wheel, &soil, TIRE_R(1.0), TIRE_R(0.2), &f);
+    terrain_forces(&cfg.wheel, &soil, TIRE_R(1.0), TIRE_R(0.2), &f);
     TH_CHECK(tire_isfinite(f.fz_n) && (f.fz_n > TIRE_R(1e4)));
     /* theta_m on theta_2: rear arc vanishes, no division by zero. */
     soil.c1 = TIRE_R(0.0);
     soil.c2 = TIRE_R(0.0);
-    tire_terrain_forces(&cfg.wheel, &soil, TIRE_R(0.02), TIRE_R(0.2), &f);
+    terrain_forces(&cfg.wheel, &soil, TIRE_R(0.02), TIRE_R(0.2), &f);
     TH_CHECK(tire_isfinite(f.fz_n) && tire_isfinite(f.fx_n) && (f.fz_n > TIRE_R(0.0)));
     /* Rebound widens the arc behind the bottom: more vertical force. */
     soil = *tire_soil_preset(TIRE_SOIL_LETE);
     tire_terrain_forces_t no_rebound;
-    tire_terrain_forces(&cfg.wheel, &soil, TIRE_R(0.02), TIRE_R(0.2), &no_rebound);
+    terrain_forces(&cfg.wheel, &soil, TIRE_R(0.02), TIRE_R(0.2), &no_rebound);
     soil.rebound_ratio = TIRE_R(0.3);
-    tire_terrain_forces(&cfg.wheel, &soil, TIRE_R(0.02), TIRE_R(0.2), &f);
+    terrain_forces(&cfg.wheel, &soil, TIRE_R(0.02), TIRE_R(0.2), &f);
     TH_CHECK(f.fz_n > no_rebound.fz_n);
     /* Full slip range: finite everywhere. */
     soil = *tire_soil_preset(TIRE_SOIL_CLAYEY_SOIL);
     for (int i = -10; i <= 10; i++) {
-        tire_terrain_forces(&cfg.wheel, &soil, TIRE_R(0.03), (tire_real_t)i / TIRE_R(10.0), &f);
+        terrain_forces(&cfg.wheel, &soil, TIRE_R(0.03), (tire_real_t)i / TIRE_R(10.0), &f);
         TH_CHECK(tire_isfinite(f.fx_n) && tire_isfinite(f.moment_nm) && tire_isfinite(f.dfx_dslip_n));
     }
 }
@@ -154,9 +165,9 @@ static void test_slip_partials(void)
             tire_terrain_forces_t f;
             tire_terrain_forces_t lo;
             tire_terrain_forces_t hi;
-            tire_terrain_forces(&cfg.wheel, &soil, TIRE_R(0.03), s, &f);
-            tire_terrain_forces(&cfg.wheel, &soil, TIRE_R(0.03), s - ds, &lo);
-            tire_terrain_forces(&cfg.wheel, &soil, TIRE_R(0.03), s + ds, &hi);
+            terrain_forces(&cfg.wheel, &soil, TIRE_R(0.03), s, &f);
+            terrain_forces(&cfg.wheel, &soil, TIRE_R(0.03), s - ds, &lo);
+            terrain_forces(&cfg.wheel, &soil, TIRE_R(0.03), s + ds, &hi);
             const double scale = fabs((double)f.dmoment_dslip_nm) + 1.0;
             TH_NEAR(f.dmoment_dslip_nm, (double)(hi.moment_nm - lo.moment_nm) / (2.0 * (double)ds), 0.02 * scale);
             TH_NEAR(f.dfx_dslip_n * cfg.wheel.radius_m, (double)(hi.fx_n - lo.fx_n) * (double)cfg.wheel.radius_m / (2.0 * (double)ds),

@@ -66,9 +66,11 @@ void sidewall_forces(const double x[7], double f[3])
     f[2] = e.f[2];
 }
 
-static int8_t sidewall_link_eval(const void *context, const tire_link_state_t *state, tire_link_result_t *result)
+static int8_t sidewall_link_eval(const void *context, const tire_link_state_t *state, bool with_jacobian,
+                                 tire_link_result_t *result)
 {
     (void)context;
+    (void)with_jacobian; /* computed anyway: the data generator is not timed */
     const double q[3] = {(double)state->q[0], (double)state->q[1], (double)state->q[2]};
     const double u[3] = {(double)state->u[0], (double)state->u[1], (double)state->u[2]};
     sidewall_eval_t e;

@@ -78,6 +78,12 @@ int main(void)
     const double eval_f = per_call(counts() - t0, 200U, instr_per_count);
     t0 = counts();
     for (uint32_t k = 0; k < 200U; k++) {
+        x[0] = TIRE_R(0.001) + (TIRE_R(1e-6) * (tire_real_t)k);
+        (void)tire_lssvm_eval(&tire_lssvm_default, x, y, NULL, &st);
+    }
+    printf("bench: value only %.0f\n", per_call(counts() - t0, 200U, instr_per_count));
+    t0 = counts();
+    for (uint32_t k = 0; k < 200U; k++) {
         xq[0] = 16777 + (int32_t)k;
         (void)tire_lssvm_eval_q(&tire_lssvm_default, xq, yq, jq, &st);
     }
@@ -86,9 +92,11 @@ int main(void)
     tire_config_t cfg;
     tire_config_default(&cfg);
     tire_terrain_forces_t tf;
+    tire_soil_consts_t consts;
+    tire_soil_consts(&cfg.wheel, &cfg.soil, &consts);
     t0 = counts();
     for (uint32_t k = 0; k < 200U; k++) {
-        tire_terrain_forces(&cfg.wheel, &cfg.soil, TIRE_R(0.02) + (TIRE_R(1e-6) * (tire_real_t)k), TIRE_R(0.15), &tf);
+        tire_terrain_forces(&consts, TIRE_R(0.02) + (TIRE_R(1e-6) * (tire_real_t)k), TIRE_R(0.15), false, &tf);
     }
     const double soil = per_call(counts() - t0, 200U, instr_per_count);
     printf("bench: instructions per call: lssvm_eval %.0f, lssvm_eval_q %.0f, terrain %.0f (%lu support vectors)\n",
@@ -103,13 +111,20 @@ int main(void)
             mock_can_tick();
             fw_tick(&fw);
         }
-        t0 = counts();
+        uint64_t total = 0U;
+        uint64_t worst = 0U;
         for (unsigned k = 0; k < 400U; k++) {
             mock_can_tick();
+            t0 = counts();
             fw_tick(&fw);
+            const uint64_t c = counts() - t0;
+            total += c;
+            worst = (c > worst) ? c : worst;
         }
         printf("bench: instructions per tick, %u wheels, %s link: %.0f\n", (unsigned)FW_WHEELS, names[l],
-               per_call(counts() - t0, 400U, instr_per_count));
+               per_call(total, 400U, instr_per_count));
+        printf("bench: worst tick, %u wheels, %s link: %.0f\n", (unsigned)FW_WHEELS, names[l],
+               per_call(worst, 1U, instr_per_count));
     }
     return 0;
 }

@@ -21,7 +21,9 @@ int8_t fw_init(fw_state_t *fw, fw_link_t link)
     fw->rx_accepted = 0U;
     fw->rx_rejected = 0U;
     int8_t rc = TIRE_OK;
+    cfg.stagger_count = (uint8_t)FW_WHEELS; /* one Jacobian refresh per tick at most */
     for (uint32_t w = 0U; (w < FW_WHEELS) && (rc == TIRE_OK); w++) {
+        cfg.stagger_index = (uint8_t)w;
         rc = tire_init(&fw->model[w], &cfg);
         fw->input[w].pressure_kpa = TIRE_R(110.0); /* until the first TireWheelAux */
         fw->input[w].drive_torque_valid = false;
