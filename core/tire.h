@@ -225,11 +225,15 @@ typedef struct {
 #define TIRE_STATE_COUNT 9U
 #define TIRE_VELOCITY_COUNT 5U
 
-/* The frozen step: the velocity increments of a tick are dv = M f(y), M
- * from the Jacobian of the last refresh (docs/design.md "Integrator").
- * Internal: written and read by the core only. */
+/* The frozen step (docs/design.md "Integrator"): the velocity block S of
+ * I - h W, factorised, and G = h^2 W_vq, from the Jacobian W of the last
+ * refresh; a tick solves S dv = h f_v + G f_q. Internal: written and read by
+ * the core only. */
+#define TIRE_POSITION_COUNT 4U
 typedef struct {
-    tire_real_t m[TIRE_VELOCITY_COUNT][TIRE_STATE_COUNT];
+    tire_real_t lu[TIRE_VELOCITY_COUNT][TIRE_VELOCITY_COUNT]; /* tire_lu_factor's form */
+    tire_real_t g[TIRE_VELOCITY_COUNT][TIRE_POSITION_COUNT];
+    uint8_t perm[TIRE_VELOCITY_COUNT];
     uint16_t period;    /* ticks between scheduled refreshes */
     uint16_t countdown; /* ticks to the next scheduled refresh */
     uint8_t regime;     /* contact, slip saturation and rim drive at the last refresh */

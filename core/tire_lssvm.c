@@ -40,83 +40,156 @@ static tire_real_t blend_weight(tire_real_t t, tire_real_t far)
     return s * s * (TIRE_R(3.0) - (TIRE_R(2.0) * s));
 }
 
-/* Support vectors per block of the kernel sums. Float: their weighted
- * kernels (3 per vector) and differences (7 per vector), 320 B of stack.
- * Fixed point: the same in int32 for 4 vectors, 160 B. When this was chosen,
- * 8 measured 1080 instructions fewer per evaluation on the M4F, but put the
- * tick path's stack 160 B higher (1948 B of the 2048 B budget). */
+/* Support vectors per block of the full Jacobian's sums: their weighted
+ * kernels, 96 B of stack. Fixed point: weights and differences in int32 for
+ * 4 vectors, 160 B. */
 #define KERNEL_BLOCK 8U
 #define Q_KERNEL_BLOCK 4U
 
-/* For n support vectors from sv (alpha: their weights): the differences
- * d[j][i] = u_i - sv_ji, the weighted kernels w[j][o] = exp(-t_j) alpha_jo with
- * t_j = |u - sv_j|^2, added to y[o] in the order j = 0, 1, ...; returns
- * min(t_min, min_j t_j). Written out over the 7 inputs and 3 outputs so that
- * they stay in registers. */
-static tire_real_t kernel_block(const tire_real_t *sv, const tire_real_t *alpha, const tire_real_t u[TIRE_LSSVM_IN],
-                                uint32_t n, tire_real_t w[KERNEL_BLOCK * TIRE_LSSVM_OUT],
-                                tire_real_t d[KERNEL_BLOCK * TIRE_LSSVM_IN], tire_real_t y[TIRE_LSSVM_OUT],
-                                tire_real_t t_min)
+/* The Jacobian entries of the step's matrix: output o's slope in its own
+ * deflection (input o) and in its own rate (input 3 + o), in this order. */
+#define DIAG_COUNT 6U
+
+/* How much of the Jacobian an evaluation computes. */
+typedef enum { JAC_NONE = 0, JAC_DIAGONAL, JAC_FULL } jac_mode_t;
+
+/* One support vector: t = |u - sv|^2 in index order (0 + d0^2 = d0^2
+ * exactly) and its weighted kernels w[o] = exp(-t) alpha_o; returns t. Every
+ * pass over the support vectors goes through this, so they agree to the bit. */
+static inline tire_real_t kernel_weights(const tire_real_t *sv, const tire_real_t *alpha,
+                                         const tire_real_t u[TIRE_LSSVM_IN], tire_real_t w[TIRE_LSSVM_OUT])
 {
-    const tire_real_t u0 = u[0];
-    const tire_real_t u1 = u[1];
-    const tire_real_t u2 = u[2];
-    const tire_real_t u3 = u[3];
-    const tire_real_t u4 = u[4];
-    const tire_real_t u5 = u[5];
-    const tire_real_t u6 = u[6];
-    tire_real_t y0 = y[0];
-    tire_real_t y1 = y[1];
-    tire_real_t y2 = y[2];
-    tire_real_t m = t_min;
-    for (uint32_t j = 0U; j < n; j++) {
-        const tire_real_t *s = &sv[(size_t)j * TIRE_LSSVM_IN];
-        const tire_real_t *a = &alpha[(size_t)j * TIRE_LSSVM_OUT];
-        tire_real_t *dj = &d[(size_t)j * TIRE_LSSVM_IN];
-        tire_real_t *wj = &w[(size_t)j * TIRE_LSSVM_OUT];
-        const tire_real_t d0 = u0 - s[0];
-        const tire_real_t d1 = u1 - s[1];
-        const tire_real_t d2 = u2 - s[2];
-        const tire_real_t d3 = u3 - s[3];
-        const tire_real_t d4 = u4 - s[4];
-        const tire_real_t d5 = u5 - s[5];
-        const tire_real_t d6 = u6 - s[6];
-        dj[0] = d0;
-        dj[1] = d1;
-        dj[2] = d2;
-        dj[3] = d3;
-        dj[4] = d4;
-        dj[5] = d5;
-        dj[6] = d6;
-        /* in index order; 0 + d0^2 = d0^2 exactly, so this is the sum from 0 */
-        const tire_real_t t =
-            ((((((d0 * d0) + (d1 * d1)) + (d2 * d2)) + (d3 * d3)) + (d4 * d4)) + (d5 * d5)) + (d6 * d6);
-        m = (t < m) ? t : m;
-        const tire_real_t k = tire_exp_neg(t);
-        const tire_real_t w0 = k * a[0];
-        const tire_real_t w1 = k * a[1];
-        const tire_real_t w2 = k * a[2];
-        wj[0] = w0;
-        wj[1] = w1;
-        wj[2] = w2;
-        y0 += w0;
-        y1 += w1;
-        y2 += w2;
-    }
-    y[0] = y0;
-    y[1] = y1;
-    y[2] = y2;
-    return m;
+    const tire_real_t d0 = u[0] - sv[0];
+    const tire_real_t d1 = u[1] - sv[1];
+    const tire_real_t d2 = u[2] - sv[2];
+    const tire_real_t d3 = u[3] - sv[3];
+    const tire_real_t d4 = u[4] - sv[4];
+    const tire_real_t d5 = u[5] - sv[5];
+    const tire_real_t d6 = u[6] - sv[6];
+    const tire_real_t t =
+        ((((((d0 * d0) + (d1 * d1)) + (d2 * d2)) + (d3 * d3)) + (d4 * d4)) + (d5 * d5)) + (d6 * d6);
+    const tire_real_t k = tire_exp_neg_nonneg(t);
+    w[0] = k * alpha[0];
+    w[1] = k * alpha[1];
+    w[2] = k * alpha[2];
+    return t;
 }
 
-/* Adds the block's terms w_jo d_ji to the Jacobian sums acc[o][i], j in
+/* cppcheck-suppress misra-c2012-8.7 ; deviation D2: external for tests/test_lssvm.c */
+tire_real_t tire_lssvm_kernel_sum_ref(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN],
+                                      tire_real_t sum[TIRE_LSSVM_OUT])
+{
+    tire_real_t t_min = TIRE_R(1.0e30);
+    for (uint32_t j = 0U; j < model->sv_count; j++) {
+        tire_real_t w[TIRE_LSSVM_OUT];
+        const tire_real_t t =
+            kernel_weights(&model->sv[(size_t)j * TIRE_LSSVM_IN], &model->alpha[(size_t)j * TIRE_LSSVM_OUT], u, w);
+        t_min = (t < t_min) ? t : t_min;
+        for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+            sum[o] += w[o];
+        }
+    }
+    return t_min;
+}
+
+/* cppcheck-suppress misra-c2012-8.7 ; deviation D2: external for tests/test_lssvm.c */
+tire_real_t tire_lssvm_kernel_sum(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN],
+                                  tire_real_t sum[TIRE_LSSVM_OUT])
+{
+    /* The sums in locals (registers); the minimum of t only until some t <=
+     * far_t is seen (then the blend weight is 1 whatever the minimum), and two
+     * support vectors per iteration after that. Each sum adds its terms in
+     * the order j = 0, 1, ..., as the plain loop does. */
+    const tire_real_t far = model->far_t;
+    const tire_real_t *sv = model->sv;
+    const tire_real_t *alpha = model->alpha;
+    const uint32_t n = model->sv_count;
+    tire_real_t s0 = sum[0];
+    tire_real_t s1 = sum[1];
+    tire_real_t s2 = sum[2];
+    tire_real_t t_min = TIRE_R(1.0e30);
+    tire_real_t w[TIRE_LSSVM_OUT];
+    uint32_t j = 0U;
+    while ((j < n) && (t_min > far)) {
+        const tire_real_t t = kernel_weights(&sv[(size_t)j * TIRE_LSSVM_IN], &alpha[(size_t)j * TIRE_LSSVM_OUT], u, w);
+        t_min = (t < t_min) ? t : t_min;
+        s0 += w[0];
+        s1 += w[1];
+        s2 += w[2];
+        j++;
+    }
+    for (; (j + 1U) < n; j += 2U) {
+        (void)kernel_weights(&sv[(size_t)j * TIRE_LSSVM_IN], &alpha[(size_t)j * TIRE_LSSVM_OUT], u, w);
+        s0 += w[0];
+        s1 += w[1];
+        s2 += w[2];
+        (void)kernel_weights(&sv[(size_t)(j + 1U) * TIRE_LSSVM_IN], &alpha[(size_t)(j + 1U) * TIRE_LSSVM_OUT], u, w);
+        s0 += w[0];
+        s1 += w[1];
+        s2 += w[2];
+    }
+    if (j < n) {
+        (void)kernel_weights(&sv[(size_t)j * TIRE_LSSVM_IN], &alpha[(size_t)j * TIRE_LSSVM_OUT], u, w);
+        s0 += w[0];
+        s1 += w[1];
+        s2 += w[2];
+    }
+    sum[0] = s0;
+    sum[1] = s1;
+    sum[2] = s2;
+    return t_min;
+}
+
+/* The value pass with the six sums of the step's Jacobian entries,
+ * diag[k] += w_jo sv_ji over (o, i) = (0, 0), (0, 3), (1, 1), (1, 4), (2, 2),
+ * (2, 5); returns min_j t_j. The same sums of w_jo as the value pass. */
+static tire_real_t kernel_sum_diagonal(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN],
+                                       tire_real_t sum[TIRE_LSSVM_OUT], tire_real_t diag[DIAG_COUNT])
+{
+    tire_real_t t_min = TIRE_R(1.0e30);
+    tire_real_t s0 = sum[0];
+    tire_real_t s1 = sum[1];
+    tire_real_t s2 = sum[2];
+    tire_real_t m0 = TIRE_R(0.0);
+    tire_real_t m1 = TIRE_R(0.0);
+    tire_real_t m2 = TIRE_R(0.0);
+    tire_real_t m3 = TIRE_R(0.0);
+    tire_real_t m4 = TIRE_R(0.0);
+    tire_real_t m5 = TIRE_R(0.0);
+    for (uint32_t j = 0U; j < model->sv_count; j++) {
+        const tire_real_t *sv = &model->sv[(size_t)j * TIRE_LSSVM_IN];
+        tire_real_t w[TIRE_LSSVM_OUT];
+        const tire_real_t t = kernel_weights(sv, &model->alpha[(size_t)j * TIRE_LSSVM_OUT], u, w);
+        t_min = (t < t_min) ? t : t_min;
+        s0 += w[0];
+        s1 += w[1];
+        s2 += w[2];
+        m0 += w[0] * sv[0];
+        m1 += w[0] * sv[3];
+        m2 += w[1] * sv[1];
+        m3 += w[1] * sv[4];
+        m4 += w[2] * sv[2];
+        m5 += w[2] * sv[5];
+    }
+    sum[0] = s0;
+    sum[1] = s1;
+    sum[2] = s2;
+    diag[0] = m0;
+    diag[1] = m1;
+    diag[2] = m2;
+    diag[3] = m3;
+    diag[4] = m4;
+    diag[5] = m5;
+    return t_min;
+}
+
+/* Adds a block's w_jo sv_ji to the full Jacobian's sums acc[o][i], j in
  * order: inputs 0-3 of all outputs first (12 sums), then inputs 4-6 (9 sums),
  * so that each group's sums stay in registers. Written out on purpose: one
  * helper looping over a 3 x 4 group with constant bounds measured 21-23 k
  * instructions per evaluation on the M4F instead of 12.3 k (GCC -O2 kept its
  * sums in memory). */
-static void jacobian_block(const tire_real_t w[KERNEL_BLOCK * TIRE_LSSVM_OUT],
-                           const tire_real_t d[KERNEL_BLOCK * TIRE_LSSVM_IN], uint32_t n,
+static void jacobian_block(const tire_real_t w[KERNEL_BLOCK * TIRE_LSSVM_OUT], const tire_real_t *sv, uint32_t n,
                            tire_real_t acc[TIRE_LSSVM_OUT][TIRE_LSSVM_IN])
 {
     tire_real_t a00 = acc[0][0];
@@ -133,14 +206,14 @@ static void jacobian_block(const tire_real_t w[KERNEL_BLOCK * TIRE_LSSVM_OUT],
     tire_real_t a23 = acc[2][3];
     for (uint32_t j = 0U; j < n; j++) {
         const tire_real_t *wj = &w[(size_t)j * TIRE_LSSVM_OUT];
-        const tire_real_t *dj = &d[(size_t)j * TIRE_LSSVM_IN];
+        const tire_real_t *sj = &sv[(size_t)j * TIRE_LSSVM_IN];
         const tire_real_t w0 = wj[0];
         const tire_real_t w1 = wj[1];
         const tire_real_t w2 = wj[2];
-        const tire_real_t d0 = dj[0];
-        const tire_real_t d1 = dj[1];
-        const tire_real_t d2 = dj[2];
-        const tire_real_t d3 = dj[3];
+        const tire_real_t d0 = sj[0];
+        const tire_real_t d1 = sj[1];
+        const tire_real_t d2 = sj[2];
+        const tire_real_t d3 = sj[3];
         a00 += w0 * d0;
         a01 += w0 * d1;
         a02 += w0 * d2;
@@ -177,13 +250,13 @@ static void jacobian_block(const tire_real_t w[KERNEL_BLOCK * TIRE_LSSVM_OUT],
     tire_real_t a26 = acc[2][6];
     for (uint32_t j = 0U; j < n; j++) {
         const tire_real_t *wj = &w[(size_t)j * TIRE_LSSVM_OUT];
-        const tire_real_t *dj = &d[(size_t)j * TIRE_LSSVM_IN];
+        const tire_real_t *sj = &sv[(size_t)j * TIRE_LSSVM_IN];
         const tire_real_t w0 = wj[0];
         const tire_real_t w1 = wj[1];
         const tire_real_t w2 = wj[2];
-        const tire_real_t d4 = dj[4];
-        const tire_real_t d5 = dj[5];
-        const tire_real_t d6 = dj[6];
+        const tire_real_t d4 = sj[4];
+        const tire_real_t d5 = sj[5];
+        const tire_real_t d6 = sj[6];
         a04 += w0 * d4;
         a05 += w0 * d5;
         a06 += w0 * d6;
@@ -205,67 +278,40 @@ static void jacobian_block(const tire_real_t w[KERNEL_BLOCK * TIRE_LSSVM_OUT],
     acc[2][6] = a26;
 }
 
-/* One support vector of the value pass: t = |u - sv|^2 (in index order,
- * 0 + d0^2 = d0^2 exactly), the weighted kernels w[o] = exp(-t) alpha_o added
- * to y0..y2; returns t. Inline: the plain loop, the value pass and the
- * Jacobian pass all run these operations, so they agree to the bit. */
-static inline tire_real_t kernel_term(const tire_real_t *sv, const tire_real_t *alpha, const tire_real_t u[TIRE_LSSVM_IN],
-                                      tire_real_t w[TIRE_LSSVM_OUT], tire_real_t *y0, tire_real_t *y1, tire_real_t *y2)
+/* The value pass with the full Jacobian's sums acc[o][i] += w_jo sv_ji, block
+ * by block; returns min_j t_j. */
+static tire_real_t kernel_sum_full(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN],
+                                   tire_real_t sum[TIRE_LSSVM_OUT], tire_real_t acc[TIRE_LSSVM_OUT][TIRE_LSSVM_IN])
 {
-    const tire_real_t d0 = u[0] - sv[0];
-    const tire_real_t d1 = u[1] - sv[1];
-    const tire_real_t d2 = u[2] - sv[2];
-    const tire_real_t d3 = u[3] - sv[3];
-    const tire_real_t d4 = u[4] - sv[4];
-    const tire_real_t d5 = u[5] - sv[5];
-    const tire_real_t d6 = u[6] - sv[6];
-    const tire_real_t t =
-        ((((((d0 * d0) + (d1 * d1)) + (d2 * d2)) + (d3 * d3)) + (d4 * d4)) + (d5 * d5)) + (d6 * d6);
-    const tire_real_t k = tire_exp_neg_inline(t);
-    w[0] = k * alpha[0];
-    w[1] = k * alpha[1];
-    w[2] = k * alpha[2];
-    *y0 += w[0];
-    *y1 += w[1];
-    *y2 += w[2];
-    return t;
+    tire_real_t t_min = TIRE_R(1.0e30);
+    tire_real_t wb[KERNEL_BLOCK * TIRE_LSSVM_OUT];
+    for (uint32_t j0 = 0U; j0 < model->sv_count; j0 += KERNEL_BLOCK) {
+        const uint32_t left = model->sv_count - j0;
+        const uint32_t n = (left < KERNEL_BLOCK) ? left : KERNEL_BLOCK;
+        const tire_real_t *sv = &model->sv[(size_t)j0 * TIRE_LSSVM_IN];
+        for (uint32_t j = 0U; j < n; j++) {
+            tire_real_t *w = &wb[(size_t)j * TIRE_LSSVM_OUT];
+            const tire_real_t t = kernel_weights(&sv[(size_t)j * TIRE_LSSVM_IN],
+                                                 &model->alpha[(size_t)(j0 + j) * TIRE_LSSVM_OUT], u, w);
+            t_min = (t < t_min) ? t : t_min;
+            for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+                sum[o] += w[o];
+            }
+        }
+        jacobian_block(wb, sv, n, acc);
+    }
+    return t_min;
 }
 
-/* The value pass: y[o] += sum_j exp(-t_j) alpha_jo over every support vector,
- * j in order. Returns whether some t_j <= far (then the blend weight is 1 and
- * t_min is not needed); otherwise *t_min is min_j t_j. The test t <= far is
- * made only until it first holds (the second loop runs without it). */
-static bool kernel_sum(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN], tire_real_t y[TIRE_LSSVM_OUT],
-                       tire_real_t *t_min)
-{
-    const tire_real_t far = model->far_t;
-    tire_real_t y0 = y[0];
-    tire_real_t y1 = y[1];
-    tire_real_t y2 = y[2];
-    tire_real_t m = TIRE_R(1.0e30);
-    tire_real_t w[TIRE_LSSVM_OUT];
-    const uint32_t n = model->sv_count;
-    uint32_t j = 0U;
-    bool near = false;
-    for (; (j < n) && !near; j++) {
-        const tire_real_t t = kernel_term(&model->sv[(size_t)j * TIRE_LSSVM_IN], &model->alpha[(size_t)j * TIRE_LSSVM_OUT],
-                                          u, w, &y0, &y1, &y2);
-        m = (t < m) ? t : m;
-        near = (t <= far);
-    }
-    for (; j < n; j++) {
-        (void)kernel_term(&model->sv[(size_t)j * TIRE_LSSVM_IN], &model->alpha[(size_t)j * TIRE_LSSVM_OUT], u, w, &y0,
-                          &y1, &y2);
-    }
-    y[0] = y0;
-    y[1] = y1;
-    y[2] = y2;
-    *t_min = m;
-    return near;
-}
-
-static void eval_real(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], tire_real_t y[TIRE_LSSVM_OUT],
-                      tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status)
+/*
+ * The blended map (tire_lssvm.h) and as much of its Jacobian as asked for:
+ * J_oi = d y_o / d x_i = -2 gain_i sum_j w_jo (u_i - sv_ji)
+ *      = -2 gain_i (u_i sum_j w_jo - sum_j w_jo sv_ji),
+ * so every Jacobian entry needs one more sum over the support vectors;
+ * jac[o][i] is written for the entries the mode covers.
+ */
+static void eval_real(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], jac_mode_t mode,
+                      tire_real_t y[TIRE_LSSVM_OUT], tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status)
 {
     tire_real_t u[TIRE_LSSVM_IN];
     tire_real_t xc[TIRE_LSSVM_IN];
@@ -279,43 +325,34 @@ static void eval_real(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_
         }
         u[i] = (xc[i] - model->in_offset[i]) * model->in_gain[i];
     }
+    tire_real_t sum[TIRE_LSSVM_OUT] = {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0)};
     tire_real_t acc[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
-    tire_real_t t_min = TIRE_R(1.0e30);
-    for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-        y[o] = model->bias[o];
-        for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-            acc[o][i] = TIRE_R(0.0);
+    tire_real_t t_min;
+    if (mode == JAC_FULL) {
+        for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+            for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
+                acc[o][i] = TIRE_R(0.0);
+            }
         }
+        t_min = kernel_sum_full(model, u, sum, acc);
+    } else if (mode == JAC_DIAGONAL) {
+        tire_real_t diag[DIAG_COUNT];
+        t_min = kernel_sum_diagonal(model, u, sum, diag);
+        for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+            acc[o][o] = diag[2U * o];
+            acc[o][3U + o] = diag[(2U * o) + 1U];
+        }
+    } else {
+        t_min = tire_lssvm_kernel_sum(model, u, sum);
     }
-    /* Block by block: the kernels and differences of up to 8 support vectors,
-     * then the Jacobian sums over them. Written as one pass over j, the 21
-     * sums, 7 differences and 3 weights did not fit the registers and stayed
-     * in memory (about 380 instructions per support vector on the M4F). Every
-     * sum still adds its terms in the order j = 0, 1, ...: the result is that
-     * of the single pass. */
-    tire_real_t wb[KERNEL_BLOCK * TIRE_LSSVM_OUT];
-    tire_real_t db[KERNEL_BLOCK * TIRE_LSSVM_IN];
-    if (jac == NULL) {
-        if (kernel_sum(model, u, y, &t_min)) {
-            t_min = TIRE_R(0.0);
-        }
-    } else
-    for (uint32_t j0 = 0U; j0 < model->sv_count; j0 += KERNEL_BLOCK) {
-        const uint32_t left = model->sv_count - j0;
-        const uint32_t n = (left < KERNEL_BLOCK) ? left : KERNEL_BLOCK;
-        t_min = kernel_block(&model->sv[(size_t)j0 * TIRE_LSSVM_IN], &model->alpha[(size_t)j0 * TIRE_LSSVM_OUT], u, n,
-                             wb, db, y, t_min);
-        if (jac != NULL) {
-            jacobian_block(wb, db, n, acc);
-        }
-    }
+    /* t_min <= far_t gives 1 (the value pass stops tracking t_min there) */
     const tire_real_t w = blend_weight(t_min, model->far_t);
     if (w < TIRE_R(1.0)) {
         st |= TIRE_STATUS_LINK_ENVELOPE;
     }
     for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
         const tire_real_t lin = (model->fallback[o][0] * xc[o]) + (model->fallback[o][1] * xc[3U + o]);
-        y[o] = (w * y[o]) + ((TIRE_R(1.0) - w) * lin);
+        y[o] = (w * (model->bias[o] + sum[o])) + ((TIRE_R(1.0) - w) * lin);
         /* Beyond the box the link keeps the Table 1 stiffness and damping: a
          * map that held its boundary force would lose its damping there and
          * let the ring ring (limit cycles after kN load jumps, measured). */
@@ -327,10 +364,13 @@ static void eval_real(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_
         if (r_out) {
             y[o] += model->fallback[o][1] * (x[3U + o] - xc[3U + o]);
         }
-        if (jac != NULL) {
-            /* d/dx_i exp(-|u - u_j|^2) = -2 (u_i - u_ji) gain_i K_j; zero where x is clamped. */
+        if (mode != JAC_NONE) {
+            /* zero where x is clamped */
             for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-                jac[o][i] = inside[i] ? (w * TIRE_R(-2.0) * model->in_gain[i] * acc[o][i]) : TIRE_R(0.0);
+                if ((mode == JAC_FULL) || (i == o) || (i == (3U + o))) {
+                    const tire_real_t slope = TIRE_R(-2.0) * model->in_gain[i] * ((u[i] * sum[o]) - acc[o][i]);
+                    jac[o][i] = inside[i] ? (w * slope) : TIRE_R(0.0);
+                }
             }
             jac[o][o] += q_out ? model->fallback[o][0] : ((TIRE_R(1.0) - w) * model->fallback[o][0]);
             jac[o][3U + o] += r_out ? model->fallback[o][1] : ((TIRE_R(1.0) - w) * model->fallback[o][1]);
@@ -345,7 +385,7 @@ int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM
 {
     int8_t rc = TIRE_ERR_ARGUMENT;
     if ((model != NULL) && (x != NULL) && (y != NULL) && (status != NULL)) {
-        eval_real(model, x, y, jac, status);
+        eval_real(model, x, (jac != NULL) ? JAC_FULL : JAC_NONE, y, jac, status);
         rc = TIRE_OK;
     }
     return rc;
@@ -517,8 +557,8 @@ static void jacobian_block_q(const int32_t p[Q_KERNEL_BLOCK * TIRE_LSSVM_OUT], c
     }
 }
 
-static void eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
-                   int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status)
+static void eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], jac_mode_t mode,
+                   int32_t y_q[TIRE_LSSVM_OUT], int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status)
 {
     int32_t u[TIRE_LSSVM_IN];
     bool inside[TIRE_LSSVM_IN];
@@ -577,16 +617,20 @@ static void eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], 
              * Jacobian products are 32 x 32 -> 64-bit multiply-adds (one
              * SMLAL each on the M3/M4 instead of a 64 x 64 multiply). */
             pb[(nb * TIRE_LSSVM_OUT) + o] = (int32_t)p;
-        }
-        nb++;
-        if (nb == Q_KERNEL_BLOCK) {
-            if (jac_q != NULL) {
-                jacobian_block_q(pb, db, nb, sum);
+            if (mode == JAC_DIAGONAL) { /* the step matrix's entries only (DIAG_COUNT) */
+                sum[o][o] += p * (int64_t)d[o];
+                sum[o][3U + o] += p * (int64_t)d[3U + o];
             }
-            nb = 0U;
+        }
+        if (mode == JAC_FULL) {
+            nb++;
+            if (nb == Q_KERNEL_BLOCK) {
+                jacobian_block_q(pb, db, nb, sum);
+                nb = 0U;
+            }
         }
     }
-    if ((jac_q != NULL) && (nb > 0U)) {
+    if ((mode == JAC_FULL) && (nb > 0U)) {
         jacobian_block_q(pb, db, nb, sum);
     }
     const int64_t w = blend_weight_q15(t_min, model->far_t_q);
@@ -622,11 +666,13 @@ static void eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], 
             }
         }
         y_q[o] = saturate_i32(blended);
-        if (jac_q != NULL) {
+        if (mode != JAC_NONE) {
             for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-                const int64_t jv = shift_right_floor(shift_right_floor(sum[o][i], 20U) * (int64_t)model->jac_mul[o][i],
-                                                     model->jac_shift[o][i]);
-                jac_q[o][i] = inside[i] ? saturate_i32(shift_right_floor(w * jv, 15U)) : 0;
+                if ((mode == JAC_FULL) || (i == o) || (i == (3U + o))) {
+                    const int64_t jv = shift_right_floor(
+                        shift_right_floor(sum[o][i], 20U) * (int64_t)model->jac_mul[o][i], model->jac_shift[o][i]);
+                    jac_q[o][i] = inside[i] ? saturate_i32(shift_right_floor(w * jv, 15U)) : 0;
+                }
             }
             const int64_t wl = 32768 - w;
             const int64_t kq = inside[o] ? shift_right_floor(wl * model->fallback_jac_q[o][0], 15U)
@@ -646,7 +692,7 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
 {
     int8_t rc = TIRE_ERR_ARGUMENT;
     if ((model != NULL) && (x_q != NULL) && (y_q != NULL) && (status != NULL) && (model->sv_q != NULL)) {
-        eval_q(model, x_q, y_q, jac_q, status);
+        eval_q(model, x_q, (jac_q != NULL) ? JAC_FULL : JAC_NONE, y_q, jac_q, status);
         rc = TIRE_OK;
     }
     return rc;
@@ -663,17 +709,27 @@ static void link_input(const tire_link_state_t *s, tire_real_t x[TIRE_LSSVM_IN])
     x[6] = s->pressure_kpa;
 }
 
-static void link_result(const tire_real_t y[TIRE_LSSVM_OUT], tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN],
-                        uint32_t status, tire_link_result_t *r)
+/* The Jacobian the link reports for the integrator's step matrix: each
+ * output's slope in its own deflection and rate, no less than half of the
+ * Table 1 stiffness and damping, the cross terms left out. Away from its data
+ * an RBF map's slopes vanish or turn negative (a damping of -2.6 kN s/m was
+ * seen on dx rate at 0.05 ms in a 20 ms load ramp), and a step matrix with
+ * them let the 1 ms step diverge where the 0.05 ms one did not; with the
+ * floor at 0.3 of Table 1 it still diverged, at 0.5 and 0.8 it did not
+ * (tools/scenarios/load_ramps.csv, load_osc_15hz.csv). The cross terms of the
+ * map are small (the sidewall model has none but through the contact growth),
+ * and leaving them out costs 6 sums instead of 21 per support vector. */
+#define W_FLOOR TIRE_R(0.5)
+
+static void link_slopes(const tire_lssvm_t *model, tire_real_t stiffness, tire_real_t damping, uint32_t o,
+                        tire_link_result_t *r)
 {
-    for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-        r->force[o] = y[o];
-        for (uint32_t i = 0U; (jac != NULL) && (i < 3U); i++) {
-            r->d_dq[o][i] = jac[o][i];
-            r->d_du[o][i] = jac[o][3U + i];
-        }
+    for (uint32_t i = 0U; i < 3U; i++) {
+        r->d_dq[o][i] = TIRE_R(0.0);
+        r->d_du[o][i] = TIRE_R(0.0);
     }
-    r->status = status;
+    r->d_dq[o][o] = tire_fmax(stiffness, W_FLOOR * model->fallback[o][0]);
+    r->d_du[o][o] = tire_fmax(damping, W_FLOOR * model->fallback[o][1]);
 }
 
 static int8_t link_lssvm_eval(const void *context, const tire_link_state_t *state, bool with_jacobian,
@@ -682,16 +738,17 @@ static int8_t link_lssvm_eval(const void *context, const tire_link_state_t *stat
     /* cppcheck-suppress misra-c2012-11.5 ; deviation D3: context is the model tire_link_lssvm() stored */
     const tire_lssvm_t *model = (const tire_lssvm_t *)context;
     int8_t rc = TIRE_ERR_ARGUMENT;
-    if ((state != NULL) && (result != NULL)) {
+    if ((model != NULL) && (state != NULL) && (result != NULL)) {
         tire_real_t x[TIRE_LSSVM_IN];
-        tire_real_t y[TIRE_LSSVM_OUT];
         tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
         uint32_t st = 0U;
         link_input(state, x);
-        rc = tire_lssvm_eval(model, x, y, with_jacobian ? jac : NULL, &st);
-        if (rc == TIRE_OK) {
-            link_result(y, with_jacobian ? jac : NULL, st, result);
+        eval_real(model, x, with_jacobian ? JAC_DIAGONAL : JAC_NONE, result->force, jac, &st);
+        for (uint32_t o = 0U; with_jacobian && (o < TIRE_LSSVM_OUT); o++) {
+            link_slopes(model, jac[o][o], jac[o][3U + o], o, result);
         }
+        result->status = st;
+        rc = TIRE_OK;
     }
     return rc;
 }
@@ -736,8 +793,9 @@ static int8_t link_lssvm_q_eval(const void *context, const tire_link_state_t *st
         for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
             x_q[i] = to_q(x[i], input_frac(i));
         }
-        rc = tire_lssvm_eval_q(model, x_q, y_q, with_jacobian ? jac_q : NULL, &st);
+        rc = ((model != NULL) && (model->sv_q != NULL)) ? TIRE_OK : TIRE_ERR_ARGUMENT;
         if (rc == TIRE_OK) {
+            eval_q(model, x_q, with_jacobian ? JAC_DIAGONAL : JAC_NONE, y_q, jac_q, &st);
             for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
                 if (!tire_isfinite(x[i])) {
                     st |= TIRE_STATUS_LINK_ENVELOPE;
@@ -749,9 +807,9 @@ static int8_t link_lssvm_q_eval(const void *context, const tire_link_state_t *st
             const tire_real_t jac_lsb = TIRE_R(1.0) / pow2_real(TIRE_LSSVM_Q_JAC_FRAC);
             for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
                 result->force[o] = (tire_real_t)y_q[o] * out_lsb;
-                for (uint32_t i = 0U; with_jacobian && (i < 3U); i++) {
-                    result->d_dq[o][i] = (tire_real_t)jac_q[o][i] * jac_lsb;
-                    result->d_du[o][i] = (tire_real_t)jac_q[o][3U + i] * jac_lsb;
+                if (with_jacobian) {
+                    link_slopes(model, (tire_real_t)jac_q[o][o] * jac_lsb, (tire_real_t)jac_q[o][3U + o] * jac_lsb, o,
+                                result);
                 }
             }
             result->status = st;

@@ -71,6 +71,17 @@ typedef struct {
     tire_real_t fixed_bound[TIRE_LSSVM_OUT]; /* stated |fixed - double| bound, output units */
 } tire_lssvm_t;
 
+/* The kernel sums of the float map, sum[o] += sum_j alpha_jo exp(-|u -
+ * u_j|^2) for u in kernel units, j in order: the unrolled loop the map uses
+ * and the plain reference loop beside it (the same result to the bit,
+ * tests/test_lssvm.c). Both return a t_min: the reference min_j |u - u_j|^2;
+ * the unrolled loop the same, unless some |u - u_j|^2 <= far_t, where it
+ * stops looking and returns a value <= far_t. Internal, for the tests. */
+tire_real_t tire_lssvm_kernel_sum(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN],
+                                  tire_real_t sum[TIRE_LSSVM_OUT]);
+tire_real_t tire_lssvm_kernel_sum_ref(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN],
+                                      tire_real_t sum[TIRE_LSSVM_OUT]);
+
 /* Float evaluation, blended as above; jac (d y_o / d x_i, without the blend
  * weight's own slope) may be NULL. */
 int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], tire_real_t y[TIRE_LSSVM_OUT],
@@ -87,7 +98,10 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
 bool tire_lssvm_q_is_valid(const tire_lssvm_t *model);
 
 /* The map as the ring model's link, on the float path or on the fixed-point
- * path (converted at the boundary). */
+ * path (converted at the boundary). The Jacobian the link reports for the
+ * integrator is the map's slope of each output in its own deflection and
+ * rate, at least half the Table 1 stiffness and damping, without the cross
+ * terms (tire_lssvm.c, docs/design.md "Integrator"). */
 tire_link_t tire_link_lssvm(const tire_lssvm_t *model);
 tire_link_t tire_link_lssvm_q(const tire_lssvm_t *model);
 

@@ -69,26 +69,24 @@ extern const uint32_t tire_exp2_neg64[64];
 #define TIRE_EXP_NEG_MAX TIRE_R(87.336544750553108987)
 #endif
 
-/* e^-t for t >= 0 (t <= 0 gives 1; NaN and t beyond 87.34 give 0), inline for
- * the kernel sums and the soil stresses, where it is called most.
- * Double: tire_exp(-t). Float: with n = round(64 t log2 e), e^-t = 2^(-n/64)
- * e^-x, x = t - n ln2 / 64 in [-ln2/128, ln2/128]; 2^(-n/64) is the table
- * entry n mod 64 with (n div 64) taken off its exponent, e^-x = 1 - x + x^2/2
- * (truncation x^3/6 <= 2.6e-8 relative). The argument is reduced as y = 64 t
- * log2 e, whose rounding costs t 6e-8 relative: the absolute error stays
- * below 2.2e-8 (at t = 1), no larger than that of the t the callers compute
- * (README "Math functions" has the measured error). 16 instructions on the
- * M4F, against 37 for the Cody-Waite form with a 7th-order series it replaced. */
-static inline tire_real_t tire_exp_neg_inline(tire_real_t t)
+/* e^-t for t >= 0 or NaN (NaN and t beyond 87.34 give 0; negative t is not
+ * allowed: the kernel sums and the shear pass sums of squares and absolute
+ * values). Inline for the kernel sums and the soil stresses, where it is
+ * called most. Double: tire_exp(-t). Float: with n = round(64 t log2 e),
+ * e^-t = 2^(-n/64) e^-x, x = t - n ln2 / 64 in [-ln2/128, ln2/128]; 2^(-n/64)
+ * is the table entry n mod 64 with (n div 64) taken off its exponent, e^-x =
+ * 1 - x + x^2/2 (truncation x^3/6 <= 2.6e-8 relative). The argument is
+ * reduced as y = 64 t log2 e, whose rounding costs t 6e-8 relative: the
+ * absolute error stays below 2.2e-8 (at t = 1), no larger than that of the t
+ * the callers compute (README "Math functions" has the measured error). */
+static inline tire_real_t tire_exp_neg_nonneg(tire_real_t t)
 {
 #if TIRE_REAL_DOUBLE
-    const tire_real_t tc = (t < TIRE_R(0.0)) ? TIRE_R(0.0) : t; /* NaN stays NaN: tire_exp gives 0 */
-    return tire_exp(-tc);
+    return tire_exp(-t); /* NaN gives 0 */
 #else
     tire_real_t result = TIRE_R(0.0);
     if (t < TIRE_EXP_NEG_MAX) { /* false for NaN */
-        const tire_real_t tc = (t > TIRE_R(0.0)) ? t : TIRE_R(0.0);
-        const tire_real_t y = tc * TIRE_R(92.332482616893656); /* 64 log2 e */
+        const tire_real_t y = t * TIRE_R(92.332482616893656); /* 64 log2 e */
         /* 1.5 * 2^23 + y puts round(y) (< 2^15 here) into the low mantissa bits */
         const tire_real_t m = y + TIRE_R(12582912.0);
         const tire_real_t n = m - TIRE_R(12582912.0); /* round(y), exactly */
@@ -103,6 +101,13 @@ static inline tire_real_t tire_exp_neg_inline(tire_real_t t)
     }
     return result;
 #endif
+}
+
+/* e^-t for any t: 1 for t <= 0, otherwise tire_exp_neg_nonneg. */
+static inline tire_real_t tire_exp_neg_inline(tire_real_t t)
+{
+    const tire_real_t tc = (t <= TIRE_R(0.0)) ? TIRE_R(0.0) : t; /* NaN stays NaN: 0 */
+    return tire_exp_neg_nonneg(tc);
 }
 /* The same as tire_exp_neg_inline, as a function. */
 tire_real_t tire_exp_neg(tire_real_t t);

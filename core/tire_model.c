@@ -410,50 +410,46 @@ static void velocity_jacobian(const tire_model_t *model, const drive_t *d, const
 }
 
 /*
- * The step matrix from J: (I - h J) dy = h f with the position rows
- * eliminated. Positions q = (dx, dz, dtheta, z_B), velocities v; the
- * kinematics are dq = h (f_q + K dv) with K the 0/+-1 map of v to q-rates.
- * Then S dv = h f_v + h^2 J_vq f_q with S = I - h J_vv - h^2 J_vq K (5 x 5),
- * and M = S^-1 [h^2 J_vq | h I] in state order (dv = M f). Returns false for a
- * singular S.
+ * The step from J: (I - h J) dy = h f with the position rows eliminated.
+ * Positions q = (dx, dz, dtheta, z_B), velocities v; the kinematics are
+ * dq = h (f_q + K dv) with K the 0/+-1 map of v to q-rates. Then
+ * S dv = h f_v + G f_q with S = I - h J_vv - h^2 J_vq K (5 x 5) and
+ * G = h^2 J_vq; S is factorised here. Returns false for a singular S.
  */
 static bool refresh_step(tire_model_t *model, tire_real_t jv[TIRE_VELOCITY_COUNT][TIRE_STATE_COUNT])
 {
     const tire_real_t h = model->config.tick_s;
     const tire_real_t h2 = h * h;
-    tire_real_t sm[TIRE_VELOCITY_COUNT][TIRE_VELOCITY_COUNT];
-    tire_real_t (*m)[TIRE_STATE_COUNT] = model->step.m;
+    tire_step_matrix_t *st = &model->step;
     for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
         const tire_real_t *j = jv[r];
         /* J_vq K, column by velocity: dx <- vBx, dz <- vBz - vAz, dtheta <- wB - wA, zB <- vBz */
         const tire_real_t jk[TIRE_VELOCITY_COUNT] = {j[Y_DX], j[Y_DZ] + j[Y_ZB], j[Y_DTH], -j[Y_DZ], -j[Y_DTH]};
         for (uint32_t c = 0U; c < TIRE_VELOCITY_COUNT; c++) {
-            sm[r][c] = (-h * j[(uint32_t)Y_VBX + c]) - (h2 * jk[c]);
-            m[r][(uint32_t)Y_VBX + c] = TIRE_R(0.0);
+            st->lu[r][c] = (-h * j[(uint32_t)Y_VBX + c]) - (h2 * jk[c]);
         }
-        sm[r][r] += TIRE_R(1.0);
-        m[r][(uint32_t)Y_VBX + r] = h;
-        for (uint32_t k = 0U; k < (uint32_t)Y_VBX; k++) {
-            m[r][k] = h2 * j[k];
+        st->lu[r][r] += TIRE_R(1.0);
+        for (uint32_t k = 0U; k < TIRE_POSITION_COUNT; k++) {
+            st->g[r][k] = h2 * j[k];
         }
     }
-    return tire_solve_step(sm, m);
+    return tire_lu_factor(st->lu, st->perm);
 }
 
-/* dy = (I - h W)^-1 h f(y) from the step matrix: the velocities by M, then
+/* dy = (I - h W)^-1 h f(y) from the factorised step: the velocities, then
  * the positions by the kinematics. */
 static void apply_step(const tire_model_t *model, const tire_real_t f[TIRE_STATE_COUNT],
                        tire_real_t dy[TIRE_STATE_COUNT])
 {
     const tire_real_t h = model->config.tick_s;
+    const tire_step_matrix_t *st = &model->step;
+    tire_real_t rhs[TIRE_VELOCITY_COUNT];
     for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
-        const tire_real_t *m = model->step.m[r];
-        tire_real_t acc = m[0] * f[0];
-        for (uint32_t k = 1U; k < TIRE_STATE_COUNT; k++) {
-            acc += m[k] * f[k];
-        }
-        dy[(uint32_t)Y_VBX + r] = acc;
+        const tire_real_t *g = st->g[r];
+        rhs[r] = ((((h * f[(uint32_t)Y_VBX + r]) + (g[0] * f[Y_DX])) + (g[1] * f[Y_DZ])) + (g[2] * f[Y_DTH])) +
+                 (g[3] * f[Y_ZB]);
     }
+    tire_lu_solve(st->lu, st->perm, rhs, &dy[Y_VBX]);
     dy[Y_DX] = h * (f[Y_DX] + dy[Y_VBX]);
     dy[Y_DZ] = h * ((f[Y_DZ] + dy[Y_VBZ]) - dy[Y_VAZ]);
     dy[Y_DTH] = h * ((f[Y_DTH] + dy[Y_WB]) - dy[Y_WA]);

@@ -70,6 +70,7 @@ void tire_contact_setup(const tire_soil_consts_t *consts, tire_real_t sinkage_m,
  * t = -n log x >= 0 (the same value in double, the shorter e^-t in float). */
 static inline tire_real_t pow_unit(tire_real_t x, tire_real_t n)
 {
+    /* x <= 1 makes -n log x >= 0 (a rounding below 0 is a result of 1 either way) */
     return (x > TIRE_R(0.0)) ? tire_exp_neg_inline(-(n * tire_log(x))) : TIRE_R(0.0);
 }
 
@@ -121,7 +122,7 @@ static inline void shear(const tire_contact_t *c, tire_real_t opening, const arc
     /* j = R [(theta_1 - theta) - (1 - s)(sin theta_1 - sin theta)] */
     const tire_real_t j = r * (opening - ((TIRE_R(1.0) - c->slip) * a->arc));
     /* e^(-|j| / K); -(|j| / K) is exactly -|j| / K */
-    const tire_real_t decay = tire_exp_neg_inline(tire_fabs(j) * k->inv_shear_modulus);
+    const tire_real_t decay = tire_exp_neg_nonneg(tire_fabs(j) * k->inv_shear_modulus);
     const tire_real_t tau_max = k->cohesion_pa + (sigma * k->tan_phi);
     const tire_real_t tau = tau_max - (tau_max * decay);
     stress->sigma_pa = sigma;

@@ -12,6 +12,7 @@
 #include "tire_lssvm.h"
 #include "tire_port.h"
 #include "tire_terrain.h"
+#include "tire_linsolve.h"
 
 #define SYST_CSR (*(volatile uint32_t *)0xE000E010UL)
 #define SYST_RVR (*(volatile uint32_t *)0xE000E014UL)
@@ -99,8 +100,57 @@ int main(void)
         tire_terrain_forces(&consts, TIRE_R(0.02) + (TIRE_R(1e-6) * (tire_real_t)k), TIRE_R(0.15), false, &tf);
     }
     const double soil = per_call(counts() - t0, 200U, instr_per_count);
+    t0 = counts();
+    for (uint32_t k = 0; k < 200U; k++) {
+        tire_terrain_forces(&consts, TIRE_R(0.02) + (TIRE_R(1e-6) * (tire_real_t)k), TIRE_R(0.15), true, &tf);
+    }
+    printf("bench: terrain with partials %.0f\n", per_call(counts() - t0, 200U, instr_per_count));
+    {
+        tire_real_t sm[5][5];
+        uint8_t perm[5];
+        tire_real_t bv[5];
+        tire_real_t xv[5];
+        t0 = counts();
+        for (uint32_t k = 0; k < 200U; k++) {
+            for (uint32_t r = 0; r < 5U; r++) {
+                for (uint32_t c = 0; c < 5U; c++) {
+                    sm[r][c] = (r == c) ? TIRE_R(2.0) : TIRE_R(0.1) * (tire_real_t)(r + c + k);
+                }
+            }
+            (void)tire_lu_factor(sm, perm);
+        }
+        printf("bench: lu with fill %.0f\n", per_call(counts() - t0, 200U, instr_per_count));
+        t0 = counts();
+        for (uint32_t k = 0; k < 200U; k++) {
+            bv[k % 5U] = (tire_real_t)k;
+            tire_lu_solve(sm, perm, bv, xv);
+        }
+        printf("bench: lu solve %.0f\n", per_call(counts() - t0, 200U, instr_per_count));
+    }
     printf("bench: instructions per call: lssvm_eval %.0f, lssvm_eval_q %.0f, terrain %.0f (%lu support vectors)\n",
            eval_f, eval_q, soil, (unsigned long)tire_lssvm_default.sv_count);
+    /* one wheel's tire_step, steady inputs: without a refresh, and with one every tick */
+    for (unsigned l = 0; l < 3U; l++) {
+        for (unsigned every = 0; every < 2U; every++) {
+            tire_config_t c1;
+            tire_config_default(&c1);
+            c1.link = (l == 0U) ? tire_link_linear(&tire_link_table1) : (l == 1U) ? tire_link_lssvm(&tire_lssvm_default) : tire_link_lssvm_q(&tire_lssvm_default);
+            c1.refresh_s = (every != 0U) ? TIRE_R(0.0) : TIRE_R(60.0);
+            static tire_model_t m1;
+            tire_input_t in1;
+            tire_output_t o1;
+            (void)tire_init(&m1, &c1);
+            (void)tire_input_from_slip(&m1, TIRE_R(2.0), TIRE_R(0.15), TIRE_R(4000.0), TIRE_R(140.0), &in1);
+            for (unsigned k = 0; k < 20U; k++) {
+                (void)tire_step(&m1, &in1, &o1);
+            }
+            t0 = counts();
+            for (unsigned k = 0; k < 100U; k++) {
+                (void)tire_step(&m1, &in1, &o1);
+            }
+            printf("bench: tire_step, link %u, %s: %.0f\n", l, every ? "refresh every tick" : "no refresh", per_call(counts() - t0, 100U, instr_per_count));
+        }
+    }
     /* whole firmware ticks, 4 wheels, on the golden scenario */
     static const fw_link_t links[3] = {FW_LINK_BASELINE, FW_LINK_LSSVM, FW_LINK_LSSVM_Q};
     static const char *const names[3] = {"baseline", "lssvm", "lssvm_q"};
