@@ -22,7 +22,6 @@ static tire_real_t residual(const tire_soil_consts_t *consts, tire_real_t h, tir
     return forces->fz_n - target;
 }
 
-/* cppcheck-suppress misra-c2012-8.7 ; deviation D1: internal API, called from tire_model.c */
 void tire_rigid_equilibrium_consts(const tire_soil_consts_t *consts, tire_real_t vertical_force_n, tire_real_t slip,
                                    tire_output_t *output)
 {

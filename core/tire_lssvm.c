@@ -50,9 +50,6 @@ static tire_real_t blend_weight(tire_real_t t, tire_real_t far)
  * deflection (input o) and in its own rate (input 3 + o), in this order. */
 #define DIAG_COUNT 6U
 
-/* How much of the Jacobian an evaluation computes. */
-typedef enum { JAC_NONE = 0, JAC_DIAGONAL, JAC_FULL } jac_mode_t;
-
 /* One support vector: t = |u - sv|^2 in index order (0 + d0^2 = d0^2
  * exactly) and its weighted kernels w[o] = exp(-t) alpha_o; returns t. Every
  * pass over the support vectors goes through this, so they agree to the bit. */
@@ -75,7 +72,7 @@ static inline tire_real_t kernel_weights(const tire_real_t *sv, const tire_real_
     return t;
 }
 
-/* cppcheck-suppress misra-c2012-8.7 ; deviation D2: external for tests/test_lssvm.c */
+/* External for tests/test_lssvm.c, which checks the unrolled loop against it. */
 tire_real_t tire_lssvm_kernel_sum_ref(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN],
                                       tire_real_t sum[TIRE_LSSVM_OUT])
 {
@@ -92,7 +89,6 @@ tire_real_t tire_lssvm_kernel_sum_ref(const tire_lssvm_t *model, const tire_real
     return t_min;
 }
 
-/* cppcheck-suppress misra-c2012-8.7 ; deviation D2: external for tests/test_lssvm.c */
 tire_real_t tire_lssvm_kernel_sum(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN],
                                   tire_real_t sum[TIRE_LSSVM_OUT])
 {
@@ -110,20 +106,23 @@ tire_real_t tire_lssvm_kernel_sum(const tire_lssvm_t *model, const tire_real_t u
     tire_real_t t_min = TIRE_R(1.0e30);
     tire_real_t w[TIRE_LSSVM_OUT];
     uint32_t j = 0U;
-    while ((j < n) && (t_min > far)) {
+    bool near = false;
+    while ((j < n) && !near) {
         const tire_real_t t = kernel_weights(&sv[(size_t)j * TIRE_LSSVM_IN], &alpha[(size_t)j * TIRE_LSSVM_OUT], u, w);
         t_min = (t < t_min) ? t : t_min;
+        near = t_min <= far;
         s0 += w[0];
         s1 += w[1];
         s2 += w[2];
         j++;
     }
     for (; (j + 1U) < n; j += 2U) {
+        const size_t next = (size_t)j + 1U;
         (void)kernel_weights(&sv[(size_t)j * TIRE_LSSVM_IN], &alpha[(size_t)j * TIRE_LSSVM_OUT], u, w);
         s0 += w[0];
         s1 += w[1];
         s2 += w[2];
-        (void)kernel_weights(&sv[(size_t)(j + 1U) * TIRE_LSSVM_IN], &alpha[(size_t)(j + 1U) * TIRE_LSSVM_OUT], u, w);
+        (void)kernel_weights(&sv[next * TIRE_LSSVM_IN], &alpha[next * TIRE_LSSVM_OUT], u, w);
         s0 += w[0];
         s1 += w[1];
         s2 += w[2];
@@ -286,106 +285,119 @@ static tire_real_t kernel_sum_full(const tire_lssvm_t *model, const tire_real_t 
     tire_real_t t_min = TIRE_R(1.0e30);
     tire_real_t wb[KERNEL_BLOCK * TIRE_LSSVM_OUT];
     for (uint32_t j0 = 0U; j0 < model->sv_count; j0 += KERNEL_BLOCK) {
-        const uint32_t left = model->sv_count - j0;
-        const uint32_t n = (left < KERNEL_BLOCK) ? left : KERNEL_BLOCK;
-        const tire_real_t *sv = &model->sv[(size_t)j0 * TIRE_LSSVM_IN];
-        for (uint32_t j = 0U; j < n; j++) {
-            tire_real_t *w = &wb[(size_t)j * TIRE_LSSVM_OUT];
-            const tire_real_t t = kernel_weights(&sv[(size_t)j * TIRE_LSSVM_IN],
-                                                 &model->alpha[(size_t)(j0 + j) * TIRE_LSSVM_OUT], u, w);
+        const uint32_t end = ((model->sv_count - j0) < KERNEL_BLOCK) ? model->sv_count : (j0 + KERNEL_BLOCK);
+        for (uint32_t j = j0; j < end; j++) {
+            tire_real_t *w = &wb[((size_t)j - (size_t)j0) * TIRE_LSSVM_OUT];
+            const tire_real_t t =
+                kernel_weights(&model->sv[(size_t)j * TIRE_LSSVM_IN], &model->alpha[(size_t)j * TIRE_LSSVM_OUT], u, w);
             t_min = (t < t_min) ? t : t_min;
             for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
                 sum[o] += w[o];
             }
         }
-        jacobian_block(wb, sv, n, acc);
+        jacobian_block(wb, &model->sv[(size_t)j0 * TIRE_LSSVM_IN], end - j0, acc);
     }
     return t_min;
 }
 
-/*
- * The blended map (tire_lssvm.h) and as much of its Jacobian as asked for:
- * J_oi = d y_o / d x_i = -2 gain_i sum_j w_jo (u_i - sv_ji)
- *      = -2 gain_i (u_i sum_j w_jo - sum_j w_jo sv_ji),
- * so every Jacobian entry needs one more sum over the support vectors;
- * jac[o][i] is written for the entries the mode covers.
- */
-static void eval_real(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], jac_mode_t mode,
-                      tire_real_t y[TIRE_LSSVM_OUT], tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status)
-{
+/* The input side of an evaluation: clamped to the box, in kernel units. */
+typedef struct {
     tire_real_t u[TIRE_LSSVM_IN];
     tire_real_t xc[TIRE_LSSVM_IN];
     bool inside[TIRE_LSSVM_IN];
-    uint32_t st = 0U;
+    uint32_t status;
+} map_input_t;
+
+static void prepare(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], map_input_t *in)
+{
+    in->status = 0U;
     for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-        xc[i] = tire_clamp(x[i], model->env_lo[i], model->env_hi[i]);
-        inside[i] = tire_isfinite(x[i]) && (x[i] >= model->env_lo[i]) && (x[i] <= model->env_hi[i]);
-        if (!inside[i]) {
-            st |= TIRE_STATUS_LINK_ENVELOPE;
+        in->xc[i] = tire_clamp(x[i], model->env_lo[i], model->env_hi[i]);
+        in->inside[i] = tire_isfinite(x[i]) && (x[i] >= model->env_lo[i]) && (x[i] <= model->env_hi[i]);
+        if (!in->inside[i]) {
+            in->status |= TIRE_STATUS_LINK_ENVELOPE;
         }
-        u[i] = (xc[i] - model->in_offset[i]) * model->in_gain[i];
+        in->u[i] = (in->xc[i] - model->in_offset[i]) * model->in_gain[i];
     }
-    tire_real_t sum[TIRE_LSSVM_OUT] = {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0)};
-    tire_real_t acc[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
-    tire_real_t t_min;
-    if (mode == JAC_FULL) {
-        for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-            for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-                acc[o][i] = TIRE_R(0.0);
-            }
-        }
-        t_min = kernel_sum_full(model, u, sum, acc);
-    } else if (mode == JAC_DIAGONAL) {
-        tire_real_t diag[DIAG_COUNT];
-        t_min = kernel_sum_diagonal(model, u, sum, diag);
-        for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-            acc[o][o] = diag[2U * o];
-            acc[o][3U + o] = diag[(2U * o) + 1U];
-        }
-    } else {
-        t_min = tire_lssvm_kernel_sum(model, u, sum);
-    }
-    /* t_min <= far_t gives 1 (the value pass stops tracking t_min there) */
+}
+
+/* The blended map from the kernel sums sum[o] = sum_j w_jo: y, and the blend
+ * weight (1 for t_min <= far_t; the value pass stops tracking t_min there). */
+static tire_real_t finish(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], map_input_t *in,
+                          const tire_real_t sum[TIRE_LSSVM_OUT], tire_real_t t_min, tire_real_t y[TIRE_LSSVM_OUT])
+{
     const tire_real_t w = blend_weight(t_min, model->far_t);
     if (w < TIRE_R(1.0)) {
-        st |= TIRE_STATUS_LINK_ENVELOPE;
+        in->status |= TIRE_STATUS_LINK_ENVELOPE;
     }
     for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-        const tire_real_t lin = (model->fallback[o][0] * xc[o]) + (model->fallback[o][1] * xc[3U + o]);
+        const tire_real_t lin = (model->fallback[o][0] * in->xc[o]) + (model->fallback[o][1] * in->xc[3U + o]);
         y[o] = (w * (model->bias[o] + sum[o])) + ((TIRE_R(1.0) - w) * lin);
         /* Beyond the box the link keeps the Table 1 stiffness and damping: a
          * map that held its boundary force would lose its damping there and
          * let the ring ring (limit cycles after kN load jumps, measured). */
-        const bool q_out = tire_isfinite(x[o]) && !inside[o];
-        const bool r_out = tire_isfinite(x[3U + o]) && !inside[3U + o];
-        if (q_out) {
-            y[o] += model->fallback[o][0] * (x[o] - xc[o]);
-        }
-        if (r_out) {
-            y[o] += model->fallback[o][1] * (x[3U + o] - xc[3U + o]);
-        }
-        if (mode != JAC_NONE) {
-            /* zero where x is clamped */
-            for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-                if ((mode == JAC_FULL) || (i == o) || (i == (3U + o))) {
-                    const tire_real_t slope = TIRE_R(-2.0) * model->in_gain[i] * ((u[i] * sum[o]) - acc[o][i]);
-                    jac[o][i] = inside[i] ? (w * slope) : TIRE_R(0.0);
-                }
+        for (uint32_t k = 0U; k < 2U; k++) {
+            const uint32_t i = o + (3U * k);
+            if (tire_isfinite(x[i]) && !in->inside[i]) {
+                y[o] += model->fallback[o][k] * (x[i] - in->xc[i]);
             }
-            jac[o][o] += q_out ? model->fallback[o][0] : ((TIRE_R(1.0) - w) * model->fallback[o][0]);
-            jac[o][3U + o] += r_out ? model->fallback[o][1] : ((TIRE_R(1.0) - w) * model->fallback[o][1]);
         }
     }
-    *status = st;
+    return w;
 }
 
-/* cppcheck-suppress misra-c2012-8.7 ; deviation D1: public API, called from outside core/ */
+/* J_oi = d y_o / d x_i from sum_o = sum_j w_jo and m = sum_j w_jo sv_ji:
+ * d/dx_i exp(-|u - u_j|^2) = -2 gain_i (u_i - u_ji) K_j, so J_oi = -2 gain_i
+ * (u_i sum_o - m), times the blend weight w; zero where x_i is clamped. */
+static tire_real_t map_slope(const tire_lssvm_t *model, const map_input_t *in, tire_real_t w, tire_real_t sum_o,
+                             tire_real_t m, uint32_t i)
+{
+    tire_real_t j = TIRE_R(0.0);
+    if (in->inside[i]) {
+        j = w * ((TIRE_R(-2.0) * model->in_gain[i]) * ((in->u[i] * sum_o) - m));
+    }
+    return j;
+}
+
+/* The Table 1 fallback's slope on output o's own deflection (k = 0) or rate
+ * (k = 1): (1 - w) k_o or c_o in the box, all of it beyond. */
+static tire_real_t fallback_slope(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], const map_input_t *in,
+                                  tire_real_t w, uint32_t o, uint32_t k)
+{
+    const uint32_t i = o + (3U * k);
+    const tire_real_t lin = model->fallback[o][k];
+    const bool out = tire_isfinite(x[i]) && !in->inside[i];
+    return out ? lin : ((TIRE_R(1.0) - w) * lin);
+}
+
 int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], tire_real_t y[TIRE_LSSVM_OUT],
                        tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status)
 {
     int8_t rc = TIRE_ERR_ARGUMENT;
     if ((model != NULL) && (x != NULL) && (y != NULL) && (status != NULL)) {
-        eval_real(model, x, (jac != NULL) ? JAC_FULL : JAC_NONE, y, jac, status);
+        map_input_t in;
+        prepare(model, x, &in);
+        tire_real_t sum[TIRE_LSSVM_OUT] = {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0)};
+        if (jac == NULL) {
+            (void)finish(model, x, &in, sum, tire_lssvm_kernel_sum(model, in.u, sum), y);
+        } else {
+            tire_real_t acc[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
+            for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+                for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
+                    acc[o][i] = TIRE_R(0.0);
+                }
+            }
+            const tire_real_t t_min = kernel_sum_full(model, in.u, sum, acc);
+            const tire_real_t w = finish(model, x, &in, sum, t_min, y);
+            for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+                for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
+                    jac[o][i] = map_slope(model, &in, w, sum[o], acc[o][i], i);
+                }
+                jac[o][o] += fallback_slope(model, x, &in, w, o, 0U);
+                jac[o][3U + o] += fallback_slope(model, x, &in, w, o, 1U);
+            }
+        }
+        *status = in.status;
         rc = TIRE_OK;
     }
     return rc;
@@ -557,72 +569,110 @@ static void jacobian_block_q(const int32_t p[Q_KERNEL_BLOCK * TIRE_LSSVM_OUT], c
     }
 }
 
-static void eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], jac_mode_t mode,
-                   int32_t y_q[TIRE_LSSVM_OUT], int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status)
-{
+/* The input side of an integer evaluation: clamped to the box, in kernel units (Q11.20). */
+typedef struct {
     int32_t u[TIRE_LSSVM_IN];
+    int32_t xc[TIRE_LSSVM_IN];
     bool inside[TIRE_LSSVM_IN];
-    uint32_t st = 0U;
-    int32_t xc_q[TIRE_LSSVM_IN];
+    uint32_t status;
+} map_input_q_t;
+
+static void prepare_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], map_input_q_t *in)
+{
+    in->status = 0U;
     for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
         int32_t xc = x_q[i];
-        inside[i] = (xc >= model->env_lo_q[i]) && (xc <= model->env_hi_q[i]);
-        const uint32_t sh = model->in_shift[i];
-        if (!inside[i]) {
-            st |= TIRE_STATUS_LINK_ENVELOPE;
+        in->inside[i] = (xc >= model->env_lo_q[i]) && (xc <= model->env_hi_q[i]);
+        if (!in->inside[i]) {
+            in->status |= TIRE_STATUS_LINK_ENVELOPE;
             xc = (xc < model->env_lo_q[i]) ? model->env_lo_q[i] : model->env_hi_q[i];
         }
-        xc_q[i] = xc;
+        in->xc[i] = xc;
         /* The generator sized gain and shift so the envelope maps inside +-2^30. */
         const int64_t scaled = ((int64_t)xc - (int64_t)model->in_offset_q[i]) * (int64_t)model->in_gain_q[i];
-        u[i] = (int32_t)shift_right_round(scaled, sh);
+        in->u[i] = (int32_t)shift_right_round(scaled, model->in_shift[i]);
     }
-    int64_t acc[TIRE_LSSVM_OUT] = {0, 0, 0};
-    int64_t sum[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
-    uint64_t t_min = UINT64_MAX / 4U;
-    for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-        for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-            sum[o][i] = 0;
+}
+
+/* One support vector in integers: the differences d, t = |d|^2 in Q40 (per
+ * dimension: stops as soon as one difference alone exceeds sqrt(21.5), a
+ * zero kernel), the weights p[o] = K alpha_jo in alpha_frac units. Returns
+ * whether the kernel is not zero; *t is |d|^2 where every difference was
+ * near, else "far" (UINT64_MAX / 4, beyond every blend zone). */
+static bool kernel_weights_q(const tire_lssvm_t *model, uint32_t j, const int32_t u[TIRE_LSSVM_IN],
+                             int32_t d[TIRE_LSSVM_IN], int32_t p[TIRE_LSSVM_OUT], uint64_t *t)
+{
+    const int32_t *sv = &model->sv_q[(size_t)j * TIRE_LSSVM_IN];
+    uint64_t sq = 0U; /* Q40 */
+    bool near = true;
+    for (uint32_t i = 0U; (i < TIRE_LSSVM_IN) && near; i++) {
+        d[i] = u[i] - sv[i];
+        near = (d[i] <= Q_D_MAX) && (d[i] >= -Q_D_MAX);
+        const int64_t square = (int64_t)d[i] * (int64_t)d[i];
+        sq += (uint64_t)square;
+    }
+    *t = near ? sq : (UINT64_MAX / 4U);
+    const bool live = near && (sq <= Q_T_MAX);
+    if (live) {
+        const int64_t k = (int64_t)exp_neg_q30(sq);
+        for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+            /* K alpha in alpha_frac units; |alpha_q| < 2^23 and k <= 2^30 keep
+             * |p| < 2^23: as int32 the Jacobian products are 32 x 32 -> 64-bit
+             * multiply-adds (one SMLAL each on the M3/M4). */
+            p[o] = (int32_t)kernel_weight_q(k * (int64_t)model->alpha_q[(j * TIRE_LSSVM_OUT) + o]);
         }
     }
-    /* The kernels that are not zero are collected by blocks of 4 (weights
-     * and differences), and each block's Jacobian terms added with the sums
-     * in registers (jacobian_block_q). Integer sums: exact in any order. */
+    return live;
+}
+
+/* The value pass in integers, with the step's six Jacobian sums (diag, may
+ * be NULL) over (o, i) = (0, 0), (0, 3), (1, 1), (1, 4), (2, 2), (2, 5) in
+ * diag[2 o] and diag[2 o + 1]. Integer sums: exact in any order. Returns
+ * min_j t_j over the near kernels (Q40). */
+static uint64_t kernel_sum_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN], int64_t acc[TIRE_LSSVM_OUT],
+                             int64_t diag[DIAG_COUNT])
+{
+    uint64_t t_min = UINT64_MAX / 4U;
+    for (uint32_t j = 0U; j < model->sv_count; j++) {
+        int32_t d[TIRE_LSSVM_IN];
+        int32_t p[TIRE_LSSVM_OUT];
+        uint64_t t = 0U;
+        const bool live = kernel_weights_q(model, j, u, d, p, &t);
+        t_min = (t < t_min) ? t : t_min;
+        if (live) {
+            for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+                acc[o] += (int64_t)p[o];
+                if (diag != NULL) {
+                    const size_t k = (size_t)2U * o;
+                    diag[k] += (int64_t)p[o] * (int64_t)d[o];
+                    diag[k + 1U] += (int64_t)p[o] * (int64_t)d[3U + o];
+                }
+            }
+        }
+    }
+    return t_min;
+}
+
+/* The value pass with the full Jacobian's sums sum[o][i] += p_jo d_ji: the
+ * kernels that are not zero are collected by blocks of 4 (weights and
+ * differences), and each block's terms added with the sums in registers
+ * (jacobian_block_q). */
+static uint64_t kernel_sum_full_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN], int64_t acc[TIRE_LSSVM_OUT],
+                                  int64_t sum[TIRE_LSSVM_OUT][TIRE_LSSVM_IN])
+{
+    uint64_t t_min = UINT64_MAX / 4U;
     int32_t pb[Q_KERNEL_BLOCK * TIRE_LSSVM_OUT];
     int32_t db[Q_KERNEL_BLOCK * TIRE_LSSVM_IN];
     uint32_t nb = 0U;
     for (uint32_t j = 0U; j < model->sv_count; j++) {
-        const int32_t *sv = &model->sv_q[(size_t)j * TIRE_LSSVM_IN];
-        int32_t *d = &db[(size_t)nb * TIRE_LSSVM_IN];
-        uint64_t t = 0U; /* Q40 */
-        bool near = true;
-        for (uint32_t i = 0U; (i < TIRE_LSSVM_IN) && near; i++) {
-            d[i] = u[i] - sv[i];
-            near = (d[i] <= Q_D_MAX) && (d[i] >= -Q_D_MAX);
-            const int64_t square = (int64_t)d[i] * (int64_t)d[i];
-            t += (uint64_t)square;
-        }
-        if (near && (t < t_min)) {
-            t_min = t;
-        }
-        if (!near || (t > Q_T_MAX)) {
-            continue; /* a zero kernel in Q30 */
-        }
-        const int64_t k = (int64_t)exp_neg_q30(t);
-        for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-            /* K alpha in alpha_frac units; |alpha_q| < 2^23 keeps it in int32. */
-            const int64_t p = kernel_weight_q(k * (int64_t)model->alpha_q[(j * TIRE_LSSVM_OUT) + o]);
-            acc[o] += p;
-            /* k <= 2^30 and |alpha_q| < 2^23, so |p| < 2^23: as int32 the
-             * Jacobian products are 32 x 32 -> 64-bit multiply-adds (one
-             * SMLAL each on the M3/M4 instead of a 64 x 64 multiply). */
-            pb[(nb * TIRE_LSSVM_OUT) + o] = (int32_t)p;
-            if (mode == JAC_DIAGONAL) { /* the step matrix's entries only (DIAG_COUNT) */
-                sum[o][o] += p * (int64_t)d[o];
-                sum[o][3U + o] += p * (int64_t)d[3U + o];
+        uint64_t t = 0U;
+        const bool live =
+            kernel_weights_q(model, j, u, &db[(size_t)nb * TIRE_LSSVM_IN], &pb[(size_t)nb * TIRE_LSSVM_OUT], &t);
+        t_min = (t < t_min) ? t : t_min;
+        if (live) {
+            for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+                acc[o] += (int64_t)pb[(nb * TIRE_LSSVM_OUT) + o];
             }
-        }
-        if (mode == JAC_FULL) {
             nb++;
             if (nb == Q_KERNEL_BLOCK) {
                 jacobian_block_q(pb, db, nb, sum);
@@ -630,12 +680,20 @@ static void eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], 
             }
         }
     }
-    if ((mode == JAC_FULL) && (nb > 0U)) {
+    if (nb > 0U) {
         jacobian_block_q(pb, db, nb, sum);
     }
+    return t_min;
+}
+
+/* y_q from the integer sums acc (2^-alpha_frac units); returns the blend
+ * weight in Q15. */
+static int64_t finish_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], map_input_q_t *in,
+                        const int64_t acc[TIRE_LSSVM_OUT], uint64_t t_min, int32_t y_q[TIRE_LSSVM_OUT])
+{
     const int64_t w = blend_weight_q15(t_min, model->far_t_q);
     if (w < 32768) {
-        st |= TIRE_STATUS_LINK_ENVELOPE;
+        in->status |= TIRE_STATUS_LINK_ENVELOPE;
     }
     for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
         /* acc is in 2^-alpha_frac units, alpha_frac in [-16, 40] (generator) */
@@ -653,46 +711,67 @@ static void eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], 
         /* fallback link on the clamped input: |x_q mul| < 2^54, result within +-2^40 */
         int64_t lin = 0;
         for (uint32_t k = 0U; k < 2U; k++) {
-            lin += shift_right_floor((int64_t)xc_q[o + (3U * k)] * (int64_t)model->fallback_mul[o][k],
+            lin += shift_right_floor((int64_t)in->xc[o + (3U * k)] * (int64_t)model->fallback_mul[o][k],
                                      model->fallback_shift[o][k]);
         }
         /* y = w v + (1 - w) lin; |v| < 2^31 and |lin| < 2^41 keep the products in int64 */
         int64_t blended = (w == 32768) ? v : shift_right_floor((w * v) + ((32768 - w) * lin), 15U);
         for (uint32_t k = 0U; k < 2U; k++) { /* beyond the box: Table 1 slopes, as the float path */
             const uint32_t i = o + (3U * k);
-            if (!inside[i]) {
-                blended += shift_right_floor(((int64_t)x_q[i] - (int64_t)xc_q[i]) * (int64_t)model->fallback_mul[o][k],
+            if (!in->inside[i]) {
+                blended += shift_right_floor(((int64_t)x_q[i] - (int64_t)in->xc[i]) * (int64_t)model->fallback_mul[o][k],
                                              model->fallback_shift[o][k]);
             }
         }
         y_q[o] = saturate_i32(blended);
-        if (mode != JAC_NONE) {
-            for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-                if ((mode == JAC_FULL) || (i == o) || (i == (3U + o))) {
-                    const int64_t jv = shift_right_floor(
-                        shift_right_floor(sum[o][i], 20U) * (int64_t)model->jac_mul[o][i], model->jac_shift[o][i]);
-                    jac_q[o][i] = inside[i] ? saturate_i32(shift_right_floor(w * jv, 15U)) : 0;
-                }
-            }
-            const int64_t wl = 32768 - w;
-            const int64_t kq = inside[o] ? shift_right_floor(wl * model->fallback_jac_q[o][0], 15U)
-                                         : (int64_t)model->fallback_jac_q[o][0];
-            const int64_t cq = inside[3U + o] ? shift_right_floor(wl * model->fallback_jac_q[o][1], 15U)
-                                              : (int64_t)model->fallback_jac_q[o][1];
-            jac_q[o][o] = saturate_i32((int64_t)jac_q[o][o] + kq);
-            jac_q[o][3U + o] = saturate_i32((int64_t)jac_q[o][3U + o] + cq);
-        }
     }
-    *status = st;
+    return w;
 }
 
-/* cppcheck-suppress misra-c2012-8.7 ; deviation D1: public API, called from outside core/ */
+/* J_q[o][i] (Q20.11) from the sum s = sum_j p_jo d_ji and the blend weight w
+ * (Q15); zero where x_i is clamped. */
+static int64_t map_slope_q(const tire_lssvm_t *model, const map_input_q_t *in, int64_t w, int64_t s, uint32_t o,
+                           uint32_t i)
+{
+    const int64_t jv = shift_right_floor(shift_right_floor(s, 20U) * (int64_t)model->jac_mul[o][i], model->jac_shift[o][i]);
+    return in->inside[i] ? (int64_t)saturate_i32(shift_right_floor(w * jv, 15U)) : 0;
+}
+
+/* The fallback's slope on output o's own deflection (k = 0) or rate (k = 1), Q20.11. */
+static int64_t fallback_slope_q(const tire_lssvm_t *model, const map_input_q_t *in, int64_t w, uint32_t o, uint32_t k)
+{
+    const int64_t lin = (int64_t)model->fallback_jac_q[o][k];
+    return in->inside[o + (3U * k)] ? shift_right_floor((32768 - w) * lin, 15U) : lin;
+}
+
 int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
                          int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status)
 {
     int8_t rc = TIRE_ERR_ARGUMENT;
     if ((model != NULL) && (x_q != NULL) && (y_q != NULL) && (status != NULL) && (model->sv_q != NULL)) {
-        eval_q(model, x_q, (jac_q != NULL) ? JAC_FULL : JAC_NONE, y_q, jac_q, status);
+        map_input_q_t in;
+        prepare_q(model, x_q, &in);
+        int64_t acc[TIRE_LSSVM_OUT] = {0, 0, 0};
+        if (jac_q == NULL) {
+            (void)finish_q(model, x_q, &in, acc, kernel_sum_q(model, in.u, acc, NULL), y_q);
+        } else {
+            int64_t sum[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
+            for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+                for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
+                    sum[o][i] = 0;
+                }
+            }
+            const uint64_t t_min = kernel_sum_full_q(model, in.u, acc, sum);
+            const int64_t w = finish_q(model, x_q, &in, acc, t_min, y_q);
+            for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+                for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
+                    jac_q[o][i] = saturate_i32(map_slope_q(model, &in, w, sum[o][i], o, i));
+                }
+                jac_q[o][o] = saturate_i32((int64_t)jac_q[o][o] + fallback_slope_q(model, &in, w, o, 0U));
+                jac_q[o][3U + o] = saturate_i32((int64_t)jac_q[o][3U + o] + fallback_slope_q(model, &in, w, o, 1U));
+            }
+        }
+        *status = in.status;
         rc = TIRE_OK;
     }
     return rc;
@@ -700,13 +779,25 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
 
 /* ----------------------------------------------------------- links --- */
 
+/* Map input i of the link state: q, then u, then the pressure. */
+static tire_real_t link_input_at(const tire_link_state_t *s, uint32_t i)
+{
+    tire_real_t x = s->pressure_kpa;
+    if (i < 3U) {
+        x = s->q[i];
+    } else if (i < 6U) {
+        x = s->u[i - 3U];
+    } else {
+        /* pressure */
+    }
+    return x;
+}
+
 static void link_input(const tire_link_state_t *s, tire_real_t x[TIRE_LSSVM_IN])
 {
-    for (uint32_t i = 0U; i < 3U; i++) {
-        x[i] = s->q[i];
-        x[3U + i] = s->u[i];
+    for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
+        x[i] = link_input_at(s, i);
     }
-    x[6] = s->pressure_kpa;
 }
 
 /* The Jacobian the link reports for the integrator's step matrix: each
@@ -740,14 +831,26 @@ static int8_t link_lssvm_eval(const void *context, const tire_link_state_t *stat
     int8_t rc = TIRE_ERR_ARGUMENT;
     if ((model != NULL) && (state != NULL) && (result != NULL)) {
         tire_real_t x[TIRE_LSSVM_IN];
-        tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
-        uint32_t st = 0U;
+        map_input_t in;
         link_input(state, x);
-        eval_real(model, x, with_jacobian ? JAC_DIAGONAL : JAC_NONE, result->force, jac, &st);
-        for (uint32_t o = 0U; with_jacobian && (o < TIRE_LSSVM_OUT); o++) {
-            link_slopes(model, jac[o][o], jac[o][3U + o], o, result);
+        prepare(model, x, &in);
+        tire_real_t sum[TIRE_LSSVM_OUT] = {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0)};
+        if (with_jacobian) {
+            tire_real_t diag[DIAG_COUNT];
+            const tire_real_t t_min = kernel_sum_diagonal(model, in.u, sum, diag);
+            const tire_real_t w = finish(model, x, &in, sum, t_min, result->force);
+            for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+                const size_t k = (size_t)2U * o;
+                const tire_real_t stiffness = map_slope(model, &in, w, sum[o], diag[k], o) +
+                                              fallback_slope(model, x, &in, w, o, 0U);
+                const tire_real_t damping = map_slope(model, &in, w, sum[o], diag[k + 1U], 3U + o) +
+                                            fallback_slope(model, x, &in, w, o, 1U);
+                link_slopes(model, stiffness, damping, o, result);
+            }
+        } else {
+            (void)finish(model, x, &in, sum, tire_lssvm_kernel_sum(model, in.u, sum), result->force);
         }
-        result->status = st;
+        result->status = in.status;
         rc = TIRE_OK;
     }
     return rc;
@@ -783,37 +886,40 @@ static int8_t link_lssvm_q_eval(const void *context, const tire_link_state_t *st
     /* cppcheck-suppress misra-c2012-11.5 ; deviation D3: context is the model tire_link_lssvm_q() stored */
     const tire_lssvm_t *model = (const tire_lssvm_t *)context;
     int8_t rc = TIRE_ERR_ARGUMENT;
-    if ((state != NULL) && (result != NULL)) {
-        tire_real_t x[TIRE_LSSVM_IN];
+    if ((model != NULL) && (model->sv_q != NULL) && (state != NULL) && (result != NULL)) {
         int32_t x_q[TIRE_LSSVM_IN];
-        int32_t y_q[TIRE_LSSVM_OUT];
-        int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
-        uint32_t st = 0U;
-        link_input(state, x);
+        bool finite = true;
         for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-            x_q[i] = to_q(x[i], input_frac(i));
+            const tire_real_t x = link_input_at(state, i);
+            finite = finite && tire_isfinite(x);
+            x_q[i] = to_q(x, input_frac(i));
         }
-        rc = ((model != NULL) && (model->sv_q != NULL)) ? TIRE_OK : TIRE_ERR_ARGUMENT;
-        if (rc == TIRE_OK) {
-            eval_q(model, x_q, with_jacobian ? JAC_DIAGONAL : JAC_NONE, y_q, jac_q, &st);
-            for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-                if (!tire_isfinite(x[i])) {
-                    st |= TIRE_STATUS_LINK_ENVELOPE;
-                }
-            }
-            /* straight into the result (no float copy of y and jac on the stack:
-             * this is the deepest frame of the tick path) */
-            const tire_real_t out_lsb = TIRE_R(1.0) / pow2_real(TIRE_LSSVM_Q_OUT_FRAC);
-            const tire_real_t jac_lsb = TIRE_R(1.0) / pow2_real(TIRE_LSSVM_Q_JAC_FRAC);
-            for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-                result->force[o] = (tire_real_t)y_q[o] * out_lsb;
-                if (with_jacobian) {
-                    link_slopes(model, (tire_real_t)jac_q[o][o] * jac_lsb, (tire_real_t)jac_q[o][3U + o] * jac_lsb, o,
-                                result);
-                }
-            }
-            result->status = st;
+        map_input_q_t in;
+        prepare_q(model, x_q, &in);
+        if (!finite) {
+            in.status |= TIRE_STATUS_LINK_ENVELOPE;
         }
+        int64_t acc[TIRE_LSSVM_OUT] = {0, 0, 0};
+        int64_t diag[DIAG_COUNT] = {0, 0, 0, 0, 0, 0};
+        int32_t y_q[TIRE_LSSVM_OUT];
+        const uint64_t t_min = kernel_sum_q(model, in.u, acc, with_jacobian ? diag : NULL);
+        const int64_t w = finish_q(model, x_q, &in, acc, t_min, y_q);
+        /* straight into the result: no float copies on the stack */
+        const tire_real_t out_lsb = TIRE_R(1.0) / pow2_real(TIRE_LSSVM_Q_OUT_FRAC);
+        const tire_real_t jac_lsb = TIRE_R(1.0) / pow2_real(TIRE_LSSVM_Q_JAC_FRAC);
+        for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+            result->force[o] = (tire_real_t)y_q[o] * out_lsb;
+            if (with_jacobian) {
+                const size_t k = (size_t)2U * o;
+                const int32_t stiffness =
+                    saturate_i32(map_slope_q(model, &in, w, diag[k], o, o) + fallback_slope_q(model, &in, w, o, 0U));
+                const int32_t damping = saturate_i32(map_slope_q(model, &in, w, diag[k + 1U], o, 3U + o) +
+                                                     fallback_slope_q(model, &in, w, o, 1U));
+                link_slopes(model, (tire_real_t)stiffness * jac_lsb, (tire_real_t)damping * jac_lsb, o, result);
+            }
+        }
+        result->status = in.status;
+        rc = TIRE_OK;
     }
     return rc;
 }

@@ -360,86 +360,81 @@ static void derivatives(const tire_model_t *model, const tire_real_t y[TIRE_STAT
 }
 
 /*
- * The velocity rows of J = df/dy (the position rows are the kinematics dq =
- * u, dz_B = v_Bz). Link partials from the link; soil partials: slip exactly
- * (at fixed theta_m), sinkage by d F / d h ~ (n + 1/2) F / h. An approximate J
+ * A refresh: the step's matrix from the Jacobian J = df/dy at y, built in
+ * place in the model (no 9 x 9 on the stack). The position rows of J are
+ * the kinematics dq = u, dz_B = v_Bz; its velocity rows (v_Bx, v_Bz, w_B,
+ * v_Az, w_A) come from the link's partials and the soil's: slip exactly (at
+ * fixed theta_m), sinkage by d F / d h ~ (n + 1/2) F / h. An approximate J
  * keeps the step stable and leaves its fixed point (the steady state) exact.
+ *
+ * With positions q = (dx, dz, dtheta, z_B), velocities v and K the 0/+-1 map
+ * of v to the q-rates, (I - h J) dy = h f with the position rows eliminated
+ * is S dv = h f_v + G f_q, dq = h (f_q + K dv), where S = I - h J_vv - h^2
+ * J_vq K (5 x 5, factorised here) and G = h^2 J_vq. Returns false for a
+ * singular S.
  */
-static void velocity_jacobian(const tire_model_t *model, const drive_t *d, const tire_link_result_t *lr,
-                              const soil_eval_t *se, tire_real_t jv[TIRE_VELOCITY_COUNT][TIRE_STATE_COUNT])
+static bool refresh_step(tire_model_t *model, const drive_t *d, const tire_link_result_t *lr, const soil_eval_t *se)
 {
+    tire_step_matrix_t *st = &model->step;
+    tire_real_t (*jvv)[TIRE_VELOCITY_COUNT] = st->lu; /* J_vv, then S */
+    tire_real_t (*jvq)[TIRE_POSITION_COUNT] = st->g;  /* J_vq, then G */
+    /* Link rows: row r is coef_r d F_i / dy, link output i of that row; q_j
+     * is state j, u_0 = vBx - v, u_1 = vBz - vAz, u_2 = wB - wA. */
+    static const uint8_t link_output[TIRE_VELOCITY_COUNT] = {0U, 1U, 2U, 1U, 2U};
+    const tire_real_t coef[TIRE_VELOCITY_COUNT] = {-model->inv_mass[0], -model->inv_mass[0], -model->inv_mass[1],
+                                                   model->inv_mass[2],
+                                                   d->rim_spin_free ? model->inv_mass[3] : TIRE_R(0.0)};
+    for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
+        const uint32_t i = link_output[r];
+        const tire_real_t c = coef[r];
+        jvq[r][0] = c * lr->d_dq[i][0];
+        jvq[r][1] = c * lr->d_dq[i][1];
+        jvq[r][2] = c * lr->d_dq[i][2];
+        jvq[r][3] = TIRE_R(0.0);
+        jvv[r][0] = c * lr->d_du[i][0];
+        jvv[r][1] = c * lr->d_du[i][1];
+        jvv[r][2] = c * lr->d_du[i][2];
+        jvv[r][3] = -jvv[r][1];
+        jvv[r][4] = -jvv[r][2];
+    }
+    /* Soil rows: h = R - zB, s = s(vBx, wB); none while F_gz is clamped. */
     const tire_real_t inv_mb = model->inv_mass[0];
     const tire_real_t inv_ib = model->inv_mass[1];
-    const tire_real_t inv_ma = model->inv_mass[2];
-    const tire_real_t inv_ia = d->rim_spin_free ? model->inv_mass[3] : TIRE_R(0.0);
-    /* Link partials dF_i/dy: q_j is state j; u_0 = vBx - v, u_1 = vBz - vAz, u_2 = wB - wA. */
-    tire_real_t dlink[3][TIRE_STATE_COUNT];
-    for (uint32_t i = 0U; i < 3U; i++) {
-        dlink[i][Y_DX] = lr->d_dq[i][0];
-        dlink[i][Y_DZ] = lr->d_dq[i][1];
-        dlink[i][Y_DTH] = lr->d_dq[i][2];
-        dlink[i][Y_ZB] = TIRE_R(0.0);
-        dlink[i][Y_VBX] = lr->d_du[i][0];
-        dlink[i][Y_VBZ] = lr->d_du[i][1];
-        dlink[i][Y_WB] = lr->d_du[i][2];
-        dlink[i][Y_VAZ] = -lr->d_du[i][1];
-        dlink[i][Y_WA] = -lr->d_du[i][2];
-    }
-    for (uint32_t k = 0U; k < TIRE_STATE_COUNT; k++) {
-        jv[0][k] = -dlink[0][k] * inv_mb;
-        jv[1][k] = -dlink[1][k] * inv_mb;
-        jv[2][k] = -dlink[2][k] * inv_ib;
-        jv[3][k] = dlink[1][k] * inv_ma;
-        jv[4][k] = dlink[2][k] * inv_ia;
-    }
-    /* Soil partials: h = R - zB, s = s(vBx, wB); none while F_gz is clamped. */
     const tire_terrain_forces_t *tf = &se->f;
     const tire_real_t dfz_dh = se->fz_clamped ? TIRE_R(0.0) : (se->dscale_dh * tf->fz_n);
     const tire_real_t dfz_ds = se->fz_clamped ? TIRE_R(0.0) : tf->dfz_dslip_n;
     const tire_real_t dfz_dvz = se->fz_clamped ? TIRE_R(0.0) : se->dfz_dvz;
-    jv[0][Y_ZB] -= se->dscale_dh * tf->fx_n * inv_mb;
-    jv[0][Y_VBX] += tf->dfx_dslip_n * se->ds_dv * inv_mb;
-    jv[0][Y_WB] += tf->dfx_dslip_n * se->ds_dw * inv_mb;
-    jv[1][Y_ZB] -= dfz_dh * inv_mb;
-    jv[1][Y_VBZ] += dfz_dvz * inv_mb;
-    jv[1][Y_VBX] += dfz_ds * se->ds_dv * inv_mb;
-    jv[1][Y_WB] += dfz_ds * se->ds_dw * inv_mb;
-    jv[2][Y_ZB] += se->dscale_dh * tf->moment_nm * inv_ib;
-    jv[2][Y_VBX] -= tf->dmoment_dslip_nm * se->ds_dv * inv_ib;
-    jv[2][Y_WB] -= tf->dmoment_dslip_nm * se->ds_dw * inv_ib;
-}
-
-/*
- * The step from J: (I - h J) dy = h f with the position rows eliminated.
- * Positions q = (dx, dz, dtheta, z_B), velocities v; the kinematics are
- * dq = h (f_q + K dv) with K the 0/+-1 map of v to q-rates. Then
- * S dv = h f_v + G f_q with S = I - h J_vv - h^2 J_vq K (5 x 5) and
- * G = h^2 J_vq; S is factorised here. Returns false for a singular S.
- */
-static bool refresh_step(tire_model_t *model, tire_real_t jv[TIRE_VELOCITY_COUNT][TIRE_STATE_COUNT])
-{
+    jvq[0][3] -= se->dscale_dh * tf->fx_n * inv_mb;
+    jvv[0][0] += tf->dfx_dslip_n * se->ds_dv * inv_mb;
+    jvv[0][2] += tf->dfx_dslip_n * se->ds_dw * inv_mb;
+    jvq[1][3] -= dfz_dh * inv_mb;
+    jvv[1][1] += dfz_dvz * inv_mb;
+    jvv[1][0] += dfz_ds * se->ds_dv * inv_mb;
+    jvv[1][2] += dfz_ds * se->ds_dw * inv_mb;
+    jvq[2][3] += se->dscale_dh * tf->moment_nm * inv_ib;
+    jvv[2][0] -= tf->dmoment_dslip_nm * se->ds_dv * inv_ib;
+    jvv[2][2] -= tf->dmoment_dslip_nm * se->ds_dw * inv_ib;
+    /* S and G in place */
     const tire_real_t h = model->config.tick_s;
     const tire_real_t h2 = h * h;
-    tire_step_matrix_t *st = &model->step;
     for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
-        const tire_real_t *j = jv[r];
+        tire_real_t *q = jvq[r];
         /* J_vq K, column by velocity: dx <- vBx, dz <- vBz - vAz, dtheta <- wB - wA, zB <- vBz */
-        const tire_real_t jk[TIRE_VELOCITY_COUNT] = {j[Y_DX], j[Y_DZ] + j[Y_ZB], j[Y_DTH], -j[Y_DZ], -j[Y_DTH]};
+        const tire_real_t jk[TIRE_VELOCITY_COUNT] = {q[0], q[1] + q[3], q[2], -q[1], -q[2]};
         for (uint32_t c = 0U; c < TIRE_VELOCITY_COUNT; c++) {
-            st->lu[r][c] = (-h * j[(uint32_t)Y_VBX + c]) - (h2 * jk[c]);
+            jvv[r][c] = (-h * jvv[r][c]) - (h2 * jk[c]);
         }
-        st->lu[r][r] += TIRE_R(1.0);
+        jvv[r][r] += TIRE_R(1.0);
         for (uint32_t k = 0U; k < TIRE_POSITION_COUNT; k++) {
-            st->g[r][k] = h2 * j[k];
+            q[k] *= h2;
         }
     }
     return tire_lu_factor(st->lu, st->perm);
 }
 
-/* dy = (I - h W)^-1 h f(y) from the factorised step: the velocities, then
+/* y += (I - h W)^-1 h f(y) from the factorised step: the velocities, then
  * the positions by the kinematics. */
-static void apply_step(const tire_model_t *model, const tire_real_t f[TIRE_STATE_COUNT],
-                       tire_real_t dy[TIRE_STATE_COUNT])
+static void apply_step(tire_model_t *model, const tire_real_t f[TIRE_STATE_COUNT])
 {
     const tire_real_t h = model->config.tick_s;
     const tire_step_matrix_t *st = &model->step;
@@ -449,16 +444,35 @@ static void apply_step(const tire_model_t *model, const tire_real_t f[TIRE_STATE
         rhs[r] = ((((h * f[(uint32_t)Y_VBX + r]) + (g[0] * f[Y_DX])) + (g[1] * f[Y_DZ])) + (g[2] * f[Y_DTH])) +
                  (g[3] * f[Y_ZB]);
     }
-    tire_lu_solve(st->lu, st->perm, rhs, &dy[Y_VBX]);
-    dy[Y_DX] = h * (f[Y_DX] + dy[Y_VBX]);
-    dy[Y_DZ] = h * ((f[Y_DZ] + dy[Y_VBZ]) - dy[Y_VAZ]);
-    dy[Y_DTH] = h * ((f[Y_DTH] + dy[Y_WB]) - dy[Y_WA]);
-    dy[Y_ZB] = h * (f[Y_ZB] + dy[Y_VBZ]);
+    tire_real_t dv[TIRE_VELOCITY_COUNT];
+    tire_lu_solve(st->lu, st->perm, rhs, dv);
+    tire_real_t *y = model->y;
+    y[Y_DX] += h * (f[Y_DX] + dv[0]);
+    y[Y_DZ] += h * ((f[Y_DZ] + dv[1]) - dv[3]);
+    y[Y_DTH] += h * ((f[Y_DTH] + dv[2]) - dv[4]);
+    y[Y_ZB] += h * (f[Y_ZB] + dv[1]);
+    for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
+        y[(uint32_t)Y_VBX + r] += dv[r];
+    }
 }
 
-/* f(y), and on a refresh the step matrix from J(y). */
-static int8_t evaluate(tire_model_t *model, const drive_t *d, bool refresh, tire_real_t f[TIRE_STATE_COUNT],
-                       soil_eval_t *se)
+static void write_output(const tire_model_t *model, const soil_eval_t *se, uint32_t status,
+                         tire_output_t *out)
+{
+    out->drawbar_pull_n = se->f.fx_n;
+    out->vertical_force_n = se->fz_total_n;
+    out->wheel_torque_nm = se->f.moment_nm;
+    out->motion_resistance_n = se->f.resistance_n;
+    out->rolling_resistance_torque_nm = model->config.wheel.radius_m * se->f.resistance_n;
+    out->sinkage_m = se->sinkage_m;
+    out->slip = se->slip;
+    out->status = status | se->status;
+}
+
+/* f(y) and the outputs of the tick (the soil forces at y, status bits
+ * added to status), and on a refresh the step matrix from J(y). */
+static int8_t evaluate(tire_model_t *model, const drive_t *d, bool refresh, uint32_t status,
+                       tire_real_t f[TIRE_STATE_COUNT], tire_output_t *output)
 {
     const tire_real_t *y = model->y;
     tire_link_state_t ls;
@@ -467,14 +481,13 @@ static int8_t evaluate(tire_model_t *model, const drive_t *d, bool refresh, tire
     link_state(y, d, &ls);
     if ((model->config.link.eval(model->config.link.context, &ls, refresh, &lr) == TIRE_OK) &&
         tire_isfinite(lr.force[0] + lr.force[1] + lr.force[2])) {
-        soil_evaluate(model, y, refresh, se);
-        se->status |= lr.status;
-        derivatives(model, y, d, &ls, &lr, se, f);
+        soil_eval_t se;
+        soil_evaluate(model, y, refresh, &se);
+        derivatives(model, y, d, &ls, &lr, &se, f);
+        write_output(model, &se, status | lr.status, output);
         rc = TIRE_OK;
         if (refresh) {
-            tire_real_t jv[TIRE_VELOCITY_COUNT][TIRE_STATE_COUNT];
-            velocity_jacobian(model, d, &lr, se, jv);
-            model->step.valid = refresh_step(model, jv);
+            model->step.valid = refresh_step(model, d, &lr, &se);
             rc = model->step.valid ? TIRE_OK : TIRE_ERR_LINK;
         }
     }
@@ -562,18 +575,6 @@ static bool state_is_sane(const tire_model_t *model)
            (tire_fabs(y[Y_WA]) < (TIRE_R(2.0) * TIRE_WHEEL_SPEED_MAX_RADPS));
 }
 
-static void write_output(const tire_model_t *model, const soil_eval_t *se, uint32_t status,
-                         tire_output_t *out)
-{
-    out->drawbar_pull_n = se->f.fx_n;
-    out->vertical_force_n = se->fz_total_n;
-    out->wheel_torque_nm = se->f.moment_nm;
-    out->motion_resistance_n = se->f.resistance_n;
-    out->rolling_resistance_torque_nm = model->config.wheel.radius_m * se->f.resistance_n;
-    out->sinkage_m = se->sinkage_m;
-    out->slip = se->slip;
-    out->status = status | se->status;
-}
 
 /* The regime of y (REGIME_*), from the state alone: decided before the
  * evaluation, which computes the Jacobian only on a refresh. */
@@ -585,11 +586,11 @@ static uint8_t regime_of(const tire_model_t *model, const drive_t *d)
     tire_real_t ds_dv = TIRE_R(0.0);
     tire_real_t ds_dw = TIRE_R(0.0);
     (void)ring_slip(y[Y_VBX], y[Y_WB], r, &ds_dv, &ds_dw, &st);
-    uint32_t g = (y[Y_ZB] < r) ? REGIME_CONTACT : 0U;
+    uint8_t g = (y[Y_ZB] < r) ? REGIME_CONTACT : 0U;
     g |= ((st & TIRE_STATUS_SLIP_SATURATED) != 0U) ? REGIME_SATURATED : 0U;
     g |= (tire_fabs(y[Y_WB] * r) > TIRE_SLIP_SPEED_REG_MPS) ? 0U : REGIME_SLOW;
     g |= d->rim_spin_free ? REGIME_RIM_FREE : 0U;
-    return (uint8_t)g;
+    return g;
 }
 
 /* Whether this tick refreshes the step matrix: on its turn in the wheel's
@@ -629,26 +630,20 @@ static int8_t step_checked(tire_model_t *model, const tire_input_t *input, tire_
         model->y[Y_WA] = d.omega_radps;
     }
     tire_real_t f[TIRE_STATE_COUNT];
-    soil_eval_t se;
     if (rc == TIRE_OK) {
-        rc = evaluate(model, &d, refresh_due(model, regime_of(model, &d)), f, &se);
+        rc = evaluate(model, &d, refresh_due(model, regime_of(model, &d)), status, f, output);
     }
     if (rc == TIRE_OK) {
-        tire_real_t dy[TIRE_STATE_COUNT];
-        apply_step(model, f, dy);
-        for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
-            model->y[i] += dy[i];
-        }
+        apply_step(model, f);
         if (!state_is_sane(model)) {
             status |= TIRE_STATUS_STATE_RESET;
             rc = place_at_equilibrium(model, &d);
             if (rc == TIRE_OK) {
-                rc = evaluate(model, &d, true, f, &se);
+                rc = evaluate(model, &d, true, status, f, output);
             }
         }
     }
     if (rc == TIRE_OK) {
-        write_output(model, &se, status, output);
         /* The outputs derive from a sane state, but a custom link could still
          * return non-finite forces: never let them out. */
         if (!tire_isfinite(output->drawbar_pull_n + output->vertical_force_n + output->wheel_torque_nm +

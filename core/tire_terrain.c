@@ -26,7 +26,6 @@
  * it also guards the division by theta_m - theta_2. */
 #define TIRE_ARC_MIN_RAD TIRE_R(1.0e-6)
 
-/* cppcheck-suppress misra-c2012-8.7 ; deviation D1: internal API, called from tire_model.c and the tests */
 void tire_soil_consts(const tire_wheel_t *wheel, const tire_soil_t *soil, tire_soil_consts_t *consts)
 {
     const tire_real_t r = wheel->radius_m;
@@ -163,24 +162,80 @@ typedef struct {
     tire_real_t dmoment;
 } arc_sums_t;
 
-static inline void add_node(tire_real_t weight, const arc_angle_t *a, const tire_stress_t *st, bool partials, arc_sums_t *s)
+/* Gauss-Legendre with 8 nodes x_i, weights w_i (+-0.1834346424956498 /
+ * 0.3626837833783620, +-0.5255324099163290 / 0.3137066458778873,
+ * +-0.7966664774136267 / 0.2223810344533745, +-0.9602898564975363 /
+ * 0.1012285362903763), mapped to u = (1 + x) / 2 in [0, 1]: node_u2 holds u_i^2
+ * (theta = end + span u^2 removes the (theta - end)^n root singularity of the
+ * stress) and node_wu w_i u_i, the weight of d theta = 2 span u du with
+ * du = dx / 2 (sum 1 = the integral of 2 u over [0, 1]); in increasing u. */
+static const tire_real_t node_u2[TIRE_GL_NODES] = {
+    TIRE_R(3.9422387424656747e-04), TIRE_R(1.0336130351845793e-02), TIRE_R(5.6279873509951617e-02),
+    TIRE_R(1.6669474576905183e-01), TIRE_R(3.5012938826470152e-01), TIRE_R(5.8181228342628055e-01),
+    TIRE_R(8.0700260776547250e-01), TIRE_R(9.6068408037178277e-01)};
+static const tire_real_t node_wu[TIRE_GL_NODES] = {
+    TIRE_R(2.0098998513176126e-03), TIRE_R(2.2608759545903124e-02), TIRE_R(7.4421818131456333e-02),
+    TIRE_R(1.4807750661769115e-01), TIRE_R(2.1460627676067059e-01), TIRE_R(2.3928482774643073e-01),
+    TIRE_R(1.9977227490747121e-01), TIRE_R(9.9218636439059080e-02)};
+
+/* One node's terms, weight w: the sums as locals of the caller (registers). */
+static inline void add_node(tire_real_t w, const arc_angle_t *a, const tire_stress_t *st, bool partials,
+                            arc_sums_t *s)
 {
-    const tire_real_t ws = weight * st->sigma_pa;
-    const tire_real_t wt = weight * st->tau_pa;
+    const tire_real_t ws = w * st->sigma_pa;
+    const tire_real_t wt = w * st->tau_pa;
     const tire_real_t ws_sin = ws * a->sin_theta;
     s->fx += (wt * a->cos_theta) - ws_sin;
     s->fz += (ws * a->cos_theta) + (wt * a->sin_theta);
     s->moment += wt;
     s->resistance += ws_sin;
     if (partials) {
-        const tire_real_t wd = weight * st->dtau_dslip_pa;
+        const tire_real_t wd = w * st->dtau_dslip_pa;
         s->dfx += wd * a->cos_theta;
         s->dfz += wd * a->sin_theta;
         s->dmoment += wd;
     }
 }
 
-static void add_arc(tire_real_t factor, const arc_sums_t *s, bool partials, tire_terrain_forces_t *f)
+/* The front arc, delta = (theta_1 - theta_m) u_i^2; sigma[i] keeps each node's
+ * normal stress for the rear arc. */
+static inline void front_arc(const tire_contact_t *c, bool partials, tire_real_t sigma[TIRE_GL_NODES], arc_sums_t *sums)
+{
+    const tire_real_t span = c->theta1_rad - c->thetam_rad;
+    arc_sums_t s = *sums;
+    for (uint32_t i = 0U; i < TIRE_GL_NODES; i++) {
+        const tire_real_t delta = span * node_u2[i];
+        arc_angle_t a;
+        const tire_real_t base = front_angle(c, delta, &a);
+        sigma[i] = normal_stress(c, base);
+        tire_stress_t st;
+        shear(c, delta, &a, sigma[i], &st);
+        add_node(node_wu[i], &a, &st, partials, &s);
+    }
+    *sums = s;
+}
+
+/* The rear arc, delta = (theta_m - theta_2) u_i^2. The rear node of parameter u
+ * maps (Wong-Reece) to the equivalent angle theta_1 - (theta_1 - theta_m) u^2,
+ * the front node of the same u: it takes that node's normal stress. */
+static inline void rear_arc(const tire_contact_t *c, bool partials, const tire_real_t sigma[TIRE_GL_NODES],
+                            arc_sums_t *sums)
+{
+    const tire_real_t span = c->thetam_rad - c->theta2_rad;
+    const tire_real_t opening = c->theta1_rad - c->theta2_rad;
+    arc_sums_t s = *sums;
+    for (uint32_t i = 0U; i < TIRE_GL_NODES; i++) {
+        const tire_real_t delta = span * node_u2[i];
+        arc_angle_t a;
+        rear_angle(c, delta, &a);
+        tire_stress_t st;
+        shear(c, opening - delta, &a, sigma[i], &st);
+        add_node(node_wu[i], &a, &st, partials, &s);
+    }
+    *sums = s;
+}
+
+static inline void add_arc(tire_real_t factor, const arc_sums_t *s, bool partials, tire_terrain_forces_t *f)
 {
     f->fx_n += factor * s->fx;
     f->fz_n += factor * s->fz;
@@ -193,59 +248,39 @@ static void add_arc(tire_real_t factor, const arc_sums_t *s, bool partials, tire
     }
 }
 
-/* Integrates both sub-arcs: delta = (theta_1 - theta_m) u_i^2 on the front,
- * (theta_m - theta_2) u_i^2 on the rear, 8 Gauss nodes each. The rear node of
- * parameter u maps (Wong-Reece) to the equivalent angle theta_1 - (theta_1 -
- * theta_m) u^2, the front node of the same u: it takes that node's normal
- * stress. */
-static void integrate(const tire_contact_t *c, bool partials, tire_terrain_forces_t *f)
+/* Integrates both sub-arcs, 8 Gauss nodes each. */
+static inline void integrate(const tire_contact_t *c, bool partials, tire_terrain_forces_t *f)
 {
-    static const tire_real_t node_u2[TIRE_GL_NODES] = {
-        TIRE_R(3.9422387424656747e-04), TIRE_R(1.0336130351845793e-02), TIRE_R(5.6279873509951617e-02),
-        TIRE_R(1.6669474576905183e-01), TIRE_R(3.5012938826470152e-01), TIRE_R(5.8181228342628055e-01),
-        TIRE_R(8.0700260776547250e-01), TIRE_R(9.6068408037178277e-01)};
-    static const tire_real_t node_wu[TIRE_GL_NODES] = {
-        TIRE_R(2.0098998513176126e-03), TIRE_R(2.2608759545903124e-02), TIRE_R(7.4421818131456333e-02),
-        TIRE_R(1.4807750661769115e-01), TIRE_R(2.1460627676067059e-01), TIRE_R(2.3928482774643073e-01),
-        TIRE_R(1.9977227490747121e-01), TIRE_R(9.9218636439059080e-02)};
-    const tire_real_t t1 = c->theta1_rad;
-    const tire_real_t front_span = t1 - c->thetam_rad;
+    const tire_real_t front_span = c->theta1_rad - c->thetam_rad;
     const tire_real_t rear_span = c->thetam_rad - c->theta2_rad;
     tire_real_t sigma[TIRE_GL_NODES];
     arc_sums_t front = {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0)};
     arc_sums_t rear = front;
     /* the front nodes' normal stress is needed by the rear arc even where
      * the front arc itself is too narrow to integrate */
-    for (uint32_t i = 0U; i < TIRE_GL_NODES; i++) {
-        const tire_real_t delta = front_span * node_u2[i];
-        arc_angle_t a;
-        const tire_real_t base = front_angle(c, delta, &a);
-        sigma[i] = normal_stress(c, base);
-        tire_stress_t st;
-        shear(c, delta, &a, sigma[i], &st);
-        add_node(node_wu[i], &a, &st, partials, &front);
-    }
-    if (rear_span > TIRE_ARC_MIN_RAD) {
-        const tire_real_t opening = t1 - c->theta2_rad;
-        for (uint32_t i = 0U; i < TIRE_GL_NODES; i++) {
-            const tire_real_t delta = rear_span * node_u2[i];
-            arc_angle_t a;
-            rear_angle(c, delta, &a);
-            tire_stress_t st;
-            shear(c, opening - delta, &a, sigma[i], &st);
-            add_node(node_wu[i], &a, &st, partials, &rear);
-        }
-    }
+    front_arc(c, partials, sigma, &front);
     /* F = R b int(stress) d theta, M_g = R^2 b int(tau) d theta (paper eq. 3) */
     const tire_real_t rb = c->k->radius_m * c->k->width_m;
     if (front_span > TIRE_ARC_MIN_RAD) {
         add_arc(rb * front_span, &front, partials, f);
     }
     if (rear_span > TIRE_ARC_MIN_RAD) {
+        rear_arc(c, partials, sigma, &rear);
         add_arc(rb * rear_span, &rear, partials, f);
     }
     f->moment_nm *= c->k->radius_m;
     f->dmoment_dslip_nm *= c->k->radius_m;
+}
+
+/* The two specialisations, so that the tick's loop carries no partials. */
+static void integrate_values(const tire_contact_t *c, tire_terrain_forces_t *f)
+{
+    integrate(c, false, f);
+}
+
+static void integrate_partials(const tire_contact_t *c, tire_terrain_forces_t *f)
+{
+    integrate(c, true, f);
 }
 
 void tire_terrain_forces(const tire_soil_consts_t *consts, tire_real_t sinkage_m, tire_real_t slip, bool slip_partials,
@@ -261,6 +296,10 @@ void tire_terrain_forces(const tire_soil_consts_t *consts, tire_real_t sinkage_m
     if (sinkage_m > TIRE_R(0.0)) {
         tire_contact_t contact;
         tire_contact_setup(consts, sinkage_m, slip, &contact);
-        integrate(&contact, slip_partials, forces);
+        if (slip_partials) {
+            integrate_partials(&contact, forces);
+        } else {
+            integrate_values(&contact, forces);
+        }
     }
 }

@@ -13,6 +13,7 @@
 #include "tire_port.h"
 #include "tire_terrain.h"
 #include "tire_linsolve.h"
+#include "tire_math.h"
 
 #define SYST_CSR (*(volatile uint32_t *)0xE000E010UL)
 #define SYST_RVR (*(volatile uint32_t *)0xE000E014UL)
@@ -126,6 +127,27 @@ int main(void)
             tire_lu_solve(sm, perm, bv, xv);
         }
         printf("bench: lu solve %.0f\n", per_call(counts() - t0, 200U, instr_per_count));
+    }
+    {
+        volatile tire_real_t sinkv = TIRE_R(0.0);
+        tire_real_t sa = TIRE_R(0.0);
+        tire_real_t ca = TIRE_R(0.0);
+        t0 = counts();
+        for (uint32_t k = 0; k < 200U; k++) { sinkv = tire_log(TIRE_R(0.01) + (TIRE_R(1e-5) * (tire_real_t)k)); }
+        printf("bench: log %.0f\n", per_call(counts() - t0, 200U, instr_per_count));
+        t0 = counts();
+        for (uint32_t k = 0; k < 200U; k++) { sinkv = tire_acos(TIRE_R(0.95) + (TIRE_R(1e-5) * (tire_real_t)k)); }
+        printf("bench: acos %.0f\n", per_call(counts() - t0, 200U, instr_per_count));
+        t0 = counts();
+        for (uint32_t k = 0; k < 200U; k++) { tire_sincos(TIRE_R(0.3) + (TIRE_R(1e-5) * (tire_real_t)k), &sa, &ca); sinkv = sa + ca; }
+        printf("bench: sincos %.0f\n", per_call(counts() - t0, 200U, instr_per_count));
+        t0 = counts();
+        for (uint32_t k = 0; k < 200U; k++) { sinkv = tire_exp_neg(TIRE_R(0.3) + (TIRE_R(1e-5) * (tire_real_t)k)); }
+        printf("bench: exp_neg %.0f\n", per_call(counts() - t0, 200U, instr_per_count));
+        t0 = counts();
+        for (uint32_t k = 0; k < 200U; k++) { sinkv = (tire_real_t)k; }
+        printf("bench: empty %.0f\n", per_call(counts() - t0, 200U, instr_per_count));
+        (void)sinkv;
     }
     printf("bench: instructions per call: lssvm_eval %.0f, lssvm_eval_q %.0f, terrain %.0f (%lu support vectors)\n",
            eval_f, eval_q, soil, (unsigned long)tire_lssvm_default.sv_count);

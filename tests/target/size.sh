@@ -10,7 +10,7 @@
 set -u
 BUILD=${BUILD:-build}
 ARM_CC=${ARM_CC:-arm-none-eabi-gcc}
-STACK_BUDGET=2048      # bytes for fw_tick and everything below it
+STACK_BUDGET=1024      # bytes for fw_tick and everything below it
 CORE_FLASH_BUDGET=32768 # core + the 64-SV model, M4F -O2
 FW_RAM_BUDGET=2048     # the firmware's state for 4 wheels
 root=$(pwd)
