@@ -173,12 +173,22 @@ typedef struct {
      * reused in between (Rosenbrock-W, docs/design.md "Integrator"), and at
      * once when the contact, the slip saturation or the rim's drive changes. */
     tire_real_t refresh_s;
+    /* Also refresh when, since the last refresh, the slip moved by more than
+     * refresh_change, or the sinkage, the link's vertical deflection or the
+     * ring's spin by more than that fraction; 0: off (the default,
+     * docs/design.md "Integrator" has both measured). */
+    tire_real_t refresh_change;
     /* A node with several wheels staggers their refreshes: wheel
      * stagger_index of stagger_count refreshes at tick index * period /
      * count of each period, so every tick costs about the same. 0 of 1 for a
      * single wheel. */
     uint8_t stagger_index;
     uint8_t stagger_count;
+    /* Inputs that arrive as steps (bus frames every input_hold_s) are ramped
+     * in: a changed input goes linearly from where it stood to its new value
+     * over input_hold_s (a first-order hold over the input cycle, docs/design.md
+     * "Input hold"); 0: each input is used as it arrives. At most 255 ticks. */
+    tire_real_t input_hold_s;
 } tire_config_t;
 
 /* Inputs of one tick. Rig mode prescribes v and slip (tire_input_from_slip);
@@ -236,13 +246,27 @@ typedef struct {
     uint8_t perm[TIRE_VELOCITY_COUNT];
     uint16_t period;    /* ticks between scheduled refreshes */
     uint16_t countdown; /* ticks to the next scheduled refresh */
+    tire_real_t ref_slip;    /* slip, sinkage, link deflection dz, ring spin at the last refresh */
+    tire_real_t ref_sinkage;
+    tire_real_t ref_dz;
+    tire_real_t ref_spin;
     uint8_t regime;     /* contact, slip saturation and rim drive at the last refresh */
     bool valid;         /* m holds the factorisation of a refresh */
 } tire_step_matrix_t;
 
+/* The input hold of the five inputs (speed, wheel speed, load, pressure,
+ * torque): internal to the core. */
+#define TIRE_HOLD_INPUTS 5U
+typedef struct {
+    tire_real_t from[TIRE_HOLD_INPUTS]; /* where each ramp started */
+    uint8_t elapsed[TIRE_HOLD_INPUTS];  /* ticks into each ramp */
+    uint8_t ticks;                      /* ticks of a ramp, input_hold_s / tick_s (1: no ramp) */
+} tire_hold_t;
+
 /* Model state: owned by the caller, written only by tire_* functions. */
 typedef struct {
     tire_config_t config;
+    tire_hold_t hold;
     tire_soil_consts_t soil_consts; /* of config.wheel and config.soil */
     tire_real_t inv_mass[4];        /* 1 / m_B, 1 / I_B, 1 / m_A, 1 / I_A */
     tire_real_t y[TIRE_STATE_COUNT];
@@ -253,7 +277,8 @@ typedef struct {
 } tire_model_t;
 
 /* Table 1 wheel, LETE sand, linear Table 1 link, 1 ms tick, Jacobian
- * refreshed every TIRE_REFRESH_DEFAULT_S, a single wheel (0 of 1). */
+ * refreshed every TIRE_REFRESH_DEFAULT_S, a single wheel (0 of 1), inputs
+ * used as they arrive (input_hold_s 0). */
 void tire_config_default(tire_config_t *config);
 
 /* Validates config and resets the model; TIRE_OK or a negative code. */

@@ -89,12 +89,16 @@ static bool tick_is_valid(tire_real_t tick_s)
     return tire_isfinite(tick_s) && (tick_s >= TIRE_R(1.0e-5)) && (tick_s <= TIRE_R(1.0e-2));
 }
 
-/* A refresh time of up to a minute, and a wheel index within its node. */
+/* A refresh time of up to a minute, a wheel index within its node, an input
+ * hold of up to a second, a refresh change of up to 1. */
 static bool schedule_is_valid(const tire_config_t *config)
 {
     return tire_isfinite(config->refresh_s) && (config->refresh_s >= TIRE_R(0.0)) &&
            (config->refresh_s <= TIRE_R(60.0)) && (config->stagger_count > 0U) &&
-           (config->stagger_index < config->stagger_count);
+           (config->stagger_index < config->stagger_count) && tire_isfinite(config->input_hold_s) &&
+           (config->input_hold_s >= TIRE_R(0.0)) && (config->input_hold_s <= TIRE_R(1.0)) &&
+           tire_isfinite(config->refresh_change) && (config->refresh_change >= TIRE_R(0.0)) &&
+           (config->refresh_change <= TIRE_R(1.0));
 }
 
 void tire_config_default(tire_config_t *config)
@@ -113,7 +117,24 @@ void tire_config_default(tire_config_t *config)
         config->refresh_s = TIRE_REFRESH_DEFAULT_S;
         config->stagger_index = 0U;
         config->stagger_count = 1U;
+        config->input_hold_s = TIRE_R(0.0);
+        config->refresh_change = TIRE_R(0.0);
     }
+}
+
+/* round(time / tick) within 1 .. max */
+static uint32_t whole_ticks(tire_real_t time_s, tire_real_t tick_s, uint32_t max)
+{
+    const tire_real_t ticks = (time_s / tick_s) + TIRE_R(0.5);
+    uint32_t n = 1U;
+    if (ticks >= (tire_real_t)max) {
+        n = max;
+    } else if (ticks >= TIRE_R(1.0)) {
+        n = (uint32_t)ticks;
+    } else {
+        /* shorter than a tick: every tick */
+    }
+    return n;
 }
 
 static bool model_is_ready(const tire_model_t *model)
@@ -146,12 +167,16 @@ int8_t tire_init(tire_model_t *model, const tire_config_t *config)
             derive(model);
             /* Whole ticks between scheduled refreshes, at least 1; this wheel's
              * phase within the period spreads a node's refreshes evenly. */
-            const tire_real_t ticks = (config->refresh_s / config->tick_s) + TIRE_R(0.5);
-            const uint32_t period = (ticks < TIRE_R(1.0)) ? 1U : ((ticks > TIRE_R(65535.0)) ? 65535U : (uint32_t)ticks);
+            const uint32_t period = whole_ticks(config->refresh_s, config->tick_s, 65535U);
+            model->hold.ticks = (uint8_t)whole_ticks(config->input_hold_s, config->tick_s, 255U);
             model->step.period = (uint16_t)period;
             model->step.countdown =
                 (uint16_t)(((uint32_t)config->stagger_index * period) / (uint32_t)config->stagger_count);
             model->step.regime = 0U;
+            model->step.ref_slip = TIRE_R(0.0);
+            model->step.ref_sinkage = TIRE_R(0.0);
+            model->step.ref_dz = TIRE_R(0.0);
+            model->step.ref_spin = TIRE_R(0.0);
             for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
                 model->y[i] = TIRE_R(0.0);
             }
@@ -235,9 +260,42 @@ static tire_real_t checked_input(tire_real_t raw, tire_real_t *held, tire_real_t
     return value;
 }
 
+/* The input hold of input k (docs/design.md "Input hold"): when the input
+ * changes from previous to value, a ramp starts from where the last one
+ * stood; tick i of a ramp (i = 0 on the change) uses from + (value - from)
+ * min(i + 1, ticks) / ticks, the ramp's value at the end of the tick's step.
+ * With ticks = 1 every input is used as it arrives. Before the first tick
+ * (and after a reset) there is nothing to ramp from. */
+static tire_real_t held_input(tire_model_t *model, uint32_t k, tire_real_t previous, tire_real_t value)
+{
+    tire_hold_t *h = &model->hold;
+    const uint32_t ticks = h->ticks;
+    tire_real_t held = value;
+    if (ticks > 1U) { /* else no hold: nothing to keep (the hold is fixed at tire_init) */
+        if (!model->started) {
+            h->from[k] = value;
+            h->elapsed[k] = (uint8_t)ticks;
+        } else if ((value < previous) || (value > previous)) {
+            const uint32_t e = h->elapsed[k];
+            const uint32_t done = (e < ticks) ? (e + 1U) : ticks;
+            h->from[k] += (previous - h->from[k]) * ((tire_real_t)done / (tire_real_t)ticks);
+            h->elapsed[k] = 0U;
+        } else if (h->elapsed[k] < ticks) {
+            h->elapsed[k]++;
+        } else {
+            /* ramp done */
+        }
+        const uint32_t e = h->elapsed[k];
+        const uint32_t done = (e < ticks) ? (e + 1U) : ticks;
+        held = h->from[k] + ((value - h->from[k]) * ((tire_real_t)done / (tire_real_t)ticks));
+    }
+    return held;
+}
+
 static drive_t check_inputs(tire_model_t *model, const tire_input_t *in, uint32_t *status)
 {
     tire_input_t *held = &model->last_valid;
+    const tire_input_t previous = *held;
     drive_t d;
     /* Reverse travel is not modelled: negative speeds clamp to 0 (README "Inputs"). */
     d.v_mps = checked_input(in->ground_speed_mps, &held->ground_speed_mps, TIRE_R(0.0),
@@ -259,9 +317,20 @@ static drive_t check_inputs(tire_model_t *model, const tire_input_t *in, uint32_
     if (d.rim_spin_free) {
         *status |= TIRE_STATUS_INPUT_NONFINITE | TIRE_STATUS_FALLBACK;
         d.omega_radps = model->y[Y_WA];
+        /* when the wheel speed comes back, its ramp starts at the rim's spin */
+        held->wheel_speed_radps = d.omega_radps;
+        model->hold.from[1] = d.omega_radps;
+        model->hold.elapsed[1] = model->hold.ticks;
     } else {
-        d.omega_radps = checked_input(in->wheel_speed_radps, &held->wheel_speed_radps, TIRE_R(0.0),
-                                      TIRE_WHEEL_SPEED_MAX_RADPS, status);
+        d.omega_radps = held_input(model, 1U, previous.wheel_speed_radps,
+                                   checked_input(in->wheel_speed_radps, &held->wheel_speed_radps, TIRE_R(0.0),
+                                                 TIRE_WHEEL_SPEED_MAX_RADPS, status));
+    }
+    d.v_mps = held_input(model, 0U, previous.ground_speed_mps, d.v_mps);
+    d.load_n = held_input(model, 2U, previous.load_n, d.load_n);
+    d.pressure_kpa = held_input(model, 3U, previous.pressure_kpa, d.pressure_kpa);
+    if (torque_usable) { /* the torque matters only then (the fallback) */
+        d.torque_nm = held_input(model, 4U, previous.drive_torque_nm, d.torque_nm);
     }
     const tire_real_t rim_speed = d.omega_radps * model->config.wheel.radius_m;
     if (rim_speed < TIRE_SLIP_SPEED_REG_MPS) {
@@ -576,39 +645,47 @@ static bool state_is_sane(const tire_model_t *model)
 }
 
 
-/* The regime of y (REGIME_*), from the state alone: decided before the
- * evaluation, which computes the Jacobian only on a refresh. */
-static uint8_t regime_of(const tire_model_t *model, const drive_t *d)
+/* Whether this tick refreshes the step matrix: on its turn in the wheel's
+ * schedule, when the regime (REGIME_*) changed since the last refresh, when
+ * there is no valid matrix, or, with refresh_change > 0, when the slip moved
+ * by more than refresh_change or the sinkage, the link's vertical deflection
+ * or the ring's spin by more than that fraction since the last refresh. All from the
+ * state alone: decided before the evaluation, which computes the Jacobian only
+ * on a refresh. The schedule advances every tick whatever happens. */
+static bool refresh_due(tire_model_t *model, const drive_t *d)
 {
     const tire_real_t *y = model->y;
     const tire_real_t r = model->config.wheel.radius_m;
     uint32_t st = 0U;
     tire_real_t ds_dv = TIRE_R(0.0);
     tire_real_t ds_dw = TIRE_R(0.0);
-    (void)ring_slip(y[Y_VBX], y[Y_WB], r, &ds_dv, &ds_dw, &st);
-    uint8_t g = (y[Y_ZB] < r) ? REGIME_CONTACT : 0U;
-    g |= ((st & TIRE_STATUS_SLIP_SATURATED) != 0U) ? REGIME_SATURATED : 0U;
-    g |= (tire_fabs(y[Y_WB] * r) > TIRE_SLIP_SPEED_REG_MPS) ? 0U : REGIME_SLOW;
-    g |= d->rim_spin_free ? REGIME_RIM_FREE : 0U;
-    return g;
-}
-
-/* Whether this tick refreshes the step matrix: on its turn in the wheel's
- * schedule, when the regime changed since the last refresh, or when there is
- * no valid matrix. The schedule advances every tick whatever happens. */
-static bool refresh_due(tire_model_t *model, uint8_t regime)
-{
+    const tire_real_t slip = ring_slip(y[Y_VBX], y[Y_WB], r, &ds_dv, &ds_dw, &st);
+    const tire_real_t sinkage = r - y[Y_ZB];
+    uint8_t regime = (sinkage > TIRE_R(0.0)) ? REGIME_CONTACT : 0U;
+    regime |= ((st & TIRE_STATUS_SLIP_SATURATED) != 0U) ? REGIME_SATURATED : 0U;
+    regime |= (tire_fabs(y[Y_WB] * r) > TIRE_SLIP_SPEED_REG_MPS) ? 0U : REGIME_SLOW;
+    regime |= d->rim_spin_free ? REGIME_RIM_FREE : 0U;
     tire_step_matrix_t *s = &model->step;
-    bool scheduled = false;
+    bool due = !s->valid || (regime != s->regime);
     if (s->countdown == 0U) {
-        scheduled = true;
+        due = true;
         s->countdown = (uint16_t)(s->period - 1U);
     } else {
         s->countdown = (uint16_t)(s->countdown - 1U);
     }
-    const bool due = scheduled || !s->valid || (regime != s->regime);
+    const tire_real_t change = model->config.refresh_change;
+    if ((change > TIRE_R(0.0)) && !due) {
+        due = (tire_fabs(slip - s->ref_slip) > change) ||
+              (tire_fabs(sinkage - s->ref_sinkage) > (change * tire_fabs(s->ref_sinkage))) ||
+              (tire_fabs(y[Y_DZ] - s->ref_dz) > (change * tire_fabs(s->ref_dz))) ||
+              (tire_fabs(y[Y_WB] - s->ref_spin) > (change * tire_fabs(s->ref_spin)));
+    }
     if (due) {
         s->regime = regime;
+        s->ref_slip = slip;
+        s->ref_sinkage = sinkage;
+        s->ref_dz = y[Y_DZ];
+        s->ref_spin = y[Y_WB];
     }
     return due;
 }
@@ -631,7 +708,7 @@ static int8_t step_checked(tire_model_t *model, const tire_input_t *input, tire_
     }
     tire_real_t f[TIRE_STATE_COUNT];
     if (rc == TIRE_OK) {
-        rc = evaluate(model, &d, refresh_due(model, regime_of(model, &d)), status, f, output);
+        rc = evaluate(model, &d, refresh_due(model, &d), status, f, output);
     }
     if (rc == TIRE_OK) {
         apply_step(model, f);

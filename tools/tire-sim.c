@@ -39,6 +39,10 @@ static const char usage[] =
     "  --model NAME       spring-damper map: baseline (linear Table 1, default), lssvm (the\n"
     "                     trained map of gen/, float), lssvm-q (the same map in fixed point)\n"
     "  --tick-ms T        fixed step in ms, 0.05 .. 10 (default 1)\n"
+    "  --refresh-ms T     refresh the step's Jacobian every T ms, 0 .. 60000 (0: every tick;\n"
+    "                     default the core's, 8)\n"
+    "  --refresh-change C also refresh when the slip moved by C or the sinkage, the link's\n"
+    "                     deflection or the ring's spin by the fraction C, 0 .. 1 (default 0: off)\n"
     "sweep options:\n"
     "  --speed V          ground speed m/s (default 1)\n"
     "  --pressure P       inflation pressure kPa (default 110)\n"
@@ -48,6 +52,8 @@ static const char usage[] =
     "                     drive_torque_Nm (empty torque = not available); '-' reads stdin\n"
     "  --until-s T        keep stepping after the last row up to time T\n"
     "  --with-link        append link_dx_m,link_dz_m,link_dtheta_rad (ring minus rim) to each row\n"
+    "  --input-hold-ms T  ramp each changed input in over T ms, 0 .. 1000 (the bus's input cycle;\n"
+    "                     default 0: inputs used as they arrive)\n"
     "\n"
     "sweep prints: soil,model,load_N,slip,sinkage_m,drawbar_pull_N,torque_Nm,motion_resistance_N,vertical_force_N\n"
     "run prints:   t_s,wheel,drawbar_pull_N,vertical_force_N,torque_Nm,motion_resistance_N,\n"
@@ -59,6 +65,9 @@ typedef struct {
     tire_soil_t soil;
     const char *model;
     double tick_ms;
+    double refresh_ms; /* < 0: the core's default */
+    double refresh_change;
+    double input_hold_ms;
     const char *load;
     const char *slip;
     double speed_mps;
@@ -146,6 +155,8 @@ static const struct {
 } sim_option_table[] = {
     {"--soil", CMD_SWEEP | CMD_RUN, false},     {"--soil-set", CMD_SWEEP | CMD_RUN, false},
     {"--model", CMD_SWEEP | CMD_RUN, false},    {"--tick-ms", CMD_SWEEP | CMD_RUN, false},
+    {"--refresh-ms", CMD_SWEEP | CMD_RUN, false}, {"--input-hold-ms", CMD_RUN, false},
+    {"--refresh-change", CMD_SWEEP | CMD_RUN, false},
     {"--load", CMD_SWEEP, false},               {"--slip", CMD_SWEEP, false},
     {"--speed", CMD_SWEEP, false},              {"--pressure", CMD_SWEEP, false},
     {"--settle-s", CMD_SWEEP, false},           {"--scenario", CMD_RUN, false},
@@ -215,6 +226,8 @@ static void parse_options(int argc, char **argv, sim_options_t *o)
     o->soil_id = TIRE_SOIL_LETE;
     o->model = "baseline";
     o->tick_ms = 1.0;
+    o->refresh_ms = -1.0;
+    o->input_hold_ms = 0.0;
     o->speed_mps = 1.0;
     o->pressure_kpa = 110.0;
     o->settle_s = 1.0;
@@ -260,6 +273,12 @@ static void parse_options(int argc, char **argv, sim_options_t *o)
             o->model = val;
         } else if (strcmp(opt, "--tick-ms") == 0) {
             o->tick_ms = number_arg(opt, val);
+        } else if (strcmp(opt, "--refresh-ms") == 0) {
+            o->refresh_ms = cli_option_number("tire-sim", opt, val, 0.0, 60000.0);
+        } else if (strcmp(opt, "--refresh-change") == 0) {
+            o->refresh_change = cli_option_number("tire-sim", opt, val, 0.0, 1.0);
+        } else if (strcmp(opt, "--input-hold-ms") == 0) {
+            o->input_hold_ms = cli_option_number("tire-sim", opt, val, 0.0, 1000.0);
         } else if (strcmp(opt, "--load") == 0) {
             o->load = val;
         } else if (strcmp(opt, "--slip") == 0) {
@@ -309,6 +328,11 @@ static void make_config(const sim_options_t *o, tire_config_t *config)
         die_usage("--tick-ms must be within 0.05 .. 10, got %s", got);
     }
     config->tick_s = (tire_real_t)(o->tick_ms * 1e-3);
+    if (o->refresh_ms >= 0.0) {
+        config->refresh_s = (tire_real_t)(o->refresh_ms * 1e-3);
+    }
+    config->input_hold_s = (tire_real_t)(o->input_hold_ms * 1e-3);
+    config->refresh_change = (tire_real_t)o->refresh_change;
     if (tire_init(&(tire_model_t){0}, config) != TIRE_OK) {
         die_usage("configuration rejected by the core%s", "");
     }
@@ -475,6 +499,7 @@ static int cmd_reference(const sim_options_t *o)
     tire_config_t config;
     tire_config_default(&config);
     config.tick_s = (tire_real_t)REF_TICK_S;
+    config.refresh_s = (tire_real_t)0.0; /* the exact Rosenbrock-Euler step: the Jacobian every tick */
     for (int s = 0; s < (int)TIRE_SOIL_COUNT; s++) {
         config.soil = *tire_soil_preset((tire_soil_id_t)s);
         for (size_t i = 0; i < sizeof ref_loads_n / sizeof ref_loads_n[0]; i++) {

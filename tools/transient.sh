@@ -8,12 +8,15 @@
 #   scenario,model,tick_ms,drawbar_pull_N,vertical_force_N,torque_Nm
 #
 # usage: tools/transient.sh [--scenarios "F ..."] [--models "M ..."] [--ticks "T ..."]
-#                           [--ref-tick-ms T] [--run-args "..."] [--ref-args "..."]
+#                           [--ref-tick-ms T] [--run-args "..."] [--ref-args "..."] [--ref-dir DIR]
 # Defaults: every tools/scenarios/*.csv, models baseline lssvm lssvm-q, ticks
 # 1 2 5, reference at 0.05 ms. FLOAT_SIM and REF_SIM name the simulators
 # (default $BUILD/tire-sim and $BUILD/f64/tire-sim): FLOAT_SIM of another
 # checkout measures its code against the same reference. --run-args go to the
 # float runs, --ref-args to the reference runs (options of `tire-sim run`).
+# --ref-dir drives the reference with DIR/NAME.csv instead of the scenario
+# NAME.csv itself: the same signals in finer frames (make-scenarios.sh DIR 1)
+# measure how far the runs' 10 ms frames are from the signal itself.
 set -eu
 BUILD=${BUILD:-build}
 FLOAT_SIM=${FLOAT_SIM:-$BUILD/tire-sim}
@@ -24,6 +27,7 @@ ticks="1 2 5"
 ref_tick=0.05
 run_args=""
 ref_args=""
+ref_dir=""
 die() { echo "transient: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
     [ $# -ge 2 ] || die "option '$1' needs a value"
@@ -34,6 +38,7 @@ while [ $# -gt 0 ]; do
     --ref-tick-ms) ref_tick=$2 ;;
     --run-args) run_args=$2 ;;
     --ref-args) ref_args=$2 ;;
+    --ref-dir) ref_dir=$2 ;;
     *) die "unknown option '$1'" ;;
     esac
     shift 2
@@ -46,10 +51,13 @@ trap 'rm -rf "$work"' EXIT
 echo "scenario,model,tick_ms,drawbar_pull_N,vertical_force_N,torque_Nm"
 for scn in $scenarios; do
     [ -r "$scn" ] || { echo "transient: cannot read scenario '$scn'" >&2; exit 1; }
+    ref_scn=$scn
+    [ -z "$ref_dir" ] || ref_scn="$ref_dir/$(basename "$scn")"
+    [ -r "$ref_scn" ] || { echo "transient: cannot read scenario '$ref_scn'" >&2; exit 1; }
     for model in $models; do
         # the reference rows on the 1 ms grid: every tick compared lies on it
         # shellcheck disable=SC2086
-        "$REF_SIM" run --scenario "$scn" --model "$model" --tick-ms "$ref_tick" $ref_args |
+        "$REF_SIM" run --scenario "$ref_scn" --model "$model" --tick-ms "$ref_tick" $ref_args |
             awk -F, 'NR > 1 && $1 ~ /000$/' >"$work/ref.csv"
         for tick in $ticks; do
             # shellcheck disable=SC2086

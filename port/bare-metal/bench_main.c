@@ -14,6 +14,7 @@
 #include "tire_terrain.h"
 #include "tire_linsolve.h"
 #include "tire_math.h"
+#include "golden_scenario.h"
 
 #define SYST_CSR (*(volatile uint32_t *)0xE000E010UL)
 #define SYST_RVR (*(volatile uint32_t *)0xE000E014UL)
@@ -49,6 +50,56 @@ static fw_state_t fw;
 static double per_call(uint64_t c, uint32_t calls, double instr_per_count)
 {
     return (double)c * instr_per_count / (double)calls;
+}
+
+/* The core alone on the golden scenario (0.6 s of the field pass, 4 wheels,
+ * 10 ms frames held): 4 x tire_step per tick, the wheels staggered as the
+ * firmware does; instructions per tick on average and in the worst tick
+ * after the first 50. */
+static tire_model_t core_models[4];
+
+static void core_ticks(tire_link_t link, tire_real_t refresh_s, tire_real_t change, double instr_per_count,
+                       double *mean, double *worst_out)
+{
+    tire_config_t cfg;
+    tire_config_default(&cfg);
+    cfg.link = link;
+    cfg.refresh_s = refresh_s;
+    cfg.refresh_change = change;
+    cfg.stagger_count = 4U;
+    tire_input_t in[4];
+    for (unsigned w = 0; w < 4U; w++) {
+        cfg.stagger_index = (uint8_t)w;
+        (void)tire_init(&core_models[w], &cfg);
+        in[w].drive_torque_valid = false;
+        in[w].drive_torque_nm = TIRE_R(0.0);
+    }
+    unsigned row = 0;
+    uint64_t total = 0U;
+    uint64_t worst = 0U;
+    unsigned counted = 0;
+    for (unsigned tick = 1; tick <= 600U; tick++) {
+        while ((row < GOLDEN_ROWS) && (golden_rows[row].tick <= tick)) {
+            const golden_row_t *r = &golden_rows[row++];
+            in[r->wheel].ground_speed_mps = (tire_real_t)r->v;
+            in[r->wheel].wheel_speed_radps = (tire_real_t)r->omega;
+            in[r->wheel].load_n = (tire_real_t)r->load;
+            in[r->wheel].pressure_kpa = (tire_real_t)r->pressure;
+        }
+        const uint64_t t0 = counts();
+        for (unsigned w = 0; w < 4U; w++) {
+            tire_output_t o;
+            (void)tire_step(&core_models[w], &in[w], &o);
+        }
+        const uint64_t c = counts() - t0;
+        if (tick > 50U) {
+            total += c;
+            worst = (c > worst) ? c : worst;
+            counted++;
+        }
+    }
+    *mean = per_call(total, counted, instr_per_count);
+    *worst_out = per_call(worst, 1U, instr_per_count);
 }
 
 int main(void)
@@ -173,6 +224,24 @@ int main(void)
             printf("bench: tire_step, link %u, %s: %.0f\n", l, every ? "refresh every tick" : "no refresh", per_call(counts() - t0, 100U, instr_per_count));
         }
     }
+    /* the core alone, 4 wheels: refresh policies */
+    {
+        static const char *const lnames[3] = {"baseline", "lssvm", "lssvm_q"};
+        for (unsigned l = 0; l < 3U; l++) {
+            const tire_link_t link = (l == 0U) ? tire_link_linear(&tire_link_table1)
+                                     : (l == 1U) ? tire_link_lssvm(&tire_lssvm_default)
+                                                 : tire_link_lssvm_q(&tire_lssvm_default);
+            static const struct { double refresh_s, change; const char *what; } pol[] = {
+                {0.0, 0.0, "every tick"}, {0.004, 0.0, "every 4 ms"}, {0.008, 0.0, "every 8 ms"}, {0.016, 0.0, "every 16 ms"},
+                {60.0, 0.02, "on change 0.02"}, {60.0, 0.05, "on change 0.05"}, {0.016, 0.05, "16 ms or change 0.05"}};
+            for (unsigned p = 0; p < sizeof pol / sizeof pol[0]; p++) {
+                double mean = 0.0;
+                double worst = 0.0;
+                core_ticks(link, (tire_real_t)pol[p].refresh_s, (tire_real_t)pol[p].change, instr_per_count, &mean, &worst);
+                printf("bench: core, 4 wheels, %s link, refresh %s: mean %.0f, worst %.0f\n", lnames[l], pol[p].what, mean, worst);
+            }
+        }
+    }
     /* whole firmware ticks, 4 wheels, on the golden scenario */
     static const fw_link_t links[3] = {FW_LINK_BASELINE, FW_LINK_LSSVM, FW_LINK_LSSVM_Q};
     static const char *const names[3] = {"baseline", "lssvm", "lssvm_q"};
@@ -197,6 +266,27 @@ int main(void)
                per_call(total, 400U, instr_per_count));
         printf("bench: worst tick, %u wheels, %s link: %.0f\n", (unsigned)FW_WHEELS, names[l],
                per_call(worst, 1U, instr_per_count));
+        {
+            mock_can_reset("tx");
+            (void)fw_init(&fw, links[l]);
+            for (unsigned k = 0; k < 50U; k++) {
+                mock_can_tick();
+                fw_tick(&fw);
+            }
+            uint64_t by[10] = {0};
+            uint64_t mx[10] = {0};
+            for (unsigned k = 0; k < 400U; k++) {
+                mock_can_tick();
+                t0 = counts();
+                fw_tick(&fw);
+                const uint64_t c = counts() - t0;
+                by[fw.ticks % 10U] += c;
+                mx[fw.ticks % 10U] = (c > mx[fw.ticks % 10U]) ? c : mx[fw.ticks % 10U];
+            }
+            for (unsigned k = 0; k < 10U; k++) {
+                printf("  tick mod 10 = %u: mean %.0f max %.0f\n", k, per_call(by[k], 40U, instr_per_count), per_call(mx[k], 1U, instr_per_count));
+            }
+        }
     }
     return 0;
 }

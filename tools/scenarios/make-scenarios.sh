@@ -3,7 +3,11 @@
 # which is written by hand): inputs as the node receives them, one frame per
 # wheel every 10 ms, each value held until the next frame (zero-order hold).
 #
-#   bash tools/scenarios/make-scenarios.sh [DIR]     (default: tools/scenarios)
+#   bash tools/scenarios/make-scenarios.sh [DIR [FRAME_MS]]
+#
+# DIR defaults to tools/scenarios, FRAME_MS (the input cycle) to 10; a finer
+# FRAME_MS samples the same signals more densely (make bench compares the
+# input holds against 1 ms frames).
 #
 # The same 4-wheel vehicle in every file (0 FL, 1 FR, 2 RL, 3 RR): 2 m/s,
 # front 2.5 kN at 140 kPa and slip 0.10, rear 3.5 kN at 160 kPa and slip 0.12,
@@ -12,13 +16,18 @@
 # Deterministic: the same bytes on every run.
 set -eu
 dir=${1:-tools/scenarios}
+frame_ms=${2:-10}
+case $frame_ms in
+1 | 2 | 5 | 10) ;;
+*) echo "make-scenarios: FRAME_MS must be 1, 2, 5 or 10, not '$frame_ms'" >&2; exit 2 ;;
+esac
 mkdir -p "$dir"
 
 # scenario NAME COMMENT AWK-BODY: AWK-BODY sets load, slip (or omega), torque
 # for wheel w at time t; the frame loop, the vehicle and the format are here.
 scenario() {
     local name=$1 comment=$2 body=$3 until=$4
-    awk -v until_s="$until" -v comment="$comment" '
+    awk -v until_s="$until" -v comment="$comment" -v frame_ms="$frame_ms" '
         function clamp01(x) { return x < 0 ? 0 : (x > 1 ? 1 : x) }
         # a ramp of d over [t0, t0 + dt], sampled at t
         function ramp(t, t0, dt, d) { return d * clamp01((t - t0) / dt) }
@@ -27,16 +36,18 @@ scenario() {
             print "t_s,wheel,ground_speed_mps,wheel_speed_radps,load_N,pressure_kPa,drive_torque_Nm"
             n = split(comment, lines, "|")
             for (i = 1; i <= n; i++) print "# " lines[i]
-            frames = int(until_s * 100 + 0.5)
+            per_s = 1000 / frame_ms
+            tfmt = (frame_ms == 10) ? "%.2f" : "%.3f"
+            frames = int(until_s * per_s + 0.5)
             for (k = 0; k <= frames; k++) {
-                t = k / 100
+                t = k / per_s
                 for (w = 0; w < 4; w++) {
                     rear = (w >= 2)
                     load = rear ? 3500 : 2500; p = rear ? 160 : 140; slip = rear ? 0.12 : 0.10
                     omega = ""; torque = ""
                     '"$body"'
                     if (omega == "") omega = sprintf("%.4f", v / ((1 - slip) * R))
-                    printf "%.2f,%d,%.4f,%s,%.1f,%.1f,%s\n", t, w, v, omega, load, p, torque
+                    printf tfmt ",%d,%.4f,%s,%.1f,%.1f,%s\n", t, w, v, omega, load, p, torque
                 }
             }
         }' >"$dir/$name.tmp"
