@@ -4,6 +4,7 @@
 #include "harness.h"
 #include "rig.h"
 #include "suites.h"
+#include "tire_lssvm.h"
 #include "tire_math.h"
 #include "tire_reference.h"
 
@@ -99,10 +100,27 @@ static bool output_finite(const tire_output_t *o)
            tire_isfinite(o->sinkage_m) && tire_isfinite(o->slip);
 }
 
-/* Hard steps at every tick: load 2 -> 8 kN with slip 0 -> 0.5, braking, a
- * load drop to zero and back, and crawling speed. Bounded and settling. */
+/* The links of the stability matrix: the paper's Table 1 baseline, the LSSVM
+ * map in float and in fixed point. */
+static tire_link_t stability_link(unsigned l)
+{
+    return (l == 0U) ? tire_link_linear(&tire_link_table1)
+           : (l == 1U) ? tire_link_lssvm(&tire_lssvm_default)
+                       : tire_link_lssvm_q(&tire_lssvm_default);
+}
+
+static const char *const link_names[3] = {"baseline", "lssvm", "lssvm_q"};
+
+/* Hard steps (inputs that jump in one tick) at 1, 2, 5 and 10 ms, on every
+ * soil and every link, with the step matrix refreshed every 8 ms: load 2 -> 8
+ * kN with slip 0 -> 0.5, a slip step from 0.3 to -0.3 (braking), a load drop
+ * 8 kN -> 0, crawling speed, a speed and load step at 5 -> 10 m/s, and a
+ * lift-off (the ring's bottom put 2 cm above the surface at rest at 4 kN,
+ * then let fall). Bounded, no state reset, settled (forces move by less than 1e-3 over
+ * the last 10 % of 4 s), and at the slip and vertical force asked for. */
 static void test_stability(void)
 {
+    static const double ticks[] = {0.001, 0.002, 0.005, 0.01};
     static const rig_point_t steps[][2] = {
         {{TIRE_R(1.0), TIRE_R(0.0), TIRE_R(2000.0), TIRE_R(110.0)}, {TIRE_R(1.0), TIRE_R(0.5), TIRE_R(8000.0), TIRE_R(110.0)}},
         {{TIRE_R(1.0), TIRE_R(0.3), TIRE_R(8000.0), TIRE_R(110.0)}, {TIRE_R(1.0), TIRE_R(-0.3), TIRE_R(8000.0), TIRE_R(110.0)}},
@@ -110,26 +128,174 @@ static void test_stability(void)
         {{TIRE_R(0.05), TIRE_R(0.2), TIRE_R(4000.0), TIRE_R(110.0)}, {TIRE_R(0.1), TIRE_R(0.4), TIRE_R(4000.0), TIRE_R(110.0)}},
         {{TIRE_R(5.0), TIRE_R(0.1), TIRE_R(4000.0), TIRE_R(110.0)}, {TIRE_R(10.0), TIRE_R(0.6), TIRE_R(8000.0), TIRE_R(110.0)}},
     };
-    for (int id = 0; id < (int)TIRE_SOIL_COUNT; id++) {
-        for (unsigned t = 0; t < 3; t++) {
-            for (unsigned k = 0; k < sizeof steps / sizeof steps[0]; k++) {
+    const unsigned n_steps = sizeof steps / sizeof steps[0];
+    unsigned cases = 0;
+    unsigned flagged = 0; /* LSSVM cases out of the map's envelope during the transient */
+    for (unsigned l = 0; l < 3U; l++) {
+        for (int id = 0; id < (int)TIRE_SOIL_COUNT; id++) {
+            for (unsigned t = 0; t < 4U; t++) {
                 tire_config_t cfg;
                 tire_config_default(&cfg);
-                cfg.tick_s = (tire_real_t)ticks_s[t];
+                cfg.tick_s = (tire_real_t)ticks[t];
                 cfg.soil = *tire_soil_preset((tire_soil_id_t)id);
-                rig_result_t r;
-                TH_CHECK(rig_step_response(&cfg, &steps[k][0], &steps[k][1], TIRE_R(4.0), &r) == TIRE_OK);
-                TH_CHECK(output_finite(&r.final));
-                TH_CHECK((r.status_union & TIRE_STATUS_STATE_RESET) == 0U);
-                if (!(r.drift < TIRE_R(1e-3))) {
-                    printf("  soil %d tick %g ms step %u: drift %.3g\n", id, ticks_s[t] * 1e3, k, (double)r.drift);
+                cfg.link = stability_link(l);
+                for (unsigned k = 0; k <= n_steps; k++) {
+                    rig_result_t r;
+                    const rig_point_t *to = &steps[0][0];
+                    if (k < n_steps) {
+                        to = &steps[k][1];
+                        TH_CHECK(rig_step_response(&cfg, &steps[k][0], to, TIRE_R(4.0), &r) == TIRE_OK);
+                    } else { /* lift-off */
+                        static const rig_point_t rest = {TIRE_R(1.0), TIRE_R(0.2), TIRE_R(4000.0), TIRE_R(110.0)};
+                        to = &rest;
+                        TH_CHECK(rig_lift_off(&cfg, &rest, TIRE_R(0.02), TIRE_R(4.0), &r) == TIRE_OK);
+                        TH_CHECK((r.status_union & TIRE_STATUS_LIFTOFF) != 0U);
+                    }
+                    cases++;
+                    flagged += ((r.status_union & TIRE_STATUS_LINK_ENVELOPE) != 0U) ? 1U : 0U;
+                    const bool ok = output_finite(&r.final) && ((r.status_union & TIRE_STATUS_STATE_RESET) == 0U) &&
+                                    (r.drift < TIRE_R(1e-3)) &&
+                                    (fabs((double)r.final.slip - (double)to->slip) <= 2e-3 * fmax(1.0, fabs((double)to->slip))) &&
+                                    (fabs((double)r.final.vertical_force_n - ((double)to->load_n + (12.8 * 9.80665))) <=
+                                     2e-3 * ((double)to->load_n + (12.8 * 9.80665)));
+                    if (!TH_CHECK(ok)) {
+                        printf("  %s link, soil %d, %g ms, case %u: status 0x%x, drift %.3g, slip %g, F_z %g\n",
+                               link_names[l], id, ticks[t] * 1e3, k, (unsigned)r.status_union, (double)r.drift,
+                               (double)r.final.slip, (double)r.final.vertical_force_n);
+                    }
                 }
-                TH_CHECK(r.drift < TIRE_R(1e-3));
-                TH_REL(r.final.slip, (double)steps[k][1].slip, 2e-3);
-                TH_REL(r.final.vertical_force_n, (double)steps[k][1].load_n + (12.8 * 9.80665), 2e-3);
             }
         }
     }
+    printf("     %u cases (3 links x 5 soils x 4 ticks x %u steps), none reset; %u of the LSSVM cases left the "
+           "map's envelope during the transient\n",
+           cases, n_steps + 1U, flagged);
+}
+
+/* The refresh schedule: period = refresh_s / tick rounded (at least 1),
+ * the wheels of a node at evenly spread phases, so that at most one of four
+ * refreshes on a tick and each refreshes once a period (a scheduled refresh
+ * is due when countdown is 0 before the tick). */
+static void test_refresh_schedule(void)
+{
+    static const struct {
+        double tick_s, refresh_s;
+        unsigned period;
+    } cases[] = {{0.001, 0.008, 8U}, {0.002, 0.008, 4U}, {0.005, 0.008, 2U}, {0.01, 0.008, 1U}, {0.001, 0.0, 1U}};
+    for (unsigned c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+        tire_model_t m[4];
+        tire_input_t in;
+        tire_config_t cfg;
+        tire_config_default(&cfg);
+        cfg.tick_s = (tire_real_t)cases[c].tick_s;
+        cfg.refresh_s = (tire_real_t)cases[c].refresh_s;
+        cfg.stagger_count = 4U;
+        for (unsigned w = 0; w < 4U; w++) {
+            cfg.stagger_index = (uint8_t)w;
+            TH_CHECK(tire_init(&m[w], &cfg) == TIRE_OK);
+            TH_CHECK(m[w].step.period == cases[c].period);
+        }
+        TH_CHECK(tire_input_from_slip(&m[0], TIRE_R(1.0), TIRE_R(0.2), TIRE_R(4000.0), TIRE_R(110.0), &in) == TIRE_OK);
+        unsigned most = 0;
+        unsigned each[4] = {0, 0, 0, 0};
+        const unsigned ticks = 8U * cases[c].period;
+        for (unsigned k = 0; k < ticks; k++) {
+            unsigned due = 0;
+            for (unsigned w = 0; w < 4U; w++) {
+                if (m[w].step.countdown == 0U) {
+                    due++;
+                    each[w]++;
+                }
+                tire_output_t o;
+                TH_CHECK(tire_step(&m[w], &in, &o) == TIRE_OK);
+            }
+            most = (due > most) ? due : most;
+        }
+        TH_CHECK(most == ((cases[c].period >= 4U) ? 1U : (4U / cases[c].period)));
+        for (unsigned w = 0; w < 4U; w++) {
+            TH_CHECK(each[w] == ticks / cases[c].period);
+        }
+    }
+    /* the stagger outside its range is a configuration error */
+    tire_config_t bad;
+    tire_model_t m;
+    tire_config_default(&bad);
+    bad.stagger_index = 4U;
+    bad.stagger_count = 4U;
+    TH_CHECK(tire_init(&m, &bad) == TIRE_ERR_CONFIG);
+    tire_config_default(&bad);
+    bad.stagger_count = 0U;
+    TH_CHECK(tire_init(&m, &bad) == TIRE_ERR_CONFIG);
+    tire_config_default(&bad);
+    bad.refresh_s = TIRE_R(-1.0);
+    TH_CHECK(tire_init(&m, &bad) == TIRE_ERR_CONFIG);
+}
+
+/* The input hold: with input_hold_s = 10 ms at 1 ms a load step is the
+ * linear ramp of the load over 10 ticks (tick i of the ramp uses the value
+ * at its end, (i + 1) / 10 of the way), to the bit; a new step during a ramp
+ * starts from where the ramp stood; input_hold_s = 0 uses each input as it
+ * arrives. */
+static void test_input_hold(void)
+{
+    tire_config_t held_cfg;
+    tire_config_default(&held_cfg);
+    held_cfg.input_hold_s = TIRE_R(0.01);
+    tire_config_t plain_cfg;
+    tire_config_default(&plain_cfg);
+    tire_model_t held;
+    tire_model_t plain;
+    TH_CHECK(tire_init(&held, &held_cfg) == TIRE_OK);
+    TH_CHECK(tire_init(&plain, &plain_cfg) == TIRE_OK);
+    TH_CHECK(held.hold.ticks == 10U);
+    TH_CHECK(plain.hold.ticks == 1U);
+    tire_input_t in;
+    TH_CHECK(tire_input_from_slip(&held, TIRE_R(1.0), TIRE_R(0.2), TIRE_R(2000.0), TIRE_R(110.0), &in) == TIRE_OK);
+    unsigned differ = 0;
+    tire_real_t from = TIRE_R(2000.0);
+    for (unsigned k = 0; k < 60U; k++) {
+        /* the frames: 2 kN, then 6 kN from tick 5, then 3 kN from tick 10 (mid-ramp) */
+        const tire_real_t frame = (k < 5U) ? TIRE_R(2000.0) : ((k < 10U) ? TIRE_R(6000.0) : TIRE_R(3000.0));
+        tire_real_t ramp = frame;
+        if ((k >= 5U) && (k < 10U)) {
+            ramp = from + ((frame - from) * ((tire_real_t)(k - 4U) / TIRE_R(10.0)));
+        } else if (k >= 10U) {
+            const tire_real_t stood = from + ((TIRE_R(6000.0) - from) * (TIRE_R(5.0) / TIRE_R(10.0)));
+            const unsigned i = (k - 9U < 10U) ? (k - 9U) : 10U;
+            ramp = stood + ((frame - stood) * ((tire_real_t)i / TIRE_R(10.0)));
+        } else {
+            /* before the first step */
+        }
+        tire_input_t a = in;
+        tire_input_t b = in;
+        a.load_n = frame;
+        b.load_n = ramp;
+        tire_output_t oa;
+        tire_output_t ob;
+        TH_CHECK(tire_step(&held, &a, &oa) == TIRE_OK);
+        TH_CHECK(tire_step(&plain, &b, &ob) == TIRE_OK);
+        differ += (oa.vertical_force_n < ob.vertical_force_n) || (oa.vertical_force_n > ob.vertical_force_n) ||
+                  (oa.drawbar_pull_n < ob.drawbar_pull_n) || (oa.drawbar_pull_n > ob.drawbar_pull_n);
+    }
+    TH_CHECK(differ == 0U);
+    /* no hold: the same inputs give the same outputs as the plain model fed the frames */
+    TH_CHECK(tire_init(&plain, &plain_cfg) == TIRE_OK);
+    tire_model_t twin;
+    TH_CHECK(tire_init(&twin, &plain_cfg) == TIRE_OK);
+    differ = 0;
+    for (unsigned k = 0; k < 30U; k++) {
+        tire_input_t a = in;
+        a.load_n = (k < 5U) ? TIRE_R(2000.0) : TIRE_R(6000.0);
+        tire_output_t oa;
+        tire_output_t ob;
+        TH_CHECK(tire_step(&plain, &a, &oa) == TIRE_OK);
+        TH_CHECK(tire_step(&twin, &a, &ob) == TIRE_OK);
+        differ += (oa.vertical_force_n < ob.vertical_force_n) || (oa.vertical_force_n > ob.vertical_force_n);
+    }
+    TH_CHECK(differ == 0U);
+    tire_config_t bad = held_cfg;
+    bad.input_hold_s = TIRE_R(2.0);
+    TH_CHECK(tire_init(&held, &bad) == TIRE_ERR_CONFIG);
 }
 
 /* Peak transient of a load step stays physical: no overshoot beyond 50 %. */
@@ -579,7 +745,9 @@ void suite_model(void)
     th_run("model: steady state within 1 % of the double tiny-step reference at 1/2/5 ms",
            test_reference_steady_state);
     th_run("model: steady state within 1 % of the rigid-wheel equilibrium", test_rigid_wheel_equilibrium);
-    th_run("model: hard steps stable and settling at 1/2/5 ms on every soil", test_stability);
+    th_run("model: hard steps and lift-off stable and settling at 1/2/5/10 ms, every soil and link", test_stability);
+    th_run("model: refresh schedule: period, staggered phases, one refresh per tick on 4 wheels", test_refresh_schedule);
+    th_run("model: input hold ramps a step in over the input cycle", test_input_hold);
     th_run("model: load-step transient bounded", test_transient_bounded);
     th_run("model: paper trends vs load and slip", test_paper_trends);
     th_run("model: NaN/Inf inputs flagged, last valid value held", test_nonfinite_inputs);

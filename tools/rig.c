@@ -16,8 +16,10 @@ static tire_real_t max3(tire_real_t a, tire_real_t b, tire_real_t c)
     return (ab > c) ? ab : c;
 }
 
-int8_t rig_step_response(const tire_config_t *config, const rig_point_t *from, const rig_point_t *to,
-                         tire_real_t duration_s, rig_result_t *result)
+/* The step response; with lift_m > 0 the ring's bottom is put lift_m above
+ * the soil surface after the placement. */
+static int8_t respond(const tire_config_t *config, const rig_point_t *from, const rig_point_t *to,
+                      tire_real_t lift_m, tire_real_t duration_s, rig_result_t *result)
 {
     tire_model_t model;
     tire_input_t input;
@@ -29,6 +31,9 @@ int8_t rig_step_response(const tire_config_t *config, const rig_point_t *from, c
     }
     if (rc == TIRE_OK) {
         rc = tire_step(&model, &input, &result->final);
+        if (lift_m > TIRE_R(0.0)) {
+            model.y[3] = config->wheel.radius_m + lift_m; /* the ring centre's height above the surface */
+        }
     }
     if (rc == TIRE_OK) {
         rc = tire_input_from_slip(&model, to->ground_speed_mps, to->slip, to->load_n, to->pressure_kpa,
@@ -50,4 +55,16 @@ int8_t rig_step_response(const tire_config_t *config, const rig_point_t *from, c
                          relative_change(o->wheel_torque_nm, mark.wheel_torque_nm, scale * config->wheel.radius_m),
                          relative_change(o->sinkage_m, mark.sinkage_m, config->wheel.radius_m));
     return rc;
+}
+
+int8_t rig_step_response(const tire_config_t *config, const rig_point_t *from, const rig_point_t *to,
+                         tire_real_t duration_s, rig_result_t *result)
+{
+    return respond(config, from, to, TIRE_R(0.0), duration_s, result);
+}
+
+int8_t rig_lift_off(const tire_config_t *config, const rig_point_t *at, tire_real_t lift_m, tire_real_t duration_s,
+                    rig_result_t *result)
+{
+    return respond(config, at, at, lift_m, duration_s, result);
 }

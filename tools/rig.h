@@ -26,4 +26,10 @@ typedef struct {
 int8_t rig_step_response(const tire_config_t *config, const rig_point_t *from, const rig_point_t *to,
                          tire_real_t duration_s, rig_result_t *result);
 
+/* Places the wheel at the equilibrium of `at`, puts the ring's bottom lift_m
+ * above the soil surface, then holds `at` for duration_s: the wheel falls
+ * back and settles. */
+int8_t rig_lift_off(const tire_config_t *config, const rig_point_t *at, tire_real_t lift_m, tire_real_t duration_s,
+                    rig_result_t *result);
+
 #endif /* RIG_H */
