@@ -66,9 +66,10 @@ typedef float tire_real_t;
 #define TIRE_PRESSURE_MIN_KPA TIRE_R(10.0)
 #define TIRE_PRESSURE_MAX_KPA TIRE_R(600.0)
 #define TIRE_TORQUE_MAX_NM TIRE_R(20000.0)
-/* Default time between refreshes of the step's Jacobian (docs/design.md
- * "Integrator": the measured choice). */
-#define TIRE_REFRESH_DEFAULT_S TIRE_R(0.008)
+/* The time between refreshes of the step's Jacobian that a node should use
+ * (the firmware does): measured against refreshing every tick, the default
+ * (docs/design.md "Integrator"). */
+#define TIRE_REFRESH_NODE_S TIRE_R(0.008)
 /* Below this circumferential or ground speed slip is regularised (README "Slip"). */
 #define TIRE_SLIP_SPEED_REG_MPS TIRE_R(0.05)
 
@@ -276,9 +277,10 @@ typedef struct {
     uint32_t magic;                /* set by tire_init: guards against uninitialised use */
 } tire_model_t;
 
-/* Table 1 wheel, LETE sand, linear Table 1 link, 1 ms tick, Jacobian
- * refreshed every TIRE_REFRESH_DEFAULT_S, a single wheel (0 of 1), inputs
- * used as they arrive (input_hold_s 0). */
+/* Table 1 wheel, LETE sand, linear Table 1 link, 1 ms tick, the Jacobian
+ * every tick (refresh_s 0: the plain linearly implicit Euler step; a node
+ * sets TIRE_REFRESH_NODE_S), no refresh on change, a single wheel (0 of 1),
+ * inputs used as they arrive (input_hold_s 0). */
 void tire_config_default(tire_config_t *config);
 
 /* Validates config and resets the model; TIRE_OK or a negative code. */

@@ -114,7 +114,7 @@ void tire_config_default(tire_config_t *config)
         config->soil = *tire_soil_preset(TIRE_SOIL_LETE);
         config->link = tire_link_linear(&tire_link_table1);
         config->tick_s = TIRE_R(0.001); /* docs/design.md "Numbers" */
-        config->refresh_s = TIRE_REFRESH_DEFAULT_S;
+        config->refresh_s = TIRE_R(0.0);
         config->stagger_index = 0U;
         config->stagger_count = 1U;
         config->input_hold_s = TIRE_R(0.0);

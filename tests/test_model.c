@@ -28,6 +28,7 @@ static void test_reference_steady_state(void)
         tire_config_t cfg;
         tire_config_default(&cfg);
         cfg.tick_s = (tire_real_t)ticks_s[t];
+        cfg.refresh_s = TIRE_REFRESH_NODE_S; /* the node's step: its fixed point is the exact steady state too */
         for (size_t i = 0; i < n; i++) {
             const tire_ref_steady_t *ref = &tire_ref_steady[i];
             cfg.soil = *tire_soil_preset((tire_soil_id_t)ref->soil);
@@ -47,11 +48,11 @@ static void test_reference_steady_state(void)
                 rel_err((double)o->vertical_force_n, ref->vertical_force_n, 0.0),
             };
             for (unsigned k = 0; k < 5; k++) {
-                if (!(e[k] <= 0.01)) {
+                if (!(e[k] <= 1e-4)) {
                     printf("  tick %g ms soil %d load %g slip %g: output %u off by %.3g\n", ticks_s[t] * 1e3,
                            ref->soil, ref->load_n, ref->slip, k, e[k]);
                 }
-                TH_CHECK(e[k] <= 0.01);
+                TH_CHECK(e[k] <= 1e-4);
                 worst = fmax(worst, e[k]);
             }
         }
@@ -70,6 +71,7 @@ static void test_rigid_wheel_equilibrium(void)
             tire_config_t cfg;
             tire_config_default(&cfg);
             cfg.tick_s = (tire_real_t)ticks_s[t];
+            cfg.refresh_s = TIRE_REFRESH_NODE_S;
             cfg.soil = *tire_soil_preset((tire_soil_id_t)id);
             const rig_point_t from = {TIRE_R(1.0), TIRE_R(0.0), TIRE_R(6000.0), TIRE_R(110.0)};
             const rig_point_t to = {TIRE_R(1.0), TIRE_R(0.3), TIRE_R(3000.0), TIRE_R(110.0)};
@@ -139,6 +141,7 @@ static void test_stability(void)
                 cfg.tick_s = (tire_real_t)ticks[t];
                 cfg.soil = *tire_soil_preset((tire_soil_id_t)id);
                 cfg.link = stability_link(l);
+                cfg.refresh_s = TIRE_REFRESH_NODE_S;
                 for (unsigned k = 0; k <= n_steps; k++) {
                     rig_result_t r;
                     const rig_point_t *to = &steps[0][0];
@@ -742,7 +745,7 @@ static void test_linear_link(void)
 
 void suite_model(void)
 {
-    th_run("model: steady state within 1 % of the double tiny-step reference at 1/2/5 ms",
+    th_run("model: steady state within 1e-4 of the double tiny-step reference at 1/2/5 ms",
            test_reference_steady_state);
     th_run("model: steady state within 1 % of the rigid-wheel equilibrium", test_rigid_wheel_equilibrium);
     th_run("model: hard steps and lift-off stable and settling at 1/2/5/10 ms, every soil and link", test_stability);

@@ -39,8 +39,8 @@ static const char usage[] =
     "  --model NAME       spring-damper map: baseline (linear Table 1, default), lssvm (the\n"
     "                     trained map of gen/, float), lssvm-q (the same map in fixed point)\n"
     "  --tick-ms T        fixed step in ms, 0.05 .. 10 (default 1)\n"
-    "  --refresh-ms T     refresh the step's Jacobian every T ms, 0 .. 60000 (0: every tick;\n"
-    "                     default the core's, 8)\n"
+    "  --refresh-ms T     refresh the step's Jacobian every T ms, 0 .. 60000 (default 0: every\n"
+    "                     tick; the firmware uses 8)\n"
     "  --refresh-change C also refresh when the slip moved by C or the sinkage, the link's\n"
     "                     deflection or the ring's spin by the fraction C, 0 .. 1 (default 0: off)\n"
     "sweep options:\n"
@@ -65,7 +65,7 @@ typedef struct {
     tire_soil_t soil;
     const char *model;
     double tick_ms;
-    double refresh_ms; /* < 0: the core's default */
+    double refresh_ms;
     double refresh_change;
     double input_hold_ms;
     const char *load;
@@ -226,7 +226,7 @@ static void parse_options(int argc, char **argv, sim_options_t *o)
     o->soil_id = TIRE_SOIL_LETE;
     o->model = "baseline";
     o->tick_ms = 1.0;
-    o->refresh_ms = -1.0;
+    o->refresh_ms = 0.0;
     o->input_hold_ms = 0.0;
     o->speed_mps = 1.0;
     o->pressure_kpa = 110.0;
@@ -328,9 +328,7 @@ static void make_config(const sim_options_t *o, tire_config_t *config)
         die_usage("--tick-ms must be within 0.05 .. 10, got %s", got);
     }
     config->tick_s = (tire_real_t)(o->tick_ms * 1e-3);
-    if (o->refresh_ms >= 0.0) {
-        config->refresh_s = (tire_real_t)(o->refresh_ms * 1e-3);
-    }
+    config->refresh_s = (tire_real_t)(o->refresh_ms * 1e-3);
     config->input_hold_s = (tire_real_t)(o->input_hold_ms * 1e-3);
     config->refresh_change = (tire_real_t)o->refresh_change;
     if (tire_init(&(tire_model_t){0}, config) != TIRE_OK) {
@@ -499,7 +497,6 @@ static int cmd_reference(const sim_options_t *o)
     tire_config_t config;
     tire_config_default(&config);
     config.tick_s = (tire_real_t)REF_TICK_S;
-    config.refresh_s = (tire_real_t)0.0; /* the exact Rosenbrock-Euler step: the Jacobian every tick */
     for (int s = 0; s < (int)TIRE_SOIL_COUNT; s++) {
         config.soil = *tire_soil_preset((tire_soil_id_t)s);
         for (size_t i = 0; i < sizeof ref_loads_n / sizeof ref_loads_n[0]; i++) {

@@ -21,6 +21,7 @@ int8_t fw_init(fw_state_t *fw, fw_link_t link)
     fw->rx_accepted = 0U;
     fw->rx_rejected = 0U;
     int8_t rc = TIRE_OK;
+    cfg.refresh_s = TIRE_REFRESH_NODE_S;
     cfg.stagger_count = (uint8_t)FW_WHEELS; /* one Jacobian refresh per tick at most */
     for (uint32_t w = 0U; (w < FW_WHEELS) && (rc == TIRE_OK); w++) {
         cfg.stagger_index = (uint8_t)w;
