@@ -69,6 +69,7 @@ typedef float tire_real_t;
 /* The time between refreshes of the step's Jacobian that a node should use
  * (the firmware does): measured against refreshing every tick, the default
  * (docs/design.md "Integrator"). */
+/* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
 #define TIRE_REFRESH_NODE_S TIRE_R(0.008)
 /* Below this circumferential or ground speed slip is regularised (README "Slip"). */
 #define TIRE_SLIP_SPEED_REG_MPS TIRE_R(0.05)

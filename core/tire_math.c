@@ -11,33 +11,26 @@
 #include <stddef.h>
 
 #if TIRE_REAL_DOUBLE
-#define TIRE_EXP_BIAS 1023
 #define TIRE_EXP_MIN_ARG TIRE_R(-708.39641853226410622) /* -1022 ln 2: ln of the smallest normal */
 #define TIRE_EXP_MAX_ARG TIRE_R(709.08956571282405153)  /* 1023 ln 2: below ln of the largest finite */
 #define TIRE_REAL_MAX DBL_MAX
 #define TIRE_EXP_TERMS 13U  /* r^13/13! < 2^-53 for |r| <= ln2/2 */
-#define TIRE_LOG_TERMS 10U  /* t^20/21 < 2^-53 for |t| <= 0.1716 */
 #define TIRE_ATAN_TERMS 13U /* t^26/27 < 2^-53 for |t| <= tan(pi/12) */
 #define TIRE_SQRT_NEWTON 4U
 #else
-#define TIRE_EXP_BIAS 127
 #define TIRE_EXP_MIN_ARG TIRE_R(-87.336544750553108987) /* -126 ln 2: ln of the smallest normal */
 #define TIRE_EXP_MAX_ARG TIRE_R(88.029691931113054295)  /* 127 ln 2: below ln of the largest finite */
 #define TIRE_REAL_MAX FLT_MAX
 #define TIRE_EXP_TERMS 8U
-#define TIRE_LOG_TERMS 5U
-#define TIRE_ATAN_TERMS 7U
 #define TIRE_SQRT_NEWTON 3U
 #endif
 
-#define TIRE_LN2 TIRE_R(0.6931471805599453094)
 /* Cody-Waite split of ln 2 and pi/2: the high parts have trailing zero bits,
  * so k * hi is exact for the k the model reaches. */
 #define TIRE_LN2_HI TIRE_R(0.693145751953125)
 #define TIRE_LN2_LO TIRE_R(1.4286068202862268e-06)
 #define TIRE_PIO2_HI TIRE_R(1.5707963705062866211)
 #define TIRE_PIO2_LO TIRE_R(-4.371139006309477e-08)
-#define TIRE_SQRT2 TIRE_R(1.4142135623730950488)
 #define TIRE_TAN_PI12 TIRE_R(0.26794919243112270647)
 #define TIRE_SQRT3 TIRE_R(1.7320508075688772935)
 
@@ -141,6 +134,7 @@ tire_real_t tire_exp_neg(tire_real_t t)
     return tire_exp_neg_inline(t);
 }
 
+/* cppcheck-suppress misra-c2012-8.7 ; deviation D1: public API, called from outside core/ */
 tire_real_t tire_log(tire_real_t x)
 {
     tire_real_t result;
@@ -148,32 +142,10 @@ tire_real_t tire_log(tire_real_t x)
         result = -TIRE_REAL_MAX;
     } else if (!tire_isfinite(x)) {
         result = TIRE_REAL_MAX;
+    } else if (exponent_field(x) == 0) { /* subnormal: scale into the normal range */
+        result = tire_log_normal(x * pow2i((int32_t)TIRE_MANT_BITS)) - ((tire_real_t)TIRE_MANT_BITS * TIRE_LN2);
     } else {
-        int32_t e_adjust = 0;
-        tire_real_t xn = x;
-        if (exponent_field(xn) == 0) { /* subnormal: scale into the normal range */
-            xn *= pow2i((int32_t)TIRE_MANT_BITS);
-            e_adjust = -(int32_t)TIRE_MANT_BITS;
-        }
-        const int32_t e_field = exponent_field(xn);
-        tire_bits_t b = bits_of(xn);
-        b &= ~((tire_bits_t)TIRE_EXP_MASK << TIRE_MANT_BITS);
-        b |= (tire_bits_t)(uint32_t)TIRE_EXP_BIAS << TIRE_MANT_BITS;
-        tire_real_t m = real_of(b); /* mantissa in [1, 2) */
-        int32_t e = (e_field - TIRE_EXP_BIAS) + e_adjust;
-        if (m > TIRE_SQRT2) {
-            m *= TIRE_R(0.5);
-            e += 1;
-        }
-        /* log m = 2 atanh t, t = (m - 1) / (m + 1), |t| <= 0.1716 */
-        const tire_real_t t = (m - TIRE_R(1.0)) / (m + TIRE_R(1.0));
-        const tire_real_t t2 = t * t;
-        tire_real_t s = TIRE_R(0.0);
-        for (uint32_t i = TIRE_LOG_TERMS; i > 0U; i--) {
-            s = tire_inv_int[(2U * i) + 1U] + (t2 * s);
-        }
-        s = TIRE_R(1.0) + (t2 * s);
-        result = ((tire_real_t)e * TIRE_LN2) + (TIRE_R(2.0) * t * s);
+        result = tire_log_normal(x);
     }
     return result;
 }
@@ -183,7 +155,6 @@ tire_real_t tire_pow(tire_real_t x, tire_real_t y)
     return (x > TIRE_R(0.0)) ? tire_exp(y * tire_log(x)) : TIRE_R(0.0);
 }
 
-/* cppcheck-suppress misra-c2012-8.7 ; deviation D1: public API, called from outside core/ */
 tire_real_t tire_sqrt(tire_real_t x)
 {
     tire_real_t result = TIRE_R(0.0);
@@ -299,6 +270,31 @@ void tire_sincos(tire_real_t x, tire_real_t *sin_x, tire_real_t *cos_x)
     *cos_x = sin_quadrant(r, quadrant + 1U);
 }
 
+/* atan a / a = sum (-a^2)^i / (2i + 1), i = 0 .. TIRE_ATAN_TERMS, in a2 = a^2. */
+#if TIRE_REAL_DOUBLE
+static tire_real_t atan_series(tire_real_t a2)
+{
+    tire_real_t p = TIRE_R(0.0);
+    for (uint32_t i = TIRE_ATAN_TERMS; i > 0U; i--) {
+        p = tire_inv_int[(2U * i) + 1U] - (a2 * p);
+    }
+    return TIRE_R(1.0) - (a2 * p);
+}
+#else
+/* Float: the seven terms written out (the same operations, the same value). */
+static tire_real_t atan_series(tire_real_t a2)
+{
+    tire_real_t p = tire_inv_int[15];
+    p = tire_inv_int[13] - (a2 * p);
+    p = tire_inv_int[11] - (a2 * p);
+    p = tire_inv_int[9] - (a2 * p);
+    p = tire_inv_int[7] - (a2 * p);
+    p = tire_inv_int[5] - (a2 * p);
+    p = tire_inv_int[3] - (a2 * p);
+    return TIRE_R(1.0) - (a2 * p);
+}
+#endif
+
 /* atan for t >= 0: reflect at 1, shift by pi/6 past tan(pi/12), then series. */
 static tire_real_t atan_nonneg(tire_real_t t)
 {
@@ -315,13 +311,21 @@ static tire_real_t atan_nonneg(tire_real_t t)
         a = ((a * TIRE_SQRT3) - TIRE_R(1.0)) / (a + TIRE_SQRT3);
         shift = TIRE_PI / TIRE_R(6.0);
     }
-    const tire_real_t a2 = a * a;
-    tire_real_t p = TIRE_R(0.0);
-    for (uint32_t i = TIRE_ATAN_TERMS; i > 0U; i--) {
-        p = tire_inv_int[(2U * i) + 1U] - (a2 * p);
-    }
-    const tire_real_t atan_a = a * (TIRE_R(1.0) - (a2 * p));
+    const tire_real_t atan_a = a * atan_series(a * a);
     return offset + (sign * (shift + atan_a));
+}
+
+tire_real_t tire_acos_one_minus(tire_real_t u, tire_real_t *sin_theta)
+{
+    const tire_real_t uc = tire_clamp(u, TIRE_R(0.0), TIRE_R(2.0));
+    const tire_real_t s = tire_sqrt(uc * (TIRE_R(2.0) - uc));
+    *sin_theta = s;
+    tire_real_t theta = TIRE_PI;
+    if (uc < TIRE_R(2.0)) {
+        /* tan(theta / 2) = sin theta / (1 + cos theta) = s / (2 - u) */
+        theta = TIRE_R(2.0) * atan_nonneg(s / (TIRE_R(2.0) - uc));
+    }
+    return theta;
 }
 
 tire_real_t tire_acos(tire_real_t x)

@@ -16,11 +16,16 @@
 typedef uint64_t tire_bits_t;
 #define TIRE_MANT_BITS 52U
 #define TIRE_EXP_MASK 0x7FFU
+#define TIRE_EXP_BIAS 1023
+#define TIRE_LOG_TERMS 10U /* t^20/21 < 2^-53 for |t| <= 0.1716 */
 #else
 typedef uint32_t tire_bits_t;
 #define TIRE_MANT_BITS 23U
 #define TIRE_EXP_MASK 0xFFU
+#define TIRE_EXP_BIAS 127
 #endif
+#define TIRE_LN2 TIRE_R(0.6931471805599453094)
+#define TIRE_SQRT2 TIRE_R(1.4142135623730950488)
 /* A union reads the IEEE-754 bits of a real without libc (memcpy); both
  * members have the same size (static assert in tire_math.c). */
 /* cppcheck-suppress misra-c2012-19.2 ; deviation D4: bit access to a real */
@@ -28,6 +33,9 @@ typedef union {
     tire_real_t real;
     tire_bits_t bits;
 } tire_real_bits_t;
+
+/* 1/i for the series coefficients (no division in the loops); index 0 unused. */
+extern const tire_real_t tire_inv_int[28];
 
 /* The small helpers are inline: the tick calls them in its inner loops. */
 
@@ -111,6 +119,52 @@ static inline tire_real_t tire_exp_neg_inline(tire_real_t t)
 }
 /* The same as tire_exp_neg_inline, as a function. */
 tire_real_t tire_exp_neg(tire_real_t t);
+/* atanh t / t = sum t^2i / (2i + 1), i = 0 .. the terms the type needs, in
+ * t2 = t^2 (|t| <= 0.1716 in tire_log_normal). */
+#if TIRE_REAL_DOUBLE
+static inline tire_real_t tire_atanh_series(tire_real_t t2)
+{
+    tire_real_t s = TIRE_R(0.0);
+    for (uint32_t i = TIRE_LOG_TERMS; i > 0U; i--) {
+        s = tire_inv_int[(2U * i) + 1U] + (t2 * s);
+    }
+    return TIRE_R(1.0) + (t2 * s);
+}
+#else
+/* Float: five terms written out (the loop and its table loads cost about 20
+ * instructions a call on the M4F). */
+static inline tire_real_t tire_atanh_series(tire_real_t t2)
+{
+    tire_real_t s = tire_inv_int[11];
+    s = tire_inv_int[9] + (t2 * s);
+    s = tire_inv_int[7] + (t2 * s);
+    s = tire_inv_int[5] + (t2 * s);
+    s = tire_inv_int[3] + (t2 * s);
+    return TIRE_R(1.0) + (t2 * s);
+}
+#endif
+
+/* log x for a positive, normal, finite x (the caller guarantees it): x = m
+ * 2^e with m in [sqrt(1/2), sqrt(2)), log m = 2 atanh t, t = (m - 1) / (m +
+ * 1), |t| <= 0.1716. Inline for the soil stresses; tire_log adds the checks. */
+static inline tire_real_t tire_log_normal(tire_real_t x)
+{
+    tire_real_bits_t u; /* cppcheck-suppress misra-c2012-19.2 ; deviation D4 */
+    u.real = x;
+    const tire_bits_t field = (u.bits >> TIRE_MANT_BITS) & (tire_bits_t)TIRE_EXP_MASK;
+    const int32_t e_field = (int32_t)field;
+    u.bits &= ~((tire_bits_t)TIRE_EXP_MASK << TIRE_MANT_BITS);
+    u.bits |= (tire_bits_t)(uint32_t)TIRE_EXP_BIAS << TIRE_MANT_BITS;
+    tire_real_t m = u.real; /* [1, 2) */
+    int32_t e = e_field - TIRE_EXP_BIAS;
+    if (m > TIRE_SQRT2) {
+        m *= TIRE_R(0.5);
+        e += 1;
+    }
+    const tire_real_t t = (m - TIRE_R(1.0)) / (m + TIRE_R(1.0));
+    return ((tire_real_t)e * TIRE_LN2) + (TIRE_R(2.0) * t * tire_atanh_series(t * t));
+}
+
 /* Natural logarithm; x <= 0 gives the most negative finite value. */
 tire_real_t tire_log(tire_real_t x);
 /* x^y for x > 0; 0 for x <= 0 (the soil formulas clamp the base at 0). */
@@ -121,8 +175,6 @@ tire_real_t tire_sin(tire_real_t x);
 tire_real_t tire_cos(tire_real_t x);
 /* Both at once, one range reduction: the values of tire_sin and tire_cos. */
 void tire_sincos(tire_real_t x, tire_real_t *sin_x, tire_real_t *cos_x);
-/* 1/i for the series coefficients (no division in the loops); index 0 unused. */
-extern const tire_real_t tire_inv_int[28];
 
 #define TIRE_PIO4 TIRE_R(0.78539816339744830962)
 
@@ -194,5 +246,9 @@ static inline void tire_sin_vers(tire_real_t x, tire_real_t *sin_x, tire_real_t 
 }
 /* Arc cosine in [0, pi]; the argument is clamped into [-1, 1]. */
 tire_real_t tire_acos(tire_real_t x);
+/* theta = acos(1 - u) for u in [0, 2] (clamped) and sin theta = sqrt(u (2 -
+ * u)): the contact arc's angle of a sinkage u = h / R and its sine, with
+ * neither 1 - u nor 1 - cos theta cancelling for small u. */
+tire_real_t tire_acos_one_minus(tire_real_t u, tire_real_t *sin_theta);
 
 #endif /* TIRE_MATH_H */

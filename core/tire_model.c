@@ -266,6 +266,16 @@ static tire_real_t checked_input(tire_real_t raw, tire_real_t *held, tire_real_t
  * min(i + 1, ticks) / ticks, the ramp's value at the end of the tick's step.
  * With ticks = 1 every input is used as it arrives. Before the first tick
  * (and after a reset) there is nothing to ramp from. */
+/* The part of a ramp of `ticks` ticks done at the end of its tick `elapsed`. */
+static tire_real_t ramp_done(uint32_t elapsed, uint32_t ticks)
+{
+    uint32_t done = ticks;
+    if (elapsed < ticks) {
+        done = elapsed + 1U;
+    }
+    return (tire_real_t)done / (tire_real_t)ticks;
+}
+
 static tire_real_t held_input(tire_model_t *model, uint32_t k, tire_real_t previous, tire_real_t value)
 {
     tire_hold_t *h = &model->hold;
@@ -276,18 +286,14 @@ static tire_real_t held_input(tire_model_t *model, uint32_t k, tire_real_t previ
             h->from[k] = value;
             h->elapsed[k] = (uint8_t)ticks;
         } else if ((value < previous) || (value > previous)) {
-            const uint32_t e = h->elapsed[k];
-            const uint32_t done = (e < ticks) ? (e + 1U) : ticks;
-            h->from[k] += (previous - h->from[k]) * ((tire_real_t)done / (tire_real_t)ticks);
+            h->from[k] += (previous - h->from[k]) * ramp_done(h->elapsed[k], ticks);
             h->elapsed[k] = 0U;
         } else if (h->elapsed[k] < ticks) {
             h->elapsed[k]++;
         } else {
             /* ramp done */
         }
-        const uint32_t e = h->elapsed[k];
-        const uint32_t done = (e < ticks) ? (e + 1U) : ticks;
-        held = h->from[k] + ((value - h->from[k]) * ((tire_real_t)done / (tire_real_t)ticks));
+        held = h->from[k] + ((value - h->from[k]) * ramp_done(h->elapsed[k], ticks));
     }
     return held;
 }
@@ -711,14 +717,9 @@ static int8_t step_checked(tire_model_t *model, const tire_input_t *input, tire_
         rc = evaluate(model, &d, refresh_due(model, &d), status, f, output);
     }
     if (rc == TIRE_OK) {
+        /* A step that left the state insane is caught by the next tick's
+         * check, before anything is computed from it. */
         apply_step(model, f);
-        if (!state_is_sane(model)) {
-            status |= TIRE_STATUS_STATE_RESET;
-            rc = place_at_equilibrium(model, &d);
-            if (rc == TIRE_OK) {
-                rc = evaluate(model, &d, true, status, f, output);
-            }
-        }
     }
     if (rc == TIRE_OK) {
         /* The outputs derive from a sane state, but a custom link could still

@@ -49,28 +49,35 @@ void tire_contact_setup(const tire_soil_consts_t *consts, tire_real_t sinkage_m,
                         tire_contact_t *contact)
 {
     const tire_real_t r = consts->radius_m;
-    const tire_real_t h = tire_clamp(sinkage_m, TIRE_R(0.0), r);
+    const tire_real_t u = tire_clamp(sinkage_m, TIRE_R(0.0), r) / r; /* 1 - cos theta_1 */
     contact->k = consts;
-    contact->theta1_rad = tire_acos(TIRE_R(1.0) - (h / r));
+    contact->theta1_rad = tire_acos_one_minus(u, &contact->sin_theta1);
+    contact->cos_theta1 = TIRE_R(1.0) - u;
     contact->theta2_rad = TIRE_R(0.0);
     contact->sin_theta2 = TIRE_R(0.0);
     contact->cos_theta2 = TIRE_R(1.0);
     if (consts->rebound_ratio > TIRE_R(0.0)) {
-        contact->theta2_rad = -tire_acos(TIRE_R(1.0) - ((consts->rebound_ratio * h) / r));
-        tire_sincos(contact->theta2_rad, &contact->sin_theta2, &contact->cos_theta2);
+        const tire_real_t u2 = consts->rebound_ratio * u;
+        tire_real_t s2 = TIRE_R(0.0);
+        contact->theta2_rad = -tire_acos_one_minus(u2, &s2);
+        contact->sin_theta2 = -s2;
+        contact->cos_theta2 = TIRE_R(1.0) - u2;
     }
     contact->thetam_rad = tire_clamp((consts->c1 + (consts->c2 * slip)) * contact->theta1_rad, contact->theta2_rad,
                                      contact->theta1_rad);
-    tire_sincos(contact->theta1_rad, &contact->sin_theta1, &contact->cos_theta1);
     contact->slip = slip;
 }
 
-/* x^n for x in [0, 1] and n > 0: tire_pow(x, n) written as e^-t with
- * t = -n log x >= 0 (the same value in double, the shorter e^-t in float). */
+/* Below this the Bekker base's n-th power is 0 to the type's precision (and
+ * the inline log needs a normal number): the smallest normal float. */
+#define TIRE_BASE_MIN TIRE_R(1.1754943508222875e-38)
+
+/* x^n for x in [0, 1] and n > 0: e^-t with t = -n log x >= 0 (a rounding
+ * below 0 is a result of 1 either way); inline, with the log's checks left to
+ * the range of x. */
 static inline tire_real_t pow_unit(tire_real_t x, tire_real_t n)
 {
-    /* x <= 1 makes -n log x >= 0 (a rounding below 0 is a result of 1 either way) */
-    return (x > TIRE_R(0.0)) ? tire_exp_neg_inline(-(n * tire_log(x))) : TIRE_R(0.0);
+    return (x >= TIRE_BASE_MIN) ? tire_exp_neg_inline(-(n * tire_log_normal(x))) : TIRE_R(0.0);
 }
 
 /* An angle of the arc: sin theta, cos theta and sin theta_1 - sin theta. */

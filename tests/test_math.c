@@ -155,6 +155,32 @@ static void test_trig(void)
     TH_NEAR(tire_acos(TIRE_R(-2.0)), 3.14159265358979, 1e-6);
 }
 
+/* The contact arc's angle acos(1 - u) and its sine sqrt(u (2 - u)) for a
+ * sinkage u = h / R from 1e-7 to 1 (h <= R): absolute error of the angle,
+ * relative of the sine (it starts at 4.5e-4 for u = 1e-7). */
+static void test_acos_one_minus(void)
+{
+    double worst_angle = 0.0;
+    double worst_sine = 0.0;
+    for (int i = 0; i < SAMPLES; i++) {
+        const tire_real_t u = (tire_real_t)pow(10.0, -7.0 + (7.0 * i) / (SAMPLES - 1));
+        tire_real_t sn = TIRE_R(-1.0);
+        const double angle = (double)tire_acos_one_minus(u, &sn);
+        const double ud = (double)u;
+        worst_angle = fmax(worst_angle, fabs(angle - (2.0 * asin(sqrt(0.5 * ud))))); /* = acos(1 - u), exactly */
+        const double want = sqrt(ud * (2.0 - ud));
+        if (want > 0.0) {
+            worst_sine = fmax(worst_sine, fabs((double)sn - want) / want);
+        }
+    }
+    report("acos1", worst_angle, "abs", 1e-7, 1.0, BOUND(5e-7, 1e-15));
+    report("sin1", worst_sine, "rel", 1e-7, 1.0, BOUND(2e-7, 5e-16));
+    tire_real_t sn = TIRE_R(-1.0);
+    TH_NEAR(tire_acos_one_minus(TIRE_R(0.0), &sn), 0.0, 0.0);
+    TH_NEAR(sn, 0.0, 0.0);
+    TH_NEAR(tire_acos_one_minus(TIRE_R(3.0), &sn), 3.14159265358979, 1e-6); /* clamped to 2 */
+}
+
 /* One range reduction for both: each agrees with libm as tire_sin and tire_cos do. */
 static void test_sincos(void)
 {
@@ -203,5 +229,6 @@ void suite_math(void)
     th_run("math: sqrt", test_sqrt);
     th_run("math: sin, cos, acos", test_trig);
     th_run("math: sin and cos from one reduction", test_sincos);
+    th_run("math: acos(1 - u) and its sine for the contact arc", test_acos_one_minus);
     th_run("math: non-finite arguments give finite results", test_nonfinite);
 }
