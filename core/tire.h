@@ -175,11 +175,6 @@ typedef struct {
      * reused in between (Rosenbrock-W, docs/design.md "Integrator"), and at
      * once when the contact, the slip saturation or the rim's drive changes. */
     tire_real_t refresh_s;
-    /* Also refresh when, since the last refresh, the slip moved by more than
-     * refresh_change, or the sinkage, the link's vertical deflection or the
-     * ring's spin by more than that fraction; 0: off (the default,
-     * docs/design.md "Integrator" has both measured). */
-    tire_real_t refresh_change;
     /* A node with several wheels staggers their refreshes: wheel
      * stagger_index of stagger_count refreshes at tick index * period /
      * count of each period, so every tick costs about the same. 0 of 1 for a
@@ -248,10 +243,6 @@ typedef struct {
     uint8_t perm[TIRE_VELOCITY_COUNT];
     uint16_t period;    /* ticks between scheduled refreshes */
     uint16_t countdown; /* ticks to the next scheduled refresh */
-    tire_real_t ref_slip;    /* slip, sinkage, link deflection dz, ring spin at the last refresh */
-    tire_real_t ref_sinkage;
-    tire_real_t ref_dz;
-    tire_real_t ref_spin;
     uint8_t regime;     /* contact, slip saturation and rim drive at the last refresh */
     bool valid;         /* m holds the factorisation of a refresh */
 } tire_step_matrix_t;
@@ -280,7 +271,7 @@ typedef struct {
 
 /* Table 1 wheel, LETE sand, linear Table 1 link, 1 ms tick, the Jacobian
  * every tick (refresh_s 0: the plain linearly implicit Euler step; a node
- * sets TIRE_REFRESH_NODE_S), no refresh on change, a single wheel (0 of 1),
+ * sets TIRE_REFRESH_NODE_S), a single wheel (0 of 1),
  * inputs used as they arrive (input_hold_s 0). */
 void tire_config_default(tire_config_t *config);
 

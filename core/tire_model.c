@@ -14,38 +14,10 @@
 
 #include "tire_linsolve.h"
 #include "tire_math.h"
+#include "tire_state.h"
 #include "tire_terrain.h"
 
 #define TIRE_MODEL_MAGIC 0x54495245UL /* "TIRE" */
-#define GRAVITY_MPS2 TIRE_R(9.80665)
-
-/* Integrator state layout (README "Integrator"). */
-/* cppcheck-suppress misra-c2012-2.4 ; deviation D6: the addon names an untagged enum and calls it unused */
-enum {
-    Y_DX = 0,   /* ring minus rim, longitudinal, m */
-    Y_DZ = 1,   /* ring minus rim, vertical, m */
-    Y_DTH = 2,  /* ring minus rim, rotation, rad */
-    Y_ZB = 3,   /* ring centre height above the undisturbed soil surface, m */
-    Y_VBX = 4,  /* ring forward speed, m/s */
-    Y_VBZ = 5,  /* ring vertical speed, m/s */
-    Y_WB = 6,   /* ring spin, rad/s */
-    Y_VAZ = 7,  /* rim vertical speed, m/s */
-    Y_WA = 8    /* rim spin, rad/s: prescribed, or free under drive torque (fallback) */
-};
-
-/* Beyond these the state is not a rolling wheel any more: re-initialise. */
-#define LINK_DEFLECTION_MAX TIRE_R(0.5)   /* m or rad */
-#define RING_HEIGHT_MAX_RADII TIRE_R(4.0)
-
-/* Prescribed rim motion and loads for one tick, after input checks. */
-typedef struct {
-    tire_real_t v_mps;
-    tire_real_t omega_radps;
-    tire_real_t load_n;
-    tire_real_t pressure_kpa;
-    tire_real_t torque_nm;
-    bool rim_spin_free; /* fallback: omega invalid, integrate the rim from the torque */
-} drive_t;
 
 /* Soil side of one evaluation, and what the Jacobian needs of it. */
 typedef struct {
@@ -90,15 +62,13 @@ static bool tick_is_valid(tire_real_t tick_s)
 }
 
 /* A refresh time of up to a minute, a wheel index within its node, an input
- * hold of up to a second, a refresh change of up to 1. */
+ * hold of up to a second. */
 static bool schedule_is_valid(const tire_config_t *config)
 {
     return tire_isfinite(config->refresh_s) && (config->refresh_s >= TIRE_R(0.0)) &&
            (config->refresh_s <= TIRE_R(60.0)) && (config->stagger_count > 0U) &&
            (config->stagger_index < config->stagger_count) && tire_isfinite(config->input_hold_s) &&
-           (config->input_hold_s >= TIRE_R(0.0)) && (config->input_hold_s <= TIRE_R(1.0)) &&
-           tire_isfinite(config->refresh_change) && (config->refresh_change >= TIRE_R(0.0)) &&
-           (config->refresh_change <= TIRE_R(1.0));
+           (config->input_hold_s >= TIRE_R(0.0)) && (config->input_hold_s <= TIRE_R(1.0));
 }
 
 void tire_config_default(tire_config_t *config)
@@ -118,7 +88,6 @@ void tire_config_default(tire_config_t *config)
         config->stagger_index = 0U;
         config->stagger_count = 1U;
         config->input_hold_s = TIRE_R(0.0);
-        config->refresh_change = TIRE_R(0.0);
     }
 }
 
@@ -173,10 +142,6 @@ int8_t tire_init(tire_model_t *model, const tire_config_t *config)
             model->step.countdown =
                 (uint16_t)(((uint32_t)config->stagger_index * period) / (uint32_t)config->stagger_count);
             model->step.regime = 0U;
-            model->step.ref_slip = TIRE_R(0.0);
-            model->step.ref_sinkage = TIRE_R(0.0);
-            model->step.ref_dz = TIRE_R(0.0);
-            model->step.ref_spin = TIRE_R(0.0);
             for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
                 model->y[i] = TIRE_R(0.0);
             }
@@ -298,11 +263,11 @@ static tire_real_t held_input(tire_model_t *model, uint32_t k, tire_real_t previ
     return held;
 }
 
-static drive_t check_inputs(tire_model_t *model, const tire_input_t *in, uint32_t *status)
+static tire_drive_t check_inputs(tire_model_t *model, const tire_input_t *in, uint32_t *status)
 {
     tire_input_t *held = &model->last_valid;
     const tire_input_t previous = *held;
-    drive_t d;
+    tire_drive_t d;
     /* Reverse travel is not modelled: negative speeds clamp to 0 (README "Inputs"). */
     d.v_mps = checked_input(in->ground_speed_mps, &held->ground_speed_mps, TIRE_R(0.0),
                             TIRE_SPEED_MAX_MPS, status);
@@ -349,37 +314,6 @@ static drive_t check_inputs(tire_model_t *model, const tire_input_t *in, uint32_
     return d;
 }
 
-/* Regularised slip of the ring (README "Slip") and its partials. */
-static tire_real_t ring_slip(tire_real_t v, tire_real_t omega, tire_real_t radius, tire_real_t *ds_dv,
-                             tire_real_t *ds_domega, uint32_t *status)
-{
-    const tire_real_t rim = omega * radius;
-    const tire_real_t d = tire_fmax(tire_fabs(rim), TIRE_SLIP_SPEED_REG_MPS);
-    const tire_real_t raw = (rim - v) / d;
-    tire_real_t s = raw;
-    *ds_dv = TIRE_R(-1.0) / d;
-    /* d/d omega of (omega R - v) / (omega R) = v R / (omega R)^2 above the floor. */
-    *ds_domega = (tire_fabs(rim) > TIRE_SLIP_SPEED_REG_MPS) ? ((v * radius) / (d * d)) : (radius / d);
-    if ((raw > TIRE_R(1.0)) || (raw < TIRE_R(-1.0))) {
-        s = tire_clamp(raw, TIRE_R(-1.0), TIRE_R(1.0));
-        *ds_dv = TIRE_R(0.0);
-        *ds_domega = TIRE_R(0.0);
-        *status |= TIRE_STATUS_SLIP_SATURATED;
-    }
-    return s;
-}
-
-/* Link state from the integrator state and the prescribed rim speed. */
-static void link_state(const tire_real_t y[TIRE_STATE_COUNT], const drive_t *d, tire_link_state_t *ls)
-{
-    ls->q[0] = y[Y_DX];
-    ls->q[1] = y[Y_DZ];
-    ls->q[2] = y[Y_DTH];
-    ls->u[0] = y[Y_VBX] - d->v_mps;
-    ls->u[1] = y[Y_VBZ] - y[Y_VAZ];
-    ls->u[2] = y[Y_WB] - y[Y_WA];
-    ls->pressure_kpa = d->pressure_kpa;
-}
 
 /* The soil forces at y: sinkage from the ring height, slip of the ring,
  * normal damping, the clamp F_gz >= 0; with partials, what the Jacobian needs. */
@@ -389,7 +323,7 @@ static void soil_evaluate(const tire_model_t *model, const tire_real_t y[TIRE_ST
     const tire_real_t r = model->config.wheel.radius_m;
     const tire_real_t damping = model->config.soil.damping_ns_per_m;
     se->status = 0U;
-    se->slip = ring_slip(y[Y_VBX], y[Y_WB], r, &se->ds_dv, &se->ds_dw, &se->status);
+    se->slip = tire_ring_slip(y[Y_VBX], y[Y_WB], r, &se->ds_dv, &se->ds_dw, &se->status);
     tire_real_t h = r - y[Y_ZB];
     if (h > r) {
         h = r;
@@ -416,7 +350,7 @@ static void soil_evaluate(const tire_model_t *model, const tire_real_t y[TIRE_ST
 }
 
 /* f(y): paper eq. 1-2 with the rim's x and spin prescribed (or spin free). */
-static void derivatives(const tire_model_t *model, const tire_real_t y[TIRE_STATE_COUNT], const drive_t *d,
+static void derivatives(const tire_model_t *model, const tire_real_t y[TIRE_STATE_COUNT], const tire_drive_t *d,
                         const tire_link_state_t *ls, const tire_link_result_t *lr, const soil_eval_t *se,
                         tire_real_t f[TIRE_STATE_COUNT])
 {
@@ -448,7 +382,7 @@ static void derivatives(const tire_model_t *model, const tire_real_t y[TIRE_STAT
  * J_vq K (5 x 5, factorised here) and G = h^2 J_vq. Returns false for a
  * singular S.
  */
-static bool refresh_step(tire_model_t *model, const drive_t *d, const tire_link_result_t *lr, const soil_eval_t *se)
+static bool refresh_step(tire_model_t *model, const tire_drive_t *d, const tire_link_result_t *lr, const soil_eval_t *se)
 {
     tire_step_matrix_t *st = &model->step;
     tire_real_t (*jvv)[TIRE_VELOCITY_COUNT] = st->lu; /* J_vv, then S */
@@ -546,14 +480,14 @@ static void write_output(const tire_model_t *model, const soil_eval_t *se, uint3
 
 /* f(y) and the outputs of the tick (the soil forces at y, status bits
  * added to status), and on a refresh the step matrix from J(y). */
-static int8_t evaluate(tire_model_t *model, const drive_t *d, bool refresh, uint32_t status,
+static int8_t evaluate(tire_model_t *model, const tire_drive_t *d, bool refresh, uint32_t status,
                        tire_real_t f[TIRE_STATE_COUNT], tire_output_t *output)
 {
     const tire_real_t *y = model->y;
     tire_link_state_t ls;
     tire_link_result_t lr;
     int8_t rc = TIRE_ERR_LINK;
-    link_state(y, d, &ls);
+    tire_link_state_of(y, d, &ls);
     if ((model->config.link.eval(model->config.link.context, &ls, refresh, &lr) == TIRE_OK) &&
         tire_isfinite(lr.force[0] + lr.force[1] + lr.force[2])) {
         soil_eval_t se;
@@ -569,67 +503,14 @@ static int8_t evaluate(tire_model_t *model, const drive_t *d, bool refresh, uint
     return rc;
 }
 
-/* Newton on one link axis: the deflection q at which force[axis] = target. */
-static int8_t link_deflection(const tire_model_t *model, const drive_t *d, tire_real_t y[TIRE_STATE_COUNT],
-                              uint32_t axis, uint32_t state_index, tire_real_t target)
-{
-    int8_t rc = TIRE_OK;
-    for (uint32_t it = 0U; (it < 8U) && (rc == TIRE_OK); it++) {
-        tire_link_state_t ls;
-        tire_link_result_t lr;
-        link_state(y, d, &ls);
-        rc = model->config.link.eval(model->config.link.context, &ls, true, &lr);
-        const tire_real_t slope = lr.d_dq[axis][axis];
-        if ((rc == TIRE_OK) && (slope > TIRE_R(0.0))) {
-            const tire_real_t step = (lr.force[axis] - target) / slope;
-            y[state_index] = tire_clamp(y[state_index] - step, -LINK_DEFLECTION_MAX, LINK_DEFLECTION_MAX);
-        }
-    }
-    return rc;
-}
-
-/* Places the wheel at the static equilibrium of the current inputs: ring at
- * the quasi-static sinkage, link deflected to carry load, pull and torque.
- * The step matrix is refreshed on the next evaluation. */
-static int8_t place_at_equilibrium(tire_model_t *model, const drive_t *d)
-{
-    const tire_wheel_t *w = &model->config.wheel;
-    const tire_real_t r = w->radius_m;
-    tire_real_t *y = model->y;
-    uint32_t unused = 0U;
-    tire_real_t ds_dv = TIRE_R(0.0);
-    tire_real_t ds_dw = TIRE_R(0.0);
-    const tire_real_t slip = ring_slip(d->v_mps, d->omega_radps, r, &ds_dv, &ds_dw, &unused);
-    const tire_real_t weight = (w->rim_mass_kg + w->ring_mass_kg) * GRAVITY_MPS2;
-    tire_output_t eq;
-    /* load and slip are finite here (check_inputs, ring_slip) */
-    tire_rigid_equilibrium_consts(&model->soil_consts, d->load_n + weight, slip, &eq);
-    for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
-        y[i] = TIRE_R(0.0);
-    }
-    y[Y_ZB] = r - eq.sinkage_m;
-    y[Y_VBX] = d->v_mps;
-    y[Y_WB] = d->omega_radps;
-    y[Y_WA] = d->omega_radps;
-    int8_t rc = link_deflection(model, d, y, 1U, Y_DZ, d->load_n + (w->rim_mass_kg * GRAVITY_MPS2));
-    if (rc == TIRE_OK) {
-        rc = link_deflection(model, d, y, 0U, Y_DX, eq.drawbar_pull_n);
-    }
-    if (rc == TIRE_OK) {
-        rc = link_deflection(model, d, y, 2U, Y_DTH, -eq.wheel_torque_nm);
-    }
-    model->step.valid = false;
-    return rc;
-}
-
 int8_t tire_link_state_now(const tire_model_t *model, tire_link_state_t *state)
 {
     int8_t rc = TIRE_ERR_ARGUMENT;
     if (model_is_ready(model) && (state != NULL)) {
-        drive_t d = {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), false};
+        tire_drive_t d = {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), false};
         d.v_mps = model->last_valid.ground_speed_mps; /* the speed the last tick used */
         d.pressure_kpa = model->last_valid.pressure_kpa;
-        link_state(model->y, &d, state);
+        tire_link_state_of(model->y, &d, state);
         rc = TIRE_OK;
     }
     return rc;
@@ -652,22 +533,19 @@ static bool state_is_sane(const tire_model_t *model)
 
 
 /* Whether this tick refreshes the step matrix: on its turn in the wheel's
- * schedule, when the regime (REGIME_*) changed since the last refresh, when
- * there is no valid matrix, or, with refresh_change > 0, when the slip moved
- * by more than refresh_change or the sinkage, the link's vertical deflection
- * or the ring's spin by more than that fraction since the last refresh. All from the
- * state alone: decided before the evaluation, which computes the Jacobian only
- * on a refresh. The schedule advances every tick whatever happens. */
-static bool refresh_due(tire_model_t *model, const drive_t *d)
+ * schedule, when the regime (REGIME_*) changed since the last refresh, or
+ * when there is no valid matrix. From the state alone: decided before the
+ * evaluation, which computes the Jacobian only on a refresh. The schedule
+ * advances every tick whatever happens. */
+static bool refresh_due(tire_model_t *model, const tire_drive_t *d)
 {
     const tire_real_t *y = model->y;
     const tire_real_t r = model->config.wheel.radius_m;
     uint32_t st = 0U;
     tire_real_t ds_dv = TIRE_R(0.0);
     tire_real_t ds_dw = TIRE_R(0.0);
-    const tire_real_t slip = ring_slip(y[Y_VBX], y[Y_WB], r, &ds_dv, &ds_dw, &st);
-    const tire_real_t sinkage = r - y[Y_ZB];
-    uint8_t regime = (sinkage > TIRE_R(0.0)) ? REGIME_CONTACT : 0U;
+    (void)tire_ring_slip(y[Y_VBX], y[Y_WB], r, &ds_dv, &ds_dw, &st);
+    uint8_t regime = (y[Y_ZB] < r) ? REGIME_CONTACT : 0U;
     regime |= ((st & TIRE_STATUS_SLIP_SATURATED) != 0U) ? REGIME_SATURATED : 0U;
     regime |= (tire_fabs(y[Y_WB] * r) > TIRE_SLIP_SPEED_REG_MPS) ? 0U : REGIME_SLOW;
     regime |= d->rim_spin_free ? REGIME_RIM_FREE : 0U;
@@ -679,34 +557,21 @@ static bool refresh_due(tire_model_t *model, const drive_t *d)
     } else {
         s->countdown = (uint16_t)(s->countdown - 1U);
     }
-    const tire_real_t change = model->config.refresh_change;
-    if ((change > TIRE_R(0.0)) && !due) {
-        due = (tire_fabs(slip - s->ref_slip) > change) ||
-              (tire_fabs(sinkage - s->ref_sinkage) > (change * tire_fabs(s->ref_sinkage))) ||
-              (tire_fabs(y[Y_DZ] - s->ref_dz) > (change * tire_fabs(s->ref_dz))) ||
-              (tire_fabs(y[Y_WB] - s->ref_spin) > (change * tire_fabs(s->ref_spin)));
-    }
-    if (due) {
-        s->regime = regime;
-        s->ref_slip = slip;
-        s->ref_sinkage = sinkage;
-        s->ref_dz = y[Y_DZ];
-        s->ref_spin = y[Y_WB];
-    }
+    s->regime = regime;
     return due;
 }
 
 static int8_t step_checked(tire_model_t *model, const tire_input_t *input, tire_output_t *output)
 {
     uint32_t status = 0U;
-    const drive_t d = check_inputs(model, input, &status);
+    const tire_drive_t d = check_inputs(model, input, &status);
     int8_t rc = TIRE_OK;
     if (model->started && !state_is_sane(model)) {
         status |= TIRE_STATUS_STATE_RESET; /* corrupted since the last tick */
         model->started = false;
     }
     if (!model->started) {
-        rc = place_at_equilibrium(model, &d);
+        rc = tire_place_at_equilibrium(model, &d);
         model->started = true;
     }
     if (!d.rim_spin_free) {
@@ -717,9 +582,14 @@ static int8_t step_checked(tire_model_t *model, const tire_input_t *input, tire_
         rc = evaluate(model, &d, refresh_due(model, &d), status, f, output);
     }
     if (rc == TIRE_OK) {
-        /* A step that left the state insane is caught by the next tick's
-         * check, before anything is computed from it. */
         apply_step(model, f);
+        if (!state_is_sane(model)) { /* diverged: this tick's outputs come from the re-placed state */
+            status |= TIRE_STATUS_STATE_RESET;
+            rc = tire_place_at_equilibrium(model, &d);
+            if (rc == TIRE_OK) {
+                rc = evaluate(model, &d, true, status, f, output);
+            }
+        }
     }
     if (rc == TIRE_OK) {
         /* The outputs derive from a sane state, but a custom link could still

@@ -144,18 +144,17 @@ void tire_contact_stress(const tire_contact_t *contact, tire_real_t theta_rad, t
     const tire_real_t t1 = contact->theta1_rad;
     const tire_real_t t2 = contact->theta2_rad;
     const tire_real_t tm = contact->thetam_rad;
+    const bool rear = (theta_rad < tm) && ((tm - t2) > TIRE_ARC_MIN_RAD);
+    /* The rear arc maps linearly onto the front one: the equivalent front
+     * angle's delta is delta (t1 - tm) / (tm - t2). One call of each helper,
+     * so that this test entry point adds little code. */
+    const tire_real_t front_delta = rear ? (((theta_rad - t2) * (t1 - tm)) / (tm - t2)) : (t1 - theta_rad);
     arc_angle_t a;
-    if ((theta_rad >= tm) || !((tm - t2) > TIRE_ARC_MIN_RAD)) {
-        const tire_real_t base = front_angle(contact, t1 - theta_rad, &a);
-        shear(contact, t1 - theta_rad, &a, normal_stress(contact, base), stress);
-    } else {
-        /* the rear arc maps linearly onto the front one: delta_front = delta (t1 - tm) / (tm - t2) */
-        const tire_real_t delta = theta_rad - t2;
-        arc_angle_t front;
-        const tire_real_t base = front_angle(contact, (delta * (t1 - tm)) / (tm - t2), &front);
-        rear_angle(contact, delta, &a);
-        shear(contact, t1 - theta_rad, &a, normal_stress(contact, base), stress);
+    const tire_real_t base = front_angle(contact, front_delta, &a);
+    if (rear) {
+        rear_angle(contact, theta_rad - t2, &a);
     }
+    shear(contact, t1 - theta_rad, &a, normal_stress(contact, base), stress);
 }
 
 /* The seven sums of the quadrature over one sub-arc, before the factors |span| R b. */
