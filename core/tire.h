@@ -256,11 +256,16 @@ typedef struct {
     uint8_t ticks;                      /* ticks of a ramp, input_hold_s / tick_s (1: no ramp) */
 } tire_hold_t;
 
-/* Model state: owned by the caller, written only by tire_* functions. */
+/* Model state: owned by the caller, written only by tire_* functions. Of
+ * the config it keeps what the tick reads (the rest is in the soil constants,
+ * the step matrix's schedule and the hold): 4 wheels within 2 KiB. */
 typedef struct {
-    tire_config_t config;
+    tire_wheel_t wheel;
+    tire_link_t link;
+    tire_real_t tick_s;
+    tire_real_t soil_damping_ns_per_m;
     tire_hold_t hold;
-    tire_soil_consts_t soil_consts; /* of config.wheel and config.soil */
+    tire_soil_consts_t soil_consts; /* of the wheel and the soil */
     tire_real_t inv_mass[4];        /* 1 / m_B, 1 / I_B, 1 / m_A, 1 / I_A */
     tire_real_t y[TIRE_STATE_COUNT];
     tire_step_matrix_t step;

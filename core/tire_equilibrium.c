@@ -102,7 +102,7 @@ static int8_t link_deflection(const tire_model_t *model, const tire_drive_t *d, 
         tire_link_state_t ls;
         tire_link_result_t lr;
         tire_link_state_of(y, d, &ls);
-        rc = model->config.link.eval(model->config.link.context, &ls, true, &lr);
+        rc = model->link.eval(model->link.context, &ls, true, &lr);
         const tire_real_t slope = lr.d_dq[axis][axis];
         if ((rc == TIRE_OK) && (slope > TIRE_R(0.0))) {
             const tire_real_t step = (lr.force[axis] - target) / slope;
@@ -117,7 +117,7 @@ static int8_t link_deflection(const tire_model_t *model, const tire_drive_t *d, 
  * The step matrix is refreshed on the next evaluation. */
 int8_t tire_place_at_equilibrium(tire_model_t *model, const tire_drive_t *d)
 {
-    const tire_wheel_t *w = &model->config.wheel;
+    const tire_wheel_t *w = &model->wheel;
     const tire_real_t r = w->radius_m;
     tire_real_t *y = model->y;
     uint32_t unused = 0U;

@@ -111,12 +111,13 @@ static bool model_is_ready(const tire_model_t *model)
     return (model != NULL) && (model->magic == TIRE_MODEL_MAGIC);
 }
 
-/* The per-configuration part of the model: the soil's contact constants and
- * the inverse masses, so that the tick divides by nothing of the config. */
-static void derive(tire_model_t *model)
+/* The per-configuration part of the model for a soil: the contact constants
+ * and the inverse masses, so that the tick divides by nothing of the config. */
+static void derive(tire_model_t *model, const tire_soil_t *soil)
 {
-    const tire_wheel_t *w = &model->config.wheel;
-    tire_soil_consts(w, &model->config.soil, &model->soil_consts);
+    const tire_wheel_t *w = &model->wheel;
+    tire_soil_consts(w, soil, &model->soil_consts);
+    model->soil_damping_ns_per_m = soil->damping_ns_per_m;
     model->inv_mass[0] = TIRE_R(1.0) / w->ring_mass_kg;
     model->inv_mass[1] = TIRE_R(1.0) / w->ring_inertia_kgm2;
     model->inv_mass[2] = TIRE_R(1.0) / w->rim_mass_kg;
@@ -132,8 +133,10 @@ int8_t tire_init(tire_model_t *model, const tire_config_t *config)
         model->magic = 0U;
         if (wheel_is_valid(&config->wheel) && soil_fits_wheel(&config->soil, &config->wheel) &&
             (config->link.eval != NULL) && tick_is_valid(config->tick_s) && schedule_is_valid(config)) {
-            model->config = *config;
-            derive(model);
+            model->wheel = config->wheel;
+            model->link = config->link;
+            model->tick_s = config->tick_s;
+            derive(model, &config->soil);
             /* Whole ticks between scheduled refreshes, at least 1; this wheel's
              * phase within the period spreads a node's refreshes evenly. */
             const uint32_t period = whole_ticks(config->refresh_s, config->tick_s, 65535U);
@@ -165,9 +168,8 @@ int8_t tire_set_soil(tire_model_t *model, const tire_soil_t *soil)
     int8_t rc = TIRE_ERR_ARGUMENT;
     if (model_is_ready(model) && (soil != NULL)) {
         rc = TIRE_ERR_CONFIG;
-        if (soil_fits_wheel(soil, &model->config.wheel)) {
-            model->config.soil = *soil;
-            derive(model);
+        if (soil_fits_wheel(soil, &model->wheel)) {
+            derive(model, soil);
             rc = TIRE_OK;
         }
     }
@@ -180,7 +182,7 @@ int8_t tire_set_link(tire_model_t *model, tire_link_t link)
     if (model_is_ready(model)) {
         rc = TIRE_ERR_CONFIG;
         if (link.eval != NULL) {
-            model->config.link = link;
+            model->link = link;
             model->step.valid = false;
             rc = TIRE_OK;
         }
@@ -198,7 +200,7 @@ int8_t tire_input_from_slip(const tire_model_t *model, tire_real_t ground_speed_
         /* s = 1 - v / (omega R)  =>  omega = v / ((1 - s) R) */
         input->ground_speed_mps = ground_speed_mps;
         input->wheel_speed_radps =
-            ground_speed_mps / ((TIRE_R(1.0) - slip) * model->config.wheel.radius_m);
+            ground_speed_mps / ((TIRE_R(1.0) - slip) * model->wheel.radius_m);
         input->load_n = load_n;
         input->pressure_kpa = pressure_kpa;
         input->drive_torque_nm = TIRE_R(0.0);
@@ -303,7 +305,7 @@ static tire_drive_t check_inputs(tire_model_t *model, const tire_input_t *in, ui
     if (torque_usable) { /* the torque matters only then (the fallback) */
         d.torque_nm = held_input(model, 4U, previous.drive_torque_nm, d.torque_nm);
     }
-    const tire_real_t rim_speed = d.omega_radps * model->config.wheel.radius_m;
+    const tire_real_t rim_speed = d.omega_radps * model->wheel.radius_m;
     if (rim_speed < TIRE_SLIP_SPEED_REG_MPS) {
         if (d.v_mps < TIRE_SLIP_SPEED_REG_MPS) {
             *status |= TIRE_STATUS_STANDSTILL;
@@ -320,8 +322,8 @@ static tire_drive_t check_inputs(tire_model_t *model, const tire_input_t *in, ui
 static void soil_evaluate(const tire_model_t *model, const tire_real_t y[TIRE_STATE_COUNT], bool partials,
                           soil_eval_t *se)
 {
-    const tire_real_t r = model->config.wheel.radius_m;
-    const tire_real_t damping = model->config.soil.damping_ns_per_m;
+    const tire_real_t r = model->wheel.radius_m;
+    const tire_real_t damping = model->soil_damping_ns_per_m;
     se->status = 0U;
     se->slip = tire_ring_slip(y[Y_VBX], y[Y_WB], r, &se->ds_dv, &se->ds_dw, &se->status);
     tire_real_t h = r - y[Y_ZB];
@@ -424,7 +426,7 @@ static bool refresh_step(tire_model_t *model, const tire_drive_t *d, const tire_
     jvv[2][0] -= tf->dmoment_dslip_nm * se->ds_dv * inv_ib;
     jvv[2][2] -= tf->dmoment_dslip_nm * se->ds_dw * inv_ib;
     /* S and G in place */
-    const tire_real_t h = model->config.tick_s;
+    const tire_real_t h = model->tick_s;
     const tire_real_t h2 = h * h;
     for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
         tire_real_t *q = jvq[r];
@@ -445,7 +447,7 @@ static bool refresh_step(tire_model_t *model, const tire_drive_t *d, const tire_
  * the positions by the kinematics. */
 static void apply_step(tire_model_t *model, const tire_real_t f[TIRE_STATE_COUNT])
 {
-    const tire_real_t h = model->config.tick_s;
+    const tire_real_t h = model->tick_s;
     const tire_step_matrix_t *st = &model->step;
     tire_real_t rhs[TIRE_VELOCITY_COUNT];
     for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
@@ -472,7 +474,7 @@ static void write_output(const tire_model_t *model, const soil_eval_t *se, uint3
     out->vertical_force_n = se->fz_total_n;
     out->wheel_torque_nm = se->f.moment_nm;
     out->motion_resistance_n = se->f.resistance_n;
-    out->rolling_resistance_torque_nm = model->config.wheel.radius_m * se->f.resistance_n;
+    out->rolling_resistance_torque_nm = model->wheel.radius_m * se->f.resistance_n;
     out->sinkage_m = se->sinkage_m;
     out->slip = se->slip;
     out->status = status | se->status;
@@ -488,7 +490,7 @@ static int8_t evaluate(tire_model_t *model, const tire_drive_t *d, bool refresh,
     tire_link_result_t lr;
     int8_t rc = TIRE_ERR_LINK;
     tire_link_state_of(y, d, &ls);
-    if ((model->config.link.eval(model->config.link.context, &ls, refresh, &lr) == TIRE_OK) &&
+    if ((model->link.eval(model->link.context, &ls, refresh, &lr) == TIRE_OK) &&
         tire_isfinite(lr.force[0] + lr.force[1] + lr.force[2])) {
         soil_eval_t se;
         soil_evaluate(model, y, refresh, &se);
@@ -523,7 +525,7 @@ static bool state_is_sane(const tire_model_t *model)
     for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
         ok = ok && tire_isfinite(y[i]);
     }
-    const tire_real_t r = model->config.wheel.radius_m;
+    const tire_real_t r = model->wheel.radius_m;
     return ok && (tire_fabs(y[Y_DX]) < LINK_DEFLECTION_MAX) && (tire_fabs(y[Y_DZ]) < LINK_DEFLECTION_MAX) &&
            (tire_fabs(y[Y_DTH]) < LINK_DEFLECTION_MAX) && (y[Y_ZB] > TIRE_R(0.0)) &&
            (y[Y_ZB] < (RING_HEIGHT_MAX_RADII * r)) && (tire_fabs(y[Y_VBX]) < (TIRE_R(2.0) * TIRE_SPEED_MAX_MPS)) &&
@@ -540,7 +542,7 @@ static bool state_is_sane(const tire_model_t *model)
 static bool refresh_due(tire_model_t *model, const tire_drive_t *d)
 {
     const tire_real_t *y = model->y;
-    const tire_real_t r = model->config.wheel.radius_m;
+    const tire_real_t r = model->wheel.radius_m;
     uint32_t st = 0U;
     tire_real_t ds_dv = TIRE_R(0.0);
     tire_real_t ds_dw = TIRE_R(0.0);

@@ -321,7 +321,7 @@ static void test_link_fallback(void)
  * all status words. */
 static uint32_t ramp_to(tire_model_t *m, double ramp_s, double hold_s, tire_output_t *out, bool *finite)
 {
-    const double tick = (double)m->config.tick_s;
+    const double tick = (double)m->tick_s;
     uint32_t seen = 0U;
     *finite = true;
     for (unsigned k = 0; k <= (unsigned)((ramp_s + hold_s) / tick); k++) {

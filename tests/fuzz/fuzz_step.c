@@ -38,10 +38,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     cfg.link = (link == 0U) ? tire_link_linear(&tire_link_table1)
                : (link == 1U) ? tire_link_lssvm(&tire_lssvm_default)
                               : tire_link_lssvm_q(&tire_lssvm_default);
-    /* the step's options from the upper bits: the node's refresh time, the
-     * refresh on change, a 10 ms input hold */
+    /* the step's options from the upper bits: the node's refresh time, a 10 ms input hold */
     cfg.refresh_s = ((data[2] & 0x08U) != 0U) ? TIRE_REFRESH_NODE_S : TIRE_R(0.0);
-    cfg.refresh_change = ((data[2] & 0x10U) != 0U) ? TIRE_R(0.05) : TIRE_R(0.0);
     cfg.input_hold_s = ((data[2] & 0x20U) != 0U) ? TIRE_R(0.01) : TIRE_R(0.0);
     data += 3;
     size -= 3;
