@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The whole test suite (make test): core unit tests in the float and double
-# builds, the freestanding cross-build check, the simulator CLI, the data
-# generator and trainer, gen-check, the DBC against the codec, and the
-# hardware-in-the-loop checks of the CAN node on vcan0.
+# builds, the freestanding cross-build check, the simulator CLI, the
+# transients against the fine-step reference, the data generator and trainer,
+# gen-check, the DBC against the codec, and the hardware-in-the-loop checks
+# of the CAN node on vcan0.
 # Each part prints "N passed, N failed" last; this adds them up.
 set -u
 BUILD=${BUILD:-build}
@@ -41,6 +42,7 @@ run_part "core unit tests, float" "$BUILD/test-core-f32"
 run_part "core unit tests, double" "$BUILD/test-core-f64"
 run_part "core as freestanding Cortex-M4F code" bash tests/check_freestanding.sh
 run_part "tire-sim command line" bash tests/test_cli.sh
+run_part "transients against the fine-step reference" bash tests/test_transient.sh
 run_part "tire-datagen and tire-train" bash tests/test_train.sh
 run_part "generated tables" gen_check
 run_part "CAN database against the codec" "$BUILD/test-dbc" gen/tire.dbc

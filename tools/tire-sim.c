@@ -41,8 +41,6 @@ static const char usage[] =
     "  --tick-ms T        fixed step in ms, 0.05 .. 10 (default 1)\n"
     "  --refresh-ms T     refresh the step's Jacobian every T ms, 0 .. 60000 (default 0: every\n"
     "                     tick; the firmware uses 8)\n"
-    "  --refresh-change C also refresh when the slip moved by C or the sinkage, the link's\n"
-    "                     deflection or the ring's spin by the fraction C, 0 .. 1 (default 0: off)\n"
     "sweep options:\n"
     "  --speed V          ground speed m/s (default 1)\n"
     "  --pressure P       inflation pressure kPa (default 110)\n"
@@ -66,7 +64,6 @@ typedef struct {
     const char *model;
     double tick_ms;
     double refresh_ms;
-    double refresh_change;
     double input_hold_ms;
     const char *load;
     const char *slip;
@@ -156,7 +153,6 @@ static const struct {
     {"--soil", CMD_SWEEP | CMD_RUN, false},     {"--soil-set", CMD_SWEEP | CMD_RUN, false},
     {"--model", CMD_SWEEP | CMD_RUN, false},    {"--tick-ms", CMD_SWEEP | CMD_RUN, false},
     {"--refresh-ms", CMD_SWEEP | CMD_RUN, false}, {"--input-hold-ms", CMD_RUN, false},
-    {"--refresh-change", CMD_SWEEP | CMD_RUN, false},
     {"--load", CMD_SWEEP, false},               {"--slip", CMD_SWEEP, false},
     {"--speed", CMD_SWEEP, false},              {"--pressure", CMD_SWEEP, false},
     {"--settle-s", CMD_SWEEP, false},           {"--scenario", CMD_RUN, false},
@@ -275,8 +271,6 @@ static void parse_options(int argc, char **argv, sim_options_t *o)
             o->tick_ms = number_arg(opt, val);
         } else if (strcmp(opt, "--refresh-ms") == 0) {
             o->refresh_ms = cli_option_number("tire-sim", opt, val, 0.0, 60000.0);
-        } else if (strcmp(opt, "--refresh-change") == 0) {
-            o->refresh_change = cli_option_number("tire-sim", opt, val, 0.0, 1.0);
         } else if (strcmp(opt, "--input-hold-ms") == 0) {
             o->input_hold_ms = cli_option_number("tire-sim", opt, val, 0.0, 1000.0);
         } else if (strcmp(opt, "--load") == 0) {
@@ -330,7 +324,6 @@ static void make_config(const sim_options_t *o, tire_config_t *config)
     config->tick_s = (tire_real_t)(o->tick_ms * 1e-3);
     config->refresh_s = (tire_real_t)(o->refresh_ms * 1e-3);
     config->input_hold_s = (tire_real_t)(o->input_hold_ms * 1e-3);
-    config->refresh_change = (tire_real_t)o->refresh_change;
     if (tire_init(&(tire_model_t){0}, config) != TIRE_OK) {
         die_usage("configuration rejected by the core%s", "");
     }

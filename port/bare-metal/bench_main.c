@@ -58,14 +58,13 @@ static double per_call(uint64_t c, uint32_t calls, double instr_per_count)
  * after the first 50. */
 static tire_model_t core_models[4];
 
-static void core_ticks(tire_link_t link, tire_real_t refresh_s, tire_real_t change, double instr_per_count,
-                       double *mean, double *worst_out)
+static void core_ticks(tire_link_t link, tire_real_t refresh_s, double instr_per_count, double *mean,
+                       double *worst_out)
 {
     tire_config_t cfg;
     tire_config_default(&cfg);
     cfg.link = link;
     cfg.refresh_s = refresh_s;
-    cfg.refresh_change = change;
     cfg.stagger_count = 4U;
     tire_input_t in[4];
     for (unsigned w = 0; w < 4U; w++) {
@@ -231,13 +230,12 @@ int main(void)
             const tire_link_t link = (l == 0U) ? tire_link_linear(&tire_link_table1)
                                      : (l == 1U) ? tire_link_lssvm(&tire_lssvm_default)
                                                  : tire_link_lssvm_q(&tire_lssvm_default);
-            static const struct { double refresh_s, change; const char *what; } pol[] = {
-                {0.0, 0.0, "every tick"}, {0.004, 0.0, "every 4 ms"}, {0.008, 0.0, "every 8 ms"}, {0.016, 0.0, "every 16 ms"},
-                {60.0, 0.02, "on change 0.02"}, {60.0, 0.05, "on change 0.05"}, {0.016, 0.05, "16 ms or change 0.05"}};
+            static const struct { double refresh_s; const char *what; } pol[] = {
+                {0.0, "every tick"}, {0.004, "every 4 ms"}, {0.008, "every 8 ms"}, {0.016, "every 16 ms"}};
             for (unsigned p = 0; p < sizeof pol / sizeof pol[0]; p++) {
                 double mean = 0.0;
                 double worst = 0.0;
-                core_ticks(link, (tire_real_t)pol[p].refresh_s, (tire_real_t)pol[p].change, instr_per_count, &mean, &worst);
+                core_ticks(link, (tire_real_t)pol[p].refresh_s, instr_per_count, &mean, &worst);
                 printf("bench: core, 4 wheels, %s link, refresh %s: mean %.0f, worst %.0f\n", lnames[l], pol[p].what, mean, worst);
             }
         }
