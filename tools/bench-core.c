@@ -80,6 +80,7 @@ static void run_step(unsigned n, tire_link_t link)
     tire_output_t out;
     tire_config_default(&cfg);
     cfg.link = link;
+    cfg.refresh_s = TIRE_REFRESH_NODE_S; /* the node's step, as the firmware runs it */
     (void)tire_init(&w.model, &cfg);
     (void)tire_input_from_slip(&w.model, TIRE_R(2.0), TIRE_R(0.15), TIRE_R(4000.0), TIRE_R(140.0), &w.input);
     (void)tire_step(&w.model, &w.input, &out); /* placement outside the timed loop */
@@ -117,9 +118,9 @@ static const case_t cases[] = {
     {"eval", "LSSVM map float (value + Jacobian)", run_eval, 20000},
     {"eval_q", "LSSVM map fixed point (value + Jacobian)", run_eval_q, 20000},
     {"eval_ref", "LSSVM map in plain double with libm exp (value + Jacobian)", run_eval_ref, 20000},
-    {"step_baseline", "model tick on the baseline link", run_step_baseline, 20000},
-    {"step_lssvm", "model tick on the LSSVM link (float)", run_step_lssvm, 20000},
-    {"step_lssvm_q", "model tick on the LSSVM link (fixed)", run_step_lssvm_q, 20000},
+    {"step_baseline", "model tick on the baseline link (Jacobian every 8 ms)", run_step_baseline, 20000},
+    {"step_lssvm", "model tick on the LSSVM link (float, Jacobian every 8 ms)", run_step_lssvm, 20000},
+    {"step_lssvm_q", "model tick on the LSSVM link (fixed, Jacobian every 8 ms)", run_step_lssvm_q, 20000},
 };
 
 static double now_s(void)

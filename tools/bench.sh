@@ -92,35 +92,209 @@ say "\`build/bench-core accuracy\` and \`valgrind --tool=callgrind build/bench-c
 say "at N = 1000 and 3000 (instructions per call: the difference / 2000)."
 say ""
 
-step "target instruction counts"
-say "## Cost on the emulated targets (QEMU -icount, instructions; repeatable)"
+step "real-time tick on the emulated targets"
+for t in m4:mps2-an386 m3:mps2-an385; do
+    timeout 900 qemu-system-arm -M "${t#*:}" -nographic -icount shift=0 -semihosting-config enable=on,target=native \
+        -kernel "$BUILD/target/bench-${t%%:*}.elf" >"$work/target-${t%%:*}.txt" 2>&1 || true
+done
+# tv TARGET KEY [N]: the Nth number (default 1) after "bench: KEY: " in that target's output
+tv() { sed -n "s/^bench: $2: //p" "$work/target-$1.txt" | head -1 | tr -c '0-9.\n' ' ' | awk -v n="${3:-1}" '{ print $n }'; }
+core_mean() { tv "$1" "core, 4 wheels, $2 link, tick $3 ms, refresh $4" 1; }
+core_worst() { tv "$1" "core, 4 wheels, $2 link, tick $3 ms, refresh $4" 2; }
+div() { awk -v a="$1" -v b="$2" -v f="${3:-%.2f}" 'BEGIN { if (a == "" || b == "" || b == 0) print "-"; else printf f, a / b }'; }
+cpi=1.25
+say "## Real-time tick on the emulated targets (QEMU -icount, instructions; repeatable)"
 say ""
-say "port/bare-metal/bench_main.c, firmware tick = receive + step + send for 4 wheels at 1 ms."
-say "Cycles on a real part are estimated as instructions x 1.25 (a guess for FPU code with"
-say "flash wait states, not a measurement); CPU load for 4 wheels at 1 kHz on 168 MHz."
+say "port/bare-metal/bench_main.c under \`qemu-system-arm -icount shift=0\` (one instruction per virtual"
+say "nanosecond), SysTick calibrated against a loop of known length (resolution 40 instructions)."
+say "*Firmware tick*: fw_tick for 4 wheels (receive the frames, 4 x tire_step, send), 1 ms, on the"
+say "golden scenario (the first 0.6 s of tools/scenarios/field_pass.csv), 400 ticks after 50 of warm-up."
+say "*Core alone*: 4 x tire_step on the same inputs, the wheels staggered as a node's (stagger_index 0..3"
+say "of 4), every tick after the first 50 ms. The node's step refreshes its Jacobian every 8 ms"
+say "(TIRE_REFRESH_NODE_S; docs/design.md \"Refresh schedule\"). Budgets per wheel-tick on the M4F:"
+say "4 200 instructions on the float LSSVM link, 2 000 on the baseline link (docs/design.md \"Budgets\");"
+say "none for the fixed-point link or the M3, reported only. Reproduce: \`make cross\`, then"
+say "\`qemu-system-arm -M mps2-an386 -nographic -icount shift=0 -semihosting-config enable=on,target=native -kernel build/target/bench-m4.elf\`"
+say "(mps2-an385 and bench-m3.elf for the M3)."
 say ""
-say "| target | lssvm_eval | lssvm_eval_q | terrain quadrature | tick baseline | tick LSSVM | tick LSSVM fixed | est. load, LSSVM float (fixed) |"
-say "|---|---|---|---|---|---|---|---|"
-for t in "m4 mps2-an386 Cortex-M4F" "m3 mps2-an385 Cortex-M3_soft_float"; do
+say "| target | link | firmware tick, mean | per wheel-tick | budget per wheel-tick | within | worst firmware tick | worst / mean | core alone, mean | core alone, worst | worst / mean |"
+say "|---|---|---|---|---|---|---|---|---|---|---|"
+for t in "m4 Cortex-M4F" "m3 Cortex-M3_soft_float"; do
     set -- $t
-    timeout 600 qemu-system-arm -M "$2" -nographic -icount shift=0 -semihosting-config enable=on,target=native \
-        -kernel "$BUILD/target/bench-$1.elf" >"$work/target-$1.txt" 2>&1 || true
-    say "$(awk -v name="${3//_/ }" '
-        /instructions per call/ { split($0, a, /lssvm_eval |, lssvm_eval_q |, terrain | \(/); e = a[2]; q = a[3]; tq = a[4] }
-        /baseline link/ { b = $NF } /lssvm link/ { l = $NF } /lssvm_q link/ { f = $NF }
-        END { printf "| %s | %s | %s | %s | %s | %s | %s | %.0f %% (%.0f %%) |", name, e, q, tq, b, l, f,
-              l * 1.25 * 1000 / 168e6 * 100, f * 1.25 * 1000 / 168e6 * 100 }' "$work/target-$1.txt")"
+    for l in baseline lssvm lssvm_q; do
+        mean=$(tv "$1" "instructions per tick, 4 wheels, $l link")
+        worst=$(tv "$1" "worst tick, 4 wheels, $l link")
+        budget="-"
+        within="-"
+        if [ "$1" = m4 ] && [ "$l" != lssvm_q ]; then
+            budget=$([ "$l" = lssvm ] && echo 4200 || echo 2000)
+            within=$(awk -v m="$mean" -v b="$budget" 'BEGIN { print (m / 4 <= b) ? "yes" : "no" }')
+        fi
+        say "| ${2//_/ } | $l | $mean | $(div "$mean" 4 %.0f) | $budget | $within | $worst | $(div "$worst" "$mean") | $(core_mean "$1" "$l" 1 "8 ms") | $(core_worst "$1" "$l" 1 "8 ms") | $(div "$(core_worst "$1" "$l" 1 "8 ms")" "$(core_mean "$1" "$l" 1 "8 ms")") |"
+    done
 done
 say ""
-say "DESIGN.md section 5 budgets 4 200 cycles per wheel-tick (10 % of a 168 MHz M4F for 4"
-say "wheels at 1 kHz); the figures above are per tick for 4 wheels."
+say "The firmware's worst tick is the one that decodes the 10 ms input frames and encodes the outputs:"
+say "mean firmware tick by its phase in the 10 ms frame cycle, M4F, LSSVM link:"
+say "$(sed -n 's/^bench: tick by phase in the 10 ms frame cycle, 4 wheels, lssvm link: //p' "$work/target-m4.txt" | tr ' ' '\n' | paste -sd '/' | sed 's|/| / |g')"
+say "(the core's part alternates between a tick with one wheel's refresh and one without; the CAN"
+say "work of the frame ticks, port/bare-metal/firmware.c and core/tire_can.c, comes on top)."
 say ""
+say "### Cost per call (instructions)"
+say ""
+say "| target | lssvm_eval, value + Jacobian | value only | lssvm_eval_q, value + Jacobian | value only | soil quadrature with partials | forces only | 5 x 5 LU factor (with fill) | LU solve | support vectors |"
+say "|---|---|---|---|---|---|---|---|---|---|"
+for t in "m4 Cortex-M4F" "m3 Cortex-M3_soft_float"; do
+    set -- $t
+    a="instructions per call"
+    b="instructions per call, between refreshes"
+    say "| ${2//_/ } | $(tv "$1" "$a" 1) | $(tv "$1" "$b" 1) | $(tv "$1" "$a" 2) | $(tv "$1" "$b" 2) | $(tv "$1" "$a" 3) | $(tv "$1" "$b" 3) | $(tv "$1" "$b" 5) | $(tv "$1" "$b" 4) | $(tv "$1" "$a" 4) |"
+done
+say ""
+say "| target | link | tire_step of one wheel, no refresh | with a refresh |"
+say "|---|---|---|---|"
+for t in "m4 Cortex-M4F" "m3 Cortex-M3_soft_float"; do
+    set -- $t
+    for l in baseline lssvm lssvm_q; do
+        say "| ${2//_/ } | $l | $(tv "$1" "tire_step, 1 wheel, $l link" 1) | $(tv "$1" "tire_step, 1 wheel, $l link" 2) |"
+    done
+done
+say ""
+
+step "refresh period: cost and transient error"
+rm -rf "$work/ref-frames" "$work/ref-signal"
+transient() { # output, extra options of tools/transient.sh...
+    local out=$1
+    shift
+    BUILD="$BUILD" bash tools/transient.sh --ref-args "--refresh-ms 0" "$@" >"$out"
+}
+# largest of each quantity over the rows of the scenarios named (all when none)
+worst_of() { # csv, model, scenarios...
+    local csv=$1 model=$2
+    shift 2
+    awk -F, -v model="$model" -v only="$*" '
+        BEGIN { n = split(only, s, " "); for (i = 1; i <= n; i++) want[s[i]] = 1 }
+        NR > 1 && $2 == model && (n == 0 || ($1 in want)) {
+            for (k = 4; k <= 6; k++) if ($k > m[k]) m[k] = $k
+        }
+        END { printf "%.1f / %.1f / %.1f", m[4], m[5], m[6] }' "$csv"
+}
+on_data="field_pass load_osc_6hz torque_ripple_30hz"
+say "### Refresh period (M4F, core alone, 4 wheels, 1 ms tick)"
+say ""
+say "Instructions per 4-wheel tick, mean / worst, and the largest transient error at 1 ms against"
+say "the fine-step reference (next section), drawbar pull N / vertical force N / torque N m: baseline"
+say "over every scenario, LSSVM over those where the map stays on its data ($on_data;"
+say "the others are dominated by the map, not the step)."
+say ""
+say "| refresh | baseline | lssvm | lssvm_q | baseline error | lssvm error |"
+say "|---|---|---|---|---|---|"
+for p in "every tick:0" "4 ms:4" "8 ms:8" "16 ms:16"; do
+    what=${p%%:*}
+    transient "$work/refresh-${p#*:}.csv" --ticks 1 --models "baseline lssvm" --run-args "--refresh-ms ${p#*:}" --ref-cache "$work/ref-frames"
+    row="| $what"
+    for l in baseline lssvm lssvm_q; do
+        row="$row | $(core_mean m4 "$l" 1 "$what") / $(core_worst m4 "$l" 1 "$what")"
+    done
+    say "$row | $(worst_of "$work/refresh-${p#*:}.csv" baseline) | $(worst_of "$work/refresh-${p#*:}.csv" lssvm "$on_data") |"
+done
+say ""
+say "### CPU load for 4 wheels on a 168 MHz Cortex-M4F"
+say ""
+say "From the instruction counts above at $cpi cycles per instruction: an assumption (FPU code from"
+say "flash with wait states and the ART accelerator), not a measurement. Core alone with the node's"
+say "refresh period of 8 ms (the refresh falls every 8, 4, 2 and 1 ticks at 1, 2, 5 and 10 ms). The"
+say "firmware at 1 ms adds its CAN work: $(awk -v f="$(tv m4 "instructions per tick, 4 wheels, lssvm link")" -v c="$(core_mean m4 lssvm 1 "8 ms")" 'BEGIN { printf "%.0f", f - c }') instructions per tick on average (firmware tick minus core alone, LSSVM link)."
+say ""
+say "| tick | baseline, instructions per tick | load | lssvm | load | lssvm_q | load |"
+say "|---|---|---|---|---|---|---|"
+for tk in 1 2 5 10; do
+    row="| $tk ms"
+    for l in baseline lssvm lssvm_q; do
+        m=$(core_mean m4 "$l" "$tk" "8 ms")
+        row="$row | $m | $(awk -v m="$m" -v c="$cpi" -v t="$tk" 'BEGIN { printf "%.1f %%", m * c / (168e6 * t * 1e-3) * 100 }')"
+    done
+    say "$row |"
+done
+say ""
+
+step "transients against the fine-step reference"
+transient "$work/after.csv" --run-args "--refresh-ms 8" --ref-cache "$work/ref-frames"
+say "## Transients against a fine-step double reference"
+say ""
+say "Every scenario of tools/scenarios (inputs as 10 ms frames, zero-order hold; make-scenarios.sh),"
+say "4 wheels, through \`tire-sim run\`: the float core at 1, 2 and 5 ms against the double core at"
+say "0.05 ms with its Jacobian every tick, by tools/transient.sh; largest difference of drawbar pull N /"
+say "vertical force N / wheel torque N m over every wheel and every common tick. *Before*: main's code"
+say "before the Rosenbrock-W step (tools/transient-before.csv). *After*: this tree, the node's step"
+say "(\`--refresh-ms 8\`, inputs used as they arrive). Bounds at 1 ms: baseline at most 1.5 x its error"
+say "before; LSSVM links at most 2 x the baseline's error after + 20 N (N m). tests/test_transient.sh"
+say "pins them. Reproduce: \`bash tools/transient.sh --run-args \"--refresh-ms 8\" --ref-args \"--refresh-ms 0\"\`."
+say ""
+say "| scenario | link | tick ms | before | after | bound at 1 ms | within |"
+say "|---|---|---|---|---|---|---|"
+awk -F, '
+    FILENAME ~ /before/ { if ($1 !~ /^#/ && $1 != "scenario") b[$1 "," $2 "," $3] = $4 " " $5 " " $6; next }
+    FNR == 1 { next }
+    { key = $1 "," $2 "," $3; a[key] = $4 " " $5 " " $6; order[++n] = key }
+    END {
+        for (i = 1; i <= n; i++) {
+            split(order[i], k, ",")
+            split(a[order[i]], e, " ")
+            bound = "-"; within = "-"
+            if (k[3] == 1) {
+                if (k[2] == "baseline") { split(b[order[i]], r, " "); f = 1.5; add = 0 }
+                else { split(a[k[1] ",baseline,1"], r, " "); f = 2; add = 20 }
+                ok = 1
+                for (j = 1; j <= 3; j++) { lim[j] = f * r[j] + add; if (e[j] > lim[j] + 0.05) ok = 0 }
+                bound = sprintf("%.1f / %.1f / %.1f", lim[1], lim[2], lim[3])
+                within = ok ? "yes" : "**no**"
+            }
+            split(b[order[i]], p, " ")
+            printf "| %s | %s | %s | %s / %s / %s | %s / %s / %s | %s | %s |\n", k[1], k[2], k[3], p[1], p[2], p[3], e[1], e[2], e[3], bound, within
+        }
+    }' tools/transient-before.csv "$work/after.csv" | while IFS= read -r line; do say "$line"; done
+say ""
+say "Where the LSSVM rows miss the bound (**no**), the reference itself, in double with the Jacobian"
+say "every tick, drives the default map out of its training data (the ring's deflection rates of a"
+say "15 Hz load swing, 20 ms load ramps and slip changes): the difference is the map's sensitivity there,"
+say "not the step's; the test pins these rows at 1.1 x the errors measured (docs/design.md \"Transients\")."
+say ""
+
+step "input hold"
+bash tools/scenarios/make-scenarios.sh "$work/signal" 1
+signal_scn=""
+for f in "$work"/signal/*.csv; do signal_scn="$signal_scn tools/scenarios/$(basename "$f")"; done
+transient "$work/hold-zoh-frames.csv" --scenarios "$signal_scn" --ticks 1 --models "baseline lssvm" --run-args "--refresh-ms 8" --ref-cache "$work/ref-frames"
+transient "$work/hold-zoh.csv" --scenarios "$signal_scn" --ticks 1 --models "baseline lssvm" --run-args "--refresh-ms 8" --ref-dir "$work/signal" --ref-cache "$work/ref-signal"
+transient "$work/hold-foh.csv" --scenarios "$signal_scn" --ticks 1 --models "baseline lssvm" --run-args "--refresh-ms 8 --input-hold-ms 10" --ref-dir "$work/signal" --ref-cache "$work/ref-signal"
+say "### Input hold: frames used as they arrive, or ramped in over the frame cycle"
+say ""
+say "The same runs at 1 ms (node's step) with the inputs used as they arrive (\`input_hold_s\` = 0, the"
+say "default) and ramped in linearly over the 10 ms cycle (\`--input-hold-ms 10\`), against the reference"
+say "driven by the same 10 ms frames and against the reference driven by the same signals in 1 ms frames"
+say "(make-scenarios.sh DIR 1: closer to what the vehicle did). Drawbar pull N / vertical force N /"
+say "torque N m, largest over the wheels and ticks."
+say ""
+say "| scenario | link | as they arrive, vs 10 ms frames | as they arrive, vs 1 ms frames | ramped over 10 ms, vs 1 ms frames |"
+say "|---|---|---|---|---|"
+awk -F, '
+    FNR == 1 { f++; next }
+    { key = $1 "," $2; v[f, key] = $4 " / " $5 " / " $6; if (f == 1) order[++n] = key }
+    END { for (i = 1; i <= n; i++) { split(order[i], k, ","); printf "| %s | %s | %s | %s | %s |\n", k[1], k[2], v[1, order[i]], v[2, order[i]], v[3, order[i]] } }' \
+    "$work/hold-zoh-frames.csv" "$work/hold-zoh.csv" "$work/hold-foh.csv" | while IFS= read -r line; do say "$line"; done
+say ""
+say "A ramp over the cycle delays every change by half a cycle more: against the signal it is further"
+say "off than the steps on the baseline link in every scenario, so the core uses the inputs as they"
+say "arrive by default (docs/design.md \"Input hold\")."
+say ""
+
 
 step "flash, RAM and stack per target"
 say "## Flash, RAM and stack per target (static, from the build; $(arm-none-eabi-gcc --version | head -1))"
 say ""
 say "tests/target/size.sh, the figures \`make size\` checks for the M4F (budgets: core + model 32768 B"
-say "of flash with nothing in RAM, firmware state 2048 B, stack 2048 B). Core + model: core/*.c and"
+say "of flash with nothing in RAM, firmware state 2048 B, stack 1024 B). Core + model: core/*.c and"
 say "gen/tire_lssvm_model.c compiled for the target at -O2 -ffunction-sections and linked relocatably;"
 say "text is .text + .rodata (flash). On the M3 the core calls libgcc's soft-float routines: they are"
 say "in the image's figure, not in this one. Image: build/target/bench-T.elf (firmware.c, bench_main.c,"

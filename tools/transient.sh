@@ -9,6 +9,7 @@
 #
 # usage: tools/transient.sh [--scenarios "F ..."] [--models "M ..."] [--ticks "T ..."]
 #                           [--ref-tick-ms T] [--run-args "..."] [--ref-args "..."] [--ref-dir DIR]
+#                           [--ref-cache DIR]
 # Defaults: every tools/scenarios/*.csv, models baseline lssvm lssvm-q, ticks
 # 1 2 5, reference at 0.05 ms. FLOAT_SIM and REF_SIM name the simulators
 # (default $BUILD/tire-sim and $BUILD/f64/tire-sim): FLOAT_SIM of another
@@ -17,6 +18,9 @@
 # --ref-dir drives the reference with DIR/NAME.csv instead of the scenario
 # NAME.csv itself: the same signals in finer frames (make-scenarios.sh DIR 1)
 # measure how far the runs' 10 ms frames are from the signal itself.
+# --ref-cache DIR keeps the reference runs there and takes them from there
+# when present (the reference is the slow part): give every combination of
+# --ref-dir, --ref-tick-ms and --ref-args its own DIR.
 set -eu
 BUILD=${BUILD:-build}
 FLOAT_SIM=${FLOAT_SIM:-$BUILD/tire-sim}
@@ -28,6 +32,7 @@ ref_tick=0.05
 run_args=""
 ref_args=""
 ref_dir=""
+ref_cache=""
 die() { echo "transient: $*" >&2; exit 2; }
 while [ $# -gt 0 ]; do
     [ $# -ge 2 ] || die "option '$1' needs a value"
@@ -39,6 +44,7 @@ while [ $# -gt 0 ]; do
     --run-args) run_args=$2 ;;
     --ref-args) ref_args=$2 ;;
     --ref-dir) ref_dir=$2 ;;
+    --ref-cache) ref_cache=$2 ;;
     *) die "unknown option '$1'" ;;
     esac
     shift 2
@@ -48,6 +54,7 @@ for sim in "$FLOAT_SIM" "$REF_SIM"; do
 done
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+[ -z "$ref_cache" ] || mkdir -p "$ref_cache"
 echo "scenario,model,tick_ms,drawbar_pull_N,vertical_force_N,torque_Nm"
 for scn in $scenarios; do
     [ -r "$scn" ] || { echo "transient: cannot read scenario '$scn'" >&2; exit 1; }
@@ -56,9 +63,14 @@ for scn in $scenarios; do
     [ -r "$ref_scn" ] || { echo "transient: cannot read scenario '$ref_scn'" >&2; exit 1; }
     for model in $models; do
         # the reference rows on the 1 ms grid: every tick compared lies on it
-        # shellcheck disable=SC2086
-        "$REF_SIM" run --scenario "$ref_scn" --model "$model" --tick-ms "$ref_tick" $ref_args |
-            awk -F, 'NR > 1 && $1 ~ /000$/' >"$work/ref.csv"
+        ref="$work/ref.csv"
+        [ -z "$ref_cache" ] || ref="$ref_cache/$(basename "$ref_scn" .csv)-$model.csv"
+        if [ ! -s "$ref" ]; then
+            # shellcheck disable=SC2086
+            "$REF_SIM" run --scenario "$ref_scn" --model "$model" --tick-ms "$ref_tick" $ref_args |
+                awk -F, 'NR > 1 && $1 ~ /000$/' >"$ref.tmp"
+            mv "$ref.tmp" "$ref"
+        fi
         for tick in $ticks; do
             # shellcheck disable=SC2086
             "$FLOAT_SIM" run --scenario "$scn" --model "$model" --tick-ms "$tick" $run_args >"$work/run.csv"
@@ -76,7 +88,7 @@ for scn in $scenarios; do
                 END {
                     if (n == 0) { print "transient: no common tick times in " scn > "/dev/stderr"; exit 1 }
                     printf "%s,%s,%s,%.1f,%.1f,%.1f\n", scn, model, tick, edp, efz, etq
-                }' "$work/ref.csv" "$work/run.csv"
+                }' "$ref" "$work/run.csv"
         done
     done
 done

@@ -3,7 +3,9 @@
  * instructions: run under `qemu-system-arm -icount shift=0`, where virtual
  * time advances one step per instruction, and read SysTick, calibrated
  * against a loop of known length. Prints instructions per call for the SD
- * map, the soil quadrature and a whole firmware tick (4 wheels).
+ * map, the soil quadrature and the step's LU, per tire_step of one wheel,
+ * per tick of the core alone for 4 wheels (refresh periods, tick lengths)
+ * and per whole firmware tick (4 wheels, CAN included).
  */
 #include <stdio.h>
 
@@ -52,24 +54,38 @@ static double per_call(uint64_t c, uint32_t calls, double instr_per_count)
     return (double)c * instr_per_count / (double)calls;
 }
 
+/* The committed links, in the bench's order. */
+static const char *const link_names[3] = {"baseline", "lssvm", "lssvm_q"};
+
+static tire_link_t link_of(unsigned l)
+{
+    return (l == 0U) ? tire_link_linear(&tire_link_table1)
+           : (l == 1U) ? tire_link_lssvm(&tire_lssvm_default)
+                       : tire_link_lssvm_q(&tire_lssvm_default);
+}
+
 /* The core alone on the golden scenario (0.6 s of the field pass, 4 wheels,
- * 10 ms frames held): 4 x tire_step per tick, the wheels staggered as the
- * firmware does; instructions per tick on average and in the worst tick
- * after the first 50. */
+ * 10 ms frames held), at a tick of tick_ms: 4 x tire_step per tick, the
+ * wheels staggered as a 4-wheel node does (docs/design.md "Refresh
+ * schedule"); instructions per tick on average and in the worst tick, after
+ * the first 50 ms (placement and the first frames). */
 static tire_model_t core_models[4];
 
-static void core_ticks(tire_link_t link, tire_real_t refresh_s, double instr_per_count, double *mean,
+static void core_ticks(unsigned l, unsigned tick_ms, tire_real_t refresh_s, double instr_per_count, double *mean,
                        double *worst_out)
 {
     tire_config_t cfg;
     tire_config_default(&cfg);
-    cfg.link = link;
+    cfg.link = link_of(l);
+    cfg.tick_s = (tire_real_t)tick_ms / TIRE_R(1000.0); /* 10 ms exactly as TIRE_R(0.01), the longest tick */
     cfg.refresh_s = refresh_s;
     cfg.stagger_count = 4U;
     tire_input_t in[4];
     for (unsigned w = 0; w < 4U; w++) {
         cfg.stagger_index = (uint8_t)w;
-        (void)tire_init(&core_models[w], &cfg);
+        if (tire_init(&core_models[w], &cfg) != TIRE_OK) {
+            printf("bench: tire_init rejected the configuration\n");
+        }
         in[w].drive_torque_valid = false;
         in[w].drive_torque_nm = TIRE_R(0.0);
     }
@@ -77,8 +93,8 @@ static void core_ticks(tire_link_t link, tire_real_t refresh_s, double instr_per
     uint64_t total = 0U;
     uint64_t worst = 0U;
     unsigned counted = 0;
-    for (unsigned tick = 1; tick <= 600U; tick++) {
-        while ((row < GOLDEN_ROWS) && (golden_rows[row].tick <= tick)) {
+    for (unsigned now_ms = tick_ms; now_ms <= 600U; now_ms += tick_ms) {
+        while ((row < GOLDEN_ROWS) && (golden_rows[row].tick <= now_ms)) {
             const golden_row_t *r = &golden_rows[row++];
             in[r->wheel].ground_speed_mps = (tire_real_t)r->v;
             in[r->wheel].wheel_speed_radps = (tire_real_t)r->omega;
@@ -91,7 +107,7 @@ static void core_ticks(tire_link_t link, tire_real_t refresh_s, double instr_per
             (void)tire_step(&core_models[w], &in[w], &o);
         }
         const uint64_t c = counts() - t0;
-        if (tick > 50U) {
+        if (now_ms > 50U) {
             total += c;
             worst = (c > worst) ? c : worst;
             counted++;
@@ -114,7 +130,7 @@ int main(void)
     const double instr_per_count = 4000000.0 / (double)cal;
     printf("bench: calibration: 4000000 instructions = %lu SysTick counts\n", (unsigned long)cal);
 
-    /* the SD map alone: LSSVM float and fixed, value + Jacobian */
+    /* the SD map alone: LSSVM float and fixed, value + Jacobian and value only */
     tire_real_t x[7] = {TIRE_R(0.001), TIRE_R(0.015), TIRE_R(-0.01), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(140.0)};
     tire_real_t y[3];
     tire_real_t jac[3][7];
@@ -122,91 +138,69 @@ int main(void)
     int32_t yq[3];
     int32_t jq[3][7];
     uint32_t st;
-    t0 = counts();
-    for (uint32_t k = 0; k < 200U; k++) {
-        x[0] = TIRE_R(0.001) + (TIRE_R(1e-6) * (tire_real_t)k);
-        (void)tire_lssvm_eval(&tire_lssvm_default, x, y, jac, &st);
+    double eval_f[2];
+    double eval_q[2];
+    for (unsigned with_jac = 0; with_jac < 2U; with_jac++) {
+        t0 = counts();
+        for (uint32_t k = 0; k < 200U; k++) {
+            x[0] = TIRE_R(0.001) + (TIRE_R(1e-6) * (tire_real_t)k);
+            (void)tire_lssvm_eval(&tire_lssvm_default, x, y, (with_jac != 0U) ? jac : NULL, &st);
+        }
+        eval_f[with_jac] = per_call(counts() - t0, 200U, instr_per_count);
+        t0 = counts();
+        for (uint32_t k = 0; k < 200U; k++) {
+            xq[0] = 16777 + (int32_t)k;
+            (void)tire_lssvm_eval_q(&tire_lssvm_default, xq, yq, (with_jac != 0U) ? jq : NULL, &st);
+        }
+        eval_q[with_jac] = per_call(counts() - t0, 200U, instr_per_count);
     }
-    const double eval_f = per_call(counts() - t0, 200U, instr_per_count);
-    t0 = counts();
-    for (uint32_t k = 0; k < 200U; k++) {
-        x[0] = TIRE_R(0.001) + (TIRE_R(1e-6) * (tire_real_t)k);
-        (void)tire_lssvm_eval(&tire_lssvm_default, x, y, NULL, &st);
-    }
-    printf("bench: value only %.0f\n", per_call(counts() - t0, 200U, instr_per_count));
-    t0 = counts();
-    for (uint32_t k = 0; k < 200U; k++) {
-        xq[0] = 16777 + (int32_t)k;
-        (void)tire_lssvm_eval_q(&tire_lssvm_default, xq, yq, jq, &st);
-    }
-    const double eval_q = per_call(counts() - t0, 200U, instr_per_count);
-    /* the soil quadrature alone */
+    /* the soil quadrature alone, forces only and with the partials a refresh needs */
     tire_config_t cfg;
     tire_config_default(&cfg);
     tire_terrain_forces_t tf;
     tire_soil_consts_t consts;
     tire_soil_consts(&cfg.wheel, &cfg.soil, &consts);
-    t0 = counts();
-    for (uint32_t k = 0; k < 200U; k++) {
-        tire_terrain_forces(&consts, TIRE_R(0.02) + (TIRE_R(1e-6) * (tire_real_t)k), TIRE_R(0.15), false, &tf);
-    }
-    const double soil = per_call(counts() - t0, 200U, instr_per_count);
-    t0 = counts();
-    for (uint32_t k = 0; k < 200U; k++) {
-        tire_terrain_forces(&consts, TIRE_R(0.02) + (TIRE_R(1e-6) * (tire_real_t)k), TIRE_R(0.15), true, &tf);
-    }
-    printf("bench: terrain with partials %.0f\n", per_call(counts() - t0, 200U, instr_per_count));
-    {
-        tire_real_t sm[5][5];
-        uint8_t perm[5];
-        tire_real_t bv[5];
-        tire_real_t xv[5];
+    double soil[2];
+    for (unsigned partials = 0; partials < 2U; partials++) {
         t0 = counts();
         for (uint32_t k = 0; k < 200U; k++) {
-            for (uint32_t r = 0; r < 5U; r++) {
-                for (uint32_t c = 0; c < 5U; c++) {
-                    sm[r][c] = (r == c) ? TIRE_R(2.0) : TIRE_R(0.1) * (tire_real_t)(r + c + k);
-                }
+            tire_terrain_forces(&consts, TIRE_R(0.02) + (TIRE_R(1e-6) * (tire_real_t)k), TIRE_R(0.15), partials != 0U, &tf);
+        }
+        soil[partials] = per_call(counts() - t0, 200U, instr_per_count);
+    }
+    /* the refresh's 5 x 5 factorisation (matrix fill included) and a step's solve */
+    tire_real_t sm[5][5];
+    uint8_t perm[5];
+    tire_real_t bv[5] = {TIRE_R(0.0)};
+    tire_real_t xv[5];
+    t0 = counts();
+    for (uint32_t k = 0; k < 200U; k++) {
+        for (uint32_t r = 0; r < 5U; r++) {
+            for (uint32_t c = 0; c < 5U; c++) {
+                sm[r][c] = (r == c) ? TIRE_R(2.0) : TIRE_R(0.1) * (tire_real_t)(r + c + k);
             }
-            (void)tire_lu_factor(sm, perm);
         }
-        printf("bench: lu with fill %.0f\n", per_call(counts() - t0, 200U, instr_per_count));
-        t0 = counts();
-        for (uint32_t k = 0; k < 200U; k++) {
-            bv[k % 5U] = (tire_real_t)k;
-            tire_lu_solve(sm, perm, bv, xv);
-        }
-        printf("bench: lu solve %.0f\n", per_call(counts() - t0, 200U, instr_per_count));
+        (void)tire_lu_factor(sm, perm);
     }
-    {
-        volatile tire_real_t sinkv = TIRE_R(0.0);
-        tire_real_t sa = TIRE_R(0.0);
-        tire_real_t ca = TIRE_R(0.0);
-        t0 = counts();
-        for (uint32_t k = 0; k < 200U; k++) { sinkv = tire_log(TIRE_R(0.01) + (TIRE_R(1e-5) * (tire_real_t)k)); }
-        printf("bench: log %.0f\n", per_call(counts() - t0, 200U, instr_per_count));
-        t0 = counts();
-        for (uint32_t k = 0; k < 200U; k++) { sinkv = tire_acos(TIRE_R(0.95) + (TIRE_R(1e-5) * (tire_real_t)k)); }
-        printf("bench: acos %.0f\n", per_call(counts() - t0, 200U, instr_per_count));
-        t0 = counts();
-        for (uint32_t k = 0; k < 200U; k++) { tire_sincos(TIRE_R(0.3) + (TIRE_R(1e-5) * (tire_real_t)k), &sa, &ca); sinkv = sa + ca; }
-        printf("bench: sincos %.0f\n", per_call(counts() - t0, 200U, instr_per_count));
-        t0 = counts();
-        for (uint32_t k = 0; k < 200U; k++) { sinkv = tire_exp_neg(TIRE_R(0.3) + (TIRE_R(1e-5) * (tire_real_t)k)); }
-        printf("bench: exp_neg %.0f\n", per_call(counts() - t0, 200U, instr_per_count));
-        t0 = counts();
-        for (uint32_t k = 0; k < 200U; k++) { sinkv = (tire_real_t)k; }
-        printf("bench: empty %.0f\n", per_call(counts() - t0, 200U, instr_per_count));
-        (void)sinkv;
+    const double lu_factor = per_call(counts() - t0, 200U, instr_per_count);
+    t0 = counts();
+    for (uint32_t k = 0; k < 200U; k++) {
+        bv[k % 5U] = (tire_real_t)k;
+        tire_lu_solve(sm, perm, bv, xv);
     }
+    const double lu_solve = per_call(counts() - t0, 200U, instr_per_count);
     printf("bench: instructions per call: lssvm_eval %.0f, lssvm_eval_q %.0f, terrain %.0f (%lu support vectors)\n",
-           eval_f, eval_q, soil, (unsigned long)tire_lssvm_default.sv_count);
-    /* one wheel's tire_step, steady inputs: without a refresh, and with one every tick */
+           eval_f[1], eval_q[1], soil[1], (unsigned long)tire_lssvm_default.sv_count);
+    printf("bench: instructions per call, between refreshes: lssvm value %.0f, lssvm_q value %.0f, terrain forces %.0f, "
+           "lu solve %.0f; lu factor %.0f\n",
+           eval_f[0], eval_q[0], soil[0], lu_solve, lu_factor);
+    /* one wheel's tire_step on steady inputs, without a refresh and with one every tick */
     for (unsigned l = 0; l < 3U; l++) {
+        double step[2];
         for (unsigned every = 0; every < 2U; every++) {
             tire_config_t c1;
             tire_config_default(&c1);
-            c1.link = (l == 0U) ? tire_link_linear(&tire_link_table1) : (l == 1U) ? tire_link_lssvm(&tire_lssvm_default) : tire_link_lssvm_q(&tire_lssvm_default);
+            c1.link = link_of(l);
             c1.refresh_s = (every != 0U) ? TIRE_R(0.0) : TIRE_R(60.0);
             static tire_model_t m1;
             tire_input_t in1;
@@ -220,29 +214,31 @@ int main(void)
             for (unsigned k = 0; k < 100U; k++) {
                 (void)tire_step(&m1, &in1, &o1);
             }
-            printf("bench: tire_step, link %u, %s: %.0f\n", l, every ? "refresh every tick" : "no refresh", per_call(counts() - t0, 100U, instr_per_count));
+            step[every] = per_call(counts() - t0, 100U, instr_per_count);
+        }
+        printf("bench: tire_step, 1 wheel, %s link: without refresh %.0f, with refresh %.0f\n", link_names[l], step[0],
+               step[1]);
+    }
+    /* the core alone, 4 wheels: refresh periods at 1 ms, the node's period at
+     * the other ticks */
+    static const struct {
+        unsigned tick_ms;
+        double refresh_s;
+        const char *what;
+    } runs[] = {{1U, 0.0, "every tick"}, {1U, 0.004, "4 ms"}, {1U, 0.008, "8 ms"}, {1U, 0.016, "16 ms"},
+                {2U, 0.008, "8 ms"},     {5U, 0.008, "8 ms"},   {10U, 0.008, "8 ms"}};
+    for (unsigned l = 0; l < 3U; l++) {
+        for (unsigned p = 0; p < sizeof runs / sizeof runs[0]; p++) {
+            double mean = 0.0;
+            double worst = 0.0;
+            core_ticks(l, runs[p].tick_ms, (tire_real_t)runs[p].refresh_s, instr_per_count, &mean, &worst);
+            printf("bench: core, 4 wheels, %s link, tick %u ms, refresh %s: mean %.0f, worst %.0f\n", link_names[l],
+                   runs[p].tick_ms, runs[p].what, mean, worst);
         }
     }
-    /* the core alone, 4 wheels: refresh policies */
-    {
-        static const char *const lnames[3] = {"baseline", "lssvm", "lssvm_q"};
-        for (unsigned l = 0; l < 3U; l++) {
-            const tire_link_t link = (l == 0U) ? tire_link_linear(&tire_link_table1)
-                                     : (l == 1U) ? tire_link_lssvm(&tire_lssvm_default)
-                                                 : tire_link_lssvm_q(&tire_lssvm_default);
-            static const struct { double refresh_s; const char *what; } pol[] = {
-                {0.0, "every tick"}, {0.004, "every 4 ms"}, {0.008, "every 8 ms"}, {0.016, "every 16 ms"}};
-            for (unsigned p = 0; p < sizeof pol / sizeof pol[0]; p++) {
-                double mean = 0.0;
-                double worst = 0.0;
-                core_ticks(link, (tire_real_t)pol[p].refresh_s, instr_per_count, &mean, &worst);
-                printf("bench: core, 4 wheels, %s link, refresh %s: mean %.0f, worst %.0f\n", lnames[l], pol[p].what, mean, worst);
-            }
-        }
-    }
-    /* whole firmware ticks, 4 wheels, on the golden scenario */
+    /* whole firmware ticks, 4 wheels, on the golden scenario; the mean by
+     * tick number mod 10 shows where the 10 ms CAN frames land */
     static const fw_link_t links[3] = {FW_LINK_BASELINE, FW_LINK_LSSVM, FW_LINK_LSSVM_Q};
-    static const char *const names[3] = {"baseline", "lssvm", "lssvm_q"};
     for (unsigned l = 0; l < 3U; l++) {
         mock_can_reset("tx");
         (void)fw_init(&fw, links[l]);
@@ -252,6 +248,7 @@ int main(void)
         }
         uint64_t total = 0U;
         uint64_t worst = 0U;
+        uint64_t by_phase[10] = {0U};
         for (unsigned k = 0; k < 400U; k++) {
             mock_can_tick();
             t0 = counts();
@@ -259,32 +256,17 @@ int main(void)
             const uint64_t c = counts() - t0;
             total += c;
             worst = (c > worst) ? c : worst;
+            by_phase[k % 10U] += c;
         }
-        printf("bench: instructions per tick, %u wheels, %s link: %.0f\n", (unsigned)FW_WHEELS, names[l],
+        printf("bench: instructions per tick, %u wheels, %s link: %.0f\n", (unsigned)FW_WHEELS, link_names[l],
                per_call(total, 400U, instr_per_count));
-        printf("bench: worst tick, %u wheels, %s link: %.0f\n", (unsigned)FW_WHEELS, names[l],
+        printf("bench: worst tick, %u wheels, %s link: %.0f\n", (unsigned)FW_WHEELS, link_names[l],
                per_call(worst, 1U, instr_per_count));
-        {
-            mock_can_reset("tx");
-            (void)fw_init(&fw, links[l]);
-            for (unsigned k = 0; k < 50U; k++) {
-                mock_can_tick();
-                fw_tick(&fw);
-            }
-            uint64_t by[10] = {0};
-            uint64_t mx[10] = {0};
-            for (unsigned k = 0; k < 400U; k++) {
-                mock_can_tick();
-                t0 = counts();
-                fw_tick(&fw);
-                const uint64_t c = counts() - t0;
-                by[fw.ticks % 10U] += c;
-                mx[fw.ticks % 10U] = (c > mx[fw.ticks % 10U]) ? c : mx[fw.ticks % 10U];
-            }
-            for (unsigned k = 0; k < 10U; k++) {
-                printf("  tick mod 10 = %u: mean %.0f max %.0f\n", k, per_call(by[k], 40U, instr_per_count), per_call(mx[k], 1U, instr_per_count));
-            }
+        printf("bench: tick by phase in the 10 ms frame cycle, %u wheels, %s link:", (unsigned)FW_WHEELS, link_names[l]);
+        for (unsigned k = 0; k < 10U; k++) {
+            printf(" %.0f", per_call(by_phase[k], 40U, instr_per_count));
         }
+        printf("\n");
     }
     return 0;
 }
