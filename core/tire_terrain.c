@@ -13,13 +13,7 @@
 
 #include "tire_math.h"
 
-/* Gauss-Legendre with 8 nodes x_i, weights w_i (+-0.1834346424956498 /
- * 0.3626837833783620, +-0.5255324099163290 / 0.3137066458778873,
- * +-0.7966664774136267 / 0.2223810344533745, +-0.9602898564975363 /
- * 0.1012285362903763), mapped to u = (1 + x) / 2 in [0, 1]: the tables hold
- * u_i^2 (theta = end + span u^2 removes the (theta - end)^n root singularity of
- * the stress) and w_i u_i, the weight of d theta = 2 span u du with du = dx / 2
- * (sum 1 = the integral of 2 u over [0, 1]); in increasing u. */
+/* Gauss-Legendre nodes on each sub-arc (node_u2, node_wu below). */
 #define TIRE_GL_NODES 8U
 
 /* Below this width (rad) a sub-arc carries no measurable force and is skipped:

@@ -11,6 +11,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 static const tire_lssvm_t *const model = &tire_lssvm_default;
 static const unsigned frac_in[7] = {TIRE_LSSVM_Q_POS_FRAC, TIRE_LSSVM_Q_POS_FRAC, TIRE_LSSVM_Q_POS_FRAC,
@@ -157,6 +158,41 @@ static void test_fixed_random(void)
 
 /* Analytic Jacobian vs central differences (float path), and the fixed-point
  * Jacobian vs the float one. */
+/* The unrolled value pass against its plain reference loop (CMSIS-DSP
+ * style): the same sums to the bit from sums that do not start at 0, and the
+ * same t_min unless a kernel lies within far_t (then the unrolled loop only
+ * promises t_min <= far_t). Inputs around every support vector at spreads
+ * from on it to far outside the data, in kernel units. */
+static void test_kernel_sum_ref(void)
+{
+    static const double spread[6] = {0.0, 0.01, 0.3, 1.0, 3.0, 30.0};
+    unsigned near = 0;
+    unsigned differ = 0;
+    for (unsigned k = 0; k < 6000U; k++) {
+        const uint32_t j = k % model->sv_count;
+        const double sd = spread[(k / model->sv_count) % 6U];
+        tire_real_t u[7];
+        for (unsigned i = 0; i < 7; i++) {
+            u[i] = (tire_real_t)((double)model->sv[(j * 7U) + i] + (sd * ((2.0 * uniform()) - 1.0)));
+        }
+        tire_real_t sum[3] = {TIRE_R(1.5), TIRE_R(-2.25), TIRE_R(0.125)};
+        tire_real_t sum_ref[3] = {TIRE_R(1.5), TIRE_R(-2.25), TIRE_R(0.125)};
+        const tire_real_t t = tire_lssvm_kernel_sum(model, u, sum);
+        const tire_real_t t_ref = tire_lssvm_kernel_sum_ref(model, u, sum_ref);
+        differ += (memcmp(sum, sum_ref, sizeof sum) != 0) ? 1U : 0U;
+        if (t_ref <= model->far_t) {
+            near++;
+            TH_CHECK(t <= model->far_t);
+        } else {
+            differ += (memcmp(&t, &t_ref, sizeof t) != 0) ? 1U : 0U;
+        }
+    }
+    printf("     kernel sums: unrolled vs reference loop differ in %u of 6000 (%u near the data)\n", differ, near);
+    TH_CHECK(differ == 0U);
+    TH_CHECK(near > 1000U); /* both branches of the t_min contract exercised */
+    TH_CHECK(near < 5000U);
+}
+
 static void test_jacobians(void)
 {
     double worst_fd = 0.0;
@@ -383,6 +419,7 @@ void suite_lssvm(void)
     th_run("lssvm: float path matches the host double on the generated vectors", test_float_vectors);
     th_run("lssvm: fixed path within the stated bound on the generated vectors", test_fixed_vectors);
     th_run("lssvm: fixed path on random inputs inside and far outside the envelope", test_fixed_random);
+    th_run("lssvm: unrolled kernel sums equal the reference loop to the bit", test_kernel_sum_ref);
     th_run("lssvm: analytic and fixed-point Jacobians", test_jacobians);
     th_run("lssvm: API errors and NaN inputs", test_api);
     th_run("lssvm: fixed-point table ranges", test_q_ranges);
