@@ -4,10 +4,10 @@
  * The one header a firmware build includes. Freestanding C99: no libc, no
  * allocation, no static mutable state; the caller owns every struct.
  *
- * Conventions (README "Conventions"): SI units, x forward, z up, rotation
- * positive in the rolling direction, soil angles from the downward vertical
- * and positive towards the entry side. Forces reported are those the soil
- * exerts on the tread ring.
+ * Conventions (docs/design.md "Conventions and units"): SI units, x
+ * forward, z up, rotation positive in the rolling direction, soil angles from
+ * the downward vertical and positive towards the entry side. Forces reported
+ * are those the soil exerts on the tread ring.
  *
  * Numeric type: float by default (Cortex-M4F/M7 class). Define
  * TIRE_REAL_DOUBLE=1 for the whole build to get double (host reference).
@@ -68,10 +68,11 @@ typedef float tire_real_t;
 #define TIRE_TORQUE_MAX_NM TIRE_R(20000.0)
 /* The time between refreshes of the step's Jacobian that a node should use
  * (the firmware does): measured against refreshing every tick, the default
- * (docs/design.md "Integrator"). */
+ * (docs/design.md "Refresh schedule"). */
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
 #define TIRE_REFRESH_NODE_S TIRE_R(0.008)
-/* Below this circumferential or ground speed slip is regularised (README "Slip"). */
+/* Below this circumferential or ground speed slip is regularised (docs/design.md
+ * "Conventions and units"). */
 #define TIRE_SLIP_SPEED_REG_MPS TIRE_R(0.05)
 
 /* ---------------------------------------------------------------- soil --- */
@@ -85,7 +86,7 @@ typedef enum {
     TIRE_SOIL_COUNT
 } tire_soil_id_t;
 
-/* Bekker pressure-sinkage and Janosi-Hanamoto shear parameters (DESIGN.md 2). */
+/* Bekker pressure-sinkage and Janosi-Hanamoto shear parameters (docs/design.md "Soil"). */
 typedef struct {
     tire_real_t exponent_n;        /* n, dimensionless */
     tire_real_t k_c;               /* cohesive modulus, N/m^(n+1) */

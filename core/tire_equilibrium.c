@@ -1,6 +1,6 @@
 /*
  * tire_equilibrium.c - quasi-static rigid-wheel solution: the sinkage at which
- * the soil carries a given vertical force at a given slip (DESIGN.md 2).
+ * the soil carries a given vertical force at a given slip (docs/design.md "Soil").
  */
 #include "tire.h"
 

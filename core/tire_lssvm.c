@@ -9,7 +9,7 @@
 
 /* Kernels with |u - u_j|^2 > 21.5 are below half a Q30 LSB (e^-21.5 2^30 =
  * 0.49): the integer path skips them, per dimension as soon as one
- * difference alone exceeds sqrt(21.5) (DESIGN.md 5's Q15 rule at Q30). */
+ * difference alone exceeds sqrt(21.5). */
 #define Q_T_MAX 23639499997184ULL  /* 21.5 * 2^40: |u - u_j|^2 in Q40 */
 #define Q_D_MAX 4862046            /* sqrt(21.5) * 2^20 */
 #define Q_LOG2E_Q28 387270501ULL   /* log2(e) * 2^28 */

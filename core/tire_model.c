@@ -227,12 +227,6 @@ static tire_real_t checked_input(tire_real_t raw, tire_real_t *held, tire_real_t
     return value;
 }
 
-/* The input hold of input k (docs/design.md "Input hold"): when the input
- * changes from previous to value, a ramp starts from where the last one
- * stood; tick i of a ramp (i = 0 on the change) uses from + (value - from)
- * min(i + 1, ticks) / ticks, the ramp's value at the end of the tick's step.
- * With ticks = 1 every input is used as it arrives. Before the first tick
- * (and after a reset) there is nothing to ramp from. */
 /* The part of a ramp of `ticks` ticks done at the end of its tick `elapsed`. */
 static tire_real_t ramp_done(uint32_t elapsed, uint32_t ticks)
 {
@@ -243,6 +237,12 @@ static tire_real_t ramp_done(uint32_t elapsed, uint32_t ticks)
     return (tire_real_t)done / (tire_real_t)ticks;
 }
 
+/* The input hold of input k (docs/design.md "Input hold"): when the input
+ * changes from previous to value, a ramp starts from where the last one
+ * stood; tick i of a ramp (i = 0 on the change) uses from + (value - from)
+ * min(i + 1, ticks) / ticks, the ramp's value at the end of the tick's step.
+ * With ticks = 1 every input is used as it arrives. Before the first tick
+ * (and after a reset) there is nothing to ramp from. */
 static tire_real_t held_input(tire_model_t *model, uint32_t k, tire_real_t previous, tire_real_t value)
 {
     tire_hold_t *h = &model->hold;
@@ -270,7 +270,8 @@ static tire_drive_t check_inputs(tire_model_t *model, const tire_input_t *in, ui
     tire_input_t *held = &model->last_valid;
     const tire_input_t previous = *held;
     tire_drive_t d;
-    /* Reverse travel is not modelled: negative speeds clamp to 0 (README "Inputs"). */
+    /* Reverse travel is not modelled: negative speeds clamp to 0 (docs/design.md
+     * "Conventions and units"). */
     d.v_mps = checked_input(in->ground_speed_mps, &held->ground_speed_mps, TIRE_R(0.0),
                             TIRE_SPEED_MAX_MPS, status);
     d.load_n = checked_input(in->load_n, &held->load_n, TIRE_R(0.0), TIRE_LOAD_MAX_N, status);

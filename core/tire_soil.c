@@ -1,8 +1,8 @@
 /*
  * tire_soil.c - the preset soil sets and the check of custom ones.
  *
- * Values: DESIGN.md section 2 (Wong, Theory of Ground Vehicles, Table 2.3,
- * and public terramechanics code). k_c in N/m^(n+1), k_phi in N/m^(n+2).
+ * Values: Wong, Theory of Ground Vehicles, Table 2.3. k_c in N/m^(n+1),
+ * k_phi in N/m^(n+2).
  */
 #include "tire.h"
 

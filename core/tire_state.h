@@ -39,7 +39,7 @@ typedef struct {
     bool rim_spin_free; /* fallback: omega invalid, integrate the rim from the torque */
 } tire_drive_t;
 
-/* Regularised slip of the ring (README "Slip") and its partials. */
+/* Regularised slip of the ring (docs/design.md "Conventions and units") and its partials. */
 static inline tire_real_t tire_ring_slip(tire_real_t v, tire_real_t omega, tire_real_t radius, tire_real_t *ds_dv,
                                          tire_real_t *ds_domega, uint32_t *status)
 {

@@ -92,7 +92,7 @@ check "negative load" expect 2 'load must stay' -- "$SIM" sweep --load -10 --sli
 check "missing --slip" expect 2 'needs --load and --slip' -- "$SIM" sweep --load 4000
 check "option without value" expect 2 "needs a value" -- "$SIM" sweep --load
 check "unknown option" expect 2 "unknown option '--lode'" -- "$SIM" sweep --lode 4000 --slip 0.2
-check "tick out of range" expect 2 '--tick-ms must be within 0.05 .. 10, got 50' -- "$SIM" sweep --load 4000 --slip 0.2 --tick-ms 50
+check "tick out of range" expect 2 '--tick-ms must be within 0.01 .. 10, got 50' -- "$SIM" sweep --load 4000 --slip 0.2 --tick-ms 50
 check "bad soil override" expect 2 "unknown key 'q'" -- "$SIM" sweep --load 4000 --slip 0.2 --soil-set q=1
 check "soil override out of range" expect 2 'soil parameters out of range: tire_soil_is_valid\(\) rejects them' -- "$SIM" sweep --load 4000 --slip 0.2 --soil-set K_m=0
 check "reference refuses the float build" expect 2 'double build' -- "$SIM" reference

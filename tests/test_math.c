@@ -113,7 +113,7 @@ static void test_log(void)
     TH_NEAR(tire_log(TIRE_R(1.0)), 0.0, 0.0);
 }
 
-/* The soil exponents of DESIGN.md section 2 on the base range (cos t - cos t1) in [0, 1]. */
+/* The soil exponents of the preset soils (core/tire_soil.c) on the base range (cos t - cos t1) in [0, 1]. */
 static void test_pow(void)
 {
     static const double exponents[] = {0.5, 0.7, 0.73, 0.793, 1.1};

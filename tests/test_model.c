@@ -523,7 +523,7 @@ static void test_locked_and_standstill(void)
     }
     TH_CHECK((o.status & TIRE_STATUS_STANDSTILL) != 0U);
     /* The ring's residual spin creeps out against the regularised soil shear
-     * (time constant ~1 s, README "Slip"): small after 3 s. */
+     * (time constant ~1 s, docs/design.md "Conventions and units"): small after 3 s. */
     TH_NEAR(o.slip, 0.0, 0.02);
     TH_REL(o.vertical_force_n, 4000.0 + (12.8 * 9.80665), 1e-3);
     /* Starting from standstill with a spinning wheel: finite, recovers. */

@@ -1,5 +1,5 @@
 /* Terrain forces: quadrature against a 2000-panel reference sum, the
- * DESIGN.md scale check, edge cases of the contact arc, slip partials. */
+ * rigid-wheel scale check, edge cases of the contact arc, slip partials. */
 #include "harness.h"
 #include "suites.h"
 #include "tire_math.h"
@@ -101,7 +101,8 @@ static void test_quadrature(void)
            worst, REF_PANELS);
 }
 
-/* DESIGN.md 2: LETE, 4420 N, s = 0.2: ~23 mm, ~0.94 kN, ~0.62 kN m. */
+/* Rigid-wheel scale check (R and b of Table 1, theta_2 = 0, computed by hand):
+ * LETE, 4420 N, s = 0.2: ~23 mm, ~0.94 kN, ~0.62 kN m. */
 static void test_scale_check(void)
 {
     tire_config_t cfg;
@@ -193,7 +194,7 @@ static void test_soil_presets(void)
     bad = *tire_soil_preset(TIRE_SOIL_LETE);
     bad.exponent_n = tire_nan();
     TH_CHECK(!tire_soil_is_valid(&bad));
-    /* LETE n and phi as in DESIGN.md 2 */
+    /* LETE n and phi as in Wong, Theory of Ground Vehicles, Table 2.3 */
     TH_REL(tire_soil_preset(TIRE_SOIL_LETE)->exponent_n, 0.793, 1e-6);
     TH_REL(tire_soil_preset(TIRE_SOIL_LETE)->friction_rad, 31.1 * 3.14159265358979 / 180.0, 1e-6);
 }
@@ -201,7 +202,7 @@ static void test_soil_presets(void)
 void suite_terrain(void)
 {
     th_run("terrain: 8+8 Gauss nodes within 0.1 % of the reference", test_quadrature);
-    th_run("terrain: DESIGN.md scale check (LETE, 4420 N, s = 0.2)", test_scale_check);
+    th_run("terrain: rigid-wheel scale check (LETE, 4420 N, s = 0.2)", test_scale_check);
     th_run("terrain: lift-off, deep sinkage, theta_m = theta_2, rebound", test_contact_edges);
     th_run("terrain: slip partials match central differences", test_slip_partials);
     th_run("terrain: soil presets and custom-soil check", test_soil_presets);

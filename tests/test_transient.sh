@@ -8,10 +8,11 @@
 #   baseline link: at most 1.5 x its error before the Rosenbrock-W step
 #                  (tools/transient-before.csv, main's code);
 #   LSSVM links (float and fixed point): at most 2 x the baseline's error + 20 N.
-# Where the default map leaves its training envelope in the reference itself
-# (listed below, with the reason), the LSSVM bound does not hold with the
-# committed model; there the test pins the errors measured with it (+10 %),
-# so that the step cannot get worse unnoticed, and says so.
+# Where the default map leaves its training data in these runs (listed
+# below), the LSSVM bound does not hold with the committed model, and the
+# reference is not converged there itself (docs/design.md "Transients": 0.05
+# against 0.01 ms differs by as much); the test pins the errors measured with
+# it (+10 %), so that the step cannot get worse unnoticed, and says so.
 set -u
 BUILD=${BUILD:-build}
 passed=0
@@ -25,8 +26,8 @@ if ! bash tools/transient.sh --ticks 1 --run-args "--refresh-ms 8" --ref-args "-
     exit 1
 fi
 # scenario model drawbar_pull_N vertical_force_N torque_Nm: the LSSVM errors
-# measured with the committed model where its map is off its data in the
-# reference (the map issue's training data are to cover these states).
+# measured with the committed model where its map is off its data (the map
+# issue's training data are to cover these states).
 cat >"$tmp/pinned.txt" <<'EOF'
 load_osc_15hz lssvm 120.7 837.4 45.3
 load_osc_15hz lssvm-q 131.2 837.7 45.9

@@ -255,10 +255,23 @@ awk -F, '
         }
     }' tools/transient-before.csv "$work/after.csv" | while IFS= read -r line; do say "$line"; done
 say ""
-say "Where the LSSVM rows miss the bound (**no**), the reference itself, in double with the Jacobian"
-say "every tick, drives the default map out of its training data (the ring's deflection rates of a"
-say "15 Hz load swing, 20 ms load ramps and slip changes): the difference is the map's sensitivity there,"
-say "not the step's; the test pins these rows at 1.1 x the errors measured (docs/design.md \"Transients\")."
+step "the reference against a finer one"
+conv_scn="tools/scenarios/load_osc_15hz.csv tools/scenarios/load_ramps.csv tools/scenarios/slip_changes.csv"
+FLOAT_SIM="$BUILD/f64/tire-sim" transient "$work/converged.csv" --scenarios "$conv_scn" --models "baseline lssvm" \
+    --ticks 0.05 --run-args "--refresh-ms 0" --ref-tick-ms 0.01 --ref-cache "$work/ref-fine"
+say "Where the LSSVM rows miss the bound (**no**), the reference is not converged itself: the double"
+say "core at 0.05 ms (the reference above) against the double core at 0.01 ms, both with the matrix"
+say "every tick, drawbar pull N / vertical force N / torque N m (docs/design.md \"Transients\"):"
+say ""
+say "| scenario | baseline, 0.05 ms vs 0.01 ms | lssvm, 0.05 ms vs 0.01 ms |"
+say "|---|---|---|"
+awk -F, 'NR > 1 { v[$1 "," $2] = $4 " / " $5 " / " $6; if (!($1 in seen)) { seen[$1] = 1; order[++n] = $1 } }
+    END { for (i = 1; i <= n; i++) printf "| %s | %s | %s |\n", order[i], v[order[i] ",baseline"], v[order[i] ",lssvm"] }' \
+    "$work/converged.csv" | while IFS= read -r line; do say "$line"; done
+say ""
+say "In these scenarios the default map leaves its training data, and the link gets a mode faster than"
+say "0.05 ms resolves: the errors of those rows measure the map there, not the step. The test pins them"
+say "at 1.1 x the errors measured."
 say ""
 
 step "input hold"

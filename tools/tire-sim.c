@@ -38,7 +38,7 @@ static const char usage[] =
     "                     n k_c k_phi c_pa phi_deg K_m c1 c2 rebound damping\n"
     "  --model NAME       spring-damper map: baseline (linear Table 1, default), lssvm (the\n"
     "                     trained map of gen/, float), lssvm-q (the same map in fixed point)\n"
-    "  --tick-ms T        fixed step in ms, 0.05 .. 10 (default 1)\n"
+    "  --tick-ms T        fixed step in ms, 0.01 .. 10 (default 1)\n"
     "  --refresh-ms T     refresh the step's Jacobian every T ms, 0 .. 60000 (default 0: every\n"
     "                     tick; the firmware uses 8)\n"
     "sweep options:\n"
@@ -316,10 +316,10 @@ static void make_config(const sim_options_t *o, tire_config_t *config)
     } else {
         die_usage("unknown model '%s' (available: baseline, lssvm, lssvm-q)", o->model);
     }
-    if (!(o->tick_ms >= 0.05) || !(o->tick_ms <= 10.0)) {
+    if (!(o->tick_ms >= 0.01) || !(o->tick_ms <= 10.0)) {
         char got[32];
         snprintf(got, sizeof got, "%g", o->tick_ms);
-        die_usage("--tick-ms must be within 0.05 .. 10, got %s", got);
+        die_usage("--tick-ms must be within 0.01 .. 10, got %s", got);
     }
     config->tick_s = (tire_real_t)(o->tick_ms * 1e-3);
     config->refresh_s = (tire_real_t)(o->refresh_ms * 1e-3);
@@ -450,7 +450,8 @@ static int cmd_run(const sim_options_t *o)
 /* ------------------------------------------------------- reference --- */
 
 /* The grid and procedure of gen/tire_reference.h: from rest at 2 kN and zero
- * slip, step to each point and hold 1.5 s (slow mode ~70 ms, DESIGN.md 1). */
+ * slip, step to each point and hold 1.5 s (30 time constants of the link's
+ * slow mode, -20 1/s: docs/design.md "Integrator"). */
 static const double ref_loads_n[] = {2000.0, 4420.0, 8000.0};
 static const double ref_slips[] = {-0.2, 0.2, 0.5};
 #define REF_TICK_S 5e-5

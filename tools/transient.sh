@@ -64,6 +64,7 @@ for scn in $scenarios; do
     for model in $models; do
         # the reference rows on the 1 ms grid: every tick compared lies on it
         ref="$work/ref.csv"
+        rm -f "$ref"
         [ -z "$ref_cache" ] || ref="$ref_cache/$(basename "$ref_scn" .csv)-$model.csv"
         if [ ! -s "$ref" ]; then
             # shellcheck disable=SC2086
