@@ -119,9 +119,11 @@ say "(mps2-an385 and bench-m3.elf for the M3)."
 say ""
 say "| target | link | firmware tick, mean | per wheel-tick | budget per wheel-tick | within | worst firmware tick | worst / mean | core alone, mean | core alone, worst | worst / mean |"
 say "|---|---|---|---|---|---|---|---|---|---|---|"
+step_rows=() # the table of one wheel's tire_step, printed further down
 for t in "m4 Cortex-M4F" "m3 Cortex-M3_soft_float"; do
     set -- $t
     for l in baseline lssvm lssvm_q; do
+        step_rows+=("| ${2//_/ } | $l | $(tv "$1" "tire_step, 1 wheel, $l link" 1) | $(tv "$1" "tire_step, 1 wheel, $l link" 2) |")
         mean=$(tv "$1" "instructions per tick, 4 wheels, $l link")
         worst=$(tv "$1" "worst tick, 4 wheels, $l link")
         budget="-"
@@ -153,12 +155,7 @@ done
 say ""
 say "| target | link | tire_step of one wheel, no refresh | with a refresh |"
 say "|---|---|---|---|"
-for t in "m4 Cortex-M4F" "m3 Cortex-M3_soft_float"; do
-    set -- $t
-    for l in baseline lssvm lssvm_q; do
-        say "| ${2//_/ } | $l | $(tv "$1" "tire_step, 1 wheel, $l link" 1) | $(tv "$1" "tire_step, 1 wheel, $l link" 2) |"
-    done
-done
+for row in "${step_rows[@]}"; do say "$row"; done
 say ""
 
 step "refresh period: cost and transient error"
