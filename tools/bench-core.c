@@ -119,8 +119,8 @@ static const case_t cases[] = {
     {"eval_q", "LSSVM map fixed point (value + Jacobian)", run_eval_q, 20000},
     {"eval_ref", "LSSVM map in plain double with libm exp (value + Jacobian)", run_eval_ref, 20000},
     {"step_baseline", "model tick on the baseline link (Jacobian every 8 ms)", run_step_baseline, 20000},
-    {"step_lssvm", "model tick on the LSSVM link (float, Jacobian every 8 ms)", run_step_lssvm, 20000},
-    {"step_lssvm_q", "model tick on the LSSVM link (fixed, Jacobian every 8 ms)", run_step_lssvm_q, 20000},
+    {"step_lssvm", "model tick on the float LSSVM link (Jacobian every 8 ms)", run_step_lssvm, 20000},
+    {"step_lssvm_q", "model tick on the fixed-point LSSVM link (Jacobian every 8 ms)", run_step_lssvm_q, 20000},
 };
 
 static double now_s(void)

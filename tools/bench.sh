@@ -295,7 +295,7 @@ awk -F, '
     "$work/hold-zoh-frames.csv" "$work/hold-zoh.csv" "$work/hold-foh.csv" | while IFS= read -r line; do say "$line"; done
 say ""
 say "A ramp over the cycle delays every change by half a cycle more: against the signal it is further"
-say "off than the steps on the baseline link in every scenario, so the core uses the inputs as they"
+say "off than the steps on the baseline link in nearly every row, so the core uses the inputs as they"
 say "arrive by default (docs/design.md \"Input hold\")."
 say ""
 
