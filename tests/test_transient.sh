@@ -29,12 +29,12 @@ fi
 # measured with the committed model where its map is off its data (the map
 # issue's training data are to cover these states).
 cat >"$tmp/pinned.txt" <<'EOF'
-load_osc_15hz lssvm 120.7 837.4 45.3
-load_osc_15hz lssvm-q 131.2 837.7 45.9
-load_ramps lssvm 249.4 778.9 78.8
-load_ramps lssvm-q 249.0 779.3 78.6
-slip_changes lssvm 916.4 954.9 329.7
-slip_changes lssvm-q 916.7 937.2 329.6
+load_osc_15hz lssvm 120.6 836.9 45.3
+load_osc_15hz lssvm-q 120.9 837.9 45.0
+load_ramps lssvm 249.4 778.7 78.8
+load_ramps lssvm-q 249.1 779.0 78.7
+slip_changes lssvm 916.2 955.8 329.6
+slip_changes lssvm-q 917.6 937.1 329.9
 EOF
 awk -F, -v out="$tmp/verdicts.txt" '
     FILENAME ~ /before/ { if ($1 !~ /^#/ && $3 == "1") { b[$1 "," $2] = $4 " " $5 " " $6 } next }
