@@ -1,12 +1,13 @@
 /*
  * tire_equilibrium.c - quasi-static rigid-wheel solution: the sinkage at which
- * the soil carries a given vertical force at a given slip (DESIGN.md 2).
+ * the soil carries a given vertical force at a given slip (docs/design.md "Soil").
  */
 #include "tire.h"
 
 #include <stddef.h>
 
 #include "tire_math.h"
+#include "tire_state.h"
 #include "tire_terrain.h"
 
 /* Illinois (modified regula falsi) on h in [0, R]: F_gz grows like
@@ -15,15 +16,15 @@
 #define EQ_FORCE_TOLERANCE TIRE_R(1.0e-6) /* relative */
 
 /* F_gz(h) - target */
-static tire_real_t residual(const tire_wheel_t *wheel, const tire_soil_t *soil, tire_real_t h,
-                            tire_real_t slip, tire_real_t target, tire_terrain_forces_t *forces)
+static tire_real_t residual(const tire_soil_consts_t *consts, tire_real_t h, tire_real_t slip, tire_real_t target,
+                            tire_terrain_forces_t *forces)
 {
-    tire_terrain_forces(wheel, soil, h, slip, forces);
+    tire_terrain_forces(consts, h, slip, false, forces);
     return forces->fz_n - target;
 }
 
-static void rigid_equilibrium(const tire_wheel_t *wheel, const tire_soil_t *soil, tire_real_t vertical_force_n,
-                              tire_real_t slip, tire_output_t *output)
+void tire_rigid_equilibrium_consts(const tire_soil_consts_t *consts, tire_real_t vertical_force_n, tire_real_t slip,
+                                   tire_output_t *output)
 {
     const tire_real_t s = tire_clamp(slip, TIRE_R(-1.0), TIRE_R(1.0));
     const tire_real_t target = vertical_force_n;
@@ -32,12 +33,12 @@ static void rigid_equilibrium(const tire_wheel_t *wheel, const tire_soil_t *soil
     tire_real_t h = TIRE_R(0.0);
     if (!(target > TIRE_R(0.0))) {
         status |= TIRE_STATUS_LIFTOFF;
-        tire_terrain_forces(wheel, soil, h, s, &forces);
+        tire_terrain_forces(consts, h, s, false, &forces);
     } else {
         tire_real_t lo = TIRE_R(0.0);
         tire_real_t f_lo = -target;
-        tire_real_t hi = wheel->radius_m;
-        tire_real_t f_hi = residual(wheel, soil, hi, s, target, &forces);
+        tire_real_t hi = consts->radius_m;
+        tire_real_t f_hi = residual(consts, hi, s, target, &forces);
         if (f_hi < TIRE_R(0.0)) {
             status |= TIRE_STATUS_SINKAGE_LIMIT; /* the soil cannot carry it */
             h = hi;
@@ -45,7 +46,7 @@ static void rigid_equilibrium(const tire_wheel_t *wheel, const tire_soil_t *soil
             int32_t side = 0;
             for (uint32_t it = 0U; it < EQ_ITERATIONS_MAX; it++) {
                 h = ((lo * f_hi) - (hi * f_lo)) / (f_hi - f_lo);
-                const tire_real_t f = residual(wheel, soil, h, s, target, &forces);
+                const tire_real_t f = residual(consts, h, s, target, &forces);
                 if (tire_fabs(f) <= (EQ_FORCE_TOLERANCE * target)) {
                     break;
                 }
@@ -71,7 +72,7 @@ static void rigid_equilibrium(const tire_wheel_t *wheel, const tire_soil_t *soil
     output->vertical_force_n = forces.fz_n;
     output->wheel_torque_nm = forces.moment_nm;
     output->motion_resistance_n = forces.resistance_n;
-    output->rolling_resistance_torque_nm = wheel->radius_m * forces.resistance_n;
+    output->rolling_resistance_torque_nm = consts->radius_m * forces.resistance_n;
     output->sinkage_m = h;
     output->slip = s;
     output->status = status;
@@ -84,8 +85,63 @@ int8_t tire_rigid_equilibrium(const tire_wheel_t *wheel, const tire_soil_t *soil
     int8_t rc = TIRE_ERR_ARGUMENT;
     if ((wheel != NULL) && (soil != NULL) && (output != NULL) && tire_isfinite(vertical_force_n) &&
         tire_isfinite(slip)) {
-        rigid_equilibrium(wheel, soil, vertical_force_n, slip, output);
+        tire_soil_consts_t consts;
+        tire_soil_consts(wheel, soil, &consts);
+        tire_rigid_equilibrium_consts(&consts, vertical_force_n, slip, output);
         rc = TIRE_OK;
     }
+    return rc;
+}
+
+/* Newton on one link axis: the deflection q at which force[axis] = target. */
+static int8_t link_deflection(const tire_model_t *model, const tire_drive_t *d, tire_real_t y[TIRE_STATE_COUNT],
+                              uint32_t axis, uint32_t state_index, tire_real_t target)
+{
+    int8_t rc = TIRE_OK;
+    for (uint32_t it = 0U; (it < 8U) && (rc == TIRE_OK); it++) {
+        tire_link_state_t ls;
+        tire_link_result_t lr;
+        tire_link_state_of(y, d, &ls);
+        rc = model->link.eval(model->link.context, &ls, true, &lr);
+        const tire_real_t slope = lr.d_dq[axis][axis];
+        if ((rc == TIRE_OK) && (slope > TIRE_R(0.0))) {
+            const tire_real_t step = (lr.force[axis] - target) / slope;
+            y[state_index] = tire_clamp(y[state_index] - step, -LINK_DEFLECTION_MAX, LINK_DEFLECTION_MAX);
+        }
+    }
+    return rc;
+}
+
+/* Places the wheel at the static equilibrium of the current inputs: ring at
+ * the quasi-static sinkage, link deflected to carry load, pull and torque.
+ * The step matrix is refreshed on the next evaluation. */
+int8_t tire_place_at_equilibrium(tire_model_t *model, const tire_drive_t *d)
+{
+    const tire_wheel_t *w = &model->wheel;
+    const tire_real_t r = w->radius_m;
+    tire_real_t *y = model->y;
+    uint32_t unused = 0U;
+    tire_real_t ds_dv = TIRE_R(0.0);
+    tire_real_t ds_dw = TIRE_R(0.0);
+    const tire_real_t slip = tire_ring_slip(d->v_mps, d->omega_radps, r, &ds_dv, &ds_dw, &unused);
+    const tire_real_t weight = (w->rim_mass_kg + w->ring_mass_kg) * GRAVITY_MPS2;
+    tire_output_t eq;
+    /* load and slip are finite here (check_inputs, ring_slip) */
+    tire_rigid_equilibrium_consts(&model->soil_consts, d->load_n + weight, slip, &eq);
+    for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
+        y[i] = TIRE_R(0.0);
+    }
+    y[Y_ZB] = r - eq.sinkage_m;
+    y[Y_VBX] = d->v_mps;
+    y[Y_WB] = d->omega_radps;
+    y[Y_WA] = d->omega_radps;
+    int8_t rc = link_deflection(model, d, y, 1U, Y_DZ, d->load_n + (w->rim_mass_kg * GRAVITY_MPS2));
+    if (rc == TIRE_OK) {
+        rc = link_deflection(model, d, y, 0U, Y_DX, eq.drawbar_pull_n);
+    }
+    if (rc == TIRE_OK) {
+        rc = link_deflection(model, d, y, 2U, Y_DTH, -eq.wheel_torque_nm);
+    }
+    model->step.valid = false;
     return rc;
 }

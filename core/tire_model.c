@@ -1,10 +1,12 @@
 /*
  * tire_model.c - rim + tread ring dynamics (paper eq. 1-3) stepped at a fixed
- * tick with a linearly implicit (Rosenbrock-Euler) integrator.
+ * tick with a linearly implicit Euler step whose matrix is refreshed only now
+ * and then (Rosenbrock-W, docs/design.md "Integrator").
  *
- * The rim-ring link is stiff (fast eigenvalue ~ -5.8e3 1/s, DESIGN.md 1) and
- * the soil's slip sensitivity becomes stiff at low speed, so each tick solves
- * (I - h J) dy = h f(y) with the analytic Jacobian J of link and soil.
+ * The rim-ring link is stiff (fast eigenvalue ~ -5.8e3 1/s) and the soil's
+ * slip sensitivity becomes stiff at low speed, so each tick solves
+ * (I - h W) dy = h f(y), W the Jacobian of link and soil at the last refresh.
+ * The fixed point of the step is the exact steady state whatever W is.
  */
 #include "tire.h"
 
@@ -12,47 +14,31 @@
 
 #include "tire_linsolve.h"
 #include "tire_math.h"
+#include "tire_state.h"
 #include "tire_terrain.h"
 
 #define TIRE_MODEL_MAGIC 0x54495245UL /* "TIRE" */
-#define GRAVITY_MPS2 TIRE_R(9.80665)
 
-/* Integrator state layout (README "Integrator"). */
-/* cppcheck-suppress misra-c2012-2.4 ; deviation D6: the addon names an untagged enum and calls it unused */
-enum {
-    Y_DX = 0,   /* ring minus rim, longitudinal, m */
-    Y_DZ = 1,   /* ring minus rim, vertical, m */
-    Y_DTH = 2,  /* ring minus rim, rotation, rad */
-    Y_ZB = 3,   /* ring centre height above the undisturbed soil surface, m */
-    Y_VBX = 4,  /* ring forward speed, m/s */
-    Y_VBZ = 5,  /* ring vertical speed, m/s */
-    Y_WB = 6,   /* ring spin, rad/s */
-    Y_VAZ = 7,  /* rim vertical speed, m/s */
-    Y_WA = 8    /* rim spin, rad/s: prescribed, or free under drive torque (fallback) */
-};
-
-/* Beyond these the state is not a rolling wheel any more: re-initialise. */
-#define LINK_DEFLECTION_MAX TIRE_R(0.5)   /* m or rad */
-#define RING_HEIGHT_MAX_RADII TIRE_R(4.0)
-
-/* Prescribed rim motion and loads for one tick, after input checks. */
-typedef struct {
-    tire_real_t v_mps;
-    tire_real_t omega_radps;
-    tire_real_t load_n;
-    tire_real_t pressure_kpa;
-    tire_real_t torque_nm;
-    bool rim_spin_free; /* fallback: omega invalid, integrate the rim from the torque */
-} drive_t;
-
-/* Soil side of one evaluation. */
+/* Soil side of one evaluation, and what the Jacobian needs of it. */
 typedef struct {
     tire_terrain_forces_t f;
     tire_real_t fz_total_n; /* static + normal damping, clamped >= 0 */
     tire_real_t sinkage_m;
     tire_real_t slip;
+    tire_real_t ds_dv;      /* d s / d v_Bx */
+    tire_real_t ds_dw;      /* d s / d omega_B */
+    tire_real_t dscale_dh;  /* d ln F / d h, the rigid-wheel scaling */
+    tire_real_t dfz_dvz;    /* d F_gz / d v_Bz: the normal damping while the soil pushes */
+    bool fz_clamped;        /* F_gz clamped at 0: no soil partials */
     uint32_t status;
 } soil_eval_t;
+
+/* Regime bits: the structure of the Jacobian changes with them, so a change
+ * refreshes the step matrix at once. */
+#define REGIME_CONTACT 1U     /* ring below the surface */
+#define REGIME_SATURATED 2U   /* slip clamped to +-1 */
+#define REGIME_SLOW 4U        /* ring circumference speed below the slip regularisation */
+#define REGIME_RIM_FREE 8U    /* rim spin integrated from the drive torque */
 
 static bool wheel_is_valid(const tire_wheel_t *w)
 {
@@ -75,6 +61,16 @@ static bool tick_is_valid(tire_real_t tick_s)
     return tire_isfinite(tick_s) && (tick_s >= TIRE_R(1.0e-5)) && (tick_s <= TIRE_R(1.0e-2));
 }
 
+/* A refresh time of up to a minute, a wheel index within its node, an input
+ * hold of up to a second. */
+static bool schedule_is_valid(const tire_config_t *config)
+{
+    return tire_isfinite(config->refresh_s) && (config->refresh_s >= TIRE_R(0.0)) &&
+           (config->refresh_s <= TIRE_R(60.0)) && (config->stagger_count > 0U) &&
+           (config->stagger_index < config->stagger_count) && tire_isfinite(config->input_hold_s) &&
+           (config->input_hold_s >= TIRE_R(0.0)) && (config->input_hold_s <= TIRE_R(1.0));
+}
+
 void tire_config_default(tire_config_t *config)
 {
     if (config != NULL) {
@@ -87,13 +83,46 @@ void tire_config_default(tire_config_t *config)
         config->wheel.width_m = TIRE_R(0.235);
         config->soil = *tire_soil_preset(TIRE_SOIL_LETE);
         config->link = tire_link_linear(&tire_link_table1);
-        config->tick_s = TIRE_R(0.001); /* DESIGN.md 5 */
+        config->tick_s = TIRE_R(0.001); /* docs/design.md "Numbers" */
+        config->refresh_s = TIRE_R(0.0);
+        config->stagger_index = 0U;
+        config->stagger_count = 1U;
+        config->input_hold_s = TIRE_R(0.0);
     }
+}
+
+/* round(time / tick) within 1 .. max */
+static uint32_t whole_ticks(tire_real_t time_s, tire_real_t tick_s, uint32_t max)
+{
+    const tire_real_t ticks = (time_s / tick_s) + TIRE_R(0.5);
+    uint32_t n = 1U;
+    if (ticks >= (tire_real_t)max) {
+        n = max;
+    } else if (ticks >= TIRE_R(1.0)) {
+        n = (uint32_t)ticks;
+    } else {
+        /* shorter than a tick: every tick */
+    }
+    return n;
 }
 
 static bool model_is_ready(const tire_model_t *model)
 {
     return (model != NULL) && (model->magic == TIRE_MODEL_MAGIC);
+}
+
+/* The per-configuration part of the model for a soil: the contact constants
+ * and the inverse masses, so that the tick divides by nothing of the config. */
+static void derive(tire_model_t *model, const tire_soil_t *soil)
+{
+    const tire_wheel_t *w = &model->wheel;
+    tire_soil_consts(w, soil, &model->soil_consts);
+    model->soil_damping_ns_per_m = soil->damping_ns_per_m;
+    model->inv_mass[0] = TIRE_R(1.0) / w->ring_mass_kg;
+    model->inv_mass[1] = TIRE_R(1.0) / w->ring_inertia_kgm2;
+    model->inv_mass[2] = TIRE_R(1.0) / w->rim_mass_kg;
+    model->inv_mass[3] = TIRE_R(1.0) / w->rim_inertia_kgm2;
+    model->step.valid = false; /* the Jacobian depends on all of it */
 }
 
 int8_t tire_init(tire_model_t *model, const tire_config_t *config)
@@ -103,8 +132,19 @@ int8_t tire_init(tire_model_t *model, const tire_config_t *config)
         rc = TIRE_ERR_CONFIG;
         model->magic = 0U;
         if (wheel_is_valid(&config->wheel) && soil_fits_wheel(&config->soil, &config->wheel) &&
-            (config->link.eval != NULL) && tick_is_valid(config->tick_s)) {
-            model->config = *config;
+            (config->link.eval != NULL) && tick_is_valid(config->tick_s) && schedule_is_valid(config)) {
+            model->wheel = config->wheel;
+            model->link = config->link;
+            model->tick_s = config->tick_s;
+            derive(model, &config->soil);
+            /* Whole ticks between scheduled refreshes, at least 1; this wheel's
+             * phase within the period spreads a node's refreshes evenly. */
+            const uint32_t period = whole_ticks(config->refresh_s, config->tick_s, 65535U);
+            model->hold.ticks = (uint8_t)whole_ticks(config->input_hold_s, config->tick_s, 255U);
+            model->step.period = (uint16_t)period;
+            model->step.countdown =
+                (uint16_t)(((uint32_t)config->stagger_index * period) / (uint32_t)config->stagger_count);
+            model->step.regime = 0U;
             for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
                 model->y[i] = TIRE_R(0.0);
             }
@@ -112,7 +152,7 @@ int8_t tire_init(tire_model_t *model, const tire_config_t *config)
             model->last_valid.ground_speed_mps = TIRE_R(0.0);
             model->last_valid.wheel_speed_radps = TIRE_R(0.0);
             model->last_valid.load_n = TIRE_R(0.0);
-            model->last_valid.pressure_kpa = TIRE_R(110.0); /* nominal, DESIGN.md 3 */
+            model->last_valid.pressure_kpa = TIRE_R(110.0); /* nominal, docs/design.md "Link" */
             model->last_valid.drive_torque_nm = TIRE_R(0.0);
             model->last_valid.drive_torque_valid = false;
             model->started = false;
@@ -128,8 +168,8 @@ int8_t tire_set_soil(tire_model_t *model, const tire_soil_t *soil)
     int8_t rc = TIRE_ERR_ARGUMENT;
     if (model_is_ready(model) && (soil != NULL)) {
         rc = TIRE_ERR_CONFIG;
-        if (soil_fits_wheel(soil, &model->config.wheel)) {
-            model->config.soil = *soil;
+        if (soil_fits_wheel(soil, &model->wheel)) {
+            derive(model, soil);
             rc = TIRE_OK;
         }
     }
@@ -142,7 +182,8 @@ int8_t tire_set_link(tire_model_t *model, tire_link_t link)
     if (model_is_ready(model)) {
         rc = TIRE_ERR_CONFIG;
         if (link.eval != NULL) {
-            model->config.link = link;
+            model->link = link;
+            model->step.valid = false;
             rc = TIRE_OK;
         }
     }
@@ -159,7 +200,7 @@ int8_t tire_input_from_slip(const tire_model_t *model, tire_real_t ground_speed_
         /* s = 1 - v / (omega R)  =>  omega = v / ((1 - s) R) */
         input->ground_speed_mps = ground_speed_mps;
         input->wheel_speed_radps =
-            ground_speed_mps / ((TIRE_R(1.0) - slip) * model->config.wheel.radius_m);
+            ground_speed_mps / ((TIRE_R(1.0) - slip) * model->wheel.radius_m);
         input->load_n = load_n;
         input->pressure_kpa = pressure_kpa;
         input->drive_torque_nm = TIRE_R(0.0);
@@ -186,11 +227,51 @@ static tire_real_t checked_input(tire_real_t raw, tire_real_t *held, tire_real_t
     return value;
 }
 
-static drive_t check_inputs(tire_model_t *model, const tire_input_t *in, uint32_t *status)
+/* The part of a ramp of `ticks` ticks done at the end of its tick `elapsed`. */
+static tire_real_t ramp_done(uint32_t elapsed, uint32_t ticks)
+{
+    uint32_t done = ticks;
+    if (elapsed < ticks) {
+        done = elapsed + 1U;
+    }
+    return (tire_real_t)done / (tire_real_t)ticks;
+}
+
+/* The input hold of input k (docs/design.md "Input hold"): when the input
+ * changes from previous to value, a ramp starts from where the last one
+ * stood; tick i of a ramp (i = 0 on the change) uses from + (value - from)
+ * min(i + 1, ticks) / ticks, the ramp's value at the end of the tick's step.
+ * With ticks = 1 every input is used as it arrives. Before the first tick
+ * (and after a reset) there is nothing to ramp from. */
+static tire_real_t held_input(tire_model_t *model, uint32_t k, tire_real_t previous, tire_real_t value)
+{
+    tire_hold_t *h = &model->hold;
+    const uint32_t ticks = h->ticks;
+    tire_real_t held = value;
+    if (ticks > 1U) { /* else no hold: nothing to keep (the hold is fixed at tire_init) */
+        if (!model->started) {
+            h->from[k] = value;
+            h->elapsed[k] = (uint8_t)ticks;
+        } else if ((value < previous) || (value > previous)) {
+            h->from[k] += (previous - h->from[k]) * ramp_done(h->elapsed[k], ticks);
+            h->elapsed[k] = 0U;
+        } else if (h->elapsed[k] < ticks) {
+            h->elapsed[k]++;
+        } else {
+            /* ramp done */
+        }
+        held = h->from[k] + ((value - h->from[k]) * ramp_done(h->elapsed[k], ticks));
+    }
+    return held;
+}
+
+static tire_drive_t check_inputs(tire_model_t *model, const tire_input_t *in, uint32_t *status)
 {
     tire_input_t *held = &model->last_valid;
-    drive_t d;
-    /* Reverse travel is not modelled: negative speeds clamp to 0 (README "Inputs"). */
+    const tire_input_t previous = *held;
+    tire_drive_t d;
+    /* Reverse travel is not modelled: negative speeds clamp to 0 (docs/design.md
+     * "Conventions and units"). */
     d.v_mps = checked_input(in->ground_speed_mps, &held->ground_speed_mps, TIRE_R(0.0),
                             TIRE_SPEED_MAX_MPS, status);
     d.load_n = checked_input(in->load_n, &held->load_n, TIRE_R(0.0), TIRE_LOAD_MAX_N, status);
@@ -210,11 +291,22 @@ static drive_t check_inputs(tire_model_t *model, const tire_input_t *in, uint32_
     if (d.rim_spin_free) {
         *status |= TIRE_STATUS_INPUT_NONFINITE | TIRE_STATUS_FALLBACK;
         d.omega_radps = model->y[Y_WA];
+        /* when the wheel speed comes back, its ramp starts at the rim's spin */
+        held->wheel_speed_radps = d.omega_radps;
+        model->hold.from[1] = d.omega_radps;
+        model->hold.elapsed[1] = model->hold.ticks;
     } else {
-        d.omega_radps = checked_input(in->wheel_speed_radps, &held->wheel_speed_radps, TIRE_R(0.0),
-                                      TIRE_WHEEL_SPEED_MAX_RADPS, status);
+        d.omega_radps = held_input(model, 1U, previous.wheel_speed_radps,
+                                   checked_input(in->wheel_speed_radps, &held->wheel_speed_radps, TIRE_R(0.0),
+                                                 TIRE_WHEEL_SPEED_MAX_RADPS, status));
     }
-    const tire_real_t rim_speed = d.omega_radps * model->config.wheel.radius_m;
+    d.v_mps = held_input(model, 0U, previous.ground_speed_mps, d.v_mps);
+    d.load_n = held_input(model, 2U, previous.load_n, d.load_n);
+    d.pressure_kpa = held_input(model, 3U, previous.pressure_kpa, d.pressure_kpa);
+    if (torque_usable) { /* the torque matters only then (the fallback) */
+        d.torque_nm = held_input(model, 4U, previous.drive_torque_nm, d.torque_nm);
+    }
+    const tire_real_t rim_speed = d.omega_radps * model->wheel.radius_m;
     if (rim_speed < TIRE_SLIP_SPEED_REG_MPS) {
         if (d.v_mps < TIRE_SLIP_SPEED_REG_MPS) {
             *status |= TIRE_STATUS_STANDSTILL;
@@ -225,218 +317,191 @@ static drive_t check_inputs(tire_model_t *model, const tire_input_t *in, uint32_
     return d;
 }
 
-/* Regularised slip of the ring (README "Slip") and its partials. */
-static tire_real_t ring_slip(tire_real_t v, tire_real_t omega, tire_real_t radius, tire_real_t *ds_dv,
-                             tire_real_t *ds_domega, uint32_t *status)
+
+/* The soil forces at y: sinkage from the ring height, slip of the ring,
+ * normal damping, the clamp F_gz >= 0; with partials, what the Jacobian needs. */
+static void soil_evaluate(const tire_model_t *model, const tire_real_t y[TIRE_STATE_COUNT], bool partials,
+                          soil_eval_t *se)
 {
-    const tire_real_t rim = omega * radius;
-    const tire_real_t d = tire_fmax(tire_fabs(rim), TIRE_SLIP_SPEED_REG_MPS);
-    const tire_real_t raw = (rim - v) / d;
-    tire_real_t s = raw;
-    *ds_dv = TIRE_R(-1.0) / d;
-    /* d/d omega of (omega R - v) / (omega R) = v R / (omega R)^2 above the floor. */
-    *ds_domega = (tire_fabs(rim) > TIRE_SLIP_SPEED_REG_MPS) ? ((v * radius) / (d * d)) : (radius / d);
-    if ((raw > TIRE_R(1.0)) || (raw < TIRE_R(-1.0))) {
-        s = tire_clamp(raw, TIRE_R(-1.0), TIRE_R(1.0));
-        *ds_dv = TIRE_R(0.0);
-        *ds_domega = TIRE_R(0.0);
-        *status |= TIRE_STATUS_SLIP_SATURATED;
-    }
-    return s;
-}
-
-/* Link state from the integrator state and the prescribed rim speed. */
-static void link_state(const tire_real_t y[TIRE_STATE_COUNT], const drive_t *d, tire_link_state_t *ls)
-{
-    ls->q[0] = y[Y_DX];
-    ls->q[1] = y[Y_DZ];
-    ls->q[2] = y[Y_DTH];
-    ls->u[0] = y[Y_VBX] - d->v_mps;
-    ls->u[1] = y[Y_VBZ] - y[Y_VAZ];
-    ls->u[2] = y[Y_WB] - y[Y_WA];
-    ls->pressure_kpa = d->pressure_kpa;
-}
-
-/*
- * f(y) and J = df/dy. Soil partials: slip exactly (at fixed theta_m); sinkage
- * by d F / d h ~ (n + 1/2) F / h, the Bekker rigid-wheel scaling F ~ h^(n+1/2).
- * An approximate J keeps Rosenbrock-Euler stable and leaves its fixed point
- * (the steady state) exact.
- */
-/* The soil and ring part of f and J, given the link's forces at y. */
-static void evaluate_soil_and_ring(const tire_model_t *model, const tire_real_t y[TIRE_STATE_COUNT], const drive_t *d,
-                                   const tire_link_state_t *ls, const tire_link_result_t *lr,
-                                   tire_real_t f[TIRE_STATE_COUNT],
-                                   tire_real_t jac[TIRE_STATE_COUNT][TIRE_STATE_COUNT], soil_eval_t *soil_out)
-{
-    const tire_wheel_t *w = &model->config.wheel;
-    const tire_soil_t *soil = &model->config.soil;
-    const tire_real_t r = w->radius_m;
-
-    soil_out->status = lr->status;
-
-    /* Soil */
-    tire_real_t ds_dv = TIRE_R(0.0);
-    tire_real_t ds_dw = TIRE_R(0.0);
-    soil_out->slip = ring_slip(y[Y_VBX], y[Y_WB], r, &ds_dv, &ds_dw, &soil_out->status);
+    const tire_real_t r = model->wheel.radius_m;
+    const tire_real_t damping = model->soil_damping_ns_per_m;
+    se->status = 0U;
+    se->slip = tire_ring_slip(y[Y_VBX], y[Y_WB], r, &se->ds_dv, &se->ds_dw, &se->status);
     tire_real_t h = r - y[Y_ZB];
     if (h > r) {
         h = r;
-        soil_out->status |= TIRE_STATUS_SINKAGE_LIMIT;
+        se->status |= TIRE_STATUS_SINKAGE_LIMIT;
     }
-    tire_real_t dscale_dh = TIRE_R(0.0); /* d ln F / d h */
+    se->dscale_dh = TIRE_R(0.0);
     if (h > TIRE_R(0.0)) {
-        dscale_dh = (soil->exponent_n + TIRE_R(0.5)) / h;
+        /* d ln F / d h ~ (n + 1/2) / h: the Bekker rigid-wheel scaling F ~ h^(n + 1/2) */
+        se->dscale_dh = (model->soil_consts.exponent_n + TIRE_R(0.5)) / h;
     } else {
         h = TIRE_R(0.0);
-        soil_out->status |= TIRE_STATUS_LIFTOFF;
+        se->status |= TIRE_STATUS_LIFTOFF;
     }
-    soil_out->sinkage_m = h;
-    tire_terrain_forces(w, soil, h, soil_out->slip, &soil_out->f);
-    const tire_terrain_forces_t *tf = &soil_out->f;
-    tire_real_t fz = tf->fz_n;
-    tire_real_t dfz_dvz = TIRE_R(0.0);
+    se->sinkage_m = h;
+    tire_terrain_forces(&model->soil_consts, h, se->slip, partials, &se->f);
+    tire_real_t fz = se->f.fz_n;
+    se->dfz_dvz = TIRE_R(0.0);
     if (h > TIRE_R(0.0)) {
-        fz -= soil->damping_ns_per_m * y[Y_VBZ];
-        dfz_dvz = -soil->damping_ns_per_m;
+        fz -= damping * y[Y_VBZ];
+        se->dfz_dvz = -damping;
     }
-    tire_real_t dfz_dh = dscale_dh * tf->fz_n;
-    tire_real_t dfz_ds = tf->dfz_dslip_n;
-    if (fz < TIRE_R(0.0)) { /* the soil only pushes */
-        fz = TIRE_R(0.0);
-        dfz_dvz = TIRE_R(0.0);
-        dfz_dh = TIRE_R(0.0);
-        dfz_ds = TIRE_R(0.0);
-    }
-    soil_out->fz_total_n = fz;
+    se->fz_clamped = fz < TIRE_R(0.0); /* the soil only pushes */
+    se->fz_total_n = se->fz_clamped ? TIRE_R(0.0) : fz;
+}
 
-    /* f(y): paper eq. 1-2 with the rim's x and spin prescribed (or spin free). */
-    const tire_real_t inv_mb = TIRE_R(1.0) / w->ring_mass_kg;
-    const tire_real_t inv_ib = TIRE_R(1.0) / w->ring_inertia_kgm2;
-    const tire_real_t inv_ma = TIRE_R(1.0) / w->rim_mass_kg;
-    const tire_real_t inv_ia = TIRE_R(1.0) / w->rim_inertia_kgm2;
+/* f(y): paper eq. 1-2 with the rim's x and spin prescribed (or spin free). */
+static void derivatives(const tire_model_t *model, const tire_real_t y[TIRE_STATE_COUNT], const tire_drive_t *d,
+                        const tire_link_state_t *ls, const tire_link_result_t *lr, const soil_eval_t *se,
+                        tire_real_t f[TIRE_STATE_COUNT])
+{
+    const tire_real_t inv_mb = model->inv_mass[0];
+    const tire_real_t inv_ib = model->inv_mass[1];
+    const tire_real_t inv_ma = model->inv_mass[2];
     f[Y_DX] = ls->u[0];
     f[Y_DZ] = ls->u[1];
     f[Y_DTH] = ls->u[2];
     f[Y_ZB] = y[Y_VBZ];
-    f[Y_VBX] = (tf->fx_n - lr->force[0]) * inv_mb;
-    f[Y_VBZ] = ((fz - lr->force[1]) * inv_mb) - GRAVITY_MPS2;
-    f[Y_WB] = (-lr->force[2] - tf->moment_nm) * inv_ib;
+    f[Y_VBX] = (se->f.fx_n - lr->force[0]) * inv_mb;
+    f[Y_VBZ] = ((se->fz_total_n - lr->force[1]) * inv_mb) - GRAVITY_MPS2;
+    f[Y_WB] = (-lr->force[2] - se->f.moment_nm) * inv_ib;
     f[Y_VAZ] = ((lr->force[1] - d->load_n) * inv_ma) - GRAVITY_MPS2;
-    f[Y_WA] = d->rim_spin_free ? ((lr->force[2] + d->torque_nm) * inv_ia) : TIRE_R(0.0);
-
-    /* J: rows Y_DX .. Y_ZB are set here, rows Y_VBX .. Y_WA are written
-     * whole by the loop over k below. The float step (solve_step) reads only
-     * these six entries of rows Y_DX .. Y_ZB: a term added to those rows must
-     * be added there too, or the float build drops it. */
-    for (uint32_t i = 0U; i < (uint32_t)Y_VBX; i++) {
-        for (uint32_t k = 0U; k < TIRE_STATE_COUNT; k++) {
-            jac[i][k] = TIRE_R(0.0);
-        }
-    }
-    jac[Y_DX][Y_VBX] = TIRE_R(1.0);
-    jac[Y_DZ][Y_VBZ] = TIRE_R(1.0);
-    jac[Y_DZ][Y_VAZ] = TIRE_R(-1.0);
-    jac[Y_DTH][Y_WB] = TIRE_R(1.0);
-    jac[Y_DTH][Y_WA] = TIRE_R(-1.0);
-    jac[Y_ZB][Y_VBZ] = TIRE_R(1.0);
-    /* Link partials dF_i/dy: q_j is state j; u_0 = vBx - v, u_1 = vBz - vAz, u_2 = wB - wA. */
-    tire_real_t dlink[3][TIRE_STATE_COUNT];
-    for (uint32_t i = 0U; i < 3U; i++) {
-        dlink[i][Y_ZB] = TIRE_R(0.0); /* the only entry not set below */
-        dlink[i][Y_DX] = lr->d_dq[i][0];
-        dlink[i][Y_DZ] = lr->d_dq[i][1];
-        dlink[i][Y_DTH] = lr->d_dq[i][2];
-        dlink[i][Y_VBX] = lr->d_du[i][0];
-        dlink[i][Y_VBZ] = lr->d_du[i][1];
-        dlink[i][Y_VAZ] = -lr->d_du[i][1];
-        dlink[i][Y_WB] = lr->d_du[i][2];
-        dlink[i][Y_WA] = -lr->d_du[i][2];
-    }
-    for (uint32_t k = 0U; k < TIRE_STATE_COUNT; k++) {
-        jac[Y_VBX][k] = -dlink[0][k] * inv_mb;
-        jac[Y_VBZ][k] = -dlink[1][k] * inv_mb;
-        jac[Y_WB][k] = -dlink[2][k] * inv_ib;
-        jac[Y_VAZ][k] = dlink[1][k] * inv_ma;
-        jac[Y_WA][k] = d->rim_spin_free ? (dlink[2][k] * inv_ia) : TIRE_R(0.0);
-    }
-    /* Soil partials: h = R - zB, s = s(vBx, wB). */
-    jac[Y_VBX][Y_ZB] -= dscale_dh * tf->fx_n * inv_mb;
-    jac[Y_VBX][Y_VBX] += tf->dfx_dslip_n * ds_dv * inv_mb;
-    jac[Y_VBX][Y_WB] += tf->dfx_dslip_n * ds_dw * inv_mb;
-    jac[Y_VBZ][Y_ZB] -= dfz_dh * inv_mb;
-    jac[Y_VBZ][Y_VBZ] += dfz_dvz * inv_mb;
-    jac[Y_VBZ][Y_VBX] += dfz_ds * ds_dv * inv_mb;
-    jac[Y_VBZ][Y_WB] += dfz_ds * ds_dw * inv_mb;
-    jac[Y_WB][Y_ZB] += dscale_dh * tf->moment_nm * inv_ib;
-    jac[Y_WB][Y_VBX] -= tf->dmoment_dslip_nm * ds_dv * inv_ib;
-    jac[Y_WB][Y_WB] -= tf->dmoment_dslip_nm * ds_dw * inv_ib;
+    f[Y_WA] = d->rim_spin_free ? ((lr->force[2] + d->torque_nm) * model->inv_mass[3]) : TIRE_R(0.0);
 }
 
-static int8_t evaluate(const tire_model_t *model, const tire_real_t y[TIRE_STATE_COUNT], const drive_t *d,
-                       tire_real_t f[TIRE_STATE_COUNT], tire_real_t jac[TIRE_STATE_COUNT][TIRE_STATE_COUNT],
-                       soil_eval_t *soil_out)
+/*
+ * A refresh: the step's matrix from the Jacobian J = df/dy at y, built in
+ * place in the model (no 9 x 9 on the stack). The position rows of J are
+ * the kinematics dq = u, dz_B = v_Bz; its velocity rows (v_Bx, v_Bz, w_B,
+ * v_Az, w_A) come from the link's partials and the soil's: slip exactly (at
+ * fixed theta_m), sinkage by d F / d h ~ (n + 1/2) F / h. An approximate J
+ * keeps the step stable and leaves its fixed point (the steady state) exact.
+ *
+ * With positions q = (dx, dz, dtheta, z_B), velocities v and K the 0/+-1 map
+ * of v to the q-rates, (I - h J) dy = h f with the position rows eliminated
+ * is S dv = h f_v + G f_q, dq = h (f_q + K dv), where S = I - h J_vv - h^2
+ * J_vq K (5 x 5, factorised here) and G = h^2 J_vq. Returns false for a
+ * singular S.
+ */
+static bool refresh_step(tire_model_t *model, const tire_drive_t *d, const tire_link_result_t *lr, const soil_eval_t *se)
 {
+    tire_step_matrix_t *st = &model->step;
+    tire_real_t (*jvv)[TIRE_VELOCITY_COUNT] = st->lu; /* J_vv, then S */
+    tire_real_t (*jvq)[TIRE_POSITION_COUNT] = st->g;  /* J_vq, then G */
+    /* Link rows: row r is coef_r d F_i / dy, link output i of that row; q_j
+     * is state j, u_0 = vBx - v, u_1 = vBz - vAz, u_2 = wB - wA. */
+    static const uint8_t link_output[TIRE_VELOCITY_COUNT] = {0U, 1U, 2U, 1U, 2U};
+    const tire_real_t coef[TIRE_VELOCITY_COUNT] = {-model->inv_mass[0], -model->inv_mass[0], -model->inv_mass[1],
+                                                   model->inv_mass[2],
+                                                   d->rim_spin_free ? model->inv_mass[3] : TIRE_R(0.0)};
+    for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
+        const uint32_t i = link_output[r];
+        const tire_real_t c = coef[r];
+        jvq[r][0] = c * lr->d_dq[i][0];
+        jvq[r][1] = c * lr->d_dq[i][1];
+        jvq[r][2] = c * lr->d_dq[i][2];
+        jvq[r][3] = TIRE_R(0.0);
+        jvv[r][0] = c * lr->d_du[i][0];
+        jvv[r][1] = c * lr->d_du[i][1];
+        jvv[r][2] = c * lr->d_du[i][2];
+        jvv[r][3] = -jvv[r][1];
+        jvv[r][4] = -jvv[r][2];
+    }
+    /* Soil rows: h = R - zB, s = s(vBx, wB); none while F_gz is clamped. */
+    const tire_real_t inv_mb = model->inv_mass[0];
+    const tire_real_t inv_ib = model->inv_mass[1];
+    const tire_terrain_forces_t *tf = &se->f;
+    const tire_real_t dfz_dh = se->fz_clamped ? TIRE_R(0.0) : (se->dscale_dh * tf->fz_n);
+    const tire_real_t dfz_ds = se->fz_clamped ? TIRE_R(0.0) : tf->dfz_dslip_n;
+    const tire_real_t dfz_dvz = se->fz_clamped ? TIRE_R(0.0) : se->dfz_dvz;
+    jvq[0][3] -= se->dscale_dh * tf->fx_n * inv_mb;
+    jvv[0][0] += tf->dfx_dslip_n * se->ds_dv * inv_mb;
+    jvv[0][2] += tf->dfx_dslip_n * se->ds_dw * inv_mb;
+    jvq[1][3] -= dfz_dh * inv_mb;
+    jvv[1][1] += dfz_dvz * inv_mb;
+    jvv[1][0] += dfz_ds * se->ds_dv * inv_mb;
+    jvv[1][2] += dfz_ds * se->ds_dw * inv_mb;
+    jvq[2][3] += se->dscale_dh * tf->moment_nm * inv_ib;
+    jvv[2][0] -= tf->dmoment_dslip_nm * se->ds_dv * inv_ib;
+    jvv[2][2] -= tf->dmoment_dslip_nm * se->ds_dw * inv_ib;
+    /* S and G in place */
+    const tire_real_t h = model->tick_s;
+    const tire_real_t h2 = h * h;
+    for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
+        tire_real_t *q = jvq[r];
+        /* J_vq K, column by velocity: dx <- vBx, dz <- vBz - vAz, dtheta <- wB - wA, zB <- vBz */
+        const tire_real_t jk[TIRE_VELOCITY_COUNT] = {q[0], q[1] + q[3], q[2], -q[1], -q[2]};
+        for (uint32_t c = 0U; c < TIRE_VELOCITY_COUNT; c++) {
+            jvv[r][c] = (-h * jvv[r][c]) - (h2 * jk[c]);
+        }
+        jvv[r][r] += TIRE_R(1.0);
+        for (uint32_t k = 0U; k < TIRE_POSITION_COUNT; k++) {
+            q[k] *= h2;
+        }
+    }
+    return tire_lu_factor(st->lu, st->perm);
+}
+
+/* y += (I - h W)^-1 h f(y) from the factorised step: the velocities, then
+ * the positions by the kinematics. */
+static void apply_step(tire_model_t *model, const tire_real_t f[TIRE_STATE_COUNT])
+{
+    const tire_real_t h = model->tick_s;
+    const tire_step_matrix_t *st = &model->step;
+    tire_real_t rhs[TIRE_VELOCITY_COUNT];
+    for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
+        const tire_real_t *g = st->g[r];
+        rhs[r] = ((((h * f[(uint32_t)Y_VBX + r]) + (g[0] * f[Y_DX])) + (g[1] * f[Y_DZ])) + (g[2] * f[Y_DTH])) +
+                 (g[3] * f[Y_ZB]);
+    }
+    tire_real_t dv[TIRE_VELOCITY_COUNT];
+    tire_lu_solve(st->lu, st->perm, rhs, dv);
+    tire_real_t *y = model->y;
+    y[Y_DX] += h * (f[Y_DX] + dv[0]);
+    y[Y_DZ] += h * ((f[Y_DZ] + dv[1]) - dv[3]);
+    y[Y_DTH] += h * ((f[Y_DTH] + dv[2]) - dv[4]);
+    y[Y_ZB] += h * (f[Y_ZB] + dv[1]);
+    for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
+        y[(uint32_t)Y_VBX + r] += dv[r];
+    }
+}
+
+static void write_output(const tire_model_t *model, const soil_eval_t *se, uint32_t status,
+                         tire_output_t *out)
+{
+    out->drawbar_pull_n = se->f.fx_n;
+    out->vertical_force_n = se->fz_total_n;
+    out->wheel_torque_nm = se->f.moment_nm;
+    out->motion_resistance_n = se->f.resistance_n;
+    out->rolling_resistance_torque_nm = model->wheel.radius_m * se->f.resistance_n;
+    out->sinkage_m = se->sinkage_m;
+    out->slip = se->slip;
+    out->status = status | se->status;
+}
+
+/* f(y) and the outputs of the tick (the soil forces at y, status bits
+ * added to status), and on a refresh the step matrix from J(y). */
+static int8_t evaluate(tire_model_t *model, const tire_drive_t *d, bool refresh, uint32_t status,
+                       tire_real_t f[TIRE_STATE_COUNT], tire_output_t *output)
+{
+    const tire_real_t *y = model->y;
     tire_link_state_t ls;
     tire_link_result_t lr;
     int8_t rc = TIRE_ERR_LINK;
-    link_state(y, d, &ls);
-    if ((model->config.link.eval(model->config.link.context, &ls, &lr) == TIRE_OK) &&
+    tire_link_state_of(y, d, &ls);
+    if ((model->link.eval(model->link.context, &ls, refresh, &lr) == TIRE_OK) &&
         tire_isfinite(lr.force[0] + lr.force[1] + lr.force[2])) {
-        evaluate_soil_and_ring(model, y, d, &ls, &lr, f, jac, soil_out);
+        soil_eval_t se;
+        soil_evaluate(model, y, refresh, &se);
+        derivatives(model, y, d, &ls, &lr, &se, f);
+        write_output(model, &se, status | lr.status, output);
         rc = TIRE_OK;
-    }
-    return rc;
-}
-
-/* Newton on one link axis: the deflection q at which force[axis] = target. */
-static int8_t link_deflection(const tire_model_t *model, const drive_t *d, tire_real_t y[TIRE_STATE_COUNT],
-                              uint32_t axis, uint32_t state_index, tire_real_t target)
-{
-    int8_t rc = TIRE_OK;
-    for (uint32_t it = 0U; (it < 8U) && (rc == TIRE_OK); it++) {
-        tire_link_state_t ls;
-        tire_link_result_t lr;
-        link_state(y, d, &ls);
-        rc = model->config.link.eval(model->config.link.context, &ls, &lr);
-        const tire_real_t slope = lr.d_dq[axis][axis];
-        if ((rc == TIRE_OK) && (slope > TIRE_R(0.0))) {
-            const tire_real_t step = (lr.force[axis] - target) / slope;
-            y[state_index] = tire_clamp(y[state_index] - step, -LINK_DEFLECTION_MAX, LINK_DEFLECTION_MAX);
+        if (refresh) {
+            model->step.valid = refresh_step(model, d, &lr, &se);
+            rc = model->step.valid ? TIRE_OK : TIRE_ERR_LINK;
         }
-    }
-    return rc;
-}
-
-/* Places the wheel at the static equilibrium of the current inputs: ring at
- * the quasi-static sinkage, link deflected to carry load, pull and torque. */
-static int8_t place_at_equilibrium(tire_model_t *model, const drive_t *d)
-{
-    const tire_wheel_t *w = &model->config.wheel;
-    const tire_real_t r = w->radius_m;
-    tire_real_t *y = model->y;
-    uint32_t unused = 0U;
-    tire_real_t ds_dv = TIRE_R(0.0);
-    tire_real_t ds_dw = TIRE_R(0.0);
-    const tire_real_t slip = ring_slip(d->v_mps, d->omega_radps, r, &ds_dv, &ds_dw, &unused);
-    const tire_real_t weight = (w->rim_mass_kg + w->ring_mass_kg) * GRAVITY_MPS2;
-    tire_output_t eq;
-    int8_t rc = tire_rigid_equilibrium(w, &model->config.soil, d->load_n + weight, slip, &eq);
-    for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
-        y[i] = TIRE_R(0.0);
-    }
-    y[Y_ZB] = r - eq.sinkage_m;
-    y[Y_VBX] = d->v_mps;
-    y[Y_WB] = d->omega_radps;
-    y[Y_WA] = d->omega_radps;
-    if (rc == TIRE_OK) {
-        rc = link_deflection(model, d, y, 1U, Y_DZ, d->load_n + (w->rim_mass_kg * GRAVITY_MPS2));
-    }
-    if (rc == TIRE_OK) {
-        rc = link_deflection(model, d, y, 0U, Y_DX, eq.drawbar_pull_n);
-    }
-    if (rc == TIRE_OK) {
-        rc = link_deflection(model, d, y, 2U, Y_DTH, -eq.wheel_torque_nm);
     }
     return rc;
 }
@@ -445,10 +510,10 @@ int8_t tire_link_state_now(const tire_model_t *model, tire_link_state_t *state)
 {
     int8_t rc = TIRE_ERR_ARGUMENT;
     if (model_is_ready(model) && (state != NULL)) {
-        drive_t d = {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), false};
+        tire_drive_t d = {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), false};
         d.v_mps = model->last_valid.ground_speed_mps; /* the speed the last tick used */
         d.pressure_kpa = model->last_valid.pressure_kpa;
-        link_state(model->y, &d, state);
+        tire_link_state_of(model->y, &d, state);
         rc = TIRE_OK;
     }
     return rc;
@@ -461,7 +526,7 @@ static bool state_is_sane(const tire_model_t *model)
     for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
         ok = ok && tire_isfinite(y[i]);
     }
-    const tire_real_t r = model->config.wheel.radius_m;
+    const tire_real_t r = model->wheel.radius_m;
     return ok && (tire_fabs(y[Y_DX]) < LINK_DEFLECTION_MAX) && (tire_fabs(y[Y_DZ]) < LINK_DEFLECTION_MAX) &&
            (tire_fabs(y[Y_DTH]) < LINK_DEFLECTION_MAX) && (y[Y_ZB] > TIRE_R(0.0)) &&
            (y[Y_ZB] < (RING_HEIGHT_MAX_RADII * r)) && (tire_fabs(y[Y_VBX]) < (TIRE_R(2.0) * TIRE_SPEED_MAX_MPS)) &&
@@ -469,117 +534,67 @@ static bool state_is_sane(const tire_model_t *model)
            (tire_fabs(y[Y_WA]) < (TIRE_R(2.0) * TIRE_WHEEL_SPEED_MAX_RADPS));
 }
 
-static void write_output(const tire_model_t *model, const soil_eval_t *se, uint32_t status,
-                         tire_output_t *out)
-{
-    out->drawbar_pull_n = se->f.fx_n;
-    out->vertical_force_n = se->fz_total_n;
-    out->wheel_torque_nm = se->f.moment_nm;
-    out->motion_resistance_n = se->f.resistance_n;
-    out->rolling_resistance_torque_nm = model->config.wheel.radius_m * se->f.resistance_n;
-    out->sinkage_m = se->sinkage_m;
-    out->slip = se->slip;
-    out->status = status | se->status;
-}
 
-/* Solves (I - h J) dy = h f: a holds J and is destroyed, b holds f and
- * becomes dy. */
-static bool solve_step(tire_real_t a[TIRE_STATE_COUNT][TIRE_STATE_COUNT], tire_real_t h, tire_real_t b[TIRE_STATE_COUNT])
+/* Whether this tick refreshes the step matrix: on its turn in the wheel's
+ * schedule, when the regime (REGIME_*) changed since the last refresh, or
+ * when there is no valid matrix. From the state alone: decided before the
+ * evaluation, which computes the Jacobian only on a refresh. The schedule
+ * advances every tick whatever happens. */
+static bool refresh_due(tire_model_t *model, const tire_drive_t *d)
 {
-#if TIRE_REAL_DOUBLE
-    /* the reference build: the plain 9 x 9 elimination */
-    for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
-        for (uint32_t k = 0U; k < TIRE_STATE_COUNT; k++) {
-            a[i][k] = -h * a[i][k];
-        }
-        a[i][i] += TIRE_R(1.0);
-        b[i] *= h;
+    const tire_real_t *y = model->y;
+    const tire_real_t r = model->wheel.radius_m;
+    uint32_t st = 0U;
+    tire_real_t ds_dv = TIRE_R(0.0);
+    tire_real_t ds_dw = TIRE_R(0.0);
+    (void)tire_ring_slip(y[Y_VBX], y[Y_WB], r, &ds_dv, &ds_dw, &st);
+    uint8_t regime = (y[Y_ZB] < r) ? REGIME_CONTACT : 0U;
+    regime |= ((st & TIRE_STATUS_SLIP_SATURATED) != 0U) ? REGIME_SATURATED : 0U;
+    regime |= (tire_fabs(y[Y_WB] * r) > TIRE_SLIP_SPEED_REG_MPS) ? 0U : REGIME_SLOW;
+    regime |= d->rim_spin_free ? REGIME_RIM_FREE : 0U;
+    tire_step_matrix_t *s = &model->step;
+    bool due = !s->valid || (regime != s->regime);
+    if (s->countdown == 0U) {
+        due = true;
+        s->countdown = (uint16_t)(s->period - 1U);
+    } else {
+        s->countdown = (uint16_t)(s->countdown - 1U);
     }
-    return tire_solve_dense(0U, a, b);
-#else
-    /* Rows Y_DX .. Y_ZB are the kinematics dq = h u, dz_B = h v_Bz
-     * (evaluate_soil_and_ring): in I - h J a unit diagonal and, besides it,
-     * nonzeros only in the six entries used below. Eliminating them first
-     * (the pivot block is the identity, so no pivoting is needed for it)
-     * leaves the 5 x 5 system of the velocities, I - h J_vv - h J_vq (h J_qv),
-     * which is solved with partial pivoting; then dq = h f_q - A_qv dv. On
-     * the M4F (QEMU -icount) this took 1.56 k instructions less per step
-     * than the 9 x 9 elimination. The entries of I - h J are formed as in
-     * the 9 x 9 form, only those that are used. */
-    for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
-        b[i] *= h;
-    }
-    a[Y_DX][Y_VBX] = -h * a[Y_DX][Y_VBX];
-    a[Y_DZ][Y_VBZ] = -h * a[Y_DZ][Y_VBZ];
-    a[Y_DZ][Y_VAZ] = -h * a[Y_DZ][Y_VAZ];
-    a[Y_DTH][Y_WB] = -h * a[Y_DTH][Y_WB];
-    a[Y_DTH][Y_WA] = -h * a[Y_DTH][Y_WA];
-    a[Y_ZB][Y_VBZ] = -h * a[Y_ZB][Y_VBZ];
-    for (uint32_t v = (uint32_t)Y_VBX; v < TIRE_STATE_COUNT; v++) {
-        tire_real_t *row = a[v];
-        for (uint32_t k = 0U; k < TIRE_STATE_COUNT; k++) {
-            row[k] = -h * row[k];
-        }
-        row[v] += TIRE_R(1.0);
-        row[Y_VBX] -= row[Y_DX] * a[Y_DX][Y_VBX];
-        row[Y_VBZ] -= row[Y_DZ] * a[Y_DZ][Y_VBZ];
-        row[Y_VAZ] -= row[Y_DZ] * a[Y_DZ][Y_VAZ];
-        row[Y_WB] -= row[Y_DTH] * a[Y_DTH][Y_WB];
-        row[Y_WA] -= row[Y_DTH] * a[Y_DTH][Y_WA];
-        row[Y_VBZ] -= row[Y_ZB] * a[Y_ZB][Y_VBZ];
-        b[v] -= (((row[Y_DX] * b[Y_DX]) + (row[Y_DZ] * b[Y_DZ])) + (row[Y_DTH] * b[Y_DTH])) + (row[Y_ZB] * b[Y_ZB]);
-    }
-    const bool ok = tire_solve_dense((uint32_t)Y_VBX, a, b);
-    if (ok) {
-        b[Y_DX] -= a[Y_DX][Y_VBX] * b[Y_VBX];
-        b[Y_DZ] -= (a[Y_DZ][Y_VBZ] * b[Y_VBZ]) + (a[Y_DZ][Y_VAZ] * b[Y_VAZ]);
-        b[Y_DTH] -= (a[Y_DTH][Y_WB] * b[Y_WB]) + (a[Y_DTH][Y_WA] * b[Y_WA]);
-        b[Y_ZB] -= a[Y_ZB][Y_VBZ] * b[Y_VBZ];
-    }
-    return ok;
-#endif
+    s->regime = regime;
+    return due;
 }
 
 static int8_t step_checked(tire_model_t *model, const tire_input_t *input, tire_output_t *output)
 {
     uint32_t status = 0U;
-    const drive_t d = check_inputs(model, input, &status);
+    const tire_drive_t d = check_inputs(model, input, &status);
     int8_t rc = TIRE_OK;
     if (model->started && !state_is_sane(model)) {
         status |= TIRE_STATUS_STATE_RESET; /* corrupted since the last tick */
         model->started = false;
     }
     if (!model->started) {
-        rc = place_at_equilibrium(model, &d);
+        rc = tire_place_at_equilibrium(model, &d);
         model->started = true;
     }
     if (!d.rim_spin_free) {
         model->y[Y_WA] = d.omega_radps;
     }
     tire_real_t f[TIRE_STATE_COUNT];
-    tire_real_t a[TIRE_STATE_COUNT][TIRE_STATE_COUNT];
-    soil_eval_t se;
     if (rc == TIRE_OK) {
-        rc = evaluate(model, model->y, &d, f, a, &se);
+        rc = evaluate(model, &d, refresh_due(model, &d), status, f, output);
     }
     if (rc == TIRE_OK) {
-        /* (I - h J) dy = h f, J in a */
-        const bool solved = solve_step(a, model->config.tick_s, f);
-        if (solved) {
-            for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
-                model->y[i] += f[i];
-            }
-        }
-        if (!solved || !state_is_sane(model)) {
+        apply_step(model, f);
+        if (!state_is_sane(model)) { /* diverged: this tick's outputs come from the re-placed state */
             status |= TIRE_STATUS_STATE_RESET;
-            rc = place_at_equilibrium(model, &d);
+            rc = tire_place_at_equilibrium(model, &d);
             if (rc == TIRE_OK) {
-                rc = evaluate(model, model->y, &d, f, a, &se);
+                rc = evaluate(model, &d, true, status, f, output);
             }
         }
     }
     if (rc == TIRE_OK) {
-        write_output(model, &se, status, output);
         /* The outputs derive from a sane state, but a custom link could still
          * return non-finite forces: never let them out. */
         if (!tire_isfinite(output->drawbar_pull_n + output->vertical_force_n + output->wheel_torque_nm +
