@@ -68,7 +68,8 @@ $(BUILD)/tire-candecode: $(call objs,f32,tools/tire-candecode.c tools/candump.c)
 $(BUILD)/tire-dbc: $(call objs,f64,tools/tire-dbc.c) $(BUILD)/libtire-core-f64.a
 	$(CC) $(OPT) $^ -o $@
 
-TRAIN_SRC := tools/tire-train.c tools/cli.c tools/rng.c tools/dataset.c tools/linalg.c tools/lssvm.c tools/swarm.c
+TRAIN_SRC := tools/tire-train.c tools/train-options.c tools/train-emit.c tools/train-report.c tools/cli.c tools/rng.c \
+             tools/dataset.c tools/linalg.c tools/lssvm.c tools/swarm.c
 # The trainer's numerics: -O3 vectorises the axpy loops; no -ffast-math, no
 # -march=native, so the same bytes come out on every x86-64 machine.
 $(BUILD)/train/%.o: %.c
@@ -166,9 +167,10 @@ cross-core:
 	BUILD=$(BUILD) ARM_CC=$(ARM_CC) bash tests/check_freestanding.sh
 
 # Generated tables in gen/ (committed). The default model's exact recipe:
-# data from tire-datagen (seed 1), HPSO-LSSVM with 64 support vectors.
+# data from tire-datagen (seed 1), HPSO-LSSVM with 64 support vectors, the
+# trainer's default search (docs/training.md).
 DATAGEN_ARGS := --samples 3000 --test-samples 1000 --seed 1
-TRAIN_ARGS := --max-sv 64 --cv kfold:5 --optimizer hpso --particles 20 --iterations 500 --seed 1 --quiet
+TRAIN_ARGS := --max-sv 64 --seed 1 --quiet
 
 # gen_into(DIR): regenerate every table of gen/ into DIR.
 define gen_into

@@ -12,8 +12,10 @@
  * |u - u_j|^2: weight 1 for t <= far_t, smoothstep to 0 at 2 far_t. Beyond
  * the box the map is continued with the Table 1 stiffness and damping.
  * TIRE_STATUS_LINK_ENVELOPE: an input outside the box or a blend weight < 1.
- * u is the input in kernel units: z-score / (sigma sqrt 2), so the kernel is
- * the paper's exp(-|z - z_j|^2 / (2 sigma^2)) with sigma in z-score units.
+ * u is the input in kernel units: z-score / (length_scale sqrt 2) per input,
+ * so the kernel is exp(-sum_i (z_i - z_ji)^2 / (2 length_scale_i^2)) with one
+ * length scale per input in z-score units (the paper's exp(-|z - z_j|^2 /
+ * (2 sigma^2)) when they are equal): the map's work does not depend on them.
  * Inputs x = (dx m, dz m, dtheta rad, d(dx)/dt m/s, d(dz)/dt m/s,
  * d(dtheta)/dt rad/s, p kPa); outputs (F_Ax N, F_Az N, M_A N m) on the rim.
  * The tables come from tools/tire-train (gen/).
@@ -64,11 +66,14 @@ typedef struct {
     uint64_t far_t_q;                        /* far_t in Q40 */
     /* provenance */
     tire_real_t gamma;
-    tire_real_t sigma;          /* z-score units, K = exp(-|z - z'|^2 / (2 sigma^2)) */
+    tire_real_t sigma;          /* geometric mean of length_scale (the one width of an isotropic model) */
     uint32_t train_rows;
     uint32_t cv_folds;          /* train_rows: leave-one-out */
     tire_real_t cv_mse;         /* on z-scored outputs */
     tire_real_t fixed_bound[TIRE_LSSVM_OUT]; /* stated |fixed - double| bound, output units */
+    /* z-score units per input: K = exp(-sum_i (z_i - z_ji)^2 / (2 length_scale_i^2)),
+     * already folded into in_gain and sv (provenance only) */
+    tire_real_t length_scale[TIRE_LSSVM_IN];
 } tire_lssvm_t;
 
 /* Float evaluation, blended as above; jac (d y_o / d x_i, without the blend

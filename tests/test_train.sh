@@ -107,12 +107,21 @@ check "exact = naive CV, dense, kfold:10" cv_equal --cv kfold:10
 check "exact = naive CV, dense, leave-one-out" cv_equal --cv loo
 check "exact = naive CV, fixed-size 16 SV, kfold:5" cv_equal --cv kfold:5 --max-sv 16
 check "exact = naive CV, fixed-size 16 SV, leave-one-out" cv_equal --cv loo --max-sv 16
-# At the default model's corner (gamma 1e4, a wide kernel) the fixed-size
-# Gram matrix is ill-conditioned and the exact path's per-fold subtraction of
-# Gram sums loses digits: 5.6e-7 relative on this data (64 SV), 5.5e-6 at
-# 3000 rows (docs/benchmarks.md); 1e-5 allowed.
-check "exact = naive CV, fixed-size 64 SV at gamma 1e4, sigma 15: within 1e-5" cv_within 1e-5 10000,15 --cv kfold:5 --max-sv 64
-check "exact = naive CV, dense at gamma 1e4, sigma 15: within 1e-9" cv_within 1e-9 10000,15 --cv kfold:5
+# At every corner of the search box (2^8: each length scale and gamma at its
+# bound, so the widest kernel with the largest gamma too) the exact CV of the
+# fixed-size model agrees with naive retraining to 1e-9 relative. The dense
+# model's H = K + I/gamma has a condition number near n gamma at the widest
+# kernel: 1.7e-9 measured on these 200 rows at gamma 1e7, sigma 100; 1e-8 allowed.
+corners_within() { # bound, data, tire-train options
+    local bound=$1 data=$2
+    shift 2
+    "$TRAIN" --data "$data" --fixed 100,1 --check-cv-corners --quiet "$@" 2>/dev/null >"$tmp/cv.txt" || return 1
+    awk -v b="$bound" '/^cv_corners/ { found=1; print; exit !($10 + 0 <= b + 0) } END { if (!found) exit 1 }' "$tmp/cv.txt"
+}
+check "exact = naive CV at the 256 corners of the box, fixed-size 32 SV, kfold:5: within 1e-9" \
+    corners_within 1e-9 "$tmp/d.csv" --cv kfold:5 --max-sv 32
+check "exact = naive CV at the 256 corners of the box, dense, kfold:5: within 1e-8" \
+    corners_within 1e-8 "$tmp/d200.csv" --cv kfold:5
 
 determinism() {
     mkdir -p "$tmp/e1" "$tmp/e2" "$tmp/e3"
@@ -124,20 +133,20 @@ determinism() {
 }
 check "emitted tables identical for 1 and 2 threads, differ for another seed" determinism
 
-progress() {
-    "$TRAIN" --data "$tmp/d.csv" --max-sv 16 --iterations 3 2>"$tmp/p.err" >"$tmp/p.out" || return 1
-    [ "$(grep -cE '^  it +[0-9]+  evals +[0-9]+  best [0-9.e+-]+  gamma [0-9.e+-]+  sigma [0-9.e+-]+ .* s$' "$tmp/p.err")" -eq 3 ] || { cat "$tmp/p.err"; return 1; }
+progress() { # a start line and one per iteration: evaluations done / total, best, where, ETA
+    "$TRAIN" --data "$tmp/d.csv" --max-sv 16 --budget 80 2>"$tmp/p.err" >"$tmp/p.out" || return 1
+    [ "$(grep -cE '^  it +[0-9]+  evals +[0-9]+/80  best [0-9.e+-]+  gamma [0-9.e+-]+  sigma( [0-9.e+-]+){7} .* s, ETA +[0-9.]+ s$' "$tmp/p.err")" -eq 4 ] || { cat "$tmp/p.err"; return 1; }
     grep -q '^cv_mse' "$tmp/p.out"
 }
-check "progress: one line per iteration with best, gamma, sigma, evaluations, elapsed" progress
+check "progress: a line per iteration with evaluations done/total, best, gamma, sigmas, ETA" progress
 
 optimizers() {
-    for o in hpso pso grid; do
+    for o in hpso pso random grid; do
         "$TRAIN" --data "$tmp/d200.csv" --max-sv 16 --optimizer $o --budget 64 --quiet 2>/dev/null >"$tmp/o.txt" || return 1
         awk '/^evaluations/ { exit !($2 <= 64 && $2 >= 60) }' "$tmp/o.txt" || { echo "$o"; cat "$tmp/o.txt"; return 1; }
     done
 }
-check "hpso, pso and grid keep the evaluation budget" optimizers
+check "hpso, pso, random and grid keep the evaluation budget" optimizers
 
 accuracy() { # LSSVM beats the best linear map on held-out manoeuvres
     "$GEN" --samples 1500 --test-samples 500 --seed 7 --out "$tmp/a.csv" --test-out "$tmp/at.csv" 2>/dev/null || return 1
@@ -171,8 +180,10 @@ check "bad CSV: header" expect 1 'hdr.csv:1: header must be exactly' -- "$TRAIN"
 check "missing file" expect 1 "/nonexistent.csv: cannot open" -- "$TRAIN" --data /nonexistent.csv
 check "no --data" expect 2 'data FILE is required' -- "$TRAIN"
 check "bad --cv" expect 2 'kfold:K or loo' -- "$TRAIN" --data "$tmp/d.csv" --cv 5
-check "bad optimizer" expect 2 "unknown optimizer 'ga'" -- "$TRAIN" --data "$tmp/d.csv" --optimizer ga
-check "--max-sv beyond the data" expect 1 'max-sv 200 needs at least 400 rows' -- "$TRAIN" --data "$tmp/d.csv" --max-sv 200
+check "bad optimizer" expect 2 "unknown optimizer 'ga' \\(hpso, pso, random, grid\\)" -- "$TRAIN" --data "$tmp/d.csv" --optimizer ga
+check "optimizer twice" expect 2 "optimizer 'pso' given twice" -- "$TRAIN" --data "$tmp/d.csv" --optimizer pso,hpso,pso
+check "--max-sv above the row count" expect 1 'max-sv 400 is above the 300 rows of .*d.csv: a support vector needs a row' -- "$TRAIN" --data "$tmp/d.csv" --max-sv 400
+check "fewer rows than --max-sv x folds" expect 1 'd.csv: 300 rows are fewer than --max-sv 200 x 5 folds = 1000' -- "$TRAIN" --data "$tmp/d.csv" --max-sv 200
 : >"$tmp/empty.csv"
 check "bad CSV: empty file" expect 1 'empty.csv:1: empty file, expected the header' -- "$TRAIN" --data "$tmp/empty.csv" --quiet
 echo "$h" >"$tmp/hdronly.csv"
@@ -192,7 +203,8 @@ check "option not a number" expect 2 "--iterations: 'abc' is not a finite number
 check "option out of range" expect 2 '--threads: 0 is outside 1 .. 64' -- "$TRAIN" --data "$tmp/d.csv" --threads 0
 check "fractional count" expect 2 "--max-sv: '2.5' is not a whole number" -- "$TRAIN" --data "$tmp/d.csv" --max-sv 2.5
 check "fractional folds" expect 2 "--cv: '5.5' is not a whole number" -- "$TRAIN" --data "$tmp/d.csv" --cv kfold:5.5
-check "--fixed without a comma" expect 2 "--fixed takes GAMMA,SIGMA, not '10'" -- "$TRAIN" --data "$tmp/d.csv" --fixed 10
+check "--fixed without a comma" expect 2 "--fixed takes GAMMA,SIGMA or GAMMA and seven SIGMAs, not '10'" -- "$TRAIN" --data "$tmp/d.csv" --fixed 10
+check "--fixed with three sigmas" expect 2 "--fixed takes GAMMA,SIGMA or GAMMA and seven SIGMAs, not '10,1,2,3'" -- "$TRAIN" --data "$tmp/d.csv" --fixed 10,1,2,3
 check "--fixed out of range" expect 2 '--fixed: 0 is outside 1e-06 .. 1e\+12' -- "$TRAIN" --data "$tmp/d.csv" --fixed 0,1
 
 untouched() { # a failing run leaves the emit folder as it was, without temporaries

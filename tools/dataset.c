@@ -8,7 +8,7 @@
 
 const char dataset_header[] = "dx_m,dz_m,dtheta_rad,dvx_mps,dvz_mps,domega_radps,p_kpa,Fx_N,Fz_N,M_Nm";
 
-static const char *const column_names[DATASET_COLUMNS] = {
+const char *const dataset_column_names[DATASET_COLUMNS] = {
     "dx_m", "dz_m", "dtheta_rad", "dvx_mps", "dvz_mps", "domega_radps", "p_kpa", "Fx_N", "Fz_N", "M_Nm"};
 
 static uint64_t fnv1a(uint64_t h, const char *s, size_t n)
@@ -109,11 +109,11 @@ bool dataset_load(const char *path, dataset_t *ds, char *err, size_t err_size)
                 } else if (end != p && *end == ',' && sep == '\0') {
                     snprintf(err, err_size, "%s:%zu: more than %u columns", path, line, DATASET_COLUMNS);
                 } else {
-                    snprintf(err, err_size, "%s:%zu: column %s: not a number", path, line, column_names[c]);
+                    snprintf(err, err_size, "%s:%zu: column %s: not a number", path, line, dataset_column_names[c]);
                 }
                 ok = false;
             } else if (!isfinite(v) || errno == ERANGE) {
-                snprintf(err, err_size, "%s:%zu: column %s: not a finite number", path, line, column_names[c]);
+                snprintf(err, err_size, "%s:%zu: column %s: not a finite number", path, line, dataset_column_names[c]);
                 ok = false;
             } else {
                 row[c] = v;
@@ -146,7 +146,7 @@ bool dataset_load(const char *path, dataset_t *ds, char *err, size_t err_size)
             hi = fmax(hi, ds->rows[(i * DATASET_COLUMNS) + c]);
         }
         if (!(hi > lo)) {
-            snprintf(err, err_size, "%s: column %s is constant (%g): it cannot be scaled", path, column_names[c], lo);
+            snprintf(err, err_size, "%s: column %s is constant (%g): it cannot be scaled", path, dataset_column_names[c], lo);
             ok = false;
         }
     }

@@ -24,5 +24,7 @@ bool dataset_load(const char *path, dataset_t *ds, char *err, size_t err_size);
 void dataset_free(dataset_t *ds);
 
 extern const char dataset_header[];
+/* The header's column names, in order. */
+extern const char *const dataset_column_names[DATASET_COLUMNS];
 
 #endif

@@ -6,26 +6,26 @@
 
 #include "linalg.h"
 
-/* Ridge on the prototype weights: the regulariser is beta^T (K_cc + ridge I)
- * beta / gamma. The RKHS norm beta^T K_cc beta alone leaves beta free along
- * K_cc's near-null directions, and at the wide sigma the CV prefers the
- * weights then grow and cancel; 1e-3 cut the fixed-point bound 4.6x for a
- * 1.6 % larger CV error (measured, README "Trainer"). */
-#define FIXED_RIDGE 1e-3
+/* Lloyd iterations after the k-means++ seeding: measured on 3000 rows and 64
+ * prototypes, the assignment stops changing after 15-25. */
+#define KMEANS_ITERATIONS 25
 
-static double sqdist(const double *a, const double *b)
+/* w_i = 1 / (2 sigma_i^2): the kernel is exp(-sum_i w_i (a_i - b_i)^2). */
+static void kernel_weights(const lssvm_hyper_t *h, double w[LSSVM_IN])
 {
-    double s = 0.0;
     for (size_t i = 0; i < LSSVM_IN; i++) {
-        const double d = a[i] - b[i];
-        s += d * d;
+        w[i] = 1.0 / (2.0 * h->sigma[i] * h->sigma[i]);
     }
-    return s;
 }
 
-static double kernel(const double *a, const double *b, double inv_2s2)
+static double kernel(const double *a, const double *b, const double w[LSSVM_IN])
 {
-    return exp(-sqdist(a, b) * inv_2s2);
+    double t = 0.0;
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        const double d = a[i] - b[i];
+        t += w[i] * d * d;
+    }
+    return exp(-t);
 }
 
 static size_t fold_start(size_t n, size_t folds, size_t f)
@@ -36,12 +36,13 @@ static size_t fold_start(size_t n, size_t folds, size_t f)
 /* ------------------------------------------------------------ dense --- */
 
 /* Lower triangle of H = K + I/gamma over rows idx[0..k) (idx NULL: 0..k). */
-static void dense_h(const lssvm_data_t *d, const size_t *idx, size_t k, double gamma, double inv_2s2, double *h)
+static void dense_h(const lssvm_data_t *d, const size_t *idx, size_t k, double gamma, const double w[LSSVM_IN],
+                    double *h)
 {
     for (size_t i = 0; i < k; i++) {
         const double *xi = &d->x[(idx ? idx[i] : i) * LSSVM_IN];
         for (size_t j = 0; j < i; j++) {
-            h[(i * k) + j] = kernel(xi, &d->x[(idx ? idx[j] : j) * LSSVM_IN], inv_2s2);
+            h[(i * k) + j] = kernel(xi, &d->x[(idx ? idx[j] : j) * LSSVM_IN], w);
         }
         h[(i * k) + i] = 1.0 + (1.0 / gamma);
     }
@@ -92,7 +93,7 @@ static bool dense_solve(const lssvm_data_t *d, const size_t *idx, size_t k, doub
 }
 
 /* Exact CV (An et al.): C = H^-1 - eta eta^T / 1^T eta, r_V = C_VV^-1 alpha_V. */
-static double dense_cv_fast(const lssvm_data_t *d, double gamma, double inv_2s2, size_t folds)
+static double dense_cv_fast(const lssvm_data_t *d, double gamma, const double w[LSSVM_IN], size_t folds)
 {
     const size_t n = d->n;
     double *h = malloc(n * n * sizeof *h);
@@ -104,7 +105,7 @@ static double dense_cv_fast(const lssvm_data_t *d, double gamma, double inv_2s2,
     if (h == NULL || alpha == NULL || eta == NULL) {
         goto out;
     }
-    dense_h(d, NULL, n, gamma, inv_2s2, h);
+    dense_h(d, NULL, n, gamma, w, h);
     if (!dense_solve(d, NULL, n, h, alpha, bias, eta, &s)) {
         goto out;
     }
@@ -191,7 +192,7 @@ out:
 }
 
 /* Retrains on each fold's complement: the reference for the fast path. */
-static double dense_cv_naive(const lssvm_data_t *d, double gamma, double inv_2s2, size_t folds)
+static double dense_cv_naive(const lssvm_data_t *d, double gamma, const double w[LSSVM_IN], size_t folds)
 {
     const size_t n = d->n;
     size_t *idx = malloc(n * sizeof *idx);
@@ -210,7 +211,7 @@ static double dense_cv_naive(const lssvm_data_t *d, double gamma, double inv_2s2
         }
         double bias[LSSVM_OUT];
         double s = 0.0;
-        dense_h(d, idx, k, gamma, inv_2s2, h);
+        dense_h(d, idx, k, gamma, w, h);
         if (!dense_solve(d, idx, k, h, alpha, bias, NULL, &s)) {
             ok = false;
             break;
@@ -220,7 +221,7 @@ static double dense_cv_naive(const lssvm_data_t *d, double gamma, double inv_2s2
             const double *xi = &d->x[i * LSSVM_IN];
             double yhat[LSSVM_OUT] = {bias[0], bias[1], bias[2]};
             for (size_t j = 0; j < k; j++) {
-                const double kv = kernel(xi, &d->x[idx[j] * LSSVM_IN], inv_2s2);
+                const double kv = kernel(xi, &d->x[idx[j] * LSSVM_IN], w);
                 for (size_t o = 0; o < LSSVM_OUT; o++) {
                     yhat[o] += kv * alpha[(j * LSSVM_OUT) + o];
                 }
@@ -240,135 +241,229 @@ static double dense_cv_naive(const lssvm_data_t *d, double gamma, double inv_2s2
 
 /* ------------------------------------------------------- fixed-size --- */
 
-#define P(m) ((m) + 1U) /* parameters: m kernel weights and the bias */
+/* The fixed-size model's basis: K_cc + nu I = L L^T, and for every row the
+ * features [L^-1 k_c(x) - mu, 1] (p = m + 1 columns), mu their mean over all
+ * rows. The shift is absorbed by the bias; without it a wide kernel makes the
+ * first feature nearly constant, nearly parallel to the bias column, and the
+ * ridge system loses the digits that the search ranks candidates by (measured:
+ * 6.4e-9 instead of 3.7e-11 relative between exact and naive CV at gamma 1e7,
+ * sigma 30). */
+typedef struct {
+    size_t m;
+    size_t p;
+    double *lt;  /* m x m, upper: lt[q][j] = L[j][q] (rows of L^T, unit stride in j) */
+    double *phi; /* n x p */
+    double *mu;  /* m */
+} basis_t;
 
-/* z = [K(x, c_1..m), 1] */
-static void design_row(const double *x, const double *centers, size_t m, double inv_2s2, double *z)
+static void basis_free(basis_t *b)
 {
-    for (size_t j = 0; j < m; j++) {
-        z[j] = kernel(x, &centers[j * LSSVM_IN], inv_2s2);
-    }
-    z[m] = 1.0;
+    free(b->lt);
+    free(b->phi);
+    free(b->mu);
+    b->lt = NULL;
+    b->phi = NULL;
+    b->mu = NULL;
 }
 
-/* a (lower) += z z^T, b += z y^T over rows [r0, r1). */
-static void accumulate_normal(const lssvm_data_t *d, const double *z_all, size_t m, size_t r0, size_t r1, double *a,
-                              double *b)
+/* phi = L^-1 k for one row (k in phi on entry), by columns of L: axpys. */
+static void forward_solve(const basis_t *b, double *phi)
 {
-    const size_t p = P(m);
-    for (size_t i = r0; i < r1; i++) {
-        const double *z = &z_all[i * p];
-        const double *y = &d->y[i * LSSVM_OUT];
-        for (size_t r = 0; r < p; r++) {
-            const double zr = z[r];
-            double *ar = &a[r * p];
+    for (size_t q = 0; q < b->m; q++) {
+        const double *ltq = &b->lt[q * b->m];
+        const double v = phi[q] / ltq[q];
+        phi[q] = v;
+        for (size_t j = q + 1; j < b->m; j++) {
+            phi[j] -= v * ltq[j];
+        }
+    }
+}
+
+static bool basis_build(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h, basis_t *b)
+{
+    double w[LSSVM_IN];
+    kernel_weights(h, w);
+    b->m = m;
+    b->p = m + 1;
+    b->lt = malloc(m * m * sizeof *b->lt);
+    b->phi = malloc(d->n * b->p * sizeof *b->phi);
+    b->mu = calloc(m, sizeof *b->mu);
+    double *l = malloc(m * m * sizeof *l);
+    bool ok = (b->lt != NULL) && (b->phi != NULL) && (b->mu != NULL) && (l != NULL);
+    if (ok) {
+        for (size_t r = 0; r < m; r++) {
+            for (size_t c = 0; c < r; c++) {
+                l[(r * m) + c] = kernel(&centers[r * LSSVM_IN], &centers[c * LSSVM_IN], w);
+            }
+            l[(r * m) + r] = 1.0 + h->nu;
+        }
+        ok = la_cholesky(l, m, m) == 0;
+    }
+    if (ok) {
+        for (size_t r = 0; r < m; r++) {
             for (size_t c = 0; c <= r; c++) {
-                ar[c] += zr * z[c];
+                b->lt[(c * m) + r] = l[(r * m) + c];
             }
-            for (size_t o = 0; o < LSSVM_OUT; o++) {
-                b[(r * LSSVM_OUT) + o] += zr * y[o];
+        }
+        for (size_t i = 0; i < d->n; i++) {
+            double *phi = &b->phi[i * b->p];
+            const double *x = &d->x[i * LSSVM_IN];
+            for (size_t j = 0; j < m; j++) {
+                phi[j] = kernel(x, &centers[j * LSSVM_IN], w);
             }
+            forward_solve(b, phi);
+            phi[m] = 1.0;
+            for (size_t j = 0; j < m; j++) {
+                b->mu[j] += phi[j];
+            }
+        }
+        for (size_t j = 0; j < m; j++) {
+            b->mu[j] /= (double)d->n;
+        }
+        for (size_t i = 0; i < d->n; i++) {
+            double *phi = &b->phi[i * b->p];
+            for (size_t j = 0; j < m; j++) {
+                phi[j] -= b->mu[j];
+            }
+        }
+    }
+    free(l);
+    if (!ok) {
+        basis_free(b);
+    }
+    return ok;
+}
+
+/* Rows per partial Gram matrix: sums of 64 rows are added to the total, so
+ * that a Gram entry collects the rounding of about 64 + rows / 64 additions
+ * instead of one per row (measured: the exact and the naive CV then agree
+ * to 2e-10 instead of 2e-9 at the widest kernel and the largest gamma). */
+#define GRAM_BLOCK 64U
+
+/* a (lower, p x p) += z z^T and rhs (p x 3) += z y^T over rows [r0, r1);
+ * part (p x p + p x 3) is work space. */
+static void accumulate_gram(const lssvm_data_t *d, const basis_t *b, size_t r0, size_t r1, double *a, double *rhs,
+                            double *part)
+{
+    const size_t p = b->p;
+    double *pa = part;
+    double *pr = &part[p * p];
+    for (size_t i0 = r0; i0 < r1; i0 += GRAM_BLOCK) {
+        const size_t i1 = (r1 - i0 > GRAM_BLOCK) ? (i0 + GRAM_BLOCK) : r1;
+        memset(part, 0, ((p * p) + (p * LSSVM_OUT)) * sizeof *part);
+        for (size_t i = i0; i < i1; i++) {
+            const double *z = &b->phi[i * p];
+            const double *y = &d->y[i * LSSVM_OUT];
+            for (size_t r = 0; r < p; r++) {
+                const double zr = z[r];
+                double *ar = &pa[r * p];
+                for (size_t c = 0; c <= r; c++) {
+                    ar[c] += zr * z[c];
+                }
+                for (size_t o = 0; o < LSSVM_OUT; o++) {
+                    pr[(r * LSSVM_OUT) + o] += zr * y[o];
+                }
+            }
+        }
+        for (size_t r = 0; r < p; r++) {
+            for (size_t c = 0; c <= r; c++) {
+                a[(r * p) + c] += pa[(r * p) + c];
+            }
+        }
+        for (size_t k = 0; k < p * LSSVM_OUT; k++) {
+            rhs[k] += pr[k];
         }
     }
 }
 
-/* Adds (K_cc + ridge I) / gamma to the kernel block of a (lower). */
-static void add_regulariser(const double *centers, size_t m, double gamma, double inv_2s2, double *a)
+/* theta = (a + diag(1/gamma, .., 1/gamma, 0))^-1 rhs, a factorised in place:
+ * the ridge on the whitened weights, none on the bias. */
+static bool solve_ridge(double *a, size_t p, double gamma, double *rhs)
 {
-    const size_t p = P(m);
-    for (size_t r = 0; r < m; r++) {
-        for (size_t c = 0; c < r; c++) {
-            a[(r * p) + c] += kernel(&centers[r * LSSVM_IN], &centers[c * LSSVM_IN], inv_2s2) / gamma;
-        }
-        a[(r * p) + r] += (1.0 + FIXED_RIDGE) / gamma;
+    for (size_t r = 0; r + 1 < p; r++) {
+        a[(r * p) + r] += 1.0 / gamma;
     }
-}
-
-/* theta = a^-1 b (a factorised in place); false when not SPD. */
-static bool solve_normal(double *a, size_t p, double *b)
-{
     if (la_cholesky(a, p, p) != 0) {
         return false;
     }
-    la_solve_lower(a, p, p, b, LSSVM_OUT, LSSVM_OUT);
-    la_solve_lower_t(a, p, p, b, LSSVM_OUT, LSSVM_OUT);
+    la_solve_lower(a, p, p, rhs, LSSVM_OUT, LSSVM_OUT);
+    la_solve_lower_t(a, p, p, rhs, LSSVM_OUT, LSSVM_OUT);
     return true;
 }
 
-static double fold_residual(const lssvm_data_t *d, const double *z_all, size_t m, size_t v0, size_t v1,
-                            const double *theta)
+/* Sum of squared residuals of rows [v0, v1) under theta. */
+static double fold_sse(const lssvm_data_t *d, const basis_t *b, size_t v0, size_t v1, const double *theta)
 {
-    const size_t p = P(m);
-    double fold = 0.0;
+    const size_t p = b->p;
+    double sse = 0.0;
     for (size_t i = v0; i < v1; i++) {
-        const double *z = &z_all[i * p];
-        for (size_t o = 0; o < LSSVM_OUT; o++) {
-            double yhat = 0.0;
-            for (size_t j = 0; j < p; j++) {
-                yhat += z[j] * theta[(j * LSSVM_OUT) + o];
+        const double *z = &b->phi[i * p];
+        double yhat[LSSVM_OUT] = {0.0, 0.0, 0.0};
+        for (size_t j = 0; j < p; j++) {
+            for (size_t o = 0; o < LSSVM_OUT; o++) {
+                yhat[o] += z[j] * theta[(j * LSSVM_OUT) + o];
             }
-            const double r = d->y[(i * LSSVM_OUT) + o] - yhat;
-            fold += r * r;
+        }
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            const double r = d->y[(i * LSSVM_OUT) + o] - yhat[o];
+            sse += r * r;
         }
     }
-    return fold / (double)((v1 - v0) * LSSVM_OUT);
+    return sse;
 }
 
-static double fixed_cv(const lssvm_data_t *d, const double *centers, size_t m, double gamma, double inv_2s2,
+static double fixed_cv(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h,
                        const lssvm_cv_t *cv)
 {
     const size_t n = d->n;
-    const size_t p = P(m);
+    const size_t p = m + 1;
     const size_t folds = cv->folds;
     const bool loo = (folds == n);
     const size_t grams = (loo || cv->naive) ? 1 : folds;
-    double *z = malloc(n * p * sizeof *z);
-    double *a_f = calloc(grams * p * p, sizeof *a_f); /* per-fold Z_V^T Z_V */
-    double *b_f = calloc(grams * p * LSSVM_OUT, sizeof *b_f);
+    basis_t b = {0, 0, NULL, NULL, NULL};
+    if (!basis_build(d, centers, m, h, &b)) {
+        return (double)INFINITY;
+    }
+    double *a_f = calloc(grams * p * p, sizeof *a_f); /* per-fold Grams */
+    double *r_f = calloc(grams * p * LSSVM_OUT, sizeof *r_f);
     double *a = malloc(p * p * sizeof *a);
     double *theta = malloc(p * LSSVM_OUT * sizeof *theta);
     double *w = malloc(p * sizeof *w);
+    double *part = malloc(((p * p) + (p * LSSVM_OUT)) * sizeof *part);
     double total = 0.0;
-    bool ok = (z != NULL) && (a_f != NULL) && (b_f != NULL) && (a != NULL) && (theta != NULL) && (w != NULL);
-    for (size_t i = 0; ok && i < n; i++) {
-        design_row(&d->x[i * LSSVM_IN], centers, m, inv_2s2, &z[i * p]);
-    }
+    bool ok = (a_f != NULL) && (r_f != NULL) && (a != NULL) && (theta != NULL) && (w != NULL) && (part != NULL);
     if (ok && cv->naive) {
-        /* Retrain per fold from the raw rows. */
+        /* Retrain per fold from the rows of its complement. */
         for (size_t f = 0; ok && f < folds; f++) {
             const size_t v0 = fold_start(n, folds, f);
             const size_t v1 = fold_start(n, folds, f + 1);
             memset(a, 0, p * p * sizeof *a);
             memset(theta, 0, p * LSSVM_OUT * sizeof *theta);
-            accumulate_normal(d, z, m, 0, v0, a, theta);
-            accumulate_normal(d, z, m, v1, n, a, theta);
-            add_regulariser(centers, m, gamma, inv_2s2, a);
-            ok = solve_normal(a, p, theta);
-            total += ok ? fold_residual(d, z, m, v0, v1, theta) : 0.0;
+            accumulate_gram(d, &b, 0, v0, a, theta, part);
+            accumulate_gram(d, &b, v1, n, a, theta, part);
+            ok = solve_ridge(a, p, h->gamma, theta);
+            total += ok ? fold_sse(d, &b, v0, v1, theta) / (double)((v1 - v0) * LSSVM_OUT) : 0.0;
         }
     } else if (ok && loo) {
         /* Hat diagonal h_ii = z_i^T A^-1 z_i; r_i = e_i / (1 - h_ii). */
-        accumulate_normal(d, z, m, 0, n, a_f, b_f);
-        add_regulariser(centers, m, gamma, inv_2s2, a_f);
-        memcpy(theta, b_f, p * LSSVM_OUT * sizeof *theta);
-        ok = solve_normal(a_f, p, theta);
+        accumulate_gram(d, &b, 0, n, a_f, r_f, part);
+        memcpy(theta, r_f, p * LSSVM_OUT * sizeof *theta);
+        ok = solve_ridge(a_f, p, h->gamma, theta);
         for (size_t i = 0; ok && i < n; i++) {
-            memcpy(w, &z[i * p], p * sizeof *w);
+            memcpy(w, &b.phi[i * p], p * sizeof *w);
             la_solve_lower(a_f, p, p, w, 1, 1);
             double hii = 0.0;
             for (size_t j = 0; j < p; j++) {
                 hii += w[j] * w[j];
             }
-            const double e = fold_residual(d, z, m, i, i + 1, theta);
+            const double e = fold_sse(d, &b, i, i + 1, theta) / LSSVM_OUT;
             total += e / ((1.0 - hii) * (1.0 - hii));
         }
     } else if (ok) {
-        /* Fold Grams once; each fold's system sums the other folds' Grams
-         * (no total-minus-own subtraction: that cancels digits when the
-         * kernel columns are nearly collinear at wide sigma). */
+        /* Fold Grams once; each fold's system sums the other folds' Grams. */
         for (size_t f = 0; f < folds; f++) {
-            accumulate_normal(d, z, m, fold_start(n, folds, f), fold_start(n, folds, f + 1), &a_f[f * p * p],
-                              &b_f[f * p * LSSVM_OUT]);
+            accumulate_gram(d, &b, fold_start(n, folds, f), fold_start(n, folds, f + 1), &a_f[f * p * p],
+                            &r_f[f * p * LSSVM_OUT], part);
         }
         for (size_t f = 0; ok && f < folds; f++) {
             memset(a, 0, p * p * sizeof *a);
@@ -381,138 +476,173 @@ static double fixed_cv(const lssvm_data_t *d, const double *centers, size_t m, d
                     a[i] += a_f[(g * p * p) + i];
                 }
                 for (size_t i = 0; i < p * LSSVM_OUT; i++) {
-                    theta[i] += b_f[(g * p * LSSVM_OUT) + i];
+                    theta[i] += r_f[(g * p * LSSVM_OUT) + i];
                 }
             }
-            add_regulariser(centers, m, gamma, inv_2s2, a);
-            ok = solve_normal(a, p, theta);
-            total += ok ? fold_residual(d, z, m, fold_start(n, folds, f), fold_start(n, folds, f + 1), theta) : 0.0;
+            ok = solve_ridge(a, p, h->gamma, theta);
+            const size_t v0 = fold_start(n, folds, f);
+            const size_t v1 = fold_start(n, folds, f + 1);
+            total += ok ? fold_sse(d, &b, v0, v1, theta) / (double)((v1 - v0) * LSSVM_OUT) : 0.0;
         }
     }
-    free(z);
+    basis_free(&b);
     free(a_f);
-    free(b_f);
+    free(r_f);
     free(a);
     free(theta);
     free(w);
+    free(part);
     return ok ? (total / (double)folds) : (double)INFINITY;
+}
+
+static bool fixed_fit(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h, double *coef,
+                      double bias[LSSVM_OUT])
+{
+    const size_t p = m + 1;
+    basis_t b = {0, 0, NULL, NULL, NULL};
+    if (!basis_build(d, centers, m, h, &b)) {
+        return false;
+    }
+    double *a = calloc(p * p, sizeof *a);
+    double *theta = calloc(p * LSSVM_OUT, sizeof *theta);
+    double *part = malloc(((p * p) + (p * LSSVM_OUT)) * sizeof *part);
+    bool ok = (a != NULL) && (theta != NULL) && (part != NULL);
+    if (ok) {
+        accumulate_gram(d, &b, 0, d->n, a, theta, part);
+        ok = solve_ridge(a, p, h->gamma, theta);
+    }
+    if (ok) {
+        /* beta = L^-T w: back substitution over the rows of L^T. */
+        for (size_t jj = m; jj > 0; jj--) {
+            const size_t j = jj - 1;
+            const double *ltj = &b.lt[j * m];
+            for (size_t o = 0; o < LSSVM_OUT; o++) {
+                double s = theta[(j * LSSVM_OUT) + o];
+                for (size_t q = j + 1; q < m; q++) {
+                    s -= ltj[q] * coef[(q * LSSVM_OUT) + o];
+                }
+                coef[(j * LSSVM_OUT) + o] = s / ltj[j];
+            }
+        }
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            double shift = 0.0; /* the features' centring, back in the bias */
+            for (size_t j = 0; j < m; j++) {
+                shift += b.mu[j] * theta[(j * LSSVM_OUT) + o];
+            }
+            bias[o] = theta[(m * LSSVM_OUT) + o] - shift;
+        }
+    }
+    basis_free(&b);
+    free(a);
+    free(theta);
+    free(part);
+    return ok;
 }
 
 /* ------------------------------------------------------------- API --- */
 
-double lssvm_cv_mse(const lssvm_data_t *d, const double *centers, size_t m, double gamma, double sigma,
+double lssvm_cv_mse(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h,
                     const lssvm_cv_t *cv)
 {
-    const double inv_2s2 = 1.0 / (2.0 * sigma * sigma);
     if (centers != NULL) {
-        return fixed_cv(d, centers, m, gamma, inv_2s2, cv);
+        return fixed_cv(d, centers, m, h, cv);
     }
-    if (cv->naive) {
-        return dense_cv_naive(d, gamma, inv_2s2, cv->folds);
-    }
-    return dense_cv_fast(d, gamma, inv_2s2, cv->folds);
+    double w[LSSVM_IN];
+    kernel_weights(h, w);
+    return cv->naive ? dense_cv_naive(d, h->gamma, w, cv->folds) : dense_cv_fast(d, h->gamma, w, cv->folds);
 }
 
-bool lssvm_fit(const lssvm_data_t *d, const double *centers, size_t m, double gamma, double sigma, double *coef,
+bool lssvm_fit(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h, double *coef,
                double bias[LSSVM_OUT])
 {
-    const double inv_2s2 = 1.0 / (2.0 * sigma * sigma);
-    bool ok = false;
-    if (centers == NULL) {
-        double *h = malloc(d->n * d->n * sizeof *h);
-        double s = 0.0;
-        if (h != NULL) {
-            dense_h(d, NULL, d->n, gamma, inv_2s2, h);
-            ok = dense_solve(d, NULL, d->n, h, coef, bias, NULL, &s);
-        }
-        free(h);
-    } else {
-        const size_t p = P(m);
-        double *a = calloc(p * p, sizeof *a);
-        double *theta = calloc(p * LSSVM_OUT, sizeof *theta);
-        double *z = malloc(d->n * p * sizeof *z);
-        if (a != NULL && theta != NULL && z != NULL) {
-            for (size_t i = 0; i < d->n; i++) {
-                design_row(&d->x[i * LSSVM_IN], centers, m, inv_2s2, &z[i * p]);
-            }
-            accumulate_normal(d, z, m, 0, d->n, a, theta);
-            add_regulariser(centers, m, gamma, inv_2s2, a);
-            ok = solve_normal(a, p, theta);
-            if (ok) {
-                memcpy(coef, theta, m * LSSVM_OUT * sizeof *coef);
-                for (size_t o = 0; o < LSSVM_OUT; o++) {
-                    bias[o] = theta[(m * LSSVM_OUT) + o];
-                }
-            }
-        }
-        free(a);
-        free(theta);
-        free(z);
+    if (centers != NULL) {
+        return fixed_fit(d, centers, m, h, coef, bias);
     }
+    double w[LSSVM_IN];
+    kernel_weights(h, w);
+    double *hm = malloc(d->n * d->n * sizeof *hm);
+    double s = 0.0;
+    bool ok = false;
+    if (hm != NULL) {
+        dense_h(d, NULL, d->n, h->gamma, w, hm);
+        ok = dense_solve(d, NULL, d->n, hm, coef, bias, NULL, &s);
+    }
+    free(hm);
     return ok;
 }
 
-void lssvm_kmeans(const lssvm_data_t *d, size_t m, rng_t *r, double *centers)
+/* Squared distance in the kernel's metric. */
+static double scaled_sqdist(const double *a, const double *b, const double w[LSSVM_IN])
+{
+    double s = 0.0;
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        const double d = a[i] - b[i];
+        s += w[i] * d * d;
+    }
+    return s;
+}
+
+bool lssvm_kmeans(const lssvm_data_t *d, const double sigma[LSSVM_IN], size_t m, rng_t *r, double *centers)
 {
     const size_t n = d->n;
+    double w[LSSVM_IN];
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        w[i] = 1.0 / (sigma[i] * sigma[i]);
+    }
     double *dist = malloc(n * sizeof *dist);
     size_t *assign = malloc(n * sizeof *assign);
     double *sum = malloc(m * LSSVM_IN * sizeof *sum);
     size_t *count = malloc(m * sizeof *count);
-    if (dist == NULL || assign == NULL || sum == NULL || count == NULL) {
-        free(dist);
-        free(assign);
-        free(sum);
-        free(count);
-        return;
-    }
-    /* k-means++: each next centre drawn with probability ~ squared distance. */
-    memcpy(centers, &d->x[rng_below(r, n) * LSSVM_IN], LSSVM_IN * sizeof *centers);
-    for (size_t i = 0; i < n; i++) {
-        dist[i] = sqdist(&d->x[i * LSSVM_IN], centers);
-    }
-    for (size_t c = 1; c < m; c++) {
-        double total = 0.0;
+    const bool ok = (dist != NULL) && (assign != NULL) && (sum != NULL) && (count != NULL);
+    if (ok) {
+        /* k-means++: each next centre drawn with probability ~ squared distance. */
+        memcpy(centers, &d->x[rng_below(r, n) * LSSVM_IN], LSSVM_IN * sizeof *centers);
         for (size_t i = 0; i < n; i++) {
-            total += dist[i];
+            dist[i] = scaled_sqdist(&d->x[i * LSSVM_IN], centers, w);
         }
-        double pick = rng_uniform(r) * total;
-        size_t chosen = n - 1;
-        for (size_t i = 0; i < n; i++) {
-            pick -= dist[i];
-            if (pick < 0.0) {
-                chosen = i;
-                break;
+        for (size_t c = 1; c < m; c++) {
+            double total = 0.0;
+            for (size_t i = 0; i < n; i++) {
+                total += dist[i];
             }
-        }
-        memcpy(&centers[c * LSSVM_IN], &d->x[chosen * LSSVM_IN], LSSVM_IN * sizeof *centers);
-        for (size_t i = 0; i < n; i++) {
-            dist[i] = fmin(dist[i], sqdist(&d->x[i * LSSVM_IN], &centers[c * LSSVM_IN]));
-        }
-    }
-    for (int it = 0; it < 25; it++) {
-        for (size_t i = 0; i < n; i++) {
-            double best = (double)INFINITY;
-            for (size_t c = 0; c < m; c++) {
-                const double dd = sqdist(&d->x[i * LSSVM_IN], &centers[c * LSSVM_IN]);
-                if (dd < best) {
-                    best = dd;
-                    assign[i] = c;
+            double pick = rng_uniform(r) * total;
+            size_t chosen = n - 1;
+            for (size_t i = 0; i < n; i++) {
+                pick -= dist[i];
+                if (pick < 0.0) {
+                    chosen = i;
+                    break;
                 }
             }
-        }
-        memset(sum, 0, m * LSSVM_IN * sizeof *sum);
-        memset(count, 0, m * sizeof *count);
-        for (size_t i = 0; i < n; i++) {
-            count[assign[i]]++;
-            for (size_t k = 0; k < LSSVM_IN; k++) {
-                sum[(assign[i] * LSSVM_IN) + k] += d->x[(i * LSSVM_IN) + k];
+            memcpy(&centers[c * LSSVM_IN], &d->x[chosen * LSSVM_IN], LSSVM_IN * sizeof *centers);
+            for (size_t i = 0; i < n; i++) {
+                dist[i] = fmin(dist[i], scaled_sqdist(&d->x[i * LSSVM_IN], &centers[c * LSSVM_IN], w));
             }
         }
-        for (size_t c = 0; c < m; c++) {
-            if (count[c] > 0) { /* an empty cluster keeps its centre */
+        for (int it = 0; it < KMEANS_ITERATIONS; it++) {
+            for (size_t i = 0; i < n; i++) {
+                double best = (double)INFINITY;
+                for (size_t c = 0; c < m; c++) {
+                    const double dd = scaled_sqdist(&d->x[i * LSSVM_IN], &centers[c * LSSVM_IN], w);
+                    if (dd < best) {
+                        best = dd;
+                        assign[i] = c;
+                    }
+                }
+            }
+            memset(sum, 0, m * LSSVM_IN * sizeof *sum);
+            memset(count, 0, m * sizeof *count);
+            for (size_t i = 0; i < n; i++) {
+                count[assign[i]]++;
                 for (size_t k = 0; k < LSSVM_IN; k++) {
-                    centers[(c * LSSVM_IN) + k] = sum[(c * LSSVM_IN) + k] / (double)count[c];
+                    sum[(assign[i] * LSSVM_IN) + k] += d->x[(i * LSSVM_IN) + k];
+                }
+            }
+            for (size_t c = 0; c < m; c++) {
+                if (count[c] > 0) { /* an empty cluster keeps its centre */
+                    for (size_t k = 0; k < LSSVM_IN; k++) {
+                        centers[(c * LSSVM_IN) + k] = sum[(c * LSSVM_IN) + k] / (double)count[c];
+                    }
                 }
             }
         }
@@ -521,4 +651,5 @@ void lssvm_kmeans(const lssvm_data_t *d, size_t m, rng_t *r, double *centers)
     free(assign);
     free(sum);
     free(count);
+    return ok;
 }

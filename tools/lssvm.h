@@ -1,19 +1,26 @@
 /*
  * lssvm.h - multi-output least-squares SVM with an RBF kernel (paper eq.
- * 4-8, DESIGN.md section 4), in double, on scaled (z-score) data.
+ * 4-8), in double, on scaled (z-score) data, with one length scale per input
+ * (ARD) shared by the three outputs.
  *
- * Kernel convention: K(x, x') = exp(-|x - x'|^2 / (2 sigma^2)) with sigma in
- * z-score units of the inputs (LS-SVMlab sig2 = 2 sigma^2; scikit-learn
- * gamma = 1 / (2 sigma^2)).
+ * Kernel: K(z, z') = exp(-sum_i (z_i - z'_i)^2 / (2 sigma_i^2)), sigma_i in
+ * z-score units of input i. With all sigma_i equal this is the paper's kernel
+ * (LS-SVMlab sig2 = 2 sigma^2; scikit-learn gamma = 1 / (2 sigma^2)).
  *
  * Two model forms:
  *   dense       one support vector per training row (the paper's LSSVM);
  *               H = K + I/gamma, one Cholesky, bias by the eta/nu trick;
  *               exact K-fold CV from H^-1 (An, Liu & Venkatesh 2007).
- *   fixed-size  M prototypes c_j (k-means centres), f = sum beta_j K(x, c_j) + b,
- *               the LSSVM objective restricted to that span and solved in the
- *               primal: (Z^T Z + K_cc / gamma) theta = Z^T Y, Z = [K(X, C), 1];
- *               exact K-fold CV by downdating Z^T Z per fold.
+ *   fixed-size  M prototypes c_j, f = sum_j beta_j K(x, c_j) + b, the LSSVM
+ *               objective restricted to their span with the penalty
+ *               beta^T (K_cc + nu I) beta / gamma:
+ *                 min |Y - K_xc beta - 1 b^T|^2 + beta^T (K_cc + nu I) beta / gamma.
+ *               Solved in the basis the penalty makes orthonormal:
+ *               K_cc + nu I = L L^T, features phi(x) = L^-1 k_c(x), w = L^T beta,
+ *               so the problem is a plain ridge |Y - Phi w - 1 b^T|^2 + |w|^2 / gamma
+ *               on well-scaled features (docs/training.md "Fitting").
+ *               Exact K-fold CV: per-fold Gram matrices of [Phi 1] once, each
+ *               fold's system the sum of the others'; LOO by the hat diagonal.
  * Folds are contiguous row blocks: shuffle the rows once (seeded) beforehand.
  */
 #ifndef LSSVM_H
@@ -39,17 +46,27 @@ typedef struct {
     bool naive;      /* retrain per fold instead of the exact shortcut */
 } lssvm_cv_t;
 
+typedef struct {
+    double gamma;           /* penalty on the residuals (the paper's gamma) */
+    double sigma[LSSVM_IN]; /* length scale per input, z-score units */
+    double nu;              /* fixed-size only: the weights' ridge, relative to K_cc's unit diagonal */
+} lssvm_hyper_t;
+
 /* Mean over folds of the per-fold validation MSE on scaled outputs (paper eq.
- * 9), or INFINITY when a factorisation fails. centers == NULL: dense model. */
-double lssvm_cv_mse(const lssvm_data_t *d, const double *centers, size_t m, double gamma, double sigma,
+ * 9), or INFINITY when a factorisation fails. centers == NULL: dense model.
+ * Thread-safe; allocates its work space (O(n M) fixed-size, O(n^2) dense). */
+double lssvm_cv_mse(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h,
                     const lssvm_cv_t *cv);
 
 /* Fits the model on all rows: coef is n x 3 (dense) or m x 3 (fixed-size),
- * bias 3. Returns false when the factorisation fails. */
-bool lssvm_fit(const lssvm_data_t *d, const double *centers, size_t m, double gamma, double sigma,
-               double *coef, double bias[LSSVM_OUT]);
+ * bias 3. Returns false when a factorisation fails. */
+bool lssvm_fit(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h, double *coef,
+               double bias[LSSVM_OUT]);
 
-/* m prototypes: k-means++ seeding and 25 Lloyd iterations in scaled input space. */
-void lssvm_kmeans(const lssvm_data_t *d, size_t m, rng_t *r, double *centers);
+/* m prototypes in z-space: k-means++ seeding and Lloyd iterations on the
+ * inputs divided by sigma (the space the kernel measures distances in), so
+ * that the prototypes spread where the model resolves detail. Deterministic
+ * for the generator state. Returns false when out of memory. */
+bool lssvm_kmeans(const lssvm_data_t *d, const double sigma[LSSVM_IN], size_t m, rng_t *r, double *centers);
 
 #endif

@@ -9,25 +9,28 @@
 
 #include "rng.h"
 
-/* Paper section 3.1 and DESIGN.md 4 */
+/* Paper section 3.1 (Table 1 row "HPSO") */
 #define W_MAX 0.95
 #define W_MIN 0.3
 #define C1_START 1.35
 #define C2_START 1.45
 #define CHI 0.7298       /* Clerc constriction for phi = 4.1 */
 #define C_CONSTRICT 2.05 /* c1 = c2 = phi / 2 */
-#define STAGNATION 10U   /* iterations without gbest change */
+#define STAGNATION 10U   /* iterations without gbest change (paper section 2.4) */
 #define CROSS_P 0.5
 #define VMAX_FRACTION 0.2 /* velocity clamp, fraction of the box per dimension */
 /* Plain PSO: inertia form of the same constriction (w = chi, c = chi * 2.05). */
 #define PSO_W 0.7298
 #define PSO_C 1.49618
+#define MAX_THREADS 64U
+/* Coordinate grid: points per line, at these multiples of the half-width. */
+#define COORD_POINTS 4U
 
 typedef struct {
-    double x[SWARM_DIM];
-    double v[SWARM_DIM];
+    double x[SWARM_DIM_MAX];
+    double v[SWARM_DIM_MAX];
     double f;
-    double p[SWARM_DIM]; /* personal best */
+    double p[SWARM_DIM_MAX]; /* personal best */
     double pf;
     double c1;
     double c2;
@@ -59,50 +62,52 @@ typedef struct {
     swarm_fitness_fn fitness;
     void *context;
     swarm_result_t *res;
-    size_t budget;
     struct timespec start;
 } run_t;
 
 /* Evaluates up to n particles (fewer when the budget ends); returns how many. */
 static size_t evaluate(run_t *run, particle_t *ps, size_t n)
 {
-    const size_t left = run->budget - run->res->evaluations;
+    const size_t left = run->opt->budget - run->res->evaluations;
     const size_t count = (n < left) ? n : left;
     unsigned threads = run->opt->threads ? run->opt->threads : 1U;
+    threads = (threads > MAX_THREADS) ? MAX_THREADS : threads;
     if (threads > count) {
         threads = (unsigned)((count > 0) ? count : 1);
     }
-    pthread_t tid[64];
-    batch_t jobs[64];
-    if (threads > 64U) {
-        threads = 64U;
-    }
+    pthread_t tid[MAX_THREADS];
+    bool started[MAX_THREADS] = {false};
+    batch_t jobs[MAX_THREADS];
     for (unsigned t = 0; t < threads; t++) {
         jobs[t] = (batch_t){run->fitness, run->context, ps, count, threads, t};
     }
     for (unsigned t = 1; t < threads; t++) {
-        if (pthread_create(&tid[t], NULL, batch_worker, &jobs[t]) != 0) {
+        started[t] = pthread_create(&tid[t], NULL, batch_worker, &jobs[t]) == 0;
+        if (!started[t]) {
             batch_worker(&jobs[t]); /* no thread: do it here, same result */
-            tid[t] = 0;
         }
     }
     batch_worker(&jobs[0]);
     for (unsigned t = 1; t < threads; t++) {
-        if (tid[t] != 0) {
+        if (started[t]) {
             pthread_join(tid[t], NULL);
         }
     }
     /* Bookkeeping in index order: identical for every thread count. */
+    const size_t dim = run->opt->dim;
     for (size_t i = 0; i < count; i++) {
-        run->res->evaluations++;
         if (ps[i].f < ps[i].pf) {
             ps[i].pf = ps[i].f;
-            memcpy(ps[i].p, ps[i].x, sizeof ps[i].p);
+            memcpy(ps[i].p, ps[i].x, dim * sizeof ps[i].p[0]);
         }
+        run->res->evaluations++;
         if (ps[i].f < run->res->fitness) {
             run->res->fitness = ps[i].f;
-            memcpy(run->res->position, ps[i].x, sizeof run->res->position);
+            memcpy(run->res->position, ps[i].x, dim * sizeof run->res->position[0]);
             run->res->evaluations_to_best = run->res->evaluations;
+        }
+        if (run->opt->trace != NULL) {
+            run->opt->trace[run->res->evaluations - 1] = run->res->fitness;
         }
     }
     return count;
@@ -110,7 +115,7 @@ static size_t evaluate(run_t *run, particle_t *ps, size_t n)
 
 static bool exhausted(const run_t *run)
 {
-    return (run->res->evaluations >= run->budget) || (run->res->fitness <= run->opt->target);
+    return (run->res->evaluations >= run->opt->budget) || (run->res->fitness <= run->opt->target);
 }
 
 static void progress(const run_t *run, const char *phase)
@@ -121,17 +126,19 @@ static void progress(const run_t *run, const char *phase)
     struct timespec now;
     clock_gettime(CLOCK_MONOTONIC, &now);
     const double elapsed = (double)(now.tv_sec - run->start.tv_sec) + 1e-9 * (double)(now.tv_nsec - run->start.tv_nsec);
-    char where[96] = "";
+    const size_t done = run->res->evaluations;
+    const double eta = (done > 0) ? elapsed * (double)(run->opt->budget - done) / (double)done : 0.0;
+    char where[256] = "";
     if (run->opt->describe != NULL) {
         run->opt->describe(run->res->position, where, sizeof where);
     }
-    fprintf(stderr, "  it %4zu  evals %5zu  best %.6e  %s  %-9s %7.1f s\n", run->res->iterations, run->res->evaluations,
-            run->res->fitness, where, phase, elapsed);
+    fprintf(stderr, "  it %4zu  evals %5zu/%zu  best %.6e  %s  %-9s %6.1f s, ETA %6.1f s\n", run->res->iterations, done,
+            run->opt->budget, run->res->fitness, where, phase, elapsed, eta);
 }
 
 static void init_particle(const swarm_options_t *o, rng_t *r, particle_t *p)
 {
-    for (size_t d = 0; d < SWARM_DIM; d++) {
+    for (size_t d = 0; d < o->dim; d++) {
         const double span = o->hi[d] - o->lo[d];
         p->x[d] = o->lo[d] + (span * rng_uniform(r));
         p->v[d] = VMAX_FRACTION * span * ((2.0 * rng_uniform(r)) - 1.0);
@@ -142,10 +149,10 @@ static void init_particle(const swarm_options_t *o, rng_t *r, particle_t *p)
 }
 
 /* One velocity and position update; constriction when chi > 0, else inertia w. */
-static void move(const swarm_options_t *o, rng_t *r, particle_t *p, const double g[SWARM_DIM], double w, double c1,
-                 double c2, double chi)
+static void move(const swarm_options_t *o, rng_t *r, particle_t *p, const double *g, double w, double c1, double c2,
+                 double chi)
 {
-    for (size_t d = 0; d < SWARM_DIM; d++) {
+    for (size_t d = 0; d < o->dim; d++) {
         const double r1 = rng_uniform(r);
         const double r2 = rng_uniform(r);
         const double pull = (c1 * r1 * (p->p[d] - p->x[d])) + (c2 * r2 * (g[d] - p->x[d]));
@@ -211,9 +218,20 @@ static void adapt_coefficients(particle_t *ps, size_t n)
     }
 }
 
+/* Iterations to run: t_max, or as many whole swarm moves as the budget pays for. */
+static size_t iteration_limit(const swarm_options_t *o, size_t n)
+{
+    if (o->iterations > 0) {
+        return o->iterations;
+    }
+    const size_t moves = o->budget / n;
+    return (moves > 1) ? moves - 1 : 1;
+}
+
 static void run_hpso(run_t *run, rng_t *r, particle_t *ps, size_t n)
 {
     const swarm_options_t *o = run->opt;
+    const size_t t_max = iteration_limit(o, n);
     const size_t n1 = n / 2;
     particle_t *g1 = ps;
     particle_t *g2 = &ps[n1];
@@ -225,7 +243,8 @@ static void run_hpso(run_t *run, rng_t *r, particle_t *ps, size_t n)
     size_t stall2 = 0;
     size_t stall = 0;
     evaluate(run, ps, n);
-    for (size_t t = 1; t <= o->iterations && !exhausted(run); t++) {
+    progress(run, "start");
+    for (size_t t = 1; t <= t_max && !exhausted(run); t++) {
         run->res->iterations = t;
         if (!run->res->merged) {
             const particle_t *b1 = group_best(g1, n1);
@@ -239,7 +258,7 @@ static void run_hpso(run_t *run, rng_t *r, particle_t *ps, size_t n)
                 for (size_t i = 0; i < n1 && i < n2; i++) {
                     if (rng_uniform(r) < CROSS_P) {
                         const double a = rng_uniform(r);
-                        for (size_t d = 0; d < SWARM_DIM; d++) {
+                        for (size_t d = 0; d < o->dim; d++) {
                             const double x1 = g1[i].x[d];
                             const double x2 = g2[i].x[d];
                             const double v1 = g1[i].v[d];
@@ -256,7 +275,7 @@ static void run_hpso(run_t *run, rng_t *r, particle_t *ps, size_t n)
                 stall = 0;
             } else {
                 /* Eq. 12 as printed: w rises from w_min at t = 0 to w_max at t_max. */
-                const double w = W_MAX - ((W_MAX - W_MIN) * ((double)(o->iterations - t) / (double)o->iterations));
+                const double w = W_MAX - ((W_MAX - W_MIN) * ((double)(t_max - t) / (double)t_max));
                 adapt_coefficients(g1, n1);
                 const particle_t gb1 = *group_best(g1, n1);
                 const particle_t gb2 = *group_best(g2, n2);
@@ -302,8 +321,10 @@ static void run_hpso(run_t *run, rng_t *r, particle_t *ps, size_t n)
 
 static void run_pso(run_t *run, rng_t *r, particle_t *ps, size_t n)
 {
+    const size_t t_max = iteration_limit(run->opt, n);
     evaluate(run, ps, n);
-    for (size_t t = 1; t <= run->opt->iterations && !exhausted(run); t++) {
+    progress(run, "start");
+    for (size_t t = 1; t <= t_max && !exhausted(run); t++) {
         run->res->iterations = t;
         const particle_t gb = *group_best(ps, n);
         for (size_t i = 0; i < n; i++) {
@@ -314,37 +335,85 @@ static void run_pso(run_t *run, rng_t *r, particle_t *ps, size_t n)
     }
 }
 
-static void run_grid(run_t *run)
+static void run_random(run_t *run, rng_t *r, particle_t *ps, size_t n)
 {
-    const swarm_options_t *o = run->opt;
-    size_t side = (size_t)floor(sqrt((double)run->budget));
-    side = (side < 2) ? 2 : side;
-    particle_t *ps = calloc(side, sizeof *ps);
-    if (ps == NULL) {
-        return;
-    }
-    /* Row by row (one sigma per row), each row evaluated in parallel. */
-    for (size_t row = 0; row < side && !exhausted(run); row++) {
-        for (size_t c = 0; c < side; c++) {
-            ps[c].x[0] = o->lo[0] + ((o->hi[0] - o->lo[0]) * (double)c / (double)(side - 1));
-            ps[c].x[1] = o->lo[1] + ((o->hi[1] - o->lo[1]) * (double)row / (double)(side - 1));
-            ps[c].pf = (double)INFINITY;
+    for (size_t t = 0; !exhausted(run); t++) {
+        for (size_t i = 0; i < n; i++) {
+            init_particle(run->opt, r, &ps[i]);
         }
-        evaluate(run, ps, side);
-        run->res->iterations = row + 1;
-        progress(run, "grid");
+        evaluate(run, ps, n);
+        run->res->iterations = t + 1;
+        progress(run, "random");
     }
-    free(ps);
+}
+
+static void run_coord(run_t *run)
+{
+    static const double offsets[COORD_POINTS] = {-1.0, -0.5, 0.5, 1.0};
+    const swarm_options_t *o = run->opt;
+    particle_t line[COORD_POINTS];
+    particle_t centre;
+    memset(&centre, 0, sizeof centre);
+    double half[SWARM_DIM_MAX];
+    for (size_t d = 0; d < o->dim; d++) {
+        centre.x[d] = (o->start != NULL) ? o->start[d] : 0.5 * (o->lo[d] + o->hi[d]);
+        half[d] = 0.5 * (o->hi[d] - o->lo[d]);
+    }
+    centre.pf = (double)INFINITY;
+    evaluate(run, &centre, 1);
+    bool improved = false;
+    for (size_t t = 0; !exhausted(run); t++) {
+        const size_t d = t % o->dim;
+        for (size_t k = 0; k < COORD_POINTS; k++) {
+            line[k] = centre;
+            line[k].pf = (double)INFINITY;
+            line[k].x[d] = fmax(o->lo[d], fmin(o->hi[d], centre.x[d] + (offsets[k] * half[d])));
+        }
+        const size_t done = evaluate(run, line, COORD_POINTS);
+        for (size_t k = 0; k < done; k++) {
+            if (line[k].f < centre.f) {
+                centre = line[k];
+                improved = true;
+            }
+        }
+        run->res->iterations = t + 1;
+        if (d + 1 == o->dim) {
+            if (!improved) {
+                for (size_t e = 0; e < o->dim; e++) {
+                    half[e] *= 0.5;
+                }
+            }
+            improved = false;
+            progress(run, "grid");
+        }
+    }
+}
+
+const char *swarm_kind_name(swarm_kind_t kind)
+{
+    static const char *const names[] = {"hpso", "pso", "random", "grid"};
+    return names[kind];
+}
+
+bool swarm_kind_parse(const char *name, swarm_kind_t *kind)
+{
+    for (int k = SWARM_HPSO; k <= SWARM_COORD; k++) {
+        if (strcmp(name, swarm_kind_name((swarm_kind_t)k)) == 0) {
+            *kind = (swarm_kind_t)k;
+            return true;
+        }
+    }
+    return false;
 }
 
 void swarm_optimize(const swarm_options_t *opt, swarm_fitness_fn fitness, void *context, swarm_result_t *result)
 {
     memset(result, 0, sizeof *result);
     result->fitness = (double)INFINITY;
-    run_t run = {opt, fitness, context, result, opt->budget ? opt->budget : opt->particles * (opt->iterations + 1), {0, 0}};
+    run_t run = {opt, fitness, context, result, {0, 0}};
     clock_gettime(CLOCK_MONOTONIC, &run.start);
-    if (opt->kind == SWARM_GRID) {
-        run_grid(&run);
+    if (opt->kind == SWARM_COORD) {
+        run_coord(&run);
         return;
     }
     const size_t n = (opt->particles < 2) ? 2 : opt->particles;
@@ -357,10 +426,15 @@ void swarm_optimize(const swarm_options_t *opt, swarm_fitness_fn fitness, void *
     for (size_t i = 0; i < n; i++) {
         init_particle(opt, &r, &ps[i]);
     }
+    if (opt->start != NULL) {
+        memcpy(ps[0].x, opt->start, opt->dim * sizeof ps[0].x[0]);
+    }
     if (opt->kind == SWARM_HPSO) {
         run_hpso(&run, &r, ps, n);
-    } else {
+    } else if (opt->kind == SWARM_PSO) {
         run_pso(&run, &r, ps, n);
+    } else {
+        run_random(&run, &r, ps, n);
     }
     free(ps);
 }

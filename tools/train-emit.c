@@ -1,0 +1,559 @@
+/*
+ * train-emit.c - tire-train's tables for core/: the float and fixed-point
+ * LSSVM tables (core/tire_lssvm.h), their stated fixed-point bound, the
+ * provenance comment, the test vectors, and writing them through temporary
+ * files that are renamed into place only when the whole run succeeded.
+ */
+#include "train-emit.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli.h"
+
+#define VECTOR_COUNT 48U
+/* Kernel error bound of the integer path, in units of K (docs/training.md
+ * "Fixed point"): table interpolation 9.2e-7 + Q20 rounding of u and u_j
+ * 2.2e-6 (2 sqrt(7) 2^-20 max(sqrt(t) e^-t)) + skipped kernels (< 2^-31) and
+ * shifts < 4e-7. */
+#define FIXED_KERNEL_EPS 3.5e-6
+
+/* Input Q fractional bits, as core/tire_lssvm.h. */
+static const int input_frac[LSSVM_IN] = {24, 24, 24, 20, 20, 20, 8};
+#define OUT_FRAC 15
+#define JAC_FRAC 11
+#define U_FRAC 20
+
+/* Mantissa/shift with |m| in [2^22, 2^23) and m 2^-s = c. */
+static bool mantissa_shift(double c, int32_t *m, int *s)
+{
+    if (!(fabs(c) > 0.0)) {
+        *m = 0;
+        *s = 0;
+        return true;
+    }
+    const int e = (int)floor(log2(fabs(c)));
+    *s = 22 - e;
+    if (*s < 0 || *s > 62) {
+        return false;
+    }
+    *m = (int32_t)llround(ldexp(c, *s));
+    return true;
+}
+
+
+static bool fits_i32(double v)
+{
+    return v > -2147483648.0 && v < 2147483647.0;
+}
+
+/* Four times the largest squared distance (kernel units) from a training row
+ * to its nearest support vector other than itself: beyond it an input is
+ * farther from the data than any training row was. u = z / (sigma sqrt 2). */
+double train_far_threshold(const lssvm_data_t *d, const double *sv_z, size_t m, bool dense,
+                           const double sigma[LSSVM_IN])
+{
+    double w[LSSVM_IN];
+    for (size_t k = 0; k < LSSVM_IN; k++) {
+        w[k] = 1.0 / (2.0 * sigma[k] * sigma[k]);
+    }
+    double worst = 0.0;
+    for (size_t i = 0; i < d->n; i++) {
+        double best = (double)INFINITY;
+        for (size_t j = 0; j < m; j++) {
+            if (dense && j == i) {
+                continue;
+            }
+            double s2 = 0.0;
+            for (size_t k = 0; k < LSSVM_IN; k++) {
+                const double dd = d->x[(i * LSSVM_IN) + k] - sv_z[(j * LSSVM_IN) + k];
+                s2 += w[k] * dd * dd;
+            }
+            best = fmin(best, s2);
+        }
+        worst = fmax(worst, best);
+    }
+    return 4.0 * worst;
+}
+
+/* The integer tables of core/tire_lssvm.h from the float ones; false with a
+ * reason when a value has no Q representation. */
+static bool build_fixed(const scaling_t *s, tables_t *t, char *err, size_t err_size)
+{
+    const size_t m = t->m;
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        const double q = ldexp(1.0, input_frac[i]);
+        if (!fits_i32(s->lo[i] * q) || !fits_i32(s->hi[i] * q)) {
+            snprintf(err, err_size, "input %zu envelope [%g, %g] does not fit its Q format", i, s->lo[i], s->hi[i]);
+            return false;
+        }
+        t->offset_q[i] = (int32_t)llround(s->mean[i] * q);
+        t->lo_q[i] = (int32_t)ceil(s->lo[i] * q);
+        t->hi_q[i] = (int32_t)floor(s->hi[i] * q);
+        /* u_q20 = (x_q - offset_q) gain 2^(20 - frac) */
+        if (!mantissa_shift(t->gain[i] * ldexp(1.0, U_FRAC - input_frac[i]), &t->gain_q[i], &t->shift[i]) ||
+            t->shift[i] < 1) {
+            snprintf(err, err_size, "input %zu gain %g has no Q representation", i, t->gain[i]);
+            return false;
+        }
+        const double umax = fmax(fabs(s->lo[i] - s->mean[i]), fabs(s->hi[i] - s->mean[i])) * t->gain[i];
+        if (umax * ldexp(1.0, U_FRAC) > ldexp(1.0, 30)) {
+            snprintf(err, err_size, "input %zu spans %g kernel units: beyond the Q11.20 range", i, umax);
+            return false;
+        }
+    }
+    for (size_t k = 0; k < m * LSSVM_IN; k++) {
+        t->sv_q[k] = (int32_t)llround(ldexp(t->sv_u[k], U_FRAC));
+    }
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        double amax = 0.0;
+        double asum = 0.0;
+        for (size_t j = 0; j < m; j++) {
+            amax = fmax(amax, fabs(t->alpha[(j * LSSVM_OUT) + o]));
+            asum += fabs(t->alpha[(j * LSSVM_OUT) + o]);
+        }
+        /* |alpha_q| < 2^23 keeps K alpha in int32 (core/tire_lssvm.c) */
+        int af = (amax > 0.0) ? (int)floor(log2((ldexp(1.0, 23) - 1.0) / amax)) : 30;
+        af = (af > 40) ? 40 : af;
+        if (af < -16) {
+            snprintf(err, err_size, "output %zu: |alpha| up to %g does not fit the fixed-point format", o, amax);
+            return false;
+        }
+        t->alpha_frac[o] = af;
+        for (size_t j = 0; j < m; j++) {
+            t->alpha_q[(j * LSSVM_OUT) + o] = (int32_t)llround(ldexp(t->alpha[(j * LSSVM_OUT) + o], af));
+        }
+        if (!fits_i32(ldexp(t->bias[o], OUT_FRAC))) {
+            snprintf(err, err_size, "output %zu bias %g beyond Q16.15", o, t->bias[o]);
+            return false;
+        }
+        t->bias_q[o] = (int32_t)llround(ldexp(t->bias[o], OUT_FRAC));
+        /* J_q11 = ((S >> 20) mul) >> shift, S = sum p d in 2^-(af + 20) units */
+        for (size_t i = 0; i < LSSVM_IN; i++) {
+            const double c = -2.0 * t->gain[i] * ldexp(1.0, 20 - af - U_FRAC + JAC_FRAC);
+            if (!mantissa_shift(c, &t->jac_mul[o][i], &t->jac_shift[o][i])) {
+                snprintf(err, err_size, "Jacobian scale %g of output %zu input %zu has no Q representation", c, o, i);
+                return false;
+            }
+        }
+        t->bound[o] = (asum * FIXED_KERNEL_EPS) + ((double)(m + 1) * ldexp(1.0, -af)) + ldexp(1.0, -OUT_FRAC);
+        /* fallback link k_o q_o + c_o r_o (Table 1): q in Q24, r in Q20, F in Q15 */
+        for (size_t k = 0; k < 2; k++) {
+            const int frac = input_frac[o + (3 * k)];
+            if (!mantissa_shift(t->fallback[o][k] * ldexp(1.0, OUT_FRAC - frac), &t->fallback_mul[o][k],
+                                &t->fallback_shift[o][k]) ||
+                !fits_i32(ldexp(t->fallback[o][k], JAC_FRAC))) {
+                snprintf(err, err_size, "fallback coefficient %g has no Q representation", t->fallback[o][k]);
+                return false;
+            }
+            t->fallback_jac_q[o][k] = (int32_t)llround(ldexp(t->fallback[o][k], JAC_FRAC));
+        }
+    }
+    t->far_t_q = (unsigned long long)llround(ldexp(t->far_t, 40));
+    return true;
+}
+
+bool train_build_tables(const scaling_t *s, const double *sv_z, size_t m, const double *coef,
+                        const double bias[LSSVM_OUT], const double sigma[LSSVM_IN], double far_t, tables_t *t,
+                        char *err, size_t err_size)
+{
+    t->m = m;
+    t->sv_u = malloc(m * LSSVM_IN * sizeof *t->sv_u);
+    t->alpha = malloc(m * LSSVM_OUT * sizeof *t->alpha);
+    t->sv_q = calloc(m * LSSVM_IN, sizeof *t->sv_q);
+    t->alpha_q = calloc(m * LSSVM_OUT, sizeof *t->alpha_q);
+    if (!t->sv_u || !t->alpha || !t->sv_q || !t->alpha_q) {
+        snprintf(err, err_size, "out of memory");
+        return false;
+    }
+    double ks[LSSVM_IN]; /* z / (sigma_i sqrt 2) = kernel units */
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        ks[i] = sigma[i] * sqrt(2.0);
+        t->offset[i] = s->mean[i];
+        t->gain[i] = 1.0 / (s->sd[i] * ks[i]);
+        t->lo[i] = s->lo[i];
+        t->hi[i] = s->hi[i];
+    }
+    for (size_t j = 0; j < m; j++) {
+        for (size_t i = 0; i < LSSVM_IN; i++) {
+            t->sv_u[(j * LSSVM_IN) + i] = sv_z[(j * LSSVM_IN) + i] / ks[i];
+        }
+    }
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        const double osd = s->sd[LSSVM_IN + o];
+        t->bias[o] = s->mean[LSSVM_IN + o] + (osd * bias[o]);
+        for (size_t j = 0; j < m; j++) {
+            t->alpha[(j * LSSVM_OUT) + o] = osd * coef[(j * LSSVM_OUT) + o];
+        }
+        t->fallback[o][0] = (double)tire_link_table1.stiffness[o];
+        t->fallback[o][1] = (double)tire_link_table1.damping[o];
+    }
+    t->far_t = far_t;
+    t->fixed_ok = build_fixed(s, t, t->fixed_error, sizeof t->fixed_error);
+    if (!t->fixed_ok) {
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            t->bound[o] = (double)INFINITY;
+        }
+    }
+    return true;
+}
+
+void train_free_tables(tables_t *t)
+{
+    free(t->sv_u);
+    free(t->alpha);
+    free(t->sv_q);
+    free(t->alpha_q);
+}
+
+static void print_reals(FILE *f, const char *name, const double *v, size_t rows, size_t cols)
+{
+    fprintf(f, "static const tire_real_t %s[%zu] = {\n", name, rows * cols);
+    for (size_t r = 0; r < rows; r++) {
+        fprintf(f, "   ");
+        for (size_t c = 0; c < cols; c++) {
+            fprintf(f, " TIRE_R(%.17g),", v[(r * cols) + c]);
+        }
+        fprintf(f, "\n");
+    }
+    fprintf(f, "};\n\n");
+}
+
+static void print_ints(FILE *f, const char *name, const int32_t *v, size_t rows, size_t cols)
+{
+    fprintf(f, "static const int32_t %s[%zu] = {\n", name, rows * cols);
+    for (size_t r = 0; r < rows; r++) {
+        fprintf(f, "   ");
+        for (size_t c = 0; c < cols; c++) {
+            fprintf(f, " %ld,", (long)v[(r * cols) + c]);
+        }
+        fprintf(f, "\n");
+    }
+    fprintf(f, "};\n\n");
+}
+
+static void print_vec_r(FILE *f, const double *v, size_t n)
+{
+    fprintf(f, "{");
+    for (size_t i = 0; i < n; i++) {
+        fprintf(f, "%sTIRE_R(%.17g)", i ? ", " : "", v[i]);
+    }
+    fprintf(f, "}");
+}
+
+static void print_vec_i(FILE *f, const int32_t *v, size_t n)
+{
+    fprintf(f, "{");
+    for (size_t i = 0; i < n; i++) {
+        fprintf(f, "%s%ld", i ? ", " : "", (long)v[i]);
+    }
+    fprintf(f, "}");
+}
+
+
+static void print_provenance(FILE *f, const provenance_t *p)
+{
+    fprintf(f,
+            " * Generated by %s: do not edit; regenerate with `make gen`.\n"
+            " * Settings: %s\n"
+            " * Training rows %zu, data FNV-1a-64 %016llx, seed %llu, %s CV (%zu folds),\n"
+            " * CV MSE %.6e on z-scored outputs after %zu evaluations.\n"
+            " * gamma %.9g; length scales in z-score units, K = exp(-sum_i (z_i - z'_i)^2 / (2 sigma_i^2)):\n"
+            " *  ",
+            TRAINER_VERSION, p->opt->command, p->ds->n, (unsigned long long)p->ds->hash,
+            (unsigned long long)p->opt->seed, p->opt->naive ? "naive" : "exact", p->folds, p->cv_mse, p->evaluations,
+            p->hyper.gamma);
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        fprintf(f, " %s %.6g", dataset_column_names[i], p->hyper.sigma[i]);
+    }
+    fprintf(f, "\n * (LS-SVMlab sig2 = 2 sigma_i^2 per input). Weights: max |alpha| / max |y| = %.3g, %.3g, %.3g\n"
+               " * (F_Ax, F_Az, M_A; y the training outputs).\n",
+            p->alpha_ratio[0], p->alpha_ratio[1], p->alpha_ratio[2]);
+}
+
+/* A core model over the tables (double build: tire_real_t is double). */
+void train_core_view(const tables_t *t, const provenance_t *p, tire_lssvm_t *c)
+{
+    memset(c, 0, sizeof *c);
+    c->sv_count = (uint32_t)t->m;
+    c->sv = t->sv_u;
+    c->alpha = t->alpha;
+    c->sv_q = t->sv_q;
+    c->alpha_q = t->alpha_q;
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        c->bias[o] = t->bias[o];
+        c->alpha_frac[o] = (int8_t)t->alpha_frac[o];
+        c->bias_q[o] = t->bias_q[o];
+        c->fixed_bound[o] = t->bound[o];
+        for (size_t k = 0; k < 2; k++) {
+            c->fallback[o][k] = t->fallback[o][k];
+            c->fallback_mul[o][k] = t->fallback_mul[o][k];
+            c->fallback_shift[o][k] = (uint8_t)t->fallback_shift[o][k];
+            c->fallback_jac_q[o][k] = t->fallback_jac_q[o][k];
+        }
+        for (size_t i = 0; i < LSSVM_IN; i++) {
+            c->jac_mul[o][i] = t->jac_mul[o][i];
+            c->jac_shift[o][i] = (uint8_t)t->jac_shift[o][i];
+        }
+    }
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        c->in_offset[i] = t->offset[i];
+        c->in_gain[i] = t->gain[i];
+        c->env_lo[i] = t->lo[i];
+        c->env_hi[i] = t->hi[i];
+        c->in_offset_q[i] = t->offset_q[i];
+        c->in_gain_q[i] = t->gain_q[i];
+        c->in_shift[i] = (uint8_t)t->shift[i];
+        c->env_lo_q[i] = t->lo_q[i];
+        c->env_hi_q[i] = t->hi_q[i];
+    }
+    c->far_t = t->far_t;
+    c->far_t_q = t->far_t_q;
+    c->gamma = p->hyper.gamma;
+    c->sigma = train_sigma_mean(p->hyper.sigma);
+    c->train_rows = (uint32_t)p->ds->n;
+    c->cv_folds = (uint32_t)p->folds;
+    c->cv_mse = p->cv_mse;
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        c->length_scale[i] = p->hyper.sigma[i];
+    }
+}
+
+double train_sigma_mean(const double sigma[LSSVM_IN])
+{
+    double s = 0.0;
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        s += log(sigma[i]);
+    }
+    return exp(s / LSSVM_IN);
+}
+
+static bool emit_model(const char *dir, const tables_t *t, const provenance_t *p)
+{
+    char path[4096];
+    snprintf(path, sizeof path, "%s/tire_lssvm_model.c", dir);
+    FILE *f = train_open_tmp(path);
+    if (f == NULL) {
+        return false;
+    }
+    fprintf(f, "/*\n * tire_lssvm_model.c - the default LSSVM spring-damper map (%zu support vectors).\n *\n", t->m);
+    print_provenance(f, p);
+    fprintf(f, " * Fixed point: alpha in Q(%d, %d, %d) fractional bits; stated bound of |fixed - double|:\n"
+               " * %.4g N, %.4g N, %.4g N m.\n */\n#include \"tire_lssvm.h\"\n\n",
+            t->alpha_frac[0], t->alpha_frac[1], t->alpha_frac[2], t->bound[0], t->bound[1], t->bound[2]);
+    print_reals(f, "sv", t->sv_u, t->m, LSSVM_IN);
+    print_reals(f, "alpha", t->alpha, t->m, LSSVM_OUT);
+    print_ints(f, "sv_q", t->sv_q, t->m, LSSVM_IN);
+    print_ints(f, "alpha_q", t->alpha_q, t->m, LSSVM_OUT);
+    fprintf(f, "const tire_lssvm_t tire_lssvm_default = {\n    %zuU,\n    sv,\n    alpha,\n    ", t->m);
+    print_vec_r(f, t->bias, LSSVM_OUT);
+    fprintf(f, ",\n    ");
+    print_vec_r(f, t->offset, LSSVM_IN);
+    fprintf(f, ",\n    ");
+    print_vec_r(f, t->gain, LSSVM_IN);
+    fprintf(f, ",\n    ");
+    print_vec_r(f, t->lo, LSSVM_IN);
+    fprintf(f, ",\n    ");
+    print_vec_r(f, t->hi, LSSVM_IN);
+    fprintf(f, ",\n    {");
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        fprintf(f, "%s", o ? ", " : "");
+        print_vec_r(f, t->fallback[o], 2);
+    }
+    fprintf(f, "},\n    TIRE_R(%.17g),\n    sv_q,\n    alpha_q,\n    {%d, %d, %d},\n    ", t->far_t, t->alpha_frac[0],
+            t->alpha_frac[1], t->alpha_frac[2]);
+    print_vec_i(f, t->bias_q, LSSVM_OUT);
+    fprintf(f, ",\n    ");
+    print_vec_i(f, t->offset_q, LSSVM_IN);
+    fprintf(f, ",\n    ");
+    print_vec_i(f, t->gain_q, LSSVM_IN);
+    fprintf(f, ",\n    {");
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        fprintf(f, "%s%dU", i ? ", " : "", t->shift[i]);
+    }
+    fprintf(f, "},\n    ");
+    print_vec_i(f, t->lo_q, LSSVM_IN);
+    fprintf(f, ",\n    ");
+    print_vec_i(f, t->hi_q, LSSVM_IN);
+    fprintf(f, ",\n    {");
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        fprintf(f, "%s", o ? ", " : "");
+        print_vec_i(f, t->jac_mul[o], LSSVM_IN);
+    }
+    fprintf(f, "},\n    {");
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        fprintf(f, "%s{", o ? ", " : "");
+        for (size_t i = 0; i < LSSVM_IN; i++) {
+            fprintf(f, "%s%dU", i ? ", " : "", t->jac_shift[o][i]);
+        }
+        fprintf(f, "}");
+    }
+    fprintf(f, "},\n    {");
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        fprintf(f, "%s", o ? ", " : "");
+        print_vec_i(f, t->fallback_mul[o], 2);
+    }
+    fprintf(f, "},\n    {");
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        fprintf(f, "%s{%dU, %dU}", o ? ", " : "", t->fallback_shift[o][0], t->fallback_shift[o][1]);
+    }
+    fprintf(f, "},\n    {");
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        fprintf(f, "%s", o ? ", " : "");
+        print_vec_i(f, t->fallback_jac_q[o], 2);
+    }
+    fprintf(f, "},\n    %lluULL", t->far_t_q);
+    fprintf(f, ",\n    TIRE_R(%.17g),\n    TIRE_R(%.17g),\n    %zuU,\n    %zuU,\n    TIRE_R(%.17g),\n    ",
+            p->hyper.gamma, train_sigma_mean(p->hyper.sigma), p->ds->n, p->folds, p->cv_mse);
+    print_vec_r(f, t->bound, LSSVM_OUT);
+    fprintf(f, ",\n    ");
+    print_vec_r(f, p->hyper.sigma, LSSVM_IN);
+    fprintf(f, ",\n};\n");
+    return train_close_tmp(f, path);
+}
+
+/* Test vectors: inputs and the host double prediction from the emitted tables. */
+static bool emit_vectors(const char *dir, const tables_t *t, const dataset_t *src, const provenance_t *p)
+{
+    char path[4096];
+    snprintf(path, sizeof path, "%s/tire_lssvm_vectors.h", dir);
+    FILE *f = train_open_tmp(path);
+    if (f == NULL) {
+        return false;
+    }
+    /* Rows inside the envelope and near the data, where the core's map is the
+     * kernel sum alone (no fallback blend), in file order. */
+    double (*y)[LSSVM_OUT] = malloc(VECTOR_COUNT * sizeof *y);
+    const double **rows = malloc(VECTOR_COUNT * sizeof *rows);
+    if (y == NULL || rows == NULL) {
+        free(y);
+        free(rows);
+        fclose(f);
+        return false;
+    }
+    size_t n = 0;
+    for (size_t r = 0; r < src->n && n < VECTOR_COUNT; r++) {
+        const double *x = &src->rows[r * DATASET_COLUMNS];
+        bool inside = true;
+        double u[LSSVM_IN];
+        for (size_t i = 0; i < LSSVM_IN; i++) {
+            inside = inside && x[i] >= t->lo[i] && x[i] <= t->hi[i];
+            u[i] = (x[i] - t->offset[i]) * t->gain[i];
+        }
+        /* y = b + sum alpha_j exp(-|u - u_j|^2), exactly the core's formula in double */
+        double t_min = (double)INFINITY;
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            y[n][o] = t->bias[o];
+        }
+        for (size_t j = 0; j < t->m; j++) {
+            double d2 = 0.0;
+            for (size_t i = 0; i < LSSVM_IN; i++) {
+                const double d = u[i] - t->sv_u[(j * LSSVM_IN) + i];
+                d2 += d * d;
+            }
+            t_min = fmin(t_min, d2);
+            const double k = exp(-d2);
+            for (size_t o = 0; o < LSSVM_OUT; o++) {
+                y[n][o] += k * t->alpha[(j * LSSVM_OUT) + o];
+            }
+        }
+        if (inside && t_min < 0.9 * t->far_t) { /* margin: float and fixed agree it is near */
+            rows[n++] = x;
+        }
+    }
+    fprintf(f, "/*\n * tire_lssvm_vectors.h - test vectors for core/tire_lssvm.c: %zu held-out inputs inside the\n"
+               " * envelope and near the data, and the prediction of the emitted tables in double on the host.\n *\n", n);
+    print_provenance(f, p);
+    fprintf(f, " */\n#ifndef TIRE_LSSVM_VECTORS_H\n#define TIRE_LSSVM_VECTORS_H\n\n#define TIRE_LSSVM_VECTOR_COUNT %zuU\n\n"
+               "static const double tire_lssvm_vector_x[%zu][7] = {\n", n, n);
+    for (size_t v = 0; v < n; v++) {
+        const double *x = rows[v];
+        fprintf(f, "    {%.17g, %.17g, %.17g, %.17g, %.17g, %.17g, %.17g},\n", x[0], x[1], x[2], x[3], x[4], x[5], x[6]);
+    }
+    fprintf(f, "};\n\nstatic const double tire_lssvm_vector_y[%zu][3] = {\n", n);
+    for (size_t v = 0; v < n; v++) {
+        fprintf(f, "    {%.17g, %.17g, %.17g},\n", y[v][0], y[v][1], y[v][2]);
+    }
+    fprintf(f, "};\n\n#endif /* TIRE_LSSVM_VECTORS_H */\n");
+    free(y);
+    free(rows);
+    return train_close_tmp(f, path);
+}
+
+static const char *const emitted[] = {"tire_lssvm_model.c", "tire_lssvm_vectors.h"};
+
+/* Renames the temporary files into place (commit) or removes them. */
+static bool finish_emit(const char *dir, bool commit)
+{
+    bool ok = true;
+    for (size_t i = 0; i < sizeof emitted / sizeof emitted[0]; i++) {
+        char path[4096];
+        snprintf(path, sizeof path, "%s/%s", dir, emitted[i]);
+        ok = train_commit_tmp(path, commit && ok) && ok;
+    }
+    return ok;
+}
+
+bool train_emit_write(const char *dir, const tables_t *t, const dataset_t *vectors_from, const provenance_t *p)
+{
+    return emit_model(dir, t, p) && emit_vectors(dir, t, vectors_from, p);
+}
+
+bool train_emit_commit(const char *dir, bool commit)
+{
+    return finish_emit(dir, commit);
+}
+
+/* Before the search (which can take long): every temporary of --emit DIR can
+ * be created and every target can be replaced. A temporary made here is
+ * removed again; one left over from an earlier run is opened, not changed. */
+bool train_emit_writable(const char *dir)
+{
+    for (size_t i = 0; i < sizeof emitted / sizeof emitted[0]; i++) {
+        char path[4096];
+        snprintf(path, sizeof path, "%s/%s", dir, emitted[i]);
+        if (!cli_replaceable("tire-train", path, "--emit checked before the search")) {
+            return false;
+        }
+    }
+    return true;
+}
+
+FILE *train_open_tmp(const char *path)
+{
+    char tmp[4200];
+    snprintf(tmp, sizeof tmp, "%s.tmp", path);
+    FILE *f = fopen(tmp, "w");
+    if (f == NULL) {
+        fprintf(stderr, "tire-train: cannot write '%s': %s\n", tmp, strerror(errno));
+    }
+    return f;
+}
+
+bool train_close_tmp(FILE *f, const char *path)
+{
+    if (fclose(f) != 0) {
+        fprintf(stderr, "tire-train: cannot write '%s.tmp'\n", path);
+        return false;
+    }
+    return true;
+}
+
+bool train_commit_tmp(const char *path, bool commit)
+{
+    char tmp[4200];
+    snprintf(tmp, sizeof tmp, "%s.tmp", path);
+    if (!commit) {
+        remove(tmp);
+        return true;
+    }
+    if (rename(tmp, path) != 0) {
+        fprintf(stderr, "tire-train: cannot move '%s' into place: %s\n", tmp, strerror(errno));
+        remove(tmp);
+        return false;
+    }
+    return true;
+}

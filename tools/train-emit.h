@@ -1,0 +1,102 @@
+/*
+ * train-emit.h - the tables tire-train emits for core/tire_lssvm.h (float
+ * and fixed point, with the stated fixed-point bound), the core's view of
+ * them, and the files: tire_lssvm_model.c and tire_lssvm_vectors.h, written
+ * as temporaries and renamed into place only when everything succeeded.
+ */
+#ifndef TRAIN_EMIT_H
+#define TRAIN_EMIT_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+
+#include "dataset.h"
+#include "lssvm.h"
+#include "tire_lssvm.h"
+#include "train-options.h"
+
+#define TRAINER_VERSION "tire-train 2.0"
+
+/* The z-score scaling of the ten columns, and their ranges. */
+typedef struct {
+    double mean[DATASET_COLUMNS];
+    double sd[DATASET_COLUMNS];
+    double lo[DATASET_COLUMNS];
+    double hi[DATASET_COLUMNS];
+} scaling_t;
+
+typedef struct {
+    /* float tables, physical/kernel units */
+    size_t m;
+    double *sv_u;    /* m x 7 */
+    double *alpha;   /* m x 3 */
+    double bias[LSSVM_OUT];
+    double offset[LSSVM_IN];
+    double gain[LSSVM_IN];
+    double lo[LSSVM_IN];
+    double hi[LSSVM_IN];
+    /* fixed */
+    int32_t *sv_q;
+    int32_t *alpha_q;
+    int alpha_frac[LSSVM_OUT];
+    int32_t bias_q[LSSVM_OUT];
+    int32_t offset_q[LSSVM_IN];
+    int32_t gain_q[LSSVM_IN];
+    int shift[LSSVM_IN];
+    int32_t lo_q[LSSVM_IN];
+    int32_t hi_q[LSSVM_IN];
+    int32_t jac_mul[LSSVM_OUT][LSSVM_IN];
+    int jac_shift[LSSVM_OUT][LSSVM_IN];
+    double fallback[LSSVM_OUT][2];
+    int32_t fallback_mul[LSSVM_OUT][2];
+    int fallback_shift[LSSVM_OUT][2];
+    int32_t fallback_jac_q[LSSVM_OUT][2];
+    double far_t;
+    unsigned long long far_t_q;
+    double bound[LSSVM_OUT];
+    bool fixed_ok;          /* false: no Q representation (fixed_error says why); the float tables stand */
+    char fixed_error[256];
+} tables_t;
+
+typedef struct {
+    const train_options_t *opt;
+    const dataset_t *ds;
+    lssvm_hyper_t hyper;
+    double cv_mse;
+    size_t folds;
+    size_t evaluations;
+    double alpha_ratio[LSSVM_OUT]; /* max |alpha| / max |y| per output */
+} provenance_t;
+
+/* far_t of core/tire_lssvm.h for these support vectors (z-space) and scales. */
+double train_far_threshold(const lssvm_data_t *d, const double *sv_z, size_t m, bool dense,
+                           const double sigma[LSSVM_IN]);
+/* The tables for support vectors sv_z (z-space) with weights coef (z-scored
+ * outputs); false with a reason in err when out of memory. When a value has
+ * no Q representation the float tables still stand and fixed_ok is false. */
+bool train_build_tables(const scaling_t *s, const double *sv_z, size_t m, const double *coef,
+                        const double bias[LSSVM_OUT], const double sigma[LSSVM_IN], double far_t, tables_t *t,
+                        char *err, size_t err_size);
+void train_free_tables(tables_t *t);
+/* A core model over the tables (the trainer links the double core). */
+void train_core_view(const tables_t *t, const provenance_t *p, tire_lssvm_t *c);
+/* The geometric mean of the length scales (tire_lssvm_t's sigma). */
+double train_sigma_mean(const double sigma[LSSVM_IN]);
+
+/* Writes the temporaries of DIR/tire_lssvm_model.c and DIR/tire_lssvm_vectors.h
+ * (test vectors drawn from vectors_from); train_emit_commit then renames both
+ * into place (commit) or removes them. */
+bool train_emit_write(const char *dir, const tables_t *t, const dataset_t *vectors_from, const provenance_t *p);
+bool train_emit_commit(const char *dir, bool commit);
+/* Whether both files of --emit DIR can be written (checked before the search). */
+bool train_emit_writable(const char *dir);
+
+/* PATH.tmp for writing (NULL with a message); closing it (false with a
+ * message); and renaming it onto PATH (commit) or removing it. */
+FILE *train_open_tmp(const char *path);
+bool train_close_tmp(FILE *f, const char *path);
+bool train_commit_tmp(const char *path, bool commit);
+
+#endif

@@ -1,0 +1,279 @@
+#define _POSIX_C_SOURCE 200809L
+
+#include "train-options.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli.h"
+
+/* Defaults (docs/training.md "Defaults", measured there). */
+#define DEFAULT_BUDGET 600U
+#define DEFAULT_PARTICLES 20U
+#define DEFAULT_NU 1e-3
+/* Search box in log10: sigma 0.1 .. 100 z-units, gamma 0.1 .. 1e7. */
+#define BOX_SIGMA_LO -1.0
+#define BOX_SIGMA_HI 2.0
+#define BOX_GAMMA_LO -1.0
+#define BOX_GAMMA_HI 7.0
+
+static const char usage[] =
+    "usage: tire-train --data FILE [options]\n"
+    "\n"
+    "  --data FILE          training CSV: dx_m,dz_m,dtheta_rad,dvx_mps,dvz_mps,domega_radps,p_kpa,Fx_N,Fz_N,M_Nm\n"
+    "  --test FILE          held-out CSV (same columns): accuracy report vs the best linear map\n"
+    "  --max-sv M           fixed-size LSSVM with M k-means prototypes (default 0: dense, one SV per row)\n"
+    "  --cv kfold:K | loo   cross-validation (default kfold:5)\n"
+    "  --naive-cv           retrain per fold instead of the exact shortcut (for checks and benchmarks)\n"
+    "  --check-cv           also compute the other CV (naive or exact) at the optimum: relative difference\n"
+    "  --check-cv-corners   the same at every corner of the search box (2^8 points)\n"
+    "  --optimizer LIST     hpso (default) | pso | random | grid, or several, comma-separated: each runs\n"
+    "                       on the same budget and seed, the best optimum is used\n"
+    "  --budget B           fitness evaluations per optimizer (default 600)\n"
+    "  --particles S        swarm size, and the batch of random search (default 20: two groups of 10)\n"
+    "  --iterations T       t_max of the swarms (default: as many as the budget allows)\n"
+    "  --target MSE         precision target: stop when the CV MSE reaches it (default 0: none)\n"
+    "  --sigma-range LO:HI  search box of the length scales, z-units (default 0.1:100)\n"
+    "  --gamma-range LO:HI  search box of gamma (default 0.1:1e7)\n"
+    "  --nu V               fixed-size: ridge on the prototype weights, (K_cc + V I) / gamma (default 1e-3)\n"
+    "  --fixed G,S[,S..]    skip the search: gamma G and one length scale S, or seven (one per input)\n"
+    "  --seed N             shuffle, prototypes and optimizer (default 1)\n"
+    "  --threads N          fitness evaluations in parallel (default: all cores; results identical)\n"
+    "  --emit DIR           write DIR/tire_lssvm_model.c and DIR/tire_lssvm_vectors.h\n"
+    "  --json FILE          the report as JSON\n"
+    "  --plot DIR           PNG figures (gnuplot): convergence, predicted vs true, residual vs input\n"
+    "  --quiet              no progress on stderr\n"
+    "\n"
+    "Kernel K = exp(-sum_i (z_i - z'_i)^2 / (2 sigma_i^2)), z the z-scored inputs, one length scale\n"
+    "sigma_i per input shared by the three outputs (LS-SVMlab sig2 = 2 sigma^2 per input).\n"
+    "Fitness: mean over folds of the validation MSE of the z-scored outputs (paper eq. 9).\n"
+    "The search runs over log10 sigma_1..7 and log10 gamma.\n";
+
+static void fail_usage(const char *what, const char *arg)
+{
+    fprintf(stderr, "tire-train: ");
+    fprintf(stderr, what, arg);
+    fprintf(stderr, " (try --help)\n");
+    exit(TRAIN_EXIT_USAGE);
+}
+
+static double number(const char *opt, const char *text, double lo, double hi)
+{
+    return cli_option_number("tire-train", opt, text, lo, hi);
+}
+
+static double whole(const char *opt, const char *text, double lo, double hi)
+{
+    return cli_option_whole("tire-train", opt, text, lo, hi);
+}
+
+/* "LO:HI" with lo < hi inside [min, max], as log10 bounds. */
+static void parse_range(const char *opt, const char *val, double min, double max, double *lo, double *hi)
+{
+    const char *colon = strchr(val, ':');
+    if (colon == NULL) {
+        char msg[300];
+        snprintf(msg, sizeof msg, "%s takes LO:HI, not '%s'", opt, val);
+        fail_usage("%s", msg);
+    }
+    char a[64];
+    snprintf(a, sizeof a, "%.*s", (int)(colon - val), val);
+    const double l = number(opt, a, min, max);
+    const double h = number(opt, colon + 1, min, max);
+    if (!(h > l)) {
+        fail_usage("the range '%s' must have LO < HI", val);
+    }
+    *lo = log10(l);
+    *hi = log10(h);
+}
+
+/* --fixed G,S or G,S1,..,S7 */
+static void parse_fixed(const char *val, lssvm_hyper_t *h)
+{
+    char buf[512];
+    snprintf(buf, sizeof buf, "%s", val);
+    char *parts[LSSVM_IN + 2];
+    size_t count = 0;
+    for (char *save = NULL, *tok = strtok_r(buf, ",", &save); tok != NULL; tok = strtok_r(NULL, ",", &save)) {
+        if (count == LSSVM_IN + 1) {
+            fail_usage("--fixed takes GAMMA,SIGMA or GAMMA and seven SIGMAs, not '%s'", val);
+        }
+        parts[count++] = tok;
+    }
+    if (count != 2 && count != LSSVM_IN + 1) {
+        fail_usage("--fixed takes GAMMA,SIGMA or GAMMA and seven SIGMAs, not '%s'", val);
+    }
+    h->gamma = number("--fixed", parts[0], 1e-6, 1e12);
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        h->sigma[i] = number("--fixed", parts[(count == 2) ? 1 : (i + 1)], 1e-4, 1e4);
+    }
+}
+
+static void parse_optimizers(const char *val, train_options_t *o)
+{
+    char buf[256];
+    snprintf(buf, sizeof buf, "%s", val);
+    o->kind_count = 0;
+    for (char *save = NULL, *tok = strtok_r(buf, ",", &save); tok != NULL; tok = strtok_r(NULL, ",", &save)) {
+        swarm_kind_t k;
+        if (!swarm_kind_parse(tok, &k)) {
+            fail_usage("unknown optimizer '%s' (hpso, pso, random, grid)", tok);
+        }
+        for (size_t i = 0; i < o->kind_count; i++) {
+            if (o->kinds[i] == k) {
+                fail_usage("optimizer '%s' given twice", tok);
+            }
+        }
+        o->kinds[o->kind_count++] = k;
+    }
+    if (o->kind_count == 0) {
+        fail_usage("--optimizer needs a name, not '%s'", val);
+    }
+}
+
+/* The settings that shape the model, for the provenance comment: no paths
+ * and no thread count, so regenerating elsewhere gives the same bytes. */
+static void describe_command(train_options_t *o)
+{
+    char cv[32];
+    if (o->folds) {
+        snprintf(cv, sizeof cv, "kfold:%zu", o->folds);
+    } else {
+        snprintf(cv, sizeof cv, "loo");
+    }
+    size_t len = 0;
+    const size_t size = sizeof o->command;
+    int w = snprintf(o->command, size, "tire-train --max-sv %zu --cv %s%s --seed %llu", o->max_sv, cv,
+                     o->naive ? " --naive-cv" : "", (unsigned long long)o->seed);
+    len = (w > 0) ? (size_t)w : 0;
+    if (o->max_sv > 0 && len < size) {
+        w = snprintf(o->command + len, size - len, " --nu %g", o->nu);
+        len += (w > 0) ? (size_t)w : 0;
+    }
+    if (o->fixed && len < size) {
+        w = snprintf(o->command + len, size - len, " --fixed %.17g", o->fixed_hyper.gamma);
+        len += (w > 0) ? (size_t)w : 0;
+        for (size_t i = 0; i < LSSVM_IN && len < size; i++) {
+            w = snprintf(o->command + len, size - len, ",%.17g", o->fixed_hyper.sigma[i]);
+            len += (w > 0) ? (size_t)w : 0;
+        }
+        return;
+    }
+    for (size_t k = 0; k < o->kind_count && len < size; k++) {
+        w = snprintf(o->command + len, size - len, "%s%s", (k == 0) ? " --optimizer " : ",", swarm_kind_name(o->kinds[k]));
+        len += (w > 0) ? (size_t)w : 0;
+    }
+    if (len < size) {
+        snprintf(o->command + len, size - len,
+                 " --budget %zu --particles %zu --iterations %zu --target %g --sigma-range %g:%g --gamma-range %g:%g",
+                 o->budget, o->particles, o->iterations, o->target, pow(10.0, o->lo[0]), pow(10.0, o->hi[0]),
+                 pow(10.0, o->lo[TRAIN_DIM_GAMMA]), pow(10.0, o->hi[TRAIN_DIM_GAMMA]));
+    }
+}
+
+void train_parse(int argc, char **argv, train_options_t *o)
+{
+    memset(o, 0, sizeof *o);
+    o->folds = 5;
+    o->kinds[0] = SWARM_HPSO;
+    o->kind_count = 1;
+    o->particles = DEFAULT_PARTICLES;
+    o->budget = DEFAULT_BUDGET;
+    o->nu = DEFAULT_NU;
+    o->seed = 1;
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        o->lo[i] = BOX_SIGMA_LO;
+        o->hi[i] = BOX_SIGMA_HI;
+    }
+    o->lo[TRAIN_DIM_GAMMA] = BOX_GAMMA_LO;
+    o->hi[TRAIN_DIM_GAMMA] = BOX_GAMMA_HI;
+    const long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    o->threads = (cores > 0) ? (unsigned)cores : 1U;
+    for (int i = 1; i < argc; i++) {
+        const char *opt = argv[i];
+        if (strcmp(opt, "--help") == 0 || strcmp(opt, "-h") == 0) {
+            fputs(usage, stdout);
+            exit(0);
+        }
+        if (strcmp(opt, "--naive-cv") == 0) {
+            o->naive = true;
+            continue;
+        }
+        if (strcmp(opt, "--check-cv") == 0) {
+            o->check = true;
+            continue;
+        }
+        if (strcmp(opt, "--check-cv-corners") == 0) {
+            o->check_corners = true;
+            continue;
+        }
+        if (strcmp(opt, "--quiet") == 0) {
+            o->quiet = true;
+            continue;
+        }
+        if (i + 1 >= argc) {
+            fail_usage("option '%s' needs a value", opt);
+        }
+        const char *val = argv[++i];
+        if (strcmp(opt, "--data") == 0) {
+            o->data = val;
+        } else if (strcmp(opt, "--test") == 0) {
+            o->test = val;
+        } else if (strcmp(opt, "--max-sv") == 0) {
+            o->max_sv = (size_t)whole(opt, val, 0, 4096);
+        } else if (strcmp(opt, "--cv") == 0) {
+            if (strcmp(val, "loo") == 0) {
+                o->folds = 0;
+            } else if (strncmp(val, "kfold:", 6) == 0) {
+                o->folds = (size_t)whole(opt, val + 6, 2, 100);
+            } else {
+                fail_usage("--cv takes kfold:K or loo, not '%s'", val);
+            }
+        } else if (strcmp(opt, "--optimizer") == 0) {
+            parse_optimizers(val, o);
+        } else if (strcmp(opt, "--particles") == 0) {
+            o->particles = (size_t)whole(opt, val, 4, 1000);
+        } else if (strcmp(opt, "--iterations") == 0) {
+            o->iterations = (size_t)whole(opt, val, 1, 100000);
+        } else if (strcmp(opt, "--budget") == 0) {
+            o->budget = (size_t)whole(opt, val, 4, 1e7);
+        } else if (strcmp(opt, "--target") == 0) {
+            o->target = number(opt, val, 0, 1e9);
+        } else if (strcmp(opt, "--sigma-range") == 0) {
+            double lo = 0.0;
+            double hi = 0.0;
+            parse_range(opt, val, 1e-4, 1e4, &lo, &hi);
+            for (size_t k = 0; k < LSSVM_IN; k++) {
+                o->lo[k] = lo;
+                o->hi[k] = hi;
+            }
+        } else if (strcmp(opt, "--gamma-range") == 0) {
+            parse_range(opt, val, 1e-6, 1e12, &o->lo[TRAIN_DIM_GAMMA], &o->hi[TRAIN_DIM_GAMMA]);
+        } else if (strcmp(opt, "--nu") == 0) {
+            o->nu = number(opt, val, 1e-12, 1e3);
+        } else if (strcmp(opt, "--fixed") == 0) {
+            o->fixed = true;
+            parse_fixed(val, &o->fixed_hyper);
+        } else if (strcmp(opt, "--seed") == 0) {
+            o->seed = (uint64_t)whole(opt, val, 0, 9007199254740992.0);
+        } else if (strcmp(opt, "--threads") == 0) {
+            o->threads = (unsigned)whole(opt, val, 1, 64);
+        } else if (strcmp(opt, "--emit") == 0) {
+            o->emit = val;
+        } else if (strcmp(opt, "--json") == 0) {
+            o->json = val;
+        } else if (strcmp(opt, "--plot") == 0) {
+            o->plot = val;
+        } else {
+            fail_usage("unknown option '%s'", opt);
+        }
+    }
+    if (o->data == NULL) {
+        fail_usage("--data FILE is required%s", "");
+    }
+    o->fixed_hyper.nu = o->nu;
+    describe_command(o);
+}

@@ -1,0 +1,52 @@
+/*
+ * train-options.h - tire-train's command line: the options, their defaults
+ * and the search box. Usage errors print "tire-train: what (try --help)" and
+ * exit with status 2.
+ */
+#ifndef TRAIN_OPTIONS_H
+#define TRAIN_OPTIONS_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "lssvm.h"
+#include "swarm.h"
+
+#define TRAIN_EXIT_USAGE 2
+/* Search dimensions: log10 sigma_i of the 7 inputs, then log10 gamma. */
+#define TRAIN_DIM (LSSVM_IN + 1U)
+#define TRAIN_DIM_GAMMA LSSVM_IN
+#define TRAIN_OPTIMIZERS_MAX 4U
+
+typedef struct {
+    const char *data;
+    const char *test;
+    size_t max_sv;
+    size_t folds; /* 0: LOO */
+    bool naive;
+    bool check;
+    bool check_corners;
+    swarm_kind_t kinds[TRAIN_OPTIMIZERS_MAX]; /* compared in this order; the best one's optimum is used */
+    size_t kind_count;
+    size_t particles;
+    size_t iterations; /* 0: as many as the budget allows */
+    size_t budget;
+    double target;
+    bool fixed;
+    lssvm_hyper_t fixed_hyper;
+    double nu;
+    double lo[TRAIN_DIM]; /* search box, log10 */
+    double hi[TRAIN_DIM];
+    uint64_t seed;
+    unsigned threads;
+    const char *emit;
+    const char *json;
+    const char *plot;
+    bool quiet;
+    char command[1024]; /* the settings that shape the model, for the provenance */
+} train_options_t;
+
+void train_parse(int argc, char **argv, train_options_t *o);
+
+#endif

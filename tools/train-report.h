@@ -1,0 +1,77 @@
+/*
+ * train-report.h - what tire-train reports about a run: the search, the
+ * exact-vs-naive CV checks, held-out accuracy through the core's own map
+ * (clamp and blend included) against the best affine map, as key/value lines
+ * on stdout, as JSON (--json FILE) and as gnuplot figures (--plot DIR).
+ */
+#ifndef TRAIN_REPORT_H
+#define TRAIN_REPORT_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdio.h>
+
+#include "dataset.h"
+#include "lssvm.h"
+#include "swarm.h"
+#include "tire_lssvm.h"
+#include "train-emit.h"
+#include "train-options.h"
+
+typedef struct {
+    double nrmse[LSSVM_OUT]; /* RMSE / standard deviation of the true outputs */
+    double r2[LSSVM_OUT];
+    size_t rows;
+} accuracy_t;
+
+typedef struct {
+    /* the search (tire-train.c) */
+    double *trace[TRAIN_OPTIMIZERS_MAX]; /* best CV MSE after each evaluation, per optimizer */
+    size_t trace_len[TRAIN_OPTIMIZERS_MAX];
+    swarm_result_t kind_result[TRAIN_OPTIMIZERS_MAX];
+    size_t best_kind;
+    swarm_result_t result;
+    lssvm_hyper_t hyper;
+    size_t folds;
+    size_t edges[TRAIN_DIM]; /* coordinates of the optimum on a wall of the box */
+    size_t edge_count;
+    double search_seconds;
+    double run_seconds;
+    double check_exact;
+    double check_naive;
+    double check_diff;
+    double corner_diff;
+    double corner_at[TRAIN_DIM];
+    /* the model */
+    const tables_t *tables;
+    const provenance_t *prov;
+    const tire_lssvm_t *core;
+    const scaling_t *scaling;
+    const dataset_t *train;
+    const dataset_t *test;   /* NULL without --test */
+    const lssvm_data_t *data;
+    /* report_evaluate */
+    size_t test_flagged;     /* test rows the core flags (outside the box or in the blend) */
+    accuracy_t lssvm_all;
+    accuracy_t lssvm_inside;
+    accuracy_t linear_all;
+    accuracy_t linear_inside;
+    double *pred;            /* the core's prediction for each row of the plotted set */
+} report_t;
+
+/* --json FILE and --plot DIR can be written (gnuplot found), checked before
+ * the data are read; false with a message otherwise. */
+bool report_outputs_writable(const train_options_t *opt);
+/* Accuracy on the test rows (when there are any), and the predictions the
+ * figures show. False (with a message) when out of memory or the affine
+ * reference cannot be fitted. */
+bool report_evaluate(report_t *rep);
+void report_print(const train_options_t *opt, const report_t *rep, FILE *out);
+/* The JSON report and the figures as temporaries (FILE.tmp); report_commit
+ * renames them into place (commit) or removes them. */
+bool report_json(const train_options_t *opt, const report_t *rep);
+bool report_plot(const train_options_t *opt, const report_t *rep);
+bool report_commit(const train_options_t *opt, bool commit);
+void report_free(report_t *rep);
+
+#endif
