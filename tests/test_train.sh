@@ -142,7 +142,7 @@ check "progress: a line per iteration with evaluations done/total, best, gamma, 
 
 optimizers() {
     for o in hpso pso random grid; do
-        "$TRAIN" --data "$tmp/d200.csv" --max-sv 16 --optimizer $o --budget 64 --quiet 2>/dev/null >"$tmp/o.txt" || return 1
+        "$TRAIN" --data "$tmp/d200.csv" --max-sv 16 --optimizer $o --budget 64 --refine 0 --quiet 2>/dev/null >"$tmp/o.txt" || return 1
         awk '/^evaluations/ { exit !($2 <= 64 && $2 >= 60) }' "$tmp/o.txt" || { echo "$o"; cat "$tmp/o.txt"; return 1; }
     done
 }

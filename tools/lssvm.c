@@ -1,6 +1,7 @@
 #include "lssvm.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -18,6 +19,41 @@ static void kernel_weights(const lssvm_hyper_t *h, double w[LSSVM_IN])
     }
 }
 
+/* e^-t in place for t >= 0 (4.7e-16 relative measured against glibc over
+ * [0, 700]; t beyond 708 gives e^-708): t = k ln 2 - r, |r| <= ln 2 / 2, a
+ * degree-12 Taylor polynomial of e^-r (truncation < 2e-16) and 2^-k from its
+ * bits. Written here instead of libm's exp so that the trainer's bytes do not
+ * depend on which exp the C library picks for the processor (glibc has an
+ * FMA variant), and as a loop the compiler vectorises. */
+static void exp_neg(double *t, size_t n)
+{
+    const double ln2_hi = 0.693147180369123816490;  /* 0x3FE62E42FEE00000 */
+    const double ln2_lo = 1.90821492927058770002e-10; /* ln 2 - ln2_hi */
+    for (size_t j = 0; j < n; j++) {
+        const double x = (t[j] < 708.0) ? t[j] : 708.0; /* e^-708 = 3e-308: no kernel weight matters there */
+        const int32_t k = (int32_t)((x * 1.4426950408889634) + 0.5);
+        const double kd = (double)k;
+        const double r = (x - (kd * ln2_hi)) - (kd * ln2_lo); /* e^-t = 2^-k e^-r */
+        double e = 1.0 / 479001600.0;
+        e = (e * r) - (1.0 / 39916800.0);
+        e = (e * r) + (1.0 / 3628800.0);
+        e = (e * r) - (1.0 / 362880.0);
+        e = (e * r) + (1.0 / 40320.0);
+        e = (e * r) - (1.0 / 5040.0);
+        e = (e * r) + (1.0 / 720.0);
+        e = (e * r) - (1.0 / 120.0);
+        e = (e * r) + (1.0 / 24.0);
+        e = (e * r) - (1.0 / 6.0);
+        e = (e * r) + 0.5;
+        e = (e * r) - 1.0;
+        e = (e * r) + 1.0;
+        const uint64_t bits = (uint64_t)(int64_t)(1023 - k) << 52;
+        double scale;
+        memcpy(&scale, &bits, sizeof scale);
+        t[j] = e * scale;
+    }
+}
+
 static double kernel(const double *a, const double *b, const double w[LSSVM_IN])
 {
     double t = 0.0;
@@ -25,7 +61,26 @@ static double kernel(const double *a, const double *b, const double w[LSSVM_IN])
         const double d = a[i] - b[i];
         t += w[i] * d * d;
     }
-    return exp(-t);
+    exp_neg(&t, 1);
+    return t;
+}
+
+/* k_j = K(x, c_j) for the m prototypes, ct the prototypes by input (ct[i][j]). */
+static void kernel_row(const double *x, const double *ct, size_t m, const double w[LSSVM_IN], double *k)
+{
+    for (size_t j = 0; j < m; j++) {
+        k[j] = 0.0;
+    }
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        const double xi = x[i];
+        const double wi = w[i];
+        const double *cti = &ct[i * m];
+        for (size_t j = 0; j < m; j++) {
+            const double d = xi - cti[j];
+            k[j] += wi * d * d;
+        }
+    }
+    exp_neg(k, m);
 }
 
 static size_t fold_start(size_t n, size_t folds, size_t f)
@@ -266,15 +321,48 @@ static void basis_free(basis_t *b)
     b->mu = NULL;
 }
 
-/* phi = L^-1 k for one row (k in phi on entry), by columns of L: axpys. */
-static void forward_solve(const basis_t *b, double *phi)
+/* Rows the basis and the Gram matrices are built for at a time: the rank-ROWS
+ * updates load each entry of the Gram once per ROWS rows (callgrind: 33 M ->
+ * 18 M instructions a fitness evaluation for the Gram, 3000 rows, 64
+ * prototypes). */
+#define ROWS 4U
+
+/* phi_r = L^-1 k_r for n <= ROWS rows at once (k in phi on entry), by
+ * columns of L, four columns at a time: each update of phi_r[j] then takes
+ * four products, so the rows are loaded and stored a quarter as often. */
+static void forward_solve(const basis_t *b, double *const phi[ROWS], size_t n)
 {
-    for (size_t q = 0; q < b->m; q++) {
-        const double *ltq = &b->lt[q * b->m];
-        const double v = phi[q] / ltq[q];
-        phi[q] = v;
-        for (size_t j = q + 1; j < b->m; j++) {
-            phi[j] -= v * ltq[j];
+    const size_t m = b->m;
+    size_t q = 0;
+    for (; q + 4 <= m; q += 4) {
+        const double *l0 = &b->lt[q * m];
+        const double *l1 = &l0[m];
+        const double *l2 = &l1[m];
+        const double *l3 = &l2[m];
+        for (size_t r = 0; r < n; r++) {
+            double *restrict p = phi[r];
+            /* the 4 x 4 diagonal block, in order */
+            const double v0 = p[q] / l0[q];
+            const double v1 = (p[q + 1] - (v0 * l0[q + 1])) / l1[q + 1];
+            const double v2 = ((p[q + 2] - (v0 * l0[q + 2])) - (v1 * l1[q + 2])) / l2[q + 2];
+            const double v3 = (((p[q + 3] - (v0 * l0[q + 3])) - (v1 * l1[q + 3])) - (v2 * l2[q + 3])) / l3[q + 3];
+            p[q] = v0;
+            p[q + 1] = v1;
+            p[q + 2] = v2;
+            p[q + 3] = v3;
+            for (size_t j = q + 4; j < m; j++) {
+                p[j] -= (((v0 * l0[j]) + (v1 * l1[j])) + (v2 * l2[j])) + (v3 * l3[j]);
+            }
+        }
+    }
+    for (; q < m; q++) { /* the last m mod 4 columns */
+        const double *ltq = &b->lt[q * m];
+        for (size_t r = 0; r < n; r++) {
+            const double v = phi[r][q] / ltq[q];
+            phi[r][q] = v;
+            for (size_t j = q + 1; j < m; j++) {
+                phi[r][j] -= v * ltq[j];
+            }
         }
     }
 }
@@ -289,7 +377,8 @@ static bool basis_build(const lssvm_data_t *d, const double *centers, size_t m, 
     b->phi = malloc(d->n * b->p * sizeof *b->phi);
     b->mu = calloc(m, sizeof *b->mu);
     double *l = malloc(m * m * sizeof *l);
-    bool ok = (b->lt != NULL) && (b->phi != NULL) && (b->mu != NULL) && (l != NULL);
+    double *ct = malloc(m * LSSVM_IN * sizeof *ct);
+    bool ok = (b->lt != NULL) && (b->phi != NULL) && (b->mu != NULL) && (l != NULL) && (ct != NULL);
     if (ok) {
         for (size_t r = 0; r < m; r++) {
             for (size_t c = 0; c < r; c++) {
@@ -305,16 +394,24 @@ static bool basis_build(const lssvm_data_t *d, const double *centers, size_t m, 
                 b->lt[(c * m) + r] = l[(r * m) + c];
             }
         }
-        for (size_t i = 0; i < d->n; i++) {
-            double *phi = &b->phi[i * b->p];
-            const double *x = &d->x[i * LSSVM_IN];
-            for (size_t j = 0; j < m; j++) {
-                phi[j] = kernel(x, &centers[j * LSSVM_IN], w);
+        for (size_t j = 0; j < m; j++) {
+            for (size_t i = 0; i < LSSVM_IN; i++) {
+                ct[(i * m) + j] = centers[(j * LSSVM_IN) + i];
             }
-            forward_solve(b, phi);
-            phi[m] = 1.0;
-            for (size_t j = 0; j < m; j++) {
-                b->mu[j] += phi[j];
+        }
+        for (size_t i0 = 0; i0 < d->n; i0 += ROWS) {
+            const size_t rows = (d->n - i0 < ROWS) ? (d->n - i0) : ROWS;
+            double *phi[ROWS];
+            for (size_t r = 0; r < rows; r++) {
+                phi[r] = &b->phi[(i0 + r) * b->p];
+                kernel_row(&d->x[(i0 + r) * LSSVM_IN], ct, m, w, phi[r]);
+                phi[r][m] = 1.0;
+            }
+            forward_solve(b, phi, rows);
+            for (size_t r = 0; r < rows; r++) {
+                for (size_t j = 0; j < m; j++) {
+                    b->mu[j] += phi[r][j];
+                }
             }
         }
         for (size_t j = 0; j < m; j++) {
@@ -328,6 +425,7 @@ static bool basis_build(const lssvm_data_t *d, const double *centers, size_t m, 
         }
     }
     free(l);
+    free(ct);
     if (!ok) {
         basis_free(b);
     }
@@ -351,7 +449,29 @@ static void accumulate_gram(const lssvm_data_t *d, const basis_t *b, size_t r0, 
     for (size_t i0 = r0; i0 < r1; i0 += GRAM_BLOCK) {
         const size_t i1 = (r1 - i0 > GRAM_BLOCK) ? (i0 + GRAM_BLOCK) : r1;
         memset(part, 0, ((p * p) + (p * LSSVM_OUT)) * sizeof *part);
-        for (size_t i = i0; i < i1; i++) {
+        size_t i = i0;
+        for (; i + ROWS <= i1; i += ROWS) { /* rank-4 updates */
+            const double *z0 = &b->phi[i * p];
+            const double *z1 = &z0[p];
+            const double *z2 = &z1[p];
+            const double *z3 = &z2[p];
+            const double *y = &d->y[i * LSSVM_OUT];
+            for (size_t r = 0; r < p; r++) {
+                const double a0 = z0[r];
+                const double a1 = z1[r];
+                const double a2 = z2[r];
+                const double a3 = z3[r];
+                double *ar = &pa[r * p];
+                for (size_t c = 0; c <= r; c++) {
+                    ar[c] += (((a0 * z0[c]) + (a1 * z1[c])) + (a2 * z2[c])) + (a3 * z3[c]);
+                }
+                for (size_t o = 0; o < LSSVM_OUT; o++) {
+                    pr[(r * LSSVM_OUT) + o] += (((a0 * y[o]) + (a1 * y[LSSVM_OUT + o])) + (a2 * y[(2 * LSSVM_OUT) + o])) +
+                                               (a3 * y[(3 * LSSVM_OUT) + o]);
+                }
+            }
+        }
+        for (; i < i1; i++) {
             const double *z = &b->phi[i * p];
             const double *y = &d->y[i * LSSVM_OUT];
             for (size_t r = 0; r < p; r++) {

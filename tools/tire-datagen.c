@@ -1,16 +1,19 @@
 /*
  * tire-datagen - training and test data for the spring-damper map from the
- * reference sidewall model (DESIGN.md section 3).
+ * reference sidewall model (tools/sidewall.h, docs/training.md "Training data").
  *
  * The inputs are states the ring model really visits: the steady states of
  * the rig sweeps (all five soils, 60-240 kPa, 1-8 kN, slip -0.3..0.6; a
- * tenth of the rows) and random rig and vehicle-mode manoeuvres (load and
- * slip ramps, pitch-like load oscillation) stepped at 1 ms on the sidewall
- * link with the link state recorded every 4 ms. Each drawn state is perturbed
- * so the map also sees its neighbourhood. Outputs are the sidewall forces plus
- * Gaussian noise of 1 % of each output's standard deviation. Test data come
- * from manoeuvres that the training data never saw. Seeded: same bytes on
- * every run and platform with IEEE-754 double and a correctly rounded libm.
+ * tenth of the rows) and random manoeuvres stepped at 0.1 ms on the sidewall
+ * link with the link state recorded every 2 ms: smooth load and slip ramps,
+ * pitch-like load oscillation, and what a vehicle bus delivers - inputs held
+ * for 10 ms frames (zero-order hold) with load ramps of 20-100 ms, slip
+ * changes within 100 ms, load oscillation up to 20 Hz, wheel-speed ripple and
+ * drive-torque ripple at 10-40 Hz. Each drawn state is perturbed so the map
+ * also sees its neighbourhood. Outputs are the sidewall forces plus Gaussian
+ * noise of 1 % of each output's standard deviation. Test data come from
+ * manoeuvres that the training data never saw. Seeded: same bytes on every
+ * run and platform with IEEE-754 double and a correctly rounded libm.
  */
 #include <errno.h>
 #include <math.h>
@@ -24,11 +27,20 @@
 #include "tire.h"
 
 #define EXIT_USAGE 2
-#define RUN_TICKS 600U   /* 0.6 s per manoeuvre at 1 ms: covers the 0.2 s slow mode's onset */
-#define RECORD_EVERY 4U  /* ticks */
+/* 0.1 ms: ten steps per time constant of the link's fast mode (-5.8e3 1/s),
+ * so the recorded transients are the link's, not the integrator's. */
+#define FINE_STEP_S 1e-4
+#define RUN_STEPS 6000U    /* 0.6 s per manoeuvre: covers the 0.2 s slow mode's onset */
+#define RECORD_EVERY 20U   /* steps: a state every 2 ms */
+#define FRAME_S 0.01       /* the bus input cycle: inputs held for 10 ms */
 #define PRESSURE_MIN_KPA 60.0
 #define PRESSURE_MAX_KPA 240.0
-#define STATES_PER_RUN (RUN_TICKS / RECORD_EVERY)
+#define STATES_PER_RUN (RUN_STEPS / RECORD_EVERY)
+#define WHEEL_RADIUS_M 0.35785 /* paper Table 1: tire_config_default's wheel */
+/* The most a tractor drivetrain accelerates a wheel: 100 rad/s^2 is 36 m/s^2
+ * at the tread (an assumption, generous: field tractors reach a few m/s^2). */
+#define WHEEL_ACCEL_MAX 100.0
+#define TWO_PI 6.283185307179586
 
 static const char usage[] =
     "usage: tire-datagen [--samples N] [--test-samples M] [--seed S] [--noise F]\n"
@@ -47,58 +59,241 @@ typedef struct {
     double x[7];
 } state_t;
 
-/* One random manoeuvre; appends STATES_PER_RUN link states to pool. */
-static void record_run(rng_t *r, state_t *pool)
+/* The manoeuvre classes and their shares of the runs. */
+typedef enum {
+    MAN_RAMP,            /* load and slip raised-cosine ramps over 30-150 ms, continuous */
+    MAN_WOBBLE,          /* 0.5-4 Hz pitch-like load oscillation, continuous */
+    MAN_BUS_STEPS,       /* 10 ms frames: a load ramp of 20-100 ms, a slip change of up to 0.3 within 100 ms */
+    MAN_BUS_OSCILLATION, /* 10 ms frames: load oscillation of 1-20 Hz, up to +-1.5 kN */
+    MAN_SPEED_RIPPLE,    /* 10 ms frames: wheel-speed ripple of 10-40 Hz, up to 3 % */
+    MAN_TORQUE_RIPPLE,   /* 10 ms frames: rim spun by a drive torque with 10-40 Hz ripple (fallback) */
+    MAN_COUNT
+} manoeuvre_kind_t;
+
+static const double kind_share[MAN_COUNT] = {0.2, 0.15, 0.25, 0.2, 0.1, 0.1};
+
+typedef struct {
+    manoeuvre_kind_t kind;
+    double p_kpa;
+    double v_mps;
+    double load0;
+    double load1;
+    double slip0;
+    double slip1;
+    double amp;      /* wobble: fraction of load0; bus oscillation: N; ripples: fraction */
+    double freq_hz;
+    double ramp_s;   /* load change */
+    double slip_ramp_s;
+    double start_s;  /* bus steps: when the load starts to change; the slip change starts later */
+} manoeuvre_t;
+
+/* A manoeuvre parameter in [lo, hi]: uniform, or one of the two ends for the
+ * envelope manoeuvres. */
+static double param(rng_t *r, bool extreme, double lo, double hi)
+{
+    const double u = rng_uniform(r);
+    return extreme ? ((u < 0.5) ? lo : hi) : (lo + ((hi - lo) * u));
+}
+
+static manoeuvre_kind_t draw_kind(rng_t *r)
+{
+    double u = rng_uniform(r);
+    for (int k = 0; k + 1 < MAN_COUNT; k++) {
+        u -= kind_share[k];
+        if (u < 0.0) {
+            return (manoeuvre_kind_t)k;
+        }
+    }
+    return (manoeuvre_kind_t)(MAN_COUNT - 1);
+}
+
+/* The rim's angular speed at ground speed v and slip s (s = 1 - v / (omega R)). */
+static double rim_speed(double v, double slip)
+{
+    return v / ((1.0 - slip) * WHEEL_RADIUS_M);
+}
+
+/* The slip at which the rim turns at omega. */
+static double slip_at(double v, double omega)
+{
+    return 1.0 - (v / (omega * WHEEL_RADIUS_M));
+}
+
+static void draw_manoeuvre(rng_t *r, bool extreme, manoeuvre_t *m)
+{
+    memset(m, 0, sizeof *m);
+    m->kind = draw_kind(r);
+    m->p_kpa = param(r, extreme, PRESSURE_MIN_KPA, PRESSURE_MAX_KPA);
+    m->v_mps = param(r, extreme, 0.5, 4.0);
+    m->load0 = param(r, extreme, 1000.0, 8000.0);
+    m->load1 = param(r, extreme, 1000.0, 8000.0);
+    m->slip0 = param(r, extreme, -0.3, 0.6);
+    m->slip1 = param(r, extreme, -0.3, 0.6);
+    m->start_s = param(r, extreme, 0.05, 0.2);
+    /* Loads and slips change over 20-150 ms, as a vehicle's do: an
+     * instantaneous kN step would fill the data with transients no vehicle
+     * input produces. Slip changes are slowed to keep the rim's angular
+     * acceleration within WHEEL_ACCEL_MAX. */
+    const double dw = fabs(rim_speed(m->v_mps, m->slip1) - rim_speed(m->v_mps, m->slip0));
+    switch (m->kind) {
+    case MAN_RAMP:
+        m->ramp_s = param(r, extreme, 0.03, 0.15);
+        /* a raised cosine over T peaks at pi/2 dw/T */
+        m->slip_ramp_s = fmax(m->ramp_s, 1.5707963267948966 * dw / WHEEL_ACCEL_MAX);
+        break;
+    case MAN_WOBBLE: {
+        m->amp = param(r, extreme, 0.1, 0.4);
+        m->freq_hz = param(r, extreme, 0.5, 4.0);
+        /* the slip swing (1 - cos(pi f t)) / 2 peaks at dw (pi f)^2 / 2 */
+        const double wf = 3.141592653589793 * m->freq_hz;
+        const double dw_max = 2.0 * WHEEL_ACCEL_MAX / (wf * wf);
+        if (dw > dw_max) {
+            const double w0 = rim_speed(m->v_mps, m->slip0);
+            const double w1 = rim_speed(m->v_mps, m->slip1);
+            m->slip1 = slip_at(m->v_mps, w0 + ((w1 > w0) ? dw_max : -dw_max));
+        }
+        break;
+    }
+    case MAN_BUS_STEPS:
+        /* The slip changes by at most 0.3 within 50-100 ms (an unbounded change
+         * in two 10 ms frames stepped the rim by 10 rad/s and filled the data
+         * with link rates no vehicle produces). */
+        m->ramp_s = param(r, extreme, 0.02, 0.1);
+        m->slip1 = fmin(0.6, fmax(-0.3, m->slip0 + param(r, extreme, -0.3, 0.3)));
+        m->slip_ramp_s = fmax(param(r, extreme, 0.05, 0.1),
+                              fabs(rim_speed(m->v_mps, m->slip1) - rim_speed(m->v_mps, m->slip0)) / WHEEL_ACCEL_MAX);
+        break;
+    case MAN_BUS_OSCILLATION:
+        /* at most 60 % of the mean load: the wheel keeps its contact */
+        m->amp = fmin(param(r, extreme, 200.0, 1500.0), 0.6 * m->load0);
+        m->freq_hz = param(r, extreme, 1.0, 20.0);
+        break;
+    case MAN_SPEED_RIPPLE:
+        m->amp = param(r, extreme, 0.005, 0.03);
+        m->freq_hz = param(r, extreme, 10.0, 40.0);
+        break;
+    case MAN_TORQUE_RIPPLE:
+    default:
+        m->amp = param(r, extreme, 0.05, 0.3);
+        m->freq_hz = param(r, extreme, 10.0, 40.0);
+        break;
+    }
+}
+
+/* Raised cosine from 0 to 1 over [t0, t0 + len]. */
+static double raised(double t, double t0, double len)
+{
+    const double u = fmin(1.0, fmax(0.0, (t - t0) / len));
+    return 0.5 * (1.0 - cos(3.141592653589793 * u));
+}
+
+/* Load (N) and slip commanded at time t; the bus classes see t at the start
+ * of its 10 ms frame. The torque-ripple class spins the rim by torque after
+ * its first 0.1 s (the torque itself is set in record_run). */
+static void command(const manoeuvre_t *m, double t, double *load, double *slip)
+{
+    const bool bus = (m->kind != MAN_RAMP) && (m->kind != MAN_WOBBLE);
+    const double tf = bus ? (floor(t / FRAME_S) * FRAME_S) : t;
+    *load = m->load0;
+    *slip = m->slip0;
+    switch (m->kind) {
+    case MAN_RAMP:
+        *load = m->load0 + ((m->load1 - m->load0) * raised(tf, 0.0, m->ramp_s));
+        *slip = m->slip0 + ((m->slip1 - m->slip0) * raised(tf, 0.0, m->ramp_s));
+        break;
+    case MAN_WOBBLE:
+        *load = m->load0 * (1.0 + (m->amp * sin(TWO_PI * m->freq_hz * tf)));
+        *slip = m->slip0 + ((m->slip1 - m->slip0) * 0.5 * (1.0 - cos(TWO_PI * m->freq_hz * 0.5 * tf)));
+        break;
+    case MAN_BUS_STEPS: {
+        const double wl = fmin(1.0, fmax(0.0, (tf - m->start_s) / m->ramp_s));
+        const double slip_start = m->start_s + 0.15;
+        const double ws = fmin(1.0, fmax(0.0, (tf - slip_start) / m->slip_ramp_s));
+        *load = m->load0 + ((m->load1 - m->load0) * wl);
+        *slip = m->slip0 + ((m->slip1 - m->slip0) * ws);
+        break;
+    }
+    case MAN_BUS_OSCILLATION:
+        *load = m->load0 + (m->amp * sin(TWO_PI * m->freq_hz * tf));
+        break;
+    case MAN_SPEED_RIPPLE:
+    case MAN_TORQUE_RIPPLE:
+    default:
+        break;
+    }
+}
+
+#define TORQUE_MODE_S 0.1 /* torque ripple: speed-driven until then */
+
+/* One random manoeuvre on a random soil (every parameter at one of its ends
+ * when extreme); appends STATES_PER_RUN link states to pool. */
+static void record_run(rng_t *r, bool extreme, state_t *pool)
 {
     tire_config_t cfg;
     tire_config_default(&cfg);
     cfg.soil = *tire_soil_preset((tire_soil_id_t)rng_below(r, TIRE_SOIL_COUNT));
     cfg.link = sidewall_link();
-    tire_model_t m;
-    (void)tire_init(&m, &cfg);
-    const double p = PRESSURE_MIN_KPA + ((PRESSURE_MAX_KPA - PRESSURE_MIN_KPA) * rng_uniform(r));
-    const double v = 0.5 + (3.5 * rng_uniform(r));
-    const double load0 = 1000.0 + (7000.0 * rng_uniform(r));
-    const double slip0 = -0.3 + (0.9 * rng_uniform(r));
-    const double load1 = 1000.0 + (7000.0 * rng_uniform(r));
-    const double slip1 = -0.3 + (0.9 * rng_uniform(r));
-    const int oscillate = rng_uniform(r) < 0.4; /* else a ramp */
-    const double amp = 0.1 + (0.3 * rng_uniform(r));
-    const double freq = 0.5 + (3.5 * rng_uniform(r));
-    /* Loads and slips change over 30-150 ms, as a vehicle's do: an
-     * instantaneous kN step would fill the data with 1 ms transients no
-     * vehicle input produces. */
-    const double ramp_s = 0.03 + (0.12 * rng_uniform(r));
+    cfg.tick_s = (tire_real_t)FINE_STEP_S;
+    tire_model_t model;
+    (void)tire_init(&model, &cfg);
+    manoeuvre_t m;
+    draw_manoeuvre(r, extreme, &m);
+    double torque0 = 0.0;
     size_t n = 0;
-    for (unsigned k = 0; k < RUN_TICKS; k++) {
-        const double t = k * 1e-3;
-        double load = load1;
-        double slip = slip1;
-        if (k == 0U) {
-            load = load0;
-            slip = slip0;
-        } else if (oscillate) {
-            load = load0 * (1.0 + (amp * sin(6.283185307179586 * freq * t)));
-            slip = slip0 + ((slip1 - slip0) * 0.5 * (1.0 - cos(6.283185307179586 * freq * 0.5 * t)));
-        } else if (t < ramp_s) {
-            const double w = 0.5 * (1.0 - cos(3.141592653589793 * t / ramp_s)); /* raised cosine */
-            load = load0 + ((load1 - load0) * w);
-            slip = slip0 + ((slip1 - slip0) * w);
-        }
+    for (unsigned k = 0; k < RUN_STEPS; k++) {
+        const double t = k * FINE_STEP_S;
+        const double tf = floor(t / FRAME_S) * FRAME_S;
+        double load = 0.0;
+        double slip = 0.0;
+        command(&m, t, &load, &slip);
         tire_input_t in;
         tire_output_t out;
-        (void)tire_input_from_slip(&m, (tire_real_t)v, (tire_real_t)slip, (tire_real_t)load, (tire_real_t)p, &in);
-        (void)tire_step(&m, &in, &out);
+        (void)tire_input_from_slip(&model, (tire_real_t)m.v_mps, (tire_real_t)slip, (tire_real_t)load,
+                                   (tire_real_t)m.p_kpa, &in);
+        if (m.kind == MAN_SPEED_RIPPLE) {
+            in.wheel_speed_radps *= (tire_real_t)(1.0 + (m.amp * sin(TWO_PI * m.freq_hz * tf)));
+        } else if (m.kind == MAN_TORQUE_RIPPLE && t >= TORQUE_MODE_S) {
+            /* the wheel-speed signal is lost: the rim turns under the drive torque */
+            in.wheel_speed_radps = tire_nan();
+            in.drive_torque_valid = true;
+            in.drive_torque_nm = (tire_real_t)(torque0 * (1.0 + (m.amp * sin(TWO_PI * m.freq_hz * tf))));
+        }
+        (void)tire_step(&model, &in, &out);
+        if (m.kind == MAN_TORQUE_RIPPLE && t < TORQUE_MODE_S) {
+            torque0 = (double)out.wheel_torque_nm; /* what the soil resists with at the switch */
+        }
         if ((k % RECORD_EVERY) == 0U) {
             tire_link_state_t ls;
-            (void)tire_link_state_now(&m, &ls);
+            (void)tire_link_state_now(&model, &ls);
             for (int i = 0; i < 3; i++) {
                 pool[n].x[i] = (double)ls.q[i];
                 pool[n].x[3 + i] = (double)ls.u[i];
             }
-            pool[n].x[6] = p;
+            pool[n].x[6] = m.p_kpa;
             n++;
         }
+    }
+}
+
+/* Per manoeuvre, the states where each of the six link coordinates is
+ * smallest and largest: the transients' peaks, a few milliseconds long, that
+ * uniform draws rarely hit. */
+#define PEAKS_PER_RUN 12U
+/* Manoeuvres with every parameter at an end of its range, for their peaks. */
+#define ENVELOPE_RUNS 0U
+#define SWEEP_SHARE 0.1
+#define PEAK_SHARE 0.1
+static void run_peaks(const state_t *run, state_t *peaks)
+{
+    for (int d = 0; d < 6; d++) {
+        size_t lo = 0;
+        size_t hi = 0;
+        for (size_t i = 1; i < STATES_PER_RUN; i++) {
+            lo = (run[i].x[d] < run[lo].x[d]) ? i : lo;
+            hi = (run[i].x[d] > run[hi].x[d]) ? i : hi;
+        }
+        peaks[2 * d] = run[lo];
+        peaks[(2 * d) + 1] = run[hi];
     }
 }
 
@@ -143,14 +338,26 @@ static size_t record_sweeps(state_t *pool)
     return n;
 }
 
-/* n rows drawn from pool (a fraction `first_share` from its first first_n
- * states, the rest from the others), perturbed, with noisy sidewall outputs. */
-static void draw(rng_t *r, const state_t *pool, size_t first_n, double first_share, size_t pool_n,
-                 const double spread[7], size_t n, double noise, double *rows)
+/* Where drawn states come from: a set of states and its share of the rows. */
+typedef struct {
+    const state_t *states;
+    size_t count;
+    double share;
+} source_t;
+
+/* n rows drawn from the sources (by their shares, the last takes the rest),
+ * perturbed, with noisy sidewall outputs. */
+static void draw(rng_t *r, const source_t *src, size_t sources, const double spread[7], size_t n, double noise,
+                 double *rows)
 {
     for (size_t i = 0; i < n; i++) {
-        const bool first = (first_n > 0) && (rng_uniform(r) < first_share);
-        const state_t *s = first ? &pool[rng_below(r, first_n)] : &pool[first_n + rng_below(r, pool_n - first_n)];
+        double u = rng_uniform(r);
+        size_t k = 0;
+        while (k + 1 < sources && (src[k].count == 0 || u >= src[k].share)) {
+            u -= src[k].share;
+            k++;
+        }
+        const state_t *s = &src[k].states[rng_below(r, src[k].count)];
         double *row = &rows[i * 10];
         for (int d = 0; d < 6; d++) {
             row[d] = s->x[d] + (0.1 * spread[d] * rng_normal(r));
@@ -336,10 +543,12 @@ int main(int argc, char **argv)
     /* Manoeuvres: enough that each drawn state is rarely drawn twice. */
     const size_t runs_train = 60 + (n_train / 25);
     const size_t runs_test = (n_test > 0) ? (20 + (n_test / 25)) : 0;
-    /* pool: [rig-sweep steady states][training manoeuvres][test manoeuvres] */
-    state_t *pool = malloc((SWEEP_STATES + ((runs_train + runs_test) * STATES_PER_RUN)) * sizeof *pool);
+    /* pool: [rig-sweep steady states][training manoeuvres][test manoeuvres][scratch] */
+    state_t *pool = malloc((SWEEP_STATES + ((runs_train + runs_test + 1) * STATES_PER_RUN)) * sizeof *pool);
+    const size_t peak_runs = runs_train + ENVELOPE_RUNS;
+    state_t *peaks = malloc(peak_runs * PEAKS_PER_RUN * sizeof *peaks);
     double *rows = malloc((n_train + n_test) * 10 * sizeof *rows);
-    if (pool == NULL || rows == NULL) {
+    if (pool == NULL || peaks == NULL || rows == NULL) {
         fprintf(stderr, "tire-datagen: out of memory\n");
         return 1;
     }
@@ -347,19 +556,36 @@ int main(int argc, char **argv)
     rng_seed(&r, seed);
     const size_t sweeps = record_sweeps(pool);
     for (size_t k = 0; k < runs_train + runs_test; k++) {
-        record_run(&r, &pool[sweeps + (k * STATES_PER_RUN)]);
-        if ((k + 1) % 100 == 0) {
-            fprintf(stderr, "tire-datagen: %zu/%zu manoeuvres\n", k + 1, runs_train + runs_test);
+        state_t *run = &pool[sweeps + (k * STATES_PER_RUN)];
+        record_run(&r, false, run);
+        if (k < runs_train) {
+            run_peaks(run, &peaks[k * PEAKS_PER_RUN]);
         }
+        if ((k + 1) % 100 == 0) {
+            fprintf(stderr, "tire-datagen: %zu/%zu manoeuvres\n", k + 1, runs_train + runs_test + ENVELOPE_RUNS);
+        }
+    }
+    /* The envelope manoeuvres, for their peaks only: the test manoeuvres come
+     * from the same parameter box, so their transients stay inside these. */
+    state_t *scratch = &pool[sweeps + ((runs_train + runs_test) * STATES_PER_RUN)];
+    for (size_t k = 0; k + 1 <= ENVELOPE_RUNS; k++) {
+        record_run(&r, true, scratch);
+        run_peaks(scratch, &peaks[(runs_train + k) * PEAKS_PER_RUN]);
     }
     const size_t pool_train = sweeps + (runs_train * STATES_PER_RUN);
     double spread[7];
     pool_spread(&pool[sweeps], pool_train - sweeps, spread); /* the manoeuvres' spread of states */
-    /* a tenth of the training rows around the sweep states */
-    draw(&r, pool, sweeps, 0.1, pool_train, spread, n_train, noise, rows);
+    /* Training rows: a tenth around the sweep states, a tenth around the
+     * manoeuvres' peaks (so the envelope reaches as far as they went), the
+     * rest anywhere in the manoeuvres. Test rows: anywhere in theirs. */
+    const source_t train_src[3] = {{pool, sweeps, SWEEP_SHARE},
+                                   {peaks, peak_runs * PEAKS_PER_RUN, PEAK_SHARE},
+                                   {&pool[sweeps], pool_train - sweeps, 1.0}};
+    draw(&r, train_src, 3, spread, n_train, noise, rows);
     int rc = write_csv(out, rows, n_train);
     if (rc == 0 && n_test > 0) {
-        draw(&r, &pool[pool_train], 0, 0.0, runs_test * STATES_PER_RUN, spread, n_test, noise, &rows[n_train * 10]);
+        const source_t test_src = {&pool[pool_train], runs_test * STATES_PER_RUN, 1.0};
+        draw(&r, &test_src, 1, spread, n_test, noise, &rows[n_train * 10]);
         rc = write_csv(test_out, &rows[n_train * 10], n_test);
     }
     /* Both files or neither. */
@@ -375,6 +601,7 @@ int main(int argc, char **argv)
                 n_train, runs_train, n_test, runs_test, (unsigned long long)seed);
     }
     free(pool);
+    free(peaks);
     free(rows);
     return rc;
 }

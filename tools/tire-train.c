@@ -33,7 +33,7 @@
 #define EDGE_FRACTION 0.02
 
 typedef struct {
-    lssvm_data_t data;
+    lssvm_data_t data; /* outputs scaled by the square roots of the output weights */
     const double *centers;
     size_t m;
     lssvm_cv_t cv;
@@ -119,8 +119,32 @@ static double seconds_since(const struct timespec *t0)
     return (double)(t1.tv_sec - t0->tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0->tv_nsec);
 }
 
+/* One optimizer over the box [lo, hi] (from start when not NULL), its trace
+ * (best CV MSE after each evaluation) into trace[budget]. */
+static void run_optimizer(const train_options_t *opt, swarm_kind_t kind, size_t budget, const double *lo,
+                          const double *hi, const double *start, fitness_ctx_t *ctx, double *trace, swarm_result_t *r)
+{
+    swarm_options_t so;
+    memset(&so, 0, sizeof so);
+    so.kind = kind;
+    so.dim = TRAIN_DIM;
+    so.particles = opt->particles;
+    so.iterations = opt->iterations;
+    so.budget = budget;
+    so.target = opt->target;
+    so.seed = opt->seed;
+    so.threads = opt->threads;
+    memcpy(so.lo, lo, TRAIN_DIM * sizeof *lo);
+    memcpy(so.hi, hi, TRAIN_DIM * sizeof *hi);
+    so.start = start;
+    so.progress = !opt->quiet;
+    so.describe = describe;
+    so.trace = trace;
+    swarm_optimize(&so, fitness, ctx, r);
+}
+
 /* Every optimizer of the list on the same budget and seed; the best result
- * in res, each one's trace (best CV MSE after each evaluation) in traces. */
+ * in res, each one's trace in the report. */
 static bool search(const train_options_t *opt, fitness_ctx_t *ctx, report_t *rep, swarm_result_t *res)
 {
     res->fitness = (double)INFINITY;
@@ -130,26 +154,11 @@ static bool search(const train_options_t *opt, fitness_ctx_t *ctx, report_t *rep
             fprintf(stderr, "tire-train: out of memory for the trace of %zu evaluations\n", opt->budget);
             return false;
         }
-        swarm_options_t so;
-        memset(&so, 0, sizeof so);
-        so.kind = opt->kinds[k];
-        so.dim = TRAIN_DIM;
-        so.particles = opt->particles;
-        so.iterations = opt->iterations;
-        so.budget = opt->budget;
-        so.target = opt->target;
-        so.seed = opt->seed;
-        so.threads = opt->threads;
-        memcpy(so.lo, opt->lo, sizeof opt->lo);
-        memcpy(so.hi, opt->hi, sizeof opt->hi);
-        so.progress = !opt->quiet;
-        so.describe = describe;
-        so.trace = rep->trace[k];
         if (!opt->quiet) {
-            fprintf(stderr, "tire-train: %s, %zu evaluations\n", swarm_kind_name(so.kind), opt->budget);
+            fprintf(stderr, "tire-train: %s, %zu evaluations\n", swarm_kind_name(opt->kinds[k]), opt->budget);
         }
         swarm_result_t r;
-        swarm_optimize(&so, fitness, ctx, &r);
+        run_optimizer(opt, opt->kinds[k], opt->budget, opt->lo, opt->hi, NULL, ctx, rep->trace[k], &r);
         rep->kind_result[k] = r;
         rep->trace_len[k] = r.evaluations;
         if (r.fitness < res->fitness) {
@@ -157,6 +166,62 @@ static bool search(const train_options_t *opt, fitness_ctx_t *ctx, report_t *rep
             rep->best_kind = k;
         }
     }
+    return true;
+}
+
+/* Half-width, in decades, of the box the refinement searches around the optimum. */
+#define REFINE_SPAN 0.5
+
+/* Stage 2 of the fixed-size search: k-means again in the scaled space of the
+ * optimum (the space the kernel measures distances in), then the best
+ * optimizer once more from the optimum, in a box of +-REFINE_SPAN decades
+ * around it (inside the search box). The new prototypes and optimum are kept
+ * when their CV is lower; centers holds the prototypes in use. */
+static bool refine(const train_options_t *opt, fitness_ctx_t *ctx, rng_t *rng, double *centers, report_t *rep,
+                   swarm_result_t *res)
+{
+    const size_t m = ctx->m;
+    double *moved = malloc(m * LSSVM_IN * sizeof *moved);
+    rep->refine_trace = calloc(opt->refine, sizeof *rep->refine_trace);
+    if (moved == NULL || rep->refine_trace == NULL) {
+        free(moved);
+        fprintf(stderr, "tire-train: out of memory for the refinement\n");
+        return false;
+    }
+    lssvm_hyper_t h;
+    hyper_of(res->position, ctx->nu, &h);
+    if (!lssvm_kmeans(&ctx->data, h.sigma, m, rng, moved)) {
+        free(moved);
+        fprintf(stderr, "tire-train: out of memory for the prototypes\n");
+        return false;
+    }
+    double lo[TRAIN_DIM];
+    double hi[TRAIN_DIM];
+    for (size_t d = 0; d < TRAIN_DIM; d++) {
+        lo[d] = fmax(opt->lo[d], res->position[d] - REFINE_SPAN);
+        hi[d] = fmin(opt->hi[d], res->position[d] + REFINE_SPAN);
+    }
+    if (!opt->quiet) {
+        fprintf(stderr, "tire-train: prototypes again in the optimum's scaled space; %s, %zu evaluations around it\n",
+                swarm_kind_name(opt->kinds[rep->best_kind]), opt->refine);
+    }
+    const double *kept = ctx->centers;
+    ctx->centers = moved;
+    swarm_result_t r;
+    run_optimizer(opt, opt->kinds[rep->best_kind], opt->refine, lo, hi, res->position, ctx, rep->refine_trace, &r);
+    rep->refine_len = r.evaluations;
+    rep->refine_result = r;
+    rep->refined = r.fitness < res->fitness;
+    if (rep->refined) {
+        memcpy(centers, moved, m * LSSVM_IN * sizeof *centers);
+        r.evaluations += res->evaluations;
+        r.evaluations_to_best += res->evaluations;
+        *res = r;
+    } else {
+        res->evaluations += r.evaluations;
+    }
+    ctx->centers = kept;
+    free(moved);
     return true;
 }
 
@@ -262,6 +327,7 @@ int main(int argc, char **argv)
     size_t *perm = NULL;
     double *x = NULL;
     double *y = NULL;
+    double *yw = NULL;
     double *centers = NULL;
     double *coef = NULL;
     tables_t tb;
@@ -289,14 +355,22 @@ int main(int argc, char **argv)
     perm = malloc(ds.n * sizeof *perm);
     x = malloc(ds.n * LSSVM_IN * sizeof *x);
     y = malloc(ds.n * LSSVM_OUT * sizeof *y);
+    yw = malloc(ds.n * LSSVM_OUT * sizeof *yw);
     centers = (opt.max_sv > 0) ? malloc(opt.max_sv * LSSVM_IN * sizeof *centers) : NULL;
-    if (perm == NULL || x == NULL || y == NULL || (opt.max_sv > 0 && centers == NULL)) {
+    if (perm == NULL || x == NULL || y == NULL || yw == NULL || (opt.max_sv > 0 && centers == NULL)) {
         fprintf(stderr, "tire-train: out of memory for %zu rows\n", ds.n);
         goto done;
     }
     shuffle(perm, ds.n, &rng);
     scale_rows(&ds, &sc, perm, x, y);
-    fitness_ctx_t ctx = {{ds.n, x, y}, NULL, 0, {folds, opt.naive}, opt.nu};
+    /* The fitness weighs the outputs: the ridge fits each output on its own, so
+     * output o scaled by sqrt(w_o) scales its validation MSE by w_o. */
+    for (size_t i = 0; i < ds.n; i++) {
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            yw[(i * LSSVM_OUT) + o] = y[(i * LSSVM_OUT) + o] * sqrt(opt.output_weight[o]);
+        }
+    }
+    fitness_ctx_t ctx = {{ds.n, x, yw}, NULL, 0, {folds, opt.naive}, opt.nu};
     const double unit[LSSVM_IN] = {1, 1, 1, 1, 1, 1, 1};
     if (opt.max_sv > 0) {
         if (!lssvm_kmeans(&ctx.data, unit, opt.max_sv, &rng, centers)) {
@@ -324,6 +398,9 @@ int main(int argc, char **argv)
         if (!search(&opt, &ctx, &rep, &sr)) {
             goto done;
         }
+        if (opt.max_sv > 0 && opt.refine > 0 && !refine(&opt, &ctx, &rng, centers, &rep, &sr)) {
+            goto done;
+        }
         check_edges(&opt, sr.position, &rep);
     }
     lssvm_hyper_t hyper;
@@ -345,7 +422,8 @@ int main(int argc, char **argv)
     const size_t m = opt.max_sv ? opt.max_sv : ds.n;
     coef = malloc(m * LSSVM_OUT * sizeof *coef);
     double bias[LSSVM_OUT];
-    if (coef == NULL || !lssvm_fit(&ctx.data, ctx.centers, ctx.m, &hyper, coef, bias)) {
+    const lssvm_data_t unweighted = {ds.n, x, y};
+    if (coef == NULL || !lssvm_fit(&unweighted, ctx.centers, ctx.m, &hyper, coef, bias)) {
         fprintf(stderr, "tire-train: the final fit failed (gamma %g)\n", hyper.gamma);
         goto done;
     }
@@ -379,7 +457,7 @@ int main(int argc, char **argv)
     rep.scaling = &sc;
     rep.train = &ds;
     rep.test = (test.n > 0) ? &test : NULL;
-    rep.data = &ctx.data;
+    rep.data = &unweighted;
     if (!report_evaluate(&rep)) {
         goto done;
     }
@@ -401,6 +479,7 @@ done:
     free(perm);
     free(x);
     free(y);
+    free(yw);
     free(centers);
     dataset_free(&ds);
     dataset_free(&test);

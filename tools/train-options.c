@@ -11,7 +11,8 @@
 #include "cli.h"
 
 /* Defaults (docs/training.md "Defaults", measured there). */
-#define DEFAULT_BUDGET 600U
+#define DEFAULT_BUDGET 400U
+#define DEFAULT_REFINE 200U
 #define DEFAULT_PARTICLES 20U
 #define DEFAULT_NU 1e-3
 /* Search box in log10: sigma 0.1 .. 100 z-units, gamma 0.1 .. 1e7. */
@@ -32,13 +33,16 @@ static const char usage[] =
     "  --check-cv-corners   the same at every corner of the search box (2^8 points)\n"
     "  --optimizer LIST     hpso (default) | pso | random | grid, or several, comma-separated: each runs\n"
     "                       on the same budget and seed, the best optimum is used\n"
-    "  --budget B           fitness evaluations per optimizer (default 600)\n"
+    "  --budget B           fitness evaluations per optimizer (default 400)\n"
+    "  --refine R           fixed-size: then k-means again in the optimum's scaled space and R more\n"
+    "                       evaluations of the best optimizer around it (default 200; 0: none)\n"
     "  --particles S        swarm size, and the batch of random search (default 20: two groups of 10)\n"
     "  --iterations T       t_max of the swarms (default: as many as the budget allows)\n"
     "  --target MSE         precision target: stop when the CV MSE reaches it (default 0: none)\n"
     "  --sigma-range LO:HI  search box of the length scales, z-units (default 0.1:100)\n"
     "  --gamma-range LO:HI  search box of gamma (default 0.1:1e7)\n"
     "  --nu V               fixed-size: ridge on the prototype weights, (K_cc + V I) / gamma (default 1e-3)\n"
+    "  --output-weights A,B,C  weights of the F_Ax, F_Az, M_A validation MSEs in the fitness (default 1,1,1)\n"
     "  --fixed G,S[,S..]    skip the search: gamma G and one length scale S, or seven (one per input)\n"
     "  --seed N             shuffle, prototypes and optimizer (default 1)\n"
     "  --threads N          fitness evaluations in parallel (default: all cores; results identical)\n"
@@ -112,6 +116,31 @@ static void parse_fixed(const char *val, lssvm_hyper_t *h)
     }
 }
 
+/* --output-weights A,B,C: three non-negative weights, not all zero, scaled to sum to 3. */
+static void parse_weights(const char *val, double w[LSSVM_OUT])
+{
+    char buf[256];
+    snprintf(buf, sizeof buf, "%s", val);
+    size_t count = 0;
+    double sum = 0.0;
+    for (char *save = NULL, *tok = strtok_r(buf, ",", &save); tok != NULL; tok = strtok_r(NULL, ",", &save)) {
+        if (count == LSSVM_OUT) {
+            fail_usage("--output-weights takes three weights A,B,C, not '%s'", val);
+        }
+        w[count] = number("--output-weights", tok, 0.0, 1e6);
+        sum += w[count++];
+    }
+    if (count != LSSVM_OUT) {
+        fail_usage("--output-weights takes three weights A,B,C, not '%s'", val);
+    }
+    if (!(sum > 0.0)) {
+        fail_usage("--output-weights: '%s' weighs no output", val);
+    }
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        w[o] *= (double)LSSVM_OUT / sum;
+    }
+}
+
 static void parse_optimizers(const char *val, train_options_t *o)
 {
     char buf[256];
@@ -153,6 +182,11 @@ static void describe_command(train_options_t *o)
         w = snprintf(o->command + len, size - len, " --nu %g", o->nu);
         len += (w > 0) ? (size_t)w : 0;
     }
+    if (len < size) {
+        w = snprintf(o->command + len, size - len, " --output-weights %g,%g,%g", o->output_weight[0],
+                     o->output_weight[1], o->output_weight[2]);
+        len += (w > 0) ? (size_t)w : 0;
+    }
     if (o->fixed && len < size) {
         w = snprintf(o->command + len, size - len, " --fixed %.17g", o->fixed_hyper.gamma);
         len += (w > 0) ? (size_t)w : 0;
@@ -168,8 +202,9 @@ static void describe_command(train_options_t *o)
     }
     if (len < size) {
         snprintf(o->command + len, size - len,
-                 " --budget %zu --particles %zu --iterations %zu --target %g --sigma-range %g:%g --gamma-range %g:%g",
-                 o->budget, o->particles, o->iterations, o->target, pow(10.0, o->lo[0]), pow(10.0, o->hi[0]),
+                 " --budget %zu --refine %zu --particles %zu --iterations %zu --target %g --sigma-range %g:%g"
+                 " --gamma-range %g:%g",
+                 o->budget, o->max_sv ? o->refine : 0U, o->particles, o->iterations, o->target, pow(10.0, o->lo[0]), pow(10.0, o->hi[0]),
                  pow(10.0, o->lo[TRAIN_DIM_GAMMA]), pow(10.0, o->hi[TRAIN_DIM_GAMMA]));
     }
 }
@@ -182,7 +217,11 @@ void train_parse(int argc, char **argv, train_options_t *o)
     o->kind_count = 1;
     o->particles = DEFAULT_PARTICLES;
     o->budget = DEFAULT_BUDGET;
+    o->refine = DEFAULT_REFINE;
     o->nu = DEFAULT_NU;
+    for (size_t k = 0; k < LSSVM_OUT; k++) {
+        o->output_weight[k] = 1.0;
+    }
     o->seed = 1;
     for (size_t i = 0; i < LSSVM_IN; i++) {
         o->lo[i] = BOX_SIGMA_LO;
@@ -240,6 +279,8 @@ void train_parse(int argc, char **argv, train_options_t *o)
             o->iterations = (size_t)whole(opt, val, 1, 100000);
         } else if (strcmp(opt, "--budget") == 0) {
             o->budget = (size_t)whole(opt, val, 4, 1e7);
+        } else if (strcmp(opt, "--refine") == 0) {
+            o->refine = (size_t)whole(opt, val, 0, 1e7);
         } else if (strcmp(opt, "--target") == 0) {
             o->target = number(opt, val, 0, 1e9);
         } else if (strcmp(opt, "--sigma-range") == 0) {
@@ -254,6 +295,8 @@ void train_parse(int argc, char **argv, train_options_t *o)
             parse_range(opt, val, 1e-6, 1e12, &o->lo[TRAIN_DIM_GAMMA], &o->hi[TRAIN_DIM_GAMMA]);
         } else if (strcmp(opt, "--nu") == 0) {
             o->nu = number(opt, val, 1e-12, 1e3);
+        } else if (strcmp(opt, "--output-weights") == 0) {
+            parse_weights(val, o->output_weight);
         } else if (strcmp(opt, "--fixed") == 0) {
             o->fixed = true;
             parse_fixed(val, &o->fixed_hyper);

@@ -32,10 +32,12 @@ typedef struct {
     size_t particles;
     size_t iterations; /* 0: as many as the budget allows */
     size_t budget;
+    size_t refine;     /* fixed-size: evaluations after the prototypes are placed in the optimum's scaled space */
     double target;
     bool fixed;
     lssvm_hyper_t fixed_hyper;
     double nu;
+    double output_weight[LSSVM_OUT]; /* of each output's MSE in the fitness, summing to 3 */
     double lo[TRAIN_DIM]; /* search box, log10 */
     double hi[TRAIN_DIM];
     uint64_t seed;

@@ -211,6 +211,10 @@ void report_print(const train_options_t *opt, const report_t *rep, FILE *out)
         fprintf(out, "compared_%-7s cv_mse %.9e, best after %zu of %zu evaluations\n", swarm_kind_name(opt->kinds[k]),
                 rep->kind_result[k].fitness, rep->kind_result[k].evaluations_to_best, rep->kind_result[k].evaluations);
     }
+    if (rep->refine_trace != NULL) {
+        fprintf(out, "refined          cv_mse %.9e after %zu evaluations with the prototypes re-placed: %s\n",
+                rep->refine_result.fitness, rep->refine_len, rep->refined ? "used" : "not lower, not used");
+    }
     fprintf(out, "cv_mse           %.9e (%s, %zu folds)\ngamma            %.9g\nsigma           ", r->fitness,
             opt->naive ? "naive" : "exact", rep->folds, rep->hyper.gamma);
     for (size_t i = 0; i < LSSVM_IN; i++) {
@@ -365,6 +369,16 @@ static bool write_plot_data(const char *dir, const train_options_t *opt, const r
         }
         ok = (f != NULL) && (fclose(f) == 0) && ok;
     }
+    if (ok && rep->refine_trace != NULL) {
+        snprintf(path, sizeof path, "%s/refine.dat", dir);
+        FILE *f = fopen(path, "w");
+        ok = f != NULL;
+        const size_t first = rep->trace_len[rep->best_kind];
+        for (size_t e = 0; ok && e < rep->refine_len; e++) {
+            fprintf(f, "%zu %.9g\n", first + e + 1, rep->refine_trace[e]);
+        }
+        ok = (f != NULL) && (fclose(f) == 0) && ok;
+    }
     const dataset_t *set = plotted(rep);
     snprintf(path, sizeof path, "%s/rows.dat", dir);
     FILE *f = ok ? fopen(path, "w") : NULL;
@@ -394,13 +408,18 @@ static void write_script(FILE *g, const char *data, const train_options_t *opt, 
             rep->train->n, rep->tables->m);
     fprintf(g, "set logscale y\nset xlabel 'fitness evaluations'\nset ylabel 'best CV MSE (z-scored outputs)'\n");
     if (opt->fixed) {
-        fprintf(g, "set label 1 'fixed hyperparameters: no search' at graph 0.3, graph 0.5\nplot NaN notitle\n"
-                   "unset label 1\n");
+        fprintf(g, "unset logscale y\nset xrange [0:1]\nset yrange [0:1]\n"
+                   "set label 1 'fixed hyperparameters (--fixed): no search' at graph 0.3, graph 0.5\n"
+                   "plot -1 notitle\nunset label 1\nset autoscale\n");
     } else {
         fprintf(g, "plot ");
         for (size_t k = 0; k < opt->kind_count; k++) {
             fprintf(g, "%s'%s/trace_%zu.dat' using 1:2 with lines lw 2 title '%s'", k ? ", " : "", data, k,
                     swarm_kind_name(opt->kinds[k]));
+        }
+        if (rep->refine_trace != NULL) {
+            fprintf(g, ", '%s/refine.dat' using 1:2 with lines lw 2 title '%s, prototypes re-placed%s'", data,
+                    swarm_kind_name(opt->kinds[rep->best_kind]), rep->refined ? "" : " (not lower, not used)");
         }
         fprintf(g, "\n");
     }
@@ -463,6 +482,8 @@ bool report_plot(const train_options_t *opt, const report_t *rep)
     }
     snprintf(path, sizeof path, "%s/rows.dat", dir);
     remove(path);
+    snprintf(path, sizeof path, "%s/refine.dat", dir);
+    remove(path);
     rmdir(dir);
     return ok;
 }
@@ -489,4 +510,6 @@ void report_free(report_t *rep)
     }
     free(rep->pred);
     rep->pred = NULL;
+    free(rep->refine_trace);
+    rep->refine_trace = NULL;
 }

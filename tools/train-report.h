@@ -30,6 +30,10 @@ typedef struct {
     size_t trace_len[TRAIN_OPTIMIZERS_MAX];
     swarm_result_t kind_result[TRAIN_OPTIMIZERS_MAX];
     size_t best_kind;
+    double *refine_trace;    /* the refinement's trace (stage 2), NULL without one */
+    size_t refine_len;
+    swarm_result_t refine_result;
+    bool refined;            /* the refinement found a lower CV MSE: its prototypes and optimum are used */
     swarm_result_t result;
     lssvm_hyper_t hyper;
     size_t folds;
