@@ -87,12 +87,9 @@ typedef struct {
     double start_s;  /* bus steps: when the load starts to change; the slip change starts later */
 } manoeuvre_t;
 
-/* A manoeuvre parameter in [lo, hi]: uniform, or one of the two ends for the
- * envelope manoeuvres. */
-static double param(rng_t *r, bool extreme, double lo, double hi)
+static double uniform(rng_t *r, double lo, double hi)
 {
-    const double u = rng_uniform(r);
-    return extreme ? ((u < 0.5) ? lo : hi) : (lo + ((hi - lo) * u));
+    return lo + ((hi - lo) * rng_uniform(r));
 }
 
 static manoeuvre_kind_t draw_kind(rng_t *r)
@@ -119,17 +116,17 @@ static double slip_at(double v, double omega)
     return 1.0 - (v / (omega * WHEEL_RADIUS_M));
 }
 
-static void draw_manoeuvre(rng_t *r, bool extreme, manoeuvre_t *m)
+static void draw_manoeuvre(rng_t *r, manoeuvre_t *m)
 {
     memset(m, 0, sizeof *m);
     m->kind = draw_kind(r);
-    m->p_kpa = param(r, extreme, PRESSURE_MIN_KPA, PRESSURE_MAX_KPA);
-    m->v_mps = param(r, extreme, 0.5, 4.0);
-    m->load0 = param(r, extreme, 1000.0, 8000.0);
-    m->load1 = param(r, extreme, 1000.0, 8000.0);
-    m->slip0 = param(r, extreme, -0.3, 0.6);
-    m->slip1 = param(r, extreme, -0.3, 0.6);
-    m->start_s = param(r, extreme, 0.05, 0.2);
+    m->p_kpa = uniform(r, PRESSURE_MIN_KPA, PRESSURE_MAX_KPA);
+    m->v_mps = uniform(r, 0.5, 4.0);
+    m->load0 = uniform(r, 1000.0, 8000.0);
+    m->load1 = uniform(r, 1000.0, 8000.0);
+    m->slip0 = uniform(r, -0.3, 0.6);
+    m->slip1 = uniform(r, -0.3, 0.6);
+    m->start_s = uniform(r, 0.05, 0.2);
     /* Loads and slips change over 20-150 ms, as a vehicle's do: an
      * instantaneous kN step would fill the data with transients no vehicle
      * input produces. Slip changes are slowed to keep the rim's angular
@@ -137,13 +134,13 @@ static void draw_manoeuvre(rng_t *r, bool extreme, manoeuvre_t *m)
     const double dw = fabs(rim_speed(m->v_mps, m->slip1) - rim_speed(m->v_mps, m->slip0));
     switch (m->kind) {
     case MAN_RAMP:
-        m->ramp_s = param(r, extreme, 0.03, 0.15);
+        m->ramp_s = uniform(r, 0.03, 0.15);
         /* a raised cosine over T peaks at pi/2 dw/T */
         m->slip_ramp_s = fmax(m->ramp_s, 1.5707963267948966 * dw / WHEEL_ACCEL_MAX);
         break;
     case MAN_WOBBLE: {
-        m->amp = param(r, extreme, 0.1, 0.4);
-        m->freq_hz = param(r, extreme, 0.5, 4.0);
+        m->amp = uniform(r, 0.1, 0.4);
+        m->freq_hz = uniform(r, 0.5, 4.0);
         /* the slip swing (1 - cos(pi f t)) / 2 peaks at dw (pi f)^2 / 2 */
         const double wf = 3.141592653589793 * m->freq_hz;
         const double dw_max = 2.0 * WHEEL_ACCEL_MAX / (wf * wf);
@@ -158,24 +155,24 @@ static void draw_manoeuvre(rng_t *r, bool extreme, manoeuvre_t *m)
         /* The slip changes by at most 0.3 within 50-100 ms (an unbounded change
          * in two 10 ms frames stepped the rim by 10 rad/s and filled the data
          * with link rates no vehicle produces). */
-        m->ramp_s = param(r, extreme, 0.02, 0.1);
-        m->slip1 = fmin(0.6, fmax(-0.3, m->slip0 + param(r, extreme, -0.3, 0.3)));
-        m->slip_ramp_s = fmax(param(r, extreme, 0.05, 0.1),
+        m->ramp_s = uniform(r, 0.02, 0.1);
+        m->slip1 = fmin(0.6, fmax(-0.3, m->slip0 + uniform(r, -0.3, 0.3)));
+        m->slip_ramp_s = fmax(uniform(r, 0.05, 0.1),
                               fabs(rim_speed(m->v_mps, m->slip1) - rim_speed(m->v_mps, m->slip0)) / WHEEL_ACCEL_MAX);
         break;
     case MAN_BUS_OSCILLATION:
         /* at most 60 % of the mean load: the wheel keeps its contact */
-        m->amp = fmin(param(r, extreme, 200.0, 1500.0), 0.6 * m->load0);
-        m->freq_hz = param(r, extreme, 1.0, 20.0);
+        m->amp = fmin(uniform(r, 200.0, 1500.0), 0.6 * m->load0);
+        m->freq_hz = uniform(r, 1.0, 20.0);
         break;
     case MAN_SPEED_RIPPLE:
-        m->amp = param(r, extreme, 0.005, 0.03);
-        m->freq_hz = param(r, extreme, 10.0, 40.0);
+        m->amp = uniform(r, 0.005, 0.03);
+        m->freq_hz = uniform(r, 10.0, 40.0);
         break;
     case MAN_TORQUE_RIPPLE:
     default:
-        m->amp = param(r, extreme, 0.05, 0.3);
-        m->freq_hz = param(r, extreme, 10.0, 40.0);
+        m->amp = uniform(r, 0.05, 0.3);
+        m->freq_hz = uniform(r, 10.0, 40.0);
         break;
     }
 }
@@ -225,9 +222,8 @@ static void command(const manoeuvre_t *m, double t, double *load, double *slip)
 
 #define TORQUE_MODE_S 0.1 /* torque ripple: speed-driven until then */
 
-/* One random manoeuvre on a random soil (every parameter at one of its ends
- * when extreme); appends STATES_PER_RUN link states to pool. */
-static void record_run(rng_t *r, bool extreme, state_t *pool)
+/* One random manoeuvre on a random soil; appends STATES_PER_RUN link states to pool. */
+static void record_run(rng_t *r, state_t *pool)
 {
     tire_config_t cfg;
     tire_config_default(&cfg);
@@ -237,7 +233,7 @@ static void record_run(rng_t *r, bool extreme, state_t *pool)
     tire_model_t model;
     (void)tire_init(&model, &cfg);
     manoeuvre_t m;
-    draw_manoeuvre(r, extreme, &m);
+    draw_manoeuvre(r, &m);
     double torque0 = 0.0;
     size_t n = 0;
     for (unsigned k = 0; k < RUN_STEPS; k++) {
@@ -279,8 +275,6 @@ static void record_run(rng_t *r, bool extreme, state_t *pool)
  * smallest and largest: the transients' peaks, a few milliseconds long, that
  * uniform draws rarely hit. */
 #define PEAKS_PER_RUN 12U
-/* Manoeuvres with every parameter at an end of its range, for their peaks. */
-#define ENVELOPE_RUNS 0U
 #define SWEEP_SHARE 0.1
 #define PEAK_SHARE 0.1
 static void run_peaks(const state_t *run, state_t *peaks)
@@ -543,10 +537,9 @@ int main(int argc, char **argv)
     /* Manoeuvres: enough that each drawn state is rarely drawn twice. */
     const size_t runs_train = 60 + (n_train / 25);
     const size_t runs_test = (n_test > 0) ? (20 + (n_test / 25)) : 0;
-    /* pool: [rig-sweep steady states][training manoeuvres][test manoeuvres][scratch] */
-    state_t *pool = malloc((SWEEP_STATES + ((runs_train + runs_test + 1) * STATES_PER_RUN)) * sizeof *pool);
-    const size_t peak_runs = runs_train + ENVELOPE_RUNS;
-    state_t *peaks = malloc(peak_runs * PEAKS_PER_RUN * sizeof *peaks);
+    /* pool: [rig-sweep steady states][training manoeuvres][test manoeuvres] */
+    state_t *pool = malloc((SWEEP_STATES + ((runs_train + runs_test) * STATES_PER_RUN)) * sizeof *pool);
+    state_t *peaks = malloc(runs_train * PEAKS_PER_RUN * sizeof *peaks);
     double *rows = malloc((n_train + n_test) * 10 * sizeof *rows);
     if (pool == NULL || peaks == NULL || rows == NULL) {
         fprintf(stderr, "tire-datagen: out of memory\n");
@@ -557,20 +550,13 @@ int main(int argc, char **argv)
     const size_t sweeps = record_sweeps(pool);
     for (size_t k = 0; k < runs_train + runs_test; k++) {
         state_t *run = &pool[sweeps + (k * STATES_PER_RUN)];
-        record_run(&r, false, run);
+        record_run(&r, run);
         if (k < runs_train) {
             run_peaks(run, &peaks[k * PEAKS_PER_RUN]);
         }
         if ((k + 1) % 100 == 0) {
-            fprintf(stderr, "tire-datagen: %zu/%zu manoeuvres\n", k + 1, runs_train + runs_test + ENVELOPE_RUNS);
+            fprintf(stderr, "tire-datagen: %zu/%zu manoeuvres\n", k + 1, runs_train + runs_test);
         }
-    }
-    /* The envelope manoeuvres, for their peaks only: the test manoeuvres come
-     * from the same parameter box, so their transients stay inside these. */
-    state_t *scratch = &pool[sweeps + ((runs_train + runs_test) * STATES_PER_RUN)];
-    for (size_t k = 0; k + 1 <= ENVELOPE_RUNS; k++) {
-        record_run(&r, true, scratch);
-        run_peaks(scratch, &peaks[(runs_train + k) * PEAKS_PER_RUN]);
     }
     const size_t pool_train = sweeps + (runs_train * STATES_PER_RUN);
     double spread[7];
@@ -579,7 +565,7 @@ int main(int argc, char **argv)
      * manoeuvres' peaks (so the envelope reaches as far as they went), the
      * rest anywhere in the manoeuvres. Test rows: anywhere in theirs. */
     const source_t train_src[3] = {{pool, sweeps, SWEEP_SHARE},
-                                   {peaks, peak_runs * PEAKS_PER_RUN, PEAK_SHARE},
+                                   {peaks, runs_train * PEAKS_PER_RUN, PEAK_SHARE},
                                    {&pool[sweeps], pool_train - sweeps, 1.0}};
     draw(&r, train_src, 3, spread, n_train, noise, rows);
     int rc = write_csv(out, rows, n_train);
