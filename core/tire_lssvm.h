@@ -65,7 +65,7 @@ typedef struct {
     int32_t fallback_jac_q[TIRE_LSSVM_OUT][2]; /* k_o, c_o in Q20.11 */
     uint64_t far_t_q;                        /* far_t in Q40 */
     /* provenance */
-    tire_real_t gamma;
+    tire_real_t gamma;          /* geometric mean of the per-output penalties (tire-train's provenance comment lists them) */
     tire_real_t sigma;          /* geometric mean of length_scale (the one width of an isotropic model) */
     uint32_t train_rows;
     uint32_t cv_folds;          /* train_rows: leave-one-out */

@@ -133,12 +133,15 @@ determinism() {
 }
 check "emitted tables identical for 1 and 2 threads, differ for another seed" determinism
 
-progress() { # a start line and one per iteration: evaluations done / total, best, where, ETA
-    "$TRAIN" --data "$tmp/d.csv" --max-sv 16 --budget 80 2>"$tmp/p.err" >"$tmp/p.out" || return 1
-    [ "$(grep -cE '^  it +[0-9]+  evals +[0-9]+/80  best [0-9.e+-]+  gamma [0-9.e+-]+  sigma( [0-9.e+-]+){7} .* s, ETA +[0-9.]+ s$' "$tmp/p.err")" -eq 4 ] || { cat "$tmp/p.err"; return 1; }
+progress() { # a start line and one per iteration: evaluations done / total (both stages), best, where, ETA
+    "$TRAIN" --data "$tmp/d.csv" --max-sv 16 --budget 80 --refine 40 2>"$tmp/p.err" >"$tmp/p.out" || return 1
+    [ "$(grep -cE '^  it +[0-9]+  evals +[0-9]+/120  best [0-9.e+-]+  sigma( [0-9.e+-]+){7} .* s, ETA +[0-9.]+ s$' "$tmp/p.err")" -eq 6 ] || { cat "$tmp/p.err"; return 1; }
+    grep -qE '^  it +[0-9]+  evals +120/120 .* ETA +0.0 s$' "$tmp/p.err" || { cat "$tmp/p.err"; return 1; }
+    "$TRAIN" --data "$tmp/d.csv" --budget 40 2>"$tmp/p.err" >"$tmp/p.out" || return 1 # dense: gamma searched too
+    grep -qE '^  it +[0-9]+  evals +40/40  best [0-9.e+-]+  gamma [0-9.e+-]+  sigma( [0-9.e+-]+){7} ' "$tmp/p.err" || { cat "$tmp/p.err"; return 1; }
     grep -q '^cv_mse' "$tmp/p.out"
 }
-check "progress: a line per iteration with evaluations done/total, best, gamma, sigmas, ETA" progress
+check "progress: a line per iteration with evaluations done/total, best, sigmas (and gamma when searched), ETA" progress
 
 optimizers() {
     for o in hpso pso random grid; do

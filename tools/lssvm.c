@@ -5,6 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <pthread.h>
+
 #include "linalg.h"
 
 /* Lloyd iterations after the k-means++ seeding: measured on 3000 rows and 64
@@ -496,26 +498,44 @@ static void accumulate_gram(const lssvm_data_t *d, const basis_t *b, size_t r0, 
     }
 }
 
-/* theta = (a + diag(1/gamma, .., 1/gamma, 0))^-1 rhs, a factorised in place:
- * the ridge on the whitened weights, none on the bias. */
-static bool solve_ridge(double *a, size_t p, double gamma, double *rhs)
+/* theta[:, o] = (a + diag(1/gamma_o, .., 1/gamma_o, 0))^-1 rhs[:, o] for the
+ * three outputs: the ridge on the whitened weights, none on the bias. a (lower
+ * triangle, p x p) is kept; work holds the factor (one factorisation per
+ * distinct gamma). */
+static bool solve_ridge(const double *a, size_t p, const double gamma[LSSVM_OUT], const double *rhs, double *theta,
+                        double *work)
 {
-    for (size_t r = 0; r + 1 < p; r++) {
-        a[(r * p) + r] += 1.0 / gamma;
+    memcpy(theta, rhs, p * LSSVM_OUT * sizeof *theta);
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        /* outputs sharing gamma share the factor and are solved together */
+        if (o > 0 && memcmp(&gamma[o], &gamma[o - 1], sizeof gamma[o]) == 0) {
+            continue;
+        }
+        size_t span = 1;
+        while (o + span < LSSVM_OUT && memcmp(&gamma[o + span], &gamma[o], sizeof gamma[o]) == 0) {
+            span++;
+        }
+        memcpy(work, a, p * p * sizeof *work);
+        for (size_t r = 0; r + 1 < p; r++) {
+            work[(r * p) + r] += 1.0 / gamma[o];
+        }
+        if (la_cholesky(work, p, p) != 0) {
+            return false;
+        }
+        la_solve_lower(work, p, p, &theta[o], span, LSSVM_OUT);
+        la_solve_lower_t(work, p, p, &theta[o], span, LSSVM_OUT);
     }
-    if (la_cholesky(a, p, p) != 0) {
-        return false;
-    }
-    la_solve_lower(a, p, p, rhs, LSSVM_OUT, LSSVM_OUT);
-    la_solve_lower_t(a, p, p, rhs, LSSVM_OUT, LSSVM_OUT);
     return true;
 }
 
-/* Sum of squared residuals of rows [v0, v1) under theta. */
-static double fold_sse(const lssvm_data_t *d, const basis_t *b, size_t v0, size_t v1, const double *theta)
+/* Per output, the sum of squared residuals of rows [v0, v1) under theta. */
+static void fold_sse(const lssvm_data_t *d, const basis_t *b, size_t v0, size_t v1, const double *theta,
+                     double sse[LSSVM_OUT])
 {
     const size_t p = b->p;
-    double sse = 0.0;
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        sse[o] = 0.0;
+    }
     for (size_t i = v0; i < v1; i++) {
         const double *z = &b->phi[i * p];
         double yhat[LSSVM_OUT] = {0.0, 0.0, 0.0};
@@ -526,93 +546,290 @@ static double fold_sse(const lssvm_data_t *d, const basis_t *b, size_t v0, size_
         }
         for (size_t o = 0; o < LSSVM_OUT; o++) {
             const double r = d->y[(i * LSSVM_OUT) + o] - yhat[o];
-            sse += r * r;
+            sse[o] += r * r;
         }
     }
-    return sse;
+}
+
+/* beta = L^-T w (the prototype weights from the whitened ones, m x 3) by
+ * back substitution over the rows of L^T; w in theta's first m rows. */
+static void prototype_weights(const basis_t *b, const double *theta, double *beta)
+{
+    const size_t m = b->m;
+    for (size_t jj = m; jj > 0; jj--) {
+        const size_t j = jj - 1;
+        const double *ltj = &b->lt[j * m];
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            double s = theta[(j * LSSVM_OUT) + o];
+            for (size_t q = j + 1; q < m; q++) {
+                s -= ltj[q] * beta[(q * LSSVM_OUT) + o];
+            }
+            beta[(j * LSSVM_OUT) + o] = s / ltj[j];
+        }
+    }
+}
+
+/* The fixed-size CV's gamma-independent part: the basis, the Gram matrix of
+ * every fold's complement and of all rows. Exact K-fold: the complements are
+ * sums of the other folds' Grams; naive: accumulated from the complement's
+ * rows (retraining); leave-one-out: only the full Gram (hat diagonal). */
+typedef struct {
+    const lssvm_data_t *d;
+    basis_t b;
+    size_t folds;
+    bool loo;
+    double *comp;   /* folds x p x p */
+    double *comp_r; /* folds x p x 3 */
+    double *all;    /* p x p */
+    double *all_r;  /* p x 3 */
+    double *work;   /* p x p */
+    double *theta;  /* p x 3 */
+    double *beta;   /* m x 3 */
+    double *w;      /* p */
+} fixed_cv_t;
+
+static void fixed_cv_free(fixed_cv_t *c)
+{
+    basis_free(&c->b);
+    free(c->comp);
+    free(c->comp_r);
+    free(c->all);
+    free(c->all_r);
+    free(c->work);
+    free(c->theta);
+    free(c->beta);
+    free(c->w);
+}
+
+static bool fixed_cv_setup(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h,
+                           const lssvm_cv_t *cv, fixed_cv_t *c)
+{
+    memset(c, 0, sizeof *c);
+    c->d = d;
+    c->folds = cv->folds;
+    c->loo = (cv->folds == d->n);
+    if (!basis_build(d, centers, m, h, &c->b)) {
+        return false;
+    }
+    const size_t n = d->n;
+    const size_t p = c->b.p;
+    const size_t grams = c->loo ? 0 : c->folds;
+    c->comp = calloc((grams * p * p) + 1, sizeof *c->comp);
+    c->comp_r = calloc((grams * p * LSSVM_OUT) + 1, sizeof *c->comp_r);
+    c->all = calloc(p * p, sizeof *c->all);
+    c->all_r = calloc(p * LSSVM_OUT, sizeof *c->all_r);
+    c->work = malloc(((p * p) + (p * LSSVM_OUT)) * sizeof *c->work);
+    c->theta = malloc(p * LSSVM_OUT * sizeof *c->theta);
+    c->beta = malloc(m * LSSVM_OUT * sizeof *c->beta);
+    c->w = malloc(p * sizeof *c->w);
+    double *fold_a = (!c->loo && !cv->naive) ? calloc(grams * p * p, sizeof *fold_a) : NULL;
+    double *fold_r = (!c->loo && !cv->naive) ? calloc(grams * p * LSSVM_OUT, sizeof *fold_r) : NULL;
+    bool ok = (c->comp != NULL) && (c->comp_r != NULL) && (c->all != NULL) && (c->all_r != NULL) &&
+              (c->work != NULL) && (c->theta != NULL) && (c->beta != NULL) && (c->w != NULL) &&
+              (c->loo || cv->naive || ((fold_a != NULL) && (fold_r != NULL)));
+    if (ok && (c->loo || cv->naive)) {
+        accumulate_gram(d, &c->b, 0, n, c->all, c->all_r, c->work);
+        for (size_t f = 0; !c->loo && f < c->folds; f++) {
+            /* retraining: the complement's rows themselves */
+            double *a = &c->comp[f * p * p];
+            double *r = &c->comp_r[f * p * LSSVM_OUT];
+            accumulate_gram(d, &c->b, 0, fold_start(n, c->folds, f), a, r, c->work);
+            accumulate_gram(d, &c->b, fold_start(n, c->folds, f + 1), n, a, r, c->work);
+        }
+    } else if (ok) {
+        /* per-fold Grams once; each complement the sum of the other folds' */
+        for (size_t f = 0; f < c->folds; f++) {
+            accumulate_gram(d, &c->b, fold_start(n, c->folds, f), fold_start(n, c->folds, f + 1), &fold_a[f * p * p],
+                            &fold_r[f * p * LSSVM_OUT], c->work);
+        }
+        for (size_t f = 0; f < c->folds; f++) {
+            for (size_t g = 0; g < c->folds; g++) {
+                for (size_t i = 0; g != f && i < p * p; i++) {
+                    c->comp[(f * p * p) + i] += fold_a[(g * p * p) + i];
+                }
+                for (size_t i = 0; g != f && i < p * LSSVM_OUT; i++) {
+                    c->comp_r[(f * p * LSSVM_OUT) + i] += fold_r[(g * p * LSSVM_OUT) + i];
+                }
+            }
+        }
+        for (size_t g = 0; g < c->folds; g++) {
+            for (size_t i = 0; i < p * p; i++) {
+                c->all[i] += fold_a[(g * p * p) + i];
+            }
+            for (size_t i = 0; i < p * LSSVM_OUT; i++) {
+                c->all_r[i] += fold_r[(g * p * LSSVM_OUT) + i];
+            }
+        }
+    }
+    free(fold_a);
+    free(fold_r);
+    if (!ok) {
+        fixed_cv_free(c);
+    }
+    return ok;
+}
+
+/* Per output, the CV MSE at these gammas, and (weights not NULL) the full
+ * fit's weight magnitudes. */
+static bool fixed_cv_at(fixed_cv_t *c, const double gamma[LSSVM_OUT], double mse[LSSVM_OUT], lssvm_weights_t *weights)
+{
+    const size_t n = c->d->n;
+    const size_t p = c->b.p;
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        mse[o] = 0.0;
+    }
+    if (c->loo) {
+        /* hat diagonal h_ii = z_i^T A_o^-1 z_i per output; r_i = e_i / (1 - h_ii) */
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            const double g[LSSVM_OUT] = {gamma[o], gamma[o], gamma[o]};
+            if (!solve_ridge(c->all, p, g, c->all_r, c->theta, c->work)) {
+                return false;
+            }
+            for (size_t i = 0; i < n; i++) {
+                memcpy(c->w, &c->b.phi[i * p], p * sizeof *c->w);
+                la_solve_lower(c->work, p, p, c->w, 1, 1);
+                double hii = 0.0;
+                for (size_t j = 0; j < p; j++) {
+                    hii += c->w[j] * c->w[j];
+                }
+                double sse[LSSVM_OUT];
+                fold_sse(c->d, &c->b, i, i + 1, c->theta, sse);
+                mse[o] += sse[o] / ((1.0 - hii) * (1.0 - hii));
+            }
+            mse[o] /= (double)n;
+        }
+    } else {
+        for (size_t f = 0; f < c->folds; f++) {
+            if (!solve_ridge(&c->comp[f * p * p], p, gamma, &c->comp_r[f * p * LSSVM_OUT], c->theta, c->work)) {
+                return false;
+            }
+            const size_t v0 = fold_start(n, c->folds, f);
+            const size_t v1 = fold_start(n, c->folds, f + 1);
+            double sse[LSSVM_OUT];
+            fold_sse(c->d, &c->b, v0, v1, c->theta, sse);
+            for (size_t o = 0; o < LSSVM_OUT; o++) {
+                mse[o] += sse[o] / (double)(v1 - v0);
+            }
+        }
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            mse[o] /= (double)c->folds;
+        }
+    }
+    if (weights != NULL) {
+        if (!solve_ridge(c->all, p, gamma, c->all_r, c->theta, c->work)) {
+            return false;
+        }
+        prototype_weights(&c->b, c->theta, c->beta);
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            weights->l1[o] = 0.0;
+            weights->max[o] = 0.0;
+            for (size_t j = 0; j < c->b.m; j++) {
+                const double v = fabs(c->beta[(j * LSSVM_OUT) + o]);
+                weights->l1[o] += v;
+                weights->max[o] = fmax(weights->max[o], v);
+            }
+        }
+    }
+    return true;
 }
 
 static double fixed_cv(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h,
-                       const lssvm_cv_t *cv)
+                       const lssvm_cv_t *cv, lssvm_weights_t *weights)
 {
-    const size_t n = d->n;
-    const size_t p = m + 1;
-    const size_t folds = cv->folds;
-    const bool loo = (folds == n);
-    const size_t grams = (loo || cv->naive) ? 1 : folds;
-    basis_t b = {0, 0, NULL, NULL, NULL};
-    if (!basis_build(d, centers, m, h, &b)) {
+    fixed_cv_t c;
+    if (!fixed_cv_setup(d, centers, m, h, cv, &c)) {
         return (double)INFINITY;
     }
-    double *a_f = calloc(grams * p * p, sizeof *a_f); /* per-fold Grams */
-    double *r_f = calloc(grams * p * LSSVM_OUT, sizeof *r_f);
-    double *a = malloc(p * p * sizeof *a);
-    double *theta = malloc(p * LSSVM_OUT * sizeof *theta);
-    double *w = malloc(p * sizeof *w);
-    double *part = malloc(((p * p) + (p * LSSVM_OUT)) * sizeof *part);
-    double total = 0.0;
-    bool ok = (a_f != NULL) && (r_f != NULL) && (a != NULL) && (theta != NULL) && (w != NULL) && (part != NULL);
-    if (ok && cv->naive) {
-        /* Retrain per fold from the rows of its complement. */
-        for (size_t f = 0; ok && f < folds; f++) {
-            const size_t v0 = fold_start(n, folds, f);
-            const size_t v1 = fold_start(n, folds, f + 1);
-            memset(a, 0, p * p * sizeof *a);
-            memset(theta, 0, p * LSSVM_OUT * sizeof *theta);
-            accumulate_gram(d, &b, 0, v0, a, theta, part);
-            accumulate_gram(d, &b, v1, n, a, theta, part);
-            ok = solve_ridge(a, p, h->gamma, theta);
-            total += ok ? fold_sse(d, &b, v0, v1, theta) / (double)((v1 - v0) * LSSVM_OUT) : 0.0;
-        }
-    } else if (ok && loo) {
-        /* Hat diagonal h_ii = z_i^T A^-1 z_i; r_i = e_i / (1 - h_ii). */
-        accumulate_gram(d, &b, 0, n, a_f, r_f, part);
-        memcpy(theta, r_f, p * LSSVM_OUT * sizeof *theta);
-        ok = solve_ridge(a_f, p, h->gamma, theta);
-        for (size_t i = 0; ok && i < n; i++) {
-            memcpy(w, &b.phi[i * p], p * sizeof *w);
-            la_solve_lower(a_f, p, p, w, 1, 1);
-            double hii = 0.0;
-            for (size_t j = 0; j < p; j++) {
-                hii += w[j] * w[j];
-            }
-            const double e = fold_sse(d, &b, i, i + 1, theta) / LSSVM_OUT;
-            total += e / ((1.0 - hii) * (1.0 - hii));
-        }
-    } else if (ok) {
-        /* Fold Grams once; each fold's system sums the other folds' Grams. */
-        for (size_t f = 0; f < folds; f++) {
-            accumulate_gram(d, &b, fold_start(n, folds, f), fold_start(n, folds, f + 1), &a_f[f * p * p],
-                            &r_f[f * p * LSSVM_OUT], part);
-        }
-        for (size_t f = 0; ok && f < folds; f++) {
-            memset(a, 0, p * p * sizeof *a);
-            memset(theta, 0, p * LSSVM_OUT * sizeof *theta);
-            for (size_t g = 0; g < folds; g++) {
-                if (g == f) {
-                    continue;
-                }
-                for (size_t i = 0; i < p * p; i++) {
-                    a[i] += a_f[(g * p * p) + i];
-                }
-                for (size_t i = 0; i < p * LSSVM_OUT; i++) {
-                    theta[i] += r_f[(g * p * LSSVM_OUT) + i];
-                }
-            }
-            ok = solve_ridge(a, p, h->gamma, theta);
-            const size_t v0 = fold_start(n, folds, f);
-            const size_t v1 = fold_start(n, folds, f + 1);
-            total += ok ? fold_sse(d, &b, v0, v1, theta) / (double)((v1 - v0) * LSSVM_OUT) : 0.0;
+    double mse[LSSVM_OUT];
+    const bool ok = fixed_cv_at(&c, h->gamma, mse, weights);
+    fixed_cv_free(&c);
+    return ok ? ((mse[0] + mse[1] + mse[2]) / LSSVM_OUT) : (double)INFINITY;
+}
+
+/* One gamma of the per-output tuning: its CV MSE and violation per output. */
+typedef struct {
+    double log_gamma;
+    double mse[LSSVM_OUT];
+    double violation[LSSVM_OUT];
+} tune_point_t;
+
+#define TUNE_POINTS_MAX 64U
+
+/* The point of pts[0..n) best for output o: the lowest CV MSE among those
+ * that keep the limit, or the least violation when none does. */
+static size_t tune_best(const tune_point_t *pts, size_t n, size_t o)
+{
+    size_t best = 0;
+    for (size_t k = 1; k < n; k++) {
+        const bool ok_k = pts[k].violation[o] <= 1.0;
+        const bool ok_b = pts[best].violation[o] <= 1.0;
+        const bool better = (ok_k && !ok_b) || (ok_k && ok_b && pts[k].mse[o] < pts[best].mse[o]) ||
+                            (!ok_k && !ok_b && pts[k].violation[o] < pts[best].violation[o]);
+        best = better ? k : best;
+    }
+    return best;
+}
+
+/* Evaluates log10 gamma = lg (all outputs) unless it was; false on a failed factorisation. */
+static bool tune_eval(fixed_cv_t *c, double lg, lssvm_violation_fn viol, void *vctx, tune_point_t *pts, size_t *n)
+{
+    for (size_t k = 0; k < *n; k++) {
+        if (fabs(pts[k].log_gamma - lg) < 1e-12) {
+            return true;
         }
     }
-    basis_free(&b);
-    free(a_f);
-    free(r_f);
-    free(a);
-    free(theta);
-    free(w);
-    free(part);
-    return ok ? (total / (double)folds) : (double)INFINITY;
+    if (*n == TUNE_POINTS_MAX) {
+        return true;
+    }
+    tune_point_t *t = &pts[*n];
+    const double g = pow(10.0, lg);
+    const double gamma[LSSVM_OUT] = {g, g, g};
+    lssvm_weights_t w;
+    if (!fixed_cv_at(c, gamma, t->mse, (viol != NULL) ? &w : NULL)) {
+        return false;
+    }
+    t->log_gamma = lg;
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        t->violation[o] = (viol != NULL) ? viol(vctx, o, w.l1[o], w.max[o]) : 0.0;
+    }
+    (*n)++;
+    return true;
+}
+
+double lssvm_cv_tune(const lssvm_data_t *d, const double *centers, size_t m, lssvm_hyper_t *h, const lssvm_cv_t *cv,
+                     double log_lo, double log_hi, lssvm_violation_fn viol, void *vctx, double *violation)
+{
+    fixed_cv_t c;
+    *violation = (double)INFINITY;
+    if (!fixed_cv_setup(d, centers, m, h, cv, &c)) {
+        return (double)INFINITY;
+    }
+    tune_point_t pts[TUNE_POINTS_MAX];
+    size_t n = 0;
+    bool ok = true;
+    /* a grid of whole decades, then halving steps around each output's best */
+    const size_t steps = (size_t)ceil(log_hi - log_lo - 1e-9);
+    for (size_t k = 0; ok && k <= steps; k++) {
+        ok = tune_eval(&c, fmin(log_hi, log_lo + (double)k), viol, vctx, pts, &n);
+    }
+    for (double step = 0.5; ok && step > 0.2; step *= 0.5) {
+        for (size_t o = 0; ok && o < LSSVM_OUT; o++) {
+            const double at = pts[tune_best(pts, n, o)].log_gamma;
+            ok = tune_eval(&c, fmax(log_lo, at - step), viol, vctx, pts, &n) &&
+                 tune_eval(&c, fmin(log_hi, at + step), viol, vctx, pts, &n);
+        }
+    }
+    double total = 0.0;
+    double worst = 0.0;
+    for (size_t o = 0; ok && o < LSSVM_OUT; o++) {
+        const tune_point_t *b = &pts[tune_best(pts, n, o)];
+        h->gamma[o] = pow(10.0, b->log_gamma);
+        total += b->mse[o];
+        worst = fmax(worst, b->violation[o]);
+    }
+    fixed_cv_free(&c);
+    *violation = ok ? worst : (double)INFINITY;
+    return ok ? (total / LSSVM_OUT) : (double)INFINITY;
 }
 
 static bool fixed_fit(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h, double *coef,
@@ -624,26 +841,16 @@ static bool fixed_fit(const lssvm_data_t *d, const double *centers, size_t m, co
         return false;
     }
     double *a = calloc(p * p, sizeof *a);
-    double *theta = calloc(p * LSSVM_OUT, sizeof *theta);
-    double *part = malloc(((p * p) + (p * LSSVM_OUT)) * sizeof *part);
-    bool ok = (a != NULL) && (theta != NULL) && (part != NULL);
+    double *rhs = calloc(p * LSSVM_OUT, sizeof *rhs);
+    double *theta = malloc(p * LSSVM_OUT * sizeof *theta);
+    double *work = malloc(((p * p) + (p * LSSVM_OUT)) * sizeof *work);
+    bool ok = (a != NULL) && (rhs != NULL) && (theta != NULL) && (work != NULL);
     if (ok) {
-        accumulate_gram(d, &b, 0, d->n, a, theta, part);
-        ok = solve_ridge(a, p, h->gamma, theta);
+        accumulate_gram(d, &b, 0, d->n, a, rhs, work);
+        ok = solve_ridge(a, p, h->gamma, rhs, theta, work);
     }
     if (ok) {
-        /* beta = L^-T w: back substitution over the rows of L^T. */
-        for (size_t jj = m; jj > 0; jj--) {
-            const size_t j = jj - 1;
-            const double *ltj = &b.lt[j * m];
-            for (size_t o = 0; o < LSSVM_OUT; o++) {
-                double s = theta[(j * LSSVM_OUT) + o];
-                for (size_t q = j + 1; q < m; q++) {
-                    s -= ltj[q] * coef[(q * LSSVM_OUT) + o];
-                }
-                coef[(j * LSSVM_OUT) + o] = s / ltj[j];
-            }
-        }
+        prototype_weights(&b, theta, coef);
         for (size_t o = 0; o < LSSVM_OUT; o++) {
             double shift = 0.0; /* the features' centring, back in the bias */
             for (size_t j = 0; j < m; j++) {
@@ -654,22 +861,27 @@ static bool fixed_fit(const lssvm_data_t *d, const double *centers, size_t m, co
     }
     basis_free(&b);
     free(a);
+    free(rhs);
     free(theta);
-    free(part);
+    free(work);
     return ok;
 }
 
 /* ------------------------------------------------------------- API --- */
 
 double lssvm_cv_mse(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h,
-                    const lssvm_cv_t *cv)
+                    const lssvm_cv_t *cv, lssvm_weights_t *weights)
 {
     if (centers != NULL) {
-        return fixed_cv(d, centers, m, h, cv);
+        return fixed_cv(d, centers, m, h, cv, weights);
+    }
+    for (size_t o = 0; weights != NULL && o < LSSVM_OUT; o++) {
+        weights->l1[o] = (double)INFINITY;
+        weights->max[o] = (double)INFINITY;
     }
     double w[LSSVM_IN];
     kernel_weights(h, w);
-    return cv->naive ? dense_cv_naive(d, h->gamma, w, cv->folds) : dense_cv_fast(d, h->gamma, w, cv->folds);
+    return cv->naive ? dense_cv_naive(d, h->gamma[0], w, cv->folds) : dense_cv_fast(d, h->gamma[0], w, cv->folds);
 }
 
 bool lssvm_fit(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h, double *coef,
@@ -684,7 +896,7 @@ bool lssvm_fit(const lssvm_data_t *d, const double *centers, size_t m, const lss
     double s = 0.0;
     bool ok = false;
     if (hm != NULL) {
-        dense_h(d, NULL, d->n, h->gamma, w, hm);
+        dense_h(d, NULL, d->n, h->gamma[0], w, hm);
         ok = dense_solve(d, NULL, d->n, hm, coef, bias, NULL, &s);
     }
     free(hm);
@@ -771,5 +983,163 @@ bool lssvm_kmeans(const lssvm_data_t *d, const double sigma[LSSVM_IN], size_t m,
     free(assign);
     free(sum);
     free(count);
+    return ok;
+}
+
+/* ------------------------------------------------- OLS prototypes --- */
+
+typedef struct {
+    size_t n;         /* rows */
+    size_t nc;        /* candidates */
+    double *w;        /* nc x n: the candidates' kernel columns, orthogonalised in place */
+    double *norm2;    /* |w_c|^2 */
+    double *start2;   /* |w_c|^2 before any orthogonalisation */
+    double *err;      /* the variance w_c explains */
+    const double *y;  /* n x 3, centred */
+    const double *q;  /* the unit column chosen last (NULL: none yet) */
+    size_t first;
+    size_t stride;
+} ols_t;
+
+/* Columns below this fraction of their first norm are already spanned. */
+#define OLS_SPANNED 1e-10
+
+/* For the candidates first, first + stride, ...: orthogonalise against q,
+ * then the variance each explains, sum_o (w_c . y_o)^2 / |w_c|^2. */
+static void *ols_worker(void *arg)
+{
+    const ols_t *o = arg;
+    for (size_t c = o->first; c < o->nc; c += o->stride) {
+        double *w = &o->w[c * o->n];
+        if (o->q != NULL) {
+            double dot = 0.0;
+            for (size_t i = 0; i < o->n; i++) {
+                dot += w[i] * o->q[i];
+            }
+            double n2 = 0.0;
+            for (size_t i = 0; i < o->n; i++) {
+                w[i] -= dot * o->q[i];
+                n2 += w[i] * w[i];
+            }
+            o->norm2[c] = n2;
+        }
+        double e = 0.0;
+        if (o->norm2[c] > OLS_SPANNED * o->start2[c]) {
+            double wy[LSSVM_OUT] = {0.0, 0.0, 0.0};
+            for (size_t i = 0; i < o->n; i++) {
+                for (size_t k = 0; k < LSSVM_OUT; k++) {
+                    wy[k] += w[i] * o->y[(i * LSSVM_OUT) + k];
+                }
+            }
+            e = ((wy[0] * wy[0]) + (wy[1] * wy[1]) + (wy[2] * wy[2])) / o->norm2[c];
+        }
+        o->err[c] = e;
+    }
+    return NULL;
+}
+
+/* One pass of ols_worker over all candidates on `threads` threads. */
+static void ols_pass(ols_t *o, unsigned threads)
+{
+    enum { MAX_THREADS = 64 };
+    ols_t part[MAX_THREADS];
+    pthread_t tid[MAX_THREADS];
+    bool started[MAX_THREADS] = {false};
+    const unsigned t = (threads < 1U) ? 1U : ((threads > MAX_THREADS) ? MAX_THREADS : threads);
+    for (unsigned k = 0; k < t; k++) {
+        part[k] = *o;
+        part[k].first = k;
+        part[k].stride = t;
+    }
+    for (unsigned k = 1; k < t; k++) {
+        started[k] = pthread_create(&tid[k], NULL, ols_worker, &part[k]) == 0;
+        if (!started[k]) {
+            ols_worker(&part[k]);
+        }
+    }
+    ols_worker(&part[0]);
+    for (unsigned k = 1; k < t; k++) {
+        if (started[k]) {
+            pthread_join(tid[k], NULL);
+        }
+    }
+}
+
+bool lssvm_ols_prototypes(const lssvm_data_t *d, const double sigma[LSSVM_IN], size_t m, size_t candidates,
+                          unsigned threads, rng_t *r, double *centers)
+{
+    const size_t n = d->n;
+    const size_t nc = (candidates < n) ? candidates : n;
+    lssvm_hyper_t h;
+    memset(&h, 0, sizeof h);
+    memcpy(h.sigma, sigma, sizeof h.sigma);
+    double w[LSSVM_IN];
+    kernel_weights(&h, w);
+    size_t *rows = malloc(n * sizeof *rows);
+    double *y = malloc(n * LSSVM_OUT * sizeof *y);
+    double *q = malloc(n * sizeof *q);
+    bool *taken = calloc(nc, sizeof *taken);
+    ols_t o = {n, nc, malloc(nc * n * sizeof(double)), malloc(nc * sizeof(double)), malloc(nc * sizeof(double)),
+               malloc(nc * sizeof(double)), y, NULL, 0, 1};
+    bool ok = (rows != NULL) && (y != NULL) && (q != NULL) && (taken != NULL) && (o.w != NULL) && (o.norm2 != NULL) &&
+              (o.start2 != NULL) && (o.err != NULL) && (m <= nc);
+    if (ok) {
+        /* the candidates: a seeded partial shuffle of the rows */
+        for (size_t i = 0; i < n; i++) {
+            rows[i] = i;
+        }
+        for (size_t i = 0; i < nc; i++) {
+            const size_t j = i + (size_t)rng_below(r, n - i);
+            const size_t t = rows[i];
+            rows[i] = rows[j];
+            rows[j] = t;
+        }
+        double mean[LSSVM_OUT] = {0.0, 0.0, 0.0};
+        for (size_t i = 0; i < n * LSSVM_OUT; i++) {
+            mean[i % LSSVM_OUT] += d->y[i];
+        }
+        for (size_t i = 0; i < n * LSSVM_OUT; i++) {
+            y[i] = d->y[i] - (mean[i % LSSVM_OUT] / (double)n);
+        }
+        for (size_t c = 0; c < nc; c++) {
+            double *col = &o.w[c * n];
+            const double *xc = &d->x[rows[c] * LSSVM_IN];
+            double n2 = 0.0;
+            for (size_t i = 0; i < n; i++) {
+                col[i] = kernel(&d->x[i * LSSVM_IN], xc, w);
+                n2 += col[i] * col[i];
+            }
+            o.norm2[c] = n2;
+            o.start2[c] = n2;
+        }
+    }
+    for (size_t k = 0; ok && k < m; k++) {
+        ols_pass(&o, threads);
+        size_t best = nc;
+        for (size_t c = 0; c < nc; c++) {
+            if (!taken[c] && (best == nc || o.err[c] > o.err[best])) {
+                best = c;
+            }
+        }
+        if (best == nc) {
+            ok = false;
+            break;
+        }
+        taken[best] = true;
+        memcpy(&centers[k * LSSVM_IN], &d->x[rows[best] * LSSVM_IN], LSSVM_IN * sizeof *centers);
+        const double inv = 1.0 / sqrt(fmax(o.norm2[best], 1e-300));
+        for (size_t i = 0; i < n; i++) {
+            q[i] = o.w[(best * n) + i] * inv;
+        }
+        o.q = q;
+    }
+    free(rows);
+    free(y);
+    free(q);
+    free(taken);
+    free(o.w);
+    free(o.norm2);
+    free(o.start2);
+    free(o.err);
     return ok;
 }

@@ -47,19 +47,42 @@ typedef struct {
 } lssvm_cv_t;
 
 typedef struct {
-    double gamma;           /* penalty on the residuals (the paper's gamma) */
+    double gamma[LSSVM_OUT]; /* penalty on the residuals (the paper's gamma), per output; dense: gamma[0] for all */
     double sigma[LSSVM_IN]; /* length scale per input, z-score units */
     double nu;              /* fixed-size only: the weights' ridge, relative to K_cc's unit diagonal */
 } lssvm_hyper_t;
 
+/* Per output, the sum and the largest of |beta_j| of the model fitted on all
+ * rows (scaled outputs): what its fixed-point tables will have to carry. */
+typedef struct {
+    double l1[LSSVM_OUT];
+    double max[LSSVM_OUT];
+} lssvm_weights_t;
+
 /* Mean over folds of the per-fold validation MSE on scaled outputs (paper eq.
  * 9), or INFINITY when a factorisation fails. centers == NULL: dense model.
+ * weights (may be NULL) receives the full fit's weight magnitudes; exact
+ * fixed-size K-fold CV only (from the sum of the fold Grams, at the cost of
+ * one more small solve), otherwise it is set to INFINITY.
  * Thread-safe; allocates its work space (O(n M) fixed-size, O(n^2) dense). */
 double lssvm_cv_mse(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h,
-                    const lssvm_cv_t *cv);
+                    const lssvm_cv_t *cv, lssvm_weights_t *weights);
 
 /* Fits the model on all rows: coef is n x 3 (dense) or m x 3 (fixed-size),
  * bias 3. Returns false when a factorisation fails. */
+/* How far a fit's weights (of one output) break a limit: <= 1 keeps it. */
+typedef double (*lssvm_violation_fn)(void *context, size_t output, double weight_l1, double weight_max);
+
+/* Fixed-size only: the kernel of h (sigma, nu) with gamma chosen per output,
+ * on the factorised Grams of one basis: a grid of whole decades over
+ * [10^log_lo, 10^log_hi], then steps of 1/2 and 1/4 decade around each
+ * output's best. Best: the lowest CV MSE among the gammas whose full fit
+ * keeps violation <= 1 (viol NULL: all), else the least violation. Sets
+ * h->gamma, *violation (the worst over the outputs) and returns the mean CV
+ * MSE over the outputs (INFINITY when a factorisation fails). */
+double lssvm_cv_tune(const lssvm_data_t *d, const double *centers, size_t m, lssvm_hyper_t *h, const lssvm_cv_t *cv,
+                     double log_lo, double log_hi, lssvm_violation_fn viol, void *vctx, double *violation);
+
 bool lssvm_fit(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h, double *coef,
                double bias[LSSVM_OUT]);
 
@@ -68,5 +91,16 @@ bool lssvm_fit(const lssvm_data_t *d, const double *centers, size_t m, const lss
  * that the prototypes spread where the model resolves detail. Deterministic
  * for the generator state. Returns false when out of memory. */
 bool lssvm_kmeans(const lssvm_data_t *d, const double sigma[LSSVM_IN], size_t m, rng_t *r, double *centers);
+
+/* m prototypes chosen among `candidates` rows (a seeded random subset) by
+ * forward orthogonal least squares (Chen, Cowan & Grant, IEEE Trans. Neural
+ * Networks 2, 1991) with the kernel of these length scales: one at a time,
+ * the row whose kernel column, orthogonalised against the columns chosen so
+ * far, explains most of the remaining variance of the outputs (summed over
+ * them). Unlike k-means it places prototypes where the outputs need them,
+ * the sparse transients included. threads > 1 splits the candidates (same
+ * result). Returns false when out of memory. */
+bool lssvm_ols_prototypes(const lssvm_data_t *d, const double sigma[LSSVM_IN], size_t m, size_t candidates,
+                          unsigned threads, rng_t *r, double *centers);
 
 #endif

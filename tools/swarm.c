@@ -127,13 +127,16 @@ static void progress(const run_t *run, const char *phase)
     clock_gettime(CLOCK_MONOTONIC, &now);
     const double elapsed = (double)(now.tv_sec - run->start.tv_sec) + 1e-9 * (double)(now.tv_nsec - run->start.tv_nsec);
     const size_t done = run->res->evaluations;
-    const double eta = (done > 0) ? elapsed * (double)(run->opt->budget - done) / (double)done : 0.0;
+    const size_t total = (run->opt->progress_total > 0) ? run->opt->progress_total : run->opt->budget;
+    const size_t all_done = run->opt->progress_done + done;
+    /* the rate of this run for the evaluations still to come in the job */
+    const double eta = (done > 0) ? elapsed * (double)(total - all_done) / (double)done : 0.0;
     char where[256] = "";
     if (run->opt->describe != NULL) {
-        run->opt->describe(run->res->position, where, sizeof where);
+        run->opt->describe(run->context, run->res->position, where, sizeof where);
     }
-    fprintf(stderr, "  it %4zu  evals %5zu/%zu  best %.6e  %s  %-9s %6.1f s, ETA %6.1f s\n", run->res->iterations, done,
-            run->opt->budget, run->res->fitness, where, phase, elapsed, eta);
+    fprintf(stderr, "  it %4zu  evals %5zu/%zu  best %.6e  %s  %-9s %6.1f s, ETA %6.1f s\n", run->res->iterations, all_done,
+            total, run->res->fitness, where, phase, elapsed, eta);
 }
 
 static void init_particle(const swarm_options_t *o, rng_t *r, particle_t *p)

@@ -34,8 +34,8 @@ typedef enum { SWARM_HPSO, SWARM_PSO, SWARM_RANDOM, SWARM_COORD } swarm_kind_t;
 
 /* Fitness to minimise; must be safe to call from several threads at once. */
 typedef double (*swarm_fitness_fn)(void *context, const double *position);
-/* Formats a position for progress lines. */
-typedef void (*swarm_describe_fn)(const double *position, char *buf, size_t size);
+/* Formats a position for progress lines (context: the fitness's). */
+typedef void (*swarm_describe_fn)(void *context, const double *position, char *buf, size_t size);
 
 typedef struct {
     swarm_kind_t kind;
@@ -50,6 +50,8 @@ typedef struct {
     double hi[SWARM_DIM_MAX];
     const double *start;        /* may be NULL: a point the first particle (or the grid) starts from */
     bool progress;              /* a line per iteration on stderr: done / total, best, ETA */
+    size_t progress_done;       /* evaluations before this run, and of the whole job (0: this run's budget), */
+    size_t progress_total;      /* so that the lines count through several runs */
     swarm_describe_fn describe; /* may be NULL */
     double *trace;              /* may be NULL: best fitness after each evaluation, budget entries */
 } swarm_options_t;

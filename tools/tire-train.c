@@ -38,7 +38,19 @@ typedef struct {
     size_t m;
     lssvm_cv_t cv;
     double nu;
+    bool tune;                  /* fixed-size, exact K-fold: gamma tuned per output inside the fitness */
+    size_t dim;                 /* search dimensions: the 7 log10 sigma, and log10 gamma unless tuned */
+    double log_gamma_lo;        /* the gamma box */
+    double log_gamma_hi;
+    bool limited;               /* fixed-size with a bound limit */
+    double limit[LSSVM_OUT];    /* the stated fixed-point bound allowed per output, output units; 0: none */
+    double out_scale[LSSVM_OUT]; /* output units per unit of the fitness data's output */
 } fitness_ctx_t;
+
+/* Candidates whose tables would break the bound limit rank behind every one
+ * that keeps it, by how far they break it (Deb's feasibility rule as one
+ * number: a CV MSE on z-scored outputs is far below this). */
+#define INFEASIBLE_BASE 1e3
 
 static void compute_scaling(const dataset_t *ds, scaling_t *s)
 {
@@ -77,13 +89,17 @@ static void scale_rows(const dataset_t *ds, const scaling_t *s, const size_t *pe
     }
 }
 
-static void hyper_of(const double *pos, double nu, lssvm_hyper_t *h)
+/* The hyperparameters at a search position; gamma from the position unless
+ * it is tuned (then left to lssvm_cv_tune). */
+static void hyper_of(const fitness_ctx_t *c, const double *pos, lssvm_hyper_t *h)
 {
     for (size_t i = 0; i < LSSVM_IN; i++) {
         h->sigma[i] = pow(10.0, pos[i]);
     }
-    h->gamma = pow(10.0, pos[TRAIN_DIM_GAMMA]);
-    h->nu = nu;
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        h->gamma[o] = (c->dim > TRAIN_DIM_GAMMA) ? pow(10.0, pos[TRAIN_DIM_GAMMA]) : 1.0;
+    }
+    h->nu = c->nu;
 }
 
 static void position_of(const lssvm_hyper_t *h, double *pos)
@@ -91,20 +107,55 @@ static void position_of(const lssvm_hyper_t *h, double *pos)
     for (size_t i = 0; i < LSSVM_IN; i++) {
         pos[i] = log10(h->sigma[i]);
     }
-    pos[TRAIN_DIM_GAMMA] = log10(h->gamma);
+    pos[TRAIN_DIM_GAMMA] = log10(h->gamma[0]);
+}
+
+/* The ratio of an output's stated fixed-point bound to its limit for the
+ * weight magnitudes of the fitness data (<= 1: kept; 0 without a limit). */
+static double bound_violation(void *context, size_t o, double l1, double max)
+{
+    const fitness_ctx_t *c = context;
+    if (!(c->limit[o] > 0.0 && c->out_scale[o] > 0.0)) {
+        return 0.0;
+    }
+    return train_fixed_bound(c->out_scale[o] * l1, c->out_scale[o] * max, c->m) / c->limit[o];
+}
+
+/* The CV MSE at a position (gamma tuned per output when it is), and the
+ * worst bound violation; h receives the hyperparameters used. */
+static double evaluate(fitness_ctx_t *c, const double *pos, lssvm_hyper_t *h, double *violation)
+{
+    hyper_of(c, pos, h);
+    if (c->tune) {
+        return lssvm_cv_tune(&c->data, c->centers, c->m, h, &c->cv, c->log_gamma_lo, c->log_gamma_hi,
+                             c->limited ? bound_violation : NULL, c, violation);
+    }
+    lssvm_weights_t w;
+    const double mse = lssvm_cv_mse(&c->data, c->centers, c->m, h, &c->cv, c->limited ? &w : NULL);
+    *violation = 0.0;
+    for (size_t o = 0; c->limited && o < LSSVM_OUT; o++) {
+        *violation = fmax(*violation, bound_violation(c, o, w.l1[o], w.max[o]));
+    }
+    return mse;
 }
 
 static double fitness(void *context, const double *pos)
 {
-    const fitness_ctx_t *c = context;
+    fitness_ctx_t *c = context;
     lssvm_hyper_t h;
-    hyper_of(pos, c->nu, &h);
-    return lssvm_cv_mse(&c->data, c->centers, c->m, &h, &c->cv);
+    double violation = 0.0;
+    const double mse = evaluate(c, pos, &h, &violation);
+    if (!isfinite(mse)) {
+        return mse;
+    }
+    return (violation <= 1.0) ? mse : (INFEASIBLE_BASE * violation);
 }
 
-static void describe(const double *pos, char *buf, size_t size)
+static void describe(void *context, const double *pos, char *buf, size_t size)
 {
-    int w = snprintf(buf, size, "gamma %.3g  sigma", pow(10.0, pos[TRAIN_DIM_GAMMA]));
+    const fitness_ctx_t *c = context;
+    int w = (c->dim > TRAIN_DIM_GAMMA) ? snprintf(buf, size, "gamma %.3g  sigma", pow(10.0, pos[TRAIN_DIM_GAMMA]))
+                                       : snprintf(buf, size, "sigma");
     size_t len = (w > 0) ? (size_t)w : 0;
     for (size_t i = 0; i < LSSVM_IN && len < size; i++) {
         w = snprintf(buf + len, size - len, " %.3g", pow(10.0, pos[i]));
@@ -121,23 +172,25 @@ static double seconds_since(const struct timespec *t0)
 
 /* One optimizer over the box [lo, hi] (from start when not NULL), its trace
  * (best CV MSE after each evaluation) into trace[budget]. */
-static void run_optimizer(const train_options_t *opt, swarm_kind_t kind, size_t budget, const double *lo,
+static void run_optimizer(const train_options_t *opt, swarm_kind_t kind, size_t budget, size_t done, const double *lo,
                           const double *hi, const double *start, fitness_ctx_t *ctx, double *trace, swarm_result_t *r)
 {
     swarm_options_t so;
     memset(&so, 0, sizeof so);
     so.kind = kind;
-    so.dim = TRAIN_DIM;
+    so.dim = ctx->dim;
     so.particles = opt->particles;
     so.iterations = opt->iterations;
     so.budget = budget;
     so.target = opt->target;
     so.seed = opt->seed;
     so.threads = opt->threads;
-    memcpy(so.lo, lo, TRAIN_DIM * sizeof *lo);
-    memcpy(so.hi, hi, TRAIN_DIM * sizeof *hi);
+    memcpy(so.lo, lo, ctx->dim * sizeof *lo);
+    memcpy(so.hi, hi, ctx->dim * sizeof *hi);
     so.start = start;
     so.progress = !opt->quiet;
+    so.progress_done = done;
+    so.progress_total = (opt->kind_count * opt->budget) + ((ctx->m > 0) ? opt->refine : 0U);
     so.describe = describe;
     so.trace = trace;
     swarm_optimize(&so, fitness, ctx, r);
@@ -158,7 +211,7 @@ static bool search(const train_options_t *opt, fitness_ctx_t *ctx, report_t *rep
             fprintf(stderr, "tire-train: %s, %zu evaluations\n", swarm_kind_name(opt->kinds[k]), opt->budget);
         }
         swarm_result_t r;
-        run_optimizer(opt, opt->kinds[k], opt->budget, opt->lo, opt->hi, NULL, ctx, rep->trace[k], &r);
+        run_optimizer(opt, opt->kinds[k], opt->budget, k * opt->budget, opt->lo, opt->hi, NULL, ctx, rep->trace[k], &r);
         rep->kind_result[k] = r;
         rep->trace_len[k] = r.evaluations;
         if (r.fitness < res->fitness) {
@@ -171,6 +224,9 @@ static bool search(const train_options_t *opt, fitness_ctx_t *ctx, report_t *rep
 
 /* Half-width, in decades, of the box the refinement searches around the optimum. */
 #define REFINE_SPAN 0.5
+/* Rows the orthogonal least squares chooses prototypes among: measured on
+ * 3000 rows, 1000 candidates took 0.4 s on 2 threads. */
+#define OLS_CANDIDATES 1000U
 
 /* Stage 2 of the fixed-size search: k-means again in the scaled space of the
  * optimum (the space the kernel measures distances in), then the best
@@ -189,26 +245,31 @@ static bool refine(const train_options_t *opt, fitness_ctx_t *ctx, rng_t *rng, d
         return false;
     }
     lssvm_hyper_t h;
-    hyper_of(res->position, ctx->nu, &h);
-    if (!lssvm_kmeans(&ctx->data, h.sigma, m, rng, moved)) {
+    hyper_of(ctx, res->position, &h);
+    const bool placed = (opt->prototypes == TRAIN_PROTOTYPES_OLS)
+                            ? lssvm_ols_prototypes(&ctx->data, h.sigma, m, OLS_CANDIDATES, opt->threads, rng, moved)
+                            : lssvm_kmeans(&ctx->data, h.sigma, m, rng, moved);
+    if (!placed) {
         free(moved);
         fprintf(stderr, "tire-train: out of memory for the prototypes\n");
         return false;
     }
     double lo[TRAIN_DIM];
     double hi[TRAIN_DIM];
-    for (size_t d = 0; d < TRAIN_DIM; d++) {
+    for (size_t d = 0; d < ctx->dim; d++) {
         lo[d] = fmax(opt->lo[d], res->position[d] - REFINE_SPAN);
         hi[d] = fmin(opt->hi[d], res->position[d] + REFINE_SPAN);
     }
     if (!opt->quiet) {
-        fprintf(stderr, "tire-train: prototypes again in the optimum's scaled space; %s, %zu evaluations around it\n",
+        fprintf(stderr, "tire-train: prototypes again (%s) in the optimum's scaled space; %s, %zu evaluations around it\n",
+                (opt->prototypes == TRAIN_PROTOTYPES_OLS) ? "orthogonal least squares" : "k-means",
                 swarm_kind_name(opt->kinds[rep->best_kind]), opt->refine);
     }
     const double *kept = ctx->centers;
     ctx->centers = moved;
     swarm_result_t r;
-    run_optimizer(opt, opt->kinds[rep->best_kind], opt->refine, lo, hi, res->position, ctx, rep->refine_trace, &r);
+    run_optimizer(opt, opt->kinds[rep->best_kind], opt->refine, opt->kind_count * opt->budget, lo, hi, res->position, ctx,
+                  rep->refine_trace, &r);
     rep->refine_len = r.evaluations;
     rep->refine_result = r;
     rep->refined = r.fitness < res->fitness;
@@ -227,19 +288,21 @@ static bool refine(const train_options_t *opt, fitness_ctx_t *ctx, rng_t *rng, d
 
 /* Warns (stderr, and in the report) for each coordinate of the optimum on a
  * wall of the search box. */
-static void check_edges(const train_options_t *opt, const double *pos, report_t *rep)
+static void check_edges(const train_options_t *opt, const lssvm_hyper_t *h, report_t *rep)
 {
-    for (size_t d = 0; d < TRAIN_DIM; d++) {
-        const double margin = EDGE_FRACTION * (opt->hi[d] - opt->lo[d]);
-        const bool low = pos[d] <= opt->lo[d] + margin;
-        const bool high = pos[d] >= opt->hi[d] - margin;
+    for (size_t d = 0; d < LSSVM_IN + LSSVM_OUT; d++) {
+        const bool is_gamma = d >= LSSVM_IN;
+        const size_t box = is_gamma ? TRAIN_DIM_GAMMA : d;
+        const double v = log10(is_gamma ? h->gamma[d - LSSVM_IN] : h->sigma[d]);
+        const double margin = EDGE_FRACTION * (opt->hi[box] - opt->lo[box]);
+        const bool low = v <= opt->lo[box] + margin;
+        const bool high = v >= opt->hi[box] - margin;
         if (low || high) {
-            const char *name = (d == TRAIN_DIM_GAMMA) ? "gamma" : dataset_column_names[d];
-            fprintf(stderr, "tire-train: warning: the optimum's %s %s (%.4g) is on the %s edge of the search box"
-                            " (%s); widen it with --%s-range\n",
-                    (d == TRAIN_DIM_GAMMA) ? "penalty" : "length scale of", name, pow(10.0, pos[d]),
-                    low ? "lower" : "upper", low ? "its minimum" : "its maximum",
-                    (d == TRAIN_DIM_GAMMA) ? "gamma" : "sigma");
+            static const char *const gamma_names[LSSVM_OUT] = {"gamma of Fx_N", "gamma of Fz_N", "gamma of M_Nm"};
+            fprintf(stderr, "tire-train: warning: the optimum's %s%s (%.4g) is on the %s edge of the search box;"
+                            " widen it with --%s-range\n",
+                    is_gamma ? "" : "length scale of ", is_gamma ? gamma_names[d - LSSVM_IN] : dataset_column_names[d],
+                    pow(10.0, v), low ? "lower" : "upper", is_gamma ? "gamma" : "sigma");
             rep->edges[rep->edge_count++] = d;
         }
     }
@@ -250,8 +313,8 @@ static double cv_difference(const fitness_ctx_t *ctx, const lssvm_hyper_t *h, do
 {
     const lssvm_cv_t e = {ctx->cv.folds, false};
     const lssvm_cv_t n = {ctx->cv.folds, true};
-    *exact = lssvm_cv_mse(&ctx->data, ctx->centers, ctx->m, h, &e);
-    *naive = lssvm_cv_mse(&ctx->data, ctx->centers, ctx->m, h, &n);
+    *exact = lssvm_cv_mse(&ctx->data, ctx->centers, ctx->m, h, &e, NULL);
+    *naive = lssvm_cv_mse(&ctx->data, ctx->centers, ctx->m, h, &n, NULL);
     return fabs(*exact - *naive) / *naive;
 }
 
@@ -265,7 +328,13 @@ static double corner_check(const train_options_t *opt, const fitness_ctx_t *ctx,
             pos[d] = ((mask >> d) & 1U) ? opt->hi[d] : opt->lo[d];
         }
         lssvm_hyper_t h;
-        hyper_of(pos, ctx->nu, &h);
+        for (size_t i = 0; i < LSSVM_IN; i++) {
+            h.sigma[i] = pow(10.0, pos[i]);
+        }
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            h.gamma[o] = pow(10.0, pos[TRAIN_DIM_GAMMA]);
+        }
+        h.nu = ctx->nu;
         double e = 0.0;
         double n = 0.0;
         const double diff = cv_difference(ctx, &h, &e, &n);
@@ -370,7 +439,21 @@ int main(int argc, char **argv)
             yw[(i * LSSVM_OUT) + o] = y[(i * LSSVM_OUT) + o] * sqrt(opt.output_weight[o]);
         }
     }
-    fitness_ctx_t ctx = {{ds.n, x, yw}, NULL, 0, {folds, opt.naive}, opt.nu};
+    fitness_ctx_t ctx;
+    memset(&ctx, 0, sizeof ctx);
+    ctx.data = (lssvm_data_t){ds.n, x, yw};
+    ctx.cv = (lssvm_cv_t){folds, opt.naive};
+    ctx.nu = opt.nu;
+    /* gamma per output inside the fitness where its Grams allow (docs/training.md "Search") */
+    ctx.tune = (opt.max_sv > 0) && (opt.folds != 0) && !opt.naive;
+    ctx.dim = ctx.tune ? LSSVM_IN : TRAIN_DIM;
+    ctx.log_gamma_lo = opt.lo[TRAIN_DIM_GAMMA];
+    ctx.log_gamma_hi = opt.hi[TRAIN_DIM_GAMMA];
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        ctx.limit[o] = opt.bound_limit[o];
+        ctx.limited = ctx.limited || (opt.max_sv > 0 && opt.bound_limit[o] > 0.0);
+        ctx.out_scale[o] = (opt.output_weight[o] > 0.0) ? sc.sd[LSSVM_IN + o] / sqrt(opt.output_weight[o]) : 0.0;
+    }
     const double unit[LSSVM_IN] = {1, 1, 1, 1, 1, 1, 1};
     if (opt.max_sv > 0) {
         if (!lssvm_kmeans(&ctx.data, unit, opt.max_sv, &rng, centers)) {
@@ -389,9 +472,16 @@ int main(int argc, char **argv)
     }
     swarm_result_t sr;
     memset(&sr, 0, sizeof sr);
+    lssvm_hyper_t hyper;
+    double violation = 0.0;
     if (opt.fixed) {
-        position_of(&opt.fixed_hyper, sr.position);
-        sr.fitness = fitness(&ctx, sr.position);
+        hyper = opt.fixed_hyper;
+        position_of(&hyper, sr.position);
+        lssvm_weights_t w;
+        sr.fitness = lssvm_cv_mse(&ctx.data, ctx.centers, ctx.m, &hyper, &ctx.cv, ctx.limited ? &w : NULL);
+        for (size_t o = 0; ctx.limited && o < LSSVM_OUT; o++) {
+            violation = fmax(violation, bound_violation(&ctx, o, w.l1[o], w.max[o]));
+        }
         sr.evaluations = 1;
         sr.evaluations_to_best = 1;
     } else {
@@ -401,14 +491,21 @@ int main(int argc, char **argv)
         if (opt.max_sv > 0 && opt.refine > 0 && !refine(&opt, &ctx, &rng, centers, &rep, &sr)) {
             goto done;
         }
-        check_edges(&opt, sr.position, &rep);
+        /* the optimum once more: its CV MSE itself (the fitness ranks by the
+         * bound limit too) and the gammas tuned there */
+        sr.fitness = evaluate(&ctx, sr.position, &hyper, &violation);
+        check_edges(&opt, &hyper, &rep);
     }
-    lssvm_hyper_t hyper;
-    hyper_of(sr.position, opt.nu, &hyper);
     rep.search_seconds = seconds_since(&t0);
     if (!isfinite(sr.fitness)) {
         fprintf(stderr, "tire-train: no candidate could be factorised: the data are degenerate\n");
         goto done;
+    }
+    rep.bound_kept = violation <= 1.0;
+    if (ctx.limited && !rep.bound_kept) {
+        fprintf(stderr, "tire-train: warning: %s --bound-limit %g,%g,%g (fixed_bound below)\n",
+                opt.fixed ? "these hyperparameters break" : "no candidate kept; the model is the one that breaks least",
+                opt.bound_limit[0], opt.bound_limit[1], opt.bound_limit[2]);
     }
     rep.result = sr;
     rep.hyper = hyper;
@@ -424,7 +521,8 @@ int main(int argc, char **argv)
     double bias[LSSVM_OUT];
     const lssvm_data_t unweighted = {ds.n, x, y};
     if (coef == NULL || !lssvm_fit(&unweighted, ctx.centers, ctx.m, &hyper, coef, bias)) {
-        fprintf(stderr, "tire-train: the final fit failed (gamma %g)\n", hyper.gamma);
+        fprintf(stderr, "tire-train: the final fit failed (gamma %g, %g, %g)\n", hyper.gamma[0], hyper.gamma[1],
+                hyper.gamma[2]);
         goto done;
     }
     const double *sv_z = opt.max_sv ? centers : x;

@@ -16,10 +16,10 @@
 
 #define VECTOR_COUNT 48U
 /* Kernel error bound of the integer path, in units of K (docs/training.md
- * "Fixed point"): table interpolation 9.2e-7 + Q20 rounding of u and u_j
- * 2.2e-6 (2 sqrt(7) 2^-20 max(sqrt(t) e^-t)) + skipped kernels (< 2^-31) and
- * shifts < 4e-7. */
-#define FIXED_KERNEL_EPS 3.5e-6
+ * "Fixed point"): table interpolation 9.2e-7 + Q20 rounding of u 1.14e-6
+ * (2 sqrt(7) 2^-21 max(s e^-s^2): the prototypes sit on the Q20 grid, so
+ * only u is rounded) + skipped kernels (< 2^-31) and shifts < 4e-7. */
+#define FIXED_KERNEL_EPS 2.5e-6
 
 /* Input Q fractional bits, as core/tire_lssvm.h. */
 static const int input_frac[LSSVM_IN] = {24, 24, 24, 20, 20, 20, 8};
@@ -79,6 +79,19 @@ double train_far_threshold(const lssvm_data_t *d, const double *sv_z, size_t m, 
     return 4.0 * worst;
 }
 
+int train_alpha_frac(double amax)
+{
+    /* |alpha_q| < 2^23 keeps K alpha in int32 (core/tire_lssvm.c) */
+    const int af = (amax > 0.0) ? (int)floor(log2((ldexp(1.0, 23) - 1.0) / amax)) : 30;
+    return (af > 40) ? 40 : af;
+}
+
+double train_fixed_bound(double asum, double amax, size_t m)
+{
+    /* kernel error on every weight, the weights' rounding and the output's */
+    return (asum * FIXED_KERNEL_EPS) + ((double)(m + 1) * ldexp(1.0, -train_alpha_frac(amax))) + ldexp(1.0, -OUT_FRAC);
+}
+
 /* The integer tables of core/tire_lssvm.h from the float ones; false with a
  * reason when a value has no Q representation. */
 static bool build_fixed(const scaling_t *s, tables_t *t, char *err, size_t err_size)
@@ -115,9 +128,7 @@ static bool build_fixed(const scaling_t *s, tables_t *t, char *err, size_t err_s
             amax = fmax(amax, fabs(t->alpha[(j * LSSVM_OUT) + o]));
             asum += fabs(t->alpha[(j * LSSVM_OUT) + o]);
         }
-        /* |alpha_q| < 2^23 keeps K alpha in int32 (core/tire_lssvm.c) */
-        int af = (amax > 0.0) ? (int)floor(log2((ldexp(1.0, 23) - 1.0) / amax)) : 30;
-        af = (af > 40) ? 40 : af;
+        const int af = train_alpha_frac(amax);
         if (af < -16) {
             snprintf(err, err_size, "output %zu: |alpha| up to %g does not fit the fixed-point format", o, amax);
             return false;
@@ -139,7 +150,7 @@ static bool build_fixed(const scaling_t *s, tables_t *t, char *err, size_t err_s
                 return false;
             }
         }
-        t->bound[o] = (asum * FIXED_KERNEL_EPS) + ((double)(m + 1) * ldexp(1.0, -af)) + ldexp(1.0, -OUT_FRAC);
+        t->bound[o] = train_fixed_bound(asum, amax, m);
         /* fallback link k_o q_o + c_o r_o (Table 1): q in Q24, r in Q20, F in Q15 */
         for (size_t k = 0; k < 2; k++) {
             const int frac = input_frac[o + (3 * k)];
@@ -179,7 +190,9 @@ bool train_build_tables(const scaling_t *s, const double *sv_z, size_t m, const 
     }
     for (size_t j = 0; j < m; j++) {
         for (size_t i = 0; i < LSSVM_IN; i++) {
-            t->sv_u[(j * LSSVM_IN) + i] = sv_z[(j * LSSVM_IN) + i] / ks[i];
+            /* on the Q20 grid of the integer path, so that sv_q holds it exactly
+             * (a move of at most 2^-21 kernel units: the fit does not notice) */
+            t->sv_u[(j * LSSVM_IN) + i] = ldexp(nearbyint(ldexp(sv_z[(j * LSSVM_IN) + i] / ks[i], U_FRAC)), -U_FRAC);
         }
     }
     for (size_t o = 0; o < LSSVM_OUT; o++) {
@@ -261,11 +274,12 @@ static void print_provenance(FILE *f, const provenance_t *p)
             " * Settings: %s\n"
             " * Training rows %zu, data FNV-1a-64 %016llx, seed %llu, %s CV (%zu folds),\n"
             " * CV MSE %.6e on z-scored outputs after %zu evaluations.\n"
-            " * gamma %.9g; length scales in z-score units, K = exp(-sum_i (z_i - z'_i)^2 / (2 sigma_i^2)):\n"
+            " * gamma (F_Ax, F_Az, M_A) %.9g, %.9g, %.9g; length scales in z-score units,\n"
+            " * K = exp(-sum_i (z_i - z'_i)^2 / (2 sigma_i^2)):\n"
             " *  ",
             TRAINER_VERSION, p->opt->command, p->ds->n, (unsigned long long)p->ds->hash,
             (unsigned long long)p->opt->seed, p->opt->naive ? "naive" : "exact", p->folds, p->cv_mse, p->evaluations,
-            p->hyper.gamma);
+            p->hyper.gamma[0], p->hyper.gamma[1], p->hyper.gamma[2]);
     for (size_t i = 0; i < LSSVM_IN; i++) {
         fprintf(f, " %s %.6g", dataset_column_names[i], p->hyper.sigma[i]);
     }
@@ -312,8 +326,8 @@ void train_core_view(const tables_t *t, const provenance_t *p, tire_lssvm_t *c)
     }
     c->far_t = t->far_t;
     c->far_t_q = t->far_t_q;
-    c->gamma = p->hyper.gamma;
-    c->sigma = train_sigma_mean(p->hyper.sigma);
+    c->gamma = train_geo_mean(p->hyper.gamma, LSSVM_OUT);
+    c->sigma = train_geo_mean(p->hyper.sigma, LSSVM_IN);
     c->train_rows = (uint32_t)p->ds->n;
     c->cv_folds = (uint32_t)p->folds;
     c->cv_mse = p->cv_mse;
@@ -322,13 +336,13 @@ void train_core_view(const tables_t *t, const provenance_t *p, tire_lssvm_t *c)
     }
 }
 
-double train_sigma_mean(const double sigma[LSSVM_IN])
+double train_geo_mean(const double *v, size_t n)
 {
     double s = 0.0;
-    for (size_t i = 0; i < LSSVM_IN; i++) {
-        s += log(sigma[i]);
+    for (size_t i = 0; i < n; i++) {
+        s += log(v[i]);
     }
-    return exp(s / LSSVM_IN);
+    return exp(s / (double)n);
 }
 
 static bool emit_model(const char *dir, const tables_t *t, const provenance_t *p)
@@ -407,7 +421,8 @@ static bool emit_model(const char *dir, const tables_t *t, const provenance_t *p
     }
     fprintf(f, "},\n    %lluULL", t->far_t_q);
     fprintf(f, ",\n    TIRE_R(%.17g),\n    TIRE_R(%.17g),\n    %zuU,\n    %zuU,\n    TIRE_R(%.17g),\n    ",
-            p->hyper.gamma, train_sigma_mean(p->hyper.sigma), p->ds->n, p->folds, p->cv_mse);
+            train_geo_mean(p->hyper.gamma, LSSVM_OUT), train_geo_mean(p->hyper.sigma, LSSVM_IN), p->ds->n, p->folds,
+            p->cv_mse);
     print_vec_r(f, t->bound, LSSVM_OUT);
     fprintf(f, ",\n    ");
     print_vec_r(f, p->hyper.sigma, LSSVM_IN);

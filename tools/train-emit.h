@@ -80,10 +80,17 @@ bool train_build_tables(const scaling_t *s, const double *sv_z, size_t m, const 
                         const double bias[LSSVM_OUT], const double sigma[LSSVM_IN], double far_t, tables_t *t,
                         char *err, size_t err_size);
 void train_free_tables(tables_t *t);
+/* The fixed-point format of an output's weights when they reach |alpha| amax:
+ * the fractional bits (alpha_frac, below -16 means no representation). */
+int train_alpha_frac(double amax);
+/* The stated bound of |fixed - double| of an output (its units) for m
+ * support vectors whose weights sum to asum in magnitude, the largest amax. */
+double train_fixed_bound(double asum, double amax, size_t m);
 /* A core model over the tables (the trainer links the double core). */
 void train_core_view(const tables_t *t, const provenance_t *p, tire_lssvm_t *c);
-/* The geometric mean of the length scales (tire_lssvm_t's sigma). */
-double train_sigma_mean(const double sigma[LSSVM_IN]);
+/* The geometric mean of v[0..n): tire_lssvm_t's gamma and sigma, one number
+ * for the per-output penalties and the per-input length scales. */
+double train_geo_mean(const double *v, size_t n);
 
 /* Writes the temporaries of DIR/tire_lssvm_model.c and DIR/tire_lssvm_vectors.h
  * (test vectors drawn from vectors_from); train_emit_commit then renames both

@@ -14,7 +14,9 @@
 #define DEFAULT_BUDGET 400U
 #define DEFAULT_REFINE 200U
 #define DEFAULT_PARTICLES 20U
-#define DEFAULT_NU 1e-3
+#define DEFAULT_NU 1e-2
+/* The fixed-point accuracy the emitted model must state: 10 N, 10 N, 1 N m. */
+static const double default_bound_limit[LSSVM_OUT] = {10.0, 10.0, 1.0};
 /* Search box in log10: sigma 0.1 .. 100 z-units, gamma 0.1 .. 1e7. */
 #define BOX_SIGMA_LO -1.0
 #define BOX_SIGMA_HI 2.0
@@ -34,15 +36,19 @@ static const char usage[] =
     "  --optimizer LIST     hpso (default) | pso | random | grid, or several, comma-separated: each runs\n"
     "                       on the same budget and seed, the best optimum is used\n"
     "  --budget B           fitness evaluations per optimizer (default 400)\n"
-    "  --refine R           fixed-size: then k-means again in the optimum's scaled space and R more\n"
-    "                       evaluations of the best optimizer around it (default 200; 0: none)\n"
+    "  --refine R           fixed-size: then the prototypes again, in the optimum's scaled space, and R\n"
+    "                       more evaluations of the best optimizer around it (default 200; 0: none)\n"
+    "  --prototypes ols|kmeans  how they are placed there: orthogonal least squares over 1000 rows\n"
+    "                       (default) or k-means; the search itself starts from k-means on the z-scores\n"
     "  --particles S        swarm size, and the batch of random search (default 20: two groups of 10)\n"
     "  --iterations T       t_max of the swarms (default: as many as the budget allows)\n"
     "  --target MSE         precision target: stop when the CV MSE reaches it (default 0: none)\n"
     "  --sigma-range LO:HI  search box of the length scales, z-units (default 0.1:100)\n"
     "  --gamma-range LO:HI  search box of gamma (default 0.1:1e7)\n"
-    "  --nu V               fixed-size: ridge on the prototype weights, (K_cc + V I) / gamma (default 1e-3)\n"
+    "  --nu V               fixed-size: ridge on the prototype weights, (K_cc + V I) / gamma (default 0.01)\n"
     "  --output-weights A,B,C  weights of the F_Ax, F_Az, M_A validation MSEs in the fitness (default 1,1,1)\n"
+    "  --bound-limit A,B,C  fixed-size: candidates whose fixed-point tables would state a bound above\n"
+    "                       A N, B N, C N m rank behind every one that keeps them (default 10,10,1; 0: no limit)\n"
     "  --fixed G,S[,S..]    skip the search: gamma G and one length scale S, or seven (one per input)\n"
     "  --seed N             shuffle, prototypes and optimizer (default 1)\n"
     "  --threads N          fitness evaluations in parallel (default: all cores; results identical)\n"
@@ -110,29 +116,45 @@ static void parse_fixed(const char *val, lssvm_hyper_t *h)
     if (count != 2 && count != LSSVM_IN + 1) {
         fail_usage("--fixed takes GAMMA,SIGMA or GAMMA and seven SIGMAs, not '%s'", val);
     }
-    h->gamma = number("--fixed", parts[0], 1e-6, 1e12);
+    const double g = number("--fixed", parts[0], 1e-6, 1e12);
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        h->gamma[o] = g;
+    }
     for (size_t i = 0; i < LSSVM_IN; i++) {
         h->sigma[i] = number("--fixed", parts[(count == 2) ? 1 : (i + 1)], 1e-4, 1e4);
+    }
+}
+
+/* A,B,C: three non-negative numbers. */
+static void parse_three(const char *opt, const char *val, double w[LSSVM_OUT])
+{
+    size_t commas = 0;
+    for (const char *c = val; *c != '\0'; c++) {
+        commas += (*c == ',') ? 1U : 0U;
+    }
+    if (commas != LSSVM_OUT - 1) {
+        char msg[300];
+        snprintf(msg, sizeof msg, "%s takes three numbers A,B,C, not '%s'", opt, val);
+        fail_usage("%s", msg);
+    }
+    char buf[256];
+    snprintf(buf, sizeof buf, "%s", val);
+    char *field = buf;
+    for (size_t k = 0; k < LSSVM_OUT; k++) {
+        char *comma = strchr(field, ',');
+        if (comma != NULL) {
+            *comma = '\0';
+        }
+        w[k] = number(opt, field, 0.0, 1e6);
+        field = (comma != NULL) ? comma + 1 : field;
     }
 }
 
 /* --output-weights A,B,C: three non-negative weights, not all zero, scaled to sum to 3. */
 static void parse_weights(const char *val, double w[LSSVM_OUT])
 {
-    char buf[256];
-    snprintf(buf, sizeof buf, "%s", val);
-    size_t count = 0;
-    double sum = 0.0;
-    for (char *save = NULL, *tok = strtok_r(buf, ",", &save); tok != NULL; tok = strtok_r(NULL, ",", &save)) {
-        if (count == LSSVM_OUT) {
-            fail_usage("--output-weights takes three weights A,B,C, not '%s'", val);
-        }
-        w[count] = number("--output-weights", tok, 0.0, 1e6);
-        sum += w[count++];
-    }
-    if (count != LSSVM_OUT) {
-        fail_usage("--output-weights takes three weights A,B,C, not '%s'", val);
-    }
+    parse_three("--output-weights", val, w);
+    const double sum = w[0] + w[1] + w[2];
     if (!(sum > 0.0)) {
         fail_usage("--output-weights: '%s' weighs no output", val);
     }
@@ -187,8 +209,13 @@ static void describe_command(train_options_t *o)
                      o->output_weight[1], o->output_weight[2]);
         len += (w > 0) ? (size_t)w : 0;
     }
+    if (o->max_sv > 0 && len < size) {
+        w = snprintf(o->command + len, size - len, " --bound-limit %g,%g,%g", o->bound_limit[0], o->bound_limit[1],
+                     o->bound_limit[2]);
+        len += (w > 0) ? (size_t)w : 0;
+    }
     if (o->fixed && len < size) {
-        w = snprintf(o->command + len, size - len, " --fixed %.17g", o->fixed_hyper.gamma);
+        w = snprintf(o->command + len, size - len, " --fixed %.17g", o->fixed_hyper.gamma[0]);
         len += (w > 0) ? (size_t)w : 0;
         for (size_t i = 0; i < LSSVM_IN && len < size; i++) {
             w = snprintf(o->command + len, size - len, ",%.17g", o->fixed_hyper.sigma[i]);
@@ -202,9 +229,10 @@ static void describe_command(train_options_t *o)
     }
     if (len < size) {
         snprintf(o->command + len, size - len,
-                 " --budget %zu --refine %zu --particles %zu --iterations %zu --target %g --sigma-range %g:%g"
-                 " --gamma-range %g:%g",
-                 o->budget, o->max_sv ? o->refine : 0U, o->particles, o->iterations, o->target, pow(10.0, o->lo[0]), pow(10.0, o->hi[0]),
+                 " --budget %zu --refine %zu --prototypes %s --particles %zu --iterations %zu --target %g"
+                 " --sigma-range %g:%g --gamma-range %g:%g",
+                 o->budget, o->max_sv ? o->refine : 0U, (o->prototypes == TRAIN_PROTOTYPES_OLS) ? "ols" : "kmeans",
+                 o->particles, o->iterations, o->target, pow(10.0, o->lo[0]), pow(10.0, o->hi[0]),
                  pow(10.0, o->lo[TRAIN_DIM_GAMMA]), pow(10.0, o->hi[TRAIN_DIM_GAMMA]));
     }
 }
@@ -221,6 +249,7 @@ void train_parse(int argc, char **argv, train_options_t *o)
     o->nu = DEFAULT_NU;
     for (size_t k = 0; k < LSSVM_OUT; k++) {
         o->output_weight[k] = 1.0;
+        o->bound_limit[k] = default_bound_limit[k];
     }
     o->seed = 1;
     for (size_t i = 0; i < LSSVM_IN; i++) {
@@ -281,6 +310,14 @@ void train_parse(int argc, char **argv, train_options_t *o)
             o->budget = (size_t)whole(opt, val, 4, 1e7);
         } else if (strcmp(opt, "--refine") == 0) {
             o->refine = (size_t)whole(opt, val, 0, 1e7);
+        } else if (strcmp(opt, "--prototypes") == 0) {
+            if (strcmp(val, "ols") == 0) {
+                o->prototypes = TRAIN_PROTOTYPES_OLS;
+            } else if (strcmp(val, "kmeans") == 0) {
+                o->prototypes = TRAIN_PROTOTYPES_KMEANS;
+            } else {
+                fail_usage("--prototypes takes ols or kmeans, not '%s'", val);
+            }
         } else if (strcmp(opt, "--target") == 0) {
             o->target = number(opt, val, 0, 1e9);
         } else if (strcmp(opt, "--sigma-range") == 0) {
@@ -295,6 +332,8 @@ void train_parse(int argc, char **argv, train_options_t *o)
             parse_range(opt, val, 1e-6, 1e12, &o->lo[TRAIN_DIM_GAMMA], &o->hi[TRAIN_DIM_GAMMA]);
         } else if (strcmp(opt, "--nu") == 0) {
             o->nu = number(opt, val, 1e-12, 1e3);
+        } else if (strcmp(opt, "--bound-limit") == 0) {
+            parse_three(opt, val, o->bound_limit);
         } else if (strcmp(opt, "--output-weights") == 0) {
             parse_weights(val, o->output_weight);
         } else if (strcmp(opt, "--fixed") == 0) {

@@ -19,6 +19,8 @@
 #define TRAIN_DIM_GAMMA LSSVM_IN
 #define TRAIN_OPTIMIZERS_MAX 4U
 
+typedef enum { TRAIN_PROTOTYPES_OLS, TRAIN_PROTOTYPES_KMEANS } train_prototypes_t;
+
 typedef struct {
     const char *data;
     const char *test;
@@ -33,11 +35,13 @@ typedef struct {
     size_t iterations; /* 0: as many as the budget allows */
     size_t budget;
     size_t refine;     /* fixed-size: evaluations after the prototypes are placed in the optimum's scaled space */
+    train_prototypes_t prototypes; /* how they are placed there */
     double target;
     bool fixed;
     lssvm_hyper_t fixed_hyper;
     double nu;
     double output_weight[LSSVM_OUT]; /* of each output's MSE in the fitness, summing to 3 */
+    double bound_limit[LSSVM_OUT];   /* fixed-size: most stated fixed-point bound per output; 0: none */
     double lo[TRAIN_DIM]; /* search box, log10 */
     double hi[TRAIN_DIM];
     uint64_t seed;

@@ -195,6 +195,13 @@ bool report_evaluate(report_t *rep)
 
 /* -------------------------------------------------------- stdout --- */
 
+/* A coordinate of report_t's edges: sigma_i (i < 7) or the gamma of an output. */
+static const char *edge_name(size_t d)
+{
+    static const char *const gamma_names[LSSVM_OUT] = {"gamma_Fx", "gamma_Fz", "gamma_M"};
+    return (d < LSSVM_IN) ? dataset_column_names[d] : gamma_names[d - LSSVM_IN];
+}
+
 static const char *phase(const swarm_result_t *r, swarm_kind_t kind)
 {
     return (kind == SWARM_HPSO) ? (r->merged ? ", merged" : ", two groups") : "";
@@ -215,8 +222,9 @@ void report_print(const train_options_t *opt, const report_t *rep, FILE *out)
         fprintf(out, "refined          cv_mse %.9e after %zu evaluations with the prototypes re-placed: %s\n",
                 rep->refine_result.fitness, rep->refine_len, rep->refined ? "used" : "not lower, not used");
     }
-    fprintf(out, "cv_mse           %.9e (%s, %zu folds)\ngamma            %.9g\nsigma           ", r->fitness,
-            opt->naive ? "naive" : "exact", rep->folds, rep->hyper.gamma);
+    fprintf(out, "cv_mse           %.9e (%s, %zu folds)\ngamma            %.9g %.9g %.9g (F_Ax, F_Az, M_A)\nsigma           ",
+            r->fitness, opt->naive ? "naive" : "exact", rep->folds, rep->hyper.gamma[0], rep->hyper.gamma[1],
+            rep->hyper.gamma[2]);
     for (size_t i = 0; i < LSSVM_IN; i++) {
         fprintf(out, " %s %.6g", dataset_column_names[i], rep->hyper.sigma[i]);
     }
@@ -225,8 +233,7 @@ void report_print(const train_options_t *opt, const report_t *rep, FILE *out)
         fprintf(out, "nu               %g\n", rep->hyper.nu);
     }
     for (size_t e = 0; e < rep->edge_count; e++) {
-        const size_t d = rep->edges[e];
-        fprintf(out, "on_edge          %s\n", (d == TRAIN_DIM_GAMMA) ? "gamma" : dataset_column_names[d]);
+        fprintf(out, "on_edge          %s\n", edge_name(rep->edges[e]));
     }
     fprintf(out, "search_seconds   %.4f\n", rep->search_seconds);
     if (opt->check) {
@@ -314,15 +321,15 @@ bool report_json(const train_options_t *opt, const report_t *rep)
             rep->tables->m, rep->folds);
     fprintf(f, "  \"optimizer\": \"%s\",\n  \"evaluations\": %zu,\n  \"evaluations_to_best\": %zu,\n",
             opt->fixed ? "none" : swarm_kind_name(opt->kinds[rep->best_kind]), r->evaluations, r->evaluations_to_best);
-    fprintf(f, "  \"cv_mse\": %.9g,\n  \"gamma\": %.9g,\n  \"nu\": %.9g,\n  \"sigma\": {", r->fitness, rep->hyper.gamma,
-            rep->hyper.nu);
+    fprintf(f, "  \"cv_mse\": %.9g,\n  \"gamma\": ", r->fitness);
+    json_array(f, rep->hyper.gamma, LSSVM_OUT);
+    fprintf(f, ",\n  \"nu\": %.9g,\n  \"sigma\": {", rep->hyper.nu);
     for (size_t i = 0; i < LSSVM_IN; i++) {
         fprintf(f, "%s\"%s\": %.9g", i ? ", " : "", dataset_column_names[i], rep->hyper.sigma[i]);
     }
     fprintf(f, "},\n  \"on_edge\": [");
     for (size_t e = 0; e < rep->edge_count; e++) {
-        const size_t d = rep->edges[e];
-        fprintf(f, "%s\"%s\"", e ? ", " : "", (d == TRAIN_DIM_GAMMA) ? "gamma" : dataset_column_names[d]);
+        fprintf(f, "%s\"%s\"", e ? ", " : "", edge_name(rep->edges[e]));
     }
     fprintf(f, "],\n  \"compared\": [");
     for (size_t k = 0; !opt->fixed && k < opt->kind_count; k++) {
@@ -406,7 +413,9 @@ static void write_script(FILE *g, const char *data, const train_options_t *opt, 
     fprintf(g, "set output '%s/%s.tmp'\n", opt->plot, figures[0]);
     fprintf(g, "set title 'tire-train: best CV MSE against evaluations (%zu rows, %zu support vectors)'\n",
             rep->train->n, rep->tables->m);
-    fprintf(g, "set logscale y\nset xlabel 'fitness evaluations'\nset ylabel 'best CV MSE (z-scored outputs)'\n");
+    /* candidates that break the bound limit rank at 1e3 and more: above the plot */
+    fprintf(g, "set logscale y\nset yrange [:1]\nset xlabel 'fitness evaluations'\n"
+               "set ylabel 'best CV MSE (z-scored outputs)'\n");
     if (opt->fixed) {
         fprintf(g, "unset logscale y\nset xrange [0:1]\nset yrange [0:1]\n"
                    "set label 1 'fixed hyperparameters (--fixed): no search' at graph 0.3, graph 0.5\n"

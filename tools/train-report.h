@@ -34,10 +34,11 @@ typedef struct {
     size_t refine_len;
     swarm_result_t refine_result;
     bool refined;            /* the refinement found a lower CV MSE: its prototypes and optimum are used */
+    bool bound_kept;         /* the optimum keeps --bound-limit (when one applies) */
     swarm_result_t result;
     lssvm_hyper_t hyper;
     size_t folds;
-    size_t edges[TRAIN_DIM]; /* coordinates of the optimum on a wall of the box */
+    size_t edges[LSSVM_IN + LSSVM_OUT]; /* on a wall of the box: sigma_i (i < 7), gamma of output i - 7 */
     size_t edge_count;
     double search_seconds;
     double run_seconds;
