@@ -40,6 +40,10 @@
 /* The most a tractor drivetrain accelerates a wheel: 100 rad/s^2 is 36 m/s^2
  * at the tread (an assumption, generous: field tractors reach a few m/s^2). */
 #define WHEEL_ACCEL_MAX 100.0
+/* The steepest load change a wheel's load signal carries: 1 kN per 10 ms
+ * frame, the slope of a 15 Hz +-1 kN oscillation (tools/scenarios). */
+#define LOAD_RATE_MAX 1.0e5
+#define WHEEL_INERTIA_KGM2 1.27 /* rim and ring, paper Table 1: 0.461 + 0.809 */
 #define TWO_PI 6.283185307179586
 
 static const char usage[] =
@@ -129,12 +133,14 @@ static void draw_manoeuvre(rng_t *r, manoeuvre_t *m)
     m->start_s = uniform(r, 0.05, 0.2);
     /* Loads and slips change over 20-150 ms, as a vehicle's do: an
      * instantaneous kN step would fill the data with transients no vehicle
-     * input produces. Slip changes are slowed to keep the rim's angular
-     * acceleration within WHEEL_ACCEL_MAX. */
+     * input produces. Load changes are slowed to LOAD_RATE_MAX and slip
+     * changes to keep the rim's angular acceleration within WHEEL_ACCEL_MAX. */
     const double dw = fabs(rim_speed(m->v_mps, m->slip1) - rim_speed(m->v_mps, m->slip0));
+    const double dload = fabs(m->load1 - m->load0);
     switch (m->kind) {
     case MAN_RAMP:
-        m->ramp_s = uniform(r, 0.03, 0.15);
+        /* a raised cosine over T peaks at pi/2 dload/T */
+        m->ramp_s = fmax(uniform(r, 0.03, 0.15), 1.5707963267948966 * dload / LOAD_RATE_MAX);
         /* a raised cosine over T peaks at pi/2 dw/T */
         m->slip_ramp_s = fmax(m->ramp_s, 1.5707963267948966 * dw / WHEEL_ACCEL_MAX);
         break;
@@ -155,19 +161,22 @@ static void draw_manoeuvre(rng_t *r, manoeuvre_t *m)
         /* The slip changes by at most 0.3 within 50-100 ms (an unbounded change
          * in two 10 ms frames stepped the rim by 10 rad/s and filled the data
          * with link rates no vehicle produces). */
-        m->ramp_s = uniform(r, 0.02, 0.1);
+        m->ramp_s = fmax(uniform(r, 0.02, 0.1), dload / LOAD_RATE_MAX);
         m->slip1 = fmin(0.6, fmax(-0.3, m->slip0 + uniform(r, -0.3, 0.3)));
         m->slip_ramp_s = fmax(uniform(r, 0.05, 0.1),
                               fabs(rim_speed(m->v_mps, m->slip1) - rim_speed(m->v_mps, m->slip0)) / WHEEL_ACCEL_MAX);
         break;
     case MAN_BUS_OSCILLATION:
-        /* at most 60 % of the mean load: the wheel keeps its contact */
-        m->amp = fmin(uniform(r, 200.0, 1500.0), 0.6 * m->load0);
+        /* at most 60 % of the mean load (the wheel keeps its contact) and a
+         * slope 2 pi f A within LOAD_RATE_MAX */
         m->freq_hz = uniform(r, 1.0, 20.0);
+        m->amp = fmin(fmin(uniform(r, 200.0, 1500.0), 0.6 * m->load0), LOAD_RATE_MAX / (TWO_PI * m->freq_hz));
         break;
     case MAN_SPEED_RIPPLE:
-        m->amp = uniform(r, 0.005, 0.03);
+        /* a relative ripple a at f accelerates the rim by a omega 2 pi f */
         m->freq_hz = uniform(r, 10.0, 40.0);
+        m->amp = fmin(uniform(r, 0.005, 0.03),
+                      WHEEL_ACCEL_MAX / (rim_speed(m->v_mps, m->slip0) * TWO_PI * m->freq_hz));
         break;
     case MAN_TORQUE_RIPPLE:
     default:
@@ -235,6 +244,7 @@ static void record_run(rng_t *r, state_t *pool)
     manoeuvre_t m;
     draw_manoeuvre(r, &m);
     double torque0 = 0.0;
+    double ripple_nm = 0.0;
     size_t n = 0;
     for (unsigned k = 0; k < RUN_STEPS; k++) {
         const double t = k * FINE_STEP_S;
@@ -252,11 +262,13 @@ static void record_run(rng_t *r, state_t *pool)
             /* the wheel-speed signal is lost: the rim turns under the drive torque */
             in.wheel_speed_radps = tire_nan();
             in.drive_torque_valid = true;
-            in.drive_torque_nm = (tire_real_t)(torque0 * (1.0 + (m.amp * sin(TWO_PI * m.freq_hz * tf))));
+            in.drive_torque_nm = (tire_real_t)(torque0 + (ripple_nm * sin(TWO_PI * m.freq_hz * tf)));
         }
         (void)tire_step(&model, &in, &out);
         if (m.kind == MAN_TORQUE_RIPPLE && t < TORQUE_MODE_S) {
             torque0 = (double)out.wheel_torque_nm; /* what the soil resists with at the switch */
+            /* the ripple accelerates rim and ring by at most WHEEL_ACCEL_MAX */
+            ripple_nm = fmin(m.amp * fabs(torque0), WHEEL_ACCEL_MAX * WHEEL_INERTIA_KGM2);
         }
         if ((k % RECORD_EVERY) == 0U) {
             tire_link_state_t ls;
@@ -556,7 +568,7 @@ int main(int argc, char **argv)
         return 1;
     }
     /* Manoeuvres: enough that each drawn state is rarely drawn twice. */
-    const size_t runs_train = 60 + (n_train / 25);
+    const size_t runs_train = 60 + (n_train / 10);
     const size_t runs_test = (n_test > 0) ? (20 + (n_test / 25)) : 0;
     /* pool: [rig-sweep steady states][training manoeuvres][test manoeuvres] */
     state_t *pool = malloc((SWEEP_STATES + ((runs_train + runs_test) * STATES_PER_RUN)) * sizeof *pool);
