@@ -45,6 +45,11 @@ datagen_repro() {
     ! cmp -s "$tmp/d.csv" "$tmp/d3.csv"
 }
 check "datagen: same seed same bytes, other seed other data" datagen_repro
+datagen_transients() { # bus-like transients recorded, and bounded (the load and wheel limits)
+    awk -F, 'NR > 1 { a = ($5 < 0) ? -$5 : $5; if (a > 0.1) big++; if (a > m) m = a }
+             END { print big " rows with |dvz| > 0.1 m/s, largest " m; exit !(big >= 3 && m < 2) }' "$tmp/d.csv"
+}
+check "datagen: link rates of bus-like transients present and bounded" datagen_transients
 check "datagen: bad option" expect 2 "unknown option '--rows'" -- "$GEN" --rows 5
 check "datagen: test rows need a file" expect 2 'needs --test-out' -- "$GEN" --out "$tmp/x.csv"
 check "datagen: option without value" expect 2 "option '--seed' needs a value" -- "$GEN" --seed
@@ -175,11 +180,21 @@ check "bad CSV: Inf" expect 1 'inf.csv:32: column Fz_N: not a finite number' -- 
 head -11 "$tmp/d.csv" >"$tmp/few.csv"
 check "bad CSV: too few rows" expect 1 'few.csv:11: 10 data rows, need at least 20' -- "$TRAIN" --data "$tmp/few.csv" --quiet
 awk -F, -v OFS=, 'NR>1 { $7 = 110 } 1' "$tmp/d200.csv" >"$tmp/const.csv"
-check "bad CSV: constant column" expect 1 'column p_kpa is constant' -- "$TRAIN" --data "$tmp/const.csv" --quiet
+check "bad CSV: constant column (zero variance)" expect 1 'const.csv: column 7 \(p_kpa\) is constant \(110\): it cannot be scaled' -- "$TRAIN" --data "$tmp/const.csv" --quiet
 { head -31 "$tmp/d.csv"; sed -n 5p "$tmp/d.csv" | awk -F, -v OFS=, '{ $8 = $8 + 1; print }'; } >"$tmp/dup.csv"
 check "bad CSV: duplicate inputs" expect 1 'dup.csv:32: same inputs as line 5' -- "$TRAIN" --data "$tmp/dup.csv" --quiet
 { echo "dx,dz"; tail -n +2 "$tmp/d200.csv"; } >"$tmp/hdr.csv"
-check "bad CSV: header" expect 1 'hdr.csv:1: header must be exactly' -- "$TRAIN" --data "$tmp/hdr.csv" --quiet
+check "bad CSV: header" expect 1 "hdr.csv:1: header: column 1 is 'dx', expected 'dx_m'" -- "$TRAIN" --data "$tmp/hdr.csv" --quiet
+sed '1s/dtheta_rad/dtheta_deg/' "$tmp/d200.csv" >"$tmp/deg.csv"
+check "test CSV with other columns than the training CSV" expect 1 "deg.csv:1: header: column 3 is 'dtheta_deg', expected 'dtheta_rad'" -- "$TRAIN" --data "$tmp/d200.csv" --test "$tmp/deg.csv" --max-sv 8 --budget 8 --refine 0 --quiet
+sed '1s/,M_Nm$//; 2,$s/,[^,]*$//' "$tmp/d200.csv" >"$tmp/nine.csv"
+check "test CSV with a column less" expect 1 "nine.csv:1: header: 9 columns, expected 10" -- "$TRAIN" --data "$tmp/d200.csv" --test "$tmp/nine.csv" --max-sv 8 --budget 8 --refine 0 --quiet
+test_rows_only() { # a held-out set may have one pressure and repeated inputs
+    { head -101 "$tmp/t.csv" | awk -F, -v OFS=, 'NR > 1 { $7 = 110 } 1'; sed -n 5p "$tmp/t.csv" | awk -F, -v OFS=, '{ $7 = 110; print }'; } >"$tmp/t110.csv"
+    "$TRAIN" --data "$tmp/d200.csv" --test "$tmp/t110.csv" --max-sv 8 --budget 8 --refine 0 --quiet >"$tmp/o.txt" 2>&1 || { cat "$tmp/o.txt"; return 1; }
+    grep -q '^test_rows        101 ' "$tmp/o.txt"
+}
+check "test CSV with one pressure and a repeated row: accepted (only training data must vary)" test_rows_only
 check "missing file" expect 1 "/nonexistent.csv: cannot open" -- "$TRAIN" --data /nonexistent.csv
 check "no --data" expect 2 'data FILE is required' -- "$TRAIN"
 check "bad --cv" expect 2 'kfold:K or loo' -- "$TRAIN" --data "$tmp/d.csv" --cv 5
@@ -253,6 +268,86 @@ emit_checked_first() { # an unwritable --emit is found before the search, not af
     [ "$(cat "$tmp/left/tire_lssvm_model.c.tmp")" = leftover ] && [ "$(ls -A "$tmp/left" | wc -l)" -eq 1 ]
 }
 check "unwritable --emit found before the search, nothing written" emit_checked_first
+
+json_report() { # --json: the report for machines, the same numbers as stdout
+    "$TRAIN" --data "$tmp/d.csv" --test "$tmp/t.csv" --max-sv 16 --budget 40 --refine 20 --quiet \
+        --json "$tmp/r.json" >"$tmp/r.txt" 2>/dev/null || return 1
+    [ ! -e "$tmp/r.json.tmp" ] || return 1
+    /usr/bin/python3 - "$tmp/r.json" "$tmp/r.txt" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+text = {l.split()[0]: l.split() for l in open(sys.argv[2]) if l.strip()}
+assert r["support_vectors"] == 16 and r["folds"] == 5 and r["rows"] == 300, r
+assert abs(r["cv_mse"] - float(text["cv_mse"][1])) <= 1e-9 * r["cv_mse"], (r["cv_mse"], text["cv_mse"])
+assert len(r["gamma"]) == 3 and len(r["sigma"]) == 7 and len(r["fixed_bound"]) == 3
+assert abs(r["test"]["lssvm"]["nrmse"][1] - float(text["test_Fz"][3])) < 1e-4
+assert r["evaluations"] == 60
+PY
+}
+check "--json: the report as JSON, agreeing with stdout" json_report
+provenance() { # the emitted model states its settings, length scales and weight ratio
+    mkdir -p "$tmp/pv"
+    "$TRAIN" --data "$tmp/d.csv" --max-sv 16 --budget 20 --refine 0 --quiet --emit "$tmp/pv" >/dev/null 2>&1 || return 1
+    grep -q 'Settings: tire-train --max-sv 16 --cv kfold:5 --seed 1 --nu 0.01 --output-weights 1,1,1 --bound-limit 10,10,1' "$tmp/pv/tire_lssvm_model.c" &&
+        grep -qE '^ \*   dx_m [0-9.e+-]+ dz_m .* p_kpa [0-9.e+-]+$' "$tmp/pv/tire_lssvm_model.c" &&
+        grep -qE 'max \|alpha\| / max \|y\| = [0-9.e+-]+, [0-9.e+-]+, [0-9.e+-]+$' "$tmp/pv/tire_lssvm_model.c" &&
+        grep -qE 'gamma \(F_Ax, F_Az, M_A\) [0-9.e+-]+, [0-9.e+-]+, [0-9.e+-]+;' "$tmp/pv/tire_lssvm_model.c"
+}
+check "emitted provenance: settings, one length scale per input, per-output gamma, max |alpha| / max |y|" provenance
+exact_at_optimum() { # after a search with gamma tuned per output, exact = naive CV there
+    "$TRAIN" --data "$tmp/d.csv" --max-sv 16 --budget 40 --refine 20 --check-cv --quiet >"$tmp/c.txt" 2>/dev/null || return 1
+    awk '/^cv_check/ { found = 1; print; exit !($NF + 0 <= 1e-9) } END { if (!found) exit 1 }' "$tmp/c.txt"
+}
+check "exact = naive CV at the searched optimum (per-output gamma, re-placed prototypes): within 1e-9" exact_at_optimum
+
+plots() { # --plot DIR: three PNGs drawn by gnuplot, one line per optimizer compared
+    mkdir -p "$tmp/plots"
+    "$TRAIN" --data "$tmp/d.csv" --test "$tmp/t.csv" --max-sv 16 --budget 40 --refine 20 --optimizer hpso,random \
+        --quiet --plot "$tmp/plots" >"$tmp/p.txt" 2>"$tmp/p.err" || { cat "$tmp/p.err"; return 1; }
+    for f in convergence predicted_vs_true residuals; do
+        [ "$(head -c 4 "$tmp/plots/$f.png" | od -An -c | tr -d ' ')" = "211PNG" ] || { echo "$f.png is not a PNG"; return 1; }
+    done
+    [ "$(ls "$tmp/plots" | wc -l)" -eq 3 ] && grep -q '^compared_hpso ' "$tmp/p.txt" && grep -q '^compared_random ' "$tmp/p.txt"
+}
+check "--plot: convergence, predicted vs true, residuals (PNG), optimizers compared" plots
+check "--plot without gnuplot: named, nothing run" expect 1 "--plot needs gnuplot .*: install the Debian package gnuplot-nox" -- \
+    env GNUPLOT=/nonexistent/gnuplot "$TRAIN" --data "$tmp/d.csv" --max-sv 8 --quiet --plot "$tmp/plots"
+failed_run_writes_nothing() { # a run that fails leaves no JSON, no figure, no temporary
+    mkdir -p "$tmp/np"
+    "$TRAIN" --data "$tmp/nan.csv" --quiet --json "$tmp/np/r.json" --plot "$tmp/np" >/dev/null 2>&1 && return 1
+    [ "$(ls -A "$tmp/np" | wc -l)" -eq 0 ]
+}
+check "a failing run writes no --json and no --plot file" failed_run_writes_nothing
+
+bound_limit() { # the stated fixed-point bound stays within --bound-limit
+    "$TRAIN" --data "$tmp/d.csv" --max-sv 16 --budget 60 --refine 0 --bound-limit 4,4,0.4 --quiet >"$tmp/b.txt" 2>&1 || return 1
+    awk '/^fixed_bound/ { print; exit !($2 <= 4 && $4 <= 4 && $6 <= 0.4) }' "$tmp/b.txt"
+}
+check "--bound-limit 4,4,0.4: the model states at most 4 N, 4 N, 0.4 N m" bound_limit
+unreachable_limit() { # a limit no candidate meets: a warning, the least-breaking model
+    "$TRAIN" --data "$tmp/d.csv" --max-sv 16 --budget 20 --refine 0 --bound-limit 1e-6,1e-6,1e-6 --quiet >"$tmp/b.txt" 2>"$tmp/b.err" || return 1
+    grep -q "warning: no candidate kept; the model is the one that breaks least --bound-limit 1e-06,1e-06,1e-06" "$tmp/b.err" || { cat "$tmp/b.err"; return 1; }
+}
+check "--bound-limit no candidate meets: warned, the least-breaking model" unreachable_limit
+edge_warning() { # an optimum on a wall of the box is named
+    "$TRAIN" --data "$tmp/d.csv" --max-sv 16 --budget 40 --refine 0 --gamma-range 1e-3:1e-2 --quiet >"$tmp/w.txt" 2>"$tmp/w.err" || return 1
+    grep -q "warning: the optimum's gamma of Fz_N (0.01) is on the upper edge of the search box; widen it with --gamma-range" "$tmp/w.err" || { cat "$tmp/w.err"; return 1; }
+    grep -q '^on_edge          gamma_Fz$' "$tmp/w.txt"
+}
+check "an optimum on the edge of the box: a warning naming it" edge_warning
+kmeans_prototypes() {
+    "$TRAIN" --data "$tmp/d.csv" --test "$tmp/t.csv" --max-sv 16 --budget 40 --refine 20 --prototypes kmeans --quiet >"$tmp/k.txt" 2>&1 || return 1
+    grep -q '^refined ' "$tmp/k.txt" && grep -q -- '--prototypes kmeans' <("$TRAIN" --data "$tmp/d.csv" --max-sv 16 --budget 8 --refine 4 \
+        --prototypes kmeans --quiet --emit "$tmp/k" 2>&1; cat "$tmp/k/tire_lssvm_model.c" 2>/dev/null)
+}
+mkdir -p "$tmp/k"
+check "--prototypes kmeans: refinement with k-means prototypes, in the provenance" kmeans_prototypes
+check "--output-weights: three numbers" expect 2 "--output-weights takes three numbers A,B,C, not '1,2'" -- "$TRAIN" --data "$tmp/d.csv" --output-weights 1,2
+check "--output-weights: not all zero" expect 2 "--output-weights: '0,0,0' weighs no output" -- "$TRAIN" --data "$tmp/d.csv" --output-weights 0,0,0
+check "--bound-limit: not a number" expect 2 "--bound-limit: 'x' is not a finite number" -- "$TRAIN" --data "$tmp/d.csv" --bound-limit 1,x,1
+check "--prototypes: unknown" expect 2 "--prototypes takes ols or kmeans, not 'pca'" -- "$TRAIN" --data "$tmp/d.csv" --prototypes pca
+check "--sigma-range: LO < HI" expect 2 "the range '5:1' must have LO < HI" -- "$TRAIN" --data "$tmp/d.csv" --sigma-range 5:1
+check "--gamma-range: LO:HI" expect 2 "--gamma-range takes LO:HI, not '5'" -- "$TRAIN" --data "$tmp/d.csv" --gamma-range 5
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

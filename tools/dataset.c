@@ -43,7 +43,44 @@ static int cmp_inputs(const void *a, const void *b)
     return (ra->line < rb->line) ? -1 : (ra->line > rb->line);
 }
 
+/* The header's first column that is not the expected one, as "column K is
+ * 'NAME', expected 'NAME'" (or a count mismatch). */
+static void header_mismatch(const char *line, char *what, size_t size)
+{
+    char buf[1024];
+    snprintf(buf, sizeof buf, "%s", line);
+    char *field = buf;
+    for (size_t c = 0; c < DATASET_COLUMNS; c++) {
+        char *comma = (field != NULL) ? strchr(field, ',') : NULL;
+        if (comma != NULL) {
+            *comma = '\0';
+        }
+        if (field == NULL) {
+            snprintf(what, size, "%zu columns, expected %u (%s)", c, DATASET_COLUMNS, dataset_header);
+            return;
+        }
+        if (strcmp(field, dataset_column_names[c]) != 0) {
+            snprintf(what, size, "column %zu is '%.80s', expected '%s'", c + 1, field, dataset_column_names[c]);
+            return;
+        }
+        field = (comma != NULL) ? comma + 1 : NULL;
+    }
+    snprintf(what, size, "more than %u columns, expected exactly '%s'", DATASET_COLUMNS, dataset_header);
+}
+
+static bool load(const char *path, bool training, dataset_t *ds, char *err, size_t err_size);
+
 bool dataset_load(const char *path, dataset_t *ds, char *err, size_t err_size)
+{
+    return load(path, true, ds, err, err_size);
+}
+
+bool dataset_load_rows(const char *path, dataset_t *ds, char *err, size_t err_size)
+{
+    return load(path, false, ds, err, err_size);
+}
+
+static bool load(const char *path, bool training, dataset_t *ds, char *err, size_t err_size)
 {
     ds->n = 0;
     ds->rows = NULL;
@@ -72,7 +109,9 @@ bool dataset_load(const char *path, dataset_t *ds, char *err, size_t err_size)
         }
         if (line == 1) {
             if (strcmp(buf, dataset_header) != 0) {
-                snprintf(err, err_size, "%s:1: header must be exactly '%s'", path, dataset_header);
+                char what[300];
+                header_mismatch(buf, what, sizeof what);
+                snprintf(err, err_size, "%s:1: header: %s", path, what);
                 ok = false;
             }
             continue;
@@ -138,7 +177,7 @@ bool dataset_load(const char *path, dataset_t *ds, char *err, size_t err_size)
         snprintf(err, err_size, "%s:%zu: %zu data rows, need at least %u", path, line, ds->n, DATASET_MIN_ROWS);
         ok = false;
     }
-    for (size_t c = 0; ok && c < DATASET_COLUMNS; c++) {
+    for (size_t c = 0; ok && training && c < DATASET_COLUMNS; c++) {
         double lo = (double)INFINITY;
         double hi = -(double)INFINITY;
         for (size_t i = 0; i < ds->n; i++) {
@@ -146,11 +185,12 @@ bool dataset_load(const char *path, dataset_t *ds, char *err, size_t err_size)
             hi = fmax(hi, ds->rows[(i * DATASET_COLUMNS) + c]);
         }
         if (!(hi > lo)) {
-            snprintf(err, err_size, "%s: column %s is constant (%g): it cannot be scaled", path, dataset_column_names[c], lo);
+            snprintf(err, err_size, "%s: column %zu (%s) is constant (%g): it cannot be scaled", path, c + 1,
+                     dataset_column_names[c], lo);
             ok = false;
         }
     }
-    if (ok) {
+    if (ok && training) {
         /* Identical inputs make two kernel rows equal (singular K). */
         row_ref_t *refs = malloc(ds->n * sizeof *refs);
         if (refs == NULL) {

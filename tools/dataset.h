@@ -19,8 +19,13 @@ typedef struct {
     uint64_t hash;    /* FNV-1a 64 of the file's bytes */
 } dataset_t;
 
-/* Loads and validates path; on failure writes the message to err and returns false. */
+/* Loads and validates path as training data; on failure writes the message
+ * to err and returns false. Besides the format: no constant column (it
+ * cannot be scaled), no two rows with the same inputs (a singular kernel). */
 bool dataset_load(const char *path, dataset_t *ds, char *err, size_t err_size);
+/* The same for held-out rows: the format only (a constant or a repeated
+ * input is fine in a test set). */
+bool dataset_load_rows(const char *path, dataset_t *ds, char *err, size_t err_size);
 void dataset_free(dataset_t *ds);
 
 extern const char dataset_header[];

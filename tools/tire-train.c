@@ -408,7 +408,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "tire-train: %s\n", err);
         goto done;
     }
-    if (opt.test != NULL && !dataset_load(opt.test, &test, err, sizeof err)) {
+    if (opt.test != NULL && !dataset_load_rows(opt.test, &test, err, sizeof err)) {
         fprintf(stderr, "tire-train: %s\n", err);
         goto done;
     }

@@ -432,7 +432,7 @@ static void write_script(FILE *g, const char *data, const train_options_t *opt, 
         }
         fprintf(g, "\n");
     }
-    fprintf(g, "unset logscale y\nunset title\n");
+    fprintf(g, "unset logscale y\nset autoscale\nunset title\n");
     fprintf(g, "set terminal pngcairo size 1300,440 font 'DejaVu Sans,10' noenhanced\n");
     fprintf(g, "set output '%s/%s.tmp'\nset multiplot layout 1,3 title 'Predicted (the core map) against true, %s'\n",
             opt->plot, figures[1], set);
