@@ -53,6 +53,10 @@ static void test_float_vectors(void)
     }
     printf("     float path vs host double: max |error| %.3g N, %.3g N, %.3g N m (tolerance %.3g, %.3g, %.3g)\n",
            worst[0], worst[1], worst[2], float_tolerance(0), float_tolerance(1), float_tolerance(2));
+    /* the default model's promise (docs/training.md): within 0.1 N (N m) of the double map */
+    for (unsigned o = 0; o < 3; o++) {
+        TH_CHECK(worst[o] <= 0.1);
+    }
 }
 
 /* Fixed point vs the host double on the vectors, within the stated bound. */
@@ -73,6 +77,9 @@ static void test_fixed_vectors(void)
             worst[o] = fmax(worst[o], e);
         }
     }
+    /* the default model's stated bound (docs/training.md): at most 10 N, 10 N, 1 N m */
+    TH_CHECK(model->fixed_bound[0] <= TIRE_R(10.0) && model->fixed_bound[1] <= TIRE_R(10.0) &&
+             model->fixed_bound[2] <= TIRE_R(1.0));
     printf("     fixed path vs host double: max |error| %.3g N, %.3g N, %.3g N m (stated bound %.3g, %.3g, %.3g)\n",
            worst[0], worst[1], worst[2], (double)model->fixed_bound[0], (double)model->fixed_bound[1],
            (double)model->fixed_bound[2]);

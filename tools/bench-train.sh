@@ -10,7 +10,7 @@ PY=/usr/bin/python3
 "$PY" -c 'import sklearn' 2>/dev/null || { echo "bench: tools/bench-peer.py needs scikit-learn: install the Debian package python3-sklearn" >&2; exit 1; }
 peer() { "$PY" tools/bench-peer.py "$@"; }
 # Generator seeds never used while the trainer was developed (gen/ uses 1).
-SEEDS="21 22 23"
+SEEDS="31 32 33"
 now() { date +%s.%N; }
 since() { awk -v a="$1" -v b="$(now)" 'BEGIN { printf "%.1f", b - a }'; }
 # test_Fx / test_Fz / test_M NRMSE of a tire-train report, as percentages
@@ -23,8 +23,8 @@ for s in $SEEDS; do
     "$GEN" --samples 3000 --test-samples 1000 --seed "$s" --out "$work/d$s.csv" --test-out "$work/t$s.csv" 2>/dev/null
 done
 "$GEN" --samples 20000 --test-samples 0 --seed 3 --out "$work/d20000.csv" 2>/dev/null
-head -1001 "$work/d21.csv" >"$work/d1000.csv"
-head -401 "$work/d21.csv" >"$work/d400.csv"
+head -1001 "$work/d31.csv" >"$work/d1000.csv"
+head -401 "$work/d31.csv" >"$work/d400.csv"
 
 # --------------------------------------------------------------- peers ---
 step "tire-train against scikit-learn peers"
@@ -90,13 +90,13 @@ say ""
 
 # ------------------------------------------------- error against M ---
 step "error against the support-vector budget"
-say "## Error and cost against the support-vector budget M (seed 21, the default search)"
+say "## Error and cost against the support-vector budget M (seed 31, the default search)"
 say ""
 say "| M | CV MSE | held-out NRMSE % F_Ax / F_Az / M_A | stated fixed-point bound | max \|alpha\| / max \|y\| | float eval + Jacobian, ns (host) |"
 say "|---|---|---|---|---|---|"
 for m in 16 32 64 128; do
     mkdir -p "$work/m$m"
-    "$TRAIN" --data "$work/d21.csv" --test "$work/t21.csv" --max-sv "$m" --quiet --emit "$work/m$m" 2>/dev/null >"$work/m.txt"
+    "$TRAIN" --data "$work/d31.csv" --test "$work/t31.csv" --max-sv "$m" --quiet --emit "$work/m$m" 2>/dev/null >"$work/m.txt"
     # the cost of this M: the same bench, linked against this model
     ${CC:-cc} -O2 -std=c99 -Icore -I"$work/m$m" -Itools tools/bench-core.c tools/bench-lssvm-ref.c core/*.c "$work/m$m/tire_lssvm_model.c" -lm -o "$work/bench-m$m"
     ns=$("$work/bench-m$m" time | awk -F, '$1 == "eval" { print $3 }')
@@ -145,7 +145,7 @@ say ""
 
 # ----------------------------------------------- per-output kernels ---
 step "shared against per-output kernels"
-say "## One kernel for the three outputs, or one per output (seed 21)"
+say "## One kernel for the three outputs, or one per output (seed 31)"
 say ""
 say "Per output: the search and the fit weigh only that output (\`--output-weights\`), 21 support vectors"
 say "each, so that three kernel sums cost what one of 63 does in the core's loop (its cost is per support"
@@ -153,11 +153,11 @@ say "vector; it always evaluates all three outputs). Shared: the default model w
 say ""
 say "| kernels | support vectors | held-out NRMSE % F_Ax / F_Az / M_A |"
 say "|---|---|---|"
-say "| one, shared (default) | 64 | $(nrmse3 "$work/ours64-21.txt") |"
+say "| one, shared (default) | 64 | $(nrmse3 "$work/ours64-31.txt") |"
 per=""
 for w in "1,0,0 Fx" "0,1,0 Fz" "0,0,1 M"; do
     set -- $w
-    "$TRAIN" --data "$work/d21.csv" --test "$work/t21.csv" --max-sv 21 --output-weights "$1" --quiet 2>/dev/null >"$work/per.txt"
+    "$TRAIN" --data "$work/d31.csv" --test "$work/t31.csv" --max-sv 21 --output-weights "$1" --quiet 2>/dev/null >"$work/per.txt"
     per="$per${per:+ / }$(awk -v o="$2" '$1 == "test_" o { printf "%.2f", 100 * $4 }' "$work/per.txt")"
 done
 say "| one per output | 3 x 21 | $per |"
@@ -197,8 +197,8 @@ cv_row() { # label, data, rows, cv, corners (yes/no), extra...
 cv_row dense "$work/d1000.csv" 1000 kfold:5 yes
 cv_row dense "$work/d1000.csv" 1000 kfold:10 no
 cv_row dense "$work/d400.csv" 400 loo no
-cv_row "fixed-size, 64 SV" "$work/d21.csv" 3000 kfold:5 yes --max-sv 64
-cv_row "fixed-size, 64 SV" "$work/d21.csv" 3000 kfold:10 yes --max-sv 64
+cv_row "fixed-size, 64 SV" "$work/d31.csv" 3000 kfold:5 yes --max-sv 64
+cv_row "fixed-size, 64 SV" "$work/d31.csv" 3000 kfold:10 yes --max-sv 64
 cv_row "fixed-size, 64 SV" "$work/d400.csv" 400 loo no --max-sv 64
 say ""
 
@@ -216,7 +216,7 @@ say "## Training time (64 support vectors, 5-fold exact CV, default search)"
 say ""
 say "| rows | evaluations | threads | whole run s | search s |"
 say "|---|---|---|---|---|"
-t=$(train_time "$work/d21.csv" "$(nproc)" --max-sv 64)
+t=$(train_time "$work/d31.csv" "$(nproc)" --max-sv 64)
 say "| 3000 | $(field evaluations "$work/tt.txt") | $(nproc) | $t | $(field search_seconds "$work/tt.txt") |"
 t1=$(train_time "$work/d20000.csv" 1 --max-sv 64 --budget 100 --refine 0)
 s1=$(field search_seconds "$work/tt.txt")
@@ -247,12 +247,12 @@ say ""
 # ---------------------------------------------------------- figures ---
 step "training figures"
 mkdir -p "$work/fig-default" "$work/fig-compare" docs/figures
-"$TRAIN" --data "$work/d21.csv" --test "$work/t21.csv" --max-sv 64 --quiet --plot "$work/fig-default" 2>/dev/null >/dev/null
-"$TRAIN" --data "$work/d21.csv" --max-sv 64 --refine 0 --budget 1000 --optimizer hpso,pso,random,grid --quiet \
+"$TRAIN" --data "$work/d31.csv" --test "$work/t31.csv" --max-sv 64 --quiet --plot "$work/fig-default" 2>/dev/null >/dev/null
+"$TRAIN" --data "$work/d31.csv" --max-sv 64 --refine 0 --budget 1000 --optimizer hpso,pso,random,grid --quiet \
     --plot "$work/fig-compare" 2>/dev/null >/dev/null
 cp "$work/fig-compare/convergence.png" docs/figures/training_convergence.png
 cp "$work/fig-default/predicted_vs_true.png" docs/figures/training_predicted.png
 cp "$work/fig-default/residuals.png" docs/figures/training_residuals.png
-say "Figures of docs/training.md (seed 21): docs/figures/training_convergence.png (the four optimizers,"
+say "Figures of docs/training.md (seed 31): docs/figures/training_convergence.png (the four optimizers,"
 say "1000 evaluations each), training_predicted.png and training_residuals.png (the default 64-SV model)."
 say ""

@@ -797,7 +797,7 @@ static bool tune_eval(fixed_cv_t *c, double lg, lssvm_violation_fn viol, void *v
 }
 
 double lssvm_cv_tune(const lssvm_data_t *d, const double *centers, size_t m, lssvm_hyper_t *h, const lssvm_cv_t *cv,
-                     double log_lo, double log_hi, lssvm_violation_fn viol, void *vctx, double *violation)
+                     double log_lo, double log_hi, lssvm_violation_fn viol, void *vctx, double *violation, double *beta)
 {
     fixed_cv_t c;
     *violation = (double)INFINITY;
@@ -826,6 +826,13 @@ double lssvm_cv_tune(const lssvm_data_t *d, const double *centers, size_t m, lss
         h->gamma[o] = pow(10.0, b->log_gamma);
         total += b->mse[o];
         worst = fmax(worst, b->violation[o]);
+    }
+    if (ok && beta != NULL) {
+        /* the full fit at the chosen gammas */
+        ok = solve_ridge(c.all, c.b.p, h->gamma, c.all_r, c.theta, c.work);
+        if (ok) {
+            prototype_weights(&c.b, c.theta, beta);
+        }
     }
     fixed_cv_free(&c);
     *violation = ok ? worst : (double)INFINITY;
@@ -1142,4 +1149,30 @@ bool lssvm_ols_prototypes(const lssvm_data_t *d, const double sigma[LSSVM_IN], s
     free(o.start2);
     free(o.err);
     return ok;
+}
+
+void lssvm_gradient(const double *centers, size_t m, const double sigma[LSSVM_IN], const double *beta,
+                    const double x[LSSVM_IN], double grad[LSSVM_OUT][LSSVM_IN])
+{
+    lssvm_hyper_t h;
+    memset(&h, 0, sizeof h);
+    memcpy(h.sigma, sigma, sizeof h.sigma);
+    double w[LSSVM_IN];
+    kernel_weights(&h, w);
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        for (size_t i = 0; i < LSSVM_IN; i++) {
+            grad[o][i] = 0.0;
+        }
+    }
+    for (size_t j = 0; j < m; j++) {
+        const double *c = &centers[j * LSSVM_IN];
+        const double k = kernel(x, c, w);
+        for (size_t i = 0; i < LSSVM_IN; i++) {
+            /* d/dx_i exp(-sum w (x - c)^2) = -2 w_i (x_i - c_i) K */
+            const double dk = -2.0 * w[i] * (x[i] - c[i]) * k;
+            for (size_t o = 0; o < LSSVM_OUT; o++) {
+                grad[o][i] += beta[(j * LSSVM_OUT) + o] * dk;
+            }
+        }
+    }
 }

@@ -79,9 +79,15 @@ typedef double (*lssvm_violation_fn)(void *context, size_t output, double weight
  * output's best. Best: the lowest CV MSE among the gammas whose full fit
  * keeps violation <= 1 (viol NULL: all), else the least violation. Sets
  * h->gamma, *violation (the worst over the outputs) and returns the mean CV
- * MSE over the outputs (INFINITY when a factorisation fails). */
+ * MSE over the outputs (INFINITY when a factorisation fails). beta (m x 3,
+ * may be NULL) receives the weights of the full fit at the chosen gammas. */
 double lssvm_cv_tune(const lssvm_data_t *d, const double *centers, size_t m, lssvm_hyper_t *h, const lssvm_cv_t *cv,
-                     double log_lo, double log_hi, lssvm_violation_fn viol, void *vctx, double *violation);
+                     double log_lo, double log_hi, lssvm_violation_fn viol, void *vctx, double *violation, double *beta);
+
+/* The gradient d f_o / d x_i of the fixed-size model sum_j beta_jo K(x, c_j)
+ * at x (scaled units), for the passivity checks of the search. */
+void lssvm_gradient(const double *centers, size_t m, const double sigma[LSSVM_IN], const double *beta,
+                    const double x[LSSVM_IN], double grad[LSSVM_OUT][LSSVM_IN]);
 
 bool lssvm_fit(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h, double *coef,
                double bias[LSSVM_OUT]);

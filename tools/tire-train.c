@@ -43,6 +43,9 @@ typedef struct {
     double log_gamma_lo;        /* the gamma box */
     double log_gamma_hi;
     bool limited;               /* fixed-size with a bound limit */
+    const size_t *probe;        /* rows where the passivity is checked (NULL: not checked) */
+    size_t probes;
+    double in_sd[LSSVM_IN];     /* input units per unit of the fitness data's input */
     double limit[LSSVM_OUT];    /* the stated fixed-point bound allowed per output, output units; 0: none */
     double out_scale[LSSVM_OUT]; /* output units per unit of the fitness data's output */
 } fitness_ctx_t;
@@ -51,6 +54,16 @@ typedef struct {
  * that keeps it, by how far they break it (Deb's feasibility rule as one
  * number: a CV MSE on z-scored outputs is far below this). */
 #define INFEASIBLE_BASE 1e3
+/* Passivity: on the probe rows (the training rows beyond PROBE_Z standard
+ * deviations in a link coordinate, where the data thin out), each output's
+ * slope in its own displacement and rate may fall below zero by at most this
+ * fraction of the Table 1 stiffness and damping. A map with negative damping
+ * there (17 training rows down to -0.67 of c_z) fed a limit cycle of the ring
+ * after a 4 kN load jump in 5 of the 30 cases of the core's test. Measured on
+ * gen/'s data: a limit of 0.05 costs 80 % of CV MSE, 0.5 costs 4 %, and
+ * both models settle in all 30 cases. */
+#define PASSIVE_TOL 0.5
+#define PROBE_Z 2.0
 
 static void compute_scaling(const dataset_t *ds, scaling_t *s)
 {
@@ -121,14 +134,39 @@ static double bound_violation(void *context, size_t o, double l1, double max)
     return train_fixed_bound(c->out_scale[o] * l1, c->out_scale[o] * max, c->m) / c->limit[o];
 }
 
+/* How far the fitted map's own stiffness and damping fall below zero on the
+ * probe rows, as a fraction of Table 1's (0: nowhere). */
+static double passivity_deficit(const fitness_ctx_t *c, const lssvm_hyper_t *h, const double *beta)
+{
+    double worst = 0.0;
+    for (size_t k = 0; k < c->probes; k++) {
+        double g[LSSVM_OUT][LSSVM_IN];
+        lssvm_gradient(c->centers, c->m, h->sigma, beta, &c->data.x[c->probe[k] * LSSVM_IN], g);
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            const double stiffness = c->out_scale[o] * g[o][o] / c->in_sd[o];
+            const double damping = c->out_scale[o] * g[o][3 + o] / c->in_sd[3 + o];
+            worst = fmax(worst, -stiffness / (double)tire_link_table1.stiffness[o]);
+            worst = fmax(worst, -damping / (double)tire_link_table1.damping[o]);
+        }
+    }
+    return worst;
+}
+
 /* The CV MSE at a position (gamma tuned per output when it is), and the
- * worst bound violation; h receives the hyperparameters used. */
+ * worst violation of the bound limit and the passivity; h receives the
+ * hyperparameters used. */
 static double evaluate(fitness_ctx_t *c, const double *pos, lssvm_hyper_t *h, double *violation)
 {
     hyper_of(c, pos, h);
     if (c->tune) {
-        return lssvm_cv_tune(&c->data, c->centers, c->m, h, &c->cv, c->log_gamma_lo, c->log_gamma_hi,
-                             c->limited ? bound_violation : NULL, c, violation);
+        double *beta = (c->probe != NULL) ? malloc(c->m * LSSVM_OUT * sizeof *beta) : NULL;
+        const double mse = lssvm_cv_tune(&c->data, c->centers, c->m, h, &c->cv, c->log_gamma_lo, c->log_gamma_hi,
+                                         c->limited ? bound_violation : NULL, c, violation, beta);
+        if (beta != NULL && isfinite(mse)) {
+            *violation = fmax(*violation, passivity_deficit(c, h, beta) / PASSIVE_TOL);
+        }
+        free(beta);
+        return mse;
     }
     lssvm_weights_t w;
     const double mse = lssvm_cv_mse(&c->data, c->centers, c->m, h, &c->cv, c->limited ? &w : NULL);
@@ -397,6 +435,7 @@ int main(int argc, char **argv)
     double *x = NULL;
     double *y = NULL;
     double *yw = NULL;
+    size_t *probe = NULL;
     double *centers = NULL;
     double *coef = NULL;
     tables_t tb;
@@ -453,6 +492,26 @@ int main(int argc, char **argv)
         ctx.limit[o] = opt.bound_limit[o];
         ctx.limited = ctx.limited || (opt.max_sv > 0 && opt.bound_limit[o] > 0.0);
         ctx.out_scale[o] = (opt.output_weight[o] > 0.0) ? sc.sd[LSSVM_IN + o] / sqrt(opt.output_weight[o]) : 0.0;
+    }
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        ctx.in_sd[i] = sc.sd[i];
+    }
+    if (ctx.tune) {
+        probe = malloc(ds.n * sizeof *probe);
+        if (probe == NULL) {
+            fprintf(stderr, "tire-train: out of memory for %zu rows\n", ds.n);
+            goto done;
+        }
+        for (size_t i = 0; i < ds.n; i++) {
+            bool sparse = false;
+            for (size_t k = 0; k < 6; k++) {
+                sparse = sparse || (fabs(x[(i * LSSVM_IN) + k]) > PROBE_Z);
+            }
+            if (sparse) {
+                probe[ctx.probes++] = i;
+            }
+        }
+        ctx.probe = probe;
     }
     const double unit[LSSVM_IN] = {1, 1, 1, 1, 1, 1, 1};
     if (opt.max_sv > 0) {
@@ -525,6 +584,14 @@ int main(int argc, char **argv)
                 hyper.gamma[2]);
         goto done;
     }
+    if (opt.max_sv > 0 && ctx.probe != NULL) {
+        fitness_ctx_t plain = ctx; /* the fitted weights are of the unweighted outputs */
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            plain.out_scale[o] = sc.sd[LSSVM_IN + o];
+        }
+        rep.passivity = passivity_deficit(&plain, &hyper, coef);
+        rep.probes = ctx.probes;
+    }
     const double *sv_z = opt.max_sv ? centers : x;
     provenance_t prov = {&opt, &ds, hyper, sr.fitness, folds, sr.evaluations, {0, 0, 0}};
     const double far_t = train_far_threshold(&ctx.data, sv_z, m, opt.max_sv == 0, hyper.sigma);
@@ -578,6 +645,7 @@ done:
     free(x);
     free(y);
     free(yw);
+    free(probe);
     free(centers);
     dataset_free(&ds);
     dataset_free(&test);

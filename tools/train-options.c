@@ -11,12 +11,15 @@
 #include "cli.h"
 
 /* Defaults (docs/training.md "Defaults", measured there). */
-#define DEFAULT_BUDGET 400U
-#define DEFAULT_REFINE 200U
+#define DEFAULT_BUDGET 600U
+#define DEFAULT_REFINE 300U
 #define DEFAULT_PARTICLES 20U
 #define DEFAULT_NU 1e-2
-/* The fixed-point accuracy the emitted model must state: 10 N, 10 N, 1 N m. */
-static const double default_bound_limit[LSSVM_OUT] = {10.0, 10.0, 1.0};
+/* The fixed-point accuracy the emitted model must state: 10 N, 10 N, 1 N m
+ * are asked; 7 N on the forces also keeps the float map within 0.1 N of the
+ * double one (its rounding grows with sum |alpha| like the bound: measured
+ * 0.105 N on F_Az at a stated 9.2 N). */
+static const double default_bound_limit[LSSVM_OUT] = {7.0, 7.0, 1.0};
 /* Search box in log10: sigma 0.1 .. 100 z-units, gamma 0.1 .. 1e7. */
 #define BOX_SIGMA_LO -1.0
 #define BOX_SIGMA_HI 2.0
@@ -35,9 +38,9 @@ static const char usage[] =
     "  --check-cv-corners   the same at every corner of the search box (2^8 points)\n"
     "  --optimizer LIST     hpso (default) | pso | random | grid, or several, comma-separated: each runs\n"
     "                       on the same budget and seed, the best optimum is used\n"
-    "  --budget B           fitness evaluations per optimizer (default 400)\n"
+    "  --budget B           fitness evaluations per optimizer (default 600)\n"
     "  --refine R           fixed-size: then the prototypes again, in the optimum's scaled space, and R\n"
-    "                       more evaluations of the best optimizer around it (default 200; 0: none)\n"
+    "                       more evaluations of the best optimizer around it (default 300; 0: none)\n"
     "  --prototypes ols|kmeans  how they are placed there: orthogonal least squares over 1000 rows\n"
     "                       (default) or k-means; the search itself starts from k-means on the z-scores\n"
     "  --particles S        swarm size, and the batch of random search (default 20: two groups of 10)\n"
@@ -48,7 +51,7 @@ static const char usage[] =
     "  --nu V               fixed-size: ridge on the prototype weights, (K_cc + V I) / gamma (default 0.01)\n"
     "  --output-weights A,B,C  weights of the F_Ax, F_Az, M_A validation MSEs in the fitness (default 1,1,1)\n"
     "  --bound-limit A,B,C  fixed-size: candidates whose fixed-point tables would state a bound above\n"
-    "                       A N, B N, C N m rank behind every one that keeps them (default 10,10,1; 0: no limit)\n"
+    "                       A N, B N, C N m rank behind every one that keeps them (default 7,7,1; 0: no limit)\n"
     "  --fixed G,S[,S..]    skip the search: gamma G and one length scale S, or seven (one per input)\n"
     "  --seed N             shuffle, prototypes and optimizer (default 1)\n"
     "  --threads N          fitness evaluations in parallel (default: all cores; results identical)\n"

@@ -266,6 +266,10 @@ void report_print(const train_options_t *opt, const report_t *rep, FILE *out)
     const double *ar = rep->prov->alpha_ratio;
     fprintf(out, "fixed_bound      %.4g N, %.4g N, %.4g N m\nalpha_ratio      %.4g %.4g %.4g (max |alpha| / max |y|)\n", b[0],
             b[1], b[2], ar[0], ar[1], ar[2]);
+    if (rep->probes > 0) {
+        fprintf(out, "passivity        %.3f of Table 1 at most below zero (own stiffness and damping, %zu probe rows)\n",
+                rep->passivity, rep->probes);
+    }
     fprintf(out, "run_seconds      %.4f\n", rep->run_seconds);
 }
 
@@ -347,6 +351,9 @@ bool report_json(const train_options_t *opt, const report_t *rep)
     json_array(f, rep->tables->bound, LSSVM_OUT);
     fprintf(f, ",\n  \"alpha_ratio\": ");
     json_array(f, rep->prov->alpha_ratio, LSSVM_OUT);
+    if (rep->probes > 0) {
+        fprintf(f, ",\n  \"passivity_deficit\": %.4g,\n  \"passivity_probes\": %zu", rep->passivity, rep->probes);
+    }
     if (rep->test != NULL) {
         fprintf(f, ",\n  \"test\": {\n    \"file\": ");
         json_string(f, opt->test);

@@ -35,6 +35,9 @@ typedef struct {
     swarm_result_t refine_result;
     bool refined;            /* the refinement found a lower CV MSE: its prototypes and optimum are used */
     bool bound_kept;         /* the optimum keeps --bound-limit (when one applies) */
+    double passivity;        /* the final map's worst own stiffness or damping below zero on the probe rows,
+                                as a fraction of Table 1's (0: none below) */
+    size_t probes;           /* 0: not checked */
     swarm_result_t result;
     lssvm_hyper_t hyper;
     size_t folds;
