@@ -3,7 +3,8 @@
 #include <math.h>
 #include <stddef.h>
 
-/* DESIGN.md 3: rho = (p + p_c) / (p_nom + p_c), p_c = 85 kPa carcass equivalent. */
+/* rho = (p + p_c) / (p_nom + p_c), p_c = 85 kPa carcass equivalent: the vertical
+ * stiffness of a membrane tyre grows with p + p_c (docs/training.md). */
 #define P_CARCASS_KPA 85.0
 #define P_NOMINAL_KPA 110.0
 

@@ -1,5 +1,5 @@
 /*
- * sidewall.h - the reference sidewall model of DESIGN.md section 3: the
+ * sidewall.h - the reference sidewall model (docs/training.md "Training data"): the
  * deterministic nonlinear stand-in for rig measurements that the training
  * data come from. Reduces to paper Table 1 at 110 kPa and small motion.
  */
