@@ -103,8 +103,10 @@ static void compare(const tire_wheel_t *wheel, const tire_soil_t *soil, const ti
 {
     const int32_t hq = to_q(h, 27U);
     const int32_t sq = to_q(slip, 30U);
+    tire_soil_consts_t consts;
+    tire_soil_consts(wheel, soil, &consts);
     tire_terrain_forces_t f;
-    tire_terrain_forces(wheel, soil, (tire_real_t)from_q(hq, 27U), (tire_real_t)from_q(sq, 30U), &f);
+    tire_terrain_forces(&consts, (tire_real_t)from_q(hq, 27U), (tire_real_t)from_q(sq, 30U), true, &f);
     tire_terrain_q_forces_t q;
     tire_terrain_q_forces(tq, hq, sq, &q);
     TH_CHECK(!q.saturated);
@@ -224,8 +226,10 @@ static void test_saturation(void)
     tire_terrain_q_forces(&tq, w.radius_q27, to_q(0.3, 30U), &q); /* h = R: some 200 kN */
     TH_CHECK(q.saturated);
     TH_CHECK(q.fz_q15 == INT32_MAX);
+    tire_soil_consts_t consts;
+    tire_soil_consts(&cfg.wheel, &cfg.soil, &consts);
     tire_terrain_forces_t f;
-    tire_terrain_forces(&cfg.wheel, &cfg.soil, cfg.wheel.radius_m, TIRE_R(0.3), &f);
+    tire_terrain_forces(&consts, cfg.wheel.radius_m, TIRE_R(0.3), false, &f);
     TH_CHECK((double)f.fz_n > 65536.0);
 }
 

@@ -1,31 +1,88 @@
 #include "lssvm.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include <pthread.h>
+
 #include "linalg.h"
 
-/* Ridge on the prototype weights: the regulariser is beta^T (K_cc + ridge I)
- * beta / gamma. The RKHS norm beta^T K_cc beta alone leaves beta free along
- * K_cc's near-null directions, and at the wide sigma the CV prefers the
- * weights then grow and cancel; 1e-3 cut the fixed-point bound 4.6x for a
- * 1.6 % larger CV error (measured, README "Trainer"). */
-#define FIXED_RIDGE 1e-3
+/* Lloyd iterations after the k-means++ seeding: measured on 3000 rows and 64
+ * prototypes, the assignment stops changing after 15-25. */
+#define KMEANS_ITERATIONS 25
 
-static double sqdist(const double *a, const double *b)
+/* w_i = 1 / (2 sigma_i^2): the kernel is exp(-sum_i w_i (a_i - b_i)^2). */
+static void kernel_weights(const lssvm_hyper_t *h, double w[LSSVM_IN])
 {
-    double s = 0.0;
     for (size_t i = 0; i < LSSVM_IN; i++) {
-        const double d = a[i] - b[i];
-        s += d * d;
+        w[i] = 1.0 / (2.0 * h->sigma[i] * h->sigma[i]);
     }
-    return s;
 }
 
-static double kernel(const double *a, const double *b, double inv_2s2)
+/* e^-t in place for t >= 0 (4.7e-16 relative measured against glibc over
+ * [0, 700]; t beyond 708 gives e^-708): t = k ln 2 - r, |r| <= ln 2 / 2, a
+ * degree-12 Taylor polynomial of e^-r (truncation < 2e-16) and 2^-k from its
+ * bits. Written here instead of libm's exp so that the trainer's bytes do not
+ * depend on which exp the C library picks for the processor (glibc has an
+ * FMA variant), and as a loop the compiler vectorises. */
+static void exp_neg(double *t, size_t n)
 {
-    return exp(-sqdist(a, b) * inv_2s2);
+    const double ln2_hi = 0.693147180369123816490;  /* 0x3FE62E42FEE00000 */
+    const double ln2_lo = 1.90821492927058770002e-10; /* ln 2 - ln2_hi */
+    for (size_t j = 0; j < n; j++) {
+        const double x = (t[j] < 708.0) ? t[j] : 708.0; /* e^-708 = 3e-308: no kernel weight matters there */
+        const int32_t k = (int32_t)((x * 1.4426950408889634) + 0.5);
+        const double kd = (double)k;
+        const double r = (x - (kd * ln2_hi)) - (kd * ln2_lo); /* e^-t = 2^-k e^-r */
+        double e = 1.0 / 479001600.0;
+        e = (e * r) - (1.0 / 39916800.0);
+        e = (e * r) + (1.0 / 3628800.0);
+        e = (e * r) - (1.0 / 362880.0);
+        e = (e * r) + (1.0 / 40320.0);
+        e = (e * r) - (1.0 / 5040.0);
+        e = (e * r) + (1.0 / 720.0);
+        e = (e * r) - (1.0 / 120.0);
+        e = (e * r) + (1.0 / 24.0);
+        e = (e * r) - (1.0 / 6.0);
+        e = (e * r) + 0.5;
+        e = (e * r) - 1.0;
+        e = (e * r) + 1.0;
+        const uint64_t bits = (uint64_t)(int64_t)(1023 - k) << 52;
+        double scale;
+        memcpy(&scale, &bits, sizeof scale);
+        t[j] = e * scale;
+    }
+}
+
+static double kernel(const double *a, const double *b, const double w[LSSVM_IN])
+{
+    double t = 0.0;
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        const double d = a[i] - b[i];
+        t += w[i] * d * d;
+    }
+    exp_neg(&t, 1);
+    return t;
+}
+
+/* k_j = K(x, c_j) for the m prototypes, ct the prototypes by input (ct[i][j]). */
+static void kernel_row(const double *x, const double *ct, size_t m, const double w[LSSVM_IN], double *k)
+{
+    for (size_t j = 0; j < m; j++) {
+        k[j] = 0.0;
+    }
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        const double xi = x[i];
+        const double wi = w[i];
+        const double *cti = &ct[i * m];
+        for (size_t j = 0; j < m; j++) {
+            const double d = xi - cti[j];
+            k[j] += wi * d * d;
+        }
+    }
+    exp_neg(k, m);
 }
 
 static size_t fold_start(size_t n, size_t folds, size_t f)
@@ -36,12 +93,13 @@ static size_t fold_start(size_t n, size_t folds, size_t f)
 /* ------------------------------------------------------------ dense --- */
 
 /* Lower triangle of H = K + I/gamma over rows idx[0..k) (idx NULL: 0..k). */
-static void dense_h(const lssvm_data_t *d, const size_t *idx, size_t k, double gamma, double inv_2s2, double *h)
+static void dense_h(const lssvm_data_t *d, const size_t *idx, size_t k, double gamma, const double w[LSSVM_IN],
+                    double *h)
 {
     for (size_t i = 0; i < k; i++) {
         const double *xi = &d->x[(idx ? idx[i] : i) * LSSVM_IN];
         for (size_t j = 0; j < i; j++) {
-            h[(i * k) + j] = kernel(xi, &d->x[(idx ? idx[j] : j) * LSSVM_IN], inv_2s2);
+            h[(i * k) + j] = kernel(xi, &d->x[(idx ? idx[j] : j) * LSSVM_IN], w);
         }
         h[(i * k) + i] = 1.0 + (1.0 / gamma);
     }
@@ -92,7 +150,7 @@ static bool dense_solve(const lssvm_data_t *d, const size_t *idx, size_t k, doub
 }
 
 /* Exact CV (An et al.): C = H^-1 - eta eta^T / 1^T eta, r_V = C_VV^-1 alpha_V. */
-static double dense_cv_fast(const lssvm_data_t *d, double gamma, double inv_2s2, size_t folds)
+static double dense_cv_fast(const lssvm_data_t *d, double gamma, const double w[LSSVM_IN], size_t folds)
 {
     const size_t n = d->n;
     double *h = malloc(n * n * sizeof *h);
@@ -104,7 +162,7 @@ static double dense_cv_fast(const lssvm_data_t *d, double gamma, double inv_2s2,
     if (h == NULL || alpha == NULL || eta == NULL) {
         goto out;
     }
-    dense_h(d, NULL, n, gamma, inv_2s2, h);
+    dense_h(d, NULL, n, gamma, w, h);
     if (!dense_solve(d, NULL, n, h, alpha, bias, eta, &s)) {
         goto out;
     }
@@ -191,7 +249,7 @@ out:
 }
 
 /* Retrains on each fold's complement: the reference for the fast path. */
-static double dense_cv_naive(const lssvm_data_t *d, double gamma, double inv_2s2, size_t folds)
+static double dense_cv_naive(const lssvm_data_t *d, double gamma, const double w[LSSVM_IN], size_t folds)
 {
     const size_t n = d->n;
     size_t *idx = malloc(n * sizeof *idx);
@@ -210,7 +268,7 @@ static double dense_cv_naive(const lssvm_data_t *d, double gamma, double inv_2s2
         }
         double bias[LSSVM_OUT];
         double s = 0.0;
-        dense_h(d, idx, k, gamma, inv_2s2, h);
+        dense_h(d, idx, k, gamma, w, h);
         if (!dense_solve(d, idx, k, h, alpha, bias, NULL, &s)) {
             ok = false;
             break;
@@ -220,7 +278,7 @@ static double dense_cv_naive(const lssvm_data_t *d, double gamma, double inv_2s2
             const double *xi = &d->x[i * LSSVM_IN];
             double yhat[LSSVM_OUT] = {bias[0], bias[1], bias[2]};
             for (size_t j = 0; j < k; j++) {
-                const double kv = kernel(xi, &d->x[idx[j] * LSSVM_IN], inv_2s2);
+                const double kv = kernel(xi, &d->x[idx[j] * LSSVM_IN], w);
                 for (size_t o = 0; o < LSSVM_OUT; o++) {
                     yhat[o] += kv * alpha[(j * LSSVM_OUT) + o];
                 }
@@ -240,279 +298,690 @@ static double dense_cv_naive(const lssvm_data_t *d, double gamma, double inv_2s2
 
 /* ------------------------------------------------------- fixed-size --- */
 
-#define P(m) ((m) + 1U) /* parameters: m kernel weights and the bias */
+/* The fixed-size model's basis: K_cc + nu I = L L^T, and for every row the
+ * features [L^-1 k_c(x) - mu, 1] (p = m + 1 columns), mu their mean over all
+ * rows. The shift is absorbed by the bias; without it a wide kernel makes the
+ * first feature nearly constant, nearly parallel to the bias column, and the
+ * ridge system loses the digits that the search ranks candidates by (measured:
+ * 6.4e-9 instead of 3.7e-11 relative between exact and naive CV at gamma 1e7,
+ * sigma 30). */
+typedef struct {
+    size_t m;
+    size_t p;
+    double *lt;  /* m x m, upper: lt[q][j] = L[j][q] (rows of L^T, unit stride in j) */
+    double *phi; /* n x p */
+    double *mu;  /* m */
+} basis_t;
 
-/* z = [K(x, c_1..m), 1] */
-static void design_row(const double *x, const double *centers, size_t m, double inv_2s2, double *z)
+static void basis_free(basis_t *b)
 {
-    for (size_t j = 0; j < m; j++) {
-        z[j] = kernel(x, &centers[j * LSSVM_IN], inv_2s2);
-    }
-    z[m] = 1.0;
+    free(b->lt);
+    free(b->phi);
+    free(b->mu);
+    b->lt = NULL;
+    b->phi = NULL;
+    b->mu = NULL;
 }
 
-/* a (lower) += z z^T, b += z y^T over rows [r0, r1). */
-static void accumulate_normal(const lssvm_data_t *d, const double *z_all, size_t m, size_t r0, size_t r1, double *a,
-                              double *b)
+/* Rows the basis and the Gram matrices are built for at a time: the rank-ROWS
+ * updates load each entry of the Gram once per ROWS rows (callgrind: 33 M ->
+ * 18 M instructions a fitness evaluation for the Gram, 3000 rows, 64
+ * prototypes). */
+#define ROWS 4U
+
+/* phi_r = L^-1 k_r for n <= ROWS rows at once (k in phi on entry), by
+ * columns of L, four columns at a time: each update of phi_r[j] then takes
+ * four products, so the rows are loaded and stored a quarter as often. */
+static void forward_solve(const basis_t *b, double *const phi[ROWS], size_t n)
 {
-    const size_t p = P(m);
-    for (size_t i = r0; i < r1; i++) {
-        const double *z = &z_all[i * p];
-        const double *y = &d->y[i * LSSVM_OUT];
-        for (size_t r = 0; r < p; r++) {
-            const double zr = z[r];
-            double *ar = &a[r * p];
+    const size_t m = b->m;
+    size_t q = 0;
+    for (; q + 4 <= m; q += 4) {
+        const double *l0 = &b->lt[q * m];
+        const double *l1 = &l0[m];
+        const double *l2 = &l1[m];
+        const double *l3 = &l2[m];
+        for (size_t r = 0; r < n; r++) {
+            double *restrict p = phi[r];
+            /* the 4 x 4 diagonal block, in order */
+            const double v0 = p[q] / l0[q];
+            const double v1 = (p[q + 1] - (v0 * l0[q + 1])) / l1[q + 1];
+            const double v2 = ((p[q + 2] - (v0 * l0[q + 2])) - (v1 * l1[q + 2])) / l2[q + 2];
+            const double v3 = (((p[q + 3] - (v0 * l0[q + 3])) - (v1 * l1[q + 3])) - (v2 * l2[q + 3])) / l3[q + 3];
+            p[q] = v0;
+            p[q + 1] = v1;
+            p[q + 2] = v2;
+            p[q + 3] = v3;
+            for (size_t j = q + 4; j < m; j++) {
+                p[j] -= (((v0 * l0[j]) + (v1 * l1[j])) + (v2 * l2[j])) + (v3 * l3[j]);
+            }
+        }
+    }
+    for (; q < m; q++) { /* the last m mod 4 columns */
+        const double *ltq = &b->lt[q * m];
+        for (size_t r = 0; r < n; r++) {
+            const double v = phi[r][q] / ltq[q];
+            phi[r][q] = v;
+            for (size_t j = q + 1; j < m; j++) {
+                phi[r][j] -= v * ltq[j];
+            }
+        }
+    }
+}
+
+static bool basis_build(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h, basis_t *b)
+{
+    double w[LSSVM_IN];
+    kernel_weights(h, w);
+    b->m = m;
+    b->p = m + 1;
+    b->lt = malloc(m * m * sizeof *b->lt);
+    b->phi = malloc(d->n * b->p * sizeof *b->phi);
+    b->mu = calloc(m, sizeof *b->mu);
+    double *l = malloc(m * m * sizeof *l);
+    double *ct = malloc(m * LSSVM_IN * sizeof *ct);
+    bool ok = (b->lt != NULL) && (b->phi != NULL) && (b->mu != NULL) && (l != NULL) && (ct != NULL);
+    if (ok) {
+        for (size_t r = 0; r < m; r++) {
+            for (size_t c = 0; c < r; c++) {
+                l[(r * m) + c] = kernel(&centers[r * LSSVM_IN], &centers[c * LSSVM_IN], w);
+            }
+            l[(r * m) + r] = 1.0 + h->nu;
+        }
+        ok = la_cholesky(l, m, m) == 0;
+    }
+    if (ok) {
+        for (size_t r = 0; r < m; r++) {
             for (size_t c = 0; c <= r; c++) {
-                ar[c] += zr * z[c];
-            }
-            for (size_t o = 0; o < LSSVM_OUT; o++) {
-                b[(r * LSSVM_OUT) + o] += zr * y[o];
+                b->lt[(c * m) + r] = l[(r * m) + c];
             }
         }
-    }
-}
-
-/* Adds (K_cc + ridge I) / gamma to the kernel block of a (lower). */
-static void add_regulariser(const double *centers, size_t m, double gamma, double inv_2s2, double *a)
-{
-    const size_t p = P(m);
-    for (size_t r = 0; r < m; r++) {
-        for (size_t c = 0; c < r; c++) {
-            a[(r * p) + c] += kernel(&centers[r * LSSVM_IN], &centers[c * LSSVM_IN], inv_2s2) / gamma;
-        }
-        a[(r * p) + r] += (1.0 + FIXED_RIDGE) / gamma;
-    }
-}
-
-/* theta = a^-1 b (a factorised in place); false when not SPD. */
-static bool solve_normal(double *a, size_t p, double *b)
-{
-    if (la_cholesky(a, p, p) != 0) {
-        return false;
-    }
-    la_solve_lower(a, p, p, b, LSSVM_OUT, LSSVM_OUT);
-    la_solve_lower_t(a, p, p, b, LSSVM_OUT, LSSVM_OUT);
-    return true;
-}
-
-static double fold_residual(const lssvm_data_t *d, const double *z_all, size_t m, size_t v0, size_t v1,
-                            const double *theta)
-{
-    const size_t p = P(m);
-    double fold = 0.0;
-    for (size_t i = v0; i < v1; i++) {
-        const double *z = &z_all[i * p];
-        for (size_t o = 0; o < LSSVM_OUT; o++) {
-            double yhat = 0.0;
-            for (size_t j = 0; j < p; j++) {
-                yhat += z[j] * theta[(j * LSSVM_OUT) + o];
+        for (size_t j = 0; j < m; j++) {
+            for (size_t i = 0; i < LSSVM_IN; i++) {
+                ct[(i * m) + j] = centers[(j * LSSVM_IN) + i];
             }
-            const double r = d->y[(i * LSSVM_OUT) + o] - yhat;
-            fold += r * r;
         }
-    }
-    return fold / (double)((v1 - v0) * LSSVM_OUT);
-}
-
-static double fixed_cv(const lssvm_data_t *d, const double *centers, size_t m, double gamma, double inv_2s2,
-                       const lssvm_cv_t *cv)
-{
-    const size_t n = d->n;
-    const size_t p = P(m);
-    const size_t folds = cv->folds;
-    const bool loo = (folds == n);
-    const size_t grams = (loo || cv->naive) ? 1 : folds;
-    double *z = malloc(n * p * sizeof *z);
-    double *a_f = calloc(grams * p * p, sizeof *a_f); /* per-fold Z_V^T Z_V */
-    double *b_f = calloc(grams * p * LSSVM_OUT, sizeof *b_f);
-    double *a = malloc(p * p * sizeof *a);
-    double *theta = malloc(p * LSSVM_OUT * sizeof *theta);
-    double *w = malloc(p * sizeof *w);
-    double total = 0.0;
-    bool ok = (z != NULL) && (a_f != NULL) && (b_f != NULL) && (a != NULL) && (theta != NULL) && (w != NULL);
-    for (size_t i = 0; ok && i < n; i++) {
-        design_row(&d->x[i * LSSVM_IN], centers, m, inv_2s2, &z[i * p]);
-    }
-    if (ok && cv->naive) {
-        /* Retrain per fold from the raw rows. */
-        for (size_t f = 0; ok && f < folds; f++) {
-            const size_t v0 = fold_start(n, folds, f);
-            const size_t v1 = fold_start(n, folds, f + 1);
-            memset(a, 0, p * p * sizeof *a);
-            memset(theta, 0, p * LSSVM_OUT * sizeof *theta);
-            accumulate_normal(d, z, m, 0, v0, a, theta);
-            accumulate_normal(d, z, m, v1, n, a, theta);
-            add_regulariser(centers, m, gamma, inv_2s2, a);
-            ok = solve_normal(a, p, theta);
-            total += ok ? fold_residual(d, z, m, v0, v1, theta) : 0.0;
-        }
-    } else if (ok && loo) {
-        /* Hat diagonal h_ii = z_i^T A^-1 z_i; r_i = e_i / (1 - h_ii). */
-        accumulate_normal(d, z, m, 0, n, a_f, b_f);
-        add_regulariser(centers, m, gamma, inv_2s2, a_f);
-        memcpy(theta, b_f, p * LSSVM_OUT * sizeof *theta);
-        ok = solve_normal(a_f, p, theta);
-        for (size_t i = 0; ok && i < n; i++) {
-            memcpy(w, &z[i * p], p * sizeof *w);
-            la_solve_lower(a_f, p, p, w, 1, 1);
-            double hii = 0.0;
-            for (size_t j = 0; j < p; j++) {
-                hii += w[j] * w[j];
+        for (size_t i0 = 0; i0 < d->n; i0 += ROWS) {
+            const size_t rows = (d->n - i0 < ROWS) ? (d->n - i0) : ROWS;
+            double *phi[ROWS];
+            for (size_t r = 0; r < rows; r++) {
+                phi[r] = &b->phi[(i0 + r) * b->p];
+                kernel_row(&d->x[(i0 + r) * LSSVM_IN], ct, m, w, phi[r]);
+                phi[r][m] = 1.0;
             }
-            const double e = fold_residual(d, z, m, i, i + 1, theta);
-            total += e / ((1.0 - hii) * (1.0 - hii));
-        }
-    } else if (ok) {
-        /* Fold Grams once; each fold's system sums the other folds' Grams
-         * (no total-minus-own subtraction: that cancels digits when the
-         * kernel columns are nearly collinear at wide sigma). */
-        for (size_t f = 0; f < folds; f++) {
-            accumulate_normal(d, z, m, fold_start(n, folds, f), fold_start(n, folds, f + 1), &a_f[f * p * p],
-                              &b_f[f * p * LSSVM_OUT]);
-        }
-        for (size_t f = 0; ok && f < folds; f++) {
-            memset(a, 0, p * p * sizeof *a);
-            memset(theta, 0, p * LSSVM_OUT * sizeof *theta);
-            for (size_t g = 0; g < folds; g++) {
-                if (g == f) {
-                    continue;
-                }
-                for (size_t i = 0; i < p * p; i++) {
-                    a[i] += a_f[(g * p * p) + i];
-                }
-                for (size_t i = 0; i < p * LSSVM_OUT; i++) {
-                    theta[i] += b_f[(g * p * LSSVM_OUT) + i];
-                }
-            }
-            add_regulariser(centers, m, gamma, inv_2s2, a);
-            ok = solve_normal(a, p, theta);
-            total += ok ? fold_residual(d, z, m, fold_start(n, folds, f), fold_start(n, folds, f + 1), theta) : 0.0;
-        }
-    }
-    free(z);
-    free(a_f);
-    free(b_f);
-    free(a);
-    free(theta);
-    free(w);
-    return ok ? (total / (double)folds) : (double)INFINITY;
-}
-
-/* ------------------------------------------------------------- API --- */
-
-double lssvm_cv_mse(const lssvm_data_t *d, const double *centers, size_t m, double gamma, double sigma,
-                    const lssvm_cv_t *cv)
-{
-    const double inv_2s2 = 1.0 / (2.0 * sigma * sigma);
-    if (centers != NULL) {
-        return fixed_cv(d, centers, m, gamma, inv_2s2, cv);
-    }
-    if (cv->naive) {
-        return dense_cv_naive(d, gamma, inv_2s2, cv->folds);
-    }
-    return dense_cv_fast(d, gamma, inv_2s2, cv->folds);
-}
-
-bool lssvm_fit(const lssvm_data_t *d, const double *centers, size_t m, double gamma, double sigma, double *coef,
-               double bias[LSSVM_OUT])
-{
-    const double inv_2s2 = 1.0 / (2.0 * sigma * sigma);
-    bool ok = false;
-    if (centers == NULL) {
-        double *h = malloc(d->n * d->n * sizeof *h);
-        double s = 0.0;
-        if (h != NULL) {
-            dense_h(d, NULL, d->n, gamma, inv_2s2, h);
-            ok = dense_solve(d, NULL, d->n, h, coef, bias, NULL, &s);
-        }
-        free(h);
-    } else {
-        const size_t p = P(m);
-        double *a = calloc(p * p, sizeof *a);
-        double *theta = calloc(p * LSSVM_OUT, sizeof *theta);
-        double *z = malloc(d->n * p * sizeof *z);
-        if (a != NULL && theta != NULL && z != NULL) {
-            for (size_t i = 0; i < d->n; i++) {
-                design_row(&d->x[i * LSSVM_IN], centers, m, inv_2s2, &z[i * p]);
-            }
-            accumulate_normal(d, z, m, 0, d->n, a, theta);
-            add_regulariser(centers, m, gamma, inv_2s2, a);
-            ok = solve_normal(a, p, theta);
-            if (ok) {
-                memcpy(coef, theta, m * LSSVM_OUT * sizeof *coef);
-                for (size_t o = 0; o < LSSVM_OUT; o++) {
-                    bias[o] = theta[(m * LSSVM_OUT) + o];
+            forward_solve(b, phi, rows);
+            for (size_t r = 0; r < rows; r++) {
+                for (size_t j = 0; j < m; j++) {
+                    b->mu[j] += phi[r][j];
                 }
             }
         }
-        free(a);
-        free(theta);
-        free(z);
+        for (size_t j = 0; j < m; j++) {
+            b->mu[j] /= (double)d->n;
+        }
+        for (size_t i = 0; i < d->n; i++) {
+            double *phi = &b->phi[i * b->p];
+            for (size_t j = 0; j < m; j++) {
+                phi[j] -= b->mu[j];
+            }
+        }
+    }
+    free(l);
+    free(ct);
+    if (!ok) {
+        basis_free(b);
     }
     return ok;
 }
 
-void lssvm_kmeans(const lssvm_data_t *d, size_t m, rng_t *r, double *centers)
+/* Rows per partial Gram matrix: sums of 64 rows are added to the total, so
+ * that a Gram entry collects the rounding of about 64 + rows / 64 additions
+ * instead of one per row (measured: the exact and the naive CV then agree
+ * to 2e-10 instead of 2e-9 at the widest kernel and the largest gamma). */
+#define GRAM_BLOCK 64U
+
+/* a (lower, p x p) += z z^T and rhs (p x 3) += z y^T over rows [r0, r1);
+ * part (p x p + p x 3) is work space. */
+static void accumulate_gram(const lssvm_data_t *d, const basis_t *b, size_t r0, size_t r1, double *a, double *rhs,
+                            double *part)
+{
+    const size_t p = b->p;
+    double *pa = part;
+    double *pr = &part[p * p];
+    for (size_t i0 = r0; i0 < r1; i0 += GRAM_BLOCK) {
+        const size_t i1 = (r1 - i0 > GRAM_BLOCK) ? (i0 + GRAM_BLOCK) : r1;
+        memset(part, 0, ((p * p) + (p * LSSVM_OUT)) * sizeof *part);
+        size_t i = i0;
+        for (; i + ROWS <= i1; i += ROWS) { /* rank-4 updates */
+            const double *z0 = &b->phi[i * p];
+            const double *z1 = &z0[p];
+            const double *z2 = &z1[p];
+            const double *z3 = &z2[p];
+            const double *y = &d->y[i * LSSVM_OUT];
+            for (size_t r = 0; r < p; r++) {
+                const double a0 = z0[r];
+                const double a1 = z1[r];
+                const double a2 = z2[r];
+                const double a3 = z3[r];
+                double *ar = &pa[r * p];
+                for (size_t c = 0; c <= r; c++) {
+                    ar[c] += (((a0 * z0[c]) + (a1 * z1[c])) + (a2 * z2[c])) + (a3 * z3[c]);
+                }
+                for (size_t o = 0; o < LSSVM_OUT; o++) {
+                    pr[(r * LSSVM_OUT) + o] += (((a0 * y[o]) + (a1 * y[LSSVM_OUT + o])) + (a2 * y[(2 * LSSVM_OUT) + o])) +
+                                               (a3 * y[(3 * LSSVM_OUT) + o]);
+                }
+            }
+        }
+        for (; i < i1; i++) {
+            const double *z = &b->phi[i * p];
+            const double *y = &d->y[i * LSSVM_OUT];
+            for (size_t r = 0; r < p; r++) {
+                const double zr = z[r];
+                double *ar = &pa[r * p];
+                for (size_t c = 0; c <= r; c++) {
+                    ar[c] += zr * z[c];
+                }
+                for (size_t o = 0; o < LSSVM_OUT; o++) {
+                    pr[(r * LSSVM_OUT) + o] += zr * y[o];
+                }
+            }
+        }
+        for (size_t r = 0; r < p; r++) {
+            for (size_t c = 0; c <= r; c++) {
+                a[(r * p) + c] += pa[(r * p) + c];
+            }
+        }
+        for (size_t k = 0; k < p * LSSVM_OUT; k++) {
+            rhs[k] += pr[k];
+        }
+    }
+}
+
+/* theta[:, o] = (a + diag(1/gamma_o, .., 1/gamma_o, 0))^-1 rhs[:, o] for the
+ * three outputs: the ridge on the whitened weights, none on the bias. a (lower
+ * triangle, p x p) is kept; work holds the factor (one factorisation per
+ * distinct gamma). */
+static bool solve_ridge(const double *a, size_t p, const double gamma[LSSVM_OUT], const double *rhs, double *theta,
+                        double *work)
+{
+    memcpy(theta, rhs, p * LSSVM_OUT * sizeof *theta);
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        /* outputs sharing gamma share the factor and are solved together */
+        if (o > 0 && memcmp(&gamma[o], &gamma[o - 1], sizeof gamma[o]) == 0) {
+            continue;
+        }
+        size_t span = 1;
+        while (o + span < LSSVM_OUT && memcmp(&gamma[o + span], &gamma[o], sizeof gamma[o]) == 0) {
+            span++;
+        }
+        memcpy(work, a, p * p * sizeof *work);
+        for (size_t r = 0; r + 1 < p; r++) {
+            work[(r * p) + r] += 1.0 / gamma[o];
+        }
+        if (la_cholesky(work, p, p) != 0) {
+            return false;
+        }
+        la_solve_lower(work, p, p, &theta[o], span, LSSVM_OUT);
+        la_solve_lower_t(work, p, p, &theta[o], span, LSSVM_OUT);
+    }
+    return true;
+}
+
+/* Per output, the sum of squared residuals of rows [v0, v1) under theta. */
+static void fold_sse(const lssvm_data_t *d, const basis_t *b, size_t v0, size_t v1, const double *theta,
+                     double sse[LSSVM_OUT])
+{
+    const size_t p = b->p;
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        sse[o] = 0.0;
+    }
+    for (size_t i = v0; i < v1; i++) {
+        const double *z = &b->phi[i * p];
+        double yhat[LSSVM_OUT] = {0.0, 0.0, 0.0};
+        for (size_t j = 0; j < p; j++) {
+            for (size_t o = 0; o < LSSVM_OUT; o++) {
+                yhat[o] += z[j] * theta[(j * LSSVM_OUT) + o];
+            }
+        }
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            const double r = d->y[(i * LSSVM_OUT) + o] - yhat[o];
+            sse[o] += r * r;
+        }
+    }
+}
+
+/* beta = L^-T w (the prototype weights from the whitened ones, m x 3) by
+ * back substitution over the rows of L^T; w in theta's first m rows. */
+static void prototype_weights(const basis_t *b, const double *theta, double *beta)
+{
+    const size_t m = b->m;
+    for (size_t jj = m; jj > 0; jj--) {
+        const size_t j = jj - 1;
+        const double *ltj = &b->lt[j * m];
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            double s = theta[(j * LSSVM_OUT) + o];
+            for (size_t q = j + 1; q < m; q++) {
+                s -= ltj[q] * beta[(q * LSSVM_OUT) + o];
+            }
+            beta[(j * LSSVM_OUT) + o] = s / ltj[j];
+        }
+    }
+}
+
+/* The fixed-size CV's gamma-independent part: the basis, the Gram matrix of
+ * every fold's complement and of all rows. Exact K-fold: the complements are
+ * sums of the other folds' Grams; naive: accumulated from the complement's
+ * rows (retraining); leave-one-out: only the full Gram (hat diagonal). */
+typedef struct {
+    const lssvm_data_t *d;
+    basis_t b;
+    size_t folds;
+    bool loo;
+    double *comp;   /* folds x p x p */
+    double *comp_r; /* folds x p x 3 */
+    double *all;    /* p x p */
+    double *all_r;  /* p x 3 */
+    double *work;   /* p x p */
+    double *theta;  /* p x 3 */
+    double *beta;   /* m x 3 */
+    double *w;      /* p */
+} fixed_cv_t;
+
+static void fixed_cv_free(fixed_cv_t *c)
+{
+    basis_free(&c->b);
+    free(c->comp);
+    free(c->comp_r);
+    free(c->all);
+    free(c->all_r);
+    free(c->work);
+    free(c->theta);
+    free(c->beta);
+    free(c->w);
+}
+
+static bool fixed_cv_setup(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h,
+                           const lssvm_cv_t *cv, fixed_cv_t *c)
+{
+    memset(c, 0, sizeof *c);
+    c->d = d;
+    c->folds = cv->folds;
+    c->loo = (cv->folds == d->n);
+    if (!basis_build(d, centers, m, h, &c->b)) {
+        return false;
+    }
+    const size_t n = d->n;
+    const size_t p = c->b.p;
+    const size_t grams = c->loo ? 0 : c->folds;
+    c->comp = calloc((grams * p * p) + 1, sizeof *c->comp);
+    c->comp_r = calloc((grams * p * LSSVM_OUT) + 1, sizeof *c->comp_r);
+    c->all = calloc(p * p, sizeof *c->all);
+    c->all_r = calloc(p * LSSVM_OUT, sizeof *c->all_r);
+    c->work = malloc(((p * p) + (p * LSSVM_OUT)) * sizeof *c->work);
+    c->theta = malloc(p * LSSVM_OUT * sizeof *c->theta);
+    c->beta = malloc(m * LSSVM_OUT * sizeof *c->beta);
+    c->w = malloc(p * sizeof *c->w);
+    double *fold_a = (!c->loo && !cv->naive) ? calloc(grams * p * p, sizeof *fold_a) : NULL;
+    double *fold_r = (!c->loo && !cv->naive) ? calloc(grams * p * LSSVM_OUT, sizeof *fold_r) : NULL;
+    bool ok = (c->comp != NULL) && (c->comp_r != NULL) && (c->all != NULL) && (c->all_r != NULL) &&
+              (c->work != NULL) && (c->theta != NULL) && (c->beta != NULL) && (c->w != NULL) &&
+              (c->loo || cv->naive || ((fold_a != NULL) && (fold_r != NULL)));
+    if (ok && (c->loo || cv->naive)) {
+        accumulate_gram(d, &c->b, 0, n, c->all, c->all_r, c->work);
+        for (size_t f = 0; !c->loo && f < c->folds; f++) {
+            /* retraining: the complement's rows themselves */
+            double *a = &c->comp[f * p * p];
+            double *r = &c->comp_r[f * p * LSSVM_OUT];
+            accumulate_gram(d, &c->b, 0, fold_start(n, c->folds, f), a, r, c->work);
+            accumulate_gram(d, &c->b, fold_start(n, c->folds, f + 1), n, a, r, c->work);
+        }
+    } else if (ok) {
+        /* per-fold Grams once; each complement the sum of the other folds' */
+        for (size_t f = 0; f < c->folds; f++) {
+            accumulate_gram(d, &c->b, fold_start(n, c->folds, f), fold_start(n, c->folds, f + 1), &fold_a[f * p * p],
+                            &fold_r[f * p * LSSVM_OUT], c->work);
+        }
+        for (size_t f = 0; f < c->folds; f++) {
+            for (size_t g = 0; g < c->folds; g++) {
+                for (size_t i = 0; g != f && i < p * p; i++) {
+                    c->comp[(f * p * p) + i] += fold_a[(g * p * p) + i];
+                }
+                for (size_t i = 0; g != f && i < p * LSSVM_OUT; i++) {
+                    c->comp_r[(f * p * LSSVM_OUT) + i] += fold_r[(g * p * LSSVM_OUT) + i];
+                }
+            }
+        }
+        for (size_t g = 0; g < c->folds; g++) {
+            for (size_t i = 0; i < p * p; i++) {
+                c->all[i] += fold_a[(g * p * p) + i];
+            }
+            for (size_t i = 0; i < p * LSSVM_OUT; i++) {
+                c->all_r[i] += fold_r[(g * p * LSSVM_OUT) + i];
+            }
+        }
+    }
+    free(fold_a);
+    free(fold_r);
+    if (!ok) {
+        fixed_cv_free(c);
+    }
+    return ok;
+}
+
+/* Per output, the CV MSE at these gammas, and (weights not NULL) the full
+ * fit's weight magnitudes. */
+static bool fixed_cv_at(fixed_cv_t *c, const double gamma[LSSVM_OUT], double mse[LSSVM_OUT], lssvm_weights_t *weights)
+{
+    const size_t n = c->d->n;
+    const size_t p = c->b.p;
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        mse[o] = 0.0;
+    }
+    if (c->loo) {
+        /* hat diagonal h_ii = z_i^T A_o^-1 z_i per output; r_i = e_i / (1 - h_ii) */
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            const double g[LSSVM_OUT] = {gamma[o], gamma[o], gamma[o]};
+            if (!solve_ridge(c->all, p, g, c->all_r, c->theta, c->work)) {
+                return false;
+            }
+            for (size_t i = 0; i < n; i++) {
+                memcpy(c->w, &c->b.phi[i * p], p * sizeof *c->w);
+                la_solve_lower(c->work, p, p, c->w, 1, 1);
+                double hii = 0.0;
+                for (size_t j = 0; j < p; j++) {
+                    hii += c->w[j] * c->w[j];
+                }
+                double sse[LSSVM_OUT];
+                fold_sse(c->d, &c->b, i, i + 1, c->theta, sse);
+                mse[o] += sse[o] / ((1.0 - hii) * (1.0 - hii));
+            }
+            mse[o] /= (double)n;
+        }
+    } else {
+        for (size_t f = 0; f < c->folds; f++) {
+            if (!solve_ridge(&c->comp[f * p * p], p, gamma, &c->comp_r[f * p * LSSVM_OUT], c->theta, c->work)) {
+                return false;
+            }
+            const size_t v0 = fold_start(n, c->folds, f);
+            const size_t v1 = fold_start(n, c->folds, f + 1);
+            double sse[LSSVM_OUT];
+            fold_sse(c->d, &c->b, v0, v1, c->theta, sse);
+            for (size_t o = 0; o < LSSVM_OUT; o++) {
+                mse[o] += sse[o] / (double)(v1 - v0);
+            }
+        }
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            mse[o] /= (double)c->folds;
+        }
+    }
+    if (weights != NULL) {
+        if (!solve_ridge(c->all, p, gamma, c->all_r, c->theta, c->work)) {
+            return false;
+        }
+        prototype_weights(&c->b, c->theta, c->beta);
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            weights->l1[o] = 0.0;
+            weights->max[o] = 0.0;
+            for (size_t j = 0; j < c->b.m; j++) {
+                const double v = fabs(c->beta[(j * LSSVM_OUT) + o]);
+                weights->l1[o] += v;
+                weights->max[o] = fmax(weights->max[o], v);
+            }
+        }
+    }
+    return true;
+}
+
+static double fixed_cv(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h,
+                       const lssvm_cv_t *cv, lssvm_weights_t *weights)
+{
+    fixed_cv_t c;
+    if (!fixed_cv_setup(d, centers, m, h, cv, &c)) {
+        return (double)INFINITY;
+    }
+    double mse[LSSVM_OUT];
+    const bool ok = fixed_cv_at(&c, h->gamma, mse, weights);
+    fixed_cv_free(&c);
+    return ok ? ((mse[0] + mse[1] + mse[2]) / LSSVM_OUT) : (double)INFINITY;
+}
+
+/* One gamma of the per-output tuning: its CV MSE and violation per output. */
+typedef struct {
+    double log_gamma;
+    double mse[LSSVM_OUT];
+    double violation[LSSVM_OUT];
+} tune_point_t;
+
+#define TUNE_POINTS_MAX 64U
+
+/* The point of pts[0..n) best for output o: the lowest CV MSE among those
+ * that keep the limit, or the least violation when none does. */
+static size_t tune_best(const tune_point_t *pts, size_t n, size_t o)
+{
+    size_t best = 0;
+    for (size_t k = 1; k < n; k++) {
+        const bool ok_k = pts[k].violation[o] <= 1.0;
+        const bool ok_b = pts[best].violation[o] <= 1.0;
+        const bool better = (ok_k && !ok_b) || (ok_k && ok_b && pts[k].mse[o] < pts[best].mse[o]) ||
+                            (!ok_k && !ok_b && pts[k].violation[o] < pts[best].violation[o]);
+        best = better ? k : best;
+    }
+    return best;
+}
+
+/* Evaluates log10 gamma = lg (all outputs) unless it was; false on a failed factorisation. */
+static bool tune_eval(fixed_cv_t *c, double lg, lssvm_violation_fn viol, void *vctx, tune_point_t *pts, size_t *n)
+{
+    for (size_t k = 0; k < *n; k++) {
+        if (fabs(pts[k].log_gamma - lg) < 1e-12) {
+            return true;
+        }
+    }
+    if (*n == TUNE_POINTS_MAX) {
+        return true;
+    }
+    tune_point_t *t = &pts[*n];
+    const double g = pow(10.0, lg);
+    const double gamma[LSSVM_OUT] = {g, g, g};
+    lssvm_weights_t w;
+    if (!fixed_cv_at(c, gamma, t->mse, (viol != NULL) ? &w : NULL)) {
+        return false;
+    }
+    t->log_gamma = lg;
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        t->violation[o] = (viol != NULL) ? viol(vctx, o, w.l1[o], w.max[o]) : 0.0;
+    }
+    (*n)++;
+    return true;
+}
+
+double lssvm_cv_tune(const lssvm_data_t *d, const double *centers, size_t m, lssvm_hyper_t *h, const lssvm_cv_t *cv,
+                     double log_lo, double log_hi, lssvm_violation_fn viol, void *vctx, double *violation, double *beta)
+{
+    fixed_cv_t c;
+    *violation = (double)INFINITY;
+    if (!fixed_cv_setup(d, centers, m, h, cv, &c)) {
+        return (double)INFINITY;
+    }
+    tune_point_t pts[TUNE_POINTS_MAX];
+    size_t n = 0;
+    bool ok = true;
+    /* a grid of whole decades, then halving steps around each output's best */
+    const size_t steps = (size_t)ceil(log_hi - log_lo - 1e-9);
+    for (size_t k = 0; ok && k <= steps; k++) {
+        ok = tune_eval(&c, fmin(log_hi, log_lo + (double)k), viol, vctx, pts, &n);
+    }
+    for (double step = 0.5; ok && step > 0.2; step *= 0.5) {
+        for (size_t o = 0; ok && o < LSSVM_OUT; o++) {
+            const double at = pts[tune_best(pts, n, o)].log_gamma;
+            ok = tune_eval(&c, fmax(log_lo, at - step), viol, vctx, pts, &n) &&
+                 tune_eval(&c, fmin(log_hi, at + step), viol, vctx, pts, &n);
+        }
+    }
+    double total = 0.0;
+    double worst = 0.0;
+    for (size_t o = 0; ok && o < LSSVM_OUT; o++) {
+        const tune_point_t *b = &pts[tune_best(pts, n, o)];
+        h->gamma[o] = pow(10.0, b->log_gamma);
+        total += b->mse[o];
+        worst = fmax(worst, b->violation[o]);
+    }
+    if (ok && beta != NULL) {
+        /* the full fit at the chosen gammas */
+        ok = solve_ridge(c.all, c.b.p, h->gamma, c.all_r, c.theta, c.work);
+        if (ok) {
+            prototype_weights(&c.b, c.theta, beta);
+        }
+    }
+    fixed_cv_free(&c);
+    *violation = ok ? worst : (double)INFINITY;
+    return ok ? (total / LSSVM_OUT) : (double)INFINITY;
+}
+
+static bool fixed_fit(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h, double *coef,
+                      double bias[LSSVM_OUT])
+{
+    const size_t p = m + 1;
+    basis_t b = {0, 0, NULL, NULL, NULL};
+    if (!basis_build(d, centers, m, h, &b)) {
+        return false;
+    }
+    double *a = calloc(p * p, sizeof *a);
+    double *rhs = calloc(p * LSSVM_OUT, sizeof *rhs);
+    double *theta = malloc(p * LSSVM_OUT * sizeof *theta);
+    double *work = malloc(((p * p) + (p * LSSVM_OUT)) * sizeof *work);
+    bool ok = (a != NULL) && (rhs != NULL) && (theta != NULL) && (work != NULL);
+    if (ok) {
+        accumulate_gram(d, &b, 0, d->n, a, rhs, work);
+        ok = solve_ridge(a, p, h->gamma, rhs, theta, work);
+    }
+    if (ok) {
+        prototype_weights(&b, theta, coef);
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            double shift = 0.0; /* the features' centring, back in the bias */
+            for (size_t j = 0; j < m; j++) {
+                shift += b.mu[j] * theta[(j * LSSVM_OUT) + o];
+            }
+            bias[o] = theta[(m * LSSVM_OUT) + o] - shift;
+        }
+    }
+    basis_free(&b);
+    free(a);
+    free(rhs);
+    free(theta);
+    free(work);
+    return ok;
+}
+
+/* ------------------------------------------------------------- API --- */
+
+double lssvm_cv_mse(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h,
+                    const lssvm_cv_t *cv, lssvm_weights_t *weights)
+{
+    if (centers != NULL) {
+        return fixed_cv(d, centers, m, h, cv, weights);
+    }
+    for (size_t o = 0; weights != NULL && o < LSSVM_OUT; o++) {
+        weights->l1[o] = (double)INFINITY;
+        weights->max[o] = (double)INFINITY;
+    }
+    double w[LSSVM_IN];
+    kernel_weights(h, w);
+    return cv->naive ? dense_cv_naive(d, h->gamma[0], w, cv->folds) : dense_cv_fast(d, h->gamma[0], w, cv->folds);
+}
+
+bool lssvm_fit(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h, double *coef,
+               double bias[LSSVM_OUT])
+{
+    if (centers != NULL) {
+        return fixed_fit(d, centers, m, h, coef, bias);
+    }
+    double w[LSSVM_IN];
+    kernel_weights(h, w);
+    double *hm = malloc(d->n * d->n * sizeof *hm);
+    double s = 0.0;
+    bool ok = false;
+    if (hm != NULL) {
+        dense_h(d, NULL, d->n, h->gamma[0], w, hm);
+        ok = dense_solve(d, NULL, d->n, hm, coef, bias, NULL, &s);
+    }
+    free(hm);
+    return ok;
+}
+
+/* Squared distance in the kernel's metric. */
+static double scaled_sqdist(const double *a, const double *b, const double w[LSSVM_IN])
+{
+    double s = 0.0;
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        const double d = a[i] - b[i];
+        s += w[i] * d * d;
+    }
+    return s;
+}
+
+bool lssvm_kmeans(const lssvm_data_t *d, const double sigma[LSSVM_IN], size_t m, rng_t *r, double *centers)
 {
     const size_t n = d->n;
+    double w[LSSVM_IN];
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        w[i] = 1.0 / (sigma[i] * sigma[i]);
+    }
     double *dist = malloc(n * sizeof *dist);
     size_t *assign = malloc(n * sizeof *assign);
     double *sum = malloc(m * LSSVM_IN * sizeof *sum);
     size_t *count = malloc(m * sizeof *count);
-    if (dist == NULL || assign == NULL || sum == NULL || count == NULL) {
-        free(dist);
-        free(assign);
-        free(sum);
-        free(count);
-        return;
-    }
-    /* k-means++: each next centre drawn with probability ~ squared distance. */
-    memcpy(centers, &d->x[rng_below(r, n) * LSSVM_IN], LSSVM_IN * sizeof *centers);
-    for (size_t i = 0; i < n; i++) {
-        dist[i] = sqdist(&d->x[i * LSSVM_IN], centers);
-    }
-    for (size_t c = 1; c < m; c++) {
-        double total = 0.0;
+    const bool ok = (dist != NULL) && (assign != NULL) && (sum != NULL) && (count != NULL);
+    if (ok) {
+        /* k-means++: each next centre drawn with probability ~ squared distance. */
+        memcpy(centers, &d->x[rng_below(r, n) * LSSVM_IN], LSSVM_IN * sizeof *centers);
         for (size_t i = 0; i < n; i++) {
-            total += dist[i];
+            dist[i] = scaled_sqdist(&d->x[i * LSSVM_IN], centers, w);
         }
-        double pick = rng_uniform(r) * total;
-        size_t chosen = n - 1;
-        for (size_t i = 0; i < n; i++) {
-            pick -= dist[i];
-            if (pick < 0.0) {
-                chosen = i;
-                break;
+        for (size_t c = 1; c < m; c++) {
+            double total = 0.0;
+            for (size_t i = 0; i < n; i++) {
+                total += dist[i];
             }
-        }
-        memcpy(&centers[c * LSSVM_IN], &d->x[chosen * LSSVM_IN], LSSVM_IN * sizeof *centers);
-        for (size_t i = 0; i < n; i++) {
-            dist[i] = fmin(dist[i], sqdist(&d->x[i * LSSVM_IN], &centers[c * LSSVM_IN]));
-        }
-    }
-    for (int it = 0; it < 25; it++) {
-        for (size_t i = 0; i < n; i++) {
-            double best = (double)INFINITY;
-            for (size_t c = 0; c < m; c++) {
-                const double dd = sqdist(&d->x[i * LSSVM_IN], &centers[c * LSSVM_IN]);
-                if (dd < best) {
-                    best = dd;
-                    assign[i] = c;
+            double pick = rng_uniform(r) * total;
+            size_t chosen = n - 1;
+            for (size_t i = 0; i < n; i++) {
+                pick -= dist[i];
+                if (pick < 0.0) {
+                    chosen = i;
+                    break;
                 }
             }
-        }
-        memset(sum, 0, m * LSSVM_IN * sizeof *sum);
-        memset(count, 0, m * sizeof *count);
-        for (size_t i = 0; i < n; i++) {
-            count[assign[i]]++;
-            for (size_t k = 0; k < LSSVM_IN; k++) {
-                sum[(assign[i] * LSSVM_IN) + k] += d->x[(i * LSSVM_IN) + k];
+            memcpy(&centers[c * LSSVM_IN], &d->x[chosen * LSSVM_IN], LSSVM_IN * sizeof *centers);
+            for (size_t i = 0; i < n; i++) {
+                dist[i] = fmin(dist[i], scaled_sqdist(&d->x[i * LSSVM_IN], &centers[c * LSSVM_IN], w));
             }
         }
-        for (size_t c = 0; c < m; c++) {
-            if (count[c] > 0) { /* an empty cluster keeps its centre */
+        for (int it = 0; it < KMEANS_ITERATIONS; it++) {
+            for (size_t i = 0; i < n; i++) {
+                double best = (double)INFINITY;
+                for (size_t c = 0; c < m; c++) {
+                    const double dd = scaled_sqdist(&d->x[i * LSSVM_IN], &centers[c * LSSVM_IN], w);
+                    if (dd < best) {
+                        best = dd;
+                        assign[i] = c;
+                    }
+                }
+            }
+            memset(sum, 0, m * LSSVM_IN * sizeof *sum);
+            memset(count, 0, m * sizeof *count);
+            for (size_t i = 0; i < n; i++) {
+                count[assign[i]]++;
                 for (size_t k = 0; k < LSSVM_IN; k++) {
-                    centers[(c * LSSVM_IN) + k] = sum[(c * LSSVM_IN) + k] / (double)count[c];
+                    sum[(assign[i] * LSSVM_IN) + k] += d->x[(i * LSSVM_IN) + k];
+                }
+            }
+            for (size_t c = 0; c < m; c++) {
+                if (count[c] > 0) { /* an empty cluster keeps its centre */
+                    for (size_t k = 0; k < LSSVM_IN; k++) {
+                        centers[(c * LSSVM_IN) + k] = sum[(c * LSSVM_IN) + k] / (double)count[c];
+                    }
                 }
             }
         }
@@ -521,4 +990,189 @@ void lssvm_kmeans(const lssvm_data_t *d, size_t m, rng_t *r, double *centers)
     free(assign);
     free(sum);
     free(count);
+    return ok;
+}
+
+/* ------------------------------------------------- OLS prototypes --- */
+
+typedef struct {
+    size_t n;         /* rows */
+    size_t nc;        /* candidates */
+    double *w;        /* nc x n: the candidates' kernel columns, orthogonalised in place */
+    double *norm2;    /* |w_c|^2 */
+    double *start2;   /* |w_c|^2 before any orthogonalisation */
+    double *err;      /* the variance w_c explains */
+    const double *y;  /* n x 3, centred */
+    const double *q;  /* the unit column chosen last (NULL: none yet) */
+    size_t first;
+    size_t stride;
+} ols_t;
+
+/* Columns below this fraction of their first norm are already spanned. */
+#define OLS_SPANNED 1e-10
+
+/* For the candidates first, first + stride, ...: orthogonalise against q,
+ * then the variance each explains, sum_o (w_c . y_o)^2 / |w_c|^2. */
+static void *ols_worker(void *arg)
+{
+    const ols_t *o = arg;
+    for (size_t c = o->first; c < o->nc; c += o->stride) {
+        double *w = &o->w[c * o->n];
+        if (o->q != NULL) {
+            double dot = 0.0;
+            for (size_t i = 0; i < o->n; i++) {
+                dot += w[i] * o->q[i];
+            }
+            double n2 = 0.0;
+            for (size_t i = 0; i < o->n; i++) {
+                w[i] -= dot * o->q[i];
+                n2 += w[i] * w[i];
+            }
+            o->norm2[c] = n2;
+        }
+        double e = 0.0;
+        if (o->norm2[c] > OLS_SPANNED * o->start2[c]) {
+            double wy[LSSVM_OUT] = {0.0, 0.0, 0.0};
+            for (size_t i = 0; i < o->n; i++) {
+                for (size_t k = 0; k < LSSVM_OUT; k++) {
+                    wy[k] += w[i] * o->y[(i * LSSVM_OUT) + k];
+                }
+            }
+            e = ((wy[0] * wy[0]) + (wy[1] * wy[1]) + (wy[2] * wy[2])) / o->norm2[c];
+        }
+        o->err[c] = e;
+    }
+    return NULL;
+}
+
+/* One pass of ols_worker over all candidates on `threads` threads. */
+static void ols_pass(ols_t *o, unsigned threads)
+{
+    enum { MAX_THREADS = 64 };
+    ols_t part[MAX_THREADS];
+    pthread_t tid[MAX_THREADS];
+    bool started[MAX_THREADS] = {false};
+    const unsigned t = (threads < 1U) ? 1U : ((threads > MAX_THREADS) ? MAX_THREADS : threads);
+    for (unsigned k = 0; k < t; k++) {
+        part[k] = *o;
+        part[k].first = k;
+        part[k].stride = t;
+    }
+    for (unsigned k = 1; k < t; k++) {
+        started[k] = pthread_create(&tid[k], NULL, ols_worker, &part[k]) == 0;
+        if (!started[k]) {
+            ols_worker(&part[k]);
+        }
+    }
+    ols_worker(&part[0]);
+    for (unsigned k = 1; k < t; k++) {
+        if (started[k]) {
+            pthread_join(tid[k], NULL);
+        }
+    }
+}
+
+bool lssvm_ols_prototypes(const lssvm_data_t *d, const double sigma[LSSVM_IN], size_t m, size_t candidates,
+                          unsigned threads, rng_t *r, double *centers)
+{
+    const size_t n = d->n;
+    const size_t nc = (candidates < n) ? candidates : n;
+    lssvm_hyper_t h;
+    memset(&h, 0, sizeof h);
+    memcpy(h.sigma, sigma, sizeof h.sigma);
+    double w[LSSVM_IN];
+    kernel_weights(&h, w);
+    size_t *rows = malloc(n * sizeof *rows);
+    double *y = malloc(n * LSSVM_OUT * sizeof *y);
+    double *q = malloc(n * sizeof *q);
+    bool *taken = calloc(nc, sizeof *taken);
+    ols_t o = {n, nc, malloc(nc * n * sizeof(double)), malloc(nc * sizeof(double)), malloc(nc * sizeof(double)),
+               malloc(nc * sizeof(double)), y, NULL, 0, 1};
+    bool ok = (rows != NULL) && (y != NULL) && (q != NULL) && (taken != NULL) && (o.w != NULL) && (o.norm2 != NULL) &&
+              (o.start2 != NULL) && (o.err != NULL) && (m <= nc);
+    if (ok) {
+        /* the candidates: a seeded partial shuffle of the rows */
+        for (size_t i = 0; i < n; i++) {
+            rows[i] = i;
+        }
+        for (size_t i = 0; i < nc; i++) {
+            const size_t j = i + (size_t)rng_below(r, n - i);
+            const size_t t = rows[i];
+            rows[i] = rows[j];
+            rows[j] = t;
+        }
+        double mean[LSSVM_OUT] = {0.0, 0.0, 0.0};
+        for (size_t i = 0; i < n * LSSVM_OUT; i++) {
+            mean[i % LSSVM_OUT] += d->y[i];
+        }
+        for (size_t i = 0; i < n * LSSVM_OUT; i++) {
+            y[i] = d->y[i] - (mean[i % LSSVM_OUT] / (double)n);
+        }
+        for (size_t c = 0; c < nc; c++) {
+            double *col = &o.w[c * n];
+            const double *xc = &d->x[rows[c] * LSSVM_IN];
+            double n2 = 0.0;
+            for (size_t i = 0; i < n; i++) {
+                col[i] = kernel(&d->x[i * LSSVM_IN], xc, w);
+                n2 += col[i] * col[i];
+            }
+            o.norm2[c] = n2;
+            o.start2[c] = n2;
+        }
+    }
+    for (size_t k = 0; ok && k < m; k++) {
+        ols_pass(&o, threads);
+        size_t best = nc;
+        for (size_t c = 0; c < nc; c++) {
+            if (!taken[c] && (best == nc || o.err[c] > o.err[best])) {
+                best = c;
+            }
+        }
+        if (best == nc) {
+            ok = false;
+            break;
+        }
+        taken[best] = true;
+        memcpy(&centers[k * LSSVM_IN], &d->x[rows[best] * LSSVM_IN], LSSVM_IN * sizeof *centers);
+        const double inv = 1.0 / sqrt(fmax(o.norm2[best], 1e-300));
+        for (size_t i = 0; i < n; i++) {
+            q[i] = o.w[(best * n) + i] * inv;
+        }
+        o.q = q;
+    }
+    free(rows);
+    free(y);
+    free(q);
+    free(taken);
+    free(o.w);
+    free(o.norm2);
+    free(o.start2);
+    free(o.err);
+    return ok;
+}
+
+void lssvm_gradient(const double *centers, size_t m, const double sigma[LSSVM_IN], const double *beta,
+                    const double x[LSSVM_IN], double grad[LSSVM_OUT][LSSVM_IN])
+{
+    lssvm_hyper_t h;
+    memset(&h, 0, sizeof h);
+    memcpy(h.sigma, sigma, sizeof h.sigma);
+    double w[LSSVM_IN];
+    kernel_weights(&h, w);
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        for (size_t i = 0; i < LSSVM_IN; i++) {
+            grad[o][i] = 0.0;
+        }
+    }
+    for (size_t j = 0; j < m; j++) {
+        const double *c = &centers[j * LSSVM_IN];
+        const double k = kernel(x, c, w);
+        for (size_t i = 0; i < LSSVM_IN; i++) {
+            /* d/dx_i exp(-sum w (x - c)^2) = -2 w_i (x_i - c_i) K */
+            const double dk = -2.0 * w[i] * (x[i] - c[i]) * k;
+            for (size_t o = 0; o < LSSVM_OUT; o++) {
+                grad[o][i] += beta[(j * LSSVM_OUT) + o] * dk;
+            }
+        }
+    }
 }
