@@ -58,14 +58,14 @@ $(BUILD)/tire-datagen: $(call objs,f64,tools/tire-datagen.c tools/cli.c tools/rn
 	$(CC) $(OPT) $^ -lm -o $@
 
 # The Linux SocketCAN port (float core, as on the vehicle).
-$(BUILD)/tirenode: $(call objs,f32,port/linux-socketcan/tirenode.c tools/cli.c) $(BUILD)/libtire-f32.a
+$(BUILD)/tirenode: $(call objs,f32,port/linux-socketcan/tirenode.c tools/cli.c tools/can_options.c tools/candump.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
-$(BUILD)/tireplay: $(call objs,f32,port/linux-socketcan/tireplay.c tools/scenario.c) $(BUILD)/libtire-f32.a
+$(BUILD)/tireplay: $(call objs,f32,port/linux-socketcan/tireplay.c tools/scenario.c tools/can_options.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
-$(BUILD)/tire-candecode: $(call objs,f32,tools/tire-candecode.c tools/candump.c) $(BUILD)/libtire-f32.a
+$(BUILD)/tire-candecode: $(call objs,f32,tools/tire-candecode.c tools/candump.c tools/can_options.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
 
-$(BUILD)/tire-dbc: $(call objs,f64,tools/tire-dbc.c) $(BUILD)/libtire-core-f64.a
+$(BUILD)/tire-dbc: $(call objs,f64,tools/tire-dbc.c tools/can_options.c) $(BUILD)/libtire-core-f64.a
 	$(CC) $(OPT) $^ -o $@
 
 TRAIN_SRC := tools/tire-train.c tools/cli.c tools/rng.c tools/dataset.c tools/linalg.c tools/lssvm.c tools/swarm.c
@@ -82,7 +82,7 @@ $(BUILD)/test-core-f32: $(call objs,f32,$(TEST_SRC) tools/rig.c) $(BUILD)/libtir
 $(BUILD)/test-core-f64: $(call objs,f64,$(TEST_SRC) tools/rig.c) $(BUILD)/libtire-f64.a
 	$(CC) $(OPT) $^ -lm -o $@
 
-$(BUILD)/test-dbc: $(call objs,f32,tests/host/test_dbc.c tests/harness.c) $(BUILD)/libtire-f32.a
+$(BUILD)/test-dbc: $(call objs,f32,tests/host/test_dbc.c tests/harness.c tools/can_options.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
 
 # Hardware-in-the-loop: the node on vcan0, inside User-Mode Linux where the
@@ -121,8 +121,10 @@ $(BUILD)/target/bench-m4.elf: $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(B
 	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(TARGET_LDFLAGS) -o $@
 $(BUILD)/target/bench-m3.elf: $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h
 	$(ARM_CC) $(M3_FLAGS) $(TARGET_CFLAGS) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(TARGET_LDFLAGS) -o $@
+# The host build also prints the frames the peer plays (MOCK_CAN_LOG_RX): the
+# input of the same scenario through tirenode --replay (tests/target/run_target.sh).
 $(BUILD)/target/golden-host: $(FW_SRC:$(BM)/startup.c=) $(BM)/golden_main.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h
-	$(CC) -std=c99 -O2 -Icore -Igen -Iport/bare-metal -I$(BUILD)/target $(filter %.c,$^) -lm -o $@
+	$(CC) -std=c99 -O2 -DMOCK_CAN_LOG_RX -Icore -Igen -Iport/bare-metal -I$(BUILD)/target $(filter %.c,$^) -lm -o $@
 
 TARGET_IMAGES := $(BUILD)/target/test-core-m4.elf $(BUILD)/target/golden-m4.elf $(BUILD)/target/bench-m4.elf \
                  $(BUILD)/target/bench-m3.elf

@@ -15,33 +15,41 @@
 #define PF_PROPRIETARY_B ((uint32_t)0xFFU)
 /* Fills the unused signal slots of a message (MISRA C:2012 9.3: no partial initialiser). */
 #define NO_SIGNAL {"", "", 0U, 0U, TIRE_R(0.0), TIRE_R(0.0)}
+/* A status flag of TireResistance: bit k of byte 7 (TIRE_CAN_STATUS_*). */
+#define FLAG(name, k) {(name), "", (uint8_t)(56U + (k)), 1U, TIRE_R(1.0), TIRE_R(0.0)}
 
-/* Resolutions chosen for a tractor wheel (README "CAN"): loads to 64 kN,
+/* Resolutions chosen for a tractor wheel (docs/can.md): loads to 64 kN,
  * torques to +-32 kN m, wheel speeds to +-132 rad/s, ground speed +-32 m/s. */
 const tire_can_message_t tire_can_messages[TIRE_MSG_COUNT] = {
     {"TireWheelState", 0x10U, 0x00U, true, false, 10U, 3U,
-     {{"WheelSpeed", "rad/s", 2U, 2U, TIRE_R(0.004), TIRE_R(-125.0)},
-      {"GroundSpeed", "m/s", 4U, 2U, TIRE_R(0.001), TIRE_R(-32.0)},
-      {"VerticalLoad", "N", 6U, 2U, TIRE_R(1.0), TIRE_R(0.0)}, NO_SIGNAL}},
+     {{"WheelSpeed", "rad/s", 16U, 16U, TIRE_R(0.004), TIRE_R(-125.0)},
+      {"GroundSpeed", "m/s", 32U, 16U, TIRE_R(0.001), TIRE_R(-32.0)},
+      {"VerticalLoad", "N", 48U, 16U, TIRE_R(1.0), TIRE_R(0.0)}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
+      NO_SIGNAL, NO_SIGNAL}},
     {"TireWheelAux", 0x14U, 0x04U, true, false, 10U, 2U,
-     {{"DriveTorque", "N.m", 2U, 2U, TIRE_R(1.0), TIRE_R(-32000.0)},
-      {"InflationPressure", "kPa", 4U, 1U, TIRE_R(4.0), TIRE_R(0.0)}, NO_SIGNAL, NO_SIGNAL}},
+     {{"DriveTorque", "N.m", 16U, 16U, TIRE_R(1.0), TIRE_R(-32000.0)},
+      {"InflationPressure", "kPa", 32U, 8U, TIRE_R(4.0), TIRE_R(0.0)}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
+      NO_SIGNAL, NO_SIGNAL, NO_SIGNAL}},
     {"TireForces", 0x20U, 0x10U, true, true, 10U, 3U,
-     {{"DrawbarPull", "N", 2U, 2U, TIRE_R(1.0), TIRE_R(-32000.0)},
-      {"VerticalForce", "N", 4U, 2U, TIRE_R(1.0), TIRE_R(0.0)},
-      {"WheelTorque", "N.m", 6U, 2U, TIRE_R(1.0), TIRE_R(-32000.0)}, NO_SIGNAL}},
-    {"TireResistance", 0x24U, 0x14U, true, true, 10U, 4U,
-     {{"RollingResistanceTorque", "N.m", 2U, 2U, TIRE_R(0.5), TIRE_R(0.0)},
-      {"Sinkage", "m", 4U, 2U, TIRE_R(0.00001), TIRE_R(0.0)},
-      {"Slip", "", 6U, 1U, TIRE_R(0.01), TIRE_R(-1.25)},
-      {"Status", "", 7U, 1U, TIRE_R(1.0), TIRE_R(0.0)}}},
+     {{"DrawbarPull", "N", 16U, 16U, TIRE_R(1.0), TIRE_R(-32000.0)},
+      {"VerticalForce", "N", 32U, 16U, TIRE_R(1.0), TIRE_R(0.0)},
+      {"WheelTorque", "N.m", 48U, 16U, TIRE_R(1.0), TIRE_R(-32000.0)}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
+      NO_SIGNAL, NO_SIGNAL}},
+    {"TireResistance", 0x24U, 0x14U, true, true, 10U, 9U,
+     {{"RollingResistanceTorque", "N.m", 16U, 16U, TIRE_R(0.5), TIRE_R(0.0)},
+      {"Sinkage", "m", 32U, 16U, TIRE_R(0.00001), TIRE_R(0.0)},
+      {"Slip", "", 48U, 8U, TIRE_R(0.01), TIRE_R(-1.25)},
+      FLAG("InputStale", 0U), FLAG("InputImplausible", 1U), FLAG("LinkEnvelope", 2U), FLAG("ValueSaturated", 3U),
+      FLAG("Fallback", 4U), FLAG("SlipLimit", 5U)}},
     {"TireNodeStatus", 0x30U, 0x20U, false, true, 100U, 3U,
-     {{"Value0", "", 2U, 2U, TIRE_R(1.0), TIRE_R(0.0)},
-      {"Value1", "", 4U, 2U, TIRE_R(1.0), TIRE_R(0.0)},
-      {"Value2", "", 6U, 2U, TIRE_R(1.0), TIRE_R(0.0)}, NO_SIGNAL}},
+     {{"Value0", "", 16U, 16U, TIRE_R(1.0), TIRE_R(0.0)},
+      {"Value1", "", 32U, 16U, TIRE_R(1.0), TIRE_R(0.0)},
+      {"Value2", "", 48U, 16U, TIRE_R(1.0), TIRE_R(0.0)}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
+      NO_SIGNAL}},
     {"TireCommand", 0x40U, 0x21U, false, false, 0U, 2U,
-     {{"SoilId", "", 2U, 1U, TIRE_R(1.0), TIRE_R(0.0)},
-      {"LinkModel", "", 3U, 1U, TIRE_R(1.0), TIRE_R(0.0)}, NO_SIGNAL, NO_SIGNAL}},
+     {{"SoilId", "", 16U, 8U, TIRE_R(1.0), TIRE_R(0.0)},
+      {"LinkModel", "", 24U, 8U, TIRE_R(1.0), TIRE_R(0.0)}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
+      NO_SIGNAL, NO_SIGNAL}},
 };
 
 const char *const tire_can_status_names[TIRE_NODE_VALUES] = {
@@ -49,6 +57,7 @@ const char *const tire_can_status_names[TIRE_NODE_VALUES] = {
     "RxAccepted", "RxBadCrc", "RxBadCounter",
     "RxBadLength", "RxUnknownId", "StaleEvents",
     "TicksMod64k", "ActiveSoil", "ActiveLinkModel",
+    "RxForeignSa", "SourceAddress", "AddressContentions",
 };
 
 void tire_can_ids_default(tire_can_ids_t *ids)
@@ -136,40 +145,90 @@ static uint8_t frame_crc(uint16_t data_id, const uint8_t data[TIRE_CAN_DLC])
     return tire_crc8(buf, sizeof buf);
 }
 
+/* The raw codes of a signal width (J1939-71): largest valid value, "error",
+ * "not available". A flag has neither code: both are 0 there. */
+typedef struct {
+    uint32_t max;
+    uint32_t error;
+    uint32_t not_available;
+} raw_codes_t;
+
+static raw_codes_t raw_codes(uint8_t bits)
+{
+    raw_codes_t codes = {1U, 0U, 0U};
+    if (bits == 16U) {
+        codes.max = MAX2;
+        codes.error = ERR2;
+        codes.not_available = NA2;
+    } else if (bits == 8U) {
+        codes.max = MAX1;
+        codes.error = ERR1;
+        codes.not_available = NA1;
+    } else {
+        /* a flag: 0 or 1 */
+    }
+    return codes;
+}
+
+static uint64_t field_mask(uint8_t bits)
+{
+    return (((uint64_t)1U) << bits) - 1U;
+}
+
+/* The eight payload bytes as one little-endian word: bit k is bit k % 8 of byte k / 8. */
+static uint64_t payload_load(const uint8_t *data)
+{
+    uint64_t payload = 0U;
+    for (uint32_t i = 0U; i < TIRE_CAN_DLC; i++) {
+        const uint32_t shift = 8U * i;
+        payload |= ((uint64_t)data[i]) << shift;
+    }
+    return payload;
+}
+
+/* Raw value of a physical one; *saturated when it lay beyond the signal's range. */
+static uint32_t raw_of(const tire_can_signal_t *sig, tire_real_t value, bool available, bool *saturated)
+{
+    const raw_codes_t codes = raw_codes(sig->bits);
+    uint32_t raw = codes.not_available;
+    if (available) {
+        if (!tire_isfinite(value)) {
+            raw = codes.error;
+        } else {
+            const tire_real_t scaled = ((value - sig->offset) / sig->factor) + TIRE_R(0.5);
+            if (scaled < TIRE_R(0.0)) {
+                raw = 0U;
+                *saturated = *saturated || ((sig->bits > 1U) && (scaled < TIRE_R(-0.5)));
+            } else if (scaled >= ((tire_real_t)codes.max + TIRE_R(1.0))) {
+                raw = codes.max;
+                *saturated = *saturated || (sig->bits > 1U);
+            } else {
+                raw = (uint32_t)scaled;
+            }
+        }
+    }
+    return raw;
+}
+
 void tire_can_pack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, uint8_t counter, uint8_t page,
                    const tire_real_t *values, const bool *available, uint8_t data[TIRE_CAN_DLC], bool *saturated)
 {
     const tire_can_message_t *m = &tire_can_messages[msg];
     bool sat = false;
-    for (uint32_t i = 0U; i < TIRE_CAN_DLC; i++) {
-        data[i] = 0xFFU; /* unused bytes and bits: J1939 "not available" */
-    }
-    data[1] = (uint8_t)(((uint32_t)page << 4U) | (counter & 0x0FU));
+    /* bits no signal covers: 1 (J1939-71 "not available") */
+    uint64_t payload = ~((uint64_t)0xFFU << 8U);
+    const uint32_t header = (((uint32_t)page & 0x0FU) << 4U) | ((uint32_t)counter & 0x0FU);
+    payload |= ((uint64_t)header) << 8U;
     for (uint32_t s = 0U; s < m->signal_count; s++) {
         const tire_can_signal_t *sig = &m->signals[s];
-        const uint32_t max = (sig->bytes == 2U) ? MAX2 : MAX1;
-        uint32_t raw = (sig->bytes == 2U) ? NA2 : NA1;
-        if ((available == NULL) || available[s]) {
-            const tire_real_t v = values[s];
-            if (!tire_isfinite(v)) {
-                raw = (sig->bytes == 2U) ? ERR2 : ERR1;
-            } else {
-                const tire_real_t scaled = ((v - sig->offset) / sig->factor) + TIRE_R(0.5);
-                if (scaled < TIRE_R(0.0)) {
-                    raw = 0U;
-                    sat = sat || (scaled < TIRE_R(-0.5));
-                } else if (scaled >= (tire_real_t)max + TIRE_R(1.0)) {
-                    raw = max;
-                    sat = true;
-                } else {
-                    raw = (uint32_t)scaled;
-                }
-            }
-        }
-        data[sig->start_byte] = (uint8_t)(raw & 0xFFU);
-        if (sig->bytes == 2U) {
-            data[sig->start_byte + 1U] = (uint8_t)(raw >> 8U);
-        }
+        const bool avail = (available == NULL) || available[s];
+        const uint32_t raw = raw_of(sig, values[s], avail, &sat);
+        const uint64_t mask = field_mask(sig->bits) << sig->start_bit;
+        payload = (payload & ~mask) | ((((uint64_t)raw) << sig->start_bit) & mask);
+    }
+    for (uint32_t i = 1U; i < TIRE_CAN_DLC; i++) {
+        const uint32_t shift = 8U * i;
+        data[i] = (uint8_t)((payload >> shift) & 0xFFU);
     }
     data[0] = frame_crc(tire_can_data_id(ids, msg, wheel), data);
     if (saturated != NULL) {
@@ -204,19 +263,20 @@ tire_rx_result_t tire_can_unpack(const tire_can_ids_t *ids, tire_msg_t msg, uint
     }
     if (result == TIRE_RX_OK) {
         const tire_can_message_t *m = &tire_can_messages[msg];
+        const uint64_t payload = payload_load(data);
         for (uint32_t s = 0U; s < m->signal_count; s++) {
             const tire_can_signal_t *sig = &m->signals[s];
-            uint32_t raw = data[sig->start_byte];
-            tire_sig_state_t st;
-            if (sig->bytes == 2U) {
-                raw |= (uint32_t)data[sig->start_byte + 1U] << 8U;
-            }
-            if (raw >= ((sig->bytes == 2U) ? NA2 : NA1)) {
-                st = TIRE_SIG_NOT_AVAILABLE;
-            } else if (raw > ((sig->bytes == 2U) ? MAX2 : MAX1)) {
-                st = TIRE_SIG_ERROR;
-            } else {
-                st = TIRE_SIG_VALID;
+            const raw_codes_t codes = raw_codes(sig->bits);
+            const uint32_t raw = (uint32_t)((payload >> sig->start_bit) & field_mask(sig->bits));
+            tire_sig_state_t st = TIRE_SIG_VALID;
+            if (sig->bits > 1U) {
+                if (raw >= codes.not_available) {
+                    st = TIRE_SIG_NOT_AVAILABLE;
+                } else if (raw > codes.max) {
+                    st = TIRE_SIG_ERROR;
+                } else {
+                    st = TIRE_SIG_VALID;
+                }
             }
             states[s] = st;
             values[s] = (st == TIRE_SIG_VALID) ? (((tire_real_t)raw * sig->factor) + sig->offset) : TIRE_R(0.0);

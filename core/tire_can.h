@@ -3,15 +3,18 @@
  * proprietary B, or classic 11-bit), table-driven pack/unpack of every
  * signal, end-to-end protection (4-bit alive counter and CRC8, AUTOSAR E2E
  * profile 1 style with the SAE J1850 polynomial). No OS calls, no allocation;
- * both ports use it. gen/tire.dbc describes the same tables.
+ * the node module (tire_node.h) and the host tools use it. gen/tire.dbc
+ * describes the same tables (docs/can.md).
  *
  * Every payload is 8 bytes, little-endian (Intel):
  *   byte 0   CRC8 over the data ID (the identifier's PGN or 11-bit ID, low
  *            byte then high byte) and bytes 1..7
  *   byte 1   bits 0-3 alive counter, bits 4-7 page (node status) or 0xF
- *   byte 2.. signals, see tire_can_messages in tire_can.c and README "CAN"
- * Raw values of 2-byte signals from 0xFE00 are "error", from 0xFF00 "not
- * available"; of 1-byte signals 0xFE and 0xFF (SAE J1939-71).
+ *   byte 2.. signals, see tire_can_messages in tire_can.c and docs/can.md
+ * Raw values of 16-bit signals from 0xFE00 are "error", from 0xFF00 "not
+ * available"; of 8-bit signals 0xFE and 0xFF (SAE J1939-71). 1-bit signals
+ * (the status flags) have no such codes. Bits no signal covers are sent as
+ * 1, as J1939-71 asks of unused bits.
  */
 #ifndef TIRE_CAN_H
 #define TIRE_CAN_H
@@ -20,16 +23,28 @@
 
 #include "tire.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define TIRE_CAN_WHEELS 4U
 #define TIRE_CAN_DLC 8U
-#define TIRE_CAN_SIGNALS_MAX 4U /* the most any message has (TireResistance) */
+#define TIRE_CAN_SIGNALS_MAX 9U /* the most any message has (TireResistance: 3 values, 6 flags) */
+
+/* One classic CAN frame as the ports hand it over (identifier without flag bits). */
+typedef struct {
+    uint32_t id;   /* 11 or 29 bits */
+    bool extended; /* 29-bit identifier */
+    uint8_t dlc;   /* 0..8 */
+    uint8_t data[8];
+} tire_can_frame_t;
 
 typedef enum {
     TIRE_MSG_WHEEL_STATE = 0, /* in:  wheel speed, ground speed, vertical load */
     TIRE_MSG_WHEEL_AUX,       /* in:  drive torque, inflation pressure */
     TIRE_MSG_FORCES,          /* out: drawbar pull, vertical force, wheel torque */
-    TIRE_MSG_RESISTANCE,      /* out: rolling-resistance torque, sinkage, slip, status */
-    TIRE_MSG_NODE_STATUS,     /* out: health counters, 4 pages */
+    TIRE_MSG_RESISTANCE,      /* out: rolling-resistance torque, sinkage, slip, status flags */
+    TIRE_MSG_NODE_STATUS,     /* out: health counters, TIRE_CAN_STATUS_PAGES pages */
     TIRE_MSG_COMMAND,         /* in:  soil set and spring-damper model */
     TIRE_MSG_COUNT
 } tire_msg_t;
@@ -40,8 +55,8 @@ typedef enum { TIRE_SIG_VALID = 0, TIRE_SIG_ERROR, TIRE_SIG_NOT_AVAILABLE } tire
 typedef struct {
     const char *name;   /* DBC signal name */
     const char *unit;
-    uint8_t start_byte; /* 2..7 */
-    uint8_t bytes;      /* 1 or 2 */
+    uint8_t start_bit;  /* 16..63, bit k of the little-endian 64-bit payload */
+    uint8_t bits;       /* 16, 8 (with error / not-available codes) or 1 (a flag) */
     tire_real_t factor; /* physical = raw * factor + offset */
     tire_real_t offset;
 } tire_can_signal_t;
@@ -59,7 +74,8 @@ typedef struct {
 
 extern const tire_can_message_t tire_can_messages[TIRE_MSG_COUNT];
 
-/* Status byte of TIRE_MSG_RESISTANCE (README "CAN"); set by the ports. */
+/* Status flags of TIRE_MSG_RESISTANCE: flag k is bit k of byte 7, and the
+ * message's signal TIRE_CAN_STATUS_FIRST_SIGNAL + k (docs/can.md). */
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
 #define TIRE_CAN_STATUS_STALE (1U << 0U) /* no valid wheel state for 3 cycles: outputs n/a */
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
@@ -72,17 +88,22 @@ extern const tire_can_message_t tire_can_messages[TIRE_MSG_COUNT];
 #define TIRE_CAN_STATUS_FALLBACK (1U << 4U) /* core fallback (torque-driven rim) or state reset */
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
 #define TIRE_CAN_STATUS_SLIP_LIMIT (1U << 5U) /* locked wheel, standstill, slip saturated, lift-off */
+/* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
+#define TIRE_CAN_STATUS_FLAGS 6U
+/* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
+#define TIRE_CAN_STATUS_FIRST_SIGNAL 3U
 
-/* Node status pages (byte 1 bits 4-7): three 16-bit counters each,
+/* Node status pages (byte 1 bits 4-7): three 16-bit values each, counters
  * saturating at 64255. Names as in the DBC. */
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
-#define TIRE_CAN_STATUS_PAGES 4U
+#define TIRE_CAN_STATUS_PAGES 5U
 /* cppcheck-suppress misra-c2012-2.4 ; deviation D6: the addon names an untagged enum and calls it unused */
 typedef enum {
     TIRE_NODE_UPTIME_S = 0, TIRE_NODE_DEADLINE_MISSES, TIRE_NODE_TX_DROPS,
     TIRE_NODE_RX_ACCEPTED, TIRE_NODE_RX_BAD_CRC, TIRE_NODE_RX_BAD_COUNTER,
     TIRE_NODE_RX_BAD_LENGTH, TIRE_NODE_RX_UNKNOWN_ID, TIRE_NODE_STALE_EVENTS,
     TIRE_NODE_TICKS_MOD_64K, TIRE_NODE_SOIL_ID, TIRE_NODE_LINK_MODEL,
+    TIRE_NODE_RX_FOREIGN_SA, TIRE_NODE_SOURCE_ADDRESS, TIRE_NODE_ADDRESS_CONTENTIONS,
     TIRE_NODE_VALUES
 } tire_node_value_t;
 extern const char *const tire_can_status_names[TIRE_NODE_VALUES];
@@ -92,8 +113,11 @@ typedef struct {
     bool j1939;             /* 29-bit J1939 (default) or 11-bit */
     uint8_t priority;       /* J1939 priority 0..7 (default 6) */
     uint8_t source_address; /* the node's J1939 source address */
-    uint16_t base_id;       /* 11-bit scheme: first identifier */
+    uint16_t base_id;       /* 11-bit scheme: first identifier, 0 .. 0x7C0 */
 } tire_can_ids_t;
+
+/* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
+#define TIRE_CAN_BASE_ID_MAX 0x7C0U /* the 64 identifiers from the base stay within 11 bits */
 
 void tire_can_ids_default(tire_can_ids_t *ids);
 
@@ -102,7 +126,8 @@ void tire_can_ids_default(tire_can_ids_t *ids);
 uint32_t tire_can_id(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel);
 
 /* Which message an identifier carries; false for foreign identifiers. J1939
- * frames are matched by PGN, from any source address. */
+ * frames are matched by PGN, from any source address (the node module
+ * filters by source address). */
 bool tire_can_classify(const tire_can_ids_t *ids, uint32_t id, bool extended, tire_msg_t *msg, uint32_t *wheel);
 
 /* Data ID for the CRC: the PGN (J1939) or the 11-bit identifier. */
@@ -114,7 +139,9 @@ uint8_t tire_crc8(const uint8_t *data, size_t length);
 
 /* Packs physical values (one per signal; NaN/Inf as "error", a value marked
  * not available in `available` as such) with counter and CRC. Values beyond
- * a signal's range are saturated; *saturated tells whether any was. */
+ * a signal's range are saturated; *saturated tells whether any was. A flag
+ * (1-bit signal) is 1 for a value of 0.5 or more; it has no error or
+ * not-available code, and such a value packs as 0. */
 void tire_can_pack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, uint8_t counter, uint8_t page,
                    const tire_real_t *values, const bool *available, uint8_t data[TIRE_CAN_DLC], bool *saturated);
 
@@ -143,5 +170,9 @@ typedef struct {
  * next frame in sequence after it is accepted. */
 tire_rx_result_t tire_can_unpack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, const uint8_t *data,
                                  uint8_t dlc, tire_e2e_rx_t *e2e, tire_real_t *values, tire_sig_state_t *states);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* TIRE_CAN_H */

@@ -12,5 +12,6 @@ int main(void)
     suite_model();
     suite_lssvm();
     suite_can();
+    suite_node();
     return th_finish();
 }

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite (make test): core unit tests in the float and double
 # builds, the freestanding cross-build check, the simulator CLI, the data
-# generator and trainer, gen-check, the DBC against the codec, and the
-# hardware-in-the-loop checks of the CAN node on vcan0.
+# generator and trainer, gen-check, the DBC against the codec and canmatrix,
+# and the hardware-in-the-loop checks of the CAN node on vcan0.
 # Each part prints "N passed, N failed" last; this adds them up.
 set -u
 BUILD=${BUILD:-build}
@@ -43,7 +43,7 @@ run_part "core as freestanding Cortex-M4F code" bash tests/check_freestanding.sh
 run_part "tire-sim command line" bash tests/test_cli.sh
 run_part "tire-datagen and tire-train" bash tests/test_train.sh
 run_part "generated tables" gen_check
-run_part "CAN database against the codec" "$BUILD/test-dbc" gen/tire.dbc
+run_part "CAN database against the codec and canmatrix (3 configurations)" bash tests/host/dbc_check.sh
 run_part "static analysis of core/" bash tests/lint/run.sh
 run_part "compiler matrix (gcc, clang; -O0, -O2; -m64, -m32; host tools)" bash tests/matrix.sh
 run_part "host suite under ASan + UBSan" env BUILD="$BUILD/asan" bash tests/sanitize.sh

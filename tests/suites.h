@@ -7,5 +7,6 @@ void suite_terrain(void);
 void suite_model(void);
 void suite_lssvm(void);
 void suite_can(void);
+void suite_node(void);
 
 #endif

@@ -15,6 +15,20 @@ static void test_crc(void)
     TH_CHECK(tire_crc8(check, 0) == 0x00U);            /* init 0xFF xor 0xFF */
 }
 
+/* Unused payload bits are 1: a TireWheelAux frame, byte 5-7 hold no signal. */
+static void test_unused_bits(void)
+{
+    tire_can_ids_t ids;
+    tire_can_ids_default(&ids);
+    const tire_real_t v[2] = {TIRE_R(100.0), TIRE_R(140.0)};
+    uint8_t data[8];
+    tire_can_pack(&ids, TIRE_MSG_WHEEL_AUX, 0, 3, 0xFU, v, NULL, data, NULL);
+    TH_CHECK(data[1] == 0xF3U);
+    TH_CHECK(data[2] == (uint8_t)((32100U) & 0xFFU) && data[3] == (uint8_t)(32100U >> 8)); /* 100 N m + 32000 */
+    TH_CHECK(data[4] == 35U);                                                               /* 140 kPa / 4 */
+    TH_CHECK(data[5] == 0xFFU && data[6] == 0xFFU && data[7] == 0xFFU);
+}
+
 static void test_ids(void)
 {
     tire_can_ids_t ids;
@@ -71,7 +85,8 @@ static void test_round_trip(void)
         for (unsigned k = 0; k < 200; k++) {
             tire_real_t v[TIRE_CAN_SIGNALS_MAX];
             for (unsigned s = 0; s < msg->signal_count; s++) {
-                const double max_raw = (msg->signals[s].bytes == 2U) ? 64255.0 : 250.0;
+                const unsigned bits = msg->signals[s].bits;
+                const double max_raw = (bits == 16U) ? 64255.0 : ((bits == 8U) ? 250.0 : 1.0);
                 v[s] = (tire_real_t)((double)msg->signals[s].offset + ((double)msg->signals[s].factor * max_raw * uniform()));
             }
             uint8_t data[8];
@@ -111,10 +126,25 @@ static void test_special_values(void)
     TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_FORCES, 0, data, 8, &e2e, out, st) == TIRE_RX_OK);
     TH_CHECK(st[0] == TIRE_SIG_ERROR && st[1] == TIRE_SIG_NOT_AVAILABLE && st[2] == TIRE_SIG_VALID);
     TH_NEAR(out[2], 64255.0 - 32000.0, 0.0);
-    /* 1-byte signal: slip beyond range saturates low */
-    tire_real_t r[4] = {TIRE_R(10.0), TIRE_R(0.01), TIRE_R(-3.0), TIRE_R(5.0)};
+    /* 1-byte signal: slip beyond range saturates low; the flags are bits 0-5
+     * of byte 7 in TIRE_CAN_STATUS_* order, bits 6-7 (no signal) are 1 */
+    const tire_real_t r[9] = {TIRE_R(10.0), TIRE_R(0.01), TIRE_R(-3.0), TIRE_R(1.0), TIRE_R(0.0),
+                              TIRE_R(1.0),  TIRE_R(0.0),  TIRE_R(0.0),  TIRE_R(1.0)};
     tire_can_pack(&ids, TIRE_MSG_RESISTANCE, 1, 0, 0xFU, r, NULL, data, &sat);
-    TH_CHECK(sat && data[6] == 0U && data[7] == 5U);
+    TH_CHECK(sat && data[6] == 0U);
+    TH_CHECK(data[7] == (0xC0U | TIRE_CAN_STATUS_STALE | TIRE_CAN_STATUS_ENVELOPE | TIRE_CAN_STATUS_SLIP_LIMIT));
+    TH_CHECK(tire_can_messages[TIRE_MSG_RESISTANCE].signals[TIRE_CAN_STATUS_FIRST_SIGNAL + 5U].start_bit == 61U);
+    /* a flag has no error or not-available code: NaN and "not available" pack as 0, never saturate */
+    tire_real_t f[9] = {TIRE_R(10.0), TIRE_R(0.01), TIRE_R(0.0), tire_nan(), TIRE_R(1.0), TIRE_R(7.0),
+                        TIRE_R(-1.0), TIRE_R(0.0), TIRE_R(0.0)};
+    bool f_avail[9] = {true, true, true, true, false, true, true, true, true};
+    tire_can_pack(&ids, TIRE_MSG_RESISTANCE, 1, 0, 0xFU, f, f_avail, data, &sat);
+    TH_CHECK(!sat && data[7] == (0xC0U | TIRE_CAN_STATUS_ENVELOPE));
+    tire_e2e_rx_t e2e_r = {false, 0};
+    tire_real_t back[9];
+    tire_sig_state_t back_st[9];
+    TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_RESISTANCE, 1, data, 8, &e2e_r, back, back_st) == TIRE_RX_OK);
+    TH_CHECK(back_st[5] == TIRE_SIG_VALID && back[5] > TIRE_R(0.5) && back_st[3] == TIRE_SIG_VALID && back[3] < TIRE_R(0.5));
 }
 
 static void test_e2e(void)
@@ -160,6 +190,7 @@ void suite_can(void)
     th_run("can: CRC8 SAE J1850 check value 0x4B", test_crc);
     th_run("can: J1939 and 11-bit identifiers round-trip", test_ids);
     th_run("can: every signal packs and unpacks within half a step", test_round_trip);
-    th_run("can: error, not-available and saturated raw values", test_special_values);
+    th_run("can: error, not-available and saturated raw values; status flags as bits", test_special_values);
+    th_run("can: bits no signal covers are sent as 1", test_unused_bits);
     th_run("can: E2E: CRC over data ID, length, repeated and jumping counters", test_e2e);
 }

@@ -185,19 +185,19 @@ check "tireplay: unknown option" expect 2 "tireplay: unknown option '--bogus'" -
 check "tireplay: option without value" expect 2 "tireplay: option '--iface' needs a value" -- "$PLAY" --scenario "$tmp/n.csv" --iface
 check "tireplay: unknown identifier scheme" expect 2 "tireplay: --ids takes j1939 or 11bit, not 'foo'" -- "$PLAY" --scenario tools/scenarios/field_pass.csv --ids foo
 check "tireplay: source address out of range" expect 2 "tireplay: --sa: '300' is not a number in 0 .. 253" -- "$PLAY" --scenario tools/scenarios/field_pass.csv --sa 300
-check "tireplay: base id out of range" expect 2 "tireplay: --base-id: '0x7FF' is not a number in 0 .. 1984" -- "$PLAY" --scenario tools/scenarios/field_pass.csv --base-id 0x7FF
+check "tireplay: base id out of range" expect 2 "tireplay: --base-id: '0x7FF' is not a number in 0 .. 0x7C0" -- "$PLAY" --scenario tools/scenarios/field_pass.csv --base-id 0x7FF
 check "tireplay: missing scenario" expect 1 "tireplay: cannot open scenario '/nonexistent.csv'" -- "$PLAY" --scenario /nonexistent.csv
 check "tireplay: wrong header" expect 1 'tireplay: .*h.csv:1: header must be exactly' -- "$PLAY" --scenario "$tmp/h.csv"
 check "tireplay: bad row, before any frame" expect 1 "tireplay: .*n.csv:3: column wheel_speed_radps: 'x3' is not a number" -- "$PLAY" --scenario "$tmp/n.csv" --iface nosuch0
 check "tireplay: decreasing time, before any frame" expect 1 'tireplay: .*t.csv:3: column t_s: times must not decrease' -- "$PLAY" --scenario "$tmp/t.csv" --iface nosuch0
 check "tireplay: no rows" expect 1 'tireplay: .*norows.csv:2: no data rows after the header' -- "$PLAY" --scenario "$tmp/norows.csv" --iface nosuch0
 
-# tire-candecode: a line that is not a candump -L frame is named, skipped, exit 1 at the end
+# tire-candecode: a line that is not a candump frame is named, skipped, exit 1 at the end
 DEC="$BUILD/tire-candecode"
 decode() { printf '%s\n' "$@" | "$DEC"; }
 good=$("$DEC" --encode TireForces 0 3 100 4000 50)
-check "candecode: not a candump line" expect 1 "stdin:1: not a candump -L line" -- decode 'garbage'
-check "candecode: frame without #" expect 1 "stdin:1: frame without '#'" -- decode '(1.0) vcan0 18FF208A'
+check "candecode: not a candump line" expect 1 "stdin:1: not a candump line" -- decode 'garbage'
+check "candecode: frame without #" expect 1 "stdin:1: frame without '#' \(candump -L\) or length '\[N\]' \(candump\)" -- decode '(1.0) vcan0 18FF208A'
 check "candecode: identifier length" expect 1 'stdin:1: identifier must have 3 \(11-bit\) or 8 \(29-bit\) hex digits' -- decode '(1.0) vcan0 1234#00'
 check "candecode: identifier not hex" expect 1 'stdin:1: identifier is not hexadecimal' -- decode '(1.0) vcan0 XYZ#00'
 check "candecode: 11-bit identifier too large" expect 1 'stdin:1: 11-bit identifier above 7FF' -- decode '(1.0) vcan0 800#00'
@@ -214,14 +214,14 @@ decode_remote() { # a remote request for a known PGN, an error frame: skipped, n
     [ ! -s "$tmp/rem.err" ] || { cat "$tmp/rem.err"; return 1; }
     ! grep -q bad_length "$tmp/rem.csv" || { cat "$tmp/rem.csv"; return 1; }
     # the header and the one data frame only
-    [ "$(wc -l <"$tmp/rem.csv")" -eq 2 ] && grep -q '^1.300000,TireForces,0,ok,' "$tmp/rem.csv" || { cat "$tmp/rem.csv"; return 1; }
+    [ "$(wc -l <"$tmp/rem.csv")" -eq 2 ] && grep -q '^1.300000,TireForces,0,138,ok,' "$tmp/rem.csv" || { cat "$tmp/rem.csv"; return 1; }
 }
 check "candecode: remote and error frames of a known PGN skipped, no bad_length, exit 0" decode_remote
 decode_around() { # good frames around bad lines are still decoded; 12 bad lines: 10 named and a count
     { echo "(1.0) vcan0 $good"; for k in $(seq 12); do echo "garbage $k"; done; echo; echo "(2.0) vcan0 $good R"; } | "$DEC" >"$tmp/dec.csv" 2>"$tmp/dec.err"
     [ $? -eq 1 ] || { echo "exit status not 1"; return 1; }
     [ "$(grep -c '^[12].000000,TireForces,0,' "$tmp/dec.csv")" -eq 2 ] || { cat "$tmp/dec.csv"; return 1; }
-    [ "$(grep -c 'not a candump -L line' "$tmp/dec.err")" -eq 10 ] && grep -q '^tire-candecode: 12 bad lines in all (the first 10 shown)$' "$tmp/dec.err" || { cat "$tmp/dec.err"; return 1; }
+    [ "$(grep -c 'not a candump line' "$tmp/dec.err")" -eq 10 ] && grep -q '^tire-candecode: 12 bad lines in all (the first 10 shown)$' "$tmp/dec.err" || { cat "$tmp/dec.err"; return 1; }
     decode "(1.0) vcan0 $good" "(1.5) vcan0 123#R" >/dev/null # a clean log: exit 0
 }
 check "candecode: good lines around bad ones decoded, 10 named, a count, exit 1" decode_around
@@ -232,6 +232,74 @@ check "candecode: --encode wheel out of range" expect 2 "--encode TireForces: wh
 check "candecode: --encode counter out of range" expect 2 "--encode TireForces: counter '16' is not a number in 0 .. 15" -- "$DEC" --encode TireForces 0 16 1
 check "candecode: --encode value not a number" expect 2 "--encode TireForces: value 'abc' is not a number \(or na\)" -- "$DEC" --encode TireForces 0 1 abc
 check "candecode: --encode too many values" expect 2 '--encode TireForces: 4 values, the message has 3 signals' -- "$DEC" --encode TireForces 0 1 1 2 3 4
+check "candecode: --encode without its arguments" expect 2 'tire-candecode: --encode needs MESSAGE WHEEL COUNTER' -- "$DEC" --encode TireForces 0
+check "candecode: bad --vehicle-sa" expect 2 "tire-candecode: --vehicle-sa: '300' is not a number in 0 .. 253" -- "$DEC" --vehicle-sa 300 --encode TireWheelState 0 0 1
+check "candecode: --sa without a value" expect 2 'tire-candecode: --sa needs a value' -- "$DEC" --sa
+encode_sa() { # each direction from its sender: inputs from the vehicle (0x27, --vehicle-sa), outputs from the node (0x8A, --sa)
+    [ "$("$DEC" --encode TireWheelState 2 0 5.9 2 2500 | cut -d'#' -f1)" = 18FF1227 ] || return 1
+    [ "$("$DEC" --encode TireCommand 0 0 1 na | cut -d'#' -f1)" = 18FF4027 ] || return 1
+    [ "$("$DEC" --encode TireForces 1 0 1 2 3 | cut -d'#' -f1)" = 18FF218A ] || return 1
+    [ "$("$DEC" --vehicle-sa 0x33 --sa 0x90 --encode TireWheelAux 0 0 na 140 | cut -d'#' -f1)" = 18FF1433 ] || return 1
+    [ "$("$DEC" --vehicle-sa 0x33 --sa 0x90 --encode TireResistance 3 0 1 0.01 0.2 | cut -d'#' -f1)" = 18FF2790 ] || return 1
+    [ "$("$DEC" --ids 11bit --base-id 0x500 --encode TireWheelState 1 0 1 1 1)" = "$("$DEC" --11bit --base-id 0x500 --encode TireWheelState 1 0 1 1 1)" ] || return 1
+    [ "$("$DEC" --11bit --base-id 0x500 --encode TireWheelState 1 0 1 1 1 | cut -d'#' -f1)" = 501 ]
+}
+check "candecode: --encode: inputs from the vehicle's source address, outputs from the node's" encode_sa
+decode_columns() { # one column per signal name; a row fills its own message's
+    decode "(1.0) vcan0 $good" "(1.1) vcan0 $("$DEC" --encode TireResistance 2 4 10 0.02 0.25 1 0 0 1 0 0)" \
+        "(1.2) vcan0 $("$DEC" --encode TireNodeStatus 4 0 3 138 1)" >"$tmp/col.csv" || return 1
+    col() { awk -F, -v name="$1" -v row="$2" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == name) c = i } NR == row { print $c }' "$tmp/col.csv"; }
+    [ "$(col DrawbarPull 2)" = 100 ] && [ "$(col VerticalForce 2)" = 4000 ] && [ "$(col Sinkage 2)" = "" ] || { cat "$tmp/col.csv"; return 1; }
+    [ "$(col Sinkage 3)" = 0.02 ] && [ "$(col InputStale 3)" = 1 ] && [ "$(col ValueSaturated 3)" = 1 ] && [ "$(col Fallback 3)" = 0 ] || { cat "$tmp/col.csv"; return 1; }
+    [ "$(col RxForeignSa 4)" = 3 ] && [ "$(col SourceAddress 4)" = 138 ] && [ "$(col page 4)" = 4 ] && [ "$(col wheel 3)" = 2 ] && [ "$(col sa 3)" = 138 ]
+}
+check "candecode: signal names as columns (forces, status flags, status page 4)" decode_columns
+decode_plain() { # plain candump output, with and without -t, with -x, -a, a remote request, an error frame and its -e lines
+    local data
+    data=$(printf '%s' "$good" | cut -d'#' -f2 | sed 's/../& /g; s/ $//')
+    printf '%s\n' "  vcan0  18FF208A   [8]  $data" " (1700000000.000100)  vcan0  TX - -  18FF208A   [8]  $data" \
+        "(2024-01-02 03:04:05.250000)  vcan0  18FF208A   [8]  $data   '..d}..2}'" "  vcan0       123   [2]  remote request" \
+        "  vcan0  20000080   [8]  00 00 00 00 00 00 00 00   ERRORFRAME" "	controller-problem{rx-overflow}" \
+        "(1.5) vcan0 $good" | "$DEC" >"$tmp/plain.csv" 2>"$tmp/plain.err" || { cat "$tmp/plain.err"; return 1; }
+    [ ! -s "$tmp/plain.err" ] && [ "$(grep -c ',TireForces,0,138,' "$tmp/plain.csv")" -eq 4 ] || { cat "$tmp/plain.csv" "$tmp/plain.err"; return 1; }
+    grep -q '^,TireForces,0,138,ok,3,15,' "$tmp/plain.csv" && grep -q '^1700000000.000100,TireForces,0,138,repeated,' "$tmp/plain.csv" || { cat "$tmp/plain.csv"; return 1; }
+    decode "  vcan0  18FF208A  [08]  $data" 2>&1 >/dev/null | grep -q 'CAN FD frame: not decoded' || return 1
+    decode "  vcan0  18FF208A   [9]  $data" 2>&1 >/dev/null | grep -q 'length must be \[0\] .. \[8\]' || return 1
+    decode "  vcan0  18FF208A   [8]  05 F3" 2>&1 >/dev/null | grep -q 'fewer data bytes than its length'
+}
+check "candecode: plain candump output (-t a, -t A, -x, -a, -e, remote) decoded like candump -L" decode_plain
+decode_claim() { # J1939 network management rows: Address Claimed with the NAME fields, Cannot Claim, Request
+    decode "(1.0) vcan0 18EEFF8A#39300000008000A0" "(1.1) vcan0 18EEFFFE#39300000008000A0" "(1.2) vcan0 18EAFF27#00EE00" >"$tmp/nm.csv" || return 1
+    grep -q '^1.000000,AddressClaimed,,138,' "$tmp/nm.csv" && grep -q '^1.100000,CannotClaim,,254,' "$tmp/nm.csv" &&
+        grep -q '^1.200000,Request,,39,.*,60928$' "$tmp/nm.csv" || { cat "$tmp/nm.csv"; return 1; }
+    awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i } NR == 2 { exit !($c["IdentityNumber"] == 12345 && $c["Function"] == 128 && $c["IndustryGroup"] == 2 && $c["ArbitraryAddressCapable"] == 1) }' "$tmp/nm.csv"
+}
+check "candecode: Address Claimed, Cannot Claim and Request rows with the NAME fields" decode_claim
+
+# tirenode --replay: the node on a recorded log, no CAN needed; bad logs named by file and line
+NODE="$BUILD/tirenode"
+printf '%s\n' "(0.001) vcan0 $("$DEC" --encode TireWheelState 0 0 5.8831 2 2500)" "(0.011) vcan0 $("$DEC" --encode TireWheelState 0 1 5.8831 2 2500)" >"$tmp/replay.log"
+replay_runs() { # the claim first, nothing else for 250 ms, outputs from 0x8A once it stands
+    "$NODE" --replay "$tmp/replay.log" --wheels 1 --model baseline --duration-s 0.3 >"$tmp/replay.out" 2>"$tmp/replay.err" || { cat "$tmp/replay.err"; return 1; }
+    [ "$(head -1 "$tmp/replay.out")" = "(0.001000) replay 18EEFF8A#00000000000000A0" ] || { head -3 "$tmp/replay.out"; return 1; }
+    [ "$(sed -n 2p "$tmp/replay.out" | cut -d' ' -f1,3 | cut -c1-20)" = "(0.260000) 18FF208A#" ] || { head -3 "$tmp/replay.out"; return 1; }
+    grep -q 'tirenode: exit after 300 ticks: .* rx 2 accepted, .* address 0x8A claimed, 0 contentions' "$tmp/replay.err" || { cat "$tmp/replay.err"; return 1; }
+}
+check "tirenode --replay: claim first, outputs after 250 ms, summary" replay_runs
+check "tirenode --replay: missing log" expect 1 "tirenode: --replay: cannot open '/nonexistent.log'" -- "$NODE" --replay /nonexistent.log
+printf '%s\n' "(0.001) vcan0 $good" "garbage" >"$tmp/bad1.log"
+check "tirenode --replay: a bad line named by file and line" expect 1 "tirenode: .*bad1.log:2: not a candump line" -- "$NODE" --replay "$tmp/bad1.log"
+printf '%s\n' "  vcan0  18FF208A   [8]  05 F3 64 7D A0 0F 32 7D" >"$tmp/bad2.log"
+check "tirenode --replay: a log without timestamps" expect 1 "tirenode: .*bad2.log:1: no timestamp: a replay needs candump -L or candump -t" -- "$NODE" --replay "$tmp/bad2.log"
+printf '%s\n' "(2.0) vcan0 $good" "(1.0) vcan0 $good" >"$tmp/bad3.log"
+check "tirenode --replay: time going back" expect 1 "tirenode: .*bad3.log:2: time goes back \(1.000000 after 2.000000\)" -- "$NODE" --replay "$tmp/bad3.log"
+printf '\n' >"$tmp/bad4.log"
+check "tirenode --replay: no frames" expect 1 "tirenode: .*bad4.log: no frames to replay" -- "$NODE" --replay "$tmp/bad4.log"
+check "tirenode: bad --name key" expect 2 "tirenode: --name: unknown key 'colour'" -- "$NODE" --name colour=1 --replay "$tmp/replay.log"
+check "tirenode: --name field out of range" expect 2 "tirenode: --name function-instance: '32' is not a number in 0 .. 31" -- "$NODE" --name function-instance=32 --replay "$tmp/replay.log"
+check "tirenode: --name without =" expect 2 "tirenode: --name needs KEY=VALUE, got 'identity'" -- "$NODE" --name identity --replay "$tmp/replay.log"
+check "tirenode: bad --vehicle-sa" expect 2 "tirenode: --vehicle-sa: '0x27x' is not a number in 0 .. 253" -- "$NODE" --vehicle-sa 0x27x --replay "$tmp/replay.log"
+check "tirenode: too many vehicle addresses" expect 2 "tirenode: --vehicle-sa: more than 8 addresses" -- "$NODE" --vehicle-sa 1,2,3,4,5,6,7,8,9 --replay "$tmp/replay.log"
 
 # tire-dbc
 dbc_option() { # an option it does not know is not taken for the output file name
@@ -242,13 +310,24 @@ dbc_option() { # an option it does not know is not taken for the output file nam
 }
 check "tire-dbc: unknown option, no file written" dbc_option
 check "tire-dbc: unwritable output" expect 1 "tire-dbc: cannot write '/nonexistent/dir/t.dbc.tmp'" -- "$BUILD/tire-dbc" /nonexistent/dir/t.dbc
-
-readme_table() { # the README's message table is the codec's (tire-dbc --markdown)
-    "$BUILD/tire-dbc" --markdown >"$tmp/table.md" || return 1
-    sed -n '/<!-- messages: tire-dbc --markdown -->/,/<!-- \/messages -->/p' README.md | sed '1d;$d' >"$tmp/readme.md"
-    diff -u "$tmp/table.md" "$tmp/readme.md"
+check "tire-dbc: bad --sa" expect 2 "tire-dbc: --sa: '300' is not a number in 0 .. 253" -- "$BUILD/tire-dbc" --sa 300 "$tmp/x.dbc"
+check "tire-dbc: bad --ids" expect 2 "tire-dbc: --ids takes j1939 or 11bit, not '29bit'" -- "$BUILD/tire-dbc" --ids 29bit "$tmp/x.dbc"
+check "tire-dbc: --base-id beyond 0x7C0" expect 2 "tire-dbc: --base-id: '0x7C1' is not a number in 0 .. 0x7C0" -- "$BUILD/tire-dbc" --ids 11bit --base-id 0x7C1 "$tmp/x.dbc"
+check "tire-dbc: option without its value" expect 2 "tire-dbc: option '--sa' needs a value" -- "$BUILD/tire-dbc" "$tmp/x.dbc" --sa
+check "tire-dbc: two output files" expect 2 "tire-dbc: one output file, not '$tmp/x.dbc' and '$tmp/y.dbc'" -- "$BUILD/tire-dbc" "$tmp/x.dbc" "$tmp/y.dbc"
+dbc_sa() { # another source address moves the node's outputs, not the inputs; --vehicle-sa moves those
+    "$BUILD/tire-dbc" --sa 0x42 --vehicle-sa 0x11 "$tmp/sa.dbc" || return 1
+    grep -q "^BO_ $((0x98FF2042)) TireForces0: 8 TireNode" "$tmp/sa.dbc" && grep -q "^BO_ $((0x98FF1011)) TireWheelState0: 8 Vehicle" "$tmp/sa.dbc" &&
+        grep -q '^BA_ "NmStationAddress" BU_ TireNode 66;' "$tmp/sa.dbc" && grep -q "^BO_ $((0x98EEFF42)) AddressClaimed" "$tmp/sa.dbc"
 }
-check "README message table matches tire-dbc --markdown" readme_table
+check "tire-dbc --sa 0x42 --vehicle-sa 0x11: the node's and the vehicle's frames at their addresses" dbc_sa
+
+doc_table() { # docs/can.md's message table is the codec's (tire-dbc --markdown)
+    "$BUILD/tire-dbc" --markdown >"$tmp/table.md" || return 1
+    sed -n '/<!-- messages: tire-dbc --markdown -->/,/<!-- \/messages -->/p' docs/can.md | sed '1d;$d' >"$tmp/doc.md"
+    diff -u "$tmp/table.md" "$tmp/doc.md"
+}
+check "docs/can.md message table matches tire-dbc --markdown" doc_table
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -1,19 +1,22 @@
 /*
- * tire-candecode - decodes a `candump -L` log of the tire-force node's bus
- * into CSV, one row per known frame, with the receiver's E2E verdict:
- *   t_s,message,wheel,e2e,counter,page,signal values (na / err where raw says so)
- * Used by the hardware-in-the-loop tests to read the node's outputs.
+ * tire-candecode - decodes a candump log of the tire-force node's bus into
+ * CSV, one row per frame of the node's messages (and, in J1939 mode, per
+ * Address Claimed and Request), with the receiver's E2E verdict:
+ *   t_s,message,wheel,sa,e2e,counter,page,<one column per signal name>
+ * A row fills the columns of its own message's signals (values, or na / err
+ * where the raw value says so) and leaves the others empty; the node status
+ * pages fill the names of their page. Used by the hardware-in-the-loop
+ * tests to read the node's outputs.
  *
- * A line that is not a classic candump -L frame, "(TIME) IFACE ID#DATA"
- * (ID 3 or 8 hex digits, DATA up to 8 bytes in hex or R, optionally " R" /
- * " T" after it), is named on stderr as "stdin:LINE: what" (the first 10),
- * skipped, and makes the exit status 1 once the whole log is decoded.
+ * Input: candump -L lines or plain candump output (with or without -t, -x,
+ * -a, -e), tools/candump.h. A line that is neither is named on stderr as
+ * "stdin:LINE: what" (the first 10), skipped, and makes the exit status 1
+ * once the whole log is decoded. Remote and error frames are skipped
+ * silently, like other nodes' frames; they are not bad lines.
  *
- * Rows are data frames only: a remote frame ("ID#R", a request that carries
- * no signals and no E2E header) and an error frame (bit 29 of an 8-digit
- * ID) are skipped silently, like another node's frames; they are not bad
- * lines. (A remote frame used to be unpacked as a 0-byte data frame and
- * printed as bad_length.)
+ * --encode MESSAGE WHEEL COUNTER VALUE... prints one frame in cansend syntax
+ * from the vehicle's source address (--vehicle-sa, default 0x27) for the
+ * node's inputs and from the node's (--sa, default 0x8A) for its outputs.
  */
 #include <ctype.h>
 #include <errno.h>
@@ -21,15 +24,37 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "can_options.h"
 #include "candump.h"
 #include "tire_can.h"
+#include "tire_j1939.h"
 
 #define BAD_LINES_SHOWN 10UL
+#define COLUMNS_MAX 64U
 
 static const char *const verdicts[TIRE_RX_REASONS] = {"ok", "bad_length", "bad_crc", "repeated", "counter_jump", "unknown"};
+static const char *const can_opts[] = {"--ids", "--sa", "--base-id", "--vehicle-sa", NULL};
+/* The NAME fields of an Address Claimed row, in tire_j1939_name_t order; the requested PGN of a Request. */
+static const char *const nm_columns[] = {"IdentityNumber", "ManufacturerCode", "EcuInstance", "FunctionInstance",
+                                         "Function", "VehicleSystem", "VehicleSystemInstance", "IndustryGroup",
+                                         "ArbitraryAddressCapable", "RequestedPgn"};
+#define NM_COLUMNS (sizeof nm_columns / sizeof nm_columns[0])
 
-static const char usage[] = "usage: tire-candecode [--11bit] [--base-id N] < candump.log\n"
-                            "       tire-candecode --encode MESSAGE WHEEL COUNTER VALUE... (na: not available)\n";
+static void usage(FILE *f)
+{
+    fputs("usage: tire-candecode [options] < candump.log\n"
+          "       tire-candecode [options] --encode MESSAGE WHEEL COUNTER VALUE...\n"
+          "  --11bit             same as --ids 11bit\n",
+          f);
+    for (size_t k = 0; can_opts[k] != NULL; k++) {
+        fputs(can_option_help(can_opts[k]), f);
+    }
+    fputs("  --encode ...        one frame in cansend syntax; VALUE na: not available; for TireNodeStatus\n"
+          "                      WHEEL is the page. Inputs come from the first --vehicle-sa (default 0x27),\n"
+          "                      outputs from --sa\n"
+          "Input: candump -L, or candump with or without -t, -x, -a, -e.\n",
+          f);
+}
 
 /* A whole-string unsigned number (decimal or 0x hex) in 0 .. max. */
 static bool parse_uint(const char *text, unsigned long max, unsigned long *value)
@@ -49,34 +74,36 @@ static bool parse_uint(const char *text, unsigned long max, unsigned long *value
 
 /* --encode MESSAGE WHEEL COUNTER V...: one frame in cansend syntax (tests
  * craft good frames with it and corrupt them on purpose). */
-static int encode(const tire_can_ids_t *ids, int argc, char **argv)
+static int encode(const can_options_t *o, int argc, char **argv)
 {
     for (unsigned m = 0; m < (unsigned)TIRE_MSG_COUNT; m++) {
         const tire_can_message_t *msg = &tire_can_messages[m];
-        if (strcmp(argv[2], msg->name) != 0) {
+        if (strcmp(argv[0], msg->name) != 0) {
             continue;
         }
-        const unsigned long max_wheel = msg->per_wheel ? (TIRE_CAN_WHEELS - 1U) : 0UL;
+        const bool status = (m == (unsigned)TIRE_MSG_NODE_STATUS);
+        const unsigned long max_wheel = msg->per_wheel ? (TIRE_CAN_WHEELS - 1U) : (status ? TIRE_CAN_STATUS_PAGES - 1U : 0UL);
         unsigned long wheel = 0;
         unsigned long counter = 0;
-        if (!parse_uint(argv[3], max_wheel, &wheel)) {
-            fprintf(stderr, "tire-candecode: --encode %s: wheel '%s' is not a number in 0 .. %lu\n", msg->name, argv[3],
-                    max_wheel);
+        if (!parse_uint(argv[1], max_wheel, &wheel)) {
+            fprintf(stderr, "tire-candecode: --encode %s: %s '%s' is not a number in 0 .. %lu\n", msg->name,
+                    status ? "page" : "wheel", argv[1], max_wheel);
             return 2;
         }
-        if (!parse_uint(argv[4], 15UL, &counter)) {
-            fprintf(stderr, "tire-candecode: --encode %s: counter '%s' is not a number in 0 .. 15\n", msg->name, argv[4]);
+        if (!parse_uint(argv[2], 15UL, &counter)) {
+            fprintf(stderr, "tire-candecode: --encode %s: counter '%s' is not a number in 0 .. 15\n", msg->name, argv[2]);
             return 2;
         }
-        if (argc - 5 > (int)msg->signal_count) {
-            fprintf(stderr, "tire-candecode: --encode %s: %d values, the message has %u signals\n", msg->name, argc - 5,
+        const int values = argc - 3;
+        if (values > (int)msg->signal_count) {
+            fprintf(stderr, "tire-candecode: --encode %s: %d values, the message has %u signals\n", msg->name, values,
                     (unsigned)msg->signal_count);
             return 2;
         }
         tire_real_t v[TIRE_CAN_SIGNALS_MAX] = {0};
         bool avail[TIRE_CAN_SIGNALS_MAX] = {false};
-        for (int s = 0; s + 5 < argc; s++) {
-            const char *text = argv[5 + s];
+        for (int s = 0; s < values; s++) {
+            const char *text = argv[3 + s];
             if (strcmp(text, "na") == 0) {
                 continue;
             }
@@ -89,54 +116,203 @@ static int encode(const tire_can_ids_t *ids, int argc, char **argv)
             v[s] = (tire_real_t)x;
             avail[s] = true;
         }
+        /* each direction from its sender's address */
+        tire_can_ids_t ids = o->ids;
+        if (!msg->node_to_vehicle) {
+            ids.source_address = (o->vehicle_sa_count > 0) ? o->vehicle_sa[0] : CAN_OPTIONS_VEHICLE_SA;
+        }
         uint8_t data[8];
-        tire_can_pack(ids, (tire_msg_t)m, (uint32_t)wheel, (uint8_t)counter, 0xFU, v, avail, data, NULL);
-        printf("%08X#", (unsigned)tire_can_id(ids, (tire_msg_t)m, (uint32_t)wheel) & 0x1FFFFFFFU);
+        const uint8_t page = status ? (uint8_t)wheel : 0xFU;
+        const uint32_t w = status ? 0U : (uint32_t)wheel;
+        tire_can_pack(&ids, (tire_msg_t)m, w, (uint8_t)counter, page, v, avail, data, NULL);
+        printf("%0*X#", ids.j1939 ? 8 : 3, (unsigned)tire_can_id(&ids, (tire_msg_t)m, w));
         for (unsigned k = 0; k < 8; k++) {
             printf("%02X", data[k]);
         }
         printf("\n");
         return 0;
     }
-    fprintf(stderr, "tire-candecode: unknown message '%s'\n", argv[2]);
+    fprintf(stderr, "tire-candecode: unknown message '%s'\n", argv[0]);
     return 2;
+}
+
+/* ------------------------------------------------------------ decode --- */
+
+typedef struct {
+    unsigned count;
+    const char *name[COLUMNS_MAX];
+    char text[COLUMNS_MAX][24];
+} columns_t;
+
+static void add_column(columns_t *c, const char *name)
+{
+    for (unsigned k = 0; k < c->count; k++) {
+        if (strcmp(c->name[k], name) == 0) {
+            return;
+        }
+    }
+    c->name[c->count++] = name;
+}
+
+/* Every signal name once, in the message table's order; then the NAME fields. */
+static void make_columns(columns_t *c)
+{
+    c->count = 0;
+    for (unsigned m = 0; m < (unsigned)TIRE_MSG_COUNT; m++) {
+        if (m == (unsigned)TIRE_MSG_NODE_STATUS) {
+            for (unsigned v = 0; v < (unsigned)TIRE_NODE_VALUES; v++) {
+                add_column(c, tire_can_status_names[v]);
+            }
+        } else {
+            for (unsigned s = 0; s < tire_can_messages[m].signal_count; s++) {
+                add_column(c, tire_can_messages[m].signals[s].name);
+            }
+        }
+    }
+    for (unsigned k = 0; k < NM_COLUMNS; k++) {
+        add_column(c, nm_columns[k]);
+    }
+}
+
+static char *cell(columns_t *c, const char *name)
+{
+    for (unsigned k = 0; k < c->count; k++) {
+        if (strcmp(c->name[k], name) == 0) {
+            return c->text[k];
+        }
+    }
+    return NULL; /* every name was added by make_columns */
+}
+
+static void print_row(const candump_frame_t *f, const char *message, const char *wheel, const char *verdict,
+                      const char *counter, const char *page, columns_t *c)
+{
+    char sa[8] = "";
+    if (f->extended) {
+        snprintf(sa, sizeof sa, "%u", (unsigned)(f->id & 0xFFU));
+    }
+    if (f->has_time) {
+        printf("%.6f", f->t_s);
+    }
+    printf(",%s,%s,%s,%s,%s,%s", message, wheel, sa, verdict, counter, page);
+    for (unsigned k = 0; k < c->count; k++) {
+        printf(",%s", c->text[k]);
+        c->text[k][0] = '\0';
+    }
+    printf("\n");
+}
+
+/* Address Claimed and Request (J1939 network management); false for other frames. */
+static bool decode_network(const candump_frame_t *f, columns_t *c)
+{
+    tire_can_frame_t frame = {f->id, f->extended, f->dlc, {0}};
+    memcpy(frame.data, f->data, sizeof frame.data);
+    uint64_t value = 0;
+    if (tire_j1939_claimed_name(&frame, &value)) {
+        tire_j1939_name_t n;
+        tire_j1939_name_unpack(value, &n);
+        const unsigned long fields[9] = {n.identity_number, n.manufacturer_code, n.ecu_instance, n.function_instance,
+                                         n.function, n.vehicle_system, n.vehicle_system_instance, n.industry_group,
+                                         n.arbitrary_address_capable ? 1UL : 0UL};
+        for (unsigned k = 0; k < 9; k++) {
+            snprintf(cell(c, nm_columns[k]), 24, "%lu", fields[k]);
+        }
+        print_row(f, (f->id & 0xFFU) == TIRE_J1939_ADDRESS_NULL ? "CannotClaim" : "AddressClaimed", "", "", "", "", c);
+        return true;
+    }
+    if (f->extended && ((f->id >> 16) & 0x3FFU) == 0xEAU && f->dlc >= 3) {
+        snprintf(cell(c, "RequestedPgn"), 24, "%u", f->data[0] | (f->data[1] << 8) | (f->data[2] << 16));
+        print_row(f, "Request", "", "", "", "", c);
+        return true;
+    }
+    return false;
+}
+
+static void decode(const tire_can_ids_t *ids, const candump_frame_t *f, columns_t *c)
+{
+    /* one E2E stream per message, wheel and sender */
+    static tire_e2e_rx_t e2e[TIRE_MSG_COUNT][TIRE_CAN_WHEELS][256];
+    tire_msg_t msg;
+    uint32_t wheel;
+    if (ids->j1939 && decode_network(f, c)) {
+        return;
+    }
+    if (!tire_can_classify(ids, f->id, f->extended, &msg, &wheel)) {
+        return; /* another node's frame */
+    }
+    const tire_can_message_t *m = &tire_can_messages[msg];
+    tire_real_t v[TIRE_CAN_SIGNALS_MAX];
+    tire_sig_state_t st[TIRE_CAN_SIGNALS_MAX];
+    const tire_rx_result_t r = tire_can_unpack(ids, msg, wheel, f->data, f->dlc, &e2e[msg][wheel][f->id & 0xFFU], v, st);
+    const unsigned page = f->dlc > 1 ? (unsigned)(f->data[1] >> 4) : 0U;
+    for (unsigned s = 0; r == TIRE_RX_OK && s < m->signal_count; s++) {
+        const char *name = m->signals[s].name;
+        if (msg == TIRE_MSG_NODE_STATUS) {
+            name = (page < TIRE_CAN_STATUS_PAGES) ? tire_can_status_names[(page * 3U) + s] : NULL;
+        }
+        if (name == NULL) {
+            continue; /* a page this decoder does not know */
+        }
+        char *out = cell(c, name);
+        if (st[s] == TIRE_SIG_VALID) {
+            snprintf(out, 24, "%.6g", (double)v[s]);
+        } else {
+            snprintf(out, 24, "%s", st[s] == TIRE_SIG_ERROR ? "err" : "na");
+        }
+    }
+    char w[8];
+    char counter[8];
+    char pg[8];
+    snprintf(w, sizeof w, "%u", (unsigned)wheel);
+    snprintf(counter, sizeof counter, "%u", f->dlc > 1 ? f->data[1] & 0x0FU : 0U);
+    snprintf(pg, sizeof pg, "%u", page);
+    print_row(f, m->name, w, verdicts[r], counter, pg, c);
 }
 
 int main(int argc, char **argv)
 {
-    tire_can_ids_t ids;
-    tire_can_ids_default(&ids);
-    if (argc >= 5 && strcmp(argv[1], "--encode") == 0) {
-        return encode(&ids, argc, argv);
-    }
-    for (int i = 1; i < argc; i++) {
-        unsigned long base = 0;
+    can_options_t o;
+    can_options_default(&o);
+    int encode_at = 0;
+    for (int i = 1; i < argc && encode_at == 0; i++) {
         if (strcmp(argv[i], "--11bit") == 0) {
-            ids.j1939 = false;
-        } else if (strcmp(argv[i], "--base-id") == 0 && i + 1 < argc) {
-            if (!parse_uint(argv[++i], 0x7C0UL, &base)) {
-                fprintf(stderr, "tire-candecode: --base-id: '%s' is not a number in 0 .. 0x7C0\n", argv[i]);
+            o.ids.j1939 = false;
+        } else if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
+            usage(stdout);
+            return 0;
+        } else if (strcmp(argv[i], "--encode") == 0) {
+            if (argc - (i + 1) < 3) {
+                fprintf(stderr, "tire-candecode: --encode needs MESSAGE WHEEL COUNTER [VALUE...]\n");
                 return 2;
             }
-            ids.base_id = (uint16_t)base;
-        } else if (strcmp(argv[i], "--help") == 0) {
-            fputs(usage, stdout);
-            return 0;
-        } else if (strcmp(argv[i], "--base-id") == 0 || strcmp(argv[i], "--encode") == 0) {
-            fprintf(stderr, "tire-candecode: %s needs %s\n%s", argv[i],
-                    (argv[i][2] == 'b') ? "a value" : "MESSAGE WHEEL COUNTER", usage);
-            return 2;
+            encode_at = i + 1;
+        } else if (i + 1 < argc && can_option("tire-candecode", can_opts, argv[i], argv[i + 1], &o)) {
+            i++;
         } else {
-            fprintf(stderr, "tire-candecode: unknown option '%s'\n%s", argv[i], usage);
+            bool valued = false;
+            for (size_t k = 0; can_opts[k] != NULL; k++) {
+                valued = valued || strcmp(argv[i], can_opts[k]) == 0;
+            }
+            fprintf(stderr, valued ? "tire-candecode: %s needs a value\n" : "tire-candecode: unknown option '%s'\n",
+                    argv[i]);
+            usage(stderr);
             return 2;
         }
     }
-    static tire_e2e_rx_t e2e[TIRE_MSG_COUNT][TIRE_CAN_WHEELS];
+    if (encode_at > 0) {
+        return encode(&o, argc - encode_at, argv + encode_at);
+    }
+    static columns_t columns;
+    make_columns(&columns);
     char line[256];
     unsigned long line_no = 0;
     unsigned long bad = 0;
     bool continued = false; /* the rest of an overlong line */
-    printf("t_s,message,wheel,e2e,counter,page,v0,v1,v2,v3\n");
+    printf("t_s,message,wheel,sa,e2e,counter,page");
+    for (unsigned k = 0; k < columns.count; k++) {
+        printf(",%s", columns.name[k]);
+    }
+    printf("\n");
     while (fgets(line, sizeof line, stdin) != NULL) {
         const bool whole = (strchr(line, '\n') != NULL) || feof(stdin);
         if (continued) {
@@ -145,12 +321,12 @@ int main(int argc, char **argv)
         }
         line_no++;
         const char *what = NULL;
-        candump_frame_t f = {0};
+        candump_frame_t f;
         if (!whole) {
             what = "line longer than 254 characters";
             continued = true;
-        } else if (line[strspn(line, " \t\r\n")] == '\0') {
-            continue; /* blank */
+        } else if (line[strspn(line, " \t\r\n")] == '\0' || candump_is_detail_line(line)) {
+            continue; /* blank, or candump -e's description of an error frame */
         } else {
             what = candump_parse_line(line, &f);
         }
@@ -164,26 +340,7 @@ int main(int argc, char **argv)
         if (f.remote || ((f.id & CANDUMP_ERR_FLAG) != 0U)) {
             continue; /* a remote request or an error frame: no signals to decode */
         }
-        tire_msg_t msg;
-        uint32_t wheel;
-        if (!tire_can_classify(&ids, f.id, f.extended, &msg, &wheel)) {
-            continue; /* another node's frame */
-        }
-        tire_real_t v[TIRE_CAN_SIGNALS_MAX];
-        tire_sig_state_t st[TIRE_CAN_SIGNALS_MAX];
-        const tire_rx_result_t r = tire_can_unpack(&ids, msg, wheel, f.data, f.dlc, &e2e[msg][wheel], v, st);
-        printf("%.6f,%s,%u,%s,%u,%u", f.t_s, tire_can_messages[msg].name, (unsigned)wheel, verdicts[r],
-               f.dlc > 1 ? f.data[1] & 0x0FU : 0U, f.dlc > 1 ? (unsigned)(f.data[1] >> 4) : 0U);
-        for (unsigned s = 0; s < 4; s++) {
-            if (r != TIRE_RX_OK || s >= tire_can_messages[msg].signal_count) {
-                printf(",");
-            } else if (st[s] == TIRE_SIG_VALID) {
-                printf(",%.6g", (double)v[s]);
-            } else {
-                printf(",%s", st[s] == TIRE_SIG_ERROR ? "err" : "na");
-            }
-        }
-        printf("\n");
+        decode(&o.ids, &f, &columns);
     }
     if (ferror(stdin)) {
         fprintf(stderr, "tire-candecode: stdin:%lu: %s\n", line_no + 1UL, strerror(errno));

@@ -1,8 +1,10 @@
 /*
- * golden_main.c - the golden scenario through the firmware's CAN receive
- * path, on the emulated Cortex-M4 and on the host alike: the scripted peer
- * feeds wheel-state frames, the firmware steps and transmits, every frame is
- * printed. Fixed-point link first, then the float link.
+ * golden_main.c - the golden scenario through the firmware's CAN path, on
+ * the emulated Cortex-M4 and on the host alike: the scripted peer feeds
+ * wheel-state frames for 0.6 s, the firmware claims its address, steps and
+ * transmits, every frame is printed. 900 ticks: the 250 ms claim wait, the
+ * scenario, and 0.3 s of stale outputs after it. Fixed-point link first,
+ * then the float link.
  */
 #include <stdio.h>
 
@@ -10,9 +12,16 @@
 #include "mock_can.h"
 #include "tire_port.h"
 
-#define GOLDEN_TICKS 650U
+#define GOLDEN_TICKS 900U
 
 static fw_state_t fw;
+
+static unsigned long value(tire_node_value_t v)
+{
+    uint32_t x = 0U;
+    (void)tire_node_value(&fw.node, v, &x);
+    return (unsigned long)x;
+}
 
 int main(void)
 {
@@ -28,8 +37,12 @@ int main(void)
             tire_port_wait_tick();
             fw_tick(&fw);
         }
-        printf("%s done: %lu ticks, %lu frames accepted, %lu rejected\n", tags[l], (unsigned long)fw.ticks,
-               (unsigned long)fw.rx_accepted, (unsigned long)fw.rx_rejected);
+        const unsigned long rejected = value(TIRE_NODE_RX_BAD_CRC) + value(TIRE_NODE_RX_BAD_COUNTER) +
+                                       value(TIRE_NODE_RX_BAD_LENGTH) + value(TIRE_NODE_RX_UNKNOWN_ID) +
+                                       value(TIRE_NODE_RX_FOREIGN_SA);
+        printf("%s done: %lu ticks, %lu frames accepted, %lu rejected, %lu stale events, source address 0x%02lX\n",
+               tags[l], (unsigned long)tire_node_ticks(&fw.node), value(TIRE_NODE_RX_ACCEPTED), rejected,
+               value(TIRE_NODE_STALE_EVENTS), value(TIRE_NODE_SOURCE_ADDRESS));
     }
     return 0;
 }

@@ -11,7 +11,7 @@
 static uint32_t now;
 static uint32_t next_row;
 static const char *tx_tag = "";
-static tire_port_frame_t queue[QUEUE];
+static tire_can_frame_t queue[QUEUE];
 static uint32_t q_len;
 static uint8_t counters[4][2];
 
@@ -38,11 +38,20 @@ static void push(tire_msg_t msg, uint32_t wheel, const tire_real_t *v, const boo
     tire_can_ids_default(&ids);
     ids.source_address = 0x27U; /* the vehicle */
     if (q_len < QUEUE) {
-        tire_port_frame_t *f = &queue[q_len++];
+        tire_can_frame_t *f = &queue[q_len++];
         f->id = tire_can_id(&ids, msg, wheel);
         f->extended = true;
         f->dlc = TIRE_CAN_DLC;
         tire_can_pack(&ids, msg, wheel, counters[wheel][msg == TIRE_MSG_WHEEL_AUX]++, 0xFU, v, avail, f->data, NULL);
+#ifdef MOCK_CAN_LOG_RX
+        /* the vehicle's frames as a candump -L log, for tirenode --replay */
+        printf("rx %s (%lu.%03lu000) vcan0 %08lX#", tx_tag, (unsigned long)(now / 1000U), (unsigned long)(now % 1000U),
+               (unsigned long)f->id);
+        for (uint32_t k = 0U; k < f->dlc; k++) {
+            printf("%02X", f->data[k]);
+        }
+        printf("\n");
+#endif
     }
 }
 
@@ -59,7 +68,7 @@ void mock_can_tick(void)
     }
 }
 
-bool tire_port_can_receive(tire_port_frame_t *frame)
+bool tire_port_can_receive(tire_can_frame_t *frame)
 {
     static uint32_t head;
     if (head >= q_len) {
@@ -71,7 +80,7 @@ bool tire_port_can_receive(tire_port_frame_t *frame)
     return true;
 }
 
-int tire_port_can_send(const tire_port_frame_t *frame)
+int tire_port_can_send(const tire_can_frame_t *frame)
 {
 #ifdef MOCK_CAN_SILENT
     (void)frame;

@@ -1,6 +1,8 @@
 /* mock_can.h - a scripted CAN peer for the emulated target and the host:
  * plays golden_scenario.h into the receive queue at its ticks (packed by the
- * codec as a vehicle would) and prints every transmitted frame. */
+ * codec as a vehicle would, from source address 0x27) and prints every
+ * transmitted frame; built with MOCK_CAN_LOG_RX it prints the frames it
+ * plays as well ("rx TAG" and a candump -L line). */
 #ifndef MOCK_CAN_H
 #define MOCK_CAN_H
 

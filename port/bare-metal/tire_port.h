@@ -10,20 +10,16 @@
 #include <stdbool.h>
 #include <stdint.h>
 
-typedef struct {
-    uint32_t id;   /* 11 or 29 bits */
-    bool extended;
-    uint8_t dlc;
-    uint8_t data[8];
-} tire_port_frame_t;
+#include "tire_can.h"
 
 /* Queues a frame for transmission without blocking: 0, or < 0 when the
- * controller's mailboxes are full (the firmware keeps the newest value). */
-int tire_port_can_send(const tire_port_frame_t *frame);
+ * controller's mailboxes are full (the node offers it again next tick,
+ * unless a newer value of the same message replaces it). */
+int tire_port_can_send(const tire_can_frame_t *frame);
 
 /* Next received frame, false when none is waiting (call from the main loop;
  * an RX interrupt would fill the queue this reads). */
-bool tire_port_can_receive(tire_port_frame_t *frame);
+bool tire_port_can_receive(tire_can_frame_t *frame);
 
 /* Blocks until the next tick of the fixed-rate timer (SysTick). */
 void tire_port_wait_tick(void);

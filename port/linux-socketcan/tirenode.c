@@ -1,11 +1,22 @@
 /*
- * tirenode - tire-force node on SocketCAN: receives wheel states, steps the
- * core for each wheel at a fixed tick, sends the predicted forces.
+ * tirenode - the tire-force node on SocketCAN: the portable node
+ * (core/tire_node.h) between a CAN_RAW socket and a fixed tick.
  *
- * One thread, one epoll loop over the CAN_RAW socket, a CLOCK_MONOTONIC
- * timerfd for the tick and a signalfd for SIGINT/SIGTERM. The tick path does
- * no allocation and no stdio: frames go out with write(), the --log CSV is
- * formatted by hand into a preallocated buffer.
+ * One thread, one epoll loop over the socket, a CLOCK_MONOTONIC timerfd for
+ * the tick and a signalfd for SIGINT/SIGTERM. The node module does the
+ * decoding, checks, stale rule, status, address claim and packing; this file
+ * only moves frames and time in and out. The tick path does no allocation
+ * and no stdio: frames go out with write(), the --log CSV is formatted by
+ * hand into a preallocated buffer.
+ *
+ * CAN_RAW, not CAN_J1939: the same portable address claim then runs here and
+ * on the bare-metal port, so both behave alike, and the kernel's J1939 stack
+ * (with can-utils' j1939acd) stays free to act as an independent peer in
+ * the hardware-in-the-loop tests (docs/can.md).
+ *
+ * --replay FILE runs the same node on a recorded candump log instead of a
+ * socket, in the log's time, and prints what it would send as candump -L
+ * lines: deterministic, no CAN needed.
  */
 #define _GNU_SOURCE
 
@@ -14,6 +25,7 @@
 #include <linux/can.h>
 #include <linux/can/error.h>
 #include <linux/can/raw.h>
+#include <math.h>
 #include <net/if.h>
 #include <sched.h>
 #include <signal.h>
@@ -28,35 +40,19 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "can_options.h"
+#include "candump.h"
 #include "cli.h"
 #include "tire.h"
-#include "tire_can.h"
 #include "tire_lssvm.h"
+#include "tire_node.h"
 
 #define EXIT_USAGE 2
-#define STALE_CYCLES 3U      /* issue: no valid frame for 3 input cycles */
-#define STATUS_PERIOD_MS 100U
-#define NOMINAL_PRESSURE_KPA TIRE_R(110.0) /* until the first TireWheelAux (README "CAN") */
 #define LOG_BUFFER 65536U
-#define CATCH_UP 20U /* ticks stepped at most per wake-up */
+#define LOG_ROW_MAX 512U /* longest row log_row writes */
+#define CATCH_UP 20U     /* ticks stepped at most per wake-up */
 
-static const char usage[] =
-    "usage: tirenode [options]\n"
-    "  --iface NAME        CAN interface (default vcan0)\n"
-    "  --tick-ms T         model tick, 1 .. 10 ms (default 1)\n"
-    "  --out-ms T          output cycle, a multiple of the tick (default 10)\n"
-    "  --wheels N          wheels 1..4 (default 4)\n"
-    "  --soil ID           lete | dry_sand | sandy_loam | clayey_soil | clay_loam (default lete)\n"
-    "  --model NAME        baseline | lssvm | lssvm-q (default lssvm)\n"
-    "  --ids j1939|11bit   identifier scheme (default j1939)\n"
-    "  --sa N              J1939 source address of the node (default 0x8A)\n"
-    "  --priority N        J1939 priority 0..7 (default 6)\n"
-    "  --base-id N         11-bit scheme: first identifier (default 0x300)\n"
-    "  --input-ms T        expected input cycle; stale after 3 cycles (default 10)\n"
-    "  --rt                SCHED_FIFO priority 50 and mlockall (needs CAP_SYS_NICE, CAP_IPC_LOCK)\n"
-    "  --log FILE          outputs as CSV, one row per wheel and output cycle\n"
-    "  --duration-s S      exit after S seconds (default: run until SIGINT/SIGTERM)\n"
-    "Messages and signals: gen/tire.dbc and README \"CAN\".\n";
+static const char *const can_opts[] = {"--ids", "--sa", "--priority", "--base-id", "--vehicle-sa", "--name", NULL};
 
 typedef struct {
     const char *iface;
@@ -66,47 +62,23 @@ typedef struct {
     unsigned wheels;
     tire_soil_id_t soil;
     unsigned model;
-    tire_can_ids_t ids;
+    can_options_t can;
     bool rt;
     const char *log;
+    const char *replay;
     double duration_s;
 } node_options_t;
 
 typedef struct {
-    tire_model_t model;
-    tire_input_t input;
-    uint64_t state_tick;    /* tick of the last valid TireWheelState */
-    bool have_state;
-    bool state_bad;         /* last state frame had error / n-a signals */
-    bool was_stale;
-    tire_output_t out;
-    tire_e2e_rx_t rx[2];    /* TireWheelState, TireWheelAux */
-    uint8_t tx_counter[2];  /* TireForces, TireResistance */
-} wheel_t;
-
-typedef struct {
-    bool full;
-    struct can_frame frame;
-} tx_slot_t;
-
-/* Every frame the node sends has a slot: on ENOBUFS/EAGAIN the newest one waits. */
-#define TX_SLOTS ((2U * TIRE_CAN_WHEELS) + TIRE_CAN_STATUS_PAGES)
-
-typedef struct {
     node_options_t o;
+    tire_node_t node;
     int sock;
-    wheel_t wheel[TIRE_CAN_WHEELS];
-    tire_e2e_rx_t rx_command;
-    uint8_t status_counter;
-    uint64_t ticks;
-    uint64_t counts[TIRE_NODE_VALUES];
     uint64_t error_frames;
-    uint64_t tx_errors;
-    tx_slot_t tx[TX_SLOTS];
+    double replay_origin_s; /* --replay: the log time of tick 0 */
     char log_buf[LOG_BUFFER];
     size_t log_len;
     int log_fd;
-} node_t;
+} port_t;
 
 static void die(const char *fmt, const char *arg, int code)
 {
@@ -116,25 +88,33 @@ static void die(const char *fmt, const char *arg, int code)
     exit(code);
 }
 
-static unsigned number(const char *opt, const char *text, double lo, double hi)
+static void usage(void)
 {
-    char msg[160];
-    double v = 0.0;
-    char *end = NULL;
-    if (strncmp(text, "0x", 2) == 0) {
-        v = (double)strtoul(text, &end, 16);
-        if (end == text + 2 || *end != '\0') {
-            die("%s: not a hexadecimal number", opt, EXIT_USAGE);
-        }
-    } else if (!cli_number(text, &v, msg, sizeof msg)) {
-        fprintf(stderr, "tirenode: %s: %s\n", opt, msg);
-        exit(EXIT_USAGE);
+    fputs("usage: tirenode [options]\n"
+          "  --iface NAME        CAN interface (default vcan0)\n"
+          "  --tick-ms T         model tick, 1 .. 10 ms (default 1)\n"
+          "  --out-ms T          output cycle, a multiple of the tick (default 10)\n"
+          "  --wheels N          wheels 1..4 (default 4)\n"
+          "  --soil ID           lete | dry_sand | sandy_loam | clayey_soil | clay_loam (default lete)\n"
+          "  --model NAME        baseline | lssvm | lssvm-q (default lssvm)\n",
+          stdout);
+    for (size_t k = 0; can_opts[k] != NULL; k++) {
+        fputs(can_option_help(can_opts[k]), stdout);
     }
-    if (v < lo || v > hi || (v - (double)(unsigned long)v) > 0.0) {
-        fprintf(stderr, "tirenode: %s: %s is not a whole number in %g .. %g\n", opt, text, lo, hi);
-        exit(EXIT_USAGE);
-    }
-    return (unsigned)v;
+    fputs("  --input-ms T        expected input cycle; stale after 3 cycles (default 10)\n"
+          "  --rt                SCHED_FIFO priority 50 and mlockall (needs CAP_SYS_NICE, CAP_IPC_LOCK)\n"
+          "  --log FILE          CSV: a row per accepted wheel input and per wheel and output cycle\n"
+          "  --duration-s S      exit after S seconds (default: run until SIGINT/SIGTERM)\n"
+          "  --replay FILE       run on a recorded candump log (-L, or plain with -t) instead of the bus,\n"
+          "                      in the log's time; print what the node sends as candump -L lines\n"
+          "                      (until the last frame, or for --duration-s)\n"
+          "Messages, signals, address claim and log columns: docs/can.md and gen/tire.dbc.\n",
+          stdout);
+}
+
+static unsigned whole(const char *opt, const char *text, double lo, double hi)
+{
+    return (unsigned)cli_option_whole("tirenode", opt, text, lo, hi);
 }
 
 static void parse(int argc, char **argv, node_options_t *o)
@@ -147,11 +127,11 @@ static void parse(int argc, char **argv, node_options_t *o)
     o->wheels = 4;
     o->soil = TIRE_SOIL_LETE;
     o->model = 1;
-    tire_can_ids_default(&o->ids);
+    can_options_default(&o->can);
     for (int i = 1; i < argc; i++) {
         const char *opt = argv[i];
         if (strcmp(opt, "--help") == 0 || strcmp(opt, "-h") == 0) {
-            fputs(usage, stdout);
+            usage();
             exit(0);
         }
         if (strcmp(opt, "--rt") == 0) {
@@ -159,11 +139,13 @@ static void parse(int argc, char **argv, node_options_t *o)
             continue;
         }
         static const char *const valued[] = {"--iface", "--tick-ms", "--out-ms", "--input-ms", "--wheels", "--soil",
-                                             "--model", "--ids", "--sa", "--priority", "--base-id", "--log",
-                                             "--duration-s"};
+                                             "--model", "--log", "--duration-s", "--replay"};
         bool known = false;
         for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++) {
             known = known || (strcmp(opt, valued[k]) == 0);
+        }
+        for (size_t k = 0; can_opts[k] != NULL; k++) {
+            known = known || (strcmp(opt, can_opts[k]) == 0);
         }
         if (!known) {
             die("unknown option '%s' (try --help)", opt, EXIT_USAGE);
@@ -172,16 +154,19 @@ static void parse(int argc, char **argv, node_options_t *o)
             die("option '%s' needs a value (try --help)", opt, EXIT_USAGE);
         }
         const char *val = argv[++i];
+        if (can_option("tirenode", can_opts, opt, val, &o->can)) {
+            continue;
+        }
         if (strcmp(opt, "--iface") == 0) {
             o->iface = val;
         } else if (strcmp(opt, "--tick-ms") == 0) {
-            o->tick_ms = number(opt, val, 1, 10);
+            o->tick_ms = whole(opt, val, 1, 10);
         } else if (strcmp(opt, "--out-ms") == 0) {
-            o->out_ms = number(opt, val, 1, 1000);
+            o->out_ms = whole(opt, val, 1, 1000);
         } else if (strcmp(opt, "--input-ms") == 0) {
-            o->input_ms = number(opt, val, 1, 1000);
+            o->input_ms = whole(opt, val, 1, 1000);
         } else if (strcmp(opt, "--wheels") == 0) {
-            o->wheels = number(opt, val, 1, TIRE_CAN_WHEELS);
+            o->wheels = whole(opt, val, 1, TIRE_CAN_WHEELS);
         } else if (strcmp(opt, "--soil") == 0) {
             bool found = false;
             for (unsigned s = 0; s < (unsigned)TIRE_SOIL_COUNT; s++) {
@@ -194,38 +179,20 @@ static void parse(int argc, char **argv, node_options_t *o)
                 die("unknown soil '%s' (lete, dry_sand, sandy_loam, clayey_soil, clay_loam)", val, EXIT_USAGE);
             }
         } else if (strcmp(opt, "--model") == 0) {
-            if (strcmp(val, "baseline") == 0) {
-                o->model = 0;
-            } else if (strcmp(val, "lssvm") == 0) {
-                o->model = 1;
-            } else if (strcmp(val, "lssvm-q") == 0) {
-                o->model = 2;
-            } else {
+            static const char *const models[3] = {"baseline", "lssvm", "lssvm-q"}; /* TireCommand LinkModel 0, 1, 2 */
+            o->model = 3;
+            for (unsigned m = 0; m < 3; m++) {
+                o->model = (strcmp(val, models[m]) == 0) ? m : o->model;
+            }
+            if (o->model == 3) {
                 die("unknown model '%s' (baseline, lssvm, lssvm-q)", val, EXIT_USAGE);
             }
-        } else if (strcmp(opt, "--ids") == 0) {
-            if (strcmp(val, "j1939") == 0) {
-                o->ids.j1939 = true;
-            } else if (strcmp(val, "11bit") == 0) {
-                o->ids.j1939 = false;
-            } else {
-                die("--ids takes j1939 or 11bit, not '%s'", val, EXIT_USAGE);
-            }
-        } else if (strcmp(opt, "--sa") == 0) {
-            o->ids.source_address = (uint8_t)number(opt, val, 0, 253);
-        } else if (strcmp(opt, "--priority") == 0) {
-            o->ids.priority = (uint8_t)number(opt, val, 0, 7);
-        } else if (strcmp(opt, "--base-id") == 0) {
-            o->ids.base_id = (uint16_t)number(opt, val, 0, 0x7FF - 0x3F);
         } else if (strcmp(opt, "--log") == 0) {
             o->log = val;
-        } else if (strcmp(opt, "--duration-s") == 0) {
-            char msg[160];
-            if (!cli_number(val, &o->duration_s, msg, sizeof msg) || !(o->duration_s > 0.0)) {
-                die("--duration-s: '%s' is not a positive number of seconds", val, EXIT_USAGE);
-            }
+        } else if (strcmp(opt, "--replay") == 0) {
+            o->replay = val;
         } else {
-            die("unknown option '%s' (try --help)", opt, EXIT_USAGE);
+            o->duration_s = cli_option_number("tirenode", opt, val, 1e-3, 1e7);
         }
     }
     if (o->out_ms % o->tick_ms != 0U) {
@@ -233,67 +200,55 @@ static void parse(int argc, char **argv, node_options_t *o)
     }
 }
 
-static tire_link_t link_for(unsigned model)
+/* The node's configuration for the options; links 0-2 are TireCommand's LinkModel ids. */
+static void node_config(const node_options_t *o, tire_node_config_t *c)
 {
-    return (model == 0U) ? tire_link_linear(&tire_link_table1)
-                         : ((model == 1U) ? tire_link_lssvm(&tire_lssvm_default) : tire_link_lssvm_q(&tire_lssvm_default));
-}
-
-static void count(node_t *n, tire_node_value_t v)
-{
-    n->counts[v]++;
-}
-
-/* ------------------------------------------------------------- tx --- */
-
-static void tx_flush(node_t *n)
-{
-    for (unsigned s = 0; s < TX_SLOTS; s++) {
-        if (n->tx[s].full) {
-            const ssize_t w = write(n->sock, &n->tx[s].frame, sizeof n->tx[s].frame);
-            if (w == (ssize_t)sizeof n->tx[s].frame) {
-                n->tx[s].full = false;
-            } else if (w < 0 && errno != EAGAIN && errno != ENOBUFS) {
-                n->tx_errors++; /* ENETDOWN and friends: the frame is dropped, the node goes on */
-                n->tx[s].full = false;
-                count(n, TIRE_NODE_TX_DROPS);
-            }
-        }
-    }
-}
-
-/* Queues a frame in its slot; an older frame still waiting there is a drop. */
-static void tx_queue(node_t *n, unsigned slot, uint32_t id, const uint8_t data[8])
-{
-    if (n->tx[slot].full) {
-        count(n, TIRE_NODE_TX_DROPS);
-    }
-    struct can_frame *f = &n->tx[slot].frame;
-    memset(f, 0, sizeof *f);
-    f->can_id = n->o.ids.j1939 ? (id | CAN_EFF_FLAG) : id;
-    f->can_dlc = TIRE_CAN_DLC;
-    memcpy(f->data, data, TIRE_CAN_DLC);
-    n->tx[slot].full = true;
+    tire_node_config_default(c);
+    c->wheels = (uint8_t)o->wheels;
+    c->tick_ms = (uint8_t)o->tick_ms;
+    c->output_ms = (uint16_t)o->out_ms;
+    c->input_ms = (uint16_t)o->input_ms;
+    c->soil = o->soil;
+    c->links[1] = tire_link_lssvm(&tire_lssvm_default);
+    c->links[2] = tire_link_lssvm_q(&tire_lssvm_default);
+    c->link_count = 3U;
+    c->link = (uint8_t)o->model;
+    c->ids = o->can.ids;
+    c->name = o->can.name;
+    c->vehicle_sa_count = (uint8_t)o->can.vehicle_sa_count;
+    memcpy(c->vehicle_sa, o->can.vehicle_sa, sizeof c->vehicle_sa);
 }
 
 /* ------------------------------------------------------------ log --- */
 
-/* Fixed-point decimal without stdio: value with `decimals` digits. */
-static void log_number(node_t *n, double v, unsigned decimals)
+static void log_text(port_t *p, const char *s)
 {
-    char tmp[40];
-    size_t len = 0;
-    if (!(v >= -1e15 && v <= 1e15)) { /* NaN or absurd: the core never gives either */
-        v = 0.0;
+    while (*s != '\0') {
+        p->log_buf[p->log_len++] = *s++;
+    }
+}
+
+/* Fixed-point decimal without stdio: value with `decimals` digits; nan, inf as such. */
+static void log_number(port_t *p, double v, unsigned decimals)
+{
+    if (isnan(v)) {
+        log_text(p, "nan");
+        return;
     }
     if (v < 0.0) {
-        n->log_buf[n->log_len++] = '-';
+        log_text(p, "-");
         v = -v;
+    }
+    if (!(v <= 1e15)) {
+        log_text(p, "inf");
+        return;
     }
     double scale = 1.0;
     for (unsigned d = 0; d < decimals; d++) {
         scale *= 10.0;
     }
+    char tmp[40];
+    size_t len = 0;
     unsigned long long q = (unsigned long long)((v * scale) + 0.5);
     do {
         tmp[len++] = (char)('0' + (q % 10ULL));
@@ -303,218 +258,255 @@ static void log_number(node_t *n, double v, unsigned decimals)
         }
     } while ((q > 0ULL || len <= decimals + 1U) && len < sizeof tmp);
     while (len > 0) {
-        n->log_buf[n->log_len++] = tmp[--len];
+        p->log_buf[p->log_len++] = tmp[--len];
     }
 }
 
-static void log_char(node_t *n, char c)
+static void log_flush(port_t *p)
 {
-    n->log_buf[n->log_len++] = c;
-}
-
-static void log_flush(node_t *n)
-{
-    if (n->log_fd >= 0 && n->log_len > 0) {
-        const ssize_t w = write(n->log_fd, n->log_buf, n->log_len);
+    if (p->log_fd >= 0 && p->log_len > 0) {
+        const ssize_t w = write(p->log_fd, p->log_buf, p->log_len);
         (void)w; /* a full disk loses log lines, never ticks */
     }
-    n->log_len = 0;
+    p->log_len = 0;
 }
 
-static void log_row(node_t *n, unsigned w, bool stale)
+static const char log_header[] =
+    "row,tick,t_s,wheel,stale,input_age_ticks,ground_speed_mps,wheel_speed_radps,load_N,pressure_kPa,"
+    "drive_torque_Nm,drawbar_pull_N,vertical_force_N,torque_Nm,motion_resistance_N,rolling_resistance_torque_Nm,"
+    "sinkage_mm,slip,status,can_status\n";
+
+/* "in": the wheel's inputs after an accepted frame, from tick `tick` on;
+ * "out": the wheel at an output tick. */
+static void log_row(port_t *p, bool out, uint32_t tick, unsigned w)
 {
-    if (n->log_fd < 0) {
+    tire_node_wheel_report_t r;
+    if (p->log_fd < 0 || !tire_node_wheel_report(&p->node, w, &r)) {
         return;
     }
-    if (n->log_len + 256U > LOG_BUFFER) {
-        log_flush(n);
+    if (p->log_len + LOG_ROW_MAX > LOG_BUFFER) {
+        log_flush(p);
     }
-    const tire_output_t *o = &n->wheel[w].out;
-    log_number(n, (double)n->ticks * n->o.tick_ms * 1e-3, 3);
-    log_char(n, ',');
-    log_number(n, w, 0);
-    log_char(n, ',');
-    log_number(n, stale ? 1 : 0, 0);
+    log_text(p, out ? "out," : "in,");
+    log_number(p, tick, 0);
+    log_text(p, ",");
+    log_number(p, (double)tick * p->o.tick_ms * 1e-3, 3);
+    log_text(p, ",");
+    log_number(p, w, 0);
+    log_text(p, ",");
+    if (out) {
+        log_number(p, r.stale ? 1 : 0, 0);
+        log_text(p, ",");
+        if (r.input_age_ticks != UINT32_MAX) {
+            log_number(p, r.input_age_ticks, 0);
+        }
+    } else {
+        log_text(p, ",");
+    }
+    const tire_input_t *in = &r.input;
+    const double inputs[4] = {(double)in->ground_speed_mps, (double)in->wheel_speed_radps, (double)in->load_n,
+                              (double)in->pressure_kpa};
+    static const unsigned in_decimals[4] = {6, 6, 3, 3};
+    for (unsigned k = 0; k < 4; k++) {
+        log_text(p, ",");
+        log_number(p, inputs[k], in_decimals[k]);
+    }
+    log_text(p, ",");
+    if (in->drive_torque_valid) {
+        log_number(p, (double)in->drive_torque_nm, 3);
+    }
+    const tire_output_t *o = &r.output;
     const double v[7] = {(double)o->drawbar_pull_n, (double)o->vertical_force_n, (double)o->wheel_torque_nm,
                          (double)o->motion_resistance_n, (double)o->rolling_resistance_torque_nm,
                          (double)o->sinkage_m * 1000.0, (double)o->slip};
-    static const unsigned decimals[7] = {1, 1, 1, 1, 1, 3, 4};
+    static const unsigned decimals[7] = {3, 3, 3, 3, 3, 4, 5};
     for (unsigned k = 0; k < 7; k++) {
-        log_char(n, ',');
-        log_number(n, v[k], decimals[k]);
-    }
-    log_char(n, ',');
-    log_number(n, o->status, 0);
-    log_char(n, '\n');
-}
-
-/* ------------------------------------------------------------- rx --- */
-
-static void handle_frame(node_t *n, const struct can_frame *f)
-{
-    if ((f->can_id & CAN_ERR_FLAG) != 0U) {
-        n->error_frames++;
-        return;
-    }
-    const bool ext = (f->can_id & CAN_EFF_FLAG) != 0U;
-    const uint32_t id = f->can_id & (ext ? CAN_EFF_MASK : CAN_SFF_MASK);
-    tire_msg_t msg;
-    uint32_t w;
-    if (!tire_can_classify(&n->o.ids, id, ext, &msg, &w) ||
-        tire_can_messages[msg].node_to_vehicle || (tire_can_messages[msg].per_wheel && w >= n->o.wheels)) {
-        count(n, TIRE_NODE_RX_UNKNOWN_ID);
-        return;
-    }
-    tire_e2e_rx_t *e2e = (msg == TIRE_MSG_COMMAND) ? &n->rx_command : &n->wheel[w].rx[msg == TIRE_MSG_WHEEL_AUX];
-    tire_real_t v[TIRE_CAN_SIGNALS_MAX];
-    tire_sig_state_t st[TIRE_CAN_SIGNALS_MAX];
-    const tire_rx_result_t r = tire_can_unpack(&n->o.ids, msg, w, f->data, f->can_dlc, e2e, v, st);
-    switch (r) {
-    case TIRE_RX_OK:
-        count(n, TIRE_NODE_RX_ACCEPTED);
-        break;
-    case TIRE_RX_BAD_LENGTH:
-        count(n, TIRE_NODE_RX_BAD_LENGTH);
-        return;
-    case TIRE_RX_BAD_CRC:
-        count(n, TIRE_NODE_RX_BAD_CRC);
-        return;
-    default:
-        count(n, TIRE_NODE_RX_BAD_COUNTER);
-        return;
-    }
-    wheel_t *wh = &n->wheel[w];
-    if (msg == TIRE_MSG_WHEEL_STATE) {
-        /* error / not available: NaN, which the core flags and replaces by the last valid value */
-        const tire_real_t nan = tire_nan();
-        wh->input.wheel_speed_radps = (st[0] == TIRE_SIG_VALID) ? v[0] : nan;
-        wh->input.ground_speed_mps = (st[1] == TIRE_SIG_VALID) ? v[1] : nan;
-        wh->input.load_n = (st[2] == TIRE_SIG_VALID) ? v[2] : nan;
-        wh->state_bad = (st[0] != TIRE_SIG_VALID) || (st[1] != TIRE_SIG_VALID) || (st[2] != TIRE_SIG_VALID);
-        wh->state_tick = n->ticks;
-        wh->have_state = true;
-    } else if (msg == TIRE_MSG_WHEEL_AUX) {
-        wh->input.drive_torque_valid = (st[0] == TIRE_SIG_VALID);
-        wh->input.drive_torque_nm = v[0];
-        if (st[1] == TIRE_SIG_VALID) {
-            wh->input.pressure_kpa = v[1];
+        log_text(p, ",");
+        if (out) {
+            log_number(p, v[k], decimals[k]);
         }
+    }
+    log_text(p, ",");
+    if (out) {
+        log_number(p, o->status, 0);
+        log_text(p, ",");
+        log_number(p, r.can_status, 0);
     } else {
-        if (st[0] == TIRE_SIG_VALID && v[0] < (tire_real_t)TIRE_SOIL_COUNT) {
-            n->o.soil = (tire_soil_id_t)(unsigned)v[0];
-            for (unsigned k = 0; k < n->o.wheels; k++) {
-                (void)tire_set_soil(&n->wheel[k].model, tire_soil_preset(n->o.soil));
-            }
-        }
-        if (st[1] == TIRE_SIG_VALID && v[1] < TIRE_R(3.0)) {
-            n->o.model = (unsigned)v[1];
-            for (unsigned k = 0; k < n->o.wheels; k++) {
-                (void)tire_set_link(&n->wheel[k].model, link_for(n->o.model));
-            }
+        log_text(p, ",");
+    }
+    log_text(p, "\n");
+}
+
+/* ---------------------------------------------------------- frames --- */
+
+static void receive(port_t *p, const tire_can_frame_t *f)
+{
+    uint32_t w = 0;
+    if (tire_node_receive(&p->node, f, &w) == TIRE_NODE_IN_WHEEL) {
+        log_row(p, false, tire_node_ticks(&p->node) + 1U, w); /* the next tick steps with it */
+    }
+}
+
+/* One tick of the node and its log. */
+static void tick(port_t *p)
+{
+    if (tire_node_tick(&p->node)) {
+        for (unsigned w = 0; w < p->o.wheels; w++) {
+            log_row(p, true, tire_node_ticks(&p->node), w);
         }
     }
 }
 
-static void drain_socket(node_t *n)
+static tire_node_tx_t socket_send(void *context, const tire_can_frame_t *frame)
+{
+    port_t *p = context;
+    struct can_frame f;
+    memset(&f, 0, sizeof f);
+    f.can_id = frame->extended ? (frame->id | CAN_EFF_FLAG) : frame->id;
+    f.can_dlc = frame->dlc;
+    memcpy(f.data, frame->data, frame->dlc);
+    const ssize_t w = write(p->sock, &f, sizeof f);
+    if (w == (ssize_t)sizeof f) {
+        return TIRE_NODE_TX_SENT;
+    }
+    /* a full queue: the frame waits in its slot; ENETDOWN and the like lose it, the node goes on */
+    return (w < 0 && (errno == EAGAIN || errno == ENOBUFS)) ? TIRE_NODE_TX_BUSY : TIRE_NODE_TX_LOST;
+}
+
+static void drain_socket(port_t *p)
 {
     struct can_frame f;
     for (;;) {
-        const ssize_t r = read(n->sock, &f, sizeof f);
+        const ssize_t r = read(p->sock, &f, sizeof f);
         if (r == (ssize_t)sizeof f) {
-            handle_frame(n, &f);
-        } else if (r < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) {
-            break;
+            if ((f.can_id & CAN_ERR_FLAG) != 0U) {
+                p->error_frames++;
+                continue;
+            }
+            tire_can_frame_t frame;
+            frame.extended = (f.can_id & CAN_EFF_FLAG) != 0U;
+            frame.id = f.can_id & (frame.extended ? CAN_EFF_MASK : CAN_SFF_MASK);
+            frame.dlc = f.can_dlc;
+            memcpy(frame.data, f.data, sizeof frame.data);
+            receive(p, &frame);
         } else if (r < 0 && errno == EINTR) {
             continue;
         } else {
-            break; /* ENETDOWN while the interface is down: nothing to read, keep going */
+            break; /* EAGAIN: drained; ENETDOWN while the interface is down: nothing to read, keep going */
         }
     }
 }
 
-/* ----------------------------------------------------------- tick --- */
+/* ---------------------------------------------------------- replay --- */
 
-static uint8_t can_status(const tire_output_t *o, bool stale, bool bad_inputs, bool saturated)
-{
-    uint8_t s = 0U;
-    s |= stale ? TIRE_CAN_STATUS_STALE : 0U;
-    s |= (bad_inputs || (o->status & (TIRE_STATUS_INPUT_NONFINITE | TIRE_STATUS_INPUT_RANGE)) != 0U)
-             ? TIRE_CAN_STATUS_IMPLAUSIBLE
-             : 0U;
-    s |= ((o->status & TIRE_STATUS_LINK_ENVELOPE) != 0U) ? TIRE_CAN_STATUS_ENVELOPE : 0U;
-    s |= saturated ? TIRE_CAN_STATUS_SATURATED : 0U;
-    s |= ((o->status & (TIRE_STATUS_FALLBACK | TIRE_STATUS_STATE_RESET)) != 0U) ? TIRE_CAN_STATUS_FALLBACK : 0U;
-    s |= ((o->status & (TIRE_STATUS_LOCKED_WHEEL | TIRE_STATUS_STANDSTILL | TIRE_STATUS_SLIP_SATURATED |
-                        TIRE_STATUS_LIFTOFF | TIRE_STATUS_SINKAGE_LIMIT)) != 0U)
-             ? TIRE_CAN_STATUS_SLIP_LIMIT
-             : 0U;
-    return s;
-}
+typedef struct {
+    double t_s;
+    tire_can_frame_t frame;
+} logged_frame_t;
 
-static void send_outputs(node_t *n, unsigned w, bool stale)
+static tire_node_tx_t replay_send(void *context, const tire_can_frame_t *frame)
 {
-    wheel_t *wh = &n->wheel[w];
-    const tire_output_t *o = &wh->out;
-    const bool avail3[3] = {!stale, !stale, !stale};
-    const tire_real_t f[3] = {o->drawbar_pull_n, o->vertical_force_n, o->wheel_torque_nm};
-    uint8_t data[8];
-    bool sat_f = false;
-    bool sat_r = false;
-    tire_can_pack(&n->o.ids, TIRE_MSG_FORCES, w, wh->tx_counter[0]++, 0xFU, f, avail3, data, &sat_f);
-    uint8_t data_r[8];
-    const bool avail4[4] = {!stale, !stale, !stale, true};
-    tire_real_t r[4] = {o->rolling_resistance_torque_nm, o->sinkage_m, o->slip, TIRE_R(0.0)};
-    tire_can_pack(&n->o.ids, TIRE_MSG_RESISTANCE, w, wh->tx_counter[1], 0xFU, r, avail4, data_r, &sat_r);
-    r[3] = (tire_real_t)can_status(o, stale, wh->state_bad, sat_f || sat_r);
-    tire_can_pack(&n->o.ids, TIRE_MSG_RESISTANCE, w, wh->tx_counter[1]++, 0xFU, r, avail4, data_r, NULL);
-    tx_queue(n, 2U * w, tire_can_id(&n->o.ids, TIRE_MSG_FORCES, w), data);
-    tx_queue(n, (2U * w) + 1U, tire_can_id(&n->o.ids, TIRE_MSG_RESISTANCE, w), data_r);
-    log_row(n, w, stale);
-}
-
-static uint16_t sat16(uint64_t v)
-{
-    return (v > 64255U) ? 64255U : (uint16_t)v;
-}
-
-static void send_status(node_t *n)
-{
-    n->counts[TIRE_NODE_UPTIME_S] = (n->ticks * n->o.tick_ms) / 1000U;
-    n->counts[TIRE_NODE_TICKS_MOD_64K] = n->ticks % 64256U;
-    n->counts[TIRE_NODE_SOIL_ID] = (uint64_t)n->o.soil;
-    n->counts[TIRE_NODE_LINK_MODEL] = n->o.model;
-    for (unsigned page = 0; page < TIRE_CAN_STATUS_PAGES; page++) {
-        const tire_real_t v[3] = {(tire_real_t)sat16(n->counts[page * 3U]), (tire_real_t)sat16(n->counts[(page * 3U) + 1U]),
-                                  (tire_real_t)sat16(n->counts[(page * 3U) + 2U])};
-        uint8_t data[8];
-        tire_can_pack(&n->o.ids, TIRE_MSG_NODE_STATUS, 0, n->status_counter++, (uint8_t)page, v, NULL, data, NULL);
-        tx_queue(n, (2U * TIRE_CAN_WHEELS) + page, tire_can_id(&n->o.ids, TIRE_MSG_NODE_STATUS, 0), data);
+    const port_t *p = context;
+    const double t = p->replay_origin_s + (double)tire_node_ticks(&p->node) * p->o.tick_ms * 1e-3;
+    printf("(%.6f) replay %0*X#", t, frame->extended ? 8 : 3, (unsigned)frame->id);
+    for (unsigned k = 0; k < frame->dlc; k++) {
+        printf("%02X", frame->data[k]);
     }
+    printf("\n");
+    return TIRE_NODE_TX_SENT;
 }
 
-static void tick(node_t *n)
+/* The whole log, checked before the first tick (a bad line stops the replay with its line). */
+static logged_frame_t *read_log(const char *path, size_t *count)
 {
-    n->ticks++;
-    const uint64_t stale_ticks = (uint64_t)STALE_CYCLES * n->o.input_ms / n->o.tick_ms;
-    const bool output_tick = (n->ticks % (n->o.out_ms / n->o.tick_ms)) == 0U;
-    for (unsigned w = 0; w < n->o.wheels; w++) {
-        wheel_t *wh = &n->wheel[w];
-        const bool stale = !wh->have_state || (n->ticks - wh->state_tick) > stale_ticks;
-        if (stale && !wh->was_stale) {
-            count(n, TIRE_NODE_STALE_EVENTS);
-        }
-        wh->was_stale = stale;
-        if (!stale) {
-            (void)tire_step(&wh->model, &wh->input, &wh->out); /* negative codes leave zero outputs + status */
-        }
-        if (output_tick) {
-            send_outputs(n, w, stale);
-        }
+    FILE *in = strcmp(path, "-") == 0 ? stdin : fopen(path, "r");
+    if (in == NULL) {
+        fprintf(stderr, "tirenode: --replay: cannot open '%s': %s\n", path, strerror(errno));
+        exit(1);
     }
-    if ((n->ticks % (STATUS_PERIOD_MS / n->o.tick_ms)) == 0U) {
-        send_status(n);
+    logged_frame_t *frames = NULL;
+    size_t n = 0;
+    size_t cap = 0;
+    char line[256];
+    unsigned long line_no = 0;
+    while (fgets(line, sizeof line, in) != NULL) {
+        line_no++;
+        if (strchr(line, '\n') == NULL && !feof(in)) {
+            fprintf(stderr, "tirenode: %s:%lu: line longer than 254 characters\n", path, line_no);
+            exit(1);
+        }
+        if (line[strspn(line, " \t\r\n")] == '\0') {
+            continue;
+        }
+        candump_frame_t f;
+        const char *what = candump_parse_line(line, &f);
+        if (what == NULL && !f.has_time) {
+            what = "no timestamp: a replay needs candump -L or candump -t a|d|z";
+        }
+        if (what != NULL) {
+            fprintf(stderr, "tirenode: %s:%lu: %s\n", path, line_no, what);
+            exit(1);
+        }
+        if (f.remote || (f.id & CANDUMP_ERR_FLAG) != 0U) {
+            continue; /* no data for the node */
+        }
+        if (n > 0 && f.t_s < frames[n - 1].t_s) {
+            fprintf(stderr, "tirenode: %s:%lu: time goes back (%.6f after %.6f)\n", path, line_no, f.t_s,
+                    frames[n - 1].t_s);
+            exit(1);
+        }
+        if (n == cap) {
+            cap = cap ? 2 * cap : 4096;
+            frames = realloc(frames, cap * sizeof *frames);
+            if (frames == NULL) {
+                fprintf(stderr, "tirenode: %s:%lu: out of memory\n", path, line_no);
+                exit(1);
+            }
+        }
+        frames[n].t_s = f.t_s;
+        frames[n].frame.id = f.id;
+        frames[n].frame.extended = f.extended;
+        frames[n].frame.dlc = f.dlc;
+        memcpy(frames[n].frame.data, f.data, sizeof f.data);
+        n++;
     }
-    tx_flush(n);
+    if (ferror(in)) {
+        fprintf(stderr, "tirenode: %s:%lu: %s\n", path, line_no + 1, strerror(errno));
+        exit(1);
+    }
+    if (in != stdin) {
+        fclose(in);
+    }
+    if (n == 0) {
+        fprintf(stderr, "tirenode: %s: no frames to replay\n", path);
+        exit(1);
+    }
+    *count = n;
+    return frames;
+}
+
+/* Tick k happens at origin + k * tick, after every frame logged up to that
+ * time; origin is one tick before the first frame. As on the bare-metal
+ * port: frames, tick, transmit. */
+static uint64_t replay(port_t *p)
+{
+    size_t n = 0;
+    logged_frame_t *frames = read_log(p->o.replay, &n);
+    const double tick_s = p->o.tick_ms * 1e-3;
+    p->replay_origin_s = frames[0].t_s - tick_s;
+    const double span_s = (p->o.duration_s > 0.0) ? p->o.duration_s : frames[n - 1].t_s - p->replay_origin_s;
+    const uint64_t ticks = (uint64_t)llround(span_s / tick_s);
+    size_t next = 0;
+    for (uint64_t k = 1; k <= ticks; k++) {
+        const long long now_us = (long long)(k * p->o.tick_ms * 1000ULL);
+        while (next < n && llround((frames[next].t_s - p->replay_origin_s) * 1e6) <= now_us) {
+            receive(p, &frames[next++].frame);
+        }
+        tick(p);
+        tire_node_transmit(&p->node, replay_send, p);
+    }
+    free(frames);
+    return ticks;
 }
 
 /* ----------------------------------------------------------- main --- */
@@ -527,18 +519,25 @@ static int open_socket(const node_options_t *o)
                         "tests/hil/uml-run.sh\n", strerror(errno));
         exit(1);
     }
-    /* Kernel filter: the proprietary-B range (J1939) or the node's 64 identifiers (11-bit);
+    /* Kernel filter: the proprietary-B range and J1939 network management
+     * (Address Claimed, Request), or the node's 64 identifiers (11-bit);
      * foreign messages inside it are counted as unknown. */
-    struct can_filter filter;
-    if (o->ids.j1939) {
-        filter.can_id = CAN_EFF_FLAG | 0x00FF0000U;
-        filter.can_mask = CAN_EFF_FLAG | CAN_RTR_FLAG | 0x00FF0000U;
+    struct can_filter filter[3];
+    size_t filters = 0;
+    if (o->can.ids.j1939) {
+        static const uint32_t pdu_formats[3] = {0xFFU, 0xEEU, 0xEAU};
+        for (size_t k = 0; k < 3; k++) {
+            filter[k].can_id = CAN_EFF_FLAG | (pdu_formats[k] << 16U);
+            filter[k].can_mask = CAN_EFF_FLAG | CAN_RTR_FLAG | 0x03FF0000U; /* EDP, DP and PF */
+        }
+        filters = 3;
     } else {
-        filter.can_id = o->ids.base_id & 0x7C0U;
-        filter.can_mask = CAN_EFF_FLAG | CAN_RTR_FLAG | 0x7C0U;
+        filter[0].can_id = o->can.ids.base_id & 0x7C0U;
+        filter[0].can_mask = CAN_EFF_FLAG | CAN_RTR_FLAG | 0x7C0U;
+        filters = 1;
     }
     const can_err_mask_t err_mask = CAN_ERR_MASK;
-    if (setsockopt(s, SOL_CAN_RAW, CAN_RAW_FILTER, &filter, sizeof filter) != 0 ||
+    if (setsockopt(s, SOL_CAN_RAW, CAN_RAW_FILTER, filter, (socklen_t)(filters * sizeof filter[0])) != 0 ||
         setsockopt(s, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err_mask, sizeof err_mask) != 0) {
         fprintf(stderr, "tirenode: setsockopt: %s\n", strerror(errno));
         exit(1);
@@ -577,37 +576,11 @@ static void go_realtime(void)
     }
 }
 
-static node_t node; /* large (log buffer): static, allocated once before the loop */
-
-int main(int argc, char **argv)
+/* The socket loop until SIGINT/SIGTERM or --duration-s; the signal's number, or 0. */
+static int run_bus(port_t *p)
 {
-    node_t *n = &node;
-    parse(argc, argv, &n->o);
-    n->log_fd = -1;
-    if (n->o.log != NULL) {
-        n->log_fd = open(n->o.log, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-        if (n->log_fd < 0) {
-            die("--log: cannot write '%s'", n->o.log, 1);
-        }
-        static const char header[] = "t_s,wheel,stale,drawbar_pull_N,vertical_force_N,torque_Nm,motion_resistance_N,"
-                                     "rolling_resistance_torque_Nm,sinkage_mm,slip,status\n";
-        if (write(n->log_fd, header, sizeof header - 1U) < 0) {
-            die("--log: cannot write '%s'", n->o.log, 1);
-        }
-    }
-    tire_config_t cfg;
-    tire_config_default(&cfg);
-    cfg.tick_s = (tire_real_t)n->o.tick_ms * TIRE_R(0.001);
-    cfg.soil = *tire_soil_preset(n->o.soil);
-    cfg.link = link_for(n->o.model);
-    for (unsigned w = 0; w < TIRE_CAN_WHEELS; w++) {
-        if (tire_init(&n->wheel[w].model, &cfg) != TIRE_OK) {
-            die("the core rejected the configuration%s", "", 1);
-        }
-        n->wheel[w].input.pressure_kpa = NOMINAL_PRESSURE_KPA;
-    }
-    n->sock = open_socket(&n->o);
-    if (n->o.rt) {
+    p->sock = open_socket(&p->o);
+    if (p->o.rt) {
         go_realtime();
     }
     sigset_t mask;
@@ -623,23 +596,20 @@ int main(int argc, char **argv)
     }
     struct itimerspec its;
     memset(&its, 0, sizeof its);
-    its.it_interval.tv_nsec = (long)n->o.tick_ms * 1000000L;
+    its.it_interval.tv_nsec = (long)p->o.tick_ms * 1000000L;
     its.it_value = its.it_interval;
     timerfd_settime(tfd, 0, &its, NULL);
     struct epoll_event ev;
     memset(&ev, 0, sizeof ev);
     ev.events = EPOLLIN;
-    ev.data.fd = n->sock;
-    epoll_ctl(ep, EPOLL_CTL_ADD, n->sock, &ev);
+    ev.data.fd = p->sock;
+    epoll_ctl(ep, EPOLL_CTL_ADD, p->sock, &ev);
     ev.data.fd = tfd;
     epoll_ctl(ep, EPOLL_CTL_ADD, tfd, &ev);
     ev.data.fd = sfd;
     epoll_ctl(ep, EPOLL_CTL_ADD, sfd, &ev);
-    const uint64_t max_ticks = (n->o.duration_s > 0.0) ? (uint64_t)(n->o.duration_s * 1000.0 / n->o.tick_ms) : 0U;
-    fprintf(stderr, "tirenode: %s, %u wheel(s), tick %u ms, outputs every %u ms, %s, soil %s, %s identifiers\n",
-            n->o.iface, n->o.wheels, n->o.tick_ms, n->o.out_ms,
-            n->o.model == 0U ? "baseline link" : (n->o.model == 1U ? "LSSVM link" : "fixed-point LSSVM link"),
-            tire_soil_name(n->o.soil), n->o.ids.j1939 ? "J1939" : "11-bit");
+    const uint64_t max_ticks = (p->o.duration_s > 0.0) ? (uint64_t)(p->o.duration_s * 1000.0 / p->o.tick_ms) : 0U;
+    uint64_t ticks = 0;
     bool running = true;
     int exit_signal = 0;
     while (running) {
@@ -647,20 +617,23 @@ int main(int argc, char **argv)
         const int ne = epoll_wait(ep, events, 4, 100);
         for (int e = 0; e < ne; e++) {
             const int fd = events[e].data.fd;
-            if (fd == n->sock) {
-                drain_socket(n);
+            if (fd == p->sock) {
+                drain_socket(p);
+                tire_node_transmit(&p->node, socket_send, p); /* answers to requests and claims go out at once */
             } else if (fd == tfd) {
                 uint64_t expirations = 0;
                 if (read(tfd, &expirations, sizeof expirations) == (ssize_t)sizeof expirations && expirations > 0U) {
                     /* A late wake-up is a deadline miss; the missed ticks are caught
                      * up (at most CATCH_UP) so the model's time keeps to the bus's. */
-                    n->counts[TIRE_NODE_DEADLINE_MISSES] += expirations - 1U;
-                    drain_socket(n); /* frames that came while the tick was late belong to it */
+                    tire_node_add_deadline_misses(&p->node, (uint32_t)(expirations - 1U));
+                    drain_socket(p); /* frames that came while the tick was late belong to it */
                     const uint64_t steps = (expirations < CATCH_UP) ? expirations : CATCH_UP;
                     for (uint64_t k = 0; k < steps && running; k++) {
-                        tick(n);
-                        running = !(max_ticks > 0U && n->ticks >= max_ticks);
+                        tick(p);
+                        ticks++;
+                        running = !(max_ticks > 0U && ticks >= max_ticks);
                     }
+                    tire_node_transmit(&p->node, socket_send, p);
                 }
             } else if (fd == sfd) {
                 struct signalfd_siginfo si;
@@ -671,20 +644,67 @@ int main(int argc, char **argv)
             }
         }
     }
-    log_flush(n);
-    if (n->log_fd >= 0) {
-        close(n->log_fd);
+    close(p->sock);
+    return exit_signal;
+}
+
+static unsigned long long value(const port_t *p, tire_node_value_t v)
+{
+    uint32_t x = 0;
+    (void)tire_node_value(&p->node, v, &x);
+    return x;
+}
+
+static port_t port; /* large (log buffer): static, allocated once before the loop */
+
+int main(int argc, char **argv)
+{
+    port_t *p = &port;
+    parse(argc, argv, &p->o);
+    p->log_fd = -1;
+    if (p->o.log != NULL) {
+        p->log_fd = open(p->o.log, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+        if (p->log_fd < 0 || write(p->log_fd, log_header, sizeof log_header - 1U) < 0) {
+            die("--log: cannot write '%s'", p->o.log, 1);
+        }
+    }
+    tire_node_config_t cfg;
+    node_config(&p->o, &cfg);
+    if (tire_node_init(&p->node, &cfg) != TIRE_OK) {
+        die("the node rejected the configuration (a NAME field out of range?)%s", "", 1);
+    }
+    static const char *const link_names[3] = {"baseline link", "LSSVM link", "fixed-point LSSVM link"};
+    if (p->o.replay == NULL) {
+        char ids[96];
+        if (cfg.ids.j1939) {
+            snprintf(ids, sizeof ids, "J1939, NAME 0x%016llX, preferred address 0x%02X",
+                     (unsigned long long)tire_j1939_name_pack(&cfg.name), cfg.ids.source_address);
+        } else {
+            snprintf(ids, sizeof ids, "11-bit identifiers from 0x%03X", cfg.ids.base_id);
+        }
+        fprintf(stderr, "tirenode: %s, %u wheel(s), tick %u ms, outputs every %u ms, %s, soil %s, %s\n", p->o.iface,
+                p->o.wheels, p->o.tick_ms, p->o.out_ms, link_names[p->o.model], tire_soil_name(p->o.soil), ids);
+    }
+    const int exit_signal = (p->o.replay != NULL) ? (replay(p), 0) : run_bus(p);
+    log_flush(p);
+    if (p->log_fd >= 0) {
+        close(p->log_fd);
+    }
+    static const char *const claim_states[3] = {"claiming", "claimed", "cannot claim"};
+    char address[64] = "11-bit";
+    if (cfg.ids.j1939) {
+        snprintf(address, sizeof address, "address 0x%02llX %s, %llu contentions", value(p, TIRE_NODE_SOURCE_ADDRESS),
+                 claim_states[tire_node_claim_state(&p->node)], value(p, TIRE_NODE_ADDRESS_CONTENTIONS));
     }
     fprintf(stderr,
-            "tirenode: exit%s%s after %llu ticks: %llu deadline misses, rx %llu accepted, %llu bad CRC, "
-            "%llu bad counter, %llu bad length, %llu unknown id, %llu error frames, %llu stale events, "
-            "tx %llu dropped\n",
-            exit_signal ? " on " : "", exit_signal ? strsignal(exit_signal) : "", (unsigned long long)n->ticks,
-            (unsigned long long)n->counts[TIRE_NODE_DEADLINE_MISSES], (unsigned long long)n->counts[TIRE_NODE_RX_ACCEPTED],
-            (unsigned long long)n->counts[TIRE_NODE_RX_BAD_CRC], (unsigned long long)n->counts[TIRE_NODE_RX_BAD_COUNTER],
-            (unsigned long long)n->counts[TIRE_NODE_RX_BAD_LENGTH], (unsigned long long)n->counts[TIRE_NODE_RX_UNKNOWN_ID],
-            (unsigned long long)n->error_frames, (unsigned long long)n->counts[TIRE_NODE_STALE_EVENTS],
-            (unsigned long long)n->counts[TIRE_NODE_TX_DROPS]);
-    close(n->sock);
+            "tirenode: exit%s%s after %lu ticks: %llu deadline misses, rx %llu accepted, %llu bad CRC, "
+            "%llu bad counter, %llu bad length, %llu unknown id, %llu foreign SA, %llu error frames, "
+            "%llu stale events, tx %llu dropped, %s\n",
+            exit_signal ? " on " : "", exit_signal ? strsignal(exit_signal) : "",
+            (unsigned long)tire_node_ticks(&p->node), value(p, TIRE_NODE_DEADLINE_MISSES),
+            value(p, TIRE_NODE_RX_ACCEPTED), value(p, TIRE_NODE_RX_BAD_CRC), value(p, TIRE_NODE_RX_BAD_COUNTER),
+            value(p, TIRE_NODE_RX_BAD_LENGTH), value(p, TIRE_NODE_RX_UNKNOWN_ID), value(p, TIRE_NODE_RX_FOREIGN_SA),
+            (unsigned long long)p->error_frames, value(p, TIRE_NODE_STALE_EVENTS), value(p, TIRE_NODE_TX_DROPS),
+            address);
     return 0;
 }

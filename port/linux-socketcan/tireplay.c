@@ -15,6 +15,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "can_options.h"
 #include "scenario.h"
 #include "tire_can.h"
 
@@ -23,28 +24,18 @@ static const char usage[] =
     "  --scenario FILE   t_s,wheel,ground_speed_mps,wheel_speed_radps,load_N,pressure_kPa,drive_torque_Nm\n"
     "  --iface NAME      CAN interface (default vcan0)\n"
     "  --ids             identifier scheme of the node (default j1939)\n"
-    "  --sa N            J1939 source address of the player (default 0x27)\n"
-    "  --base-id N       11-bit scheme: the node's first identifier (default 0x300)\n";
+    "  --sa N            J1939 source address of the player, the vehicle (default 0x27)\n"
+    "  --base-id N       11-bit scheme: the node's first identifier, 0 .. 0x7C0 (default 0x300)\n";
 
-static unsigned long parse_uint(const char *opt, const char *text, unsigned long max)
-{
-    char *end = NULL;
-    errno = 0;
-    const unsigned long v = strtoul(text, &end, 0);
-    if (end == text || *end != '\0' || errno != 0 || v > max) {
-        fprintf(stderr, "tireplay: %s: '%s' is not a number in 0 .. %lu\n", opt, text, max);
-        exit(2);
-    }
-    return v;
-}
+static const char *const can_opts[] = {"--ids", "--sa", "--base-id", NULL};
 
 int main(int argc, char **argv)
 {
     const char *scenario = NULL;
     const char *iface = "vcan0";
-    tire_can_ids_t ids;
-    tire_can_ids_default(&ids);
-    ids.source_address = 0x27U;
+    can_options_t can;
+    can_options_default(&can);
+    can.ids.source_address = CAN_OPTIONS_VEHICLE_SA;
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--help") == 0) {
             fputs(usage, stdout);
@@ -56,20 +47,13 @@ int main(int argc, char **argv)
         }
         const char *opt = argv[i];
         const char *val = argv[++i];
+        if (can_option("tireplay", can_opts, opt, val, &can)) {
+            continue;
+        }
         if (strcmp(opt, "--scenario") == 0) {
             scenario = val;
         } else if (strcmp(opt, "--iface") == 0) {
             iface = val;
-        } else if (strcmp(opt, "--ids") == 0) {
-            if (strcmp(val, "j1939") != 0 && strcmp(val, "11bit") != 0) {
-                fprintf(stderr, "tireplay: --ids takes j1939 or 11bit, not '%s'\n", val);
-                return 2;
-            }
-            ids.j1939 = (strcmp(val, "11bit") != 0);
-        } else if (strcmp(opt, "--sa") == 0) {
-            ids.source_address = (uint8_t)parse_uint(opt, val, 253);
-        } else if (strcmp(opt, "--base-id") == 0) {
-            ids.base_id = (uint16_t)parse_uint(opt, val, 0x7C0);
         } else {
             fprintf(stderr, "tireplay: unknown option '%s'\n%s", opt, usage);
             return 2;
@@ -79,6 +63,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "tireplay: --scenario FILE is required\n%s", usage);
         return 2;
     }
+    const tire_can_ids_t ids = can.ids;
     /* The whole file is read and checked before the first frame: a bad row
      * stops the player with its line, never half-way through a run. */
     scenario_reader_t r;

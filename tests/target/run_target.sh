@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # make test-target: the core's unit tests on an emulated Cortex-M4F (QEMU
 # mps2-an386, semihosting: the same sources and summary line as on the host),
-# then the golden scenario through the firmware's CAN receive path on the
-# target and on the host: fixed-point frames must match bit for bit, float
-# frames too (both IEEE single precision, no contraction, the core's own math).
+# then the golden scenario through the firmware's CAN path on the target and
+# on the host: fixed-point frames must match bit for bit, float frames too
+# (both IEEE single precision, no contraction, the core's own math). Last, the
+# same scenario's input frames through the Linux node (tirenode --replay):
+# every frame it sends, address claim and status flags included, must be the
+# firmware's, at the same tick - one node module behind both ports.
 set -u
 BUILD=${BUILD:-build}
 QEMU=${QEMU:-qemu-system-arm}
@@ -43,5 +46,22 @@ for tag in fixed float; do
     [ "$d" -eq 0 ] || head -5 "$tmp/diff.txt"
 done
 grep done "$tmp/golden-m4.txt" | sed 's/^/  m4: /'
+
+models=(fixed:lssvm-q float:lssvm)
+for pair in "${models[@]}"; do
+    tag=${pair%%:*}
+    grep "^rx $tag " "$tmp/golden-host.txt" | cut -d' ' -f3- >"$tmp/rx-$tag.log"
+    # the firmware's "TAG TICK ID#DATA" lines and the replay's "(T) replay ID#DATA" as "TICK ID#DATA"
+    grep "^$tag [0-9]" "$tmp/golden-host.txt" | cut -d' ' -f2- >"$tmp/fw-$tag.txt"
+    "$BUILD/tirenode" --replay "$tmp/rx-$tag.log" --model "${pair#*:}" --duration-s 0.9 2>"$tmp/replay-$tag.err" |
+        awk '{ t = substr($1, 2, length($1) - 2); printf "%d %s\n", t * 1000 + 0.5, $3 }' >"$tmp/linux-$tag.txt"
+    n=$(wc -l <"$tmp/fw-$tag.txt")
+    status=$(grep -c ' 18FF2[4-7]8A#' "$tmp/fw-$tag.txt")
+    diff "$tmp/fw-$tag.txt" "$tmp/linux-$tag.txt" >"$tmp/diff.txt"
+    d=$?
+    [ "$d" -eq 0 ] && [ "$n" -gt 400 ] && [ "$status" -gt 200 ] && [ "$(head -1 "$tmp/fw-$tag.txt")" = "1 18EEFF8A#00000000000000A0" ]
+    result "golden scenario, $tag link: the Linux node (tirenode --replay) sends the firmware's $n frames, claim first, $status status bytes equal" $?
+    [ "$d" -eq 0 ] || head -5 "$tmp/diff.txt"
+done
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

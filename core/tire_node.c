@@ -1,0 +1,502 @@
+/*
+ * tire_node.c - the portable tire-force node (tire_node.h).
+ */
+#include "tire_node.h"
+
+#include "tire_math.h"
+
+#define NODE_MAGIC 0x4E4F4445UL   /* "NODE": set by tire_node_init */
+#define COUNTER_MAX 64255U        /* largest valid 16-bit raw value (J1939-71) */
+#define TICKS_MOD 64256U          /* TicksMod64k wraps where the 16-bit signal would saturate */
+#define SLOT_STATUS (2U * TIRE_CAN_WHEELS)
+#define NO_AGE 0xFFFFFFFFUL
+
+void tire_node_config_default(tire_node_config_t *config)
+{
+    if (config != NULL) {
+        tire_config_t model;
+        tire_config_default(&model);
+        config->wheels = (uint8_t)TIRE_CAN_WHEELS;
+        config->tick_ms = 1U;
+        config->output_ms = 10U;
+        config->input_ms = 10U;
+        config->wheel = model.wheel;
+        config->soil = TIRE_SOIL_LETE;
+        config->link = 0U;
+        config->link_count = 1U;
+        for (uint32_t k = 0U; k < TIRE_NODE_LINKS_MAX; k++) {
+            config->links[k] = tire_link_linear(&tire_link_table1);
+        }
+        config->initial_pressure_kpa = TIRE_R(110.0); /* mid-range of the paper's 60-240 kPa tests */
+        tire_can_ids_default(&config->ids);
+        tire_j1939_name_default(&config->name);
+        config->vehicle_sa_count = 0U;
+        for (uint32_t k = 0U; k < TIRE_NODE_VEHICLE_SAS_MAX; k++) {
+            config->vehicle_sa[k] = 0U;
+        }
+    }
+}
+
+static bool config_is_valid(const tire_node_config_t *c)
+{
+    const bool counts = (c->wheels >= 1U) && (c->wheels <= TIRE_CAN_WHEELS) && (c->link_count >= 1U) &&
+                        (c->link_count <= TIRE_NODE_LINKS_MAX) && (c->link < c->link_count) &&
+                        (c->vehicle_sa_count <= TIRE_NODE_VEHICLE_SAS_MAX) && ((uint32_t)c->soil < (uint32_t)TIRE_SOIL_COUNT);
+    const bool times = (c->tick_ms >= 1U) && (c->tick_ms <= 10U) && (c->output_ms >= c->tick_ms) &&
+                       (c->output_ms <= 1000U) && (((uint32_t)c->output_ms % (uint32_t)c->tick_ms) == 0U) &&
+                       (c->input_ms >= 1U) && (c->input_ms <= 1000U);
+    const bool ids = (c->ids.priority <= 7U) && (c->ids.base_id <= TIRE_CAN_BASE_ID_MAX) &&
+                     (!c->ids.j1939 || ((c->ids.source_address < TIRE_J1939_ADDRESS_NULL) && tire_j1939_name_is_valid(&c->name)));
+    return counts && times && ids;
+}
+
+int8_t tire_node_init(tire_node_t *node, const tire_node_config_t *config)
+{
+    int8_t rc = TIRE_OK;
+    if ((node == NULL) || (config == NULL)) {
+        rc = TIRE_ERR_ARGUMENT;
+    } else {
+        node->magic = 0U;
+        if (!config_is_valid(config)) {
+            rc = TIRE_ERR_CONFIG;
+        }
+    }
+    if (rc == TIRE_OK) {
+        /* outputs before a wheel's first step */
+        static const tire_output_t no_output = {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0),
+                                                TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), 0U};
+        tire_config_t model;
+        model.wheel = config->wheel;
+        model.soil = *tire_soil_preset(config->soil);
+        model.link = config->links[config->link];
+        model.tick_s = TIRE_R(0.001) * (tire_real_t)config->tick_ms;
+        node->config = *config;
+        for (uint32_t w = 0U; (w < TIRE_CAN_WHEELS) && (rc == TIRE_OK); w++) {
+            tire_node_wheel_t *wh = &node->wheel[w];
+            rc = tire_init(&wh->model, &model);
+            wh->input.ground_speed_mps = TIRE_R(0.0);
+            wh->input.wheel_speed_radps = TIRE_R(0.0);
+            wh->input.load_n = TIRE_R(0.0);
+            wh->input.pressure_kpa = config->initial_pressure_kpa;
+            wh->input.drive_torque_nm = TIRE_R(0.0);
+            wh->input.drive_torque_valid = false;
+            wh->output = no_output;
+            for (uint32_t k = 0U; k < 2U; k++) {
+                wh->rx[k].synced = false;
+                wh->rx[k].counter = 0U;
+                wh->tx_counter[k] = 0U;
+            }
+            wh->state_tick = 0U;
+            wh->have_state = false;
+            wh->state_bad = false;
+            wh->stale = true;
+            wh->can_status = 0U;
+        }
+        rc = (rc == TIRE_OK) ? TIRE_OK : TIRE_ERR_CONFIG;
+    }
+    if (rc == TIRE_OK) {
+        if (config->ids.j1939) {
+            rc = tire_j1939_start(&node->claim, &config->name, config->ids.source_address, 0U);
+        }
+        node->rx_command.synced = false;
+        node->rx_command.counter = 0U;
+        node->ticks = 0U;
+        node->now_ms = 0U;
+        node->ms_of_second = 0U;
+        for (uint32_t v = 0U; v < (uint32_t)TIRE_NODE_VALUES; v++) {
+            node->counts[v] = 0U;
+        }
+        node->status_counter = 0U;
+        for (uint32_t slot = 0U; slot < TIRE_NODE_TX_SLOTS; slot++) {
+            node->tx_full[slot] = false;
+        }
+        node->magic = NODE_MAGIC;
+    }
+    return rc;
+}
+
+static bool node_is_ready(const tire_node_t *node)
+{
+    return (node != NULL) && (node->magic == NODE_MAGIC);
+}
+
+static void count(tire_node_t *node, tire_node_value_t value)
+{
+    if (node->counts[value] < 0xFFFFFFFFUL) {
+        node->counts[value]++;
+    }
+}
+
+/* ------------------------------------------------------------- rx --- */
+
+static bool sa_accepted(const tire_node_config_t *c, uint32_t sa)
+{
+    bool ok = (c->vehicle_sa_count == 0U);
+    for (uint32_t k = 0U; (k < c->vehicle_sa_count) && !ok; k++) {
+        ok = (c->vehicle_sa[k] == sa);
+    }
+    return ok;
+}
+
+/* Frames queued under an address the node no longer holds must not go out. */
+static void follow_claim(tire_node_t *node)
+{
+    const uint8_t address = tire_j1939_address(&node->claim);
+    if (address != node->config.ids.source_address) {
+        node->config.ids.source_address = address;
+        for (uint32_t slot = 0U; slot < TIRE_NODE_TX_SLOTS; slot++) {
+            node->tx_full[slot] = false;
+        }
+    }
+}
+
+static void apply_wheel_state(tire_node_wheel_t *wh, const tire_real_t *v, const tire_sig_state_t *st, uint32_t tick)
+{
+    /* error / not available: NaN, which the core flags and replaces by the last valid value */
+    const tire_real_t nan = tire_nan();
+    wh->input.wheel_speed_radps = (st[0] == TIRE_SIG_VALID) ? v[0] : nan;
+    wh->input.ground_speed_mps = (st[1] == TIRE_SIG_VALID) ? v[1] : nan;
+    wh->input.load_n = (st[2] == TIRE_SIG_VALID) ? v[2] : nan;
+    wh->state_bad = (st[0] != TIRE_SIG_VALID) || (st[1] != TIRE_SIG_VALID) || (st[2] != TIRE_SIG_VALID);
+    wh->state_tick = tick;
+    wh->have_state = true;
+}
+
+static void apply_wheel_aux(tire_node_wheel_t *wh, const tire_real_t *v, const tire_sig_state_t *st)
+{
+    wh->input.drive_torque_valid = (st[0] == TIRE_SIG_VALID);
+    wh->input.drive_torque_nm = v[0];
+    if (st[1] == TIRE_SIG_VALID) {
+        wh->input.pressure_kpa = v[1]; /* else the last pressure holds */
+    }
+}
+
+/* SoilId 0-4 and LinkModel 0 .. link_count-1 switch every wheel; anything
+ * else (255 "no change" among it) leaves them. */
+static void apply_command(tire_node_t *node, const tire_real_t *v, const tire_sig_state_t *st)
+{
+    tire_node_config_t *c = &node->config;
+    if ((st[0] == TIRE_SIG_VALID) && (v[0] < (tire_real_t)TIRE_SOIL_COUNT)) {
+        c->soil = (tire_soil_id_t)(uint32_t)v[0];
+        for (uint32_t w = 0U; w < TIRE_CAN_WHEELS; w++) {
+            (void)tire_set_soil(&node->wheel[w].model, tire_soil_preset(c->soil)); /* a preset is always valid */
+        }
+    }
+    if ((st[1] == TIRE_SIG_VALID) && (v[1] < (tire_real_t)c->link_count)) {
+        c->link = (uint8_t)(uint32_t)v[1];
+        for (uint32_t w = 0U; w < TIRE_CAN_WHEELS; w++) {
+            (void)tire_set_link(&node->wheel[w].model, c->links[c->link]); /* accepted by tire_init already */
+        }
+    }
+}
+
+static tire_node_rx_t verdict(tire_node_t *node, tire_rx_result_t r)
+{
+    tire_node_rx_t result = TIRE_NODE_IN_BAD_COUNTER;
+    if (r == TIRE_RX_BAD_LENGTH) {
+        count(node, TIRE_NODE_RX_BAD_LENGTH);
+        result = TIRE_NODE_IN_BAD_LENGTH;
+    } else if (r == TIRE_RX_BAD_CRC) {
+        count(node, TIRE_NODE_RX_BAD_CRC);
+        result = TIRE_NODE_IN_BAD_CRC;
+    } else {
+        count(node, TIRE_NODE_RX_BAD_COUNTER);
+    }
+    return result;
+}
+
+static tire_node_rx_t receive_data(tire_node_t *node, const tire_can_frame_t *frame, uint32_t *wheel)
+{
+    tire_node_rx_t result = TIRE_NODE_IN_UNKNOWN_ID;
+    tire_msg_t msg = TIRE_MSG_COUNT;
+    uint32_t w = 0U;
+    const bool known = tire_can_classify(&node->config.ids, frame->id, frame->extended, &msg, &w);
+    if (!known || tire_can_messages[msg].node_to_vehicle || (w >= node->config.wheels)) {
+        count(node, TIRE_NODE_RX_UNKNOWN_ID);
+    } else if (node->config.ids.j1939 && !sa_accepted(&node->config, frame->id & 0xFFU)) {
+        count(node, TIRE_NODE_RX_FOREIGN_SA); /* checked first: a foreign stream never moves our counters */
+        result = TIRE_NODE_IN_FOREIGN_SA;
+    } else {
+        tire_node_wheel_t *wh = &node->wheel[w];
+        tire_e2e_rx_t *e2e = (msg == TIRE_MSG_COMMAND) ? &node->rx_command : &wh->rx[(msg == TIRE_MSG_WHEEL_AUX) ? 1U : 0U];
+        tire_real_t v[TIRE_CAN_SIGNALS_MAX];
+        tire_sig_state_t st[TIRE_CAN_SIGNALS_MAX];
+        const tire_rx_result_t r = tire_can_unpack(&node->config.ids, msg, w, frame->data, frame->dlc, e2e, v, st);
+        if (r != TIRE_RX_OK) {
+            result = verdict(node, r);
+        } else {
+            count(node, TIRE_NODE_RX_ACCEPTED);
+            if (msg == TIRE_MSG_COMMAND) {
+                apply_command(node, v, st);
+                result = TIRE_NODE_IN_COMMAND;
+            } else {
+                if (msg == TIRE_MSG_WHEEL_STATE) {
+                    apply_wheel_state(wh, v, st, node->ticks);
+                } else {
+                    apply_wheel_aux(wh, v, st);
+                }
+                if (wheel != NULL) {
+                    *wheel = w;
+                }
+                result = TIRE_NODE_IN_WHEEL;
+            }
+        }
+    }
+    return result;
+}
+
+tire_node_rx_t tire_node_receive(tire_node_t *node, const tire_can_frame_t *frame, uint32_t *wheel)
+{
+    tire_node_rx_t result = TIRE_NODE_IN_UNKNOWN_ID;
+    if (node_is_ready(node) && (frame != NULL)) {
+        if (node->config.ids.j1939 && tire_j1939_receive(&node->claim, frame, node->now_ms)) {
+            follow_claim(node);
+            result = TIRE_NODE_IN_NETWORK;
+        } else {
+            result = receive_data(node, frame, wheel);
+        }
+    }
+    return result;
+}
+
+/* ----------------------------------------------------------- tick --- */
+
+/* cppcheck-suppress misra-c2012-8.7 ; deviation D1: public API, called from outside core/ */
+uint8_t tire_node_can_status(const tire_output_t *o, bool stale, bool bad_inputs, bool saturated)
+{
+    const uint32_t implausible = TIRE_STATUS_INPUT_NONFINITE | TIRE_STATUS_INPUT_RANGE;
+    const uint32_t fallback = TIRE_STATUS_FALLBACK | TIRE_STATUS_STATE_RESET;
+    const uint32_t slip_limit = TIRE_STATUS_LOCKED_WHEEL | TIRE_STATUS_STANDSTILL | TIRE_STATUS_SLIP_SATURATED |
+                                TIRE_STATUS_LIFTOFF | TIRE_STATUS_SINKAGE_LIMIT;
+    uint32_t s = 0U;
+    if (stale) {
+        s |= TIRE_CAN_STATUS_STALE;
+    }
+    if (bad_inputs || ((o->status & implausible) != 0U)) {
+        s |= TIRE_CAN_STATUS_IMPLAUSIBLE;
+    }
+    if ((o->status & TIRE_STATUS_LINK_ENVELOPE) != 0U) {
+        s |= TIRE_CAN_STATUS_ENVELOPE;
+    }
+    if (saturated) {
+        s |= TIRE_CAN_STATUS_SATURATED;
+    }
+    if ((o->status & fallback) != 0U) {
+        s |= TIRE_CAN_STATUS_FALLBACK;
+    }
+    if ((o->status & slip_limit) != 0U) {
+        s |= TIRE_CAN_STATUS_SLIP_LIMIT;
+    }
+    return (uint8_t)s;
+}
+
+/* The slot's frame, to be filled; a frame still waiting there is a drop. */
+static tire_can_frame_t *slot_claim(tire_node_t *node, uint32_t slot, tire_msg_t msg, uint32_t wheel)
+{
+    tire_can_frame_t *f = &node->tx[slot];
+    if (node->tx_full[slot]) {
+        count(node, TIRE_NODE_TX_DROPS);
+    }
+    node->tx_full[slot] = true;
+    f->id = tire_can_id(&node->config.ids, msg, wheel);
+    f->extended = node->config.ids.j1939;
+    f->dlc = TIRE_CAN_DLC;
+    return f;
+}
+
+static void set_flags(tire_real_t *values, uint8_t status)
+{
+    for (uint32_t k = 0U; k < TIRE_CAN_STATUS_FLAGS; k++) {
+        values[TIRE_CAN_STATUS_FIRST_SIGNAL + k] = ((((uint32_t)status >> k) & 1U) != 0U) ? TIRE_R(1.0) : TIRE_R(0.0);
+    }
+}
+
+/* TireForces and TireResistance of wheel w, "not available" while stale;
+ * the saturation flag covers both frames. */
+static void queue_outputs(tire_node_t *node, uint32_t w)
+{
+    /* while stale the values are "not available"; the flags always are */
+    static const bool fresh_signals[TIRE_CAN_SIGNALS_MAX] = {true, true, true, true, true, true, true, true, true};
+    static const bool stale_signals[TIRE_CAN_SIGNALS_MAX] = {false, false, false, true, true, true, true, true, true};
+    tire_node_wheel_t *wh = &node->wheel[w];
+    const tire_output_t *o = &wh->output;
+    const bool *avail = wh->stale ? stale_signals : fresh_signals;
+    const tire_real_t forces[3] = {o->drawbar_pull_n, o->vertical_force_n, o->wheel_torque_nm};
+    tire_real_t res[TIRE_CAN_SIGNALS_MAX] = {o->rolling_resistance_torque_nm, o->sinkage_m, o->slip, TIRE_R(0.0),
+                                            TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0)};
+    bool sat_forces = false;
+    bool sat_res = false;
+    tire_can_frame_t *f = slot_claim(node, 2U * w, TIRE_MSG_FORCES, w);
+    tire_can_pack(&node->config.ids, TIRE_MSG_FORCES, w, wh->tx_counter[0], 0xFU, forces, avail, f->data, &sat_forces);
+    wh->tx_counter[0] = (uint8_t)((wh->tx_counter[0] + 1U) & 0x0FU);
+    uint8_t status = tire_node_can_status(o, wh->stale, wh->state_bad, sat_forces);
+    set_flags(res, status);
+    f = slot_claim(node, (2U * w) + 1U, TIRE_MSG_RESISTANCE, w);
+    tire_can_pack(&node->config.ids, TIRE_MSG_RESISTANCE, w, wh->tx_counter[1], 0xFU, res, avail, f->data, &sat_res);
+    if (sat_res && !sat_forces) { /* a value of this frame saturated: its flag too, packed again */
+        status = (uint8_t)((uint32_t)status | TIRE_CAN_STATUS_SATURATED);
+        set_flags(res, status);
+        tire_can_pack(&node->config.ids, TIRE_MSG_RESISTANCE, w, wh->tx_counter[1], 0xFU, res, avail, f->data, NULL);
+    }
+    wh->tx_counter[1] = (uint8_t)((wh->tx_counter[1] + 1U) & 0x0FU);
+    wh->can_status = status;
+}
+
+static uint32_t saturate16(uint32_t v)
+{
+    return (v > COUNTER_MAX) ? COUNTER_MAX : v;
+}
+
+/* Node status value number `index` (tire_node_value_t order); false when
+ * not available. */
+static bool value_at(const tire_node_t *node, uint32_t index, uint32_t *result)
+{
+    const tire_node_config_t *c = &node->config;
+    bool available = index < (uint32_t)TIRE_NODE_VALUES;
+    *result = 0U;
+    if (!available) {
+        /* no such value */
+    } else if (index == (uint32_t)TIRE_NODE_TICKS_MOD_64K) {
+        *result = node->ticks % TICKS_MOD;
+    } else if (index == (uint32_t)TIRE_NODE_SOIL_ID) {
+        *result = (uint32_t)c->soil;
+    } else if (index == (uint32_t)TIRE_NODE_LINK_MODEL) {
+        *result = c->link;
+    } else if (index == (uint32_t)TIRE_NODE_SOURCE_ADDRESS) {
+        available = c->ids.j1939;
+        *result = available ? tire_j1939_address(&node->claim) : 0U;
+    } else if (index == (uint32_t)TIRE_NODE_ADDRESS_CONTENTIONS) {
+        *result = c->ids.j1939 ? tire_j1939_contentions(&node->claim) : 0U;
+    } else {
+        *result = node->counts[index];
+    }
+    return available;
+}
+
+static void queue_status(tire_node_t *node)
+{
+    for (uint32_t page = 0U; page < TIRE_CAN_STATUS_PAGES; page++) {
+        tire_real_t v[3];
+        bool avail[3];
+        for (uint32_t k = 0U; k < 3U; k++) {
+            uint32_t value = 0U;
+            avail[k] = value_at(node, (page * 3U) + k, &value);
+            v[k] = (tire_real_t)saturate16(value);
+        }
+        tire_can_frame_t *f = slot_claim(node, SLOT_STATUS + page, TIRE_MSG_NODE_STATUS, 0U);
+        tire_can_pack(&node->config.ids, TIRE_MSG_NODE_STATUS, 0U, node->status_counter, (uint8_t)page, v, avail,
+                      f->data, NULL);
+        node->status_counter = (uint8_t)((node->status_counter + 1U) & 0x0FU);
+    }
+}
+
+static bool traffic_allowed(tire_node_t *node)
+{
+    return !node->config.ids.j1939 || tire_j1939_stands(&node->claim, node->now_ms);
+}
+
+bool tire_node_tick(tire_node_t *node)
+{
+    bool output = false;
+    if (node_is_ready(node)) {
+        const tire_node_config_t *c = &node->config;
+        const uint32_t stale_ticks = (TIRE_NODE_STALE_CYCLES * (uint32_t)c->input_ms) / (uint32_t)c->tick_ms;
+        const uint32_t before_ms = node->now_ms;
+        node->ticks++;
+        node->now_ms += c->tick_ms;
+        node->ms_of_second += c->tick_ms;
+        if (node->ms_of_second >= 1000U) {
+            node->ms_of_second -= 1000U;
+            count(node, TIRE_NODE_UPTIME_S);
+        }
+        const bool allowed = traffic_allowed(node);
+        output = (node->ticks % ((uint32_t)c->output_ms / (uint32_t)c->tick_ms)) == 0U;
+        for (uint32_t w = 0U; w < c->wheels; w++) {
+            tire_node_wheel_t *wh = &node->wheel[w];
+            const bool stale = !wh->have_state || ((node->ticks - wh->state_tick) > stale_ticks);
+            if (stale && !wh->stale) {
+                count(node, TIRE_NODE_STALE_EVENTS);
+            }
+            wh->stale = stale;
+            if (!stale) {
+                (void)tire_step(&wh->model, &wh->input, &wh->output); /* a negative code leaves zero outputs + status */
+            }
+            if (output && allowed) {
+                queue_outputs(node, w);
+            }
+        }
+        if (((node->now_ms / TIRE_NODE_STATUS_PERIOD_MS) != (before_ms / TIRE_NODE_STATUS_PERIOD_MS)) && allowed) {
+            queue_status(node);
+        }
+    }
+    return output;
+}
+
+/* ------------------------------------------------------------- tx --- */
+
+void tire_node_transmit(tire_node_t *node, tire_node_send_fn send, void *context)
+{
+    if (node_is_ready(node) && (send != NULL)) {
+        tire_can_frame_t claim;
+        if (node->config.ids.j1939 && tire_j1939_due(&node->claim, node->now_ms, &claim)) {
+            /* busy or lost, the claim stays due: no traffic before it is on the bus */
+            if (send(context, &claim) == TIRE_NODE_TX_SENT) {
+                tire_j1939_sent(&node->claim, node->now_ms);
+            }
+        }
+        for (uint32_t slot = 0U; slot < TIRE_NODE_TX_SLOTS; slot++) {
+            if (node->tx_full[slot]) {
+                const tire_node_tx_t r = send(context, &node->tx[slot]);
+                if (r != TIRE_NODE_TX_BUSY) {
+                    node->tx_full[slot] = false;
+                }
+                if (r == TIRE_NODE_TX_LOST) {
+                    count(node, TIRE_NODE_TX_DROPS);
+                }
+            }
+        }
+    }
+}
+
+/* --------------------------------------------------------- queries --- */
+
+void tire_node_add_deadline_misses(tire_node_t *node, uint32_t misses)
+{
+    if (node_is_ready(node)) {
+        const uint32_t room = 0xFFFFFFFFUL - node->counts[TIRE_NODE_DEADLINE_MISSES];
+        node->counts[TIRE_NODE_DEADLINE_MISSES] += (misses < room) ? misses : room;
+    }
+}
+
+bool tire_node_value(const tire_node_t *node, tire_node_value_t value, uint32_t *result)
+{
+    return node_is_ready(node) && (result != NULL) && value_at(node, (uint32_t)value, result);
+}
+
+uint32_t tire_node_ticks(const tire_node_t *node)
+{
+    return node_is_ready(node) ? node->ticks : 0U;
+}
+
+tire_j1939_state_t tire_node_claim_state(const tire_node_t *node)
+{
+    tire_j1939_state_t state = TIRE_J1939_CLAIMED;
+    if (node_is_ready(node) && node->config.ids.j1939) {
+        state = tire_j1939_state(&node->claim);
+    }
+    return state;
+}
+
+bool tire_node_wheel_report(const tire_node_t *node, uint32_t wheel, tire_node_wheel_report_t *report)
+{
+    const bool ok = node_is_ready(node) && (report != NULL) && (wheel < node->config.wheels);
+    if (ok) {
+        const tire_node_wheel_t *wh = &node->wheel[wheel];
+        report->input = wh->input;
+        report->output = wh->output;
+        report->stale = wh->stale;
+        report->can_status = wh->can_status;
+        report->input_age_ticks = wh->have_state ? (node->ticks - wh->state_tick) : NO_AGE;
+    }
+    return ok;
+}

@@ -1,0 +1,188 @@
+/*
+ * tire_node.h - the tire-force node as a portable module: everything between
+ * the CAN controller and the model that both ports (port/linux-socketcan,
+ * port/bare-metal) share (docs/can.md):
+ *   - decoding and end-to-end checks of each wheel's inputs and of
+ *     TireCommand, accepted only from the configured vehicle source
+ *     addresses (default: any), rejected frames counted by reason;
+ *   - the stale rule: a wheel without a valid TireWheelState for 3 input
+ *     cycles is not stepped and its outputs go "not available";
+ *   - the core-status to CAN-status mapping, output packing, the node
+ *     status pages;
+ *   - J1939-81 address claim (tire_j1939.h): nothing but the claim goes out
+ *     until it stands; a lost address moves or silences the node.
+ *
+ * Freestanding C99 under the core's rules: no OS calls, no allocation, no
+ * static mutable state; the caller owns tire_node_t (about 1.3 kB for 4
+ * wheels on a Cortex-M4F, mostly the four models and the transmit slots).
+ *
+ * Time and transmission come from the caller:
+ *   - the node's clock is its tick count: call tire_node_tick() once per
+ *     tick period (after a late wake-up, once per missed tick). Every time
+ *     rule (stale, claim wait, output and status cycles) counts ticks;
+ *   - tire_node_receive() takes each received frame as it arrives;
+ *   - tire_node_transmit() hands the frames due to a send callback, in a
+ *     fixed order (the claim first). Each frame the node sends has a slot: a
+ *     frame the callback cannot take now stays there and is offered again
+ *     on the next call; when a newer one of the same slot replaces it, or
+ *     the callback reports it lost, it counts as a transmit drop.
+ *
+ * Errors follow the core: TIRE_OK or a negative code from tire_node_init;
+ * the other functions do nothing (and return false / 0 where they return a
+ * value) for NULL arguments or a node that tire_node_init did not accept.
+ *
+ * Cost: tire_node_receive and tire_node_transmit are constant time (bounded
+ * by the message table and TIRE_NODE_TX_SLOTS); tire_node_tick is one
+ * tire_step per fresh wheel plus the packing of due frames.
+ */
+#ifndef TIRE_NODE_H
+#define TIRE_NODE_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "tire.h"
+#include "tire_can.h"
+#include "tire_j1939.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
+#define TIRE_NODE_LINKS_MAX 3U       /* TireCommand LinkModel ids 0 .. 2 */
+/* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
+#define TIRE_NODE_VEHICLE_SAS_MAX 8U /* vehicle source addresses an input may come from */
+/* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
+#define TIRE_NODE_STALE_CYCLES 3U    /* no valid TireWheelState for 3 input cycles: stale */
+/* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
+#define TIRE_NODE_STATUS_PERIOD_MS 100U
+/* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
+#define TIRE_NODE_TX_SLOTS ((2U * TIRE_CAN_WHEELS) + TIRE_CAN_STATUS_PAGES)
+
+typedef struct {
+    uint8_t wheels;        /* 1 .. TIRE_CAN_WHEELS */
+    uint8_t tick_ms;       /* 1 .. 10 */
+    uint16_t output_ms;    /* output cycle, a multiple of tick_ms up to 1000 */
+    uint16_t input_ms;     /* expected input cycle, 1 .. 1000: stale after TIRE_NODE_STALE_CYCLES */
+    tire_wheel_t wheel;    /* geometry of every wheel */
+    tire_soil_id_t soil;   /* soil set at start (TireCommand SoilId changes it) */
+    uint8_t link;          /* link at start, index into links */
+    uint8_t link_count;    /* 1 .. TIRE_NODE_LINKS_MAX */
+    tire_link_t links[TIRE_NODE_LINKS_MAX]; /* link k is TireCommand LinkModel k */
+    tire_real_t initial_pressure_kpa;       /* until the first TireWheelAux */
+    tire_can_ids_t ids;    /* scheme; J1939: source_address is the preferred address */
+    tire_j1939_name_t name;
+    uint8_t vehicle_sa_count;                   /* 0: inputs from any source address */
+    uint8_t vehicle_sa[TIRE_NODE_VEHICLE_SAS_MAX];
+} tire_node_config_t;
+
+/* 4 wheels, 1 ms tick, outputs every 10 ms, inputs every 10 ms, Table 1
+ * wheel, LETE, the Table 1 link as link 0 (the only one: a port adds the
+ * LSSVM links as 1 and 2), 110 kPa, J1939 at 0x8A with the default NAME,
+ * inputs from any source address. */
+void tire_node_config_default(tire_node_config_t *config);
+
+/* What tire_node_receive did with a frame. */
+typedef enum {
+    TIRE_NODE_IN_WHEEL = 0,       /* TireWheelState or TireWheelAux accepted */
+    TIRE_NODE_IN_COMMAND,         /* TireCommand accepted */
+    TIRE_NODE_IN_NETWORK,         /* J1939 network management (address claim, request) */
+    TIRE_NODE_IN_BAD_LENGTH,
+    TIRE_NODE_IN_BAD_CRC,
+    TIRE_NODE_IN_BAD_COUNTER,     /* repeated or jumping alive counter */
+    TIRE_NODE_IN_UNKNOWN_ID,      /* not an input of this node */
+    TIRE_NODE_IN_FOREIGN_SA       /* an input from a source address not configured */
+} tire_node_rx_t;
+
+/* Result of a send callback for one frame. */
+typedef enum {
+    TIRE_NODE_TX_SENT = 0, /* taken by the controller */
+    TIRE_NODE_TX_BUSY,     /* not now: offer it again later */
+    TIRE_NODE_TX_LOST      /* will never go out (interface down): drop and count */
+} tire_node_tx_t;
+
+typedef tire_node_tx_t (*tire_node_send_fn)(void *context, const tire_can_frame_t *frame);
+
+/* One wheel as the node sees it (for logs). */
+typedef struct {
+    tire_input_t input;       /* what the next step will use */
+    tire_output_t output;     /* of the last step */
+    bool stale;               /* at the last tick */
+    uint8_t can_status;       /* TIRE_CAN_STATUS_* of the last output cycle */
+    uint32_t input_age_ticks; /* ticks since the last valid TireWheelState; UINT32_MAX before the first */
+} tire_node_wheel_report_t;
+
+/* Private fields: read them through the functions below. */
+typedef struct {
+    tire_model_t model;
+    tire_input_t input;
+    tire_output_t output;
+    tire_e2e_rx_t rx[2];   /* TireWheelState, TireWheelAux */
+    uint32_t state_tick;   /* tick of the last valid TireWheelState */
+    bool have_state;
+    bool state_bad;        /* the last TireWheelState had error / not-available signals */
+    bool stale;
+    uint8_t can_status;
+    uint8_t tx_counter[2]; /* TireForces, TireResistance */
+} tire_node_wheel_t;
+
+typedef struct {
+    tire_node_config_t config; /* ids.source_address follows the claim */
+    tire_node_wheel_t wheel[TIRE_CAN_WHEELS];
+    tire_j1939_t claim;
+    tire_e2e_rx_t rx_command;
+    uint32_t ticks;
+    uint32_t now_ms;           /* ticks * tick_ms, wrapping */
+    uint32_t ms_of_second;     /* for the uptime */
+    uint32_t counts[TIRE_NODE_VALUES];
+    uint8_t status_counter;
+    bool tx_full[TIRE_NODE_TX_SLOTS];
+    tire_can_frame_t tx[TIRE_NODE_TX_SLOTS];
+    uint32_t magic;
+} tire_node_t;
+
+/* Validates config and resets the node (models, counters, claim). J1939:
+ * the Address Claimed is due at once. TIRE_ERR_ARGUMENT for NULL,
+ * TIRE_ERR_CONFIG for a field out of range, an invalid NAME or a link the
+ * core rejects. */
+int8_t tire_node_init(tire_node_t *node, const tire_node_config_t *config);
+
+/* Takes one received frame (decode, checks, counters). *wheel is set for
+ * TIRE_NODE_IN_WHEEL (wheel may be NULL). */
+tire_node_rx_t tire_node_receive(tire_node_t *node, const tire_can_frame_t *frame, uint32_t *wheel);
+
+/* One tick: steps every fresh wheel, queues the outputs when the output
+ * cycle is due and the status pages every 100 ms, once the claim stands.
+ * True when this tick was an output tick. */
+bool tire_node_tick(tire_node_t *node);
+
+/* Offers every queued frame to send, claim first. */
+void tire_node_transmit(tire_node_t *node, tire_node_send_fn send, void *context);
+
+/* The CAN status flags (TIRE_CAN_STATUS_*) of an output (docs/can.md
+ * "Status flags"): stale; implausible for bad input signals or the core's
+ * NONFINITE / RANGE; envelope for LINK_ENVELOPE; saturated; fallback for
+ * FALLBACK / STATE_RESET; slip limit for LOCKED_WHEEL, STANDSTILL,
+ * SLIP_SATURATED, LIFTOFF, SINKAGE_LIMIT. o must not be NULL. */
+uint8_t tire_node_can_status(const tire_output_t *o, bool stale, bool bad_inputs, bool saturated);
+
+/* The port noticed late ticks (counted in DeadlineMisses). */
+void tire_node_add_deadline_misses(tire_node_t *node, uint32_t misses);
+
+/* A node status value (tire_can_status_names) as the pages send it, before
+ * the 16-bit saturation; false when it is not available (the source address
+ * in 11-bit mode). */
+bool tire_node_value(const tire_node_t *node, tire_node_value_t value, uint32_t *result);
+
+uint32_t tire_node_ticks(const tire_node_t *node);
+/* Claim state; TIRE_J1939_CLAIMED in 11-bit mode, which has no claim. */
+tire_j1939_state_t tire_node_claim_state(const tire_node_t *node);
+/* False for a wheel the node does not have. */
+bool tire_node_wheel_report(const tire_node_t *node, uint32_t wheel, tire_node_wheel_report_t *report);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* TIRE_NODE_H */

@@ -1,0 +1,90 @@
+"""Independent check of a generated DBC: canmatrix (Debian python3-canmatrix)
+loads it and decodes frames the codec built (test-dbc --frames on stdin); every
+signal must come out as the codec's own unpack says, error and not-available
+codes included. Prints ok/FAIL lines and "N passed, N failed" last.
+
+usage: /usr/bin/python3 dbc_canmatrix.py FILE.dbc NAME < frames
+
+canmatrix 0.9.5 looks value-table keys up by the physical value, where a DBC's
+VAL_ keys are raw values; so the named codes are read here from the tables
+canmatrix parsed, by the raw value canmatrix decoded.
+"""
+import sys
+
+try:
+    import canmatrix
+    import canmatrix.formats
+except ImportError:
+    print("FAIL canmatrix: python3 cannot import canmatrix: install the Debian package python3-canmatrix")
+    print("0 passed, 1 failed")
+    sys.exit(1)
+
+path, label = sys.argv[1], sys.argv[2]
+passed = failed = 0
+
+
+def result(name, ok, detail=""):
+    global passed, failed
+    if ok:
+        passed += 1
+        print("ok   canmatrix: %s: %s" % (label, name))
+    else:
+        failed += 1
+        print("FAIL canmatrix: %s: %s%s" % (label, name, detail))
+
+
+dbs = canmatrix.formats.loadp(path)
+db = dbs.get("") if dbs else None
+result("loads %s" % path, db is not None and len(db.frames) > 0)
+if db is None:
+    print("%d passed, %d failed" % (passed, failed))
+    sys.exit(1)
+j1939 = db.attributes.get("ProtocolType") == "J1939"
+result("ProtocolType %s" % ("J1939" if j1939 else "not set (11-bit)"), j1939 == db.contains_j1939)
+flags = ["InputStale", "InputImplausible", "LinkEnvelope", "ValueSaturated", "Fallback", "SlipLimit"]
+res = db.frame_by_name("TireResistance0")
+result("status flags are 1-bit signals", res is not None and all(
+    res.signal_by_name(f) is not None and res.signal_by_name(f).size == 1 for f in flags))
+cmd = db.frame_by_name("TireCommand")
+soil = cmd.signal_by_name("SoilId").values if cmd else {}
+link = cmd.signal_by_name("LinkModel").values if cmd else {}
+result("value tables of soil and link ids with 255 'no change'",
+       soil.get(4) == "clay_loam" and soil.get(255) == "no change" and link.get(2) == "lssvm_q" and link.get(255) == "no change")
+send_types = {f.name: f.attributes.get("GenMsgSendType") for f in db.frames}
+result("send types", send_types.get("TireForces0") == "Cyclic" and send_types.get("TireCommand") == "OnEvent")
+
+frames = 0
+wrong = []
+codes = {"err": "error", "na": "not available"}
+for line in sys.stdin:
+    words = line.split()
+    ident, extended, data, message = int(words[0], 16), words[1] == "1", bytes.fromhex(words[2]), words[3]
+    frame = db.frame_by_id(canmatrix.ArbitrationId(ident, extended=extended))
+    if frame is None:
+        wrong.append("%s %X: no such frame in the DBC" % (message, ident))
+        continue
+    decoded = frame.decode(data)
+    frames += 1
+    for item in words[4:]:
+        name, want = item.split("=")
+        got = decoded.get(name)
+        if got is None:
+            wrong.append("%s: %s not decoded" % (frame.name, name))
+            continue
+        signal = frame.signal_by_name(name)
+        named = signal.values.get(int(got.raw_value))
+        if want in codes:
+            expect = "no change" if want == "na" and name in ("SoilId", "LinkModel") else codes[want]
+            if named != expect:
+                wrong.append("%s: %s raw %s is %r, the codec says %s" % (frame.name, name, got.raw_value, named, want))
+        else:
+            value = float(got.phys_value)
+            # far below one resolution step: a wrong factor, offset or bit position shows
+            tolerance = 1e-6 * (abs(float(signal.offset)) + float(signal.factor) * 65535.0)
+            if named in ("error", "not available") or abs(value - float(want)) > tolerance:
+                wrong.append("%s: %s = %r (%s), the codec says %s" % (frame.name, name, value, named, want))
+for w in wrong[:10]:
+    print("  " + w)
+result("%d codec frames decoded to the codec's values (%d differences)" % (frames, len(wrong)), frames > 100 and not wrong)
+print("%d passed, %d failed" % (passed, failed))
+sys.exit(1 if failed else 0)

@@ -1,0 +1,639 @@
+/* The portable node (core/tire_node.h) and J1939-81 address claim
+ * (core/tire_j1939.h): NAME layout, claim, contention, requests, Cannot
+ * Claim; the node's input checks and source-address filter, stale rule,
+ * status flags, commands, status pages, transmit slots, address moves and
+ * the 11-bit scheme. Runs on the host and on the emulated Cortex-M4F. */
+#include "harness.h"
+#include "suites.h"
+#include "tire_can.h"
+#include "tire_j1939.h"
+#include "tire_math.h"
+#include "tire_node.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#define VEHICLE 0x27U
+#define FRAMES_MAX 64U
+
+/* ------------------------------------------------- J1939 address claim --- */
+
+static tire_j1939_name_t name_with(uint32_t identity, bool aac)
+{
+    tire_j1939_name_t n;
+    tire_j1939_name_default(&n);
+    n.identity_number = identity;
+    n.arbitrary_address_capable = aac;
+    return n;
+}
+
+static void claimed_by(uint64_t name, uint8_t sa, tire_can_frame_t *f)
+{
+    tire_j1939_address_claimed_frame(name, sa, f);
+}
+
+static void request(uint8_t da, uint32_t pgn, tire_can_frame_t *f)
+{
+    f->id = 0x18EA0000UL | ((uint32_t)da << 8) | VEHICLE;
+    f->extended = true;
+    f->dlc = 3;
+    f->data[0] = (uint8_t)(pgn & 0xFFU);
+    f->data[1] = (uint8_t)((pgn >> 8) & 0xFFU);
+    f->data[2] = (uint8_t)(pgn >> 16);
+}
+
+static void test_name(void)
+{
+    tire_j1939_name_t n;
+    tire_j1939_name_default(&n);
+    /* industry group 2 at bits 60-62, arbitrary-address capable at bit 63 (J1939-81) */
+    TH_CHECK(tire_j1939_name_pack(&n) == 0xA000000000000000ULL);
+    n.identity_number = 0x1FFFFFU;
+    TH_CHECK(tire_j1939_name_pack(&n) == 0xA0000000001FFFFFULL);
+    n.identity_number = 0x12345U;
+    n.manufacturer_code = 0x5A5U;
+    n.ecu_instance = 5;
+    n.function_instance = 0x13;
+    n.function = 0xC3;
+    n.vehicle_system = 0x55;
+    n.vehicle_system_instance = 9;
+    n.industry_group = 2;
+    n.arbitrary_address_capable = false;
+    const uint64_t v = tire_j1939_name_pack(&n);
+    TH_CHECK(((v >> 21) & 0x7FFU) == 0x5A5U && ((v >> 32) & 7U) == 5U && ((v >> 35) & 0x1FU) == 0x13U);
+    TH_CHECK(((v >> 40) & 0xFFU) == 0xC3U && ((v >> 48) & 1U) == 0U && ((v >> 49) & 0x7FU) == 0x55U);
+    TH_CHECK(((v >> 56) & 0xFU) == 9U && ((v >> 60) & 7U) == 2U && (v >> 63) == 0U);
+    tire_j1939_name_t back;
+    tire_j1939_name_unpack(v, &back);
+    TH_CHECK(back.identity_number == n.identity_number && back.manufacturer_code == n.manufacturer_code &&
+             back.ecu_instance == n.ecu_instance && back.function_instance == n.function_instance &&
+             back.function == n.function && back.vehicle_system == n.vehicle_system &&
+             back.vehicle_system_instance == n.vehicle_system_instance && back.industry_group == n.industry_group &&
+             !back.arbitrary_address_capable);
+    TH_CHECK(tire_j1939_name_is_valid(&n));
+    n.identity_number = 0x200000U; /* 22 bits */
+    TH_CHECK(!tire_j1939_name_is_valid(&n));
+    n.identity_number = 0;
+    n.function_instance = 32;
+    TH_CHECK(!tire_j1939_name_is_valid(&n));
+    /* Address Claimed: PGN 0xEE00 to 255 at priority 6, NAME little-endian */
+    tire_can_frame_t f;
+    tire_j1939_address_claimed_frame(0x0102030405060708ULL, 0x8A, &f);
+    TH_CHECK(f.id == 0x18EEFF8AUL && f.extended && f.dlc == 8 && f.data[0] == 0x08 && f.data[7] == 0x01);
+    uint64_t got = 0;
+    TH_CHECK(tire_j1939_claimed_name(&f, &got) && got == 0x0102030405060708ULL);
+}
+
+static void test_claim_wait(void)
+{
+    tire_j1939_t c;
+    const tire_j1939_name_t n = name_with(100, true);
+    tire_can_frame_t f;
+    TH_CHECK(tire_j1939_start(&c, &n, 0x8A, 0) == TIRE_OK);
+    TH_CHECK(tire_j1939_due(&c, 0, &f) && f.id == 0x18EEFF8AUL);
+    TH_CHECK(!tire_j1939_stands(&c, 1000)); /* not sent yet: no traffic, however long */
+    tire_j1939_sent(&c, 5);
+    TH_CHECK(!tire_j1939_due(&c, 6, &f));
+    TH_CHECK(!tire_j1939_stands(&c, 254)); /* 128-247: 250 ms after the claim */
+    TH_CHECK(tire_j1939_stands(&c, 255) && tire_j1939_state(&c) == TIRE_J1939_CLAIMED);
+    /* outside 128-247 the claim stands once it is on the bus */
+    TH_CHECK(tire_j1939_start(&c, &n, 0x20, 0) == TIRE_OK);
+    TH_CHECK(!tire_j1939_stands(&c, 0));
+    tire_j1939_sent(&c, 0);
+    TH_CHECK(tire_j1939_stands(&c, 0));
+    /* bad arguments */
+    TH_CHECK(tire_j1939_start(NULL, &n, 0x8A, 0) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_j1939_start(&c, &n, TIRE_J1939_ADDRESS_NULL, 0) == TIRE_ERR_CONFIG);
+    tire_j1939_name_t bad = n;
+    bad.industry_group = 8;
+    TH_CHECK(tire_j1939_start(&c, &bad, 0x8A, 0) == TIRE_ERR_CONFIG);
+}
+
+static void test_request(void)
+{
+    tire_j1939_t c;
+    const tire_j1939_name_t n = name_with(100, true);
+    tire_can_frame_t f;
+    tire_can_frame_t out;
+    (void)tire_j1939_start(&c, &n, 0x8A, 0);
+    tire_j1939_sent(&c, 0);
+    TH_CHECK(tire_j1939_stands(&c, 300));
+    request(0xFF, 0xEE00, &f); /* to all */
+    TH_CHECK(tire_j1939_receive(&c, &f, 300) && tire_j1939_due(&c, 300, &out) && out.id == 0x18EEFF8AUL);
+    tire_j1939_sent(&c, 300);
+    TH_CHECK(tire_j1939_stands(&c, 301)); /* answering does not restart the wait */
+    request(0x8A, 0xEE00, &f); /* to us */
+    TH_CHECK(tire_j1939_receive(&c, &f, 301) && tire_j1939_due(&c, 301, &out));
+    tire_j1939_sent(&c, 301);
+    request(0x8B, 0xEE00, &f); /* to another node */
+    TH_CHECK(!tire_j1939_receive(&c, &f, 302) && !tire_j1939_due(&c, 302, &out));
+    request(0xFF, 0xFECA, &f); /* another PGN: not network management here */
+    TH_CHECK(!tire_j1939_receive(&c, &f, 302) && !tire_j1939_due(&c, 302, &out));
+    f.dlc = 2; /* too short to carry a PGN */
+    request(0xFF, 0xEE00, &f);
+    f.dlc = 2;
+    TH_CHECK(!tire_j1939_receive(&c, &f, 302));
+}
+
+static void test_contention(void)
+{
+    tire_j1939_t c;
+    const tire_j1939_name_t n = name_with(1000, true);
+    const uint64_t ours = tire_j1939_name_pack(&n);
+    tire_can_frame_t f;
+    tire_can_frame_t out;
+    (void)tire_j1939_start(&c, &n, 0x8A, 0);
+    tire_j1939_sent(&c, 0);
+    TH_CHECK(tire_j1939_stands(&c, 250));
+    /* our own NAME (an echo): nothing to settle */
+    claimed_by(ours, 0x8A, &f);
+    TH_CHECK(tire_j1939_receive(&c, &f, 260) && !tire_j1939_due(&c, 260, &out) && tire_j1939_contentions(&c) == 0U);
+    /* a higher NAME on our address: we win and repeat the claim */
+    claimed_by(ours + 1U, 0x8A, &f);
+    TH_CHECK(tire_j1939_receive(&c, &f, 270) && tire_j1939_due(&c, 270, &out) && out.id == 0x18EEFF8AUL);
+    tire_j1939_sent(&c, 270);
+    TH_CHECK(tire_j1939_state(&c) == TIRE_J1939_CLAIMED && tire_j1939_contentions(&c) == 1U);
+    /* 0x8B is someone else's: a lower NAME on our address moves us past it to 0x8C */
+    claimed_by(5, 0x8B, &f);
+    TH_CHECK(tire_j1939_receive(&c, &f, 280) && !tire_j1939_due(&c, 280, &out));
+    claimed_by(ours - 1U, 0x8A, &f);
+    TH_CHECK(tire_j1939_receive(&c, &f, 290));
+    TH_CHECK(tire_j1939_address(&c) == 0x8CU && tire_j1939_state(&c) == TIRE_J1939_CLAIMING);
+    TH_CHECK(!tire_j1939_stands(&c, 290));
+    TH_CHECK(tire_j1939_due(&c, 290, &out) && out.id == 0x18EEFF8CUL);
+    tire_j1939_sent(&c, 291);
+    TH_CHECK(!tire_j1939_stands(&c, 540) && tire_j1939_stands(&c, 541)); /* a new 250 ms wait */
+    /* wrapping: from 247 the next free address is 128 */
+    (void)tire_j1939_start(&c, &n, 247, 0);
+    tire_j1939_sent(&c, 0);
+    claimed_by(1, 247, &f);
+    TH_CHECK(tire_j1939_receive(&c, &f, 10) && tire_j1939_address(&c) == 128U);
+}
+
+static void test_cannot_claim(void)
+{
+    tire_j1939_t c;
+    tire_can_frame_t f;
+    tire_can_frame_t out;
+    /* not arbitrary-address capable: a lost address is Cannot Claim from 254 */
+    const tire_j1939_name_t fixed = name_with(1000, false);
+    (void)tire_j1939_start(&c, &fixed, 0x8A, 0);
+    tire_j1939_sent(&c, 0);
+    claimed_by(1, 0x8A, &f);
+    TH_CHECK(tire_j1939_receive(&c, &f, 100));
+    TH_CHECK(tire_j1939_state(&c) == TIRE_J1939_CANNOT_CLAIM && tire_j1939_address(&c) == TIRE_J1939_ADDRESS_NULL);
+    TH_CHECK(tire_j1939_due(&c, 100, &out) && out.id == 0x18EEFFFEUL);
+    tire_j1939_sent(&c, 100);
+    TH_CHECK(!tire_j1939_stands(&c, 10000));
+    /* a Request: Cannot Claim again, after a pseudo-random delay of 0-153 ms */
+    request(0xFF, 0xEE00, &f);
+    TH_CHECK(tire_j1939_receive(&c, &f, 1000));
+    uint32_t at = 1000;
+    while (!tire_j1939_due(&c, at, &out) && at < 1200U) {
+        at++;
+    }
+    TH_CHECK(at <= 1153U && out.id == 0x18EEFFFEUL);
+    printf("     Cannot Claim answered %lu ms after the request\n", (unsigned long)(at - 1000U));
+    /* capable, but all of 128-247 taken: Cannot Claim as well */
+    const tire_j1939_name_t n = name_with(1000, true);
+    (void)tire_j1939_start(&c, &n, 0x8A, 0);
+    tire_j1939_sent(&c, 0);
+    for (uint32_t a = 128; a <= 247; a++) {
+        claimed_by(2, (uint8_t)a, &f);
+        (void)tire_j1939_receive(&c, &f, 10);
+    }
+    TH_CHECK(tire_j1939_state(&c) == TIRE_J1939_CANNOT_CLAIM);
+}
+
+/* ----------------------------------------------------------------- node --- */
+
+static tire_node_t node;
+static tire_can_frame_t sent[FRAMES_MAX];
+static unsigned sent_count;
+static tire_node_tx_t send_result;
+
+static tire_node_tx_t capture(void *context, const tire_can_frame_t *frame)
+{
+    (void)context;
+    if (send_result == TIRE_NODE_TX_SENT && sent_count < FRAMES_MAX) {
+        sent[sent_count++] = *frame;
+    }
+    return send_result;
+}
+
+/* Ticks the node n times, transmitting after each tick; returns the frames sent in the last. */
+static unsigned run(uint32_t n)
+{
+    for (uint32_t k = 0; k < n; k++) {
+        sent_count = 0;
+        (void)tire_node_tick(&node);
+        tire_node_transmit(&node, capture, NULL);
+    }
+    return sent_count;
+}
+
+static const tire_can_frame_t *sent_with(uint32_t id)
+{
+    for (unsigned k = 0; k < sent_count; k++) {
+        if (sent[k].id == id) {
+            return &sent[k];
+        }
+    }
+    return NULL;
+}
+
+static tire_can_frame_t vehicle_frame(const tire_node_config_t *c, tire_msg_t msg, uint32_t wheel, uint8_t counter,
+                                      const tire_real_t *v, const bool *avail, uint8_t sa)
+{
+    tire_can_ids_t ids = c->ids;
+    ids.source_address = sa;
+    tire_can_frame_t f;
+    f.id = tire_can_id(&ids, msg, wheel);
+    f.extended = ids.j1939;
+    f.dlc = 8;
+    tire_can_pack(&ids, msg, wheel, counter, 0xFU, v, avail, f.data, NULL);
+    return f;
+}
+
+static tire_node_rx_t give(const tire_can_frame_t *f)
+{
+    uint32_t w = 99;
+    return tire_node_receive(&node, f, &w);
+}
+
+static const tire_real_t state_values[3] = {TIRE_R(5.8831), TIRE_R(2.0), TIRE_R(2500.0)}; /* field_pass.csv at 1 s */
+
+static uint32_t value_of(tire_node_value_t v)
+{
+    uint32_t x = 0xDEADU;
+    (void)tire_node_value(&node, v, &x);
+    return x;
+}
+
+static void node_config(tire_node_config_t *c, uint8_t wheels)
+{
+    tire_node_config_default(c);
+    c->wheels = wheels;
+}
+
+static void test_node_config(void)
+{
+    tire_node_config_t c;
+    tire_node_config_default(&c);
+    TH_CHECK(c.wheels == 4U && c.tick_ms == 1U && c.output_ms == 10U && c.input_ms == 10U && c.link_count == 1U);
+    TH_CHECK(c.ids.j1939 && c.ids.source_address == 0x8AU && c.vehicle_sa_count == 0U);
+    TH_CHECK(tire_node_init(&node, &c) == TIRE_OK);
+    TH_CHECK(tire_node_init(NULL, &c) == TIRE_ERR_ARGUMENT && tire_node_init(&node, NULL) == TIRE_ERR_ARGUMENT);
+    static const struct {
+        unsigned field;
+        unsigned value;
+    } bad[] = {{0, 0}, {0, 5}, {1, 0}, {1, 11}, {2, 15}, {3, 0}, {4, 1}, {5, 9}, {6, 254}, {7, 8}, {8, 0x7C1}};
+    for (unsigned k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+        tire_node_config_default(&c);
+        switch (bad[k].field) {
+        case 0: c.wheels = (uint8_t)bad[k].value; break;
+        case 1: c.tick_ms = (uint8_t)bad[k].value; break;
+        case 2: c.tick_ms = 2; c.output_ms = (uint16_t)bad[k].value; break; /* not a multiple */
+        case 3: c.input_ms = (uint16_t)bad[k].value; break;
+        case 4: c.link = (uint8_t)bad[k].value; break; /* only link 0 exists */
+        case 5: c.vehicle_sa_count = (uint8_t)bad[k].value; break;
+        case 6: c.ids.source_address = (uint8_t)bad[k].value; break;
+        case 7: c.name.industry_group = (uint8_t)bad[k].value; break;
+        default: c.ids.base_id = (uint16_t)bad[k].value; break;
+        }
+        TH_CHECK(tire_node_init(&node, &c) == TIRE_ERR_CONFIG);
+        TH_CHECK(!tire_node_tick(&node) && tire_node_ticks(&node) == 0U); /* a rejected node does nothing */
+    }
+}
+
+static void test_node_claim_first(void)
+{
+    tire_node_config_t c;
+    node_config(&c, 1);
+    TH_CHECK(tire_node_init(&node, &c) == TIRE_OK);
+    send_result = TIRE_NODE_TX_SENT;
+    const tire_can_frame_t s = vehicle_frame(&c, TIRE_MSG_WHEEL_STATE, 0, 0, state_values, NULL, VEHICLE);
+    TH_CHECK(give(&s) == TIRE_NODE_IN_WHEEL);
+    /* the claim, alone, first */
+    TH_CHECK(run(1) == 1U && sent[0].id == 0x18EEFF8AUL);
+    /* nothing else until the claim stands 250 ms later: the first output tick after it is 260 */
+    uint32_t first = 0;
+    uint8_t counter = 1;
+    for (uint32_t t = 2; t <= 300 && first == 0U; t++) {
+        if (t % 10U == 0U) {
+            const tire_can_frame_t again = vehicle_frame(&c, TIRE_MSG_WHEEL_STATE, 0, counter++, state_values, NULL, VEHICLE);
+            (void)give(&again);
+        }
+        first = (run(1) > 0U) ? t : 0U;
+    }
+    TH_CHECK(first == 260U);
+    TH_CHECK(sent_with(0x18FF208AUL) != NULL && sent_with(0x18FF248AUL) != NULL);
+    TH_CHECK(tire_node_claim_state(&node) == TIRE_J1939_CLAIMED && value_of(TIRE_NODE_SOURCE_ADDRESS) == 0x8AU);
+    /* the claim is answered on request, and nothing is counted as unknown */
+    tire_can_frame_t r;
+    request(0xFF, 0xEE00, &r);
+    TH_CHECK(give(&r) == TIRE_NODE_IN_NETWORK);
+    sent_count = 0;
+    tire_node_transmit(&node, capture, NULL);
+    TH_CHECK(sent_count == 1U && sent[0].id == 0x18EEFF8AUL && value_of(TIRE_NODE_RX_UNKNOWN_ID) == 0U);
+}
+
+/* Outputs of wheel 0 at the next output tick, decoded. */
+static bool outputs(tire_real_t forces[3], tire_sig_state_t fst[3], tire_real_t res[9], tire_sig_state_t rst[9])
+{
+    uint32_t guard = 0;
+    do {
+        (void)run(1);
+    } while (sent_with(0x18FF208AUL) == NULL && ++guard < 20U);
+    const tire_can_frame_t *f = sent_with(0x18FF208AUL);
+    const tire_can_frame_t *r = sent_with(0x18FF248AUL);
+    tire_can_ids_t ids;
+    tire_can_ids_default(&ids);
+    tire_e2e_rx_t e1 = {false, 0};
+    tire_e2e_rx_t e2 = {false, 0};
+    return (f != NULL) && (r != NULL) &&
+           (tire_can_unpack(&ids, TIRE_MSG_FORCES, 0, f->data, f->dlc, &e1, forces, fst) == TIRE_RX_OK) &&
+           (tire_can_unpack(&ids, TIRE_MSG_RESISTANCE, 0, r->data, r->dlc, &e2, res, rst) == TIRE_RX_OK);
+}
+
+/* A claimed 1-wheel node at tick 300 with the given vehicle addresses. */
+static void claimed_node(tire_node_config_t *c, uint8_t sas)
+{
+    node_config(c, 1);
+    c->vehicle_sa_count = sas;
+    c->vehicle_sa[0] = VEHICLE;
+    TH_CHECK(tire_node_init(&node, c) == TIRE_OK);
+    send_result = TIRE_NODE_TX_SENT;
+    (void)run(300);
+}
+
+static void test_node_inputs(void)
+{
+    tire_node_config_t c;
+    claimed_node(&c, 1);
+    tire_real_t fv[3];
+    tire_real_t rv[9];
+    tire_sig_state_t fs[3];
+    tire_sig_state_t rs[9];
+    /* no input yet: stale, outputs not available, the stale flag set */
+    TH_CHECK(outputs(fv, fs, rv, rs));
+    TH_CHECK(fs[0] == TIRE_SIG_NOT_AVAILABLE && rs[0] == TIRE_SIG_NOT_AVAILABLE && rv[3] > TIRE_R(0.5));
+    /* inputs every 10 ms from the vehicle: valid outputs, as the core gives them */
+    uint8_t counter = 0;
+    for (unsigned k = 0; k < 40; k++) {
+        const tire_can_frame_t s = vehicle_frame(&c, TIRE_MSG_WHEEL_STATE, 0, counter++, state_values, NULL, VEHICLE);
+        TH_CHECK(give(&s) == TIRE_NODE_IN_WHEEL);
+        (void)run(10);
+    }
+    const tire_can_frame_t s = vehicle_frame(&c, TIRE_MSG_WHEEL_STATE, 0, counter++, state_values, NULL, VEHICLE);
+    (void)give(&s);
+    TH_CHECK(outputs(fv, fs, rv, rs));
+    tire_node_wheel_report_t rep;
+    TH_CHECK(tire_node_wheel_report(&node, 0, &rep) && !rep.stale);
+    TH_CHECK(fs[1] == TIRE_SIG_VALID && rs[3] == TIRE_SIG_VALID && rv[3] < TIRE_R(0.5));
+    TH_NEAR(fv[1], rep.output.vertical_force_n, 0.5);
+    TH_NEAR(rv[1], rep.output.sinkage_m, 0.5e-5);
+    TH_CHECK(rep.output.vertical_force_n > TIRE_R(2500.0) && rep.output.vertical_force_n < TIRE_R(2700.0));
+    TH_NEAR(rep.input.pressure_kpa, 110.0, 0.0); /* until the first TireWheelAux */
+    const tire_real_t aux[2] = {TIRE_R(0.0), TIRE_R(140.0)};
+    const bool aux_avail[2] = {false, true};
+    const tire_can_frame_t a = vehicle_frame(&c, TIRE_MSG_WHEEL_AUX, 0, 0, aux, aux_avail, VEHICLE);
+    TH_CHECK(give(&a) == TIRE_NODE_IN_WHEEL);
+    TH_CHECK(tire_node_wheel_report(&node, 0, &rep) && !rep.input.drive_torque_valid);
+    TH_NEAR(rep.input.pressure_kpa, 140.0, 0.0);
+    /* error signals reach the core as NaN and raise "implausible" */
+    tire_real_t bad_v[3] = {TIRE_R(5.8831), tire_nan(), TIRE_R(2500.0)};
+    const tire_can_frame_t e = vehicle_frame(&c, TIRE_MSG_WHEEL_STATE, 0, counter++, bad_v, NULL, VEHICLE);
+    TH_CHECK(give(&e) == TIRE_NODE_IN_WHEEL);
+    TH_CHECK(outputs(fv, fs, rv, rs) && rv[4] > TIRE_R(0.5) && rv[3] < TIRE_R(0.5));
+    /* the stale rule: no TireWheelState for 3 input cycles (30 ticks) */
+    const tire_can_frame_t last = vehicle_frame(&c, TIRE_MSG_WHEEL_STATE, 0, counter++, state_values, NULL, VEHICLE);
+    (void)give(&last);
+    const uint32_t events = value_of(TIRE_NODE_STALE_EVENTS);
+    const uint32_t t0 = tire_node_ticks(&node);
+    uint32_t stale_at = 0;
+    for (uint32_t k = 0; k < 60 && stale_at == 0U; k++) {
+        (void)run(1);
+        stale_at = (tire_node_wheel_report(&node, 0, &rep) && rep.stale) ? tire_node_ticks(&node) - t0 : 0U;
+    }
+    TH_CHECK(stale_at == 31U && rep.input_age_ticks == 31U);
+    TH_CHECK(value_of(TIRE_NODE_STALE_EVENTS) == events + 1U);
+    TH_CHECK(outputs(fv, fs, rv, rs) && fs[0] == TIRE_SIG_NOT_AVAILABLE && rv[3] > TIRE_R(0.5));
+    (void)run(100);
+    TH_CHECK(value_of(TIRE_NODE_STALE_EVENTS) == events + 1U); /* one event per stale spell */
+}
+
+static void test_node_rejects(void)
+{
+    tire_node_config_t c;
+    claimed_node(&c, 1);
+    const tire_can_frame_t good = vehicle_frame(&c, TIRE_MSG_WHEEL_STATE, 0, 4, state_values, NULL, VEHICLE);
+    TH_CHECK(give(&good) == TIRE_NODE_IN_WHEEL);
+    /* a foreign source address is rejected before the E2E check: it cannot move the counter */
+    const tire_can_frame_t foreign = vehicle_frame(&c, TIRE_MSG_WHEEL_STATE, 0, 5, state_values, NULL, 0x33U);
+    TH_CHECK(give(&foreign) == TIRE_NODE_IN_FOREIGN_SA && value_of(TIRE_NODE_RX_FOREIGN_SA) == 1U);
+    const tire_can_frame_t next = vehicle_frame(&c, TIRE_MSG_WHEEL_STATE, 0, 5, state_values, NULL, VEHICLE);
+    TH_CHECK(give(&next) == TIRE_NODE_IN_WHEEL);
+    TH_CHECK(give(&next) == TIRE_NODE_IN_BAD_COUNTER); /* repeated */
+    tire_can_frame_t bad = vehicle_frame(&c, TIRE_MSG_WHEEL_STATE, 0, 6, state_values, NULL, VEHICLE);
+    bad.data[0] ^= 0x01U;
+    TH_CHECK(give(&bad) == TIRE_NODE_IN_BAD_CRC);
+    bad.data[0] ^= 0x01U;
+    bad.dlc = 7;
+    TH_CHECK(give(&bad) == TIRE_NODE_IN_BAD_LENGTH);
+    /* another PGN, a node output, a wheel this node does not have, an 11-bit frame */
+    tire_can_frame_t other = good;
+    other.id = 0x18FF5027UL;
+    TH_CHECK(give(&other) == TIRE_NODE_IN_UNKNOWN_ID);
+    const tire_real_t f[3] = {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0)};
+    const tire_can_frame_t out = vehicle_frame(&c, TIRE_MSG_FORCES, 0, 0, f, NULL, VEHICLE);
+    TH_CHECK(give(&out) == TIRE_NODE_IN_UNKNOWN_ID);
+    const tire_can_frame_t w2 = vehicle_frame(&c, TIRE_MSG_WHEEL_STATE, 2, 0, state_values, NULL, VEHICLE);
+    TH_CHECK(give(&w2) == TIRE_NODE_IN_UNKNOWN_ID);
+    other.extended = false;
+    other.id = 0x310U;
+    TH_CHECK(give(&other) == TIRE_NODE_IN_UNKNOWN_ID);
+    TH_CHECK(value_of(TIRE_NODE_RX_ACCEPTED) == 2U && value_of(TIRE_NODE_RX_BAD_COUNTER) == 1U &&
+             value_of(TIRE_NODE_RX_BAD_CRC) == 1U && value_of(TIRE_NODE_RX_BAD_LENGTH) == 1U &&
+             value_of(TIRE_NODE_RX_UNKNOWN_ID) == 4U);
+    TH_CHECK(tire_node_receive(&node, NULL, NULL) == TIRE_NODE_IN_UNKNOWN_ID && value_of(TIRE_NODE_RX_UNKNOWN_ID) == 4U);
+    /* default: any source address */
+    claimed_node(&c, 0);
+    TH_CHECK(give(&foreign) == TIRE_NODE_IN_WHEEL);
+}
+
+static void test_node_command_and_pages(void)
+{
+    tire_node_config_t c;
+    node_config(&c, 1);
+    c.links[1] = tire_link_linear(&tire_link_table1);
+    c.link_count = 2;
+    TH_CHECK(tire_node_init(&node, &c) == TIRE_OK);
+    send_result = TIRE_NODE_TX_SENT;
+    (void)run(300);
+    const tire_real_t cmd[2] = {TIRE_R(3.0), TIRE_R(1.0)};
+    const tire_can_frame_t f = vehicle_frame(&c, TIRE_MSG_COMMAND, 0, 0, cmd, NULL, VEHICLE);
+    TH_CHECK(give(&f) == TIRE_NODE_IN_COMMAND);
+    TH_CHECK(value_of(TIRE_NODE_SOIL_ID) == 3U && value_of(TIRE_NODE_LINK_MODEL) == 1U);
+    const tire_real_t keep[2] = {TIRE_R(0.0), TIRE_R(2.0)}; /* link 2 does not exist here */
+    const bool soil_na[2] = {false, true};
+    const tire_can_frame_t g = vehicle_frame(&c, TIRE_MSG_COMMAND, 0, 1, keep, soil_na, VEHICLE);
+    TH_CHECK(give(&g) == TIRE_NODE_IN_COMMAND);
+    TH_CHECK(value_of(TIRE_NODE_SOIL_ID) == 3U && value_of(TIRE_NODE_LINK_MODEL) == 1U);
+    /* the five status pages every 100 ms, decoded */
+    uint32_t guard = 0;
+    do {
+        (void)run(1);
+    } while (sent_with(0x18FF308AUL) == NULL && ++guard < 150U);
+    unsigned pages = 0;
+    tire_can_ids_t ids;
+    tire_can_ids_default(&ids);
+    for (unsigned k = 0; k < sent_count; k++) {
+        if (sent[k].id != 0x18FF308AUL) {
+            continue;
+        }
+        const unsigned page = sent[k].data[1] >> 4;
+        tire_e2e_rx_t e = {false, 0};
+        tire_real_t v[3];
+        tire_sig_state_t st[3];
+        TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_NODE_STATUS, 0, sent[k].data, 8, &e, v, st) == TIRE_RX_OK);
+        TH_CHECK(page == pages);
+        if (page == 3U) {
+            TH_CHECK(v[1] > TIRE_R(2.5) && v[1] < TIRE_R(3.5)); /* ActiveSoil */
+        }
+        if (page == 4U) {
+            TH_CHECK(st[1] == TIRE_SIG_VALID && v[1] > TIRE_R(137.5) && v[1] < TIRE_R(138.5)); /* SourceAddress 0x8A */
+        }
+        pages++;
+    }
+    TH_CHECK(pages == TIRE_CAN_STATUS_PAGES && tire_node_ticks(&node) % 100U == 0U);
+    tire_node_add_deadline_misses(&node, 7);
+    TH_CHECK(value_of(TIRE_NODE_DEADLINE_MISSES) == 7U);
+    tire_node_add_deadline_misses(&node, 0xFFFFFFFCUL); /* saturates, never wraps */
+    TH_CHECK(value_of(TIRE_NODE_DEADLINE_MISSES) == 0xFFFFFFFFUL);
+}
+
+static void test_node_status_flags(void)
+{
+    tire_output_t o;
+    o.status = 0;
+    TH_CHECK(tire_node_can_status(&o, false, false, false) == 0U);
+    TH_CHECK(tire_node_can_status(&o, true, true, true) ==
+             (TIRE_CAN_STATUS_STALE | TIRE_CAN_STATUS_IMPLAUSIBLE | TIRE_CAN_STATUS_SATURATED));
+    static const struct {
+        uint32_t core;
+        uint8_t flag;
+    } map[] = {{TIRE_STATUS_INPUT_NONFINITE, TIRE_CAN_STATUS_IMPLAUSIBLE}, {TIRE_STATUS_INPUT_RANGE, TIRE_CAN_STATUS_IMPLAUSIBLE},
+               {TIRE_STATUS_LINK_ENVELOPE, TIRE_CAN_STATUS_ENVELOPE},     {TIRE_STATUS_FALLBACK, TIRE_CAN_STATUS_FALLBACK},
+               {TIRE_STATUS_STATE_RESET, TIRE_CAN_STATUS_FALLBACK},       {TIRE_STATUS_LOCKED_WHEEL, TIRE_CAN_STATUS_SLIP_LIMIT},
+               {TIRE_STATUS_STANDSTILL, TIRE_CAN_STATUS_SLIP_LIMIT},      {TIRE_STATUS_SLIP_SATURATED, TIRE_CAN_STATUS_SLIP_LIMIT},
+               {TIRE_STATUS_LIFTOFF, TIRE_CAN_STATUS_SLIP_LIMIT},         {TIRE_STATUS_SINKAGE_LIMIT, TIRE_CAN_STATUS_SLIP_LIMIT}};
+    for (unsigned k = 0; k < sizeof map / sizeof map[0]; k++) {
+        o.status = map[k].core;
+        TH_CHECK(tire_node_can_status(&o, false, false, false) == map[k].flag);
+    }
+}
+
+static void test_node_transmit(void)
+{
+    tire_node_config_t c;
+    node_config(&c, 1);
+    TH_CHECK(tire_node_init(&node, &c) == TIRE_OK);
+    /* a busy controller: the claim waits, and so does all other traffic */
+    send_result = TIRE_NODE_TX_BUSY;
+    (void)run(400);
+    send_result = TIRE_NODE_TX_SENT;
+    TH_CHECK(run(1) == 1U && sent[0].id == 0x18EEFF8AUL);
+    unsigned early = 0;
+    for (unsigned k = 0; k < 249U; k++) {
+        early += run(1); /* 250 ms from the claim actually sent, not from the start */
+    }
+    TH_CHECK(early == 0U);
+    (void)run(20);
+    /* busy: a frame stays in its slot; the next cycle's replaces it and counts a drop */
+    const uint32_t drops = value_of(TIRE_NODE_TX_DROPS);
+    send_result = TIRE_NODE_TX_BUSY;
+    (void)run(10);
+    send_result = TIRE_NODE_TX_SENT;
+    sent_count = 0;
+    tire_node_transmit(&node, capture, NULL);
+    TH_CHECK(sent_with(0x18FF208AUL) != NULL && value_of(TIRE_NODE_TX_DROPS) == drops);
+    send_result = TIRE_NODE_TX_BUSY;
+    (void)run(20);
+    TH_CHECK(value_of(TIRE_NODE_TX_DROPS) == drops + 2U); /* TireForces0 and TireResistance0 replaced once */
+    send_result = TIRE_NODE_TX_LOST;
+    (void)run(10);
+    TH_CHECK(value_of(TIRE_NODE_TX_DROPS) >= drops + 4U);
+}
+
+static void test_node_moves(void)
+{
+    tire_node_config_t c;
+    node_config(&c, 1);
+    TH_CHECK(tire_node_init(&node, &c) == TIRE_OK);
+    send_result = TIRE_NODE_TX_SENT;
+    (void)run(305);
+    /* a lower NAME takes 0x8A: the node moves to 0x8B and waits 250 ms again */
+    tire_can_frame_t f;
+    claimed_by(1, 0x8A, &f);
+    TH_CHECK(give(&f) == TIRE_NODE_IN_NETWORK);
+    TH_CHECK(value_of(TIRE_NODE_ADDRESS_CONTENTIONS) == 1U && value_of(TIRE_NODE_SOURCE_ADDRESS) == 0x8BU);
+    TH_CHECK(run(1) == 1U && sent[0].id == 0x18EEFF8BUL);
+    uint32_t first = 0;
+    for (uint32_t k = 1; k <= 300 && first == 0U; k++) {
+        first = (run(1) > 0U) ? k : 0U;
+    }
+    TH_CHECK(first >= 250U && sent_with(0x18FF208BUL) != NULL && sent_with(0x18FF208AUL) == NULL);
+    /* a lower NAME on 0x8B, not capable now: Cannot Claim, then silence */
+    c.name.arbitrary_address_capable = false;
+    TH_CHECK(tire_node_init(&node, &c) == TIRE_OK);
+    (void)run(300);
+    TH_CHECK(give(&f) == TIRE_NODE_IN_NETWORK && tire_node_claim_state(&node) == TIRE_J1939_CANNOT_CLAIM);
+    TH_CHECK(run(1) == 1U && sent[0].id == 0x18EEFFFEUL);
+    TH_CHECK(run(500) == 0U);
+    uint32_t sa = 0;
+    TH_CHECK(tire_node_value(&node, TIRE_NODE_SOURCE_ADDRESS, &sa) && sa == TIRE_J1939_ADDRESS_NULL);
+}
+
+static void test_node_11bit(void)
+{
+    tire_node_config_t c;
+    node_config(&c, 2);
+    c.ids.j1939 = false;
+    c.ids.base_id = 0x500;
+    TH_CHECK(tire_node_init(&node, &c) == TIRE_OK);
+    send_result = TIRE_NODE_TX_SENT;
+    /* no claim: outputs from the first output tick, 11-bit identifiers */
+    TH_CHECK(run(9) == 0U && run(1) == 4U && !sent[0].extended && sent[0].id == 0x510U && sent[1].id == 0x514U);
+    const tire_can_frame_t s = vehicle_frame(&c, TIRE_MSG_WHEEL_STATE, 1, 0, state_values, NULL, 0);
+    TH_CHECK(s.id == 0x501U && give(&s) == TIRE_NODE_IN_WHEEL);
+    tire_can_frame_t claim;
+    tire_j1939_address_claimed_frame(1, 0x8A, &claim);
+    TH_CHECK(give(&claim) == TIRE_NODE_IN_UNKNOWN_ID); /* no network management in 11-bit mode */
+    uint32_t sa = 0;
+    TH_CHECK(!tire_node_value(&node, TIRE_NODE_SOURCE_ADDRESS, &sa) && tire_node_claim_state(&node) == TIRE_J1939_CLAIMED);
+    (void)run(90);
+    const tire_can_frame_t *page4 = NULL;
+    for (unsigned k = 0; k < sent_count; k++) {
+        page4 = (sent[k].id == 0x520U && (sent[k].data[1] >> 4) == 4U) ? &sent[k] : page4;
+    }
+    TH_CHECK(page4 != NULL && page4->data[4] == 0x00U && page4->data[5] == 0xFFU); /* SourceAddress not available */
+}
+
+void suite_node(void)
+{
+    th_run("j1939: NAME fields at their bits, Address Claimed frame", test_name);
+    th_run("j1939: claim first, 250 ms wait in 128-247, none outside", test_claim_wait);
+    th_run("j1939: Request for 60928 answered (to all, to us), others not", test_request);
+    th_run("j1939: contention: lower NAME wins, loser moves past taken addresses, wraps", test_contention);
+    th_run("j1939: Cannot Claim when not capable or no address left, delayed answer", test_cannot_claim);
+    th_run("node: configuration checked", test_node_config);
+    th_run("node: the claim goes first, outputs only once it stands", test_node_claim_first);
+    th_run("node: inputs decoded, outputs as the core, stale after 3 cycles", test_node_inputs);
+    th_run("node: foreign source address, CRC, length, counter, unknown ids rejected and counted", test_node_rejects);
+    th_run("node: TireCommand and the five status pages", test_node_command_and_pages);
+    th_run("node: core status to CAN status flags", test_node_status_flags);
+    th_run("node: transmit slots: busy waits, replaced or lost counts a drop", test_node_transmit);
+    th_run("node: a lower NAME moves the node, or silences it", test_node_moves);
+    th_run("node: 11-bit scheme without claim", test_node_11bit);
+}
