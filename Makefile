@@ -86,10 +86,11 @@ $(BUILD)/test-dbc: $(call objs,f32,tests/host/test_dbc.c tests/harness.c tools/c
 	$(CC) $(OPT) $^ -lm -o $@
 
 # Hardware-in-the-loop: the node on vcan0, inside User-Mode Linux where the
-# kernel has no CAN (README "Hardware-in-the-loop").
+# kernel has no CAN, once on a quiet host and once beside a CPU-bound job
+# (docs/can.md "Hardware-in-the-loop").
 .PHONY: hil
 hil: $(BUILD)/tirenode $(BUILD)/tireplay $(BUILD)/tire-candecode $(BUILD)/tire-sim
-	BUILD=$(BUILD) tests/hil/uml-run.sh --timeout 300 -- bash tests/hil/hil_checks.sh
+	BUILD=$(BUILD) bash tests/hil/run.sh
 
 # ---------------------------------------------------------------- targets ---
 # Cortex-M images (port/bare-metal): the unit tests, the golden scenario and

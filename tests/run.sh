@@ -50,7 +50,7 @@ run_part "host suite under ASan + UBSan" env BUILD="$BUILD/asan" bash tests/sani
 run_part "bounded fuzzing (10 s a target)" env FUZZ_SECONDS=10 bash tests/fuzz/run.sh
 run_part "emulated Cortex-M4F (QEMU)" bash tests/target/run_target.sh
 run_part "target footprint" bash tests/target/size.sh
-run_part "hardware-in-the-loop on vcan0" tests/hil/uml-run.sh --timeout 300 -- bash tests/hil/hil_checks.sh
+run_part "hardware-in-the-loop on vcan0, quiet and beside a CPU-bound job" bash tests/hil/run.sh
 run_part "soak: 120 s of random faults on vcan0" env UML_PASS_ENV=SOAK_SECONDS SOAK_SECONDS=120 \
     tests/hil/uml-run.sh --timeout 300 -- bash tests/hil/soak.sh
 echo "$total_passed passed, $total_failed failed"

@@ -279,13 +279,36 @@ check "candecode: Address Claimed, Cannot Claim and Request rows with the NAME f
 # tirenode --replay: the node on a recorded log, no CAN needed; bad logs named by file and line
 NODE="$BUILD/tirenode"
 printf '%s\n' "(0.001) vcan0 $("$DEC" --encode TireWheelState 0 0 5.8831 2 2500)" "(0.011) vcan0 $("$DEC" --encode TireWheelState 0 1 5.8831 2 2500)" >"$tmp/replay.log"
-replay_runs() { # the claim first, nothing else for 250 ms, outputs from 0x8A once it stands
+replay_runs() { # the claim before the first tick, nothing else for 250 ms, outputs from 0x8A once it stands
     "$NODE" --replay "$tmp/replay.log" --wheels 1 --model baseline --duration-s 0.3 >"$tmp/replay.out" 2>"$tmp/replay.err" || { cat "$tmp/replay.err"; return 1; }
-    [ "$(head -1 "$tmp/replay.out")" = "(0.001000) replay 18EEFF8A#00000000000000A0" ] || { head -3 "$tmp/replay.out"; return 1; }
-    [ "$(sed -n 2p "$tmp/replay.out" | cut -d' ' -f1,3 | cut -c1-20)" = "(0.260000) 18FF208A#" ] || { head -3 "$tmp/replay.out"; return 1; }
+    [ "$(head -1 "$tmp/replay.out")" = "(0.000000) replay 18EEFF8A#00000000000000A0" ] || { head -3 "$tmp/replay.out"; return 1; }
+    [ "$(sed -n 2p "$tmp/replay.out" | cut -d' ' -f1,3 | cut -c1-20)" = "(0.250000) 18FF208A#" ] || { head -3 "$tmp/replay.out"; return 1; }
     grep -q 'tirenode: exit after 300 ticks: .* rx 2 accepted, .* address 0x8A claimed, 0 contentions' "$tmp/replay.err" || { cat "$tmp/replay.err"; return 1; }
 }
 check "tirenode --replay: claim first, outputs after 250 ms, summary" replay_runs
+replay_agrees() { # the field pass without a bus or a clock: tireplay --dump, tirenode --replay, tire-sim
+    "$PLAY" --scenario tools/scenarios/field_pass.csv --dump "$tmp/field.log" 2>/dev/null || return 1
+    "$NODE" --replay "$tmp/field.log" --model lssvm --log "$tmp/field.csv" >/dev/null 2>&1 || return 1
+    # the node's accepted inputs as a scenario, from the tick each took effect
+    { echo "t_s,wheel,ground_speed_mps,wheel_speed_radps,load_N,pressure_kPa,drive_torque_Nm"
+      awk -F, '$1 == "in" { printf "%.3f,%d,%s,%s,%s,%s,%s\n", $2 / 1000, $4, $7, $8, $9, $10, $11 }' "$tmp/field.csv"; } >"$tmp/received.csv"
+    "$SIM" run --scenario "$tmp/received.csv" --model lssvm >"$tmp/sim-received.csv" || return 1
+    "$SIM" run --scenario tools/scenarios/field_pass.csv --model lssvm >"$tmp/sim-field.csv" || return 1
+    # worst |node - sim| / (abs + rel |sim|) over drawbar pull, vertical force, torque at every output tick;
+    # tick k of the replay is scenario time (k - 1) ms (its tick 0 is one tick before the first frame)
+    worst() { awk -F, -v off="$2" -v abs="$3" -v rel="$4" 'FNR == NR { if (FNR > 1) s[int($1 * 1000 + 0.5), $2] = $3 " " $4 " " $5; next }
+        $1 == "out" { k = $2 - off; if ($5 != 0 || !((k, $4) in s)) { bad++; next } split(s[k, $4], y, " "); x[1] = $12; x[2] = $13; x[3] = $14
+            for (i = 1; i <= 3; i++) { d = x[i] - y[i]; if (d < 0) d = -d; t = abs + rel * (y[i] < 0 ? -y[i] : y[i]); if (d / t > w) w = d / t } n++ }
+        END { printf "%d %d %.3f", n, bad, w }' "$1" "$tmp/field.csv"; }
+    read -r n1 bad1 w1 <<<"$(worst "$tmp/sim-received.csv" 0 0.5 0.001)"
+    read -r n2 bad2 w2 <<<"$(worst "$tmp/sim-field.csv" 1 5 0.02)"
+    echo "$n1 output rows: $w1 of (0.5 N + 0.1 %) from tire-sim on the inputs received, $w2 of (5 N + 2 %) from tire-sim on the scenario"
+    [ "$n1" -eq 2400 ] && [ "$bad1" -eq 0 ] && [ "$n2" -eq 2400 ] && [ "$bad2" -eq 0 ] &&
+        awk -v a="$w1" -v b="$w2" 'BEGIN { exit !(a <= 1 && b <= 1) }'
+}
+check "tirenode --replay of the field pass agrees with tire-sim at every output tick (on the inputs received: 0.5 N + 0.1 %; on the scenario: 5 N + 2 %)" replay_agrees
+check "tireplay --dump: unwritable" expect 1 "tireplay: --dump: cannot write '/nonexistent/d.log'" -- "$PLAY" --scenario tools/scenarios/field_pass.csv --dump /nonexistent/d.log
+check "tirenode: unwritable --log" expect 1 "tirenode: cannot write '/nonexistent/n.csv'" -- "$NODE" --replay "$tmp/replay.log" --log /nonexistent/n.csv
 check "tirenode --replay: missing log" expect 1 "tirenode: --replay: cannot open '/nonexistent.log'" -- "$NODE" --replay /nonexistent.log
 printf '%s\n' "(0.001) vcan0 $good" "garbage" >"$tmp/bad1.log"
 check "tirenode --replay: a bad line named by file and line" expect 1 "tirenode: .*bad1.log:2: not a candump line" -- "$NODE" --replay "$tmp/bad1.log"

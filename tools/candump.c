@@ -241,3 +241,8 @@ bool candump_is_detail_line(const char *line)
 {
     return line[0] == '\t';
 }
+
+bool candump_dropped(const char *line, unsigned long *dropped)
+{
+    return sscanf(line, "DROPCOUNT: dropped %lu CAN frame", dropped) == 1;
+}

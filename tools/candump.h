@@ -17,6 +17,8 @@
  *
  * A line that starts with a tab is candump -e's description of the error
  * frame before it: candump_is_detail_line() tells, and the user skips it.
+ * A "DROPCOUNT: dropped N CAN frame(s) ..." line (candump -d) says the
+ * capture lost N frames there: candump_dropped() reads N.
  */
 #ifndef CANDUMP_H
 #define CANDUMP_H
@@ -41,5 +43,8 @@ const char *candump_parse_line(const char *line, candump_frame_t *frame);
 
 /* True for a candump -e error description line (it starts with a tab). */
 bool candump_is_detail_line(const char *line);
+
+/* True for a candump -d DROPCOUNT line; *dropped is its N. */
+bool candump_dropped(const char *line, unsigned long *dropped);
 
 #endif

@@ -9,7 +9,8 @@
  * tests to read the node's outputs.
  *
  * Input: candump -L lines or plain candump output (with or without -t, -x,
- * -a, -e), tools/candump.h. A line that is neither is named on stderr as
+ * -a, -e, -d), tools/candump.h; candump -d's DROPCOUNT lines are noted on
+ * stderr (the capture lost frames there). A line that is neither is named on stderr as
  * "stdin:LINE: what" (the first 10), skipped, and makes the exit status 1
  * once the whole log is decoded. Remote and error frames are skipped
  * silently, like other nodes' frames; they are not bad lines.
@@ -322,6 +323,12 @@ int main(int argc, char **argv)
         line_no++;
         const char *what = NULL;
         candump_frame_t f;
+        unsigned long dropped = 0;
+        if (whole && candump_dropped(line, &dropped)) {
+            fprintf(stderr, "tire-candecode: stdin:%lu: the capture lost %lu frames here (candump DROPCOUNT)\n", line_no,
+                    dropped);
+            continue; /* not a bad line: the capture's own report */
+        }
         if (!whole) {
             what = "line longer than 254 characters";
             continued = true;

@@ -24,7 +24,9 @@ int8_t fw_init(fw_state_t *fw, fw_link_t link)
     cfg.links[FW_LINK_LSSVM_Q] = tire_link_lssvm_q(&tire_lssvm_default);
     cfg.link_count = 3U;
     cfg.link = (uint8_t)link;
-    return tire_node_init(&fw->node, &cfg);
+    const int8_t rc = tire_node_init(&fw->node, &cfg);
+    tire_node_transmit(&fw->node, port_send, NULL); /* the address claim, before the first tick */
+    return rc;
 }
 
 void fw_tick(fw_state_t *fw)

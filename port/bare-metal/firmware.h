@@ -24,7 +24,9 @@ typedef struct {
 
 /* The node's defaults (1 ms tick, outputs every 10 ms, J1939 at 0x8A with
  * the default NAME, inputs from any source address), FW_WHEELS wheels,
- * starting on `link`. TIRE_OK or the node's negative code. */
+ * starting on `link`; hands the Address Claimed to the controller at once,
+ * so the 250 ms wait runs from before the first tick. TIRE_OK or the node's
+ * negative code. */
 int8_t fw_init(fw_state_t *fw, fw_link_t link);
 /* One tick: drain received frames, tick the node, transmit what is due. */
 void fw_tick(fw_state_t *fw);

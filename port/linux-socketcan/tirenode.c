@@ -49,8 +49,10 @@
 
 #define EXIT_USAGE 2
 #define LOG_BUFFER 65536U
-#define LOG_ROW_MAX 512U /* longest row log_row writes */
-#define CATCH_UP 20U     /* ticks stepped at most per wake-up */
+#define LOG_ROW_MAX 512U  /* longest row log_row writes */
+#define CATCH_UP 200U     /* ticks stepped at most per wake-up: a 200 ms stall is caught up, a longer one drops ticks */
+#define RX_BATCH 64U      /* frames per recvmmsg */
+#define RX_PENDING 2048U  /* frames read ahead of their tick: 200 ms of a saturated 1 Mbit/s bus (~9000 frames/s) */
 
 static const char *const can_opts[] = {"--ids", "--sa", "--priority", "--base-id", "--vehicle-sa", "--name", NULL};
 
@@ -65,19 +67,37 @@ typedef struct {
     can_options_t can;
     bool rt;
     const char *log;
+    const char *rx_log;
     const char *replay;
+    double replay_t0_s; /* NaN: one tick before the first frame */
     double duration_s;
 } node_options_t;
+
+/* A CSV or log file written without stdio from the tick path: rows are
+ * formatted by hand into the buffer, which goes out in one write when full. */
+typedef struct {
+    char buf[LOG_BUFFER];
+    size_t len;
+    int fd; /* -1: not written */
+} out_t;
+
+/* A received frame and when the kernel received it (CLOCK_MONOTONIC). */
+typedef struct {
+    int64_t mono_ns;
+    tire_can_frame_t frame;
+} pending_t;
 
 typedef struct {
     node_options_t o;
     tire_node_t node;
     int sock;
     uint64_t error_frames;
+    int64_t next_deadline_ns; /* CLOCK_MONOTONIC deadline of the next tick */
+    pending_t pending[RX_PENDING];
+    size_t pending_count;
     double replay_origin_s; /* --replay: the log time of tick 0 */
-    char log_buf[LOG_BUFFER];
-    size_t log_len;
-    int log_fd;
+    out_t log;              /* --log */
+    out_t rx;               /* --rx-log */
 } port_t;
 
 static void die(const char *fmt, const char *arg, int code)
@@ -104,10 +124,13 @@ static void usage(void)
     fputs("  --input-ms T        expected input cycle; stale after 3 cycles (default 10)\n"
           "  --rt                SCHED_FIFO priority 50 and mlockall (needs CAP_SYS_NICE, CAP_IPC_LOCK)\n"
           "  --log FILE          CSV: a row per accepted wheel input and per wheel and output cycle\n"
+          "  --rx-log FILE       every frame the node was given, as candump -L lines stamped with the tick\n"
+          "                      it took effect (tick * tick-ms / 1000 s): replay it with --replay-t0 0\n"
           "  --duration-s S      exit after S seconds (default: run until SIGINT/SIGTERM)\n"
           "  --replay FILE       run on a recorded candump log (-L, or plain with -t) instead of the bus,\n"
           "                      in the log's time; print what the node sends as candump -L lines\n"
           "                      (until the last frame, or for --duration-s)\n"
+          "  --replay-t0 S       the log time of tick 0 (default: one tick before the first frame)\n"
           "Messages, signals, address claim and log columns: docs/can.md and gen/tire.dbc.\n",
           stdout);
 }
@@ -127,6 +150,7 @@ static void parse(int argc, char **argv, node_options_t *o)
     o->wheels = 4;
     o->soil = TIRE_SOIL_LETE;
     o->model = 1;
+    o->replay_t0_s = NAN;
     can_options_default(&o->can);
     for (int i = 1; i < argc; i++) {
         const char *opt = argv[i];
@@ -139,7 +163,7 @@ static void parse(int argc, char **argv, node_options_t *o)
             continue;
         }
         static const char *const valued[] = {"--iface", "--tick-ms", "--out-ms", "--input-ms", "--wheels", "--soil",
-                                             "--model", "--log", "--duration-s", "--replay"};
+                                             "--model", "--log", "--rx-log", "--duration-s", "--replay", "--replay-t0"};
         bool known = false;
         for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++) {
             known = known || (strcmp(opt, valued[k]) == 0);
@@ -189,8 +213,12 @@ static void parse(int argc, char **argv, node_options_t *o)
             }
         } else if (strcmp(opt, "--log") == 0) {
             o->log = val;
+        } else if (strcmp(opt, "--rx-log") == 0) {
+            o->rx_log = val;
         } else if (strcmp(opt, "--replay") == 0) {
             o->replay = val;
+        } else if (strcmp(opt, "--replay-t0") == 0) {
+            o->replay_t0_s = cli_option_number("tirenode", opt, val, -1e10, 1e10);
         } else {
             o->duration_s = cli_option_number("tirenode", opt, val, 1e-3, 1e7);
         }
@@ -221,26 +249,26 @@ static void node_config(const node_options_t *o, tire_node_config_t *c)
 
 /* ------------------------------------------------------------ log --- */
 
-static void log_text(port_t *p, const char *s)
+static void out_text(out_t *o, const char *s)
 {
     while (*s != '\0') {
-        p->log_buf[p->log_len++] = *s++;
+        o->buf[o->len++] = *s++;
     }
 }
 
 /* Fixed-point decimal without stdio: value with `decimals` digits; nan, inf as such. */
-static void log_number(port_t *p, double v, unsigned decimals)
+static void out_number(out_t *o, double v, unsigned decimals)
 {
     if (isnan(v)) {
-        log_text(p, "nan");
+        out_text(o, "nan");
         return;
     }
     if (v < 0.0) {
-        log_text(p, "-");
+        out_text(o, "-");
         v = -v;
     }
     if (!(v <= 1e15)) {
-        log_text(p, "inf");
+        out_text(o, "inf");
         return;
     }
     double scale = 1.0;
@@ -256,19 +284,56 @@ static void log_number(port_t *p, double v, unsigned decimals)
         if (len == decimals) {
             tmp[len++] = '.';
         }
-    } while ((q > 0ULL || len <= decimals + 1U) && len < sizeof tmp);
+    } while ((q > 0ULL || (decimals > 0U && len <= decimals + 1U)) && len < sizeof tmp);
     while (len > 0) {
-        p->log_buf[p->log_len++] = tmp[--len];
+        o->buf[o->len++] = tmp[--len];
     }
 }
 
-static void log_flush(port_t *p)
+/* `digits` upper-case hex digits of v. */
+static void out_hex(out_t *o, uint32_t v, unsigned digits)
 {
-    if (p->log_fd >= 0 && p->log_len > 0) {
-        const ssize_t w = write(p->log_fd, p->log_buf, p->log_len);
+    static const char hex[] = "0123456789ABCDEF";
+    for (unsigned k = digits; k > 0; k--) {
+        o->buf[o->len++] = hex[(v >> (4U * (k - 1U))) & 0xFU];
+    }
+}
+
+static void out_flush(out_t *o)
+{
+    if (o->fd >= 0 && o->len > 0) {
+        const ssize_t w = write(o->fd, o->buf, o->len);
         (void)w; /* a full disk loses log lines, never ticks */
     }
-    p->log_len = 0;
+    o->len = 0;
+}
+
+/* Room for one more row of up to LOG_ROW_MAX characters. */
+static void out_reserve(out_t *o)
+{
+    if (o->len + LOG_ROW_MAX > LOG_BUFFER) {
+        out_flush(o);
+    }
+}
+
+static void out_open(out_t *o, const char *path, const char *header)
+{
+    o->len = 0;
+    o->fd = -1;
+    if (path != NULL) {
+        o->fd = open(path, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+        if (o->fd < 0 || write(o->fd, header, strlen(header)) < 0) {
+            die("cannot write '%s'", path, 1);
+        }
+    }
+}
+
+static void out_close(out_t *o)
+{
+    out_flush(o);
+    if (o->fd >= 0) {
+        close(o->fd);
+    }
 }
 
 static const char log_header[] =
@@ -281,67 +346,88 @@ static const char log_header[] =
 static void log_row(port_t *p, bool out, uint32_t tick, unsigned w)
 {
     tire_node_wheel_report_t r;
-    if (p->log_fd < 0 || !tire_node_wheel_report(&p->node, w, &r)) {
+    if (p->log.fd < 0 || !tire_node_wheel_report(&p->node, w, &r)) {
         return;
     }
-    if (p->log_len + LOG_ROW_MAX > LOG_BUFFER) {
-        log_flush(p);
-    }
-    log_text(p, out ? "out," : "in,");
-    log_number(p, tick, 0);
-    log_text(p, ",");
-    log_number(p, (double)tick * p->o.tick_ms * 1e-3, 3);
-    log_text(p, ",");
-    log_number(p, w, 0);
-    log_text(p, ",");
+    out_t *o = &p->log;
+    out_reserve(o);
+    out_text(o, out ? "out," : "in,");
+    out_number(o, tick, 0);
+    out_text(o, ",");
+    out_number(o, (double)tick * p->o.tick_ms * 1e-3, 3);
+    out_text(o, ",");
+    out_number(o, w, 0);
+    out_text(o, ",");
     if (out) {
-        log_number(p, r.stale ? 1 : 0, 0);
-        log_text(p, ",");
+        out_number(o, r.stale ? 1 : 0, 0);
+        out_text(o, ",");
         if (r.input_age_ticks != UINT32_MAX) {
-            log_number(p, r.input_age_ticks, 0);
+            out_number(o, r.input_age_ticks, 0);
         }
     } else {
-        log_text(p, ",");
+        out_text(o, ",");
     }
     const tire_input_t *in = &r.input;
     const double inputs[4] = {(double)in->ground_speed_mps, (double)in->wheel_speed_radps, (double)in->load_n,
                               (double)in->pressure_kpa};
-    static const unsigned in_decimals[4] = {6, 6, 3, 3};
+    static const unsigned in_decimals[4] = {9, 9, 3, 3}; /* speeds as the float the node used, for a simulator to reread */
     for (unsigned k = 0; k < 4; k++) {
-        log_text(p, ",");
-        log_number(p, inputs[k], in_decimals[k]);
+        out_text(o, ",");
+        out_number(o, inputs[k], in_decimals[k]);
     }
-    log_text(p, ",");
+    out_text(o, ",");
     if (in->drive_torque_valid) {
-        log_number(p, (double)in->drive_torque_nm, 3);
+        out_number(o, (double)in->drive_torque_nm, 3);
     }
-    const tire_output_t *o = &r.output;
-    const double v[7] = {(double)o->drawbar_pull_n, (double)o->vertical_force_n, (double)o->wheel_torque_nm,
-                         (double)o->motion_resistance_n, (double)o->rolling_resistance_torque_nm,
-                         (double)o->sinkage_m * 1000.0, (double)o->slip};
+    const tire_output_t *y = &r.output;
+    const double v[7] = {(double)y->drawbar_pull_n, (double)y->vertical_force_n, (double)y->wheel_torque_nm,
+                         (double)y->motion_resistance_n, (double)y->rolling_resistance_torque_nm,
+                         (double)y->sinkage_m * 1000.0, (double)y->slip};
     static const unsigned decimals[7] = {3, 3, 3, 3, 3, 4, 5};
     for (unsigned k = 0; k < 7; k++) {
-        log_text(p, ",");
+        out_text(o, ",");
         if (out) {
-            log_number(p, v[k], decimals[k]);
+            out_number(o, v[k], decimals[k]);
         }
     }
-    log_text(p, ",");
+    out_text(o, ",");
     if (out) {
-        log_number(p, o->status, 0);
-        log_text(p, ",");
-        log_number(p, r.can_status, 0);
+        out_number(o, y->status, 0);
+        out_text(o, ",");
+        out_number(o, r.can_status, 0);
     } else {
-        log_text(p, ",");
+        out_text(o, ",");
     }
-    log_text(p, "\n");
+    out_text(o, "\n");
 }
 
 /* ---------------------------------------------------------- frames --- */
 
+/* --rx-log: the frame as a candump -L line, stamped with the tick it takes effect. */
+static void rx_row(port_t *p, const tire_can_frame_t *f)
+{
+    out_t *o = &p->rx;
+    if (o->fd < 0) {
+        return;
+    }
+    out_reserve(o);
+    out_text(o, "(");
+    out_number(o, (double)(tire_node_ticks(&p->node) + 1U) * p->o.tick_ms * 1e-3, 6);
+    out_text(o, ") ");
+    out_text(o, p->o.iface);
+    out_text(o, " ");
+    out_hex(o, f->id, f->extended ? 8U : 3U);
+    out_text(o, "#");
+    for (unsigned k = 0; k < f->dlc && k < 8U; k++) {
+        out_hex(o, f->data[k], 2U);
+    }
+    out_text(o, "\n");
+}
+
 static void receive(port_t *p, const tire_can_frame_t *f)
 {
     uint32_t w = 0;
+    rx_row(p, f);
     if (tire_node_receive(&p->node, f, &w) == TIRE_NODE_IN_WHEEL) {
         log_row(p, false, tire_node_ticks(&p->node) + 1U, w); /* the next tick steps with it */
     }
@@ -373,28 +459,85 @@ static tire_node_tx_t socket_send(void *context, const tire_can_frame_t *frame)
     return (w < 0 && (errno == EAGAIN || errno == ENOBUFS)) ? TIRE_NODE_TX_BUSY : TIRE_NODE_TX_LOST;
 }
 
-static void drain_socket(port_t *p)
+static int64_t clock_ns(clockid_t clock)
 {
-    struct can_frame f;
+    struct timespec ts;
+    clock_gettime(clock, &ts);
+    return ((int64_t)ts.tv_sec * 1000000000LL) + ts.tv_nsec;
+}
+
+/* Every frame waiting on the socket (up to RX_PENDING), with the time the
+ * kernel received it, moved from CLOCK_REALTIME (SO_TIMESTAMPNS) to
+ * CLOCK_MONOTONIC, the tick's clock. */
+static void read_frames(port_t *p)
+{
+    const int64_t real_to_mono = clock_ns(CLOCK_MONOTONIC) - clock_ns(CLOCK_REALTIME);
+    struct can_frame f[RX_BATCH];
+    struct iovec iov[RX_BATCH];
+    struct mmsghdr msgs[RX_BATCH];
+    /* room for one SCM_TIMESTAMPNS each, in words so the headers are aligned */
+    uint64_t control[RX_BATCH][(CMSG_SPACE(sizeof(struct timespec)) + 7U) / 8U];
     for (;;) {
-        const ssize_t r = read(p->sock, &f, sizeof f);
-        if (r == (ssize_t)sizeof f) {
-            if ((f.can_id & CAN_ERR_FLAG) != 0U) {
+        const size_t room = RX_PENDING - p->pending_count;
+        const unsigned batch = (room < RX_BATCH) ? (unsigned)room : RX_BATCH;
+        if (batch == 0U) {
+            break; /* the rest waits for the next pass */
+        }
+        memset(msgs, 0, sizeof msgs);
+        for (unsigned k = 0; k < batch; k++) {
+            iov[k].iov_base = &f[k];
+            iov[k].iov_len = sizeof f[k];
+            msgs[k].msg_hdr.msg_iov = &iov[k];
+            msgs[k].msg_hdr.msg_iovlen = 1;
+            msgs[k].msg_hdr.msg_control = control[k];
+            msgs[k].msg_hdr.msg_controllen = sizeof control[k];
+        }
+        const int n = recvmmsg(p->sock, msgs, batch, MSG_DONTWAIT, NULL);
+        if (n < 0 && errno == EINTR) {
+            continue;
+        }
+        if (n <= 0) {
+            break; /* EAGAIN: all read; ENETDOWN while the interface is down: nothing to read, keep going */
+        }
+        for (int k = 0; k < n; k++) {
+            if (msgs[k].msg_len != sizeof f[k]) {
+                continue;
+            }
+            if ((f[k].can_id & CAN_ERR_FLAG) != 0U) {
                 p->error_frames++;
                 continue;
             }
-            tire_can_frame_t frame;
-            frame.extended = (f.can_id & CAN_EFF_FLAG) != 0U;
-            frame.id = f.can_id & (frame.extended ? CAN_EFF_MASK : CAN_SFF_MASK);
-            frame.dlc = f.can_dlc;
-            memcpy(frame.data, f.data, sizeof frame.data);
-            receive(p, &frame);
-        } else if (r < 0 && errno == EINTR) {
-            continue;
-        } else {
-            break; /* EAGAIN: drained; ENETDOWN while the interface is down: nothing to read, keep going */
+            int64_t mono_ns = clock_ns(CLOCK_MONOTONIC); /* no timestamp: now */
+            for (struct cmsghdr *c = CMSG_FIRSTHDR(&msgs[k].msg_hdr); c != NULL; c = CMSG_NXTHDR(&msgs[k].msg_hdr, c)) {
+                if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMPNS) {
+                    struct timespec ts;
+                    memcpy(&ts, CMSG_DATA(c), sizeof ts);
+                    mono_ns = ((int64_t)ts.tv_sec * 1000000000LL) + ts.tv_nsec + real_to_mono;
+                }
+            }
+            pending_t *q = &p->pending[p->pending_count++];
+            q->mono_ns = mono_ns;
+            q->frame.extended = (f[k].can_id & CAN_EFF_FLAG) != 0U;
+            q->frame.id = f[k].can_id & (q->frame.extended ? CAN_EFF_MASK : CAN_SFF_MASK);
+            q->frame.dlc = f[k].can_dlc;
+            memcpy(q->frame.data, f[k].data, sizeof q->frame.data);
+        }
+        if ((unsigned)n < batch) {
+            break;
         }
     }
+}
+
+/* Hands the node the pending frames received up to until_ns, in order. */
+static void deliver(port_t *p, int64_t until_ns)
+{
+    size_t k = 0;
+    while (k < p->pending_count && p->pending[k].mono_ns <= until_ns) {
+        receive(p, &p->pending[k].frame);
+        k++;
+    }
+    memmove(p->pending, p->pending + k, (p->pending_count - k) * sizeof p->pending[0]);
+    p->pending_count -= k;
 }
 
 /* ---------------------------------------------------------- replay --- */
@@ -435,7 +578,13 @@ static logged_frame_t *read_log(const char *path, size_t *count)
             fprintf(stderr, "tirenode: %s:%lu: line longer than 254 characters\n", path, line_no);
             exit(1);
         }
-        if (line[strspn(line, " \t\r\n")] == '\0') {
+        unsigned long dropped = 0;
+        if (line[strspn(line, " \t\r\n")] == '\0' || candump_is_detail_line(line)) {
+            continue;
+        }
+        if (candump_dropped(line, &dropped)) {
+            fprintf(stderr, "tirenode: %s:%lu: the capture lost %lu frames here: the replay runs without them\n", path,
+                    line_no, dropped);
             continue;
         }
         candump_frame_t f;
@@ -486,17 +635,18 @@ static logged_frame_t *read_log(const char *path, size_t *count)
 }
 
 /* Tick k happens at origin + k * tick, after every frame logged up to that
- * time; origin is one tick before the first frame. As on the bare-metal
- * port: frames, tick, transmit. */
+ * time; origin is --replay-t0, or one tick before the first frame. As on the bare-metal
+ * port: the claim before the first tick, then frames, tick, transmit. */
 static uint64_t replay(port_t *p)
 {
     size_t n = 0;
     logged_frame_t *frames = read_log(p->o.replay, &n);
     const double tick_s = p->o.tick_ms * 1e-3;
-    p->replay_origin_s = frames[0].t_s - tick_s;
+    p->replay_origin_s = isnan(p->o.replay_t0_s) ? frames[0].t_s - tick_s : p->o.replay_t0_s;
     const double span_s = (p->o.duration_s > 0.0) ? p->o.duration_s : frames[n - 1].t_s - p->replay_origin_s;
     const uint64_t ticks = (uint64_t)llround(span_s / tick_s);
     size_t next = 0;
+    tire_node_transmit(&p->node, replay_send, p);
     for (uint64_t k = 1; k <= ticks; k++) {
         const long long now_us = (long long)(k * p->o.tick_ms * 1000ULL);
         while (next < n && llround((frames[next].t_s - p->replay_origin_s) * 1e6) <= now_us) {
@@ -537,8 +687,10 @@ static int open_socket(const node_options_t *o)
         filters = 1;
     }
     const can_err_mask_t err_mask = CAN_ERR_MASK;
+    const int on = 1; /* receive timestamps: each frame goes to the tick it came before */
     if (setsockopt(s, SOL_CAN_RAW, CAN_RAW_FILTER, filter, (socklen_t)(filters * sizeof filter[0])) != 0 ||
-        setsockopt(s, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err_mask, sizeof err_mask) != 0) {
+        setsockopt(s, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err_mask, sizeof err_mask) != 0 ||
+        setsockopt(s, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on) != 0) {
         fprintf(stderr, "tirenode: setsockopt: %s\n", strerror(errno));
         exit(1);
     }
@@ -576,6 +728,41 @@ static void go_realtime(void)
     }
 }
 
+/* One pass of the loop for any event: the ticks that are due (a late
+ * wake-up counts its missed ticks as deadline misses and steps them, at most
+ * CATCH_UP, so the model's time keeps to the bus's). Each frame goes to the
+ * node before the first tick whose deadline is after the kernel received it,
+ * as if the tick had come on time; each tick's frames are handed over at once
+ * (so an output cycle inside a catch-up is not replaced by the next before
+ * it is sent); then what is still due, as the answer to a request that came
+ * alone. False at the end of --duration-s. */
+static bool service(port_t *p, int tfd, uint64_t *ticks, uint64_t max_ticks)
+{
+    const int64_t period_ns = (int64_t)p->o.tick_ms * 1000000LL;
+    uint64_t expirations = 0;
+    if (read(tfd, &expirations, sizeof expirations) != (ssize_t)sizeof expirations) {
+        expirations = 0; /* EAGAIN: no tick due */
+    }
+    if (expirations > 0U) {
+        tire_node_add_deadline_misses(&p->node, (uint32_t)(expirations - 1U));
+    }
+    read_frames(p);
+    const uint64_t steps = (expirations < CATCH_UP) ? expirations : CATCH_UP;
+    p->next_deadline_ns += (int64_t)(expirations - steps) * period_ns; /* ticks beyond CATCH_UP are lost */
+    bool running = true;
+    for (uint64_t k = 0; k < steps && running; k++) {
+        deliver(p, p->next_deadline_ns);
+        tick(p);
+        tire_node_transmit(&p->node, socket_send, p);
+        p->next_deadline_ns += period_ns;
+        (*ticks)++;
+        running = !(max_ticks > 0U && *ticks >= max_ticks);
+    }
+    deliver(p, INT64_MAX); /* after the last deadline that passed: for the next tick */
+    tire_node_transmit(&p->node, socket_send, p);
+    return running;
+}
+
 /* The socket loop until SIGINT/SIGTERM or --duration-s; the signal's number, or 0. */
 static int run_bus(port_t *p)
 {
@@ -594,11 +781,6 @@ static int run_bus(port_t *p)
     if (sfd < 0 || tfd < 0 || ep < 0) {
         die("cannot set up the event loop: %s", strerror(errno), 1);
     }
-    struct itimerspec its;
-    memset(&its, 0, sizeof its);
-    its.it_interval.tv_nsec = (long)p->o.tick_ms * 1000000L;
-    its.it_value = its.it_interval;
-    timerfd_settime(tfd, 0, &its, NULL);
     struct epoll_event ev;
     memset(&ev, 0, sizeof ev);
     ev.events = EPOLLIN;
@@ -608,6 +790,13 @@ static int run_bus(port_t *p)
     epoll_ctl(ep, EPOLL_CTL_ADD, tfd, &ev);
     ev.data.fd = sfd;
     epoll_ctl(ep, EPOLL_CTL_ADD, sfd, &ev);
+    tire_node_transmit(&p->node, socket_send, p); /* the address claim, before the first tick */
+    struct itimerspec its;
+    memset(&its, 0, sizeof its);
+    its.it_interval.tv_nsec = (long)p->o.tick_ms * 1000000L;
+    its.it_value = its.it_interval;
+    p->next_deadline_ns = clock_ns(CLOCK_MONOTONIC) + (int64_t)its.it_value.tv_nsec;
+    timerfd_settime(tfd, 0, &its, NULL);
     const uint64_t max_ticks = (p->o.duration_s > 0.0) ? (uint64_t)(p->o.duration_s * 1000.0 / p->o.tick_ms) : 0U;
     uint64_t ticks = 0;
     bool running = true;
@@ -615,33 +804,20 @@ static int run_bus(port_t *p)
     while (running) {
         struct epoll_event events[4];
         const int ne = epoll_wait(ep, events, 4, 100);
+        bool io = false;
         for (int e = 0; e < ne; e++) {
-            const int fd = events[e].data.fd;
-            if (fd == p->sock) {
-                drain_socket(p);
-                tire_node_transmit(&p->node, socket_send, p); /* answers to requests and claims go out at once */
-            } else if (fd == tfd) {
-                uint64_t expirations = 0;
-                if (read(tfd, &expirations, sizeof expirations) == (ssize_t)sizeof expirations && expirations > 0U) {
-                    /* A late wake-up is a deadline miss; the missed ticks are caught
-                     * up (at most CATCH_UP) so the model's time keeps to the bus's. */
-                    tire_node_add_deadline_misses(&p->node, (uint32_t)(expirations - 1U));
-                    drain_socket(p); /* frames that came while the tick was late belong to it */
-                    const uint64_t steps = (expirations < CATCH_UP) ? expirations : CATCH_UP;
-                    for (uint64_t k = 0; k < steps && running; k++) {
-                        tick(p);
-                        ticks++;
-                        running = !(max_ticks > 0U && ticks >= max_ticks);
-                    }
-                    tire_node_transmit(&p->node, socket_send, p);
-                }
-            } else if (fd == sfd) {
+            if (events[e].data.fd == sfd) {
                 struct signalfd_siginfo si;
                 if (read(sfd, &si, sizeof si) == (ssize_t)sizeof si) {
                     exit_signal = (int)si.ssi_signo;
                     running = false;
                 }
+            } else {
+                io = true;
             }
+        }
+        if (io && running) {
+            running = service(p, tfd, &ticks, max_ticks);
         }
     }
     close(p->sock);
@@ -661,13 +837,8 @@ int main(int argc, char **argv)
 {
     port_t *p = &port;
     parse(argc, argv, &p->o);
-    p->log_fd = -1;
-    if (p->o.log != NULL) {
-        p->log_fd = open(p->o.log, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-        if (p->log_fd < 0 || write(p->log_fd, log_header, sizeof log_header - 1U) < 0) {
-            die("--log: cannot write '%s'", p->o.log, 1);
-        }
-    }
+    out_open(&p->log, p->o.log, log_header);
+    out_open(&p->rx, p->o.rx_log, "");
     tire_node_config_t cfg;
     node_config(&p->o, &cfg);
     if (tire_node_init(&p->node, &cfg) != TIRE_OK) {
@@ -686,10 +857,8 @@ int main(int argc, char **argv)
                 p->o.wheels, p->o.tick_ms, p->o.out_ms, link_names[p->o.model], tire_soil_name(p->o.soil), ids);
     }
     const int exit_signal = (p->o.replay != NULL) ? (replay(p), 0) : run_bus(p);
-    log_flush(p);
-    if (p->log_fd >= 0) {
-        close(p->log_fd);
-    }
+    out_close(&p->log);
+    out_close(&p->rx);
     static const char *const claim_states[3] = {"claiming", "claimed", "cannot claim"};
     char address[64] = "11-bit";
     if (cfg.ids.j1939) {

@@ -1,7 +1,8 @@
 /*
  * tireplay - plays a vehicle-mode scenario CSV (tools/scenario.h) onto a CAN
  * bus as TireWheelState and TireWheelAux frames, with alive counters and
- * CRC, at the scenario's timing (absolute CLOCK_MONOTONIC deadlines).
+ * CRC, at the scenario's timing (absolute CLOCK_MONOTONIC deadlines); the
+ * frames of one time in one sendmmsg.
  */
 #define _GNU_SOURCE
 
@@ -25,14 +26,19 @@ static const char usage[] =
     "  --iface NAME      CAN interface (default vcan0)\n"
     "  --ids             identifier scheme of the node (default j1939)\n"
     "  --sa N            J1939 source address of the player, the vehicle (default 0x27)\n"
-    "  --base-id N       11-bit scheme: the node's first identifier, 0 .. 0x7C0 (default 0x300)\n";
+    "  --base-id N       11-bit scheme: the node's first identifier, 0 .. 0x7C0 (default 0x300)\n"
+    "  --dump FILE       no bus: write the frames as a candump -L log at the scenario's times\n"
+    "                    (- for stdout), for tirenode --replay\n";
 
 static const char *const can_opts[] = {"--ids", "--sa", "--base-id", NULL};
+
+#define BATCH_ROWS 16U /* rows of one time sent together (4 wheels in a scenario) */
 
 int main(int argc, char **argv)
 {
     const char *scenario = NULL;
     const char *iface = "vcan0";
+    const char *dump = NULL;
     can_options_t can;
     can_options_default(&can);
     can.ids.source_address = CAN_OPTIONS_VEHICLE_SA;
@@ -54,6 +60,8 @@ int main(int argc, char **argv)
             scenario = val;
         } else if (strcmp(opt, "--iface") == 0) {
             iface = val;
+        } else if (strcmp(opt, "--dump") == 0) {
+            dump = val;
         } else {
             fprintf(stderr, "tireplay: unknown option '%s'\n%s", opt, usage);
             return 2;
@@ -88,61 +96,104 @@ int main(int argc, char **argv)
         rows[n_rows++] = next;
     }
     scenario_close(&r);
-    const int s = socket(PF_CAN, SOCK_RAW, CAN_RAW);
-    if (s < 0) {
-        fprintf(stderr, "tireplay: no CAN in this kernel (socket: %s)\n", strerror(errno));
-        free(rows);
-        return 1;
-    }
-    struct sockaddr_can addr;
-    memset(&addr, 0, sizeof addr);
-    addr.can_family = AF_CAN;
-    addr.can_ifindex = (int)if_nametoindex(iface);
-    if (addr.can_ifindex == 0 || bind(s, (struct sockaddr *)&addr, sizeof addr) != 0) {
-        fprintf(stderr, "tireplay: cannot use interface '%s': %s\n", iface, strerror(errno));
-        free(rows);
-        close(s);
-        return 1;
+    FILE *out = NULL;
+    int s = -1;
+    if (dump != NULL) {
+        out = (strcmp(dump, "-") == 0) ? stdout : fopen(dump, "w");
+        if (out == NULL) {
+            fprintf(stderr, "tireplay: --dump: cannot write '%s': %s\n", dump, strerror(errno));
+            free(rows);
+            return 1;
+        }
+    } else {
+        s = socket(PF_CAN, SOCK_RAW, CAN_RAW);
+        if (s < 0) {
+            fprintf(stderr, "tireplay: no CAN in this kernel (socket: %s)\n", strerror(errno));
+            free(rows);
+            return 1;
+        }
+        struct sockaddr_can addr;
+        memset(&addr, 0, sizeof addr);
+        addr.can_family = AF_CAN;
+        addr.can_ifindex = (int)if_nametoindex(iface);
+        if (addr.can_ifindex == 0 || bind(s, (struct sockaddr *)&addr, sizeof addr) != 0) {
+            fprintf(stderr, "tireplay: cannot use interface '%s': %s\n", iface, strerror(errno));
+            free(rows);
+            close(s);
+            return 1;
+        }
     }
     uint8_t counter[SCENARIO_WHEELS][2] = {{0}};
     struct timespec start;
     clock_gettime(CLOCK_MONOTONIC, &start);
     unsigned long frames = 0;
     unsigned long drops = 0;
-    for (size_t i = 0; i < n_rows; i++) {
-        const scenario_row_t row = rows[i];
+    /* the frames of all rows with one time go out in one sendmmsg: a loaded
+     * machine (a HIL in User-Mode Linux) pays per system call */
+    struct can_frame batch[2 * BATCH_ROWS];
+    struct iovec iov[2 * BATCH_ROWS];
+    struct mmsghdr msgs[2 * BATCH_ROWS];
+    for (size_t i = 0; i < n_rows;) {
+        const double t_s = rows[i].t_s;
         /* sleep until start + t_s */
         struct timespec at = start;
-        const long long ns = (long long)(row.t_s * 1e9);
+        const long long ns = (long long)(t_s * 1e9);
         at.tv_sec += (time_t)(ns / 1000000000LL);
         at.tv_nsec += (long)(ns % 1000000000LL);
         if (at.tv_nsec >= 1000000000L) {
             at.tv_sec++;
             at.tv_nsec -= 1000000000L;
         }
-        while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &at, NULL) == EINTR) {
+        while (out == NULL && clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &at, NULL) == EINTR) {
         }
-        const tire_input_t *in = &row.input;
-        const tire_real_t state[3] = {in->wheel_speed_radps, in->ground_speed_mps, in->load_n};
-        const tire_real_t aux[2] = {in->drive_torque_nm, in->pressure_kpa};
-        const bool aux_avail[2] = {in->drive_torque_valid, true};
-        struct can_frame f[2];
-        memset(f, 0, sizeof f);
-        tire_can_pack(&ids, TIRE_MSG_WHEEL_STATE, row.wheel, counter[row.wheel][0]++, 0xFU, state, NULL, f[0].data, NULL);
-        tire_can_pack(&ids, TIRE_MSG_WHEEL_AUX, row.wheel, counter[row.wheel][1]++, 0xFU, aux, aux_avail, f[1].data, NULL);
-        for (unsigned k = 0; k < 2; k++) {
-            const uint32_t id = tire_can_id(&ids, k == 0 ? TIRE_MSG_WHEEL_STATE : TIRE_MSG_WHEEL_AUX, row.wheel);
-            f[k].can_id = ids.j1939 ? (id | CAN_EFF_FLAG) : id;
-            f[k].can_dlc = TIRE_CAN_DLC;
-            if (write(s, &f[k], sizeof f[k]) == (ssize_t)sizeof f[k]) {
-                frames++;
-            } else {
-                drops++; /* ENOBUFS under a flood: the next row brings fresh values */
+        unsigned n = 0;
+        memset(batch, 0, sizeof batch);
+        memset(msgs, 0, sizeof msgs);
+        for (; i < n_rows && !(rows[i].t_s > t_s) && n < 2 * BATCH_ROWS; i++) { /* times never decrease */
+            const scenario_row_t *row = &rows[i];
+            const tire_input_t *in = &row->input;
+            const tire_real_t state[3] = {in->wheel_speed_radps, in->ground_speed_mps, in->load_n};
+            const tire_real_t aux[2] = {in->drive_torque_nm, in->pressure_kpa};
+            const bool aux_avail[2] = {in->drive_torque_valid, true};
+            static const tire_msg_t msg[2] = {TIRE_MSG_WHEEL_STATE, TIRE_MSG_WHEEL_AUX};
+            for (unsigned k = 0; k < 2; k++, n++) {
+                struct can_frame *f = &batch[n];
+                const uint32_t id = tire_can_id(&ids, msg[k], row->wheel);
+                f->can_id = ids.j1939 ? (id | CAN_EFF_FLAG) : id;
+                f->can_dlc = TIRE_CAN_DLC;
+                tire_can_pack(&ids, msg[k], row->wheel, counter[row->wheel][k]++, 0xFU, k == 0 ? state : aux,
+                              k == 0 ? NULL : aux_avail, f->data, NULL);
+                iov[n].iov_base = f;
+                iov[n].iov_len = sizeof *f;
+                msgs[n].msg_hdr.msg_iov = &iov[n];
+                msgs[n].msg_hdr.msg_iovlen = 1;
             }
         }
+        int sent = 0;
+        if (out != NULL) {
+            for (unsigned k = 0; k < n; k++) {
+                fprintf(out, "(%.6f) %s %0*X#", t_s, iface, ids.j1939 ? 8 : 3, (unsigned)(batch[k].can_id & CAN_EFF_MASK));
+                for (unsigned b = 0; b < batch[k].can_dlc; b++) {
+                    fprintf(out, "%02X", batch[k].data[b]);
+                }
+                fprintf(out, "\n");
+            }
+            sent = (int)n;
+        } else {
+            sent = sendmmsg(s, msgs, n, 0);
+        }
+        const unsigned ok = (sent > 0) ? (unsigned)sent : 0U;
+        frames += ok;
+        drops += n - ok; /* ENOBUFS under a flood: the next row brings fresh values */
     }
     free(rows);
-    close(s);
-    fprintf(stderr, "tireplay: %lu frames sent, %lu not sent\n", frames, drops);
+    if (s >= 0) {
+        close(s);
+    }
+    if (out != NULL && (ferror(out) || (out != stdout && fclose(out) != 0))) {
+        fprintf(stderr, "tireplay: --dump: cannot write '%s'\n", dump);
+        return 1;
+    }
+    fprintf(stderr, "tireplay: %lu frames %s, %lu not sent\n", frames, (out != NULL) ? "written" : "sent", drops);
     return 0;
 }

@@ -62,7 +62,7 @@ host_vcan_ready() {
         # Creating an interface needs root; left in place afterwards so
         # concurrent runs never delete it under each other's feet.
         [ "$(id -u)" = 0 ] || return 1
-        local mp; mp=$(find_tool modprobe) && "$mp" -q vcan 2>/dev/null
+        local mp; mp=$(find_tool modprobe) && "$mp" -q vcan 2>/dev/null && "$mp" -q can-j1939 2>/dev/null
         "$ip" link add dev vcan0 type vcan 2>/dev/null ||
             "$ip" link show dev vcan0 >/dev/null 2>&1 || return 1  # lost a race?
     fi
@@ -100,9 +100,10 @@ uml_ver=$("$kernel" --version 2>/dev/null | head -n1)
 moddir=${UML_MODULES:-/usr/lib/uml/modules/$uml_ver}
 [ -d "$moddir" ] || die 2 "UML module tree '$moddir' missing; install the Debian packages: $PKGS"
 
-# Load order matters: can-raw needs can, vcan needs can-dev.
+# Load order matters: can-raw and can-j1939 (the kernel's J1939 stack, for
+# j1939acd as a test peer) need can, vcan needs can-dev.
 mods=()
-for m in can can-raw can-dev vcan; do
+for m in can can-raw can-j1939 can-dev vcan; do
     f=$(find "$moddir" \( -name "$m.ko" -o -name "$m.ko.*" \) -print -quit 2>/dev/null)
     [ -n "$f" ] || die 2 "UML module $m.ko not found under $moddir; install the Debian packages: $PKGS"
     mods+=("$f")

@@ -59,7 +59,7 @@ for pair in "${models[@]}"; do
     status=$(grep -c ' 18FF2[4-7]8A#' "$tmp/fw-$tag.txt")
     diff "$tmp/fw-$tag.txt" "$tmp/linux-$tag.txt" >"$tmp/diff.txt"
     d=$?
-    [ "$d" -eq 0 ] && [ "$n" -gt 400 ] && [ "$status" -gt 200 ] && [ "$(head -1 "$tmp/fw-$tag.txt")" = "1 18EEFF8A#00000000000000A0" ]
+    [ "$d" -eq 0 ] && [ "$n" -gt 400 ] && [ "$status" -gt 200 ] && [ "$(head -1 "$tmp/fw-$tag.txt")" = "0 18EEFF8A#00000000000000A0" ]
     result "golden scenario, $tag link: the Linux node (tirenode --replay) sends the firmware's $n frames, claim first, $status status bytes equal" $?
     [ "$d" -eq 0 ] || head -5 "$tmp/diff.txt"
 done
