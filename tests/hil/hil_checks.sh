@@ -69,20 +69,59 @@ steady 1.5 "$tmp/steady15.csv"
 FILTER="vcan0,18FF2000:03FFF000,18FF3000:03FFF000,18FF4000:03FFF000,18EE0000:03FF0000,18EA0000:03FF0000"
 capture() { candump -L -t A -d -r 8388608 "$@" 2>/dev/null; }
 lost_in() { awk '$1 == "DROPCOUNT:" { n += $3 } END { print n + 0 }' "$@"; }
-capture "$FILTER" >"$tmp/bus.log" &
-dump=$!
-sleep 0.3
+# A starved capture may lag seconds behind the bus; taking the link down (or
+# killing it) would lose what it has not read yet. Wait (up to 20 s) until
+# its file holds a frame stamped after `mark`: the node's status frames come
+# every 100 ms.
+caught_up() { # file mark
+    local since
+    since=$(at "$2")
+    for _ in $(seq 200); do
+        tail -n 1 "$1" | awk -v s="$since" '{ exit !(substr($1, 2, length($1) - 2) + 0 >= s) }' && return 0
+        sleep 0.1
+    done
+    echo "  the capture $1 did not catch up with the bus in 20 s"
+}
+# Waits on what happens, not on fixed sleeps: on a starved machine starting a
+# program alone can take a second.
+receivers() { cat /proc/net/can/rcvlist_* 2>/dev/null | grep -c ' raw$'; }
+start_capture() { # filter file: candump in the background ($dump), once its socket is bound
+    local before
+    before=$(receivers)
+    capture "$1" >"$2" &
+    dump=$!
+    for _ in $(seq 200); do [ "$(receivers)" -gt "$before" ] && return 0; sleep 0.05; done
+    echo "  candump did not bind in 10 s"
+}
+wait_for() { # file pattern [count]: until the capture holds count (1) frames matching pattern, at most 30 s
+    for _ in $(seq 300); do
+        [ "$(grep -c -- "$2" "$1")" -ge "${3:-1}" ] && return 0
+        sleep 0.1
+    done
+    echo "  waited 30 s in vain for $2 in ${1##*/}"
+}
+# After the last sender stopped: wait (up to 20 s) until the capture file stops growing.
+settled() { # file
+    local before=-1 now
+    for _ in $(seq 40); do
+        now=$(wc -c <"$1")
+        [ "$now" -eq "$before" ] && return 0
+        before=$now
+        sleep 0.5
+    done
+}
+start_capture "$FILTER" "$tmp/bus.log"
 mark node_start
 NODE_OPTS=(--model lssvm --vehicle-sa 0x27)
 "$BUILD/tirenode" --iface vcan0 "${NODE_OPTS[@]}" --log "$tmp/node.csv" --rx-log "$tmp/rx.log" 2>"$tmp/node.err" &
 node=$!
-sleep 0.6
+wait_for "$tmp/bus.log" '18FF308A#' # the claim stood: status frames
 cansend vcan0 18EAFF27#00EE00 # Request for PGN 60928 to all
-sleep 0.1
+wait_for "$tmp/bus.log" '18EEFF8A#' 2
 cansend vcan0 18EA8A27#00EE00 # to the node
-sleep 0.1
+wait_for "$tmp/bus.log" '18EEFF8A#' 3
 cansend vcan0 18EA9027#00EE00 # to another node: not answered
-sleep 0.1
+sleep 0.3
 mark requests_end
 mark play1_start
 "$BUILD/tireplay" --scenario tools/scenarios/field_pass.csv 2>"$tmp/play1.err" &
@@ -115,27 +154,28 @@ wait $flood 2>/dev/null
 wait $play
 mark play2_end
 sleep 0.3
+caught_up "$tmp/bus.log" play2_end
 ip link set vcan0 down # candump ends here ("network is down"): a second capture follows
 sleep 0.5
 ip link set vcan0 up
 mark link_up
 wait $dump 2>/dev/null
-capture "$FILTER" >"$tmp/bus2.log" &
-dump=$!
-sleep 0.2
+start_capture "$FILTER" "$tmp/bus2.log"
 "$BUILD/tireplay" --scenario "$tmp/steady15.csv" 2>"$tmp/play3.err"
 mark play3_end
 # j1939acd (kernel J1939 stack) claims 0x8A with NAME 0x1234, lower than the node's: the node moves
 j1939acd -r 0x80-0x8f -a 0x8a 0000000000001234 vcan0 >"$tmp/acd.out" 2>&1 &
 acd=$!
-sleep 2.5
+wait_for "$tmp/bus2.log" '18EEFF8B#00000000000000A0' # the node's move
+wait_for "$tmp/bus2.log" '18FF308B#' 15                 # 250 ms later its traffic from 0x8B: three status bursts
 mark contention_end
 kill $acd 2>/dev/null
 wait $acd 2>/dev/null
+caught_up "$tmp/bus2.log" contention_end
 kill -TERM $node
 wait $node
 node_rc=$?
-sleep 0.2
+settled "$tmp/bus2.log"
 kill $dump 2>/dev/null
 wait $dump 2>/dev/null
 
@@ -265,17 +305,18 @@ result "every node frame passes the CRC; counter jumps only where the node count
 for f in play1 play2 play3; do sed "s/^/  $f: /" "$tmp/$f.err"; done
 
 # --- a node that cannot move: Cannot Claim, then silence ----------------------------------------
-capture "$FILTER" >"$tmp/fixed.log" &
-dump=$!
-sleep 0.2
-"$BUILD/tirenode" --iface vcan0 --wheels 1 --model baseline --name aac=0,identity=7 --duration-s 2.5 2>"$tmp/fixed.err" &
+start_capture "$FILTER" "$tmp/fixed.log"
+"$BUILD/tirenode" --iface vcan0 --wheels 1 --model baseline --name aac=0,identity=7 2>"$tmp/fixed.err" &
 node=$!
-sleep 0.6
+wait_for "$tmp/fixed.log" '18FF308A#' # the claim stood
 cansend vcan0 18EEFF8A#0100000000000000 # NAME 1 claims 0x8A
-sleep 0.5
+wait_for "$tmp/fixed.log" '18EEFFFE#0700000000000020'
+sleep 0.5 # silence from 0x8A meanwhile
 cansend vcan0 18EAFF27#00EE00 # a Request: answered with Cannot Claim after 0-153 ms
+wait_for "$tmp/fixed.log" '18EEFFFE#0700000000000020' 2
+kill -TERM $node
 wait $node
-sleep 0.2
+settled "$tmp/fixed.log"
 kill $dump 2>/dev/null
 wait $dump 2>/dev/null
 read -r cc_first cc_after cc_answer <<<"$(awk "$from_sa $t_of"' $3 == "18EEFF8A#0100000000000000" { c = t() }
@@ -290,15 +331,16 @@ echo "  not arbitrary-address capable: Cannot Claim at ${cc_first:-never}, $cc_a
 result "a node that is not arbitrary-address capable answers a lower NAME with Cannot Claim from 254 and falls silent; a Request gets Cannot Claim" $?
 
 # --- 11-bit mode end to end ------------------------------------------------------------------
-capture vcan0,500:7C0 >"$tmp/bus11.log" &
-dump=$!
-sleep 0.2
-"$BUILD/tirenode" --iface vcan0 --ids 11bit --base-id 0x500 --model lssvm --log "$tmp/node11.csv" --duration-s 2.5 2>"$tmp/node11.err" &
+start_capture vcan0,500:7C0 "$tmp/bus11.log"
+"$BUILD/tirenode" --iface vcan0 --ids 11bit --base-id 0x500 --model lssvm --log "$tmp/node11.csv" 2>"$tmp/node11.err" &
 node=$!
-sleep 0.3
+wait_for "$tmp/bus11.log" ' 520#' # the node runs: its status frames
 "$BUILD/tireplay" --ids 11bit --base-id 0x500 --scenario "$tmp/steady15.csv" 2>"$tmp/play11.err"
+sleep 0.2
+kill -TERM $node
 wait $node
 node11_rc=$?
+settled "$tmp/bus11.log"
 kill $dump 2>/dev/null
 wait $dump 2>/dev/null
 "$BUILD/tire-candecode" --11bit --base-id 0x500 <"$tmp/bus11.log" >"$tmp/bus11.csv" 2>/dev/null
