@@ -139,7 +139,7 @@ bool can_option(const char *prog, const char *const *accepted, const char *opt, 
     return true;
 }
 
-const char *can_option_help(const char *opt)
+void can_options_help(FILE *f, const char *const *accepted)
 {
     static const struct {
         const char *opt;
@@ -155,9 +155,8 @@ const char *can_option_help(const char *opt)
                    "                      (default 2), aac (arbitrary-address capable, default 1); others 0\n"},
     };
     for (size_t k = 0; k < sizeof help / sizeof help[0]; k++) {
-        if (strcmp(help[k].opt, opt) == 0) {
-            return help[k].help;
+        if (listed(accepted, help[k].opt)) {
+            fputs(help[k].help, f);
         }
     }
-    return "";
 }

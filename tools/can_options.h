@@ -8,6 +8,7 @@
 #define CAN_OPTIONS_H
 
 #include <stdbool.h>
+#include <stdio.h>
 
 #include "tire_can.h"
 #include "tire_j1939.h"
@@ -33,7 +34,7 @@ bool can_option(const char *prog, const char *const *accepted, const char *opt, 
  * not a number in 0 .. MAX" and exit 2. */
 unsigned long can_option_uint(const char *prog, const char *opt, const char *text, unsigned long max);
 
-/* The help line(s) of one option, "" for an option not listed here. */
-const char *can_option_help(const char *opt);
+/* Prints the help lines of the options in `accepted`. */
+void can_options_help(FILE *f, const char *const *accepted);
 
 #endif /* CAN_OPTIONS_H */

@@ -47,9 +47,7 @@ static void usage(FILE *f)
           "       tire-candecode [options] --encode MESSAGE WHEEL COUNTER VALUE...\n"
           "  --11bit             same as --ids 11bit\n",
           f);
-    for (size_t k = 0; can_opts[k] != NULL; k++) {
-        fputs(can_option_help(can_opts[k]), f);
-    }
+    can_options_help(f, can_opts);
     fputs("  --encode ...        one frame in cansend syntax; VALUE na: not available; for TireNodeStatus\n"
           "                      WHEEL is the page. Inputs come from the first --vehicle-sa (default 0x27),\n"
           "                      outputs from --sa\n"

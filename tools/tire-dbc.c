@@ -56,9 +56,7 @@ static void usage(FILE *f)
     fputs("usage: tire-dbc [options] OUT.dbc   (writes OUT.dbc.tmp, then renames)\n"
           "       tire-dbc --markdown          (docs/can.md's message table)\n",
           f);
-    for (size_t k = 0; can_opts[k] != NULL; k++) {
-        fputs(can_option_help(can_opts[k]), f);
-    }
+    can_options_help(f, can_opts);
 }
 
 /* docs/can.md's message table, from the same tables (tests compare it). */

@@ -118,9 +118,7 @@ static void usage(void)
           "  --soil ID           lete | dry_sand | sandy_loam | clayey_soil | clay_loam (default lete)\n"
           "  --model NAME        baseline | lssvm | lssvm-q (default lssvm)\n",
           stdout);
-    for (size_t k = 0; can_opts[k] != NULL; k++) {
-        fputs(can_option_help(can_opts[k]), stdout);
-    }
+    can_options_help(stdout, can_opts);
     fputs("  --input-ms T        expected input cycle; stale after 3 cycles (default 10)\n"
           "  --rt                SCHED_FIFO priority 50 and mlockall (needs CAP_SYS_NICE, CAP_IPC_LOCK)\n"
           "  --log FILE          CSV: a row per accepted wheel input and per wheel and output cycle\n"
@@ -150,7 +148,7 @@ static void parse(int argc, char **argv, node_options_t *o)
     o->wheels = 4;
     o->soil = TIRE_SOIL_LETE;
     o->model = 1;
-    o->replay_t0_s = NAN;
+    o->replay_t0_s = (double)NAN;
     can_options_default(&o->can);
     for (int i = 1; i < argc; i++) {
         const char *opt = argv[i];

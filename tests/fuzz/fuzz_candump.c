@@ -1,7 +1,7 @@
-/* libFuzzer target: the candump -L line parser (tools/candump.c) of
- * tire-candecode on arbitrary bytes. A line it accepts must survive a round
- * trip: printed back in candump -L syntax, it parses to the same frame
- * (remote flag included). An accepted identifier stays inside what
+/* libFuzzer target: the candump line parser (tools/candump.c) of
+ * tire-candecode and tirenode --replay on arbitrary bytes. A line it accepts
+ * must survive a round trip: printed back in candump -L syntax, and in plain
+ * candump syntax, it parses to the same frame (remote flag included). An accepted identifier stays inside what
  * candump.h documents: 11-bit up to 7FF; 8-digit up to 1FFFFFFF, or with
  * bit 29 (an error frame) set and bits 30-31 clear. */
 #include <stddef.h>
@@ -42,6 +42,19 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
         if (candump_parse_line(again, &g) != NULL || g.id != f.id || g.extended != f.extended ||
             g.remote != f.remote || g.dlc != f.dlc || memcmp(g.data, f.data, f.dlc) != 0) {
+            abort();
+        }
+        /* and in plain candump syntax (candump -t a), with the remote request spelled out */
+        used = snprintf(again, sizeof again, " (0.000000)  vcan0  %0*X   [%u] ", f.extended ? 8 : 3, (unsigned)f.id,
+                        f.remote ? 0U : (unsigned)f.dlc);
+        for (unsigned i = 0; i < f.dlc; i++) {
+            used += snprintf(again + used, sizeof again - (size_t)used, " %02X", f.data[i]);
+        }
+        if (f.remote) {
+            (void)snprintf(again + used, sizeof again - (size_t)used, " remote request");
+        }
+        if (candump_parse_line(again, &g) != NULL || g.id != f.id || g.extended != f.extended ||
+            g.remote != f.remote || g.dlc != f.dlc || memcmp(g.data, f.data, f.dlc) != 0 || !g.has_time) {
             abort();
         }
     }

@@ -15,7 +15,7 @@ if ! command -v "$CLANG" >/dev/null; then
 fi
 out="$BUILD/fuzz"
 mkdir -p "$out"
-for t in frame step csv lssvm_q scenario candump; do
+for t in frame node step csv lssvm_q scenario candump; do
     bin="$out/fuzz_$t"
     extra="tools/dataset.c"
     run_flags=""

@@ -100,6 +100,14 @@ wait_for() { # file pattern [count]: until the capture holds count (1) frames ma
     done
     echo "  waited 30 s in vain for $2 in ${1##*/}"
 }
+stop() { # capture file: SIGTERM to the node ($node_rc its status), then the capture once it has read everything
+    kill -TERM $node
+    wait $node
+    node_rc=$?
+    settled "$1"
+    kill $dump 2>/dev/null
+    wait $dump 2>/dev/null
+}
 # After the last sender stopped: wait (up to 20 s) until the capture file stops growing.
 settled() { # file
     local before=-1 now
@@ -172,12 +180,7 @@ mark contention_end
 kill $acd 2>/dev/null
 wait $acd 2>/dev/null
 caught_up "$tmp/bus2.log" contention_end
-kill -TERM $node
-wait $node
-node_rc=$?
-settled "$tmp/bus2.log"
-kill $dump 2>/dev/null
-wait $dump 2>/dev/null
+stop "$tmp/bus2.log"
 
 cat "$tmp/bus.log" "$tmp/bus2.log" >"$tmp/all.log"
 "$BUILD/tire-candecode" <"$tmp/all.log" >"$tmp/bus.csv" 2>/dev/null # DROPCOUNT notes: counted below
@@ -314,11 +317,7 @@ wait_for "$tmp/fixed.log" '18EEFFFE#0700000000000020'
 sleep 0.5 # silence from 0x8A meanwhile
 cansend vcan0 18EAFF27#00EE00 # a Request: answered with Cannot Claim after 0-153 ms
 wait_for "$tmp/fixed.log" '18EEFFFE#0700000000000020' 2
-kill -TERM $node
-wait $node
-settled "$tmp/fixed.log"
-kill $dump 2>/dev/null
-wait $dump 2>/dev/null
+stop "$tmp/fixed.log"
 read -r cc_first cc_after cc_answer <<<"$(awk "$from_sa $t_of"' $3 == "18EEFF8A#0100000000000000" { c = t() }
     c != "" && $3 == "18EEFFFE#0700000000000020" && first == "" { first = sprintf("%.6f", t()) }
     first != "" && sa("8A") { after++ }
@@ -337,12 +336,8 @@ node=$!
 wait_for "$tmp/bus11.log" ' 520#' # the node runs: its status frames
 "$BUILD/tireplay" --ids 11bit --base-id 0x500 --scenario "$tmp/steady15.csv" 2>"$tmp/play11.err"
 sleep 0.2
-kill -TERM $node
-wait $node
-node11_rc=$?
-settled "$tmp/bus11.log"
-kill $dump 2>/dev/null
-wait $dump 2>/dev/null
+stop "$tmp/bus11.log"
+node11_rc=$node_rc
 "$BUILD/tire-candecode" --11bit --base-id 0x500 <"$tmp/bus11.log" >"$tmp/bus11.csv" 2>/dev/null
 read -r v11 fz11 <<<"$(csv 'f("message") == "TireForces" && f("wheel") == 0 && f("e2e") == "ok" && f("VerticalForce") != "na" { n++; fz = f("VerticalForce") } END { printf "%d %s", n, fz }' "$tmp/bus11.csv")"
 sim11=$("$BUILD/tire-sim" run --scenario "$tmp/steady15.csv" --model lssvm | awk -F, '$1 == "1.500000" && $2 == 0 { print $4 }')

@@ -357,7 +357,7 @@ static void print_frames(void)
                 const double max_raw = (sig->bits == 16U) ? 64255.0 : ((sig->bits == 8U) ? 250.0 : 1.0);
                 const double u = uniform();
                 avail[s] = !(sig->bits > 1U && u < 0.1);                            /* not available */
-                v[s] = (sig->bits > 1U && u > 0.9) ? (tire_real_t)NAN             /* error */
+                v[s] = (sig->bits > 1U && u > 0.9) ? (tire_real_t)(double)NAN             /* error */
                                                    : (tire_real_t)((double)sig->offset + (double)sig->factor * floor((max_raw + 1.0) * uniform()));
             }
             uint8_t data[8];
