@@ -37,7 +37,7 @@ typedef float tire_real_t;
 
 /* Version of the core API; bumped on any change of a public struct. */
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
-#define TIRE_VERSION_MAJOR 2 /* 2.0: TIRE_CAN_SIGNALS_MAX 6 -> 4, TIRE_LSSVM_Q_U_FRAC removed */
+#define TIRE_VERSION_MAJOR 3 /* 3.0: tire_can_signal_t by bit, TIRE_CAN_SIGNALS_MAX 4 -> 9, tire_can_frame_t, five status pages */
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
 #define TIRE_VERSION_MINOR 0
 
