@@ -31,9 +31,10 @@
  * the other functions do nothing (and return false / 0 where they return a
  * value) for NULL arguments or a node that tire_node_init did not accept.
  *
- * Cost: tire_node_receive and tire_node_transmit are constant time (bounded
- * by the message table and TIRE_NODE_TX_SLOTS); tire_node_tick is one
- * tire_step per fresh wheel plus the packing of due frames.
+ * Cost: tire_node_receive and tire_node_transmit are bounded by the message
+ * table and TIRE_NODE_TX_SLOTS (a lost address claim adds one scan of the
+ * 120 self-configurable addresses); tire_node_tick is one tire_step per
+ * fresh wheel plus the packing of due frames.
  */
 #ifndef TIRE_NODE_H
 #define TIRE_NODE_H

@@ -108,6 +108,13 @@ stop() { # capture file: SIGTERM to the node ($node_rc its status), then the cap
     kill $dump 2>/dev/null
     wait $dump 2>/dev/null
 }
+# TireForces0 frames in the capture with values (fresh) or all not available (stale)
+forces0() { grep '18FF208A#' "$1" | grep -c $2 '00FF00FF00FF$'; }
+wait_forces0() { # file -v|'' count: until the capture holds count more such frames than now, at most 30 s
+    local want=$(( $(forces0 "$1" "$2") + $3 ))
+    for _ in $(seq 300); do [ "$(forces0 "$1" "$2")" -ge "$want" ] && return 0; sleep 0.1; done
+    echo "  waited 30 s in vain for $3 more TireForces0 frames ($([ "$2" = -v ] && echo fresh || echo stale))"
+}
 # After the last sender stopped: wait (up to 20 s) until the capture file stops growing.
 settled() { # file
     local before=-1 now
@@ -147,11 +154,11 @@ cansend vcan0 "$(enc TireCommand 0 14 na na)"
 for k in 1 2 3 4 5; do cansend vcan0 "$("$BUILD/tire-candecode" --vehicle-sa 0x33 --encode TireWheelState 1 "$k" 5.0 2.0 50000)"; sleep 0.05; done
 wait $play
 mark play1_end
-sleep 0.7
+wait_forces0 "$tmp/bus.log" '' 20 # the node went stale: 20 output cycles with nothing available
 mark play2_start
 "$BUILD/tireplay" --scenario "$tmp/steady3.csv" 2>"$tmp/play2.err" &
 play=$!
-sleep 0.5
+wait_forces0 "$tmp/bus.log" -v 30 # fresh again: 30 output cycles with values
 mark flood_start
 cangen vcan0 -g 0.5 -e -I 18FF50AA -L 8 -D i -n 3000 2>/dev/null & # ~2000 frames/s: a saturated 250 kbit/s bus
 flood=$!
