@@ -39,6 +39,10 @@ void tire_node_config_default(tire_node_config_t *config)
 
 static bool config_is_valid(const tire_node_config_t *c)
 {
+    bool links = true; /* every link a TireCommand may select, as tire_set_link checks it */
+    for (uint32_t k = 0U; (k < c->link_count) && (k < TIRE_NODE_LINKS_MAX); k++) {
+        links = links && (c->links[k].eval != NULL);
+    }
     const bool counts = (c->wheels >= 1U) && (c->wheels <= TIRE_CAN_WHEELS) && (c->link_count >= 1U) &&
                         (c->link_count <= TIRE_NODE_LINKS_MAX) && (c->link < c->link_count) &&
                         (c->vehicle_sa_count <= TIRE_NODE_VEHICLE_SAS_MAX) && ((uint32_t)c->soil < (uint32_t)TIRE_SOIL_COUNT);
@@ -47,7 +51,7 @@ static bool config_is_valid(const tire_node_config_t *c)
                        (c->input_ms >= 1U) && (c->input_ms <= 1000U);
     const bool ids = (c->ids.priority <= 7U) && (c->ids.base_id <= TIRE_CAN_BASE_ID_MAX) &&
                      (!c->ids.j1939 || ((c->ids.source_address < TIRE_J1939_ADDRESS_NULL) && tire_j1939_name_is_valid(&c->name)));
-    return counts && times && ids;
+    return links && counts && times && ids;
 }
 
 int8_t tire_node_init(tire_node_t *node, const tire_node_config_t *config)
@@ -66,6 +70,7 @@ int8_t tire_node_init(tire_node_t *node, const tire_node_config_t *config)
         static const tire_output_t no_output = {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0),
                                                 TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), 0U};
         tire_config_t model;
+        tire_config_default(&model); /* then the node's own choices */
         model.wheel = config->wheel;
         model.soil = *tire_soil_preset(config->soil);
         model.link = config->links[config->link];
@@ -185,7 +190,7 @@ static void apply_command(tire_node_t *node, const tire_real_t *v, const tire_si
     if ((st[1] == TIRE_SIG_VALID) && (v[1] < (tire_real_t)c->link_count)) {
         c->link = (uint8_t)(uint32_t)v[1];
         for (uint32_t w = 0U; w < TIRE_CAN_WHEELS; w++) {
-            (void)tire_set_link(&node->wheel[w].model, c->links[c->link]); /* accepted by tire_init already */
+            (void)tire_set_link(&node->wheel[w].model, c->links[c->link]); /* every link checked by tire_node_init */
         }
     }
 }

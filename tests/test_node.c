@@ -287,7 +287,7 @@ static void test_node_config(void)
     static const struct {
         unsigned field;
         unsigned value;
-    } bad[] = {{0, 0}, {0, 5}, {1, 0}, {1, 11}, {2, 15}, {3, 0}, {4, 1}, {5, 9}, {6, 254}, {7, 8}, {8, 0x7C1}};
+    } bad[] = {{0, 0}, {0, 5}, {1, 0}, {1, 11}, {2, 15}, {3, 0}, {4, 1}, {5, 9}, {6, 254}, {7, 8}, {8, 0x7C1}, {9, 2}};
     for (unsigned k = 0; k < sizeof bad / sizeof bad[0]; k++) {
         tire_node_config_default(&c);
         switch (bad[k].field) {
@@ -299,7 +299,8 @@ static void test_node_config(void)
         case 5: c.vehicle_sa_count = (uint8_t)bad[k].value; break;
         case 6: c.ids.source_address = (uint8_t)bad[k].value; break;
         case 7: c.name.industry_group = (uint8_t)bad[k].value; break;
-        default: c.ids.base_id = (uint16_t)bad[k].value; break;
+        case 8: c.ids.base_id = (uint16_t)bad[k].value; break;
+        default: c.link_count = (uint8_t)bad[k].value; c.links[1].eval = NULL; break; /* a link without a map */
         }
         TH_CHECK(tire_node_init(&node, &c) == TIRE_ERR_CONFIG);
         TH_CHECK(!tire_node_tick(&node) && tire_node_ticks(&node) == 0U); /* a rejected node does nothing */
