@@ -53,6 +53,7 @@
 #define CATCH_UP 200U     /* ticks stepped at most per wake-up: a 200 ms stall is caught up, a longer one drops ticks */
 #define RX_BATCH 64U      /* frames per recvmmsg */
 #define RX_PENDING 2048U  /* frames read ahead of their tick: 200 ms of a saturated 1 Mbit/s bus (~9000 frames/s) */
+#define RX_BUFFER (4 << 20) /* socket receive buffer asked for: several seconds of a saturated bus */
 
 static const char *const can_opts[] = {"--ids", "--sa", "--priority", "--base-id", "--vehicle-sa", "--name", NULL};
 
@@ -92,6 +93,7 @@ typedef struct {
     tire_node_t node;
     int sock;
     uint64_t error_frames;
+    uint32_t rx_dropped;      /* frames the kernel dropped from the full receive buffer (SO_RXQ_OVFL) */
     int64_t next_deadline_ns; /* CLOCK_MONOTONIC deadline of the next tick */
     pending_t pending[RX_PENDING];
     size_t pending_count;
@@ -473,8 +475,8 @@ static void read_frames(port_t *p)
     struct can_frame f[RX_BATCH];
     struct iovec iov[RX_BATCH];
     struct mmsghdr msgs[RX_BATCH];
-    /* room for one SCM_TIMESTAMPNS each, in words so the headers are aligned */
-    uint64_t control[RX_BATCH][(CMSG_SPACE(sizeof(struct timespec)) + 7U) / 8U];
+    /* room for one SCM_TIMESTAMPNS and one SO_RXQ_OVFL count each, in words so the headers are aligned */
+    uint64_t control[RX_BATCH][(CMSG_SPACE(sizeof(struct timespec)) + CMSG_SPACE(sizeof(uint32_t)) + 7U) / 8U];
     for (;;) {
         const size_t room = RX_PENDING - p->pending_count;
         const unsigned batch = (room < RX_BATCH) ? (unsigned)room : RX_BATCH;
@@ -511,6 +513,8 @@ static void read_frames(port_t *p)
                     struct timespec ts;
                     memcpy(&ts, CMSG_DATA(c), sizeof ts);
                     mono_ns = ((int64_t)ts.tv_sec * 1000000000LL) + ts.tv_nsec + real_to_mono;
+                } else if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SO_RXQ_OVFL) {
+                    memcpy(&p->rx_dropped, CMSG_DATA(c), sizeof p->rx_dropped); /* the socket's running total */
                 }
             }
             pending_t *q = &p->pending[p->pending_count++];
@@ -635,7 +639,7 @@ static logged_frame_t *read_log(const char *path, size_t *count)
 /* Tick k happens at origin + k * tick, after every frame logged up to that
  * time; origin is --replay-t0, or one tick before the first frame. As on the bare-metal
  * port: the claim before the first tick, then frames, tick, transmit. */
-static uint64_t replay(port_t *p)
+static void replay(port_t *p)
 {
     size_t n = 0;
     logged_frame_t *frames = read_log(p->o.replay, &n);
@@ -654,7 +658,6 @@ static uint64_t replay(port_t *p)
         tire_node_transmit(&p->node, replay_send, p);
     }
     free(frames);
-    return ticks;
 }
 
 /* ----------------------------------------------------------- main --- */
@@ -685,12 +688,19 @@ static int open_socket(const node_options_t *o)
         filters = 1;
     }
     const can_err_mask_t err_mask = CAN_ERR_MASK;
-    const int on = 1; /* receive timestamps: each frame goes to the tick it came before */
+    const int on = 1; /* receive timestamps: each frame goes to the tick it came before; and the kernel's drops */
     if (setsockopt(s, SOL_CAN_RAW, CAN_RAW_FILTER, filter, (socklen_t)(filters * sizeof filter[0])) != 0 ||
         setsockopt(s, SOL_CAN_RAW, CAN_RAW_ERR_FILTER, &err_mask, sizeof err_mask) != 0 ||
-        setsockopt(s, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on) != 0) {
+        setsockopt(s, SOL_SOCKET, SO_TIMESTAMPNS, &on, sizeof on) != 0 ||
+        setsockopt(s, SOL_SOCKET, SO_RXQ_OVFL, &on, sizeof on) != 0) {
         fprintf(stderr, "tirenode: setsockopt: %s\n", strerror(errno));
         exit(1);
+    }
+    /* a late node must not lose frames: the buffer beyond net.core.rmem_max needs CAP_NET_ADMIN
+     * (SO_RCVBUFFORCE), else the largest the system allows; what is lost anyway is counted */
+    const int rx_buffer = RX_BUFFER;
+    if (setsockopt(s, SOL_SOCKET, SO_RCVBUFFORCE, &rx_buffer, sizeof rx_buffer) != 0) {
+        (void)setsockopt(s, SOL_SOCKET, SO_RCVBUF, &rx_buffer, sizeof rx_buffer);
     }
     const unsigned idx = if_nametoindex(o->iface);
     if (idx == 0U) {
@@ -854,7 +864,12 @@ int main(int argc, char **argv)
         fprintf(stderr, "tirenode: %s, %u wheel(s), tick %u ms, outputs every %u ms, %s, soil %s, %s\n", p->o.iface,
                 p->o.wheels, p->o.tick_ms, p->o.out_ms, link_names[p->o.model], tire_soil_name(p->o.soil), ids);
     }
-    const int exit_signal = (p->o.replay != NULL) ? (replay(p), 0) : run_bus(p);
+    int exit_signal = 0;
+    if (p->o.replay != NULL) {
+        replay(p);
+    } else {
+        exit_signal = run_bus(p);
+    }
     out_close(&p->log);
     out_close(&p->rx);
     static const char *const claim_states[3] = {"claiming", "claimed", "cannot claim"};
@@ -866,12 +881,13 @@ int main(int argc, char **argv)
     fprintf(stderr,
             "tirenode: exit%s%s after %lu ticks: %llu deadline misses, rx %llu accepted, %llu bad CRC, "
             "%llu bad counter, %llu bad length, %llu unknown id, %llu foreign SA, %llu error frames, "
-            "%llu stale events, tx %llu dropped, %s\n",
+            "%lu lost in a full receive buffer, %llu stale events, tx %llu dropped, %s\n",
             exit_signal ? " on " : "", exit_signal ? strsignal(exit_signal) : "",
             (unsigned long)tire_node_ticks(&p->node), value(p, TIRE_NODE_DEADLINE_MISSES),
             value(p, TIRE_NODE_RX_ACCEPTED), value(p, TIRE_NODE_RX_BAD_CRC), value(p, TIRE_NODE_RX_BAD_COUNTER),
             value(p, TIRE_NODE_RX_BAD_LENGTH), value(p, TIRE_NODE_RX_UNKNOWN_ID), value(p, TIRE_NODE_RX_FOREIGN_SA),
-            (unsigned long long)p->error_frames, value(p, TIRE_NODE_STALE_EVENTS), value(p, TIRE_NODE_TX_DROPS),
+            (unsigned long long)p->error_frames, (unsigned long)p->rx_dropped, value(p, TIRE_NODE_STALE_EVENTS),
+            value(p, TIRE_NODE_TX_DROPS),
             address);
     return 0;
 }
