@@ -276,15 +276,17 @@ result "the node status page 4 reports RxForeignSa $foreign_page" $?
 # status frame of the window, the transmit drops the node counted meanwhile.
 # How many ticks a starved VM makes in wall time is reported, not judged.
 read -r f_ticks f_span <<<"$(awk -v a="$(at flood_start)" -v b="$(at flood_end)" '$1 >= a && $1 <= b { if (!n++) { t0 = $1; k0 = $2 } t1 = $1; k1 = $2 } END { printf "%d %.3f", k1 - k0, t1 - t0 }' "$tmp/ticks.txt")"
-read -r f_frames f_drops <<<"$(csv -v a="$(at flood_start)" -v b="$(at flood_end)" '
+read -r f_frames f_drops f_t0 f_t1 <<<"$(csv -v a="$(at flood_start)" -v b="$(at flood_end)" '
     f("message") == "TireNodeStatus" && f("e2e") == "ok" && $1 >= a && $1 <= b && f("page") == 3 { if (!n++) t0 = $1; t1 = $1 }
     f("message") == "TireNodeStatus" && f("e2e") == "ok" && $1 >= a && $1 <= b && f("page") == 0 { if (!m++) d0 = f("TxDrops"); d1 = f("TxDrops") }
     f("message") == "TireForces" && f("wheel") == 0 { ft[++k] = $1 }
-    END { for (i = 1; i <= k; i++) if (ft[i] > t0 && ft[i] <= t1) c++; printf "%d %d", c, d1 - d0 }' "$tmp/bus.csv")"
-echo "  during the flood: $f_ticks node ticks in $f_span s of bus time, TireForces0 frames $f_frames, transmit drops $f_drops; unknown frames counted $(stat_of 'unknown id'), lost in the receive buffer $(stat_of 'lost in a full'), deadline misses $(stat_of 'deadline misses')"
-awk -v k="$f_ticks" -v c="$f_frames" -v d="$f_drops" 'BEGIN { exit !(k >= 300 && c + d >= int(k / 10) - 1) }' &&
+    END { for (i = 1; i <= k; i++) if (ft[i] > t0 && ft[i] <= t1) c++; printf "%d %d %.6f %.6f", c, d1 - d0, t0, t1 }' "$tmp/bus.csv")"
+# what the capture itself lost inside the window (its DROPCOUNT lines, placed by the frame before them)
+f_lost=$(awk -v a="$f_t0" -v b="$f_t1" '$1 == "DROPCOUNT:" { if (t > a && t <= b) n += $3; next } { t = substr($1, 2, length($1) - 2) + 0 } END { print n + 0 }' "$tmp/bus.log")
+echo "  during the flood: $f_ticks node ticks in $f_span s of bus time, TireForces0 frames $f_frames, transmit drops $f_drops, frames the capture lost $f_lost; unknown frames counted $(stat_of 'unknown id'), lost in the receive buffer $(stat_of 'lost in a full'), deadline misses $(stat_of 'deadline misses')"
+awk -v k="$f_ticks" -v c="$f_frames" -v d="$f_drops" -v l="$f_lost" 'BEGIN { exit !(k >= 300 && c + d + l >= int(k / 10) - 1) }' &&
     [ $(($(stat_of 'unknown id') + $(stat_of 'lost in a full'))) -ge 2001 ]
-result "a cangen flood does not stop the tick (300 node ticks or more while it runs), every output tick's frame reaches the bus or is counted as dropped, each of its 2000 frames is counted (unknown, or lost in a full receive buffer)" $?
+result "a cangen flood does not stop the tick (300 node ticks or more while it runs), every output tick's frame reaches the bus (or the node counted a drop, or the capture a loss), each of its 2000 frames is counted (unknown, or lost in a full receive buffer)" $?
 
 # --- (5) interface down and up ------------------------------------------------------
 "$BUILD/tire-candecode" <"$tmp/bus2.log" >"$tmp/bus2.csv" 2>/dev/null
