@@ -58,14 +58,14 @@ $(BUILD)/tire-datagen: $(call objs,f64,tools/tire-datagen.c tools/cli.c tools/rn
 	$(CC) $(OPT) $^ -lm -o $@
 
 # The Linux SocketCAN port (float core, as on the vehicle).
-$(BUILD)/tirenode: $(call objs,f32,port/linux-socketcan/tirenode.c tools/cli.c) $(BUILD)/libtire-f32.a
+$(BUILD)/tirenode: $(call objs,f32,port/linux-socketcan/tirenode.c tools/cli.c tools/can_options.c tools/candump.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
-$(BUILD)/tireplay: $(call objs,f32,port/linux-socketcan/tireplay.c tools/scenario.c) $(BUILD)/libtire-f32.a
+$(BUILD)/tireplay: $(call objs,f32,port/linux-socketcan/tireplay.c tools/scenario.c tools/can_options.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
-$(BUILD)/tire-candecode: $(call objs,f32,tools/tire-candecode.c tools/candump.c) $(BUILD)/libtire-f32.a
+$(BUILD)/tire-candecode: $(call objs,f32,tools/tire-candecode.c tools/candump.c tools/can_options.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
 
-$(BUILD)/tire-dbc: $(call objs,f64,tools/tire-dbc.c) $(BUILD)/libtire-core-f64.a
+$(BUILD)/tire-dbc: $(call objs,f64,tools/tire-dbc.c tools/can_options.c) $(BUILD)/libtire-core-f64.a
 	$(CC) $(OPT) $^ -o $@
 
 TRAIN_SRC := tools/tire-train.c tools/train-options.c tools/train-emit.c tools/train-report.c tools/cli.c tools/rng.c \
@@ -83,14 +83,15 @@ $(BUILD)/test-core-f32: $(call objs,f32,$(TEST_SRC) tools/rig.c) $(BUILD)/libtir
 $(BUILD)/test-core-f64: $(call objs,f64,$(TEST_SRC) tools/rig.c) $(BUILD)/libtire-f64.a
 	$(CC) $(OPT) $^ -lm -o $@
 
-$(BUILD)/test-dbc: $(call objs,f32,tests/host/test_dbc.c tests/harness.c) $(BUILD)/libtire-f32.a
+$(BUILD)/test-dbc: $(call objs,f32,tests/host/test_dbc.c tests/harness.c tools/can_options.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
 
 # Hardware-in-the-loop: the node on vcan0, inside User-Mode Linux where the
-# kernel has no CAN (README "Hardware-in-the-loop").
+# kernel has no CAN, once on a quiet host and once beside a CPU-bound job
+# (docs/can.md "Hardware-in-the-loop").
 .PHONY: hil
 hil: $(BUILD)/tirenode $(BUILD)/tireplay $(BUILD)/tire-candecode $(BUILD)/tire-sim
-	BUILD=$(BUILD) tests/hil/uml-run.sh --timeout 300 -- bash tests/hil/hil_checks.sh
+	BUILD=$(BUILD) bash tests/hil/run.sh
 
 # ---------------------------------------------------------------- targets ---
 # Cortex-M images (port/bare-metal): the unit tests, the golden scenario and
@@ -122,8 +123,10 @@ $(BUILD)/target/bench-m4.elf: $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(B
 	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(TARGET_LDFLAGS) -o $@
 $(BUILD)/target/bench-m3.elf: $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h
 	$(ARM_CC) $(M3_FLAGS) $(TARGET_CFLAGS) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(TARGET_LDFLAGS) -o $@
+# The host build also prints the frames the peer plays (MOCK_CAN_LOG_RX): the
+# input of the same scenario through tirenode --replay (tests/target/run_target.sh).
 $(BUILD)/target/golden-host: $(FW_SRC:$(BM)/startup.c=) $(BM)/golden_main.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h
-	$(CC) -std=c99 -O2 -Icore -Igen -Iport/bare-metal -I$(BUILD)/target $(filter %.c,$^) -lm -o $@
+	$(CC) -std=c99 -O2 -DMOCK_CAN_LOG_RX -Icore -Igen -Iport/bare-metal -I$(BUILD)/target $(filter %.c,$^) -lm -o $@
 
 # Cortex-M0 (QEMU microbit, nRF51: ARMv6-M, no FPU, no long multiply, 256 KiB
 # flash, 16 KiB RAM; docs/fixed-point.md): the fixed-point suites (tests/main.c
@@ -168,7 +171,7 @@ size: cross
 # The host suite again under AddressSanitizer + UndefinedBehaviorSanitizer
 # (float division by zero included), in its own build tree.
 SAN_OPT := -O1 -g -fno-omit-frame-pointer -fsanitize=address,undefined,float-divide-by-zero -fno-sanitize-recover=all
-SAN_BINS := test-core-f32 test-core-f64 test-dbc tire-sim f64/tire-sim tire-datagen tire-train tire-dbc tireplay tire-candecode
+SAN_BINS := test-core-f32 test-core-f64 test-dbc tire-sim f64/tire-sim tire-datagen tire-train tire-dbc tirenode tireplay tire-candecode
 .PHONY: sanitize-build sanitize
 sanitize-build:
 	$(MAKE) --no-print-directory BUILD=$(BUILD)/asan OPT="$(SAN_OPT)" $(addprefix $(BUILD)/asan/,$(SAN_BINS))

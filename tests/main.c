@@ -22,6 +22,7 @@ int main(void)
     suite_model();
     suite_lssvm();
     suite_can();
+    suite_node();
 #endif
     suite_fixed();
     suite_terrain_q();

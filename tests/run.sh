@@ -2,8 +2,8 @@
 # The whole test suite (make test): core unit tests in the float and double
 # builds, the freestanding cross-build check, the simulator CLI, the
 # transients against the fine-step reference, the data generator and trainer,
-# gen-check, the DBC against the codec, and the hardware-in-the-loop checks
-# of the CAN node on vcan0.
+# gen-check, the DBC against the codec and canmatrix, the emulated targets, and
+# the hardware-in-the-loop checks of the CAN node on vcan0.
 # Each part prints "N passed, N failed" last; this adds them up.
 set -u
 BUILD=${BUILD:-build}
@@ -45,7 +45,7 @@ run_part "tire-sim command line" bash tests/test_cli.sh
 run_part "transients against the fine-step reference" bash tests/test_transient.sh
 run_part "tire-datagen and tire-train" bash tests/test_train.sh
 run_part "generated tables" gen_check
-run_part "CAN database against the codec" "$BUILD/test-dbc" gen/tire.dbc
+run_part "CAN database against the codec and canmatrix (3 configurations)" bash tests/host/dbc_check.sh
 run_part "static analysis of core/" bash tests/lint/run.sh
 run_part "compiler matrix (gcc, clang; -O0, -O2; -m64, -m32; host tools)" bash tests/matrix.sh
 run_part "host suite under ASan + UBSan" env BUILD="$BUILD/asan" bash tests/sanitize.sh
@@ -53,7 +53,7 @@ run_part "bounded fuzzing (10 s a target)" env FUZZ_SECONDS=10 bash tests/fuzz/r
 run_part "emulated Cortex-M4F (QEMU)" bash tests/target/run_target.sh
 run_part "emulated Cortex-M0 (QEMU microbit): fixed-point suites, no floating-point routine" bash tests/target/run_m0.sh
 run_part "target footprint" bash tests/target/size.sh
-run_part "hardware-in-the-loop on vcan0" tests/hil/uml-run.sh --timeout 300 -- bash tests/hil/hil_checks.sh
+run_part "hardware-in-the-loop on vcan0, quiet and beside a CPU-bound job" bash tests/hil/run.sh
 run_part "soak: 120 s of random faults on vcan0" env UML_PASS_ENV=SOAK_SECONDS SOAK_SECONDS=120 \
     tests/hil/uml-run.sh --timeout 300 -- bash tests/hil/soak.sh
 echo "$total_passed passed, $total_failed failed"

@@ -9,5 +9,6 @@ void suite_lssvm(void);
 void suite_can(void);
 void suite_fixed(void);
 void suite_terrain_q(void);
+void suite_node(void);
 
 #endif
