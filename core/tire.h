@@ -26,6 +26,8 @@ extern "C" {
 #define TIRE_REAL_DOUBLE 0
 #endif
 
+#include "tire_abi.h"
+
 #if TIRE_REAL_DOUBLE
 typedef double tire_real_t;
 #else
@@ -40,6 +42,8 @@ typedef float tire_real_t;
 #define TIRE_VERSION_MAJOR 2 /* 2.0: TIRE_CAN_SIGNALS_MAX 6 -> 4, TIRE_LSSVM_Q_U_FRAC removed */
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
 #define TIRE_VERSION_MINOR 0
+/* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
+#define TIRE_VERSION_PATCH 0
 
 /* Negative return codes (0 is success), in the style of libcanard. */
 #define TIRE_OK 0

@@ -20,6 +20,10 @@
 
 #include "tire.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define TIRE_CAN_WHEELS 4U
 #define TIRE_CAN_DLC 8U
 #define TIRE_CAN_SIGNALS_MAX 4U /* the most any message has (TireResistance) */
@@ -143,5 +147,9 @@ typedef struct {
  * next frame in sequence after it is accepted. */
 tire_rx_result_t tire_can_unpack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, const uint8_t *data,
                                  uint8_t dlc, tire_e2e_rx_t *e2e, tire_real_t *values, tire_sig_state_t *states);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* TIRE_CAN_H */

@@ -23,6 +23,10 @@
 
 #include "tire.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define TIRE_LSSVM_IN 7U
 #define TIRE_LSSVM_OUT 3U
 
@@ -93,5 +97,9 @@ tire_link_t tire_link_lssvm_q(const tire_lssvm_t *model);
 
 /* The committed model in gen/ (tools/tire-train --emit gen). */
 extern const tire_lssvm_t tire_lssvm_default;
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* TIRE_LSSVM_H */

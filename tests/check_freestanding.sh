@@ -39,7 +39,7 @@ else
     st=0
     [ -z "$extra" ] || st=1
     "$ARM_CC" $flags -c tests/cross/freestanding_mem.c -o "$out/mem.o" || st=1
-    "$ARM_CC" -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -nostdlib -Wl,-e,tire_step \
+    "$ARM_CC" -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -nostdlib -Wl,-e,tire_step_f32 \
         "$out/core-all.o" "$out/mem.o" -o "$out/core.elf" 2>"$out/link.log" || { sed 's/^/  /' "$out/link.log"; st=1; }
     result "core: links with -nostdlib, no undefined symbols" $st
     # No static mutable state: nothing in .data or .bss.

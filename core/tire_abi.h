@@ -1,0 +1,59 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * tire_abi.h - the numeric type in every public symbol's link name.
+ *
+ * TIRE_REAL_DOUBLE changes the size of every struct that holds a real
+ * (tire_model_t is 160 B in float and 280 B in double), so a program built
+ * with one setting must not link against a library built with the other. Each
+ * public function and object is therefore linked under a name that carries the
+ * type: tire_step is tire_step_f32 in the float library and tire_step_f64 in
+ * the double one. Source code keeps the plain names; a mismatch fails at link
+ * time with "undefined reference to tire_init_f64" instead of corrupting memory.
+ * Included by tire.h; tests/package checks that no public symbol escapes it.
+ */
+#ifndef TIRE_ABI_H
+#define TIRE_ABI_H
+
+#if TIRE_REAL_DOUBLE
+/* cppcheck-suppress misra-c2012-20.10 ; deviation D7 */
+#define TIRE_ABI_NAME(name) name##_f64
+#else
+/* cppcheck-suppress misra-c2012-20.10 ; deviation D7 */
+#define TIRE_ABI_NAME(name) name##_f32
+#endif
+
+/* tire.h */
+#define tire_soil_preset TIRE_ABI_NAME(tire_soil_preset)
+#define tire_soil_name TIRE_ABI_NAME(tire_soil_name)
+#define tire_soil_is_valid TIRE_ABI_NAME(tire_soil_is_valid)
+#define tire_link_table1 TIRE_ABI_NAME(tire_link_table1)
+#define tire_link_linear TIRE_ABI_NAME(tire_link_linear)
+#define tire_config_default TIRE_ABI_NAME(tire_config_default)
+#define tire_init TIRE_ABI_NAME(tire_init)
+#define tire_set_soil TIRE_ABI_NAME(tire_set_soil)
+#define tire_set_link TIRE_ABI_NAME(tire_set_link)
+#define tire_input_from_slip TIRE_ABI_NAME(tire_input_from_slip)
+#define tire_nan TIRE_ABI_NAME(tire_nan)
+#define tire_inf TIRE_ABI_NAME(tire_inf)
+#define tire_step TIRE_ABI_NAME(tire_step)
+#define tire_link_state_now TIRE_ABI_NAME(tire_link_state_now)
+#define tire_rigid_equilibrium TIRE_ABI_NAME(tire_rigid_equilibrium)
+/* tire_lssvm.h */
+#define tire_lssvm_eval TIRE_ABI_NAME(tire_lssvm_eval)
+#define tire_lssvm_eval_q TIRE_ABI_NAME(tire_lssvm_eval_q)
+#define tire_lssvm_q_is_valid TIRE_ABI_NAME(tire_lssvm_q_is_valid)
+#define tire_link_lssvm TIRE_ABI_NAME(tire_link_lssvm)
+#define tire_link_lssvm_q TIRE_ABI_NAME(tire_link_lssvm_q)
+#define tire_lssvm_default TIRE_ABI_NAME(tire_lssvm_default)
+/* tire_can.h */
+#define tire_can_messages TIRE_ABI_NAME(tire_can_messages)
+#define tire_can_status_names TIRE_ABI_NAME(tire_can_status_names)
+#define tire_can_ids_default TIRE_ABI_NAME(tire_can_ids_default)
+#define tire_can_id TIRE_ABI_NAME(tire_can_id)
+#define tire_can_classify TIRE_ABI_NAME(tire_can_classify)
+#define tire_can_data_id TIRE_ABI_NAME(tire_can_data_id)
+#define tire_crc8 TIRE_ABI_NAME(tire_crc8)
+#define tire_can_pack TIRE_ABI_NAME(tire_can_pack)
+#define tire_can_unpack TIRE_ABI_NAME(tire_can_unpack)
+
+#endif /* TIRE_ABI_H */

@@ -1,0 +1,26 @@
+// SPDX-License-Identifier: MIT
+// A C++ program that includes every public header of the installed core and
+// calls into each, so that a header without extern "C" fails to link.
+// tests/package/run.sh checks that every installed header is included here.
+#include "tire.h"
+#include "tire_abi.h"
+#include "tire_can.h"
+#include "tire_lssvm.h"
+
+#include <cstdio>
+
+int main()
+{
+    tire_config_t cfg;
+    tire_config_default(&cfg);                       // tire.h
+    cfg.link = tire_link_lssvm(&tire_lssvm_default); // tire_lssvm.h
+    tire_model_t wheel;
+    if (tire_init(&wheel, &cfg) != TIRE_OK) {
+        return 1;
+    }
+    tire_can_ids_t ids;
+    tire_can_ids_default(&ids); // tire_can.h
+    const unsigned id = static_cast<unsigned>(tire_can_id(&ids, TIRE_MSG_FORCES, 0U));
+    std::printf("cxx consumer: TireForces wheel 0 has identifier 0x%08X\n", id);
+    return 0;
+}

@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# The core as a package: built and installed with CMake (float and double),
+# then consumed the three ways an ECU team would: find_package(tire), pkg-config
+# and from C++. A program built for the other numeric type must fail to link.
+# Prints one ok/FAIL line per check and "N passed, N failed" last.
+set -u
+BUILD=${BUILD:-build}
+root=$(pwd)
+out="$root/$BUILD/package"
+rm -rf "$out"
+mkdir -p "$out"
+passed=0
+failed=0
+result() { if [ "$2" -eq 0 ]; then passed=$((passed + 1)); echo "ok   package: $1"; else failed=$((failed + 1)); echo "FAIL package: $1"; fi; }
+for tool in cmake pkg-config c++; do
+    command -v $tool >/dev/null || { echo "FAIL package: $tool missing: install the Debian packages cmake pkg-config g++"; echo "0 passed, 1 failed"; exit 1; }
+done
+log() { sed 's/^/  /' "$1" | tail -15; }
+
+for real in float double; do
+    suffix=f32; [ $real = double ] && suffix=f64
+    prefix="$out/prefix-$suffix"
+    if cmake -S "$root" -B "$out/build-$suffix" -DTIRE_REAL=$real -DCMAKE_BUILD_TYPE=Release >"$out/cmake-$suffix.log" 2>&1 &&
+       cmake --build "$out/build-$suffix" >>"$out/cmake-$suffix.log" 2>&1 &&
+       cmake --install "$out/build-$suffix" --prefix "$prefix" >>"$out/cmake-$suffix.log" 2>&1; then st=0; else st=1; log "$out/cmake-$suffix.log"; fi
+    result "cmake builds and installs the $real core (libtire-$suffix.a, headers, tireConfig.cmake, tire.pc)" $st
+    [ -f "$prefix/lib/libtire-$suffix.a" ] && [ -f "$prefix/include/tire/tire.h" ] &&
+        [ -f "$prefix/lib/cmake/tire/tireConfig.cmake" ] && [ -f "$prefix/lib/pkgconfig/tire.pc" ]
+    result "install tree of the $real core has library, headers, package config and pkg-config file" $?
+
+    # find_package(tire) from a separate project
+    if cmake -S "$root/tests/package/consumer" -B "$out/consumer-$suffix" -DCMAKE_PREFIX_PATH="$prefix" \
+           >"$out/consumer-$suffix.log" 2>&1 && cmake --build "$out/consumer-$suffix" >>"$out/consumer-$suffix.log" 2>&1 &&
+       "$out/consumer-$suffix/consumer" >"$out/consumer-$suffix.out" 2>&1; then st=0; else st=1; log "$out/consumer-$suffix.log"; fi
+    # The steady state of the consumer's wheel: vertical force = load + wheel weight (4125.5 N).
+    grep -qE "^consumer: $real build, drawbar_pull_N [0-9.-]+ vertical_force_N 412[4-7]\.[0-9] " "$out/consumer-$suffix.out" || st=1
+    sed 's/^/  /' "$out/consumer-$suffix.out"
+    result "find_package(tire) consumer builds against the $real package and carries 4125.5 N" $st
+
+    # pkg-config
+    pc="env PKG_CONFIG_PATH=$prefix/lib/pkgconfig pkg-config"
+    if cc -std=c99 -Wall -Werror $($pc --cflags tire) "$root/tests/package/consumer/consumer.c" $($pc --libs tire) \
+           -o "$out/pc-consumer-$suffix" 2>"$out/pc-$suffix.log" &&
+       "$out/pc-consumer-$suffix" | grep -q "^consumer: $real build"; then st=0; else st=1; log "$out/pc-$suffix.log"; fi
+    [ "$($pc --modversion tire)" = "$(sed -n 's/^#define TIRE_VERSION_\(MAJOR\|MINOR\|PATCH\) \([0-9]*\).*/\2/p' "$root/core/tire.h" | paste -sd.)" ] || st=1
+    result "pkg-config consumer builds against the $real package (version $($pc --modversion tire))" $st
+
+    # C++: every installed header included, one call into each
+    missing=""
+    for h in "$prefix"/include/tire/*.h; do
+        grep -q "#include \"$(basename "$h")\"" "$root/tests/package/cxx_consumer.cpp" || missing="$missing $(basename "$h")"
+    done
+    [ -z "$missing" ] || echo "  tests/package/cxx_consumer.cpp does not include:$missing"
+    if [ -z "$missing" ] && c++ -std=c++11 -Wall -Wextra -Werror -pedantic $($pc --cflags tire) \
+           "$root/tests/package/cxx_consumer.cpp" $($pc --libs tire) -o "$out/cxx-$suffix" 2>"$out/cxx-$suffix.log" &&
+       "$out/cxx-$suffix" >/dev/null; then st=0; else st=1; log "$out/cxx-$suffix.log"; fi
+    result "a C++ program includes every public header and links against the $real core" $st
+
+    # Every symbol the public headers declare is linked under its typed name.
+    declared=$(cat "$prefix"/include/tire/*.h | sed 's,/\*.*\*/,,; s,//.*,,' |
+               grep -oE '\btire_[a-z0-9_]+[[:space:]]*(\(|\[|;)' | grep -oE 'tire_[a-z0-9_]+' | sort -u)
+    defined=$(nm -g --defined-only "$prefix/lib/libtire-$suffix.a" | awk 'NF == 3 { print $3 }' | sort -u)
+    plain=$(comm -12 <(echo "$declared") <(echo "$defined"))
+    [ -z "$plain" ] || echo "  public symbols without the _$suffix tag (add them to core/tire_abi.h):" $plain
+    test -z "$plain"
+    result "no public symbol of the $real library is linked under its plain name" $?
+done
+
+# A program compiled for double must not link against the float library.
+pc="env PKG_CONFIG_PATH=$out/prefix-f32/lib/pkgconfig pkg-config"
+if cc -std=c99 $($pc --cflags tire) -DTIRE_REAL_DOUBLE=1 -Wno-error "$root/tests/package/consumer/consumer.c" \
+       $($pc --libs tire) -o "$out/mismatch" >"$out/mismatch.log" 2>&1; then
+    echo "  a double program linked against the float library"
+    st=1
+else
+    grep -q "undefined reference to .tire_[a-z_]*_f64" "$out/mismatch.log"; st=$?
+    grep -m1 "undefined reference" "$out/mismatch.log" | sed 's/^/  /'
+fi
+result "float/double mismatch fails to link, naming the _f64 symbol" $st
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
