@@ -3,13 +3,17 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <getopt.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 #include <sys/stat.h>
+
+#include "tire.h"
 
 bool cli_number(const char *text, double *value, char *msg, size_t msg_size)
 {
@@ -164,4 +168,109 @@ bool cli_same_file(const char *a, const char *b)
         return false;
     }
     return (sa.st_dev == sb.st_dev) && (sa.st_ino == sb.st_ino);
+}
+
+/* ------------------------------------------------------------ options --- */
+
+void cli_usage_error(const cli_program_t *program, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    fprintf(stderr, "%s: ", program->prog);
+    vfprintf(stderr, fmt, ap);
+    fprintf(stderr, " (try '%s --help')\n", program->prog);
+    va_end(ap);
+    exit(2);
+}
+
+static void print_version(const cli_program_t *program)
+{
+    printf("%s %d.%d.%d (tire-force model, core in %s)\n", program->prog, TIRE_VERSION_MAJOR, TIRE_VERSION_MINOR,
+           TIRE_VERSION_PATCH, TIRE_REAL_DOUBLE ? "double" : "float");
+    if (program->version_extra != NULL) {
+        program->version_extra(stdout);
+    }
+}
+
+/* getopt_long's values: option i returns OPT_BASE + i; help and version after them. */
+enum { OPT_BASE = 256, OPT_HELP = OPT_BASE + (int)CLI_OPTIONS_MAX, OPT_VERSION };
+
+/* The option as typed, without any "=value". */
+static void typed_name(const char *arg, int short_opt, char *name, size_t size)
+{
+    if (arg[0] == '-' && arg[1] == '-') {
+        snprintf(name, size, "%.*s", (int)strcspn(arg, "="), arg);
+    } else {
+        snprintf(name, size, "-%c", short_opt);
+    }
+}
+
+int cli_next_option(const cli_program_t *program, int argc, char **argv, const char **value, int *operands)
+{
+    static char **parsing = NULL; /* the argv being parsed: a new one restarts getopt */
+    static struct option table[CLI_OPTIONS_MAX + 3U];
+    static char shorts[(2U * CLI_OPTIONS_MAX) + 3U];
+    if (parsing != argv) {
+        size_t k = 0;
+        size_t s = 0;
+        shorts[s++] = ':'; /* a missing value returns ':' instead of printing */
+        shorts[s++] = 'h';
+        for (size_t i = 0; i < program->count && i < CLI_OPTIONS_MAX; i++) {
+            const cli_option_t *o = &program->options[i];
+            table[k++] = (struct option){o->name, o->has_value ? required_argument : no_argument, NULL, OPT_BASE + (int)i};
+            if (o->short_name != '\0') {
+                shorts[s++] = o->short_name;
+                if (o->has_value) {
+                    shorts[s++] = ':';
+                }
+            }
+        }
+        table[k++] = (struct option){"help", no_argument, NULL, OPT_HELP};
+        table[k++] = (struct option){"version", no_argument, NULL, OPT_VERSION};
+        table[k] = (struct option){NULL, 0, NULL, 0};
+        shorts[s] = '\0';
+        parsing = argv;
+        optind = 0; /* glibc: 0 re-initialises getopt's state */
+        opterr = 0;
+    }
+    const int before = (optind == 0) ? 1 : optind;
+    const int c = getopt_long(argc, argv, shorts, table, NULL);
+    /* the argument getopt just looked at (permutation keeps it before optind) */
+    const char *arg = argv[(optind > before) ? (optind - 1) : before];
+    if (c == -1) {
+        *operands = optind;
+        *value = NULL;
+        parsing = NULL;
+        return CLI_END;
+    }
+    if (c == OPT_HELP || c == 'h') {
+        fputs(program->help, stdout);
+        exit(0);
+    }
+    if (c == OPT_VERSION) {
+        print_version(program);
+        exit(0);
+    }
+    if (c == '?' || c == ':') {
+        char name[64];
+        typed_name(arg, optopt, name, sizeof name);
+        if (c == ':') {
+            fprintf(stderr, "%s: option '%s' needs a value\n", program->prog, name);
+            exit(2);
+        }
+        for (size_t i = 0; i < program->count; i++) {
+            if (strchr(arg, '=') != NULL && strcmp(name + 2, program->options[i].name) == 0) {
+                fprintf(stderr, "%s: option '%s' takes no value\n", program->prog, name);
+                exit(2);
+            }
+        }
+        cli_usage_error(program, "unknown option '%s'", name);
+    }
+    size_t index = (size_t)(c - OPT_BASE);
+    if (c < OPT_BASE) { /* a short option: its character */
+        for (index = 0; index < program->count && program->options[index].short_name != (char)c; index++) {
+        }
+    }
+    *value = program->options[index].has_value ? optarg : NULL;
+    return (int)index;
 }

@@ -7,6 +7,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdio.h>
 
 #define CLI_RANGE_MAX 10000U /* points in one start:stop:step range */
 
@@ -39,5 +40,41 @@ bool cli_replaceable(const char *prog, const char *path, const char *note);
  * and inode when both exist ("a.csv" and "./a.csv", a symbolic link, a hard
  * link); the same name in the same directory when neither exists yet. */
 bool cli_same_file(const char *a, const char *b);
+
+/* ------------------------------------------------------------ options --- */
+
+/* One option of a program: --name, and -c when short_name is not 0. */
+typedef struct {
+    const char *name;
+    char short_name;
+    bool has_value;
+} cli_option_t;
+
+/* What every program shares: -h/--help prints help to stdout and exits 0;
+ * --version prints "PROG VERSION" (the core's TIRE_VERSION_*), the numeric
+ * type, and whatever version_extra adds (a model's provenance), exits 0. */
+typedef struct {
+    const char *prog;
+    const char *help;
+    const cli_option_t *options;
+    size_t count; /* at most CLI_OPTIONS_MAX */
+    void (*version_extra)(FILE *out); /* may be NULL */
+} cli_program_t;
+
+#define CLI_OPTIONS_MAX 62U
+#define CLI_END (-1)
+
+/* The next option of argv[1..argc) (getopt_long: "--opt value", "--opt=value",
+ * "-c value", operands may come between options): returns its index in
+ * program->options and sets *value (NULL for a flag), or CLI_END when no
+ * option is left, with the operands then in argv[*operands .. argc).
+ * Exits with status 2 and one line on stderr for an unknown option
+ * ("PROG: unknown option '--x' (try 'PROG --help')") or a missing value
+ * ("PROG: option '--x' needs a value"); handles --help and --version itself.
+ * Call it in a loop over one argv; a new argv starts a new parse. */
+int cli_next_option(const cli_program_t *program, int argc, char **argv, const char **value, int *operands);
+
+/* Prints "PROG: message" and the --help hint on stderr and exits with status 2. */
+void cli_usage_error(const cli_program_t *program, const char *fmt, ...) __attribute__((format(printf, 2, 3), noreturn));
 
 #endif /* CLI_H */
