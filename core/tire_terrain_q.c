@@ -292,7 +292,7 @@ static int32_t with_sign(uint32_t magnitude, bool negative)
 
 /* One node: sin and cos of its angle theta, its weight w (Q29), the normal
  * stress sigma (Q30, in the evaluation's unit) and theta_1 - theta (Q29). */
-static void add_node(const tire_terrain_q_t *t, const contact_q_t *c, int32_t sin_q30, int32_t cos_q30,
+static void add_node_q(const tire_terrain_q_t *t, const contact_q_t *c, int32_t sin_q30, int32_t cos_q30,
                      uint32_t w_q29, uint32_t sigma_q30, uint32_t back_q29, sums_q_t *sum)
 {
     /* arc = sin theta_1 - sin theta >= 0 (theta <= theta_1 <= pi/2), Q30 in [0, 2] */
@@ -405,7 +405,7 @@ void tire_terrain_q_forces(const tire_terrain_q_t *terrain, int32_t sinkage_q27,
         /* front arc [theta_m, theta_1]: theta = theta_1 - span u^2; rear arc
          * [theta_2, theta_m]: theta = theta_2 + span u^2, with the normal
          * stress of the front node of the same u. One loop over both, so that
-         * add_node is inlined once. */
+         * add_node_q is inlined once. */
         const int32_t front_q29 = c.theta1_q29 - c.thetam_q29;
         const int32_t rear_q29 = c.thetam_q29 - c.theta2_q29;
         const int32_t total_q29 = c.theta1_q29 - c.theta2_q29;
@@ -433,7 +433,7 @@ void tire_terrain_q_forces(const tire_terrain_q_t *terrain, int32_t sinkage_q27,
                 }
                 if (!on_front || front_wide) {
                     const uint32_t back = on_front ? offset : (total - offset); /* theta_1 - theta */
-                    add_node(terrain, &c, s, co, tire_q_umulhi(span, node_wu_q32[i]), sigma[i], back, &sum);
+                    add_node_q(terrain, &c, s, co, tire_q_umulhi(span, node_wu_q32[i]), sigma[i], back, &sum);
                 }
             }
         }
