@@ -2,13 +2,11 @@
  * tire_node.c - the portable tire-force node (tire_node.h).
  */
 #include "tire_node.h"
+#include "tire_node_internal.h"
 
 #include "tire_math.h"
 
 #define NODE_MAGIC 0x4E4F4445UL   /* "NODE": set by tire_node_init */
-#define COUNTER_MAX 64255U        /* largest valid 16-bit raw value (J1939-71) */
-#define TICKS_MOD 64256U          /* TicksMod64k wraps where the 16-bit signal would saturate */
-#define SLOT_STATUS (2U * TIRE_CAN_WHEELS)
 #define NO_AGE 0xFFFFFFFFUL
 
 void tire_node_config_default(tire_node_config_t *config)
@@ -128,7 +126,7 @@ static bool node_is_ready(const tire_node_t *node)
     return (node != NULL) && (node->magic == NODE_MAGIC);
 }
 
-static void count(tire_node_t *node, tire_node_value_t value)
+void tire_node_count(tire_node_t *node, tire_node_value_t value)
 {
     if (node->counts[value] < 0xFFFFFFFFUL) {
         node->counts[value]++;
@@ -202,13 +200,13 @@ static tire_node_rx_t verdict(tire_node_t *node, tire_rx_result_t r)
 {
     tire_node_rx_t result = TIRE_NODE_IN_BAD_COUNTER;
     if (r == TIRE_RX_BAD_LENGTH) {
-        count(node, TIRE_NODE_RX_BAD_LENGTH);
+        tire_node_count(node, TIRE_NODE_RX_BAD_LENGTH);
         result = TIRE_NODE_IN_BAD_LENGTH;
     } else if (r == TIRE_RX_BAD_CRC) {
-        count(node, TIRE_NODE_RX_BAD_CRC);
+        tire_node_count(node, TIRE_NODE_RX_BAD_CRC);
         result = TIRE_NODE_IN_BAD_CRC;
     } else {
-        count(node, TIRE_NODE_RX_BAD_COUNTER);
+        tire_node_count(node, TIRE_NODE_RX_BAD_COUNTER);
     }
     return result;
 }
@@ -220,9 +218,9 @@ static tire_node_rx_t receive_data(tire_node_t *node, const tire_can_frame_t *fr
     uint32_t w = 0U;
     const bool known = tire_can_classify(&node->config.ids, frame->id, frame->extended, &msg, &w);
     if (!known || tire_can_messages[msg].node_to_vehicle || (w >= node->config.wheels)) {
-        count(node, TIRE_NODE_RX_UNKNOWN_ID);
+        tire_node_count(node, TIRE_NODE_RX_UNKNOWN_ID);
     } else if (node->config.ids.j1939 && !sa_accepted(&node->config, frame->id & 0xFFU)) {
-        count(node, TIRE_NODE_RX_FOREIGN_SA); /* checked first: a foreign stream never moves our counters */
+        tire_node_count(node, TIRE_NODE_RX_FOREIGN_SA); /* checked first: a foreign stream never moves our counters */
         result = TIRE_NODE_IN_FOREIGN_SA;
     } else {
         tire_node_wheel_t *wh = &node->wheel[w];
@@ -233,7 +231,7 @@ static tire_node_rx_t receive_data(tire_node_t *node, const tire_can_frame_t *fr
         if (r != TIRE_RX_OK) {
             result = verdict(node, r);
         } else {
-            count(node, TIRE_NODE_RX_ACCEPTED);
+            tire_node_count(node, TIRE_NODE_RX_ACCEPTED);
             if (msg == TIRE_MSG_COMMAND) {
                 apply_command(node, v, st);
                 result = TIRE_NODE_IN_COMMAND;
@@ -269,7 +267,6 @@ tire_node_rx_t tire_node_receive(tire_node_t *node, const tire_can_frame_t *fram
 
 /* ----------------------------------------------------------- tick --- */
 
-/* cppcheck-suppress misra-c2012-8.7 ; deviation D1: public API, called from outside core/ */
 uint8_t tire_node_can_status(const tire_output_t *o, bool stale, bool bad_inputs, bool saturated)
 {
     const uint32_t implausible = TIRE_STATUS_INPUT_NONFINITE | TIRE_STATUS_INPUT_RANGE;
@@ -298,106 +295,6 @@ uint8_t tire_node_can_status(const tire_output_t *o, bool stale, bool bad_inputs
     return (uint8_t)s;
 }
 
-/* The slot's frame, to be filled; a frame still waiting there is a drop. */
-static tire_can_frame_t *slot_claim(tire_node_t *node, uint32_t slot, tire_msg_t msg, uint32_t wheel)
-{
-    tire_can_frame_t *f = &node->tx[slot];
-    if (node->tx_full[slot]) {
-        count(node, TIRE_NODE_TX_DROPS);
-    }
-    node->tx_full[slot] = true;
-    f->id = tire_can_id(&node->config.ids, msg, wheel);
-    f->extended = node->config.ids.j1939;
-    f->dlc = TIRE_CAN_DLC;
-    return f;
-}
-
-static void set_flags(tire_real_t *values, uint8_t status)
-{
-    for (uint32_t k = 0U; k < TIRE_CAN_STATUS_FLAGS; k++) {
-        values[TIRE_CAN_STATUS_FIRST_SIGNAL + k] = ((((uint32_t)status >> k) & 1U) != 0U) ? TIRE_R(1.0) : TIRE_R(0.0);
-    }
-}
-
-/* TireForces and TireResistance of wheel w, "not available" while stale;
- * the saturation flag covers both frames. */
-static void queue_outputs(tire_node_t *node, uint32_t w)
-{
-    /* while stale the values are "not available"; the flags always are */
-    static const bool fresh_signals[TIRE_CAN_SIGNALS_MAX] = {true, true, true, true, true, true, true, true, true};
-    static const bool stale_signals[TIRE_CAN_SIGNALS_MAX] = {false, false, false, true, true, true, true, true, true};
-    tire_node_wheel_t *wh = &node->wheel[w];
-    const tire_output_t *o = &wh->output;
-    const bool *avail = wh->stale ? stale_signals : fresh_signals;
-    const tire_real_t forces[3] = {o->drawbar_pull_n, o->vertical_force_n, o->wheel_torque_nm};
-    tire_real_t res[TIRE_CAN_SIGNALS_MAX] = {o->rolling_resistance_torque_nm, o->sinkage_m, o->slip, TIRE_R(0.0),
-                                            TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0)};
-    bool sat_forces = false;
-    bool sat_res = false;
-    tire_can_frame_t *f = slot_claim(node, 2U * w, TIRE_MSG_FORCES, w);
-    tire_can_pack(&node->config.ids, TIRE_MSG_FORCES, w, wh->tx_counter[0], 0xFU, forces, avail, f->data, &sat_forces);
-    wh->tx_counter[0] = (uint8_t)((wh->tx_counter[0] + 1U) & 0x0FU);
-    uint8_t status = tire_node_can_status(o, wh->stale, wh->state_bad, sat_forces);
-    set_flags(res, status);
-    f = slot_claim(node, (2U * w) + 1U, TIRE_MSG_RESISTANCE, w);
-    tire_can_pack(&node->config.ids, TIRE_MSG_RESISTANCE, w, wh->tx_counter[1], 0xFU, res, avail, f->data, &sat_res);
-    if (sat_res && !sat_forces) { /* a value of this frame saturated: its flag too, packed again */
-        status = (uint8_t)((uint32_t)status | TIRE_CAN_STATUS_SATURATED);
-        set_flags(res, status);
-        tire_can_pack(&node->config.ids, TIRE_MSG_RESISTANCE, w, wh->tx_counter[1], 0xFU, res, avail, f->data, NULL);
-    }
-    wh->tx_counter[1] = (uint8_t)((wh->tx_counter[1] + 1U) & 0x0FU);
-    wh->can_status = status;
-}
-
-static uint32_t saturate16(uint32_t v)
-{
-    return (v > COUNTER_MAX) ? COUNTER_MAX : v;
-}
-
-/* Node status value number `index` (tire_node_value_t order); false when
- * not available. */
-static bool value_at(const tire_node_t *node, uint32_t index, uint32_t *result)
-{
-    const tire_node_config_t *c = &node->config;
-    bool available = index < (uint32_t)TIRE_NODE_VALUES;
-    *result = 0U;
-    if (!available) {
-        /* no such value */
-    } else if (index == (uint32_t)TIRE_NODE_TICKS_MOD_64K) {
-        *result = node->ticks % TICKS_MOD;
-    } else if (index == (uint32_t)TIRE_NODE_SOIL_ID) {
-        *result = (uint32_t)c->soil;
-    } else if (index == (uint32_t)TIRE_NODE_LINK_MODEL) {
-        *result = c->link;
-    } else if (index == (uint32_t)TIRE_NODE_SOURCE_ADDRESS) {
-        available = c->ids.j1939;
-        *result = available ? tire_j1939_address(&node->claim) : 0U;
-    } else if (index == (uint32_t)TIRE_NODE_ADDRESS_CONTENTIONS) {
-        *result = c->ids.j1939 ? tire_j1939_contentions(&node->claim) : 0U;
-    } else {
-        *result = node->counts[index];
-    }
-    return available;
-}
-
-static void queue_status(tire_node_t *node)
-{
-    for (uint32_t page = 0U; page < TIRE_CAN_STATUS_PAGES; page++) {
-        tire_real_t v[3];
-        bool avail[3];
-        for (uint32_t k = 0U; k < 3U; k++) {
-            uint32_t value = 0U;
-            avail[k] = value_at(node, (page * 3U) + k, &value);
-            v[k] = (tire_real_t)saturate16(value);
-        }
-        tire_can_frame_t *f = slot_claim(node, SLOT_STATUS + page, TIRE_MSG_NODE_STATUS, 0U);
-        tire_can_pack(&node->config.ids, TIRE_MSG_NODE_STATUS, 0U, node->status_counter, (uint8_t)page, v, avail,
-                      f->data, NULL);
-        node->status_counter = (uint8_t)((node->status_counter + 1U) & 0x0FU);
-    }
-}
-
 static bool traffic_allowed(tire_node_t *node)
 {
     return !node->config.ids.j1939 || tire_j1939_stands(&node->claim, node->now_ms);
@@ -415,7 +312,7 @@ bool tire_node_tick(tire_node_t *node)
         node->ms_of_second += c->tick_ms;
         if (node->ms_of_second >= 1000U) {
             node->ms_of_second -= 1000U;
-            count(node, TIRE_NODE_UPTIME_S);
+            tire_node_count(node, TIRE_NODE_UPTIME_S);
         }
         const bool allowed = traffic_allowed(node);
         output = (node->ticks % ((uint32_t)c->output_ms / (uint32_t)c->tick_ms)) == 0U;
@@ -423,18 +320,18 @@ bool tire_node_tick(tire_node_t *node)
             tire_node_wheel_t *wh = &node->wheel[w];
             const bool stale = !wh->have_state || ((node->ticks - wh->state_tick) > stale_ticks);
             if (stale && !wh->stale) {
-                count(node, TIRE_NODE_STALE_EVENTS);
+                tire_node_count(node, TIRE_NODE_STALE_EVENTS);
             }
             wh->stale = stale;
             if (!stale) {
                 (void)tire_step(&wh->model, &wh->input, &wh->output); /* a negative code leaves zero outputs + status */
             }
             if (output && allowed) {
-                queue_outputs(node, w);
+                tire_node_queue_outputs(node, w);
             }
         }
         if (((node->now_ms / TIRE_NODE_STATUS_PERIOD_MS) != (before_ms / TIRE_NODE_STATUS_PERIOD_MS)) && allowed) {
-            queue_status(node);
+            tire_node_queue_status(node);
         }
     }
     return output;
@@ -459,7 +356,7 @@ void tire_node_transmit(tire_node_t *node, tire_node_send_fn send, void *context
                     node->tx_full[slot] = false;
                 }
                 if (r == TIRE_NODE_TX_LOST) {
-                    count(node, TIRE_NODE_TX_DROPS);
+                    tire_node_count(node, TIRE_NODE_TX_DROPS);
                 }
             }
         }
@@ -478,7 +375,7 @@ void tire_node_add_deadline_misses(tire_node_t *node, uint32_t misses)
 
 bool tire_node_value(const tire_node_t *node, tire_node_value_t value, uint32_t *result)
 {
-    return node_is_ready(node) && (result != NULL) && value_at(node, (uint32_t)value, result);
+    return node_is_ready(node) && (result != NULL) && tire_node_value_at(node, (uint32_t)value, result);
 }
 
 uint32_t tire_node_ticks(const tire_node_t *node)

@@ -297,9 +297,11 @@ step "flash, RAM and stack per target"
 say "## Flash, RAM and stack per target (static, from the build; $(arm-none-eabi-gcc --version | head -1))"
 say ""
 say "tests/target/size.sh, the figures \`make size\` checks for the M4F (budgets: core + model 32768 B"
-say "of flash with nothing in RAM, firmware state 2048 B, stack 1024 B). Core + model: core/*.c and"
-say "gen/tire_lssvm_model.c compiled for the target at -O2 -ffunction-sections and linked relocatably;"
-say "text is .text + .rodata (flash). On the M3 the core calls libgcc's soft-float routines: they are"
+say "of flash as the firmware links them, with nothing in RAM; firmware state 2560 B; stack 1024 B)."
+say "Core + model: core/*.c and gen/tire_lssvm_model.c compiled for the target at -O2"
+say "-ffunction-sections; *linked*: the bytes of their functions and constants in the golden firmware"
+say "image (--gc-sections: what a float node keeps), *every object*: all of them linked relocatably"
+say "(the integer soil path of docs/fixed-point.md included); .text + .rodata (flash). On the M3 the core calls libgcc's soft-float routines: they are"
 say "in the image's figure, not in this one. Image: build/target/bench-T.elf (firmware.c, bench_main.c,"
 say "the free-running port, newlib with semihosting stdio; --gc-sections): flash = text + data (the"
 say ".data initialisers), RAM = data + bss, without the 64 KiB the linker script leaves for the stack"
@@ -308,13 +310,13 @@ say "fw_tick in GCC's call graph (-fcallgraph-info=su) with the link's indirect 
 say "three links; routines without call-graph information (memcpy, libgcc) count 0, exception entry is"
 say "not included. Reproduce: \`make cross\`, then \`bash tests/target/size.sh --values m4\` (or m3)."
 say ""
-say "| target | core + model flash (B), data / bss | image flash (B) | firmware state, 4 wheels (B) | image RAM (B) | worst-case stack, tick path (B) |"
+say "| target | core + model flash (B): linked / every object, data / bss | image flash (B) | firmware state, 4 wheels (B) | image RAM (B) | worst-case stack, tick path (B) |"
 say "|---|---|---|---|---|---|"
 for t in "m4 Cortex-M4F_hard_float_(fpv4-sp-d16)" "m3 Cortex-M3_soft_float"; do
     set -- $t
     BUILD="$BUILD" bash tests/target/size.sh --values "$1" >"$work/size-$1.txt"
     say "$(awk -v name="${2//_/ }" '{ v[$1] = $2 }
-        END { printf "| %s | %d, %d / %d | %d | %d | %d | %d |", name, v["core_text"], v["core_data"], v["core_bss"],
+        END { printf "| %s | %d / %d, %d / %d | %d | %d | %d | %d |", name, v["core_linked"], v["core_text"], v["core_data"], v["core_bss"],
               v["img_text"] + v["img_data"], v["fw_bytes"], v["img_data"] + v["img_bss"], v["stack"] }' "$work/size-$1.txt")"
 done
 say ""

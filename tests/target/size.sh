@@ -11,8 +11,9 @@ set -u
 BUILD=${BUILD:-build}
 ARM_CC=${ARM_CC:-arm-none-eabi-gcc}
 STACK_BUDGET=1024      # bytes for fw_tick and everything below it
-CORE_FLASH_BUDGET=32768 # core + the 64-SV model, M4F -O2
-FW_RAM_BUDGET=2048     # the firmware's state for 4 wheels
+CORE_FLASH_BUDGET=32768 # core + the 64-SV model as the firmware links them (--gc-sections), M4F -O2
+FW_RAM_BUDGET=2560     # the firmware's state for 4 wheels: 4 models (tire.h: within 2 KiB) and the node's
+                       # claim, transmit slots, receivers and counters (docs/design.md "Budgets")
 root=$(pwd)
 
 # The Makefile's M4_FLAGS and M3_FLAGS.
@@ -25,7 +26,8 @@ target_flags() {
 }
 
 # measure TARGET IMAGE: sets stack, stack_path (the deepest tick path),
-# core_text, core_data, core_bss (core + model, linked relocatably),
+# core_text, core_data, core_bss (core + model, every object, linked relocatably),
+# core_linked (the bytes of core + model functions and constants that IMAGE links),
 # fw_bytes (the firmware state "fw" in IMAGE), img_text, img_data, img_bss.
 # Returns 1 when the call-graph build fails.
 measure() {
@@ -74,6 +76,16 @@ measure() {
     stack_path=$(sed 's/^ *//' "$out/path.txt")
     arm-none-eabi-ld -r "$out"/tire_*.o -o "$out/core.o"
     read -r core_text core_data core_bss _ <<<"$(arm-none-eabi-size "$out/core.o" | tail -1)"
+    # What the image keeps of the core (the fixed-point soil of the integer
+    # path, for one, is not linked by the float firmware): the core's symbols
+    # in IMAGE, by size. The core's internal names are unique (MISRA 5.9).
+    core_linked=0
+    local h
+    for h in $(arm-none-eabi-nm -S --defined-only "$image" | awk 'NR == FNR { core[$3] = 1; next }
+               NF == 4 && ($3 ~ /^[tTrR]$/) && ($4 in core) { print $2 }' \
+               <(arm-none-eabi-nm --defined-only "$out/core.o") -); do
+        core_linked=$((core_linked + 16#$h))
+    done
     local fw_hex
     fw_hex=$(arm-none-eabi-nm -S "$image" | awk '$4 == "fw" { print $2 }')
     fw_bytes=$((16#${fw_hex:-0}))
@@ -87,6 +99,7 @@ if [ "${1:-}" = --values ]; then
     echo "core_text $core_text"
     echo "core_data $core_data"
     echo "core_bss $core_bss"
+    echo "core_linked $core_linked"
     echo "img_text $img_text"
     echo "img_data $img_data"
     echo "img_bss $img_bss"
@@ -103,8 +116,8 @@ measure m4 "$BUILD/target/golden-m4.elf" || { echo "FAIL size: cannot compile fo
 echo "  worst tick path:  $stack_path"
 [ "$stack" -le "$STACK_BUDGET" ]
 result "stack of the tick path: $stack bytes (budget $STACK_BUDGET)" $?
-[ "$core_text" -le "$CORE_FLASH_BUDGET" ] && [ "$core_data" -eq 0 ] && [ "$core_bss" -eq 0 ]
-result "core + 64-SV model on the M4F: flash $core_text bytes (budget $CORE_FLASH_BUDGET), data $core_data, bss $core_bss" $?
+[ "$core_linked" -gt 0 ] && [ "$core_linked" -le "$CORE_FLASH_BUDGET" ] && [ "$core_data" -eq 0 ] && [ "$core_bss" -eq 0 ]
+result "core + 64-SV model as the firmware links them on the M4F: flash $core_linked bytes (budget $CORE_FLASH_BUDGET; every object: $core_text), data $core_data, bss $core_bss" $?
 [ -n "$fw_bytes" ] && [ "$fw_bytes" -le "$FW_RAM_BUDGET" ]
 result "firmware state for 4 wheels: $fw_bytes bytes of RAM (budget $FW_RAM_BUDGET)" $?
 echo "  images (text = flash, data + bss = RAM; they include newlib's semihosting stdio):"

@@ -1,0 +1,21 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * tire_node_internal.h - what tire_node.c and tire_node_tx.c share. Internal
+ * to the core, not installed.
+ */
+#ifndef TIRE_NODE_INTERNAL_H
+#define TIRE_NODE_INTERNAL_H
+
+#include "tire_node.h"
+
+/* Counts one event of a node status value, saturating at 2^32 - 1. */
+void tire_node_count(tire_node_t *node, tire_node_value_t value);
+/* Node status value number index (tire_node_value_t order) as the pages
+ * send it; false when it is not available. */
+bool tire_node_value_at(const tire_node_t *node, uint32_t index, uint32_t *result);
+/* TireForces and TireResistance of wheel w into its transmit slots. */
+void tire_node_queue_outputs(tire_node_t *node, uint32_t w);
+/* The node status pages into their transmit slots. */
+void tire_node_queue_status(tire_node_t *node);
+
+#endif /* TIRE_NODE_INTERNAL_H */

@@ -1,0 +1,114 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * tire_node_tx.c - the node's output and status frames (tire_node.h): packed
+ * into the transmit slots at the output and status cycles.
+ * A translation unit of its own so that the packing is called from
+ * tire_node_tick rather than inlined into it: its locals then sit beside the
+ * model's step on the stack instead of under it (docs/design.md "Budgets").
+ */
+#include "tire_node.h"
+#include "tire_node_internal.h"
+
+#define COUNTER_MAX 64255U /* largest valid 16-bit raw value (J1939-71) */
+#define TICKS_MOD 64256U   /* TicksMod64k wraps where the 16-bit signal would saturate */
+#define SLOT_STATUS (2U * TIRE_CAN_WHEELS)
+
+/* The slot's frame, to be filled; a frame still waiting there is a drop. */
+static tire_can_frame_t *slot_claim(tire_node_t *node, uint32_t slot, tire_msg_t msg, uint32_t wheel)
+{
+    tire_can_frame_t *f = &node->tx[slot];
+    if (node->tx_full[slot]) {
+        tire_node_count(node, TIRE_NODE_TX_DROPS);
+    }
+    node->tx_full[slot] = true;
+    f->id = tire_can_id(&node->config.ids, msg, wheel);
+    f->extended = node->config.ids.j1939;
+    f->dlc = TIRE_CAN_DLC;
+    return f;
+}
+
+static void set_flags(tire_real_t *values, uint8_t status)
+{
+    for (uint32_t k = 0U; k < TIRE_CAN_STATUS_FLAGS; k++) {
+        values[TIRE_CAN_STATUS_FIRST_SIGNAL + k] = ((((uint32_t)status >> k) & 1U) != 0U) ? TIRE_R(1.0) : TIRE_R(0.0);
+    }
+}
+
+/* TireForces and TireResistance of wheel w, "not available" while stale;
+ * the saturation flag covers both frames. */
+void tire_node_queue_outputs(tire_node_t *node, uint32_t w)
+{
+    /* while stale the values are "not available"; the flags always are */
+    static const bool fresh_signals[TIRE_CAN_SIGNALS_MAX] = {true, true, true, true, true, true, true, true, true};
+    static const bool stale_signals[TIRE_CAN_SIGNALS_MAX] = {false, false, false, true, true, true, true, true, true};
+    tire_node_wheel_t *wh = &node->wheel[w];
+    const tire_output_t *o = &wh->output;
+    const bool *avail = wh->stale ? stale_signals : fresh_signals;
+    const tire_real_t forces[3] = {o->drawbar_pull_n, o->vertical_force_n, o->wheel_torque_nm};
+    tire_real_t res[TIRE_CAN_SIGNALS_MAX] = {o->rolling_resistance_torque_nm, o->sinkage_m, o->slip, TIRE_R(0.0),
+                                            TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0)};
+    bool sat_forces = false;
+    bool sat_res = false;
+    tire_can_frame_t *f = slot_claim(node, 2U * w, TIRE_MSG_FORCES, w);
+    tire_can_pack(&node->config.ids, TIRE_MSG_FORCES, w, wh->tx_counter[0], 0xFU, forces, avail, f->data, &sat_forces);
+    wh->tx_counter[0] = (uint8_t)((wh->tx_counter[0] + 1U) & 0x0FU);
+    uint8_t status = tire_node_can_status(o, wh->stale, wh->state_bad, sat_forces);
+    set_flags(res, status);
+    f = slot_claim(node, (2U * w) + 1U, TIRE_MSG_RESISTANCE, w);
+    tire_can_pack(&node->config.ids, TIRE_MSG_RESISTANCE, w, wh->tx_counter[1], 0xFU, res, avail, f->data, &sat_res);
+    if (sat_res && !sat_forces) { /* a value of this frame saturated: its flag too, packed again */
+        status = (uint8_t)((uint32_t)status | TIRE_CAN_STATUS_SATURATED);
+        set_flags(res, status);
+        tire_can_pack(&node->config.ids, TIRE_MSG_RESISTANCE, w, wh->tx_counter[1], 0xFU, res, avail, f->data, NULL);
+    }
+    wh->tx_counter[1] = (uint8_t)((wh->tx_counter[1] + 1U) & 0x0FU);
+    wh->can_status = status;
+}
+
+static uint32_t saturate16(uint32_t v)
+{
+    return (v > COUNTER_MAX) ? COUNTER_MAX : v;
+}
+
+/* Node status value number `index` (tire_node_value_t order); false when
+ * not available. */
+bool tire_node_value_at(const tire_node_t *node, uint32_t index, uint32_t *result)
+{
+    const tire_node_config_t *c = &node->config;
+    bool available = index < (uint32_t)TIRE_NODE_VALUES;
+    *result = 0U;
+    if (!available) {
+        /* no such value */
+    } else if (index == (uint32_t)TIRE_NODE_TICKS_MOD_64K) {
+        *result = node->ticks % TICKS_MOD;
+    } else if (index == (uint32_t)TIRE_NODE_SOIL_ID) {
+        *result = (uint32_t)c->soil;
+    } else if (index == (uint32_t)TIRE_NODE_LINK_MODEL) {
+        *result = c->link;
+    } else if (index == (uint32_t)TIRE_NODE_SOURCE_ADDRESS) {
+        available = c->ids.j1939;
+        *result = available ? tire_j1939_address(&node->claim) : 0U;
+    } else if (index == (uint32_t)TIRE_NODE_ADDRESS_CONTENTIONS) {
+        *result = c->ids.j1939 ? tire_j1939_contentions(&node->claim) : 0U;
+    } else {
+        *result = node->counts[index];
+    }
+    return available;
+}
+
+void tire_node_queue_status(tire_node_t *node)
+{
+    for (uint32_t page = 0U; page < TIRE_CAN_STATUS_PAGES; page++) {
+        tire_real_t v[3];
+        bool avail[3];
+        for (uint32_t k = 0U; k < 3U; k++) {
+            uint32_t value = 0U;
+            avail[k] = tire_node_value_at(node, (page * 3U) + k, &value);
+            v[k] = (tire_real_t)saturate16(value);
+        }
+        tire_can_frame_t *f = slot_claim(node, SLOT_STATUS + page, TIRE_MSG_NODE_STATUS, 0U);
+        tire_can_pack(&node->config.ids, TIRE_MSG_NODE_STATUS, 0U, node->status_counter, (uint8_t)page, v, avail,
+                      f->data, NULL);
+        node->status_counter = (uint8_t)((node->status_counter + 1U) & 0x0FU);
+    }
+}
