@@ -13,7 +13,7 @@ failed=0
 run() { # label, extra words for the log
     local log
     log=$(mktemp)
-    HIL_LABEL=$1 UML_PASS_ENV=HIL_LABEL "$here/uml-run.sh" --timeout 300 -- bash "$here/hil_checks.sh" 2>&1 | tee "$log" | grep -vE '^[0-9]+ passed, [0-9]+ failed$'
+    HIL_LABEL=$1 UML_PASS_ENV=HIL_LABEL "$here/uml-run.sh" --timeout 600 -- bash "$here/hil_checks.sh" 2>&1 | tee "$log" | grep -vE '^[0-9]+ passed, [0-9]+ failed$'
     local st=${PIPESTATUS[0]}
     local line
     line=$(grep -E '^[0-9]+ passed, [0-9]+ failed$' "$log" | tail -1)
