@@ -349,24 +349,9 @@ typedef struct {
     const state_t *states;
     size_t count;
     double share;
-    const double *cumulative; /* NULL: states drawn uniformly; else cumulative draw weights */
+    bool real_draw; /* the state by floor(u count) of a uniform real u, not rng_below: equally
+                     * uniform, and the committed data (gen/, make gen-check) were drawn so */
 } source_t;
-
-/* Index of the state that the cumulative weight u falls in (binary search). */
-static size_t weighted_pick(const double *cumulative, size_t count, double u)
-{
-    size_t lo = 0;
-    size_t hi = count - 1;
-    while (lo < hi) {
-        const size_t mid = lo + ((hi - lo) / 2);
-        if (cumulative[mid] > u) {
-            hi = mid;
-        } else {
-            lo = mid + 1;
-        }
-    }
-    return lo;
-}
 
 /* n rows drawn from the sources (by their shares, the last takes the rest),
  * perturbed, with noisy sidewall outputs. */
@@ -380,10 +365,8 @@ static void draw(rng_t *r, const source_t *src, size_t sources, const double spr
             u -= src[k].share;
             k++;
         }
-        const size_t pick = (src[k].cumulative == NULL)
-                                ? (size_t)rng_below(r, src[k].count)
-                                : weighted_pick(src[k].cumulative, src[k].count,
-                                                rng_uniform(r) * src[k].cumulative[src[k].count - 1]);
+        const size_t pick = src[k].real_draw ? (size_t)(rng_uniform(r) * (double)src[k].count)
+                                             : (size_t)rng_below(r, src[k].count);
         const state_t *s = &src[k].states[pick];
         double *row = &rows[i * 10];
         for (int d = 0; d < 6; d++) {
@@ -597,24 +580,13 @@ int main(int argc, char **argv)
     /* Training rows: a tenth around the sweep states, a tenth around the
      * manoeuvres' peaks (so the envelope reaches as far as they went), the
      * rest anywhere in the manoeuvres. Test rows: anywhere in theirs. */
-    double *cum = malloc((pool_train - sweeps) * sizeof *cum);
-    double acc = 0.0;
-    const double ex = getenv("WEXP") ? atof(getenv("WEXP")) : 0.0;
-    for (size_t i = 0; i < pool_train - sweeps; i++) {
-        const state_t *st = &pool[sweeps + i];
-        double q = 0.0;
-        for (int d = 3; d < 6; d++) q += (st->x[d] / spread[d]) * (st->x[d] / spread[d]);
-        acc += pow(1.0 + sqrt(q), ex);
-        cum[i] = acc;
-    }
-    const double psh = getenv("PSH") ? atof(getenv("PSH")) : PEAK_SHARE;
-    const source_t train_src[3] = {{pool, sweeps, SWEEP_SHARE, NULL},
-                                   {peaks, runs_train * PEAKS_PER_RUN, psh, NULL},
-                                   {&pool[sweeps], pool_train - sweeps, 1.0, cum}};
+    const source_t train_src[3] = {{pool, sweeps, SWEEP_SHARE, false},
+                                   {peaks, runs_train * PEAKS_PER_RUN, PEAK_SHARE, false},
+                                   {&pool[sweeps], pool_train - sweeps, 1.0, true}};
     draw(&r, train_src, 3, spread, n_train, noise, rows);
     int rc = write_csv(out, rows, n_train);
     if (rc == 0 && n_test > 0) {
-        const source_t test_src = {&pool[pool_train], runs_test * STATES_PER_RUN, 1.0, NULL};
+        const source_t test_src = {&pool[pool_train], runs_test * STATES_PER_RUN, 1.0, false};
         draw(&r, &test_src, 1, spread, n_test, noise, &rows[n_train * 10]);
         rc = write_csv(test_out, &rows[n_train * 10], n_test);
     }
