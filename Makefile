@@ -9,7 +9,16 @@ GNUPLOT ?= gnuplot
 WARNINGS := -std=c99 -pedantic -Wall -Wextra -Wconversion -Wdouble-promotion -Wfloat-equal \
             -Wshadow -Wcast-align -Wundef -Wstrict-prototypes -Werror
 OPT ?= -O2 -g
-CFLAGS_ALL = $(WARNINGS) $(OPT) -MMD -MP -Icore -Igen -Itools -Itests $(CFLAGS)
+# Include paths by layer: each folder sees only the layers it may depend on,
+# so a dependency that points outward does not compile (tests/check_layering.sh).
+INC_core := -Icore
+INC_gen := -Icore
+INC_tools := -Icore -Igen -Itools
+INC_port := -Icore -Itools
+INC_tests := -Icore -Igen -Itools -Itests
+# the layer of a source path: core/x.c -> core, port/linux-socketcan/x.c -> port
+layer = $(firstword $(subst /, ,$(1)))
+CFLAGS_ALL = $(WARNINGS) $(OPT) -MMD -MP $(INC_$(call layer,$<)) $(CFLAGS)
 ARM_FLAGS := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -ffreestanding
 
 CORE_SRC := $(wildcard core/*.c)
@@ -99,10 +108,13 @@ hil: $(BUILD)/tirenode $(BUILD)/tireplay $(BUILD)/tire-candecode $(BUILD)/tire-s
 # FPU (mps2-an385, soft float, fixed-point link in its firmware).
 M4_FLAGS := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard
 M3_FLAGS := -mcpu=cortex-m3 -mthumb -mfloat-abi=soft
-TARGET_CFLAGS := -std=c99 -O2 -g -ffunction-sections -fdata-sections -fstack-usage -Icore -Igen -Itools -Itests \
-                 -Iport/bare-metal -I$(BUILD)/target
-TARGET_LDFLAGS := -T port/bare-metal/mps2_an386.ld --specs=rdimon.specs -Wl,--gc-sections -lm
+TARGET_CFLAGS := -std=c99 -O2 -g -ffunction-sections -fdata-sections -fstack-usage
 BM := port/bare-metal
+# firmware images: the core and the port; test images: what the host tests see
+FW_INC := -Icore -I$(BM) -I$(BUILD)/target
+TARGET_TEST_INC := $(INC_tests) -I$(BM)
+INC_firmware = $(FW_INC)
+TARGET_LDFLAGS := -T port/bare-metal/mps2_an386.ld --specs=rdimon.specs -Wl,--gc-sections -lm
 FW_SRC := $(CORE_SRC) $(GEN_SRC) $(BM)/firmware.c $(BM)/mock_can.c $(BM)/startup.c
 TARGET_TEST_SRC := $(CORE_SRC) $(GEN_SRC) $(TEST_SRC) tools/rig.c $(BM)/startup.c
 
@@ -115,18 +127,18 @@ $(BUILD)/target/golden_scenario.h: tools/scenarios/field_pass.csv
 
 $(BUILD)/target/test-core-m4.elf: $(TARGET_TEST_SRC) $(BM)/mps2_an386.ld
 	@mkdir -p $(BUILD)/target/su-test
-	cd $(BUILD)/target/su-test && $(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS:-I%=-I$(CURDIR)/%) $(addprefix $(CURDIR)/,$(TARGET_TEST_SRC)) \
+	cd $(BUILD)/target/su-test && $(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(TARGET_TEST_INC:-I%=-I$(CURDIR)/%) $(addprefix $(CURDIR)/,$(TARGET_TEST_SRC)) \
 	    -T $(CURDIR)/$(BM)/mps2_an386.ld --specs=rdimon.specs -Wl,--gc-sections -lm -o $(CURDIR)/$@
 $(BUILD)/target/golden-m4.elf: $(FW_SRC) $(BM)/golden_main.c $(BM)/port_mps2.c $(BUILD)/target/golden_scenario.h
-	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(FW_SRC) $(BM)/golden_main.c $(BM)/port_mps2.c $(TARGET_LDFLAGS) -o $@
+	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(FW_SRC) $(BM)/golden_main.c $(BM)/port_mps2.c $(TARGET_LDFLAGS) -o $@
 $(BUILD)/target/bench-m4.elf: $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h
-	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(TARGET_LDFLAGS) -o $@
+	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(FW_INC) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(TARGET_LDFLAGS) -o $@
 $(BUILD)/target/bench-m3.elf: $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h
-	$(ARM_CC) $(M3_FLAGS) $(TARGET_CFLAGS) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(TARGET_LDFLAGS) -o $@
+	$(ARM_CC) $(M3_FLAGS) $(TARGET_CFLAGS) $(FW_INC) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(TARGET_LDFLAGS) -o $@
 # The host build also prints the frames the peer plays (MOCK_CAN_LOG_RX): the
 # input of the same scenario through tirenode --replay (tests/target/run_target.sh).
 $(BUILD)/target/golden-host: $(FW_SRC:$(BM)/startup.c=) $(BM)/golden_main.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h
-	$(CC) -std=c99 -O2 -DMOCK_CAN_LOG_RX -Icore -Igen -Iport/bare-metal -I$(BUILD)/target $(filter %.c,$^) -lm -o $@
+	$(CC) -std=c99 -O2 -DMOCK_CAN_LOG_RX $(FW_INC) $(filter %.c,$^) -lm -o $@
 
 # Cortex-M0 (QEMU microbit, nRF51: ARMv6-M, no FPU, no long multiply, 256 KiB
 # flash, 16 KiB RAM; docs/fixed-point.md): the fixed-point suites (tests/main.c
@@ -139,18 +151,18 @@ FIXED_TEST_SRC := tests/main.c tests/harness.c tests/test_fixed.c tests/test_ter
 M0_HEADERS := $(wildcard core/*.h tests/*.h)
 $(BUILD)/target/test-fixed-m0.elf: $(CORE_SRC) $(GEN_SRC) $(FIXED_TEST_SRC) $(BM)/startup_m0.c $(BM)/nrf51.ld $(M0_HEADERS)
 	@mkdir -p $(dir $@)
-	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) -DTIRE_REAL_DOUBLE=1 -DTESTS_FIXED_ONLY=1 $(filter %.c,$^) $(M0_LDFLAGS) -lm -o $@
+	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(TARGET_TEST_INC) -DTIRE_REAL_DOUBLE=1 -DTESTS_FIXED_ONLY=1 $(filter %.c,$^) $(M0_LDFLAGS) -lm -o $@
 $(BUILD)/target/bench-m0.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $(BM)/startup_m0.c $(BM)/nrf51.ld $(M0_HEADERS)
 	@mkdir -p $(dir $@)
-	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(filter %.c,$^) $(M0_LDFLAGS) -o $@
+	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(filter %.c,$^) $(M0_LDFLAGS) -o $@
 # The same benchmark on the M3 (soft float, long multiply, divide) and the
 # M4F, for comparison: make bench-fixed.
 $(BUILD)/target/bench-fixed-m3.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $(BM)/startup.c $(M0_HEADERS)
-	$(ARM_CC) $(M3_FLAGS) $(TARGET_CFLAGS) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
+	$(ARM_CC) $(M3_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
 $(BUILD)/target/bench-fixed-m4.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $(BM)/startup.c $(M0_HEADERS)
-	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
+	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
 $(BUILD)/test-fixed-f64: $(FIXED_TEST_SRC) $(BUILD)/libtire-f64.a $(M0_HEADERS)
-	$(CC) $(WARNINGS) $(OPT) -Icore -Igen -Itools -Itests $(CFLAGS) $(f64_DEF) -DTESTS_FIXED_ONLY=1 $(filter %.c %.a,$^) -lm -o $@
+	$(CC) $(WARNINGS) $(OPT) $(INC_tests) $(CFLAGS) $(f64_DEF) -DTESTS_FIXED_ONLY=1 $(filter %.c %.a,$^) -lm -o $@
 M0_IMAGES := $(BUILD)/target/test-fixed-m0.elf $(BUILD)/target/bench-m0.elf
 
 TARGET_IMAGES := $(BUILD)/target/test-core-m4.elf $(BUILD)/target/golden-m4.elf $(BUILD)/target/bench-m4.elf \
@@ -248,3 +260,7 @@ bench: all cross $(BUILD)/bench-core $(BUILD)/bench-linalg
 .PHONY: demo
 demo: $(BUILD)/tire-sim
 	BUILD=$(BUILD) bash tools/demo.sh
+
+# The include paths of a layer, for tests/check_layering.sh: make print-inc-core
+print-inc-%:
+	@echo $(INC_$*)

@@ -41,6 +41,7 @@ gen_check() {
 run_part "core unit tests, float" "$BUILD/test-core-f32"
 run_part "core unit tests, double" "$BUILD/test-core-f64"
 run_part "core as freestanding Cortex-M4F code" bash tests/check_freestanding.sh
+run_part "layering: the include paths of each folder" bash tests/check_layering.sh
 run_part "core as a CMake / pkg-config package, from C and C++" bash tests/package/run.sh
 run_part "tire-sim command line" bash tests/test_cli.sh
 run_part "transients against the fine-step reference" bash tests/test_transient.sh
