@@ -9,16 +9,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static bool listed(const char *const *accepted, const char *opt)
-{
-    for (size_t k = 0; accepted[k] != NULL; k++) {
-        if (strcmp(accepted[k], opt) == 0) {
-            return true;
-        }
-    }
-    return false;
-}
-
 void can_options_default(can_options_t *o)
 {
     memset(o, 0, sizeof *o);
@@ -112,51 +102,26 @@ static void parse_vehicle_sas(const char *prog, const char *text, can_options_t 
     }
 }
 
-bool can_option(const char *prog, const char *const *accepted, const char *opt, const char *val, can_options_t *o)
+bool can_option(const char *prog, const char *name, const char *val, can_options_t *o)
 {
-    if (!listed(accepted, opt)) {
-        return false;
-    }
-    if (strcmp(opt, "--ids") == 0) {
+    if (strcmp(name, "ids") == 0) {
         if (strcmp(val, "j1939") != 0 && strcmp(val, "11bit") != 0) {
             fprintf(stderr, "%s: --ids takes j1939 or 11bit, not '%s'\n", prog, val);
             exit(2);
         }
         o->ids.j1939 = (strcmp(val, "j1939") == 0);
-    } else if (strcmp(opt, "--sa") == 0) {
-        o->ids.source_address = (uint8_t)can_option_uint(prog, opt, val, 253UL);
-    } else if (strcmp(opt, "--priority") == 0) {
-        o->ids.priority = (uint8_t)can_option_uint(prog, opt, val, 7UL);
-    } else if (strcmp(opt, "--base-id") == 0) {
-        o->ids.base_id = (uint16_t)can_option_uint(prog, opt, val, TIRE_CAN_BASE_ID_MAX);
-    } else if (strcmp(opt, "--vehicle-sa") == 0) {
+    } else if (strcmp(name, "sa") == 0) {
+        o->ids.source_address = (uint8_t)can_option_uint(prog, "--sa", val, 253UL);
+    } else if (strcmp(name, "priority") == 0) {
+        o->ids.priority = (uint8_t)can_option_uint(prog, "--priority", val, 7UL);
+    } else if (strcmp(name, "base-id") == 0) {
+        o->ids.base_id = (uint16_t)can_option_uint(prog, "--base-id", val, TIRE_CAN_BASE_ID_MAX);
+    } else if (strcmp(name, "vehicle-sa") == 0) {
         parse_vehicle_sas(prog, val, o);
-    } else if (strcmp(opt, "--name") == 0) {
+    } else if (strcmp(name, "name") == 0) {
         parse_name(prog, val, &o->name);
     } else {
         return false;
     }
     return true;
-}
-
-void can_options_help(FILE *f, const char *const *accepted)
-{
-    static const struct {
-        const char *opt;
-        const char *help;
-    } help[] = {
-        {"--ids", "  --ids j1939|11bit   identifier scheme (default j1939)\n"},
-        {"--sa", "  --sa N              J1939 source address (default 0x8A, the node's preferred address)\n"},
-        {"--priority", "  --priority N        J1939 priority 0..7 (default 6)\n"},
-        {"--base-id", "  --base-id N         11-bit scheme: first identifier, 0 .. 0x7C0 (default 0x300)\n"},
-        {"--vehicle-sa", "  --vehicle-sa N,...  inputs only from these source addresses (default: any)\n"},
-        {"--name", "  --name K=V,...      J1939 NAME fields: identity, manufacturer, function, function-instance,\n"
-                   "                      ecu-instance, vehicle-system, vehicle-system-instance, industry-group\n"
-                   "                      (default 2), aac (arbitrary-address capable, default 1); others 0\n"},
-    };
-    for (size_t k = 0; k < sizeof help / sizeof help[0]; k++) {
-        if (listed(accepted, help[k].opt)) {
-            fputs(help[k].help, f);
-        }
-    }
 }

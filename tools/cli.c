@@ -178,9 +178,16 @@ void cli_usage_error(const cli_program_t *program, const char *fmt, ...)
     va_start(ap, fmt);
     fprintf(stderr, "%s: ", program->prog);
     vfprintf(stderr, fmt, ap);
-    fprintf(stderr, " (try '%s --help')\n", program->prog);
     va_end(ap);
+    fprintf(stderr, " (try '%s --help')\n", program->prog);
     exit(2);
+}
+
+void cli_no_operands(const cli_program_t *program, int argc, char **argv, int first)
+{
+    if (first < argc) {
+        cli_usage_error(program, "unexpected argument '%s'", argv[first]);
+    }
 }
 
 static void print_version(const cli_program_t *program)
@@ -188,31 +195,46 @@ static void print_version(const cli_program_t *program)
     printf("%s %d.%d.%d (tire-force model, core in %s)\n", program->prog, TIRE_VERSION_MAJOR, TIRE_VERSION_MINOR,
            TIRE_VERSION_PATCH, TIRE_REAL_DOUBLE ? "double" : "float");
     if (program->version_extra != NULL) {
-        program->version_extra(stdout);
+        fputs(program->version_extra, stdout);
     }
 }
 
 /* getopt_long's values: option i returns OPT_BASE + i; help and version after them. */
 enum { OPT_BASE = 256, OPT_HELP = OPT_BASE + (int)CLI_OPTIONS_MAX, OPT_VERSION };
 
-/* The option as typed, without any "=value". */
-static void typed_name(const char *arg, int short_opt, char *name, size_t size)
+/* The long name behind getopt value val, or NULL for a short option or none. */
+static const char *long_name(const cli_program_t *program, int val)
 {
-    if (arg[0] == '-' && arg[1] == '-') {
-        snprintf(name, size, "%.*s", (int)strcspn(arg, "="), arg);
-    } else {
-        snprintf(name, size, "-%c", short_opt);
+    if (val == OPT_HELP) {
+        return "help";
     }
+    if (val == OPT_VERSION) {
+        return "version";
+    }
+    if (val >= OPT_BASE && val < OPT_BASE + (int)program->count) {
+        return program->options[val - OPT_BASE].name;
+    }
+    return NULL;
+}
+
+/* One parse error line ("PROG: what 'NAME' tail") and exit status 2. */
+static void parse_error(const cli_program_t *program, const char *what, const char *name, const char *tail)
+{
+    fprintf(stderr, "%s: %s '%s'%s\n", program->prog, what, name, tail);
+    exit(2);
 }
 
 int cli_next_option(const cli_program_t *program, int argc, char **argv, const char **value, int *operands)
 {
     static char **parsing = NULL; /* the argv being parsed: a new one restarts getopt */
     static struct option table[CLI_OPTIONS_MAX + 3U];
-    static char shorts[(2U * CLI_OPTIONS_MAX) + 3U];
+    static char shorts[(2U * CLI_OPTIONS_MAX) + 4U];
     if (parsing != argv) {
         size_t k = 0;
         size_t s = 0;
+        if (program->options_first) {
+            shorts[s++] = '+'; /* glibc: stop at the first operand */
+        }
         shorts[s++] = ':'; /* a missing value returns ':' instead of printing */
         shorts[s++] = 'h';
         for (size_t i = 0; i < program->count && i < CLI_OPTIONS_MAX; i++) {
@@ -233,15 +255,31 @@ int cli_next_option(const cli_program_t *program, int argc, char **argv, const c
         optind = 0; /* glibc: 0 re-initialises getopt's state */
         opterr = 0;
     }
-    const int before = (optind == 0) ? 1 : optind;
     const int c = getopt_long(argc, argv, shorts, table, NULL);
-    /* the argument getopt just looked at (permutation keeps it before optind) */
-    const char *arg = argv[(optind > before) ? (optind - 1) : before];
     if (c == -1) {
         *operands = optind;
         *value = NULL;
         parsing = NULL;
         return CLI_END;
+    }
+    /* The element the option was typed in: before its value when that came separately. */
+    const char *typed = argv[(optarg != NULL && optarg == argv[optind - 1]) ? (optind - 2) : (optind - 1)];
+    const int val = (c == '?' || c == ':') ? optopt : c;
+    const char *name = long_name(program, val);
+    char as_typed[80];
+    if (val == 0 || name != NULL) { /* a long option (0: one getopt does not know) */
+        snprintf(as_typed, sizeof as_typed, "%.*s", (int)strcspn(typed, "="), typed);
+        if (name != NULL && strcmp(as_typed + 2, name) != 0) {
+            parse_error(program, "unknown option", as_typed, ""); /* an abbreviation */
+        }
+    } else {
+        snprintf(as_typed, sizeof as_typed, "-%c", val);
+    }
+    if (c == '?') {
+        parse_error(program, (name != NULL) ? "option" : "unknown option", as_typed, (name != NULL) ? " takes no value" : "");
+    }
+    if (c == ':') {
+        parse_error(program, "option", as_typed, " needs a value");
     }
     if (c == OPT_HELP || c == 'h') {
         fputs(program->help, stdout);
@@ -250,21 +288,6 @@ int cli_next_option(const cli_program_t *program, int argc, char **argv, const c
     if (c == OPT_VERSION) {
         print_version(program);
         exit(0);
-    }
-    if (c == '?' || c == ':') {
-        char name[64];
-        typed_name(arg, optopt, name, sizeof name);
-        if (c == ':') {
-            fprintf(stderr, "%s: option '%s' needs a value\n", program->prog, name);
-            exit(2);
-        }
-        for (size_t i = 0; i < program->count; i++) {
-            if (strchr(arg, '=') != NULL && strcmp(name + 2, program->options[i].name) == 0) {
-                fprintf(stderr, "%s: option '%s' takes no value\n", program->prog, name);
-                exit(2);
-            }
-        }
-        cli_usage_error(program, "unknown option '%s'", name);
     }
     size_t index = (size_t)(c - OPT_BASE);
     if (c < OPT_BASE) { /* a short option: its character */

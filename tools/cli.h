@@ -52,29 +52,36 @@ typedef struct {
 
 /* What every program shares: -h/--help prints help to stdout and exits 0;
  * --version prints "PROG VERSION" (the core's TIRE_VERSION_*), the numeric
- * type, and whatever version_extra adds (a model's provenance), exits 0. */
+ * type, and version_extra (a model's provenance), exits 0. */
 typedef struct {
     const char *prog;
     const char *help;
     const cli_option_t *options;
     size_t count; /* at most CLI_OPTIONS_MAX */
-    void (*version_extra)(FILE *out); /* may be NULL */
+    const char *version_extra; /* more lines for --version, or NULL */
+    bool options_first; /* options end at the first operand: the rest are operands even when they start with '-' */
 } cli_program_t;
 
 #define CLI_OPTIONS_MAX 62U
 #define CLI_END (-1)
 
 /* The next option of argv[1..argc) (getopt_long: "--opt value", "--opt=value",
- * "-c value", operands may come between options): returns its index in
- * program->options and sets *value (NULL for a flag), or CLI_END when no
- * option is left, with the operands then in argv[*operands .. argc).
- * Exits with status 2 and one line on stderr for an unknown option
- * ("PROG: unknown option '--x' (try 'PROG --help')") or a missing value
- * ("PROG: option '--x' needs a value"); handles --help and --version itself.
- * Call it in a loop over one argv; a new argv starts a new parse. */
+ * "-c value", operands may come between options unless options_first): returns
+ * its index in program->options and sets *value (NULL for a flag), or CLI_END
+ * when no option is left, with the operands then in argv[*operands .. argc).
+ * Names are matched whole (no abbreviations: a new option never changes what
+ * an old command line means). Exits with status 2 and one line on stderr for
+ * an unknown option ("PROG: unknown option '--x'"), a missing value ("PROG:
+ * option '--x' needs a value") or a value given to a flag ("PROG: option '--x'
+ * takes no value"); handles --help and --version itself.
+ * Call it in a loop over one argv until CLI_END; a new argv starts a new parse. */
 int cli_next_option(const cli_program_t *program, int argc, char **argv, const char **value, int *operands);
 
-/* Prints "PROG: message" and the --help hint on stderr and exits with status 2. */
+/* Prints "PROG: message (try 'PROG --help')" on stderr and exits with status 2. */
 void cli_usage_error(const cli_program_t *program, const char *fmt, ...) __attribute__((format(printf, 2, 3), noreturn));
+
+/* Exits through cli_usage_error ("unexpected argument 'X'") when
+ * argv[first .. argc) holds an operand: for programs that take none. */
+void cli_no_operands(const cli_program_t *program, int argc, char **argv, int first);
 
 #endif /* CLI_H */

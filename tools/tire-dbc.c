@@ -18,13 +18,30 @@
  */
 #include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "can_options.h"
+#include "cli.h"
 #include "tire_can.h"
 #include "tire_j1939.h"
 
-static const char *const can_opts[] = {"--ids", "--sa", "--priority", "--base-id", "--vehicle-sa", "--name", NULL};
+static const char help[] =
+    "usage: tire-dbc [options] OUT.dbc   (writes OUT.dbc.tmp, then renames)\n"
+    "       tire-dbc --markdown          (docs/can.md's message table, to stdout)\n"
+    "The node configuration the DBC describes:\n" CAN_HELP_IDS CAN_HELP_SA CAN_HELP_PRIORITY CAN_HELP_BASE_ID
+    "  --vehicle-sa N,...  the inputs' sender in the DBC: the first address (default 0x27)\n" CAN_HELP_NAME
+    "  --markdown          print the message table instead of a DBC\n"
+    "  -h, --help          this text; --version: the program's version\n"
+    "Exit status: 0 written, 1 the output cannot be written, 2 a usage error.\n";
+
+enum { OPT_IDS, OPT_SA, OPT_PRIORITY, OPT_BASE_ID, OPT_VEHICLE_SA, OPT_NAME, OPT_MARKDOWN, OPT_COUNT };
+static const cli_option_t options[OPT_COUNT] = {
+    [OPT_IDS] = CAN_OPTION_IDS,           [OPT_SA] = CAN_OPTION_SA,     [OPT_PRIORITY] = CAN_OPTION_PRIORITY,
+    [OPT_BASE_ID] = CAN_OPTION_BASE_ID,   [OPT_VEHICLE_SA] = CAN_OPTION_VEHICLE_SA,
+    [OPT_NAME] = CAN_OPTION_NAME,         [OPT_MARKDOWN] = {"markdown", '\0', false},
+};
+static const cli_program_t program = {"tire-dbc", help, options, OPT_COUNT, NULL, false};
 
 /* The NAME fields as signals of Address Claimed: name, start bit, length (J1939-81). */
 static const struct {
@@ -49,14 +66,6 @@ static void signal_line(FILE *f, const char *name, const char *mux, unsigned sta
 {
     fprintf(f, " SG_ %s %s: %u|%u@1+ (%.10g,%.10g) [%.10g|%.10g] \"%s\" %s\n", name, mux, start_bit, bits, factor, offset,
             lo, hi, unit, receiver);
-}
-
-static void usage(FILE *f)
-{
-    fputs("usage: tire-dbc [options] OUT.dbc   (writes OUT.dbc.tmp, then renames)\n"
-          "       tire-dbc --markdown          (docs/can.md's message table)\n",
-          f);
-    can_options_help(f, can_opts);
 }
 
 /* docs/can.md's message table, from the same tables (tests compare it). */
@@ -317,44 +326,42 @@ static void write_dbc(FILE *f, const dbc_t *d)
     each_message(d, f, write_values);
 }
 
+/* The output file, or NULL for --markdown. */
+static const char *parse(int argc, char **argv, can_options_t *o)
+{
+    can_options_default(o);
+    bool table = false;
+    const char *val = NULL;
+    int first = 0;
+    int k;
+    while ((k = cli_next_option(&program, argc, argv, &val, &first)) != CLI_END) {
+        if (k == OPT_MARKDOWN) {
+            table = true;
+        } else {
+            (void)can_option(program.prog, options[k].name, val, o);
+        }
+    }
+    if (table) {
+        cli_no_operands(&program, argc, argv, first);
+        return NULL;
+    }
+    if (first == argc) {
+        fputs(help, stderr);
+        exit(2);
+    }
+    if (first + 1 < argc) {
+        cli_usage_error(&program, "one output file, not '%s' and '%s'", argv[first], argv[first + 1]);
+    }
+    return argv[first];
+}
+
 int main(int argc, char **argv)
 {
     can_options_t o;
-    can_options_default(&o);
-    const char *out = NULL;
-    for (int i = 1; i < argc; i++) {
-        const char *opt = argv[i];
-        if (strcmp(opt, "--help") == 0 || strcmp(opt, "-h") == 0) {
-            usage(stdout);
-            return 0;
-        }
-        if (strcmp(opt, "--markdown") == 0) {
-            markdown();
-            return 0;
-        }
-        bool valued = false;
-        for (size_t k = 0; can_opts[k] != NULL; k++) {
-            valued = valued || strcmp(opt, can_opts[k]) == 0;
-        }
-        if (valued) {
-            if (i + 1 >= argc) {
-                fprintf(stderr, "tire-dbc: option '%s' needs a value (try --help)\n", opt);
-                return 2;
-            }
-            (void)can_option("tire-dbc", can_opts, opt, argv[++i], &o);
-        } else if (opt[0] == '-') {
-            fprintf(stderr, "tire-dbc: unknown option '%s' (try --help)\n", opt);
-            return 2;
-        } else if (out != NULL) {
-            fprintf(stderr, "tire-dbc: one output file, not '%s' and '%s' (try --help)\n", out, opt);
-            return 2;
-        } else {
-            out = opt;
-        }
-    }
+    const char *out = parse(argc, argv, &o);
     if (out == NULL) {
-        usage(stderr);
-        return 2;
+        markdown();
+        return 0;
     }
     dbc_t d;
     d.o = &o;

@@ -408,7 +408,6 @@ static void print_frames(void)
 
 int main(int argc, char **argv)
 {
-    static const char *const opts[] = {"--ids", "--sa", "--base-id", "--vehicle-sa", NULL};
     can_options_t o;
     can_options_default(&o);
     bool frames = false;
@@ -416,7 +415,7 @@ int main(int argc, char **argv)
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "--frames") == 0) {
             frames = true;
-        } else if (i + 1 < argc && can_option("test-dbc", opts, argv[i], argv[i + 1], &o)) {
+        } else if (i + 1 < argc && strncmp(argv[i], "--", 2) == 0 && can_option("test-dbc", argv[i] + 2, argv[i + 1], &o)) {
             i++;
         } else if (argv[i][0] != '-' && dbc_path == NULL) {
             dbc_path = argv[i];
