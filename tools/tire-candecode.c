@@ -27,6 +27,7 @@
 
 #include "can_options.h"
 #include "candump.h"
+#include "cli.h"
 #include "tire_can.h"
 #include "tire_j1939.h"
 
@@ -34,26 +35,33 @@
 #define COLUMNS_MAX 64U
 
 static const char *const verdicts[TIRE_RX_REASONS] = {"ok", "bad_length", "bad_crc", "repeated", "counter_jump", "unknown"};
-static const char *const can_opts[] = {"--ids", "--sa", "--base-id", "--vehicle-sa", NULL};
 /* The NAME fields of an Address Claimed row, in tire_j1939_name_t order; the requested PGN of a Request. */
 static const char *const nm_columns[] = {"IdentityNumber", "ManufacturerCode", "EcuInstance", "FunctionInstance",
                                          "Function", "VehicleSystem", "VehicleSystemInstance", "IndustryGroup",
                                          "ArbitraryAddressCapable", "RequestedPgn"};
 #define NM_COLUMNS (sizeof nm_columns / sizeof nm_columns[0])
 
-static void usage(FILE *f)
-{
-    fputs("usage: tire-candecode [options] < candump.log\n"
-          "       tire-candecode [options] --encode MESSAGE WHEEL COUNTER VALUE...\n"
-          "  --11bit             same as --ids 11bit\n",
-          f);
-    can_options_help(f, can_opts);
-    fputs("  --encode ...        one frame in cansend syntax; VALUE na: not available; for TireNodeStatus\n"
-          "                      WHEEL is the page. Inputs come from the first --vehicle-sa (default 0x27),\n"
-          "                      outputs from --sa\n"
-          "Input: candump -L, or candump with or without -t, -x, -a, -e.\n",
-          f);
-}
+static const char help[] =
+    "usage: tire-candecode [options] < candump.log\n"
+    "       tire-candecode [options] --encode MESSAGE WHEEL COUNTER VALUE...\n"
+    "  --11bit             same as --ids 11bit\n" CAN_HELP_IDS CAN_HELP_SA CAN_HELP_BASE_ID
+    "  --vehicle-sa N,...  the vehicle's source addresses; --encode sends the inputs from the first\n"
+    "                      (default 0x27)\n"
+    "  --encode ...        one frame in cansend syntax; its operands follow, options end there: VALUE\n"
+    "                      in the signal's unit (docs/can.md), na: not available; for TireNodeStatus\n"
+    "                      WHEEL is the page. Inputs come from the first --vehicle-sa, outputs from --sa\n"
+    "  -h, --help          this text; --version: the program's version\n"
+    "Input: candump -L, or candump with or without -t, -x, -a, -e, -d. Output: CSV,\n"
+    "t_s,message,wheel,sa,e2e,counter,page, then one column per signal name.\n"
+    "Exit status: 0 decoded, 1 a bad line in the log (named, skipped; the rest decoded), 2 a usage error.\n";
+
+enum { OPT_11BIT, OPT_ENCODE, OPT_IDS, OPT_SA, OPT_BASE_ID, OPT_VEHICLE_SA, OPT_COUNT };
+static const cli_option_t options[OPT_COUNT] = {
+    [OPT_11BIT] = {"11bit", '\0', false}, [OPT_ENCODE] = {"encode", '\0', false}, [OPT_IDS] = CAN_OPTION_IDS,
+    [OPT_SA] = CAN_OPTION_SA,              [OPT_BASE_ID] = CAN_OPTION_BASE_ID,      [OPT_VEHICLE_SA] = CAN_OPTION_VEHICLE_SA,
+};
+/* options first: --encode's VALUEs may be negative numbers */
+static const cli_program_t program = {"tire-candecode", help, options, OPT_COUNT, NULL, true};
 
 /* A whole-string unsigned number (decimal or 0x hex) in 0 .. max. */
 static bool parse_uint(const char *text, unsigned long max, unsigned long *value)
@@ -268,39 +276,37 @@ static void decode(const tire_can_ids_t *ids, const candump_frame_t *f, columns_
     print_row(f, m->name, w, verdicts[r], counter, pg, c);
 }
 
-int main(int argc, char **argv)
+/* The options into o; with --encode, where its operands start (0 without). */
+static int parse(int argc, char **argv, can_options_t *o)
 {
-    can_options_t o;
-    can_options_default(&o);
-    int encode_at = 0;
-    for (int i = 1; i < argc && encode_at == 0; i++) {
-        if (strcmp(argv[i], "--11bit") == 0) {
-            o.ids.j1939 = false;
-        } else if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0) {
-            usage(stdout);
-            return 0;
-        } else if (strcmp(argv[i], "--encode") == 0) {
-            if (argc - (i + 1) < 3) {
-                fprintf(stderr, "tire-candecode: --encode needs MESSAGE WHEEL COUNTER [VALUE...]\n");
-                return 2;
-            }
-            encode_at = i + 1;
-        } else if (i + 1 < argc && can_option("tire-candecode", can_opts, argv[i], argv[i + 1], &o)) {
-            i++;
+    can_options_default(o);
+    bool encoding = false;
+    const char *val = NULL;
+    int first = 0;
+    int k;
+    while ((k = cli_next_option(&program, argc, argv, &val, &first)) != CLI_END) {
+        if (k == OPT_11BIT) {
+            o->ids.j1939 = false;
+        } else if (k == OPT_ENCODE) {
+            encoding = true;
         } else {
-            bool valued = false;
-            for (size_t k = 0; can_opts[k] != NULL; k++) {
-                valued = valued || strcmp(argv[i], can_opts[k]) == 0;
-            }
-            fprintf(stderr, valued ? "tire-candecode: %s needs a value\n" : "tire-candecode: unknown option '%s'\n",
-                    argv[i]);
-            usage(stderr);
-            return 2;
+            (void)can_option(program.prog, options[k].name, val, o);
         }
     }
-    if (encode_at > 0) {
-        return encode(&o, argc - encode_at, argv + encode_at);
+    if (!encoding) {
+        cli_no_operands(&program, argc, argv, first);
+        return 0;
     }
+    if (argc - first < 3) {
+        fprintf(stderr, "tire-candecode: --encode needs MESSAGE WHEEL COUNTER [VALUE...]\n");
+        exit(2);
+    }
+    return first;
+}
+
+/* The candump log on stdin as CSV on stdout: 0, or 1 after a bad line. */
+static int decode_log(const can_options_t *o)
+{
     static columns_t columns;
     make_columns(&columns);
     char line[256];
@@ -345,7 +351,7 @@ int main(int argc, char **argv)
         if (f.remote || ((f.id & CANDUMP_ERR_FLAG) != 0U)) {
             continue; /* a remote request or an error frame: no signals to decode */
         }
-        decode(&o.ids, &f, &columns);
+        decode(&o->ids, &f, &columns);
     }
     if (ferror(stdin)) {
         fprintf(stderr, "tire-candecode: stdin:%lu: %s\n", line_no + 1UL, strerror(errno));
@@ -355,4 +361,14 @@ int main(int argc, char **argv)
         fprintf(stderr, "tire-candecode: %lu bad lines in all (the first %lu shown)\n", bad, BAD_LINES_SHOWN);
     }
     return (bad > 0U) ? 1 : 0;
+}
+
+int main(int argc, char **argv)
+{
+    can_options_t o;
+    const int encode_at = parse(argc, argv, &o);
+    if (encode_at > 0) {
+        return encode(&o, argc - encode_at, argv + encode_at);
+    }
+    return decode_log(&o);
 }

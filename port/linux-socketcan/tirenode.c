@@ -43,6 +43,7 @@
 #include "can_options.h"
 #include "candump.h"
 #include "cli.h"
+#include "model-provenance.h"
 #include "tire.h"
 #include "tire_lssvm.h"
 #include "tire_node.h"
@@ -55,7 +56,6 @@
 #define RX_PENDING 2048U  /* frames read ahead of their tick: 200 ms of a saturated 1 Mbit/s bus (~9000 frames/s) */
 #define RX_BUFFER (4 << 20) /* socket receive buffer asked for: several seconds of a saturated bus */
 
-static const char *const can_opts[] = {"--ids", "--sa", "--priority", "--base-id", "--vehicle-sa", "--name", NULL};
 
 typedef struct {
     const char *iface;
@@ -110,34 +110,99 @@ static void die(const char *fmt, const char *arg, int code)
     exit(code);
 }
 
-static void usage(void)
-{
-    fputs("usage: tirenode [options]\n"
-          "  --iface NAME        CAN interface (default vcan0)\n"
-          "  --tick-ms T         model tick, 1 .. 10 ms (default 1)\n"
-          "  --out-ms T          output cycle, a multiple of the tick (default 10)\n"
-          "  --wheels N          wheels 1..4 (default 4)\n"
-          "  --soil ID           lete | dry_sand | sandy_loam | clayey_soil | clay_loam (default lete)\n"
-          "  --model NAME        baseline | lssvm | lssvm-q (default lssvm)\n",
-          stdout);
-    can_options_help(stdout, can_opts);
-    fputs("  --input-ms T        expected input cycle; stale after 3 cycles (default 10)\n"
-          "  --rt                SCHED_FIFO priority 50 and mlockall (needs CAP_SYS_NICE, CAP_IPC_LOCK)\n"
-          "  --log FILE          CSV: a row per accepted wheel input and per wheel and output cycle\n"
-          "  --rx-log FILE       every frame the node was given, as candump -L lines stamped with the tick\n"
-          "                      it took effect (tick * tick-ms / 1000 s): replay it with --replay-t0 0\n"
-          "  --duration-s S      exit after S seconds (default: run until SIGINT/SIGTERM)\n"
-          "  --replay FILE       run on a recorded candump log (-L, or plain with -t) instead of the bus,\n"
-          "                      in the log's time; print what the node sends as candump -L lines\n"
-          "                      (until the last frame, or for --duration-s)\n"
-          "  --replay-t0 S       the log time of tick 0 (default: one tick before the first frame)\n"
-          "Messages, signals, address claim and log columns: docs/can.md and gen/tire.dbc.\n",
-          stdout);
-}
+static const char help[] =
+    "usage: tirenode [options]\n"
+    "  --iface NAME        CAN interface (default vcan0)\n"
+    "  --tick-ms T         model tick, 1 .. 10 ms (default 1)\n"
+    "  --out-ms T          output cycle, a multiple of the tick, 1 .. 1000 ms (default 10)\n"
+    "  --wheels N          wheels 1 .. 4 (default 4)\n"
+    "  --soil ID           lete | dry_sand | sandy_loam | clayey_soil | clay_loam (default lete)\n"
+    "  --model NAME        baseline | lssvm | lssvm-q (default lssvm)\n" CAN_HELP_IDS CAN_HELP_SA CAN_HELP_PRIORITY
+    CAN_HELP_BASE_ID CAN_HELP_VEHICLE_SA CAN_HELP_NAME
+    "  --input-ms T        expected input cycle, 1 .. 1000 ms; stale after 3 cycles (default 10)\n"
+    "  --rt                SCHED_FIFO priority 50 and mlockall (needs CAP_SYS_NICE, CAP_IPC_LOCK)\n"
+    "  --log FILE          CSV: a row per accepted wheel input and per wheel and output cycle\n"
+    "  --rx-log FILE       every frame the node was given, as candump -L lines stamped with the tick\n"
+    "                      it took effect (tick * tick-ms / 1000 s): replay it with --replay-t0 0\n"
+    "  --duration-s S      exit after S seconds, 0.001 .. 1e7 (default: run until SIGINT/SIGTERM)\n"
+    "  --replay FILE       run on a recorded candump log (-L, or plain with -t) instead of the bus,\n"
+    "                      in the log's time; print what the node sends as candump -L lines\n"
+    "                      (until the last frame, or for --duration-s)\n"
+    "  --replay-t0 S       the log time of tick 0, s (default: one tick before the first frame)\n"
+    "  -h, --help          this text; --version: the program's version and the trained map's provenance\n"
+    "Messages, signals, address claim and log columns: docs/can.md and gen/tire.dbc.\n"
+    "Exit status: 0 stopped by a signal, --duration-s or the replay's end; 1 no interface, an\n"
+    "unwritable log, a bad --replay log or --rt refused; 2 a usage error.\n";
+
+enum {
+    OPT_IFACE, OPT_TICK_MS, OPT_OUT_MS, OPT_INPUT_MS, OPT_WHEELS, OPT_SOIL, OPT_MODEL, OPT_RT, OPT_LOG, OPT_RX_LOG,
+    OPT_DURATION_S, OPT_REPLAY, OPT_REPLAY_T0, OPT_IDS, OPT_SA, OPT_PRIORITY, OPT_BASE_ID, OPT_VEHICLE_SA, OPT_NAME,
+    OPT_COUNT
+};
+static const cli_option_t options[OPT_COUNT] = {
+    [OPT_IFACE] = {"iface", '\0', true},         [OPT_TICK_MS] = {"tick-ms", '\0', true},
+    [OPT_OUT_MS] = {"out-ms", '\0', true},       [OPT_INPUT_MS] = {"input-ms", '\0', true},
+    [OPT_WHEELS] = {"wheels", '\0', true},       [OPT_SOIL] = {"soil", '\0', true},
+    [OPT_MODEL] = {"model", '\0', true},         [OPT_RT] = {"rt", '\0', false},
+    [OPT_LOG] = {"log", '\0', true},             [OPT_RX_LOG] = {"rx-log", '\0', true},
+    [OPT_DURATION_S] = {"duration-s", '\0', true}, [OPT_REPLAY] = {"replay", '\0', true},
+    [OPT_REPLAY_T0] = {"replay-t0", '\0', true}, [OPT_IDS] = CAN_OPTION_IDS,
+    [OPT_SA] = CAN_OPTION_SA,                    [OPT_PRIORITY] = CAN_OPTION_PRIORITY,
+    [OPT_BASE_ID] = CAN_OPTION_BASE_ID,          [OPT_VEHICLE_SA] = CAN_OPTION_VEHICLE_SA,
+    [OPT_NAME] = CAN_OPTION_NAME,
+};
+static const cli_program_t program = {"tirenode", help, options, OPT_COUNT, model_provenance, false};
 
 static unsigned whole(const char *opt, const char *text, double lo, double hi)
 {
     return (unsigned)cli_option_whole("tirenode", opt, text, lo, hi);
+}
+
+static tire_soil_id_t soil_named(const char *name)
+{
+    for (unsigned s = 0; s < (unsigned)TIRE_SOIL_COUNT; s++) {
+        if (strcmp(name, tire_soil_name((tire_soil_id_t)s)) == 0) {
+            return (tire_soil_id_t)s;
+        }
+    }
+    die("unknown soil '%s' (lete, dry_sand, sandy_loam, clayey_soil, clay_loam)", name, EXIT_USAGE);
+    return TIRE_SOIL_LETE;
+}
+
+/* TireCommand's LinkModel id 0, 1, 2 of the name. */
+static unsigned model_named(const char *name)
+{
+    static const char *const models[3] = {"baseline", "lssvm", "lssvm-q"};
+    for (unsigned m = 0; m < 3U; m++) {
+        if (strcmp(name, models[m]) == 0) {
+            return m;
+        }
+    }
+    die("unknown model '%s' (baseline, lssvm, lssvm-q)", name, EXIT_USAGE);
+    return 0;
+}
+
+/* One option k of the table and its value into o. */
+static void option(int k, const char *val, node_options_t *o)
+{
+    char opt[32];
+    snprintf(opt, sizeof opt, "--%s", options[k].name);
+    switch (k) {
+    case OPT_IFACE: o->iface = val; break;
+    case OPT_TICK_MS: o->tick_ms = whole(opt, val, 1, 10); break;
+    case OPT_OUT_MS: o->out_ms = whole(opt, val, 1, 1000); break;
+    case OPT_INPUT_MS: o->input_ms = whole(opt, val, 1, 1000); break;
+    case OPT_WHEELS: o->wheels = whole(opt, val, 1, TIRE_CAN_WHEELS); break;
+    case OPT_SOIL: o->soil = soil_named(val); break;
+    case OPT_MODEL: o->model = model_named(val); break;
+    case OPT_RT: o->rt = true; break;
+    case OPT_LOG: o->log = val; break;
+    case OPT_RX_LOG: o->rx_log = val; break;
+    case OPT_DURATION_S: o->duration_s = cli_option_number("tirenode", opt, val, 1e-3, 1e7); break;
+    case OPT_REPLAY: o->replay = val; break;
+    case OPT_REPLAY_T0: o->replay_t0_s = cli_option_number("tirenode", opt, val, -1e10, 1e10); break;
+    default: (void)can_option("tirenode", options[k].name, val, &o->can); break;
+    }
 }
 
 static void parse(int argc, char **argv, node_options_t *o)
@@ -152,77 +217,13 @@ static void parse(int argc, char **argv, node_options_t *o)
     o->model = 1;
     o->replay_t0_s = (double)NAN;
     can_options_default(&o->can);
-    for (int i = 1; i < argc; i++) {
-        const char *opt = argv[i];
-        if (strcmp(opt, "--help") == 0 || strcmp(opt, "-h") == 0) {
-            usage();
-            exit(0);
-        }
-        if (strcmp(opt, "--rt") == 0) {
-            o->rt = true;
-            continue;
-        }
-        static const char *const valued[] = {"--iface", "--tick-ms", "--out-ms", "--input-ms", "--wheels", "--soil",
-                                             "--model", "--log", "--rx-log", "--duration-s", "--replay", "--replay-t0"};
-        bool known = false;
-        for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++) {
-            known = known || (strcmp(opt, valued[k]) == 0);
-        }
-        for (size_t k = 0; can_opts[k] != NULL; k++) {
-            known = known || (strcmp(opt, can_opts[k]) == 0);
-        }
-        if (!known) {
-            die("unknown option '%s' (try --help)", opt, EXIT_USAGE);
-        }
-        if (i + 1 >= argc) {
-            die("option '%s' needs a value (try --help)", opt, EXIT_USAGE);
-        }
-        const char *val = argv[++i];
-        if (can_option("tirenode", can_opts, opt, val, &o->can)) {
-            continue;
-        }
-        if (strcmp(opt, "--iface") == 0) {
-            o->iface = val;
-        } else if (strcmp(opt, "--tick-ms") == 0) {
-            o->tick_ms = whole(opt, val, 1, 10);
-        } else if (strcmp(opt, "--out-ms") == 0) {
-            o->out_ms = whole(opt, val, 1, 1000);
-        } else if (strcmp(opt, "--input-ms") == 0) {
-            o->input_ms = whole(opt, val, 1, 1000);
-        } else if (strcmp(opt, "--wheels") == 0) {
-            o->wheels = whole(opt, val, 1, TIRE_CAN_WHEELS);
-        } else if (strcmp(opt, "--soil") == 0) {
-            bool found = false;
-            for (unsigned s = 0; s < (unsigned)TIRE_SOIL_COUNT; s++) {
-                if (strcmp(val, tire_soil_name((tire_soil_id_t)s)) == 0) {
-                    o->soil = (tire_soil_id_t)s;
-                    found = true;
-                }
-            }
-            if (!found) {
-                die("unknown soil '%s' (lete, dry_sand, sandy_loam, clayey_soil, clay_loam)", val, EXIT_USAGE);
-            }
-        } else if (strcmp(opt, "--model") == 0) {
-            static const char *const models[3] = {"baseline", "lssvm", "lssvm-q"}; /* TireCommand LinkModel 0, 1, 2 */
-            o->model = 3;
-            for (unsigned m = 0; m < 3; m++) {
-                o->model = (strcmp(val, models[m]) == 0) ? m : o->model;
-            }
-            if (o->model == 3) {
-                die("unknown model '%s' (baseline, lssvm, lssvm-q)", val, EXIT_USAGE);
-            }
-        } else if (strcmp(opt, "--log") == 0) {
-            o->log = val;
-        } else if (strcmp(opt, "--rx-log") == 0) {
-            o->rx_log = val;
-        } else if (strcmp(opt, "--replay") == 0) {
-            o->replay = val;
-        } else if (strcmp(opt, "--replay-t0") == 0) {
-            o->replay_t0_s = cli_option_number("tirenode", opt, val, -1e10, 1e10);
-        } else {
-            o->duration_s = cli_option_number("tirenode", opt, val, 1e-3, 1e7);
-        }
+    const char *val = NULL;
+    int first = 0;
+    int k;
+    while ((k = cli_next_option(&program, argc, argv, &val, &first)) != CLI_END) {
+        option(k, val, o);
     }
+    cli_no_operands(&program, argc, argv, first);
     if (o->out_ms % o->tick_ms != 0U) {
         die("--out-ms must be a multiple of --tick-ms%s", "", EXIT_USAGE);
     }

@@ -17,66 +17,74 @@
 #include <unistd.h>
 
 #include "can_options.h"
+#include "cli.h"
 #include "scenario.h"
 #include "tire_can.h"
 
-static const char usage[] =
-    "usage: tireplay --scenario FILE [--iface NAME] [--ids j1939|11bit] [--sa N] [--base-id N]\n"
+static const char help[] =
+    "usage: tireplay --scenario FILE [options]\n"
     "  --scenario FILE   t_s,wheel,ground_speed_mps,wheel_speed_radps,load_N,pressure_kPa,drive_torque_Nm\n"
+    "                    (tire-sim run's scenario CSV: s, 0..3, m/s, rad/s, N, kPa, N m)\n"
     "  --iface NAME      CAN interface (default vcan0)\n"
-    "  --ids             identifier scheme of the node (default j1939)\n"
-    "  --sa N            J1939 source address of the player, the vehicle (default 0x27)\n"
+    "  --ids j1939|11bit identifier scheme of the node (default j1939)\n"
+    "  --sa N            J1939 source address of the player, the vehicle, 0 .. 253 (default 0x27)\n"
     "  --base-id N       11-bit scheme: the node's first identifier, 0 .. 0x7C0 (default 0x300)\n"
     "  --dump FILE       no bus: write the frames as a candump -L log at the scenario's times\n"
-    "                    (- for stdout), for tirenode --replay\n";
+    "                    (- for stdout), for tirenode --replay\n"
+    "  -h, --help        this text; --version: the program's version\n"
+    "The whole scenario is read and checked before the first frame. Exit status: 0 played,\n"
+    "1 a bad scenario, an unusable interface or --dump file, 2 a usage error.\n";
 
-static const char *const can_opts[] = {"--ids", "--sa", "--base-id", NULL};
+enum { OPT_SCENARIO, OPT_IFACE, OPT_DUMP, OPT_IDS, OPT_SA, OPT_BASE_ID, OPT_COUNT };
+static const cli_option_t options[OPT_COUNT] = {
+    [OPT_SCENARIO] = {"scenario", '\0', true}, [OPT_IFACE] = {"iface", '\0', true}, [OPT_DUMP] = {"dump", '\0', true},
+    [OPT_IDS] = CAN_OPTION_IDS,                [OPT_SA] = CAN_OPTION_SA,            [OPT_BASE_ID] = CAN_OPTION_BASE_ID,
+};
+static const cli_program_t program = {"tireplay", help, options, OPT_COUNT, NULL, false};
 
 #define BATCH_ROWS 16U /* rows of one time sent together (4 wheels in a scenario) */
 
-int main(int argc, char **argv)
-{
-    const char *scenario = NULL;
-    const char *iface = "vcan0";
-    const char *dump = NULL;
+typedef struct {
+    const char *scenario;
+    const char *iface;
+    const char *dump;
     can_options_t can;
-    can_options_default(&can);
-    can.ids.source_address = CAN_OPTIONS_VEHICLE_SA;
-    for (int i = 1; i < argc; i++) {
-        if (strcmp(argv[i], "--help") == 0) {
-            fputs(usage, stdout);
-            return 0;
-        }
-        if (i + 1 >= argc) {
-            fprintf(stderr, "tireplay: option '%s' needs a value\n%s", argv[i], usage);
-            return 2;
-        }
-        const char *opt = argv[i];
-        const char *val = argv[++i];
-        if (can_option("tireplay", can_opts, opt, val, &can)) {
-            continue;
-        }
-        if (strcmp(opt, "--scenario") == 0) {
-            scenario = val;
-        } else if (strcmp(opt, "--iface") == 0) {
-            iface = val;
-        } else if (strcmp(opt, "--dump") == 0) {
-            dump = val;
+} play_options_t;
+
+static void parse(int argc, char **argv, play_options_t *o)
+{
+    o->scenario = NULL;
+    o->iface = "vcan0";
+    o->dump = NULL;
+    can_options_default(&o->can);
+    o->can.ids.source_address = CAN_OPTIONS_VEHICLE_SA;
+    const char *val = NULL;
+    int first = 0;
+    int k;
+    while ((k = cli_next_option(&program, argc, argv, &val, &first)) != CLI_END) {
+        if (k == OPT_SCENARIO) {
+            o->scenario = val;
+        } else if (k == OPT_IFACE) {
+            o->iface = val;
+        } else if (k == OPT_DUMP) {
+            o->dump = val;
         } else {
-            fprintf(stderr, "tireplay: unknown option '%s'\n%s", opt, usage);
-            return 2;
+            (void)can_option(program.prog, options[k].name, val, &o->can);
         }
     }
-    if (scenario == NULL) {
-        fprintf(stderr, "tireplay: --scenario FILE is required\n%s", usage);
-        return 2;
+    cli_no_operands(&program, argc, argv, first);
+    if (o->scenario == NULL) {
+        cli_usage_error(&program, "--scenario FILE is required");
     }
-    const tire_can_ids_t ids = can.ids;
-    /* The whole file is read and checked before the first frame: a bad row
-     * stops the player with its line, never half-way through a run. */
+}
+
+/* The whole file, read and checked before the first frame: a bad row stops
+ * the player with its line, never half-way through a run. NULL on failure. */
+static scenario_row_t *read_rows(const char *scenario, size_t *count)
+{
     scenario_reader_t r;
     if (!scenario_open(&r, scenario, "tireplay")) {
-        return 1;
+        return NULL;
     }
     scenario_row_t *rows = NULL;
     size_t n_rows = 0;
@@ -89,40 +97,45 @@ int main(int argc, char **argv)
             if (grown == NULL) {
                 fprintf(stderr, "tireplay: %s: out of memory at line %u\n", scenario, r.line);
                 free(rows);
-                return 1;
+                scenario_close(&r);
+                return NULL;
             }
             rows = grown;
         }
         rows[n_rows++] = next;
     }
     scenario_close(&r);
-    FILE *out = NULL;
-    int s = -1;
-    if (dump != NULL) {
-        out = (strcmp(dump, "-") == 0) ? stdout : fopen(dump, "w");
-        if (out == NULL) {
-            fprintf(stderr, "tireplay: --dump: cannot write '%s': %s\n", dump, strerror(errno));
-            free(rows);
-            return 1;
-        }
-    } else {
-        s = socket(PF_CAN, SOCK_RAW, CAN_RAW);
-        if (s < 0) {
-            fprintf(stderr, "tireplay: no CAN in this kernel (socket: %s)\n", strerror(errno));
-            free(rows);
-            return 1;
-        }
-        struct sockaddr_can addr;
-        memset(&addr, 0, sizeof addr);
-        addr.can_family = AF_CAN;
-        addr.can_ifindex = (int)if_nametoindex(iface);
-        if (addr.can_ifindex == 0 || bind(s, (struct sockaddr *)&addr, sizeof addr) != 0) {
-            fprintf(stderr, "tireplay: cannot use interface '%s': %s\n", iface, strerror(errno));
-            free(rows);
-            close(s);
-            return 1;
-        }
+    *count = n_rows;
+    return rows;
+}
+
+/* The CAN_RAW socket bound to iface, or -1 (said on stderr). */
+static int open_bus(const char *iface)
+{
+    const int s = socket(PF_CAN, SOCK_RAW, CAN_RAW);
+    if (s < 0) {
+        fprintf(stderr, "tireplay: no CAN in this kernel (socket: %s)\n", strerror(errno));
+        return -1;
     }
+    struct sockaddr_can addr;
+    memset(&addr, 0, sizeof addr);
+    addr.can_family = AF_CAN;
+    addr.can_ifindex = (int)if_nametoindex(iface);
+    if (addr.can_ifindex == 0 || bind(s, (struct sockaddr *)&addr, sizeof addr) != 0) {
+        fprintf(stderr, "tireplay: cannot use interface '%s': %s\n", iface, strerror(errno));
+        close(s);
+        return -1;
+    }
+    return s;
+}
+
+/* Plays the rows at their times onto socket s, or, with out, writes them
+ * there as candump -L lines; counts the frames sent and those dropped. */
+static void play(const play_options_t *o, const scenario_row_t *rows, size_t n_rows, int s, FILE *out,
+                 unsigned long *sent_frames, unsigned long *dropped)
+{
+    const tire_can_ids_t ids = o->can.ids;
+    const char *iface = o->iface;
     uint8_t counter[SCENARIO_WHEELS][2] = {{0}};
     struct timespec start;
     clock_gettime(CLOCK_MONOTONIC, &start);
@@ -186,12 +199,41 @@ int main(int argc, char **argv)
         frames += ok;
         drops += n - ok; /* ENOBUFS under a flood: the next row brings fresh values */
     }
+    *sent_frames = frames;
+    *dropped = drops;
+}
+
+int main(int argc, char **argv)
+{
+    play_options_t o;
+    parse(argc, argv, &o);
+    size_t n_rows = 0;
+    scenario_row_t *rows = read_rows(o.scenario, &n_rows);
+    if (rows == NULL) {
+        return 1;
+    }
+    FILE *out = NULL;
+    int s = -1;
+    if (o.dump != NULL) {
+        out = (strcmp(o.dump, "-") == 0) ? stdout : fopen(o.dump, "w");
+        if (out == NULL) {
+            fprintf(stderr, "tireplay: --dump: cannot write '%s': %s\n", o.dump, strerror(errno));
+            free(rows);
+            return 1;
+        }
+    } else if ((s = open_bus(o.iface)) < 0) {
+        free(rows);
+        return 1;
+    }
+    unsigned long frames = 0;
+    unsigned long drops = 0;
+    play(&o, rows, n_rows, s, out, &frames, &drops);
     free(rows);
     if (s >= 0) {
         close(s);
     }
     if (out != NULL && (ferror(out) || (out != stdout && fclose(out) != 0))) {
-        fprintf(stderr, "tireplay: --dump: cannot write '%s'\n", dump);
+        fprintf(stderr, "tireplay: --dump: cannot write '%s'\n", o.dump);
         return 1;
     }
     fprintf(stderr, "tireplay: %lu frames %s, %lu not sent\n", frames, (out != NULL) ? "written" : "sent", drops);
