@@ -46,18 +46,39 @@
 #define WHEEL_INERTIA_KGM2 1.27 /* rim and ring, paper Table 1: 0.461 + 0.809 */
 #define TWO_PI 6.283185307179586
 
-static const char usage[] =
+static const char help[] =
     "usage: tire-datagen [--samples N] [--test-samples M] [--seed S] [--noise F]\n"
     "                    [--out FILE] [--test-out FILE]\n"
     "\n"
-    "  --samples N       training rows (default 3000)\n"
-    "  --test-samples M  held-out rows from separate manoeuvres (default 1000; 0: none)\n"
-    "  --seed S          generator seed (default 1)\n"
-    "  --noise F         output noise, fraction of each output's std (default 0.01)\n"
-    "  --out FILE        training CSV (default stdout)\n"
+    "  --samples N       training rows, 10 .. 1e6 (default 3000)\n"
+    "  --test-samples M  held-out rows from separate manoeuvres, 0 .. 1e6 (default 1000; 0: none)\n"
+    "  --seed S          generator seed, 0 .. 2^53 (default 1)\n"
+    "  --noise F         output noise, fraction of each output's standard deviation, 0 .. 1 (default 0.01)\n"
+    "  --out FILE        training CSV (default stdout, also '-')\n"
     "  --test-out FILE   test CSV (needed when --test-samples > 0 and --out is a file)\n"
+    "  -h, --help        this text; --version: the program's version\n"
     "\n"
-    "CSV columns: dx_m,dz_m,dtheta_rad,dvx_mps,dvz_mps,domega_radps,p_kpa,Fx_N,Fz_N,M_Nm\n";
+    "CSV columns: dx_m,dz_m,dtheta_rad,dvx_mps,dvz_mps,domega_radps,p_kpa,Fx_N,Fz_N,M_Nm\n"
+    "(the link's deflections and rates, ring minus rim, in m, rad, m/s, rad/s; pressure kPa;\n"
+    "the sidewall's forces N and moment N m). Both files are written, or neither.\n"
+    "Exit status: 0 written, 1 an output cannot be written, 2 a usage error.\n";
+
+enum { OPT_SAMPLES, OPT_TEST_SAMPLES, OPT_SEED, OPT_NOISE, OPT_OUT, OPT_TEST_OUT, OPT_COUNT };
+static const cli_option_t options[OPT_COUNT] = {
+    [OPT_SAMPLES] = {"samples", '\0', true}, [OPT_TEST_SAMPLES] = {"test-samples", '\0', true},
+    [OPT_SEED] = {"seed", '\0', true},       [OPT_NOISE] = {"noise", '\0', true},
+    [OPT_OUT] = {"out", '\0', true},         [OPT_TEST_OUT] = {"test-out", '\0', true},
+};
+static const cli_program_t program = {"tire-datagen", help, options, OPT_COUNT, NULL, false};
+
+typedef struct {
+    size_t n_train;
+    size_t n_test;
+    uint64_t seed;
+    double noise;
+    const char *out;
+    const char *test_out;
+} datagen_options_t;
 
 typedef struct {
     double x[7];
@@ -484,68 +505,84 @@ static int commit_csv(const char *path, bool keep)
     return 0;
 }
 
+/* Both files or neither: 0 when both temporaries (written when ok) are in place. */
+static int commit_both(const char *out, const char *test_out, bool ok)
+{
+    if (!ok) {
+        (void)commit_csv(out, false);
+        (void)commit_csv(test_out, false);
+        return 1;
+    }
+    const int rc = commit_csv(out, true);
+    return (rc == 0 && test_out != NULL) ? commit_csv(test_out, true) : rc;
+}
+
+/* The pool's rig-sweep steady states, then the manoeuvres (training runs
+ * first, each training run's peaks into peaks); returns the sweep states. */
+static size_t record_pool(rng_t *r, size_t runs_train, size_t runs_test, state_t *pool, state_t *peaks)
+{
+    const size_t sweeps = record_sweeps(pool);
+    for (size_t k = 0; k < runs_train + runs_test; k++) {
+        state_t *run = &pool[sweeps + (k * STATES_PER_RUN)];
+        record_run(r, run);
+        if (k < runs_train) {
+            run_peaks(run, &peaks[k * PEAKS_PER_RUN]);
+        }
+        if ((k + 1) % 100 == 0) {
+            fprintf(stderr, "tire-datagen: %zu/%zu manoeuvres\n", k + 1, runs_train + runs_test);
+        }
+    }
+    return sweeps;
+}
+
 /* Whether path (unless stdout) can be written through path.tmp and replaced. */
 static bool replaceable(const char *path)
 {
     return to_stdout(path) || cli_replaceable("tire-datagen", path, "checked before anything is written");
 }
 
-static double option_number(const char *opt, const char *text, double lo, double hi)
+static void parse(int argc, char **argv, datagen_options_t *o)
 {
-    return cli_option_number("tire-datagen", opt, text, lo, hi);
-}
-
-int main(int argc, char **argv)
-{
-    size_t n_train = 3000;
-    size_t n_test = 1000;
-    uint64_t seed = 1;
-    double noise = 0.01;
-    const char *out = NULL;
-    const char *test_out = NULL;
-    for (int i = 1; i < argc; i++) {
-        const char *opt = argv[i];
-        if (strcmp(opt, "--help") == 0 || strcmp(opt, "-h") == 0) {
-            fputs(usage, stdout);
-            return 0;
-        }
-        if (i + 1 >= argc) {
-            fprintf(stderr, "tire-datagen: option '%s' needs a value (try --help)\n", opt);
-            return EXIT_USAGE;
-        }
-        const char *val = argv[++i];
-        if (strcmp(opt, "--samples") == 0) {
-            n_train = (size_t)cli_option_whole("tire-datagen", opt, val, 10, 1e6);
-        } else if (strcmp(opt, "--test-samples") == 0) {
-            n_test = (size_t)cli_option_whole("tire-datagen", opt, val, 0, 1e6);
-        } else if (strcmp(opt, "--seed") == 0) {
-            seed = (uint64_t)cli_option_whole("tire-datagen", opt, val, 0, 9007199254740992.0);
-        } else if (strcmp(opt, "--noise") == 0) {
-            noise = option_number(opt, val, 0, 1);
-        } else if (strcmp(opt, "--out") == 0) {
-            out = val;
-        } else if (strcmp(opt, "--test-out") == 0) {
-            test_out = val;
-        } else {
-            fprintf(stderr, "tire-datagen: unknown option '%s' (try --help)\n", opt);
-            return EXIT_USAGE;
+    *o = (datagen_options_t){3000, 1000, 1, 0.01, NULL, NULL};
+    const char *val = NULL;
+    int first = 0;
+    int k;
+    while ((k = cli_next_option(&program, argc, argv, &val, &first)) != CLI_END) {
+        char opt[32];
+        snprintf(opt, sizeof opt, "--%s", options[k].name);
+        switch (k) {
+        case OPT_SAMPLES: o->n_train = (size_t)cli_option_whole(program.prog, opt, val, 10, 1e6); break;
+        case OPT_TEST_SAMPLES: o->n_test = (size_t)cli_option_whole(program.prog, opt, val, 0, 1e6); break;
+        case OPT_SEED: o->seed = (uint64_t)cli_option_whole(program.prog, opt, val, 0, 9007199254740992.0); break;
+        case OPT_NOISE: o->noise = cli_option_number(program.prog, opt, val, 0, 1); break;
+        case OPT_OUT: o->out = val; break;
+        default: o->test_out = val; break;
         }
     }
-    if (n_test > 0 && test_out == NULL) {
+    cli_no_operands(&program, argc, argv, first);
+}
+
+/* Exit status 2 (a usage error), 1 (an output that cannot be written) or 0
+ * for the two destinations, checked before anything is written. */
+static int check_destinations(datagen_options_t *o)
+{
+    const char *out = o->out;
+    const char *test_out = o->test_out;
+    if (o->n_test > 0 && test_out == NULL) {
         if (out == NULL || strcmp(out, "-") == 0) {
-            n_test = 0; /* stdout carries the training rows only */
+            o->n_test = 0; /* stdout carries the training rows only */
         } else {
             fprintf(stderr, "tire-datagen: --test-samples needs --test-out FILE (or --test-samples 0)\n");
             return EXIT_USAGE;
         }
     }
     /* One destination for both sets would hold the test rows only (or two CSVs in one). */
-    if (n_test > 0 && (to_stdout(out) ? to_stdout(test_out) : (strcmp(out, test_out) == 0))) {
+    if (o->n_test > 0 && (to_stdout(out) ? to_stdout(test_out) : (strcmp(out, test_out) == 0))) {
         fprintf(stderr, "tire-datagen: --out and --test-out must be different files, both are '%s'\n",
                 to_stdout(out) ? "-" : out);
         return EXIT_USAGE;
     }
-    if (n_test > 0 && !to_stdout(out) && !to_stdout(test_out)) {
+    if (o->n_test > 0 && !to_stdout(out) && !to_stdout(test_out)) {
         char out_tmp[4096];
         char test_tmp[4096];
         snprintf(out_tmp, sizeof out_tmp, "%s.tmp", out);
@@ -564,9 +601,24 @@ int main(int argc, char **argv)
     /* Both files or neither: every target is checked before a row is written
      * (a directory in the way of --test-out used to be found only after the
      * training file had been replaced). */
-    if (!replaceable(out) || (n_test > 0 && !replaceable(test_out))) {
+    if (!replaceable(out) || (o->n_test > 0 && !replaceable(test_out))) {
         return 1;
     }
+    return 0;
+}
+
+int main(int argc, char **argv)
+{
+    datagen_options_t opt;
+    parse(argc, argv, &opt);
+    const int checked = check_destinations(&opt);
+    if (checked != 0) {
+        return checked;
+    }
+    const size_t n_train = opt.n_train;
+    const size_t n_test = opt.n_test;
+    const char *out = opt.out;
+    const char *test_out = opt.test_out;
     /* Manoeuvres: enough that each drawn state is rarely drawn twice. */
     const size_t runs_train = 60 + (n_train / 10);
     const size_t runs_test = (n_test > 0) ? (20 + (n_test / 25)) : 0;
@@ -579,18 +631,8 @@ int main(int argc, char **argv)
         return 1;
     }
     rng_t r;
-    rng_seed(&r, seed);
-    const size_t sweeps = record_sweeps(pool);
-    for (size_t k = 0; k < runs_train + runs_test; k++) {
-        state_t *run = &pool[sweeps + (k * STATES_PER_RUN)];
-        record_run(&r, run);
-        if (k < runs_train) {
-            run_peaks(run, &peaks[k * PEAKS_PER_RUN]);
-        }
-        if ((k + 1) % 100 == 0) {
-            fprintf(stderr, "tire-datagen: %zu/%zu manoeuvres\n", k + 1, runs_train + runs_test);
-        }
-    }
+    rng_seed(&r, opt.seed);
+    const size_t sweeps = record_pool(&r, runs_train, runs_test, pool, peaks);
     const size_t pool_train = sweeps + (runs_train * STATES_PER_RUN);
     double spread[7];
     pool_spread(&pool[sweeps], pool_train - sweeps, spread); /* the manoeuvres' spread of states */
@@ -611,24 +653,17 @@ int main(int argc, char **argv)
     const source_t train_src[3] = {{pool, sweeps, SWEEP_SHARE, NULL},
                                    {peaks, runs_train * PEAKS_PER_RUN, psh, NULL},
                                    {&pool[sweeps], pool_train - sweeps, 1.0, cum}};
-    draw(&r, train_src, 3, spread, n_train, noise, rows);
+    draw(&r, train_src, 3, spread, n_train, opt.noise, rows);
     int rc = write_csv(out, rows, n_train);
     if (rc == 0 && n_test > 0) {
         const source_t test_src = {&pool[pool_train], runs_test * STATES_PER_RUN, 1.0, NULL};
-        draw(&r, &test_src, 1, spread, n_test, noise, &rows[n_train * 10]);
+        draw(&r, &test_src, 1, spread, n_test, opt.noise, &rows[n_train * 10]);
         rc = write_csv(test_out, &rows[n_train * 10], n_test);
     }
-    /* Both files or neither. */
-    if (rc == 0) {
-        rc = commit_csv(out, true);
-        rc = (rc == 0 && n_test > 0) ? commit_csv(test_out, true) : rc;
-    } else {
-        (void)commit_csv(out, false);
-        (void)commit_csv(n_test > 0 ? test_out : NULL, false);
-    }
+    rc = commit_both(out, (n_test > 0) ? test_out : NULL, rc == 0);
     if (rc == 0) {
         fprintf(stderr, "tire-datagen: %zu training rows from %zu manoeuvres, %zu test rows from %zu others, seed %llu\n",
-                n_train, runs_train, n_test, runs_test, (unsigned long long)seed);
+                n_train, runs_train, n_test, runs_test, (unsigned long long)opt.seed);
     }
     free(pool);
     free(peaks);
