@@ -419,235 +419,291 @@ static bool sizes_fit(const train_options_t *opt, const dataset_t *ds, size_t fo
     return true;
 }
 
+/* Everything one run holds, from the data to the report; run_free releases it. */
+typedef struct {
+    dataset_t ds;
+    dataset_t test;
+    size_t folds; /* the number of folds (the rows, for leave-one-out) */
+    scaling_t sc;
+    rng_t rng;
+    size_t *perm;
+    double *x;  /* scaled inputs, shuffled */
+    double *y;  /* scaled outputs */
+    double *yw; /* the same, weighted for the fitness */
+    lssvm_data_t unweighted;
+    size_t *probe;
+    double *centers;
+    fitness_ctx_t ctx;
+    swarm_result_t sr;
+    lssvm_hyper_t hyper;
+    double violation;
+    double *coef;
+    double bias[LSSVM_OUT];
+    tables_t tb;
+    provenance_t prov;
+    tire_lssvm_t core_model;
+    report_t rep;
+} run_t;
+
+static void run_free(run_t *r)
+{
+    report_free(&r->rep);
+    train_free_tables(&r->tb);
+    free(r->coef);
+    free(r->perm);
+    free(r->x);
+    free(r->y);
+    free(r->yw);
+    free(r->probe);
+    free(r->centers);
+    dataset_free(&r->ds);
+    dataset_free(&r->test);
+}
+
+/* The training (and --test) CSVs, checked against the folds and --max-sv. */
+static bool load(const train_options_t *opt, run_t *r)
+{
+    char err[512];
+    if (!dataset_load(opt->data, &r->ds, err, sizeof err) ||
+        (opt->test != NULL && !dataset_load_rows(opt->test, &r->test, err, sizeof err))) {
+        fprintf(stderr, "tire-train: %s\n", err);
+        return false;
+    }
+    r->folds = (opt->folds == 0) ? r->ds.n : opt->folds;
+    return sizes_fit(opt, &r->ds, r->folds);
+}
+
+/* The z-scored rows in one seeded shuffle (it fixes the folds for every
+ * candidate), and their outputs weighted for the fitness. */
+static bool scale_data(const train_options_t *opt, run_t *r)
+{
+    const size_t n = r->ds.n;
+    compute_scaling(&r->ds, &r->sc);
+    rng_seed(&r->rng, opt->seed);
+    r->perm = malloc(n * sizeof *r->perm);
+    r->x = malloc(n * LSSVM_IN * sizeof *r->x);
+    r->y = malloc(n * LSSVM_OUT * sizeof *r->y);
+    r->yw = malloc(n * LSSVM_OUT * sizeof *r->yw);
+    r->centers = (opt->max_sv > 0) ? malloc(opt->max_sv * LSSVM_IN * sizeof *r->centers) : NULL;
+    if (r->perm == NULL || r->x == NULL || r->y == NULL || r->yw == NULL || (opt->max_sv > 0 && r->centers == NULL)) {
+        fprintf(stderr, "tire-train: out of memory for %zu rows\n", n);
+        return false;
+    }
+    shuffle(r->perm, n, &r->rng);
+    scale_rows(&r->ds, &r->sc, r->perm, r->x, r->y);
+    /* The fitness weighs the outputs: the ridge fits each output on its own, so
+     * output o scaled by sqrt(w_o) scales its validation MSE by w_o. */
+    for (size_t i = 0; i < n; i++) {
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            r->yw[(i * LSSVM_OUT) + o] = r->y[(i * LSSVM_OUT) + o] * sqrt(opt->output_weight[o]);
+        }
+    }
+    r->unweighted = (lssvm_data_t){n, r->x, r->y};
+    return true;
+}
+
+/* The fitness context: CV, gamma tuning, bound limit, passivity probes and
+ * the first prototypes (k-means on the z-scores). */
+static bool setup_fitness(const train_options_t *opt, run_t *r)
+{
+    fitness_ctx_t *ctx = &r->ctx;
+    const size_t n = r->ds.n;
+    ctx->data = (lssvm_data_t){n, r->x, r->yw};
+    ctx->cv = (lssvm_cv_t){r->folds, opt->naive};
+    ctx->nu = opt->nu;
+    /* gamma per output inside the fitness where its Grams allow (docs/training.md "Search") */
+    ctx->tune = (opt->max_sv > 0) && (opt->folds != 0) && !opt->naive;
+    ctx->dim = ctx->tune ? LSSVM_IN : TRAIN_DIM;
+    ctx->log_gamma_lo = opt->lo[TRAIN_DIM_GAMMA];
+    ctx->log_gamma_hi = opt->hi[TRAIN_DIM_GAMMA];
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        ctx->limit[o] = opt->bound_limit[o];
+        ctx->limited = ctx->limited || (opt->max_sv > 0 && opt->bound_limit[o] > 0.0);
+        ctx->out_scale[o] = (opt->output_weight[o] > 0.0) ? r->sc.sd[LSSVM_IN + o] / sqrt(opt->output_weight[o]) : 0.0;
+    }
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        ctx->in_sd[i] = r->sc.sd[i];
+    }
+    if (ctx->tune) {
+        r->probe = malloc(n * sizeof *r->probe);
+        if (r->probe == NULL) {
+            fprintf(stderr, "tire-train: out of memory for %zu rows\n", n);
+            return false;
+        }
+        for (size_t i = 0; i < n; i++) {
+            bool sparse = false;
+            for (size_t k = 0; k < 6; k++) {
+                sparse = sparse || (fabs(r->x[(i * LSSVM_IN) + k]) > PROBE_Z);
+            }
+            if (sparse) {
+                r->probe[ctx->probes++] = i;
+            }
+        }
+        ctx->probe = r->probe;
+    }
+    const double unit[LSSVM_IN] = {1, 1, 1, 1, 1, 1, 1};
+    if (opt->max_sv > 0) {
+        if (!lssvm_kmeans(&ctx->data, unit, opt->max_sv, &r->rng, r->centers)) {
+            fprintf(stderr, "tire-train: out of memory for the prototypes\n");
+            return false;
+        }
+        ctx->centers = r->centers;
+        ctx->m = opt->max_sv;
+    }
+    return true;
+}
+
+/* The hyperparameters: --fixed, or the search (and the fixed-size
+ * refinement), with their CV MSE and the checks the options ask for. */
+static bool optimise(const train_options_t *opt, run_t *r)
+{
+    fitness_ctx_t *ctx = &r->ctx;
+    report_t *rep = &r->rep;
+    struct timespec t0; /* the search alone: no loading, scaling or prototypes */
+    clock_gettime(CLOCK_MONOTONIC, &t0);
+    if (!opt->quiet) {
+        fprintf(stderr, "tire-train: %zu rows from %s, %s model, %s CV %s, %u threads\n", r->ds.n, opt->data,
+                opt->max_sv ? "fixed-size" : "dense", opt->naive ? "naive" : "exact",
+                opt->folds ? "k-fold" : "leave-one-out", opt->threads);
+    }
+    if (opt->fixed) {
+        r->hyper = opt->fixed_hyper;
+        position_of(&r->hyper, r->sr.position);
+        lssvm_weights_t w;
+        r->sr.fitness = lssvm_cv_mse(&ctx->data, ctx->centers, ctx->m, &r->hyper, &ctx->cv, ctx->limited ? &w : NULL);
+        for (size_t o = 0; ctx->limited && o < LSSVM_OUT; o++) {
+            r->violation = fmax(r->violation, bound_violation(ctx, o, w.l1[o], w.max[o]));
+        }
+        r->sr.evaluations = 1;
+        r->sr.evaluations_to_best = 1;
+    } else {
+        if (!search(opt, ctx, rep, &r->sr) ||
+            (opt->max_sv > 0 && opt->refine > 0 && !refine(opt, ctx, &r->rng, r->centers, rep, &r->sr))) {
+            return false;
+        }
+        /* the optimum once more: its CV MSE itself (the fitness ranks by the
+         * bound limit too) and the gammas tuned there */
+        r->sr.fitness = evaluate(ctx, r->sr.position, &r->hyper, &r->violation);
+        check_edges(opt, &r->hyper, rep);
+    }
+    rep->search_seconds = seconds_since(&t0);
+    if (!isfinite(r->sr.fitness)) {
+        fprintf(stderr, "tire-train: no candidate could be factorised: the data are degenerate\n");
+        return false;
+    }
+    rep->bound_kept = r->violation <= 1.0;
+    if (ctx->limited && !rep->bound_kept) {
+        fprintf(stderr, "tire-train: warning: %s --bound-limit %g,%g,%g (fixed_bound below)\n",
+                opt->fixed ? "these hyperparameters break" : "no candidate kept; the model is the one that breaks least",
+                opt->bound_limit[0], opt->bound_limit[1], opt->bound_limit[2]);
+    }
+    rep->result = r->sr;
+    rep->hyper = r->hyper;
+    rep->folds = r->folds;
+    if (opt->check) {
+        rep->check_diff = cv_difference(ctx, &r->hyper, &rep->check_exact, &rep->check_naive);
+    }
+    if (opt->check_corners) {
+        rep->corner_diff = corner_check(opt, ctx, rep->corner_at);
+    }
+    return true;
+}
+
+/* The final fit on the unweighted outputs, and its passivity on the probes. */
+static bool fit(const train_options_t *opt, run_t *r)
+{
+    const size_t m = opt->max_sv ? opt->max_sv : r->ds.n;
+    r->coef = malloc(m * LSSVM_OUT * sizeof *r->coef);
+    if (r->coef == NULL || !lssvm_fit(&r->unweighted, r->ctx.centers, r->ctx.m, &r->hyper, r->coef, r->bias)) {
+        fprintf(stderr, "tire-train: the final fit failed (gamma %g, %g, %g)\n", r->hyper.gamma[0], r->hyper.gamma[1],
+                r->hyper.gamma[2]);
+        return false;
+    }
+    if (opt->max_sv > 0 && r->ctx.probe != NULL) {
+        fitness_ctx_t plain = r->ctx; /* the fitted weights are of the unweighted outputs */
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            plain.out_scale[o] = r->sc.sd[LSSVM_IN + o];
+        }
+        r->rep.passivity = passivity_deficit(&plain, &r->hyper, r->coef);
+        r->rep.probes = r->ctx.probes;
+    }
+    return true;
+}
+
+/* The core's tables of the fit and their provenance; the fixed-point ones must
+ * be possible when they are emitted. */
+static bool build_tables(const train_options_t *opt, run_t *r)
+{
+    const size_t m = opt->max_sv ? opt->max_sv : r->ds.n;
+    const double *sv_z = opt->max_sv ? r->centers : r->x;
+    char err[512];
+    r->prov = (provenance_t){opt, &r->ds, r->hyper, r->sr.fitness, r->folds, r->sr.evaluations, {0, 0, 0}};
+    const double far_t = train_far_threshold(&r->ctx.data, sv_z, m, opt->max_sv == 0, r->hyper.sigma);
+    if (!train_build_tables(&r->sc, sv_z, m, r->coef, r->bias, r->hyper.sigma, far_t, &r->tb, err, sizeof err)) {
+        fprintf(stderr, "tire-train: cannot build the tables: %s\n", err);
+        return false;
+    }
+    if (!r->tb.fixed_ok) {
+        fprintf(stderr, "tire-train: %s: the fixed-point tables are impossible: %s\n", opt->emit ? "error" : "warning",
+                r->tb.fixed_error);
+        if (opt->emit != NULL) {
+            return false;
+        }
+    }
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        double amax = 0.0;
+        for (size_t j = 0; j < m; j++) {
+            amax = fmax(amax, fabs(r->tb.alpha[(j * LSSVM_OUT) + o]));
+        }
+        const double ymax = fmax(fabs(r->sc.lo[LSSVM_IN + o]), fabs(r->sc.hi[LSSVM_IN + o]));
+        r->prov.alpha_ratio[o] = amax / ymax;
+    }
+    train_core_view(&r->tb, &r->prov, &r->core_model);
+    return true;
+}
+
+/* The report through the core's own map, then every output as a temporary
+ * first: all renamed into place, or none. */
+static bool report_and_emit(const train_options_t *opt, run_t *r, const struct timespec *t_run)
+{
+    report_t *rep = &r->rep;
+    const dataset_t *vectors_from = (r->test.n > 0) ? &r->test : &r->ds;
+    rep->tables = &r->tb;
+    rep->prov = &r->prov;
+    rep->core = &r->core_model;
+    rep->scaling = &r->sc;
+    rep->train = &r->ds;
+    rep->test = (r->test.n > 0) ? &r->test : NULL;
+    rep->data = &r->unweighted;
+    if (!report_evaluate(rep)) {
+        return false;
+    }
+    rep->run_seconds = seconds_since(t_run);
+    report_print(opt, rep, stdout);
+    bool ok = (opt->json == NULL || report_json(opt, rep)) && (opt->plot == NULL || report_plot(opt, rep));
+    ok = ok && (opt->emit == NULL || train_emit_write(opt->emit, &r->tb, vectors_from, &r->prov));
+    ok = report_commit(opt, ok) && ok;
+    ok = (opt->emit == NULL || train_emit_commit(opt->emit, ok)) && ok;
+    if (ok && opt->emit != NULL) {
+        printf("emitted          %s/tire_lssvm_model.c, %s/tire_lssvm_vectors.h\n", opt->emit, opt->emit);
+    }
+    return ok;
+}
+
 int main(int argc, char **argv)
 {
     struct timespec t_run;
     clock_gettime(CLOCK_MONOTONIC, &t_run);
     train_options_t opt;
     train_parse(argc, argv, &opt);
+    /* every output checked before the data are read and the search starts */
     if ((opt.emit != NULL && !train_emit_writable(opt.emit)) || !report_outputs_writable(&opt)) {
         return 1;
     }
-    char err[512];
-    dataset_t ds = {0, NULL, 0};
-    dataset_t test = {0, NULL, 0};
-    size_t *perm = NULL;
-    double *x = NULL;
-    double *y = NULL;
-    double *yw = NULL;
-    size_t *probe = NULL;
-    double *centers = NULL;
-    double *coef = NULL;
-    tables_t tb;
-    memset(&tb, 0, sizeof tb);
-    report_t rep;
-    memset(&rep, 0, sizeof rep);
-    int rc = 1;
-    if (!dataset_load(opt.data, &ds, err, sizeof err)) {
-        fprintf(stderr, "tire-train: %s\n", err);
-        goto done;
-    }
-    if (opt.test != NULL && !dataset_load_rows(opt.test, &test, err, sizeof err)) {
-        fprintf(stderr, "tire-train: %s\n", err);
-        goto done;
-    }
-    const size_t folds = (opt.folds == 0) ? ds.n : opt.folds;
-    if (!sizes_fit(&opt, &ds, folds)) {
-        goto done;
-    }
-    scaling_t sc;
-    compute_scaling(&ds, &sc);
-    /* One seeded shuffle fixes the folds for every candidate. */
-    rng_t rng;
-    rng_seed(&rng, opt.seed);
-    perm = malloc(ds.n * sizeof *perm);
-    x = malloc(ds.n * LSSVM_IN * sizeof *x);
-    y = malloc(ds.n * LSSVM_OUT * sizeof *y);
-    yw = malloc(ds.n * LSSVM_OUT * sizeof *yw);
-    centers = (opt.max_sv > 0) ? malloc(opt.max_sv * LSSVM_IN * sizeof *centers) : NULL;
-    if (perm == NULL || x == NULL || y == NULL || yw == NULL || (opt.max_sv > 0 && centers == NULL)) {
-        fprintf(stderr, "tire-train: out of memory for %zu rows\n", ds.n);
-        goto done;
-    }
-    shuffle(perm, ds.n, &rng);
-    scale_rows(&ds, &sc, perm, x, y);
-    /* The fitness weighs the outputs: the ridge fits each output on its own, so
-     * output o scaled by sqrt(w_o) scales its validation MSE by w_o. */
-    for (size_t i = 0; i < ds.n; i++) {
-        for (size_t o = 0; o < LSSVM_OUT; o++) {
-            yw[(i * LSSVM_OUT) + o] = y[(i * LSSVM_OUT) + o] * sqrt(opt.output_weight[o]);
-        }
-    }
-    fitness_ctx_t ctx;
-    memset(&ctx, 0, sizeof ctx);
-    ctx.data = (lssvm_data_t){ds.n, x, yw};
-    ctx.cv = (lssvm_cv_t){folds, opt.naive};
-    ctx.nu = opt.nu;
-    /* gamma per output inside the fitness where its Grams allow (docs/training.md "Search") */
-    ctx.tune = (opt.max_sv > 0) && (opt.folds != 0) && !opt.naive;
-    ctx.dim = ctx.tune ? LSSVM_IN : TRAIN_DIM;
-    ctx.log_gamma_lo = opt.lo[TRAIN_DIM_GAMMA];
-    ctx.log_gamma_hi = opt.hi[TRAIN_DIM_GAMMA];
-    for (size_t o = 0; o < LSSVM_OUT; o++) {
-        ctx.limit[o] = opt.bound_limit[o];
-        ctx.limited = ctx.limited || (opt.max_sv > 0 && opt.bound_limit[o] > 0.0);
-        ctx.out_scale[o] = (opt.output_weight[o] > 0.0) ? sc.sd[LSSVM_IN + o] / sqrt(opt.output_weight[o]) : 0.0;
-    }
-    for (size_t i = 0; i < LSSVM_IN; i++) {
-        ctx.in_sd[i] = sc.sd[i];
-    }
-    if (ctx.tune) {
-        probe = malloc(ds.n * sizeof *probe);
-        if (probe == NULL) {
-            fprintf(stderr, "tire-train: out of memory for %zu rows\n", ds.n);
-            goto done;
-        }
-        for (size_t i = 0; i < ds.n; i++) {
-            bool sparse = false;
-            for (size_t k = 0; k < 6; k++) {
-                sparse = sparse || (fabs(x[(i * LSSVM_IN) + k]) > PROBE_Z);
-            }
-            if (sparse) {
-                probe[ctx.probes++] = i;
-            }
-        }
-        ctx.probe = probe;
-    }
-    const double unit[LSSVM_IN] = {1, 1, 1, 1, 1, 1, 1};
-    if (opt.max_sv > 0) {
-        if (!lssvm_kmeans(&ctx.data, unit, opt.max_sv, &rng, centers)) {
-            fprintf(stderr, "tire-train: out of memory for the prototypes\n");
-            goto done;
-        }
-        ctx.centers = centers;
-        ctx.m = opt.max_sv;
-    }
-    struct timespec t0; /* the search alone: no loading, scaling or prototypes */
-    clock_gettime(CLOCK_MONOTONIC, &t0);
-    if (!opt.quiet) {
-        fprintf(stderr, "tire-train: %zu rows from %s, %s model, %s CV %s, %u threads\n", ds.n, opt.data,
-                opt.max_sv ? "fixed-size" : "dense", opt.naive ? "naive" : "exact",
-                opt.folds ? "k-fold" : "leave-one-out", opt.threads);
-    }
-    swarm_result_t sr;
-    memset(&sr, 0, sizeof sr);
-    lssvm_hyper_t hyper;
-    double violation = 0.0;
-    if (opt.fixed) {
-        hyper = opt.fixed_hyper;
-        position_of(&hyper, sr.position);
-        lssvm_weights_t w;
-        sr.fitness = lssvm_cv_mse(&ctx.data, ctx.centers, ctx.m, &hyper, &ctx.cv, ctx.limited ? &w : NULL);
-        for (size_t o = 0; ctx.limited && o < LSSVM_OUT; o++) {
-            violation = fmax(violation, bound_violation(&ctx, o, w.l1[o], w.max[o]));
-        }
-        sr.evaluations = 1;
-        sr.evaluations_to_best = 1;
-    } else {
-        if (!search(&opt, &ctx, &rep, &sr)) {
-            goto done;
-        }
-        if (opt.max_sv > 0 && opt.refine > 0 && !refine(&opt, &ctx, &rng, centers, &rep, &sr)) {
-            goto done;
-        }
-        /* the optimum once more: its CV MSE itself (the fitness ranks by the
-         * bound limit too) and the gammas tuned there */
-        sr.fitness = evaluate(&ctx, sr.position, &hyper, &violation);
-        check_edges(&opt, &hyper, &rep);
-    }
-    rep.search_seconds = seconds_since(&t0);
-    if (!isfinite(sr.fitness)) {
-        fprintf(stderr, "tire-train: no candidate could be factorised: the data are degenerate\n");
-        goto done;
-    }
-    rep.bound_kept = violation <= 1.0;
-    if (ctx.limited && !rep.bound_kept) {
-        fprintf(stderr, "tire-train: warning: %s --bound-limit %g,%g,%g (fixed_bound below)\n",
-                opt.fixed ? "these hyperparameters break" : "no candidate kept; the model is the one that breaks least",
-                opt.bound_limit[0], opt.bound_limit[1], opt.bound_limit[2]);
-    }
-    rep.result = sr;
-    rep.hyper = hyper;
-    rep.folds = folds;
-    if (opt.check) {
-        rep.check_diff = cv_difference(&ctx, &hyper, &rep.check_exact, &rep.check_naive);
-    }
-    if (opt.check_corners) {
-        rep.corner_diff = corner_check(&opt, &ctx, rep.corner_at);
-    }
-    const size_t m = opt.max_sv ? opt.max_sv : ds.n;
-    coef = malloc(m * LSSVM_OUT * sizeof *coef);
-    double bias[LSSVM_OUT];
-    const lssvm_data_t unweighted = {ds.n, x, y};
-    if (coef == NULL || !lssvm_fit(&unweighted, ctx.centers, ctx.m, &hyper, coef, bias)) {
-        fprintf(stderr, "tire-train: the final fit failed (gamma %g, %g, %g)\n", hyper.gamma[0], hyper.gamma[1],
-                hyper.gamma[2]);
-        goto done;
-    }
-    if (opt.max_sv > 0 && ctx.probe != NULL) {
-        fitness_ctx_t plain = ctx; /* the fitted weights are of the unweighted outputs */
-        for (size_t o = 0; o < LSSVM_OUT; o++) {
-            plain.out_scale[o] = sc.sd[LSSVM_IN + o];
-        }
-        rep.passivity = passivity_deficit(&plain, &hyper, coef);
-        rep.probes = ctx.probes;
-    }
-    const double *sv_z = opt.max_sv ? centers : x;
-    provenance_t prov = {&opt, &ds, hyper, sr.fitness, folds, sr.evaluations, {0, 0, 0}};
-    const double far_t = train_far_threshold(&ctx.data, sv_z, m, opt.max_sv == 0, hyper.sigma);
-    if (!train_build_tables(&sc, sv_z, m, coef, bias, hyper.sigma, far_t, &tb, err, sizeof err)) {
-        fprintf(stderr, "tire-train: cannot build the tables: %s\n", err);
-        goto done;
-    }
-    if (!tb.fixed_ok) {
-        fprintf(stderr, "tire-train: %s: the fixed-point tables are impossible: %s\n", opt.emit ? "error" : "warning",
-                tb.fixed_error);
-        if (opt.emit != NULL) {
-            goto done;
-        }
-    }
-    for (size_t o = 0; o < LSSVM_OUT; o++) {
-        double amax = 0.0;
-        for (size_t j = 0; j < m; j++) {
-            amax = fmax(amax, fabs(tb.alpha[(j * LSSVM_OUT) + o]));
-        }
-        const double ymax = fmax(fabs(sc.lo[LSSVM_IN + o]), fabs(sc.hi[LSSVM_IN + o]));
-        prov.alpha_ratio[o] = amax / ymax;
-    }
-    tire_lssvm_t core_model;
-    train_core_view(&tb, &prov, &core_model);
-    rep.tables = &tb;
-    rep.prov = &prov;
-    rep.core = &core_model;
-    rep.scaling = &sc;
-    rep.train = &ds;
-    rep.test = (test.n > 0) ? &test : NULL;
-    rep.data = &unweighted;
-    if (!report_evaluate(&rep)) {
-        goto done;
-    }
-    rep.run_seconds = seconds_since(&t_run);
-    report_print(&opt, &rep, stdout);
-    /* Every output as a temporary first; all renamed into place, or none. */
-    bool ok = (opt.json == NULL || report_json(&opt, &rep)) && (opt.plot == NULL || report_plot(&opt, &rep));
-    ok = ok && (opt.emit == NULL || train_emit_write(opt.emit, &tb, test.n ? &test : &ds, &prov));
-    ok = report_commit(&opt, ok) && ok;
-    ok = (opt.emit == NULL || train_emit_commit(opt.emit, ok)) && ok;
-    if (ok && opt.emit != NULL) {
-        printf("emitted          %s/tire_lssvm_model.c, %s/tire_lssvm_vectors.h\n", opt.emit, opt.emit);
-    }
-    rc = ok ? 0 : 1;
-done:
-    report_free(&rep);
-    train_free_tables(&tb);
-    free(coef);
-    free(perm);
-    free(x);
-    free(y);
-    free(yw);
-    free(probe);
-    free(centers);
-    dataset_free(&ds);
-    dataset_free(&test);
-    return rc;
+    run_t run;
+    memset(&run, 0, sizeof run);
+    const bool ok = load(&opt, &run) && scale_data(&opt, &run) && setup_fitness(&opt, &run) && optimise(&opt, &run) &&
+                    fit(&opt, &run) && build_tables(&opt, &run) && report_and_emit(&opt, &run, &t_run);
+    run_free(&run);
+    return ok ? 0 : 1;
 }

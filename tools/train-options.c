@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "train-emit.h"
 
 /* Defaults (docs/training.md "Defaults", measured there). */
 #define DEFAULT_BUDGET 600U
@@ -26,7 +27,7 @@ static const double default_bound_limit[LSSVM_OUT] = {7.0, 7.0, 1.0};
 #define BOX_GAMMA_LO -1.0
 #define BOX_GAMMA_HI 7.0
 
-static const char usage[] =
+static const char help[] =
     "usage: tire-train --data FILE [options]\n"
     "\n"
     "  --data FILE          training CSV: dx_m,dz_m,dtheta_rad,dvx_mps,dvz_mps,domega_radps,p_kpa,Fx_N,Fz_N,M_Nm\n"
@@ -59,11 +60,53 @@ static const char usage[] =
     "  --json FILE          the report as JSON\n"
     "  --plot DIR           PNG figures (gnuplot): convergence, predicted vs true, residual vs input\n"
     "  --quiet              no progress on stderr\n"
+    "  -h, --help           this text; --version: the program's version and the trainer version its\n"
+    "                       models name\n"
     "\n"
     "Kernel K = exp(-sum_i (z_i - z'_i)^2 / (2 sigma_i^2)), z the z-scored inputs, one length scale\n"
     "sigma_i per input shared by the three outputs (LS-SVMlab sig2 = 2 sigma^2 per input).\n"
     "Fitness: mean over folds of the validation MSE of the z-scored outputs (paper eq. 9).\n"
-    "The search runs over log10 sigma_1..7 and log10 gamma.\n";
+    "The search runs over log10 sigma_1..7 and log10 gamma.\n"
+    "Exit status: 0 trained (and emitted), 1 bad data or an unwritable output (nothing emitted),\n"
+    "2 a usage error.\n";
+
+enum {
+    OPT_DATA, OPT_TEST, OPT_MAX_SV, OPT_CV, OPT_NAIVE_CV, OPT_CHECK_CV, OPT_CHECK_CV_CORNERS, OPT_OPTIMIZER,
+    OPT_BUDGET, OPT_REFINE, OPT_PROTOTYPES, OPT_PARTICLES, OPT_ITERATIONS, OPT_TARGET, OPT_SIGMA_RANGE,
+    OPT_GAMMA_RANGE, OPT_NU, OPT_OUTPUT_WEIGHTS, OPT_BOUND_LIMIT, OPT_FIXED, OPT_SEED, OPT_THREADS, OPT_EMIT,
+    OPT_JSON, OPT_PLOT, OPT_QUIET, OPT_COUNT
+};
+static const cli_option_t options[OPT_COUNT] = {
+    [OPT_DATA] = {"data", '\0', true},
+    [OPT_TEST] = {"test", '\0', true},
+    [OPT_MAX_SV] = {"max-sv", '\0', true},
+    [OPT_CV] = {"cv", '\0', true},
+    [OPT_NAIVE_CV] = {"naive-cv", '\0', false},
+    [OPT_CHECK_CV] = {"check-cv", '\0', false},
+    [OPT_CHECK_CV_CORNERS] = {"check-cv-corners", '\0', false},
+    [OPT_OPTIMIZER] = {"optimizer", '\0', true},
+    [OPT_BUDGET] = {"budget", '\0', true},
+    [OPT_REFINE] = {"refine", '\0', true},
+    [OPT_PROTOTYPES] = {"prototypes", '\0', true},
+    [OPT_PARTICLES] = {"particles", '\0', true},
+    [OPT_ITERATIONS] = {"iterations", '\0', true},
+    [OPT_TARGET] = {"target", '\0', true},
+    [OPT_SIGMA_RANGE] = {"sigma-range", '\0', true},
+    [OPT_GAMMA_RANGE] = {"gamma-range", '\0', true},
+    [OPT_NU] = {"nu", '\0', true},
+    [OPT_OUTPUT_WEIGHTS] = {"output-weights", '\0', true},
+    [OPT_BOUND_LIMIT] = {"bound-limit", '\0', true},
+    [OPT_FIXED] = {"fixed", '\0', true},
+    [OPT_SEED] = {"seed", '\0', true},
+    [OPT_THREADS] = {"threads", '\0', true},
+    [OPT_EMIT] = {"emit", '\0', true},
+    [OPT_JSON] = {"json", '\0', true},
+    [OPT_PLOT] = {"plot", '\0', true},
+    [OPT_QUIET] = {"quiet", '\0', false},
+};
+/* It reads data, not a model: --version names the trainer its models' provenance starts with. */
+static const cli_program_t program = {"tire-train", help, options, OPT_COUNT,
+                                      "emits models as: " TRAINER_VERSION " (their provenance comment names it)\n", false};
 
 static void fail_usage(const char *what, const char *arg)
 {
@@ -240,7 +283,8 @@ static void describe_command(train_options_t *o)
     }
 }
 
-void train_parse(int argc, char **argv, train_options_t *o)
+/* The defaults of docs/training.md "Defaults". */
+static void set_defaults(train_options_t *o)
 {
     memset(o, 0, sizeof *o);
     o->folds = 5;
@@ -263,99 +307,90 @@ void train_parse(int argc, char **argv, train_options_t *o)
     o->hi[TRAIN_DIM_GAMMA] = BOX_GAMMA_HI;
     const long cores = sysconf(_SC_NPROCESSORS_ONLN);
     o->threads = (cores > 0) ? (unsigned)cores : 1U;
-    for (int i = 1; i < argc; i++) {
-        const char *opt = argv[i];
-        if (strcmp(opt, "--help") == 0 || strcmp(opt, "-h") == 0) {
-            fputs(usage, stdout);
-            exit(0);
-        }
-        if (strcmp(opt, "--naive-cv") == 0) {
-            o->naive = true;
-            continue;
-        }
-        if (strcmp(opt, "--check-cv") == 0) {
-            o->check = true;
-            continue;
-        }
-        if (strcmp(opt, "--check-cv-corners") == 0) {
-            o->check_corners = true;
-            continue;
-        }
-        if (strcmp(opt, "--quiet") == 0) {
-            o->quiet = true;
-            continue;
-        }
-        if (i + 1 >= argc) {
-            fail_usage("option '%s' needs a value", opt);
-        }
-        const char *val = argv[++i];
-        if (strcmp(opt, "--data") == 0) {
-            o->data = val;
-        } else if (strcmp(opt, "--test") == 0) {
-            o->test = val;
-        } else if (strcmp(opt, "--max-sv") == 0) {
-            o->max_sv = (size_t)whole(opt, val, 0, 4096);
-        } else if (strcmp(opt, "--cv") == 0) {
-            if (strcmp(val, "loo") == 0) {
-                o->folds = 0;
-            } else if (strncmp(val, "kfold:", 6) == 0) {
-                o->folds = (size_t)whole(opt, val + 6, 2, 100);
-            } else {
-                fail_usage("--cv takes kfold:K or loo, not '%s'", val);
-            }
-        } else if (strcmp(opt, "--optimizer") == 0) {
-            parse_optimizers(val, o);
-        } else if (strcmp(opt, "--particles") == 0) {
-            o->particles = (size_t)whole(opt, val, 4, 1000);
-        } else if (strcmp(opt, "--iterations") == 0) {
-            o->iterations = (size_t)whole(opt, val, 1, 100000);
-        } else if (strcmp(opt, "--budget") == 0) {
-            o->budget = (size_t)whole(opt, val, 4, 1e7);
-        } else if (strcmp(opt, "--refine") == 0) {
-            o->refine = (size_t)whole(opt, val, 0, 1e7);
-        } else if (strcmp(opt, "--prototypes") == 0) {
-            if (strcmp(val, "ols") == 0) {
-                o->prototypes = TRAIN_PROTOTYPES_OLS;
-            } else if (strcmp(val, "kmeans") == 0) {
-                o->prototypes = TRAIN_PROTOTYPES_KMEANS;
-            } else {
-                fail_usage("--prototypes takes ols or kmeans, not '%s'", val);
-            }
-        } else if (strcmp(opt, "--target") == 0) {
-            o->target = number(opt, val, 0, 1e9);
-        } else if (strcmp(opt, "--sigma-range") == 0) {
-            double lo = 0.0;
-            double hi = 0.0;
-            parse_range(opt, val, 1e-4, 1e4, &lo, &hi);
-            for (size_t k = 0; k < LSSVM_IN; k++) {
-                o->lo[k] = lo;
-                o->hi[k] = hi;
-            }
-        } else if (strcmp(opt, "--gamma-range") == 0) {
-            parse_range(opt, val, 1e-6, 1e12, &o->lo[TRAIN_DIM_GAMMA], &o->hi[TRAIN_DIM_GAMMA]);
-        } else if (strcmp(opt, "--nu") == 0) {
-            o->nu = number(opt, val, 1e-12, 1e3);
-        } else if (strcmp(opt, "--bound-limit") == 0) {
-            parse_three(opt, val, o->bound_limit);
-        } else if (strcmp(opt, "--output-weights") == 0) {
-            parse_weights(val, o->output_weight);
-        } else if (strcmp(opt, "--fixed") == 0) {
-            o->fixed = true;
-            parse_fixed(val, &o->fixed_hyper);
-        } else if (strcmp(opt, "--seed") == 0) {
-            o->seed = (uint64_t)whole(opt, val, 0, 9007199254740992.0);
-        } else if (strcmp(opt, "--threads") == 0) {
-            o->threads = (unsigned)whole(opt, val, 1, 64);
-        } else if (strcmp(opt, "--emit") == 0) {
-            o->emit = val;
-        } else if (strcmp(opt, "--json") == 0) {
-            o->json = val;
-        } else if (strcmp(opt, "--plot") == 0) {
-            o->plot = val;
-        } else {
-            fail_usage("unknown option '%s'", opt);
-        }
+}
+
+static void parse_cv(const char *val, train_options_t *o)
+{
+    if (strcmp(val, "loo") == 0) {
+        o->folds = 0;
+    } else if (strncmp(val, "kfold:", 6) == 0) {
+        o->folds = (size_t)whole("--cv", val + 6, 2, 100);
+    } else {
+        fail_usage("--cv takes kfold:K or loo, not '%s'", val);
     }
+}
+
+static void parse_prototypes(const char *val, train_options_t *o)
+{
+    if (strcmp(val, "ols") == 0) {
+        o->prototypes = TRAIN_PROTOTYPES_OLS;
+    } else if (strcmp(val, "kmeans") == 0) {
+        o->prototypes = TRAIN_PROTOTYPES_KMEANS;
+    } else {
+        fail_usage("--prototypes takes ols or kmeans, not '%s'", val);
+    }
+}
+
+/* --sigma-range LO:HI: one box for all seven length scales. */
+static void parse_sigma_range(const char *val, train_options_t *o)
+{
+    double lo = 0.0;
+    double hi = 0.0;
+    parse_range("--sigma-range", val, 1e-4, 1e4, &lo, &hi);
+    for (size_t k = 0; k < LSSVM_IN; k++) {
+        o->lo[k] = lo;
+        o->hi[k] = hi;
+    }
+}
+
+/* Option k of the table with its value (NULL for a flag) into o. */
+static void apply(int k, const char *val, train_options_t *o)
+{
+    char opt[32];
+    snprintf(opt, sizeof opt, "--%s", options[k].name);
+    switch (k) {
+    case OPT_DATA: o->data = val; break;
+    case OPT_TEST: o->test = val; break;
+    case OPT_MAX_SV: o->max_sv = (size_t)whole(opt, val, 0, 4096); break;
+    case OPT_CV: parse_cv(val, o); break;
+    case OPT_NAIVE_CV: o->naive = true; break;
+    case OPT_CHECK_CV: o->check = true; break;
+    case OPT_CHECK_CV_CORNERS: o->check_corners = true; break;
+    case OPT_OPTIMIZER: parse_optimizers(val, o); break;
+    case OPT_BUDGET: o->budget = (size_t)whole(opt, val, 4, 1e7); break;
+    case OPT_REFINE: o->refine = (size_t)whole(opt, val, 0, 1e7); break;
+    case OPT_PROTOTYPES: parse_prototypes(val, o); break;
+    case OPT_PARTICLES: o->particles = (size_t)whole(opt, val, 4, 1000); break;
+    case OPT_ITERATIONS: o->iterations = (size_t)whole(opt, val, 1, 100000); break;
+    case OPT_TARGET: o->target = number(opt, val, 0, 1e9); break;
+    case OPT_SIGMA_RANGE: parse_sigma_range(val, o); break;
+    case OPT_GAMMA_RANGE: parse_range(opt, val, 1e-6, 1e12, &o->lo[TRAIN_DIM_GAMMA], &o->hi[TRAIN_DIM_GAMMA]); break;
+    case OPT_NU: o->nu = number(opt, val, 1e-12, 1e3); break;
+    case OPT_OUTPUT_WEIGHTS: parse_weights(val, o->output_weight); break;
+    case OPT_BOUND_LIMIT: parse_three(opt, val, o->bound_limit); break;
+    case OPT_FIXED:
+        o->fixed = true;
+        parse_fixed(val, &o->fixed_hyper);
+        break;
+    case OPT_SEED: o->seed = (uint64_t)whole(opt, val, 0, 9007199254740992.0); break;
+    case OPT_THREADS: o->threads = (unsigned)whole(opt, val, 1, 64); break;
+    case OPT_EMIT: o->emit = val; break;
+    case OPT_JSON: o->json = val; break;
+    case OPT_PLOT: o->plot = val; break;
+    default: o->quiet = true; break;
+    }
+}
+
+void train_parse(int argc, char **argv, train_options_t *o)
+{
+    set_defaults(o);
+    const char *val = NULL;
+    int first = 0;
+    int k;
+    while ((k = cli_next_option(&program, argc, argv, &val, &first)) != CLI_END) {
+        apply(k, val, o);
+    }
+    cli_no_operands(&program, argc, argv, first);
     if (o->data == NULL) {
         fail_usage("--data FILE is required%s", "");
     }
