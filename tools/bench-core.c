@@ -4,7 +4,7 @@
  * bench-lssvm-ref.c) and one model tick per wheel on the baseline and LSSVM
  * links.
  *
- *   bench-core time             ns per call, best of 7 rounds over all cases
+ *   bench-core time             ns per call, best of 7 rounds over all cases (--rounds)
  *   bench-core count WHAT N     run WHAT N times (for instruction counts
  *                               under callgrind: the difference of two N)
  *   bench-core accuracy         largest differences of the core's float and
@@ -20,6 +20,7 @@
 #include <time.h>
 
 #include "bench-lssvm-ref.h"
+#include "cli.h"
 #include "tire.h"
 #include "tire_lssvm.h"
 #include "tire_lssvm_vectors.h"
@@ -221,45 +222,81 @@ static int accuracy(void)
     return 0;
 }
 
+static const char help[] =
+    "usage: bench-core [--rounds R] time   ns per call of each case, best of R rounds over all cases\n"
+    "       bench-core count CASE N        run CASE N times (instruction counts under callgrind:\n"
+    "                                      the difference of two N)\n"
+    "       bench-core accuracy            largest differences of the core's float and fixed-point\n"
+    "                                      maps from the double reference over the test vectors\n"
+    "  --rounds R          rounds of 'time', 1 .. 1000 (default 7)\n"
+    "  -h, --help          this text; --version: the program's version\n"
+    "CASE: a name of the first column of 'time' (eval, eval_q, eval_ref, step_*). Output: CSV on stdout.\n"
+    "Exit status: 0 done, 2 a usage error.\n";
+
+enum { OPT_ROUNDS, OPT_COUNT };
+static const cli_option_t options[OPT_COUNT] = {[OPT_ROUNDS] = {"rounds", '\0', true}};
+static const cli_program_t program = {"bench-core", help, options, OPT_COUNT, NULL, false};
+
+#define N_CASES (sizeof cases / sizeof cases[0])
+
+/* ns per call of every case, best of `rounds`; the rounds go round all
+ * cases, so a load on the shared machine falls on every case alike. */
+static int time_cases(unsigned rounds)
+{
+    double best[N_CASES];
+    for (size_t c = 0; c < N_CASES; c++) {
+        best[c] = 1e30;
+    }
+    for (unsigned rep = 0; rep < rounds; rep++) {
+        for (size_t c = 0; c < N_CASES; c++) {
+            const double t0 = now_s();
+            cases[c].run(cases[c].n);
+            const double dt = (now_s() - t0) / cases[c].n;
+            best[c] = (dt < best[c]) ? dt : best[c];
+        }
+    }
+    printf("case,what,ns_per_call\n");
+    for (size_t c = 0; c < N_CASES; c++) {
+        printf("%s,%s,%.1f\n", cases[c].name, cases[c].what, best[c] * 1e9);
+    }
+    return 0;
+}
+
+/* count CASE N */
+static int count_case(const char *name, const char *times)
+{
+    const unsigned n = (unsigned)cli_option_whole(program.prog, "count N", times, 0, 4e9);
+    for (size_t c = 0; c < N_CASES; c++) {
+        if (strcmp(name, cases[c].name) == 0) {
+            cases[c].run(n);
+            return 0;
+        }
+    }
+    cli_usage_error(&program, "unknown case '%s'", name);
+}
+
 int main(int argc, char **argv)
 {
-    const size_t n_cases = sizeof cases / sizeof cases[0];
-    if (argc == 2 && strcmp(argv[1], "time") == 0) {
-        /* the repetitions go round all cases, so a load on the shared
-         * machine falls on every case alike */
-        double best[sizeof cases / sizeof cases[0]];
-        for (size_t c = 0; c < n_cases; c++) {
-            best[c] = 1e30;
-        }
-        for (int rep = 0; rep < 7; rep++) {
-            for (size_t c = 0; c < n_cases; c++) {
-                const double t0 = now_s();
-                cases[c].run(cases[c].n);
-                const double dt = (now_s() - t0) / cases[c].n;
-                best[c] = (dt < best[c]) ? dt : best[c];
-            }
-        }
-        printf("case,what,ns_per_call\n");
-        for (size_t c = 0; c < n_cases; c++) {
-            printf("%s,%s,%.1f\n", cases[c].name, cases[c].what, best[c] * 1e9);
-        }
-        return 0;
+    unsigned rounds = 7;
+    const char *val = NULL;
+    int first = 0;
+    while (cli_next_option(&program, argc, argv, &val, &first) != CLI_END) {
+        rounds = (unsigned)cli_option_whole(program.prog, "--rounds", val, 1, 1000); /* the one option */
     }
-    if (argc == 2 && strcmp(argv[1], "accuracy") == 0) {
+    const int operands = argc - first;
+    const char *command = (operands > 0) ? argv[first] : "";
+    if (operands == 1 && strcmp(command, "time") == 0) {
+        return time_cases(rounds);
+    }
+    if (operands == 1 && strcmp(command, "accuracy") == 0) {
         return accuracy();
     }
-    if (argc == 4 && strcmp(argv[1], "count") == 0) {
-        for (size_t c = 0; c < n_cases; c++) {
-            if (strcmp(argv[2], cases[c].name) == 0) {
-                cases[c].run((unsigned)strtoul(argv[3], NULL, 10));
-                return 0;
-            }
-        }
+    if (operands == 3 && strcmp(command, "count") == 0) {
+        return count_case(argv[first + 1], argv[first + 2]);
     }
-    fprintf(stderr, "usage: bench-core time | bench-core count CASE N | bench-core accuracy\n  cases:");
-    for (size_t c = 0; c < n_cases; c++) {
-        fprintf(stderr, " %s", cases[c].name);
+    if (operands == 0) {
+        fputs(help, stderr);
+        return 2;
     }
-    fprintf(stderr, "\n");
-    return 2;
+    cli_usage_error(&program, "unknown command or wrong operands: '%s' (time, count CASE N, accuracy)", command);
 }

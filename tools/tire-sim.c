@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "model-provenance.h"
 #include "rig.h"
 #include "scenario.h"
 #include "tire.h"
@@ -25,7 +26,7 @@
 #define SIM_EXIT_FAILURE 1
 #define SIM_WHEELS_MAX SCENARIO_WHEELS
 
-static const char usage[] =
+static const char help[] =
     "usage: tire-sim sweep --soil ID --load RANGE --slip RANGE [options]\n"
     "       tire-sim run --scenario FILE [options]\n"
     "       tire-sim reference [--out FILE]      (double build only)\n"
@@ -55,7 +56,11 @@ static const char usage[] =
     "\n"
     "sweep prints: soil,model,load_N,slip,sinkage_m,drawbar_pull_N,torque_Nm,motion_resistance_N,vertical_force_N\n"
     "run prints:   t_s,wheel,drawbar_pull_N,vertical_force_N,torque_Nm,motion_resistance_N,\n"
-    "              rolling_resistance_torque_Nm,sinkage_m,slip,status\n";
+    "              rolling_resistance_torque_Nm,sinkage_m,slip,status\n"
+    "\n"
+    "  -h, --help         this text; --version: the program's version and the trained map's provenance\n"
+    "Exit status: 0 done, 1 a bad scenario file, an unwritable output or a point that did not settle,\n"
+    "2 a usage error.\n";
 
 typedef struct {
     const char *command;
@@ -145,20 +150,28 @@ static void soil_set(tire_soil_t *soil, const char *assignment)
  * error, not silently ignored (sweep --scenario used to run the sweep). */
 enum { CMD_SWEEP = 1, CMD_RUN = 2, CMD_REFERENCE = 4 };
 
-static const struct {
-    const char *name;
-    unsigned commands;
-    bool flag; /* takes no value */
-} sim_option_table[] = {
-    {"--soil", CMD_SWEEP | CMD_RUN, false},     {"--soil-set", CMD_SWEEP | CMD_RUN, false},
-    {"--model", CMD_SWEEP | CMD_RUN, false},    {"--tick-ms", CMD_SWEEP | CMD_RUN, false},
-    {"--refresh-ms", CMD_SWEEP | CMD_RUN, false}, {"--input-hold-ms", CMD_RUN, false},
-    {"--load", CMD_SWEEP, false},               {"--slip", CMD_SWEEP, false},
-    {"--speed", CMD_SWEEP, false},              {"--pressure", CMD_SWEEP, false},
-    {"--settle-s", CMD_SWEEP, false},           {"--scenario", CMD_RUN, false},
-    {"--until-s", CMD_RUN, false},              {"--with-link", CMD_RUN, true},
-    {"--out", CMD_REFERENCE, false},
+enum {
+    OPT_SOIL, OPT_SOIL_SET, OPT_MODEL, OPT_TICK_MS, OPT_REFRESH_MS, OPT_INPUT_HOLD_MS, OPT_LOAD, OPT_SLIP, OPT_SPEED,
+    OPT_PRESSURE, OPT_SETTLE_S, OPT_SCENARIO, OPT_UNTIL_S, OPT_WITH_LINK, OPT_OUT, OPT_COUNT
 };
+static const cli_option_t options[OPT_COUNT] = {
+    [OPT_SOIL] = {"soil", '\0', true},         [OPT_SOIL_SET] = {"soil-set", '\0', true},
+    [OPT_MODEL] = {"model", '\0', true},       [OPT_TICK_MS] = {"tick-ms", '\0', true},
+    [OPT_REFRESH_MS] = {"refresh-ms", '\0', true}, [OPT_INPUT_HOLD_MS] = {"input-hold-ms", '\0', true},
+    [OPT_LOAD] = {"load", '\0', true},         [OPT_SLIP] = {"slip", '\0', true},
+    [OPT_SPEED] = {"speed", '\0', true},       [OPT_PRESSURE] = {"pressure", '\0', true},
+    [OPT_SETTLE_S] = {"settle-s", '\0', true}, [OPT_SCENARIO] = {"scenario", '\0', true},
+    [OPT_UNTIL_S] = {"until-s", '\0', true},   [OPT_WITH_LINK] = {"with-link", '\0', false},
+    [OPT_OUT] = {"out", '\0', true},
+};
+static const unsigned option_commands[OPT_COUNT] = {
+    [OPT_SOIL] = CMD_SWEEP | CMD_RUN,     [OPT_SOIL_SET] = CMD_SWEEP | CMD_RUN, [OPT_MODEL] = CMD_SWEEP | CMD_RUN,
+    [OPT_TICK_MS] = CMD_SWEEP | CMD_RUN,  [OPT_REFRESH_MS] = CMD_SWEEP | CMD_RUN, [OPT_INPUT_HOLD_MS] = CMD_RUN,
+    [OPT_LOAD] = CMD_SWEEP,               [OPT_SLIP] = CMD_SWEEP,               [OPT_SPEED] = CMD_SWEEP,
+    [OPT_PRESSURE] = CMD_SWEEP,           [OPT_SETTLE_S] = CMD_SWEEP,           [OPT_SCENARIO] = CMD_RUN,
+    [OPT_UNTIL_S] = CMD_RUN,              [OPT_WITH_LINK] = CMD_RUN,            [OPT_OUT] = CMD_REFERENCE,
+};
+static const cli_program_t program = {"tire-sim", help, options, OPT_COUNT, model_provenance, false};
 
 static unsigned command_bit(const char *command)
 {
@@ -196,24 +209,50 @@ static void command_names(unsigned commands, char *out, size_t size)
     }
 }
 
-/* Checks that opt is an option of the command; returns whether it is a flag. */
-static bool option_of(const char *opt, const char *command, unsigned command_bits)
+/* Dies unless option k belongs to the command. */
+static void check_command(int k, const char *command, unsigned command_bits)
 {
-    for (size_t i = 0; i < sizeof sim_option_table / sizeof sim_option_table[0]; i++) {
-        if (strcmp(opt, sim_option_table[i].name) != 0) {
-            continue;
-        }
-        if ((sim_option_table[i].commands & command_bits) == 0U) {
-            char owners[64];
-            char msg[160];
-            command_names(sim_option_table[i].commands, owners, sizeof owners);
-            snprintf(msg, sizeof msg, "%s is an option of %s, not of '%s'", opt, owners, command);
-            die_usage("%s", msg);
-        }
-        return sim_option_table[i].flag;
+    if ((option_commands[k] & command_bits) == 0U) {
+        char owners[64];
+        char msg[160];
+        command_names(option_commands[k], owners, sizeof owners);
+        snprintf(msg, sizeof msg, "--%s is an option of %s, not of '%s'", options[k].name, owners, command);
+        die_usage("%s", msg);
     }
-    die_usage("unknown option '%s'", opt);
-    return false;
+}
+
+/* Option k of the table with its value into o; --soil-set into overrides. */
+static void apply(int k, const char *val, sim_options_t *o, const char **overrides, size_t *n_overrides,
+                  size_t max_overrides)
+{
+    char opt[32];
+    snprintf(opt, sizeof opt, "--%s", options[k].name);
+    switch (k) {
+    case OPT_SOIL:
+        if (!soil_by_name(val, &o->soil_id)) {
+            die_usage("unknown soil '%s' (lete, dry_sand, sandy_loam, clayey_soil, clay_loam)", val);
+        }
+        break;
+    case OPT_SOIL_SET:
+        if (*n_overrides == max_overrides) {
+            die_usage("too many --soil-set options%s", "");
+        }
+        overrides[(*n_overrides)++] = val;
+        break;
+    case OPT_MODEL: o->model = val; break;
+    case OPT_TICK_MS: o->tick_ms = number_arg(opt, val); break;
+    case OPT_REFRESH_MS: o->refresh_ms = cli_option_number("tire-sim", opt, val, 0.0, 60000.0); break;
+    case OPT_INPUT_HOLD_MS: o->input_hold_ms = cli_option_number("tire-sim", opt, val, 0.0, 1000.0); break;
+    case OPT_LOAD: o->load = val; break;
+    case OPT_SLIP: o->slip = val; break;
+    case OPT_SPEED: o->speed_mps = number_arg(opt, val); break;
+    case OPT_PRESSURE: o->pressure_kpa = number_arg(opt, val); break;
+    case OPT_SETTLE_S: o->settle_s = number_arg(opt, val); break;
+    case OPT_SCENARIO: o->scenario = val; break;
+    case OPT_UNTIL_S: o->until_s = cli_option_number("tire-sim", opt, val, 0.0, SCENARIO_T_MAX_S); break;
+    case OPT_WITH_LINK: o->with_link = true; break;
+    default: o->out = val; break;
+    }
 }
 
 static void parse_options(int argc, char **argv, sim_options_t *o)
@@ -229,70 +268,30 @@ static void parse_options(int argc, char **argv, sim_options_t *o)
     o->settle_s = 1.0;
     o->until_s = 0.0;
     if (argc < 2) {
-        fputs(usage, stderr);
+        fputs(help, stderr);
         exit(SIM_EXIT_USAGE);
     }
     o->command = argv[1];
-    if ((strcmp(o->command, "--help") == 0) || (strcmp(o->command, "-h") == 0) ||
-        (strcmp(o->command, "help") == 0)) {
-        fputs(usage, stdout);
+    const char *val = NULL;
+    int first = 0;
+    if (strcmp(o->command, "help") == 0) {
+        fputs(help, stdout);
         exit(0);
+    }
+    if (o->command[0] == '-') { /* --help, --version; any other option is no command */
+        (void)cli_next_option(&program, argc, argv, &val, &first);
+        die_usage("unknown command '%s' (sweep, run, reference)", o->command);
     }
     const unsigned command_bits = command_bit(o->command);
     /* Soil overrides apply after --soil whatever their order on the line. */
     const char *overrides[32];
     size_t n_overrides = 0;
-    for (int i = 2; i < argc; i++) {
-        const char *opt = argv[i];
-        if ((strcmp(opt, "--help") == 0) || (strcmp(opt, "-h") == 0)) {
-            fputs(usage, stdout);
-            exit(0);
-        }
-        if (option_of(opt, o->command, command_bits)) { /* the one flag, --with-link */
-            o->with_link = true;
-            continue;
-        }
-        if (i + 1 >= argc) {
-            die_usage("option '%s' needs a value", opt);
-        }
-        const char *val = argv[++i];
-        if (strcmp(opt, "--soil") == 0) {
-            if (!soil_by_name(val, &o->soil_id)) {
-                die_usage("unknown soil '%s' (lete, dry_sand, sandy_loam, clayey_soil, clay_loam)", val);
-            }
-        } else if (strcmp(opt, "--soil-set") == 0) {
-            if (n_overrides == sizeof overrides / sizeof overrides[0]) {
-                die_usage("too many --soil-set options%s", "");
-            }
-            overrides[n_overrides++] = val;
-        } else if (strcmp(opt, "--model") == 0) {
-            o->model = val;
-        } else if (strcmp(opt, "--tick-ms") == 0) {
-            o->tick_ms = number_arg(opt, val);
-        } else if (strcmp(opt, "--refresh-ms") == 0) {
-            o->refresh_ms = cli_option_number("tire-sim", opt, val, 0.0, 60000.0);
-        } else if (strcmp(opt, "--input-hold-ms") == 0) {
-            o->input_hold_ms = cli_option_number("tire-sim", opt, val, 0.0, 1000.0);
-        } else if (strcmp(opt, "--load") == 0) {
-            o->load = val;
-        } else if (strcmp(opt, "--slip") == 0) {
-            o->slip = val;
-        } else if (strcmp(opt, "--speed") == 0) {
-            o->speed_mps = number_arg(opt, val);
-        } else if (strcmp(opt, "--pressure") == 0) {
-            o->pressure_kpa = number_arg(opt, val);
-        } else if (strcmp(opt, "--settle-s") == 0) {
-            o->settle_s = number_arg(opt, val);
-        } else if (strcmp(opt, "--scenario") == 0) {
-            o->scenario = val;
-        } else if (strcmp(opt, "--until-s") == 0) {
-            o->until_s = cli_option_number("tire-sim", opt, val, 0.0, SCENARIO_T_MAX_S);
-        } else if (strcmp(opt, "--out") == 0) {
-            o->out = val;
-        } else {
-            die_usage("unknown option '%s'", opt);
-        }
+    int k;
+    while ((k = cli_next_option(&program, argc - 1, argv + 1, &val, &first)) != CLI_END) {
+        check_command(k, o->command, command_bits);
+        apply(k, val, o, overrides, &n_overrides, sizeof overrides / sizeof overrides[0]);
     }
+    cli_no_operands(&program, argc - 1, argv + 1, first);
     o->soil = *tire_soil_preset(o->soil_id);
     for (size_t i = 0; i < n_overrides; i++) {
         soil_set(&o->soil, overrides[i]);
