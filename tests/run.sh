@@ -43,6 +43,7 @@ run_part "core unit tests, double" "$BUILD/test-core-f64"
 run_part "core as freestanding Cortex-M4F code" bash tests/check_freestanding.sh
 run_part "core as a CMake / pkg-config package, from C and C++" bash tests/package/run.sh
 run_part "tire-sim command line" bash tests/test_cli.sh
+run_part "one option style: -h, --help, --version, --opt=value and option errors of every program" bash tests/test_options.sh
 run_part "transients against the fine-step reference" bash tests/test_transient.sh
 run_part "tire-datagen and tire-train" bash tests/test_train.sh
 run_part "generated tables" gen_check

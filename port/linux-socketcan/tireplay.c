@@ -30,7 +30,7 @@ static const char help[] =
     "  --sa N            J1939 source address of the player, the vehicle, 0 .. 253 (default 0x27)\n"
     "  --base-id N       11-bit scheme: the node's first identifier, 0 .. 0x7C0 (default 0x300)\n"
     "  --dump FILE       no bus: write the frames as a candump -L log at the scenario's times\n"
-    "                    (- for stdout), for tirenode --replay\n"
+    "                    (- for stdout): the input of a tirenode replay\n"
     "  -h, --help        this text; --version: the program's version\n"
     "The whole scenario is read and checked before the first frame. Exit status: 0 played,\n"
     "1 a bad scenario, an unusable interface or --dump file, 2 a usage error.\n";
