@@ -207,7 +207,7 @@ fuzz:
 	BUILD=$(BUILD) FUZZ_SECONDS=$(FUZZ_SECONDS) bash tests/fuzz/run.sh
 
 # The README's test command.
-test: all cross sanitize-build
+test: all cross sanitize-build $(BUILD)/bench-core $(BUILD)/bench-linalg
 	BUILD=$(BUILD) ARM_CC=$(ARM_CC) bash tests/run.sh
 
 # Core as firmware: Cortex-M4F, freestanding, linked with -nostdlib (README "Porting").

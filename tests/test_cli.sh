@@ -234,7 +234,7 @@ check "candecode: --encode value not a number" expect 2 "--encode TireForces: va
 check "candecode: --encode too many values" expect 2 '--encode TireForces: 4 values, the message has 3 signals' -- "$DEC" --encode TireForces 0 1 1 2 3 4
 check "candecode: --encode without its arguments" expect 2 'tire-candecode: --encode needs MESSAGE WHEEL COUNTER' -- "$DEC" --encode TireForces 0
 check "candecode: bad --vehicle-sa" expect 2 "tire-candecode: --vehicle-sa: '300' is not a number in 0 .. 253" -- "$DEC" --vehicle-sa 300 --encode TireWheelState 0 0 1
-check "candecode: --sa without a value" expect 2 'tire-candecode: --sa needs a value' -- "$DEC" --sa
+check "candecode: --sa without a value" expect 2 "^tire-candecode: option '--sa' needs a value$" -- "$DEC" --sa
 encode_sa() { # each direction from its sender: inputs from the vehicle (0x27, --vehicle-sa), outputs from the node (0x8A, --sa)
     [ "$("$DEC" --encode TireWheelState 2 0 5.9 2 2500 | cut -d'#' -f1)" = 18FF1227 ] || return 1
     [ "$("$DEC" --encode TireCommand 0 0 1 na | cut -d'#' -f1)" = 18FF4027 ] || return 1

@@ -3,7 +3,8 @@
 # One command-line style for every program (docs/cli.md), checked from the
 # outside on each of them, with exact stdout, stderr and exit status:
 #   -h and --help       the same usage text on stdout, exit 0, nothing on stderr;
-#                       every option the text names is one the parser knows
+#                       every option the text names is one the parser knows;
+#                       docs/cli.md shows the same text
 #   --version           "PROG MAJOR.MINOR.PATCH (tire-force model, core in TYPE)",
 #                       the version of core/tire.h; the programs that link the
 #                       trained map add its provenance from gen/tire_lssvm_model.c
@@ -107,6 +108,11 @@ for row in "${rows[@]}"; do
     usage_first() { case "$help_text" in "usage: $prog "*) return 0 ;; esac; echo "first line: ${help_text%%$'\n'*}"; return 1; }
     check "$bin: --help prints the same usage, exit 0, nothing on stderr" same help 0 "$help_text" ""
     check "$bin: the usage starts 'usage: $prog '" usage_first
+    doc_synopsis() { # docs/cli.md shows the usage as the program prints it
+        sed -n "/^<!-- help: $prog -->\$/,/^<!-- \/help -->\$/p" docs/cli.md | sed '1,2d;$d' | sed '$d' >"$tmp/doc.txt"
+        cmp -s "$tmp/doc.txt" "$tmp/help.out" || { diff "$tmp/doc.txt" "$tmp/help.out" | head -8; return 1; }
+    }
+    check "$bin: docs/cli.md's synopsis of $prog is its --help" doc_synopsis
     # every option the usage names is one the parser knows (its value, if any, may be refused)
     known_options() {
         local o bad=""
