@@ -607,6 +607,25 @@ static int check_destinations(datagen_options_t *o)
     return 0;
 }
 
+/* The cumulative draw weights of n manoeuvre states (malloc'd; NULL when out of memory). */
+static double *draw_weights(const state_t *states, size_t n, const double spread[7])
+{
+    double *cum = malloc(n * sizeof *cum);
+    if (cum == NULL) {
+        return NULL;
+    }
+    double acc = 0.0;
+    const double ex = getenv("WEXP") ? atof(getenv("WEXP")) : 0.0;
+    for (size_t i = 0; i < n; i++) {
+        const state_t *st = &states[i];
+        double q = 0.0;
+        for (int d = 3; d < 6; d++) q += (st->x[d] / spread[d]) * (st->x[d] / spread[d]);
+        acc += pow(1.0 + sqrt(q), ex);
+        cum[i] = acc;
+    }
+    return cum;
+}
+
 int main(int argc, char **argv)
 {
     datagen_options_t opt;
@@ -639,15 +658,13 @@ int main(int argc, char **argv)
     /* Training rows: a tenth around the sweep states, a tenth around the
      * manoeuvres' peaks (so the envelope reaches as far as they went), the
      * rest anywhere in the manoeuvres. Test rows: anywhere in theirs. */
-    double *cum = malloc((pool_train - sweeps) * sizeof *cum);
-    double acc = 0.0;
-    const double ex = getenv("WEXP") ? atof(getenv("WEXP")) : 0.0;
-    for (size_t i = 0; i < pool_train - sweeps; i++) {
-        const state_t *st = &pool[sweeps + i];
-        double q = 0.0;
-        for (int d = 3; d < 6; d++) q += (st->x[d] / spread[d]) * (st->x[d] / spread[d]);
-        acc += pow(1.0 + sqrt(q), ex);
-        cum[i] = acc;
+    double *cum = draw_weights(&pool[sweeps], pool_train - sweeps, spread);
+    if (cum == NULL) {
+        fprintf(stderr, "tire-datagen: out of memory\n");
+        free(pool);
+        free(peaks);
+        free(rows);
+        return 1;
     }
     const double psh = getenv("PSH") ? atof(getenv("PSH")) : PEAK_SHARE;
     const source_t train_src[3] = {{pool, sweeps, SWEEP_SHARE, NULL},
@@ -665,6 +682,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "tire-datagen: %zu training rows from %zu manoeuvres, %zu test rows from %zu others, seed %llu\n",
                 n_train, runs_train, n_test, runs_test, (unsigned long long)opt.seed);
     }
+    free(cum);
     free(pool);
     free(peaks);
     free(rows);
