@@ -234,7 +234,7 @@ static const char help[] =
     "Exit status: 0 done, 2 a usage error.\n";
 
 enum { OPT_ROUNDS, OPT_COUNT };
-static const cli_option_t options[OPT_COUNT] = {[OPT_ROUNDS] = {"rounds", '\0', true}};
+static const cli_option_t options[OPT_COUNT] = {[OPT_ROUNDS] = {"rounds", true}};
 static const cli_program_t program = {"bench-core", help, options, OPT_COUNT, NULL, false};
 
 #define N_CASES (sizeof cases / sizeof cases[0])

@@ -28,7 +28,7 @@ static const char help[] =
     "factorisation failed, 2 a usage error.\n";
 
 enum { OPT_REPEATS, OPT_COUNT };
-static const cli_option_t options[OPT_COUNT] = {[OPT_REPEATS] = {"repeats", '\0', true}};
+static const cli_option_t options[OPT_COUNT] = {[OPT_REPEATS] = {"repeats", true}};
 static const cli_program_t program = {"bench-linalg", help, options, OPT_COUNT, NULL, false};
 
 int main(int argc, char **argv)

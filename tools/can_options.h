@@ -38,12 +38,12 @@ bool can_option(const char *prog, const char *name, const char *val, can_options
 unsigned long can_option_uint(const char *prog, const char *opt, const char *text, unsigned long max);
 
 /* Entries of a program's cli_option_t table (cli.h). */
-#define CAN_OPTION_IDS {"ids", '\0', true}
-#define CAN_OPTION_SA {"sa", '\0', true}
-#define CAN_OPTION_PRIORITY {"priority", '\0', true}
-#define CAN_OPTION_BASE_ID {"base-id", '\0', true}
-#define CAN_OPTION_VEHICLE_SA {"vehicle-sa", '\0', true}
-#define CAN_OPTION_NAME {"name", '\0', true}
+#define CAN_OPTION_IDS {"ids", true}
+#define CAN_OPTION_SA {"sa", true}
+#define CAN_OPTION_PRIORITY {"priority", true}
+#define CAN_OPTION_BASE_ID {"base-id", true}
+#define CAN_OPTION_VEHICLE_SA {"vehicle-sa", true}
+#define CAN_OPTION_NAME {"name", true}
 
 /* Their help lines, for the node's own configuration. */
 #define CAN_HELP_IDS "  --ids j1939|11bit   identifier scheme (default j1939)\n"

@@ -202,7 +202,7 @@ static void print_version(const cli_program_t *program)
 /* getopt_long's values: option i returns OPT_BASE + i; help and version after them. */
 enum { OPT_BASE = 256, OPT_HELP = OPT_BASE + (int)CLI_OPTIONS_MAX, OPT_VERSION };
 
-/* The long name behind getopt value val, or NULL for a short option or none. */
+/* The long name behind getopt value val, or NULL for -h or an unknown option. */
 static const char *long_name(const cli_program_t *program, int val)
 {
     if (val == OPT_HELP) {
@@ -228,29 +228,17 @@ int cli_next_option(const cli_program_t *program, int argc, char **argv, const c
 {
     static char **parsing = NULL; /* the argv being parsed: a new one restarts getopt */
     static struct option table[CLI_OPTIONS_MAX + 3U];
-    static char shorts[(2U * CLI_OPTIONS_MAX) + 4U];
+    /* "+": glibc stops at the first operand; ":": a missing value returns ':' instead of printing */
+    const char *shorts = program->options_first ? "+:h" : ":h";
     if (parsing != argv) {
         size_t k = 0;
-        size_t s = 0;
-        if (program->options_first) {
-            shorts[s++] = '+'; /* glibc: stop at the first operand */
-        }
-        shorts[s++] = ':'; /* a missing value returns ':' instead of printing */
-        shorts[s++] = 'h';
         for (size_t i = 0; i < program->count && i < CLI_OPTIONS_MAX; i++) {
             const cli_option_t *o = &program->options[i];
             table[k++] = (struct option){o->name, o->has_value ? required_argument : no_argument, NULL, OPT_BASE + (int)i};
-            if (o->short_name != '\0') {
-                shorts[s++] = o->short_name;
-                if (o->has_value) {
-                    shorts[s++] = ':';
-                }
-            }
         }
         table[k++] = (struct option){"help", no_argument, NULL, OPT_HELP};
         table[k++] = (struct option){"version", no_argument, NULL, OPT_VERSION};
         table[k] = (struct option){NULL, 0, NULL, 0};
-        shorts[s] = '\0';
         parsing = argv;
         optind = 0; /* glibc: 0 re-initialises getopt's state */
         opterr = 0;
@@ -289,11 +277,7 @@ int cli_next_option(const cli_program_t *program, int argc, char **argv, const c
         print_version(program);
         exit(0);
     }
-    size_t index = (size_t)(c - OPT_BASE);
-    if (c < OPT_BASE) { /* a short option: its character */
-        for (index = 0; index < program->count && program->options[index].short_name != (char)c; index++) {
-        }
-    }
+    const size_t index = (size_t)(c - OPT_BASE);
     *value = program->options[index].has_value ? optarg : NULL;
     return (int)index;
 }

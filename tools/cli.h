@@ -43,10 +43,9 @@ bool cli_same_file(const char *a, const char *b);
 
 /* ------------------------------------------------------------ options --- */
 
-/* One option of a program: --name, and -c when short_name is not 0. */
+/* One option of a program: --name (long only; -h is the one short option). */
 typedef struct {
     const char *name;
-    char short_name;
     bool has_value;
 } cli_option_t;
 
@@ -66,7 +65,7 @@ typedef struct {
 #define CLI_END (-1)
 
 /* The next option of argv[1..argc) (getopt_long: "--opt value", "--opt=value",
- * "-c value", operands may come between options unless options_first): returns
+ * operands may come between options unless options_first): returns
  * its index in program->options and sets *value (NULL for a flag), or CLI_END
  * when no option is left, with the operands then in argv[*operands .. argc).
  * Names are matched whole (no abbreviations: a new option never changes what

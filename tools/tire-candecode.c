@@ -57,7 +57,7 @@ static const char help[] =
 
 enum { OPT_11BIT, OPT_ENCODE, OPT_IDS, OPT_SA, OPT_BASE_ID, OPT_VEHICLE_SA, OPT_COUNT };
 static const cli_option_t options[OPT_COUNT] = {
-    [OPT_11BIT] = {"11bit", '\0', false}, [OPT_ENCODE] = {"encode", '\0', false}, [OPT_IDS] = CAN_OPTION_IDS,
+    [OPT_11BIT] = {"11bit", false}, [OPT_ENCODE] = {"encode", false}, [OPT_IDS] = CAN_OPTION_IDS,
     [OPT_SA] = CAN_OPTION_SA,              [OPT_BASE_ID] = CAN_OPTION_BASE_ID,      [OPT_VEHICLE_SA] = CAN_OPTION_VEHICLE_SA,
 };
 /* options first: --encode's VALUEs may be negative numbers */

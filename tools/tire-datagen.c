@@ -65,9 +65,9 @@ static const char help[] =
 
 enum { OPT_SAMPLES, OPT_TEST_SAMPLES, OPT_SEED, OPT_NOISE, OPT_OUT, OPT_TEST_OUT, OPT_COUNT };
 static const cli_option_t options[OPT_COUNT] = {
-    [OPT_SAMPLES] = {"samples", '\0', true}, [OPT_TEST_SAMPLES] = {"test-samples", '\0', true},
-    [OPT_SEED] = {"seed", '\0', true},       [OPT_NOISE] = {"noise", '\0', true},
-    [OPT_OUT] = {"out", '\0', true},         [OPT_TEST_OUT] = {"test-out", '\0', true},
+    [OPT_SAMPLES] = {"samples", true}, [OPT_TEST_SAMPLES] = {"test-samples", true},
+    [OPT_SEED] = {"seed", true},       [OPT_NOISE] = {"noise", true},
+    [OPT_OUT] = {"out", true},         [OPT_TEST_OUT] = {"test-out", true},
 };
 static const cli_program_t program = {"tire-datagen", help, options, OPT_COUNT, NULL, false};
 

@@ -39,7 +39,7 @@ enum { OPT_IDS, OPT_SA, OPT_PRIORITY, OPT_BASE_ID, OPT_VEHICLE_SA, OPT_NAME, OPT
 static const cli_option_t options[OPT_COUNT] = {
     [OPT_IDS] = CAN_OPTION_IDS,           [OPT_SA] = CAN_OPTION_SA,     [OPT_PRIORITY] = CAN_OPTION_PRIORITY,
     [OPT_BASE_ID] = CAN_OPTION_BASE_ID,   [OPT_VEHICLE_SA] = CAN_OPTION_VEHICLE_SA,
-    [OPT_NAME] = CAN_OPTION_NAME,         [OPT_MARKDOWN] = {"markdown", '\0', false},
+    [OPT_NAME] = CAN_OPTION_NAME,         [OPT_MARKDOWN] = {"markdown", false},
 };
 static const cli_program_t program = {"tire-dbc", help, options, OPT_COUNT, NULL, false};
 

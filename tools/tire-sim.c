@@ -155,14 +155,14 @@ enum {
     OPT_PRESSURE, OPT_SETTLE_S, OPT_SCENARIO, OPT_UNTIL_S, OPT_WITH_LINK, OPT_OUT, OPT_COUNT
 };
 static const cli_option_t options[OPT_COUNT] = {
-    [OPT_SOIL] = {"soil", '\0', true},         [OPT_SOIL_SET] = {"soil-set", '\0', true},
-    [OPT_MODEL] = {"model", '\0', true},       [OPT_TICK_MS] = {"tick-ms", '\0', true},
-    [OPT_REFRESH_MS] = {"refresh-ms", '\0', true}, [OPT_INPUT_HOLD_MS] = {"input-hold-ms", '\0', true},
-    [OPT_LOAD] = {"load", '\0', true},         [OPT_SLIP] = {"slip", '\0', true},
-    [OPT_SPEED] = {"speed", '\0', true},       [OPT_PRESSURE] = {"pressure", '\0', true},
-    [OPT_SETTLE_S] = {"settle-s", '\0', true}, [OPT_SCENARIO] = {"scenario", '\0', true},
-    [OPT_UNTIL_S] = {"until-s", '\0', true},   [OPT_WITH_LINK] = {"with-link", '\0', false},
-    [OPT_OUT] = {"out", '\0', true},
+    [OPT_SOIL] = {"soil", true},         [OPT_SOIL_SET] = {"soil-set", true},
+    [OPT_MODEL] = {"model", true},       [OPT_TICK_MS] = {"tick-ms", true},
+    [OPT_REFRESH_MS] = {"refresh-ms", true}, [OPT_INPUT_HOLD_MS] = {"input-hold-ms", true},
+    [OPT_LOAD] = {"load", true},         [OPT_SLIP] = {"slip", true},
+    [OPT_SPEED] = {"speed", true},       [OPT_PRESSURE] = {"pressure", true},
+    [OPT_SETTLE_S] = {"settle-s", true}, [OPT_SCENARIO] = {"scenario", true},
+    [OPT_UNTIL_S] = {"until-s", true},   [OPT_WITH_LINK] = {"with-link", false},
+    [OPT_OUT] = {"out", true},
 };
 static const unsigned option_commands[OPT_COUNT] = {
     [OPT_SOIL] = CMD_SWEEP | CMD_RUN,     [OPT_SOIL_SET] = CMD_SWEEP | CMD_RUN, [OPT_MODEL] = CMD_SWEEP | CMD_RUN,

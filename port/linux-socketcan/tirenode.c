@@ -140,13 +140,13 @@ enum {
     OPT_COUNT
 };
 static const cli_option_t options[OPT_COUNT] = {
-    [OPT_IFACE] = {"iface", '\0', true},         [OPT_TICK_MS] = {"tick-ms", '\0', true},
-    [OPT_OUT_MS] = {"out-ms", '\0', true},       [OPT_INPUT_MS] = {"input-ms", '\0', true},
-    [OPT_WHEELS] = {"wheels", '\0', true},       [OPT_SOIL] = {"soil", '\0', true},
-    [OPT_MODEL] = {"model", '\0', true},         [OPT_RT] = {"rt", '\0', false},
-    [OPT_LOG] = {"log", '\0', true},             [OPT_RX_LOG] = {"rx-log", '\0', true},
-    [OPT_DURATION_S] = {"duration-s", '\0', true}, [OPT_REPLAY] = {"replay", '\0', true},
-    [OPT_REPLAY_T0] = {"replay-t0", '\0', true}, [OPT_IDS] = CAN_OPTION_IDS,
+    [OPT_IFACE] = {"iface", true},         [OPT_TICK_MS] = {"tick-ms", true},
+    [OPT_OUT_MS] = {"out-ms", true},       [OPT_INPUT_MS] = {"input-ms", true},
+    [OPT_WHEELS] = {"wheels", true},       [OPT_SOIL] = {"soil", true},
+    [OPT_MODEL] = {"model", true},         [OPT_RT] = {"rt", false},
+    [OPT_LOG] = {"log", true},             [OPT_RX_LOG] = {"rx-log", true},
+    [OPT_DURATION_S] = {"duration-s", true}, [OPT_REPLAY] = {"replay", true},
+    [OPT_REPLAY_T0] = {"replay-t0", true}, [OPT_IDS] = CAN_OPTION_IDS,
     [OPT_SA] = CAN_OPTION_SA,                    [OPT_PRIORITY] = CAN_OPTION_PRIORITY,
     [OPT_BASE_ID] = CAN_OPTION_BASE_ID,          [OPT_VEHICLE_SA] = CAN_OPTION_VEHICLE_SA,
     [OPT_NAME] = CAN_OPTION_NAME,

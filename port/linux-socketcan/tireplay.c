@@ -37,7 +37,7 @@ static const char help[] =
 
 enum { OPT_SCENARIO, OPT_IFACE, OPT_DUMP, OPT_IDS, OPT_SA, OPT_BASE_ID, OPT_COUNT };
 static const cli_option_t options[OPT_COUNT] = {
-    [OPT_SCENARIO] = {"scenario", '\0', true}, [OPT_IFACE] = {"iface", '\0', true}, [OPT_DUMP] = {"dump", '\0', true},
+    [OPT_SCENARIO] = {"scenario", true}, [OPT_IFACE] = {"iface", true}, [OPT_DUMP] = {"dump", true},
     [OPT_IDS] = CAN_OPTION_IDS,                [OPT_SA] = CAN_OPTION_SA,            [OPT_BASE_ID] = CAN_OPTION_BASE_ID,
 };
 static const cli_program_t program = {"tireplay", help, options, OPT_COUNT, NULL, false};
