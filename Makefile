@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Tire-force model: core library, host tools, tests, figures.
 # Out-of-tree: everything is built under $(BUILD). See README "Build".
 

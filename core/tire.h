@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire.h - rigid-ring tire on Bekker/Wong-Reece soil, stepped at a fixed tick.
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_can.c - message tables, identifiers, E2E protection, pack/unpack.
  */

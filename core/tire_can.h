@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_can.h - the tire-force node's CAN messages: identifiers (SAE J1939
  * proprietary B, or classic 11-bit), table-driven pack/unpack of every

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_equilibrium.c - quasi-static rigid-wheel solution: the sinkage at which
  * the soil carries a given vertical force at a given slip (docs/design.md "Soil").

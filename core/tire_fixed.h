@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_fixed.h - integer fixed-point arithmetic for the FPU-less path of the
  * core (docs/fixed-point.md): the Q format of each quantity, saturating

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_j1939.c - J1939-81 NAME and address claim (tire_j1939.h).
  */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_j1939.h - SAE J1939-81 network management for the tire-force node:
  * the 64-bit NAME and the address-claim procedure (docs/can.md "Address

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_link_linear.c - the linear spring-damper link, the paper's "dynamic
  * tire model" baseline: F = k q + c u per axis, pressure-independent.

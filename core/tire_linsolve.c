@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_linsolve.c - LU factorisation with partial pivoting, sized for the
  * integrator's 5 x 5 velocity block: factorised on a refresh, solved every

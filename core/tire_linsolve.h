@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* tire_linsolve.h - the 5 x 5 solve of the integrator's velocity block. */
 #ifndef TIRE_LINSOLVE_H
 #define TIRE_LINSOLVE_H

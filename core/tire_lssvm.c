@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_lssvm.c - float and integer evaluation of the LSSVM spring-damper map.
  */

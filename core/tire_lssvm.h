@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_lssvm.h - the pretrained LSSVM spring-damper map (paper eq. 7-8):
  * evaluation in floating point and in integer fixed point, with the analytic

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_math.c - elementary functions for the core, float or double.
  *

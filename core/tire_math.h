@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_math.h - the core's own elementary functions (no libm in firmware).
  *

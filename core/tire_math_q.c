@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_math_q.c - elementary functions in integer fixed point (tire_fixed.h,
  * docs/fixed-point.md). Tables hold exact values rounded to their Q format;

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_model.c - rim + tread ring dynamics (paper eq. 1-3) stepped at a fixed
  * tick with a linearly implicit Euler step whose matrix is refreshed only now

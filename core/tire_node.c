@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_node.c - the portable tire-force node (tire_node.h).
  */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_node.h - the tire-force node as a portable module: everything between
  * the CAN controller and the model that both ports (port/linux-socketcan,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_soil.c - the preset soil sets and the check of custom ones.
  *

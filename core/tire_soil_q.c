@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_soil_q.c - the preset soils of tire_soil.c in fixed point
  * (tire_terrain_q.h): each value rounded to its Q format, tan phi from the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_state.h - the integrator's state layout and what the tick
  * (tire_model.c) and the placement at equilibrium (tire_equilibrium.c) share

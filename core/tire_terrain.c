@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_terrain.c - contact arc, stresses and their quadrature (docs/design.md "Soil").
  *

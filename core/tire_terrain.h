@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_terrain.h - soil forces on a rigid ring (docs/design.md "Soil").
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_terrain_q.c - contact arc, stresses and their quadrature in integer
  * fixed point (tire_terrain_q.h, docs/fixed-point.md).

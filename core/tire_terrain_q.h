@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_terrain_q.h - the soil forces on a rigid ring in integer fixed point:
  * the same Wong-Reece normal stress, Janosi-Hanamoto shear and quadrature as

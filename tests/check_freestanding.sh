@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # core/ as firmware: only freestanding headers, builds for Cortex-M4F with
 # -ffreestanding and links with -nostdlib. Prints one ok/FAIL line per check
 # and "N passed, N failed" last.

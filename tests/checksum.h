@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* FNV-1a over 32-bit words: a checksum that pins integer results bit for
  * bit, the same on the host and every target (tests/test_fixed.c,
  * tests/test_terrain_q.c). */

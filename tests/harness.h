@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * harness.h - a minimal unit-test harness that runs unchanged on the host and
  * on an emulated Cortex-M (printf through semihosting). The last line it

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Compiler matrix of the core and its unit tests: gcc and clang, -O0 and -O2,
 # 64-bit and -m32, all warnings as errors (float and double builds are the
 # two binaries of every cell). Each cell builds into its own tree and runs.

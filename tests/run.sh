@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The whole test suite (make test): core unit tests in the float and double
 # builds, the freestanding cross-build check, the simulator CLI, the
 # transients against the fine-step reference, the data generator and trainer,

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The host test suite built with -fsanitize=address,undefined,float-divide-by-zero
 # (make sanitize-build): any report aborts the binary and fails its part.
 set -u

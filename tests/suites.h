@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Test suites; tests/main.c runs them in this order on host and target. */
 #ifndef TESTS_SUITES_H
 #define TESTS_SUITES_H

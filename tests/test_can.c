@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The CAN codec: CRC check value, identifiers, pack/unpack round trips,
  * J1939 error / not-available values, E2E counter and CRC checks. */
 #include "harness.h"

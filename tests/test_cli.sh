@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # tire-sim from the outside: CSV shapes, physical numbers, every bad argument
 # and bad scenario file gets its message and exit status; the same for the
 # bad input of tireplay (all of it caught before the bus), tire-candecode and

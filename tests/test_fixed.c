@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The fixed-point primitives of tire_fixed.h against the host's double libm
  * over their stated ranges (docs/fixed-point.md lists the bounds), the
  * products against exact 64-bit references, saturation, and checksums that

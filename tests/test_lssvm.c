@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The LSSVM spring-damper map in core: float and fixed-point evaluation
  * against the host's double prediction (gen/tire_lssvm_vectors.h), the
  * fixed-point bound inside and outside the envelope, the Jacobians, and the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Error of the core's elementary functions against the host libm over the
  * ranges the model uses (README "Math functions" lists the bounds). */
 #include "harness.h"

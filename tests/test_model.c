@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The stepped model: steady state against the double tiny-step reference and
  * the rigid-wheel equilibrium, stability at 1/2/5 ms, the paper's trends,
  * and every bad-input case of README "Bad input". */

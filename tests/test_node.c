@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The portable node (core/tire_node.h) and J1939-81 address claim
  * (core/tire_j1939.h): NAME layout, claim, contention, requests, Cannot
  * Claim; the node's input checks and source-address filter, stale rule,

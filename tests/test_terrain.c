@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* Terrain forces: quadrature against a 2000-panel reference sum, the
  * rigid-wheel scale check, edge cases of the contact arc, slip partials. */
 #include "harness.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* The integer soil quadrature (tire_terrain_q.h) against the real-valued one
  * of the same build (double in test-core-f64: the reference), on all five
  * soils at the rigid-wheel sinkage of 2-8 kN and slips 0.05-0.6, its edge

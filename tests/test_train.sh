@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # tire-datagen and tire-train from the outside: exact CV equals naive CV,
 # determinism across runs and thread counts, bad input named by file and
 # line, nothing emitted unless the run succeeds.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Transients against the fine-step double reference (docs/design.md
 # "Transients"): every scenario of tools/scenarios at 1 ms on the node's step
 # (the Jacobian refreshed every 8 ms, inputs used as they arrive), against the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * bench-core - per-call cost of the core on the host: the LSSVM map (float
  * and fixed point, value + Jacobian, and the plain double reference of

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * bench-linalg - GFLOP/s of the trainer's blocked Cholesky (tools/linalg.c)
  * on random SPD matrices, best of 3, for the sizes given.

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * bench-lssvm-ref.c - the LSSVM map in double with libm's exp (see the header).
  */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * bench-lssvm-ref.h - the LSSVM map of core/tire_lssvm.c written the plain
  * way, in double with libm's exp, for the benchmark to time the core against

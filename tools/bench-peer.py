@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Peer kernel-ridge models for the spring-damper map benchmark (make bench).
 
 Fits a generic scikit-learn model to the same training CSV tire-train reads,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The trainer's part of make bench, sourced by tools/bench.sh (its say, step,
 # field, ratio, $work, $GEN, $TRAIN, $BUILD): the spring-damper map against
 # scikit-learn peers on fresh generator seeds, the error against the

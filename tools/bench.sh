@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # make bench: every benchmark of the project in one run, written as a
 # Markdown report (docs/benchmarks.md) and echoed. Wall times come from one
 # run on a shared machine: compare the ratios within a table; instruction

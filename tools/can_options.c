@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * can_options.c - the node's CAN options (can_options.h).
  */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * can_options.h - the command-line options that describe a node's CAN
  * configuration, parsed one way for every program that has them (tirenode,

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * candump.c - one line of a candump log, checked strictly (candump.h).
  */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * candump.h - one line of a candump log, checked strictly. Two forms:
  *   candump -L:  "(TIME) IFACE ID#DATA", DATA up to 8 bytes in hex or R

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * cli.h - argument and number parsing shared by the host tools. Every error
  * names what was wrong; the tools print it and exit with status 2.

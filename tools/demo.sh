@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # make demo: the main job without CAN hardware. Paper-style rig sweeps as
 # tables, a 4-wheel field scenario stepped at 1 ms, and the figures.
 set -eu

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Paper figures 6-8 from tire-sim sweeps: called by tools/figures.sh with
 # data (folder of CSVs) and soils (space-separated ids).
 set datafile separator ','

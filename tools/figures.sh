@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # make figures: the paper's figures 6-8 as rig sweeps of every soil, drawn by
 # gnuplot into docs/figures/. CSVs stay in $BUILD/figures for inspection.
 set -eu

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #include "linalg.h"
 
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * linalg.h - the trainer's dense linear algebra (no BLAS/LAPACK): blocked
  * Cholesky and triangular solves on row-major double matrices.

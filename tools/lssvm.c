@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #include "lssvm.h"
 
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * lssvm.h - multi-output least-squares SVM with an RBF kernel (paper eq.
  * 4-8), in double, on scaled (z-score) data, with one length scale per input

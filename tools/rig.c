@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #include "rig.h"
 
 /* |a - b| relative to the larger of |b| and 1 % of the vertical force, so a

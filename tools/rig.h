@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * rig.h - the soil-bin procedure: hold a rig point (ground speed, slip, load,
  * pressure) and step the model until it settles. Pure C99 over the core, so

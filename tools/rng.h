@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* rng.h - a seeded generator with the same stream on every platform
  * (splitmix64), for data generation, folds and swarms. */
 #ifndef RNG_H

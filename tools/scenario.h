@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * scenario.h - the vehicle-mode scenario CSV shared by tire-sim run and the
  * CAN scenario player:

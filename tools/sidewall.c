@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #include "sidewall.h"
 
 #include <math.h>

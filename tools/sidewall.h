@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * sidewall.h - the reference sidewall model (docs/training.md "Training data"): the
  * deterministic nonlinear stand-in for rig measurements that the training

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #include "swarm.h"
 
 #include <math.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * swarm.h - hyperparameter search over a box, on one evaluation budget: the
  * paper's hybrid particle swarm (section 2.3-2.4), plain PSO, random search

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire-candecode - decodes a candump log of the tire-force node's bus into
  * CSV, one row per frame of the node's messages (and, in J1939 mode, per

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire-datagen - training and test data for the spring-damper map from the
  * reference sidewall model (tools/sidewall.h, docs/training.md "Training data").

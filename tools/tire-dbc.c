@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire-dbc - writes the DBC of the tire-force node's messages from the
  * codec's own tables (core/tire_can.c), so the database and the codec cannot

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire-train - offline HPSO-LSSVM trainer for the spring-damper map.
  *

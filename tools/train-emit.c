@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * train-emit.c - tire-train's tables for core/: the float and fixed-point
  * LSSVM tables (core/tire_lssvm.h), their stated fixed-point bound, the

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * train-emit.h - the tables tire-train emits for core/tire_lssvm.h (float
  * and fixed point, with the stated fixed-point bound), the core's view of

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * train-options.h - tire-train's command line: the options, their defaults
  * and the search box. Usage errors print "tire-train: what (try --help)" and

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * train-report.h - what tire-train reports about a run: the search, the
  * exact-vs-naive CV checks, held-out accuracy through the core's own map

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Transient error against a fine-step double reference: every scenario is run
 # by the float simulator at each tick and by the double simulator at a fine
 # tick, both through `tire-sim run` (the same inputs, 10 ms frames held), and

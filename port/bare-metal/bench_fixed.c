@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * bench_fixed.c - cost of the integer soil path on an emulated Cortex-M,
  * counted in instructions: run under `qemu-system-arm -icount shift=0`,

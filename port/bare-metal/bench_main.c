@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * bench_main.c - per-tick cost on the emulated target, counted in
  * instructions: run under `qemu-system-arm -icount shift=0`, where virtual

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * firmware.h - the reference main loop: the portable node (core/tire_node.h)
  * between the tire_port.h boundary and the model. Every tick: hand the

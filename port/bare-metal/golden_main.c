@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * golden_main.c - the golden scenario through the firmware's CAN path, on
  * the emulated Cortex-M4 and on the host alike: the scripted peer feeds

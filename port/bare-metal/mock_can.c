@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #include "mock_can.h"
 
 #include <stdio.h>

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* mock_can.h - a scripted CAN peer for the emulated target and the host:
  * plays golden_scenario.h into the receive queue at its ticks (packed by the
  * codec as a vehicle would, from source address 0x27) and prints every

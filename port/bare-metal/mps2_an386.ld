@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * mps2_an386.ld - memory map of the Arm MPS2 AN386 image (Cortex-M4F), as
  * QEMU's mps2-an386 models it: 4 MiB code SRAM at 0 (where the vector table

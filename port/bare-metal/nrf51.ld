@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * nrf51.ld - memory map of the Nordic nRF51 (Cortex-M0) as QEMU's microbit
  * machine models it: 256 KiB flash at 0 (the vector table sits at its

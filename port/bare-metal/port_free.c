@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* port_free.c - tire_port.h with a free-running tick (as fast as the loop
  * runs): the host build of the firmware and the cost benchmark on the target. */
 #include "mock_can.h"

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * port_mps2.c - tire_port.h on QEMU's mps2-an386: SysTick at 1 kHz from the
  * 25 MHz system clock, the scripted CAN peer, no watchdog. On a real part

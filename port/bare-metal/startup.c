@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * startup.c - Cortex-M4F reset and vector table for the reference
  * integration: copies .data from flash, clears .bss, enables the FPU, then

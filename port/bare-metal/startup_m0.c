@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * startup_m0.c - Cortex-M0 (ARMv6-M) reset and vector table: copies .data
  * from flash, clears .bss, then hands over to newlib's crt0 (_start:

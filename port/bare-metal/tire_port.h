@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_port.h - the hardware boundary of the reference firmware: what an
  * integrator implements for their MCU (README "Porting"). No vendor HAL

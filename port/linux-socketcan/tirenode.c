@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tirenode - the tire-force node on SocketCAN: the portable node
  * (core/tire_node.h) between a CAN_RAW socket and a fixed tick.

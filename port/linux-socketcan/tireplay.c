@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tireplay - plays a vehicle-mode scenario CSV (tools/scenario.h) onto a CAN
  * bus as TireWheelState and TireWheelAux frames, with alive counters and

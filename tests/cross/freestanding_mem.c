@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* memcpy/memset for the -nostdlib link check of core/: the compiler emits
  * calls to them for struct copies, and every firmware C runtime has them. */
 #include <stddef.h>

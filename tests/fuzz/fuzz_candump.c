@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* libFuzzer target: the candump line parser (tools/candump.c) of
  * tire-candecode and tirenode --replay on arbitrary bytes. A line it accepts
  * must survive a round trip: printed back in candump -L syntax, and in plain

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #define _POSIX_C_SOURCE 200809L
 /* libFuzzer target: the trainer's CSV reader (tools/dataset.c) on arbitrary
  * bytes: it must accept or reject with a message, never crash or leak. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* libFuzzer target: the CAN frame decoder. Arbitrary identifiers, lengths
  * and payloads through classify and unpack, with E2E state kept across
  * frames; accepted frames must decode to finite values. */

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* libFuzzer target: the integer LSSVM map on arbitrary Q inputs against the
  * float path: it must saturate, never wrap, and stay within its stated bound. */
 #include <stddef.h>

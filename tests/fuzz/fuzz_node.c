@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* libFuzzer target: the portable node (core/tire_node.h). The input is a
  * program: frames (arbitrary identifiers, lengths and payloads, Address
  * Claimed and Requests among them), runs of ticks, and transmits whose

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 #define _POSIX_C_SOURCE 200809L
 /* libFuzzer target: the scenario reader (tools/scenario.c) of tire-sim run
  * and tireplay on arbitrary bytes. It must return rows that keep its

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /* libFuzzer target: the model tick. Arbitrary input structs (NaN, Inf,
  * denormals, extremes come from raw bits), tick, soil, link and step option
  * choices; every output must stay finite and every call must return a

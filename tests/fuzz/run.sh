@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Bounded fuzzing (libFuzzer, ASan + UBSan): every target for FUZZ_SECONDS
 # (default 10) from its seed corpus in tests/fuzz/corpus/. New inputs go to
 # $BUILD/fuzz/corpus-*; a crash leaves its input in $BUILD/fuzz/ and fails.

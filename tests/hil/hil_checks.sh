@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Hardware-in-the-loop checks of tirenode on vcan0 (run by tests/hil/run.sh
 # through uml-run.sh, inside User-Mode Linux where the host kernel has no
 # CAN). Independent peers: can-utils' candump captures, cansend injects

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # make hil: the hardware-in-the-loop checks (hil_checks.sh) twice, each in
 # its own User-Mode Linux (or on the host where the kernel has vcan): once
 # on a quiet host, once with a CPU-bound job on the host beside it, which

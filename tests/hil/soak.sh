@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Soak test of tirenode on vcan0 (inside UML where needed: tests/hil/uml-run.sh).
 # For SOAK_SECONDS (default 120) the field scenario plays in a loop while a
 # seeded injector adds faults every 1-3 s: bursts of bad-CRC, short and

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # uml-run.sh - run a command on a machine that has a working vcan0 interface.
 #
 # Usage: tests/hil/uml-run.sh [--timeout SECONDS] -- COMMAND [ARGS...]

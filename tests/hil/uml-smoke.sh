@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # uml-smoke.sh - self-test for uml-run.sh: vcan0 works (candump sees frames
 # sent with cansend, 11- and 29-bit IDs), exit status, stdout/stderr,
 # environment and cwd reach the caller / the command, and timeouts fire.

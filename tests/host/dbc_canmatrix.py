@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 """Independent check of a generated DBC: canmatrix (Debian python3-canmatrix)
 loads it and decodes frames the codec built (test-dbc --frames on stdin); every
 signal must come out as the codec's own unpack says, error and not-available

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The DBC in three node configurations (J1939 default, J1939 at another
 # source address with another vehicle address, 11-bit at another base): each
 # written by tire-dbc, checked against the codec by test-dbc, and loaded and

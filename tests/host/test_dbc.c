@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * test-dbc - proves that a DBC file and the codec agree: parses every BO_,
  * SG_ and GenMsgCycleTime of the file, then for every message packs random

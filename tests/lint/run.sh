@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # make lint: static analysis of core/ (and the generated model).
 #   cppcheck (warning, style, performance, portability): zero findings
 #   clang-tidy bugprone-*, cert-*, misc-no-recursion, readability-braces-*: zero

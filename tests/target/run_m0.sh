@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # make test-m0: the fixed-point path on an emulated Cortex-M0 (QEMU microbit,
 # nRF51: ARMv6-M, no FPU, no long multiply; docs/fixed-point.md).
 #   - the fixed-point suites (tests/main.c with TESTS_FIXED_ONLY) on the M0:

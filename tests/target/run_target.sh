@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # make test-target: the core's unit tests on an emulated Cortex-M4F (QEMU
 # mps2-an386, semihosting: the same sources and summary line as on the host),
 # then the golden scenario through the firmware's CAN path on the target and

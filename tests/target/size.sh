@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # make size: flash and RAM of the Cortex-M images, and the worst-case stack
 # of the tick path from GCC's call graph (-fcallgraph-info=su) with the
 # indirect calls through tire_link_t added by hand. Checked against budgets.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Writes the bus-like transient scenarios of this folder (all but field_pass.csv,
 # which is written by hand): inputs as the node receives them, one frame per
 # wheel every 10 ms, each value held until the next frame (zero-order hold).
