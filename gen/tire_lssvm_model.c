@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_lssvm_model.c - the default LSSVM spring-damper map (64 support vectors).
  *

@@ -1,3 +1,4 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_lssvm_vectors.h - test vectors for core/tire_lssvm.c: 48 held-out inputs inside the
  * envelope and near the data, and the prediction of the emitted tables in double on the host.

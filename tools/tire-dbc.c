@@ -264,7 +264,9 @@ static void write_dbc(FILE *f, const dbc_t *d)
     fprintf(f, "NS_ :\n    CM_\n    BA_DEF_\n    BA_\n    VAL_\n    BA_DEF_DEF_\n    SG_MUL_VAL_\n\nBS_:\n\n"
                "BU_: TireNode Vehicle\n\n");
     each_message(d, f, write_message);
-    fprintf(f, "CM_ \"Byte 0 CRC8 (SAE J1850, init 0xFF, xor 0xFF) over the PGN (11-bit: the identifier) low/high byte "
+    /* the licence in the network comment: DBC has no other comment syntax */
+    fprintf(f, "CM_ \"SPDX-License-Identifier: MIT. "
+               "Byte 0 CRC8 (SAE J1850, init 0xFF, xor 0xFF) over the PGN (11-bit: the identifier) low/high byte "
                "and bytes 1-7; byte 1 bits 0-3 alive counter. 16-bit raw 0xFE00-0xFEFF error, 0xFF00-0xFFFF not "
                "available; 8-bit raw 0xFE error, 0xFF not available. Bits no signal covers are 1.\";\n");
     fprintf(f, "CM_ BU_ TireNode \"The tire-force node: predicted soil forces per wheel.\";\n");

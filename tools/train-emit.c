@@ -354,7 +354,7 @@ static bool emit_model(const char *dir, const tables_t *t, const provenance_t *p
     if (f == NULL) {
         return false;
     }
-    fprintf(f, "/*\n * tire_lssvm_model.c - the default LSSVM spring-damper map (%zu support vectors).\n *\n", t->m);
+    fprintf(f, "/* SPDX-License-Identifier: MIT */\n/*\n * tire_lssvm_model.c - the default LSSVM spring-damper map (%zu support vectors).\n *\n", t->m);
     print_provenance(f, p);
     fprintf(f, " * Fixed point: alpha in Q(%d, %d, %d) fractional bits; stated bound of |fixed - double|:\n"
                " * %.4g N, %.4g N, %.4g N m.\n */\n#include \"tire_lssvm.h\"\n\n",
@@ -480,7 +480,7 @@ static bool emit_vectors(const char *dir, const tables_t *t, const dataset_t *sr
             rows[n++] = x;
         }
     }
-    fprintf(f, "/*\n * tire_lssvm_vectors.h - test vectors for core/tire_lssvm.c: %zu held-out inputs inside the\n"
+    fprintf(f, "/* SPDX-License-Identifier: MIT */\n/*\n * tire_lssvm_vectors.h - test vectors for core/tire_lssvm.c: %zu held-out inputs inside the\n"
                " * envelope and near the data, and the prediction of the emitted tables in double on the host.\n *\n", n);
     print_provenance(f, p);
     fprintf(f, " */\n#ifndef TIRE_LSSVM_VECTORS_H\n#define TIRE_LSSVM_VECTORS_H\n\n#define TIRE_LSSVM_VECTOR_COUNT %zuU\n\n"
