@@ -49,6 +49,7 @@ run_part "tire-datagen and tire-train" bash tests/test_train.sh
 run_part "generated tables" gen_check
 run_part "CAN database against the codec and canmatrix (3 configurations)" bash tests/host/dbc_check.sh
 run_part "static analysis of core/" bash tests/lint/run.sh
+run_part "licence lines and references of the docs" bash tests/check_docs.sh
 run_part "compiler matrix (gcc, clang; -O0, -O2; -m64, -m32; host tools)" bash tests/matrix.sh
 run_part "host suite under ASan + UBSan" env BUILD="$BUILD/asan" bash tests/sanitize.sh
 run_part "bounded fuzzing (10 s a target)" env FUZZ_SECONDS=10 bash tests/fuzz/run.sh
