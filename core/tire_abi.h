@@ -3,8 +3,9 @@
  * tire_abi.h - the numeric type in every public symbol's link name.
  *
  * TIRE_REAL_DOUBLE changes the size of every struct that holds a real
- * (tire_model_t is 160 B in float and 280 B in double), so a program built
- * with one setting must not link against a library built with the other. Each
+ * (tire_model_t is 392 B in float and 744 B in double, gcc on x86-64), so
+ * a program built with one setting must not link against a library built
+ * with the other. Each
  * public function and object is therefore linked under a name that carries the
  * type: tire_step is tire_step_f32 in the float library and tire_step_f64 in
  * the double one. Source code keeps the plain names; a mismatch fails at link

@@ -1,0 +1,17 @@
+# SPDX-License-Identifier: MIT
+# The core as a Zephyr library (docs/porting.md "Zephyr"). The numeric type
+# changes the ABI (core/tire_abi.h), so it is a global definition: the
+# application that includes tire.h must see the same TIRE_REAL_DOUBLE.
+if(CONFIG_TIRE)
+  set(TIRE_ROOT ${ZEPHYR_CURRENT_MODULE_DIR})
+  file(GLOB TIRE_CORE_SOURCES ${TIRE_ROOT}/core/*.c)
+  zephyr_library_named(tire)
+  zephyr_library_sources(${TIRE_CORE_SOURCES})
+  zephyr_library_sources_ifdef(CONFIG_TIRE_DEFAULT_MODEL ${TIRE_ROOT}/gen/tire_lssvm_model.c)
+  zephyr_include_directories(${TIRE_ROOT}/core)
+  if(CONFIG_TIRE_REAL_DOUBLE)
+    zephyr_compile_definitions(TIRE_REAL_DOUBLE=1)
+  else()
+    zephyr_compile_definitions(TIRE_REAL_DOUBLE=0)
+  endif()
+endif()
