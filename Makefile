@@ -197,7 +197,7 @@ fuzz:
 test: all cross sanitize-build
 	BUILD=$(BUILD) ARM_CC=$(ARM_CC) bash tests/run.sh
 
-# Core as firmware: Cortex-M4F, freestanding, linked with -nostdlib (README "Porting").
+# Core as firmware: Cortex-M4F, freestanding, linked with -nostdlib (docs/porting.md "Files").
 cross-core:
 	BUILD=$(BUILD) ARM_CC=$(ARM_CC) bash tests/check_freestanding.sh
 

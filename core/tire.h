@@ -52,7 +52,7 @@ typedef float tire_real_t;
 #define TIRE_ERR_CONFIG (-2)   /* wheel, soil, link or tick out of range */
 #define TIRE_ERR_LINK (-3)     /* the spring-damper map failed */
 
-/* Status word bits reported with every output (README "Status bits"). */
+/* Status word bits reported with every output (docs/errors.md "Status bits"). */
 #define TIRE_STATUS_INPUT_NONFINITE (1UL << 0U) /* an input was NaN/Inf: last valid value held */
 #define TIRE_STATUS_INPUT_RANGE (1UL << 1U)     /* an input was outside its range: clamped */
 #define TIRE_STATUS_LOCKED_WHEEL (1UL << 2U)    /* wheel speed ~0 while moving: skid, slip -1 */
@@ -110,7 +110,7 @@ const tire_soil_t *tire_soil_preset(tire_soil_id_t id);
 /* Short name ("lete", "dry_sand", ...) of a preset, or NULL. */
 const char *tire_soil_name(tire_soil_id_t id);
 /* True when every field of a custom soil is finite and in its range
- * (README "Custom soil"); k = k_c / b + k_phi must still come out positive. */
+ * (docs/design.md "Custom soil"); k = k_c / b + k_phi must still come out positive. */
 bool tire_soil_is_valid(const tire_soil_t *soil);
 
 /* --------------------------------------------------------------- wheel --- */

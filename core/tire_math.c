@@ -4,7 +4,7 @@
  *
  * Each function reduces its argument to a small interval and evaluates a
  * truncated series there. The series length is chosen per type so that the
- * truncation error is below the type's rounding error (README "Math functions").
+ * truncation error is below the type's rounding error (docs/design.md "Math functions").
  */
 #include "tire_math.h"
 

@@ -3,7 +3,7 @@
  * tire_math.h - the core's own elementary functions (no libm in firmware).
  *
  * Accuracy, measured by tests/test_math.c against the host libm over the
- * ranges the model uses, is listed in README "Math functions". Arguments
+ * ranges the model uses, is listed in docs/design.md "Math functions". Arguments
  * outside a function's domain give a finite, documented value, never NaN.
  */
 #ifndef TIRE_MATH_H
@@ -87,7 +87,7 @@ extern const uint32_t tire_exp2_neg64[64];
  * 1 - x + x^2/2 (truncation x^3/6 <= 2.6e-8 relative). The argument is
  * reduced as y = 64 t log2 e, whose rounding costs t 6e-8 relative: the
  * absolute error stays below 2.2e-8 (at t = 1), no larger than that of the t
- * the callers compute (README "Math functions" has the measured error). */
+ * the callers compute (docs/design.md "Math functions" has the measured error). */
 static inline tire_real_t tire_exp_neg_nonneg(tire_real_t t)
 {
 #if TIRE_REAL_DOUBLE

@@ -12,7 +12,7 @@
 static void test_crc(void)
 {
     const uint8_t check[9] = {'1', '2', '3', '4', '5', '6', '7', '8', '9'};
-    TH_CHECK(tire_crc8(check, sizeof check) == 0x4BU); /* DESIGN.md 5 */
+    TH_CHECK(tire_crc8(check, sizeof check) == 0x4BU); /* SAE J1850 check value of "123456789" (docs/can.md "Messages") */
     TH_CHECK(tire_crc8(check, 0) == 0x00U);            /* init 0xFF xor 0xFF */
 }
 

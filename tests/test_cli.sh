@@ -3,7 +3,7 @@
 # tire-sim from the outside: CSV shapes, physical numbers, every bad argument
 # and bad scenario file gets its message and exit status; the same for the
 # bad input of tireplay (all of it caught before the bus), tire-candecode and
-# tire-dbc (README "Bad input: what each program answers").
+# tire-dbc (docs/errors.md "What each program answers").
 set -u
 BUILD=${BUILD:-build}
 SIM="$BUILD/tire-sim"
@@ -53,7 +53,7 @@ every_soil() {
 }
 check "sweep works on every soil with physical sinkage and force balance" every_soil
 
-scale_check() { # DESIGN.md 2 (the sweep's vertical force includes the wheel weight)
+scale_check() { # the sweep's vertical force includes the wheel weight (docs/design.md "Conventions and units")
     "$SIM" sweep --soil lete --load 4294.5 --slip 0.2 | awk -F, 'NR==2 {
         ok = ($5 > 0.0223 && $5 < 0.0237) && ($6 > 910 && $6 < 970) && ($7 > 600 && $7 < 640);
         printf "sinkage %s pull %s torque %s\n", $5, $6, $7; exit !ok }'
@@ -73,7 +73,7 @@ check "unknown command" expect 2 "unknown command 'fly'" -- "$SIM" fly
 check "unknown soil" expect 2 "unknown soil 'mud'" -- "$SIM" sweep --soil mud --load 1 --slip 0
 check "unknown model" expect 2 "unknown model 'svm'.*available: baseline, lssvm, lssvm-q" -- "$SIM" sweep --load 4000 --slip 0.2 --model svm
 
-lssvm_every_soil() { # the trained map: same steady state as the baseline (README "Known limits")
+lssvm_every_soil() { # the trained map: same steady state as the baseline (docs/design.md "Known limits")
     for soil in lete dry_sand sandy_loam clayey_soil clay_loam; do
         for model in lssvm lssvm-q; do
             "$SIM" sweep --soil $soil --model $model --load 2000:8000:3000 --slip -0.2:0.6:0.4 >"$tmp/l.csv" || return 1

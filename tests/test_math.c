@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /* Error of the core's elementary functions against the host libm over the
- * ranges the model uses (README "Math functions" lists the bounds). */
+ * ranges the model uses (docs/design.md "Math functions" lists the bounds). */
 #include "harness.h"
 #include "suites.h"
 #include "tire_math.h"
@@ -67,7 +67,7 @@ static double exp_neg_libm(double t)
 /* e^-t of the kernels and stresses. Float: relative error near the kernels'
  * range [0, 1], and relative to 1 + t on the whole range where the result is
  * normal: the reduction rounds y = 64 t log2 e, which costs t 6e-8 relative
- * (README "Math functions"). */
+ * (docs/design.md "Math functions"). */
 static double exp_neg_scaled_error(void)
 {
     double worst = 0.0;

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /* The stepped model: steady state against the double tiny-step reference and
  * the rigid-wheel equilibrium, stability at 1/2/5 ms, the paper's trends,
- * and every bad-input case of README "Bad input". */
+ * and every bad-input case of docs/errors.md "What the core does with bad input". */
 #include "harness.h"
 #include "rig.h"
 #include "suites.h"
@@ -347,8 +347,8 @@ static void sweep(tire_soil_id_t soil, sweep_point_t *pts, unsigned n)
 /* Paper section 3.2: drawbar pull and torque rise with load; sinkage rises
  * with load with decreasing increments (Fig. 6-7); drawbar pull rises with
  * slip (Fig. 8). Torque, rolling resistance and sinkage rise with load on
- * every soil. Two soils depart from the rest for physical reasons (README
- * "Trends"): on dry sand the ring sinks 12+ cm at 8 kN and pull peaks near
+ * every soil. Two soils depart from the rest for physical reasons (docs/design.md
+ * "The paper's figures"): on dry sand the ring sinks 12+ cm at 8 kN and pull peaks near
  * s = 0.4; on clayey soil (n = 0.5, phi = 13 deg) sinkage grows almost
  * linearly with load and pull falls with load and beyond s = 0.3. */
 static bool follows_paper_trends(int id)

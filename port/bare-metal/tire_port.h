@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
  * tire_port.h - the hardware boundary of the reference firmware: what an
- * integrator implements for their MCU (README "Porting"). No vendor HAL
+ * integrator implements for their MCU (docs/porting.md "The hardware boundary"). No vendor HAL
  * behind it in this project; port_mps2.c runs it on QEMU's mps2-an386 with a
  * scripted CAN peer, port_free.c runs the same firmware free-running (host, benchmark).
  */
