@@ -163,7 +163,7 @@ bool tire_node_tick(tire_node_t *node);
 void tire_node_transmit(tire_node_t *node, tire_node_send_fn send, void *context);
 
 /* The CAN status flags (TIRE_CAN_STATUS_*) of an output (docs/can.md
- * "Status flags"): stale; implausible for bad input signals or the core's
+ * "Messages", the status flags): stale; implausible for bad input signals or the core's
  * NONFINITE / RANGE; envelope for LINK_ENVELOPE; saturated; fallback for
  * FALLBACK / STATE_RESET; slip limit for LOCKED_WHEEL, STANDSTILL,
  * SLIP_SATURATED, LIFTOFF, SINKAGE_LIMIT. o must not be NULL. */

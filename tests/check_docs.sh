@@ -75,7 +75,7 @@ result "no file names a DESIGN notes file outside the repository" $?
 headings() {
     awk '/^```/ { fence = !fence; next } !fence && /^#+ / { sub(/^#+ +/, ""); sub(/ +#*$/, ""); print }' "$1"
     case $1 in
-        docs/benchmarks.md) sed -nE 's/^say "#+ (.*)"$/\1/p' tools/bench*.sh ;;
+        docs/benchmarks.md) [ -n "${COMMITTED_ONLY:-}" ] || sed -nE 's/^say "#+ (.*)"$/\1/p' tools/bench*.sh ;;
     esac
 }
 # has_heading FILE QUOTED: the quoted name is a heading of FILE or its first words
@@ -94,6 +94,7 @@ slug() { echo "$1" | tr '[:upper:]' '[:lower:]' | sed -E 's/[^a-z0-9 _-]//g; s/ 
 # --- quoted section references
 bad=""
 refs=0
+via_bench=0
 text_files=$(echo "$files" | grep -vE '\.(csv|log|bin|png)$' | grep -v '^tests/check_docs.sh$')
 while IFS= read -r hit; do
     [ -n "$hit" ] || continue
@@ -113,15 +114,24 @@ while IFS= read -r hit; do
         bad="$bad\n  $where:$lineno: $target does not exist ($ref)"
     elif ! has_heading "$target" "$quoted"; then
         bad="$bad\n  $where:$lineno: $target has no heading \"$quoted\""
+    elif ! COMMITTED_ONLY=1 has_heading "$target" "$quoted"; then
+        via_bench=$((via_bench + 1))
     fi
-done < <(echo "$text_files" | xargs grep -noIE '(README|[A-Za-z0-9_-]+\.md)('"'"'s|,)? \(?"[^"]+"' 2>/dev/null)
-[ -z "$bad" ] || printf '%b\n' "$bad"
+done < <(echo "$text_files" | xargs grep -noIE '(README|[A-Za-z0-9_-]+\.md)('"'"'s|,)? \(?"[^"]+"' 2>/dev/null
+          # a reference broken over two lines (a comment's "* ", "# " or "// " before the quote)
+          echo "$text_files" | xargs awk '
+              FNR == 1 { held = "" }
+              held != "" { line = $0; sub(/^[[:space:]]*([*#;]|\/\/)?[[:space:]]*\(?/, "", line)
+                           if (match(line, /^"[^"]+"/)) print FILENAME ":" FNR - 1 ":" held " " substr(line, 1, RLENGTH) }
+              { held = ""; if (match($0, /(README|[A-Za-z0-9_-]+\.md)('"'"'s|,)?[[:space:]]*\(?$/)) { held = substr($0, RSTART, RLENGTH); sub(/[[:space:](]+$/, "", held) } }')
+[ -z "$bad" ] || printf '%b\n' "${bad#\\n}"
 test -z "$bad"
-result "$refs quoted section references name an existing heading" $?
+result "$refs quoted section references name an existing heading ($via_bench of them one that make bench writes and docs/benchmarks.md lacks)" $?
 
 # --- relative Markdown links and anchors
 bad=""
 links=0
+links_bench=0
 while IFS= read -r hit; do
     [ -n "$hit" ] || continue
     md=${hit%%:*}
@@ -135,16 +145,16 @@ while IFS= read -r hit; do
     case $link in *'#'*) anchor=${link#*#} ;; esac
     if [ -z "$path" ]; then file=$md; else file=$(realpath -m --relative-to=. "$(dirname "$md")/$path"); fi
     if [ ! -e "$file" ]; then
-        grep -qF "$file" tools/bench*.sh || bad="$bad\n  $md:$lineno: $link: no file $file"
+        if grep -qF "$file" tools/bench*.sh; then links_bench=$((links_bench + 1)); else bad="$bad\n  $md:$lineno: $link: no file $file"; fi
     elif [ -n "$anchor" ]; then
         found=""
         while IFS= read -r h; do [ "$(slug "$h")" = "$anchor" ] && found=yes; done < <(headings "$file")
         [ -n "$found" ] || bad="$bad\n  $md:$lineno: $link: no heading of $file has the anchor #$anchor"
     fi
 done < <(echo "$files" | grep '\.md$' | xargs grep -noE '\]\([^)]+\)' 2>/dev/null)
-[ -z "$bad" ] || printf '%b\n' "$bad"
+[ -z "$bad" ] || printf '%b\n' "${bad#\\n}"
 test -z "$bad"
-result "$links relative Markdown links resolve inside the repository" $?
+result "$links relative Markdown links resolve inside the repository ($links_bench of them to a file that make bench writes)" $?
 
 # --- the README stays a quick start
 size=$(wc -c <README.md)

@@ -3,7 +3,8 @@
 # The whole test suite (make test): core unit tests in the float and double
 # builds, the freestanding cross-build check, the simulator CLI, the
 # transients against the fine-step reference, the data generator and trainer,
-# gen-check, the DBC against the codec and canmatrix, the emulated targets, and
+# gen-check, the DBC against the codec and canmatrix, static analysis, the
+# licence lines and references of the docs, the emulated targets, and
 # the hardware-in-the-loop checks of the CAN node on vcan0.
 # Each part prints "N passed, N failed" last; this adds them up.
 set -u
