@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Tire-force model: core library, host tools, tests, figures.
 # Out-of-tree: everything is built under $(BUILD). See README "Build".
 
@@ -222,7 +223,7 @@ fuzz:
 test: all cross sanitize-build $(BUILD)/bench-core $(BUILD)/bench-linalg
 	BUILD=$(BUILD) ARM_CC=$(ARM_CC) bash tests/run.sh
 
-# Core as firmware: Cortex-M4F, freestanding, linked with -nostdlib (README "Porting").
+# Core as firmware: Cortex-M4F, freestanding, linked with -nostdlib (docs/porting.md "Files").
 cross-core:
 	BUILD=$(BUILD) ARM_CC=$(ARM_CC) bash tests/check_freestanding.sh
 

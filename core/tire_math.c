@@ -1,9 +1,10 @@
+/* SPDX-License-Identifier: MIT */
 /*
  * tire_math.c - elementary functions for the core, float or double.
  *
  * Each function reduces its argument to a small interval and evaluates a
  * truncated series there. The series length is chosen per type so that the
- * truncation error is below the type's rounding error (README "Math functions").
+ * truncation error is below the type's rounding error (docs/design.md "Math functions").
  */
 #include "tire_math.h"
 

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The whole test suite (make test): core unit tests in the float and double
 # builds, the freestanding cross-build check, the simulator CLI, the
 # transients against the fine-step reference, the data generator and trainer,
-# gen-check, the DBC against the codec and canmatrix, the emulated targets, and
+# gen-check, the DBC against the codec and canmatrix, static analysis, the
+# licence lines and references of the docs, the emulated targets, and
 # the hardware-in-the-loop checks of the CAN node on vcan0.
 # Each part prints "N passed, N failed" last; this adds them up.
 set -u
@@ -50,6 +52,7 @@ run_part "tire-datagen and tire-train" bash tests/test_train.sh
 run_part "generated tables" gen_check
 run_part "CAN database against the codec and canmatrix (3 configurations)" bash tests/host/dbc_check.sh
 run_part "static analysis of core/" bash tests/lint/run.sh
+run_part "licence lines and references of the docs" bash tests/check_docs.sh
 run_part "compiler matrix (gcc, clang; -O0, -O2; -m64, -m32; host tools)" bash tests/matrix.sh
 run_part "host suite under ASan + UBSan" env BUILD="$BUILD/asan" bash tests/sanitize.sh
 run_part "bounded fuzzing (10 s a target)" env FUZZ_SECONDS=10 bash tests/fuzz/run.sh
