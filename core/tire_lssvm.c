@@ -51,11 +51,12 @@ static tire_real_t blend_weight(tire_real_t t, tire_real_t far)
  * deflection (input o) and in its own rate (input 3 + o), in this order. */
 #define DIAG_COUNT 6U
 
-/* One support vector: t = |u - sv|^2 in index order (0 + d0^2 = d0^2
- * exactly) and its weighted kernels w[o] = exp(-t) alpha_o; returns t. Every
- * pass over the support vectors goes through this, so they agree to the bit. */
-static inline tire_real_t kernel_weights(const tire_real_t *sv, const tire_real_t *alpha,
-                                         const tire_real_t u[TIRE_LSSVM_IN], tire_real_t w[TIRE_LSSVM_OUT])
+/* One support vector: t = |u - sv|^2 in index order, d0^2 then each further
+ * d_i^2 added by a fused multiply-add, and its kernel *k = exp(-t); returns
+ * t. Every pass over the support vectors goes through this and adds alpha_jo
+ * k_j to its value sums by one fused multiply-add, so that they agree to the
+ * bit. */
+static inline tire_real_t kernel_of(const tire_real_t *sv, const tire_real_t u[TIRE_LSSVM_IN], tire_real_t *k)
 {
     const tire_real_t d0 = u[0] - sv[0];
     const tire_real_t d1 = u[1] - sv[1];
@@ -64,12 +65,14 @@ static inline tire_real_t kernel_weights(const tire_real_t *sv, const tire_real_
     const tire_real_t d4 = u[4] - sv[4];
     const tire_real_t d5 = u[5] - sv[5];
     const tire_real_t d6 = u[6] - sv[6];
-    const tire_real_t t =
-        ((((((d0 * d0) + (d1 * d1)) + (d2 * d2)) + (d3 * d3)) + (d4 * d4)) + (d5 * d5)) + (d6 * d6);
-    const tire_real_t k = tire_exp_neg_nonneg(t);
-    w[0] = k * alpha[0];
-    w[1] = k * alpha[1];
-    w[2] = k * alpha[2];
+    tire_real_t t = d0 * d0;
+    t = tire_fma(d1, d1, t);
+    t = tire_fma(d2, d2, t);
+    t = tire_fma(d3, d3, t);
+    t = tire_fma(d4, d4, t);
+    t = tire_fma(d5, d5, t);
+    t = tire_fma(d6, d6, t);
+    *k = tire_exp_neg_nonneg(t);
     return t;
 }
 
@@ -79,12 +82,11 @@ tire_real_t tire_lssvm_kernel_sum_ref(const tire_lssvm_t *model, const tire_real
 {
     tire_real_t t_min = TIRE_R(1.0e30);
     for (uint32_t j = 0U; j < model->sv_count; j++) {
-        tire_real_t w[TIRE_LSSVM_OUT];
-        const tire_real_t t =
-            kernel_weights(&model->sv[(size_t)j * TIRE_LSSVM_IN], &model->alpha[(size_t)j * TIRE_LSSVM_OUT], u, w);
+        tire_real_t k = TIRE_R(0.0);
+        const tire_real_t t = kernel_of(&model->sv[(size_t)j * TIRE_LSSVM_IN], u, &k);
         t_min = (t < t_min) ? t : t_min;
         for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-            sum[o] += w[o];
+            sum[o] = tire_fma(k, model->alpha[((size_t)j * TIRE_LSSVM_OUT) + o], sum[o]);
         }
     }
     return t_min;
@@ -105,34 +107,38 @@ tire_real_t tire_lssvm_kernel_sum(const tire_lssvm_t *model, const tire_real_t u
     tire_real_t s1 = sum[1];
     tire_real_t s2 = sum[2];
     tire_real_t t_min = TIRE_R(1.0e30);
-    tire_real_t w[TIRE_LSSVM_OUT];
+    tire_real_t k = TIRE_R(0.0);
     uint32_t j = 0U;
     bool near = false;
     while ((j < n) && !near) {
-        const tire_real_t t = kernel_weights(&sv[(size_t)j * TIRE_LSSVM_IN], &alpha[(size_t)j * TIRE_LSSVM_OUT], u, w);
+        const tire_real_t t = kernel_of(&sv[(size_t)j * TIRE_LSSVM_IN], u, &k);
+        const tire_real_t *a = &alpha[(size_t)j * TIRE_LSSVM_OUT];
         t_min = (t < t_min) ? t : t_min;
         near = t_min <= far;
-        s0 += w[0];
-        s1 += w[1];
-        s2 += w[2];
+        s0 = tire_fma(k, a[0], s0);
+        s1 = tire_fma(k, a[1], s1);
+        s2 = tire_fma(k, a[2], s2);
         j++;
     }
     for (; (j + 1U) < n; j += 2U) {
         const size_t next = (size_t)j + 1U;
-        (void)kernel_weights(&sv[(size_t)j * TIRE_LSSVM_IN], &alpha[(size_t)j * TIRE_LSSVM_OUT], u, w);
-        s0 += w[0];
-        s1 += w[1];
-        s2 += w[2];
-        (void)kernel_weights(&sv[next * TIRE_LSSVM_IN], &alpha[next * TIRE_LSSVM_OUT], u, w);
-        s0 += w[0];
-        s1 += w[1];
-        s2 += w[2];
+        tire_real_t k1 = TIRE_R(0.0);
+        (void)kernel_of(&sv[(size_t)j * TIRE_LSSVM_IN], u, &k);
+        (void)kernel_of(&sv[next * TIRE_LSSVM_IN], u, &k1);
+        const tire_real_t *a = &alpha[(size_t)j * TIRE_LSSVM_OUT];
+        s0 = tire_fma(k, a[0], s0);
+        s1 = tire_fma(k, a[1], s1);
+        s2 = tire_fma(k, a[2], s2);
+        s0 = tire_fma(k1, a[3], s0);
+        s1 = tire_fma(k1, a[4], s1);
+        s2 = tire_fma(k1, a[5], s2);
     }
     if (j < n) {
-        (void)kernel_weights(&sv[(size_t)j * TIRE_LSSVM_IN], &alpha[(size_t)j * TIRE_LSSVM_OUT], u, w);
-        s0 += w[0];
-        s1 += w[1];
-        s2 += w[2];
+        (void)kernel_of(&sv[(size_t)j * TIRE_LSSVM_IN], u, &k);
+        const tire_real_t *a = &alpha[(size_t)j * TIRE_LSSVM_OUT];
+        s0 = tire_fma(k, a[0], s0);
+        s1 = tire_fma(k, a[1], s1);
+        s2 = tire_fma(k, a[2], s2);
     }
     sum[0] = s0;
     sum[1] = s1;
@@ -158,18 +164,22 @@ static tire_real_t kernel_sum_diagonal(const tire_lssvm_t *model, const tire_rea
     tire_real_t m5 = TIRE_R(0.0);
     for (uint32_t j = 0U; j < model->sv_count; j++) {
         const tire_real_t *sv = &model->sv[(size_t)j * TIRE_LSSVM_IN];
-        tire_real_t w[TIRE_LSSVM_OUT];
-        const tire_real_t t = kernel_weights(sv, &model->alpha[(size_t)j * TIRE_LSSVM_OUT], u, w);
+        const tire_real_t *a = &model->alpha[(size_t)j * TIRE_LSSVM_OUT];
+        tire_real_t k = TIRE_R(0.0);
+        const tire_real_t t = kernel_of(sv, u, &k);
         t_min = (t < t_min) ? t : t_min;
-        s0 += w[0];
-        s1 += w[1];
-        s2 += w[2];
-        m0 += w[0] * sv[0];
-        m1 += w[0] * sv[3];
-        m2 += w[1] * sv[1];
-        m3 += w[1] * sv[4];
-        m4 += w[2] * sv[2];
-        m5 += w[2] * sv[5];
+        s0 = tire_fma(k, a[0], s0);
+        s1 = tire_fma(k, a[1], s1);
+        s2 = tire_fma(k, a[2], s2);
+        const tire_real_t w0 = k * a[0];
+        const tire_real_t w1 = k * a[1];
+        const tire_real_t w2 = k * a[2];
+        m0 = tire_fma(w0, sv[0], m0);
+        m1 = tire_fma(w0, sv[3], m1);
+        m2 = tire_fma(w1, sv[1], m2);
+        m3 = tire_fma(w1, sv[4], m3);
+        m4 = tire_fma(w2, sv[2], m4);
+        m5 = tire_fma(w2, sv[5], m5);
     }
     sum[0] = s0;
     sum[1] = s1;
@@ -214,18 +224,18 @@ static void jacobian_block(const tire_real_t w[KERNEL_BLOCK * TIRE_LSSVM_OUT], c
         const tire_real_t d1 = sj[1];
         const tire_real_t d2 = sj[2];
         const tire_real_t d3 = sj[3];
-        a00 += w0 * d0;
-        a01 += w0 * d1;
-        a02 += w0 * d2;
-        a03 += w0 * d3;
-        a10 += w1 * d0;
-        a11 += w1 * d1;
-        a12 += w1 * d2;
-        a13 += w1 * d3;
-        a20 += w2 * d0;
-        a21 += w2 * d1;
-        a22 += w2 * d2;
-        a23 += w2 * d3;
+        a00 = tire_fma(w0, d0, a00);
+        a01 = tire_fma(w0, d1, a01);
+        a02 = tire_fma(w0, d2, a02);
+        a03 = tire_fma(w0, d3, a03);
+        a10 = tire_fma(w1, d0, a10);
+        a11 = tire_fma(w1, d1, a11);
+        a12 = tire_fma(w1, d2, a12);
+        a13 = tire_fma(w1, d3, a13);
+        a20 = tire_fma(w2, d0, a20);
+        a21 = tire_fma(w2, d1, a21);
+        a22 = tire_fma(w2, d2, a22);
+        a23 = tire_fma(w2, d3, a23);
     }
     acc[0][0] = a00;
     acc[0][1] = a01;
@@ -257,15 +267,15 @@ static void jacobian_block(const tire_real_t w[KERNEL_BLOCK * TIRE_LSSVM_OUT], c
         const tire_real_t d4 = sj[4];
         const tire_real_t d5 = sj[5];
         const tire_real_t d6 = sj[6];
-        a04 += w0 * d4;
-        a05 += w0 * d5;
-        a06 += w0 * d6;
-        a14 += w1 * d4;
-        a15 += w1 * d5;
-        a16 += w1 * d6;
-        a24 += w2 * d4;
-        a25 += w2 * d5;
-        a26 += w2 * d6;
+        a04 = tire_fma(w0, d4, a04);
+        a05 = tire_fma(w0, d5, a05);
+        a06 = tire_fma(w0, d6, a06);
+        a14 = tire_fma(w1, d4, a14);
+        a15 = tire_fma(w1, d5, a15);
+        a16 = tire_fma(w1, d6, a16);
+        a24 = tire_fma(w2, d4, a24);
+        a25 = tire_fma(w2, d5, a25);
+        a26 = tire_fma(w2, d6, a26);
     }
     acc[0][4] = a04;
     acc[0][5] = a05;
@@ -289,11 +299,13 @@ static tire_real_t kernel_sum_full(const tire_lssvm_t *model, const tire_real_t 
         const uint32_t end = ((model->sv_count - j0) < KERNEL_BLOCK) ? model->sv_count : (j0 + KERNEL_BLOCK);
         for (uint32_t j = j0; j < end; j++) {
             tire_real_t *w = &wb[((size_t)j - (size_t)j0) * TIRE_LSSVM_OUT];
-            const tire_real_t t =
-                kernel_weights(&model->sv[(size_t)j * TIRE_LSSVM_IN], &model->alpha[(size_t)j * TIRE_LSSVM_OUT], u, w);
+            tire_real_t k = TIRE_R(0.0);
+            const tire_real_t t = kernel_of(&model->sv[(size_t)j * TIRE_LSSVM_IN], u, &k);
             t_min = (t < t_min) ? t : t_min;
             for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-                sum[o] += w[o];
+                const tire_real_t a = model->alpha[((size_t)j * TIRE_LSSVM_OUT) + o];
+                sum[o] = tire_fma(k, a, sum[o]);
+                w[o] = k * a;
             }
         }
         jacobian_block(wb, &model->sv[(size_t)j0 * TIRE_LSSVM_IN], end - j0, acc);

@@ -67,6 +67,51 @@ static inline tire_real_t tire_clamp(tire_real_t x, tire_real_t lo, tire_real_t 
     return r;
 }
 
+/* a b + c rounded once (IEEE-754 fusedMultiplyAdd), the same bits on every
+ * target, so that the firmware and a host build of the core agree (the
+ * golden CAN frames, docs/design.md "Numbers"). Float: the FPU's VFMA where
+ * the compiler has a hardware fma (__FP_FAST_FMAF: the Cortex-M4F), else in
+ * double: a b is exact there (24 + 24 bits), and the sum's rounding to double
+ * then to float is a double rounding only when the double lands exactly on a
+ * float tie (mantissa bits 28..0 = 1 0...0) while the exact sum is not there
+ * (two-sum error e != 0); one double ulp towards e breaks the false tie.
+ * Exact for normal float results (the kernel sums and the e^-t below have no
+ * others). Needs double arithmetic without excess precision (FLT_EVAL_METHOD
+ * 0: SSE2, AArch64, soft float). Double build: the unfused a b + c (the
+ * reference; no bit comparison with a target depends on it). */
+#if TIRE_REAL_DOUBLE
+static inline tire_real_t tire_fma(tire_real_t a, tire_real_t b, tire_real_t c)
+{
+    return (a * b) + c;
+}
+#elif defined(__FP_FAST_FMAF)
+static inline tire_real_t tire_fma(tire_real_t a, tire_real_t b, tire_real_t c)
+{
+    return __builtin_fmaf(a, b, c);
+}
+#else
+/* cppcheck-suppress misra-c2012-19.2 ; deviation D4: bit access to a real */
+typedef union {
+    double real;
+    uint64_t bits;
+} tire_double_bits_t;
+
+static inline tire_real_t tire_fma(tire_real_t a, tire_real_t b, tire_real_t c)
+{
+    const double p = (double)a * (double)b;
+    const double cd = (double)c;
+    tire_double_bits_t s; /* cppcheck-suppress misra-c2012-19.2 ; deviation D4 */
+    s.real = p + cd;
+    const double bv = s.real - p;
+    const double e = (p - (s.real - bv)) + (cd - bv); /* s + e = p + c exactly (Knuth's two-sum) */
+    if (((s.bits & 0x1FFFFFFFULL) == 0x10000000ULL) && ((e > 0.0) || (e < 0.0))) {
+        const bool away = (e > 0.0) == (s.real > 0.0); /* the exact sum lies further from zero */
+        s.bits = away ? (s.bits + 1U) : (s.bits - 1U);
+    }
+    return (tire_real_t)s.real;
+}
+#endif
+
 /* e^x; 0 below the underflow limit, the largest finite value above overflow. */
 tire_real_t tire_exp(tire_real_t x);
 
@@ -104,8 +149,8 @@ static inline tire_real_t tire_exp_neg_nonneg(tire_real_t t)
         /* (m's bits) << 17 is round(y) << 17: the bits of 1.5 * 2^23 shift out */
         const uint32_t n_bits = u.bits;
         u.bits = tire_exp2_neg64[n_bits & 63U] - (n_bits << 17U);
-        const tire_real_t p = x * ((TIRE_R(0.5) * x) - TIRE_R(1.0));
-        result = u.real + (u.real * p);
+        const tire_real_t p = x * tire_fma(TIRE_R(0.5), x, TIRE_R(-1.0));
+        result = tire_fma(u.real, p, u.real);
     }
     return result;
 #endif

@@ -198,6 +198,46 @@ static void test_sincos(void)
     report("cos*", worst_cos, "abs", -7.0, 7.0, BOUND(1.5e-7, 5e-16));
 }
 
+/* tire_fma rounds once. Float: the cases where the double sum of the
+ * software path lands on a float tie (1 + 2^-11 + 2^-24 and a 2^-60 either
+ * side: a double rounding would give the even neighbour both times), and
+ * products of 12-bit mantissas (exact in 24 bits) with addends whose exact sum
+ * fits a double, where the correctly rounded result is the double sum
+ * rounded once. Double: the unfused a b + c of the reference build. */
+static void test_fma(void)
+{
+    const tire_real_t a = TIRE_R(1.0) + TIRE_R(2.44140625e-4); /* 1 + 2^-12 */
+    const tire_real_t tiny = TIRE_R(8.673617379884035e-19);   /* 2^-60 */
+#if TIRE_REAL_DOUBLE
+    TH_NEAR(tire_fma(a, a, tiny), (double)a * (double)a + (double)tiny, 0.0);
+    TH_NEAR(tire_fma(TIRE_R(3.0), TIRE_R(5.0), TIRE_R(-2.0)), 13.0, 0.0);
+#else
+    const double up = 1.0 + ldexp(1.0, -11) + ldexp(1.0, -23);
+    const double down = 1.0 + ldexp(1.0, -11);
+    TH_NEAR(tire_fma(a, a, tiny), up, 0.0);
+    TH_NEAR(tire_fma(a, a, -tiny), down, 0.0);
+    TH_NEAR(tire_fma(-a, a, -tiny), -up, 0.0);
+    TH_NEAR(tire_fma(-a, a, tiny), -down, 0.0);
+    unsigned wrong = 0U;
+    uint32_t seed = 12345U;
+    for (int i = 0; i < SAMPLES; i++) {
+        seed = (seed * 1103515245U) + 12345U;
+        const double ma = (double)(2048U + ((seed >> 8) & 2047U)) * ldexp(1.0, (int)((seed >> 4) & 7U) - 14);
+        seed = (seed * 1103515245U) + 12345U;
+        const double mb = (double)(2048U + ((seed >> 8) & 2047U)) * ldexp(1.0, -(int)((seed >> 4) & 7U) - 11);
+        seed = (seed * 1103515245U) + 12345U;
+        const double mc = ((double)(seed >> 8) - 8388608.0) * ldexp(1.0, -(int)((seed >> 2) & 15U) - 24);
+        const tire_real_t fa = (tire_real_t)ma;
+        const tire_real_t fb = (tire_real_t)((seed & 1U) ? -mb : mb);
+        const tire_real_t fc = (tire_real_t)mc;
+        const float want = (float)(((double)fa * (double)fb) + (double)fc); /* exact in double: one rounding */
+        const float got = tire_fma(fa, fb, fc);
+        wrong += ((got < want) || (got > want)) ? 1U : 0U;
+    }
+    TH_CHECK(wrong == 0U);
+#endif
+}
+
 static void test_nonfinite(void)
 {
     const tire_real_t inf = TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30) * TIRE_R(1e30);
@@ -230,5 +270,6 @@ void suite_math(void)
     th_run("math: sin, cos, acos", test_trig);
     th_run("math: sin and cos from one reduction", test_sincos);
     th_run("math: acos(1 - u) and its sine for the contact arc", test_acos_one_minus);
+    th_run("math: fused multiply-add rounds once", test_fma);
     th_run("math: non-finite arguments give finite results", test_nonfinite);
 }
