@@ -563,8 +563,8 @@ static void prepare_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN
  * zero kernel), the weights p[o] = K alpha_jo in alpha_frac units. Returns
  * whether the kernel is not zero; *t is |d|^2 where every difference was
  * near, else "far" (UINT64_MAX / 4, beyond every blend zone). */
-static bool kernel_weights_q(const tire_lssvm_t *model, uint32_t j, const int32_t u[TIRE_LSSVM_IN],
-                             int32_t d[TIRE_LSSVM_IN], int32_t p[TIRE_LSSVM_OUT], uint64_t *t)
+static inline bool kernel_weights_q(const tire_lssvm_t *model, uint32_t j, const int32_t u[TIRE_LSSVM_IN],
+                                    int32_t d[TIRE_LSSVM_IN], int32_t p[TIRE_LSSVM_OUT], uint64_t *t)
 {
     const int32_t *sv = &model->sv_q[(size_t)j * TIRE_LSSVM_IN];
     uint64_t sq = 0U; /* Q40 */
