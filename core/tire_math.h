@@ -181,11 +181,11 @@ static inline tire_real_t tire_atanh_series(tire_real_t t2)
 static inline tire_real_t tire_atanh_series(tire_real_t t2)
 {
     tire_real_t s = tire_inv_int[11];
-    s = tire_inv_int[9] + (t2 * s);
-    s = tire_inv_int[7] + (t2 * s);
-    s = tire_inv_int[5] + (t2 * s);
-    s = tire_inv_int[3] + (t2 * s);
-    return TIRE_R(1.0) + (t2 * s);
+    s = tire_fma(t2, s, tire_inv_int[9]);
+    s = tire_fma(t2, s, tire_inv_int[7]);
+    s = tire_fma(t2, s, tire_inv_int[5]);
+    s = tire_fma(t2, s, tire_inv_int[3]);
+    return tire_fma(t2, s, TIRE_R(1.0));
 }
 #endif
 
@@ -207,7 +207,7 @@ static inline tire_real_t tire_log_normal(tire_real_t x)
         e += 1;
     }
     const tire_real_t t = (m - TIRE_R(1.0)) / (m + TIRE_R(1.0));
-    return ((tire_real_t)e * TIRE_LN2) + (TIRE_R(2.0) * t * tire_atanh_series(t * t));
+    return tire_fma((tire_real_t)e, TIRE_LN2, TIRE_R(2.0) * t * tire_atanh_series(t * t));
 }
 
 /* Natural logarithm; x <= 0 gives the most negative finite value. */

@@ -88,9 +88,9 @@ static inline tire_real_t front_angle(const tire_contact_t *c, tire_real_t delta
     tire_real_t sd = TIRE_R(0.0);
     tire_real_t vd = TIRE_R(0.0);
     tire_sin_vers(delta, &sd, &vd);
-    a->arc = (c->sin_theta1 * vd) + (c->cos_theta1 * sd);
+    a->arc = tire_fma(c->sin_theta1, vd, c->cos_theta1 * sd);
     a->sin_theta = c->sin_theta1 - a->arc;
-    const tire_real_t base = (c->sin_theta1 * sd) - (c->cos_theta1 * vd);
+    const tire_real_t base = tire_fma(c->sin_theta1, sd, -(c->cos_theta1 * vd));
     a->cos_theta = c->cos_theta1 + base;
     return base;
 }
@@ -101,8 +101,8 @@ static inline void rear_angle(const tire_contact_t *c, tire_real_t delta, arc_an
     tire_real_t sd = TIRE_R(0.0);
     tire_real_t vd = TIRE_R(0.0);
     tire_sin_vers(delta, &sd, &vd);
-    a->sin_theta = (c->sin_theta2 - (c->sin_theta2 * vd)) + (c->cos_theta2 * sd);
-    a->cos_theta = (c->cos_theta2 - (c->cos_theta2 * vd)) - (c->sin_theta2 * sd);
+    a->sin_theta = tire_fma(c->cos_theta2, sd, tire_fma(-c->sin_theta2, vd, c->sin_theta2));
+    a->cos_theta = tire_fma(-c->sin_theta2, sd, tire_fma(-c->cos_theta2, vd, c->cos_theta2));
     a->arc = c->sin_theta1 - a->sin_theta;
 }
 
@@ -120,11 +120,11 @@ static inline void shear(const tire_contact_t *c, tire_real_t opening, const arc
     const tire_soil_consts_t *k = c->k;
     const tire_real_t r = k->radius_m;
     /* j = R [(theta_1 - theta) - (1 - s)(sin theta_1 - sin theta)] */
-    const tire_real_t j = r * (opening - ((TIRE_R(1.0) - c->slip) * a->arc));
+    const tire_real_t j = r * tire_fma(-(TIRE_R(1.0) - c->slip), a->arc, opening);
     /* e^(-|j| / K); -(|j| / K) is exactly -|j| / K */
     const tire_real_t decay = tire_exp_neg_nonneg(tire_fabs(j) * k->inv_shear_modulus);
-    const tire_real_t tau_max = k->cohesion_pa + (sigma * k->tan_phi);
-    const tire_real_t tau = tau_max - (tau_max * decay);
+    const tire_real_t tau_max = tire_fma(sigma, k->tan_phi, k->cohesion_pa);
+    const tire_real_t tau = tire_fma(-tau_max, decay, tau_max);
     stress->sigma_pa = sigma;
     stress->tau_pa = (j < TIRE_R(0.0)) ? -tau : tau;
     /* d tau / d j = tau_max e^(-|j|/K) / K for either sign of j; d j / d s = R (sin theta_1 - sin theta). */
@@ -185,14 +185,14 @@ static inline void add_node(tire_real_t w, const arc_angle_t *a, const tire_stre
     const tire_real_t ws = w * st->sigma_pa;
     const tire_real_t wt = w * st->tau_pa;
     const tire_real_t ws_sin = ws * a->sin_theta;
-    s->fx += (wt * a->cos_theta) - ws_sin;
-    s->fz += (ws * a->cos_theta) + (wt * a->sin_theta);
+    s->fx += tire_fma(wt, a->cos_theta, -ws_sin);
+    s->fz += tire_fma(ws, a->cos_theta, wt * a->sin_theta);
     s->moment += wt;
     s->resistance += ws_sin;
     if (partials) {
         const tire_real_t wd = w * st->dtau_dslip_pa;
-        s->dfx += wd * a->cos_theta;
-        s->dfz += wd * a->sin_theta;
+        s->dfx = tire_fma(wd, a->cos_theta, s->dfx);
+        s->dfz = tire_fma(wd, a->sin_theta, s->dfz);
         s->dmoment += wd;
     }
 }
@@ -237,14 +237,14 @@ static inline void rear_arc(const tire_contact_t *c, bool partials, const tire_r
 
 static inline void add_arc(tire_real_t factor, const arc_sums_t *s, bool partials, tire_terrain_forces_t *f)
 {
-    f->fx_n += factor * s->fx;
-    f->fz_n += factor * s->fz;
-    f->moment_nm += factor * s->moment;
-    f->resistance_n += factor * s->resistance;
+    f->fx_n = tire_fma(factor, s->fx, f->fx_n);
+    f->fz_n = tire_fma(factor, s->fz, f->fz_n);
+    f->moment_nm = tire_fma(factor, s->moment, f->moment_nm);
+    f->resistance_n = tire_fma(factor, s->resistance, f->resistance_n);
     if (partials) {
-        f->dfx_dslip_n += factor * s->dfx;
-        f->dfz_dslip_n += factor * s->dfz;
-        f->dmoment_dslip_nm += factor * s->dmoment;
+        f->dfx_dslip_n = tire_fma(factor, s->dfx, f->dfx_dslip_n);
+        f->dfz_dslip_n = tire_fma(factor, s->dfz, f->dfz_dslip_n);
+        f->dmoment_dslip_nm = tire_fma(factor, s->dmoment, f->dmoment_dslip_nm);
     }
 }
 
