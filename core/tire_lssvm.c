@@ -120,20 +120,30 @@ tire_real_t tire_lssvm_kernel_sum(const tire_lssvm_t *model, const tire_real_t u
         s2 = tire_fma(k, a[2], s2);
         j++;
     }
-    for (; (j + 1U) < n; j += 2U) {
-        const size_t next = (size_t)j + 1U;
-        tire_real_t k1 = TIRE_R(0.0);
-        (void)kernel_of(&sv[(size_t)j * TIRE_LSSVM_IN], u, &k);
-        (void)kernel_of(&sv[next * TIRE_LSSVM_IN], u, &k1);
+    for (; (j + 3U) < n; j += 4U) {
+        const tire_real_t *row = &sv[(size_t)j * TIRE_LSSVM_IN]; /* four rows from one address */
         const tire_real_t *a = &alpha[(size_t)j * TIRE_LSSVM_OUT];
+        tire_real_t k1 = TIRE_R(0.0);
+        tire_real_t k2 = TIRE_R(0.0);
+        tire_real_t k3 = TIRE_R(0.0);
+        (void)kernel_of(row, u, &k);
+        (void)kernel_of(&row[TIRE_LSSVM_IN], u, &k1);
+        (void)kernel_of(&row[2U * TIRE_LSSVM_IN], u, &k2);
+        (void)kernel_of(&row[3U * TIRE_LSSVM_IN], u, &k3);
         s0 = tire_fma(k, a[0], s0);
         s1 = tire_fma(k, a[1], s1);
         s2 = tire_fma(k, a[2], s2);
         s0 = tire_fma(k1, a[3], s0);
         s1 = tire_fma(k1, a[4], s1);
         s2 = tire_fma(k1, a[5], s2);
+        s0 = tire_fma(k2, a[6], s0);
+        s1 = tire_fma(k2, a[7], s1);
+        s2 = tire_fma(k2, a[8], s2);
+        s0 = tire_fma(k3, a[9], s0);
+        s1 = tire_fma(k3, a[10], s1);
+        s2 = tire_fma(k3, a[11], s2);
     }
-    if (j < n) {
+    for (; j < n; j++) {
         (void)kernel_of(&sv[(size_t)j * TIRE_LSSVM_IN], u, &k);
         const tire_real_t *a = &alpha[(size_t)j * TIRE_LSSVM_OUT];
         s0 = tire_fma(k, a[0], s0);

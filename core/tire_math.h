@@ -126,9 +126,10 @@ extern const uint32_t tire_exp2_neg64[64];
  * allowed: the kernel sums and the shear pass sums of squares and absolute
  * values). Inline for the kernel sums and the soil stresses, where it is
  * called most. Double: tire_exp(-t). Float: with n = round(64 t log2 e),
- * e^-t = 2^(-n/64) e^-x, x = t - n ln2 / 64 in [-ln2/128, ln2/128]; 2^(-n/64)
- * is the table entry n mod 64 with (n div 64) taken off its exponent, e^-x =
- * 1 - x + x^2/2 (truncation x^3/6 <= 2.6e-8 relative). The argument is
+ * e^-t = 2^(-n/64) e^x, x = n ln2 / 64 - t in [-ln2/128, ln2/128]; 2^(-n/64)
+ * is the table entry n mod 64 with (n div 64) taken off its exponent, e^x =
+ * 1 + (x + x^2/2) (truncation x^3/6 <= 2.6e-8 relative), both sums fused
+ * (tire_fma: 2 instructions on the M4F). The argument is
  * reduced as y = 64 t log2 e, whose rounding costs t 6e-8 relative: the
  * absolute error stays below 2.2e-8 (at t = 1), no larger than that of the t
  * the callers compute (README "Math functions" has the measured error). */
@@ -143,13 +144,13 @@ static inline tire_real_t tire_exp_neg_nonneg(tire_real_t t)
         /* 1.5 * 2^23 + y puts round(y) (< 2^15 here) into the low mantissa bits */
         const tire_real_t m = y + TIRE_R(12582912.0);
         const tire_real_t n = m - TIRE_R(12582912.0); /* round(y), exactly */
-        const tire_real_t x = (y - n) * TIRE_R(0.010830424696249146); /* ln2 / 64 */
+        const tire_real_t x = (n - y) * TIRE_R(0.010830424696249146); /* -(t - n ln2 / 64) */
         tire_real_bits_t u; /* cppcheck-suppress misra-c2012-19.2 ; deviation D4 */
         u.real = m;
         /* (m's bits) << 17 is round(y) << 17: the bits of 1.5 * 2^23 shift out */
         const uint32_t n_bits = u.bits;
         u.bits = tire_exp2_neg64[n_bits & 63U] - (n_bits << 17U);
-        const tire_real_t p = x * tire_fma(TIRE_R(0.5), x, TIRE_R(-1.0));
+        const tire_real_t p = tire_fma(TIRE_R(0.5) * x, x, x); /* e^x - 1 to x^2 / 2 */
         result = tire_fma(u.real, p, u.real);
     }
     return result;
