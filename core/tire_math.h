@@ -281,7 +281,7 @@ static inline tire_real_t tire_vers_series(tire_real_t r)
  * pi/4] straight from the series, beyond it through tire_sincos. */
 static inline void tire_sin_vers(tire_real_t x, tire_real_t *sin_x, tire_real_t *vers_x)
 {
-    if ((x <= TIRE_PIO4) && (x >= -TIRE_PIO4)) {
+    if (tire_fabs(x) <= TIRE_PIO4) {
         *sin_x = tire_sin_series(x);
         *vers_x = tire_vers_series(x);
     } else {

@@ -66,12 +66,13 @@ void tire_contact_setup(const tire_soil_consts_t *consts, tire_real_t sinkage_m,
  * the inline log needs a normal number): the smallest normal float. */
 #define TIRE_BASE_MIN TIRE_R(1.1754943508222875e-38)
 
-/* x^n for x in [0, 1] and n > 0: e^-t with t = -n log x >= 0 (a rounding
- * below 0 is a result of 1 either way); inline, with the log's checks left to
- * the range of x. */
+/* x^n for x <= 1 and n > 0, 0 for x below the smallest normal (negative
+ * and NaN among it): e^-t with t = -n log x, >= 0 because tire_log_normal
+ * is <= 0 on (0, 1] (its reduced argument and its exponent are <= 0 there);
+ * inline, with the log's checks left to the range of x. */
 static inline tire_real_t pow_unit(tire_real_t x, tire_real_t n)
 {
-    return (x >= TIRE_BASE_MIN) ? tire_exp_neg_inline(-(n * tire_log_normal(x))) : TIRE_R(0.0);
+    return (x >= TIRE_BASE_MIN) ? tire_exp_neg_nonneg(-(n * tire_log_normal(x))) : TIRE_R(0.0);
 }
 
 /* An angle of the arc: sin theta, cos theta and sin theta_1 - sin theta. */
@@ -110,7 +111,7 @@ static inline void rear_angle(const tire_contact_t *c, tire_real_t delta, arc_an
  * equivalent front angle (Wong-Reece). base <= 1 - cos theta_1 <= 1. */
 static inline tire_real_t normal_stress(const tire_contact_t *c, tire_real_t base)
 {
-    return c->k->stress_scale * pow_unit(tire_fmax(base, TIRE_R(0.0)), c->k->exponent_n);
+    return c->k->stress_scale * pow_unit(base, c->k->exponent_n); /* base < 0: 0 */
 }
 
 /* Janosi-Hanamoto shear at an angle with theta_1 - theta = opening, normal stress sigma. */
