@@ -8,11 +8,10 @@
 #   baseline link: at most 1.5 x its error before the Rosenbrock-W step
 #                  (tools/transient-before.csv, main's code);
 #   LSSVM links (float and fixed point): at most 2 x the baseline's error + 20 N.
-# Where the default map leaves its training data in these runs (listed
-# below), the LSSVM bound does not hold with the committed model, and the
-# reference is not converged there itself (docs/design.md "Transients": 0.05
-# against 0.01 ms differs by as much); the test pins the errors measured with
-# it (+10 %), so that the step cannot get worse unnoticed, and says so.
+# Where the LSSVM bound does not hold with the committed model (listed
+# below; docs/design.md "Transients" says why), the test pins the errors
+# measured with it (+10 %), so that the step cannot get worse unnoticed, and
+# says so.
 set -u
 BUILD=${BUILD:-build}
 passed=0
@@ -26,15 +25,13 @@ if ! bash tools/transient.sh --ticks 1 --run-args "--refresh-ms 8" --ref-args "-
     exit 1
 fi
 # scenario model drawbar_pull_N vertical_force_N torque_Nm: the LSSVM errors
-# measured with the committed model where its map is off its data (the map
-# issue's training data are to cover these states).
+# measured with the committed model where the bound is not met (the slip
+# changes: drawbar pull and vertical force; the torque meets it, pinned with
+# its row). The 15 Hz oscillation and the load ramps meet the bound with the
+# model of gen/ and are held to it.
 cat >"$tmp/pinned.txt" <<'EOF'
-load_osc_15hz lssvm 120.6 836.9 45.3
-load_osc_15hz lssvm-q 120.9 837.9 45.0
-load_ramps lssvm 249.4 778.7 78.8
-load_ramps lssvm-q 249.1 779.0 78.7
-slip_changes lssvm 916.2 955.8 329.6
-slip_changes lssvm-q 917.6 937.1 329.9
+slip_changes lssvm 157.3 196.9 57.9
+slip_changes lssvm-q 157.2 197.0 57.9
 EOF
 awk -F, -v out="$tmp/verdicts.txt" '
     FILENAME ~ /before/ { if ($1 !~ /^#/ && $3 == "1") { b[$1 "," $2] = $4 " " $5 " " $6 } next }
@@ -57,7 +54,7 @@ awk -F, -v out="$tmp/verdicts.txt" '
                     split(pin[s "," model], p, " ")
                     for (k = 1; k <= 3; k++) {
                         ok = (e[k] <= 1.1 * p[k])
-                        printf "%d %s: %s %s %.1f, bound 2 x %.1f + 20 not met (map off its data), pinned at 1.1 x %.1f\n", ok, s, model, what[k], e[k], base[k], p[k] > out
+                        printf "%d %s: %s %s %.1f, bound 2 x %.1f + 20 not met, pinned at 1.1 x %.1f\n", ok, s, model, what[k], e[k], base[k], p[k] > out
                     }
                 } else {
                     for (k = 1; k <= 3; k++) {
