@@ -44,7 +44,7 @@ bool tire_lu_factor(tire_real_t a[TIRE_VELOCITY_COUNT][TIRE_VELOCITY_COUNT], uin
                 const tire_real_t factor = a[row][col] * inv;
                 a[row][col] = factor;
                 for (uint32_t k = col + 1U; k < n; k++) {
-                    a[row][k] -= factor * a[col][k];
+                    a[row][k] = tire_fma(-factor, a[col][k], a[row][k]);
                 }
             }
         }
@@ -58,15 +58,17 @@ void tire_lu_solve(const tire_real_t lu[TIRE_VELOCITY_COUNT][TIRE_VELOCITY_COUNT
 {
     /* Written out: it runs every tick (L y = P b, then U x = y). */
     const tire_real_t y0 = b[perm[0]];
-    const tire_real_t y1 = b[perm[1]] - (lu[1][0] * y0);
-    const tire_real_t y2 = (b[perm[2]] - (lu[2][0] * y0)) - (lu[2][1] * y1);
-    const tire_real_t y3 = ((b[perm[3]] - (lu[3][0] * y0)) - (lu[3][1] * y1)) - (lu[3][2] * y2);
-    const tire_real_t y4 = (((b[perm[4]] - (lu[4][0] * y0)) - (lu[4][1] * y1)) - (lu[4][2] * y2)) - (lu[4][3] * y3);
+    const tire_real_t y1 = tire_fma(-lu[1][0], y0, b[perm[1]]);
+    const tire_real_t y2 = tire_fma(-lu[2][1], y1, tire_fma(-lu[2][0], y0, b[perm[2]]));
+    const tire_real_t y3 = tire_fma(-lu[3][2], y2, tire_fma(-lu[3][1], y1, tire_fma(-lu[3][0], y0, b[perm[3]])));
+    const tire_real_t y4 = tire_fma(-lu[4][3], y3,
+                                    tire_fma(-lu[4][2], y2, tire_fma(-lu[4][1], y1, tire_fma(-lu[4][0], y0, b[perm[4]]))));
     const tire_real_t x4 = y4 * lu[4][4];
-    const tire_real_t x3 = (y3 - (lu[3][4] * x4)) * lu[3][3];
-    const tire_real_t x2 = ((y2 - (lu[2][3] * x3)) - (lu[2][4] * x4)) * lu[2][2];
-    const tire_real_t x1 = (((y1 - (lu[1][2] * x2)) - (lu[1][3] * x3)) - (lu[1][4] * x4)) * lu[1][1];
-    const tire_real_t x0 = ((((y0 - (lu[0][1] * x1)) - (lu[0][2] * x2)) - (lu[0][3] * x3)) - (lu[0][4] * x4)) * lu[0][0];
+    const tire_real_t x3 = tire_fma(-lu[3][4], x4, y3) * lu[3][3];
+    const tire_real_t x2 = tire_fma(-lu[2][4], x4, tire_fma(-lu[2][3], x3, y2)) * lu[2][2];
+    const tire_real_t x1 = tire_fma(-lu[1][4], x4, tire_fma(-lu[1][3], x3, tire_fma(-lu[1][2], x2, y1))) * lu[1][1];
+    const tire_real_t x0 =
+        tire_fma(-lu[0][4], x4, tire_fma(-lu[0][3], x3, tire_fma(-lu[0][2], x2, tire_fma(-lu[0][1], x1, y0)))) * lu[0][0];
     x[0] = x0;
     x[1] = x1;
     x[2] = x2;

@@ -453,8 +453,10 @@ static void apply_step(tire_model_t *model, const tire_real_t f[TIRE_STATE_COUNT
     tire_real_t rhs[TIRE_VELOCITY_COUNT];
     for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
         const tire_real_t *g = st->g[r];
-        rhs[r] = ((((h * f[(uint32_t)Y_VBX + r]) + (g[0] * f[Y_DX])) + (g[1] * f[Y_DZ])) + (g[2] * f[Y_DTH])) +
-                 (g[3] * f[Y_ZB]);
+        tire_real_t sum = tire_fma(g[0], f[Y_DX], h * f[(uint32_t)Y_VBX + r]);
+        sum = tire_fma(g[1], f[Y_DZ], sum);
+        sum = tire_fma(g[2], f[Y_DTH], sum);
+        rhs[r] = tire_fma(g[3], f[Y_ZB], sum);
     }
     tire_real_t dv[TIRE_VELOCITY_COUNT];
     tire_lu_solve(st->lu, st->perm, rhs, dv);
