@@ -250,28 +250,30 @@ static inline tire_real_t tire_vers_series(tire_real_t r)
     return r2 * p * TIRE_R(0.5);
 }
 #else
-/* Float: the series written out with the coefficients 1/i! as constants (no
- * loop, no table loads). sin to r^9: the first term left out is
- * (pi/4)^11 / 11! = 1.8e-9, 1 - cos to r^10: (pi/4)^12 / 12! = 1.2e-10, both
- * far under float's 2^-24 = 6.0e-8 (tests/test_math.c measures the result). */
+/* Float: polynomials written out (no loop, no table loads), one term shorter
+ * than the Taylor series of the same accuracy: near-minimax in relative
+ * error on [0, pi/4] (iteratively reweighted least squares on Chebyshev
+ * nodes; both functions are odd / even, so the fit holds on [-pi/4, pi/4]).
+ * sin r = r - r^3 P(r^2), P of degree 2 (fit error 3e-9; the Taylor series
+ * needs degree 3), 1 - cos r = r^2 V(r^2), V of degree 3 (fit error 9e-10;
+ * Taylor: degree 4). In float the rounding dominates: 7.0e-8 and 1.4e-7
+ * relative at most, as with the Taylor series (tests/test_math.c measures). */
 static inline tire_real_t tire_sin_series(tire_real_t r)
 {
     const tire_real_t r2 = r * r;
-    tire_real_t p = TIRE_R(2.75573192239858907e-6);   /* 1/9! */
-    p = TIRE_R(1.98412698412698413e-4) - (r2 * p);    /* 1/7! */
-    p = TIRE_R(8.33333333333333333e-3) - (r2 * p);    /* 1/5! */
-    p = TIRE_R(0.166666666666666667) - (r2 * p);      /* 1/3! */
+    tire_real_t p = TIRE_R(1.951522927691792e-4);
+    p = TIRE_R(8.332160287257325e-3) - (r2 * p);
+    p = TIRE_R(0.16666654600072692) - (r2 * p);
     return r - ((r * r2) * p);
 }
 
 static inline tire_real_t tire_vers_series(tire_real_t r)
 {
     const tire_real_t r2 = r * r;
-    tire_real_t p = TIRE_R(2.75573192239858907e-7);   /* 1/10! */
-    p = TIRE_R(2.48015873015873016e-5) - (r2 * p);    /* 1/8! */
-    p = TIRE_R(1.38888888888888889e-3) - (r2 * p);    /* 1/6! */
-    p = TIRE_R(4.16666666666666667e-2) - (r2 * p);    /* 1/4! */
-    p = TIRE_R(0.5) - (r2 * p);
+    tire_real_t p = TIRE_R(2.4488755328408787e-5);
+    p = TIRE_R(1.3887854488995877e-3) - (r2 * p);
+    p = TIRE_R(4.1666658576888206e-2) - (r2 * p);
+    p = TIRE_R(0.500000000252911) - (r2 * p);
     return r2 * p;
 }
 #endif
