@@ -49,6 +49,12 @@ static void spin(uint32_t n)
 
 static fw_state_t fw;
 
+/* The firmware's window on the golden scenario (GOLDEN_ROWS: 600 ticks of
+ * input): ticks 1 .. 249 before it (placement, the 250 ms address claim),
+ * then ticks 250 .. 549. */
+#define FW_WARMUP_TICKS 249U
+#define FW_MEASURED_TICKS 300U
+
 static double per_call(uint64_t c, uint32_t calls, double instr_per_count)
 {
     return (double)c * instr_per_count / (double)calls;
@@ -236,35 +242,38 @@ int main(void)
                    runs[p].tick_ms, runs[p].what, mean, worst);
         }
     }
-    /* whole firmware ticks, 4 wheels, on the golden scenario; the mean by
-     * tick number mod 10 shows where the 10 ms CAN frames land */
+    /* whole firmware ticks, 4 wheels, on the golden scenario in its steady
+     * state: from the first output tick (tick 250, when the J1939 address
+     * claim stands) for 300 ticks (30 output cycles, 3 status cycles), within
+     * the scenario's 600 ticks of input. The mean by tick number mod 10 shows
+     * where the 10 ms CAN frames land: outputs at 0, input frames at 1. */
     static const fw_link_t links[3] = {FW_LINK_BASELINE, FW_LINK_LSSVM, FW_LINK_LSSVM_Q};
     for (unsigned l = 0; l < 3U; l++) {
         mock_can_reset("tx");
         (void)fw_init(&fw, links[l]);
-        for (unsigned k = 0; k < 50U; k++) { /* warm-up: wheels placed, inputs flowing */
+        for (unsigned k = 0; k < FW_WARMUP_TICKS; k++) { /* wheels placed, inputs flowing, address claimed */
             mock_can_tick();
             fw_tick(&fw);
         }
         uint64_t total = 0U;
         uint64_t worst = 0U;
         uint64_t by_phase[10] = {0U};
-        for (unsigned k = 0; k < 400U; k++) {
+        for (unsigned k = 0; k < FW_MEASURED_TICKS; k++) {
             mock_can_tick();
             t0 = counts();
             fw_tick(&fw);
             const uint64_t c = counts() - t0;
             total += c;
             worst = (c > worst) ? c : worst;
-            by_phase[k % 10U] += c;
+            by_phase[(FW_WARMUP_TICKS + 1U + k) % 10U] += c; /* by the node's tick number */
         }
         printf("bench: instructions per tick, %u wheels, %s link: %.0f\n", (unsigned)FW_WHEELS, link_names[l],
-               per_call(total, 400U, instr_per_count));
+               per_call(total, FW_MEASURED_TICKS, instr_per_count));
         printf("bench: worst tick, %u wheels, %s link: %.0f\n", (unsigned)FW_WHEELS, link_names[l],
                per_call(worst, 1U, instr_per_count));
         printf("bench: tick by phase in the 10 ms frame cycle, %u wheels, %s link:", (unsigned)FW_WHEELS, link_names[l]);
         for (unsigned k = 0; k < 10U; k++) {
-            printf(" %.0f", per_call(by_phase[k], 40U, instr_per_count));
+            printf(" %.0f", per_call(by_phase[k], FW_MEASURED_TICKS / 10U, instr_per_count));
         }
         printf("\n");
     }
