@@ -200,6 +200,35 @@ int main(void)
     printf("bench: instructions per call, between refreshes: lssvm value %.0f, lssvm_q value %.0f, terrain forces %.0f, "
            "lu solve %.0f; lu factor %.0f\n",
            eval_f[0], eval_q[0], soil[0], lu_solve, lu_factor);
+    /* the CAN work of a frame (core/tire_can.c): TireForces packed, the
+     * same frame unpacked with its end-to-end checks, the CRC-8 alone */
+    {
+        tire_can_ids_t ids;
+        tire_can_ids_default(&ids);
+        const tire_real_t forces[3] = {TIRE_R(812.0), TIRE_R(4125.0), TIRE_R(-340.0)};
+        uint8_t data[TIRE_CAN_DLC];
+        t0 = counts();
+        for (uint32_t k = 0; k < 200U; k++) {
+            tire_can_pack(&ids, TIRE_MSG_FORCES, k % 4U, (uint8_t)(k & 0x0FU), 0xFU, forces, NULL, data, NULL);
+        }
+        const double pack = per_call(counts() - t0, 200U, instr_per_count);
+        tire_real_t values[TIRE_CAN_SIGNALS_MAX];
+        tire_sig_state_t states[TIRE_CAN_SIGNALS_MAX];
+        t0 = counts();
+        for (uint32_t k = 0; k < 200U; k++) {
+            tire_e2e_rx_t e2e = {false, 0U};
+            (void)tire_can_unpack(&ids, TIRE_MSG_FORCES, 3U, data, TIRE_CAN_DLC, &e2e, values, states);
+        }
+        const double unpack = per_call(counts() - t0, 200U, instr_per_count);
+        uint8_t covered[9] = {0U}; /* what a frame's CRC covers: the data ID and payload bytes 1-7 */
+        t0 = counts();
+        for (uint32_t k = 0; k < 200U; k++) {
+            covered[2] = (uint8_t)k;
+            (void)tire_crc8(covered, sizeof covered); /* in another unit: not optimised away */
+        }
+        const double crc8 = per_call(counts() - t0, 200U, instr_per_count);
+        printf("bench: CAN per frame: pack %.0f, unpack %.0f, CRC %.0f of each\n", pack, unpack, crc8);
+    }
     /* one wheel's tire_step on steady inputs, without a refresh and with one every tick */
     for (unsigned l = 0; l < 3U; l++) {
         double step[2];
