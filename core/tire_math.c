@@ -35,7 +35,8 @@
 #define TIRE_SQRT3 TIRE_R(1.7320508075688772935)
 
 /* The software tire_fma (tire_math.h) rounds in double exactly once per operation. */
-#if !TIRE_REAL_DOUBLE && !defined(__FP_FAST_FMAF) && defined(FLT_EVAL_METHOD) && (FLT_EVAL_METHOD != 0)
+#if !TIRE_REAL_DOUBLE && !defined(__SOFTFP__) && !defined(__FP_FAST_FMAF) && defined(FLT_EVAL_METHOD) && \
+    (FLT_EVAL_METHOD != 0)
 #error "tire_fma needs FLT_EVAL_METHOD 0 (no excess precision) or a hardware fma"
 #endif
 

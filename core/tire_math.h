@@ -67,19 +67,23 @@ static inline tire_real_t tire_clamp(tire_real_t x, tire_real_t lo, tire_real_t 
     return r;
 }
 
-/* a b + c rounded once (IEEE-754 fusedMultiplyAdd), the same bits on every
- * target, so that the firmware and a host build of the core agree (the
- * golden CAN frames, docs/design.md "Numbers"). Float: the FPU's VFMA where
- * the compiler has a hardware fma (__FP_FAST_FMAF: the Cortex-M4F), else in
- * double: a b is exact there (24 + 24 bits), and the sum's rounding to double
- * then to float is a double rounding only when the double lands exactly on a
- * float tie (mantissa bits 28..0 = 1 0...0) while the exact sum is not there
- * (two-sum error e != 0); one double ulp towards e breaks the false tie.
- * Exact for normal float results (the kernel sums and the e^-t below have no
- * others). Needs double arithmetic without excess precision (FLT_EVAL_METHOD
- * 0: SSE2, AArch64, soft float). Double build: the unfused a b + c (the
- * reference; no bit comparison with a target depends on it). */
-#if TIRE_REAL_DOUBLE
+/* a b + c rounded once (IEEE-754 fusedMultiplyAdd), the same bits on the
+ * Cortex-M4F and on a host, so that the firmware, a host build of the core
+ * and the Linux node agree (the golden CAN frames, docs/design.md
+ * "Numbers"). Float: the FPU's VFMA where the compiler has a hardware fma
+ * (__FP_FAST_FMAF: the Cortex-M4F), else in double: a b is exact there (24 +
+ * 24 bits), and the sum's rounding to double then to float is a double
+ * rounding only when the double lands exactly on a float tie (mantissa bits
+ * 28..0 = 1 0...0) while the exact sum is not there (two-sum error e != 0);
+ * one double ulp towards e breaks the false tie. Exact for normal float
+ * results (the sums of the core have no others). Needs double arithmetic
+ * without excess precision (FLT_EVAL_METHOD 0: SSE2, AArch64). A target
+ * without an FPU (__SOFTFP__: the Cortex-M3 and M0 builds) takes the
+ * unfused a b + c, which there is no cheaper and 20-50 % dearer emulated in
+ * double; its float results differ from the M4F's in the last bits (no
+ * frame comparison depends on them: those targets run the fixed-point
+ * link). Double build: the unfused a b + c as well (the reference). */
+#if TIRE_REAL_DOUBLE || defined(__SOFTFP__)
 static inline tire_real_t tire_fma(tire_real_t a, tire_real_t b, tire_real_t c)
 {
     return (a * b) + c;

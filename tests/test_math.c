@@ -203,13 +203,13 @@ static void test_sincos(void)
  * side: a double rounding would give the even neighbour both times), and
  * products of 12-bit mantissas (exact in 24 bits) with addends whose exact sum
  * fits a double, where the correctly rounded result is the double sum
- * rounded once. Double: the unfused a b + c of the reference build. */
+ * rounded once. Double, and float without an FPU: the unfused a b + c. */
 static void test_fma(void)
 {
     const tire_real_t a = TIRE_R(1.0) + TIRE_R(2.44140625e-4); /* 1 + 2^-12 */
     const tire_real_t tiny = TIRE_R(8.673617379884035e-19);   /* 2^-60 */
-#if TIRE_REAL_DOUBLE
-    TH_NEAR(tire_fma(a, a, tiny), (double)a * (double)a + (double)tiny, 0.0);
+#if TIRE_REAL_DOUBLE || defined(__SOFTFP__)
+    TH_NEAR(tire_fma(a, a, tiny), (double)((a * a) + tiny), 0.0);
     TH_NEAR(tire_fma(TIRE_R(3.0), TIRE_R(5.0), TIRE_R(-2.0)), 13.0, 0.0);
 #else
     const double up = 1.0 + ldexp(1.0, -11) + ldexp(1.0, -23);
