@@ -96,9 +96,11 @@ tire_real_t tire_lssvm_kernel_sum(const tire_lssvm_t *model, const tire_real_t u
                                   tire_real_t sum[TIRE_LSSVM_OUT])
 {
     /* The sums in locals (registers); the minimum of t only until some t <=
-     * far_t is seen (then the blend weight is 1 whatever the minimum), and two
-     * support vectors per iteration after that. Each sum adds its terms in
-     * the order j = 0, 1, ..., as the plain loop does. */
+     * far_t is seen (then the blend weight is 1 whatever the minimum), and
+     * four support vectors per iteration after that, written out (as a loop
+     * over the four, GCC -O2 kept it rolled: 3 753 instructions per
+     * evaluation on the M4F against 3 410). Each sum adds its terms in the
+     * order j = 0, 1, ..., as the plain loop does. */
     const tire_real_t far = model->far_t;
     const tire_real_t *sv = model->sv;
     const tire_real_t *alpha = model->alpha;
@@ -128,8 +130,8 @@ tire_real_t tire_lssvm_kernel_sum(const tire_lssvm_t *model, const tire_real_t u
         tire_real_t k3 = TIRE_R(0.0);
         (void)kernel_of(row, u, &k);
         (void)kernel_of(&row[TIRE_LSSVM_IN], u, &k1);
-        (void)kernel_of(&row[2U * TIRE_LSSVM_IN], u, &k2);
-        (void)kernel_of(&row[3U * TIRE_LSSVM_IN], u, &k3);
+        (void)kernel_of(&row[(size_t)2U * TIRE_LSSVM_IN], u, &k2);
+        (void)kernel_of(&row[(size_t)3U * TIRE_LSSVM_IN], u, &k3);
         s0 = tire_fma(k, a[0], s0);
         s1 = tire_fma(k, a[1], s1);
         s2 = tire_fma(k, a[2], s2);

@@ -81,9 +81,9 @@ typedef struct {
 } tire_lssvm_t;
 
 /* The kernel sums of the float map, sum[o] += sum_j alpha_jo exp(-|u -
- * u_j|^2) for u in kernel units, j in order: the unrolled loop the map uses
- * and the plain reference loop beside it (the same result to the bit,
- * tests/test_lssvm.c). Both return a t_min: the reference min_j |u - u_j|^2;
+ * u_j|^2) for u in kernel units, j in order, each term added by a fused
+ * multiply-add (tire_fma): the unrolled loop the map uses and the plain
+ * reference loop beside it (the same result to the bit, tests/test_lssvm.c). Both return a t_min: the reference min_j |u - u_j|^2;
  * the unrolled loop the same, unless some |u - u_j|^2 <= far_t, where it
  * stops looking and returns a value <= far_t. Internal, for the tests. */
 tire_real_t tire_lssvm_kernel_sum(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN],
