@@ -34,12 +34,6 @@
 #define TIRE_TAN_PI12 TIRE_R(0.26794919243112270647)
 #define TIRE_SQRT3 TIRE_R(1.7320508075688772935)
 
-/* The software tire_fma (tire_math.h) rounds in double exactly once per operation. */
-#if !TIRE_REAL_DOUBLE && !defined(__SOFTFP__) && !defined(__FP_FAST_FMAF) && defined(FLT_EVAL_METHOD) && \
-    (FLT_EVAL_METHOD != 0)
-#error "tire_fma needs FLT_EVAL_METHOD 0 (no excess precision) or a hardware fma"
-#endif
-
 /* cppcheck-suppress misra-c2012-2.3 ; deviation D5: a C99 static assert is an unused type */
 typedef char tire_assert_bits_size[(sizeof(tire_real_t) == sizeof(tire_bits_t)) ? 1 : -1];
 

@@ -8,6 +8,8 @@
 #ifndef TIRE_MATH_H
 #define TIRE_MATH_H
 
+#include <float.h>
+
 #include "tire.h"
 
 #define TIRE_PI TIRE_R(3.14159265358979323846)
@@ -80,20 +82,25 @@ static inline tire_real_t tire_clamp(tire_real_t x, tire_real_t lo, tire_real_t 
  * without excess precision (FLT_EVAL_METHOD 0: SSE2, AArch64). A target
  * without an FPU (__SOFTFP__: the Cortex-M3 and M0 builds) takes the
  * unfused a b + c, which there is no cheaper and 20-50 % dearer emulated in
- * double; its float results differ from the M4F's in the last bits (no
- * frame comparison depends on them: those targets run the fixed-point
- * link). Double build: the unfused a b + c as well (the reference). */
-#if TIRE_REAL_DOUBLE || defined(__SOFTFP__)
+ * double; so does a host with excess precision (x87, -m32), whose float
+ * arithmetic differs from the M4F's anyway. Their float results differ from
+ * the M4F's in the last bits (no frame comparison depends on them: the M3
+ * and M0 run the fixed-point link). Double build: the unfused a b + c as
+ * well (the reference). TIRE_FMA_FUSED says which one a build has. */
+#if TIRE_REAL_DOUBLE || defined(__SOFTFP__) || (defined(FLT_EVAL_METHOD) && (FLT_EVAL_METHOD != 0))
+#define TIRE_FMA_FUSED 0
 static inline tire_real_t tire_fma(tire_real_t a, tire_real_t b, tire_real_t c)
 {
     return (a * b) + c;
 }
 #elif defined(__FP_FAST_FMAF)
+#define TIRE_FMA_FUSED 1
 static inline tire_real_t tire_fma(tire_real_t a, tire_real_t b, tire_real_t c)
 {
     return __builtin_fmaf(a, b, c);
 }
 #else
+#define TIRE_FMA_FUSED 1
 /* cppcheck-suppress misra-c2012-19.2 ; deviation D4: bit access to a real */
 typedef union {
     double real;

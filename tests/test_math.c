@@ -198,20 +198,18 @@ static void test_sincos(void)
     report("cos*", worst_cos, "abs", -7.0, 7.0, BOUND(1.5e-7, 5e-16));
 }
 
-/* tire_fma rounds once. Float: the cases where the double sum of the
- * software path lands on a float tie (1 + 2^-11 + 2^-24 and a 2^-60 either
- * side: a double rounding would give the even neighbour both times), and
- * products of 12-bit mantissas (exact in 24 bits) with addends whose exact sum
- * fits a double, where the correctly rounded result is the double sum
- * rounded once. Double, and float without an FPU: the unfused a b + c. */
+/* tire_fma rounds once where the build fuses (TIRE_FMA_FUSED): the cases
+ * where the double sum of the software path lands on a float tie (1 + 2^-11
+ * + 2^-24 and a 2^-60 either side: a double rounding would give the even
+ * neighbour both times), and products of 12-bit mantissas (exact in 24 bits)
+ * with addends whose exact sum fits a double, where the correctly rounded
+ * result is the double sum rounded once. Unfused builds (double, no FPU,
+ * x87): a b + c, on values exact in any precision. */
 static void test_fma(void)
 {
+#if TIRE_FMA_FUSED
     const tire_real_t a = TIRE_R(1.0) + TIRE_R(2.44140625e-4); /* 1 + 2^-12 */
     const tire_real_t tiny = TIRE_R(8.673617379884035e-19);   /* 2^-60 */
-#if TIRE_REAL_DOUBLE || defined(__SOFTFP__)
-    TH_NEAR(tire_fma(a, a, tiny), (double)((a * a) + tiny), 0.0);
-    TH_NEAR(tire_fma(TIRE_R(3.0), TIRE_R(5.0), TIRE_R(-2.0)), 13.0, 0.0);
-#else
     const double up = 1.0 + ldexp(1.0, -11) + ldexp(1.0, -23);
     const double down = 1.0 + ldexp(1.0, -11);
     TH_NEAR(tire_fma(a, a, tiny), up, 0.0);
@@ -235,6 +233,9 @@ static void test_fma(void)
         wrong += ((got < want) || (got > want)) ? 1U : 0U;
     }
     TH_CHECK(wrong == 0U);
+#else
+    TH_NEAR(tire_fma(TIRE_R(3.0), TIRE_R(5.0), TIRE_R(-2.0)), 13.0, 0.0);
+    TH_NEAR(tire_fma(TIRE_R(0.5), TIRE_R(-0.25), TIRE_R(1.0)), 0.875, 0.0);
 #endif
 }
 
