@@ -89,18 +89,20 @@ static inline tire_real_t tire_clamp(tire_real_t x, tire_real_t lo, tire_real_t 
  * well (the reference). TIRE_FMA_FUSED says which one a build has. */
 #if TIRE_REAL_DOUBLE || defined(__SOFTFP__) || (defined(FLT_EVAL_METHOD) && (FLT_EVAL_METHOD != 0))
 #define TIRE_FMA_FUSED 0
+#else
+#define TIRE_FMA_FUSED 1
+#endif
+#if !TIRE_FMA_FUSED
 static inline tire_real_t tire_fma(tire_real_t a, tire_real_t b, tire_real_t c)
 {
     return (a * b) + c;
 }
 #elif defined(__FP_FAST_FMAF)
-#define TIRE_FMA_FUSED 1
 static inline tire_real_t tire_fma(tire_real_t a, tire_real_t b, tire_real_t c)
 {
     return __builtin_fmaf(a, b, c);
 }
 #else
-#define TIRE_FMA_FUSED 1
 /* cppcheck-suppress misra-c2012-19.2 ; deviation D4: bit access to a real */
 typedef union {
     double real;
