@@ -9,6 +9,8 @@
 #ifndef TIRE_MATH_H
 #define TIRE_MATH_H
 
+#include <float.h>
+
 #include "tire.h"
 
 #define TIRE_PI TIRE_R(3.14159265358979323846)
@@ -68,6 +70,62 @@ static inline tire_real_t tire_clamp(tire_real_t x, tire_real_t lo, tire_real_t 
     return r;
 }
 
+/* a b + c rounded once (IEEE-754 fusedMultiplyAdd), the same bits on the
+ * Cortex-M4F and on a host, so that the firmware, a host build of the core
+ * and the Linux node agree (the golden CAN frames, docs/design.md
+ * "Numbers"). Float: the FPU's VFMA where the compiler has a hardware fma
+ * (__FP_FAST_FMAF: the Cortex-M4F), else in double: a b is exact there (24 +
+ * 24 bits), and the sum's rounding to double then to float is a double
+ * rounding only when the double lands exactly on a float tie (mantissa bits
+ * 28..0 = 1 0...0) while the exact sum is not there (two-sum error e != 0);
+ * one double ulp towards e breaks the false tie. Exact for normal float
+ * results (the sums of the core have no others). Needs double arithmetic
+ * without excess precision (FLT_EVAL_METHOD 0: SSE2, AArch64). A target
+ * without an FPU (__SOFTFP__: the Cortex-M3 and M0 builds) takes the
+ * unfused a b + c, which there is no cheaper and 20-50 % dearer emulated in
+ * double; so does a host with excess precision (x87, -m32), whose float
+ * arithmetic differs from the M4F's anyway. Their float results differ from
+ * the M4F's in the last bits (no frame comparison depends on them: the M3
+ * and M0 run the fixed-point link). Double build: the unfused a b + c as
+ * well (the reference). TIRE_FMA_FUSED says which one a build has. */
+#if TIRE_REAL_DOUBLE || defined(__SOFTFP__) || (defined(FLT_EVAL_METHOD) && (FLT_EVAL_METHOD != 0))
+#define TIRE_FMA_FUSED 0
+#else
+#define TIRE_FMA_FUSED 1
+#endif
+#if !TIRE_FMA_FUSED
+static inline tire_real_t tire_fma(tire_real_t a, tire_real_t b, tire_real_t c)
+{
+    return (a * b) + c;
+}
+#elif defined(__FP_FAST_FMAF)
+static inline tire_real_t tire_fma(tire_real_t a, tire_real_t b, tire_real_t c)
+{
+    return __builtin_fmaf(a, b, c);
+}
+#else
+/* cppcheck-suppress misra-c2012-19.2 ; deviation D4: bit access to a real */
+typedef union {
+    double real;
+    uint64_t bits;
+} tire_double_bits_t;
+
+static inline tire_real_t tire_fma(tire_real_t a, tire_real_t b, tire_real_t c)
+{
+    const double p = (double)a * (double)b;
+    const double cd = (double)c;
+    tire_double_bits_t s; /* cppcheck-suppress misra-c2012-19.2 ; deviation D4 */
+    s.real = p + cd;
+    const double bv = s.real - p;
+    const double e = (p - (s.real - bv)) + (cd - bv); /* s + e = p + c exactly (Knuth's two-sum) */
+    if (((s.bits & 0x1FFFFFFFULL) == 0x10000000ULL) && ((e > 0.0) || (e < 0.0))) {
+        const bool away = (e > 0.0) == (s.real > 0.0); /* the exact sum lies further from zero */
+        s.bits = away ? (s.bits + 1U) : (s.bits - 1U);
+    }
+    return (tire_real_t)s.real;
+}
+#endif
+
 /* e^x; 0 below the underflow limit, the largest finite value above overflow. */
 tire_real_t tire_exp(tire_real_t x);
 
@@ -82,9 +140,10 @@ extern const uint32_t tire_exp2_neg64[64];
  * allowed: the kernel sums and the shear pass sums of squares and absolute
  * values). Inline for the kernel sums and the soil stresses, where it is
  * called most. Double: tire_exp(-t). Float: with n = round(64 t log2 e),
- * e^-t = 2^(-n/64) e^-x, x = t - n ln2 / 64 in [-ln2/128, ln2/128]; 2^(-n/64)
- * is the table entry n mod 64 with (n div 64) taken off its exponent, e^-x =
- * 1 - x + x^2/2 (truncation x^3/6 <= 2.6e-8 relative). The argument is
+ * e^-t = 2^(-n/64) e^x, x = n ln2 / 64 - t in [-ln2/128, ln2/128]; 2^(-n/64)
+ * is the table entry n mod 64 with (n div 64) taken off its exponent, e^x =
+ * 1 + (x + x^2/2) (truncation x^3/6 <= 2.6e-8 relative), both sums fused
+ * (tire_fma: 2 instructions on the M4F). The argument is
  * reduced as y = 64 t log2 e, whose rounding costs t 6e-8 relative: the
  * absolute error stays below 2.2e-8 (at t = 1), no larger than that of the t
  * the callers compute (docs/design.md "Math functions" has the measured error). */
@@ -99,14 +158,14 @@ static inline tire_real_t tire_exp_neg_nonneg(tire_real_t t)
         /* 1.5 * 2^23 + y puts round(y) (< 2^15 here) into the low mantissa bits */
         const tire_real_t m = y + TIRE_R(12582912.0);
         const tire_real_t n = m - TIRE_R(12582912.0); /* round(y), exactly */
-        const tire_real_t x = (y - n) * TIRE_R(0.010830424696249146); /* ln2 / 64 */
+        const tire_real_t x = (n - y) * TIRE_R(0.010830424696249146); /* -(t - n ln2 / 64) */
         tire_real_bits_t u; /* cppcheck-suppress misra-c2012-19.2 ; deviation D4 */
         u.real = m;
         /* (m's bits) << 17 is round(y) << 17: the bits of 1.5 * 2^23 shift out */
         const uint32_t n_bits = u.bits;
         u.bits = tire_exp2_neg64[n_bits & 63U] - (n_bits << 17U);
-        const tire_real_t p = x * ((TIRE_R(0.5) * x) - TIRE_R(1.0));
-        result = u.real + (u.real * p);
+        const tire_real_t p = tire_fma(TIRE_R(0.5) * x, x, x); /* e^x - 1 to x^2 / 2 */
+        result = tire_fma(u.real, p, u.real);
     }
     return result;
 #endif
@@ -137,11 +196,11 @@ static inline tire_real_t tire_atanh_series(tire_real_t t2)
 static inline tire_real_t tire_atanh_series(tire_real_t t2)
 {
     tire_real_t s = tire_inv_int[11];
-    s = tire_inv_int[9] + (t2 * s);
-    s = tire_inv_int[7] + (t2 * s);
-    s = tire_inv_int[5] + (t2 * s);
-    s = tire_inv_int[3] + (t2 * s);
-    return TIRE_R(1.0) + (t2 * s);
+    s = tire_fma(t2, s, tire_inv_int[9]);
+    s = tire_fma(t2, s, tire_inv_int[7]);
+    s = tire_fma(t2, s, tire_inv_int[5]);
+    s = tire_fma(t2, s, tire_inv_int[3]);
+    return tire_fma(t2, s, TIRE_R(1.0));
 }
 #endif
 
@@ -163,7 +222,7 @@ static inline tire_real_t tire_log_normal(tire_real_t x)
         e += 1;
     }
     const tire_real_t t = (m - TIRE_R(1.0)) / (m + TIRE_R(1.0));
-    return ((tire_real_t)e * TIRE_LN2) + (TIRE_R(2.0) * t * tire_atanh_series(t * t));
+    return tire_fma((tire_real_t)e, TIRE_LN2, TIRE_R(2.0) * t * tire_atanh_series(t * t));
 }
 
 /* Natural logarithm; x <= 0 gives the most negative finite value. */
@@ -205,28 +264,30 @@ static inline tire_real_t tire_vers_series(tire_real_t r)
     return r2 * p * TIRE_R(0.5);
 }
 #else
-/* Float: the series written out with the coefficients 1/i! as constants (no
- * loop, no table loads). sin to r^9: the first term left out is
- * (pi/4)^11 / 11! = 1.8e-9, 1 - cos to r^10: (pi/4)^12 / 12! = 1.2e-10, both
- * far under float's 2^-24 = 6.0e-8 (tests/test_math.c measures the result). */
+/* Float: polynomials written out (no loop, no table loads), one term shorter
+ * than the Taylor series of the same accuracy: near-minimax in relative
+ * error on [0, pi/4] (iteratively reweighted least squares on Chebyshev
+ * nodes; both functions are odd / even, so the fit holds on [-pi/4, pi/4]).
+ * sin r = r - r^3 P(r^2), P of degree 2 (fit error 3e-9; the Taylor series
+ * needs degree 3), 1 - cos r = r^2 V(r^2), V of degree 3 (fit error 9e-10;
+ * Taylor: degree 4). In float the rounding dominates: 7.0e-8 and 1.4e-7
+ * relative at most, as with the Taylor series (tests/test_math.c measures). */
 static inline tire_real_t tire_sin_series(tire_real_t r)
 {
     const tire_real_t r2 = r * r;
-    tire_real_t p = TIRE_R(2.75573192239858907e-6);   /* 1/9! */
-    p = TIRE_R(1.98412698412698413e-4) - (r2 * p);    /* 1/7! */
-    p = TIRE_R(8.33333333333333333e-3) - (r2 * p);    /* 1/5! */
-    p = TIRE_R(0.166666666666666667) - (r2 * p);      /* 1/3! */
+    tire_real_t p = TIRE_R(1.951522927691792e-4);
+    p = TIRE_R(8.332160287257325e-3) - (r2 * p);
+    p = TIRE_R(0.16666654600072692) - (r2 * p);
     return r - ((r * r2) * p);
 }
 
 static inline tire_real_t tire_vers_series(tire_real_t r)
 {
     const tire_real_t r2 = r * r;
-    tire_real_t p = TIRE_R(2.75573192239858907e-7);   /* 1/10! */
-    p = TIRE_R(2.48015873015873016e-5) - (r2 * p);    /* 1/8! */
-    p = TIRE_R(1.38888888888888889e-3) - (r2 * p);    /* 1/6! */
-    p = TIRE_R(4.16666666666666667e-2) - (r2 * p);    /* 1/4! */
-    p = TIRE_R(0.5) - (r2 * p);
+    tire_real_t p = TIRE_R(2.4488755328408787e-5);
+    p = TIRE_R(1.3887854488995877e-3) - (r2 * p);
+    p = TIRE_R(4.1666658576888206e-2) - (r2 * p);
+    p = TIRE_R(0.500000000252911) - (r2 * p);
     return r2 * p;
 }
 #endif
@@ -236,7 +297,7 @@ static inline tire_real_t tire_vers_series(tire_real_t r)
  * pi/4] straight from the series, beyond it through tire_sincos. */
 static inline void tire_sin_vers(tire_real_t x, tire_real_t *sin_x, tire_real_t *vers_x)
 {
-    if ((x <= TIRE_PIO4) && (x >= -TIRE_PIO4)) {
+    if (tire_fabs(x) <= TIRE_PIO4) {
         *sin_x = tire_sin_series(x);
         *vers_x = tire_vers_series(x);
     } else {

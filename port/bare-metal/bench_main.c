@@ -50,6 +50,12 @@ static void spin(uint32_t n)
 
 static fw_state_t fw;
 
+/* The firmware's window on the golden scenario (GOLDEN_ROWS: 600 ticks of
+ * input): ticks 1 .. 249 before it (placement, the 250 ms address claim),
+ * then ticks 250 .. 549. */
+#define FW_WARMUP_TICKS 249U
+#define FW_MEASURED_TICKS 300U
+
 static double per_call(uint64_t c, uint32_t calls, double instr_per_count)
 {
     return (double)c * instr_per_count / (double)calls;
@@ -195,6 +201,35 @@ int main(void)
     printf("bench: instructions per call, between refreshes: lssvm value %.0f, lssvm_q value %.0f, terrain forces %.0f, "
            "lu solve %.0f; lu factor %.0f\n",
            eval_f[0], eval_q[0], soil[0], lu_solve, lu_factor);
+    /* the CAN work of a frame (core/tire_can.c): TireForces packed, the
+     * same frame unpacked with its end-to-end checks, the CRC-8 alone */
+    {
+        tire_can_ids_t ids;
+        tire_can_ids_default(&ids);
+        const tire_real_t forces[3] = {TIRE_R(812.0), TIRE_R(4125.0), TIRE_R(-340.0)};
+        uint8_t data[TIRE_CAN_DLC];
+        t0 = counts();
+        for (uint32_t k = 0; k < 200U; k++) {
+            tire_can_pack(&ids, TIRE_MSG_FORCES, k % 4U, (uint8_t)(k & 0x0FU), 0xFU, forces, NULL, data, NULL);
+        }
+        const double pack = per_call(counts() - t0, 200U, instr_per_count);
+        tire_real_t values[TIRE_CAN_SIGNALS_MAX];
+        tire_sig_state_t states[TIRE_CAN_SIGNALS_MAX];
+        t0 = counts();
+        for (uint32_t k = 0; k < 200U; k++) {
+            tire_e2e_rx_t e2e = {false, 0U};
+            (void)tire_can_unpack(&ids, TIRE_MSG_FORCES, 3U, data, TIRE_CAN_DLC, &e2e, values, states);
+        }
+        const double unpack = per_call(counts() - t0, 200U, instr_per_count);
+        uint8_t covered[9] = {0U}; /* what a frame's CRC covers: the data ID and payload bytes 1-7 */
+        t0 = counts();
+        for (uint32_t k = 0; k < 200U; k++) {
+            covered[2] = (uint8_t)k;
+            (void)tire_crc8(covered, sizeof covered); /* in another unit: not optimised away */
+        }
+        const double crc8 = per_call(counts() - t0, 200U, instr_per_count);
+        printf("bench: CAN per frame: pack %.0f, unpack %.0f, CRC %.0f of each\n", pack, unpack, crc8);
+    }
     /* one wheel's tire_step on steady inputs, without a refresh and with one every tick */
     for (unsigned l = 0; l < 3U; l++) {
         double step[2];
@@ -237,35 +272,38 @@ int main(void)
                    runs[p].tick_ms, runs[p].what, mean, worst);
         }
     }
-    /* whole firmware ticks, 4 wheels, on the golden scenario; the mean by
-     * tick number mod 10 shows where the 10 ms CAN frames land */
+    /* whole firmware ticks, 4 wheels, on the golden scenario in its steady
+     * state: from the first output tick (tick 250, when the J1939 address
+     * claim stands) for 300 ticks (30 output cycles, 3 status cycles), within
+     * the scenario's 600 ticks of input. The mean by tick number mod 10 shows
+     * where the 10 ms CAN frames land: outputs at 0, input frames at 1. */
     static const fw_link_t links[3] = {FW_LINK_BASELINE, FW_LINK_LSSVM, FW_LINK_LSSVM_Q};
     for (unsigned l = 0; l < 3U; l++) {
         mock_can_reset("tx");
         (void)fw_init(&fw, links[l]);
-        for (unsigned k = 0; k < 50U; k++) { /* warm-up: wheels placed, inputs flowing */
+        for (unsigned k = 0; k < FW_WARMUP_TICKS; k++) { /* wheels placed, inputs flowing, address claimed */
             mock_can_tick();
             fw_tick(&fw);
         }
         uint64_t total = 0U;
         uint64_t worst = 0U;
         uint64_t by_phase[10] = {0U};
-        for (unsigned k = 0; k < 400U; k++) {
+        for (unsigned k = 0; k < FW_MEASURED_TICKS; k++) {
             mock_can_tick();
             t0 = counts();
             fw_tick(&fw);
             const uint64_t c = counts() - t0;
             total += c;
             worst = (c > worst) ? c : worst;
-            by_phase[k % 10U] += c;
+            by_phase[(FW_WARMUP_TICKS + 1U + k) % 10U] += c; /* by the node's tick number */
         }
         printf("bench: instructions per tick, %u wheels, %s link: %.0f\n", (unsigned)FW_WHEELS, link_names[l],
-               per_call(total, 400U, instr_per_count));
+               per_call(total, FW_MEASURED_TICKS, instr_per_count));
         printf("bench: worst tick, %u wheels, %s link: %.0f\n", (unsigned)FW_WHEELS, link_names[l],
                per_call(worst, 1U, instr_per_count));
         printf("bench: tick by phase in the 10 ms frame cycle, %u wheels, %s link:", (unsigned)FW_WHEELS, link_names[l]);
         for (unsigned k = 0; k < 10U; k++) {
-            printf(" %.0f", per_call(by_phase[k], 40U, instr_per_count));
+            printf(" %.0f", per_call(by_phase[k], FW_MEASURED_TICKS / 10U, instr_per_count));
         }
         printf("\n");
     }
