@@ -146,10 +146,10 @@ $(BUILD)/target/test-core-m4.elf: $(TARGET_TEST_SRC) $(BM)/mps2_an386.ld
 	    -T $(CURDIR)/$(BM)/mps2_an386.ld --specs=rdimon.specs -Wl,--gc-sections -lm -o $(CURDIR)/$@
 $(BUILD)/target/golden-m4.elf: $(FW_SRC) $(BM)/golden_main.c $(BM)/port_mps2.c $(BUILD)/target/golden_scenario.h
 	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(FW_SRC) $(BM)/golden_main.c $(BM)/port_mps2.c $(TARGET_LDFLAGS) -o $@
-$(BUILD)/target/bench-m4.elf: $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h
-	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(FW_INC) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(TARGET_LDFLAGS) -o $@
-$(BUILD)/target/bench-m3.elf: $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h
-	$(ARM_CC) $(M3_FLAGS) $(TARGET_CFLAGS) $(FW_INC) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BM)/port_free.c $(TARGET_LDFLAGS) -o $@
+$(BUILD)/target/bench-m4.elf: $(FW_SRC) $(BM)/bench_main.c $(BM)/bench_clock.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h
+	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(FW_INC) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BM)/bench_clock.c $(BM)/port_free.c $(TARGET_LDFLAGS) -o $@
+$(BUILD)/target/bench-m3.elf: $(FW_SRC) $(BM)/bench_main.c $(BM)/bench_clock.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h
+	$(ARM_CC) $(M3_FLAGS) $(TARGET_CFLAGS) $(FW_INC) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BM)/bench_clock.c $(BM)/port_free.c $(TARGET_LDFLAGS) -o $@
 # The host build also prints the frames the peer plays (MOCK_CAN_LOG_RX): the
 # input of the same scenario through tirenode --replay (tests/target/run_target.sh).
 $(BUILD)/target/golden-host: $(FW_SRC:$(BM)/startup.c=) $(BM)/golden_main.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h
@@ -167,14 +167,14 @@ M0_HEADERS := $(wildcard core/*.h tests/*.h)
 $(BUILD)/target/test-fixed-m0.elf: $(CORE_SRC) $(GEN_SRC) $(FIXED_TEST_SRC) $(BM)/startup_m0.c $(BM)/nrf51.ld $(M0_HEADERS)
 	@mkdir -p $(dir $@)
 	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(TARGET_TEST_INC) -DTIRE_REAL_DOUBLE=1 -DTESTS_FIXED_ONLY=1 $(filter %.c,$^) $(M0_LDFLAGS) -lm -o $@
-$(BUILD)/target/bench-m0.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $(BM)/startup_m0.c $(BM)/nrf51.ld $(M0_HEADERS)
+$(BUILD)/target/bench-m0.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $(BM)/bench_clock.c $(BM)/startup_m0.c $(BM)/nrf51.ld $(M0_HEADERS)
 	@mkdir -p $(dir $@)
 	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(filter %.c,$^) $(M0_LDFLAGS) -o $@
 # The same benchmark on the M3 (soft float, long multiply, divide) and the
 # M4F, for comparison: make bench-fixed.
-$(BUILD)/target/bench-fixed-m3.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $(BM)/startup.c $(M0_HEADERS)
+$(BUILD)/target/bench-fixed-m3.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $(BM)/bench_clock.c $(BM)/startup.c $(M0_HEADERS)
 	$(ARM_CC) $(M3_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
-$(BUILD)/target/bench-fixed-m4.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $(BM)/startup.c $(M0_HEADERS)
+$(BUILD)/target/bench-fixed-m4.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $(BM)/bench_clock.c $(BM)/startup.c $(M0_HEADERS)
 	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
 $(BUILD)/test-fixed-f64: $(FIXED_TEST_SRC) $(BUILD)/libtire-f64.a $(M0_HEADERS)
 	$(CC) $(WARNINGS) $(OPT) $(INC_tests) $(CFLAGS) $(f64_DEF) -DTESTS_FIXED_ONLY=1 $(filter %.c %.a,$^) -lm -o $@

@@ -18,35 +18,7 @@
 #include "tire_linsolve.h"
 #include "tire_math.h"
 #include "golden_scenario.h"
-
-#define SYST_CSR (*(volatile uint32_t *)0xE000E010UL)
-#define SYST_RVR (*(volatile uint32_t *)0xE000E014UL)
-#define SYST_CVR (*(volatile uint32_t *)0xE000E018UL)
-
-static volatile uint32_t wraps;
-void SysTick_Handler(void);
-void SysTick_Handler(void)
-{
-    wraps++;
-}
-
-/* SysTick counts since start (24-bit down-counter plus wraps). */
-static uint64_t counts(void)
-{
-    uint32_t w;
-    uint32_t v;
-    do {
-        w = wraps;
-        v = SYST_CVR;
-    } while (w != wraps);
-    return ((uint64_t)w * 0x1000000ULL) + (0xFFFFFFUL - v);
-}
-
-/* 2 instructions an iteration: subs, bne. */
-static void spin(uint32_t n)
-{
-    __asm volatile("1: subs %0, %0, #1\n bne 1b" : "+r"(n) : : "cc");
-}
+#include "bench_clock.h"
 
 static fw_state_t fw;
 
@@ -108,12 +80,12 @@ static void core_ticks(unsigned l, unsigned tick_ms, tire_real_t refresh_s, doub
             in[r->wheel].load_n = (tire_real_t)r->load;
             in[r->wheel].pressure_kpa = (tire_real_t)r->pressure;
         }
-        const uint64_t t0 = counts();
+        const uint64_t t0 = bench_clock_counts();
         for (unsigned w = 0; w < 4U; w++) {
             tire_output_t o;
             (void)tire_step(&core_models[w], &in[w], &o);
         }
-        const uint64_t c = counts() - t0;
+        const uint64_t c = bench_clock_counts() - t0;
         if (now_ms > 50U) {
             total += c;
             worst = (c > worst) ? c : worst;
@@ -126,16 +98,11 @@ static void core_ticks(unsigned l, unsigned tick_ms, tire_real_t refresh_s, doub
 
 int main(void)
 {
-    SYST_RVR = 0xFFFFFFUL;
-    SYST_CVR = 0U;
-    SYST_CSR = 0x7U;
-    while (SYST_CVR == 0U) { /* the first reload happens on the first SysTick clock */
-    }
-    uint64_t t0 = counts();
-    spin(2000000U);
-    const uint64_t cal = counts() - t0;
-    const double instr_per_count = 4000000.0 / (double)cal;
-    printf("bench: calibration: 4000000 instructions = %lu SysTick counts\n", (unsigned long)cal);
+    const uint64_t cal = bench_clock_start();
+    const double instr_per_count = (double)BENCH_CLOCK_CALIBRATION_INSTRUCTIONS / (double)cal;
+    printf("bench: calibration: %lu instructions = %lu SysTick counts\n",
+           (unsigned long)BENCH_CLOCK_CALIBRATION_INSTRUCTIONS, (unsigned long)cal);
+    uint64_t t0;
 
     /* the SD map alone: LSSVM float and fixed, value + Jacobian and value only */
     tire_real_t x[7] = {TIRE_R(0.001), TIRE_R(0.015), TIRE_R(-0.01), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(140.0)};
@@ -148,18 +115,18 @@ int main(void)
     double eval_f[2];
     double eval_q[2];
     for (unsigned with_jac = 0; with_jac < 2U; with_jac++) {
-        t0 = counts();
+        t0 = bench_clock_counts();
         for (uint32_t k = 0; k < 200U; k++) {
             x[0] = TIRE_R(0.001) + (TIRE_R(1e-6) * (tire_real_t)k);
             (void)tire_lssvm_eval(&tire_lssvm_default, x, y, (with_jac != 0U) ? jac : NULL, &st);
         }
-        eval_f[with_jac] = per_call(counts() - t0, 200U, instr_per_count);
-        t0 = counts();
+        eval_f[with_jac] = per_call(bench_clock_counts() - t0, 200U, instr_per_count);
+        t0 = bench_clock_counts();
         for (uint32_t k = 0; k < 200U; k++) {
             xq[0] = 16777 + (int32_t)k;
             (void)tire_lssvm_eval_q(&tire_lssvm_default, xq, yq, (with_jac != 0U) ? jq : NULL, &st);
         }
-        eval_q[with_jac] = per_call(counts() - t0, 200U, instr_per_count);
+        eval_q[with_jac] = per_call(bench_clock_counts() - t0, 200U, instr_per_count);
     }
     /* the soil quadrature alone, forces only and with the partials a refresh needs */
     tire_config_t cfg;
@@ -169,18 +136,18 @@ int main(void)
     tire_soil_consts(&cfg.wheel, &cfg.soil, &consts);
     double soil[2];
     for (unsigned partials = 0; partials < 2U; partials++) {
-        t0 = counts();
+        t0 = bench_clock_counts();
         for (uint32_t k = 0; k < 200U; k++) {
             tire_terrain_forces(&consts, TIRE_R(0.02) + (TIRE_R(1e-6) * (tire_real_t)k), TIRE_R(0.15), partials != 0U, &tf);
         }
-        soil[partials] = per_call(counts() - t0, 200U, instr_per_count);
+        soil[partials] = per_call(bench_clock_counts() - t0, 200U, instr_per_count);
     }
     /* the refresh's 5 x 5 factorisation (matrix fill included) and a step's solve */
     tire_real_t sm[5][5];
     uint8_t perm[5];
     tire_real_t bv[5] = {TIRE_R(0.0)};
     tire_real_t xv[5];
-    t0 = counts();
+    t0 = bench_clock_counts();
     for (uint32_t k = 0; k < 200U; k++) {
         for (uint32_t r = 0; r < 5U; r++) {
             for (uint32_t c = 0; c < 5U; c++) {
@@ -189,13 +156,13 @@ int main(void)
         }
         (void)tire_lu_factor(sm, perm);
     }
-    const double lu_factor = per_call(counts() - t0, 200U, instr_per_count);
-    t0 = counts();
+    const double lu_factor = per_call(bench_clock_counts() - t0, 200U, instr_per_count);
+    t0 = bench_clock_counts();
     for (uint32_t k = 0; k < 200U; k++) {
         bv[k % 5U] = (tire_real_t)k;
         tire_lu_solve(sm, perm, bv, xv);
     }
-    const double lu_solve = per_call(counts() - t0, 200U, instr_per_count);
+    const double lu_solve = per_call(bench_clock_counts() - t0, 200U, instr_per_count);
     printf("bench: instructions per call: lssvm_eval %.0f, lssvm_eval_q %.0f, terrain %.0f (%lu support vectors)\n",
            eval_f[1], eval_q[1], soil[1], (unsigned long)tire_lssvm_default.sv_count);
     printf("bench: instructions per call, between refreshes: lssvm value %.0f, lssvm_q value %.0f, terrain forces %.0f, "
@@ -208,26 +175,26 @@ int main(void)
         tire_can_ids_default(&ids);
         const tire_real_t forces[3] = {TIRE_R(812.0), TIRE_R(4125.0), TIRE_R(-340.0)};
         uint8_t data[TIRE_CAN_DLC];
-        t0 = counts();
+        t0 = bench_clock_counts();
         for (uint32_t k = 0; k < 200U; k++) {
             tire_can_pack(&ids, TIRE_MSG_FORCES, k % 4U, (uint8_t)(k & 0x0FU), 0xFU, forces, NULL, data, NULL);
         }
-        const double pack = per_call(counts() - t0, 200U, instr_per_count);
+        const double pack = per_call(bench_clock_counts() - t0, 200U, instr_per_count);
         tire_real_t values[TIRE_CAN_SIGNALS_MAX];
         tire_sig_state_t states[TIRE_CAN_SIGNALS_MAX];
-        t0 = counts();
+        t0 = bench_clock_counts();
         for (uint32_t k = 0; k < 200U; k++) {
             tire_e2e_rx_t e2e = {false, 0U};
             (void)tire_can_unpack(&ids, TIRE_MSG_FORCES, 3U, data, TIRE_CAN_DLC, &e2e, values, states);
         }
-        const double unpack = per_call(counts() - t0, 200U, instr_per_count);
+        const double unpack = per_call(bench_clock_counts() - t0, 200U, instr_per_count);
         uint8_t covered[9] = {0U}; /* what a frame's CRC covers: the data ID and payload bytes 1-7 */
-        t0 = counts();
+        t0 = bench_clock_counts();
         for (uint32_t k = 0; k < 200U; k++) {
             covered[2] = (uint8_t)k;
             (void)tire_crc8(covered, sizeof covered); /* in another unit: not optimised away */
         }
-        const double crc8 = per_call(counts() - t0, 200U, instr_per_count);
+        const double crc8 = per_call(bench_clock_counts() - t0, 200U, instr_per_count);
         printf("bench: CAN per frame: pack %.0f, unpack %.0f, CRC %.0f of each\n", pack, unpack, crc8);
     }
     /* one wheel's tire_step on steady inputs, without a refresh and with one every tick */
@@ -246,11 +213,11 @@ int main(void)
             for (unsigned k = 0; k < 20U; k++) {
                 (void)tire_step(&m1, &in1, &o1);
             }
-            t0 = counts();
+            t0 = bench_clock_counts();
             for (unsigned k = 0; k < 100U; k++) {
                 (void)tire_step(&m1, &in1, &o1);
             }
-            step[every] = per_call(counts() - t0, 100U, instr_per_count);
+            step[every] = per_call(bench_clock_counts() - t0, 100U, instr_per_count);
         }
         printf("bench: tire_step, 1 wheel, %s link: without refresh %.0f, with refresh %.0f\n", link_names[l], step[0],
                step[1]);
@@ -290,9 +257,9 @@ int main(void)
         uint64_t by_phase[10] = {0U};
         for (unsigned k = 0; k < FW_MEASURED_TICKS; k++) {
             mock_can_tick();
-            t0 = counts();
+            t0 = bench_clock_counts();
             fw_tick(&fw);
-            const uint64_t c = counts() - t0;
+            const uint64_t c = bench_clock_counts() - t0;
             total += c;
             worst = (c > worst) ? c : worst;
             by_phase[(FW_WARMUP_TICKS + 1U + k) % 10U] += c; /* by the node's tick number */
