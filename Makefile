@@ -163,7 +163,7 @@ M0_FLAGS := -mcpu=cortex-m0 -mthumb -mfloat-abi=soft
 M0_LDFLAGS := -T $(BM)/nrf51.ld --specs=rdimon.specs -Wl,--gc-sections
 FIXED_TEST_SRC := tests/main.c tests/harness.c tests/test_fixed.c tests/test_terrain_q.c
 # the images have no dependency files: the headers they read are listed
-M0_HEADERS := $(wildcard core/*.h tests/*.h)
+M0_HEADERS := $(wildcard core/*.h core/internal/*.h tests/*.h)
 $(BUILD)/target/test-fixed-m0.elf: $(CORE_SRC) $(GEN_SRC) $(FIXED_TEST_SRC) $(BM)/startup_m0.c $(BM)/nrf51.ld $(M0_HEADERS)
 	@mkdir -p $(dir $@)
 	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(TARGET_TEST_INC) -DTIRE_REAL_DOUBLE=1 -DTESTS_FIXED_ONLY=1 $(filter %.c,$^) $(M0_LDFLAGS) -lm -o $@

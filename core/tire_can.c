@@ -4,7 +4,7 @@
  */
 #include "tire_can.h"
 
-#include "tire_math.h"
+#include "internal/tire_math.h"
 
 /* Raw limits as uint32_t, the type of every raw value here (MISRA C:2012 10.x). */
 #define NA2 ((uint32_t)0xFF00U)  /* 2-byte "not available" (J1939-71) */

@@ -7,9 +7,9 @@
 
 #include <stddef.h>
 
-#include "tire_math.h"
-#include "tire_state.h"
-#include "tire_terrain.h"
+#include "internal/tire_math.h"
+#include "internal/tire_state.h"
+#include "internal/tire_terrain.h"
 
 /* Illinois (modified regula falsi) on h in [0, R]: F_gz grows like
  * h^(n + 1/2), so it brackets safely and converges in ~10 evaluations. */

@@ -6,8 +6,8 @@
 
 #include <stddef.h>
 
-#include "tire_fixed.h"
-#include "tire_math.h"
+#include "internal/tire_fixed.h"
+#include "internal/tire_math.h"
 
 /* Kernels with |u - u_j|^2 > 21.5 are below half a Q30 LSB (e^-21.5 2^30 =
  * 0.49): the integer path skips them, per dimension as soon as one

@@ -13,10 +13,10 @@
 
 #include <stddef.h>
 
-#include "tire_linsolve.h"
-#include "tire_math.h"
-#include "tire_state.h"
-#include "tire_terrain.h"
+#include "internal/tire_linsolve.h"
+#include "internal/tire_math.h"
+#include "internal/tire_state.h"
+#include "internal/tire_terrain.h"
 
 #define TIRE_MODEL_MAGIC 0x54495245UL /* "TIRE" */
 

@@ -3,9 +3,9 @@
  * tire_node.c - the portable tire-force node (tire_node.h).
  */
 #include "tire_node.h"
-#include "tire_node_internal.h"
+#include "internal/tire_node_internal.h"
 
-#include "tire_math.h"
+#include "internal/tire_math.h"
 
 #define NODE_MAGIC 0x4E4F4445UL   /* "NODE": set by tire_node_init */
 #define NO_AGE 0xFFFFFFFFUL

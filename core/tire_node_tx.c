@@ -7,7 +7,7 @@
  * model's step on the stack instead of under it (docs/design.md "Budgets").
  */
 #include "tire_node.h"
-#include "tire_node_internal.h"
+#include "internal/tire_node_internal.h"
 
 #define COUNTER_MAX 64255U /* largest valid 16-bit raw value (J1939-71) */
 #define TICKS_MOD 64256U   /* TicksMod64k wraps where the 16-bit signal would saturate */

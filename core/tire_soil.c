@@ -9,7 +9,7 @@
 
 #include <stddef.h>
 
-#include "tire_math.h"
+#include "internal/tire_math.h"
 
 #define DEG TIRE_R(0.017453292519943295) /* rad per degree */
 

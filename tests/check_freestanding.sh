@@ -15,7 +15,7 @@ result() { # name, status
 }
 
 # 1. Includes: the five freestanding headers and the core's own, nothing else.
-bad=$(grep -hoE '#include[[:space:]]*<[^>]+>' core/*.c core/*.h | sed 's/.*<\(.*\)>/\1/' | sort -u |
+bad=$(grep -hoE '#include[[:space:]]*<[^>]+>' core/*.c core/*.h core/internal/*.h | sed 's/.*<\(.*\)>/\1/' | sort -u |
       grep -vxE 'stdint.h|stddef.h|stdbool.h|float.h|limits.h' || true)
 [ -z "$bad" ] || echo "  core/ includes non-freestanding headers: $bad"
 test -z "$bad"; result "core: only <stdint.h> <stddef.h> <stdbool.h> <float.h> <limits.h>" $?

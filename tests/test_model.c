@@ -6,7 +6,7 @@
 #include "rig.h"
 #include "suites.h"
 #include "tire_lssvm.h"
-#include "tire_math.h"
+#include "internal/tire_math.h"
 #include "tire_reference.h"
 
 #include <math.h>

@@ -3,8 +3,8 @@
  * rigid-wheel scale check, edge cases of the contact arc, slip partials. */
 #include "harness.h"
 #include "suites.h"
-#include "tire_math.h"
-#include "tire_terrain.h"
+#include "internal/tire_math.h"
+#include "internal/tire_terrain.h"
 
 #include <math.h>
 #include <stdio.h>

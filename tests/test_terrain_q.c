@@ -6,9 +6,9 @@
 #include "checksum.h"
 #include "harness.h"
 #include "suites.h"
-#include "tire_math.h"
-#include "tire_terrain.h"
-#include "tire_terrain_q.h"
+#include "internal/tire_math.h"
+#include "internal/tire_terrain.h"
+#include "internal/tire_terrain_q.h"
 
 #include <float.h>
 #include <math.h>

@@ -14,9 +14,9 @@
 #include <stdint.h>
 #include <stdio.h>
 
-#include "tire_fixed.h"
+#include "internal/tire_fixed.h"
 #include "tire_lssvm.h"
-#include "tire_terrain_q.h"
+#include "internal/tire_terrain_q.h"
 
 #include "bench_clock.h"
 

@@ -14,9 +14,9 @@
 #include "mock_can.h"
 #include "tire_lssvm.h"
 #include "tire_port.h"
-#include "tire_terrain.h"
-#include "tire_linsolve.h"
-#include "tire_math.h"
+#include "internal/tire_terrain.h"
+#include "internal/tire_linsolve.h"
+#include "internal/tire_math.h"
 #include "golden_scenario.h"
 #include "bench_clock.h"
 

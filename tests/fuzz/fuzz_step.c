@@ -10,7 +10,7 @@
 
 #include "tire.h"
 #include "tire_lssvm.h"
-#include "tire_math.h"
+#include "internal/tire_math.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

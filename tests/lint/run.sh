@@ -55,7 +55,7 @@ while IFS= read -r hit; do
     elif grep -A1 -E "^Rule $rule " tests/lint/misra_rules.txt | head -1 | grep -q Mandatory; then
         bad="$bad\n  $hit (Mandatory rule)"
     fi
-done < <(grep -nE 'cppcheck-suppress' core/*.c core/*.h)
+done < <(grep -nE 'cppcheck-suppress' core/*.c core/*.h core/internal/*.h)
 [ -z "$bad" ] || printf '%b\n' "$bad"
 test -z "$bad"
 st=$?
