@@ -12,20 +12,27 @@ WARNINGS := -std=c99 -pedantic -Wall -Wextra -Wconversion -Wdouble-promotion -Wf
 OPT ?= -O2 -g
 # Include paths by layer: each folder sees only the layers it may depend on,
 # so a dependency that points outward does not compile (tests/check_layering.sh).
+# tools/ is one layer per program family: tools/lib (the shared host library)
+# sees the core alone, each family sees the core and tools/lib.
 INC_core := -Icore
 INC_gen := -Icore
-INC_tools := -Icore -Igen -Itools
-INC_port := -Icore -Itools
-INC_tests := -Icore -Igen -Itools -Itests
-# the layer of a source path: core/x.c -> core, port/linux-socketcan/x.c -> port
-layer = $(firstword $(subst /, ,$(1)))
+INC_tools-lib := -Icore -Itools/lib
+INC_tools-train := -Icore -Itools/lib -Itools/train
+INC_tools-sim := -Icore -Itools/lib
+INC_tools-can := -Icore -Itools/lib
+INC_tools-bench := -Icore -Igen -Itools/lib -Itools/bench
+INC_port := -Icore -Itools/lib
+INC_tests := -Icore -Igen -Itools/lib -Itests
+# the layer of a source path: core/x.c -> core, port/linux-socketcan/x.c -> port,
+# tools/train/x.c -> tools-train
+layer = $(if $(filter tools,$(firstword $(subst /, ,$(1)))),tools-$(word 2,$(subst /, ,$(1))),$(firstword $(subst /, ,$(1))))
 CFLAGS_ALL = $(WARNINGS) $(OPT) -MMD -MP $(INC_$(call layer,$<)) $(CFLAGS)
 ARM_FLAGS := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -ffreestanding
 
 CORE_SRC := $(wildcard core/*.c)
 # The committed model: part of the product library, never of the tools that generate it.
 GEN_SRC := gen/tire_lssvm_model.c
-TOOL_SRC := tools/cli.c tools/rig.c tools/scenario.c
+TOOL_SRC := tools/lib/cli.c tools/lib/rig.c tools/lib/scenario.c
 TEST_SRC := $(wildcard tests/*.c)
 
 # Two numeric variants of everything: f32 (float, the product) and f64 (double, the reference).
@@ -69,31 +76,31 @@ $(BUILD)/model-provenance.c: gen/tire_lssvm_model.c
 	     keep { sub(/^ \* /, ""); gsub(/\\/, "\\\\"); gsub(/"/, "\\\""); print "    \"  " $$0 "\\n\"" } \
 	     /CV MSE/ { keep = 0; print "    ;"; exit }' $< >$@
 $(BUILD)/model-provenance.o: $(BUILD)/model-provenance.c
-	$(CC) $(CFLAGS_ALL) $(INC_tools) -c $< -o $@
+	$(CC) $(CFLAGS_ALL) $(INC_tools-lib) -c $< -o $@
 
-$(BUILD)/tire-sim: $(call objs,f32,tools/tire-sim.c $(TOOL_SRC)) $(BUILD)/model-provenance.o $(BUILD)/libtire-f32.a
+$(BUILD)/tire-sim: $(call objs,f32,tools/sim/tire-sim.c $(TOOL_SRC)) $(BUILD)/model-provenance.o $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
-$(BUILD)/f64/tire-sim: $(call objs,f64,tools/tire-sim.c $(TOOL_SRC)) $(BUILD)/model-provenance.o $(BUILD)/libtire-f64.a
+$(BUILD)/f64/tire-sim: $(call objs,f64,tools/sim/tire-sim.c $(TOOL_SRC)) $(BUILD)/model-provenance.o $(BUILD)/libtire-f64.a
 	$(CC) $(OPT) $^ -lm -o $@
 
 # Host-only tools run over the double core: they produce data and tables.
-$(BUILD)/tire-datagen: $(call objs,f64,tools/tire-datagen.c tools/cli.c tools/rng.c tools/sidewall.c) $(BUILD)/libtire-core-f64.a
+$(BUILD)/tire-datagen: $(call objs,f64,tools/train/tire-datagen.c tools/lib/cli.c tools/lib/rng.c tools/train/sidewall.c) $(BUILD)/libtire-core-f64.a
 	$(CC) $(OPT) $^ -lm -o $@
 
 # The Linux SocketCAN port (float core, as on the vehicle).
-$(BUILD)/tirenode: $(call objs,f32,port/linux-socketcan/tirenode.c tools/cli.c tools/can_options.c tools/candump.c) $(BUILD)/model-provenance.o \
+$(BUILD)/tirenode: $(call objs,f32,port/linux-socketcan/tirenode.c tools/lib/cli.c tools/lib/can_options.c tools/lib/candump.c) $(BUILD)/model-provenance.o \
                    $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
-$(BUILD)/tireplay: $(call objs,f32,port/linux-socketcan/tireplay.c tools/cli.c tools/scenario.c tools/can_options.c) $(BUILD)/libtire-f32.a
+$(BUILD)/tireplay: $(call objs,f32,port/linux-socketcan/tireplay.c tools/lib/cli.c tools/lib/scenario.c tools/lib/can_options.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
-$(BUILD)/tire-candecode: $(call objs,f32,tools/tire-candecode.c tools/cli.c tools/candump.c tools/can_options.c) $(BUILD)/libtire-f32.a
-	$(CC) $(OPT) $^ -lm -o $@
-
-$(BUILD)/tire-dbc: $(call objs,f64,tools/tire-dbc.c tools/cli.c tools/can_options.c) $(BUILD)/libtire-core-f64.a
+$(BUILD)/tire-candecode: $(call objs,f32,tools/can/tire-candecode.c tools/lib/cli.c tools/lib/candump.c tools/lib/can_options.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
 
-TRAIN_SRC := tools/tire-train.c tools/train-options.c tools/train-emit.c tools/train-report.c tools/cli.c tools/rng.c \
-             tools/dataset.c tools/linalg.c tools/lssvm.c tools/swarm.c
+$(BUILD)/tire-dbc: $(call objs,f64,tools/can/tire-dbc.c tools/lib/cli.c tools/lib/can_options.c) $(BUILD)/libtire-core-f64.a
+	$(CC) $(OPT) $^ -lm -o $@
+
+TRAIN_SRC := tools/train/tire-train.c tools/train/train-options.c tools/train/train-emit.c tools/train/train-report.c tools/lib/cli.c tools/lib/rng.c \
+             tools/train/dataset.c tools/lib/linalg.c tools/train/lssvm.c tools/train/swarm.c
 # The trainer's numerics: -O3 vectorises the axpy loops; no -ffast-math, no
 # -march=native, so the same bytes come out on every x86-64 machine.
 $(BUILD)/train/%.o: %.c
@@ -102,12 +109,12 @@ $(BUILD)/train/%.o: %.c
 $(BUILD)/tire-train: $(patsubst %.c,$(BUILD)/train/%.o,$(TRAIN_SRC)) $(BUILD)/libtire-core-f64.a
 	$(CC) $(OPT) -pthread $^ -lm -o $@
 
-$(BUILD)/test-core-f32: $(call objs,f32,$(TEST_SRC) tools/rig.c) $(BUILD)/libtire-f32.a
+$(BUILD)/test-core-f32: $(call objs,f32,$(TEST_SRC) tools/lib/rig.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
-$(BUILD)/test-core-f64: $(call objs,f64,$(TEST_SRC) tools/rig.c) $(BUILD)/libtire-f64.a
+$(BUILD)/test-core-f64: $(call objs,f64,$(TEST_SRC) tools/lib/rig.c) $(BUILD)/libtire-f64.a
 	$(CC) $(OPT) $^ -lm -o $@
 
-$(BUILD)/test-dbc: $(call objs,f32,tests/host/test_dbc.c tests/harness.c tools/can_options.c) $(BUILD)/libtire-f32.a
+$(BUILD)/test-dbc: $(call objs,f32,tests/host/test_dbc.c tests/harness.c tools/lib/can_options.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
 
 # Hardware-in-the-loop: the node on vcan0, inside User-Mode Linux where the
@@ -131,7 +138,7 @@ TARGET_TEST_INC := $(INC_tests) -I$(BM)
 INC_firmware = $(FW_INC)
 TARGET_LDFLAGS := -T port/bare-metal/mps2_an386.ld --specs=rdimon.specs -Wl,--gc-sections -lm
 FW_SRC := $(CORE_SRC) $(GEN_SRC) $(BM)/firmware.c $(BM)/mock_can.c $(BM)/startup.c
-TARGET_TEST_SRC := $(CORE_SRC) $(GEN_SRC) $(TEST_SRC) tools/rig.c $(BM)/startup.c
+TARGET_TEST_SRC := $(CORE_SRC) $(GEN_SRC) $(TEST_SRC) tools/lib/rig.c $(BM)/startup.c
 
 $(BUILD)/target/golden_scenario.h: tools/scenarios/field_pass.csv
 	@mkdir -p $(dir $@)
@@ -255,7 +262,7 @@ gen-check: $(BUILD)/tire-datagen $(BUILD)/tire-train $(BUILD)/tire-dbc
 	@echo "gen-check: gen/ reproduces"
 
 figures: $(BUILD)/tire-sim
-	BUILD=$(BUILD) GNUPLOT=$(GNUPLOT) bash tools/figures.sh
+	BUILD=$(BUILD) GNUPLOT=$(GNUPLOT) bash tools/scripts/figures.sh
 
 clean:
 	rm -rf $(BUILD)
@@ -263,18 +270,18 @@ clean:
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)
 
 # Benchmarks (not timed tests): one Markdown report, docs/benchmarks.md.
-$(BUILD)/bench-core: $(call objs,f32,tools/bench-core.c tools/bench-lssvm-ref.c tools/cli.c) $(BUILD)/libtire-f32.a
+$(BUILD)/bench-core: $(call objs,f32,tools/bench/bench-core.c tools/bench/bench-lssvm-ref.c tools/lib/cli.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
-$(BUILD)/bench-linalg: $(patsubst %.c,$(BUILD)/train/%.o,tools/bench-linalg.c tools/cli.c tools/linalg.c tools/rng.c)
+$(BUILD)/bench-linalg: $(patsubst %.c,$(BUILD)/train/%.o,tools/bench/bench-linalg.c tools/lib/cli.c tools/lib/linalg.c tools/lib/rng.c)
 	$(CC) $(OPT) $^ -lm -o $@
 .PHONY: bench
 bench: all cross $(BUILD)/bench-core $(BUILD)/bench-linalg
-	BUILD=$(BUILD) bash tools/bench.sh
+	BUILD=$(BUILD) bash tools/bench/bench.sh
 
 # The README's main job: needs no CAN hardware.
 .PHONY: demo
 demo: $(BUILD)/tire-sim
-	BUILD=$(BUILD) bash tools/demo.sh
+	BUILD=$(BUILD) bash tools/scripts/demo.sh
 
 # The include paths of a layer, for tests/check_layering.sh: make print-inc-core
 print-inc-%:

@@ -901,7 +901,7 @@ static int8_t link_lssvm_q_eval(const void *context, const tire_link_state_t *st
     return rc;
 }
 
-/* Ranges of tire-train's fixed-point tables (tools/tire-train.c: mantissas
+/* Ranges of tire-train's fixed-point tables (tools/train/tire-train.c: mantissas
  * below 2^23, alpha_frac from the alpha magnitudes) that eval_q relies on:
  * with k <= 2^30, |k alpha_q| < 2^53, so the weight fits int32 after the Q30
  * shift; shifts stay within int64. */

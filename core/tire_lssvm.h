@@ -19,7 +19,7 @@
  * (2 sigma^2)) when they are equal): the map's work does not depend on them.
  * Inputs x = (dx m, dz m, dtheta rad, d(dx)/dt m/s, d(dz)/dt m/s,
  * d(dtheta)/dt rad/s, p kPa); outputs (F_Ax N, F_Az N, M_A N m) on the rim.
- * The tables come from tools/tire-train (gen/).
+ * The tables come from tire-train (tools/train/, into gen/).
  */
 #ifndef TIRE_LSSVM_H
 #define TIRE_LSSVM_H
@@ -115,7 +115,7 @@ bool tire_lssvm_q_is_valid(const tire_lssvm_t *model);
 tire_link_t tire_link_lssvm(const tire_lssvm_t *model);
 tire_link_t tire_link_lssvm_q(const tire_lssvm_t *model);
 
-/* The committed model in gen/ (tools/tire-train --emit gen). */
+/* The committed model in gen/ (tire-train --emit gen, tools/train/). */
 extern const tire_lssvm_t tire_lssvm_default;
 
 #ifdef __cplusplus

@@ -15,7 +15,7 @@
 #     "Heading" (also X.md, "Heading" and X.md ("Heading")), names a heading
 #     of that file: the heading itself or its first words up to a
 #     punctuation mark or a space. docs/benchmarks.md is written by make
-#     bench: a heading that tools/bench*.sh writes counts as one of it;
+#     bench: a heading that tools/bench/bench*.sh writes counts as one of it;
 #   - every relative Markdown link names a file of the repository (or one
 #     that make bench writes) and every #anchor a heading of its file.
 # Each check names what fails. Prints "N passed, N failed" last.
@@ -75,7 +75,7 @@ result "no file names a DESIGN notes file outside the repository" $?
 headings() {
     awk '/^```/ { fence = !fence; next } !fence && /^#+ / { sub(/^#+ +/, ""); sub(/ +#*$/, ""); print }' "$1"
     case $1 in
-        docs/benchmarks.md) [ -n "${COMMITTED_ONLY:-}" ] || sed -nE 's/^say "#+ (.*)"$/\1/p' tools/bench*.sh ;;
+        docs/benchmarks.md) [ -n "${COMMITTED_ONLY:-}" ] || sed -nE 's/^say "#+ (.*)"$/\1/p' tools/bench/bench*.sh ;;
     esac
 }
 # has_heading FILE QUOTED: the quoted name is a heading of FILE or its first words
@@ -145,7 +145,7 @@ while IFS= read -r hit; do
     case $link in *'#'*) anchor=${link#*#} ;; esac
     if [ -z "$path" ]; then file=$md; else file=$(realpath -m --relative-to=. "$(dirname "$md")/$path"); fi
     if [ ! -e "$file" ]; then
-        if grep -qF "$file" tools/bench*.sh; then links_bench=$((links_bench + 1)); else bad="$bad\n  $md:$lineno: $link: no file $file"; fi
+        if grep -qF "$file" tools/bench/bench*.sh; then links_bench=$((links_bench + 1)); else bad="$bad\n  $md:$lineno: $link: no file $file"; fi
     elif [ -n "$anchor" ]; then
         found=""
         while IFS= read -r h; do [ "$(slug "$h")" = "$anchor" ] && found=yes; done < <(headings "$file")

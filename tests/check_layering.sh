@@ -10,8 +10,10 @@ CC=${CC:-cc}
 passed=0
 failed=0
 result() { if [ "$2" -eq 0 ]; then passed=$((passed + 1)); echo "ok   layering: $1"; else failed=$((failed + 1)); echo "FAIL layering: $1"; fi; }
-# Layers: core, gen, tools, port (port/linux-socketcan), firmware (the
-# bare-metal images of port/bare-metal), tests.
+# Layers: core, gen, the families of tools/ (tools-lib, the shared host
+# library, and tools-train, tools-sim, tools-can, tools-bench), port
+# (port/linux-socketcan), firmware (the bare-metal images of port/bare-metal),
+# tests.
 probe() { # layer header -> exit status of compiling '#include "header"' with the layer's flags
     local flags
     flags=$(make --no-print-directory -s print-inc-"$1") || return 2
@@ -28,18 +30,31 @@ allowed() { # layer header
 }
 allowed core tire.h
 allowed core internal/tire_terrain.h
-denied core cli.h "tools/, a host library"
+denied core cli.h "tools/lib/, a host library"
 denied core tire_lssvm_vectors.h "gen/, tables generated from the core"
 denied core harness.h "tests/"
-denied gen cli.h "tools/"
-allowed tools cli.h
-allowed tools tire_lssvm_vectors.h
-denied tools harness.h "tests/"
+denied gen cli.h "tools/lib/"
+allowed tools-lib tire.h
+denied tools-lib lssvm.h "tools/train/: the shared library serves the families, it depends on none"
+denied tools-lib tire_lssvm_vectors.h "gen/"
+allowed tools-train cli.h
+allowed tools-train lssvm.h
+denied tools-train tire_lssvm_vectors.h "gen/: the trainer writes the tables, it does not read them"
+allowed tools-sim cli.h
+denied tools-sim lssvm.h "tools/train/, another family"
+allowed tools-can can_options.h
+denied tools-can bench-lssvm-ref.h "tools/bench/, another family"
+allowed tools-bench tire_lssvm_vectors.h
+allowed tools-bench bench-lssvm-ref.h
+denied tools-bench swarm.h "tools/train/, another family"
+denied tools-sim harness.h "tests/"
+allowed port cli.h
+denied port lssvm.h "tools/train/: the port gets tools/lib/ alone"
 allowed port tire_node.h
 denied port tire_lssvm_vectors.h "gen/: the ports link the model, they do not include its tables"
 denied port harness.h "tests/"
 allowed firmware tire_port.h
-denied firmware cli.h "tools/: the bare-metal firmware is built from the core and its port alone"
+denied firmware cli.h "tools/lib/: the bare-metal firmware is built from the core and its port alone"
 denied firmware harness.h "tests/"
 allowed tests harness.h
 echo "$passed passed, $failed failed"

@@ -3,11 +3,11 @@
 # Transients against the fine-step double reference (docs/design.md
 # "Transients"): every scenario of tools/scenarios at 1 ms on the node's step
 # (the Jacobian refreshed every 8 ms, inputs used as they arrive), against the
-# double core at 0.05 ms with the Jacobian every tick, by tools/transient.sh.
+# double core at 0.05 ms with the Jacobian every tick, by tools/scripts/transient.sh.
 # The bounds, on the largest error of drawbar pull, vertical force and wheel
 # torque over every wheel and tick:
 #   baseline link: at most 1.5 x its error before the Rosenbrock-W step
-#                  (tools/transient-before.csv, main's code);
+#                  (tools/scripts/transient-before.csv, main's code);
 #   LSSVM links (float and fixed point): at most 2 x the baseline's error + 20 N.
 # Where the LSSVM bound does not hold with the committed model (listed
 # below; docs/design.md "Transients" says why), the test pins the errors
@@ -20,8 +20,8 @@ failed=0
 result() { if [ "$2" -eq 0 ]; then passed=$((passed + 1)); echo "ok   transient: $1"; else failed=$((failed + 1)); echo "FAIL transient: $1"; fi; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-if ! bash tools/transient.sh --ticks 1 --run-args "--refresh-ms 8" --ref-args "--refresh-ms 0" >"$tmp/after.csv" 2>"$tmp/err"; then
-    echo "FAIL transient: tools/transient.sh failed: $(head -3 "$tmp/err")"
+if ! bash tools/scripts/transient.sh --ticks 1 --run-args "--refresh-ms 8" --ref-args "--refresh-ms 0" >"$tmp/after.csv" 2>"$tmp/err"; then
+    echo "FAIL transient: tools/scripts/transient.sh failed: $(head -3 "$tmp/err")"
     echo "0 passed, 1 failed"
     exit 1
 fi
@@ -65,7 +65,7 @@ awk -F, -v out="$tmp/verdicts.txt" '
                 }
             }
         }
-    }' tools/transient-before.csv "$tmp/pinned.txt" "$tmp/after.csv"
+    }' tools/scripts/transient-before.csv "$tmp/pinned.txt" "$tmp/after.csv"
 while IFS= read -r line; do
     result "${line#* }" "$((1 - ${line%% *}))"
 done < <(sort -k2 "$tmp/verdicts.txt")

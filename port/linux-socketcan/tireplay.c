@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * tireplay - plays a vehicle-mode scenario CSV (tools/scenario.h) onto a CAN
+ * tireplay - plays a vehicle-mode scenario CSV (tools/lib/scenario.h) onto a CAN
  * bus as TireWheelState and TireWheelAux frames, with alive counters and
  * CRC, at the scenario's timing (absolute CLOCK_MONOTONIC deadlines); the
  * frames of one time in one sendmmsg.

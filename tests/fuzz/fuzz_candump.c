@@ -1,5 +1,5 @@
 /* SPDX-License-Identifier: MIT */
-/* libFuzzer target: the candump line parser (tools/candump.c) of
+/* libFuzzer target: the candump line parser (tools/lib/candump.c) of
  * tire-candecode and tirenode --replay on arbitrary bytes. A line it accepts
  * must survive a round trip: printed back in candump -L syntax, and in plain
  * candump syntax, it parses to the same frame (remote flag included). An accepted identifier stays inside what

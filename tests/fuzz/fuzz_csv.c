@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 #define _POSIX_C_SOURCE 200809L
-/* libFuzzer target: the trainer's CSV reader (tools/dataset.c) on arbitrary
+/* libFuzzer target: the trainer's CSV reader (tools/train/dataset.c) on arbitrary
  * bytes: it must accept or reject with a message, never crash or leak. */
 #include <stddef.h>
 #include <stdint.h>

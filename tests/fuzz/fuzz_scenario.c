@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 #define _POSIX_C_SOURCE 200809L
-/* libFuzzer target: the scenario reader (tools/scenario.c) of tire-sim run
+/* libFuzzer target: the scenario reader (tools/lib/scenario.c) of tire-sim run
  * and tireplay on arbitrary bytes. It must return rows that keep its
  * contract (wheel 0-3, times in 0 .. SCENARIO_T_MAX_S and non-decreasing) or
  * reject the file with a message, never crash or leak. The reader exits on

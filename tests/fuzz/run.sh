@@ -18,15 +18,15 @@ out="$BUILD/fuzz"
 mkdir -p "$out"
 for t in frame node step csv lssvm_q scenario candump; do
     bin="$out/fuzz_$t"
-    extra="tools/dataset.c"
+    extra="tools/train/dataset.c"
     run_flags=""
     case $t in
-        scenario) extra="-Dexit=fuzz_exit tools/scenario.c"; run_flags="-close_fd_mask=2" ;; # its exit() returns to the harness; its messages are muted
-        candump) extra="tools/candump.c" ;;
+        scenario) extra="-Dexit=fuzz_exit tools/lib/scenario.c"; run_flags="-close_fd_mask=2" ;; # its exit() returns to the harness; its messages are muted
+        candump) extra="tools/lib/candump.c" ;;
     esac
     # shellcheck disable=SC2086
     if ! "$CLANG" -fsanitize=fuzzer,address,undefined,float-divide-by-zero -fno-sanitize-recover=all -std=c99 -O1 -g \
-        -Icore -Igen -Itools core/*.c gen/tire_lssvm_model.c $extra "tests/fuzz/fuzz_$t.c" -lm -o "$bin" 2>"$out/build_$t.log"; then
+        -Icore -Igen -Itools/lib -Itools/train core/*.c gen/tire_lssvm_model.c $extra "tests/fuzz/fuzz_$t.c" -lm -o "$bin" 2>"$out/build_$t.log"; then
         failed=$((failed + 1)); echo "FAIL fuzz: $t does not build (libFuzzer: Debian package libclang-rt-14-dev)"; head -5 "$out/build_$t.log"
         continue
     fi

@@ -19,4 +19,4 @@ echo "slip burst on wheel 3 at 4.0-4.5 s), stepped at 1 ms; selected ticks:"
     awk -F, 'NR == 1 || $1 == "1.000000" || $1 == "3.500000" || ($1 == "4.250000" && $2 == 3) || $1 == "6.000000"' |
     cut -d, -f1-3,5,8-10 | table
 echo
-bash tools/figures.sh
+bash tools/scripts/figures.sh

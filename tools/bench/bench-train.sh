@@ -1,15 +1,15 @@
 # SPDX-License-Identifier: MIT
-# The trainer's part of make bench, sourced by tools/bench.sh (its say, step,
+# The trainer's part of make bench, sourced by tools/bench/bench.sh (its say, step,
 # field, ratio, $work, $GEN, $TRAIN, $BUILD): the spring-damper map against
 # scikit-learn peers on fresh generator seeds, the error against the
 # support-vector budget, the optimizers at equal budgets, shared against
 # per-output kernels, exact against naive CV, training time, the envelope
 # flag on bus-like scenarios, and the figures of docs/training.md.
 #
-# Peers: tools/bench-peer.py on Debian's python3-sklearn (a benchmark only).
+# Peers: tools/bench/bench-peer.py on Debian's python3-sklearn (a benchmark only).
 PY=/usr/bin/python3
-"$PY" -c 'import sklearn' 2>/dev/null || { echo "bench: tools/bench-peer.py needs scikit-learn: install the Debian package python3-sklearn" >&2; exit 1; }
-peer() { "$PY" tools/bench-peer.py "$@"; }
+"$PY" -c 'import sklearn' 2>/dev/null || { echo "bench: tools/bench/bench-peer.py needs scikit-learn: install the Debian package python3-sklearn" >&2; exit 1; }
+peer() { "$PY" tools/bench/bench-peer.py "$@"; }
 # Generator seeds never used while the trainer was developed (gen/ uses 1).
 SEEDS="31 32 33"
 now() { date +%s.%N; }
@@ -34,7 +34,7 @@ say ""
 say "Each seed: \`tire-datagen --samples 3000 --test-samples 1000 --seed S\`; held-out rows from"
 say "manoeuvres the training never saw. tire-train with no option but \`--max-sv M\` (its defaults),"
 say "evaluated through the core's float map (tire_lssvm_eval: clamp, blend and fallback included)."
-say "Peers (tools/bench-peer.py, scikit-learn $("$PY" -c 'import sklearn; print(sklearn.__version__)')): the same"
+say "Peers (tools/bench/bench-peer.py, scikit-learn $("$PY" -c 'import sklearn; print(sklearn.__version__)')): the same"
 say "z-scored data, an RBF kernel tuned by a 10 x 10 grid over gamma and the ridge penalty with 5-fold"
 say "CV (GridSearchCV, 2 jobs): Nystroem(M) + Ridge, and the dense KernelRidge (every training row a"
 say "support vector) on the seeds where tire-train is above 3 % on an output. Wall: tire-train's whole"
@@ -99,7 +99,7 @@ for m in 16 32 64 128; do
     mkdir -p "$work/m$m"
     "$TRAIN" --data "$work/d31.csv" --test "$work/t31.csv" --max-sv "$m" --quiet --emit "$work/m$m" 2>/dev/null >"$work/m.txt"
     # the cost of this M: the same bench, linked against this model
-    ${CC:-cc} -O2 -std=c99 -Icore -I"$work/m$m" -Itools tools/bench-core.c tools/bench-lssvm-ref.c tools/cli.c core/*.c "$work/m$m/tire_lssvm_model.c" -lm -o "$work/bench-m$m"
+    ${CC:-cc} -O2 -std=c99 -Icore -I"$work/m$m" -Itools/lib -Itools/bench tools/bench/bench-core.c tools/bench/bench-lssvm-ref.c tools/lib/cli.c core/*.c "$work/m$m/tire_lssvm_model.c" -lm -o "$work/bench-m$m"
     ns=$("$work/bench-m$m" time | awk -F, '$1 == "eval" { print $3 }')
     say "| $m | $(field cv_mse "$work/m.txt") | $(nrmse3 "$work/m.txt") | $(bound3 "$work/m.txt") | $(awk '/^alpha_ratio/ { print $2 " / " $3 " / " $4 }' "$work/m.txt") | $ns |"
 done

@@ -8,7 +8,7 @@
 #
 #   scenario,model,tick_ms,drawbar_pull_N,vertical_force_N,torque_Nm
 #
-# usage: tools/transient.sh [--scenarios "F ..."] [--models "M ..."] [--ticks "T ..."]
+# usage: tools/scripts/transient.sh [--scenarios "F ..."] [--models "M ..."] [--ticks "T ..."]
 #                           [--ref-tick-ms T] [--run-args "..."] [--ref-args "..."] [--ref-dir DIR]
 #                           [--ref-cache DIR]
 # Defaults: every tools/scenarios/*.csv, models baseline lssvm lssvm-q, ticks

@@ -31,5 +31,5 @@ for p in 60 240; do
         "$SIM" run --scenario "$data/wobble_$p.scn" --model "$model" --with-link >"$data/wobble_${model}_$p.csv"
     done
 done
-"$GNUPLOT" -e "data='$data'; soils='$soils'" tools/figures.gp
+"$GNUPLOT" -e "data='$data'; soils='$soils'" tools/scripts/figures.gp
 echo "figures: docs/figures/{load_sweep,sinkage,slip_sweep,models,transient}.png"

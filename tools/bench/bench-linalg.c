@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * bench-linalg - GFLOP/s of the trainer's blocked Cholesky (tools/linalg.c)
+ * bench-linalg - GFLOP/s of the trainer's blocked Cholesky (tools/lib/linalg.c)
  * on random SPD matrices, best of 3 (--repeats), for the sizes given.
  */
 #define _POSIX_C_SOURCE 200809L

@@ -62,7 +62,7 @@ flagged=$(awk -F, '$1 == "envelope_flagged" { print $2 }' "$work/accuracy.csv")
 nvec=$(awk -F, '$1 == "vectors" { print $2 }' "$work/accuracy.csv")
 say "## LSSVM map: the core against a plain double-precision reference (host, value + Jacobian)"
 say ""
-say "The reference (tools/bench-lssvm-ref.c) is the same map written the obvious way, in"
+say "The reference (tools/bench/bench-lssvm-ref.c) is the same map written the obvious way, in"
 say "double with libm's exp, from the core's float tables read as double: u = (x - offset) gain,"
 say "y = b + sum_j alpha_j exp(-|u - u_j|^2), Jacobian -2 gain_i sum_j alpha_j k_j (u_i - u_ji)."
 say "It leaves out what tire_lssvm_eval adds around that: the clamp to the envelope box, the"
@@ -159,10 +159,10 @@ say ""
 
 step "refresh period: cost and transient error"
 rm -rf "$work/ref-frames" "$work/ref-signal"
-transient() { # output, extra options of tools/transient.sh...
+transient() { # output, extra options of tools/scripts/transient.sh...
     local out=$1
     shift
-    BUILD="$BUILD" bash tools/transient.sh --ref-args "--refresh-ms 0" "$@" >"$out"
+    BUILD="$BUILD" bash tools/scripts/transient.sh --ref-args "--refresh-ms 0" "$@" >"$out"
 }
 # largest of each quantity over the rows of the scenarios named (all when none)
 worst_of() { # csv, model, scenarios...
@@ -220,12 +220,12 @@ say "## Transients against a fine-step double reference"
 say ""
 say "Every scenario of tools/scenarios (inputs as 10 ms frames, zero-order hold; make-scenarios.sh),"
 say "4 wheels, through \`tire-sim run\`: the float core at 1, 2 and 5 ms against the double core at"
-say "0.05 ms with its Jacobian every tick, by tools/transient.sh; largest difference of drawbar pull N /"
+say "0.05 ms with its Jacobian every tick, by tools/scripts/transient.sh; largest difference of drawbar pull N /"
 say "vertical force N / wheel torque N m over every wheel and every common tick. *Before*: main's code"
-say "before the Rosenbrock-W step (tools/transient-before.csv). *After*: this tree, the node's step"
+say "before the Rosenbrock-W step (tools/scripts/transient-before.csv). *After*: this tree, the node's step"
 say "(\`--refresh-ms 8\`, inputs used as they arrive). Bounds at 1 ms: baseline at most 1.5 x its error"
 say "before; LSSVM links at most 2 x the baseline's error after + 20 N (N m). tests/test_transient.sh"
-say "pins them. Reproduce: \`bash tools/transient.sh --run-args \"--refresh-ms 8\" --ref-args \"--refresh-ms 0\"\`."
+say "pins them. Reproduce: \`bash tools/scripts/transient.sh --run-args \"--refresh-ms 8\" --ref-args \"--refresh-ms 0\"\`."
 say ""
 say "| scenario | link | tick ms | before | after | bound at 1 ms | within |"
 say "|---|---|---|---|---|---|---|"
@@ -249,7 +249,7 @@ awk -F, '
             split(b[order[i]], p, " ")
             printf "| %s | %s | %s | %s / %s / %s | %s / %s / %s | %s | %s |\n", k[1], k[2], k[3], p[1], p[2], p[3], e[1], e[2], e[3], bound, within
         }
-    }' tools/transient-before.csv "$work/after.csv" | while IFS= read -r line; do say "$line"; done
+    }' tools/scripts/transient-before.csv "$work/after.csv" | while IFS= read -r line; do say "$line"; done
 say ""
 step "the reference against a finer one"
 conv_scn="tools/scenarios/load_osc_15hz.csv tools/scenarios/load_ramps.csv tools/scenarios/slip_changes.csv"
@@ -335,13 +335,13 @@ say ""
 
 step "Cholesky"
 "$BUILD/bench-linalg" 500 1000 2000 >"$work/chol.csv"
-say "## Blocked Cholesky (tools/linalg.c), one thread"
+say "## Blocked Cholesky (tools/lib/linalg.c), one thread"
 say ""
 say "| n | seconds | GFLOP/s (n^3/3 flops) |"
 say "|---|---|---|"
 tail -n +2 "$work/chol.csv" | while IFS=, read -r n s g; do say "| $n | $s | $g |"; done
 say ""
 
-. tools/bench-train.sh # the trainer: peers, M, optimizers, CV, envelope, figures (docs/training.md)
+. tools/bench/bench-train.sh # the trainer: peers, M, optimizers, CV, envelope, figures (docs/training.md)
 cp "$report" "$OUT"
 step "written to $OUT"

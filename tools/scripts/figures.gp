@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-# Paper figures 6-8 from tire-sim sweeps: called by tools/figures.sh with
+# Paper figures 6-8 from tire-sim sweeps: called by tools/scripts/figures.sh with
 # data (folder of CSVs) and soils (space-separated ids).
 set datafile separator ','
 set terminal pngcairo size 1100,460 font 'DejaVu Sans,10' noenhanced

@@ -10,7 +10,7 @@
  * tests to read the node's outputs.
  *
  * Input: candump -L lines or plain candump output (with or without -t, -x,
- * -a, -e, -d), tools/candump.h; candump -d's DROPCOUNT lines are noted on
+ * -a, -e, -d), tools/lib/candump.h; candump -d's DROPCOUNT lines are noted on
  * stderr (the capture lost frames there). A line that is neither is named on stderr as
  * "stdin:LINE: what" (the first 10), skipped, and makes the exit status 1
  * once the whole log is decoded. Remote and error frames are skipped
