@@ -46,11 +46,26 @@ typedef float tire_real_t;
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
 #define TIRE_VERSION_PATCH 0
 
-/* Negative return codes (0 is success), in the style of libcanard. */
+/* The return codes of the core (docs/errors.md "Return codes"): one
+ * convention for every public function that can fail, libcanard's. Such a
+ * function returns int8_t: TIRE_OK (0), or a non-negative result where its
+ * comment names one, on success; one of these negative codes on failure.
+ * Functions that cannot fail (the defaults, getters of an instance, pure
+ * conversions of values) return their value or void; their comments say what
+ * they do with a NULL pointer. The codes are macros rather than an enum so
+ * that an int8_t result compares with them in one essential type (MISRA
+ * C:2012 rule 10.4). */
 #define TIRE_OK 0
-#define TIRE_ERR_ARGUMENT (-1) /* NULL pointer or uninitialised model */
-#define TIRE_ERR_CONFIG (-2)   /* wheel, soil, link or tick out of range */
-#define TIRE_ERR_LINK (-3)     /* the spring-damper map failed */
+#define TIRE_ERR_ARGUMENT (-1)       /* NULL pointer, index out of range or uninitialised instance */
+#define TIRE_ERR_CONFIG (-2)         /* a configuration value out of range */
+#define TIRE_ERR_LINK (-3)           /* the spring-damper map failed */
+#define TIRE_ERR_FRAME_LENGTH (-4)   /* a received frame is not TIRE_CAN_DLC bytes long */
+#define TIRE_ERR_FRAME_CRC (-5)      /* its CRC does not match */
+#define TIRE_ERR_FRAME_REPEATED (-6) /* its alive counter repeats the last accepted one */
+#define TIRE_ERR_FRAME_COUNTER (-7)  /* its alive counter jumped by more than TIRE_CAN_MAX_DELTA */
+#define TIRE_ERR_FRAME_ID (-8)       /* its identifier is none this node (or this function) takes */
+#define TIRE_ERR_FRAME_SOURCE (-9)   /* it comes from a source address the node does not accept */
+#define TIRE_ERR_UNAVAILABLE (-10)   /* the value does not exist in this configuration */
 
 /* Status word bits reported with every output (docs/errors.md "Status bits"). */
 #define TIRE_STATUS_INPUT_NONFINITE (1UL << 0U) /* an input was NaN/Inf: last valid value held */
@@ -111,7 +126,7 @@ const tire_soil_t *tire_soil_preset(tire_soil_id_t id);
 const char *tire_soil_name(tire_soil_id_t id);
 /* True when every field of a custom soil is finite and in its range
  * (docs/design.md "Custom soil"); k = k_c / b + k_phi must still come out positive. */
-bool tire_soil_is_valid(const tire_soil_t *soil);
+int8_t tire_soil_check(const tire_soil_t *soil);
 
 /* --------------------------------------------------------------- wheel --- */
 

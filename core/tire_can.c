@@ -80,7 +80,14 @@ static uint32_t index_of(tire_msg_t msg, uint32_t wheel)
     return index;
 }
 
-uint16_t tire_can_data_id(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel)
+/* The arguments every function of a message checks: ids given, msg a message. */
+static bool message_ok(const tire_can_ids_t *ids, tire_msg_t msg)
+{
+    return (ids != NULL) && ((uint32_t)msg < (uint32_t)TIRE_MSG_COUNT);
+}
+
+/* tire_can_data_id for checked arguments. */
+static uint16_t data_id_of(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel)
 {
     const tire_can_message_t *m = &tire_can_messages[msg];
     const uint32_t k = index_of(msg, wheel);
@@ -88,25 +95,35 @@ uint16_t tire_can_data_id(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wh
                       : (uint16_t)((ids->base_id + m->id11_offset + k) & 0x7FFU);
 }
 
-uint32_t tire_can_id(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel)
+int32_t tire_can_data_id(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel)
 {
-    const uint32_t data_id = tire_can_data_id(ids, msg, wheel);
-    uint32_t id = data_id;
-    if (ids->j1939) {
-        /* priority(3) EDP(1)=0 DP(1)=0 PF(8) PS(8) SA(8) */
-        id = ((uint32_t)(ids->priority & 7U) << 26U) | (data_id << 8U) | ids->source_address;
-    }
-    return id;
+    return message_ok(ids, msg) ? (int32_t)data_id_of(ids, msg, wheel) : TIRE_ERR_ARGUMENT;
 }
 
-bool tire_can_classify(const tire_can_ids_t *ids, uint32_t id, bool extended, tire_msg_t *msg, uint32_t *wheel)
+int32_t tire_can_id(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel)
+{
+    int32_t result = TIRE_ERR_ARGUMENT;
+    if (message_ok(ids, msg)) {
+        const uint32_t data_id = data_id_of(ids, msg, wheel);
+        uint32_t id = data_id;
+        if (ids->j1939) {
+            /* priority(3) EDP(1)=0 DP(1)=0 PF(8) PS(8) SA(8) */
+            id = ((uint32_t)(ids->priority & 7U) << 26U) | (data_id << 8U) | ids->source_address;
+        }
+        result = (int32_t)id; /* at most 29 bits */
+    }
+    return result;
+}
+
+int8_t tire_can_classify(const tire_can_ids_t *ids, uint32_t id, bool extended, tire_msg_t *msg, uint32_t *wheel)
 {
     bool found = false;
-    if (ids->j1939 == extended) {
+    const bool args_ok = (ids != NULL) && (msg != NULL) && (wheel != NULL);
+    if (args_ok && (ids->j1939 == extended)) {
         for (uint32_t m = 0U; (m < (uint32_t)TIRE_MSG_COUNT) && !found; m++) {
             const uint32_t count = tire_can_messages[m].per_wheel ? TIRE_CAN_WHEELS : 1U;
             for (uint32_t k = 0U; (k < count) && !found; k++) {
-                const uint32_t data_id = tire_can_data_id(ids, (tire_msg_t)m, k);
+                const uint32_t data_id = data_id_of(ids, (tire_msg_t)m, k);
                 /* J1939: the PGN, whatever the priority and source address */
                 const bool match = ids->j1939 ? ((((id >> 8U) & 0x3FFFFU)) == data_id) : (id == data_id);
                 if (match) {
@@ -117,14 +134,14 @@ bool tire_can_classify(const tire_can_ids_t *ids, uint32_t id, bool extended, ti
             }
         }
     }
-    return found;
+    return !args_ok ? TIRE_ERR_ARGUMENT : (found ? TIRE_OK : TIRE_ERR_FRAME_ID);
 }
 
 /* cppcheck-suppress misra-c2012-8.7 ; deviation D1: public API, called from outside core/ */
 uint8_t tire_crc8(const uint8_t *data, size_t length)
 {
     uint8_t crc = 0xFFU;
-    for (size_t i = 0U; i < length; i++) {
+    for (size_t i = 0U; (data != NULL) && (i < length); i++) {
         crc = (uint8_t)(crc ^ data[i]);
         for (uint32_t b = 0U; b < 8U; b++) {
             const uint32_t shifted = ((uint32_t)crc << 1U) & 0xFFU;
@@ -211,48 +228,55 @@ static uint32_t raw_of(const tire_can_signal_t *sig, tire_real_t value, bool ava
     return raw;
 }
 
-void tire_can_pack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, uint8_t counter, uint8_t page,
-                   const tire_real_t *values, const bool *available, uint8_t data[TIRE_CAN_DLC], bool *saturated)
+int8_t tire_can_pack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, uint8_t counter, uint8_t page,
+                     const tire_real_t *values, const bool *available, uint8_t data[TIRE_CAN_DLC], bool *saturated)
 {
-    const tire_can_message_t *m = &tire_can_messages[msg];
-    bool sat = false;
-    /* bits no signal covers: 1 (J1939-71 "not available") */
-    uint64_t payload = ~((uint64_t)0xFFU << 8U);
-    const uint32_t header = (((uint32_t)page & 0x0FU) << 4U) | ((uint32_t)counter & 0x0FU);
-    payload |= ((uint64_t)header) << 8U;
-    for (uint32_t s = 0U; s < m->signal_count; s++) {
-        const tire_can_signal_t *sig = &m->signals[s];
-        const bool avail = (available == NULL) || available[s];
-        const uint32_t raw = raw_of(sig, values[s], avail, &sat);
-        const uint64_t mask = field_mask(sig->bits) << sig->start_bit;
-        payload = (payload & ~mask) | ((((uint64_t)raw) << sig->start_bit) & mask);
+    int8_t result = TIRE_ERR_ARGUMENT;
+    if (message_ok(ids, msg) && (values != NULL) && (data != NULL)) {
+        const tire_can_message_t *m = &tire_can_messages[msg];
+        bool sat = false;
+        /* bits no signal covers: 1 (J1939-71 "not available") */
+        uint64_t payload = ~((uint64_t)0xFFU << 8U);
+        const uint32_t header = (((uint32_t)page & 0x0FU) << 4U) | ((uint32_t)counter & 0x0FU);
+        payload |= ((uint64_t)header) << 8U;
+        for (uint32_t s = 0U; s < m->signal_count; s++) {
+            const tire_can_signal_t *sig = &m->signals[s];
+            const bool avail = (available == NULL) || available[s];
+            const uint32_t raw = raw_of(sig, values[s], avail, &sat);
+            const uint64_t mask = field_mask(sig->bits) << sig->start_bit;
+            payload = (payload & ~mask) | ((((uint64_t)raw) << sig->start_bit) & mask);
+        }
+        for (uint32_t i = 1U; i < TIRE_CAN_DLC; i++) {
+            const uint32_t shift = 8U * i;
+            data[i] = (uint8_t)((payload >> shift) & 0xFFU);
+        }
+        data[0] = frame_crc(data_id_of(ids, msg, wheel), data);
+        if (saturated != NULL) {
+            *saturated = sat;
+        }
+        result = TIRE_OK;
     }
-    for (uint32_t i = 1U; i < TIRE_CAN_DLC; i++) {
-        const uint32_t shift = 8U * i;
-        data[i] = (uint8_t)((payload >> shift) & 0xFFU);
-    }
-    data[0] = frame_crc(tire_can_data_id(ids, msg, wheel), data);
-    if (saturated != NULL) {
-        *saturated = sat;
-    }
+    return result;
 }
 
-tire_rx_result_t tire_can_unpack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, const uint8_t *data,
-                                 uint8_t dlc, tire_e2e_rx_t *e2e, tire_real_t *values, tire_sig_state_t *states)
+int8_t tire_can_unpack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, const uint8_t *data, uint8_t dlc,
+                       tire_e2e_rx_t *e2e, tire_real_t *values, tire_sig_state_t *states)
 {
-    tire_rx_result_t result = TIRE_RX_OK;
-    if (dlc != TIRE_CAN_DLC) {
-        result = TIRE_RX_BAD_LENGTH;
-    } else if (frame_crc(tire_can_data_id(ids, msg, wheel), data) != data[0]) {
-        result = TIRE_RX_BAD_CRC;
+    int8_t result = TIRE_OK;
+    if (!message_ok(ids, msg) || (data == NULL) || (e2e == NULL) || (values == NULL) || (states == NULL)) {
+        result = TIRE_ERR_ARGUMENT;
+    } else if (dlc != TIRE_CAN_DLC) {
+        result = TIRE_ERR_FRAME_LENGTH;
+    } else if (frame_crc(data_id_of(ids, msg, wheel), data) != data[0]) {
+        result = TIRE_ERR_FRAME_CRC;
     } else {
         const uint8_t counter = data[1] & 0x0FU;
         if (e2e->synced) {
             const uint8_t delta = (uint8_t)((counter - e2e->counter) & 0x0FU);
             if (delta == 0U) {
-                result = TIRE_RX_REPEATED;
+                result = TIRE_ERR_FRAME_REPEATED;
             } else if (delta > TIRE_CAN_MAX_DELTA) {
-                result = TIRE_RX_COUNTER_JUMP;
+                result = TIRE_ERR_FRAME_COUNTER;
                 e2e->counter = counter; /* resync on the next frame in sequence */
             } else {
                 e2e->counter = counter;
@@ -262,7 +286,7 @@ tire_rx_result_t tire_can_unpack(const tire_can_ids_t *ids, tire_msg_t msg, uint
             e2e->counter = counter;
         }
     }
-    if (result == TIRE_RX_OK) {
+    if (result == TIRE_OK) {
         const tire_can_message_t *m = &tire_can_messages[msg];
         const uint64_t payload = payload_load(data);
         for (uint32_t s = 0U; s < m->signal_count; s++) {

@@ -124,15 +124,15 @@ void tire_can_ids_default(tire_can_ids_t *ids);
 
 /* Identifier of a message (wheel ignored for node messages); bit 31 clear:
  * the port marks extended frames itself. */
-uint32_t tire_can_id(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel);
+int32_t tire_can_id(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel);
 
 /* Which message an identifier carries; false for foreign identifiers. J1939
  * frames are matched by PGN, from any source address (the node module
  * filters by source address). */
-bool tire_can_classify(const tire_can_ids_t *ids, uint32_t id, bool extended, tire_msg_t *msg, uint32_t *wheel);
+int8_t tire_can_classify(const tire_can_ids_t *ids, uint32_t id, bool extended, tire_msg_t *msg, uint32_t *wheel);
 
 /* Data ID for the CRC: the PGN (J1939) or the 11-bit identifier. */
-uint16_t tire_can_data_id(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel);
+int32_t tire_can_data_id(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel);
 
 /* CRC8, SAE J1850 polynomial 0x1D, init 0xFF, final xor 0xFF (check value
  * 0x4B for "123456789"). */
@@ -143,19 +143,8 @@ uint8_t tire_crc8(const uint8_t *data, size_t length);
  * a signal's range are saturated; *saturated tells whether any was. A flag
  * (1-bit signal) is 1 for a value of 0.5 or more; it has no error or
  * not-available code, and such a value packs as 0. */
-void tire_can_pack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, uint8_t counter, uint8_t page,
-                   const tire_real_t *values, const bool *available, uint8_t data[TIRE_CAN_DLC], bool *saturated);
-
-/* Why a received frame was rejected. */
-typedef enum {
-    TIRE_RX_OK = 0,
-    TIRE_RX_BAD_LENGTH,
-    TIRE_RX_BAD_CRC,
-    TIRE_RX_REPEATED,      /* same alive counter as the last accepted frame */
-    TIRE_RX_COUNTER_JUMP,  /* counter advanced by more than TIRE_CAN_MAX_DELTA */
-    TIRE_RX_UNKNOWN_ID,
-    TIRE_RX_REASONS
-} tire_rx_result_t;
+int8_t tire_can_pack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, uint8_t counter, uint8_t page,
+                     const tire_real_t *values, const bool *available, uint8_t data[TIRE_CAN_DLC], bool *saturated);
 
 /* Counter advance accepted (one lost frame tolerated). */
 #define TIRE_CAN_MAX_DELTA 2U
@@ -169,8 +158,8 @@ typedef struct {
 /* Checks length, CRC and counter of a received payload and, when it passes,
  * unpacks the physical values and signal states. A counter jump resyncs: the
  * next frame in sequence after it is accepted. */
-tire_rx_result_t tire_can_unpack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, const uint8_t *data,
-                                 uint8_t dlc, tire_e2e_rx_t *e2e, tire_real_t *values, tire_sig_state_t *states);
+int8_t tire_can_unpack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, const uint8_t *data, uint8_t dlc,
+                       tire_e2e_rx_t *e2e, tire_real_t *values, tire_sig_state_t *states);
 
 #ifdef __cplusplus
 }

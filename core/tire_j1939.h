@@ -72,7 +72,7 @@ typedef struct {
  * a per-unit identity number). */
 void tire_j1939_name_default(tire_j1939_name_t *name);
 /* True when every field fits its width. */
-bool tire_j1939_name_is_valid(const tire_j1939_name_t *name);
+int8_t tire_j1939_name_check(const tire_j1939_name_t *name);
 /* The 64-bit NAME, bit 0 the identity number's least significant bit; the
  * lower value wins a contention. */
 uint64_t tire_j1939_name_pack(const tire_j1939_name_t *name);
@@ -108,16 +108,16 @@ int8_t tire_j1939_start(tire_j1939_t *claim, const tire_j1939_name_t *name, uint
 /* Offers a received frame. True when it was network management (an Address
  * Claimed, or a Request for PGN 60928 to this node or to all): the caller
  * then does not treat it as data. */
-bool tire_j1939_receive(tire_j1939_t *claim, const tire_can_frame_t *frame, uint32_t now_ms);
+int8_t tire_j1939_receive(tire_j1939_t *claim, const tire_can_frame_t *frame, uint32_t now_ms);
 
 /* The frame the procedure wants sent at now_ms, if any. The caller sends it
  * and reports success with tire_j1939_sent(); a frame not sent stays due. */
-bool tire_j1939_due(const tire_j1939_t *claim, uint32_t now_ms, tire_can_frame_t *frame);
+int8_t tire_j1939_due(const tire_j1939_t *claim, uint32_t now_ms, tire_can_frame_t *frame);
 void tire_j1939_sent(tire_j1939_t *claim, uint32_t now_ms);
 
 /* True when the node may send other traffic at now_ms; a claim that has
  * waited its time becomes TIRE_J1939_CLAIMED here. */
-bool tire_j1939_stands(tire_j1939_t *claim, uint32_t now_ms);
+int8_t tire_j1939_stands(tire_j1939_t *claim, uint32_t now_ms);
 
 tire_j1939_state_t tire_j1939_state(const tire_j1939_t *claim);
 /* The address in use (254 after Cannot Claim). */
@@ -128,7 +128,7 @@ uint32_t tire_j1939_contentions(const tire_j1939_t *claim);
 /* The Address Claimed frame of NAME from source address sa (254: Cannot Claim). */
 void tire_j1939_address_claimed_frame(uint64_t name, uint8_t sa, tire_can_frame_t *frame);
 /* The NAME an Address Claimed frame carries; false for any other frame. */
-bool tire_j1939_claimed_name(const tire_can_frame_t *frame, uint64_t *name);
+int8_t tire_j1939_claimed_name(const tire_can_frame_t *frame, uint64_t *name);
 
 #ifdef __cplusplus
 }

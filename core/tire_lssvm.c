@@ -915,7 +915,7 @@ static bool shift_ok(uint32_t s)
     return (s >= 1U) && (s <= Q_SHIFT_MAX);
 }
 
-bool tire_lssvm_q_is_valid(const tire_lssvm_t *model)
+int8_t tire_lssvm_q_check(const tire_lssvm_t *model)
 {
     bool ok = (model != NULL) && (model->sv_q != NULL) && (model->alpha_q != NULL) && (model->sv_count > 0U);
     for (uint32_t k = 0U; ok && (k < (model->sv_count * TIRE_LSSVM_OUT)); k++) {
@@ -932,7 +932,7 @@ bool tire_lssvm_q_is_valid(const tire_lssvm_t *model)
     for (uint32_t i = 0U; ok && (i < TIRE_LSSVM_IN); i++) {
         ok = shift_ok(model->in_shift[i]);
     }
-    return ok;
+    return (model == NULL) ? TIRE_ERR_ARGUMENT : (ok ? TIRE_OK : TIRE_ERR_CONFIG);
 }
 
 tire_link_t tire_link_lssvm(const tire_lssvm_t *model)

@@ -105,7 +105,7 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
 /* Whether the fixed-point tables keep the ranges tire_lssvm_eval_q relies on
  * (|alpha_q| < 2^23, alpha_frac in -16 .. 40, shifts 1 .. 62): tire-train's
  * tables do; check a model built elsewhere once, before tire_link_lssvm_q(). */
-bool tire_lssvm_q_is_valid(const tire_lssvm_t *model);
+int8_t tire_lssvm_q_check(const tire_lssvm_t *model);
 
 /* The map as the ring model's link, on the float path or on the fixed-point
  * path (converted at the boundary). The Jacobian the link reports for the

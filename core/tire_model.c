@@ -54,7 +54,7 @@ static bool wheel_is_valid(const tire_wheel_t *w)
 /* Soil valid and its stress modulus k = k_c / b + k_phi positive for this wheel. */
 static bool soil_fits_wheel(const tire_soil_t *soil, const tire_wheel_t *wheel)
 {
-    return tire_soil_is_valid(soil) && (((soil->k_c / wheel->width_m) + soil->k_phi) > TIRE_R(0.0));
+    return (tire_soil_check(soil) == TIRE_OK) && (((soil->k_c / wheel->width_m) + soil->k_phi) > TIRE_R(0.0));
 }
 
 static bool tick_is_valid(tire_real_t tick_s)

@@ -49,7 +49,7 @@ static bool config_is_valid(const tire_node_config_t *c)
                        (c->output_ms <= 1000U) && (((uint32_t)c->output_ms % (uint32_t)c->tick_ms) == 0U) &&
                        (c->input_ms >= 1U) && (c->input_ms <= 1000U);
     const bool ids = (c->ids.priority <= 7U) && (c->ids.base_id <= TIRE_CAN_BASE_ID_MAX) &&
-                     (!c->ids.j1939 || ((c->ids.source_address < TIRE_J1939_ADDRESS_NULL) && tire_j1939_name_is_valid(&c->name)));
+                     (!c->ids.j1939 || ((c->ids.source_address < TIRE_J1939_ADDRESS_NULL) && (tire_j1939_name_check(&c->name) == TIRE_OK)));
     return links && counts && times && ids;
 }
 
@@ -197,40 +197,37 @@ static void apply_command(tire_node_t *node, const tire_real_t *v, const tire_si
     }
 }
 
-static tire_node_rx_t verdict(tire_node_t *node, tire_rx_result_t r)
+/* Counts a frame tire_can_unpack rejected (code rc) under its reason. */
+static void count_rejected(tire_node_t *node, int8_t rc)
 {
-    tire_node_rx_t result = TIRE_NODE_IN_BAD_COUNTER;
-    if (r == TIRE_RX_BAD_LENGTH) {
+    if (rc == TIRE_ERR_FRAME_LENGTH) {
         tire_node_count(node, TIRE_NODE_RX_BAD_LENGTH);
-        result = TIRE_NODE_IN_BAD_LENGTH;
-    } else if (r == TIRE_RX_BAD_CRC) {
+    } else if (rc == TIRE_ERR_FRAME_CRC) {
         tire_node_count(node, TIRE_NODE_RX_BAD_CRC);
-        result = TIRE_NODE_IN_BAD_CRC;
     } else {
-        tire_node_count(node, TIRE_NODE_RX_BAD_COUNTER);
+        tire_node_count(node, TIRE_NODE_RX_BAD_COUNTER); /* repeated or jumping */
     }
-    return result;
 }
 
-static tire_node_rx_t receive_data(tire_node_t *node, const tire_can_frame_t *frame, uint32_t *wheel)
+static int8_t receive_data(tire_node_t *node, const tire_can_frame_t *frame, uint32_t *wheel)
 {
-    tire_node_rx_t result = TIRE_NODE_IN_UNKNOWN_ID;
+    int8_t result = TIRE_ERR_FRAME_ID;
     tire_msg_t msg = TIRE_MSG_COUNT;
     uint32_t w = 0U;
-    const bool known = tire_can_classify(&node->config.ids, frame->id, frame->extended, &msg, &w);
-    if (!known || tire_can_messages[msg].node_to_vehicle || (w >= node->config.wheels)) {
+    const int8_t known = tire_can_classify(&node->config.ids, frame->id, frame->extended, &msg, &w);
+    if ((known != TIRE_OK) || tire_can_messages[msg].node_to_vehicle || (w >= node->config.wheels)) {
         tire_node_count(node, TIRE_NODE_RX_UNKNOWN_ID);
     } else if (node->config.ids.j1939 && !sa_accepted(&node->config, frame->id & 0xFFU)) {
         tire_node_count(node, TIRE_NODE_RX_FOREIGN_SA); /* checked first: a foreign stream never moves our counters */
-        result = TIRE_NODE_IN_FOREIGN_SA;
+        result = TIRE_ERR_FRAME_SOURCE;
     } else {
         tire_node_wheel_t *wh = &node->wheel[w];
         tire_e2e_rx_t *e2e = (msg == TIRE_MSG_COMMAND) ? &node->rx_command : &wh->rx[(msg == TIRE_MSG_WHEEL_AUX) ? 1U : 0U];
         tire_real_t v[TIRE_CAN_SIGNALS_MAX];
         tire_sig_state_t st[TIRE_CAN_SIGNALS_MAX];
-        const tire_rx_result_t r = tire_can_unpack(&node->config.ids, msg, w, frame->data, frame->dlc, e2e, v, st);
-        if (r != TIRE_RX_OK) {
-            result = verdict(node, r);
+        result = tire_can_unpack(&node->config.ids, msg, w, frame->data, frame->dlc, e2e, v, st);
+        if (result != TIRE_OK) {
+            count_rejected(node, result);
         } else {
             tire_node_count(node, TIRE_NODE_RX_ACCEPTED);
             if (msg == TIRE_MSG_COMMAND) {
@@ -252,11 +249,11 @@ static tire_node_rx_t receive_data(tire_node_t *node, const tire_can_frame_t *fr
     return result;
 }
 
-tire_node_rx_t tire_node_receive(tire_node_t *node, const tire_can_frame_t *frame, uint32_t *wheel)
+int8_t tire_node_receive(tire_node_t *node, const tire_can_frame_t *frame, uint32_t *wheel)
 {
-    tire_node_rx_t result = TIRE_NODE_IN_UNKNOWN_ID;
+    int8_t result = TIRE_ERR_ARGUMENT;
     if (node_is_ready(node) && (frame != NULL)) {
-        if (node->config.ids.j1939 && tire_j1939_receive(&node->claim, frame, node->now_ms)) {
+        if (node->config.ids.j1939 && (tire_j1939_receive(&node->claim, frame, node->now_ms) > 0)) {
             follow_claim(node);
             result = TIRE_NODE_IN_NETWORK;
         } else {
@@ -298,12 +295,12 @@ uint8_t tire_node_can_status(const tire_output_t *o, bool stale, bool bad_inputs
 
 static bool traffic_allowed(tire_node_t *node)
 {
-    return !node->config.ids.j1939 || tire_j1939_stands(&node->claim, node->now_ms);
+    return !node->config.ids.j1939 || (tire_j1939_stands(&node->claim, node->now_ms) > 0);
 }
 
-bool tire_node_tick(tire_node_t *node)
+int8_t tire_node_tick(tire_node_t *node)
 {
-    bool output = false;
+    int8_t result = TIRE_ERR_ARGUMENT;
     if (node_is_ready(node)) {
         const tire_node_config_t *c = &node->config;
         const uint32_t stale_ticks = (TIRE_NODE_STALE_CYCLES * (uint32_t)c->input_ms) / (uint32_t)c->tick_ms;
@@ -316,7 +313,7 @@ bool tire_node_tick(tire_node_t *node)
             tire_node_count(node, TIRE_NODE_UPTIME_S);
         }
         const bool allowed = traffic_allowed(node);
-        output = (node->ticks % ((uint32_t)c->output_ms / (uint32_t)c->tick_ms)) == 0U;
+        const bool output = (node->ticks % ((uint32_t)c->output_ms / (uint32_t)c->tick_ms)) == 0U;
         for (uint32_t w = 0U; w < c->wheels; w++) {
             tire_node_wheel_t *wh = &node->wheel[w];
             const bool stale = !wh->have_state || ((node->ticks - wh->state_tick) > stale_ticks);
@@ -334,8 +331,9 @@ bool tire_node_tick(tire_node_t *node)
         if (((node->now_ms / TIRE_NODE_STATUS_PERIOD_MS) != (before_ms / TIRE_NODE_STATUS_PERIOD_MS)) && allowed) {
             tire_node_queue_status(node);
         }
+        result = output ? 1 : TIRE_OK;
     }
-    return output;
+    return result;
 }
 
 /* ------------------------------------------------------------- tx --- */
@@ -344,7 +342,7 @@ void tire_node_transmit(tire_node_t *node, tire_node_send_fn send, void *context
 {
     if (node_is_ready(node) && (send != NULL)) {
         tire_can_frame_t claim;
-        if (node->config.ids.j1939 && tire_j1939_due(&node->claim, node->now_ms, &claim)) {
+        if (node->config.ids.j1939 && (tire_j1939_due(&node->claim, node->now_ms, &claim) > 0)) {
             /* busy or lost, the claim stays due: no traffic before it is on the bus */
             if (send(context, &claim) == TIRE_NODE_TX_SENT) {
                 tire_j1939_sent(&node->claim, node->now_ms);
@@ -374,9 +372,13 @@ void tire_node_add_deadline_misses(tire_node_t *node, uint32_t misses)
     }
 }
 
-bool tire_node_value(const tire_node_t *node, tire_node_value_t value, uint32_t *result)
+int8_t tire_node_value(const tire_node_t *node, tire_node_value_t value, uint32_t *result)
 {
-    return node_is_ready(node) && (result != NULL) && tire_node_value_at(node, (uint32_t)value, result);
+    int8_t rc = TIRE_ERR_ARGUMENT;
+    if (node_is_ready(node) && (result != NULL) && ((uint32_t)value < (uint32_t)TIRE_NODE_VALUES)) {
+        rc = tire_node_value_at(node, (uint32_t)value, result) ? TIRE_OK : TIRE_ERR_UNAVAILABLE;
+    }
+    return rc;
 }
 
 uint32_t tire_node_ticks(const tire_node_t *node)
@@ -393,7 +395,7 @@ tire_j1939_state_t tire_node_claim_state(const tire_node_t *node)
     return state;
 }
 
-bool tire_node_wheel_report(const tire_node_t *node, uint32_t wheel, tire_node_wheel_report_t *report)
+int8_t tire_node_wheel_report(const tire_node_t *node, uint32_t wheel, tire_node_wheel_report_t *report)
 {
     const bool ok = node_is_ready(node) && (report != NULL) && (wheel < node->config.wheels);
     if (ok) {
@@ -404,5 +406,5 @@ bool tire_node_wheel_report(const tire_node_t *node, uint32_t wheel, tire_node_w
         report->can_status = wh->can_status;
         report->input_age_ticks = wh->have_state ? (node->ticks - wh->state_tick) : NO_AGE;
     }
-    return ok;
+    return ok ? TIRE_OK : TIRE_ERR_ARGUMENT;
 }

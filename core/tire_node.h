@@ -85,17 +85,10 @@ typedef struct {
  * inputs from any source address. */
 void tire_node_config_default(tire_node_config_t *config);
 
-/* What tire_node_receive did with a frame. */
-typedef enum {
-    TIRE_NODE_IN_WHEEL = 0,       /* TireWheelState or TireWheelAux accepted */
-    TIRE_NODE_IN_COMMAND,         /* TireCommand accepted */
-    TIRE_NODE_IN_NETWORK,         /* J1939 network management (address claim, request) */
-    TIRE_NODE_IN_BAD_LENGTH,
-    TIRE_NODE_IN_BAD_CRC,
-    TIRE_NODE_IN_BAD_COUNTER,     /* repeated or jumping alive counter */
-    TIRE_NODE_IN_UNKNOWN_ID,      /* not an input of this node */
-    TIRE_NODE_IN_FOREIGN_SA       /* an input from a source address not configured */
-} tire_node_rx_t;
+/* What tire_node_receive took a frame for (its non-negative results). */
+#define TIRE_NODE_IN_WHEEL 0   /* TireWheelState or TireWheelAux accepted */
+#define TIRE_NODE_IN_COMMAND 1 /* TireCommand accepted */
+#define TIRE_NODE_IN_NETWORK 2 /* J1939 network management (address claim, request) */
 
 /* Result of a send callback for one frame. */
 typedef enum {
@@ -152,12 +145,12 @@ int8_t tire_node_init(tire_node_t *node, const tire_node_config_t *config);
 
 /* Takes one received frame (decode, checks, counters). *wheel is set for
  * TIRE_NODE_IN_WHEEL (wheel may be NULL). */
-tire_node_rx_t tire_node_receive(tire_node_t *node, const tire_can_frame_t *frame, uint32_t *wheel);
+int8_t tire_node_receive(tire_node_t *node, const tire_can_frame_t *frame, uint32_t *wheel);
 
 /* One tick: steps every fresh wheel, queues the outputs when the output
  * cycle is due and the status pages every 100 ms, once the claim stands.
  * True when this tick was an output tick. */
-bool tire_node_tick(tire_node_t *node);
+int8_t tire_node_tick(tire_node_t *node);
 
 /* Offers every queued frame to send, claim first. */
 void tire_node_transmit(tire_node_t *node, tire_node_send_fn send, void *context);
@@ -175,13 +168,13 @@ void tire_node_add_deadline_misses(tire_node_t *node, uint32_t misses);
 /* A node status value (tire_can_status_names) as the pages send it, before
  * the 16-bit saturation; false when it is not available (the source address
  * in 11-bit mode). */
-bool tire_node_value(const tire_node_t *node, tire_node_value_t value, uint32_t *result);
+int8_t tire_node_value(const tire_node_t *node, tire_node_value_t value, uint32_t *result);
 
 uint32_t tire_node_ticks(const tire_node_t *node);
 /* Claim state; TIRE_J1939_CLAIMED in 11-bit mode, which has no claim. */
 tire_j1939_state_t tire_node_claim_state(const tire_node_t *node);
 /* False for a wheel the node does not have. */
-bool tire_node_wheel_report(const tire_node_t *node, uint32_t wheel, tire_node_wheel_report_t *report);
+int8_t tire_node_wheel_report(const tire_node_t *node, uint32_t wheel, tire_node_wheel_report_t *report);
 
 #ifdef __cplusplus
 }

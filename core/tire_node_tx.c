@@ -21,7 +21,7 @@ static tire_can_frame_t *slot_claim(tire_node_t *node, uint32_t slot, tire_msg_t
         tire_node_count(node, TIRE_NODE_TX_DROPS);
     }
     node->tx_full[slot] = true;
-    f->id = tire_can_id(&node->config.ids, msg, wheel);
+    f->id = (uint32_t)tire_can_id(&node->config.ids, msg, wheel); /* msg is one of the node's: never negative */
     f->extended = node->config.ids.j1939;
     f->dlc = TIRE_CAN_DLC;
     return f;
@@ -50,16 +50,16 @@ void tire_node_queue_outputs(tire_node_t *node, uint32_t w)
     bool sat_forces = false;
     bool sat_res = false;
     tire_can_frame_t *f = slot_claim(node, 2U * w, TIRE_MSG_FORCES, w);
-    tire_can_pack(&node->config.ids, TIRE_MSG_FORCES, w, wh->tx_counter[0], 0xFU, forces, avail, f->data, &sat_forces);
+    (void)tire_can_pack(&node->config.ids, TIRE_MSG_FORCES, w, wh->tx_counter[0], 0xFU, forces, avail, f->data, &sat_forces);
     wh->tx_counter[0] = (uint8_t)((wh->tx_counter[0] + 1U) & 0x0FU);
     uint8_t status = tire_node_can_status(o, wh->stale, wh->state_bad, sat_forces);
     set_flags(res, status);
     f = slot_claim(node, (2U * w) + 1U, TIRE_MSG_RESISTANCE, w);
-    tire_can_pack(&node->config.ids, TIRE_MSG_RESISTANCE, w, wh->tx_counter[1], 0xFU, res, avail, f->data, &sat_res);
+    (void)tire_can_pack(&node->config.ids, TIRE_MSG_RESISTANCE, w, wh->tx_counter[1], 0xFU, res, avail, f->data, &sat_res);
     if (sat_res && !sat_forces) { /* a value of this frame saturated: its flag too, packed again */
         status = (uint8_t)((uint32_t)status | TIRE_CAN_STATUS_SATURATED);
         set_flags(res, status);
-        tire_can_pack(&node->config.ids, TIRE_MSG_RESISTANCE, w, wh->tx_counter[1], 0xFU, res, avail, f->data, NULL);
+        (void)tire_can_pack(&node->config.ids, TIRE_MSG_RESISTANCE, w, wh->tx_counter[1], 0xFU, res, avail, f->data, NULL);
     }
     wh->tx_counter[1] = (uint8_t)((wh->tx_counter[1] + 1U) & 0x0FU);
     wh->can_status = status;
@@ -107,7 +107,7 @@ void tire_node_queue_status(tire_node_t *node)
             v[k] = (tire_real_t)saturate16(value);
         }
         tire_can_frame_t *f = slot_claim(node, SLOT_STATUS + page, TIRE_MSG_NODE_STATUS, 0U);
-        tire_can_pack(&node->config.ids, TIRE_MSG_NODE_STATUS, 0U, node->status_counter, (uint8_t)page, v, avail,
+        (void)tire_can_pack(&node->config.ids, TIRE_MSG_NODE_STATUS, 0U, node->status_counter, (uint8_t)page, v, avail,
                       f->data, NULL);
         node->status_counter = (uint8_t)((node->status_counter + 1U) & 0x0FU);
     }

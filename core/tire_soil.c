@@ -51,11 +51,11 @@ static bool in_range(tire_real_t x, tire_real_t lo, tire_real_t hi)
     return tire_isfinite(x) && (x >= lo) && (x <= hi);
 }
 
-bool tire_soil_is_valid(const tire_soil_t *soil)
+int8_t tire_soil_check(const tire_soil_t *soil)
 {
     /* Ranges wide enough for any published Bekker set, narrow enough to keep
      * the stress formulas finite: n in (0, 2], friction below 60 deg. */
-    return (soil != NULL) && in_range(soil->exponent_n, TIRE_R(0.05), TIRE_R(2.0)) &&
+    const bool in_ranges = (soil != NULL) && in_range(soil->exponent_n, TIRE_R(0.05), TIRE_R(2.0)) &&
            in_range(soil->k_c, TIRE_R(-1e7), TIRE_R(1e9)) &&
            in_range(soil->k_phi, TIRE_R(-1e9), TIRE_R(1e11)) &&
            in_range(soil->cohesion_pa, TIRE_R(0.0), TIRE_R(1e6)) &&
@@ -65,4 +65,5 @@ bool tire_soil_is_valid(const tire_soil_t *soil)
            in_range(soil->c2, TIRE_R(-1.0), TIRE_R(1.0)) &&
            in_range(soil->rebound_ratio, TIRE_R(0.0), TIRE_R(1.0)) &&
            in_range(soil->damping_ns_per_m, TIRE_R(0.0), TIRE_R(1e6));
+    return (soil == NULL) ? TIRE_ERR_ARGUMENT : (in_ranges ? TIRE_OK : TIRE_ERR_CONFIG);
 }

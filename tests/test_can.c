@@ -41,28 +41,28 @@ static void test_ids(void)
         for (uint32_t w = 0; w < TIRE_CAN_WHEELS; w++) {
             tire_msg_t got = TIRE_MSG_COUNT;
             uint32_t gw = 99;
-            const uint32_t id = tire_can_id(&ids, (tire_msg_t)m, w);
-            TH_CHECK(tire_can_classify(&ids, id, true, &got, &gw));
+            const uint32_t id = (uint32_t)tire_can_id(&ids, (tire_msg_t)m, w);
+            TH_CHECK(tire_can_classify(&ids, id, true, &got, &gw) == TIRE_OK);
             TH_CHECK(got == (tire_msg_t)m);
             TH_CHECK(gw == (tire_can_messages[m].per_wheel ? w : 0U));
             /* any source address and priority: the PGN decides */
-            TH_CHECK(tire_can_classify(&ids, (id & 0x03FFFF00U) | 0x27U, true, &got, &gw));
-            TH_CHECK(!tire_can_classify(&ids, id, false, &got, &gw)); /* J1939 IDs are extended */
+            TH_CHECK(tire_can_classify(&ids, (id & 0x03FFFF00U) | 0x27U, true, &got, &gw) == TIRE_OK);
+            TH_CHECK(tire_can_classify(&ids, id, false, &got, &gw) == TIRE_ERR_FRAME_ID); /* J1939 IDs are extended */
         }
     }
     tire_msg_t got;
     uint32_t gw;
-    TH_CHECK(!tire_can_classify(&ids, 0x18FE6F8AUL, true, &got, &gw)); /* another PGN */
-    TH_CHECK(!tire_can_classify(&ids, 0x18FF508AUL, true, &got, &gw)); /* proprietary B, not ours */
+    TH_CHECK(tire_can_classify(&ids, 0x18FE6F8AUL, true, &got, &gw) == TIRE_ERR_FRAME_ID); /* another PGN */
+    TH_CHECK(tire_can_classify(&ids, 0x18FF508AUL, true, &got, &gw) == TIRE_ERR_FRAME_ID); /* proprietary B, not ours */
     /* 11-bit scheme */
     ids.j1939 = false;
     ids.base_id = 0x300U;
     TH_CHECK(tire_can_id(&ids, TIRE_MSG_FORCES, 1) == 0x311UL);
     TH_CHECK(tire_can_id(&ids, TIRE_MSG_COMMAND, 0) == 0x321UL);
     for (uint32_t m = 0; m < (uint32_t)TIRE_MSG_COUNT; m++) {
-        const uint32_t id = tire_can_id(&ids, (tire_msg_t)m, 3);
-        TH_CHECK(tire_can_classify(&ids, id, false, &got, &gw) && got == (tire_msg_t)m);
-        TH_CHECK(!tire_can_classify(&ids, id, true, &got, &gw));
+        const uint32_t id = (uint32_t)tire_can_id(&ids, (tire_msg_t)m, 3);
+        TH_CHECK((tire_can_classify(&ids, id, false, &got, &gw) == TIRE_OK) && got == (tire_msg_t)m);
+        TH_CHECK(tire_can_classify(&ids, id, true, &got, &gw) == TIRE_ERR_FRAME_ID);
     }
 }
 
@@ -98,7 +98,7 @@ static void test_round_trip(void)
             tire_e2e_rx_t e2e = {false, 0};
             tire_real_t out[TIRE_CAN_SIGNALS_MAX];
             tire_sig_state_t st[TIRE_CAN_SIGNALS_MAX];
-            TH_CHECK(tire_can_unpack(&ids, (tire_msg_t)m, wheel, data, 8, &e2e, out, st) == TIRE_RX_OK);
+            TH_CHECK(tire_can_unpack(&ids, (tire_msg_t)m, wheel, data, 8, &e2e, out, st) == TIRE_OK);
             for (unsigned s = 0; s < msg->signal_count; s++) {
                 TH_CHECK(st[s] == TIRE_SIG_VALID);
                 TH_NEAR(out[s], v[s], 0.5 * (double)msg->signals[s].factor * 1.0001 + 1e-6 * fabs((double)v[s]));
@@ -124,7 +124,7 @@ static void test_special_values(void)
     tire_e2e_rx_t e2e = {false, 0};
     tire_real_t out[3];
     tire_sig_state_t st[3];
-    TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_FORCES, 0, data, 8, &e2e, out, st) == TIRE_RX_OK);
+    TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_FORCES, 0, data, 8, &e2e, out, st) == TIRE_OK);
     TH_CHECK(st[0] == TIRE_SIG_ERROR && st[1] == TIRE_SIG_NOT_AVAILABLE && st[2] == TIRE_SIG_VALID);
     TH_NEAR(out[2], 64255.0 - 32000.0, 0.0);
     /* 1-byte signal: slip beyond range saturates low; the flags are bits 0-5
@@ -144,7 +144,7 @@ static void test_special_values(void)
     tire_e2e_rx_t e2e_r = {false, 0};
     tire_real_t back[9];
     tire_sig_state_t back_st[9];
-    TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_RESISTANCE, 1, data, 8, &e2e_r, back, back_st) == TIRE_RX_OK);
+    TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_RESISTANCE, 1, data, 8, &e2e_r, back, back_st) == TIRE_OK);
     TH_CHECK(back_st[5] == TIRE_SIG_VALID && back[5] > TIRE_R(0.5) && back_st[3] == TIRE_SIG_VALID && back[3] < TIRE_R(0.5));
 }
 
@@ -158,9 +158,9 @@ static void test_e2e(void)
     tire_sig_state_t st[3];
     tire_e2e_rx_t e2e = {false, 0};
     tire_can_pack(&ids, TIRE_MSG_WHEEL_STATE, 0, 14, 0xFU, v, NULL, data, NULL);
-    TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_WHEEL_STATE, 0, data, 8, &e2e, out, st) == TIRE_RX_OK);
-    TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_WHEEL_STATE, 0, data, 8, &e2e, out, st) == TIRE_RX_REPEATED);
-    TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_WHEEL_STATE, 0, data, 7, &e2e, out, st) == TIRE_RX_BAD_LENGTH);
+    TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_WHEEL_STATE, 0, data, 8, &e2e, out, st) == TIRE_OK);
+    TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_WHEEL_STATE, 0, data, 8, &e2e, out, st) == TIRE_ERR_FRAME_REPEATED);
+    TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_WHEEL_STATE, 0, data, 7, &e2e, out, st) == TIRE_ERR_FRAME_LENGTH);
     /* every single-bit corruption of bytes 1..7 (and of the CRC) is caught */
     unsigned caught = 0;
     for (unsigned bit = 0; bit < 64; bit++) {
@@ -170,16 +170,16 @@ static void test_e2e(void)
         }
         bad[bit / 8U] ^= (uint8_t)(1U << (bit % 8U));
         tire_e2e_rx_t fresh = {false, 0};
-        caught += (tire_can_unpack(&ids, TIRE_MSG_WHEEL_STATE, 0, bad, 8, &fresh, out, st) == TIRE_RX_BAD_CRC) ? 1U : 0U;
+        caught += (tire_can_unpack(&ids, TIRE_MSG_WHEEL_STATE, 0, bad, 8, &fresh, out, st) == TIRE_ERR_FRAME_CRC) ? 1U : 0U;
     }
     TH_CHECK(caught == 64U);
     /* the data ID is in the CRC: wheel 0's frame is no good as wheel 1's */
     tire_e2e_rx_t other = {false, 0};
-    TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_WHEEL_STATE, 1, data, 8, &other, out, st) == TIRE_RX_BAD_CRC);
+    TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_WHEEL_STATE, 1, data, 8, &other, out, st) == TIRE_ERR_FRAME_CRC);
     /* counters: 14 -> 15 -> 1 (one lost, wraps) ok, -> 5 jump, -> 6 resynced */
     static const uint8_t seq[] = {15, 1, 5, 6, 6, 8};
-    static const tire_rx_result_t want[] = {TIRE_RX_OK, TIRE_RX_OK, TIRE_RX_COUNTER_JUMP, TIRE_RX_OK, TIRE_RX_REPEATED,
-                                            TIRE_RX_OK};
+    static const int8_t want[] = {TIRE_OK, TIRE_OK, TIRE_ERR_FRAME_COUNTER, TIRE_OK, TIRE_ERR_FRAME_REPEATED,
+                                            TIRE_OK};
     for (unsigned k = 0; k < sizeof seq; k++) {
         tire_can_pack(&ids, TIRE_MSG_WHEEL_STATE, 0, seq[k], 0xFU, v, NULL, data, NULL);
         TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_WHEEL_STATE, 0, data, 8, &e2e, out, st) == want[k]);

@@ -95,7 +95,7 @@ check "option without value" expect 2 "needs a value" -- "$SIM" sweep --load
 check "unknown option" expect 2 "unknown option '--lode'" -- "$SIM" sweep --lode 4000 --slip 0.2
 check "tick out of range" expect 2 '--tick-ms must be within 0.01 .. 10, got 50' -- "$SIM" sweep --load 4000 --slip 0.2 --tick-ms 50
 check "bad soil override" expect 2 "unknown key 'q'" -- "$SIM" sweep --load 4000 --slip 0.2 --soil-set q=1
-check "soil override out of range" expect 2 'soil parameters out of range: tire_soil_is_valid\(\) rejects them' -- "$SIM" sweep --load 4000 --slip 0.2 --soil-set K_m=0
+check "soil override out of range" expect 2 'soil parameters out of range: tire_soil_check\(\) rejects them' -- "$SIM" sweep --load 4000 --slip 0.2 --soil-set K_m=0
 check "reference refuses the float build" expect 2 'double build' -- "$SIM" reference
 check "range without a step" expect 2 "range '1:2' must be start:stop:step" -- "$SIM" sweep --load 1:2 --slip 0.2
 check "range of too many points" expect 2 "range '0:60000:1' has more than 10000 points" -- "$SIM" sweep --load 0:60000:1 --slip 0.2

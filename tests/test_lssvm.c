@@ -301,23 +301,23 @@ static void test_api(void)
 static void test_q_ranges(void)
 {
     static int32_t alpha_q[256U * 3U];
-    TH_CHECK(tire_lssvm_q_is_valid(model));
-    TH_CHECK(!tire_lssvm_q_is_valid(NULL));
+    TH_CHECK(tire_lssvm_q_check(model) == TIRE_OK);
+    TH_CHECK(tire_lssvm_q_check(NULL) == TIRE_ERR_ARGUMENT);
     tire_lssvm_t copy = *model;
     for (unsigned k = 0; k < model->sv_count * 3U; k++) {
         alpha_q[k] = model->alpha_q[k];
     }
     copy.alpha_q = alpha_q;
-    TH_CHECK(tire_lssvm_q_is_valid(&copy));
+    TH_CHECK(tire_lssvm_q_check(&copy) == TIRE_OK);
     alpha_q[5] = 8388608; /* 2^23 */
-    TH_CHECK(!tire_lssvm_q_is_valid(&copy));
+    TH_CHECK(tire_lssvm_q_check(&copy) == TIRE_ERR_CONFIG);
     alpha_q[5] = -8388607;
-    TH_CHECK(tire_lssvm_q_is_valid(&copy));
+    TH_CHECK(tire_lssvm_q_check(&copy) == TIRE_OK);
     copy.in_shift[2] = 0U;
-    TH_CHECK(!tire_lssvm_q_is_valid(&copy));
+    TH_CHECK(tire_lssvm_q_check(&copy) == TIRE_ERR_CONFIG);
     copy = *model;
     copy.alpha_frac[1] = 41;
-    TH_CHECK(!tire_lssvm_q_is_valid(&copy));
+    TH_CHECK(tire_lssvm_q_check(&copy) == TIRE_ERR_CONFIG);
 }
 
 /* Walk dz from the middle of the envelope to far outside it: the force is

@@ -71,18 +71,18 @@ static void test_name(void)
              back.function == n.function && back.vehicle_system == n.vehicle_system &&
              back.vehicle_system_instance == n.vehicle_system_instance && back.industry_group == n.industry_group &&
              !back.arbitrary_address_capable);
-    TH_CHECK(tire_j1939_name_is_valid(&n));
+    TH_CHECK(tire_j1939_name_check(&n) == TIRE_OK);
     n.identity_number = 0x200000U; /* 22 bits */
-    TH_CHECK(!tire_j1939_name_is_valid(&n));
+    TH_CHECK(tire_j1939_name_check(&n) == TIRE_ERR_CONFIG);
     n.identity_number = 0;
     n.function_instance = 32;
-    TH_CHECK(!tire_j1939_name_is_valid(&n));
+    TH_CHECK(tire_j1939_name_check(&n) == TIRE_ERR_CONFIG);
     /* Address Claimed: PGN 0xEE00 to 255 at priority 6, NAME little-endian */
     tire_can_frame_t f;
     tire_j1939_address_claimed_frame(0x0102030405060708ULL, 0x8A, &f);
     TH_CHECK(f.id == 0x18EEFF8AUL && f.extended && f.dlc == 8 && f.data[0] == 0x08 && f.data[7] == 0x01);
     uint64_t got = 0;
-    TH_CHECK(tire_j1939_claimed_name(&f, &got) && got == 0x0102030405060708ULL);
+    TH_CHECK((tire_j1939_claimed_name(&f, &got) == TIRE_OK) && got == 0x0102030405060708ULL);
 }
 
 static void test_claim_wait(void)
@@ -249,14 +249,14 @@ static tire_can_frame_t vehicle_frame(const tire_node_config_t *c, tire_msg_t ms
     tire_can_ids_t ids = c->ids;
     ids.source_address = sa;
     tire_can_frame_t f;
-    f.id = tire_can_id(&ids, msg, wheel);
+    f.id = (uint32_t)tire_can_id(&ids, msg, wheel);
     f.extended = ids.j1939;
     f.dlc = 8;
     tire_can_pack(&ids, msg, wheel, counter, 0xFU, v, avail, f.data, NULL);
     return f;
 }
 
-static tire_node_rx_t give(const tire_can_frame_t *f)
+static int8_t give(const tire_can_frame_t *f)
 {
     uint32_t w = 99;
     return tire_node_receive(&node, f, &w);
@@ -304,7 +304,7 @@ static void test_node_config(void)
         default: c.link_count = (uint8_t)bad[k].value; c.links[1].eval = NULL; break; /* a link without a map */
         }
         TH_CHECK(tire_node_init(&node, &c) == TIRE_ERR_CONFIG);
-        TH_CHECK(!tire_node_tick(&node) && tire_node_ticks(&node) == 0U); /* a rejected node does nothing */
+        TH_CHECK(tire_node_tick(&node) == TIRE_ERR_ARGUMENT && tire_node_ticks(&node) == 0U); /* a rejected node does nothing */
     }
 }
 
@@ -354,8 +354,8 @@ static bool outputs(tire_real_t forces[3], tire_sig_state_t fst[3], tire_real_t 
     tire_e2e_rx_t e1 = {false, 0};
     tire_e2e_rx_t e2 = {false, 0};
     return (f != NULL) && (r != NULL) &&
-           (tire_can_unpack(&ids, TIRE_MSG_FORCES, 0, f->data, f->dlc, &e1, forces, fst) == TIRE_RX_OK) &&
-           (tire_can_unpack(&ids, TIRE_MSG_RESISTANCE, 0, r->data, r->dlc, &e2, res, rst) == TIRE_RX_OK);
+           (tire_can_unpack(&ids, TIRE_MSG_FORCES, 0, f->data, f->dlc, &e1, forces, fst) == TIRE_OK) &&
+           (tire_can_unpack(&ids, TIRE_MSG_RESISTANCE, 0, r->data, r->dlc, &e2, res, rst) == TIRE_OK);
 }
 
 /* A claimed 1-wheel node at tick 300 with the given vehicle addresses. */
@@ -391,7 +391,7 @@ static void test_node_inputs(void)
     (void)give(&s);
     TH_CHECK(outputs(fv, fs, rv, rs));
     tire_node_wheel_report_t rep;
-    TH_CHECK(tire_node_wheel_report(&node, 0, &rep) && !rep.stale);
+    TH_CHECK((tire_node_wheel_report(&node, 0, &rep) == TIRE_OK) && !rep.stale);
     TH_CHECK(fs[1] == TIRE_SIG_VALID && rs[3] == TIRE_SIG_VALID && rv[3] < TIRE_R(0.5));
     TH_NEAR(fv[1], rep.output.vertical_force_n, 0.5);
     TH_NEAR(rv[1], rep.output.sinkage_m, 0.5e-5);
@@ -401,7 +401,7 @@ static void test_node_inputs(void)
     const bool aux_avail[2] = {false, true};
     const tire_can_frame_t a = vehicle_frame(&c, TIRE_MSG_WHEEL_AUX, 0, 0, aux, aux_avail, VEHICLE);
     TH_CHECK(give(&a) == TIRE_NODE_IN_WHEEL);
-    TH_CHECK(tire_node_wheel_report(&node, 0, &rep) && !rep.input.drive_torque_valid);
+    TH_CHECK((tire_node_wheel_report(&node, 0, &rep) == TIRE_OK) && !rep.input.drive_torque_valid);
     TH_NEAR(rep.input.pressure_kpa, 140.0, 0.0);
     /* error signals reach the core as NaN and raise "implausible" */
     tire_real_t bad_v[3] = {TIRE_R(5.8831), tire_nan(), TIRE_R(2500.0)};
@@ -416,7 +416,7 @@ static void test_node_inputs(void)
     uint32_t stale_at = 0;
     for (uint32_t k = 0; k < 60 && stale_at == 0U; k++) {
         (void)run(1);
-        stale_at = (tire_node_wheel_report(&node, 0, &rep) && rep.stale) ? tire_node_ticks(&node) - t0 : 0U;
+        stale_at = ((tire_node_wheel_report(&node, 0, &rep) == TIRE_OK) && rep.stale) ? tire_node_ticks(&node) - t0 : 0U;
     }
     TH_CHECK(stale_at == 31U && rep.input_age_ticks == 31U);
     TH_CHECK(value_of(TIRE_NODE_STALE_EVENTS) == events + 1U);
@@ -433,32 +433,32 @@ static void test_node_rejects(void)
     TH_CHECK(give(&good) == TIRE_NODE_IN_WHEEL);
     /* a foreign source address is rejected before the E2E check: it cannot move the counter */
     const tire_can_frame_t foreign = vehicle_frame(&c, TIRE_MSG_WHEEL_STATE, 0, 5, state_values, NULL, 0x33U);
-    TH_CHECK(give(&foreign) == TIRE_NODE_IN_FOREIGN_SA && value_of(TIRE_NODE_RX_FOREIGN_SA) == 1U);
+    TH_CHECK(give(&foreign) == TIRE_ERR_FRAME_SOURCE && value_of(TIRE_NODE_RX_FOREIGN_SA) == 1U);
     const tire_can_frame_t next = vehicle_frame(&c, TIRE_MSG_WHEEL_STATE, 0, 5, state_values, NULL, VEHICLE);
     TH_CHECK(give(&next) == TIRE_NODE_IN_WHEEL);
-    TH_CHECK(give(&next) == TIRE_NODE_IN_BAD_COUNTER); /* repeated */
+    TH_CHECK(give(&next) == TIRE_ERR_FRAME_REPEATED); /* repeated */
     tire_can_frame_t bad = vehicle_frame(&c, TIRE_MSG_WHEEL_STATE, 0, 6, state_values, NULL, VEHICLE);
     bad.data[0] ^= 0x01U;
-    TH_CHECK(give(&bad) == TIRE_NODE_IN_BAD_CRC);
+    TH_CHECK(give(&bad) == TIRE_ERR_FRAME_CRC);
     bad.data[0] ^= 0x01U;
     bad.dlc = 7;
-    TH_CHECK(give(&bad) == TIRE_NODE_IN_BAD_LENGTH);
+    TH_CHECK(give(&bad) == TIRE_ERR_FRAME_LENGTH);
     /* another PGN, a node output, a wheel this node does not have, an 11-bit frame */
     tire_can_frame_t other = good;
     other.id = 0x18FF5027UL;
-    TH_CHECK(give(&other) == TIRE_NODE_IN_UNKNOWN_ID);
+    TH_CHECK(give(&other) == TIRE_ERR_FRAME_ID);
     const tire_real_t f[3] = {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0)};
     const tire_can_frame_t out = vehicle_frame(&c, TIRE_MSG_FORCES, 0, 0, f, NULL, VEHICLE);
-    TH_CHECK(give(&out) == TIRE_NODE_IN_UNKNOWN_ID);
+    TH_CHECK(give(&out) == TIRE_ERR_FRAME_ID);
     const tire_can_frame_t w2 = vehicle_frame(&c, TIRE_MSG_WHEEL_STATE, 2, 0, state_values, NULL, VEHICLE);
-    TH_CHECK(give(&w2) == TIRE_NODE_IN_UNKNOWN_ID);
+    TH_CHECK(give(&w2) == TIRE_ERR_FRAME_ID);
     other.extended = false;
     other.id = 0x310U;
-    TH_CHECK(give(&other) == TIRE_NODE_IN_UNKNOWN_ID);
+    TH_CHECK(give(&other) == TIRE_ERR_FRAME_ID);
     TH_CHECK(value_of(TIRE_NODE_RX_ACCEPTED) == 2U && value_of(TIRE_NODE_RX_BAD_COUNTER) == 1U &&
              value_of(TIRE_NODE_RX_BAD_CRC) == 1U && value_of(TIRE_NODE_RX_BAD_LENGTH) == 1U &&
              value_of(TIRE_NODE_RX_UNKNOWN_ID) == 4U);
-    TH_CHECK(tire_node_receive(&node, NULL, NULL) == TIRE_NODE_IN_UNKNOWN_ID && value_of(TIRE_NODE_RX_UNKNOWN_ID) == 4U);
+    TH_CHECK(tire_node_receive(&node, NULL, NULL) == TIRE_ERR_ARGUMENT && value_of(TIRE_NODE_RX_UNKNOWN_ID) == 4U);
     /* default: any source address */
     claimed_node(&c, 0);
     TH_CHECK(give(&foreign) == TIRE_NODE_IN_WHEEL);
@@ -498,7 +498,7 @@ static void test_node_command_and_pages(void)
         tire_e2e_rx_t e = {false, 0};
         tire_real_t v[3];
         tire_sig_state_t st[3];
-        TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_NODE_STATUS, 0, sent[k].data, 8, &e, v, st) == TIRE_RX_OK);
+        TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_NODE_STATUS, 0, sent[k].data, 8, &e, v, st) == TIRE_OK);
         TH_CHECK(page == pages);
         if (page == 3U) {
             TH_CHECK(v[1] > TIRE_R(2.5) && v[1] < TIRE_R(3.5)); /* ActiveSoil */
@@ -594,7 +594,7 @@ static void test_node_moves(void)
     TH_CHECK(run(1) == 1U && sent[0].id == 0x18EEFFFEUL);
     TH_CHECK(run(500) == 0U);
     uint32_t sa = 0;
-    TH_CHECK(tire_node_value(&node, TIRE_NODE_SOURCE_ADDRESS, &sa) && sa == TIRE_J1939_ADDRESS_NULL);
+    TH_CHECK((tire_node_value(&node, TIRE_NODE_SOURCE_ADDRESS, &sa) == TIRE_OK) && sa == TIRE_J1939_ADDRESS_NULL);
 }
 
 static void test_node_11bit(void)
@@ -611,9 +611,9 @@ static void test_node_11bit(void)
     TH_CHECK(s.id == 0x501U && give(&s) == TIRE_NODE_IN_WHEEL);
     tire_can_frame_t claim;
     tire_j1939_address_claimed_frame(1, 0x8A, &claim);
-    TH_CHECK(give(&claim) == TIRE_NODE_IN_UNKNOWN_ID); /* no network management in 11-bit mode */
+    TH_CHECK(give(&claim) == TIRE_ERR_FRAME_ID); /* no network management in 11-bit mode */
     uint32_t sa = 0;
-    TH_CHECK(!tire_node_value(&node, TIRE_NODE_SOURCE_ADDRESS, &sa) && tire_node_claim_state(&node) == TIRE_J1939_CLAIMED);
+    TH_CHECK((tire_node_value(&node, TIRE_NODE_SOURCE_ADDRESS, &sa) == TIRE_ERR_UNAVAILABLE) && tire_node_claim_state(&node) == TIRE_J1939_CLAIMED);
     (void)run(90);
     const tire_can_frame_t *page4 = NULL;
     for (unsigned k = 0; k < sent_count; k++) {

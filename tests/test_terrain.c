@@ -183,18 +183,18 @@ static void test_slip_partials(void)
 static void test_soil_presets(void)
 {
     for (int id = 0; id < (int)TIRE_SOIL_COUNT; id++) {
-        TH_CHECK(tire_soil_is_valid(tire_soil_preset((tire_soil_id_t)id)));
+        TH_CHECK(tire_soil_check(tire_soil_preset((tire_soil_id_t)id)) == TIRE_OK);
         TH_CHECK(tire_soil_name((tire_soil_id_t)id) != NULL);
     }
     TH_CHECK(tire_soil_preset(TIRE_SOIL_COUNT) == NULL);
     TH_CHECK(tire_soil_name(TIRE_SOIL_COUNT) == NULL);
-    TH_CHECK(!tire_soil_is_valid(NULL));
+    TH_CHECK(tire_soil_check(NULL) == TIRE_ERR_ARGUMENT);
     tire_soil_t bad = *tire_soil_preset(TIRE_SOIL_LETE);
     bad.shear_modulus_m = TIRE_R(0.0);
-    TH_CHECK(!tire_soil_is_valid(&bad));
+    TH_CHECK(tire_soil_check(&bad) == TIRE_ERR_CONFIG);
     bad = *tire_soil_preset(TIRE_SOIL_LETE);
     bad.exponent_n = tire_nan();
-    TH_CHECK(!tire_soil_is_valid(&bad));
+    TH_CHECK(tire_soil_check(&bad) == TIRE_ERR_CONFIG);
     /* LETE n and phi as in Wong, Theory of Ground Vehicles, Table 2.3 */
     TH_REL(tire_soil_preset(TIRE_SOIL_LETE)->exponent_n, 0.793, 1e-6);
     TH_REL(tire_soil_preset(TIRE_SOIL_LETE)->friction_rad, 31.1 * 3.14159265358979 / 180.0, 1e-6);

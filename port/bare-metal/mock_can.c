@@ -40,7 +40,7 @@ static void push(tire_msg_t msg, uint32_t wheel, const tire_real_t *v, const boo
     ids.source_address = 0x27U; /* the vehicle */
     if (q_len < QUEUE) {
         tire_can_frame_t *f = &queue[q_len++];
-        f->id = tire_can_id(&ids, msg, wheel);
+        f->id = (uint32_t)tire_can_id(&ids, msg, wheel);
         f->extended = true;
         f->dlc = TIRE_CAN_DLC;
         tire_can_pack(&ids, msg, wheel, counters[wheel][msg == TIRE_MSG_WHEEL_AUX]++, 0xFU, v, avail, f->data, NULL);

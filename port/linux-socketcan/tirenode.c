@@ -348,7 +348,7 @@ static const char log_header[] =
 static void log_row(port_t *p, bool out, uint32_t tick, unsigned w)
 {
     tire_node_wheel_report_t r;
-    if (p->log.fd < 0 || !tire_node_wheel_report(&p->node, w, &r)) {
+    if (p->log.fd < 0 || (tire_node_wheel_report(&p->node, w, &r) != TIRE_OK)) {
         return;
     }
     out_t *o = &p->log;
@@ -438,7 +438,7 @@ static void receive(port_t *p, const tire_can_frame_t *f)
 /* One tick of the node and its log. */
 static void tick(port_t *p)
 {
-    if (tire_node_tick(&p->node)) {
+    if (tire_node_tick(&p->node) > 0) { /* an output tick */
         for (unsigned w = 0; w < p->o.wheels; w++) {
             log_row(p, true, tire_node_ticks(&p->node), w);
         }

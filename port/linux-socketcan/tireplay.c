@@ -172,7 +172,7 @@ static void play(const play_options_t *o, const scenario_row_t *rows, size_t n_r
             static const tire_msg_t msg[2] = {TIRE_MSG_WHEEL_STATE, TIRE_MSG_WHEEL_AUX};
             for (unsigned k = 0; k < 2; k++, n++) {
                 struct can_frame *f = &batch[n];
-                const uint32_t id = tire_can_id(&ids, msg[k], row->wheel);
+                const uint32_t id = (uint32_t)tire_can_id(&ids, msg[k], row->wheel);
                 f->can_id = ids.j1939 ? (id | CAN_EFF_FLAG) : id;
                 f->can_dlc = TIRE_CAN_DLC;
                 tire_can_pack(&ids, msg[k], row->wheel, counter[row->wheel][k]++, 0xFU, k == 0 ? state : aux,

@@ -33,13 +33,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         tire_msg_t msg;
         uint32_t wheel;
         id &= ext ? 0x1FFFFFFFU : 0x7FFU;
-        if (tire_can_classify(&ids, id, ext, &msg, &wheel)) {
+        if (tire_can_classify(&ids, id, ext, &msg, &wheel) == TIRE_OK) {
             if (msg >= TIRE_MSG_COUNT || wheel >= TIRE_CAN_WHEELS) {
                 abort();
             }
             tire_real_t v[TIRE_CAN_SIGNALS_MAX];
             tire_sig_state_t st[TIRE_CAN_SIGNALS_MAX];
-            if (tire_can_unpack(&ids, msg, wheel, payload, dlc, &e2e[msg][wheel], v, st) == TIRE_RX_OK) {
+            if (tire_can_unpack(&ids, msg, wheel, payload, dlc, &e2e[msg][wheel], v, st) == TIRE_OK) {
                 for (unsigned s = 0; s < tire_can_messages[msg].signal_count; s++) {
                     if (!tire_isfinite(v[s])) {
                         abort();

@@ -27,12 +27,12 @@ static tire_node_tx_t check(void *context, const tire_can_frame_t *f)
     (void)context;
     const tire_j1939_state_t state = tire_node_claim_state(&node);
     uint32_t sa = 0;
-    const bool j1939 = tire_node_value(&node, TIRE_NODE_SOURCE_ADDRESS, &sa);
+    const bool j1939 = (tire_node_value(&node, TIRE_NODE_SOURCE_ADDRESS, &sa) == TIRE_OK);
     uint64_t name = 0;
     if (f->dlc != 8U) {
         abort();
     }
-    if (j1939 && tire_j1939_claimed_name(f, &name)) {
+    if (j1939 && (tire_j1939_claimed_name(f, &name) == TIRE_OK)) {
         if ((f->id & 0xFFU) != sa) {
             abort(); /* a claim from an address the node does not hold */
         }
@@ -47,13 +47,13 @@ static tire_node_tx_t check(void *context, const tire_can_frame_t *f)
     ids.base_id = node.config.ids.base_id;
     tire_msg_t msg;
     uint32_t wheel;
-    if (!tire_can_classify(&ids, f->id, f->extended, &msg, &wheel) || !tire_can_messages[msg].node_to_vehicle) {
+    if ((tire_can_classify(&ids, f->id, f->extended, &msg, &wheel) != TIRE_OK) || !tire_can_messages[msg].node_to_vehicle) {
         abort(); /* the node sends only its own messages */
     }
     tire_e2e_rx_t e2e = {false, 0};
     tire_real_t v[TIRE_CAN_SIGNALS_MAX];
     tire_sig_state_t st[TIRE_CAN_SIGNALS_MAX];
-    if (tire_can_unpack(&ids, msg, wheel, f->data, f->dlc, &e2e, v, st) != TIRE_RX_OK) {
+    if (tire_can_unpack(&ids, msg, wheel, f->data, f->dlc, &e2e, v, st) != TIRE_OK) {
         abort();
     }
     for (unsigned s = 0; s < tire_can_messages[msg].signal_count; s++) {
@@ -111,7 +111,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             tire_node_transmit(&node, check, NULL);
         }
         uint32_t sa = 0;
-        if (tire_node_value(&node, TIRE_NODE_SOURCE_ADDRESS, &sa) &&
+        if ((tire_node_value(&node, TIRE_NODE_SOURCE_ADDRESS, &sa) == TIRE_OK) &&
             ((sa == TIRE_J1939_ADDRESS_NULL) != (tire_node_claim_state(&node) == TIRE_J1939_CANNOT_CLAIM))) {
             abort();
         }

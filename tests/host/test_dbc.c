@@ -156,7 +156,7 @@ static bool classify(const dbc_message_t *d, tire_msg_t *msg, uint32_t *wheel)
 {
     const bool extended = (d->id & 0x80000000UL) != 0U;
     const uint32_t id = (uint32_t)(d->id & 0x1FFFFFFFUL);
-    if (extended != node_ids.j1939 || !tire_can_classify(&node_ids, id, extended, msg, wheel)) {
+    if (extended != node_ids.j1939 || (tire_can_classify(&node_ids, id, extended, msg, wheel) != TIRE_OK)) {
         return false;
     }
     const uint8_t sa = tire_can_messages[*msg].node_to_vehicle ? node_ids.source_address : vehicle_sa;
@@ -328,7 +328,7 @@ static void test_values(void)
             tire_real_t out[TIRE_CAN_SIGNALS_MAX];
             tire_sig_state_t st[TIRE_CAN_SIGNALS_MAX];
             TH_CHECK(memcmp(built, data, sizeof built) == 0); /* the DBC's frame is the codec's, bit for bit */
-            TH_CHECK(tire_can_unpack(&ids, msg, wheel, built, 8, &e2e, out, st) == TIRE_RX_OK);
+            TH_CHECK(tire_can_unpack(&ids, msg, wheel, built, 8, &e2e, out, st) == TIRE_OK);
             for (unsigned s = 0; s < cm->signal_count; s++) {
                 TH_CHECK(st[s] == TIRE_SIG_VALID);
                 TH_NEAR(out[s], (double)v[s], 0.5 * (double)cm->signals[s].factor + 1e-6 * fabs((double)v[s]));
@@ -366,7 +366,7 @@ static void print_frames(void)
             tire_e2e_rx_t e2e = {false, 0};
             tire_real_t out[TIRE_CAN_SIGNALS_MAX];
             tire_sig_state_t st[TIRE_CAN_SIGNALS_MAX];
-            if (tire_can_unpack(ids, (tire_msg_t)m, wheel, data, 8, &e2e, out, st) != TIRE_RX_OK) {
+            if (tire_can_unpack(ids, (tire_msg_t)m, wheel, data, 8, &e2e, out, st) != TIRE_OK) {
                 printf("codec rejects its own frame\n");
                 continue;
             }

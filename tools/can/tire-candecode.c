@@ -35,7 +35,18 @@
 #define BAD_LINES_SHOWN 10UL
 #define COLUMNS_MAX 64U
 
-static const char *const verdicts[TIRE_RX_REASONS] = {"ok", "bad_length", "bad_crc", "repeated", "counter_jump", "unknown"};
+/* The verdict column: tire_can_unpack's code by name. */
+static const char *verdict(int8_t rc)
+{
+    switch (rc) {
+    case TIRE_OK: return "ok";
+    case TIRE_ERR_FRAME_LENGTH: return "bad_length";
+    case TIRE_ERR_FRAME_CRC: return "bad_crc";
+    case TIRE_ERR_FRAME_REPEATED: return "repeated";
+    case TIRE_ERR_FRAME_COUNTER: return "counter_jump";
+    default: return "unknown";
+    }
+}
 /* The NAME fields of an Address Claimed row, in tire_j1939_name_t order; the requested PGN of a Request. */
 static const char *const nm_columns[] = {"IdentityNumber", "ManufacturerCode", "EcuInstance", "FunctionInstance",
                                          "Function", "VehicleSystem", "VehicleSystemInstance", "IndustryGroup",
@@ -132,7 +143,7 @@ static int encode(const can_options_t *o, int argc, char **argv)
         uint8_t data[8];
         const uint8_t page = status ? (uint8_t)wheel : 0xFU;
         const uint32_t w = status ? 0U : (uint32_t)wheel;
-        tire_can_pack(&ids, (tire_msg_t)m, w, (uint8_t)counter, page, v, avail, data, NULL);
+        (void)tire_can_pack(&ids, (tire_msg_t)m, w, (uint8_t)counter, page, v, avail, data, NULL); /* m < TIRE_MSG_COUNT */
         printf("%0*X#", ids.j1939 ? 8 : 3, (unsigned)tire_can_id(&ids, (tire_msg_t)m, w));
         for (unsigned k = 0; k < 8; k++) {
             printf("%02X", data[k]);
@@ -216,7 +227,7 @@ static bool decode_network(const candump_frame_t *f, columns_t *c)
     tire_can_frame_t frame = {f->id, f->extended, f->dlc, {0}};
     memcpy(frame.data, f->data, sizeof frame.data);
     uint64_t value = 0;
-    if (tire_j1939_claimed_name(&frame, &value)) {
+    if (tire_j1939_claimed_name(&frame, &value) == TIRE_OK) {
         tire_j1939_name_t n;
         tire_j1939_name_unpack(value, &n);
         const unsigned long fields[9] = {n.identity_number, n.manufacturer_code, n.ecu_instance, n.function_instance,
@@ -245,15 +256,15 @@ static void decode(const tire_can_ids_t *ids, const candump_frame_t *f, columns_
     if (ids->j1939 && decode_network(f, c)) {
         return;
     }
-    if (!tire_can_classify(ids, f->id, f->extended, &msg, &wheel)) {
+    if (tire_can_classify(ids, f->id, f->extended, &msg, &wheel) != TIRE_OK) {
         return; /* another node's frame */
     }
     const tire_can_message_t *m = &tire_can_messages[msg];
     tire_real_t v[TIRE_CAN_SIGNALS_MAX];
     tire_sig_state_t st[TIRE_CAN_SIGNALS_MAX];
-    const tire_rx_result_t r = tire_can_unpack(ids, msg, wheel, f->data, f->dlc, &e2e[msg][wheel][f->id & 0xFFU], v, st);
+    const int8_t r = tire_can_unpack(ids, msg, wheel, f->data, f->dlc, &e2e[msg][wheel][f->id & 0xFFU], v, st);
     const unsigned page = f->dlc > 1 ? (unsigned)(f->data[1] >> 4) : 0U;
-    for (unsigned s = 0; r == TIRE_RX_OK && s < m->signal_count; s++) {
+    for (unsigned s = 0; r == TIRE_OK && s < m->signal_count; s++) {
         const char *name = m->signals[s].name;
         if (msg == TIRE_MSG_NODE_STATUS) {
             name = (page < TIRE_CAN_STATUS_PAGES) ? tire_can_status_names[(page * 3U) + s] : NULL;
@@ -274,7 +285,7 @@ static void decode(const tire_can_ids_t *ids, const candump_frame_t *f, columns_
     snprintf(w, sizeof w, "%u", (unsigned)wheel);
     snprintf(counter, sizeof counter, "%u", f->dlc > 1 ? f->data[1] & 0x0FU : 0U);
     snprintf(pg, sizeof pg, "%u", page);
-    print_row(f, m->name, w, verdicts[r], counter, pg, c);
+    print_row(f, m->name, w, verdict(r), counter, pg, c);
 }
 
 /* The options into o; with --encode, where its operands start (0 without). */

@@ -297,8 +297,8 @@ static void parse_options(int argc, char **argv, sim_options_t *o)
     for (size_t i = 0; i < n_overrides; i++) {
         soil_set(&o->soil, overrides[i]);
     }
-    if (!tire_soil_is_valid(&o->soil)) {
-        die_usage("%s", "soil parameters out of range: tire_soil_is_valid() rejects them");
+    if (tire_soil_check(&o->soil) != TIRE_OK) {
+        die_usage("%s", "soil parameters out of range: tire_soil_check() rejects them");
     }
 }
 
