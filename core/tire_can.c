@@ -134,7 +134,11 @@ int8_t tire_can_classify(const tire_can_ids_t *ids, uint32_t id, bool extended, 
             }
         }
     }
-    return !args_ok ? TIRE_ERR_ARGUMENT : (found ? TIRE_OK : TIRE_ERR_FRAME_ID);
+    int8_t rc = TIRE_ERR_ARGUMENT;
+    if (args_ok) {
+        rc = found ? TIRE_OK : TIRE_ERR_FRAME_ID;
+    }
+    return rc;
 }
 
 /* cppcheck-suppress misra-c2012-8.7 ; deviation D1: public API, called from outside core/ */

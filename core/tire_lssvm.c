@@ -932,7 +932,11 @@ int8_t tire_lssvm_q_check(const tire_lssvm_t *model)
     for (uint32_t i = 0U; ok && (i < TIRE_LSSVM_IN); i++) {
         ok = shift_ok(model->in_shift[i]);
     }
-    return (model == NULL) ? TIRE_ERR_ARGUMENT : (ok ? TIRE_OK : TIRE_ERR_CONFIG);
+    int8_t rc = TIRE_ERR_ARGUMENT;
+    if (model != NULL) {
+        rc = ok ? TIRE_OK : TIRE_ERR_CONFIG;
+    }
+    return rc;
 }
 
 tire_link_t tire_link_lssvm(const tire_lssvm_t *model)

@@ -65,5 +65,9 @@ int8_t tire_soil_check(const tire_soil_t *soil)
            in_range(soil->c2, TIRE_R(-1.0), TIRE_R(1.0)) &&
            in_range(soil->rebound_ratio, TIRE_R(0.0), TIRE_R(1.0)) &&
            in_range(soil->damping_ns_per_m, TIRE_R(0.0), TIRE_R(1e6));
-    return (soil == NULL) ? TIRE_ERR_ARGUMENT : (in_ranges ? TIRE_OK : TIRE_ERR_CONFIG);
+    int8_t rc = TIRE_ERR_ARGUMENT;
+    if (soil != NULL) {
+        rc = in_ranges ? TIRE_OK : TIRE_ERR_CONFIG;
+    }
+    return rc;
 }

@@ -5,14 +5,17 @@
  * time advances one step per instruction, and read SysTick, calibrated
  * against a loop of known length. Prints instructions per call for the SD
  * map, the soil quadrature and the step's LU, per tire_step of one wheel,
- * per tick of the core alone for 4 wheels (refresh periods, tick lengths)
- * and per whole firmware tick (4 wheels, CAN included).
+ * per tick of the core alone for 4 wheels (refresh periods, tick lengths),
+ * per whole firmware tick (4 wheels, CAN included) and per call of the
+ * other public functions (the costs the core's headers quote).
  */
 #include <stdio.h>
 
 #include "firmware.h"
 #include "mock_can.h"
+#include "tire_j1939.h"
 #include "tire_lssvm.h"
+#include "tire_node.h"
 #include "tire_port.h"
 #include "internal/tire_terrain.h"
 #include "internal/tire_linsolve.h"
@@ -31,6 +34,77 @@ static fw_state_t fw;
 static double per_call(uint64_t c, uint32_t calls, double instr_per_count)
 {
     return (double)c * instr_per_count / (double)calls;
+}
+
+/* Instructions per call of stmt over 200 calls, the loop included (as every
+ * per-call figure here). */
+#define PER_CALL(out, stmt)                                                   \
+    do {                                                                      \
+        const uint64_t start_ = bench_clock_counts();                         \
+        for (uint32_t k = 0U; k < 200U; k++) {                                \
+            stmt;                                                             \
+        }                                                                     \
+        (out) = per_call(bench_clock_counts() - start_, 200U, instr_per_count); \
+    } while (0)
+
+/* The public functions no other figure covers, each on a typical call:
+ * the model's configuration calls and queries, the identifiers, the J1939
+ * claim, and the node's receive path and queries. */
+static tire_model_t api_model;
+static tire_node_t api_node;
+static void api_costs(double instr_per_count)
+{
+    double c[17];
+    tire_config_t cfg;
+    tire_input_t in;
+    tire_output_t out;
+    tire_link_state_t ls;
+    PER_CALL(c[0], tire_config_default(&cfg));
+    PER_CALL(c[1], (void)tire_init(&api_model, &cfg));
+    PER_CALL(c[2], (void)tire_set_soil(&api_model, tire_soil_preset((tire_soil_id_t)(k % 5U))));
+    PER_CALL(c[3], (void)tire_set_link(&api_model, cfg.link));
+    PER_CALL(c[4], (void)tire_input_from_slip(&api_model, TIRE_R(2.0), TIRE_R(0.15), TIRE_R(4000.0), TIRE_R(140.0), &in));
+    PER_CALL(c[5], (void)tire_link_state_now(&api_model, &ls));
+    PER_CALL(c[6], (void)tire_soil_check(&cfg.soil));
+    PER_CALL(c[7], (void)tire_rigid_equilibrium(&cfg.wheel, &cfg.soil, TIRE_R(4000.0) + (tire_real_t)k, TIRE_R(0.15), &out));
+    tire_can_ids_t ids;
+    tire_can_ids_default(&ids);
+    tire_msg_t msg;
+    uint32_t wheel;
+    const uint32_t command_id = (uint32_t)tire_can_id(&ids, TIRE_MSG_COMMAND, 0U); /* the last of the table */
+    PER_CALL(c[8], (void)tire_can_id(&ids, (tire_msg_t)(k % (uint32_t)TIRE_MSG_COUNT), k % 4U));
+    PER_CALL(c[9], (void)tire_can_classify(&ids, command_id, true, &msg, &wheel));
+    tire_j1939_name_t name;
+    tire_j1939_name_default(&name);
+    tire_j1939_t claim;
+    tire_can_frame_t frame;
+    PER_CALL(c[10], (void)tire_j1939_start(&claim, &name, 0x8AU, 0U));
+    tire_j1939_address_claimed_frame(tire_j1939_name_pack(&name) + 1U, 0x8BU, &frame); /* another node's claim */
+    PER_CALL(c[11], (void)tire_j1939_receive(&claim, &frame, k));
+    PER_CALL(c[12], (void)tire_j1939_due(&claim, k, &frame));
+    PER_CALL(c[13], (void)tire_j1939_stands(&claim, k));
+    /* the node: an accepted TireWheelState each call (16 frames, counters in sequence) */
+    tire_node_config_t ncfg;
+    tire_node_config_default(&ncfg);
+    PER_CALL(c[14], (void)tire_node_init(&api_node, &ncfg));
+    tire_can_ids_t vehicle = ids;
+    vehicle.source_address = 0x03U;
+    tire_can_frame_t frames[16];
+    const tire_real_t state[3] = {TIRE_R(3.9), TIRE_R(2.0), TIRE_R(4000.0)};
+    for (uint32_t n = 0U; n < 16U; n++) {
+        frames[n].id = (uint32_t)tire_can_id(&vehicle, TIRE_MSG_WHEEL_STATE, 0U);
+        frames[n].extended = true;
+        frames[n].dlc = TIRE_CAN_DLC;
+        (void)tire_can_pack(&vehicle, TIRE_MSG_WHEEL_STATE, 0U, (uint8_t)n, 0xFU, state, NULL, frames[n].data, NULL);
+    }
+    PER_CALL(c[15], (void)tire_node_receive(&api_node, &frames[k % 16U], NULL));
+    uint32_t value;
+    PER_CALL(c[16], (void)tire_node_value(&api_node, (tire_node_value_t)(k % (uint32_t)TIRE_NODE_VALUES), &value));
+    printf("bench: API per call: config_default %.0f, init %.0f, set_soil %.0f, set_link %.0f, input_from_slip %.0f, "
+           "link_state_now %.0f, soil_check %.0f, rigid_equilibrium %.0f, can_id %.0f, can_classify %.0f, "
+           "j1939_start %.0f, j1939_receive %.0f, j1939_due %.0f, j1939_stands %.0f, node_init %.0f, node_receive %.0f, "
+           "node_value %.0f\n",
+           c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9], c[10], c[11], c[12], c[13], c[14], c[15], c[16]);
 }
 
 /* The committed links, in the bench's order. */
@@ -177,7 +251,7 @@ int main(void)
         uint8_t data[TIRE_CAN_DLC];
         t0 = bench_clock_counts();
         for (uint32_t k = 0; k < 200U; k++) {
-            tire_can_pack(&ids, TIRE_MSG_FORCES, k % 4U, (uint8_t)(k & 0x0FU), 0xFU, forces, NULL, data, NULL);
+            (void)tire_can_pack(&ids, TIRE_MSG_FORCES, k % 4U, (uint8_t)(k & 0x0FU), 0xFU, forces, NULL, data, NULL);
         }
         const double pack = per_call(bench_clock_counts() - t0, 200U, instr_per_count);
         tire_real_t values[TIRE_CAN_SIGNALS_MAX];
@@ -197,6 +271,7 @@ int main(void)
         const double crc8 = per_call(bench_clock_counts() - t0, 200U, instr_per_count);
         printf("bench: CAN per frame: pack %.0f, unpack %.0f, CRC %.0f of each\n", pack, unpack, crc8);
     }
+    api_costs(instr_per_count);
     /* one wheel's tire_step on steady inputs, without a refresh and with one every tick */
     for (unsigned l = 0; l < 3U; l++) {
         double step[2];

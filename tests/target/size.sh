@@ -3,6 +3,8 @@
 # make size: flash and RAM of the Cortex-M images, and the worst-case stack
 # of the tick path from GCC's call graph (-fcallgraph-info=su) with the
 # indirect calls through tire_link_t added by hand. Checked against budgets.
+# Also the worst-case stack of every public function of the core (the
+# figures its headers quote): the same call graph from that function down.
 #
 #   size.sh                 the Cortex-M4F checks (make size, make test)
 #   size.sh --values T      the same figures for target T (m4: Cortex-M4F hard
@@ -27,7 +29,8 @@ target_flags() {
 }
 
 # measure TARGET IMAGE: sets stack, stack_path (the deepest tick path),
-# core_text, core_data, core_bss (core + model, every object, linked relocatably),
+# api_stack (lines "function bytes" for every public function, its float
+# link name), core_text, core_data, core_bss (core + model, every object, linked relocatably),
 # core_linked (the bytes of core + model functions and constants that IMAGE links),
 # fw_bytes (the firmware state "fw" in IMAGE), img_text, img_data, img_bss.
 # Returns 1 when the call-graph build fails.
@@ -70,11 +73,14 @@ measure() {
             for (c in name) if (c == "evaluate" || c == "link_deflection") for (k in links) adj[name[c]] = adj[name[c]] " " name[links[k]]
             total = depth("fw_tick", "")
             printf "%d", total
+            # the public functions: the typed link names of tire_abi.h
+            for (t in bytes) { s = t; sub(/.*:/, "", s); if (s ~ /^tire_.*_f(32|64)$/) print s, depth(t, "") > api }
             t = resolve("fw_tick"); path = ""
             while (t != "") { s = t; sub(/.*:/, "", s); path = path (path == "" ? "" : " > ") s " " bytes[t]; t = via[t] }
             print " " path > "/dev/stderr"
-        }' 2>"$out/path.txt")
+        }' api="$out/api_stack.txt" 2>"$out/path.txt")
     stack_path=$(sed 's/^ *//' "$out/path.txt")
+    api_stack=$(sort "$out/api_stack.txt")
     arm-none-eabi-ld -r "$out"/tire_*.o -o "$out/core.o"
     read -r core_text core_data core_bss _ <<<"$(arm-none-eabi-size "$out/core.o" | tail -1)"
     # What the image keeps of the core (the fixed-point soil of the integer
@@ -115,6 +121,8 @@ failed=0
 result() { if [ "$2" -eq 0 ]; then passed=$((passed + 1)); echo "ok   size: $1"; else failed=$((failed + 1)); echo "FAIL size: $1"; fi; }
 measure m4 "$BUILD/target/golden-m4.elf" || { echo "FAIL size: cannot compile for the call graph"; echo "0 passed, 1 failed"; exit 1; }
 echo "  worst tick path:  $stack_path"
+echo "  worst-case stack of each public function, bytes (M4F, -O2; tire_step with the LSSVM fixed-point link):"
+echo "$api_stack" | awk '{ printf "    %-36s %5d\n", $1, $2 }'
 [ "$stack" -le "$STACK_BUDGET" ]
 result "stack of the tick path: $stack bytes (budget $STACK_BUDGET)" $?
 [ "$core_linked" -gt 0 ] && [ "$core_linked" -le "$CORE_FLASH_BUDGET" ] && [ "$core_data" -eq 0 ] && [ "$core_bss" -eq 0 ]

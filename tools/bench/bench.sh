@@ -156,6 +156,19 @@ say "| target | link | tire_step of one wheel, no refresh | with a refresh |"
 say "|---|---|---|---|"
 for row in "${step_rows[@]}"; do say "$row"; done
 say ""
+say "### Cost per call of the other public functions (M4F)"
+say ""
+say "Instructions per call, each function on a typical call 200 times, the loop included"
+say "(bench_main.c, api_costs): tire_set_soil through the five presets, tire_rigid_equilibrium at"
+say "4 kN and slip 0.15 on LETE sand, tire_can_classify on the last identifier of the table, tire_j1939_receive"
+say "on another node's claim of a different address, tire_node_receive on an accepted TireWheelState,"
+say "tire_node_init with the default 4-wheel configuration. The core's headers quote these figures."
+say ""
+say "| function | instructions per call |"
+say "|---|---|"
+sed -n 's/^bench: API per call: //p' "$work/target-m4.txt" | tr ',' '\n' | awk 'NF == 2 { printf "| tire_%s | %s |\n", $1, $2 }' |
+    while IFS= read -r row; do say "$row"; done
+say ""
 
 step "refresh period: cost and transient error"
 rm -rf "$work/ref-frames" "$work/ref-signal"
