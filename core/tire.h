@@ -54,7 +54,17 @@ typedef float tire_real_t;
  * conversions of values) return their value or void; their comments say what
  * they do with a NULL pointer. The codes are macros rather than an enum so
  * that an int8_t result compares with them in one essential type (MISRA
- * C:2012 rule 10.4). */
+ * C:2012 rule 10.4).
+ *
+ * Each function's comment states, besides what it does: its return codes and
+ * the invalid arguments behind them; what its outputs hold on failure; the
+ * pointers it keeps and how long they must live; its cost and its stack.
+ * Cost is instructions per call on the Cortex-M4F (docs/benchmarks.md, make
+ * bench) or, for a function without loops, "O(1), at most N instructions":
+ * its M4F code has N instructions (arm-none-eabi-objdump -d of the objects
+ * make size builds in build/target/callgraph/m4). Stack is the worst case in
+ * bytes on the M4F at -O2, the function and everything it calls (make size,
+ * "worst-case stack of each public function"). */
 #define TIRE_OK 0
 #define TIRE_ERR_ARGUMENT (-1)       /* NULL pointer, index out of range or uninitialised instance */
 #define TIRE_ERR_CONFIG (-2)         /* a configuration value out of range */
@@ -120,12 +130,18 @@ typedef struct {
     tire_real_t damping_ns_per_m;  /* normal damping of the ring on the soil, no effect at rest */
 } tire_soil_t;
 
-/* Preset soil set by id, or NULL for an unknown id. Points into const data. */
+/* Preset soil set by id: a lookup that cannot fail for an id below
+ * TIRE_SOIL_COUNT; NULL for any other id. The pointer is to const data
+ * (static lifetime). O(1), at most 9 instructions; stack 0 B. */
 const tire_soil_t *tire_soil_preset(tire_soil_id_t id);
-/* Short name ("lete", "dry_sand", ...) of a preset, or NULL. */
+/* Short name ("lete", "dry_sand", ...) of a preset, static; NULL for an id
+ * not below TIRE_SOIL_COUNT. O(1), at most 9 instructions; stack 0 B. */
 const char *tire_soil_name(tire_soil_id_t id);
-/* True when every field of a custom soil is finite and in its range
- * (docs/design.md "Custom soil"); k = k_c / b + k_phi must still come out positive. */
+/* Checks a custom soil: TIRE_OK when every field is finite and in its range
+ * (docs/design.md "Custom soil"), TIRE_ERR_CONFIG when one is not,
+ * TIRE_ERR_ARGUMENT for NULL. k = k_c / b + k_phi must still come out
+ * positive for the wheel (tire_init checks). Keeps no pointer. 133
+ * instructions; stack 0 B. */
 int8_t tire_soil_check(const tire_soil_t *soil);
 
 /* --------------------------------------------------------------- wheel --- */
@@ -181,7 +197,11 @@ typedef struct {
 /* Table 1 coefficients of the paper. */
 extern const tire_link_linear_t tire_link_table1;
 
-/* A linear link over caller-owned coefficients (kept by pointer). */
+/* A linear link over caller-owned coefficients: cannot fail. The link keeps
+ * the pointer, so the coefficients must outlive every model using the link
+ * (tire_link_table1 is static); NULL gives a link whose evaluation returns
+ * TIRE_ERR_ARGUMENT, so tire_step fails with TIRE_ERR_LINK. O(1), at most 4
+ * instructions; stack 0 B. */
 tire_link_t tire_link_linear(const tire_link_linear_t *coefficients);
 
 /* -------------------------------------------------------------- model --- */
@@ -298,36 +318,68 @@ typedef struct {
 /* Table 1 wheel, LETE sand, linear Table 1 link, 1 ms tick, the Jacobian
  * every tick (refresh_s 0: the plain linearly implicit Euler step; a node
  * sets TIRE_REFRESH_NODE_S), a single wheel (0 of 1),
- * inputs used as they arrive (input_hold_s 0). */
+ * inputs used as they arrive (input_hold_s 0). Cannot fail: does nothing for
+ * NULL. 57 instructions; stack 24 B. */
 void tire_config_default(tire_config_t *config);
 
-/* Validates config and resets the model; TIRE_OK or a negative code. */
+/* Validates config and resets the model. Returns TIRE_OK;
+ * TIRE_ERR_ARGUMENT for NULL model or config; TIRE_ERR_CONFIG for a wheel,
+ * soil (tire_soil_check, and k_c / b + k_phi > 0), link (eval NULL), tick
+ * (1e-5 .. 1e-2 s), refresh, stagger or input hold out of range. On
+ * TIRE_ERR_CONFIG the model is marked uninitialised: every other function
+ * rejects it until a tire_init succeeds. Keeps config->link.context (the
+ * link's data, which must outlive the model), nothing of config itself.
+ * 657 instructions; stack 80 B. */
 int8_t tire_init(tire_model_t *model, const tire_config_t *config);
 
-/* Runtime switches (CAN command): keep the motion state, validate the new part. */
+/* Runtime switches (CAN command): keep the motion state, validate the new
+ * part. Return TIRE_OK; TIRE_ERR_ARGUMENT for NULL or a model tire_init did
+ * not accept; TIRE_ERR_CONFIG for a soil that does not fit the wheel or a
+ * link without eval. On failure the model is unchanged. tire_set_soil copies
+ * the soil (keeps no pointer; 451 instructions, stack 56 B); tire_set_link
+ * keeps link.context like tire_init (24 instructions, stack 8 B). */
 int8_t tire_set_soil(tire_model_t *model, const tire_soil_t *soil);
 int8_t tire_set_link(tire_model_t *model, tire_link_t link);
 
-/* Rig-mode helper: fills input for ground speed v and slip s (s < 1). */
+/* Rig-mode helper: fills input for ground speed v and slip s. Returns
+ * TIRE_OK; TIRE_ERR_ARGUMENT for NULL, a model tire_init did not accept, a
+ * non-finite speed or slip, or a slip of 1 or more; *input is not written on
+ * failure. Keeps no pointer. 43 instructions; stack 4 B. */
 int8_t tire_input_from_slip(const tire_model_t *model, tire_real_t ground_speed_mps,
                             tire_real_t slip, tire_real_t load_n, tire_real_t pressure_kpa,
                             tire_input_t *input);
 
 /* A quiet NaN and +Inf built from their bits (no 0/0, which an FPU trap or a
- * sanitizer would catch): a NaN input means "no valid value this tick". */
+ * sanitizer would catch): a NaN input means "no valid value this tick".
+ * Cannot fail. O(1), at most 4 instructions; stack 0 B. */
 tire_real_t tire_nan(void);
 tire_real_t tire_inf(void);
 
-/* Advances one tick. Never produces NaN/Inf in output; see status bits. */
+/* Advances one tick. Never produces NaN/Inf in output; see status bits.
+ * Returns TIRE_OK; TIRE_ERR_ARGUMENT for NULL or a model tire_init did not
+ * accept (*output not written); TIRE_ERR_LINK when the link's evaluation
+ * failed or returned non-finite forces: *output then holds zero forces,
+ * sinkage and slip with TIRE_STATUS_STATE_RESET, and the next tick re-places
+ * the ring at equilibrium. Keeps no pointer of its own. Cost (M4F, one
+ * wheel, without / with a refresh of the Jacobian): baseline link 3437 /
+ * 4979, LSSVM 6836 / 9601, fixed-point LSSVM 18272 / 21956 instructions
+ * (docs/benchmarks.md "Cost per call"); stack 820 B (with the fixed-point
+ * LSSVM link, the deepest). */
 int8_t tire_step(tire_model_t *model, const tire_input_t *input, tire_output_t *output);
 
 /* The link's motion after the last tick (ring minus rim), for logging and
- * for recording training data. */
+ * for recording training data. Returns TIRE_OK; TIRE_ERR_ARGUMENT for NULL
+ * or a model tire_init did not accept (*state not written). 35
+ * instructions; stack 0 B. */
 int8_t tire_link_state_now(const tire_model_t *model, tire_link_state_t *state);
 
 /* Quasi-static rigid-wheel solution: the sinkage at which the soil carries
  * vertical_force_n at slip s, and the forces there (status: LIFTOFF or
- * SINKAGE_LIMIT when the force is out of reach). */
+ * SINKAGE_LIMIT when the force is out of reach). Returns TIRE_OK;
+ * TIRE_ERR_ARGUMENT for NULL or a non-finite force or slip (*output not
+ * written). The soil is not checked: pass one tire_soil_check accepts.
+ * Keeps no pointer. 14959 instructions at 4 kN and slip 0.15 on LETE sand
+ * (Illinois regula falsi: at most 41 soil quadratures); stack 376 B. */
 int8_t tire_rigid_equilibrium(const tire_wheel_t *wheel, const tire_soil_t *soil,
                               tire_real_t vertical_force_n, tire_real_t slip,
                               tire_output_t *output);

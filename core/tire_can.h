@@ -5,7 +5,8 @@
  * signal, end-to-end protection (4-bit alive counter and CRC8, AUTOSAR E2E
  * profile 1 style with the SAE J1850 polynomial). No OS calls, no allocation;
  * the node module (tire_node.h) and the host tools use it. gen/tire.dbc
- * describes the same tables (docs/can.md).
+ * describes the same tables (docs/can.md). Return codes, costs and stack
+ * as tire.h states ("The return codes of the core").
  *
  * Every payload is 8 bytes, little-endian (Intel):
  *   byte 0   CRC8 over the data ID (the identifier's PGN or 11-bit ID, low
@@ -120,29 +121,46 @@ typedef struct {
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
 #define TIRE_CAN_BASE_ID_MAX 0x7C0U /* the 64 identifiers from the base stay within 11 bits */
 
+/* J1939 at priority 6 from 0x8A, 11-bit base 0x300. Cannot fail: does
+ * nothing for NULL. O(1), at most 9 instructions; stack 0 B. */
 void tire_can_ids_default(tire_can_ids_t *ids);
 
-/* Identifier of a message (wheel ignored for node messages); bit 31 clear:
- * the port marks extended frames itself. */
+/* Identifier of a message (wheel taken modulo TIRE_CAN_WHEELS, ignored for
+ * node messages), at most 29 bits and so non-negative; bit 31 clear: the
+ * port marks extended frames itself. TIRE_ERR_ARGUMENT for NULL ids or msg
+ * not below TIRE_MSG_COUNT. 37 instructions; stack 4 B. */
 int32_t tire_can_id(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel);
 
-/* Which message an identifier carries; false for foreign identifiers. J1939
- * frames are matched by PGN, from any source address (the node module
- * filters by source address). */
+/* Which message an identifier carries. J1939 frames are matched by PGN, from
+ * any source address (the node module filters by source address). Returns
+ * TIRE_OK with *msg and *wheel set; TIRE_ERR_FRAME_ID for a foreign
+ * identifier or one of the other length (11/29 bits) than the scheme's;
+ * TIRE_ERR_ARGUMENT for NULL. *msg and *wheel are not written on failure.
+ * Keeps no pointer. Cost: a scan of the message table, 390 instructions for
+ * its last identifier; stack 36 B. */
 int8_t tire_can_classify(const tire_can_ids_t *ids, uint32_t id, bool extended, tire_msg_t *msg, uint32_t *wheel);
 
-/* Data ID for the CRC: the PGN (J1939) or the 11-bit identifier. */
+/* Data ID for the CRC: the PGN (J1939) or the 11-bit identifier, at most 16
+ * bits. TIRE_ERR_ARGUMENT for NULL ids or msg not below TIRE_MSG_COUNT.
+ * O(1), at most 31 instructions; stack 4 B. */
 int32_t tire_can_data_id(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel);
 
 /* CRC8, SAE J1850 polynomial 0x1D, init 0xFF, final xor 0xFF (check value
- * 0x4B for "123456789"). */
+ * 0x4B for "123456789"). A pure function: NULL data counts as no bytes.
+ * Cost O(length): 565 instructions for the 9 bytes a frame's CRC covers;
+ * stack 0 B. */
 uint8_t tire_crc8(const uint8_t *data, size_t length);
 
 /* Packs physical values (one per signal; NaN/Inf as "error", a value marked
  * not available in `available` as such) with counter and CRC. Values beyond
  * a signal's range are saturated; *saturated tells whether any was. A flag
  * (1-bit signal) is 1 for a value of 0.5 or more; it has no error or
- * not-available code, and such a value packs as 0. */
+ * not-available code, and such a value packs as 0. available and saturated
+ * may be NULL (all available; not reported). Returns TIRE_OK;
+ * TIRE_ERR_ARGUMENT for NULL ids, values or data, or msg not below
+ * TIRE_MSG_COUNT: data and *saturated are then not written. Keeps no
+ * pointer. 921 instructions for TireForces (565 of them the CRC); stack
+ * 80 B. */
 int8_t tire_can_pack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, uint8_t counter, uint8_t page,
                      const tire_real_t *values, const bool *available, uint8_t data[TIRE_CAN_DLC], bool *saturated);
 
@@ -156,8 +174,15 @@ typedef struct {
 } tire_e2e_rx_t;
 
 /* Checks length, CRC and counter of a received payload and, when it passes,
- * unpacks the physical values and signal states. A counter jump resyncs: the
- * next frame in sequence after it is accepted. */
+ * unpacks the physical values and signal states (one per signal of msg).
+ * Returns TIRE_OK; TIRE_ERR_FRAME_LENGTH for a dlc other than TIRE_CAN_DLC,
+ * TIRE_ERR_FRAME_CRC, TIRE_ERR_FRAME_REPEATED (the same alive counter as
+ * the last accepted frame), TIRE_ERR_FRAME_COUNTER (advanced by more than
+ * TIRE_CAN_MAX_DELTA: *e2e resyncs, and the next frame in sequence after it
+ * is accepted); TIRE_ERR_ARGUMENT for a NULL pointer or msg not below
+ * TIRE_MSG_COUNT. values and states are written only on TIRE_OK, *e2e only
+ * on TIRE_OK and TIRE_ERR_FRAME_COUNTER. Keeps no pointer. 846 instructions for TireForces (565 of them
+ * the CRC); stack 56 B. */
 int8_t tire_can_unpack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, const uint8_t *data, uint8_t dlc,
                        tire_e2e_rx_t *e2e, tire_real_t *values, tire_sig_state_t *states);
 

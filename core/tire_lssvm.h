@@ -19,7 +19,10 @@
  * (2 sigma^2)) when they are equal): the map's work does not depend on them.
  * Inputs x = (dx m, dz m, dtheta rad, d(dx)/dt m/s, d(dz)/dt m/s,
  * d(dtheta)/dt rad/s, p kPa); outputs (F_Ax N, F_Az N, M_A N m) on the rim.
- * The tables come from tire-train (tools/train/, into gen/).
+ * The tables come from tire-train (tools/train/, into gen/). Return codes,
+ * costs and stack as tire.h states ("The return codes of the core"). Costs
+ * are for the committed 64-support-vector model; they grow linearly with
+ * sv_count.
  */
 #ifndef TIRE_LSSVM_H
 #define TIRE_LSSVM_H
@@ -86,32 +89,51 @@ typedef struct {
  * multiply-add (tire_fma): the unrolled loop the map uses and the plain
  * reference loop beside it (the same result to the bit, tests/test_lssvm.c). Both return a t_min: the reference min_j |u - u_j|^2;
  * the unrolled loop the same, unless some |u - u_j|^2 <= far_t, where it
- * stops looking and returns a value <= far_t. Internal, for the tests. */
+ * stops looking and returns a value <= far_t. Internal, for the tests and
+ * the benchmark: no argument checks, model, u and sum must be valid. Cost
+ * O(sv_count), part of tire_lssvm_eval's; stack 52 B (unrolled) / 20 B
+ * (reference). */
 tire_real_t tire_lssvm_kernel_sum(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN],
                                   tire_real_t sum[TIRE_LSSVM_OUT]);
 tire_real_t tire_lssvm_kernel_sum_ref(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN],
                                       tire_real_t sum[TIRE_LSSVM_OUT]);
 
 /* Float evaluation, blended as above; jac (d y_o / d x_i, without the blend
- * weight's own slope) may be NULL. */
+ * weight's own slope) may be NULL. Returns TIRE_OK with y, *status and jac
+ * written; TIRE_ERR_ARGUMENT for NULL model, x, y or status (nothing
+ * written). Keeps no pointer. 8963 instructions with the Jacobian, 3410
+ * without (docs/benchmarks.md "Cost per call"); stack 468 B. */
 int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], tire_real_t y[TIRE_LSSVM_OUT],
                        tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status);
 
 /* Integer-only evaluation of the same blended map: x_q in the input Q formats
- * above, y_q in Q16.15, jac_q (may be NULL) in Q20.11. Saturates, never wraps. */
+ * above, y_q in Q16.15, jac_q (may be NULL) in Q20.11. Saturates, never
+ * wraps. Returns TIRE_OK with y_q, *status and jac_q written;
+ * TIRE_ERR_ARGUMENT for NULL model, x_q, y_q or status, or a model without
+ * fixed-point tables (nothing written). Its tables must pass
+ * tire_lssvm_q_check. Keeps no pointer. 22108 instructions with the
+ * Jacobian, 14542 without; stack 620 B. */
 int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
                          int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status);
 
 /* Whether the fixed-point tables keep the ranges tire_lssvm_eval_q relies on
- * (|alpha_q| < 2^23, alpha_frac in -16 .. 40, shifts 1 .. 62): tire-train's
- * tables do; check a model built elsewhere once, before tire_link_lssvm_q(). */
+ * (|alpha_q| < 2^23, alpha_frac in -16 .. 40, shifts 1 .. 62): TIRE_OK when
+ * they do, TIRE_ERR_CONFIG when one does not (or the tables are missing),
+ * TIRE_ERR_ARGUMENT for NULL. tire-train's tables pass; check a model built
+ * elsewhere once, before tire_link_lssvm_q(). Cost O(sv_count): it reads
+ * every alpha_q; stack 8 B. */
 int8_t tire_lssvm_q_check(const tire_lssvm_t *model);
 
 /* The map as the ring model's link, on the float path or on the fixed-point
  * path (converted at the boundary). The Jacobian the link reports for the
  * integrator is the map's slope of each output in its own deflection and
  * rate, at least half the Table 1 stiffness and damping, without the cross
- * terms (tire_lssvm.c, docs/design.md "Integrator"). */
+ * terms (tire_lssvm.c, docs/design.md "Integrator"). Cannot fail: the link
+ * keeps model, which must outlive every model using the link
+ * (tire_lssvm_default is static); a NULL model gives a link whose
+ * evaluation returns TIRE_ERR_ARGUMENT, so tire_step fails with
+ * TIRE_ERR_LINK. O(1), at most 4 instructions; stack 0 B. The link's cost in
+ * a tick is in tire_step's. */
 tire_link_t tire_link_lssvm(const tire_lssvm_t *model);
 tire_link_t tire_link_lssvm_q(const tire_lssvm_t *model);
 

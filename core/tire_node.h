@@ -28,9 +28,16 @@
  *     on the next call; when a newer one of the same slot replaces it, or
  *     the callback reports it lost, it counts as a transmit drop.
  *
- * Errors follow the core: TIRE_OK or a negative code from tire_node_init;
- * the other functions do nothing (and return false / 0 where they return a
- * value) for NULL arguments or a node that tire_node_init did not accept.
+ * Errors follow the core (tire.h, "The return codes of the core"): every
+ * function that can fail returns TIRE_OK or a non-negative result, and
+ * TIRE_ERR_ARGUMENT for NULL arguments or a node that tire_node_init did not
+ * accept, which it leaves unchanged; the functions that return void or a
+ * value do nothing (or return 0) then. Costs and stack as tire.h states.
+ *
+ * Pointers kept: the node copies its configuration, but the links in it keep
+ * their context (the link's data: tire_lssvm_default, tire_link_table1 or
+ * the caller's) for the node's lifetime. Nothing else is kept: frames and
+ * the send callback's context are used during the call only.
  *
  * Cost: tire_node_receive and tire_node_transmit are bounded by the message
  * table and TIRE_NODE_TX_SLOTS (a lost address claim adds one scan of the
@@ -82,7 +89,8 @@ typedef struct {
 /* 4 wheels, 1 ms tick, outputs every 10 ms, inputs every 10 ms, Table 1
  * wheel, LETE, the Table 1 link as link 0 (the only one: a port adds the
  * LSSVM links as 1 and 2), 110 kPa, J1939 at 0x8A with the default NAME,
- * inputs from any source address. */
+ * inputs from any source address. Cannot fail: does nothing for NULL. 133
+ * instructions; stack 144 B. */
 void tire_node_config_default(tire_node_config_t *config);
 
 /* What tire_node_receive took a frame for (its non-negative results). */
@@ -138,42 +146,77 @@ typedef struct {
 } tire_node_t;
 
 /* Validates config and resets the node (models, counters, claim). J1939:
- * the Address Claimed is due at once. TIRE_ERR_ARGUMENT for NULL,
- * TIRE_ERR_CONFIG for a field out of range, an invalid NAME or a link the
- * core rejects. */
+ * the Address Claimed is due at once. Returns TIRE_OK; TIRE_ERR_ARGUMENT for
+ * NULL; TIRE_ERR_CONFIG for a field out of range, a NAME
+ * tire_j1939_name_check rejects or a link the core rejects: the node is
+ * then marked uninitialised, and every other function rejects it. Keeps the
+ * links' contexts (above). 3391 instructions for 4 wheels; stack 224 B. */
 int8_t tire_node_init(tire_node_t *node, const tire_node_config_t *config);
 
-/* Takes one received frame (decode, checks, counters). *wheel is set for
- * TIRE_NODE_IN_WHEEL (wheel may be NULL). */
+/* Takes one received frame (decode, checks, counters). Returns what it took
+ * the frame for: TIRE_NODE_IN_WHEEL (and sets *wheel; wheel may be NULL),
+ * TIRE_NODE_IN_COMMAND or TIRE_NODE_IN_NETWORK; or why it rejected it:
+ * TIRE_ERR_FRAME_ID (not an input of this node, or of a wheel it does not
+ * have), TIRE_ERR_FRAME_SOURCE (a J1939 input from a source address not
+ * configured), TIRE_ERR_FRAME_LENGTH, TIRE_ERR_FRAME_CRC,
+ * TIRE_ERR_FRAME_REPEATED or TIRE_ERR_FRAME_COUNTER (tire_can_unpack), each
+ * counted in its node status value; TIRE_ERR_ARGUMENT for NULL or a node
+ * tire_node_init did not accept (nothing counted). *wheel is written only
+ * for TIRE_NODE_IN_WHEEL. 1043 instructions for an accepted TireWheelState;
+ * stack 160 B. */
 int8_t tire_node_receive(tire_node_t *node, const tire_can_frame_t *frame, uint32_t *wheel);
 
 /* One tick: steps every fresh wheel, queues the outputs when the output
  * cycle is due and the status pages every 100 ms, once the claim stands.
- * True when this tick was an output tick. */
+ * Returns 1 when this tick was an output tick, TIRE_OK (0) otherwise,
+ * TIRE_ERR_ARGUMENT for NULL or a node tire_node_init did not accept. A
+ * wheel whose tire_step fails reports zero outputs with the reset status
+ * (tire_step). Cost: one tire_step per fresh wheel and the packing of due
+ * frames; the firmware's whole tick for 4 wheels, receive and send
+ * included, is 16726 instructions on average on the baseline link and
+ * 30935 on the LSSVM link (docs/benchmarks.md "Real-time tick on the
+ * emulated targets"); stack 860 B (with the fixed-point LSSVM link). */
 int8_t tire_node_tick(tire_node_t *node);
 
-/* Offers every queued frame to send, claim first. */
+/* Offers every queued frame to send, claim first (see above for what stays
+ * queued). Cannot fail: does nothing for NULL node or send, or a node
+ * tire_node_init did not accept. Keeps neither send nor context. 239
+ * instructions with the claim due and a busy controller, plus the callback
+ * for each queued frame (at most 1 + TIRE_NODE_TX_SLOTS); stack 56 B and
+ * the callback's. */
 void tire_node_transmit(tire_node_t *node, tire_node_send_fn send, void *context);
 
 /* The CAN status flags (TIRE_CAN_STATUS_*) of an output (docs/can.md
  * "Messages", the status flags): stale; implausible for bad input signals or the core's
  * NONFINITE / RANGE; envelope for LINK_ENVELOPE; saturated; fallback for
  * FALLBACK / STATE_RESET; slip limit for LOCKED_WHEEL, STANDSTILL,
- * SLIP_SATURATED, LIFTOFF, SINKAGE_LIMIT. o must not be NULL. */
+ * SLIP_SATURATED, LIFTOFF, SINKAGE_LIMIT. A pure mapping: o must not be
+ * NULL. O(1), at most 22 instructions; stack 0 B. */
 uint8_t tire_node_can_status(const tire_output_t *o, bool stale, bool bad_inputs, bool saturated);
 
-/* The port noticed late ticks (counted in DeadlineMisses). */
+/* The port noticed late ticks (counted in DeadlineMisses, saturating).
+ * Cannot fail: does nothing for NULL or a node tire_node_init did not
+ * accept. O(1), at most 16 instructions; stack 0 B. */
 void tire_node_add_deadline_misses(tire_node_t *node, uint32_t misses);
 
 /* A node status value (tire_can_status_names) as the pages send it, before
- * the 16-bit saturation; false when it is not available (the source address
- * in 11-bit mode). */
+ * the 16-bit saturation. Returns TIRE_OK with *result written;
+ * TIRE_ERR_UNAVAILABLE when the value does not exist in this configuration
+ * (the source address in 11-bit mode; *result is 0); TIRE_ERR_ARGUMENT for
+ * NULL, a value not below TIRE_NODE_VALUES or a node tire_node_init did not
+ * accept (*result not written). 46 instructions; stack 32 B. */
 int8_t tire_node_value(const tire_node_t *node, tire_node_value_t value, uint32_t *result);
 
+/* Getters that cannot fail: the ticks since tire_node_init (0 for NULL or a
+ * node it did not accept), the claim state (TIRE_J1939_CLAIMED in 11-bit
+ * mode, which has no claim, and for NULL). O(1), at most 11 / 13
+ * instructions; stack 0 B. */
 uint32_t tire_node_ticks(const tire_node_t *node);
-/* Claim state; TIRE_J1939_CLAIMED in 11-bit mode, which has no claim. */
 tire_j1939_state_t tire_node_claim_state(const tire_node_t *node);
-/* False for a wheel the node does not have. */
+/* One wheel as the node sees it. Returns TIRE_OK with *report written;
+ * TIRE_ERR_ARGUMENT for NULL, a wheel the node does not have or a node
+ * tire_node_init did not accept (*report not written). 46 instructions;
+ * stack 32 B. */
 int8_t tire_node_wheel_report(const tire_node_t *node, uint32_t wheel, tire_node_wheel_report_t *report);
 
 #ifdef __cplusplus

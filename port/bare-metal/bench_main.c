@@ -52,9 +52,16 @@ static double per_call(uint64_t c, uint32_t calls, double instr_per_count)
  * claim, and the node's receive path and queries. */
 static tire_model_t api_model;
 static tire_node_t api_node;
+/* A controller that is always busy: the node keeps every frame queued. */
+static tire_node_tx_t api_busy(void *context, const tire_can_frame_t *frame)
+{
+    (void)context;
+    (void)frame;
+    return TIRE_NODE_TX_BUSY;
+}
 static void api_costs(double instr_per_count)
 {
-    double c[17];
+    double c[22];
     tire_config_t cfg;
     tire_input_t in;
     tire_output_t out;
@@ -83,9 +90,12 @@ static void api_costs(double instr_per_count)
     PER_CALL(c[11], (void)tire_j1939_receive(&claim, &frame, k));
     PER_CALL(c[12], (void)tire_j1939_due(&claim, k, &frame));
     PER_CALL(c[13], (void)tire_j1939_stands(&claim, k));
+    uint64_t claimed = 0U;
+    PER_CALL(c[17], tire_j1939_address_claimed_frame(claimed + k, 0x8BU, &frame));
+    PER_CALL(c[18], (void)tire_j1939_claimed_name(&frame, &claimed));
     /* the node: an accepted TireWheelState each call (16 frames, counters in sequence) */
     tire_node_config_t ncfg;
-    tire_node_config_default(&ncfg);
+    PER_CALL(c[19], tire_node_config_default(&ncfg));
     PER_CALL(c[14], (void)tire_node_init(&api_node, &ncfg));
     tire_can_ids_t vehicle = ids;
     vehicle.source_address = 0x03U;
@@ -100,11 +110,16 @@ static void api_costs(double instr_per_count)
     PER_CALL(c[15], (void)tire_node_receive(&api_node, &frames[k % 16U], NULL));
     uint32_t value;
     PER_CALL(c[16], (void)tire_node_value(&api_node, (tire_node_value_t)(k % (uint32_t)TIRE_NODE_VALUES), &value));
+    tire_node_wheel_report_t report;
+    PER_CALL(c[20], (void)tire_node_wheel_report(&api_node, k % 4U, &report));
+    PER_CALL(c[21], tire_node_transmit(&api_node, api_busy, NULL)); /* the claim due, nothing else queued */
     printf("bench: API per call: config_default %.0f, init %.0f, set_soil %.0f, set_link %.0f, input_from_slip %.0f, "
            "link_state_now %.0f, soil_check %.0f, rigid_equilibrium %.0f, can_id %.0f, can_classify %.0f, "
            "j1939_start %.0f, j1939_receive %.0f, j1939_due %.0f, j1939_stands %.0f, node_init %.0f, node_receive %.0f, "
-           "node_value %.0f\n",
-           c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9], c[10], c[11], c[12], c[13], c[14], c[15], c[16]);
+           "node_value %.0f, j1939_address_claimed_frame %.0f, j1939_claimed_name %.0f, node_config_default %.0f, "
+           "node_wheel_report %.0f, node_transmit %.0f\n",
+           c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9], c[10], c[11], c[12], c[13], c[14], c[15], c[16],
+           c[17], c[18], c[19], c[20], c[21]);
 }
 
 /* The committed links, in the bench's order. */
