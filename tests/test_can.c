@@ -186,6 +186,40 @@ static void test_e2e(void)
     }
 }
 
+/* The error contract of tire_can.h: a NULL pointer or a message out of
+ * range is TIRE_ERR_ARGUMENT and leaves the outputs as they were. */
+static void test_arguments(void)
+{
+    tire_can_ids_t ids;
+    tire_can_ids_default(&ids);
+    const tire_msg_t beyond = TIRE_MSG_COUNT;
+    const tire_real_t v[3] = {TIRE_R(1.0), TIRE_R(2.0), TIRE_R(3.0)};
+    uint8_t data[TIRE_CAN_DLC] = {0xA5U, 0xA5U, 0xA5U, 0xA5U, 0xA5U, 0xA5U, 0xA5U, 0xA5U};
+    bool sat = true;
+    TH_CHECK(tire_can_id(NULL, TIRE_MSG_FORCES, 0) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_can_id(&ids, beyond, 0) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_can_data_id(&ids, beyond, 0) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_can_data_id(&ids, TIRE_MSG_FORCES, 1) == 0xFF21);
+    TH_CHECK(tire_can_pack(&ids, beyond, 0, 0, 0xFU, v, NULL, data, &sat) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_can_pack(&ids, TIRE_MSG_FORCES, 0, 0, 0xFU, NULL, NULL, data, &sat) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(data[0] == 0xA5U && data[7] == 0xA5U && sat); /* nothing written */
+    TH_CHECK(tire_can_pack(&ids, TIRE_MSG_FORCES, 0, 0, 0xFU, v, NULL, data, &sat) == TIRE_OK && !sat);
+    tire_e2e_rx_t e2e = {false, 0U};
+    tire_real_t out[TIRE_CAN_SIGNALS_MAX] = {TIRE_R(7.0)};
+    tire_sig_state_t st[TIRE_CAN_SIGNALS_MAX];
+    TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_FORCES, 0, data, 8, NULL, out, st) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_FORCES, 0, NULL, 8, &e2e, out, st) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_can_unpack(&ids, beyond, 0, data, 8, &e2e, out, st) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(!e2e.synced && out[0] > TIRE_R(6.9)); /* nothing written */
+    tire_msg_t msg = TIRE_MSG_COMMAND;
+    uint32_t wheel = 9U;
+    TH_CHECK(tire_can_classify(NULL, 0x18FF208AUL, true, &msg, &wheel) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_can_classify(&ids, 0x18FF208AUL, true, NULL, &wheel) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_can_classify(&ids, 0x18FE6F8AUL, true, &msg, &wheel) == TIRE_ERR_FRAME_ID);
+    TH_CHECK(msg == TIRE_MSG_COMMAND && wheel == 9U); /* not written on failure */
+    TH_CHECK(tire_crc8(NULL, 9) == tire_crc8(data, 0)); /* NULL counts as no bytes */
+}
+
 void suite_can(void)
 {
     th_run("can: CRC8 SAE J1850 check value 0x4B", test_crc);
@@ -194,4 +228,5 @@ void suite_can(void)
     th_run("can: error, not-available and saturated raw values; status flags as bits", test_special_values);
     th_run("can: bits no signal covers are sent as 1", test_unused_bits);
     th_run("can: E2E: CRC over data ID, length, repeated and jumping counters", test_e2e);
+    th_run("can: NULL pointers and messages out of range rejected, outputs untouched", test_arguments);
 }

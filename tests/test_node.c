@@ -622,6 +622,41 @@ static void test_node_11bit(void)
     TH_CHECK(page4 != NULL && page4->data[4] == 0x00U && page4->data[5] == 0xFFU); /* SourceAddress not available */
 }
 
+/* The error contract of tire_j1939.h and tire_node.h for NULL pointers and
+ * indices out of range. */
+static void test_arguments(void)
+{
+    tire_j1939_t claim;
+    tire_can_frame_t f;
+    uint64_t name = 7U;
+    TH_CHECK(tire_j1939_name_check(NULL) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_j1939_receive(NULL, &f, 0) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_j1939_due(NULL, 0, &f) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_j1939_stands(NULL, 0) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_j1939_claimed_name(NULL, &name) == TIRE_ERR_ARGUMENT && name == 7U);
+    TH_CHECK(tire_j1939_name_pack(NULL) == 0U && tire_j1939_address(NULL) == TIRE_J1939_ADDRESS_NULL &&
+             tire_j1939_contentions(NULL) == 0U && tire_j1939_state(NULL) == TIRE_J1939_CANNOT_CLAIM);
+    tire_j1939_name_t n;
+    tire_j1939_name_default(&n);
+    TH_CHECK(tire_j1939_start(&claim, &n, 0x8AU, 0) == TIRE_OK);
+    f.id = 0x18FF208AUL; /* data, not network management */
+    f.extended = true;
+    f.dlc = 8U;
+    TH_CHECK(tire_j1939_receive(&claim, &f, 0) == TIRE_OK);
+    TH_CHECK(tire_j1939_claimed_name(&f, &name) == TIRE_ERR_FRAME_ID && name == 7U);
+    TH_CHECK(tire_j1939_stands(&claim, 0) == TIRE_OK && tire_j1939_due(&claim, 0, &f) == 1);
+    tire_node_config_t c;
+    tire_node_config_default(&c);
+    TH_CHECK(tire_node_init(&node, &c) == TIRE_OK);
+    uint32_t value = 5U;
+    tire_node_wheel_report_t rep;
+    TH_CHECK(tire_node_value(&node, TIRE_NODE_VALUES, &value) == TIRE_ERR_ARGUMENT && value == 5U);
+    TH_CHECK(tire_node_value(NULL, TIRE_NODE_TX_DROPS, &value) == TIRE_ERR_ARGUMENT && value == 5U);
+    TH_CHECK(tire_node_value(&node, TIRE_NODE_TX_DROPS, &value) == TIRE_OK && value == 0U);
+    TH_CHECK(tire_node_wheel_report(&node, TIRE_CAN_WHEELS, &rep) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_node_tick(NULL) == TIRE_ERR_ARGUMENT && tire_node_receive(NULL, &f, NULL) == TIRE_ERR_ARGUMENT);
+}
+
 void suite_node(void)
 {
     th_run("j1939: NAME fields at their bits, Address Claimed frame", test_name);
@@ -638,4 +673,5 @@ void suite_node(void)
     th_run("node: transmit slots: busy waits, replaced or lost counts a drop", test_node_transmit);
     th_run("node: a lower NAME moves the node, or silences it", test_node_moves);
     th_run("node: 11-bit scheme without claim", test_node_11bit);
+    th_run("j1939, node: NULL pointers and indices out of range rejected, outputs untouched", test_arguments);
 }
