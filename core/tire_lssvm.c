@@ -19,6 +19,10 @@
 #define Q_BIAS_62 0x4000000000000000ULL /* 2^62 */
 #define Q_BIAS_32 0x100000000ULL        /* 2^62 >> Q_KERNEL_FRAC */
 #define SMOOTH_THREE_Q15 ((uint64_t)98304U) /* 3 in Q15: smoothstep s^2 (3 - 2 s) */
+/* u_q (Q20) times lin_q (2^-lin_frac) to Q15: a shift of lin_frac + 5. */
+#define Q_LIN_SHIFT 5
+#define Q_LIN_FRAC_MIN (-4)
+#define Q_LIN_FRAC_MAX 40
 
 
 /* Input Q fractional bits by index. */
@@ -347,6 +351,17 @@ static void prepare(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN
     }
 }
 
+/* The linear term sum_i l_oi u_i, in index order by fused multiply-adds. */
+static tire_real_t linear_term(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN], uint32_t o)
+{
+    const tire_real_t *l = model->lin[o];
+    tire_real_t s = l[0] * u[0];
+    for (uint32_t i = 1U; i < TIRE_LSSVM_IN; i++) {
+        s = tire_fma(l[i], u[i], s);
+    }
+    return s;
+}
+
 /* The blended map from the kernel sums sum[o] = sum_j w_jo: y, and the blend
  * weight (1 for t_min <= far_t; the value pass stops tracking t_min there). */
 static tire_real_t finish(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], map_input_t *in,
@@ -358,7 +373,8 @@ static tire_real_t finish(const tire_lssvm_t *model, const tire_real_t x[TIRE_LS
     }
     for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
         const tire_real_t lin = (model->fallback[o][0] * in->xc[o]) + (model->fallback[o][1] * in->xc[3U + o]);
-        y[o] = (w * (model->bias[o] + sum[o])) + ((TIRE_R(1.0) - w) * lin);
+        const tire_real_t map = (model->bias[o] + sum[o]) + linear_term(model, in->u, o);
+        y[o] = (w * map) + ((TIRE_R(1.0) - w) * lin);
         /* Beyond the box the link keeps the Table 1 stiffness and damping: a
          * map that held its boundary force would lose its damping there and
          * let the ring ring (limit cycles after kN load jumps, measured). */
@@ -373,14 +389,15 @@ static tire_real_t finish(const tire_lssvm_t *model, const tire_real_t x[TIRE_LS
 }
 
 /* J_oi = d y_o / d x_i from sum_o = sum_j w_jo and m = sum_j w_jo sv_ji:
- * d/dx_i exp(-|u - u_j|^2) = -2 gain_i (u_i - u_ji) K_j, so J_oi = -2 gain_i
- * (u_i sum_o - m), times the blend weight w; zero where x_i is clamped. */
+ * d/dx_i exp(-|u - u_j|^2) = -2 gain_i (u_i - u_ji) K_j, so J_oi = gain_i
+ * (l_oi - 2 (u_i sum_o - m)), times the blend weight w; zero where x_i is
+ * clamped. */
 static tire_real_t map_slope(const tire_lssvm_t *model, const map_input_t *in, tire_real_t w, tire_real_t sum_o,
-                             tire_real_t m, uint32_t i)
+                             tire_real_t m, uint32_t o, uint32_t i)
 {
     tire_real_t j = TIRE_R(0.0);
     if (in->inside[i]) {
-        j = w * ((TIRE_R(-2.0) * model->in_gain[i]) * ((in->u[i] * sum_o) - m));
+        j = w * (model->in_gain[i] * (model->lin[o][i] - (TIRE_R(2.0) * ((in->u[i] * sum_o) - m))));
     }
     return j;
 }
@@ -417,7 +434,7 @@ int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM
             const tire_real_t w = finish(model, x, &in, sum, t_min, y);
             for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
                 for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-                    jac[o][i] = map_slope(model, &in, w, sum[o], acc[o][i], i);
+                    jac[o][i] = map_slope(model, &in, w, sum[o], acc[o][i], o, i);
                 }
                 jac[o][o] += fallback_slope(model, x, &in, w, o, 0U);
                 jac[o][3U + o] += fallback_slope(model, x, &in, w, o, 1U);
@@ -663,6 +680,18 @@ static uint64_t kernel_sum_full_q(const tire_lssvm_t *model, const int32_t u[TIR
     return t_min;
 }
 
+/* The linear term in Q15: (sum_i u_q lin_q) >> (20 + lin_frac - 15), rounded;
+ * |u_q| < 2^30 and |lin_q| < 2^23 keep the sum within 2^56. */
+static int64_t linear_term_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN], uint32_t o)
+{
+    int64_t s = 0;
+    for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
+        s += (int64_t)u[i] * (int64_t)model->lin_q[o][i];
+    }
+    const int32_t shift = (int32_t)model->lin_frac[o] + (int32_t)Q_LIN_SHIFT;
+    return shift_right_round(s, (uint32_t)shift);
+}
+
 /* y_q from the integer sums acc (2^-alpha_frac units); returns the blend
  * weight in Q15. */
 static int64_t finish_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], map_input_q_t *in,
@@ -685,6 +714,7 @@ static int64_t finish_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_
             v *= (int64_t)mul;
         }
         v += (int64_t)model->bias_q[o];
+        v += linear_term_q(model, in->u, o);
         /* fallback link on the clamped input: |x_q mul| < 2^54, result within +-2^40 */
         int64_t lin = 0;
         for (uint32_t k = 0U; k < 2U; k++) {
@@ -705,12 +735,13 @@ static int64_t finish_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_
     return w;
 }
 
-/* J_q[o][i] (Q20.11) from the sum s = sum_j p_jo d_ji and the blend weight w
- * (Q15); zero where x_i is clamped. */
+/* J_q[o][i] (Q20.11) from the sum s = sum_j p_jo d_ji, the linear slope and
+ * the blend weight w (Q15); zero where x_i is clamped. */
 static int64_t map_slope_q(const tire_lssvm_t *model, const map_input_q_t *in, int64_t w, int64_t s, uint32_t o,
                            uint32_t i)
 {
-    const int64_t jv = shift_right_floor(shift_right_floor(s, 20U) * (int64_t)model->jac_mul[o][i], model->jac_shift[o][i]);
+    const int64_t jv = shift_right_floor(shift_right_floor(s, 20U) * (int64_t)model->jac_mul[o][i], model->jac_shift[o][i]) +
+                       (int64_t)model->lin_jac_q[o][i];
     return in->inside[i] ? (int64_t)saturate_i32(shift_right_floor(w * jv, 15U)) : 0;
 }
 
@@ -818,9 +849,9 @@ static int8_t link_lssvm_eval(const void *context, const tire_link_state_t *stat
             const tire_real_t w = finish(model, x, &in, sum, t_min, result->force);
             for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
                 const size_t k = (size_t)2U * o;
-                const tire_real_t stiffness = map_slope(model, &in, w, sum[o], diag[k], o) +
+                const tire_real_t stiffness = map_slope(model, &in, w, sum[o], diag[k], o, o) +
                                               fallback_slope(model, x, &in, w, o, 0U);
-                const tire_real_t damping = map_slope(model, &in, w, sum[o], diag[k + 1U], 3U + o) +
+                const tire_real_t damping = map_slope(model, &in, w, sum[o], diag[k + 1U], o, 3U + o) +
                                             fallback_slope(model, x, &in, w, o, 1U);
                 link_slopes(model, stiffness, damping, o, result);
             }
@@ -924,9 +955,11 @@ bool tire_lssvm_q_is_valid(const tire_lssvm_t *model)
     }
     for (uint32_t o = 0U; ok && (o < TIRE_LSSVM_OUT); o++) {
         ok = ((int32_t)model->alpha_frac[o] >= Q_ALPHA_FRAC_MIN) && ((int32_t)model->alpha_frac[o] <= Q_ALPHA_FRAC_MAX) &&
+             ((int32_t)model->lin_frac[o] >= Q_LIN_FRAC_MIN) && ((int32_t)model->lin_frac[o] <= Q_LIN_FRAC_MAX) &&
              shift_ok(model->fallback_shift[o][0]) && shift_ok(model->fallback_shift[o][1]);
         for (uint32_t i = 0U; ok && (i < TIRE_LSSVM_IN); i++) {
-            ok = shift_ok(model->jac_shift[o][i]);
+            ok = shift_ok(model->jac_shift[o][i]) && (model->lin_q[o][i] < Q_ALPHA_LIMIT) &&
+                 (model->lin_q[o][i] > -Q_ALPHA_LIMIT);
         }
     }
     for (uint32_t i = 0U; ok && (i < TIRE_LSSVM_IN); i++) {

@@ -4,7 +4,13 @@
  * evaluation in floating point and in integer fixed point, with the analytic
  * Jacobian the ring integrator needs, and as a tire_link_t.
  *
- *   y_o(x) = b_o + sum_j alpha_jo exp(-|u(x) - u_j|^2),  u_i(x) = (clamp(x_i) - offset_i) gain_i
+ *   y_o(x) = b_o + sum_j alpha_jo exp(-|u(x) - u_j|^2) + sum_i l_oi u_i(x),
+ *   u_i(x) = (clamp(x_i) - offset_i) gain_i
+ *
+ * The linear term l (zero in a model without one) makes it a partially
+ * linear LS-SVM (Espinoza, Suykens & De Moor, IEEE Trans. Automatic Control
+ * 50, 2005): the kernels model only what a linear map of the inputs cannot,
+ * which the spring-damper's mostly linear forces leave them (docs/training.md).
  *
  * Inputs are clamped to the training envelope box. Inside it, away from the
  * data, an RBF map decays to its bias and loses its stiffness, which lets the
@@ -53,6 +59,7 @@ typedef struct {
     tire_real_t env_hi[TIRE_LSSVM_IN];
     tire_real_t fallback[TIRE_LSSVM_OUT][2]; /* k_o, c_o of the linear fallback link */
     tire_real_t far_t;                     /* distance^2 (kernel units) where the blend starts */
+    tire_real_t lin[TIRE_LSSVM_OUT][TIRE_LSSVM_IN]; /* l_oi, output units per kernel unit of input i */
     /* fixed point */
     const int32_t *sv_q;       /* sv_count x 7, Q11.20 */
     const int32_t *alpha_q;    /* sv_count x 3, alpha_frac[o] fractional bits (may be < 0); |alpha_q| < 2^23 */
@@ -69,6 +76,9 @@ typedef struct {
     uint8_t fallback_shift[TIRE_LSSVM_OUT][2];
     int32_t fallback_jac_q[TIRE_LSSVM_OUT][2]; /* k_o, c_o in Q20.11 */
     uint64_t far_t_q;                        /* far_t in Q40 */
+    int32_t lin_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN]; /* l_oi in 2^-lin_frac[o] units, |lin_q| < 2^23 */
+    int8_t lin_frac[TIRE_LSSVM_OUT];              /* -4 .. 40: y_q += (sum_i u_q lin_q) >> (5 + lin_frac) */
+    int32_t lin_jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN]; /* l_oi gain_i, Q20.11 */
     /* provenance */
     tire_real_t gamma;          /* geometric mean of the per-output penalties (tire-train's provenance comment lists them) */
     tire_real_t sigma;          /* geometric mean of length_scale (the one width of an isotropic model) */

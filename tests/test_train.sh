@@ -289,12 +289,26 @@ check "--json: the report as JSON, agreeing with stdout" json_report
 provenance() { # the emitted model states its settings, length scales and weight ratio
     mkdir -p "$tmp/pv"
     "$TRAIN" --data "$tmp/d.csv" --max-sv 16 --budget 20 --refine 0 --quiet --emit "$tmp/pv" >/dev/null 2>&1 || return 1
-    grep -q 'Settings: tire-train --max-sv 16 --cv kfold:5 --seed 1 --nu 0.01 --output-weights 1,1,1 --bound-limit 7,7,1' "$tmp/pv/tire_lssvm_model.c" &&
+    grep -q 'Settings: tire-train --max-sv 16 --cv kfold:5 --seed 1 --linear on --nu 0.01 --output-weights 1,1,1 --bound-limit 7,7,1' "$tmp/pv/tire_lssvm_model.c" &&
         grep -qE '^ \*   dx_m [0-9.e+-]+ dz_m .* p_kpa [0-9.e+-]+$' "$tmp/pv/tire_lssvm_model.c" &&
         grep -qE 'max \|alpha\| / max \|y\| = [0-9.e+-]+, [0-9.e+-]+, [0-9.e+-]+$' "$tmp/pv/tire_lssvm_model.c" &&
         grep -qE 'gamma \(F_Ax, F_Az, M_A\) [0-9.e+-]+, [0-9.e+-]+, [0-9.e+-]+;' "$tmp/pv/tire_lssvm_model.c"
 }
 check "emitted provenance: settings, one length scale per input, per-output gamma, max |alpha| / max |y|" provenance
+linear_term() { # --linear on (default) against off on the same search: the linear term pays on held-out rows
+    "$TRAIN" --data "$tmp/d.csv" --test "$tmp/t.csv" --max-sv 16 --budget 40 --refine 0 --quiet >"$tmp/lon.txt" 2>/dev/null &&
+        "$TRAIN" --data "$tmp/d.csv" --test "$tmp/t.csv" --max-sv 16 --budget 40 --refine 0 --linear off --quiet \
+            >"$tmp/loff.txt" 2>/dev/null || return 1
+    awk 'FNR == 1 { f++ } /^test_(Fx|Fz|M) / { v[f, ++n[f]] = $4 }
+         END { for (o = 1; o <= 3; o++) { printf "output %d: on %.4f off %.4f\n", o, v[1, o], v[2, o]; if (!(v[1, o] < v[2, o])) bad = 1 }
+               exit bad }' "$tmp/lon.txt" "$tmp/loff.txt"
+}
+check "--linear on beats --linear off on the held-out NRMSE of every output (16 SV, same search)" linear_term
+linear_usage() { # a bad --linear value is a usage error naming it
+    "$TRAIN" --data "$tmp/d.csv" --linear maybe >/dev/null 2>"$tmp/lu.err"
+    [ $? -eq 2 ] && grep -q "tire-train: --linear takes on or off, not 'maybe'" "$tmp/lu.err"
+}
+check "--linear maybe: a usage error naming the value (exit 2)" linear_usage
 exact_at_optimum() { # after a search with gamma tuned per output, exact = naive CV there
     "$TRAIN" --data "$tmp/d.csv" --max-sv 16 --budget 40 --refine 20 --check-cv --quiet >"$tmp/c.txt" 2>/dev/null || return 1
     awk '/^cv_check/ { found = 1; print; exit !($NF + 0 <= 1e-9) } END { if (!found) exit 1 }' "$tmp/c.txt"

@@ -20,6 +20,7 @@ void lssvm_ref_eval(const tire_lssvm_t *model, const double x[TIRE_LSSVM_IN], do
     for (size_t o = 0; o < TIRE_LSSVM_OUT; o++) {
         y[o] = (double)model->bias[o];
         for (size_t i = 0; i < TIRE_LSSVM_IN; i++) {
+            y[o] += (double)model->lin[o][i] * u[i]; /* the linear term */
             sum[o][i] = 0.0;
         }
     }
@@ -39,10 +40,10 @@ void lssvm_ref_eval(const tire_lssvm_t *model, const double x[TIRE_LSSVM_IN], do
             }
         }
     }
-    /* d/dx_i exp(-|u - u_j|^2) = -2 (u_i - u_ji) gain_i exp(-|u - u_j|^2) */
+    /* d/dx_i exp(-|u - u_j|^2) = -2 (u_i - u_ji) gain_i exp(-|u - u_j|^2), plus l_oi gain_i */
     for (size_t o = 0; o < TIRE_LSSVM_OUT; o++) {
         for (size_t i = 0; i < TIRE_LSSVM_IN; i++) {
-            jac[o][i] = -2.0 * (double)model->in_gain[i] * sum[o][i];
+            jac[o][i] = (double)model->in_gain[i] * ((double)model->lin[o][i] - (2.0 * sum[o][i]));
         }
     }
 }

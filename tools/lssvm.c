@@ -300,18 +300,19 @@ static double dense_cv_naive(const lssvm_data_t *d, double gamma, const double w
 /* ------------------------------------------------------- fixed-size --- */
 
 /* The fixed-size model's basis: K_cc + nu I = L L^T, and for every row the
- * features [L^-1 k_c(x) - mu, 1] (p = m + 1 columns), mu their mean over all
- * rows. The shift is absorbed by the bias; without it a wide kernel makes the
+ * features [L^-1 k_c(x), z (with h->linear)] - mu, then 1 (p = m + lin + 1
+ * columns, lin = 7 or 0), mu their mean over all rows. The shift is absorbed by the bias; without it a wide kernel makes the
  * first feature nearly constant, nearly parallel to the bias column, and the
  * ridge system loses the digits that the search ranks candidates by (measured:
  * 6.4e-9 instead of 3.7e-11 relative between exact and naive CV at gamma 1e7,
  * sigma 30). */
 typedef struct {
     size_t m;
+    size_t lin;  /* linear columns after the m kernel ones: LSSVM_IN or 0 */
     size_t p;
     double *lt;  /* m x m, upper: lt[q][j] = L[j][q] (rows of L^T, unit stride in j) */
     double *phi; /* n x p */
-    double *mu;  /* m */
+    double *mu;  /* m + lin */
 } basis_t;
 
 static void basis_free(basis_t *b)
@@ -375,10 +376,12 @@ static bool basis_build(const lssvm_data_t *d, const double *centers, size_t m, 
     double w[LSSVM_IN];
     kernel_weights(h, w);
     b->m = m;
-    b->p = m + 1;
+    b->lin = h->linear ? LSSVM_IN : 0U;
+    b->p = m + b->lin + 1;
+    const size_t f = m + b->lin; /* centred feature columns */
     b->lt = malloc(m * m * sizeof *b->lt);
     b->phi = malloc(d->n * b->p * sizeof *b->phi);
-    b->mu = calloc(m, sizeof *b->mu);
+    b->mu = calloc(f, sizeof *b->mu);
     double *l = malloc(m * m * sizeof *l);
     double *ct = malloc(m * LSSVM_IN * sizeof *ct);
     bool ok = (b->lt != NULL) && (b->phi != NULL) && (b->mu != NULL) && (l != NULL) && (ct != NULL);
@@ -408,21 +411,24 @@ static bool basis_build(const lssvm_data_t *d, const double *centers, size_t m, 
             for (size_t r = 0; r < rows; r++) {
                 phi[r] = &b->phi[(i0 + r) * b->p];
                 kernel_row(&d->x[(i0 + r) * LSSVM_IN], ct, m, w, phi[r]);
-                phi[r][m] = 1.0;
+                for (size_t i = 0; i < b->lin; i++) {
+                    phi[r][m + i] = d->x[((i0 + r) * LSSVM_IN) + i];
+                }
+                phi[r][f] = 1.0;
             }
             forward_solve(b, phi, rows);
             for (size_t r = 0; r < rows; r++) {
-                for (size_t j = 0; j < m; j++) {
+                for (size_t j = 0; j < f; j++) {
                     b->mu[j] += phi[r][j];
                 }
             }
         }
-        for (size_t j = 0; j < m; j++) {
+        for (size_t j = 0; j < f; j++) {
             b->mu[j] /= (double)d->n;
         }
         for (size_t i = 0; i < d->n; i++) {
             double *phi = &b->phi[i * b->p];
-            for (size_t j = 0; j < m; j++) {
+            for (size_t j = 0; j < f; j++) {
                 phi[j] -= b->mu[j];
             }
         }
@@ -553,10 +559,16 @@ static void fold_sse(const lssvm_data_t *d, const basis_t *b, size_t v0, size_t 
 }
 
 /* beta = L^-T w (the prototype weights from the whitened ones, m x 3) by
- * back substitution over the rows of L^T; w in theta's first m rows. */
+ * back substitution over the rows of L^T, w in theta's first m rows; then
+ * the linear weights as they are (zero without a linear term). */
 static void prototype_weights(const basis_t *b, const double *theta, double *beta)
 {
     const size_t m = b->m;
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            beta[((m + i) * LSSVM_OUT) + o] = (i < b->lin) ? theta[((m + i) * LSSVM_OUT) + o] : 0.0;
+        }
+    }
     for (size_t jj = m; jj > 0; jj--) {
         const size_t j = jj - 1;
         const double *ltj = &b->lt[j * m];
@@ -621,7 +633,7 @@ static bool fixed_cv_setup(const lssvm_data_t *d, const double *centers, size_t 
     c->all_r = calloc(p * LSSVM_OUT, sizeof *c->all_r);
     c->work = malloc(((p * p) + (p * LSSVM_OUT)) * sizeof *c->work);
     c->theta = malloc(p * LSSVM_OUT * sizeof *c->theta);
-    c->beta = malloc(m * LSSVM_OUT * sizeof *c->beta);
+    c->beta = malloc(LSSVM_COEF_ROWS(m) * LSSVM_OUT * sizeof *c->beta);
     c->w = malloc(p * sizeof *c->w);
     double *fold_a = (!c->loo && !cv->naive) ? calloc(grams * p * p, sizeof *fold_a) : NULL;
     double *fold_r = (!c->loo && !cv->naive) ? calloc(grams * p * LSSVM_OUT, sizeof *fold_r) : NULL;
@@ -756,8 +768,18 @@ typedef struct {
 
 #define TUNE_POINTS_MAX 64U
 
-/* The point of pts[0..n) best for output o: the lowest CV MSE among those
- * that keep the limit, or the least violation when none does. */
+/* CV MSEs within this fraction of the lowest count as equal, and the
+ * smallest gamma among them (the most regularised fit) is taken: where the
+ * CV curve is flat, as for an output the data pin down at any penalty, the
+ * lowest value is rounding noise, and taking it ran gamma into the top of
+ * the box (1e7 on F_Ax of the default data) with larger weights. */
+#ifndef TUNE_FLAT
+#define TUNE_FLAT 1e-3
+#endif
+
+/* The point of pts[0..n) best for output o: among those that keep the
+ * limit, the smallest gamma whose CV MSE is within TUNE_FLAT of their
+ * lowest; or the least violation when none keeps it. */
 static size_t tune_best(const tune_point_t *pts, size_t n, size_t o)
 {
     size_t best = 0;
@@ -767,6 +789,14 @@ static size_t tune_best(const tune_point_t *pts, size_t n, size_t o)
         const bool better = (ok_k && !ok_b) || (ok_k && ok_b && pts[k].mse[o] < pts[best].mse[o]) ||
                             (!ok_k && !ok_b && pts[k].violation[o] < pts[best].violation[o]);
         best = better ? k : best;
+    }
+    if (pts[best].violation[o] <= 1.0) {
+        const double level = pts[best].mse[o] * (1.0 + TUNE_FLAT);
+        for (size_t k = 0; k < n; k++) {
+            if (pts[k].violation[o] <= 1.0 && pts[k].mse[o] <= level && pts[k].log_gamma < pts[best].log_gamma) {
+                best = k;
+            }
+        }
     }
     return best;
 }
@@ -843,11 +873,11 @@ double lssvm_cv_tune(const lssvm_data_t *d, const double *centers, size_t m, lss
 static bool fixed_fit(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h, double *coef,
                       double bias[LSSVM_OUT])
 {
-    const size_t p = m + 1;
-    basis_t b = {0, 0, NULL, NULL, NULL};
+    basis_t b = {0, 0, 0, NULL, NULL, NULL};
     if (!basis_build(d, centers, m, h, &b)) {
         return false;
     }
+    const size_t p = b.p;
     double *a = calloc(p * p, sizeof *a);
     double *rhs = calloc(p * LSSVM_OUT, sizeof *rhs);
     double *theta = malloc(p * LSSVM_OUT * sizeof *theta);
@@ -861,10 +891,10 @@ static bool fixed_fit(const lssvm_data_t *d, const double *centers, size_t m, co
         prototype_weights(&b, theta, coef);
         for (size_t o = 0; o < LSSVM_OUT; o++) {
             double shift = 0.0; /* the features' centring, back in the bias */
-            for (size_t j = 0; j < m; j++) {
+            for (size_t j = 0; j + 1 < p; j++) {
                 shift += b.mu[j] * theta[(j * LSSVM_OUT) + o];
             }
-            bias[o] = theta[(m * LSSVM_OUT) + o] - shift;
+            bias[o] = theta[((p - 1) * LSSVM_OUT) + o] - shift;
         }
     }
     basis_free(&b);
@@ -1073,8 +1103,47 @@ static void ols_pass(ols_t *o, unsigned threads)
     }
 }
 
-bool lssvm_ols_prototypes(const lssvm_data_t *d, const double sigma[LSSVM_IN], size_t m, size_t candidates,
-                          unsigned threads, rng_t *r, double *centers)
+/* The unit columns q_0.. of [1, z_1..z_7 (with linear)] by Gram-Schmidt,
+ * twice per column (the z-scores are far from orthogonal); returns how many. */
+static size_t ols_fixed_columns(const lssvm_data_t *d, bool linear, double *q0)
+{
+    const size_t n = d->n;
+    const size_t count = linear ? (LSSVM_IN + 1U) : 1U;
+    size_t kept = 0;
+    for (size_t c = 0; c < count; c++) {
+        double *v = &q0[kept * n];
+        for (size_t i = 0; i < n; i++) {
+            v[i] = (c == 0) ? 1.0 : d->x[(i * LSSVM_IN) + (c - 1)];
+        }
+        double n2 = 0.0;
+        for (size_t pass = 0; pass < 2; pass++) {
+            for (size_t k = 0; k < kept; k++) {
+                const double *u = &q0[k * n];
+                double dot = 0.0;
+                for (size_t i = 0; i < n; i++) {
+                    dot += v[i] * u[i];
+                }
+                for (size_t i = 0; i < n; i++) {
+                    v[i] -= dot * u[i];
+                }
+            }
+        }
+        for (size_t i = 0; i < n; i++) {
+            n2 += v[i] * v[i];
+        }
+        if (n2 > OLS_SPANNED * (double)n) {
+            const double inv = 1.0 / sqrt(n2);
+            for (size_t i = 0; i < n; i++) {
+                v[i] *= inv;
+            }
+            kept++;
+        }
+    }
+    return kept;
+}
+
+bool lssvm_ols_prototypes(const lssvm_data_t *d, const double sigma[LSSVM_IN], bool linear, size_t m,
+                          size_t candidates, unsigned threads, rng_t *r, double *centers)
 {
     const size_t n = d->n;
     const size_t nc = (candidates < n) ? candidates : n;
@@ -1086,10 +1155,12 @@ bool lssvm_ols_prototypes(const lssvm_data_t *d, const double sigma[LSSVM_IN], s
     size_t *rows = malloc(n * sizeof *rows);
     double *y = malloc(n * LSSVM_OUT * sizeof *y);
     double *q = malloc(n * sizeof *q);
+    double *q0 = malloc((LSSVM_IN + 1U) * n * sizeof *q0);
     bool *taken = calloc(nc, sizeof *taken);
     ols_t o = {n, nc, malloc(nc * n * sizeof(double)), malloc(nc * sizeof(double)), malloc(nc * sizeof(double)),
                malloc(nc * sizeof(double)), y, NULL, 0, 1};
-    bool ok = (rows != NULL) && (y != NULL) && (q != NULL) && (taken != NULL) && (o.w != NULL) && (o.norm2 != NULL) &&
+    bool ok = (rows != NULL) && (y != NULL) && (q != NULL) && (q0 != NULL) && (taken != NULL) && (o.w != NULL) &&
+              (o.norm2 != NULL) &&
               (o.start2 != NULL) && (o.err != NULL) && (m <= nc);
     if (ok) {
         /* the candidates: a seeded partial shuffle of the rows */
@@ -1102,12 +1173,18 @@ bool lssvm_ols_prototypes(const lssvm_data_t *d, const double sigma[LSSVM_IN], s
             rows[i] = rows[j];
             rows[j] = t;
         }
-        double mean[LSSVM_OUT] = {0.0, 0.0, 0.0};
-        for (size_t i = 0; i < n * LSSVM_OUT; i++) {
-            mean[i % LSSVM_OUT] += d->y[i];
-        }
-        for (size_t i = 0; i < n * LSSVM_OUT; i++) {
-            y[i] = d->y[i] - (mean[i % LSSVM_OUT] / (double)n);
+        /* the outputs less what the bias (and the linear term) explain */
+        const size_t fixed = ols_fixed_columns(d, linear, q0);
+        memcpy(y, d->y, n * LSSVM_OUT * sizeof *y);
+        for (size_t k = 0; k < fixed; k++) {
+            const double *u = &q0[k * n];
+            double dot[LSSVM_OUT] = {0.0, 0.0, 0.0};
+            for (size_t i = 0; i < n * LSSVM_OUT; i++) {
+                dot[i % LSSVM_OUT] += y[i] * u[i / LSSVM_OUT];
+            }
+            for (size_t i = 0; i < n * LSSVM_OUT; i++) {
+                y[i] -= dot[i % LSSVM_OUT] * u[i / LSSVM_OUT];
+            }
         }
         for (size_t c = 0; c < nc; c++) {
             double *col = &o.w[c * n];
@@ -1120,6 +1197,12 @@ bool lssvm_ols_prototypes(const lssvm_data_t *d, const double sigma[LSSVM_IN], s
             o.norm2[c] = n2;
             o.start2[c] = n2;
         }
+        /* the candidates orthogonalised against those columns too */
+        for (size_t k = 0; k < fixed; k++) {
+            o.q = &q0[k * n];
+            ols_pass(&o, threads);
+        }
+        o.q = NULL;
     }
     for (size_t k = 0; ok && k < m; k++) {
         ols_pass(&o, threads);
@@ -1144,6 +1227,7 @@ bool lssvm_ols_prototypes(const lssvm_data_t *d, const double sigma[LSSVM_IN], s
     free(rows);
     free(y);
     free(q);
+    free(q0);
     free(taken);
     free(o.w);
     free(o.norm2);
@@ -1174,6 +1258,11 @@ void lssvm_gradient(const double *centers, size_t m, const double sigma[LSSVM_IN
             for (size_t o = 0; o < LSSVM_OUT; o++) {
                 grad[o][i] += beta[(j * LSSVM_OUT) + o] * dk;
             }
+        }
+    }
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        for (size_t o = 0; o < LSSVM_OUT; o++) {
+            grad[o][i] += beta[((m + i) * LSSVM_OUT) + o];
         }
     }
 }

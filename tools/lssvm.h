@@ -20,6 +20,14 @@
  *               K_cc + nu I = L L^T, features phi(x) = L^-1 k_c(x), w = L^T beta,
  *               so the problem is a plain ridge |Y - Phi w - 1 b^T|^2 + |w|^2 / gamma
  *               on well-scaled features (docs/training.md "Fitting").
+ *               With h->linear the features also hold the z-scored inputs
+ *               (centred likewise, under the same ridge): f = sum_j beta_j
+ *               K(x, c_j) + l^T z + b, a partially linear LS-SVM (Espinoza,
+ *               Suykens & De Moor, IEEE Trans. Automatic Control 50, 2005):
+ *               the kernels only model what a linear map cannot.
+ *               Fixed-size coefficients are (m + LSSVM_IN) x 3: the m
+ *               prototype weights, then the linear weights l (zero without
+ *               h->linear), per z-scored input.
  *               Exact K-fold CV: per-fold Gram matrices of [Phi 1] once, each
  *               fold's system the sum of the others'; LOO by the hat diagonal.
  * Folds are contiguous row blocks: shuffle the rows once (seeded) beforehand.
@@ -51,7 +59,11 @@ typedef struct {
     double gamma[LSSVM_OUT]; /* penalty on the residuals (the paper's gamma), per output; dense: gamma[0] for all */
     double sigma[LSSVM_IN]; /* length scale per input, z-score units */
     double nu;              /* fixed-size only: the weights' ridge, relative to K_cc's unit diagonal */
+    bool linear;            /* fixed-size only: with the linear term l^T z */
 } lssvm_hyper_t;
+
+/* Rows of a fixed-size model's coefficients (prototype weights, then linear). */
+#define LSSVM_COEF_ROWS(m) ((m) + LSSVM_IN)
 
 /* Per output, the sum and the largest of |beta_j| of the model fitted on all
  * rows (scaled outputs): what its fixed-point tables will have to carry. */
@@ -69,8 +81,6 @@ typedef struct {
 double lssvm_cv_mse(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h,
                     const lssvm_cv_t *cv, lssvm_weights_t *weights);
 
-/* Fits the model on all rows: coef is n x 3 (dense) or m x 3 (fixed-size),
- * bias 3. Returns false when a factorisation fails. */
 /* How far a fit's weights (of one output) break a limit: <= 1 keeps it. */
 typedef double (*lssvm_violation_fn)(void *context, size_t output, double weight_l1, double weight_max);
 
@@ -80,16 +90,20 @@ typedef double (*lssvm_violation_fn)(void *context, size_t output, double weight
  * output's best. Best: the lowest CV MSE among the gammas whose full fit
  * keeps violation <= 1 (viol NULL: all), else the least violation. Sets
  * h->gamma, *violation (the worst over the outputs) and returns the mean CV
- * MSE over the outputs (INFINITY when a factorisation fails). beta (m x 3,
- * may be NULL) receives the weights of the full fit at the chosen gammas. */
+ * MSE over the outputs (INFINITY when a factorisation fails). beta
+ * (LSSVM_COEF_ROWS(m) x 3, may be NULL) receives the coefficients of the full
+ * fit at the chosen gammas. */
 double lssvm_cv_tune(const lssvm_data_t *d, const double *centers, size_t m, lssvm_hyper_t *h, const lssvm_cv_t *cv,
                      double log_lo, double log_hi, lssvm_violation_fn viol, void *vctx, double *violation, double *beta);
 
 /* The gradient d f_o / d x_i of the fixed-size model sum_j beta_jo K(x, c_j)
- * at x (scaled units), for the passivity checks of the search. */
+ * + l^T x at x (scaled units; beta LSSVM_COEF_ROWS(m) x 3), for the
+ * passivity checks of the search. */
 void lssvm_gradient(const double *centers, size_t m, const double sigma[LSSVM_IN], const double *beta,
                     const double x[LSSVM_IN], double grad[LSSVM_OUT][LSSVM_IN]);
 
+/* Fits the model on all rows: coef is n x 3 (dense) or LSSVM_COEF_ROWS(m) x 3
+ * (fixed-size), bias 3. Returns false when a factorisation fails. */
 bool lssvm_fit(const lssvm_data_t *d, const double *centers, size_t m, const lssvm_hyper_t *h, double *coef,
                double bias[LSSVM_OUT]);
 
@@ -104,10 +118,11 @@ bool lssvm_kmeans(const lssvm_data_t *d, const double sigma[LSSVM_IN], size_t m,
  * Networks 2, 1991) with the kernel of these length scales: one at a time,
  * the row whose kernel column, orthogonalised against the columns chosen so
  * far, explains most of the remaining variance of the outputs (summed over
- * them). Unlike k-means it places prototypes where the outputs need them,
+ * them), after the bias (and with linear, the linear term in the inputs)
+ * took what it explains. Unlike k-means it places prototypes where the outputs need them,
  * the sparse transients included. threads > 1 splits the candidates (same
  * result). Returns false when out of memory. */
-bool lssvm_ols_prototypes(const lssvm_data_t *d, const double sigma[LSSVM_IN], size_t m, size_t candidates,
-                          unsigned threads, rng_t *r, double *centers);
+bool lssvm_ols_prototypes(const lssvm_data_t *d, const double sigma[LSSVM_IN], bool linear, size_t m,
+                          size_t candidates, unsigned threads, rng_t *r, double *centers);
 
 #endif

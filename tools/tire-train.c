@@ -39,6 +39,7 @@ typedef struct {
     size_t m;
     lssvm_cv_t cv;
     double nu;
+    bool linear;                /* fixed-size: with the linear term */
     bool tune;                  /* fixed-size, exact K-fold: gamma tuned per output inside the fitness */
     size_t dim;                 /* search dimensions: the 7 log10 sigma, and log10 gamma unless tuned */
     double log_gamma_lo;        /* the gamma box */
@@ -114,6 +115,7 @@ static void hyper_of(const fitness_ctx_t *c, const double *pos, lssvm_hyper_t *h
         h->gamma[o] = (c->dim > TRAIN_DIM_GAMMA) ? pow(10.0, pos[TRAIN_DIM_GAMMA]) : 1.0;
     }
     h->nu = c->nu;
+    h->linear = c->linear;
 }
 
 static void position_of(const lssvm_hyper_t *h, double *pos)
@@ -160,7 +162,7 @@ static double evaluate(fitness_ctx_t *c, const double *pos, lssvm_hyper_t *h, do
 {
     hyper_of(c, pos, h);
     if (c->tune) {
-        double *beta = (c->probe != NULL) ? malloc(c->m * LSSVM_OUT * sizeof *beta) : NULL;
+        double *beta = (c->probe != NULL) ? malloc(LSSVM_COEF_ROWS(c->m) * LSSVM_OUT * sizeof *beta) : NULL;
         const double mse = lssvm_cv_tune(&c->data, c->centers, c->m, h, &c->cv, c->log_gamma_lo, c->log_gamma_hi,
                                          c->limited ? bound_violation : NULL, c, violation, beta);
         if (beta != NULL && isfinite(mse)) {
@@ -286,7 +288,7 @@ static bool refine(const train_options_t *opt, fitness_ctx_t *ctx, rng_t *rng, d
     lssvm_hyper_t h;
     hyper_of(ctx, res->position, &h);
     const bool placed = (opt->prototypes == TRAIN_PROTOTYPES_OLS)
-                            ? lssvm_ols_prototypes(&ctx->data, h.sigma, m, OLS_CANDIDATES, opt->threads, rng, moved)
+                            ? lssvm_ols_prototypes(&ctx->data, h.sigma, ctx->linear, m, OLS_CANDIDATES, opt->threads, rng, moved)
                             : lssvm_kmeans(&ctx->data, h.sigma, m, rng, moved);
     if (!placed) {
         free(moved);
@@ -374,6 +376,7 @@ static double corner_check(const train_options_t *opt, const fitness_ctx_t *ctx,
             h.gamma[o] = pow(10.0, pos[TRAIN_DIM_GAMMA]);
         }
         h.nu = ctx->nu;
+        h.linear = ctx->linear;
         double e = 0.0;
         double n = 0.0;
         const double diff = cv_difference(ctx, &h, &e, &n);
@@ -512,6 +515,7 @@ static bool setup_fitness(const train_options_t *opt, run_t *r)
     ctx->data = (lssvm_data_t){n, r->x, r->yw};
     ctx->cv = (lssvm_cv_t){r->folds, opt->naive};
     ctx->nu = opt->nu;
+    ctx->linear = (opt->max_sv > 0) && opt->linear;
     /* gamma per output inside the fitness where its Grams allow (docs/training.md "Search") */
     ctx->tune = (opt->max_sv > 0) && (opt->folds != 0) && !opt->naive;
     ctx->dim = ctx->tune ? LSSVM_IN : TRAIN_DIM;
@@ -613,8 +617,8 @@ static bool optimise(const train_options_t *opt, run_t *r)
 /* The final fit on the unweighted outputs, and its passivity on the probes. */
 static bool fit(const train_options_t *opt, run_t *r)
 {
-    const size_t m = opt->max_sv ? opt->max_sv : r->ds.n;
-    r->coef = malloc(m * LSSVM_OUT * sizeof *r->coef);
+    const size_t rows = opt->max_sv ? LSSVM_COEF_ROWS(opt->max_sv) : r->ds.n;
+    r->coef = malloc(rows * LSSVM_OUT * sizeof *r->coef);
     if (r->coef == NULL || !lssvm_fit(&r->unweighted, r->ctx.centers, r->ctx.m, &r->hyper, r->coef, r->bias)) {
         fprintf(stderr, "tire-train: the final fit failed (gamma %g, %g, %g)\n", r->hyper.gamma[0], r->hyper.gamma[1],
                 r->hyper.gamma[2]);
@@ -640,7 +644,9 @@ static bool build_tables(const train_options_t *opt, run_t *r)
     char err[512];
     r->prov = (provenance_t){opt, &r->ds, r->hyper, r->sr.fitness, r->folds, r->sr.evaluations, {0, 0, 0}};
     const double far_t = train_far_threshold(&r->ctx.data, sv_z, m, opt->max_sv == 0, r->hyper.sigma);
-    if (!train_build_tables(&r->sc, sv_z, m, r->coef, r->bias, r->hyper.sigma, far_t, &r->tb, err, sizeof err)) {
+    const double *lin = opt->max_sv ? &r->coef[m * LSSVM_OUT] : NULL; /* the dense model has no linear term */
+    if (!train_build_tables(&r->sc, sv_z, m, r->coef, lin, r->bias, r->hyper.sigma, far_t, &r->tb, err,
+                            sizeof err)) {
         fprintf(stderr, "tire-train: cannot build the tables: %s\n", err);
         return false;
     }

@@ -27,6 +27,8 @@ static const int input_frac[LSSVM_IN] = {24, 24, 24, 20, 20, 20, 8};
 #define OUT_FRAC 15
 #define JAC_FRAC 11
 #define U_FRAC 20
+/* The linear term's final shift 20 + lin_frac - 15 must be >= 1 (core/tire_lssvm.c). */
+#define LIN_FRAC_MIN (OUT_FRAC + 1 - U_FRAC)
 
 /* Mantissa/shift with |m| in [2^22, 2^23) and m 2^-s = c. */
 static bool mantissa_shift(double c, int32_t *m, int *s)
@@ -93,6 +95,33 @@ double train_fixed_bound(double asum, double amax, size_t m)
     return (asum * FIXED_KERNEL_EPS) + ((double)(m + 1) * ldexp(1.0, -train_alpha_frac(amax))) + ldexp(1.0, -OUT_FRAC);
 }
 
+/* The linear term's integer tables of output o (core/tire_lssvm.c adds
+ * (sum_i u_q lin_q) >> (20 + lin_frac - 15) to the output): lin_q below 2^23,
+ * its Jacobian lin gain in Q20.11; returns its share of the stated bound,
+ * the rounding of each weight (half an LSB times |u|) and of u (2^-21, the
+ * gain mantissa's 2^-23 of |u|, half an input LSB times the gain) times
+ * |lin|, and the final shift's half LSB. */
+static double build_linear_q(const scaling_t *s, tables_t *t, size_t o)
+{
+    double lmax = 0.0;
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        lmax = fmax(lmax, fabs(t->lin[o][i]));
+    }
+    const int lf = (lmax > 0.0) ? (int)floor(log2((ldexp(1.0, 23) - 1.0) / lmax)) : 40;
+    t->lin_frac[o] = (lf > 40) ? 40 : lf;
+    double bound = ldexp(1.0, -(OUT_FRAC + 1));
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        const double umax = fmax(fabs(s->lo[i] - s->mean[i]), fabs(s->hi[i] - s->mean[i])) * t->gain[i];
+        const double eu = ldexp(1.0, -(U_FRAC + 1)) + (umax * ldexp(1.0, -23)) + (t->gain[i] * ldexp(1.0, -(input_frac[i] + 1)));
+        t->lin_q[o][i] = (int32_t)llround(ldexp(t->lin[o][i], t->lin_frac[o]));
+        t->lin_jac_q[o][i] = fits_i32(ldexp(t->lin[o][i] * t->gain[i], JAC_FRAC))
+                                 ? (int32_t)llround(ldexp(t->lin[o][i] * t->gain[i], JAC_FRAC))
+                                 : 0;
+        bound += (umax * ldexp(1.0, -(t->lin_frac[o] + 1))) + (fabs(t->lin[o][i]) * eu);
+    }
+    return bound;
+}
+
 /* The integer tables of core/tire_lssvm.h from the float ones; false with a
  * reason when a value has no Q representation. */
 static bool build_fixed(const scaling_t *s, tables_t *t, char *err, size_t err_size)
@@ -151,7 +180,17 @@ static bool build_fixed(const scaling_t *s, tables_t *t, char *err, size_t err_s
                 return false;
             }
         }
-        t->bound[o] = train_fixed_bound(asum, amax, m);
+        t->bound[o] = train_fixed_bound(asum, amax, m) + build_linear_q(s, t, o);
+        if (t->lin_frac[o] < LIN_FRAC_MIN) {
+            snprintf(err, err_size, "output %zu: its linear term does not fit the fixed-point format", o);
+            return false;
+        }
+        for (size_t i = 0; i < LSSVM_IN; i++) {
+            if (!fits_i32(ldexp(t->lin[o][i] * t->gain[i], JAC_FRAC))) {
+                snprintf(err, err_size, "the linear slope of output %zu on input %zu is beyond Q20.11", o, i);
+                return false;
+            }
+        }
         /* fallback link k_o q_o + c_o r_o (Table 1): q in Q24, r in Q20, F in Q15 */
         for (size_t k = 0; k < 2; k++) {
             const int frac = input_frac[o + (3 * k)];
@@ -168,7 +207,7 @@ static bool build_fixed(const scaling_t *s, tables_t *t, char *err, size_t err_s
     return true;
 }
 
-bool train_build_tables(const scaling_t *s, const double *sv_z, size_t m, const double *coef,
+bool train_build_tables(const scaling_t *s, const double *sv_z, size_t m, const double *coef, const double *lin,
                         const double bias[LSSVM_OUT], const double sigma[LSSVM_IN], double far_t, tables_t *t,
                         char *err, size_t err_size)
 {
@@ -201,6 +240,10 @@ bool train_build_tables(const scaling_t *s, const double *sv_z, size_t m, const 
         t->bias[o] = s->mean[LSSVM_IN + o] + (osd * bias[o]);
         for (size_t j = 0; j < m; j++) {
             t->alpha[(j * LSSVM_OUT) + o] = osd * coef[(j * LSSVM_OUT) + o];
+        }
+        for (size_t i = 0; i < LSSVM_IN; i++) {
+            /* f = l z = l ks u per z-scored input, in output units */
+            t->lin[o][i] = (lin != NULL) ? (osd * lin[(i * LSSVM_OUT) + o] * ks[i]) : 0.0;
         }
         t->fallback[o][0] = (double)tire_link_table1.stiffness[o];
         t->fallback[o][1] = (double)tire_link_table1.damping[o];
@@ -312,7 +355,11 @@ void train_core_view(const tables_t *t, const provenance_t *p, tire_lssvm_t *c)
         for (size_t i = 0; i < LSSVM_IN; i++) {
             c->jac_mul[o][i] = t->jac_mul[o][i];
             c->jac_shift[o][i] = (uint8_t)t->jac_shift[o][i];
+            c->lin[o][i] = t->lin[o][i];
+            c->lin_q[o][i] = t->lin_q[o][i];
+            c->lin_jac_q[o][i] = t->lin_jac_q[o][i];
         }
+        c->lin_frac[o] = (int8_t)t->lin_frac[o];
     }
     for (size_t i = 0; i < LSSVM_IN; i++) {
         c->in_offset[i] = t->offset[i];
@@ -378,8 +425,13 @@ static bool emit_model(const char *dir, const tables_t *t, const provenance_t *p
         fprintf(f, "%s", o ? ", " : "");
         print_vec_r(f, t->fallback[o], 2);
     }
-    fprintf(f, "},\n    TIRE_R(%.17g),\n    sv_q,\n    alpha_q,\n    {%d, %d, %d},\n    ", t->far_t, t->alpha_frac[0],
-            t->alpha_frac[1], t->alpha_frac[2]);
+    fprintf(f, "},\n    TIRE_R(%.17g),\n    {", t->far_t);
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        fprintf(f, "%s", o ? ",\n     " : "");
+        print_vec_r(f, t->lin[o], LSSVM_IN);
+    }
+    fprintf(f, "},\n    sv_q,\n    alpha_q,\n    {%d, %d, %d},\n    ", t->alpha_frac[0], t->alpha_frac[1],
+            t->alpha_frac[2]);
     print_vec_i(f, t->bias_q, LSSVM_OUT);
     fprintf(f, ",\n    ");
     print_vec_i(f, t->offset_q, LSSVM_IN);
@@ -420,7 +472,17 @@ static bool emit_model(const char *dir, const tables_t *t, const provenance_t *p
         fprintf(f, "%s", o ? ", " : "");
         print_vec_i(f, t->fallback_jac_q[o], 2);
     }
-    fprintf(f, "},\n    %lluULL", t->far_t_q);
+    fprintf(f, "},\n    %lluULL,\n    {", t->far_t_q);
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        fprintf(f, "%s", o ? ", " : "");
+        print_vec_i(f, t->lin_q[o], LSSVM_IN);
+    }
+    fprintf(f, "},\n    {%d, %d, %d},\n    {", t->lin_frac[0], t->lin_frac[1], t->lin_frac[2]);
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        fprintf(f, "%s", o ? ", " : "");
+        print_vec_i(f, t->lin_jac_q[o], LSSVM_IN);
+    }
+    fprintf(f, "}");
     fprintf(f, ",\n    TIRE_R(%.17g),\n    TIRE_R(%.17g),\n    %zuU,\n    %zuU,\n    TIRE_R(%.17g),\n    ",
             train_geo_mean(p->hyper.gamma, LSSVM_OUT), train_geo_mean(p->hyper.sigma, LSSVM_IN), p->ds->n, p->folds,
             p->cv_mse);
@@ -459,10 +521,13 @@ static bool emit_vectors(const char *dir, const tables_t *t, const dataset_t *sr
             inside = inside && x[i] >= t->lo[i] && x[i] <= t->hi[i];
             u[i] = (x[i] - t->offset[i]) * t->gain[i];
         }
-        /* y = b + sum alpha_j exp(-|u - u_j|^2), exactly the core's formula in double */
+        /* y = b + sum alpha_j exp(-|u - u_j|^2) + l u, exactly the core's formula in double */
         double t_min = (double)INFINITY;
         for (size_t o = 0; o < LSSVM_OUT; o++) {
             y[n][o] = t->bias[o];
+            for (size_t i = 0; i < LSSVM_IN; i++) {
+                y[n][o] += t->lin[o][i] * u[i];
+            }
         }
         for (size_t j = 0; j < t->m; j++) {
             double d2 = 0.0;

@@ -51,6 +51,10 @@ typedef struct {
     int32_t jac_mul[LSSVM_OUT][LSSVM_IN];
     int jac_shift[LSSVM_OUT][LSSVM_IN];
     double fallback[LSSVM_OUT][2];
+    double lin[LSSVM_OUT][LSSVM_IN];        /* linear term, output units per kernel unit */
+    int32_t lin_q[LSSVM_OUT][LSSVM_IN];     /* 2^-lin_frac units */
+    int lin_frac[LSSVM_OUT];
+    int32_t lin_jac_q[LSSVM_OUT][LSSVM_IN]; /* its Jacobian in Q20.11 */
     int32_t fallback_mul[LSSVM_OUT][2];
     int fallback_shift[LSSVM_OUT][2];
     int32_t fallback_jac_q[LSSVM_OUT][2];
@@ -75,9 +79,10 @@ typedef struct {
 double train_far_threshold(const lssvm_data_t *d, const double *sv_z, size_t m, bool dense,
                            const double sigma[LSSVM_IN]);
 /* The tables for support vectors sv_z (z-space) with weights coef (z-scored
- * outputs); false with a reason in err when out of memory. When a value has
+ * outputs, m x 3) and the linear weights lin (per z-scored input, 7 x 3; NULL:
+ * none); false with a reason in err when out of memory. When a value has
  * no Q representation the float tables still stand and fixed_ok is false. */
-bool train_build_tables(const scaling_t *s, const double *sv_z, size_t m, const double *coef,
+bool train_build_tables(const scaling_t *s, const double *sv_z, size_t m, const double *coef, const double *lin,
                         const double bias[LSSVM_OUT], const double sigma[LSSVM_IN], double far_t, tables_t *t,
                         char *err, size_t err_size);
 void train_free_tables(tables_t *t);
@@ -85,7 +90,8 @@ void train_free_tables(tables_t *t);
  * the fractional bits (alpha_frac, below -16 means no representation). */
 int train_alpha_frac(double amax);
 /* The stated bound of |fixed - double| of an output (its units) for m
- * support vectors whose weights sum to asum in magnitude, the largest amax. */
+ * support vectors whose weights sum to asum in magnitude, the largest amax,
+ * without the linear term's share (train_build_tables adds it). */
 double train_fixed_bound(double asum, double amax, size_t m);
 /* A core model over the tables (the trainer links the double core). */
 void train_core_view(const tables_t *t, const provenance_t *p, tire_lssvm_t *c);

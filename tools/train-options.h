@@ -41,6 +41,7 @@ typedef struct {
     bool fixed;
     lssvm_hyper_t fixed_hyper;
     double nu;
+    bool linear;                     /* fixed-size: with a linear term (lssvm.h) */
     double output_weight[LSSVM_OUT]; /* of each output's MSE in the fitness, summing to 3 */
     double bound_limit[LSSVM_OUT];   /* fixed-size: most stated fixed-point bound per output; 0: none */
     double lo[TRAIN_DIM]; /* search box, log10 */
