@@ -131,7 +131,7 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
  * they do, TIRE_ERR_CONFIG when one does not (or the tables are missing),
  * TIRE_ERR_ARGUMENT for NULL. tire-train's tables pass; check a model built
  * elsewhere once, before tire_link_lssvm_q(). Cost O(sv_count): it reads
- * every alpha_q; stack 8 B. */
+ * every alpha_q; stack 24 B. */
 int8_t tire_lssvm_q_check(const tire_lssvm_t *model);
 
 /* The map as the ring model's link, on the float path or on the fixed-point
