@@ -333,6 +333,7 @@ static tire_real_t kernel_sum_full(const tire_lssvm_t *model, const tire_real_t 
 /* The input side of an evaluation: clamped to the box, in kernel units. */
 typedef struct {
     tire_real_t u[TIRE_LSSVM_IN];
+    tire_real_t du_dx[TIRE_LSSVM_IN]; /* the input map's slope */
     tire_real_t xc[TIRE_LSSVM_IN];
     bool inside[TIRE_LSSVM_IN];
     uint32_t status;
@@ -347,7 +348,19 @@ static void prepare(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN
         if (!in->inside[i]) {
             in->status |= TIRE_STATUS_LINK_ENVELOPE;
         }
-        in->u[i] = (in->xc[i] - model->in_offset[i]) * model->in_gain[i];
+        const tire_real_t d = in->xc[i] - model->in_offset[i];
+        const tire_real_t c = model->in_warp[i];
+        if (c > TIRE_R(0.0)) {
+            /* asinh(s) = ln(|s| + sqrt(1 + s^2)), odd; its slope 1 / sqrt(1 + s^2) */
+            const tire_real_t s = c * d;
+            const tire_real_t r = tire_sqrt(TIRE_R(1.0) + (s * s));
+            const tire_real_t a = tire_log(tire_fabs(s) + r);
+            in->u[i] = model->in_gain[i] * ((s < TIRE_R(0.0)) ? -a : a);
+            in->du_dx[i] = (model->in_gain[i] * c) / r;
+        } else {
+            in->u[i] = d * model->in_gain[i];
+            in->du_dx[i] = model->in_gain[i];
+        }
     }
 }
 
@@ -389,15 +402,15 @@ static tire_real_t finish(const tire_lssvm_t *model, const tire_real_t x[TIRE_LS
 }
 
 /* J_oi = d y_o / d x_i from sum_o = sum_j w_jo and m = sum_j w_jo sv_ji:
- * d/dx_i exp(-|u - u_j|^2) = -2 gain_i (u_i - u_ji) K_j, so J_oi = gain_i
- * (l_oi - 2 (u_i sum_o - m)), times the blend weight w; zero where x_i is
+ * d/du_i exp(-|u - u_j|^2) = -2 (u_i - u_ji) K_j, so J_oi = du_i/dx_i (l_oi
+ * - 2 (u_i sum_o - m)), times the blend weight w; zero where x_i is
  * clamped. */
 static tire_real_t map_slope(const tire_lssvm_t *model, const map_input_t *in, tire_real_t w, tire_real_t sum_o,
                              tire_real_t m, uint32_t o, uint32_t i)
 {
     tire_real_t j = TIRE_R(0.0);
     if (in->inside[i]) {
-        j = w * (model->in_gain[i] * (model->lin[o][i] - (TIRE_R(2.0) * ((in->u[i] * sum_o) - m))));
+        j = w * (in->du_dx[i] * (model->lin[o][i] - (TIRE_R(2.0) * ((in->u[i] * sum_o) - m))));
     }
     return j;
 }
@@ -566,10 +579,33 @@ static void jacobian_block_q(const int32_t p[Q_KERNEL_BLOCK * TIRE_LSSVM_OUT], c
 /* The input side of an integer evaluation: clamped to the box, in kernel units (Q11.20). */
 typedef struct {
     int32_t u[TIRE_LSSVM_IN];
+    uint32_t inv_r[TIRE_LSSVM_IN]; /* warped inputs: 1 / sqrt(1 + s^2), Q30 (the warp's slope) */
     int32_t xc[TIRE_LSSVM_IN];
     bool inside[TIRE_LSSVM_IN];
     uint32_t status;
 } map_input_q_t;
+
+/* asinh(s) in Q20 for s in Q20, |s| < 2^11 (the generator's range check), and
+ * 1 / sqrt(1 + s^2) in Q30: ln(|s| + r) with r = sqrt(s^2 + 1) from
+ * tire_q_sqrt after an even normalising shift, ln = log2 ln 2. */
+#define Q_LN2_Q30 744261118ULL /* ln 2 * 2^30 */
+static int32_t asinh_q20(int32_t s, uint32_t *inv_r_q30)
+{
+    const uint64_t a = tire_q_abs(s);
+    const uint64_t w = (a * a) + (((uint64_t)1U) << 40U); /* s^2 + 1 in Q40, < 2^62 */
+    uint32_t k = 0U;                                        /* even: w >> k below 2^32 */
+    while ((w >> k) >= (((uint64_t)1U) << 32U)) {
+        k += 2U;
+    }
+    /* sqrt(w 2^-k 2^-30) in Q30 is sqrt(w) 2^(15 - k/2); r in Q20 is sqrt(w) */
+    const uint64_t root = tire_q_sqrt((uint32_t)(w >> k));
+    const uint32_t half = k / 2U;
+    const uint64_t r = (half >= 15U) ? (root << (half - 15U)) : (root >> (15U - half));
+    *inv_r_q30 = tire_q_udiv(((uint64_t)1U) << 50U, (uint32_t)r);
+    const int64_t l2 = (int64_t)tire_q_log2((uint32_t)(a + r), 20U); /* Q26, >= 0 */
+    const int64_t v = shift_right_round(l2 * (int64_t)Q_LN2_Q30, 36U); /* Q26 Q30 -> Q20 */
+    return (s < 0) ? (int32_t)(-v) : (int32_t)v;
+}
 
 static void prepare_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], map_input_q_t *in)
 {
@@ -583,8 +619,13 @@ static void prepare_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN
         }
         in->xc[i] = xc;
         /* The generator sized gain and shift so the envelope maps inside +-2^30. */
-        const int64_t scaled = ((int64_t)xc - (int64_t)model->in_offset_q[i]) * (int64_t)model->in_gain_q[i];
-        in->u[i] = (int32_t)shift_right_round(scaled, model->in_shift[i]);
+        int64_t d = (int64_t)xc - (int64_t)model->in_offset_q[i];
+        in->inv_r[i] = ((uint32_t)1U) << 30U;
+        if (model->in_warp_shift[i] > 0U) {
+            const int64_t s = shift_right_round(d * (int64_t)model->in_warp_q[i], model->in_warp_shift[i]);
+            d = (int64_t)asinh_q20((int32_t)s, &in->inv_r[i]);
+        }
+        in->u[i] = (int32_t)shift_right_round(d * (int64_t)model->in_gain_q[i], model->in_shift[i]);
     }
 }
 
@@ -740,8 +781,11 @@ static int64_t finish_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_
 static int64_t map_slope_q(const tire_lssvm_t *model, const map_input_q_t *in, int64_t w, int64_t s, uint32_t o,
                            uint32_t i)
 {
-    const int64_t jv = shift_right_floor(shift_right_floor(s, 20U) * (int64_t)model->jac_mul[o][i], model->jac_shift[o][i]) +
-                       (int64_t)model->lin_jac_q[o][i];
+    int64_t jv = shift_right_floor(shift_right_floor(s, 20U) * (int64_t)model->jac_mul[o][i], model->jac_shift[o][i]) +
+                 (int64_t)model->lin_jac_q[o][i];
+    if (model->in_warp_shift[i] > 0U) { /* the warp's slope: jac_mul and lin_jac_q hold it at s = 0 */
+        jv = shift_right_floor(jv * (int64_t)in->inv_r[i], 30U);
+    }
     return in->inside[i] ? (int64_t)saturate_i32(shift_right_floor(w * jv, 15U)) : 0;
 }
 
@@ -816,8 +860,10 @@ static void link_input(const tire_link_state_t *s, tire_real_t x[TIRE_LSSVM_IN])
  * them let the 1 ms step diverge where the 0.05 ms one did not; with the
  * floor at 0.3 of Table 1 it still diverged, at 0.5 and 0.8 it did not
  * (tools/scenarios/load_ramps.csv, load_osc_15hz.csv). The cross terms of the
- * map are small (the sidewall model has none but through the contact growth),
- * and leaving them out costs 6 sums instead of 21 per support vector. */
+ * map are small (the sidewall model has none but through the contact growth;
+ * with the linear term's cross slopes in the step matrix the transient errors
+ * moved by under 1 %, tools/scripts/transient.sh), and leaving them out costs
+ * 6 sums instead of 21 per support vector. */
 #define W_FLOOR TIRE_R(0.5)
 
 static void link_slopes(const tire_lssvm_t *model, tire_real_t stiffness, tire_real_t damping, uint32_t o,
@@ -963,7 +1009,7 @@ int8_t tire_lssvm_q_check(const tire_lssvm_t *model)
         }
     }
     for (uint32_t i = 0U; ok && (i < TIRE_LSSVM_IN); i++) {
-        ok = shift_ok(model->in_shift[i]);
+        ok = shift_ok(model->in_shift[i]) && (model->in_warp_shift[i] <= Q_SHIFT_MAX);
     }
     int8_t rc = TIRE_ERR_ARGUMENT;
     if (model != NULL) {

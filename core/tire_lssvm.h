@@ -5,7 +5,12 @@
  * Jacobian the ring integrator needs, and as a tire_link_t.
  *
  *   y_o(x) = b_o + sum_j alpha_jo exp(-|u(x) - u_j|^2) + sum_i l_oi u_i(x),
- *   u_i(x) = (clamp(x_i) - offset_i) gain_i
+ *   u_i(x) = gain_i d_i, or gain_i asinh(warp_i d_i) where warp_i > 0,
+ *   d_i = clamp(x_i) - offset_i
+ *
+ * The warp (zero for none) is for heavy-tailed inputs, the link rates:
+ * linear near the data's centre, logarithmic in the transients' tails, so
+ * that one length scale resolves both (docs/training.md "Input warp").
  *
  * The linear term l (zero in a model without one) makes it a partially
  * linear LS-SVM (Espinoza, Suykens & De Moor, IEEE Trans. Automatic Control
@@ -58,6 +63,7 @@ typedef struct {
     tire_real_t bias[TIRE_LSSVM_OUT];
     tire_real_t in_offset[TIRE_LSSVM_IN];
     tire_real_t in_gain[TIRE_LSSVM_IN];
+    tire_real_t in_warp[TIRE_LSSVM_IN]; /* warp_i, per input unit; 0: no warp */
     tire_real_t env_lo[TIRE_LSSVM_IN]; /* training envelope, physical units */
     tire_real_t env_hi[TIRE_LSSVM_IN];
     tire_real_t fallback[TIRE_LSSVM_OUT][2]; /* k_o, c_o of the linear fallback link */
@@ -70,7 +76,9 @@ typedef struct {
     int32_t bias_q[TIRE_LSSVM_OUT];          /* Q16.15 */
     int32_t in_offset_q[TIRE_LSSVM_IN];      /* input Q format */
     int32_t in_gain_q[TIRE_LSSVM_IN];        /* u_q = ((x_q - offset_q) gain_q) >> in_shift */
-    uint8_t in_shift[TIRE_LSSVM_IN];
+    uint8_t in_shift[TIRE_LSSVM_IN];   /* warped: u_q = (asinh_q gain_q) >> in_shift, asinh_q in Q20 */
+    int32_t in_warp_q[TIRE_LSSVM_IN];  /* warp_i: s_q = ((x_q - offset_q) in_warp_q) >> in_warp_shift, Q11.20 */
+    uint8_t in_warp_shift[TIRE_LSSVM_IN]; /* 0: no warp */
     int32_t env_lo_q[TIRE_LSSVM_IN];
     int32_t env_hi_q[TIRE_LSSVM_IN];
     int32_t jac_mul[TIRE_LSSVM_OUT][TIRE_LSSVM_IN]; /* J_q = ((S >> 20) jac_mul) >> jac_shift */

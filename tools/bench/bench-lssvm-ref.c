@@ -12,8 +12,13 @@ void lssvm_ref_eval(const tire_lssvm_t *model, const double x[TIRE_LSSVM_IN], do
 {
     /* input normalisation: z-score / (sigma sqrt 2), one offset and gain per input */
     double u[TIRE_LSSVM_IN];
+    double du[TIRE_LSSVM_IN]; /* du/dx */
     for (size_t i = 0; i < TIRE_LSSVM_IN; i++) {
-        u[i] = (x[i] - (double)model->in_offset[i]) * (double)model->in_gain[i];
+        const double d = x[i] - (double)model->in_offset[i];
+        const double c = (double)model->in_warp[i];
+        const double g = (double)model->in_gain[i];
+        u[i] = g * ((c > 0.0) ? asinh(c * d) : d); /* warped inputs: gain asinh(warp d) */
+        du[i] = (c > 0.0) ? (g * c / sqrt(1.0 + (c * d * c * d))) : g;
     }
     /* alpha and bias are in output units: the output de-normalisation is in them */
     double sum[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
@@ -43,7 +48,7 @@ void lssvm_ref_eval(const tire_lssvm_t *model, const double x[TIRE_LSSVM_IN], do
     /* d/dx_i exp(-|u - u_j|^2) = -2 (u_i - u_ji) gain_i exp(-|u - u_j|^2), plus l_oi gain_i */
     for (size_t o = 0; o < TIRE_LSSVM_OUT; o++) {
         for (size_t i = 0; i < TIRE_LSSVM_IN; i++) {
-            jac[o][i] = (double)model->in_gain[i] * ((double)model->lin[o][i] - (2.0 * sum[o][i]));
+            jac[o][i] = du[i] * ((double)model->lin[o][i] - (2.0 * sum[o][i]));
         }
     }
 }

@@ -773,9 +773,9 @@ typedef struct {
  * CV curve is flat, as for an output the data pin down at any penalty, the
  * lowest value is rounding noise, and taking it ran gamma into the top of
  * the box (1e7 on F_Ax of the default data) with larger weights. */
-#ifndef TUNE_FLAT
+
 #define TUNE_FLAT 1e-3
-#endif
+
 
 /* The point of pts[0..n) best for output o: among those that keep the
  * limit, the smallest gamma whose CV MSE is within TUNE_FLAT of their

@@ -47,7 +47,8 @@ typedef struct {
     bool limited;               /* fixed-size with a bound limit */
     const size_t *probe;        /* rows where the passivity is checked (NULL: not checked) */
     size_t probes;
-    double in_sd[LSSVM_IN];     /* input units per unit of the fitness data's input */
+    double in_sd[LSSVM_IN];     /* input units per unit of the fitness data's input (at z = 0) */
+    double warp[LSSVM_IN];      /* the inputs' warp scales (scaling_t) */
     double limit[LSSVM_OUT];    /* the stated fixed-point bound allowed per output, output units; 0: none */
     double out_scale[LSSVM_OUT]; /* output units per unit of the fitness data's output */
 } fitness_ctx_t;
@@ -67,7 +68,17 @@ typedef struct {
 #define PASSIVE_TOL 0.5
 #define PROBE_Z 2.0
 
-static void compute_scaling(const dataset_t *ds, scaling_t *s)
+/* Inputs whose training rows reach beyond WARP_TAIL standard deviations are
+ * heavy-tailed (the link rates: transients spread them over +-15 z while
+ * most rows sit within 1) and enter the kernel warped, a asinh(z / a) with
+ * a = WARP_SCALE: linear within +-a, logarithmic beyond, so that one length
+ * scale can resolve the damping's saturation near zero rate and still reach
+ * the transients. Measured on three fresh generator seeds, held-out F_Az
+ * NRMSE 2.3-5.7 % without, below 2 % with (benchmarks.md "Input warp"). */
+#define WARP_TAIL 6.0
+#define WARP_SCALE 1.0
+
+static void compute_scaling(const dataset_t *ds, bool warp, scaling_t *s)
 {
     for (size_t c = 0; c < DATASET_COLUMNS; c++) {
         double mean = 0.0;
@@ -88,6 +99,10 @@ static void compute_scaling(const dataset_t *ds, scaling_t *s)
         s->mean[c] = mean;
         s->sd[c] = sqrt(sq / (double)(ds->n - 1));
     }
+    for (size_t c = 0; c < LSSVM_IN; c++) {
+        const double tail = fmax(s->hi[c] - s->mean[c], s->mean[c] - s->lo[c]) / s->sd[c];
+        s->warp[c] = (warp && tail > WARP_TAIL) ? WARP_SCALE : 0.0;
+    }
 }
 
 /* Scaled inputs and outputs in the shuffled order `perm`. */
@@ -96,7 +111,7 @@ static void scale_rows(const dataset_t *ds, const scaling_t *s, const size_t *pe
     for (size_t i = 0; i < ds->n; i++) {
         const double *row = &ds->rows[perm[i] * DATASET_COLUMNS];
         for (size_t c = 0; c < LSSVM_IN; c++) {
-            x[(i * LSSVM_IN) + c] = (row[c] - s->mean[c]) / s->sd[c];
+            x[(i * LSSVM_IN) + c] = train_scaled_input(s, c, row[c]);
         }
         for (size_t o = 0; o < LSSVM_OUT; o++) {
             y[(i * LSSVM_OUT) + o] = (row[LSSVM_IN + o] - s->mean[LSSVM_IN + o]) / s->sd[LSSVM_IN + o];
@@ -144,10 +159,15 @@ static double passivity_deficit(const fitness_ctx_t *c, const lssvm_hyper_t *h, 
     double worst = 0.0;
     for (size_t k = 0; k < c->probes; k++) {
         double g[LSSVM_OUT][LSSVM_IN];
-        lssvm_gradient(c->centers, c->m, h->sigma, beta, &c->data.x[c->probe[k] * LSSVM_IN], g);
+        const double *x = &c->data.x[c->probe[k] * LSSVM_IN];
+        lssvm_gradient(c->centers, c->m, h->sigma, beta, x, g);
+        double dw[LSSVM_IN]; /* d(warped z) / dz = 1 / cosh(z_w / a) */
+        for (size_t i = 0; i < LSSVM_IN; i++) {
+            dw[i] = (c->warp[i] > 0.0) ? (1.0 / cosh(x[i] / c->warp[i])) : 1.0;
+        }
         for (size_t o = 0; o < LSSVM_OUT; o++) {
-            const double stiffness = c->out_scale[o] * g[o][o] / c->in_sd[o];
-            const double damping = c->out_scale[o] * g[o][3 + o] / c->in_sd[3 + o];
+            const double stiffness = c->out_scale[o] * g[o][o] * dw[o] / c->in_sd[o];
+            const double damping = c->out_scale[o] * g[o][3 + o] * dw[3 + o] / c->in_sd[3 + o];
             worst = fmax(worst, -stiffness / (double)tire_link_table1.stiffness[o]);
             worst = fmax(worst, -damping / (double)tire_link_table1.damping[o]);
         }
@@ -482,7 +502,7 @@ static bool load(const train_options_t *opt, run_t *r)
 static bool scale_data(const train_options_t *opt, run_t *r)
 {
     const size_t n = r->ds.n;
-    compute_scaling(&r->ds, &r->sc);
+    compute_scaling(&r->ds, opt->max_sv > 0 && opt->warp, &r->sc);
     rng_seed(&r->rng, opt->seed);
     r->perm = malloc(n * sizeof *r->perm);
     r->x = malloc(n * LSSVM_IN * sizeof *r->x);
@@ -528,6 +548,7 @@ static bool setup_fitness(const train_options_t *opt, run_t *r)
     }
     for (size_t i = 0; i < LSSVM_IN; i++) {
         ctx->in_sd[i] = r->sc.sd[i];
+        ctx->warp[i] = r->sc.warp[i];
     }
     if (ctx->tune) {
         r->probe = malloc(n * sizeof *r->probe);

@@ -19,8 +19,10 @@
 /* Kernel error bound of the integer path, in units of K (docs/training.md
  * "Fixed point"): table interpolation 9.2e-7 + Q20 rounding of u 1.14e-6
  * (2 sqrt(7) 2^-21 max(s e^-s^2): the prototypes sit on the Q20 grid, so
- * only u is rounded) + skipped kernels (< 2^-31) and shifts < 4e-7. */
-#define FIXED_KERNEL_EPS 2.5e-6
+ * only u is rounded) + the warped inputs' asinh (within 2^-20, times a gain
+ * below 1/2: 2 sqrt(3) 2^-21 max(s e^-s^2) = 7.1e-7) + skipped kernels
+ * (< 2^-31) and shifts < 4e-7. */
+#define FIXED_KERNEL_EPS 3.2e-6
 
 /* Input Q fractional bits, as core/tire_lssvm.h. */
 static const int input_frac[LSSVM_IN] = {24, 24, 24, 20, 20, 20, 8};
@@ -47,6 +49,13 @@ static bool mantissa_shift(double c, int32_t *m, int *s)
     return true;
 }
 
+
+double train_scaled_input(const scaling_t *s, size_t c, double x)
+{
+    const double z = (x - s->mean[c]) / s->sd[c];
+    const double a = s->warp[c];
+    return (a > 0.0) ? (a * asinh(z / a)) : z;
+}
 
 static bool fits_i32(double v)
 {
@@ -95,6 +104,19 @@ double train_fixed_bound(double asum, double amax, size_t m)
     return (asum * FIXED_KERNEL_EPS) + ((double)(m + 1) * ldexp(1.0, -train_alpha_frac(amax))) + ldexp(1.0, -OUT_FRAC);
 }
 
+/* The largest |u| of input i over the envelope, kernel units. */
+static double input_span(const scaling_t *s, const tables_t *t, size_t i)
+{
+    const double d = fmax(fabs(s->lo[i] - s->mean[i]), fabs(s->hi[i] - s->mean[i]));
+    return (t->warp[i] > 0.0) ? (t->gain[i] * asinh(t->warp[i] * d)) : (t->gain[i] * d);
+}
+
+/* du / dx of input i at its centre, its largest (kernel units per input unit). */
+static double input_slope(const tables_t *t, size_t i)
+{
+    return (t->warp[i] > 0.0) ? (t->gain[i] * t->warp[i]) : t->gain[i];
+}
+
 /* The linear term's integer tables of output o (core/tire_lssvm.c adds
  * (sum_i u_q lin_q) >> (20 + lin_frac - 15) to the output): lin_q below 2^23,
  * its Jacobian lin gain in Q20.11; returns its share of the stated bound,
@@ -111,11 +133,14 @@ static double build_linear_q(const scaling_t *s, tables_t *t, size_t o)
     t->lin_frac[o] = (lf > 40) ? 40 : lf;
     double bound = ldexp(1.0, -(OUT_FRAC + 1));
     for (size_t i = 0; i < LSSVM_IN; i++) {
-        const double umax = fmax(fabs(s->lo[i] - s->mean[i]), fabs(s->hi[i] - s->mean[i])) * t->gain[i];
-        const double eu = ldexp(1.0, -(U_FRAC + 1)) + (umax * ldexp(1.0, -23)) + (t->gain[i] * ldexp(1.0, -(input_frac[i] + 1)));
+        const double umax = input_span(s, t, i);
+        const double slope = input_slope(t, i);
+        /* a warped input: its asinh to 2^-21 (and 2^-21 of the log2 table) first */
+        const double ew = (t->warp[i] > 0.0) ? (t->gain[i] * ldexp(1.0, -20)) : 0.0;
+        const double eu = ldexp(1.0, -(U_FRAC + 1)) + (umax * ldexp(1.0, -23)) + (slope * ldexp(1.0, -(input_frac[i] + 1))) + ew;
         t->lin_q[o][i] = (int32_t)llround(ldexp(t->lin[o][i], t->lin_frac[o]));
-        t->lin_jac_q[o][i] = fits_i32(ldexp(t->lin[o][i] * t->gain[i], JAC_FRAC))
-                                 ? (int32_t)llround(ldexp(t->lin[o][i] * t->gain[i], JAC_FRAC))
+        t->lin_jac_q[o][i] = fits_i32(ldexp(t->lin[o][i] * slope, JAC_FRAC))
+                                 ? (int32_t)llround(ldexp(t->lin[o][i] * slope, JAC_FRAC))
                                  : 0;
         bound += (umax * ldexp(1.0, -(t->lin_frac[o] + 1))) + (fabs(t->lin[o][i]) * eu);
     }
@@ -136,13 +161,23 @@ static bool build_fixed(const scaling_t *s, tables_t *t, char *err, size_t err_s
         t->offset_q[i] = (int32_t)llround(s->mean[i] * q);
         t->lo_q[i] = (int32_t)ceil(s->lo[i] * q);
         t->hi_q[i] = (int32_t)floor(s->hi[i] * q);
-        /* u_q20 = (x_q - offset_q) gain 2^(20 - frac) */
-        if (!mantissa_shift(t->gain[i] * ldexp(1.0, U_FRAC - input_frac[i]), &t->gain_q[i], &t->shift[i]) ||
-            t->shift[i] < 1) {
+        /* u_q20 = (x_q - offset_q) gain 2^(20 - frac); warped: s_q20 = (x_q -
+         * offset_q) warp 2^(20 - frac), u_q20 = asinh_q20(s_q20) gain */
+        const bool warped = t->warp[i] > 0.0;
+        const int from = warped ? U_FRAC : input_frac[i];
+        if (!mantissa_shift(t->gain[i] * ldexp(1.0, U_FRAC - from), &t->gain_q[i], &t->shift[i]) || t->shift[i] < 1) {
             snprintf(err, err_size, "input %zu gain %g has no Q representation", i, t->gain[i]);
             return false;
         }
-        const double umax = fmax(fabs(s->lo[i] - s->mean[i]), fabs(s->hi[i] - s->mean[i])) * t->gain[i];
+        t->warp_q[i] = 0;
+        t->warp_shift[i] = 0;
+        const double smax = t->warp[i] * fmax(fabs(s->lo[i] - s->mean[i]), fabs(s->hi[i] - s->mean[i]));
+        if (warped && (!mantissa_shift(t->warp[i] * ldexp(1.0, U_FRAC - input_frac[i]), &t->warp_q[i], &t->warp_shift[i]) ||
+                       t->warp_shift[i] < 1 || smax >= 2000.0)) {
+            snprintf(err, err_size, "input %zu warp %g over a span of %g has no Q representation", i, t->warp[i], smax);
+            return false;
+        }
+        const double umax = input_span(s, t, i);
         if (umax * ldexp(1.0, U_FRAC) > ldexp(1.0, 30)) {
             snprintf(err, err_size, "input %zu spans %g kernel units: beyond the Q11.20 range", i, umax);
             return false;
@@ -174,7 +209,7 @@ static bool build_fixed(const scaling_t *s, tables_t *t, char *err, size_t err_s
         t->bias_q[o] = (int32_t)llround(ldexp(t->bias[o], OUT_FRAC));
         /* J_q11 = ((S >> 20) mul) >> shift, S = sum p d in 2^-(af + 20) units */
         for (size_t i = 0; i < LSSVM_IN; i++) {
-            const double c = -2.0 * t->gain[i] * ldexp(1.0, 20 - af - U_FRAC + JAC_FRAC);
+            const double c = -2.0 * input_slope(t, i) * ldexp(1.0, 20 - af - U_FRAC + JAC_FRAC);
             if (!mantissa_shift(c, &t->jac_mul[o][i], &t->jac_shift[o][i])) {
                 snprintf(err, err_size, "Jacobian scale %g of output %zu input %zu has no Q representation", c, o, i);
                 return false;
@@ -224,7 +259,9 @@ bool train_build_tables(const scaling_t *s, const double *sv_z, size_t m, const 
     for (size_t i = 0; i < LSSVM_IN; i++) {
         ks[i] = sigma[i] * sqrt(2.0);
         t->offset[i] = s->mean[i];
-        t->gain[i] = 1.0 / (s->sd[i] * ks[i]);
+        /* warped: u = a asinh(d / (sd a)) / ks = gain asinh(warp d) */
+        t->warp[i] = (s->warp[i] > 0.0) ? (1.0 / (s->sd[i] * s->warp[i])) : 0.0;
+        t->gain[i] = (s->warp[i] > 0.0) ? (s->warp[i] / ks[i]) : (1.0 / (s->sd[i] * ks[i]));
         t->lo[i] = s->lo[i];
         t->hi[i] = s->hi[i];
     }
@@ -364,6 +401,9 @@ void train_core_view(const tables_t *t, const provenance_t *p, tire_lssvm_t *c)
     for (size_t i = 0; i < LSSVM_IN; i++) {
         c->in_offset[i] = t->offset[i];
         c->in_gain[i] = t->gain[i];
+        c->in_warp[i] = t->warp[i];
+        c->in_warp_q[i] = t->warp_q[i];
+        c->in_warp_shift[i] = (uint8_t)t->warp_shift[i];
         c->env_lo[i] = t->lo[i];
         c->env_hi[i] = t->hi[i];
         c->in_offset_q[i] = t->offset_q[i];
@@ -417,6 +457,8 @@ static bool emit_model(const char *dir, const tables_t *t, const provenance_t *p
     fprintf(f, ",\n    ");
     print_vec_r(f, t->gain, LSSVM_IN);
     fprintf(f, ",\n    ");
+    print_vec_r(f, t->warp, LSSVM_IN);
+    fprintf(f, ",\n    ");
     print_vec_r(f, t->lo, LSSVM_IN);
     fprintf(f, ",\n    ");
     print_vec_r(f, t->hi, LSSVM_IN);
@@ -440,6 +482,12 @@ static bool emit_model(const char *dir, const tables_t *t, const provenance_t *p
     fprintf(f, ",\n    {");
     for (size_t i = 0; i < LSSVM_IN; i++) {
         fprintf(f, "%s%dU", i ? ", " : "", t->shift[i]);
+    }
+    fprintf(f, "},\n    ");
+    print_vec_i(f, t->warp_q, LSSVM_IN);
+    fprintf(f, ",\n    {");
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        fprintf(f, "%s%dU", i ? ", " : "", t->warp_shift[i]);
     }
     fprintf(f, "},\n    ");
     print_vec_i(f, t->lo_q, LSSVM_IN);
@@ -519,7 +567,8 @@ static bool emit_vectors(const char *dir, const tables_t *t, const dataset_t *sr
         double u[LSSVM_IN];
         for (size_t i = 0; i < LSSVM_IN; i++) {
             inside = inside && x[i] >= t->lo[i] && x[i] <= t->hi[i];
-            u[i] = (x[i] - t->offset[i]) * t->gain[i];
+            const double d = x[i] - t->offset[i];
+            u[i] = t->gain[i] * ((t->warp[i] > 0.0) ? asinh(t->warp[i] * d) : d);
         }
         /* y = b + sum alpha_j exp(-|u - u_j|^2) + l u, exactly the core's formula in double */
         double t_min = (double)INFINITY;

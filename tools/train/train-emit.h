@@ -20,13 +20,19 @@
 
 #define TRAINER_VERSION "tire-train 2.0"
 
-/* The z-score scaling of the ten columns, and their ranges. */
+/* The z-score scaling of the ten columns, their ranges, and the inputs'
+ * warp: input i enters the model as a_i asinh(z_i / a_i) when warp[i] = a_i
+ * > 0 (z-score units), as z_i when 0 (docs/training.md "Input warp"). */
 typedef struct {
     double mean[DATASET_COLUMNS];
     double sd[DATASET_COLUMNS];
     double lo[DATASET_COLUMNS];
     double hi[DATASET_COLUMNS];
+    double warp[LSSVM_IN];
 } scaling_t;
+
+/* Input c of a row as the model sees it: z-scored, then warped. */
+double train_scaled_input(const scaling_t *s, size_t c, double x);
 
 typedef struct {
     /* float tables, physical/kernel units */
@@ -36,6 +42,7 @@ typedef struct {
     double bias[LSSVM_OUT];
     double offset[LSSVM_IN];
     double gain[LSSVM_IN];
+    double warp[LSSVM_IN];  /* per input unit; 0: no warp */
     double lo[LSSVM_IN];
     double hi[LSSVM_IN];
     /* fixed */
@@ -46,6 +53,8 @@ typedef struct {
     int32_t offset_q[LSSVM_IN];
     int32_t gain_q[LSSVM_IN];
     int shift[LSSVM_IN];
+    int32_t warp_q[LSSVM_IN];
+    int warp_shift[LSSVM_IN]; /* 0: no warp */
     int32_t lo_q[LSSVM_IN];
     int32_t hi_q[LSSVM_IN];
     int32_t jac_mul[LSSVM_OUT][LSSVM_IN];

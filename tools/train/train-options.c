@@ -51,6 +51,8 @@ static const char help[] =
     "  --sigma-range LO:HI  search box of the length scales, z-units (default 0.1:100)\n"
     "  --gamma-range LO:HI  search box of gamma (default 0.1:1e7)\n"
     "  --linear on|off      fixed-size: a linear term in the inputs beside the kernels (default on)\n"
+    "  --warp on|off        fixed-size: inputs reaching beyond 6 standard deviations enter as\n"
+    "                       asinh(z) (default on)\n"
     "  --nu V               fixed-size: ridge on the prototype weights, (K_cc + V I) / gamma (default 0.01)\n"
     "  --output-weights A,B,C  weights of the F_Ax, F_Az, M_A validation MSEs in the fitness (default 1,1,1)\n"
     "  --bound-limit A,B,C  fixed-size: candidates whose fixed-point tables would state a bound above\n"
@@ -75,7 +77,7 @@ static const char help[] =
 enum {
     OPT_DATA, OPT_TEST, OPT_MAX_SV, OPT_CV, OPT_NAIVE_CV, OPT_CHECK_CV, OPT_CHECK_CV_CORNERS, OPT_OPTIMIZER,
     OPT_BUDGET, OPT_REFINE, OPT_PROTOTYPES, OPT_PARTICLES, OPT_ITERATIONS, OPT_TARGET, OPT_SIGMA_RANGE,
-    OPT_GAMMA_RANGE, OPT_LINEAR, OPT_NU, OPT_OUTPUT_WEIGHTS, OPT_BOUND_LIMIT, OPT_FIXED, OPT_SEED, OPT_THREADS, OPT_EMIT,
+    OPT_GAMMA_RANGE, OPT_LINEAR, OPT_WARP, OPT_NU, OPT_OUTPUT_WEIGHTS, OPT_BOUND_LIMIT, OPT_FIXED, OPT_SEED, OPT_THREADS, OPT_EMIT,
     OPT_JSON, OPT_PLOT, OPT_QUIET, OPT_COUNT
 };
 static const cli_option_t options[OPT_COUNT] = {
@@ -96,6 +98,7 @@ static const cli_option_t options[OPT_COUNT] = {
     [OPT_SIGMA_RANGE] = {"sigma-range", true},
     [OPT_GAMMA_RANGE] = {"gamma-range", true},
     [OPT_LINEAR] = {"linear", true},
+    [OPT_WARP] = {"warp", true},
     [OPT_NU] = {"nu", true},
     [OPT_OUTPUT_WEIGHTS] = {"output-weights", true},
     [OPT_BOUND_LIMIT] = {"bound-limit", true},
@@ -250,7 +253,8 @@ static void describe_command(train_options_t *o)
                      o->naive ? " --naive-cv" : "", (unsigned long long)o->seed);
     len = (w > 0) ? (size_t)w : 0;
     if (o->max_sv > 0 && len < size) {
-        w = snprintf(o->command + len, size - len, " --linear %s --nu %g", o->linear ? "on" : "off", o->nu);
+        w = snprintf(o->command + len, size - len, " --linear %s --warp %s --nu %g", o->linear ? "on" : "off",
+                     o->warp ? "on" : "off", o->nu);
         len += (w > 0) ? (size_t)w : 0;
     }
     if (len < size) {
@@ -298,6 +302,7 @@ static void set_defaults(train_options_t *o)
     o->refine = DEFAULT_REFINE;
     o->nu = DEFAULT_NU;
     o->linear = true;
+    o->warp = true;
     for (size_t k = 0; k < LSSVM_OUT; k++) {
         o->output_weight[k] = 1.0;
         o->bound_limit[k] = default_bound_limit[k];
@@ -379,6 +384,7 @@ static void apply(int k, const char *val, train_options_t *o)
     case OPT_SIGMA_RANGE: parse_sigma_range(val, o); break;
     case OPT_GAMMA_RANGE: parse_range(opt, val, 1e-6, 1e12, &o->lo[TRAIN_DIM_GAMMA], &o->hi[TRAIN_DIM_GAMMA]); break;
     case OPT_LINEAR: o->linear = on_off(opt, val); break;
+    case OPT_WARP: o->warp = on_off(opt, val); break;
     case OPT_NU: o->nu = number(opt, val, 1e-12, 1e3); break;
     case OPT_OUTPUT_WEIGHTS: parse_weights(val, o->output_weight); break;
     case OPT_BOUND_LIMIT: parse_three(opt, val, o->bound_limit); break;

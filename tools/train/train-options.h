@@ -42,6 +42,7 @@ typedef struct {
     lssvm_hyper_t fixed_hyper;
     double nu;
     bool linear;                     /* fixed-size: with a linear term (lssvm.h) */
+    bool warp;                       /* fixed-size: heavy-tailed inputs warped (train-emit.h) */
     double output_weight[LSSVM_OUT]; /* of each output's MSE in the fitness, summing to 3 */
     double bound_limit[LSSVM_OUT];   /* fixed-size: most stated fixed-point bound per output; 0: none */
     double lo[TRAIN_DIM]; /* search box, log10 */

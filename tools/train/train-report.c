@@ -151,7 +151,7 @@ static void predict_linear(const void *model, const double x[LSSVM_IN], double y
     for (size_t o = 0; o < LSSVM_OUT; o++) {
         double v = lin->w[LSSVM_IN][o];
         for (size_t c = 0; c < LSSVM_IN; c++) {
-            v += lin->w[c][o] * ((x[c] - s->mean[c]) / s->sd[c]);
+            v += lin->w[c][o] * train_scaled_input(s, c, x[c]);
         }
         y[o] = s->mean[LSSVM_IN + o] + (s->sd[LSSVM_IN + o] * v);
     }
