@@ -16,6 +16,39 @@ static void test_crc(void)
     TH_CHECK(tire_crc8(check, 0) == 0x00U);            /* init 0xFF xor 0xFF */
 }
 
+/* The bitwise definition of the CRC-8 (polynomial 0x1D, MSB first, init and
+ * final xor 0xFF), the reference for the core's table-driven one. */
+static uint8_t crc8_bitwise(const uint8_t *data, size_t length)
+{
+    uint8_t crc = 0xFFU;
+    for (size_t i = 0U; i < length; i++) {
+        crc = (uint8_t)(crc ^ data[i]);
+        for (unsigned b = 0U; b < 8U; b++) {
+            crc = (uint8_t)(((crc & 0x80U) != 0U) ? (((unsigned)crc << 1U) ^ 0x1DU) : ((unsigned)crc << 1U));
+        }
+    }
+    return (uint8_t)(crc ^ 0xFFU);
+}
+
+/* Every table entry (each one-byte message reads exactly one), and 9-byte
+ * frames' CRC inputs from a fixed pseudo-random sequence. */
+static void test_crc_table(void)
+{
+    for (unsigned v = 0U; v < 256U; v++) {
+        const uint8_t byte = (uint8_t)v;
+        TH_CHECK(tire_crc8(&byte, 1U) == crc8_bitwise(&byte, 1U));
+    }
+    uint32_t x = 12345U;
+    for (unsigned n = 0U; n < 200U; n++) {
+        uint8_t buf[9];
+        for (unsigned i = 0U; i < sizeof buf; i++) {
+            x = (x * 1103515245U) + 12345U; /* ANSI C's example rand */
+            buf[i] = (uint8_t)(x >> 16U);
+        }
+        TH_CHECK(tire_crc8(buf, sizeof buf) == crc8_bitwise(buf, sizeof buf));
+    }
+}
+
 /* Unused payload bits are 1: a TireWheelAux frame, byte 5-7 hold no signal. */
 static void test_unused_bits(void)
 {
@@ -189,6 +222,7 @@ static void test_e2e(void)
 void suite_can(void)
 {
     th_run("can: CRC8 SAE J1850 check value 0x4B", test_crc);
+    th_run("can: table CRC-8 equals the bitwise rule (256 bytes, 200 frames)", test_crc_table);
     th_run("can: J1939 and 11-bit identifiers round-trip", test_ids);
     th_run("can: every signal packs and unpacks within half a step", test_round_trip);
     th_run("can: error, not-available and saturated raw values; status flags as bits", test_special_values);
