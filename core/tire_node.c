@@ -114,6 +114,9 @@ int8_t tire_node_init(tire_node_t *node, const tire_node_config_t *config)
             node->counts[v] = 0U;
         }
         node->status_counter = 0U;
+        for (uint32_t page = 0U; page < TIRE_CAN_STATUS_PAGES; page++) {
+            node->status_ahead[page].packed = false;
+        }
         for (uint32_t slot = 0U; slot < TIRE_NODE_TX_SLOTS; slot++) {
             node->tx_full[slot] = false;
         }
@@ -333,6 +336,15 @@ bool tire_node_tick(tire_node_t *node)
         }
         if (((node->now_ms / TIRE_NODE_STATUS_PERIOD_MS) != (before_ms / TIRE_NODE_STATUS_PERIOD_MS)) && allowed) {
             tire_node_queue_status(node);
+        } else {
+            /* page p is packed p + 1 ticks before the status tick (on the
+             * ticks before it, which carry no output at the default cycles),
+             * so that the status tick only checks and copies them */
+            const uint32_t to_status_ms = TIRE_NODE_STATUS_PERIOD_MS - (node->now_ms % TIRE_NODE_STATUS_PERIOD_MS);
+            const uint32_t ticks_ahead = (to_status_ms + (uint32_t)c->tick_ms - 1U) / (uint32_t)c->tick_ms;
+            if ((ticks_ahead >= 1U) && (ticks_ahead <= TIRE_CAN_STATUS_PAGES)) {
+                tire_node_pack_status_ahead(node, ticks_ahead - 1U, ticks_ahead);
+            }
         }
     }
     return output;

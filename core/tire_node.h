@@ -129,6 +129,17 @@ typedef struct {
     uint8_t tx_counter[2]; /* TireForces, TireResistance */
 } tire_node_wheel_t;
 
+/* A node status page packed ahead of its status tick (tire_node_tick), and
+ * the values it was packed from: at the status tick it goes out only if the
+ * values are still these, otherwise the page is packed again. */
+typedef struct {
+    uint8_t data[TIRE_CAN_DLC];
+    uint32_t values[3];    /* as packed: saturated to 16 bits */
+    uint8_t available;     /* bit k: values[k] available */
+    uint8_t counter;       /* the alive counter it carries */
+    bool packed;
+} tire_node_status_page_t;
+
 typedef struct {
     tire_node_config_t config; /* ids.source_address follows the claim */
     tire_node_wheel_t wheel[TIRE_CAN_WHEELS];
@@ -139,6 +150,7 @@ typedef struct {
     uint32_t ms_of_second;     /* for the uptime */
     uint32_t counts[TIRE_NODE_VALUES];
     uint8_t status_counter;
+    tire_node_status_page_t status_ahead[TIRE_CAN_STATUS_PAGES];
     bool tx_full[TIRE_NODE_TX_SLOTS];
     tire_can_frame_t tx[TIRE_NODE_TX_SLOTS];
     uint32_t magic;

@@ -96,19 +96,71 @@ bool tire_node_value_at(const tire_node_t *node, uint32_t index, uint32_t *resul
     return available;
 }
 
+/* The values of status page `page` as they will be `ticks_ahead` ticks from
+ * now if no event is counted meanwhile (0: as they are): the tick count and
+ * the uptime run on by the clock alone; bit k of *available for value k. */
+static void page_values(const tire_node_t *node, uint32_t page, uint32_t ticks_ahead, uint32_t values[3],
+                        uint8_t *available)
+{
+    const uint32_t ahead_ms = ticks_ahead * (uint32_t)node->config.tick_ms; /* < 1 s: at most one uptime step */
+    *available = 0U;
+    for (uint32_t k = 0U; k < 3U; k++) {
+        const uint32_t index = (page * 3U) + k;
+        uint32_t value = 0U;
+        if (tire_node_value_at(node, index, &value)) {
+            *available = (uint8_t)((uint32_t)*available | (1U << k));
+        }
+        if (index == (uint32_t)TIRE_NODE_TICKS_MOD_64K) {
+            value = (node->ticks + ticks_ahead) % TICKS_MOD;
+        } else if ((index == (uint32_t)TIRE_NODE_UPTIME_S) && ((node->ms_of_second + ahead_ms) >= 1000U)) {
+            value++;
+        } else {
+            /* an event counter: unchanged unless an event comes */
+        }
+        values[k] = saturate16(value);
+    }
+}
+
+static void pack_page(const tire_node_t *node, uint32_t page, uint8_t counter, const uint32_t values[3],
+                      uint8_t available, uint8_t data[TIRE_CAN_DLC])
+{
+    tire_real_t v[3];
+    bool avail[3];
+    for (uint32_t k = 0U; k < 3U; k++) {
+        v[k] = (tire_real_t)values[k];
+        avail[k] = (((uint32_t)available >> k) & 1U) != 0U;
+    }
+    tire_can_pack(&node->config.ids, TIRE_MSG_NODE_STATUS, 0U, counter, (uint8_t)page, v, avail, data, NULL);
+}
+
+void tire_node_pack_status_ahead(tire_node_t *node, uint32_t page, uint32_t ticks_ahead)
+{
+    tire_node_status_page_t *ahead = &node->status_ahead[page];
+    ahead->counter = (uint8_t)((node->status_counter + page) & 0x0FU);
+    page_values(node, page, ticks_ahead, ahead->values, &ahead->available);
+    pack_page(node, page, ahead->counter, ahead->values, ahead->available, ahead->data);
+    ahead->packed = true;
+}
+
 void tire_node_queue_status(tire_node_t *node)
 {
     for (uint32_t page = 0U; page < TIRE_CAN_STATUS_PAGES; page++) {
-        tire_real_t v[3];
-        bool avail[3];
-        for (uint32_t k = 0U; k < 3U; k++) {
-            uint32_t value = 0U;
-            avail[k] = tire_node_value_at(node, (page * 3U) + k, &value);
-            v[k] = (tire_real_t)saturate16(value);
-        }
+        uint32_t values[3];
+        uint8_t available = 0U;
+        page_values(node, page, 0U, values, &available);
+        tire_node_status_page_t *ahead = &node->status_ahead[page];
+        const bool holds = ahead->packed && (ahead->counter == node->status_counter) &&
+                           (ahead->available == available) && (ahead->values[0] == values[0]) &&
+                           (ahead->values[1] == values[1]) && (ahead->values[2] == values[2]);
         tire_can_frame_t *f = slot_claim(node, SLOT_STATUS + page, TIRE_MSG_NODE_STATUS, 0U);
-        tire_can_pack(&node->config.ids, TIRE_MSG_NODE_STATUS, 0U, node->status_counter, (uint8_t)page, v, avail,
-                      f->data, NULL);
+        if (holds) {
+            for (uint32_t i = 0U; i < TIRE_CAN_DLC; i++) {
+                f->data[i] = ahead->data[i];
+            }
+        } else {
+            pack_page(node, page, node->status_counter, values, available, f->data);
+        }
+        ahead->packed = false;
         node->status_counter = (uint8_t)((node->status_counter + 1U) & 0x0FU);
     }
 }

@@ -515,6 +515,62 @@ static void test_node_command_and_pages(void)
     TH_CHECK(value_of(TIRE_NODE_DEADLINE_MISSES) == 0xFFFFFFFFUL);
 }
 
+/* The status frames of the last tick equal the pages packed from the node's
+ * values as they are now: 1 if all five are there and equal. */
+static bool pages_as_packed_now(const tire_node_config_t *c)
+{
+    unsigned equal = 0;
+    for (unsigned k = 0; k < sent_count; k++) {
+        if (sent[k].id != 0x18FF308AUL) {
+            continue;
+        }
+        const uint32_t page = (uint32_t)sent[k].data[1] >> 4;
+        tire_real_t v[3];
+        bool avail[3];
+        for (uint32_t i = 0; i < 3U; i++) {
+            uint32_t x = 0;
+            avail[i] = tire_node_value(&node, (tire_node_value_t)((page * 3U) + i), &x);
+            v[i] = (tire_real_t)x;
+        }
+        uint8_t data[8];
+        tire_can_pack(&c->ids, TIRE_MSG_NODE_STATUS, 0, sent[k].data[1] & 0x0FU, (uint8_t)page, v, avail, data, NULL);
+        unsigned same = 0;
+        for (unsigned b = 0; b < 8U; b++) {
+            same += (data[b] == sent[k].data[b]) ? 1U : 0U;
+        }
+        equal += (same == 8U) ? 1U : 0U;
+    }
+    return equal == TIRE_CAN_STATUS_PAGES;
+}
+
+/* The pages are packed on the 5 ticks before the status tick: what goes out
+ * is what packing them at the status tick gives, with events counted in
+ * between (a bad CRC, deadline misses, a soil change) and the uptime's step
+ * at a full second. */
+static void test_node_pages_ahead(void)
+{
+    tire_node_config_t c;
+    claimed_node(&c, 0); /* tick 300 */
+    (void)run(97);       /* pages 4, 3 packed ahead */
+    tire_can_frame_t bad = vehicle_frame(&c, TIRE_MSG_WHEEL_STATE, 0, 6, state_values, NULL, VEHICLE);
+    bad.data[0] ^= 0x01U;
+    TH_CHECK(give(&bad) == TIRE_NODE_IN_BAD_CRC);
+    (void)run(2);
+    tire_node_add_deadline_misses(&node, 3);
+    const tire_real_t cmd[2] = {TIRE_R(2.0), TIRE_R(0.0)};
+    const tire_can_frame_t f = vehicle_frame(&c, TIRE_MSG_COMMAND, 0, 0, cmd, NULL, VEHICLE);
+    TH_CHECK(give(&f) == TIRE_NODE_IN_COMMAND);
+    (void)run(1); /* tick 400 */
+    TH_CHECK(tire_node_ticks(&node) == 400U && value_of(TIRE_NODE_RX_BAD_CRC) == 1U);
+    TH_CHECK(value_of(TIRE_NODE_DEADLINE_MISSES) == 3U && value_of(TIRE_NODE_SOIL_ID) == 2U);
+    TH_CHECK(pages_as_packed_now(&c));
+    for (uint32_t t = 500U; t <= 1100U; t += 100U) { /* the uptime steps at tick 1000 */
+        (void)run(100);
+        TH_CHECK(tire_node_ticks(&node) == t && pages_as_packed_now(&c));
+    }
+    TH_CHECK(value_of(TIRE_NODE_UPTIME_S) == 1U);
+}
+
 static void test_node_status_flags(void)
 {
     tire_output_t o;
@@ -634,6 +690,7 @@ void suite_node(void)
     th_run("node: inputs decoded, outputs as the core, stale after 3 cycles", test_node_inputs);
     th_run("node: foreign source address, CRC, length, counter, unknown ids rejected and counted", test_node_rejects);
     th_run("node: TireCommand and the five status pages", test_node_command_and_pages);
+    th_run("node: status pages packed ahead go out as packed at the status tick", test_node_pages_ahead);
     th_run("node: core status to CAN status flags", test_node_status_flags);
     th_run("node: transmit slots: busy waits, replaced or lost counts a drop", test_node_transmit);
     th_run("node: a lower NAME moves the node, or silences it", test_node_moves);

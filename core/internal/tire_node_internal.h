@@ -15,7 +15,12 @@ void tire_node_count(tire_node_t *node, tire_node_value_t value);
 bool tire_node_value_at(const tire_node_t *node, uint32_t index, uint32_t *result);
 /* TireForces and TireResistance of wheel w into its transmit slots. */
 void tire_node_queue_outputs(tire_node_t *node, uint32_t w);
-/* The node status pages into their transmit slots. */
+/* The node status pages into their transmit slots: each page packed ahead
+ * is copied when its values still hold, packed again otherwise. */
 void tire_node_queue_status(tire_node_t *node);
+/* Packs status page `page` ahead of the status tick `ticks_ahead` ticks
+ * from now (a TIRE_CAN_STATUS_PAGES-th of the status work per tick), with
+ * the values it will carry then unless an event changes them. */
+void tire_node_pack_status_ahead(tire_node_t *node, uint32_t page, uint32_t ticks_ahead);
 
 #endif /* TIRE_NODE_INTERNAL_H */
