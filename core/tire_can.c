@@ -160,26 +160,29 @@ static const uint8_t crc8_j1850[256] = {
     0x7FU, 0x62U, 0x45U, 0x58U, 0x0BU, 0x16U, 0x31U, 0x2CU,
     0x97U, 0x8AU, 0xADU, 0xB0U, 0xE3U, 0xFEU, 0xD9U, 0xC4U};
 
+/* The CRC-8 register after `length` more bytes. */
+static uint8_t crc8_update(uint8_t crc, const uint8_t *data, size_t length)
+{
+    uint8_t r = crc;
+    for (size_t i = 0U; i < length; i++) {
+        r = crc8_j1850[r ^ data[i]];
+    }
+    return r;
+}
+
 /* cppcheck-suppress misra-c2012-8.7 ; deviation D1: public API, called from outside core/ */
 uint8_t tire_crc8(const uint8_t *data, size_t length)
 {
-    uint8_t crc = 0xFFU;
-    for (size_t i = 0U; i < length; i++) {
-        crc = crc8_j1850[crc ^ data[i]];
-    }
-    return (uint8_t)(crc ^ 0xFFU);
+    return (uint8_t)(crc8_update(0xFFU, data, length) ^ 0xFFU);
 }
 
-/* CRC over the data ID (low byte, high byte) and payload bytes 1..7. */
+/* CRC over the data ID (low byte, high byte) and payload bytes 1..7, as
+ * tire_crc8 of those 9 bytes in a row. */
 static uint8_t frame_crc(uint16_t data_id, const uint8_t data[TIRE_CAN_DLC])
 {
-    uint8_t buf[9];
-    buf[0] = (uint8_t)(data_id & 0xFFU);
-    buf[1] = (uint8_t)(data_id >> 8U);
-    for (uint32_t i = 1U; i < TIRE_CAN_DLC; i++) {
-        buf[i + 1U] = data[i];
-    }
-    return tire_crc8(buf, sizeof buf);
+    const uint8_t id_bytes[2] = {(uint8_t)(data_id & 0xFFU), (uint8_t)(data_id >> 8U)};
+    const uint8_t crc = crc8_update(crc8_update(0xFFU, id_bytes, 2U), &data[1], TIRE_CAN_DLC - 1U);
+    return (uint8_t)(crc ^ 0xFFU);
 }
 
 /* The raw codes of a signal width (J1939-71): largest valid value, "error",
@@ -207,20 +210,39 @@ static raw_codes_t raw_codes(uint8_t bits)
     return codes;
 }
 
-static uint64_t field_mask(uint8_t bits)
+/* The payload is little-endian: bit k of the frame is bit k % 8 of byte
+ * k / 8. A field of up to 32 bits is written and read a byte at a time (a
+ * 64-bit word costs 64-bit shifts on a 32-bit core). */
+static void field_put(uint8_t data[TIRE_CAN_DLC], uint32_t start_bit, uint32_t bits, uint32_t raw)
 {
-    return (((uint64_t)1U) << bits) - 1U;
+    uint32_t pos = start_bit;
+    uint32_t left = bits;
+    uint32_t v = raw;
+    while (left > 0U) {
+        const uint32_t offset = pos & 7U;
+        const uint32_t n = ((8U - offset) < left) ? (8U - offset) : left;
+        const uint32_t mask = ((1U << n) - 1U) << offset;
+        const uint32_t byte = pos >> 3U;
+        data[byte] = (uint8_t)(((uint32_t)data[byte] & ~mask) | ((v << offset) & mask));
+        v >>= n;
+        pos += n;
+        left -= n;
+    }
 }
 
-/* The eight payload bytes as one little-endian word: bit k is bit k % 8 of byte k / 8. */
-static uint64_t payload_load(const uint8_t *data)
+static uint32_t field_get(const uint8_t data[TIRE_CAN_DLC], uint32_t start_bit, uint32_t bits)
 {
-    uint64_t payload = 0U;
-    for (uint32_t i = 0U; i < TIRE_CAN_DLC; i++) {
-        const uint32_t shift = 8U * i;
-        payload |= ((uint64_t)data[i]) << shift;
+    uint32_t pos = start_bit;
+    uint32_t got = 0U;
+    uint32_t raw = 0U;
+    while (got < bits) {
+        const uint32_t offset = pos & 7U;
+        const uint32_t n = ((8U - offset) < (bits - got)) ? (8U - offset) : (bits - got);
+        raw |= (((uint32_t)data[pos >> 3U] >> offset) & ((1U << n) - 1U)) << got;
+        pos += n;
+        got += n;
     }
-    return payload;
+    return raw;
 }
 
 /* Raw value of a physical one; *saturated when it lay beyond the signal's range. */
@@ -228,7 +250,12 @@ static uint32_t raw_of(const tire_can_signal_t *sig, tire_real_t value, bool ava
 {
     const raw_codes_t codes = raw_codes(sig->bits);
     uint32_t raw = codes.not_available;
-    if (available) {
+    if (sig->bits == 1U) {
+        /* a flag: the rounding below without its codes and saturation (0 if
+         * not available or not finite, else 1 from a scaled value of 1 up) */
+        const bool set = available && tire_isfinite(value) && ((((value - sig->offset) / sig->factor) + TIRE_R(0.5)) >= TIRE_R(1.0));
+        raw = set ? 1U : 0U;
+    } else if (available) {
         if (!tire_isfinite(value)) {
             raw = codes.error;
         } else {
@@ -253,19 +280,14 @@ void tire_can_pack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, ui
     const tire_can_message_t *m = &tire_can_messages[msg];
     bool sat = false;
     /* bits no signal covers: 1 (J1939-71 "not available") */
-    uint64_t payload = ~((uint64_t)0xFFU << 8U);
-    const uint32_t header = (((uint32_t)page & 0x0FU) << 4U) | ((uint32_t)counter & 0x0FU);
-    payload |= ((uint64_t)header) << 8U;
+    for (uint32_t i = 2U; i < TIRE_CAN_DLC; i++) {
+        data[i] = 0xFFU;
+    }
+    data[1] = (uint8_t)((((uint32_t)page & 0x0FU) << 4U) | ((uint32_t)counter & 0x0FU));
     for (uint32_t s = 0U; s < m->signal_count; s++) {
         const tire_can_signal_t *sig = &m->signals[s];
         const bool avail = (available == NULL) || available[s];
-        const uint32_t raw = raw_of(sig, values[s], avail, &sat);
-        const uint64_t mask = field_mask(sig->bits) << sig->start_bit;
-        payload = (payload & ~mask) | ((((uint64_t)raw) << sig->start_bit) & mask);
-    }
-    for (uint32_t i = 1U; i < TIRE_CAN_DLC; i++) {
-        const uint32_t shift = 8U * i;
-        data[i] = (uint8_t)((payload >> shift) & 0xFFU);
+        field_put(data, sig->start_bit, sig->bits, raw_of(sig, values[s], avail, &sat));
     }
     data[0] = frame_crc(tire_can_data_id(ids, msg, wheel), data);
     if (saturated != NULL) {
@@ -300,11 +322,10 @@ tire_rx_result_t tire_can_unpack(const tire_can_ids_t *ids, tire_msg_t msg, uint
     }
     if (result == TIRE_RX_OK) {
         const tire_can_message_t *m = &tire_can_messages[msg];
-        const uint64_t payload = payload_load(data);
         for (uint32_t s = 0U; s < m->signal_count; s++) {
             const tire_can_signal_t *sig = &m->signals[s];
             const raw_codes_t codes = raw_codes(sig->bits);
-            const uint32_t raw = (uint32_t)((payload >> sig->start_bit) & field_mask(sig->bits));
+            const uint32_t raw = field_get(data, sig->start_bit, sig->bits);
             tire_sig_state_t st = TIRE_SIG_VALID;
             if (sig->bits > 1U) {
                 if (raw >= codes.not_available) {
