@@ -4,7 +4,13 @@
  * evaluation in floating point and in integer fixed point, with the analytic
  * Jacobian the ring integrator needs, and as a tire_link_t.
  *
- *   y_o(x) = b_o + sum_j alpha_jo exp(-|u(x) - u_j|^2),  u_i(x) = (clamp(x_i) - offset_i) gain_i
+ *   y_o(x) = b_o + sum_j alpha_jo exp(-|u(x) - u_j|^2) + sum_i l_oi u_i(x),
+ *   u_i(x) = (clamp(x_i) - offset_i) gain_i
+ *
+ * The linear term l (zero in a model without one) makes it a partially
+ * linear LS-SVM (Espinoza, Suykens & De Moor, IEEE Trans. Automatic Control
+ * 50, 2005): the kernels model only what a linear map of the inputs cannot,
+ * which the spring-damper's mostly linear forces leave them (docs/training.md).
  *
  * Inputs are clamped to the training envelope box. Inside it, away from the
  * data, an RBF map decays to its bias and loses its stiffness, which lets the
@@ -19,7 +25,10 @@
  * (2 sigma^2)) when they are equal): the map's work does not depend on them.
  * Inputs x = (dx m, dz m, dtheta rad, d(dx)/dt m/s, d(dz)/dt m/s,
  * d(dtheta)/dt rad/s, p kPa); outputs (F_Ax N, F_Az N, M_A N m) on the rim.
- * The tables come from tools/tire-train (gen/).
+ * The tables come from tire-train (tools/train/, into gen/). Return codes,
+ * costs and stack as tire.h states ("The return codes of the core"). Costs
+ * are for the committed 64-support-vector model; they grow linearly with
+ * sv_count.
  */
 #ifndef TIRE_LSSVM_H
 #define TIRE_LSSVM_H
@@ -53,6 +62,7 @@ typedef struct {
     tire_real_t env_hi[TIRE_LSSVM_IN];
     tire_real_t fallback[TIRE_LSSVM_OUT][2]; /* k_o, c_o of the linear fallback link */
     tire_real_t far_t;                     /* distance^2 (kernel units) where the blend starts */
+    tire_real_t lin[TIRE_LSSVM_OUT][TIRE_LSSVM_IN]; /* l_oi, output units per kernel unit of input i */
     /* fixed point */
     const int32_t *sv_q;       /* sv_count x 7, Q11.20 */
     const int32_t *alpha_q;    /* sv_count x 3, alpha_frac[o] fractional bits (may be < 0); |alpha_q| < 2^23 */
@@ -69,6 +79,9 @@ typedef struct {
     uint8_t fallback_shift[TIRE_LSSVM_OUT][2];
     int32_t fallback_jac_q[TIRE_LSSVM_OUT][2]; /* k_o, c_o in Q20.11 */
     uint64_t far_t_q;                        /* far_t in Q40 */
+    int32_t lin_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN]; /* l_oi in 2^-lin_frac[o] units, |lin_q| < 2^23 */
+    int8_t lin_frac[TIRE_LSSVM_OUT];              /* -4 .. 40: y_q += (sum_i u_q lin_q) >> (5 + lin_frac) */
+    int32_t lin_jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN]; /* l_oi gain_i, Q20.11 */
     /* provenance */
     tire_real_t gamma;          /* geometric mean of the per-output penalties (tire-train's provenance comment lists them) */
     tire_real_t sigma;          /* geometric mean of length_scale (the one width of an isotropic model) */
@@ -86,36 +99,55 @@ typedef struct {
  * multiply-add (tire_fma): the unrolled loop the map uses and the plain
  * reference loop beside it (the same result to the bit, tests/test_lssvm.c). Both return a t_min: the reference min_j |u - u_j|^2;
  * the unrolled loop the same, unless some |u - u_j|^2 <= far_t, where it
- * stops looking and returns a value <= far_t. Internal, for the tests. */
+ * stops looking and returns a value <= far_t. Internal, for the tests and
+ * the benchmark: no argument checks, model, u and sum must be valid. Cost
+ * O(sv_count), part of tire_lssvm_eval's; stack 52 B (unrolled) / 20 B
+ * (reference). */
 tire_real_t tire_lssvm_kernel_sum(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN],
                                   tire_real_t sum[TIRE_LSSVM_OUT]);
 tire_real_t tire_lssvm_kernel_sum_ref(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN],
                                       tire_real_t sum[TIRE_LSSVM_OUT]);
 
 /* Float evaluation, blended as above; jac (d y_o / d x_i, without the blend
- * weight's own slope) may be NULL. */
+ * weight's own slope) may be NULL. Returns TIRE_OK with y, *status and jac
+ * written; TIRE_ERR_ARGUMENT for NULL model, x, y or status (nothing
+ * written). Keeps no pointer. 8963 instructions with the Jacobian, 3410
+ * without (docs/benchmarks.md "Cost per call"); stack 468 B. */
 int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], tire_real_t y[TIRE_LSSVM_OUT],
                        tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status);
 
 /* Integer-only evaluation of the same blended map: x_q in the input Q formats
- * above, y_q in Q16.15, jac_q (may be NULL) in Q20.11. Saturates, never wraps. */
+ * above, y_q in Q16.15, jac_q (may be NULL) in Q20.11. Saturates, never
+ * wraps. Returns TIRE_OK with y_q, *status and jac_q written;
+ * TIRE_ERR_ARGUMENT for NULL model, x_q, y_q or status, or a model without
+ * fixed-point tables (nothing written). Its tables must pass
+ * tire_lssvm_q_check. Keeps no pointer. 22108 instructions with the
+ * Jacobian, 14542 without; stack 620 B. */
 int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
                          int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status);
 
 /* Whether the fixed-point tables keep the ranges tire_lssvm_eval_q relies on
- * (|alpha_q| < 2^23, alpha_frac in -16 .. 40, shifts 1 .. 62): tire-train's
- * tables do; check a model built elsewhere once, before tire_link_lssvm_q(). */
-bool tire_lssvm_q_is_valid(const tire_lssvm_t *model);
+ * (|alpha_q| < 2^23, alpha_frac in -16 .. 40, shifts 1 .. 62): TIRE_OK when
+ * they do, TIRE_ERR_CONFIG when one does not (or the tables are missing),
+ * TIRE_ERR_ARGUMENT for NULL. tire-train's tables pass; check a model built
+ * elsewhere once, before tire_link_lssvm_q(). Cost O(sv_count): it reads
+ * every alpha_q; stack 24 B. */
+int8_t tire_lssvm_q_check(const tire_lssvm_t *model);
 
 /* The map as the ring model's link, on the float path or on the fixed-point
  * path (converted at the boundary). The Jacobian the link reports for the
  * integrator is the map's slope of each output in its own deflection and
  * rate, at least half the Table 1 stiffness and damping, without the cross
- * terms (tire_lssvm.c, docs/design.md "Integrator"). */
+ * terms (tire_lssvm.c, docs/design.md "Integrator"). Cannot fail: the link
+ * keeps model, which must outlive every model using the link
+ * (tire_lssvm_default is static); a NULL model gives a link whose
+ * evaluation returns TIRE_ERR_ARGUMENT, so tire_step fails with
+ * TIRE_ERR_LINK. O(1), at most 4 instructions; stack 0 B. The link's cost in
+ * a tick is in tire_step's. */
 tire_link_t tire_link_lssvm(const tire_lssvm_t *model);
 tire_link_t tire_link_lssvm_q(const tire_lssvm_t *model);
 
-/* The committed model in gen/ (tools/tire-train --emit gen). */
+/* The committed model in gen/ (tire-train --emit gen, tools/train/). */
 extern const tire_lssvm_t tire_lssvm_default;
 
 #ifdef __cplusplus
