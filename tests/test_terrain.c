@@ -22,6 +22,7 @@ static void terrain_forces(const tire_wheel_t *wheel, const tire_soil_t *soil, t
 
 typedef struct {
     double fx, fz, moment, resistance;
+    double gross; /* the integral of |tau|: the moment without cancellation */
 } sums_t;
 
 /* Composite Simpson with REF_PANELS panels on [a, b] of the four integrands. */
@@ -39,7 +40,48 @@ static void simpson(const tire_contact_t *c, double a, double b, sums_t *s)
         s->fz += w * h / 3.0 * ((sg * cos(theta)) + (tu * sin(theta)));
         s->moment += w * h / 3.0 * tu;
         s->resistance += w * h / 3.0 * (sg * sin(theta));
+        s->gross += w * h / 3.0 * fabs(tu);
     }
+}
+
+/* Shear displacement j / R at theta (tire_terrain.c, shear). */
+static double shear_j(const tire_contact_t *c, double theta)
+{
+    const double t1 = (double)c->theta1_rad;
+    return (t1 - theta) - ((1.0 - (double)c->slip) * (sin(t1) - sin(theta)));
+}
+
+/* Whether j changes sign inside (theta_2, theta_1), and where (*kink):
+ * braking (s < 0) on a deep arc, where j grows from 0 at theta_1
+ * and turns negative. The shear stress |tau| has a kink there, which the
+ * reference sum must not straddle (found by a scan and bisection). */
+static bool shear_kink(const tire_contact_t *c, double *kink)
+{
+    const double t1 = (double)c->theta1_rad;
+    const double t2 = (double)c->theta2_rad;
+    bool found = false;
+    double hi = t1 - (1e-9 * (t1 - t2));
+    const bool positive = shear_j(c, hi) > 0.0;
+    *kink = t2;
+    for (int i = 1; (i <= 400) && !found; i++) {
+        const double lo = t1 - ((t1 - t2) * i / 400.0);
+        if ((shear_j(c, lo) > 0.0) != positive) {
+            double a = lo;
+            double b = hi;
+            for (int k = 0; k < 60; k++) {
+                const double mid = 0.5 * (a + b);
+                if ((shear_j(c, mid) > 0.0) == positive) {
+                    b = mid;
+                } else {
+                    a = mid;
+                }
+            }
+            *kink = 0.5 * (a + b);
+            found = true;
+        }
+        hi = lo;
+    }
+    return found;
 }
 
 static void reference_forces(const tire_wheel_t *wheel, const tire_soil_t *soil, tire_real_t h,
@@ -49,14 +91,25 @@ static void reference_forces(const tire_wheel_t *wheel, const tire_soil_t *soil,
     tire_soil_consts(wheel, soil, &k);
     tire_contact_t c;
     tire_contact_setup(&k, h, slip, &c);
-    sums_t s = {0.0, 0.0, 0.0, 0.0};
-    simpson(&c, (double)c.theta2_rad, (double)c.thetam_rad, &s); /* split at the kink */
-    simpson(&c, (double)c.thetam_rad, (double)c.theta1_rad, &s);
+    sums_t s = {0.0, 0.0, 0.0, 0.0, 0.0};
+    /* split at theta_m (the stress's kink) and where j changes sign (the shear's) */
+    const double t2 = (double)c.theta2_rad;
+    const double tm = (double)c.thetam_rad;
+    const double t1 = (double)c.theta1_rad;
+    double kink = t2;
+    (void)shear_kink(&c, &kink);
+    const double cuts[4] = {t2, (kink < tm) ? fmax(kink, t2) : tm, (kink > tm) ? kink : tm, t1};
+    for (int i = 0; i < 3; i++) {
+        if (cuts[i + 1] > cuts[i]) {
+            simpson(&c, cuts[i], cuts[i + 1], &s);
+        }
+    }
     const double rb = (double)wheel->radius_m * (double)wheel->width_m;
     out->fx = s.fx * rb;
     out->fz = s.fz * rb;
     out->moment = s.moment * rb * (double)wheel->radius_m;
     out->resistance = s.resistance * rb;
+    out->gross = s.gross * rb * (double)wheel->radius_m;
 }
 
 /* 0.1 % of |ref|; drawbar pull and torque can cross zero, so their floor is
@@ -100,6 +153,59 @@ static void test_quadrature(void)
     }
     printf("     quadrature: worst relative error %.2e vs %d-panel Simpson (5 soils x 3 loads x 3 slips)\n",
            worst, REF_PANELS);
+}
+
+/* Beyond the 45 points above: 5 soils x 3 loads x slips -0.3 .. 0.6 in
+ * steps of 0.1. Pull and torque relative to the gross shear moment (the
+ * integral of |tau| R^2 b, and over R), which does not cancel where the
+ * shear changes sign. The braking points with a deep arc put the shear's
+ * kink inside the front arc, where the 8 Gauss nodes lose their order: the
+ * worst error there is the bound's reason (docs/design.md "Budgets"). */
+static void test_quadrature_grid(void)
+{
+    static const double loads_n[] = {2000.0, 5000.0, 8000.0};
+    tire_config_t cfg;
+    tire_config_default(&cfg);
+    double worst = 0.0;
+    double worst_smooth = 0.0; /* points without a kink inside the arc */
+    unsigned points = 0;
+    for (int id = 0; id < (int)TIRE_SOIL_COUNT; id++) {
+        const tire_soil_t *soil = tire_soil_preset((tire_soil_id_t)id);
+        for (unsigned i = 0; i < 3; i++) {
+            for (int j = -3; j <= 6; j++) {
+                const double slip = 0.1 * j;
+                tire_output_t eq;
+                if ((tire_rigid_equilibrium(&cfg.wheel, soil, (tire_real_t)loads_n[i], (tire_real_t)slip, &eq) != TIRE_OK) ||
+                    (eq.status != 0U)) {
+                    continue; /* no equilibrium there (the test above covers the presets' range) */
+                }
+                tire_terrain_forces_t f;
+                terrain_forces(&cfg.wheel, soil, eq.sinkage_m, (tire_real_t)slip, &f);
+                sums_t ref;
+                reference_forces(&cfg.wheel, soil, eq.sinkage_m, (tire_real_t)slip, &ref);
+                const double torque = fmax(fabs(ref.moment), ref.gross);
+                const double e = fmax(fmax(fabs((double)f.fz_n - ref.fz) / fabs(ref.fz),
+                                           fabs((double)f.resistance_n - ref.resistance) / fabs(ref.resistance)),
+                                      fmax(fabs((double)f.fx_n - ref.fx) / fmax(fabs(ref.fx), torque / (double)cfg.wheel.radius_m),
+                                           fabs((double)f.moment_nm - ref.moment) / torque));
+                tire_soil_consts_t k;
+                tire_soil_consts(&cfg.wheel, soil, &k);
+                tire_contact_t c;
+                tire_contact_setup(&k, eq.sinkage_m, (tire_real_t)slip, &c);
+                double kink = 0.0;
+                if (!shear_kink(&c, &kink)) {
+                    worst_smooth = fmax(worst_smooth, e);
+                }
+                worst = fmax(worst, e);
+                points++;
+            }
+        }
+    }
+    printf("     quadrature grid: %u points, worst relative error %.2e, %.2e without a shear kink in the arc\n", points,
+           worst, worst_smooth);
+    TH_CHECK(points >= 120U);
+    TH_CHECK(worst <= 5e-3);
+    TH_CHECK(worst_smooth <= 1e-4);
 }
 
 /* Rigid-wheel scale check (R and b of Table 1, theta_2 = 0, computed by hand):
@@ -203,6 +309,7 @@ static void test_soil_presets(void)
 void suite_terrain(void)
 {
     th_run("terrain: 8+8 Gauss nodes within 0.1 % of the reference", test_quadrature);
+    th_run("terrain: 8+8 Gauss nodes on a grid of slips -0.3 .. 0.6: 5e-3, 1e-4 without a shear kink", test_quadrature_grid);
     th_run("terrain: rigid-wheel scale check (LETE, 4420 N, s = 0.2)", test_scale_check);
     th_run("terrain: lift-off, deep sinkage, theta_m = theta_2, rebound", test_contact_edges);
     th_run("terrain: slip partials match central differences", test_slip_partials);
