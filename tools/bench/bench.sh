@@ -131,15 +131,16 @@ for t in "m4 Cortex-M4F" "m3 Cortex-M3_soft_float"; do
     done
 done
 say ""
-say "The firmware's worst tick is the 100 ms one: the outputs of the 4 wheels (8 frames) and the 5 node"
-say "status pages. Mean firmware tick by the node's tick number mod 10 (0: the outputs go out, 1: the"
-say "golden scenario's 8 input frames arrive), M4F, baseline and LSSVM link:"
+say "The firmware's dearest ticks carry CAN work: the output ticks the 8 frames of the 4 wheels (the 5"
+say "node status pages of the 100 ms one are packed on the 5 ticks before it and only checked and copied"
+say "there), the input ticks the 8 frames received. Mean firmware tick by the node's tick number mod 10"
+say "(0: the outputs go out, 1: the golden scenario's 8 input frames arrive), M4F, baseline and LSSVM link:"
 for l in baseline lssvm; do
     say "$l: $(sed -n "s/^bench: tick by phase in the 10 ms frame cycle, 4 wheels, $l link: //p" "$work/target-m4.txt" | tr ' ' '\n' | paste -sd '/' | sed 's|/| / |g')"
 done
 say "(the core's part alternates between a tick with one wheel's refresh, the odd ones, and one"
 say "without). Per CAN frame (core/tire_can.c, M4F): pack $(tv m4 "CAN per frame" 1), unpack $(tv m4 "CAN per frame" 2) instructions,"
-say "$(tv m4 "CAN per frame" 3) of each in the bitwise CRC-8."
+say "$(tv m4 "CAN per frame" 3) of each in the table-driven CRC-8."
 say ""
 say "### Cost per call (instructions)"
 say ""
