@@ -141,30 +141,69 @@ int8_t tire_can_classify(const tire_can_ids_t *ids, uint32_t id, bool extended, 
     return rc;
 }
 
-/* cppcheck-suppress misra-c2012-8.7 ; deviation D1: public API, called from outside core/ */
-uint8_t tire_crc8(const uint8_t *data, size_t length)
+
+/* The CRC-8 register after `length` more bytes. */
+static uint8_t crc8_update(uint8_t crc, const uint8_t *data, size_t length)
 {
-    uint8_t crc = 0xFFU;
-    for (size_t i = 0U; (data != NULL) && (i < length); i++) {
-        crc = (uint8_t)(crc ^ data[i]);
-        for (uint32_t b = 0U; b < 8U; b++) {
-            const uint32_t shifted = ((uint32_t)crc << 1U) & 0xFFU;
-            crc = (uint8_t)(((crc & 0x80U) != 0U) ? (shifted ^ 0x1DU) : shifted);
-        }
+    /* The CRC-8 of each byte value for the SAE J1850 polynomial x^8 + x^4 + x^3
+     * + x^2 + 1 (0x1D, MSB first), register initially 0: entry i is i shifted
+     * through the register eight times. One look-up per byte instead of eight
+     * conditional shifts (docs/design.md "Budgets"); const, so it
+     * stays in flash. tests/test_can.c checks every entry against the bitwise
+     * rule. */
+    static const uint8_t crc8_j1850[256] = {
+        0x00U, 0x1DU, 0x3AU, 0x27U, 0x74U, 0x69U, 0x4EU, 0x53U,
+        0xE8U, 0xF5U, 0xD2U, 0xCFU, 0x9CU, 0x81U, 0xA6U, 0xBBU,
+        0xCDU, 0xD0U, 0xF7U, 0xEAU, 0xB9U, 0xA4U, 0x83U, 0x9EU,
+        0x25U, 0x38U, 0x1FU, 0x02U, 0x51U, 0x4CU, 0x6BU, 0x76U,
+        0x87U, 0x9AU, 0xBDU, 0xA0U, 0xF3U, 0xEEU, 0xC9U, 0xD4U,
+        0x6FU, 0x72U, 0x55U, 0x48U, 0x1BU, 0x06U, 0x21U, 0x3CU,
+        0x4AU, 0x57U, 0x70U, 0x6DU, 0x3EU, 0x23U, 0x04U, 0x19U,
+        0xA2U, 0xBFU, 0x98U, 0x85U, 0xD6U, 0xCBU, 0xECU, 0xF1U,
+        0x13U, 0x0EU, 0x29U, 0x34U, 0x67U, 0x7AU, 0x5DU, 0x40U,
+        0xFBU, 0xE6U, 0xC1U, 0xDCU, 0x8FU, 0x92U, 0xB5U, 0xA8U,
+        0xDEU, 0xC3U, 0xE4U, 0xF9U, 0xAAU, 0xB7U, 0x90U, 0x8DU,
+        0x36U, 0x2BU, 0x0CU, 0x11U, 0x42U, 0x5FU, 0x78U, 0x65U,
+        0x94U, 0x89U, 0xAEU, 0xB3U, 0xE0U, 0xFDU, 0xDAU, 0xC7U,
+        0x7CU, 0x61U, 0x46U, 0x5BU, 0x08U, 0x15U, 0x32U, 0x2FU,
+        0x59U, 0x44U, 0x63U, 0x7EU, 0x2DU, 0x30U, 0x17U, 0x0AU,
+        0xB1U, 0xACU, 0x8BU, 0x96U, 0xC5U, 0xD8U, 0xFFU, 0xE2U,
+        0x26U, 0x3BU, 0x1CU, 0x01U, 0x52U, 0x4FU, 0x68U, 0x75U,
+        0xCEU, 0xD3U, 0xF4U, 0xE9U, 0xBAU, 0xA7U, 0x80U, 0x9DU,
+        0xEBU, 0xF6U, 0xD1U, 0xCCU, 0x9FU, 0x82U, 0xA5U, 0xB8U,
+        0x03U, 0x1EU, 0x39U, 0x24U, 0x77U, 0x6AU, 0x4DU, 0x50U,
+        0xA1U, 0xBCU, 0x9BU, 0x86U, 0xD5U, 0xC8U, 0xEFU, 0xF2U,
+        0x49U, 0x54U, 0x73U, 0x6EU, 0x3DU, 0x20U, 0x07U, 0x1AU,
+        0x6CU, 0x71U, 0x56U, 0x4BU, 0x18U, 0x05U, 0x22U, 0x3FU,
+        0x84U, 0x99U, 0xBEU, 0xA3U, 0xF0U, 0xEDU, 0xCAU, 0xD7U,
+        0x35U, 0x28U, 0x0FU, 0x12U, 0x41U, 0x5CU, 0x7BU, 0x66U,
+        0xDDU, 0xC0U, 0xE7U, 0xFAU, 0xA9U, 0xB4U, 0x93U, 0x8EU,
+        0xF8U, 0xE5U, 0xC2U, 0xDFU, 0x8CU, 0x91U, 0xB6U, 0xABU,
+        0x10U, 0x0DU, 0x2AU, 0x37U, 0x64U, 0x79U, 0x5EU, 0x43U,
+        0xB2U, 0xAFU, 0x88U, 0x95U, 0xC6U, 0xDBU, 0xFCU, 0xE1U,
+        0x5AU, 0x47U, 0x60U, 0x7DU, 0x2EU, 0x33U, 0x14U, 0x09U,
+        0x7FU, 0x62U, 0x45U, 0x58U, 0x0BU, 0x16U, 0x31U, 0x2CU,
+        0x97U, 0x8AU, 0xADU, 0xB0U, 0xE3U, 0xFEU, 0xD9U, 0xC4U};
+    uint8_t r = crc;
+    for (size_t i = 0U; i < length; i++) {
+        r = crc8_j1850[r ^ data[i]];
     }
-    return (uint8_t)(crc ^ 0xFFU);
+    return r;
 }
 
-/* CRC over the data ID (low byte, high byte) and payload bytes 1..7. */
+uint8_t tire_crc8(const uint8_t *data, size_t length)
+{
+    /* NULL data: the CRC of nothing, as for length 0 */
+    return (uint8_t)(crc8_update(0xFFU, data, (data != NULL) ? length : 0U) ^ 0xFFU);
+}
+
+/* CRC over the data ID (low byte, high byte) and payload bytes 1..7, as
+ * tire_crc8 of those 9 bytes in a row. */
 static uint8_t frame_crc(uint16_t data_id, const uint8_t data[TIRE_CAN_DLC])
 {
-    uint8_t buf[9];
-    buf[0] = (uint8_t)(data_id & 0xFFU);
-    buf[1] = (uint8_t)(data_id >> 8U);
-    for (uint32_t i = 1U; i < TIRE_CAN_DLC; i++) {
-        buf[i + 1U] = data[i];
-    }
-    return tire_crc8(buf, sizeof buf);
+    const uint8_t id_bytes[2] = {(uint8_t)(data_id & 0xFFU), (uint8_t)(data_id >> 8U)};
+    const uint8_t crc = crc8_update(crc8_update(0xFFU, id_bytes, 2U), &data[1], TIRE_CAN_DLC - 1U);
+    return (uint8_t)(crc ^ 0xFFU);
 }
 
 /* The raw codes of a signal width (J1939-71): largest valid value, "error",
@@ -192,20 +231,44 @@ static raw_codes_t raw_codes(uint8_t bits)
     return codes;
 }
 
-static uint64_t field_mask(uint8_t bits)
+/* The payload is little-endian: bit k of the frame is bit k % 8 of byte
+ * k / 8. A field of up to 32 bits is written and read a byte at a time (a
+ * 64-bit word costs 64-bit shifts on a 32-bit core). */
+static uint32_t min_u32(uint32_t a, uint32_t b)
 {
-    return (((uint64_t)1U) << bits) - 1U;
+    return (a < b) ? a : b;
 }
 
-/* The eight payload bytes as one little-endian word: bit k is bit k % 8 of byte k / 8. */
-static uint64_t payload_load(const uint8_t *data)
+static void field_put(uint8_t data[TIRE_CAN_DLC], uint32_t start_bit, uint32_t bits, uint32_t raw)
 {
-    uint64_t payload = 0U;
-    for (uint32_t i = 0U; i < TIRE_CAN_DLC; i++) {
-        const uint32_t shift = 8U * i;
-        payload |= ((uint64_t)data[i]) << shift;
+    uint32_t pos = start_bit;
+    uint32_t left = bits;
+    uint32_t v = raw;
+    while (left > 0U) {
+        const uint32_t offset = pos & 7U;
+        const uint32_t n = min_u32(8U - offset, left);
+        const uint32_t mask = ((1U << n) - 1U) << offset;
+        const uint32_t byte = pos >> 3U;
+        data[byte] = (uint8_t)(((uint32_t)data[byte] & ~mask) | ((v << offset) & mask));
+        v >>= n;
+        pos += n;
+        left -= n;
     }
-    return payload;
+}
+
+static uint32_t field_get(const uint8_t data[TIRE_CAN_DLC], uint32_t start_bit, uint32_t bits)
+{
+    uint32_t pos = start_bit;
+    uint32_t got = 0U;
+    uint32_t raw = 0U;
+    while (got < bits) {
+        const uint32_t offset = pos & 7U;
+        const uint32_t n = min_u32(8U - offset, bits - got);
+        raw |= (((uint32_t)data[pos >> 3U] >> offset) & ((1U << n) - 1U)) << got;
+        pos += n;
+        got += n;
+    }
+    return raw;
 }
 
 /* Raw value of a physical one; *saturated when it lay beyond the signal's range. */
@@ -213,7 +276,14 @@ static uint32_t raw_of(const tire_can_signal_t *sig, tire_real_t value, bool ava
 {
     const raw_codes_t codes = raw_codes(sig->bits);
     uint32_t raw = codes.not_available;
-    if (available) {
+    if (sig->bits == 1U) {
+        /* a flag: the rounding below without its codes and saturation (0 if
+         * not available or not finite, else 1 from a scaled value of 1 up) */
+        raw = 0U;
+        if (available && tire_isfinite(value) && ((((value - sig->offset) / sig->factor) + TIRE_R(0.5)) >= TIRE_R(1.0))) {
+            raw = 1U;
+        }
+    } else if (available) {
         if (!tire_isfinite(value)) {
             raw = codes.error;
         } else {
@@ -228,6 +298,8 @@ static uint32_t raw_of(const tire_can_signal_t *sig, tire_real_t value, bool ava
                 raw = (uint32_t)scaled;
             }
         }
+    } else {
+        /* not available: its code */
     }
     return raw;
 }
@@ -240,19 +312,14 @@ int8_t tire_can_pack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, 
         const tire_can_message_t *m = &tire_can_messages[msg];
         bool sat = false;
         /* bits no signal covers: 1 (J1939-71 "not available") */
-        uint64_t payload = ~((uint64_t)0xFFU << 8U);
-        const uint32_t header = (((uint32_t)page & 0x0FU) << 4U) | ((uint32_t)counter & 0x0FU);
-        payload |= ((uint64_t)header) << 8U;
+        for (uint32_t i = 2U; i < TIRE_CAN_DLC; i++) {
+            data[i] = 0xFFU;
+        }
+        data[1] = (uint8_t)((((uint32_t)page & 0x0FU) << 4U) | ((uint32_t)counter & 0x0FU));
         for (uint32_t s = 0U; s < m->signal_count; s++) {
             const tire_can_signal_t *sig = &m->signals[s];
             const bool avail = (available == NULL) || available[s];
-            const uint32_t raw = raw_of(sig, values[s], avail, &sat);
-            const uint64_t mask = field_mask(sig->bits) << sig->start_bit;
-            payload = (payload & ~mask) | ((((uint64_t)raw) << sig->start_bit) & mask);
-        }
-        for (uint32_t i = 1U; i < TIRE_CAN_DLC; i++) {
-            const uint32_t shift = 8U * i;
-            data[i] = (uint8_t)((payload >> shift) & 0xFFU);
+            field_put(data, sig->start_bit, sig->bits, raw_of(sig, values[s], avail, &sat));
         }
         data[0] = frame_crc(data_id_of(ids, msg, wheel), data);
         if (saturated != NULL) {
@@ -292,11 +359,10 @@ int8_t tire_can_unpack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel
     }
     if (result == TIRE_OK) {
         const tire_can_message_t *m = &tire_can_messages[msg];
-        const uint64_t payload = payload_load(data);
         for (uint32_t s = 0U; s < m->signal_count; s++) {
             const tire_can_signal_t *sig = &m->signals[s];
             const raw_codes_t codes = raw_codes(sig->bits);
-            const uint32_t raw = (uint32_t)((payload >> sig->start_bit) & field_mask(sig->bits));
+            const uint32_t raw = field_get(data, sig->start_bit, sig->bits);
             tire_sig_state_t st = TIRE_SIG_VALID;
             if (sig->bits > 1U) {
                 if (raw >= codes.not_available) {
