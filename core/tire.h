@@ -40,7 +40,7 @@ typedef float tire_real_t;
 
 /* Version of the core API; bumped on any change of a public struct. */
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
-#define TIRE_VERSION_MAJOR 3 /* 3.0: the link's with_jacobian, refresh and stagger in the config, the step matrix in the model; tire_can_signal_t by bit, TIRE_CAN_SIGNALS_MAX 4 -> 9, tire_can_frame_t, five status pages */
+#define TIRE_VERSION_MAJOR 4 /* 4.0: one error convention (negative TIRE_ERR_* codes; the _check functions, tire_can_id int32_t, tire_node_receive's kinds), tire_lssvm_t's linear term and input warp */
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
 #define TIRE_VERSION_MINOR 0
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
