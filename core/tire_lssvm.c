@@ -23,6 +23,12 @@
 #define Q_LIN_SHIFT 5
 #define Q_LIN_FRAC_MIN (-4)
 #define Q_LIN_FRAC_MAX 40
+/* |v| of an output before the blend, Q15: 2^40 (3.4e7 N) is beyond any force */
+#define Q_V_LIMIT ((int64_t)1099511627776LL) /* 2^40 */
+/* |J| before the warp's slope (Q30) multiplies it: 2^33 keeps the product in int64 */
+#define Q_JV_LIMIT ((int64_t)8589934591LL) /* 2^33 - 1 */
+/* Warp mantissas below 2^23 (the generator's) and |s| <= 2000 over the box */
+#define Q_S_LIMIT ((int64_t)2097152000LL) /* 2000 2^20 */
 
 
 /* Input Q fractional bits by index. */
@@ -101,11 +107,11 @@ tire_real_t tire_lssvm_kernel_sum(const tire_lssvm_t *model, const tire_real_t u
                                   tire_real_t sum[TIRE_LSSVM_OUT])
 {
     /* The sums in locals (registers); the minimum of t only until some t <=
-     * far_t is seen (then the blend weight is 1 whatever the minimum), and
-     * four support vectors per iteration after that, written out (as a loop
-     * over the four, GCC -O2 kept it rolled: 3 753 instructions per
-     * evaluation on the M4F against 3 410). Each sum adds its terms in the
-     * order j = 0, 1, ..., as the plain loop does. */
+     * far_t is seen (then the blend weight is 1 whatever the minimum). Each
+     * sum adds its terms in the order j = 0, 1, ..., as the plain loop does.
+     * Four support vectors per iteration, written out, saved 343
+     * instructions per evaluation on the M4F (3 410 against 3 753) but cost
+     * 1.1 KB of the 32 KiB flash budget that the warped inputs needed. */
     const tire_real_t far = model->far_t;
     const tire_real_t *sv = model->sv;
     const tire_real_t *alpha = model->alpha;
@@ -126,29 +132,6 @@ tire_real_t tire_lssvm_kernel_sum(const tire_lssvm_t *model, const tire_real_t u
         s1 = tire_fma(k, a[1], s1);
         s2 = tire_fma(k, a[2], s2);
         j++;
-    }
-    for (; (j + 3U) < n; j += 4U) {
-        const tire_real_t *row = &sv[(size_t)j * TIRE_LSSVM_IN]; /* four rows from one address */
-        const tire_real_t *a = &alpha[(size_t)j * TIRE_LSSVM_OUT];
-        tire_real_t k1 = TIRE_R(0.0);
-        tire_real_t k2 = TIRE_R(0.0);
-        tire_real_t k3 = TIRE_R(0.0);
-        (void)kernel_of(row, u, &k);
-        (void)kernel_of(&row[TIRE_LSSVM_IN], u, &k1);
-        (void)kernel_of(&row[(size_t)2U * TIRE_LSSVM_IN], u, &k2);
-        (void)kernel_of(&row[(size_t)3U * TIRE_LSSVM_IN], u, &k3);
-        s0 = tire_fma(k, a[0], s0);
-        s1 = tire_fma(k, a[1], s1);
-        s2 = tire_fma(k, a[2], s2);
-        s0 = tire_fma(k1, a[3], s0);
-        s1 = tire_fma(k1, a[4], s1);
-        s2 = tire_fma(k1, a[5], s2);
-        s0 = tire_fma(k2, a[6], s0);
-        s1 = tire_fma(k2, a[7], s1);
-        s2 = tire_fma(k2, a[8], s2);
-        s0 = tire_fma(k3, a[9], s0);
-        s1 = tire_fma(k3, a[10], s1);
-        s2 = tire_fma(k3, a[11], s2);
     }
     for (; j < n; j++) {
         (void)kernel_of(&sv[(size_t)j * TIRE_LSSVM_IN], u, &k);
@@ -354,7 +337,7 @@ static void prepare(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN
             /* asinh(s) = ln(|s| + sqrt(1 + s^2)), odd; its slope 1 / sqrt(1 + s^2) */
             const tire_real_t s = c * d;
             const tire_real_t r = tire_sqrt(TIRE_R(1.0) + (s * s));
-            const tire_real_t a = tire_log(tire_fabs(s) + r);
+            const tire_real_t a = tire_log_normal(tire_fabs(s) + r); /* >= 1: positive, normal, finite */
             in->u[i] = model->in_gain[i] * ((s < TIRE_R(0.0)) ? -a : a);
             in->du_dx[i] = (model->in_gain[i] * c) / r;
         } else {
@@ -585,29 +568,83 @@ typedef struct {
     uint32_t status;
 } map_input_q_t;
 
-/* asinh(s) in Q20 for s in Q20, |s| < 2^11 (the generator's range check), and
- * 1 / sqrt(1 + s^2) in Q30: ln(|s| + r) with r = sqrt(s^2 + 1) from
- * tire_q_sqrt after an even normalising shift, ln = log2 ln 2. */
-#define Q_LN2_Q30 744261118ULL /* ln 2 * 2^30 */
+/* floor(sqrt(w)) rounded to nearest, for w < 2^62, bit by bit: no table and
+ * no division (flash: the 32 KiB budget), about 31 steps. */
+static uint64_t isqrt_round(uint64_t w)
+{
+    uint64_t rest = w;
+    uint64_t root = 0U;
+    uint64_t bit = ((uint64_t)1U) << 62U;
+    while (bit > rest) {
+        bit >>= 2U;
+    }
+    while (bit != 0U) {
+        if (rest >= (root + bit)) {
+            rest -= root + bit;
+            root = (root >> 1U) + bit;
+        } else {
+            root >>= 1U;
+        }
+        bit >>= 2U;
+    }
+    uint64_t nearest = root;
+    if (rest > root) { /* (root + 1/2)^2 = root^2 + root + 1/4 */
+        nearest = root + 1U;
+    }
+    return nearest;
+}
+
+/* ln(v) in Q20 for v in Q20, v >= 1: v = m 2^e with m in [sqrt(1/2),
+ * sqrt(2)) (Q29), ln m = 2 atanh y, y = (m - 1) / (m + 1), |y| <= 0.1716,
+ * by the series to y^7 (the rest 2 y^9 / 9 / (1 - y^2) < 3e-8, 0.03 of a
+ * Q20 LSB). No table (flash). */
+#define Q_LN2_Q30 744261118LL  /* ln 2 * 2^30 */
+#define Q_SQRT2_Q29 759250125U /* sqrt(2) * 2^29 */
+#define Q_ONE_Q29 536870912
+static int64_t ln_q20(uint32_t v)
+{
+    uint32_t top = 20U; /* v in [2^top, 2^(top + 1)): v >= 2^20 */
+    while ((top < 31U) && ((v >> (top + 1U)) != 0U)) {
+        top++;
+    }
+    uint32_t m = (top >= 29U) ? (v >> (top - 29U)) : (v << (29U - top)); /* [1, 2) in Q29 */
+    int64_t e = (int64_t)top - 20;
+    if (m > Q_SQRT2_Q29) {
+        m >>= 1U;
+        e += 1;
+    }
+    const int32_t num = (int32_t)m - Q_ONE_Q29; /* |num| <= 0.415 2^29 */
+    const uint32_t den = m + (uint32_t)Q_ONE_Q29;  /* < 2^31 */
+    const uint64_t q = tire_q_udiv((uint64_t)tire_q_abs(num) << 30U, den); /* |y| in Q30, < 2^28 */
+    const int64_t y = (num < 0) ? -(int64_t)q : (int64_t)q;
+    const int64_t y2 = shift_right_floor(y * y, 30U);
+    static const int64_t inv_odd_q30[3] = {357913941, 214748365, 153391689}; /* 1/3, 1/5, 1/7 */
+    int64_t term = y;
+    int64_t sum = y;
+    for (uint32_t k = 0U; k < 3U; k++) {
+        term = shift_right_floor(term * y2, 30U);
+        sum += shift_right_floor(term * inv_odd_q30[k], 30U);
+    }
+    const int64_t ln_q30 = (e * Q_LN2_Q30) + (2 * sum);
+    return shift_right_round(ln_q30, 10U);
+}
+
+/* asinh(s) in Q20 for s in Q20, |s| <= 2000 (tire_lssvm_q_check), and,
+ * inv_r_q30 not NULL, 1 / sqrt(1 + s^2) in Q30: ln(|s| + r), r = sqrt(s^2 +
+ * 1) rounded to Q20. Within 1.5 Q20 LSB for s on the grid (measured). */
 static int32_t asinh_q20(int32_t s, uint32_t *inv_r_q30)
 {
     const uint64_t a = tire_q_abs(s);
-    const uint64_t w = (a * a) + (((uint64_t)1U) << 40U); /* s^2 + 1 in Q40, < 2^62 */
-    uint32_t k = 0U;                                        /* even: w >> k below 2^32 */
-    while ((w >> k) >= (((uint64_t)1U) << 32U)) {
-        k += 2U;
+    const uint64_t r = isqrt_round((a * a) + (((uint64_t)1U) << 40U)); /* sqrt of s^2 + 1 in Q40: Q20 */
+    if (inv_r_q30 != NULL) {
+        *inv_r_q30 = tire_q_udiv(((uint64_t)1U) << 50U, (uint32_t)r);
     }
-    /* sqrt(w 2^-k 2^-30) in Q30 is sqrt(w) 2^(15 - k/2); r in Q20 is sqrt(w) */
-    const uint64_t root = tire_q_sqrt((uint32_t)(w >> k));
-    const uint32_t half = k / 2U;
-    const uint64_t r = (half >= 15U) ? (root << (half - 15U)) : (root >> (15U - half));
-    *inv_r_q30 = tire_q_udiv(((uint64_t)1U) << 50U, (uint32_t)r);
-    const int64_t l2 = (int64_t)tire_q_log2((uint32_t)(a + r), 20U); /* Q26, >= 0 */
-    const int64_t v = shift_right_round(l2 * (int64_t)Q_LN2_Q30, 36U); /* Q26 Q30 -> Q20 */
+    const int64_t v = ln_q20((uint32_t)(a + r));
     return (s < 0) ? (int32_t)(-v) : (int32_t)v;
 }
 
-static void prepare_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], map_input_q_t *in)
+/* slopes: also the warp's slope (inv_r), for a Jacobian. */
+static void prepare_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], bool slopes, map_input_q_t *in)
 {
     in->status = 0U;
     for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
@@ -623,7 +660,7 @@ static void prepare_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN
         in->inv_r[i] = ((uint32_t)1U) << 30U;
         if (model->in_warp_shift[i] > 0U) {
             const int64_t s = shift_right_round(d * (int64_t)model->in_warp_q[i], model->in_warp_shift[i]);
-            d = (int64_t)asinh_q20((int32_t)s, &in->inv_r[i]);
+            d = (int64_t)asinh_q20((int32_t)s, slopes ? &in->inv_r[i] : NULL);
         }
         in->u[i] = (int32_t)shift_right_round(d * (int64_t)model->in_gain_q[i], model->in_shift[i]);
     }
@@ -721,8 +758,9 @@ static uint64_t kernel_sum_full_q(const tire_lssvm_t *model, const int32_t u[TIR
     return t_min;
 }
 
-/* The linear term in Q15: (sum_i u_q lin_q) >> (20 + lin_frac - 15), rounded;
- * |u_q| < 2^30 and |lin_q| < 2^23 keep the sum within 2^56. */
+/* The linear term in Q15: (sum_i u_q lin_q) >> (20 + lin_frac - 15), rounded,
+ * and saturated to +-2^40 (beyond any output: the blend's products stay in
+ * int64); |u_q| < 2^30 and |lin_q| < 2^23 keep the sum within 2^56. */
 static int64_t linear_term_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN], uint32_t o)
 {
     int64_t s = 0;
@@ -730,7 +768,8 @@ static int64_t linear_term_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSS
         s += (int64_t)u[i] * (int64_t)model->lin_q[o][i];
     }
     const int32_t shift = (int32_t)model->lin_frac[o] + (int32_t)Q_LIN_SHIFT;
-    return shift_right_round(s, (uint32_t)shift);
+    const int64_t v = shift_right_round(s, (uint32_t)shift);
+    return (v > Q_V_LIMIT) ? Q_V_LIMIT : ((v < -Q_V_LIMIT) ? -Q_V_LIMIT : v);
 }
 
 /* y_q from the integer sums acc (2^-alpha_frac units); returns the blend
@@ -762,7 +801,7 @@ static int64_t finish_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_
             lin += shift_right_floor((int64_t)in->xc[o + (3U * k)] * (int64_t)model->fallback_mul[o][k],
                                      model->fallback_shift[o][k]);
         }
-        /* y = w v + (1 - w) lin; |v| < 2^31 and |lin| < 2^41 keep the products in int64 */
+        /* y = w v + (1 - w) lin; |v| <= 2^41 and |lin| < 2^41 keep the products in int64 */
         int64_t blended = (w == 32768) ? v : shift_right_floor((w * v) + ((32768 - w) * lin), 15U);
         for (uint32_t k = 0U; k < 2U; k++) { /* beyond the box: Table 1 slopes, as the float path */
             const uint32_t i = o + (3U * k);
@@ -784,6 +823,7 @@ static int64_t map_slope_q(const tire_lssvm_t *model, const map_input_q_t *in, i
     int64_t jv = shift_right_floor(shift_right_floor(s, 20U) * (int64_t)model->jac_mul[o][i], model->jac_shift[o][i]) +
                  (int64_t)model->lin_jac_q[o][i];
     if (model->in_warp_shift[i] > 0U) { /* the warp's slope: jac_mul and lin_jac_q hold it at s = 0 */
+        jv = (jv > Q_JV_LIMIT) ? Q_JV_LIMIT : ((jv < -Q_JV_LIMIT) ? -Q_JV_LIMIT : jv);
         jv = shift_right_floor(jv * (int64_t)in->inv_r[i], 30U);
     }
     return in->inside[i] ? (int64_t)saturate_i32(shift_right_floor(w * jv, 15U)) : 0;
@@ -802,7 +842,7 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
     int8_t rc = TIRE_ERR_ARGUMENT;
     if ((model != NULL) && (x_q != NULL) && (y_q != NULL) && (status != NULL) && (model->sv_q != NULL)) {
         map_input_q_t in;
-        prepare_q(model, x_q, &in);
+        prepare_q(model, x_q, jac_q != NULL, &in);
         int64_t acc[TIRE_LSSVM_OUT] = {0, 0, 0};
         if (jac_q == NULL) {
             (void)finish_q(model, x_q, &in, acc, kernel_sum_q(model, in.u, acc, NULL), y_q);
@@ -949,7 +989,7 @@ static int8_t link_lssvm_q_eval(const void *context, const tire_link_state_t *st
             x_q[i] = to_q(x, input_frac(i));
         }
         map_input_q_t in;
-        prepare_q(model, x_q, &in);
+        prepare_q(model, x_q, with_jacobian, &in);
         if (!finite) {
             in.status |= TIRE_STATUS_LINK_ENVELOPE;
         }
@@ -1010,6 +1050,14 @@ int8_t tire_lssvm_q_check(const tire_lssvm_t *model)
     }
     for (uint32_t i = 0U; ok && (i < TIRE_LSSVM_IN); i++) {
         ok = shift_ok(model->in_shift[i]) && (model->in_warp_shift[i] <= Q_SHIFT_MAX);
+        if (ok && (model->in_warp_shift[i] > 0U)) { /* |s| <= 2000 over the box, asinh_q20's range */
+            const int64_t m = model->in_warp_q[i];
+            const int64_t lo = ((int64_t)model->env_lo_q[i] - (int64_t)model->in_offset_q[i]) * m;
+            const int64_t hi = ((int64_t)model->env_hi_q[i] - (int64_t)model->in_offset_q[i]) * m;
+            ok = (m > 0) && (m < Q_ALPHA_LIMIT) &&
+                 (shift_right_floor(hi, model->in_warp_shift[i]) <= Q_S_LIMIT) &&
+                 (shift_right_floor(lo, model->in_warp_shift[i]) >= -Q_S_LIMIT);
+        }
     }
     int8_t rc = TIRE_ERR_ARGUMENT;
     if (model != NULL) {

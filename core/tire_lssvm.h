@@ -89,7 +89,7 @@ typedef struct {
     uint64_t far_t_q;                        /* far_t in Q40 */
     int32_t lin_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN]; /* l_oi in 2^-lin_frac[o] units, |lin_q| < 2^23 */
     int8_t lin_frac[TIRE_LSSVM_OUT];              /* -4 .. 40: y_q += (sum_i u_q lin_q) >> (5 + lin_frac) */
-    int32_t lin_jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN]; /* l_oi gain_i, Q20.11 */
+    int32_t lin_jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN]; /* l_oi du_i/dx_i at the centre (gain_i, times warp_i if warped), Q20.11 */
     /* provenance */
     tire_real_t gamma;          /* geometric mean of the per-output penalties (tire-train's provenance comment lists them) */
     tire_real_t sigma;          /* geometric mean of length_scale (the one width of an isotropic model) */
@@ -104,12 +104,14 @@ typedef struct {
 
 /* The kernel sums of the float map, sum[o] += sum_j alpha_jo exp(-|u -
  * u_j|^2) for u in kernel units, j in order, each term added by a fused
- * multiply-add (tire_fma): the unrolled loop the map uses and the plain
- * reference loop beside it (the same result to the bit, tests/test_lssvm.c). Both return a t_min: the reference min_j |u - u_j|^2;
- * the unrolled loop the same, unless some |u - u_j|^2 <= far_t, where it
- * stops looking and returns a value <= far_t. Internal, for the tests and
+ * multiply-add (tire_fma): the loop the map uses, which stops tracking the
+ * nearest support vector once one is near, and the plain reference loop
+ * beside it (the same result to the bit, tests/test_lssvm.c). Both return a
+ * t_min: the reference min_j |u - u_j|^2; the map's loop the same, unless
+ * some |u - u_j|^2 <= far_t, where it stops looking and returns a value <=
+ * far_t. Internal, for the tests and
  * the benchmark: no argument checks, model, u and sum must be valid. Cost
- * O(sv_count), part of tire_lssvm_eval's; stack 52 B (unrolled) / 20 B
+ * O(sv_count), part of tire_lssvm_eval's; stack 52 B (the map's loop) / 20 B
  * (reference). */
 tire_real_t tire_lssvm_kernel_sum(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN],
                                   tire_real_t sum[TIRE_LSSVM_OUT]);
@@ -135,7 +137,8 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
                          int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status);
 
 /* Whether the fixed-point tables keep the ranges tire_lssvm_eval_q relies on
- * (|alpha_q| < 2^23, alpha_frac in -16 .. 40, shifts 1 .. 62): TIRE_OK when
+ * (|alpha_q| and |lin_q| < 2^23, alpha_frac in -16 .. 40, lin_frac in -4 ..
+ * 40, shifts 1 .. 62, a warped input's |s| <= 2000 over the box): TIRE_OK when
  * they do, TIRE_ERR_CONFIG when one does not (or the tables are missing),
  * TIRE_ERR_ARGUMENT for NULL. tire-train's tables pass; check a model built
  * elsewhere once, before tire_link_lssvm_q(). Cost O(sv_count): it reads

@@ -293,7 +293,7 @@ replay_agrees() { # the field pass without a bus or a clock: tireplay --dump, ti
     # the node's accepted inputs as a scenario, from the tick each took effect
     { echo "t_s,wheel,ground_speed_mps,wheel_speed_radps,load_N,pressure_kPa,drive_torque_Nm"
       awk -F, '$1 == "in" { printf "%.3f,%d,%s,%s,%s,%s,%s\n", $2 / 1000, $4, $7, $8, $9, $10, $11 }' "$tmp/field.csv"; } >"$tmp/received.csv"
-    "$SIM" run --scenario "$tmp/received.csv" --model lssvm >"$tmp/sim-received.csv" || return 1
+    "$SIM" run --scenario "$tmp/received.csv" --model lssvm --refresh-ms 8 --stagger >"$tmp/sim-received.csv" || return 1
     "$SIM" run --scenario tools/scenarios/field_pass.csv --model lssvm >"$tmp/sim-field.csv" || return 1
     # worst |node - sim| / (abs + rel |sim|) over drawbar pull, vertical force, torque at every output tick;
     # tick k of the replay is scenario time (k - 1) ms (its tick 0 is one tick before the first frame)

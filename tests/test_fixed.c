@@ -317,7 +317,7 @@ static void test_lssvm_q_bits(void)
         h = checksum_words(h, &status, 1U);
     }
     printf("     lssvm_eval_q checksum %08lx over 2000 inputs\n", (unsigned long)h);
-    TH_CHECK(h == 0x551A1BAFU); /* of gen/tire_lssvm_model.c: moves with `make gen` */
+    TH_CHECK(h == 0xF1915316U); /* of gen/tire_lssvm_model.c: moves with `make gen` */
 }
 
 void suite_fixed(void)

@@ -195,7 +195,7 @@ static void test_kernel_sum_ref(void)
             differ += (memcmp(&t, &t_ref, sizeof t) != 0) ? 1U : 0U;
         }
     }
-    printf("     kernel sums: unrolled vs reference loop differ in %u of 6000 (%u near the data)\n", differ, near);
+    printf("     kernel sums: the map's loop vs the reference loop differ in %u of 6000 (%u near the data)\n", differ, near);
     TH_CHECK(differ == 0U);
     TH_CHECK(near > 1000U); /* both branches of the t_min contract exercised */
     TH_CHECK(near < 5000U);
@@ -427,7 +427,7 @@ void suite_lssvm(void)
     th_run("lssvm: float path matches the host double on the generated vectors", test_float_vectors);
     th_run("lssvm: fixed path within the stated bound on the generated vectors", test_fixed_vectors);
     th_run("lssvm: fixed path on random inputs inside and far outside the envelope", test_fixed_random);
-    th_run("lssvm: unrolled kernel sums equal the reference loop to the bit", test_kernel_sum_ref);
+    th_run("lssvm: the map's kernel sums equal the reference loop to the bit", test_kernel_sum_ref);
     th_run("lssvm: analytic and fixed-point Jacobians", test_jacobians);
     th_run("lssvm: API errors and NaN inputs", test_api);
     th_run("lssvm: fixed-point table ranges", test_q_ranges);

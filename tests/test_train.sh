@@ -289,7 +289,7 @@ check "--json: the report as JSON, agreeing with stdout" json_report
 provenance() { # the emitted model states its settings, length scales and weight ratio
     mkdir -p "$tmp/pv"
     "$TRAIN" --data "$tmp/d.csv" --max-sv 16 --budget 20 --refine 0 --quiet --emit "$tmp/pv" >/dev/null 2>&1 || return 1
-    grep -q 'Settings: tire-train --max-sv 16 --cv kfold:5 --seed 1 --linear on --nu 0.01 --output-weights 1,1,1 --bound-limit 7,7,1' "$tmp/pv/tire_lssvm_model.c" &&
+    grep -q 'Settings: tire-train --max-sv 16 --cv kfold:5 --seed 1 --linear on --warp on --nu 0.01 --output-weights 1,1,1 --bound-limit 7,7,1' "$tmp/pv/tire_lssvm_model.c" &&
         grep -qE '^ \*   dx_m [0-9.e+-]+ dz_m .* p_kpa [0-9.e+-]+$' "$tmp/pv/tire_lssvm_model.c" &&
         grep -qE 'max \|alpha\| / max \|y\| = [0-9.e+-]+, [0-9.e+-]+, [0-9.e+-]+$' "$tmp/pv/tire_lssvm_model.c" &&
         grep -qE 'gamma \(F_Ax, F_Az, M_A\) [0-9.e+-]+, [0-9.e+-]+, [0-9.e+-]+;' "$tmp/pv/tire_lssvm_model.c"

@@ -32,10 +32,10 @@ fi
 # 1 ms step misses the vertical force's sharper peaks after the 10 ms load
 # frames (docs/design.md "Transients"); the slip changes now meet the bound.
 cat >"$tmp/pinned.txt" <<'EOF'
-load_osc_15hz lssvm - 343.9 -
-load_osc_15hz lssvm-q - 343.9 -
-load_ramps lssvm - 397.3 -
-load_ramps lssvm-q - 397.3 -
+load_osc_15hz lssvm - 344.5 -
+load_osc_15hz lssvm-q - 344.6 -
+load_ramps lssvm - 395.8 -
+load_ramps lssvm-q - 395.8 -
 EOF
 awk -F, -v out="$tmp/verdicts.txt" '
     FILENAME ~ /before/ { if ($1 !~ /^#/ && $3 == "1") { b[$1 "," $2] = $4 " " $5 " " $6 } next }

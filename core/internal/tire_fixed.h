@@ -154,7 +154,8 @@ uint32_t tire_q_exp_neg(uint32_t t_q24);
 
 /* log2 of x 2^-frac for x > 0 and frac <= 31, in Q26: the leading bit's
  * position and a 258-entry table of log2(1 + i/256) with quadratic
- * interpolation. Within 2.6e-8 for x from 2^-30 to 2; 0 gives INT32_MIN. */
+ * interpolation. Within 2.6e-8 for x from 2^-30 to 2, and beyond (the
+ * exponent is exact, the error is the mantissa's); 0 gives INT32_MIN. */
 int32_t tire_q_log2(uint32_t x, uint32_t frac);
 
 /* x^n in Q30 for x in [0, 1] (Q30, larger x taken as 1) and n in (0, 2)

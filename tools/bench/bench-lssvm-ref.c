@@ -45,7 +45,7 @@ void lssvm_ref_eval(const tire_lssvm_t *model, const double x[TIRE_LSSVM_IN], do
             }
         }
     }
-    /* d/dx_i exp(-|u - u_j|^2) = -2 (u_i - u_ji) gain_i exp(-|u - u_j|^2), plus l_oi gain_i */
+    /* d/dx_i exp(-|u - u_j|^2) = -2 (u_i - u_ji) du_i/dx_i exp(-|u - u_j|^2), plus l_oi du_i/dx_i */
     for (size_t o = 0; o < TIRE_LSSVM_OUT; o++) {
         for (size_t i = 0; i < TIRE_LSSVM_IN; i++) {
             jac[o][i] = du[i] * ((double)model->lin[o][i] - (2.0 * sum[o][i]));

@@ -52,6 +52,8 @@ static const char help[] =
     "                     drive_torque_Nm (empty torque = not available); '-' reads stdin\n"
     "  --until-s T        keep stepping after the last row up to time T\n"
     "  --with-link        append link_dx_m,link_dz_m,link_dtheta_rad (ring minus rim) to each row\n"
+    "  --stagger          stagger the wheels' Jacobian refreshes as a 4-wheel node does (wheel w\n"
+    "                     of 4; with --refresh-ms 8 the firmware's schedule)\n"
     "  --input-hold-ms T  ramp each changed input in over T ms, 0 .. 1000 (the bus's input cycle;\n"
     "                     default 0: inputs used as they arrive)\n"
     "\n"
@@ -70,6 +72,7 @@ typedef struct {
     const char *model;
     double tick_ms;
     double refresh_ms;
+    bool stagger; /* run: the wheels' refreshes staggered as a node's */
     double input_hold_ms;
     const char *load;
     const char *slip;
@@ -153,7 +156,7 @@ enum { CMD_SWEEP = 1, CMD_RUN = 2, CMD_REFERENCE = 4 };
 
 enum {
     OPT_SOIL, OPT_SOIL_SET, OPT_MODEL, OPT_TICK_MS, OPT_REFRESH_MS, OPT_INPUT_HOLD_MS, OPT_LOAD, OPT_SLIP, OPT_SPEED,
-    OPT_PRESSURE, OPT_SETTLE_S, OPT_SCENARIO, OPT_UNTIL_S, OPT_WITH_LINK, OPT_OUT, OPT_COUNT
+    OPT_PRESSURE, OPT_SETTLE_S, OPT_SCENARIO, OPT_UNTIL_S, OPT_WITH_LINK, OPT_STAGGER, OPT_OUT, OPT_COUNT
 };
 static const cli_option_t options[OPT_COUNT] = {
     [OPT_SOIL] = {"soil", true},         [OPT_SOIL_SET] = {"soil-set", true},
@@ -163,6 +166,7 @@ static const cli_option_t options[OPT_COUNT] = {
     [OPT_SPEED] = {"speed", true},       [OPT_PRESSURE] = {"pressure", true},
     [OPT_SETTLE_S] = {"settle-s", true}, [OPT_SCENARIO] = {"scenario", true},
     [OPT_UNTIL_S] = {"until-s", true},   [OPT_WITH_LINK] = {"with-link", false},
+    [OPT_STAGGER] = {"stagger", false},
     [OPT_OUT] = {"out", true},
 };
 static const unsigned option_commands[OPT_COUNT] = {
@@ -171,6 +175,7 @@ static const unsigned option_commands[OPT_COUNT] = {
     [OPT_LOAD] = CMD_SWEEP,               [OPT_SLIP] = CMD_SWEEP,               [OPT_SPEED] = CMD_SWEEP,
     [OPT_PRESSURE] = CMD_SWEEP,           [OPT_SETTLE_S] = CMD_SWEEP,           [OPT_SCENARIO] = CMD_RUN,
     [OPT_UNTIL_S] = CMD_RUN,              [OPT_WITH_LINK] = CMD_RUN,            [OPT_OUT] = CMD_REFERENCE,
+    [OPT_STAGGER] = CMD_RUN,
 };
 static const cli_program_t program = {"tire-sim", help, options, OPT_COUNT, model_provenance, false};
 
@@ -252,6 +257,7 @@ static void apply(int k, const char *val, sim_options_t *o, const char **overrid
     case OPT_SCENARIO: o->scenario = val; break;
     case OPT_UNTIL_S: o->until_s = cli_option_number("tire-sim", opt, val, 0.0, SCENARIO_T_MAX_S); break;
     case OPT_WITH_LINK: o->with_link = true; break;
+    case OPT_STAGGER: o->stagger = true; break;
     default: o->out = val; break;
     }
 }
@@ -401,6 +407,10 @@ static int cmd_run(const sim_options_t *o)
     tire_input_t current[SIM_WHEELS_MAX];
     bool active[SIM_WHEELS_MAX] = {false, false, false, false};
     for (unsigned w = 0; w < SIM_WHEELS_MAX; w++) {
+        if (o->stagger) { /* as core/tire_node.c does for its wheels */
+            config.stagger_index = (uint8_t)w;
+            config.stagger_count = (uint8_t)SIM_WHEELS_MAX;
+        }
         (void)tire_init(&models[w], &config);
     }
     printf("t_s,wheel,drawbar_pull_N,vertical_force_N,torque_Nm,motion_resistance_N,"

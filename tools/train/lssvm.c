@@ -588,6 +588,7 @@ static void prototype_weights(const basis_t *b, const double *theta, double *bet
  * rows (retraining); leave-one-out: only the full Gram (hat diagonal). */
 typedef struct {
     const lssvm_data_t *d;
+    const lssvm_hyper_t *h;
     basis_t b;
     size_t folds;
     bool loo;
@@ -597,7 +598,7 @@ typedef struct {
     double *all_r;  /* p x 3 */
     double *work;   /* p x p */
     double *theta;  /* p x 3 */
-    double *beta;   /* m x 3 */
+    double *beta;   /* LSSVM_COEF_ROWS(m) x 3 */
     double *w;      /* p */
 } fixed_cv_t;
 
@@ -619,6 +620,7 @@ static bool fixed_cv_setup(const lssvm_data_t *d, const double *centers, size_t 
 {
     memset(c, 0, sizeof *c);
     c->d = d;
+    c->h = h;
     c->folds = cv->folds;
     c->loo = (cv->folds == d->n);
     if (!basis_build(d, centers, m, h, &c->b)) {
@@ -741,6 +743,9 @@ static bool fixed_cv_at(fixed_cv_t *c, const double gamma[LSSVM_OUT], double mse
                 weights->l1[o] += v;
                 weights->max[o] = fmax(weights->max[o], v);
             }
+            for (size_t i = 0; i < LSSVM_IN; i++) {
+                weights->lin[o][i] = c->beta[((c->b.m + i) * LSSVM_OUT) + o];
+            }
         }
     }
     return true;
@@ -773,9 +778,7 @@ typedef struct {
  * CV curve is flat, as for an output the data pin down at any penalty, the
  * lowest value is rounding noise, and taking it ran gamma into the top of
  * the box (1e7 on F_Ax of the default data) with larger weights. */
-
 #define TUNE_FLAT 1e-3
-
 
 /* The point of pts[0..n) best for output o: among those that keep the
  * limit, the smallest gamma whose CV MSE is within TUNE_FLAT of their
@@ -821,7 +824,7 @@ static bool tune_eval(fixed_cv_t *c, double lg, lssvm_violation_fn viol, void *v
     }
     t->log_gamma = lg;
     for (size_t o = 0; o < LSSVM_OUT; o++) {
-        t->violation[o] = (viol != NULL) ? viol(vctx, o, w.l1[o], w.max[o]) : 0.0;
+        t->violation[o] = (viol != NULL) ? viol(vctx, c->h, o, &w) : 0.0;
     }
     (*n)++;
     return true;
@@ -916,6 +919,9 @@ double lssvm_cv_mse(const lssvm_data_t *d, const double *centers, size_t m, cons
     for (size_t o = 0; weights != NULL && o < LSSVM_OUT; o++) {
         weights->l1[o] = (double)INFINITY;
         weights->max[o] = (double)INFINITY;
+        for (size_t i = 0; i < LSSVM_IN; i++) {
+            weights->lin[o][i] = 0.0; /* the dense model has no linear term */
+        }
     }
     double w[LSSVM_IN];
     kernel_weights(h, w);

@@ -70,6 +70,7 @@ typedef struct {
 typedef struct {
     double l1[LSSVM_OUT];
     double max[LSSVM_OUT];
+    double lin[LSSVM_OUT][LSSVM_IN]; /* the linear weights (zero without them) */
 } lssvm_weights_t;
 
 /* Mean over folds of the per-fold validation MSE on scaled outputs (paper eq.
@@ -82,13 +83,14 @@ double lssvm_cv_mse(const lssvm_data_t *d, const double *centers, size_t m, cons
                     const lssvm_cv_t *cv, lssvm_weights_t *weights);
 
 /* How far a fit's weights (of one output) break a limit: <= 1 keeps it. */
-typedef double (*lssvm_violation_fn)(void *context, size_t output, double weight_l1, double weight_max);
+typedef double (*lssvm_violation_fn)(void *context, const lssvm_hyper_t *h, size_t output, const lssvm_weights_t *w);
 
 /* Fixed-size only: the kernel of h (sigma, nu) with gamma chosen per output,
  * on the factorised Grams of one basis: a grid of whole decades over
  * [10^log_lo, 10^log_hi], then steps of 1/2 and 1/4 decade around each
- * output's best. Best: the lowest CV MSE among the gammas whose full fit
- * keeps violation <= 1 (viol NULL: all), else the least violation. Sets
+ * output's best. Best: among the gammas whose full fit keeps violation <= 1
+ * (viol NULL: all), the smallest within 0.1 % of their lowest CV MSE; else
+ * the least violation. Sets
  * h->gamma, *violation (the worst over the outputs) and returns the mean CV
  * MSE over the outputs (INFINITY when a factorisation fails). beta
  * (LSSVM_COEF_ROWS(m) x 3, may be NULL) receives the coefficients of the full

@@ -49,6 +49,7 @@ typedef struct {
     size_t probes;
     double in_sd[LSSVM_IN];     /* input units per unit of the fitness data's input (at z = 0) */
     double warp[LSSVM_IN];      /* the inputs' warp scales (scaling_t) */
+    const scaling_t *scaling;   /* the data's, for the stated bound */
     double limit[LSSVM_OUT];    /* the stated fixed-point bound allowed per output, output units; 0: none */
     double out_scale[LSSVM_OUT]; /* output units per unit of the fitness data's output */
 } fitness_ctx_t;
@@ -74,7 +75,7 @@ typedef struct {
  * a = WARP_SCALE: linear within +-a, logarithmic beyond, so that one length
  * scale can resolve the damping's saturation near zero rate and still reach
  * the transients. Measured on three fresh generator seeds, held-out F_Az
- * NRMSE 2.3-5.7 % without, below 2 % with (benchmarks.md "Input warp"). */
+ * NRMSE 2.3-5.7 % without, 1.3-2.1 % with (docs/training.md, the model). */
 #define WARP_TAIL 6.0
 #define WARP_SCALE 1.0
 
@@ -143,13 +144,21 @@ static void position_of(const lssvm_hyper_t *h, double *pos)
 
 /* The ratio of an output's stated fixed-point bound to its limit for the
  * weight magnitudes of the fitness data (<= 1: kept; 0 without a limit). */
-static double bound_violation(void *context, size_t o, double l1, double max)
+static double bound_violation(void *context, const lssvm_hyper_t *h, size_t o, const lssvm_weights_t *w)
 {
     const fitness_ctx_t *c = context;
     if (!(c->limit[o] > 0.0 && c->out_scale[o] > 0.0)) {
         return 0.0;
     }
-    return train_fixed_bound(c->out_scale[o] * l1, c->out_scale[o] * max, c->m) / c->limit[o];
+    double lin_u[LSSVM_IN]; /* output units per kernel unit, as the tables will hold them */
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        lin_u[i] = c->out_scale[o] * w->lin[o][i] * h->sigma[i] * sqrt(2.0);
+    }
+    int lin_frac = 0;
+    const double bound = train_fixed_bound(c->out_scale[o] * w->l1[o], c->out_scale[o] * w->max[o], c->m,
+                                           train_kernel_eps(c->scaling, h->sigma)) +
+                         train_linear_bound(c->scaling, h->sigma, lin_u, &lin_frac);
+    return bound / c->limit[o];
 }
 
 /* How far the fitted map's own stiffness and damping fall below zero on the
@@ -195,7 +204,7 @@ static double evaluate(fitness_ctx_t *c, const double *pos, lssvm_hyper_t *h, do
     const double mse = lssvm_cv_mse(&c->data, c->centers, c->m, h, &c->cv, c->limited ? &w : NULL);
     *violation = 0.0;
     for (size_t o = 0; c->limited && o < LSSVM_OUT; o++) {
-        *violation = fmax(*violation, bound_violation(c, o, w.l1[o], w.max[o]));
+        *violation = fmax(*violation, bound_violation(c, h, o, &w));
     }
     return mse;
 }
@@ -550,6 +559,7 @@ static bool setup_fitness(const train_options_t *opt, run_t *r)
         ctx->in_sd[i] = r->sc.sd[i];
         ctx->warp[i] = r->sc.warp[i];
     }
+    ctx->scaling = &r->sc;
     if (ctx->tune) {
         r->probe = malloc(n * sizeof *r->probe);
         if (r->probe == NULL) {
@@ -598,7 +608,7 @@ static bool optimise(const train_options_t *opt, run_t *r)
         lssvm_weights_t w;
         r->sr.fitness = lssvm_cv_mse(&ctx->data, ctx->centers, ctx->m, &r->hyper, &ctx->cv, ctx->limited ? &w : NULL);
         for (size_t o = 0; ctx->limited && o < LSSVM_OUT; o++) {
-            r->violation = fmax(r->violation, bound_violation(ctx, o, w.l1[o], w.max[o]));
+            r->violation = fmax(r->violation, bound_violation(ctx, &r->hyper, o, &w));
         }
         r->sr.evaluations = 1;
         r->sr.evaluations_to_best = 1;

@@ -17,12 +17,14 @@
 
 #define VECTOR_COUNT 48U
 /* Kernel error bound of the integer path, in units of K (docs/training.md
- * "Fixed point"): table interpolation 9.2e-7 + Q20 rounding of u 1.14e-6
- * (2 sqrt(7) 2^-21 max(s e^-s^2): the prototypes sit on the Q20 grid, so
- * only u is rounded) + the warped inputs' asinh (within 2^-20, times a gain
- * below 1/2: 2 sqrt(3) 2^-21 max(s e^-s^2) = 7.1e-7) + skipped kernels
- * (< 2^-31) and shifts < 4e-7. */
-#define FIXED_KERNEL_EPS 3.2e-6
+ * "Fixed point: the stated bound"): the 2^-f table's interpolation 9.2e-7,
+ * skipped kernels (< 2^-31) and shifts < 4e-7, and the error of u
+ * (train_kernel_eps: |dK| <= 2 max(s e^-s^2) |du| = 0.858 |du|). */
+#define KERNEL_TABLE_EPS 9.2e-7
+#define KERNEL_REST_EPS 4e-7
+#define MAX_S_EXP_S2 0.4289 /* max over s of s e^-s^2, at s = 1/sqrt(2) */
+/* asinh_q20 within 1.5 Q20 LSB (measured), budgeted at 2 */
+#define ASINH_LSB 2.0
 
 /* Input Q fractional bits, as core/tire_lssvm.h. */
 static const int input_frac[LSSVM_IN] = {24, 24, 24, 20, 20, 20, 8};
@@ -98,53 +100,112 @@ int train_alpha_frac(double amax)
     return (af > 40) ? 40 : af;
 }
 
-double train_fixed_bound(double asum, double amax, size_t m)
+double train_fixed_bound(double asum, double amax, size_t m, double kernel_eps)
 {
     /* kernel error on every weight, the weights' rounding and the output's */
-    return (asum * FIXED_KERNEL_EPS) + ((double)(m + 1) * ldexp(1.0, -train_alpha_frac(amax))) + ldexp(1.0, -OUT_FRAC);
+    return (asum * kernel_eps) + ((double)(m + 1) * ldexp(1.0, -train_alpha_frac(amax))) + ldexp(1.0, -OUT_FRAC);
 }
 
-/* The largest |u| of input i over the envelope, kernel units. */
-static double input_span(const scaling_t *s, const tables_t *t, size_t i)
+void train_input_map(const scaling_t *s, const double sigma[LSSVM_IN], size_t i, double *gain, double *warp)
 {
-    const double d = fmax(fabs(s->lo[i] - s->mean[i]), fabs(s->hi[i] - s->mean[i]));
-    return (t->warp[i] > 0.0) ? (t->gain[i] * asinh(t->warp[i] * d)) : (t->gain[i] * d);
+    const double ks = sigma[i] * sqrt(2.0); /* z / (sigma_i sqrt 2) = kernel units */
+    /* warped: u = a asinh(d / (sd a)) / ks = gain asinh(warp d) */
+    *warp = (s->warp[i] > 0.0) ? (1.0 / (s->sd[i] * s->warp[i])) : 0.0;
+    *gain = (s->warp[i] > 0.0) ? (s->warp[i] / ks) : (1.0 / (s->sd[i] * ks));
 }
 
-/* du / dx of input i at its centre, its largest (kernel units per input unit). */
+/* The largest |d| of input i over the envelope, d the input less its mean. */
+static double input_reach(const scaling_t *s, size_t i)
+{
+    return fmax(fabs(s->lo[i] - s->mean[i]), fabs(s->hi[i] - s->mean[i]));
+}
+
+/* The largest |u| of input i over the envelope (kernel units), and du/dx at
+ * the centre, its largest (kernel units per input unit). */
+static void input_span_slope(double gain, double warp, double reach, double *umax, double *slope)
+{
+    *umax = (warp > 0.0) ? (gain * asinh(warp * reach)) : (gain * reach);
+    *slope = (warp > 0.0) ? (gain * warp) : gain;
+}
+
+/* The error of u_q against the double u of the unrounded input: its Q20
+ * rounding, the gain mantissa's 2^-23 of |u|, the input's and the offset's
+ * half LSB times the slope, and for a warped input the asinh (ASINH_LSB Q20
+ * LSB times the gain) and the warp mantissa's 2^-23 of |s|. */
+static double input_error(double gain, double warp, double reach, size_t i)
+{
+    double umax = 0.0;
+    double slope = 0.0;
+    input_span_slope(gain, warp, reach, &umax, &slope);
+    double e = ldexp(1.0, -(U_FRAC + 1)) + (umax * ldexp(1.0, -23)) + (slope * ldexp(1.0, -input_frac[i]));
+    if (warp > 0.0) {
+        e += gain * ((ASINH_LSB * ldexp(1.0, -U_FRAC)) + (warp * reach * ldexp(1.0, -23)));
+    }
+    return e;
+}
+
+double train_kernel_eps(const scaling_t *s, const double sigma[LSSVM_IN])
+{
+    double e2 = 0.0; /* the prototypes sit on the Q20 grid: only u is off */
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        double gain = 0.0;
+        double warp = 0.0;
+        train_input_map(s, sigma, i, &gain, &warp);
+        const double e = input_error(gain, warp, input_reach(s, i), i);
+        e2 += e * e;
+    }
+    return KERNEL_TABLE_EPS + KERNEL_REST_EPS + (2.0 * MAX_S_EXP_S2 * sqrt(e2));
+}
+
+double train_linear_bound(const scaling_t *s, const double sigma[LSSVM_IN], const double lin_u[LSSVM_IN], int *lin_frac)
+{
+    double lmax = 0.0;
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        lmax = fmax(lmax, fabs(lin_u[i]));
+    }
+    const int lf = (lmax > 0.0) ? (int)floor(log2((ldexp(1.0, 23) - 1.0) / lmax)) : 40;
+    *lin_frac = (lf > 40) ? 40 : lf;
+    double bound = ldexp(1.0, -(OUT_FRAC + 1)); /* the final shift */
+    for (size_t i = 0; i < LSSVM_IN; i++) {
+        double gain = 0.0;
+        double warp = 0.0;
+        double umax = 0.0;
+        double slope = 0.0;
+        train_input_map(s, sigma, i, &gain, &warp);
+        input_span_slope(gain, warp, input_reach(s, i), &umax, &slope);
+        bound += (umax * ldexp(1.0, -(*lin_frac + 1))) + (fabs(lin_u[i]) * input_error(gain, warp, input_reach(s, i), i));
+    }
+    return bound;
+}
+
+/* du / dx of input i at its centre (the tables' gain and warp). */
 static double input_slope(const tables_t *t, size_t i)
 {
     return (t->warp[i] > 0.0) ? (t->gain[i] * t->warp[i]) : t->gain[i];
 }
 
-/* The linear term's integer tables of output o (core/tire_lssvm.c adds
- * (sum_i u_q lin_q) >> (20 + lin_frac - 15) to the output): lin_q below 2^23,
- * its Jacobian lin gain in Q20.11; returns its share of the stated bound,
- * the rounding of each weight (half an LSB times |u|) and of u (2^-21, the
- * gain mantissa's 2^-23 of |u|, half an input LSB times the gain) times
- * |lin|, and the final shift's half LSB. */
-static double build_linear_q(const scaling_t *s, tables_t *t, size_t o)
+/* The largest |u| of input i over the envelope (the tables' gain and warp). */
+static double input_span(const scaling_t *s, const tables_t *t, size_t i)
 {
-    double lmax = 0.0;
+    double umax = 0.0;
+    double slope = 0.0;
+    input_span_slope(t->gain[i], t->warp[i], input_reach(s, i), &umax, &slope);
+    return umax;
+}
+
+/* The linear term's integer tables of output o (core/tire_lssvm.c adds
+ * (sum_i u_q lin_q) >> (20 + lin_frac - 15) to the output): lin_q below
+ * 2^23, its Jacobian lin du/dx in Q20.11 (false when that does not fit). */
+static bool build_linear_q(tables_t *t, size_t o)
+{
+    bool ok = true;
     for (size_t i = 0; i < LSSVM_IN; i++) {
-        lmax = fmax(lmax, fabs(t->lin[o][i]));
-    }
-    const int lf = (lmax > 0.0) ? (int)floor(log2((ldexp(1.0, 23) - 1.0) / lmax)) : 40;
-    t->lin_frac[o] = (lf > 40) ? 40 : lf;
-    double bound = ldexp(1.0, -(OUT_FRAC + 1));
-    for (size_t i = 0; i < LSSVM_IN; i++) {
-        const double umax = input_span(s, t, i);
-        const double slope = input_slope(t, i);
-        /* a warped input: its asinh to 2^-21 (and 2^-21 of the log2 table) first */
-        const double ew = (t->warp[i] > 0.0) ? (t->gain[i] * ldexp(1.0, -20)) : 0.0;
-        const double eu = ldexp(1.0, -(U_FRAC + 1)) + (umax * ldexp(1.0, -23)) + (slope * ldexp(1.0, -(input_frac[i] + 1))) + ew;
+        const double j = ldexp(t->lin[o][i] * input_slope(t, i), JAC_FRAC);
         t->lin_q[o][i] = (int32_t)llround(ldexp(t->lin[o][i], t->lin_frac[o]));
-        t->lin_jac_q[o][i] = fits_i32(ldexp(t->lin[o][i] * slope, JAC_FRAC))
-                                 ? (int32_t)llround(ldexp(t->lin[o][i] * slope, JAC_FRAC))
-                                 : 0;
-        bound += (umax * ldexp(1.0, -(t->lin_frac[o] + 1))) + (fabs(t->lin[o][i]) * eu);
+        ok = ok && fits_i32(j);
+        t->lin_jac_q[o][i] = fits_i32(j) ? (int32_t)llround(j) : 0;
     }
-    return bound;
+    return ok;
 }
 
 /* The integer tables of core/tire_lssvm.h from the float ones; false with a
@@ -215,16 +276,15 @@ static bool build_fixed(const scaling_t *s, tables_t *t, char *err, size_t err_s
                 return false;
             }
         }
-        t->bound[o] = train_fixed_bound(asum, amax, m) + build_linear_q(s, t, o);
+        t->bound[o] = train_fixed_bound(asum, amax, m, t->kernel_eps) +
+                      train_linear_bound(s, t->sigma, t->lin[o], &t->lin_frac[o]);
         if (t->lin_frac[o] < LIN_FRAC_MIN) {
             snprintf(err, err_size, "output %zu: its linear term does not fit the fixed-point format", o);
             return false;
         }
-        for (size_t i = 0; i < LSSVM_IN; i++) {
-            if (!fits_i32(ldexp(t->lin[o][i] * t->gain[i], JAC_FRAC))) {
-                snprintf(err, err_size, "the linear slope of output %zu on input %zu is beyond Q20.11", o, i);
-                return false;
-            }
+        if (!build_linear_q(t, o)) {
+            snprintf(err, err_size, "a linear slope of output %zu is beyond Q20.11", o);
+            return false;
         }
         /* fallback link k_o q_o + c_o r_o (Table 1): q in Q24, r in Q20, F in Q15 */
         for (size_t k = 0; k < 2; k++) {
@@ -259,9 +319,8 @@ bool train_build_tables(const scaling_t *s, const double *sv_z, size_t m, const 
     for (size_t i = 0; i < LSSVM_IN; i++) {
         ks[i] = sigma[i] * sqrt(2.0);
         t->offset[i] = s->mean[i];
-        /* warped: u = a asinh(d / (sd a)) / ks = gain asinh(warp d) */
-        t->warp[i] = (s->warp[i] > 0.0) ? (1.0 / (s->sd[i] * s->warp[i])) : 0.0;
-        t->gain[i] = (s->warp[i] > 0.0) ? (s->warp[i] / ks[i]) : (1.0 / (s->sd[i] * ks[i]));
+        t->sigma[i] = sigma[i];
+        train_input_map(s, sigma, i, &t->gain[i], &t->warp[i]);
         t->lo[i] = s->lo[i];
         t->hi[i] = s->hi[i];
     }
@@ -286,6 +345,7 @@ bool train_build_tables(const scaling_t *s, const double *sv_z, size_t m, const 
         t->fallback[o][1] = (double)tire_link_table1.damping[o];
     }
     t->far_t = far_t;
+    t->kernel_eps = train_kernel_eps(s, sigma);
     t->fixed_ok = build_fixed(s, t, t->fixed_error, sizeof t->fixed_error);
     if (!t->fixed_ok) {
         for (size_t o = 0; o < LSSVM_OUT; o++) {

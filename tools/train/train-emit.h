@@ -43,6 +43,8 @@ typedef struct {
     double offset[LSSVM_IN];
     double gain[LSSVM_IN];
     double warp[LSSVM_IN];  /* per input unit; 0: no warp */
+    double sigma[LSSVM_IN]; /* the length scales they came from */
+    double kernel_eps;      /* train_kernel_eps */
     double lo[LSSVM_IN];
     double hi[LSSVM_IN];
     /* fixed */
@@ -100,8 +102,18 @@ void train_free_tables(tables_t *t);
 int train_alpha_frac(double amax);
 /* The stated bound of |fixed - double| of an output (its units) for m
  * support vectors whose weights sum to asum in magnitude, the largest amax,
- * without the linear term's share (train_build_tables adds it). */
-double train_fixed_bound(double asum, double amax, size_t m);
+ * with a kernel error of kernel_eps per unit weight, without the linear
+ * term's share (train_linear_bound). */
+double train_fixed_bound(double asum, double amax, size_t m, double kernel_eps);
+/* Input i's map for these length scales: u = gain d, or gain asinh(warp d)
+ * (warp > 0), d the input less its mean. */
+void train_input_map(const scaling_t *s, const double sigma[LSSVM_IN], size_t i, double *gain, double *warp);
+/* The integer path's kernel error per unit weight for these length scales:
+ * the table's, and that of its inputs in kernel units (docs/training.md). */
+double train_kernel_eps(const scaling_t *s, const double sigma[LSSVM_IN]);
+/* The linear term's share of an output's stated bound for its weights lin_u
+ * (output units per kernel unit), and its fixed-point format *lin_frac. */
+double train_linear_bound(const scaling_t *s, const double sigma[LSSVM_IN], const double lin_u[LSSVM_IN], int *lin_frac);
 /* A core model over the tables (the trainer links the double core). */
 void train_core_view(const tables_t *t, const provenance_t *p, tire_lssvm_t *c);
 /* The geometric mean of v[0..n): tire_lssvm_t's gamma and sigma, one number

@@ -326,7 +326,7 @@ bool report_json(const train_options_t *opt, const report_t *rep)
             rep->tables->m, rep->folds);
     fprintf(f, "  \"optimizer\": \"%s\",\n  \"evaluations\": %zu,\n  \"evaluations_to_best\": %zu,\n",
             opt->fixed ? "none" : swarm_kind_name(opt->kinds[rep->best_kind]), r->evaluations, r->evaluations_to_best);
-    fprintf(f, "  \"cv_mse\": %.9g,\n  \"gamma\": ", r->fitness);
+    fprintf(f, "  \"cv_mse\": %.17g,\n  \"gamma\": ", r->fitness);
     json_array(f, rep->hyper.gamma, LSSVM_OUT);
     fprintf(f, ",\n  \"nu\": %.9g,\n  \"sigma\": {", rep->hyper.nu);
     for (size_t i = 0; i < LSSVM_IN; i++) {
@@ -338,7 +338,7 @@ bool report_json(const train_options_t *opt, const report_t *rep)
     }
     fprintf(f, "],\n  \"compared\": [");
     for (size_t k = 0; !opt->fixed && k < opt->kind_count; k++) {
-        fprintf(f, "%s{\"optimizer\": \"%s\", \"cv_mse\": %.9g, \"evaluations_to_best\": %zu}", k ? ", " : "",
+        fprintf(f, "%s{\"optimizer\": \"%s\", \"cv_mse\": %.17g, \"evaluations_to_best\": %zu}", k ? ", " : "",
                 swarm_kind_name(opt->kinds[k]), rep->kind_result[k].fitness, rep->kind_result[k].evaluations_to_best);
     }
     fprintf(f, "],\n  \"search_seconds\": %.4f,\n  \"run_seconds\": %.4f,\n", rep->search_seconds, rep->run_seconds);
