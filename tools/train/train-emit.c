@@ -408,6 +408,37 @@ static void print_vec_i(FILE *f, const int32_t *v, size_t n)
 }
 
 
+/* {row 0}, {row 1}, {row 2}: a 3 x cols table of the struct, row by row. */
+static void print_rows_r(FILE *f, const double *m, size_t cols)
+{
+    fprintf(f, "{");
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        fprintf(f, "%s", o ? ", " : "");
+        print_vec_r(f, &m[o * cols], cols);
+    }
+    fprintf(f, "}");
+}
+
+static void print_rows_i(FILE *f, const int32_t *m, size_t cols)
+{
+    fprintf(f, "{");
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        fprintf(f, "%s", o ? ", " : "");
+        print_vec_i(f, &m[o * cols], cols);
+    }
+    fprintf(f, "}");
+}
+
+/* {a, b, ...} of small unsigned shifts. */
+static void print_shifts(FILE *f, const int *v, size_t n)
+{
+    fprintf(f, "{");
+    for (size_t i = 0; i < n; i++) {
+        fprintf(f, "%s%dU", i ? ", " : "", v[i]);
+    }
+    fprintf(f, "}");
+}
+
 static void print_provenance(FILE *f, const provenance_t *p)
 {
     fprintf(f,
@@ -522,75 +553,47 @@ static bool emit_model(const char *dir, const tables_t *t, const provenance_t *p
     print_vec_r(f, t->lo, LSSVM_IN);
     fprintf(f, ",\n    ");
     print_vec_r(f, t->hi, LSSVM_IN);
-    fprintf(f, ",\n    {");
-    for (size_t o = 0; o < LSSVM_OUT; o++) {
-        fprintf(f, "%s", o ? ", " : "");
-        print_vec_r(f, t->fallback[o], 2);
-    }
-    fprintf(f, "},\n    TIRE_R(%.17g),\n    {", t->far_t);
-    for (size_t o = 0; o < LSSVM_OUT; o++) {
-        fprintf(f, "%s", o ? ",\n     " : "");
-        print_vec_r(f, t->lin[o], LSSVM_IN);
-    }
-    fprintf(f, "},\n    sv_q,\n    alpha_q,\n    {%d, %d, %d},\n    ", t->alpha_frac[0], t->alpha_frac[1],
+    fprintf(f, ",\n    ");
+    print_rows_r(f, &t->fallback[0][0], 2);
+    fprintf(f, ",\n    TIRE_R(%.17g),\n    ", t->far_t);
+    print_rows_r(f, &t->lin[0][0], LSSVM_IN);
+    fprintf(f, ",\n    sv_q,\n    alpha_q,\n    {%d, %d, %d},\n    ", t->alpha_frac[0], t->alpha_frac[1],
             t->alpha_frac[2]);
     print_vec_i(f, t->bias_q, LSSVM_OUT);
     fprintf(f, ",\n    ");
     print_vec_i(f, t->offset_q, LSSVM_IN);
     fprintf(f, ",\n    ");
     print_vec_i(f, t->gain_q, LSSVM_IN);
-    fprintf(f, ",\n    {");
-    for (size_t i = 0; i < LSSVM_IN; i++) {
-        fprintf(f, "%s%dU", i ? ", " : "", t->shift[i]);
-    }
-    fprintf(f, "},\n    ");
+    fprintf(f, ",\n    ");
+    print_shifts(f, t->shift, LSSVM_IN);
+    fprintf(f, ",\n    ");
     print_vec_i(f, t->warp_q, LSSVM_IN);
-    fprintf(f, ",\n    {");
-    for (size_t i = 0; i < LSSVM_IN; i++) {
-        fprintf(f, "%s%dU", i ? ", " : "", t->warp_shift[i]);
-    }
-    fprintf(f, "},\n    ");
+    fprintf(f, ",\n    ");
+    print_shifts(f, t->warp_shift, LSSVM_IN);
+    fprintf(f, ",\n    ");
     print_vec_i(f, t->lo_q, LSSVM_IN);
     fprintf(f, ",\n    ");
     print_vec_i(f, t->hi_q, LSSVM_IN);
+    fprintf(f, ",\n    ");
+    print_rows_i(f, &t->jac_mul[0][0], LSSVM_IN);
     fprintf(f, ",\n    {");
     for (size_t o = 0; o < LSSVM_OUT; o++) {
         fprintf(f, "%s", o ? ", " : "");
-        print_vec_i(f, t->jac_mul[o], LSSVM_IN);
+        print_shifts(f, t->jac_shift[o], LSSVM_IN);
     }
-    fprintf(f, "},\n    {");
-    for (size_t o = 0; o < LSSVM_OUT; o++) {
-        fprintf(f, "%s{", o ? ", " : "");
-        for (size_t i = 0; i < LSSVM_IN; i++) {
-            fprintf(f, "%s%dU", i ? ", " : "", t->jac_shift[o][i]);
-        }
-        fprintf(f, "}");
-    }
-    fprintf(f, "},\n    {");
+    fprintf(f, "},\n    ");
+    print_rows_i(f, &t->fallback_mul[0][0], 2);
+    fprintf(f, ",\n    {");
     for (size_t o = 0; o < LSSVM_OUT; o++) {
         fprintf(f, "%s", o ? ", " : "");
-        print_vec_i(f, t->fallback_mul[o], 2);
+        print_shifts(f, t->fallback_shift[o], 2);
     }
-    fprintf(f, "},\n    {");
-    for (size_t o = 0; o < LSSVM_OUT; o++) {
-        fprintf(f, "%s{%dU, %dU}", o ? ", " : "", t->fallback_shift[o][0], t->fallback_shift[o][1]);
-    }
-    fprintf(f, "},\n    {");
-    for (size_t o = 0; o < LSSVM_OUT; o++) {
-        fprintf(f, "%s", o ? ", " : "");
-        print_vec_i(f, t->fallback_jac_q[o], 2);
-    }
-    fprintf(f, "},\n    %lluULL,\n    {", t->far_t_q);
-    for (size_t o = 0; o < LSSVM_OUT; o++) {
-        fprintf(f, "%s", o ? ", " : "");
-        print_vec_i(f, t->lin_q[o], LSSVM_IN);
-    }
-    fprintf(f, "},\n    {%d, %d, %d},\n    {", t->lin_frac[0], t->lin_frac[1], t->lin_frac[2]);
-    for (size_t o = 0; o < LSSVM_OUT; o++) {
-        fprintf(f, "%s", o ? ", " : "");
-        print_vec_i(f, t->lin_jac_q[o], LSSVM_IN);
-    }
-    fprintf(f, "}");
+    fprintf(f, "},\n    ");
+    print_rows_i(f, &t->fallback_jac_q[0][0], 2);
+    fprintf(f, ",\n    %lluULL,\n    ", t->far_t_q);
+    print_rows_i(f, &t->lin_q[0][0], LSSVM_IN);
+    fprintf(f, ",\n    {%d, %d, %d},\n    ", t->lin_frac[0], t->lin_frac[1], t->lin_frac[2]);
+    print_rows_i(f, &t->lin_jac_q[0][0], LSSVM_IN);
     fprintf(f, ",\n    TIRE_R(%.17g),\n    TIRE_R(%.17g),\n    %zuU,\n    %zuU,\n    TIRE_R(%.17g),\n    ",
             train_geo_mean(p->hyper.gamma, LSSVM_OUT), train_geo_mean(p->hyper.sigma, LSSVM_IN), p->ds->n, p->folds,
             p->cv_mse);
