@@ -140,8 +140,8 @@ const char *tire_soil_name(tire_soil_id_t id);
 /* Checks a custom soil: TIRE_OK when every field is finite and in its range
  * (docs/design.md "Custom soil"), TIRE_ERR_CONFIG when one is not,
  * TIRE_ERR_ARGUMENT for NULL. k = k_c / b + k_phi must still come out
- * positive for the wheel (tire_init checks). Keeps no pointer. 133
- * instructions; stack 0 B. */
+ * positive for the wheel (tire_init checks). Keeps no pointer. 195
+ * instructions for a preset (one loop over a table of bounds); stack 48 B. */
 int8_t tire_soil_check(const tire_soil_t *soil);
 
 /* --------------------------------------------------------------- wheel --- */

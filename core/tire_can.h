@@ -147,8 +147,8 @@ int32_t tire_can_data_id(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t whe
 
 /* CRC8, SAE J1850 polynomial 0x1D, init 0xFF, final xor 0xFF (check value
  * 0x4B for "123456789"). A pure function: NULL data counts as no bytes.
- * Cost O(length): 565 instructions for the 9 bytes a frame's CRC covers;
- * stack 0 B. */
+ * Cost O(length): 145 instructions for the 9 bytes a frame's CRC covers;
+ * stack 4 B. */
 uint8_t tire_crc8(const uint8_t *data, size_t length);
 
 /* Packs physical values (one per signal; NaN/Inf as "error", a value marked
@@ -159,8 +159,8 @@ uint8_t tire_crc8(const uint8_t *data, size_t length);
  * may be NULL (all available; not reported). Returns TIRE_OK;
  * TIRE_ERR_ARGUMENT for NULL ids, values or data, or msg not below
  * TIRE_MSG_COUNT: data and *saturated are then not written. Keeps no
- * pointer. 921 instructions for TireForces (565 of them the CRC); stack
- * 80 B. */
+ * pointer. 429 instructions for TireForces (145 of them the CRC); stack
+ * 64 B. */
 int8_t tire_can_pack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, uint8_t counter, uint8_t page,
                      const tire_real_t *values, const bool *available, uint8_t data[TIRE_CAN_DLC], bool *saturated);
 
@@ -181,8 +181,8 @@ typedef struct {
  * TIRE_CAN_MAX_DELTA: *e2e resyncs, and the next frame in sequence after it
  * is accepted); TIRE_ERR_ARGUMENT for a NULL pointer or msg not below
  * TIRE_MSG_COUNT. values and states are written only on TIRE_OK, *e2e only
- * on TIRE_OK and TIRE_ERR_FRAME_COUNTER. Keeps no pointer. 846 instructions for TireForces (565 of them
- * the CRC); stack 56 B. */
+ * on TIRE_OK and TIRE_ERR_FRAME_COUNTER. Keeps no pointer. 393 instructions for TireForces (145 of them
+ * the CRC); stack 48 B. */
 int8_t tire_can_unpack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, const uint8_t *data, uint8_t dlc,
                        tire_e2e_rx_t *e2e, tire_real_t *values, tire_sig_state_t *states);
 

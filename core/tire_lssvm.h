@@ -121,8 +121,8 @@ tire_real_t tire_lssvm_kernel_sum_ref(const tire_lssvm_t *model, const tire_real
 /* Float evaluation, blended as above; jac (d y_o / d x_i, without the blend
  * weight's own slope) may be NULL. Returns TIRE_OK with y, *status and jac
  * written; TIRE_ERR_ARGUMENT for NULL model, x, y or status (nothing
- * written). Keeps no pointer. 8963 instructions with the Jacobian, 3410
- * without (docs/benchmarks.md "Cost per call"); stack 468 B. */
+ * written). Keeps no pointer. 9447 instructions with the Jacobian, 4043
+ * without (docs/benchmarks.md "Cost per call"); stack 484 B. */
 int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], tire_real_t y[TIRE_LSSVM_OUT],
                        tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status);
 
@@ -131,8 +131,8 @@ int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM
  * wraps. Returns TIRE_OK with y_q, *status and jac_q written;
  * TIRE_ERR_ARGUMENT for NULL model, x_q, y_q or status, or a model without
  * fixed-point tables (nothing written). Its tables must pass
- * tire_lssvm_q_check. Keeps no pointer. 22108 instructions with the
- * Jacobian, 14542 without; stack 620 B. */
+ * tire_lssvm_q_check. Keeps no pointer. 26797 instructions with the
+ * Jacobian, 17697 without; stack 644 B. */
 int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
                          int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status);
 

@@ -45,10 +45,10 @@ const char *tire_soil_name(tire_soil_id_t id)
     return ((uint32_t)id < (uint32_t)TIRE_SOIL_COUNT) ? soil_names[id] : NULL;
 }
 
-/* x is finite and inside [lo, hi]. */
 /* The fields tire_soil_check bounds. */
 #define SOIL_FIELDS 10U
 
+/* x is finite and inside [lo, hi]. */
 static bool in_range(tire_real_t x, tire_real_t lo, tire_real_t hi)
 {
     return tire_isfinite(x) && (x >= lo) && (x <= hi);
