@@ -322,7 +322,9 @@ typedef struct {
     uint32_t status;
 } map_input_t;
 
-static void prepare(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], map_input_t *in)
+/* slopes: also the warped inputs' slopes (du_dx, a division each), for a
+ * Jacobian; without, du_dx holds the gain. */
+static void prepare(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], bool slopes, map_input_t *in)
 {
     in->status = 0U;
     for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
@@ -339,7 +341,7 @@ static void prepare(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN
             const tire_real_t r = tire_sqrt(TIRE_R(1.0) + (s * s));
             const tire_real_t a = tire_log_normal(tire_fabs(s) + r); /* >= 1: positive, normal, finite */
             in->u[i] = model->in_gain[i] * ((s < TIRE_R(0.0)) ? -a : a);
-            in->du_dx[i] = (model->in_gain[i] * c) / r;
+            in->du_dx[i] = slopes ? ((model->in_gain[i] * c) / r) : model->in_gain[i];
         } else {
             in->u[i] = d * model->in_gain[i];
             in->du_dx[i] = model->in_gain[i];
@@ -415,7 +417,7 @@ int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM
     int8_t rc = TIRE_ERR_ARGUMENT;
     if ((model != NULL) && (x != NULL) && (y != NULL) && (status != NULL)) {
         map_input_t in;
-        prepare(model, x, &in);
+        prepare(model, x, jac != NULL, &in);
         tire_real_t sum[TIRE_LSSVM_OUT] = {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0)};
         if (jac == NULL) {
             (void)finish(model, x, &in, sum, tire_lssvm_kernel_sum(model, in.u, sum), y);
@@ -928,7 +930,7 @@ static int8_t link_lssvm_eval(const void *context, const tire_link_state_t *stat
         tire_real_t x[TIRE_LSSVM_IN];
         map_input_t in;
         link_input(state, x);
-        prepare(model, x, &in);
+        prepare(model, x, with_jacobian, &in);
         tire_real_t sum[TIRE_LSSVM_OUT] = {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0)};
         if (with_jacobian) {
             tire_real_t diag[DIAG_COUNT];
