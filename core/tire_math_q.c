@@ -123,6 +123,52 @@ int32_t tire_q_div(int32_t num, int32_t den, uint32_t frac, bool *sat)
     return tire_q_signed(m, negative, sat);
 }
 
+int32_t tire_q_shift64(int64_t v, uint32_t s, bool *sat)
+{
+    const bool negative = v < 0;
+    const uint64_t m = negative ? (0U - (uint64_t)v) : (uint64_t)v;
+    const uint64_t r = (s == 0U) ? m : ((m + ((uint64_t)1U << (s - 1U))) >> s);
+    const uint32_t low = (uint32_t)r;
+    return tire_q_signed((r > 0xFFFFFFFFU) ? 0xFFFFFFFFU : low, negative, sat);
+}
+
+tire_q_pf_t tire_q_pf_make(uint64_t v, int32_t e)
+{
+    tire_q_pf_t r = {0U, 0};
+    if (v != 0U) {
+        uint64_t x = v;
+        int32_t ex = e;
+        while (x > 0xFFFFFFFFU) {
+            x >>= 1U;
+            ex++;
+        }
+        while (x < 0x80000000U) {
+            x <<= 1U;
+            ex--;
+        }
+        r.m = (uint32_t)x;
+        r.e = ex;
+    }
+    return r;
+}
+
+tire_q_pf_t tire_q_pf_mul(tire_q_pf_t a, tire_q_pf_t b)
+{
+    return tire_q_pf_make(tire_q_umulhi_round(a.m, b.m), (a.e + b.e) + 32);
+}
+
+/* (a.m 2^31) / b.m is below 2^32. */
+tire_q_pf_t tire_q_pf_div(tire_q_pf_t a, tire_q_pf_t b)
+{
+    return tire_q_pf_make(tire_q_udiv((uint64_t)a.m << 31U, b.m), (a.e - b.e) - 31);
+}
+
+tire_q_gain_t tire_q_pf_gain(tire_q_pf_t p, int32_t in_frac, int32_t out_frac)
+{
+    const tire_q_gain_t g = {p.m, ((32 + p.e) + out_frac) - in_frac};
+    return g;
+}
+
 /* s (1 - s) / 2 in Q16 for s = fr 2^-16, fr < 2^16: the weight of the
  * second difference in quadratic (Newton forward) interpolation. */
 static uint32_t second_weight(uint32_t fr)

@@ -34,12 +34,6 @@ typedef struct {
     uint32_t status;
 } soil_eval_t;
 
-/* Regime bits: the structure of the Jacobian changes with them, so a change
- * refreshes the step matrix at once. */
-#define REGIME_CONTACT 1U     /* ring below the surface */
-#define REGIME_SATURATED 2U   /* slip clamped to +-1 */
-#define REGIME_SLOW 4U        /* ring circumference speed below the slip regularisation */
-#define REGIME_RIM_FREE 8U    /* rim spin integrated from the drive torque */
 
 static bool wheel_is_valid(const tire_wheel_t *w)
 {

@@ -53,47 +53,8 @@
 
 /* ------------------------------------------------------------ setup --- */
 
-/* A positive real m 2^e with m in [2^31, 2^32), or m = 0 for zero: the
- * setup's intermediate values span 2^-40 .. 2^60. Truncating arithmetic,
- * relative error below 2^-31 per operation. */
-typedef struct {
-    uint32_t m;
-    int32_t e;
-} pf_t;
-
-static pf_t pf_make(uint64_t v, int32_t e)
-{
-    pf_t r = {0U, 0};
-    if (v != 0U) {
-        uint64_t x = v;
-        int32_t ex = e;
-        while (x > 0xFFFFFFFFU) {
-            x >>= 1U;
-            ex++;
-        }
-        while (x < 0x80000000U) {
-            x <<= 1U;
-            ex--;
-        }
-        r.m = (uint32_t)x;
-        r.e = ex;
-    }
-    return r;
-}
-
-static pf_t pf_mul(pf_t a, pf_t b)
-{
-    return pf_make(tire_q_umulhi_round(a.m, b.m), (a.e + b.e) + 32);
-}
-
-/* a / b for b != 0: (a.m 2^31) / b.m is below 2^32. */
-static pf_t pf_div(pf_t a, pf_t b)
-{
-    return pf_make(tire_q_udiv((uint64_t)a.m << 31U, b.m), (a.e - b.e) - 31);
-}
-
 /* p 2^frac truncated, for p 2^frac < 2^63. */
-static uint64_t pf_to_u64(pf_t p, int32_t frac)
+static uint64_t pf_to_u64(tire_q_pf_t p, int32_t frac)
 {
     const int32_t up = p.e + frac;
     uint64_t v = p.m;
@@ -105,15 +66,8 @@ static uint64_t pf_to_u64(pf_t p, int32_t frac)
     return v;
 }
 
-/* The gain that multiplies a Q(in) value by p into Q(out). */
-static tire_q_gain_t pf_gain(pf_t p, int32_t in_frac, int32_t out_frac)
-{
-    const tire_q_gain_t g = {p.m, ((32 + p.e) + out_frac) - in_frac};
-    return g;
-}
-
 /* p in Q(frac) rounded, if at most limit (< 2^31); false otherwise. */
-static bool pf_to_q(pf_t p, int32_t frac, uint32_t limit, uint32_t *q)
+static bool pf_to_q(tire_q_pf_t p, int32_t frac, uint32_t limit, uint32_t *q)
 {
     const int32_t down = -(p.e + frac); /* value 2^frac = m 2^-down */
     uint32_t v = 0U;
@@ -138,14 +92,14 @@ static bool pf_to_q(pf_t p, int32_t frac, uint32_t limit, uint32_t *q)
 
 /* 2^y for y in Q24 (signed, |y| < 64): y = k + f with f in [0, 1),
  * 2^y = 2^(k + 1) 2^-(1 - f). */
-static pf_t pf_exp2(int32_t y_q24)
+static tire_q_pf_t pf_exp2(int32_t y_q24)
 {
     const uint32_t biased = (uint32_t)y_q24 + 0x40000000U; /* y + 64 > 0 */
     const uint32_t k_biased = biased >> 24U;
     const int32_t k = (int32_t)k_biased - 64;
     const uint32_t f = biased & 0xFFFFFFU;
     const uint32_t v = tire_q_exp2_neg(0x1000000U - f); /* 2^-(1 - f) in Q30, (0.5, 1] */
-    return pf_make(v, (k + 1) - 30);
+    return tire_q_pf_make(v, (k + 1) - 30);
 }
 
 static bool within(int32_t v, int32_t lo, int32_t hi)
@@ -170,40 +124,40 @@ int8_t tire_terrain_q_setup(const tire_wheel_q_t *wheel, const tire_soil_q_t *so
                             within(soil->damping_q8, 0, Q_1E6_Q8);
         /* k = k_c / b + k_phi in Q4 (N/m^(n+2)): |k_c / b| < 2^31 / 0.01 < 2^38 */
         int64_t k_q4 = 0;
-        const pf_t r = pf_make((uint64_t)(uint32_t)wheel->radius_q27, -27);
-        const pf_t b = pf_make((uint64_t)(uint32_t)wheel->width_q27, -27);
+        const tire_q_pf_t r = tire_q_pf_make((uint64_t)(uint32_t)wheel->radius_q27, -27);
+        const tire_q_pf_t b = tire_q_pf_make((uint64_t)(uint32_t)wheel->width_q27, -27);
         if (ranges) {
-            const uint64_t kc_b = pf_to_u64(pf_div(pf_make(tire_q_abs(soil->k_c), 0), b), 4);
+            const uint64_t kc_b = pf_to_u64(tire_q_pf_div(tire_q_pf_make(tire_q_abs(soil->k_c), 0), b), 4);
             k_q4 = ((soil->k_c < 0) ? -(int64_t)kc_b : (int64_t)kc_b) + ((int64_t)soil->k_phi * 16);
         }
         if (k_q4 > 0) {
-            const pf_t shear_k = pf_make((uint64_t)(uint32_t)soil->shear_modulus_q30, -30);
+            const tire_q_pf_t shear_k = tire_q_pf_make((uint64_t)(uint32_t)soil->shear_modulus_q30, -30);
             /* R^n = 2^(n log2 R) */
             const int32_t log2_r = tire_q_log2((uint32_t)wheel->radius_q27, TIRE_Q_LENGTH_FRAC); /* Q26, [-4.4, 2.4] */
             const uint32_t n_log_mag = tire_q_umulhi(tire_q_abs(log2_r), (uint32_t)soil->exponent_n_q30); /* Q24 */
             const int32_t n_log = (log2_r < 0) ? -(int32_t)n_log_mag : (int32_t)n_log_mag;
-            const pf_t stress_ref = pf_mul(pf_make((uint64_t)k_q4, -4), pf_exp2(n_log)); /* k R^n, Pa */
+            const tire_q_pf_t stress_ref = tire_q_pf_mul(tire_q_pf_make((uint64_t)k_q4, -4), pf_exp2(n_log)); /* k R^n, Pa */
             uint32_t cohesion_rel = 0U;
-            const bool cohesion_ok = pf_to_q(pf_div(pf_make((uint64_t)(uint32_t)soil->cohesion_q8, -8), stress_ref),
+            const bool cohesion_ok = pf_to_q(tire_q_pf_div(tire_q_pf_make((uint64_t)(uint32_t)soil->cohesion_q8, -8), stress_ref),
                                              28, Q_COHESION_REL_MAX, &cohesion_rel);
             if (cohesion_ok) {
-                const pf_t one = pf_make(1U, 0);
-                const pf_t r_over_k = pf_div(r, shear_k);
-                const pf_t rb_stress = pf_mul(pf_mul(r, b), stress_ref);
-                const pf_t r2b_stress = pf_mul(rb_stress, r);
+                const tire_q_pf_t one = tire_q_pf_make(1U, 0);
+                const tire_q_pf_t r_over_k = tire_q_pf_div(r, shear_k);
+                const tire_q_pf_t rb_stress = tire_q_pf_mul(tire_q_pf_mul(r, b), stress_ref);
+                const tire_q_pf_t r2b_stress = tire_q_pf_mul(rb_stress, r);
                 terrain->radius_q27 = wheel->radius_q27;
-                terrain->inv_radius = pf_gain(pf_div(one, r), 27, 30);
+                terrain->inv_radius = tire_q_pf_gain(tire_q_pf_div(one, r), 27, 30);
                 terrain->exponent_n_q30 = (uint32_t)soil->exponent_n_q30;
                 terrain->tan_phi_q31 = (uint32_t)soil->tan_phi_q30 << 1U;
                 terrain->cohesion_rel_q28 = cohesion_rel;
                 terrain->c1_q30 = soil->c1_q30;
                 terrain->c2_q30 = soil->c2_q30;
                 terrain->rebound_q30 = (uint32_t)soil->rebound_q30;
-                terrain->shear_rate = pf_gain(pf_mul(r_over_k, pf_make(Q_LOG2E_Q31, -31)), 28, 24);
-                terrain->force = pf_gain(rb_stress, Q_SUM_FRAC, (int32_t)TIRE_Q_FORCE_FRAC);
-                terrain->moment = pf_gain(r2b_stress, Q_SUM_FRAC, (int32_t)TIRE_Q_FORCE_FRAC);
-                terrain->dforce = pf_gain(pf_mul(rb_stress, r_over_k), Q_SUM_FRAC, (int32_t)TIRE_Q_DSLIP_FRAC);
-                terrain->dmoment = pf_gain(pf_mul(r2b_stress, r_over_k), Q_SUM_FRAC, (int32_t)TIRE_Q_DSLIP_FRAC);
+                terrain->shear_rate = tire_q_pf_gain(tire_q_pf_mul(r_over_k, tire_q_pf_make(Q_LOG2E_Q31, -31)), 28, 24);
+                terrain->force = tire_q_pf_gain(rb_stress, Q_SUM_FRAC, (int32_t)TIRE_Q_FORCE_FRAC);
+                terrain->moment = tire_q_pf_gain(r2b_stress, Q_SUM_FRAC, (int32_t)TIRE_Q_FORCE_FRAC);
+                terrain->dforce = tire_q_pf_gain(tire_q_pf_mul(rb_stress, r_over_k), Q_SUM_FRAC, (int32_t)TIRE_Q_DSLIP_FRAC);
+                terrain->dmoment = tire_q_pf_gain(tire_q_pf_mul(r2b_stress, r_over_k), Q_SUM_FRAC, (int32_t)TIRE_Q_DSLIP_FRAC);
                 rc = TIRE_OK;
             }
         }

@@ -28,5 +28,6 @@ int main(void)
 #endif
     suite_fixed();
     suite_terrain_q();
+    suite_model_q();
     return th_finish();
 }

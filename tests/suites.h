@@ -11,6 +11,7 @@ void suite_lssvm(void);
 void suite_can(void);
 void suite_fixed(void);
 void suite_terrain_q(void);
+void suite_model_q(void);
 void suite_node(void);
 
 #endif

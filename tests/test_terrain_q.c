@@ -32,7 +32,9 @@ static double from_q(int32_t v, unsigned frac)
 
 static tire_wheel_q_t wheel_q(const tire_wheel_t *w)
 {
-    const tire_wheel_q_t q = {to_q((double)w->radius_m, 27U), to_q((double)w->width_m, 27U)};
+    const tire_wheel_q_t q = {to_q((double)w->radius_m, 27U),        to_q((double)w->width_m, 27U),
+                              to_q((double)w->rim_mass_kg, 15U),     to_q((double)w->rim_inertia_kgm2, 15U),
+                              to_q((double)w->ring_mass_kg, 15U),    to_q((double)w->ring_inertia_kgm2, 15U)};
     return q;
 }
 
@@ -238,7 +240,7 @@ static void test_saturation(void)
  * the same bits on the host (both builds) and every target. */
 static void test_bits(void)
 {
-    const tire_wheel_q_t w = {to_q(0.35785, 27U), to_q(0.235, 27U)}; /* Table 1, the same bits in both builds */
+    const tire_wheel_q_t w = tire_q_wheel_table1; /* the same bits in both builds */
     uint32_t h = CHECKSUM_START;
     for (int id = 0; id < (int)TIRE_SOIL_COUNT; id++) {
         tire_terrain_q_t tq;

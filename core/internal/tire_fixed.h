@@ -22,6 +22,8 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "tire_q.h"
+
 /* ------------------------------------------------------- Q formats --- */
 
 /* Fractional bits per quantity (docs/fixed-point.md, "Q formats"). */
@@ -35,14 +37,7 @@
 
 #define TIRE_Q_ONE 0x40000000U /* 1.0 in Q30 */
 
-/* A positive constant factor for one product: x * value = umulhi(x, mant)
- * shifted left by shift (right when negative). mant in [2^31, 2^32) carries
- * 32 significant bits; the shift folds the factor's magnitude and the Q
- * formats of the factor's input and output. Zero is mant = 0. */
-typedef struct {
-    uint32_t mant;
-    int32_t shift;
-} tire_q_gain_t;
+/* The constant factors (tire_q_gain_t) are declared in tire_q.h. */
 
 /* ------------------------------------------ products and saturation --- */
 
@@ -113,6 +108,28 @@ static inline int32_t tire_q_sat32(int64_t v, bool *sat)
     return r;
 }
 
+/* v 2^-s rounded to nearest (halves away from zero), saturated to
+ * +-(2^31 - 1): the magnitude is shifted, never a negative value. */
+int32_t tire_q_shift64(int64_t v, uint32_t s, bool *sat);
+
+/* a b 2^-s rounded, saturated: one 32 x 32 -> 64-bit product (a library
+ * routine on ARMv6-M, one instruction on ARMv7-M). */
+static inline int32_t tire_q_mul(int32_t a, int32_t b, uint32_t s, bool *sat)
+{
+    return tire_q_shift64((int64_t)a * b, s, sat);
+}
+
+/* a + b and a - b, saturated. */
+static inline int32_t tire_q_add(int32_t a, int32_t b, bool *sat)
+{
+    return tire_q_sat32((int64_t)a + b, sat);
+}
+
+static inline int32_t tire_q_sub(int32_t a, int32_t b, bool *sat)
+{
+    return tire_q_sat32((int64_t)a - b, sat);
+}
+
 /* The shift that brings the highest set bit of x to bit 31 (32 for x = 0),
  * in five halving steps: ARMv6-M has no count-leading-zeros instruction. */
 uint32_t tire_q_leading_zeros(uint32_t x);
@@ -130,6 +147,29 @@ uint32_t tire_q_udiv(uint64_t num, uint32_t den);
  * rounded to nearest, saturated (den = 0 saturates towards the sign of
  * num; 0 / 0 is 0 and sets *sat). */
 int32_t tire_q_div(int32_t num, int32_t den, uint32_t frac, bool *sat);
+
+/* ------------------------------------------ setup-time magnitudes --- */
+
+/* A positive real m 2^e with m in [2^31, 2^32), or m = 0 for zero, for the
+ * constants a setup derives (2^-40 .. 2^60): truncating arithmetic, relative
+ * error below 2^-31 per operation. Not constant time: the normalisation
+ * loops; not for the tick. */
+typedef struct {
+    uint32_t m;
+    int32_t e;
+} tire_q_pf_t;
+
+/* v 2^e, normalised. */
+tire_q_pf_t tire_q_pf_make(uint64_t v, int32_t e);
+
+/* a b. */
+tire_q_pf_t tire_q_pf_mul(tire_q_pf_t a, tire_q_pf_t b);
+
+/* a / b for b != 0. */
+tire_q_pf_t tire_q_pf_div(tire_q_pf_t a, tire_q_pf_t b);
+
+/* The gain that multiplies a Q(in_frac) value by p into Q(out_frac). */
+tire_q_gain_t tire_q_pf_gain(tire_q_pf_t p, int32_t in_frac, int32_t out_frac);
 
 /* ------------------------------------------- elementary functions --- */
 

@@ -30,6 +30,13 @@ enum {
 #define LINK_DEFLECTION_MAX TIRE_R(0.5)   /* m or rad */
 #define RING_HEIGHT_MAX_RADII TIRE_R(4.0)
 
+/* Regime bits: the structure of the Jacobian changes with them, so a change
+ * refreshes the step matrix at once. */
+#define REGIME_CONTACT 1U     /* ring below the surface */
+#define REGIME_SATURATED 2U   /* slip clamped to +-1 */
+#define REGIME_SLOW 4U        /* ring circumference speed below the slip regularisation */
+#define REGIME_RIM_FREE 8U    /* rim spin integrated from the drive torque */
+
 /* Prescribed rim motion and loads for one tick, after input checks. */
 typedef struct {
     tire_real_t v_mps;

@@ -20,49 +20,11 @@
 #define TIRE_TERRAIN_Q_H
 
 #include "tire.h"
+#include "tire_q.h"
 #include "tire_fixed.h"
 
-/* A wheel's geometry in fixed point. */
-typedef struct {
-    int32_t radius_q27; /* R, m, [0.05, 5) */
-    int32_t width_q27;  /* b, m, [0.01, 5) */
-} tire_wheel_q_t;
-
-/* A soil in fixed point: the fields of tire_soil_t, with tan phi in place of
- * phi. Ranges (checked by tire_terrain_q_setup) in brackets. */
-typedef struct {
-    int32_t exponent_n_q30;    /* n, (0, 2) */
-    int32_t k_c;               /* N/m^(n+1), integer */
-    int32_t k_phi;             /* N/m^(n+2), integer */
-    int32_t cohesion_q8;       /* c, Pa, [0, 1e6] */
-    int32_t tan_phi_q30;       /* tan phi, [0, tan 60 deg] */
-    int32_t shear_modulus_q30; /* K, m, [1e-4, 1] */
-    int32_t c1_q30;            /* theta_m = (c1 + c2 s) theta_1, c1 in [0, 1] */
-    int32_t c2_q30;            /* [-1, 1] */
-    int32_t rebound_q30;       /* lambda, [0, 1] */
-    int32_t damping_q8;        /* normal damping of the ring, N s/m, [0, 1e6] (the model's, not read here) */
-} tire_soil_q_t;
-
-/* The preset soils of tire_soil_preset() in fixed point (each field the
- * preset's value rounded to its format), or NULL for an unknown id. */
-const tire_soil_q_t *tire_soil_q_preset(tire_soil_id_t id);
-
-/* Per-wheel-and-soil constants of the quadrature (tire_terrain_q_setup). */
-typedef struct {
-    int32_t radius_q27;
-    tire_q_gain_t inv_radius;  /* sinkage (Q27) to h / R (Q30) */
-    uint32_t exponent_n_q30;
-    uint32_t tan_phi_q31;
-    uint32_t cohesion_rel_q28; /* c / (k R^n), at most 4 */
-    int32_t c1_q30;
-    int32_t c2_q30;
-    uint32_t rebound_q30;
-    tire_q_gain_t shear_rate;  /* |j| / R (Q28) to |j| log2(e) / K (Q24) */
-    tire_q_gain_t force;       /* force sums (Q27) to N (Q15): R b k R^n */
-    tire_q_gain_t moment;      /* moment sum (Q27) to N m (Q15): R^2 b k R^n */
-    tire_q_gain_t dforce;      /* slip-partial sums (Q27) to N (Q11): R b k R^n R / K */
-    tire_q_gain_t dmoment;     /* R^2 b k R^n R / K, to N m (Q11) */
-} tire_terrain_q_t;
+/* The wheel (tire_wheel_q_t), the soil (tire_soil_q_t), its presets and the
+ * quadrature's constants (tire_terrain_q_t) are declared in tire_q.h. */
 
 /* Integrated soil forces on the ring (tire_terrain_forces_t in fixed point). */
 typedef struct {

@@ -45,7 +45,7 @@ int main(void)
     uint64_t t0;
 
     /* Table 1 wheel, LETE sand; about the sinkage of 4.4 kN at slip 0.2 (23 mm) */
-    const tire_wheel_q_t wheel = {48029814, 31541166}; /* 0.35785 m, 0.235 m in Q27 */
+    const tire_wheel_q_t wheel = tire_q_wheel_table1;
     tire_terrain_q_t terrain;
     t0 = bench_clock_counts();
     for (uint32_t k = 0U; k < 20U; k++) {

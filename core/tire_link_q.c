@@ -1,0 +1,95 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * tire_link_q.c - the spring-damper links of the integer tick (tire_q.h):
+ * the linear Table 1 link and the LSSVM map's integer evaluation.
+ */
+#include "tire_q.h"
+
+#include <stddef.h>
+
+#include "internal/tire_fixed.h"
+
+/* Paper Table 1, as tire_link_table1 (whole numbers there). */
+const tire_q_link_linear_t tire_q_link_table1 = {
+    {286000, 251000, 34900},
+    {14000, 12600, 1730},
+};
+
+static int8_t link_linear_q_eval(const void *context, const tire_q_link_state_t *state, bool with_jacobian,
+                                 tire_q_link_result_t *result)
+{
+    /* cppcheck-suppress misra-c2012-11.5 ; deviation D3: context is the struct tire_q_link_linear() stored */
+    const tire_q_link_linear_t *lin = (const tire_q_link_linear_t *)context;
+    int8_t rc = TIRE_ERR_ARGUMENT;
+    if ((lin != NULL) && (state != NULL) && (result != NULL)) {
+        static const uint8_t q_frac[3] = {27U, 27U, 29U}; /* dx, dz, dtheta; the rates are Q23 */
+        const int32_t q[3] = {state->dx_q27, state->dz_q27, state->dtheta_q29};
+        bool sat = false;
+        for (uint32_t i = 0U; i < 3U; i++) {
+            /* k q + c u in the deflection's format, exact in 64 bits (< 2^58), one rounding */
+            const int64_t damper = (int64_t)lin->damping[i] * state->u_q23[i];
+            const int64_t sum = ((int64_t)lin->stiffness[i] * q[i]) + ((i < 2U) ? (damper * 16) : (damper * 64));
+            result->force_q15[i] = tire_q_shift64(sum, (uint32_t)q_frac[i] - TIRE_Q_FORCE_FRAC, &sat);
+            if (with_jacobian) {
+                result->stiffness_q8[i] = tire_q_shift64((int64_t)lin->stiffness[i] * 256, 0U, &sat);
+                result->damping_q8[i] = tire_q_shift64((int64_t)lin->damping[i] * 256, 0U, &sat);
+            }
+        }
+        result->status = sat ? TIRE_STATUS_SATURATED : 0U;
+        rc = TIRE_OK;
+    }
+    return rc;
+}
+
+tire_q_link_t tire_q_link_linear(const tire_q_link_linear_t *coefficients)
+{
+    tire_q_link_t link;
+    link.eval = link_linear_q_eval;
+    link.context = coefficients;
+    return link;
+}
+
+/* The floor of the step matrix's slopes: half the fallback link's, as the
+ * float LSSVM link (tire_lssvm.c, W_FLOOR, where the measurements are). */
+static int32_t slope_q8(int32_t jac_q11, int32_t floor_q11)
+{
+    const uint32_t floor_half = tire_q_abs(floor_q11) >> 1U;
+    const uint32_t s = (jac_q11 > (int32_t)floor_half) ? (uint32_t)jac_q11 : floor_half;
+    return (int32_t)(s >> 3U); /* Q11 to Q8 */
+}
+
+static int8_t link_lssvm_q_eval(const void *context, const tire_q_link_state_t *state, bool with_jacobian,
+                                tire_q_link_result_t *result)
+{
+    /* cppcheck-suppress misra-c2012-11.5 ; deviation D3: context is the model tire_q_link_lssvm() stored */
+    const tire_lssvm_t *model = (const tire_lssvm_t *)context;
+    int8_t rc = TIRE_ERR_ARGUMENT;
+    if ((model != NULL) && (state != NULL) && (result != NULL)) {
+        bool sat = false;
+        /* the map's input formats (tire_lssvm.h): positions Q24, rates Q20, pressure Q8 */
+        const int32_t x_q[TIRE_LSSVM_IN] = {
+            tire_q_shift64(state->dx_q27, 3U, &sat),    tire_q_shift64(state->dz_q27, 3U, &sat),
+            tire_q_shift64(state->dtheta_q29, 5U, &sat), tire_q_shift64(state->u_q23[0], 3U, &sat),
+            tire_q_shift64(state->u_q23[1], 3U, &sat),  tire_q_shift64(state->u_q23[2], 3U, &sat),
+            state->pressure_q8};
+        int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
+        uint32_t status = 0U;
+        rc = tire_lssvm_eval_q(model, x_q, result->force_q15, with_jacobian ? jac_q : NULL, &status);
+        if ((rc == TIRE_OK) && with_jacobian) {
+            for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+                result->stiffness_q8[o] = slope_q8(jac_q[o][o], model->fallback_jac_q[o][0]);
+                result->damping_q8[o] = slope_q8(jac_q[o][3U + o], model->fallback_jac_q[o][1]);
+            }
+        }
+        result->status = status | (sat ? TIRE_STATUS_SATURATED : 0U);
+    }
+    return rc;
+}
+
+tire_q_link_t tire_q_link_lssvm(const tire_lssvm_t *model)
+{
+    tire_q_link_t link;
+    link.eval = link_lssvm_q_eval;
+    link.context = model;
+    return link;
+}

@@ -1,0 +1,812 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * tire_model_q.c - the integer tick (tire_q.h): tire_model.c's input checks,
+ * slip, rigid-contact soil forces, paper eq. 1-2 and the frozen linearly
+ * implicit step, in the Q formats of docs/fixed-point.md ("The integer
+ * tick"). The structure follows tire_model.c function by function, so that
+ * the two read side by side; the float file says why each step is there.
+ *
+ * Formats of the tick's intermediate values:
+ *   forces, moments               Q16.15 (N, N m)
+ *   slopes of forces              Q23.8 (N/m, N s/m, N m/rad, ...)
+ *   velocity changes, h f_v        Q8.23 (m/s, rad/s), like the velocities
+ *   h W, S, G (dimensionless)     Q10.21
+ */
+#include "tire_q.h"
+
+#include <stddef.h>
+
+#include "internal/tire_fixed.h"
+#include "internal/tire_linsolve.h"
+#include "internal/tire_state.h"
+#include "internal/tire_terrain_q.h"
+
+#define Q_MODEL_MAGIC 0x54495251UL /* "TIRQ" */
+
+/* Input ranges of tire.h in the inputs' formats. */
+#define Q_SPEED_MAX 251658240       /* TIRE_SPEED_MAX_MPS, 30 m/s in Q23 */
+#define Q_WHEEL_SPEED_MAX 838860800 /* TIRE_WHEEL_SPEED_MAX_RADPS, 100 rad/s in Q23 */
+#define Q_LOAD_MAX 1966080000       /* TIRE_LOAD_MAX_N, 60 000 N in Q15 */
+#define Q_PRESSURE_MIN 2560         /* TIRE_PRESSURE_MIN_KPA, 10 kPa in Q8 */
+#define Q_PRESSURE_MAX 153600       /* TIRE_PRESSURE_MAX_KPA, 600 kPa in Q8 */
+#define Q_TORQUE_MAX 655360000      /* TIRE_TORQUE_MAX_NM, 20 000 N m in Q15 */
+#define Q_PRESSURE_NOMINAL 28160    /* 110 kPa in Q8, held until the first valid pressure (tire_init) */
+
+#define Q_SLIP_SPEED_REG 419430  /* TIRE_SLIP_SPEED_REG_MPS, 0.05 m/s in Q23 */
+#define Q_GRAVITY_Q23 82264283U  /* 9.80665 m/s^2 (GRAVITY_MPS2) in Q23 */
+#define Q_HALF_Q30 0x20000000    /* 1/2 in Q30: the Bekker scaling's n + 1/2 */
+#define Q_ONE_Q30 0x40000000
+
+/* The sane state of tire_model.c (state_is_sane) in the state's formats,
+ * and the same bound on the vertical speeds so that no rate saturates. */
+#define Q_DEFLECTION_MAX 67108864  /* LINK_DEFLECTION_MAX, 0.5 m in Q27 */
+#define Q_ROTATION_MAX 268435456   /* 0.5 rad in Q29 */
+#define Q_RING_SPEED_MAX 503316480 /* 2 TIRE_SPEED_MAX_MPS in Q23 */
+#define Q_SPIN_MAX 1677721600      /* 2 TIRE_WHEEL_SPEED_MAX_RADPS in Q23 */
+
+/* The step matrix's format (its smallest pivot: tire_linsolve_q.c). */
+#define Q_W_FRAC 21U
+#define Q_ONE_Q21 0x200000
+
+/* Configuration ranges (tire_q.h). */
+#define Q_RADIUS_MIN 6710886   /* 0.05 m in Q27 */
+#define Q_RADIUS_MAX 335544320 /* 2.5 m: omega R within the Q8.23 speeds */
+#define Q_MASS_MIN 3277        /* 0.1 kg in Q15 */
+#define Q_INERTIA_MIN 328      /* 0.01 kg m^2 */
+#define Q_MASS_MAX 327680000   /* 10 000 kg, kg m^2 */
+#define Q_TICK_MIN_US 10U
+#define Q_TICK_MAX_US 10000U
+#define Q_SCHEDULE_MAX_US 60000000U /* refresh: a minute, as tire_init */
+#define Q_HOLD_MAX_US 1000000U      /* input hold: a second */
+
+/* Soil side of one evaluation (soil_eval_t of tire_model.c). */
+typedef struct {
+    tire_terrain_q_forces_t f;
+    int32_t fz_total_q15;
+    int32_t sinkage_q27;
+    int32_t slip_q30;
+    int32_t slip_den_q23;   /* max(|omega_B R|, the regularisation speed) */
+    bool slip_saturated;
+    bool fz_clamped;
+    uint32_t status;
+} soil_eval_q_t;
+
+static bool within(int32_t v, int32_t lo, int32_t hi)
+{
+    return (v >= lo) && (v <= hi);
+}
+
+static int32_t clamp(int32_t v, int32_t lo, int32_t hi)
+{
+    return (v < lo) ? lo : ((v > hi) ? hi : v);
+}
+
+/* round(time / tick) within 1 .. max (whole_ticks of tire_model.c). */
+static uint32_t whole_ticks(uint32_t time_us, uint32_t tick_us, uint32_t max)
+{
+    const uint32_t n = tire_q_udiv((uint64_t)time_us + (tick_us / 2U), tick_us);
+    return (n < 1U) ? 1U : ((n > max) ? max : n);
+}
+
+static bool model_is_ready(const tire_q_model_t *model)
+{
+    return (model != NULL) && (model->magic == Q_MODEL_MAGIC);
+}
+
+static bool wheel_is_valid(const tire_wheel_q_t *w)
+{
+    return within(w->radius_q27, Q_RADIUS_MIN, Q_RADIUS_MAX) && within(w->rim_mass_q15, Q_MASS_MIN, Q_MASS_MAX) &&
+           within(w->ring_mass_q15, Q_MASS_MIN, Q_MASS_MAX) && within(w->rim_inertia_q15, Q_INERTIA_MIN, Q_MASS_MAX) &&
+           within(w->ring_inertia_q15, Q_INERTIA_MIN, Q_MASS_MAX);
+}
+
+static bool schedule_is_valid(const tire_q_config_t *c)
+{
+    return (c->tick_us >= Q_TICK_MIN_US) && (c->tick_us <= Q_TICK_MAX_US) && (c->refresh_us <= Q_SCHEDULE_MAX_US) &&
+           (c->stagger_count > 0U) && (c->stagger_index < c->stagger_count) && (c->input_hold_us <= Q_HOLD_MAX_US);
+}
+
+void tire_q_config_default(tire_q_config_t *config)
+{
+    if (config != NULL) {
+        config->wheel = tire_q_wheel_table1;
+        config->soil = *tire_soil_q_preset(TIRE_SOIL_LETE);
+        config->link = tire_q_link_linear(&tire_q_link_table1);
+        config->tick_us = 1000U; /* docs/design.md "Numbers" */
+        config->refresh_us = 0U;
+        config->stagger_index = 0U;
+        config->stagger_count = 1U;
+        config->input_hold_us = 0U;
+    }
+}
+
+/* h / m as gains: N (Q15) to m/s (Q23), and h^2 / m: N/m (Q8) to Q21. */
+static void mass_gains(tire_q_model_t *model, uint32_t k, int32_t mass_q15, tire_q_pf_t h)
+{
+    const tire_q_pf_t h_per_m = tire_q_pf_div(h, tire_q_pf_make((uint64_t)(uint32_t)mass_q15, -15));
+    model->h_per_mass[k] = tire_q_pf_gain(h_per_m, (int32_t)TIRE_Q_FORCE_FRAC, 23);
+    model->h2_per_mass[k] = tire_q_pf_gain(tire_q_pf_mul(h_per_m, h), 8, (int32_t)Q_W_FRAC);
+}
+
+int8_t tire_q_init(tire_q_model_t *model, const tire_q_config_t *config)
+{
+    int8_t rc = TIRE_ERR_ARGUMENT;
+    if ((model != NULL) && (config != NULL)) {
+        rc = TIRE_ERR_CONFIG;
+        model->magic = 0U;
+        if (wheel_is_valid(&config->wheel) && (config->link.eval != NULL) && schedule_is_valid(config) &&
+            (tire_terrain_q_setup(&config->wheel, &config->soil, &model->terrain) == TIRE_OK)) {
+            const tire_wheel_q_t *w = &config->wheel;
+            bool sat = false;
+            model->link = config->link;
+            model->wheel = *w;
+            model->soil_damping_q8 = config->soil.damping_q8;
+            /* 1 us = 2^-20 s times 2^20 / 10^6 */
+            const tire_q_pf_t h = tire_q_pf_div(tire_q_pf_make(config->tick_us, 0), tire_q_pf_make(1000000U, 0));
+            mass_gains(model, 0U, w->ring_mass_q15, h);
+            mass_gains(model, 1U, w->ring_inertia_q15, h);
+            mass_gains(model, 2U, w->rim_mass_q15, h);
+            mass_gains(model, 3U, w->rim_inertia_q15, h);
+            model->tick = tire_q_pf_gain(h, 23, 27);
+            model->gravity_impulse_q23 =
+                (int32_t)tire_q_udiv(((uint64_t)Q_GRAVITY_Q23 * config->tick_us) + 500000U, 1000000U);
+            /* m g in Q15 N: Q15 kg times Q23 m/s^2, 23 bits down */
+            const int32_t g_q23 = (int32_t)Q_GRAVITY_Q23;
+            model->weight_q15[0] = tire_q_mul(w->rim_mass_q15, g_q23, 23U, &sat);
+            model->weight_q15[1] = tire_q_add(model->weight_q15[0], tire_q_mul(w->ring_mass_q15, g_q23, 23U, &sat), &sat);
+            const uint32_t period = (config->refresh_us == 0U) ? 1U : whole_ticks(config->refresh_us, config->tick_us, 65535U);
+            model->hold_ticks =
+                (uint8_t)((config->input_hold_us == 0U) ? 1U : whole_ticks(config->input_hold_us, config->tick_us, 255U));
+            model->hold_inv_q24 = tire_q_udiv(0x1000000U, model->hold_ticks);
+            model->step.period = (uint16_t)period;
+            model->step.countdown =
+                (uint16_t)(((uint32_t)config->stagger_index * period) / (uint32_t)config->stagger_count);
+            model->step.regime = 0U;
+            model->step.valid = false;
+            for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
+                model->y[i] = 0;
+            }
+            for (uint32_t i = 0U; i < TIRE_HOLD_INPUTS; i++) {
+                model->held[i] = 0;
+                model->from[i] = 0;
+                model->elapsed[i] = 0U;
+            }
+            model->held[3] = Q_PRESSURE_NOMINAL;
+            model->started = false;
+            model->magic = sat ? 0U : Q_MODEL_MAGIC;
+            rc = sat ? TIRE_ERR_CONFIG : TIRE_OK;
+        }
+    }
+    return rc;
+}
+
+int8_t tire_q_set_soil(tire_q_model_t *model, const tire_soil_q_t *soil)
+{
+    int8_t rc = TIRE_ERR_ARGUMENT;
+    if (model_is_ready(model) && (soil != NULL)) {
+        tire_terrain_q_t terrain;
+        rc = TIRE_ERR_CONFIG;
+        if (tire_terrain_q_setup(&model->wheel, soil, &terrain) == TIRE_OK) {
+            model->terrain = terrain;
+            model->soil_damping_q8 = soil->damping_q8;
+            model->step.valid = false;
+            rc = TIRE_OK;
+        }
+    }
+    return rc;
+}
+
+int8_t tire_q_input_from_slip(const tire_q_model_t *model, int32_t ground_speed_q23, int32_t slip_q30,
+                              int32_t load_q15, int32_t pressure_q8, tire_q_input_t *input)
+{
+    int8_t rc = TIRE_ERR_ARGUMENT;
+    if (model_is_ready(model) && (input != NULL) && (ground_speed_q23 >= 0) && (slip_q30 < Q_ONE_Q30) &&
+        (slip_q30 >= -Q_ONE_Q30)) {
+        bool sat = false;
+        /* s = 1 - v / (omega R)  =>  omega = v / ((1 - s) R) */
+        const int32_t rolling_radius_q27 = tire_q_mul(model->wheel.radius_q27, Q_ONE_Q30 - slip_q30, 30U, &sat);
+        input->ground_speed_q23 = ground_speed_q23;
+        input->wheel_speed_q23 = tire_q_div(ground_speed_q23, rolling_radius_q27, 27U, &sat);
+        input->wheel_speed_valid = true;
+        input->load_q15 = load_q15;
+        input->pressure_q8 = pressure_q8;
+        input->drive_torque_q15 = 0;
+        input->drive_torque_valid = false;
+        rc = TIRE_OK;
+    }
+    return rc;
+}
+
+/* ------------------------------------------------------------ inputs --- */
+
+/* One input: not valid -> held value; outside [lo, hi] -> clamped. */
+static int32_t checked_input(int32_t raw, bool valid, int32_t *held, int32_t lo, int32_t hi, uint32_t *status)
+{
+    int32_t value = *held;
+    if (!valid) {
+        *status |= TIRE_STATUS_INPUT_NONFINITE;
+    } else {
+        value = clamp(raw, lo, hi);
+        if ((raw < lo) || (raw > hi)) {
+            *status |= TIRE_STATUS_INPUT_RANGE;
+        }
+        *held = value;
+    }
+    return value;
+}
+
+/* from + (to - from) * part of a ramp of hold_ticks ticks done after tick
+ * elapsed, exactly `to` at its end. Inputs are clamped into ranges less
+ * than 2^31 wide, so the difference fits. */
+static int32_t ramp_at(const tire_q_model_t *model, int32_t from, int32_t to, uint32_t elapsed)
+{
+    int32_t v = to;
+    if ((elapsed + 1U) < model->hold_ticks) {
+        bool sat = false;
+        const int32_t part_q24 = (int32_t)((elapsed + 1U) * model->hold_inv_q24);
+        v = from + tire_q_mul(to - from, part_q24, 24U, &sat);
+    }
+    return v;
+}
+
+/* The input hold of input k (held_input of tire_model.c). */
+static int32_t held_input(tire_q_model_t *model, uint32_t k, int32_t previous, int32_t value)
+{
+    int32_t held = value;
+    const uint32_t ticks = model->hold_ticks;
+    if (ticks > 1U) {
+        if (!model->started) {
+            model->from[k] = value;
+            model->elapsed[k] = (uint8_t)ticks;
+        } else if (value != previous) {
+            model->from[k] = ramp_at(model, model->from[k], previous, model->elapsed[k]);
+            model->elapsed[k] = 0U;
+        } else if (model->elapsed[k] < ticks) {
+            model->elapsed[k]++;
+        } else {
+            /* ramp done */
+        }
+        held = ramp_at(model, model->from[k], value, model->elapsed[k]);
+    }
+    return held;
+}
+
+/* Prescribed rim motion and loads of one tick, in the inputs' formats. */
+typedef struct {
+    int32_t v_q23;
+    int32_t omega_q23;
+    int32_t load_q15;
+    int32_t pressure_q8;
+    int32_t torque_q15;
+    bool rim_spin_free;
+} drive_q_t;
+
+static drive_q_t check_inputs(tire_q_model_t *model, const tire_q_input_t *in, uint32_t *status)
+{
+    int32_t *held = model->held;
+    int32_t previous[TIRE_HOLD_INPUTS];
+    for (uint32_t i = 0U; i < TIRE_HOLD_INPUTS; i++) {
+        previous[i] = held[i];
+    }
+    drive_q_t d;
+    d.v_q23 = checked_input(in->ground_speed_q23, true, &held[0], 0, Q_SPEED_MAX, status);
+    d.load_q15 = checked_input(in->load_q15, true, &held[2], 0, Q_LOAD_MAX, status);
+    d.pressure_q8 = checked_input(in->pressure_q8, true, &held[3], Q_PRESSURE_MIN, Q_PRESSURE_MAX, status);
+    d.torque_q15 = 0;
+    if (in->drive_torque_valid) {
+        d.torque_q15 = checked_input(in->drive_torque_q15, true, &held[4], -Q_TORQUE_MAX, Q_TORQUE_MAX, status);
+    }
+    d.rim_spin_free = (!in->wheel_speed_valid) && in->drive_torque_valid && model->started;
+    if (d.rim_spin_free) {
+        *status |= TIRE_STATUS_INPUT_NONFINITE | TIRE_STATUS_FALLBACK;
+        d.omega_q23 = model->y[Y_WA];
+        held[1] = d.omega_q23;
+        model->from[1] = d.omega_q23;
+        model->elapsed[1] = model->hold_ticks;
+    } else {
+        d.omega_q23 = held_input(model, 1U, previous[1],
+                                 checked_input(in->wheel_speed_q23, in->wheel_speed_valid, &held[1], 0,
+                                               Q_WHEEL_SPEED_MAX, status));
+    }
+    d.v_q23 = held_input(model, 0U, previous[0], d.v_q23);
+    d.load_q15 = held_input(model, 2U, previous[2], d.load_q15);
+    d.pressure_q8 = held_input(model, 3U, previous[3], d.pressure_q8);
+    if (in->drive_torque_valid) {
+        d.torque_q15 = held_input(model, 4U, previous[4], d.torque_q15);
+    }
+    bool sat = false;
+    const int32_t rim_speed = tire_q_mul(d.omega_q23, model->wheel.radius_q27, 27U, &sat);
+    if (rim_speed < Q_SLIP_SPEED_REG) {
+        *status |= (d.v_q23 < Q_SLIP_SPEED_REG) ? TIRE_STATUS_STANDSTILL : TIRE_STATUS_LOCKED_WHEEL;
+    }
+    return d;
+}
+
+/* -------------------------------------------------------------- soil --- */
+
+/* Regularised slip of the ring (tire_ring_slip): (omega R - v) / max(|omega
+ * R|, v_reg), clamped to +-1 (TIRE_STATUS_SLIP_SATURATED). */
+static int32_t ring_slip(int32_t v_q23, int32_t omega_q23, int32_t radius_q27, int32_t *den_q23, bool *saturated,
+                         uint32_t *status)
+{
+    bool sat = false;
+    const int32_t rim = tire_q_mul(omega_q23, radius_q27, 27U, &sat);
+    const uint32_t rim_abs = tire_q_abs(rim);
+    const uint32_t d = (rim_abs > (uint32_t)Q_SLIP_SPEED_REG) ? rim_abs : (uint32_t)Q_SLIP_SPEED_REG;
+    const int64_t num = (int64_t)rim - v_q23;
+    int32_t s = 0;
+    *saturated = false;
+    if ((num >= (int64_t)d) || (num <= -(int64_t)d)) {
+        s = (num > 0) ? Q_ONE_Q30 : -Q_ONE_Q30;
+        *saturated = (num > (int64_t)d) || (num < -(int64_t)d);
+    } else {
+        s = tire_q_div((int32_t)num, (int32_t)d, 30U, &sat);
+    }
+    if (*saturated) {
+        *status |= TIRE_STATUS_SLIP_SATURATED;
+    }
+    if (sat) {
+        *status |= TIRE_STATUS_SATURATED;
+    }
+    *den_q23 = (int32_t)d;
+    return s;
+}
+
+/* The soil forces at the state (soil_evaluate of tire_model.c, rigid contact). */
+static void soil_evaluate(const tire_q_model_t *model, soil_eval_q_t *se)
+{
+    const int32_t *y = model->y;
+    const int32_t r = model->wheel.radius_q27;
+    bool sat = false;
+    se->status = 0U;
+    se->slip_q30 = ring_slip(y[Y_VBX], y[Y_WB], r, &se->slip_den_q23, &se->slip_saturated, &se->status);
+    int32_t h = tire_q_sub(r, y[Y_ZB], &sat);
+    if (h > r) {
+        h = r;
+        se->status |= TIRE_STATUS_SINKAGE_LIMIT;
+    }
+    if (h <= 0) {
+        h = 0;
+        se->status |= TIRE_STATUS_LIFTOFF;
+    }
+    se->sinkage_q27 = h;
+    tire_terrain_q_forces(&model->terrain, h, se->slip_q30, &se->f);
+    int32_t fz = se->f.fz_q15;
+    if (h > 0) { /* normal damping: N s/m (Q8) times m/s (Q23) */
+        fz = tire_q_sub(fz, tire_q_mul(model->soil_damping_q8, y[Y_VBZ], 16U, &sat), &sat);
+    }
+    se->fz_clamped = fz < 0; /* the soil only pushes */
+    se->fz_total_q15 = se->fz_clamped ? 0 : fz;
+    if (sat || se->f.saturated) {
+        se->status |= TIRE_STATUS_SATURATED;
+    }
+}
+
+/* ----------------------------------------------------------- the step --- */
+
+static void link_state_of(const int32_t y[TIRE_STATE_COUNT], const drive_q_t *d, tire_q_link_state_t *ls, bool *sat)
+{
+    ls->dx_q27 = y[Y_DX];
+    ls->dz_q27 = y[Y_DZ];
+    ls->dtheta_q29 = y[Y_DTH];
+    ls->u_q23[0] = tire_q_sub(y[Y_VBX], d->v_q23, sat);
+    ls->u_q23[1] = tire_q_sub(y[Y_VBZ], y[Y_VAZ], sat);
+    ls->u_q23[2] = tire_q_sub(y[Y_WB], y[Y_WA], sat);
+    ls->pressure_q8 = d->pressure_q8;
+}
+
+/* x times a gain whose shift is moved by `more` (another pair of formats). */
+static int32_t gain_by(int32_t x, tire_q_gain_t g, int32_t more, bool *sat)
+{
+    const tire_q_gain_t moved = {g.mant, g.shift + more};
+    return tire_q_gain_apply(x, moved, sat);
+}
+
+/* f(y) as the step needs it: the position rates (Q23) and the velocity
+ * changes h f_v (Q23), paper eq. 1-2 with the rim's x and spin prescribed. */
+static void derivatives(const tire_q_model_t *model, const drive_q_t *d, const tire_q_link_state_t *ls,
+                        const tire_q_link_result_t *lr, const soil_eval_q_t *se, int32_t rate[TIRE_POSITION_COUNT],
+                        int32_t dv[TIRE_VELOCITY_COUNT], bool *sat)
+{
+    const int32_t *y = model->y;
+    const int32_t gh = model->gravity_impulse_q23;
+    rate[0] = ls->u_q23[0];
+    rate[1] = ls->u_q23[1];
+    rate[2] = ls->u_q23[2];
+    rate[3] = y[Y_VBZ];
+    dv[0] = tire_q_gain_apply(tire_q_sub(se->f.fx_q15, lr->force_q15[0], sat), model->h_per_mass[0], sat);
+    dv[1] = tire_q_sub(tire_q_gain_apply(tire_q_sub(se->fz_total_q15, lr->force_q15[1], sat), model->h_per_mass[0], sat),
+                       gh, sat);
+    dv[2] = tire_q_gain_apply(tire_q_sub(-lr->force_q15[2], se->f.moment_q15, sat), model->h_per_mass[1], sat);
+    dv[3] = tire_q_sub(tire_q_gain_apply(tire_q_sub(lr->force_q15[1], d->load_q15, sat), model->h_per_mass[2], sat),
+                       gh, sat);
+    dv[4] = d->rim_spin_free
+                ? tire_q_gain_apply(tire_q_add(lr->force_q15[2], d->torque_q15, sat), model->h_per_mass[3], sat)
+                : 0;
+}
+
+/* d F / d v_Bx and d F / d omega_B (N s/m, N s: Q8) of a force of slip
+ * partial dfds (Q11 per unit slip), through the slip's partials. */
+static void slip_slopes(const tire_q_model_t *model, const soil_eval_q_t *se, int32_t dfds_q11, int32_t *dfdv_q8,
+                        int32_t *dfdw_q8, bool *sat)
+{
+    *dfdv_q8 = 0;
+    *dfdw_q8 = 0;
+    if (!se->slip_saturated) {
+        const int32_t den = se->slip_den_q23;
+        const int32_t *y = model->y;
+        /* d s / d v = -1 / d */
+        *dfdv_q8 = -tire_q_div(dfds_q11, den, 20U, sat);
+        /* d s / d omega = v R / (omega R)^2 above the regularisation speed, R / d below */
+        int32_t per_rad = tire_q_mul(dfds_q11, model->wheel.radius_q27, 27U, sat); /* Q11 N m */
+        bool fast = false;
+        const int32_t rim = tire_q_mul(y[Y_WB], model->wheel.radius_q27, 27U, sat);
+        fast = tire_q_abs(rim) > (uint32_t)Q_SLIP_SPEED_REG;
+        if (fast) {
+            per_rad = tire_q_mul(per_rad, tire_q_div(y[Y_VBX], den, 30U, sat), 30U, sat);
+        }
+        *dfdw_q8 = tire_q_div(per_rad, den, 20U, sat);
+    }
+}
+
+/* A refresh: S = I - h W_vv - h^2 W_vq K and G = h^2 W_vq (refresh_step of
+ * tire_model.c, where the derivation is), then S factorised. */
+static bool refresh_step(tire_q_model_t *model, const drive_q_t *d, const tire_q_link_result_t *lr,
+                         const soil_eval_q_t *se, bool *sat)
+{
+    tire_q_step_matrix_t *st = &model->step;
+    int32_t (*hw)[TIRE_VELOCITY_COUNT] = st->lu_q21; /* h W_vv, then S */
+    int32_t (*g)[TIRE_POSITION_COUNT] = st->g_q21;
+    /* link rows: the link output of each velocity row, its sign, its mass */
+    static const uint8_t link_output[TIRE_VELOCITY_COUNT] = {0U, 1U, 2U, 1U, 2U};
+    static const uint8_t mass_of[TIRE_VELOCITY_COUNT] = {0U, 0U, 1U, 2U, 3U};
+    for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
+        for (uint32_t c = 0U; c < TIRE_VELOCITY_COUNT; c++) {
+            hw[r][c] = 0;
+        }
+        for (uint32_t c = 0U; c < TIRE_POSITION_COUNT; c++) {
+            g[r][c] = 0;
+        }
+        const uint32_t i = link_output[r];
+        const uint32_t m = mass_of[r];
+        if ((r < 4U) || d->rim_spin_free) {
+            /* h / m times a slope in Q8 is Q21: the gain's Q15 -> Q23 shift moved by 5 */
+            int32_t damp = gain_by(lr->damping_q8[i], model->h_per_mass[m], 5, sat);
+            int32_t spring = tire_q_gain_apply(lr->stiffness_q8[i], model->h2_per_mass[m], sat);
+            if (r < 3U) { /* the ring gets the link's force with the opposite sign */
+                damp = -damp;
+                spring = -spring;
+            }
+            hw[r][i] = damp;
+            g[r][i] = spring;
+            if (i > 0U) { /* u_1 = vBz - vAz, u_2 = wB - wA */
+                hw[r][i + 2U] = -damp;
+            }
+        }
+    }
+    /* soil rows: h = R - zB, s = s(vBx, wB); none while F_gz is clamped */
+    const tire_terrain_q_forces_t *tf = &se->f;
+    if (se->sinkage_q27 > 0) {
+        /* d F / d h ~ (n + 1/2) F / h, the Bekker scaling: N/m in Q8 */
+        const int32_t n_half = tire_q_add((int32_t)model->terrain.exponent_n_q30, Q_HALF_Q30, sat);
+        const int32_t h = se->sinkage_q27;
+        const int32_t dfx_dh = tire_q_div(tire_q_mul(tf->fx_q15, n_half, 30U, sat), h, 20U, sat);
+        const int32_t dfz_dh = se->fz_clamped ? 0 : tire_q_div(tire_q_mul(tf->fz_q15, n_half, 30U, sat), h, 20U, sat);
+        const int32_t dm_dh = tire_q_div(tire_q_mul(tf->moment_q15, n_half, 30U, sat), h, 20U, sat);
+        g[0][3] = tire_q_sub(g[0][3], tire_q_gain_apply(dfx_dh, model->h2_per_mass[0], sat), sat);
+        g[1][3] = tire_q_sub(g[1][3], tire_q_gain_apply(dfz_dh, model->h2_per_mass[0], sat), sat);
+        g[2][3] = tire_q_add(g[2][3], tire_q_gain_apply(dm_dh, model->h2_per_mass[1], sat), sat);
+        if (!se->fz_clamped) {
+            hw[1][1] = tire_q_sub(hw[1][1], gain_by(model->soil_damping_q8, model->h_per_mass[0], 5, sat), sat);
+        }
+    }
+    int32_t dv_q8 = 0;
+    int32_t dw_q8 = 0;
+    slip_slopes(model, se, tf->dfx_dslip_q11, &dv_q8, &dw_q8, sat);
+    hw[0][0] = tire_q_add(hw[0][0], gain_by(dv_q8, model->h_per_mass[0], 5, sat), sat);
+    hw[0][2] = tire_q_add(hw[0][2], gain_by(dw_q8, model->h_per_mass[0], 5, sat), sat);
+    if (!se->fz_clamped) {
+        slip_slopes(model, se, tf->dfz_dslip_q11, &dv_q8, &dw_q8, sat);
+        hw[1][0] = tire_q_add(hw[1][0], gain_by(dv_q8, model->h_per_mass[0], 5, sat), sat);
+        hw[1][2] = tire_q_add(hw[1][2], gain_by(dw_q8, model->h_per_mass[0], 5, sat), sat);
+    }
+    slip_slopes(model, se, tf->dmoment_dslip_q11, &dv_q8, &dw_q8, sat);
+    hw[2][0] = tire_q_sub(hw[2][0], gain_by(dv_q8, model->h_per_mass[1], 5, sat), sat);
+    hw[2][2] = tire_q_sub(hw[2][2], gain_by(dw_q8, model->h_per_mass[1], 5, sat), sat);
+    /* S = I - h W_vv - G K in place; K maps velocities to the position rates */
+    for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
+        const int32_t *q = g[r];
+        const int32_t gk[TIRE_VELOCITY_COUNT] = {q[0], tire_q_add(q[1], q[3], sat), q[2], -q[1], -q[2]};
+        for (uint32_t c = 0U; c < TIRE_VELOCITY_COUNT; c++) {
+            hw[r][c] = tire_q_sub(-hw[r][c], gk[c], sat);
+        }
+        hw[r][r] = tire_q_add(hw[r][r], Q_ONE_Q21, sat);
+    }
+    return tire_q_lu_factor(st->lu_q21, st->perm, sat);
+}
+
+/* y += (I - h W)^-1 h f(y) from the factorised step (apply_step of
+ * tire_model.c): the velocities, then the positions by the kinematics. */
+static void apply_step(tire_q_model_t *model, const int32_t rate[TIRE_POSITION_COUNT],
+                       const int32_t hf[TIRE_VELOCITY_COUNT], bool *sat)
+{
+    const tire_q_step_matrix_t *st = &model->step;
+    int32_t rhs[TIRE_VELOCITY_COUNT];
+    for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
+        const int32_t *g = st->g_q21[r];
+        int32_t sum = hf[r];
+        for (uint32_t k = 0U; k < TIRE_POSITION_COUNT; k++) {
+            sum = tire_q_add(sum, tire_q_mul(g[k], rate[k], Q_W_FRAC, sat), sat);
+        }
+        rhs[r] = sum;
+    }
+    int32_t dv[TIRE_VELOCITY_COUNT];
+    tire_q_lu_solve(st->lu_q21, st->perm, rhs, dv, sat);
+    int32_t *y = model->y;
+    /* positions: h (rate + dv) from Q23 to Q27 (Q29 for the rotation) */
+    y[Y_DX] = tire_q_add(y[Y_DX], tire_q_gain_apply(tire_q_add(rate[0], dv[0], sat), model->tick, sat), sat);
+    y[Y_DZ] = tire_q_add(y[Y_DZ], tire_q_gain_apply(tire_q_sub(tire_q_add(rate[1], dv[1], sat), dv[3], sat), model->tick, sat), sat);
+    y[Y_DTH] = tire_q_add(y[Y_DTH], gain_by(tire_q_sub(tire_q_add(rate[2], dv[2], sat), dv[4], sat), model->tick, 2, sat), sat);
+    y[Y_ZB] = tire_q_add(y[Y_ZB], tire_q_gain_apply(tire_q_add(rate[3], dv[1], sat), model->tick, sat), sat);
+    for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
+        y[(uint32_t)Y_VBX + r] = tire_q_add(y[(uint32_t)Y_VBX + r], dv[r], sat);
+    }
+}
+
+static void write_output(const tire_q_model_t *model, const soil_eval_q_t *se, uint32_t status, tire_q_output_t *out)
+{
+    bool sat = false;
+    out->drawbar_pull_q15 = se->f.fx_q15;
+    out->vertical_force_q15 = se->fz_total_q15;
+    out->wheel_torque_q15 = se->f.moment_q15;
+    out->motion_resistance_q15 = se->f.resistance_q15;
+    out->rolling_resistance_torque_q15 = tire_q_mul(model->wheel.radius_q27, se->f.resistance_q15, 27U, &sat);
+    out->sinkage_q27 = se->sinkage_q27;
+    out->slip_q30 = se->slip_q30;
+    out->status = status | se->status | (sat ? TIRE_STATUS_SATURATED : 0U);
+}
+
+/* f(y) and the tick's outputs, and on a refresh the step matrix from W(y)
+ * (evaluate of tire_model.c). */
+static int8_t evaluate(tire_q_model_t *model, const drive_q_t *d, bool refresh, uint32_t status,
+                       int32_t rate[TIRE_POSITION_COUNT], int32_t hf[TIRE_VELOCITY_COUNT], tire_q_output_t *output)
+{
+    bool sat = false;
+    tire_q_link_state_t ls;
+    tire_q_link_result_t lr;
+    link_state_of(model->y, d, &ls, &sat);
+    int8_t rc = model->link.eval(model->link.context, &ls, refresh, &lr);
+    if (rc == TIRE_OK) {
+        soil_eval_q_t se;
+        soil_evaluate(model, &se);
+        derivatives(model, d, &ls, &lr, &se, rate, hf, &sat);
+        if (refresh) {
+            model->step.valid = refresh_step(model, d, &lr, &se, &sat);
+            rc = model->step.valid ? TIRE_OK : TIRE_ERR_LINK;
+        }
+        write_output(model, &se, status | lr.status | (sat ? TIRE_STATUS_SATURATED : 0U), output);
+    } else {
+        rc = TIRE_ERR_LINK;
+    }
+    return rc;
+}
+
+/* ------------------------------------------------ placement, sanity --- */
+
+/* F_gz(h) - target at the slip, in Q15 (saturated). */
+static int32_t vertical_residual(const tire_q_model_t *model, int32_t h_q27, int32_t slip_q30, int32_t target_q15,
+                                 tire_terrain_q_forces_t *f)
+{
+    bool sat = false;
+    tire_terrain_q_forces(&model->terrain, h_q27, slip_q30, f);
+    return tire_q_sub(f->fz_q15, target_q15, &sat);
+}
+
+/* The quasi-static sinkage at which the soil carries target at the slip
+ * (tire_rigid_equilibrium_consts): Illinois on h in [0, R]; f holds the
+ * forces there. */
+static int32_t equilibrium_sinkage(const tire_q_model_t *model, int32_t slip_q30, int32_t target_q15,
+                                   tire_terrain_q_forces_t *f)
+{
+    const int32_t r = model->wheel.radius_q27;
+    int32_t h = 0;
+    if (target_q15 <= 0) {
+        tire_terrain_q_forces(&model->terrain, 0, slip_q30, f);
+    } else {
+        int32_t lo = 0;
+        int32_t f_lo = -target_q15;
+        int32_t hi = r;
+        int32_t f_hi = vertical_residual(model, hi, slip_q30, target_q15, f);
+        h = hi;
+        /* 1e-6 of the force, as the float solution, and at least 4 LSB */
+        const int32_t tolerance = (target_q15 > 0x4000000) ? (target_q15 / 1048576) : 64;
+        int32_t side = 0;
+        for (uint32_t it = 0U; (it < 40U) && (f_hi >= 0); it++) {
+            bool sat = false;
+            /* h = hi - (hi - lo) f_hi / (f_hi - f_lo), the ratio in [0, 1] */
+            const int64_t span = (int64_t)f_hi - f_lo;
+            const bool halve = span > 0x7FFFFFFF;
+            const int32_t num = halve ? (f_hi / 2) : f_hi;
+            const int32_t den = halve ? (int32_t)(span / 2) : (int32_t)span;
+            const int32_t ratio_q30 = tire_q_div(num, den, 30U, &sat);
+            h = hi - tire_q_mul(hi - lo, ratio_q30, 30U, &sat);
+            const int32_t res = vertical_residual(model, h, slip_q30, target_q15, f);
+            if ((res <= tolerance) && (res >= -tolerance)) {
+                break;
+            }
+            if (res > 0) {
+                hi = h;
+                f_hi = res;
+                if (side == 1) {
+                    f_lo /= 2; /* Illinois: stop the stale end from sticking */
+                }
+                side = 1;
+            } else {
+                lo = h;
+                f_lo = res;
+                if (side == -1) {
+                    f_hi /= 2;
+                }
+                side = -1;
+            }
+        }
+    }
+    return h;
+}
+
+/* Newton on one link axis: the deflection at which force[axis] = target. */
+static int8_t link_deflection(tire_q_model_t *model, const drive_q_t *d, uint32_t axis, uint32_t state_index,
+                              int32_t target_q15)
+{
+    int8_t rc = TIRE_OK;
+    const int32_t limit = (axis == 2U) ? Q_ROTATION_MAX : Q_DEFLECTION_MAX;
+    const uint32_t to_state = (axis == 2U) ? 22U : 20U; /* N (Q15) over N/m (Q8) to Q27, Q29 */
+    for (uint32_t it = 0U; (it < 8U) && (rc == TIRE_OK); it++) {
+        bool sat = false;
+        tire_q_link_state_t ls;
+        tire_q_link_result_t lr;
+        link_state_of(model->y, d, &ls, &sat);
+        rc = model->link.eval(model->link.context, &ls, true, &lr);
+        const int32_t slope = lr.stiffness_q8[axis];
+        if ((rc == TIRE_OK) && (slope > 0)) {
+            const int32_t step = tire_q_div(tire_q_sub(lr.force_q15[axis], target_q15, &sat), slope, to_state, &sat);
+            model->y[state_index] = clamp(tire_q_sub(model->y[state_index], step, &sat), -limit, limit);
+        }
+    }
+    return rc;
+}
+
+/* The wheel at the static equilibrium of the drive (tire_place_at_equilibrium). */
+static int8_t place_at_equilibrium(tire_q_model_t *model, const drive_q_t *d)
+{
+    bool sat = false;
+    bool saturated = false;
+    uint32_t unused = 0U;
+    int32_t den = 0;
+    int32_t *y = model->y;
+    const int32_t r = model->wheel.radius_q27;
+    const int32_t slip = ring_slip(d->v_q23, d->omega_q23, r, &den, &saturated, &unused);
+    tire_terrain_q_forces_t eq;
+    const int32_t h = equilibrium_sinkage(model, slip, tire_q_add(d->load_q15, model->weight_q15[1], &sat), &eq);
+    for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
+        y[i] = 0;
+    }
+    y[Y_ZB] = r - h;
+    y[Y_VBX] = d->v_q23;
+    y[Y_WB] = d->omega_q23;
+    y[Y_WA] = d->omega_q23;
+    int8_t rc = link_deflection(model, d, 1U, Y_DZ, tire_q_add(d->load_q15, model->weight_q15[0], &sat));
+    if (rc == TIRE_OK) {
+        rc = link_deflection(model, d, 0U, Y_DX, eq.fx_q15);
+    }
+    if (rc == TIRE_OK) {
+        rc = link_deflection(model, d, 2U, Y_DTH, -eq.moment_q15);
+    }
+    model->step.valid = false;
+    return rc;
+}
+
+static bool magnitude_below(int32_t v, int32_t max)
+{
+    return tire_q_abs(v) < (uint32_t)max;
+}
+
+static bool state_is_sane(const tire_q_model_t *model)
+{
+    const int32_t *y = model->y;
+    const int32_t r = model->wheel.radius_q27;
+    return magnitude_below(y[Y_DX], Q_DEFLECTION_MAX) && magnitude_below(y[Y_DZ], Q_DEFLECTION_MAX) &&
+           magnitude_below(y[Y_DTH], Q_ROTATION_MAX) && (y[Y_ZB] > 0) && (y[Y_ZB] < (4 * r)) &&
+           magnitude_below(y[Y_VBX], Q_RING_SPEED_MAX) && magnitude_below(y[Y_VBZ], Q_RING_SPEED_MAX) &&
+           magnitude_below(y[Y_VAZ], Q_RING_SPEED_MAX) && magnitude_below(y[Y_WB], Q_SPIN_MAX) &&
+           magnitude_below(y[Y_WA], Q_SPIN_MAX);
+}
+
+/* Whether this tick refreshes the step matrix (refresh_due of tire_model.c). */
+static bool refresh_due(tire_q_model_t *model, const drive_q_t *d)
+{
+    const int32_t *y = model->y;
+    const int32_t r = model->wheel.radius_q27;
+    uint32_t unused = 0U;
+    bool saturated = false;
+    bool sat = false;
+    int32_t den = 0;
+    (void)ring_slip(y[Y_VBX], y[Y_WB], r, &den, &saturated, &unused);
+    uint8_t regime = (y[Y_ZB] < r) ? REGIME_CONTACT : 0U;
+    regime |= saturated ? REGIME_SATURATED : 0U;
+    regime |= (tire_q_abs(tire_q_mul(y[Y_WB], r, 27U, &sat)) > (uint32_t)Q_SLIP_SPEED_REG) ? 0U : REGIME_SLOW;
+    regime |= d->rim_spin_free ? REGIME_RIM_FREE : 0U;
+    tire_q_step_matrix_t *s = &model->step;
+    bool due = !s->valid || (regime != s->regime);
+    if (s->countdown == 0U) {
+        due = true;
+        s->countdown = (uint16_t)(s->period - 1U);
+    } else {
+        s->countdown = (uint16_t)(s->countdown - 1U);
+    }
+    s->regime = regime;
+    return due;
+}
+
+static void zero_output(tire_q_output_t *output, uint32_t status)
+{
+    output->drawbar_pull_q15 = 0;
+    output->vertical_force_q15 = 0;
+    output->wheel_torque_q15 = 0;
+    output->motion_resistance_q15 = 0;
+    output->rolling_resistance_torque_q15 = 0;
+    output->sinkage_q27 = 0;
+    output->slip_q30 = 0;
+    output->status = status | TIRE_STATUS_STATE_RESET;
+}
+
+static int8_t step_checked(tire_q_model_t *model, const tire_q_input_t *input, tire_q_output_t *output)
+{
+    uint32_t status = 0U;
+    const drive_q_t d = check_inputs(model, input, &status);
+    int8_t rc = TIRE_OK;
+    if (model->started && !state_is_sane(model)) {
+        status |= TIRE_STATUS_STATE_RESET; /* corrupted since the last tick */
+        model->started = false;
+    }
+    if (!model->started) {
+        rc = place_at_equilibrium(model, &d);
+        model->started = true;
+    }
+    if (!d.rim_spin_free) {
+        model->y[Y_WA] = d.omega_q23;
+    }
+    int32_t rate[TIRE_POSITION_COUNT];
+    int32_t hf[TIRE_VELOCITY_COUNT];
+    if (rc == TIRE_OK) {
+        rc = evaluate(model, &d, refresh_due(model, &d), status, rate, hf, output);
+    }
+    if (rc == TIRE_OK) {
+        bool sat = false;
+        apply_step(model, rate, hf, &sat);
+        if (sat) {
+            output->status |= TIRE_STATUS_SATURATED;
+        }
+        if (!state_is_sane(model)) { /* diverged: this tick's outputs come from the re-placed state */
+            status |= TIRE_STATUS_STATE_RESET;
+            rc = place_at_equilibrium(model, &d);
+            if (rc == TIRE_OK) {
+                rc = evaluate(model, &d, true, status, rate, hf, output);
+            }
+        }
+    }
+    if (rc != TIRE_OK) {
+        zero_output(output, status); /* state re-placed next tick */
+        model->started = false;
+    }
+    return rc;
+}
+
+int8_t tire_q_step(tire_q_model_t *model, const tire_q_input_t *input, tire_q_output_t *output)
+{
+    int8_t rc = TIRE_ERR_ARGUMENT;
+    if (model_is_ready(model) && (input != NULL) && (output != NULL)) {
+        rc = step_checked(model, input, output);
+    }
+    return rc;
+}
