@@ -132,6 +132,29 @@ int32_t tire_q_shift64(int64_t v, uint32_t s, bool *sat)
     return tire_q_signed((r > 0xFFFFFFFFU) ? 0xFFFFFFFFU : low, negative, sat);
 }
 
+int32_t tire_q_mul(int32_t a, int32_t b, uint32_t s, bool *sat)
+{
+    const uint32_t x = tire_q_abs(a);
+    const uint32_t y = tire_q_abs(b);
+    const uint32_t xh = x >> 16U;
+    const uint32_t xl = x & 0xFFFFU;
+    const uint32_t yh = y >> 16U;
+    const uint32_t yl = y & 0xFFFFU;
+    const uint32_t ll = xl * yl;
+    const uint32_t lh = xl * yh;
+    const uint32_t hl = xh * yl;
+    const uint32_t mid = (ll >> 16U) + (lh & 0xFFFFU) + (hl & 0xFFFFU); /* < 3 2^16 */
+    const uint32_t lo = (mid << 16U) | (ll & 0xFFFFU);
+    uint32_t hi = (xh * yh) + (lh >> 16U) + (hl >> 16U) + (mid >> 16U); /* x, y <= 2^31: below 2^31 */
+    const uint32_t rounded = lo + ((uint32_t)1U << (s - 1U));
+    hi += (rounded < lo) ? 1U : 0U;
+    uint32_t m = (hi << (32U - s)) | (rounded >> s);
+    if ((hi >> s) != 0U) {
+        m = 0xFFFFFFFFU; /* tire_q_signed saturates it */
+    }
+    return tire_q_signed(m, (a < 0) != (b < 0), sat);
+}
+
 tire_q_pf_t tire_q_pf_make(uint64_t v, int32_t e)
 {
     tire_q_pf_t r = {0U, 0};

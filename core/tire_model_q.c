@@ -722,19 +722,22 @@ static bool state_is_sane(const tire_q_model_t *model)
            magnitude_below(y[Y_WA], Q_SPIN_MAX);
 }
 
-/* Whether this tick refreshes the step matrix (refresh_due of tire_model.c). */
+/* Whether this tick refreshes the step matrix (refresh_due of tire_model.c):
+ * the slip's saturation without its division, |omega R - v| > max(|omega R|,
+ * v_reg). */
 static bool refresh_due(tire_q_model_t *model, const drive_q_t *d)
 {
     const int32_t *y = model->y;
     const int32_t r = model->wheel.radius_q27;
-    uint32_t unused = 0U;
-    bool saturated = false;
     bool sat = false;
-    int32_t den = 0;
-    (void)ring_slip(y[Y_VBX], y[Y_WB], r, &den, &saturated, &unused);
+    const int32_t rim = tire_q_mul(y[Y_WB], r, 27U, &sat);
+    const uint32_t rim_abs = tire_q_abs(rim);
+    const bool slow = rim_abs <= (uint32_t)Q_SLIP_SPEED_REG;
+    const int64_t num = (int64_t)rim - y[Y_VBX];
+    const int64_t den = slow ? (int64_t)Q_SLIP_SPEED_REG : (int64_t)rim_abs;
     uint8_t regime = (y[Y_ZB] < r) ? REGIME_CONTACT : 0U;
-    regime |= saturated ? REGIME_SATURATED : 0U;
-    regime |= (tire_q_abs(tire_q_mul(y[Y_WB], r, 27U, &sat)) > (uint32_t)Q_SLIP_SPEED_REG) ? 0U : REGIME_SLOW;
+    regime |= ((num > den) || (num < -den)) ? REGIME_SATURATED : 0U;
+    regime |= slow ? REGIME_SLOW : 0U;
     regime |= d->rim_spin_free ? REGIME_RIM_FREE : 0U;
     tire_q_step_matrix_t *s = &model->step;
     bool due = !s->valid || (regime != s->regime);

@@ -112,12 +112,11 @@ static inline int32_t tire_q_sat32(int64_t v, bool *sat)
  * +-(2^31 - 1): the magnitude is shifted, never a negative value. */
 int32_t tire_q_shift64(int64_t v, uint32_t s, bool *sat);
 
-/* a b 2^-s rounded, saturated: one 32 x 32 -> 64-bit product (a library
- * routine on ARMv6-M, one instruction on ARMv7-M). */
-static inline int32_t tire_q_mul(int32_t a, int32_t b, uint32_t s, bool *sat)
-{
-    return tire_q_shift64((int64_t)a * b, s, sat);
-}
+/* a b 2^-s for s in 1 .. 31, rounded to nearest (halves away from zero),
+ * saturated: the bits of tire_q_shift64((int64_t)a * b, s), from four
+ * 16 x 16 products and 32-bit words (no 64-bit library routine on ARMv6-M,
+ * where the long product and shift would be two calls). */
+int32_t tire_q_mul(int32_t a, int32_t b, uint32_t s, bool *sat);
 
 /* a + b and a - b, saturated. */
 static inline int32_t tire_q_add(int32_t a, int32_t b, bool *sat)

@@ -17,6 +17,7 @@
 #include "internal/tire_fixed.h"
 #include "tire_lssvm.h"
 #include "internal/tire_terrain_q.h"
+#include "tire_q.h"
 
 #include "bench_clock.h"
 
@@ -36,6 +37,51 @@ static unsigned long per_call(uint64_t c, uint32_t calls)
 /* Results go to volatile sinks so that no call is optimised away. */
 static volatile int32_t sink_i;
 static volatile uint32_t sink_u;
+
+/* The integer tick, 4 wheels at 1 ms with the refresh of a node
+ * (TIRE_REFRESH_NODE_S, 8 ms, staggered), rig input at 1.5 m/s and slip
+ * 0.2 on LETE sand, the load stepping between 3 and 5 kN in 10 ms frames
+ * (a 50 Hz square wave, worse than any bus input): instructions per 4-wheel
+ * tick on average and in the worst tick, after the first 50 ticks
+ * (placement). */
+static tire_q_model_t wheels_q[4];
+
+static void integer_ticks(tire_q_link_t link, unsigned long *mean, unsigned long *worst_out)
+{
+    tire_q_config_t cfg;
+    tire_q_config_default(&cfg);
+    cfg.link = link;
+    cfg.refresh_us = 8000U;
+    cfg.stagger_count = 4U;
+    tire_q_input_t in[4];
+    for (unsigned w = 0U; w < 4U; w++) {
+        cfg.stagger_index = (uint8_t)w;
+        if (tire_q_init(&wheels_q[w], &cfg) != TIRE_OK) {
+            iprintf("bench-fixed: tire_q_init rejected the configuration\n");
+        }
+        (void)tire_q_input_from_slip(&wheels_q[w], 12582912, 214748365, 131072000, 28160, &in[w]); /* 1.5 m/s, 0.2, 4 kN, 110 kPa */
+    }
+    uint64_t total = 0U;
+    uint64_t worst = 0U;
+    for (unsigned k = 0U; k < 450U; k++) {
+        for (unsigned w = 0U; w < 4U; w++) {
+            in[w].load_q15 = (((k / 10U) % 2U) == 0U) ? 98304000 : 163840000; /* 3 kN, 5 kN */
+        }
+        const uint64_t t0 = bench_clock_counts();
+        for (unsigned w = 0U; w < 4U; w++) {
+            tire_q_output_t o;
+            (void)tire_q_step(&wheels_q[w], &in[w], &o);
+            sink_i = o.vertical_force_q15;
+        }
+        const uint64_t c = bench_clock_counts() - t0;
+        if (k >= 50U) {
+            total += c;
+            worst = (c > worst) ? c : worst;
+        }
+    }
+    *mean = per_call(total, 400U);
+    *worst_out = per_call(worst, 1U);
+}
 
 int main(void)
 {
@@ -113,5 +159,15 @@ int main(void)
     const unsigned long root = per_call(bench_clock_counts() - t0, 200U);
     iprintf("bench-fixed: instructions per call: sincos %lu, pow_unit %lu, exp2_neg %lu, acos %lu, sqrt %lu\n", sincos,
             power, exp2, arccos, root);
+
+    static const char *const names[2] = {"fixed", "fixed baseline"};
+    for (unsigned l = 0U; l < 2U; l++) {
+        unsigned long mean = 0U;
+        unsigned long worst = 0U;
+        integer_ticks((l == 0U) ? tire_q_link_lssvm(&tire_lssvm_default) : tire_q_link_linear(&tire_q_link_table1), &mean,
+                      &worst);
+        iprintf("bench-fixed: instructions per tick, 4 wheels, %s link: %lu\n", names[l], mean);
+        iprintf("bench-fixed: worst tick, 4 wheels, %s link: %lu\n", names[l], worst);
+    }
     return 0;
 }
