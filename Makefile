@@ -168,7 +168,7 @@ $(BUILD)/target/golden-host: $(FW_SRC:$(BM)/startup.c=) $(BM)/golden_main.c $(BM
 # twin, and the integer-only benchmark of the soil path (tests/target/run_m0.sh).
 M0_FLAGS := -mcpu=cortex-m0 -mthumb -mfloat-abi=soft
 M0_LDFLAGS := -T $(BM)/nrf51.ld --specs=rdimon.specs -Wl,--gc-sections
-FIXED_TEST_SRC := tests/main.c tests/harness.c tests/test_fixed.c tests/test_terrain_q.c
+FIXED_TEST_SRC := tests/main.c tests/harness.c tests/test_fixed.c tests/test_terrain_q.c tests/test_model_q.c
 # the images have no dependency files: the headers they read are listed (for
 # the M4F and M3 images too, below TARGET_IMAGES)
 TARGET_HEADERS := $(wildcard core/*.h core/internal/*.h tests/*.h gen/*.h $(BM)/*.h)

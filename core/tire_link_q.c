@@ -29,7 +29,7 @@ static int8_t link_linear_q_eval(const void *context, const tire_q_link_state_t 
             /* k q + c u in the deflection's format, exact in 64 bits (< 2^58), one rounding */
             const int64_t damper = (int64_t)lin->damping[i] * state->u_q23[i];
             const int64_t sum = ((int64_t)lin->stiffness[i] * q[i]) + ((i < 2U) ? (damper * 16) : (damper * 64));
-            result->force_q15[i] = tire_q_shift64(sum, (uint32_t)q_frac[i] - TIRE_Q_FORCE_FRAC, &sat);
+            result->force_q11[i] = tire_q_shift64(sum, (uint32_t)q_frac[i] - 11U, &sat);
             if (with_jacobian) {
                 result->stiffness_q8[i] = tire_q_shift64((int64_t)lin->stiffness[i] * 256, 0U, &sat);
                 result->damping_q8[i] = tire_q_shift64((int64_t)lin->damping[i] * 256, 0U, &sat);
@@ -74,7 +74,11 @@ static int8_t link_lssvm_q_eval(const void *context, const tire_q_link_state_t *
             state->pressure_q8};
         int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
         uint32_t status = 0U;
-        rc = tire_lssvm_eval_q(model, x_q, result->force_q15, with_jacobian ? jac_q : NULL, &status);
+        int32_t y_q15[TIRE_LSSVM_OUT];
+        rc = tire_lssvm_eval_q(model, x_q, y_q15, with_jacobian ? jac_q : NULL, &status);
+        for (uint32_t o = 0U; (o < TIRE_LSSVM_OUT) && (rc == TIRE_OK); o++) {
+            result->force_q11[o] = tire_q_shift64(y_q15[o], 4U, &sat);
+        }
         if ((rc == TIRE_OK) && with_jacobian) {
             for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
                 result->stiffness_q8[o] = slope_q8(jac_q[o][o], model->fallback_jac_q[o][0]);

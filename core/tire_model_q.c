@@ -7,9 +7,11 @@
  * the two read side by side; the float file says why each step is there.
  *
  * Formats of the tick's intermediate values:
- *   forces, moments               Q16.15 (N, N m)
+ *   soil forces, moments          Q16.15 (N, N m), the outputs' format
+ *   link forces, force balances   Q20.11 (N, N m)
  *   slopes of forces              Q23.8 (N/m, N s/m, N m/rad, ...)
- *   velocity changes, h f_v        Q8.23 (m/s, rad/s), like the velocities
+ *   velocity changes, h f_v        Q12.19 (m/s, rad/s): the explicit part of a
+ *                                 hard step exceeds the velocities' +-256
  *   h W, S, G (dimensionless)     Q10.21
  */
 #include "tire_q.h"
@@ -46,6 +48,7 @@
 
 /* The step matrix's format (its smallest pivot: tire_linsolve_q.c). */
 #define Q_W_FRAC 21U
+#define Q_DV_FRAC 19U /* h f_v and the velocity changes (file comment) */
 #define Q_ONE_Q21 0x200000
 
 /* Configuration ranges (tire_q.h). */
@@ -120,11 +123,11 @@ void tire_q_config_default(tire_q_config_t *config)
     }
 }
 
-/* h / m as gains: N (Q15) to m/s (Q23), and h^2 / m: N/m (Q8) to Q21. */
+/* h / m as gains: N (Q11) to m/s (Q19), and h^2 / m: N/m (Q8) to Q21. */
 static void mass_gains(tire_q_model_t *model, uint32_t k, int32_t mass_q15, tire_q_pf_t h)
 {
     const tire_q_pf_t h_per_m = tire_q_pf_div(h, tire_q_pf_make((uint64_t)(uint32_t)mass_q15, -15));
-    model->h_per_mass[k] = tire_q_pf_gain(h_per_m, (int32_t)TIRE_Q_FORCE_FRAC, 23);
+    model->h_per_mass[k] = tire_q_pf_gain(h_per_m, 11, (int32_t)Q_DV_FRAC);
     model->h2_per_mass[k] = tire_q_pf_gain(tire_q_pf_mul(h_per_m, h), 8, (int32_t)Q_W_FRAC);
 }
 
@@ -148,8 +151,8 @@ int8_t tire_q_init(tire_q_model_t *model, const tire_q_config_t *config)
             mass_gains(model, 2U, w->rim_mass_q15, h);
             mass_gains(model, 3U, w->rim_inertia_q15, h);
             model->tick = tire_q_pf_gain(h, 23, 27);
-            model->gravity_impulse_q23 =
-                (int32_t)tire_q_udiv(((uint64_t)Q_GRAVITY_Q23 * config->tick_us) + 500000U, 1000000U);
+            model->gravity_impulse_q19 =
+                (int32_t)tire_q_udiv(((uint64_t)Q_GRAVITY_Q23 * config->tick_us) + 8000000U, 16000000U);
             /* m g in Q15 N: Q15 kg times Q23 m/s^2, 23 bits down */
             const int32_t g_q23 = (int32_t)Q_GRAVITY_Q23;
             model->weight_q15[0] = tire_q_mul(w->rim_mass_q15, g_q23, 23U, &sat);
@@ -403,26 +406,30 @@ static int32_t gain_by(int32_t x, tire_q_gain_t g, int32_t more, bool *sat)
 }
 
 /* f(y) as the step needs it: the position rates (Q23) and the velocity
- * changes h f_v (Q23), paper eq. 1-2 with the rim's x and spin prescribed. */
+ * changes h f_v (Q19), paper eq. 1-2 with the rim's x and spin prescribed. */
 static void derivatives(const tire_q_model_t *model, const drive_q_t *d, const tire_q_link_state_t *ls,
                         const tire_q_link_result_t *lr, const soil_eval_q_t *se, int32_t rate[TIRE_POSITION_COUNT],
                         int32_t dv[TIRE_VELOCITY_COUNT], bool *sat)
 {
     const int32_t *y = model->y;
-    const int32_t gh = model->gravity_impulse_q23;
+    const int32_t gh = model->gravity_impulse_q19;
     rate[0] = ls->u_q23[0];
     rate[1] = ls->u_q23[1];
     rate[2] = ls->u_q23[2];
     rate[3] = y[Y_VBZ];
-    dv[0] = tire_q_gain_apply(tire_q_sub(se->f.fx_q15, lr->force_q15[0], sat), model->h_per_mass[0], sat);
-    dv[1] = tire_q_sub(tire_q_gain_apply(tire_q_sub(se->fz_total_q15, lr->force_q15[1], sat), model->h_per_mass[0], sat),
-                       gh, sat);
-    dv[2] = tire_q_gain_apply(tire_q_sub(-lr->force_q15[2], se->f.moment_q15, sat), model->h_per_mass[1], sat);
-    dv[3] = tire_q_sub(tire_q_gain_apply(tire_q_sub(lr->force_q15[1], d->load_q15, sat), model->h_per_mass[2], sat),
-                       gh, sat);
-    dv[4] = d->rim_spin_free
-                ? tire_q_gain_apply(tire_q_add(lr->force_q15[2], d->torque_q15, sat), model->h_per_mass[3], sat)
-                : 0;
+    /* force balances in Q11: the soil's Q15 forces and the inputs 4 bits down */
+    const int32_t fx = tire_q_shift64(se->f.fx_q15, 4U, sat);
+    const int32_t fz = tire_q_shift64(se->fz_total_q15, 4U, sat);
+    const int32_t mg = tire_q_shift64(se->f.moment_q15, 4U, sat);
+    const int32_t load = tire_q_shift64(d->load_q15, 4U, sat);
+    const int32_t *fl = lr->force_q11;
+    dv[0] = tire_q_gain_apply(tire_q_sub(fx, fl[0], sat), model->h_per_mass[0], sat);
+    dv[1] = tire_q_sub(tire_q_gain_apply(tire_q_sub(fz, fl[1], sat), model->h_per_mass[0], sat), gh, sat);
+    dv[2] = tire_q_gain_apply(tire_q_sub(-fl[2], mg, sat), model->h_per_mass[1], sat);
+    dv[3] = tire_q_sub(tire_q_gain_apply(tire_q_sub(fl[1], load, sat), model->h_per_mass[2], sat), gh, sat);
+    dv[4] = d->rim_spin_free ? tire_q_gain_apply(tire_q_add(fl[2], tire_q_shift64(d->torque_q15, 4U, sat), sat),
+                                                 model->h_per_mass[3], sat)
+                             : 0;
 }
 
 /* d F / d v_Bx and d F / d omega_B (N s/m, N s: Q8) of a force of slip
@@ -470,7 +477,7 @@ static bool refresh_step(tire_q_model_t *model, const drive_q_t *d, const tire_q
         const uint32_t i = link_output[r];
         const uint32_t m = mass_of[r];
         if ((r < 4U) || d->rim_spin_free) {
-            /* h / m times a slope in Q8 is Q21: the gain's Q15 -> Q23 shift moved by 5 */
+            /* h / m times a slope in Q8 is Q21: the gain's Q11 -> Q19 shift moved by 5 */
             int32_t damp = gain_by(lr->damping_q8[i], model->h_per_mass[m], 5, sat);
             int32_t spring = tire_q_gain_apply(lr->stiffness_q8[i], model->h2_per_mass[m], sat);
             if (r < 3U) { /* the ring gets the link's force with the opposite sign */
@@ -536,20 +543,26 @@ static void apply_step(tire_q_model_t *model, const int32_t rate[TIRE_POSITION_C
         const int32_t *g = st->g_q21[r];
         int32_t sum = hf[r];
         for (uint32_t k = 0U; k < TIRE_POSITION_COUNT; k++) {
-            sum = tire_q_add(sum, tire_q_mul(g[k], rate[k], Q_W_FRAC, sat), sat);
+            sum = tire_q_add(sum, tire_q_mul(g[k], rate[k], (Q_W_FRAC + 23U) - Q_DV_FRAC, sat), sat);
         }
         rhs[r] = sum;
     }
     int32_t dv[TIRE_VELOCITY_COUNT];
     tire_q_lu_solve(st->lu_q21, st->perm, rhs, dv, sat);
     int32_t *y = model->y;
-    /* positions: h (rate + dv) from Q23 to Q27 (Q29 for the rotation) */
-    y[Y_DX] = tire_q_add(y[Y_DX], tire_q_gain_apply(tire_q_add(rate[0], dv[0], sat), model->tick, sat), sat);
-    y[Y_DZ] = tire_q_add(y[Y_DZ], tire_q_gain_apply(tire_q_sub(tire_q_add(rate[1], dv[1], sat), dv[3], sat), model->tick, sat), sat);
-    y[Y_DTH] = tire_q_add(y[Y_DTH], gain_by(tire_q_sub(tire_q_add(rate[2], dv[2], sat), dv[4], sat), model->tick, 2, sat), sat);
-    y[Y_ZB] = tire_q_add(y[Y_ZB], tire_q_gain_apply(tire_q_add(rate[3], dv[1], sat), model->tick, sat), sat);
+    int32_t dv23[TIRE_VELOCITY_COUNT];
     for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
-        y[(uint32_t)Y_VBX + r] = tire_q_add(y[(uint32_t)Y_VBX + r], dv[r], sat);
+        dv23[r] = tire_q_sat32((int64_t)dv[r] * 16, sat); /* Q19 to the velocities' Q23 */
+    }
+    /* positions: h (rate + dv) from Q23 to Q27 (Q29 for the rotation) */
+    y[Y_DX] = tire_q_add(y[Y_DX], tire_q_gain_apply(tire_q_add(rate[0], dv23[0], sat), model->tick, sat), sat);
+    y[Y_DZ] = tire_q_add(
+        y[Y_DZ], tire_q_gain_apply(tire_q_sub(tire_q_add(rate[1], dv23[1], sat), dv23[3], sat), model->tick, sat), sat);
+    y[Y_DTH] = tire_q_add(
+        y[Y_DTH], gain_by(tire_q_sub(tire_q_add(rate[2], dv23[2], sat), dv23[4], sat), model->tick, 2, sat), sat);
+    y[Y_ZB] = tire_q_add(y[Y_ZB], tire_q_gain_apply(tire_q_add(rate[3], dv23[1], sat), model->tick, sat), sat);
+    for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
+        y[(uint32_t)Y_VBX + r] = tire_q_add(y[(uint32_t)Y_VBX + r], dv23[r], sat);
     }
 }
 
@@ -660,7 +673,9 @@ static int8_t link_deflection(tire_q_model_t *model, const drive_q_t *d, uint32_
 {
     int8_t rc = TIRE_OK;
     const int32_t limit = (axis == 2U) ? Q_ROTATION_MAX : Q_DEFLECTION_MAX;
-    const uint32_t to_state = (axis == 2U) ? 22U : 20U; /* N (Q15) over N/m (Q8) to Q27, Q29 */
+    const uint32_t to_state = (axis == 2U) ? 26U : 24U; /* N (Q11) over N/m (Q8) to Q27, Q29 */
+    bool target_sat = false;
+    const int32_t target_q11 = tire_q_shift64(target_q15, 4U, &target_sat);
     for (uint32_t it = 0U; (it < 8U) && (rc == TIRE_OK); it++) {
         bool sat = false;
         tire_q_link_state_t ls;
@@ -669,7 +684,7 @@ static int8_t link_deflection(tire_q_model_t *model, const drive_q_t *d, uint32_
         rc = model->link.eval(model->link.context, &ls, true, &lr);
         const int32_t slope = lr.stiffness_q8[axis];
         if ((rc == TIRE_OK) && (slope > 0)) {
-            const int32_t step = tire_q_div(tire_q_sub(lr.force_q15[axis], target_q15, &sat), slope, to_state, &sat);
+            const int32_t step = tire_q_div(tire_q_sub(lr.force_q11[axis], target_q11, &sat), slope, to_state, &sat);
             model->y[state_index] = clamp(tire_q_sub(model->y[state_index], step, &sat), -limit, limit);
         }
     }

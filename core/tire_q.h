@@ -110,14 +110,14 @@ typedef struct {
  * own deflection and rate (the cross terms are left out, as the float LSSVM
  * link does). */
 typedef struct {
-    int32_t force_q15[3];    /* F_Ax N, F_Az N, M_A N m */
+    int32_t force_q11[3];    /* F_Ax N, F_Az N, M_A N m: Q20.11, +-1 048 576 (a hard step drives the link far beyond the soil's forces) */
     int32_t stiffness_q8[3]; /* d force[i] / d q[i]: N/m, N/m, N m/rad, Q23.8 */
     int32_t damping_q8[3];   /* d force[i] / d u[i]: N s/m, N s/m, N m s/rad, Q23.8 */
     uint32_t status;         /* TIRE_STATUS_* bits the map raises */
 } tire_q_link_result_t;
 
 /* A spring-damper map in integers: returns TIRE_OK or a negative code; always
- * writes force_q15 and status, the slopes only with with_jacobian (positive:
+ * writes force_q11 and status, the slopes only with with_jacobian (positive:
  * they become the step matrix). */
 typedef int8_t (*tire_q_link_eval_fn)(const void *context, const tire_q_link_state_t *state, bool with_jacobian,
                                       tire_q_link_result_t *result);
@@ -206,8 +206,8 @@ typedef struct {
     tire_wheel_q_t wheel;
     int32_t soil_damping_q8;
     int32_t weight_q15[2];          /* m_A g, (m_A + m_B) g, N */
-    int32_t gravity_impulse_q23;    /* g h, m/s */
-    tire_q_gain_t h_per_mass[4];    /* h / m_B, h / I_B, h / m_A, h / I_A: N (Q15) to m/s or rad/s (Q23) */
+    int32_t gravity_impulse_q19;    /* g h, m/s */
+    tire_q_gain_t h_per_mass[4];    /* h / m_B, h / I_B, h / m_A, h / I_A: N (Q11) to m/s or rad/s (Q19) */
     tire_q_gain_t h2_per_mass[4];   /* h^2 / (the same): N/m (Q8) to Q21 */
     tire_q_gain_t tick;             /* h: m/s (Q23) to m (Q27) */
     int32_t y[TIRE_STATE_COUNT];    /* Q27, Q27, Q29, Q27, then Q23 */

@@ -4,13 +4,19 @@
  * of the same build (double in build/test-core-f64): steady states, the
  * input checks and status bits, the fallback, reset and the pinned bits.
  */
+#include "checksum.h"
 #include "harness.h"
 #include "suites.h"
 #include "tire.h"
 #include "tire_q.h"
+#include "internal/tire_fixed.h"
 
 #include <math.h>
 #include <stdio.h>
+
+#ifndef TESTS_FIXED_ONLY
+#define TESTS_FIXED_ONLY 0
+#endif
 
 static int32_t to_q(double x, unsigned frac)
 {
@@ -22,6 +28,7 @@ static double from_q(int32_t v, unsigned frac)
     return ldexp((double)v, -(int)frac);
 }
 
+#if !TESTS_FIXED_ONLY
 /* The steady state after settle_ticks of constant rig input. */
 typedef struct {
     double pull_n, fz_n, torque_nm, sinkage_m;
@@ -118,7 +125,247 @@ static void test_steady_states(void)
     TH_CHECK(worst[3] <= 1.0);
 }
 
+#endif
+
+/* A rig point in the integer inputs' formats. */
+typedef struct {
+    double v_mps, slip, load_n;
+} point_t;
+
+static tire_q_input_t rig_input(const tire_q_model_t *m, point_t p)
+{
+    tire_q_input_t in = {0, 0, 0, 0, 0, false, false};
+    (void)tire_q_input_from_slip(m, to_q(p.v_mps, 23U), to_q(p.slip, 30U), to_q(p.load_n, 15U), to_q(110.0, 8U), &in);
+    return in;
+}
+
+static tire_q_link_t link_of(unsigned l)
+{
+    return (l == 0U) ? tire_q_link_linear(&tire_q_link_table1) : tire_q_link_lssvm(&tire_lssvm_default);
+}
+
+#if !TESTS_FIXED_ONLY
+/* |a - b| over the larger of |b| and 1 % of scale (tools/lib/rig.c). */
+static double drift_of(int32_t a, int32_t b, double scale)
+{
+    return fabs((double)a - (double)b) / fmax(fabs((double)b), 0.01 * scale);
+}
+
+/* rig_settles of tools/lib/rig.c for the integer tick: placed at `from`
+ * (lift_m above the soil after the placement, if positive), then `to` for
+ * duration_s; settled without a reset, within 1e-3 over the last tenth, at
+ * the slip and the vertical force of `to`. */
+static bool settles_q(const tire_q_config_t *cfg, point_t from, point_t to, double lift_m, uint32_t *status_union)
+{
+    tire_q_model_t m;
+    tire_q_output_t out = {0};
+    bool ok = tire_q_init(&m, cfg) == TIRE_OK;
+    tire_q_input_t in = rig_input(&m, from);
+    ok = ok && (tire_q_step(&m, &in, &out) == TIRE_OK);
+    if (lift_m > 0.0) {
+        m.y[3] = cfg->wheel.radius_q27 + to_q(lift_m, 27U);
+    }
+    in = rig_input(&m, to);
+    const unsigned ticks = (unsigned)lround(4.0e6 / (double)cfg->tick_us); /* 4 s, as rig_settles */
+    tire_q_output_t mark = out;
+    *status_union = 0U;
+    for (unsigned k = 0U; (k < ticks) && ok; k++) {
+        if (k == (ticks - (ticks / 10U))) {
+            mark = out;
+        }
+        ok = tire_q_step(&m, &in, &out) == TIRE_OK;
+        *status_union |= out.status;
+    }
+    const double fz = to.load_n + (9.80665 * (3.2 + 9.6));
+    const double scale = from_q(out.vertical_force_q15, 15U) * 32768.0;
+    const double drift = fmax(drift_of(out.drawbar_pull_q15, mark.drawbar_pull_q15, scale),
+                              fmax(drift_of(out.wheel_torque_q15, mark.wheel_torque_q15, scale * 0.358),
+                                   drift_of(out.sinkage_q27, mark.sinkage_q27, 0.358 * 134217728.0)));
+    return ok && ((*status_union & TIRE_STATUS_STATE_RESET) == 0U) && (drift < 1e-3) &&
+           (fabs(from_q(out.slip_q30, 30U) - to.slip) <= 2e-3 * fmax(1.0, fabs(to.slip))) &&
+           (fabs(from_q(out.vertical_force_q15, 15U) - fz) <= 2e-3 * fz);
+}
+
+/* The stability matrix of the float tick (tests/test_model.c) for the
+ * integer one: hard steps in load and slip and a lift-off, at 1, 2, 5 and
+ * 10 ms, on every soil, with both integer links and the node's refresh. */
+static void test_stability(void)
+{
+    static const point_t steps[][2] = {
+        {{1.0, 0.0, 2000.0}, {1.0, 0.5, 8000.0}},  {{1.0, 0.3, 8000.0}, {1.0, -0.3, 8000.0}},
+        {{1.0, 0.2, 8000.0}, {1.0, 0.2, 0.0}},     {{0.05, 0.2, 4000.0}, {0.1, 0.4, 4000.0}},
+        {{5.0, 0.1, 4000.0}, {10.0, 0.6, 8000.0}},
+    };
+    static const point_t rest = {1.0, 0.2, 4000.0};
+    static const uint32_t ticks_us[] = {1000U, 2000U, 5000U, 10000U};
+    static const char *const names[2] = {"baseline", "lssvm"};
+    unsigned cases = 0U;
+    unsigned failed = 0U;
+    for (unsigned l = 0U; l < 2U; l++) {
+        for (int id = 0; id < (int)TIRE_SOIL_COUNT; id++) {
+            for (unsigned t = 0U; t < 4U; t++) {
+                tire_q_config_t cfg;
+                tire_q_config_default(&cfg);
+                cfg.soil = *tire_soil_q_preset((tire_soil_id_t)id);
+                cfg.link = link_of(l);
+                cfg.tick_us = ticks_us[t];
+                cfg.refresh_us = 8000U; /* TIRE_REFRESH_NODE_S */
+                for (unsigned k = 0U; k <= 5U; k++) {
+                    const bool lift = k == 5U;
+                    uint32_t st = 0U;
+                    const bool ok = settles_q(&cfg, lift ? rest : steps[k][0], lift ? rest : steps[k][1],
+                                              lift ? 0.02 : 0.0, &st) &&
+                                    (!lift || ((st & TIRE_STATUS_LIFTOFF) != 0U));
+                    cases++;
+                    if (!ok) {
+                        failed++;
+                        printf("  %s link, soil %d, %u us, case %u: status 0x%x\n", names[l], id,
+                               (unsigned)ticks_us[t], k, (unsigned)st);
+                    }
+                }
+            }
+        }
+    }
+    printf("  integer tick: %u of %u step and lift-off cases settle\n", cases - failed, cases);
+    TH_CHECK(failed == 0U);
+}
+
+#endif
+
+/* tire_q_mul against the exact 64-bit product and rounding shift. */
+static void test_products(void)
+{
+    uint32_t x = 12345U;
+    unsigned bad = 0U;
+    for (unsigned k = 0U; k < 200000U; k++) {
+        x = (x * 1103515245U) + 12345U;
+        const int32_t a = (int32_t)(x ^ (x >> 7U));
+        x = (x * 1103515245U) + 12345U;
+        const int32_t b = (k % 7U == 0U) ? (int32_t)INT32_MIN + (int32_t)(k % 3U) : (int32_t)(x >> (k % 31U));
+        const uint32_t s = 1U + (k % 31U);
+        bool sat1 = false;
+        bool sat2 = false;
+        const int32_t p = tire_q_mul(a, b, s, &sat1);
+        const int32_t r = tire_q_shift64((int64_t)a * b, s, &sat2);
+        bad += ((p != r) || (sat1 != sat2)) ? 1U : 0U;
+    }
+    TH_CHECK(bad == 0U);
+}
+
+/* Configuration checks, input checks, the status bits and the fallback. */
+static void test_checks(void)
+{
+    tire_q_config_t cfg;
+    tire_q_config_default(&cfg);
+    tire_q_model_t m;
+    TH_CHECK(tire_q_init(NULL, &cfg) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_q_init(&m, NULL) == TIRE_ERR_ARGUMENT);
+    for (unsigned k = 0U; k < 7U; k++) {
+        tire_q_config_t bad = cfg;
+        switch (k) {
+        case 0: bad.tick_us = 5U; break;
+        case 1: bad.tick_us = 20000U; break;
+        case 2: bad.wheel.radius_q27 = to_q(3.0, 27U); break;
+        case 3: bad.wheel.ring_mass_q15 = 0; break;
+        case 4: bad.link.eval = NULL; break;
+        case 5: bad.stagger_index = 1U; break;
+        default: bad.soil.shear_modulus_q30 = 0; break;
+        }
+        TH_CHECK(tire_q_init(&m, &bad) == TIRE_ERR_CONFIG);
+        tire_q_input_t in = {0, 0, 0, 0, 0, false, false};
+        tire_q_output_t out;
+        TH_CHECK(tire_q_step(&m, &in, &out) == TIRE_ERR_ARGUMENT); /* marked uninitialised */
+    }
+    TH_CHECK(tire_q_init(&m, &cfg) == TIRE_OK);
+    tire_q_input_t in = rig_input(&m, (point_t){1.0, 0.2, 4000.0});
+    tire_q_output_t out;
+    TH_CHECK(tire_q_step(&m, NULL, &out) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_q_step(&m, &in, NULL) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_q_step(&m, &in, &out) == TIRE_OK);
+    TH_CHECK(out.status == 0U);
+    /* a load beyond 60 kN is clamped */
+    tire_q_input_t big = in;
+    big.load_q15 = INT32_MAX;
+    TH_CHECK(tire_q_step(&m, &big, &out) == TIRE_OK);
+    TH_CHECK((out.status & TIRE_STATUS_INPUT_RANGE) != 0U);
+    /* an invalid wheel speed is held, with the torque it becomes the fallback */
+    tire_q_input_t lost = in;
+    lost.wheel_speed_valid = false;
+    TH_CHECK(tire_q_step(&m, &lost, &out) == TIRE_OK);
+    TH_CHECK((out.status & TIRE_STATUS_INPUT_NONFINITE) != 0U);
+    TH_CHECK((out.status & TIRE_STATUS_FALLBACK) == 0U);
+    lost.drive_torque_valid = true;
+    lost.drive_torque_q15 = to_q(1500.0, 15U);
+    for (unsigned k = 0U; k < 200U; k++) {
+        TH_CHECK(tire_q_step(&m, &lost, &out) == TIRE_OK);
+    }
+    TH_CHECK((out.status & TIRE_STATUS_FALLBACK) != 0U);
+    TH_CHECK(from_q(out.wheel_torque_q15, 15U) > 0.0);
+    /* a locked wheel while moving: slip -1, saturated */
+    tire_q_input_t locked = in;
+    locked.wheel_speed_q23 = 0;
+    for (unsigned k = 0U; k < 300U; k++) {
+        (void)tire_q_step(&m, &locked, &out);
+    }
+    TH_CHECK((out.status & TIRE_STATUS_LOCKED_WHEEL) != 0U);
+    TH_CHECK((out.status & TIRE_STATUS_SLIP_SATURATED) != 0U);
+    TH_CHECK(out.slip_q30 == -0x40000000);
+    /* a corrupted state is re-placed and flagged */
+    m.y[3] = -5;
+    TH_CHECK(tire_q_step(&m, &in, &out) == TIRE_OK);
+    TH_CHECK((out.status & TIRE_STATUS_STATE_RESET) != 0U);
+    TH_CHECK(tire_q_step(&m, &in, &out) == TIRE_OK);
+    TH_CHECK((out.status & TIRE_STATUS_STATE_RESET) == 0U);
+    /* a soil switch keeps the motion */
+    TH_CHECK(tire_q_set_soil(&m, tire_soil_q_preset(TIRE_SOIL_CLAY_LOAM)) == TIRE_OK);
+    TH_CHECK(tire_q_set_soil(&m, NULL) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_q_step(&m, &in, &out) == TIRE_OK);
+    TH_CHECK((out.status & TIRE_STATUS_STATE_RESET) == 0U);
+}
+
+/* The tick's bits: 2 links x 2 soils x 600 ticks of stepped inputs with
+ * the node's refresh and input hold; the same on the host (float and double
+ * builds, gcc and clang) and on the emulated targets. */
+static void test_bits(void)
+{
+    uint32_t h = CHECKSUM_START;
+    for (unsigned l = 0U; l < 2U; l++) {
+        for (unsigned s = 0U; s < 2U; s++) {
+            tire_q_config_t cfg;
+            tire_q_config_default(&cfg);
+            cfg.link = link_of(l);
+            cfg.soil = *tire_soil_q_preset((s == 0U) ? TIRE_SOIL_LETE : TIRE_SOIL_CLAYEY_SOIL);
+            cfg.refresh_us = 8000U;
+            cfg.input_hold_us = 10000U;
+            tire_q_model_t m;
+            TH_CHECK(tire_q_init(&m, &cfg) == TIRE_OK);
+            for (unsigned k = 0U; k < 600U; k++) {
+                const double load = ((k / 10U) % 2U == 0U) ? 3000.0 : 5000.0;
+                const double slip = (k < 300U) ? 0.15 : 0.35;
+                tire_q_input_t in = rig_input(&m, (point_t){1.5, slip, load});
+                tire_q_output_t out;
+                (void)tire_q_step(&m, &in, &out);
+                const int32_t words[8] = {out.drawbar_pull_q15, out.vertical_force_q15, out.wheel_torque_q15,
+                                          out.motion_resistance_q15, out.rolling_resistance_torque_q15,
+                                          out.sinkage_q27, out.slip_q30, (int32_t)out.status};
+                h = checksum_words(h, words, 8U);
+            }
+        }
+    }
+    printf("     tire_q_step checksum %08x over 2 links x 2 soils x 600 ticks\n", (unsigned)h);
+    TH_CHECK(h == 0x5eee8502U);
+}
+
+/* TESTS_FIXED_ONLY (the Cortex-M0 image, tests/main.c): the cases that
+ * run the real-valued tick (soft double there) or millions of integer ticks
+ * are left to the host and the M4F; the bits are pinned everywhere. */
 void suite_model_q(void)
 {
+    th_run("model_q: tire_q_mul equals the 64-bit product", test_products);
+    th_run("model_q: configuration and input checks, status bits, fallback, reset", test_checks);
+#if !TESTS_FIXED_ONLY
     th_run("model_q: steady states against the real-valued tick", test_steady_states);
+    th_run("model_q: steps and lift-off settle at 1, 2, 5 and 10 ms", test_stability);
+#endif
+    th_run("model_q: the tick's bits", test_bits);
 }

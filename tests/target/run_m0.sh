@@ -76,7 +76,7 @@ missed=$(grep -vE "$float_re" "$tmp/libgcc-float.txt" | tr '\n' ' ')
 result "the pattern covers all $total routines of libgcc's floating-point members" $?
 mkdir -p "$BUILD/target/m0-objects"
 st=0
-for src in core/tire_math_q.c core/tire_terrain_q.c core/tire_soil_q.c; do
+for src in core/tire_math_q.c core/tire_terrain_q.c core/tire_soil_q.c core/tire_model_q.c core/tire_link_q.c core/tire_linsolve_q.c; do
     obj="$BUILD/target/m0-objects/$(basename "${src%.c}").o"
     "$ARM_CC" -mcpu=cortex-m0 -mthumb -mfloat-abi=soft -std=c99 -O2 -ffreestanding -Icore -c "$src" -o "$obj" || st=1
     undefined=$("$NM" -u "$obj" | awk '{print $NF}' | tr '\n' ' ')
