@@ -15,7 +15,7 @@ const tire_q_link_linear_t tire_q_link_table1 = {
     {14000, 12600, 1730},
 };
 
-static int8_t link_linear_q_eval(const void *context, const tire_q_link_state_t *state, bool with_jacobian,
+static int8_t q_link_linear_eval(const void *context, const tire_q_link_state_t *state, bool with_jacobian,
                                  tire_q_link_result_t *result)
 {
     /* cppcheck-suppress misra-c2012-11.5 ; deviation D3: context is the struct tire_q_link_linear() stored */
@@ -27,15 +27,20 @@ static int8_t link_linear_q_eval(const void *context, const tire_q_link_state_t 
         bool sat = false;
         for (uint32_t i = 0U; i < 3U; i++) {
             /* k q + c u in the deflection's format, exact in 64 bits (< 2^58), one rounding */
-            const int64_t damper = (int64_t)lin->damping[i] * state->u_q23[i];
-            const int64_t sum = ((int64_t)lin->stiffness[i] * q[i]) + ((i < 2U) ? (damper * 16) : (damper * 64));
+            const int64_t spring = (int64_t)lin->stiffness[i] * (int64_t)q[i];
+            int64_t damper = (int64_t)lin->damping[i] * (int64_t)state->u_q23[i];
+            damper *= (i < 2U) ? 16 : 64;
+            const int64_t sum = spring + damper;
             result->force_q11[i] = tire_q_shift64(sum, (uint32_t)q_frac[i] - 11U, &sat);
             if (with_jacobian) {
                 result->stiffness_q8[i] = tire_q_shift64((int64_t)lin->stiffness[i] * 256, 0U, &sat);
                 result->damping_q8[i] = tire_q_shift64((int64_t)lin->damping[i] * 256, 0U, &sat);
             }
         }
-        result->status = sat ? TIRE_STATUS_SATURATED : 0U;
+        result->status = 0U;
+        if (sat) {
+            result->status = TIRE_STATUS_SATURATED;
+        }
         rc = TIRE_OK;
     }
     return rc;
@@ -44,7 +49,7 @@ static int8_t link_linear_q_eval(const void *context, const tire_q_link_state_t 
 tire_q_link_t tire_q_link_linear(const tire_q_link_linear_t *coefficients)
 {
     tire_q_link_t link;
-    link.eval = link_linear_q_eval;
+    link.eval = q_link_linear_eval;
     link.context = coefficients;
     return link;
 }
@@ -55,10 +60,11 @@ static int32_t slope_q8(int32_t jac_q11, int32_t floor_q11)
 {
     const uint32_t floor_half = tire_q_abs(floor_q11) >> 1U;
     const uint32_t s = (jac_q11 > (int32_t)floor_half) ? (uint32_t)jac_q11 : floor_half;
-    return (int32_t)(s >> 3U); /* Q11 to Q8 */
+    const uint32_t q8 = s >> 3U; /* Q11 to Q8 */
+    return (int32_t)q8;
 }
 
-static int8_t link_lssvm_q_eval(const void *context, const tire_q_link_state_t *state, bool with_jacobian,
+static int8_t q_link_lssvm_eval(const void *context, const tire_q_link_state_t *state, bool with_jacobian,
                                 tire_q_link_result_t *result)
 {
     /* cppcheck-suppress misra-c2012-11.5 ; deviation D3: context is the model tire_q_link_lssvm() stored */
@@ -85,7 +91,10 @@ static int8_t link_lssvm_q_eval(const void *context, const tire_q_link_state_t *
                 result->damping_q8[o] = slope_q8(jac_q[o][3U + o], model->fallback_jac_q[o][1]);
             }
         }
-        result->status = status | (sat ? TIRE_STATUS_SATURATED : 0U);
+        result->status = status;
+        if (sat) {
+            result->status |= TIRE_STATUS_SATURATED;
+        }
     }
     return rc;
 }
@@ -93,7 +102,7 @@ static int8_t link_lssvm_q_eval(const void *context, const tire_q_link_state_t *
 tire_q_link_t tire_q_link_lssvm(const tire_lssvm_t *model)
 {
     tire_q_link_t link;
-    link.eval = link_lssvm_q_eval;
+    link.eval = q_link_lssvm_eval;
     link.context = model;
     return link;
 }

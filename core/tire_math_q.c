@@ -127,7 +127,12 @@ int32_t tire_q_shift64(int64_t v, uint32_t s, bool *sat)
 {
     const bool negative = v < 0;
     const uint64_t m = negative ? (0U - (uint64_t)v) : (uint64_t)v;
-    const uint64_t r = (s == 0U) ? m : ((m + ((uint64_t)1U << (s - 1U))) >> s);
+    uint64_t half = 0U;
+    if (s > 0U) {
+        const uint32_t below = s - 1U;
+        half = (uint64_t)1U << below;
+    }
+    const uint64_t r = (m + half) >> s;
     const uint32_t low = (uint32_t)r;
     return tire_q_signed((r > 0xFFFFFFFFU) ? 0xFFFFFFFFU : low, negative, sat);
 }

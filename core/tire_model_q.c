@@ -74,7 +74,7 @@ typedef struct {
     uint32_t status;
 } soil_eval_q_t;
 
-static bool within(int32_t v, int32_t lo, int32_t hi)
+static bool within_q(int32_t v, int32_t lo, int32_t hi)
 {
     return (v >= lo) && (v <= hi);
 }
@@ -85,25 +85,26 @@ static int32_t clamp(int32_t v, int32_t lo, int32_t hi)
 }
 
 /* round(time / tick) within 1 .. max (whole_ticks of tire_model.c). */
-static uint32_t whole_ticks(uint32_t time_us, uint32_t tick_us, uint32_t max)
+static uint32_t whole_ticks_q(uint32_t time_us, uint32_t tick_us, uint32_t max)
 {
-    const uint32_t n = tire_q_udiv((uint64_t)time_us + (tick_us / 2U), tick_us);
+    const uint32_t half = tick_us / 2U;
+    const uint32_t n = tire_q_udiv((uint64_t)time_us + (uint64_t)half, tick_us);
     return (n < 1U) ? 1U : ((n > max) ? max : n);
 }
 
-static bool model_is_ready(const tire_q_model_t *model)
+static bool model_is_ready_q(const tire_q_model_t *model)
 {
     return (model != NULL) && (model->magic == Q_MODEL_MAGIC);
 }
 
-static bool wheel_is_valid(const tire_wheel_q_t *w)
+static bool wheel_is_valid_q(const tire_wheel_q_t *w)
 {
-    return within(w->radius_q27, Q_RADIUS_MIN, Q_RADIUS_MAX) && within(w->rim_mass_q15, Q_MASS_MIN, Q_MASS_MAX) &&
-           within(w->ring_mass_q15, Q_MASS_MIN, Q_MASS_MAX) && within(w->rim_inertia_q15, Q_INERTIA_MIN, Q_MASS_MAX) &&
-           within(w->ring_inertia_q15, Q_INERTIA_MIN, Q_MASS_MAX);
+    return within_q(w->radius_q27, Q_RADIUS_MIN, Q_RADIUS_MAX) && within_q(w->rim_mass_q15, Q_MASS_MIN, Q_MASS_MAX) &&
+           within_q(w->ring_mass_q15, Q_MASS_MIN, Q_MASS_MAX) && within_q(w->rim_inertia_q15, Q_INERTIA_MIN, Q_MASS_MAX) &&
+           within_q(w->ring_inertia_q15, Q_INERTIA_MIN, Q_MASS_MAX);
 }
 
-static bool schedule_is_valid(const tire_q_config_t *c)
+static bool schedule_is_valid_q(const tire_q_config_t *c)
 {
     return (c->tick_us >= Q_TICK_MIN_US) && (c->tick_us <= Q_TICK_MAX_US) && (c->refresh_us <= Q_SCHEDULE_MAX_US) &&
            (c->stagger_count > 0U) && (c->stagger_index < c->stagger_count) && (c->input_hold_us <= Q_HOLD_MAX_US);
@@ -137,7 +138,7 @@ int8_t tire_q_init(tire_q_model_t *model, const tire_q_config_t *config)
     if ((model != NULL) && (config != NULL)) {
         rc = TIRE_ERR_CONFIG;
         model->magic = 0U;
-        if (wheel_is_valid(&config->wheel) && (config->link.eval != NULL) && schedule_is_valid(config) &&
+        if (wheel_is_valid_q(&config->wheel) && (config->link.eval != NULL) && schedule_is_valid_q(config) &&
             (tire_terrain_q_setup(&config->wheel, &config->soil, &model->terrain) == TIRE_OK)) {
             const tire_wheel_q_t *w = &config->wheel;
             bool sat = false;
@@ -157,13 +158,13 @@ int8_t tire_q_init(tire_q_model_t *model, const tire_q_config_t *config)
             const int32_t g_q23 = (int32_t)Q_GRAVITY_Q23;
             model->weight_q15[0] = tire_q_mul(w->rim_mass_q15, g_q23, 23U, &sat);
             model->weight_q15[1] = tire_q_add(model->weight_q15[0], tire_q_mul(w->ring_mass_q15, g_q23, 23U, &sat), &sat);
-            const uint32_t period = (config->refresh_us == 0U) ? 1U : whole_ticks(config->refresh_us, config->tick_us, 65535U);
+            const uint32_t period = (config->refresh_us == 0U) ? 1U : whole_ticks_q(config->refresh_us, config->tick_us, 65535U);
             model->hold_ticks =
-                (uint8_t)((config->input_hold_us == 0U) ? 1U : whole_ticks(config->input_hold_us, config->tick_us, 255U));
+                (uint8_t)((config->input_hold_us == 0U) ? 1U : whole_ticks_q(config->input_hold_us, config->tick_us, 255U));
             model->hold_inv_q24 = tire_q_udiv(0x1000000U, model->hold_ticks);
             model->step.period = (uint16_t)period;
             model->step.countdown =
-                (uint16_t)(((uint32_t)config->stagger_index * period) / (uint32_t)config->stagger_count);
+                (uint16_t)tire_q_udiv((uint64_t)config->stagger_index * period, config->stagger_count);
             model->step.regime = 0U;
             model->step.valid = false;
             for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
@@ -186,7 +187,7 @@ int8_t tire_q_init(tire_q_model_t *model, const tire_q_config_t *config)
 int8_t tire_q_set_soil(tire_q_model_t *model, const tire_soil_q_t *soil)
 {
     int8_t rc = TIRE_ERR_ARGUMENT;
-    if (model_is_ready(model) && (soil != NULL)) {
+    if (model_is_ready_q(model) && (soil != NULL)) {
         tire_terrain_q_t terrain;
         rc = TIRE_ERR_CONFIG;
         if (tire_terrain_q_setup(&model->wheel, soil, &terrain) == TIRE_OK) {
@@ -203,8 +204,8 @@ int8_t tire_q_input_from_slip(const tire_q_model_t *model, int32_t ground_speed_
                               int32_t load_q15, int32_t pressure_q8, tire_q_input_t *input)
 {
     int8_t rc = TIRE_ERR_ARGUMENT;
-    if (model_is_ready(model) && (input != NULL) && (ground_speed_q23 >= 0) && (slip_q30 < Q_ONE_Q30) &&
-        (slip_q30 >= -Q_ONE_Q30)) {
+    if (model_is_ready_q(model) && (input != NULL) && (ground_speed_q23 >= 0) && (slip_q30 < Q_ONE_Q30) &&
+        (slip_q30 > -Q_ONE_Q30)) {
         bool sat = false;
         /* s = 1 - v / (omega R)  =>  omega = v / ((1 - s) R) */
         const int32_t rolling_radius_q27 = tire_q_mul(model->wheel.radius_q27, Q_ONE_Q30 - slip_q30, 30U, &sat);
@@ -223,7 +224,7 @@ int8_t tire_q_input_from_slip(const tire_q_model_t *model, int32_t ground_speed_
 /* ------------------------------------------------------------ inputs --- */
 
 /* One input: not valid -> held value; outside [lo, hi] -> clamped. */
-static int32_t checked_input(int32_t raw, bool valid, int32_t *held, int32_t lo, int32_t hi, uint32_t *status)
+static int32_t checked_input_q(int32_t raw, bool valid, int32_t *held, int32_t lo, int32_t hi, uint32_t *status)
 {
     int32_t value = *held;
     if (!valid) {
@@ -246,14 +247,15 @@ static int32_t ramp_at(const tire_q_model_t *model, int32_t from, int32_t to, ui
     int32_t v = to;
     if ((elapsed + 1U) < model->hold_ticks) {
         bool sat = false;
-        const int32_t part_q24 = (int32_t)((elapsed + 1U) * model->hold_inv_q24);
+        const uint32_t part = (elapsed + 1U) * model->hold_inv_q24; /* < 2^24 */
+        const int32_t part_q24 = (int32_t)part;
         v = from + tire_q_mul(to - from, part_q24, 24U, &sat);
     }
     return v;
 }
 
 /* The input hold of input k (held_input of tire_model.c). */
-static int32_t held_input(tire_q_model_t *model, uint32_t k, int32_t previous, int32_t value)
+static int32_t held_input_q(tire_q_model_t *model, uint32_t k, int32_t previous, int32_t value)
 {
     int32_t held = value;
     const uint32_t ticks = model->hold_ticks;
@@ -284,7 +286,7 @@ typedef struct {
     bool rim_spin_free;
 } drive_q_t;
 
-static drive_q_t check_inputs(tire_q_model_t *model, const tire_q_input_t *in, uint32_t *status)
+static drive_q_t check_inputs_q(tire_q_model_t *model, const tire_q_input_t *in, uint32_t *status)
 {
     int32_t *held = model->held;
     int32_t previous[TIRE_HOLD_INPUTS];
@@ -292,12 +294,12 @@ static drive_q_t check_inputs(tire_q_model_t *model, const tire_q_input_t *in, u
         previous[i] = held[i];
     }
     drive_q_t d;
-    d.v_q23 = checked_input(in->ground_speed_q23, true, &held[0], 0, Q_SPEED_MAX, status);
-    d.load_q15 = checked_input(in->load_q15, true, &held[2], 0, Q_LOAD_MAX, status);
-    d.pressure_q8 = checked_input(in->pressure_q8, true, &held[3], Q_PRESSURE_MIN, Q_PRESSURE_MAX, status);
+    d.v_q23 = checked_input_q(in->ground_speed_q23, true, &held[0], 0, Q_SPEED_MAX, status);
+    d.load_q15 = checked_input_q(in->load_q15, true, &held[2], 0, Q_LOAD_MAX, status);
+    d.pressure_q8 = checked_input_q(in->pressure_q8, true, &held[3], Q_PRESSURE_MIN, Q_PRESSURE_MAX, status);
     d.torque_q15 = 0;
     if (in->drive_torque_valid) {
-        d.torque_q15 = checked_input(in->drive_torque_q15, true, &held[4], -Q_TORQUE_MAX, Q_TORQUE_MAX, status);
+        d.torque_q15 = checked_input_q(in->drive_torque_q15, true, &held[4], -Q_TORQUE_MAX, Q_TORQUE_MAX, status);
     }
     d.rim_spin_free = (!in->wheel_speed_valid) && in->drive_torque_valid && model->started;
     if (d.rim_spin_free) {
@@ -307,20 +309,24 @@ static drive_q_t check_inputs(tire_q_model_t *model, const tire_q_input_t *in, u
         model->from[1] = d.omega_q23;
         model->elapsed[1] = model->hold_ticks;
     } else {
-        d.omega_q23 = held_input(model, 1U, previous[1],
-                                 checked_input(in->wheel_speed_q23, in->wheel_speed_valid, &held[1], 0,
+        d.omega_q23 = held_input_q(model, 1U, previous[1],
+                                 checked_input_q(in->wheel_speed_q23, in->wheel_speed_valid, &held[1], 0,
                                                Q_WHEEL_SPEED_MAX, status));
     }
-    d.v_q23 = held_input(model, 0U, previous[0], d.v_q23);
-    d.load_q15 = held_input(model, 2U, previous[2], d.load_q15);
-    d.pressure_q8 = held_input(model, 3U, previous[3], d.pressure_q8);
+    d.v_q23 = held_input_q(model, 0U, previous[0], d.v_q23);
+    d.load_q15 = held_input_q(model, 2U, previous[2], d.load_q15);
+    d.pressure_q8 = held_input_q(model, 3U, previous[3], d.pressure_q8);
     if (in->drive_torque_valid) {
-        d.torque_q15 = held_input(model, 4U, previous[4], d.torque_q15);
+        d.torque_q15 = held_input_q(model, 4U, previous[4], d.torque_q15);
     }
     bool sat = false;
     const int32_t rim_speed = tire_q_mul(d.omega_q23, model->wheel.radius_q27, 27U, &sat);
     if (rim_speed < Q_SLIP_SPEED_REG) {
-        *status |= (d.v_q23 < Q_SLIP_SPEED_REG) ? TIRE_STATUS_STANDSTILL : TIRE_STATUS_LOCKED_WHEEL;
+        if (d.v_q23 < Q_SLIP_SPEED_REG) {
+            *status |= TIRE_STATUS_STANDSTILL;
+        } else {
+            *status |= TIRE_STATUS_LOCKED_WHEEL;
+        }
     }
     return d;
 }
@@ -356,7 +362,7 @@ static int32_t ring_slip(int32_t v_q23, int32_t omega_q23, int32_t radius_q27, i
 }
 
 /* The soil forces at the state (soil_evaluate of tire_model.c, rigid contact). */
-static void soil_evaluate(const tire_q_model_t *model, soil_eval_q_t *se)
+static void soil_evaluate_q(const tire_q_model_t *model, soil_eval_q_t *se)
 {
     const int32_t *y = model->y;
     const int32_t r = model->wheel.radius_q27;
@@ -407,7 +413,7 @@ static int32_t gain_by(int32_t x, tire_q_gain_t g, int32_t more, bool *sat)
 
 /* f(y) as the step needs it: the position rates (Q23) and the velocity
  * changes h f_v (Q19), paper eq. 1-2 with the rim's x and spin prescribed. */
-static void derivatives(const tire_q_model_t *model, const drive_q_t *d, const tire_q_link_state_t *ls,
+static void derivatives_q(const tire_q_model_t *model, const drive_q_t *d, const tire_q_link_state_t *ls,
                         const tire_q_link_result_t *lr, const soil_eval_q_t *se, int32_t rate[TIRE_POSITION_COUNT],
                         int32_t dv[TIRE_VELOCITY_COUNT], bool *sat)
 {
@@ -458,7 +464,7 @@ static void slip_slopes(const tire_q_model_t *model, const soil_eval_q_t *se, in
 
 /* A refresh: S = I - h W_vv - h^2 W_vq K and G = h^2 W_vq (refresh_step of
  * tire_model.c, where the derivation is), then S factorised. */
-static bool refresh_step(tire_q_model_t *model, const drive_q_t *d, const tire_q_link_result_t *lr,
+static bool refresh_step_q(tire_q_model_t *model, const drive_q_t *d, const tire_q_link_result_t *lr,
                          const soil_eval_q_t *se, bool *sat)
 {
     tire_q_step_matrix_t *st = &model->step;
@@ -534,7 +540,7 @@ static bool refresh_step(tire_q_model_t *model, const drive_q_t *d, const tire_q
 
 /* y += (I - h W)^-1 h f(y) from the factorised step (apply_step of
  * tire_model.c): the velocities, then the positions by the kinematics. */
-static void apply_step(tire_q_model_t *model, const int32_t rate[TIRE_POSITION_COUNT],
+static void apply_step_q(tire_q_model_t *model, const int32_t rate[TIRE_POSITION_COUNT],
                        const int32_t hf[TIRE_VELOCITY_COUNT], bool *sat)
 {
     const tire_q_step_matrix_t *st = &model->step;
@@ -566,7 +572,7 @@ static void apply_step(tire_q_model_t *model, const int32_t rate[TIRE_POSITION_C
     }
 }
 
-static void write_output(const tire_q_model_t *model, const soil_eval_q_t *se, uint32_t status, tire_q_output_t *out)
+static void write_output_q(const tire_q_model_t *model, const soil_eval_q_t *se, uint32_t status, tire_q_output_t *out)
 {
     bool sat = false;
     out->drawbar_pull_q15 = se->f.fx_q15;
@@ -576,12 +582,15 @@ static void write_output(const tire_q_model_t *model, const soil_eval_q_t *se, u
     out->rolling_resistance_torque_q15 = tire_q_mul(model->wheel.radius_q27, se->f.resistance_q15, 27U, &sat);
     out->sinkage_q27 = se->sinkage_q27;
     out->slip_q30 = se->slip_q30;
-    out->status = status | se->status | (sat ? TIRE_STATUS_SATURATED : 0U);
+    out->status = status | se->status;
+    if (sat) {
+        out->status |= TIRE_STATUS_SATURATED;
+    }
 }
 
 /* f(y) and the tick's outputs, and on a refresh the step matrix from W(y)
  * (evaluate of tire_model.c). */
-static int8_t evaluate(tire_q_model_t *model, const drive_q_t *d, bool refresh, uint32_t status,
+static int8_t evaluate_q(tire_q_model_t *model, const drive_q_t *d, bool refresh, uint32_t status,
                        int32_t rate[TIRE_POSITION_COUNT], int32_t hf[TIRE_VELOCITY_COUNT], tire_q_output_t *output)
 {
     bool sat = false;
@@ -591,13 +600,17 @@ static int8_t evaluate(tire_q_model_t *model, const drive_q_t *d, bool refresh, 
     int8_t rc = model->link.eval(model->link.context, &ls, refresh, &lr);
     if (rc == TIRE_OK) {
         soil_eval_q_t se;
-        soil_evaluate(model, &se);
-        derivatives(model, d, &ls, &lr, &se, rate, hf, &sat);
+        soil_evaluate_q(model, &se);
+        derivatives_q(model, d, &ls, &lr, &se, rate, hf, &sat);
         if (refresh) {
-            model->step.valid = refresh_step(model, d, &lr, &se, &sat);
+            model->step.valid = refresh_step_q(model, d, &lr, &se, &sat);
             rc = model->step.valid ? TIRE_OK : TIRE_ERR_LINK;
         }
-        write_output(model, &se, status | lr.status | (sat ? TIRE_STATUS_SATURATED : 0U), output);
+        uint32_t st = status | lr.status;
+        if (sat) {
+            st |= TIRE_STATUS_SATURATED;
+        }
+        write_output_q(model, &se, st, output);
     } else {
         rc = TIRE_ERR_LINK;
     }
@@ -632,16 +645,26 @@ static int32_t equilibrium_sinkage(const tire_q_model_t *model, int32_t slip_q30
         int32_t f_hi = vertical_residual(model, hi, slip_q30, target_q15, f);
         h = hi;
         /* 1e-6 of the force, as the float solution, and at least 4 LSB */
-        const int32_t tolerance = (target_q15 > 0x4000000) ? (target_q15 / 1048576) : 64;
+        int32_t tolerance = 64;
+        if (target_q15 > 0x4000000) {
+            const uint32_t millionth = (uint32_t)target_q15 >> 20U;
+            tolerance = (int32_t)millionth;
+        }
         int32_t side = 0;
         for (uint32_t it = 0U; (it < 40U) && (f_hi >= 0); it++) {
             bool sat = false;
             /* h = hi - (hi - lo) f_hi / (f_hi - f_lo), the ratio in [0, 1] */
             const int64_t span = (int64_t)f_hi - f_lo;
             const bool halve = span > 0x7FFFFFFF;
-            const int32_t num = halve ? (f_hi / 2) : f_hi;
-            const int32_t den = halve ? (int32_t)(span / 2) : (int32_t)span;
-            const int32_t ratio_q30 = tire_q_div(num, den, 30U, &sat);
+            int32_t num = f_hi;
+            int64_t den = span;
+            if (halve) {
+                const uint32_t half_f = (uint32_t)f_hi >> 1U; /* f_hi >= 0 */
+                const uint64_t half_span = (uint64_t)span >> 1U; /* span > 0 */
+                num = (int32_t)half_f;
+                den = (int64_t)half_span;
+            }
+            const int32_t ratio_q30 = tire_q_div(num, (int32_t)den, 30U, &sat);
             h = hi - tire_q_mul(hi - lo, ratio_q30, 30U, &sat);
             const int32_t res = vertical_residual(model, h, slip_q30, target_q15, f);
             if ((res <= tolerance) && (res >= -tolerance)) {
@@ -651,14 +674,16 @@ static int32_t equilibrium_sinkage(const tire_q_model_t *model, int32_t slip_q30
                 hi = h;
                 f_hi = res;
                 if (side == 1) {
-                    f_lo /= 2; /* Illinois: stop the stale end from sticking */
+                    const uint32_t half_lo = tire_q_abs(f_lo) >> 1U; /* f_lo < 0 */
+                    f_lo = -(int32_t)half_lo; /* Illinois: stop the stale end from sticking */
                 }
                 side = 1;
             } else {
                 lo = h;
                 f_lo = res;
                 if (side == -1) {
-                    f_hi /= 2;
+                    const uint32_t half_hi = (uint32_t)f_hi >> 1U;
+                    f_hi = (int32_t)half_hi;
                 }
                 side = -1;
             }
@@ -668,12 +693,15 @@ static int32_t equilibrium_sinkage(const tire_q_model_t *model, int32_t slip_q30
 }
 
 /* Newton on one link axis: the deflection at which force[axis] = target. */
-static int8_t link_deflection(tire_q_model_t *model, const drive_q_t *d, uint32_t axis, uint32_t state_index,
+static int8_t link_deflection_q(tire_q_model_t *model, const drive_q_t *d, uint32_t axis, uint32_t state_index,
                               int32_t target_q15)
 {
     int8_t rc = TIRE_OK;
-    const int32_t limit = (axis == 2U) ? Q_ROTATION_MAX : Q_DEFLECTION_MAX;
-    const uint32_t to_state = (axis == 2U) ? 26U : 24U; /* N (Q11) over N/m (Q8) to Q27, Q29 */
+    const int32_t limit = (axis == 2U) ? (int32_t)Q_ROTATION_MAX : (int32_t)Q_DEFLECTION_MAX;
+    uint32_t to_state = 24U; /* N (Q11) over N/m (Q8) to Q27, Q29 for the rotation */
+    if (axis == 2U) {
+        to_state = 26U;
+    }
     bool target_sat = false;
     const int32_t target_q11 = tire_q_shift64(target_q15, 4U, &target_sat);
     for (uint32_t it = 0U; (it < 8U) && (rc == TIRE_OK); it++) {
@@ -710,12 +738,12 @@ static int8_t place_at_equilibrium(tire_q_model_t *model, const drive_q_t *d)
     y[Y_VBX] = d->v_q23;
     y[Y_WB] = d->omega_q23;
     y[Y_WA] = d->omega_q23;
-    int8_t rc = link_deflection(model, d, 1U, Y_DZ, tire_q_add(d->load_q15, model->weight_q15[0], &sat));
+    int8_t rc = link_deflection_q(model, d, 1U, Y_DZ, tire_q_add(d->load_q15, model->weight_q15[0], &sat));
     if (rc == TIRE_OK) {
-        rc = link_deflection(model, d, 0U, Y_DX, eq.fx_q15);
+        rc = link_deflection_q(model, d, 0U, Y_DX, eq.fx_q15);
     }
     if (rc == TIRE_OK) {
-        rc = link_deflection(model, d, 2U, Y_DTH, -eq.moment_q15);
+        rc = link_deflection_q(model, d, 2U, Y_DTH, -eq.moment_q15);
     }
     model->step.valid = false;
     return rc;
@@ -726,7 +754,7 @@ static bool magnitude_below(int32_t v, int32_t max)
     return tire_q_abs(v) < (uint32_t)max;
 }
 
-static bool state_is_sane(const tire_q_model_t *model)
+static bool state_is_sane_q(const tire_q_model_t *model)
 {
     const int32_t *y = model->y;
     const int32_t r = model->wheel.radius_q27;
@@ -740,7 +768,7 @@ static bool state_is_sane(const tire_q_model_t *model)
 /* Whether this tick refreshes the step matrix (refresh_due of tire_model.c):
  * the slip's saturation without its division, |omega R - v| > max(|omega R|,
  * v_reg). */
-static bool refresh_due(tire_q_model_t *model, const drive_q_t *d)
+static bool refresh_due_q(tire_q_model_t *model, const drive_q_t *d)
 {
     const int32_t *y = model->y;
     const int32_t r = model->wheel.radius_q27;
@@ -778,12 +806,12 @@ static void zero_output(tire_q_output_t *output, uint32_t status)
     output->status = status | TIRE_STATUS_STATE_RESET;
 }
 
-static int8_t step_checked(tire_q_model_t *model, const tire_q_input_t *input, tire_q_output_t *output)
+static int8_t step_checked_q(tire_q_model_t *model, const tire_q_input_t *input, tire_q_output_t *output)
 {
     uint32_t status = 0U;
-    const drive_q_t d = check_inputs(model, input, &status);
+    const drive_q_t d = check_inputs_q(model, input, &status);
     int8_t rc = TIRE_OK;
-    if (model->started && !state_is_sane(model)) {
+    if (model->started && !state_is_sane_q(model)) {
         status |= TIRE_STATUS_STATE_RESET; /* corrupted since the last tick */
         model->started = false;
     }
@@ -797,19 +825,19 @@ static int8_t step_checked(tire_q_model_t *model, const tire_q_input_t *input, t
     int32_t rate[TIRE_POSITION_COUNT];
     int32_t hf[TIRE_VELOCITY_COUNT];
     if (rc == TIRE_OK) {
-        rc = evaluate(model, &d, refresh_due(model, &d), status, rate, hf, output);
+        rc = evaluate_q(model, &d, refresh_due_q(model, &d), status, rate, hf, output);
     }
     if (rc == TIRE_OK) {
         bool sat = false;
-        apply_step(model, rate, hf, &sat);
+        apply_step_q(model, rate, hf, &sat);
         if (sat) {
             output->status |= TIRE_STATUS_SATURATED;
         }
-        if (!state_is_sane(model)) { /* diverged: this tick's outputs come from the re-placed state */
+        if (!state_is_sane_q(model)) { /* diverged: this tick's outputs come from the re-placed state */
             status |= TIRE_STATUS_STATE_RESET;
             rc = place_at_equilibrium(model, &d);
             if (rc == TIRE_OK) {
-                rc = evaluate(model, &d, true, status, rate, hf, output);
+                rc = evaluate_q(model, &d, true, status, rate, hf, output);
             }
         }
     }
@@ -823,8 +851,8 @@ static int8_t step_checked(tire_q_model_t *model, const tire_q_input_t *input, t
 int8_t tire_q_step(tire_q_model_t *model, const tire_q_input_t *input, tire_q_output_t *output)
 {
     int8_t rc = TIRE_ERR_ARGUMENT;
-    if (model_is_ready(model) && (input != NULL) && (output != NULL)) {
-        rc = step_checked(model, input, output);
+    if (model_is_ready_q(model) && (input != NULL) && (output != NULL)) {
+        rc = step_checked_q(model, input, output);
     }
     return rc;
 }

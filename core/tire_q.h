@@ -240,8 +240,8 @@ int8_t tire_q_set_soil(tire_q_model_t *model, const tire_soil_q_t *soil);
 
 /* Rig-mode helper: the input for ground speed v and slip s (s < 1) at load
  * W and pressure p, wheel speed v / (R (1 - s)). TIRE_OK; TIRE_ERR_ARGUMENT
- * for NULL, an uninitialised model, a slip of 1 or more (or below -1) or a
- * negative speed. */
+ * for NULL, an uninitialised model, a slip of 1 or more (or -1 or below)
+ * or a negative speed. */
 int8_t tire_q_input_from_slip(const tire_q_model_t *model, int32_t ground_speed_q23, int32_t slip_q30,
                               int32_t load_q15, int32_t pressure_q8, tire_q_input_t *input);
 
