@@ -240,8 +240,8 @@ static int32_t checked_input_q(int32_t raw, bool valid, int32_t *held, int32_t l
 }
 
 /* from + (to - from) * part of a ramp of hold_ticks ticks done after tick
- * elapsed, exactly `to` at its end. Inputs are clamped into ranges less
- * than 2^31 wide, so the difference fits. */
+ * elapsed, exactly `to` at its end (saturating: the rim's spin in the
+ * fallback may start a ramp from outside the input's range). */
 static int32_t ramp_at(const tire_q_model_t *model, int32_t from, int32_t to, uint32_t elapsed)
 {
     int32_t v = to;
@@ -249,7 +249,7 @@ static int32_t ramp_at(const tire_q_model_t *model, int32_t from, int32_t to, ui
         bool sat = false;
         const uint32_t part = (elapsed + 1U) * model->hold_inv_q24; /* < 2^24 */
         const int32_t part_q24 = (int32_t)part;
-        v = from + tire_q_mul(to - from, part_q24, 24U, &sat);
+        v = tire_q_add(from, tire_q_mul(tire_q_sub(to, from, &sat), part_q24, 24U, &sat), &sat);
     }
     return v;
 }
@@ -431,7 +431,7 @@ static void derivatives_q(const tire_q_model_t *model, const drive_q_t *d, const
     const int32_t *fl = lr->force_q11;
     dv[0] = tire_q_gain_apply(tire_q_sub(fx, fl[0], sat), model->h_per_mass[0], sat);
     dv[1] = tire_q_sub(tire_q_gain_apply(tire_q_sub(fz, fl[1], sat), model->h_per_mass[0], sat), gh, sat);
-    dv[2] = tire_q_gain_apply(tire_q_sub(-fl[2], mg, sat), model->h_per_mass[1], sat);
+    dv[2] = tire_q_gain_apply(tire_q_sub(tire_q_sub(0, fl[2], sat), mg, sat), model->h_per_mass[1], sat);
     dv[3] = tire_q_sub(tire_q_gain_apply(tire_q_sub(fl[1], load, sat), model->h_per_mass[2], sat), gh, sat);
     dv[4] = d->rim_spin_free ? tire_q_gain_apply(tire_q_add(fl[2], tire_q_shift64(d->torque_q15, 4U, sat), sat),
                                                  model->h_per_mass[3], sat)
