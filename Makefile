@@ -32,7 +32,7 @@ ARM_FLAGS := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -ffreest
 CORE_SRC := $(wildcard core/*.c)
 # The committed model: part of the product library, never of the tools that generate it.
 GEN_SRC := gen/tire_lssvm_model.c
-TOOL_SRC := tools/lib/cli.c tools/lib/rig.c tools/lib/scenario.c
+TOOL_SRC := tools/lib/cli.c tools/lib/rig.c tools/lib/wheel.c tools/lib/scenario.c
 TEST_SRC := $(wildcard tests/*.c)
 
 # Two numeric variants of everything: f32 (float, the product) and f64 (double, the reference).
@@ -109,9 +109,9 @@ $(BUILD)/train/%.o: %.c
 $(BUILD)/tire-train: $(patsubst %.c,$(BUILD)/train/%.o,$(TRAIN_SRC)) $(BUILD)/libtire-core-f64.a
 	$(CC) $(OPT) -pthread $^ -lm -o $@
 
-$(BUILD)/test-core-f32: $(call objs,f32,$(TEST_SRC) tools/lib/rig.c) $(BUILD)/libtire-f32.a
+$(BUILD)/test-core-f32: $(call objs,f32,$(TEST_SRC) tools/lib/rig.c tools/lib/wheel.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
-$(BUILD)/test-core-f64: $(call objs,f64,$(TEST_SRC) tools/lib/rig.c) $(BUILD)/libtire-f64.a
+$(BUILD)/test-core-f64: $(call objs,f64,$(TEST_SRC) tools/lib/rig.c tools/lib/wheel.c) $(BUILD)/libtire-f64.a
 	$(CC) $(OPT) $^ -lm -o $@
 
 $(BUILD)/test-dbc: $(call objs,f32,tests/host/test_dbc.c tests/harness.c tools/lib/can_options.c) $(BUILD)/libtire-f32.a
@@ -138,7 +138,7 @@ TARGET_TEST_INC := $(INC_tests) -I$(BM)
 INC_firmware = $(FW_INC)
 TARGET_LDFLAGS := -T port/bare-metal/mps2_an386.ld --specs=rdimon.specs -Wl,--gc-sections -lm
 FW_SRC := $(CORE_SRC) $(GEN_SRC) $(BM)/firmware.c $(BM)/mock_can.c $(BM)/startup.c
-TARGET_TEST_SRC := $(CORE_SRC) $(GEN_SRC) $(TEST_SRC) tools/lib/rig.c $(BM)/startup.c
+TARGET_TEST_SRC := $(CORE_SRC) $(GEN_SRC) $(TEST_SRC) tools/lib/rig.c tools/lib/wheel.c $(BM)/startup.c
 
 $(BUILD)/target/golden_scenario.h: tools/scenarios/field_pass.csv
 	@mkdir -p $(dir $@)

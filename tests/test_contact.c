@@ -211,7 +211,8 @@ static bool flexible_steady(unsigned link, tire_soil_id_t soil, double load_n, d
     cfg.contact = (uint8_t)TIRE_CONTACT_FLEXIBLE;
     const rig_point_t p = {TIRE_R(1.0), (tire_real_t)slip, (tire_real_t)load_n, (tire_real_t)pressure_kpa};
     rig_result_t r;
-    const bool ok = (rig_step_response(&cfg, &p, &p, TIRE_R(3.0), &r) == TIRE_OK) && (r.drift < TIRE_R(1e-4)) &&
+    const wheel_config_t wc = wheel_config_float(&cfg);
+    const bool ok = (rig_step_response(&wc, &p, &p, TIRE_R(3.0), &r) == TIRE_OK) && (r.drift < TIRE_R(1e-4)) &&
                     ((r.status_union & TIRE_STATUS_STATE_RESET) == 0U);
     *out = r.final;
     return ok;
@@ -297,7 +298,7 @@ static void test_flexible_stability(void)
     cfg.contact = (uint8_t)TIRE_CONTACT_FLEXIBLE;
     unsigned cases = 0;
     unsigned flagged = 0;
-    TH_CHECK(rig_stability_matrix(&cfg, steps, n_steps, &rest, &cases, &flagged) == 0U);
+    TH_CHECK(rig_stability_matrix(&cfg, RIG_LINKS_FLOAT, steps, n_steps, &rest, &cases, &flagged) == 0U); /* the integer tick has no flexible contact */
     printf("     %u cases (3 links x 5 soils x 4 ticks x %u steps), none reset\n", cases, n_steps + 1U);
 }
 

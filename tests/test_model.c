@@ -38,7 +38,8 @@ static void test_reference_steady_state(void)
             const rig_point_t to = {TIRE_R(TIRE_REF_SPEED_MPS), (tire_real_t)ref->slip, (tire_real_t)ref->load_n,
                                     TIRE_R(TIRE_REF_PRESSURE_KPA)};
             rig_result_t r;
-            TH_CHECK(rig_step_response(&cfg, &from, &to, TIRE_R(TIRE_REF_HOLD_S), &r) == TIRE_OK);
+            const wheel_config_t wc = wheel_config_float(&cfg);
+            TH_CHECK(rig_step_response(&wc, &from, &to, TIRE_R(TIRE_REF_HOLD_S), &r) == TIRE_OK);
             const tire_output_t *o = &r.final;
             const double fz_floor = 0.01 * ref->vertical_force_n;
             const double e[5] = {
@@ -77,7 +78,8 @@ static void test_rigid_wheel_equilibrium(void)
             const rig_point_t from = {TIRE_R(1.0), TIRE_R(0.0), TIRE_R(6000.0), TIRE_R(110.0)};
             const rig_point_t to = {TIRE_R(1.0), TIRE_R(0.3), TIRE_R(3000.0), TIRE_R(110.0)};
             rig_result_t r;
-            TH_CHECK(rig_step_response(&cfg, &from, &to, TIRE_R(4.0), &r) == TIRE_OK);
+            const wheel_config_t wc = wheel_config_float(&cfg);
+            TH_CHECK(rig_step_response(&wc, &from, &to, TIRE_R(4.0), &r) == TIRE_OK);
             tire_output_t eq;
             TH_CHECK(tire_rigid_equilibrium(&cfg.wheel, &cfg.soil, r.final.vertical_force_n, r.final.slip, &eq) ==
                      TIRE_OK);
@@ -104,7 +106,7 @@ static bool output_finite(const tire_output_t *o)
 }
 
 /* Hard steps (inputs that jump in one tick) at 1, 2, 5 and 10 ms, on every
- * soil and every link, with the step matrix refreshed every 8 ms: load 2 -> 8
+ * soil and every link, the float and the integer tick, with the step matrix refreshed every 8 ms: load 2 -> 8
  * kN with slip 0 -> 0.5, a slip step from 0.3 to -0.3 (braking), a load drop
  * 8 kN -> 0, crawling speed, a speed and load step at 5 -> 10 m/s, and a
  * lift-off (the ring's bottom put 2 cm above the surface at rest at 4 kN,
@@ -125,8 +127,8 @@ static void test_stability(void)
     unsigned flagged = 0; /* LSSVM cases out of the map's envelope during the transient */
     tire_config_t cfg;
     tire_config_default(&cfg);
-    TH_CHECK(rig_stability_matrix(&cfg, steps, n_steps, &rest, &cases, &flagged) == 0U);
-    printf("     %u cases (3 links x 5 soils x 4 ticks x %u steps), none reset; %u of the LSSVM cases left the "
+    TH_CHECK(rig_stability_matrix(&cfg, RIG_LINKS, steps, n_steps, &rest, &cases, &flagged) == 0U);
+    printf("     %u cases (3 float and 2 integer links x 5 soils x 4 ticks x %u steps), none reset; %u of the LSSVM cases left the "
            "map's envelope during the transient\n",
            cases, n_steps + 1U, flagged);
 }
@@ -294,7 +296,8 @@ static void sweep(tire_soil_id_t soil, sweep_point_t *pts, unsigned n)
     for (unsigned i = 0; i < n; i++) {
         const rig_point_t p = {TIRE_R(1.0), (tire_real_t)pts[i].slip, (tire_real_t)pts[i].load_n, TIRE_R(110.0)};
         rig_result_t r;
-        TH_CHECK(rig_step_response(&cfg, &p, &p, TIRE_R(0.5), &r) == TIRE_OK);
+        const wheel_config_t wc = wheel_config_float(&cfg);
+        TH_CHECK(rig_step_response(&wc, &p, &p, TIRE_R(0.5), &r) == TIRE_OK);
         pts[i].out = r.final;
     }
 }

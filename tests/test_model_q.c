@@ -144,94 +144,6 @@ static tire_q_link_t link_of(unsigned l)
     return (l == 0U) ? tire_q_link_linear(&tire_q_link_table1) : tire_q_link_lssvm(&tire_lssvm_default);
 }
 
-#if !TESTS_FIXED_ONLY
-/* |a - b| over the larger of |b| and 1 % of scale (tools/lib/rig.c). */
-static double drift_of(int32_t a, int32_t b, double scale)
-{
-    return fabs((double)a - (double)b) / fmax(fabs((double)b), 0.01 * scale);
-}
-
-/* rig_settles of tools/lib/rig.c for the integer tick: placed at `from`
- * (lift_m above the soil after the placement, if positive), then `to` for
- * duration_s; settled without a reset, within 1e-3 over the last tenth, at
- * the slip and the vertical force of `to`. */
-static bool settles_q(const tire_q_config_t *cfg, point_t from, point_t to, double lift_m, uint32_t *status_union)
-{
-    tire_q_model_t m;
-    tire_q_output_t out = {0};
-    bool ok = tire_q_init(&m, cfg) == TIRE_OK;
-    tire_q_input_t in = rig_input(&m, from);
-    ok = ok && (tire_q_step(&m, &in, &out) == TIRE_OK);
-    if (lift_m > 0.0) {
-        m.y[3] = cfg->wheel.radius_q27 + to_q(lift_m, 27U);
-    }
-    in = rig_input(&m, to);
-    const unsigned ticks = (unsigned)lround(4.0e6 / (double)cfg->tick_us); /* 4 s, as rig_settles */
-    tire_q_output_t mark = out;
-    *status_union = 0U;
-    for (unsigned k = 0U; (k < ticks) && ok; k++) {
-        if (k == (ticks - (ticks / 10U))) {
-            mark = out;
-        }
-        ok = tire_q_step(&m, &in, &out) == TIRE_OK;
-        *status_union |= out.status;
-    }
-    const double fz = to.load_n + (9.80665 * (3.2 + 9.6));
-    const double scale = from_q(out.vertical_force_q15, 15U) * 32768.0;
-    const double drift = fmax(drift_of(out.drawbar_pull_q15, mark.drawbar_pull_q15, scale),
-                              fmax(drift_of(out.wheel_torque_q15, mark.wheel_torque_q15, scale * 0.358),
-                                   drift_of(out.sinkage_q27, mark.sinkage_q27, 0.358 * 134217728.0)));
-    return ok && ((*status_union & TIRE_STATUS_STATE_RESET) == 0U) && (drift < 1e-3) &&
-           (fabs(from_q(out.slip_q30, 30U) - to.slip) <= 2e-3 * fmax(1.0, fabs(to.slip))) &&
-           (fabs(from_q(out.vertical_force_q15, 15U) - fz) <= 2e-3 * fz);
-}
-
-/* The stability matrix of the float tick (tests/test_model.c) for the
- * integer one: hard steps in load and slip and a lift-off, at 1, 2, 5 and
- * 10 ms, on every soil, with both integer links and the node's refresh. */
-static void test_stability(void)
-{
-    static const point_t steps[][2] = {
-        {{1.0, 0.0, 2000.0}, {1.0, 0.5, 8000.0}},  {{1.0, 0.3, 8000.0}, {1.0, -0.3, 8000.0}},
-        {{1.0, 0.2, 8000.0}, {1.0, 0.2, 0.0}},     {{0.05, 0.2, 4000.0}, {0.1, 0.4, 4000.0}},
-        {{5.0, 0.1, 4000.0}, {10.0, 0.6, 8000.0}},
-    };
-    static const point_t rest = {1.0, 0.2, 4000.0};
-    static const uint32_t ticks_us[] = {1000U, 2000U, 5000U, 10000U};
-    static const char *const names[2] = {"baseline", "lssvm"};
-    unsigned cases = 0U;
-    unsigned failed = 0U;
-    for (unsigned l = 0U; l < 2U; l++) {
-        for (int id = 0; id < (int)TIRE_SOIL_COUNT; id++) {
-            for (unsigned t = 0U; t < 4U; t++) {
-                tire_q_config_t cfg;
-                tire_q_config_default(&cfg);
-                cfg.soil = *tire_soil_q_preset((tire_soil_id_t)id);
-                cfg.link = link_of(l);
-                cfg.tick_us = ticks_us[t];
-                cfg.refresh_us = 8000U; /* TIRE_REFRESH_NODE_S */
-                for (unsigned k = 0U; k <= 5U; k++) {
-                    const bool lift = k == 5U;
-                    uint32_t st = 0U;
-                    const bool ok = settles_q(&cfg, lift ? rest : steps[k][0], lift ? rest : steps[k][1],
-                                              lift ? 0.02 : 0.0, &st) &&
-                                    (!lift || ((st & TIRE_STATUS_LIFTOFF) != 0U));
-                    cases++;
-                    if (!ok) {
-                        failed++;
-                        printf("  %s link, soil %d, %u us, case %u: status 0x%x\n", names[l], id,
-                               (unsigned)ticks_us[t], k, (unsigned)st);
-                    }
-                }
-            }
-        }
-    }
-    printf("  integer tick: %u of %u step and lift-off cases settle\n", cases - failed, cases);
-    TH_CHECK(failed == 0U);
-}
-
-#endif
-
 /* tire_q_mul against the exact 64-bit product and rounding shift. */
 static void test_products(void)
 {
@@ -356,16 +268,17 @@ static void test_bits(void)
     TH_CHECK(h == 0x5eee8502U);
 }
 
-/* TESTS_FIXED_ONLY (the Cortex-M0 image, tests/main.c): the cases that
- * run the real-valued tick (soft double there) or millions of integer ticks
- * are left to the host and the M4F; the bits are pinned everywhere. */
+/* The hard steps and lift-off of both integer links at 1-10 ms are in the
+ * float tick's stability matrix (tests/test_model.c, tools/lib/rig.c).
+ * TESTS_FIXED_ONLY (the Cortex-M0 image, tests/main.c): the case that runs
+ * the real-valued tick (soft double there) is left to the host and the M4F;
+ * the bits are pinned everywhere. */
 void suite_model_q(void)
 {
     th_run("model_q: tire_q_mul equals the 64-bit product", test_products);
     th_run("model_q: configuration and input checks, status bits, fallback, reset", test_checks);
 #if !TESTS_FIXED_ONLY
     th_run("model_q: steady states against the real-valued tick", test_steady_states);
-    th_run("model_q: steps and lift-off settle at 1, 2, 5 and 10 ms", test_stability);
 #endif
     th_run("model_q: the tick's bits", test_bits);
 }

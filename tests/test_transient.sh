@@ -8,7 +8,10 @@
 # torque over every wheel and tick:
 #   baseline link: at most 1.5 x its error before the Rosenbrock-W step
 #                  (tools/scripts/transient-before.csv, main's code);
-#   LSSVM links (float and fixed point): at most 2 x the baseline's error + 20 N.
+#   LSSVM links (float and fixed point): at most 2 x the baseline's error + 20 N;
+#   the integer tick (tire_q.h): at most 2 x the float tick's error with the
+#                  same map (int-baseline against baseline, int-lssvm against
+#                  lssvm), docs/fixed-point.md "The integer tick".
 # Where the LSSVM bound does not hold with the committed model (listed
 # below; docs/design.md "Transients" says why), the test pins the errors
 # measured with it (+10 %), so that the step cannot get worse unnoticed, and
@@ -20,7 +23,8 @@ failed=0
 result() { if [ "$2" -eq 0 ]; then passed=$((passed + 1)); echo "ok   transient: $1"; else failed=$((failed + 1)); echo "FAIL transient: $1"; fi; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-if ! bash tools/scripts/transient.sh --ticks 1 --run-args "--refresh-ms 8" --ref-args "--refresh-ms 0" >"$tmp/after.csv" 2>"$tmp/err"; then
+if ! bash tools/scripts/transient.sh --ticks 1 --models "baseline lssvm lssvm-q int-baseline int-lssvm" \
+    --run-args "--refresh-ms 8" --ref-args "--refresh-ms 0" >"$tmp/after.csv" 2>"$tmp/err"; then
     echo "FAIL transient: tools/scripts/transient.sh failed: $(head -3 "$tmp/err")"
     echo "0 passed, 1 failed"
     exit 1
@@ -50,6 +54,16 @@ awk -F, -v out="$tmp/verdicts.txt" '
             for (k = 1; k <= 3; k++) {
                 ok = (base[k] <= 1.5 * before[k] + 0.05)
                 printf "%d %s: baseline %s %.1f, at most 1.5 x %.1f before\n", ok, s, what[k], base[k], before[k] > out
+            }
+            for (m = 1; m <= 2; m++) {
+                im = (m == 1) ? "int-baseline" : "int-lssvm"
+                fm = (m == 1) ? "baseline" : "lssvm"
+                split(a[s "," im], ie, " ")
+                split(a[s "," fm], fe, " ")
+                for (k = 1; k <= 3; k++) {
+                    ok = (ie[k] <= 2 * fe[k] + 0.05)
+                    printf "%d %s: %s %s %.1f, at most 2 x %.1f (%s)\n", ok, s, im, what[k], ie[k], fe[k], fm > out
+                }
             }
             for (m = 1; m <= 2; m++) {
                 model = (m == 1) ? "lssvm" : "lssvm-q"

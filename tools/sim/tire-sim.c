@@ -22,6 +22,8 @@
 #include "scenario.h"
 #include "tire.h"
 #include "tire_lssvm.h"
+#include "tire_q.h"
+#include "wheel.h"
 
 #define SIM_EXIT_USAGE 2
 #define SIM_EXIT_FAILURE 1
@@ -39,7 +41,9 @@ static const char help[] =
     "  --soil-set K=V     override one soil parameter, repeatable; K is one of\n"
     "                     n k_c k_phi c_pa phi_deg K_m c1 c2 rebound damping\n"
     "  --model NAME       spring-damper map: baseline (linear Table 1, default), lssvm (the\n"
-    "                     trained map of gen/, float), lssvm-q (the same map in fixed point)\n"
+    "                     trained map of gen/, float), lssvm-q (the same map in fixed point);\n"
+    "                     int-baseline, int-lssvm: the same maps on the integer tick (tire_q.h,\n"
+    "                     rigid contact only)\n"
     "  --tick-ms T        fixed step in ms, 0.01 .. 10 (default 1)\n"
     "  --refresh-ms T     refresh the step's Jacobian every T ms, 0 .. 60000 (default 0: every\n"
     "                     tick; the firmware uses 8)\n"
@@ -319,9 +323,14 @@ static void parse_options(int argc, char **argv, sim_options_t *o)
     }
 }
 
-/* Config for the options: wheel of Table 1, the chosen soil, link and tick. */
-static void make_config(const sim_options_t *o, tire_config_t *config)
+/* Config for the options: wheel of Table 1, the chosen soil, link, tick
+ * (float or integer) and schedule. */
+static void make_config(const sim_options_t *o, wheel_config_t *wheel)
 {
+    tire_config_t c;
+    tire_config_t *config = &c;
+    bool integer = false;
+    tire_q_link_t link_q = tire_q_link_linear(&tire_q_link_table1);
     tire_config_default(config);
     config->soil = o->soil;
     if (strcmp(o->model, "baseline") == 0) {
@@ -330,8 +339,13 @@ static void make_config(const sim_options_t *o, tire_config_t *config)
         config->link = tire_link_lssvm(&tire_lssvm_default);
     } else if (strcmp(o->model, "lssvm-q") == 0) {
         config->link = tire_link_lssvm_q(&tire_lssvm_default);
+    } else if (strcmp(o->model, "int-baseline") == 0) {
+        integer = true;
+    } else if (strcmp(o->model, "int-lssvm") == 0) {
+        integer = true;
+        link_q = tire_q_link_lssvm(&tire_lssvm_default);
     } else {
-        die_usage("unknown model '%s' (available: baseline, lssvm, lssvm-q)", o->model);
+        die_usage("unknown model '%s' (available: baseline, lssvm, lssvm-q, int-baseline, int-lssvm)", o->model);
     }
     if (!(o->tick_ms >= 0.01) || !(o->tick_ms <= 10.0)) {
         char got[32];
@@ -343,8 +357,11 @@ static void make_config(const sim_options_t *o, tire_config_t *config)
     config->input_hold_s = (tire_real_t)(o->input_hold_ms * 1e-3);
     config->contact = o->contact;
     config->carcass_pressure_kpa = (tire_real_t)o->carcass_kpa;
-    if (tire_init(&(tire_model_t){0}, config) != TIRE_OK) {
-        die_usage("configuration rejected by the core%s", "");
+    *wheel = integer ? wheel_config_integer(config, link_q) : wheel_config_float(config);
+    static wheel_t probe;
+    if (wheel_init(&probe, wheel) != TIRE_OK) {
+        die_usage("configuration rejected by the core%s",
+                  integer ? " (the integer tick: rigid contact, a soil and wheel within its formats)" : "");
     }
 }
 
@@ -375,7 +392,7 @@ static int cmd_sweep(const sim_options_t *o)
     if (!(o->pressure_kpa >= (double)TIRE_PRESSURE_MIN_KPA) || !(o->pressure_kpa <= (double)TIRE_PRESSURE_MAX_KPA)) {
         die_usage("--pressure must be within 10 .. 600 kPa%s", "");
     }
-    tire_config_t config;
+    wheel_config_t config;
     make_config(o, &config);
     printf("soil,model,load_N,slip,sinkage_m,drawbar_pull_N,torque_Nm,motion_resistance_N,vertical_force_N\n");
     int rc = 0;
@@ -410,21 +427,21 @@ static int cmd_run(const sim_options_t *o)
     if (o->scenario == NULL) {
         die_usage("run needs --scenario FILE%s", "");
     }
-    tire_config_t config;
+    wheel_config_t config;
     make_config(o, &config);
     scenario_reader_t r;
     if (!scenario_open(&r, o->scenario, "tire-sim")) {
         return SIM_EXIT_FAILURE;
     }
-    tire_model_t models[SIM_WHEELS_MAX];
+    static wheel_t wheels[SIM_WHEELS_MAX];
     tire_input_t current[SIM_WHEELS_MAX];
     bool active[SIM_WHEELS_MAX] = {false, false, false, false};
     for (unsigned w = 0; w < SIM_WHEELS_MAX; w++) {
         if (o->stagger) { /* as core/tire_node.c does for its wheels */
-            config.stagger_index = (uint8_t)w;
-            config.stagger_count = (uint8_t)SIM_WHEELS_MAX;
+            config.config.stagger_index = (uint8_t)w;
+            config.config.stagger_count = (uint8_t)SIM_WHEELS_MAX;
         }
-        (void)tire_init(&models[w], &config);
+        (void)wheel_init(&wheels[w], &config);
     }
     printf("t_s,wheel,drawbar_pull_N,vertical_force_N,torque_Nm,motion_resistance_N,"
            "rolling_resistance_torque_Nm,sinkage_m,slip,status%s\n",
@@ -450,7 +467,7 @@ static int cmd_run(const sim_options_t *o)
                 continue;
             }
             tire_output_t out;
-            const int8_t rc = tire_step(&models[w], &current[w], &out);
+            const int8_t rc = wheel_step(&wheels[w], &current[w], &out);
             if (rc != TIRE_OK) {
                 fprintf(stderr, "tire-sim: t=%.6f wheel %u: core returned %d\n", t, w, rc);
             }
@@ -460,7 +477,7 @@ static int cmd_run(const sim_options_t *o)
                    (unsigned long)out.status);
             if (o->with_link) {
                 tire_link_state_t ls;
-                (void)tire_link_state_now(&models[w], &ls);
+                (void)wheel_link_state(&wheels[w], &ls);
                 printf(",%.6g,%.6g,%.6g", (double)ls.q[0], (double)ls.q[1], (double)ls.q[2]);
             }
             putchar('\n');
@@ -523,7 +540,8 @@ static int cmd_reference(const sim_options_t *o)
                 const rig_point_t to = {REF_SPEED_MPS, (tire_real_t)ref_slips[j], (tire_real_t)ref_loads_n[i],
                                         REF_PRESSURE_KPA};
                 rig_result_t r;
-                const int8_t rc = rig_step_response(&config, &from, &to, (tire_real_t)REF_HOLD_S, &r);
+                const wheel_config_t wc = wheel_config_float(&config);
+                const int8_t rc = rig_step_response(&wc, &from, &to, (tire_real_t)REF_HOLD_S, &r);
                 if (rc != TIRE_OK || (double)r.drift > 1e-5) {
                     fprintf(stderr, "tire-sim: reference point %s %g N %g failed (core %d, drift %.3g)\n",
                             tire_soil_name((tire_soil_id_t)s), ref_loads_n[i], ref_slips[j], rc, (double)r.drift);
