@@ -277,7 +277,7 @@ $(BUILD)/bench-core: $(call objs,f32,tools/bench/bench-core.c tools/bench/bench-
 $(BUILD)/bench-linalg: $(patsubst %.c,$(BUILD)/train/%.o,tools/bench/bench-linalg.c tools/lib/cli.c tools/lib/linalg.c tools/lib/rng.c)
 	$(CC) $(OPT) $^ -lm -o $@
 .PHONY: bench
-bench: all cross $(BUILD)/bench-core $(BUILD)/bench-linalg
+bench: all cross $(BUILD)/bench-core $(BUILD)/bench-linalg $(BUILD)/target/bench-fixed-m3.elf $(BUILD)/test-core-f64
 	BUILD=$(BUILD) bash tools/bench/bench.sh
 
 # The README's main job: needs no CAN hardware.

@@ -230,7 +230,7 @@ done
 say ""
 
 step "transients against the fine-step reference"
-transient "$work/after.csv" --run-args "--refresh-ms 8" --ref-cache "$work/ref-frames"
+transient "$work/after.csv" --models "baseline lssvm lssvm-q int-baseline int-lssvm" --run-args "--refresh-ms 8" --ref-cache "$work/ref-frames"
 say "## Transients against a fine-step double reference"
 say ""
 say "Every scenario of tools/scenarios (inputs as 10 ms frames, zero-order hold; make-scenarios.sh),"
@@ -239,7 +239,8 @@ say "0.05 ms with its Jacobian every tick, by tools/scripts/transient.sh; larges
 say "vertical force N / wheel torque N m over every wheel and every common tick. *Before*: main's code"
 say "before the Rosenbrock-W step (tools/scripts/transient-before.csv). *After*: this tree, the node's step"
 say "(\`--refresh-ms 8\`, inputs used as they arrive). Bounds at 1 ms: baseline at most 1.5 x its error"
-say "before; LSSVM links at most 2 x the baseline's error after + 20 N (N m). tests/test_transient.sh"
+say "before; LSSVM links at most 2 x the baseline's error after + 20 N (N m); the integer tick (int-baseline,"
+say "int-lssvm: tire_q.h with the same links) at most 2 x the float tick's error with the same link. tests/test_transient.sh"
 say "pins them. Reproduce: \`bash tools/scripts/transient.sh --run-args \"--refresh-ms 8\" --ref-args \"--refresh-ms 0\"\`."
 say ""
 say "| scenario | link | tick ms | before | after | bound at 1 ms | within |"
@@ -255,6 +256,8 @@ awk -F, '
             bound = "-"; within = "-"
             if (k[3] == 1) {
                 if (k[2] == "baseline") { split(b[order[i]], r, " "); f = 1.5; add = 0 }
+                else if (k[2] == "int-baseline") { split(a[k[1] ",baseline,1"], r, " "); f = 2; add = 0 }
+                else if (k[2] == "int-lssvm") { split(a[k[1] ",lssvm,1"], r, " "); f = 2; add = 0 }
                 else { split(a[k[1] ",baseline,1"], r, " "); f = 2; add = 20 }
                 ok = 1
                 for (j = 1; j <= 3; j++) { lim[j] = f * r[j] + add; if (e[j] > lim[j] + 0.05) ok = 0 }
@@ -346,6 +349,58 @@ for t in "m4 Cortex-M4F" "m3 Cortex-M3"; do
     set -- $t
     say "Deepest tick path, $2 (bytes per frame): $(sed -n 's/^stack_path //p' "$work/size-$1.txt")."
 done
+say ""
+
+step "the integer tick on FPU-less targets"
+for t in m0:microbit:bench-m0 m3:mps2-an385:bench-fixed-m3; do
+    IFS=: read -r name machine image <<<"$t"
+    timeout 900 qemu-system-arm -M "$machine" -nographic -icount shift=0 -semihosting-config enable=on,target=native \
+        -kernel "$BUILD/target/$image.elf" >"$work/fixed-$name.txt" 2>&1 || true
+done
+# fv TARGET KEY: the number after "bench-fixed: KEY: " in that target's output
+fv() { sed -n "s/^bench-fixed: $2: //p" "$work/fixed-$1.txt" | head -1 | tr -c '0-9\n' ' ' | awk '{ print $1 }'; }
+say "## The integer tick (tire_q.h) on FPU-less targets"
+say ""
+say "port/bare-metal/bench_fixed.c under \`qemu-system-arm -icount shift=0\`: 4 wheels at 1 ms, the node's"
+say "refresh (8 ms, staggered), LETE sand, 1.5 m/s, slip 0.2, the load stepping between 3 and 5 kN every 10 ms;"
+say "instructions per 4-wheel tick after the first 50 ticks, mean and worst. The budget is 30 000 instructions"
+say "per wheel-tick on the Cortex-M0 (4 wheels at 100 Hz in about a quarter of a 48 MHz M0+). Reproduce:"
+say "\`make bench-fixed\`."
+say ""
+say "| target | link | per 4-wheel tick | per wheel-tick | worst 4-wheel tick | worst / mean | within 30 000 per wheel-tick |"
+say "|---|---|---|---|---|---|---|"
+for t in "m0 Cortex-M0_(microbit)" "m3 Cortex-M3_(mps2-an385)"; do
+    set -- $t
+    for l in "fixed" "fixed baseline"; do
+        m=$(fv "$1" "instructions per tick, 4 wheels, $l link")
+        w=$(fv "$1" "worst tick, 4 wheels, $l link")
+        within="-"
+        [ "$1" != m0 ] || within=$(awk -v m="$m" 'BEGIN { print (m != "" && m / 4 <= 30000) ? "yes" : "**no**" }')
+        say "| ${2//_/ } | $l | $m | $(div "$m" 4 %.0f) | $w | $(div "$w" "$m") | $within |"
+    done
+done
+say ""
+say "(\`fixed\`: the LSSVM map of gen/ in its integer evaluation; \`fixed baseline\`: the Table 1 link.) The float"
+say "tick on the M3 (soft float) is in the real-time table above."
+say ""
+mkdir -p "$work/m0-objects"
+m0_flash=0
+for src in core/tire_model_q.c core/tire_link_q.c core/tire_linsolve_q.c core/tire_terrain_q.c core/tire_math_q.c \
+    core/tire_soil_q.c core/tire_lssvm.c gen/tire_lssvm_model.c; do
+    obj="$work/m0-objects/$(basename "${src%.c}").o"
+    arm-none-eabi-gcc -mcpu=cortex-m0 -mthumb -mfloat-abi=soft -std=c99 -O2 -ffreestanding -ffunction-sections \
+        -fdata-sections -Icore -Igen -c "$src" -o "$obj"
+    m0_flash=$((m0_flash + $(arm-none-eabi-size "$obj" | awk 'NR == 2 { print $1 + $2 }')))
+done
+m0_state=$((16#$(arm-none-eabi-nm -S "$BUILD/target/bench-m0.elf" | awk '$4 == "wheels_q" { print $2 }')))
+say "Flash and RAM on the M0: the integer path's objects compiled for the M0 at -O2 (tire_model_q, tire_link_q,"
+say "tire_linsolve_q, tire_terrain_q, tire_math_q, tire_soil_q, tire_lssvm with its float evaluation, the"
+say "model tables of gen/ with their float copies: an upper bound), text + data: **$m0_flash B** (budget 49152 B);"
+say "the state of 4 wheels (4 x tire_q_model_t, \`wheels_q\` in bench-m0.elf): **$m0_state B** (budget 2048 B)."
+say ""
+say "Steady states against the double tick (tests/test_model_q.c, 5 soils x 2-8 kN x slips 0.05-0.6, 100"
+say "cases; the error over max(0.5 % of the force, 5 N), and over 0.5 % of the sinkage; bound 1):"
+say "$("$BUILD/test-core-f64" | sed -n 's/^ *integer tick, //p')."
 say ""
 
 step "Cholesky"
