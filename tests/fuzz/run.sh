@@ -16,13 +16,14 @@ if ! command -v "$CLANG" >/dev/null; then
 fi
 out="$BUILD/fuzz"
 mkdir -p "$out"
-for t in frame node step csv lssvm_q scenario candump; do
+for t in frame node step step_q csv lssvm_q scenario candump; do
     bin="$out/fuzz_$t"
     extra="tools/train/dataset.c"
     run_flags=""
     case $t in
         scenario) extra="-Dexit=fuzz_exit tools/lib/scenario.c"; run_flags="-close_fd_mask=2" ;; # its exit() returns to the harness; its messages are muted
         candump) extra="tools/lib/candump.c" ;;
+        step_q) extra="-DTIRE_REAL_DOUBLE=1 tools/lib/wheel.c" ;; # the integer tick against the double one
     esac
     # shellcheck disable=SC2086
     if ! "$CLANG" -fsanitize=fuzzer,address,undefined,float-divide-by-zero -fno-sanitize-recover=all -std=c99 -O1 -g \
