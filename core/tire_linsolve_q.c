@@ -60,7 +60,9 @@ void tire_q_lu_solve(const int32_t lu[TIRE_VELOCITY_COUNT][TIRE_VELOCITY_COUNT],
     for (uint32_t i = 0U; i < n; i++) { /* L y = P b */
         int32_t v = b[perm[i]];
         for (uint32_t k = 0U; k < i; k++) {
-            v = tire_q_sub(v, tire_q_mul(lu[i][k], y[k], LU_FRAC, sat), sat);
+            if (lu[i][k] != 0) { /* the prescribed rim spin's row and column are empty but for the diagonal */
+                v = tire_q_sub(v, tire_q_mul(lu[i][k], y[k], LU_FRAC, sat), sat);
+            }
         }
         y[i] = v;
     }
@@ -68,7 +70,9 @@ void tire_q_lu_solve(const int32_t lu[TIRE_VELOCITY_COUNT][TIRE_VELOCITY_COUNT],
         const uint32_t i = j - 1U;
         int32_t v = y[i];
         for (uint32_t k = i + 1U; k < n; k++) {
-            v = tire_q_sub(v, tire_q_mul(lu[i][k], x[k], LU_FRAC, sat), sat);
+            if (lu[i][k] != 0) {
+                v = tire_q_sub(v, tire_q_mul(lu[i][k], x[k], LU_FRAC, sat), sat);
+            }
         }
         x[i] = tire_q_mul(v, lu[i][i], LU_FRAC, sat);
     }

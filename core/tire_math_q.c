@@ -82,17 +82,22 @@ int32_t tire_q_gain_apply(int32_t x, tire_q_gain_t g, bool *sat)
 
 uint32_t tire_q_udiv(uint64_t num, uint32_t den)
 {
-    uint64_t rem = num;
-    uint64_t d = (uint64_t)den << 31U;
-    uint32_t bit = 0x80000000U;
+    /* Restoring division on 32-bit words: the remainder stays below den <
+     * 2^32 (the high word of num is, by the quotient's bound), with one carry
+     * bit, so every step is a few 32-bit operations (no 64-bit shift or
+     * compare routine on ARMv6-M). */
+    uint32_t rem = (uint32_t)(num >> 32U);
+    uint32_t low = (uint32_t)num;
     uint32_t q = 0U;
     for (uint32_t i = 0U; i < 32U; i++) {
-        if (rem >= d) {
-            rem -= d;
-            q |= bit;
+        const bool carry = (rem & 0x80000000U) != 0U;
+        rem = (rem << 1U) | (low >> 31U);
+        low <<= 1U;
+        q <<= 1U;
+        if (carry || (rem >= den)) {
+            rem -= den;
+            q |= 1U;
         }
-        d >>= 1U;
-        bit >>= 1U;
     }
     return q;
 }

@@ -424,41 +424,54 @@ static void derivatives_q(const tire_q_model_t *model, const drive_q_t *d, const
     rate[2] = ls->u_q23[2];
     rate[3] = y[Y_VBZ];
     /* force balances in Q11: the soil's Q15 forces and the inputs 4 bits down */
-    const int32_t fx = tire_q_shift64(se->f.fx_q15, 4U, sat);
-    const int32_t fz = tire_q_shift64(se->fz_total_q15, 4U, sat);
-    const int32_t mg = tire_q_shift64(se->f.moment_q15, 4U, sat);
-    const int32_t load = tire_q_shift64(d->load_q15, 4U, sat);
+    const int32_t fx = tire_q_shift32(se->f.fx_q15, 4U);
+    const int32_t fz = tire_q_shift32(se->fz_total_q15, 4U);
+    const int32_t mg = tire_q_shift32(se->f.moment_q15, 4U);
+    const int32_t load = tire_q_shift32(d->load_q15, 4U);
     const int32_t *fl = lr->force_q11;
     dv[0] = tire_q_gain_apply(tire_q_sub(fx, fl[0], sat), model->h_per_mass[0], sat);
     dv[1] = tire_q_sub(tire_q_gain_apply(tire_q_sub(fz, fl[1], sat), model->h_per_mass[0], sat), gh, sat);
     dv[2] = tire_q_gain_apply(tire_q_sub(tire_q_sub(0, fl[2], sat), mg, sat), model->h_per_mass[1], sat);
     dv[3] = tire_q_sub(tire_q_gain_apply(tire_q_sub(fl[1], load, sat), model->h_per_mass[2], sat), gh, sat);
-    dv[4] = d->rim_spin_free ? tire_q_gain_apply(tire_q_add(fl[2], tire_q_shift64(d->torque_q15, 4U, sat), sat),
+    dv[4] = d->rim_spin_free ? tire_q_gain_apply(tire_q_add(fl[2], tire_q_shift32(d->torque_q15, 4U), sat),
                                                  model->h_per_mass[3], sat)
                              : 0;
 }
 
+/* The slip's partials for the step matrix, from one division: 1 / d (d =
+ * max(|omega_B R|, v_reg) >= 0.05 m/s: at most 20 s/m, Q26) and, above the
+ * regularisation speed, v_Bx / d = 1 - s (Q30). */
+typedef struct {
+    int32_t inv_den_q26;
+    int32_t speed_ratio_q30;
+    bool fast;
+} slip_partials_t;
+
+static slip_partials_t slip_partials(const tire_q_model_t *model, const soil_eval_q_t *se, bool *sat)
+{
+    const int32_t *y = model->y;
+    slip_partials_t p;
+    p.inv_den_q26 = tire_q_div(0x800000, se->slip_den_q23, 26U, sat); /* 1 in Q23 over Q23 */
+    p.fast = tire_q_abs(tire_q_mul(y[Y_WB], model->wheel.radius_q27, 27U, sat)) > (uint32_t)Q_SLIP_SPEED_REG;
+    p.speed_ratio_q30 = tire_q_mul(y[Y_VBX], p.inv_den_q26, 19U, sat);
+    return p;
+}
+
 /* d F / d v_Bx and d F / d omega_B (N s/m, N s: Q8) of a force of slip
- * partial dfds (Q11 per unit slip), through the slip's partials. */
-static void slip_slopes(const tire_q_model_t *model, const soil_eval_q_t *se, int32_t dfds_q11, int32_t *dfdv_q8,
-                        int32_t *dfdw_q8, bool *sat)
+ * partial dfds (Q11 per unit slip): d s / d v = -1 / d; d s / d omega =
+ * v R / (omega R)^2 above the regularisation speed, R / d below. */
+static void slip_slopes(const tire_q_model_t *model, const soil_eval_q_t *se, const slip_partials_t *p,
+                        int32_t dfds_q11, int32_t *dfdv_q8, int32_t *dfdw_q8, bool *sat)
 {
     *dfdv_q8 = 0;
     *dfdw_q8 = 0;
     if (!se->slip_saturated) {
-        const int32_t den = se->slip_den_q23;
-        const int32_t *y = model->y;
-        /* d s / d v = -1 / d */
-        *dfdv_q8 = -tire_q_div(dfds_q11, den, 20U, sat);
-        /* d s / d omega = v R / (omega R)^2 above the regularisation speed, R / d below */
+        *dfdv_q8 = -tire_q_mul(dfds_q11, p->inv_den_q26, 29U, sat);
         int32_t per_rad = tire_q_mul(dfds_q11, model->wheel.radius_q27, 27U, sat); /* Q11 N m */
-        bool fast = false;
-        const int32_t rim = tire_q_mul(y[Y_WB], model->wheel.radius_q27, 27U, sat);
-        fast = tire_q_abs(rim) > (uint32_t)Q_SLIP_SPEED_REG;
-        if (fast) {
-            per_rad = tire_q_mul(per_rad, tire_q_div(y[Y_VBX], den, 30U, sat), 30U, sat);
+        if (p->fast) {
+            per_rad = tire_q_mul(per_rad, p->speed_ratio_q30, 30U, sat);
         }
-        *dfdw_q8 = tire_q_div(per_rad, den, 20U, sat);
+        *dfdw_q8 = tire_q_mul(per_rad, p->inv_den_q26, 29U, sat);
     }
 }
 
@@ -515,15 +528,16 @@ static bool refresh_step_q(tire_q_model_t *model, const drive_q_t *d, const tire
     }
     int32_t dv_q8 = 0;
     int32_t dw_q8 = 0;
-    slip_slopes(model, se, tf->dfx_dslip_q11, &dv_q8, &dw_q8, sat);
+    const slip_partials_t sp = slip_partials(model, se, sat);
+    slip_slopes(model, se, &sp, tf->dfx_dslip_q11, &dv_q8, &dw_q8, sat);
     hw[0][0] = tire_q_add(hw[0][0], gain_by(dv_q8, model->h_per_mass[0], 5, sat), sat);
     hw[0][2] = tire_q_add(hw[0][2], gain_by(dw_q8, model->h_per_mass[0], 5, sat), sat);
     if (!se->fz_clamped) {
-        slip_slopes(model, se, tf->dfz_dslip_q11, &dv_q8, &dw_q8, sat);
+        slip_slopes(model, se, &sp, tf->dfz_dslip_q11, &dv_q8, &dw_q8, sat);
         hw[1][0] = tire_q_add(hw[1][0], gain_by(dv_q8, model->h_per_mass[0], 5, sat), sat);
         hw[1][2] = tire_q_add(hw[1][2], gain_by(dw_q8, model->h_per_mass[0], 5, sat), sat);
     }
-    slip_slopes(model, se, tf->dmoment_dslip_q11, &dv_q8, &dw_q8, sat);
+    slip_slopes(model, se, &sp, tf->dmoment_dslip_q11, &dv_q8, &dw_q8, sat);
     hw[2][0] = tire_q_sub(hw[2][0], gain_by(dv_q8, model->h_per_mass[1], 5, sat), sat);
     hw[2][2] = tire_q_sub(hw[2][2], gain_by(dw_q8, model->h_per_mass[1], 5, sat), sat);
     /* S = I - h W_vv - G K in place; K maps velocities to the position rates */
@@ -549,7 +563,9 @@ static void apply_step_q(tire_q_model_t *model, const int32_t rate[TIRE_POSITION
         const int32_t *g = st->g_q21[r];
         int32_t sum = hf[r];
         for (uint32_t k = 0U; k < TIRE_POSITION_COUNT; k++) {
-            sum = tire_q_add(sum, tire_q_mul(g[k], rate[k], (Q_W_FRAC + 23U) - Q_DV_FRAC, sat), sat);
+            if (g[k] != 0) { /* G has 8 entries of 20 at most: the link's diagonal and the soil's z_B column */
+                sum = tire_q_add(sum, tire_q_mul(g[k], rate[k], (Q_W_FRAC + 23U) - Q_DV_FRAC, sat), sat);
+            }
         }
         rhs[r] = sum;
     }

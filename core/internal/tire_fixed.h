@@ -112,6 +112,15 @@ static inline int32_t tire_q_sat32(int64_t v, bool *sat)
  * +-(2^31 - 1): the magnitude is shifted, never a negative value. */
 int32_t tire_q_shift64(int64_t v, uint32_t s, bool *sat);
 
+/* x 2^-s for s in 1 .. 31, rounded to nearest (halves away from zero), on
+ * 32-bit words: tire_q_shift64 of an int32. */
+static inline int32_t tire_q_shift32(int32_t x, uint32_t s)
+{
+    const uint32_t m = tire_q_abs(x);
+    const uint32_t r = (m >> s) + ((m >> (s - 1U)) & 1U); /* no overflow: m <= 2^31 */
+    return (x < 0) ? -(int32_t)r : (int32_t)r;
+}
+
 /* a b 2^-s for s in 1 .. 31, rounded to nearest (halves away from zero),
  * saturated: the bits of tire_q_shift64((int64_t)a * b, s), from four
  * 16 x 16 products and 32-bit words (no 64-bit library routine on ARMv6-M,
