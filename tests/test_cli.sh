@@ -71,11 +71,11 @@ check "--help prints usage" bash -c "'$SIM' --help | grep -q 'usage: tire-sim sw
 check "no arguments: usage, exit 2" expect 2 'usage' -- "$SIM"
 check "unknown command" expect 2 "unknown command 'fly'" -- "$SIM" fly
 check "unknown soil" expect 2 "unknown soil 'mud'" -- "$SIM" sweep --soil mud --load 1 --slip 0
-check "unknown model" expect 2 "unknown model 'svm'.*available: baseline, lssvm, lssvm-q" -- "$SIM" sweep --load 4000 --slip 0.2 --model svm
+check "unknown model" expect 2 "unknown model 'svm'.*available: baseline, lssvm, lssvm-q, int-baseline, int-lssvm" -- "$SIM" sweep --load 4000 --slip 0.2 --model svm
 
 lssvm_every_soil() { # the trained map: same steady state as the baseline (docs/design.md "Known limits")
     for soil in lete dry_sand sandy_loam clayey_soil clay_loam; do
-        for model in lssvm lssvm-q; do
+        for model in lssvm lssvm-q int-baseline int-lssvm; do
             "$SIM" sweep --soil $soil --model $model --load 2000:8000:3000 --slip -0.2:0.6:0.4 >"$tmp/l.csv" || return 1
             "$SIM" sweep --soil $soil --model baseline --load 2000:8000:3000 --slip -0.2:0.6:0.4 >"$tmp/b.csv" || return 1
             paste -d, "$tmp/l.csv" "$tmp/b.csv" | awk -F, -v m=$model 'NR>1 { n++; if ($2 != m) bad=1;
@@ -84,7 +84,8 @@ lssvm_every_soil() { # the trained map: same steady state as the baseline (docs/
         done
     done
 }
-check "sweep --model lssvm and lssvm-q on every soil" lssvm_every_soil
+check "sweep --model lssvm, lssvm-q, int-baseline and int-lssvm on every soil: the baseline's steady state within 1e-3" lssvm_every_soil
+check "the integer tick has no flexible contact: exit 2" expect 2 "configuration rejected by the core .the integer tick: rigid contact" -- "$SIM" sweep --load 4000 --slip 0.2 --model int-baseline --contact flexible
 flexible_pressure() { # docs/design.md "Flexible contact": 60 against 240 kPa, both float links
     for model in baseline lssvm; do
         for p in 60 240; do
