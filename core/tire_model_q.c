@@ -361,8 +361,9 @@ static int32_t ring_slip(int32_t v_q23, int32_t omega_q23, int32_t radius_q27, i
     return s;
 }
 
-/* The soil forces at the state (soil_evaluate of tire_model.c, rigid contact). */
-static void soil_evaluate_q(const tire_q_model_t *model, soil_eval_q_t *se)
+/* The soil forces at the state (soil_evaluate of tire_model.c, rigid
+ * contact), with the slip partials on a refresh. */
+static void soil_evaluate_q(const tire_q_model_t *model, bool partials, soil_eval_q_t *se)
 {
     const int32_t *y = model->y;
     const int32_t r = model->wheel.radius_q27;
@@ -379,7 +380,7 @@ static void soil_evaluate_q(const tire_q_model_t *model, soil_eval_q_t *se)
         se->status |= TIRE_STATUS_LIFTOFF;
     }
     se->sinkage_q27 = h;
-    tire_terrain_q_forces(&model->terrain, h, se->slip_q30, &se->f);
+    tire_terrain_q_forces(&model->terrain, h, se->slip_q30, partials, &se->f);
     int32_t fz = se->f.fz_q15;
     if (h > 0) { /* normal damping: N s/m (Q8) times m/s (Q23) */
         fz = tire_q_sub(fz, tire_q_mul(model->soil_damping_q8, y[Y_VBZ], 16U, &sat), &sat);
@@ -616,7 +617,7 @@ static int8_t evaluate_q(tire_q_model_t *model, const drive_q_t *d, bool refresh
     int8_t rc = model->link.eval(model->link.context, &ls, refresh, &lr);
     if (rc == TIRE_OK) {
         soil_eval_q_t se;
-        soil_evaluate_q(model, &se);
+        soil_evaluate_q(model, refresh, &se);
         derivatives_q(model, d, &ls, &lr, &se, rate, hf, &sat);
         if (refresh) {
             model->step.valid = refresh_step_q(model, d, &lr, &se, &sat);
@@ -640,7 +641,7 @@ static int32_t vertical_residual(const tire_q_model_t *model, int32_t h_q27, int
                                  tire_terrain_q_forces_t *f)
 {
     bool sat = false;
-    tire_terrain_q_forces(&model->terrain, h_q27, slip_q30, f);
+    tire_terrain_q_forces(&model->terrain, h_q27, slip_q30, false, f);
     return tire_q_sub(f->fz_q15, target_q15, &sat);
 }
 
@@ -653,7 +654,7 @@ static int32_t equilibrium_sinkage(const tire_q_model_t *model, int32_t slip_q30
     const int32_t r = model->wheel.radius_q27;
     int32_t h = 0;
     if (target_q15 <= 0) {
-        tire_terrain_q_forces(&model->terrain, 0, slip_q30, f);
+        tire_terrain_q_forces(&model->terrain, 0, slip_q30, false, f);
     } else {
         int32_t lo = 0;
         int32_t f_lo = -target_q15;

@@ -248,7 +248,7 @@ static int32_t with_sign(uint32_t magnitude, bool negative)
 /* One node: sin and cos of its angle theta, its weight w (Q29), the normal
  * stress sigma (Q30, in the evaluation's unit) and theta_1 - theta (Q29). */
 static void add_node_q(const tire_terrain_q_t *t, const contact_q_t *c, int32_t sin_q30, int32_t cos_q30,
-                     uint32_t w_q29, uint32_t sigma_q30, uint32_t back_q29, sums_q_t *sum)
+                     uint32_t w_q29, uint32_t sigma_q30, uint32_t back_q29, bool partials, sums_q_t *sum)
 {
     /* arc = sin theta_1 - sin theta >= 0 (theta <= theta_1 <= pi/2), Q30 in [0, 2] */
     const uint32_t s1 = c->sin_theta1_q30;
@@ -272,13 +272,10 @@ static void add_node_q(const tire_terrain_q_t *t, const contact_q_t *c, int32_t 
     const uint32_t tau_max_q30 = c->cohesion_q30 + tire_q_umulhi(sigma_q30 << 1U, t->tan_phi_q31);
     /* 1 - decay is exact, so tau keeps its relative precision where j is small */
     const uint32_t tau_q30 = tire_q_umulhi(tau_max_q30 << 1U, (TIRE_Q_ONE - decay_q30) << 1U);
-    const uint32_t tau_decay_q30 = tire_q_umulhi(tau_max_q30 << 1U, decay_q30 << 1U);
-    const uint32_t d_q29 = tire_q_umulhi(tau_decay_q30 << 1U, arc_q30);
     /* the terms in Q27, rounded: truncation's bias, added over 16 nodes,
      * measured 4 times the error of rounding in M_g */
     const uint32_t w_sigma = tire_q_umulhi_round(w_q29, sigma_q30);
     const uint32_t w_tau = tire_q_umulhi_round(w_q29, tau_q30);
-    const uint32_t w_d = tire_q_umulhi_round(w_q29 << 1U, d_q29);
     const uint32_t cf = factor_q16(cos_q30); /* cos >= 0 on the arc */
     const uint32_t sf = factor_q16(sin_q30);
     const bool s_negative = sin_q30 < 0;
@@ -289,9 +286,14 @@ static void add_node_q(const tire_terrain_q_t *t, const contact_q_t *c, int32_t 
                with_sign(tire_q_umul16_round(w_tau, sf), j_negative != s_negative);
     sum->moment += with_sign(w_tau, j_negative);
     sum->resistance += w_sigma_sin;
-    sum->dfx += (int32_t)tire_q_umul16_round(w_d, cf);
-    sum->dfz += with_sign(tire_q_umul16_round(w_d, sf), s_negative);
-    sum->dmoment += (int32_t)w_d;
+    if (partials) { /* the step matrix's refresh only: a third of the node's products */
+        const uint32_t tau_decay_q30 = tire_q_umulhi(tau_max_q30 << 1U, decay_q30 << 1U);
+        const uint32_t d_q29 = tire_q_umulhi(tau_decay_q30 << 1U, arc_q30);
+        const uint32_t w_d = tire_q_umulhi_round(w_q29 << 1U, d_q29);
+        sum->dfx += (int32_t)tire_q_umul16_round(w_d, cf);
+        sum->dfz += with_sign(tire_q_umul16_round(w_d, sf), s_negative);
+        sum->dmoment += (int32_t)w_d;
+    }
 }
 
 static void setup_contact(const tire_terrain_q_t *t, int32_t sinkage_q27, int32_t slip_q30, contact_q_t *c)
@@ -340,7 +342,7 @@ static void setup_contact(const tire_terrain_q_t *t, int32_t sinkage_q27, int32_
     c->cohesion_q30 = scale_by(t->cohesion_rel_q28, e + 2);
 }
 
-void tire_terrain_q_forces(const tire_terrain_q_t *terrain, int32_t sinkage_q27, int32_t slip_q30,
+void tire_terrain_q_forces(const tire_terrain_q_t *terrain, int32_t sinkage_q27, int32_t slip_q30, bool partials,
                            tire_terrain_q_forces_t *forces)
 {
     /* Gauss-Legendre with 8 nodes x_i on [-1, 1] (the float quadrature's),
@@ -388,7 +390,7 @@ void tire_terrain_q_forces(const tire_terrain_q_t *terrain, int32_t sinkage_q27,
                 }
                 if (!on_front || front_wide) {
                     const uint32_t back = on_front ? offset : (total - offset); /* theta_1 - theta */
-                    add_node_q(terrain, &c, s, co, tire_q_umulhi(span, node_wu_q32[i]), sigma[i], back, &sum);
+                    add_node_q(terrain, &c, s, co, tire_q_umulhi(span, node_wu_q32[i]), sigma[i], back, partials, &sum);
                 }
             }
         }

@@ -111,7 +111,7 @@ static void compare(const tire_wheel_t *wheel, const tire_soil_t *soil, const ti
     tire_terrain_forces_t f;
     tire_terrain_forces(&consts, (tire_real_t)from_q(hq, 27U), (tire_real_t)from_q(sq, 30U), true, &f);
     tire_terrain_q_forces_t q;
-    tire_terrain_q_forces(tq, hq, sq, &q);
+    tire_terrain_q_forces(tq, hq, sq, true, &q);
     TH_CHECK(!q.saturated);
     const double ref[4] = {(double)f.fx_n, (double)f.fz_n, (double)f.moment_nm, (double)f.resistance_n};
     const double got[4] = {from_q(q.fx_q15, 15U), from_q(q.fz_q15, 15U), from_q(q.moment_q15, 15U),
@@ -181,10 +181,10 @@ static void test_edges(void)
     const tire_soil_t *soil = tire_soil_preset(TIRE_SOIL_CLAYEY_SOIL);
     TH_CHECK(tire_terrain_q_setup(&w, tire_soil_q_preset(TIRE_SOIL_CLAYEY_SOIL), &tq) == TIRE_OK);
     tire_terrain_q_forces_t q;
-    tire_terrain_q_forces(&tq, 0, to_q(0.2, 30U), &q);
+    tire_terrain_q_forces(&tq, 0, to_q(0.2, 30U), true, &q);
     TH_CHECK((q.fx_q15 | q.fz_q15 | q.moment_q15 | q.resistance_q15 | q.dfx_dslip_q11 | q.dfz_dslip_q11 |
               q.dmoment_dslip_q11) == 0 && !q.saturated);
-    tire_terrain_q_forces(&tq, -1000, to_q(0.2, 30U), &q);
+    tire_terrain_q_forces(&tq, -1000, to_q(0.2, 30U), true, &q);
     TH_CHECK(q.fz_q15 == 0 && !q.saturated);
     accuracy_t acc = {{0.0, 0.0, 0.0, 0.0}, {0.0, 0.0, 0.0, 0.0}, 0.0, 0U};
     static const double heights[] = {1e-5, 1e-4, 1e-3, 0.01, 0.05};
@@ -212,8 +212,8 @@ static void test_edges(void)
            acc.worst[1], acc.worst[2], acc.worst[3], acc.worst_partial, acc.cases);
     /* beyond the radius: clamped to h = R, the same as the float path */
     tire_terrain_q_forces_t full;
-    tire_terrain_q_forces(&tq, w.radius_q27, 0, &full);
-    tire_terrain_q_forces(&tq, w.radius_q27 + 1000000, 0, &q);
+    tire_terrain_q_forces(&tq, w.radius_q27, 0, true, &full);
+    tire_terrain_q_forces(&tq, w.radius_q27 + 1000000, 0, true, &q);
     TH_CHECK(q.fz_q15 == full.fz_q15);
 }
 
@@ -226,7 +226,7 @@ static void test_saturation(void)
     tire_terrain_q_t tq;
     TH_CHECK(tire_terrain_q_setup(&w, tire_soil_q_preset(TIRE_SOIL_LETE), &tq) == TIRE_OK);
     tire_terrain_q_forces_t q;
-    tire_terrain_q_forces(&tq, w.radius_q27, to_q(0.3, 30U), &q); /* h = R: some 200 kN */
+    tire_terrain_q_forces(&tq, w.radius_q27, to_q(0.3, 30U), true, &q); /* h = R: some 200 kN */
     TH_CHECK(q.saturated);
     TH_CHECK(q.fz_q15 == INT32_MAX);
     tire_soil_consts_t consts;
@@ -242,21 +242,32 @@ static void test_bits(void)
 {
     const tire_wheel_q_t w = tire_q_wheel_table1; /* the same bits in both builds */
     uint32_t h = CHECKSUM_START;
+    unsigned without_partials_differ = 0U;
     for (int id = 0; id < (int)TIRE_SOIL_COUNT; id++) {
         tire_terrain_q_t tq;
         TH_CHECK(tire_terrain_q_setup(&w, tire_soil_q_preset((tire_soil_id_t)id), &tq) == TIRE_OK);
         for (int32_t hi = 1; hi <= 40; hi++) {
             for (int32_t si = -10; si <= 10; si++) {
                 tire_terrain_q_forces_t q;
-                tire_terrain_q_forces(&tq, hi * 250000 + si, si * 100000000, &q);
+                tire_terrain_q_forces(&tq, hi * 250000 + si, si * 100000000, true, &q);
                 const int32_t v[7] = {q.fx_q15, q.fz_q15, q.moment_q15, q.resistance_q15, q.dfx_dslip_q11,
                                       q.dfz_dslip_q11, q.dmoment_dslip_q11};
                 h = checksum_words(h, v, 7U);
+                /* without the partials: the same forces, zero partials */
+                tire_terrain_q_forces_t p;
+                tire_terrain_q_forces(&tq, hi * 250000 + si, si * 100000000, false, &p);
+                without_partials_differ += ((p.fx_q15 != q.fx_q15) || (p.fz_q15 != q.fz_q15) ||
+                                            (p.moment_q15 != q.moment_q15) || (p.resistance_q15 != q.resistance_q15) ||
+                                            (p.dfx_dslip_q11 != 0) || (p.dfz_dslip_q11 != 0) ||
+                                            (p.dmoment_dslip_q11 != 0))
+                                               ? 1U
+                                               : 0U;
             }
         }
     }
     printf("     tire_terrain_q_forces checksum %08lx over 5 x 40 x 21 points\n", (unsigned long)h);
     TH_CHECK(h == 0x0E51A9BDU);
+    TH_CHECK(without_partials_differ == 0U);
 }
 
 void suite_terrain_q(void)

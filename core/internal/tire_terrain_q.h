@@ -45,9 +45,10 @@ typedef struct {
 int8_t tire_terrain_q_setup(const tire_wheel_q_t *wheel, const tire_soil_q_t *soil, tire_terrain_q_t *terrain);
 
 /* Forces for sinkage h (Q27, m) and slip s (Q30, clamped into [-1, 1]);
- * zero for h <= 0 (lift-off), h clamped to R. The arguments are trusted
+ * zero for h <= 0 (lift-off), h clamped to R; the slip partials only with
+ * partials (zero otherwise: the step needs them on a refresh). The arguments are trusted
  * (no NULL check): terrain must come from tire_terrain_q_setup(). */
-void tire_terrain_q_forces(const tire_terrain_q_t *terrain, int32_t sinkage_q27, int32_t slip_q30,
+void tire_terrain_q_forces(const tire_terrain_q_t *terrain, int32_t sinkage_q27, int32_t slip_q30, bool partials,
                            tire_terrain_q_forces_t *forces);
 
 #endif /* TIRE_TERRAIN_Q_H */

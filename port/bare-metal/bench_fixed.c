@@ -101,7 +101,7 @@ int main(void)
     tire_terrain_q_forces_t f;
     t0 = bench_clock_counts();
     for (uint32_t k = 0U; k < 200U; k++) {
-        tire_terrain_q_forces(&terrain, 3087008 + (int32_t)(k * 1000U), 214748365, &f); /* 23 mm in 7.5 um steps, s = 0.2 */
+        tire_terrain_q_forces(&terrain, 3087008 + (int32_t)(k * 1000U), 214748365, true, &f); /* 23 mm in 7.5 um steps, s = 0.2 */
         sink_i = f.fz_q15;
     }
     const unsigned long quadrature = per_call(bench_clock_counts() - t0, 200U);
