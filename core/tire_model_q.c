@@ -56,7 +56,8 @@
 #define Q_RADIUS_MAX 335544320 /* 2.5 m: omega R within the Q8.23 speeds */
 #define Q_MASS_MIN 3277        /* 0.1 kg in Q15 */
 #define Q_INERTIA_MIN 328      /* 0.01 kg m^2 */
-#define Q_MASS_MAX 327680000   /* 10 000 kg, kg m^2 */
+#define Q_MASS_MAX 98304000    /* 3 000 kg: the wheel's weight within Q16.15 newtons */
+#define Q_INERTIA_MAX 327680000 /* 10 000 kg m^2 */
 #define Q_TICK_MIN_US 10U
 #define Q_TICK_MAX_US 10000U
 #define Q_SCHEDULE_MAX_US 60000000U /* refresh: a minute, as tire_init */
@@ -100,8 +101,8 @@ static bool model_is_ready_q(const tire_q_model_t *model)
 static bool wheel_is_valid_q(const tire_wheel_q_t *w)
 {
     return within_q(w->radius_q27, Q_RADIUS_MIN, Q_RADIUS_MAX) && within_q(w->rim_mass_q15, Q_MASS_MIN, Q_MASS_MAX) &&
-           within_q(w->ring_mass_q15, Q_MASS_MIN, Q_MASS_MAX) && within_q(w->rim_inertia_q15, Q_INERTIA_MIN, Q_MASS_MAX) &&
-           within_q(w->ring_inertia_q15, Q_INERTIA_MIN, Q_MASS_MAX);
+           within_q(w->ring_mass_q15, Q_MASS_MIN, Q_MASS_MAX) && within_q(w->rim_inertia_q15, Q_INERTIA_MIN, Q_INERTIA_MAX) &&
+           within_q(w->ring_inertia_q15, Q_INERTIA_MIN, Q_INERTIA_MAX);
 }
 
 static bool schedule_is_valid_q(const tire_q_config_t *c)

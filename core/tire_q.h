@@ -45,9 +45,9 @@ typedef struct {
 typedef struct {
     int32_t radius_q27;       /* R, m, [0.05, 2.5]: omega R within the Q8.23 speeds */
     int32_t width_q27;        /* b, m, [0.01, 5) */
-    int32_t rim_mass_q15;     /* m_A, kg, [0.1, 10 000] */
+    int32_t rim_mass_q15;     /* m_A, kg, [0.1, 3 000]: the weight within Q16.15 N */
     int32_t rim_inertia_q15;  /* I_A, kg m^2, [0.01, 10 000] */
-    int32_t ring_mass_q15;    /* m_B, kg, [0.1, 10 000] */
+    int32_t ring_mass_q15;    /* m_B, kg, [0.1, 3 000] */
     int32_t ring_inertia_q15; /* I_B, kg m^2, [0.01, 10 000] */
 } tire_wheel_q_t;
 
