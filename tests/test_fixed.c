@@ -191,6 +191,24 @@ static void test_exp(void)
     TH_CHECK(tire_q_exp2_neg(0xFFFFFFFFU) == 0U);
     TH_CHECK(tire_q_exp_neg(0xFFFFFFFFU) == 0U);
     TH_CHECK(tire_q_exp_neg(0U) == 0x40000000U);
+    /* the map's Q20 kernels: t from 0 to the zero (14.6) in steps of 4093
+     * Q24 LSB, 59 846 points (every Q24 step, measured once on the host: the
+     * same 0.597 LSB) */
+    double worst_lsb = 0.0;
+    double worst_rel = 0.0; /* beyond the half LSB of the final rounding */
+    for (uint32_t t = 0U; t < TIRE_Q_EXP_NEG_Q20_ZERO_T; t += 4093U) {
+        const double want = ldexp(exp(-q_value((double)t, 24U)), 20);
+        const double err = fabs((double)tire_q_exp_neg_q20(t) - want);
+        worst_lsb = fmax(worst_lsb, err);
+        worst_rel = fmax(worst_rel, fmax(err - 0.5, 0.0) / want);
+    }
+    report("e^-t Q20", worst_lsb, "abs (Q20 LSB)", 0.62);
+    report("e^-t Q20", worst_rel, "rel beyond half an LSB", 1.3e-7);
+    TH_CHECK(tire_q_exp_neg_q20(0U) == 0x100000U);
+    TH_CHECK(tire_q_exp_neg_q20(TIRE_Q_EXP_NEG_Q20_ZERO_T - 1U) == 0U);
+    TH_CHECK(tire_q_exp_neg_q20(TIRE_Q_EXP_NEG_Q20_ZERO_T) == 0U);
+    TH_CHECK(tire_q_exp_neg_q20(0xFFFFFFFFU) == 0U);
+    TH_CHECK(tire_q_exp_neg_q20(0x1000000U) == 385750U); /* e^-1 2^20 = 385749.55 */
 }
 
 static void test_log_pow(void)

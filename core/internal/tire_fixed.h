@@ -152,6 +152,17 @@ uint32_t tire_q_exp2_neg_fine(uint32_t y_q24);
  * 0 from t = 22 on. Within 23 LSB (2.9e-8 relative for t <= 2.8). */
 uint32_t tire_q_exp_neg(uint32_t t_q24);
 
+/* t = 14.6 in Q24: from here on e^-t is below half a Q20 LSB (e^-14.6 2^20 =
+ * 0.48) and tire_q_exp_neg_q20 gives 0. */
+#define TIRE_Q_EXP_NEG_Q20_ZERO_T 0xE99999AU
+
+/* e^-t in Q20 for t in UQ8.24: y = t log2 e (the product's floor, at most 3
+ * Q24 LSB below), the quadratic form of tire_q_exp2_neg_fine and a single
+ * rounded shift; 0 from TIRE_Q_EXP_NEG_Q20_ZERO_T on. Within half a Q20 LSB
+ * and 1.3e-7 relative: the LSSVM map's kernels, where 20 bits are what two
+ * 32-bit products with a 24-bit weight can hold. */
+uint32_t tire_q_exp_neg_q20(uint32_t t_q24);
+
 /* log2 of x 2^-frac for x > 0 and frac <= 31, in Q26: the leading bit's
  * position and a 258-entry table of log2(1 + i/256) with quadratic
  * interpolation. Within 2.6e-8 for x from 2^-30 to 2, and beyond (the
