@@ -593,80 +593,48 @@ typedef struct {
     uint32_t status;
 } map_input_q_t;
 
-/* floor(sqrt(w)) rounded to nearest, for w < 2^62, bit by bit: no table and
- * no division (no divide instruction on the M0), about 31 steps. */
-static uint64_t isqrt_round(uint64_t w)
-{
-    uint64_t rest = w;
-    uint64_t root = 0U;
-    uint64_t bit = ((uint64_t)1U) << 62U;
-    while (bit > rest) {
-        bit >>= 2U;
-    }
-    while (bit != 0U) {
-        if (rest >= (root + bit)) {
-            rest -= root + bit;
-            root = (root >> 1U) + bit;
-        } else {
-            root >>= 1U;
-        }
-        bit >>= 2U;
-    }
-    uint64_t nearest = root;
-    if (rest > root) { /* (root + 1/2)^2 = root^2 + root + 1/4 */
-        nearest = root + 1U;
-    }
-    return nearest;
-}
-
-/* ln(v) in Q20 for v in Q20, v >= 1: v = m 2^e with m in [sqrt(1/2),
- * sqrt(2)) (Q29), ln m = 2 atanh y, y = (m - 1) / (m + 1), |y| <= 0.1716,
- * by the series to y^7 (the rest 2 y^9 / 9 / (1 - y^2) < 3e-8, 0.03 of a
- * Q20 LSB). No table (flash). */
-#define Q_LN2_Q30 744261118LL  /* ln 2 * 2^30 */
-#define Q_SQRT2_Q29 759250125U /* sqrt(2) * 2^29 */
-#define Q_ONE_Q29 536870912
-static int64_t ln_q20(uint32_t v)
-{
-    uint32_t top = 20U; /* v in [2^top, 2^(top + 1)): v >= 2^20 */
-    while ((top < 31U) && ((v >> (top + 1U)) != 0U)) {
-        top++;
-    }
-    uint32_t m = (top >= 29U) ? (v >> (top - 29U)) : (v << (29U - top)); /* [1, 2) in Q29 */
-    int64_t e = (int64_t)top - 20;
-    if (m > Q_SQRT2_Q29) {
-        m >>= 1U;
-        e += 1;
-    }
-    const int32_t num = (int32_t)m - Q_ONE_Q29; /* |num| <= 0.415 2^29 */
-    const uint32_t den = m + (uint32_t)Q_ONE_Q29;  /* < 2^31 */
-    const uint64_t q = tire_q_udiv((uint64_t)tire_q_abs(num) << 30U, den); /* |y| in Q30, < 2^28 */
-    const int64_t y = (num < 0) ? -(int64_t)q : (int64_t)q;
-    const int64_t y2 = shift_right_floor(y * y, 30U);
-    static const int64_t inv_odd_q30[3] = {357913941, 214748365, 153391689}; /* 1/3, 1/5, 1/7 */
-    int64_t term = y;
-    int64_t sum = y;
-    for (uint32_t k = 0U; k < 3U; k++) {
-        term = shift_right_floor(term * y2, 30U);
-        sum += shift_right_floor(term * inv_odd_q30[k], 30U);
-    }
-    const int64_t ln_q30 = (e * Q_LN2_Q30) + (2 * sum);
-    return shift_right_round(ln_q30, 10U);
-}
-
 /* asinh(s) in Q20 for s in Q20, |s| <= 2000 (tire_lssvm_q_check), and,
- * inv_r_q30 not NULL, 1 / sqrt(1 + s^2) in Q30: ln(|s| + r), r = sqrt(s^2 +
- * 1) rounded to Q20. Within 1.0 Q20 LSB over |s| <= 2000, the slope within
- * 4.4e-7 (measured against libm over that range while writing it). */
+ * inv_r_q30 not NULL, 1 / sqrt(1 + s^2) in Q30: ln(|s| + r), r = sqrt(1 +
+ * s^2), from the square root and log2 of tire_fixed.h. Below |s| = 1, r in
+ * Q30 directly; above, |s| = M 2^E with M in [1, 2), r = 2^(E + 1) sqrt((M^2
+ * + 4^-E) / 4) and |s| + r = 2^(E + 1) (M / 2 + sqrt(...)). Within 0.52 Q20
+ * LSB over |s| <= 2000, the slope within 3.1e-9 (measured against libm on
+ * 4 million points of that range while writing it). No 64-bit product and
+ * no loop over bits: some 500 instructions on the M0, where the bit-by-bit
+ * square root and the series with its division took 2 160. */
+#define Q_LN2_Q32 2977044472U /* ln 2 * 2^32 */
+#define Q_ONE_Q20 0x100000U
 static int32_t asinh_q20(int32_t s, uint32_t *inv_r_q30)
 {
-    const uint64_t a = tire_q_abs(s);
-    const uint64_t r = isqrt_round((a * a) + (((uint64_t)1U) << 40U)); /* sqrt of s^2 + 1 in Q40: Q20 */
-    if (inv_r_q30 != NULL) {
-        *inv_r_q30 = tire_q_udiv(((uint64_t)1U) << 50U, (uint32_t)r);
+    const uint32_t a = tire_q_abs(s); /* < 2^31 */
+    uint32_t x = 0U;                  /* (|s| + r) 2^-e in Q30 */
+    uint32_t e = 0U;
+    if (a < Q_ONE_Q20) {
+        const uint32_t a31 = a << 11U; /* |s| in Q31 */
+        const uint32_t r = tire_q_sqrt(TIRE_Q_ONE + tire_q_umulhi_round(a31, a31)); /* Q30, [1, sqrt 2) */
+        x = (a31 >> 1U) + r;
+        if (inv_r_q30 != NULL) {
+            *inv_r_q30 = tire_q_udiv(((uint64_t)1U) << 60U, r);
+        }
+    } else {
+        const uint32_t z = tire_q_leading_zeros(a); /* 1 .. 11 */
+        const uint32_t m = a << z;                  /* M in Q31 */
+        const uint32_t exponent = 11U - z;          /* E, 0 .. 10 */
+        const uint32_t quarter = (tire_q_umulhi_round(m, m) >> 2U) + (((uint32_t)1U) << (28U - (2U * exponent)));
+        const uint32_t root = tire_q_sqrt(quarter); /* Q30, [1/2, 1.12) */
+        x = (m >> 2U) + root;                       /* Q30, [1, 2.12) */
+        e = exponent + 1U;
+        if (inv_r_q30 != NULL) { /* 2^30 / (2^(E + 1) root 2^-30) <= 2^30 */
+            const uint32_t up = 59U - exponent;
+            *inv_r_q30 = tire_q_udiv(((uint64_t)1U) << up, root);
+        }
     }
-    const int64_t v = ln_q20((uint32_t)(a + r));
-    return (s < 0) ? (int32_t)(-v) : (int32_t)v;
+    /* log2 in Q26 (>= 0: x >= 1), plus e, times ln 2: Q28, rounded to Q20 */
+    const uint32_t log2_q26 = (uint32_t)tire_q_log2(x, TIRE_Q_UNIT_FRAC) + (e << TIRE_Q_LOG_FRAC);
+    const uint32_t ln_q28 = tire_q_umulhi_round(log2_q26 << 2U, Q_LN2_Q32);
+    const uint32_t ln_q20 = (ln_q28 + 128U) >> 8U;
+    const int32_t v = (int32_t)ln_q20;
+    return (s < 0) ? -v : v;
 }
 
 /* slopes: also the warp's slope (inv_r), for a Jacobian. */

@@ -395,7 +395,9 @@ static void test_rigid_pinned(void)
             }
         }
     }
-    const uint32_t want = TIRE_REAL_DOUBLE ? 0x082b388aU : 0x03422aa6U; /* the same before the flexible contact */
+    /* the float links' bits as before the flexible contact; the fixed-point
+     * link's moved with the map's warp (asinh) */
+    const uint32_t want = TIRE_REAL_DOUBLE ? 0x28e7ede7U : 0x73efdaf9U;
     printf("     checksum %08x\n", (unsigned)h);
     TH_CHECK(h == want);
 }

@@ -335,7 +335,9 @@ static void test_lssvm_q_bits(void)
         h = checksum_words(h, &status, 1U);
     }
     printf("     lssvm_eval_q checksum %08lx over 2000 inputs\n", (unsigned long)h);
-    TH_CHECK(h == 0xF1915316U); /* of gen/tire_lssvm_model.c: moves with `make gen` */
+    /* of gen/tire_lssvm_model.c: moves with `make gen`; and with the map's
+     * arithmetic (the warp's asinh from tire_q_sqrt and tire_q_log2) */
+    TH_CHECK(h == 0xC140B571U);
 }
 
 void suite_fixed(void)
