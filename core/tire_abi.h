@@ -44,6 +44,8 @@
 #define tire_lssvm_eval TIRE_ABI_NAME(tire_lssvm_eval)
 #define tire_lssvm_kernel_sum TIRE_ABI_NAME(tire_lssvm_kernel_sum)
 #define tire_lssvm_kernel_sum_ref TIRE_ABI_NAME(tire_lssvm_kernel_sum_ref)
+#define tire_lssvm_kernel_sum_q TIRE_ABI_NAME(tire_lssvm_kernel_sum_q)
+#define tire_lssvm_kernel_sum_q_ref TIRE_ABI_NAME(tire_lssvm_kernel_sum_q_ref)
 #define tire_lssvm_eval_q TIRE_ABI_NAME(tire_lssvm_eval_q)
 #define tire_lssvm_q_check TIRE_ABI_NAME(tire_lssvm_q_check)
 #define tire_link_lssvm TIRE_ABI_NAME(tire_link_lssvm)

@@ -9,15 +9,19 @@
 #include "internal/tire_fixed.h"
 #include "internal/tire_math.h"
 
-/* Kernels with |u - u_j|^2 > 21.5 are below half a Q30 LSB (e^-21.5 2^30 =
- * 0.49): the integer path skips them, per dimension as soon as one
- * difference alone exceeds sqrt(21.5). */
-#define Q_T_MAX 23639499997184ULL  /* 21.5 * 2^40: |u - u_j|^2 in Q40 */
-#define Q_D_MAX 4862046            /* sqrt(21.5) * 2^20 */
-#define Q_LOG2E_Q28 387270501ULL   /* log2(e) * 2^28 */
-#define Q_KERNEL_FRAC 30U
-#define Q_BIAS_62 0x4000000000000000ULL /* 2^62 */
-#define Q_BIAS_32 0x100000000ULL        /* 2^62 >> Q_KERNEL_FRAC */
+/* Kernels with |u - u_j|^2 >= 14.6 are below half a Q20 LSB (e^-14.6 2^20 =
+ * 0.48, TIRE_Q_EXP_NEG_Q20_ZERO_T): the integer path skips them. It treats a
+ * support vector as far (beyond every blend zone) as soon as one difference
+ * alone exceeds sqrt(21.5). */
+#define Q_T_FAR UINT32_MAX        /* t of a far support vector */
+#define Q_D_MAX 4862046U          /* sqrt(21.5) * 2^20 */
+#define Q_D_FAST 0x400000U        /* 2^22: below it every difference is near */
+#define Q_T_ROUND 7U              /* the middle of the parts left out, Q24 */
+#define Q_ALPHA_BIAS 0x800000U    /* 2^23: alpha_q + 2^23 is positive */
+/* The kernel weights are in 2^-(alpha_frac + 2) output units. */
+#define Q_WEIGHT_FRAC 2
+/* Support vectors per block of 32-bit weight sums: 64 terms below 2^26 */
+#define Q_SUM_BLOCK 64U
 #define SMOOTH_THREE_Q15 ((uint64_t)98304U) /* 3 in Q15: smoothstep s^2 (3 - 2 s) */
 /* u_q (Q20) times lin_q (2^-lin_frac) to Q15: a shift of lin_frac + 5. */
 #define Q_LIN_SHIFT 5
@@ -502,11 +506,47 @@ static int32_t saturate_i32(int64_t v)
     return r;
 }
 
-/* exp(-t) in Q30 for t in Q40, t <= Q_T_MAX: 2^-(t log2 e). */
-static uint32_t exp_neg_q30(uint64_t t_q40)
+/* One difference's share of |d|^2 2^-16 (Q40 to Q24), added to *t: for a =
+ * |d| < 2^22, h = a >> 8 and l = a & 255, a^2 2^-16 = h^2 + h l 2^-7 + l^2
+ * 2^-16, from two 32-bit products; the middle term's fraction (< 1) and the
+ * last term (< 1) are left out. a goes into *any, for the range check. */
+static inline void add_square(int32_t d, uint32_t *t, uint32_t *any)
 {
-    const uint64_t y = ((t_q40 >> 16U) * Q_LOG2E_Q28) >> 28U; /* t log2(e) in Q24, < 2^29 */
-    return tire_q_exp2_neg((uint32_t)y);
+    const uint32_t a = tire_q_abs(d);
+    const uint32_t h = a >> 8U;
+    *any |= a;
+    *t += (h * h) + ((h * (a & 0xFFU)) >> 7U);
+}
+
+/* t = |u - sv|^2 in Q24 from the sum t of the seven differences' shares,
+ * Q_T_FAR if some |u_i - sv_i| > sqrt(21.5). Below 2^22 (any) every
+ * difference is near; else each is checked. With every difference <=
+ * sqrt(21.5) the shares add up to less than 7 (2^22.22 / 2^8)^2 + 2^18 <
+ * 2^31.3: no sum wraps. The fourteen parts left out add up to [0, 14) Q24
+ * LSB; with Q_T_ROUND added back the result is within 7 LSB (4.2e-7) of the
+ * exact |u - sv|^2. */
+static inline uint32_t distance_q24(uint32_t t, uint32_t any, const int32_t *sv, const int32_t u[TIRE_LSSVM_IN])
+{
+    uint32_t r = t + Q_T_ROUND;
+    if (any >= Q_D_FAST) {
+        for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
+            if (tire_q_abs(u[i] - sv[i]) > Q_D_MAX) {
+                r = Q_T_FAR;
+            }
+        }
+    }
+    return r;
+}
+
+/* k alpha (k in Q20, |alpha| < 2^23) plus k 2^23, in 2^-(alpha_frac + 2) units:
+ * the biased weight a = alpha + 2^23 in [1, 2^24) split in 12-bit halves, two
+ * 32-bit products (k (a >> 12) <= 2^20 (2^12 - 1) leaves room for the low
+ * half's), then the shift by 20 - 2 - 12; the floors lose less than 1.02 of
+ * those units. Below 2^26. The weight is this less k 2^5. */
+static inline uint32_t weight_biased(uint32_t k_q20, int32_t alpha)
+{
+    const uint32_t a = (uint32_t)alpha + Q_ALPHA_BIAS;
+    return ((k_q20 * (a >> 12U)) + ((k_q20 * (a & 0xFFFU)) >> 12U)) >> 6U;
 }
 
 /* Smoothstep weight in Q15 for t, far in Q40. One 32-bit division (the
@@ -532,17 +572,6 @@ static int64_t blend_weight_q15(uint64_t t, uint64_t far)
         /* near the data: the kernel map alone */
     }
     return w;
-}
-
-/* floor(v / 2^30) for |v| < 2^62 without a branch: v + 2^62 is positive, so
- * its unsigned shift is the floor, and 2^62 / 2^30 = 2^32 comes off exactly.
- * The same value as shift_right_floor(v, Q_KERNEL_FRAC). */
-static int64_t kernel_weight_q(int64_t v)
-{
-    const int64_t positive = v + (int64_t)Q_BIAS_62;
-    const uint64_t biased = (uint64_t)positive;
-    const uint64_t q = biased >> Q_KERNEL_FRAC;
-    return (int64_t)q - (int64_t)Q_BIAS_32;
 }
 
 /* Adds sum[o][i] += p[j][o] d[j][i] over the n kernels of a block: per output,
@@ -660,59 +689,135 @@ static void prepare_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN
     }
 }
 
-/* One support vector in integers: the differences d, t = |d|^2 in Q40 (per
- * dimension: stops as soon as one difference alone exceeds sqrt(21.5), a
- * zero kernel), the weights p[o] = K alpha_jo in alpha_frac units. Returns
- * whether the kernel is not zero; *t is |d|^2 where every difference was
- * near, else "far" (UINT64_MAX / 4, beyond every blend zone). */
+/* One support vector in integers, for the Jacobian's sums: the differences d
+ * (Q20), t = |d|^2 in Q24 (Q_T_FAR when far) and, where the kernel is not
+ * zero, the weights p[o] = K alpha_jo in 2^-(alpha_frac + 2) units (|p| <
+ * 2^26). The same arithmetic as tire_lssvm_kernel_sum_q. Returns whether
+ * the kernel is not zero. */
 static inline bool kernel_weights_q(const tire_lssvm_t *model, uint32_t j, const int32_t u[TIRE_LSSVM_IN],
-                                    int32_t d[TIRE_LSSVM_IN], int32_t p[TIRE_LSSVM_OUT], uint64_t *t)
+                                    int32_t d[TIRE_LSSVM_IN], int32_t p[TIRE_LSSVM_OUT], uint32_t *t)
 {
     const int32_t *sv = &model->sv_q[(size_t)j * TIRE_LSSVM_IN];
-    uint64_t sq = 0U; /* Q40 */
-    bool near = true;
-    for (uint32_t i = 0U; (i < TIRE_LSSVM_IN) && near; i++) {
+    uint32_t sq = 0U;
+    uint32_t any = 0U;
+    for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
         d[i] = u[i] - sv[i];
-        near = (d[i] <= Q_D_MAX) && (d[i] >= -Q_D_MAX);
-        const int64_t square = (int64_t)d[i] * (int64_t)d[i];
-        sq += (uint64_t)square;
+        add_square(d[i], &sq, &any);
     }
-    *t = near ? sq : (UINT64_MAX / 4U);
-    const bool live = near && (sq <= Q_T_MAX);
+    *t = distance_q24(sq, any, sv, u);
+    const bool live = *t < TIRE_Q_EXP_NEG_Q20_ZERO_T;
     if (live) {
-        const int64_t k = (int64_t)exp_neg_q30(sq);
+        const uint32_t k = tire_q_exp_neg_q20(*t);
+        const uint32_t k_bias_u = k << 5U; /* k 2^23 in the weights' units, <= 2^25 */
+        const int32_t k_bias = (int32_t)k_bias_u;
         for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-            /* K alpha in alpha_frac units; |alpha_q| < 2^23 and k <= 2^30 keep
-             * |p| < 2^23: as int32 the Jacobian products are 32 x 32 -> 64-bit
-             * multiply-adds (one SMLAL each on the M3/M4). */
-            p[o] = (int32_t)kernel_weight_q(k * (int64_t)model->alpha_q[(j * TIRE_LSSVM_OUT) + o]);
+            p[o] = (int32_t)weight_biased(k, model->alpha_q[((size_t)j * TIRE_LSSVM_OUT) + o]) - k_bias;
         }
     }
     return live;
 }
 
-/* The value pass in integers, with the step's six Jacobian sums (diag, may
- * be NULL) over (o, i) = (0, 0), (0, 3), (1, 1), (1, 4), (2, 2), (2, 5) in
- * diag[2 o] and diag[2 o + 1]. Integer sums: exact in any order. Returns
- * min_j t_j over the near kernels (Q40). */
-static uint64_t kernel_sum_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN], int64_t acc[TIRE_LSSVM_OUT],
-                             int64_t diag[DIAG_COUNT])
+/* The block's sums of biased weights to the 64-bit sums: sum[o] += s[o] - 2^5
+ * ks (the bias k 2^23 of each weight, in its units). */
+static void add_block_q(const uint32_t s[TIRE_LSSVM_OUT], uint32_t ks, int64_t sum[TIRE_LSSVM_OUT])
 {
-    uint64_t t_min = UINT64_MAX / 4U;
+    const uint64_t bias_u = ((uint64_t)ks) << 5U;
+    const int64_t bias = (int64_t)bias_u;
+    for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+        sum[o] += (int64_t)s[o] - bias;
+    }
+}
+
+/* External for tests/test_lssvm.c, which checks the unrolled loop against it. */
+uint32_t tire_lssvm_kernel_sum_q_ref(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN],
+                                     int64_t sum[TIRE_LSSVM_OUT])
+{
+    uint32_t t_min = Q_T_FAR;
+    for (uint32_t j0 = 0U; j0 < model->sv_count; j0 += Q_SUM_BLOCK) {
+        const uint32_t end = ((model->sv_count - j0) < Q_SUM_BLOCK) ? model->sv_count : (j0 + Q_SUM_BLOCK);
+        uint32_t s[TIRE_LSSVM_OUT] = {0U, 0U, 0U};
+        uint32_t ks = 0U;
+        for (uint32_t j = j0; j < end; j++) {
+            const int32_t *sv = &model->sv_q[(size_t)j * TIRE_LSSVM_IN];
+            uint32_t sq = 0U;
+            uint32_t any = 0U;
+            for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
+                add_square(u[i] - sv[i], &sq, &any);
+            }
+            const uint32_t t = distance_q24(sq, any, sv, u);
+            t_min = (t < t_min) ? t : t_min;
+            if (t < TIRE_Q_EXP_NEG_Q20_ZERO_T) {
+                const uint32_t k = tire_q_exp_neg_q20(t);
+                ks += k;
+                for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+                    s[o] += weight_biased(k, model->alpha_q[((size_t)j * TIRE_LSSVM_OUT) + o]);
+                }
+            }
+        }
+        add_block_q(s, ks, sum);
+    }
+    return t_min;
+}
+
+uint32_t tire_lssvm_kernel_sum_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN], int64_t sum[TIRE_LSSVM_OUT])
+{
+    /* The reference loop walking the tables by pointer, with the three
+     * weights written out (GCC -O2 keeps the differences' loop rolled, and
+     * written out it spills registers on the M0). Blocks of 64 support
+     * vectors keep the biased sums in 32 bits. */
+    const int32_t *sj = model->sv_q;
+    const int32_t *aj = model->alpha_q;
+    uint32_t left = model->sv_count;
+    uint32_t t_min = Q_T_FAR;
+    while (left > 0U) {
+        const uint32_t count = (left < Q_SUM_BLOCK) ? left : Q_SUM_BLOCK;
+        const int32_t *const block_end = &sj[(size_t)count * TIRE_LSSVM_IN];
+        uint32_t s[TIRE_LSSVM_OUT] = {0U, 0U, 0U};
+        uint32_t ks = 0U;
+        left -= count;
+        while (sj != block_end) {
+            uint32_t sq = 0U;
+            uint32_t any = 0U;
+            for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
+                add_square(u[i] - sj[i], &sq, &any);
+            }
+            const uint32_t t = distance_q24(sq, any, sj, u);
+            t_min = (t < t_min) ? t : t_min;
+            if (t < TIRE_Q_EXP_NEG_Q20_ZERO_T) {
+                const uint32_t k = tire_q_exp_neg_q20(t);
+                ks += k;
+                s[0] += weight_biased(k, aj[0]);
+                s[1] += weight_biased(k, aj[1]);
+                s[2] += weight_biased(k, aj[2]);
+            }
+            sj = &sj[TIRE_LSSVM_IN];
+            aj = &aj[TIRE_LSSVM_OUT];
+        }
+        add_block_q(s, ks, sum);
+    }
+    return t_min;
+}
+
+/* The value pass in integers with the step's six Jacobian sums diag over (o,
+ * i) = (0, 0), (0, 3), (1, 1), (1, 4), (2, 2), (2, 5) in diag[2 o] and
+ * diag[2 o + 1]: the same sums as tire_lssvm_kernel_sum_q. Integer sums:
+ * exact in any order. Returns min_j t_j over the near kernels (Q24). */
+static uint32_t kernel_sum_diag_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN], int64_t acc[TIRE_LSSVM_OUT],
+                                  int64_t diag[DIAG_COUNT])
+{
+    uint32_t t_min = Q_T_FAR;
     for (uint32_t j = 0U; j < model->sv_count; j++) {
         int32_t d[TIRE_LSSVM_IN];
         int32_t p[TIRE_LSSVM_OUT];
-        uint64_t t = 0U;
+        uint32_t t = 0U;
         const bool live = kernel_weights_q(model, j, u, d, p, &t);
         t_min = (t < t_min) ? t : t_min;
         if (live) {
             for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+                const size_t k = (size_t)2U * o;
                 acc[o] += (int64_t)p[o];
-                if (diag != NULL) {
-                    const size_t k = (size_t)2U * o;
-                    diag[k] += (int64_t)p[o] * (int64_t)d[o];
-                    diag[k + 1U] += (int64_t)p[o] * (int64_t)d[3U + o];
-                }
+                diag[k] += (int64_t)p[o] * (int64_t)d[o];
+                diag[k + 1U] += (int64_t)p[o] * (int64_t)d[3U + o];
             }
         }
     }
@@ -723,15 +828,15 @@ static uint64_t kernel_sum_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSS
  * kernels that are not zero are collected by blocks of 4 (weights and
  * differences), and each block's terms added with the sums in registers
  * (jacobian_block_q). */
-static uint64_t kernel_sum_full_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN], int64_t acc[TIRE_LSSVM_OUT],
+static uint32_t kernel_sum_full_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN], int64_t acc[TIRE_LSSVM_OUT],
                                   int64_t sum[TIRE_LSSVM_OUT][TIRE_LSSVM_IN])
 {
-    uint64_t t_min = UINT64_MAX / 4U;
+    uint32_t t_min = Q_T_FAR;
     int32_t pb[Q_KERNEL_BLOCK * TIRE_LSSVM_OUT];
     int32_t db[Q_KERNEL_BLOCK * TIRE_LSSVM_IN];
     uint32_t nb = 0U;
     for (uint32_t j = 0U; j < model->sv_count; j++) {
-        uint64_t t = 0U;
+        uint32_t t = 0U;
         const bool live =
             kernel_weights_q(model, j, u, &db[(size_t)nb * TIRE_LSSVM_IN], &pb[(size_t)nb * TIRE_LSSVM_OUT], &t);
         t_min = (t < t_min) ? t : t_min;
@@ -769,15 +874,19 @@ static int64_t linear_term_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSS
 /* y_q from the integer sums acc (2^-alpha_frac units); returns the blend
  * weight in Q15. */
 static int64_t finish_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], map_input_q_t *in,
-                        const int64_t acc[TIRE_LSSVM_OUT], uint64_t t_min, int32_t y_q[TIRE_LSSVM_OUT])
+                        const int64_t acc[TIRE_LSSVM_OUT], uint32_t t_min, int32_t y_q[TIRE_LSSVM_OUT])
 {
-    const int64_t w = blend_weight_q15(t_min, model->far_t_q);
+    uint64_t t_q40 = UINT64_MAX / 4U; /* no near support vector: beyond every blend zone */
+    if (t_min != Q_T_FAR) {
+        t_q40 = ((uint64_t)t_min) << 16U;
+    }
+    const int64_t w = blend_weight_q15(t_q40, model->far_t_q);
     if (w < 32768) {
         in->status |= TIRE_STATUS_LINK_ENVELOPE;
     }
     for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-        /* acc is in 2^-alpha_frac units, alpha_frac in [-16, 40] (generator) */
-        const int32_t af = (int32_t)model->alpha_frac[o];
+        /* acc is in 2^-(alpha_frac + 2) units, alpha_frac in [-16, 40] (generator) */
+        const int32_t af = (int32_t)model->alpha_frac[o] + Q_WEIGHT_FRAC;
         int64_t v = acc[o];
         const int32_t excess = af - (int32_t)TIRE_LSSVM_Q_OUT_FRAC;
         if (excess > 0) {
@@ -814,7 +923,9 @@ static int64_t finish_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_
 static int64_t map_slope_q(const tire_lssvm_t *model, const map_input_q_t *in, int64_t w, int64_t s, uint32_t o,
                            uint32_t i)
 {
-    int64_t jv = shift_right_floor(shift_right_floor(s, 20U) * (int64_t)model->jac_mul[o][i], model->jac_shift[o][i]) +
+    /* s in 2^-(alpha_frac + 2 + 20) units: jac_mul holds 2^-(alpha_frac + 20) */
+    const int64_t s20 = shift_right_floor(s, 20U + (uint32_t)Q_WEIGHT_FRAC);
+    int64_t jv = shift_right_floor(s20 * (int64_t)model->jac_mul[o][i], model->jac_shift[o][i]) +
                  (int64_t)model->lin_jac_q[o][i];
     if (model->in_warp_shift[i] > 0U) { /* the warp's slope: jac_mul and lin_jac_q hold it at s = 0 */
         jv = (jv > Q_JV_LIMIT) ? Q_JV_LIMIT : ((jv < -Q_JV_LIMIT) ? -Q_JV_LIMIT : jv);
@@ -839,7 +950,7 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
         prepare_q(model, x_q, jac_q != NULL, &in);
         int64_t acc[TIRE_LSSVM_OUT] = {0, 0, 0};
         if (jac_q == NULL) {
-            (void)finish_q(model, x_q, &in, acc, kernel_sum_q(model, in.u, acc, NULL), y_q);
+            (void)finish_q(model, x_q, &in, acc, tire_lssvm_kernel_sum_q(model, in.u, acc), y_q);
         } else {
             int64_t sum[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
             for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
@@ -847,7 +958,7 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
                     sum[o][i] = 0;
                 }
             }
-            const uint64_t t_min = kernel_sum_full_q(model, in.u, acc, sum);
+            const uint32_t t_min = kernel_sum_full_q(model, in.u, acc, sum);
             const int64_t w = finish_q(model, x_q, &in, acc, t_min, y_q);
             for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
                 for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
@@ -990,7 +1101,8 @@ static int8_t link_lssvm_q_eval(const void *context, const tire_link_state_t *st
         int64_t acc[TIRE_LSSVM_OUT] = {0, 0, 0};
         int64_t diag[DIAG_COUNT] = {0, 0, 0, 0, 0, 0};
         int32_t y_q[TIRE_LSSVM_OUT];
-        const uint64_t t_min = kernel_sum_q(model, in.u, acc, with_jacobian ? diag : NULL);
+        const uint32_t t_min =
+            with_jacobian ? kernel_sum_diag_q(model, in.u, acc, diag) : tire_lssvm_kernel_sum_q(model, in.u, acc);
         const int64_t w = finish_q(model, x_q, &in, acc, t_min, y_q);
         /* straight into the result: no float copies on the stack */
         const tire_real_t out_lsb = TIRE_R(1.0) / pow2_real(TIRE_LSSVM_Q_OUT_FRAC);

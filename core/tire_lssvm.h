@@ -118,6 +118,21 @@ tire_real_t tire_lssvm_kernel_sum(const tire_lssvm_t *model, const tire_real_t u
 tire_real_t tire_lssvm_kernel_sum_ref(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN],
                                       tire_real_t sum[TIRE_LSSVM_OUT]);
 
+/* The kernel sums of the integer map, sum[o] += sum_j K_j alpha_jo in
+ * 2^-(alpha_frac[o] + 2) units for u in kernel units (Q11.20, as
+ * tire_lssvm_eval_q forms it), with t_j = |u - u_j|^2 in Q24 from 32-bit
+ * products and K_j = e^-t_j in Q20: the loop the map uses, written out, and
+ * the plain reference loop beside it (the same sums and the same return to
+ * the bit, tests/test_lssvm.c). Both return min_j t_j over the support
+ * vectors whose every |u_i - u_ji| <= sqrt(21.5) (UINT32_MAX if none).
+ * Internal, for the tests and the benchmark: no argument checks, model, u
+ * and sum must be valid and the tables pass tire_lssvm_q_check. Cost
+ * O(sv_count), part of tire_lssvm_eval_q's; stack 88 B (the map's loop) /
+ * 96 B (reference). */
+uint32_t tire_lssvm_kernel_sum_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN], int64_t sum[TIRE_LSSVM_OUT]);
+uint32_t tire_lssvm_kernel_sum_q_ref(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN],
+                                     int64_t sum[TIRE_LSSVM_OUT]);
+
 /* Float evaluation, blended as above; jac (d y_o / d x_i, without the blend
  * weight's own slope) may be NULL. Returns TIRE_OK with y, *status and jac
  * written; TIRE_ERR_ARGUMENT for NULL model, x, y or status (nothing
@@ -131,8 +146,9 @@ int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM
  * wraps. Returns TIRE_OK with y_q, *status and jac_q written;
  * TIRE_ERR_ARGUMENT for NULL model, x_q, y_q or status, or a model without
  * fixed-point tables (nothing written). Its tables must pass
- * tire_lssvm_q_check. Keeps no pointer. 26797 instructions with the
- * Jacobian, 17697 without; stack 644 B. */
+ * tire_lssvm_q_check. Keeps no pointer. 28621 instructions with the
+ * Jacobian, 14799 without on the Cortex-M4F, 114443 and 20070 on the
+ * Cortex-M0 (make bench-fixed, docs/fixed-point.md); stack 632 B. */
 int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
                          int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status);
 

@@ -168,8 +168,9 @@ static const uint32_t exp2_q30[258] = {
     536870912U, 535419243U};
 
 /* 2^-y, y = k + f: the table gives 2^-f, the shift by k rounds to nearest.
- * quadratic adds the second difference of the table: the map's kernels
- * (tire_lssvm.c) use the linear form, the soil the quadratic one. */
+ * quadratic adds the second difference of the table: the soil uses the
+ * quadratic form (the map's kernels, tire_lssvm.c, theirs in
+ * tire_q_exp_neg_q20). */
 static uint32_t exp2_neg_table(uint32_t y_q24, bool quadratic)
 {
     const uint32_t k = y_q24 >> TIRE_Q_EXP_ARG_FRAC;

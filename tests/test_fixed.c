@@ -335,9 +335,15 @@ static void test_lssvm_q_bits(void)
         h = checksum_words(h, &status, 1U);
     }
     printf("     lssvm_eval_q checksum %08lx over 2000 inputs\n", (unsigned long)h);
-    /* of gen/tire_lssvm_model.c: moves with `make gen`; and with the map's
-     * arithmetic (the warp's asinh from tire_q_sqrt and tire_q_log2) */
-    TH_CHECK(h == 0xC140B571U);
+    /* of gen/tire_lssvm_model.c: moves with `make gen`, and with the map's
+     * arithmetic. With the kernels' 32-bit products (|u - u_j|^2 in Q24, K
+     * in Q20, each weight in two 12-bit halves) the map is within 0.108 N,
+     * 0.162 N, 0.012 N m of the double map on the 48 vectors of
+     * gen/tire_lssvm_vectors.h, and within 0.119 N, 0.159 N, 0.017 N m on
+     * 200 000 random inputs inside the envelope (1.6e-5, 1.0e-5, 7.4e-6 of
+     * the largest output there); the 64-bit products were within 0.169 N,
+     * 0.247 N, 0.020 N m and 0.207 N, 0.239 N, 0.026 N m. */
+    TH_CHECK(h == 0x8FD1494EU);
 }
 
 void suite_fixed(void)

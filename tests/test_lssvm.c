@@ -201,6 +201,66 @@ static void test_kernel_sum_ref(void)
     TH_CHECK(near < 5000U);
 }
 
+/* The integer kernel sums: the map's loop against the plain reference loop
+ * (the same sums and t_min to the bit, from sums that do not start at 0),
+ * and both against the kernel sums in double of the same u (Q20) and the
+ * same tables: per kernel t is within 7 Q24 LSB, e^-t within half a Q20 LSB
+ * and 1e-7, each weight within 0.26 of an alpha LSB, so the error is below
+ * 1.1e-6 sum_j |alpha_j| plus 0.26 sv_count alpha LSB. Inputs around every
+ * support vector at spreads from on it to far outside the data (kernel
+ * units), so that some differences reach the checked range (4 to 4.64) and
+ * beyond (far). */
+static void test_kernel_sum_q_ref(void)
+{
+    static const double spread[6] = {0.0, 0.01, 0.3, 1.0, 4.5, 30.0};
+    static const int64_t start[3] = {3, -5, 7};
+    unsigned differ = 0;
+    unsigned far = 0;
+    double worst[3] = {0.0, 0.0, 0.0};
+    double asum[3] = {0.0, 0.0, 0.0};
+    for (uint32_t j = 0; j < model->sv_count; j++) {
+        for (unsigned o = 0; o < 3; o++) {
+            asum[o] += fabs(ldexp((double)model->alpha_q[(j * 3U) + o], -model->alpha_frac[o]));
+        }
+    }
+    for (unsigned k = 0; k < 6000U; k++) {
+        const uint32_t j = k % model->sv_count;
+        const double sd = spread[(k / model->sv_count) % 6U];
+        int32_t u[7];
+        for (unsigned i = 0; i < 7; i++) {
+            u[i] = model->sv_q[(j * 7U) + i] + (int32_t)lround(ldexp(sd * ((2.0 * uniform()) - 1.0), 20));
+        }
+        int64_t sum[3] = {start[0], start[1], start[2]};
+        int64_t sum_ref[3] = {start[0], start[1], start[2]};
+        const uint32_t t = tire_lssvm_kernel_sum_q(model, u, sum);
+        const uint32_t t_ref = tire_lssvm_kernel_sum_q_ref(model, u, sum_ref);
+        differ += ((t != t_ref) || (memcmp(sum, sum_ref, sizeof sum) != 0)) ? 1U : 0U;
+        far += (t == UINT32_MAX) ? 1U : 0U;
+        double want[3] = {0.0, 0.0, 0.0};
+        for (uint32_t m = 0; m < model->sv_count; m++) {
+            double t2 = 0.0;
+            for (unsigned i = 0; i < 7; i++) {
+                const double d = ldexp((double)u[i] - (double)model->sv_q[(m * 7U) + i], -20);
+                t2 += d * d;
+            }
+            for (unsigned o = 0; o < 3; o++) {
+                want[o] += ldexp((double)model->alpha_q[(m * 3U) + o], -model->alpha_frac[o]) * exp(-t2);
+            }
+        }
+        for (unsigned o = 0; o < 3; o++) {
+            const double got = ldexp((double)(sum[o] - start[o]), -(model->alpha_frac[o] + 2));
+            const double e = fabs(got - want[o]);
+            TH_CHECK(e <= (1.1e-6 * asum[o]) + ldexp(0.26 * model->sv_count, -model->alpha_frac[o]));
+            worst[o] = fmax(worst[o], e / asum[o]);
+        }
+    }
+    printf("     integer kernel sums: the map's loop vs the reference loop differ in %u of 6000 (%u far); vs double: "
+           "worst %.2g, %.2g, %.2g of sum |alpha|\n",
+           differ, far, worst[0], worst[1], worst[2]);
+    TH_CHECK(differ == 0U);
+    TH_CHECK(far > 500U && far < 2000U);
+}
+
 static void test_jacobians(void)
 {
     double worst_fd = 0.0;
@@ -428,6 +488,7 @@ void suite_lssvm(void)
     th_run("lssvm: fixed path within the stated bound on the generated vectors", test_fixed_vectors);
     th_run("lssvm: fixed path on random inputs inside and far outside the envelope", test_fixed_random);
     th_run("lssvm: the map's kernel sums equal the reference loop to the bit", test_kernel_sum_ref);
+    th_run("lssvm: the integer kernel sums: reference loop to the bit, double within the bound", test_kernel_sum_q_ref);
     th_run("lssvm: analytic and fixed-point Jacobians", test_jacobians);
     th_run("lssvm: API errors and NaN inputs", test_api);
     th_run("lssvm: fixed-point table ranges", test_q_ranges);

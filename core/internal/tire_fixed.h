@@ -140,7 +140,8 @@ int32_t tire_q_div(int32_t num, int32_t den, uint32_t frac, bool *sat);
 /* 2^-y in Q30 for y in UQ8.24: a 258-entry table of 2^(-i/256) with linear
  * interpolation, then a rounded shift by the integer part; 0 from
  * TIRE_Q_EXP2_ZERO_Y on. Relative error 9.25e-7 (the chord's; 973 LSB at
- * y = 0): the LSSVM map's kernels, whose bits it keeps. */
+ * y = 0). The LSSVM map's kernels took it until they moved to
+ * tire_q_exp_neg_q20. */
 uint32_t tire_q_exp2_neg(uint32_t y_q24);
 
 /* The same with quadratic interpolation (the table's second difference):
