@@ -396,7 +396,10 @@ static void test_rigid_pinned(void)
             }
         }
     }
-    const uint32_t want = TIRE_REAL_DOUBLE ? 0x082b388aU : 0x03422aa6U; /* the same before the flexible contact */
+    /* the float links' bits as before the flexible contact; the fixed-point
+     * link's moved with the map's warp (asinh) and its kernels' 32-bit
+     * products (tests/test_fixed.c) */
+    const uint32_t want = TIRE_REAL_DOUBLE ? 0x7eba9b3cU : 0x7fd888e9U;
     printf("     checksum %08x\n", (unsigned)h);
     TH_CHECK(h == want);
 }

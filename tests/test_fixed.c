@@ -191,6 +191,24 @@ static void test_exp(void)
     TH_CHECK(tire_q_exp2_neg(0xFFFFFFFFU) == 0U);
     TH_CHECK(tire_q_exp_neg(0xFFFFFFFFU) == 0U);
     TH_CHECK(tire_q_exp_neg(0U) == 0x40000000U);
+    /* the map's Q20 kernels: t from 0 to the zero (14.6) in steps of 4093
+     * Q24 LSB, 59 846 points (every Q24 step, measured once on the host: the
+     * same 0.597 LSB) */
+    double worst_lsb = 0.0;
+    double worst_rel = 0.0; /* beyond the half LSB of the final rounding */
+    for (uint32_t t = 0U; t < TIRE_Q_EXP_NEG_Q20_ZERO_T; t += 4093U) {
+        const double want = ldexp(exp(-q_value((double)t, 24U)), 20);
+        const double err = fabs((double)tire_q_exp_neg_q20(t) - want);
+        worst_lsb = fmax(worst_lsb, err);
+        worst_rel = fmax(worst_rel, fmax(err - 0.5, 0.0) / want);
+    }
+    report("e^-t Q20", worst_lsb, "abs (Q20 LSB)", 0.62);
+    report("e^-t Q20", worst_rel, "rel beyond half an LSB", 1.3e-7);
+    TH_CHECK(tire_q_exp_neg_q20(0U) == 0x100000U);
+    TH_CHECK(tire_q_exp_neg_q20(TIRE_Q_EXP_NEG_Q20_ZERO_T - 1U) == 0U);
+    TH_CHECK(tire_q_exp_neg_q20(TIRE_Q_EXP_NEG_Q20_ZERO_T) == 0U);
+    TH_CHECK(tire_q_exp_neg_q20(0xFFFFFFFFU) == 0U);
+    TH_CHECK(tire_q_exp_neg_q20(0x1000000U) == 385750U); /* e^-1 2^20 = 385749.55 */
 }
 
 static void test_log_pow(void)
@@ -317,7 +335,15 @@ static void test_lssvm_q_bits(void)
         h = checksum_words(h, &status, 1U);
     }
     printf("     lssvm_eval_q checksum %08lx over 2000 inputs\n", (unsigned long)h);
-    TH_CHECK(h == 0xF1915316U); /* of gen/tire_lssvm_model.c: moves with `make gen` */
+    /* of gen/tire_lssvm_model.c: moves with `make gen`, and with the map's
+     * arithmetic. With the kernels' 32-bit products (|u - u_j|^2 in Q24, K
+     * in Q20, each weight in two 12-bit halves) the map is within 0.108 N,
+     * 0.162 N, 0.012 N m of the double map on the 48 vectors of
+     * gen/tire_lssvm_vectors.h, and within 0.119 N, 0.159 N, 0.017 N m on
+     * 200 000 random inputs inside the envelope (1.6e-5, 1.0e-5, 7.4e-6 of
+     * the largest output there); the 64-bit products were within 0.169 N,
+     * 0.247 N, 0.020 N m and 0.207 N, 0.239 N, 0.026 N m. */
+    TH_CHECK(h == 0x8FD1494EU);
 }
 
 void suite_fixed(void)

@@ -265,7 +265,7 @@ static void test_bits(void)
         }
     }
     printf("     tire_q_step checksum %08x over 2 links x 2 soils x 600 ticks\n", (unsigned)h);
-    TH_CHECK(h == 0x5eee8502U);
+    TH_CHECK(h == 0xcc08f330U);
 }
 
 /* The hard steps and lift-off of both integer links at 1-10 ms are in the
