@@ -264,8 +264,9 @@ awk -F, '
                 bound = sprintf("%.1f / %.1f / %.1f", lim[1], lim[2], lim[3])
                 within = ok ? "yes" : "**no**"
             }
-            split(b[order[i]], p, " ")
-            printf "| %s | %s | %s | %s / %s / %s | %s / %s / %s | %s | %s |\n", k[1], k[2], k[3], p[1], p[2], p[3], e[1], e[2], e[3], bound, within
+            before = "-"
+            if (order[i] in b) { split(b[order[i]], p, " "); before = p[1] " / " p[2] " / " p[3] }
+            printf "| %s | %s | %s | %s | %s / %s / %s | %s | %s |\n", k[1], k[2], k[3], before, e[1], e[2], e[3], bound, within
         }
     }' tools/scripts/transient-before.csv "$work/after.csv" | while IFS= read -r line; do say "$line"; done
 say ""
