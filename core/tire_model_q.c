@@ -75,11 +75,6 @@ typedef struct {
     uint32_t status;
 } soil_eval_q_t;
 
-static bool within_q(int32_t v, int32_t lo, int32_t hi)
-{
-    return (v >= lo) && (v <= hi);
-}
-
 static int32_t clamp(int32_t v, int32_t lo, int32_t hi)
 {
     return (v < lo) ? lo : ((v > hi) ? hi : v);
@@ -100,9 +95,9 @@ static bool model_is_ready_q(const tire_q_model_t *model)
 
 static bool wheel_is_valid_q(const tire_wheel_q_t *w)
 {
-    return within_q(w->radius_q27, Q_RADIUS_MIN, Q_RADIUS_MAX) && within_q(w->rim_mass_q15, Q_MASS_MIN, Q_MASS_MAX) &&
-           within_q(w->ring_mass_q15, Q_MASS_MIN, Q_MASS_MAX) && within_q(w->rim_inertia_q15, Q_INERTIA_MIN, Q_INERTIA_MAX) &&
-           within_q(w->ring_inertia_q15, Q_INERTIA_MIN, Q_INERTIA_MAX);
+    return tire_q_within(w->radius_q27, Q_RADIUS_MIN, Q_RADIUS_MAX) && tire_q_within(w->rim_mass_q15, Q_MASS_MIN, Q_MASS_MAX) &&
+           tire_q_within(w->ring_mass_q15, Q_MASS_MIN, Q_MASS_MAX) && tire_q_within(w->rim_inertia_q15, Q_INERTIA_MIN, Q_INERTIA_MAX) &&
+           tire_q_within(w->ring_inertia_q15, Q_INERTIA_MIN, Q_INERTIA_MAX);
 }
 
 static bool schedule_is_valid_q(const tire_q_config_t *c)
@@ -406,12 +401,6 @@ static void link_state_of(const int32_t y[TIRE_STATE_COUNT], const drive_q_t *d,
     ls->pressure_q8 = d->pressure_q8;
 }
 
-/* x times a gain whose shift is moved by `more` (another pair of formats). */
-static int32_t gain_by(int32_t x, tire_q_gain_t g, int32_t more, bool *sat)
-{
-    const tire_q_gain_t moved = {g.mant, g.shift + more};
-    return tire_q_gain_apply(x, moved, sat);
-}
 
 /* f(y) as the step needs it: the position rates (Q23) and the velocity
  * changes h f_v (Q19), paper eq. 1-2 with the rim's x and spin prescribed. */
@@ -454,7 +443,7 @@ static slip_partials_t slip_partials(const tire_q_model_t *model, const soil_eva
     const int32_t *y = model->y;
     slip_partials_t p;
     p.inv_den_q26 = tire_q_div(0x800000, se->slip_den_q23, 26U, sat); /* 1 in Q23 over Q23 */
-    p.fast = tire_q_abs(tire_q_mul(y[Y_WB], model->wheel.radius_q27, 27U, sat)) > (uint32_t)Q_SLIP_SPEED_REG;
+    p.fast = se->slip_den_q23 > Q_SLIP_SPEED_REG; /* |omega_B R| above the regularisation speed */
     p.speed_ratio_q30 = tire_q_mul(y[Y_VBX], p.inv_den_q26, 19U, sat);
     return p;
 }
@@ -499,7 +488,7 @@ static bool refresh_step_q(tire_q_model_t *model, const drive_q_t *d, const tire
         const uint32_t m = mass_of[r];
         if ((r < 4U) || d->rim_spin_free) {
             /* h / m times a slope in Q8 is Q21: the gain's Q11 -> Q19 shift moved by 5 */
-            int32_t damp = gain_by(lr->damping_q8[i], model->h_per_mass[m], 5, sat);
+            int32_t damp = tire_q_gain_apply_shifted(lr->damping_q8[i], model->h_per_mass[m], 5, sat);
             int32_t spring = tire_q_gain_apply(lr->stiffness_q8[i], model->h2_per_mass[m], sat);
             if (r < 3U) { /* the ring gets the link's force with the opposite sign */
                 damp = -damp;
@@ -525,23 +514,23 @@ static bool refresh_step_q(tire_q_model_t *model, const drive_q_t *d, const tire
         g[1][3] = tire_q_sub(g[1][3], tire_q_gain_apply(dfz_dh, model->h2_per_mass[0], sat), sat);
         g[2][3] = tire_q_add(g[2][3], tire_q_gain_apply(dm_dh, model->h2_per_mass[1], sat), sat);
         if (!se->fz_clamped) {
-            hw[1][1] = tire_q_sub(hw[1][1], gain_by(model->soil_damping_q8, model->h_per_mass[0], 5, sat), sat);
+            hw[1][1] = tire_q_sub(hw[1][1], tire_q_gain_apply_shifted(model->soil_damping_q8, model->h_per_mass[0], 5, sat), sat);
         }
     }
     int32_t dv_q8 = 0;
     int32_t dw_q8 = 0;
     const slip_partials_t sp = slip_partials(model, se, sat);
     slip_slopes(model, se, &sp, tf->dfx_dslip_q11, &dv_q8, &dw_q8, sat);
-    hw[0][0] = tire_q_add(hw[0][0], gain_by(dv_q8, model->h_per_mass[0], 5, sat), sat);
-    hw[0][2] = tire_q_add(hw[0][2], gain_by(dw_q8, model->h_per_mass[0], 5, sat), sat);
+    hw[0][0] = tire_q_add(hw[0][0], tire_q_gain_apply_shifted(dv_q8, model->h_per_mass[0], 5, sat), sat);
+    hw[0][2] = tire_q_add(hw[0][2], tire_q_gain_apply_shifted(dw_q8, model->h_per_mass[0], 5, sat), sat);
     if (!se->fz_clamped) {
         slip_slopes(model, se, &sp, tf->dfz_dslip_q11, &dv_q8, &dw_q8, sat);
-        hw[1][0] = tire_q_add(hw[1][0], gain_by(dv_q8, model->h_per_mass[0], 5, sat), sat);
-        hw[1][2] = tire_q_add(hw[1][2], gain_by(dw_q8, model->h_per_mass[0], 5, sat), sat);
+        hw[1][0] = tire_q_add(hw[1][0], tire_q_gain_apply_shifted(dv_q8, model->h_per_mass[0], 5, sat), sat);
+        hw[1][2] = tire_q_add(hw[1][2], tire_q_gain_apply_shifted(dw_q8, model->h_per_mass[0], 5, sat), sat);
     }
     slip_slopes(model, se, &sp, tf->dmoment_dslip_q11, &dv_q8, &dw_q8, sat);
-    hw[2][0] = tire_q_sub(hw[2][0], gain_by(dv_q8, model->h_per_mass[1], 5, sat), sat);
-    hw[2][2] = tire_q_sub(hw[2][2], gain_by(dw_q8, model->h_per_mass[1], 5, sat), sat);
+    hw[2][0] = tire_q_sub(hw[2][0], tire_q_gain_apply_shifted(dv_q8, model->h_per_mass[1], 5, sat), sat);
+    hw[2][2] = tire_q_sub(hw[2][2], tire_q_gain_apply_shifted(dw_q8, model->h_per_mass[1], 5, sat), sat);
     /* S = I - h W_vv - G K in place; K maps velocities to the position rates */
     for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
         const int32_t *q = g[r];
@@ -583,7 +572,7 @@ static void apply_step_q(tire_q_model_t *model, const int32_t rate[TIRE_POSITION
     y[Y_DZ] = tire_q_add(
         y[Y_DZ], tire_q_gain_apply(tire_q_sub(tire_q_add(rate[1], dv23[1], sat), dv23[3], sat), model->tick, sat), sat);
     y[Y_DTH] = tire_q_add(
-        y[Y_DTH], gain_by(tire_q_sub(tire_q_add(rate[2], dv23[2], sat), dv23[4], sat), model->tick, 2, sat), sat);
+        y[Y_DTH], tire_q_gain_apply_shifted(tire_q_sub(tire_q_add(rate[2], dv23[2], sat), dv23[4], sat), model->tick, 2, sat), sat);
     y[Y_ZB] = tire_q_add(y[Y_ZB], tire_q_gain_apply(tire_q_add(rate[3], dv23[1], sat), model->tick, sat), sat);
     for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
         y[(uint32_t)Y_VBX + r] = tire_q_add(y[(uint32_t)Y_VBX + r], dv23[r], sat);

@@ -102,26 +102,21 @@ static tire_q_pf_t pf_exp2(int32_t y_q24)
     return tire_q_pf_make(v, (k + 1) - 30);
 }
 
-static bool within(int32_t v, int32_t lo, int32_t hi)
-{
-    return (v >= lo) && (v <= hi);
-}
-
 int8_t tire_terrain_q_setup(const tire_wheel_q_t *wheel, const tire_soil_q_t *soil, tire_terrain_q_t *terrain)
 {
     int8_t rc = TIRE_ERR_ARGUMENT;
     if ((wheel != NULL) && (soil != NULL) && (terrain != NULL)) {
         rc = TIRE_ERR_CONFIG;
-        const bool ranges = within(wheel->radius_q27, Q_RADIUS_MIN, Q_LENGTH_MAX - 1) &&
-                            within(wheel->width_q27, Q_WIDTH_MIN, Q_LENGTH_MAX - 1) &&
-                            within(soil->exponent_n_q30, 1, INT32_MAX) &&
-                            within(soil->cohesion_q8, 0, Q_1E6_Q8) &&
-                            within(soil->tan_phi_q30, 0, Q_TAN_PHI_MAX) &&
-                            within(soil->shear_modulus_q30, Q_SHEAR_MODULUS_MIN, (int32_t)TIRE_Q_ONE) &&
-                            within(soil->c1_q30, 0, (int32_t)TIRE_Q_ONE) &&
-                            within(soil->c2_q30, -(int32_t)TIRE_Q_ONE, (int32_t)TIRE_Q_ONE) &&
-                            within(soil->rebound_q30, 0, (int32_t)TIRE_Q_ONE) &&
-                            within(soil->damping_q8, 0, Q_1E6_Q8);
+        const bool ranges = tire_q_within(wheel->radius_q27, Q_RADIUS_MIN, Q_LENGTH_MAX - 1) &&
+                            tire_q_within(wheel->width_q27, Q_WIDTH_MIN, Q_LENGTH_MAX - 1) &&
+                            tire_q_within(soil->exponent_n_q30, 1, INT32_MAX) &&
+                            tire_q_within(soil->cohesion_q8, 0, Q_1E6_Q8) &&
+                            tire_q_within(soil->tan_phi_q30, 0, Q_TAN_PHI_MAX) &&
+                            tire_q_within(soil->shear_modulus_q30, Q_SHEAR_MODULUS_MIN, (int32_t)TIRE_Q_ONE) &&
+                            tire_q_within(soil->c1_q30, 0, (int32_t)TIRE_Q_ONE) &&
+                            tire_q_within(soil->c2_q30, -(int32_t)TIRE_Q_ONE, (int32_t)TIRE_Q_ONE) &&
+                            tire_q_within(soil->rebound_q30, 0, (int32_t)TIRE_Q_ONE) &&
+                            tire_q_within(soil->damping_q8, 0, Q_1E6_Q8);
         /* k = k_c / b + k_phi in Q4 (N/m^(n+2)): |k_c / b| < 2^31 / 0.01 < 2^38 */
         int64_t k_q4 = 0;
         const tire_q_pf_t r = tire_q_pf_make((uint64_t)(uint32_t)wheel->radius_q27, -27);
@@ -212,12 +207,6 @@ static uint32_t gain_clamped(uint32_t x, tire_q_gain_t g, uint32_t limit)
     return (p > limit) ? limit : p;
 }
 
-/* sum g 2^-e, saturated. */
-static int32_t gain_apply_scaled(int32_t sum, tire_q_gain_t g, int32_t e, bool *sat)
-{
-    const tire_q_gain_t scaled = {g.mant, g.shift - e};
-    return tire_q_gain_apply(sum, scaled, sat);
-}
 
 /* x 2^e for a magnitude x and e in [-31, 31], where the result fits. */
 static uint32_t scale_by(uint32_t x, int32_t e)
@@ -396,12 +385,12 @@ void tire_terrain_q_forces(const tire_terrain_q_t *terrain, int32_t sinkage_q27,
         }
     }
     bool sat = false;
-    forces->fx_q15 = gain_apply_scaled(sum.fx, terrain->force, e, &sat);
-    forces->fz_q15 = gain_apply_scaled(sum.fz, terrain->force, e, &sat);
-    forces->resistance_q15 = gain_apply_scaled(sum.resistance, terrain->force, e, &sat);
-    forces->moment_q15 = gain_apply_scaled(sum.moment, terrain->moment, e, &sat);
-    forces->dfx_dslip_q11 = gain_apply_scaled(sum.dfx, terrain->dforce, e, &sat);
-    forces->dfz_dslip_q11 = gain_apply_scaled(sum.dfz, terrain->dforce, e, &sat);
-    forces->dmoment_dslip_q11 = gain_apply_scaled(sum.dmoment, terrain->dmoment, e, &sat);
+    forces->fx_q15 = tire_q_gain_apply_shifted(sum.fx, terrain->force, -e, &sat);
+    forces->fz_q15 = tire_q_gain_apply_shifted(sum.fz, terrain->force, -e, &sat);
+    forces->resistance_q15 = tire_q_gain_apply_shifted(sum.resistance, terrain->force, -e, &sat);
+    forces->moment_q15 = tire_q_gain_apply_shifted(sum.moment, terrain->moment, -e, &sat);
+    forces->dfx_dslip_q11 = tire_q_gain_apply_shifted(sum.dfx, terrain->dforce, -e, &sat);
+    forces->dfz_dslip_q11 = tire_q_gain_apply_shifted(sum.dfz, terrain->dforce, -e, &sat);
+    forces->dmoment_dslip_q11 = tire_q_gain_apply_shifted(sum.dmoment, terrain->dmoment, -e, &sat);
     forces->saturated = sat;
 }

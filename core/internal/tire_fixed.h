@@ -146,6 +146,20 @@ uint32_t tire_q_leading_zeros(uint32_t x);
  * product's floor, then the shift's). */
 int32_t tire_q_gain_apply(int32_t x, tire_q_gain_t g, bool *sat);
 
+/* x times g with its shift moved by `more`: the same factor between another
+ * pair of Q formats (or scaled by 2^more). */
+static inline int32_t tire_q_gain_apply_shifted(int32_t x, tire_q_gain_t g, int32_t more, bool *sat)
+{
+    const tire_q_gain_t moved = {g.mant, g.shift + more};
+    return tire_q_gain_apply(x, moved, sat);
+}
+
+/* lo <= v <= hi: the setups' range checks. */
+static inline bool tire_q_within(int32_t v, int32_t lo, int32_t hi)
+{
+    return (v >= lo) && (v <= hi);
+}
+
 /* floor(num / den) for den > 0 and a quotient below 2^32 (the caller's
  * guarantee), by 32 shift-and-subtract steps: ARMv6-M has no divide
  * instruction, and the core links without a library division. */
