@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fuzz_config.h"
 #include "tire.h"
 #include "tire_lssvm.h"
 #include "internal/tire_math.h"
@@ -30,18 +31,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (size < 3U) {
         return 0;
     }
-    static const double ticks[] = {0.0001, 0.001, 0.002, 0.005, 0.01};
     tire_config_t cfg;
-    tire_config_default(&cfg);
-    cfg.tick_s = (tire_real_t)ticks[data[0] % 5U];
-    cfg.soil = *tire_soil_preset((tire_soil_id_t)(data[1] % (unsigned)TIRE_SOIL_COUNT));
+    fuzz_config(data, &cfg);
     const unsigned link = data[2] % 3U;
     cfg.link = (link == 0U) ? tire_link_linear(&tire_link_table1)
                : (link == 1U) ? tire_link_lssvm(&tire_lssvm_default)
                               : tire_link_lssvm_q(&tire_lssvm_default);
-    /* the step's options from the upper bits: the node's refresh time, a 10 ms input hold, the flexible contact */
-    cfg.refresh_s = ((data[2] & 0x08U) != 0U) ? TIRE_REFRESH_NODE_S : TIRE_R(0.0);
-    cfg.input_hold_s = ((data[2] & 0x20U) != 0U) ? TIRE_R(0.01) : TIRE_R(0.0);
+    /* the flexible contact from byte 2's bit 0x40 */
     cfg.contact = (uint8_t)(((data[2] & 0x40U) != 0U) ? TIRE_CONTACT_FLEXIBLE : TIRE_CONTACT_RIGID);
     cfg.carcass_pressure_kpa = TIRE_R(2.0) * (tire_real_t)(data[1] >> 3); /* 0 .. 62 kPa */
     data += 3;

@@ -18,6 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "fuzz_config.h"
 #include "tire.h"
 #include "tire_lssvm.h"
 #include "tire_q.h"
@@ -67,15 +68,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (size < 3U) {
         return 0;
     }
-    static const double ticks[] = {0.0001, 0.001, 0.002, 0.005, 0.01};
     tire_config_t cfg;
-    tire_config_default(&cfg);
-    cfg.tick_s = (tire_real_t)ticks[data[0] % 5U];
-    cfg.soil = *tire_soil_preset((tire_soil_id_t)(data[1] % (unsigned)TIRE_SOIL_COUNT));
+    fuzz_config(data, &cfg);
     const bool map = (data[2] & 1U) != 0U;
     cfg.link = map ? tire_link_lssvm_q(&tire_lssvm_default) : tire_link_linear(&tire_link_table1);
-    cfg.refresh_s = ((data[2] & 0x08U) != 0U) ? TIRE_REFRESH_NODE_S : TIRE_R(0.0);
-    cfg.input_hold_s = ((data[2] & 0x20U) != 0U) ? TIRE_R(0.01) : TIRE_R(0.0);
     data += 3;
     size -= 3;
     const wheel_config_t wc =
