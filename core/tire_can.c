@@ -15,42 +15,42 @@
 #define MAX1 ((uint32_t)0xFAU)
 #define PF_PROPRIETARY_B ((uint32_t)0xFFU)
 /* Fills the unused signal slots of a message (MISRA C:2012 9.3: no partial initialiser). */
-#define NO_SIGNAL {"", "", 0U, 0U, TIRE_R(0.0), TIRE_R(0.0)}
+#define NO_SIGNAL {"", "", 0U, 0U, TIRE_R(0.0), TIRE_R(0.0), 1U, 1U, 0}
 /* A status flag of TireResistance: bit k of byte 7 (TIRE_CAN_STATUS_*). */
-#define FLAG(name, k) {(name), "", (uint8_t)(56U + (k)), 1U, TIRE_R(1.0), TIRE_R(0.0)}
+#define FLAG(name, k) {(name), "", (uint8_t)(56U + (k)), 1U, TIRE_R(1.0), TIRE_R(0.0), 1U, 1U, 0}
 
 /* Resolutions chosen for a tractor wheel (docs/can.md): loads to 64 kN,
  * torques to +-32 kN m, wheel speeds to +-132 rad/s, ground speed +-32 m/s. */
 const tire_can_message_t tire_can_messages[TIRE_MSG_COUNT] = {
     {"TireWheelState", 0x10U, 0x00U, true, false, 10U, 3U,
-     {{"WheelSpeed", "rad/s", 16U, 16U, TIRE_R(0.004), TIRE_R(-125.0)},
-      {"GroundSpeed", "m/s", 32U, 16U, TIRE_R(0.001), TIRE_R(-32.0)},
-      {"VerticalLoad", "N", 48U, 16U, TIRE_R(1.0), TIRE_R(0.0)}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
+     {{"WheelSpeed", "rad/s", 16U, 16U, TIRE_R(0.004), TIRE_R(-125.0), 1U, 250U, -31250},
+      {"GroundSpeed", "m/s", 32U, 16U, TIRE_R(0.001), TIRE_R(-32.0), 1U, 1000U, -32000},
+      {"VerticalLoad", "N", 48U, 16U, TIRE_R(1.0), TIRE_R(0.0), 1U, 1U, 0}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
       NO_SIGNAL, NO_SIGNAL, NO_SIGNAL}},
     {"TireWheelAux", 0x14U, 0x04U, true, false, 10U, 2U,
-     {{"DriveTorque", "N.m", 16U, 16U, TIRE_R(1.0), TIRE_R(-32000.0)},
-      {"InflationPressure", "kPa", 32U, 8U, TIRE_R(4.0), TIRE_R(0.0)}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
+     {{"DriveTorque", "N.m", 16U, 16U, TIRE_R(1.0), TIRE_R(-32000.0), 1U, 1U, -32000},
+      {"InflationPressure", "kPa", 32U, 8U, TIRE_R(4.0), TIRE_R(0.0), 4U, 1U, 0}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
       NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL}},
     {"TireForces", 0x20U, 0x10U, true, true, 10U, 3U,
-     {{"DrawbarPull", "N", 16U, 16U, TIRE_R(1.0), TIRE_R(-32000.0)},
-      {"VerticalForce", "N", 32U, 16U, TIRE_R(1.0), TIRE_R(0.0)},
-      {"WheelTorque", "N.m", 48U, 16U, TIRE_R(1.0), TIRE_R(-32000.0)}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
+     {{"DrawbarPull", "N", 16U, 16U, TIRE_R(1.0), TIRE_R(-32000.0), 1U, 1U, -32000},
+      {"VerticalForce", "N", 32U, 16U, TIRE_R(1.0), TIRE_R(0.0), 1U, 1U, 0},
+      {"WheelTorque", "N.m", 48U, 16U, TIRE_R(1.0), TIRE_R(-32000.0), 1U, 1U, -32000}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
       NO_SIGNAL, NO_SIGNAL, NO_SIGNAL}},
     {"TireResistance", 0x24U, 0x14U, true, true, 10U, 10U,
-     {{"RollingResistanceTorque", "N.m", 16U, 16U, TIRE_R(0.5), TIRE_R(0.0)},
-      {"Sinkage", "m", 32U, 16U, TIRE_R(0.00001), TIRE_R(0.0)},
-      {"Slip", "", 48U, 8U, TIRE_R(0.01), TIRE_R(-1.25)},
+     {{"RollingResistanceTorque", "N.m", 16U, 16U, TIRE_R(0.5), TIRE_R(0.0), 1U, 2U, 0},
+      {"Sinkage", "m", 32U, 16U, TIRE_R(0.00001), TIRE_R(0.0), 1U, 100000U, 0},
+      {"Slip", "", 48U, 8U, TIRE_R(0.01), TIRE_R(-1.25), 1U, 100U, -125},
       FLAG("InputStale", 0U), FLAG("InputImplausible", 1U), FLAG("LinkEnvelope", 2U), FLAG("ValueSaturated", 3U),
       FLAG("Fallback", 4U), FLAG("SlipLimit", 5U), FLAG("Flattened", 6U)}},
     {"TireNodeStatus", 0x30U, 0x20U, false, true, 100U, 3U,
-     {{"Value0", "", 16U, 16U, TIRE_R(1.0), TIRE_R(0.0)},
-      {"Value1", "", 32U, 16U, TIRE_R(1.0), TIRE_R(0.0)},
-      {"Value2", "", 48U, 16U, TIRE_R(1.0), TIRE_R(0.0)}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
+     {{"Value0", "", 16U, 16U, TIRE_R(1.0), TIRE_R(0.0), 1U, 1U, 0},
+      {"Value1", "", 32U, 16U, TIRE_R(1.0), TIRE_R(0.0), 1U, 1U, 0},
+      {"Value2", "", 48U, 16U, TIRE_R(1.0), TIRE_R(0.0), 1U, 1U, 0}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
       NO_SIGNAL, NO_SIGNAL}},
     {"TireCommand", 0x40U, 0x21U, false, false, 0U, 3U,
-     {{"SoilId", "", 16U, 8U, TIRE_R(1.0), TIRE_R(0.0)},
-      {"LinkModel", "", 24U, 8U, TIRE_R(1.0), TIRE_R(0.0)},
-      {"ContactMode", "", 32U, 8U, TIRE_R(1.0), TIRE_R(0.0)}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
+     {{"SoilId", "", 16U, 8U, TIRE_R(1.0), TIRE_R(0.0), 1U, 1U, 0},
+      {"LinkModel", "", 24U, 8U, TIRE_R(1.0), TIRE_R(0.0), 1U, 1U, 0},
+      {"ContactMode", "", 32U, 8U, TIRE_R(1.0), TIRE_R(0.0), 1U, 1U, 0}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
       NO_SIGNAL, NO_SIGNAL, NO_SIGNAL}},
 };
 
@@ -287,8 +287,7 @@ static uint32_t field_get(const uint8_t data[TIRE_CAN_DLC], uint32_t start_bit, 
     return raw;
 }
 
-/* Raw value of a physical one; *saturated when it lay beyond the signal's range. */
-static uint32_t raw_of(const tire_can_signal_t *sig, tire_real_t value, bool available, bool *saturated)
+uint32_t tire_can_raw(const tire_can_signal_t *sig, tire_real_t value, bool available, bool *saturated)
 {
     const raw_codes_t codes = raw_codes(sig->bits);
     uint32_t raw = codes.not_available;
@@ -306,10 +305,10 @@ static uint32_t raw_of(const tire_can_signal_t *sig, tire_real_t value, bool ava
             const tire_real_t scaled = ((value - sig->offset) / sig->factor) + TIRE_R(0.5);
             if (scaled < TIRE_R(0.0)) {
                 raw = 0U;
-                *saturated = *saturated || ((sig->bits > 1U) && (scaled < TIRE_R(-0.5)));
+                *saturated = *saturated || (scaled < TIRE_R(-0.5));
             } else if (scaled >= ((tire_real_t)codes.max + TIRE_R(1.0))) {
                 raw = codes.max;
-                *saturated = *saturated || (sig->bits > 1U);
+                *saturated = true;
             } else {
                 raw = (uint32_t)scaled;
             }
@@ -320,13 +319,70 @@ static uint32_t raw_of(const tire_can_signal_t *sig, tire_real_t value, bool ava
     return raw;
 }
 
-int8_t tire_can_pack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, uint8_t counter, uint8_t page,
-                     const tire_real_t *values, const bool *available, uint8_t data[TIRE_CAN_DLC], bool *saturated)
+/* floor(a / b) for b > 0 (C division truncates towards zero) */
+static int64_t floor_div(int64_t a, int64_t b)
+{
+    int64_t q = a / b;
+    if (((a % b) != 0) && (a < 0)) {
+        q--;
+    }
+    return q;
+}
+
+uint32_t tire_can_raw_q(const tire_can_signal_t *sig, int32_t value, uint32_t frac_bits, bool available, bool *saturated)
+{
+    const raw_codes_t codes = raw_codes(sig->bits);
+    uint32_t raw = (sig->bits == 1U) ? 0U : codes.not_available;
+    if (available) {
+        /* x = value den / (num 2^f) - offset_raw, and the raw value is
+         * floor(x + 1/2): |value den| < 2^48, num 2^f <= 2^33 */
+        const int64_t n = (int64_t)value * (int64_t)sig->factor_den;
+        const int64_t d = (int64_t)sig->factor_num * ((int64_t)1 << frac_bits);
+        const int64_t r = floor_div((2 * n) + d, 2 * d) - (int64_t)sig->offset_raw;
+        if (sig->bits == 1U) {
+            raw = (r >= 1) ? 1U : 0U;
+        } else if (r < 0) {
+            raw = 0U;
+            *saturated = *saturated || (n < (((int64_t)sig->offset_raw - 1) * d)); /* x < -1, as tire_can_raw's scaled < -1/2 */
+        } else if (r > (int64_t)codes.max) {
+            raw = codes.max;
+            *saturated = true;
+        } else {
+            raw = (uint32_t)r;
+        }
+    }
+    return raw;
+}
+
+tire_real_t tire_can_physical(const tire_can_signal_t *sig, uint32_t raw)
+{
+    return ((tire_real_t)raw * sig->factor) + sig->offset;
+}
+
+int32_t tire_can_physical_q(const tire_can_signal_t *sig, uint32_t raw, uint32_t frac_bits, bool *saturated)
+{
+    /* (raw + offset_raw) num 2^f / den rounded half up: |numerator| < 2^50 */
+    const int64_t n = ((int64_t)raw + (int64_t)sig->offset_raw) * (int64_t)sig->factor_num * ((int64_t)1 << frac_bits);
+    const int64_t den = (int64_t)sig->factor_den;
+    int64_t v = floor_div((2 * n) + den, 2 * den);
+    if (v > (int64_t)INT32_MAX) {
+        v = (int64_t)INT32_MAX;
+        *saturated = true;
+    } else if (v < (int64_t)INT32_MIN) {
+        v = (int64_t)INT32_MIN;
+        *saturated = true;
+    } else {
+        /* within int32 */
+    }
+    return (int32_t)v;
+}
+
+int8_t tire_can_pack_raw(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, uint8_t counter, uint8_t page,
+                         const uint32_t *raw, uint8_t data[TIRE_CAN_DLC])
 {
     int8_t result = TIRE_ERR_ARGUMENT;
-    if (message_ok(ids, msg) && (values != NULL) && (data != NULL)) {
+    if (message_ok(ids, msg) && (raw != NULL) && (data != NULL)) {
         const tire_can_message_t *m = &tire_can_messages[msg];
-        bool sat = false;
         /* bits no signal covers: 1 (J1939-71 "not available") */
         for (uint32_t i = 2U; i < TIRE_CAN_DLC; i++) {
             data[i] = 0xFFU;
@@ -334,31 +390,45 @@ int8_t tire_can_pack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, 
         data[1] = (uint8_t)((((uint32_t)page & 0x0FU) << 4U) | ((uint32_t)counter & 0x0FU));
         for (uint32_t s = 0U; s < m->signal_count; s++) {
             const tire_can_signal_t *sig = &m->signals[s];
-            const bool avail = (available == NULL) || available[s];
-            const uint32_t raw = raw_of(sig, values[s], avail, &sat);
             if (sig->bits == 1U) {
                 /* a flag: one bit of one byte (TireResistance has 7 of them on every output cycle) */
                 const uint32_t bit = (uint32_t)sig->start_bit & 7U;
                 const uint32_t byte = (uint32_t)sig->start_bit >> 3U;
-                data[byte] = (uint8_t)(((uint32_t)data[byte] & ~(1U << bit)) | (raw << bit));
+                data[byte] = (uint8_t)(((uint32_t)data[byte] & ~(1U << bit)) | ((raw[s] & 1U) << bit));
             } else {
-                field_put(data, sig->start_bit, sig->bits, raw);
+                field_put(data, sig->start_bit, sig->bits, raw[s] & ((1U << sig->bits) - 1U));
             }
         }
         data[0] = frame_crc(data_id_of(ids, msg, wheel), data);
-        if (saturated != NULL) {
-            *saturated = sat;
-        }
         result = TIRE_OK;
     }
     return result;
 }
 
-int8_t tire_can_unpack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, const uint8_t *data, uint8_t dlc,
-                       tire_e2e_rx_t *e2e, tire_real_t *values, tire_sig_state_t *states)
+int8_t tire_can_pack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, uint8_t counter, uint8_t page,
+                     const tire_real_t *values, const bool *available, uint8_t data[TIRE_CAN_DLC], bool *saturated)
+{
+    int8_t result = TIRE_ERR_ARGUMENT;
+    if (message_ok(ids, msg) && (values != NULL) && (data != NULL)) {
+        const tire_can_message_t *m = &tire_can_messages[msg];
+        uint32_t raw[TIRE_CAN_SIGNALS_MAX];
+        bool sat = false;
+        for (uint32_t s = 0U; s < m->signal_count; s++) {
+            raw[s] = tire_can_raw(&m->signals[s], values[s], (available == NULL) || available[s], &sat);
+        }
+        result = tire_can_pack_raw(ids, msg, wheel, counter, page, raw, data);
+        if (saturated != NULL) {
+            *saturated = sat;
+        }
+    }
+    return result;
+}
+
+int8_t tire_can_unpack_raw(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, const uint8_t *data, uint8_t dlc,
+                           tire_e2e_rx_t *e2e, uint32_t *raw, tire_sig_state_t *states)
 {
     int8_t result = TIRE_OK;
-    if (!message_ok(ids, msg) || (data == NULL) || (e2e == NULL) || (values == NULL) || (states == NULL)) {
+    if (!message_ok(ids, msg) || (data == NULL) || (e2e == NULL) || (raw == NULL) || (states == NULL)) {
         result = TIRE_ERR_ARGUMENT;
     } else if (dlc != TIRE_CAN_DLC) {
         result = TIRE_ERR_FRAME_LENGTH;
@@ -386,19 +456,38 @@ int8_t tire_can_unpack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel
         for (uint32_t s = 0U; s < m->signal_count; s++) {
             const tire_can_signal_t *sig = &m->signals[s];
             const raw_codes_t codes = raw_codes(sig->bits);
-            const uint32_t raw = field_get(data, sig->start_bit, sig->bits);
+            const uint32_t r = field_get(data, sig->start_bit, sig->bits);
             tire_sig_state_t st = TIRE_SIG_VALID;
             if (sig->bits > 1U) {
-                if (raw >= codes.not_available) {
+                if (r >= codes.not_available) {
                     st = TIRE_SIG_NOT_AVAILABLE;
-                } else if (raw > codes.max) {
+                } else if (r > codes.max) {
                     st = TIRE_SIG_ERROR;
                 } else {
                     st = TIRE_SIG_VALID;
                 }
             }
             states[s] = st;
-            values[s] = (st == TIRE_SIG_VALID) ? (((tire_real_t)raw * sig->factor) + sig->offset) : TIRE_R(0.0);
+            raw[s] = (st == TIRE_SIG_VALID) ? r : 0U;
+        }
+    }
+    return result;
+}
+
+int8_t tire_can_unpack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, const uint8_t *data, uint8_t dlc,
+                       tire_e2e_rx_t *e2e, tire_real_t *values, tire_sig_state_t *states)
+{
+    int8_t result = TIRE_ERR_ARGUMENT;
+    if ((values != NULL) && (states != NULL)) {
+        uint32_t raw[TIRE_CAN_SIGNALS_MAX];
+        tire_sig_state_t st[TIRE_CAN_SIGNALS_MAX];
+        result = tire_can_unpack_raw(ids, msg, wheel, data, dlc, e2e, raw, st);
+        if (result == TIRE_OK) {
+            const tire_can_message_t *m = &tire_can_messages[msg];
+            for (uint32_t s = 0U; s < m->signal_count; s++) {
+                states[s] = st[s];
+                values[s] = (st[s] == TIRE_SIG_VALID) ? tire_can_physical(&m->signals[s], raw[s]) : TIRE_R(0.0);
+            }
         }
     }
     return result;

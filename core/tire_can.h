@@ -61,6 +61,11 @@ typedef struct {
     uint8_t bits;       /* 16, 8 (with error / not-available codes) or 1 (a flag) */
     tire_real_t factor; /* physical = raw * factor + offset */
     tire_real_t offset;
+    /* the same scaling in integers, for the integer node (tire_can_raw_q):
+     * physical = (raw + offset_raw) * factor_num / factor_den */
+    uint32_t factor_num;
+    uint32_t factor_den;
+    int32_t offset_raw;
 } tire_can_signal_t;
 
 typedef struct {
@@ -166,6 +171,38 @@ uint8_t tire_crc8(const uint8_t *data, size_t length);
 int8_t tire_can_pack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, uint8_t counter, uint8_t page,
                      const tire_real_t *values, const bool *available, uint8_t data[TIRE_CAN_DLC], bool *saturated);
 
+/* tire_can_pack from raw values (the codes included): the raw layer under
+ * it, for a caller that scales its own values (the integer node). A raw
+ * value wider than its signal is cut to the signal's bits. Returns TIRE_OK;
+ * TIRE_ERR_ARGUMENT for NULL ids, raw or data, or msg not below
+ * TIRE_MSG_COUNT (data not written). Keeps no pointer. O(signals); stack
+ * 48 B. */
+int8_t tire_can_pack_raw(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, uint8_t counter, uint8_t page,
+                         const uint32_t *raw, uint8_t data[TIRE_CAN_DLC]);
+
+/* The raw value of a physical one, as tire_can_pack rounds, codes and
+ * saturates it: "not available" unless available, "error" when not finite,
+ * else round half up into 0 .. the largest valid raw value, with
+ * *saturated set (never cleared) when the value lay more than half a step
+ * beyond. sig and saturated must not be NULL. O(1); stack 16 B. */
+uint32_t tire_can_raw(const tire_can_signal_t *sig, tire_real_t value, bool available, bool *saturated);
+
+/* The same for a value in Q format frac_bits (0 .. 30), in integers only:
+ * the same raw values as tire_can_raw gives for the value it stands for
+ * (exactly for the halfway cases too). sig and saturated must not be NULL.
+ * O(1), one 64-bit division; stack 32 B. */
+uint32_t tire_can_raw_q(const tire_can_signal_t *sig, int32_t value, uint32_t frac_bits, bool available, bool *saturated);
+
+/* The physical value of a valid raw value: raw * factor + offset. sig must
+ * not be NULL. O(1); stack 0 B. */
+tire_real_t tire_can_physical(const tire_can_signal_t *sig, uint32_t raw);
+
+/* The same in Q format frac_bits (0 .. 30), in integers only, rounded to
+ * nearest (half up) and saturated to int32 (*saturated set, never
+ * cleared). sig and saturated must not be NULL. O(1), one 64-bit division;
+ * stack 32 B. */
+int32_t tire_can_physical_q(const tire_can_signal_t *sig, uint32_t raw, uint32_t frac_bits, bool *saturated);
+
 /* Counter advance accepted (one lost frame tolerated). */
 #define TIRE_CAN_MAX_DELTA 2U
 
@@ -187,6 +224,13 @@ typedef struct {
  * the CRC); stack 48 B. */
 int8_t tire_can_unpack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, const uint8_t *data, uint8_t dlc,
                        tire_e2e_rx_t *e2e, tire_real_t *values, tire_sig_state_t *states);
+
+/* tire_can_unpack without the scaling: the raw values (0 where a signal
+ * is not valid) and the signal states, for a caller that scales them
+ * itself (tire_can_physical, tire_can_physical_q). Same checks, results and
+ * writes. O(signals); stack 48 B. */
+int8_t tire_can_unpack_raw(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, const uint8_t *data, uint8_t dlc,
+                           tire_e2e_rx_t *e2e, uint32_t *raw, tire_sig_state_t *states);
 
 #ifdef __cplusplus
 }

@@ -196,6 +196,20 @@ int8_t tire_q_set_soil(tire_q_model_t *model, const tire_soil_q_t *soil)
     return rc;
 }
 
+int8_t tire_q_set_link(tire_q_model_t *model, tire_q_link_t link)
+{
+    int8_t rc = TIRE_ERR_ARGUMENT;
+    if (model_is_ready_q(model)) {
+        rc = TIRE_ERR_CONFIG;
+        if (link.eval != NULL) {
+            model->link = link;
+            model->step.valid = false; /* the step matrix holds the old link's slopes */
+            rc = TIRE_OK;
+        }
+    }
+    return rc;
+}
+
 int8_t tire_q_input_from_slip(const tire_q_model_t *model, int32_t ground_speed_q23, int32_t slip_q30,
                               int32_t load_q15, int32_t pressure_q8, tire_q_input_t *input)
 {

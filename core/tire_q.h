@@ -238,6 +238,11 @@ int8_t tire_q_init(tire_q_model_t *model, const tire_q_config_t *config);
  * out of range (the model is then unchanged). Copies the soil. */
 int8_t tire_q_set_soil(tire_q_model_t *model, const tire_soil_q_t *soil);
 
+/* Runtime link switch (tire_set_link): keeps the motion state; the step
+ * matrix is rebuilt at the next tick. TIRE_OK; TIRE_ERR_ARGUMENT for NULL or
+ * a model tire_q_init did not accept; TIRE_ERR_CONFIG for a link whose eval
+ * is NULL (the model is then unchanged). Keeps link.context. O(1); stack 0 B. */
+int8_t tire_q_set_link(tire_q_model_t *model, tire_q_link_t link);
 /* Rig-mode helper: the input for ground speed v and slip s (s < 1) at load
  * W and pressure p, wheel speed v / (R (1 - s)). TIRE_OK; TIRE_ERR_ARGUMENT
  * for NULL, an uninitialised model, a slip of 1 or more (or -1 or below)

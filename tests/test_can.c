@@ -192,6 +192,80 @@ static void test_round_trip(void)
     }
 }
 
+/* The integer scaling of every signal: the same scale as the float one,
+ * and tire_can_raw_q / tire_can_physical_q exact against the rational
+ * scaling in double (exact here: |q den| < 2^53, num 2^f a power of two
+ * times 1 or 4), in Q formats 0 to 30, from below the range to above it;
+ * tire_can_raw agrees wherever its float rounding cannot tip. */
+static void test_integer_scaling(void)
+{
+    static const uint32_t fracs[6] = {0U, 8U, 15U, 23U, 27U, 30U};
+    unsigned compared = 0U;
+    for (uint32_t m = 0; m < (uint32_t)TIRE_MSG_COUNT; m++) {
+        const tire_can_message_t *msg = &tire_can_messages[m];
+        for (unsigned s = 0; s < msg->signal_count; s++) {
+            const tire_can_signal_t *sig = &msg->signals[s];
+            const double scale = (double)sig->factor_num / (double)sig->factor_den;
+            TH_REL(scale, (double)sig->factor, 1e-6);
+            TH_NEAR((double)sig->offset_raw * scale, (double)sig->offset, 1e-6 * fabs((double)sig->offset));
+            const double max_raw = (sig->bits == 16U) ? 64255.0 : ((sig->bits == 8U) ? 250.0 : 1.0);
+            for (unsigned fi = 0; fi < 6U; fi++) {
+                const uint32_t f = fracs[fi];
+                const double one = ldexp(1.0, (int)f);
+                for (unsigned k = 0; k < 300U; k++) {
+                    const double phys = (((double)sig->offset_raw - 3.0) + ((max_raw + 6.0) * uniform())) * scale;
+                    const double qd = floor(phys * one);
+                    if ((qd < -2147483648.0) || (qd > 2147483647.0)) {
+                        continue; /* not representable in this format */
+                    }
+                    const int32_t q = (int32_t)qd;
+                    const double x = (((double)q * (double)sig->factor_den) / ((double)sig->factor_num * one)) -
+                                     (double)sig->offset_raw;
+                    const double r = floor(x + 0.5);
+                    double expect = r;
+                    bool sat_expect = false;
+                    if (sig->bits == 1U) {
+                        expect = (r >= 1.0) ? 1.0 : 0.0;
+                    } else if (r < 0.0) {
+                        expect = 0.0;
+                        sat_expect = x < -1.0;
+                    } else if (r > max_raw) {
+                        expect = max_raw;
+                        sat_expect = true;
+                    }
+                    bool sat = false;
+                    const uint32_t raw = tire_can_raw_q(sig, q, f, true, &sat);
+                    TH_CHECK(raw == (uint32_t)expect);
+                    TH_CHECK(sat == sat_expect);
+                    if (fabs((x + 0.5) - r) > 0.02 && fabs((x + 0.5) - r - 1.0) > 0.02 && fabs(x + 1.0) > 0.02) {
+                        bool sat_f = false;
+                        TH_CHECK(tire_can_raw(sig, (tire_real_t)((double)q / one), true, &sat_f) == raw);
+                        TH_CHECK(sat_f == sat);
+                        compared++;
+                    }
+                    /* back: the raw value in format f, rounded half up */
+                    if (sig->bits > 1U) {
+                        bool sat_p = false;
+                        const double back = floor((((double)raw + (double)sig->offset_raw) * scale * one) + 0.5);
+                        const int32_t p = tire_can_physical_q(sig, raw, f, &sat_p);
+                        if (back > 2147483647.0) {
+                            TH_CHECK(sat_p && (p == INT32_MAX));
+                        } else if (back < -2147483648.0) {
+                            TH_CHECK(sat_p && (p == INT32_MIN));
+                        } else {
+                            TH_CHECK(!sat_p && (p == (int32_t)back));
+                        }
+                    }
+                }
+            }
+            bool sat = false;
+            TH_CHECK(tire_can_raw_q(sig, 0, 8U, false, &sat) == ((sig->bits == 1U) ? 0U : ((sig->bits == 16U) ? 0xFF00U : 0xFFU)));
+            TH_CHECK(!sat);
+        }
+    }
+    TH_CHECK(compared > 10000U);
+}
+
 static void test_special_values(void)
 {
     tire_can_ids_t ids;
@@ -314,6 +388,7 @@ void suite_can(void)
     th_run("can: every PGN and 11-bit identifier classified by the identifier rule", test_classify_exhaustive);
     th_run("can: every signal packs and unpacks within half a step", test_round_trip);
     th_run("can: error, not-available and saturated raw values; status flags as bits", test_special_values);
+    th_run("can: the integer scaling of every signal equals the float one, exactly in Q0 to Q30", test_integer_scaling);
     th_run("can: bits no signal covers are sent as 1", test_unused_bits);
     th_run("can: E2E: CRC over data ID, length, repeated and jumping counters", test_e2e);
     th_run("can: NULL pointers and messages out of range rejected, outputs untouched", test_arguments);

@@ -233,6 +233,14 @@ static void test_checks(void)
     TH_CHECK(tire_q_set_soil(&m, NULL) == TIRE_ERR_ARGUMENT);
     TH_CHECK(tire_q_step(&m, &in, &out) == TIRE_OK);
     TH_CHECK((out.status & TIRE_STATUS_STATE_RESET) == 0U);
+    /* so does a link switch; a link without eval leaves the model as it was */
+    const tire_q_link_t none = {NULL, NULL};
+    TH_CHECK(tire_q_set_link(&m, none) == TIRE_ERR_CONFIG);
+    TH_CHECK(tire_q_set_link(NULL, m.link) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_q_set_link(&m, tire_q_link_lssvm(&tire_lssvm_default)) == TIRE_OK);
+    TH_CHECK(tire_q_step(&m, &in, &out) == TIRE_OK);
+    TH_CHECK((out.status & TIRE_STATUS_STATE_RESET) == 0U);
+    TH_CHECK(out.vertical_force_q15 > 0);
 }
 
 /* The tick's bits: 2 links x 2 soils x 600 ticks of stepped inputs with
