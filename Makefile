@@ -33,7 +33,7 @@ CORE_SRC := $(wildcard core/*.c)
 # The committed model: part of the product library, never of the tools that generate it.
 GEN_SRC := gen/tire_lssvm_model.c
 TOOL_SRC := tools/lib/cli.c tools/lib/rig.c tools/lib/wheel.c tools/lib/scenario.c
-TEST_SRC := $(wildcard tests/*.c)
+TEST_SRC := $(filter-out tests/test_node_q.c,$(wildcard tests/*.c)) # test_node_q.c: the integer node, below
 
 # Two numeric variants of everything: f32 (float, the product) and f64 (double, the reference).
 f32_DEF := -DTIRE_REAL_DOUBLE=0
@@ -44,7 +44,7 @@ objs = $(patsubst %.c,$(BUILD)/$(1)/%.o,$(2))
 .PHONY: all test figures gen gen-check cross-core clean help
 .DEFAULT_GOAL := all
 
-all: $(BUILD)/tire-sim $(BUILD)/f64/tire-sim $(BUILD)/tire-datagen $(BUILD)/tire-train $(BUILD)/tire-dbc $(BUILD)/tirenode $(BUILD)/tireplay $(BUILD)/tire-candecode $(BUILD)/test-dbc $(BUILD)/test-core-f32 $(BUILD)/test-core-f64
+all: $(BUILD)/tire-sim $(BUILD)/f64/tire-sim $(BUILD)/tire-datagen $(BUILD)/tire-train $(BUILD)/tire-dbc $(BUILD)/tirenode $(BUILD)/tirenode-q $(BUILD)/tireplay $(BUILD)/tire-candecode $(BUILD)/test-dbc $(BUILD)/test-core-f32 $(BUILD)/test-core-f64
 
 help:
 	@echo "make all | test | figures | gen | gen-check | cross-core | clean   (BUILD=$(BUILD))"
@@ -90,6 +90,18 @@ $(BUILD)/tire-datagen: $(call objs,f64,tools/train/tire-datagen.c tools/lib/cli.
 # The Linux SocketCAN port (float core, as on the vehicle).
 $(BUILD)/tirenode: $(call objs,f32,port/linux-socketcan/tirenode.c tools/lib/cli.c tools/lib/can_options.c tools/lib/candump.c) $(BUILD)/model-provenance.o \
                    $(BUILD)/libtire-f32.a
+	$(CC) $(OPT) $^ -lm -o $@
+# The same port as the integer node (TIRE_NODE_Q=1, core/tire_node.h), for
+# the HIL and the golden scenario's replay: the q variant is the float core
+# with the integer node.
+q_DEF := $(f32_DEF) -DTIRE_NODE_Q=1
+$(BUILD)/q/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS_ALL) $(q_DEF) -c $< -o $@
+$(BUILD)/libtire-q.a: $(call objs,q,$(CORE_SRC) $(GEN_SRC))
+	$(AR) rcs $@ $^
+$(BUILD)/tirenode-q: $(call objs,q,port/linux-socketcan/tirenode.c tools/lib/cli.c tools/lib/can_options.c tools/lib/candump.c) $(BUILD)/model-provenance.o \
+                     $(BUILD)/libtire-q.a
 	$(CC) $(OPT) $^ -lm -o $@
 $(BUILD)/tireplay: $(call objs,f32,port/linux-socketcan/tireplay.c tools/lib/cli.c tools/lib/scenario.c tools/lib/can_options.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
@@ -140,11 +152,16 @@ TARGET_LDFLAGS := -T port/bare-metal/mps2_an386.ld --specs=rdimon.specs -Wl,--gc
 FW_SRC := $(CORE_SRC) $(GEN_SRC) $(BM)/firmware.c $(BM)/mock_can.c $(BM)/startup.c
 TARGET_TEST_SRC := $(CORE_SRC) $(GEN_SRC) $(TEST_SRC) tools/lib/rig.c tools/lib/wheel.c $(BM)/startup.c
 
+# The peer's signals as raw values (tire_can.c's scaling, rounded half up),
+# so that the FPU-less images pack them in integers.
 $(BUILD)/target/golden_scenario.h: tools/scenarios/field_pass.csv
 	@mkdir -p $(dir $@)
-	awk -F, 'NR > 1 && $$1 !~ /^#/ && $$1 >= 2.0 && $$1 < 2.6 { n++; rows = rows sprintf("    {%d, %d, %s, %s, %s, %s},\n", int(($$1 - 2.0) * 1000 + 0.5) + 1, $$2, $$3, $$4, $$5, $$6) } \
-	  END { print "/* generated from tools/scenarios/field_pass.csv, 2.0-2.6 s: tick, wheel, v, omega, load, pressure */"; \
-	        print "typedef struct { unsigned tick; unsigned wheel; double v, omega, load, pressure; } golden_row_t;"; \
+	awk -F, 'function raw(x) { return int(x + 0.5) } \
+	  NR > 1 && $$1 !~ /^#/ && $$1 >= 2.0 && $$1 < 2.6 { n++; rows = rows sprintf("    {%d, %d, %d, %d, %d, %d},\n", int(($$1 - 2.0) * 1000 + 0.5) + 1, $$2, \
+	      raw(($$4 + 125.0) / 0.004), raw(($$3 + 32.0) / 0.001), raw($$5), raw($$6 / 4.0)) } \
+	  END { print "/* generated from tools/scenarios/field_pass.csv, 2.0-2.6 s: tick, wheel, then the raw TireWheelState"; \
+	        print " * WheelSpeed, GroundSpeed, VerticalLoad and TireWheelAux InflationPressure */"; \
+	        print "typedef struct { unsigned tick; unsigned wheel; uint32_t omega, v, load, pressure; } golden_row_t;"; \
 	        printf "#define GOLDEN_ROWS %dU\nstatic const golden_row_t golden_rows[GOLDEN_ROWS] = {\n%s};\n", n, rows }' $< >$@
 
 $(BUILD)/target/test-core-m4.elf: $(TARGET_TEST_SRC) $(BM)/mps2_an386.ld
@@ -162,19 +179,31 @@ $(BUILD)/target/bench-m3.elf: $(FW_SRC) $(BM)/bench_main.c $(BM)/bench_clock.c $
 $(BUILD)/target/golden-host: $(FW_SRC:$(BM)/startup.c=) $(BM)/golden_main.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h
 	$(CC) -std=c99 -O2 -DMOCK_CAN_LOG_RX $(FW_INC) $(filter %.c,$^) -lm -o $@
 
+# The integer node (TIRE_NODE_Q=1, core/tire_node.h): the golden scenario
+# through the firmware's CAN path on the integer tick, on the host, the M4F
+# and the M0, whose image links no floating-point routine (printf is
+# newlib's integer-only iprintf there).
+NODE_Q := -DTIRE_NODE_Q=1
+$(BUILD)/target/golden-host-q: $(FW_SRC:$(BM)/startup.c=) $(BM)/golden_main.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h $(TARGET_HEADERS)
+	$(CC) -std=c99 -O2 $(NODE_Q) -DMOCK_CAN_LOG_RX $(FW_INC) $(filter %.c,$^) -o $@
+$(BUILD)/target/golden-m4-q.elf: $(FW_SRC) $(BM)/golden_main.c $(BM)/port_mps2.c $(BUILD)/target/golden_scenario.h $(TARGET_HEADERS)
+	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(NODE_Q) $(FW_INC) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
+$(BUILD)/target/golden-m0.elf: $(FW_SRC:$(BM)/startup.c=) $(BM)/golden_main.c $(BM)/port_free.c $(BM)/startup_m0.c $(BM)/nrf51.ld $(BUILD)/target/golden_scenario.h $(TARGET_HEADERS)
+	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(NODE_Q) -Dprintf=iprintf $(FW_INC) $(filter %.c,$^) $(M0_LDFLAGS) -o $@
+
 # Cortex-M0 (QEMU microbit, nRF51: ARMv6-M, no FPU, no long multiply, 256 KiB
 # flash, 16 KiB RAM; docs/fixed-point.md): the fixed-point suites (tests/main.c
 # with TESTS_FIXED_ONLY, the double core as their reference) and their host
 # twin, and the integer-only benchmark of the soil path (tests/target/run_m0.sh).
 M0_FLAGS := -mcpu=cortex-m0 -mthumb -mfloat-abi=soft
 M0_LDFLAGS := -T $(BM)/nrf51.ld --specs=rdimon.specs -Wl,--gc-sections
-FIXED_TEST_SRC := tests/main.c tests/harness.c tests/test_fixed.c tests/test_terrain_q.c tests/test_model_q.c
+FIXED_TEST_SRC := tests/main.c tests/harness.c tests/test_fixed.c tests/test_terrain_q.c tests/test_model_q.c tests/test_node_q.c
 # the images have no dependency files: the headers they read are listed (for
 # the M4F and M3 images too, below TARGET_IMAGES)
 TARGET_HEADERS := $(wildcard core/*.h core/internal/*.h tests/*.h gen/*.h $(BM)/*.h)
 $(BUILD)/target/test-fixed-m0.elf: $(CORE_SRC) $(GEN_SRC) $(FIXED_TEST_SRC) $(BM)/startup_m0.c $(BM)/nrf51.ld $(TARGET_HEADERS)
 	@mkdir -p $(dir $@)
-	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(TARGET_TEST_INC) -DTIRE_REAL_DOUBLE=1 -DTESTS_FIXED_ONLY=1 $(filter %.c,$^) $(M0_LDFLAGS) -lm -o $@
+	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(TARGET_TEST_INC) -DTIRE_REAL_DOUBLE=1 -DTESTS_FIXED_ONLY=1 $(NODE_Q) $(filter %.c,$^) $(M0_LDFLAGS) -lm -o $@
 $(BUILD)/target/bench-m0.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $(BM)/bench_clock.c $(BM)/startup_m0.c $(BM)/nrf51.ld $(TARGET_HEADERS)
 	@mkdir -p $(dir $@)
 	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(filter %.c,$^) $(M0_LDFLAGS) -o $@
@@ -184,18 +213,19 @@ $(BUILD)/target/bench-fixed-m3.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $
 	$(ARM_CC) $(M3_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
 $(BUILD)/target/bench-fixed-m4.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $(BM)/bench_clock.c $(BM)/startup.c $(TARGET_HEADERS)
 	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
-$(BUILD)/test-fixed-f64: $(FIXED_TEST_SRC) $(BUILD)/libtire-f64.a $(TARGET_HEADERS)
-	$(CC) $(WARNINGS) $(OPT) $(INC_tests) $(CFLAGS) $(f64_DEF) -DTESTS_FIXED_ONLY=1 $(filter %.c %.a,$^) -lm -o $@
-M0_IMAGES := $(BUILD)/target/test-fixed-m0.elf $(BUILD)/target/bench-m0.elf
+$(BUILD)/test-fixed-f64: $(FIXED_TEST_SRC) $(CORE_SRC) $(GEN_SRC) $(TARGET_HEADERS)
+	$(CC) $(WARNINGS) $(OPT) $(INC_tests) $(CFLAGS) $(f64_DEF) -DTESTS_FIXED_ONLY=1 $(NODE_Q) $(filter %.c,$^) -lm -o $@
+M0_IMAGES := $(BUILD)/target/test-fixed-m0.elf $(BUILD)/target/bench-m0.elf $(BUILD)/target/golden-m0.elf
 
 TARGET_IMAGES := $(BUILD)/target/test-core-m4.elf $(BUILD)/target/golden-m4.elf $(BUILD)/target/bench-m4.elf \
                  $(BUILD)/target/bench-m3.elf
 $(TARGET_IMAGES) $(BUILD)/target/golden-host: $(TARGET_HEADERS)
 .PHONY: cross test-target test-m0 size
-cross: $(TARGET_IMAGES) $(BUILD)/target/golden-host $(M0_IMAGES) $(BUILD)/test-fixed-f64
+cross: $(TARGET_IMAGES) $(BUILD)/target/golden-host $(M0_IMAGES) $(BUILD)/test-fixed-f64 $(BUILD)/target/golden-host-q \
+       $(BUILD)/target/golden-m4-q.elf
 test-target: cross
 	BUILD=$(BUILD) bash tests/target/run_target.sh
-test-m0: $(M0_IMAGES) $(BUILD)/test-fixed-f64
+test-m0: $(M0_IMAGES) $(BUILD)/test-fixed-f64 $(BUILD)/target/golden-host-q
 	BUILD=$(BUILD) ARM_CC=$(ARM_CC) bash tests/target/run_m0.sh
 .PHONY: bench-fixed
 bench-fixed: $(BUILD)/target/bench-m0.elf $(BUILD)/target/bench-fixed-m3.elf $(BUILD)/target/bench-fixed-m4.elf

@@ -103,6 +103,9 @@ typedef float tire_real_t;
  * (docs/design.md "Refresh schedule"). */
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
 #define TIRE_REFRESH_NODE_S TIRE_R(0.008)
+/* The same in microseconds, for the integer tick (tire_q.h). */
+/* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
+#define TIRE_REFRESH_NODE_US 8000U
 /* Below this circumferential or ground speed slip is regularised (docs/design.md
  * "Conventions and units"). */
 #define TIRE_SLIP_SPEED_REG_MPS TIRE_R(0.05)

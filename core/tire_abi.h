@@ -61,6 +61,12 @@
 #define tire_crc8 TIRE_ABI_NAME(tire_crc8)
 #define tire_can_pack TIRE_ABI_NAME(tire_can_pack)
 #define tire_can_unpack TIRE_ABI_NAME(tire_can_unpack)
+#define tire_can_pack_raw TIRE_ABI_NAME(tire_can_pack_raw)
+#define tire_can_unpack_raw TIRE_ABI_NAME(tire_can_unpack_raw)
+#define tire_can_raw TIRE_ABI_NAME(tire_can_raw)
+#define tire_can_raw_q TIRE_ABI_NAME(tire_can_raw_q)
+#define tire_can_physical TIRE_ABI_NAME(tire_can_physical)
+#define tire_can_physical_q TIRE_ABI_NAME(tire_can_physical_q)
 /* tire_j1939.h */
 #define tire_j1939_address TIRE_ABI_NAME(tire_j1939_address)
 #define tire_j1939_address_claimed_frame TIRE_ABI_NAME(tire_j1939_address_claimed_frame)
@@ -76,17 +82,28 @@
 #define tire_j1939_stands TIRE_ABI_NAME(tire_j1939_stands)
 #define tire_j1939_start TIRE_ABI_NAME(tire_j1939_start)
 #define tire_j1939_state TIRE_ABI_NAME(tire_j1939_state)
-/* tire_node.h */
-#define tire_node_add_deadline_misses TIRE_ABI_NAME(tire_node_add_deadline_misses)
-#define tire_node_can_status TIRE_ABI_NAME(tire_node_can_status)
-#define tire_node_claim_state TIRE_ABI_NAME(tire_node_claim_state)
-#define tire_node_config_default TIRE_ABI_NAME(tire_node_config_default)
-#define tire_node_init TIRE_ABI_NAME(tire_node_init)
-#define tire_node_receive TIRE_ABI_NAME(tire_node_receive)
-#define tire_node_tick TIRE_ABI_NAME(tire_node_tick)
-#define tire_node_ticks TIRE_ABI_NAME(tire_node_ticks)
-#define tire_node_transmit TIRE_ABI_NAME(tire_node_transmit)
-#define tire_node_value TIRE_ABI_NAME(tire_node_value)
-#define tire_node_wheel_report TIRE_ABI_NAME(tire_node_wheel_report)
+/* tire_node.h: the integer node (TIRE_NODE_Q=1, tire_node.h) holds no real
+ * at all, and its structs differ from the float node's: its names end in _q */
+#ifndef TIRE_NODE_Q
+#define TIRE_NODE_Q 0
+#endif
+#if TIRE_NODE_Q
+/* cppcheck-suppress misra-c2012-20.10 ; deviation D7 */
+#define TIRE_NODE_ABI_NAME(name) name##_q
+#else
+/* cppcheck-suppress misra-c2012-20.10 ; deviation D7 */
+#define TIRE_NODE_ABI_NAME(name) TIRE_ABI_NAME(name)
+#endif
+#define tire_node_add_deadline_misses TIRE_NODE_ABI_NAME(tire_node_add_deadline_misses)
+#define tire_node_can_status TIRE_NODE_ABI_NAME(tire_node_can_status)
+#define tire_node_claim_state TIRE_NODE_ABI_NAME(tire_node_claim_state)
+#define tire_node_config_default TIRE_NODE_ABI_NAME(tire_node_config_default)
+#define tire_node_init TIRE_NODE_ABI_NAME(tire_node_init)
+#define tire_node_receive TIRE_NODE_ABI_NAME(tire_node_receive)
+#define tire_node_tick TIRE_NODE_ABI_NAME(tire_node_tick)
+#define tire_node_ticks TIRE_NODE_ABI_NAME(tire_node_ticks)
+#define tire_node_transmit TIRE_NODE_ABI_NAME(tire_node_transmit)
+#define tire_node_value TIRE_NODE_ABI_NAME(tire_node_value)
+#define tire_node_wheel_report TIRE_NODE_ABI_NAME(tire_node_wheel_report)
 
 #endif /* TIRE_ABI_H */

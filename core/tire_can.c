@@ -15,42 +15,42 @@
 #define MAX1 ((uint32_t)0xFAU)
 #define PF_PROPRIETARY_B ((uint32_t)0xFFU)
 /* Fills the unused signal slots of a message (MISRA C:2012 9.3: no partial initialiser). */
-#define NO_SIGNAL {"", "", 0U, 0U, TIRE_R(0.0), TIRE_R(0.0), 1U, 1U, 0}
+#define NO_SIGNAL {"", "", 0U, 0U, TIRE_R(0.0), TIRE_R(0.0), 0U, 1U, 0}
 /* A status flag of TireResistance: bit k of byte 7 (TIRE_CAN_STATUS_*). */
-#define FLAG(name, k) {(name), "", (uint8_t)(56U + (k)), 1U, TIRE_R(1.0), TIRE_R(0.0), 1U, 1U, 0}
+#define FLAG(name, k) {(name), "", (uint8_t)(56U + (k)), 1U, TIRE_R(1.0), TIRE_R(0.0), 0U, 1U, 0}
 
 /* Resolutions chosen for a tractor wheel (docs/can.md): loads to 64 kN,
  * torques to +-32 kN m, wheel speeds to +-132 rad/s, ground speed +-32 m/s. */
 const tire_can_message_t tire_can_messages[TIRE_MSG_COUNT] = {
     {"TireWheelState", 0x10U, 0x00U, true, false, 10U, 3U,
-     {{"WheelSpeed", "rad/s", 16U, 16U, TIRE_R(0.004), TIRE_R(-125.0), 1U, 250U, -31250},
-      {"GroundSpeed", "m/s", 32U, 16U, TIRE_R(0.001), TIRE_R(-32.0), 1U, 1000U, -32000},
-      {"VerticalLoad", "N", 48U, 16U, TIRE_R(1.0), TIRE_R(0.0), 1U, 1U, 0}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
+     {{"WheelSpeed", "rad/s", 16U, 16U, TIRE_R(0.004), TIRE_R(-125.0), 0U, 250U, -31250},
+      {"GroundSpeed", "m/s", 32U, 16U, TIRE_R(0.001), TIRE_R(-32.0), 0U, 1000U, -32000},
+      {"VerticalLoad", "N", 48U, 16U, TIRE_R(1.0), TIRE_R(0.0), 0U, 1U, 0}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
       NO_SIGNAL, NO_SIGNAL, NO_SIGNAL}},
     {"TireWheelAux", 0x14U, 0x04U, true, false, 10U, 2U,
-     {{"DriveTorque", "N.m", 16U, 16U, TIRE_R(1.0), TIRE_R(-32000.0), 1U, 1U, -32000},
-      {"InflationPressure", "kPa", 32U, 8U, TIRE_R(4.0), TIRE_R(0.0), 4U, 1U, 0}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
+     {{"DriveTorque", "N.m", 16U, 16U, TIRE_R(1.0), TIRE_R(-32000.0), 0U, 1U, -32000},
+      {"InflationPressure", "kPa", 32U, 8U, TIRE_R(4.0), TIRE_R(0.0), 2U, 1U, 0}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
       NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL}},
     {"TireForces", 0x20U, 0x10U, true, true, 10U, 3U,
-     {{"DrawbarPull", "N", 16U, 16U, TIRE_R(1.0), TIRE_R(-32000.0), 1U, 1U, -32000},
-      {"VerticalForce", "N", 32U, 16U, TIRE_R(1.0), TIRE_R(0.0), 1U, 1U, 0},
-      {"WheelTorque", "N.m", 48U, 16U, TIRE_R(1.0), TIRE_R(-32000.0), 1U, 1U, -32000}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
+     {{"DrawbarPull", "N", 16U, 16U, TIRE_R(1.0), TIRE_R(-32000.0), 0U, 1U, -32000},
+      {"VerticalForce", "N", 32U, 16U, TIRE_R(1.0), TIRE_R(0.0), 0U, 1U, 0},
+      {"WheelTorque", "N.m", 48U, 16U, TIRE_R(1.0), TIRE_R(-32000.0), 0U, 1U, -32000}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
       NO_SIGNAL, NO_SIGNAL, NO_SIGNAL}},
     {"TireResistance", 0x24U, 0x14U, true, true, 10U, 10U,
-     {{"RollingResistanceTorque", "N.m", 16U, 16U, TIRE_R(0.5), TIRE_R(0.0), 1U, 2U, 0},
-      {"Sinkage", "m", 32U, 16U, TIRE_R(0.00001), TIRE_R(0.0), 1U, 100000U, 0},
-      {"Slip", "", 48U, 8U, TIRE_R(0.01), TIRE_R(-1.25), 1U, 100U, -125},
+     {{"RollingResistanceTorque", "N.m", 16U, 16U, TIRE_R(0.5), TIRE_R(0.0), 0U, 2U, 0},
+      {"Sinkage", "m", 32U, 16U, TIRE_R(0.00001), TIRE_R(0.0), 0U, 100000U, 0},
+      {"Slip", "", 48U, 8U, TIRE_R(0.01), TIRE_R(-1.25), 0U, 100U, -125},
       FLAG("InputStale", 0U), FLAG("InputImplausible", 1U), FLAG("LinkEnvelope", 2U), FLAG("ValueSaturated", 3U),
       FLAG("Fallback", 4U), FLAG("SlipLimit", 5U), FLAG("Flattened", 6U)}},
     {"TireNodeStatus", 0x30U, 0x20U, false, true, 100U, 3U,
-     {{"Value0", "", 16U, 16U, TIRE_R(1.0), TIRE_R(0.0), 1U, 1U, 0},
-      {"Value1", "", 32U, 16U, TIRE_R(1.0), TIRE_R(0.0), 1U, 1U, 0},
-      {"Value2", "", 48U, 16U, TIRE_R(1.0), TIRE_R(0.0), 1U, 1U, 0}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
+     {{"Value0", "", 16U, 16U, TIRE_R(1.0), TIRE_R(0.0), 0U, 1U, 0},
+      {"Value1", "", 32U, 16U, TIRE_R(1.0), TIRE_R(0.0), 0U, 1U, 0},
+      {"Value2", "", 48U, 16U, TIRE_R(1.0), TIRE_R(0.0), 0U, 1U, 0}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
       NO_SIGNAL, NO_SIGNAL}},
     {"TireCommand", 0x40U, 0x21U, false, false, 0U, 3U,
-     {{"SoilId", "", 16U, 8U, TIRE_R(1.0), TIRE_R(0.0), 1U, 1U, 0},
-      {"LinkModel", "", 24U, 8U, TIRE_R(1.0), TIRE_R(0.0), 1U, 1U, 0},
-      {"ContactMode", "", 32U, 8U, TIRE_R(1.0), TIRE_R(0.0), 1U, 1U, 0}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
+     {{"SoilId", "", 16U, 8U, TIRE_R(1.0), TIRE_R(0.0), 0U, 1U, 0},
+      {"LinkModel", "", 24U, 8U, TIRE_R(1.0), TIRE_R(0.0), 0U, 1U, 0},
+      {"ContactMode", "", 32U, 8U, TIRE_R(1.0), TIRE_R(0.0), 0U, 1U, 0}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
       NO_SIGNAL, NO_SIGNAL, NO_SIGNAL}},
 };
 
@@ -319,12 +319,19 @@ uint32_t tire_can_raw(const tire_can_signal_t *sig, tire_real_t value, bool avai
     return raw;
 }
 
-/* floor(a / b) for b > 0 (C division truncates towards zero) */
-static int64_t floor_div(int64_t a, int64_t b)
+/* floor(a 2^-s) for s in 0 .. 62 (a right shift of a negative value is
+ * implementation-defined in C: the magnitude is shifted instead) */
+static int64_t floor_shift(int64_t a, uint32_t s)
 {
-    int64_t q = a / b;
-    if (((a % b) != 0) && (a < 0)) {
-        q--;
+    const uint64_t below = ((uint64_t)1 << s) - 1U; /* rounds the magnitude of a negative a up */
+    uint64_t m = 0U;
+    int64_t q = 0;
+    if (a >= 0) {
+        m = (uint64_t)a >> s;
+        q = (int64_t)m;
+    } else {
+        m = ((uint64_t)0 - (uint64_t)a + below) >> s;
+        q = -(int64_t)m;
     }
     return q;
 }
@@ -334,16 +341,23 @@ uint32_t tire_can_raw_q(const tire_can_signal_t *sig, int32_t value, uint32_t fr
     const raw_codes_t codes = raw_codes(sig->bits);
     uint32_t raw = (sig->bits == 1U) ? 0U : codes.not_available;
     if (available) {
-        /* x = value den / (num 2^f) - offset_raw, and the raw value is
-         * floor(x + 1/2): |value den| < 2^48, num 2^f <= 2^33 */
+        /* x = value den 2^-(log2 + f) - offset_raw, and the raw value is
+         * floor(x + 1/2) = floor((2 value den + 2^s) 2^-(s + 1)) - offset_raw
+         * with s = log2 + f: |value den| < 2^48, s <= 32 */
+        const uint32_t s = (uint32_t)sig->factor_log2 + frac_bits;
+        const uint64_t step_u = (uint64_t)1 << s;
+        const int64_t step = (int64_t)step_u; /* 2^s */
         const int64_t n = (int64_t)value * (int64_t)sig->factor_den;
-        const int64_t d = (int64_t)sig->factor_num * ((int64_t)1 << frac_bits);
-        const int64_t r = floor_div((2 * n) + d, 2 * d) - (int64_t)sig->offset_raw;
+        const uint32_t s_half = s + 1U;
+        const int64_t r = floor_shift((2 * n) + step, s_half) - (int64_t)sig->offset_raw;
         if (sig->bits == 1U) {
-            raw = (r >= 1) ? 1U : 0U;
+            if (r >= 1) {
+                raw = 1U; /* else 0, as set above */
+            }
         } else if (r < 0) {
             raw = 0U;
-            *saturated = *saturated || (n < (((int64_t)sig->offset_raw - 1) * d)); /* x < -1, as tire_can_raw's scaled < -1/2 */
+            /* x < -1, as tire_can_raw's scaled < -1/2 */
+            *saturated = *saturated || (n < (((int64_t)sig->offset_raw - 1) * step));
         } else if (r > (int64_t)codes.max) {
             raw = codes.max;
             *saturated = true;
@@ -361,10 +375,26 @@ tire_real_t tire_can_physical(const tire_can_signal_t *sig, uint32_t raw)
 
 int32_t tire_can_physical_q(const tire_can_signal_t *sig, uint32_t raw, uint32_t frac_bits, bool *saturated)
 {
-    /* (raw + offset_raw) num 2^f / den rounded half up: |numerator| < 2^50 */
-    const int64_t n = ((int64_t)raw + (int64_t)sig->offset_raw) * (int64_t)sig->factor_num * ((int64_t)1 << frac_bits);
-    const int64_t den = (int64_t)sig->factor_den;
-    int64_t v = floor_div((2 * n) + den, 2 * den);
+    /* x = (raw + offset_raw) 2^(log2 + f) / den, rounded half up: |a| 2^s =
+     * q den + r by a long division (no 64-bit division on a 32-bit core),
+     * |a| < 2^17 and s <= 32, so q < 2^49 */
+    const int32_t a = (int32_t)raw + sig->offset_raw;
+    const uint32_t den = sig->factor_den;
+    const uint32_t s = (uint32_t)sig->factor_log2 + frac_bits;
+    const uint32_t m = (a < 0) ? (0U - (uint32_t)a) : (uint32_t)a;
+    const uint32_t whole = m / den;
+    uint64_t q = whole;
+    uint32_t r = m % den;
+    for (uint32_t i = 0U; i < s; i++) {
+        r <<= 1U; /* r < den <= 2^20: no overflow */
+        q <<= 1U;
+        if (r >= den) {
+            r -= den;
+            q |= 1U;
+        }
+    }
+    /* x >= 0: q + [2r >= den]; x < 0: -(q + r/den) + 1/2 floors to -q - [2r > den] */
+    int64_t v = (a >= 0) ? ((int64_t)q + (((2U * r) >= den) ? 1 : 0)) : (-(int64_t)q - (((2U * r) > den) ? 1 : 0));
     if (v > (int64_t)INT32_MAX) {
         v = (int64_t)INT32_MAX;
         *saturated = true;

@@ -62,8 +62,9 @@ typedef struct {
     tire_real_t factor; /* physical = raw * factor + offset */
     tire_real_t offset;
     /* the same scaling in integers, for the integer node (tire_can_raw_q):
-     * physical = (raw + offset_raw) * factor_num / factor_den */
-    uint32_t factor_num;
+     * physical = (raw + offset_raw) * 2^factor_log2 / factor_den (every
+     * factor here is a power of two over a whole number: no 64-bit division) */
+    uint8_t factor_log2;
     uint32_t factor_den;
     int32_t offset_raw;
 } tire_can_signal_t;
@@ -190,7 +191,7 @@ uint32_t tire_can_raw(const tire_can_signal_t *sig, tire_real_t value, bool avai
 /* The same for a value in Q format frac_bits (0 .. 30), in integers only:
  * the same raw values as tire_can_raw gives for the value it stands for
  * (exactly for the halfway cases too). sig and saturated must not be NULL.
- * O(1), one 64-bit division; stack 32 B. */
+ * O(1): a 32 x 32 -> 64-bit product and shifts; stack 32 B. */
 uint32_t tire_can_raw_q(const tire_can_signal_t *sig, int32_t value, uint32_t frac_bits, bool available, bool *saturated);
 
 /* The physical value of a valid raw value: raw * factor + offset. sig must
@@ -199,8 +200,8 @@ tire_real_t tire_can_physical(const tire_can_signal_t *sig, uint32_t raw);
 
 /* The same in Q format frac_bits (0 .. 30), in integers only, rounded to
  * nearest (half up) and saturated to int32 (*saturated set, never
- * cleared). sig and saturated must not be NULL. O(1), one 64-bit division;
- * stack 32 B. */
+ * cleared). sig and saturated must not be NULL. O(1): one 32-bit division
+ * and at most 32 steps of a long division; stack 32 B. */
 int32_t tire_can_physical_q(const tire_can_signal_t *sig, uint32_t raw, uint32_t frac_bits, bool *saturated);
 
 /* Counter advance accepted (one lost frame tolerated). */

@@ -5,7 +5,6 @@
 #include "tire_node.h"
 #include "internal/tire_node_internal.h"
 
-#include "internal/tire_math.h"
 
 #define NODE_MAGIC 0x4E4F4445UL   /* "NODE": set by tire_node_init */
 #define NO_AGE 0xFFFFFFFFUL
@@ -13,22 +12,14 @@
 void tire_node_config_default(tire_node_config_t *config)
 {
     if (config != NULL) {
-        tire_config_t model;
-        tire_config_default(&model);
         config->wheels = (uint8_t)TIRE_CAN_WHEELS;
         config->tick_ms = 1U;
         config->output_ms = 10U;
         config->input_ms = 10U;
-        config->wheel = model.wheel;
         config->soil = TIRE_SOIL_LETE;
         config->link = 0U;
         config->link_count = 1U;
-        for (uint32_t k = 0U; k < TIRE_NODE_LINKS_MAX; k++) {
-            config->links[k] = tire_link_linear(&tire_link_table1);
-        }
-        config->initial_pressure_kpa = TIRE_R(110.0); /* mid-range of the paper's 60-240 kPa tests */
-        config->contact = model.contact;
-        config->carcass_pressure_kpa = model.carcass_pressure_kpa;
+        tire_node_model_defaults(config);
         tire_can_ids_default(&config->ids);
         tire_j1939_name_default(&config->name);
         config->vehicle_sa_count = 0U;
@@ -40,10 +31,6 @@ void tire_node_config_default(tire_node_config_t *config)
 
 static bool config_is_valid(const tire_node_config_t *c)
 {
-    bool links = true; /* every link a TireCommand may select, as tire_set_link checks it */
-    for (uint32_t k = 0U; (k < c->link_count) && (k < TIRE_NODE_LINKS_MAX); k++) {
-        links = links && (c->links[k].eval != NULL);
-    }
     const bool counts = (c->wheels >= 1U) && (c->wheels <= TIRE_CAN_WHEELS) && (c->link_count >= 1U) &&
                         (c->link_count <= TIRE_NODE_LINKS_MAX) && (c->link < c->link_count) &&
                         (c->vehicle_sa_count <= TIRE_NODE_VEHICLE_SAS_MAX) && ((uint32_t)c->soil < (uint32_t)TIRE_SOIL_COUNT);
@@ -52,7 +39,7 @@ static bool config_is_valid(const tire_node_config_t *c)
                        (c->input_ms >= 1U) && (c->input_ms <= 1000U);
     const bool ids = (c->ids.priority <= 7U) && (c->ids.base_id <= TIRE_CAN_BASE_ID_MAX) &&
                      (!c->ids.j1939 || ((c->ids.source_address < TIRE_J1939_ADDRESS_NULL) && (tire_j1939_name_check(&c->name) == TIRE_OK)));
-    return links && counts && times && ids;
+    return counts && times && ids && tire_node_model_config_ok(c);
 }
 
 int8_t tire_node_init(tire_node_t *node, const tire_node_config_t *config)
@@ -67,31 +54,10 @@ int8_t tire_node_init(tire_node_t *node, const tire_node_config_t *config)
         }
     }
     if (rc == TIRE_OK) {
-        /* outputs before a wheel's first step */
-        static const tire_output_t no_output = {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0),
-                                                TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), 0U};
-        tire_config_t model;
-        tire_config_default(&model); /* then the node's own choices */
-        model.wheel = config->wheel;
-        model.soil = *tire_soil_preset(config->soil);
-        model.link = config->links[config->link];
-        model.tick_s = TIRE_R(0.001) * (tire_real_t)config->tick_ms;
-        model.refresh_s = TIRE_REFRESH_NODE_S;
-        model.stagger_count = config->wheels; /* one wheel's Jacobian refresh per tick at most */
-        model.contact = config->contact;     /* tire_init checks it and the carcass pressure */
-        model.carcass_pressure_kpa = config->carcass_pressure_kpa;
         node->config = *config;
         for (uint32_t w = 0U; (w < TIRE_CAN_WHEELS) && (rc == TIRE_OK); w++) {
             tire_node_wheel_t *wh = &node->wheel[w];
-            model.stagger_index = (uint8_t)(w % config->wheels);
-            rc = tire_init(&wh->model, &model);
-            wh->input.ground_speed_mps = TIRE_R(0.0);
-            wh->input.wheel_speed_radps = TIRE_R(0.0);
-            wh->input.load_n = TIRE_R(0.0);
-            wh->input.pressure_kpa = config->initial_pressure_kpa;
-            wh->input.drive_torque_nm = TIRE_R(0.0);
-            wh->input.drive_torque_valid = false;
-            wh->output = no_output;
+            rc = tire_node_model_init(wh, config, w);
             for (uint32_t k = 0U; k < 2U; k++) {
                 wh->rx[k].synced = false;
                 wh->rx[k].counter = 0U;
@@ -184,50 +150,41 @@ static void follow_claim(tire_node_t *node)
     }
 }
 
-static void apply_wheel_state(tire_node_wheel_t *wh, const tire_real_t *v, const tire_sig_state_t *st, uint32_t tick)
+static void apply_wheel_state(tire_node_wheel_t *wh, const uint32_t *raw, const tire_sig_state_t *st, uint32_t tick)
 {
-    /* error / not available: NaN, which the core flags and replaces by the last valid value */
-    const tire_real_t nan = tire_nan();
-    wh->input.wheel_speed_radps = (st[0] == TIRE_SIG_VALID) ? v[0] : nan;
-    wh->input.ground_speed_mps = (st[1] == TIRE_SIG_VALID) ? v[1] : nan;
-    wh->input.load_n = (st[2] == TIRE_SIG_VALID) ? v[2] : nan;
+    tire_node_model_wheel_state(wh, raw, st);
     wh->state_bad = (st[0] != TIRE_SIG_VALID) || (st[1] != TIRE_SIG_VALID) || (st[2] != TIRE_SIG_VALID);
     wh->state_tick = tick;
     wh->have_state = true;
 }
 
-static void apply_wheel_aux(tire_node_wheel_t *wh, const tire_real_t *v, const tire_sig_state_t *st)
-{
-    wh->input.drive_torque_valid = (st[0] == TIRE_SIG_VALID);
-    wh->input.drive_torque_nm = v[0];
-    if (st[1] == TIRE_SIG_VALID) {
-        wh->input.pressure_kpa = v[1]; /* else the last pressure holds */
-    }
-}
-
-/* SoilId 0-4 and LinkModel 0 .. link_count-1 switch every wheel; anything
- * else (255 "no change" among it) leaves them. */
-static void apply_command(tire_node_t *node, const tire_real_t *v, const tire_sig_state_t *st)
+/* SoilId 0-4, LinkModel 0 .. link_count-1 and a ContactMode the model
+ * takes switch every wheel; anything else (255 "no change" among it) leaves
+ * them. The command's signals are whole numbers: raw = value. */
+static void apply_command(tire_node_t *node, const uint32_t *raw, const tire_sig_state_t *st)
 {
     tire_node_config_t *c = &node->config;
-    if ((st[0] == TIRE_SIG_VALID) && (v[0] < (tire_real_t)TIRE_SOIL_COUNT)) {
-        c->soil = (tire_soil_id_t)(uint32_t)v[0];
+    if ((st[0] == TIRE_SIG_VALID) && (raw[0] < (uint32_t)TIRE_SOIL_COUNT)) {
+        c->soil = (tire_soil_id_t)raw[0];
         value_changed(node, TIRE_NODE_SOIL_ID);
         for (uint32_t w = 0U; w < TIRE_CAN_WHEELS; w++) {
-            (void)tire_set_soil(&node->wheel[w].model, tire_soil_preset(c->soil)); /* a preset is always valid */
+            tire_node_model_set_soil(&node->wheel[w], c->soil);
         }
     }
-    if ((st[1] == TIRE_SIG_VALID) && (v[1] < (tire_real_t)c->link_count)) {
-        c->link = (uint8_t)(uint32_t)v[1];
+    if ((st[1] == TIRE_SIG_VALID) && (raw[1] < (uint32_t)c->link_count)) {
+        c->link = (uint8_t)raw[1];
         value_changed(node, TIRE_NODE_LINK_MODEL);
         for (uint32_t w = 0U; w < TIRE_CAN_WHEELS; w++) {
-            (void)tire_set_link(&node->wheel[w].model, c->links[c->link]); /* every link checked by tire_node_init */
+            tire_node_model_set_link(&node->wheel[w], c->links[c->link]);
         }
     }
-    if ((st[2] == TIRE_SIG_VALID) && (v[2] <= (tire_real_t)TIRE_CONTACT_FLEXIBLE)) {
-        c->contact = (uint8_t)(uint32_t)v[2];
+    if ((st[2] == TIRE_SIG_VALID) && (raw[2] <= (uint32_t)TIRE_CONTACT_FLEXIBLE)) {
+        bool taken = true;
         for (uint32_t w = 0U; w < TIRE_CAN_WHEELS; w++) {
-            (void)tire_set_contact(&node->wheel[w].model, c->contact); /* a tire_contact_mode_t: cannot fail */
+            taken = tire_node_model_set_contact(&node->wheel[w], (uint8_t)raw[2]) && taken;
+        }
+        if (taken) {
+            c->contact = (uint8_t)raw[2];
         }
     }
 }
@@ -258,21 +215,21 @@ static int8_t receive_data(tire_node_t *node, const tire_can_frame_t *frame, uin
     } else {
         tire_node_wheel_t *wh = &node->wheel[w];
         tire_e2e_rx_t *e2e = (msg == TIRE_MSG_COMMAND) ? &node->rx_command : &wh->rx[(msg == TIRE_MSG_WHEEL_AUX) ? 1U : 0U];
-        tire_real_t v[TIRE_CAN_SIGNALS_MAX];
+        uint32_t raw[TIRE_CAN_SIGNALS_MAX];
         tire_sig_state_t st[TIRE_CAN_SIGNALS_MAX];
-        result = tire_can_unpack(&node->config.ids, msg, w, frame->data, frame->dlc, e2e, v, st);
+        result = tire_can_unpack_raw(&node->config.ids, msg, w, frame->data, frame->dlc, e2e, raw, st);
         if (result != TIRE_OK) {
             count_rejected(node, result);
         } else {
             tire_node_count(node, TIRE_NODE_RX_ACCEPTED);
             if (msg == TIRE_MSG_COMMAND) {
-                apply_command(node, v, st);
+                apply_command(node, raw, st);
                 result = TIRE_NODE_IN_COMMAND;
             } else {
                 if (msg == TIRE_MSG_WHEEL_STATE) {
-                    apply_wheel_state(wh, v, st, node->ticks);
+                    apply_wheel_state(wh, raw, st, node->ticks);
                 } else {
-                    apply_wheel_aux(wh, v, st);
+                    tire_node_model_wheel_aux(wh, raw, st);
                 }
                 if (wheel != NULL) {
                     *wheel = w;
@@ -300,7 +257,7 @@ int8_t tire_node_receive(tire_node_t *node, const tire_can_frame_t *frame, uint3
 
 /* ----------------------------------------------------------- tick --- */
 
-uint8_t tire_node_can_status(const tire_output_t *o, bool stale, bool bad_inputs, bool saturated)
+uint8_t tire_node_can_status(const tire_node_output_t *o, bool stale, bool bad_inputs, bool saturated)
 {
     const uint32_t implausible = TIRE_STATUS_INPUT_NONFINITE | TIRE_STATUS_INPUT_RANGE;
     const uint32_t fallback = TIRE_STATUS_FALLBACK | TIRE_STATUS_STATE_RESET;
@@ -360,7 +317,7 @@ int8_t tire_node_tick(tire_node_t *node)
             }
             wh->stale = stale;
             if (!stale) {
-                (void)tire_step(&wh->model, &wh->input, &wh->output); /* a negative code leaves zero outputs + status */
+                tire_node_model_step(wh);
             }
             if (output && allowed) {
                 tire_node_queue_outputs(node, w);

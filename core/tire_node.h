@@ -17,6 +17,15 @@
  * static mutable state; the caller owns tire_node_t (about 1.3 kB for 4
  * wheels on a Cortex-M4F, mostly the four models and the transmit slots).
  *
+ * Its number type is a build option, TIRE_NODE_Q (docs/can.md "The integer
+ * node"): 0, the default, steps each wheel with the float tick (tire.h); 1
+ * with the integer tick (tire_q.h), for a controller without FPU. The
+ * integer node scales every signal in integers (tire_can_raw_q) and uses
+ * no floating point at all; its configuration and reports hold the
+ * integer types below, its link names end in _q (tire_abi.h), and it has
+ * the rigid contact only (TireCommand ContactMode is ignored). The frames,
+ * the checks, the counters and the claim are the same code in both.
+ *
  * Time and transmission come from the caller:
  *   - the node's clock is its tick count: call tire_node_tick() once per
  *     tick period (after a late wake-up, once per missed tick). Every time
@@ -53,9 +62,29 @@
 #include "tire.h"
 #include "tire_can.h"
 #include "tire_j1939.h"
+#if TIRE_NODE_Q
+#include "tire_q.h"
+#endif
 
 #ifdef __cplusplus
 extern "C" {
+#endif
+
+/* The types of the wheel model, by the node's number type (above). */
+#if TIRE_NODE_Q
+typedef tire_wheel_q_t tire_node_geometry_t;
+typedef tire_q_link_t tire_node_link_t;
+typedef tire_q_model_t tire_node_model_t;
+typedef tire_q_input_t tire_node_input_t;
+typedef tire_q_output_t tire_node_output_t;
+typedef int32_t tire_node_kpa_t; /* a pressure in kPa, Q8 */
+#else
+typedef tire_wheel_t tire_node_geometry_t;
+typedef tire_link_t tire_node_link_t;
+typedef tire_model_t tire_node_model_t;
+typedef tire_input_t tire_node_input_t;
+typedef tire_output_t tire_node_output_t;
+typedef tire_real_t tire_node_kpa_t; /* a pressure in kPa */
 #endif
 
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
@@ -74,14 +103,14 @@ typedef struct {
     uint8_t tick_ms;       /* 1 .. 10 */
     uint16_t output_ms;    /* output cycle, a multiple of tick_ms up to 1000 */
     uint16_t input_ms;     /* expected input cycle, 1 .. 1000: stale after TIRE_NODE_STALE_CYCLES */
-    tire_wheel_t wheel;    /* geometry of every wheel */
+    tire_node_geometry_t wheel; /* geometry of every wheel */
     tire_soil_id_t soil;   /* soil set at start (TireCommand SoilId changes it) */
     uint8_t link;          /* link at start, index into links */
     uint8_t link_count;    /* 1 .. TIRE_NODE_LINKS_MAX */
-    tire_link_t links[TIRE_NODE_LINKS_MAX]; /* link k is TireCommand LinkModel k */
-    tire_real_t initial_pressure_kpa;       /* until the first TireWheelAux */
-    uint8_t contact;                        /* tire_contact_mode_t at start (TireCommand ContactMode changes it) */
-    tire_real_t carcass_pressure_kpa;       /* of the flexible contact (tire_config_t) */
+    tire_node_link_t links[TIRE_NODE_LINKS_MAX]; /* link k is TireCommand LinkModel k */
+    tire_node_kpa_t initial_pressure_kpa;  /* until the first TireWheelAux */
+    uint8_t contact;                       /* tire_contact_mode_t at start (TireCommand ContactMode changes it); the integer node: rigid */
+    tire_node_kpa_t carcass_pressure_kpa;  /* of the flexible contact (tire_config_t); not read by the integer node */
     tire_can_ids_t ids;    /* scheme; J1939: source_address is the preferred address */
     tire_j1939_name_t name;
     uint8_t vehicle_sa_count;                   /* 0: inputs from any source address */
@@ -111,8 +140,8 @@ typedef tire_node_tx_t (*tire_node_send_fn)(void *context, const tire_can_frame_
 
 /* One wheel as the node sees it (for logs). */
 typedef struct {
-    tire_input_t input;       /* what the next step will use */
-    tire_output_t output;     /* of the last step */
+    tire_node_input_t input;   /* what the next step will use */
+    tire_node_output_t output; /* of the last step */
     bool stale;               /* at the last tick */
     uint8_t can_status;       /* TIRE_CAN_STATUS_* of the last output cycle */
     uint32_t input_age_ticks; /* ticks since the last valid TireWheelState; UINT32_MAX before the first */
@@ -120,9 +149,9 @@ typedef struct {
 
 /* Private fields: read them through the functions below. */
 typedef struct {
-    tire_model_t model;
-    tire_input_t input;
-    tire_output_t output;
+    tire_node_model_t model;
+    tire_node_input_t input;
+    tire_node_output_t output;
     tire_e2e_rx_t rx[2];   /* TireWheelState, TireWheelAux */
     uint32_t state_tick;   /* tick of the last valid TireWheelState */
     bool have_state;
@@ -211,7 +240,7 @@ void tire_node_transmit(tire_node_t *node, tire_node_send_fn send, void *context
  * FALLBACK / STATE_RESET; slip limit for LOCKED_WHEEL, STANDSTILL,
  * SLIP_SATURATED, LIFTOFF, SINKAGE_LIMIT. A pure mapping: o must not be
  * NULL. O(1), at most 22 instructions; stack 0 B. */
-uint8_t tire_node_can_status(const tire_output_t *o, bool stale, bool bad_inputs, bool saturated);
+uint8_t tire_node_can_status(const tire_node_output_t *o, bool stale, bool bad_inputs, bool saturated);
 
 /* The port noticed late ticks (counted in DeadlineMisses, saturating).
  * Cannot fail: does nothing for NULL or a node tire_node_init did not

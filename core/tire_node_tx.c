@@ -34,40 +34,25 @@ static tire_can_frame_t *slot_claim(tire_node_t *node, uint32_t slot, tire_msg_t
     return slot_claim_id(node, slot, (uint32_t)tire_can_id(&node->config.ids, msg, wheel));
 }
 
-static void set_flags(tire_real_t *values, uint8_t status)
-{
-    for (uint32_t k = 0U; k < TIRE_CAN_STATUS_FLAGS; k++) {
-        values[TIRE_CAN_STATUS_FIRST_SIGNAL + k] = ((((uint32_t)status >> k) & 1U) != 0U) ? TIRE_R(1.0) : TIRE_R(0.0);
-    }
-}
-
-/* TireForces and TireResistance of wheel w, "not available" while stale;
- * the saturation flag covers both frames. */
+/* TireForces and TireResistance of wheel w, "not available" while stale
+ * (the flags always are); the saturation flag covers both frames. */
 void tire_node_queue_outputs(tire_node_t *node, uint32_t w)
 {
-    /* while stale the values are "not available"; the flags always are */
-    static const bool fresh_signals[TIRE_CAN_SIGNALS_MAX] = {true, true, true, true, true, true, true, true, true, true};
-    static const bool stale_signals[TIRE_CAN_SIGNALS_MAX] = {false, false, false, true, true, true, true, true, true, true};
     tire_node_wheel_t *wh = &node->wheel[w];
-    const tire_output_t *o = &wh->output;
-    const bool *avail = wh->stale ? stale_signals : fresh_signals;
-    const tire_real_t forces[3] = {o->drawbar_pull_n, o->vertical_force_n, o->wheel_torque_nm};
-    tire_real_t res[TIRE_CAN_SIGNALS_MAX] = {o->rolling_resistance_torque_nm, o->sinkage_m, o->slip, TIRE_R(0.0),
-                                            TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0)};
+    uint32_t forces[3];
+    uint32_t res[TIRE_CAN_SIGNALS_MAX];
     bool sat_forces = false;
     bool sat_res = false;
-    tire_can_frame_t *f = slot_claim(node, 2U * w, TIRE_MSG_FORCES, w);
-    (void)tire_can_pack(&node->config.ids, TIRE_MSG_FORCES, w, wh->tx_counter[0], 0xFU, forces, avail, f->data, &sat_forces);
-    wh->tx_counter[0] = (uint8_t)((wh->tx_counter[0] + 1U) & 0x0FU);
-    uint8_t status = tire_node_can_status(o, wh->stale, wh->state_bad, sat_forces);
-    set_flags(res, status);
-    f = slot_claim(node, (2U * w) + 1U, TIRE_MSG_RESISTANCE, w);
-    (void)tire_can_pack(&node->config.ids, TIRE_MSG_RESISTANCE, w, wh->tx_counter[1], 0xFU, res, avail, f->data, &sat_res);
-    if (sat_res && !sat_forces) { /* a value of this frame saturated: its flag too, packed again */
-        status = (uint8_t)((uint32_t)status | TIRE_CAN_STATUS_SATURATED);
-        set_flags(res, status);
-        (void)tire_can_pack(&node->config.ids, TIRE_MSG_RESISTANCE, w, wh->tx_counter[1], 0xFU, res, avail, f->data, NULL);
+    tire_node_model_outputs(wh, !wh->stale, forces, res, &sat_forces, &sat_res);
+    const uint8_t status = tire_node_can_status(&wh->output, wh->stale, wh->state_bad, sat_forces || sat_res);
+    for (uint32_t k = 0U; k < TIRE_CAN_STATUS_FLAGS; k++) {
+        res[TIRE_CAN_STATUS_FIRST_SIGNAL + k] = ((uint32_t)status >> k) & 1U;
     }
+    tire_can_frame_t *f = slot_claim(node, 2U * w, TIRE_MSG_FORCES, w);
+    (void)tire_can_pack_raw(&node->config.ids, TIRE_MSG_FORCES, w, wh->tx_counter[0], 0xFU, forces, f->data);
+    wh->tx_counter[0] = (uint8_t)((wh->tx_counter[0] + 1U) & 0x0FU);
+    f = slot_claim(node, (2U * w) + 1U, TIRE_MSG_RESISTANCE, w);
+    (void)tire_can_pack_raw(&node->config.ids, TIRE_MSG_RESISTANCE, w, wh->tx_counter[1], 0xFU, res, f->data);
     wh->tx_counter[1] = (uint8_t)((wh->tx_counter[1] + 1U) & 0x0FU);
     wh->can_status = status;
 }
@@ -132,13 +117,13 @@ static void page_values(const tire_node_t *node, uint32_t page, uint32_t ticks_a
 static void pack_page(const tire_node_t *node, uint32_t page, uint8_t counter, const uint32_t values[3],
                       uint8_t available, uint8_t data[TIRE_CAN_DLC])
 {
-    tire_real_t v[3];
-    bool avail[3];
+    const tire_can_signal_t *sig = tire_can_messages[TIRE_MSG_NODE_STATUS].signals;
+    uint32_t raw[3];
+    bool saturated = false; /* values are saturated to 16 bits before (saturate16) */
     for (uint32_t k = 0U; k < 3U; k++) {
-        v[k] = (tire_real_t)values[k];
-        avail[k] = (((uint32_t)available >> k) & 1U) != 0U;
+        raw[k] = tire_can_raw_q(&sig[k], (int32_t)values[k], 0U, (((uint32_t)available >> k) & 1U) != 0U, &saturated);
     }
-    (void)tire_can_pack(&node->config.ids, TIRE_MSG_NODE_STATUS, 0U, counter, (uint8_t)page, v, avail, data, NULL);
+    (void)tire_can_pack_raw(&node->config.ids, TIRE_MSG_NODE_STATUS, 0U, counter, (uint8_t)page, raw, data);
 }
 
 void tire_node_pack_status_ahead(tire_node_t *node, uint32_t page, uint32_t ticks_ahead)

@@ -5,8 +5,8 @@
 
 #include <stdio.h>
 
-/* TESTS_FIXED_ONLY=1: the fixed-point suites alone (the Cortex-M0 image and
- * its host twin, tests/target/run_m0.sh). The LSSVM suite is left out there:
+/* TESTS_FIXED_ONLY=1: the fixed-point suites alone and the integer node
+ * (the Cortex-M0 image and its host twin, tests/target/run_m0.sh). The LSSVM suite is left out there:
  * its float ring-model case takes some 6 minutes in soft double on the
  * emulated M0; the map's fixed-point bits are pinned in suite_fixed. */
 #ifndef TESTS_FIXED_ONLY
@@ -29,5 +29,8 @@ int main(void)
     suite_fixed();
     suite_terrain_q();
     suite_model_q();
+#if TESTS_FIXED_ONLY
+    suite_node_q(); /* these builds have the integer node (TIRE_NODE_Q=1) */
+#endif
     return th_finish();
 }

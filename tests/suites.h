@@ -13,5 +13,6 @@ void suite_fixed(void);
 void suite_terrain_q(void);
 void suite_model_q(void);
 void suite_node(void);
+void suite_node_q(void);
 
 #endif

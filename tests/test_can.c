@@ -194,8 +194,8 @@ static void test_round_trip(void)
 
 /* The integer scaling of every signal: the same scale as the float one,
  * and tire_can_raw_q / tire_can_physical_q exact against the rational
- * scaling in double (exact here: |q den| < 2^53, num 2^f a power of two
- * times 1 or 4), in Q formats 0 to 30, from below the range to above it;
+ * scaling in double (exact here: |q den| < 2^53 over a power of two), in
+ * Q formats 0 to 30, from below the range to above it;
  * tire_can_raw agrees wherever its float rounding cannot tip. */
 static void test_integer_scaling(void)
 {
@@ -205,7 +205,7 @@ static void test_integer_scaling(void)
         const tire_can_message_t *msg = &tire_can_messages[m];
         for (unsigned s = 0; s < msg->signal_count; s++) {
             const tire_can_signal_t *sig = &msg->signals[s];
-            const double scale = (double)sig->factor_num / (double)sig->factor_den;
+            const double scale = ldexp(1.0, sig->factor_log2) / (double)sig->factor_den;
             TH_REL(scale, (double)sig->factor, 1e-6);
             TH_NEAR((double)sig->offset_raw * scale, (double)sig->offset, 1e-6 * fabs((double)sig->offset));
             const double max_raw = (sig->bits == 16U) ? 64255.0 : ((sig->bits == 8U) ? 250.0 : 1.0);
@@ -219,7 +219,7 @@ static void test_integer_scaling(void)
                         continue; /* not representable in this format */
                     }
                     const int32_t q = (int32_t)qd;
-                    const double x = (((double)q * (double)sig->factor_den) / ((double)sig->factor_num * one)) -
+                    const double x = (((double)q * (double)sig->factor_den) / (ldexp(1.0, sig->factor_log2) * one)) -
                                      (double)sig->offset_raw;
                     const double r = floor(x + 0.5);
                     double expect = r;

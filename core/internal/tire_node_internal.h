@@ -26,4 +26,38 @@ void tire_node_queue_status(tire_node_t *node);
  * its changed mark. */
 void tire_node_pack_status_ahead(tire_node_t *node, uint32_t page, uint32_t ticks_ahead);
 
+/* The wheel model (tire_node_model.c): all the node does that depends on
+ * its number type (TIRE_NODE_Q), between raw signal values and the tick. */
+
+/* The model fields of the default configuration: the Table 1 wheel and
+ * link, 110 kPa, the rigid contact. */
+void tire_node_model_defaults(tire_node_config_t *config);
+/* Whether the model fields are valid: every link has an eval (the contact
+ * and carcass pressure are tire_init's to check; the integer node accepts
+ * the rigid contact only). */
+bool tire_node_model_config_ok(const tire_node_config_t *config);
+/* Resets wheel index w: its model (tire_init / tire_q_init with the node's
+ * tick, TIRE_REFRESH_NODE_S and one stagger slot per wheel), inputs and
+ * outputs. TIRE_OK or the core's negative code. */
+int8_t tire_node_model_init(tire_node_wheel_t *wh, const tire_node_config_t *config, uint32_t w);
+/* A TireWheelState's or TireWheelAux's raw values into the inputs; a signal
+ * not valid is held (the float node hands NaN to the core, which holds it). */
+void tire_node_model_wheel_state(tire_node_wheel_t *wh, const uint32_t *raw, const tire_sig_state_t *st);
+void tire_node_model_wheel_aux(tire_node_wheel_t *wh, const uint32_t *raw, const tire_sig_state_t *st);
+/* TireCommand on one wheel: a preset soil, a link tire_node_init checked,
+ * a contact mode (tire_contact_mode_t): whether the model took it (the
+ * integer node has the rigid contact only). */
+void tire_node_model_set_soil(tire_node_wheel_t *wh, tire_soil_id_t soil);
+void tire_node_model_set_link(tire_node_wheel_t *wh, tire_node_link_t link);
+bool tire_node_model_set_contact(tire_node_wheel_t *wh, uint8_t contact);
+/* One tick of the wheel: a failed step leaves zero outputs and the reset
+ * status (tire_step, tire_q_step). */
+void tire_node_model_step(tire_node_wheel_t *wh);
+/* The raw values of TireForces (pull, vertical force, torque) and of
+ * TireResistance's values (rolling-resistance torque, sinkage, slip), "not
+ * available" unless available; *saturated set for a value beyond its
+ * signal's range, per frame. */
+void tire_node_model_outputs(const tire_node_wheel_t *wh, bool available, uint32_t forces[3], uint32_t resistance[3],
+                             bool *saturated_forces, bool *saturated_resistance);
+
 #endif /* TIRE_NODE_INTERNAL_H */

@@ -16,7 +16,9 @@
 #define FW_WHEELS 4U /* compile-time: wheels on this controller */
 #endif
 
-/* The TireCommand LinkModel ids of the links the firmware carries. */
+/* The TireCommand LinkModel ids of the links the firmware carries; built
+ * with TIRE_NODE_Q=1 (the integer node, tire_node.h), both LSSVM ids run
+ * the map's integer evaluation. */
 typedef enum { FW_LINK_BASELINE = 0, FW_LINK_LSSVM, FW_LINK_LSSVM_Q } fw_link_t;
 
 typedef struct {

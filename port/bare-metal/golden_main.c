@@ -5,7 +5,8 @@
  * wheel-state frames for 0.6 s, the firmware claims its address, steps and
  * transmits, every frame is printed. 900 ticks: the 250 ms claim wait, the
  * scenario, and 0.3 s of stale outputs after it. Fixed-point link first,
- * then the float link.
+ * then the float link; built as the integer node (TIRE_NODE_Q=1), the
+ * LSSVM link first, then the Table 1 link, both on the integer tick.
  */
 #include <stdio.h>
 
@@ -26,8 +27,13 @@ static unsigned long value(tire_node_value_t v)
 
 int main(void)
 {
+#if TIRE_NODE_Q
+    static const fw_link_t links[2] = {FW_LINK_LSSVM, FW_LINK_BASELINE};
+    static const char *const tags[2] = {"int-lssvm", "int-baseline"};
+#else
     static const fw_link_t links[2] = {FW_LINK_LSSVM_Q, FW_LINK_LSSVM};
     static const char *const tags[2] = {"fixed", "float"};
+#endif
     for (unsigned l = 0; l < 2U; l++) {
         mock_can_reset(tags[l]);
         if (fw_init(&fw, links[l]) != TIRE_OK) {

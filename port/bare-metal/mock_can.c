@@ -33,7 +33,7 @@ uint32_t mock_can_now(void)
     return now;
 }
 
-static void push(tire_msg_t msg, uint32_t wheel, const tire_real_t *v, const bool *avail)
+static void push(tire_msg_t msg, uint32_t wheel, const uint32_t *raw)
 {
     tire_can_ids_t ids;
     tire_can_ids_default(&ids);
@@ -43,7 +43,7 @@ static void push(tire_msg_t msg, uint32_t wheel, const tire_real_t *v, const boo
         f->id = (uint32_t)tire_can_id(&ids, msg, wheel);
         f->extended = true;
         f->dlc = TIRE_CAN_DLC;
-        tire_can_pack(&ids, msg, wheel, counters[wheel][msg == TIRE_MSG_WHEEL_AUX]++, 0xFU, v, avail, f->data, NULL);
+        (void)tire_can_pack_raw(&ids, msg, wheel, counters[wheel][msg == TIRE_MSG_WHEEL_AUX]++, 0xFU, raw, f->data);
 #ifdef MOCK_CAN_LOG_RX
         /* the vehicle's frames as a candump -L log, for tirenode --replay */
         printf("rx %s (%lu.%03lu000) vcan0 %08lX#", tx_tag, (unsigned long)(now / 1000U), (unsigned long)(now % 1000U),
@@ -61,11 +61,10 @@ void mock_can_tick(void)
     now++;
     while (next_row < GOLDEN_ROWS && golden_rows[next_row].tick <= now) {
         const golden_row_t *r = &golden_rows[next_row++];
-        const tire_real_t state[3] = {(tire_real_t)r->omega, (tire_real_t)r->v, (tire_real_t)r->load};
-        const tire_real_t aux[2] = {TIRE_R(0.0), (tire_real_t)r->pressure};
-        const bool aux_avail[2] = {false, true};
-        push(TIRE_MSG_WHEEL_STATE, r->wheel, state, NULL);
-        push(TIRE_MSG_WHEEL_AUX, r->wheel, aux, aux_avail);
+        const uint32_t state[3] = {r->omega, r->v, r->load};
+        const uint32_t aux[2] = {0xFF00U, r->pressure}; /* no drive torque: "not available" */
+        push(TIRE_MSG_WHEEL_STATE, r->wheel, state);
+        push(TIRE_MSG_WHEEL_AUX, r->wheel, aux);
     }
 }
 

@@ -1,6 +1,6 @@
 /* SPDX-License-Identifier: MIT */
 /* mock_can.h - a scripted CAN peer for the emulated target and the host:
- * plays golden_scenario.h into the receive queue at its ticks (packed by the
+ * plays golden_scenario.h into the receive queue at its ticks (raw values packed by the
  * codec as a vehicle would, from source address 0x27) and prints every
  * transmitted frame; built with MOCK_CAN_LOG_RX it prints the frames it
  * plays as well ("rx TAG" and a candump -L line). */

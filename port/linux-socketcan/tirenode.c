@@ -113,6 +113,13 @@ static void die(const char *fmt, const char *arg, int code)
     exit(code);
 }
 
+#if TIRE_NODE_Q
+#define HELP_BUILD "This build is the integer node (make tirenode-q): the integer tick (lssvm and lssvm-q\n" \
+                   "both evaluate the map in integers) and the rigid contact only.\n"
+#else
+#define HELP_BUILD ""
+#endif
+
 static const char help[] =
     "usage: tirenode [options]\n"
     "  --iface NAME        CAN interface (default vcan0)\n"
@@ -135,7 +142,7 @@ static const char help[] =
     "                      (until the last frame, or for --duration-s)\n"
     "  --replay-t0 S       the log time of tick 0, s (default: one tick before the first frame)\n"
     "  -h, --help          this text; --version: the program's version and the trained map's provenance\n"
-    "Messages, signals, address claim and log columns: docs/can.md and gen/tire.dbc.\n"
+    "Messages, signals, address claim and log columns: docs/can.md and gen/tire.dbc.\n" HELP_BUILD
     "Exit status: 0 stopped by a signal, --duration-s or the replay's end; 1 no interface, an\n"
     "unwritable log, a bad --replay log or --rt refused; 2 a usage error.\n";
 
@@ -247,12 +254,22 @@ static void node_config(const node_options_t *o, tire_node_config_t *c)
     c->output_ms = (uint16_t)o->out_ms;
     c->input_ms = (uint16_t)o->input_ms;
     c->soil = o->soil;
+#if TIRE_NODE_Q
+    /* the integer node: both LSSVM ids evaluate the map in integers, and
+     * the integer tick has the rigid contact only */
+    if (o->contact != (uint8_t)TIRE_CONTACT_RIGID) {
+        die("--contact %s: this build is the integer node, which has the rigid contact only", "flexible", EXIT_USAGE);
+    }
+    c->links[1] = tire_q_link_lssvm(&tire_lssvm_default);
+    c->links[2] = c->links[1];
+#else
     c->links[1] = tire_link_lssvm(&tire_lssvm_default);
     c->links[2] = tire_link_lssvm_q(&tire_lssvm_default);
-    c->link_count = 3U;
-    c->link = (uint8_t)o->model;
     c->contact = o->contact;
     c->carcass_pressure_kpa = (tire_real_t)o->carcass_kpa;
+#endif
+    c->link_count = 3U;
+    c->link = (uint8_t)o->model;
     c->ids = o->can.ids;
     c->name = o->can.name;
     c->vehicle_sa_count = (uint8_t)o->can.vehicle_sa_count;
@@ -353,6 +370,52 @@ static const char log_header[] =
     "drive_torque_Nm,drawbar_pull_N,vertical_force_N,torque_Nm,motion_resistance_N,rolling_resistance_torque_Nm,"
     "sinkage_mm,slip,status,can_status\n";
 
+/* A wheel report's inputs (v, omega, W, p; the torque, NaN when not valid)
+ * and outputs (pull, F_z, torque, R_c, R R_c, sinkage mm, slip) as doubles. */
+typedef struct {
+    double in[5];
+    double out[7];
+    uint32_t status;
+} report_values_t;
+
+static report_values_t report_values(const tire_node_wheel_report_t *r)
+{
+    report_values_t x;
+#if TIRE_NODE_Q
+    const tire_q_input_t *in = &r->input;
+    const tire_q_output_t *y = &r->output;
+    x.in[0] = ldexp(in->ground_speed_q23, -23);
+    x.in[1] = ldexp(in->wheel_speed_q23, -23);
+    x.in[2] = ldexp(in->load_q15, -15);
+    x.in[3] = ldexp(in->pressure_q8, -8);
+    x.in[4] = in->drive_torque_valid ? ldexp(in->drive_torque_q15, -15) : (double)NAN;
+    x.out[0] = ldexp(y->drawbar_pull_q15, -15);
+    x.out[1] = ldexp(y->vertical_force_q15, -15);
+    x.out[2] = ldexp(y->wheel_torque_q15, -15);
+    x.out[3] = ldexp(y->motion_resistance_q15, -15);
+    x.out[4] = ldexp(y->rolling_resistance_torque_q15, -15);
+    x.out[5] = ldexp(y->sinkage_q27, -27) * 1000.0;
+    x.out[6] = ldexp(y->slip_q30, -30);
+#else
+    const tire_input_t *in = &r->input;
+    const tire_output_t *y = &r->output;
+    x.in[0] = (double)in->ground_speed_mps;
+    x.in[1] = (double)in->wheel_speed_radps;
+    x.in[2] = (double)in->load_n;
+    x.in[3] = (double)in->pressure_kpa;
+    x.in[4] = in->drive_torque_valid ? (double)in->drive_torque_nm : (double)NAN;
+    x.out[0] = (double)y->drawbar_pull_n;
+    x.out[1] = (double)y->vertical_force_n;
+    x.out[2] = (double)y->wheel_torque_nm;
+    x.out[3] = (double)y->motion_resistance_n;
+    x.out[4] = (double)y->rolling_resistance_torque_nm;
+    x.out[5] = (double)y->sinkage_m * 1000.0;
+    x.out[6] = (double)y->slip;
+#endif
+    x.status = r->output.status;
+    return x;
+}
+
 /* "in": the wheel's inputs after an accepted frame, from tick `tick` on;
  * "out": the wheel at an output tick. */
 static void log_row(port_t *p, bool out, uint32_t tick, unsigned w)
@@ -379,32 +442,26 @@ static void log_row(port_t *p, bool out, uint32_t tick, unsigned w)
     } else {
         out_text(o, ",");
     }
-    const tire_input_t *in = &r.input;
-    const double inputs[4] = {(double)in->ground_speed_mps, (double)in->wheel_speed_radps, (double)in->load_n,
-                              (double)in->pressure_kpa};
+    const report_values_t x = report_values(&r);
     static const unsigned in_decimals[4] = {9, 9, 3, 3}; /* speeds as the float the node used, for a simulator to reread */
     for (unsigned k = 0; k < 4; k++) {
         out_text(o, ",");
-        out_number(o, inputs[k], in_decimals[k]);
+        out_number(o, x.in[k], in_decimals[k]);
     }
     out_text(o, ",");
-    if (in->drive_torque_valid) {
-        out_number(o, (double)in->drive_torque_nm, 3);
+    if (!isnan(x.in[4])) {
+        out_number(o, x.in[4], 3);
     }
-    const tire_output_t *y = &r.output;
-    const double v[7] = {(double)y->drawbar_pull_n, (double)y->vertical_force_n, (double)y->wheel_torque_nm,
-                         (double)y->motion_resistance_n, (double)y->rolling_resistance_torque_nm,
-                         (double)y->sinkage_m * 1000.0, (double)y->slip};
     static const unsigned decimals[7] = {3, 3, 3, 3, 3, 4, 5};
     for (unsigned k = 0; k < 7; k++) {
         out_text(o, ",");
         if (out) {
-            out_number(o, v[k], decimals[k]);
+            out_number(o, x.out[k], decimals[k]);
         }
     }
     out_text(o, ",");
     if (out) {
-        out_number(o, y->status, 0);
+        out_number(o, x.status, 0);
         out_text(o, ",");
         out_number(o, r.can_status, 0);
     } else {

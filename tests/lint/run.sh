@@ -20,8 +20,11 @@ out=$(cppcheck --enable=warning,style,performance,portability --std=c99 -q --inl
 test -z "$out"
 st=$?
 result "cppcheck: $(echo -n "$out" | grep -c . ) findings" $st
-tidy=$(clang-tidy --quiet --checks='-*,bugprone-*,cert-*,misc-no-recursion,readability-braces-around-statements,-bugprone-easily-swappable-parameters' \
-       $src -- -std=c99 -Icore -Igen 2>/dev/null | grep -E 'warning:|error:')
+tidy_checks='-*,bugprone-*,cert-*,misc-no-recursion,readability-braces-around-statements,-bugprone-easily-swappable-parameters'
+# the node's files twice: as the float node and as the integer node (TIRE_NODE_Q=1)
+tidy=$({ clang-tidy --quiet --checks="$tidy_checks" $src -- -std=c99 -Icore -Igen
+         clang-tidy --quiet --checks="$tidy_checks" core/tire_node*.c -- -std=c99 -Icore -Igen -DTIRE_NODE_Q=1; } 2>/dev/null |
+       grep -E 'warning:|error:')
 [ -z "$tidy" ] || echo "$tidy" | sed 's/^/  /' | head -20
 test -z "$tidy"
 st=$?

@@ -5,7 +5,9 @@
 #   - the fixed-point suites (tests/main.c with TESTS_FIXED_ONLY) on the M0:
 #     the same summary line as their host twin, and so the same pinned bits;
 #   - the integer-only benchmark image under -icount shift=0;
-#   - no floating-point routine of libgcc in that image (arm-none-eabi-nm),
+#   - the golden scenario through the integer node (golden-m0.elf), frame
+#     for frame the host's;
+#   - no floating-point routine of libgcc in those images (arm-none-eabi-nm),
 #     nor undefined in the integer path's objects built for the M0; the same
 #     pattern must find them in the test image, which uses doubles.
 # Prints one ok/FAIL line per check and "N passed, N failed" last.
@@ -74,11 +76,33 @@ missed=$(grep -vE "$float_re" "$tmp/libgcc-float.txt" | tr '\n' ' ')
 [ -z "$missed" ] || echo "  not matched: $missed"
 [ "$total" -gt 100 ] && [ -z "$missed" ]
 result "the pattern covers all $total routines of libgcc's floating-point members" $?
+# 4. The integer node (TIRE_NODE_Q=1): the golden scenario through the
+# firmware's CAN path on the M0, frame for frame the host's, in an image
+# with no floating-point routine either.
+run "$BUILD/target/golden-m0.elf" >"$tmp/golden-m0.txt" 2>&1
+st=$?
+"$BUILD/target/golden-host-q" | grep -v '^rx ' >"$tmp/golden-host-q.txt"
+for tag in int-lssvm int-baseline; do
+    n=$(grep -c "^$tag [0-9]" "$tmp/golden-host-q.txt")
+    diff <(grep "^$tag" "$tmp/golden-host-q.txt") <(grep "^$tag" "$tmp/golden-m0.txt") >"$tmp/diff.txt"
+    d=$?
+    [ "$st" -eq 0 ] && [ "$d" -eq 0 ] && [ "$n" -gt 400 ]
+    result "golden scenario on the integer node, $tag link: $n transmitted frames identical on the M0 and the host" $?
+    [ "$d" -eq 0 ] || head -5 "$tmp/diff.txt"
+done
+found=$(soft_float "$BUILD/target/golden-m0.elf")
+[ -z "$found" ] || echo "  in golden-m0.elf: $(echo $found)"
+test -z "$found"
+result "golden-m0.elf (the integer node) links no floating-point routine" $?
+
 mkdir -p "$BUILD/target/m0-objects"
 st=0
-for src in core/tire_math_q.c core/tire_terrain_q.c core/tire_soil_q.c core/tire_model_q.c core/tire_link_q.c core/tire_linsolve_q.c; do
+# (the node's objects as the integer node builds them; tire_can.c's float
+# pack and unpack stay out of its image, as the check above shows)
+for src in core/tire_math_q.c core/tire_terrain_q.c core/tire_soil_q.c core/tire_model_q.c core/tire_link_q.c core/tire_linsolve_q.c \
+    core/tire_node.c core/tire_node_tx.c core/tire_node_model.c core/tire_j1939.c; do
     obj="$BUILD/target/m0-objects/$(basename "${src%.c}").o"
-    "$ARM_CC" -mcpu=cortex-m0 -mthumb -mfloat-abi=soft -std=c99 -O2 -ffreestanding -Icore -c "$src" -o "$obj" || st=1
+    "$ARM_CC" -mcpu=cortex-m0 -mthumb -mfloat-abi=soft -std=c99 -O2 -ffreestanding -DTIRE_NODE_Q=1 -Icore -c "$src" -o "$obj" || st=1
     undefined=$("$NM" -u "$obj" | awk '{print $NF}' | tr '\n' ' ')
     echo "  $src for the M0, undefined: ${undefined:-none}"
     found=$("$NM" -u "$obj" | awk '{print $NF}' | grep -E "$float_re")

@@ -1,0 +1,233 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * tire_node_model.c - the node's wheel model (tire_node_internal.h): the
+ * part of the node that depends on its number type. TIRE_NODE_Q selects one
+ * of the two halves below at build time; the rest of the node is the same
+ * code for both (tire_node.h).
+ */
+#include "tire_node.h"
+#include "internal/tire_node_internal.h"
+#if !TIRE_NODE_Q
+#include "internal/tire_math.h" /* tire_nan */
+#endif
+
+/* The signals the node reads and writes. */
+#define SIG_STATE (tire_can_messages[TIRE_MSG_WHEEL_STATE].signals)
+#define SIG_AUX (tire_can_messages[TIRE_MSG_WHEEL_AUX].signals)
+#define SIG_FORCES (tire_can_messages[TIRE_MSG_FORCES].signals)
+#define SIG_RESISTANCE (tire_can_messages[TIRE_MSG_RESISTANCE].signals)
+
+#if TIRE_NODE_Q
+
+/* Q formats of the integer tick's inputs and outputs (tire_q.h). The
+ * signals' ranges fit them: 64 255 N is below 2^16 in Q15, 132 rad/s below
+ * 2^8 in Q23, 1 000 kPa below 2^23 in Q8, so an input never saturates. */
+#define Q_SPEED 23U
+#define Q_FORCE 15U
+#define Q_PRESSURE 8U
+#define Q_SINKAGE 27U
+#define Q_SLIP 30U
+#define INITIAL_PRESSURE_Q8 (110 * 256) /* mid-range of the paper's 60-240 kPa tests */
+
+void tire_node_model_defaults(tire_node_config_t *config)
+{
+    config->wheel = tire_q_wheel_table1;
+    for (uint32_t k = 0U; k < TIRE_NODE_LINKS_MAX; k++) {
+        config->links[k] = tire_q_link_linear(&tire_q_link_table1);
+    }
+    config->initial_pressure_kpa = INITIAL_PRESSURE_Q8;
+    config->contact = (uint8_t)TIRE_CONTACT_RIGID;
+    config->carcass_pressure_kpa = 0; /* not read: no flexible contact in integers */
+}
+
+bool tire_node_model_config_ok(const tire_node_config_t *config)
+{
+    bool ok = config->contact == (uint8_t)TIRE_CONTACT_RIGID;
+    for (uint32_t k = 0U; (k < config->link_count) && (k < TIRE_NODE_LINKS_MAX); k++) {
+        ok = ok && (config->links[k].eval != NULL);
+    }
+    return ok;
+}
+
+int8_t tire_node_model_init(tire_node_wheel_t *wh, const tire_node_config_t *config, uint32_t w)
+{
+    static const tire_q_output_t no_output = {0, 0, 0, 0, 0, 0, 0, 0U};
+    tire_q_config_t model;
+    tire_q_config_default(&model);
+    model.wheel = config->wheel;
+    model.soil = *tire_soil_q_preset(config->soil);
+    model.link = config->links[config->link];
+    model.tick_us = 1000U * (uint32_t)config->tick_ms;
+    model.refresh_us = TIRE_REFRESH_NODE_US;
+    model.stagger_count = config->wheels; /* one wheel's refresh per tick at most */
+    model.stagger_index = (uint8_t)(w % config->wheels);
+    wh->input.ground_speed_q23 = 0;
+    wh->input.wheel_speed_q23 = 0;
+    wh->input.load_q15 = 0;
+    wh->input.pressure_q8 = config->initial_pressure_kpa;
+    wh->input.drive_torque_q15 = 0;
+    wh->input.wheel_speed_valid = true;
+    wh->input.drive_torque_valid = false;
+    wh->output = no_output;
+    return tire_q_init(&wh->model, &model);
+}
+
+void tire_node_model_wheel_state(tire_node_wheel_t *wh, const uint32_t *raw, const tire_sig_state_t *st)
+{
+    bool sat = false; /* cannot saturate (above) */
+    wh->input.wheel_speed_valid = st[0] == TIRE_SIG_VALID; /* else the core holds it and flags it */
+    if (wh->input.wheel_speed_valid) {
+        wh->input.wheel_speed_q23 = tire_can_physical_q(&SIG_STATE[0], raw[0], Q_SPEED, &sat);
+    }
+    if (st[1] == TIRE_SIG_VALID) {
+        wh->input.ground_speed_q23 = tire_can_physical_q(&SIG_STATE[1], raw[1], Q_SPEED, &sat);
+    }
+    if (st[2] == TIRE_SIG_VALID) {
+        wh->input.load_q15 = tire_can_physical_q(&SIG_STATE[2], raw[2], Q_FORCE, &sat);
+    }
+}
+
+void tire_node_model_wheel_aux(tire_node_wheel_t *wh, const uint32_t *raw, const tire_sig_state_t *st)
+{
+    bool sat = false; /* cannot saturate (above) */
+    wh->input.drive_torque_valid = st[0] == TIRE_SIG_VALID;
+    wh->input.drive_torque_q15 = wh->input.drive_torque_valid ? tire_can_physical_q(&SIG_AUX[0], raw[0], Q_FORCE, &sat) : 0;
+    if (st[1] == TIRE_SIG_VALID) {
+        wh->input.pressure_q8 = tire_can_physical_q(&SIG_AUX[1], raw[1], Q_PRESSURE, &sat); /* else the last pressure holds */
+    }
+}
+
+void tire_node_model_set_soil(tire_node_wheel_t *wh, tire_soil_id_t soil)
+{
+    (void)tire_q_set_soil(&wh->model, tire_soil_q_preset(soil)); /* a preset is always valid */
+}
+
+void tire_node_model_set_link(tire_node_wheel_t *wh, tire_node_link_t link)
+{
+    (void)tire_q_set_link(&wh->model, link); /* checked by tire_node_init */
+}
+
+bool tire_node_model_set_contact(tire_node_wheel_t *wh, uint8_t contact)
+{
+    (void)wh; /* the integer tick has the rigid contact only */
+    return contact == (uint8_t)TIRE_CONTACT_RIGID;
+}
+
+void tire_node_model_step(tire_node_wheel_t *wh)
+{
+    (void)tire_q_step(&wh->model, &wh->input, &wh->output); /* a negative code leaves zero outputs + status */
+}
+
+void tire_node_model_outputs(const tire_node_wheel_t *wh, bool available, uint32_t forces[3], uint32_t resistance[3],
+                             bool *saturated_forces, bool *saturated_resistance)
+{
+    const tire_q_output_t *o = &wh->output;
+    forces[0] = tire_can_raw_q(&SIG_FORCES[0], o->drawbar_pull_q15, Q_FORCE, available, saturated_forces);
+    forces[1] = tire_can_raw_q(&SIG_FORCES[1], o->vertical_force_q15, Q_FORCE, available, saturated_forces);
+    forces[2] = tire_can_raw_q(&SIG_FORCES[2], o->wheel_torque_q15, Q_FORCE, available, saturated_forces);
+    resistance[0] = tire_can_raw_q(&SIG_RESISTANCE[0], o->rolling_resistance_torque_q15, Q_FORCE, available,
+                                   saturated_resistance);
+    resistance[1] = tire_can_raw_q(&SIG_RESISTANCE[1], o->sinkage_q27, Q_SINKAGE, available, saturated_resistance);
+    resistance[2] = tire_can_raw_q(&SIG_RESISTANCE[2], o->slip_q30, Q_SLIP, available, saturated_resistance);
+}
+
+#else /* the float node */
+
+void tire_node_model_defaults(tire_node_config_t *config)
+{
+    tire_config_t model;
+    tire_config_default(&model);
+    config->wheel = model.wheel;
+    for (uint32_t k = 0U; k < TIRE_NODE_LINKS_MAX; k++) {
+        config->links[k] = tire_link_linear(&tire_link_table1);
+    }
+    config->initial_pressure_kpa = TIRE_R(110.0); /* mid-range of the paper's 60-240 kPa tests */
+    config->contact = model.contact;
+    config->carcass_pressure_kpa = model.carcass_pressure_kpa;
+}
+
+bool tire_node_model_config_ok(const tire_node_config_t *config)
+{
+    bool ok = true; /* every link a TireCommand may select, as tire_set_link checks it */
+    for (uint32_t k = 0U; (k < config->link_count) && (k < TIRE_NODE_LINKS_MAX); k++) {
+        ok = ok && (config->links[k].eval != NULL);
+    }
+    return ok;
+}
+
+int8_t tire_node_model_init(tire_node_wheel_t *wh, const tire_node_config_t *config, uint32_t w)
+{
+    static const tire_output_t no_output = {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0),
+                                            TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0), 0U};
+    tire_config_t model;
+    tire_config_default(&model); /* then the node's own choices */
+    model.wheel = config->wheel;
+    model.soil = *tire_soil_preset(config->soil);
+    model.link = config->links[config->link];
+    model.tick_s = TIRE_R(0.001) * (tire_real_t)config->tick_ms;
+    model.refresh_s = TIRE_REFRESH_NODE_S;
+    model.stagger_count = config->wheels; /* one wheel's Jacobian refresh per tick at most */
+    model.stagger_index = (uint8_t)(w % config->wheels);
+    model.contact = config->contact;     /* tire_init checks it and the carcass pressure */
+    model.carcass_pressure_kpa = config->carcass_pressure_kpa;
+    wh->input.ground_speed_mps = TIRE_R(0.0);
+    wh->input.wheel_speed_radps = TIRE_R(0.0);
+    wh->input.load_n = TIRE_R(0.0);
+    wh->input.pressure_kpa = config->initial_pressure_kpa;
+    wh->input.drive_torque_nm = TIRE_R(0.0);
+    wh->input.drive_torque_valid = false;
+    wh->output = no_output;
+    return tire_init(&wh->model, &model);
+}
+
+void tire_node_model_wheel_state(tire_node_wheel_t *wh, const uint32_t *raw, const tire_sig_state_t *st)
+{
+    /* error / not available: NaN, which the core flags and replaces by the last valid value */
+    const tire_real_t nan = tire_nan();
+    wh->input.wheel_speed_radps = (st[0] == TIRE_SIG_VALID) ? tire_can_physical(&SIG_STATE[0], raw[0]) : nan;
+    wh->input.ground_speed_mps = (st[1] == TIRE_SIG_VALID) ? tire_can_physical(&SIG_STATE[1], raw[1]) : nan;
+    wh->input.load_n = (st[2] == TIRE_SIG_VALID) ? tire_can_physical(&SIG_STATE[2], raw[2]) : nan;
+}
+
+void tire_node_model_wheel_aux(tire_node_wheel_t *wh, const uint32_t *raw, const tire_sig_state_t *st)
+{
+    wh->input.drive_torque_valid = st[0] == TIRE_SIG_VALID;
+    wh->input.drive_torque_nm = wh->input.drive_torque_valid ? tire_can_physical(&SIG_AUX[0], raw[0]) : TIRE_R(0.0);
+    if (st[1] == TIRE_SIG_VALID) {
+        wh->input.pressure_kpa = tire_can_physical(&SIG_AUX[1], raw[1]); /* else the last pressure holds */
+    }
+}
+
+void tire_node_model_set_soil(tire_node_wheel_t *wh, tire_soil_id_t soil)
+{
+    (void)tire_set_soil(&wh->model, tire_soil_preset(soil)); /* a preset is always valid */
+}
+
+void tire_node_model_set_link(tire_node_wheel_t *wh, tire_node_link_t link)
+{
+    (void)tire_set_link(&wh->model, link); /* checked by tire_node_init */
+}
+
+bool tire_node_model_set_contact(tire_node_wheel_t *wh, uint8_t contact)
+{
+    return tire_set_contact(&wh->model, contact) == TIRE_OK;
+}
+
+void tire_node_model_step(tire_node_wheel_t *wh)
+{
+    (void)tire_step(&wh->model, &wh->input, &wh->output); /* a negative code leaves zero outputs + status */
+}
+
+void tire_node_model_outputs(const tire_node_wheel_t *wh, bool available, uint32_t forces[3], uint32_t resistance[3],
+                             bool *saturated_forces, bool *saturated_resistance)
+{
+    const tire_output_t *o = &wh->output;
+    forces[0] = tire_can_raw(&SIG_FORCES[0], o->drawbar_pull_n, available, saturated_forces);
+    forces[1] = tire_can_raw(&SIG_FORCES[1], o->vertical_force_n, available, saturated_forces);
+    forces[2] = tire_can_raw(&SIG_FORCES[2], o->wheel_torque_nm, available, saturated_forces);
+    resistance[0] = tire_can_raw(&SIG_RESISTANCE[0], o->rolling_resistance_torque_nm, available, saturated_resistance);
+    resistance[1] = tire_can_raw(&SIG_RESISTANCE[1], o->sinkage_m, available, saturated_resistance);
+    resistance[2] = tire_can_raw(&SIG_RESISTANCE[2], o->slip, available, saturated_resistance);
+}
+
+#endif

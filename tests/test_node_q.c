@@ -1,0 +1,187 @@
+/* SPDX-License-Identifier: MIT */
+/* The integer node (core/tire_node.h built with TIRE_NODE_Q=1): what differs
+ * from the float node, which tests/test_node.c covers frame by frame. Its
+ * frames carry the integer tick's outputs to the bit, its inputs reach the
+ * tick scaled in integers, a signal that is not valid is held and flagged,
+ * and it takes the rigid contact only. Built into the fixed-point suites
+ * (TESTS_FIXED_ONLY), so it runs on the host and on the emulated M0. */
+#include "harness.h"
+#include "suites.h"
+#include "tire_node.h"
+
+#if !TIRE_NODE_Q
+#error "tests/test_node_q.c tests the integer node: build it with -DTIRE_NODE_Q=1"
+#endif
+
+#define VEHICLE 0x27U
+#define CLAIM_TICKS 300U /* past the 250 ms claim wait */
+
+static tire_node_t node;
+static tire_can_frame_t sent[TIRE_NODE_TX_SLOTS + 1U];
+static unsigned sent_count;
+
+static tire_node_tx_t capture(void *context, const tire_can_frame_t *frame)
+{
+    (void)context;
+    if (sent_count < (sizeof sent / sizeof sent[0])) {
+        sent[sent_count++] = *frame;
+    }
+    return TIRE_NODE_TX_SENT;
+}
+
+static void run(uint32_t n)
+{
+    for (uint32_t k = 0; k < n; k++) {
+        sent_count = 0;
+        (void)tire_node_tick(&node);
+        tire_node_transmit(&node, capture, NULL);
+    }
+}
+
+static const tire_can_frame_t *sent_with(uint32_t id)
+{
+    for (unsigned k = 0; k < sent_count; k++) {
+        if (sent[k].id == id) {
+            return &sent[k];
+        }
+    }
+    return NULL;
+}
+
+static int8_t give(tire_msg_t msg, uint8_t counter, const uint32_t *raw)
+{
+    tire_can_ids_t ids;
+    tire_can_ids_default(&ids);
+    ids.source_address = VEHICLE;
+    tire_can_frame_t f;
+    f.id = (uint32_t)tire_can_id(&ids, msg, 0U);
+    f.extended = true;
+    f.dlc = TIRE_CAN_DLC;
+    (void)tire_can_pack_raw(&ids, msg, 0U, counter, 0xFU, raw, f.data);
+    return tire_node_receive(&node, &f, NULL);
+}
+
+static uint32_t value_of(tire_node_value_t v)
+{
+    uint32_t x = 0xDEADU;
+    (void)tire_node_value(&node, v, &x);
+    return x;
+}
+
+/* The raw TireWheelState of field_pass.csv at 1 s: 5.8831 rad/s, 2 m/s, 2500 N. */
+static const uint32_t state_raw[3] = {32721U, 34000U, 2500U};
+
+static void test_config(void)
+{
+    tire_node_config_t c;
+    tire_node_config_default(&c);
+    TH_CHECK(c.contact == (uint8_t)TIRE_CONTACT_RIGID && c.initial_pressure_kpa == 110 * 256);
+    TH_CHECK(c.wheel.radius_q27 == tire_q_wheel_table1.radius_q27 && c.links[0].eval != NULL);
+    TH_CHECK(tire_node_init(&node, &c) == TIRE_OK);
+    c.contact = (uint8_t)TIRE_CONTACT_FLEXIBLE; /* not in the integer tick */
+    TH_CHECK(tire_node_init(&node, &c) == TIRE_ERR_CONFIG);
+    tire_node_config_default(&c);
+    c.link_count = 2U;
+    c.links[1].eval = NULL;
+    TH_CHECK(tire_node_init(&node, &c) == TIRE_ERR_CONFIG);
+    tire_node_config_default(&c);
+    c.wheel.radius_q27 = 0; /* tire_q_init's range */
+    TH_CHECK(tire_node_init(&node, &c) == TIRE_ERR_CONFIG);
+}
+
+/* One wheel fed every 10 ms; the same inputs through tire_q.h directly,
+ * scaled by tire_can_physical_q: the node's outputs equal the tick's to the
+ * bit, and its frames are their raw values. */
+static void test_outputs(void)
+{
+    tire_node_config_t c;
+    tire_node_config_default(&c);
+    c.wheels = 1U;
+    c.links[1] = tire_q_link_lssvm(&tire_lssvm_default);
+    c.link_count = 2U;
+    c.link = 1U;
+    TH_CHECK(tire_node_init(&node, &c) == TIRE_OK);
+    tire_q_config_t qc;
+    tire_q_config_default(&qc);
+    qc.link = c.links[1];
+    qc.refresh_us = TIRE_REFRESH_NODE_US;
+    tire_q_model_t m;
+    TH_CHECK(tire_q_init(&m, &qc) == TIRE_OK);
+    const tire_can_signal_t *sig = tire_can_messages[TIRE_MSG_WHEEL_STATE].signals;
+    bool sat = false;
+    tire_q_input_t in = {tire_can_physical_q(&sig[1], state_raw[1], 23U, &sat),
+                         tire_can_physical_q(&sig[0], state_raw[0], 23U, &sat),
+                         tire_can_physical_q(&sig[2], state_raw[2], 15U, &sat), 110 * 256, 0, true, false};
+    TH_CHECK(!sat);
+    run(CLAIM_TICKS);
+    unsigned equal = 0U;
+    unsigned frames = 0U;
+    tire_q_output_t out = {0, 0, 0, 0, 0, 0, 0, 0U};
+    for (uint8_t k = 0U; k < 40U; k++) {
+        TH_CHECK(give(TIRE_MSG_WHEEL_STATE, k, state_raw) == TIRE_NODE_IN_WHEEL);
+        for (unsigned t = 0U; t < 10U; t++) {
+            run(1);
+            (void)tire_q_step(&m, &in, &out);
+            tire_node_wheel_report_t rep;
+            (void)tire_node_wheel_report(&node, 0U, &rep);
+            equal += (rep.output.vertical_force_q15 == out.vertical_force_q15) &&
+                     (rep.output.drawbar_pull_q15 == out.drawbar_pull_q15) && (rep.output.sinkage_q27 == out.sinkage_q27) &&
+                     (rep.output.status == out.status);
+            const tire_can_frame_t *f = sent_with(0x18FF208AUL);
+            if (f != NULL) {
+                const tire_can_signal_t *fs = tire_can_messages[TIRE_MSG_FORCES].signals;
+                bool s2 = false;
+                const uint32_t fz = tire_can_raw_q(&fs[1], out.vertical_force_q15, 15U, true, &s2);
+                frames += (((uint32_t)f->data[4] | ((uint32_t)f->data[5] << 8U)) == fz) && !s2;
+            }
+        }
+    }
+    TH_CHECK(equal == 400U);
+    TH_CHECK(frames == 40U);
+    TH_CHECK(out.vertical_force_q15 > 2500 * 32768 && out.vertical_force_q15 < 2700 * 32768);
+    TH_CHECK(value_of(TIRE_NODE_LINK_MODEL) == 1U);
+}
+
+/* Inputs that are not valid: held, and the outputs say "implausible";
+ * TireCommand's soil and link switch, its flexible contact is refused. */
+static void test_inputs_and_commands(void)
+{
+    tire_node_config_t c;
+    tire_node_config_default(&c);
+    c.wheels = 1U;
+    TH_CHECK(tire_node_init(&node, &c) == TIRE_OK);
+    run(CLAIM_TICKS);
+    TH_CHECK(give(TIRE_MSG_WHEEL_STATE, 0U, state_raw) == TIRE_NODE_IN_WHEEL);
+    tire_node_wheel_report_t rep;
+    TH_CHECK(tire_node_wheel_report(&node, 0U, &rep) == TIRE_OK);
+    const tire_q_input_t before = rep.input;
+    TH_CHECK(before.load_q15 == 2500 * 32768 && before.ground_speed_q23 == 2 * 8388608 && before.wheel_speed_valid);
+    const uint32_t aux_raw[2] = {32100U, 35U}; /* 100 N m, 140 kPa */
+    TH_CHECK(give(TIRE_MSG_WHEEL_AUX, 0U, aux_raw) == TIRE_NODE_IN_WHEEL);
+    TH_CHECK(tire_node_wheel_report(&node, 0U, &rep) == TIRE_OK);
+    TH_CHECK(rep.input.drive_torque_valid && rep.input.drive_torque_q15 == 100 * 32768 && rep.input.pressure_q8 == 140 * 256);
+    const uint32_t bad_raw[3] = {0xFE00U, 0xFF00U, 0xFE00U}; /* error, not available, error */
+    TH_CHECK(give(TIRE_MSG_WHEEL_STATE, 1U, bad_raw) == TIRE_NODE_IN_WHEEL);
+    TH_CHECK(tire_node_wheel_report(&node, 0U, &rep) == TIRE_OK);
+    TH_CHECK(!rep.input.wheel_speed_valid && rep.input.ground_speed_q23 == before.ground_speed_q23 &&
+             rep.input.load_q15 == before.load_q15);
+    run(10);
+    TH_CHECK(tire_node_wheel_report(&node, 0U, &rep) == TIRE_OK);
+    TH_CHECK((rep.can_status & TIRE_CAN_STATUS_IMPLAUSIBLE) != 0U && (rep.can_status & TIRE_CAN_STATUS_STALE) == 0U);
+    TH_CHECK((rep.output.status & TIRE_STATUS_INPUT_NONFINITE) != 0U); /* the wheel speed, held by the tick */
+    const uint32_t cmd[3] = {3U, 0U, 1U};                                /* clayey soil, link 0, flexible contact */
+    TH_CHECK(give(TIRE_MSG_COMMAND, 0U, cmd) == TIRE_NODE_IN_COMMAND);
+    TH_CHECK(value_of(TIRE_NODE_SOIL_ID) == 3U && value_of(TIRE_NODE_LINK_MODEL) == 0U);
+    run(10);
+    TH_CHECK(tire_node_wheel_report(&node, 0U, &rep) == TIRE_OK);
+    TH_CHECK((rep.output.status & TIRE_STATUS_FLATTENED) == 0U && (rep.can_status & TIRE_CAN_STATUS_FLATTENED) == 0U);
+}
+
+void suite_node_q(void)
+{
+    th_run("node_q: defaults; the flexible contact, a link without map and a wheel out of range rejected", test_config);
+    th_run("node_q: 400 ticks of the LSSVM link equal tire_q_step's to the bit, 40 TireForces frames their raw values",
+           test_outputs);
+    th_run("node_q: inputs scaled in integers; invalid signals held and flagged; soil and link commands, no flexible contact",
+           test_inputs_and_commands);
+}
