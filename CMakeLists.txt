@@ -18,6 +18,7 @@ include(GNUInstallDirs)
 set(TIRE_REAL "float" CACHE STRING "Numeric type of the core: float (firmware) or double (host reference)")
 set_property(CACHE TIRE_REAL PROPERTY STRINGS float double)
 option(TIRE_WITH_DEFAULT_MODEL "Link the committed LSSVM model (gen/tire_lssvm_model.c) into the library" ON)
+option(TIRE_NODE_INTEGER "Build the node module (tire_node.h) as the integer node (TIRE_NODE_Q=1, no floating point)" OFF)
 
 if(TIRE_REAL STREQUAL "float")
     set(_tire_double 0)
@@ -29,9 +30,19 @@ else()
     message(FATAL_ERROR "TIRE_REAL must be float or double, not '${TIRE_REAL}'")
 endif()
 
+# The integer node changes tire_node.h's structs and link names (_q): it
+# travels with the target, and the library's name says it.
+if(TIRE_NODE_INTEGER)
+    set(_tire_node_q 1)
+    set(_tire_libname "tire-${_tire_suffix}-qnode")
+else()
+    set(_tire_node_q 0)
+    set(_tire_libname "tire-${_tire_suffix}")
+endif()
+
 file(GLOB _tire_core_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_LIST_DIR}/core/*.c")
 # The public headers; the others in core/ are internal to the library.
-set(_tire_public_headers core/tire.h core/tire_abi.h core/tire_lssvm.h core/tire_can.h core/tire_j1939.h core/tire_node.h)
+set(_tire_public_headers core/tire.h core/tire_abi.h core/tire_lssvm.h core/tire_q.h core/tire_can.h core/tire_j1939.h core/tire_node.h)
 if(TIRE_WITH_DEFAULT_MODEL)
     list(APPEND _tire_core_sources "${CMAKE_CURRENT_LIST_DIR}/gen/tire_lssvm_model.c")
 endif()
@@ -39,13 +50,13 @@ endif()
 add_library(tire_core STATIC ${_tire_core_sources})
 add_library(tire::core ALIAS tire_core)
 set_target_properties(tire_core PROPERTIES
-    OUTPUT_NAME "tire-${_tire_suffix}"
+    OUTPUT_NAME "${_tire_libname}"
     C_STANDARD 99
     C_STANDARD_REQUIRED ON
     C_EXTENSIONS OFF
     EXPORT_NAME core)
 # TIRE_REAL_DOUBLE changes the ABI: it travels with the target to every consumer.
-target_compile_definitions(tire_core PUBLIC TIRE_REAL_DOUBLE=${_tire_double})
+target_compile_definitions(tire_core PUBLIC TIRE_REAL_DOUBLE=${_tire_double} TIRE_NODE_Q=${_tire_node_q})
 target_include_directories(tire_core PUBLIC
     "$<BUILD_INTERFACE:${CMAKE_CURRENT_LIST_DIR}/core>"
     "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/tire>")

@@ -133,7 +133,7 @@ $(BUILD)/test-dbc: $(call objs,f32,tests/host/test_dbc.c tests/harness.c tools/l
 # kernel has no CAN, once on a quiet host and once beside a CPU-bound job
 # (docs/can.md "Hardware-in-the-loop").
 .PHONY: hil
-hil: $(BUILD)/tirenode $(BUILD)/tireplay $(BUILD)/tire-candecode $(BUILD)/tire-sim
+hil: $(BUILD)/tirenode $(BUILD)/tirenode-q $(BUILD)/tireplay $(BUILD)/tire-candecode $(BUILD)/tire-sim
 	BUILD=$(BUILD) bash tests/hil/run.sh
 
 # ---------------------------------------------------------------- targets ---
@@ -170,10 +170,11 @@ $(BUILD)/target/test-core-m4.elf: $(TARGET_TEST_SRC) $(BM)/mps2_an386.ld
 	    -T $(CURDIR)/$(BM)/mps2_an386.ld --specs=rdimon.specs -Wl,--gc-sections -lm -o $(CURDIR)/$@
 $(BUILD)/target/golden-m4.elf: $(FW_SRC) $(BM)/golden_main.c $(BM)/port_mps2.c $(BUILD)/target/golden_scenario.h
 	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(FW_SRC) $(BM)/golden_main.c $(BM)/port_mps2.c $(TARGET_LDFLAGS) -o $@
-$(BUILD)/target/bench-m4.elf: $(FW_SRC) $(BM)/bench_main.c $(BM)/bench_clock.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h
-	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(FW_INC) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BM)/bench_clock.c $(BM)/port_free.c $(TARGET_LDFLAGS) -o $@
-$(BUILD)/target/bench-m3.elf: $(FW_SRC) $(BM)/bench_main.c $(BM)/bench_clock.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h
-	$(ARM_CC) $(M3_FLAGS) $(TARGET_CFLAGS) $(FW_INC) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BM)/bench_clock.c $(BM)/port_free.c $(TARGET_LDFLAGS) -o $@
+BENCH_FW_SRC := $(BM)/bench_clock.c $(BM)/bench_fw.c $(BM)/port_free.c
+$(BUILD)/target/bench-m4.elf: $(FW_SRC) $(BM)/bench_main.c $(BENCH_FW_SRC) $(BUILD)/target/golden_scenario.h
+	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(FW_INC) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BENCH_FW_SRC) $(TARGET_LDFLAGS) -o $@
+$(BUILD)/target/bench-m3.elf: $(FW_SRC) $(BM)/bench_main.c $(BENCH_FW_SRC) $(BUILD)/target/golden_scenario.h
+	$(ARM_CC) $(M3_FLAGS) $(TARGET_CFLAGS) $(FW_INC) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BENCH_FW_SRC) $(TARGET_LDFLAGS) -o $@
 # The host build also prints the frames the peer plays (MOCK_CAN_LOG_RX): the
 # input of the same scenario through tirenode --replay (tests/target/run_target.sh).
 $(BUILD)/target/golden-host: $(FW_SRC:$(BM)/startup.c=) $(BM)/golden_main.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h
@@ -188,6 +189,11 @@ $(BUILD)/target/golden-host-q: $(FW_SRC:$(BM)/startup.c=) $(BM)/golden_main.c $(
 	$(CC) -std=c99 -O2 $(NODE_Q) -DMOCK_CAN_LOG_RX $(FW_INC) $(filter %.c,$^) -o $@
 $(BUILD)/target/golden-m4-q.elf: $(FW_SRC) $(BM)/golden_main.c $(BM)/port_mps2.c $(BUILD)/target/golden_scenario.h $(TARGET_HEADERS)
 	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(NODE_Q) $(FW_INC) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
+# its whole firmware tick on the M0 and the M3 (make bench-fixed)
+$(BUILD)/target/bench-node-m0.elf: $(FW_SRC:$(BM)/startup.c=) $(BM)/bench_node_q.c $(BENCH_FW_SRC) $(BM)/startup_m0.c $(BM)/nrf51.ld $(BUILD)/target/golden_scenario.h $(TARGET_HEADERS)
+	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(NODE_Q) -DMOCK_CAN_SILENT $(FW_INC) $(filter %.c,$^) $(M0_LDFLAGS) -o $@
+$(BUILD)/target/bench-node-m3.elf: $(FW_SRC) $(BM)/bench_node_q.c $(BENCH_FW_SRC) $(BUILD)/target/golden_scenario.h $(TARGET_HEADERS)
+	$(ARM_CC) $(M3_FLAGS) $(TARGET_CFLAGS) $(NODE_Q) -DMOCK_CAN_SILENT $(FW_INC) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
 $(BUILD)/target/golden-m0.elf: $(FW_SRC:$(BM)/startup.c=) $(BM)/golden_main.c $(BM)/port_free.c $(BM)/startup_m0.c $(BM)/nrf51.ld $(BUILD)/target/golden_scenario.h $(TARGET_HEADERS)
 	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(NODE_Q) -Dprintf=iprintf $(FW_INC) $(filter %.c,$^) $(M0_LDFLAGS) -o $@
 
@@ -215,7 +221,7 @@ $(BUILD)/target/bench-fixed-m4.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $
 	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
 $(BUILD)/test-fixed-f64: $(FIXED_TEST_SRC) $(CORE_SRC) $(GEN_SRC) $(TARGET_HEADERS)
 	$(CC) $(WARNINGS) $(OPT) $(INC_tests) $(CFLAGS) $(f64_DEF) -DTESTS_FIXED_ONLY=1 $(NODE_Q) $(filter %.c,$^) -lm -o $@
-M0_IMAGES := $(BUILD)/target/test-fixed-m0.elf $(BUILD)/target/bench-m0.elf $(BUILD)/target/golden-m0.elf
+M0_IMAGES := $(BUILD)/target/test-fixed-m0.elf $(BUILD)/target/bench-m0.elf $(BUILD)/target/golden-m0.elf $(BUILD)/target/bench-node-m0.elf
 
 TARGET_IMAGES := $(BUILD)/target/test-core-m4.elf $(BUILD)/target/golden-m4.elf $(BUILD)/target/bench-m4.elf \
                  $(BUILD)/target/bench-m3.elf
@@ -228,8 +234,9 @@ test-target: cross
 test-m0: $(M0_IMAGES) $(BUILD)/test-fixed-f64 $(BUILD)/target/golden-host-q
 	BUILD=$(BUILD) ARM_CC=$(ARM_CC) bash tests/target/run_m0.sh
 .PHONY: bench-fixed
-bench-fixed: $(BUILD)/target/bench-m0.elf $(BUILD)/target/bench-fixed-m3.elf $(BUILD)/target/bench-fixed-m4.elf
-	@for m in "microbit bench-m0" "mps2-an385 bench-fixed-m3" "mps2-an386 bench-fixed-m4"; do set -- $$m; echo "$$2 (QEMU -M $$1, -icount shift=0):"; \
+bench-fixed: $(BUILD)/target/bench-m0.elf $(BUILD)/target/bench-fixed-m3.elf $(BUILD)/target/bench-fixed-m4.elf \
+             $(BUILD)/target/bench-node-m0.elf $(BUILD)/target/bench-node-m3.elf
+	@for m in "microbit bench-m0" "mps2-an385 bench-fixed-m3" "mps2-an386 bench-fixed-m4" "microbit bench-node-m0" "mps2-an385 bench-node-m3"; do set -- $$m; echo "$$2 (QEMU -M $$1, -icount shift=0):"; \
 	    qemu-system-arm -M $$1 -nographic -semihosting-config enable=on,target=native -icount shift=0 -kernel $(BUILD)/target/$$2.elf; done
 size: cross
 	BUILD=$(BUILD) bash tests/target/size.sh
@@ -307,7 +314,7 @@ $(BUILD)/bench-core: $(call objs,f32,tools/bench/bench-core.c tools/bench/bench-
 $(BUILD)/bench-linalg: $(patsubst %.c,$(BUILD)/train/%.o,tools/bench/bench-linalg.c tools/lib/cli.c tools/lib/linalg.c tools/lib/rng.c)
 	$(CC) $(OPT) $^ -lm -o $@
 .PHONY: bench
-bench: all cross $(BUILD)/bench-core $(BUILD)/bench-linalg $(BUILD)/target/bench-fixed-m3.elf $(BUILD)/test-core-f64
+bench: all cross $(BUILD)/bench-core $(BUILD)/bench-linalg $(BUILD)/target/bench-fixed-m3.elf $(BUILD)/target/bench-node-m3.elf $(BUILD)/test-core-f64
 	BUILD=$(BUILD) bash tools/bench/bench.sh
 
 # The README's main job: needs no CAN hardware.

@@ -51,6 +51,19 @@
 #define tire_link_lssvm TIRE_ABI_NAME(tire_link_lssvm)
 #define tire_link_lssvm_q TIRE_ABI_NAME(tire_link_lssvm_q)
 #define tire_lssvm_default TIRE_ABI_NAME(tire_lssvm_default)
+/* tire_q.h (its structs hold tire_lssvm_t pointers and tire.h's codes; one
+ * list of typed names keeps every public symbol of the library typed) */
+#define tire_q_config_default TIRE_ABI_NAME(tire_q_config_default)
+#define tire_q_init TIRE_ABI_NAME(tire_q_init)
+#define tire_q_set_soil TIRE_ABI_NAME(tire_q_set_soil)
+#define tire_q_set_link TIRE_ABI_NAME(tire_q_set_link)
+#define tire_q_input_from_slip TIRE_ABI_NAME(tire_q_input_from_slip)
+#define tire_q_step TIRE_ABI_NAME(tire_q_step)
+#define tire_q_link_linear TIRE_ABI_NAME(tire_q_link_linear)
+#define tire_q_link_lssvm TIRE_ABI_NAME(tire_q_link_lssvm)
+#define tire_q_link_table1 TIRE_ABI_NAME(tire_q_link_table1)
+#define tire_q_wheel_table1 TIRE_ABI_NAME(tire_q_wheel_table1)
+#define tire_soil_q_preset TIRE_ABI_NAME(tire_soil_q_preset)
 /* tire_can.h */
 #define tire_can_messages TIRE_ABI_NAME(tire_can_messages)
 #define tire_can_status_names TIRE_ABI_NAME(tire_can_status_names)

@@ -273,7 +273,7 @@ uint8_t tire_node_can_status(const tire_node_output_t *o, bool stale, bool bad_i
     if ((o->status & TIRE_STATUS_LINK_ENVELOPE) != 0U) {
         s |= TIRE_CAN_STATUS_ENVELOPE;
     }
-    if (saturated) {
+    if (saturated || ((o->status & TIRE_STATUS_SATURATED) != 0U)) { /* the integer tick's saturation too */
         s |= TIRE_CAN_STATUS_SATURATED;
     }
     if ((o->status & fallback) != 0U) {

@@ -236,7 +236,8 @@ void tire_node_transmit(tire_node_t *node, tire_node_send_fn send, void *context
 
 /* The CAN status flags (TIRE_CAN_STATUS_*) of an output (docs/can.md
  * "Messages", the status flags): stale; implausible for bad input signals or the core's
- * NONFINITE / RANGE; envelope for LINK_ENVELOPE; saturated; fallback for
+ * NONFINITE / RANGE; envelope for LINK_ENVELOPE; saturated, or the integer
+ * tick's SATURATED; fallback for
  * FALLBACK / STATE_RESET; slip limit for LOCKED_WHEEL, STANDSTILL,
  * SLIP_SATURATED, LIFTOFF, SINKAGE_LIMIT. A pure mapping: o must not be
  * NULL. O(1), at most 22 instructions; stack 0 B. */

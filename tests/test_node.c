@@ -775,7 +775,7 @@ static void test_node_status_flags(void)
                {TIRE_STATUS_STATE_RESET, TIRE_CAN_STATUS_FALLBACK},       {TIRE_STATUS_LOCKED_WHEEL, TIRE_CAN_STATUS_SLIP_LIMIT},
                {TIRE_STATUS_STANDSTILL, TIRE_CAN_STATUS_SLIP_LIMIT},      {TIRE_STATUS_SLIP_SATURATED, TIRE_CAN_STATUS_SLIP_LIMIT},
                {TIRE_STATUS_LIFTOFF, TIRE_CAN_STATUS_SLIP_LIMIT},         {TIRE_STATUS_SINKAGE_LIMIT, TIRE_CAN_STATUS_SLIP_LIMIT},
-               {TIRE_STATUS_FLATTENED, TIRE_CAN_STATUS_FLATTENED}};
+               {TIRE_STATUS_FLATTENED, TIRE_CAN_STATUS_FLATTENED},       {TIRE_STATUS_SATURATED, TIRE_CAN_STATUS_SATURATED}};
     for (unsigned k = 0; k < sizeof map / sizeof map[0]; k++) {
         o.status = map[k].core;
         TH_CHECK(tire_node_can_status(&o, false, false, false) == map[k].flag);

@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: MIT
 # The core as a Zephyr library (docs/porting.md "Zephyr"). The numeric type
-# changes the ABI (core/tire_abi.h), so it is a global definition: the
-# application that includes tire.h must see the same TIRE_REAL_DOUBLE.
+# and the node's number type change the ABI (core/tire_abi.h), so they are
+# global definitions: the application that includes tire.h must see the
+# same TIRE_REAL_DOUBLE and TIRE_NODE_Q.
 if(CONFIG_TIRE)
   set(TIRE_ROOT ${ZEPHYR_CURRENT_MODULE_DIR})
   file(GLOB TIRE_CORE_SOURCES ${TIRE_ROOT}/core/*.c)
@@ -9,6 +10,9 @@ if(CONFIG_TIRE)
   zephyr_library_sources(${TIRE_CORE_SOURCES})
   zephyr_library_sources_ifdef(CONFIG_TIRE_DEFAULT_MODEL ${TIRE_ROOT}/gen/tire_lssvm_model.c)
   zephyr_include_directories(${TIRE_ROOT}/core)
+  if(CONFIG_TIRE_NODE_Q)
+    zephyr_compile_definitions(TIRE_NODE_Q=1)
+  endif()
   if(CONFIG_TIRE_REAL_DOUBLE)
     zephyr_compile_definitions(TIRE_REAL_DOUBLE=1)
   else()

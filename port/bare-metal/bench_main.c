@@ -12,7 +12,6 @@
 #include <stdio.h>
 
 #include "firmware.h"
-#include "mock_can.h"
 #include "tire_j1939.h"
 #include "tire_lssvm.h"
 #include "tire_node.h"
@@ -22,14 +21,10 @@
 #include "internal/tire_math.h"
 #include "golden_scenario.h"
 #include "bench_clock.h"
+#include "bench_fw.h"
 
 static fw_state_t fw;
 
-/* The firmware's window on the golden scenario (GOLDEN_ROWS: 600 ticks of
- * input): ticks 1 .. 249 before it (placement, the 250 ms address claim),
- * then ticks 250 .. 549. */
-#define FW_WARMUP_TICKS 249U
-#define FW_MEASURED_TICKS 300U
 
 static double per_call(uint64_t c, uint32_t calls, double instr_per_count)
 {
@@ -163,11 +158,12 @@ static void core_ticks(unsigned l, unsigned tick_ms, tire_real_t refresh_s, doub
     unsigned counted = 0;
     for (unsigned now_ms = tick_ms; now_ms <= 600U; now_ms += tick_ms) {
         while ((row < GOLDEN_ROWS) && (golden_rows[row].tick <= now_ms)) {
-            const golden_row_t *r = &golden_rows[row++];
-            in[r->wheel].ground_speed_mps = (tire_real_t)r->v;
-            in[r->wheel].wheel_speed_radps = (tire_real_t)r->omega;
-            in[r->wheel].load_n = (tire_real_t)r->load;
-            in[r->wheel].pressure_kpa = (tire_real_t)r->pressure;
+            const golden_row_t *r = &golden_rows[row++]; /* raw values, as the node would unpack them */
+            const tire_can_signal_t *state = tire_can_messages[TIRE_MSG_WHEEL_STATE].signals;
+            in[r->wheel].wheel_speed_radps = tire_can_physical(&state[0], r->omega);
+            in[r->wheel].ground_speed_mps = tire_can_physical(&state[1], r->v);
+            in[r->wheel].load_n = tire_can_physical(&state[2], r->load);
+            in[r->wheel].pressure_kpa = tire_can_physical(&tire_can_messages[TIRE_MSG_WHEEL_AUX].signals[1], r->pressure);
         }
         const uint64_t t0 = bench_clock_counts();
         for (unsigned w = 0; w < 4U; w++) {
@@ -335,37 +331,18 @@ int main(void)
         }
     }
     /* whole firmware ticks, 4 wheels, on the golden scenario in its steady
-     * state: from the first output tick (tick 250, when the J1939 address
-     * claim stands) for 300 ticks (30 output cycles, 3 status cycles), within
-     * the scenario's 600 ticks of input. The mean by tick number mod 10 shows
-     * where the 10 ms CAN frames land: outputs at 0, input frames at 1. */
+     * state (bench_fw.h) */
     static const fw_link_t links[3] = {FW_LINK_BASELINE, FW_LINK_LSSVM, FW_LINK_LSSVM_Q};
     for (unsigned l = 0; l < 3U; l++) {
-        mock_can_reset("tx");
-        (void)fw_init(&fw, links[l]);
-        for (unsigned k = 0; k < FW_WARMUP_TICKS; k++) { /* wheels placed, inputs flowing, address claimed */
-            mock_can_tick();
-            fw_tick(&fw);
-        }
-        uint64_t total = 0U;
-        uint64_t worst = 0U;
-        uint64_t by_phase[10] = {0U};
-        for (unsigned k = 0; k < FW_MEASURED_TICKS; k++) {
-            mock_can_tick();
-            t0 = bench_clock_counts();
-            fw_tick(&fw);
-            const uint64_t c = bench_clock_counts() - t0;
-            total += c;
-            worst = (c > worst) ? c : worst;
-            by_phase[(FW_WARMUP_TICKS + 1U + k) % 10U] += c; /* by the node's tick number */
-        }
+        bench_fw_counts_t fc;
+        bench_fw_ticks(&fw, links[l], &fc);
         printf("bench: instructions per tick, %u wheels, %s link: %.0f\n", (unsigned)FW_WHEELS, link_names[l],
-               per_call(total, FW_MEASURED_TICKS, instr_per_count));
+               per_call(fc.total, BENCH_FW_MEASURED_TICKS, instr_per_count));
         printf("bench: worst tick, %u wheels, %s link: %.0f\n", (unsigned)FW_WHEELS, link_names[l],
-               per_call(worst, 1U, instr_per_count));
+               per_call(fc.worst, 1U, instr_per_count));
         printf("bench: tick by phase in the 10 ms frame cycle, %u wheels, %s link:", (unsigned)FW_WHEELS, link_names[l]);
-        for (unsigned k = 0; k < 10U; k++) {
-            printf(" %.0f", per_call(by_phase[k], FW_MEASURED_TICKS / 10U, instr_per_count));
+        for (unsigned k = 0; k < BENCH_FW_PHASES; k++) {
+            printf(" %.0f", per_call(fc.by_phase[k], BENCH_FW_MEASURED_TICKS / BENCH_FW_PHASES, instr_per_count));
         }
         printf("\n");
     }

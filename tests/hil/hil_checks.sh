@@ -356,6 +356,25 @@ echo "  11-bit: $v11 valid TireForces frames of wheel 0 on 0x510, the last with 
     [ "$(awk 'index($3, "#") == 9' "$tmp/bus11.log" | wc -l)" -eq 0 ] && grep -q '11-bit' "$tmp/node11.err"
 result "11-bit scheme end to end: tireplay to the node at base 0x500, valid outputs at 0x510-0x513 that match tire-sim, no claim, no 29-bit frame" $?
 
+# --- the integer node end to end ------------------------------------------------------------
+# tirenode-q: the same port on the integer node (TIRE_NODE_Q=1, the integer
+# tick); its forces on the bus match the simulator's integer tick.
+start_capture "$FILTER" "$tmp/busq.log"
+"$BUILD/tirenode-q" --iface vcan0 --model lssvm 2>"$tmp/nodeq.err" &
+node=$!
+wait_for "$tmp/busq.log" '18FF308A#' # the claim stood: status frames
+"$BUILD/tireplay" --scenario "$tmp/steady15.csv" 2>"$tmp/playq.err"
+sleep 0.2
+stop "$tmp/busq.log"
+nodeq_rc=$node_rc
+"$BUILD/tire-candecode" <"$tmp/busq.log" >"$tmp/busq.csv" 2>/dev/null
+read -r vq fzq <<<"$(csv 'f("message") == "TireForces" && f("wheel") == 0 && f("e2e") == "ok" && f("VerticalForce") != "na" { n++; fz = f("VerticalForce") } END { printf "%d %s", n, fz }' "$tmp/busq.csv")"
+simq=$("$BUILD/tire-sim" run --scenario "$tmp/steady15.csv" --model int-lssvm | awk -F, '$1 == "1.500000" && $2 == 0 { print $4 }')
+echo "  integer node: $vq valid TireForces frames of wheel 0, the last with vertical force $fzq N (tire-sim --model int-lssvm at 1.5 s: $simq N)"
+[ "$nodeq_rc" -eq 0 ] && [ "$vq" -gt 50 ] && awk -v a="$fzq" -v b="$simq" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(b > 0 && d <= 0.02 * b + 5) }' &&
+    "$BUILD/tirenode-q" --help | grep -q 'integer node'
+result "the integer node (tirenode-q) end to end: tireplay to it, valid outputs that match tire-sim's integer tick" $?
+
 # --- bad options and environments -----------------------------------------------------------
 bad_opts() {
     "$BUILD/tirenode" --bogus 2>"$tmp/e1"; [ $? -eq 2 ] && grep -q "unknown option '--bogus'" "$tmp/e1" || return 1

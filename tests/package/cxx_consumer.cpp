@@ -8,6 +8,7 @@
 #include "tire_j1939.h"
 #include "tire_lssvm.h"
 #include "tire_node.h"
+#include "tire_q.h"
 
 #include <cstdio>
 
@@ -18,6 +19,12 @@ int main()
     cfg.link = tire_link_lssvm(&tire_lssvm_default); // tire_lssvm.h
     tire_model_t wheel;
     if (tire_init(&wheel, &cfg) != TIRE_OK) {
+        return 1;
+    }
+    tire_q_config_t qcfg;
+    tire_q_config_default(&qcfg); // tire_q.h
+    static tire_q_model_t qwheel;
+    if (tire_q_init(&qwheel, &qcfg) != TIRE_OK) {
         return 1;
     }
     tire_can_ids_t ids;

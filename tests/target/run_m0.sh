@@ -90,10 +90,10 @@ for tag in int-lssvm int-baseline; do
     result "golden scenario on the integer node, $tag link: $n transmitted frames identical on the M0 and the host" $?
     [ "$d" -eq 0 ] || head -5 "$tmp/diff.txt"
 done
-found=$(soft_float "$BUILD/target/golden-m0.elf")
-[ -z "$found" ] || echo "  in golden-m0.elf: $(echo $found)"
+found=$(soft_float "$BUILD/target/golden-m0.elf" "$BUILD/target/bench-node-m0.elf")
+[ -z "$found" ] || echo "  in golden-m0.elf or bench-node-m0.elf: $(echo $found)"
 test -z "$found"
-result "golden-m0.elf (the integer node) links no floating-point routine" $?
+result "golden-m0.elf and bench-node-m0.elf (the integer node) link no floating-point routine" $?
 
 mkdir -p "$BUILD/target/m0-objects"
 st=0

@@ -353,7 +353,7 @@ done
 say ""
 
 step "the integer tick on FPU-less targets"
-for t in m0:microbit:bench-m0 m3:mps2-an385:bench-fixed-m3; do
+for t in m0:microbit:bench-m0 m3:mps2-an385:bench-fixed-m3 node-m0:microbit:bench-node-m0 node-m3:mps2-an385:bench-node-m3; do
     IFS=: read -r name machine image <<<"$t"
     timeout 900 qemu-system-arm -M "$machine" -nographic -icount shift=0 -semihosting-config enable=on,target=native \
         -kernel "$BUILD/target/$image.elf" >"$work/fixed-$name.txt" 2>&1 || true
@@ -383,6 +383,26 @@ done
 say ""
 say "(\`fixed\`: the LSSVM map of gen/ in its integer evaluation; \`fixed baseline\`: the Table 1 link.) The float"
 say "tick on the M3 (soft float) is in the real-time table above."
+say ""
+# nv TARGET KEY: the same for the integer node's firmware ticks
+nv() { sed -n "s/^bench-node: $2: //p" "$work/fixed-$1.txt" | head -1 | tr -c '0-9\n' ' ' | awk '{ print $1 }'; }
+say "The integer node's whole firmware tick (core/tire_node.h built with TIRE_NODE_Q=1: receive, 4 wheels of the"
+say "integer tick, packing, transmit; port/bare-metal/bench_node_q.c) on the golden scenario, from the first output"
+say "tick for 300 ticks, as the float firmware is measured above. Its frames are bit-identical on the host, the M4F"
+say "and the M0, and within 1 N of the float node's on the LSSVM link (\`make test-target test-m0\`):"
+say ""
+say "| target | link | per firmware tick, 4 wheels | per wheel | worst tick | within 30 000 per wheel |"
+say "|---|---|---|---|---|---|"
+for t in "node-m0 Cortex-M0_(microbit)" "node-m3 Cortex-M3_(mps2-an385)"; do
+    set -- $t
+    for l in int-baseline int-lssvm; do
+        m=$(nv "$1" "instructions per tick, 4 wheels, $l link")
+        w=$(nv "$1" "worst tick, 4 wheels, $l link")
+        within="-"
+        [ "$1" != node-m0 ] || within=$(awk -v m="$m" 'BEGIN { print (m != "" && m / 4 <= 30000) ? "yes" : "**no**" }')
+        say "| ${2//_/ } | $l | $m | $(div "$m" 4 %.0f) | $w | $within |"
+    done
+done
 say ""
 mkdir -p "$work/m0-objects"
 m0_flash=0
