@@ -404,6 +404,12 @@ for t in "node-m0 Cortex-M0_(microbit)" "node-m3 Cortex-M3_(mps2-an385)"; do
     done
 done
 say ""
+node_state=$((16#$(arm-none-eabi-nm -S "$BUILD/target/bench-node-m0.elf" | awk '$4 == "fw" { print $2 }')))
+say "On the M0 the integer node takes **$(nv node-m0 "stack below main, int-lssvm link") B** of stack on the LSSVM link and"
+say "$(nv node-m0 "stack below main, int-baseline link") B on the Table 1 link (measured: the stack below main's frame painted, then"
+say "the deepest word written over the whole run, SysTick's frames included), and **$node_state B** of state for 4 wheels"
+say "(its tire_node_t, \`fw\` in bench-node-m0.elf: the four models, inputs, outputs and transmit slots)."
+say ""
 mkdir -p "$work/m0-objects"
 m0_flash=0
 for src in core/tire_model_q.c core/tire_link_q.c core/tire_linsolve_q.c core/tire_terrain_q.c core/tire_math_q.c \
