@@ -82,14 +82,9 @@ result "the pattern covers all $total routines of libgcc's floating-point member
 run "$BUILD/target/golden-m0.elf" >"$tmp/golden-m0.txt" 2>&1
 st=$?
 "$BUILD/target/golden-host-q" | grep -v '^rx ' >"$tmp/golden-host-q.txt"
-for tag in int-lssvm int-baseline; do
-    n=$(grep -c "^$tag [0-9]" "$tmp/golden-host-q.txt")
-    diff <(grep "^$tag" "$tmp/golden-host-q.txt") <(grep "^$tag" "$tmp/golden-m0.txt") >"$tmp/diff.txt"
-    d=$?
-    [ "$st" -eq 0 ] && [ "$d" -eq 0 ] && [ "$n" -gt 400 ]
-    result "golden scenario on the integer node, $tag link: $n transmitted frames identical on the M0 and the host" $?
-    [ "$d" -eq 0 ] || head -5 "$tmp/diff.txt"
-done
+. "$(dirname "$0")/golden.sh"
+golden_same int-lssvm "$tmp/golden-host-q.txt" "$tmp/golden-m0.txt" $st "the M0 (the integer node)"
+golden_same int-baseline "$tmp/golden-host-q.txt" "$tmp/golden-m0.txt" $st "the M0 (the integer node)"
 found=$(soft_float "$BUILD/target/golden-m0.elf" "$BUILD/target/bench-node-m0.elf")
 [ -z "$found" ] || echo "  in golden-m0.elf or bench-node-m0.elf: $(echo $found)"
 test -z "$found"

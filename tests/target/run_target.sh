@@ -45,18 +45,11 @@ run mps2-an386 "$BUILD/target/golden-m4-q.elf" >"$tmp/golden-m4-q.txt" 2>&1
 st_q=$?
 "$BUILD/target/golden-host" >"$tmp/golden-host.txt"
 "$BUILD/target/golden-host-q" >"$tmp/golden-host-q.txt"
-for pair in fixed: float: int-lssvm:-q int-baseline:-q; do
-    tag=${pair%%:*}
-    q=${pair#*:}
-    st=$st_float
-    [ -z "$q" ] || st=$st_q
-    n=$(grep -c "^$tag [0-9]" "$tmp/golden-host$q.txt")
-    diff <(grep "^$tag" "$tmp/golden-host$q.txt") <(grep "^$tag" "$tmp/golden-m4$q.txt") >"$tmp/diff.txt"
-    d=$?
-    [ "$st" -eq 0 ] && [ "$d" -eq 0 ] && [ "$n" -gt 400 ]
-    result "golden scenario, $tag link: $n transmitted frames identical on target and host" $?
-    [ "$d" -eq 0 ] || head -5 "$tmp/diff.txt"
-done
+. "$(dirname "$0")/golden.sh"
+golden_same fixed "$tmp/golden-host.txt" "$tmp/golden-m4.txt" $st_float "the M4F"
+golden_same float "$tmp/golden-host.txt" "$tmp/golden-m4.txt" $st_float "the M4F"
+golden_same int-lssvm "$tmp/golden-host-q.txt" "$tmp/golden-m4-q.txt" $st_q "the M4F"
+golden_same int-baseline "$tmp/golden-host-q.txt" "$tmp/golden-m4-q.txt" $st_q "the M4F"
 grep done "$tmp/golden-m4.txt" "$tmp/golden-m4-q.txt" | sed 's/^[^:]*:/  m4: /'
 
 # The integer node against the float node, link for link: TireForces of the
