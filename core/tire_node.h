@@ -14,8 +14,9 @@
  *     until it stands; a lost address moves or silences the node.
  *
  * Freestanding C99 under the core's rules: no OS calls, no allocation, no
- * static mutable state; the caller owns tire_node_t (about 1.3 kB for 4
- * wheels on a Cortex-M4F, mostly the four models and the transmit slots).
+ * static mutable state; the caller owns tire_node_t (2 424 B for 4 wheels
+ * on a Cortex-M4F, mostly the four models and the transmit slots; the
+ * integer node 2 776 B, on the M4F and the M0 alike).
  *
  * Its number type is a build option, TIRE_NODE_Q (docs/can.md "The integer
  * node"): 0, the default, steps each wheel with the float tick (tire.h); 1
@@ -193,7 +194,8 @@ typedef struct {
 /* Validates config and resets the node (models, counters, claim). J1939:
  * the Address Claimed is due at once. Returns TIRE_OK; TIRE_ERR_ARGUMENT for
  * NULL; TIRE_ERR_CONFIG for a field out of range, a NAME
- * tire_j1939_name_check rejects or a link the core rejects: the node is
+ * tire_j1939_name_check rejects, a link the core rejects or (the integer
+ * node) a contact other than TIRE_CONTACT_RIGID: the node is
  * then marked uninitialised, and every other function rejects it. Keeps the
  * links' contexts (above). 3391 instructions for 4 wheels; stack 224 B. */
 int8_t tire_node_init(tire_node_t *node, const tire_node_config_t *config);
