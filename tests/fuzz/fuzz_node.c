@@ -6,7 +6,8 @@
  * the node's contract): no frame but the claim while the claim does not
  * stand; every other frame from the address the node holds; the address is
  * 254 exactly when the node cannot claim; every output value that is sent
- * decodes to a finite number. */
+ * decodes to a finite number. tests/fuzz/run.sh builds it twice: the float
+ * node, and the integer node (node_q, TIRE_NODE_Q=1). */
 #include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>

@@ -16,23 +16,25 @@ if ! command -v "$CLANG" >/dev/null; then
 fi
 out="$BUILD/fuzz"
 mkdir -p "$out"
-for t in frame node step step_q csv lssvm_q scenario candump; do
+for t in frame node node_q step step_q csv lssvm_q scenario candump; do
     bin="$out/fuzz_$t"
+    src=$t # the target's source and seed corpus
     extra="tools/train/dataset.c"
     run_flags=""
     case $t in
+        node_q) extra="-DTIRE_NODE_Q=1"; src=node ;; # the same program through the integer node
         scenario) extra="-Dexit=fuzz_exit tools/lib/scenario.c"; run_flags="-close_fd_mask=2" ;; # its exit() returns to the harness; its messages are muted
         candump) extra="tools/lib/candump.c" ;;
         step_q) extra="-DTIRE_REAL_DOUBLE=1 tools/lib/wheel.c" ;; # the integer tick against the double one
     esac
     # shellcheck disable=SC2086
     if ! "$CLANG" -fsanitize=fuzzer,address,undefined,float-divide-by-zero -fno-sanitize-recover=all -std=c99 -O1 -g \
-        -Icore -Igen -Itools/lib -Itools/train core/*.c gen/tire_lssvm_model.c $extra "tests/fuzz/fuzz_$t.c" -lm -o "$bin" 2>"$out/build_$t.log"; then
+        -Icore -Igen -Itools/lib -Itools/train core/*.c gen/tire_lssvm_model.c $extra "tests/fuzz/fuzz_$src.c" -lm -o "$bin" 2>"$out/build_$t.log"; then
         failed=$((failed + 1)); echo "FAIL fuzz: $t does not build (libFuzzer: Debian package libclang-rt-14-dev)"; head -5 "$out/build_$t.log"
         continue
     fi
     mkdir -p "$out/corpus-$t"
-    if (cd "$out" && "./fuzz_$t" -max_total_time="$FUZZ_SECONDS" -print_final_stats=1 $run_flags "corpus-$t" "$OLDPWD/tests/fuzz/corpus/$t") \
+    if (cd "$out" && "./fuzz_$t" -max_total_time="$FUZZ_SECONDS" -print_final_stats=1 $run_flags "corpus-$t" "$OLDPWD/tests/fuzz/corpus/$src") \
         >"$out/run_$t.log" 2>&1; then
         passed=$((passed + 1))
         echo "ok   fuzz: $t, $(grep -oE 'stat::number_of_executed_units: *[0-9]+' "$out/run_$t.log" | grep -oE '[0-9]+$') inputs in ${FUZZ_SECONDS} s, no finding"
