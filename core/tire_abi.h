@@ -47,6 +47,7 @@
 #define tire_lssvm_kernel_sum_q TIRE_ABI_NAME(tire_lssvm_kernel_sum_q)
 #define tire_lssvm_kernel_sum_q_ref TIRE_ABI_NAME(tire_lssvm_kernel_sum_q_ref)
 #define tire_lssvm_eval_q TIRE_ABI_NAME(tire_lssvm_eval_q)
+#define tire_lssvm_eval_q_diag TIRE_ABI_NAME(tire_lssvm_eval_q_diag)
 #define tire_lssvm_q_check TIRE_ABI_NAME(tire_lssvm_q_check)
 #define tire_link_lssvm TIRE_ABI_NAME(tire_link_lssvm)
 #define tire_link_lssvm_q TIRE_ABI_NAME(tire_link_lssvm_q)

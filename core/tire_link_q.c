@@ -78,17 +78,21 @@ static int8_t q_link_lssvm_eval(const void *context, const tire_q_link_state_t *
             tire_q_shift64(state->dtheta_q29, 5U, &sat), tire_q_shift64(state->u_q23[0], 3U, &sat),
             tire_q_shift64(state->u_q23[1], 3U, &sat),  tire_q_shift64(state->u_q23[2], 3U, &sat),
             state->pressure_q8};
-        int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
+        int32_t diag_q[TIRE_LSSVM_OUT][2];
         uint32_t status = 0U;
         int32_t y_q15[TIRE_LSSVM_OUT];
-        rc = tire_lssvm_eval_q(model, x_q, y_q15, with_jacobian ? jac_q : NULL, &status);
+        if (with_jacobian) {
+            rc = tire_lssvm_eval_q_diag(model, x_q, y_q15, diag_q, &status);
+        } else {
+            rc = tire_lssvm_eval_q(model, x_q, y_q15, NULL, &status);
+        }
         for (uint32_t o = 0U; (o < TIRE_LSSVM_OUT) && (rc == TIRE_OK); o++) {
             result->force_q11[o] = tire_q_shift64(y_q15[o], 4U, &sat);
         }
         if ((rc == TIRE_OK) && with_jacobian) {
             for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-                result->stiffness_q8[o] = slope_q8(jac_q[o][o], model->fallback_jac_q[o][0]);
-                result->damping_q8[o] = slope_q8(jac_q[o][3U + o], model->fallback_jac_q[o][1]);
+                result->stiffness_q8[o] = slope_q8(diag_q[o][0], model->fallback_jac_q[o][0]);
+                result->damping_q8[o] = slope_q8(diag_q[o][1], model->fallback_jac_q[o][1]);
             }
         }
         result->status = status;

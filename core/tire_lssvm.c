@@ -22,6 +22,19 @@
 #define Q_WEIGHT_FRAC 2
 /* Support vectors per block of 32-bit weight sums: 64 terms below 2^26 */
 #define Q_SUM_BLOCK 64U
+/* The step's Jacobian sums p d in three parts (add_product_q), by blocks of
+ * 16 support vectors: p split at bit 13 after a bias of 2^26 (|p| < 2^26), d
+ * after one of 2^23 (|d| <= Q_D_MAX); the parts' weights 2^26, 2^13 and 1. */
+#define Q_PARTS 3U
+#define Q_PART_BLOCK 16U
+#define Q_LO_BITS 13U
+#define Q_LO_MASK 0x1FFFU
+#define Q_P_BIAS 0x4000000U
+#define Q_P_BIAS_TOP 0x2000  /* Q_P_BIAS >> 13 */
+#define Q_D_BIAS 0x800000U
+#define Q_D_BIAS_TOP 0x400   /* Q_D_BIAS >> 13 */
+#define Q_PART0_SCALE ((int64_t)67108864) /* 2^26 */
+#define Q_PART1_SCALE ((int64_t)8192)     /* 2^13 */
 #define SMOOTH_THREE_Q15 ((uint64_t)98304U) /* 3 in Q15: smoothstep s^2 (3 - 2 s) */
 /* u_q (Q20) times lin_q (2^-lin_frac) to Q15: a shift of lin_frac + 5. */
 #define Q_LIN_SHIFT 5
@@ -759,6 +772,7 @@ uint32_t tire_lssvm_kernel_sum_q_ref(const tire_lssvm_t *model, const int32_t u[
     return t_min;
 }
 
+/* cppcheck-suppress misra-c2012-8.7 ; deviation D1: public API, called from outside core/ */
 uint32_t tire_lssvm_kernel_sum_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN], int64_t sum[TIRE_LSSVM_OUT])
 {
     /* The reference loop walking the tables by pointer, with the three
@@ -798,27 +812,76 @@ uint32_t tire_lssvm_kernel_sum_q(const tire_lssvm_t *model, const int32_t u[TIRE
     return t_min;
 }
 
+/* p d for one weight p = p_hi 2^13 + p_lo (|p| < 2^26, p_lo in [0, 2^13))
+ * and one difference d = d_hi 2^13 + d_lo (|d| <= Q_D_MAX, d_lo in [0,
+ * 2^13)), added to the three parts of a sum, s = s[0] 2^26 + s[1] 2^13 +
+ * s[2]: p_hi d_hi < 2^22.3, p_hi d_lo + p_lo d_hi < 2^26.1 and p_lo d_lo <
+ * 2^26, so that a block of 16 support vectors keeps every part inside int32.
+ * Four 32-bit products: the M0 has no long multiply, and a 64-bit product is
+ * a library call of some 45 instructions. */
+static inline void add_product_q(int32_t p_hi, uint32_t p_lo, int32_t d, int32_t s[Q_PARTS])
+{
+    const uint32_t d_lo = (uint32_t)d & Q_LO_MASK;
+    const uint32_t d_top = ((uint32_t)d + Q_D_BIAS) >> Q_LO_BITS; /* the bias keeps it positive: |d| < 2^23 */
+    const int32_t d_hi = (int32_t)d_top - Q_D_BIAS_TOP;
+    const uint32_t low = p_lo * d_lo;
+    s[0] += p_hi * d_hi;
+    s[1] += (p_hi * (int32_t)d_lo) + ((int32_t)p_lo * d_hi);
+    s[2] += (int32_t)low;
+}
+
 /* The value pass in integers with the step's six Jacobian sums diag over (o,
  * i) = (0, 0), (0, 3), (1, 1), (1, 4), (2, 2), (2, 5) in diag[2 o] and
- * diag[2 o + 1]: the same sums as tire_lssvm_kernel_sum_q. Integer sums:
- * exact in any order. Returns min_j t_j over the near kernels (Q24). */
+ * diag[2 o + 1]: the kernels and weights of tire_lssvm_kernel_sum_q, each
+ * product p_jo d_ji by add_product_q, by blocks of 16 support vectors.
+ * Integer sums: exact in any order, the full Jacobian's (kernel_sum_full_q)
+ * to the bit (tests/test_lssvm.c). Returns min_j t_j over the near kernels
+ * (Q24). */
 static uint32_t kernel_sum_diag_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN], int64_t acc[TIRE_LSSVM_OUT],
                                   int64_t diag[DIAG_COUNT])
 {
+    const int32_t *sj = model->sv_q;
+    const int32_t *aj = model->alpha_q;
+    uint32_t left = model->sv_count;
     uint32_t t_min = Q_T_FAR;
-    for (uint32_t j = 0U; j < model->sv_count; j++) {
-        int32_t d[TIRE_LSSVM_IN];
-        int32_t p[TIRE_LSSVM_OUT];
-        uint32_t t = 0U;
-        const bool live = kernel_weights_q(model, j, u, d, p, &t);
-        t_min = (t < t_min) ? t : t_min;
-        if (live) {
-            for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-                const size_t k = (size_t)2U * o;
-                acc[o] += (int64_t)p[o];
-                diag[k] += (int64_t)p[o] * (int64_t)d[o];
-                diag[k + 1U] += (int64_t)p[o] * (int64_t)d[3U + o];
+    while (left > 0U) {
+        const uint32_t count = (left < Q_PART_BLOCK) ? left : Q_PART_BLOCK;
+        const int32_t *const block_end = &sj[(size_t)count * TIRE_LSSVM_IN];
+        uint32_t s[TIRE_LSSVM_OUT] = {0U, 0U, 0U};
+        uint32_t ks = 0U;
+        int32_t part[DIAG_COUNT][Q_PARTS] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+        left -= count;
+        while (sj != block_end) {
+            uint32_t sq = 0U;
+            uint32_t any = 0U;
+            for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
+                add_square(u[i] - sj[i], &sq, &any);
             }
+            const uint32_t t = distance_q24(sq, any, sj, u);
+            t_min = (t < t_min) ? t : t_min;
+            if (t < TIRE_Q_EXP_NEG_Q20_ZERO_T) {
+                const uint32_t k = tire_q_exp_neg_q20(t);
+                const uint32_t k_bias_u = k << 5U; /* k 2^23 in the weights' units, <= 2^25 */
+                const int32_t k_bias = (int32_t)k_bias_u;
+                ks += k;
+                for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+                    const uint32_t wb = weight_biased(k, aj[o]);
+                    s[o] += wb;
+                    const int32_t p = (int32_t)wb - k_bias; /* in (-2^25, 2^26) */
+                    const uint32_t p_top = ((uint32_t)p + Q_P_BIAS) >> Q_LO_BITS;
+                    const int32_t p_hi = (int32_t)p_top - Q_P_BIAS_TOP;
+                    const uint32_t p_lo = (uint32_t)p & Q_LO_MASK;
+                    const size_t k2 = (size_t)2U * o;
+                    add_product_q(p_hi, p_lo, u[o] - sj[o], part[k2]);
+                    add_product_q(p_hi, p_lo, u[3U + o] - sj[3U + o], part[k2 + 1U]);
+                }
+            }
+            sj = &sj[TIRE_LSSVM_IN];
+            aj = &aj[TIRE_LSSVM_OUT];
+        }
+        add_block_q(s, ks, acc);
+        for (uint32_t k = 0U; k < DIAG_COUNT; k++) {
+            diag[k] += ((int64_t)part[k][0] * Q_PART0_SCALE) + ((int64_t)part[k][1] * Q_PART1_SCALE) + (int64_t)part[k][2];
         }
     }
     return t_min;
@@ -974,6 +1037,30 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
     return rc;
 }
 
+int8_t tire_lssvm_eval_q_diag(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
+                              int32_t diag_q[TIRE_LSSVM_OUT][2], uint32_t *status)
+{
+    int8_t rc = TIRE_ERR_ARGUMENT;
+    if ((model != NULL) && (x_q != NULL) && (y_q != NULL) && (diag_q != NULL) && (status != NULL) &&
+        (model->sv_q != NULL)) {
+        map_input_q_t in;
+        prepare_q(model, x_q, true, &in);
+        int64_t acc[TIRE_LSSVM_OUT] = {0, 0, 0};
+        int64_t diag[DIAG_COUNT] = {0, 0, 0, 0, 0, 0};
+        const uint32_t t_min = kernel_sum_diag_q(model, in.u, acc, diag);
+        const int64_t w = finish_q(model, x_q, &in, acc, t_min, y_q);
+        for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+            const size_t k = (size_t)2U * o;
+            diag_q[o][0] = saturate_i32(map_slope_q(model, &in, w, diag[k], o, o) + fallback_slope_q(model, &in, w, o, 0U));
+            diag_q[o][1] =
+                saturate_i32(map_slope_q(model, &in, w, diag[k + 1U], o, 3U + o) + fallback_slope_q(model, &in, w, o, 1U));
+        }
+        *status = in.status;
+        rc = TIRE_OK;
+    }
+    return rc;
+}
+
 /* ----------------------------------------------------------- links --- */
 
 /* Map input i of the link state: q, then u, then the pressure. */
@@ -1093,33 +1180,27 @@ static int8_t link_lssvm_q_eval(const void *context, const tire_link_state_t *st
             finite = finite && tire_isfinite(x);
             x_q[i] = to_q(x, input_frac(i));
         }
-        map_input_q_t in;
-        prepare_q(model, x_q, with_jacobian, &in);
-        if (!finite) {
-            in.status |= TIRE_STATUS_LINK_ENVELOPE;
-        }
-        int64_t acc[TIRE_LSSVM_OUT] = {0, 0, 0};
-        int64_t diag[DIAG_COUNT] = {0, 0, 0, 0, 0, 0};
         int32_t y_q[TIRE_LSSVM_OUT];
-        const uint32_t t_min =
-            with_jacobian ? kernel_sum_diag_q(model, in.u, acc, diag) : tire_lssvm_kernel_sum_q(model, in.u, acc);
-        const int64_t w = finish_q(model, x_q, &in, acc, t_min, y_q);
+        int32_t diag_q[TIRE_LSSVM_OUT][2];
+        uint32_t status = 0U;
+        if (with_jacobian) {
+            rc = tire_lssvm_eval_q_diag(model, x_q, y_q, diag_q, &status);
+        } else {
+            rc = tire_lssvm_eval_q(model, x_q, y_q, NULL, &status);
+        }
+        if (!finite) {
+            status |= TIRE_STATUS_LINK_ENVELOPE;
+        }
         /* straight into the result: no float copies on the stack */
         const tire_real_t out_lsb = TIRE_R(1.0) / pow2_real(TIRE_LSSVM_Q_OUT_FRAC);
         const tire_real_t jac_lsb = TIRE_R(1.0) / pow2_real(TIRE_LSSVM_Q_JAC_FRAC);
         for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
             result->force[o] = (tire_real_t)y_q[o] * out_lsb;
             if (with_jacobian) {
-                const size_t k = (size_t)2U * o;
-                const int32_t stiffness =
-                    saturate_i32(map_slope_q(model, &in, w, diag[k], o, o) + fallback_slope_q(model, &in, w, o, 0U));
-                const int32_t damping = saturate_i32(map_slope_q(model, &in, w, diag[k + 1U], o, 3U + o) +
-                                                     fallback_slope_q(model, &in, w, o, 1U));
-                link_slopes(model, (tire_real_t)stiffness * jac_lsb, (tire_real_t)damping * jac_lsb, o, result);
+                link_slopes(model, (tire_real_t)diag_q[o][0] * jac_lsb, (tire_real_t)diag_q[o][1] * jac_lsb, o, result);
             }
         }
-        result->status = in.status;
-        rc = TIRE_OK;
+        result->status = status;
     }
     return rc;
 }

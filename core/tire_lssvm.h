@@ -152,6 +152,13 @@ int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM
 int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
                          int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status);
 
+/* The same evaluation with only the Jacobian entries the ring model's step
+ * uses, each output's slope in its own deflection and rate: diag_q[o][0] =
+ * jac_q[o][o] and diag_q[o][1] = jac_q[o][3 + o] of tire_lssvm_eval_q, to
+ * the bit (tests/test_lssvm.c), from 6 sums per support vector instead of
+ * 21. The same returns, y_q and *status; diag_q NULL is TIRE_ERR_ARGUMENT. */
+int8_t tire_lssvm_eval_q_diag(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
+                              int32_t diag_q[TIRE_LSSVM_OUT][2], uint32_t *status);
 /* Whether the fixed-point tables keep the ranges tire_lssvm_eval_q relies on
  * (|alpha_q| and |lin_q| < 2^23, alpha_frac in -16 .. 40, lin_frac in -4 ..
  * 40, shifts 1 .. 62, a warped input's |s| <= 2000 over the box): TIRE_OK when

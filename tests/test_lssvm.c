@@ -103,6 +103,7 @@ static void test_fixed_random(void)
     double worst_in = 0.0;
     unsigned flagged = 0;
     unsigned outside = 0;
+    unsigned diag_differ = 0;
     for (unsigned k = 0; k < 20000; k++) {
         const bool far = (k % 4U) == 3U;
         tire_real_t x[7];
@@ -126,6 +127,20 @@ static void test_fixed_random(void)
         uint32_t st_f = 0U; /* may differ from st_q by rounding at the blend threshold */
         TH_CHECK(tire_lssvm_eval_q(model, xq, yq, NULL, &st_q) == TIRE_OK);
         TH_CHECK(tire_lssvm_eval(model, x, y, NULL, &st_f) == TIRE_OK);
+        /* the step's Jacobian entries: the full Jacobian's to the bit, with the same outputs */
+        int32_t jq[3][7];
+        int32_t dq[3][2];
+        int32_t yj[3];
+        int32_t yd[3];
+        uint32_t st_j = 0U;
+        uint32_t st_d = 0U;
+        TH_CHECK(tire_lssvm_eval_q(model, xq, yj, jq, &st_j) == TIRE_OK);
+        TH_CHECK(tire_lssvm_eval_q_diag(model, xq, yd, dq, &st_d) == TIRE_OK);
+        bool same = (st_j == st_q) && (st_d == st_q);
+        for (unsigned o = 0; o < 3; o++) {
+            same = same && (yj[o] == yq[o]) && (yd[o] == yq[o]) && (dq[o][0] == jq[o][o]) && (dq[o][1] == jq[o][3U + o]);
+        }
+        diag_differ += same ? 0U : 1U;
         outside += beyond ? 1U : 0U;
         flagged += ((st_q & TIRE_STATUS_LINK_ENVELOPE) != 0U) ? 1U : 0U;
         /* outside the box is always flagged; inside it, so is the blend zone */
@@ -147,8 +162,10 @@ static void test_fixed_random(void)
     }
     TH_CHECK(outside > 2000U);
     TH_CHECK(flagged >= outside);
-    printf("     fixed vs float on 20000 random inputs (%u outside the envelope, %u flagged): worst %.2f of the bound\n",
-           outside, flagged, worst_in);
+    TH_CHECK(diag_differ == 0U);
+    printf("     fixed vs float on 20000 random inputs (%u outside the envelope, %u flagged): worst %.2f of the bound; "
+           "step's Jacobian entries vs the full Jacobian differ in %u\n",
+           outside, flagged, worst_in, diag_differ);
     /* Extreme integers: the Table 1 link's sign, saturated, never wrapped.
      * q and rates of one axis share a sign here, so k q + c u cannot cancel. */
     static const int32_t ext[2][7] = {{INT32_MAX, INT32_MIN, INT32_MAX, INT32_MAX, INT32_MIN, INT32_MAX, INT32_MAX},
@@ -345,6 +362,7 @@ static void test_api(void)
     TH_CHECK(tire_lssvm_eval(model, NULL, y, NULL, &st) == TIRE_ERR_ARGUMENT);
     TH_CHECK(tire_lssvm_eval_q(model, xq, NULL, NULL, &st) == TIRE_ERR_ARGUMENT);
     TH_CHECK(tire_lssvm_eval_q(model, xq, yq, NULL, NULL) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_lssvm_eval_q_diag(model, xq, yq, NULL, &st) == TIRE_ERR_ARGUMENT);
     /* NaN inputs: clamped (NaN maps to the lower edge) and flagged, output finite. */
     for (unsigned i = 0; i < 7; i++) {
         x[i] = tire_nan();
