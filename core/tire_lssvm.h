@@ -156,7 +156,9 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
  * uses, each output's slope in its own deflection and rate: diag_q[o][0] =
  * jac_q[o][o] and diag_q[o][1] = jac_q[o][3 + o] of tire_lssvm_eval_q, to
  * the bit (tests/test_lssvm.c), from 6 sums per support vector instead of
- * 21. The same returns, y_q and *status; diag_q NULL is TIRE_ERR_ARGUMENT. */
+ * 21. The same returns, y_q and *status; diag_q NULL is TIRE_ERR_ARGUMENT.
+ * Some 44 000 instructions on the Cortex-M0 (the integer tick's profile,
+ * docs/fixed-point.md "The integer tick"); stack below tire_lssvm_eval_q's. */
 int8_t tire_lssvm_eval_q_diag(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
                               int32_t diag_q[TIRE_LSSVM_OUT][2], uint32_t *status);
 /* Whether the fixed-point tables keep the ranges tire_lssvm_eval_q relies on
