@@ -772,7 +772,6 @@ uint32_t tire_lssvm_kernel_sum_q_ref(const tire_lssvm_t *model, const int32_t u[
     return t_min;
 }
 
-/* cppcheck-suppress misra-c2012-8.7 ; deviation D1: public API, called from outside core/ */
 uint32_t tire_lssvm_kernel_sum_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN], int64_t sum[TIRE_LSSVM_OUT])
 {
     /* The reference loop walking the tables by pointer, with the three
@@ -808,6 +807,36 @@ uint32_t tire_lssvm_kernel_sum_q(const tire_lssvm_t *model, const int32_t u[TIRE
             aj = &aj[TIRE_LSSVM_OUT];
         }
         add_block_q(s, ks, sum);
+    }
+    return t_min;
+}
+
+/* The value pass in integers with the step's six Jacobian sums diag over (o,
+ * i) = (0, 0), (0, 3), (1, 1), (1, 4), (2, 2), (2, 5) in diag[2 o] and
+ * diag[2 o + 1]: the same sums as tire_lssvm_kernel_sum_q, support vector by
+ * support vector, with 64-bit products: the plain form of kernel_sum_diag_q
+ * (the same sums to the bit, tests/test_lssvm.c through the two links), for
+ * the float-boundary link of the cores with a long multiply, in a smaller
+ * frame (the firmware's tick path, tests/target/size.sh). Integer sums:
+ * exact in any order. Returns min_j t_j over the near kernels (Q24). */
+static uint32_t kernel_sum_diag_wide_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN], int64_t acc[TIRE_LSSVM_OUT],
+                                  int64_t diag[DIAG_COUNT])
+{
+    uint32_t t_min = Q_T_FAR;
+    for (uint32_t j = 0U; j < model->sv_count; j++) {
+        int32_t d[TIRE_LSSVM_IN];
+        int32_t p[TIRE_LSSVM_OUT];
+        uint32_t t = 0U;
+        const bool live = kernel_weights_q(model, j, u, d, p, &t);
+        t_min = (t < t_min) ? t : t_min;
+        if (live) {
+            for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+                const size_t k = (size_t)2U * o;
+                acc[o] += (int64_t)p[o];
+                diag[k] += (int64_t)p[o] * (int64_t)d[o];
+                diag[k + 1U] += (int64_t)p[o] * (int64_t)d[3U + o];
+            }
+        }
     }
     return t_min;
 }
@@ -1180,27 +1209,33 @@ static int8_t link_lssvm_q_eval(const void *context, const tire_link_state_t *st
             finite = finite && tire_isfinite(x);
             x_q[i] = to_q(x, input_frac(i));
         }
-        int32_t y_q[TIRE_LSSVM_OUT];
-        int32_t diag_q[TIRE_LSSVM_OUT][2];
-        uint32_t status = 0U;
-        if (with_jacobian) {
-            rc = tire_lssvm_eval_q_diag(model, x_q, y_q, diag_q, &status);
-        } else {
-            rc = tire_lssvm_eval_q(model, x_q, y_q, NULL, &status);
-        }
+        map_input_q_t in;
+        prepare_q(model, x_q, with_jacobian, &in);
         if (!finite) {
-            status |= TIRE_STATUS_LINK_ENVELOPE;
+            in.status |= TIRE_STATUS_LINK_ENVELOPE;
         }
+        int64_t acc[TIRE_LSSVM_OUT] = {0, 0, 0};
+        int64_t diag[DIAG_COUNT] = {0, 0, 0, 0, 0, 0};
+        int32_t y_q[TIRE_LSSVM_OUT];
+        const uint32_t t_min =
+            with_jacobian ? kernel_sum_diag_wide_q(model, in.u, acc, diag) : tire_lssvm_kernel_sum_q(model, in.u, acc);
+        const int64_t w = finish_q(model, x_q, &in, acc, t_min, y_q);
         /* straight into the result: no float copies on the stack */
         const tire_real_t out_lsb = TIRE_R(1.0) / pow2_real(TIRE_LSSVM_Q_OUT_FRAC);
         const tire_real_t jac_lsb = TIRE_R(1.0) / pow2_real(TIRE_LSSVM_Q_JAC_FRAC);
         for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
             result->force[o] = (tire_real_t)y_q[o] * out_lsb;
             if (with_jacobian) {
-                link_slopes(model, (tire_real_t)diag_q[o][0] * jac_lsb, (tire_real_t)diag_q[o][1] * jac_lsb, o, result);
+                const size_t k = (size_t)2U * o;
+                const int32_t stiffness =
+                    saturate_i32(map_slope_q(model, &in, w, diag[k], o, o) + fallback_slope_q(model, &in, w, o, 0U));
+                const int32_t damping = saturate_i32(map_slope_q(model, &in, w, diag[k + 1U], o, 3U + o) +
+                                                     fallback_slope_q(model, &in, w, o, 1U));
+                link_slopes(model, (tire_real_t)stiffness * jac_lsb, (tire_real_t)damping * jac_lsb, o, result);
             }
         }
-        result->status = status;
+        result->status = in.status;
+        rc = TIRE_OK;
     }
     return rc;
 }
