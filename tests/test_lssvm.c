@@ -127,7 +127,8 @@ static void test_fixed_random(void)
         uint32_t st_f = 0U; /* may differ from st_q by rounding at the blend threshold */
         TH_CHECK(tire_lssvm_eval_q(model, xq, yq, NULL, &st_q) == TIRE_OK);
         TH_CHECK(tire_lssvm_eval(model, x, y, NULL, &st_f) == TIRE_OK);
-        /* the step's Jacobian entries: the full Jacobian's to the bit, with the same outputs */
+        /* the step's Jacobian entries: the full Jacobian's to the bit, with the
+         * same outputs, and the float-boundary link's */
         int32_t jq[3][7];
         int32_t dq[3][2];
         int32_t yj[3];
@@ -139,6 +140,20 @@ static void test_fixed_random(void)
         bool same = (st_j == st_q) && (st_d == st_q);
         for (unsigned o = 0; o < 3; o++) {
             same = same && (yj[o] == yq[o]) && (yd[o] == yq[o]) && (dq[o][0] == jq[o][o]) && (dq[o][1] == jq[o][3U + o]);
+        }
+        if (TIRE_REAL_DOUBLE) { /* the float-boundary link's own pass: the same entries (exact in double) */
+            const tire_link_t link = tire_link_lssvm_q(model);
+            const tire_link_state_t ls = {{x[0], x[1], x[2]}, {x[3], x[4], x[5]}, x[6]};
+            tire_link_result_t r;
+            TH_CHECK(link.eval(link.context, &ls, true, &r) == TIRE_OK);
+            same = same && (r.status == st_d);
+            for (unsigned o = 0; o < 3; o++) {
+                const double want[3] = {ldexp((double)yd[o], -15),
+                                        fmax(ldexp((double)dq[o][0], -11), 0.5 * (double)model->fallback[o][0]),
+                                        fmax(ldexp((double)dq[o][1], -11), 0.5 * (double)model->fallback[o][1])};
+                const double got[3] = {(double)r.force[o], (double)r.d_dq[o][o], (double)r.d_du[o][o]};
+                same = same && (memcmp(want, got, sizeof want) == 0);
+            }
         }
         diag_differ += same ? 0U : 1U;
         outside += beyond ? 1U : 0U;
