@@ -22,10 +22,9 @@
 #define Q_WEIGHT_FRAC 2
 /* Support vectors per block of 32-bit weight sums: 64 terms below 2^26 */
 #define Q_SUM_BLOCK 64U
-/* The step's Jacobian sums p d in three parts (add_product_q), by blocks of
+/* The step's Jacobian sums p d in three parts (diag_block_q), by blocks of
  * 16 support vectors: p split at bit 13 after a bias of 2^26 (|p| < 2^26), d
  * after one of 2^23 (|d| <= Q_D_MAX); the parts' weights 2^26, 2^13 and 1. */
-#define Q_PARTS 3U
 #define Q_PART_BLOCK 16U
 #define Q_LO_BITS 13U
 #define Q_LO_MASK 0x1FFFU
@@ -841,28 +840,57 @@ static uint32_t kernel_sum_diag_wide_q(const tire_lssvm_t *model, const int32_t 
     return t_min;
 }
 
-/* p d for one weight p = p_hi 2^13 + p_lo (|p| < 2^26, p_lo in [0, 2^13))
- * and one difference d = d_hi 2^13 + d_lo (|d| <= Q_D_MAX, d_lo in [0,
- * 2^13)), added to the three parts of a sum, s = s[0] 2^26 + s[1] 2^13 +
- * s[2]: p_hi d_hi < 2^22.3, p_hi d_lo + p_lo d_hi < 2^26.1 and p_lo d_lo <
- * 2^26, so that a block of 16 support vectors keeps every part inside int32.
- * Four 32-bit products: the M0 has no long multiply, and a 64-bit product is
- * a library call of some 45 instructions. */
-static inline void add_product_q(int32_t p_hi, uint32_t p_lo, int32_t d, int32_t s[Q_PARTS])
+/* Output o's two sums of the step's Jacobian over a block of n support
+ * vectors, sum_j p_jo d_ji for i = o and 3 + o, with p_jo = K_j alpha_jo
+ * (the value pass's weight; 0 where K_j is 0) and d_ji = u_i - u_ji, each
+ * product from four 32-bit products: p = p_hi 2^13 + p_lo (|p| < 2^26,
+ * p_lo in [0, 2^13)) and d = d_hi 2^13 + d_lo (|d| <= Q_D_MAX where K_j is
+ * not 0, d_lo in [0, 2^13)) give p_hi d_hi < 2^22.3, p_hi d_lo + p_lo d_hi <
+ * 2^26.1 and p_lo d_lo < 2^26, three int32 parts for 16 terms, weighted 2^26,
+ * 2^13 and 1. The M0 has no long multiply: a 64-bit product is a library call
+ * of some 45 instructions. */
+static void diag_block_q(const uint32_t *k, const int32_t *sv, const int32_t *alpha, uint32_t n, int32_t u_d, int32_t u_r,
+                         int64_t sum[2])
 {
-    const uint32_t d_lo = (uint32_t)d & Q_LO_MASK;
-    const uint32_t d_top = ((uint32_t)d + Q_D_BIAS) >> Q_LO_BITS; /* the bias keeps it positive: |d| < 2^23 */
-    const int32_t d_hi = (int32_t)d_top - Q_D_BIAS_TOP;
-    const uint32_t low = p_lo * d_lo;
-    s[0] += p_hi * d_hi;
-    s[1] += (p_hi * (int32_t)d_lo) + ((int32_t)p_lo * d_hi);
-    s[2] += (int32_t)low;
+    int32_t d_hh = 0;
+    int32_t d_mid = 0;
+    int32_t d_ll = 0;
+    int32_t r_hh = 0;
+    int32_t r_mid = 0;
+    int32_t r_ll = 0;
+    for (uint32_t j = 0U; j < n; j++) {
+        const uint32_t kj = k[j];
+        const uint32_t k_bias = kj << 5U; /* k 2^23 in the weights' units */
+        const int32_t p = (int32_t)weight_biased(kj, alpha[(size_t)j * TIRE_LSSVM_OUT]) - (int32_t)k_bias;
+        const uint32_t p_top = ((uint32_t)p + Q_P_BIAS) >> Q_LO_BITS; /* the bias keeps it positive */
+        const int32_t p_hi = (int32_t)p_top - Q_P_BIAS_TOP;
+        const uint32_t p_lo = (uint32_t)p & Q_LO_MASK;
+        const int32_t *sj = &sv[(size_t)j * TIRE_LSSVM_IN];
+        const int32_t dd = u_d - sj[0];
+        const uint32_t dd_top = ((uint32_t)dd + Q_D_BIAS) >> Q_LO_BITS;
+        const int32_t dd_hi = (int32_t)dd_top - Q_D_BIAS_TOP;
+        const uint32_t dd_lo = (uint32_t)dd & Q_LO_MASK;
+        const uint32_t dd_low = p_lo * dd_lo;
+        d_hh += p_hi * dd_hi;
+        d_mid += (p_hi * (int32_t)dd_lo) + ((int32_t)p_lo * dd_hi);
+        d_ll += (int32_t)dd_low;
+        const int32_t dr = u_r - sj[3];
+        const uint32_t dr_top = ((uint32_t)dr + Q_D_BIAS) >> Q_LO_BITS;
+        const int32_t dr_hi = (int32_t)dr_top - Q_D_BIAS_TOP;
+        const uint32_t dr_lo = (uint32_t)dr & Q_LO_MASK;
+        const uint32_t dr_low = p_lo * dr_lo;
+        r_hh += p_hi * dr_hi;
+        r_mid += (p_hi * (int32_t)dr_lo) + ((int32_t)p_lo * dr_hi);
+        r_ll += (int32_t)dr_low;
+    }
+    sum[0] += ((int64_t)d_hh * Q_PART0_SCALE) + ((int64_t)d_mid * Q_PART1_SCALE) + (int64_t)d_ll;
+    sum[1] += ((int64_t)r_hh * Q_PART0_SCALE) + ((int64_t)r_mid * Q_PART1_SCALE) + (int64_t)r_ll;
 }
 
 /* The value pass in integers with the step's six Jacobian sums diag over (o,
  * i) = (0, 0), (0, 3), (1, 1), (1, 4), (2, 2), (2, 5) in diag[2 o] and
- * diag[2 o + 1]: the kernels and weights of tire_lssvm_kernel_sum_q, each
- * product p_jo d_ji by add_product_q, by blocks of 16 support vectors.
+ * diag[2 o + 1]: the kernels and weights of tire_lssvm_kernel_sum_q, by
+ * blocks of 16 support vectors, whose kernels are kept for diag_block_q.
  * Integer sums: exact in any order, the full Jacobian's (kernel_sum_full_q)
  * to the bit (tests/test_lssvm.c). Returns min_j t_j over the near kernels
  * (Q24). */
@@ -875,10 +903,14 @@ static uint32_t kernel_sum_diag_q(const tire_lssvm_t *model, const int32_t u[TIR
     uint32_t t_min = Q_T_FAR;
     while (left > 0U) {
         const uint32_t count = (left < Q_PART_BLOCK) ? left : Q_PART_BLOCK;
+        const int32_t *const block_sv = sj;
+        const int32_t *const block_alpha = aj;
         const int32_t *const block_end = &sj[(size_t)count * TIRE_LSSVM_IN];
         uint32_t s[TIRE_LSSVM_OUT] = {0U, 0U, 0U};
         uint32_t ks = 0U;
-        int32_t part[DIAG_COUNT][Q_PARTS] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+        /* a zero kernel: a zero weight in diag_block_q */
+        uint32_t kb[Q_PART_BLOCK] = {0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U};
+        uint32_t n = 0U;
         left -= count;
         while (sj != block_end) {
             uint32_t sq = 0U;
@@ -890,27 +922,19 @@ static uint32_t kernel_sum_diag_q(const tire_lssvm_t *model, const int32_t u[TIR
             t_min = (t < t_min) ? t : t_min;
             if (t < TIRE_Q_EXP_NEG_Q20_ZERO_T) {
                 const uint32_t k = tire_q_exp_neg_q20(t);
-                const uint32_t k_bias_u = k << 5U; /* k 2^23 in the weights' units, <= 2^25 */
-                const int32_t k_bias = (int32_t)k_bias_u;
+                kb[n] = k;
                 ks += k;
-                for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-                    const uint32_t wb = weight_biased(k, aj[o]);
-                    s[o] += wb;
-                    const int32_t p = (int32_t)wb - k_bias; /* in (-2^25, 2^26) */
-                    const uint32_t p_top = ((uint32_t)p + Q_P_BIAS) >> Q_LO_BITS;
-                    const int32_t p_hi = (int32_t)p_top - Q_P_BIAS_TOP;
-                    const uint32_t p_lo = (uint32_t)p & Q_LO_MASK;
-                    const size_t k2 = (size_t)2U * o;
-                    add_product_q(p_hi, p_lo, u[o] - sj[o], part[k2]);
-                    add_product_q(p_hi, p_lo, u[3U + o] - sj[3U + o], part[k2 + 1U]);
-                }
+                s[0] += weight_biased(k, aj[0]);
+                s[1] += weight_biased(k, aj[1]);
+                s[2] += weight_biased(k, aj[2]);
             }
             sj = &sj[TIRE_LSSVM_IN];
             aj = &aj[TIRE_LSSVM_OUT];
+            n++;
         }
         add_block_q(s, ks, acc);
-        for (uint32_t k = 0U; k < DIAG_COUNT; k++) {
-            diag[k] += ((int64_t)part[k][0] * Q_PART0_SCALE) + ((int64_t)part[k][1] * Q_PART1_SCALE) + (int64_t)part[k][2];
+        for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+            diag_block_q(kb, &block_sv[o], &block_alpha[o], count, u[o], u[3U + o], &diag[(size_t)2U * o]);
         }
     }
     return t_min;
