@@ -1014,14 +1014,17 @@ static int64_t finish_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_
         }
         v += (int64_t)model->bias_q[o];
         v += linear_term_q(model, in->u, o);
-        /* fallback link on the clamped input: |x_q mul| < 2^54, result within +-2^40 */
-        int64_t lin = 0;
-        for (uint32_t k = 0U; k < 2U; k++) {
-            lin += shift_right_floor((int64_t)in->xc[o + (3U * k)] * (int64_t)model->fallback_mul[o][k],
-                                     model->fallback_shift[o][k]);
+        int64_t blended = v;
+        if (w < 32768) { /* in the blend zone: the fallback's share, which is 0 near the data */
+            /* fallback link on the clamped input: |x_q mul| < 2^54, result within +-2^40 */
+            int64_t lin = 0;
+            for (uint32_t k = 0U; k < 2U; k++) {
+                lin += shift_right_floor((int64_t)in->xc[o + (3U * k)] * (int64_t)model->fallback_mul[o][k],
+                                         model->fallback_shift[o][k]);
+            }
+            /* y = w v + (1 - w) lin; |v| <= 2^41 and |lin| < 2^41 keep the products in int64 */
+            blended = shift_right_floor((w * v) + ((32768 - w) * lin), 15U);
         }
-        /* y = w v + (1 - w) lin; |v| <= 2^41 and |lin| < 2^41 keep the products in int64 */
-        int64_t blended = (w == 32768) ? v : shift_right_floor((w * v) + ((32768 - w) * lin), 15U);
         for (uint32_t k = 0U; k < 2U; k++) { /* beyond the box: Table 1 slopes, as the float path */
             const uint32_t i = o + (3U * k);
             if (!in->inside[i]) {
