@@ -71,12 +71,14 @@ static int8_t q_link_lssvm_eval(const void *context, const tire_q_link_state_t *
     const tire_lssvm_t *model = (const tire_lssvm_t *)context;
     int8_t rc = TIRE_ERR_ARGUMENT;
     if ((model != NULL) && (state != NULL) && (result != NULL)) {
-        bool sat = false;
-        /* the map's input formats (tire_lssvm.h): positions Q24, rates Q20, pressure Q8 */
+        /* the map's input formats (tire_lssvm.h): positions Q24, rates Q20,
+         * pressure Q8; right shifts of int32 words, which cannot saturate
+         * (tire_q_shift32, the bits of tire_q_shift64 at some 60
+         * instructions less each on the M0) */
         const int32_t x_q[TIRE_LSSVM_IN] = {
-            tire_q_shift64(state->dx_q27, 3U, &sat),    tire_q_shift64(state->dz_q27, 3U, &sat),
-            tire_q_shift64(state->dtheta_q29, 5U, &sat), tire_q_shift64(state->u_q23[0], 3U, &sat),
-            tire_q_shift64(state->u_q23[1], 3U, &sat),  tire_q_shift64(state->u_q23[2], 3U, &sat),
+            tire_q_shift32(state->dx_q27, 3U),    tire_q_shift32(state->dz_q27, 3U),
+            tire_q_shift32(state->dtheta_q29, 5U), tire_q_shift32(state->u_q23[0], 3U),
+            tire_q_shift32(state->u_q23[1], 3U),  tire_q_shift32(state->u_q23[2], 3U),
             state->pressure_q8};
         int32_t diag_q[TIRE_LSSVM_OUT][2];
         uint32_t status = 0U;
@@ -87,7 +89,7 @@ static int8_t q_link_lssvm_eval(const void *context, const tire_q_link_state_t *
             rc = tire_lssvm_eval_q(model, x_q, y_q15, NULL, &status);
         }
         for (uint32_t o = 0U; (o < TIRE_LSSVM_OUT) && (rc == TIRE_OK); o++) {
-            result->force_q11[o] = tire_q_shift64(y_q15[o], 4U, &sat);
+            result->force_q11[o] = tire_q_shift32(y_q15[o], 4U);
         }
         if ((rc == TIRE_OK) && with_jacobian) {
             for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
@@ -96,9 +98,6 @@ static int8_t q_link_lssvm_eval(const void *context, const tire_q_link_state_t *
             }
         }
         result->status = status;
-        if (sat) {
-            result->status |= TIRE_STATUS_SATURATED;
-        }
     }
     return rc;
 }
