@@ -146,8 +146,8 @@ int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM
  * wraps. Returns TIRE_OK with y_q, *status and jac_q written;
  * TIRE_ERR_ARGUMENT for NULL model, x_q, y_q or status, or a model without
  * fixed-point tables (nothing written). Its tables must pass
- * tire_lssvm_q_check. Keeps no pointer. 28621 instructions with the
- * Jacobian, 14799 without on the Cortex-M4F, 114443 and 20070 on the
+ * tire_lssvm_q_check. Keeps no pointer. 28651 instructions with the
+ * Jacobian, 14710 without on the Cortex-M4F, 113590 and 19688 on the
  * Cortex-M0 (make bench-fixed, docs/fixed-point.md); stack 632 B. */
 int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
                          int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status);
@@ -157,7 +157,7 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
  * jac_q[o][o] and diag_q[o][1] = jac_q[o][3 + o] of tire_lssvm_eval_q, to
  * the bit (tests/test_lssvm.c), from 6 sums per support vector instead of
  * 21. The same returns, y_q and *status; diag_q NULL is TIRE_ERR_ARGUMENT.
- * Some 44 000 instructions on the Cortex-M0 (the integer tick's profile,
+ * Some 36 500 instructions on the Cortex-M0 (the integer tick's profile,
  * docs/fixed-point.md "The integer tick"); stack below tire_lssvm_eval_q's. */
 int8_t tire_lssvm_eval_q_diag(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
                               int32_t diag_q[TIRE_LSSVM_OUT][2], uint32_t *status);
