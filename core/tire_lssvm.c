@@ -22,6 +22,18 @@
 #define Q_WEIGHT_FRAC 2
 /* Support vectors per block of 32-bit weight sums: 64 terms below 2^26 */
 #define Q_SUM_BLOCK 64U
+/* The step's Jacobian sums p d in three parts (diag_block_q), by blocks of
+ * 16 support vectors: p split at bit 13 after a bias of 2^26 (|p| < 2^26), d
+ * after one of 2^23 (|d| <= Q_D_MAX); the parts' weights 2^26, 2^13 and 1. */
+#define Q_PART_BLOCK 16U
+#define Q_LO_BITS 13U
+#define Q_LO_MASK 0x1FFFU
+#define Q_P_BIAS 0x4000000U
+#define Q_P_BIAS_TOP 0x2000  /* Q_P_BIAS >> 13 */
+#define Q_D_BIAS 0x800000U
+#define Q_D_BIAS_TOP 0x400   /* Q_D_BIAS >> 13 */
+#define Q_PART0_SCALE ((int64_t)67108864) /* 2^26 */
+#define Q_PART1_SCALE ((int64_t)8192)     /* 2^13 */
 #define SMOOTH_THREE_Q15 ((uint64_t)98304U) /* 3 in Q15: smoothstep s^2 (3 - 2 s) */
 /* u_q (Q20) times lin_q (2^-lin_frac) to Q15: a shift of lin_frac + 5. */
 #define Q_LIN_SHIFT 5
@@ -800,9 +812,13 @@ uint32_t tire_lssvm_kernel_sum_q(const tire_lssvm_t *model, const int32_t u[TIRE
 
 /* The value pass in integers with the step's six Jacobian sums diag over (o,
  * i) = (0, 0), (0, 3), (1, 1), (1, 4), (2, 2), (2, 5) in diag[2 o] and
- * diag[2 o + 1]: the same sums as tire_lssvm_kernel_sum_q. Integer sums:
+ * diag[2 o + 1]: the same sums as tire_lssvm_kernel_sum_q, support vector by
+ * support vector, with 64-bit products: the plain form of kernel_sum_diag_q
+ * (the same sums to the bit, tests/test_lssvm.c through the two links), for
+ * the float-boundary link of the cores with a long multiply, in a smaller
+ * frame (the firmware's tick path, tests/target/size.sh). Integer sums:
  * exact in any order. Returns min_j t_j over the near kernels (Q24). */
-static uint32_t kernel_sum_diag_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN], int64_t acc[TIRE_LSSVM_OUT],
+static uint32_t kernel_sum_diag_wide_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN], int64_t acc[TIRE_LSSVM_OUT],
                                   int64_t diag[DIAG_COUNT])
 {
     uint32_t t_min = Q_T_FAR;
@@ -819,6 +835,106 @@ static uint32_t kernel_sum_diag_q(const tire_lssvm_t *model, const int32_t u[TIR
                 diag[k] += (int64_t)p[o] * (int64_t)d[o];
                 diag[k + 1U] += (int64_t)p[o] * (int64_t)d[3U + o];
             }
+        }
+    }
+    return t_min;
+}
+
+/* Output o's two sums of the step's Jacobian over a block of n support
+ * vectors, sum_j p_jo d_ji for i = o and 3 + o, with p_jo = K_j alpha_jo
+ * (the value pass's weight; 0 where K_j is 0) and d_ji = u_i - u_ji, each
+ * product from four 32-bit products: p = p_hi 2^13 + p_lo (|p| < 2^26,
+ * p_lo in [0, 2^13)) and d = d_hi 2^13 + d_lo (|d| <= Q_D_MAX where K_j is
+ * not 0, d_lo in [0, 2^13)) give p_hi d_hi < 2^22.3, p_hi d_lo + p_lo d_hi <
+ * 2^26.1 and p_lo d_lo < 2^26, three int32 parts for 16 terms, weighted 2^26,
+ * 2^13 and 1. The M0 has no long multiply: a 64-bit product is a library call
+ * of some 45 instructions. */
+static void diag_block_q(const uint32_t *k, const int32_t *sv, const int32_t *alpha, uint32_t n, int32_t u_d, int32_t u_r,
+                         int64_t sum[2])
+{
+    int32_t d_hh = 0;
+    int32_t d_mid = 0;
+    int32_t d_ll = 0;
+    int32_t r_hh = 0;
+    int32_t r_mid = 0;
+    int32_t r_ll = 0;
+    for (uint32_t j = 0U; j < n; j++) {
+        const uint32_t kj = k[j];
+        const uint32_t k_bias = kj << 5U; /* k 2^23 in the weights' units */
+        const int32_t p = (int32_t)weight_biased(kj, alpha[(size_t)j * TIRE_LSSVM_OUT]) - (int32_t)k_bias;
+        const uint32_t p_top = ((uint32_t)p + Q_P_BIAS) >> Q_LO_BITS; /* the bias keeps it positive */
+        const int32_t p_hi = (int32_t)p_top - Q_P_BIAS_TOP;
+        const uint32_t p_lo = (uint32_t)p & Q_LO_MASK;
+        const int32_t *sj = &sv[(size_t)j * TIRE_LSSVM_IN];
+        const int32_t dd = u_d - sj[0];
+        const uint32_t dd_top = ((uint32_t)dd + Q_D_BIAS) >> Q_LO_BITS;
+        const int32_t dd_hi = (int32_t)dd_top - Q_D_BIAS_TOP;
+        const uint32_t dd_lo = (uint32_t)dd & Q_LO_MASK;
+        const uint32_t dd_low = p_lo * dd_lo;
+        d_hh += p_hi * dd_hi;
+        d_mid += (p_hi * (int32_t)dd_lo) + ((int32_t)p_lo * dd_hi);
+        d_ll += (int32_t)dd_low;
+        const int32_t dr = u_r - sj[3];
+        const uint32_t dr_top = ((uint32_t)dr + Q_D_BIAS) >> Q_LO_BITS;
+        const int32_t dr_hi = (int32_t)dr_top - Q_D_BIAS_TOP;
+        const uint32_t dr_lo = (uint32_t)dr & Q_LO_MASK;
+        const uint32_t dr_low = p_lo * dr_lo;
+        r_hh += p_hi * dr_hi;
+        r_mid += (p_hi * (int32_t)dr_lo) + ((int32_t)p_lo * dr_hi);
+        r_ll += (int32_t)dr_low;
+    }
+    sum[0] += ((int64_t)d_hh * Q_PART0_SCALE) + ((int64_t)d_mid * Q_PART1_SCALE) + (int64_t)d_ll;
+    sum[1] += ((int64_t)r_hh * Q_PART0_SCALE) + ((int64_t)r_mid * Q_PART1_SCALE) + (int64_t)r_ll;
+}
+
+/* The value pass in integers with the step's six Jacobian sums diag over (o,
+ * i) = (0, 0), (0, 3), (1, 1), (1, 4), (2, 2), (2, 5) in diag[2 o] and
+ * diag[2 o + 1]: the kernels and weights of tire_lssvm_kernel_sum_q, by
+ * blocks of 16 support vectors, whose kernels are kept for diag_block_q.
+ * Integer sums: exact in any order, the full Jacobian's (kernel_sum_full_q)
+ * to the bit (tests/test_lssvm.c). Returns min_j t_j over the near kernels
+ * (Q24). */
+static uint32_t kernel_sum_diag_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN], int64_t acc[TIRE_LSSVM_OUT],
+                                  int64_t diag[DIAG_COUNT])
+{
+    const int32_t *sj = model->sv_q;
+    const int32_t *aj = model->alpha_q;
+    uint32_t left = model->sv_count;
+    uint32_t t_min = Q_T_FAR;
+    while (left > 0U) {
+        const uint32_t count = (left < Q_PART_BLOCK) ? left : Q_PART_BLOCK;
+        const int32_t *const block_sv = sj;
+        const int32_t *const block_alpha = aj;
+        const int32_t *const block_end = &sj[(size_t)count * TIRE_LSSVM_IN];
+        uint32_t s[TIRE_LSSVM_OUT] = {0U, 0U, 0U};
+        uint32_t ks = 0U;
+        /* a zero kernel: a zero weight in diag_block_q */
+        uint32_t kb[Q_PART_BLOCK] = {0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U, 0U};
+        uint32_t n = 0U;
+        left -= count;
+        while (sj != block_end) {
+            uint32_t sq = 0U;
+            uint32_t any = 0U;
+            for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
+                add_square(u[i] - sj[i], &sq, &any);
+            }
+            const uint32_t t = distance_q24(sq, any, sj, u);
+            t_min = (t < t_min) ? t : t_min;
+            if (t < TIRE_Q_EXP_NEG_Q20_ZERO_T) {
+                const uint32_t k = tire_q_exp_neg_q20(t);
+                kb[n] = k;
+                ks += k;
+                s[0] += weight_biased(k, aj[0]);
+                s[1] += weight_biased(k, aj[1]);
+                s[2] += weight_biased(k, aj[2]);
+            }
+            sj = &sj[TIRE_LSSVM_IN];
+            aj = &aj[TIRE_LSSVM_OUT];
+            n++;
+        }
+        add_block_q(s, ks, acc);
+        for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+            diag_block_q(kb, &block_sv[o], &block_alpha[o], count, u[o], u[3U + o], &diag[(size_t)2U * o]);
         }
     }
     return t_min;
@@ -898,14 +1014,17 @@ static int64_t finish_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_
         }
         v += (int64_t)model->bias_q[o];
         v += linear_term_q(model, in->u, o);
-        /* fallback link on the clamped input: |x_q mul| < 2^54, result within +-2^40 */
-        int64_t lin = 0;
-        for (uint32_t k = 0U; k < 2U; k++) {
-            lin += shift_right_floor((int64_t)in->xc[o + (3U * k)] * (int64_t)model->fallback_mul[o][k],
-                                     model->fallback_shift[o][k]);
+        int64_t blended = v;
+        if (w < 32768) { /* in the blend zone: the fallback's share, which is 0 near the data */
+            /* fallback link on the clamped input: |x_q mul| < 2^54, result within +-2^40 */
+            int64_t lin = 0;
+            for (uint32_t k = 0U; k < 2U; k++) {
+                lin += shift_right_floor((int64_t)in->xc[o + (3U * k)] * (int64_t)model->fallback_mul[o][k],
+                                         model->fallback_shift[o][k]);
+            }
+            /* y = w v + (1 - w) lin; |v| <= 2^41 and |lin| < 2^41 keep the products in int64 */
+            blended = shift_right_floor((w * v) + ((32768 - w) * lin), 15U);
         }
-        /* y = w v + (1 - w) lin; |v| <= 2^41 and |lin| < 2^41 keep the products in int64 */
-        int64_t blended = (w == 32768) ? v : shift_right_floor((w * v) + ((32768 - w) * lin), 15U);
         for (uint32_t k = 0U; k < 2U; k++) { /* beyond the box: Table 1 slopes, as the float path */
             const uint32_t i = o + (3U * k);
             if (!in->inside[i]) {
@@ -967,6 +1086,30 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
                 jac_q[o][o] = saturate_i32((int64_t)jac_q[o][o] + fallback_slope_q(model, &in, w, o, 0U));
                 jac_q[o][3U + o] = saturate_i32((int64_t)jac_q[o][3U + o] + fallback_slope_q(model, &in, w, o, 1U));
             }
+        }
+        *status = in.status;
+        rc = TIRE_OK;
+    }
+    return rc;
+}
+
+int8_t tire_lssvm_eval_q_diag(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
+                              int32_t diag_q[TIRE_LSSVM_OUT][2], uint32_t *status)
+{
+    int8_t rc = TIRE_ERR_ARGUMENT;
+    if ((model != NULL) && (x_q != NULL) && (y_q != NULL) && (diag_q != NULL) && (status != NULL) &&
+        (model->sv_q != NULL)) {
+        map_input_q_t in;
+        prepare_q(model, x_q, true, &in);
+        int64_t acc[TIRE_LSSVM_OUT] = {0, 0, 0};
+        int64_t diag[DIAG_COUNT] = {0, 0, 0, 0, 0, 0};
+        const uint32_t t_min = kernel_sum_diag_q(model, in.u, acc, diag);
+        const int64_t w = finish_q(model, x_q, &in, acc, t_min, y_q);
+        for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+            const size_t k = (size_t)2U * o;
+            diag_q[o][0] = saturate_i32(map_slope_q(model, &in, w, diag[k], o, o) + fallback_slope_q(model, &in, w, o, 0U));
+            diag_q[o][1] =
+                saturate_i32(map_slope_q(model, &in, w, diag[k + 1U], o, 3U + o) + fallback_slope_q(model, &in, w, o, 1U));
         }
         *status = in.status;
         rc = TIRE_OK;
@@ -1102,7 +1245,7 @@ static int8_t link_lssvm_q_eval(const void *context, const tire_link_state_t *st
         int64_t diag[DIAG_COUNT] = {0, 0, 0, 0, 0, 0};
         int32_t y_q[TIRE_LSSVM_OUT];
         const uint32_t t_min =
-            with_jacobian ? kernel_sum_diag_q(model, in.u, acc, diag) : tire_lssvm_kernel_sum_q(model, in.u, acc);
+            with_jacobian ? kernel_sum_diag_wide_q(model, in.u, acc, diag) : tire_lssvm_kernel_sum_q(model, in.u, acc);
         const int64_t w = finish_q(model, x_q, &in, acc, t_min, y_q);
         /* straight into the result: no float copies on the stack */
         const tire_real_t out_lsb = TIRE_R(1.0) / pow2_real(TIRE_LSSVM_Q_OUT_FRAC);
