@@ -224,7 +224,9 @@ int8_t tire_node_receive(tire_node_t *node, const tire_can_frame_t *frame, uint3
  * firmware's whole tick for 4 wheels on the M4F, receive and send
  * included, is 15809 instructions on average and 19560 at worst on the
  * baseline link, 31759 and 36120 on the LSSVM link (bench-m4;
- * docs/benchmarks.md "Real-time tick on the emulated targets"); stack
+ * docs/benchmarks.md "Real-time tick on the emulated targets"); the
+ * integer node's on the M0, 87867 and 104250, 174799 and 201875
+ * (bench-node-m0, stack 1584 B painted); stack
  * 936 B (through the flexible contact's quadrature; make size). */
 int8_t tire_node_tick(tire_node_t *node);
 
