@@ -5,7 +5,6 @@
 #include "tire_node.h"
 #include "internal/tire_node_internal.h"
 
-
 #define NODE_MAGIC 0x4E4F4445UL   /* "NODE": set by tire_node_init */
 #define NO_AGE 0xFFFFFFFFUL
 
