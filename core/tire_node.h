@@ -222,12 +222,12 @@ int8_t tire_node_receive(tire_node_t *node, const tire_can_frame_t *frame, uint3
  * frames (the status pages are packed on the 5 ticks before the status
  * tick, which copies those whose values no event changed since); the
  * firmware's whole tick for 4 wheels on the M4F, receive and send
- * included, is 15809 instructions on average and 19560 at worst on the
- * baseline link, 31759 and 36120 on the LSSVM link (bench-m4;
+ * included, is 15773 instructions on average and 19720 at worst on the
+ * baseline link, 31723 and 36280 on the LSSVM link (bench-m4;
  * docs/benchmarks.md "Real-time tick on the emulated targets"); the
  * integer node's on the M0, 87867 and 104250, 174799 and 201875
  * (bench-node-m0, stack 1584 B painted); stack
- * 936 B (through the flexible contact's quadrature; make size). */
+ * 960 B (through the flexible contact's quadrature; make size). */
 int8_t tire_node_tick(tire_node_t *node);
 
 /* Offers every queued frame to send, claim first (see above for what stays
