@@ -771,6 +771,31 @@ uint32_t tire_lssvm_kernel_sum_q_ref(const tire_lssvm_t *model, const int32_t u[
     return t_min;
 }
 
+/* One support vector of the integer value pass: its kernel k (0 when far),
+ * added to the block's kernel sum ks and biased weight sums s; t_min
+ * follows its distance. Shared by the value pass and the refresh's pass,
+ * inlined into both loops. */
+static inline uint32_t value_term_q(const int32_t u[TIRE_LSSVM_IN], const int32_t *sj, const int32_t *aj,
+                                    uint32_t s[TIRE_LSSVM_OUT], uint32_t *ks, uint32_t *t_min)
+{
+    uint32_t sq = 0U;
+    uint32_t any = 0U;
+    for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
+        add_square(u[i] - sj[i], &sq, &any);
+    }
+    const uint32_t t = distance_q24(sq, any, sj, u);
+    uint32_t k = 0U;
+    *t_min = (t < *t_min) ? t : *t_min;
+    if (t < TIRE_Q_EXP_NEG_Q20_ZERO_T) {
+        k = tire_q_exp_neg_q20(t);
+        *ks += k;
+        s[0] += weight_biased(k, aj[0]);
+        s[1] += weight_biased(k, aj[1]);
+        s[2] += weight_biased(k, aj[2]);
+    }
+    return k;
+}
+
 uint32_t tire_lssvm_kernel_sum_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN], int64_t sum[TIRE_LSSVM_OUT])
 {
     /* The reference loop walking the tables by pointer, with the three
@@ -788,20 +813,7 @@ uint32_t tire_lssvm_kernel_sum_q(const tire_lssvm_t *model, const int32_t u[TIRE
         uint32_t ks = 0U;
         left -= count;
         while (sj != block_end) {
-            uint32_t sq = 0U;
-            uint32_t any = 0U;
-            for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-                add_square(u[i] - sj[i], &sq, &any);
-            }
-            const uint32_t t = distance_q24(sq, any, sj, u);
-            t_min = (t < t_min) ? t : t_min;
-            if (t < TIRE_Q_EXP_NEG_Q20_ZERO_T) {
-                const uint32_t k = tire_q_exp_neg_q20(t);
-                ks += k;
-                s[0] += weight_biased(k, aj[0]);
-                s[1] += weight_biased(k, aj[1]);
-                s[2] += weight_biased(k, aj[2]);
-            }
+            (void)value_term_q(u, sj, aj, s, &ks, &t_min);
             sj = &sj[TIRE_LSSVM_IN];
             aj = &aj[TIRE_LSSVM_OUT];
         }
@@ -913,21 +925,7 @@ static uint32_t kernel_sum_diag_q(const tire_lssvm_t *model, const int32_t u[TIR
         uint32_t n = 0U;
         left -= count;
         while (sj != block_end) {
-            uint32_t sq = 0U;
-            uint32_t any = 0U;
-            for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-                add_square(u[i] - sj[i], &sq, &any);
-            }
-            const uint32_t t = distance_q24(sq, any, sj, u);
-            t_min = (t < t_min) ? t : t_min;
-            if (t < TIRE_Q_EXP_NEG_Q20_ZERO_T) {
-                const uint32_t k = tire_q_exp_neg_q20(t);
-                kb[n] = k;
-                ks += k;
-                s[0] += weight_biased(k, aj[0]);
-                s[1] += weight_biased(k, aj[1]);
-                s[2] += weight_biased(k, aj[2]);
-            }
+            kb[n] = value_term_q(u, sj, aj, s, &ks, &t_min);
             sj = &sj[TIRE_LSSVM_IN];
             aj = &aj[TIRE_LSSVM_OUT];
             n++;
