@@ -861,6 +861,19 @@ static uint32_t kernel_sum_diag_wide_q(const tire_lssvm_t *model, const int32_t 
  * 2^26.1 and p_lo d_lo < 2^26, three int32 parts for 16 terms, weighted 2^26,
  * 2^13 and 1. The M0 has no long multiply: a 64-bit product is a library call
  * of some 45 instructions. */
+/* One term p d of diag_block_q into its three parts (hh weighted 2^26, mid
+ * 2^13, ll 1), d split as p is: d = d_hi 2^13 + d_lo. */
+static inline void part_add(int32_t p_hi, uint32_t p_lo, int32_t d, int32_t *hh, int32_t *mid, int32_t *ll)
+{
+    const uint32_t d_top = ((uint32_t)d + Q_D_BIAS) >> Q_LO_BITS; /* the bias keeps it positive */
+    const int32_t d_hi = (int32_t)d_top - Q_D_BIAS_TOP;
+    const uint32_t d_lo = (uint32_t)d & Q_LO_MASK;
+    const uint32_t low = p_lo * d_lo;
+    *hh += p_hi * d_hi;
+    *mid += (p_hi * (int32_t)d_lo) + ((int32_t)p_lo * d_hi);
+    *ll += (int32_t)low;
+}
+
 static void diag_block_q(const uint32_t *k, const int32_t *sv, const int32_t *alpha, uint32_t n, int32_t u_d, int32_t u_r,
                          int64_t sum[2])
 {
@@ -878,22 +891,8 @@ static void diag_block_q(const uint32_t *k, const int32_t *sv, const int32_t *al
         const int32_t p_hi = (int32_t)p_top - Q_P_BIAS_TOP;
         const uint32_t p_lo = (uint32_t)p & Q_LO_MASK;
         const int32_t *sj = &sv[(size_t)j * TIRE_LSSVM_IN];
-        const int32_t dd = u_d - sj[0];
-        const uint32_t dd_top = ((uint32_t)dd + Q_D_BIAS) >> Q_LO_BITS;
-        const int32_t dd_hi = (int32_t)dd_top - Q_D_BIAS_TOP;
-        const uint32_t dd_lo = (uint32_t)dd & Q_LO_MASK;
-        const uint32_t dd_low = p_lo * dd_lo;
-        d_hh += p_hi * dd_hi;
-        d_mid += (p_hi * (int32_t)dd_lo) + ((int32_t)p_lo * dd_hi);
-        d_ll += (int32_t)dd_low;
-        const int32_t dr = u_r - sj[3];
-        const uint32_t dr_top = ((uint32_t)dr + Q_D_BIAS) >> Q_LO_BITS;
-        const int32_t dr_hi = (int32_t)dr_top - Q_D_BIAS_TOP;
-        const uint32_t dr_lo = (uint32_t)dr & Q_LO_MASK;
-        const uint32_t dr_low = p_lo * dr_lo;
-        r_hh += p_hi * dr_hi;
-        r_mid += (p_hi * (int32_t)dr_lo) + ((int32_t)p_lo * dr_hi);
-        r_ll += (int32_t)dr_low;
+        part_add(p_hi, p_lo, u_d - sj[0], &d_hh, &d_mid, &d_ll);
+        part_add(p_hi, p_lo, u_r - sj[3], &r_hh, &r_mid, &r_ll);
     }
     sum[0] += ((int64_t)d_hh * Q_PART0_SCALE) + ((int64_t)d_mid * Q_PART1_SCALE) + (int64_t)d_ll;
     sum[1] += ((int64_t)r_hh * Q_PART0_SCALE) + ((int64_t)r_mid * Q_PART1_SCALE) + (int64_t)r_ll;
