@@ -213,6 +213,18 @@ $(BUILD)/target/test-fixed-m0.elf: $(CORE_SRC) $(GEN_SRC) $(FIXED_TEST_SRC) $(BM
 $(BUILD)/target/bench-m0.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $(BM)/bench_clock.c $(BM)/startup_m0.c $(BM)/nrf51.ld $(TARGET_HEADERS)
 	@mkdir -p $(dir $@)
 	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(filter %.c,$^) $(M0_LDFLAGS) -o $@
+# The same M0 benchmark on maps of M support vectors, trained by the default
+# model's recipe with --max-sv M (make bench: the M0 tick against M).
+.PRECIOUS: $(BUILD)/maps/sv%/tire_lssvm_model.c
+$(BUILD)/maps/data/train.csv: $(BUILD)/tire-datagen
+	@mkdir -p $(dir $@)
+	$(BUILD)/tire-datagen $(DATAGEN_ARGS) --out $@ --test-out $(BUILD)/maps/data/test.csv
+$(BUILD)/maps/sv%/tire_lssvm_model.c: $(BUILD)/maps/data/train.csv $(BUILD)/tire-train
+	@mkdir -p $(dir $@)
+	$(BUILD)/tire-train --data $< --test $(BUILD)/maps/data/test.csv --max-sv $* $(TRAIN_RECIPE) --emit $(dir $@) >$(dir $@)train.txt
+$(BUILD)/target/bench-m0-sv%.elf: $(BUILD)/maps/sv%/tire_lssvm_model.c $(CORE_SRC) $(BM)/bench_fixed.c $(BM)/bench_clock.c $(BM)/startup_m0.c $(BM)/nrf51.ld $(TARGET_HEADERS)
+	@mkdir -p $(dir $@)
+	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(filter %.c,$^) $(M0_LDFLAGS) -o $@
 # The same benchmark on the M3 (soft float, long multiply, divide) and the
 # M4F, for comparison: make bench-fixed.
 $(BUILD)/target/bench-fixed-m3.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $(BM)/bench_clock.c $(BM)/startup.c $(TARGET_HEADERS)
@@ -277,7 +289,8 @@ cross-core:
 # data from tire-datagen (seed 1), HPSO-LSSVM with 64 support vectors, the
 # trainer's default search (docs/training.md).
 DATAGEN_ARGS := --samples 3000 --test-samples 1000 --seed 1
-TRAIN_ARGS := --max-sv 64 --seed 1 --quiet
+TRAIN_RECIPE := --seed 1 --quiet
+TRAIN_ARGS := --max-sv 64 $(TRAIN_RECIPE)
 
 # gen_into(DIR): regenerate every table of gen/ into DIR.
 define gen_into

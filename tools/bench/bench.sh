@@ -384,6 +384,39 @@ say ""
 say "(\`fixed\`: the LSSVM map of gen/ in its integer evaluation; \`fixed baseline\`: the Table 1 link.) The float"
 say "tick on the M3 (soft float) is in the real-time table above."
 say ""
+step "the M0 tick against the map's size"
+# Maps of M support vectors by the default model's recipe (--max-sv M; the
+# Makefile's bench-m0-svM images); M = 64 is gen/'s map, file for file.
+sizes="16 24 32 48 64"
+make -s BUILD="$BUILD" $(for m in $sizes; do printf '%s ' "$BUILD/target/bench-m0-sv$m.elf"; done) >"$work/maps-make.txt" 2>&1
+same64=no
+cmp -s "$BUILD/maps/sv64/tire_lssvm_model.c" gen/tire_lssvm_model.c && same64=yes
+say "The M0's tick with the LSSVM map against its number of support vectors M: maps trained by gen/'s recipe"
+say "(the same data and seed, \`tire-train --max-sv M\`; the 64 map is gen/'s: identical file, $same64), each in"
+say "bench_fixed.c on the M0 as above. Held-out NRMSE from tire-train on the recipe's 1000 test rows."
+say "Reproduce: \`make build/target/bench-m0-svM.elf\` and the QEMU line of \`make bench-fixed\`."
+say ""
+say "| M | per 4-wheel tick | per wheel-tick | within 30 000 | held-out NRMSE % F_Ax / F_Az / M_A | stated fixed-point bound N / N / N m |"
+say "|---|---|---|---|---|---|"
+: >"$work/maps-fit.txt"
+for m in $sizes; do
+    timeout 900 qemu-system-arm -M microbit -nographic -icount shift=0 -semihosting-config enable=on,target=native \
+        -kernel "$BUILD/target/bench-m0-sv$m.elf" >"$work/fixed-sv$m.txt" 2>&1 || true
+    n=$(fv "sv$m" "instructions per tick, 4 wheels, fixed link")
+    t="$BUILD/maps/sv$m/train.txt"
+    nrmse=$(awk '$1 ~ /^test_(Fx|Fz|M)$/ { v = v sep sprintf("%.2f", 100 * $4); sep = " / " } END { print v }' "$t")
+    bound=$(awk '$1 == "fixed_bound" { print $2 " / " $4 " / " $6 }' "$t")
+    within=$(awk -v n="$n" 'BEGIN { print (n != "" && n / 4 <= 30000) ? "yes" : "**no**" }')
+    say "| $m | $n | $(div "$n" 4 %.0f) | $within | $nrmse | $bound |"
+    [ -z "$n" ] || echo "$m $(div "$n" 4 %.1f)" >>"$work/maps-fit.txt"
+done
+say ""
+say "$(awk '{ n++; sx += $1; sy += $2; sxx += $1 * $1; sxy += $1 * $2 }
+    END { if (n < 2) { print "No fit: fewer than two sizes ran."; exit }
+          b = (n * sxy - sx * sy) / (n * sxx - sx * sx); a = (sy - b * sx) / n
+          printf "Least squares over these sizes: per wheel-tick = %.0f + %.1f M instructions, so ", a, b
+          printf "30 000 admits M <= %d on the M0 with this tick.", int((30000 - a) / b) }' "$work/maps-fit.txt")"
+say ""
 # nv TARGET KEY: the same for the integer node's firmware ticks
 nv() { sed -n "s/^bench-node: $2: //p" "$work/fixed-$1.txt" | head -1 | tr -c '0-9\n' ' ' | awk '{ print $1 }'; }
 say "The integer node's whole firmware tick (core/tire_node.h built with TIRE_NODE_Q=1: receive, 4 wheels of the"
