@@ -80,8 +80,18 @@ static void test_products(void)
         const uint64_t num = ((uint64_t)operand() * den) + (next_u32() % den); /* quotient below 2^32 */
         div_exact = div_exact && (tire_q_udiv(num, den) == (uint32_t)(num / den));
     }
+    /* quotients of every width, so that each number of skipped steps is met */
+    for (int i = 0; i < SAMPLES; i++) {
+        const uint32_t den = (next_u32() >> (next_u32() % 32U)) | 1U;
+        const uint32_t q_bits = next_u32() % 33U;
+        const uint64_t q = (q_bits == 0U) ? 0U : ((uint64_t)next_u32() >> (32U - q_bits));
+        const uint64_t num = (q * den) + (next_u32() % den);
+        div_exact = div_exact && (tire_q_udiv(num, den) == (uint32_t)(num / den));
+    }
     TH_CHECK(div_exact);
     TH_CHECK(tire_q_udiv(0xFFFFFFFEFFFFFFFFULL, 0xFFFFFFFFU) == 0xFFFFFFFFU);
+    TH_CHECK((tire_q_udiv(0U, 1U) == 0U) && (tire_q_udiv(0xFFFFFFFFU, 1U) == 0xFFFFFFFFU));
+    TH_CHECK((tire_q_udiv(1U, 0xFFFFFFFFU) == 0U) && (tire_q_udiv(0xFFFFFFFFU, 0xFFFFFFFFU) == 1U));
     printf("     umulhi at most %u below the floor of a b 2^-32 on %d pairs\n", (unsigned)worst_hi, PRODUCTS);
     TH_CHECK(!hi_above && (worst_hi <= 2U));
     TH_CHECK(round_exact);
