@@ -80,24 +80,43 @@ int32_t tire_q_gain_apply(int32_t x, tire_q_gain_t g, bool *sat)
     return tire_q_signed(p, x < 0, sat);
 }
 
+/* One 16-bit digit of tire_q_udiv: floor((top 2^16 + next) / v) for a
+ * normalised v (v >= 2^31, v = v1 2^16 + v0) and top < v, so the digit is
+ * below 2^16. The estimate from v's high half is at most 2 too large
+ * (Knuth's Algorithm D); *rem gets the remainder. */
+static uint32_t udiv_digit(uint32_t top, uint32_t next, uint32_t v, uint32_t *rem)
+{
+    const uint32_t v1 = v >> 16U;
+    const uint32_t v0 = v & 0xFFFFU;
+    uint32_t q = top / v1;
+    uint32_t r = top - (q * v1);
+    while ((r <= 0xFFFFU) && ((q > 0xFFFFU) || ((q * v0) > ((r << 16U) | next)))) {
+        q--;
+        r += v1;
+    }
+    *rem = ((top << 16U) | next) - (q * v); /* the true remainder, < v: exact modulo 2^32 */
+    return q;
+}
+
 uint32_t tire_q_udiv(uint64_t num, uint32_t den)
 {
-    /* Restoring division on 32-bit words: the remainder stays below den <
-     * 2^32 (the high word of num is, by the quotient's bound), with one carry
-     * bit, so every step is a few 32-bit operations (no 64-bit shift or
-     * compare routine on ARMv6-M). */
-    uint32_t rem = (uint32_t)(num >> 32U);
-    uint32_t low = (uint32_t)num;
+    /* Two 16-bit quotient digits by 32-bit divisions (the hardware UDIV of
+     * Cortex-M3/M4, the library's on ARMv6-M) after shifting den up to
+     * bit 31; a quotient below 2^32 means the high word is below den. */
+    const uint32_t hi = (uint32_t)(num >> 32U);
+    const uint32_t lo = (uint32_t)num;
     uint32_t q = 0U;
-    for (uint32_t i = 0U; i < 32U; i++) {
-        const bool carry = (rem & 0x80000000U) != 0U;
-        rem = (rem << 1U) | (low >> 31U);
-        low <<= 1U;
-        q <<= 1U;
-        if (carry || (rem >= den)) {
-            rem -= den;
-            q |= 1U;
-        }
+    if (hi == 0U) {
+        q = lo / den;
+    } else {
+        const uint32_t s = tire_q_leading_zeros(den); /* < 32: den > 0 */
+        const uint32_t v = den << s;
+        const uint32_t top = (s == 0U) ? hi : ((hi << s) | (lo >> (32U - s)));
+        const uint32_t low = lo << s;
+        uint32_t rem = 0U;
+        const uint32_t q1 = udiv_digit(top, low >> 16U, v, &rem);
+        const uint32_t q0 = udiv_digit(rem, low & 0xFFFFU, v, &rem);
+        q = (q1 << 16U) | q0;
     }
     return q;
 }

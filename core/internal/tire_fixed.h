@@ -161,8 +161,9 @@ static inline bool tire_q_within(int32_t v, int32_t lo, int32_t hi)
 }
 
 /* floor(num / den) for den > 0 and a quotient below 2^32 (the caller's
- * guarantee), by 32 shift-and-subtract steps: ARMv6-M has no divide
- * instruction, and the core links without a library division. */
+ * guarantee), exactly: two 16-bit quotient digits, each from one 32-bit
+ * division and at most two corrections (the M3/M4's UDIV; on ARMv6-M,
+ * which has none, the compiler's library routine). */
 uint32_t tire_q_udiv(uint64_t num, uint32_t den);
 
 /* num / den in Q(frac) for num, den in one Q format and frac <= 32:
