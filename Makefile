@@ -32,6 +32,8 @@ ARM_FLAGS := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -ffreest
 CORE_SRC := $(wildcard core/*.c)
 # The committed model: part of the product library, never of the tools that generate it.
 GEN_SRC := gen/tire_lssvm_model.c
+# the map of the Cortex-M0 product images (bench-m0.elf, bench-node-m0.elf)
+M0_MAP_SRC := gen/m0/tire_lssvm_model.c
 TOOL_SRC := tools/lib/cli.c tools/lib/rig.c tools/lib/wheel.c tools/lib/scenario.c
 TEST_SRC := $(filter-out tests/test_node_q.c,$(wildcard tests/*.c)) # test_node_q.c: the integer node, below
 
@@ -44,7 +46,7 @@ objs = $(patsubst %.c,$(BUILD)/$(1)/%.o,$(2))
 .PHONY: all test figures gen gen-check cross-core clean help
 .DEFAULT_GOAL := all
 
-all: $(BUILD)/tire-sim $(BUILD)/f64/tire-sim $(BUILD)/tire-datagen $(BUILD)/tire-train $(BUILD)/tire-dbc $(BUILD)/tirenode $(BUILD)/tirenode-q $(BUILD)/tireplay $(BUILD)/tire-candecode $(BUILD)/test-dbc $(BUILD)/test-core-f32 $(BUILD)/test-core-f64
+all: $(BUILD)/tire-sim $(BUILD)/f64/tire-sim $(BUILD)/tire-datagen $(BUILD)/tire-train $(BUILD)/tire-dbc $(BUILD)/tirenode $(BUILD)/tirenode-q $(BUILD)/tireplay $(BUILD)/tire-candecode $(BUILD)/test-dbc $(BUILD)/test-core-f32 $(BUILD)/test-core-f64 $(BUILD)/test-map-m0
 
 help:
 	@echo "make all | test | figures | gen | gen-check | cross-core | clean   (BUILD=$(BUILD))"
@@ -190,7 +192,7 @@ $(BUILD)/target/golden-host-q: $(FW_SRC:$(BM)/startup.c=) $(BM)/golden_main.c $(
 $(BUILD)/target/golden-m4-q.elf: $(FW_SRC) $(BM)/golden_main.c $(BM)/port_mps2.c $(BUILD)/target/golden_scenario.h $(TARGET_HEADERS)
 	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(NODE_Q) $(FW_INC) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
 # its whole firmware tick on the M0 and the M3 (make bench-fixed)
-$(BUILD)/target/bench-node-m0.elf: $(FW_SRC:$(BM)/startup.c=) $(BM)/bench_node_q.c $(BENCH_FW_SRC) $(BM)/startup_m0.c $(BM)/nrf51.ld $(BUILD)/target/golden_scenario.h $(TARGET_HEADERS)
+$(BUILD)/target/bench-node-m0.elf: $(filter-out $(GEN_SRC) $(BM)/startup.c,$(FW_SRC)) $(M0_MAP_SRC) $(BM)/bench_node_q.c $(BENCH_FW_SRC) $(BM)/startup_m0.c $(BM)/nrf51.ld $(BUILD)/target/golden_scenario.h $(TARGET_HEADERS)
 	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(NODE_Q) -DMOCK_CAN_SILENT $(FW_INC) $(filter %.c,$^) $(M0_LDFLAGS) -o $@
 $(BUILD)/target/bench-node-m3.elf: $(FW_SRC) $(BM)/bench_node_q.c $(BENCH_FW_SRC) $(BUILD)/target/golden_scenario.h $(TARGET_HEADERS)
 	$(ARM_CC) $(M3_FLAGS) $(TARGET_CFLAGS) $(NODE_Q) -DMOCK_CAN_SILENT $(FW_INC) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
@@ -210,7 +212,7 @@ TARGET_HEADERS := $(wildcard core/*.h core/internal/*.h tests/*.h gen/*.h $(BM)/
 $(BUILD)/target/test-fixed-m0.elf: $(CORE_SRC) $(GEN_SRC) $(FIXED_TEST_SRC) $(BM)/startup_m0.c $(BM)/nrf51.ld $(TARGET_HEADERS)
 	@mkdir -p $(dir $@)
 	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(TARGET_TEST_INC) -DTIRE_REAL_DOUBLE=1 -DTESTS_FIXED_ONLY=1 $(NODE_Q) $(filter %.c,$^) $(M0_LDFLAGS) -lm -o $@
-$(BUILD)/target/bench-m0.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $(BM)/bench_clock.c $(BM)/startup_m0.c $(BM)/nrf51.ld $(TARGET_HEADERS)
+$(BUILD)/target/bench-m0.elf: $(CORE_SRC) $(M0_MAP_SRC) $(BM)/bench_fixed.c $(BM)/bench_clock.c $(BM)/startup_m0.c $(BM)/nrf51.ld $(TARGET_HEADERS)
 	@mkdir -p $(dir $@)
 	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(filter %.c,$^) $(M0_LDFLAGS) -o $@
 # The same M0 benchmark on maps of M support vectors, trained by the default
@@ -222,6 +224,9 @@ $(BUILD)/maps/data/train.csv: $(BUILD)/tire-datagen
 $(BUILD)/maps/sv%/tire_lssvm_model.c: $(BUILD)/maps/data/train.csv $(BUILD)/tire-train
 	@mkdir -p $(dir $@)
 	$(BUILD)/tire-train --data $< --test $(BUILD)/maps/data/test.csv --max-sv $* $(TRAIN_RECIPE) --emit $(dir $@) >$(dir $@)train.txt
+$(BUILD)/maps/m0/tire_lssvm_model.c: $(BUILD)/maps/data/train.csv $(BUILD)/tire-train
+	@mkdir -p $(dir $@)
+	$(BUILD)/tire-train --data $< --test $(BUILD)/maps/data/test.csv $(M0_TRAIN_ARGS) --emit $(dir $@) >$(dir $@)train.txt
 $(BUILD)/target/bench-m0-sv%.elf: $(BUILD)/maps/sv%/tire_lssvm_model.c $(CORE_SRC) $(BM)/bench_fixed.c $(BM)/bench_clock.c $(BM)/startup_m0.c $(BM)/nrf51.ld $(TARGET_HEADERS)
 	@mkdir -p $(dir $@)
 	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(filter %.c,$^) $(M0_LDFLAGS) -o $@
@@ -233,6 +238,9 @@ $(BUILD)/target/bench-fixed-m4.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $
 	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
 $(BUILD)/test-fixed-f64: $(FIXED_TEST_SRC) $(CORE_SRC) $(GEN_SRC) $(TARGET_HEADERS)
 	$(CC) $(WARNINGS) $(OPT) $(INC_tests) $(CFLAGS) $(f64_DEF) -DTESTS_FIXED_ONLY=1 $(NODE_Q) $(filter %.c,$^) -lm -o $@
+# The LSSVM suite on the M0's map (gen/m0/ and its vectors), float build.
+$(BUILD)/test-map-m0: tests/main.c tests/harness.c tests/test_lssvm.c $(CORE_SRC) $(M0_MAP_SRC) $(TARGET_HEADERS) gen/m0/tire_lssvm_vectors.h
+	$(CC) $(WARNINGS) $(OPT) -Igen/m0 $(INC_tests) $(CFLAGS) -DTESTS_MAP_ONLY=1 $(filter %.c,$^) -lm -o $@
 M0_IMAGES := $(BUILD)/target/test-fixed-m0.elf $(BUILD)/target/bench-m0.elf $(BUILD)/target/golden-m0.elf $(BUILD)/target/bench-node-m0.elf
 
 TARGET_IMAGES := $(BUILD)/target/test-core-m4.elf $(BUILD)/target/golden-m4.elf $(BUILD)/target/bench-m4.elf \
@@ -291,12 +299,19 @@ cross-core:
 DATAGEN_ARGS := --samples 3000 --test-samples 1000 --seed 1
 TRAIN_RECIPE := --seed 1 --quiet
 TRAIN_ARGS := --max-sv 64 $(TRAIN_RECIPE)
+# The Cortex-M0's map (gen/m0/, docs/fixed-point.md "The Cortex-M0's map"):
+# the most support vectors whose tick and node firmware tick stay within the
+# M0's 30 000 instructions a wheel-tick (make bench), F_Az weighted twice (the
+# output a small map loses most on).
+M0_TRAIN_ARGS := --max-sv 14 --output-weights 1,2,1 $(TRAIN_RECIPE)
 
 # gen_into(DIR): regenerate every table of gen/ into DIR.
 define gen_into
 	@mkdir -p $(1) $(BUILD)/data
 	$(BUILD)/tire-datagen $(DATAGEN_ARGS) --out $(BUILD)/data/train.csv --test-out $(BUILD)/data/test.csv
 	$(BUILD)/tire-train --data $(BUILD)/data/train.csv --test $(BUILD)/data/test.csv $(TRAIN_ARGS) --emit $(1)
+	@mkdir -p $(1)/m0
+	$(BUILD)/tire-train --data $(BUILD)/data/train.csv --test $(BUILD)/data/test.csv $(M0_TRAIN_ARGS) --emit $(1)/m0
 	$(MAKE) --no-print-directory $(BUILD)/f64/tire-sim
 	$(BUILD)/f64/tire-sim reference --out $(1)/tire_reference.h
 	$(BUILD)/tire-dbc $(1)/tire.dbc
@@ -309,6 +324,8 @@ gen-check: $(BUILD)/tire-datagen $(BUILD)/tire-train $(BUILD)/tire-dbc
 	$(call gen_into,$(BUILD)/gen-check)
 	diff -u gen/tire_lssvm_model.c $(BUILD)/gen-check/tire_lssvm_model.c
 	diff -u gen/tire_lssvm_vectors.h $(BUILD)/gen-check/tire_lssvm_vectors.h
+	diff -u gen/m0/tire_lssvm_model.c $(BUILD)/gen-check/m0/tire_lssvm_model.c
+	diff -u gen/m0/tire_lssvm_vectors.h $(BUILD)/gen-check/m0/tire_lssvm_vectors.h
 	diff -u gen/tire_reference.h $(BUILD)/gen-check/tire_reference.h
 	diff -u gen/tire.dbc $(BUILD)/gen-check/tire.dbc
 	@echo "gen-check: gen/ reproduces"

@@ -12,11 +12,19 @@
 #ifndef TESTS_FIXED_ONLY
 #define TESTS_FIXED_ONLY 0
 #endif
+/* TESTS_MAP_ONLY=1: the LSSVM suite alone, for a build on another map and
+ * its vectors (gen/m0/, the Cortex-M0's: build/test-map-m0). */
+#ifndef TESTS_MAP_ONLY
+#define TESTS_MAP_ONLY 0
+#endif
 
 int main(void)
 {
     printf("core tests, %s build%s\n", TIRE_REAL_DOUBLE ? "double" : "float",
-           TESTS_FIXED_ONLY ? ", fixed-point suites" : "");
+           TESTS_FIXED_ONLY ? ", fixed-point suites" : (TESTS_MAP_ONLY ? ", the map's suite" : ""));
+#if TESTS_MAP_ONLY
+    suite_lssvm();
+#else
 #if !TESTS_FIXED_ONLY
     suite_math();
     suite_terrain();
@@ -31,6 +39,7 @@ int main(void)
     suite_model_q();
 #if TESTS_FIXED_ONLY
     suite_node_q(); /* these builds have the integer node (TIRE_NODE_Q=1) */
+#endif
 #endif
     return th_finish();
 }

@@ -42,6 +42,7 @@ gen_check() {
 }
 run_part "core unit tests, float" "$BUILD/test-core-f32"
 run_part "core unit tests, double" "$BUILD/test-core-f64"
+run_part "the map's suite on the Cortex-M0's map (gen/m0/)" "$BUILD/test-map-m0"
 run_part "core as freestanding Cortex-M4F code" bash tests/check_freestanding.sh
 run_part "layering: the include paths of each folder" bash tests/check_layering.sh
 run_part "core as a CMake / pkg-config package, from C and C++" bash tests/package/run.sh

@@ -385,7 +385,7 @@ static void test_api(void)
     TH_CHECK(tire_lssvm_eval(model, x, y, NULL, &st) == TIRE_OK);
     TH_CHECK((st & TIRE_STATUS_LINK_ENVELOPE) != 0U);
     TH_CHECK(tire_isfinite(y[0]) && tire_isfinite(y[1]) && tire_isfinite(y[2]));
-    TH_CHECK(model->sv_count >= 16U && model->sv_count <= 256U);
+    TH_CHECK(model->sv_count >= 1U && model->sv_count <= 256U); /* the default map 64, the M0's 14 */
     TH_CHECK(model->gamma > TIRE_R(0.0) && model->sigma > TIRE_R(0.0));
 }
 

@@ -360,6 +360,20 @@ for t in m0:microbit:bench-m0 m3:mps2-an385:bench-fixed-m3 node-m0:microbit:benc
 done
 # fv TARGET KEY: the number after "bench-fixed: KEY: " in that target's output
 fv() { sed -n "s/^bench-fixed: $2: //p" "$work/fixed-$1.txt" | head -1 | tr -c '0-9\n' ' ' | awk '{ print $1 }'; }
+step "the M0 tick against the map's size"
+# Maps of M support vectors by the default model's recipe (--max-sv M; the
+# Makefile's bench-m0-svM images); M = 64 is gen/'s map, file for file.
+sizes="16 24 32 48 64"
+make -s BUILD="$BUILD" $(for m in $sizes; do printf '%s ' "$BUILD/target/bench-m0-sv$m.elf"; done) >"$work/maps-make.txt" 2>&1
+for m in $sizes; do
+    timeout 900 qemu-system-arm -M microbit -nographic -icount shift=0 -semihosting-config enable=on,target=native \
+        -kernel "$BUILD/target/bench-m0-sv$m.elf" >"$work/fixed-sv$m.txt" 2>&1 || true
+done
+same64=no
+cmp -s "$BUILD/maps/sv64/tire_lssvm_model.c" gen/tire_lssvm_model.c && same64=yes
+make -s BUILD="$BUILD" "$BUILD/maps/m0/tire_lssvm_model.c" >>"$work/maps-make.txt" 2>&1
+same_m0=no
+cmp -s "$BUILD/maps/m0/tire_lssvm_model.c" gen/m0/tire_lssvm_model.c && same_m0=yes
 say "## The integer tick (tire_q.h) on FPU-less targets"
 say ""
 say "port/bare-metal/bench_fixed.c under \`qemu-system-arm -icount shift=0\`: 4 wheels at 1 ms, the node's"
@@ -370,27 +384,23 @@ say "\`make bench-fixed\`."
 say ""
 say "| target | link | per 4-wheel tick | per wheel-tick | worst 4-wheel tick | worst / mean | within 30 000 per wheel-tick |"
 say "|---|---|---|---|---|---|---|"
-for t in "m0 Cortex-M0_(microbit)" "m3 Cortex-M3_(mps2-an385)"; do
+m0_sv=$(sed -n 's/.*(\([0-9]*\) support vectors).*/\1/p' "$work/fixed-m0.txt" | head -1)
+for t in "m0 Cortex-M0_(microbit) fixed_(gen/m0/,_${m0_sv}_support_vectors)" "sv64 Cortex-M0_(microbit) fixed_(gen/,_64_support_vectors)" \
+    "m0 Cortex-M0_(microbit) fixed_baseline" "m3 Cortex-M3_(mps2-an385) fixed_(gen/,_64_support_vectors)" \
+    "m3 Cortex-M3_(mps2-an385) fixed_baseline"; do
     set -- $t
-    for l in "fixed" "fixed baseline"; do
-        m=$(fv "$1" "instructions per tick, 4 wheels, $l link")
-        w=$(fv "$1" "worst tick, 4 wheels, $l link")
-        within="-"
-        [ "$1" != m0 ] || within=$(awk -v m="$m" 'BEGIN { print (m != "" && m / 4 <= 30000) ? "yes" : "**no**" }')
-        say "| ${2//_/ } | $l | $m | $(div "$m" 4 %.0f) | $w | $(div "$w" "$m") | $within |"
-    done
+    l=${3%%_(*}
+    m=$(fv "$1" "instructions per tick, 4 wheels, ${l//_/ } link")
+    w=$(fv "$1" "worst tick, 4 wheels, ${l//_/ } link")
+    within="-"
+    [ "$1" = m3 ] || within=$(awk -v m="$m" 'BEGIN { print (m != "" && m / 4 <= 30000) ? "yes" : "**no**" }')
+    say "| ${2//_/ } | ${3//_/ } | $m | $(div "$m" 4 %.0f) | $w | $(div "$w" "$m") | $within |"
 done
 say ""
-say "(\`fixed\`: the LSSVM map of gen/ in its integer evaluation; \`fixed baseline\`: the Table 1 link.) The float"
-say "tick on the M3 (soft float) is in the real-time table above."
+say "(\`fixed\`: an LSSVM map in its integer evaluation: on the M0 the product images link the M0's map of"
+say "gen/m0/, docs/fixed-point.md; \`fixed baseline\`: the Table 1 link.) The float tick on the M3 (soft float)"
+say "is in the real-time table above."
 say ""
-step "the M0 tick against the map's size"
-# Maps of M support vectors by the default model's recipe (--max-sv M; the
-# Makefile's bench-m0-svM images); M = 64 is gen/'s map, file for file.
-sizes="16 24 32 48 64"
-make -s BUILD="$BUILD" $(for m in $sizes; do printf '%s ' "$BUILD/target/bench-m0-sv$m.elf"; done) >"$work/maps-make.txt" 2>&1
-same64=no
-cmp -s "$BUILD/maps/sv64/tire_lssvm_model.c" gen/tire_lssvm_model.c && same64=yes
 say "The M0's tick with the LSSVM map against its number of support vectors M: maps trained by gen/'s recipe"
 say "(the same data and seed, \`tire-train --max-sv M\`; the 64 map is gen/'s: identical file, $same64), each in"
 say "bench_fixed.c on the M0 as above. Held-out NRMSE from tire-train on the recipe's 1000 test rows."
@@ -400,8 +410,6 @@ say "| M | per 4-wheel tick | per wheel-tick | within 30 000 | held-out NRMSE % 
 say "|---|---|---|---|---|---|"
 : >"$work/maps-fit.txt"
 for m in $sizes; do
-    timeout 900 qemu-system-arm -M microbit -nographic -icount shift=0 -semihosting-config enable=on,target=native \
-        -kernel "$BUILD/target/bench-m0-sv$m.elf" >"$work/fixed-sv$m.txt" 2>&1 || true
     n=$(fv "sv$m" "instructions per tick, 4 wheels, fixed link")
     t="$BUILD/maps/sv$m/train.txt"
     nrmse=$(awk '$1 ~ /^test_(Fx|Fz|M)$/ { v = v sep sprintf("%.2f", 100 * $4); sep = " / " } END { print v }' "$t")
@@ -416,13 +424,19 @@ say "$(awk '{ n++; sx += $1; sy += $2; sxx += $1 * $1; sxy += $1 * $2 }
           b = (n * sxy - sx * sy) / (n * sxx - sx * sx); a = (sy - b * sx) / n
           printf "Least squares over these sizes: per wheel-tick = %.0f + %.1f M instructions, so ", a, b
           printf "30 000 admits M <= %d on the M0 with this tick.", int((30000 - a) / b) }' "$work/maps-fit.txt")"
+t="$BUILD/maps/m0/train.txt"
+say "The M0's map of gen/m0/ (the Makefile's M0_TRAIN_ARGS: $m0_sv support vectors, F_Az weighted twice; retrained"
+say "here, identical file: $same_m0): held-out NRMSE $(awk '$1 ~ /^test_(Fx|Fz|M)$/ { v = v sep sprintf("%.2f", 100 * $4); sep = " / " } END { print v }' "$t") %,"
+say "stated fixed-point bound $(awk '$1 == "fixed_bound" { print $2 " / " $4 " / " $6 }' "$t") N / N / N m; its tick and the node's firmware"
+say "tick on the M0 are in the tables above and below."
 say ""
 # nv TARGET KEY: the same for the integer node's firmware ticks
 nv() { sed -n "s/^bench-node: $2: //p" "$work/fixed-$1.txt" | head -1 | tr -c '0-9\n' ' ' | awk '{ print $1 }'; }
 say "The integer node's whole firmware tick (core/tire_node.h built with TIRE_NODE_Q=1: receive, 4 wheels of the"
 say "integer tick, packing, transmit; port/bare-metal/bench_node_q.c) on the golden scenario, from the first output"
-say "tick for 300 ticks, as the float firmware is measured above. Its frames are bit-identical on the host, the M4F"
-say "and the M0, and within 1 N of the float node's on the LSSVM link (\`make test-target test-m0\`):"
+say "tick for 300 ticks, as the float firmware is measured above; on the M0 with the M0's map. On gen/'s map its"
+say "frames are bit-identical on the host, the M4F and the M0 (golden-m0.elf), and within 1 N of the float node's"
+say "on the LSSVM link (\`make test-target test-m0\`):"
 say ""
 say "| target | link | per firmware tick, 4 wheels | per wheel | worst tick | within 30 000 per wheel |"
 say "|---|---|---|---|---|---|"
@@ -432,8 +446,12 @@ for t in "node-m0 Cortex-M0_(microbit)" "node-m3 Cortex-M3_(mps2-an385)"; do
         m=$(nv "$1" "instructions per tick, 4 wheels, $l link")
         w=$(nv "$1" "worst tick, 4 wheels, $l link")
         within="-"
+        label=$l
         [ "$1" != node-m0 ] || within=$(awk -v m="$m" 'BEGIN { print (m != "" && m / 4 <= 30000) ? "yes" : "**no**" }')
-        say "| ${2//_/ } | $l | $m | $(div "$m" 4 %.0f) | $w | $within |"
+        if [ "$l" = int-lssvm ]; then
+            if [ "$1" = node-m0 ]; then label="int-lssvm (gen/m0/, $m0_sv SV)"; else label="int-lssvm (gen/, 64 SV)"; fi
+        fi
+        say "| ${2//_/ } | $label | $m | $(div "$m" 4 %.0f) | $w | $within |"
     done
 done
 say ""
@@ -446,7 +464,7 @@ say ""
 mkdir -p "$work/m0-objects"
 m0_flash=0
 for src in core/tire_model_q.c core/tire_link_q.c core/tire_linsolve_q.c core/tire_terrain_q.c core/tire_math_q.c \
-    core/tire_soil_q.c core/tire_lssvm.c gen/tire_lssvm_model.c; do
+    core/tire_soil_q.c core/tire_lssvm.c gen/m0/tire_lssvm_model.c; do
     obj="$work/m0-objects/$(basename "${src%.c}").o"
     arm-none-eabi-gcc -mcpu=cortex-m0 -mthumb -mfloat-abi=soft -std=c99 -O2 -ffreestanding -ffunction-sections \
         -fdata-sections -Icore -Igen -c "$src" -o "$obj"
@@ -455,7 +473,7 @@ done
 m0_state=$((16#$(arm-none-eabi-nm -S "$BUILD/target/bench-m0.elf" | awk '$4 == "wheels_q" { print $2 }')))
 say "Flash and RAM on the M0: the integer path's objects compiled for the M0 at -O2 (tire_model_q, tire_link_q,"
 say "tire_linsolve_q, tire_terrain_q, tire_math_q, tire_soil_q, tire_lssvm with its float evaluation, the"
-say "model tables of gen/ with their float copies: an upper bound), text + data: **$m0_flash B** (budget 49152 B);"
+say "M0's model tables of gen/m0/ with their float copies: an upper bound), text + data: **$m0_flash B** (budget 49152 B);"
 say "the state of 4 wheels (4 x tire_q_model_t, \`wheels_q\` in bench-m0.elf): **$m0_state B** (budget 2048 B)."
 say ""
 say "Steady states against the double tick (tests/test_model_q.c, 5 soils x 2-8 kN x slips 0.05-0.6, 100"
