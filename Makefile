@@ -198,6 +198,11 @@ $(BUILD)/target/bench-node-m3.elf: $(FW_SRC) $(BM)/bench_node_q.c $(BENCH_FW_SRC
 	$(ARM_CC) $(M3_FLAGS) $(TARGET_CFLAGS) $(NODE_Q) -DMOCK_CAN_SILENT $(FW_INC) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
 $(BUILD)/target/golden-m0.elf: $(FW_SRC:$(BM)/startup.c=) $(BM)/golden_main.c $(BM)/port_free.c $(BM)/startup_m0.c $(BM)/nrf51.ld $(BUILD)/target/golden_scenario.h $(TARGET_HEADERS)
 	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(NODE_Q) -Dprintf=iprintf $(FW_INC) $(filter %.c,$^) $(M0_LDFLAGS) -o $@
+# the same pair on the M0's map (gen/m0/): the M0 product firmware's frames
+$(BUILD)/target/golden-host-q-m0map: $(filter-out $(GEN_SRC) $(BM)/startup.c,$(FW_SRC)) $(M0_MAP_SRC) $(BM)/golden_main.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h $(TARGET_HEADERS)
+	$(CC) -std=c99 -O2 $(NODE_Q) -DMOCK_CAN_LOG_RX $(FW_INC) $(filter %.c,$^) -o $@
+$(BUILD)/target/golden-m0-m0map.elf: $(filter-out $(GEN_SRC) $(BM)/startup.c,$(FW_SRC)) $(M0_MAP_SRC) $(BM)/golden_main.c $(BM)/port_free.c $(BM)/startup_m0.c $(BM)/nrf51.ld $(BUILD)/target/golden_scenario.h $(TARGET_HEADERS)
+	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(NODE_Q) -Dprintf=iprintf $(FW_INC) $(filter %.c,$^) $(M0_LDFLAGS) -o $@
 
 # Cortex-M0 (QEMU microbit, nRF51: ARMv6-M, no FPU, no long multiply, 256 KiB
 # flash, 16 KiB RAM; docs/fixed-point.md): the fixed-point suites (tests/main.c
@@ -241,17 +246,19 @@ $(BUILD)/test-fixed-f64: $(FIXED_TEST_SRC) $(CORE_SRC) $(GEN_SRC) $(TARGET_HEADE
 # The LSSVM suite on the M0's map (gen/m0/ and its vectors), float build.
 $(BUILD)/test-map-m0: tests/main.c tests/harness.c tests/test_lssvm.c $(CORE_SRC) $(M0_MAP_SRC) $(TARGET_HEADERS) gen/m0/tire_lssvm_vectors.h
 	$(CC) $(WARNINGS) $(OPT) -Igen/m0 $(INC_tests) $(CFLAGS) -DTESTS_MAP_ONLY=1 $(filter %.c,$^) -lm -o $@
-M0_IMAGES := $(BUILD)/target/test-fixed-m0.elf $(BUILD)/target/bench-m0.elf $(BUILD)/target/golden-m0.elf $(BUILD)/target/bench-node-m0.elf
+M0_IMAGES := $(BUILD)/target/test-fixed-m0.elf $(BUILD)/target/bench-m0.elf $(BUILD)/target/golden-m0.elf $(BUILD)/target/bench-node-m0.elf \
+             $(BUILD)/target/golden-m0-m0map.elf
 
 TARGET_IMAGES := $(BUILD)/target/test-core-m4.elf $(BUILD)/target/golden-m4.elf $(BUILD)/target/bench-m4.elf \
                  $(BUILD)/target/bench-m3.elf
 $(TARGET_IMAGES) $(BUILD)/target/golden-host: $(TARGET_HEADERS)
 .PHONY: cross test-target test-m0 size
 cross: $(TARGET_IMAGES) $(BUILD)/target/golden-host $(M0_IMAGES) $(BUILD)/test-fixed-f64 $(BUILD)/target/golden-host-q \
+       $(BUILD)/target/golden-host-q-m0map \
        $(BUILD)/target/golden-m4-q.elf
 test-target: cross
 	BUILD=$(BUILD) bash tests/target/run_target.sh
-test-m0: $(M0_IMAGES) $(BUILD)/test-fixed-f64 $(BUILD)/target/golden-host-q
+test-m0: $(M0_IMAGES) $(BUILD)/test-fixed-f64 $(BUILD)/target/golden-host-q $(BUILD)/target/golden-host-q-m0map
 	BUILD=$(BUILD) ARM_CC=$(ARM_CC) bash tests/target/run_m0.sh
 .PHONY: bench-fixed
 bench-fixed: $(BUILD)/target/bench-m0.elf $(BUILD)/target/bench-fixed-m3.elf $(BUILD)/target/bench-fixed-m4.elf \

@@ -6,7 +6,7 @@
 #     the same summary line as their host twin, and so the same pinned bits;
 #   - the integer-only benchmark image under -icount shift=0;
 #   - the golden scenario through the integer node (golden-m0.elf), frame
-#     for frame the host's;
+#     for frame the host's, and again on the M0's map (golden-m0-m0map.elf);
 #   - no floating-point routine of libgcc in those images (arm-none-eabi-nm),
 #     nor undefined in the integer path's objects built for the M0; the same
 #     pattern must find them in the test image, which uses doubles.
@@ -85,10 +85,15 @@ st=$?
 . "$(dirname "$0")/golden.sh"
 golden_same int-lssvm "$tmp/golden-host-q.txt" "$tmp/golden-m0.txt" $st "the M0 (the integer node)"
 golden_same int-baseline "$tmp/golden-host-q.txt" "$tmp/golden-m0.txt" $st "the M0 (the integer node)"
-found=$(soft_float "$BUILD/target/golden-m0.elf" "$BUILD/target/bench-node-m0.elf")
-[ -z "$found" ] || echo "  in golden-m0.elf or bench-node-m0.elf: $(echo $found)"
+# The same on the M0's map (gen/m0/), which the M0 product images link.
+run "$BUILD/target/golden-m0-m0map.elf" >"$tmp/golden-m0-m0map.txt" 2>&1
+st=$?
+"$BUILD/target/golden-host-q-m0map" | grep -v '^rx ' >"$tmp/golden-host-q-m0map.txt"
+golden_same int-lssvm "$tmp/golden-host-q-m0map.txt" "$tmp/golden-m0-m0map.txt" $st "the M0 on the M0's map (gen/m0/)"
+found=$(soft_float "$BUILD/target/golden-m0.elf" "$BUILD/target/bench-node-m0.elf" "$BUILD/target/golden-m0-m0map.elf")
+[ -z "$found" ] || echo "  in golden-m0.elf, bench-node-m0.elf or golden-m0-m0map.elf: $(echo $found)"
 test -z "$found"
-result "golden-m0.elf and bench-node-m0.elf (the integer node) link no floating-point routine" $?
+result "golden-m0.elf, golden-m0-m0map.elf and bench-node-m0.elf (the integer node) link no floating-point routine" $?
 
 mkdir -p "$BUILD/target/m0-objects"
 st=0
