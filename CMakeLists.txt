@@ -18,6 +18,7 @@ include(GNUInstallDirs)
 set(TIRE_REAL "float" CACHE STRING "Numeric type of the core: float (firmware) or double (host reference)")
 set_property(CACHE TIRE_REAL PROPERTY STRINGS float double)
 option(TIRE_WITH_DEFAULT_MODEL "Link the committed LSSVM model (gen/tire_lssvm_model.c) into the library" ON)
+option(TIRE_MODEL_M0 "With TIRE_WITH_DEFAULT_MODEL: link the Cortex-M0's map (gen/m0/, 14 support vectors) as tire_lssvm_default instead" OFF)
 option(TIRE_NODE_INTEGER "Build the node module (tire_node.h) as the integer node (TIRE_NODE_Q=1, no floating point)" OFF)
 
 if(TIRE_REAL STREQUAL "float")
@@ -43,7 +44,9 @@ endif()
 file(GLOB _tire_core_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_LIST_DIR}/core/*.c")
 # The public headers; the others in core/ are internal to the library.
 set(_tire_public_headers core/tire.h core/tire_abi.h core/tire_lssvm.h core/tire_q.h core/tire_can.h core/tire_j1939.h core/tire_node.h)
-if(TIRE_WITH_DEFAULT_MODEL)
+if(TIRE_WITH_DEFAULT_MODEL AND TIRE_MODEL_M0)
+    list(APPEND _tire_core_sources "${CMAKE_CURRENT_LIST_DIR}/gen/m0/tire_lssvm_model.c")
+elseif(TIRE_WITH_DEFAULT_MODEL)
     list(APPEND _tire_core_sources "${CMAKE_CURRENT_LIST_DIR}/gen/tire_lssvm_model.c")
 endif()
 

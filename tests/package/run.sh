@@ -70,12 +70,16 @@ done
 # The integer node (TIRE_NODE_INTEGER): its own library name, the node's
 # symbols tagged _q, and the definition in the package's flags.
 prefix="$out/prefix-qnode"
-if cmake -S "$root" -B "$out/build-qnode" -DTIRE_NODE_INTEGER=ON -DCMAKE_BUILD_TYPE=Release >"$out/cmake-qnode.log" 2>&1 &&
+if cmake -S "$root" -B "$out/build-qnode" -DTIRE_NODE_INTEGER=ON -DTIRE_MODEL_M0=ON -DCMAKE_BUILD_TYPE=Release >"$out/cmake-qnode.log" 2>&1 &&
    cmake --build "$out/build-qnode" >>"$out/cmake-qnode.log" 2>&1 &&
    cmake --install "$out/build-qnode" --prefix "$prefix" >>"$out/cmake-qnode.log" 2>&1; then st=0; else st=1; log "$out/cmake-qnode.log"; fi
 nm -g --defined-only "$prefix/lib/libtire-f32-qnode.a" 2>/dev/null | grep -q ' T tire_node_init_q$' || st=1
 grep -q -- '-DTIRE_NODE_Q=1' "$prefix/lib/pkgconfig/tire.pc" || st=1
 result "cmake -DTIRE_NODE_INTEGER=ON installs the integer node (libtire-f32-qnode.a, tire_node_init_q, -DTIRE_NODE_Q=1)" $st
+# ... with -DTIRE_MODEL_M0=ON, the M0's map: 14 support vectors of 7 int32 in sv_q
+sv_bytes=$(nm -S "$prefix/lib/libtire-f32-qnode.a" 2>/dev/null | awk '$4 == "sv_q" { print $2 }')
+[ -n "$sv_bytes" ] && [ $((16#$sv_bytes)) -eq 392 ]
+result "cmake -DTIRE_MODEL_M0=ON links the M0's map (sv_q of $((16#${sv_bytes:-0})) B: 14 support vectors)" $?
 
 # A program compiled for double must not link against the float library.
 pc="env PKG_CONFIG_PATH=$out/prefix-f32/lib/pkgconfig pkg-config"
