@@ -225,8 +225,9 @@ int8_t tire_node_receive(tire_node_t *node, const tire_can_frame_t *frame, uint3
  * included, is 15773 instructions on average and 19720 at worst on the
  * baseline link, 31723 and 36280 on the LSSVM link (bench-m4;
  * docs/benchmarks.md "Real-time tick on the emulated targets"); the
- * integer node's on the M0, 87867 and 104250, 174868 and 202000
- * (bench-node-m0, stack 1584 B painted); stack
+ * integer node's on the M0, 86522 and 102125 on the baseline link,
+ * 119020 and 138063 on the M0's map of 14 support vectors (gen/m0/;
+ * bench-node-m0, stack 1584 B painted); stack
  * 960 B (through the flexible contact's quadrature; make size). */
 int8_t tire_node_tick(tire_node_t *node);
 
