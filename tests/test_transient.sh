@@ -11,7 +11,8 @@
 #   LSSVM links (float and fixed point): at most 2 x the baseline's error + 20 N;
 #   the integer tick (tire_q.h): at most 2 x the float tick's error with the
 #                  same map (int-baseline against baseline, int-lssvm against
-#                  lssvm), docs/fixed-point.md "The integer tick".
+#                  lssvm), docs/fixed-point.md "The integer tick"; again on
+#                  the Cortex-M0's map (gen/m0/, build/m0map/tire-sim).
 # Where the LSSVM bound does not hold with the committed model (listed
 # below; docs/design.md "Transients" says why), the test pins the errors
 # measured with it (+10 %), so that the step cannot get worse unnoticed, and
@@ -92,5 +93,25 @@ while IFS= read -r line; do
     result "${line#* }" "$((1 - ${line%% *}))"
 done < <(sort -k2 "$tmp/verdicts.txt")
 [ -s "$tmp/verdicts.txt" ] || { echo "FAIL transient: no verdicts"; failed=$((failed + 1)); }
+# The Cortex-M0's map (gen/m0/): tire-sim and its double twin built on it,
+# the integer tick at most 2 x the float tick's error on that map.
+if FLOAT_SIM="$BUILD/m0map/tire-sim" REF_SIM="$BUILD/m0map/f64/tire-sim" bash tools/scripts/transient.sh --ticks 1 \
+    --models "lssvm int-lssvm" --run-args "--refresh-ms 8" --ref-args "--refresh-ms 0" >"$tmp/m0map.csv" 2>"$tmp/err"; then
+    awk -F, 'FNR == 1 { next } { a[$1 "," $2] = $4 " " $5 " " $6; scn[$1] = 1 }
+        END {
+            split("drawbar_pull vertical_force torque", what, " ")
+            for (s in scn) {
+                split(a[s ",lssvm"], f, " "); split(a[s ",int-lssvm"], q, " ")
+                for (k = 1; k <= 3; k++)
+                    printf "%d %s: int-lssvm on the M0 map %s %.1f, at most 2 x %.1f (lssvm on it)\n", (q[k] <= 2 * f[k] + 0.05), s, what[k], q[k], f[k]
+            }
+        }' "$tmp/m0map.csv" >"$tmp/m0-verdicts.txt"
+    while IFS= read -r line; do
+        result "${line#* }" "$((1 - ${line%% *}))"
+    done < <(sort -k2 "$tmp/m0-verdicts.txt")
+    [ "$(wc -l <"$tmp/m0-verdicts.txt")" -eq 18 ] || result "18 verdicts on the M0's map (6 scenarios x 3)" 1
+else
+    result "tools/scripts/transient.sh on the M0's map: $(head -3 "$tmp/err")" 1
+fi
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -270,6 +270,26 @@ awk -F, '
         }
     }' tools/scripts/transient-before.csv "$work/after.csv" | while IFS= read -r line; do say "$line"; done
 say ""
+step "transients on the Cortex-M0's map"
+FLOAT_SIM="$BUILD/m0map/tire-sim" REF_SIM="$BUILD/m0map/f64/tire-sim" \
+    transient "$work/after-m0map.csv" --ticks 1 --models "lssvm int-lssvm" --run-args "--refresh-ms 8"
+say "The same at 1 ms on the Cortex-M0's map (gen/m0/, 14 support vectors: build/m0map/tire-sim and its double"
+say "twin, the reference on that map too), drawbar pull N / vertical force N / torque N m: the integer tick at most"
+say "2 x the float tick's error. tests/test_transient.sh pins it."
+say ""
+say "| scenario | float tick (lssvm) | integer tick (int-lssvm) | bound | within |"
+say "|---|---|---|---|---|"
+awk -F, 'FNR == 1 { next } { a[$1 "," $2] = $4 " " $5 " " $6; if (!($1 in seen)) { seen[$1] = 1; order[++n] = $1 } }
+    END {
+        for (i = 1; i <= n; i++) {
+            split(a[order[i] ",lssvm"], f, " "); split(a[order[i] ",int-lssvm"], q, " ")
+            ok = 1
+            for (j = 1; j <= 3; j++) if (q[j] > 2 * f[j] + 0.05) ok = 0
+            printf "| %s | %s / %s / %s | %s / %s / %s | %.1f / %.1f / %.1f | %s |\n", order[i], f[1], f[2], f[3], q[1], q[2], q[3],
+                   2 * f[1], 2 * f[2], 2 * f[3], ok ? "yes" : "**no**"
+        }
+    }' "$work/after-m0map.csv" | while IFS= read -r line; do say "$line"; done
+say ""
 step "the reference against a finer one"
 conv_scn="tools/scenarios/load_osc_15hz.csv tools/scenarios/load_ramps.csv tools/scenarios/slip_changes.csv"
 FLOAT_SIM="$BUILD/f64/tire-sim" transient "$work/converged.csv" --scenarios "$conv_scn" --models "baseline lssvm" \
