@@ -7,9 +7,9 @@
  * A value in Qf is the integer times 2^-f. Products go through 16 x 16 ->
  * 32-bit multiplies, so an ARMv6-M core without a long multiply needs no
  * library routine for them, and a 64 by 32-bit division takes two 32-bit
- * ones (ARMv6-M's come from the compiler's library, the only routine this
- * path calls there): nothing here calls a floating-point routine, nothing
- * wraps, and the bits are the same on every C99 target. Functions that can leave their output
+ * ones (on ARMv6-M from the compiler's integer library): nothing here
+ * calls a floating-point routine, nothing wraps, and the bits are the same
+ * on every C99 target. Functions that can leave their output
  * range saturate and set *sat (never clear it), so that one flag per tick
  * can become a status bit.
  *
