@@ -256,9 +256,11 @@ $(BUILD)/target/bench-fixed-m3.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $
 $(BUILD)/target/bench-fixed-m4.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $(BM)/bench_clock.c $(BM)/startup.c $(TARGET_HEADERS)
 	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
 $(BUILD)/test-fixed-f64: $(FIXED_TEST_SRC) $(CORE_SRC) $(GEN_SRC) $(TARGET_HEADERS)
+	@mkdir -p $(dir $@)
 	$(CC) $(WARNINGS) $(OPT) $(INC_tests) $(CFLAGS) $(f64_DEF) -DTESTS_FIXED_ONLY=1 $(NODE_Q) $(filter %.c,$^) -lm -o $@
 # The LSSVM suite on the M0's map (gen/m0/ and its vectors), float build.
 $(BUILD)/test-map-m0: tests/main.c tests/harness.c tests/test_lssvm.c $(CORE_SRC) $(M0_MAP_SRC) $(TARGET_HEADERS) gen/m0/tire_lssvm_vectors.h
+	@mkdir -p $(dir $@)
 	$(CC) $(WARNINGS) $(OPT) -Igen/m0 $(INC_tests) $(CFLAGS) -DTESTS_MAP_ONLY=1 $(filter %.c,$^) -lm -o $@
 M0_IMAGES := $(BUILD)/target/test-fixed-m0.elf $(BUILD)/target/bench-m0.elf $(BUILD)/target/golden-m0.elf $(BUILD)/target/bench-node-m0.elf \
              $(BUILD)/target/golden-m0-m0map.elf

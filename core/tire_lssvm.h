@@ -146,9 +146,10 @@ int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM
  * wraps. Returns TIRE_OK with y_q, *status and jac_q written;
  * TIRE_ERR_ARGUMENT for NULL model, x_q, y_q or status, or a model without
  * fixed-point tables (nothing written). Its tables must pass
- * tire_lssvm_q_check. Keeps no pointer. 28651 instructions with the
- * Jacobian, 14710 without on the Cortex-M4F, 113590 and 19688 on the
- * Cortex-M0 (make bench-fixed, docs/fixed-point.md); stack 632 B. */
+ * tire_lssvm_q_check. Keeps no pointer. 27666 instructions with the
+ * Jacobian, 14710 without on the Cortex-M4F, 113175 and 19688 on the
+ * Cortex-M0, for 64 support vectors (make bench, docs/fixed-point.md);
+ * stack 632 B. */
 int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
                          int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status);
 

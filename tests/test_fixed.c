@@ -80,7 +80,7 @@ static void test_products(void)
         const uint64_t num = ((uint64_t)operand() * den) + (next_u32() % den); /* quotient below 2^32 */
         div_exact = div_exact && (tire_q_udiv(num, den) == (uint32_t)(num / den));
     }
-    /* quotients of every width, so that each number of skipped steps is met */
+    /* quotients of every width: one digit or two, every normalisation shift */
     for (int i = 0; i < SAMPLES; i++) {
         const uint32_t den = (next_u32() >> (next_u32() % 32U)) | 1U;
         const uint32_t q_bits = next_u32() % 33U;

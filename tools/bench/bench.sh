@@ -384,14 +384,16 @@ step "the M0 tick against the map's size"
 # Maps of M support vectors by the default model's recipe (--max-sv M; the
 # Makefile's bench-m0-svM images); M = 64 is gen/'s map, file for file.
 sizes="16 24 32 48 64"
-make -s BUILD="$BUILD" $(for m in $sizes; do printf '%s ' "$BUILD/target/bench-m0-sv$m.elf"; done) >"$work/maps-make.txt" 2>&1
+make -s BUILD="$BUILD" $(for m in $sizes; do printf '%s ' "$BUILD/target/bench-m0-sv$m.elf"; done) >"$work/maps-make.txt" 2>&1 ||
+    { cat "$work/maps-make.txt" >&2; echo "bench: the maps of the size sweep did not build" >&2; exit 1; }
 for m in $sizes; do
     timeout 900 qemu-system-arm -M microbit -nographic -icount shift=0 -semihosting-config enable=on,target=native \
         -kernel "$BUILD/target/bench-m0-sv$m.elf" >"$work/fixed-sv$m.txt" 2>&1 || true
 done
 same64=no
 cmp -s "$BUILD/maps/sv64/tire_lssvm_model.c" gen/tire_lssvm_model.c && same64=yes
-make -s BUILD="$BUILD" "$BUILD/maps/m0/tire_lssvm_model.c" >>"$work/maps-make.txt" 2>&1
+make -s BUILD="$BUILD" "$BUILD/maps/m0/tire_lssvm_model.c" >>"$work/maps-make.txt" 2>&1 ||
+    { cat "$work/maps-make.txt" >&2; echo "bench: the M0's map did not train" >&2; exit 1; }
 same_m0=no
 cmp -s "$BUILD/maps/m0/tire_lssvm_model.c" gen/m0/tire_lssvm_model.c && same_m0=yes
 say "## The integer tick (tire_q.h) on FPU-less targets"
@@ -444,6 +446,7 @@ say "$(awk '{ n++; sx += $1; sy += $2; sxx += $1 * $1; sxy += $1 * $2 }
           b = (n * sxy - sx * sy) / (n * sxx - sx * sx); a = (sy - b * sx) / n
           printf "Least squares over these sizes: per wheel-tick = %.0f + %.1f M instructions, so ", a, b
           printf "30 000 admits M <= %d on the M0 with this tick.", int((30000 - a) / b) }' "$work/maps-fit.txt")"
+say ""
 t="$BUILD/maps/m0/train.txt"
 say "The M0's map of gen/m0/ (the Makefile's M0_TRAIN_ARGS: $m0_sv support vectors, F_Az weighted twice; retrained"
 say "here, identical file: $same_m0): held-out NRMSE $(awk '$1 ~ /^test_(Fx|Fz|M)$/ { v = v sep sprintf("%.2f", 100 * $4); sep = " / " } END { print v }' "$t") %,"
