@@ -240,12 +240,15 @@ $(BUILD)/target/bench-m0.elf: $(CORE_SRC) $(M0_MAP_SRC) $(BM)/bench_fixed.c $(BM
 $(BUILD)/maps/data/train.csv: $(BUILD)/tire-datagen
 	@mkdir -p $(dir $@)
 	$(BUILD)/tire-datagen $(DATAGEN_ARGS) --out $@ --test-out $(BUILD)/maps/data/test.csv
+# train_map(ARGS): tire-train on those data into the target's folder, its report beside it
+define train_map
+	@mkdir -p $(dir $@)
+	$(BUILD)/tire-train --data $< --test $(BUILD)/maps/data/test.csv $(1) --emit $(dir $@) >$(dir $@)train.txt
+endef
 $(BUILD)/maps/sv%/tire_lssvm_model.c: $(BUILD)/maps/data/train.csv $(BUILD)/tire-train
-	@mkdir -p $(dir $@)
-	$(BUILD)/tire-train --data $< --test $(BUILD)/maps/data/test.csv --max-sv $* $(TRAIN_RECIPE) --emit $(dir $@) >$(dir $@)train.txt
+	$(call train_map,--max-sv $* $(TRAIN_RECIPE))
 $(BUILD)/maps/m0/tire_lssvm_model.c: $(BUILD)/maps/data/train.csv $(BUILD)/tire-train
-	@mkdir -p $(dir $@)
-	$(BUILD)/tire-train --data $< --test $(BUILD)/maps/data/test.csv $(M0_TRAIN_ARGS) --emit $(dir $@) >$(dir $@)train.txt
+	$(call train_map,$(M0_TRAIN_ARGS))
 $(BUILD)/target/bench-m0-sv%.elf: $(BUILD)/maps/sv%/tire_lssvm_model.c $(CORE_SRC) $(BM)/bench_fixed.c $(BM)/bench_clock.c $(BM)/startup_m0.c $(BM)/nrf51.ld $(TARGET_HEADERS)
 	@mkdir -p $(dir $@)
 	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(filter %.c,$^) $(M0_LDFLAGS) -o $@

@@ -89,9 +89,14 @@ awk -F, -v out="$tmp/verdicts.txt" '
             }
         }
     }' tools/scripts/transient-before.csv "$tmp/pinned.txt" "$tmp/after.csv"
-while IFS= read -r line; do
-    result "${line#* }" "$((1 - ${line%% *}))"
-done < <(sort -k2 "$tmp/verdicts.txt")
+# report VERDICTS: one result per line "OK TEXT" (OK 1 or 0), sorted by text
+report() {
+    local line
+    while IFS= read -r line; do
+        result "${line#* }" "$((1 - ${line%% *}))"
+    done < <(sort -k2 "$1")
+}
+report "$tmp/verdicts.txt"
 [ -s "$tmp/verdicts.txt" ] || { echo "FAIL transient: no verdicts"; failed=$((failed + 1)); }
 # The Cortex-M0's map (gen/m0/): tire-sim and its double twin built on it,
 # the integer tick at most 2 x the float tick's error on that map.
@@ -106,9 +111,7 @@ if FLOAT_SIM="$BUILD/m0map/tire-sim" REF_SIM="$BUILD/m0map/f64/tire-sim" bash to
                     printf "%d %s: int-lssvm on the M0 map %s %.1f, at most 2 x %.1f (lssvm on it)\n", (q[k] <= 2 * f[k] + 0.05), s, what[k], q[k], f[k]
             }
         }' "$tmp/m0map.csv" >"$tmp/m0-verdicts.txt"
-    while IFS= read -r line; do
-        result "${line#* }" "$((1 - ${line%% *}))"
-    done < <(sort -k2 "$tmp/m0-verdicts.txt")
+    report "$tmp/m0-verdicts.txt"
     [ "$(wc -l <"$tmp/m0-verdicts.txt")" -eq 18 ] || result "18 verdicts on the M0's map (6 scenarios x 3)" 1
 else
     result "tools/scripts/transient.sh on the M0's map: $(head -3 "$tmp/err")" 1

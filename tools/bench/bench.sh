@@ -380,6 +380,11 @@ for t in m0:microbit:bench-m0 m3:mps2-an385:bench-fixed-m3 node-m0:microbit:benc
 done
 # fv TARGET KEY: the number after "bench-fixed: KEY: " in that target's output
 fv() { sed -n "s/^bench-fixed: $2: //p" "$work/fixed-$1.txt" | head -1 | tr -c '0-9\n' ' ' | awk '{ print $1 }'; }
+# m0_within N: whether N instructions for 4 wheels keep the M0's 30 000 per wheel-tick
+m0_within() { awk -v n="$1" 'BEGIN { print (n != "" && n / 4 <= 30000) ? "yes" : "**no**" }'; }
+# held_out TRAIN_TXT / stated_bound TRAIN_TXT: a tire-train report's held-out NRMSE % and stated bound, per output
+held_out() { awk '$1 ~ /^test_(Fx|Fz|M)$/ { v = v sep sprintf("%.2f", 100 * $4); sep = " / " } END { print v }' "$1"; }
+stated_bound() { awk '$1 == "fixed_bound" { print $2 " / " $4 " / " $6 }' "$1"; }
 step "the M0 tick against the map's size"
 # Maps of M support vectors by the default model's recipe (--max-sv M; the
 # Makefile's bench-m0-svM images); M = 64 is gen/'s map, file for file.
@@ -415,7 +420,7 @@ for t in "m0 Cortex-M0_(microbit) fixed_(gen/m0/,_${m0_sv}_support_vectors)" "sv
     m=$(fv "$1" "instructions per tick, 4 wheels, ${l//_/ } link")
     w=$(fv "$1" "worst tick, 4 wheels, ${l//_/ } link")
     within="-"
-    [ "$1" = m3 ] || within=$(awk -v m="$m" 'BEGIN { print (m != "" && m / 4 <= 30000) ? "yes" : "**no**" }')
+    [ "$1" = m3 ] || within=$(m0_within "$m")
     say "| ${2//_/ } | ${3//_/ } | $m | $(div "$m" 4 %.0f) | $w | $(div "$w" "$m") | $within |"
 done
 say ""
@@ -434,10 +439,7 @@ say "|---|---|---|---|---|---|"
 for m in $sizes; do
     n=$(fv "sv$m" "instructions per tick, 4 wheels, fixed link")
     t="$BUILD/maps/sv$m/train.txt"
-    nrmse=$(awk '$1 ~ /^test_(Fx|Fz|M)$/ { v = v sep sprintf("%.2f", 100 * $4); sep = " / " } END { print v }' "$t")
-    bound=$(awk '$1 == "fixed_bound" { print $2 " / " $4 " / " $6 }' "$t")
-    within=$(awk -v n="$n" 'BEGIN { print (n != "" && n / 4 <= 30000) ? "yes" : "**no**" }')
-    say "| $m | $n | $(div "$n" 4 %.0f) | $within | $nrmse | $bound |"
+    say "| $m | $n | $(div "$n" 4 %.0f) | $(m0_within "$n") | $(held_out "$t") | $(stated_bound "$t") |"
     [ -z "$n" ] || echo "$m $(div "$n" 4 %.1f)" >>"$work/maps-fit.txt"
 done
 say ""
@@ -449,8 +451,8 @@ say "$(awk '{ n++; sx += $1; sy += $2; sxx += $1 * $1; sxy += $1 * $2 }
 say ""
 t="$BUILD/maps/m0/train.txt"
 say "The M0's map of gen/m0/ (the Makefile's M0_TRAIN_ARGS: $m0_sv support vectors, F_Az weighted twice; retrained"
-say "here, identical file: $same_m0): held-out NRMSE $(awk '$1 ~ /^test_(Fx|Fz|M)$/ { v = v sep sprintf("%.2f", 100 * $4); sep = " / " } END { print v }' "$t") %,"
-say "stated fixed-point bound $(awk '$1 == "fixed_bound" { print $2 " / " $4 " / " $6 }' "$t") N / N / N m; its tick and the node's firmware"
+say "here, identical file: $same_m0): held-out NRMSE $(held_out "$t") %,"
+say "stated fixed-point bound $(stated_bound "$t") N / N / N m; its tick and the node's firmware"
 say "tick on the M0 are in the tables above and below."
 say ""
 # nv TARGET KEY: the same for the integer node's firmware ticks
@@ -470,7 +472,7 @@ for t in "node-m0 Cortex-M0_(microbit)" "node-m3 Cortex-M3_(mps2-an385)"; do
         w=$(nv "$1" "worst tick, 4 wheels, $l link")
         within="-"
         label=$l
-        [ "$1" != node-m0 ] || within=$(awk -v m="$m" 'BEGIN { print (m != "" && m / 4 <= 30000) ? "yes" : "**no**" }')
+        [ "$1" != node-m0 ] || within=$(m0_within "$m")
         if [ "$l" = int-lssvm ]; then
             if [ "$1" = node-m0 ]; then label="int-lssvm (gen/m0/, $m0_sv SV)"; else label="int-lssvm (gen/, 64 SV)"; fi
         fi
