@@ -34,7 +34,7 @@ CORE_SRC := $(wildcard core/*.c)
 GEN_SRC := gen/tire_lssvm_model.c
 # the map of the Cortex-M0 product images (bench-m0.elf, bench-node-m0.elf)
 M0_MAP_SRC := gen/m0/tire_lssvm_model.c
-TOOL_SRC := tools/lib/cli.c tools/lib/rig.c tools/lib/wheel.c tools/lib/scenario.c
+TOOL_SRC := tools/lib/cli.c tools/lib/outfile.c tools/lib/rig.c tools/lib/wheel.c tools/lib/scenario.c
 TEST_SRC := $(filter-out tests/test_node_q.c,$(wildcard tests/*.c)) # test_node_q.c: the integer node, below
 
 # Two numeric variants of everything: f32 (float, the product) and f64 (double, the reference).
@@ -100,11 +100,11 @@ $(BUILD)/f64/tire-sim: $(call objs,f64,tools/sim/tire-sim.c $(TOOL_SRC)) $(BUILD
 	$(CC) $(OPT) $^ -lm -o $@
 
 # Host-only tools run over the double core: they produce data and tables.
-$(BUILD)/tire-datagen: $(call objs,f64,tools/train/tire-datagen.c tools/lib/cli.c tools/lib/rng.c tools/train/sidewall.c) $(BUILD)/libtire-core-f64.a
+$(BUILD)/tire-datagen: $(call objs,f64,tools/train/tire-datagen.c tools/lib/cli.c tools/lib/outfile.c tools/lib/rng.c tools/train/sidewall.c) $(BUILD)/libtire-core-f64.a
 	$(CC) $(OPT) $^ -lm -o $@
 
 # The Linux SocketCAN port (float core, as on the vehicle).
-$(BUILD)/tirenode: $(call objs,f32,port/linux-socketcan/tirenode.c tools/lib/cli.c tools/lib/can_options.c tools/lib/candump.c) $(BUILD)/model-provenance.o \
+$(BUILD)/tirenode: $(call objs,f32,port/linux-socketcan/tirenode.c tools/lib/cli.c tools/lib/outfile.c tools/lib/can_options.c tools/lib/candump.c) $(BUILD)/model-provenance.o \
                    $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
 # The same port as the integer node (TIRE_NODE_Q=1, core/tire_node.h), for
@@ -116,18 +116,18 @@ $(BUILD)/q/%.o: %.c
 	$(CC) $(CFLAGS_ALL) $(q_DEF) -c $< -o $@
 $(BUILD)/libtire-q.a: $(call objs,q,$(CORE_SRC) $(GEN_SRC))
 	$(AR) rcs $@ $^
-$(BUILD)/tirenode-q: $(call objs,q,port/linux-socketcan/tirenode.c tools/lib/cli.c tools/lib/can_options.c tools/lib/candump.c) $(BUILD)/model-provenance.o \
+$(BUILD)/tirenode-q: $(call objs,q,port/linux-socketcan/tirenode.c tools/lib/cli.c tools/lib/outfile.c tools/lib/can_options.c tools/lib/candump.c) $(BUILD)/model-provenance.o \
                      $(BUILD)/libtire-q.a
 	$(CC) $(OPT) $^ -lm -o $@
-$(BUILD)/tireplay: $(call objs,f32,port/linux-socketcan/tireplay.c tools/lib/cli.c tools/lib/scenario.c tools/lib/can_options.c) $(BUILD)/libtire-f32.a
+$(BUILD)/tireplay: $(call objs,f32,port/linux-socketcan/tireplay.c tools/lib/cli.c tools/lib/outfile.c tools/lib/scenario.c tools/lib/can_options.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
 $(BUILD)/tire-candecode: $(call objs,f32,tools/can/tire-candecode.c tools/lib/cli.c tools/lib/candump.c tools/lib/can_options.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
 
-$(BUILD)/tire-dbc: $(call objs,f64,tools/can/tire-dbc.c tools/lib/cli.c tools/lib/can_options.c) $(BUILD)/libtire-core-f64.a
+$(BUILD)/tire-dbc: $(call objs,f64,tools/can/tire-dbc.c tools/lib/cli.c tools/lib/outfile.c tools/lib/can_options.c) $(BUILD)/libtire-core-f64.a
 	$(CC) $(OPT) $^ -lm -o $@
 
-TRAIN_SRC := tools/train/tire-train.c tools/train/train-options.c tools/train/train-emit.c tools/train/train-report.c tools/lib/cli.c tools/lib/rng.c \
+TRAIN_SRC := tools/train/tire-train.c tools/train/train-options.c tools/train/train-emit.c tools/train/train-report.c tools/lib/cli.c tools/lib/outfile.c tools/lib/rng.c \
              tools/train/dataset.c tools/lib/linalg.c tools/train/lssvm.c tools/train/swarm.c
 # The trainer's numerics: -O3 vectorises the axpy loops; no -ffast-math, no
 # -march=native, so the same bytes come out on every x86-64 machine.

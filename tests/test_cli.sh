@@ -137,7 +137,7 @@ check "option of another command: reference --load" expect 2 "^tire-sim: --load 
 check "option of another command: reference --soil" expect 2 "^tire-sim: --soil is an option of 'sweep' and 'run', not of 'reference'$" -- timeout 10 "$BUILD/f64/tire-sim" reference --soil lete --out "$tmp/r.h"
 check "unknown option without a value" expect 2 "unknown option '--lode'" -- "$SIM" sweep --load 4000 --slip 0.2 --lode
 check "unknown command before its options" expect 2 "unknown command 'fly'" -- "$SIM" fly --load 4000
-check "reference: unwritable output" expect 1 "cannot write '/nonexistent/dir/r.h.tmp'" -- "$BUILD/f64/tire-sim" reference --out /nonexistent/dir/r.h
+check "reference: unwritable output" expect 1 "cannot write '/nonexistent/dir/r.h': No such file or directory" -- "$BUILD/f64/tire-sim" reference --out /nonexistent/dir/r.h
 
 scen_header='t_s,wheel,ground_speed_mps,wheel_speed_radps,load_N,pressure_kPa,drive_torque_Nm'
 run_scenario() {
@@ -330,7 +330,7 @@ replay_agrees() { # the field pass without a bus or a clock: tireplay --dump, ti
         awk -v a="$w1" -v b="$w2" 'BEGIN { exit !(a <= 1 && b <= 1) }'
 }
 check "tirenode --replay of the field pass agrees with tire-sim at every output tick (on the inputs received: 0.5 N + 0.1 %; on the scenario: 5 N + 2 %)" replay_agrees
-check "tireplay --dump: unwritable" expect 1 "tireplay: --dump: cannot write '/nonexistent/d.log'" -- "$PLAY" --scenario tools/scenarios/field_pass.csv --dump /nonexistent/d.log
+check "tireplay --dump: unwritable" expect 1 "tireplay: cannot write '/nonexistent/d.log': No such file or directory" -- "$PLAY" --scenario tools/scenarios/field_pass.csv --dump /nonexistent/d.log
 check "tirenode: unwritable --log" expect 1 "tirenode: cannot write '/nonexistent/n.csv'" -- "$NODE" --replay "$tmp/replay.log" --log /nonexistent/n.csv
 check "tirenode --replay: missing log" expect 1 "tirenode: --replay: cannot open '/nonexistent.log'" -- "$NODE" --replay /nonexistent.log
 printf '%s\n' "(0.001) vcan0 $good" "garbage" >"$tmp/bad1.log"
@@ -341,6 +341,13 @@ printf '%s\n' "(2.0) vcan0 $good" "(1.0) vcan0 $good" >"$tmp/bad3.log"
 check "tirenode --replay: time going back" expect 1 "tirenode: .*bad3.log:2: time goes back \(1.000000 after 2.000000\)" -- "$NODE" --replay "$tmp/bad3.log"
 printf '\n' >"$tmp/bad4.log"
 check "tirenode --replay: no frames" expect 1 "tirenode: .*bad4.log: no frames to replay" -- "$NODE" --replay "$tmp/bad4.log"
+# a replay's span is bounded: these used to print until the disk was full
+printf '%s\n' "(1e300) vcan0 $("$DEC" --encode TireWheelState 0 0 5.8831 2 2500)" >"$tmp/far.log"
+check "tirenode --replay: a timestamp of 1e300 is refused" expect 1 "tirenode: .*far.log:1: timestamp 1e\+300 is outside 0 .. 1e\+10 s" -- timeout 20 "$NODE" --replay "$tmp/far.log"
+printf '%s\n' "(0.001) vcan0 $("$DEC" --encode TireWheelState 0 0 5.8831 2 2500)" "(1000000000.001) vcan0 $("$DEC" --encode TireWheelState 0 1 5.8831 2 2500)" >"$tmp/gap.log"
+check "tirenode --replay: a gap of 1e9 s is refused" expect 1 "tirenode: .*gap.log:2: 1000000000.001000 is more than a day \(86400 s\) after the first frame" -- timeout 20 "$NODE" --replay "$tmp/gap.log"
+check "tirenode --replay: --replay-t0 after the log's end is refused" expect 1 "tirenode: --replay-t0 100.000000: the log's frames run 0.001000 .. 0.011000: tick 0 must be at most a day" -- timeout 20 "$NODE" --replay "$tmp/replay.log" --replay-t0 100
+check "tirenode --replay: --replay-t0 more than a day before the log is refused" expect 1 "tick 0 must be at most a day \(86400 s\) before the last frame" -- timeout 20 "$NODE" --replay "$tmp/replay.log" --replay-t0 -100000
 check "tirenode: bad --name key" expect 2 "tirenode: --name: unknown key 'colour'" -- "$NODE" --name colour=1 --replay "$tmp/replay.log"
 check "tirenode: --name field out of range" expect 2 "tirenode: --name function-instance: '32' is not a number in 0 .. 31" -- "$NODE" --name function-instance=32 --replay "$tmp/replay.log"
 check "tirenode: --name without =" expect 2 "tirenode: --name needs KEY=VALUE, got 'identity'" -- "$NODE" --name identity --replay "$tmp/replay.log"
@@ -355,7 +362,7 @@ dbc_option() { # an option it does not know is not taken for the output file nam
     grep -q "tire-dbc: unknown option '--bogus'" "$tmp/dbc.err" && [ ! -e "$tmp/--bogus" ] && [ ! -e "$tmp/--bogus.tmp" ]
 }
 check "tire-dbc: unknown option, no file written" dbc_option
-check "tire-dbc: unwritable output" expect 1 "tire-dbc: cannot write '/nonexistent/dir/t.dbc.tmp'" -- "$BUILD/tire-dbc" /nonexistent/dir/t.dbc
+check "tire-dbc: unwritable output" expect 1 "tire-dbc: cannot write '/nonexistent/dir/t.dbc': No such file or directory" -- "$BUILD/tire-dbc" /nonexistent/dir/t.dbc
 check "tire-dbc: bad --sa" expect 2 "tire-dbc: --sa: '300' is not a number in 0 .. 253" -- "$BUILD/tire-dbc" --sa 300 "$tmp/x.dbc"
 check "tire-dbc: bad --ids" expect 2 "tire-dbc: --ids takes j1939 or 11bit, not '29bit'" -- "$BUILD/tire-dbc" --ids 29bit "$tmp/x.dbc"
 check "tire-dbc: --base-id beyond 0x7C0" expect 2 "tire-dbc: --base-id: '0x7C1' is not a number in 0 .. 0x7C0" -- "$BUILD/tire-dbc" --ids 11bit --base-id 0x7C1 "$tmp/x.dbc"
@@ -374,6 +381,90 @@ doc_table() { # docs/can.md's message table is the codec's (tire-dbc --markdown)
     diff -u "$tmp/table.md" "$tmp/doc.md"
 }
 check "docs/can.md message table matches tire-dbc --markdown" doc_table
+
+# Output files (docs/cli.md "Output files"): through a symbolic link, never
+# through a planted FILE.tmp, a device or FIFO written in place, an input
+# never replaced, a full stdout or disk an error with its cause.
+out_link() { # a link is followed: the file it names is replaced, the link stays
+    mkdir -p "$tmp/o1" && echo old >"$tmp/o1/real.dbc" && ln -sf real.dbc "$tmp/o1/link.dbc"
+    "$BUILD/tire-dbc" "$tmp/o1/link.dbc" || return 1
+    [ -L "$tmp/o1/link.dbc" ] && grep -q '^BO_ ' "$tmp/o1/real.dbc" && [ ! -e "$tmp/o1/real.dbc.tmp" ]
+}
+check "output: a symbolic link is followed, the link stays" out_link
+check "output: a symbolic link to nothing is refused" expect 1 "tire-dbc: cannot write '.*dangling.dbc': a symbolic link to no file" -- \
+    sh -c "ln -sf '$tmp/nowhere' '$tmp/dangling.dbc' && exec '$BUILD/tire-dbc' '$tmp/dangling.dbc'"
+out_planted() { # a FILE.tmp symlink planted beside the target is refused, not followed
+    mkdir -p "$tmp/o2" && echo keep >"$tmp/o2/victim" && echo old >"$tmp/o2/t.dbc" && ln -sf "$tmp/o2/victim" "$tmp/o2/t.dbc.tmp"
+    expect 1 "tire-dbc: cannot write '.*t.dbc': '.*t.dbc.tmp' is in the way" -- "$BUILD/tire-dbc" "$tmp/o2/t.dbc" || return 1
+    [ "$(cat "$tmp/o2/victim")" = keep ] && [ "$(cat "$tmp/o2/t.dbc")" = old ] && [ -L "$tmp/o2/t.dbc.tmp" ]
+}
+check "output: a planted FILE.tmp symlink is not followed (tire-dbc)" out_planted
+out_planted_sim() {
+    mkdir -p "$tmp/o3" && echo keep >"$tmp/o3/victim" && ln -sf "$tmp/o3/victim" "$tmp/o3/r.h.tmp"
+    expect 1 "is in the way" -- "$BUILD/f64/tire-sim" reference --out "$tmp/o3/r.h" || return 1
+    [ "$(cat "$tmp/o3/victim")" = keep ] && [ ! -e "$tmp/o3/r.h" ]
+}
+check "output: a planted FILE.tmp symlink is not followed (tire-sim reference, before the run)" out_planted_sim
+out_stale() { # a regular FILE.tmp a stopped run left is replaced
+    mkdir -p "$tmp/o4" && echo half >"$tmp/o4/t.dbc.tmp"
+    "$BUILD/tire-dbc" "$tmp/o4/t.dbc" && grep -q '^BO_ ' "$tmp/o4/t.dbc" && [ ! -e "$tmp/o4/t.dbc.tmp" ]
+}
+check "output: a stale FILE.tmp of a stopped run is replaced" out_stale
+out_fifo() { # a FIFO is written in place, never replaced by a regular file
+    mkfifo "$tmp/fifo" || return 1
+    (wc -c <"$tmp/fifo" >"$tmp/fifo.count") &
+    "$BUILD/tire-dbc" "$tmp/fifo" || return 1
+    wait
+    [ -p "$tmp/fifo" ] && [ "$(cat "$tmp/fifo.count")" -gt 10000 ] && [ ! -e "$tmp/fifo.tmp" ]
+}
+check "output: a FIFO is written in place and stays a FIFO" out_fifo
+out_device() { # a character device (a private /dev/null where mknod is allowed, else /dev/null itself when not root)
+    local dev=/dev/null
+    if mknod "$tmp/null" c 1 3 2>/dev/null; then dev="$tmp/null"; elif [ "$(id -u)" -eq 0 ]; then return 0; fi
+    "$BUILD/tire-dbc" "$dev" && "$PLAY" --scenario tools/scenarios/field_pass.csv --dump "$dev" 2>/dev/null && [ -c "$dev" ]
+}
+check "output: a device is written in place and stays a device" out_device
+out_mode() { # the replacement keeps the file's permissions
+    echo old >"$tmp/mode.dbc" && chmod 600 "$tmp/mode.dbc" && "$BUILD/tire-dbc" "$tmp/mode.dbc" &&
+        [ "$(stat -c %a "$tmp/mode.dbc")" = 600 ]
+}
+check "output: a replaced file keeps its permissions" out_mode
+out_full() { # a write failure names its cause (a file size limit stands in for a full disk)
+    (trap '' XFSZ; ulimit -f 8; exec "$BUILD/tire-dbc" "$tmp/big.dbc") 2>"$tmp/full.err"
+    [ $? -eq 1 ] || return 1
+    grep -q "tire-dbc: cannot write '.*big.dbc': File too large" "$tmp/full.err" && [ ! -e "$tmp/big.dbc" ] && [ ! -e "$tmp/big.dbc.tmp" ]
+}
+check "output: a write that fails (file size limit) names the cause, nothing left" out_full
+check "output: tireplay --dump onto its --scenario is refused" expect 2 "tireplay: --dump '.*s.csv' is the --scenario file: an output never replaces an input" -- \
+    sh -c "cp tools/scenarios/field_pass.csv '$tmp/s.csv' && exec '$PLAY' --scenario '$tmp/s.csv' --dump '$tmp/s.csv'"
+same_scenario() { # the scenario is intact after the refusal, also through another name
+    cp tools/scenarios/field_pass.csv "$tmp/s2.csv" && ln -sf s2.csv "$tmp/s2link.csv"
+    expect 2 "is the --scenario file" -- "$PLAY" --scenario "$tmp/s2.csv" --dump "$tmp/s2link.csv" || return 1
+    cmp -s tools/scenarios/field_pass.csv "$tmp/s2.csv"
+}
+check "output: tireplay --dump through a link onto its --scenario is refused, the scenario intact" same_scenario
+same_replay() {
+    cp "$tmp/replay.log" "$tmp/v.log"
+    expect 2 "tirenode: --log '.*v.log' is the --replay file: an output never replaces an input" -- "$NODE" --replay "$tmp/v.log" --log "$tmp/v.log" || return 1
+    expect 2 "tirenode: --rx-log '.*v.log' is the --replay file" -- "$NODE" --replay "$tmp/v.log" --rx-log "$tmp/../$(basename "$tmp")/v.log" || return 1
+    cmp -s "$tmp/replay.log" "$tmp/v.log"
+}
+check "output: tirenode --log or --rx-log onto its --replay log is refused, the log intact" same_replay
+stdout_full() { # every program that prints its result fails on a full stdout
+    local what
+    for what in "$SIM sweep --soil lete --load 4000 --slip 0.2" \
+        "$SIM run --scenario tools/scenarios/field_pass.csv" \
+        "$BUILD/tire-dbc --markdown" \
+        "$BUILD/tire-candecode --encode TireWheelState 0 0 1 2 3" \
+        "$NODE --replay $tmp/replay.log" \
+        "$PLAY --scenario tools/scenarios/field_pass.csv --dump -" \
+        "$BUILD/tire-datagen --samples 10 --test-samples 0"; do
+        $what >/dev/full 2>"$tmp/full.err"
+        [ $? -eq 1 ] || { echo "exit status 0 on a full stdout: $what"; return 1; }
+        grep -q ": cannot write stdout: No space left on device" "$tmp/full.err" || { echo "$what:"; cat "$tmp/full.err"; return 1; }
+    done
+}
+check "output: a full stdout (/dev/full) is exit 1 with its cause, every program" stdout_full
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -62,7 +62,7 @@ check "datagen: one file for both sets" expect 2 "--out and --test-out must be d
 check "datagen: stdout for both sets" expect 2 "--out and --test-out must be different files, both are '-'" -- "$GEN" --samples 20 --test-samples 20 --test-out -
 datagen_unwritable() { # an unwritable test file: neither file is written
     "$GEN" --samples 20 --test-samples 20 --out "$tmp/g1.csv" --test-out /nonexistent/dir/g2.csv 2>"$tmp/g.err" && return 1
-    grep -q "tire-datagen: cannot write '/nonexistent/dir/g2.csv.tmp'" "$tmp/g.err" || { cat "$tmp/g.err"; return 1; }
+    grep -q "tire-datagen: cannot write '/nonexistent/dir/g2.csv': No such file or directory (checked before anything is written)" "$tmp/g.err" || { cat "$tmp/g.err"; return 1; }
     [ ! -e "$tmp/g1.csv" ] && [ ! -e "$tmp/g1.csv.tmp" ]
 }
 check "datagen: unwritable output, nothing written" datagen_unwritable
@@ -74,7 +74,7 @@ datagen_dir_in_way() { # a folder in the way of --test-out: refused before the t
     "$GEN" --samples 20 --test-samples 20 --out "$tmp/keep.csv" --test-out "$tmp/inway.csv" 2>"$tmp/g.err"
     local rc=$?
     [ $rc -eq 1 ] || { echo "exit $rc, wanted 1"; cat "$tmp/g.err"; return 1; }
-    grep -qx "tire-datagen: cannot replace '.*inway.csv': Is a directory (checked before anything is written)" \
+    grep -qx "tire-datagen: cannot write '.*inway.csv': Is a directory (checked before anything is written)" \
         "$tmp/g.err" || { cat "$tmp/g.err"; return 1; }
     [ "$(cksum <"$tmp/keep.csv")" = "$before" ] || { echo "the training file was replaced"; return 1; }
     [ ! -e "$tmp/keep.csv.tmp" ] && [ ! -e "$tmp/inway.csv.tmp" ] && [ -d "$tmp/inway.csv" ]
@@ -231,24 +231,24 @@ untouched() { # a failing run leaves the emit folder as it was, without temporar
     echo original >"$tmp/keep/tire_lssvm_model.c"
     "$TRAIN" --data "$tmp/nan.csv" --quiet --emit "$tmp/keep" >/dev/null 2>&1 && return 1
     [ "$(cat "$tmp/keep/tire_lssvm_model.c")" = original ] && [ "$(ls "$tmp/keep" | wc -l)" -eq 1 ] || return 1
-    # an unwritable target fails cleanly too
-    "$TRAIN" --data "$tmp/d200.csv" --fixed 10,1 --max-sv 8 --quiet --emit /nonexistent/dir >/dev/null 2>"$tmp/e.err" && return 1
-    grep -q "cannot write '/nonexistent/dir/tire_lssvm_model.c.tmp'" "$tmp/e.err" || return 1
-    # an emit target that is a file, not a folder: exit 1, the file untouched
+    # an emit target that is a file, not a folder, or a folder below a file: exit 1, the file untouched
     echo original >"$tmp/afile"
     "$TRAIN" --data "$tmp/d200.csv" --fixed 10,1 --max-sv 8 --quiet --emit "$tmp/afile" >/dev/null 2>"$tmp/e.err"
-    [ $? -eq 1 ] && grep -q "cannot write '.*afile/tire_lssvm_model.c.tmp': Not a directory" "$tmp/e.err" || return 1
+    [ $? -eq 1 ] && grep -q "tire-train: --emit: cannot create '.*afile': Not a directory" "$tmp/e.err" || { cat "$tmp/e.err"; return 1; }
+    "$TRAIN" --data "$tmp/d200.csv" --fixed 10,1 --max-sv 8 --quiet --emit "$tmp/afile/dir" >/dev/null 2>"$tmp/e.err"
+    [ $? -eq 1 ] && grep -q "tire-train: --emit: cannot create '.*afile': Not a directory" "$tmp/e.err" || { cat "$tmp/e.err"; return 1; }
     [ "$(cat "$tmp/afile")" = original ]
 }
 check "nothing emitted unless the run succeeds" untouched
 
 emit_checked_first() { # an unwritable --emit is found before the search, not after it
     # a search of many minutes (100000 iterations): it must not start
-    timeout 20 "$TRAIN" --data "$tmp/d.csv" --iterations 100000 --threads 1 --quiet --emit /nonexistent/dir \
+    mkdir -p "$tmp/ro/tire_lssvm_model.c.tmp" # a folder in the way of the temporary
+    timeout 20 "$TRAIN" --data "$tmp/d.csv" --iterations 100000 --threads 1 --quiet --emit "$tmp/ro" \
         >"$tmp/e.out" 2>"$tmp/e.err"
     local rc=$?
     [ $rc -eq 1 ] || { echo "exit $rc, wanted 1"; cat "$tmp/e.err"; return 1; }
-    grep -qx "tire-train: cannot write '/nonexistent/dir/tire_lssvm_model.c.tmp': No such file or directory (--emit checked before the search)" \
+    grep -qx "tire-train: cannot write '.*ro/tire_lssvm_model.c': '.*ro/tire_lssvm_model.c.tmp' is in the way and is no file a stopped run left: remove it (--emit checked before the search)" \
         "$tmp/e.err" || { cat "$tmp/e.err"; return 1; }
     [ ! -s "$tmp/e.out" ] && ! grep -q 'rows from' "$tmp/e.err" || { echo "the run started"; return 1; }
     # a folder in the way of the second file: refused before anything is written (the first
@@ -259,14 +259,14 @@ emit_checked_first() { # an unwritable --emit is found before the search, not af
         >"$tmp/e.out" 2>"$tmp/e.err"
     rc=$?
     [ $rc -eq 1 ] || { echo "exit $rc, wanted 1"; cat "$tmp/e.err"; return 1; }
-    grep -q "cannot replace '.*inway/tire_lssvm_vectors.h': Is a directory (--emit checked before the search)" \
+    grep -q "cannot write '.*inway/tire_lssvm_vectors.h': Is a directory (--emit checked before the search)" \
         "$tmp/e.err" || { cat "$tmp/e.err"; return 1; }
     [ "$(cat "$tmp/inway/tire_lssvm_model.c")" = original ] && [ "$(ls -A "$tmp/inway" | wc -l)" -eq 2 ] || return 1
-    # the check leaves a writable folder as it was: a leftover temporary is not touched
+    # the check leaves nothing behind: a stopped run's temporary (a regular file) is removed with it
     mkdir -p "$tmp/left"
     echo leftover >"$tmp/left/tire_lssvm_model.c.tmp"
     "$TRAIN" --data "$tmp/nan.csv" --quiet --emit "$tmp/left" >/dev/null 2>&1 && return 1
-    [ "$(cat "$tmp/left/tire_lssvm_model.c.tmp")" = leftover ] && [ "$(ls -A "$tmp/left" | wc -l)" -eq 1 ]
+    [ "$(ls -A "$tmp/left" | wc -l)" -eq 0 ]
 }
 check "unwritable --emit found before the search, nothing written" emit_checked_first
 
@@ -363,6 +363,52 @@ check "--bound-limit: not a number" expect 2 "--bound-limit: 'x' is not a finite
 check "--prototypes: unknown" expect 2 "--prototypes takes ols or kmeans, not 'pca'" -- "$TRAIN" --data "$tmp/d.csv" --prototypes pca
 check "--sigma-range: LO < HI" expect 2 "the range '5:1' must have LO < HI" -- "$TRAIN" --data "$tmp/d.csv" --sigma-range 5:1
 check "--gamma-range: LO:HI" expect 2 "--gamma-range takes LO:HI, not '5'" -- "$TRAIN" --data "$tmp/d.csv" --gamma-range 5
+
+# Output files (docs/cli.md "Output files"): an output never replaces an input
+# or another output; folders are created, and removed again when the run fails.
+check "--json onto the --data file is refused, the data intact" expect 2 "tire-train: --json '.*dj.csv' is the --data file: an output never replaces an input" -- \
+    sh -c "cp '$tmp/d200.csv' '$tmp/dj.csv' && exec '$TRAIN' --data '$tmp/dj.csv' --fixed 10,1 --quiet --json '$tmp/dj.csv'"
+same_input_intact() {
+    cp "$tmp/d200.csv" "$tmp/dk.csv" && ln -sf dk.csv "$tmp/dk-link.csv"
+    expect 2 "--json '.*dk-link.csv' is the --data file" -- "$TRAIN" --data "$tmp/dk.csv" --fixed 10,1 --quiet --json "$tmp/dk-link.csv" || return 1
+    expect 2 "--json '.*dk.csv' is the --test file" -- "$TRAIN" --data "$tmp/d200.csv" --test "$tmp/dk.csv" --fixed 10,1 --quiet --json "$tmp/dk.csv" || return 1
+    cmp -s "$tmp/d200.csv" "$tmp/dk.csv"
+}
+check "--json onto the --test file or through a link onto --data refused, the file intact" same_input_intact
+collision() { # --emit and --json naming one file: refused before anything exists
+    expect 2 "tire-train: --json and --emit name one file, '.*col/tire_lssvm_model.c': every output must be its own file" -- \
+        "$TRAIN" --data "$tmp/d200.csv" --fixed 10,1 --max-sv 8 --quiet --emit "$tmp/col" --json "$tmp/col/tire_lssvm_model.c" || return 1
+    [ ! -e "$tmp/col" ] || { echo "left behind: $(ls -R "$tmp/col")"; return 1; }
+    expect 2 "tire-train: --json '.*col2' is the folder of another output" -- \
+        "$TRAIN" --data "$tmp/d200.csv" --fixed 10,1 --max-sv 8 --quiet --emit "$tmp/col2" --json "$tmp/col2" || return 1
+    [ ! -e "$tmp/col2" ]
+}
+check "an --emit/--json name collision is refused, nothing left behind" collision
+emit_creates() { # --emit makes its folder (mkdir -p); a failing run removes what it made
+    "$TRAIN" --data "$tmp/d200.csv" --fixed 10,1 --max-sv 8 --bound-limit 0,0,0 --quiet --emit "$tmp/new/deep" >/dev/null 2>"$tmp/e.err" || { cat "$tmp/e.err"; return 1; }
+    [ -s "$tmp/new/deep/tire_lssvm_model.c" ] && [ -s "$tmp/new/deep/tire_lssvm_vectors.h" ] && [ "$(ls -A "$tmp/new/deep" | wc -l)" -eq 2 ] || return 1
+    "$TRAIN" --data "$tmp/nan.csv" --quiet --emit "$tmp/gone/deep" --json "$tmp/gone/r.json" >/dev/null 2>&1 && return 1
+    [ ! -e "$tmp/gone" ]
+}
+check "--emit creates its folder; a failing run leaves no folder behind" emit_creates
+emit_bound() { # a dense model (no --max-sv) breaks the fixed-point bound limit: --emit refuses it, says why
+    "$TRAIN" --data "$tmp/d200.csv" --fixed 10,1 --quiet --emit "$tmp/dense" >/dev/null 2>"$tmp/e.err"
+    [ $? -eq 1 ] || { echo "a dense model was emitted"; return 1; }
+    grep -q "tire-train: error: the fixed-point bound .* (200 support vectors) is above --bound-limit 7,7,1: not emitted (--max-sv 64" "$tmp/e.err" || { cat "$tmp/e.err"; return 1; }
+    [ ! -e "$tmp/dense" ] || return 1
+    "$TRAIN" --data "$tmp/d200.csv" --fixed 10,1 --quiet --bound-limit 0,0,0 --emit "$tmp/dense" >/dev/null 2>&1 && [ -s "$tmp/dense/tire_lssvm_model.c" ]
+}
+check "--emit refuses a model above --bound-limit (the dense default), --bound-limit 0,0,0 emits it" emit_bound
+json_link() { # a symbolic link as --json: the file it names is written, the link stays
+    echo old >"$tmp/real.json" && ln -sf real.json "$tmp/link.json"
+    "$TRAIN" --data "$tmp/d200.csv" --fixed 10,1 --quiet --json "$tmp/link.json" >/dev/null 2>&1 || return 1
+    [ -L "$tmp/link.json" ] && /usr/bin/python3 -c 'import json,sys; json.load(open(sys.argv[1]))' "$tmp/real.json"
+}
+check "--json through a symbolic link: the file it names is written, the link stays" json_link
+check "the report on a full stdout (/dev/full): exit 1 with the cause" expect 1 "tire-train: cannot write stdout: No space left on device" -- \
+    sh -c "exec '$TRAIN' --data '$tmp/d200.csv' --fixed 10,1 --quiet >/dev/full"
+check "datagen: a full stdout (/dev/full): exit 1 with the cause" expect 1 "tire-datagen: cannot write stdout: No space left on device" -- \
+    sh -c "exec '$GEN' --samples 10 --test-samples 0 >/dev/full"
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

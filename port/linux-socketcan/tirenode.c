@@ -44,6 +44,7 @@
 #include "can_options.h"
 #include "candump.h"
 #include "cli.h"
+#include "outfile.h"
 #include "model-provenance.h"
 #include "tire.h"
 #include "tire_lssvm.h"
@@ -56,6 +57,8 @@
 #define RX_BATCH 64U      /* frames per recvmmsg */
 #define RX_PENDING 2048U  /* frames read ahead of their tick: 200 ms of a saturated 1 Mbit/s bus (~9000 frames/s) */
 #define RX_BUFFER (4 << 20) /* socket receive buffer asked for: several seconds of a saturated bus */
+#define REPLAY_SPAN_MAX_S 86400.0 /* log time a replay covers: a longer span is a gap or a bad timestamp */
+#define REPLAY_TIME_MAX_S 1e10    /* candump's epoch times are far below: a later one is garbage */
 
 
 typedef struct {
@@ -83,6 +86,7 @@ typedef struct {
     char buf[LOG_BUFFER];
     size_t len;
     int fd; /* -1: not written */
+    outfile_t file;
 } out_t;
 
 /* A received frame and when the kernel received it (CLOCK_MONOTONIC). */
@@ -240,6 +244,13 @@ static void parse(int argc, char **argv, node_options_t *o)
         option(k, val, o);
     }
     cli_no_operands(&program, argc, argv, first);
+    if (outfile_is_input("tirenode", "--log", o->log, "--replay", o->replay) ||
+        outfile_is_input("tirenode", "--rx-log", o->rx_log, "--replay", o->replay)) {
+        exit(EXIT_USAGE);
+    }
+    if (o->log != NULL && o->rx_log != NULL && outfile_same(o->log, o->rx_log)) {
+        die("--log and --rx-log must be different files, both are '%s'", o->log, EXIT_USAGE);
+    }
     if (o->out_ms % o->tick_ms != 0U) {
         die("--out-ms must be a multiple of --tick-ms%s", "", EXIT_USAGE);
     }
@@ -350,8 +361,12 @@ static void out_open(out_t *o, const char *path, const char *header)
     o->len = 0;
     o->fd = -1;
     if (path != NULL) {
-        o->fd = open(path, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-        if (o->fd < 0 || write(o->fd, header, strlen(header)) < 0) {
+        /* a stream: its rows can be read while the node runs */
+        if (!outfile_open(&o->file, "tirenode", path, OUTFILE_STREAM)) {
+            exit(1);
+        }
+        o->fd = fileno(o->file.file);
+        if (write(o->fd, header, strlen(header)) < 0) {
             die("cannot write '%s'", path, 1);
         }
     }
@@ -361,7 +376,7 @@ static void out_close(out_t *o)
 {
     out_flush(o);
     if (o->fd >= 0) {
-        close(o->fd);
+        (void)outfile_commit(&o->file); /* a full disk loses log lines, never the node's exit */
     }
 }
 
@@ -670,6 +685,17 @@ static logged_frame_t *read_log(const char *path, size_t *count)
         if (f.remote || (f.id & CANDUMP_ERR_FLAG) != 0U) {
             continue; /* no data for the node */
         }
+        if (!(f.t_s >= 0.0 && f.t_s <= REPLAY_TIME_MAX_S)) {
+            fprintf(stderr, "tirenode: %s:%lu: timestamp %g is outside 0 .. %g s\n", path, line_no, f.t_s,
+                    REPLAY_TIME_MAX_S);
+            exit(1);
+        }
+        if (n > 0 && f.t_s - frames[0].t_s > REPLAY_SPAN_MAX_S) {
+            fprintf(stderr, "tirenode: %s:%lu: %.6f is more than a day (%g s) after the first frame (%.6f): a replay "
+                            "covers a day at most\n",
+                    path, line_no, f.t_s, REPLAY_SPAN_MAX_S, frames[0].t_s);
+            exit(1);
+        }
         if (n > 0 && f.t_s < frames[n - 1].t_s) {
             fprintf(stderr, "tirenode: %s:%lu: time goes back (%.6f after %.6f)\n", path, line_no, f.t_s,
                     frames[n - 1].t_s);
@@ -714,6 +740,13 @@ static void replay(port_t *p)
     logged_frame_t *frames = read_log(p->o.replay, &n);
     const double tick_s = p->o.tick_ms * 1e-3;
     p->replay_origin_s = isnan(p->o.replay_t0_s) ? frames[0].t_s - tick_s : p->o.replay_t0_s;
+    const double last_s = frames[n - 1].t_s - p->replay_origin_s;
+    if (p->o.duration_s <= 0.0 && !(last_s >= 0.0 && last_s <= REPLAY_SPAN_MAX_S)) {
+        fprintf(stderr, "tirenode: --replay-t0 %.6f: the log's frames run %.6f .. %.6f: tick 0 must be at most a day "
+                        "(%g s) before the last frame and not after it\n",
+                p->replay_origin_s, frames[0].t_s, frames[n - 1].t_s, REPLAY_SPAN_MAX_S);
+        exit(1);
+    }
     const double span_s = (p->o.duration_s > 0.0) ? p->o.duration_s : frames[n - 1].t_s - p->replay_origin_s;
     const uint64_t ticks = (uint64_t)llround(span_s / tick_s);
     size_t next = 0;
@@ -941,6 +974,7 @@ int main(int argc, char **argv)
     }
     out_close(&p->log);
     out_close(&p->rx);
+    const int status = cli_close_stdout("tirenode", 0);
     static const char *const claim_states[3] = {"claiming", "claimed", "cannot claim"};
     char address[64] = "11-bit";
     if (cfg.ids.j1939) {
@@ -958,5 +992,5 @@ int main(int argc, char **argv)
             (unsigned long long)p->error_frames, (unsigned long)p->rx_dropped, value(p, TIRE_NODE_STALE_EVENTS),
             value(p, TIRE_NODE_TX_DROPS),
             address);
-    return 0;
+    return status;
 }

@@ -19,6 +19,7 @@
 
 #include "can_options.h"
 #include "cli.h"
+#include "outfile.h"
 #include "scenario.h"
 #include "tire_can.h"
 
@@ -76,6 +77,9 @@ static void parse(int argc, char **argv, play_options_t *o)
     cli_no_operands(&program, argc, argv, first);
     if (o->scenario == NULL) {
         cli_usage_error(&program, "--scenario FILE is required");
+    }
+    if (outfile_is_input(program.prog, "--dump", o->dump, "--scenario", o->scenario)) {
+        exit(2);
     }
 }
 
@@ -213,12 +217,10 @@ int main(int argc, char **argv)
     if (rows == NULL) {
         return 1;
     }
-    FILE *out = NULL;
+    outfile_t dump = {NULL, "", "", NULL, NULL, false};
     int s = -1;
     if (o.dump != NULL) {
-        out = (strcmp(o.dump, "-") == 0) ? stdout : fopen(o.dump, "w");
-        if (out == NULL) {
-            fprintf(stderr, "tireplay: --dump: cannot write '%s': %s\n", o.dump, strerror(errno));
+        if (!outfile_open(&dump, program.prog, o.dump, OUTFILE_REPLACE)) {
             free(rows);
             return 1;
         }
@@ -228,15 +230,14 @@ int main(int argc, char **argv)
     }
     unsigned long frames = 0;
     unsigned long drops = 0;
-    play(&o, rows, n_rows, s, out, &frames, &drops);
+    play(&o, rows, n_rows, s, dump.file, &frames, &drops);
     free(rows);
     if (s >= 0) {
         close(s);
     }
-    if (out != NULL && (ferror(out) || (out != stdout && fclose(out) != 0))) {
-        fprintf(stderr, "tireplay: --dump: cannot write '%s'\n", o.dump);
-        return 1;
+    if (o.dump != NULL && !outfile_commit(&dump)) {
+        return cli_close_stdout(program.prog, 1);
     }
-    fprintf(stderr, "tireplay: %lu frames %s, %lu not sent\n", frames, (out != NULL) ? "written" : "sent", drops);
-    return 0;
+    fprintf(stderr, "tireplay: %lu frames %s, %lu not sent\n", frames, (o.dump != NULL) ? "written" : "sent", drops);
+    return cli_close_stdout(program.prog, 0);
 }

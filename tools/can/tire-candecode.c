@@ -379,8 +379,6 @@ int main(int argc, char **argv)
 {
     can_options_t o;
     const int encode_at = parse(argc, argv, &o);
-    if (encode_at > 0) {
-        return encode(&o, argc - encode_at, argv + encode_at);
-    }
-    return decode_log(&o);
+    const int rc = (encode_at > 0) ? encode(&o, argc - encode_at, argv + encode_at) : decode_log(&o);
+    return cli_close_stdout(program.prog, rc);
 }

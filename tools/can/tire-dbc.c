@@ -17,13 +17,13 @@
  *   - VAL_ tables: soil and link ids with 255 "no change", and the J1939-71
  *     "error" and "not available" codes the codec sends.
  */
-#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "can_options.h"
 #include "cli.h"
+#include "outfile.h"
 #include "tire_can.h"
 #include "tire_j1939.h"
 
@@ -367,25 +367,17 @@ int main(int argc, char **argv)
     const char *out = parse(argc, argv, &o);
     if (out == NULL) {
         markdown();
-        return 0;
+        return cli_close_stdout(program.prog, 0);
     }
     dbc_t d;
     d.o = &o;
     d.node = o.ids;
     d.vehicle = o.ids;
     d.vehicle.source_address = (o.vehicle_sa_count > 0) ? o.vehicle_sa[0] : CAN_OPTIONS_VEHICLE_SA;
-    char tmp[4096];
-    snprintf(tmp, sizeof tmp, "%s.tmp", out);
-    FILE *f = fopen(tmp, "w");
-    if (f == NULL) {
-        fprintf(stderr, "tire-dbc: cannot write '%s': %s\n", tmp, strerror(errno));
+    outfile_t f;
+    if (!outfile_open(&f, program.prog, out, OUTFILE_REPLACE)) {
         return 1;
     }
-    write_dbc(f, &d);
-    if (fclose(f) != 0 || rename(tmp, out) != 0) {
-        fprintf(stderr, "tire-dbc: cannot write '%s': %s\n", out, strerror(errno));
-        remove(tmp);
-        return 1;
-    }
-    return 0;
+    write_dbc(f.file, &d);
+    return cli_close_stdout(program.prog, outfile_commit(&f) ? 0 : 1);
 }

@@ -1,18 +1,13 @@
 /* SPDX-License-Identifier: MIT */
-#define _POSIX_C_SOURCE 200809L /* open, stat */
 #include "cli.h"
 
 #include <errno.h>
-#include <fcntl.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
-
-#include <sys/stat.h>
 
 #include "tire.h"
 
@@ -115,72 +110,22 @@ double cli_option_whole(const char *prog, const char *opt, const char *text, dou
     return v;
 }
 
-bool cli_replaceable(const char *prog, const char *path, const char *note)
+int cli_close_stdout(const char *prog, int status)
 {
-    char tmp[4200];
-    snprintf(tmp, sizeof tmp, "%s.tmp", path);
-    bool made = true;
-    int fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL, 0666);
-    if (fd < 0 && errno == EEXIST) {
-        made = false;
-        fd = open(tmp, O_WRONLY);
+    const int earlier = errno; /* the cause of a failure while printing, when nothing changed it since */
+    errno = 0;
+    const bool flushed = (fflush(stdout) == 0);
+    bool ok = flushed && !ferror(stdout);
+    int err = flushed ? earlier : errno;
+    if (fclose(stdout) != 0 && ok) {
+        ok = false;
+        err = errno;
     }
-    if (fd < 0) {
-        fprintf(stderr, "%s: cannot write '%s': %s (%s)\n", prog, tmp, strerror(errno), note);
-        return false;
+    if (ok) {
+        return status;
     }
-    (void)close(fd);
-    if (made) {
-        (void)remove(tmp);
-    }
-    struct stat st;
-    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
-        fprintf(stderr, "%s: cannot replace '%s': Is a directory (%s)\n", prog, path, note);
-        return false;
-    }
-    return true;
-}
-
-/* The directory part of path ("." when it has none) and its last name. */
-static bool split_path(const char *path, char *dir, size_t dir_size, const char **name)
-{
-    const char *slash = strrchr(path, '/');
-    if (slash == NULL) {
-        snprintf(dir, dir_size, ".");
-        *name = path;
-        return true;
-    }
-    const size_t len = (slash == path) ? 1U : (size_t)(slash - path);
-    if (len >= dir_size) {
-        return false;
-    }
-    memcpy(dir, path, len);
-    dir[len] = '\0';
-    *name = slash + 1;
-    return true;
-}
-
-bool cli_same_file(const char *a, const char *b)
-{
-    if (strcmp(a, b) == 0) {
-        return true;
-    }
-    struct stat sa;
-    struct stat sb;
-    const bool a_there = (stat(a, &sa) == 0);
-    const bool b_there = (stat(b, &sb) == 0);
-    if (a_there || b_there) {
-        return a_there && b_there && (sa.st_dev == sb.st_dev) && (sa.st_ino == sb.st_ino);
-    }
-    char dir_a[4096];
-    char dir_b[4096];
-    const char *name_a = NULL;
-    const char *name_b = NULL;
-    if (!split_path(a, dir_a, sizeof dir_a, &name_a) || !split_path(b, dir_b, sizeof dir_b, &name_b) ||
-        (strcmp(name_a, name_b) != 0) || (stat(dir_a, &sa) != 0) || (stat(dir_b, &sb) != 0)) {
-        return false;
-    }
-    return (sa.st_dev == sb.st_dev) && (sa.st_ino == sb.st_ino);
+    fprintf(stderr, "%s: cannot write stdout: %s\n", prog, (err != 0) ? strerror(err) : "a write failed");
+    return (status == 0) ? 1 : status;
 }
 
 /* ------------------------------------------------------------ options --- */

@@ -36,16 +36,10 @@ double cli_option_whole(const char *prog, const char *opt, const char *text, dou
  * flexible)" and exits 2. */
 uint8_t cli_option_contact(const char *prog, const char *text);
 
-/* Whether renaming TMP onto PATH can succeed, checked before anything is
- * written: TMP = PATH.tmp can be created (a TMP already there is left as it
- * was, one made here is removed again) and PATH is not a directory. Otherwise
- * prints "PROG: cannot write 'TMP': why (NOTE)" or "PROG: cannot replace
- * 'PATH': Is a directory (NOTE)" and returns false. */
-bool cli_replaceable(const char *prog, const char *path, const char *note);
-/* Whether two output paths name one file: the same text; the same device
- * and inode when both exist ("a.csv" and "./a.csv", a symbolic link, a hard
- * link); the same name in the same directory when neither exists yet. */
-bool cli_same_file(const char *a, const char *b);
+/* The end of every program that writes to stdout: flushes and closes it and
+ * returns status, or 1 after "PROG: cannot write stdout: why" when that
+ * failed (a full disk, /dev/full): an output lost is never a success. */
+int cli_close_stdout(const char *prog, int status);
 
 /* ------------------------------------------------------------ options --- */
 

@@ -16,13 +16,13 @@
  * manoeuvres that the training data never saw. Seeded: same bytes on every
  * run and platform with IEEE-754 double and a correctly rounded libm.
  */
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
+#include "outfile.h"
 #include "rng.h"
 #include "sidewall.h"
 #include "tire.h"
@@ -437,68 +437,33 @@ static bool to_stdout(const char *path)
     return (path == NULL) || (strcmp(path, "-") == 0);
 }
 
-/* Writes rows to path.tmp (put in place by commit_csv: never a half-written
- * file) or to stdout. */
-static int write_csv(const char *path, const double *rows, size_t n)
+/* Writes the rows into an opened output (PATH.tmp until renamed, or stdout). */
+static bool write_csv(outfile_t *f, const double *rows, size_t n)
 {
-    char tmp[4096];
-    FILE *f = stdout;
-    if (!to_stdout(path)) {
-        snprintf(tmp, sizeof tmp, "%s.tmp", path);
-        f = fopen(tmp, "w");
-        if (f == NULL) {
-            fprintf(stderr, "tire-datagen: cannot write '%s': %s\n", tmp, strerror(errno));
-            return 1;
-        }
-    }
-    fprintf(f, "dx_m,dz_m,dtheta_rad,dvx_mps,dvz_mps,domega_radps,p_kpa,Fx_N,Fz_N,M_Nm\n");
+    fprintf(f->file, "dx_m,dz_m,dtheta_rad,dvx_mps,dvz_mps,domega_radps,p_kpa,Fx_N,Fz_N,M_Nm\n");
     for (size_t i = 0; i < n; i++) {
         const double *row = &rows[i * 10];
-        fprintf(f, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", row[0], row[1], row[2], row[3], row[4],
-                row[5], row[6], row[7], row[8], row[9]);
+        fprintf(f->file, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g\n", row[0], row[1], row[2], row[3],
+                row[4], row[5], row[6], row[7], row[8], row[9]);
     }
-    if (f != stdout) {
-        if (fclose(f) != 0) {
-            fprintf(stderr, "tire-datagen: cannot write '%s': %s\n", tmp, strerror(errno));
-            remove(tmp);
-            return 1;
-        }
-    } else if (fflush(f) != 0) {
-        return 1;
-    }
-    return 0;
+    return outfile_sync(f);
 }
 
-/* Renames path.tmp into place (keep) or removes it. */
-static int commit_csv(const char *path, bool keep)
+/* Both files or neither: each is written and synced before either is renamed into place. */
+static int write_both(const char *out, const char *test_out, const double *rows, size_t n_train, size_t n_test)
 {
-    if (to_stdout(path)) {
-        return 0;
-    }
-    char tmp[4096];
-    snprintf(tmp, sizeof tmp, "%s.tmp", path);
-    if (!keep) {
-        remove(tmp);
-        return 0;
-    }
-    if (rename(tmp, path) != 0) {
-        fprintf(stderr, "tire-datagen: cannot write '%s': %s\n", path, strerror(errno));
-        remove(tmp);
-        return 1;
-    }
-    return 0;
-}
-
-/* Both files or neither: 0 when both temporaries (written when ok) are in place. */
-static int commit_both(const char *out, const char *test_out, bool ok)
-{
+    outfile_t train_file;
+    outfile_t test_file = {NULL, "", "", NULL, NULL, false};
+    bool ok = outfile_open(&train_file, "tire-datagen", to_stdout(out) ? "-" : out, OUTFILE_REPLACE);
+    ok = ok && (n_test == 0 || outfile_open(&test_file, "tire-datagen", test_out, OUTFILE_REPLACE));
+    ok = ok && write_csv(&train_file, rows, n_train);
+    ok = ok && (n_test == 0 || write_csv(&test_file, &rows[n_train * 10], n_test));
+    ok = ok && outfile_commit(&train_file) && (n_test == 0 || outfile_commit(&test_file));
     if (!ok) {
-        (void)commit_csv(out, false);
-        (void)commit_csv(test_out, false);
-        return 1;
+        outfile_discard(&train_file);
+        outfile_discard(&test_file);
     }
-    const int rc = commit_csv(out, true);
-    return (rc == 0 && test_out != NULL) ? commit_csv(test_out, true) : rc;
+    return ok ? 0 : 1;
 }
 
 /* The pool's rig-sweep steady states, then the manoeuvres (training runs
@@ -522,7 +487,7 @@ static size_t record_pool(rng_t *r, size_t runs_train, size_t runs_test, state_t
 /* Whether path (unless stdout) can be written through path.tmp and replaced. */
 static bool replaceable(const char *path)
 {
-    return to_stdout(path) || cli_replaceable("tire-datagen", path, "checked before anything is written");
+    return to_stdout(path) || outfile_check("tire-datagen", path, "checked before anything is written");
 }
 
 static void parse(int argc, char **argv, datagen_options_t *o)
@@ -571,12 +536,12 @@ static int check_destinations(datagen_options_t *o)
         char test_tmp[4096];
         snprintf(out_tmp, sizeof out_tmp, "%s.tmp", out);
         snprintf(test_tmp, sizeof test_tmp, "%s.tmp", test_out);
-        if (cli_same_file(out, test_out)) {
+        if (outfile_same(out, test_out)) {
             fprintf(stderr, "tire-datagen: --out and --test-out must be different files, '%s' and '%s' are one file\n",
                     out, test_out);
             return EXIT_USAGE;
         }
-        if (cli_same_file(out_tmp, test_out) || cli_same_file(test_tmp, out)) {
+        if (outfile_same(out_tmp, test_out) || outfile_same(test_tmp, out)) {
             fprintf(stderr, "tire-datagen: --out and --test-out must not be each other's temporary FILE.tmp ('%s', '%s')\n",
                     out, test_out);
             return EXIT_USAGE;
@@ -627,13 +592,11 @@ int main(int argc, char **argv)
                                    {peaks, runs_train * PEAKS_PER_RUN, PEAK_SHARE, false},
                                    {&pool[sweeps], pool_train - sweeps, 1.0, true}};
     draw(&r, train_src, 3, spread, n_train, opt.noise, rows);
-    int rc = write_csv(out, rows, n_train);
-    if (rc == 0 && n_test > 0) {
+    if (n_test > 0) {
         const source_t test_src = {&pool[pool_train], runs_test * STATES_PER_RUN, 1.0, false};
         draw(&r, &test_src, 1, spread, n_test, opt.noise, &rows[n_train * 10]);
-        rc = write_csv(test_out, &rows[n_train * 10], n_test);
     }
-    rc = commit_both(out, (n_test > 0) ? test_out : NULL, rc == 0);
+    const int rc = write_both(out, test_out, rows, n_train, n_test);
     if (rc == 0) {
         fprintf(stderr, "tire-datagen: %zu training rows from %zu manoeuvres, %zu test rows from %zu others, seed %llu\n",
                 n_train, runs_train, n_test, runs_test, (unsigned long long)opt.seed);
@@ -641,5 +604,5 @@ int main(int argc, char **argv)
     free(pool);
     free(peaks);
     free(rows);
-    return rc;
+    return cli_close_stdout("tire-datagen", rc);
 }

@@ -19,6 +19,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "cli.h"
 #include "dataset.h"
 #include "lssvm.h"
 #include "rng.h"
@@ -688,6 +689,19 @@ static bool build_tables(const train_options_t *opt, run_t *r)
             return false;
         }
     }
+    /* a map for a controller keeps its integer path within the limit, dense or fixed-size */
+    bool over = false;
+    for (size_t o = 0; o < LSSVM_OUT; o++) {
+        over = over || (opt->bound_limit[o] > 0.0 && r->tb.bound[o] > opt->bound_limit[o]);
+    }
+    if (over && opt->emit != NULL) {
+        fprintf(stderr, "tire-train: error: the fixed-point bound %.4g N, %.4g N, %.4g N m (%zu support vectors) is "
+                        "above --bound-limit %g,%g,%g: not emitted (--max-sv 64 is the product's size; "
+                        "--bound-limit 0 emits it anyway)\n",
+                r->tb.bound[0], r->tb.bound[1], r->tb.bound[2], m, opt->bound_limit[0], opt->bound_limit[1],
+                opt->bound_limit[2]);
+        return false;
+    }
     for (size_t o = 0; o < LSSVM_OUT; o++) {
         double amax = 0.0;
         for (size_t j = 0; j < m; j++) {
@@ -700,8 +714,9 @@ static bool build_tables(const train_options_t *opt, run_t *r)
     return true;
 }
 
-/* The report through the core's own map, then every output as a temporary
- * first: all renamed into place, or none. */
+/* The report through the core's own map, then every output as a synced
+ * temporary first, renamed into place only when all are written (the
+ * emitted model last: docs/cli.md "Output files"). */
 static bool report_and_emit(const train_options_t *opt, run_t *r, const struct timespec *t_run)
 {
     report_t *rep = &r->rep;
@@ -718,14 +733,62 @@ static bool report_and_emit(const train_options_t *opt, run_t *r, const struct t
     }
     rep->run_seconds = seconds_since(t_run);
     report_print(opt, rep, stdout);
-    bool ok = (opt->json == NULL || report_json(opt, rep)) && (opt->plot == NULL || report_plot(opt, rep));
-    ok = ok && (opt->emit == NULL || train_emit_write(opt->emit, &r->tb, vectors_from, &r->prov));
-    ok = report_commit(opt, ok) && ok;
-    ok = (opt->emit == NULL || train_emit_commit(opt->emit, ok)) && ok;
+    train_outputs_t set;
+    set.count = 0;
+    bool ok = (opt->json == NULL || report_json(&set, opt, rep)) && (opt->plot == NULL || report_plot(&set, opt, rep));
+    ok = ok && (opt->emit == NULL || train_emit_write(&set, opt->emit, &r->tb, vectors_from, &r->prov));
+    ok = train_outputs_finish(&set, ok);
     if (ok && opt->emit != NULL) {
         printf("emitted          %s/tire_lssvm_model.c, %s/tire_lssvm_vectors.h\n", opt->emit, opt->emit);
     }
     return ok;
+}
+
+/* Every file the options name for writing: --json, --plot's figures, --emit's pair. */
+static size_t output_paths(const train_options_t *opt, char paths[][OUTFILE_PATH_MAX], const char **opts)
+{
+    size_t n = 0;
+    if (opt->json != NULL) {
+        opts[n] = "--json";
+        snprintf(paths[n++], OUTFILE_PATH_MAX, "%s", opt->json);
+    }
+    for (size_t i = 0; opt->plot != NULL && report_figure(i) != NULL; i++) {
+        opts[n] = "--plot";
+        snprintf(paths[n++], OUTFILE_PATH_MAX, "%s/%s", opt->plot, report_figure(i));
+    }
+    for (size_t i = 0; opt->emit != NULL && train_emitted(i) != NULL; i++) {
+        opts[n] = "--emit";
+        snprintf(paths[n++], OUTFILE_PATH_MAX, "%s/%s", opt->emit, train_emitted(i));
+    }
+    return n;
+}
+
+/* The outputs are distinct files and none is an input: otherwise a usage
+ * error, found before anything is created. */
+static bool outputs_distinct(const train_options_t *opt)
+{
+    static char paths[TRAIN_OUTPUTS_MAX][OUTFILE_PATH_MAX];
+    const char *opts[TRAIN_OUTPUTS_MAX];
+    const size_t n = output_paths(opt, paths, opts);
+    for (size_t i = 0; i < n; i++) {
+        if (outfile_is_input("tire-train", opts[i], paths[i], "--data", opt->data) ||
+            outfile_is_input("tire-train", opts[i], paths[i], "--test", opt->test)) {
+            return false;
+        }
+        if ((opt->emit != NULL && outfile_same(paths[i], opt->emit)) ||
+            (opt->plot != NULL && outfile_same(paths[i], opt->plot))) {
+            fprintf(stderr, "tire-train: %s '%s' is the folder of another output\n", opts[i], paths[i]);
+            return false;
+        }
+        for (size_t j = i + 1; j < n; j++) {
+            if (outfile_same(paths[i], paths[j])) {
+                fprintf(stderr, "tire-train: %s and %s name one file, '%s': every output must be its own file\n",
+                        opts[i], opts[j], paths[i]);
+                return false;
+            }
+        }
+    }
+    return true;
 }
 
 int main(int argc, char **argv)
@@ -734,14 +797,24 @@ int main(int argc, char **argv)
     clock_gettime(CLOCK_MONOTONIC, &t_run);
     train_options_t opt;
     train_parse(argc, argv, &opt);
-    /* every output checked before the data are read and the search starts */
-    if ((opt.emit != NULL && !train_emit_writable(opt.emit)) || !report_outputs_writable(&opt)) {
-        return 1;
+    if (!outputs_distinct(&opt)) {
+        return 2;
     }
+    /* the folders made here are removed again unless the run succeeds */
+    size_t made_emit = 0;
+    size_t made_plot = 0;
+    /* every output checked before the data are read and the search starts */
+    bool ok = (opt.emit == NULL || outfile_mkdirs("tire-train", "--emit", opt.emit, &made_emit)) &&
+              (opt.plot == NULL || outfile_mkdirs("tire-train", "--plot", opt.plot, &made_plot)) &&
+              (opt.emit == NULL || train_emit_writable(opt.emit)) && report_outputs_writable(&opt);
     run_t run;
     memset(&run, 0, sizeof run);
-    const bool ok = load(&opt, &run) && scale_data(&opt, &run) && setup_fitness(&opt, &run) && optimise(&opt, &run) &&
-                    fit(&opt, &run) && build_tables(&opt, &run) && report_and_emit(&opt, &run, &t_run);
+    ok = ok && load(&opt, &run) && scale_data(&opt, &run) && setup_fitness(&opt, &run) && optimise(&opt, &run) &&
+         fit(&opt, &run) && build_tables(&opt, &run) && report_and_emit(&opt, &run, &t_run);
     run_free(&run);
-    return ok ? 0 : 1;
+    if (!ok) {
+        outfile_rmdirs(opt.plot, made_plot);
+        outfile_rmdirs(opt.emit, made_emit);
+    }
+    return cli_close_stdout("tire-train", ok ? 0 : 1);
 }

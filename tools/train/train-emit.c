@@ -7,13 +7,11 @@
  */
 #include "train-emit.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli.h"
 
 #define VECTOR_COUNT 48U
 /* Kernel error bound of the integer path, in units of K (docs/training.md
@@ -526,11 +524,11 @@ double train_geo_mean(const double *v, size_t n)
     return exp(s / (double)n);
 }
 
-static bool emit_model(const char *dir, const tables_t *t, const provenance_t *p)
+static bool emit_model(train_outputs_t *set, const char *dir, const tables_t *t, const provenance_t *p)
 {
-    char path[4096];
+    char path[OUTFILE_PATH_MAX];
     snprintf(path, sizeof path, "%s/tire_lssvm_model.c", dir);
-    FILE *f = train_open_tmp(path);
+    FILE *f = train_output(set, path);
     if (f == NULL) {
         return false;
     }
@@ -603,15 +601,16 @@ static bool emit_model(const char *dir, const tables_t *t, const provenance_t *p
     fprintf(f, ",\n    ");
     print_vec_r(f, p->hyper.sigma, LSSVM_IN);
     fprintf(f, ",\n};\n");
-    return train_close_tmp(f, path);
+    return true;
 }
 
 /* Test vectors: inputs and the host double prediction from the emitted tables. */
-static bool emit_vectors(const char *dir, const tables_t *t, const dataset_t *src, const provenance_t *p)
+static bool emit_vectors(train_outputs_t *set, const char *dir, const tables_t *t, const dataset_t *src,
+                         const provenance_t *p)
 {
-    char path[4096];
+    char path[OUTFILE_PATH_MAX];
     snprintf(path, sizeof path, "%s/tire_lssvm_vectors.h", dir);
-    FILE *f = train_open_tmp(path);
+    FILE *f = train_output(set, path);
     if (f == NULL) {
         return false;
     }
@@ -675,80 +674,56 @@ static bool emit_vectors(const char *dir, const tables_t *t, const dataset_t *sr
     fprintf(f, "};\n\n#endif /* TIRE_LSSVM_VECTORS_H */\n");
     free(y);
     free(rows);
-    return train_close_tmp(f, path);
+    return true;
 }
 
-static const char *const emitted[] = {"tire_lssvm_model.c", "tire_lssvm_vectors.h"};
+static const char *const emitted[] = {"tire_lssvm_vectors.h", "tire_lssvm_model.c"};
 
-/* Renames the temporary files into place (commit) or removes them. */
-static bool finish_emit(const char *dir, bool commit)
+const char *train_emitted(size_t i)
 {
-    bool ok = true;
-    for (size_t i = 0; i < sizeof emitted / sizeof emitted[0]; i++) {
-        char path[4096];
-        snprintf(path, sizeof path, "%s/%s", dir, emitted[i]);
-        ok = train_commit_tmp(path, commit && ok) && ok;
-    }
-    return ok;
+    return (i < sizeof emitted / sizeof emitted[0]) ? emitted[i] : NULL;
 }
 
-bool train_emit_write(const char *dir, const tables_t *t, const dataset_t *vectors_from, const provenance_t *p)
+bool train_emit_write(train_outputs_t *set, const char *dir, const tables_t *t, const dataset_t *vectors_from,
+                      const provenance_t *p)
 {
-    return emit_model(dir, t, p) && emit_vectors(dir, t, vectors_from, p);
+    return emit_vectors(set, dir, t, vectors_from, p) && emit_model(set, dir, t, p);
 }
 
-bool train_emit_commit(const char *dir, bool commit)
-{
-    return finish_emit(dir, commit);
-}
-
-/* Before the search (which can take long): every temporary of --emit DIR can
- * be created and every target can be replaced. A temporary made here is
- * removed again; one left over from an earlier run is opened, not changed. */
+/* Before the search (which can take long): every file of --emit DIR can be
+ * written; nothing is left behind by the check. */
 bool train_emit_writable(const char *dir)
 {
     for (size_t i = 0; i < sizeof emitted / sizeof emitted[0]; i++) {
-        char path[4096];
+        char path[OUTFILE_PATH_MAX];
         snprintf(path, sizeof path, "%s/%s", dir, emitted[i]);
-        if (!cli_replaceable("tire-train", path, "--emit checked before the search")) {
+        if (!outfile_check("tire-train", path, "--emit checked before the search")) {
             return false;
         }
     }
     return true;
 }
 
-FILE *train_open_tmp(const char *path)
+FILE *train_output(train_outputs_t *set, const char *path)
 {
-    char tmp[4200];
-    snprintf(tmp, sizeof tmp, "%s.tmp", path);
-    FILE *f = fopen(tmp, "w");
-    if (f == NULL) {
-        fprintf(stderr, "tire-train: cannot write '%s': %s\n", tmp, strerror(errno));
+    if (set->count == TRAIN_OUTPUTS_MAX || !outfile_open(&set->file[set->count], "tire-train", path, OUTFILE_REPLACE)) {
+        return NULL;
     }
-    return f;
+    return set->file[set->count++].file;
 }
 
-bool train_close_tmp(FILE *f, const char *path)
+bool train_outputs_finish(train_outputs_t *set, bool commit)
 {
-    if (fclose(f) != 0) {
-        fprintf(stderr, "tire-train: cannot write '%s.tmp'\n", path);
-        return false;
+    bool ok = commit;
+    for (size_t i = 0; ok && i < set->count; i++) {
+        ok = outfile_sync(&set->file[i]);
     }
-    return true;
-}
-
-bool train_commit_tmp(const char *path, bool commit)
-{
-    char tmp[4200];
-    snprintf(tmp, sizeof tmp, "%s.tmp", path);
-    if (!commit) {
-        remove(tmp);
-        return true;
+    for (size_t i = 0; ok && i < set->count; i++) {
+        ok = outfile_commit(&set->file[i]);
     }
-    if (rename(tmp, path) != 0) {
-        fprintf(stderr, "tire-train: cannot move '%s' into place: %s\n", tmp, strerror(errno));
-        remove(tmp);
-        return false;
+    for (size_t i = 0; i < set->count; i++) {
+        outfile_discard(&set->file[i]); /* after a failure: the files not yet renamed stay as they were */
     }
-    return true;
+    set->count = 0;
+    return ok;
 }

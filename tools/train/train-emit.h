@@ -15,6 +15,7 @@
 
 #include "dataset.h"
 #include "lssvm.h"
+#include "outfile.h"
 #include "tire_lssvm.h"
 #include "train-options.h"
 
@@ -120,18 +121,28 @@ void train_core_view(const tables_t *t, const provenance_t *p, tire_lssvm_t *c);
  * for the per-output penalties and the per-input length scales. */
 double train_geo_mean(const double *v, size_t n);
 
-/* Writes the temporaries of DIR/tire_lssvm_model.c and DIR/tire_lssvm_vectors.h
- * (test vectors drawn from vectors_from); train_emit_commit then renames both
- * into place (commit) or removes them. */
-bool train_emit_write(const char *dir, const tables_t *t, const dataset_t *vectors_from, const provenance_t *p);
-bool train_emit_commit(const char *dir, bool commit);
+/* Every file one run writes (--json, --plot's figures, --emit's pair), in
+ * the order they are renamed into place: the model last. */
+#define TRAIN_OUTPUTS_MAX 8U
+typedef struct {
+    outfile_t file[TRAIN_OUTPUTS_MAX];
+    size_t count;
+} train_outputs_t;
+
+/* One more output of the set, opened as PATH.tmp; NULL after a message. */
+FILE *train_output(train_outputs_t *set, const char *path);
+/* Syncs every file of the set, then renames each into place (commit and all
+ * synced), or removes every temporary; true when all are in place. */
+bool train_outputs_finish(train_outputs_t *set, bool commit);
+
+/* The emitted files of --emit DIR, by index (tire_lssvm_vectors.h, then
+ * tire_lssvm_model.c); NULL past the last. */
+const char *train_emitted(size_t i);
+/* Writes DIR/tire_lssvm_vectors.h (test vectors drawn from vectors_from)
+ * and DIR/tire_lssvm_model.c into the set. */
+bool train_emit_write(train_outputs_t *set, const char *dir, const tables_t *t, const dataset_t *vectors_from,
+                      const provenance_t *p);
 /* Whether both files of --emit DIR can be written (checked before the search). */
 bool train_emit_writable(const char *dir);
-
-/* PATH.tmp for writing (NULL with a message); closing it (false with a
- * message); and renaming it onto PATH (commit) or removing it. */
-FILE *train_open_tmp(const char *path);
-bool train_close_tmp(FILE *f, const char *path);
-bool train_commit_tmp(const char *path, bool commit);
 
 #endif

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "outfile.h"
 #include "linalg.h"
 
 static const char *const output_names[LSSVM_OUT] = {"Fx", "Fz", "M"};
@@ -24,9 +25,14 @@ static const char *gnuplot_program(void)
     return (g != NULL && g[0] != '\0') ? g : "gnuplot";
 }
 
+const char *report_figure(size_t i)
+{
+    return (i < FIGURE_COUNT) ? figures[i] : NULL;
+}
+
 bool report_outputs_writable(const train_options_t *opt)
 {
-    if (opt->json != NULL && !cli_replaceable("tire-train", opt->json, "--json checked before the search")) {
+    if (opt->json != NULL && !outfile_check("tire-train", opt->json, "--json checked before the search")) {
         return false;
     }
     if (opt->plot == NULL) {
@@ -35,7 +41,7 @@ bool report_outputs_writable(const train_options_t *opt)
     for (size_t i = 0; i < FIGURE_COUNT; i++) {
         char path[4096];
         snprintf(path, sizeof path, "%s/%s", opt->plot, figures[i]);
-        if (!cli_replaceable("tire-train", path, "--plot checked before the search")) {
+        if (!outfile_check("tire-train", path, "--plot checked before the search")) {
             return false;
         }
     }
@@ -276,11 +282,21 @@ void report_print(const train_options_t *opt, const report_t *rep, FILE *out)
 
 /* ---------------------------------------------------------- JSON --- */
 
+/* A number with the given significant digits; null when it is not finite (JSON has no inf or nan). */
+static void json_number(FILE *f, const char *before, int digits, double v)
+{
+    if (isfinite(v)) {
+        fprintf(f, "%s%.*g", before, digits, v);
+    } else {
+        fprintf(f, "%snull", before);
+    }
+}
+
 static void json_array(FILE *f, const double *v, size_t n)
 {
     fprintf(f, "[");
     for (size_t i = 0; i < n; i++) {
-        fprintf(f, "%s%.9g", i ? ", " : "", v[i]);
+        json_number(f, i ? ", " : "", 9, v[i]);
     }
     fprintf(f, "]");
 }
@@ -311,9 +327,9 @@ static void json_accuracy(FILE *f, const char *name, const accuracy_t *a, bool l
     fprintf(f, "}%s\n", last ? "" : ",");
 }
 
-bool report_json(const train_options_t *opt, const report_t *rep)
+bool report_json(train_outputs_t *set, const train_options_t *opt, const report_t *rep)
 {
-    FILE *f = train_open_tmp(opt->json);
+    FILE *f = train_output(set, opt->json);
     if (f == NULL) {
         return false;
     }
@@ -326,11 +342,14 @@ bool report_json(const train_options_t *opt, const report_t *rep)
             rep->tables->m, rep->folds);
     fprintf(f, "  \"optimizer\": \"%s\",\n  \"evaluations\": %zu,\n  \"evaluations_to_best\": %zu,\n",
             opt->fixed ? "none" : swarm_kind_name(opt->kinds[rep->best_kind]), r->evaluations, r->evaluations_to_best);
-    fprintf(f, "  \"cv_mse\": %.17g,\n  \"gamma\": ", r->fitness);
+    json_number(f, "  \"cv_mse\": ", 17, r->fitness);
+    fprintf(f, ",\n  \"gamma\": ");
     json_array(f, rep->hyper.gamma, LSSVM_OUT);
-    fprintf(f, ",\n  \"nu\": %.9g,\n  \"sigma\": {", rep->hyper.nu);
+    json_number(f, ",\n  \"nu\": ", 9, rep->hyper.nu);
+    fprintf(f, ",\n  \"sigma\": {");
     for (size_t i = 0; i < LSSVM_IN; i++) {
-        fprintf(f, "%s\"%s\": %.9g", i ? ", " : "", dataset_column_names[i], rep->hyper.sigma[i]);
+        fprintf(f, "%s\"%s\": ", i ? ", " : "", dataset_column_names[i]);
+        json_number(f, "", 9, rep->hyper.sigma[i]);
     }
     fprintf(f, "},\n  \"on_edge\": [");
     for (size_t e = 0; e < rep->edge_count; e++) {
@@ -338,22 +357,26 @@ bool report_json(const train_options_t *opt, const report_t *rep)
     }
     fprintf(f, "],\n  \"compared\": [");
     for (size_t k = 0; !opt->fixed && k < opt->kind_count; k++) {
-        fprintf(f, "%s{\"optimizer\": \"%s\", \"cv_mse\": %.17g, \"evaluations_to_best\": %zu}", k ? ", " : "",
-                swarm_kind_name(opt->kinds[k]), rep->kind_result[k].fitness, rep->kind_result[k].evaluations_to_best);
+        fprintf(f, "%s{\"optimizer\": \"%s\", ", k ? ", " : "", swarm_kind_name(opt->kinds[k]));
+        json_number(f, "\"cv_mse\": ", 17, rep->kind_result[k].fitness);
+        fprintf(f, ", \"evaluations_to_best\": %zu}", rep->kind_result[k].evaluations_to_best);
     }
     fprintf(f, "],\n  \"search_seconds\": %.4f,\n  \"run_seconds\": %.4f,\n", rep->search_seconds, rep->run_seconds);
     if (opt->check) {
-        fprintf(f, "  \"cv_check_relative_difference\": %.3e,\n", rep->check_diff);
+        json_number(f, "  \"cv_check_relative_difference\": ", 4, rep->check_diff);
+        fprintf(f, ",\n");
     }
     if (opt->check_corners) {
-        fprintf(f, "  \"cv_corners_largest_relative_difference\": %.3e,\n", rep->corner_diff);
+        json_number(f, "  \"cv_corners_largest_relative_difference\": ", 4, rep->corner_diff);
+        fprintf(f, ",\n");
     }
     fprintf(f, "  \"fixed_bound\": ");
     json_array(f, rep->tables->bound, LSSVM_OUT);
     fprintf(f, ",\n  \"alpha_ratio\": ");
     json_array(f, rep->prov->alpha_ratio, LSSVM_OUT);
     if (rep->probes > 0) {
-        fprintf(f, ",\n  \"passivity_deficit\": %.4g,\n  \"passivity_probes\": %zu", rep->passivity, rep->probes);
+        json_number(f, ",\n  \"passivity_deficit\": ", 4, rep->passivity);
+        fprintf(f, ",\n  \"passivity_probes\": %zu", rep->probes);
     }
     if (rep->test != NULL) {
         fprintf(f, ",\n  \"test\": {\n    \"file\": ");
@@ -366,7 +389,7 @@ bool report_json(const train_options_t *opt, const report_t *rep)
         fprintf(f, "  }");
     }
     fprintf(f, "\n}\n");
-    return train_close_tmp(f, opt->json);
+    return true;
 }
 
 /* ------------------------------------------------------- figures --- */
@@ -418,7 +441,7 @@ static void write_script(FILE *g, const char *data, const train_options_t *opt, 
     static const char *const out_label[LSSVM_OUT] = {"F_Ax (N)", "F_Az (N)", "M_A (N m)"};
     const char *set = (rep->test != NULL) ? "held-out test rows" : "training rows";
     fprintf(g, "set terminal pngcairo size 900,560 font 'DejaVu Sans,10' noenhanced\nset grid\n");
-    fprintf(g, "set output '%s/%s.tmp'\n", opt->plot, figures[0]);
+    fprintf(g, "set output '%s/%s'\n", data, figures[0]);
     fprintf(g, "set title 'tire-train: best CV MSE against evaluations (%zu rows, %zu support vectors)'\n",
             rep->train->n, rep->tables->m);
     /* candidates that break the bound limit rank at 1e3 and more: above the plot */
@@ -442,8 +465,8 @@ static void write_script(FILE *g, const char *data, const train_options_t *opt, 
     }
     fprintf(g, "unset logscale y\nset autoscale\nunset title\n");
     fprintf(g, "set terminal pngcairo size 1300,440 font 'DejaVu Sans,10' noenhanced\n");
-    fprintf(g, "set output '%s/%s.tmp'\nset multiplot layout 1,3 title 'Predicted (the core map) against true, %s'\n",
-            opt->plot, figures[1], set);
+    fprintf(g, "set output '%s/%s'\nset multiplot layout 1,3 title 'Predicted (the core map) against true, %s'\n",
+            data, figures[1], set);
     for (size_t o = 0; o < LSSVM_OUT; o++) {
         fprintf(g, "set xlabel 'true %s'\nset ylabel 'predicted %s'\n", out_label[o], out_label[o]);
         fprintf(g, "plot '%s/rows.dat' using %zu:%zu with points pt 7 ps 0.3 notitle, x with lines lw 1 notitle\n",
@@ -451,9 +474,9 @@ static void write_script(FILE *g, const char *data, const train_options_t *opt, 
     }
     fprintf(g, "unset multiplot\n");
     fprintf(g, "set terminal pngcairo size 2100,900 font 'DejaVu Sans,9' noenhanced\n");
-    fprintf(g, "set output '%s/%s.tmp'\nset multiplot layout 3,7 title 'Residual (true - predicted) against each "
+    fprintf(g, "set output '%s/%s'\nset multiplot layout 3,7 title 'Residual (true - predicted) against each "
                "input, %s'\n",
-            opt->plot, figures[2], set);
+            data, figures[2], set);
     for (size_t o = 0; o < LSSVM_OUT; o++) {
         for (size_t i = 0; i < LSSVM_IN; i++) {
             fprintf(g, "set xlabel '%s'\nset ylabel '%s'\n", dataset_column_names[i], (i == 0) ? out_label[o] : "");
@@ -464,7 +487,33 @@ static void write_script(FILE *g, const char *data, const train_options_t *opt, 
     fprintf(g, "unset multiplot\n");
 }
 
-bool report_plot(const train_options_t *opt, const report_t *rep)
+/* A figure gnuplot drew in the private folder, copied into the set as DIR/NAME. */
+static bool copy_figure(train_outputs_t *set, const char *from_dir, const char *to_dir, const char *name)
+{
+    char from[OUTFILE_PATH_MAX + 32U]; /* the private folder and a figure name */
+    char to[OUTFILE_PATH_MAX];
+    snprintf(from, sizeof from, "%s/%s", from_dir, name);
+    snprintf(to, sizeof to, "%s/%s", to_dir, name);
+    FILE *in = fopen(from, "rb");
+    if (in == NULL) {
+        fprintf(stderr, "tire-train: --plot: gnuplot drew no '%s'\n", name);
+        return false;
+    }
+    FILE *out = train_output(set, to);
+    char buf[65536];
+    size_t got = 0;
+    while (out != NULL && (got = fread(buf, 1, sizeof buf, in)) > 0) {
+        (void)fwrite(buf, 1, got, out); /* a failed write is found when the set is synced */
+    }
+    const bool read_ok = !ferror(in);
+    (void)fclose(in);
+    if (!read_ok) {
+        fprintf(stderr, "tire-train: --plot: cannot read '%s'\n", from);
+    }
+    return (out != NULL) && read_ok;
+}
+
+bool report_plot(train_outputs_t *set, const train_options_t *opt, const report_t *rep)
 {
     const char *base = getenv("TMPDIR");
     char dir[4096];
@@ -488,34 +537,28 @@ bool report_plot(const train_options_t *opt, const report_t *rep)
             ok = (st != -1) && WIFEXITED(st) && (WEXITSTATUS(st) == 0);
         }
         if (!ok) {
-            fprintf(stderr, "tire-train: --plot: gnuplot failed drawing into %s\n", opt->plot);
+            fprintf(stderr, "tire-train: --plot: gnuplot failed drawing into %s\n", dir);
         }
     }
-    /* the data are only gnuplot's input */
+    for (size_t i = 0; ok && i < FIGURE_COUNT; i++) {
+        ok = copy_figure(set, dir, opt->plot, figures[i]);
+    }
+    /* the data and the drawn figures live only in the private folder */
     char path[4200];
     for (size_t k = 0; k < TRAIN_OPTIMIZERS_MAX; k++) {
         snprintf(path, sizeof path, "%s/trace_%zu.dat", dir, k);
         remove(path);
     }
-    snprintf(path, sizeof path, "%s/rows.dat", dir);
-    remove(path);
-    snprintf(path, sizeof path, "%s/refine.dat", dir);
-    remove(path);
+    static const char *const data_files[] = {"rows.dat", "refine.dat"};
+    for (size_t i = 0; i < 2; i++) {
+        snprintf(path, sizeof path, "%s/%s", dir, data_files[i]);
+        remove(path);
+    }
+    for (size_t i = 0; i < FIGURE_COUNT; i++) {
+        snprintf(path, sizeof path, "%s/%s", dir, figures[i]);
+        remove(path);
+    }
     rmdir(dir);
-    return ok;
-}
-
-bool report_commit(const train_options_t *opt, bool commit)
-{
-    bool ok = true;
-    if (opt->json != NULL) {
-        ok = train_commit_tmp(opt->json, commit) && ok;
-    }
-    for (size_t i = 0; opt->plot != NULL && i < FIGURE_COUNT; i++) {
-        char path[4096];
-        snprintf(path, sizeof path, "%s/%s", opt->plot, figures[i]);
-        ok = train_commit_tmp(path, commit && ok) && ok;
-    }
     return ok;
 }
 

@@ -68,6 +68,8 @@ typedef struct {
     double *pred;            /* the core's prediction for each row of the plotted set */
 } report_t;
 
+/* The figures of --plot DIR, by index; NULL past the last. */
+const char *report_figure(size_t i);
 /* --json FILE and --plot DIR can be written (gnuplot found), checked before
  * the data are read; false with a message otherwise. */
 bool report_outputs_writable(const train_options_t *opt);
@@ -76,11 +78,10 @@ bool report_outputs_writable(const train_options_t *opt);
  * reference cannot be fitted. */
 bool report_evaluate(report_t *rep);
 void report_print(const train_options_t *opt, const report_t *rep, FILE *out);
-/* The JSON report and the figures as temporaries (FILE.tmp); report_commit
- * renames them into place (commit) or removes them. */
-bool report_json(const train_options_t *opt, const report_t *rep);
-bool report_plot(const train_options_t *opt, const report_t *rep);
-bool report_commit(const train_options_t *opt, bool commit);
+/* The JSON report and the figures into the run's set of outputs
+ * (train_outputs_finish puts them in place). */
+bool report_json(train_outputs_t *set, const train_options_t *opt, const report_t *rep);
+bool report_plot(train_outputs_t *set, const train_options_t *opt, const report_t *rep);
 void report_free(report_t *rep);
 
 #endif
