@@ -410,5 +410,26 @@ check "the report on a full stdout (/dev/full): exit 1 with the cause" expect 1 
 check "datagen: a full stdout (/dev/full): exit 1 with the cause" expect 1 "tire-datagen: cannot write stdout: No space left on device" -- \
     sh -c "exec '$GEN' --samples 10 --test-samples 0 >/dev/full"
 
+# The training CSV's bytes and values (docs/errors.md "tire-train")
+bad_row() { # FILE LINE SED: d200.csv with one line edited
+    sed "$2s/$3/" "$tmp/d200.csv" >"$tmp/$1"
+}
+printf '\357\273\277' | cat - "$tmp/d200.csv" >"$tmp/bom.csv"
+check "bad CSV: a UTF-8 BOM named as such" expect 1 "bom.csv:1: the file starts with a UTF-8 byte-order mark: the CSV must be comma-separated, no BOM" -- "$TRAIN" --data "$tmp/bom.csv" --quiet
+tr ',' ';' <"$tmp/d200.csv" >"$tmp/semi.csv"
+check "bad CSV: ';' separators: comma-separated, no BOM" expect 1 "semi.csv:1: header: .*the CSV must be comma-separated, no BOM" -- "$TRAIN" --data "$tmp/semi.csv" --quiet
+bad_row space.csv 12 '$/ '
+check "bad CSV: a trailing space: comma-separated, no BOM" expect 1 "space.csv:12:10: column M_Nm: ' ' after the number: the CSV must be comma-separated, no BOM" -- "$TRAIN" --data "$tmp/space.csv" --quiet
+{ head -20 "$tmp/d200.csv"; printf '0.001,0\0000,0,0,0,0,110,1,2,3\n'; tail -n +21 "$tmp/d200.csv"; } >"$tmp/nul.csv"
+check "bad CSV: a NUL byte named with its line" expect 1 "nul.csv:21: a NUL byte at character 8: not a text CSV" -- "$TRAIN" --data "$tmp/nul.csv" --quiet
+bad_row hex.csv 15 '^[^,]*,/0x1p-8,'
+check "bad CSV: a hex float refused" expect 1 "hex.csv:15:1: column dx_m: a hexadecimal number: decimal numbers only" -- "$TRAIN" --data "$tmp/hex.csv" --quiet
+bad_row denormal.csv 16 '^[^,]*,/1e-310,'
+check "bad CSV: a denormal named as such, not 'not a finite number'" expect 1 "denormal.csv:16:1: column dx_m: '1e-310' is below the smallest normal double \(2.2e-308\): write 0" -- "$TRAIN" --data "$tmp/denormal.csv" --quiet
+bad_row huge.csv 17 ',[^,]*$/,1e300'
+check "bad CSV: 1e300 outside the column's range, with line and column" expect 1 "huge.csv:17:10: column M_Nm: 1e\+300 is outside -1e\+06 .. 1e\+06" -- "$TRAIN" --data "$tmp/huge.csv" --quiet
+bad_row negp.csv 18 '^\(\([^,]*,\)\{6\}\)[^,]*/\1-110'
+check "bad CSV: a negative pressure refused" expect 1 "negp.csv:18:7: column p_kpa: -110 is outside 0 .. 1000" -- "$TRAIN" --data "$tmp/negp.csv" --quiet
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

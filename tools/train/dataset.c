@@ -12,6 +12,29 @@ const char dataset_header[] = "dx_m,dz_m,dtheta_rad,dvx_mps,dvz_mps,domega_radps
 const char *const dataset_column_names[DATASET_COLUMNS] = {
     "dx_m", "dz_m", "dtheta_rad", "dvx_mps", "dvz_mps", "domega_radps", "p_kpa", "Fx_N", "Fz_N", "M_Nm"};
 
+/* What a column may hold, in its unit: beyond it a value is garbage, not data. */
+static const double column_limit[DATASET_COLUMNS][2] = {
+    {-1.0, 1.0}, {-1.0, 1.0}, {-10.0, 10.0}, {-100.0, 100.0}, {-100.0, 100.0}, {-1000.0, 1000.0},
+    {0.0, 1000.0}, {-1e6, 1e6}, {-1e6, 1e6}, {-1e6, 1e6}};
+
+/* fgets's length of buf (filled with 0xFF before the read): the last NUL is its terminator. */
+static size_t read_length(const char *buf, size_t size)
+{
+    size_t n = size - 1;
+    while (n > 0 && buf[n] != '\0') {
+        n--;
+    }
+    return n;
+}
+
+/* A field strtod would take that is no decimal number: a hex float. */
+static bool hex_field(const char *p)
+{
+    p += strspn(p, " \t");
+    p += (*p == '-' || *p == '+') ? 1 : 0;
+    return p[0] == '0' && (p[1] == 'x' || p[1] == 'X');
+}
+
 static uint64_t fnv1a(uint64_t h, const char *s, size_t n)
 {
     for (size_t i = 0; i < n; i++) {
@@ -96,9 +119,15 @@ static bool load(const char *path, bool training, dataset_t *ds, char *err, size
     size_t line = 0;
     size_t *lines = NULL;
     bool ok = true;
-    while (ok && fgets(buf, sizeof buf, f) != NULL) {
+    for (memset(buf, 0xFF, sizeof buf); ok && fgets(buf, sizeof buf, f) != NULL; memset(buf, 0xFF, sizeof buf)) {
         line++;
         size_t len = strlen(buf);
+        const size_t got = read_length(buf, sizeof buf);
+        if (len < got) {
+            snprintf(err, err_size, "%s:%zu: a NUL byte at character %zu: not a text CSV", path, line, len + 1);
+            ok = false;
+            break;
+        }
         ds->hash = fnv1a(ds->hash, buf, len);
         if (len + 1 == sizeof buf && buf[len - 1] != '\n') {
             snprintf(err, err_size, "%s:%zu: line longer than %zu characters", path, line, sizeof buf - 2);
@@ -109,10 +138,16 @@ static bool load(const char *path, bool training, dataset_t *ds, char *err, size
             buf[--len] = '\0';
         }
         if (line == 1) {
-            if (strcmp(buf, dataset_header) != 0) {
+            if (strncmp(buf, "\xEF\xBB\xBF", 3) == 0) {
+                snprintf(err, err_size, "%s:1: the file starts with a UTF-8 byte-order mark: the CSV must be "
+                                        "comma-separated, no BOM", path);
+                ok = false;
+            } else if (strcmp(buf, dataset_header) != 0) {
                 char what[300];
                 header_mismatch(buf, what, sizeof what);
-                snprintf(err, err_size, "%s:1: header: %s", path, what);
+                const bool separators = strpbrk(buf, "; \t") != NULL;
+                snprintf(err, err_size, "%s:1: header: %s%s", path, what,
+                         separators ? " (a ';', space or tab in it: the CSV must be comma-separated, no BOM)" : "");
                 ok = false;
             }
             continue;
@@ -143,7 +178,16 @@ static bool load(const char *path, bool training, dataset_t *ds, char *err, size
             errno = 0;
             const double v = strtod(p, &end);
             const char sep = (c + 1 < DATASET_COLUMNS) ? ',' : '\0';
-            if (end == p || (*end != sep && !(sep == '\0' && *end == '\0'))) {
+            if (end != p && hex_field(p)) {
+                snprintf(err, err_size, "%s:%zu:%zu: column %s: a hexadecimal number: decimal numbers only", path, line,
+                         c + 1, dataset_column_names[c]);
+                ok = false;
+            } else if (end != p && (*end == ';' || *end == ' ' || *end == '\t')) {
+                snprintf(err, err_size, "%s:%zu:%zu: column %s: '%c' after the number: the CSV must be "
+                                        "comma-separated, no BOM", path, line, c + 1, dataset_column_names[c],
+                         (*end == '\t') ? ' ' : *end);
+                ok = false;
+            } else if (end == p || (*end != sep && !(sep == '\0' && *end == '\0'))) {
                 if (*end == '\0' && c + 1 < DATASET_COLUMNS) {
                     snprintf(err, err_size, "%s:%zu: %zu columns, expected %u", path, line, c + 1, DATASET_COLUMNS);
                 } else if (end != p && *end == ',' && sep == '\0') {
@@ -152,8 +196,17 @@ static bool load(const char *path, bool training, dataset_t *ds, char *err, size
                     snprintf(err, err_size, "%s:%zu: column %s: not a number", path, line, dataset_column_names[c]);
                 }
                 ok = false;
-            } else if (!isfinite(v) || errno == ERANGE) {
+            } else if (!isfinite(v) || (errno == ERANGE && fabs(v) > 1.0)) {
                 snprintf(err, err_size, "%s:%zu: column %s: not a finite number", path, line, dataset_column_names[c]);
+                ok = false;
+            } else if (errno == ERANGE) {
+                snprintf(err, err_size, "%s:%zu:%zu: column %s: '%.*s' is below the smallest normal double "
+                                        "(2.2e-308): write 0", path, line, c + 1, dataset_column_names[c],
+                         (int)(end - p), p);
+                ok = false;
+            } else if (v < column_limit[c][0] || v > column_limit[c][1]) {
+                snprintf(err, err_size, "%s:%zu:%zu: column %s: %g is outside %g .. %g", path, line, c + 1,
+                         dataset_column_names[c], v, column_limit[c][0], column_limit[c][1]);
                 ok = false;
             } else {
                 row[c] = v;
