@@ -66,7 +66,7 @@ scenario slip_changes.csv \
 's0 = slip; s1 = rear ? 0.5 : 0.4
  slip = s0 + ramp(t, 0.5, 0.1, s1 - s0) + ramp(t, 1.5, 0.1, -0.2 - s1) + ramp(t, 2.5, 0.1, s0 + 0.2)' 3.5
 
-for f in 6 15; do
+for f in 3 6 15 20; do
     scenario "load_osc_${f}hz.csv" \
 "Load oscillation at $f Hz, +-1 kN on every wheel from 0.5 s (front and rear in|opposite phase), 4 wheels, 10 ms input cycle, 3 s. Written by make-scenarios.sh." \
 'if (t >= 0.5) load += (rear ? -1000 : 1000) * sin(2 * pi * '"$f"' * (t - 0.5))' 3.0
@@ -77,4 +77,8 @@ scenario torque_ripple_30hz.csv \
 'torque = sprintf("%.1f", 0.1 * load * (1 + ((t >= 1.0) ? 0.3 * sin(2 * pi * 30 * (t - 1.0)) : 0)))
  if (t >= 0.5) omega = "nan"' 3.0
 
-echo "make-scenarios: load_ramps.csv slip_changes.csv load_osc_6hz.csv load_osc_15hz.csv torque_ripple_30hz.csv in $dir" >&2
+scenario low_pressure_sweep.csv \
+"Slow slip sweep at low inflation pressure, 4 wheels, 10 ms input cycle, 3.5 s:|every tyre at 70 kPa; from 0.5 s the slip rises from 0.05 to 0.45 over|2.5 s, then holds. Written by make-scenarios.sh." \
+'p = 70; slip = 0.05 + ramp(t, 0.5, 2.5, 0.40)' 3.5
+
+echo "make-scenarios: load_ramps.csv slip_changes.csv load_osc_{3,6,15,20}hz.csv torque_ripple_30hz.csv low_pressure_sweep.csv in $dir" >&2

@@ -20,6 +20,7 @@
 #include "outfile.h"
 #include "rig.h"
 #include "scenario.h"
+#include "sidewall.h"
 #include "tire.h"
 #include "tire_lssvm.h"
 #include "tire_q.h"
@@ -43,7 +44,8 @@ static const char help[] =
     "  --model NAME       spring-damper map: baseline (linear Table 1, default), lssvm (the\n"
     "                     trained map of gen/, float), lssvm-q (the same map in fixed point);\n"
     "                     int-baseline, int-lssvm: the same maps on the integer tick (tire_q.h,\n"
-    "                     rigid contact only)\n"
+    "                     rigid contact only); truth (double build only): the reference sidewall\n"
+    "                     the map is trained to imitate, the stand-in for a measured tyre\n"
     "  --tick-ms T        fixed step in ms, 0.01 .. 10 (default 1)\n"
     "  --refresh-ms T     refresh the step's Jacobian every T ms, 0 .. 60000 (default 0: every\n"
     "                     tick; the firmware uses 8)\n"
@@ -344,8 +346,14 @@ static void make_config(const sim_options_t *o, wheel_config_t *wheel)
     } else if (strcmp(o->model, "int-lssvm") == 0) {
         integer = true;
         link_q = tire_q_link_lssvm(&tire_lssvm_default);
+    } else if (strcmp(o->model, "truth") == 0) {
+        if (!TIRE_REAL_DOUBLE) { /* the stand-in for a measured tyre is a double reference, not a product link */
+            die_usage("--model truth needs the double build (build/f64/tire-sim)%s", "");
+        }
+        config->link = sidewall_link();
     } else {
-        die_usage("unknown model '%s' (available: baseline, lssvm, lssvm-q, int-baseline, int-lssvm)", o->model);
+        die_usage("unknown model '%s' (available: baseline, lssvm, lssvm-q, int-baseline, int-lssvm, truth)",
+                  o->model);
     }
     if (!(o->tick_ms >= 0.01) || !(o->tick_ms <= 10.0)) {
         char got[32];

@@ -1,7 +1,7 @@
 /* SPDX-License-Identifier: MIT */
 /*
  * tire-datagen - training and test data for the spring-damper map from the
- * reference sidewall model (tools/train/sidewall.h, docs/training.md "Training data").
+ * reference sidewall model (tools/lib/sidewall.h, docs/training.md "Training data").
  *
  * The inputs are states the ring model really visits: the steady states of
  * the rig sweeps (all five soils, 60-240 kPa, 1-8 kN, slip -0.3..0.6; a
