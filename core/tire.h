@@ -106,6 +106,18 @@ typedef float tire_real_t;
 /* The same in microseconds, for the integer tick (tire_q.h). */
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
 #define TIRE_REFRESH_NODE_US 8000U
+/* The weight theta of the step's matrix on the wheel's vertical motion,
+ * (I - theta h W) dy = h f(y) on those rows, as NUM / 2^SHIFT so that the
+ * integer tick takes it exactly: the default is chosen from the
+ * accuracy-cost front against the true tyre (docs/design.md "Integrator",
+ * docs/benchmarks.md "Accuracy at the bus"). It holds for ticks up to
+ * TIRE_STEP_THETA_TICK_MAX_US; a longer tick takes theta = 1, linearly
+ * implicit Euler, whose L-stability the hard steps of tests/test_model.c
+ * need there. */
+#define TIRE_STEP_THETA_NUM 10U
+#define TIRE_STEP_THETA_SHIFT 4U
+#define TIRE_STEP_THETA_MIN_NUM 8U /* theta = 1/2: below it the step amplifies stiff modes */
+#define TIRE_STEP_THETA_TICK_MAX_US 2000U
 /* Below this circumferential or ground speed slip is regularised (docs/design.md
  * "Conventions and units"). */
 #define TIRE_SLIP_SPEED_REG_MPS TIRE_R(0.05)
@@ -250,6 +262,10 @@ typedef struct {
     /* p_c of the flexible contact, kPa, 0 .. 500: the tyre flattens where
      * the rigid wheel's ground pressure exceeds inflation + p_c. */
     tire_real_t carcass_pressure_kpa;
+    /* The step's weight theta on the vertical rows in 2^-TIRE_STEP_THETA_SHIFT,
+     * TIRE_STEP_THETA_MIN_NUM .. 2^TIRE_STEP_THETA_SHIFT (TIRE_STEP_THETA_NUM
+     * by default); a tick above TIRE_STEP_THETA_TICK_MAX_US takes theta = 1. */
+    uint8_t step_theta_num;
 } tire_config_t;
 
 /* Inputs of one tick. Rig mode prescribes v and slip (tire_input_from_slip);
@@ -308,6 +324,7 @@ typedef struct {
     uint16_t period;    /* ticks between scheduled refreshes */
     uint16_t countdown; /* ticks to the next scheduled refresh */
     uint8_t regime;     /* contact, slip saturation and rim drive at the last refresh */
+    uint8_t theta_num;  /* the step's weight for this tick, in 2^-TIRE_STEP_THETA_SHIFT */
     bool valid;         /* m holds the factorisation of a refresh */
 } tire_step_matrix_t;
 

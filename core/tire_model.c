@@ -1,13 +1,16 @@
 /* SPDX-License-Identifier: MIT */
 /*
  * tire_model.c - rim + tread ring dynamics (paper eq. 1-3) stepped at a fixed
- * tick with a linearly implicit Euler step whose matrix is refreshed only now
+ * tick with a linearly implicit theta step whose matrix is refreshed only now
  * and then (Rosenbrock-W, docs/design.md "Integrator").
  *
- * The rim-ring link is stiff (fast eigenvalue ~ -5.8e3 1/s) and the soil's
- * slip sensitivity becomes stiff at low speed, so each tick solves
- * (I - h W) dy = h f(y), W the Jacobian of link and soil at the last refresh.
- * The fixed point of the step is the exact steady state whatever W is.
+ * The rim-ring link is stiff and the soil's slip sensitivity becomes stiff at
+ * low speed, so each tick solves (I - theta h W) dy = h f(y), W the Jacobian
+ * of link and soil at the last refresh, theta = TIRE_STEP_THETA_NUM /
+ * 2^TIRE_STEP_THETA_SHIFT (tire.h): below 1 the step keeps the phase of the
+ * wheel's load modes that linearly implicit Euler (theta = 1) lags, above 1/2
+ * it still damps the stiff modes. The fixed point of the step is the exact
+ * steady state whatever W and theta are.
  */
 #include "tire.h"
 
@@ -66,11 +69,14 @@ static bool schedule_is_valid(const tire_config_t *config)
            (config->input_hold_s >= TIRE_R(0.0)) && (config->input_hold_s <= TIRE_R(1.0));
 }
 
-/* A contact mode of tire_contact_mode_t and a carcass pressure of 0 .. 500 kPa. */
+/* A contact mode of tire_contact_mode_t, a carcass pressure of 0 .. 500 kPa
+ * and a step weight of 1/2 .. 1. */
 static bool contact_is_valid(const tire_config_t *config)
 {
     return (config->contact <= (uint8_t)TIRE_CONTACT_FLEXIBLE) && tire_isfinite(config->carcass_pressure_kpa) &&
-           (config->carcass_pressure_kpa >= TIRE_R(0.0)) && (config->carcass_pressure_kpa <= TIRE_R(500.0));
+           (config->carcass_pressure_kpa >= TIRE_R(0.0)) && (config->carcass_pressure_kpa <= TIRE_R(500.0)) &&
+           (config->step_theta_num >= TIRE_STEP_THETA_MIN_NUM) &&
+           (config->step_theta_num <= (1U << TIRE_STEP_THETA_SHIFT));
 }
 
 void tire_config_default(tire_config_t *config)
@@ -92,6 +98,7 @@ void tire_config_default(tire_config_t *config)
         config->input_hold_s = TIRE_R(0.0);
         config->contact = (uint8_t)TIRE_CONTACT_RIGID;
         config->carcass_pressure_kpa = TIRE_CARCASS_PRESSURE_KPA;
+        config->step_theta_num = (uint8_t)TIRE_STEP_THETA_NUM;
     }
 }
 
@@ -150,6 +157,9 @@ int8_t tire_init(tire_model_t *model, const tire_config_t *config)
             const uint32_t period = whole_ticks(config->refresh_s, config->tick_s, 65535U);
             model->hold.ticks = (uint8_t)whole_ticks(config->input_hold_s, config->tick_s, 255U);
             model->step.period = (uint16_t)period;
+            model->step.theta_num = (config->tick_s <= (TIRE_R(1.0e-6) * (tire_real_t)TIRE_STEP_THETA_TICK_MAX_US))
+                                        ? config->step_theta_num
+                                        : (uint8_t)(1U << TIRE_STEP_THETA_SHIFT);
             model->step.countdown =
                 (uint16_t)(((uint32_t)config->stagger_index * period) / (uint32_t)config->stagger_count);
             model->step.regime = 0U;
@@ -430,6 +440,17 @@ static void derivatives(const tire_model_t *model, const tire_real_t y[TIRE_STAT
     f[Y_WA] = d->rim_spin_free ? ((lr->force[2] + d->torque_nm) * model->inv_mass[3]) : TIRE_R(0.0);
 }
 
+/* The vertical rows' theta (tire.h TIRE_STEP_THETA_NUM), exact in binary;
+ * 1 while the ring is off the soil, where contact and lift-off alternating
+ * at the tick would otherwise settle into a two-tick cycle. The regime is
+ * the last refresh's, so the matrix and the step use the same theta. */
+static tire_real_t step_theta(const tire_model_t *model)
+{
+    const uint32_t num = ((model->step.regime & REGIME_CONTACT) != 0U) ? (uint32_t)model->step.theta_num
+                                                                       : (1UL << TIRE_STEP_THETA_SHIFT);
+    return (tire_real_t)num / (tire_real_t)(1UL << TIRE_STEP_THETA_SHIFT);
+}
+
 /*
  * A refresh: the step's matrix from the Jacobian J = df/dy at y, built in
  * place in the model (no 9 x 9 on the stack). The position rows of J are
@@ -438,11 +459,11 @@ static void derivatives(const tire_model_t *model, const tire_real_t y[TIRE_STAT
  * fixed theta_m), sinkage by d F / d h ~ (n + 1/2) F / h. An approximate J
  * keeps the step stable and leaves its fixed point (the steady state) exact.
  *
- * With positions q = (dx, dz, dtheta, z_B), velocities v and K the 0/+-1 map
- * of v to the q-rates, (I - h J) dy = h f with the position rows eliminated
- * is S dv = h f_v + G f_q, dq = h (f_q + K dv), where S = I - h J_vv - h^2
- * J_vq K (5 x 5, factorised here) and G = h^2 J_vq. Returns false for a
- * singular S.
+ * With positions q = (dx, dz, dtheta, z_B), velocities v, K the 0/+-1 map
+ * of v to the q-rates and g = theta h, (I - g J) dy = h f with the position
+ * rows eliminated is S dv = h f_v + G f_q, dq = h f_q + g K dv, where S = I -
+ * g J_vv - g^2 J_vq K (5 x 5, factorised here) and G = g h J_vq. Returns
+ * false for a singular S.
  */
 static bool refresh_step(tire_model_t *model, const tire_drive_t *d, const tire_link_result_t *lr, const soil_eval_t *se)
 {
@@ -485,26 +506,28 @@ static bool refresh_step(tire_model_t *model, const tire_drive_t *d, const tire_
     jvq[2][3] += se->dscale_dh * tf->moment_nm * inv_ib;
     jvv[2][0] -= tf->dmoment_dslip_nm * se->ds_dv * inv_ib;
     jvv[2][2] -= tf->dmoment_dslip_nm * se->ds_dw * inv_ib;
-    /* S and G in place */
+    /* S and G in place, theta_z on the vertical rows and positions (vBz,
+     * vAz; dz, zB), 1 on the others */
     const tire_real_t h = model->tick_s;
-    const tire_real_t h2 = h * h;
+    const tire_real_t tz = step_theta(model);
     for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
         tire_real_t *q = jvq[r];
-        /* J_vq K, column by velocity: dx <- vBx, dz <- vBz - vAz, dtheta <- wB - wA, zB <- vBz */
-        const tire_real_t jk[TIRE_VELOCITY_COUNT] = {q[0], q[1] + q[3], q[2], -q[1], -q[2]};
+        const tire_real_t g = (((r == 1U) || (r == 3U)) ? tz : TIRE_R(1.0)) * h;
+        /* J_vq Theta_q K, column by velocity: dx <- vBx, dz <- vBz - vAz, dtheta <- wB - wA, zB <- vBz */
+        const tire_real_t jk[TIRE_VELOCITY_COUNT] = {q[0], tz * (q[1] + q[3]), q[2], -tz * q[1], -q[2]};
         for (uint32_t c = 0U; c < TIRE_VELOCITY_COUNT; c++) {
-            jvv[r][c] = (-h * jvv[r][c]) - (h2 * jk[c]);
+            jvv[r][c] = (-g * jvv[r][c]) - ((g * h) * jk[c]);
         }
         jvv[r][r] += TIRE_R(1.0);
         for (uint32_t k = 0U; k < TIRE_POSITION_COUNT; k++) {
-            q[k] *= h2;
+            q[k] *= g * h;
         }
     }
     return tire_lu_factor(st->lu, st->perm);
 }
 
-/* y += (I - h W)^-1 h f(y) from the factorised step: the velocities, then
- * the positions by the kinematics. */
+/* y += (I - theta h W)^-1 h f(y) from the factorised step: the velocities,
+ * then the positions by the kinematics. */
 static void apply_step(tire_model_t *model, const tire_real_t f[TIRE_STATE_COUNT])
 {
     const tire_real_t h = model->tick_s;
@@ -520,10 +543,11 @@ static void apply_step(tire_model_t *model, const tire_real_t f[TIRE_STATE_COUNT
     tire_real_t dv[TIRE_VELOCITY_COUNT];
     tire_lu_solve(st->lu, st->perm, rhs, dv);
     tire_real_t *y = model->y;
+    const tire_real_t gz = step_theta(model) * h;
     y[Y_DX] += h * (f[Y_DX] + dv[0]);
-    y[Y_DZ] += h * ((f[Y_DZ] + dv[1]) - dv[3]);
+    y[Y_DZ] += (h * f[Y_DZ]) + (gz * (dv[1] - dv[3]));
     y[Y_DTH] += h * ((f[Y_DTH] + dv[2]) - dv[4]);
-    y[Y_ZB] += h * (f[Y_ZB] + dv[1]);
+    y[Y_ZB] += (h * f[Y_ZB]) + (gz * dv[1]);
     for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
         y[(uint32_t)Y_VBX + r] += dv[r];
     }

@@ -103,7 +103,8 @@ static bool wheel_is_valid_q(const tire_wheel_q_t *w)
 static bool schedule_is_valid_q(const tire_q_config_t *c)
 {
     return (c->tick_us >= Q_TICK_MIN_US) && (c->tick_us <= Q_TICK_MAX_US) && (c->refresh_us <= Q_SCHEDULE_MAX_US) &&
-           (c->stagger_count > 0U) && (c->stagger_index < c->stagger_count) && (c->input_hold_us <= Q_HOLD_MAX_US);
+           (c->stagger_count > 0U) && (c->stagger_index < c->stagger_count) && (c->input_hold_us <= Q_HOLD_MAX_US) &&
+           (c->step_theta_num >= TIRE_STEP_THETA_MIN_NUM) && (c->step_theta_num <= (1U << TIRE_STEP_THETA_SHIFT));
 }
 
 void tire_q_config_default(tire_q_config_t *config)
@@ -117,6 +118,7 @@ void tire_q_config_default(tire_q_config_t *config)
         config->stagger_index = 0U;
         config->stagger_count = 1U;
         config->input_hold_us = 0U;
+        config->step_theta_num = (uint8_t)TIRE_STEP_THETA_NUM;
     }
 }
 
@@ -159,6 +161,8 @@ int8_t tire_q_init(tire_q_model_t *model, const tire_q_config_t *config)
                 (uint8_t)((config->input_hold_us == 0U) ? 1U : whole_ticks_q(config->input_hold_us, config->tick_us, 255U));
             model->hold_inv_q24 = tire_q_udiv(0x1000000U, model->hold_ticks);
             model->step.period = (uint16_t)period;
+            model->step.theta_num = (config->tick_us <= TIRE_STEP_THETA_TICK_MAX_US) ? config->step_theta_num
+                                                                                    : (uint8_t)(1U << TIRE_STEP_THETA_SHIFT);
             model->step.countdown =
                 (uint16_t)tire_q_udiv((uint64_t)config->stagger_index * period, config->stagger_count);
             model->step.regime = 0U;
@@ -480,8 +484,19 @@ static void slip_slopes(const tire_q_model_t *model, const soil_eval_q_t *se, co
     }
 }
 
-/* A refresh: S = I - h W_vv - h^2 W_vq K and G = h^2 W_vq (refresh_step of
- * tire_model.c, where the derivation is), then S factorised. */
+/* theta_z x, rounded: the vertical rows' theta (step_theta of tire_model.c,
+ * 1 off the soil). */
+static int32_t theta_times(const tire_q_model_t *model, int32_t x, bool *sat)
+{
+    const uint32_t num = ((model->step.regime & REGIME_CONTACT) != 0U) ? (uint32_t)model->step.theta_num
+                                                                       : (1UL << TIRE_STEP_THETA_SHIFT);
+    return tire_q_mul(x, (int32_t)num, TIRE_STEP_THETA_SHIFT, sat);
+}
+
+/* A refresh: S = I - h Theta_v W_vv - h^2 Theta_v W_vq Theta_q K and G =
+ * h^2 Theta_v W_vq, Theta theta_z on the vertical rows and positions and 1
+ * elsewhere (refresh_step of tire_model.c, where the derivation is), then S
+ * factorised. */
 static bool refresh_step_q(tire_q_model_t *model, const drive_q_t *d, const tire_q_link_result_t *lr,
                          const soil_eval_q_t *se, bool *sat)
 {
@@ -545,19 +560,26 @@ static bool refresh_step_q(tire_q_model_t *model, const drive_q_t *d, const tire
     slip_slopes(model, se, &sp, tf->dmoment_dslip_q11, &dv_q8, &dw_q8, sat);
     hw[2][0] = tire_q_sub(hw[2][0], tire_q_gain_apply_shifted(dv_q8, model->h_per_mass[1], 5, sat), sat);
     hw[2][2] = tire_q_sub(hw[2][2], tire_q_gain_apply_shifted(dw_q8, model->h_per_mass[1], 5, sat), sat);
-    /* S = I - h W_vv - G K in place; K maps velocities to the position rates */
+    /* S and G in place; K maps velocities to the position rates */
     for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
-        const int32_t *q = g[r];
-        const int32_t gk[TIRE_VELOCITY_COUNT] = {q[0], tire_q_add(q[1], q[3], sat), q[2], -q[1], -q[2]};
+        int32_t *q = g[r];
+        const bool vertical = (r == 1U) || (r == 3U); /* vBz, vAz */
+        const int32_t dz = theta_times(model, q[1], sat);
+        const int32_t gk[TIRE_VELOCITY_COUNT] = {q[0], theta_times(model, tire_q_add(q[1], q[3], sat), sat), q[2], -dz,
+                                                 -q[2]};
         for (uint32_t c = 0U; c < TIRE_VELOCITY_COUNT; c++) {
-            hw[r][c] = tire_q_sub(-hw[r][c], gk[c], sat);
+            const int32_t w = tire_q_add(hw[r][c], gk[c], sat);
+            hw[r][c] = vertical ? -theta_times(model, w, sat) : -w;
+        }
+        for (uint32_t k = 0U; vertical && (k < TIRE_POSITION_COUNT); k++) {
+            q[k] = theta_times(model, q[k], sat);
         }
         hw[r][r] = tire_q_add(hw[r][r], Q_ONE_Q21, sat);
     }
     return tire_q_lu_factor(st->lu_q21, st->perm, sat);
 }
 
-/* y += (I - h W)^-1 h f(y) from the factorised step (apply_step of
+/* y += (I - theta h W)^-1 h f(y) from the factorised step (apply_step of
  * tire_model.c): the velocities, then the positions by the kinematics. */
 static void apply_step_q(tire_q_model_t *model, const int32_t rate[TIRE_POSITION_COUNT],
                        const int32_t hf[TIRE_VELOCITY_COUNT], bool *sat)
@@ -581,13 +603,14 @@ static void apply_step_q(tire_q_model_t *model, const int32_t rate[TIRE_POSITION
     for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
         dv23[r] = tire_q_sat32((int64_t)dv[r] * 16, sat); /* Q19 to the velocities' Q23 */
     }
-    /* positions: h (rate + dv) from Q23 to Q27 (Q29 for the rotation) */
+    /* positions: h (rate + Theta_q K dv) from Q23 to Q27 (Q29 for the rotation) */
+    const int32_t tdz = theta_times(model, tire_q_sub(dv23[1], dv23[3], sat), sat);
+    const int32_t tzb = theta_times(model, dv23[1], sat);
     y[Y_DX] = tire_q_add(y[Y_DX], tire_q_gain_apply(tire_q_add(rate[0], dv23[0], sat), model->tick, sat), sat);
-    y[Y_DZ] = tire_q_add(
-        y[Y_DZ], tire_q_gain_apply(tire_q_sub(tire_q_add(rate[1], dv23[1], sat), dv23[3], sat), model->tick, sat), sat);
+    y[Y_DZ] = tire_q_add(y[Y_DZ], tire_q_gain_apply(tire_q_add(rate[1], tdz, sat), model->tick, sat), sat);
     y[Y_DTH] = tire_q_add(
         y[Y_DTH], tire_q_gain_apply_shifted(tire_q_sub(tire_q_add(rate[2], dv23[2], sat), dv23[4], sat), model->tick, 2, sat), sat);
-    y[Y_ZB] = tire_q_add(y[Y_ZB], tire_q_gain_apply(tire_q_add(rate[3], dv23[1], sat), model->tick, sat), sat);
+    y[Y_ZB] = tire_q_add(y[Y_ZB], tire_q_gain_apply(tire_q_add(rate[3], tzb, sat), model->tick, sat), sat);
     for (uint32_t r = 0U; r < TIRE_VELOCITY_COUNT; r++) {
         y[(uint32_t)Y_VBX + r] = tire_q_add(y[(uint32_t)Y_VBX + r], dv23[r], sat);
     }

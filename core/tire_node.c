@@ -12,7 +12,7 @@ void tire_node_config_default(tire_node_config_t *config)
 {
     if (config != NULL) {
         config->wheels = (uint8_t)TIRE_CAN_WHEELS;
-        config->tick_ms = 1U;
+        config->tick_ms = 2U;
         config->output_ms = 10U;
         config->input_ms = 10U;
         config->soil = TIRE_SOIL_LETE;

@@ -157,6 +157,7 @@ typedef struct {
     uint8_t stagger_index;   /* refresh of wheel index of count at tick index * period / count */
     uint8_t stagger_count;
     uint32_t input_hold_us;  /* first-order hold of stepped inputs over this time; 0: none; at most 255 ticks */
+    uint8_t step_theta_num;  /* the step's vertical theta, as tire_config_t's */
 } tire_q_config_t;
 
 /* Inputs of one tick (tire_input_t). An input that is not valid is held at
@@ -184,9 +185,9 @@ typedef struct {
     uint32_t status;                        /* TIRE_STATUS_* */
 } tire_q_output_t;
 
-/* The frozen step of the integer tick: the velocity block S of I - h W in
- * Q10.21, factorised (the reciprocal pivots on the diagonal), and
- * G = h^2 W_vq in Q10.21. Internal. */
+/* The frozen step of the integer tick: the velocity block S of I - theta h
+ * W in Q10.21, factorised (the reciprocal pivots on the diagonal), and G =
+ * theta h^2 W_vq in Q10.21. Internal. */
 typedef struct {
     int32_t lu_q21[TIRE_VELOCITY_COUNT][TIRE_VELOCITY_COUNT];
     int32_t g_q21[TIRE_VELOCITY_COUNT][TIRE_POSITION_COUNT];
@@ -194,6 +195,7 @@ typedef struct {
     uint16_t period;
     uint16_t countdown;
     uint8_t regime;
+    uint8_t theta_num; /* theta in 2^-TIRE_STEP_THETA_SHIFT (tire.h) */
     bool valid;
 } tire_q_step_matrix_t;
 

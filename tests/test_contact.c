@@ -396,10 +396,9 @@ static void test_rigid_pinned(void)
             }
         }
     }
-    /* the float links' bits as before the flexible contact; the fixed-point
-     * link's moved with the map's warp (asinh) and its kernels' 32-bit
-     * products (tests/test_fixed.c) */
-    const uint32_t want = TIRE_REAL_DOUBLE ? 0x7eba9b3cU : 0x7fd888e9U;
+    /* the bits of the step with the default vertical theta (tire.h
+     * TIRE_STEP_THETA_NUM); a change of the step or of the contact moves them */
+    const uint32_t want = TIRE_REAL_DOUBLE ? 0x79bc4471U : 0x4de88e04U;
     printf("     checksum %08x\n", (unsigned)h);
     TH_CHECK(h == want);
 }

@@ -271,17 +271,20 @@ static uint32_t value_of(tire_node_value_t v)
     return x;
 }
 
+/* The node's rules at the finest tick, 1 ms, where a tick count is a time
+ * in ms; the default tick is test_node_config's. */
 static void node_config(tire_node_config_t *c, uint8_t wheels)
 {
     tire_node_config_default(c);
     c->wheels = wheels;
+    c->tick_ms = 1U;
 }
 
 static void test_node_config(void)
 {
     tire_node_config_t c;
     tire_node_config_default(&c);
-    TH_CHECK(c.wheels == 4U && c.tick_ms == 1U && c.output_ms == 10U && c.input_ms == 10U && c.link_count == 1U);
+    TH_CHECK(c.wheels == 4U && c.tick_ms == 2U && c.output_ms == 10U && c.input_ms == 10U && c.link_count == 1U);
     TH_CHECK(c.ids.j1939 && c.ids.source_address == 0x8AU && c.vehicle_sa_count == 0U);
     TH_CHECK(tire_node_init(&node, &c) == TIRE_OK);
     TH_CHECK(tire_node_init(NULL, &c) == TIRE_ERR_ARGUMENT && tire_node_init(&node, NULL) == TIRE_ERR_ARGUMENT);

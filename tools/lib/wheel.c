@@ -83,6 +83,7 @@ int8_t wheel_config_q(const tire_config_t *config, tire_q_link_t link, tire_q_co
     out->input_hold_us = ok ? microseconds(config->input_hold_s) : 0U;
     out->stagger_index = config->stagger_index;
     out->stagger_count = config->stagger_count;
+    out->step_theta_num = config->step_theta_num;
     return ok ? TIRE_OK : TIRE_ERR_CONFIG;
 }
 

@@ -23,6 +23,7 @@
 #include "sidewall.h"
 #include "tire.h"
 #include "tire_lssvm.h"
+#include "tire_node.h"
 #include "tire_q.h"
 #include "wheel.h"
 
@@ -46,9 +47,11 @@ static const char help[] =
     "                     int-baseline, int-lssvm: the same maps on the integer tick (tire_q.h,\n"
     "                     rigid contact only); truth (double build only): the reference sidewall\n"
     "                     the map is trained to imitate, the stand-in for a measured tyre\n"
-    "  --tick-ms T        fixed step in ms, 0.01 .. 10 (default 1)\n"
-    "  --refresh-ms T     refresh the step's Jacobian every T ms, 0 .. 60000 (default 0: every\n"
-    "                     tick; the firmware uses 8)\n"
+    "  --tick-ms T        fixed step in ms, 0.01 .. 10 (default 2: the node's tick)\n"
+    "  --refresh-ms T     refresh the step's Jacobian every T ms, 0 .. 60000 (0: every tick;\n"
+    "                     default 8: the node's)\n"
+    "  --step-theta N     the step's vertical weight theta in sixteenths, 8 .. 16 (default 10:\n"
+    "                     the node's; 16 is linearly implicit Euler)\n"
     "  --contact C        rigid (the tread ring as a rigid wheel, default) | flexible (the tread\n"
     "                     flattens where the soil cannot bear inflation + carcass pressure)\n"
     "  --carcass-kpa P    carcass-equivalent pressure of the flexible contact, kPa, 0 .. 500\n"
@@ -63,7 +66,8 @@ static const char help[] =
     "  --until-s T        keep stepping after the last row up to time T\n"
     "  --with-link        append link_dx_m,link_dz_m,link_dtheta_rad (ring minus rim) to each row\n"
     "  --stagger          stagger the wheels' Jacobian refreshes as a 4-wheel node does (wheel w\n"
-    "                     of 4; with --refresh-ms 8 the firmware's schedule)\n"
+    "                     of 4; the default)\n"
+    "  --no-stagger       refresh every wheel at the same ticks\n"
     "  --input-hold-ms T  ramp each changed input in over T ms, 0 .. 1000 (the bus's input cycle;\n"
     "                     default 0: inputs used as they arrive)\n"
     "\n"
@@ -83,6 +87,7 @@ typedef struct {
     double tick_ms;
     double refresh_ms;
     bool stagger; /* run: the wheels' refreshes staggered as a node's */
+    uint8_t step_theta_num; /* --step-theta */
     double input_hold_ms;
     uint8_t contact;     /* --contact, a tire_contact_mode_t */
     double carcass_kpa;  /* --carcass-kpa */
@@ -168,8 +173,8 @@ enum { CMD_SWEEP = 1, CMD_RUN = 2, CMD_REFERENCE = 4 };
 
 enum {
     OPT_SOIL, OPT_SOIL_SET, OPT_MODEL, OPT_TICK_MS, OPT_REFRESH_MS, OPT_INPUT_HOLD_MS, OPT_LOAD, OPT_SLIP, OPT_SPEED,
-    OPT_PRESSURE, OPT_SETTLE_S, OPT_SCENARIO, OPT_UNTIL_S, OPT_WITH_LINK, OPT_STAGGER, OPT_CONTACT, OPT_CARCASS_KPA,
-    OPT_OUT, OPT_COUNT
+    OPT_PRESSURE, OPT_SETTLE_S, OPT_SCENARIO, OPT_UNTIL_S, OPT_WITH_LINK, OPT_STAGGER, OPT_NO_STAGGER, OPT_CONTACT,
+    OPT_CARCASS_KPA, OPT_STEP_THETA, OPT_OUT, OPT_COUNT
 };
 static const cli_option_t options[OPT_COUNT] = {
     [OPT_SOIL] = {"soil", true},         [OPT_SOIL_SET] = {"soil-set", true},
@@ -179,7 +184,8 @@ static const cli_option_t options[OPT_COUNT] = {
     [OPT_SPEED] = {"speed", true},       [OPT_PRESSURE] = {"pressure", true},
     [OPT_SETTLE_S] = {"settle-s", true}, [OPT_SCENARIO] = {"scenario", true},
     [OPT_UNTIL_S] = {"until-s", true},   [OPT_WITH_LINK] = {"with-link", false},
-    [OPT_STAGGER] = {"stagger", false},
+    [OPT_STAGGER] = {"stagger", false},  [OPT_NO_STAGGER] = {"no-stagger", false},
+    [OPT_STEP_THETA] = {"step-theta", true},
     [OPT_CONTACT] = {"contact", true},   [OPT_CARCASS_KPA] = {"carcass-kpa", true},
     [OPT_OUT] = {"out", true},
 };
@@ -190,6 +196,7 @@ static const unsigned option_commands[OPT_COUNT] = {
     [OPT_PRESSURE] = CMD_SWEEP,           [OPT_SETTLE_S] = CMD_SWEEP,           [OPT_SCENARIO] = CMD_RUN,
     [OPT_UNTIL_S] = CMD_RUN,              [OPT_WITH_LINK] = CMD_RUN,            [OPT_OUT] = CMD_REFERENCE,
     [OPT_STAGGER] = CMD_RUN,              [OPT_CONTACT] = CMD_SWEEP | CMD_RUN,  [OPT_CARCASS_KPA] = CMD_SWEEP | CMD_RUN,
+    [OPT_NO_STAGGER] = CMD_RUN,           [OPT_STEP_THETA] = CMD_SWEEP | CMD_RUN,
 };
 static const cli_program_t program = {"tire-sim", help, options, OPT_COUNT, model_provenance, false};
 
@@ -272,6 +279,11 @@ static void apply(int k, const char *val, sim_options_t *o, const char **overrid
     case OPT_UNTIL_S: o->until_s = cli_option_number("tire-sim", opt, val, 0.0, SCENARIO_T_MAX_S); break;
     case OPT_WITH_LINK: o->with_link = true; break;
     case OPT_STAGGER: o->stagger = true; break;
+    case OPT_NO_STAGGER: o->stagger = false; break;
+    case OPT_STEP_THETA:
+        o->step_theta_num = (uint8_t)cli_option_number("tire-sim", opt, val, (double)TIRE_STEP_THETA_MIN_NUM,
+                                                       (double)(1U << TIRE_STEP_THETA_SHIFT));
+        break;
     case OPT_CONTACT: o->contact = cli_option_contact("tire-sim", val); break;
     case OPT_CARCASS_KPA: o->carcass_kpa = cli_option_number("tire-sim", opt, val, 0.0, 500.0); break;
     default: o->out = val; break;
@@ -283,8 +295,14 @@ static void parse_options(int argc, char **argv, sim_options_t *o)
     memset(o, 0, sizeof *o);
     o->soil_id = TIRE_SOIL_LETE;
     o->model = "baseline";
-    o->tick_ms = 1.0;
-    o->refresh_ms = 0.0;
+    /* The node's configuration (docs/design.md "Integrator"): its tick,
+     * refresh schedule, stagger and step, inputs used as they arrive. */
+    tire_node_config_t node;
+    tire_node_config_default(&node);
+    o->tick_ms = (double)node.tick_ms;
+    o->refresh_ms = 1e3 * (double)TIRE_REFRESH_NODE_S;
+    o->stagger = true;
+    o->step_theta_num = (uint8_t)TIRE_STEP_THETA_NUM;
     o->input_hold_ms = 0.0;
     o->carcass_kpa = (double)TIRE_CARCASS_PRESSURE_KPA;
     o->speed_mps = 1.0;
@@ -363,6 +381,7 @@ static void make_config(const sim_options_t *o, wheel_config_t *wheel)
     config->tick_s = (tire_real_t)(o->tick_ms * 1e-3);
     config->refresh_s = (tire_real_t)(o->refresh_ms * 1e-3);
     config->input_hold_s = (tire_real_t)(o->input_hold_ms * 1e-3);
+    config->step_theta_num = o->step_theta_num;
     config->contact = o->contact;
     config->carcass_pressure_kpa = (tire_real_t)o->carcass_kpa;
     *wheel = integer ? wheel_config_integer(config, link_q) : wheel_config_float(config);

@@ -253,13 +253,22 @@ static void command(const manoeuvre_t *m, double t, double *load, double *slip)
 
 #define TORQUE_MODE_S 0.1 /* torque ripple: speed-driven until then */
 
+/* The ring model on the sidewall on soil id, stepped by linearly implicit
+ * Euler (theta = 1): the step the states of gen/'s data were recorded with,
+ * so that the node's choice of step does not move the training data. */
+static void sidewall_config(tire_config_t *cfg, unsigned soil)
+{
+    tire_config_default(cfg);
+    cfg->soil = *tire_soil_preset((tire_soil_id_t)soil);
+    cfg->link = sidewall_link();
+    cfg->step_theta_num = (uint8_t)(1U << TIRE_STEP_THETA_SHIFT);
+}
+
 /* One random manoeuvre on a random soil; appends STATES_PER_RUN link states to pool. */
 static void record_run(rng_t *r, state_t *pool)
 {
     tire_config_t cfg;
-    tire_config_default(&cfg);
-    cfg.soil = *tire_soil_preset((tire_soil_id_t)rng_below(r, TIRE_SOIL_COUNT));
-    cfg.link = sidewall_link();
+    sidewall_config(&cfg, (unsigned)rng_below(r, TIRE_SOIL_COUNT));
     cfg.tick_s = (tire_real_t)FINE_STEP_S;
     tire_model_t model;
     (void)tire_init(&model, &cfg);
@@ -341,9 +350,7 @@ static size_t record_sweeps(state_t *pool)
             for (unsigned il = 0; il < SWEEP_LOADS; il++) {
                 for (unsigned is = 0; is < SWEEP_SLIPS; is++) {
                     tire_config_t cfg;
-                    tire_config_default(&cfg);
-                    cfg.soil = *tire_soil_preset((tire_soil_id_t)soil);
-                    cfg.link = sidewall_link();
+                    sidewall_config(&cfg, soil);
                     tire_model_t m;
                     tire_input_t in;
                     tire_output_t out;
