@@ -54,9 +54,13 @@ static bool soil_fits_wheel(const tire_soil_t *soil, const tire_wheel_t *wheel)
     return (tire_soil_check(soil) == TIRE_OK) && (((soil->k_c / wheel->width_m) + soil->k_phi) > TIRE_R(0.0));
 }
 
+/* 1e-5 .. 1e-2 s, each limit widened by a relative slack: a tick made from
+ * whole milliseconds or microseconds may round past its limit by an ulp. */
 static bool tick_is_valid(tire_real_t tick_s)
 {
-    return tire_isfinite(tick_s) && (tick_s >= TIRE_R(1.0e-5)) && (tick_s <= TIRE_R(1.0e-2));
+    const tire_real_t slack = TIRE_R(1.0e-6);
+    return tire_isfinite(tick_s) && (tick_s >= (TIRE_R(1.0e-5) * (TIRE_R(1.0) - slack))) &&
+           (tick_s <= (TIRE_R(1.0e-2) * (TIRE_R(1.0) + slack)));
 }
 
 /* A refresh time of up to a minute, a wheel index within its node, an input

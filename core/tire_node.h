@@ -109,7 +109,7 @@ typedef struct {
     uint8_t link;          /* link at start, index into links */
     uint8_t link_count;    /* 1 .. TIRE_NODE_LINKS_MAX */
     tire_node_link_t links[TIRE_NODE_LINKS_MAX]; /* link k is TireCommand LinkModel k */
-    tire_node_kpa_t initial_pressure_kpa;  /* until the first TireWheelAux */
+    tire_node_kpa_t initial_pressure_kpa;  /* until the first TireWheelAux; TIRE_PRESSURE_MIN_KPA .. MAX_KPA */
     uint8_t contact;                       /* tire_contact_mode_t at start (TireCommand ContactMode changes it); the integer node: rigid */
     tire_node_kpa_t carcass_pressure_kpa;  /* of the flexible contact (tire_config_t); not read by the integer node */
     tire_can_ids_t ids;    /* scheme; J1939: source_address is the preferred address */

@@ -8,7 +8,7 @@
 #include "tire_node.h"
 #include "internal/tire_node_internal.h"
 #if !TIRE_NODE_Q
-#include "internal/tire_math.h" /* tire_nan */
+#include "internal/tire_math.h" /* tire_nan, tire_isfinite */
 #endif
 
 /* The signals the node reads and writes. */
@@ -28,6 +28,9 @@
 #define Q_SINKAGE 27U
 #define Q_SLIP 30U
 #define INITIAL_PRESSURE_Q8 (110 * 256) /* mid-range of the paper's 60-240 kPa tests */
+/* the core's input range, TIRE_PRESSURE_MIN_KPA .. TIRE_PRESSURE_MAX_KPA, in Q8 */
+#define PRESSURE_MIN_Q8 (10 * 256)
+#define PRESSURE_MAX_Q8 (600 * 256)
 
 void tire_node_model_defaults(tire_node_config_t *config)
 {
@@ -42,7 +45,8 @@ void tire_node_model_defaults(tire_node_config_t *config)
 
 bool tire_node_model_config_ok(const tire_node_config_t *config)
 {
-    bool ok = config->contact == (uint8_t)TIRE_CONTACT_RIGID;
+    bool ok = (config->contact == (uint8_t)TIRE_CONTACT_RIGID) && (config->initial_pressure_kpa >= PRESSURE_MIN_Q8) &&
+              (config->initial_pressure_kpa <= PRESSURE_MAX_Q8);
     for (uint32_t k = 0U; (k < config->link_count) && (k < TIRE_NODE_LINKS_MAX); k++) {
         ok = ok && (config->links[k].eval != NULL);
     }
@@ -148,7 +152,9 @@ void tire_node_model_defaults(tire_node_config_t *config)
 
 bool tire_node_model_config_ok(const tire_node_config_t *config)
 {
-    bool ok = true; /* every link a TireCommand may select, as tire_set_link checks it */
+    const tire_real_t p = config->initial_pressure_kpa;
+    bool ok = tire_isfinite(p) && (p >= TIRE_PRESSURE_MIN_KPA) && (p <= TIRE_PRESSURE_MAX_KPA);
+    /* every link a TireCommand may select, as tire_set_link checks it */
     for (uint32_t k = 0U; (k < config->link_count) && (k < TIRE_NODE_LINKS_MAX); k++) {
         ok = ok && (config->links[k].eval != NULL);
     }

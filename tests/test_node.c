@@ -906,6 +906,30 @@ static void test_arguments(void)
     TH_CHECK(tire_node_tick(NULL) == TIRE_ERR_ARGUMENT && tire_node_receive(NULL, &f, NULL) == TIRE_ERR_ARGUMENT);
 }
 
+/* Every tick of 1 .. 10 ms is taken: the float node's tick from whole ms
+ * (the longest rounds above the core's limit) within the core's slack; an
+ * initial pressure that is NaN, negative or outside the core's input range
+ * is rejected as its header says. */
+static void test_node_ticks_and_pressure(void)
+{
+    tire_node_config_t c;
+    for (unsigned t = 1U; t <= 10U; t++) {
+        node_config(&c, 1);
+        c.tick_ms = (uint8_t)t;
+        c.output_ms = (uint16_t)(10U * t);
+        TH_CHECK(tire_node_init(&node, &c) == TIRE_OK);
+    }
+    const tire_real_t bad[] = {tire_nan(), TIRE_R(1.0e30), TIRE_R(-110.0), TIRE_R(0.0), TIRE_R(5.0), TIRE_R(700.0)};
+    for (unsigned k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+        node_config(&c, 1);
+        c.initial_pressure_kpa = bad[k];
+        TH_CHECK(tire_node_init(&node, &c) == TIRE_ERR_CONFIG);
+    }
+    node_config(&c, 1);
+    c.initial_pressure_kpa = TIRE_PRESSURE_MAX_KPA;
+    TH_CHECK(tire_node_init(&node, &c) == TIRE_OK);
+}
+
 void suite_node(void)
 {
     th_run("j1939: NAME fields at their bits, Address Claimed frame", test_name);
@@ -914,6 +938,8 @@ void suite_node(void)
     th_run("j1939: contention: lower NAME wins, loser moves past taken addresses, wraps", test_contention);
     th_run("j1939: Cannot Claim when not capable or no address left, delayed answer", test_cannot_claim);
     th_run("node: configuration checked", test_node_config);
+    th_run("node: every tick of 1 .. 10 ms taken; a NaN, negative or out-of-range initial pressure rejected",
+           test_node_ticks_and_pressure);
     th_run("node: the claim goes first, outputs only once it stands", test_node_claim_first);
     th_run("node: inputs decoded, outputs as the core, stale after 3 cycles", test_node_inputs);
     th_run("node: foreign source address, CRC, length, counter, unknown ids rejected and counted", test_node_rejects);

@@ -87,6 +87,12 @@ static void test_config(void)
     tire_node_config_default(&c);
     c.wheel.radius_q27 = 0; /* tire_q_init's range */
     TH_CHECK(tire_node_init(&node, &c) == TIRE_ERR_CONFIG);
+    static const int32_t bad_pressure_q8[] = {-110 * 256, 0, 5 * 256, 700 * 256};
+    for (unsigned k = 0; k < sizeof bad_pressure_q8 / sizeof bad_pressure_q8[0]; k++) {
+        tire_node_config_default(&c);
+        c.initial_pressure_kpa = bad_pressure_q8[k];
+        TH_CHECK(tire_node_init(&node, &c) == TIRE_ERR_CONFIG);
+    }
 }
 
 /* One wheel fed every 10 ms; the same inputs through tire_q.h directly,
@@ -179,7 +185,8 @@ static void test_inputs_and_commands(void)
 
 void suite_node_q(void)
 {
-    th_run("node_q: defaults; the flexible contact, a link without map and a wheel out of range rejected", test_config);
+    th_run("node_q: defaults; the flexible contact, a link without map, a wheel or an initial pressure out of range rejected",
+           test_config);
     th_run("node_q: 400 ticks of the LSSVM link equal tire_q_step's to the bit, 40 TireForces frames their raw values",
            test_outputs);
     th_run("node_q: inputs scaled in integers; invalid signals held and flagged; soil and link commands, no flexible contact",
