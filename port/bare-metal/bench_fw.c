@@ -7,31 +7,38 @@
 #include "bench_clock.h"
 #include "mock_can.h"
 
-/* The firmware's window on the golden scenario (GOLDEN_ROWS: 600 ticks of
- * input): ticks 1 .. 249 before it (placement, the 250 ms address claim),
- * then ticks 250 .. 549. */
-#define WARMUP_TICKS 249U
-
 void bench_fw_ticks(fw_state_t *fw, fw_link_t link, bench_fw_counts_t *counts)
 {
-    mock_can_reset("tx");
+    const uint32_t tick_ms = fw_tick_ms();
+    const uint32_t first = BENCH_FW_START_MS / tick_ms; /* the node's tick number of the first output */
+    mock_can_reset("tx", tick_ms);
     (void)fw_init(fw, link);
-    for (unsigned k = 0; k < WARMUP_TICKS; k++) { /* wheels placed, inputs flowing, address claimed */
+    for (uint32_t k = 1U; k < first; k++) { /* wheels placed, inputs flowing, address claimed */
         mock_can_tick();
         fw_tick(fw);
     }
+    counts->tick_ms = tick_ms;
+    counts->ticks = BENCH_FW_WINDOW_MS / tick_ms;
+    counts->phases = BENCH_FW_CYCLE_MS / tick_ms;
     counts->total = 0U;
     counts->worst = 0U;
-    for (unsigned p = 0; p < BENCH_FW_PHASES; p++) {
+    counts->worst_cycle = 0U;
+    for (uint32_t p = 0U; p < BENCH_FW_CYCLE_MS; p++) {
         counts->by_phase[p] = 0U;
     }
-    for (unsigned k = 0; k < BENCH_FW_MEASURED_TICKS; k++) {
+    uint64_t cycle = 0U;
+    for (uint32_t k = 0U; k < counts->ticks; k++) {
         mock_can_tick();
         const uint64_t t0 = bench_clock_counts();
         fw_tick(fw);
         const uint64_t c = bench_clock_counts() - t0;
+        const uint32_t phase = (first + k) % counts->phases; /* by the node's tick number */
         counts->total += c;
         counts->worst = (c > counts->worst) ? c : counts->worst;
-        counts->by_phase[(WARMUP_TICKS + 1U + k) % BENCH_FW_PHASES] += c; /* by the node's tick number */
+        counts->by_phase[phase] += c;
+        cycle = (phase == 0U) ? c : (cycle + c);
+        if (phase == (counts->phases - 1U)) {
+            counts->worst_cycle = (cycle > counts->worst_cycle) ? cycle : counts->worst_cycle;
+        }
     }
 }

@@ -2,9 +2,10 @@
 /*
  * bench_fw.h - whole firmware ticks on the golden scenario, in SysTick
  * counts (bench_clock.h): the measurement bench_main.c (the float node) and
- * bench_node_q.c (the integer node) share. From the first output tick (tick
- * 250, when the J1939 address claim stands) for 300 ticks (30 output
- * cycles, 3 status cycles), within the scenario's 600 ticks of input.
+ * bench_node_q.c (the integer node) share. At the node's tick (fw_tick_ms),
+ * from the first output tick (250 ms, when the J1939 address claim stands)
+ * for 300 ms (30 output cycles, 3 status cycles), within the scenario's
+ * 600 ms of input.
  */
 #ifndef BENCH_FW_H
 #define BENCH_FW_H
@@ -13,15 +14,20 @@
 
 #include "firmware.h"
 
-/* Ticks by the node's tick number mod 10: where the 10 ms CAN frames land
- * (outputs at 0, input frames at 1). */
-#define BENCH_FW_PHASES 10U
-#define BENCH_FW_MEASURED_TICKS 300U
+#define BENCH_FW_START_MS 250U
+#define BENCH_FW_WINDOW_MS 300U
+/* The output and input frame cycle: ticks by the node's tick number within
+ * it (outputs at 0, input frames at 1), and the 10 ms windows. */
+#define BENCH_FW_CYCLE_MS 10U
 
 typedef struct {
-    uint64_t total; /* over BENCH_FW_MEASURED_TICKS ticks */
-    uint64_t worst; /* of one tick */
-    uint64_t by_phase[BENCH_FW_PHASES]; /* each over BENCH_FW_MEASURED_TICKS / BENCH_FW_PHASES ticks */
+    uint32_t tick_ms;   /* the node's tick */
+    uint32_t ticks;     /* measured: BENCH_FW_WINDOW_MS / tick_ms */
+    uint32_t phases;    /* ticks per cycle: BENCH_FW_CYCLE_MS / tick_ms */
+    uint64_t total;     /* over the measured ticks */
+    uint64_t worst;     /* of one tick */
+    uint64_t worst_cycle; /* of one 10 ms cycle, from its output tick */
+    uint64_t by_phase[BENCH_FW_CYCLE_MS]; /* phases used, each over ticks / phases ticks */
 } bench_fw_counts_t;
 
 /* Restarts the scripted peer and fw on `link`, runs the ticks before the

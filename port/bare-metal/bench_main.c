@@ -320,7 +320,8 @@ int main(void)
         double refresh_s;
         const char *what;
     } runs[] = {{1U, 0.0, "every tick"}, {1U, 0.004, "4 ms"}, {1U, 0.008, "8 ms"}, {1U, 0.016, "16 ms"},
-                {2U, 0.008, "8 ms"},     {5U, 0.008, "8 ms"},   {10U, 0.008, "8 ms"}};
+                {2U, 0.0, "every tick"}, {2U, 0.008, "8 ms"}, {5U, 0.0, "every tick"}, {5U, 0.008, "8 ms"},
+                {10U, 0.008, "8 ms"}};
     for (unsigned l = 0; l < 3U; l++) {
         for (unsigned p = 0; p < sizeof runs / sizeof runs[0]; p++) {
             double mean = 0.0;
@@ -328,6 +329,9 @@ int main(void)
             core_ticks(l, runs[p].tick_ms, (tire_real_t)runs[p].refresh_s, instr_per_count, &mean, &worst);
             printf("bench: core, 4 wheels, %s link, tick %u ms, refresh %s: mean %.0f, worst %.0f\n", link_names[l],
                    runs[p].tick_ms, runs[p].what, mean, worst);
+            /* the accuracy-cost front's cost axis (make bench) */
+            printf("bench: core per wheel-ms tick %u refresh %.0f link %s: %.0f\n", runs[p].tick_ms,
+                   runs[p].refresh_s * 1000.0, link_names[l], mean / (4.0 * (double)runs[p].tick_ms));
         }
     }
     /* whole firmware ticks, 4 wheels, on the golden scenario in its steady
@@ -336,13 +340,18 @@ int main(void)
     for (unsigned l = 0; l < 3U; l++) {
         bench_fw_counts_t fc;
         bench_fw_ticks(&fw, links[l], &fc);
-        printf("bench: instructions per tick, %u wheels, %s link: %.0f\n", (unsigned)FW_WHEELS, link_names[l],
-               per_call(fc.total, BENCH_FW_MEASURED_TICKS, instr_per_count));
+        const double per_tick = per_call(fc.total, fc.ticks, instr_per_count);
+        printf("bench: firmware tick %lu ms, %s link\n", (unsigned long)fc.tick_ms, link_names[l]);
+        printf("bench: instructions per tick, %u wheels, %s link: %.0f\n", (unsigned)FW_WHEELS, link_names[l], per_tick);
+        printf("bench: instructions per wheel per ms, %s link: %.0f\n", link_names[l],
+               per_tick / ((double)FW_WHEELS * (double)fc.tick_ms));
         printf("bench: worst tick, %u wheels, %s link: %.0f\n", (unsigned)FW_WHEELS, link_names[l],
                per_call(fc.worst, 1U, instr_per_count));
+        printf("bench: worst 10 ms cycle / mean, %s link: %.3f\n", link_names[l],
+               (double)fc.worst_cycle * (double)fc.ticks / ((double)fc.total * (double)fc.phases));
         printf("bench: tick by phase in the 10 ms frame cycle, %u wheels, %s link:", (unsigned)FW_WHEELS, link_names[l]);
-        for (unsigned k = 0; k < BENCH_FW_PHASES; k++) {
-            printf(" %.0f", per_call(fc.by_phase[k], BENCH_FW_MEASURED_TICKS / BENCH_FW_PHASES, instr_per_count));
+        for (unsigned k = 0; k < fc.phases; k++) {
+            printf(" %.0f", per_call(fc.by_phase[k], fc.ticks / fc.phases, instr_per_count));
         }
         printf("\n");
     }

@@ -66,12 +66,15 @@ int main(void)
         paint_stack();
         bench_fw_ticks(&fw, links[l], &fc);
         const unsigned long stack = stack_used();
+        iprintf("bench-node: firmware tick %lu ms, %s link\n", (unsigned long)fc.tick_ms, names[l]);
         iprintf("bench-node: instructions per tick, %u wheels, %s link: %lu\n", (unsigned)FW_WHEELS, names[l],
-                per_call(fc.total, BENCH_FW_MEASURED_TICKS));
+                per_call(fc.total, fc.ticks));
+        iprintf("bench-node: instructions per wheel per ms, %s link: %lu\n", names[l],
+                per_call(fc.total, fc.ticks * FW_WHEELS * fc.tick_ms));
         iprintf("bench-node: worst tick, %u wheels, %s link: %lu\n", (unsigned)FW_WHEELS, names[l], per_call(fc.worst, 1U));
         iprintf("bench-node: tick by phase in the 10 ms frame cycle, %u wheels, %s link:", (unsigned)FW_WHEELS, names[l]);
-        for (unsigned k = 0; k < BENCH_FW_PHASES; k++) {
-            iprintf(" %lu", per_call(fc.by_phase[k], BENCH_FW_MEASURED_TICKS / BENCH_FW_PHASES));
+        for (unsigned k = 0; k < fc.phases; k++) {
+            iprintf(" %lu", per_call(fc.by_phase[k], fc.ticks / fc.phases));
         }
         iprintf("\n");
         iprintf("bench-node: stack below main, %s link: %lu B (of %u painted)\n", names[l], stack, 4U * PROBE_WORDS);

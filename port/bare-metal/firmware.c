@@ -16,6 +16,13 @@ static tire_node_tx_t port_send(void *context, const tire_can_frame_t *frame)
     return (tire_port_can_send(frame) == 0) ? TIRE_NODE_TX_SENT : TIRE_NODE_TX_BUSY;
 }
 
+uint32_t fw_tick_ms(void)
+{
+    tire_node_config_t cfg;
+    tire_node_config_default(&cfg);
+    return cfg.tick_ms;
+}
+
 int8_t fw_init(fw_state_t *fw, fw_link_t link)
 {
     tire_node_config_t cfg;

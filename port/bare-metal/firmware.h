@@ -25,7 +25,10 @@ typedef struct {
     tire_node_t node;
 } fw_state_t;
 
-/* The node's defaults (1 ms tick, outputs every 10 ms, J1939 at 0x8A with
+/* The node's tick of fw_init, ms: tire_node_config_default's. */
+uint32_t fw_tick_ms(void);
+
+/* The node's defaults (fw_tick_ms, outputs every 10 ms, J1939 at 0x8A with
  * the default NAME, inputs from any source address), FW_WHEELS wheels,
  * starting on `link`; hands the Address Claimed to the controller at once,
  * so the 250 ms wait runs from before the first tick. TIRE_OK or the node's

@@ -3,8 +3,8 @@
  * golden_main.c - the golden scenario through the firmware's CAN path, on
  * the emulated Cortex-M4 and on the host alike: the scripted peer feeds
  * wheel-state frames for 0.6 s, the firmware claims its address, steps and
- * transmits, every frame is printed. 900 ticks: the 250 ms claim wait, the
- * scenario, and 0.3 s of stale outputs after it. Fixed-point link first,
+ * transmits, every frame is printed. 900 ms of ticks: the 250 ms claim wait,
+ * the scenario, and 0.3 s of stale outputs after it. Fixed-point link first,
  * then the float link; built as the integer node (TIRE_NODE_Q=1), the
  * LSSVM link first, then the Table 1 link, both on the integer tick.
  */
@@ -14,7 +14,7 @@
 #include "mock_can.h"
 #include "tire_port.h"
 
-#define GOLDEN_TICKS 900U
+#define GOLDEN_MS 900U
 
 static fw_state_t fw;
 
@@ -35,12 +35,12 @@ int main(void)
     static const char *const tags[2] = {"fixed", "float"};
 #endif
     for (unsigned l = 0; l < 2U; l++) {
-        mock_can_reset(tags[l]);
+        mock_can_reset(tags[l], fw_tick_ms());
         if (fw_init(&fw, links[l]) != TIRE_OK) {
             printf("fw_init failed\n");
             return 1;
         }
-        for (unsigned k = 0; k < GOLDEN_TICKS; k++) {
+        for (uint32_t k = 0U; k < (GOLDEN_MS / fw_tick_ms()); k++) {
             tire_port_wait_tick();
             fw_tick(&fw);
         }

@@ -10,15 +10,17 @@
 #define QUEUE 16U
 
 static uint32_t now;
+static uint32_t tick;
 static uint32_t next_row;
 static const char *tx_tag = "";
 static tire_can_frame_t queue[QUEUE];
 static uint32_t q_len;
 static uint8_t counters[4][2];
 
-void mock_can_reset(const char *tag)
+void mock_can_reset(const char *tag, uint32_t tick_ms)
 {
     now = 0U;
+    tick = tick_ms;
     next_row = 0U;
     q_len = 0U;
     tx_tag = tag;
@@ -31,6 +33,11 @@ void mock_can_reset(const char *tag)
 uint32_t mock_can_now(void)
 {
     return now;
+}
+
+uint32_t mock_can_tick_ms(void)
+{
+    return tick;
 }
 
 static void push(tire_msg_t msg, uint32_t wheel, const uint32_t *raw)
@@ -58,7 +65,7 @@ static void push(tire_msg_t msg, uint32_t wheel, const uint32_t *raw)
 
 void mock_can_tick(void)
 {
-    now++;
+    now += tick;
     while (next_row < GOLDEN_ROWS && golden_rows[next_row].tick <= now) {
         const golden_row_t *r = &golden_rows[next_row++];
         const uint32_t state[3] = {r->omega, r->v, r->load};

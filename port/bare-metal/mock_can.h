@@ -9,10 +9,13 @@
 
 #include <stdint.h>
 
-/* Restarts the script; tag prefixes the printed TX lines. */
-void mock_can_reset(const char *tag);
+/* Restarts the script; tag prefixes the printed TX lines, and each tick
+ * is tick_ms of its clock. */
+void mock_can_reset(const char *tag, uint32_t tick_ms);
 /* Advances the script's clock by one tick (the platform's wait_tick calls it). */
 void mock_can_tick(void);
+/* The script's clock in ms, and its tick. */
 uint32_t mock_can_now(void);
+uint32_t mock_can_tick_ms(void);
 
 #endif

@@ -1,7 +1,8 @@
 /* SPDX-License-Identifier: MIT */
 /*
  * port_mps2.c - tire_port.h on QEMU's mps2-an386: SysTick at 1 kHz from the
- * 25 MHz system clock, the scripted CAN peer, no watchdog. On a real part
+ * 25 MHz system clock, a tick every mock_can_tick_ms() of them, the scripted
+ * CAN peer, no watchdog. On a real part
  * replace the CAN functions by the controller driver and kick the watchdog.
  */
 #include "mock_can.h"
@@ -36,10 +37,10 @@ void tire_port_wait_tick(void)
     if (!started) {
         systick_start();
     }
-    while (ms_ticks == seen_ticks) {
+    while ((ms_ticks - seen_ticks) < mock_can_tick_ms()) {
         __asm volatile("wfi");
     }
-    seen_ticks = ms_ticks;
+    seen_ticks += mock_can_tick_ms();
     mock_can_tick();
 }
 

@@ -127,7 +127,7 @@ static void die(const char *fmt, const char *arg, int code)
 static const char help[] =
     "usage: tirenode [options]\n"
     "  --iface NAME        CAN interface (default vcan0)\n"
-    "  --tick-ms T         model tick, 1 .. 10 ms (default 1)\n"
+    "  --tick-ms T         model tick, 1 .. 10 ms (default 2, the node's)\n"
     "  --out-ms T          output cycle, a multiple of the tick, 1 .. 1000 ms (default 10)\n"
     "  --wheels N          wheels 1 .. 4 (default 4)\n"
     "  --soil ID           lete | dry_sand | sandy_loam | clayey_soil | clay_loam (default lete)\n"
@@ -227,10 +227,12 @@ static void option(int k, const char *val, node_options_t *o)
 static void parse(int argc, char **argv, node_options_t *o)
 {
     memset(o, 0, sizeof *o);
+    tire_node_config_t defaults; /* the node's own: one source for the port and the core */
+    tire_node_config_default(&defaults);
     o->iface = "vcan0";
-    o->tick_ms = 1;
-    o->out_ms = 10;
-    o->input_ms = 10;
+    o->tick_ms = defaults.tick_ms;
+    o->out_ms = defaults.output_ms;
+    o->input_ms = defaults.input_ms;
     o->wheels = 4;
     o->soil = TIRE_SOIL_LETE;
     o->model = 1;
