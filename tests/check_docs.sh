@@ -7,7 +7,7 @@
 #     network comment, the one comment syntax DBC has. Source files are:
 #     *.c *.h *.cpp *.ld *.sh *.py *.gp *.cmake *.in *.yml, Makefile,
 #     CMakeLists.txt, Kconfig, .gitignore and anything that starts with #!.
-#     Data (*.csv *.log *.bin *.png, tests/lint/misra_rules.txt) and prose
+#     Data (*.csv *.log *.bin *.png, tests/lint/misra_rules.txt, tools/bench/front-cost.txt) and prose
 #     (*.md, LICENSE) are not; any other file fails as unclassified, so that
 #     a new kind of file is decided on, not skipped;
 #   - no file names the design notes that are not in the repository;
@@ -40,7 +40,7 @@ unclassified=""
 count=0
 while read -r f; do
     case $f in
-        *.csv | *.log | *.bin | *.png | tests/lint/misra_rules.txt | *.md | LICENSE) continue ;;
+        *.csv | *.log | *.bin | *.png | tests/lint/misra_rules.txt | tools/bench/front-cost.txt | *.md | LICENSE) continue ;;
         gen/tire.dbc)
             count=$((count + 1))
             grep -q "^CM_ \"$spdx\\." "$f" || missing="$missing $f"

@@ -516,5 +516,10 @@ tail -n +2 "$work/chol.csv" | while IFS=, read -r n s g; do say "| $n | $s | $g 
 say ""
 
 . tools/bench/bench-train.sh # the trainer: peers, M, optimizers, CV, envelope, figures (docs/training.md)
+
+step "accuracy at the bus against the true tyre, and the accuracy-cost front"
+bash tools/bench/bench-accuracy.sh --cost tools/bench/front-cost.txt --bench-log "$work/target-m4.txt" \
+    --work "$work/accuracy" >"$work/accuracy.md"
+say "$(cat "$work/accuracy.md")"
 cp "$report" "$OUT"
 step "written to $OUT"
