@@ -89,7 +89,7 @@ typedef float tire_real_t;
 #define TIRE_STATUS_FALLBACK (1UL << 8U)        /* wheel speed invalid: rim spin from drive torque */
 #define TIRE_STATUS_LINK_ENVELOPE (1UL << 9U)   /* spring-damper input outside its envelope */
 #define TIRE_STATUS_FLATTENED (1UL << 10U)      /* flexible contact: the tread flattened on the soil */
-#define TIRE_STATUS_SATURATED (1UL << 11U)      /* integer tick (tire_q.h): a value saturated in its Q format */
+#define TIRE_STATUS_SATURATED (1UL << 11U)      /* integer tick (tire_q.h): a value saturated in its Q format; tire_lssvm_eval: an output at its limit */
 
 /* Input ranges outside which inputs are clamped (TIRE_STATUS_INPUT_RANGE). */
 #define TIRE_LOAD_MAX_N TIRE_R(60000.0)       /* tractor axle share, issue 4 bus range */

@@ -450,11 +450,26 @@ static tire_real_t fallback_slope(const tire_lssvm_t *model, const tire_real_t x
     return out ? lin : ((TIRE_R(1.0) - w) * lin);
 }
 
+/* Outputs beyond the integer map's range (Q16.15) saturate there, so that
+ * both evaluations answer a far input alike. */
+#define Y_LIMIT TIRE_R(65536.0)
+
+/* What the float map divides by and reads: a positive blend distance, and
+ * tables wherever there are support vectors. */
+static bool model_is_usable(const tire_lssvm_t *model)
+{
+    return tire_isfinite(model->far_t) && (model->far_t > TIRE_R(0.0)) &&
+           ((model->sv_count == 0U) || ((model->sv != NULL) && (model->alpha != NULL)));
+}
+
 int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], tire_real_t y[TIRE_LSSVM_OUT],
                        tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status)
 {
     int8_t rc = TIRE_ERR_ARGUMENT;
     if ((model != NULL) && (x != NULL) && (y != NULL) && (status != NULL)) {
+        rc = TIRE_ERR_CONFIG;
+    }
+    if ((rc == TIRE_ERR_CONFIG) && model_is_usable(model)) {
         map_input_t in;
         prepare(model, x, jac != NULL, &in);
         tire_real_t sum[TIRE_LSSVM_OUT] = {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0)};
@@ -475,6 +490,12 @@ int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM
                 }
                 jac[o][o] += fallback_slope(model, x, &in, w, o, 0U);
                 jac[o][3U + o] += fallback_slope(model, x, &in, w, o, 1U);
+            }
+        }
+        for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
+            if (!(tire_fabs(y[o]) <= Y_LIMIT)) { /* also an overflow to inf */
+                y[o] = (y[o] < TIRE_R(0.0)) ? -Y_LIMIT : Y_LIMIT;
+                in.status |= TIRE_STATUS_SATURATED;
             }
         }
         *status = in.status;

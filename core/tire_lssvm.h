@@ -134,9 +134,12 @@ uint32_t tire_lssvm_kernel_sum_q_ref(const tire_lssvm_t *model, const int32_t u[
                                      int64_t sum[TIRE_LSSVM_OUT]);
 
 /* Float evaluation, blended as above; jac (d y_o / d x_i, without the blend
- * weight's own slope) may be NULL. Returns TIRE_OK with y, *status and jac
- * written; TIRE_ERR_ARGUMENT for NULL model, x, y or status (nothing
- * written). Keeps no pointer. 9447 instructions with the Jacobian, 4043
+ * weight's own slope) may be NULL. An output beyond +-65536 (the integer
+ * map's range, TIRE_LSSVM_Q_OUT_FRAC) saturates there and sets
+ * TIRE_STATUS_SATURATED. Returns TIRE_OK with y, *status and jac written;
+ * TIRE_ERR_ARGUMENT for NULL model, x, y or status; TIRE_ERR_CONFIG for a
+ * model without a positive, finite far_t or with support vectors but no sv
+ * or alpha table (a zeroed model; nothing written). Keeps no pointer. 9447 instructions with the Jacobian, 4043
  * without (docs/benchmarks.md "Cost per call"); stack 484 B. */
 int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], tire_real_t y[TIRE_LSSVM_OUT],
                        tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status);

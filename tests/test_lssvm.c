@@ -389,6 +389,45 @@ static void test_api(void)
     TH_CHECK(model->gamma > TIRE_R(0.0) && model->sigma > TIRE_R(0.0));
 }
 
+/* Far and non-finite inputs give finite outputs, saturated at the integer
+ * map's range and flagged where the Table 1 continuation beyond the box
+ * would overflow; a zeroed model is refused, not divided by. */
+static void test_far_inputs(void)
+{
+    const tire_real_t far[] = {TIRE_R(1.0e30), TIRE_R(-1.0e30), (tire_real_t)HUGE_VAL, -(tire_real_t)HUGE_VAL, tire_nan()};
+    tire_real_t jac[3][7];
+    for (unsigned i = 0; i < 7U; i++) {
+        for (unsigned k = 0; k < sizeof far / sizeof far[0]; k++) {
+            tire_real_t x[7] = {0};
+            x[i] = far[k];
+            tire_real_t y[3];
+            uint32_t st = 0U;
+            TH_CHECK(tire_lssvm_eval(model, x, y, jac, &st) == TIRE_OK);
+            TH_CHECK((st & TIRE_STATUS_LINK_ENVELOPE) != 0U);
+            for (unsigned o = 0; o < 3U; o++) {
+                TH_CHECK(tire_isfinite(y[o]) && fabs((double)y[o]) <= 65536.0);
+            }
+            /* a finite deflection or rate beyond the box (not the pressure, input 6): its force saturates */
+            TH_CHECK(!tire_isfinite(far[k]) || (i == 6U) || (st & TIRE_STATUS_SATURATED) != 0U);
+        }
+    }
+    tire_real_t x[7] = {0};
+    tire_real_t y[3] = {TIRE_R(1.0), TIRE_R(2.0), TIRE_R(3.0)};
+    uint32_t st = 7U;
+    TH_CHECK(tire_lssvm_eval(model, x, y, NULL, &st) == TIRE_OK && (st & TIRE_STATUS_SATURATED) == 0U);
+    tire_lssvm_t zero;
+    memset(&zero, 0, sizeof zero);
+    st = 7U;
+    y[0] = TIRE_R(1.0);
+    TH_CHECK(tire_lssvm_eval(&zero, x, y, jac, &st) == TIRE_ERR_CONFIG && st == 7U && y[0] > TIRE_R(0.5));
+    tire_lssvm_t copy = *model;
+    copy.sv = NULL;
+    TH_CHECK(tire_lssvm_eval(&copy, x, y, NULL, &st) == TIRE_ERR_CONFIG);
+    copy = *model;
+    copy.far_t = tire_nan();
+    TH_CHECK(tire_lssvm_eval(&copy, x, y, NULL, &st) == TIRE_ERR_CONFIG);
+}
+
 /* The fixed-point path's preconditions: the generated tables keep them, a
  * weight of 2^23 or a zero shift is refused. */
 static void test_q_ranges(void)
@@ -524,6 +563,7 @@ void suite_lssvm(void)
     th_run("lssvm: the integer kernel sums: reference loop to the bit, double within the bound", test_kernel_sum_q_ref);
     th_run("lssvm: analytic and fixed-point Jacobians", test_jacobians);
     th_run("lssvm: API errors and NaN inputs", test_api);
+    th_run("lssvm: far and non-finite inputs saturate and flag, a zeroed model refused", test_far_inputs);
     th_run("lssvm: fixed-point table ranges", test_q_ranges);
     th_run("lssvm: link continuous out of the envelope, Table 1 stiffness beyond", test_link_fallback);
     th_run("lssvm: ring model on the LSSVM link, float and fixed, 1/2/5 ms, ramped and jumped", test_model_on_lssvm);
