@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: MIT
 # The whole test suite (make test): core unit tests in the float and double
 # builds, the freestanding cross-build check, the simulator CLI, the
-# transients against the fine-step reference, the data generator and trainer,
+# transients against the fine-step reference, the error split against the
+# true tyre, the data generator and trainer,
 # gen-check, the DBC against the codec and canmatrix, static analysis, the
 # licence lines and references of the docs, the emulated targets, and
 # the hardware-in-the-loop checks of the CAN node on vcan0.
@@ -49,6 +50,7 @@ run_part "core as a CMake / pkg-config package, from C and C++" bash tests/packa
 run_part "tire-sim command line" bash tests/test_cli.sh
 run_part "one option style: -h, --help, --version, --opt=value and option errors of every program" bash tests/test_options.sh
 run_part "transients against the fine-step reference" bash tests/test_transient.sh
+run_part "the error split against the true tyre, pinned" bash tests/test_accuracy.sh
 run_part "tire-datagen and tire-train" bash tests/test_train.sh
 run_part "generated tables" gen_check
 run_part "CAN database against the codec and canmatrix (3 configurations)" bash tests/host/dbc_check.sh
