@@ -102,10 +102,10 @@ typedef float tire_real_t;
  * (the firmware does): measured against refreshing every tick, the default
  * (docs/design.md "Refresh schedule"). */
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
-#define TIRE_REFRESH_NODE_S TIRE_R(0.008)
+#define TIRE_REFRESH_NODE_S TIRE_R(0.016)
 /* The same in microseconds, for the integer tick (tire_q.h). */
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
-#define TIRE_REFRESH_NODE_US 8000U
+#define TIRE_REFRESH_NODE_US 16000U
 /* The weight theta of the step's matrix on the wheel's vertical motion,
  * (I - theta h W) dy = h f(y) on those rows, as NUM / 2^SHIFT so that the
  * integer tick takes it exactly: the default is chosen from the

@@ -6,6 +6,7 @@
 #include "rig.h"
 #include "suites.h"
 #include "tire_lssvm.h"
+#include "tire_q.h"
 #include "internal/tire_math.h"
 #include "tire_reference.h"
 
@@ -624,6 +625,60 @@ static void test_api_errors(void)
     TH_CHECK(output_finite(&o) && (o.status == 0U));
 }
 
+/* The step's vertical theta (tire.h TIRE_STEP_THETA_*): the default, the
+ * accepted range on both ticks, theta = 1 above TIRE_STEP_THETA_TICK_MAX_US,
+ * and the same steady state whatever theta is (the step's fixed point). */
+static void test_step_theta(void)
+{
+    tire_config_t cfg;
+    tire_config_default(&cfg);
+    TH_CHECK(cfg.step_theta_num == TIRE_STEP_THETA_NUM);
+    tire_q_config_t qc;
+    tire_q_config_default(&qc);
+    TH_CHECK(qc.step_theta_num == TIRE_STEP_THETA_NUM);
+    static tire_q_model_t qm;
+    tire_model_t m;
+    static const struct {
+        uint8_t num;
+        int8_t rc;
+    } cases[] = {{0U, TIRE_ERR_CONFIG}, {TIRE_STEP_THETA_MIN_NUM - 1U, TIRE_ERR_CONFIG}, {TIRE_STEP_THETA_MIN_NUM, TIRE_OK},
+                 {16U, TIRE_OK}, {17U, TIRE_ERR_CONFIG}, {255U, TIRE_ERR_CONFIG}};
+    for (unsigned k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        cfg.step_theta_num = cases[k].num;
+        qc.step_theta_num = cases[k].num;
+        TH_CHECK(tire_init(&m, &cfg) == cases[k].rc);
+        TH_CHECK(tire_q_init(&qm, &qc) == cases[k].rc);
+    }
+    tire_config_default(&cfg);
+    cfg.tick_s = TIRE_R(0.002);
+    TH_CHECK(tire_init(&m, &cfg) == TIRE_OK && m.step.theta_num == TIRE_STEP_THETA_NUM);
+    cfg.tick_s = TIRE_R(0.005);
+    TH_CHECK(tire_init(&m, &cfg) == TIRE_OK && m.step.theta_num == 16U);
+    tire_q_config_default(&qc);
+    qc.tick_us = TIRE_STEP_THETA_TICK_MAX_US;
+    TH_CHECK(tire_q_init(&qm, &qc) == TIRE_OK && qm.step.theta_num == TIRE_STEP_THETA_NUM);
+    qc.tick_us = TIRE_STEP_THETA_TICK_MAX_US + 1U;
+    TH_CHECK(tire_q_init(&qm, &qc) == TIRE_OK && qm.step.theta_num == 16U);
+    tire_output_t out[2];
+    for (unsigned k = 0; k < 2U; k++) {
+        tire_config_default(&cfg);
+        cfg.tick_s = TIRE_R(0.002);
+        cfg.refresh_s = TIRE_REFRESH_NODE_S;
+        cfg.step_theta_num = (k == 0U) ? (uint8_t)TIRE_STEP_THETA_NUM : 16U;
+        TH_CHECK(tire_init(&m, &cfg) == TIRE_OK);
+        tire_input_t in;
+        TH_CHECK(tire_input_from_slip(&m, TIRE_R(1.5), TIRE_R(0.2), TIRE_R(2000.0), TIRE_R(110.0), &in) == TIRE_OK);
+        (void)tire_step(&m, &in, &out[k]);
+        TH_CHECK(tire_input_from_slip(&m, TIRE_R(1.5), TIRE_R(0.25), TIRE_R(5000.0), TIRE_R(110.0), &in) == TIRE_OK);
+        for (unsigned t = 0; t < 2000U; t++) {
+            TH_CHECK(tire_step(&m, &in, &out[k]) == TIRE_OK);
+        }
+    }
+    TH_REL(out[0].vertical_force_n, out[1].vertical_force_n, 1e-4);
+    TH_NEAR(out[0].drawbar_pull_n, out[1].drawbar_pull_n, 1e-4 * (double)out[1].vertical_force_n);
+    TH_REL(out[0].wheel_torque_nm, out[1].wheel_torque_nm, 1e-4);
+}
+
 /* Random inputs, NaN/Inf/huge/denormal included, random tick: never a
  * non-finite output or a negative code. xorshift32: same on every target. */
 static uint32_t rng_state = 0x12345678U;
@@ -719,6 +774,7 @@ void suite_model(void)
     th_run("model: corrupted state is reset and flagged", test_state_reset);
     th_run("model: drive-torque fallback when wheel speed is lost", test_torque_fallback);
     th_run("model: API misuse returns negative codes, outputs stay finite", test_api_errors);
+    th_run("model: the step's vertical theta: checked on both ticks, 1 above 2 ms, the same steady state", test_step_theta);
     th_run("model: 20000 random ticks never give non-finite output", test_random_inputs);
     th_run("model: linear Table 1 link and its Jacobian", test_linear_link);
 }

@@ -24,7 +24,11 @@ failed=0
 result() { if [ "$2" -eq 0 ]; then passed=$((passed + 1)); echo "ok   transient: $1"; else failed=$((failed + 1)); echo "FAIL transient: $1"; fi; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-if ! bash tools/scripts/transient.sh --ticks 1 --models "baseline lssvm lssvm-q int-baseline int-lssvm" \
+# The scenarios with a "before" row (the newer ones are judged against the
+# true tyre by tests/test_accuracy.sh).
+scenarios=$(awk -F, '$1 !~ /^#/ && $1 != "scenario" { print "tools/scenarios/" $1 ".csv" }' tools/scripts/transient-before.csv | sort -u)
+n_scenarios=$(echo "$scenarios" | wc -l)
+if ! bash tools/scripts/transient.sh --scenarios "$scenarios" --ticks 1 --models "baseline lssvm lssvm-q int-baseline int-lssvm" \
     --run-args "--refresh-ms 8" --ref-args "--refresh-ms 0" >"$tmp/after.csv" 2>"$tmp/err"; then
     echo "FAIL transient: tools/scripts/transient.sh failed: $(head -3 "$tmp/err")"
     echo "0 passed, 1 failed"
@@ -100,7 +104,7 @@ report "$tmp/verdicts.txt"
 [ -s "$tmp/verdicts.txt" ] || { echo "FAIL transient: no verdicts"; failed=$((failed + 1)); }
 # The Cortex-M0's map (gen/m0/): tire-sim and its double twin built on it,
 # the integer tick at most 2 x the float tick's error on that map.
-if FLOAT_SIM="$BUILD/m0map/tire-sim" REF_SIM="$BUILD/m0map/f64/tire-sim" bash tools/scripts/transient.sh --ticks 1 \
+if FLOAT_SIM="$BUILD/m0map/tire-sim" REF_SIM="$BUILD/m0map/f64/tire-sim" bash tools/scripts/transient.sh --scenarios "$scenarios" --ticks 1 \
     --models "lssvm int-lssvm" --run-args "--refresh-ms 8" --ref-args "--refresh-ms 0" >"$tmp/m0map.csv" 2>"$tmp/err"; then
     awk -F, 'FNR == 1 { next } { a[$1 "," $2] = $4 " " $5 " " $6; scn[$1] = 1 }
         END {
@@ -112,7 +116,7 @@ if FLOAT_SIM="$BUILD/m0map/tire-sim" REF_SIM="$BUILD/m0map/f64/tire-sim" bash to
             }
         }' "$tmp/m0map.csv" >"$tmp/m0-verdicts.txt"
     report "$tmp/m0-verdicts.txt"
-    [ "$(wc -l <"$tmp/m0-verdicts.txt")" -eq 18 ] || result "18 verdicts on the M0's map (6 scenarios x 3)" 1
+    [ "$(wc -l <"$tmp/m0-verdicts.txt")" -eq $((3 * n_scenarios)) ] || result "$((3 * n_scenarios)) verdicts on the M0's map ($n_scenarios scenarios x 3)" 1
 else
     result "tools/scripts/transient.sh on the M0's map: $(head -3 "$tmp/err")" 1
 fi
