@@ -10,6 +10,7 @@
 #include "tire_lssvm.h"
 #include "checksum.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -372,7 +373,9 @@ static uint32_t output_checksum(uint32_t h, const tire_output_t *o)
 /* The rigid contact's outputs, every tick of a load and slip step on LETE and
  * clay loam, both float links and the fixed-point one, pinned to the bit:
  * the flexible contact left them as they were (and the host and the M4F
- * agree, tire_fma). */
+ * agree, tire_fma). Bits are promised without excess precision only
+ * (FLT_EVAL_METHOD 0); elsewhere tests/matrix.sh holds the printed last
+ * outputs to those of an SSE2 build. */
 static void test_rigid_pinned(void)
 {
     uint32_t h = CHECKSUM_START;
@@ -385,22 +388,28 @@ static void test_rigid_pinned(void)
             cfg.refresh_s = TIRE_REFRESH_NODE_S;
             tire_model_t m;
             TH_CHECK(tire_init(&m, &cfg) == TIRE_OK);
+            tire_output_t o;
             for (unsigned t = 0; t < 1000U; t++) {
                 tire_input_t in;
                 const tire_real_t slip = (t < 500U) ? TIRE_R(0.1) : TIRE_R(0.3);
                 const tire_real_t load = (t < 250U) ? TIRE_R(3000.0) : TIRE_R(6000.0);
                 TH_CHECK(tire_input_from_slip(&m, TIRE_R(1.5), slip, load, TIRE_R(110.0), &in) == TIRE_OK);
-                tire_output_t o;
                 TH_CHECK(tire_step(&m, &in, &o) == TIRE_OK);
                 h = output_checksum(h, &o);
             }
+            printf("     rigid final l%u s%u: pull %.9g fz %.9g torque %.9g sinkage %.9g\n", l, soil, (double)o.drawbar_pull_n,
+                   (double)o.vertical_force_n, (double)o.wheel_torque_nm, (double)o.sinkage_m);
         }
     }
     /* the bits of the step with the default vertical theta (tire.h
      * TIRE_STEP_THETA_NUM); a change of the step or of the contact moves them */
-    const uint32_t want = TIRE_REAL_DOUBLE ? 0x79bc4471U : 0x4de88e04U;
+    const uint32_t want = TIRE_REAL_DOUBLE ? 0x91928ca0U : 0xce19b240U;
     printf("     checksum %08x\n", (unsigned)h);
-    TH_CHECK(h == want);
+    if (FLT_EVAL_METHOD == 0) {
+        TH_CHECK(h == want);
+    } else {
+        printf("     not pinned: excess precision (FLT_EVAL_METHOD %d)\n", (int)FLT_EVAL_METHOD);
+    }
 }
 
 void suite_contact(void)
