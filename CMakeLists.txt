@@ -1,6 +1,9 @@
 # SPDX-License-Identifier: MIT
-# The core library as a CMake package: tire::core (static), installed with a
-# package config for find_package(tire) and a pkg-config file. The Makefile
+# The core library as a CMake package: one static library per numeric
+# variant (tire::core_f32, tire::core_f64, tire::core_f32_qnode), each with its
+# own export file and pkg-config file, so that variants installed into one
+# prefix sit side by side under one find_package(tire); tire::core is the
+# variant the consumer asks for with TIRE_REAL (float unless set). The Makefile
 # stays the project's test driver; this file is what a firmware build consumes.
 cmake_minimum_required(VERSION 3.13)
 
@@ -14,6 +17,10 @@ foreach(_line IN LISTS _tire_version_lines)
 endforeach()
 project(tire VERSION ${_tire_MAJOR}.${_tire_MINOR}.${_tire_PATCH} LANGUAGES C)
 include(GNUInstallDirs)
+# An unset build type would build the core without optimisation.
+if(NOT CMAKE_CONFIGURATION_TYPES AND NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type (empty: Release)" FORCE)
+endif()
 
 set(TIRE_REAL "float" CACHE STRING "Numeric type of the core: float (firmware) or double (host reference)")
 set_property(CACHE TIRE_REAL PROPERTY STRINGS float double)
@@ -35,11 +42,12 @@ endif()
 # travels with the target, and the library's name says it.
 if(TIRE_NODE_INTEGER)
     set(_tire_node_q 1)
-    set(_tire_libname "tire-${_tire_suffix}-qnode")
+    set(_tire_variant "${_tire_suffix}_qnode")
 else()
     set(_tire_node_q 0)
-    set(_tire_libname "tire-${_tire_suffix}")
+    set(_tire_variant "${_tire_suffix}")
 endif()
+string(REPLACE "_" "-" _tire_libname "tire-${_tire_variant}")
 
 file(GLOB _tire_core_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_LIST_DIR}/core/*.c")
 # The public headers; the others in core/ are internal to the library.
@@ -57,7 +65,7 @@ set_target_properties(tire_core PROPERTIES
     C_STANDARD 99
     C_STANDARD_REQUIRED ON
     C_EXTENSIONS OFF
-    EXPORT_NAME core)
+    EXPORT_NAME "core_${_tire_variant}")
 # TIRE_REAL_DOUBLE changes the ABI: it travels with the target to every consumer.
 target_compile_definitions(tire_core PUBLIC TIRE_REAL_DOUBLE=${_tire_double} TIRE_NODE_Q=${_tire_node_q})
 target_include_directories(tire_core PUBLIC
@@ -70,12 +78,13 @@ endif()
 include(CMakePackageConfigHelpers)
 install(TARGETS tire_core EXPORT tireTargets ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}")
 install(FILES ${_tire_public_headers} DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/tire")
-install(EXPORT tireTargets NAMESPACE tire:: DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/tire")
+install(EXPORT tireTargets NAMESPACE tire:: FILE "${_tire_libname}-targets.cmake"
+    DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/tire")
 configure_package_config_file(cmake/tireConfig.cmake.in "${CMAKE_CURRENT_BINARY_DIR}/tireConfig.cmake"
     INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/tire")
 write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/tireConfigVersion.cmake"
     COMPATIBILITY SameMajorVersion)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/tireConfig.cmake" "${CMAKE_CURRENT_BINARY_DIR}/tireConfigVersion.cmake"
     DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/tire")
-configure_file(cmake/tire.pc.in "${CMAKE_CURRENT_BINARY_DIR}/tire.pc" @ONLY)
-install(FILES "${CMAKE_CURRENT_BINARY_DIR}/tire.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
+configure_file(cmake/tire.pc.in "${CMAKE_CURRENT_BINARY_DIR}/${_tire_libname}.pc" @ONLY)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/${_tire_libname}.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")
