@@ -320,8 +320,9 @@ int main(void)
         double refresh_s;
         const char *what;
     } runs[] = {{1U, 0.0, "every tick"}, {1U, 0.004, "4 ms"}, {1U, 0.008, "8 ms"}, {1U, 0.016, "16 ms"},
-                {2U, 0.0, "every tick"}, {2U, 0.008, "8 ms"}, {5U, 0.0, "every tick"}, {5U, 0.008, "8 ms"},
-                {10U, 0.008, "8 ms"}};
+                {2U, 0.0, "every tick"}, {2U, 0.008, "8 ms"}, {2U, 0.016, "16 ms"}, {5U, 0.0, "every tick"},
+                {5U, 0.008, "8 ms"},      {5U, 0.016, "16 ms"},
+                {10U, 0.008, "8 ms"}, {10U, 0.016, "16 ms"}};
     for (unsigned l = 0; l < 3U; l++) {
         for (unsigned p = 0; p < sizeof runs / sizeof runs[0]; p++) {
             double mean = 0.0;

@@ -101,45 +101,54 @@ say "## Real-time tick on the emulated targets (QEMU -icount, instructions; repe
 say ""
 say "port/bare-metal/bench_main.c under \`qemu-system-arm -icount shift=0\` (one instruction per virtual"
 say "nanosecond), SysTick calibrated against a loop of known length (resolution 40 instructions)."
-say "*Firmware tick*: fw_tick for 4 wheels (receive the frames, 4 x tire_step, send), 1 ms, on the"
-say "golden scenario (the first 0.6 s of tools/scenarios/field_pass.csv) in its steady state: ticks 250-549, from the"
-say "first output tick (the J1939 address claim stands after 250 ms), 30 output and 3 status cycles."
-say "*Core alone*: 4 x tire_step on the same inputs, the wheels staggered as a node's (stagger_index 0..3"
-say "of 4), every tick after the first 50 ms. The node's step refreshes its Jacobian every 8 ms"
-say "(TIRE_REFRESH_NODE_S; docs/design.md \"Refresh schedule\"). Budgets per wheel-tick on the M4F:"
-say "4 200 instructions on the float LSSVM link, 2 000 on the baseline link (docs/design.md \"Budgets\");"
-say "none for the fixed-point link or the M3, reported only. Reproduce: \`make cross\`, then"
+fw_tick_ms=$(sed -n 's/^bench: firmware tick \([0-9]*\) ms, lssvm link$/\1/p' "$work/target-m4.txt" | head -1)
+say "*Firmware tick*: fw_tick for 4 wheels (receive the frames, 4 x tire_step, send) at the node's tick of"
+say "${fw_tick_ms:-?} ms, on the golden scenario (the first 0.6 s of tools/scenarios/field_pass.csv) in its steady"
+say "state: from the first output tick at 250 ms (the J1939 address claim stands then) for 300 ms, 30 output and"
+say "3 status cycles. *Core alone*: 4 x tire_step on the same inputs at the node's tick, the wheels staggered"
+say "as a node's (stagger_index 0..3 of 4), every tick after the first 50 ms. The node's step refreshes its"
+say "Jacobian every $(awk -v s="$(sed -n 's/^#define TIRE_REFRESH_NODE_US \([0-9]*\)U$/\1/p' core/tire.h)" 'BEGIN { print s / 1000 }') ms"
+say "(TIRE_REFRESH_NODE_S; docs/design.md \"Refresh schedule\"). Budgets per wheel per ms of simulated time on the"
+say "M4F: 4 200 instructions on the float LSSVM link, 2 000 on the baseline link, and the worst 10 ms cycle at"
+say "most 1.25 x the mean (docs/design.md \"Budgets\"); none for the fixed-point link or the M3, reported only."
+say "Reproduce: \`make cross\`, then"
 say "\`qemu-system-arm -M mps2-an386 -nographic -icount shift=0 -semihosting-config enable=on,target=native -kernel build/target/bench-m4.elf\`"
 say "(mps2-an385 and bench-m3.elf for the M3)."
 say ""
-say "| target | link | firmware tick, mean | per wheel-tick | budget per wheel-tick | within | worst firmware tick | worst / mean | core alone, mean | core alone, worst | worst / mean |"
+say "| target | link | firmware tick, mean | per wheel per ms | budget per wheel per ms | within | worst firmware tick | worst 10 ms cycle / mean | core alone, mean | core alone, worst | worst / mean |"
 say "|---|---|---|---|---|---|---|---|---|---|---|"
+refresh_what="$(awk -v s="$(sed -n 's/^#define TIRE_REFRESH_NODE_US \([0-9]*\)U$/\1/p' core/tire.h)" 'BEGIN { print s / 1000 }') ms"
 step_rows=() # the table of one wheel's tire_step, printed further down
 for t in "m4 Cortex-M4F" "m3 Cortex-M3_soft_float"; do
     set -- $t
     for l in baseline lssvm lssvm_q; do
         step_rows+=("| ${2//_/ } | $l | $(tv "$1" "tire_step, 1 wheel, $l link" 1) | $(tv "$1" "tire_step, 1 wheel, $l link" 2) | $(tv "$1" "tire_step, 1 wheel, $l link, flexible contact" 1) | $(tv "$1" "tire_step, 1 wheel, $l link, flexible contact" 2) |")
         mean=$(tv "$1" "instructions per tick, 4 wheels, $l link")
+        per_ms=$(tv "$1" "instructions per wheel per ms, $l link")
+        cycle=$(tv "$1" "worst 10 ms cycle / mean, $l link")
         worst=$(tv "$1" "worst tick, 4 wheels, $l link")
         budget="-"
         within="-"
         if [ "$1" = m4 ] && [ "$l" != lssvm_q ]; then
             budget=$([ "$l" = lssvm ] && echo 4200 || echo 2000)
-            within=$(awk -v m="$mean" -v b="$budget" 'BEGIN { print (m / 4 <= b) ? "yes" : "no" }')
+            within=$(awk -v m="$per_ms" -v b="$budget" -v c="$cycle" 'BEGIN { print (m <= b && c <= 1.25) ? "yes" : "**no**" }')
+            echo "bench: M4F instructions per wheel per ms, $l link: $per_ms"
         fi
-        say "| ${2//_/ } | $l | $mean | $(div "$mean" 4 %.0f) | $budget | $within | $worst | $(div "$worst" "$mean") | $(core_mean "$1" "$l" 1 "8 ms") | $(core_worst "$1" "$l" 1 "8 ms") | $(div "$(core_worst "$1" "$l" 1 "8 ms")" "$(core_mean "$1" "$l" 1 "8 ms")") |"
+        cm=$(core_mean "$1" "$l" "${fw_tick_ms:-2}" "$refresh_what")
+        cw=$(core_worst "$1" "$l" "${fw_tick_ms:-2}" "$refresh_what")
+        say "| ${2//_/ } | $l | $mean | $per_ms | $budget | $within | $worst | $cycle | $cm | $cw | $(div "$cw" "$cm") |"
     done
 done
 say ""
 say "The firmware's dearest ticks carry CAN work: the output ticks the 8 frames of the 4 wheels (the 5"
 say "node status pages of the 100 ms one are packed on the 5 ticks before it and only checked and copied"
-say "there), the input ticks the 8 frames received. Mean firmware tick by the node's tick number mod 10"
-say "(0: the outputs go out, 1: the golden scenario's 8 input frames arrive), M4F, baseline and LSSVM link:"
+say "there), the input ticks the 8 frames received. Mean firmware tick by the node's tick number within"
+say "the 10 ms cycle (0: the outputs go out, 1: the golden scenario's 8 input frames arrive), M4F, baseline"
+say "and LSSVM link:"
 for l in baseline lssvm; do
     say "$l: $(sed -n "s/^bench: tick by phase in the 10 ms frame cycle, 4 wheels, $l link: //p" "$work/target-m4.txt" | tr ' ' '\n' | paste -sd '/' | sed 's|/| / |g')"
 done
-say "(the core's part alternates between a tick with one wheel's refresh, the odd ones, and one"
-say "without). Per CAN frame (core/tire_can.c, M4F): pack $(tv m4 "CAN per frame" 1), unpack $(tv m4 "CAN per frame" 2) instructions,"
+say "Per CAN frame (core/tire_can.c, M4F): pack $(tv m4 "CAN per frame" 1), unpack $(tv m4 "CAN per frame" 2) instructions,"
 say "$(tv m4 "CAN per frame" 3) of each in the table-driven CRC-8."
 say ""
 say "### Cost per call (instructions)"
@@ -213,16 +222,23 @@ say ""
 say "### CPU load for 4 wheels on a 168 MHz Cortex-M4F"
 say ""
 say "From the instruction counts above at $cpi cycles per instruction: an assumption (FPU code from"
-say "flash with wait states and the ART accelerator), not a measurement. Core alone with the node's"
-say "refresh period of 8 ms (the refresh falls every 8, 4, 2 and 1 ticks at 1, 2, 5 and 10 ms). The"
-say "firmware at 1 ms adds its CAN work: $(awk -v f="$(tv m4 "instructions per tick, 4 wheels, lssvm link")" -v c="$(core_mean m4 lssvm 1 "8 ms")" 'BEGIN { printf "%.0f", f - c }') instructions per tick on average (firmware tick minus core alone, LSSVM link)."
+say "flash with wait states and the ART accelerator), not a measurement. *The node*: the firmware at its"
+say "tick of ${fw_tick_ms:-?} ms, CAN included. *Core alone*: 4 x tire_step at each tick with the node's refresh"
+say "period of $refresh_what."
 say ""
-say "| tick | baseline, instructions per tick | load | lssvm | load | lssvm_q | load |"
+say "| link | the node: instructions per wheel per ms | load, 4 wheels |"
+say "|---|---|---|"
+for l in baseline lssvm lssvm_q; do
+    m=$(tv m4 "instructions per wheel per ms, $l link")
+    say "| $l | $m | $(awk -v m="$m" -v c="$cpi" 'BEGIN { printf "%.1f %%", 4 * m * 1000 * c / 168e6 * 100 }') |"
+done
+say ""
+say "| tick | baseline, instructions per 4-wheel tick | load | lssvm | load | lssvm_q | load |"
 say "|---|---|---|---|---|---|---|"
 for tk in 1 2 5 10; do
     row="| $tk ms"
     for l in baseline lssvm lssvm_q; do
-        m=$(core_mean m4 "$l" "$tk" "8 ms")
+        m=$(core_mean m4 "$l" "$tk" "$refresh_what")
         row="$row | $m | $(awk -v m="$m" -v c="$cpi" -v t="$tk" 'BEGIN { printf "%.1f %%", m * c / (168e6 * t * 1e-3) * 100 }')"
     done
     say "$row |"
@@ -230,11 +246,13 @@ done
 say ""
 
 step "transients against the fine-step reference"
-transient "$work/after.csv" --models "baseline lssvm lssvm-q int-baseline int-lssvm" --run-args "--refresh-ms 8" --ref-cache "$work/ref-frames"
+# the scenarios main's code before the Rosenbrock-W step was measured on
+before_scn=$(awk -F, '$1 !~ /^#/ && $1 != "scenario" { print "tools/scenarios/" $1 ".csv" }' tools/scripts/transient-before.csv | sort -u)
+transient "$work/after.csv" --scenarios "$before_scn" --models "baseline lssvm lssvm-q int-baseline int-lssvm" --run-args "--refresh-ms 8" --ref-cache "$work/ref-frames"
 say "## Transients against a fine-step double reference"
 say ""
-say "Every scenario of tools/scenarios (inputs as 10 ms frames, zero-order hold; make-scenarios.sh),"
-say "4 wheels, through \`tire-sim run\`: the float core at 1, 2 and 5 ms against the double core at"
+say "The scenarios of tools/scenarios that main's code before the Rosenbrock-W step was measured on (inputs"
+say "as 10 ms frames, zero-order hold; make-scenarios.sh), 4 wheels, through \`tire-sim run\`: the float core at 1, 2 and 5 ms against the double core at"
 say "0.05 ms with its Jacobian every tick, by tools/scripts/transient.sh; largest difference of drawbar pull N /"
 say "vertical force N / wheel torque N m over every wheel and every common tick. *Before*: main's code"
 say "before the Rosenbrock-W step (tools/scripts/transient-before.csv). *After*: this tree, the node's step"
@@ -272,7 +290,7 @@ awk -F, '
 say ""
 step "transients on the Cortex-M0's map"
 FLOAT_SIM="$BUILD/m0map/tire-sim" REF_SIM="$BUILD/m0map/f64/tire-sim" \
-    transient "$work/after-m0map.csv" --ticks 1 --models "lssvm int-lssvm" --run-args "--refresh-ms 8"
+    transient "$work/after-m0map.csv" --scenarios "$before_scn" --ticks 1 --models "lssvm int-lssvm" --run-args "--refresh-ms 8"
 say "The same at 1 ms on the Cortex-M0's map (gen/m0/, 14 support vectors: build/m0map/tire-sim and its double"
 say "twin, the reference on that map too), drawbar pull N / vertical force N / torque N m: the integer tick at most"
 say "2 x the float tick's error. tests/test_transient.sh pins it."
@@ -459,24 +477,25 @@ say ""
 nv() { sed -n "s/^bench-node: $2: //p" "$work/fixed-$1.txt" | head -1 | tr -c '0-9\n' ' ' | awk '{ print $1 }'; }
 say "The integer node's whole firmware tick (core/tire_node.h built with TIRE_NODE_Q=1: receive, 4 wheels of the"
 say "integer tick, packing, transmit; port/bare-metal/bench_node_q.c) on the golden scenario, from the first output"
-say "tick for 300 ticks, as the float firmware is measured above; on the M0 with the M0's map. On gen/'s map its"
+say "tick for 300 ms at the node's tick, as the float firmware is measured above; on the M0 with the M0's map. On gen/'s map its"
 say "frames are bit-identical on the host, the M4F and the M0 (golden-m0.elf), and within 1 N of the float node's"
 say "on the LSSVM link (\`make test-target test-m0\`):"
 say ""
-say "| target | link | per firmware tick, 4 wheels | per wheel | worst tick | within 30 000 per wheel |"
+say "| target | link | per firmware tick, 4 wheels | per wheel per ms | worst tick | within 30 000 per wheel per ms |"
 say "|---|---|---|---|---|---|"
 for t in "node-m0 Cortex-M0_(microbit)" "node-m3 Cortex-M3_(mps2-an385)"; do
     set -- $t
     for l in int-baseline int-lssvm; do
         m=$(nv "$1" "instructions per tick, 4 wheels, $l link")
+        per_ms=$(nv "$1" "instructions per wheel per ms, $l link")
         w=$(nv "$1" "worst tick, 4 wheels, $l link")
         within="-"
         label=$l
-        [ "$1" != node-m0 ] || within=$(m0_within "$m")
+        [ "$1" != node-m0 ] || within=$(m0_within "$((4 * per_ms))")
         if [ "$l" = int-lssvm ]; then
             if [ "$1" = node-m0 ]; then label="int-lssvm (gen/m0/, $m0_sv SV)"; else label="int-lssvm (gen/, 64 SV)"; fi
         fi
-        say "| ${2//_/ } | $label | $m | $(div "$m" 4 %.0f) | $w | $within |"
+        say "| ${2//_/ } | $label | $m | $per_ms | $w | $within |"
     done
 done
 say ""
