@@ -140,10 +140,11 @@ check "unknown command before its options" expect 2 "unknown command 'fly'" -- "
 check "reference: unwritable output" expect 1 "cannot write '/nonexistent/dir/r.h': No such file or directory" -- "$BUILD/f64/tire-sim" reference --out /nonexistent/dir/r.h
 
 scen_header='t_s,wheel,ground_speed_mps,wheel_speed_radps,load_N,pressure_kPa,drive_torque_Nm'
+TICK_MS=2 # the node's tick, tire-sim's and tirenode's default
 run_scenario() {
     "$SIM" run --scenario tools/scenarios/field_pass.csv >"$tmp/run.csv" || return 1
-    # 6 s at 1 ms, 4 wheels: 6001 ticks x 4 rows + header
-    [ "$(wc -l <"$tmp/run.csv")" -eq $((6001 * 4 + 1)) ] || { echo "rows: $(wc -l <"$tmp/run.csv")"; return 1; }
+    # 6 s at the node's tick, 4 wheels: 6000 / TICK_MS + 1 ticks x 4 rows + header
+    [ "$(wc -l <"$tmp/run.csv")" -eq $(((6000 / TICK_MS + 1) * 4 + 1)) ] || { echo "rows: $(wc -l <"$tmp/run.csv")"; return 1; }
     # wheel 3 at 3.5 s: implement engaged, slip 0.25 at 4.4 kN, pulling
     awk -F, '$1=="3.500000" && $2==3 { found=1; if ($9 < 0.24 || $9 > 0.26 || $3 < 900 || $10 != 0) exit 1 }
              END { exit !found }' "$tmp/run.csv"
@@ -197,7 +198,7 @@ check "run: a directory" expect 1 'adir:1: Is a directory' -- "$SIM" run --scena
 printf '%s\n0,0,1,3.5,1e6,110,\n' "$scen_header" >"$tmp/big.csv"
 run_range() { # load of 1 MN: accepted, clamped by the core to 60 kN and flagged (bit 1)
     "$SIM" run --scenario "$tmp/big.csv" --until-s 0.01 >"$tmp/big.out" || return 1
-    awk -F, 'NR > 1 { n++; if (int($10 / 2) % 2 != 1 || $4 > 60200) exit 1 } END { exit !(n == 11) }' "$tmp/big.out"
+    awk -F, -v n_want=$((10 / TICK_MS + 1)) 'NR > 1 { n++; if (int($10 / 2) % 2 != 1 || $4 > 60200) exit 1 } END { exit !(n == n_want) }' "$tmp/big.out"
 }
 check "run: out-of-range input is clamped and flagged in status (bit 1)" run_range
 
@@ -301,12 +302,14 @@ check "candecode: Address Claimed, Cannot Claim and Request rows with the NAME f
 
 # tirenode --replay: the node on a recorded log, no CAN needed; bad logs named by file and line
 NODE="$BUILD/tirenode"
-printf '%s\n' "(0.001) vcan0 $("$DEC" --encode TireWheelState 0 0 5.8831 2 2500)" "(0.011) vcan0 $("$DEC" --encode TireWheelState 0 1 5.8831 2 2500)" >"$tmp/replay.log"
+# the first frame one tick after 0, so that the replay's tick 0 falls at 0
+printf '%s\n' "($(awk -v t="$TICK_MS" 'BEGIN { printf "%.3f", t / 1000 }')) vcan0 $("$DEC" --encode TireWheelState 0 0 5.8831 2 2500)" \
+    "($(awk -v t="$TICK_MS" 'BEGIN { printf "%.3f", (t + 10) / 1000 }')) vcan0 $("$DEC" --encode TireWheelState 0 1 5.8831 2 2500)" >"$tmp/replay.log"
 replay_runs() { # the claim before the first tick, nothing else for 250 ms, outputs from 0x8A once it stands
     "$NODE" --replay "$tmp/replay.log" --wheels 1 --model baseline --duration-s 0.3 >"$tmp/replay.out" 2>"$tmp/replay.err" || { cat "$tmp/replay.err"; return 1; }
     [ "$(head -1 "$tmp/replay.out")" = "(0.000000) replay 18EEFF8A#00000000000000A0" ] || { head -3 "$tmp/replay.out"; return 1; }
     [ "$(sed -n 2p "$tmp/replay.out" | cut -d' ' -f1,3 | cut -c1-20)" = "(0.250000) 18FF208A#" ] || { head -3 "$tmp/replay.out"; return 1; }
-    grep -q 'tirenode: exit after 300 ticks: .* rx 2 accepted, .* address 0x8A claimed, 0 contentions' "$tmp/replay.err" || { cat "$tmp/replay.err"; return 1; }
+    grep -q "tirenode: exit after $((300 / TICK_MS)) ticks: .* rx 2 accepted, .* address 0x8A claimed, 0 contentions" "$tmp/replay.err" || { cat "$tmp/replay.err"; return 1; }
 }
 check "tirenode --replay: claim first, outputs after 250 ms, summary" replay_runs
 replay_agrees() { # the field pass without a bus or a clock: tireplay --dump, tirenode --replay, tire-sim
@@ -314,13 +317,13 @@ replay_agrees() { # the field pass without a bus or a clock: tireplay --dump, ti
     "$NODE" --replay "$tmp/field.log" --model lssvm --log "$tmp/field.csv" >/dev/null 2>&1 || return 1
     # the node's accepted inputs as a scenario, from the tick each took effect
     { echo "t_s,wheel,ground_speed_mps,wheel_speed_radps,load_N,pressure_kPa,drive_torque_Nm"
-      awk -F, '$1 == "in" { printf "%.3f,%d,%s,%s,%s,%s,%s\n", $2 / 1000, $4, $7, $8, $9, $10, $11 }' "$tmp/field.csv"; } >"$tmp/received.csv"
-    "$SIM" run --scenario "$tmp/received.csv" --model lssvm --refresh-ms 8 --stagger >"$tmp/sim-received.csv" || return 1
+      awk -F, -v tick="$TICK_MS" '$1 == "in" { printf "%.3f,%d,%s,%s,%s,%s,%s\n", $2 * tick / 1000, $4, $7, $8, $9, $10, $11 }' "$tmp/field.csv"; } >"$tmp/received.csv"
+    "$SIM" run --scenario "$tmp/received.csv" --model lssvm >"$tmp/sim-received.csv" || return 1
     "$SIM" run --scenario tools/scenarios/field_pass.csv --model lssvm >"$tmp/sim-field.csv" || return 1
     # worst |node - sim| / (abs + rel |sim|) over drawbar pull, vertical force, torque at every output tick;
-    # tick k of the replay is scenario time (k - 1) ms (its tick 0 is one tick before the first frame)
-    worst() { awk -F, -v off="$2" -v abs="$3" -v rel="$4" 'FNR == NR { if (FNR > 1) s[int($1 * 1000 + 0.5), $2] = $3 " " $4 " " $5; next }
-        $1 == "out" { k = $2 - off; if ($5 != 0 || !((k, $4) in s)) { bad++; next } split(s[k, $4], y, " "); x[1] = $12; x[2] = $13; x[3] = $14
+    # tick k of the replay is scenario time (k - 1) ticks (its tick 0 is one tick before the first frame)
+    worst() { awk -F, -v off="$2" -v abs="$3" -v rel="$4" -v tick="$TICK_MS" 'FNR == NR { if (FNR > 1) s[int($1 * 1000 + 0.5), $2] = $3 " " $4 " " $5; next }
+        $1 == "out" { k = ($2 - off) * tick; if ($5 != 0 || !((k, $4) in s)) { bad++; next } split(s[k, $4], y, " "); x[1] = $12; x[2] = $13; x[3] = $14
             for (i = 1; i <= 3; i++) { d = x[i] - y[i]; if (d < 0) d = -d; t = abs + rel * (y[i] < 0 ? -y[i] : y[i]); if (d / t > w) w = d / t } n++ }
         END { printf "%d %d %.3f", n, bad, w }' "$1" "$tmp/field.csv"; }
     read -r n1 bad1 w1 <<<"$(worst "$tmp/sim-received.csv" 0 0.5 0.001)"
@@ -346,7 +349,7 @@ printf '%s\n' "(1e300) vcan0 $("$DEC" --encode TireWheelState 0 0 5.8831 2 2500)
 check "tirenode --replay: a timestamp of 1e300 is refused" expect 1 "tirenode: .*far.log:1: timestamp 1e\+300 is outside 0 .. 1e\+10 s" -- timeout 20 "$NODE" --replay "$tmp/far.log"
 printf '%s\n' "(0.001) vcan0 $("$DEC" --encode TireWheelState 0 0 5.8831 2 2500)" "(1000000000.001) vcan0 $("$DEC" --encode TireWheelState 0 1 5.8831 2 2500)" >"$tmp/gap.log"
 check "tirenode --replay: a gap of 1e9 s is refused" expect 1 "tirenode: .*gap.log:2: 1000000000.001000 is more than a day \(86400 s\) after the first frame" -- timeout 20 "$NODE" --replay "$tmp/gap.log"
-check "tirenode --replay: --replay-t0 after the log's end is refused" expect 1 "tirenode: --replay-t0 100.000000: the log's frames run 0.001000 .. 0.011000: tick 0 must be at most a day" -- timeout 20 "$NODE" --replay "$tmp/replay.log" --replay-t0 100
+check "tirenode --replay: --replay-t0 after the log's end is refused" expect 1 "tirenode: --replay-t0 100.000000: the log's frames run 0.002000 .. 0.012000: tick 0 must be at most a day" -- timeout 20 "$NODE" --replay "$tmp/replay.log" --replay-t0 100
 check "tirenode --replay: --replay-t0 more than a day before the log is refused" expect 1 "tick 0 must be at most a day \(86400 s\) before the last frame" -- timeout 20 "$NODE" --replay "$tmp/replay.log" --replay-t0 -100000
 check "tirenode: bad --name key" expect 2 "tirenode: --name: unknown key 'colour'" -- "$NODE" --name colour=1 --replay "$tmp/replay.log"
 check "tirenode: --name field out of range" expect 2 "tirenode: --name function-instance: '32' is not a number in 0 .. 31" -- "$NODE" --name function-instance=32 --replay "$tmp/replay.log"
