@@ -128,7 +128,10 @@ settled() { # file
 }
 start_capture "$FILTER" "$tmp/bus.log"
 mark node_start
-NODE_OPTS=(--model lssvm --vehicle-sa 0x27)
+# The node at its finest tick, 1 ms, where the timer is hardest pressed and
+# a node tick is a millisecond in the checks below (the default tick is
+# 2 ms: the tick count rules are the same in ticks).
+NODE_OPTS=(--model lssvm --vehicle-sa 0x27 --tick-ms 1)
 "$BUILD/tirenode" --iface vcan0 "${NODE_OPTS[@]}" --log "$tmp/node.csv" --rx-log "$tmp/rx.log" 2>"$tmp/node.err" &
 node=$!
 wait_for "$tmp/bus.log" '18FF308A#' # the claim stood: status frames

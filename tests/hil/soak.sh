@@ -23,7 +23,8 @@ filt="vcan0,18FF2000:03FFF000,18FF3000:03FFF000"
 ( while :; do candump -L -t A -d -r 8388608 "$filt" >>"$tmp/bus.log" 2>/dev/null; sleep 0.05; done ) &
 capture=$!
 sleep 0.5
-"$BUILD/tirenode" --iface vcan0 --model lssvm 2>"$tmp/node.err" &
+# at the finest tick, 1 ms: an output cycle is then 10 ticks (tests/hil/hil_checks.sh)
+"$BUILD/tirenode" --iface vcan0 --model lssvm --tick-ms 1 2>"$tmp/node.err" &
 node=$!
 # the player in a loop; the running tireplay's pid in player.pid (stopped and resumed by pid)
 ( while :; do "$BUILD/tireplay" --scenario tools/scenarios/field_pass.csv 2>>"$tmp/play.err" & echo $! >"$tmp/player.pid"; wait $!; done ) &
