@@ -1170,7 +1170,10 @@ static void link_input(const tire_link_state_t *s, tire_real_t x[TIRE_LSSVM_IN])
  * with the linear term's cross slopes in the step matrix the transient errors
  * moved by under 1 %, tools/scripts/transient.sh), and leaving them out costs
  * 6 sums instead of 21 per support vector. */
-#define W_FLOOR TIRE_R(0.5)
+#ifndef TIRE_LSSVM_SLOPE_FLOOR /* a build may set it: the accuracy-cost front (docs/design.md "Accuracy at the bus") */
+#define TIRE_LSSVM_SLOPE_FLOOR 0.5
+#endif
+#define W_FLOOR TIRE_R(TIRE_LSSVM_SLOPE_FLOOR)
 
 static void link_slopes(const tire_lssvm_t *model, tire_real_t stiffness, tire_real_t damping, uint32_t o,
                         tire_link_result_t *r)
