@@ -58,6 +58,13 @@ mkdir -p "$work"
 [ -n "$cache" ] || { cache="$work/cache"; rm -rf "$cache"; }
 mkdir -p "$cache"
 
+# the node's configuration (tire-sim run's defaults): the tick as --help states
+# it, the refresh period and theta as core/tire.h defines them
+sim_default() { "$BUILD/tire-sim" run --help 2>&1 | grep -e "$1" | sed -n 's/.*default \([0-9.]*\).*/\1/p'; }
+tick_ms=$(sim_default '--tick-ms')
+refresh_ms=$(awk '$1 == "#define" && $2 == "TIRE_REFRESH_NODE_US" { sub(/U$/, "", $3); print $3 / 1000 }' core/tire.h)
+theta=$(awk '$1 == "#define" && $2 == "TIRE_STEP_THETA_NUM" { sub(/U$/, "", $3); print $3 }' core/tire.h)
+[ -n "$tick_ms" ] && [ -n "$refresh_ms" ] && [ -n "$theta" ] || die "cannot read the defaults of '$BUILD/tire-sim run --help'"
 step "every scenario, both contacts, five links (tools/scripts/accuracy.sh)"
 bash tools/scripts/accuracy.sh --cache "$cache" --progress >"$work/accuracy.csv"
 scenarios=$(tail -n +2 "$work/accuracy.csv" | cut -d, -f1 | sort -u | tr '\n' ' ')
@@ -71,7 +78,7 @@ say "Jacobian every tick (\`tire-sim --model truth\`): the stand-in for a measur
 say "same scenario and contact twice: *model*, the link in double at 0.05 ms with its Jacobian every tick"
 say "(what the link itself gets wrong: its model error; the integer links' model run is their float twin's,"
 say "int-baseline: baseline, int-lssvm: lssvm-q); *node*, the float simulator at the node's configuration"
-say "(\`tire-sim run\` without timing options: 2 ms tick, Jacobian every 8 ms, wheels staggered, theta 10/16)."
+say "(\`tire-sim run\` without timing options: $tick_ms ms tick, Jacobian every $refresh_ms ms, wheels staggered, theta $theta/16)."
 say "Error: the difference from the true tyre on the bus instants (every 10 ms, the node's output cycle)"
 say "after 0.2 s, over every wheel; RMS and largest, drawbar pull N / vertical force F_z N / torque N m."
 say "Every scenario of tools/scenarios ($nscn). Reproduce: \`bash tools/scripts/accuracy.sh --cache DIR\`"
@@ -191,7 +198,7 @@ cat "$work/summary.txt" >&2
 $front || exit 0
 
 # the accuracy-cost front: baseline and LSSVM, rigid contact, node runs only
-points="1:0:16 1:0:10 1:8:16 1:8:10 2:0:16 2:0:10 2:8:16 2:8:10 5:0:16 5:8:16"
+points="1:0:16 1:0:10 1:8:16 1:8:10 1:16:16 1:16:10 2:0:16 2:0:10 2:8:16 2:8:10 2:16:16 2:16:10 5:0:16 5:8:16 5:16:16"
 run_point() {
     local t=${1%%:*} rest=${1#*:}
     local r=${rest%%:*} th=${rest#*:}
@@ -244,8 +251,8 @@ from_log=$(awk '$6 == "log"' "$work/front.txt" | wc -l)
 say "### The accuracy-cost front (baseline and LSSVM links, rigid contact)"
 say ""
 say "The node runs of the table above at other ticks, refresh periods and weights of the step: tick 1, 2"
-say "and 5 ms, the Jacobian every tick (refresh 0) or every 8 ms, theta 16/16 (linearly implicit Euler) or"
-say "10/16 (the node's); the core uses theta 16/16 above a 2 ms tick anyway, so the 5 ms points are run"
+say "and 5 ms, the Jacobian every tick (refresh 0), every 8 or every 16 ms, theta 16/16 (linearly implicit"
+say "Euler) or 10/16; the node runs at $tick_ms ms, every $refresh_ms ms, theta $theta/16. The core uses theta 16/16 above a 2 ms tick anyway, so the 5 ms points are run"
 say "at 16 only. Error: the geometric mean over the $nscn scenarios of the node RMS against the true tyre."
 say "Cost: the core's Cortex-M4F instructions per wheel per ms of simulated time at that tick and refresh"
 if [ "$from_log" -eq "$(wc -l <"$work/front.txt")" ]; then
@@ -253,7 +260,8 @@ if [ "$from_log" -eq "$(wc -l <"$work/front.txt")" ]; then
 else
     say "(core alone, staggered wheels) from tools/bench/front-cost.txt, which is seeded from the M4F tables"
     say "\"Refresh period\" and \"CPU load\" above at a 1 ms tick (per 4-wheel tick / 4 / tick in ms; the Jacobian"
-    say "every tick at 2 and 5 ms is the 10 ms row scaled); the costs come from the M4F table of this same bench"
+    say "every tick at 2 and 5 ms is the 10 ms row scaled, every 16 ms at 2 and 5 ms estimated from tire_step's cost"
+    say "per call without and with a refresh); the costs come from the M4F table of this same bench"
     say "run once it prints them per tick and refresh ($from_log of $(wc -l <"$work/front.txt") do now)."
 fi
 say "Budgets per wheel-ms: 4 200 instructions on the LSSVM link, 2 000 on the baseline link. Reproduce:"
