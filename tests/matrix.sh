@@ -40,8 +40,17 @@ run_tests() {
             echo " (under qemu-i386: this kernel cannot execute 32-bit binaries)" >"$dir.runner"
         fi
     fi
+    # Emulated, a cell takes many minutes: gcc -O2 runs every case, the other
+    # 32-bit cells the cases where excess precision showed (the rigid
+    # contact's pinned bits and printed outputs, the quadrature against its
+    # reference), and say so.
+    local suites=""
+    if [ -n "$runner" ] && [ "$cc:$opt:$arch" != "gcc:-O2:32" ]; then
+        suites="contact: the rigid,terrain: 8+8"
+        echo " (under qemu-i386: this kernel cannot execute 32-bit binaries; the suites $suites only)" >"$dir.runner"
+    fi
     for v in f32 f64; do
-        $runner "$dir/test-core-$v" >"$dir-$v.out" 2>&1 &
+        TH_SUITES=$suites $runner "$dir/test-core-$v" >"$dir-$v.out" 2>&1 &
         pids="$pids $!"
     done
     local st=0 pid
