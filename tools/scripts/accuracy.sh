@@ -24,7 +24,8 @@
 # The integer tick's model run is its float twin's (int-baseline: baseline,
 # int-lssvm: lssvm-q, the same map in the same fixed point): a 0.05 ms tick is
 # below the integer tick's format. --cache DIR keeps the true-tyre and model
-# runs, which do not depend on --node-args. FLOAT_SIM and REF_SIM name the
+# runs, which do not depend on --node-args; it is not keyed by the tree, so
+# empty it after a change of the core. FLOAT_SIM and REF_SIM name the
 # simulators (default $BUILD/tire-sim and $BUILD/f64/tire-sim).
 set -eu
 BUILD=${BUILD:-build}

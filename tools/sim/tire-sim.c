@@ -49,7 +49,7 @@ static const char help[] =
     "                     the map is trained to imitate, the stand-in for a measured tyre\n"
     "  --tick-ms T        fixed step in ms, 0.01 .. 10 (default 2: the node's tick)\n"
     "  --refresh-ms T     refresh the step's Jacobian every T ms, 0 .. 60000 (0: every tick;\n"
-    "                     default 8: the node's)\n"
+    "                     default: the node's period, TIRE_REFRESH_NODE_S)\n"
     "  --step-theta N     the step's vertical weight theta in sixteenths, 8 .. 16 (default 10:\n"
     "                     the node's; 16 is linearly implicit Euler)\n"
     "  --contact C        rigid (the tread ring as a rigid wheel, default) | flexible (the tread\n"
