@@ -40,9 +40,9 @@ typedef float tire_real_t;
 
 /* Version of the core API; bumped on any change of a public struct. */
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
-#define TIRE_VERSION_MAJOR 5 /* 5.0: tire_can_signal_t's integer scaling (factor_log2, factor_den, offset_raw); the integer tick (tire_q.h, typed link names) and the integer node (TIRE_NODE_Q); 4.0: one error convention, tire_lssvm_t's linear term and input warp */
+#define TIRE_VERSION_MAJOR 5 /* the history: CHANGELOG.md */
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
-#define TIRE_VERSION_MINOR 0 /* 4.1: the flexible contact (tire_config_t contact, carcass_pressure_kpa) */
+#define TIRE_VERSION_MINOR 1
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
 #define TIRE_VERSION_PATCH 0
 
