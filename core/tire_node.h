@@ -118,7 +118,7 @@ typedef struct {
     uint8_t vehicle_sa[TIRE_NODE_VEHICLE_SAS_MAX];
 } tire_node_config_t;
 
-/* 4 wheels, 1 ms tick, outputs every 10 ms, inputs every 10 ms, Table 1
+/* 4 wheels, 2 ms tick, outputs every 10 ms, inputs every 10 ms, Table 1
  * wheel, LETE, the Table 1 link as link 0 (the only one: a port adds the
  * LSSVM links as 1 and 2), 110 kPa, the rigid contact, J1939 at 0x8A with
  * the default NAME, inputs from any source address. Cannot fail: does
