@@ -371,19 +371,41 @@ void tire_config_default(tire_config_t *config);
  * TIRE_ERR_ARGUMENT for NULL model or config; TIRE_ERR_CONFIG for a wheel,
  * soil (tire_soil_check, and k_c / b + k_phi > 0), link (eval NULL), tick
  * (1e-5 .. 1e-2 s), refresh, stagger, input hold, contact or carcass
- * pressure out of range. On
+ * pressure out of range (tire_config_check names the field). On
  * TIRE_ERR_CONFIG the model is marked uninitialised: every other function
  * rejects it until a tire_init succeeds. Keeps config->link.context (the
  * link's data, which must outlive the model), nothing of config itself.
- * 657 instructions; stack 80 B. */
+ * 657 instructions; stack 88 B. */
 int8_t tire_init(tire_model_t *model, const tire_config_t *config);
+
+/* The fields of a tire_config_t, as tire_config_check names them: in the
+ * order it checks them, which is tire_init's. */
+#define TIRE_CONFIG_WHEEL 1            /* a mass or inertia not positive, R not in 0.05 .. 5 m, b not in 0.01 .. 5 m */
+#define TIRE_CONFIG_SOIL 2             /* tire_soil_check fails, or k_c / b + k_phi <= 0 */
+#define TIRE_CONFIG_LINK 3             /* link.eval NULL */
+#define TIRE_CONFIG_TICK 4             /* tick_s not in 1e-5 .. 1e-2 s */
+#define TIRE_CONFIG_REFRESH 5          /* refresh_s not in 0 .. 60 s */
+#define TIRE_CONFIG_STAGGER 6          /* stagger_count 0, or stagger_index not below it */
+#define TIRE_CONFIG_INPUT_HOLD 7       /* input_hold_s not in 0 .. 1 s */
+#define TIRE_CONFIG_CONTACT 8          /* contact not a tire_contact_mode_t */
+#define TIRE_CONFIG_CARCASS_PRESSURE 9 /* carcass_pressure_kpa not in 0 .. 500 */
+#define TIRE_CONFIG_STEP_THETA 10      /* step_theta_num not in TIRE_STEP_THETA_MIN_NUM .. 2^TIRE_STEP_THETA_SHIFT */
+
+/* Which field makes tire_init reject config with TIRE_ERR_CONFIG: the same
+ * rules, in the same order, so tire_init succeeds exactly when this returns
+ * TIRE_OK. Returns TIRE_OK when every field is valid; the first bad field,
+ * a positive TIRE_CONFIG_* value, otherwise (non-finite values count as
+ * out of range); TIRE_ERR_ARGUMENT for NULL. Writes nothing, keeps no
+ * pointer. O(1) (tire_soil_check's loop over its fixed table of bounds
+ * included); stack 56 B (make size). */
+int8_t tire_config_check(const tire_config_t *config);
 
 /* Runtime switches (CAN command): keep the motion state, validate the new
  * part. Return TIRE_OK; TIRE_ERR_ARGUMENT for NULL or a model tire_init did
  * not accept; TIRE_ERR_CONFIG for a soil that does not fit the wheel, a
  * link without eval or a contact that is not a tire_contact_mode_t. On
  * failure the model is unchanged. tire_set_soil copies the soil (keeps no
- * pointer; 451 instructions, stack 56 B); tire_set_link keeps link.context
+ * pointer; 451 instructions, stack 80 B); tire_set_link keeps link.context
  * like tire_init (24 instructions, stack 8 B); tire_set_contact keeps the
  * carcass pressure of the config (O(1), stack 0 B). */
 int8_t tire_set_soil(tire_model_t *model, const tire_soil_t *soil);

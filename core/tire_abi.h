@@ -31,6 +31,7 @@
 #define tire_link_linear TIRE_ABI_NAME(tire_link_linear)
 #define tire_config_default TIRE_ABI_NAME(tire_config_default)
 #define tire_init TIRE_ABI_NAME(tire_init)
+#define tire_config_check TIRE_ABI_NAME(tire_config_check)
 #define tire_set_soil TIRE_ABI_NAME(tire_set_soil)
 #define tire_set_link TIRE_ABI_NAME(tire_set_link)
 #define tire_set_contact TIRE_ABI_NAME(tire_set_contact)

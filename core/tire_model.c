@@ -16,6 +16,7 @@
 
 #include <stddef.h>
 
+#include "internal/tire_config.h"
 #include "internal/tire_linsolve.h"
 #include "internal/tire_math.h"
 #include "internal/tire_state.h"
@@ -37,51 +38,6 @@ typedef struct {
     uint32_t status;
 } soil_eval_t;
 
-
-static bool wheel_is_valid(const tire_wheel_t *w)
-{
-    return tire_isfinite(w->rim_mass_kg) && (w->rim_mass_kg > TIRE_R(0.0)) &&
-           tire_isfinite(w->rim_inertia_kgm2) && (w->rim_inertia_kgm2 > TIRE_R(0.0)) &&
-           tire_isfinite(w->ring_mass_kg) && (w->ring_mass_kg > TIRE_R(0.0)) &&
-           tire_isfinite(w->ring_inertia_kgm2) && (w->ring_inertia_kgm2 > TIRE_R(0.0)) &&
-           tire_isfinite(w->radius_m) && (w->radius_m > TIRE_R(0.05)) && (w->radius_m < TIRE_R(5.0)) &&
-           tire_isfinite(w->width_m) && (w->width_m > TIRE_R(0.01)) && (w->width_m < TIRE_R(5.0));
-}
-
-/* Soil valid and its stress modulus k = k_c / b + k_phi positive for this wheel. */
-static bool soil_fits_wheel(const tire_soil_t *soil, const tire_wheel_t *wheel)
-{
-    return (tire_soil_check(soil) == TIRE_OK) && (((soil->k_c / wheel->width_m) + soil->k_phi) > TIRE_R(0.0));
-}
-
-/* 1e-5 .. 1e-2 s, each limit widened by a relative slack: a tick made from
- * whole milliseconds or microseconds may round past its limit by an ulp. */
-static bool tick_is_valid(tire_real_t tick_s)
-{
-    const tire_real_t slack = TIRE_R(1.0e-6);
-    return tire_isfinite(tick_s) && (tick_s >= (TIRE_R(1.0e-5) * (TIRE_R(1.0) - slack))) &&
-           (tick_s <= (TIRE_R(1.0e-2) * (TIRE_R(1.0) + slack)));
-}
-
-/* A refresh time of up to a minute, a wheel index within its node, an input
- * hold of up to a second. */
-static bool schedule_is_valid(const tire_config_t *config)
-{
-    return tire_isfinite(config->refresh_s) && (config->refresh_s >= TIRE_R(0.0)) &&
-           (config->refresh_s <= TIRE_R(60.0)) && (config->stagger_count > 0U) &&
-           (config->stagger_index < config->stagger_count) && tire_isfinite(config->input_hold_s) &&
-           (config->input_hold_s >= TIRE_R(0.0)) && (config->input_hold_s <= TIRE_R(1.0));
-}
-
-/* A contact mode of tire_contact_mode_t, a carcass pressure of 0 .. 500 kPa
- * and a step weight of 1/2 .. 1. */
-static bool contact_is_valid(const tire_config_t *config)
-{
-    return (config->contact <= (uint8_t)TIRE_CONTACT_FLEXIBLE) && tire_isfinite(config->carcass_pressure_kpa) &&
-           (config->carcass_pressure_kpa >= TIRE_R(0.0)) && (config->carcass_pressure_kpa <= TIRE_R(500.0)) &&
-           (config->step_theta_num >= TIRE_STEP_THETA_MIN_NUM) &&
-           (config->step_theta_num <= (1U << TIRE_STEP_THETA_SHIFT));
-}
 
 void tire_config_default(tire_config_t *config)
 {
@@ -147,9 +103,7 @@ int8_t tire_init(tire_model_t *model, const tire_config_t *config)
     if ((model != NULL) && (config != NULL)) {
         rc = TIRE_ERR_CONFIG;
         model->magic = 0U;
-        if (wheel_is_valid(&config->wheel) && soil_fits_wheel(&config->soil, &config->wheel) &&
-            (config->link.eval != NULL) && tick_is_valid(config->tick_s) && schedule_is_valid(config) &&
-            contact_is_valid(config)) {
+        if (tire_config_check(config) == TIRE_OK) {
             model->wheel = config->wheel;
             model->link = config->link;
             model->tick_s = config->tick_s;
@@ -190,7 +144,7 @@ int8_t tire_set_soil(tire_model_t *model, const tire_soil_t *soil)
     int8_t rc = TIRE_ERR_ARGUMENT;
     if (model_is_ready(model) && (soil != NULL)) {
         rc = TIRE_ERR_CONFIG;
-        if (soil_fits_wheel(soil, &model->wheel)) {
+        if (tire_soil_fits_wheel(soil, &model->wheel)) {
             derive(model, soil);
             rc = TIRE_OK;
         }

@@ -625,6 +625,112 @@ static void test_api_errors(void)
     TH_CHECK(output_finite(&o) && (o.status == 0U));
 }
 
+/* One bad field of the default configuration, by its TIRE_CONFIG_* name;
+ * variant picks one of the ways it can be bad. */
+static void spoil_field(tire_config_t *cfg, int8_t field, unsigned variant)
+{
+    const bool second = (variant % 2U) == 1U;
+    switch (field) {
+    case TIRE_CONFIG_WHEEL:
+        if (second) {
+            cfg->wheel.width_m = nan_value();
+        } else {
+            cfg->wheel.radius_m = TIRE_R(5.0);
+        }
+        break;
+    case TIRE_CONFIG_SOIL:
+        if (second) {
+            cfg->soil.k_c = TIRE_R(0.0);
+            cfg->soil.k_phi = TIRE_R(-1e6); /* k = k_c / b + k_phi < 0 */
+        } else {
+            cfg->soil.exponent_n = nan_value();
+        }
+        break;
+    case TIRE_CONFIG_LINK:
+        cfg->link.eval = NULL;
+        break;
+    case TIRE_CONFIG_TICK:
+        cfg->tick_s = second ? TIRE_R(0.1) : TIRE_R(1e-6);
+        break;
+    case TIRE_CONFIG_REFRESH:
+        cfg->refresh_s = second ? TIRE_R(-0.001) : TIRE_R(61.0);
+        break;
+    case TIRE_CONFIG_STAGGER:
+        if (second) {
+            cfg->stagger_count = 0U;
+            cfg->stagger_index = 0U;
+        } else {
+            cfg->stagger_count = 4U;
+            cfg->stagger_index = 4U;
+        }
+        break;
+    case TIRE_CONFIG_INPUT_HOLD:
+        cfg->input_hold_s = second ? tire_inf() : TIRE_R(1.5);
+        break;
+    case TIRE_CONFIG_CONTACT:
+        cfg->contact = (uint8_t)(TIRE_CONTACT_FLEXIBLE + 1);
+        break;
+    case TIRE_CONFIG_CARCASS_PRESSURE:
+        cfg->carcass_pressure_kpa = second ? TIRE_R(501.0) : TIRE_R(-1.0);
+        break;
+    case TIRE_CONFIG_STEP_THETA:
+        cfg->step_theta_num = second ? (uint8_t)((1U << TIRE_STEP_THETA_SHIFT) + 1U) : (uint8_t)(TIRE_STEP_THETA_MIN_NUM - 1U);
+        break;
+    default:
+        break;
+    }
+}
+
+/* tire_config_check (issue 28): each bad field named, the first of two bad
+ * ones, TIRE_OK for good configurations, and tire_init agreeing with it. */
+static void test_config_check(void)
+{
+    tire_config_t cfg;
+    tire_model_t m;
+    tire_input_t in;
+    tire_config_default(&cfg);
+    TH_CHECK(tire_config_check(NULL) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_config_check(&cfg) == TIRE_OK);
+    TH_CHECK(tire_init(&m, &cfg) == TIRE_OK);
+    /* Good configurations off the default: the node's, the flexible contact, limits. */
+    tire_config_t good = cfg;
+    good.tick_s = TIRE_R(0.001) * TIRE_R(10.0);
+    good.refresh_s = TIRE_REFRESH_NODE_S;
+    good.stagger_index = 3U;
+    good.stagger_count = 4U;
+    good.input_hold_s = TIRE_R(1.0);
+    good.contact = (uint8_t)TIRE_CONTACT_FLEXIBLE;
+    good.carcass_pressure_kpa = TIRE_R(500.0);
+    good.step_theta_num = (uint8_t)TIRE_STEP_THETA_MIN_NUM;
+    good.soil = *tire_soil_preset(TIRE_SOIL_CLAY_LOAM);
+    TH_CHECK(tire_config_check(&good) == TIRE_OK);
+    TH_CHECK(tire_init(&m, &good) == TIRE_OK);
+    for (int8_t field = TIRE_CONFIG_WHEEL; field <= TIRE_CONFIG_STEP_THETA; field++) {
+        for (unsigned variant = 0U; variant < 2U; variant++) {
+            tire_config_t bad = cfg;
+            spoil_field(&bad, field, variant);
+            const int8_t got = tire_config_check(&bad);
+            if (!TH_CHECK(got == field)) {
+                printf("  field %d variant %u: tire_config_check gave %d\n", field, variant, got);
+            }
+            TH_CHECK(tire_init(&m, &bad) == TIRE_ERR_CONFIG);
+            TH_CHECK(tire_input_from_slip(&m, TIRE_R(1.0), TIRE_R(0.1), TIRE_R(4000.0), TIRE_R(110.0), &in) ==
+                     TIRE_ERR_ARGUMENT); /* rejected as by any TIRE_ERR_CONFIG */
+            /* With every later field bad too, the first is still the one named. */
+            for (int8_t later = (int8_t)(field + 1); later <= TIRE_CONFIG_STEP_THETA; later++) {
+                spoil_field(&bad, later, variant);
+            }
+            TH_CHECK(tire_config_check(&bad) == field);
+            TH_CHECK(tire_init(&m, &bad) == TIRE_ERR_CONFIG);
+        }
+    }
+    /* A tick that rounds past its limit by an ulp is a good one for both. */
+    good = cfg;
+    good.tick_s = TIRE_R(0.01) * (TIRE_R(1.0) + TIRE_R(1e-7));
+    TH_CHECK((tire_config_check(&good) == TIRE_OK) == (tire_init(&m, &good) == TIRE_OK));
+    TH_CHECK(tire_config_check(&good) == TIRE_OK);
+}
+
 /* The step's vertical theta (tire.h TIRE_STEP_THETA_*): the default, the
  * accepted range on both ticks, theta = 1 above TIRE_STEP_THETA_TICK_MAX_US,
  * and the same steady state whatever theta is (the step's fixed point). */
@@ -774,6 +880,7 @@ void suite_model(void)
     th_run("model: corrupted state is reset and flagged", test_state_reset);
     th_run("model: drive-torque fallback when wheel speed is lost", test_torque_fallback);
     th_run("model: API misuse returns negative codes, outputs stay finite", test_api_errors);
+    th_run("model: tire_config_check names the first bad field, TIRE_OK when tire_init accepts", test_config_check);
     th_run("model: the step's vertical theta: checked on both ticks, 1 above 2 ms, the same steady state", test_step_theta);
     th_run("model: 20000 random ticks never give non-finite output", test_random_inputs);
     th_run("model: linear Table 1 link and its Jacobian", test_linear_link);
