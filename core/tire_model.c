@@ -5,12 +5,13 @@
  * and then (Rosenbrock-W, docs/design.md "Integrator").
  *
  * The rim-ring link is stiff and the soil's slip sensitivity becomes stiff at
- * low speed, so each tick solves (I - theta h W) dy = h f(y), W the Jacobian
- * of link and soil at the last refresh, theta = TIRE_STEP_THETA_NUM /
- * 2^TIRE_STEP_THETA_SHIFT (tire.h): below 1 the step keeps the phase of the
- * wheel's load modes that linearly implicit Euler (theta = 1) lags, above 1/2
- * it still damps the stiff modes. The fixed point of the step is the exact
- * steady state whatever W and theta are.
+ * low speed, so each tick solves (I - h Theta W) dy = h f(y), W the Jacobian
+ * of link and soil at the last refresh, Theta the step's weights: the
+ * configured theta (tire.h TIRE_STEP_THETA_*) on the wheel's vertical rows,
+ * where below 1 it keeps the phase of the load modes that linearly implicit
+ * Euler lags and above 1/2 still damps the stiff modes; 1 on the others,
+ * whose slip modes need the L-stable step. The fixed point of the step is the
+ * exact steady state whatever W and Theta are.
  */
 #include "tire.h"
 
@@ -115,9 +116,10 @@ int8_t tire_init(tire_model_t *model, const tire_config_t *config)
             const uint32_t period = whole_ticks(config->refresh_s, config->tick_s, 65535U);
             model->hold.ticks = (uint8_t)whole_ticks(config->input_hold_s, config->tick_s, 255U);
             model->step.period = (uint16_t)period;
-            model->step.theta_num = (config->tick_s <= (TIRE_R(1.0e-6) * (tire_real_t)TIRE_STEP_THETA_TICK_MAX_US))
-                                        ? config->step_theta_num
-                                        : (uint8_t)(1U << TIRE_STEP_THETA_SHIFT);
+            /* in microseconds with half a one of slack: a float 2 ms is not exactly 2e-3 s */
+            const bool theta_tick =
+                (config->tick_s * TIRE_R(1.0e6)) <= ((tire_real_t)TIRE_STEP_THETA_TICK_MAX_US + TIRE_R(0.5));
+            model->step.theta_num = theta_tick ? config->step_theta_num : (uint8_t)(1U << TIRE_STEP_THETA_SHIFT);
             model->step.countdown =
                 (uint16_t)(((uint32_t)config->stagger_index * period) / (uint32_t)config->stagger_count);
             model->step.regime = 0U;
@@ -418,10 +420,11 @@ static tire_real_t step_theta(const tire_model_t *model)
  * keeps the step stable and leaves its fixed point (the steady state) exact.
  *
  * With positions q = (dx, dz, dtheta, z_B), velocities v, K the 0/+-1 map
- * of v to the q-rates and g = theta h, (I - g J) dy = h f with the position
- * rows eliminated is S dv = h f_v + G f_q, dq = h f_q + g K dv, where S = I -
- * g J_vv - g^2 J_vq K (5 x 5, factorised here) and G = g h J_vq. Returns
- * false for a singular S.
+ * of v to the q-rates and Theta the step's weights (theta on vBz, vAz, dz and
+ * z_B, 1 elsewhere), (I - h Theta J) dy = h f with the position rows
+ * eliminated is S dv = h f_v + G f_q, dq = h (f_q + Theta_q K dv), where S =
+ * I - h Theta_v J_vv - h^2 Theta_v J_vq Theta_q K (5 x 5, factorised here)
+ * and G = h^2 Theta_v J_vq. Returns false for a singular S.
  */
 static bool refresh_step(tire_model_t *model, const tire_drive_t *d, const tire_link_result_t *lr, const soil_eval_t *se)
 {
@@ -484,7 +487,7 @@ static bool refresh_step(tire_model_t *model, const tire_drive_t *d, const tire_
     return tire_lu_factor(st->lu, st->perm);
 }
 
-/* y += (I - theta h W)^-1 h f(y) from the factorised step: the velocities,
+/* y += (I - h Theta W)^-1 h f(y) from the factorised step: the velocities,
  * then the positions by the kinematics. */
 static void apply_step(tire_model_t *model, const tire_real_t f[TIRE_STATE_COUNT])
 {

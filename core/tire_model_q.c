@@ -579,7 +579,7 @@ static bool refresh_step_q(tire_q_model_t *model, const drive_q_t *d, const tire
     return tire_q_lu_factor(st->lu_q21, st->perm, sat);
 }
 
-/* y += (I - theta h W)^-1 h f(y) from the factorised step (apply_step of
+/* y += (I - h Theta W)^-1 h f(y) from the factorised step (apply_step of
  * tire_model.c): the velocities, then the positions by the kinematics. */
 static void apply_step_q(tire_q_model_t *model, const int32_t rate[TIRE_POSITION_COUNT],
                        const int32_t hf[TIRE_VELOCITY_COUNT], bool *sat)
