@@ -12,6 +12,27 @@
  *
  * Numeric type: float by default (Cortex-M4F/M7 class). Define
  * TIRE_REAL_DOUBLE=1 for the whole build to get double (host reference).
+ *
+ * Threads, reentrancy and interrupts: the core has no global mutable state,
+ * so every function is reentrant on distinct instances: two tire_model_t
+ * may be stepped from two tasks, threads or interrupts at once. One instance
+ * must not be used from two contexts at once (tire_step in a task while an
+ * interrupt calls tire_set_soil on the same model) without the caller's
+ * lock around both. May run in an ISR, being O(1) with no loop over data of
+ * unbounded size: tire_config_default, tire_config_check, tire_soil_check,
+ * tire_soil_preset, tire_soil_name, tire_link_linear, tire_nan, tire_inf,
+ * tire_input_from_slip, tire_link_state_now, tire_set_link and
+ * tire_set_contact (the last four on a model no other context uses
+ * meanwhile). tire_init and tire_set_soil cost hundreds of instructions:
+ * at start-up or from the task that steps the model. Should not run in an
+ * ISR: tire_step is bounded but costs thousands of instructions, the link's
+ * evaluation included, and tire_rigid_equilibrium more; run tire_step from
+ * a timer-driven task, or from a low-priority ISR whose budget covers it
+ * (docs/design.md "Budgets"). Shared between instances, read-only: the soil
+ * presets, tire_link_table1 and every link's context (a link's eval only
+ * reads it, so one coefficient set or tire_lssvm_t serves every wheel and
+ * every context at once); a link built by hand must keep to that, and be
+ * reentrant itself, for this to hold.
  */
 #ifndef TIRE_H
 #define TIRE_H

@@ -11,6 +11,11 @@
  * the double one. Source code keeps the plain names; a mismatch fails at link
  * time with "undefined reference to tire_init_f64" instead of corrupting memory.
  * Included by tire.h; tests/package checks that no public symbol escapes it.
+ *
+ * Threads, reentrancy and interrupts: this header declares no function,
+ * object or state, only link names; what may run where, and what may be
+ * shared, is stated in the header that declares each function (tire.h and
+ * the others).
  */
 #ifndef TIRE_ABI_H
 #define TIRE_ABI_H

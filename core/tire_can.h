@@ -17,6 +17,17 @@
  * available"; of 8-bit signals 0xFE and 0xFF (SAE J1939-71). 1-bit signals
  * (the status flags) have no such codes. Bits no signal covers are sent as
  * 1, as J1939-71 asks of unused bits.
+ *
+ * Threads, reentrancy and interrupts: no global mutable state; every
+ * function is pure over its arguments (an id set, a payload, a caller's
+ * tire_e2e_rx_t) and reentrant. All of them may run in an ISR: each is
+ * bounded by the message table and a frame's bytes, with no loop over data
+ * of unbounded size (tire_can_classify, tire_can_id, the pack and unpack
+ * functions, the raw and physical conversions; tire_crc8 is linear in the
+ * length it is given, a frame's bytes in the core). One tire_e2e_rx_t, the
+ * receiver state of one message stream, must not be used from two contexts
+ * at once without the caller's lock. Shared read-only: tire_can_messages,
+ * tire_can_status_names and a tire_can_ids_t.
  */
 #ifndef TIRE_CAN_H
 #define TIRE_CAN_H

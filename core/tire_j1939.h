@@ -26,6 +26,16 @@
  * contention, which scans the 120 self-configurable addresses once. Return
  * codes, costs and stack as tire.h states ("The return codes of the core").
  * The claim state keeps no pointer: the NAME is copied in.
+ *
+ * Threads, reentrancy and interrupts: no global mutable state; every
+ * function is reentrant on distinct instances. One tire_j1939_t must not be
+ * used from two contexts at once without the caller's lock: tire_node.h
+ * calls it from its own receive, tick and transmit, in the node's context.
+ * May run in an ISR: the NAME functions (default, check, pack, unpack), the
+ * getters, tire_j1939_address_claimed_frame and tire_j1939_claimed_name
+ * (O(1), pure or read-only), and the claim's own calls on a claim no other
+ * context uses meanwhile (short; tire_j1939_receive's scan is bounded by
+ * the self-configurable range). Nothing is shared between instances.
  */
 #ifndef TIRE_J1939_H
 #define TIRE_J1939_H

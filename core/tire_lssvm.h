@@ -34,6 +34,16 @@
  * costs and stack as tire.h states ("The return codes of the core"). Costs
  * are for the committed 64-support-vector model; they grow linearly with
  * sv_count.
+ *
+ * Threads, reentrancy and interrupts: no global mutable state; every
+ * function only reads its model and writes its caller's outputs, so all are
+ * reentrant, and one tire_lssvm_t (tire_lssvm_default, a generated table)
+ * may be read by any number of models and contexts at once: it is never
+ * written. May run in an ISR: tire_link_lssvm and tire_link_lssvm_q (O(1)).
+ * Should not: the evaluations and kernel sums loop over every support vector
+ * (thousands of instructions for the committed model) and
+ * tire_lssvm_q_check over every alpha; they run inside tire_step, from its
+ * task, or once at start-up.
  */
 #ifndef TIRE_LSSVM_H
 #define TIRE_LSSVM_H

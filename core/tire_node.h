@@ -53,6 +53,25 @@
  * table and TIRE_NODE_TX_SLOTS (a lost address claim adds one scan of the
  * 120 self-configurable addresses); tire_node_tick is one tire_step per
  * fresh wheel plus the packing of due frames.
+ *
+ * Threads, reentrancy and interrupts: no global mutable state; every
+ * function is reentrant on distinct instances, so two nodes may run in two
+ * contexts. One tire_node_t must not be used from two contexts at once
+ * without the caller's lock: tire_node_receive writes the inputs that
+ * tire_node_tick reads, so a CAN receive interrupt should queue its frames
+ * and the ticking context hand them to tire_node_receive before each tick
+ * (port/bare-metal/firmware.c polls its queue so). May run in an ISR:
+ * tire_node_config_default and tire_node_can_status (pure), the getters
+ * (tire_node_value, tire_node_ticks, tire_node_claim_state,
+ * tire_node_wheel_report) and tire_node_add_deadline_misses, O(1), but on
+ * a node another context ticks only under that lock (a tick may be half
+ * done). Should not: tire_node_tick steps every fresh wheel, bounded but
+ * thousands of instructions per wheel: run it (with tire_node_receive and
+ * tire_node_transmit) from a timer-driven task, or from a low-priority ISR
+ * whose budget covers it; tire_node_init belongs at start-up. Shared
+ * between nodes, read-only: the links' contexts (tire_lssvm_default,
+ * tire_link_table1), the soil presets and the message tables of
+ * tire_can.h; each node copies its configuration.
  */
 #ifndef TIRE_NODE_H
 #define TIRE_NODE_H

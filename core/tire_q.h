@@ -14,6 +14,20 @@
  * times 2^-f; docs/fixed-point.md "Q formats"). Nothing wraps: a value that
  * would leave its format saturates and sets TIRE_STATUS_SATURATED in the
  * tick's status. The bits are the same on every C99 target.
+ *
+ * Threads, reentrancy and interrupts, as tire.h states for the float API:
+ * no global mutable state; every function is reentrant on distinct
+ * instances; one tire_q_model_t must not be used from two contexts at once
+ * without the caller's lock. May run in an ISR (O(1), no loop over data of
+ * unbounded size): tire_q_config_default, tire_soil_q_preset,
+ * tire_q_link_linear, tire_q_link_lssvm, tire_q_input_from_slip and
+ * tire_q_set_link (on a model no other context uses meanwhile). Should not:
+ * tire_q_init and tire_q_set_soil (the setup's divisions) belong at
+ * start-up or in the stepping task; tire_q_step is bounded but costs
+ * thousands of instructions, more with the LSSVM map: run it from a
+ * timer-driven task or a low-priority ISR whose budget covers it. Shared
+ * between instances, read-only: tire_q_wheel_table1, tire_q_link_table1,
+ * the soil presets and every link's context (a tire_lssvm_t, coefficients).
  */
 #ifndef TIRE_Q_H
 #define TIRE_Q_H
@@ -185,9 +199,9 @@ typedef struct {
     uint32_t status;                        /* TIRE_STATUS_* */
 } tire_q_output_t;
 
-/* The frozen step of the integer tick: the velocity block S of I - theta h
+/* The frozen step of the integer tick: the velocity block S of I - h Theta
  * W in Q10.21, factorised (the reciprocal pivots on the diagonal), and G =
- * theta h^2 W_vq in Q10.21. Internal. */
+ * h^2 Theta_v W_vq in Q10.21 (tire_model.c's refresh_step). Internal. */
 typedef struct {
     int32_t lu_q21[TIRE_VELOCITY_COUNT][TIRE_VELOCITY_COUNT];
     int32_t g_q21[TIRE_VELOCITY_COUNT][TIRE_POSITION_COUNT];
