@@ -34,7 +34,7 @@ CORE_SRC := $(wildcard core/*.c)
 GEN_SRC := gen/tire_lssvm_model.c
 # the map of the Cortex-M0 product images (bench-m0.elf, bench-node-m0.elf)
 M0_MAP_SRC := gen/m0/tire_lssvm_model.c
-TOOL_SRC := tools/lib/cli.c tools/lib/outfile.c tools/lib/rig.c tools/lib/wheel.c tools/lib/scenario.c tools/lib/sidewall.c
+TOOL_SRC := tools/lib/cli.c tools/lib/outfile.c tools/lib/rig.c tools/lib/wheel.c tools/lib/scenario.c tools/lib/csvnum.c tools/lib/sidewall.c
 TEST_SRC := $(filter-out tests/test_node_q.c,$(wildcard tests/*.c)) # test_node_q.c: the integer node, below
 
 # Two numeric variants of everything: f32 (float, the product) and f64 (double, the reference).
@@ -119,7 +119,7 @@ $(BUILD)/libtire-q.a: $(call objs,q,$(CORE_SRC) $(GEN_SRC))
 $(BUILD)/tirenode-q: $(call objs,q,port/linux-socketcan/tirenode.c tools/lib/cli.c tools/lib/outfile.c tools/lib/can_options.c tools/lib/candump.c) $(BUILD)/model-provenance.o \
                      $(BUILD)/libtire-q.a
 	$(CC) $(OPT) $^ -lm -o $@
-$(BUILD)/tireplay: $(call objs,f32,port/linux-socketcan/tireplay.c tools/lib/cli.c tools/lib/outfile.c tools/lib/scenario.c tools/lib/can_options.c) $(BUILD)/libtire-f32.a
+$(BUILD)/tireplay: $(call objs,f32,port/linux-socketcan/tireplay.c tools/lib/cli.c tools/lib/outfile.c tools/lib/scenario.c tools/lib/csvnum.c tools/lib/can_options.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
 $(BUILD)/tire-candecode: $(call objs,f32,tools/can/tire-candecode.c tools/lib/cli.c tools/lib/candump.c tools/lib/can_options.c) $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
@@ -128,7 +128,7 @@ $(BUILD)/tire-dbc: $(call objs,f64,tools/can/tire-dbc.c tools/lib/cli.c tools/li
 	$(CC) $(OPT) $^ -lm -o $@
 
 TRAIN_SRC := tools/train/tire-train.c tools/train/train-options.c tools/train/train-emit.c tools/train/train-report.c tools/lib/cli.c tools/lib/outfile.c tools/lib/rng.c \
-             tools/train/dataset.c tools/lib/linalg.c tools/train/lssvm.c tools/train/swarm.c
+             tools/train/dataset.c tools/lib/csvnum.c tools/lib/linalg.c tools/train/lssvm.c tools/train/swarm.c
 # The trainer's numerics: -O3 vectorises the axpy loops; no -ffast-math, no
 # -march=native, so the same bytes come out on every x86-64 machine.
 $(BUILD)/train/%.o: %.c

@@ -167,28 +167,28 @@ check "run: NaN input is flagged in status, outputs finite" run_nan
 printf 'time,wheel\n' >"$tmp/h.csv"
 check "run: wrong header" expect 1 'h.csv:1: header must be exactly' -- "$SIM" run --scenario "$tmp/h.csv"
 printf '%s\n0,0,1,3.5,4000,110,\n0.1,0,1,x3,4000,110,\n' "$scen_header" >"$tmp/n.csv"
-check "run: non-number names file, line and column" expect 1 "n.csv:3: column wheel_speed_radps: 'x3' is not a number" -- "$SIM" run --scenario "$tmp/n.csv"
+check "run: non-number names file, line and column" expect 1 "n.csv:3:4: column wheel_speed_radps: 'x3' is not a number" -- "$SIM" run --scenario "$tmp/n.csv"
 printf '%s\n0,0,1,3.5,4000\n' "$scen_header" >"$tmp/c.csv"
 check "run: missing columns" expect 1 'c.csv:2: expected 7 columns, found 5' -- "$SIM" run --scenario "$tmp/c.csv"
 printf '%s\n0,0,1,3.5,4000,110,,9\n' "$scen_header" >"$tmp/e.csv"
 check "run: extra columns" expect 1 'e.csv:2: expected 7 columns, found more than 7' -- "$SIM" run --scenario "$tmp/e.csv"
 printf '%s\n0.2,0,1,3.5,4000,110,\n0.1,0,1,3.5,4000,110,\n' "$scen_header" >"$tmp/t.csv"
-check "run: decreasing time" expect 1 't.csv:3: column t_s: times must not decrease' -- "$SIM" run --scenario "$tmp/t.csv"
+check "run: decreasing time" expect 1 't.csv:3:1: column t_s: times must not decrease' -- "$SIM" run --scenario "$tmp/t.csv"
 printf '%s\n0,7,1,3.5,4000,110,\n' "$scen_header" >"$tmp/w.csv"
-check "run: wheel index" expect 1 'w.csv:2: column wheel: must be 0, 1, 2 or 3' -- "$SIM" run --scenario "$tmp/w.csv"
+check "run: wheel index" expect 1 'w.csv:2:2: column wheel: must be 0, 1, 2 or 3' -- "$SIM" run --scenario "$tmp/w.csv"
 : >"$tmp/empty.csv"
 check "run: empty file" expect 1 'empty.csv:1: empty file' -- "$SIM" run --scenario "$tmp/empty.csv"
 check "run: missing file" expect 1 "cannot open scenario '/nonexistent.csv'" -- "$SIM" run --scenario /nonexistent.csv
 printf '%s\n-0.5,0,1,3.5,4000,110,\n' "$scen_header" >"$tmp/neg.csv"
-check "run: negative time" expect 1 'neg.csv:2: column t_s: must be a time in 0 .. 86400 s' -- "$SIM" run --scenario "$tmp/neg.csv"
+check "run: negative time" expect 1 'neg.csv:2:1: column t_s: must be a time in 0 .. 86400 s' -- "$SIM" run --scenario "$tmp/neg.csv"
 printf '%s\nnan,0,1,3.5,4000,110,\n' "$scen_header" >"$tmp/tnan.csv"
-check "run: NaN time" expect 1 'tnan.csv:2: column t_s: must be a time in 0 .. 86400 s' -- "$SIM" run --scenario "$tmp/tnan.csv"
+check "run: NaN time" expect 1 'tnan.csv:2:1: column t_s: must be a time in 0 .. 86400 s' -- "$SIM" run --scenario "$tmp/tnan.csv"
 printf '%s\n0,0,1,3.5,4000,110,\n1e300,0,1,3.5,4000,110,\n' "$scen_header" >"$tmp/late.csv"
-check "run: time beyond a day (was endless)" expect 1 'late.csv:3: column t_s: must be a time in 0 .. 86400 s' -- timeout 10 "$SIM" run --scenario "$tmp/late.csv"
+check "run: time beyond a day (was endless)" expect 1 'late.csv:3:1: column t_s: must be a time in 0 .. 86400 s' -- timeout 10 "$SIM" run --scenario "$tmp/late.csv"
 printf '%s\n0,1.5,1,3.5,4000,110,\n' "$scen_header" >"$tmp/wf.csv"
-check "run: fractional wheel index" expect 1 'wf.csv:2: column wheel: must be 0, 1, 2 or 3' -- "$SIM" run --scenario "$tmp/wf.csv"
+check "run: fractional wheel index" expect 1 'wf.csv:2:2: column wheel: must be 0, 1, 2 or 3' -- "$SIM" run --scenario "$tmp/wf.csv"
 printf '%s\n0,0,1,3.5,4000,110,x\n' "$scen_header" >"$tmp/tq.csv"
-check "run: bad torque (empty is 'not available', text is not)" expect 1 "tq.csv:2: column drive_torque_Nm: 'x' is not a number" -- "$SIM" run --scenario "$tmp/tq.csv"
+check "run: bad torque (empty is 'not available', text is not)" expect 1 "tq.csv:2:7: column drive_torque_Nm: 'x' is not a number" -- "$SIM" run --scenario "$tmp/tq.csv"
 { echo "$scen_header"; printf '0,0,1,3.5,4000,110,%0600d\n' 1; } >"$tmp/long.csv"
 check "run: line too long" expect 1 'long.csv:2: line too long' -- "$SIM" run --scenario "$tmp/long.csv"
 printf '%s\n# a comment, no rows\n' "$scen_header" >"$tmp/norows.csv"
@@ -201,6 +201,62 @@ run_range() { # load of 1 MN: accepted, clamped by the core to 60 kN and flagged
     awk -F, -v n_want=$((10 / TICK_MS + 1)) 'NR > 1 { n++; if (int($10 / 2) % 2 != 1 || $4 > 60200) exit 1 } END { exit !(n == n_want) }' "$tmp/big.out"
 }
 check "run: out-of-range input is clamped and flagged in status (bit 1)" run_range
+# The scenario reader's text checks (docs/errors.md "Scenario files"): those of tire-train's CSV reader, shared in tools/lib/csvnum.c
+printf '%s\n0,0,1,3.5,4000,110,\n0.1,0,1\0003.5,4000,110,\n0.2,0,1,3.5,4000,110,\n' "$scen_header" >"$tmp/nul.csv"
+check "run: a NUL byte named with its line (the rest of the row used to be dropped)" expect 1 'nul.csv:3: a NUL byte at character 8: not a text CSV' -- "$SIM" run --scenario "$tmp/nul.csv"
+{ printf '%s\n0,0,1,3.5,4000,110,\n' "$scen_header"; head -c 400 /dev/zero; printf '\n'; } >"$tmp/nuls.csv"
+check "run: a line of NUL bytes after valid rows is refused, not read as a row" expect 1 'nuls.csv:3: a NUL byte at character 1: not a text CSV' -- "$SIM" run --scenario "$tmp/nuls.csv"
+printf '\357\273\277%s\n0,0,1,3.5,4000,110,\n' "$scen_header" >"$tmp/bom.csv"
+check "run: a UTF-8 BOM named as such" expect 1 'bom.csv:1: the file starts with a UTF-8 byte-order mark: the CSV must be comma-separated, no BOM' -- "$SIM" run --scenario "$tmp/bom.csv"
+{ echo "$scen_header" | tr , ';'; printf '0;0;1;3.5;4000;110;\n'; } >"$tmp/semi.csv"
+check "run: a header with ';' separators: comma-separated, no BOM" expect 1 "semi.csv:1: header must be exactly \(a ';', space or tab in it: the CSV must be comma-separated, no BOM\)" -- "$SIM" run --scenario "$tmp/semi.csv"
+printf '%s\n0;0;1;3.5;4000;110;\n' "$scen_header" >"$tmp/semirow.csv"
+check "run: a row with ';' separators: comma-separated, no BOM" expect 1 "semirow.csv:2: expected 7 columns, found 1 \(a ';', space or tab in it: the CSV must be comma-separated, no BOM\)" -- "$SIM" run --scenario "$tmp/semirow.csv"
+printf '%s \n0,0,1,3.5,4000,110,\n' "$scen_header" >"$tmp/hspace.csv"
+check "run: a trailing space on the header: comma-separated, no BOM" expect 1 "hspace.csv:1: header must be exactly \(a ';', space or tab in it: the CSV must be comma-separated, no BOM\)" -- "$SIM" run --scenario "$tmp/hspace.csv"
+printf '%s\n0,0,1,3.5,4000,110,5 \n' "$scen_header" >"$tmp/space.csv"
+check "run: a trailing space after a number: comma-separated, no BOM" expect 1 "space.csv:2:7: column drive_torque_Nm: ' ' after the number: the CSV must be comma-separated, no BOM" -- "$SIM" run --scenario "$tmp/space.csv"
+printf '%s\n0,0,1,3.5,4000,110, \n' "$scen_header" >"$tmp/space2.csv"
+check "run: a space for an empty torque: comma-separated, no BOM" expect 1 "space2.csv:2:7: column drive_torque_Nm: ' ' is not a number \(a ';', space or tab in it: the CSV must be comma-separated, no BOM\)" -- "$SIM" run --scenario "$tmp/space2.csv"
+printf '%s\n0,0,0x1p0,3.5,4000,110,\n' "$scen_header" >"$tmp/hex.csv"
+check "run: a hex float refused (it used to be read)" expect 1 'hex.csv:2:3: column ground_speed_mps: a hexadecimal number: decimal numbers only' -- "$SIM" run --scenario "$tmp/hex.csv"
+printf '%s\n0,0x1,1,3.5,4000,110,\n' "$scen_header" >"$tmp/hexw.csv"
+check "run: a hex wheel index refused" expect 1 'hexw.csv:2:2: column wheel: a hexadecimal number: decimal numbers only' -- "$SIM" run --scenario "$tmp/hexw.csv"
+printf '%s\n0,0,1,3.5,1e-310,110,\n' "$scen_header" >"$tmp/denormal.csv"
+check "run: a denormal named as such" expect 1 "denormal.csv:2:5: column load_N: '1e-310' is below the smallest normal double \(2.2e-308\): write 0" -- "$SIM" run --scenario "$tmp/denormal.csv"
+printf '%s\n0,0,1,3.5,1e400,110,\n' "$scen_header" >"$tmp/overflow.csv"
+check "run: a number beyond the largest double refused (it used to be read as inf)" expect 1 "overflow.csv:2:5: column load_N: '1e400' is beyond the largest double" -- "$SIM" run --scenario "$tmp/overflow.csv"
+printf '%s\n0,0,1,3.5,4000,-110,\n' "$scen_header" >"$tmp/negp.csv"
+check "run: a negative pressure refused" expect 1 'negp.csv:2:6: column pressure_kPa: -110 is outside 0 .. 1e\+09' -- "$SIM" run --scenario "$tmp/negp.csv"
+run_absurd() { # 1e300 or -2e9 in each input column: refused with line, column and the limit
+    local c name v shown lo
+    for c in 3 4 5 6 7; do
+        name=$(echo "$scen_header" | cut -d, -f"$c")
+        lo='-1e\+09'
+        [ "$c" -eq 6 ] && lo=0
+        for v in 1e300 -2e9; do
+            [ "$c" -eq 6 ] && [ "$v" = -2e9 ] && continue # a negative pressure: the test above
+            shown='1e\+300'
+            [ "$v" = -2e9 ] && shown='-2e\+09'
+            echo "$scen_header" >"$tmp/absurd.csv"
+            echo "0,0,1,3.5,4000,110,5" | awk -F, -v OFS=, -v c="$c" -v v="$v" '{ $c = v; print }' >>"$tmp/absurd.csv"
+            expect 1 "absurd.csv:2:$c: column $name: $shown is outside $lo .. 1e\\+09\$" -- "$SIM" run --scenario "$tmp/absurd.csv" || return 1
+        done
+    done
+}
+check "run: 1e300 or -2e9 in any input column refused with line and column (1e300 used to be read)" run_absurd
+printf '%s\n0,0,1e9,-1e9,1e9,1e9,-1e9\n' "$scen_header" >"$tmp/edge.csv"
+run_edge() { # 1e9 in magnitude is the limit: accepted, clamped by the core and flagged (bit 1), outputs finite
+    "$SIM" run --scenario "$tmp/edge.csv" --until-s 0.01 >"$tmp/edge.out" || return 1
+    awk -F, -v n_want=$((10 / TICK_MS + 1)) 'NR > 1 { n++; if (int($10 / 2) % 2 != 1 || $0 ~ /nan|inf/) exit 1 } END { exit !(n == n_want) }' "$tmp/edge.out"
+}
+check "run: inputs of 1e9 in magnitude are accepted, clamped and flagged (bit 1)" run_edge
+printf '%s\n0,0,1,3.5,4000,-inf,\n0.5,0,inf,3.5,4000,110,nan\n' "$scen_header" >"$tmp/inf.csv"
+run_inf() { # inf, -inf and nan stay accepted on purpose: held and flagged (bit 0)
+    "$SIM" run --scenario "$tmp/inf.csv" --until-s 0.6 >"$tmp/inf.out" || return 1
+    awk -F, '$1=="0.600000" { found=1; if ($10 % 2 != 1 || $3 ~ /nan|inf/) exit 1 } END { exit !found }' "$tmp/inf.out"
+}
+check "run: inf, -inf and nan inputs still accepted and flagged in status (bit 0)" run_inf
 
 # tireplay: options and the whole scenario are checked before the bus is opened
 PLAY="$BUILD/tireplay"
@@ -212,9 +268,11 @@ check "tireplay: source address out of range" expect 2 "tireplay: --sa: '300' is
 check "tireplay: base id out of range" expect 2 "tireplay: --base-id: '0x7FF' is not a number in 0 .. 0x7C0" -- "$PLAY" --scenario tools/scenarios/field_pass.csv --base-id 0x7FF
 check "tireplay: missing scenario" expect 1 "tireplay: cannot open scenario '/nonexistent.csv'" -- "$PLAY" --scenario /nonexistent.csv
 check "tireplay: wrong header" expect 1 'tireplay: .*h.csv:1: header must be exactly' -- "$PLAY" --scenario "$tmp/h.csv"
-check "tireplay: bad row, before any frame" expect 1 "tireplay: .*n.csv:3: column wheel_speed_radps: 'x3' is not a number" -- "$PLAY" --scenario "$tmp/n.csv" --iface nosuch0
-check "tireplay: decreasing time, before any frame" expect 1 'tireplay: .*t.csv:3: column t_s: times must not decrease' -- "$PLAY" --scenario "$tmp/t.csv" --iface nosuch0
+check "tireplay: bad row, before any frame" expect 1 "tireplay: .*n.csv:3:4: column wheel_speed_radps: 'x3' is not a number" -- "$PLAY" --scenario "$tmp/n.csv" --iface nosuch0
+check "tireplay: decreasing time, before any frame" expect 1 'tireplay: .*t.csv:3:1: column t_s: times must not decrease' -- "$PLAY" --scenario "$tmp/t.csv" --iface nosuch0
 check "tireplay: no rows" expect 1 'tireplay: .*norows.csv:2: no data rows after the header' -- "$PLAY" --scenario "$tmp/norows.csv" --iface nosuch0
+check "tireplay: a NUL byte, before any frame" expect 1 'tireplay: .*nul.csv:3: a NUL byte at character 8: not a text CSV' -- "$PLAY" --scenario "$tmp/nul.csv" --iface nosuch0
+check "tireplay: a negative pressure, before any frame" expect 1 'tireplay: .*negp.csv:2:6: column pressure_kPa: -110 is outside 0 .. 1e\+09' -- "$PLAY" --scenario "$tmp/negp.csv" --iface nosuch0
 
 # tire-candecode: a line that is not a candump frame is named, skipped, exit 1 at the end
 DEC="$BUILD/tire-candecode"

@@ -19,11 +19,11 @@ mkdir -p "$out"
 for t in frame node node_q step step_q csv lssvm_q scenario candump; do
     bin="$out/fuzz_$t"
     src=$t # the target's source and seed corpus
-    extra="tools/train/dataset.c"
+    extra="tools/train/dataset.c tools/lib/csvnum.c"
     run_flags=""
     case $t in
         node_q) extra="-DTIRE_NODE_Q=1"; src=node ;; # the same program through the integer node
-        scenario) extra="-Dexit=fuzz_exit tools/lib/scenario.c"; run_flags="-close_fd_mask=2" ;; # its exit() returns to the harness; its messages are muted
+        scenario) extra="-Dexit=fuzz_exit tools/lib/scenario.c tools/lib/csvnum.c"; run_flags="-close_fd_mask=2" ;; # its exit() returns to the harness; its messages are muted
         candump) extra="tools/lib/candump.c" ;;
         step_q) extra="-DTIRE_REAL_DOUBLE=1 tools/lib/wheel.c" ;; # the integer tick against the double one
     esac

@@ -6,8 +6,26 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "csvnum.h"
+
 const char scenario_header[] =
     "t_s,wheel,ground_speed_mps,wheel_speed_radps,load_N,pressure_kPa,drive_torque_Nm";
+
+#define SCENARIO_COLUMNS 7U
+
+static const char *const scenario_columns[SCENARIO_COLUMNS] = {
+    "t_s", "wheel", "ground_speed_mps", "wheel_speed_radps", "load_N", "pressure_kPa", "drive_torque_Nm"};
+
+/* What an input column may hold: the core clamps and flags anything beyond
+ * its own ranges, so only values no sensor or bus could give are refused. */
+static const double scenario_limit[SCENARIO_COLUMNS][2] = {
+    {0.0, SCENARIO_T_MAX_S},
+    {0.0, SCENARIO_WHEELS - 1U},
+    {-SCENARIO_INPUT_MAX, SCENARIO_INPUT_MAX},
+    {-SCENARIO_INPUT_MAX, SCENARIO_INPUT_MAX},
+    {-SCENARIO_INPUT_MAX, SCENARIO_INPUT_MAX},
+    {0.0, SCENARIO_INPUT_MAX},
+    {-SCENARIO_INPUT_MAX, SCENARIO_INPUT_MAX}};
 
 static void scenario_fail(const scenario_reader_t *r, const char *what)
 {
@@ -15,37 +33,73 @@ static void scenario_fail(const scenario_reader_t *r, const char *what)
     exit(1);
 }
 
-/* Numbers in a scenario may be nan/inf on purpose: the core must flag them. */
-static double scenario_field(const scenario_reader_t *r, char *text, const char *column)
+/* "PROG: FILE:LINE:COLUMN: column NAME: what", exit 1. */
+static void scenario_fail_at(const scenario_reader_t *r, size_t c, const char *what)
 {
-    char *end = NULL;
-    errno = 0;
-    const double v = strtod(text, &end);
-    if (end == text || *end != '\0') {
-        char msg[160];
-        snprintf(msg, sizeof msg, "column %s: '%s' is not a number", column, text);
-        scenario_fail(r, msg);
+    fprintf(stderr, "%s: %s:%u:%zu: column %s: %s\n", r->prog, r->name, r->line, c + 1U, scenario_columns[c], what);
+    exit(1);
+}
+
+/* Column c's number. The inputs may be nan/inf on purpose (the core must
+ * flag them), and finite values within scenario_limit; t_s and wheel are
+ * checked by the caller. */
+static double scenario_field(const scenario_reader_t *r, const char *text, size_t c)
+{
+    const char *end = NULL;
+    double v = 0.0;
+    const csv_num_t kind = csv_number(text, &v, &end);
+    char what[160];
+    if (kind == CSV_NUM_NONE || (kind != CSV_NUM_SEPARATOR && *end != '\0')) {
+        snprintf(what, sizeof what, "'%.80s' is not a number%s", text, csv_separator_hint(text));
+        scenario_fail_at(r, c, what);
+    }
+    if (kind == CSV_NUM_NONFINITE) {
+        return v;
+    }
+    if (kind != CSV_NUM_OK) {
+        csv_number_what(kind, text, end, what, sizeof what);
+        scenario_fail_at(r, c, what);
+    }
+    if (c >= 2U && (v < scenario_limit[c][0] || v > scenario_limit[c][1])) {
+        csv_range_what(v, scenario_limit[c][0], scenario_limit[c][1], what, sizeof what);
+        scenario_fail_at(r, c, what);
     }
     return v;
+}
+
+/* The next line into r->buf, its end of line removed, and r->line counts
+ * it; false at the end of the file. A NUL byte or a line longer than the
+ * buffer is fatal. */
+static bool scenario_line(scenario_reader_t *r)
+{
+    size_t len = 0;
+    size_t nul = 0;
+    if (!csv_read_line(r->file, r->buf, sizeof r->buf, &len, &nul)) {
+        return false;
+    }
+    r->line++;
+    if (nul != 0) {
+        char what[80];
+        csv_nul_what(nul, what, sizeof what);
+        scenario_fail(r, what);
+    }
+    if (len + 1 == sizeof r->buf && r->buf[len - 1] != '\n') {
+        scenario_fail(r, "line too long");
+    }
+    while (len > 0 && (r->buf[len - 1] == '\n' || r->buf[len - 1] == '\r')) {
+        r->buf[--len] = '\0';
+    }
+    return true;
 }
 
 /* Next data row; false at end of file. Skips blank lines and # comments. */
 bool scenario_next(scenario_reader_t *r, scenario_row_t *row)
 {
-    static const char *const columns[] = {"t_s", "wheel", "ground_speed_mps", "wheel_speed_radps",
-                                          "load_N", "pressure_kPa", "drive_torque_Nm"};
-    while (fgets(r->buf, sizeof r->buf, r->file) != NULL) {
-        r->line++;
-        size_t len = strlen(r->buf);
-        if (len + 1 == sizeof r->buf && r->buf[len - 1] != '\n') {
-            scenario_fail(r, "line too long");
-        }
-        while (len > 0 && (r->buf[len - 1] == '\n' || r->buf[len - 1] == '\r')) {
-            r->buf[--len] = '\0';
-        }
-        if (len == 0 || r->buf[0] == '#') {
+    while (scenario_line(r)) {
+        if (r->buf[0] == '\0' || r->buf[0] == '#') {
             continue;
         }
+        const char *hint = csv_separator_hint(r->buf);
         char *fields[8];
         size_t n = 0;
         char *p = r->buf;
@@ -57,34 +111,35 @@ bool scenario_next(scenario_reader_t *r, scenario_row_t *row)
             }
             fields[n++] = p;
         }
-        if (n != 7) {
-            char msg[96];
-            snprintf(msg, sizeof msg, "expected 7 columns, found %s%zu", (n == 8) ? "more than " : "", n == 8 ? 7 : n);
+        if (n != SCENARIO_COLUMNS) {
+            char msg[160];
+            snprintf(msg, sizeof msg, "expected %u columns, found %s%zu%s", SCENARIO_COLUMNS,
+                     (n == 8) ? "more than " : "", (n == 8) ? (size_t)SCENARIO_COLUMNS : n, hint);
             scenario_fail(r, msg);
         }
-        row->t_s = scenario_field(r, fields[0], columns[0]);
-        const double wheel = scenario_field(r, fields[1], columns[1]);
-        if (!(wheel >= 0.0 && wheel < SCENARIO_WHEELS) || (wheel - floor(wheel)) > 0.0) {
-            scenario_fail(r, "column wheel: must be 0, 1, 2 or 3");
+        row->t_s = scenario_field(r, fields[0], 0U);
+        const double wheel = scenario_field(r, fields[1], 1U);
+        if (!(wheel >= scenario_limit[1][0] && wheel <= scenario_limit[1][1]) || (wheel - floor(wheel)) > 0.0) {
+            scenario_fail_at(r, 1U, "must be 0, 1, 2 or 3");
         }
-        if (!(row->t_s >= 0.0 && row->t_s <= SCENARIO_T_MAX_S)) {
+        if (!(row->t_s >= scenario_limit[0][0] && row->t_s <= scenario_limit[0][1])) {
             char msg[64];
-            snprintf(msg, sizeof msg, "column t_s: must be a time in 0 .. %g s", SCENARIO_T_MAX_S);
-            scenario_fail(r, msg);
+            snprintf(msg, sizeof msg, "must be a time in 0 .. %g s", SCENARIO_T_MAX_S);
+            scenario_fail_at(r, 0U, msg);
         }
         if (row->t_s < r->last_t) {
-            scenario_fail(r, "column t_s: times must not decrease");
+            scenario_fail_at(r, 0U, "times must not decrease");
         }
         r->last_t = row->t_s;
         r->rows++;
         row->wheel = (unsigned)wheel;
-        row->input.ground_speed_mps = (tire_real_t)scenario_field(r, fields[2], columns[2]);
-        row->input.wheel_speed_radps = (tire_real_t)scenario_field(r, fields[3], columns[3]);
-        row->input.load_n = (tire_real_t)scenario_field(r, fields[4], columns[4]);
-        row->input.pressure_kpa = (tire_real_t)scenario_field(r, fields[5], columns[5]);
+        row->input.ground_speed_mps = (tire_real_t)scenario_field(r, fields[2], 2U);
+        row->input.wheel_speed_radps = (tire_real_t)scenario_field(r, fields[3], 3U);
+        row->input.load_n = (tire_real_t)scenario_field(r, fields[4], 4U);
+        row->input.pressure_kpa = (tire_real_t)scenario_field(r, fields[5], 5U);
         row->input.drive_torque_valid = fields[6][0] != '\0';
         row->input.drive_torque_nm =
-            row->input.drive_torque_valid ? (tire_real_t)scenario_field(r, fields[6], columns[6]) : TIRE_R(0.0);
+            row->input.drive_torque_valid ? (tire_real_t)scenario_field(r, fields[6], 6U) : TIRE_R(0.0);
         return true;
     }
     if (ferror(r->file)) {
@@ -109,13 +164,16 @@ bool scenario_open(scenario_reader_t *r, const char *path, const char *prog)
         return false;
     }
     /* The header must match exactly: a misordered column would be silent. */
-    r->line = 1;
-    if (fgets(r->buf, sizeof r->buf, r->file) == NULL) {
+    if (!scenario_line(r)) {
+        r->line = 1;
         scenario_fail(r, ferror(r->file) ? strerror(errno) : "empty file, expected the header line");
     }
-    r->buf[strcspn(r->buf, "\r\n")] = '\0';
+    if (csv_has_bom(r->buf)) {
+        scenario_fail(r, csv_bom_what);
+    }
     if (strcmp(r->buf, scenario_header) != 0) {
-        fprintf(stderr, "%s: %s:1: header must be exactly\n  %s\n", prog, path, scenario_header);
+        fprintf(stderr, "%s: %s:1: header must be exactly%s\n  %s\n", prog, path, csv_separator_hint(r->buf),
+                scenario_header);
         scenario_close(r);
         return false;
     }

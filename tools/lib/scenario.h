@@ -6,7 +6,12 @@
  * wheel 0-3, times non-decreasing, empty torque = not available, '#'
  * comments, t_s in 0 .. SCENARIO_T_MAX_S, at least one data row. nan/inf
  * are accepted on purpose in the inputs (to exercise the checks down the
- * line). Errors print "PROG: FILE:LINE: what" and exit with status 1.
+ * line), and so are finite inputs beyond the core's ranges (it clamps and
+ * flags them) up to SCENARIO_INPUT_MAX in magnitude; a negative pressure is
+ * refused. Comma-separated decimal numbers, no BOM, no NUL byte, no hex
+ * floats or denormals (csvnum.h). Errors print "PROG: FILE:LINE: what", or
+ * "PROG: FILE:LINE:COLUMN: column NAME: what" for a field, and exit with
+ * status 1.
  */
 #ifndef SCENARIO_H
 #define SCENARIO_H
@@ -18,6 +23,7 @@
 
 #define SCENARIO_WHEELS 4U
 #define SCENARIO_T_MAX_S 86400.0 /* one day: later times are taken for garbage */
+#define SCENARIO_INPUT_MAX 1e9 /* far beyond every range of the core: a larger input is garbage */
 
 typedef struct {
     double t_s;

@@ -7,6 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "csvnum.h"
+
 const char dataset_header[] = "dx_m,dz_m,dtheta_rad,dvx_mps,dvz_mps,domega_radps,p_kpa,Fx_N,Fz_N,M_Nm";
 
 const char *const dataset_column_names[DATASET_COLUMNS] = {
@@ -16,24 +18,6 @@ const char *const dataset_column_names[DATASET_COLUMNS] = {
 static const double column_limit[DATASET_COLUMNS][2] = {
     {-1.0, 1.0}, {-1.0, 1.0}, {-10.0, 10.0}, {-100.0, 100.0}, {-100.0, 100.0}, {-1000.0, 1000.0},
     {0.0, 1000.0}, {-1e6, 1e6}, {-1e6, 1e6}, {-1e6, 1e6}};
-
-/* fgets's length of buf (filled with 0xFF before the read): the last NUL is its terminator. */
-static size_t read_length(const char *buf, size_t size)
-{
-    size_t n = size - 1;
-    while (n > 0 && buf[n] != '\0') {
-        n--;
-    }
-    return n;
-}
-
-/* A field strtod would take that is no decimal number: a hex float. */
-static bool hex_field(const char *p)
-{
-    p += strspn(p, " \t");
-    p += (*p == '-' || *p == '+') ? 1 : 0;
-    return p[0] == '0' && (p[1] == 'x' || p[1] == 'X');
-}
 
 static uint64_t fnv1a(uint64_t h, const char *s, size_t n)
 {
@@ -119,12 +103,14 @@ static bool load(const char *path, bool training, dataset_t *ds, char *err, size
     size_t line = 0;
     size_t *lines = NULL;
     bool ok = true;
-    for (memset(buf, 0xFF, sizeof buf); ok && fgets(buf, sizeof buf, f) != NULL; memset(buf, 0xFF, sizeof buf)) {
+    size_t len = 0;
+    size_t nul = 0;
+    while (ok && csv_read_line(f, buf, sizeof buf, &len, &nul)) {
         line++;
-        size_t len = strlen(buf);
-        const size_t got = read_length(buf, sizeof buf);
-        if (len < got) {
-            snprintf(err, err_size, "%s:%zu: a NUL byte at character %zu: not a text CSV", path, line, len + 1);
+        if (nul != 0) {
+            char what[80];
+            csv_nul_what(nul, what, sizeof what);
+            snprintf(err, err_size, "%s:%zu: %s", path, line, what);
             ok = false;
             break;
         }
@@ -138,16 +124,13 @@ static bool load(const char *path, bool training, dataset_t *ds, char *err, size
             buf[--len] = '\0';
         }
         if (line == 1) {
-            if (strncmp(buf, "\xEF\xBB\xBF", 3) == 0) {
-                snprintf(err, err_size, "%s:1: the file starts with a UTF-8 byte-order mark: the CSV must be "
-                                        "comma-separated, no BOM", path);
+            if (csv_has_bom(buf)) {
+                snprintf(err, err_size, "%s:1: %s", path, csv_bom_what);
                 ok = false;
             } else if (strcmp(buf, dataset_header) != 0) {
                 char what[300];
                 header_mismatch(buf, what, sizeof what);
-                const bool separators = strpbrk(buf, "; \t") != NULL;
-                snprintf(err, err_size, "%s:1: header: %s%s", path, what,
-                         separators ? " (a ';', space or tab in it: the CSV must be comma-separated, no BOM)" : "");
+                snprintf(err, err_size, "%s:1: header: %s%s", path, what, csv_separator_hint(buf));
                 ok = false;
             }
             continue;
@@ -172,20 +155,16 @@ static bool load(const char *path, bool training, dataset_t *ds, char *err, size
             lines = ln;
         }
         double *row = &ds->rows[ds->n * DATASET_COLUMNS];
-        char *p = buf;
+        const char *p = buf;
         for (size_t c = 0; c < DATASET_COLUMNS && ok; c++) {
-            char *end = NULL;
-            errno = 0;
-            const double v = strtod(p, &end);
+            const char *end = NULL;
+            double v = 0.0;
+            const csv_num_t kind = csv_number(p, &v, &end);
             const char sep = (c + 1 < DATASET_COLUMNS) ? ',' : '\0';
-            if (end != p && hex_field(p)) {
-                snprintf(err, err_size, "%s:%zu:%zu: column %s: a hexadecimal number: decimal numbers only", path, line,
-                         c + 1, dataset_column_names[c]);
-                ok = false;
-            } else if (end != p && (*end == ';' || *end == ' ' || *end == '\t')) {
-                snprintf(err, err_size, "%s:%zu:%zu: column %s: '%c' after the number: the CSV must be "
-                                        "comma-separated, no BOM", path, line, c + 1, dataset_column_names[c],
-                         (*end == '\t') ? ' ' : *end);
+            char what[160];
+            if (kind == CSV_NUM_HEX || kind == CSV_NUM_SEPARATOR) {
+                csv_number_what(kind, p, end, what, sizeof what);
+                snprintf(err, err_size, "%s:%zu:%zu: column %s: %s", path, line, c + 1, dataset_column_names[c], what);
                 ok = false;
             } else if (end == p || (*end != sep && !(sep == '\0' && *end == '\0'))) {
                 if (*end == '\0' && c + 1 < DATASET_COLUMNS) {
@@ -196,17 +175,17 @@ static bool load(const char *path, bool training, dataset_t *ds, char *err, size
                     snprintf(err, err_size, "%s:%zu: column %s: not a number", path, line, dataset_column_names[c]);
                 }
                 ok = false;
-            } else if (!isfinite(v) || (errno == ERANGE && fabs(v) > 1.0)) {
-                snprintf(err, err_size, "%s:%zu: column %s: not a finite number", path, line, dataset_column_names[c]);
+            } else if (kind == CSV_NUM_NONFINITE || kind == CSV_NUM_OVERFLOW) {
+                csv_number_what(CSV_NUM_NONFINITE, p, end, what, sizeof what);
+                snprintf(err, err_size, "%s:%zu: column %s: %s", path, line, dataset_column_names[c], what);
                 ok = false;
-            } else if (errno == ERANGE) {
-                snprintf(err, err_size, "%s:%zu:%zu: column %s: '%.*s' is below the smallest normal double "
-                                        "(2.2e-308): write 0", path, line, c + 1, dataset_column_names[c],
-                         (int)(end - p), p);
+            } else if (kind != CSV_NUM_OK) {
+                csv_number_what(kind, p, end, what, sizeof what);
+                snprintf(err, err_size, "%s:%zu:%zu: column %s: %s", path, line, c + 1, dataset_column_names[c], what);
                 ok = false;
             } else if (v < column_limit[c][0] || v > column_limit[c][1]) {
-                snprintf(err, err_size, "%s:%zu:%zu: column %s: %g is outside %g .. %g", path, line, c + 1,
-                         dataset_column_names[c], v, column_limit[c][0], column_limit[c][1]);
+                csv_range_what(v, column_limit[c][0], column_limit[c][1], what, sizeof what);
+                snprintf(err, err_size, "%s:%zu:%zu: column %s: %s", path, line, c + 1, dataset_column_names[c], what);
                 ok = false;
             } else {
                 row[c] = v;
