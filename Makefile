@@ -381,3 +381,23 @@ demo: $(BUILD)/tire-sim
 # The include paths of a layer, for tests/check_layering.sh: make print-inc-core
 print-inc-%:
 	@echo $(INC_$*)
+
+# examples/ (tests/examples.sh): one wheel on the host from C and from C++
+# on the float library, and four wheels in a bare-metal Cortex-M4F image
+# linked as the firmware's images are (only linked, never run).
+EXAMPLES := $(BUILD)/examples/wheel $(BUILD)/examples/wheel-cpp $(BUILD)/examples/wheels-m4.elf
+.PHONY: examples
+examples: $(EXAMPLES)
+$(BUILD)/examples/wheel: examples/host/wheel.c $(BUILD)/libtire-f32.a
+	@mkdir -p $(dir $@)
+	$(CC) $(WARNINGS) $(OPT) -Icore $(f32_DEF) $^ -o $@
+$(BUILD)/examples/wheel-cpp: examples/cpp/wheel.cpp $(BUILD)/libtire-f32.a $(wildcard core/*.h)
+	@mkdir -p $(dir $@)
+	$(CXX) -std=c++11 -Wall -Wextra -Werror $(OPT) -Icore $(f32_DEF) $(filter-out %.h,$^) -o $@
+# the port's start-up as the firmware images build it; the example and the
+# core with the project's warnings (-fstack-usage puts its .su files beside the image)
+$(BUILD)/examples/startup-m4.o: $(BM)/startup.c
+	@mkdir -p $(dir $@)
+	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) -c $< -o $@
+$(BUILD)/examples/wheels-m4.elf: examples/cortex-m/main.c $(CORE_SRC) $(GEN_SRC) $(BUILD)/examples/startup-m4.o $(BM)/mps2_an386.ld $(TARGET_HEADERS)
+	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(WARNINGS) -Icore $(filter %.c %.o,$^) $(TARGET_LDFLAGS) -o $@

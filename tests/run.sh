@@ -47,6 +47,7 @@ run_part "the map's suite on the Cortex-M0's map (gen/m0/)" "$BUILD/test-map-m0"
 run_part "core as freestanding Cortex-M4F code" bash tests/check_freestanding.sh
 run_part "layering: the include paths of each folder" bash tests/check_layering.sh
 run_part "core as a CMake / pkg-config package, from C and C++" bash tests/package/run.sh
+run_part "examples: host, C++ and Cortex-M4F" bash tests/examples.sh
 run_part "tire-sim command line" bash tests/test_cli.sh
 run_part "one option style: -h, --help, --version, --opt=value and option errors of every program" bash tests/test_options.sh
 run_part "transients against the fine-step reference" bash tests/test_transient.sh
