@@ -37,13 +37,20 @@ say "evaluated through the core's float map (tire_lssvm_eval: clamp, blend and f
 say "Peers (tools/bench/bench-peer.py, scikit-learn $("$PY" -c 'import sklearn; print(sklearn.__version__)')): the same"
 say "z-scored data, an RBF kernel tuned by a 10 x 10 grid over gamma and the ridge penalty with 5-fold"
 say "CV (GridSearchCV, 2 jobs): Nystroem(M) + Ridge, and the dense KernelRidge (every training row a"
-say "support vector) on the seeds where tire-train is above 3 % on an output. Wall: tire-train's whole"
-say "process; the peers' fit and predict without Python's start-up and imports (in their favour)."
+say "support vector) on the seeds where tire-train is above 3 % on an output. Two more peers at 64:"
+say "pipeline:64, the map's own input tricks on a generic pipeline (asinh(z) on every z-scored input whose"
+say "training rows reach beyond 6 sd, tire-train's warp rule; Nystroem(64) features of those inputs"
+say "beside the inputs themselves as linear features, one Ridge; the same grid), and MLP 32-32"
+say "(MLPRegressor, two tanh layers of 32, Adam, early stopping on 10 % of the rows, run until 100"
+say "epochs bring no gain of 1e-8 in their R^2; a 5-fold grid over its L2 penalty 1e-6, 1e-4, 1e-2)."
+say "Wall: tire-train's whole process; the peers' fit and predict without Python's start-up and imports"
+say "(in their favour)."
 say "CV MSE: mean 5-fold validation MSE of the z-scored outputs (different fold splits: compare roughly)."
 say ""
 say "| seed | model | wall s | CV MSE | held-out NRMSE % F_Ax / F_Az / M_A | stated fixed-point bound N / N / N m |"
 say "|---|---|---|---|---|---|"
 : >"$work/verdict.txt"
+: >"$work/losses.txt"
 for s in $SEEDS; do
     for m in 64 32; do
         t0=$(now)
@@ -51,6 +58,8 @@ for s in $SEEDS; do
         echo "$s $m $(since "$t0")" >"$work/ours$m-$s.time"
         peer --train "$work/d$s.csv" --test "$work/t$s.csv" --model "nystroem:$m" >"$work/nys$m-$s.txt"
     done
+    peer --train "$work/d$s.csv" --test "$work/t$s.csv" --model pipeline:64 >"$work/pipe64-$s.txt"
+    peer --train "$work/d$s.csv" --test "$work/t$s.csv" --model mlp:32-32 >"$work/mlp-$s.txt"
     krr=""
     if awk '/^test_(Fx|Fz|M) / { if ($4 > 0.03) above = 1 } END { exit !above }' "$work/ours64-$s.txt"; then
         peer --train "$work/d$s.csv" --test "$work/t$s.csv" --model krr >"$work/krr-$s.txt"
@@ -59,33 +68,78 @@ for s in $SEEDS; do
     for m in 64 32; do
         say "| $s | tire-train --max-sv $m | $(awk '{ print $3 }' "$work/ours$m-$s.time") | $(field cv_mse "$work/ours$m-$s.txt") | $(nrmse3 "$work/ours$m-$s.txt") | $(bound3 "$work/ours$m-$s.txt") |"
         say "| $s | Nystroem($m) + Ridge | $(field fit_seconds "$work/nys$m-$s.txt") | $(field cv_mse "$work/nys$m-$s.txt") | $(peer3 "$work/nys$m-$s.txt") | - |"
+        if [ "$m" = 64 ]; then
+            say "| $s | pipeline:64 (asinh on $(field warped "$work/pipe64-$s.txt"), Nystroem(64) + linear, Ridge) | $(field fit_seconds "$work/pipe64-$s.txt") | $(field cv_mse "$work/pipe64-$s.txt") | $(peer3 "$work/pipe64-$s.txt") | - |"
+            say "| $s | MLP 32-32 tanh, early stopping ($(field iterations "$work/mlp-$s.txt") epochs) | $(field fit_seconds "$work/mlp-$s.txt") | $(field cv_mse "$work/mlp-$s.txt") | $(peer3 "$work/mlp-$s.txt") | - |"
+        fi
     done
     if [ -n "$krr" ]; then
         say "| $s | KernelRidge, dense (3000 SV) | $(field fit_seconds "$krr") | $(field cv_mse "$krr") | $(peer3 "$krr") | - |"
     fi
-    # per output: lower than Nystroem at 64 and 32; at 64 <= 3 %, or no worse than the dense peer
-    awk -v s="$s" -v krr="$krr" '
+    # per output: lower than pipeline:64, MLP 32-32, Nystroem at 64 and 32; at 64 <= 3 %,
+    # or no worse than the dense peer. Verdict rows to verdict.txt, the outputs
+    # where the map is not lower than a peer (a loss or a tie) to losses.txt.
+    awk -v s="$s" -v krr="$krr" -v losses="$work/losses.txt" '
         FNR == 1 { f++ }
         f == 1 && /^test_(Fx|Fz|M) / { o64[++a] = $4 }
         f == 2 && /^test_(Fx|Fz|M) / { o32[++b] = $4 }
         f == 3 && /^nrmse_/ { n64[++c] = $2 }
         f == 4 && /^nrmse_/ { n32[++d] = $2 }
-        f == 5 && /^nrmse_/ { k[++e] = $2 }
+        f == 5 && /^nrmse_/ { p64[++g] = $2 }
+        f == 6 && /^nrmse_/ { mlp[++h] = $2 }
+        f == 7 && /^nrmse_/ { k[++e] = $2 }
+        # tire-train reports its NRMSE to 4 decimals: closer than half of that is a tie
+        function vs(ours, peer, label) {
+            if (ours < peer - 0.00005) return "yes"
+            tie = (ours <= peer + 0.00005) ? "tie" : "no"
+            printf("seed %s %s: %s %.2f %% against the map %.2f %%%s\n", s, name[i], label, 100 * peer, 100 * ours, (tie == "tie") ? " (a tie at the report'"'"'s 4 decimals)" : "") >>losses
+            return sprintf("%s (%.2f %% against %.2f %%)", tie, 100 * ours, 100 * peer)
+        }
         END {
             split("F_Ax F_Az M_A", name, " ")
             for (i = 1; i <= 3; i++) {
-                t = (o64[i] <= 0.03) ? "<= 3 %" : ((krr != "" && o64[i] <= k[i]) ? "above 3 %, <= dense KernelRidge " sprintf("%.2f %%", 100 * k[i]) : "above 3 %" (krr != "" ? ", above dense KernelRidge " sprintf("%.2f %%", 100 * k[i]) : ""))
-                printf "| %s | %s | %s | %s | %s |\n", s, name[i], (o64[i] < n64[i]) ? "yes" : "no", (o32[i] < n32[i]) ? "yes" : "no", t
+                t = (o64[i] <= 0.03) ? "<= 3 %" : ((krr != "" && o64[i] <= k[i]) ? "above 3 %, <= dense KernelRidge " sprintf("%.2f %%", 100 * k[i]) : "no: above 3 %" (krr != "" ? ", above dense KernelRidge " sprintf("%.2f %%", 100 * k[i]) : ""))
+                vp = vs(o64[i], p64[i], "pipeline:64")
+                vm = vs(o64[i], mlp[i], "MLP 32-32")
+                vn = vs(o64[i], n64[i], "Nystroem(64)")
+                v32 = vs(o32[i], n32[i], "Nystroem(32) (map at 32 SV)")
+                printf "| %s | %s | %s | %s | %s | %s | %s |\n", s, name[i], vp, vm, vn, v32, t
             }
-        }' "$work/ours64-$s.txt" "$work/ours32-$s.txt" "$work/nys64-$s.txt" "$work/nys32-$s.txt" ${krr:+"$krr"} >>"$work/verdict.txt"
+        }' "$work/ours64-$s.txt" "$work/ours32-$s.txt" "$work/nys64-$s.txt" "$work/nys32-$s.txt" \
+        "$work/pipe64-$s.txt" "$work/mlp-$s.txt" ${krr:+"$krr"} >>"$work/verdict.txt"
 done
 say ""
-say "| seed | output | lower than Nystroem(64)? | lower than Nystroem(32) at 32 SV? | 64 SV: within 3 %? |"
-say "|---|---|---|---|---|"
+say "| seed | output | lower than pipeline:64? | lower than MLP 32-32? | lower than Nystroem(64)? | lower than Nystroem(32) at 32 SV? | 64 SV: within 3 %? |"
+say "|---|---|---|---|---|---|---|"
 while read -r line; do say "$line"; done <"$work/verdict.txt"
 say ""
+# column c of the verdict table: how many of the 9 seed-outputs say yes (or <= ...)
+beats() { awk -F'|' -v c="$1" '$(c + 1) ~ /^ (yes|<=|above 3 %, <=)/ { n++ } END { print n + 0 }' "$work/verdict.txt"; }
+n_pipe=$(beats 3)
+n_mlp=$(beats 4)
+n_nys=$(beats 5)
+n_3=$(beats 7)
+say "\`\`\`"
+say "bench: map beats pipeline:64 on $n_pipe of 9 seed-outputs"
+say "bench: map beats mlp:32-32 on $n_mlp of 9 seed-outputs"
+say "bench: map beats nystroem:64 on $n_nys of 9 seed-outputs"
+say "bench: map within 3 % (or <= dense KernelRidge) on $n_3 of 9 seed-outputs"
+say "\`\`\`"
+say ""
+for p in "pipeline:64 $n_pipe" "mlp:32-32 $n_mlp" "nystroem:64 $n_nys"; do
+    set -- $p
+    step "map beats $1 on $2 of 9 seed-outputs"
+done
+if [ -s "$work/losses.txt" ]; then
+    say "Where the map loses or ties (held-out NRMSE of the peer against the map's, 64 SV unless named):"
+    say ""
+    while read -r line; do say "- $line"; done <"$work/losses.txt"
+else
+    say "The map is lower than every peer on every output of every seed."
+fi
+say ""
 for s in $SEEDS; do
-    say "Seed $s: tire-train --max-sv 64 took $(awk '{ print $3 }' "$work/ours64-$s.time") s, Nystroem(64) + Ridge $(field fit_seconds "$work/nys64-$s.txt") s (ratio $(ratio "$(awk '{ print $3 }' "$work/ours64-$s.time")" "$(field fit_seconds "$work/nys64-$s.txt")"))."
+    say "Seed $s: tire-train --max-sv 64 took $(awk '{ print $3 }' "$work/ours64-$s.time") s, Nystroem(64) + Ridge $(field fit_seconds "$work/nys64-$s.txt") s (ratio $(ratio "$(awk '{ print $3 }' "$work/ours64-$s.time")" "$(field fit_seconds "$work/nys64-$s.txt")")), pipeline:64 $(field fit_seconds "$work/pipe64-$s.txt") s, MLP 32-32 $(field fit_seconds "$work/mlp-$s.txt") s."
 done
 say ""
 
