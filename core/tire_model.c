@@ -406,9 +406,9 @@ static void derivatives(const tire_model_t *model, const tire_real_t y[TIRE_STAT
  * the last refresh's, so the matrix and the step use the same theta. */
 static tire_real_t step_theta(const tire_model_t *model)
 {
-    const uint32_t num = ((model->step.regime & REGIME_CONTACT) != 0U) ? (uint32_t)model->step.theta_num
-                                                                       : (1UL << TIRE_STEP_THETA_SHIFT);
-    return (tire_real_t)num / (tire_real_t)(1UL << TIRE_STEP_THETA_SHIFT);
+    const uint32_t one = 1UL << TIRE_STEP_THETA_SHIFT;
+    const uint32_t num = ((model->step.regime & REGIME_CONTACT) != 0U) ? (uint32_t)model->step.theta_num : one;
+    return (tire_real_t)num / (tire_real_t)one;
 }
 
 /*
