@@ -161,15 +161,7 @@ awk -F'[ ,]' -v out="$tmp/verdicts.txt" '
     }' "$tmp/pinned.txt" "$tmp/measured.csv"
 # the geometric means over the scenarios of LINK / REF, each output
 geomean() { # CONTACT LINK REF RUN
-    awk -F, -v c="$1" -v l="$2" -v b="$3" -v run="$4" '
-        function fl(x) { return x < 0.01 ? 0.01 : x }
-        NR > 1 && $2 == c && $4 == run && ($3 == l || $3 == b) { for (o = 1; o <= 3; o++) v[$1, $3, o] = $(4 + o); s[$1] = 1 }
-        END {
-            for (k in s) { if (!((k, l, 1) in v) || !((k, b, 1) in v)) continue
-                n++; for (o = 1; o <= 3; o++) g[o] += log(fl(v[k, l, o]) / fl(v[k, b, o])) }
-            if (n == 0) { print "nan nan nan"; exit }
-            printf "%.4f %.4f %.4f\n", exp(g[1] / n), exp(g[2] / n), exp(g[3] / n)
-        }' "$tmp/measured.csv"
+    awk -F, -v c="$1" -v l="$2" -v b="$3" -v run="$4" -f tools/scripts/accuracy-geomean.awk "$tmp/measured.csv"
 }
 while read -r contact pair run rp rz rq; do
     [ -n "$contact" ] || continue

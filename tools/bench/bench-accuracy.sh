@@ -143,15 +143,8 @@ done
 # the geometric means of the ratios (b): RMS floored at 0.01, the CSV's resolution
 # geomean CONTACT LINK REF RUN: "pull fz torque" of geomean over scenarios of LINK RMS / REF RMS
 geomean() {
-    awk -F, -v c="$1" -v l="$2" -v b="$3" -v run="$4" '
-        function fl(x) { return x < 0.01 ? 0.01 : x }
-        NR > 1 && $2 == c && $4 == run && ($3 == l || $3 == b) { for (o = 1; o <= 3; o++) v[$1, $3, o] = $(4 + o); s[$1] = 1 }
-        END {
-            for (k in s) { if (!((k, l, 1) in v) || !((k, b, 1) in v)) continue
-                n++; for (o = 1; o <= 3; o++) g[o] += log(fl(v[k, l, o]) / fl(v[k, b, o])) }
-            if (n == 0) { print "- - -"; exit }
-            printf "%.2f %.2f %.2f\n", exp(g[1] / n), exp(g[2] / n), exp(g[3] / n)
-        }' "$work/accuracy.csv"
+    awk -F, -v c="$1" -v l="$2" -v b="$3" -v run="$4" -v fmt=%.2f -f tools/scripts/accuracy-geomean.awk "$work/accuracy.csv" |
+        sed 's/^nan nan nan$/- - -/'
 }
 verdict_b() { # "pull fz torque" ratios: the verdict of (b) and its margins
     echo "$1" | awk '{ split("pull F_z torque", w, " "); v = ""; m = ""
