@@ -110,7 +110,9 @@ static void test_outputs(void)
     tire_q_config_t qc;
     tire_q_config_default(&qc);
     qc.link = c.links[1];
+    qc.tick_us = 1000U * (uint32_t)c.tick_ms; /* the node's tick */
     qc.refresh_us = TIRE_REFRESH_NODE_US;
+    const unsigned per_frame = 10U / (unsigned)c.tick_ms; /* ticks between two 10 ms frames */
     tire_q_model_t m;
     TH_CHECK(tire_q_init(&m, &qc) == TIRE_OK);
     const tire_can_signal_t *sig = tire_can_messages[TIRE_MSG_WHEEL_STATE].signals;
@@ -125,7 +127,7 @@ static void test_outputs(void)
     tire_q_output_t out = {0, 0, 0, 0, 0, 0, 0, 0U};
     for (uint8_t k = 0U; k < 40U; k++) {
         TH_CHECK(give(TIRE_MSG_WHEEL_STATE, k, state_raw) == TIRE_NODE_IN_WHEEL);
-        for (unsigned t = 0U; t < 10U; t++) {
+        for (unsigned t = 0U; t < per_frame; t++) {
             run(1);
             (void)tire_q_step(&m, &in, &out);
             tire_node_wheel_report_t rep;
@@ -142,7 +144,7 @@ static void test_outputs(void)
             }
         }
     }
-    TH_CHECK(equal == 400U);
+    TH_CHECK(equal == 40U * per_frame);
     TH_CHECK(frames == 40U);
     TH_CHECK(out.vertical_force_q15 > 2500 * 32768 && out.vertical_force_q15 < 2700 * 32768);
     TH_CHECK(value_of(TIRE_NODE_LINK_MODEL) == 1U);
@@ -187,7 +189,7 @@ void suite_node_q(void)
 {
     th_run("node_q: defaults; the flexible contact, a link without map, a wheel or an initial pressure out of range rejected",
            test_config);
-    th_run("node_q: 400 ticks of the LSSVM link equal tire_q_step's to the bit, 40 TireForces frames their raw values",
+    th_run("node_q: 400 ms of ticks of the LSSVM link equal tire_q_step's to the bit, 40 TireForces frames their raw values",
            test_outputs);
     th_run("node_q: inputs scaled in integers; invalid signals held and flagged; soil and link commands, no flexible contact",
            test_inputs_and_commands);
