@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # make demo: the main job without CAN hardware. Paper-style rig sweeps as
-# tables, a 4-wheel field scenario stepped at 1 ms, and the figures.
+# tables, a 4-wheel field scenario stepped as the node steps it, and the figures.
 set -eu
 BUILD=${BUILD:-build}
 SIM="$BUILD/tire-sim"
@@ -14,7 +14,7 @@ echo "Rig sweep, LETE sand, 4000 N (paper Fig. 8):"
 "$SIM" sweep --soil lete --load 4000 --slip -0.2:0.6:0.1 | table
 echo
 echo "Vehicle mode: tools/scenarios/field_pass.csv (4 wheels, implement engages at 2-3 s,"
-echo "slip burst on wheel 3 at 4.0-4.5 s), stepped at 1 ms; selected ticks:"
+echo "slip burst on wheel 3 at 4.0-4.5 s), stepped as the node does (its tick, refresh and step); selected ticks:"
 "$SIM" run --scenario tools/scenarios/field_pass.csv |
     awk -F, 'NR == 1 || $1 == "1.000000" || $1 == "3.500000" || ($1 == "4.250000" && $2 == 3) || $1 == "6.000000"' |
     cut -d, -f1-3,5,8-10 | table
