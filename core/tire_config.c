@@ -11,6 +11,7 @@
 
 #include "internal/tire_config.h"
 #include "internal/tire_math.h"
+#include "internal/tire_state.h"
 
 static bool wheel_is_valid(const tire_wheel_t *w)
 {
@@ -62,10 +63,6 @@ static bool carcass_pressure_is_valid(tire_real_t carcass_pressure_kpa)
 }
 
 /* A step weight of 1/2 .. 1. */
-static bool step_theta_is_valid(uint8_t step_theta_num)
-{
-    return (step_theta_num >= TIRE_STEP_THETA_MIN_NUM) && (step_theta_num <= (1U << TIRE_STEP_THETA_SHIFT));
-}
 
 int8_t tire_config_check(const tire_config_t *config)
 {
@@ -91,7 +88,7 @@ int8_t tire_config_check(const tire_config_t *config)
         field = TIRE_CONFIG_CONTACT;
     } else if (!carcass_pressure_is_valid(config->carcass_pressure_kpa)) {
         field = TIRE_CONFIG_CARCASS_PRESSURE;
-    } else if (!step_theta_is_valid(config->step_theta_num)) {
+    } else if (!tire_step_theta_is_valid(config->step_theta_num)) {
         field = TIRE_CONFIG_STEP_THETA;
     } else {
         field = TIRE_OK;

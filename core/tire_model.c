@@ -116,10 +116,9 @@ int8_t tire_init(tire_model_t *model, const tire_config_t *config)
             const uint32_t period = whole_ticks(config->refresh_s, config->tick_s, 65535U);
             model->hold.ticks = (uint8_t)whole_ticks(config->input_hold_s, config->tick_s, 255U);
             model->step.period = (uint16_t)period;
-            /* in microseconds with half a one of slack: a float 2 ms is not exactly 2e-3 s */
-            const bool theta_tick =
-                (config->tick_s * TIRE_R(1.0e6)) <= ((tire_real_t)TIRE_STEP_THETA_TICK_MAX_US + TIRE_R(0.5));
-            model->step.theta_num = theta_tick ? config->step_theta_num : (uint8_t)(1U << TIRE_STEP_THETA_SHIFT);
+            /* rounded to whole microseconds: a float 2 ms is not exactly 2e-3 s */
+            const tire_real_t tick_us = (config->tick_s * TIRE_R(1.0e6)) + TIRE_R(0.5);
+            model->step.theta_num = tire_step_theta_for_tick(config->step_theta_num, (uint32_t)tick_us);
             model->step.countdown =
                 (uint16_t)(((uint32_t)config->stagger_index * period) / (uint32_t)config->stagger_count);
             model->step.regime = 0U;
@@ -400,14 +399,12 @@ static void derivatives(const tire_model_t *model, const tire_real_t y[TIRE_STAT
     f[Y_WA] = d->rim_spin_free ? ((lr->force[2] + d->torque_nm) * model->inv_mass[3]) : TIRE_R(0.0);
 }
 
-/* The vertical rows' theta (tire.h TIRE_STEP_THETA_NUM), exact in binary;
- * 1 while the ring is off the soil, where contact and lift-off alternating
- * at the tick would otherwise settle into a two-tick cycle. The regime is
- * the last refresh's, so the matrix and the step use the same theta. */
+/* The vertical rows' theta (tire_step_theta_now), exact in binary. The
+ * regime is the last refresh's, so the matrix and the step use the same. */
 static tire_real_t step_theta(const tire_model_t *model)
 {
-    const uint32_t one = 1UL << TIRE_STEP_THETA_SHIFT;
-    const uint32_t num = ((model->step.regime & REGIME_CONTACT) != 0U) ? (uint32_t)model->step.theta_num : one;
+    const uint32_t one = STEP_THETA_ONE;
+    const uint32_t num = tire_step_theta_now(model->step.theta_num, model->step.regime);
     return (tire_real_t)num / (tire_real_t)one;
 }
 

@@ -104,7 +104,7 @@ static bool schedule_is_valid_q(const tire_q_config_t *c)
 {
     return (c->tick_us >= Q_TICK_MIN_US) && (c->tick_us <= Q_TICK_MAX_US) && (c->refresh_us <= Q_SCHEDULE_MAX_US) &&
            (c->stagger_count > 0U) && (c->stagger_index < c->stagger_count) && (c->input_hold_us <= Q_HOLD_MAX_US) &&
-           (c->step_theta_num >= TIRE_STEP_THETA_MIN_NUM) && (c->step_theta_num <= (1U << TIRE_STEP_THETA_SHIFT));
+           tire_step_theta_is_valid(c->step_theta_num);
 }
 
 void tire_q_config_default(tire_q_config_t *config)
@@ -161,8 +161,7 @@ int8_t tire_q_init(tire_q_model_t *model, const tire_q_config_t *config)
                 (uint8_t)((config->input_hold_us == 0U) ? 1U : whole_ticks_q(config->input_hold_us, config->tick_us, 255U));
             model->hold_inv_q24 = tire_q_udiv(0x1000000U, model->hold_ticks);
             model->step.period = (uint16_t)period;
-            model->step.theta_num = (config->tick_us <= TIRE_STEP_THETA_TICK_MAX_US) ? config->step_theta_num
-                                                                                    : (uint8_t)(1U << TIRE_STEP_THETA_SHIFT);
+            model->step.theta_num = tire_step_theta_for_tick(config->step_theta_num, config->tick_us);
             model->step.countdown =
                 (uint16_t)tire_q_udiv((uint64_t)config->stagger_index * period, config->stagger_count);
             model->step.regime = 0U;
@@ -484,12 +483,10 @@ static void slip_slopes(const tire_q_model_t *model, const soil_eval_q_t *se, co
     }
 }
 
-/* theta_z x, rounded: the vertical rows' theta (step_theta of tire_model.c,
- * 1 off the soil). */
+/* theta_z x, rounded: the vertical rows' theta (tire_step_theta_now). */
 static int32_t theta_times(const tire_q_model_t *model, int32_t x, bool *sat)
 {
-    const uint32_t num = ((model->step.regime & REGIME_CONTACT) != 0U) ? (uint32_t)model->step.theta_num
-                                                                       : (1UL << TIRE_STEP_THETA_SHIFT);
+    const uint32_t num = tire_step_theta_now(model->step.theta_num, model->step.regime);
     return tire_q_mul(x, (int32_t)num, TIRE_STEP_THETA_SHIFT, sat);
 }
 

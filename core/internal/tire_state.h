@@ -37,6 +37,29 @@ enum {
 #define REGIME_SLOW 4U        /* ring circumference speed below the slip regularisation */
 #define REGIME_RIM_FREE 8U    /* rim spin integrated from the drive torque */
 
+/* The step's weight theta in 2^-TIRE_STEP_THETA_SHIFT (tire.h), for both
+ * ticks: a configured weight lies within 1/2 .. 1; a model keeps it for a
+ * tick up to TIRE_STEP_THETA_TICK_MAX_US and 1 beyond; the vertical rows use
+ * it while the ring is in the soil (the last refresh's regime) and 1 off it,
+ * where contact and lift-off alternating at the tick would otherwise settle
+ * into a two-tick cycle. */
+#define STEP_THETA_ONE (1UL << TIRE_STEP_THETA_SHIFT)
+
+static inline bool tire_step_theta_is_valid(uint8_t num)
+{
+    return (num >= TIRE_STEP_THETA_MIN_NUM) && (num <= STEP_THETA_ONE);
+}
+
+static inline uint8_t tire_step_theta_for_tick(uint8_t num, uint32_t tick_us)
+{
+    return (tick_us <= TIRE_STEP_THETA_TICK_MAX_US) ? num : (uint8_t)STEP_THETA_ONE;
+}
+
+static inline uint32_t tire_step_theta_now(uint8_t num, uint8_t regime)
+{
+    return ((regime & REGIME_CONTACT) != 0U) ? (uint32_t)num : STEP_THETA_ONE;
+}
+
 /* Prescribed rim motion and loads for one tick, after input checks. */
 typedef struct {
     tire_real_t v_mps;
