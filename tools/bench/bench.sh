@@ -101,13 +101,15 @@ say "## Real-time tick on the emulated targets (QEMU -icount, instructions; repe
 say ""
 say "port/bare-metal/bench_main.c under \`qemu-system-arm -icount shift=0\` (one instruction per virtual"
 say "nanosecond), SysTick calibrated against a loop of known length (resolution 40 instructions)."
+# the node's refresh period, "16 ms" (core/tire.h TIRE_REFRESH_NODE_US)
+refresh_what="$(awk -v s="$(sed -n 's/^#define TIRE_REFRESH_NODE_US \([0-9]*\)U$/\1/p' core/tire.h)" 'BEGIN { print s / 1000 }') ms"
 fw_tick_ms=$(sed -n 's/^bench: firmware tick \([0-9]*\) ms, lssvm link$/\1/p' "$work/target-m4.txt" | head -1)
 say "*Firmware tick*: fw_tick for 4 wheels (receive the frames, 4 x tire_step, send) at the node's tick of"
 say "${fw_tick_ms:-?} ms, on the golden scenario (the first 0.6 s of tools/scenarios/field_pass.csv) in its steady"
 say "state: from the first output tick at 250 ms (the J1939 address claim stands then) for 300 ms, 30 output and"
 say "3 status cycles. *Core alone*: 4 x tire_step on the same inputs at the node's tick, the wheels staggered"
 say "as a node's (stagger_index 0..3 of 4), every tick after the first 50 ms. The node's step refreshes its"
-say "Jacobian every $(awk -v s="$(sed -n 's/^#define TIRE_REFRESH_NODE_US \([0-9]*\)U$/\1/p' core/tire.h)" 'BEGIN { print s / 1000 }') ms"
+say "Jacobian every $refresh_what"
 say "(TIRE_REFRESH_NODE_S; docs/design.md \"Refresh schedule\"). Budgets per wheel per ms of simulated time on the"
 say "M4F: 4 200 instructions on the float LSSVM link, 2 000 on the baseline link, and the worst 10 ms cycle at"
 say "most 1.25 x the mean (docs/design.md \"Budgets\"); none for the fixed-point link or the M3, reported only."
@@ -117,7 +119,6 @@ say "(mps2-an385 and bench-m3.elf for the M3)."
 say ""
 say "| target | link | firmware tick, mean | per wheel per ms | budget per wheel per ms | within | worst firmware tick | worst 10 ms cycle / mean | core alone, mean | core alone, worst | worst / mean |"
 say "|---|---|---|---|---|---|---|---|---|---|---|"
-refresh_what="$(awk -v s="$(sed -n 's/^#define TIRE_REFRESH_NODE_US \([0-9]*\)U$/\1/p' core/tire.h)" 'BEGIN { print s / 1000 }') ms"
 step_rows=() # the table of one wheel's tire_step, printed further down
 for t in "m4 Cortex-M4F" "m3 Cortex-M3_soft_float"; do
     set -- $t
