@@ -29,7 +29,7 @@ layer = $(if $(filter tools,$(firstword $(subst /, ,$(1)))),tools-$(word 2,$(sub
 CFLAGS_ALL = $(WARNINGS) $(OPT) -MMD -MP $(INC_$(call layer,$<)) $(CFLAGS)
 ARM_FLAGS := -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -ffreestanding
 
-CORE_SRC := $(wildcard core/*.c)
+CORE_SRC := $(wildcard core/*/*.c)
 # The committed model: part of the product library, never of the tools that generate it.
 GEN_SRC := gen/tire_lssvm_model.c
 # the map of the Cortex-M0 product images (bench-m0.elf, bench-node-m0.elf)
@@ -227,7 +227,7 @@ M0_LDFLAGS := -T $(BM)/nrf51.ld --specs=rdimon.specs -Wl,--gc-sections
 FIXED_TEST_SRC := tests/main.c tests/harness.c tests/test_fixed.c tests/test_terrain_q.c tests/test_model_q.c tests/test_node_q.c
 # the images have no dependency files: the headers they read are listed (for
 # the M4F and M3 images too, below TARGET_IMAGES)
-TARGET_HEADERS := $(wildcard core/*.h core/internal/*.h tests/*.h gen/*.h $(BM)/*.h)
+TARGET_HEADERS := $(wildcard core/*.h core/*/*.h tests/*.h gen/*.h $(BM)/*.h)
 $(BUILD)/target/test-fixed-m0.elf: $(CORE_SRC) $(GEN_SRC) $(FIXED_TEST_SRC) $(BM)/startup_m0.c $(BM)/nrf51.ld $(TARGET_HEADERS)
 	@mkdir -p $(dir $@)
 	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(TARGET_TEST_INC) -DTIRE_REAL_DOUBLE=1 -DTESTS_FIXED_ONLY=1 $(NODE_Q) $(filter %.c,$^) $(M0_LDFLAGS) -lm -o $@

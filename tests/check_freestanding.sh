@@ -15,7 +15,7 @@ result() { # name, status
 }
 
 # 1. Includes: the five freestanding headers and the core's own, nothing else.
-bad=$(grep -hoE '#include[[:space:]]*<[^>]+>' core/*.c core/*.h core/internal/*.h | sed 's/.*<\(.*\)>/\1/' | sort -u |
+bad=$(grep -hoE '#include[[:space:]]*<[^>]+>' core/*/*.c core/*.h core/*/*.h | sed 's/.*<\(.*\)>/\1/' | sort -u |
       grep -vxE 'stdint.h|stddef.h|stdbool.h|float.h|limits.h' || true)
 [ -z "$bad" ] || echo "  core/ includes non-freestanding headers: $bad"
 test -z "$bad"; result "core: only <stdint.h> <stddef.h> <stdbool.h> <float.h> <limits.h>" $?
@@ -28,7 +28,7 @@ if ! command -v "$ARM_CC" >/dev/null 2>&1; then
 else
     flags="-std=c99 -pedantic -Wall -Wextra -Wconversion -Wdouble-promotion -Wfloat-equal -Wshadow -Wcast-align -Wundef -Wstrict-prototypes -Werror -O2 -mcpu=cortex-m4 -mthumb -mfpu=fpv4-sp-d16 -mfloat-abi=hard -ffreestanding"
     ok=0
-    for src in core/*.c gen/tire_lssvm_model.c; do
+    for src in core/*/*.c gen/tire_lssvm_model.c; do
         "$ARM_CC" $flags -Icore -Igen -c "$src" -o "$out/$(basename "${src%.c}").o" || ok=1
     done
     result "core: builds for Cortex-M4F (-ffreestanding)" $ok

@@ -29,7 +29,7 @@ allowed() { # layer header
     result "$1/ includes $2" $?
 }
 allowed core tire.h
-allowed core internal/tire_terrain.h
+allowed core soil/tire_terrain.h
 denied core cli.h "tools/lib/, a host library"
 denied core tire_lssvm_vectors.h "gen/, tables generated from the core"
 denied core harness.h "tests/"

@@ -4,7 +4,7 @@
 #include "harness.h"
 #include "suites.h"
 #include "tire_can.h"
-#include "internal/tire_math.h"
+#include "math/tire_math.h"
 
 #include <math.h>
 #include <stdio.h>

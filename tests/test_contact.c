@@ -5,7 +5,7 @@
  * continuity across the critical pressure, and stability under steps. */
 #include "harness.h"
 #include "suites.h"
-#include "internal/tire_terrain.h"
+#include "soil/tire_terrain.h"
 #include "rig.h"
 #include "tire_lssvm.h"
 #include "checksum.h"

@@ -6,7 +6,7 @@
 #include "checksum.h"
 #include "harness.h"
 #include "suites.h"
-#include "internal/tire_fixed.h"
+#include "math/tire_math_q.h"
 #include "tire_lssvm.h"
 
 #include <math.h>

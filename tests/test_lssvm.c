@@ -8,7 +8,7 @@
 #include "suites.h"
 #include "tire_lssvm.h"
 #include "tire_lssvm_vectors.h"
-#include "internal/tire_math.h"
+#include "math/tire_math.h"
 
 #include <math.h>
 #include <stdio.h>

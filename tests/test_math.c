@@ -3,7 +3,7 @@
  * ranges the model uses (docs/design.md "Math functions" lists the bounds). */
 #include "harness.h"
 #include "suites.h"
-#include "internal/tire_math.h"
+#include "math/tire_math.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -7,7 +7,7 @@
 #include "suites.h"
 #include "tire_lssvm.h"
 #include "tire_q.h"
-#include "internal/tire_math.h"
+#include "math/tire_math.h"
 #include "tire_reference.h"
 
 #include <math.h>

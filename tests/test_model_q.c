@@ -9,7 +9,7 @@
 #include "suites.h"
 #include "tire.h"
 #include "tire_q.h"
-#include "internal/tire_fixed.h"
+#include "math/tire_math_q.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -8,7 +8,7 @@
 #include "suites.h"
 #include "tire_can.h"
 #include "tire_j1939.h"
-#include "internal/tire_math.h"
+#include "math/tire_math.h"
 #include "tire_node.h"
 
 #include <stdio.h>

@@ -3,8 +3,8 @@
  * rigid-wheel scale check, edge cases of the contact arc, slip partials. */
 #include "harness.h"
 #include "suites.h"
-#include "internal/tire_math.h"
-#include "internal/tire_terrain.h"
+#include "math/tire_math.h"
+#include "soil/tire_terrain.h"
 
 #include <math.h>
 #include <stdio.h>

@@ -6,9 +6,9 @@
 #include "checksum.h"
 #include "harness.h"
 #include "suites.h"
-#include "internal/tire_math.h"
-#include "internal/tire_terrain.h"
-#include "internal/tire_terrain_q.h"
+#include "math/tire_math.h"
+#include "soil/tire_terrain.h"
+#include "soil/tire_terrain_q.h"
 
 #include <float.h>
 #include <math.h>

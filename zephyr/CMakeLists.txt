@@ -5,7 +5,7 @@
 # same TIRE_REAL_DOUBLE and TIRE_NODE_Q.
 if(CONFIG_TIRE)
   set(TIRE_ROOT ${ZEPHYR_CURRENT_MODULE_DIR})
-  file(GLOB TIRE_CORE_SOURCES ${TIRE_ROOT}/core/*.c)
+  file(GLOB TIRE_CORE_SOURCES ${TIRE_ROOT}/core/*/*.c)
   zephyr_library_named(tire)
   zephyr_library_sources(${TIRE_CORE_SOURCES})
   if(CONFIG_TIRE_DEFAULT_MODEL AND CONFIG_TIRE_MODEL_M0)

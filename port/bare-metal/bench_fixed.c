@@ -14,9 +14,9 @@
 #include <stdint.h>
 #include <stdio.h>
 
-#include "internal/tire_fixed.h"
+#include "math/tire_math_q.h"
 #include "tire_lssvm.h"
-#include "internal/tire_terrain_q.h"
+#include "soil/tire_terrain_q.h"
 #include "tire_q.h"
 
 #include "bench_clock.h"

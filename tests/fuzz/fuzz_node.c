@@ -15,7 +15,7 @@
 
 #include "tire_can.h"
 #include "tire_j1939.h"
-#include "internal/tire_math.h"
+#include "math/tire_math.h"
 #include "tire_node.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);

@@ -11,7 +11,7 @@
 #include "fuzz_config.h"
 #include "tire.h"
 #include "tire_lssvm.h"
-#include "internal/tire_math.h"
+#include "math/tire_math.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

@@ -29,7 +29,7 @@ for t in frame node node_q step step_q csv lssvm_q scenario candump; do
     esac
     # shellcheck disable=SC2086
     if ! "$CLANG" -fsanitize=fuzzer,address,undefined,float-divide-by-zero -fno-sanitize-recover=all -std=c99 -O1 -g \
-        -Icore -Igen -Itools/lib -Itools/train core/*.c gen/tire_lssvm_model.c $extra "tests/fuzz/fuzz_$src.c" -lm -o "$bin" 2>"$out/build_$t.log"; then
+        -Icore -Igen -Itools/lib -Itools/train core/*/*.c gen/tire_lssvm_model.c $extra "tests/fuzz/fuzz_$src.c" -lm -o "$bin" 2>"$out/build_$t.log"; then
         failed=$((failed + 1)); echo "FAIL fuzz: $t does not build (libFuzzer: Debian package libclang-rt-14-dev)"; head -5 "$out/build_$t.log"
         continue
     fi

@@ -13,7 +13,7 @@ result() { if [ "$2" -eq 0 ]; then passed=$((passed + 1)); echo "ok   lint: $1";
 for tool in cppcheck clang-tidy; do
     command -v $tool >/dev/null || { echo "FAIL lint: $tool missing: install the Debian packages cppcheck clang-tidy"; echo "0 passed, 1 failed"; exit 1; }
 done
-src="core/*.c gen/tire_lssvm_model.c"
+src="core/*/*.c gen/tire_lssvm_model.c"
 out=$(cppcheck --enable=warning,style,performance,portability --std=c99 -q --inline-suppr -Icore -Igen \
       --template='{file}:{line}: {severity}: {id}: {message}' $src 2>&1)
 [ -z "$out" ] || echo "$out" | sed 's/^/  /'
@@ -23,7 +23,7 @@ result "cppcheck: $(echo -n "$out" | grep -c . ) findings" $st
 tidy_checks='-*,bugprone-*,cert-*,misc-no-recursion,readability-braces-around-statements,-bugprone-easily-swappable-parameters'
 # the node's files twice: as the float node and as the integer node (TIRE_NODE_Q=1)
 tidy=$({ clang-tidy --quiet --checks="$tidy_checks" $src -- -std=c99 -Icore -Igen
-         clang-tidy --quiet --checks="$tidy_checks" core/tire_node*.c -- -std=c99 -Icore -Igen -DTIRE_NODE_Q=1; } 2>/dev/null |
+         clang-tidy --quiet --checks="$tidy_checks" core/node/*.c -- -std=c99 -Icore -Igen -DTIRE_NODE_Q=1; } 2>/dev/null |
        grep -E 'warning:|error:')
 [ -z "$tidy" ] || echo "$tidy" | sed 's/^/  /' | head -20
 test -z "$tidy"
@@ -32,7 +32,7 @@ result "clang-tidy (bugprone, cert, no-recursion, braces): $(echo -n "$tidy" | g
 mkdir -p "$BUILD/lint"
 printf '{ "script": "misra.py", "args": ["--rule-texts=%s/tests/lint/misra_rules.txt"] }\n' "$PWD" >"$BUILD/lint/misra.json"
 misra_raw=$(cppcheck --addon="$BUILD/lint/misra.json" --inline-suppr --enable=information --std=c99 -q -Icore -Igen \
-            --template='{file}:{line}: {id}: {message}' core/*.c 2>&1 | grep -v missingIncludeSystem)
+            --template='{file}:{line}: {id}: {message}' core/*/*.c 2>&1 | grep -v missingIncludeSystem)
 if echo "$misra_raw" | grep -qiE 'python|addon.*(fail|error)|rule-texts'; then
     echo "  $(echo "$misra_raw" | grep -iE 'python|addon|rule-texts' | head -2)"
     echo "FAIL lint: the MISRA addon did not run (it needs the Debian package python3)"
@@ -58,7 +58,7 @@ while IFS= read -r hit; do
     elif grep -A1 -E "^Rule $rule " tests/lint/misra_rules.txt | head -1 | grep -q Mandatory; then
         bad="$bad\n  $hit (Mandatory rule)"
     fi
-done < <(grep -nE 'cppcheck-suppress' core/*.c core/*.h core/internal/*.h)
+done < <(grep -nE 'cppcheck-suppress' core/*/*.c core/*.h core/*/*.h)
 [ -z "$bad" ] || printf '%b\n' "$bad"
 test -z "$bad"
 st=$?

@@ -99,8 +99,8 @@ mkdir -p "$BUILD/target/m0-objects"
 st=0
 # (the node's objects as the integer node builds them; tire_can.c's float
 # pack and unpack stay out of its image, as the check above shows)
-for src in core/tire_math_q.c core/tire_terrain_q.c core/tire_soil_q.c core/tire_model_q.c core/tire_link_q.c core/tire_linsolve_q.c \
-    core/tire_node.c core/tire_node_tx.c core/tire_node_model.c core/tire_j1939.c; do
+for src in core/math/tire_math_q.c core/soil/tire_terrain_q.c core/soil/tire_soil_q.c core/model/tire_model_q.c core/link/tire_link_q.c core/math/tire_linsolve_q.c \
+    core/node/tire_node.c core/node/tire_node_tx.c core/node/tire_node_status.c core/node/tire_node_model.c core/can/tire_j1939.c; do
     obj="$BUILD/target/m0-objects/$(basename "${src%.c}").o"
     "$ARM_CC" -mcpu=cortex-m0 -mthumb -mfloat-abi=soft -std=c99 -O2 -ffreestanding -DTIRE_NODE_Q=1 -Icore -c "$src" -o "$obj" || st=1
     undefined=$("$NM" -u "$obj" | awk '{print $NF}' | tr '\n' ' ')

@@ -39,7 +39,7 @@ measure() {
     flags=$(target_flags "$t") || return 1
     rm -rf "$out"
     mkdir -p "$out"
-    srcs=$(ls core/*.c gen/tire_lssvm_model.c port/bare-metal/firmware.c)
+    srcs=$(ls core/*/*.c gen/tire_lssvm_model.c port/bare-metal/firmware.c)
     (cd "$out" && for f in $srcs; do
         "$ARM_CC" $flags -std=c99 -O2 -ffunction-sections \
             -fcallgraph-info=su -I"$root/core" -I"$root/gen" -I"$root/port/bare-metal" -c "$root/$f" || exit 1

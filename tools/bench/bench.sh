@@ -149,7 +149,7 @@ say "and LSSVM link:"
 for l in baseline lssvm; do
     say "$l: $(sed -n "s/^bench: tick by phase in the 10 ms frame cycle, 4 wheels, $l link: //p" "$work/target-m4.txt" | tr ' ' '\n' | paste -sd '/' | sed 's|/| / |g')"
 done
-say "Per CAN frame (core/tire_can.c, M4F): pack $(tv m4 "CAN per frame" 1), unpack $(tv m4 "CAN per frame" 2) instructions,"
+say "Per CAN frame (core/can/tire_can.c, M4F): pack $(tv m4 "CAN per frame" 1), unpack $(tv m4 "CAN per frame" 2) instructions,"
 say "$(tv m4 "CAN per frame" 3) of each in the table-driven CRC-8."
 say ""
 say "### Cost per call (instructions)"
@@ -508,8 +508,8 @@ say "(its tire_node_t, \`fw\` in bench-node-m0.elf: the four models, inputs, out
 say ""
 mkdir -p "$work/m0-objects"
 m0_flash=0
-for src in core/tire_model_q.c core/tire_link_q.c core/tire_linsolve_q.c core/tire_terrain_q.c core/tire_math_q.c \
-    core/tire_soil_q.c core/tire_lssvm.c gen/m0/tire_lssvm_model.c; do
+for src in core/model/tire_model_q.c core/link/tire_link_q.c core/math/tire_linsolve_q.c core/soil/tire_terrain_q.c core/math/tire_math_q.c \
+    core/soil/tire_soil_q.c core/link/tire_lssvm.c core/link/tire_lssvm_q.c gen/m0/tire_lssvm_model.c; do
     obj="$work/m0-objects/$(basename "${src%.c}").o"
     arm-none-eabi-gcc -mcpu=cortex-m0 -mthumb -mfloat-abi=soft -std=c99 -O2 -ffreestanding -ffunction-sections \
         -fdata-sections -Icore -Igen -c "$src" -o "$obj"

@@ -10,9 +10,9 @@
  * sin theta (the shear displacement). No range reduction per node, and no
  * loss of digits at the arc's ends where the stress vanishes.
  */
-#include "internal/tire_terrain.h"
+#include "soil/tire_terrain.h"
 
-#include "internal/tire_math.h"
+#include "math/tire_math.h"
 
 /* Gauss-Legendre nodes on each sub-arc (node_u2, node_wu below). */
 #define TIRE_GL_NODES 8U

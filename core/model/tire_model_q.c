@@ -18,10 +18,10 @@
 
 #include <stddef.h>
 
-#include "internal/tire_fixed.h"
-#include "internal/tire_linsolve.h"
-#include "internal/tire_state.h"
-#include "internal/tire_terrain_q.h"
+#include "math/tire_math_q.h"
+#include "math/tire_linsolve_q.h"
+#include "model/tire_state.h"
+#include "soil/tire_terrain_q.h"
 
 #define Q_MODEL_MAGIC 0x54495251UL /* "TIRQ" */
 

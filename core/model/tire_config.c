@@ -9,9 +9,9 @@
 
 #include <stddef.h>
 
-#include "internal/tire_config.h"
-#include "internal/tire_math.h"
-#include "internal/tire_state.h"
+#include "model/tire_config.h"
+#include "math/tire_math.h"
+#include "model/tire_state.h"
 
 static bool wheel_is_valid(const tire_wheel_t *w)
 {

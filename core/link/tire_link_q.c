@@ -7,7 +7,7 @@
 
 #include <stddef.h>
 
-#include "internal/tire_fixed.h"
+#include "math/tire_math_q.h"
 
 /* Paper Table 1, as tire_link_table1 (whole numbers there). */
 const tire_q_link_linear_t tire_q_link_table1 = {

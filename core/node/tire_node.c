@@ -3,7 +3,9 @@
  * tire_node.c - the portable tire-force node (tire_node.h).
  */
 #include "tire_node.h"
-#include "internal/tire_node_internal.h"
+#include "node/tire_node_model.h"
+#include "node/tire_node_status.h"
+#include "node/tire_node_tx.h"
 
 #define NODE_MAGIC 0x4E4F4445UL   /* "NODE": set by tire_node_init */
 #define NO_AGE 0xFFFFFFFFUL
@@ -100,28 +102,6 @@ static bool node_is_ready(const tire_node_t *node)
     return (node != NULL) && (node->magic == NODE_MAGIC);
 }
 
-/* Node status value `value` changed (or may have): its status page, if
- * packed ahead, is packed again at the status tick. Every change of a value
- * but the clock's (the tick count, the uptime: predicted by the packing
- * ahead) goes through here. */
-static void value_changed(tire_node_t *node, tire_node_value_t value)
-{
-    node->status_changed = (uint8_t)((uint32_t)node->status_changed | (1U << ((uint32_t)value / 3U)));
-}
-
-static void count_saturating(tire_node_t *node, tire_node_value_t value)
-{
-    if (node->counts[value] < 0xFFFFFFFFUL) {
-        node->counts[value]++;
-    }
-}
-
-void tire_node_count(tire_node_t *node, tire_node_value_t value)
-{
-    count_saturating(node, value);
-    value_changed(node, value);
-}
-
 /* ------------------------------------------------------------- rx --- */
 
 static bool sa_accepted(const tire_node_config_t *c, uint32_t sa)
@@ -138,8 +118,8 @@ static bool sa_accepted(const tire_node_config_t *c, uint32_t sa)
  * may have changed. */
 static void follow_claim(tire_node_t *node)
 {
-    value_changed(node, TIRE_NODE_SOURCE_ADDRESS);
-    value_changed(node, TIRE_NODE_ADDRESS_CONTENTIONS);
+    tire_node_mark_changed(node, TIRE_NODE_SOURCE_ADDRESS);
+    tire_node_mark_changed(node, TIRE_NODE_ADDRESS_CONTENTIONS);
     const uint8_t address = tire_j1939_address(&node->claim);
     if (address != node->config.ids.source_address) {
         node->config.ids.source_address = address;
@@ -165,14 +145,14 @@ static void apply_command(tire_node_t *node, const uint32_t *raw, const tire_sig
     tire_node_config_t *c = &node->config;
     if ((st[0] == TIRE_SIG_VALID) && (raw[0] < (uint32_t)TIRE_SOIL_COUNT)) {
         c->soil = (tire_soil_id_t)raw[0];
-        value_changed(node, TIRE_NODE_SOIL_ID);
+        tire_node_mark_changed(node, TIRE_NODE_SOIL_ID);
         for (uint32_t w = 0U; w < TIRE_CAN_WHEELS; w++) {
             tire_node_model_set_soil(&node->wheel[w], c->soil);
         }
     }
     if ((st[1] == TIRE_SIG_VALID) && (raw[1] < (uint32_t)c->link_count)) {
         c->link = (uint8_t)raw[1];
-        value_changed(node, TIRE_NODE_LINK_MODEL);
+        tire_node_mark_changed(node, TIRE_NODE_LINK_MODEL);
         for (uint32_t w = 0U; w < TIRE_CAN_WHEELS; w++) {
             tire_node_model_set_link(&node->wheel[w], c->links[c->link]);
         }
@@ -256,37 +236,6 @@ int8_t tire_node_receive(tire_node_t *node, const tire_can_frame_t *frame, uint3
 
 /* ----------------------------------------------------------- tick --- */
 
-uint8_t tire_node_can_status(const tire_node_output_t *o, bool stale, bool bad_inputs, bool saturated)
-{
-    const uint32_t implausible = TIRE_STATUS_INPUT_NONFINITE | TIRE_STATUS_INPUT_RANGE;
-    const uint32_t fallback = TIRE_STATUS_FALLBACK | TIRE_STATUS_STATE_RESET;
-    const uint32_t slip_limit = TIRE_STATUS_LOCKED_WHEEL | TIRE_STATUS_STANDSTILL | TIRE_STATUS_SLIP_SATURATED |
-                                TIRE_STATUS_LIFTOFF | TIRE_STATUS_SINKAGE_LIMIT;
-    uint32_t s = 0U;
-    if (stale) {
-        s |= TIRE_CAN_STATUS_STALE;
-    }
-    if (bad_inputs || ((o->status & implausible) != 0U)) {
-        s |= TIRE_CAN_STATUS_IMPLAUSIBLE;
-    }
-    if ((o->status & TIRE_STATUS_LINK_ENVELOPE) != 0U) {
-        s |= TIRE_CAN_STATUS_ENVELOPE;
-    }
-    if (saturated || ((o->status & TIRE_STATUS_SATURATED) != 0U)) { /* the integer tick's saturation too */
-        s |= TIRE_CAN_STATUS_SATURATED;
-    }
-    if ((o->status & fallback) != 0U) {
-        s |= TIRE_CAN_STATUS_FALLBACK;
-    }
-    if ((o->status & slip_limit) != 0U) {
-        s |= TIRE_CAN_STATUS_SLIP_LIMIT;
-    }
-    if ((o->status & TIRE_STATUS_FLATTENED) != 0U) {
-        s |= TIRE_CAN_STATUS_FLATTENED;
-    }
-    return (uint8_t)s;
-}
-
 static bool traffic_allowed(tire_node_t *node)
 {
     return !node->config.ids.j1939 || (tire_j1939_stands(&node->claim, node->now_ms) > 0);
@@ -304,7 +253,7 @@ int8_t tire_node_tick(tire_node_t *node)
         node->ms_of_second += c->tick_ms;
         if (node->ms_of_second >= 1000U) {
             node->ms_of_second -= 1000U;
-            count_saturating(node, TIRE_NODE_UPTIME_S); /* the clock's: predicted by the pages packed ahead */
+            tire_node_count_clock(node, TIRE_NODE_UPTIME_S); /* the clock's: predicted by the pages packed ahead */
         }
         const bool allowed = traffic_allowed(node);
         const bool output = (node->ticks % ((uint32_t)c->output_ms / (uint32_t)c->tick_ms)) == 0U;
@@ -372,7 +321,7 @@ void tire_node_add_deadline_misses(tire_node_t *node, uint32_t misses)
     if (node_is_ready(node)) {
         const uint32_t room = 0xFFFFFFFFUL - node->counts[TIRE_NODE_DEADLINE_MISSES];
         node->counts[TIRE_NODE_DEADLINE_MISSES] += (misses < room) ? misses : room;
-        value_changed(node, TIRE_NODE_DEADLINE_MISSES);
+        tire_node_mark_changed(node, TIRE_NODE_DEADLINE_MISSES);
     }
 }
 

@@ -4,7 +4,8 @@
  */
 #include "tire_can.h"
 
-#include "internal/tire_math.h"
+#include "math/tire_math.h"
+#include "math/tire_math_q.h"
 
 /* Raw limits as uint32_t, the type of every raw value here (MISRA C:2012 10.x). */
 #define NA2 ((uint32_t)0xFF00U)  /* 2-byte "not available" (J1939-71) */
@@ -319,23 +320,6 @@ uint32_t tire_can_raw(const tire_can_signal_t *sig, tire_real_t value, bool avai
     return raw;
 }
 
-/* floor(a 2^-s) for s in 0 .. 62 (a right shift of a negative value is
- * implementation-defined in C: the magnitude is shifted instead) */
-static int64_t floor_shift(int64_t a, uint32_t s)
-{
-    const uint64_t below = ((uint64_t)1 << s) - 1U; /* rounds the magnitude of a negative a up */
-    uint64_t m = 0U;
-    int64_t q = 0;
-    if (a >= 0) {
-        m = (uint64_t)a >> s;
-        q = (int64_t)m;
-    } else {
-        m = ((uint64_t)0 - (uint64_t)a + below) >> s;
-        q = -(int64_t)m;
-    }
-    return q;
-}
-
 uint32_t tire_can_raw_q(const tire_can_signal_t *sig, int32_t value, uint32_t frac_bits, bool available, bool *saturated)
 {
     const raw_codes_t codes = raw_codes(sig->bits);
@@ -349,7 +333,7 @@ uint32_t tire_can_raw_q(const tire_can_signal_t *sig, int32_t value, uint32_t fr
         const int64_t step = (int64_t)step_u; /* 2^s */
         const int64_t n = (int64_t)value * (int64_t)sig->factor_den;
         const uint32_t s_half = s + 1U;
-        const int64_t r = floor_shift((2 * n) + step, s_half) - (int64_t)sig->offset_raw;
+        const int64_t r = tire_q_shift_floor((2 * n) + step, s_half) - (int64_t)sig->offset_raw;
         if (sig->bits == 1U) {
             if (r >= 1) {
                 raw = 1U; /* else 0, as set above */

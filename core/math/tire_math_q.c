@@ -4,7 +4,7 @@
  * docs/fixed-point.md). Tables hold exact values rounded to their Q format;
  * every product is one of the 16 x 16 -> 32-bit forms of tire_fixed.h.
  */
-#include "internal/tire_fixed.h"
+#include "math/tire_math_q.h"
 
 #define Q_LOG2E_MINUS1_Q32 1901360723U /* (log2(e) - 1) 2^32 */
 #define Q_EXP_NEG_ZERO_T 0x16000000U     /* t = 22 in Q24: e^-22 2^30 = 0.3 rounds to 0 */

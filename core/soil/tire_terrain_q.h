@@ -21,7 +21,7 @@
 
 #include "tire.h"
 #include "tire_q.h"
-#include "tire_fixed.h"
+#include "math/tire_math_q.h"
 
 /* The wheel (tire_wheel_q_t), the soil (tire_soil_q_t), its presets and the
  * quadrature's constants (tire_terrain_q_t) are declared in tire_q.h. */

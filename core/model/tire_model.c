@@ -17,11 +17,12 @@
 
 #include <stddef.h>
 
-#include "internal/tire_config.h"
-#include "internal/tire_linsolve.h"
-#include "internal/tire_math.h"
-#include "internal/tire_state.h"
-#include "internal/tire_terrain.h"
+#include "model/tire_config.h"
+#include "math/tire_linsolve.h"
+#include "math/tire_math.h"
+#include "model/tire_model_place.h"
+#include "model/tire_state.h"
+#include "soil/tire_terrain.h"
 
 #define TIRE_MODEL_MAGIC 0x54495245UL /* "TIRE" */
 

@@ -5,7 +5,7 @@
  * preset's phi. tests/test_terrain_q.c checks every field against the float
  * presets.
  */
-#include "internal/tire_terrain_q.h"
+#include "soil/tire_terrain_q.h"
 
 #include <stddef.h>
 

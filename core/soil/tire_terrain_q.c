@@ -22,7 +22,7 @@
  *   sums of w tau, w sigma, w D (times cos, sin or 1): Q27, |sum| <= pi 4 < 16
  * so no sum can overflow; only the final gains (to N and N m) saturate.
  */
-#include "internal/tire_terrain_q.h"
+#include "soil/tire_terrain_q.h"
 
 #include <stddef.h>
 

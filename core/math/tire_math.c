@@ -6,7 +6,7 @@
  * truncated series there. The series length is chosen per type so that the
  * truncation error is below the type's rounding error (docs/design.md "Math functions").
  */
-#include "internal/tire_math.h"
+#include "math/tire_math.h"
 
 #include <float.h>
 #include <stddef.h>

@@ -1,13 +1,15 @@
 /* SPDX-License-Identifier: MIT */
 /*
- * tire_lssvm.c - float and integer evaluation of the LSSVM spring-damper map.
+ * tire_lssvm_q.c - integer evaluation of the LSSVM spring-damper map, and the map as
+ * the float tick's link over it.
  */
 #include "tire_lssvm.h"
 
 #include <stddef.h>
 
-#include "internal/tire_fixed.h"
-#include "internal/tire_math.h"
+#include "link/tire_link_lssvm.h"
+#include "math/tire_math_q.h"
+#include "math/tire_math.h"
 
 /* Kernels with |u - u_j|^2 >= 14.6 are below half a Q20 LSB (e^-14.6 2^20 =
  * 0.48, TIRE_Q_EXP_NEG_Q20_ZERO_T): the integer path skips them. It treats a
@@ -47,6 +49,10 @@
 #define Q_S_LIMIT ((int64_t)2097152000LL) /* 2000 2^20 */
 
 
+/* Fixed point: the weights and differences of 4 support vectors per block
+ * of the full Jacobian's sums, in int32. */
+#define Q_KERNEL_BLOCK 4U
+
 /* Input Q fractional bits by index. */
 static uint32_t input_frac(uint32_t i)
 {
@@ -61,469 +67,12 @@ static uint32_t input_frac(uint32_t i)
     return frac;
 }
 
-/* Smoothstep weight of the kernel map: 1 up to far, 0 from 2 far. */
-static tire_real_t blend_weight(tire_real_t t, tire_real_t far)
-{
-    const tire_real_t s = tire_clamp(((TIRE_R(2.0) * far) - t) / far, TIRE_R(0.0), TIRE_R(1.0));
-    return s * s * (TIRE_R(3.0) - (TIRE_R(2.0) * s));
-}
-
-/* Support vectors per block of the full Jacobian's sums: their weighted
- * kernels, 96 B of stack. Fixed point: weights and differences in int32 for
- * 4 vectors, 160 B. */
-#define KERNEL_BLOCK 8U
-#define Q_KERNEL_BLOCK 4U
-
-/* The Jacobian entries of the step's matrix: output o's slope in its own
- * deflection (input o) and in its own rate (input 3 + o), in this order. */
-#define DIAG_COUNT 6U
-
-/* One support vector: t = |u - sv|^2 in index order, d0^2 then each further
- * d_i^2 added by a fused multiply-add, and its kernel *k = exp(-t); returns
- * t. Every pass over the support vectors goes through this and adds alpha_jo
- * k_j to its value sums by one fused multiply-add, so that they agree to the
- * bit. */
-static inline tire_real_t kernel_of(const tire_real_t *sv, const tire_real_t u[TIRE_LSSVM_IN], tire_real_t *k)
-{
-    const tire_real_t d0 = u[0] - sv[0];
-    const tire_real_t d1 = u[1] - sv[1];
-    const tire_real_t d2 = u[2] - sv[2];
-    const tire_real_t d3 = u[3] - sv[3];
-    const tire_real_t d4 = u[4] - sv[4];
-    const tire_real_t d5 = u[5] - sv[5];
-    const tire_real_t d6 = u[6] - sv[6];
-    tire_real_t t = d0 * d0;
-    t = tire_fma(d1, d1, t);
-    t = tire_fma(d2, d2, t);
-    t = tire_fma(d3, d3, t);
-    t = tire_fma(d4, d4, t);
-    t = tire_fma(d5, d5, t);
-    t = tire_fma(d6, d6, t);
-    *k = tire_exp_neg_nonneg(t);
-    return t;
-}
-
-/* External for tests/test_lssvm.c, which checks the unrolled loop against it. */
-tire_real_t tire_lssvm_kernel_sum_ref(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN],
-                                      tire_real_t sum[TIRE_LSSVM_OUT])
-{
-    tire_real_t t_min = TIRE_R(1.0e30);
-    for (uint32_t j = 0U; j < model->sv_count; j++) {
-        tire_real_t k = TIRE_R(0.0);
-        const tire_real_t t = kernel_of(&model->sv[(size_t)j * TIRE_LSSVM_IN], u, &k);
-        t_min = (t < t_min) ? t : t_min;
-        for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-            sum[o] = tire_fma(k, model->alpha[((size_t)j * TIRE_LSSVM_OUT) + o], sum[o]);
-        }
-    }
-    return t_min;
-}
-
-tire_real_t tire_lssvm_kernel_sum(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN],
-                                  tire_real_t sum[TIRE_LSSVM_OUT])
-{
-    /* The sums in locals (registers); the minimum of t only until some t <=
-     * far_t is seen (then the blend weight is 1 whatever the minimum), and
-     * four support vectors per iteration after that, written out: GCC -O2
-     * keeps a loop over the four rolled, and the rolled loop costs 343
-     * instructions more per evaluation on the M4F (make bench). Each sum adds
-     * its terms in the order j = 0, 1, ..., as the plain loop does. */
-    const tire_real_t far = model->far_t;
-    const tire_real_t *sv = model->sv;
-    const tire_real_t *alpha = model->alpha;
-    const uint32_t n = model->sv_count;
-    tire_real_t s0 = sum[0];
-    tire_real_t s1 = sum[1];
-    tire_real_t s2 = sum[2];
-    tire_real_t t_min = TIRE_R(1.0e30);
-    tire_real_t k = TIRE_R(0.0);
-    uint32_t j = 0U;
-    bool near = false;
-    while ((j < n) && !near) {
-        const tire_real_t t = kernel_of(&sv[(size_t)j * TIRE_LSSVM_IN], u, &k);
-        const tire_real_t *a = &alpha[(size_t)j * TIRE_LSSVM_OUT];
-        t_min = (t < t_min) ? t : t_min;
-        near = t_min <= far;
-        s0 = tire_fma(k, a[0], s0);
-        s1 = tire_fma(k, a[1], s1);
-        s2 = tire_fma(k, a[2], s2);
-        j++;
-    }
-    for (; (j + 3U) < n; j += 4U) {
-        const tire_real_t *row = &sv[(size_t)j * TIRE_LSSVM_IN]; /* four rows from one address */
-        const tire_real_t *a = &alpha[(size_t)j * TIRE_LSSVM_OUT];
-        tire_real_t k1 = TIRE_R(0.0);
-        tire_real_t k2 = TIRE_R(0.0);
-        tire_real_t k3 = TIRE_R(0.0);
-        (void)kernel_of(row, u, &k);
-        (void)kernel_of(&row[TIRE_LSSVM_IN], u, &k1);
-        (void)kernel_of(&row[(size_t)2U * TIRE_LSSVM_IN], u, &k2);
-        (void)kernel_of(&row[(size_t)3U * TIRE_LSSVM_IN], u, &k3);
-        s0 = tire_fma(k, a[0], s0);
-        s1 = tire_fma(k, a[1], s1);
-        s2 = tire_fma(k, a[2], s2);
-        s0 = tire_fma(k1, a[3], s0);
-        s1 = tire_fma(k1, a[4], s1);
-        s2 = tire_fma(k1, a[5], s2);
-        s0 = tire_fma(k2, a[6], s0);
-        s1 = tire_fma(k2, a[7], s1);
-        s2 = tire_fma(k2, a[8], s2);
-        s0 = tire_fma(k3, a[9], s0);
-        s1 = tire_fma(k3, a[10], s1);
-        s2 = tire_fma(k3, a[11], s2);
-    }
-    for (; j < n; j++) {
-        (void)kernel_of(&sv[(size_t)j * TIRE_LSSVM_IN], u, &k);
-        const tire_real_t *a = &alpha[(size_t)j * TIRE_LSSVM_OUT];
-        s0 = tire_fma(k, a[0], s0);
-        s1 = tire_fma(k, a[1], s1);
-        s2 = tire_fma(k, a[2], s2);
-    }
-    sum[0] = s0;
-    sum[1] = s1;
-    sum[2] = s2;
-    return t_min;
-}
-
-/* The value pass with the six sums of the step's Jacobian entries,
- * diag[k] += w_jo sv_ji over (o, i) = (0, 0), (0, 3), (1, 1), (1, 4), (2, 2),
- * (2, 5); returns min_j t_j. The same sums of w_jo as the value pass. */
-static tire_real_t kernel_sum_diagonal(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN],
-                                       tire_real_t sum[TIRE_LSSVM_OUT], tire_real_t diag[DIAG_COUNT])
-{
-    tire_real_t t_min = TIRE_R(1.0e30);
-    tire_real_t s0 = sum[0];
-    tire_real_t s1 = sum[1];
-    tire_real_t s2 = sum[2];
-    tire_real_t m0 = TIRE_R(0.0);
-    tire_real_t m1 = TIRE_R(0.0);
-    tire_real_t m2 = TIRE_R(0.0);
-    tire_real_t m3 = TIRE_R(0.0);
-    tire_real_t m4 = TIRE_R(0.0);
-    tire_real_t m5 = TIRE_R(0.0);
-    for (uint32_t j = 0U; j < model->sv_count; j++) {
-        const tire_real_t *sv = &model->sv[(size_t)j * TIRE_LSSVM_IN];
-        const tire_real_t *a = &model->alpha[(size_t)j * TIRE_LSSVM_OUT];
-        tire_real_t k = TIRE_R(0.0);
-        const tire_real_t t = kernel_of(sv, u, &k);
-        t_min = (t < t_min) ? t : t_min;
-        s0 = tire_fma(k, a[0], s0);
-        s1 = tire_fma(k, a[1], s1);
-        s2 = tire_fma(k, a[2], s2);
-        const tire_real_t w0 = k * a[0];
-        const tire_real_t w1 = k * a[1];
-        const tire_real_t w2 = k * a[2];
-        m0 = tire_fma(w0, sv[0], m0);
-        m1 = tire_fma(w0, sv[3], m1);
-        m2 = tire_fma(w1, sv[1], m2);
-        m3 = tire_fma(w1, sv[4], m3);
-        m4 = tire_fma(w2, sv[2], m4);
-        m5 = tire_fma(w2, sv[5], m5);
-    }
-    sum[0] = s0;
-    sum[1] = s1;
-    sum[2] = s2;
-    diag[0] = m0;
-    diag[1] = m1;
-    diag[2] = m2;
-    diag[3] = m3;
-    diag[4] = m4;
-    diag[5] = m5;
-    return t_min;
-}
-
-/* Adds a block's w_jo sv_ji to the full Jacobian's sums acc[o][i], j in
- * order: inputs 0-3 of all outputs first (12 sums), then inputs 4-6 (9 sums),
- * so that each group's sums stay in registers. Written out on purpose: one
- * helper looping over a 3 x 4 group with constant bounds measured 21-23 k
- * instructions per evaluation on the M4F instead of 12.3 k (GCC -O2 kept its
- * sums in memory). */
-static void jacobian_block(const tire_real_t w[KERNEL_BLOCK * TIRE_LSSVM_OUT], const tire_real_t *sv, uint32_t n,
-                           tire_real_t acc[TIRE_LSSVM_OUT][TIRE_LSSVM_IN])
-{
-    tire_real_t a00 = acc[0][0];
-    tire_real_t a01 = acc[0][1];
-    tire_real_t a02 = acc[0][2];
-    tire_real_t a03 = acc[0][3];
-    tire_real_t a10 = acc[1][0];
-    tire_real_t a11 = acc[1][1];
-    tire_real_t a12 = acc[1][2];
-    tire_real_t a13 = acc[1][3];
-    tire_real_t a20 = acc[2][0];
-    tire_real_t a21 = acc[2][1];
-    tire_real_t a22 = acc[2][2];
-    tire_real_t a23 = acc[2][3];
-    for (uint32_t j = 0U; j < n; j++) {
-        const tire_real_t *wj = &w[(size_t)j * TIRE_LSSVM_OUT];
-        const tire_real_t *sj = &sv[(size_t)j * TIRE_LSSVM_IN];
-        const tire_real_t w0 = wj[0];
-        const tire_real_t w1 = wj[1];
-        const tire_real_t w2 = wj[2];
-        const tire_real_t d0 = sj[0];
-        const tire_real_t d1 = sj[1];
-        const tire_real_t d2 = sj[2];
-        const tire_real_t d3 = sj[3];
-        a00 = tire_fma(w0, d0, a00);
-        a01 = tire_fma(w0, d1, a01);
-        a02 = tire_fma(w0, d2, a02);
-        a03 = tire_fma(w0, d3, a03);
-        a10 = tire_fma(w1, d0, a10);
-        a11 = tire_fma(w1, d1, a11);
-        a12 = tire_fma(w1, d2, a12);
-        a13 = tire_fma(w1, d3, a13);
-        a20 = tire_fma(w2, d0, a20);
-        a21 = tire_fma(w2, d1, a21);
-        a22 = tire_fma(w2, d2, a22);
-        a23 = tire_fma(w2, d3, a23);
-    }
-    acc[0][0] = a00;
-    acc[0][1] = a01;
-    acc[0][2] = a02;
-    acc[0][3] = a03;
-    acc[1][0] = a10;
-    acc[1][1] = a11;
-    acc[1][2] = a12;
-    acc[1][3] = a13;
-    acc[2][0] = a20;
-    acc[2][1] = a21;
-    acc[2][2] = a22;
-    acc[2][3] = a23;
-    tire_real_t a04 = acc[0][4];
-    tire_real_t a05 = acc[0][5];
-    tire_real_t a06 = acc[0][6];
-    tire_real_t a14 = acc[1][4];
-    tire_real_t a15 = acc[1][5];
-    tire_real_t a16 = acc[1][6];
-    tire_real_t a24 = acc[2][4];
-    tire_real_t a25 = acc[2][5];
-    tire_real_t a26 = acc[2][6];
-    for (uint32_t j = 0U; j < n; j++) {
-        const tire_real_t *wj = &w[(size_t)j * TIRE_LSSVM_OUT];
-        const tire_real_t *sj = &sv[(size_t)j * TIRE_LSSVM_IN];
-        const tire_real_t w0 = wj[0];
-        const tire_real_t w1 = wj[1];
-        const tire_real_t w2 = wj[2];
-        const tire_real_t d4 = sj[4];
-        const tire_real_t d5 = sj[5];
-        const tire_real_t d6 = sj[6];
-        a04 = tire_fma(w0, d4, a04);
-        a05 = tire_fma(w0, d5, a05);
-        a06 = tire_fma(w0, d6, a06);
-        a14 = tire_fma(w1, d4, a14);
-        a15 = tire_fma(w1, d5, a15);
-        a16 = tire_fma(w1, d6, a16);
-        a24 = tire_fma(w2, d4, a24);
-        a25 = tire_fma(w2, d5, a25);
-        a26 = tire_fma(w2, d6, a26);
-    }
-    acc[0][4] = a04;
-    acc[0][5] = a05;
-    acc[0][6] = a06;
-    acc[1][4] = a14;
-    acc[1][5] = a15;
-    acc[1][6] = a16;
-    acc[2][4] = a24;
-    acc[2][5] = a25;
-    acc[2][6] = a26;
-}
-
-/* The value pass with the full Jacobian's sums acc[o][i] += w_jo sv_ji, block
- * by block; returns min_j t_j. */
-static tire_real_t kernel_sum_full(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN],
-                                   tire_real_t sum[TIRE_LSSVM_OUT], tire_real_t acc[TIRE_LSSVM_OUT][TIRE_LSSVM_IN])
-{
-    tire_real_t t_min = TIRE_R(1.0e30);
-    tire_real_t wb[KERNEL_BLOCK * TIRE_LSSVM_OUT];
-    for (uint32_t j0 = 0U; j0 < model->sv_count; j0 += KERNEL_BLOCK) {
-        const uint32_t end = ((model->sv_count - j0) < KERNEL_BLOCK) ? model->sv_count : (j0 + KERNEL_BLOCK);
-        for (uint32_t j = j0; j < end; j++) {
-            tire_real_t *w = &wb[((size_t)j - (size_t)j0) * TIRE_LSSVM_OUT];
-            tire_real_t k = TIRE_R(0.0);
-            const tire_real_t t = kernel_of(&model->sv[(size_t)j * TIRE_LSSVM_IN], u, &k);
-            t_min = (t < t_min) ? t : t_min;
-            for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-                const tire_real_t a = model->alpha[((size_t)j * TIRE_LSSVM_OUT) + o];
-                sum[o] = tire_fma(k, a, sum[o]);
-                w[o] = k * a;
-            }
-        }
-        jacobian_block(wb, &model->sv[(size_t)j0 * TIRE_LSSVM_IN], end - j0, acc);
-    }
-    return t_min;
-}
-
-/* The input side of an evaluation: clamped to the box, in kernel units. */
-typedef struct {
-    tire_real_t u[TIRE_LSSVM_IN];
-    tire_real_t du_dx[TIRE_LSSVM_IN]; /* the input map's slope */
-    tire_real_t xc[TIRE_LSSVM_IN];
-    bool inside[TIRE_LSSVM_IN];
-    uint32_t status;
-} map_input_t;
-
-/* slopes: also the warped inputs' slopes (du_dx, a division each), for a
- * Jacobian; without, du_dx holds the gain. */
-static void prepare(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], bool slopes, map_input_t *in)
-{
-    in->status = 0U;
-    for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-        in->xc[i] = tire_clamp(x[i], model->env_lo[i], model->env_hi[i]);
-        in->inside[i] = tire_isfinite(x[i]) && (x[i] >= model->env_lo[i]) && (x[i] <= model->env_hi[i]);
-        if (!in->inside[i]) {
-            in->status |= TIRE_STATUS_LINK_ENVELOPE;
-        }
-        const tire_real_t d = in->xc[i] - model->in_offset[i];
-        const tire_real_t c = model->in_warp[i];
-        if (c > TIRE_R(0.0)) {
-            /* asinh(s) = ln(|s| + sqrt(1 + s^2)), odd; its slope 1 / sqrt(1 + s^2) */
-            const tire_real_t s = c * d;
-            const tire_real_t r = tire_sqrt(TIRE_R(1.0) + (s * s));
-            const tire_real_t a = tire_log_normal(tire_fabs(s) + r); /* >= 1: positive, normal, finite */
-            in->u[i] = model->in_gain[i] * ((s < TIRE_R(0.0)) ? -a : a);
-            in->du_dx[i] = slopes ? ((model->in_gain[i] * c) / r) : model->in_gain[i];
-        } else {
-            in->u[i] = d * model->in_gain[i];
-            in->du_dx[i] = model->in_gain[i];
-        }
-    }
-}
-
-/* The linear term sum_i l_oi u_i, in index order by fused multiply-adds. */
-static tire_real_t linear_term(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN], uint32_t o)
-{
-    const tire_real_t *l = model->lin[o];
-    tire_real_t s = l[0] * u[0];
-    for (uint32_t i = 1U; i < TIRE_LSSVM_IN; i++) {
-        s = tire_fma(l[i], u[i], s);
-    }
-    return s;
-}
-
-/* The blended map from the kernel sums sum[o] = sum_j w_jo: y, and the blend
- * weight (1 for t_min <= far_t; the value pass stops tracking t_min there). */
-static tire_real_t finish(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], map_input_t *in,
-                          const tire_real_t sum[TIRE_LSSVM_OUT], tire_real_t t_min, tire_real_t y[TIRE_LSSVM_OUT])
-{
-    const tire_real_t w = blend_weight(t_min, model->far_t);
-    if (w < TIRE_R(1.0)) {
-        in->status |= TIRE_STATUS_LINK_ENVELOPE;
-    }
-    for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-        const tire_real_t lin = (model->fallback[o][0] * in->xc[o]) + (model->fallback[o][1] * in->xc[3U + o]);
-        const tire_real_t map = (model->bias[o] + sum[o]) + linear_term(model, in->u, o);
-        y[o] = (w * map) + ((TIRE_R(1.0) - w) * lin);
-        /* Beyond the box the link keeps the Table 1 stiffness and damping: a
-         * map that held its boundary force would lose its damping there and
-         * let the ring ring (limit cycles after kN load jumps, measured). */
-        for (uint32_t k = 0U; k < 2U; k++) {
-            const uint32_t i = o + (3U * k);
-            if (tire_isfinite(x[i]) && !in->inside[i]) {
-                y[o] += model->fallback[o][k] * (x[i] - in->xc[i]);
-            }
-        }
-    }
-    return w;
-}
-
-/* J_oi = d y_o / d x_i from sum_o = sum_j w_jo and m = sum_j w_jo sv_ji:
- * d/du_i exp(-|u - u_j|^2) = -2 (u_i - u_ji) K_j, so J_oi = du_i/dx_i (l_oi
- * - 2 (u_i sum_o - m)), times the blend weight w; zero where x_i is
- * clamped. */
-static tire_real_t map_slope(const tire_lssvm_t *model, const map_input_t *in, tire_real_t w, tire_real_t sum_o,
-                             tire_real_t m, uint32_t o, uint32_t i)
-{
-    tire_real_t j = TIRE_R(0.0);
-    if (in->inside[i]) {
-        j = w * (in->du_dx[i] * (model->lin[o][i] - (TIRE_R(2.0) * ((in->u[i] * sum_o) - m))));
-    }
-    return j;
-}
-
-/* The Table 1 fallback's slope on output o's own deflection (k = 0) or rate
- * (k = 1): (1 - w) k_o or c_o in the box, all of it beyond. */
-static tire_real_t fallback_slope(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], const map_input_t *in,
-                                  tire_real_t w, uint32_t o, uint32_t k)
-{
-    const uint32_t i = o + (3U * k);
-    const tire_real_t lin = model->fallback[o][k];
-    const bool out = tire_isfinite(x[i]) && !in->inside[i];
-    return out ? lin : ((TIRE_R(1.0) - w) * lin);
-}
-
-/* Outputs beyond the integer map's range (Q16.15) saturate there, so that
- * both evaluations answer a far input alike. */
-#define Y_LIMIT TIRE_R(65536.0)
-
-/* What the float map divides by and reads: a positive blend distance, and
- * tables wherever there are support vectors. */
-static bool model_is_usable(const tire_lssvm_t *model)
-{
-    return tire_isfinite(model->far_t) && (model->far_t > TIRE_R(0.0)) &&
-           ((model->sv_count == 0U) || ((model->sv != NULL) && (model->alpha != NULL)));
-}
-
-int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], tire_real_t y[TIRE_LSSVM_OUT],
-                       tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status)
-{
-    int8_t rc = TIRE_ERR_ARGUMENT;
-    if ((model != NULL) && (x != NULL) && (y != NULL) && (status != NULL)) {
-        rc = TIRE_ERR_CONFIG;
-    }
-    if ((rc == TIRE_ERR_CONFIG) && model_is_usable(model)) {
-        map_input_t in;
-        prepare(model, x, jac != NULL, &in);
-        tire_real_t sum[TIRE_LSSVM_OUT] = {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0)};
-        if (jac == NULL) {
-            (void)finish(model, x, &in, sum, tire_lssvm_kernel_sum(model, in.u, sum), y);
-        } else {
-            tire_real_t acc[TIRE_LSSVM_OUT][TIRE_LSSVM_IN];
-            for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-                for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-                    acc[o][i] = TIRE_R(0.0);
-                }
-            }
-            const tire_real_t t_min = kernel_sum_full(model, in.u, sum, acc);
-            const tire_real_t w = finish(model, x, &in, sum, t_min, y);
-            for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-                for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-                    jac[o][i] = map_slope(model, &in, w, sum[o], acc[o][i], o, i);
-                }
-                jac[o][o] += fallback_slope(model, x, &in, w, o, 0U);
-                jac[o][3U + o] += fallback_slope(model, x, &in, w, o, 1U);
-            }
-        }
-        for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-            if (!(tire_fabs(y[o]) <= Y_LIMIT)) { /* also an overflow to inf */
-                y[o] = (y[o] < TIRE_R(0.0)) ? -Y_LIMIT : Y_LIMIT;
-                in.status |= TIRE_STATUS_SATURATED;
-            }
-        }
-        *status = in.status;
-        rc = TIRE_OK;
-    }
-    return rc;
-}
-
-/* Floor shift of a signed value (portable: >> of negatives is implementation-defined). */
-static int64_t shift_right_floor(int64_t v, uint32_t s)
-{
-    int64_t r;
-    if (v >= 0) {
-        const uint64_t q = (uint64_t)v >> s;
-        r = (int64_t)q;
-    } else {
-        const uint64_t q = ((uint64_t)(-(v + 1)) >> s) + 1U; /* -(v + 1) cannot overflow */
-        r = -(int64_t)q;
-    }
-    return r;
-}
-
 /* Round-to-nearest shift, s >= 1. */
 static int64_t shift_right_round(int64_t v, uint32_t s)
 {
     const uint32_t below = s - 1U;
     const uint64_t half = ((uint64_t)1U) << below;
-    return shift_right_floor(v + (int64_t)half, s);
+    return tire_q_shift_floor(v + (int64_t)half, s);
 }
 
 static int32_t saturate_i32(int64_t v)
@@ -1037,16 +586,16 @@ static int64_t finish_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_
             /* fallback link on the clamped input: |x_q mul| < 2^54, result within +-2^40 */
             int64_t lin = 0;
             for (uint32_t k = 0U; k < 2U; k++) {
-                lin += shift_right_floor((int64_t)in->xc[o + (3U * k)] * (int64_t)model->fallback_mul[o][k],
+                lin += tire_q_shift_floor((int64_t)in->xc[o + (3U * k)] * (int64_t)model->fallback_mul[o][k],
                                          model->fallback_shift[o][k]);
             }
             /* y = w v + (1 - w) lin; |v| <= 2^41 and |lin| < 2^41 keep the products in int64 */
-            blended = shift_right_floor((w * v) + ((32768 - w) * lin), 15U);
+            blended = tire_q_shift_floor((w * v) + ((32768 - w) * lin), 15U);
         }
         for (uint32_t k = 0U; k < 2U; k++) { /* beyond the box: Table 1 slopes, as the float path */
             const uint32_t i = o + (3U * k);
             if (!in->inside[i]) {
-                blended += shift_right_floor(((int64_t)x_q[i] - (int64_t)in->xc[i]) * (int64_t)model->fallback_mul[o][k],
+                blended += tire_q_shift_floor(((int64_t)x_q[i] - (int64_t)in->xc[i]) * (int64_t)model->fallback_mul[o][k],
                                              model->fallback_shift[o][k]);
             }
         }
@@ -1061,21 +610,21 @@ static int64_t map_slope_q(const tire_lssvm_t *model, const map_input_q_t *in, i
                            uint32_t i)
 {
     /* s in 2^-(alpha_frac + 2 + 20) units: jac_mul holds 2^-(alpha_frac + 20) */
-    const int64_t s20 = shift_right_floor(s, 20U + (uint32_t)Q_WEIGHT_FRAC);
-    int64_t jv = shift_right_floor(s20 * (int64_t)model->jac_mul[o][i], model->jac_shift[o][i]) +
+    const int64_t s20 = tire_q_shift_floor(s, 20U + (uint32_t)Q_WEIGHT_FRAC);
+    int64_t jv = tire_q_shift_floor(s20 * (int64_t)model->jac_mul[o][i], model->jac_shift[o][i]) +
                  (int64_t)model->lin_jac_q[o][i];
     if (model->in_warp_shift[i] > 0U) { /* the warp's slope: jac_mul and lin_jac_q hold it at s = 0 */
         jv = (jv > Q_JV_LIMIT) ? Q_JV_LIMIT : ((jv < -Q_JV_LIMIT) ? -Q_JV_LIMIT : jv);
-        jv = shift_right_floor(jv * (int64_t)in->inv_r[i], 30U);
+        jv = tire_q_shift_floor(jv * (int64_t)in->inv_r[i], 30U);
     }
-    return in->inside[i] ? (int64_t)saturate_i32(shift_right_floor(w * jv, 15U)) : 0;
+    return in->inside[i] ? (int64_t)saturate_i32(tire_q_shift_floor(w * jv, 15U)) : 0;
 }
 
 /* The fallback's slope on output o's own deflection (k = 0) or rate (k = 1), Q20.11. */
 static int64_t fallback_slope_q(const tire_lssvm_t *model, const map_input_q_t *in, int64_t w, uint32_t o, uint32_t k)
 {
     const int64_t lin = (int64_t)model->fallback_jac_q[o][k];
-    return in->inside[o + (3U * k)] ? shift_right_floor((32768 - w) * lin, 15U) : lin;
+    return in->inside[o + (3U * k)] ? tire_q_shift_floor((32768 - w) * lin, 15U) : lin;
 }
 
 int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
@@ -1135,89 +684,7 @@ int8_t tire_lssvm_eval_q_diag(const tire_lssvm_t *model, const int32_t x_q[TIRE_
     return rc;
 }
 
-/* ----------------------------------------------------------- links --- */
-
-/* Map input i of the link state: q, then u, then the pressure. */
-static tire_real_t link_input_at(const tire_link_state_t *s, uint32_t i)
-{
-    tire_real_t x = s->pressure_kpa;
-    if (i < 3U) {
-        x = s->q[i];
-    } else if (i < 6U) {
-        x = s->u[i - 3U];
-    } else {
-        /* pressure */
-    }
-    return x;
-}
-
-static void link_input(const tire_link_state_t *s, tire_real_t x[TIRE_LSSVM_IN])
-{
-    for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-        x[i] = link_input_at(s, i);
-    }
-}
-
-/* The Jacobian the link reports for the integrator's step matrix: each
- * output's slope in its own deflection and rate, no less than half of the
- * Table 1 stiffness and damping, the cross terms left out. Away from its data
- * an RBF map's slopes vanish or turn negative (a damping of -2.6 kN s/m was
- * seen on dx rate at 0.05 ms in a 20 ms load ramp), and a step matrix with
- * them let the 1 ms step diverge where the 0.05 ms one did not; with the
- * floor at 0.3 of Table 1 it still diverged, at 0.5 and 0.8 it did not
- * (tools/scenarios/load_ramps.csv, load_osc_15hz.csv). The cross terms of the
- * map are small (the sidewall model has none but through the contact growth;
- * with the linear term's cross slopes in the step matrix the transient errors
- * moved by under 1 %, tools/scripts/transient.sh), and leaving them out costs
- * 6 sums instead of 21 per support vector. */
-#ifndef TIRE_LSSVM_SLOPE_FLOOR /* a build may set it: the accuracy-cost front (docs/design.md "Accuracy at the bus") */
-#define TIRE_LSSVM_SLOPE_FLOOR 0.5
-#endif
-#define W_FLOOR TIRE_R(TIRE_LSSVM_SLOPE_FLOOR)
-
-static void link_slopes(const tire_lssvm_t *model, tire_real_t stiffness, tire_real_t damping, uint32_t o,
-                        tire_link_result_t *r)
-{
-    for (uint32_t i = 0U; i < 3U; i++) {
-        r->d_dq[o][i] = TIRE_R(0.0);
-        r->d_du[o][i] = TIRE_R(0.0);
-    }
-    r->d_dq[o][o] = tire_fmax(stiffness, W_FLOOR * model->fallback[o][0]);
-    r->d_du[o][o] = tire_fmax(damping, W_FLOOR * model->fallback[o][1]);
-}
-
-static int8_t link_lssvm_eval(const void *context, const tire_link_state_t *state, bool with_jacobian,
-                              tire_link_result_t *result)
-{
-    /* cppcheck-suppress misra-c2012-11.5 ; deviation D3: context is the model tire_link_lssvm() stored */
-    const tire_lssvm_t *model = (const tire_lssvm_t *)context;
-    int8_t rc = TIRE_ERR_ARGUMENT;
-    if ((model != NULL) && (state != NULL) && (result != NULL)) {
-        tire_real_t x[TIRE_LSSVM_IN];
-        map_input_t in;
-        link_input(state, x);
-        prepare(model, x, with_jacobian, &in);
-        tire_real_t sum[TIRE_LSSVM_OUT] = {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0)};
-        if (with_jacobian) {
-            tire_real_t diag[DIAG_COUNT];
-            const tire_real_t t_min = kernel_sum_diagonal(model, in.u, sum, diag);
-            const tire_real_t w = finish(model, x, &in, sum, t_min, result->force);
-            for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
-                const size_t k = (size_t)2U * o;
-                const tire_real_t stiffness = map_slope(model, &in, w, sum[o], diag[k], o, o) +
-                                              fallback_slope(model, x, &in, w, o, 0U);
-                const tire_real_t damping = map_slope(model, &in, w, sum[o], diag[k + 1U], o, 3U + o) +
-                                            fallback_slope(model, x, &in, w, o, 1U);
-                link_slopes(model, stiffness, damping, o, result);
-            }
-        } else {
-            (void)finish(model, x, &in, sum, tire_lssvm_kernel_sum(model, in.u, sum), result->force);
-        }
-        result->status = in.status;
-        rc = TIRE_OK;
-    }
-    return rc;
-}
+/* ----------------------------------------------------------- the link --- */
 
 /* 2^frac for frac < 32, exact in float. */
 static tire_real_t pow2_real(uint32_t frac)
@@ -1253,7 +720,7 @@ static int8_t link_lssvm_q_eval(const void *context, const tire_link_state_t *st
         int32_t x_q[TIRE_LSSVM_IN];
         bool finite = true;
         for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-            const tire_real_t x = link_input_at(state, i);
+            const tire_real_t x = tire_link_lssvm_input_at(state, i);
             finite = finite && tire_isfinite(x);
             x_q[i] = to_q(x, input_frac(i));
         }
@@ -1279,7 +746,7 @@ static int8_t link_lssvm_q_eval(const void *context, const tire_link_state_t *st
                     saturate_i32(map_slope_q(model, &in, w, diag[k], o, o) + fallback_slope_q(model, &in, w, o, 0U));
                 const int32_t damping = saturate_i32(map_slope_q(model, &in, w, diag[k + 1U], o, 3U + o) +
                                                      fallback_slope_q(model, &in, w, o, 1U));
-                link_slopes(model, (tire_real_t)stiffness * jac_lsb, (tire_real_t)damping * jac_lsb, o, result);
+                tire_link_lssvm_slopes(model, (tire_real_t)stiffness * jac_lsb, (tire_real_t)damping * jac_lsb, o, result);
             }
         }
         result->status = in.status;
@@ -1325,8 +792,8 @@ int8_t tire_lssvm_q_check(const tire_lssvm_t *model)
             const int64_t lo = ((int64_t)model->env_lo_q[i] - (int64_t)model->in_offset_q[i]) * m;
             const int64_t hi = ((int64_t)model->env_hi_q[i] - (int64_t)model->in_offset_q[i]) * m;
             ok = (m > 0) && (m < Q_ALPHA_LIMIT) &&
-                 (shift_right_floor(hi, model->in_warp_shift[i]) <= Q_S_LIMIT) &&
-                 (shift_right_floor(lo, model->in_warp_shift[i]) >= -Q_S_LIMIT);
+                 (tire_q_shift_floor(hi, model->in_warp_shift[i]) <= Q_S_LIMIT) &&
+                 (tire_q_shift_floor(lo, model->in_warp_shift[i]) >= -Q_S_LIMIT);
         }
     }
     int8_t rc = TIRE_ERR_ARGUMENT;
@@ -1336,14 +803,9 @@ int8_t tire_lssvm_q_check(const tire_lssvm_t *model)
     return rc;
 }
 
-tire_link_t tire_link_lssvm(const tire_lssvm_t *model)
-{
-    const tire_link_t link = {link_lssvm_eval, model};
-    return link;
-}
-
 tire_link_t tire_link_lssvm_q(const tire_lssvm_t *model)
 {
     const tire_link_t link = {link_lssvm_q_eval, model};
     return link;
 }
+

@@ -68,8 +68,4 @@ void tire_terrain_forces(const tire_soil_consts_t *consts, tire_real_t sinkage_m
 void tire_terrain_forces_flat(const tire_soil_consts_t *consts, tire_real_t sinkage_m, tire_real_t flattening_m,
                               tire_real_t slip, bool slip_partials, tire_terrain_forces_t *forces);
 
-/* tire_rigid_equilibrium on the per-configuration constants (tire_equilibrium.c). */
-void tire_rigid_equilibrium_consts(const tire_soil_consts_t *consts, tire_real_t vertical_force_n, tire_real_t slip,
-                                   tire_output_t *output);
-
 #endif /* TIRE_TERRAIN_H */

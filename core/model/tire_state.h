@@ -8,7 +8,7 @@
 #define TIRE_STATE_H
 
 #include "tire.h"
-#include "tire_math.h"
+#include "math/tire_math.h"
 
 #define GRAVITY_MPS2 TIRE_R(9.80665)
 
@@ -102,11 +102,5 @@ static inline void tire_link_state_of(const tire_real_t y[TIRE_STATE_COUNT], con
     ls->u[2] = y[Y_WB] - y[Y_WA];
     ls->pressure_kpa = d->pressure_kpa;
 }
-
-/* Places the wheel at the static equilibrium of the drive (tire_equilibrium.c):
- * the ring at the quasi-static sinkage, the link deflected to carry load,
- * pull and torque; the step matrix marked for a refresh. A function of its
- * own file, so that its frames stay off the tick's deepest path. */
-int8_t tire_place_at_equilibrium(tire_model_t *model, const tire_drive_t *d);
 
 #endif /* TIRE_STATE_H */

@@ -4,9 +4,9 @@
  * integrator's 5 x 5 velocity block: factorised on a refresh, solved every
  * tick.
  */
-#include "internal/tire_linsolve.h"
+#include "math/tire_linsolve.h"
 
-#include "internal/tire_math.h"
+#include "math/tire_math.h"
 
 /* Pivots below this are treated as singular: far under any diagonal of
  * I - hJ, which is >= 1 for the dissipative ring model. */

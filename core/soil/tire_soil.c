@@ -9,7 +9,7 @@
 
 #include <stddef.h>
 
-#include "internal/tire_math.h"
+#include "math/tire_math.h"
 
 #define DEG TIRE_R(0.017453292519943295) /* rad per degree */
 

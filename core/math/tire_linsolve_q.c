@@ -3,9 +3,9 @@
  * tire_linsolve_q.c - tire_linsolve.c's LU factorisation with partial
  * pivoting and its solve, in Q10.21 integers for the integer tick.
  */
-#include "internal/tire_linsolve.h"
+#include "math/tire_linsolve_q.h"
 
-#include "internal/tire_fixed.h"
+#include "math/tire_math_q.h"
 
 #define LU_FRAC 21U
 #define LU_ONE 0x200000     /* 1 in Q21 */

@@ -80,6 +80,22 @@ static inline uint32_t tire_q_abs(int32_t x)
     return (x < 0) ? (0U - (uint32_t)x) : (uint32_t)x;
 }
 
+/* floor(v 2^-s) for s in 0 .. 63 (a right shift of a negative value is
+ * implementation-defined in C: the magnitude is shifted instead, and
+ * -(v + 1) cannot overflow). */
+static inline int64_t tire_q_shift_floor(int64_t v, uint32_t s)
+{
+    int64_t r;
+    if (v >= 0) {
+        const uint64_t q = (uint64_t)v >> s;
+        r = (int64_t)q;
+    } else {
+        const uint64_t q = ((uint64_t)(-(v + 1)) >> s) + 1U;
+        r = -(int64_t)q;
+    }
+    return r;
+}
+
 /* The signed value of magnitude m and the sign of `negative`, saturated to
  * int32 (m > 2^31 - 1 sets *sat; -2^31 is reached only by saturation). */
 static inline int32_t tire_q_signed(uint32_t m, bool negative, bool *sat)

@@ -6,9 +6,9 @@
  * code for both (tire_node.h).
  */
 #include "tire_node.h"
-#include "internal/tire_node_internal.h"
+#include "node/tire_node_model.h"
 #if !TIRE_NODE_Q
-#include "internal/tire_math.h" /* tire_nan, tire_isfinite */
+#include "math/tire_math.h" /* tire_nan, tire_isfinite */
 #endif
 
 /* The signals the node reads and writes. */

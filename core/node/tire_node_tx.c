@@ -7,10 +7,11 @@
  * model's step on the stack instead of under it (docs/design.md "Budgets").
  */
 #include "tire_node.h"
-#include "internal/tire_node_internal.h"
+#include "node/tire_node_model.h"
+#include "node/tire_node_status.h"
+#include "node/tire_node_tx.h"
 
 #define COUNTER_MAX 64255U /* largest valid 16-bit raw value (J1939-71) */
-#define TICKS_MOD 64256U   /* TicksMod64k wraps where the 16-bit signal would saturate */
 #define SLOT_STATUS (2U * TIRE_CAN_WHEELS)
 
 /* The slot's frame under identifier id, to be filled; a frame still
@@ -62,32 +63,6 @@ static uint32_t saturate16(uint32_t v)
     return (v > COUNTER_MAX) ? COUNTER_MAX : v;
 }
 
-/* Node status value number `index` (tire_node_value_t order); false when
- * not available. */
-bool tire_node_value_at(const tire_node_t *node, uint32_t index, uint32_t *result)
-{
-    const tire_node_config_t *c = &node->config;
-    bool available = index < (uint32_t)TIRE_NODE_VALUES;
-    *result = 0U;
-    if (!available) {
-        /* no such value */
-    } else if (index == (uint32_t)TIRE_NODE_TICKS_MOD_64K) {
-        *result = node->ticks % TICKS_MOD;
-    } else if (index == (uint32_t)TIRE_NODE_SOIL_ID) {
-        *result = (uint32_t)c->soil;
-    } else if (index == (uint32_t)TIRE_NODE_LINK_MODEL) {
-        *result = c->link;
-    } else if (index == (uint32_t)TIRE_NODE_SOURCE_ADDRESS) {
-        available = c->ids.j1939;
-        *result = available ? tire_j1939_address(&node->claim) : 0U;
-    } else if (index == (uint32_t)TIRE_NODE_ADDRESS_CONTENTIONS) {
-        *result = c->ids.j1939 ? tire_j1939_contentions(&node->claim) : 0U;
-    } else {
-        *result = node->counts[index];
-    }
-    return available;
-}
-
 /* The values of status page `page` as they will be `ticks_ahead` ticks from
  * now if no event is counted meanwhile (0: as they are): the tick count and
  * the uptime run on by the clock alone; bit k of *available for value k. */
@@ -103,7 +78,7 @@ static void page_values(const tire_node_t *node, uint32_t page, uint32_t ticks_a
             *available = (uint8_t)((uint32_t)*available | (1U << k));
         }
         if (index == (uint32_t)TIRE_NODE_TICKS_MOD_64K) {
-            value = (node->ticks + ticks_ahead) % TICKS_MOD;
+            value = (node->ticks + ticks_ahead) % TIRE_NODE_TICKS_MOD;
         } else if ((index == (uint32_t)TIRE_NODE_UPTIME_S) && ((node->ms_of_second + ahead_ms) >= 1000U) &&
                    (value < 0xFFFFFFFFUL)) {
             value++; /* saturating, as the count will */

@@ -1,0 +1,44 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * tire_node_status.h - the node's status values: counting their events and
+ * reading them by number (tire_node_status.c). Internal to the core.
+ */
+#ifndef TIRE_NODE_STATUS_H
+#define TIRE_NODE_STATUS_H
+
+#include "tire_node.h"
+
+/* TicksMod64k wraps where the 16-bit signal would saturate. */
+#define TIRE_NODE_TICKS_MOD 64256U
+
+/* Node status value `value` changed (or may have): its status page, if
+ * packed ahead, is packed again at the status tick. Every change of a value
+ * but the clock's (the tick count, the uptime: predicted by the packing
+ * ahead) goes through here. */
+static inline void tire_node_mark_changed(tire_node_t *node, tire_node_value_t value)
+{
+    node->status_changed = (uint8_t)((uint32_t)node->status_changed | (1U << ((uint32_t)value / 3U)));
+}
+
+/* One event of a value the clock drives (the uptime): the status pages
+ * packed ahead predict it, so its page is not marked. */
+static inline void tire_node_count_clock(tire_node_t *node, tire_node_value_t value)
+{
+    if (node->counts[value] < 0xFFFFFFFFUL) {
+        node->counts[value]++;
+    }
+}
+
+/* Counts one event of a node status value, saturating at 2^32 - 1, and
+ * marks its status page changed (tire_node_t's status_changed). */
+static inline void tire_node_count(tire_node_t *node, tire_node_value_t value)
+{
+    tire_node_count_clock(node, value);
+    tire_node_mark_changed(node, value);
+}
+
+/* Node status value number index (tire_node_value_t order) as the pages
+ * send it; false when it is not available. O(1). */
+bool tire_node_value_at(const tire_node_t *node, uint32_t index, uint32_t *result);
+
+#endif /* TIRE_NODE_STATUS_H */
