@@ -39,10 +39,10 @@
  * function only reads its model and writes its caller's outputs, so all are
  * reentrant, and one tire_lssvm_t (tire_lssvm_default, a generated table)
  * may be read by any number of models and contexts at once: it is never
- * written. May run in an ISR: tire_link_lssvm and tire_link_lssvm_q (O(1)).
+ * written. May run in an ISR: tire_link_lssvm and tire_link_lssvm_fixed (O(1)).
  * Should not: the evaluations and kernel sums loop over every support vector
  * (thousands of instructions for the committed model) and
- * tire_lssvm_q_check over every alpha; they run inside tire_step, from its
+ * tire_lssvm_check_q over every alpha; they run inside tire_step, from its
  * task, or once at start-up.
  */
 #ifndef TIRE_LSSVM_H
@@ -136,11 +136,11 @@ tire_real_t tire_lssvm_kernel_sum_ref(const tire_lssvm_t *model, const tire_real
  * the bit, tests/test_lssvm.c). Both return min_j t_j over the support
  * vectors whose every |u_i - u_ji| <= sqrt(21.5) (UINT32_MAX if none).
  * Internal, for the tests and the benchmark: no argument checks, model, u
- * and sum must be valid and the tables pass tire_lssvm_q_check. Cost
+ * and sum must be valid and the tables pass tire_lssvm_check_q. Cost
  * O(sv_count), part of tire_lssvm_eval_q's; stack 88 B (the map's loop) /
  * 96 B (reference). */
 uint32_t tire_lssvm_kernel_sum_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN], int64_t sum[TIRE_LSSVM_OUT]);
-uint32_t tire_lssvm_kernel_sum_q_ref(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN],
+uint32_t tire_lssvm_kernel_sum_ref_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN],
                                      int64_t sum[TIRE_LSSVM_OUT]);
 
 /* Float evaluation, blended as above; jac (d y_o / d x_i, without the blend
@@ -159,7 +159,7 @@ int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM
  * wraps. Returns TIRE_OK with y_q, *status and jac_q written;
  * TIRE_ERR_ARGUMENT for NULL model, x_q, y_q or status, or a model without
  * fixed-point tables (nothing written). Its tables must pass
- * tire_lssvm_q_check. Keeps no pointer. 27666 instructions with the
+ * tire_lssvm_check_q. Keeps no pointer. 27666 instructions with the
  * Jacobian, 14710 without on the Cortex-M4F, 113175 and 19688 on the
  * Cortex-M0, for 64 support vectors (make bench, docs/fixed-point.md);
  * stack 632 B. */
@@ -173,16 +173,16 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
  * 21. The same returns, y_q and *status; diag_q NULL is TIRE_ERR_ARGUMENT.
  * Some 36 500 instructions on the Cortex-M0 (the integer tick's profile,
  * docs/fixed-point.md "The integer tick"); stack below tire_lssvm_eval_q's. */
-int8_t tire_lssvm_eval_q_diag(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
+int8_t tire_lssvm_eval_diag_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
                               int32_t diag_q[TIRE_LSSVM_OUT][2], uint32_t *status);
 /* Whether the fixed-point tables keep the ranges tire_lssvm_eval_q relies on
  * (|alpha_q| and |lin_q| < 2^23, alpha_frac in -16 .. 40, lin_frac in -4 ..
  * 40, shifts 1 .. 62, a warped input's |s| <= 2000 over the box): TIRE_OK when
  * they do, TIRE_ERR_CONFIG when one does not (or the tables are missing),
  * TIRE_ERR_ARGUMENT for NULL. tire-train's tables pass; check a model built
- * elsewhere once, before tire_link_lssvm_q(). Cost O(sv_count): it reads
+ * elsewhere once, before tire_link_lssvm_fixed(). Cost O(sv_count): it reads
  * every alpha_q; stack 24 B. */
-int8_t tire_lssvm_q_check(const tire_lssvm_t *model);
+int8_t tire_lssvm_check_q(const tire_lssvm_t *model);
 
 /* The map as the ring model's link, on the float path or on the fixed-point
  * path (converted at the boundary). The Jacobian the link reports for the
@@ -195,7 +195,7 @@ int8_t tire_lssvm_q_check(const tire_lssvm_t *model);
  * TIRE_ERR_LINK. O(1), at most 4 instructions; stack 0 B. The link's cost in
  * a tick is in tire_step's. */
 tire_link_t tire_link_lssvm(const tire_lssvm_t *model);
-tire_link_t tire_link_lssvm_q(const tire_lssvm_t *model);
+tire_link_t tire_link_lssvm_fixed(const tire_lssvm_t *model);
 
 /* The committed model in gen/ (tire-train --emit gen, tools/train/). */
 extern const tire_lssvm_t tire_lssvm_default;

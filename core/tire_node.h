@@ -93,10 +93,10 @@ extern "C" {
 /* The types of the wheel model, by the node's number type (above). */
 #if TIRE_NODE_Q
 typedef tire_wheel_q_t tire_node_geometry_t;
-typedef tire_q_link_t tire_node_link_t;
-typedef tire_q_model_t tire_node_model_t;
-typedef tire_q_input_t tire_node_input_t;
-typedef tire_q_output_t tire_node_output_t;
+typedef tire_link_q_t tire_node_link_t;
+typedef tire_model_q_t tire_node_model_t;
+typedef tire_input_q_t tire_node_input_t;
+typedef tire_output_q_t tire_node_output_t;
 typedef int32_t tire_node_kpa_t; /* a pressure in kPa, Q8 */
 #else
 typedef tire_wheel_t tire_node_geometry_t;

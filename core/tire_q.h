@@ -17,16 +17,16 @@
  *
  * Threads, reentrancy and interrupts, as tire.h states for the float API:
  * no global mutable state; every function is reentrant on distinct
- * instances; one tire_q_model_t must not be used from two contexts at once
+ * instances; one tire_model_q_t must not be used from two contexts at once
  * without the caller's lock. May run in an ISR (O(1), no loop over data of
- * unbounded size): tire_q_config_default, tire_soil_q_preset,
- * tire_q_link_linear, tire_q_link_lssvm, tire_q_input_from_slip and
- * tire_q_set_link (on a model no other context uses meanwhile). Should not:
- * tire_q_init and tire_q_set_soil (the setup's divisions) belong at
- * start-up or in the stepping task; tire_q_step is bounded but costs
+ * unbounded size): tire_config_default_q, tire_soil_q_preset,
+ * tire_link_linear_q, tire_link_lssvm_q, tire_input_from_slip_q and
+ * tire_set_link_q (on a model no other context uses meanwhile). Should not:
+ * tire_init_q and tire_set_soil_q (the setup's divisions) belong at
+ * start-up or in the stepping task; tire_step_q is bounded but costs
  * thousands of instructions, more with the LSSVM map: run it from a
  * timer-driven task or a low-priority ISR whose budget covers it. Shared
- * between instances, read-only: tire_q_wheel_table1, tire_q_link_table1,
+ * between instances, read-only: tire_wheel_table1_q, tire_link_table1_q,
  * the soil presets and every link's context (a tire_lssvm_t, coefficients).
  */
 #ifndef TIRE_Q_H
@@ -50,12 +50,12 @@ extern "C" {
 typedef struct {
     uint32_t mant;
     int32_t shift;
-} tire_q_gain_t;
+} tire_gain_q_t;
 
 /* ---------------------------------------------------------- the wheel --- */
 
 /* A wheel in fixed point (tire_wheel_t): geometry, then inertia. Ranges
- * (checked by tire_q_init) in brackets. */
+ * (checked by tire_init_q) in brackets. */
 typedef struct {
     int32_t radius_q27;       /* R, m, [0.05, 2.5]: omega R within the Q8.23 speeds */
     int32_t width_q27;        /* b, m, [0.01, 5) */
@@ -67,12 +67,12 @@ typedef struct {
 
 /* The wheel of paper Table 1 (tire_config_default's), each field rounded to
  * its format. */
-extern const tire_wheel_q_t tire_q_wheel_table1;
+extern const tire_wheel_q_t tire_wheel_table1_q;
 
 /* ----------------------------------------------------------- the soil --- */
 
 /* A soil in fixed point: the fields of tire_soil_t, with tan phi in place of
- * phi. Ranges (checked by tire_terrain_q_setup) in brackets. */
+ * phi. Ranges (checked by tire_terrain_setup_q) in brackets. */
 typedef struct {
     int32_t exponent_n_q30;    /* n, (0, 2) */
     int32_t k_c;               /* N/m^(n+1), integer */
@@ -92,21 +92,21 @@ typedef struct {
 const tire_soil_q_t *tire_soil_q_preset(tire_soil_id_t id);
 
 /* Per-wheel-and-soil constants of the soil quadrature. Internal: written by
- * tire_terrain_q_setup, read by the core only. */
+ * tire_terrain_setup_q, read by the core only. */
 typedef struct {
     int32_t radius_q27;
-    tire_q_gain_t inv_radius;  /* sinkage (Q27) to h / R (Q30) */
+    tire_gain_q_t inv_radius;  /* sinkage (Q27) to h / R (Q30) */
     uint32_t exponent_n_q30;
     uint32_t tan_phi_q31;
     uint32_t cohesion_rel_q28; /* c / (k R^n), at most 4 */
     int32_t c1_q30;
     int32_t c2_q30;
     uint32_t rebound_q30;
-    tire_q_gain_t shear_rate;  /* |j| / R (Q28) to |j| log2(e) / K (Q24) */
-    tire_q_gain_t force;       /* force sums (Q27) to N (Q15): R b k R^n */
-    tire_q_gain_t moment;      /* moment sum (Q27) to N m (Q15): R^2 b k R^n */
-    tire_q_gain_t dforce;      /* slip-partial sums (Q27) to N (Q11): R b k R^n R / K */
-    tire_q_gain_t dmoment;     /* R^2 b k R^n R / K, to N m (Q11) */
+    tire_gain_q_t shear_rate;  /* |j| / R (Q28) to |j| log2(e) / K (Q24) */
+    tire_gain_q_t force;       /* force sums (Q27) to N (Q15): R b k R^n */
+    tire_gain_q_t moment;      /* moment sum (Q27) to N m (Q15): R^2 b k R^n */
+    tire_gain_q_t dforce;      /* slip-partial sums (Q27) to N (Q11): R b k R^n R / K */
+    tire_gain_q_t dmoment;     /* R^2 b k R^n R / K, to N m (Q11) */
 } tire_terrain_q_t;
 
 /* ----------------------------------------------------------- the link --- */
@@ -118,7 +118,7 @@ typedef struct {
     int32_t dtheta_q29;  /* rad */
     int32_t u_q23[3];    /* rates of dx, dz (m/s) and dtheta (rad/s) */
     int32_t pressure_q8; /* inflation pressure, kPa */
-} tire_q_link_state_t;
+} tire_link_state_q_t;
 
 /* Link forces on the rim and, for the step matrix, each force's slope in its
  * own deflection and rate (the cross terms are left out, as the float LSSVM
@@ -128,51 +128,51 @@ typedef struct {
     int32_t stiffness_q8[3]; /* d force[i] / d q[i]: N/m, N/m, N m/rad, Q23.8 */
     int32_t damping_q8[3];   /* d force[i] / d u[i]: N s/m, N s/m, N m s/rad, Q23.8 */
     uint32_t status;         /* TIRE_STATUS_* bits the map raises */
-} tire_q_link_result_t;
+} tire_link_result_q_t;
 
 /* A spring-damper map in integers: returns TIRE_OK or a negative code; always
  * writes force_q11 and status, the slopes only with with_jacobian (positive:
  * they become the step matrix). */
-typedef int8_t (*tire_q_link_eval_fn)(const void *context, const tire_q_link_state_t *state, bool with_jacobian,
-                                      tire_q_link_result_t *result);
+typedef int8_t (*tire_link_eval_q_fn)(const void *context, const tire_link_state_q_t *state, bool with_jacobian,
+                                      tire_link_result_q_t *result);
 typedef struct {
-    tire_q_link_eval_fn eval;
+    tire_link_eval_q_fn eval;
     const void *context; /* model data the map reads; never written */
-} tire_q_link_t;
+} tire_link_q_t;
 
 /* Coefficients of the linear link, whole units. */
 typedef struct {
     int32_t stiffness[3]; /* k_x N/m, k_z N/m, k_theta N m/rad, [1, 8e6] (the slopes' Q23.8 saturates above) */
     int32_t damping[3];   /* c_x N s/m, c_z N s/m, c_theta N m s/rad, [0, 1e6] */
-} tire_q_link_linear_t;
+} tire_link_linear_q_t;
 
 /* Table 1 of the paper (the float tire_link_table1, which is whole). */
-extern const tire_q_link_linear_t tire_q_link_table1;
+extern const tire_link_linear_q_t tire_link_table1_q;
 
 /* The linear link over caller-owned coefficients (kept: they must outlive
  * the model); NULL gives a link whose evaluation returns TIRE_ERR_ARGUMENT.
  * Cannot fail. O(1); stack 0 B. */
-tire_q_link_t tire_q_link_linear(const tire_q_link_linear_t *coefficients);
+tire_link_q_t tire_link_linear_q(const tire_link_linear_q_t *coefficients);
 
 /* The LSSVM map's integer evaluation (tire_lssvm_eval_q) as a link: the
  * state in the map's input formats, the slopes from its Jacobian's diagonal,
  * no less than half its fallback link's (tire_lssvm.h, W_FLOOR). The model
- * must pass tire_lssvm_q_check(); it is kept. Cannot fail. O(1); stack 0 B. */
-tire_q_link_t tire_q_link_lssvm(const tire_lssvm_t *model);
+ * must pass tire_lssvm_check_q(); it is kept. Cannot fail. O(1); stack 0 B. */
+tire_link_q_t tire_link_lssvm_q(const tire_lssvm_t *model);
 
 /* ---------------------------------------------------------- the model --- */
 
 typedef struct {
     tire_wheel_q_t wheel;
     tire_soil_q_t soil;
-    tire_q_link_t link;
+    tire_link_q_t link;
     uint32_t tick_us;        /* fixed step, 10 .. 10 000 us */
     uint32_t refresh_us;     /* time between refreshes of the step matrix, rounded to whole ticks; 0: every tick */
     uint8_t stagger_index;   /* refresh of wheel index of count at tick index * period / count */
     uint8_t stagger_count;
     uint32_t input_hold_us;  /* first-order hold of stepped inputs over this time; 0: none; at most 255 ticks */
     uint8_t step_theta_num;  /* the step's vertical theta, as tire_config_t's */
-} tire_q_config_t;
+} tire_config_q_t;
 
 /* Inputs of one tick (tire_input_t). An input that is not valid is held at
  * its last valid value (TIRE_STATUS_INPUT_NONFINITE), as a non-finite float
@@ -185,7 +185,7 @@ typedef struct {
     int32_t drive_torque_q15;  /* M on the rim, N m; read only when drive_torque_valid */
     bool wheel_speed_valid;
     bool drive_torque_valid;
-} tire_q_input_t;
+} tire_input_q_t;
 
 /* Outputs of one tick (tire_output_t). */
 typedef struct {
@@ -197,7 +197,7 @@ typedef struct {
     int32_t sinkage_q27;                    /* h, m */
     int32_t slip_q30;                       /* s, regularised */
     uint32_t status;                        /* TIRE_STATUS_* */
-} tire_q_output_t;
+} tire_output_q_t;
 
 /* The frozen step of the integer tick: the velocity block S of I - h Theta
  * W in Q10.21, factorised (the reciprocal pivots on the diagonal), and G =
@@ -211,23 +211,23 @@ typedef struct {
     uint8_t regime;
     uint8_t theta_num; /* theta in 2^-TIRE_STEP_THETA_SHIFT (tire.h) */
     bool valid;
-} tire_q_step_matrix_t;
+} tire_step_matrix_q_t;
 
-/* Model state: owned by the caller, written only by tire_q_* functions.
+/* Model state: owned by the caller, written only by the integer tick's functions (the _q names).
  * Internal fields; the integrator state in the formats of docs/fixed-point.md
  * ("The integer tick"). */
 typedef struct {
     tire_terrain_q_t terrain;
-    tire_q_link_t link;
+    tire_link_q_t link;
     tire_wheel_q_t wheel;
     int32_t soil_damping_q8;
     int32_t weight_q15[2];          /* m_A g, (m_A + m_B) g, N */
     int32_t gravity_impulse_q19;    /* g h, m/s */
-    tire_q_gain_t h_per_mass[4];    /* h / m_B, h / I_B, h / m_A, h / I_A: N (Q11) to m/s or rad/s (Q19) */
-    tire_q_gain_t h2_per_mass[4];   /* h^2 / (the same): N/m (Q8) to Q21 */
-    tire_q_gain_t tick;             /* h: m/s (Q23) to m (Q27) */
+    tire_gain_q_t h_per_mass[4];    /* h / m_B, h / I_B, h / m_A, h / I_A: N (Q11) to m/s or rad/s (Q19) */
+    tire_gain_q_t h2_per_mass[4];   /* h^2 / (the same): N/m (Q8) to Q21 */
+    tire_gain_q_t tick;             /* h: m/s (Q23) to m (Q27) */
     int32_t y[TIRE_STATE_COUNT];    /* Q27, Q27, Q29, Q27, then Q23 */
-    tire_q_step_matrix_t step;
+    tire_step_matrix_q_t step;
     int32_t held[TIRE_HOLD_INPUTS]; /* last valid v, omega, W, p, M */
     int32_t from[TIRE_HOLD_INPUTS]; /* where each ramp started */
     uint8_t elapsed[TIRE_HOLD_INPUTS];
@@ -235,43 +235,43 @@ typedef struct {
     uint32_t hold_inv_q24;          /* 2^24 / hold_ticks */
     bool started;
     uint32_t magic;
-} tire_q_model_t;
+} tire_model_q_t;
 
 /* Table 1 wheel, LETE sand, the linear Table 1 link, 1 ms tick, the step
  * matrix every tick, one wheel, no input hold: tire_config_default() in
  * integers. Does nothing for NULL. O(1); stack 0 B. */
-void tire_q_config_default(tire_q_config_t *config);
+void tire_config_default_q(tire_config_q_t *config);
 
 /* Validates config and resets the model. TIRE_OK; TIRE_ERR_ARGUMENT for a
  * NULL model or config; TIRE_ERR_CONFIG for a wheel, soil, link (eval
  * NULL), tick, refresh, stagger or hold out of range, and then the model is
  * marked uninitialised. Keeps config->link.context. Not constant time (the
  * setup's divisions, some 10 000 instructions on the M0). */
-int8_t tire_q_init(tire_q_model_t *model, const tire_q_config_t *config);
+int8_t tire_init_q(tire_model_q_t *model, const tire_config_q_t *config);
 
 /* Runtime soil switch: keeps the motion state. TIRE_OK; TIRE_ERR_ARGUMENT
- * for NULL or a model tire_q_init did not accept; TIRE_ERR_CONFIG for a soil
+ * for NULL or a model tire_init_q did not accept; TIRE_ERR_CONFIG for a soil
  * out of range (the model is then unchanged). Copies the soil. */
-int8_t tire_q_set_soil(tire_q_model_t *model, const tire_soil_q_t *soil);
+int8_t tire_set_soil_q(tire_model_q_t *model, const tire_soil_q_t *soil);
 
 /* Runtime link switch (tire_set_link): keeps the motion state; the step
  * matrix is rebuilt at the next tick. TIRE_OK; TIRE_ERR_ARGUMENT for NULL or
- * a model tire_q_init did not accept; TIRE_ERR_CONFIG for a link whose eval
+ * a model tire_init_q did not accept; TIRE_ERR_CONFIG for a link whose eval
  * is NULL (the model is then unchanged). Keeps link.context. O(1); stack 0 B. */
-int8_t tire_q_set_link(tire_q_model_t *model, tire_q_link_t link);
+int8_t tire_set_link_q(tire_model_q_t *model, tire_link_q_t link);
 /* Rig-mode helper: the input for ground speed v and slip s (s < 1) at load
  * W and pressure p, wheel speed v / (R (1 - s)). TIRE_OK; TIRE_ERR_ARGUMENT
  * for NULL, an uninitialised model, a slip of 1 or more (or -1 or below)
  * or a negative speed. */
-int8_t tire_q_input_from_slip(const tire_q_model_t *model, int32_t ground_speed_q23, int32_t slip_q30,
-                              int32_t load_q15, int32_t pressure_q8, tire_q_input_t *input);
+int8_t tire_input_from_slip_q(const tire_model_q_t *model, int32_t ground_speed_q23, int32_t slip_q30,
+                              int32_t load_q15, int32_t pressure_q8, tire_input_q_t *input);
 
 /* Advances one tick and writes the outputs (tire_step()). TIRE_OK;
  * TIRE_ERR_ARGUMENT for NULL or an uninitialised model; TIRE_ERR_LINK when
  * the link fails or the step matrix is singular, with zero outputs and
  * TIRE_STATUS_STATE_RESET (the state is re-placed at the next tick).
  * Constant time but for a refresh and a re-placement at equilibrium. */
-int8_t tire_q_step(tire_q_model_t *model, const tire_q_input_t *input, tire_q_output_t *output);
+int8_t tire_step_q(tire_model_q_t *model, const tire_input_q_t *input, tire_output_q_t *output);
 
 #ifdef __cplusplus
 }

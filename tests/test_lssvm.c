@@ -136,13 +136,13 @@ static void test_fixed_random(void)
         uint32_t st_j = 0U;
         uint32_t st_d = 0U;
         TH_CHECK(tire_lssvm_eval_q(model, xq, yj, jq, &st_j) == TIRE_OK);
-        TH_CHECK(tire_lssvm_eval_q_diag(model, xq, yd, dq, &st_d) == TIRE_OK);
+        TH_CHECK(tire_lssvm_eval_diag_q(model, xq, yd, dq, &st_d) == TIRE_OK);
         bool same = (st_j == st_q) && (st_d == st_q);
         for (unsigned o = 0; o < 3; o++) {
             same = same && (yj[o] == yq[o]) && (yd[o] == yq[o]) && (dq[o][0] == jq[o][o]) && (dq[o][1] == jq[o][3U + o]);
         }
         if (TIRE_REAL_DOUBLE) { /* the float-boundary link's own pass: the same entries (exact in double) */
-            const tire_link_t link = tire_link_lssvm_q(model);
+            const tire_link_t link = tire_link_lssvm_fixed(model);
             const tire_link_state_t ls = {{x[0], x[1], x[2]}, {x[3], x[4], x[5]}, x[6]};
             tire_link_result_t r;
             TH_CHECK(link.eval(link.context, &ls, true, &r) == TIRE_OK);
@@ -265,7 +265,7 @@ static void test_kernel_sum_q_ref(void)
         int64_t sum[3] = {start[0], start[1], start[2]};
         int64_t sum_ref[3] = {start[0], start[1], start[2]};
         const uint32_t t = tire_lssvm_kernel_sum_q(model, u, sum);
-        const uint32_t t_ref = tire_lssvm_kernel_sum_q_ref(model, u, sum_ref);
+        const uint32_t t_ref = tire_lssvm_kernel_sum_ref_q(model, u, sum_ref);
         differ += ((t != t_ref) || (memcmp(sum, sum_ref, sizeof sum) != 0)) ? 1U : 0U;
         far += (t == UINT32_MAX) ? 1U : 0U;
         double want[3] = {0.0, 0.0, 0.0};
@@ -377,7 +377,7 @@ static void test_api(void)
     TH_CHECK(tire_lssvm_eval(model, NULL, y, NULL, &st) == TIRE_ERR_ARGUMENT);
     TH_CHECK(tire_lssvm_eval_q(model, xq, NULL, NULL, &st) == TIRE_ERR_ARGUMENT);
     TH_CHECK(tire_lssvm_eval_q(model, xq, yq, NULL, NULL) == TIRE_ERR_ARGUMENT);
-    TH_CHECK(tire_lssvm_eval_q_diag(model, xq, yq, NULL, &st) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_lssvm_eval_diag_q(model, xq, yq, NULL, &st) == TIRE_ERR_ARGUMENT);
     /* NaN inputs: clamped (NaN maps to the lower edge) and flagged, output finite. */
     for (unsigned i = 0; i < 7; i++) {
         x[i] = tire_nan();
@@ -433,30 +433,30 @@ static void test_far_inputs(void)
 static void test_q_ranges(void)
 {
     static int32_t alpha_q[256U * 3U];
-    TH_CHECK(tire_lssvm_q_check(model) == TIRE_OK);
-    TH_CHECK(tire_lssvm_q_check(NULL) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_lssvm_check_q(model) == TIRE_OK);
+    TH_CHECK(tire_lssvm_check_q(NULL) == TIRE_ERR_ARGUMENT);
     tire_lssvm_t copy = *model;
     for (unsigned k = 0; k < model->sv_count * 3U; k++) {
         alpha_q[k] = model->alpha_q[k];
     }
     copy.alpha_q = alpha_q;
-    TH_CHECK(tire_lssvm_q_check(&copy) == TIRE_OK);
+    TH_CHECK(tire_lssvm_check_q(&copy) == TIRE_OK);
     alpha_q[5] = 8388608; /* 2^23 */
-    TH_CHECK(tire_lssvm_q_check(&copy) == TIRE_ERR_CONFIG);
+    TH_CHECK(tire_lssvm_check_q(&copy) == TIRE_ERR_CONFIG);
     alpha_q[5] = -8388607;
-    TH_CHECK(tire_lssvm_q_check(&copy) == TIRE_OK);
+    TH_CHECK(tire_lssvm_check_q(&copy) == TIRE_OK);
     copy.in_shift[2] = 0U;
-    TH_CHECK(tire_lssvm_q_check(&copy) == TIRE_ERR_CONFIG);
+    TH_CHECK(tire_lssvm_check_q(&copy) == TIRE_ERR_CONFIG);
     copy = *model;
     copy.alpha_frac[1] = 41;
-    TH_CHECK(tire_lssvm_q_check(&copy) == TIRE_ERR_CONFIG);
+    TH_CHECK(tire_lssvm_check_q(&copy) == TIRE_ERR_CONFIG);
 }
 
 /* Walk dz from the middle of the envelope to far outside it: the force is
  * continuous and continues with the Table 1 stiffness beyond the box. */
 static void test_link_fallback(void)
 {
-    const tire_link_t links[2] = {tire_link_lssvm(model), tire_link_lssvm_q(model)};
+    const tire_link_t links[2] = {tire_link_lssvm(model), tire_link_lssvm_fixed(model)};
     for (unsigned l = 0; l < 2; l++) {
         tire_link_state_t s = {{TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0)}, {TIRE_R(0.0), TIRE_R(0.0), TIRE_R(0.0)},
                                TIRE_R(110.0)};
@@ -530,7 +530,7 @@ static void test_model_on_lssvm(void)
                     tire_config_default(&cfg);
                     cfg.tick_s = (tire_real_t)ticks[t];
                     cfg.soil = *tire_soil_preset((tire_soil_id_t)id);
-                    cfg.link = (l == 0U) ? tire_link_lssvm(model) : tire_link_lssvm_q(model);
+                    cfg.link = (l == 0U) ? tire_link_lssvm(model) : tire_link_lssvm_fixed(model);
                     tire_model_t m;
                     TH_CHECK(tire_init(&m, &cfg) == TIRE_OK);
                     tire_output_t o;

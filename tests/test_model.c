@@ -739,10 +739,10 @@ static void test_step_theta(void)
     tire_config_t cfg;
     tire_config_default(&cfg);
     TH_CHECK(cfg.step_theta_num == TIRE_STEP_THETA_NUM);
-    tire_q_config_t qc;
-    tire_q_config_default(&qc);
+    tire_config_q_t qc;
+    tire_config_default_q(&qc);
     TH_CHECK(qc.step_theta_num == TIRE_STEP_THETA_NUM);
-    static tire_q_model_t qm;
+    static tire_model_q_t qm;
     tire_model_t m;
     static const struct {
         uint8_t num;
@@ -753,18 +753,18 @@ static void test_step_theta(void)
         cfg.step_theta_num = cases[k].num;
         qc.step_theta_num = cases[k].num;
         TH_CHECK(tire_init(&m, &cfg) == cases[k].rc);
-        TH_CHECK(tire_q_init(&qm, &qc) == cases[k].rc);
+        TH_CHECK(tire_init_q(&qm, &qc) == cases[k].rc);
     }
     tire_config_default(&cfg);
     cfg.tick_s = TIRE_R(0.002);
     TH_CHECK(tire_init(&m, &cfg) == TIRE_OK && m.step.theta_num == TIRE_STEP_THETA_NUM);
     cfg.tick_s = TIRE_R(0.005);
     TH_CHECK(tire_init(&m, &cfg) == TIRE_OK && m.step.theta_num == 16U);
-    tire_q_config_default(&qc);
+    tire_config_default_q(&qc);
     qc.tick_us = TIRE_STEP_THETA_TICK_MAX_US;
-    TH_CHECK(tire_q_init(&qm, &qc) == TIRE_OK && qm.step.theta_num == TIRE_STEP_THETA_NUM);
+    TH_CHECK(tire_init_q(&qm, &qc) == TIRE_OK && qm.step.theta_num == TIRE_STEP_THETA_NUM);
     qc.tick_us = TIRE_STEP_THETA_TICK_MAX_US + 1U;
-    TH_CHECK(tire_q_init(&qm, &qc) == TIRE_OK && qm.step.theta_num == 16U);
+    TH_CHECK(tire_init_q(&qm, &qc) == TIRE_OK && qm.step.theta_num == 16U);
     tire_output_t out[2];
     for (unsigned k = 0; k < 2U; k++) {
         tire_config_default(&cfg);

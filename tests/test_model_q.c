@@ -60,18 +60,18 @@ static steady_t steady_float(tire_soil_id_t soil, double load_n, double slip, un
 
 static steady_t steady_q(tire_soil_id_t soil, double load_n, double slip, unsigned ticks)
 {
-    tire_q_config_t cfg;
-    tire_q_config_default(&cfg);
+    tire_config_q_t cfg;
+    tire_config_default_q(&cfg);
     cfg.soil = *tire_soil_q_preset(soil);
-    tire_q_model_t m;
-    tire_q_input_t in;
-    tire_q_output_t out = {0};
+    tire_model_q_t m;
+    tire_input_q_t in;
+    tire_output_q_t out = {0};
     steady_t r = {0.0, 0.0, 0.0, 0.0, 0U};
-    if ((tire_q_init(&m, &cfg) == TIRE_OK) &&
-        (tire_q_input_from_slip(&m, to_q(1.0, 23U), to_q(slip, 30U), to_q(load_n, 15U), to_q(110.0, 8U), &in) ==
+    if ((tire_init_q(&m, &cfg) == TIRE_OK) &&
+        (tire_input_from_slip_q(&m, to_q(1.0, 23U), to_q(slip, 30U), to_q(load_n, 15U), to_q(110.0, 8U), &in) ==
          TIRE_OK)) {
         for (unsigned k = 0U; k < ticks; k++) {
-            (void)tire_q_step(&m, &in, &out);
+            (void)tire_step_q(&m, &in, &out);
         }
         r.pull_n = from_q(out.drawbar_pull_q15, 15U);
         r.fz_n = from_q(out.vertical_force_q15, 15U);
@@ -132,19 +132,19 @@ typedef struct {
     double v_mps, slip, load_n;
 } point_t;
 
-static tire_q_input_t rig_input(const tire_q_model_t *m, point_t p)
+static tire_input_q_t rig_input(const tire_model_q_t *m, point_t p)
 {
-    tire_q_input_t in = {0, 0, 0, 0, 0, false, false};
-    (void)tire_q_input_from_slip(m, to_q(p.v_mps, 23U), to_q(p.slip, 30U), to_q(p.load_n, 15U), to_q(110.0, 8U), &in);
+    tire_input_q_t in = {0, 0, 0, 0, 0, false, false};
+    (void)tire_input_from_slip_q(m, to_q(p.v_mps, 23U), to_q(p.slip, 30U), to_q(p.load_n, 15U), to_q(110.0, 8U), &in);
     return in;
 }
 
-static tire_q_link_t link_of(unsigned l)
+static tire_link_q_t link_of(unsigned l)
 {
-    return (l == 0U) ? tire_q_link_linear(&tire_q_link_table1) : tire_q_link_lssvm(&tire_lssvm_default);
+    return (l == 0U) ? tire_link_linear_q(&tire_link_table1_q) : tire_link_lssvm_q(&tire_lssvm_default);
 }
 
-/* tire_q_mul against the exact 64-bit product and rounding shift. */
+/* tire_mul_q against the exact 64-bit product and rounding shift. */
 static void test_products(void)
 {
     uint32_t x = 12345U;
@@ -157,8 +157,8 @@ static void test_products(void)
         const uint32_t s = 1U + (k % 31U);
         bool sat1 = false;
         bool sat2 = false;
-        const int32_t p = tire_q_mul(a, b, s, &sat1);
-        const int32_t r = tire_q_shift64((int64_t)a * b, s, &sat2);
+        const int32_t p = tire_mul_q(a, b, s, &sat1);
+        const int32_t r = tire_shift64_q((int64_t)a * b, s, &sat2);
         bad += ((p != r) || (sat1 != sat2)) ? 1U : 0U;
     }
     TH_CHECK(bad == 0U);
@@ -167,13 +167,13 @@ static void test_products(void)
 /* Configuration checks, input checks, the status bits and the fallback. */
 static void test_checks(void)
 {
-    tire_q_config_t cfg;
-    tire_q_config_default(&cfg);
-    tire_q_model_t m;
-    TH_CHECK(tire_q_init(NULL, &cfg) == TIRE_ERR_ARGUMENT);
-    TH_CHECK(tire_q_init(&m, NULL) == TIRE_ERR_ARGUMENT);
+    tire_config_q_t cfg;
+    tire_config_default_q(&cfg);
+    tire_model_q_t m;
+    TH_CHECK(tire_init_q(NULL, &cfg) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_init_q(&m, NULL) == TIRE_ERR_ARGUMENT);
     for (unsigned k = 0U; k < 7U; k++) {
-        tire_q_config_t bad = cfg;
+        tire_config_q_t bad = cfg;
         switch (k) {
         case 0: bad.tick_us = 5U; break;
         case 1: bad.tick_us = 20000U; break;
@@ -183,62 +183,62 @@ static void test_checks(void)
         case 5: bad.stagger_index = 1U; break;
         default: bad.soil.shear_modulus_q30 = 0; break;
         }
-        TH_CHECK(tire_q_init(&m, &bad) == TIRE_ERR_CONFIG);
-        tire_q_input_t in = {0, 0, 0, 0, 0, false, false};
-        tire_q_output_t out;
-        TH_CHECK(tire_q_step(&m, &in, &out) == TIRE_ERR_ARGUMENT); /* marked uninitialised */
+        TH_CHECK(tire_init_q(&m, &bad) == TIRE_ERR_CONFIG);
+        tire_input_q_t in = {0, 0, 0, 0, 0, false, false};
+        tire_output_q_t out;
+        TH_CHECK(tire_step_q(&m, &in, &out) == TIRE_ERR_ARGUMENT); /* marked uninitialised */
     }
-    TH_CHECK(tire_q_init(&m, &cfg) == TIRE_OK);
-    tire_q_input_t in = rig_input(&m, (point_t){1.0, 0.2, 4000.0});
-    tire_q_output_t out;
-    TH_CHECK(tire_q_step(&m, NULL, &out) == TIRE_ERR_ARGUMENT);
-    TH_CHECK(tire_q_step(&m, &in, NULL) == TIRE_ERR_ARGUMENT);
-    TH_CHECK(tire_q_step(&m, &in, &out) == TIRE_OK);
+    TH_CHECK(tire_init_q(&m, &cfg) == TIRE_OK);
+    tire_input_q_t in = rig_input(&m, (point_t){1.0, 0.2, 4000.0});
+    tire_output_q_t out;
+    TH_CHECK(tire_step_q(&m, NULL, &out) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_step_q(&m, &in, NULL) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_step_q(&m, &in, &out) == TIRE_OK);
     TH_CHECK(out.status == 0U);
     /* a load beyond 60 kN is clamped */
-    tire_q_input_t big = in;
+    tire_input_q_t big = in;
     big.load_q15 = INT32_MAX;
-    TH_CHECK(tire_q_step(&m, &big, &out) == TIRE_OK);
+    TH_CHECK(tire_step_q(&m, &big, &out) == TIRE_OK);
     TH_CHECK((out.status & TIRE_STATUS_INPUT_RANGE) != 0U);
     /* an invalid wheel speed is held, with the torque it becomes the fallback */
-    tire_q_input_t lost = in;
+    tire_input_q_t lost = in;
     lost.wheel_speed_valid = false;
-    TH_CHECK(tire_q_step(&m, &lost, &out) == TIRE_OK);
+    TH_CHECK(tire_step_q(&m, &lost, &out) == TIRE_OK);
     TH_CHECK((out.status & TIRE_STATUS_INPUT_NONFINITE) != 0U);
     TH_CHECK((out.status & TIRE_STATUS_FALLBACK) == 0U);
     lost.drive_torque_valid = true;
     lost.drive_torque_q15 = to_q(1500.0, 15U);
     for (unsigned k = 0U; k < 200U; k++) {
-        TH_CHECK(tire_q_step(&m, &lost, &out) == TIRE_OK);
+        TH_CHECK(tire_step_q(&m, &lost, &out) == TIRE_OK);
     }
     TH_CHECK((out.status & TIRE_STATUS_FALLBACK) != 0U);
     TH_CHECK(from_q(out.wheel_torque_q15, 15U) > 0.0);
     /* a locked wheel while moving: slip -1, saturated */
-    tire_q_input_t locked = in;
+    tire_input_q_t locked = in;
     locked.wheel_speed_q23 = 0;
     for (unsigned k = 0U; k < 300U; k++) {
-        (void)tire_q_step(&m, &locked, &out);
+        (void)tire_step_q(&m, &locked, &out);
     }
     TH_CHECK((out.status & TIRE_STATUS_LOCKED_WHEEL) != 0U);
     TH_CHECK((out.status & TIRE_STATUS_SLIP_SATURATED) != 0U);
     TH_CHECK(out.slip_q30 == -0x40000000);
     /* a corrupted state is re-placed and flagged */
     m.y[3] = -5;
-    TH_CHECK(tire_q_step(&m, &in, &out) == TIRE_OK);
+    TH_CHECK(tire_step_q(&m, &in, &out) == TIRE_OK);
     TH_CHECK((out.status & TIRE_STATUS_STATE_RESET) != 0U);
-    TH_CHECK(tire_q_step(&m, &in, &out) == TIRE_OK);
+    TH_CHECK(tire_step_q(&m, &in, &out) == TIRE_OK);
     TH_CHECK((out.status & TIRE_STATUS_STATE_RESET) == 0U);
     /* a soil switch keeps the motion */
-    TH_CHECK(tire_q_set_soil(&m, tire_soil_q_preset(TIRE_SOIL_CLAY_LOAM)) == TIRE_OK);
-    TH_CHECK(tire_q_set_soil(&m, NULL) == TIRE_ERR_ARGUMENT);
-    TH_CHECK(tire_q_step(&m, &in, &out) == TIRE_OK);
+    TH_CHECK(tire_set_soil_q(&m, tire_soil_q_preset(TIRE_SOIL_CLAY_LOAM)) == TIRE_OK);
+    TH_CHECK(tire_set_soil_q(&m, NULL) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_step_q(&m, &in, &out) == TIRE_OK);
     TH_CHECK((out.status & TIRE_STATUS_STATE_RESET) == 0U);
     /* so does a link switch; a link without eval leaves the model as it was */
-    const tire_q_link_t none = {NULL, NULL};
-    TH_CHECK(tire_q_set_link(&m, none) == TIRE_ERR_CONFIG);
-    TH_CHECK(tire_q_set_link(NULL, m.link) == TIRE_ERR_ARGUMENT);
-    TH_CHECK(tire_q_set_link(&m, tire_q_link_lssvm(&tire_lssvm_default)) == TIRE_OK);
-    TH_CHECK(tire_q_step(&m, &in, &out) == TIRE_OK);
+    const tire_link_q_t none = {NULL, NULL};
+    TH_CHECK(tire_set_link_q(&m, none) == TIRE_ERR_CONFIG);
+    TH_CHECK(tire_set_link_q(NULL, m.link) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_set_link_q(&m, tire_link_lssvm_q(&tire_lssvm_default)) == TIRE_OK);
+    TH_CHECK(tire_step_q(&m, &in, &out) == TIRE_OK);
     TH_CHECK((out.status & TIRE_STATUS_STATE_RESET) == 0U);
     TH_CHECK(out.vertical_force_q15 > 0);
 }
@@ -251,20 +251,20 @@ static void test_bits(void)
     uint32_t h = CHECKSUM_START;
     for (unsigned l = 0U; l < 2U; l++) {
         for (unsigned s = 0U; s < 2U; s++) {
-            tire_q_config_t cfg;
-            tire_q_config_default(&cfg);
+            tire_config_q_t cfg;
+            tire_config_default_q(&cfg);
             cfg.link = link_of(l);
             cfg.soil = *tire_soil_q_preset((s == 0U) ? TIRE_SOIL_LETE : TIRE_SOIL_CLAYEY_SOIL);
             cfg.refresh_us = 8000U;
             cfg.input_hold_us = 10000U;
-            tire_q_model_t m;
-            TH_CHECK(tire_q_init(&m, &cfg) == TIRE_OK);
+            tire_model_q_t m;
+            TH_CHECK(tire_init_q(&m, &cfg) == TIRE_OK);
             for (unsigned k = 0U; k < 600U; k++) {
                 const double load = ((k / 10U) % 2U == 0U) ? 3000.0 : 5000.0;
                 const double slip = (k < 300U) ? 0.15 : 0.35;
-                tire_q_input_t in = rig_input(&m, (point_t){1.5, slip, load});
-                tire_q_output_t out;
-                (void)tire_q_step(&m, &in, &out);
+                tire_input_q_t in = rig_input(&m, (point_t){1.5, slip, load});
+                tire_output_q_t out;
+                (void)tire_step_q(&m, &in, &out);
                 const int32_t words[8] = {out.drawbar_pull_q15, out.vertical_force_q15, out.wheel_torque_q15,
                                           out.motion_resistance_q15, out.rolling_resistance_torque_q15,
                                           out.sinkage_q27, out.slip_q30, (int32_t)out.status};
@@ -272,7 +272,7 @@ static void test_bits(void)
             }
         }
     }
-    printf("     tire_q_step checksum %08x over 2 links x 2 soils x 600 ticks\n", (unsigned)h);
+    printf("     tire_step_q checksum %08x over 2 links x 2 soils x 600 ticks\n", (unsigned)h);
     TH_CHECK(h == 0xca5af19aU); /* the step with the default vertical theta (tire.h) */
 }
 
@@ -283,7 +283,7 @@ static void test_bits(void)
  * the bits are pinned everywhere. */
 void suite_model_q(void)
 {
-    th_run("model_q: tire_q_mul equals the 64-bit product", test_products);
+    th_run("model_q: tire_mul_q equals the 64-bit product", test_products);
     th_run("model_q: configuration and input checks, status bits, fallback, reset", test_checks);
 #if !TESTS_FIXED_ONLY
     th_run("model_q: steady states against the real-valued tick", test_steady_states);

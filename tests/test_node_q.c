@@ -76,7 +76,7 @@ static void test_config(void)
     tire_node_config_t c;
     tire_node_config_default(&c);
     TH_CHECK(c.contact == (uint8_t)TIRE_CONTACT_RIGID && c.initial_pressure_kpa == 110 * 256);
-    TH_CHECK(c.wheel.radius_q27 == tire_q_wheel_table1.radius_q27 && c.links[0].eval != NULL);
+    TH_CHECK(c.wheel.radius_q27 == tire_wheel_table1_q.radius_q27 && c.links[0].eval != NULL);
     TH_CHECK(tire_node_init(&node, &c) == TIRE_OK);
     c.contact = (uint8_t)TIRE_CONTACT_FLEXIBLE; /* not in the integer tick */
     TH_CHECK(tire_node_init(&node, &c) == TIRE_ERR_CONFIG);
@@ -85,7 +85,7 @@ static void test_config(void)
     c.links[1].eval = NULL;
     TH_CHECK(tire_node_init(&node, &c) == TIRE_ERR_CONFIG);
     tire_node_config_default(&c);
-    c.wheel.radius_q27 = 0; /* tire_q_init's range */
+    c.wheel.radius_q27 = 0; /* tire_init_q's range */
     TH_CHECK(tire_node_init(&node, &c) == TIRE_ERR_CONFIG);
     static const int32_t bad_pressure_q8[] = {-110 * 256, 0, 5 * 256, 700 * 256};
     for (unsigned k = 0; k < sizeof bad_pressure_q8 / sizeof bad_pressure_q8[0]; k++) {
@@ -103,33 +103,33 @@ static void test_outputs(void)
     tire_node_config_t c;
     tire_node_config_default(&c);
     c.wheels = 1U;
-    c.links[1] = tire_q_link_lssvm(&tire_lssvm_default);
+    c.links[1] = tire_link_lssvm_q(&tire_lssvm_default);
     c.link_count = 2U;
     c.link = 1U;
     TH_CHECK(tire_node_init(&node, &c) == TIRE_OK);
-    tire_q_config_t qc;
-    tire_q_config_default(&qc);
+    tire_config_q_t qc;
+    tire_config_default_q(&qc);
     qc.link = c.links[1];
     qc.tick_us = 1000U * (uint32_t)c.tick_ms; /* the node's tick */
     qc.refresh_us = TIRE_REFRESH_NODE_US;
     const unsigned per_frame = 10U / (unsigned)c.tick_ms; /* ticks between two 10 ms frames */
-    tire_q_model_t m;
-    TH_CHECK(tire_q_init(&m, &qc) == TIRE_OK);
+    tire_model_q_t m;
+    TH_CHECK(tire_init_q(&m, &qc) == TIRE_OK);
     const tire_can_signal_t *sig = tire_can_messages[TIRE_MSG_WHEEL_STATE].signals;
     bool sat = false;
-    tire_q_input_t in = {tire_can_physical_q(&sig[1], state_raw[1], 23U, &sat),
+    tire_input_q_t in = {tire_can_physical_q(&sig[1], state_raw[1], 23U, &sat),
                          tire_can_physical_q(&sig[0], state_raw[0], 23U, &sat),
                          tire_can_physical_q(&sig[2], state_raw[2], 15U, &sat), 110 * 256, 0, true, false};
     TH_CHECK(!sat);
     run(CLAIM_TICKS);
     unsigned equal = 0U;
     unsigned frames = 0U;
-    tire_q_output_t out = {0, 0, 0, 0, 0, 0, 0, 0U};
+    tire_output_q_t out = {0, 0, 0, 0, 0, 0, 0, 0U};
     for (uint8_t k = 0U; k < 40U; k++) {
         TH_CHECK(give(TIRE_MSG_WHEEL_STATE, k, state_raw) == TIRE_NODE_IN_WHEEL);
         for (unsigned t = 0U; t < per_frame; t++) {
             run(1);
-            (void)tire_q_step(&m, &in, &out);
+            (void)tire_step_q(&m, &in, &out);
             tire_node_wheel_report_t rep;
             (void)tire_node_wheel_report(&node, 0U, &rep);
             equal += (rep.output.vertical_force_q15 == out.vertical_force_q15) &&
@@ -162,7 +162,7 @@ static void test_inputs_and_commands(void)
     TH_CHECK(give(TIRE_MSG_WHEEL_STATE, 0U, state_raw) == TIRE_NODE_IN_WHEEL);
     tire_node_wheel_report_t rep;
     TH_CHECK(tire_node_wheel_report(&node, 0U, &rep) == TIRE_OK);
-    const tire_q_input_t before = rep.input;
+    const tire_input_q_t before = rep.input;
     TH_CHECK(before.load_q15 == 2500 * 32768 && before.ground_speed_q23 == 2 * 8388608 && before.wheel_speed_valid);
     const uint32_t aux_raw[2] = {32100U, 35U}; /* 100 N m, 140 kPa */
     TH_CHECK(give(TIRE_MSG_WHEEL_AUX, 0U, aux_raw) == TIRE_NODE_IN_WHEEL);
@@ -189,7 +189,7 @@ void suite_node_q(void)
 {
     th_run("node_q: defaults; the flexible contact, a link without map, a wheel or an initial pressure out of range rejected",
            test_config);
-    th_run("node_q: 400 ms of ticks of the LSSVM link equal tire_q_step's to the bit, 40 TireForces frames their raw values",
+    th_run("node_q: 400 ms of ticks of the LSSVM link equal tire_step_q's to the bit, 40 TireForces frames their raw values",
            test_outputs);
     th_run("node_q: inputs scaled in integers; invalid signals held and flagged; soil and link commands, no flexible contact",
            test_inputs_and_commands);

@@ -66,10 +66,10 @@ static void test_setup(void)
     const tire_wheel_q_t w = wheel_q(&cfg.wheel);
     const tire_soil_q_t *lete = tire_soil_q_preset(TIRE_SOIL_LETE);
     tire_terrain_q_t t;
-    TH_CHECK(tire_terrain_q_setup(NULL, lete, &t) == TIRE_ERR_ARGUMENT);
-    TH_CHECK(tire_terrain_q_setup(&w, NULL, &t) == TIRE_ERR_ARGUMENT);
-    TH_CHECK(tire_terrain_q_setup(&w, lete, NULL) == TIRE_ERR_ARGUMENT);
-    TH_CHECK(tire_terrain_q_setup(&w, lete, &t) == TIRE_OK);
+    TH_CHECK(tire_terrain_setup_q(NULL, lete, &t) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_terrain_setup_q(&w, NULL, &t) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_terrain_setup_q(&w, lete, NULL) == TIRE_ERR_ARGUMENT);
+    TH_CHECK(tire_terrain_setup_q(&w, lete, &t) == TIRE_OK);
     /* each range violated once */
     for (unsigned k = 0; k < 12U; k++) {
         tire_wheel_q_t bw = w;
@@ -89,7 +89,7 @@ static void test_setup(void)
         default: bs.damping_q8 = -1; break;
         }
         tire_terrain_q_t u = t;
-        TH_CHECK(tire_terrain_q_setup(&bw, &bs, &u) == TIRE_ERR_CONFIG);
+        TH_CHECK(tire_terrain_setup_q(&bw, &bs, &u) == TIRE_ERR_CONFIG);
         TH_CHECK(u.force.mant == t.force.mant); /* left unchanged */
     }
 }
@@ -111,7 +111,7 @@ static void compare(const tire_wheel_t *wheel, const tire_soil_t *soil, const ti
     tire_terrain_forces_t f;
     tire_terrain_forces(&consts, (tire_real_t)from_q(hq, 27U), (tire_real_t)from_q(sq, 30U), true, &f);
     tire_terrain_q_forces_t q;
-    tire_terrain_q_forces(tq, hq, sq, true, &q);
+    tire_terrain_forces_q(tq, hq, sq, true, &q);
     TH_CHECK(!q.saturated);
     const double ref[4] = {(double)f.fx_n, (double)f.fz_n, (double)f.moment_nm, (double)f.resistance_n};
     const double got[4] = {from_q(q.fx_q15, 15U), from_q(q.fz_q15, 15U), from_q(q.moment_q15, 15U),
@@ -150,7 +150,7 @@ static void test_accuracy(void)
     for (int id = 0; id < (int)TIRE_SOIL_COUNT; id++) {
         const tire_soil_t *soil = tire_soil_preset((tire_soil_id_t)id);
         tire_terrain_q_t tq;
-        TH_CHECK(tire_terrain_q_setup(&w, tire_soil_q_preset((tire_soil_id_t)id), &tq) == TIRE_OK);
+        TH_CHECK(tire_terrain_setup_q(&w, tire_soil_q_preset((tire_soil_id_t)id), &tq) == TIRE_OK);
         for (unsigned i = 0; i < sizeof loads_n / sizeof loads_n[0]; i++) {
             for (unsigned j = 0; j < sizeof slips / sizeof slips[0]; j++) {
                 tire_output_t eq;
@@ -179,12 +179,12 @@ static void test_edges(void)
     const tire_wheel_q_t w = wheel_q(&cfg.wheel);
     tire_terrain_q_t tq;
     const tire_soil_t *soil = tire_soil_preset(TIRE_SOIL_CLAYEY_SOIL);
-    TH_CHECK(tire_terrain_q_setup(&w, tire_soil_q_preset(TIRE_SOIL_CLAYEY_SOIL), &tq) == TIRE_OK);
+    TH_CHECK(tire_terrain_setup_q(&w, tire_soil_q_preset(TIRE_SOIL_CLAYEY_SOIL), &tq) == TIRE_OK);
     tire_terrain_q_forces_t q;
-    tire_terrain_q_forces(&tq, 0, to_q(0.2, 30U), true, &q);
+    tire_terrain_forces_q(&tq, 0, to_q(0.2, 30U), true, &q);
     TH_CHECK((q.fx_q15 | q.fz_q15 | q.moment_q15 | q.resistance_q15 | q.dfx_dslip_q11 | q.dfz_dslip_q11 |
               q.dmoment_dslip_q11) == 0 && !q.saturated);
-    tire_terrain_q_forces(&tq, -1000, to_q(0.2, 30U), true, &q);
+    tire_terrain_forces_q(&tq, -1000, to_q(0.2, 30U), true, &q);
     TH_CHECK(q.fz_q15 == 0 && !q.saturated);
     accuracy_t acc = {{0.0, 0.0, 0.0, 0.0}, {0.0, 0.0, 0.0, 0.0}, 0.0, 0U};
     static const double heights[] = {1e-5, 1e-4, 1e-3, 0.01, 0.05};
@@ -200,7 +200,7 @@ static void test_edges(void)
     tire_soil_q_t rebound_q = *tire_soil_q_preset(TIRE_SOIL_LETE);
     rebound_q.rebound_q30 = to_q((double)rebound.rebound_ratio, 30U);
     tire_terrain_q_t tr;
-    TH_CHECK(tire_terrain_q_setup(&w, &rebound_q, &tr) == TIRE_OK);
+    TH_CHECK(tire_terrain_setup_q(&w, &rebound_q, &tr) == TIRE_OK);
     for (unsigned j = 0; j < 5U; j++) {
         compare(&cfg.wheel, &rebound, &tr, 0.03, slips[j], &acc);
     }
@@ -212,8 +212,8 @@ static void test_edges(void)
            acc.worst[1], acc.worst[2], acc.worst[3], acc.worst_partial, acc.cases);
     /* beyond the radius: clamped to h = R, the same as the float path */
     tire_terrain_q_forces_t full;
-    tire_terrain_q_forces(&tq, w.radius_q27, 0, true, &full);
-    tire_terrain_q_forces(&tq, w.radius_q27 + 1000000, 0, true, &q);
+    tire_terrain_forces_q(&tq, w.radius_q27, 0, true, &full);
+    tire_terrain_forces_q(&tq, w.radius_q27 + 1000000, 0, true, &q);
     TH_CHECK(q.fz_q15 == full.fz_q15);
 }
 
@@ -224,9 +224,9 @@ static void test_saturation(void)
     tire_config_default(&cfg);
     const tire_wheel_q_t w = wheel_q(&cfg.wheel);
     tire_terrain_q_t tq;
-    TH_CHECK(tire_terrain_q_setup(&w, tire_soil_q_preset(TIRE_SOIL_LETE), &tq) == TIRE_OK);
+    TH_CHECK(tire_terrain_setup_q(&w, tire_soil_q_preset(TIRE_SOIL_LETE), &tq) == TIRE_OK);
     tire_terrain_q_forces_t q;
-    tire_terrain_q_forces(&tq, w.radius_q27, to_q(0.3, 30U), true, &q); /* h = R: some 200 kN */
+    tire_terrain_forces_q(&tq, w.radius_q27, to_q(0.3, 30U), true, &q); /* h = R: some 200 kN */
     TH_CHECK(q.saturated);
     TH_CHECK(q.fz_q15 == INT32_MAX);
     tire_soil_consts_t consts;
@@ -240,22 +240,22 @@ static void test_saturation(void)
  * the same bits on the host (both builds) and every target. */
 static void test_bits(void)
 {
-    const tire_wheel_q_t w = tire_q_wheel_table1; /* the same bits in both builds */
+    const tire_wheel_q_t w = tire_wheel_table1_q; /* the same bits in both builds */
     uint32_t h = CHECKSUM_START;
     unsigned without_partials_differ = 0U;
     for (int id = 0; id < (int)TIRE_SOIL_COUNT; id++) {
         tire_terrain_q_t tq;
-        TH_CHECK(tire_terrain_q_setup(&w, tire_soil_q_preset((tire_soil_id_t)id), &tq) == TIRE_OK);
+        TH_CHECK(tire_terrain_setup_q(&w, tire_soil_q_preset((tire_soil_id_t)id), &tq) == TIRE_OK);
         for (int32_t hi = 1; hi <= 40; hi++) {
             for (int32_t si = -10; si <= 10; si++) {
                 tire_terrain_q_forces_t q;
-                tire_terrain_q_forces(&tq, hi * 250000 + si, si * 100000000, true, &q);
+                tire_terrain_forces_q(&tq, hi * 250000 + si, si * 100000000, true, &q);
                 const int32_t v[7] = {q.fx_q15, q.fz_q15, q.moment_q15, q.resistance_q15, q.dfx_dslip_q11,
                                       q.dfz_dslip_q11, q.dmoment_dslip_q11};
                 h = checksum_words(h, v, 7U);
                 /* without the partials: the same forces, zero partials */
                 tire_terrain_q_forces_t p;
-                tire_terrain_q_forces(&tq, hi * 250000 + si, si * 100000000, false, &p);
+                tire_terrain_forces_q(&tq, hi * 250000 + si, si * 100000000, false, &p);
                 without_partials_differ += ((p.fx_q15 != q.fx_q15) || (p.fz_q15 != q.fz_q15) ||
                                             (p.moment_q15 != q.moment_q15) || (p.resistance_q15 != q.resistance_q15) ||
                                             (p.dfx_dslip_q11 != 0) || (p.dfz_dslip_q11 != 0) ||
@@ -265,7 +265,7 @@ static void test_bits(void)
             }
         }
     }
-    printf("     tire_terrain_q_forces checksum %08lx over 5 x 40 x 21 points\n", (unsigned long)h);
+    printf("     tire_terrain_forces_q checksum %08lx over 5 x 40 x 21 points\n", (unsigned long)h);
     TH_CHECK(h == 0x0E51A9BDU);
     TH_CHECK(without_partials_differ == 0U);
 }

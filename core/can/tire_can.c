@@ -333,7 +333,7 @@ uint32_t tire_can_raw_q(const tire_can_signal_t *sig, int32_t value, uint32_t fr
         const int64_t step = (int64_t)step_u; /* 2^s */
         const int64_t n = (int64_t)value * (int64_t)sig->factor_den;
         const uint32_t s_half = s + 1U;
-        const int64_t r = tire_q_shift_floor((2 * n) + step, s_half) - (int64_t)sig->offset_raw;
+        const int64_t r = tire_shift_floor_q((2 * n) + step, s_half) - (int64_t)sig->offset_raw;
         if (sig->bits == 1U) {
             if (r >= 1) {
                 raw = 1U; /* else 0, as set above */

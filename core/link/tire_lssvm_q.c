@@ -72,7 +72,7 @@ static int64_t shift_right_round(int64_t v, uint32_t s)
 {
     const uint32_t below = s - 1U;
     const uint64_t half = ((uint64_t)1U) << below;
-    return tire_q_shift_floor(v + (int64_t)half, s);
+    return tire_shift_floor_q(v + (int64_t)half, s);
 }
 
 static int32_t saturate_i32(int64_t v)
@@ -94,7 +94,7 @@ static int32_t saturate_i32(int64_t v)
  * last term (< 1) are left out. a goes into *any, for the range check. */
 static inline void add_square(int32_t d, uint32_t *t, uint32_t *any)
 {
-    const uint32_t a = tire_q_abs(d);
+    const uint32_t a = tire_abs_q(d);
     const uint32_t h = a >> 8U;
     *any |= a;
     *t += (h * h) + ((h * (a & 0xFFU)) >> 7U);
@@ -112,7 +112,7 @@ static inline uint32_t distance_q24(uint32_t t, uint32_t any, const int32_t *sv,
     uint32_t r = t + Q_T_ROUND;
     if (any >= Q_D_FAST) {
         for (uint32_t i = 0U; i < TIRE_LSSVM_IN; i++) {
-            if (tire_q_abs(u[i] - sv[i]) > Q_D_MAX) {
+            if (tire_abs_q(u[i] - sv[i]) > Q_D_MAX) {
                 r = Q_T_FAR;
             }
         }
@@ -204,7 +204,7 @@ typedef struct {
     uint32_t status;
 } map_input_q_t;
 
-/* asinh(s) in Q20 for s in Q20, |s| <= 2000 (tire_lssvm_q_check), and,
+/* asinh(s) in Q20 for s in Q20, |s| <= 2000 (tire_lssvm_check_q), and,
  * inv_r_q30 not NULL, 1 / sqrt(1 + s^2) in Q30: ln(|s| + r), r = sqrt(1 +
  * s^2), from the square root and log2 of tire_fixed.h. Below |s| = 1, r in
  * Q30 directly; above, |s| = M 2^E with M in [1, 2), r = 2^(E + 1) sqrt((M^2
@@ -217,32 +217,32 @@ typedef struct {
 #define Q_ONE_Q20 0x100000U
 static int32_t asinh_q20(int32_t s, uint32_t *inv_r_q30)
 {
-    const uint32_t a = tire_q_abs(s); /* < 2^31 */
+    const uint32_t a = tire_abs_q(s); /* < 2^31 */
     uint32_t x = 0U;                  /* (|s| + r) 2^-e in Q30 */
     uint32_t e = 0U;
     if (a < Q_ONE_Q20) {
         const uint32_t a31 = a << 11U; /* |s| in Q31 */
-        const uint32_t r = tire_q_sqrt(TIRE_Q_ONE + tire_q_umulhi_round(a31, a31)); /* Q30, [1, sqrt 2) */
+        const uint32_t r = tire_sqrt_q(TIRE_Q_ONE + tire_umulhi_round_q(a31, a31)); /* Q30, [1, sqrt 2) */
         x = (a31 >> 1U) + r;
         if (inv_r_q30 != NULL) {
-            *inv_r_q30 = tire_q_udiv(((uint64_t)1U) << 60U, r);
+            *inv_r_q30 = tire_udiv_q(((uint64_t)1U) << 60U, r);
         }
     } else {
-        const uint32_t z = tire_q_leading_zeros(a); /* 1 .. 11 */
+        const uint32_t z = tire_leading_zeros_q(a); /* 1 .. 11 */
         const uint32_t m = a << z;                  /* M in Q31 */
         const uint32_t exponent = 11U - z;          /* E, 0 .. 10 */
-        const uint32_t quarter = (tire_q_umulhi_round(m, m) >> 2U) + (((uint32_t)1U) << (28U - (2U * exponent)));
-        const uint32_t root = tire_q_sqrt(quarter); /* Q30, [1/2, 1.12) */
+        const uint32_t quarter = (tire_umulhi_round_q(m, m) >> 2U) + (((uint32_t)1U) << (28U - (2U * exponent)));
+        const uint32_t root = tire_sqrt_q(quarter); /* Q30, [1/2, 1.12) */
         x = (m >> 2U) + root;                       /* Q30, [1, 2.12) */
         e = exponent + 1U;
         if (inv_r_q30 != NULL) { /* 2^30 / (2^(E + 1) root 2^-30) <= 2^30 */
             const uint32_t up = 59U - exponent;
-            *inv_r_q30 = tire_q_udiv(((uint64_t)1U) << up, root);
+            *inv_r_q30 = tire_udiv_q(((uint64_t)1U) << up, root);
         }
     }
     /* log2 in Q26 (>= 0: x >= 1), plus e, times ln 2: Q28, rounded to Q20 */
-    const uint32_t log2_q26 = (uint32_t)tire_q_log2(x, TIRE_Q_UNIT_FRAC) + (e << TIRE_Q_LOG_FRAC);
-    const uint32_t ln_q28 = tire_q_umulhi_round(log2_q26 << 2U, Q_LN2_Q32);
+    const uint32_t log2_q26 = (uint32_t)tire_log2_q(x, TIRE_Q_UNIT_FRAC) + (e << TIRE_Q_LOG_FRAC);
+    const uint32_t ln_q28 = tire_umulhi_round_q(log2_q26 << 2U, Q_LN2_Q32);
     const uint32_t ln_q20 = (ln_q28 + 128U) >> 8U;
     const int32_t v = (int32_t)ln_q20;
     return (s < 0) ? -v : v;
@@ -289,7 +289,7 @@ static inline bool kernel_weights_q(const tire_lssvm_t *model, uint32_t j, const
     *t = distance_q24(sq, any, sv, u);
     const bool live = *t < TIRE_Q_EXP_NEG_Q20_ZERO_T;
     if (live) {
-        const uint32_t k = tire_q_exp_neg_q20(*t);
+        const uint32_t k = tire_exp_neg_q20(*t);
         const uint32_t k_bias_u = k << 5U; /* k 2^23 in the weights' units, <= 2^25 */
         const int32_t k_bias = (int32_t)k_bias_u;
         for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
@@ -311,7 +311,7 @@ static void add_block_q(const uint32_t s[TIRE_LSSVM_OUT], uint32_t ks, int64_t s
 }
 
 /* External for tests/test_lssvm.c, which checks the unrolled loop against it. */
-uint32_t tire_lssvm_kernel_sum_q_ref(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN],
+uint32_t tire_lssvm_kernel_sum_ref_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN],
                                      int64_t sum[TIRE_LSSVM_OUT])
 {
     uint32_t t_min = Q_T_FAR;
@@ -329,7 +329,7 @@ uint32_t tire_lssvm_kernel_sum_q_ref(const tire_lssvm_t *model, const int32_t u[
             const uint32_t t = distance_q24(sq, any, sv, u);
             t_min = (t < t_min) ? t : t_min;
             if (t < TIRE_Q_EXP_NEG_Q20_ZERO_T) {
-                const uint32_t k = tire_q_exp_neg_q20(t);
+                const uint32_t k = tire_exp_neg_q20(t);
                 ks += k;
                 for (uint32_t o = 0U; o < TIRE_LSSVM_OUT; o++) {
                     s[o] += weight_biased(k, model->alpha_q[((size_t)j * TIRE_LSSVM_OUT) + o]);
@@ -357,7 +357,7 @@ static inline uint32_t value_term_q(const int32_t u[TIRE_LSSVM_IN], const int32_
     uint32_t k = 0U;
     *t_min = (t < *t_min) ? t : *t_min;
     if (t < TIRE_Q_EXP_NEG_Q20_ZERO_T) {
-        k = tire_q_exp_neg_q20(t);
+        k = tire_exp_neg_q20(t);
         *ks += k;
         s[0] += weight_biased(k, aj[0]);
         s[1] += weight_biased(k, aj[1]);
@@ -586,16 +586,16 @@ static int64_t finish_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_
             /* fallback link on the clamped input: |x_q mul| < 2^54, result within +-2^40 */
             int64_t lin = 0;
             for (uint32_t k = 0U; k < 2U; k++) {
-                lin += tire_q_shift_floor((int64_t)in->xc[o + (3U * k)] * (int64_t)model->fallback_mul[o][k],
+                lin += tire_shift_floor_q((int64_t)in->xc[o + (3U * k)] * (int64_t)model->fallback_mul[o][k],
                                          model->fallback_shift[o][k]);
             }
             /* y = w v + (1 - w) lin; |v| <= 2^41 and |lin| < 2^41 keep the products in int64 */
-            blended = tire_q_shift_floor((w * v) + ((32768 - w) * lin), 15U);
+            blended = tire_shift_floor_q((w * v) + ((32768 - w) * lin), 15U);
         }
         for (uint32_t k = 0U; k < 2U; k++) { /* beyond the box: Table 1 slopes, as the float path */
             const uint32_t i = o + (3U * k);
             if (!in->inside[i]) {
-                blended += tire_q_shift_floor(((int64_t)x_q[i] - (int64_t)in->xc[i]) * (int64_t)model->fallback_mul[o][k],
+                blended += tire_shift_floor_q(((int64_t)x_q[i] - (int64_t)in->xc[i]) * (int64_t)model->fallback_mul[o][k],
                                              model->fallback_shift[o][k]);
             }
         }
@@ -610,21 +610,21 @@ static int64_t map_slope_q(const tire_lssvm_t *model, const map_input_q_t *in, i
                            uint32_t i)
 {
     /* s in 2^-(alpha_frac + 2 + 20) units: jac_mul holds 2^-(alpha_frac + 20) */
-    const int64_t s20 = tire_q_shift_floor(s, 20U + (uint32_t)Q_WEIGHT_FRAC);
-    int64_t jv = tire_q_shift_floor(s20 * (int64_t)model->jac_mul[o][i], model->jac_shift[o][i]) +
+    const int64_t s20 = tire_shift_floor_q(s, 20U + (uint32_t)Q_WEIGHT_FRAC);
+    int64_t jv = tire_shift_floor_q(s20 * (int64_t)model->jac_mul[o][i], model->jac_shift[o][i]) +
                  (int64_t)model->lin_jac_q[o][i];
     if (model->in_warp_shift[i] > 0U) { /* the warp's slope: jac_mul and lin_jac_q hold it at s = 0 */
         jv = (jv > Q_JV_LIMIT) ? Q_JV_LIMIT : ((jv < -Q_JV_LIMIT) ? -Q_JV_LIMIT : jv);
-        jv = tire_q_shift_floor(jv * (int64_t)in->inv_r[i], 30U);
+        jv = tire_shift_floor_q(jv * (int64_t)in->inv_r[i], 30U);
     }
-    return in->inside[i] ? (int64_t)saturate_i32(tire_q_shift_floor(w * jv, 15U)) : 0;
+    return in->inside[i] ? (int64_t)saturate_i32(tire_shift_floor_q(w * jv, 15U)) : 0;
 }
 
 /* The fallback's slope on output o's own deflection (k = 0) or rate (k = 1), Q20.11. */
 static int64_t fallback_slope_q(const tire_lssvm_t *model, const map_input_q_t *in, int64_t w, uint32_t o, uint32_t k)
 {
     const int64_t lin = (int64_t)model->fallback_jac_q[o][k];
-    return in->inside[o + (3U * k)] ? tire_q_shift_floor((32768 - w) * lin, 15U) : lin;
+    return in->inside[o + (3U * k)] ? tire_shift_floor_q((32768 - w) * lin, 15U) : lin;
 }
 
 int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
@@ -660,7 +660,7 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
     return rc;
 }
 
-int8_t tire_lssvm_eval_q_diag(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
+int8_t tire_lssvm_eval_diag_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
                               int32_t diag_q[TIRE_LSSVM_OUT][2], uint32_t *status)
 {
     int8_t rc = TIRE_ERR_ARGUMENT;
@@ -713,7 +713,7 @@ static int32_t to_q(tire_real_t x, uint32_t frac)
 static int8_t link_lssvm_q_eval(const void *context, const tire_link_state_t *state, bool with_jacobian,
                                 tire_link_result_t *result)
 {
-    /* cppcheck-suppress misra-c2012-11.5 ; deviation D3: context is the model tire_link_lssvm_q() stored */
+    /* cppcheck-suppress misra-c2012-11.5 ; deviation D3: context is the model tire_link_lssvm_fixed() stored */
     const tire_lssvm_t *model = (const tire_lssvm_t *)context;
     int8_t rc = TIRE_ERR_ARGUMENT;
     if ((model != NULL) && (model->sv_q != NULL) && (state != NULL) && (result != NULL)) {
@@ -769,7 +769,7 @@ static bool shift_ok(uint32_t s)
     return (s >= 1U) && (s <= Q_SHIFT_MAX);
 }
 
-int8_t tire_lssvm_q_check(const tire_lssvm_t *model)
+int8_t tire_lssvm_check_q(const tire_lssvm_t *model)
 {
     bool ok = (model != NULL) && (model->sv_q != NULL) && (model->alpha_q != NULL) && (model->sv_count > 0U);
     for (uint32_t k = 0U; ok && (k < (model->sv_count * TIRE_LSSVM_OUT)); k++) {
@@ -792,8 +792,8 @@ int8_t tire_lssvm_q_check(const tire_lssvm_t *model)
             const int64_t lo = ((int64_t)model->env_lo_q[i] - (int64_t)model->in_offset_q[i]) * m;
             const int64_t hi = ((int64_t)model->env_hi_q[i] - (int64_t)model->in_offset_q[i]) * m;
             ok = (m > 0) && (m < Q_ALPHA_LIMIT) &&
-                 (tire_q_shift_floor(hi, model->in_warp_shift[i]) <= Q_S_LIMIT) &&
-                 (tire_q_shift_floor(lo, model->in_warp_shift[i]) >= -Q_S_LIMIT);
+                 (tire_shift_floor_q(hi, model->in_warp_shift[i]) <= Q_S_LIMIT) &&
+                 (tire_shift_floor_q(lo, model->in_warp_shift[i]) >= -Q_S_LIMIT);
         }
     }
     int8_t rc = TIRE_ERR_ARGUMENT;
@@ -803,7 +803,7 @@ int8_t tire_lssvm_q_check(const tire_lssvm_t *model)
     return rc;
 }
 
-tire_link_t tire_link_lssvm_q(const tire_lssvm_t *model)
+tire_link_t tire_link_lssvm_fixed(const tire_lssvm_t *model)
 {
     const tire_link_t link = {link_lssvm_q_eval, model};
     return link;

@@ -11,7 +11,7 @@
 #define LU_ONE 0x200000     /* 1 in Q21 */
 #define LU_PIVOT_MIN 2048U  /* 2^-10 in Q21: 1 / pivot below 2^10 */
 
-bool tire_q_lu_factor(int32_t a[TIRE_VELOCITY_COUNT][TIRE_VELOCITY_COUNT], uint8_t perm[TIRE_VELOCITY_COUNT], bool *sat)
+bool tire_lu_factor_q(int32_t a[TIRE_VELOCITY_COUNT][TIRE_VELOCITY_COUNT], uint8_t perm[TIRE_VELOCITY_COUNT], bool *sat)
 {
     bool ok = true;
     const uint32_t n = TIRE_VELOCITY_COUNT;
@@ -21,11 +21,11 @@ bool tire_q_lu_factor(int32_t a[TIRE_VELOCITY_COUNT][TIRE_VELOCITY_COUNT], uint8
     for (uint32_t col = 0U; (col < n) && ok; col++) {
         uint32_t pivot = col;
         for (uint32_t row = col + 1U; row < n; row++) {
-            if (tire_q_abs(a[row][col]) > tire_q_abs(a[pivot][col])) {
+            if (tire_abs_q(a[row][col]) > tire_abs_q(a[pivot][col])) {
                 pivot = row;
             }
         }
-        if (tire_q_abs(a[pivot][col]) < LU_PIVOT_MIN) {
+        if (tire_abs_q(a[pivot][col]) < LU_PIVOT_MIN) {
             ok = false;
         } else {
             if (pivot != col) {
@@ -38,13 +38,13 @@ bool tire_q_lu_factor(int32_t a[TIRE_VELOCITY_COUNT][TIRE_VELOCITY_COUNT], uint8
                 perm[col] = perm[pivot];
                 perm[pivot] = p;
             }
-            const int32_t inv = tire_q_div(LU_ONE, a[col][col], LU_FRAC, sat);
+            const int32_t inv = tire_div_q(LU_ONE, a[col][col], LU_FRAC, sat);
             a[col][col] = inv;
             for (uint32_t row = col + 1U; row < n; row++) {
-                const int32_t factor = tire_q_mul(a[row][col], inv, LU_FRAC, sat);
+                const int32_t factor = tire_mul_q(a[row][col], inv, LU_FRAC, sat);
                 a[row][col] = factor;
                 for (uint32_t k = col + 1U; k < n; k++) {
-                    a[row][k] = tire_q_sub(a[row][k], tire_q_mul(factor, a[col][k], LU_FRAC, sat), sat);
+                    a[row][k] = tire_sub_q(a[row][k], tire_mul_q(factor, a[col][k], LU_FRAC, sat), sat);
                 }
             }
         }
@@ -52,7 +52,7 @@ bool tire_q_lu_factor(int32_t a[TIRE_VELOCITY_COUNT][TIRE_VELOCITY_COUNT], uint8
     return ok;
 }
 
-void tire_q_lu_solve(const int32_t lu[TIRE_VELOCITY_COUNT][TIRE_VELOCITY_COUNT], const uint8_t perm[TIRE_VELOCITY_COUNT],
+void tire_lu_solve_q(const int32_t lu[TIRE_VELOCITY_COUNT][TIRE_VELOCITY_COUNT], const uint8_t perm[TIRE_VELOCITY_COUNT],
                      const int32_t b[TIRE_VELOCITY_COUNT], int32_t x[TIRE_VELOCITY_COUNT], bool *sat)
 {
     const uint32_t n = TIRE_VELOCITY_COUNT;
@@ -61,7 +61,7 @@ void tire_q_lu_solve(const int32_t lu[TIRE_VELOCITY_COUNT][TIRE_VELOCITY_COUNT],
         int32_t v = b[perm[i]];
         for (uint32_t k = 0U; k < i; k++) {
             if (lu[i][k] != 0) { /* the prescribed rim spin's row and column are empty but for the diagonal */
-                v = tire_q_sub(v, tire_q_mul(lu[i][k], y[k], LU_FRAC, sat), sat);
+                v = tire_sub_q(v, tire_mul_q(lu[i][k], y[k], LU_FRAC, sat), sat);
             }
         }
         y[i] = v;
@@ -71,9 +71,9 @@ void tire_q_lu_solve(const int32_t lu[TIRE_VELOCITY_COUNT][TIRE_VELOCITY_COUNT],
         int32_t v = y[i];
         for (uint32_t k = i + 1U; k < n; k++) {
             if (lu[i][k] != 0) {
-                v = tire_q_sub(v, tire_q_mul(lu[i][k], x[k], LU_FRAC, sat), sat);
+                v = tire_sub_q(v, tire_mul_q(lu[i][k], x[k], LU_FRAC, sat), sat);
             }
         }
-        x[i] = tire_q_mul(v, lu[i][i], LU_FRAC, sat);
+        x[i] = tire_mul_q(v, lu[i][i], LU_FRAC, sat);
     }
 }

@@ -30,7 +30,7 @@ static uint32_t interp16(uint32_t d, uint32_t fr)
     return (high + low) >> 8U;
 }
 
-uint32_t tire_q_leading_zeros(uint32_t x)
+uint32_t tire_leading_zeros_q(uint32_t x)
 {
     uint32_t v = x;
     uint32_t n = 0U;
@@ -60,9 +60,9 @@ uint32_t tire_q_leading_zeros(uint32_t x)
     return n;
 }
 
-int32_t tire_q_gain_apply(int32_t x, tire_q_gain_t g, bool *sat)
+int32_t tire_gain_apply_q(int32_t x, tire_gain_q_t g, bool *sat)
 {
-    uint32_t p = tire_q_umulhi(tire_q_abs(x), g.mant);
+    uint32_t p = tire_umulhi_q(tire_abs_q(x), g.mant);
     if (p == 0U) {
         /* zero stays zero */
     } else if (g.shift >= 0) {
@@ -77,10 +77,10 @@ int32_t tire_q_gain_apply(int32_t x, tire_q_gain_t g, bool *sat)
         const uint32_t s = (uint32_t)(-g.shift);
         p = ((s >= 32U) ? 0U : (p >> s));
     }
-    return tire_q_signed(p, x < 0, sat);
+    return tire_signed_q(p, x < 0, sat);
 }
 
-/* One 16-bit digit of tire_q_udiv: floor((top 2^16 + next) / v) for a
+/* One 16-bit digit of tire_udiv_q: floor((top 2^16 + next) / v) for a
  * normalised v (v >= 2^31, v = v1 2^16 + v0) and top < v, so the digit is
  * below 2^16. The estimate from v's high half is at most 2 too large
  * (Knuth's Algorithm D); *rem gets the remainder. */
@@ -98,7 +98,7 @@ static uint32_t udiv_digit(uint32_t top, uint32_t next, uint32_t v, uint32_t *re
     return q;
 }
 
-uint32_t tire_q_udiv(uint64_t num, uint32_t den)
+uint32_t tire_udiv_q(uint64_t num, uint32_t den)
 {
     /* Two 16-bit quotient digits by 32-bit divisions (the hardware UDIV of
      * Cortex-M3/M4, the library's on ARMv6-M) after shifting den up to
@@ -109,7 +109,7 @@ uint32_t tire_q_udiv(uint64_t num, uint32_t den)
     if (hi == 0U) {
         q = lo / den;
     } else {
-        const uint32_t s = tire_q_leading_zeros(den); /* < 32: den > 0 */
+        const uint32_t s = tire_leading_zeros_q(den); /* < 32: den > 0 */
         const uint32_t v = den << s;
         const uint32_t top = (s == 0U) ? hi : ((hi << s) | (lo >> (32U - s)));
         const uint32_t low = lo << s;
@@ -121,10 +121,10 @@ uint32_t tire_q_udiv(uint64_t num, uint32_t den)
     return q;
 }
 
-int32_t tire_q_div(int32_t num, int32_t den, uint32_t frac, bool *sat)
+int32_t tire_div_q(int32_t num, int32_t den, uint32_t frac, bool *sat)
 {
-    const uint32_t n = tire_q_abs(num);
-    const uint32_t d = tire_q_abs(den);
+    const uint32_t n = tire_abs_q(num);
+    const uint32_t d = tire_abs_q(den);
     const bool negative = (num < 0) != (den < 0);
     uint32_t m = 0x7FFFFFFFU;
     const uint32_t f = (frac > 32U) ? 32U : frac;
@@ -137,17 +137,17 @@ int32_t tire_q_div(int32_t num, int32_t den, uint32_t frac, bool *sat)
     } else {
         /* + d/2 rounds to nearest; the rounded quotient is at most 2^31 - 1 + 1 */
         const uint32_t half = d >> 1U;
-        const uint32_t q = tire_q_udiv(scaled + (uint64_t)half, d);
+        const uint32_t q = tire_udiv_q(scaled + (uint64_t)half, d);
         if (q > 0x7FFFFFFFU) {
             *sat = true;
         } else {
             m = q;
         }
     }
-    return tire_q_signed(m, negative, sat);
+    return tire_signed_q(m, negative, sat);
 }
 
-int32_t tire_q_shift64(int64_t v, uint32_t s, bool *sat)
+int32_t tire_shift64_q(int64_t v, uint32_t s, bool *sat)
 {
     const bool negative = v < 0;
     const uint64_t m = negative ? (0U - (uint64_t)v) : (uint64_t)v;
@@ -158,13 +158,13 @@ int32_t tire_q_shift64(int64_t v, uint32_t s, bool *sat)
     }
     const uint64_t r = (m + half) >> s;
     const uint32_t low = (uint32_t)r;
-    return tire_q_signed((r > 0xFFFFFFFFU) ? 0xFFFFFFFFU : low, negative, sat);
+    return tire_signed_q((r > 0xFFFFFFFFU) ? 0xFFFFFFFFU : low, negative, sat);
 }
 
-int32_t tire_q_mul(int32_t a, int32_t b, uint32_t s, bool *sat)
+int32_t tire_mul_q(int32_t a, int32_t b, uint32_t s, bool *sat)
 {
-    const uint32_t x = tire_q_abs(a);
-    const uint32_t y = tire_q_abs(b);
+    const uint32_t x = tire_abs_q(a);
+    const uint32_t y = tire_abs_q(b);
     const uint32_t xh = x >> 16U;
     const uint32_t xl = x & 0xFFFFU;
     const uint32_t yh = y >> 16U;
@@ -179,14 +179,14 @@ int32_t tire_q_mul(int32_t a, int32_t b, uint32_t s, bool *sat)
     hi += (rounded < lo) ? 1U : 0U;
     uint32_t m = (hi << (32U - s)) | (rounded >> s);
     if ((hi >> s) != 0U) {
-        m = 0xFFFFFFFFU; /* tire_q_signed saturates it */
+        m = 0xFFFFFFFFU; /* tire_signed_q saturates it */
     }
-    return tire_q_signed(m, (a < 0) != (b < 0), sat);
+    return tire_signed_q(m, (a < 0) != (b < 0), sat);
 }
 
-tire_q_pf_t tire_q_pf_make(uint64_t v, int32_t e)
+tire_pf_q_t tire_pf_make_q(uint64_t v, int32_t e)
 {
-    tire_q_pf_t r = {0U, 0};
+    tire_pf_q_t r = {0U, 0};
     if (v != 0U) {
         uint64_t x = v;
         int32_t ex = e;
@@ -204,20 +204,20 @@ tire_q_pf_t tire_q_pf_make(uint64_t v, int32_t e)
     return r;
 }
 
-tire_q_pf_t tire_q_pf_mul(tire_q_pf_t a, tire_q_pf_t b)
+tire_pf_q_t tire_pf_mul_q(tire_pf_q_t a, tire_pf_q_t b)
 {
-    return tire_q_pf_make(tire_q_umulhi_round(a.m, b.m), (a.e + b.e) + 32);
+    return tire_pf_make_q(tire_umulhi_round_q(a.m, b.m), (a.e + b.e) + 32);
 }
 
 /* (a.m 2^31) / b.m is below 2^32. */
-tire_q_pf_t tire_q_pf_div(tire_q_pf_t a, tire_q_pf_t b)
+tire_pf_q_t tire_pf_div_q(tire_pf_q_t a, tire_pf_q_t b)
 {
-    return tire_q_pf_make(tire_q_udiv((uint64_t)a.m << 31U, b.m), (a.e - b.e) - 31);
+    return tire_pf_make_q(tire_udiv_q((uint64_t)a.m << 31U, b.m), (a.e - b.e) - 31);
 }
 
-tire_q_gain_t tire_q_pf_gain(tire_q_pf_t p, int32_t in_frac, int32_t out_frac)
+tire_gain_q_t tire_pf_gain_q(tire_pf_q_t p, int32_t in_frac, int32_t out_frac)
 {
-    const tire_q_gain_t g = {p.m, ((32 + p.e) + out_frac) - in_frac};
+    const tire_gain_q_t g = {p.m, ((32 + p.e) + out_frac) - in_frac};
     return g;
 }
 
@@ -268,7 +268,7 @@ static const uint32_t exp2_q30[258] = {
 /* 2^-y, y = k + f: the table gives 2^-f, the shift by k rounds to nearest.
  * quadratic adds the second difference of the table: the soil uses the
  * quadratic form (the map's kernels, tire_lssvm.c, theirs in
- * tire_q_exp_neg_q20). */
+ * tire_exp_neg_q20). */
 static uint32_t exp2_neg_table(uint32_t y_q24, bool quadratic)
 {
     const uint32_t k = y_q24 >> TIRE_Q_EXP_ARG_FRAC;
@@ -297,27 +297,27 @@ static uint32_t exp2_neg_table(uint32_t y_q24, bool quadratic)
     return r;
 }
 
-uint32_t tire_q_exp2_neg(uint32_t y_q24)
+uint32_t tire_exp2_neg_q(uint32_t y_q24)
 {
     return exp2_neg_table(y_q24, false);
 }
 
-uint32_t tire_q_exp2_neg_fine(uint32_t y_q24)
+uint32_t tire_exp2_neg_fine_q(uint32_t y_q24)
 {
     return exp2_neg_table(y_q24, true);
 }
 
-uint32_t tire_q_exp_neg(uint32_t t_q24)
+uint32_t tire_exp_neg_q(uint32_t t_q24)
 {
     /* y = t log2 e = t + t (log2 e - 1) in Q24, below 31.8 for t < 22 */
     uint32_t r = 0U;
     if (t_q24 < Q_EXP_NEG_ZERO_T) {
-        r = tire_q_exp2_neg_fine(t_q24 + tire_q_umulhi_round(t_q24, Q_LOG2E_MINUS1_Q32));
+        r = tire_exp2_neg_fine_q(t_q24 + tire_umulhi_round_q(t_q24, Q_LOG2E_MINUS1_Q32));
     }
     return r;
 }
 
-uint32_t tire_q_exp_neg_q20(uint32_t t_q24)
+uint32_t tire_exp_neg_q20(uint32_t t_q24)
 {
     /* y = t log2 e in Q24 (below 22 2^24 before the zero); 2^-f by the
      * quadratic form of exp2_neg_table in Horner order, 2^-f = hi - x (d + (1
@@ -325,7 +325,7 @@ uint32_t tire_q_exp_neg_q20(uint32_t t_q24)
      * rounded shift by the integer part and 30 - 20 (k + 10 <= 31) */
     uint32_t r = 0U;
     if (t_q24 < TIRE_Q_EXP_NEG_Q20_ZERO_T) {
-        const uint32_t y = t_q24 + tire_q_umulhi(t_q24, Q_LOG2E_MINUS1_Q32);
+        const uint32_t y = t_q24 + tire_umulhi_q(t_q24, Q_LOG2E_MINUS1_Q32);
         const uint32_t *p = &exp2_q30[(y >> 16U) & 0xFFU];
         const uint32_t fr = y & 0xFFFFU;
         const uint32_t d = p[0] - p[1];
@@ -338,7 +338,7 @@ uint32_t tire_q_exp_neg_q20(uint32_t t_q24)
     return r;
 }
 
-int32_t tire_q_log2(uint32_t x, uint32_t frac)
+int32_t tire_log2_q(uint32_t x, uint32_t frac)
 {
     /* log2(1 + i/256) in Q30, i = 0..256 */
     static const uint32_t log2_q30[258] = {
@@ -377,7 +377,7 @@ int32_t tire_q_log2(uint32_t x, uint32_t frac)
         1073741824U, 1076764424U};
     int32_t result = (int32_t)INT32_MIN;
     if (x > 0U) {
-        const uint32_t z = tire_q_leading_zeros(x);
+        const uint32_t z = tire_leading_zeros_q(x);
         const uint32_t m = x << z; /* [2^31, 2^32): 1.f with 31 bits of f */
         const uint32_t idx = (m >> 23U) & 0xFFU;
         const uint32_t fr = (m >> 7U) & 0xFFFFU;
@@ -398,15 +398,15 @@ int32_t tire_q_log2(uint32_t x, uint32_t frac)
     return result;
 }
 
-uint32_t tire_q_pow_unit(uint32_t x_q30, uint32_t n_q30)
+uint32_t tire_pow_unit_q(uint32_t x_q30, uint32_t n_q30)
 {
     uint32_t r = 0U;
     if (x_q30 >= TIRE_Q_ONE) {
         r = TIRE_Q_ONE;
     } else if (x_q30 > 0U) {
-        const int32_t log_x = tire_q_log2(x_q30, TIRE_Q_UNIT_FRAC); /* in [-30, 0) */
+        const int32_t log_x = tire_log2_q(x_q30, TIRE_Q_UNIT_FRAC); /* in [-30, 0) */
         const uint32_t minus_log = (uint32_t)(-log_x);              /* Q26, < 2^31 */
-        r = tire_q_exp2_neg_fine(tire_q_umulhi_round(minus_log, n_q30)); /* Q26 Q30 2^-32 = Q24 */
+        r = tire_exp2_neg_fine_q(tire_umulhi_round_q(minus_log, n_q30)); /* Q26 Q30 2^-32 = Q24 */
     } else {
         /* 0^n = 0 */
     }
@@ -434,7 +434,7 @@ static int32_t unit_q30(uint32_t base, uint32_t minus, uint32_t plus)
     return (int32_t)rounded;
 }
 
-void tire_q_sincos(int32_t theta_q29, int32_t *sin_q30, int32_t *cos_q30)
+void tire_sincos_q(int32_t theta_q29, int32_t *sin_q30, int32_t *cos_q30)
 {
     /* sin(i pi/256) in Q31, i = 0..128; cos(i pi/256) is entry 128 - i */
     static const uint32_t sin_q31[129] = {
@@ -455,13 +455,13 @@ void tire_q_sincos(int32_t theta_q29, int32_t *sin_q30, int32_t *cos_q30)
         2106220352U, 2111202959U, 2115867626U, 2120213651U, 2124240380U, 2127947206U, 2131333572U, 2134398966U,
         2137142927U, 2139565043U, 2141664948U, 2143442326U, 2144896910U, 2146028480U, 2146836866U, 2147321946U,
         2147483648U};
-    uint32_t a = tire_q_abs(theta_q29);
+    uint32_t a = tire_abs_q(theta_q29);
     if (a > 0x7FFFFFFFU) {
         a = 0x7FFFFFFFU; /* theta = -4 rad: 1 LSB in, so that the shift below fits */
     }
     /* |theta| (2/pi) in Q30: the quadrant in the integer bits, then the
      * nearest table step a (7 bits) and the remainder r, |r| <= half a step */
-    const uint32_t p = tire_q_umulhi_round(a << (TIRE_Q_UNIT_FRAC - TIRE_Q_ANGLE_FRAC), Q_TWO_OVER_PI_Q32);
+    const uint32_t p = tire_umulhi_round_q(a << (TIRE_Q_UNIT_FRAC - TIRE_Q_ANGLE_FRAC), Q_TWO_OVER_PI_Q32);
     const uint32_t f = p & 0x3FFFFFFFU;
     const uint32_t idx = (f + 0x400000U) >> 23U; /* 0..128 */
     const uint32_t step = idx << 23U;
@@ -471,8 +471,8 @@ void tire_q_sincos(int32_t theta_q29, int32_t *sin_q30, int32_t *cos_q30)
         r = step - f;
     }
     /* |b| = r pi/2 2^-30 rad in Q32, at most pi/512 */
-    const uint32_t b = tire_q_umulhi(r << 9U, Q_TWO_PI_Q23);
-    const uint32_t half_b2 = tire_q_umulhi(b, b) >> 2U; /* 1 - cos b in Q31, < 2^16; b^4/24 < 6e-11 left out */
+    const uint32_t b = tire_umulhi_q(r << 9U, Q_TWO_PI_Q23);
+    const uint32_t half_b2 = tire_umulhi_q(b, b) >> 2U; /* 1 - cos b in Q31, < 2^16; b^4/24 < 6e-11 left out */
     /* b^3/6 < 3.9e-8 needs few bits: 16-bit products of b in Q22 */
     const uint32_t b22 = b >> 10U;
     const uint32_t b2_q28 = (b22 * b22) >> 16U;
@@ -481,8 +481,8 @@ void tire_q_sincos(int32_t theta_q29, int32_t *sin_q30, int32_t *cos_q30)
     const uint32_t sa = sin_q31[idx];
     const uint32_t ca = sin_q31[128U - idx];
     /* sin(a +- b) = sin a cos b +- cos a sin b, cos(a +- b) = cos a cos b -+ sin a sin b */
-    const uint32_t ca_sb = tire_q_umulhi(ca, sin_b);
-    const uint32_t sa_sb = tire_q_umulhi(sa, sin_b);
+    const uint32_t ca_sb = tire_umulhi_q(ca, sin_b);
+    const uint32_t sa_sb = tire_umulhi_q(sa, sin_b);
     const uint32_t sa_hb = mul_small_q31(sa, half_b2);
     const uint32_t ca_hb = mul_small_q31(ca, half_b2);
     int32_t s = 0;
@@ -526,7 +526,7 @@ static uint32_t sqrt_norm(uint32_t x_q30, int32_t *e)
         m >>= 2U;
         *e = -1;
     } else {
-        const uint32_t z = tire_q_leading_zeros(m) - 1U; /* brings the top bit to 30 */
+        const uint32_t z = tire_leading_zeros_q(m) - 1U; /* brings the top bit to 30 */
         const uint32_t pairs = z / 2U;             /* top bit to 30 or 29 */
         m <<= 2U * pairs;
         *e = (int32_t)pairs;
@@ -535,15 +535,15 @@ static uint32_t sqrt_norm(uint32_t x_q30, int32_t *e)
     /* r <- r (3 - m r^2) / 2: the relative error e becomes about 1.5 e^2
      * (3e-2, 1.4e-3, 3e-6, then Q30 rounding) */
     for (uint32_t i = 0U; i < 3U; i++) {
-        uint32_t r2 = tire_q_umulhi(r << 1U, r << 1U); /* Q30, <= 2 */
+        uint32_t r2 = tire_umulhi_q(r << 1U, r << 1U); /* Q30, <= 2 */
         if (r2 > 0x7FFFFFFFU) {
             r2 = 0x7FFFFFFFU; /* 2.0 exactly at m = 0.5: keeps r2 << 1 in range */
         }
-        const uint32_t mr2 = tire_q_umulhi(m << 1U, r2 << 1U); /* Q30, near 1 */
+        const uint32_t mr2 = tire_umulhi_q(m << 1U, r2 << 1U); /* Q30, near 1 */
         const uint32_t h = (3U * TIRE_Q_ONE) - mr2;                /* (3 - m r^2) in Q30 */
-        r = tire_q_umulhi(r << 1U, h);                          /* Q31 Q30 2^-32: Q29 of r h, Q30 of r h / 2 */
+        r = tire_umulhi_q(r << 1U, h);                          /* Q31 Q30 2^-32: Q29 of r h, Q30 of r h / 2 */
     }
-    return tire_q_umulhi(m << 1U, r << 1U); /* sqrt m = m / sqrt m, Q30 */
+    return tire_umulhi_q(m << 1U, r << 1U); /* sqrt m = m / sqrt m, Q30 */
 }
 
 /* x 2^-sh rounded to nearest, for sh <= 31. */
@@ -552,7 +552,7 @@ static uint32_t shift_round(uint32_t x, uint32_t sh)
     return (sh == 0U) ? x : ((x >> sh) + ((x >> (sh - 1U)) & 1U));
 }
 
-uint32_t tire_q_sqrt(uint32_t x_q30)
+uint32_t tire_sqrt_q(uint32_t x_q30)
 {
     uint32_t result = 0U;
     if (x_q30 > 0U) {
@@ -567,7 +567,7 @@ uint32_t tire_q_sqrt(uint32_t x_q30)
     return result;
 }
 
-int32_t tire_q_acos(int32_t x_q30)
+int32_t tire_acos_q(int32_t x_q30)
 {
     /* atan(2^-i) in Q30, i = 0..15 */
     static const uint32_t atan_q30[Q_CORDIC_STEPS] = {
@@ -598,18 +598,18 @@ int32_t tire_q_acos(int32_t x_q30)
             const uint32_t q2_q32 = one_minus << 1U;      /* d / 2 in Q32, < 2^28 */
             uint32_t poly = asin_c_q32[5];
             for (uint32_t k = 5U; k > 0U; k--) {
-                poly = asin_c_q32[k - 1U] + tire_q_umulhi(q2_q32, poly);
+                poly = asin_c_q32[k - 1U] + tire_umulhi_q(q2_q32, poly);
             }
-            const uint32_t corr_q32 = tire_q_umulhi(q2_q32, poly);                  /* sum over k >= 1 */
-            const uint32_t root2_s = tire_q_umulhi(s << 1U, Q_SQRT2_Q31);           /* sqrt 2 s in Q30 */
-            const uint32_t t_q30 = root2_s + tire_q_umulhi(root2_s, corr_q32);       /* (1 + corr) */
+            const uint32_t corr_q32 = tire_umulhi_q(q2_q32, poly);                  /* sum over k >= 1 */
+            const uint32_t root2_s = tire_umulhi_q(s << 1U, Q_SQRT2_Q31);           /* sqrt 2 s in Q30 */
+            const uint32_t t_q30 = root2_s + tire_umulhi_q(root2_s, corr_q32);       /* (1 + corr) */
             half_angle = (int32_t)shift_round(t_q30, (uint32_t)e + 1U); /* t 2^-e in Q29 = t/2 in Q30 */
         }
     } else {
         /* (sqrt(1 + x), sqrt(1 - x)) = sqrt 2 (cos(t/2), sin(t/2)): rotate it
          * onto the x axis; y is kept as magnitude and sign. */
-        uint32_t vx = tire_q_sqrt(one_plus);
-        uint32_t vy = tire_q_sqrt(one_minus);
+        uint32_t vx = tire_sqrt_q(one_plus);
+        uint32_t vy = tire_sqrt_q(one_minus);
         bool y_negative = false;
         for (uint32_t i = 0U; i < Q_CORDIC_STEPS; i++) {
             const uint32_t dx = shift_round(vy, i);
@@ -627,7 +627,7 @@ int32_t tire_q_acos(int32_t x_q30)
         }
         /* The angle left is below atan(2^-15): y / x, and x = K_16 sqrt 2 (the
          * vector's length times the gain), to 1e-14 rad. */
-        const int32_t rest = (int32_t)tire_q_umulhi(vy, Q_CORDIC_INV_GAIN_Q32);
+        const int32_t rest = (int32_t)tire_umulhi_q(vy, Q_CORDIC_INV_GAIN_Q32);
         half_angle += (y_negative ? -rest : rest);
     }
     return half_angle; /* t/2 in Q30 is t in Q29 */

@@ -34,9 +34,9 @@
 
 void tire_node_model_defaults(tire_node_config_t *config)
 {
-    config->wheel = tire_q_wheel_table1;
+    config->wheel = tire_wheel_table1_q;
     for (uint32_t k = 0U; k < TIRE_NODE_LINKS_MAX; k++) {
-        config->links[k] = tire_q_link_linear(&tire_q_link_table1);
+        config->links[k] = tire_link_linear_q(&tire_link_table1_q);
     }
     config->initial_pressure_kpa = INITIAL_PRESSURE_Q8;
     config->contact = (uint8_t)TIRE_CONTACT_RIGID;
@@ -55,9 +55,9 @@ bool tire_node_model_config_ok(const tire_node_config_t *config)
 
 int8_t tire_node_model_init(tire_node_wheel_t *wh, const tire_node_config_t *config, uint32_t w)
 {
-    static const tire_q_output_t no_output = {0, 0, 0, 0, 0, 0, 0, 0U};
-    tire_q_config_t model;
-    tire_q_config_default(&model);
+    static const tire_output_q_t no_output = {0, 0, 0, 0, 0, 0, 0, 0U};
+    tire_config_q_t model;
+    tire_config_default_q(&model);
     model.wheel = config->wheel;
     model.soil = *tire_soil_q_preset(config->soil);
     model.link = config->links[config->link];
@@ -73,7 +73,7 @@ int8_t tire_node_model_init(tire_node_wheel_t *wh, const tire_node_config_t *con
     wh->input.wheel_speed_valid = true;
     wh->input.drive_torque_valid = false;
     wh->output = no_output;
-    return tire_q_init(&wh->model, &model);
+    return tire_init_q(&wh->model, &model);
 }
 
 void tire_node_model_wheel_state(tire_node_wheel_t *wh, const uint32_t *raw, const tire_sig_state_t *st)
@@ -103,12 +103,12 @@ void tire_node_model_wheel_aux(tire_node_wheel_t *wh, const uint32_t *raw, const
 
 void tire_node_model_set_soil(tire_node_wheel_t *wh, tire_soil_id_t soil)
 {
-    (void)tire_q_set_soil(&wh->model, tire_soil_q_preset(soil)); /* a preset is always valid */
+    (void)tire_set_soil_q(&wh->model, tire_soil_q_preset(soil)); /* a preset is always valid */
 }
 
 void tire_node_model_set_link(tire_node_wheel_t *wh, tire_node_link_t link)
 {
-    (void)tire_q_set_link(&wh->model, link); /* checked by tire_node_init */
+    (void)tire_set_link_q(&wh->model, link); /* checked by tire_node_init */
 }
 
 bool tire_node_model_set_contact(tire_node_wheel_t *wh, uint8_t contact)
@@ -119,13 +119,13 @@ bool tire_node_model_set_contact(tire_node_wheel_t *wh, uint8_t contact)
 
 void tire_node_model_step(tire_node_wheel_t *wh)
 {
-    (void)tire_q_step(&wh->model, &wh->input, &wh->output); /* a negative code leaves zero outputs + status */
+    (void)tire_step_q(&wh->model, &wh->input, &wh->output); /* a negative code leaves zero outputs + status */
 }
 
 void tire_node_model_outputs(const tire_node_wheel_t *wh, bool available, uint32_t forces[3], uint32_t resistance[3],
                              bool *saturated_forces, bool *saturated_resistance)
 {
-    const tire_q_output_t *o = &wh->output;
+    const tire_output_q_t *o = &wh->output;
     forces[0] = tire_can_raw_q(&SIG_FORCES[0], o->drawbar_pull_q15, Q_FORCE, available, saturated_forces);
     forces[1] = tire_can_raw_q(&SIG_FORCES[1], o->vertical_force_q15, Q_FORCE, available, saturated_forces);
     forces[2] = tire_can_raw_q(&SIG_FORCES[2], o->wheel_torque_q15, Q_FORCE, available, saturated_forces);

@@ -16,7 +16,7 @@ void tire_node_model_defaults(tire_node_config_t *config);
  * and carcass pressure are tire_init's to check; the integer node accepts
  * the rigid contact only). */
 bool tire_node_model_config_ok(const tire_node_config_t *config);
-/* Resets wheel index w: its model (tire_init / tire_q_init with the node's
+/* Resets wheel index w: its model (tire_init / tire_init_q with the node's
  * tick, TIRE_REFRESH_NODE_S and one stagger slot per wheel), inputs and
  * outputs. TIRE_OK or the core's negative code. */
 int8_t tire_node_model_init(tire_node_wheel_t *wh, const tire_node_config_t *config, uint32_t w);
@@ -31,7 +31,7 @@ void tire_node_model_set_soil(tire_node_wheel_t *wh, tire_soil_id_t soil);
 void tire_node_model_set_link(tire_node_wheel_t *wh, tire_node_link_t link);
 bool tire_node_model_set_contact(tire_node_wheel_t *wh, uint8_t contact);
 /* One tick of the wheel: a failed step leaves zero outputs and the reset
- * status (tire_step, tire_q_step). */
+ * status (tire_step, tire_step_q). */
 void tire_node_model_step(tire_node_wheel_t *wh);
 /* The raw values of TireForces (pull, vertical force, torque) and of
  * TireResistance's values (rolling-resistance torque, sinkage, slip), "not

@@ -24,4 +24,4 @@ const tire_soil_q_t *tire_soil_q_preset(tire_soil_id_t id)
 
 /* Paper Table 1 (tire_config_default): 0.35785 m, 0.235 m; 3.2 kg, 0.461
  * kg m^2, 9.6 kg, 0.809 kg m^2. */
-const tire_wheel_q_t tire_q_wheel_table1 = {48029814, 31541166, 104858, 15106, 314573, 26509};
+const tire_wheel_q_t tire_wheel_table1_q = {48029814, 31541166, 104858, 15106, 314573, 26509};

@@ -27,7 +27,7 @@
 #include <stddef.h>
 
 /* Gauss-Legendre with 8 nodes (the float quadrature's): the tables are in
- * tire_terrain_q_forces. */
+ * tire_terrain_forces_q. */
 #define Q_NODES 8U
 
 /* The sums' format (file comment). */
@@ -54,7 +54,7 @@
 /* ------------------------------------------------------------ setup --- */
 
 /* p 2^frac truncated, for p 2^frac < 2^63. */
-static uint64_t pf_to_u64(tire_q_pf_t p, int32_t frac)
+static uint64_t pf_to_u64(tire_pf_q_t p, int32_t frac)
 {
     const int32_t up = p.e + frac;
     uint64_t v = p.m;
@@ -67,7 +67,7 @@ static uint64_t pf_to_u64(tire_q_pf_t p, int32_t frac)
 }
 
 /* p in Q(frac) rounded, if at most limit (< 2^31); false otherwise. */
-static bool pf_to_q(tire_q_pf_t p, int32_t frac, uint32_t limit, uint32_t *q)
+static bool pf_to_q(tire_pf_q_t p, int32_t frac, uint32_t limit, uint32_t *q)
 {
     const int32_t down = -(p.e + frac); /* value 2^frac = m 2^-down */
     uint32_t v = 0U;
@@ -92,67 +92,67 @@ static bool pf_to_q(tire_q_pf_t p, int32_t frac, uint32_t limit, uint32_t *q)
 
 /* 2^y for y in Q24 (signed, |y| < 64): y = k + f with f in [0, 1),
  * 2^y = 2^(k + 1) 2^-(1 - f). */
-static tire_q_pf_t pf_exp2(int32_t y_q24)
+static tire_pf_q_t pf_exp2(int32_t y_q24)
 {
     const uint32_t biased = (uint32_t)y_q24 + 0x40000000U; /* y + 64 > 0 */
     const uint32_t k_biased = biased >> 24U;
     const int32_t k = (int32_t)k_biased - 64;
     const uint32_t f = biased & 0xFFFFFFU;
-    const uint32_t v = tire_q_exp2_neg(0x1000000U - f); /* 2^-(1 - f) in Q30, (0.5, 1] */
-    return tire_q_pf_make(v, (k + 1) - 30);
+    const uint32_t v = tire_exp2_neg_q(0x1000000U - f); /* 2^-(1 - f) in Q30, (0.5, 1] */
+    return tire_pf_make_q(v, (k + 1) - 30);
 }
 
-int8_t tire_terrain_q_setup(const tire_wheel_q_t *wheel, const tire_soil_q_t *soil, tire_terrain_q_t *terrain)
+int8_t tire_terrain_setup_q(const tire_wheel_q_t *wheel, const tire_soil_q_t *soil, tire_terrain_q_t *terrain)
 {
     int8_t rc = TIRE_ERR_ARGUMENT;
     if ((wheel != NULL) && (soil != NULL) && (terrain != NULL)) {
         rc = TIRE_ERR_CONFIG;
-        const bool ranges = tire_q_within(wheel->radius_q27, Q_RADIUS_MIN, Q_LENGTH_MAX - 1) &&
-                            tire_q_within(wheel->width_q27, Q_WIDTH_MIN, Q_LENGTH_MAX - 1) &&
-                            tire_q_within(soil->exponent_n_q30, 1, INT32_MAX) &&
-                            tire_q_within(soil->cohesion_q8, 0, Q_1E6_Q8) &&
-                            tire_q_within(soil->tan_phi_q30, 0, Q_TAN_PHI_MAX) &&
-                            tire_q_within(soil->shear_modulus_q30, Q_SHEAR_MODULUS_MIN, (int32_t)TIRE_Q_ONE) &&
-                            tire_q_within(soil->c1_q30, 0, (int32_t)TIRE_Q_ONE) &&
-                            tire_q_within(soil->c2_q30, -(int32_t)TIRE_Q_ONE, (int32_t)TIRE_Q_ONE) &&
-                            tire_q_within(soil->rebound_q30, 0, (int32_t)TIRE_Q_ONE) &&
-                            tire_q_within(soil->damping_q8, 0, Q_1E6_Q8);
+        const bool ranges = tire_within_q(wheel->radius_q27, Q_RADIUS_MIN, Q_LENGTH_MAX - 1) &&
+                            tire_within_q(wheel->width_q27, Q_WIDTH_MIN, Q_LENGTH_MAX - 1) &&
+                            tire_within_q(soil->exponent_n_q30, 1, INT32_MAX) &&
+                            tire_within_q(soil->cohesion_q8, 0, Q_1E6_Q8) &&
+                            tire_within_q(soil->tan_phi_q30, 0, Q_TAN_PHI_MAX) &&
+                            tire_within_q(soil->shear_modulus_q30, Q_SHEAR_MODULUS_MIN, (int32_t)TIRE_Q_ONE) &&
+                            tire_within_q(soil->c1_q30, 0, (int32_t)TIRE_Q_ONE) &&
+                            tire_within_q(soil->c2_q30, -(int32_t)TIRE_Q_ONE, (int32_t)TIRE_Q_ONE) &&
+                            tire_within_q(soil->rebound_q30, 0, (int32_t)TIRE_Q_ONE) &&
+                            tire_within_q(soil->damping_q8, 0, Q_1E6_Q8);
         /* k = k_c / b + k_phi in Q4 (N/m^(n+2)): |k_c / b| < 2^31 / 0.01 < 2^38 */
         int64_t k_q4 = 0;
-        const tire_q_pf_t r = tire_q_pf_make((uint64_t)(uint32_t)wheel->radius_q27, -27);
-        const tire_q_pf_t b = tire_q_pf_make((uint64_t)(uint32_t)wheel->width_q27, -27);
+        const tire_pf_q_t r = tire_pf_make_q((uint64_t)(uint32_t)wheel->radius_q27, -27);
+        const tire_pf_q_t b = tire_pf_make_q((uint64_t)(uint32_t)wheel->width_q27, -27);
         if (ranges) {
-            const uint64_t kc_b = pf_to_u64(tire_q_pf_div(tire_q_pf_make(tire_q_abs(soil->k_c), 0), b), 4);
+            const uint64_t kc_b = pf_to_u64(tire_pf_div_q(tire_pf_make_q(tire_abs_q(soil->k_c), 0), b), 4);
             k_q4 = ((soil->k_c < 0) ? -(int64_t)kc_b : (int64_t)kc_b) + ((int64_t)soil->k_phi * 16);
         }
         if (k_q4 > 0) {
-            const tire_q_pf_t shear_k = tire_q_pf_make((uint64_t)(uint32_t)soil->shear_modulus_q30, -30);
+            const tire_pf_q_t shear_k = tire_pf_make_q((uint64_t)(uint32_t)soil->shear_modulus_q30, -30);
             /* R^n = 2^(n log2 R) */
-            const int32_t log2_r = tire_q_log2((uint32_t)wheel->radius_q27, TIRE_Q_LENGTH_FRAC); /* Q26, [-4.4, 2.4] */
-            const uint32_t n_log_mag = tire_q_umulhi(tire_q_abs(log2_r), (uint32_t)soil->exponent_n_q30); /* Q24 */
+            const int32_t log2_r = tire_log2_q((uint32_t)wheel->radius_q27, TIRE_Q_LENGTH_FRAC); /* Q26, [-4.4, 2.4] */
+            const uint32_t n_log_mag = tire_umulhi_q(tire_abs_q(log2_r), (uint32_t)soil->exponent_n_q30); /* Q24 */
             const int32_t n_log = (log2_r < 0) ? -(int32_t)n_log_mag : (int32_t)n_log_mag;
-            const tire_q_pf_t stress_ref = tire_q_pf_mul(tire_q_pf_make((uint64_t)k_q4, -4), pf_exp2(n_log)); /* k R^n, Pa */
+            const tire_pf_q_t stress_ref = tire_pf_mul_q(tire_pf_make_q((uint64_t)k_q4, -4), pf_exp2(n_log)); /* k R^n, Pa */
             uint32_t cohesion_rel = 0U;
-            const bool cohesion_ok = pf_to_q(tire_q_pf_div(tire_q_pf_make((uint64_t)(uint32_t)soil->cohesion_q8, -8), stress_ref),
+            const bool cohesion_ok = pf_to_q(tire_pf_div_q(tire_pf_make_q((uint64_t)(uint32_t)soil->cohesion_q8, -8), stress_ref),
                                              28, Q_COHESION_REL_MAX, &cohesion_rel);
             if (cohesion_ok) {
-                const tire_q_pf_t one = tire_q_pf_make(1U, 0);
-                const tire_q_pf_t r_over_k = tire_q_pf_div(r, shear_k);
-                const tire_q_pf_t rb_stress = tire_q_pf_mul(tire_q_pf_mul(r, b), stress_ref);
-                const tire_q_pf_t r2b_stress = tire_q_pf_mul(rb_stress, r);
+                const tire_pf_q_t one = tire_pf_make_q(1U, 0);
+                const tire_pf_q_t r_over_k = tire_pf_div_q(r, shear_k);
+                const tire_pf_q_t rb_stress = tire_pf_mul_q(tire_pf_mul_q(r, b), stress_ref);
+                const tire_pf_q_t r2b_stress = tire_pf_mul_q(rb_stress, r);
                 terrain->radius_q27 = wheel->radius_q27;
-                terrain->inv_radius = tire_q_pf_gain(tire_q_pf_div(one, r), 27, 30);
+                terrain->inv_radius = tire_pf_gain_q(tire_pf_div_q(one, r), 27, 30);
                 terrain->exponent_n_q30 = (uint32_t)soil->exponent_n_q30;
                 terrain->tan_phi_q31 = (uint32_t)soil->tan_phi_q30 << 1U;
                 terrain->cohesion_rel_q28 = cohesion_rel;
                 terrain->c1_q30 = soil->c1_q30;
                 terrain->c2_q30 = soil->c2_q30;
                 terrain->rebound_q30 = (uint32_t)soil->rebound_q30;
-                terrain->shear_rate = tire_q_pf_gain(tire_q_pf_mul(r_over_k, tire_q_pf_make(Q_LOG2E_Q31, -31)), 28, 24);
-                terrain->force = tire_q_pf_gain(rb_stress, Q_SUM_FRAC, (int32_t)TIRE_Q_FORCE_FRAC);
-                terrain->moment = tire_q_pf_gain(r2b_stress, Q_SUM_FRAC, (int32_t)TIRE_Q_FORCE_FRAC);
-                terrain->dforce = tire_q_pf_gain(tire_q_pf_mul(rb_stress, r_over_k), Q_SUM_FRAC, (int32_t)TIRE_Q_DSLIP_FRAC);
-                terrain->dmoment = tire_q_pf_gain(tire_q_pf_mul(r2b_stress, r_over_k), Q_SUM_FRAC, (int32_t)TIRE_Q_DSLIP_FRAC);
+                terrain->shear_rate = tire_pf_gain_q(tire_pf_mul_q(r_over_k, tire_pf_make_q(Q_LOG2E_Q31, -31)), 28, 24);
+                terrain->force = tire_pf_gain_q(rb_stress, Q_SUM_FRAC, (int32_t)TIRE_Q_FORCE_FRAC);
+                terrain->moment = tire_pf_gain_q(r2b_stress, Q_SUM_FRAC, (int32_t)TIRE_Q_FORCE_FRAC);
+                terrain->dforce = tire_pf_gain_q(tire_pf_mul_q(rb_stress, r_over_k), Q_SUM_FRAC, (int32_t)TIRE_Q_DSLIP_FRAC);
+                terrain->dmoment = tire_pf_gain_q(tire_pf_mul_q(r2b_stress, r_over_k), Q_SUM_FRAC, (int32_t)TIRE_Q_DSLIP_FRAC);
                 rc = TIRE_OK;
             }
         }
@@ -190,9 +190,9 @@ typedef struct {
 
 /* x g for a magnitude x, at most limit (the gains of the exponent: beyond
  * limit the result is exactly what the limit gives). */
-static uint32_t gain_clamped(uint32_t x, tire_q_gain_t g, uint32_t limit)
+static uint32_t gain_clamped(uint32_t x, tire_gain_q_t g, uint32_t limit)
 {
-    uint32_t p = tire_q_umulhi(x, g.mant);
+    uint32_t p = tire_umulhi_q(x, g.mant);
     if (g.shift >= 0) {
         const uint32_t s = (uint32_t)g.shift;
         if ((s >= 32U) || (p > (limit >> s))) {
@@ -225,7 +225,7 @@ static uint32_t scale_by(uint32_t x, int32_t e)
 /* sin or cos (Q30, |v| <= 1) as a Q16 factor magnitude in [0, 2^16]. */
 static uint32_t factor_q16(int32_t v_q30)
 {
-    return (tire_q_abs(v_q30) + 0x2000U) >> 14U;
+    return (tire_abs_q(v_q30) + 0x2000U) >> 14U;
 }
 
 static int32_t with_sign(uint32_t magnitude, bool negative)
@@ -247,7 +247,7 @@ static void add_node_q(const tire_terrain_q_t *t, const contact_q_t *c, int32_t 
         arc_q30 = s1 - sv;
     }
     /* j / R = (theta_1 - theta) - (1 - s) arc, Q28 */
-    const uint32_t slip_arc_q28 = tire_q_umulhi(c->one_minus_slip_q30, arc_q30);
+    const uint32_t slip_arc_q28 = tire_umulhi_q(c->one_minus_slip_q30, arc_q30);
     const uint32_t back_q28 = (back_q29 + 1U) >> 1U;
     const bool j_negative = slip_arc_q28 > back_q28;
     uint32_t j_mag_q28 = back_q28 - slip_arc_q28;
@@ -255,32 +255,32 @@ static void add_node_q(const tire_terrain_q_t *t, const contact_q_t *c, int32_t 
         j_mag_q28 = slip_arc_q28 - back_q28;
     }
     /* e^(-|j| / K) = 2^-(|j|/R R log2(e) / K) */
-    const uint32_t decay_q30 = tire_q_exp2_neg_fine(gain_clamped(j_mag_q28, t->shear_rate, TIRE_Q_EXP2_ZERO_Y));
+    const uint32_t decay_q30 = tire_exp2_neg_fine_q(gain_clamped(j_mag_q28, t->shear_rate, TIRE_Q_EXP2_ZERO_Y));
     /* tau_max = c + sigma tan phi < 2, tau = tau_max (1 - decay) sign(j), and
      * D = tau_max decay arc < 4 for d tau / d s = (R / K) D (either sign of j) */
-    const uint32_t tau_max_q30 = c->cohesion_q30 + tire_q_umulhi(sigma_q30 << 1U, t->tan_phi_q31);
+    const uint32_t tau_max_q30 = c->cohesion_q30 + tire_umulhi_q(sigma_q30 << 1U, t->tan_phi_q31);
     /* 1 - decay is exact, so tau keeps its relative precision where j is small */
-    const uint32_t tau_q30 = tire_q_umulhi(tau_max_q30 << 1U, (TIRE_Q_ONE - decay_q30) << 1U);
+    const uint32_t tau_q30 = tire_umulhi_q(tau_max_q30 << 1U, (TIRE_Q_ONE - decay_q30) << 1U);
     /* the terms in Q27, rounded: truncation's bias, added over 16 nodes,
      * measured 4 times the error of rounding in M_g */
-    const uint32_t w_sigma = tire_q_umulhi_round(w_q29, sigma_q30);
-    const uint32_t w_tau = tire_q_umulhi_round(w_q29, tau_q30);
+    const uint32_t w_sigma = tire_umulhi_round_q(w_q29, sigma_q30);
+    const uint32_t w_tau = tire_umulhi_round_q(w_q29, tau_q30);
     const uint32_t cf = factor_q16(cos_q30); /* cos >= 0 on the arc */
     const uint32_t sf = factor_q16(sin_q30);
     const bool s_negative = sin_q30 < 0;
-    const int32_t w_sigma_sin = with_sign(tire_q_umul16_round(w_sigma, sf), s_negative);
+    const int32_t w_sigma_sin = with_sign(tire_umul16_round_q(w_sigma, sf), s_negative);
     /* fx += w (tau cos - sigma sin), fz += w (sigma cos + tau sin) */
-    sum->fx += with_sign(tire_q_umul16_round(w_tau, cf), j_negative) - w_sigma_sin;
-    sum->fz += (int32_t)tire_q_umul16_round(w_sigma, cf) +
-               with_sign(tire_q_umul16_round(w_tau, sf), j_negative != s_negative);
+    sum->fx += with_sign(tire_umul16_round_q(w_tau, cf), j_negative) - w_sigma_sin;
+    sum->fz += (int32_t)tire_umul16_round_q(w_sigma, cf) +
+               with_sign(tire_umul16_round_q(w_tau, sf), j_negative != s_negative);
     sum->moment += with_sign(w_tau, j_negative);
     sum->resistance += w_sigma_sin;
     if (partials) { /* the step matrix's refresh only: a third of the node's products */
-        const uint32_t tau_decay_q30 = tire_q_umulhi(tau_max_q30 << 1U, decay_q30 << 1U);
-        const uint32_t d_q29 = tire_q_umulhi(tau_decay_q30 << 1U, arc_q30);
-        const uint32_t w_d = tire_q_umulhi_round(w_q29 << 1U, d_q29);
-        sum->dfx += (int32_t)tire_q_umul16_round(w_d, cf);
-        sum->dfz += with_sign(tire_q_umul16_round(w_d, sf), s_negative);
+        const uint32_t tau_decay_q30 = tire_umulhi_q(tau_max_q30 << 1U, decay_q30 << 1U);
+        const uint32_t d_q29 = tire_umulhi_q(tau_decay_q30 << 1U, arc_q30);
+        const uint32_t w_d = tire_umulhi_round_q(w_q29 << 1U, d_q29);
+        sum->dfx += (int32_t)tire_umul16_round_q(w_d, cf);
+        sum->dfz += with_sign(tire_umul16_round_q(w_d, sf), s_negative);
         sum->dmoment += (int32_t)w_d;
     }
 }
@@ -289,41 +289,41 @@ static void setup_contact(const tire_terrain_q_t *t, int32_t sinkage_q27, int32_
 {
     const int32_t h = (sinkage_q27 < t->radius_q27) ? sinkage_q27 : t->radius_q27;
     bool unused = false; /* h / R <= 1: the gain cannot saturate */
-    int32_t rho = tire_q_gain_apply(h, t->inv_radius, &unused);
+    int32_t rho = tire_gain_apply_q(h, t->inv_radius, &unused);
     rho = (rho > (int32_t)TIRE_Q_ONE) ? (int32_t)TIRE_Q_ONE : rho;
-    c->theta1_q29 = tire_q_acos((int32_t)TIRE_Q_ONE - rho);
+    c->theta1_q29 = tire_acos_q((int32_t)TIRE_Q_ONE - rho);
     c->theta2_q29 = 0;
     if (t->rebound_q30 > 0U) {
-        const uint32_t lambda_rho = tire_q_umulhi(t->rebound_q30 << 1U, (uint32_t)rho << 1U); /* Q30 */
-        c->theta2_q29 = -tire_q_acos((int32_t)TIRE_Q_ONE - (int32_t)lambda_rho);
+        const uint32_t lambda_rho = tire_umulhi_q(t->rebound_q30 << 1U, (uint32_t)rho << 1U); /* Q30 */
+        c->theta2_q29 = -tire_acos_q((int32_t)TIRE_Q_ONE - (int32_t)lambda_rho);
     }
     int32_t s = slip_q30;
     s = (s > (int32_t)TIRE_Q_ONE) ? (int32_t)TIRE_Q_ONE : s;
     s = (s < -(int32_t)TIRE_Q_ONE) ? -(int32_t)TIRE_Q_ONE : s;
     c->one_minus_slip_q30 = TIRE_Q_ONE - (uint32_t)s;
     /* theta_m = (c1 + c2 s) theta_1, clamped into [theta_2, theta_1] */
-    const uint32_t c2s_q29 = tire_q_umulhi(tire_q_abs(t->c2_q30) << 1U, tire_q_abs(s) << 1U) >> 1U;
+    const uint32_t c2s_q29 = tire_umulhi_q(tire_abs_q(t->c2_q30) << 1U, tire_abs_q(s) << 1U) >> 1U;
     const int32_t c2s = (int32_t)with_sign(c2s_q29, (t->c2_q30 < 0) != (s < 0));
     const int32_t a_q29 = (t->c1_q30 / 2) + c2s; /* c1 + c2 s in [-1, 2] */
     /* Q29 a times theta_1 in Q31 gives Q28 */
-    const uint32_t tm_q28 = tire_q_umulhi(tire_q_abs(a_q29), (uint32_t)c->theta1_q29 << 2U);
+    const uint32_t tm_q28 = tire_umulhi_q(tire_abs_q(a_q29), (uint32_t)c->theta1_q29 << 2U);
     int32_t tm = (int32_t)with_sign(tm_q28 << 1U, a_q29 < 0);
     tm = (tm > c->theta1_q29) ? c->theta1_q29 : tm;
     tm = (tm < c->theta2_q29) ? c->theta2_q29 : tm;
     c->thetam_q29 = tm;
     int32_t s1 = 0;
     int32_t c1 = 0;
-    tire_q_sincos(c->theta1_q29, &s1, &c1);
+    tire_sincos_q(c->theta1_q29, &s1, &c1);
     c->sin_theta1_q30 = (uint32_t)s1;
     c->cos_theta1_q30 = (uint32_t)c1;
     /* the stress unit: e from the largest normal stress and the cohesion */
-    const uint32_t sigma_max = tire_q_pow_unit(TIRE_Q_ONE - c->cos_theta1_q30, t->exponent_n_q30);
+    const uint32_t sigma_max = tire_pow_unit_q(TIRE_Q_ONE - c->cos_theta1_q30, t->exponent_n_q30);
     int32_t e = Q_SCALE_EXP_MAX;
     if (sigma_max > 0U) {
-        e = (int32_t)tire_q_leading_zeros(sigma_max) - 2; /* sigma_max 2^e in [2^29, 2^30] */
+        e = (int32_t)tire_leading_zeros_q(sigma_max) - 2; /* sigma_max 2^e in [2^29, 2^30] */
     }
     if (t->cohesion_rel_q28 > 0U) {
-        const int32_t e_c = (int32_t)tire_q_leading_zeros(t->cohesion_rel_q28) - 6; /* c 2^e <= 1/4 */
+        const int32_t e_c = (int32_t)tire_leading_zeros_q(t->cohesion_rel_q28) - 6; /* c 2^e <= 1/4 */
         e = (e_c < e) ? e_c : e;
     }
     e = (e > Q_SCALE_EXP_MAX) ? Q_SCALE_EXP_MAX : e;
@@ -331,7 +331,7 @@ static void setup_contact(const tire_terrain_q_t *t, int32_t sinkage_q27, int32_
     c->cohesion_q30 = scale_by(t->cohesion_rel_q28, e + 2);
 }
 
-void tire_terrain_q_forces(const tire_terrain_q_t *terrain, int32_t sinkage_q27, int32_t slip_q30, bool partials,
+void tire_terrain_forces_q(const tire_terrain_q_t *terrain, int32_t sinkage_q27, int32_t slip_q30, bool partials,
                            tire_terrain_q_forces_t *forces)
 {
     /* Gauss-Legendre with 8 nodes x_i on [-1, 1] (the float quadrature's),
@@ -366,31 +366,31 @@ void tire_terrain_q_forces(const tire_terrain_q_t *terrain, int32_t sinkage_q27,
             const uint32_t i = on_front ? k : (k - Q_NODES);
             const uint32_t span = on_front ? span_f : span_r;
             if (on_front || rear_wide) {
-                const uint32_t offset = (tire_q_umulhi(span << 1U, node_u2_q32[i]) + 1U) >> 1U; /* Q29 */
+                const uint32_t offset = (tire_umulhi_q(span << 1U, node_u2_q32[i]) + 1U) >> 1U; /* Q29 */
                 const int32_t theta = on_front ? (c.theta1_q29 - (int32_t)offset) : (c.theta2_q29 + (int32_t)offset);
                 int32_t s = 0;
                 int32_t co = 0;
-                tire_q_sincos(theta, &s, &co);
+                tire_sincos_q(theta, &s, &co);
                 if (on_front) {
                     /* sigma = (cos theta - cos theta_1)^n (k R^n), the base clamped at 0 */
                     const uint32_t base = (co > (int32_t)c.cos_theta1_q30) ? ((uint32_t)co - c.cos_theta1_q30) : 0U;
-                    const uint32_t sigma_unit = scale_by(tire_q_pow_unit(base, terrain->exponent_n_q30), e);
+                    const uint32_t sigma_unit = scale_by(tire_pow_unit_q(base, terrain->exponent_n_q30), e);
                     sigma[i] = (sigma_unit > TIRE_Q_ONE) ? TIRE_Q_ONE : sigma_unit;
                 }
                 if (!on_front || front_wide) {
                     const uint32_t back = on_front ? offset : (total - offset); /* theta_1 - theta */
-                    add_node_q(terrain, &c, s, co, tire_q_umulhi(span, node_wu_q32[i]), sigma[i], back, partials, &sum);
+                    add_node_q(terrain, &c, s, co, tire_umulhi_q(span, node_wu_q32[i]), sigma[i], back, partials, &sum);
                 }
             }
         }
     }
     bool sat = false;
-    forces->fx_q15 = tire_q_gain_apply_shifted(sum.fx, terrain->force, -e, &sat);
-    forces->fz_q15 = tire_q_gain_apply_shifted(sum.fz, terrain->force, -e, &sat);
-    forces->resistance_q15 = tire_q_gain_apply_shifted(sum.resistance, terrain->force, -e, &sat);
-    forces->moment_q15 = tire_q_gain_apply_shifted(sum.moment, terrain->moment, -e, &sat);
-    forces->dfx_dslip_q11 = tire_q_gain_apply_shifted(sum.dfx, terrain->dforce, -e, &sat);
-    forces->dfz_dslip_q11 = tire_q_gain_apply_shifted(sum.dfz, terrain->dforce, -e, &sat);
-    forces->dmoment_dslip_q11 = tire_q_gain_apply_shifted(sum.dmoment, terrain->dmoment, -e, &sat);
+    forces->fx_q15 = tire_gain_apply_shifted_q(sum.fx, terrain->force, -e, &sat);
+    forces->fz_q15 = tire_gain_apply_shifted_q(sum.fz, terrain->force, -e, &sat);
+    forces->resistance_q15 = tire_gain_apply_shifted_q(sum.resistance, terrain->force, -e, &sat);
+    forces->moment_q15 = tire_gain_apply_shifted_q(sum.moment, terrain->moment, -e, &sat);
+    forces->dfx_dslip_q11 = tire_gain_apply_shifted_q(sum.dfx, terrain->dforce, -e, &sat);
+    forces->dfz_dslip_q11 = tire_gain_apply_shifted_q(sum.dfz, terrain->dforce, -e, &sat);
+    forces->dmoment_dslip_q11 = tire_gain_apply_shifted_q(sum.dmoment, terrain->dmoment, -e, &sat);
     forces->saturated = sat;
 }

@@ -12,9 +12,9 @@
  * brings the arc's largest stress near the unit; the magnitude comes back
  * once, in the gains that turn the sums into newtons.
  *
- * Use: tire_terrain_q_setup() once per wheel and soil (it validates the
+ * Use: tire_terrain_setup_q() once per wheel and soil (it validates the
  * soil's ranges and precomputes every per-soil constant, tan phi included),
- * then tire_terrain_q_forces() per evaluation (constant time: 8 + 8 nodes).
+ * then tire_terrain_forces_q() per evaluation (constant time: 8 + 8 nodes).
  */
 #ifndef TIRE_TERRAIN_Q_H
 #define TIRE_TERRAIN_Q_H
@@ -42,13 +42,13 @@ typedef struct {
  * c / (k R^n) <= 4) and fills terrain: TIRE_OK, TIRE_ERR_ARGUMENT for a NULL
  * pointer, TIRE_ERR_CONFIG out of range (terrain is then left unchanged).
  * Not constant time: 64-bit divisions (a library routine on ARMv6-M). */
-int8_t tire_terrain_q_setup(const tire_wheel_q_t *wheel, const tire_soil_q_t *soil, tire_terrain_q_t *terrain);
+int8_t tire_terrain_setup_q(const tire_wheel_q_t *wheel, const tire_soil_q_t *soil, tire_terrain_q_t *terrain);
 
 /* Forces for sinkage h (Q27, m) and slip s (Q30, clamped into [-1, 1]);
  * zero for h <= 0 (lift-off), h clamped to R; the slip partials only with
  * partials (zero otherwise: the step needs them on a refresh). The arguments are trusted
- * (no NULL check): terrain must come from tire_terrain_q_setup(). */
-void tire_terrain_q_forces(const tire_terrain_q_t *terrain, int32_t sinkage_q27, int32_t slip_q30, bool partials,
+ * (no NULL check): terrain must come from tire_terrain_setup_q(). */
+void tire_terrain_forces_q(const tire_terrain_q_t *terrain, int32_t sinkage_q27, int32_t slip_q30, bool partials,
                            tire_terrain_q_forces_t *forces);
 
 #endif /* TIRE_TERRAIN_Q_H */

@@ -44,22 +44,22 @@ static volatile uint32_t sink_u;
  * (a 50 Hz square wave, worse than any bus input): instructions per 4-wheel
  * tick on average and in the worst tick, after the first 50 ticks
  * (placement). */
-static tire_q_model_t wheels_q[4];
+static tire_model_q_t wheels_q[4];
 
-static void integer_ticks(tire_q_link_t link, unsigned long *mean, unsigned long *worst_out)
+static void integer_ticks(tire_link_q_t link, unsigned long *mean, unsigned long *worst_out)
 {
-    tire_q_config_t cfg;
-    tire_q_config_default(&cfg);
+    tire_config_q_t cfg;
+    tire_config_default_q(&cfg);
     cfg.link = link;
     cfg.refresh_us = 8000U;
     cfg.stagger_count = 4U;
-    tire_q_input_t in[4];
+    tire_input_q_t in[4];
     for (unsigned w = 0U; w < 4U; w++) {
         cfg.stagger_index = (uint8_t)w;
-        if (tire_q_init(&wheels_q[w], &cfg) != TIRE_OK) {
-            iprintf("bench-fixed: tire_q_init rejected the configuration\n");
+        if (tire_init_q(&wheels_q[w], &cfg) != TIRE_OK) {
+            iprintf("bench-fixed: tire_init_q rejected the configuration\n");
         }
-        (void)tire_q_input_from_slip(&wheels_q[w], 12582912, 214748365, 131072000, 28160, &in[w]); /* 1.5 m/s, 0.2, 4 kN, 110 kPa */
+        (void)tire_input_from_slip_q(&wheels_q[w], 12582912, 214748365, 131072000, 28160, &in[w]); /* 1.5 m/s, 0.2, 4 kN, 110 kPa */
     }
     uint64_t total = 0U;
     uint64_t worst = 0U;
@@ -69,8 +69,8 @@ static void integer_ticks(tire_q_link_t link, unsigned long *mean, unsigned long
         }
         const uint64_t t0 = bench_clock_counts();
         for (unsigned w = 0U; w < 4U; w++) {
-            tire_q_output_t o;
-            (void)tire_q_step(&wheels_q[w], &in[w], &o);
+            tire_output_q_t o;
+            (void)tire_step_q(&wheels_q[w], &in[w], &o);
             sink_i = o.vertical_force_q15;
         }
         const uint64_t c = bench_clock_counts() - t0;
@@ -91,17 +91,17 @@ int main(void)
     uint64_t t0;
 
     /* Table 1 wheel, LETE sand; about the sinkage of 4.4 kN at slip 0.2 (23 mm) */
-    const tire_wheel_q_t wheel = tire_q_wheel_table1;
+    const tire_wheel_q_t wheel = tire_wheel_table1_q;
     tire_terrain_q_t terrain;
     t0 = bench_clock_counts();
     for (uint32_t k = 0U; k < 20U; k++) {
-        sink_i = tire_terrain_q_setup(&wheel, tire_soil_q_preset(TIRE_SOIL_LETE), &terrain);
+        sink_i = tire_terrain_setup_q(&wheel, tire_soil_q_preset(TIRE_SOIL_LETE), &terrain);
     }
     const unsigned long setup = per_call(bench_clock_counts() - t0, 20U);
     tire_terrain_q_forces_t f;
     t0 = bench_clock_counts();
     for (uint32_t k = 0U; k < 200U; k++) {
-        tire_terrain_q_forces(&terrain, 3087008 + (int32_t)(k * 1000U), 214748365, true, &f); /* 23 mm in 7.5 um steps, s = 0.2 */
+        tire_terrain_forces_q(&terrain, 3087008 + (int32_t)(k * 1000U), 214748365, true, &f); /* 23 mm in 7.5 um steps, s = 0.2 */
         sink_i = f.fz_q15;
     }
     const unsigned long quadrature = per_call(bench_clock_counts() - t0, 200U);
@@ -133,28 +133,28 @@ int main(void)
     int32_t c = 0;
     t0 = bench_clock_counts();
     for (uint32_t k = 0U; k < 200U; k++) {
-        tire_q_sincos(200000000 + (int32_t)(k * 1000U), &s, &c); /* about 0.37 rad */
+        tire_sincos_q(200000000 + (int32_t)(k * 1000U), &s, &c); /* about 0.37 rad */
         sink_i = s + c;
     }
     const unsigned long sincos = per_call(bench_clock_counts() - t0, 200U);
     t0 = bench_clock_counts();
     for (uint32_t k = 0U; k < 200U; k++) {
-        sink_u = tire_q_pow_unit(50000000U + (k * 1000U), 851477266U); /* 0.047^0.793 */
+        sink_u = tire_pow_unit_q(50000000U + (k * 1000U), 851477266U); /* 0.047^0.793 */
     }
     const unsigned long power = per_call(bench_clock_counts() - t0, 200U);
     t0 = bench_clock_counts();
     for (uint32_t k = 0U; k < 200U; k++) {
-        sink_u = tire_q_exp2_neg(20000000U + (k * 1000U));
+        sink_u = tire_exp2_neg_q(20000000U + (k * 1000U));
     }
     const unsigned long exp2 = per_call(bench_clock_counts() - t0, 200U);
     t0 = bench_clock_counts();
     for (uint32_t k = 0U; k < 200U; k++) {
-        sink_i = tire_q_acos(1000000000 + (int32_t)(k * 1000U)); /* theta_1 of 23 mm: x = 0.93 */
+        sink_i = tire_acos_q(1000000000 + (int32_t)(k * 1000U)); /* theta_1 of 23 mm: x = 0.93 */
     }
     const unsigned long arccos = per_call(bench_clock_counts() - t0, 200U);
     t0 = bench_clock_counts();
     for (uint32_t k = 0U; k < 200U; k++) {
-        sink_u = tire_q_sqrt(700000000U + (k * 1000U));
+        sink_u = tire_sqrt_q(700000000U + (k * 1000U));
     }
     const unsigned long root = per_call(bench_clock_counts() - t0, 200U);
     iprintf("bench-fixed: instructions per call: sincos %lu, pow_unit %lu, exp2_neg %lu, acos %lu, sqrt %lu\n", sincos,
@@ -164,7 +164,7 @@ int main(void)
     for (unsigned l = 0U; l < 2U; l++) {
         unsigned long mean = 0U;
         unsigned long worst = 0U;
-        integer_ticks((l == 0U) ? tire_q_link_lssvm(&tire_lssvm_default) : tire_q_link_linear(&tire_q_link_table1), &mean,
+        integer_ticks((l == 0U) ? tire_link_lssvm_q(&tire_lssvm_default) : tire_link_linear_q(&tire_link_table1_q), &mean,
                       &worst);
         iprintf("bench-fixed: instructions per tick, 4 wheels, %s link: %lu\n", names[l], mean);
         iprintf("bench-fixed: worst tick, 4 wheels, %s link: %lu\n", names[l], worst);

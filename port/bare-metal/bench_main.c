@@ -124,7 +124,7 @@ static tire_link_t link_of(unsigned l)
 {
     return (l == 0U) ? tire_link_linear(&tire_link_table1)
            : (l == 1U) ? tire_link_lssvm(&tire_lssvm_default)
-                       : tire_link_lssvm_q(&tire_lssvm_default);
+                       : tire_link_lssvm_fixed(&tire_lssvm_default);
 }
 
 /* The core alone on the golden scenario (0.6 s of the field pass, 4 wheels,

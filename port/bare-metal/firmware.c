@@ -30,11 +30,11 @@ int8_t fw_init(fw_state_t *fw, fw_link_t link)
     cfg.wheels = (uint8_t)FW_WHEELS;
 #if TIRE_NODE_Q
     /* the integer tick evaluates the map in integers either way */
-    cfg.links[FW_LINK_LSSVM] = tire_q_link_lssvm(&tire_lssvm_default);
-    cfg.links[FW_LINK_LSSVM_Q] = tire_q_link_lssvm(&tire_lssvm_default);
+    cfg.links[FW_LINK_LSSVM] = tire_link_lssvm_q(&tire_lssvm_default);
+    cfg.links[FW_LINK_LSSVM_Q] = tire_link_lssvm_q(&tire_lssvm_default);
 #else
     cfg.links[FW_LINK_LSSVM] = tire_link_lssvm(&tire_lssvm_default);
-    cfg.links[FW_LINK_LSSVM_Q] = tire_link_lssvm_q(&tire_lssvm_default);
+    cfg.links[FW_LINK_LSSVM_Q] = tire_link_lssvm_fixed(&tire_lssvm_default);
 #endif
     cfg.link_count = 3U;
     cfg.link = (uint8_t)link;

@@ -273,11 +273,11 @@ static void node_config(const node_options_t *o, tire_node_config_t *c)
     if (o->contact != (uint8_t)TIRE_CONTACT_RIGID) {
         die("--contact %s: this build is the integer node, which has the rigid contact only", "flexible", EXIT_USAGE);
     }
-    c->links[1] = tire_q_link_lssvm(&tire_lssvm_default);
+    c->links[1] = tire_link_lssvm_q(&tire_lssvm_default);
     c->links[2] = c->links[1];
 #else
     c->links[1] = tire_link_lssvm(&tire_lssvm_default);
-    c->links[2] = tire_link_lssvm_q(&tire_lssvm_default);
+    c->links[2] = tire_link_lssvm_fixed(&tire_lssvm_default);
     c->contact = o->contact;
     c->carcass_pressure_kpa = (tire_real_t)o->carcass_kpa;
 #endif
@@ -399,8 +399,8 @@ static report_values_t report_values(const tire_node_wheel_report_t *r)
 {
     report_values_t x;
 #if TIRE_NODE_Q
-    const tire_q_input_t *in = &r->input;
-    const tire_q_output_t *y = &r->output;
+    const tire_input_q_t *in = &r->input;
+    const tire_output_q_t *y = &r->output;
     x.in[0] = ldexp(in->ground_speed_q23, -23);
     x.in[1] = ldexp(in->wheel_speed_q23, -23);
     x.in[2] = ldexp(in->load_q15, -15);

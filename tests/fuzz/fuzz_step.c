@@ -36,7 +36,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     const unsigned link = data[2] % 3U;
     cfg.link = (link == 0U) ? tire_link_linear(&tire_link_table1)
                : (link == 1U) ? tire_link_lssvm(&tire_lssvm_default)
-                              : tire_link_lssvm_q(&tire_lssvm_default);
+                              : tire_link_lssvm_fixed(&tire_lssvm_default);
     /* the flexible contact from byte 2's bit 0x40 */
     cfg.contact = (uint8_t)(((data[2] & 0x40U) != 0U) ? TIRE_CONTACT_FLEXIBLE : TIRE_CONTACT_RIGID);
     cfg.carcass_pressure_kpa = TIRE_R(2.0) * (tire_real_t)(data[1] >> 3); /* 0 .. 62 kPa */

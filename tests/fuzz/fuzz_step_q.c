@@ -71,21 +71,21 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     tire_config_t cfg;
     fuzz_config(data, &cfg);
     const bool map = (data[2] & 1U) != 0U;
-    cfg.link = map ? tire_link_lssvm_q(&tire_lssvm_default) : tire_link_linear(&tire_link_table1);
+    cfg.link = map ? tire_link_lssvm_fixed(&tire_lssvm_default) : tire_link_linear(&tire_link_table1);
     data += 3;
     size -= 3;
     const wheel_config_t wc =
-        wheel_config_integer(&cfg, map ? tire_q_link_lssvm(&tire_lssvm_default) : tire_q_link_linear(&tire_q_link_table1));
-    tire_q_config_t qc;
+        wheel_config_integer(&cfg, map ? tire_link_lssvm_q(&tire_lssvm_default) : tire_link_linear_q(&tire_link_table1_q));
+    tire_config_q_t qc;
     tire_model_t f;
-    tire_q_model_t q;
-    if ((wheel_config_q(&wc.config, wc.link_q, &qc) != TIRE_OK) || (tire_q_init(&q, &qc) != TIRE_OK) ||
+    tire_model_q_t q;
+    if ((wheel_config_q(&wc.config, wc.link_q, &qc) != TIRE_OK) || (tire_init_q(&q, &qc) != TIRE_OK) ||
         (tire_init(&f, &cfg) != TIRE_OK)) {
         abort();
     }
     unsigned steps = 0;
     while ((size >= (5U * sizeof(uint32_t)) + 1U) && (steps < 1200U)) {
-        tire_q_input_t in;
+        tire_input_q_t in;
         in.ground_speed_q23 = input_q(take_u32(&data, &size), -5.0, 40.0, 23);
         in.wheel_speed_q23 = input_q(take_u32(&data, &size), -10.0, 150.0, 23);
         in.load_q15 = input_q(take_u32(&data, &size), -1000.0, 65000.0, 15);
@@ -107,11 +107,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         const unsigned settle = (unsigned)lround(0.3 / (double)cfg.tick_s);
         const bool long_hold = ((flags & 0x80U) != 0U) && (cfg.tick_s >= TIRE_R(0.001)); /* at most 300 ticks */
         const unsigned hold = long_hold ? settle : (1U + ((flags >> 2U) & 0x1FU));
-        tire_q_output_t qo;
+        tire_output_q_t qo;
         tire_output_t fo;
         uint32_t seen = 0U;
         for (unsigned k = 0; k < hold; k++, steps++) {
-            const int8_t rq = tire_q_step(&q, &in, &qo);
+            const int8_t rq = tire_step_q(&q, &in, &qo);
             const int8_t rf = tire_step(&f, &fin, &fo);
             if (((rq != TIRE_OK) && (rq != TIRE_ERR_LINK)) || ((rf != TIRE_OK) && (rf != TIRE_ERR_LINK))) {
                 abort();

@@ -21,10 +21,10 @@ int main()
     if (tire_init(&wheel, &cfg) != TIRE_OK) {
         return 1;
     }
-    tire_q_config_t qcfg;
-    tire_q_config_default(&qcfg); // tire_q.h
-    static tire_q_model_t qwheel;
-    if (tire_q_init(&qwheel, &qcfg) != TIRE_OK) {
+    tire_config_q_t qcfg;
+    tire_config_default_q(&qcfg); // tire_q.h
+    static tire_model_q_t qwheel;
+    if (tire_init_q(&qwheel, &qcfg) != TIRE_OK) {
         return 1;
     }
     tire_can_ids_t ids;

@@ -106,7 +106,7 @@ static void run_step_lssvm(unsigned n)
 
 static void run_step_lssvm_q(unsigned n)
 {
-    run_step(n, tire_link_lssvm_q(&tire_lssvm_default));
+    run_step(n, tire_link_lssvm_fixed(&tire_lssvm_default));
 }
 
 typedef struct {

@@ -100,7 +100,7 @@ tire_link_t rig_link(unsigned index)
 {
     return ((index % RIG_LINKS_FLOAT) == 0U) ? tire_link_linear(&tire_link_table1)
            : (index == 1U)                  ? tire_link_lssvm(&tire_lssvm_default)
-                                            : tire_link_lssvm_q(&tire_lssvm_default);
+                                            : tire_link_lssvm_fixed(&tire_lssvm_default);
 }
 
 wheel_config_t rig_wheel(const tire_config_t *base, unsigned index)
@@ -108,8 +108,8 @@ wheel_config_t rig_wheel(const tire_config_t *base, unsigned index)
     tire_config_t c = *base;
     c.link = rig_link(index);
     return (index < RIG_LINKS_FLOAT) ? wheel_config_float(&c)
-           : wheel_config_integer(&c, (index == RIG_LINKS_FLOAT) ? tire_q_link_linear(&tire_q_link_table1)
-                                                                 : tire_q_link_lssvm(&tire_lssvm_default));
+           : wheel_config_integer(&c, (index == RIG_LINKS_FLOAT) ? tire_link_linear_q(&tire_link_table1_q)
+                                                                 : tire_link_lssvm_q(&tire_lssvm_default));
 }
 
 unsigned rig_stability_matrix(const tire_config_t *base, unsigned n_links, const rig_point_t (*steps)[2], unsigned n_steps,

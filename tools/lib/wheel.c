@@ -42,11 +42,11 @@ wheel_config_t wheel_config_float(const tire_config_t *config)
     wheel_config_t c;
     c.config = *config;
     c.integer = false;
-    c.link_q = tire_q_link_linear(&tire_q_link_table1);
+    c.link_q = tire_link_linear_q(&tire_link_table1_q);
     return c;
 }
 
-wheel_config_t wheel_config_integer(const tire_config_t *config, tire_q_link_t link)
+wheel_config_t wheel_config_integer(const tire_config_t *config, tire_link_q_t link)
 {
     wheel_config_t c = wheel_config_float(config);
     c.integer = true;
@@ -54,7 +54,7 @@ wheel_config_t wheel_config_integer(const tire_config_t *config, tire_q_link_t l
     return c;
 }
 
-int8_t wheel_config_q(const tire_config_t *config, tire_q_link_t link, tire_q_config_t *out)
+int8_t wheel_config_q(const tire_config_t *config, tire_link_q_t link, tire_config_q_t *out)
 {
     const tire_wheel_t *w = &config->wheel;
     const tire_soil_t *s = &config->soil;
@@ -92,10 +92,10 @@ int8_t wheel_init(wheel_t *w, const wheel_config_t *c)
     w->integer = c->integer;
     int8_t rc = tire_init(&w->f, &c->config);
     if ((rc == TIRE_OK) && c->integer) {
-        tire_q_config_t q;
+        tire_config_q_t q;
         rc = wheel_config_q(&c->config, c->link_q, &q);
         if (rc == TIRE_OK) {
-            rc = tire_q_init(&w->q, &q);
+            rc = tire_init_q(&w->q, &q);
         }
     }
     return rc;
@@ -107,7 +107,7 @@ int8_t wheel_step(wheel_t *w, const tire_input_t *in, tire_output_t *out)
     if (!w->integer) {
         rc = tire_step(&w->f, in, out);
     } else {
-        tire_q_input_t q;
+        tire_input_q_t q;
         bool valid = true;
         bool torque_valid = true;
         q.ground_speed_q23 = input_q(in->ground_speed_mps, 23, &valid);
@@ -126,8 +126,8 @@ int8_t wheel_step(wheel_t *w, const tire_input_t *in, tire_output_t *out)
             q.load_q15 = w->q.held[2];
             q.pressure_q8 = w->q.held[3];
         }
-        tire_q_output_t o;
-        rc = tire_q_step(&w->q, &q, &o);
+        tire_output_q_t o;
+        rc = tire_step_q(&w->q, &q, &o);
         out->drawbar_pull_n = (tire_real_t)from_q(o.drawbar_pull_q15, 15);
         out->vertical_force_n = (tire_real_t)from_q(o.vertical_force_q15, 15);
         out->wheel_torque_nm = (tire_real_t)from_q(o.wheel_torque_q15, 15);

@@ -15,13 +15,13 @@
 typedef struct {
     tire_config_t config; /* the float configuration; for the integer tick its wheel, soil and schedule */
     bool integer;         /* run the integer tick */
-    tire_q_link_t link_q; /* the integer tick's link (config.link is then unused) */
+    tire_link_q_t link_q; /* the integer tick's link (config.link is then unused) */
 } wheel_config_t;
 
 typedef struct {
     bool integer;
     tire_model_t f;   /* the float tick (for the integer one: its input helper only) */
-    tire_q_model_t q; /* the integer tick */
+    tire_model_q_t q; /* the integer tick */
 } wheel_t;
 
 /* The float tick with config. */
@@ -29,17 +29,17 @@ wheel_config_t wheel_config_float(const tire_config_t *config);
 
 /* The integer tick with link, over the wheel, soil, tick, refresh, stagger
  * and input hold of config. */
-wheel_config_t wheel_config_integer(const tire_config_t *config, tire_q_link_t link);
+wheel_config_t wheel_config_integer(const tire_config_t *config, tire_link_q_t link);
 
 /* The integer configuration of a float one, each field rounded to its
  * format: TIRE_OK; TIRE_ERR_CONFIG for what the integer tick does not have
  * (the flexible contact) or a value outside its format. */
-int8_t wheel_config_q(const tire_config_t *config, tire_q_link_t link, tire_q_config_t *out);
+int8_t wheel_config_q(const tire_config_t *config, tire_link_q_t link, tire_config_q_t *out);
 
-/* tire_init or tire_q_init: TIRE_OK or the core's code. */
+/* tire_init or tire_init_q: TIRE_OK or the core's code. */
 int8_t wheel_init(wheel_t *w, const wheel_config_t *c);
 
-/* tire_step or tire_q_step with the inputs rounded to their formats (a
+/* tire_step or tire_step_q with the inputs rounded to their formats (a
  * non-finite input becomes one that is not valid) and the outputs converted
  * back. */
 int8_t wheel_step(wheel_t *w, const tire_input_t *in, tire_output_t *out);

@@ -350,7 +350,7 @@ static void make_config(const sim_options_t *o, wheel_config_t *wheel)
     tire_config_t c;
     tire_config_t *config = &c;
     bool integer = false;
-    tire_q_link_t link_q = tire_q_link_linear(&tire_q_link_table1);
+    tire_link_q_t link_q = tire_link_linear_q(&tire_link_table1_q);
     tire_config_default(config);
     config->soil = o->soil;
     if (strcmp(o->model, "baseline") == 0) {
@@ -358,12 +358,12 @@ static void make_config(const sim_options_t *o, wheel_config_t *wheel)
     } else if (strcmp(o->model, "lssvm") == 0) {
         config->link = tire_link_lssvm(&tire_lssvm_default);
     } else if (strcmp(o->model, "lssvm-q") == 0) {
-        config->link = tire_link_lssvm_q(&tire_lssvm_default);
+        config->link = tire_link_lssvm_fixed(&tire_lssvm_default);
     } else if (strcmp(o->model, "int-baseline") == 0) {
         integer = true;
     } else if (strcmp(o->model, "int-lssvm") == 0) {
         integer = true;
-        link_q = tire_q_link_lssvm(&tire_lssvm_default);
+        link_q = tire_link_lssvm_q(&tire_lssvm_default);
     } else if (strcmp(o->model, "truth") == 0) {
         if (!TIRE_REAL_DOUBLE) { /* the stand-in for a measured tyre is a double reference, not a product link */
             die_usage("--model truth needs the double build (build/f64/tire-sim)%s", "");
