@@ -431,5 +431,38 @@ check "bad CSV: 1e300 outside the column's range, with line and column" expect 1
 bad_row negp.csv 18 '^\(\([^,]*,\)\{6\}\)[^,]*/\1-110'
 check "bad CSV: a negative pressure refused" expect 1 "negp.csv:18:7: column p_kpa: -110 is outside 0 .. 1000" -- "$TRAIN" --data "$tmp/negp.csv" --quiet
 
+# A run killed at each rename of its outputs (strace kills it on entering
+# the Nth rename): every file is whole, the old one or the new one; the
+# model is never newer than its vectors; what was not yet renamed waits as a
+# complete FILE.tmp; the next run replaces the leftovers.
+kill_at_each_rename() {
+    same() { cmp -s <(grep -v '_seconds"' "$1") <(grep -v '_seconds"' "$2"); } # the report's timings differ run to run
+    command -v strace >/dev/null || { echo "strace not found: install the Debian package strace"; return 1; }
+    local run=("$TRAIN" --data "$tmp/d200.csv" --max-sv 8 --iterations 2 --threads 1 --quiet --bound-limit 0,0,0)
+    rm -rf "$tmp/k-old" "$tmp/k-new"
+    "${run[@]}" --seed 1 --emit "$tmp/k-old" --json "$tmp/k-old/r.json" >/dev/null 2>&1 || return 1
+    "${run[@]}" --seed 2 --emit "$tmp/k-new" --json "$tmp/k-new/r.json" >/dev/null 2>&1 || return 1
+    local files="r.json tire_lssvm_vectors.h tire_lssvm_model.c" n f state want
+    for n in 1 2 3; do
+        rm -rf "$tmp/k"; cp -r "$tmp/k-old" "$tmp/k"
+        strace -f -qq -o /dev/null -e trace=rename,renameat,renameat2 -e inject=rename,renameat,renameat2:signal=KILL:when=$n \
+            "${run[@]}" --seed 2 --emit "$tmp/k" --json "$tmp/k/r.json" >/dev/null 2>&1
+        state=""
+        for f in $files; do
+            if same "$tmp/k/$f" "$tmp/k-new/$f"; then state="${state}n"
+            elif same "$tmp/k/$f" "$tmp/k-old/$f"; then state="${state}o"
+                 same "$tmp/k/$f.tmp" "$tmp/k-new/$f" || { echo "kill at rename $n: $f.tmp is not the new run's whole file"; return 1; }
+            else echo "kill at rename $n: $f is neither the old nor the new file"; return 1; fi
+        done
+        echo "kill at rename $n: $state (json, vectors, model: o old, n new)"
+        want=$(head -c $((n - 1)) <<<"nnn")$(head -c $((4 - n)) <<<"ooo")
+        [ "$state" = "$want" ] || { echo "  expected $want: the renames out of order"; return 1; }
+        "${run[@]}" --seed 2 --emit "$tmp/k" --json "$tmp/k/r.json" >/dev/null 2>&1 || { echo "  the next run failed"; return 1; }
+        for f in $files; do same "$tmp/k/$f" "$tmp/k-new/$f" || { echo "  the next run left $f old"; return 1; }; done
+        [ -z "$(ls "$tmp/k" | grep '\.tmp$')" ] || { echo "  the next run left temporaries"; return 1; }
+    done
+}
+check "--emit/--json killed at each rename: whole files, the model renamed last, leftovers replaced by the next run" kill_at_each_rename
+
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -697,7 +697,7 @@ static bool build_tables(const train_options_t *opt, run_t *r)
     if (over && opt->emit != NULL) {
         fprintf(stderr, "tire-train: error: the fixed-point bound %.4g N, %.4g N, %.4g N m (%zu support vectors) is "
                         "above --bound-limit %g,%g,%g: not emitted (--max-sv 64 is the product's size; "
-                        "--bound-limit 0 emits it anyway)\n",
+                        "--bound-limit 0,0,0 emits it anyway)\n",
                 r->tb.bound[0], r->tb.bound[1], r->tb.bound[2], m, opt->bound_limit[0], opt->bound_limit[1],
                 opt->bound_limit[2]);
         return false;
