@@ -23,16 +23,17 @@
  * tire_soil_preset, tire_soil_name, tire_link_linear, tire_nan, tire_inf,
  * tire_input_from_slip, tire_link_state_now, tire_set_link and
  * tire_set_contact (the last four on a model no other context uses
- * meanwhile). tire_init and tire_set_soil cost hundreds of instructions:
- * at start-up or from the task that steps the model. Should not run in an
- * ISR: tire_step is bounded but costs thousands of instructions, the link's
- * evaluation included, and tire_rigid_equilibrium more; run tire_step from
- * a timer-driven task, or from a low-priority ISR whose budget covers it
- * (docs/design.md "Budgets"). Shared between instances, read-only: the soil
- * presets, tire_link_table1 and every link's context (a link's eval only
- * reads it, so one coefficient set or tire_lssvm_t serves every wheel and
- * every context at once); a link built by hand must keep to that, and be
- * reentrant itself, for this to hold.
+ * meanwhile). tire_init and tire_set_soil check their input and work out
+ * the soil constants (a power among them): at start-up or from the task
+ * that steps the model. Should not run in an ISR: tire_step is bounded but
+ * costly, the link's evaluation included, and tire_rigid_equilibrium (at
+ * most 41 soil quadratures) more so; run tire_step from a timer-driven
+ * task, or from a low-priority ISR whose budget covers it (docs/design.md
+ * "Budgets"; costs: docs/benchmarks.md). Shared between instances,
+ * read-only: the soil presets, tire_link_table1 and every link's context (a
+ * link's eval only reads it, so one coefficient set or tire_lssvm_t serves
+ * every wheel and every context at once); a link built by hand must keep to
+ * that, and be reentrant itself, for this to hold.
  */
 #ifndef TIRE_H
 #define TIRE_H
@@ -80,12 +81,14 @@ typedef float tire_real_t;
  * Each function's comment states, besides what it does: its return codes and
  * the invalid arguments behind them; what its outputs hold on failure; the
  * pointers it keeps and how long they must live; its cost and its stack.
- * Cost is instructions per call on the Cortex-M4F (docs/benchmarks.md, make
- * bench) or, for a function without loops, "O(1), at most N instructions":
- * its M4F code has N instructions (arm-none-eabi-objdump -d of the objects
- * make size builds in build/target/callgraph/m4). Stack is the worst case in
- * bytes on the M4F at -O2, the function and everything it calls (make size,
- * "worst-case stack of each public function"). */
+ * Cost is a complexity: O(1) for a function without a loop over data, else
+ * what the work grows with (O(sv_count), soil quadratures, wheels); what a
+ * call costs on the emulated targets is in docs/benchmarks.md (make bench).
+ * Stack is one bound per comment, "stack at most N B": bytes on the
+ * Cortex-M4F at -O2 for the function and everything it calls, the core's
+ * links included, holding for every function declared after that comment
+ * and before the next one; make size checks each bound against the worst
+ * case of GCC's call graph (tests/target/size.sh). */
 #define TIRE_OK 0
 #define TIRE_ERR_ARGUMENT (-1)       /* NULL pointer, index out of range or uninitialised instance */
 #define TIRE_ERR_CONFIG (-2)         /* a configuration value out of range */
@@ -183,16 +186,17 @@ typedef struct {
 
 /* Preset soil set by id: a lookup that cannot fail for an id below
  * TIRE_SOIL_COUNT; NULL for any other id. The pointer is to const data
- * (static lifetime). O(1), at most 9 instructions; stack 0 B. */
+ * (static lifetime). O(1); stack at most 16 B. */
 const tire_soil_t *tire_soil_preset(tire_soil_id_t id);
 /* Short name ("lete", "dry_sand", ...) of a preset, static; NULL for an id
- * not below TIRE_SOIL_COUNT. O(1), at most 9 instructions; stack 0 B. */
+ * not below TIRE_SOIL_COUNT. O(1); stack at most 16 B. */
 const char *tire_soil_name(tire_soil_id_t id);
 /* Checks a custom soil: TIRE_OK when every field is finite and in its range
  * (docs/design.md "Custom soil"), TIRE_ERR_CONFIG when one is not,
  * TIRE_ERR_ARGUMENT for NULL. k = k_c / b + k_phi must still come out
- * positive for the wheel (tire_init checks). Keeps no pointer. 195
- * instructions for a preset (one loop over a table of bounds); stack 48 B. */
+ * positive for the wheel (tire_init checks). Keeps no pointer. O(1): one
+ * loop over a fixed table of bounds, an entry per field;
+ * stack at most 64 B. */
 int8_t tire_soil_check(const tire_soil_t *soil);
 
 /* --------------------------------------------------------------- wheel --- */
@@ -251,8 +255,8 @@ extern const tire_link_linear_t tire_link_table1;
 /* A linear link over caller-owned coefficients: cannot fail. The link keeps
  * the pointer, so the coefficients must outlive every model using the link
  * (tire_link_table1 is static); NULL gives a link whose evaluation returns
- * TIRE_ERR_ARGUMENT, so tire_step fails with TIRE_ERR_LINK. O(1), at most 4
- * instructions; stack 0 B. */
+ * TIRE_ERR_ARGUMENT, so tire_step fails with TIRE_ERR_LINK. O(1);
+ * stack at most 16 B. */
 tire_link_t tire_link_linear(const tire_link_linear_t *coefficients);
 
 /* -------------------------------------------------------------- model --- */
@@ -385,7 +389,7 @@ typedef struct {
  * sets TIRE_REFRESH_NODE_S), a single wheel (0 of 1),
  * inputs used as they arrive (input_hold_s 0), the rigid contact (p_c
  * TIRE_CARCASS_PRESSURE_KPA for the flexible one). Cannot fail: does nothing
- * for NULL. 57 instructions; stack 24 B. */
+ * for NULL. O(1); stack at most 32 B. */
 void tire_config_default(tire_config_t *config);
 
 /* Validates config and resets the model. Returns TIRE_OK;
@@ -396,7 +400,8 @@ void tire_config_default(tire_config_t *config);
  * TIRE_ERR_CONFIG the model is marked uninitialised: every other function
  * rejects it until a tire_init succeeds. Keeps config->link.context (the
  * link's data, which must outlive the model), nothing of config itself.
- * 657 instructions; stack 88 B. */
+ * O(1): tire_config_check's checks, then the soil constants;
+ * stack at most 112 B. */
 int8_t tire_init(tire_model_t *model, const tire_config_t *config);
 
 /* The fields of a tire_config_t, as tire_config_check names them: in the
@@ -418,7 +423,7 @@ int8_t tire_init(tire_model_t *model, const tire_config_t *config);
  * a positive TIRE_CONFIG_* value, otherwise (non-finite values count as
  * out of range); TIRE_ERR_ARGUMENT for NULL. Writes nothing, keeps no
  * pointer. O(1) (tire_soil_check's loop over its fixed table of bounds
- * included); stack 56 B (make size). */
+ * included); stack at most 80 B. */
 int8_t tire_config_check(const tire_config_t *config);
 
 /* Runtime switches (CAN command): keep the motion state, validate the new
@@ -426,9 +431,9 @@ int8_t tire_config_check(const tire_config_t *config);
  * not accept; TIRE_ERR_CONFIG for a soil that does not fit the wheel, a
  * link without eval or a contact that is not a tire_contact_mode_t. On
  * failure the model is unchanged. tire_set_soil copies the soil (keeps no
- * pointer; 451 instructions, stack 80 B); tire_set_link keeps link.context
- * like tire_init (24 instructions, stack 8 B); tire_set_contact keeps the
- * carcass pressure of the config (O(1), stack 0 B). */
+ * pointer); tire_set_link keeps link.context like tire_init; tire_set_contact
+ * keeps the carcass pressure of the config. O(1) each (tire_set_soil:
+ * tire_soil_check and the soil constants); stack at most 112 B. */
 int8_t tire_set_soil(tire_model_t *model, const tire_soil_t *soil);
 int8_t tire_set_link(tire_model_t *model, tire_link_t link);
 int8_t tire_set_contact(tire_model_t *model, uint8_t contact);
@@ -436,14 +441,14 @@ int8_t tire_set_contact(tire_model_t *model, uint8_t contact);
 /* Rig-mode helper: fills input for ground speed v and slip s. Returns
  * TIRE_OK; TIRE_ERR_ARGUMENT for NULL, a model tire_init did not accept, a
  * non-finite speed or slip, or a slip of 1 or more; *input is not written on
- * failure. Keeps no pointer. 43 instructions; stack 4 B. */
+ * failure. Keeps no pointer. O(1); stack at most 16 B. */
 int8_t tire_input_from_slip(const tire_model_t *model, tire_real_t ground_speed_mps,
                             tire_real_t slip, tire_real_t load_n, tire_real_t pressure_kpa,
                             tire_input_t *input);
 
 /* A quiet NaN and +Inf built from their bits (no 0/0, which an FPU trap or a
  * sanitizer would catch): a NaN input means "no valid value this tick".
- * Cannot fail. O(1), at most 4 instructions; stack 0 B. */
+ * Cannot fail. O(1); stack at most 16 B. */
 tire_real_t tire_nan(void);
 tire_real_t tire_inf(void);
 
@@ -452,18 +457,20 @@ tire_real_t tire_inf(void);
  * accept (*output not written); TIRE_ERR_LINK when the link's evaluation
  * failed or returned non-finite forces: *output then holds zero forces,
  * sinkage and slip with TIRE_STATUS_STATE_RESET, and the next tick re-places
- * the ring at equilibrium. Keeps no pointer of its own. Cost (M4F, one
- * wheel, without / with a refresh of the Jacobian): baseline link 3447 /
- * 4991, LSSVM 7279 / 10066, fixed-point LSSVM 21438 / 26300 instructions
- * with the rigid contact, about 2 900 more with the flexible one flattened
- * (docs/benchmarks.md "Cost per call"); stack 888 B (the flexible
- * contact's quadrature, the deepest; make size). */
+ * the ring at equilibrium. Keeps no pointer of its own. Cost: bounded, O(1)
+ * a tick: the link and the soil evaluated once, on a refresh with the
+ * Jacobian and the step matrix's factorisation; the first tick and the one
+ * after a reset place the ring at equilibrium (tire_rigid_equilibrium's
+ * search, then the link's deflections). The LSSVM links (O(sv_count)) and
+ * the flexible contact once flattened cost more (docs/benchmarks.md "Cost
+ * per call"); stack at most 1120 B with any of the core's links (a link
+ * built by hand adds what its evaluation needs beyond theirs). */
 int8_t tire_step(tire_model_t *model, const tire_input_t *input, tire_output_t *output);
 
 /* The link's motion after the last tick (ring minus rim), for logging and
  * for recording training data. Returns TIRE_OK; TIRE_ERR_ARGUMENT for NULL
- * or a model tire_init did not accept (*state not written). 35
- * instructions; stack 0 B. */
+ * or a model tire_init did not accept (*state not written). Keeps no
+ * pointer. O(1); stack at most 16 B. */
 int8_t tire_link_state_now(const tire_model_t *model, tire_link_state_t *state);
 
 /* Quasi-static rigid-wheel solution: the sinkage at which the soil carries
@@ -471,8 +478,8 @@ int8_t tire_link_state_now(const tire_model_t *model, tire_link_state_t *state);
  * SINKAGE_LIMIT when the force is out of reach). Returns TIRE_OK;
  * TIRE_ERR_ARGUMENT for NULL or a non-finite force or slip (*output not
  * written). The soil is not checked: pass one tire_soil_check accepts.
- * Keeps no pointer. 14959 instructions at 4 kN and slip 0.15 on LETE sand
- * (Illinois regula falsi: at most 41 soil quadratures); stack 376 B. */
+ * Keeps no pointer. Cost: Illinois regula falsi, at most 41 soil
+ * quadratures (docs/benchmarks.md); stack at most 480 B. */
 int8_t tire_rigid_equilibrium(const tire_wheel_t *wheel, const tire_soil_t *soil,
                               tire_real_t vertical_force_n, tire_real_t slip,
                               tire_output_t *output);

@@ -3,7 +3,7 @@
  * tire_abi.h - the numeric type in every public symbol's link name.
  *
  * TIRE_REAL_DOUBLE changes the size of every struct that holds a real
- * (tire_model_t is 408 B in float and 768 B in double, gcc on x86-64), so
+ * (tire_model_t, for one, is nearly twice as large in double), so
  * a program built with one setting must not link against a library built
  * with the other. Each
  * public function and object is therefore linked under a name that carries the

@@ -141,13 +141,13 @@ typedef struct {
 #define TIRE_CAN_BASE_ID_MAX 0x7C0U /* the 64 identifiers from the base stay within 11 bits */
 
 /* J1939 at priority 6 from 0x8A, 11-bit base 0x300. Cannot fail: does
- * nothing for NULL. O(1), at most 9 instructions; stack 0 B. */
+ * nothing for NULL. O(1); stack at most 16 B. */
 void tire_can_ids_default(tire_can_ids_t *ids);
 
 /* Identifier of a message (wheel taken modulo TIRE_CAN_WHEELS, ignored for
  * node messages), at most 29 bits and so non-negative; bit 31 clear: the
  * port marks extended frames itself. TIRE_ERR_ARGUMENT for NULL ids or msg
- * not below TIRE_MSG_COUNT. 37 instructions; stack 4 B. */
+ * not below TIRE_MSG_COUNT. Keeps no pointer. O(1); stack at most 16 B. */
 int32_t tire_can_id(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel);
 
 /* Which message an identifier carries. J1939 frames are matched by PGN, from
@@ -155,19 +155,19 @@ int32_t tire_can_id(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel);
  * TIRE_OK with *msg and *wheel set; TIRE_ERR_FRAME_ID for a foreign
  * identifier or one of the other length (11/29 bits) than the scheme's;
  * TIRE_ERR_ARGUMENT for NULL. *msg and *wheel are not written on failure.
- * Keeps no pointer. Cost: one range test per message, 131 instructions for
- * the last identifier of the table; stack 16 B. */
+ * Keeps no pointer. Cost: one range test per message, O(TIRE_MSG_COUNT);
+ * stack at most 32 B. */
 int8_t tire_can_classify(const tire_can_ids_t *ids, uint32_t id, bool extended, tire_msg_t *msg, uint32_t *wheel);
 
 /* Data ID for the CRC: the PGN (J1939) or the 11-bit identifier, at most 16
  * bits. TIRE_ERR_ARGUMENT for NULL ids or msg not below TIRE_MSG_COUNT.
- * O(1), at most 31 instructions; stack 4 B. */
+ * Keeps no pointer. O(1); stack at most 16 B. */
 int32_t tire_can_data_id(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel);
 
 /* CRC8, SAE J1850 polynomial 0x1D, init 0xFF, final xor 0xFF (check value
  * 0x4B for "123456789"). A pure function: NULL data counts as no bytes.
- * Cost O(length): 64 instructions for the 9 bytes a frame's CRC covers;
- * stack 4 B. */
+ * Keeps no pointer. Cost O(length), one table look-up per byte;
+ * stack at most 16 B. */
 uint8_t tire_crc8(const uint8_t *data, size_t length);
 
 /* Packs physical values (one per signal; NaN/Inf as "error", a value marked
@@ -178,8 +178,7 @@ uint8_t tire_crc8(const uint8_t *data, size_t length);
  * may be NULL (all available; not reported). Returns TIRE_OK;
  * TIRE_ERR_ARGUMENT for NULL ids, values or data, or msg not below
  * TIRE_MSG_COUNT: data and *saturated are then not written. Keeps no
- * pointer. 358 instructions for TireForces (64 of them the CRC); stack
- * 64 B. */
+ * pointer. O(signals), the CRC included; stack at most 224 B. */
 int8_t tire_can_pack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, uint8_t counter, uint8_t page,
                      const tire_real_t *values, const bool *available, uint8_t data[TIRE_CAN_DLC], bool *saturated);
 
@@ -187,8 +186,8 @@ int8_t tire_can_pack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, 
  * it, for a caller that scales its own values (the integer node). A raw
  * value wider than its signal is cut to the signal's bits. Returns TIRE_OK;
  * TIRE_ERR_ARGUMENT for NULL ids, raw or data, or msg not below
- * TIRE_MSG_COUNT (data not written). Keeps no pointer. O(signals); stack
- * 48 B. */
+ * TIRE_MSG_COUNT (data not written). Keeps no pointer. O(signals), the CRC
+ * included; stack at most 80 B. */
 int8_t tire_can_pack_raw(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, uint8_t counter, uint8_t page,
                          const uint32_t *raw, uint8_t data[TIRE_CAN_DLC]);
 
@@ -196,23 +195,23 @@ int8_t tire_can_pack_raw(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t whe
  * saturates it: "not available" unless available, "error" when not finite,
  * else round half up into 0 .. the largest valid raw value, with
  * *saturated set (never cleared) when the value lay more than half a step
- * beyond. sig and saturated must not be NULL. O(1); stack 16 B. */
+ * beyond. sig and saturated must not be NULL. O(1); stack at most 16 B. */
 uint32_t tire_can_raw(const tire_can_signal_t *sig, tire_real_t value, bool available, bool *saturated);
 
 /* The same for a value in Q format frac_bits (0 .. 30), in integers only:
  * the same raw values as tire_can_raw gives for the value it stands for
  * (exactly for the halfway cases too). sig and saturated must not be NULL.
- * O(1): a 32 x 32 -> 64-bit product and shifts; stack 32 B. */
+ * O(1): a 32 x 32 -> 64-bit product and shifts; stack at most 48 B. */
 uint32_t tire_can_raw_q(const tire_can_signal_t *sig, int32_t value, uint32_t frac_bits, bool available, bool *saturated);
 
 /* The physical value of a valid raw value: raw * factor + offset. sig must
- * not be NULL. O(1); stack 0 B. */
+ * not be NULL. O(1); stack at most 16 B. */
 tire_real_t tire_can_physical(const tire_can_signal_t *sig, uint32_t raw);
 
 /* The same in Q format frac_bits (0 .. 30), in integers only, rounded to
  * nearest (half up) and saturated to int32 (*saturated set, never
  * cleared). sig and saturated must not be NULL. O(1): one 32-bit division
- * and at most 32 steps of a long division; stack 32 B. */
+ * and at most 32 steps of a long division; stack at most 32 B. */
 int32_t tire_can_physical_q(const tire_can_signal_t *sig, uint32_t raw, uint32_t frac_bits, bool *saturated);
 
 /* Counter advance accepted (one lost frame tolerated). */
@@ -232,15 +231,16 @@ typedef struct {
  * TIRE_CAN_MAX_DELTA: *e2e resyncs, and the next frame in sequence after it
  * is accepted); TIRE_ERR_ARGUMENT for a NULL pointer or msg not below
  * TIRE_MSG_COUNT. values and states are written only on TIRE_OK, *e2e only
- * on TIRE_OK and TIRE_ERR_FRAME_COUNTER. Keeps no pointer. 312 instructions for TireForces (64 of them
- * the CRC); stack 48 B. */
+ * on TIRE_OK and TIRE_ERR_FRAME_COUNTER. Keeps no pointer. O(signals), the
+ * CRC included; stack at most 192 B. */
 int8_t tire_can_unpack(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, const uint8_t *data, uint8_t dlc,
                        tire_e2e_rx_t *e2e, tire_real_t *values, tire_sig_state_t *states);
 
 /* tire_can_unpack without the scaling: the raw values (0 where a signal
  * is not valid) and the signal states, for a caller that scales them
  * itself (tire_can_physical, tire_can_physical_q). Same checks, results and
- * writes. O(signals); stack 48 B. */
+ * writes; keeps no pointer. O(signals), the CRC included;
+ * stack at most 64 B. */
 int8_t tire_can_unpack_raw(const tire_can_ids_t *ids, tire_msg_t msg, uint32_t wheel, const uint8_t *data, uint8_t dlc,
                            tire_e2e_rx_t *e2e, uint32_t *raw, tire_sig_state_t *states);
 

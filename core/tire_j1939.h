@@ -81,16 +81,17 @@ typedef struct {
 
 /* The node's default NAME: industry group 2, arbitrary-address capable, the
  * other fields 0 (a product sets its SAE manufacturer code, its function and
- * a per-unit identity number). Cannot fail: does nothing for NULL. O(1), at
- * most 8 instructions; stack 0 B. */
+ * a per-unit identity number). Cannot fail: does nothing for NULL. O(1);
+ * stack at most 16 B. */
 void tire_j1939_name_default(tire_j1939_name_t *name);
 /* TIRE_OK when every field fits its width, TIRE_ERR_CONFIG when one does
- * not, TIRE_ERR_ARGUMENT for NULL. O(1), at most 30 instructions; stack 0 B. */
+ * not, TIRE_ERR_ARGUMENT for NULL. Keeps no pointer. O(1);
+ * stack at most 16 B. */
 int8_t tire_j1939_name_check(const tire_j1939_name_t *name);
 /* The 64-bit NAME, bit 0 the identity number's least significant bit; the
  * lower value wins a contention. Pure conversions that cannot fail: each
  * field is masked to its width; pack gives 0 for NULL, unpack does nothing
- * for NULL. O(1), at most 34 / 25 instructions; stack 4 B. */
+ * for NULL. O(1); stack at most 16 B. */
 uint64_t tire_j1939_name_pack(const tire_j1939_name_t *name);
 void tire_j1939_name_unpack(uint64_t value, tire_j1939_name_t *name);
 
@@ -118,48 +119,46 @@ typedef struct {
 /* Starts the procedure at now_ms: the first Address Claimed is due at once.
  * Returns TIRE_OK; TIRE_ERR_ARGUMENT for NULL; TIRE_ERR_CONFIG for a NAME
  * tire_j1939_name_check rejects or a preferred address of 254 or 255. *claim
- * is not written on failure. 92 instructions; stack 28 B. */
+ * is not written on failure. O(1); stack at most 48 B. */
 int8_t tire_j1939_start(tire_j1939_t *claim, const tire_j1939_name_t *name, uint8_t preferred_address,
                         uint32_t now_ms);
 
 /* Offers a received frame. Returns 1 when it was network management (an
  * Address Claimed, or a Request for PGN 60928 to this node or to all): the
  * caller then does not treat it as data; TIRE_OK (0) for any other frame,
- * which leaves *claim unchanged; TIRE_ERR_ARGUMENT for NULL. 163
- * instructions for another node's claim of a different address; a lost
- * contention adds the scan of the 120 self-configurable addresses; stack
- * 44 B. */
+ * which leaves *claim unchanged; TIRE_ERR_ARGUMENT for NULL. Keeps no
+ * pointer. O(1) but for a lost contention, which adds one scan of the 120
+ * self-configurable addresses; stack at most 64 B. */
 int8_t tire_j1939_receive(tire_j1939_t *claim, const tire_can_frame_t *frame, uint32_t now_ms);
 
 /* The frame the procedure wants sent at now_ms, if any: returns 1 with
  * *frame written, TIRE_OK (0) when nothing is due (*frame not written),
  * TIRE_ERR_ARGUMENT for NULL. The caller sends it and reports success with
- * tire_j1939_sent(); a frame not sent stays due. 115 instructions; stack
- * 8 B. tire_j1939_sent cannot fail (does nothing for NULL); O(1), at most 12
- * instructions; stack 0 B. */
+ * tire_j1939_sent(); a frame not sent stays due. tire_j1939_sent cannot
+ * fail (does nothing for NULL). Both O(1); stack at most 16 B. */
 int8_t tire_j1939_due(const tire_j1939_t *claim, uint32_t now_ms, tire_can_frame_t *frame);
 void tire_j1939_sent(tire_j1939_t *claim, uint32_t now_ms);
 
 /* Whether the node may send other traffic at now_ms: 1 when its claim
  * stands, TIRE_OK (0) while it does not, TIRE_ERR_ARGUMENT for NULL; a claim
- * that has waited its time becomes TIRE_J1939_CLAIMED here. 13
- * instructions; stack 0 B. */
+ * that has waited its time becomes TIRE_J1939_CLAIMED here. O(1);
+ * stack at most 16 B. */
 int8_t tire_j1939_stands(tire_j1939_t *claim, uint32_t now_ms);
 
 /* Getters that cannot fail: the state (TIRE_J1939_CANNOT_CLAIM for NULL),
  * the address in use (254 after Cannot Claim, and for NULL) and how often
- * another NAME claimed the node's address (0 for NULL). O(1), at most 6
- * instructions each; stack 0 B. */
+ * another NAME claimed the node's address (0 for NULL). O(1);
+ * stack at most 16 B. */
 tire_j1939_state_t tire_j1939_state(const tire_j1939_t *claim);
 uint8_t tire_j1939_address(const tire_j1939_t *claim);
 uint32_t tire_j1939_contentions(const tire_j1939_t *claim);
 
 /* The Address Claimed frame of NAME from source address sa (254: Cannot
- * Claim). Cannot fail: does nothing for NULL. 110 instructions; stack 8 B. */
+ * Claim). Cannot fail: does nothing for NULL. O(1); stack at most 16 B. */
 void tire_j1939_address_claimed_frame(uint64_t name, uint8_t sa, tire_can_frame_t *frame);
 /* The NAME an Address Claimed frame carries: TIRE_OK with *name written;
  * TIRE_ERR_FRAME_ID for any other frame (*name not written);
- * TIRE_ERR_ARGUMENT for NULL. 122 instructions; stack 12 B. */
+ * TIRE_ERR_ARGUMENT for NULL. Keeps no pointer. O(1); stack at most 16 B. */
 int8_t tire_j1939_claimed_name(const tire_can_frame_t *frame, uint64_t *name);
 
 #ifdef __cplusplus

@@ -32,8 +32,8 @@
  * d(dtheta)/dt rad/s, p kPa); outputs (F_Ax N, F_Az N, M_A N m) on the rim.
  * The tables come from tire-train (tools/train/, into gen/). Return codes,
  * costs and stack as tire.h states ("The return codes of the core"). Costs
- * are for the committed 64-support-vector model; they grow linearly with
- * sv_count.
+ * grow linearly with sv_count (the committed model's: docs/benchmarks.md).
+ * The stack does not depend on sv_count.
  *
  * Threads, reentrancy and interrupts: no global mutable state; every
  * function only reads its model and writes its caller's outputs, so all are
@@ -41,7 +41,7 @@
  * may be read by any number of models and contexts at once: it is never
  * written. May run in an ISR: tire_link_lssvm and tire_link_lssvm_fixed (O(1)).
  * Should not: the evaluations and kernel sums loop over every support vector
- * (thousands of instructions for the committed model) and
+ * (O(sv_count), the dearest part of a tick with an LSSVM link) and
  * tire_lssvm_check_q over every alpha; they run inside tire_step, from its
  * task, or once at start-up.
  */
@@ -121,8 +121,8 @@ typedef struct {
  * some |u - u_j|^2 <= far_t, where it stops looking and returns a value <=
  * far_t. Internal, for the tests and
  * the benchmark: no argument checks, model, u and sum must be valid. Cost
- * O(sv_count), part of tire_lssvm_eval's; stack 52 B (the map's loop) / 20 B
- * (reference). */
+ * O(sv_count), part of tire_lssvm_eval's; stack at most 80 B (either
+ * loop). */
 tire_real_t tire_lssvm_kernel_sum(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN],
                                   tire_real_t sum[TIRE_LSSVM_OUT]);
 tire_real_t tire_lssvm_kernel_sum_ref(const tire_lssvm_t *model, const tire_real_t u[TIRE_LSSVM_IN],
@@ -137,8 +137,8 @@ tire_real_t tire_lssvm_kernel_sum_ref(const tire_lssvm_t *model, const tire_real
  * vectors whose every |u_i - u_ji| <= sqrt(21.5) (UINT32_MAX if none).
  * Internal, for the tests and the benchmark: no argument checks, model, u
  * and sum must be valid and the tables pass tire_lssvm_check_q. Cost
- * O(sv_count), part of tire_lssvm_eval_q's; stack 88 B (the map's loop) /
- * 96 B (reference). */
+ * O(sv_count), part of tire_lssvm_eval_q's; stack at most 128 B (either
+ * loop). */
 uint32_t tire_lssvm_kernel_sum_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN], int64_t sum[TIRE_LSSVM_OUT]);
 uint32_t tire_lssvm_kernel_sum_ref_q(const tire_lssvm_t *model, const int32_t u[TIRE_LSSVM_IN],
                                      int64_t sum[TIRE_LSSVM_OUT]);
@@ -149,8 +149,9 @@ uint32_t tire_lssvm_kernel_sum_ref_q(const tire_lssvm_t *model, const int32_t u[
  * TIRE_STATUS_SATURATED. Returns TIRE_OK with y, *status and jac written;
  * TIRE_ERR_ARGUMENT for NULL model, x, y or status; TIRE_ERR_CONFIG for a
  * model without a positive, finite far_t or with support vectors but no sv
- * or alpha table (a zeroed model; nothing written). Keeps no pointer. 9447 instructions with the Jacobian, 4043
- * without (docs/benchmarks.md "Cost per call"); stack 484 B. */
+ * or alpha table (a zeroed model; nothing written). Keeps no pointer.
+ * O(sv_count), more with the Jacobian than without (docs/benchmarks.md "Cost
+ * per call"); stack at most 624 B. */
 int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM_IN], tire_real_t y[TIRE_LSSVM_OUT],
                        tire_real_t jac[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status);
 
@@ -159,10 +160,10 @@ int8_t tire_lssvm_eval(const tire_lssvm_t *model, const tire_real_t x[TIRE_LSSVM
  * wraps. Returns TIRE_OK with y_q, *status and jac_q written;
  * TIRE_ERR_ARGUMENT for NULL model, x_q, y_q or status, or a model without
  * fixed-point tables (nothing written). Its tables must pass
- * tire_lssvm_check_q. Keeps no pointer. 27666 instructions with the
- * Jacobian, 14710 without on the Cortex-M4F, 113175 and 19688 on the
- * Cortex-M0, for 64 support vectors (make bench, docs/fixed-point.md);
- * stack 632 B. */
+ * tire_lssvm_check_q. Keeps no pointer. O(sv_count), more with the
+ * Jacobian than without, the more so on the Cortex-M0, which has no long
+ * multiply (make bench; costs: docs/benchmarks.md, docs/fixed-point.md);
+ * stack at most 800 B. */
 int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
                          int32_t jac_q[TIRE_LSSVM_OUT][TIRE_LSSVM_IN], uint32_t *status);
 
@@ -171,8 +172,9 @@ int8_t tire_lssvm_eval_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM
  * jac_q[o][o] and diag_q[o][1] = jac_q[o][3 + o] of tire_lssvm_eval_q, to
  * the bit (tests/test_lssvm.c), from 6 sums per support vector instead of
  * 21. The same returns, y_q and *status; diag_q NULL is TIRE_ERR_ARGUMENT.
- * Some 36 500 instructions on the Cortex-M0 (the integer tick's profile,
- * docs/fixed-point.md "The integer tick"); stack below tire_lssvm_eval_q's. */
+ * Keeps no pointer. O(sv_count), cheaper than tire_lssvm_eval_q with its
+ * Jacobian (the integer tick's profile, docs/fixed-point.md "The integer
+ * tick"); stack at most 640 B. */
 int8_t tire_lssvm_eval_diag_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_LSSVM_IN], int32_t y_q[TIRE_LSSVM_OUT],
                               int32_t diag_q[TIRE_LSSVM_OUT][2], uint32_t *status);
 /* Whether the fixed-point tables keep the ranges tire_lssvm_eval_q relies on
@@ -180,8 +182,8 @@ int8_t tire_lssvm_eval_diag_q(const tire_lssvm_t *model, const int32_t x_q[TIRE_
  * 40, shifts 1 .. 62, a warped input's |s| <= 2000 over the box): TIRE_OK when
  * they do, TIRE_ERR_CONFIG when one does not (or the tables are missing),
  * TIRE_ERR_ARGUMENT for NULL. tire-train's tables pass; check a model built
- * elsewhere once, before tire_link_lssvm_fixed(). Cost O(sv_count): it reads
- * every alpha_q; stack 24 B. */
+ * elsewhere once, before tire_link_lssvm_fixed(). Keeps no pointer. Cost
+ * O(sv_count): it reads every alpha_q; stack at most 48 B. */
 int8_t tire_lssvm_check_q(const tire_lssvm_t *model);
 
 /* The map as the ring model's link, on the float path or on the fixed-point
@@ -192,8 +194,8 @@ int8_t tire_lssvm_check_q(const tire_lssvm_t *model);
  * keeps model, which must outlive every model using the link
  * (tire_lssvm_default is static); a NULL model gives a link whose
  * evaluation returns TIRE_ERR_ARGUMENT, so tire_step fails with
- * TIRE_ERR_LINK. O(1), at most 4 instructions; stack 0 B. The link's cost in
- * a tick is in tire_step's. */
+ * TIRE_ERR_LINK. O(1); stack at most 16 B. The link's cost in a tick is in
+ * tire_step's. */
 tire_link_t tire_link_lssvm(const tire_lssvm_t *model);
 tire_link_t tire_link_lssvm_fixed(const tire_lssvm_t *model);
 

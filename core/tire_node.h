@@ -14,9 +14,9 @@
  *     until it stands; a lost address moves or silences the node.
  *
  * Freestanding C99 under the core's rules: no OS calls, no allocation, no
- * static mutable state; the caller owns tire_node_t (2 424 B for 4 wheels
- * on a Cortex-M4F, mostly the four models and the transmit slots; the
- * integer node 2 776 B, on the M4F and the M0 alike).
+ * static mutable state; the caller owns tire_node_t (mostly the four
+ * models and the transmit slots; make size checks the firmware's state for
+ * 4 wheels against its RAM budget, docs/design.md "Budgets").
  *
  * Its number type is a build option, TIRE_NODE_Q (docs/can.md "The integer
  * node"): 0, the default, steps each wheel with the float tick (tire.h); 1
@@ -42,7 +42,8 @@
  * function that can fail returns TIRE_OK or a non-negative result, and
  * TIRE_ERR_ARGUMENT for NULL arguments or a node that tire_node_init did not
  * accept, which it leaves unchanged; the functions that return void or a
- * value do nothing (or return 0) then. Costs and stack as tire.h states.
+ * value do nothing (or return 0) then. Costs and stack as tire.h states;
+ * each stack bound below holds for both number types (TIRE_NODE_Q 0 and 1).
  *
  * Pointers kept: the node copies its configuration, but the links in it keep
  * their context (the link's data: tire_lssvm_default, tire_link_table1 or
@@ -66,12 +67,12 @@
  * tire_node_wheel_report) and tire_node_add_deadline_misses, O(1), but on
  * a node another context ticks only under that lock (a tick may be half
  * done). Should not: tire_node_tick steps every fresh wheel, bounded but
- * thousands of instructions per wheel: run it (with tire_node_receive and
- * tire_node_transmit) from a timer-driven task, or from a low-priority ISR
- * whose budget covers it; tire_node_init belongs at start-up. Shared
- * between nodes, read-only: the links' contexts (tire_lssvm_default,
- * tire_link_table1), the soil presets and the message tables of
- * tire_can.h; each node copies its configuration.
+ * a tire_step per wheel (costs: docs/benchmarks.md): run it (with
+ * tire_node_receive and tire_node_transmit) from a timer-driven task, or
+ * from a low-priority ISR whose budget covers it; tire_node_init belongs at
+ * start-up. Shared between nodes, read-only: the links' contexts
+ * (tire_lssvm_default, tire_link_table1), the soil presets and the message
+ * tables of tire_can.h; each node copies its configuration.
  */
 #ifndef TIRE_NODE_H
 #define TIRE_NODE_H
@@ -141,7 +142,7 @@ typedef struct {
  * wheel, LETE, the Table 1 link as link 0 (the only one: a port adds the
  * LSSVM links as 1 and 2), 110 kPa, the rigid contact, J1939 at 0x8A with
  * the default NAME, inputs from any source address. Cannot fail: does
- * nothing for NULL. 133 instructions; stack 144 B. */
+ * nothing for NULL. O(1); stack at most 224 B. */
 void tire_node_config_default(tire_node_config_t *config);
 
 /* What tire_node_receive took a frame for (its non-negative results). */
@@ -216,7 +217,8 @@ typedef struct {
  * tire_j1939_name_check rejects, a link the core rejects or (the integer
  * node) a contact other than TIRE_CONTACT_RIGID: the node is
  * then marked uninitialised, and every other function rejects it. Keeps the
- * links' contexts (above). 3391 instructions for 4 wheels; stack 224 B. */
+ * links' contexts (above). O(TIRE_CAN_WHEELS): a tire_init (tire_init_q)
+ * per model; stack at most 688 B. */
 int8_t tire_node_init(tire_node_t *node, const tire_node_config_t *config);
 
 /* Takes one received frame (decode, checks, counters). Returns what it took
@@ -228,8 +230,11 @@ int8_t tire_node_init(tire_node_t *node, const tire_node_config_t *config);
  * TIRE_ERR_FRAME_REPEATED or TIRE_ERR_FRAME_COUNTER (tire_can_unpack), each
  * counted in its node status value; TIRE_ERR_ARGUMENT for NULL or a node
  * tire_node_init did not accept (nothing counted). *wheel is written only
- * for TIRE_NODE_IN_WHEEL. 1043 instructions for an accepted TireWheelState;
- * stack 160 B. */
+ * for TIRE_NODE_IN_WHEEL. Keeps no pointer. O(1) for a wheel's frame; a
+ * TireCommand that switches the soil, link or contact does so in each of
+ * the TIRE_CAN_WHEELS models (tire_set_soil, tire_set_soil_q for a soil),
+ * and a lost address claim adds one scan of the 120 self-configurable
+ * addresses; stack at most 624 B. */
 int8_t tire_node_receive(tire_node_t *node, const tire_can_frame_t *frame, uint32_t *wheel);
 
 /* One tick: steps every fresh wheel, queues the outputs when the output
@@ -237,25 +242,20 @@ int8_t tire_node_receive(tire_node_t *node, const tire_can_frame_t *frame, uint3
  * Returns 1 when this tick was an output tick, TIRE_OK (0) otherwise,
  * TIRE_ERR_ARGUMENT for NULL or a node tire_node_init did not accept. A
  * wheel whose tire_step fails reports zero outputs with the reset status
- * (tire_step). Cost: one tire_step per fresh wheel and the packing of due
- * frames (the status pages are packed on the 5 ticks before the status
- * tick, which copies those whose values no event changed since); the
- * firmware's whole tick for 4 wheels on the M4F, receive and send
- * included, is 15773 instructions on average and 19720 at worst on the
- * baseline link, 31723 and 36280 on the LSSVM link (bench-m4;
- * docs/benchmarks.md "Real-time tick on the emulated targets"); the
- * integer node's on the M0, 86522 and 102125 on the baseline link,
- * 119020 and 138063 on the M0's map of 14 support vectors (gen/m0/;
- * bench-node-m0, stack 1584 B painted); stack
- * 960 B (through the flexible contact's quadrature; make size). */
+ * (tire_step). Cost: O(number of wheels), one tire_step per fresh wheel
+ * and the packing of due frames (the status pages are packed on the 5
+ * ticks before the status tick, which copies those whose values no event
+ * changed since); the firmware's whole tick by target and link:
+ * docs/benchmarks.md "Real-time tick on the emulated targets";
+ * stack at most 1600 B with any of the core's links (tire_step's or
+ * tire_step_q's and the node's own frame). */
 int8_t tire_node_tick(tire_node_t *node);
 
 /* Offers every queued frame to send, claim first (see above for what stays
  * queued). Cannot fail: does nothing for NULL node or send, or a node
- * tire_node_init did not accept. Keeps neither send nor context. 239
- * instructions with the claim due and a busy controller, plus the callback
- * for each queued frame (at most 1 + TIRE_NODE_TX_SLOTS); stack 56 B and
- * the callback's. */
+ * tire_node_init did not accept. Keeps neither send nor context.
+ * O(TIRE_NODE_TX_SLOTS): the callback once for each queued frame (at most
+ * 1 + TIRE_NODE_TX_SLOTS); stack at most 80 B plus the callback's. */
 void tire_node_transmit(tire_node_t *node, tire_node_send_fn send, void *context);
 
 /* The CAN status flags (TIRE_CAN_STATUS_*) of an output (docs/can.md
@@ -264,12 +264,12 @@ void tire_node_transmit(tire_node_t *node, tire_node_send_fn send, void *context
  * tick's SATURATED; fallback for
  * FALLBACK / STATE_RESET; slip limit for LOCKED_WHEEL, STANDSTILL,
  * SLIP_SATURATED, LIFTOFF, SINKAGE_LIMIT. A pure mapping: o must not be
- * NULL. O(1), at most 22 instructions; stack 0 B. */
+ * NULL. O(1); stack at most 16 B. */
 uint8_t tire_node_can_status(const tire_node_output_t *o, bool stale, bool bad_inputs, bool saturated);
 
 /* The port noticed late ticks (counted in DeadlineMisses, saturating).
  * Cannot fail: does nothing for NULL or a node tire_node_init did not
- * accept. O(1), at most 16 instructions; stack 0 B. */
+ * accept. O(1); stack at most 16 B. */
 void tire_node_add_deadline_misses(tire_node_t *node, uint32_t misses);
 
 /* A node status value (tire_can_status_names) as the pages send it, before
@@ -277,19 +277,19 @@ void tire_node_add_deadline_misses(tire_node_t *node, uint32_t misses);
  * TIRE_ERR_UNAVAILABLE when the value does not exist in this configuration
  * (the source address in 11-bit mode; *result is 0); TIRE_ERR_ARGUMENT for
  * NULL, a value not below TIRE_NODE_VALUES or a node tire_node_init did not
- * accept (*result not written). 46 instructions; stack 32 B. */
+ * accept (*result not written). Keeps no pointer. O(1);
+ * stack at most 48 B. */
 int8_t tire_node_value(const tire_node_t *node, tire_node_value_t value, uint32_t *result);
 
 /* Getters that cannot fail: the ticks since tire_node_init (0 for NULL or a
  * node it did not accept), the claim state (TIRE_J1939_CLAIMED in 11-bit
- * mode, which has no claim, and for NULL). O(1), at most 11 / 13
- * instructions; stack 0 B. */
+ * mode, which has no claim, and for NULL). O(1); stack at most 16 B. */
 uint32_t tire_node_ticks(const tire_node_t *node);
 tire_j1939_state_t tire_node_claim_state(const tire_node_t *node);
 /* One wheel as the node sees it. Returns TIRE_OK with *report written;
  * TIRE_ERR_ARGUMENT for NULL, a wheel the node does not have or a node
- * tire_node_init did not accept (*report not written). 46 instructions;
- * stack 32 B. */
+ * tire_node_init did not accept (*report not written). Keeps no pointer.
+ * O(1); stack at most 48 B. */
 int8_t tire_node_wheel_report(const tire_node_t *node, uint32_t wheel, tire_node_wheel_report_t *report);
 
 #ifdef __cplusplus

@@ -23,8 +23,8 @@
  * tire_link_linear_q, tire_link_lssvm_q, tire_input_from_slip_q and
  * tire_set_link_q (on a model no other context uses meanwhile). Should not:
  * tire_init_q and tire_set_soil_q (the setup's divisions) belong at
- * start-up or in the stepping task; tire_step_q is bounded but costs
- * thousands of instructions, more with the LSSVM map: run it from a
+ * start-up or in the stepping task; tire_step_q is bounded but costly,
+ * more so with the LSSVM map (costs: docs/benchmarks.md): run it from a
  * timer-driven task or a low-priority ISR whose budget covers it. Shared
  * between instances, read-only: tire_wheel_table1_q, tire_link_table1_q,
  * the soil presets and every link's context (a tire_lssvm_t, coefficients).
@@ -88,7 +88,7 @@ typedef struct {
 
 /* The preset soils of tire_soil_preset() in fixed point (each field the
  * preset's value rounded to its format), or NULL for an id not below
- * TIRE_SOIL_COUNT. Static data. O(1); stack 0 B. */
+ * TIRE_SOIL_COUNT. Static data. O(1); stack at most 16 B. */
 const tire_soil_q_t *tire_soil_q_preset(tire_soil_id_t id);
 
 /* Per-wheel-and-soil constants of the soil quadrature. Internal: written by
@@ -151,13 +151,14 @@ extern const tire_link_linear_q_t tire_link_table1_q;
 
 /* The linear link over caller-owned coefficients (kept: they must outlive
  * the model); NULL gives a link whose evaluation returns TIRE_ERR_ARGUMENT.
- * Cannot fail. O(1); stack 0 B. */
+ * Cannot fail. O(1); stack at most 16 B. */
 tire_link_q_t tire_link_linear_q(const tire_link_linear_q_t *coefficients);
 
 /* The LSSVM map's integer evaluation (tire_lssvm_eval_q) as a link: the
  * state in the map's input formats, the slopes from its Jacobian's diagonal,
  * no less than half its fallback link's (tire_lssvm.h, W_FLOOR). The model
- * must pass tire_lssvm_check_q(); it is kept. Cannot fail. O(1); stack 0 B. */
+ * must pass tire_lssvm_check_q(); it is kept. Cannot fail. O(1);
+ * stack at most 16 B. */
 tire_link_q_t tire_link_lssvm_q(const tire_lssvm_t *model);
 
 /* ---------------------------------------------------------- the model --- */
@@ -239,38 +240,48 @@ typedef struct {
 
 /* Table 1 wheel, LETE sand, the linear Table 1 link, 1 ms tick, the step
  * matrix every tick, one wheel, no input hold: tire_config_default() in
- * integers. Does nothing for NULL. O(1); stack 0 B. */
+ * integers. Does nothing for NULL. O(1); stack at most 32 B. */
 void tire_config_default_q(tire_config_q_t *config);
 
 /* Validates config and resets the model. TIRE_OK; TIRE_ERR_ARGUMENT for a
  * NULL model or config; TIRE_ERR_CONFIG for a wheel, soil, link (eval
  * NULL), tick, refresh, stagger or hold out of range, and then the model is
- * marked uninitialised. Keeps config->link.context. Not constant time (the
- * setup's divisions, some 10 000 instructions on the M0). */
+ * marked uninitialised. Keeps config->link.context. Bounded but not
+ * constant time (the setup's divisions; costs: docs/benchmarks.md);
+ * stack at most 464 B. */
 int8_t tire_init_q(tire_model_q_t *model, const tire_config_q_t *config);
 
 /* Runtime soil switch: keeps the motion state. TIRE_OK; TIRE_ERR_ARGUMENT
  * for NULL or a model tire_init_q did not accept; TIRE_ERR_CONFIG for a soil
- * out of range (the model is then unchanged). Copies the soil. */
+ * out of range (the model is then unchanged). Copies the soil, keeps no
+ * pointer. Bounded but not constant time, as tire_init_q (the setup's
+ * divisions); stack at most 464 B. */
 int8_t tire_set_soil_q(tire_model_q_t *model, const tire_soil_q_t *soil);
 
 /* Runtime link switch (tire_set_link): keeps the motion state; the step
  * matrix is rebuilt at the next tick. TIRE_OK; TIRE_ERR_ARGUMENT for NULL or
  * a model tire_init_q did not accept; TIRE_ERR_CONFIG for a link whose eval
- * is NULL (the model is then unchanged). Keeps link.context. O(1); stack 0 B. */
+ * is NULL (the model is then unchanged). Keeps link.context. O(1);
+ * stack at most 16 B. */
 int8_t tire_set_link_q(tire_model_q_t *model, tire_link_q_t link);
 /* Rig-mode helper: the input for ground speed v and slip s (s < 1) at load
  * W and pressure p, wheel speed v / (R (1 - s)). TIRE_OK; TIRE_ERR_ARGUMENT
  * for NULL, an uninitialised model, a slip of 1 or more (or -1 or below)
- * or a negative speed. */
+ * or a negative speed; *input is not written on failure. Keeps no pointer.
+ * O(1); stack at most 96 B. */
 int8_t tire_input_from_slip_q(const tire_model_q_t *model, int32_t ground_speed_q23, int32_t slip_q30,
                               int32_t load_q15, int32_t pressure_q8, tire_input_q_t *input);
 
 /* Advances one tick and writes the outputs (tire_step()). TIRE_OK;
  * TIRE_ERR_ARGUMENT for NULL or an uninitialised model; TIRE_ERR_LINK when
  * the link fails or the step matrix is singular, with zero outputs and
- * TIRE_STATUS_STATE_RESET (the state is re-placed at the next tick).
- * Constant time but for a refresh and a re-placement at equilibrium. */
+ * TIRE_STATUS_STATE_RESET (the state is re-placed at the next tick);
+ * *output is not written for TIRE_ERR_ARGUMENT. Keeps no pointer of its
+ * own. Constant time but for a refresh and a re-placement at equilibrium
+ * (an Illinois search over the soil quadrature, then the link's
+ * deflections; costs: docs/benchmarks.md "The integer tick");
+ * stack at most 1552 B with either of the core's integer links (a link built
+ * by hand adds what its evaluation needs beyond theirs). */
 int8_t tire_step_q(tire_model_q_t *model, const tire_input_q_t *input, tire_output_q_t *output);
 
 #ifdef __cplusplus

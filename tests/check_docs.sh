@@ -17,7 +17,8 @@
 #     punctuation mark or a space. docs/benchmarks.md is written by make
 #     bench: a heading that tools/bench/bench*.sh writes counts as one of it;
 #   - every relative Markdown link names a file of the repository (or one
-#     that make bench writes) and every #anchor a heading of its file.
+#     that make bench writes) and every #anchor a heading of its file;
+#   - docs/design.md "Source files" names every source and header of core/.
 # Each check names what fails. Prints "N passed, N failed" last.
 set -u
 cd "$(dirname "$0")/.."
@@ -160,6 +161,16 @@ result "$links relative Markdown links resolve inside the repository ($links_ben
 size=$(wc -c <README.md)
 [ "$size" -le 16384 ]
 result "README.md is $size bytes (at most 16 KiB)" $?
+
+# --- docs/design.md "Source files" names every file of core/
+section=$(awk '/^## Source files$/ { on = 1; next } on && /^## / { exit } on' docs/design.md)
+missing=""
+for f in $(printf '%s\n' $files | grep -E '^core/.*\.[ch]$'); do
+    grep -qF "\`${f#core/}\`" <<<"$section" || missing="$missing $f"
+done
+[ -n "$section" ] && [ -z "$missing" ]
+result "docs/design.md \"Source files\" names every file of core/" $?
+[ -z "$missing" ] || echo "  not in its table:$missing"
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

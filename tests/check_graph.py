@@ -1,12 +1,15 @@
 #!/usr/bin/python3
 # SPDX-License-Identifier: MIT
-"""The include and call graph of core/: no circle, and its depth.
+"""The shape of core/: no circle in its include and call graph, no source
+over 900 lines, no cost figure in a comment.
 
 A room is a file without its extension (core/math/tire_math.c and
 core/math/tire_math.h are one room). An edge A -> B is an #include "B.h" in
 A, or a symbol A's object file uses and B's defines (nm). Objects come from
 the build directories given (the f32 and q builds: the integer node's
-sources differ). Prints ok/FAIL lines and "N passed, N failed" last.
+sources differ). Costs live in docs/benchmarks.md, written by make bench:
+a comment that quotes an instruction count goes stale, so none may. Prints
+ok/FAIL lines and "N passed, N failed" last.
 
 usage: check_graph.py OBJDIR...
 """
@@ -98,6 +101,39 @@ def floors(edges):
     return max((d(n) for n in edges), default=0)
 
 
+LINES_MAX = 900
+COST = re.compile(r'\b\d[\d ]*\s+instructions?\b|\binstructions? (more|less|fewer)\b', re.I)
+
+
+def core_files():
+    for top, _dirs, files in os.walk('core'):
+        for name in sorted(files):
+            if name.endswith(('.c', '.h')):
+                yield os.path.join(top, name)
+
+
+def long_files():
+    out = []
+    for path in core_files():
+        with open(path, encoding='utf-8') as f:
+            n = sum(1 for _ in f)
+        if n > LINES_MAX:
+            out.append('%s (%d lines)' % (path, n))
+    return out
+
+
+def cost_comments():
+    out = []
+    for path in core_files():
+        with open(path, encoding='utf-8') as f:
+            text = f.read()
+        for m in re.finditer(r'/\*.*?\*/', text, re.S):
+            for hit in COST.finditer(m.group(0)):
+                line = text.count('\n', 0, m.start() + hit.start()) + 1
+                out.append('%s:%d: %s' % (path, line, hit.group(0).strip()))
+    return out
+
+
 def main():
     if len(sys.argv) < 2:
         sys.exit(__doc__)
@@ -115,6 +151,20 @@ def main():
         failed += 1
     else:
         print('ok   graph: core/ has no circle of includes or calls (%d rooms, %d floors)' % (len(rooms), floors(edges)))
+        passed += 1
+    long = long_files()
+    if long:
+        print('FAIL graph: core/ files over %d lines: %s' % (LINES_MAX, ', '.join(long)))
+        failed += 1
+    else:
+        print('ok   graph: no core/ file is over %d lines' % LINES_MAX)
+        passed += 1
+    costs = cost_comments()
+    if costs:
+        print('FAIL graph: cost figures in core/ comments (they belong in docs/benchmarks.md): ' + '; '.join(costs))
+        failed += 1
+    else:
+        print('ok   graph: no core/ comment quotes an instruction count')
         passed += 1
     print('%d passed, %d failed' % (passed, failed))
     return 1 if failed else 0

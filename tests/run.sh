@@ -46,6 +46,7 @@ run_part "core unit tests, double" "$BUILD/test-core-f64"
 run_part "the map's suite on the Cortex-M0's map (gen/m0/)" "$BUILD/test-map-m0"
 run_part "core as freestanding Cortex-M4F code" bash tests/check_freestanding.sh
 run_part "layering: the include paths of each folder" bash tests/check_layering.sh
+run_part "the shape of core/: no circle, no long file, no cost in a comment" /usr/bin/python3 tests/check_graph.py "$BUILD/f32" "$BUILD/q"
 run_part "core as a CMake / pkg-config package, from C and C++" bash tests/package/run.sh
 run_part "examples: host, C++ and Cortex-M4F" bash tests/examples.sh
 run_part "tire-sim command line" bash tests/test_cli.sh

@@ -125,8 +125,8 @@ int8_t tire_can_classify(const tire_can_ids_t *ids, uint32_t id, bool extended, 
         /* The identifier's offset among the node's: J1939, the PS of a
          * proprietary B PGN (PF 0xFF, EDP = DP = 0) whatever the priority and
          * source address; 11-bit, the identifier above base_id. One range
-         * test per message instead of an identifier per message and wheel
-         * (390 instructions a frame on the M4F before). */
+         * test per message instead of an identifier per message and wheel:
+         * fewer comparisons a frame. */
         uint32_t offset = 0x800U; /* beyond every message's range */
         if (ids->j1939) {
             if (((id >> 8U) & 0x3FF00U) == (PF_PROPRIETARY_B << 8U)) {
@@ -161,9 +161,9 @@ static uint32_t crc8_byte(uint32_t crc, uint8_t byte)
 {
     /* The CRC-8 of each byte value for the SAE J1850 polynomial x^8 + x^4 +
      * x^3 + x^2 + 1 (0x1D, MSB first), register initially 0: entry i is i
-     * shifted through the register eight times. One look-up per byte: 64
-     * instructions a frame on the M4F against 145 by nibbles and 565 bitwise
-     * (docs/design.md "Budgets"); const, so it stays in flash (256 B).
+     * shifted through the register eight times. One look-up per byte:
+     * cheaper on the M4F than by nibbles or bit by bit (docs/design.md
+     * "Budgets"); const, so it stays in flash (256 B).
      * tests/test_can.c checks every byte value and 200 frames against the
      * bitwise rule. */
     static const uint8_t crc8_j1850[256] = {

@@ -39,14 +39,14 @@ static inline void tire_link_lssvm_input(const tire_link_state_t *s, tire_real_t
 /* The Jacobian the link reports for the integrator's step matrix: each
  * output's slope in its own deflection and rate, no less than half of the
  * Table 1 stiffness and damping, the cross terms left out. Away from its data
- * an RBF map's slopes vanish or turn negative (a damping of -2.6 kN s/m was
- * seen on dx rate at 0.05 ms in a 20 ms load ramp), and a step matrix with
+ * an RBF map's slopes vanish or turn negative (a negative damping on the dx
+ * rate at 0.05 ms in a 20 ms load ramp), and a step matrix with
  * them let the 1 ms step diverge where the 0.05 ms one did not; with the
  * floor at 0.3 of Table 1 it still diverged, at 0.5 and 0.8 it did not
  * (tools/scenarios/load_ramps.csv, load_osc_15hz.csv). The cross terms of the
  * map are small (the sidewall model has none but through the contact growth;
  * with the linear term's cross slopes in the step matrix the transient errors
- * moved by under 1 %, tools/scripts/transient.sh), and leaving them out costs
+ * hardly moved, tools/scripts/transient.sh), and leaving them out costs
  * 6 sums instead of 21 per support vector. */
 #ifndef TIRE_LSSVM_SLOPE_FLOOR /* a build may set it: the accuracy-cost front (docs/design.md "Accuracy at the bus") */
 #define TIRE_LSSVM_SLOPE_FLOOR 0.5

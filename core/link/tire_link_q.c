@@ -73,8 +73,8 @@ static int8_t q_link_lssvm_eval(const void *context, const tire_link_state_q_t *
     if ((model != NULL) && (state != NULL) && (result != NULL)) {
         /* the map's input formats (tire_lssvm.h): positions Q24, rates Q20,
          * pressure Q8; right shifts of int32 words, which cannot saturate
-         * (tire_shift32_q, the bits of tire_shift64_q at some 60
-         * instructions less each on the M0) */
+         * (tire_shift32_q, the bits of tire_shift64_q, cheaper each on the
+         * M0) */
         const int32_t x_q[TIRE_LSSVM_IN] = {
             tire_shift32_q(state->dx_q27, 3U),    tire_shift32_q(state->dz_q27, 3U),
             tire_shift32_q(state->dtheta_q29, 5U), tire_shift32_q(state->u_q23[0], 3U),

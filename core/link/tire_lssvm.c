@@ -68,9 +68,9 @@ tire_real_t tire_lssvm_kernel_sum(const tire_lssvm_t *model, const tire_real_t u
     /* The sums in locals (registers); the minimum of t only until some t <=
      * far_t is seen (then the blend weight is 1 whatever the minimum), and
      * four support vectors per iteration after that, written out: GCC -O2
-     * keeps a loop over the four rolled, and the rolled loop costs 343
-     * instructions more per evaluation on the M4F (make bench). Each sum adds
-     * its terms in the order j = 0, 1, ..., as the plain loop does. */
+     * keeps a loop over the four rolled, and the rolled loop is dearer per
+     * evaluation on the M4F (make bench). Each sum adds its terms in the
+     * order j = 0, 1, ..., as the plain loop does. */
     const tire_real_t far = model->far_t;
     const tire_real_t *sv = model->sv;
     const tire_real_t *alpha = model->alpha;
@@ -178,9 +178,8 @@ static tire_real_t kernel_sum_diagonal(const tire_lssvm_t *model, const tire_rea
 /* Adds a block's w_jo sv_ji to the full Jacobian's sums acc[o][i], j in
  * order: inputs 0-3 of all outputs first (12 sums), then inputs 4-6 (9 sums),
  * so that each group's sums stay in registers. Written out on purpose: one
- * helper looping over a 3 x 4 group with constant bounds measured 21-23 k
- * instructions per evaluation on the M4F instead of 12.3 k (GCC -O2 kept its
- * sums in memory). */
+ * helper looping over a 3 x 4 group with constant bounds is far dearer per
+ * evaluation on the M4F (GCC -O2 keeps its sums in memory). */
 static void jacobian_block(const tire_real_t w[KERNEL_BLOCK * TIRE_LSSVM_OUT], const tire_real_t *sv, uint32_t n,
                            tire_real_t acc[TIRE_LSSVM_OUT][TIRE_LSSVM_IN])
 {

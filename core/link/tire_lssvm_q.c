@@ -209,10 +209,9 @@ typedef struct {
  * s^2), from the square root and log2 of tire_fixed.h. Below |s| = 1, r in
  * Q30 directly; above, |s| = M 2^E with M in [1, 2), r = 2^(E + 1) sqrt((M^2
  * + 4^-E) / 4) and |s| + r = 2^(E + 1) (M / 2 + sqrt(...)). Within 0.52 Q20
- * LSB over |s| <= 2000, the slope within 3.1e-9 (measured against libm on
- * 4 million points of that range while writing it). No 64-bit product and
- * no loop over bits: some 500 instructions on the M0, where the bit-by-bit
- * square root and the series with its division took 2 160. */
+ * LSB over |s| <= 2000, the slope within 3.1e-9, against libm over that
+ * range. No 64-bit product and no loop over bits: on the M0 far cheaper
+ * than a bit-by-bit square root and a series with its division. */
 #define Q_LN2_Q32 2977044472U /* ln 2 * 2^32 */
 #define Q_ONE_Q20 0x100000U
 static int32_t asinh_q20(int32_t s, uint32_t *inv_r_q30)
@@ -429,8 +428,8 @@ static uint32_t kernel_sum_diag_wide_q(const tire_lssvm_t *model, const int32_t 
  * p_lo in [0, 2^13)) and d = d_hi 2^13 + d_lo (|d| <= Q_D_MAX where K_j is
  * not 0, d_lo in [0, 2^13)) give p_hi d_hi < 2^22.3, p_hi d_lo + p_lo d_hi <
  * 2^26.1 and p_lo d_lo < 2^26, three int32 parts for 16 terms, weighted 2^26,
- * 2^13 and 1. The M0 has no long multiply: a 64-bit product is a library call
- * of some 45 instructions. */
+ * 2^13 and 1. The M0 has no long multiply: a 64-bit product is a library
+ * call. */
 /* One term p d of diag_block_q into its three parts (hh weighted 2^26, mid
  * 2^13, ll 1), d split as p is: d = d_hi 2^13 + d_lo. */
 static inline void part_add(int32_t p_hi, uint32_t p_lo, int32_t d, int32_t *hh, int32_t *mid, int32_t *ll)

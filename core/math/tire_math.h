@@ -82,8 +82,8 @@ static inline tire_real_t tire_clamp(tire_real_t x, tire_real_t lo, tire_real_t 
  * results (the sums of the core have no others). Needs double arithmetic
  * without excess precision (FLT_EVAL_METHOD 0: SSE2, AArch64). A target
  * without an FPU (__SOFTFP__: the Cortex-M3 and M0 builds) takes the
- * unfused a b + c, which there is no cheaper and 20-50 % dearer emulated in
- * double; so does a host with excess precision (x87, -m32), whose float
+ * unfused a b + c (the fused form, emulated there in double, is dearer);
+ * so does a host with excess precision (x87, -m32), whose float
  * arithmetic differs from the M4F's anyway. Their float results differ from
  * the M4F's in the last bits (no frame comparison depends on them: the M3
  * and M0 run the fixed-point link). Double build: the unfused a b + c as
@@ -143,7 +143,7 @@ extern const uint32_t tire_exp2_neg64[64];
  * e^-t = 2^(-n/64) e^x, x = n ln2 / 64 - t in [-ln2/128, ln2/128]; 2^(-n/64)
  * is the table entry n mod 64 with (n div 64) taken off its exponent, e^x =
  * 1 + (x + x^2/2) (truncation x^3/6 <= 2.6e-8 relative), both sums fused
- * (tire_fma: 2 instructions on the M4F). The argument is
+ * (tire_fma: the M4F's fused multiply-add). The argument is
  * reduced as y = 64 t log2 e, whose rounding costs t 6e-8 relative: the
  * absolute error stays below 2.2e-8 (at t = 1), no larger than that of the t
  * the callers compute (docs/design.md "Math functions" has the measured error). */
@@ -191,8 +191,8 @@ static inline tire_real_t tire_atanh_series(tire_real_t t2)
     return TIRE_R(1.0) + (t2 * s);
 }
 #else
-/* Float: five terms written out (the loop and its table loads cost about 20
- * instructions a call on the M4F). */
+/* Float: five terms written out (the loop and its table loads cost more on
+ * the M4F). */
 static inline tire_real_t tire_atanh_series(tire_real_t t2)
 {
     tire_real_t s = tire_inv_int[11];

@@ -58,7 +58,7 @@ int8_t tire_soil_check(const tire_soil_t *soil)
 {
     /* Ranges wide enough for any published Bekker set, narrow enough to keep
      * the stress formulas finite: n in (0, 2], friction below 60 deg. One
-     * loop over a table of bounds (flash: 190 B against 490 B written out). */
+     * loop over a table of bounds (less flash than the checks written out). */
     static const tire_real_t bounds[SOIL_FIELDS][2] = {
         {TIRE_R(0.05), TIRE_R(2.0)},   /* exponent_n */
         {TIRE_R(-1e7), TIRE_R(1e9)},   /* k_c */

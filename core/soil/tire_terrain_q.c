@@ -262,7 +262,7 @@ static void add_node_q(const tire_terrain_q_t *t, const contact_q_t *c, int32_t 
     /* 1 - decay is exact, so tau keeps its relative precision where j is small */
     const uint32_t tau_q30 = tire_umulhi_q(tau_max_q30 << 1U, (TIRE_Q_ONE - decay_q30) << 1U);
     /* the terms in Q27, rounded: truncation's bias, added over 16 nodes,
-     * measured 4 times the error of rounding in M_g */
+     * would dominate the error in M_g */
     const uint32_t w_sigma = tire_umulhi_round_q(w_q29, sigma_q30);
     const uint32_t w_tau = tire_umulhi_round_q(w_q29, tau_q30);
     const uint32_t cf = factor_q16(cos_q30); /* cos >= 0 on the arc */

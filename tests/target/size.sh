@@ -3,8 +3,9 @@
 # make size: flash and RAM of the Cortex-M images, and the worst-case stack
 # of the tick path from GCC's call graph (-fcallgraph-info=su) with the
 # indirect calls through tire_link_t added by hand. Checked against budgets.
-# Also the worst-case stack of every public function of the core (the
-# figures its headers quote): the same call graph from that function down.
+# Also the worst-case stack of every public function of the core from the
+# same call graph, checked against the bound its header states
+# (tests/target/stack_bounds.py).
 #
 #   size.sh                 the Cortex-M4F checks (make size, make test)
 #   size.sh --values T      the same figures for target T (m4: Cortex-M4F hard
@@ -69,8 +70,11 @@ measure() {
         }
         END {
             # indirect calls: the integrator calls the link through tire_link_t
+            # (the float tick), and the integer tick through tire_link_q_t
             split("link_linear_eval link_lssvm_eval link_lssvm_q_eval", links, " ")
             for (c in name) if (c == "evaluate" || c == "link_deflection") for (k in links) adj[name[c]] = adj[name[c]] " " name[links[k]]
+            split("q_link_linear_eval q_link_lssvm_eval", links_q, " ")
+            for (c in name) if (c == "evaluate_q" || c == "link_deflection_q") for (k in links_q) adj[name[c]] = adj[name[c]] " " name[links_q[k]]
             total = depth("fw_tick", "")
             printf "%d", total
             # the public functions: the typed link names of tire_abi.h
@@ -129,6 +133,15 @@ result "stack of the tick path: $stack bytes (budget $STACK_BUDGET)" $?
 result "core + 64-SV model as the firmware links them on the M4F: flash $core_linked bytes (budget $CORE_FLASH_BUDGET; every object: $core_text), data $core_data, bss $core_bss" $?
 [ -n "$fw_bytes" ] && [ "$fw_bytes" -le "$FW_RAM_BUDGET" ]
 result "firmware state for 4 wheels: $fw_bytes bytes of RAM (budget $FW_RAM_BUDGET)" $?
+# the bounds the public headers state ("stack at most N B"), against the same call graph
+bounds=$(/usr/bin/python3 tests/target/stack_bounds.py "$BUILD/target/callgraph/m4/api_stack.txt" core/*.h 2>&1)
+grep -qE '^[0-9]+ passed, [0-9]+ failed$' <<<"$bounds" || bounds="FAIL size: the headers' stack bounds could not be checked: $bounds"
+while IFS= read -r line; do
+    case $line in
+    "ok   size: "*) passed=$((passed + 1)); echo "$line" ;;
+    "FAIL size: "*) failed=$((failed + 1)); echo "$line" ;;
+    esac
+done <<<"$bounds"
 echo "  images (text = flash, data + bss = RAM; they include newlib's semihosting stdio):"
 arm-none-eabi-size "$BUILD"/target/*.elf | sed 's/^/  /'
 echo "$passed passed, $failed failed"
