@@ -165,8 +165,6 @@ FW_INC := -Icore -I$(BM) -I$(BUILD)/target
 TARGET_TEST_INC := $(INC_tests) -I$(BM)
 INC_firmware = $(FW_INC)
 TARGET_LDFLAGS := -T port/bare-metal/mps2_an386.ld --specs=rdimon.specs -Wl,--gc-sections -lm
-FW_SRC := $(CORE_SRC) $(GEN_SRC) $(BM)/firmware.c $(BM)/mock_can.c $(BM)/startup.c
-TARGET_TEST_SRC := $(CORE_SRC) $(GEN_SRC) $(TEST_SRC) tools/lib/rig.c tools/lib/wheel.c $(BM)/startup.c
 
 # The peer's signals as raw values (tire_can.c's scaling, rounded half up),
 # so that the FPU-less images pack them in integers.
@@ -180,60 +178,81 @@ $(BUILD)/target/golden_scenario.h: tools/scenarios/field_pass.csv
 	        print "typedef struct { unsigned tick; unsigned wheel; uint32_t omega, v, load, pressure; } golden_row_t;"; \
 	        printf "#define GOLDEN_ROWS %dU\nstatic const golden_row_t golden_rows[GOLDEN_ROWS] = {\n%s};\n", n, rows }' $< >$@
 
-$(BUILD)/target/test-core-m4.elf: $(TARGET_TEST_SRC) $(BM)/mps2_an386.ld
-	@mkdir -p $(BUILD)/target/su-test
-	cd $(BUILD)/target/su-test && $(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(TARGET_TEST_INC:-I%=-I$(CURDIR)/%) $(addprefix $(CURDIR)/,$(TARGET_TEST_SRC)) \
-	    -T $(CURDIR)/$(BM)/mps2_an386.ld --specs=rdimon.specs -Wl,--gc-sections -lm -o $(CURDIR)/$@
-$(BUILD)/target/golden-m4.elf: $(FW_SRC) $(BM)/golden_main.c $(BM)/port_mps2.c $(BUILD)/target/golden_scenario.h
-	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(FW_SRC) $(BM)/golden_main.c $(BM)/port_mps2.c $(TARGET_LDFLAGS) -o $@
-BENCH_FW_SRC := $(BM)/bench_clock.c $(BM)/bench_fw.c $(BM)/port_free.c
-$(BUILD)/target/bench-m4.elf: $(FW_SRC) $(BM)/bench_main.c $(BENCH_FW_SRC) $(BUILD)/target/golden_scenario.h
-	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(FW_INC) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BENCH_FW_SRC) $(TARGET_LDFLAGS) -o $@
-$(BUILD)/target/bench-m3.elf: $(FW_SRC) $(BM)/bench_main.c $(BENCH_FW_SRC) $(BUILD)/target/golden_scenario.h
-	$(ARM_CC) $(M3_FLAGS) $(TARGET_CFLAGS) $(FW_INC) -DMOCK_CAN_SILENT $(FW_SRC) $(BM)/bench_main.c $(BENCH_FW_SRC) $(TARGET_LDFLAGS) -o $@
-# The host build also prints the frames the peer plays (MOCK_CAN_LOG_RX): the
-# input of the same scenario through tirenode --replay (tests/target/run_target.sh).
-$(BUILD)/target/golden-host: $(FW_SRC:$(BM)/startup.c=) $(BM)/golden_main.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h
-	$(CC) -std=c99 -O2 -DMOCK_CAN_LOG_RX $(FW_INC) $(filter %.c,$^) -lm -o $@
-
-# The integer node (TIRE_NODE_Q=1, core/tire_node.h): the golden scenario
-# through the firmware's CAN path on the integer tick, on the host, the M4F
-# and the M0, whose image links no floating-point routine (printf is
-# newlib's integer-only iprintf there).
-NODE_Q := -DTIRE_NODE_Q=1
-$(BUILD)/target/golden-host-q: $(FW_SRC:$(BM)/startup.c=) $(BM)/golden_main.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h $(TARGET_HEADERS)
-	$(CC) -std=c99 -O2 $(NODE_Q) -DMOCK_CAN_LOG_RX $(FW_INC) $(filter %.c,$^) -o $@
-$(BUILD)/target/golden-m4-q.elf: $(FW_SRC) $(BM)/golden_main.c $(BM)/port_mps2.c $(BUILD)/target/golden_scenario.h $(TARGET_HEADERS)
-	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(NODE_Q) $(FW_INC) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
-# its whole firmware tick on the M0 and the M3 (make bench-fixed)
-$(BUILD)/target/bench-node-m0.elf: $(filter-out $(GEN_SRC) $(BM)/startup.c,$(FW_SRC)) $(M0_MAP_SRC) $(BM)/bench_node_q.c $(BENCH_FW_SRC) $(BM)/startup_m0.c $(BM)/nrf51.ld $(BUILD)/target/golden_scenario.h $(TARGET_HEADERS)
-	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(NODE_Q) -DMOCK_CAN_SILENT $(FW_INC) $(filter %.c,$^) $(M0_LDFLAGS) -o $@
-$(BUILD)/target/bench-node-m3.elf: $(FW_SRC) $(BM)/bench_node_q.c $(BENCH_FW_SRC) $(BUILD)/target/golden_scenario.h $(TARGET_HEADERS)
-	$(ARM_CC) $(M3_FLAGS) $(TARGET_CFLAGS) $(NODE_Q) -DMOCK_CAN_SILENT $(FW_INC) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
-$(BUILD)/target/golden-m0.elf: $(FW_SRC:$(BM)/startup.c=) $(BM)/golden_main.c $(BM)/port_free.c $(BM)/startup_m0.c $(BM)/nrf51.ld $(BUILD)/target/golden_scenario.h $(TARGET_HEADERS)
-	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(NODE_Q) -Dprintf=iprintf $(FW_INC) $(filter %.c,$^) $(M0_LDFLAGS) -o $@
-# the same pair on the M0's map (gen/m0/): the M0 product firmware's frames
-$(BUILD)/target/golden-host-q-m0map: $(filter-out $(GEN_SRC) $(BM)/startup.c,$(FW_SRC)) $(M0_MAP_SRC) $(BM)/golden_main.c $(BM)/port_free.c $(BUILD)/target/golden_scenario.h $(TARGET_HEADERS)
-	$(CC) -std=c99 -O2 $(NODE_Q) -DMOCK_CAN_LOG_RX $(FW_INC) $(filter %.c,$^) -o $@
-$(BUILD)/target/golden-m0-m0map.elf: $(filter-out $(GEN_SRC) $(BM)/startup.c,$(FW_SRC)) $(M0_MAP_SRC) $(BM)/golden_main.c $(BM)/port_free.c $(BM)/startup_m0.c $(BM)/nrf51.ld $(BUILD)/target/golden_scenario.h $(TARGET_HEADERS)
-	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(NODE_Q) -Dprintf=iprintf $(FW_INC) $(filter %.c,$^) $(M0_LDFLAGS) -o $@
-
-# Cortex-M0 (QEMU microbit, nRF51: ARMv6-M, no FPU, no long multiply, 256 KiB
-# flash, 16 KiB RAM; docs/fixed-point.md): the fixed-point suites (tests/main.c
-# with TESTS_FIXED_ONLY, the double core as their reference) and their host
-# twin, and the integer-only benchmark of the soil path (tests/target/run_m0.sh).
 M0_FLAGS := -mcpu=cortex-m0 -mthumb -mfloat-abi=soft
+M4_LDFLAGS := $(TARGET_LDFLAGS)
+M3_LDFLAGS := $(TARGET_LDFLAGS)
 M0_LDFLAGS := -T $(BM)/nrf51.ld --specs=rdimon.specs -Wl,--gc-sections
-FIXED_TEST_SRC := tests/main.c tests/harness.c tests/test_fixed.c tests/test_terrain_q.c tests/test_model_q.c tests/test_node_q.c
-# the images have no dependency files: the headers they read are listed (for
-# the M4F and M3 images too, below TARGET_IMAGES)
+NODE_Q := -DTIRE_NODE_Q=1
+# the images have no dependency files: every header they may read is listed
 TARGET_HEADERS := $(wildcard core/*.h core/*/*.h tests/*.h gen/*.h $(BM)/*.h)
-$(BUILD)/target/test-fixed-m0.elf: $(CORE_SRC) $(GEN_SRC) $(FIXED_TEST_SRC) $(BM)/startup_m0.c $(BM)/nrf51.ld $(TARGET_HEADERS)
+
+# arm_image(IMAGE, CPU, FLAGS, SOURCES[, LIBS]): the rule of one Cortex-M
+# image under $(BUILD)/target/, CPU M4 (M4F, mps2-an386), M3 (no FPU,
+# mps2-an385) or M0 (nRF51, QEMU microbit) with its flags and linker script.
+define arm_image
+$(BUILD)/target/$(1): $(4) $(TARGET_HEADERS) $(BUILD)/target/golden_scenario.h
+	@mkdir -p $$(dir $$@)
+	$$(ARM_CC) $$($(2)_FLAGS) $$(TARGET_CFLAGS) $(3) $$(filter %.c,$$^) $$($(2)_LDFLAGS) $(5) -o $$@
+endef
+# host_image(IMAGE, FLAGS, SOURCES[, LIBS]): a firmware image built for the
+# host, whose output the Cortex-M images must reproduce.
+define host_image
+$(BUILD)/target/$(1): $(3) $(TARGET_HEADERS) $(BUILD)/target/golden_scenario.h
+	@mkdir -p $$(dir $$@)
+	$$(CC) -std=c99 -O2 $(2) $$(filter %.c,$$^) $(4) -o $$@
+endef
+
+# The sources, each list once: the firmware on the default map and on the
+# M0's, without start-up code; what the benchmarks add.
+FW_CORE := $(BM)/firmware.c $(BM)/mock_can.c
+FW_SRC := $(CORE_SRC) $(GEN_SRC) $(FW_CORE)
+FW_M0MAP_SRC := $(CORE_SRC) $(M0_MAP_SRC) $(FW_CORE)
+GOLDEN_SRC := $(BM)/golden_main.c
+BENCH_FW_SRC := $(BM)/bench_clock.c $(BM)/bench_fw.c $(BM)/port_free.c
+BENCH_FIXED_SRC := $(BM)/bench_fixed.c $(BM)/bench_clock.c
+TARGET_TEST_SRC := $(CORE_SRC) $(GEN_SRC) $(TEST_SRC) tools/lib/rig.c tools/lib/wheel.c
+FIXED_TEST_SRC := tests/main.c tests/harness.c tests/test_fixed.c tests/test_terrain_q.c tests/test_model_q.c tests/test_node_q.c
+M4_START := $(BM)/startup.c
+M0_START := $(BM)/startup_m0.c
+
+# One line per image. The M4F and M3 ones: the unit tests, the golden
+# scenario and the cost benchmarks (MOCK_CAN_SILENT: no frame printed); the
+# integer node (TIRE_NODE_Q=1, core/tire_node.h) through the firmware's CAN
+# path; the fixed-point soil path's benchmark (make bench-fixed).
+$(eval $(call arm_image,test-core-m4.elf,M4,$(TARGET_TEST_INC),$(TARGET_TEST_SRC) $(M4_START)))
+$(eval $(call arm_image,golden-m4.elf,M4,$(FW_INC),$(FW_SRC) $(GOLDEN_SRC) $(BM)/port_mps2.c $(M4_START)))
+$(eval $(call arm_image,golden-m4-q.elf,M4,$(NODE_Q) $(FW_INC),$(FW_SRC) $(GOLDEN_SRC) $(BM)/port_mps2.c $(M4_START)))
+$(eval $(call arm_image,bench-m4.elf,M4,$(FW_INC) -DMOCK_CAN_SILENT,$(FW_SRC) $(BM)/bench_main.c $(BENCH_FW_SRC) $(M4_START)))
+$(eval $(call arm_image,bench-m3.elf,M3,$(FW_INC) -DMOCK_CAN_SILENT,$(FW_SRC) $(BM)/bench_main.c $(BENCH_FW_SRC) $(M4_START)))
+$(eval $(call arm_image,bench-node-m3.elf,M3,$(NODE_Q) -DMOCK_CAN_SILENT $(FW_INC),$(FW_SRC) $(BM)/bench_node_q.c $(BENCH_FW_SRC) $(M4_START)))
+$(eval $(call arm_image,bench-fixed-m3.elf,M3,$(FW_INC),$(CORE_SRC) $(GEN_SRC) $(BENCH_FIXED_SRC) $(M4_START)))
+$(eval $(call arm_image,bench-fixed-m4.elf,M4,$(FW_INC),$(CORE_SRC) $(GEN_SRC) $(BENCH_FIXED_SRC) $(M4_START)))
+# Cortex-M0 (ARMv6-M, no FPU, no long multiply, 256 KiB flash, 16 KiB RAM;
+# docs/fixed-point.md): the fixed-point suites (tests/main.c with
+# TESTS_FIXED_ONLY, the double core as their reference), the integer-only
+# benchmark of the soil path, and the integer node's golden scenario and
+# firmware tick, whose images link no floating-point routine (printf is
+# newlib's integer-only iprintf there), on the default map and the M0's.
+$(eval $(call arm_image,test-fixed-m0.elf,M0,$(TARGET_TEST_INC) -DTIRE_REAL_DOUBLE=1 -DTESTS_FIXED_ONLY=1 $(NODE_Q),$(CORE_SRC) $(GEN_SRC) $(FIXED_TEST_SRC) $(M0_START),-lm))
+$(eval $(call arm_image,bench-m0.elf,M0,$(FW_INC),$(CORE_SRC) $(M0_MAP_SRC) $(BENCH_FIXED_SRC) $(M0_START)))
+$(eval $(call arm_image,golden-m0.elf,M0,$(NODE_Q) -Dprintf=iprintf $(FW_INC),$(FW_SRC) $(GOLDEN_SRC) $(BM)/port_free.c $(M0_START)))
+$(eval $(call arm_image,golden-m0-m0map.elf,M0,$(NODE_Q) -Dprintf=iprintf $(FW_INC),$(FW_M0MAP_SRC) $(GOLDEN_SRC) $(BM)/port_free.c $(M0_START)))
+$(eval $(call arm_image,bench-node-m0.elf,M0,$(NODE_Q) -DMOCK_CAN_SILENT $(FW_INC),$(FW_M0MAP_SRC) $(BM)/bench_node_q.c $(BENCH_FW_SRC) $(M0_START)))
+# the M0 benchmark on maps of M support vectors (below)
+$(eval $(call arm_image,bench-m0-sv%.elf,M0,$(FW_INC),$(BUILD)/maps/sv%/tire_lssvm_model.c $(CORE_SRC) $(BENCH_FIXED_SRC) $(M0_START)))
+# The host builds also print the frames the peer plays (MOCK_CAN_LOG_RX): the
+# input of the same scenario through tirenode --replay (tests/target/run_target.sh).
+$(eval $(call host_image,golden-host,-DMOCK_CAN_LOG_RX $(FW_INC),$(FW_SRC) $(GOLDEN_SRC) $(BM)/port_free.c,-lm))
+$(eval $(call host_image,golden-host-q,$(NODE_Q) -DMOCK_CAN_LOG_RX $(FW_INC),$(FW_SRC) $(GOLDEN_SRC) $(BM)/port_free.c))
+$(eval $(call host_image,golden-host-q-m0map,$(NODE_Q) -DMOCK_CAN_LOG_RX $(FW_INC),$(FW_M0MAP_SRC) $(GOLDEN_SRC) $(BM)/port_free.c))
+
+$(BUILD)/test-fixed-f64: $(FIXED_TEST_SRC) $(CORE_SRC) $(GEN_SRC) $(TARGET_HEADERS)
 	@mkdir -p $(dir $@)
-	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(TARGET_TEST_INC) -DTIRE_REAL_DOUBLE=1 -DTESTS_FIXED_ONLY=1 $(NODE_Q) $(filter %.c,$^) $(M0_LDFLAGS) -lm -o $@
-$(BUILD)/target/bench-m0.elf: $(CORE_SRC) $(M0_MAP_SRC) $(BM)/bench_fixed.c $(BM)/bench_clock.c $(BM)/startup_m0.c $(BM)/nrf51.ld $(TARGET_HEADERS)
+	$(CC) $(WARNINGS) $(OPT) $(INC_tests) $(CFLAGS) $(f64_DEF) -DTESTS_FIXED_ONLY=1 $(NODE_Q) $(filter %.c,$^) -lm -o $@
+# The LSSVM suite on the M0's map (gen/m0/ and its vectors), float build.
+$(BUILD)/test-map-m0: tests/main.c tests/harness.c tests/test_lssvm.c $(CORE_SRC) $(M0_MAP_SRC) $(TARGET_HEADERS) gen/m0/tire_lssvm_vectors.h
 	@mkdir -p $(dir $@)
-	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(filter %.c,$^) $(M0_LDFLAGS) -o $@
+	$(CC) $(WARNINGS) $(OPT) -Igen/m0 $(INC_tests) $(CFLAGS) -DTESTS_MAP_ONLY=1 $(filter %.c,$^) -lm -o $@
 # The same M0 benchmark on maps of M support vectors, trained by the default
 # model's recipe with --max-sv M (make bench: the M0 tick against M).
 .PRECIOUS: $(BUILD)/maps/sv%/tire_lssvm_model.c
@@ -249,28 +268,8 @@ $(BUILD)/maps/sv%/tire_lssvm_model.c: $(BUILD)/maps/data/train.csv $(BUILD)/tire
 	$(call train_map,--max-sv $* $(TRAIN_RECIPE))
 $(BUILD)/maps/m0/tire_lssvm_model.c: $(BUILD)/maps/data/train.csv $(BUILD)/tire-train
 	$(call train_map,$(M0_TRAIN_ARGS))
-$(BUILD)/target/bench-m0-sv%.elf: $(BUILD)/maps/sv%/tire_lssvm_model.c $(CORE_SRC) $(BM)/bench_fixed.c $(BM)/bench_clock.c $(BM)/startup_m0.c $(BM)/nrf51.ld $(TARGET_HEADERS)
-	@mkdir -p $(dir $@)
-	$(ARM_CC) $(M0_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(filter %.c,$^) $(M0_LDFLAGS) -o $@
-# The same benchmark on the M3 (soft float, long multiply, divide) and the
-# M4F, for comparison: make bench-fixed.
-$(BUILD)/target/bench-fixed-m3.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $(BM)/bench_clock.c $(BM)/startup.c $(TARGET_HEADERS)
-	$(ARM_CC) $(M3_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
-$(BUILD)/target/bench-fixed-m4.elf: $(CORE_SRC) $(GEN_SRC) $(BM)/bench_fixed.c $(BM)/bench_clock.c $(BM)/startup.c $(TARGET_HEADERS)
-	$(ARM_CC) $(M4_FLAGS) $(TARGET_CFLAGS) $(FW_INC) $(filter %.c,$^) $(TARGET_LDFLAGS) -o $@
-$(BUILD)/test-fixed-f64: $(FIXED_TEST_SRC) $(CORE_SRC) $(GEN_SRC) $(TARGET_HEADERS)
-	@mkdir -p $(dir $@)
-	$(CC) $(WARNINGS) $(OPT) $(INC_tests) $(CFLAGS) $(f64_DEF) -DTESTS_FIXED_ONLY=1 $(NODE_Q) $(filter %.c,$^) -lm -o $@
-# The LSSVM suite on the M0's map (gen/m0/ and its vectors), float build.
-$(BUILD)/test-map-m0: tests/main.c tests/harness.c tests/test_lssvm.c $(CORE_SRC) $(M0_MAP_SRC) $(TARGET_HEADERS) gen/m0/tire_lssvm_vectors.h
-	@mkdir -p $(dir $@)
-	$(CC) $(WARNINGS) $(OPT) -Igen/m0 $(INC_tests) $(CFLAGS) -DTESTS_MAP_ONLY=1 $(filter %.c,$^) -lm -o $@
-M0_IMAGES := $(BUILD)/target/test-fixed-m0.elf $(BUILD)/target/bench-m0.elf $(BUILD)/target/golden-m0.elf $(BUILD)/target/bench-node-m0.elf \
-             $(BUILD)/target/golden-m0-m0map.elf
-
-TARGET_IMAGES := $(BUILD)/target/test-core-m4.elf $(BUILD)/target/golden-m4.elf $(BUILD)/target/bench-m4.elf \
-                 $(BUILD)/target/bench-m3.elf
-$(TARGET_IMAGES) $(BUILD)/target/golden-host: $(TARGET_HEADERS)
+M0_IMAGES := $(addprefix $(BUILD)/target/,test-fixed-m0.elf bench-m0.elf golden-m0.elf bench-node-m0.elf golden-m0-m0map.elf)
+TARGET_IMAGES := $(addprefix $(BUILD)/target/,test-core-m4.elf golden-m4.elf bench-m4.elf bench-m3.elf)
 .PHONY: cross test-target test-m0 size
 cross: $(TARGET_IMAGES) $(BUILD)/target/golden-host $(M0_IMAGES) $(BUILD)/test-fixed-f64 $(BUILD)/target/golden-host-q \
        $(BUILD)/target/golden-host-q-m0map \
