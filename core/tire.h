@@ -146,6 +146,15 @@ typedef float tire_real_t;
  * "Conventions and units"). */
 #define TIRE_SLIP_SPEED_REG_MPS TIRE_R(0.05)
 
+/* The wheel of paper Table 1 (tire_config_default's, and tire_wheel_table1_q
+ * in fixed point), as numbers for the caller's own configurations. */
+#define TIRE_TABLE1_RADIUS_M 0.35785
+#define TIRE_TABLE1_WIDTH_M 0.235
+#define TIRE_TABLE1_RIM_MASS_KG 3.2
+#define TIRE_TABLE1_RIM_INERTIA_KGM2 0.461
+#define TIRE_TABLE1_RING_MASS_KG 9.6
+#define TIRE_TABLE1_RING_INERTIA_KGM2 0.809
+
 /* How the tread meets the soil (docs/design.md "Flexible contact"). */
 /* cppcheck-suppress misra-c2012-2.4 ; deviation D6: the addon names an untagged enum and calls it unused */
 typedef enum {

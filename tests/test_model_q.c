@@ -273,7 +273,7 @@ static void test_bits(void)
         }
     }
     printf("     tire_step_q checksum %08x over 2 links x 2 soils x 600 ticks\n", (unsigned)h);
-    TH_CHECK(h == 0xca5af19aU); /* the step with the default vertical theta (tire.h) */
+    TH_CHECK(h == 0xd45f2e1fU); /* the step with the default vertical theta (tire.h) and standard gravity (tire_state.h) */
 }
 
 /* The hard steps and lift-off of both integer links at 1-10 ms are in the

@@ -80,6 +80,13 @@ static inline uint32_t tire_abs_q(int32_t x)
     return (x < 0) ? (0U - (uint32_t)x) : (uint32_t)x;
 }
 
+/* x 2^frac rounded to nearest (halves away from zero), as an integer
+ * constant expression of a named float or double constant x: the integer
+ * tick's limits and presets are derived from the float ones this way and
+ * folded by the compiler, with no floating point at run time. */
+#define TIRE_Q_CONST(x, frac) \
+    ((int64_t)(((double)(x) * (double)(1ULL << (frac))) + (((double)(x) < 0.0) ? -0.5 : 0.5)))
+
 /* floor(v 2^-s) for s in 0 .. 63 (a right shift of a negative value is
  * implementation-defined in C: the magnitude is shifted instead, and
  * -(v + 1) cannot overflow). */

@@ -45,12 +45,12 @@ void tire_config_default(tire_config_t *config)
 {
     if (config != NULL) {
         /* Paper Table 1 */
-        config->wheel.rim_mass_kg = TIRE_R(3.2);
-        config->wheel.rim_inertia_kgm2 = TIRE_R(0.461);
-        config->wheel.ring_mass_kg = TIRE_R(9.6);
-        config->wheel.ring_inertia_kgm2 = TIRE_R(0.809);
-        config->wheel.radius_m = TIRE_R(0.35785);
-        config->wheel.width_m = TIRE_R(0.235);
+        config->wheel.rim_mass_kg = TIRE_R(TIRE_TABLE1_RIM_MASS_KG);
+        config->wheel.rim_inertia_kgm2 = TIRE_R(TIRE_TABLE1_RIM_INERTIA_KGM2);
+        config->wheel.ring_mass_kg = TIRE_R(TIRE_TABLE1_RING_MASS_KG);
+        config->wheel.ring_inertia_kgm2 = TIRE_R(TIRE_TABLE1_RING_INERTIA_KGM2);
+        config->wheel.radius_m = TIRE_R(TIRE_TABLE1_RADIUS_M);
+        config->wheel.width_m = TIRE_R(TIRE_TABLE1_WIDTH_M);
         config->soil = *tire_soil_preset(TIRE_SOIL_LETE);
         config->link = tire_link_linear(&tire_link_table1);
         config->tick_s = TIRE_R(0.001); /* docs/design.md "Numbers" */
@@ -130,7 +130,7 @@ int8_t tire_init(tire_model_t *model, const tire_config_t *config)
             model->last_valid.ground_speed_mps = TIRE_R(0.0);
             model->last_valid.wheel_speed_radps = TIRE_R(0.0);
             model->last_valid.load_n = TIRE_R(0.0);
-            model->last_valid.pressure_kpa = TIRE_R(110.0); /* nominal, docs/design.md "Link" */
+            model->last_valid.pressure_kpa = TIRE_PRESSURE_NOMINAL_KPA;
             model->last_valid.drive_torque_nm = TIRE_R(0.0);
             model->last_valid.drive_torque_valid = false;
             model->started = false;

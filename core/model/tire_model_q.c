@@ -21,43 +21,89 @@
 #include "math/tire_math_q.h"
 #include "math/tire_linsolve_q.h"
 #include "model/tire_state.h"
+#include "soil/tire_equilibrium_q.h"
 #include "soil/tire_terrain_q.h"
 
 #define Q_MODEL_MAGIC 0x54495251UL /* "TIRQ" */
 
-/* Input ranges of tire.h in the inputs' formats. */
-#define Q_SPEED_MAX 251658240       /* TIRE_SPEED_MAX_MPS, 30 m/s in Q23 */
-#define Q_WHEEL_SPEED_MAX 838860800 /* TIRE_WHEEL_SPEED_MAX_RADPS, 100 rad/s in Q23 */
-#define Q_LOAD_MAX 1966080000       /* TIRE_LOAD_MAX_N, 60 000 N in Q15 */
-#define Q_PRESSURE_MIN 2560         /* TIRE_PRESSURE_MIN_KPA, 10 kPa in Q8 */
-#define Q_PRESSURE_MAX 153600       /* TIRE_PRESSURE_MAX_KPA, 600 kPa in Q8 */
-#define Q_TORQUE_MAX 655360000      /* TIRE_TORQUE_MAX_NM, 20 000 N m in Q15 */
-#define Q_PRESSURE_NOMINAL 28160    /* 110 kPa in Q8, held until the first valid pressure (tire_init) */
-
-#define Q_SLIP_SPEED_REG 419430  /* TIRE_SLIP_SPEED_REG_MPS, 0.05 m/s in Q23 */
-#define Q_GRAVITY_Q23 82264283U  /* 9.80665 m/s^2 (GRAVITY_MPS2) in Q23 */
+/* The integer tick's limits, each a named constant of the float core (or a
+ * range of tire_q.h) in its Q format, folded by the compiler (TIRE_Q_CONST):
+ * the input ranges of tire.h; the pressure held until the first valid one;
+ * the slip regularisation and gravity; the sane state of tire_model.c
+ * (state_is_sane), with the same bound on the vertical speeds so that no
+ * rate saturates; the configuration ranges of tire_q.h (R within 2.5 m for
+ * omega R within the Q8.23 speeds, masses within 3 000 kg for the weight in
+ * Q16.15 newtons). */
+typedef struct {
+    int32_t speed_max;
+    int32_t wheel_speed_max;
+    int32_t load_max;
+    int32_t pressure_min;
+    int32_t pressure_max;
+    int32_t torque_max;
+    int32_t pressure_nominal;
+    int32_t slip_speed_reg;
+    int32_t gravity_q23;
+    int32_t deflection_max;
+    int32_t rotation_max;
+    int32_t ring_speed_max;
+    int32_t spin_max;
+    int32_t radius_min;
+    int32_t radius_max;
+    int32_t mass_min;
+    int32_t inertia_min;
+    int32_t mass_max;
+    int32_t inertia_max;
+} q_limits_t;
+static const q_limits_t q_limits = {
+    /* cppcheck-suppress misra-c2012-10.8 ; deviation D8: a named constant in its Q format, folded by the compiler */
+    (int32_t)TIRE_Q_CONST(TIRE_SPEED_MAX_MPS, 23), (int32_t)TIRE_Q_CONST(TIRE_WHEEL_SPEED_MAX_RADPS, 23),
+    /* cppcheck-suppress misra-c2012-10.8 ; deviation D8: a named constant in its Q format, folded by the compiler */
+    (int32_t)TIRE_Q_CONST(TIRE_LOAD_MAX_N, 15), (int32_t)TIRE_Q_CONST(TIRE_PRESSURE_MIN_KPA, 8),
+    /* cppcheck-suppress misra-c2012-10.8 ; deviation D8: a named constant in its Q format, folded by the compiler */
+    (int32_t)TIRE_Q_CONST(TIRE_PRESSURE_MAX_KPA, 8), (int32_t)TIRE_Q_CONST(TIRE_TORQUE_MAX_NM, 15),
+    /* cppcheck-suppress misra-c2012-10.8 ; deviation D8: a named constant in its Q format, folded by the compiler */
+    (int32_t)TIRE_Q_CONST(PRESSURE_NOMINAL_VALUE, 8), (int32_t)TIRE_Q_CONST(TIRE_SLIP_SPEED_REG_MPS, 23),
+    /* cppcheck-suppress misra-c2012-10.8 ; deviation D8: a named constant in its Q format, folded by the compiler */
+    (int32_t)TIRE_Q_CONST(GRAVITY_VALUE, 23), (int32_t)TIRE_Q_CONST(LINK_DEFLECTION_MAX, 27),
+    /* cppcheck-suppress misra-c2012-10.8 ; deviation D8: a named constant in its Q format, folded by the compiler */
+    (int32_t)TIRE_Q_CONST(LINK_DEFLECTION_MAX, 29), (int32_t)TIRE_Q_CONST(2.0 * (double)TIRE_SPEED_MAX_MPS, 23),
+    /* cppcheck-suppress misra-c2012-10.8 ; deviation D8: a named constant in its Q format, folded by the compiler */
+    (int32_t)TIRE_Q_CONST(2.0 * (double)TIRE_WHEEL_SPEED_MAX_RADPS, 23), (int32_t)TIRE_Q_CONST(0.05, 27),
+    /* cppcheck-suppress misra-c2012-10.8 ; deviation D8: a named constant in its Q format, folded by the compiler */
+    (int32_t)TIRE_Q_CONST(2.5, 27), (int32_t)TIRE_Q_CONST(0.1, 15),
+    /* cppcheck-suppress misra-c2012-10.8 ; deviation D8: a named constant in its Q format, folded by the compiler */
+    (int32_t)TIRE_Q_CONST(0.01, 15), (int32_t)TIRE_Q_CONST(3000.0, 15),
+    /* cppcheck-suppress misra-c2012-10.8 ; deviation D8: a named constant in its Q format, folded by the compiler */
+    (int32_t)TIRE_Q_CONST(10000.0, 15),
+};
+#define Q_SPEED_MAX (q_limits.speed_max)
+#define Q_WHEEL_SPEED_MAX (q_limits.wheel_speed_max)
+#define Q_LOAD_MAX (q_limits.load_max)
+#define Q_PRESSURE_MIN (q_limits.pressure_min)
+#define Q_PRESSURE_MAX (q_limits.pressure_max)
+#define Q_TORQUE_MAX (q_limits.torque_max)
+#define Q_PRESSURE_NOMINAL (q_limits.pressure_nominal)
+#define Q_SLIP_SPEED_REG (q_limits.slip_speed_reg)
+#define Q_GRAVITY_Q23 ((uint32_t)q_limits.gravity_q23)
+#define Q_DEFLECTION_MAX (q_limits.deflection_max)
+#define Q_ROTATION_MAX (q_limits.rotation_max)
+#define Q_RING_SPEED_MAX (q_limits.ring_speed_max)
+#define Q_SPIN_MAX (q_limits.spin_max)
+#define Q_RADIUS_MIN (q_limits.radius_min)
+#define Q_RADIUS_MAX (q_limits.radius_max)
+#define Q_MASS_MIN (q_limits.mass_min)
+#define Q_INERTIA_MIN (q_limits.inertia_min)
+#define Q_MASS_MAX (q_limits.mass_max)
+#define Q_INERTIA_MAX (q_limits.inertia_max)
 #define Q_HALF_Q30 0x20000000    /* 1/2 in Q30: the Bekker scaling's n + 1/2 */
 #define Q_ONE_Q30 0x40000000
-
-/* The sane state of tire_model.c (state_is_sane) in the state's formats,
- * and the same bound on the vertical speeds so that no rate saturates. */
-#define Q_DEFLECTION_MAX 67108864  /* LINK_DEFLECTION_MAX, 0.5 m in Q27 */
-#define Q_ROTATION_MAX 268435456   /* 0.5 rad in Q29 */
-#define Q_RING_SPEED_MAX 503316480 /* 2 TIRE_SPEED_MAX_MPS in Q23 */
-#define Q_SPIN_MAX 1677721600      /* 2 TIRE_WHEEL_SPEED_MAX_RADPS in Q23 */
 
 /* The step matrix's format (its smallest pivot: tire_linsolve_q.c). */
 #define Q_W_FRAC 21U
 #define Q_DV_FRAC 19U /* h f_v and the velocity changes (file comment) */
 #define Q_ONE_Q21 0x200000
 
-/* Configuration ranges (tire_q.h). */
-#define Q_RADIUS_MIN 6710886   /* 0.05 m in Q27 */
-#define Q_RADIUS_MAX 335544320 /* 2.5 m: omega R within the Q8.23 speeds */
-#define Q_MASS_MIN 3277        /* 0.1 kg in Q15 */
-#define Q_INERTIA_MIN 328      /* 0.01 kg m^2 */
-#define Q_MASS_MAX 98304000    /* 3 000 kg: the wheel's weight within Q16.15 newtons */
-#define Q_INERTIA_MAX 327680000 /* 10 000 kg m^2 */
 #define Q_TICK_MIN_US 10U
 #define Q_TICK_MAX_US 10000U
 #define Q_SCHEDULE_MAX_US 60000000U /* refresh: a minute, as tire_init */
@@ -418,7 +464,6 @@ static void link_state_of(const int32_t y[TIRE_STATE_COUNT], const drive_q_t *d,
     ls->pressure_q8 = d->pressure_q8;
 }
 
-
 /* f(y) as the step needs it: the position rates (Q23) and the velocity
  * changes h f_v (Q19), paper eq. 1-2 with the rim's x and spin prescribed. */
 static void derivatives_q(const tire_model_q_t *model, const drive_q_t *d, const tire_link_state_q_t *ls,
@@ -660,79 +705,6 @@ static int8_t evaluate_q(tire_model_q_t *model, const drive_q_t *d, bool refresh
 
 /* ------------------------------------------------ placement, sanity --- */
 
-/* F_gz(h) - target at the slip, in Q15 (saturated). */
-static int32_t vertical_residual(const tire_model_q_t *model, int32_t h_q27, int32_t slip_q30, int32_t target_q15,
-                                 tire_terrain_q_forces_t *f)
-{
-    bool sat = false;
-    tire_terrain_forces_q(&model->terrain, h_q27, slip_q30, false, f);
-    return tire_sub_q(f->fz_q15, target_q15, &sat);
-}
-
-/* The quasi-static sinkage at which the soil carries target at the slip
- * (tire_rigid_equilibrium_consts): Illinois on h in [0, R]; f holds the
- * forces there. */
-static int32_t equilibrium_sinkage(const tire_model_q_t *model, int32_t slip_q30, int32_t target_q15,
-                                   tire_terrain_q_forces_t *f)
-{
-    const int32_t r = model->wheel.radius_q27;
-    int32_t h = 0;
-    if (target_q15 <= 0) {
-        tire_terrain_forces_q(&model->terrain, 0, slip_q30, false, f);
-    } else {
-        int32_t lo = 0;
-        int32_t f_lo = -target_q15;
-        int32_t hi = r;
-        int32_t f_hi = vertical_residual(model, hi, slip_q30, target_q15, f);
-        h = hi;
-        /* 1e-6 of the force, as the float solution, and at least 4 LSB */
-        int32_t tolerance = 64;
-        if (target_q15 > 0x4000000) {
-            const uint32_t millionth = (uint32_t)target_q15 >> 20U;
-            tolerance = (int32_t)millionth;
-        }
-        int32_t side = 0;
-        for (uint32_t it = 0U; (it < 40U) && (f_hi >= 0); it++) {
-            bool sat = false;
-            /* h = hi - (hi - lo) f_hi / (f_hi - f_lo), the ratio in [0, 1] */
-            const int64_t span = (int64_t)f_hi - f_lo;
-            const bool halve = span > 0x7FFFFFFF;
-            int32_t num = f_hi;
-            int64_t den = span;
-            if (halve) {
-                const uint32_t half_f = (uint32_t)f_hi >> 1U; /* f_hi >= 0 */
-                const uint64_t half_span = (uint64_t)span >> 1U; /* span > 0 */
-                num = (int32_t)half_f;
-                den = (int64_t)half_span;
-            }
-            const int32_t ratio_q30 = tire_div_q(num, (int32_t)den, 30U, &sat);
-            h = hi - tire_mul_q(hi - lo, ratio_q30, 30U, &sat);
-            const int32_t res = vertical_residual(model, h, slip_q30, target_q15, f);
-            if ((res <= tolerance) && (res >= -tolerance)) {
-                break;
-            }
-            if (res > 0) {
-                hi = h;
-                f_hi = res;
-                if (side == 1) {
-                    const uint32_t half_lo = tire_abs_q(f_lo) >> 1U; /* f_lo < 0 */
-                    f_lo = -(int32_t)half_lo; /* Illinois: stop the stale end from sticking */
-                }
-                side = 1;
-            } else {
-                lo = h;
-                f_lo = res;
-                if (side == -1) {
-                    const uint32_t half_hi = (uint32_t)f_hi >> 1U;
-                    f_hi = (int32_t)half_hi;
-                }
-                side = -1;
-            }
-        }
-    }
-    return h;
-}
-
 /* Newton on one link axis: the deflection at which force[axis] = target. */
 static int8_t link_deflection_q(tire_model_q_t *model, const drive_q_t *d, uint32_t axis, uint32_t state_index,
                               int32_t target_q15)
@@ -771,7 +743,8 @@ static int8_t place_at_equilibrium(tire_model_q_t *model, const drive_q_t *d)
     const int32_t r = model->wheel.radius_q27;
     const int32_t slip = ring_slip(d->v_q23, d->omega_q23, r, &den, &saturated, &unused);
     tire_terrain_q_forces_t eq;
-    const int32_t h = equilibrium_sinkage(model, slip, tire_add_q(d->load_q15, model->weight_q15[1], &sat), &eq);
+    const int32_t h =
+        tire_rigid_equilibrium_q(&model->terrain, r, slip, tire_add_q(d->load_q15, model->weight_q15[1], &sat), &eq);
     for (uint32_t i = 0U; i < TIRE_STATE_COUNT; i++) {
         y[i] = 0;
     }

@@ -10,7 +10,11 @@
 #include "tire.h"
 #include "math/tire_math.h"
 
-#define GRAVITY_MPS2 TIRE_R(9.80665)
+#define GRAVITY_VALUE 9.80665 /* standard gravity, m/s^2: the integer tick converts this number */
+#define GRAVITY_MPS2 TIRE_R(GRAVITY_VALUE)
+/* The inflation pressure held until the first valid one (docs/design.md "Link"). */
+#define PRESSURE_NOMINAL_VALUE 110.0
+#define TIRE_PRESSURE_NOMINAL_KPA TIRE_R(PRESSURE_NOMINAL_VALUE)
 
 /* Integrator state layout. */
 /* cppcheck-suppress misra-c2012-2.4 ; deviation D6: the addon names an untagged enum and calls it unused */

@@ -2,38 +2,26 @@
 /*
  * tire_soil.c - the preset soil sets and the check of custom ones.
  *
- * Values: Wong, Theory of Ground Vehicles, Table 2.3. k_c in N/m^(n+1),
- * k_phi in N/m^(n+2).
+ * The presets' numbers are in tire_soil_presets.h, shared with their
+ * fixed-point twins (tire_soil_q.c).
  */
 #include "tire.h"
 
 #include <stddef.h>
 
 #include "math/tire_math.h"
+#include "soil/tire_soil_presets.h"
 
-#define DEG TIRE_R(0.017453292519943295) /* rad per degree */
+#define DEG TIRE_R(TIRE_SOIL_PRESET_RAD_PER_DEG)
 
-/* Normal damping of the ring on the soil: about 0.8 of critical for the whole
- * wheel (12.8 kg) bouncing on the soil's tangent stiffness at nominal load
- * (~2.5e5 N/m, LETE, 4.4 kN). Not in the paper; zero effect at steady state. */
-#define SOIL_DAMPING_NS_PER_M TIRE_R(3000.0)
-
+/* One preset as a tire_soil_t. */
+#define SOIL_F(n, k_c, k_phi, c, phi_deg, K, c1, c2)                                                               \
+    {TIRE_R(n), TIRE_R(k_c), TIRE_R(k_phi), TIRE_R(c), TIRE_R(phi_deg) * DEG, TIRE_R(K), TIRE_R(c1), TIRE_R(c2), \
+     TIRE_R(TIRE_SOIL_PRESET_REBOUND), TIRE_R(TIRE_SOIL_PRESET_DAMPING_NS_PER_M)},
 
 const tire_soil_t *tire_soil_preset(tire_soil_id_t id)
 {
-    static const tire_soil_t soil_presets[TIRE_SOIL_COUNT] = {
-        /*   n        k_c              k_phi              c                phi           K              c1          c2 */
-        {TIRE_R(0.793), TIRE_R(102e3), TIRE_R(5301e3), TIRE_R(1.3e3), TIRE_R(31.1) * DEG, TIRE_R(0.012),
-         TIRE_R(0.43), TIRE_R(0.32), TIRE_R(0.0), SOIL_DAMPING_NS_PER_M},
-        {TIRE_R(1.1), TIRE_R(0.99e3), TIRE_R(1528.43e3), TIRE_R(1.04e3), TIRE_R(28.0) * DEG, TIRE_R(0.025),
-         TIRE_R(0.18), TIRE_R(0.32), TIRE_R(0.0), SOIL_DAMPING_NS_PER_M},
-        {TIRE_R(0.7), TIRE_R(5.27e3), TIRE_R(1515.04e3), TIRE_R(1.72e3), TIRE_R(29.0) * DEG, TIRE_R(0.025),
-         TIRE_R(0.43), TIRE_R(0.32), TIRE_R(0.0), SOIL_DAMPING_NS_PER_M},
-        {TIRE_R(0.5), TIRE_R(13.19e3), TIRE_R(692.15e3), TIRE_R(4.14e3), TIRE_R(13.0) * DEG, TIRE_R(0.006),
-         TIRE_R(0.43), TIRE_R(0.32), TIRE_R(0.0), SOIL_DAMPING_NS_PER_M},
-        {TIRE_R(0.73), TIRE_R(41.6e3), TIRE_R(2471e3), TIRE_R(6.1e3), TIRE_R(26.6) * DEG, TIRE_R(0.025),
-         TIRE_R(0.43), TIRE_R(0.32), TIRE_R(0.0), SOIL_DAMPING_NS_PER_M},
-    };
+    static const tire_soil_t soil_presets[TIRE_SOIL_COUNT] = {TIRE_SOIL_PRESETS(SOIL_F)};
     return ((uint32_t)id < (uint32_t)TIRE_SOIL_COUNT) ? &soil_presets[id] : NULL;
 }
 
