@@ -535,6 +535,17 @@ say "|---|---|---|"
 tail -n +2 "$work/chol.csv" | while IFS=, read -r n s g; do say "| $n | $s | $g |"; done
 say ""
 
+say "## Fuzzing campaign (recorded, not rerun by make bench)"
+say ""
+say "$(sed -n '1s/^# //p' tests/fuzz/campaign.csv)."
+say ""
+say "| target | seconds | inputs run | new units | corpus kept | findings |"
+say "|---|---|---|---|---|---|"
+grep -v '^#' tests/fuzz/campaign.csv | tail -n +2 | while IFS=, read -r t s n u k f; do say "| $t | $s | $n | $u | $k | $f |"; done
+say ""
+say "A longer run: \`FUZZ_SECONDS=1800 make fuzz\` (one target at a time); a finding leaves its input in \`build/fuzz/\`."
+say ""
+
 . tools/bench/bench-train.sh # the trainer: peers, M, optimizers, CV, envelope, figures (docs/training.md)
 
 step "accuracy at the bus against the true tyre, and the accuracy-cost front"
