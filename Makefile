@@ -34,7 +34,7 @@ CORE_SRC := $(wildcard core/*/*.c)
 GEN_SRC := gen/tire_lssvm_model.c
 # the map of the Cortex-M0 product images (bench-m0.elf, bench-node-m0.elf)
 M0_MAP_SRC := gen/m0/tire_lssvm_model.c
-TOOL_SRC := tools/lib/cli.c tools/lib/outfile.c tools/lib/rig.c tools/lib/wheel.c tools/lib/scenario.c tools/lib/csvnum.c tools/lib/sidewall.c
+TOOL_SRC := tools/lib/cli.c tools/lib/outfile.c tools/lib/rig.c tools/lib/wheel.c tools/lib/scenario.c tools/lib/csvnum.c tools/lib/sidewall.c tools/lib/tirefile.c
 TEST_SRC := $(filter-out tests/test_node_q.c,$(wildcard tests/*.c)) # test_node_q.c: the integer node, below
 
 # Two numeric variants of everything: f32 (float, the product) and f64 (double, the reference).
@@ -100,7 +100,7 @@ $(BUILD)/f64/tire-sim: $(call objs,f64,tools/sim/tire-sim.c $(TOOL_SRC)) $(BUILD
 	$(CC) $(OPT) $^ -lm -o $@
 
 # Host-only tools run over the double core: they produce data and tables.
-$(BUILD)/tire-datagen: $(call objs,f64,tools/train/tire-datagen.c tools/lib/cli.c tools/lib/outfile.c tools/lib/rng.c tools/lib/sidewall.c) $(BUILD)/libtire-core-f64.a
+$(BUILD)/tire-datagen: $(call objs,f64,tools/train/tire-datagen.c tools/lib/cli.c tools/lib/outfile.c tools/lib/rng.c tools/lib/sidewall.c tools/lib/tirefile.c tools/lib/csvnum.c) $(BUILD)/libtire-core-f64.a
 	$(CC) $(OPT) $^ -lm -o $@
 
 # The Linux SocketCAN port (float core, as on the vehicle).

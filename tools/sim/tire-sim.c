@@ -25,6 +25,7 @@
 #include "tire_lssvm.h"
 #include "tire_node.h"
 #include "tire_q.h"
+#include "tirefile.h"
 #include "wheel.h"
 
 #define SIM_EXIT_USAGE 2
@@ -55,7 +56,10 @@ static const char help[] =
     "  --contact C        rigid (the tread ring as a rigid wheel, default) | flexible (the tread\n"
     "                     flattens where the soil cannot bear inflation + carcass pressure)\n"
     "  --carcass-kpa P    carcass-equivalent pressure of the flexible contact, kPa, 0 .. 500\n"
-    "                     (default 0)\n"
+    "                     (default: the tyre's, 0 for Table 1's)\n"
+    "  --tire FILE        the tyre: geometry, inertia, the linear link (baseline, int-baseline)\n"
+    "                     and carcass pressure from a tyre property file (docs/tire-file.md;\n"
+    "                     default: the paper's Table 1 tyre, tires/table1.tire)\n"
     "sweep options:\n"
     "  --speed V          ground speed m/s (default 1)\n"
     "  --pressure P       inflation pressure kPa (default 110)\n"
@@ -91,6 +95,9 @@ typedef struct {
     double input_hold_ms;
     uint8_t contact;     /* --contact, a tire_contact_mode_t */
     double carcass_kpa;  /* --carcass-kpa */
+    bool carcass_set;    /* --carcass-kpa given: it overrides the tyre's */
+    tirefile_t tire;     /* --tire, or Table 1's */
+    tire_link_linear_q_t tire_link_q; /* the tyre's linear link on the integer tick */
     const char *load;
     const char *slip;
     double speed_mps;
@@ -174,7 +181,7 @@ enum { CMD_SWEEP = 1, CMD_RUN = 2, CMD_REFERENCE = 4 };
 enum {
     OPT_SOIL, OPT_SOIL_SET, OPT_MODEL, OPT_TICK_MS, OPT_REFRESH_MS, OPT_INPUT_HOLD_MS, OPT_LOAD, OPT_SLIP, OPT_SPEED,
     OPT_PRESSURE, OPT_SETTLE_S, OPT_SCENARIO, OPT_UNTIL_S, OPT_WITH_LINK, OPT_STAGGER, OPT_NO_STAGGER, OPT_CONTACT,
-    OPT_CARCASS_KPA, OPT_STEP_THETA, OPT_OUT, OPT_COUNT
+    OPT_CARCASS_KPA, OPT_STEP_THETA, OPT_OUT, OPT_TIRE, OPT_COUNT
 };
 static const cli_option_t options[OPT_COUNT] = {
     [OPT_SOIL] = {"soil", true},         [OPT_SOIL_SET] = {"soil-set", true},
@@ -187,7 +194,7 @@ static const cli_option_t options[OPT_COUNT] = {
     [OPT_STAGGER] = {"stagger", false},  [OPT_NO_STAGGER] = {"no-stagger", false},
     [OPT_STEP_THETA] = {"step-theta", true},
     [OPT_CONTACT] = {"contact", true},   [OPT_CARCASS_KPA] = {"carcass-kpa", true},
-    [OPT_OUT] = {"out", true},
+    [OPT_OUT] = {"out", true},           [OPT_TIRE] = {"tire", true},
 };
 static const unsigned option_commands[OPT_COUNT] = {
     [OPT_SOIL] = CMD_SWEEP | CMD_RUN,     [OPT_SOIL_SET] = CMD_SWEEP | CMD_RUN, [OPT_MODEL] = CMD_SWEEP | CMD_RUN,
@@ -197,6 +204,7 @@ static const unsigned option_commands[OPT_COUNT] = {
     [OPT_UNTIL_S] = CMD_RUN,              [OPT_WITH_LINK] = CMD_RUN,            [OPT_OUT] = CMD_REFERENCE,
     [OPT_STAGGER] = CMD_RUN,              [OPT_CONTACT] = CMD_SWEEP | CMD_RUN,  [OPT_CARCASS_KPA] = CMD_SWEEP | CMD_RUN,
     [OPT_NO_STAGGER] = CMD_RUN,           [OPT_STEP_THETA] = CMD_SWEEP | CMD_RUN,
+    [OPT_TIRE] = CMD_SWEEP | CMD_RUN,
 };
 static const cli_program_t program = {"tire-sim", help, options, OPT_COUNT, model_provenance, false};
 
@@ -285,7 +293,15 @@ static void apply(int k, const char *val, sim_options_t *o, const char **overrid
                                                        (double)(1U << TIRE_STEP_THETA_SHIFT));
         break;
     case OPT_CONTACT: o->contact = cli_option_contact("tire-sim", val); break;
-    case OPT_CARCASS_KPA: o->carcass_kpa = cli_option_number("tire-sim", opt, val, 0.0, 500.0); break;
+    case OPT_CARCASS_KPA:
+        o->carcass_kpa = cli_option_number("tire-sim", opt, val, 0.0, 500.0);
+        o->carcass_set = true;
+        break;
+    case OPT_TIRE:
+        if (!tirefile_read("tire-sim", val, &o->tire)) {
+            exit(SIM_EXIT_USAGE);
+        }
+        break;
     default: o->out = val; break;
     }
 }
@@ -305,6 +321,7 @@ static void parse_options(int argc, char **argv, sim_options_t *o)
     o->step_theta_num = (uint8_t)TIRE_STEP_THETA_NUM;
     o->input_hold_ms = 0.0;
     o->carcass_kpa = (double)TIRE_CARCASS_PRESSURE_KPA;
+    tirefile_table1(&o->tire);
     o->speed_mps = 1.0;
     o->pressure_kpa = 110.0;
     o->settle_s = 1.0;
@@ -334,6 +351,21 @@ static void parse_options(int argc, char **argv, sim_options_t *o)
         apply(k, val, o, overrides, &n_overrides, sizeof overrides / sizeof overrides[0]);
     }
     cli_no_operands(&program, argc - 1, argv + 1, first);
+    for (unsigned i = 0; i < 3U; i++) { /* the integer tick's linear link: whole units, tire_q.h's ranges */
+        const double stiff = (double)o->tire.link.stiffness[i];
+        const double c = (double)o->tire.link.damping[i];
+        if (strncmp(o->model, "int-", 4) == 0 && (stiff > 8e6 || c > 1e6)) {
+            die_usage("the integer tick's linear link takes stiffness up to 8e6 and damping up to 1e6 (--tire %s)",
+                      o->tire.path);
+        }
+        o->tire_link_q.stiffness[i] = (int32_t)(stiff < 8e6 ? stiff + 0.5 : 8e6);
+        o->tire_link_q.damping[i] = (int32_t)(c < 1e6 ? c + 0.5 : 1e6);
+    }
+    if (o->tire.path[0] != '\0' && strstr(o->model, "lssvm") != NULL) {
+        fprintf(stderr, "tire-sim: note: the LSSVM map is the link of the tyre it was trained on; --tire %s sets "
+                        "the wheel around it (one map per tyre: docs/calibration.md)\n",
+                o->tire.path);
+    }
     o->soil = *tire_soil_preset(o->soil_id);
     for (size_t i = 0; i < n_overrides; i++) {
         soil_set(&o->soil, overrides[i]);
@@ -350,11 +382,12 @@ static void make_config(const sim_options_t *o, wheel_config_t *wheel)
     tire_config_t c;
     tire_config_t *config = &c;
     bool integer = false;
-    tire_link_q_t link_q = tire_link_linear_q(&tire_link_table1_q);
+    tire_link_q_t link_q = tire_link_linear_q(&o->tire_link_q);
     tire_config_default(config);
+    config->wheel = o->tire.wheel;
     config->soil = o->soil;
     if (strcmp(o->model, "baseline") == 0) {
-        config->link = tire_link_linear(&tire_link_table1);
+        config->link = tire_link_linear(&o->tire.link);
     } else if (strcmp(o->model, "lssvm") == 0) {
         config->link = tire_link_lssvm(&tire_lssvm_default);
     } else if (strcmp(o->model, "lssvm-q") == 0) {
@@ -368,7 +401,9 @@ static void make_config(const sim_options_t *o, wheel_config_t *wheel)
         if (!TIRE_REAL_DOUBLE) { /* the stand-in for a measured tyre is a double reference, not a product link */
             die_usage("--model truth needs the double build (build/f64/tire-sim)%s", "");
         }
-        config->link = sidewall_link();
+        static sidewall_tyre_t truth; /* the link keeps it */
+        sidewall_tyre_of(&o->tire.link, (double)o->tire.rated_pressure_kpa, (double)o->tire.wheel.radius_m, &truth);
+        config->link = sidewall_link(&truth);
     } else {
         die_usage("unknown model '%s' (available: baseline, lssvm, lssvm-q, int-baseline, int-lssvm, truth)",
                   o->model);
@@ -383,7 +418,7 @@ static void make_config(const sim_options_t *o, wheel_config_t *wheel)
     config->input_hold_s = (tire_real_t)(o->input_hold_ms * 1e-3);
     config->step_theta_num = o->step_theta_num;
     config->contact = o->contact;
-    config->carcass_pressure_kpa = (tire_real_t)o->carcass_kpa;
+    config->carcass_pressure_kpa = o->carcass_set ? (tire_real_t)o->carcass_kpa : o->tire.carcass_pressure_kpa;
     *wheel = integer ? wheel_config_integer(config, link_q) : wheel_config_float(config);
     static wheel_t probe;
     if (wheel_init(&probe, wheel) != TIRE_OK) {

@@ -26,6 +26,7 @@
 #include "rng.h"
 #include "sidewall.h"
 #include "tire.h"
+#include "tirefile.h"
 
 #define EXIT_USAGE 2
 /* 0.1 ms: ten steps per time constant of the link's fast mode (-5.8e3 1/s),
@@ -37,19 +38,25 @@
 #define PRESSURE_MIN_KPA 60.0
 #define PRESSURE_MAX_KPA 240.0
 #define STATES_PER_RUN (RUN_STEPS / RECORD_EVERY)
-#define WHEEL_RADIUS_M 0.35785 /* paper Table 1: tire_config_default's wheel */
 /* The most a tractor drivetrain accelerates a wheel: 100 rad/s^2 is 36 m/s^2
  * at the tread (an assumption, generous: field tractors reach a few m/s^2). */
 #define WHEEL_ACCEL_MAX 100.0
 /* The steepest load change a wheel's load signal carries: 1 kN per 10 ms
  * frame, the slope of a 15 Hz +-1 kN oscillation (tools/scenarios). */
-#define LOAD_RATE_MAX 1.0e5
-#define WHEEL_INERTIA_KGM2 1.27 /* rim and ring, paper Table 1: 0.461 + 0.809 */
+#define LOAD_RATE_MAX (1.0e5 * g_load_scale)
+/* The tyre the data are recorded on (--tire; Table 1's by default), its
+ * sidewall, and its rated load over Table 1's 4.4 kN: the loads, their
+ * swings and rates scale with it (1 for Table 1: gen/'s data unchanged). */
+static tirefile_t g_tire;
+static sidewall_tyre_t g_sidewall;
+static double g_load_scale = 1.0;
+#define WHEEL_RADIUS_M ((double)g_tire.wheel.radius_m)
+#define WHEEL_INERTIA_KGM2 ((double)(g_tire.wheel.rim_inertia_kgm2 + g_tire.wheel.ring_inertia_kgm2))
 #define TWO_PI 6.283185307179586
 
 static const char help[] =
     "usage: tire-datagen [--samples N] [--test-samples M] [--seed S] [--noise F]\n"
-    "                    [--out FILE] [--test-out FILE]\n"
+    "                    [--out FILE] [--test-out FILE] [--tire FILE]\n"
     "\n"
     "  --samples N       training rows, 10 .. 1e6 (default 3000)\n"
     "  --test-samples M  held-out rows from separate manoeuvres, 0 .. 1e6 (default 1000; 0: none)\n"
@@ -57,6 +64,9 @@ static const char help[] =
     "  --noise F         output noise, fraction of each output's standard deviation, 0 .. 1 (default 0.01)\n"
     "  --out FILE        training CSV (default stdout, also '-')\n"
     "  --test-out FILE   test CSV (needed when --test-samples > 0 and --out is a file)\n"
+    "  --tire FILE       the tyre: the wheel the states are recorded on and the sidewall scaled to\n"
+    "                    its linear link, rated pressure and radius; loads scaled to its rated load\n"
+    "                    (docs/tire-file.md; default: Table 1's tyre, tires/table1.tire)\n"
     "  -h, --help        this text; --version: the program's version\n"
     "\n"
     "CSV columns: dx_m,dz_m,dtheta_rad,dvx_mps,dvz_mps,domega_radps,p_kpa,Fx_N,Fz_N,M_Nm\n"
@@ -64,11 +74,12 @@ static const char help[] =
     "the sidewall's forces N and moment N m). Both files are written, or neither.\n"
     "Exit status: 0 written, 1 an output cannot be written, 2 a usage error.\n";
 
-enum { OPT_SAMPLES, OPT_TEST_SAMPLES, OPT_SEED, OPT_NOISE, OPT_OUT, OPT_TEST_OUT, OPT_COUNT };
+enum { OPT_SAMPLES, OPT_TEST_SAMPLES, OPT_SEED, OPT_NOISE, OPT_OUT, OPT_TEST_OUT, OPT_TIRE, OPT_COUNT };
 static const cli_option_t options[OPT_COUNT] = {
     [OPT_SAMPLES] = {"samples", true}, [OPT_TEST_SAMPLES] = {"test-samples", true},
     [OPT_SEED] = {"seed", true},       [OPT_NOISE] = {"noise", true},
     [OPT_OUT] = {"out", true},         [OPT_TEST_OUT] = {"test-out", true},
+    [OPT_TIRE] = {"tire", true},
 };
 static const cli_program_t program = {"tire-datagen", help, options, OPT_COUNT, NULL, false};
 
@@ -148,8 +159,8 @@ static void draw_manoeuvre(rng_t *r, manoeuvre_t *m)
     m->kind = draw_kind(r);
     m->p_kpa = uniform(r, PRESSURE_MIN_KPA, PRESSURE_MAX_KPA);
     m->v_mps = uniform(r, 0.5, 4.0);
-    m->load0 = uniform(r, 1000.0, 8000.0);
-    m->load1 = uniform(r, 1000.0, 8000.0);
+    m->load0 = uniform(r, 1000.0 * g_load_scale, 8000.0 * g_load_scale);
+    m->load1 = uniform(r, 1000.0 * g_load_scale, 8000.0 * g_load_scale);
     m->slip0 = uniform(r, -0.3, 0.6);
     m->slip1 = uniform(r, -0.3, 0.6);
     m->start_s = uniform(r, 0.05, 0.2);
@@ -192,7 +203,7 @@ static void draw_manoeuvre(rng_t *r, manoeuvre_t *m)
         /* at most 60 % of the mean load (the wheel keeps its contact) and a
          * slope 2 pi f A within LOAD_RATE_MAX */
         m->freq_hz = uniform(r, 1.0, 20.0);
-        m->amp = fmin(fmin(uniform(r, 200.0, 1500.0), 0.6 * m->load0), LOAD_RATE_MAX / (TWO_PI * m->freq_hz));
+        m->amp = fmin(fmin(uniform(r, 200.0 * g_load_scale, 1500.0 * g_load_scale), 0.6 * m->load0), LOAD_RATE_MAX / (TWO_PI * m->freq_hz));
         break;
     case MAN_SPEED_RIPPLE:
         /* a relative ripple a at f accelerates the rim by a omega 2 pi f */
@@ -260,7 +271,8 @@ static void sidewall_config(tire_config_t *cfg, unsigned soil)
 {
     tire_config_default(cfg);
     cfg->soil = *tire_soil_preset((tire_soil_id_t)soil);
-    cfg->link = sidewall_link();
+    cfg->wheel = g_tire.wheel;
+    cfg->link = sidewall_link(&g_sidewall);
     cfg->step_theta_num = (uint8_t)(1U << TIRE_STEP_THETA_SHIFT);
 }
 
@@ -402,7 +414,7 @@ static void draw(rng_t *r, const source_t *src, size_t sources, const double spr
             row[d] = s->x[d] + (0.1 * spread[d] * rng_normal(r));
         }
         row[6] = fmin(PRESSURE_MAX_KPA, fmax(PRESSURE_MIN_KPA, s->x[6] + (5.0 * rng_normal(r))));
-        sidewall_forces(row, &row[7]);
+        sidewall_forces(&g_sidewall, row, &row[7]);
     }
     /* 1 % of each output's standard deviation over these rows */
     for (size_t o = 7; o < 10; o++) {
@@ -500,6 +512,7 @@ static bool replaceable(const char *path)
 static void parse(int argc, char **argv, datagen_options_t *o)
 {
     *o = (datagen_options_t){3000, 1000, 1, 0.01, NULL, NULL};
+    tirefile_table1(&g_tire);
     const char *val = NULL;
     int first = 0;
     int k;
@@ -512,10 +525,17 @@ static void parse(int argc, char **argv, datagen_options_t *o)
         case OPT_SEED: o->seed = (uint64_t)cli_option_whole(program.prog, opt, val, 0, 9007199254740992.0); break;
         case OPT_NOISE: o->noise = cli_option_number(program.prog, opt, val, 0, 1); break;
         case OPT_OUT: o->out = val; break;
+        case OPT_TIRE:
+            if (!tirefile_read(program.prog, val, &g_tire)) {
+                exit(EXIT_USAGE);
+            }
+            break;
         default: o->test_out = val; break;
         }
     }
     cli_no_operands(&program, argc, argv, first);
+    sidewall_tyre_of(&g_tire.link, (double)g_tire.rated_pressure_kpa, (double)g_tire.wheel.radius_m, &g_sidewall);
+    g_load_scale = (double)g_tire.rated_load_n / 4400.0; /* Table 1's rated load (tires/table1.tire) */
 }
 
 /* Exit status 2 (a usage error), 1 (an output that cannot be written) or 0
