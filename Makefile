@@ -104,7 +104,9 @@ $(BUILD)/tire-datagen: $(call objs,f64,tools/train/tire-datagen.c tools/lib/cli.
 	$(CC) $(OPT) $^ -lm -o $@
 
 # The Linux SocketCAN port (float core, as on the vehicle).
-$(BUILD)/tirenode: $(call objs,f32,port/linux-socketcan/tirenode.c tools/lib/cli.c tools/lib/outfile.c tools/lib/can_options.c tools/lib/candump.c) $(BUILD)/model-provenance.o \
+TIRENODE_SRC := port/linux-socketcan/tirenode.c tools/lib/cli.c tools/lib/outfile.c tools/lib/can_options.c tools/lib/candump.c \
+                tools/lib/tirefile.c tools/lib/csvnum.c
+$(BUILD)/tirenode: $(call objs,f32,$(TIRENODE_SRC)) $(BUILD)/model-provenance.o \
                    $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
 # The same port as the integer node (TIRE_NODE_Q=1, core/tire_node.h), for
@@ -116,7 +118,7 @@ $(BUILD)/q/%.o: %.c
 	$(CC) $(CFLAGS_ALL) $(q_DEF) -c $< -o $@
 $(BUILD)/libtire-q.a: $(call objs,q,$(CORE_SRC) $(GEN_SRC))
 	$(AR) rcs $@ $^
-$(BUILD)/tirenode-q: $(call objs,q,port/linux-socketcan/tirenode.c tools/lib/cli.c tools/lib/outfile.c tools/lib/can_options.c tools/lib/candump.c) $(BUILD)/model-provenance.o \
+$(BUILD)/tirenode-q: $(call objs,q,$(TIRENODE_SRC)) $(BUILD)/model-provenance.o \
                      $(BUILD)/libtire-q.a
 	$(CC) $(OPT) $^ -lm -o $@
 $(BUILD)/tireplay: $(call objs,f32,port/linux-socketcan/tireplay.c tools/lib/cli.c tools/lib/outfile.c tools/lib/scenario.c tools/lib/csvnum.c tools/lib/can_options.c) $(BUILD)/libtire-f32.a
@@ -127,7 +129,7 @@ $(BUILD)/tire-candecode: $(call objs,f32,tools/can/tire-candecode.c tools/lib/cl
 $(BUILD)/tire-dbc: $(call objs,f64,tools/can/tire-dbc.c tools/lib/cli.c tools/lib/outfile.c tools/lib/can_options.c) $(BUILD)/libtire-core-f64.a
 	$(CC) $(OPT) $^ -lm -o $@
 
-TRAIN_SRC := tools/train/tire-train.c tools/train/train-options.c tools/train/train-emit.c tools/train/train-report.c tools/lib/cli.c tools/lib/outfile.c tools/lib/rng.c \
+TRAIN_SRC := tools/train/tire-train.c tools/train/train-options.c tools/train/train-emit.c tools/train/train-report.c tools/lib/cli.c tools/lib/outfile.c tools/lib/rng.c tools/lib/tirefile.c \
              tools/train/dataset.c tools/lib/csvnum.c tools/lib/linalg.c tools/train/lssvm.c tools/train/swarm.c
 # The trainer's numerics: -O3 vectorises the axpy loops; no -ffast-math, no
 # -march=native, so the same bytes come out on every x86-64 machine.

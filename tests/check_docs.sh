@@ -5,7 +5,7 @@
 #   - every source file carries "SPDX-License-Identifier: MIT" on its first
 #     line (its second after a #! line); gen/tire.dbc carries it in its
 #     network comment, the one comment syntax DBC has. Source files are:
-#     *.c *.h *.cpp *.ld *.sh *.py *.awk *.gp *.cmake *.in *.yml, Makefile,
+#     *.c *.h *.cpp *.ld *.sh *.py *.awk *.gp *.cmake *.in *.yml *.tire, Makefile,
 #     CMakeLists.txt, Kconfig, .gitignore and anything that starts with #!.
 #     Data (*.csv *.log *.bin *.png, tests/lint/misra_rules.txt, tools/bench/front-cost.txt) and prose
 #     (*.md, LICENSE) are not; any other file fails as unclassified, so that
@@ -46,7 +46,7 @@ while read -r f; do
             count=$((count + 1))
             grep -q "^CM_ \"$spdx\\." "$f" || missing="$missing $f"
             continue ;;
-        *.c | *.h | *.cpp | *.ld | *.sh | *.py | *.awk | *.gp | *.cmake | *.in | *.yml | Makefile | */Makefile | \
+        *.c | *.h | *.cpp | *.ld | *.sh | *.py | *.awk | *.gp | *.cmake | *.in | *.yml | *.tire | Makefile | */Makefile | \
             CMakeLists.txt | */CMakeLists.txt | Kconfig | */Kconfig | .gitignore) ;;
         *) if [ "$(head -c 2 "$f")" != '#!' ]; then unclassified="$unclassified $f"; continue; fi ;;
     esac

@@ -370,14 +370,16 @@ replay_runs() { # the claim before the first tick, nothing else for 250 ms, outp
     grep -q "tirenode: exit after $((300 / TICK_MS)) ticks: .* rx 2 accepted, .* address 0x8A claimed, 0 contentions" "$tmp/replay.err" || { cat "$tmp/replay.err"; return 1; }
 }
 check "tirenode --replay: claim first, outputs after 250 ms, summary" replay_runs
-replay_agrees() { # the field pass without a bus or a clock: tireplay --dump, tirenode --replay, tire-sim
+replay_agrees() { # [OPTIONS...] the field pass without a bus or a clock: tireplay --dump, tirenode --replay, tire-sim
+    local opts=("$@")
+    [ ${#opts[@]} -gt 0 ] || opts=(--model lssvm)
     "$PLAY" --scenario tools/scenarios/field_pass.csv --dump "$tmp/field.log" 2>/dev/null || return 1
-    "$NODE" --replay "$tmp/field.log" --model lssvm --log "$tmp/field.csv" >/dev/null 2>&1 || return 1
+    "$NODE" --replay "$tmp/field.log" "${opts[@]}" --log "$tmp/field.csv" >/dev/null 2>&1 || return 1
     # the node's accepted inputs as a scenario, from the tick each took effect
     { echo "t_s,wheel,ground_speed_mps,wheel_speed_radps,load_N,pressure_kPa,drive_torque_Nm"
       awk -F, -v tick="$TICK_MS" '$1 == "in" { printf "%.3f,%d,%s,%s,%s,%s,%s\n", $2 * tick / 1000, $4, $7, $8, $9, $10, $11 }' "$tmp/field.csv"; } >"$tmp/received.csv"
-    "$SIM" run --scenario "$tmp/received.csv" --model lssvm >"$tmp/sim-received.csv" || return 1
-    "$SIM" run --scenario tools/scenarios/field_pass.csv --model lssvm >"$tmp/sim-field.csv" || return 1
+    "$SIM" run --scenario "$tmp/received.csv" "${opts[@]}" >"$tmp/sim-received.csv" 2>/dev/null || return 1
+    "$SIM" run --scenario tools/scenarios/field_pass.csv "${opts[@]}" >"$tmp/sim-field.csv" 2>/dev/null || return 1
     # worst |node - sim| / (abs + rel |sim|) over drawbar pull, vertical force, torque at every output tick;
     # tick k of the replay is scenario time (k - 1) ticks (its tick 0 is one tick before the first frame)
     worst() { awk -F, -v off="$2" -v abs="$3" -v rel="$4" -v tick="$TICK_MS" 'FNR == NR { if (FNR > 1) s[int($1 * 1000 + 0.5), $2] = $3 " " $4 " " $5; next }
@@ -388,9 +390,13 @@ replay_agrees() { # the field pass without a bus or a clock: tireplay --dump, ti
     read -r n2 bad2 w2 <<<"$(worst "$tmp/sim-field.csv" 1 5 0.02)"
     echo "$n1 output rows: $w1 of (0.5 N + 0.1 %) from tire-sim on the inputs received, $w2 of (5 N + 2 %) from tire-sim on the scenario"
     [ "$n1" -eq 2400 ] && [ "$bad1" -eq 0 ] && [ "$n2" -eq 2400 ] && [ "$bad2" -eq 0 ] &&
-        awk -v a="$w1" -v b="$w2" 'BEGIN { exit !(a <= 1 && b <= 1) }'
+        awk -v a="$w1" -v b="$w2" -v s="${REPLAY_SCENARIO_BOUND:-1}" 'BEGIN { exit !(a <= 1 && b <= s) }'
 }
 check "tirenode --replay of the field pass agrees with tire-sim at every output tick (on the inputs received: 0.5 N + 0.1 %; on the scenario: 5 N + 2 %)" replay_agrees
+# (the bus's quantised inputs move the heavy tyre's forces more: 4 x the scenario bound there)
+replay_agrees_tire() { REPLAY_SCENARIO_BOUND=4 replay_agrees --model baseline --tire tires/710-70R38.tire; }
+check "tirenode --replay --tire tires/710-70R38.tire agrees with tire-sim --tire on the inputs received (0.5 N + 0.1 %)" \
+    replay_agrees_tire
 check "tireplay --dump: unwritable" expect 1 "tireplay: cannot write '/nonexistent/d.log': No such file or directory" -- "$PLAY" --scenario tools/scenarios/field_pass.csv --dump /nonexistent/d.log
 check "tirenode: unwritable --log" expect 1 "tirenode: cannot write '/nonexistent/n.csv'" -- "$NODE" --replay "$tmp/replay.log" --log /nonexistent/n.csv
 check "tirenode --replay: missing log" expect 1 "tirenode: --replay: cannot open '/nonexistent.log'" -- "$NODE" --replay /nonexistent.log
@@ -526,6 +532,56 @@ stdout_full() { # every program that prints its result fails on a full stdout
     done
 }
 check "output: a full stdout (/dev/full) is exit 1 with its cause, every program" stdout_full
+
+# --tire: the tyre property file (docs/tire-file.md)
+tire_body() { # a tyre of radius $1 m and width $2 m, Table 1's link, heavier parts
+    printf 'radius_m = %s\nwidth_m = %s\nrim_mass_kg = 60\nrim_inertia_kgm2 = 10\nring_mass_kg = 80\n' "$1" "$2"
+    printf 'ring_inertia_kgm2 = 40\nstiffness_x_n_per_m = 2.86e5\nstiffness_z_n_per_m = 2.51e5\n'
+    printf 'stiffness_theta_nm_per_rad = 3.49e4\ndamping_x_ns_per_m = 1.4e4\ndamping_z_ns_per_m = 1.26e4\n'
+    printf 'damping_theta_nms_per_rad = 1.73e3\ncarcass_pressure_kpa = 0\nrated_load_n = 20000\nrated_pressure_kpa = 120\n'
+}
+tire_table1_same() { # tires/table1.tire is the built-in tyre, to the byte
+    "$SIM" sweep --soil sandy_loam --load 2000:8000:3000 --slip 0.1:0.4:0.15 >"$tmp/t0.csv" || return 1
+    "$SIM" sweep --soil sandy_loam --load 2000:8000:3000 --slip 0.1:0.4:0.15 --tire tires/table1.tire >"$tmp/t1.csv" || return 1
+    cmp "$tmp/t0.csv" "$tmp/t1.csv"
+}
+check "--tire tires/table1.tire gives the built-in tyre's sweep to the byte" tire_table1_same
+tire_big_sinks_less() { # a 0.75 m x 0.6 m tyre sinks less than Table 1's at the same load, on every soil
+    tire_body 0.75 0.6 >"$tmp/big.tire"
+    for soil in lete dry_sand sandy_loam clayey_soil clay_loam; do
+        a=$("$SIM" sweep --soil $soil --load 4000 --slip 0.2 | awk -F, 'NR == 2 { print $5 }')
+        b=$("$SIM" sweep --soil $soil --load 4000 --slip 0.2 --tire "$tmp/big.tire" | awk -F, 'NR == 2 { print $5 }')
+        echo "$soil: sinkage $a m (Table 1), $b m (0.75 m x 0.6 m)"
+        awk -v a="$a" -v b="$b" 'BEGIN { exit !(b > 0 && b < 0.7 * a) }' || return 1
+    done
+}
+check "--tire: a 0.75 m x 0.6 m tyre sinks less than Table 1's at the same load (every soil, under 0.7 x)" tire_big_sinks_less
+tire_rear() { # the shipped rear tyre at its rated load: a sinkage of centimetres, force balance, both ticks alike
+    "$SIM" sweep --soil clay_loam --load 51975 --slip 0.15 --tire tires/710-70R38.tire >"$tmp/r.csv" || return 1
+    "$SIM" sweep --soil clay_loam --load 51975 --slip 0.15 --tire tires/710-70R38.tire --model int-baseline >"$tmp/rq.csv" || return 1
+    cat "$tmp/r.csv" "$tmp/rq.csv"
+    awk -F, 'NR == 2 { ok = $5 > 0.02 && $5 < 0.2 && $9 - $3 > 3800 && $9 - $3 < 3900; exit !ok }' "$tmp/r.csv" || return 1
+    paste -d, "$tmp/r.csv" "$tmp/rq.csv" | awk -F, 'NR == 2 { d = $6 - $15; if (d < 0) d = -d; exit !(d < 0.01 * $6 + 20) }'
+}
+check "--tire tires/710-70R38.tire at its rated load: sinkage, weight (395 kg) and the integer tick agree" tire_rear
+tire_bad() { # STATUS PATTERN FILE-BODY: one bad tyre file
+    printf '%b' "$3" >"$tmp/bad.tire"
+    expect "$1" "$2" -- "$SIM" sweep --soil lete --load 4000 --slip 0.2 --tire "$tmp/bad.tire"
+}
+good=$(tire_body 0.5 0.3)
+check "--tire: an unknown key named with file and line" tire_bad 2 "bad.tire:3: unknown key 'radius'" "# c\n\nradius = 1\n"
+check "--tire: a missing key named" tire_bad 2 "bad.tire:0: required key 'ring_mass_kg' missing" \
+    "$(grep -v ring_mass <<<"$good")\n"
+check "--tire: a key given twice" tire_bad 2 "bad.tire:16: key 'width_m' given twice" "$good\nwidth_m = 0.4\n"
+check "--tire: a value out of range" tire_bad 2 "bad.tire:2: width_m: 7 is outside 0.01 .. 4.99" \
+    "$(sed 's/^width_m = .*/width_m = 7/' <<<"$good")\n"
+check "--tire: not a number" tire_bad 2 "bad.tire:1: radius_m: 'big' is not a number" \
+    "$(sed 's/^radius_m = .*/radius_m = big/' <<<"$good")\n"
+check "--tire: not key = value" tire_bad 2 "bad.tire:1: expected 'key = value'" "radius_m 0.5\n"
+check "--tire: a missing file" expect 2 "nope.tire: cannot open: No such file" -- "$SIM" sweep --soil lete --load 4000 --slip 0.2 --tire "$tmp/nope.tire"
+sed 's/^stiffness_x_n_per_m = .*/stiffness_x_n_per_m = 9e6/' <<<"$good" >"$tmp/stiff.tire"
+check "--tire: the integer tick's link range" expect 2 "stiff.tire: outside the integer tick's formats" -- \
+    "$SIM" sweep --soil lete --load 4000 --slip 0.2 --tire "$tmp/stiff.tire" --model int-baseline
 
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -431,6 +431,47 @@ check "bad CSV: 1e300 outside the column's range, with line and column" expect 1
 bad_row negp.csv 18 '^\(\([^,]*,\)\{6\}\)[^,]*/\1-110'
 check "bad CSV: a negative pressure refused" expect 1 "negp.csv:18:7: column p_kpa: -110 is outside 0 .. 1000" -- "$TRAIN" --data "$tmp/negp.csv" --quiet
 
+# --name: two maps under their own symbols, their provenance naming their
+# data and tyre, linked into one program beside the default one.
+two_maps() {
+    LIB=${LIB:-$BUILD/libtire-f32.a}
+    [ -f "$LIB" ] || { echo "$LIB missing (make all)"; return 1; }
+    rm -rf "$tmp/maps"
+    "$TRAIN" --data "$tmp/d200.csv" --max-sv 8 --iterations 2 --quiet --name front --emit "$tmp/maps/front" >/dev/null || return 1
+    "$TRAIN" --data "$tmp/d.csv" --max-sv 12 --iterations 2 --quiet --name rear --tire tires/table1.tire \
+        --emit "$tmp/maps/rear" >/dev/null || return 1
+    grep -q "tire_lssvm_front.c - the LSSVM spring-damper map tire_lssvm_front (8 support vectors), trained on $tmp/d200.csv" \
+        "$tmp/maps/front/tire_lssvm_front.c" || { echo "front's provenance does not name its data"; return 1; }
+    grep -q "Tyre: table1, the data recorded on tires/table1.tire" "$tmp/maps/rear/tire_lssvm_rear.c" || { echo "rear's provenance lacks its tyre"; return 1; }
+    ! grep -q 'the default' "$tmp/maps/rear/tire_lssvm_rear.c" || { echo "a named map calls itself the default"; return 1; }
+    cat >"$tmp/maps/main.c" <<'C'
+#include <stdio.h>
+#include "tire_lssvm_front.h"
+#include "tire_lssvm_rear.h"
+int main(void)
+{
+    const tire_real_t x[TIRE_LSSVM_IN] = {0.001f, 0.01f, -0.005f, 0.0f, 0.0f, 0.0f, 110.0f};
+    tire_real_t y[3][TIRE_LSSVM_OUT];
+    uint32_t st = 0U;
+    const tire_lssvm_t *maps[3] = {&tire_lssvm_front, &tire_lssvm_rear, &tire_lssvm_default};
+    for (int m = 0; m < 3; m++) {
+        if (tire_lssvm_eval(maps[m], x, y[m], NULL, &st) != TIRE_OK) return 1;
+        printf("map %d: %u support vectors, F_Az %.1f N\n", m, (unsigned)maps[m]->sv_count, (double)y[m][1]);
+    }
+    return 0;
+}
+C
+    cc -std=c99 -Wall -Wextra -Werror -Icore -I"$tmp/maps/front" -I"$tmp/maps/rear" -DTIRE_REAL_DOUBLE=0 "$tmp/maps/main.c" \
+        "$tmp/maps/front/tire_lssvm_front.c" "$tmp/maps/rear/tire_lssvm_rear.c" "$LIB" -lm -o "$tmp/maps/two" || return 1
+    "$tmp/maps/two" | tee "$tmp/maps/out.txt"
+    grep -q '^map 0: 8 support vectors' "$tmp/maps/out.txt" && grep -q '^map 1: 12 support vectors' "$tmp/maps/out.txt" &&
+        grep -q '^map 2: 64 support vectors' "$tmp/maps/out.txt"
+}
+check "--name: two maps under their own symbols and provenance link into one program with the default one" two_maps
+check "--name: not a symbol name refused" expect 2 "--name: 'Rear' is not a name" -- "$TRAIN" --data "$tmp/d200.csv" --name Rear
+check "--tire: a bad tyre file named with its line" expect 2 "tire-train: $tmp/bad.tire:2: unknown key 'radius'" -- \
+    sh -c "printf 'radius_m = 0.5\nradius = 1\n' >'$tmp/bad.tire'; exec '$TRAIN' --data '$tmp/d200.csv' --tire '$tmp/bad.tire'"
+
 # A run killed at each rename of its outputs (strace kills it on entering
 # the Nth rename): every file is whole, the old one or the new one; the
 # model is never newer than its vectors; what was not yet renamed waits as a

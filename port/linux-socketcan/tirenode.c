@@ -42,6 +42,7 @@
 #include <unistd.h>
 
 #include "can_options.h"
+#include "tirefile.h"
 #include "candump.h"
 #include "cli.h"
 #include "outfile.h"
@@ -71,6 +72,10 @@ typedef struct {
     unsigned model;
     uint8_t contact;    /* --contact, a tire_contact_mode_t */
     double carcass_kpa; /* --carcass-kpa */
+    bool carcass_set;   /* --carcass-kpa given: it overrides the tyre's */
+    tirefile_t tire;    /* --tire, or Table 1's: every wheel's */
+    tire_wheel_q_t tire_wheel_q;       /* the same for the integer node */
+    tire_link_linear_q_t tire_link_q;
     can_options_t can;
     bool rt;
     const char *log;
@@ -133,7 +138,10 @@ static const char help[] =
     "  --soil ID           lete | dry_sand | sandy_loam | clayey_soil | clay_loam (default lete)\n"
     "  --model NAME        baseline | lssvm | lssvm-q (default lssvm)\n"
     "  --contact C         rigid | flexible (default rigid; TireCommand ContactMode switches it)\n"
-    "  --carcass-kpa P     carcass-equivalent pressure of the flexible contact, 0 .. 500 kPa (default 0)\n" CAN_HELP_IDS CAN_HELP_SA CAN_HELP_PRIORITY
+    "  --carcass-kpa P     carcass-equivalent pressure of the flexible contact, 0 .. 500 kPa (default:\n"
+    "                      the tyre's, 0 for Table 1's)\n"
+    "  --tire FILE         every wheel's tyre: geometry, inertia, the baseline link and carcass pressure\n"
+    "                      (docs/tire-file.md; default: Table 1's, tires/table1.tire)\n" CAN_HELP_IDS CAN_HELP_SA CAN_HELP_PRIORITY
     CAN_HELP_BASE_ID CAN_HELP_VEHICLE_SA CAN_HELP_NAME
     "  --input-ms T        expected input cycle, 1 .. 1000 ms; stale after 3 cycles (default 10)\n"
     "  --rt                SCHED_FIFO priority 50 and mlockall (needs CAP_SYS_NICE, CAP_IPC_LOCK)\n"
@@ -153,7 +161,7 @@ static const char help[] =
 enum {
     OPT_IFACE, OPT_TICK_MS, OPT_OUT_MS, OPT_INPUT_MS, OPT_WHEELS, OPT_SOIL, OPT_MODEL, OPT_RT, OPT_LOG, OPT_RX_LOG,
     OPT_DURATION_S, OPT_REPLAY, OPT_REPLAY_T0, OPT_IDS, OPT_SA, OPT_PRIORITY, OPT_BASE_ID, OPT_VEHICLE_SA, OPT_NAME,
-    OPT_CONTACT, OPT_CARCASS_KPA, OPT_COUNT
+    OPT_CONTACT, OPT_CARCASS_KPA, OPT_TIRE, OPT_COUNT
 };
 static const cli_option_t options[OPT_COUNT] = {
     [OPT_IFACE] = {"iface", true},         [OPT_TICK_MS] = {"tick-ms", true},
@@ -167,6 +175,7 @@ static const cli_option_t options[OPT_COUNT] = {
     [OPT_BASE_ID] = CAN_OPTION_BASE_ID,          [OPT_VEHICLE_SA] = CAN_OPTION_VEHICLE_SA,
     [OPT_NAME] = CAN_OPTION_NAME,
     [OPT_CONTACT] = {"contact", true},     [OPT_CARCASS_KPA] = {"carcass-kpa", true},
+    [OPT_TIRE] = {"tire", true},
 };
 static const cli_program_t program = {"tirenode", help, options, OPT_COUNT, model_provenance, false};
 
@@ -219,7 +228,15 @@ static void option(int k, const char *val, node_options_t *o)
     case OPT_REPLAY: o->replay = val; break;
     case OPT_REPLAY_T0: o->replay_t0_s = cli_option_number("tirenode", opt, val, -1e10, 1e10); break;
     case OPT_CONTACT: o->contact = cli_option_contact("tirenode", val); break;
-    case OPT_CARCASS_KPA: o->carcass_kpa = cli_option_number("tirenode", opt, val, 0.0, 500.0); break;
+    case OPT_CARCASS_KPA:
+        o->carcass_kpa = cli_option_number("tirenode", opt, val, 0.0, 500.0);
+        o->carcass_set = true;
+        break;
+    case OPT_TIRE:
+        if (!tirefile_read("tirenode", val, &o->tire) || !tirefile_to_q("tirenode", &o->tire, &o->tire_wheel_q, &o->tire_link_q)) {
+            exit(EXIT_USAGE);
+        }
+        break;
     default: (void)can_option("tirenode", options[k].name, val, &o->can); break;
     }
 }
@@ -237,6 +254,8 @@ static void parse(int argc, char **argv, node_options_t *o)
     o->soil = TIRE_SOIL_LETE;
     o->model = 1;
     o->carcass_kpa = (double)TIRE_CARCASS_PRESSURE_KPA;
+    tirefile_table1(&o->tire);
+    (void)tirefile_to_q("tirenode", &o->tire, &o->tire_wheel_q, &o->tire_link_q);
     o->replay_t0_s = (double)NAN;
     can_options_default(&o->can);
     const char *val = NULL;
@@ -273,13 +292,17 @@ static void node_config(const node_options_t *o, tire_node_config_t *c)
     if (o->contact != (uint8_t)TIRE_CONTACT_RIGID) {
         die("--contact %s: this build is the integer node, which has the rigid contact only", "flexible", EXIT_USAGE);
     }
+    c->wheel = o->tire_wheel_q;
+    c->links[0] = tire_link_linear_q(&o->tire_link_q);
     c->links[1] = tire_link_lssvm_q(&tire_lssvm_default);
     c->links[2] = c->links[1];
 #else
+    c->wheel = o->tire.wheel;
+    c->links[0] = tire_link_linear(&o->tire.link);
     c->links[1] = tire_link_lssvm(&tire_lssvm_default);
     c->links[2] = tire_link_lssvm_fixed(&tire_lssvm_default);
     c->contact = o->contact;
-    c->carcass_pressure_kpa = (tire_real_t)o->carcass_kpa;
+    c->carcass_pressure_kpa = o->carcass_set ? (tire_real_t)o->carcass_kpa : o->tire.carcass_pressure_kpa;
 #endif
     c->link_count = 3U;
     c->link = (uint8_t)o->model;

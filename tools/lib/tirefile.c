@@ -25,8 +25,8 @@ typedef struct {
  * and the node's input ranges (tire.h): a file that passes here configures
  * a model that tire_init takes. */
 static const tirefile_key_t keys[] = {
-    {"radius_m", 0.05, 5.0, true, "free radius of the tread ring, R"},
-    {"width_m", 0.01, 5.0, true, "tread width, b"},
+    {"radius_m", 0.05, 4.99, true, "free radius of the tread ring, R"},
+    {"width_m", 0.01, 4.99, true, "tread width, b"},
     {"rim_mass_kg", 0.0, 3000.0, true, "rim (and hub) mass, m_A"},
     {"rim_inertia_kgm2", 0.0, 10000.0, true, "rim polar inertia, I_A"},
     {"ring_mass_kg", 0.0, 3000.0, true, "tread ring mass, m_B"},
@@ -176,8 +176,8 @@ static bool read_lines(const char *prog, const char *path, FILE *f, tirefile_t *
             return fail(prog, path, line, what);
         }
         if (v > keys[k].hi || v < keys[k].lo || (keys[k].lo_open && v <= keys[k].lo)) {
-            snprintf(what, sizeof what, "%s: %g is outside %s%g .. %g", keys[k].key, v, keys[k].lo_open ? "above " : "",
-                     keys[k].lo, keys[k].hi);
+            snprintf(what, sizeof what, "%s: %g is outside %g .. %g%s", keys[k].key, v, keys[k].lo, keys[k].hi,
+                     keys[k].lo_open ? " (the lower end excluded)" : "");
             return fail(prog, path, line, what);
         }
         *field(t, k) = (tire_real_t)v;
@@ -218,11 +218,33 @@ bool tirefile_read(const char *prog, const char *path, tirefile_t *out)
     return true;
 }
 
-void tirefile_print_keys(FILE *out)
+/* v 2^frac rounded, within lo .. hi (of v). */
+static bool to_q(double v, unsigned frac, double lo, double hi, int32_t *out)
 {
-    fprintf(out, "  name                          text   optional: the tyre's name (default: the file's base name)\n");
-    for (size_t k = 0; k < KEY_COUNT; k++) {
-        fprintf(out, "  %-29s %s%g .. %g   %s\n", keys[k].key, keys[k].lo_open ? ">" : "", keys[k].lo, keys[k].hi,
-                keys[k].what);
+    if (!(v >= lo && v <= hi)) {
+        return false;
     }
+    *out = (int32_t)((v * (double)(1UL << frac)) + 0.5);
+    return true;
+}
+
+bool tirefile_to_q(const char *prog, const tirefile_t *t, tire_wheel_q_t *wheel, tire_link_linear_q_t *link)
+{
+    const tire_wheel_t *w = &t->wheel;
+    bool ok = to_q((double)w->radius_m, 27, 0.05, 2.5, &wheel->radius_q27) &&
+              to_q((double)w->width_m, 27, 0.01, 4.99, &wheel->width_q27) &&
+              to_q((double)w->rim_mass_kg, 15, 0.1, 3000.0, &wheel->rim_mass_q15) &&
+              to_q((double)w->rim_inertia_kgm2, 15, 0.01, 10000.0, &wheel->rim_inertia_q15) &&
+              to_q((double)w->ring_mass_kg, 15, 0.1, 3000.0, &wheel->ring_mass_q15) &&
+              to_q((double)w->ring_inertia_kgm2, 15, 0.01, 10000.0, &wheel->ring_inertia_q15);
+    for (unsigned i = 0; ok && i < 3U; i++) {
+        ok = to_q((double)t->link.stiffness[i], 0, 1.0, 8e6, &link->stiffness[i]) &&
+             to_q((double)t->link.damping[i], 0, 0.0, 1e6, &link->damping[i]);
+    }
+    if (!ok) {
+        fprintf(stderr, "%s: %s: outside the integer tick's formats (tire_q.h: R 0.05 .. 2.5 m, masses 0.1 .. 3000 kg, "
+                        "inertias 0.01 .. 10000 kg m^2, the linear link's stiffness up to 8e6 and damping up to 1e6)\n",
+                prog, t->path[0] != '\0' ? t->path : t->name);
+    }
+    return ok;
 }

@@ -10,9 +10,9 @@
 
 #include <stdbool.h>
 #include <stddef.h>
-#include <stdio.h>
 
 #include "tire.h"
+#include "tire_q.h"
 
 typedef struct {
     tire_wheel_t wheel;                /* the keys are its field names */
@@ -34,8 +34,10 @@ void tirefile_table1(tirefile_t *t);
  * for a missing key) and *t unchanged. */
 bool tirefile_read(const char *prog, const char *path, tirefile_t *t);
 
-/* The keys and ranges, one line each ("key  lo .. hi  what"), for --help
- * and docs/tire-file.md. */
-void tirefile_print_keys(FILE *out);
+/* The tyre in the integer tick's formats (tire_q.h): the wheel rounded to
+ * its Q formats, the linear link to whole units. false, with "PROG: PATH:
+ * what" on stderr, for a value the formats cannot hold (a stiffness above
+ * 8e6, a damping above 1e6, a radius above 2.5 m, ...). */
+bool tirefile_to_q(const char *prog, const tirefile_t *t, tire_wheel_q_t *wheel, tire_link_linear_q_t *link);
 
 #endif /* TIREFILE_H */

@@ -351,15 +351,12 @@ static void parse_options(int argc, char **argv, sim_options_t *o)
         apply(k, val, o, overrides, &n_overrides, sizeof overrides / sizeof overrides[0]);
     }
     cli_no_operands(&program, argc - 1, argv + 1, first);
-    for (unsigned i = 0; i < 3U; i++) { /* the integer tick's linear link: whole units, tire_q.h's ranges */
-        const double stiff = (double)o->tire.link.stiffness[i];
-        const double c = (double)o->tire.link.damping[i];
-        if (strncmp(o->model, "int-", 4) == 0 && (stiff > 8e6 || c > 1e6)) {
-            die_usage("the integer tick's linear link takes stiffness up to 8e6 and damping up to 1e6 (--tire %s)",
-                      o->tire.path);
-        }
-        o->tire_link_q.stiffness[i] = (int32_t)(stiff < 8e6 ? stiff + 0.5 : 8e6);
-        o->tire_link_q.damping[i] = (int32_t)(c < 1e6 ? c + 0.5 : 1e6);
+    tire_wheel_q_t wheel_q; /* the integer tick takes its wheel from the float config (wheel.h) */
+    if (strncmp(o->model, "int-", 4) == 0 && !tirefile_to_q("tire-sim", &o->tire, &wheel_q, &o->tire_link_q)) {
+        exit(SIM_EXIT_USAGE);
+    }
+    if (strncmp(o->model, "int-", 4) != 0) {
+        o->tire_link_q = tire_link_table1_q; /* unused off the integer tick */
     }
     if (o->tire.path[0] != '\0' && strstr(o->model, "lssvm") != NULL) {
         fprintf(stderr, "tire-sim: note: the LSSVM map is the link of the tyre it was trained on; --tire %s sets "

@@ -739,7 +739,11 @@ static bool report_and_emit(const train_options_t *opt, run_t *r, const struct t
     ok = ok && (opt->emit == NULL || train_emit_write(&set, opt->emit, &r->tb, vectors_from, &r->prov));
     ok = train_outputs_finish(&set, ok);
     if (ok && opt->emit != NULL) {
-        printf("emitted          %s/tire_lssvm_model.c, %s/tire_lssvm_vectors.h\n", opt->emit, opt->emit);
+        char model[96];
+        char vectors[96];
+        (void)train_emitted(2, opt->name, model, sizeof model);
+        (void)train_emitted(0, opt->name, vectors, sizeof vectors);
+        printf("emitted          %s/%s, %s/%s\n", opt->emit, model, opt->emit, vectors);
     }
     return ok;
 }
@@ -756,9 +760,12 @@ static size_t output_paths(const train_options_t *opt, char paths[][OUTFILE_PATH
         opts[n] = "--plot";
         snprintf(paths[n++], OUTFILE_PATH_MAX, "%s/%s", opt->plot, report_figure(i));
     }
-    for (size_t i = 0; opt->emit != NULL && train_emitted(i) != NULL; i++) {
-        opts[n] = "--emit";
-        snprintf(paths[n++], OUTFILE_PATH_MAX, "%s/%s", opt->emit, train_emitted(i));
+    char file[96];
+    for (size_t i = 0; opt->emit != NULL && i < 3; i++) {
+        if (train_emitted(i, opt->name, file, sizeof file)) {
+            opts[n] = "--emit";
+            snprintf(paths[n++], OUTFILE_PATH_MAX, "%s/%s", opt->emit, file);
+        }
     }
     return n;
 }
@@ -806,7 +813,7 @@ int main(int argc, char **argv)
     /* every output checked before the data are read and the search starts */
     bool ok = (opt.emit == NULL || outfile_mkdirs("tire-train", "--emit", opt.emit, &made_emit)) &&
               (opt.plot == NULL || outfile_mkdirs("tire-train", "--plot", opt.plot, &made_plot)) &&
-              (opt.emit == NULL || train_emit_writable(opt.emit)) && report_outputs_writable(&opt);
+              (opt.emit == NULL || train_emit_writable(opt.emit, opt.name)) && report_outputs_writable(&opt);
     run_t run;
     memset(&run, 0, sizeof run);
     ok = ok && load(&opt, &run) && scale_data(&opt, &run) && setup_fitness(&opt, &run) && optimise(&opt, &run) &&

@@ -7,6 +7,7 @@
  */
 #include "train-emit.h"
 
+#include <ctype.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -458,6 +459,9 @@ static void print_provenance(FILE *f, const provenance_t *p)
     fprintf(f, "\n * (LS-SVMlab sig2 = 2 sigma_i^2 per input). Weights: max |alpha| / max |y| = %.3g, %.3g, %.3g\n"
                " * (F_Ax, F_Az, M_A; y the training outputs).\n",
             p->alpha_ratio[0], p->alpha_ratio[1], p->alpha_ratio[2]);
+    if (p->opt->tire != NULL) {
+        fprintf(f, " * Tyre: %s, the data recorded on %s (tire-train --tire).\n", p->opt->tire_name, p->opt->tire);
+    }
 }
 
 /* A core model over the tables (double build: tire_real_t is double). */
@@ -524,24 +528,47 @@ double train_geo_mean(const double *v, size_t n)
     return exp(s / (double)n);
 }
 
+/* TIRE_LSSVM_X_H for the file tire_lssvm_x.h. */
+static void header_guard(const char *file, char *out, size_t size)
+{
+    size_t n = 0;
+    for (const char *c = file; *c != '\0' && n + 1 < size; c++) {
+        out[n++] = (*c == '.') ? '_' : (char)toupper((unsigned char)*c);
+    }
+    out[n] = '\0';
+}
+
 static bool emit_model(train_outputs_t *set, const char *dir, const tables_t *t, const provenance_t *p)
 {
     char path[OUTFILE_PATH_MAX];
-    snprintf(path, sizeof path, "%s/tire_lssvm_model.c", dir);
+    char file[96];
+    const char *name = p->opt->name;
+    (void)train_emitted(2, name, file, sizeof file);
+    snprintf(path, sizeof path, "%s/%s", dir, file);
     FILE *f = train_output(set, path);
     if (f == NULL) {
         return false;
     }
-    fprintf(f, "/* SPDX-License-Identifier: MIT */\n/*\n * tire_lssvm_model.c - the default LSSVM spring-damper map (%zu support vectors).\n *\n", t->m);
+    if (name == NULL) {
+        fprintf(f, "/* SPDX-License-Identifier: MIT */\n/*\n * tire_lssvm_model.c - the default LSSVM spring-damper map (%zu support vectors).\n *\n", t->m);
+    } else {
+        fprintf(f, "/* SPDX-License-Identifier: MIT */\n/*\n * %s - the LSSVM spring-damper map tire_lssvm_%s (%zu support vectors), trained on %s%s%s.\n *\n",
+                file, name, t->m, p->opt->data, (p->opt->tire != NULL) ? ", tyre " : "", (p->opt->tire != NULL) ? p->opt->tire_name : "");
+    }
     print_provenance(f, p);
     fprintf(f, " * Fixed point: alpha in Q(%d, %d, %d) fractional bits; stated bound of |fixed - double|:\n"
-               " * %.4g N, %.4g N, %.4g N m.\n */\n#include \"tire_lssvm.h\"\n\n",
+               " * %.4g N, %.4g N, %.4g N m.\n */\n",
             t->alpha_frac[0], t->alpha_frac[1], t->alpha_frac[2], t->bound[0], t->bound[1], t->bound[2]);
+    if (name == NULL) {
+        fprintf(f, "#include \"tire_lssvm.h\"\n\n");
+    } else {
+        fprintf(f, "#include \"tire_lssvm_%s.h\"\n\n", name);
+    }
     print_reals(f, "sv", t->sv_u, t->m, LSSVM_IN);
     print_reals(f, "alpha", t->alpha, t->m, LSSVM_OUT);
     print_ints(f, "sv_q", t->sv_q, t->m, LSSVM_IN);
     print_ints(f, "alpha_q", t->alpha_q, t->m, LSSVM_OUT);
-    fprintf(f, "const tire_lssvm_t tire_lssvm_default = {\n    %zuU,\n    sv,\n    alpha,\n    ", t->m);
+    fprintf(f, "const tire_lssvm_t tire_lssvm_%s = {\n    %zuU,\n    sv,\n    alpha,\n    ", (name == NULL) ? "default" : name, t->m);
     print_vec_r(f, t->bias, LSSVM_OUT);
     fprintf(f, ",\n    ");
     print_vec_r(f, t->offset, LSSVM_IN);
@@ -609,7 +636,9 @@ static bool emit_vectors(train_outputs_t *set, const char *dir, const tables_t *
                          const provenance_t *p)
 {
     char path[OUTFILE_PATH_MAX];
-    snprintf(path, sizeof path, "%s/tire_lssvm_vectors.h", dir);
+    char file[96];
+    (void)train_emitted(0, p->opt->name, file, sizeof file);
+    snprintf(path, sizeof path, "%s/%s", dir, file);
     FILE *f = train_output(set, path);
     if (f == NULL) {
         return false;
@@ -658,11 +687,13 @@ static bool emit_vectors(train_outputs_t *set, const char *dir, const tables_t *
             rows[n++] = x;
         }
     }
-    fprintf(f, "/* SPDX-License-Identifier: MIT */\n/*\n * tire_lssvm_vectors.h - test vectors for core/tire_lssvm.c: %zu held-out inputs inside the\n"
-               " * envelope and near the data, and the prediction of the emitted tables in double on the host.\n *\n", n);
+    char guard[96];
+    header_guard(file, guard, sizeof guard);
+    fprintf(f, "/* SPDX-License-Identifier: MIT */\n/*\n * %s - test vectors for core/tire_lssvm.c: %zu held-out inputs inside the\n"
+               " * envelope and near the data, and the prediction of the emitted tables in double on the host.\n *\n", file, n);
     print_provenance(f, p);
-    fprintf(f, " */\n#ifndef TIRE_LSSVM_VECTORS_H\n#define TIRE_LSSVM_VECTORS_H\n\n#define TIRE_LSSVM_VECTOR_COUNT %zuU\n\n"
-               "static const double tire_lssvm_vector_x[%zu][7] = {\n", n, n);
+    fprintf(f, " */\n#ifndef %s\n#define %s\n\n#define TIRE_LSSVM_VECTOR_COUNT %zuU\n\n"
+               "static const double tire_lssvm_vector_x[%zu][7] = {\n", guard, guard, n, n);
     for (size_t v = 0; v < n; v++) {
         const double *x = rows[v];
         fprintf(f, "    {%.17g, %.17g, %.17g, %.17g, %.17g, %.17g, %.17g},\n", x[0], x[1], x[2], x[3], x[4], x[5], x[6]);
@@ -671,32 +702,70 @@ static bool emit_vectors(train_outputs_t *set, const char *dir, const tables_t *
     for (size_t v = 0; v < n; v++) {
         fprintf(f, "    {%.17g, %.17g, %.17g},\n", y[v][0], y[v][1], y[v][2]);
     }
-    fprintf(f, "};\n\n#endif /* TIRE_LSSVM_VECTORS_H */\n");
+    fprintf(f, "};\n\n#endif /* %s */\n", guard);
     free(y);
     free(rows);
     return true;
 }
 
-static const char *const emitted[] = {"tire_lssvm_vectors.h", "tire_lssvm_model.c"};
-
-const char *train_emitted(size_t i)
+bool train_emitted(size_t i, const char *name, char *out, size_t size)
 {
-    return (i < sizeof emitted / sizeof emitted[0]) ? emitted[i] : NULL;
+    bool ok = true;
+    if (name == NULL) { /* the default map: vectors, then the model */
+        ok = i == 0 || i == 2;
+        snprintf(out, size, "%s", (i == 0) ? "tire_lssvm_vectors.h" : "tire_lssvm_model.c");
+    } else if (i < 3) { /* a named one: vectors, its header, the model */
+        snprintf(out, size, "tire_lssvm_%s%s", name, (i == 0) ? "_vectors.h" : (i == 1) ? ".h" : ".c");
+    } else {
+        ok = false;
+    }
+    return ok;
+}
+
+/* The declaration of a named map, its link name tagged as every public
+ * object of the core is (tire_abi.h), so that a float image does not link a
+ * double map. */
+static bool emit_header(train_outputs_t *set, const char *dir, const provenance_t *p)
+{
+    char file[96];
+    char path[OUTFILE_PATH_MAX];
+    char guard[96];
+    const char *name = p->opt->name;
+    (void)train_emitted(1, name, file, sizeof file);
+    snprintf(path, sizeof path, "%s/%s", dir, file);
+    header_guard(file, guard, sizeof guard);
+    FILE *f = train_output(set, path);
+    if (f == NULL) {
+        return false;
+    }
+    fprintf(f, "/* SPDX-License-Identifier: MIT */\n/*\n * %s - the LSSVM spring-damper map tire_lssvm_%s (tire_lssvm_%s.c).\n *\n",
+            file, name, name);
+    print_provenance(f, p);
+    fprintf(f, " */\n#ifndef %s\n#define %s\n\n#include \"tire_lssvm.h\"\n\n#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n"
+               "#define tire_lssvm_%s TIRE_ABI_NAME(tire_lssvm_%s)\nextern const tire_lssvm_t tire_lssvm_%s;\n\n"
+               "#ifdef __cplusplus\n}\n#endif\n\n#endif /* %s */\n",
+            guard, guard, name, name, name, guard);
+    return true;
 }
 
 bool train_emit_write(train_outputs_t *set, const char *dir, const tables_t *t, const dataset_t *vectors_from,
                       const provenance_t *p)
 {
-    return emit_vectors(set, dir, t, vectors_from, p) && emit_model(set, dir, t, p);
+    return emit_vectors(set, dir, t, vectors_from, p) && (p->opt->name == NULL || emit_header(set, dir, p)) &&
+           emit_model(set, dir, t, p);
 }
 
 /* Before the search (which can take long): every file of --emit DIR can be
  * written; nothing is left behind by the check. */
-bool train_emit_writable(const char *dir)
+bool train_emit_writable(const char *dir, const char *name)
 {
-    for (size_t i = 0; i < sizeof emitted / sizeof emitted[0]; i++) {
+    char file[96];
+    for (size_t i = 0; i < 3; i++) {
+        if (!train_emitted(i, name, file, sizeof file)) {
+            continue;
+        }
         char path[OUTFILE_PATH_MAX];
-        snprintf(path, sizeof path, "%s/%s", dir, emitted[i]);
+        snprintf(path, sizeof path, "%s/%s", dir, file);
         if (!outfile_check("tire-train", path, "--emit checked before the search")) {
             return false;
         }

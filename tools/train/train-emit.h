@@ -135,14 +135,15 @@ FILE *train_output(train_outputs_t *set, const char *path);
  * synced), or removes every temporary; true when all are in place. */
 bool train_outputs_finish(train_outputs_t *set, bool commit);
 
-/* The emitted files of --emit DIR, by index (tire_lssvm_vectors.h, then
- * tire_lssvm_model.c); NULL past the last. */
-const char *train_emitted(size_t i);
+/* The emitted file i of --emit DIR into out, in the order they are renamed:
+ * 0 the vectors, 1 a named map's header, 2 the model (the map last). false
+ * for an index the map has not (the default map has no header; past 2). */
+bool train_emitted(size_t i, const char *name, char *out, size_t size);
 /* Writes DIR/tire_lssvm_vectors.h (test vectors drawn from vectors_from)
  * and DIR/tire_lssvm_model.c into the set. */
 bool train_emit_write(train_outputs_t *set, const char *dir, const tables_t *t, const dataset_t *vectors_from,
                       const provenance_t *p);
-/* Whether both files of --emit DIR can be written (checked before the search). */
-bool train_emit_writable(const char *dir);
+/* Whether every file of --emit DIR can be written (checked before the search). */
+bool train_emit_writable(const char *dir, const char *name);
 
 #endif

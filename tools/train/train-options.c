@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "tirefile.h"
 #include "train-emit.h"
 
 /* Defaults (docs/training.md "Defaults", measured there). */
@@ -63,6 +64,9 @@ static const char help[] =
     "  --seed N             shuffle, prototypes and optimizer (default 1)\n"
     "  --threads N          fitness evaluations in parallel (default: all cores; results identical)\n"
     "  --emit DIR           write DIR/tire_lssvm_model.c and DIR/tire_lssvm_vectors.h (DIR is created)\n"
+    "  --name NAME          emit the map as tire_lssvm_NAME (a-z first, then a-z 0-9 _) in\n"
+    "                       DIR/tire_lssvm_NAME.c, .h, _vectors.h: several tyres' maps in one image\n"
+    "  --tire FILE          the tyre the data were recorded on, named in the provenance\n"
     "  --json FILE          the report as JSON\n"
     "  --plot DIR           PNG figures (gnuplot): convergence, predicted vs true, residual vs input (DIR\n"
     "                       is created)\n"
@@ -81,7 +85,7 @@ enum {
     OPT_DATA, OPT_TEST, OPT_MAX_SV, OPT_CV, OPT_NAIVE_CV, OPT_CHECK_CV, OPT_CHECK_CV_CORNERS, OPT_OPTIMIZER,
     OPT_BUDGET, OPT_REFINE, OPT_PROTOTYPES, OPT_PARTICLES, OPT_ITERATIONS, OPT_TARGET, OPT_SIGMA_RANGE,
     OPT_GAMMA_RANGE, OPT_LINEAR, OPT_WARP, OPT_NU, OPT_OUTPUT_WEIGHTS, OPT_BOUND_LIMIT, OPT_FIXED, OPT_SEED, OPT_THREADS, OPT_EMIT,
-    OPT_JSON, OPT_PLOT, OPT_QUIET, OPT_COUNT
+    OPT_JSON, OPT_PLOT, OPT_QUIET, OPT_NAME, OPT_TIRE, OPT_COUNT
 };
 static const cli_option_t options[OPT_COUNT] = {
     [OPT_DATA] = {"data", true},
@@ -112,6 +116,8 @@ static const cli_option_t options[OPT_COUNT] = {
     [OPT_JSON] = {"json", true},
     [OPT_PLOT] = {"plot", true},
     [OPT_QUIET] = {"quiet", false},
+    [OPT_NAME] = {"name", true},
+    [OPT_TIRE] = {"tire", true},
 };
 /* It reads data, not a model: --version names the trainer its models' provenance starts with. */
 static const cli_program_t program = {"tire-train", help, options, OPT_COUNT,
@@ -123,6 +129,21 @@ static void fail_usage(const char *what, const char *arg)
     fprintf(stderr, what, arg);
     fprintf(stderr, " (try --help)\n");
     exit(TRAIN_EXIT_USAGE);
+}
+
+/* --name: a C identifier's tail, so that tire_lssvm_NAME is a symbol and a file name. */
+static void check_name(const char *val)
+{
+    size_t n = strlen(val);
+    bool ok = n >= 1 && n <= 32 && val[0] >= 'a' && val[0] <= 'z' && strcmp(val, "default") != 0 &&
+              strcmp(val, "model") != 0 && strcmp(val, "vectors") != 0;
+    for (size_t i = 0; ok && i < n; i++) {
+        ok = (val[i] >= 'a' && val[i] <= 'z') || (val[i] >= '0' && val[i] <= '9') || val[i] == '_';
+    }
+    if (!ok) {
+        fail_usage("--name: '%s' is not a name: a-z first, then a-z, 0-9 or _, up to 32 characters (not "
+                   "'default', 'model' or 'vectors')", val);
+    }
 }
 
 static double number(const char *opt, const char *text, double lo, double hi)
@@ -398,6 +419,16 @@ static void apply(int k, const char *val, train_options_t *o)
     case OPT_SEED: o->seed = (uint64_t)whole(opt, val, 0, 9007199254740992.0); break;
     case OPT_THREADS: o->threads = (unsigned)whole(opt, val, 1, 64); break;
     case OPT_EMIT: o->emit = val; break;
+    case OPT_NAME: o->name = val; check_name(val); break;
+    case OPT_TIRE: {
+        tirefile_t t;
+        if (!tirefile_read("tire-train", val, &t)) {
+            exit(TRAIN_EXIT_USAGE);
+        }
+        o->tire = val;
+        snprintf(o->tire_name, sizeof o->tire_name, "%s", t.name);
+        break;
+    }
     case OPT_JSON: o->json = val; break;
     case OPT_PLOT: o->plot = val; break;
     default: o->quiet = true; break;

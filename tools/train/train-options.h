@@ -50,6 +50,9 @@ typedef struct {
     uint64_t seed;
     unsigned threads;
     const char *emit;
+    const char *name;     /* --name: the map is tire_lssvm_NAME in tire_lssvm_NAME.c; NULL: tire_lssvm_default */
+    const char *tire;     /* --tire: the tyre file the data were recorded on, named in the provenance */
+    char tire_name[64];   /* its name */
     const char *json;
     const char *plot;
     bool quiet;
