@@ -192,12 +192,18 @@ bool tirefile_read(const char *prog, const char *path, tirefile_t *out)
         fprintf(stderr, "%s: %s: cannot open: %s\n", prog, path, strerror(errno));
         return false;
     }
+    const bool ok = tirefile_read_stream(prog, path, f, out);
+    fclose(f);
+    return ok;
+}
+
+bool tirefile_read_stream(const char *prog, const char *path, FILE *f, tirefile_t *out)
+{
     tirefile_t t;
     memset(&t, 0, sizeof t);
     bool seen[KEY_COUNT] = {false};
     bool named = false;
     bool ok = read_lines(prog, path, f, &t, seen, &named);
-    fclose(f);
     for (size_t k = 0; ok && k < KEY_COUNT; k++) {
         if (!seen[k]) {
             char what[128];

@@ -10,6 +10,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdio.h>
 
 #include "tire.h"
 #include "tire_q.h"
@@ -33,6 +34,8 @@ void tirefile_table1(tirefile_t *t);
  * outside its range: false, with "PROG: PATH:LINE: what" on stderr (LINE 0
  * for a missing key) and *t unchanged. */
 bool tirefile_read(const char *prog, const char *path, tirefile_t *t);
+/* The same from an open stream, PATH naming it in messages; f stays open. */
+bool tirefile_read_stream(const char *prog, const char *path, FILE *f, tirefile_t *t);
 
 /* The tyre in the integer tick's formats (tire_q.h): the wheel rounded to
  * its Q formats, the linear link to whole units. false, with "PROG: PATH:
