@@ -154,6 +154,13 @@ typedef float tire_real_t;
 #define TIRE_TABLE1_RIM_INERTIA_KGM2 0.461
 #define TIRE_TABLE1_RING_MASS_KG 9.6
 #define TIRE_TABLE1_RING_INERTIA_KGM2 0.809
+/* Its linear link (tire_link_table1, and tire_link_table1_q in whole units). */
+#define TIRE_TABLE1_STIFFNESS_X_N_PER_M 2.86e5
+#define TIRE_TABLE1_STIFFNESS_Z_N_PER_M 2.51e5
+#define TIRE_TABLE1_STIFFNESS_THETA_NM_PER_RAD 3.49e4
+#define TIRE_TABLE1_DAMPING_X_NS_PER_M 1.4e4
+#define TIRE_TABLE1_DAMPING_Z_NS_PER_M 1.26e4
+#define TIRE_TABLE1_DAMPING_THETA_NMS_PER_RAD 1.73e3
 
 /* How the tread meets the soil (docs/design.md "Flexible contact"). */
 /* cppcheck-suppress misra-c2012-2.4 ; deviation D6: the addon names an untagged enum and calls it unused */

@@ -9,8 +9,10 @@
 
 /* Paper Table 1: k_x, k_z, k_theta and c_x, c_z, c_theta. */
 const tire_link_linear_t tire_link_table1 = {
-    {TIRE_R(2.86e5), TIRE_R(2.51e5), TIRE_R(3.49e4)},
-    {TIRE_R(1.4e4), TIRE_R(1.26e4), TIRE_R(1.73e3)},
+    {TIRE_R(TIRE_TABLE1_STIFFNESS_X_N_PER_M), TIRE_R(TIRE_TABLE1_STIFFNESS_Z_N_PER_M),
+     TIRE_R(TIRE_TABLE1_STIFFNESS_THETA_NM_PER_RAD)},
+    {TIRE_R(TIRE_TABLE1_DAMPING_X_NS_PER_M), TIRE_R(TIRE_TABLE1_DAMPING_Z_NS_PER_M),
+     TIRE_R(TIRE_TABLE1_DAMPING_THETA_NMS_PER_RAD)},
 };
 
 static int8_t link_linear_eval(const void *context, const tire_link_state_t *state, bool with_jacobian,

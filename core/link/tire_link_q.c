@@ -11,8 +11,14 @@
 
 /* Paper Table 1, as tire_link_table1 (whole numbers there). */
 const tire_link_linear_q_t tire_link_table1_q = {
-    {286000, 251000, 34900},
-    {14000, 12600, 1730},
+    /* cppcheck-suppress misra-c2012-10.8 ; deviation D8: a named constant in its Q format, folded by the compiler */
+    {(int32_t)TIRE_Q_CONST(TIRE_TABLE1_STIFFNESS_X_N_PER_M, 0), (int32_t)TIRE_Q_CONST(TIRE_TABLE1_STIFFNESS_Z_N_PER_M, 0),
+     /* cppcheck-suppress misra-c2012-10.8 ; deviation D8: a named constant in its Q format, folded by the compiler */
+     (int32_t)TIRE_Q_CONST(TIRE_TABLE1_STIFFNESS_THETA_NM_PER_RAD, 0)},
+    /* cppcheck-suppress misra-c2012-10.8 ; deviation D8: a named constant in its Q format, folded by the compiler */
+    {(int32_t)TIRE_Q_CONST(TIRE_TABLE1_DAMPING_X_NS_PER_M, 0), (int32_t)TIRE_Q_CONST(TIRE_TABLE1_DAMPING_Z_NS_PER_M, 0),
+     /* cppcheck-suppress misra-c2012-10.8 ; deviation D8: a named constant in its Q format, folded by the compiler */
+     (int32_t)TIRE_Q_CONST(TIRE_TABLE1_DAMPING_THETA_NMS_PER_RAD, 0)},
 };
 
 static int8_t q_link_linear_eval(const void *context, const tire_link_state_q_t *state, bool with_jacobian,
