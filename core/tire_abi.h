@@ -46,6 +46,12 @@
 #define tire_step TIRE_ABI_NAME(tire_step)
 #define tire_link_state_now TIRE_ABI_NAME(tire_link_state_now)
 #define tire_rigid_equilibrium TIRE_ABI_NAME(tire_rigid_equilibrium)
+/* tire_soil_id.h */
+#define tire_soil_id_config_default TIRE_ABI_NAME(tire_soil_id_config_default)
+#define tire_soil_id_init TIRE_ABI_NAME(tire_soil_id_init)
+#define tire_soil_id_add_sample TIRE_ABI_NAME(tire_soil_id_add_sample)
+#define tire_soil_id_step TIRE_ABI_NAME(tire_soil_id_step)
+#define tire_soil_id_get TIRE_ABI_NAME(tire_soil_id_get)
 /* tire_lssvm.h */
 #define tire_lssvm_eval TIRE_ABI_NAME(tire_lssvm_eval)
 #define tire_lssvm_kernel_sum TIRE_ABI_NAME(tire_lssvm_kernel_sum)

@@ -59,6 +59,8 @@ typedef enum {
     TIRE_MSG_RESISTANCE,      /* out: rolling-resistance torque, sinkage, slip, status flags */
     TIRE_MSG_NODE_STATUS,     /* out: health counters, TIRE_CAN_STATUS_PAGES pages */
     TIRE_MSG_COMMAND,         /* in:  soil set and spring-damper model */
+    TIRE_MSG_SOIL_SINKAGE,    /* in:  a soil's pressure-sinkage parameters n, k_c, k_phi (with TIRE_MSG_SOIL_SHEAR) */
+    TIRE_MSG_SOIL_SHEAR,      /* in:  the same soil's shear parameters c, phi, K */
     TIRE_MSG_COUNT
 } tire_msg_t;
 
@@ -117,7 +119,7 @@ extern const tire_can_message_t tire_can_messages[TIRE_MSG_COUNT];
 /* Node status pages (byte 1 bits 4-7): three 16-bit values each, counters
  * saturating at 64255. Names as in the DBC. */
 /* cppcheck-suppress misra-c2012-2.5 ; deviation D1 */
-#define TIRE_CAN_STATUS_PAGES 5U
+#define TIRE_CAN_STATUS_PAGES 6U
 /* cppcheck-suppress misra-c2012-2.4 ; deviation D6: the addon names an untagged enum and calls it unused */
 typedef enum {
     TIRE_NODE_UPTIME_S = 0, TIRE_NODE_DEADLINE_MISSES, TIRE_NODE_TX_DROPS,
@@ -125,6 +127,7 @@ typedef enum {
     TIRE_NODE_RX_BAD_LENGTH, TIRE_NODE_RX_UNKNOWN_ID, TIRE_NODE_STALE_EVENTS,
     TIRE_NODE_TICKS_MOD_64K, TIRE_NODE_SOIL_ID, TIRE_NODE_LINK_MODEL,
     TIRE_NODE_RX_FOREIGN_SA, TIRE_NODE_SOURCE_ADDRESS, TIRE_NODE_ADDRESS_CONTENTIONS,
+    TIRE_NODE_SOIL_SETS_ACCEPTED, TIRE_NODE_SOIL_SETS_REJECTED, TIRE_NODE_SOIL_SET_RESULT,
     TIRE_NODE_VALUES
 } tire_node_value_t;
 extern const char *const tire_can_status_names[TIRE_NODE_VALUES];

@@ -3,9 +3,14 @@
  * tire_node.h - the tire-force node as a portable module: everything between
  * the CAN controller and the model that both ports (port/linux-socketcan,
  * port/bare-metal) share (docs/can.md):
- *   - decoding and end-to-end checks of each wheel's inputs and of
- *     TireCommand, accepted only from the configured vehicle source
- *     addresses (default: any), rejected frames counted by reason;
+ *   - decoding and end-to-end checks of each wheel's inputs, of
+ *     TireCommand and of the soil sets (TireSoilSinkage and TireSoilShear),
+ *     accepted only from the configured vehicle source addresses (default:
+ *     any), rejected frames counted by reason;
+ *   - a soil set, the two frames with one alive counter, checked
+ *     (tire_soil_check's ranges, the core's fit to the wheel) and applied
+ *     to every wheel, or rejected with the old soil kept; the outcome
+ *     counted and named on status page 5;
  *   - the stale rule: a wheel without a valid TireWheelState for 3 input
  *     cycles is not stepped and its outputs go "not available";
  *   - the core-status to CAN-status mapping, output packing, the node
@@ -24,8 +29,9 @@
  * integer node scales every signal in integers (tire_can_raw_q) and uses
  * no floating point at all; its configuration and reports hold the
  * integer types below, its link names end in _q (tire_abi.h), and it has
- * the rigid contact only (TireCommand ContactMode is ignored). The frames,
- * the checks, the counters and the claim are the same code in both.
+ * the rigid contact only (TireCommand ContactMode is ignored). It takes
+ * soil sets too: tan phi from an integer sine and cosine. The frames, the
+ * checks, the counters and the claim are the same code in both.
  *
  * Time and transmission come from the caller:
  *   - the node's clock is its tick count: call tire_node_tick() once per
@@ -147,7 +153,7 @@ void tire_node_config_default(tire_node_config_t *config);
 
 /* What tire_node_receive took a frame for (its non-negative results). */
 #define TIRE_NODE_IN_WHEEL 0   /* TireWheelState or TireWheelAux accepted */
-#define TIRE_NODE_IN_COMMAND 1 /* TireCommand accepted */
+#define TIRE_NODE_IN_COMMAND 1 /* TireCommand, TireSoilSinkage or TireSoilShear accepted (a set's fate: SoilSetResult) */
 #define TIRE_NODE_IN_NETWORK 2 /* J1939 network management (address claim, request) */
 
 /* Result of a send callback for one frame. */
@@ -158,6 +164,33 @@ typedef enum {
 } tire_node_tx_t;
 
 typedef tire_node_tx_t (*tire_node_send_fn)(void *context, const tire_can_frame_t *frame);
+
+/* Soil sets (docs/can.md "Soil parameters"): the TireSoilSinkage and
+ * TireSoilShear frames with the same alive counter, in either order, at
+ * most TIRE_NODE_SOIL_PAIR_MS apart, are one set. The node status value
+ * SoilSetResult is the last set's outcome, one of these codes; a set
+ * rejected for any reason leaves every wheel's soil as it was. */
+#define TIRE_NODE_SOIL_PAIR_MS 100U         /* the halves' largest distance, in whole ticks: one status cycle */
+#define TIRE_NODE_SOIL_SET_NONE 0U          /* no set yet */
+#define TIRE_NODE_SOIL_SET_ACCEPTED 1U      /* applied to every wheel */
+#define TIRE_NODE_SOIL_SET_NOT_AVAILABLE 2U /* a signal not available: a set is six values fitted together */
+#define TIRE_NODE_SOIL_SET_ERROR 3U         /* a signal with the "error" code */
+#define TIRE_NODE_SOIL_SET_RANGE 4U         /* a value outside tire_soil_check's ranges */
+#define TIRE_NODE_SOIL_SET_FIT 5U           /* the core rejects it for the wheel (k_c / b + k_phi <= 0; the integer node also c > 4 k R^n) */
+#define TIRE_NODE_SOIL_SET_INCOMPLETE 6U    /* a frame without its other half in time, or the halves' counters differ */
+/* ActiveSoil (node status) while a soil set is in use: above every SoilId
+ * a TireCommand can carry (8 bits). */
+#define TIRE_NODE_SOIL_CUSTOM 256U
+
+/* The half of a soil set that came first, waiting for the other. */
+typedef struct {
+    uint16_t raw[3];  /* its signals' raw values, 0 where not valid */
+    uint32_t tick;    /* the tick count when it came */
+    uint8_t shear;    /* 1: TireSoilShear, 0: TireSoilSinkage */
+    uint8_t counter;  /* its alive counter, which the other half must carry */
+    uint8_t invalid;  /* TIRE_NODE_SOIL_SET_NOT_AVAILABLE or _ERROR for a signal not valid, else 0 */
+    bool held;
+} tire_node_soil_half_t;
 
 /* One wheel as the node sees it (for logs). */
 typedef struct {
@@ -199,12 +232,15 @@ typedef struct {
     tire_node_wheel_t wheel[TIRE_CAN_WHEELS];
     tire_j1939_t claim;
     tire_e2e_rx_t rx_command;
+    tire_e2e_rx_t rx_soil[2];  /* TireSoilSinkage, TireSoilShear */
+    tire_node_soil_half_t soil_half;
     uint32_t ticks;
     uint32_t now_ms;           /* ticks * tick_ms, wrapping */
     uint32_t ms_of_second;     /* for the uptime */
     uint32_t counts[TIRE_NODE_VALUES];
     uint8_t status_counter;
     uint8_t status_changed;    /* bit p: a value of page p changed since page p was packed ahead */
+    bool soil_custom;          /* a soil set is in use (since the last preset) */
     tire_node_status_page_t status_ahead[TIRE_CAN_STATUS_PAGES];
     bool tx_full[TIRE_NODE_TX_SLOTS];
     tire_can_frame_t tx[TIRE_NODE_TX_SLOTS];
@@ -230,20 +266,25 @@ int8_t tire_node_init(tire_node_t *node, const tire_node_config_t *config);
  * TIRE_ERR_FRAME_REPEATED or TIRE_ERR_FRAME_COUNTER (tire_can_unpack), each
  * counted in its node status value; TIRE_ERR_ARGUMENT for NULL or a node
  * tire_node_init did not accept (nothing counted). *wheel is written only
- * for TIRE_NODE_IN_WHEEL. Keeps no pointer. O(1) for a wheel's frame; a
- * TireCommand that switches the soil, link or contact does so in each of
- * the TIRE_CAN_WHEELS models (tire_set_soil, tire_set_soil_q for a soil),
- * and a lost address claim adds one scan of the 120 self-configurable
+ * for TIRE_NODE_IN_WHEEL. A soil frame that completes a set applies or
+ * rejects the set before it returns (SoilSetResult). Keeps no pointer.
+ * O(1) for a wheel's frame; a TireCommand that switches the soil, link or
+ * contact does so in each of the TIRE_CAN_WHEELS models (tire_set_soil,
+ * tire_set_soil_q for a soil), and so does an accepted soil set (the
+ * integer node first works out tan phi: a sine, a cosine and a division);
+ * a lost address claim adds one scan of the 120 self-configurable
  * addresses; stack at most 624 B. */
 int8_t tire_node_receive(tire_node_t *node, const tire_can_frame_t *frame, uint32_t *wheel);
 
-/* One tick: steps every fresh wheel, queues the outputs when the output
- * cycle is due and the status pages every 100 ms, once the claim stands.
+/* One tick: rejects a half soil set older than TIRE_NODE_SOIL_PAIR_MS
+ * (SoilSetResult incomplete), steps every fresh wheel, queues the outputs
+ * when the output cycle is due and the status pages every 100 ms, once the
+ * claim stands.
  * Returns 1 when this tick was an output tick, TIRE_OK (0) otherwise,
  * TIRE_ERR_ARGUMENT for NULL or a node tire_node_init did not accept. A
  * wheel whose tire_step fails reports zero outputs with the reset status
  * (tire_step). Cost: O(number of wheels), one tire_step per fresh wheel
- * and the packing of due frames (the status pages are packed on the 5
+ * and the packing of due frames (the status pages are packed on the 6
  * ticks before the status tick, which copies those whose values no event
  * changed since); the firmware's whole tick by target and link:
  * docs/benchmarks.md "Real-time tick on the emulated targets";

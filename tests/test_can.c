@@ -346,6 +346,84 @@ static void test_e2e(void)
     }
 }
 
+/* The soil-set messages (docs/can.md "Soil parameters"): their
+ * identifiers; the presets' values (Wong's Table 2.3 units) in whole steps
+ * where the resolution allows and within half a step everywhere; "not
+ * available" and "error" codes; each signal's range, saturated beyond; the
+ * kN and kPa steps whole in N and Pa, which the node's conversion needs. */
+static void test_soil_messages(void)
+{
+    tire_can_ids_t ids;
+    tire_can_ids_default(&ids);
+    TH_CHECK(tire_can_id(&ids, TIRE_MSG_SOIL_SINKAGE, 2) == 0x18FF418AUL); /* not per wheel */
+    TH_CHECK(tire_can_id(&ids, TIRE_MSG_SOIL_SHEAR, 0) == 0x18FF428AUL);
+    TH_CHECK(tire_can_data_id(&ids, TIRE_MSG_SOIL_SINKAGE, 0) == 0xFF41 && tire_can_data_id(&ids, TIRE_MSG_SOIL_SHEAR, 0) == 0xFF42);
+    TH_CHECK(!tire_can_messages[TIRE_MSG_SOIL_SINKAGE].node_to_vehicle && tire_can_messages[TIRE_MSG_SOIL_SHEAR].cycle_ms == 0U);
+    tire_can_ids_t eleven = ids;
+    eleven.j1939 = false;
+    TH_CHECK(tire_can_id(&eleven, TIRE_MSG_SOIL_SINKAGE, 0) == 0x322L && tire_can_id(&eleven, TIRE_MSG_SOIL_SHEAR, 0) == 0x323L);
+    /* the presets: LETE's raw values exactly; every preset within half a step */
+    static const uint32_t lete_raw[6] = {7930U, 20200U, 26505U, 130U, 31100U, 1200U}; /* 0.793, 102, 5301, 1.3, 31.1, 0.012 */
+    for (unsigned id = 0; id < (unsigned)TIRE_SOIL_COUNT; id++) {
+        const tire_soil_t *p = tire_soil_preset((tire_soil_id_t)id);
+        const double phys[6] = {(double)p->exponent_n, (double)p->k_c / 1000.0, (double)p->k_phi / 1000.0,
+                                (double)p->cohesion_pa / 1000.0, (double)p->friction_rad / 0.017453292519943295, /* rad per deg */
+                                (double)p->shear_modulus_m};
+        for (unsigned half = 0; half < 2U; half++) {
+            const tire_msg_t msg = half ? TIRE_MSG_SOIL_SHEAR : TIRE_MSG_SOIL_SINKAGE;
+            const tire_real_t v[3] = {(tire_real_t)phys[3U * half], (tire_real_t)phys[3U * half + 1U], (tire_real_t)phys[3U * half + 2U]};
+            uint8_t data[8];
+            bool sat = true;
+            TH_CHECK(tire_can_pack(&ids, msg, 0, (uint8_t)id, 0xFU, v, NULL, data, &sat) == TIRE_OK && !sat);
+            tire_e2e_rx_t e2e = {false, 0};
+            uint32_t raw[3];
+            tire_sig_state_t st[3];
+            TH_CHECK(tire_can_unpack_raw(&ids, msg, 0, data, 8, &e2e, raw, st) == TIRE_OK);
+            for (unsigned k = 0; k < 3U; k++) {
+                const tire_can_signal_t *sig = &tire_can_messages[msg].signals[k];
+                TH_CHECK(st[k] == TIRE_SIG_VALID);
+                TH_NEAR((double)tire_can_physical(sig, raw[k]), phys[3U * half + k], 0.5 * (double)sig->factor * 1.0001);
+                if (id == (unsigned)TIRE_SOIL_LETE) {
+                    TH_CHECK(raw[k] == lete_raw[3U * half + k]);
+                }
+            }
+        }
+    }
+    /* not available and error: their codes, both ways */
+    const tire_real_t some[3] = {TIRE_R(0.5), tire_nan(), TIRE_R(700.0)};
+    const bool avail[3] = {false, true, true};
+    uint8_t data[8];
+    bool sat = false;
+    TH_CHECK(tire_can_pack(&ids, TIRE_MSG_SOIL_SINKAGE, 0, 1, 0xFU, some, avail, data, &sat) == TIRE_OK && !sat);
+    TH_CHECK(data[2] == 0x00U && data[3] == 0xFFU && data[4] == 0x00U && data[5] == 0xFEU); /* n/a, error */
+    tire_e2e_rx_t e2e = {false, 0};
+    tire_real_t out[3];
+    tire_sig_state_t st[3];
+    TH_CHECK(tire_can_unpack(&ids, TIRE_MSG_SOIL_SINKAGE, 0, data, 8, &e2e, out, st) == TIRE_OK);
+    TH_CHECK(st[0] == TIRE_SIG_NOT_AVAILABLE && st[1] == TIRE_SIG_ERROR && st[2] == TIRE_SIG_VALID);
+    TH_NEAR(out[2], 700.0, 0.1);
+    /* each signal's range: its lowest and highest valid raw values, and saturation beyond */
+    static const double lo[6] = {0.0, -100.0, 0.0, 0.0, 0.0, 0.0};
+    static const double hi[6] = {6.4255, 542.55, 12851.0, 642.55, 64.255, 0.64255};
+    for (unsigned half = 0; half < 2U; half++) {
+        const tire_msg_t msg = half ? TIRE_MSG_SOIL_SHEAR : TIRE_MSG_SOIL_SINKAGE;
+        for (unsigned k = 0; k < 3U; k++) {
+            const tire_can_signal_t *sig = &tire_can_messages[msg].signals[k];
+            const unsigned i = 3U * half + k;
+            TH_CHECK(sig->bits == 16U && sig->start_bit == 16U * (k + 1U));
+            TH_NEAR((double)tire_can_physical(sig, 0U), lo[i], 1e-9);
+            TH_REL((double)tire_can_physical(sig, 0xFAFFU), hi[i], 1e-6);
+            bool s_hi = false;
+            bool s_lo = false;
+            TH_CHECK(tire_can_raw(sig, (tire_real_t)(hi[i] * 1.01), true, &s_hi) == 0xFAFFU && s_hi);
+            TH_CHECK(tire_can_raw(sig, (tire_real_t)(lo[i] - 1.0), true, &s_lo) == 0U && s_lo);
+            if (i == 1U || i == 2U || i == 3U) { /* k_c, k_phi, c: whole N and Pa per step (10, 200, 10) */
+                TH_CHECK(((1000U << sig->factor_log2) % sig->factor_den) == 0U);
+            }
+        }
+    }
+}
+
 /* The error contract of tire_can.h: a NULL pointer or a message out of
  * range is TIRE_ERR_ARGUMENT and leaves the outputs as they were. */
 static void test_arguments(void)
@@ -390,6 +468,8 @@ void suite_can(void)
     th_run("can: error, not-available and saturated raw values; status flags as bits", test_special_values);
     th_run("can: the integer scaling of every signal equals the float one, exactly in Q0 to Q30", test_integer_scaling);
     th_run("can: bits no signal covers are sent as 1", test_unused_bits);
+    th_run("can: soil-set messages: identifiers, the presets' values, not-available and error codes, ranges",
+           test_soil_messages);
     th_run("can: E2E: CRC over data ID, length, repeated and jumping counters", test_e2e);
     th_run("can: NULL pointers and messages out of range rejected, outputs untouched", test_arguments);
 }

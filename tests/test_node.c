@@ -11,6 +11,7 @@
 #include "math/tire_math.h"
 #include "tire_node.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -501,7 +502,7 @@ static void test_node_command_and_pages(void)
     const tire_can_frame_t kna = vehicle_frame(&c, TIRE_MSG_COMMAND, 0, 4, bad_mode, soil_na, VEHICLE);
     TH_CHECK(give(&kna) == TIRE_NODE_IN_COMMAND);
     TH_CHECK(node.wheel[0].model.contact == (uint8_t)TIRE_CONTACT_FLEXIBLE && value_of(TIRE_NODE_SOIL_ID) == 3U);
-    /* the five status pages every 100 ms, decoded */
+    /* the six status pages every 100 ms, decoded */
     uint32_t guard = 0;
     do {
         (void)run(1);
@@ -534,8 +535,242 @@ static void test_node_command_and_pages(void)
     TH_CHECK(value_of(TIRE_NODE_DEADLINE_MISSES) == 0xFFFFFFFFUL);
 }
 
+/* ---------------------------------------------------------- soil sets --- */
+
+/* A preset's soil set as the vehicle sends it: n, k_c (kN/m^(n+1)), k_phi
+ * (kN/m^(n+2)), c (kPa), phi (deg), K (m). */
+static void preset_set(tire_soil_id_t id, tire_real_t v[6])
+{
+    const tire_soil_t *p = tire_soil_preset(id);
+    v[0] = p->exponent_n;
+    v[1] = p->k_c / TIRE_R(1000.0);
+    v[2] = p->k_phi / TIRE_R(1000.0);
+    v[3] = p->cohesion_pa / TIRE_R(1000.0);
+    v[4] = p->friction_rad / TIRE_R(0.017453292519943295); /* the presets' radians per degree */
+    v[5] = p->shear_modulus_m;
+}
+
+/* Both halves of a soil set with one alive counter (shear_first: in the
+ * other order); avail may be NULL. True when the node took both frames. */
+static bool give_set(const tire_node_config_t *c, uint8_t counter, const tire_real_t v[6], const bool *avail, bool shear_first)
+{
+    const tire_can_frame_t sinkage = vehicle_frame(c, TIRE_MSG_SOIL_SINKAGE, 0, counter, v, avail, VEHICLE);
+    const tire_can_frame_t shear = vehicle_frame(c, TIRE_MSG_SOIL_SHEAR, 0, counter, &v[3], (avail != NULL) ? &avail[3] : NULL, VEHICLE);
+    const int8_t first = give(shear_first ? &shear : &sinkage);
+    const int8_t second = give(shear_first ? &sinkage : &shear);
+    return (first == TIRE_NODE_IN_COMMAND) && (second == TIRE_NODE_IN_COMMAND);
+}
+
+/* Every wheel model's soil constants are those of a model configured with
+ * the preset (the node's wheel): the set reached every wheel, exactly. */
+static bool soil_is(tire_soil_id_t id)
+{
+    tire_config_t cfg;
+    tire_config_default(&cfg);
+    cfg.wheel = node.config.wheel;
+    cfg.soil = *tire_soil_preset(id);
+    tire_model_t m;
+    bool same = tire_init(&m, &cfg) == TIRE_OK;
+    for (unsigned w = 0; w < TIRE_CAN_WHEELS; w++) {
+        same = same && (memcmp(&m.soil_consts, &node.wheel[w].model.soil_consts, sizeof m.soil_consts) == 0) &&
+               (memcmp(&m.soil_damping_ns_per_m, &node.wheel[w].model.soil_damping_ns_per_m, sizeof m.soil_damping_ns_per_m) == 0);
+    }
+    return same;
+}
+
+/* n frames of TireWheelState every 10 ms (the 1 ms tick's 10 ticks). */
+static void drive(unsigned n, const tire_node_config_t *c, uint8_t *counter)
+{
+    for (unsigned k = 0; k < n; k++) {
+        const tire_can_frame_t f = vehicle_frame(c, TIRE_MSG_WHEEL_STATE, 0, (*counter)++, state_values, NULL, VEHICLE);
+        (void)give(&f);
+        (void)run(10);
+    }
+}
+
+/* An accepted set (clay loam's numbers sent to a node on LETE) is the preset
+ * on every wheel, exactly, and changes the forces; they are to the bit those
+ * of TireCommand SoilId 4 at the same tick. ActiveSoil says "soil set"
+ * (256) until a TireCommand picks a preset; status page 5 carries the
+ * outcome on the bus. */
+static void test_node_soil_set_applied(void)
+{
+    tire_node_config_t c;
+    claimed_node(&c, 1);
+    uint8_t counter = 0;
+    drive(40, &c, &counter);
+    tire_node_wheel_report_t lete;
+    TH_CHECK(tire_node_wheel_report(&node, 0, &lete) == TIRE_OK && !lete.stale && soil_is(TIRE_SOIL_LETE));
+    TH_CHECK(value_of(TIRE_NODE_SOIL_SET_RESULT) == TIRE_NODE_SOIL_SET_NONE && value_of(TIRE_NODE_SOIL_SETS_ACCEPTED) == 0U);
+    tire_real_t v[6];
+    preset_set(TIRE_SOIL_CLAY_LOAM, v);
+    TH_CHECK(give_set(&c, 0, v, NULL, false));
+    TH_CHECK(value_of(TIRE_NODE_SOIL_SET_RESULT) == TIRE_NODE_SOIL_SET_ACCEPTED && value_of(TIRE_NODE_SOIL_SETS_ACCEPTED) == 1U &&
+             value_of(TIRE_NODE_SOIL_SETS_REJECTED) == 0U && value_of(TIRE_NODE_SOIL_ID) == TIRE_NODE_SOIL_CUSTOM);
+    TH_CHECK(soil_is(TIRE_SOIL_CLAY_LOAM));
+    drive(40, &c, &counter);
+    tire_node_wheel_report_t set;
+    TH_CHECK(tire_node_wheel_report(&node, 0, &set) == TIRE_OK && !set.stale);
+    printf("     LETE: sinkage %.2f mm, pull %.0f N; the set (clay loam): %.2f mm, %.0f N\n", 1e3 * (double)lete.output.sinkage_m,
+           (double)lete.output.drawbar_pull_n, 1e3 * (double)set.output.sinkage_m, (double)set.output.drawbar_pull_n);
+    TH_CHECK(fabs((double)(set.output.sinkage_m - lete.output.sinkage_m)) > 1e-3);
+    TH_CHECK(fabs((double)(set.output.drawbar_pull_n - lete.output.drawbar_pull_n)) > 10.0);
+    /* the status pages on the bus: page 5 has the counts and the outcome, page 3 "soil set" */
+    uint32_t guard = 0;
+    do {
+        (void)run(1);
+    } while (sent_with(0x18FF308AUL) == NULL && ++guard < 150U);
+    unsigned seen = 0;
+    for (unsigned k = 0; k < sent_count; k++) {
+        const unsigned page = sent[k].data[1] >> 4;
+        tire_can_ids_t ids;
+        tire_can_ids_default(&ids);
+        tire_e2e_rx_t e = {false, 0};
+        tire_real_t pv[3];
+        tire_sig_state_t st[3];
+        if (sent[k].id == 0x18FF308AUL && (page == 3U || page == 5U) &&
+            tire_can_unpack(&ids, TIRE_MSG_NODE_STATUS, 0, sent[k].data, 8, &e, pv, st) == TIRE_OK) {
+            if (page == 5U) {
+                TH_NEAR(pv[0], 1.0, 0.0);
+                TH_NEAR(pv[1], 0.0, 0.0);
+                TH_NEAR(pv[2], (double)TIRE_NODE_SOIL_SET_ACCEPTED, 0.0);
+            } else {
+                TH_NEAR(pv[1], (double)TIRE_NODE_SOIL_CUSTOM, 0.0);
+            }
+            seen++;
+        }
+    }
+    TH_CHECK(seen == 2U);
+    /* a preset by TireCommand ends the set */
+    const tire_real_t cmd[3] = {TIRE_R(2.0), TIRE_R(0.0), TIRE_R(0.0)};
+    const bool soil_only[3] = {true, false, false};
+    const tire_can_frame_t pick = vehicle_frame(&c, TIRE_MSG_COMMAND, 0, 0, cmd, soil_only, VEHICLE);
+    TH_CHECK(give(&pick) == TIRE_NODE_IN_COMMAND && value_of(TIRE_NODE_SOIL_ID) == 2U && soil_is(TIRE_SOIL_SANDY_LOAM));
+    /* the same history with TireCommand SoilId 4 in place of the set: the same outputs, bit for bit */
+    claimed_node(&c, 1);
+    counter = 0;
+    drive(40, &c, &counter);
+    const tire_real_t clay[3] = {TIRE_R(4.0), TIRE_R(0.0), TIRE_R(0.0)};
+    const tire_can_frame_t f = vehicle_frame(&c, TIRE_MSG_COMMAND, 0, 0, clay, soil_only, VEHICLE);
+    TH_CHECK(give(&f) == TIRE_NODE_IN_COMMAND);
+    drive(40, &c, &counter);
+    tire_node_wheel_report_t cmd4;
+    TH_CHECK(tire_node_wheel_report(&node, 0, &cmd4) == TIRE_OK);
+    TH_CHECK(memcmp(&cmd4.output, &set.output, sizeof set.output) == 0);
+}
+
+/* Sets the node cannot use are rejected, counted and named, and every wheel
+ * keeps its soil: a value outside tire_soil_check's ranges (just beyond
+ * each bound), one the wheel cannot bear (k_c / b + k_phi < 0), a signal
+ * not available, a signal in error (which wins over not available). The
+ * bounds themselves are taken. */
+static void test_node_soil_set_rejected(void)
+{
+    tire_node_config_t c;
+    claimed_node(&c, 1);
+    uint8_t counter = 0;
+    drive(10, &c, &counter);
+    static const struct {
+        unsigned field;
+        double value; /* NaN: "error" */
+        bool available;
+        uint32_t result;
+    } bad[] = {{0, 0.0499, true, TIRE_NODE_SOIL_SET_RANGE},  {0, 2.0001, true, TIRE_NODE_SOIL_SET_RANGE},
+               {4, 60.001, true, TIRE_NODE_SOIL_SET_RANGE},  {5, 0.00009, true, TIRE_NODE_SOIL_SET_RANGE},
+               {1, -100.0, true, TIRE_NODE_SOIL_SET_FIT},    {5, 0.012, false, TIRE_NODE_SOIL_SET_NOT_AVAILABLE},
+               {1, 0.0, false, TIRE_NODE_SOIL_SET_NOT_AVAILABLE}, {3, NAN, true, TIRE_NODE_SOIL_SET_ERROR}};
+    uint8_t set_counter = 0;
+    for (unsigned k = 0; k < sizeof bad / sizeof bad[0]; k++) {
+        tire_real_t v[6];
+        bool avail[6] = {true, true, true, true, true, true};
+        preset_set(TIRE_SOIL_LETE, v);
+        v[bad[k].field] = (tire_real_t)bad[k].value;
+        avail[bad[k].field] = bad[k].available;
+        if (bad[k].result == TIRE_NODE_SOIL_SET_FIT) {
+            v[2] = TIRE_R(0.0); /* k = -100 kN / 0.235 m + 0 < 0 */
+        }
+        TH_CHECK(give_set(&c, set_counter++, v, avail, (k % 2U) == 1U));
+        TH_CHECK(value_of(TIRE_NODE_SOIL_SET_RESULT) == bad[k].result && value_of(TIRE_NODE_SOIL_SETS_REJECTED) == k + 1U);
+        TH_CHECK(value_of(TIRE_NODE_SOIL_SETS_ACCEPTED) == 0U && value_of(TIRE_NODE_SOIL_ID) == 0U && soil_is(TIRE_SOIL_LETE));
+    }
+    /* an error in one half and "not available" in the other: the error is named */
+    tire_real_t v[6];
+    preset_set(TIRE_SOIL_LETE, v);
+    bool avail[6] = {false, true, true, true, true, true};
+    v[4] = tire_nan();
+    TH_CHECK(give_set(&c, set_counter++, v, avail, false));
+    TH_CHECK(value_of(TIRE_NODE_SOIL_SET_RESULT) == TIRE_NODE_SOIL_SET_ERROR && soil_is(TIRE_SOIL_LETE));
+    /* the outputs on LETE went on as if no set had come */
+    drive(10, &c, &counter);
+    tire_node_wheel_report_t rep;
+    TH_CHECK(tire_node_wheel_report(&node, 0, &rep) == TIRE_OK && !rep.stale && rep.output.status == 0U);
+    /* the bounds: n 0.05 and 2, phi 60 deg, K 1e-4 m */
+    static const struct {
+        unsigned field;
+        double value;
+    } edge[] = {{0, 0.05}, {0, 2.0}, {4, 60.0}, {5, 0.0001}};
+    for (unsigned k = 0; k < sizeof edge / sizeof edge[0]; k++) {
+        preset_set(TIRE_SOIL_LETE, v);
+        v[edge[k].field] = (tire_real_t)edge[k].value;
+        TH_CHECK(give_set(&c, set_counter++, v, NULL, false));
+        TH_CHECK(value_of(TIRE_NODE_SOIL_SET_RESULT) == TIRE_NODE_SOIL_SET_ACCEPTED && value_of(TIRE_NODE_SOIL_SETS_ACCEPTED) == k + 1U);
+    }
+    TH_NEAR(node.wheel[3].model.soil_consts.inv_shear_modulus, 1e4, 1.0); /* the last: K = 1e-4 m on every wheel */
+    /* c = 642.55 kPa on clay loam's k_c with k_phi 100 kN: 4.9 k R^n, which the float node takes (the integer node does not) */
+    preset_set(TIRE_SOIL_CLAY_LOAM, v);
+    v[2] = TIRE_R(100.0);
+    v[3] = TIRE_R(642.55);
+    TH_CHECK(give_set(&c, set_counter++, v, NULL, false) && value_of(TIRE_NODE_SOIL_SET_RESULT) == TIRE_NODE_SOIL_SET_ACCEPTED);
+}
+
+/* How the two halves pair: either order; halves whose counters differ, or
+ * two of one kind, or a half alone for 100 ms, are an incomplete set
+ * (rejected, counted), and the half that came last waits for its other;
+ * a repeated frame is rejected by the E2E check and changes nothing. */
+static void test_node_soil_set_pairs(void)
+{
+    tire_node_config_t c;
+    claimed_node(&c, 1);
+    tire_real_t v[6];
+    preset_set(TIRE_SOIL_CLAY_LOAM, v);
+    TH_CHECK(give_set(&c, 1, v, NULL, true)); /* shear first */
+    TH_CHECK(value_of(TIRE_NODE_SOIL_SET_RESULT) == TIRE_NODE_SOIL_SET_ACCEPTED && soil_is(TIRE_SOIL_CLAY_LOAM));
+    /* counters 2 and 3: incomplete; then the sinkage half of 3 completes the shear half of 3 */
+    preset_set(TIRE_SOIL_LETE, v);
+    const tire_can_frame_t sink2 = vehicle_frame(&c, TIRE_MSG_SOIL_SINKAGE, 0, 2, v, NULL, VEHICLE);
+    const tire_can_frame_t shear3 = vehicle_frame(&c, TIRE_MSG_SOIL_SHEAR, 0, 3, &v[3], NULL, VEHICLE);
+    const tire_can_frame_t sink3 = vehicle_frame(&c, TIRE_MSG_SOIL_SINKAGE, 0, 3, v, NULL, VEHICLE);
+    TH_CHECK(give(&sink2) == TIRE_NODE_IN_COMMAND && value_of(TIRE_NODE_SOIL_SETS_REJECTED) == 0U);
+    TH_CHECK(give(&shear3) == TIRE_NODE_IN_COMMAND && value_of(TIRE_NODE_SOIL_SETS_REJECTED) == 1U);
+    TH_CHECK(value_of(TIRE_NODE_SOIL_SET_RESULT) == TIRE_NODE_SOIL_SET_INCOMPLETE && soil_is(TIRE_SOIL_CLAY_LOAM));
+    TH_CHECK(give(&sink3) == TIRE_NODE_IN_COMMAND && value_of(TIRE_NODE_SOIL_SET_RESULT) == TIRE_NODE_SOIL_SET_ACCEPTED);
+    TH_CHECK(soil_is(TIRE_SOIL_LETE) && value_of(TIRE_NODE_SOIL_SETS_ACCEPTED) == 2U);
+    TH_CHECK(give(&sink3) == TIRE_ERR_FRAME_REPEATED && value_of(TIRE_NODE_SOIL_SETS_REJECTED) == 1U);
+    /* a half alone: incomplete 100 ticks (ms) later, not before */
+    preset_set(TIRE_SOIL_DRY_SAND, v);
+    const tire_can_frame_t sink4 = vehicle_frame(&c, TIRE_MSG_SOIL_SINKAGE, 0, 4, v, NULL, VEHICLE);
+    TH_CHECK(give(&sink4) == TIRE_NODE_IN_COMMAND);
+    (void)run(99);
+    TH_CHECK(value_of(TIRE_NODE_SOIL_SETS_REJECTED) == 1U);
+    (void)run(1);
+    TH_CHECK(value_of(TIRE_NODE_SOIL_SETS_REJECTED) == 2U && value_of(TIRE_NODE_SOIL_SET_RESULT) == TIRE_NODE_SOIL_SET_INCOMPLETE);
+    const tire_can_frame_t shear4 = vehicle_frame(&c, TIRE_MSG_SOIL_SHEAR, 0, 4, &v[3], NULL, VEHICLE);
+    TH_CHECK(give(&shear4) == TIRE_NODE_IN_COMMAND && soil_is(TIRE_SOIL_LETE)); /* its other half expired */
+    /* two halves of one kind: the first is incomplete, the second pairs */
+    const tire_can_frame_t sink5 = vehicle_frame(&c, TIRE_MSG_SOIL_SINKAGE, 0, 5, v, NULL, VEHICLE);
+    const tire_can_frame_t sink6 = vehicle_frame(&c, TIRE_MSG_SOIL_SINKAGE, 0, 6, v, NULL, VEHICLE);
+    const tire_can_frame_t shear6 = vehicle_frame(&c, TIRE_MSG_SOIL_SHEAR, 0, 6, &v[3], NULL, VEHICLE);
+    TH_CHECK(give(&sink5) == TIRE_NODE_IN_COMMAND && value_of(TIRE_NODE_SOIL_SETS_REJECTED) == 3U); /* the shear half of 4 */
+    TH_CHECK(give(&sink6) == TIRE_NODE_IN_COMMAND && value_of(TIRE_NODE_SOIL_SETS_REJECTED) == 4U);
+    TH_CHECK(give(&shear6) == TIRE_NODE_IN_COMMAND && value_of(TIRE_NODE_SOIL_SETS_ACCEPTED) == 3U);
+    TH_CHECK(value_of(TIRE_NODE_SOIL_SET_RESULT) == TIRE_NODE_SOIL_SET_ACCEPTED && soil_is(TIRE_SOIL_DRY_SAND) == false);
+    /* dry sand's c1 is 0.18, LETE's (the last preset) 0.43: a set takes the preset's c1, c2 */
+    TH_NEAR(node.wheel[0].model.soil_consts.c1, 0.43, 1e-6);
+    TH_NEAR(node.wheel[0].model.soil_consts.exponent_n, 1.1, 1e-6);
+}
+
 /* The status frames of the last tick equal the pages packed from the node's
- * values as they are now, under its source address now: 1 if all five are
+ * values as they are now, under its source address now: 1 if all six are
  * there and equal. */
 static bool pages_as_packed_now(const tire_node_config_t *c)
 {
@@ -568,7 +803,7 @@ static bool pages_as_packed_now(const tire_node_config_t *c)
     return equal == TIRE_CAN_STATUS_PAGES;
 }
 
-/* The pages are packed on the 5 ticks before the status tick: what goes out
+/* The pages are packed on the 6 ticks before the status tick: what goes out
  * is what packing them at the status tick gives, with events counted in
  * between (a bad CRC, deadline misses, a soil change) and the uptime's step
  * at a full second. */
@@ -576,7 +811,7 @@ static void test_node_pages_ahead(void)
 {
     tire_node_config_t c;
     claimed_node(&c, 0); /* tick 300 */
-    (void)run(97);       /* pages 4, 3, 2 packed ahead */
+    (void)run(97);       /* pages 5, 4, 3, 2 packed ahead */
     tire_can_frame_t bad = vehicle_frame(&c, TIRE_MSG_WHEEL_STATE, 0, 6, state_values, NULL, VEHICLE);
     bad.data[0] ^= 0x01U;
     TH_CHECK(give(&bad) == TIRE_ERR_FRAME_CRC);
@@ -596,7 +831,7 @@ static void test_node_pages_ahead(void)
     TH_CHECK(value_of(TIRE_NODE_UPTIME_S) == 1U);
 }
 
-/* Each kind of event that changes a node status value, once after all five
+/* Each kind of event that changes a node status value, once after all six
  * pages were packed ahead for the status tick (the event at tick x99, or
  * while the status tick steps the wheels and packs the outputs): the page
  * that goes out is what packing it at the status tick gives, never the page
@@ -613,6 +848,8 @@ typedef enum {
     EV_UNKNOWN_ID,
     EV_STALE,           /* the wheel goes stale at tick x99 */
     EV_STALE_AT_STATUS, /* ... at the status tick */
+    EV_SOIL_EXPIRE,     /* a lone soil-set half, given at the last status tick, expires at this one */
+    EV_SOIL_SET,        /* a soil set accepted */
     EV_SOIL,
     EV_LINK,
     EV_FOREIGN_SA,
@@ -647,6 +884,12 @@ static void page_event(const tire_node_config_t *c, page_event_t e, uint8_t coun
         f = vehicle_frame(c, TIRE_MSG_WHEEL_STATE, 1, counter, state_values, NULL, VEHICLE); /* no wheel 1 */
         TH_CHECK(give(&f) == TIRE_ERR_FRAME_ID);
         break;
+    case EV_SOIL_SET: {
+        tire_real_t v[6];
+        preset_set(TIRE_SOIL_CLAY_LOAM, v);
+        TH_CHECK(give_set(c, (uint8_t)e, v, NULL, false));
+        break;
+    }
     case EV_SOIL:
     case EV_LINK:
         f = vehicle_frame(c, TIRE_MSG_COMMAND, 0, (uint8_t)e, cmd, (e == EV_SOIL) ? soil_only : link_only, VEHICLE);
@@ -669,7 +912,8 @@ static void test_node_pages_events(void)
     static const tire_node_value_t changes[EV_COUNT] = {
         TIRE_NODE_DEADLINE_MISSES, TIRE_NODE_TX_DROPS,       TIRE_NODE_TX_DROPS,      TIRE_NODE_RX_ACCEPTED,
         TIRE_NODE_RX_BAD_CRC,      TIRE_NODE_RX_BAD_COUNTER, TIRE_NODE_RX_BAD_LENGTH, TIRE_NODE_RX_UNKNOWN_ID,
-        TIRE_NODE_STALE_EVENTS,    TIRE_NODE_STALE_EVENTS,   TIRE_NODE_SOIL_ID,       TIRE_NODE_LINK_MODEL,
+        TIRE_NODE_STALE_EVENTS,    TIRE_NODE_STALE_EVENTS,   TIRE_NODE_SOIL_SETS_REJECTED, TIRE_NODE_SOIL_SETS_ACCEPTED,
+        TIRE_NODE_SOIL_ID,         TIRE_NODE_LINK_MODEL,
         TIRE_NODE_RX_FOREIGN_SA,   TIRE_NODE_ADDRESS_CONTENTIONS};
     tire_node_config_t c;
     node_config(&c, 1);
@@ -684,6 +928,12 @@ static void test_node_pages_events(void)
     tire_can_frame_t last = vehicle_frame(&c, TIRE_MSG_WHEEL_STATE, 0, counter, state_values, NULL, VEHICLE);
     for (unsigned e = 0; e < (unsigned)EV_COUNT; e++) {
         const uint32_t cycle = tire_node_ticks(&node);
+        if (e == (unsigned)EV_SOIL_EXPIRE) {
+            tire_real_t v[6];
+            preset_set(TIRE_SOIL_CLAY_LOAM, v);
+            const tire_can_frame_t half = vehicle_frame(&c, TIRE_MSG_SOIL_SINKAGE, 0, (uint8_t)e, v, NULL, VEHICLE);
+            TH_CHECK(give(&half) == TIRE_NODE_IN_COMMAND); /* 100 ticks before the next status tick */
+        }
         (void)run((e == (unsigned)EV_STALE_AT_STATUS) ? 69U : 68U); /* stale 31 ticks after the frame */
         if (e == (unsigned)EV_STALE || e == (unsigned)EV_STALE_AT_STATUS) {
             last = vehicle_frame(&c, TIRE_MSG_WHEEL_STATE, 0, counter++, state_values, NULL, VEHICLE);
@@ -728,7 +978,7 @@ static void test_node_pages_events(void)
 }
 
 /* A tick of 7 ms, which does not divide the 100 ms status period: the pages
- * are packed on the 5 ticks before each status tick all the same, and go
+ * are packed on the 6 ticks before each status tick all the same, and go
  * out as packing them at the status tick gives, with events in between and
  * the uptime's steps. */
 static void test_node_pages_odd_tick(void)
@@ -943,7 +1193,13 @@ void suite_node(void)
     th_run("node: the claim goes first, outputs only once it stands", test_node_claim_first);
     th_run("node: inputs decoded, outputs as the core, stale after 3 cycles", test_node_inputs);
     th_run("node: foreign source address, CRC, length, counter, unknown ids rejected and counted", test_node_rejects);
-    th_run("node: TireCommand and the five status pages", test_node_command_and_pages);
+    th_run("node: TireCommand and the six status pages", test_node_command_and_pages);
+    th_run("node: a soil set is the preset it names on every wheel, changes the forces, is reported on page 5",
+           test_node_soil_set_applied);
+    th_run("node: soil sets out of range, unfit, not available or in error rejected, counted, the soil kept; bounds taken",
+           test_node_soil_set_rejected);
+    th_run("node: soil-set halves pair by counter in either order; mismatched, doubled or lone halves incomplete",
+           test_node_soil_set_pairs);
     th_run("node: status pages packed ahead go out as packed at the status tick", test_node_pages_ahead);
     th_run("node: each kind of event after the pages were packed ahead reaches its page", test_node_pages_events);
     th_run("node: status pages packed ahead at a 7 ms tick", test_node_pages_odd_tick);

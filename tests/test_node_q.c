@@ -9,6 +9,10 @@
 #include "suites.h"
 #include "tire_node.h"
 
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
 #if !TIRE_NODE_Q
 #error "tests/test_node_q.c tests the integer node: build it with -DTIRE_NODE_Q=1"
 #endif
@@ -185,6 +189,155 @@ static void test_inputs_and_commands(void)
     TH_CHECK((rep.output.status & TIRE_STATUS_FLATTENED) == 0U && (rep.can_status & TIRE_CAN_STATUS_FLATTENED) == 0U);
 }
 
+/* ---------------------------------------------------------- soil sets --- */
+
+/* Clay loam's set in raw steps (tire_can.c): n 0.73, k_c 41.6 kN/m^1.73
+ * (offset -100), k_phi 2471 kN/m^2.73 (0.2), c 6.1 kPa, phi 26.6 deg, K 25 mm. */
+static const uint32_t clay_loam_raw[6] = {7300U, 14160U, 12355U, 610U, 26600U, 2500U};
+
+/* Both halves of a soil set with one alive counter; true when the node took both. */
+static bool give_set(uint8_t counter, const uint32_t raw[6])
+{
+    const int8_t a = give(TIRE_MSG_SOIL_SINKAGE, counter, raw);
+    const int8_t b = give(TIRE_MSG_SOIL_SHEAR, counter, &raw[3]);
+    return (a == TIRE_NODE_IN_COMMAND) && (b == TIRE_NODE_IN_COMMAND);
+}
+
+/* tan phi of every wheel's soil, in Q30, as the integer soil keeps it (Q31 there). */
+static bool same_tan(int32_t *tan_q30)
+{
+    bool same = true;
+    for (unsigned w = 0; w < TIRE_CAN_WHEELS; w++) {
+        same = same && (node.wheel[w].model.terrain.tan_phi_q31 == node.wheel[0].model.terrain.tan_phi_q31);
+    }
+    *tan_q30 = (int32_t)(node.wheel[0].model.terrain.tan_phi_q31 >> 1U);
+    return same;
+}
+
+/* Every wheel's soil constants are those of the preset's integer soil,
+ * tan phi apart (the node's own tangent, within tan_lsb); *tan_err its
+ * difference in Q30 LSB. */
+static bool terrain_is(tire_soil_id_t id, int32_t tan_lsb, int32_t *tan_err)
+{
+    tire_config_q_t qc;
+    tire_config_default_q(&qc);
+    qc.soil = *tire_soil_q_preset(id);
+    tire_model_q_t m;
+    bool same = tire_init_q(&m, &qc) == TIRE_OK;
+    int32_t worst = 0;
+    for (unsigned w = 0; w < TIRE_CAN_WHEELS; w++) {
+        tire_terrain_q_t t = node.wheel[w].model.terrain;
+        const int32_t d = (int32_t)(t.tan_phi_q31 >> 1U) - (int32_t)(m.terrain.tan_phi_q31 >> 1U);
+        worst = (d < 0 ? -d : d) > worst ? (d < 0 ? -d : d) : worst;
+        t.tan_phi_q31 = m.terrain.tan_phi_q31;
+        same = same && (memcmp(&t, &m.terrain, sizeof t) == 0) && (node.wheel[w].model.soil_damping_q8 == m.soil_damping_q8);
+    }
+    *tan_err = worst;
+    return same && (worst <= tan_lsb);
+}
+
+/* A set on the integer node: clay loam's numbers are its integer preset on
+ * every wheel (tan phi from the node's sine, cosine and division within 32
+ * LSB of the compile-time one), the forces move and come within 0.05 N of
+ * TireCommand SoilId 4's; tan phi against the double tangent from 0 to 60
+ * deg; rejected sets keep the soil, the integer soil's own limit (c at most
+ * 4 k R^n) among them. */
+static void test_soil_sets(void)
+{
+    tire_node_config_t c;
+    tire_node_config_default(&c);
+    c.wheels = 1U;
+    TH_CHECK(tire_node_init(&node, &c) == TIRE_OK);
+    run(CLAIM_TICKS);
+    uint8_t counter = 0U;
+    for (unsigned k = 0U; k < 40U; k++, counter++) {
+        (void)give(TIRE_MSG_WHEEL_STATE, counter, state_raw);
+        run(5); /* 10 ms at the 2 ms tick */
+    }
+    tire_node_wheel_report_t lete;
+    TH_CHECK(tire_node_wheel_report(&node, 0U, &lete) == TIRE_OK);
+    TH_CHECK(give_set(0U, clay_loam_raw));
+    int32_t tan_err = 0;
+    TH_CHECK(value_of(TIRE_NODE_SOIL_SET_RESULT) == TIRE_NODE_SOIL_SET_ACCEPTED && value_of(TIRE_NODE_SOIL_ID) == TIRE_NODE_SOIL_CUSTOM);
+    TH_CHECK(terrain_is(TIRE_SOIL_CLAY_LOAM, 32, &tan_err));
+    for (unsigned k = 0U; k < 40U; k++, counter++) {
+        (void)give(TIRE_MSG_WHEEL_STATE, counter, state_raw);
+        run(5);
+    }
+    tire_node_wheel_report_t set;
+    TH_CHECK(tire_node_wheel_report(&node, 0U, &set) == TIRE_OK);
+    TH_CHECK((set.output.sinkage_q27 - lete.output.sinkage_q27) > (1 << 27) / 1000); /* deeper by over 1 mm */
+    /* the same history with TireCommand SoilId 4 */
+    TH_CHECK(tire_node_init(&node, &c) == TIRE_OK);
+    run(CLAIM_TICKS);
+    counter = 0U;
+    for (unsigned k = 0U; k < 80U; k++, counter++) {
+        if (k == 40U) {
+            const uint32_t cmd[3] = {4U, 255U, 255U};
+            TH_CHECK(give(TIRE_MSG_COMMAND, 0U, cmd) == TIRE_NODE_IN_COMMAND);
+        }
+        (void)give(TIRE_MSG_WHEEL_STATE, counter, state_raw);
+        run(5);
+    }
+    tire_node_wheel_report_t cmd4;
+    TH_CHECK(tire_node_wheel_report(&node, 0U, &cmd4) == TIRE_OK);
+    const int32_t dz = cmd4.output.vertical_force_q15 - set.output.vertical_force_q15;
+    const int32_t dx = cmd4.output.drawbar_pull_q15 - set.output.drawbar_pull_q15;
+    printf("     clay loam by set and by SoilId: %d and %d Q15 LSB apart (Fz, pull), tan phi %d Q30 LSB\n", (int)dz, (int)dx,
+           (int)tan_err);
+    TH_CHECK(dz > -1639 && dz < 1639 && dx > -1639 && dx < 1639); /* 0.05 N in Q15 */
+    /* tan phi from 0 to 60 deg (the top is the integer soil's own limit) */
+    uint32_t raw[6];
+    uint8_t sc = 1U; /* the soil frames' alive counter */
+    double worst = 0.0;
+    unsigned taken = 0U;
+    for (uint32_t deg = 0U; deg <= 60U; deg += 5U) {
+        memcpy(raw, clay_loam_raw, sizeof raw);
+        raw[4] = 1000U * deg;
+        TH_CHECK(give_set(sc++, raw));
+        int32_t t = 0;
+        taken += (value_of(TIRE_NODE_SOIL_SET_RESULT) == TIRE_NODE_SOIL_SET_ACCEPTED && same_tan(&t)) ? 1U : 0U;
+        const double exact = tan((double)deg * 3.14159265358979323846 / 180.0) * 1073741824.0;
+        worst = fmax(worst, fabs((double)t - exact));
+    }
+    printf("     tan phi 0 .. 60 deg: within %.0f Q30 LSB of the double tangent\n", worst);
+    TH_CHECK(taken == 13U && worst <= 32.0);
+    /* the bounds of tire_soil_check's ranges are taken: n 0.05 and 2 (held as 2 - 2^-30), K 1e-4 m */
+    static const struct {
+        unsigned field;
+        uint32_t raw;
+    } edge[] = {{0, 500U}, {0, 20000U}, {5, 10U}};
+    for (unsigned k = 0U; k < sizeof edge / sizeof edge[0]; k++) {
+        memcpy(raw, clay_loam_raw, sizeof raw);
+        raw[edge[k].field] = edge[k].raw;
+        TH_CHECK(give_set(sc++, raw) && value_of(TIRE_NODE_SOIL_SET_RESULT) == TIRE_NODE_SOIL_SET_ACCEPTED);
+        TH_CHECK((edge[k].raw != 20000U) || (node.wheel[0].model.terrain.exponent_n_q30 == 0x7FFFFFFFU));
+    }
+    /* rejected: the soil stays */
+    static const struct {
+        unsigned field;
+        uint32_t raw; /* 0xFF00: not available, 0xFE00: error */
+        uint32_t result;
+    } bad[] = {{4, 60001U, TIRE_NODE_SOIL_SET_RANGE}, {0, 499U, TIRE_NODE_SOIL_SET_RANGE}, {5, 9U, TIRE_NODE_SOIL_SET_RANGE},
+               {2, 0xFF00U, TIRE_NODE_SOIL_SET_NOT_AVAILABLE}, {3, 0xFE00U, TIRE_NODE_SOIL_SET_ERROR},
+               {3, 64255U, TIRE_NODE_SOIL_SET_FIT}, {1, 0U, TIRE_NODE_SOIL_SET_FIT}};
+    memcpy(raw, clay_loam_raw, sizeof raw);
+    TH_CHECK(give_set(sc++, raw) && terrain_is(TIRE_SOIL_CLAY_LOAM, 32, &tan_err));
+    const uint32_t rejected = value_of(TIRE_NODE_SOIL_SETS_REJECTED);
+    for (unsigned k = 0U; k < sizeof bad / sizeof bad[0]; k++) {
+        memcpy(raw, clay_loam_raw, sizeof raw);
+        raw[bad[k].field] = bad[k].raw;
+        if (bad[k].field == 3U) {
+            raw[2] = 500U; /* k_phi 100 kN: c = 642.55 kPa is 4.9 k R^n, beyond the integer soil's 4 */
+        } else if (bad[k].field == 1U) {
+            raw[2] = 0U; /* k_c -100 kN, k_phi 0: k < 0 */
+        }
+        TH_CHECK(give_set(sc++, raw));
+        TH_CHECK(value_of(TIRE_NODE_SOIL_SET_RESULT) == bad[k].result && value_of(TIRE_NODE_SOIL_SETS_REJECTED) == rejected + k + 1U);
+        TH_CHECK(terrain_is(TIRE_SOIL_CLAY_LOAM, 32, &tan_err));
+    }
+}
+
 void suite_node_q(void)
 {
     th_run("node_q: defaults; the flexible contact, a link without map, a wheel or an initial pressure out of range rejected",
@@ -193,4 +346,6 @@ void suite_node_q(void)
            test_outputs);
     th_run("node_q: inputs scaled in integers; invalid signals held and flagged; soil and link commands, no flexible contact",
            test_inputs_and_commands);
+    th_run("node_q: soil sets in integers: the preset they name, tan phi 0 .. 60 deg within 32 LSB, rejections keep the soil",
+           test_soil_sets);
 }

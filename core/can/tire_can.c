@@ -53,6 +53,25 @@ const tire_can_message_t tire_can_messages[TIRE_MSG_COUNT] = {
       {"LinkModel", "", 24U, 8U, TIRE_R(1.0), TIRE_R(0.0), 0U, 1U, 0},
       {"ContactMode", "", 32U, 8U, TIRE_R(1.0), TIRE_R(0.0), 0U, 1U, 0}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
       NO_SIGNAL, NO_SIGNAL, NO_SIGNAL}},
+    /* One soil set in two frames, paired by their alive counter (docs/can.md
+     * "Soil parameters"): six 16-bit values do not fit the 48 bits after the
+     * CRC and counter. In kN and kPa, the units of Wong's Table 2.3, so the
+     * presets' values (soil/tire_soil_presets.h) are whole steps (k_phi's
+     * to 0.2 kN). Each range is a subset of tire_soil_check's with room
+     * beyond the presets: n to 2 (the check's top), k_c from -100 (a fit
+     * may go negative) to 5 x LETE's 102, k_phi to 2 x LETE's 5301, c to
+     * 100 x clay loam's 6.1 kPa, phi to 60 deg (the check's top), K to 25
+     * x the presets' largest 25 mm. */
+    {"TireSoilSinkage", 0x41U, 0x22U, false, false, 0U, 3U,
+     {{"SoilExponentN", "", 16U, 16U, TIRE_R(0.0001), TIRE_R(0.0), 0U, 10000U, 0},
+      {"SoilKc", "kN/m^(n+1)", 32U, 16U, TIRE_R(0.01), TIRE_R(-100.0), 0U, 100U, -10000},
+      {"SoilKphi", "kN/m^(n+2)", 48U, 16U, TIRE_R(0.2), TIRE_R(0.0), 1U, 10U, 0}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
+      NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL}},
+    {"TireSoilShear", 0x42U, 0x23U, false, false, 0U, 3U,
+     {{"SoilCohesion", "kPa", 16U, 16U, TIRE_R(0.01), TIRE_R(0.0), 0U, 100U, 0},
+      {"SoilFrictionAngle", "deg", 32U, 16U, TIRE_R(0.001), TIRE_R(0.0), 0U, 1000U, 0},
+      {"SoilShearModulus", "m", 48U, 16U, TIRE_R(0.00001), TIRE_R(0.0), 0U, 100000U, 0}, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL,
+      NO_SIGNAL, NO_SIGNAL, NO_SIGNAL, NO_SIGNAL}},
 };
 
 const char *const tire_can_status_names[TIRE_NODE_VALUES] = {
@@ -61,6 +80,7 @@ const char *const tire_can_status_names[TIRE_NODE_VALUES] = {
     "RxBadLength", "RxUnknownId", "StaleEvents",
     "TicksMod64k", "ActiveSoil", "ActiveLinkModel",
     "RxForeignSa", "SourceAddress", "AddressContentions",
+    "SoilSetsAccepted", "SoilSetsRejected", "SoilSetResult",
 };
 
 void tire_can_ids_default(tire_can_ids_t *ids)

@@ -78,12 +78,19 @@ int8_t tire_node_init(tire_node_t *node, const tire_node_config_t *config)
         }
         node->rx_command.synced = false;
         node->rx_command.counter = 0U;
+        for (uint32_t k = 0U; k < 2U; k++) {
+            node->rx_soil[k].synced = false;
+            node->rx_soil[k].counter = 0U;
+        }
+        node->soil_half.held = false;
+        node->soil_custom = false;
         node->ticks = 0U;
         node->now_ms = 0U;
         node->ms_of_second = 0U;
         for (uint32_t v = 0U; v < (uint32_t)TIRE_NODE_VALUES; v++) {
             node->counts[v] = 0U;
         }
+        node->counts[TIRE_NODE_SOIL_SET_RESULT] = TIRE_NODE_SOIL_SET_NONE;
         node->status_counter = 0U;
         node->status_changed = (uint8_t)((1U << TIRE_CAN_STATUS_PAGES) - 1U);
         for (uint32_t page = 0U; page < TIRE_CAN_STATUS_PAGES; page++) {
@@ -145,6 +152,7 @@ static void apply_command(tire_node_t *node, const uint32_t *raw, const tire_sig
     tire_node_config_t *c = &node->config;
     if ((st[0] == TIRE_SIG_VALID) && (raw[0] < (uint32_t)TIRE_SOIL_COUNT)) {
         c->soil = (tire_soil_id_t)raw[0];
+        node->soil_custom = false;
         tire_node_mark_changed(node, TIRE_NODE_SOIL_ID);
         for (uint32_t w = 0U; w < TIRE_CAN_WHEELS; w++) {
             tire_node_model_set_soil(&node->wheel[w], c->soil);
@@ -165,6 +173,83 @@ static void apply_command(tire_node_t *node, const uint32_t *raw, const tire_sig
         if (taken) {
             c->contact = (uint8_t)raw[2];
         }
+    }
+}
+
+/* ------------------------------------------------------- soil sets --- */
+
+/* tire_soil_check's ranges in raw steps where a signal reaches beyond them
+ * (tire_can.c's table): n 0.05 .. 2 in steps of 0.0001, phi up to 60 deg
+ * in 0.001 deg, K from 1e-4 m in 1e-5 m; the ranges of k_c, k_phi and c lie
+ * inside the check's. */
+#define SOIL_N_MIN_RAW 500U
+#define SOIL_N_MAX_RAW 20000U
+#define SOIL_PHI_MAX_RAW 60000U
+#define SOIL_K_MIN_RAW 10U
+
+/* The outcome of one soil set: counted, and named in SoilSetResult. */
+static void soil_outcome(tire_node_t *node, uint32_t result)
+{
+    const bool accepted = result == TIRE_NODE_SOIL_SET_ACCEPTED;
+    tire_node_count(node, accepted ? TIRE_NODE_SOIL_SETS_ACCEPTED : TIRE_NODE_SOIL_SETS_REJECTED);
+    node->counts[TIRE_NODE_SOIL_SET_RESULT] = result; /* on the page the count just marked */
+}
+
+/* Both halves of a set: not-valid signals, the ranges, then the model's
+ * own checks; only an accepted set changes a wheel. */
+static void soil_set(tire_node_t *node, const tire_node_soil_half_t *a, const tire_node_soil_half_t *b)
+{
+    const tire_node_soil_half_t *sinkage = (a->shear != 0U) ? b : a;
+    const tire_node_soil_half_t *shear = (a->shear != 0U) ? a : b;
+    uint32_t raw[6];
+    for (uint32_t k = 0U; k < 3U; k++) {
+        raw[k] = sinkage->raw[k];
+        raw[3U + k] = shear->raw[k];
+    }
+    /* an error code is the graver news: it wins over "not available" */
+    uint32_t result = ((uint32_t)a->invalid > (uint32_t)b->invalid) ? (uint32_t)a->invalid : (uint32_t)b->invalid;
+    if (result == 0U) {
+        const bool in_range = (raw[0] >= SOIL_N_MIN_RAW) && (raw[0] <= SOIL_N_MAX_RAW) && (raw[4] <= SOIL_PHI_MAX_RAW) &&
+                              (raw[5] >= SOIL_K_MIN_RAW);
+        result = in_range ? tire_node_model_set_soil_values(node, raw) : TIRE_NODE_SOIL_SET_RANGE;
+    }
+    if (result == TIRE_NODE_SOIL_SET_ACCEPTED) {
+        node->soil_custom = true;
+        tire_node_mark_changed(node, TIRE_NODE_SOIL_ID);
+    }
+    soil_outcome(node, result);
+}
+
+/* One half of a soil set, accepted by the E2E check: completes the half
+ * waiting when that is the other one with the same alive counter, else
+ * waits in its place (the one it replaces was incomplete). */
+static void soil_half(tire_node_t *node, tire_msg_t msg, const uint8_t *data, const uint32_t *raw, const tire_sig_state_t *st)
+{
+    tire_node_soil_half_t half;
+    half.invalid = 0U;
+    for (uint32_t k = 0U; k < 3U; k++) {
+        half.raw[k] = (uint16_t)raw[k]; /* a 16-bit signal */
+        if (st[k] == TIRE_SIG_ERROR) {
+            half.invalid = (uint8_t)TIRE_NODE_SOIL_SET_ERROR;
+        } else if ((st[k] == TIRE_SIG_NOT_AVAILABLE) && (half.invalid == 0U)) {
+            half.invalid = (uint8_t)TIRE_NODE_SOIL_SET_NOT_AVAILABLE;
+        } else {
+            /* valid, or an error already seen */
+        }
+    }
+    half.tick = node->ticks;
+    half.shear = (msg == TIRE_MSG_SOIL_SHEAR) ? 1U : 0U;
+    half.counter = data[1] & 0x0FU;
+    half.held = true;
+    tire_node_soil_half_t *waiting = &node->soil_half;
+    if (waiting->held && (waiting->shear != half.shear) && (waiting->counter == half.counter)) {
+        waiting->held = false;
+        soil_set(node, waiting, &half);
+    } else {
+        if (waiting->held) {
+            soil_outcome(node, TIRE_NODE_SOIL_SET_INCOMPLETE);
+        }
+        *waiting = half;
     }
 }
 
@@ -193,7 +278,14 @@ static int8_t receive_data(tire_node_t *node, const tire_can_frame_t *frame, uin
         result = TIRE_ERR_FRAME_SOURCE;
     } else {
         tire_node_wheel_t *wh = &node->wheel[w];
-        tire_e2e_rx_t *e2e = (msg == TIRE_MSG_COMMAND) ? &node->rx_command : &wh->rx[(msg == TIRE_MSG_WHEEL_AUX) ? 1U : 0U];
+        tire_e2e_rx_t *e2e = &wh->rx[(msg == TIRE_MSG_WHEEL_AUX) ? 1U : 0U];
+        if (msg == TIRE_MSG_COMMAND) {
+            e2e = &node->rx_command;
+        } else if ((msg == TIRE_MSG_SOIL_SINKAGE) || (msg == TIRE_MSG_SOIL_SHEAR)) {
+            e2e = &node->rx_soil[(msg == TIRE_MSG_SOIL_SHEAR) ? 1U : 0U];
+        } else {
+            /* a wheel's input: its own stream */
+        }
         uint32_t raw[TIRE_CAN_SIGNALS_MAX];
         tire_sig_state_t st[TIRE_CAN_SIGNALS_MAX];
         result = tire_can_unpack_raw(&node->config.ids, msg, w, frame->data, frame->dlc, e2e, raw, st);
@@ -203,6 +295,9 @@ static int8_t receive_data(tire_node_t *node, const tire_can_frame_t *frame, uin
             tire_node_count(node, TIRE_NODE_RX_ACCEPTED);
             if (msg == TIRE_MSG_COMMAND) {
                 apply_command(node, raw, st);
+                result = TIRE_NODE_IN_COMMAND;
+            } else if ((msg == TIRE_MSG_SOIL_SINKAGE) || (msg == TIRE_MSG_SOIL_SHEAR)) {
+                soil_half(node, msg, frame->data, raw, st);
                 result = TIRE_NODE_IN_COMMAND;
             } else {
                 if (msg == TIRE_MSG_WHEEL_STATE) {
@@ -250,6 +345,10 @@ int8_t tire_node_tick(tire_node_t *node)
         const uint32_t before_ms = node->now_ms;
         node->ticks++;
         node->now_ms += c->tick_ms;
+        if (node->soil_half.held && ((node->ticks - node->soil_half.tick) >= (TIRE_NODE_SOIL_PAIR_MS / (uint32_t)c->tick_ms))) {
+            node->soil_half.held = false;
+            soil_outcome(node, TIRE_NODE_SOIL_SET_INCOMPLETE); /* before the status pages of this tick */
+        }
         node->ms_of_second += c->tick_ms;
         if (node->ms_of_second >= 1000U) {
             node->ms_of_second -= 1000U;

@@ -7,8 +7,11 @@
  */
 #include "tire_node.h"
 #include "node/tire_node_model.h"
-#if !TIRE_NODE_Q
+#if TIRE_NODE_Q
+#include "math/tire_math_q.h" /* tire_sincos_q, tire_div_q: tan phi */
+#else
 #include "math/tire_math.h" /* tire_nan, tire_isfinite */
+#include "soil/tire_soil_presets.h" /* the presets' radians per degree */
 #endif
 
 /* The signals the node reads and writes. */
@@ -16,6 +19,10 @@
 #define SIG_AUX (tire_can_messages[TIRE_MSG_WHEEL_AUX].signals)
 #define SIG_FORCES (tire_can_messages[TIRE_MSG_FORCES].signals)
 #define SIG_RESISTANCE (tire_can_messages[TIRE_MSG_RESISTANCE].signals)
+#define SIG_SINKAGE (tire_can_messages[TIRE_MSG_SOIL_SINKAGE].signals)
+#define SIG_SHEAR (tire_can_messages[TIRE_MSG_SOIL_SHEAR].signals)
+/* SI units per signal unit: kN and kPa */
+#define PER_KILO 1000U
 
 #if TIRE_NODE_Q
 
@@ -109,6 +116,58 @@ void tire_node_model_set_soil(tire_node_wheel_t *wh, tire_soil_id_t soil)
 void tire_node_model_set_link(tire_node_wheel_t *wh, tire_node_link_t link)
 {
     (void)tire_set_link_q(&wh->model, link); /* checked by tire_node_init */
+}
+
+/* A signal's raw value in whole SI units, (raw + offset_raw) 2^log2
+ * per_unit / den, for the signals whose step is a whole number of them (k_c,
+ * k_phi: 10 and 200 N; c: 10 Pa; tests/test_can.c checks it). */
+static int32_t soil_whole(const tire_can_signal_t *sig, uint32_t raw, uint32_t per_unit)
+{
+    const uint32_t step = (per_unit << sig->factor_log2) / sig->factor_den;
+    return ((int32_t)raw + sig->offset_raw) * (int32_t)step; /* |raw + offset_raw| < 2^16, step <= 200: no overflow */
+}
+
+/* pi / 180000 (radians per 0.001 deg, the friction angle's step) in Q45:
+ * round(2^45 pi / 180000) */
+#define RAD_PER_MILLIDEG_Q45 614083138ULL
+/* tan 60 deg in Q30, rounded down: the integer soil's limit
+ * (tire_terrain_q.c), which the tangent's last bits must not push 60 deg
+ * itself beyond */
+#define TAN_60_Q30 1859775393
+
+/* tan phi in Q30 of phi = raw 0.001 deg (raw <= 60000: 60 deg): phi in Q29
+ * rad, its sine and cosine (within 3.4 LSB each), their quotient. */
+static int32_t tan_of_millideg(uint32_t raw)
+{
+    const uint64_t phi_q45 = (uint64_t)raw * RAD_PER_MILLIDEG_Q45; /* < 2^46 */
+    const uint64_t phi_q29 = (phi_q45 + 0x8000ULL) >> 16U;         /* rounded: < 2^30 */
+    int32_t sin_q30 = 0;
+    int32_t cos_q30 = 0;
+    bool sat = false; /* cos >= 1/2 up to 60 deg: the quotient is below 2 */
+    tire_sincos_q((int32_t)phi_q29, &sin_q30, &cos_q30);
+    const int32_t tan_q30 = tire_div_q(sin_q30, cos_q30, 30U, &sat);
+    return (tan_q30 > TAN_60_Q30) ? TAN_60_Q30 : tan_q30;
+}
+
+uint32_t tire_node_model_set_soil_values(tire_node_t *node, const uint32_t raw[6])
+{
+    bool sat = false; /* n = 2 saturates to 2 - 2^-30, the largest the integer soil holds; nothing else can */
+    tire_soil_q_t soil = *tire_soil_q_preset(node->config.soil); /* c1, c2, rebound, damping */
+    soil.exponent_n_q30 = tire_can_physical_q(&SIG_SINKAGE[0], raw[0], TIRE_Q_UNIT_FRAC, &sat);
+    soil.k_c = soil_whole(&SIG_SINKAGE[1], raw[1], PER_KILO);
+    soil.k_phi = soil_whole(&SIG_SINKAGE[2], raw[2], PER_KILO);
+    soil.cohesion_q8 = soil_whole(&SIG_SHEAR[0], raw[3], PER_KILO) * 256; /* Pa in Q8: below 2^28 */
+    soil.tan_phi_q30 = tan_of_millideg(raw[4]);
+    soil.shear_modulus_q30 = tire_can_physical_q(&SIG_SHEAR[2], raw[5], TIRE_Q_UNIT_FRAC, &sat);
+    /* every wheel has the node's one geometry: the first decides for all */
+    uint32_t result = TIRE_NODE_SOIL_SET_FIT;
+    if (tire_set_soil_q(&node->wheel[0].model, &soil) == TIRE_OK) {
+        result = TIRE_NODE_SOIL_SET_ACCEPTED;
+        for (uint32_t w = 1U; w < TIRE_CAN_WHEELS; w++) {
+            (void)tire_set_soil_q(&node->wheel[w].model, &soil);
+        }
+    }
+    return result;
 }
 
 bool tire_node_model_set_contact(tire_node_wheel_t *wh, uint8_t contact)
@@ -212,6 +271,48 @@ void tire_node_model_set_soil(tire_node_wheel_t *wh, tire_soil_id_t soil)
 void tire_node_model_set_link(tire_node_wheel_t *wh, tire_node_link_t link)
 {
     (void)tire_set_link(&wh->model, link); /* checked by tire_node_init */
+}
+
+/* A signal's raw value in SI units, (raw + offset_raw) 2^log2 per_unit /
+ * den: one integer product where the step is a whole number of units (k_c,
+ * k_phi, c: exact), else one division, rounded once, so that a preset's
+ * values come out as its own numbers do. */
+static tire_real_t soil_value(const tire_can_signal_t *sig, uint32_t raw, uint32_t per_unit)
+{
+    const uint32_t num = per_unit << sig->factor_log2;
+    const int32_t a = (int32_t)raw + sig->offset_raw; /* |a| < 2^16 */
+    tire_real_t v;
+    if ((num % sig->factor_den) == 0U) {
+        const uint32_t step = num / sig->factor_den;
+        const int32_t whole = a * (int32_t)step; /* below 2^24: exact in float */
+        v = (tire_real_t)whole;
+    } else {
+        v = ((tire_real_t)a * (tire_real_t)num) / (tire_real_t)sig->factor_den;
+    }
+    return v;
+}
+
+uint32_t tire_node_model_set_soil_values(tire_node_t *node, const uint32_t raw[6])
+{
+    tire_soil_t soil = *tire_soil_preset(node->config.soil); /* c1, c2, rebound, damping */
+    soil.exponent_n = soil_value(&SIG_SINKAGE[0], raw[0], 1U);
+    soil.k_c = soil_value(&SIG_SINKAGE[1], raw[1], PER_KILO);
+    soil.k_phi = soil_value(&SIG_SINKAGE[2], raw[2], PER_KILO);
+    soil.cohesion_pa = soil_value(&SIG_SHEAR[0], raw[3], PER_KILO);
+    soil.friction_rad = soil_value(&SIG_SHEAR[1], raw[4], 1U) * TIRE_R(TIRE_SOIL_PRESET_RAD_PER_DEG); /* as the presets convert */
+    soil.shear_modulus_m = soil_value(&SIG_SHEAR[2], raw[5], 1U);
+    uint32_t result = TIRE_NODE_SOIL_SET_RANGE;
+    if (tire_soil_check(&soil) == TIRE_OK) {
+        /* every wheel has the node's one geometry: the first decides for all */
+        result = TIRE_NODE_SOIL_SET_FIT;
+        if (tire_set_soil(&node->wheel[0].model, &soil) == TIRE_OK) {
+            result = TIRE_NODE_SOIL_SET_ACCEPTED;
+            for (uint32_t w = 1U; w < TIRE_CAN_WHEELS; w++) {
+                (void)tire_set_soil(&node->wheel[w].model, &soil);
+            }
+        }
+    }
+    return result;
 }
 
 bool tire_node_model_set_contact(tire_node_wheel_t *wh, uint8_t contact)

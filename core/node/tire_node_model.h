@@ -28,6 +28,15 @@ void tire_node_model_wheel_aux(tire_node_wheel_t *wh, const uint32_t *raw, const
  * a contact mode (tire_contact_mode_t): whether the model took it (the
  * integer node has the rigid contact only). */
 void tire_node_model_set_soil(tire_node_wheel_t *wh, tire_soil_id_t soil);
+/* A soil set onto every wheel: raw holds the valid raw values of
+ * TireSoilSinkage (n, k_c, k_phi) and TireSoilShear (c, phi, K), n, phi and
+ * K within tire_soil_check's ranges (the caller checked); c1, c2, the
+ * rebound and the damping are those of the node's last preset. Returns
+ * TIRE_NODE_SOIL_SET_ACCEPTED when every model took it, _RANGE when
+ * tire_soil_check rejects it (the float node), _FIT when the core does for
+ * the wheel (tire_set_soil, tire_set_soil_q): every model keeps its soil
+ * then. */
+uint32_t tire_node_model_set_soil_values(tire_node_t *node, const uint32_t raw[6]);
 void tire_node_model_set_link(tire_node_wheel_t *wh, tire_node_link_t link);
 bool tire_node_model_set_contact(tire_node_wheel_t *wh, uint8_t contact);
 /* One tick of the wheel: a failed step leaves zero outputs and the reset

@@ -73,7 +73,7 @@ static void api_costs(double instr_per_count)
     tire_can_ids_default(&ids);
     tire_msg_t msg;
     uint32_t wheel;
-    const uint32_t command_id = (uint32_t)tire_can_id(&ids, TIRE_MSG_COMMAND, 0U); /* the last of the table */
+    const uint32_t command_id = (uint32_t)tire_can_id(&ids, (tire_msg_t)((uint32_t)TIRE_MSG_COUNT - 1U), 0U); /* the last of the table: the longest search */
     PER_CALL(c[8], (void)tire_can_id(&ids, (tire_msg_t)(k % (uint32_t)TIRE_MSG_COUNT), k % 4U));
     PER_CALL(c[9], (void)tire_can_classify(&ids, command_id, true, &msg, &wheel));
     tire_j1939_name_t name;

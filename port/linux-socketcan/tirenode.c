@@ -255,7 +255,8 @@ static void parse(int argc, char **argv, node_options_t *o)
     o->model = 1;
     o->carcass_kpa = (double)TIRE_CARCASS_PRESSURE_KPA;
     tirefile_table1(&o->tire);
-    (void)tirefile_to_q("tirenode", &o->tire, &o->tire_wheel_q, &o->tire_link_q);
+    o->tire_wheel_q = tire_wheel_table1_q; /* the integer presets themselves, not the float ones rounded */
+    o->tire_link_q = tire_link_table1_q;
     o->replay_t0_s = (double)NAN;
     can_options_default(&o->can);
     const char *val = NULL;

@@ -1,13 +1,16 @@
 /* SPDX-License-Identifier: MIT */
 /* libFuzzer target: the portable node (core/tire_node.h). The input is a
  * program: frames (arbitrary identifiers, lengths and payloads, Address
- * Claimed and Requests among them), runs of ticks, and transmits whose
- * frames the controller takes, refuses or loses. Invariants (J1939-81 and
- * the node's contract): no frame but the claim while the claim does not
- * stand; every other frame from the address the node holds; the address is
- * 254 exactly when the node cannot claim; every output value that is sent
- * decodes to a finite number. tests/fuzz/run.sh builds it twice: the float
- * node, and the integer node (node_q, TIRE_NODE_Q=1). */
+ * Claimed and Requests among them), soil-set halves with arbitrary raw
+ * values but a good CRC (so that the set checks, not the E2E check, judge
+ * them), runs of ticks, and transmits whose frames the controller takes,
+ * refuses or loses. Invariants (J1939-81 and the node's contract): no frame
+ * but the claim while the claim does not stand; every other frame from the
+ * address the node holds; the address is 254 exactly when the node cannot
+ * claim; every output value that is sent decodes to a finite number; the
+ * soil-set counters never go back, SoilSetResult is one of its codes and
+ * ActiveSoil a preset or the soil set's 256. tests/fuzz/run.sh builds it
+ * twice: the float node, and the integer node (node_q, TIRE_NODE_Q=1). */
 #include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -22,6 +25,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 static tire_node_t node;
 static tire_node_tx_t answer;
+
+static uint32_t value(tire_node_value_t v)
+{
+    uint32_t x = 0U;
+    (void)tire_node_value(&node, v, &x);
+    return x;
+}
 
 static tire_node_tx_t check(void *context, const tire_can_frame_t *f)
 {
@@ -83,11 +93,28 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     data += 2;
     size -= 2;
+    uint32_t sets_seen = 0U;
     while (size > 0U) {
         const uint8_t op = data[0];
         data++;
         size--;
-        if ((op & 3U) <= 1U && size >= 14U) { /* a frame */
+        if ((op & 0x83U) == 0x81U && size >= 7U) { /* a soil-set half: raw values and counter from the input */
+            const tire_msg_t msg = ((op & 4U) != 0U) ? TIRE_MSG_SOIL_SHEAR : TIRE_MSG_SOIL_SINKAGE;
+            uint32_t raw[3];
+            for (unsigned k = 0; k < 3U; k++) {
+                raw[k] = (uint32_t)data[1U + 2U * k] | ((uint32_t)data[2U + 2U * k] << 8U);
+            }
+            tire_can_ids_t ids = node.config.ids;
+            ids.source_address = 0x27U;
+            tire_can_frame_t f;
+            f.id = (uint32_t)tire_can_id(&ids, msg, 0U);
+            f.extended = ids.j1939;
+            f.dlc = 8U;
+            (void)tire_can_pack_raw(&ids, msg, 0U, data[0], 0xFU, raw, f.data);
+            (void)tire_node_receive(&node, &f, NULL);
+            data += 7;
+            size -= 7;
+        } else if ((op & 3U) <= 1U && size >= 14U) { /* a frame */
             tire_can_frame_t f;
             memcpy(&f.id, data, 4);
             f.extended = (data[4] & 1U) != 0U;
@@ -116,6 +143,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             ((sa == TIRE_J1939_ADDRESS_NULL) != (tire_node_claim_state(&node) == TIRE_J1939_CANNOT_CLAIM))) {
             abort();
         }
+        const uint32_t sets = value(TIRE_NODE_SOIL_SETS_ACCEPTED) + value(TIRE_NODE_SOIL_SETS_REJECTED);
+        const uint32_t soil = value(TIRE_NODE_SOIL_ID);
+        if ((sets < sets_seen) || (value(TIRE_NODE_SOIL_SET_RESULT) > TIRE_NODE_SOIL_SET_INCOMPLETE) ||
+            ((soil >= (uint32_t)TIRE_SOIL_COUNT) && (soil != TIRE_NODE_SOIL_CUSTOM))) {
+            abort(); /* a soil-set counter went back, or an outcome or active soil the node does not have */
+        }
+        sets_seen = sets;
     }
     return 0;
 }

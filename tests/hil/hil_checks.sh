@@ -183,7 +183,7 @@ mark play3_end
 j1939acd -r 0x80-0x8f -a 0x8a 0000000000001234 vcan0 >"$tmp/acd.out" 2>&1 &
 acd=$!
 wait_for "$tmp/bus2.log" '18EEFF8B#00000000000000A0' # the node's move
-wait_for "$tmp/bus2.log" '18FF308B#' 15                 # 250 ms later its traffic from 0x8B: three status bursts
+wait_for "$tmp/bus2.log" '18FF308B#' 18                 # 250 ms later its traffic from 0x8B: three status bursts of 6 pages
 mark contention_end
 kill $acd 2>/dev/null
 wait $acd 2>/dev/null

@@ -2,7 +2,9 @@
 """Independent check of a generated DBC: canmatrix (Debian python3-canmatrix)
 loads it and decodes frames the codec built (test-dbc --frames on stdin); every
 signal must come out as the codec's own unpack says, error and not-available
-codes included. Prints ok/FAIL lines and "N passed, N failed" last.
+codes included. The two soil-set messages are reported on their own lines:
+their layout, units and PGNs, their outcome's value table, and their frames.
+Prints ok/FAIL lines and "N passed, N failed" last.
 
 usage: /usr/bin/python3 dbc_canmatrix.py FILE.dbc NAME < frames
 
@@ -54,9 +56,29 @@ result("value tables of soil, link and contact ids with 255 'no change'",
        soil.get(4) == "clay_loam" and soil.get(255) == "no change" and link.get(2) == "lssvm_q" and link.get(255) == "no change"
        and contact.get(1) == "flexible" and contact.get(255) == "no change")
 send_types = {f.name: f.attributes.get("GenMsgSendType") for f in db.frames}
-result("send types", send_types.get("TireForces0") == "Cyclic" and send_types.get("TireCommand") == "OnEvent")
+result("send types", send_types.get("TireForces0") == "Cyclic" and send_types.get("TireCommand") == "OnEvent"
+       and send_types.get("TireSoilSinkage") == "OnEvent" and send_types.get("TireSoilShear") == "OnEvent")
+# the soil set: two frames of three 16-bit signals each, in the codec's units; its outcome on status page 5
+soil_signals = {"TireSoilSinkage": [("SoilExponentN", ""), ("SoilKc", "kN/m^(n+1)"), ("SoilKphi", "kN/m^(n+2)")],
+                "TireSoilShear": [("SoilCohesion", "kPa"), ("SoilFrictionAngle", "deg"), ("SoilShearModulus", "m")]}
+layout_ok = True
+for message, signals in soil_signals.items():
+    f = db.frame_by_name(message)
+    layout_ok = layout_ok and f is not None and (not j1939 or f.arbitration_id.pgn == (0xFF41 if message == "TireSoilSinkage" else 0xFF42))
+    for k, (name, unit) in enumerate(signals):
+        sig = f.signal_by_name(name) if f else None
+        layout_ok = layout_ok and sig is not None and sig.size == 16 and int(sig.start_bit) == 16 * (k + 1) and sig.unit == unit
+result("TireSoilSinkage%s and TireSoilShear%s: three 16-bit signals each, units kN and kPa"
+       % ((" (PGN 0xFF41)", " (PGN 0xFF42)") if j1939 else ("", "")), layout_ok)
+status = db.frame_by_name("TireNodeStatus")
+outcome = status.signal_by_name("SoilSetResult").values if status else {}
+active = status.signal_by_name("ActiveSoil").values if status else {}
+result("value tables of SoilSetResult (none .. incomplete) and ActiveSoil 256 'soil set'",
+       outcome.get(1) == "accepted" and outcome.get(6) == "rejected: incomplete" and outcome.get(65280) == "not available"
+       and active.get(256) == "soil set")
 
 frames = 0
+per_message = {}
 wrong = []
 codes = {"err": "error", "na": "not available"}
 for line in sys.stdin:
@@ -68,6 +90,7 @@ for line in sys.stdin:
         continue
     decoded = frame.decode(data)
     frames += 1
+    before = len(wrong)
     for item in words[4:]:
         name, want = item.split("=")
         got = decoded.get(name)
@@ -86,8 +109,14 @@ for line in sys.stdin:
             tolerance = 1e-6 * (abs(float(signal.offset)) + float(signal.factor) * 65535.0)
             if named in ("error", "not available") or abs(value - float(want)) > tolerance:
                 wrong.append("%s: %s = %r (%s), the codec says %s" % (frame.name, name, value, named, want))
+    count, bad = per_message.get(message, (0, 0))
+    per_message[message] = (count + 1, bad + (1 if len(wrong) > before else 0))
 for w in wrong[:10]:
     print("  " + w)
+for message in soil_signals:
+    count, bad = per_message.get(message, (0, 0))
+    result("%s: %d codec frames decoded to the codec's values, error and not-available codes among them (%d differ)"
+           % (message, count, bad), count >= 50 and bad == 0)
 result("%d codec frames decoded to the codec's values (%d differences)" % (frames, len(wrong)), frames > 100 and not wrong)
 print("%d passed, %d failed" % (passed, failed))
 sys.exit(1 if failed else 0)

@@ -14,8 +14,10 @@
  *     NmStationAddress and NmJ1939* (J1939), and its Address Claimed;
  *   - every status flag as its own 1-bit signal, the node status pages
  *     multiplexed by Page;
- *   - VAL_ tables: soil and link ids with 255 "no change", and the J1939-71
- *     "error" and "not available" codes the codec sends.
+ *   - VAL_ tables: soil and link ids with 255 "no change", the active soil
+ *     (a preset, or a soil set), the outcome of the last soil set, and the
+ *     J1939-71 "error" and "not available" codes the codec sends;
+ *   - comments on the two soil-set messages: how the node pairs them.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -26,6 +28,7 @@
 #include "outfile.h"
 #include "tire_can.h"
 #include "tire_j1939.h"
+#include "tire_node.h"
 
 static const char help[] =
     "usage: tire-dbc [options] OUT.dbc   (writes OUT.dbc.tmp, then renames)\n"
@@ -57,6 +60,10 @@ static const struct {
 static const char *const soil_names[TIRE_SOIL_COUNT] = {"lete", "dry_sand", "sandy_loam", "clayey_soil", "clay_loam"};
 static const char *const link_names[3] = {"baseline", "lssvm", "lssvm_q"};
 static const char *const contact_names[2] = {"rigid", "flexible"}; /* tire_contact_mode_t */
+/* SoilSetResult, TIRE_NODE_SOIL_SET_* order (tire_node.h) */
+static const char *const soil_set_names[7] = {"none", "accepted", "rejected: signal not available",
+                                              "rejected: signal error", "rejected: out of range",
+                                              "rejected: does not fit the wheel", "rejected: incomplete"};
 
 static double raw_max(const tire_can_signal_t *s)
 {
@@ -205,15 +212,25 @@ static void codes(FILE *f, unsigned long id, const char *name, unsigned bits)
     }
 }
 
-/* Names of ids 0 .. count-1, then the error and not-available codes of the width (last: the latter's name). */
-static void ids_table(FILE *f, unsigned long id, const char *name, unsigned bits, const char *const *names,
-                      unsigned count, const char *last)
+/* Names of ids 0 .. count-1, one more (extra, when not NULL, at extra_id), then the error and not-available codes
+ * of the width (last: the latter's name). */
+static void ids_table_with(FILE *f, unsigned long id, const char *name, unsigned bits, const char *const *names,
+                           unsigned count, unsigned extra_id, const char *extra, const char *last)
 {
     fprintf(f, "VAL_ %lu %s", id, name);
     for (unsigned k = 0; k < count; k++) {
         fprintf(f, " %u \"%s\"", k, names[k]);
     }
+    if (extra != NULL) {
+        fprintf(f, " %u \"%s\"", extra_id, extra);
+    }
     fprintf(f, bits == 16U ? " 65024 \"error\" 65280 \"%s\" ;\n" : " 254 \"error\" 255 \"%s\" ;\n", last);
+}
+
+static void ids_table(FILE *f, unsigned long id, const char *name, unsigned bits, const char *const *names,
+                      unsigned count, const char *last)
+{
+    ids_table_with(f, id, name, bits, names, count, 0U, NULL, last);
 }
 
 static void write_values(const dbc_t *d, FILE *f, unsigned long id, unsigned m, unsigned w)
@@ -227,8 +244,11 @@ static void write_values(const dbc_t *d, FILE *f, unsigned long id, unsigned m, 
     if (m == (unsigned)TIRE_MSG_NODE_STATUS) {
         for (unsigned v = 0; v < (unsigned)TIRE_NODE_VALUES; v++) {
             if (v == (unsigned)TIRE_NODE_SOIL_ID) {
-                ids_table(f, id, tire_can_status_names[v], msg->signals[v % 3U].bits, soil_names, TIRE_SOIL_COUNT,
-                          "not available");
+                ids_table_with(f, id, tire_can_status_names[v], msg->signals[v % 3U].bits, soil_names, TIRE_SOIL_COUNT,
+                               TIRE_NODE_SOIL_CUSTOM, "soil set", "not available");
+            } else if (v == (unsigned)TIRE_NODE_SOIL_SET_RESULT) {
+                ids_table(f, id, tire_can_status_names[v], msg->signals[v % 3U].bits, soil_set_names,
+                          (unsigned)(sizeof soil_set_names / sizeof soil_set_names[0]), "not available");
             } else if (v == (unsigned)TIRE_NODE_LINK_MODEL) {
                 ids_table(f, id, tire_can_status_names[v], msg->signals[v % 3U].bits, link_names, 3, "not available");
             } else {
@@ -263,6 +283,14 @@ static void write_comments(const dbc_t *d, FILE *f, unsigned long id, unsigned m
             fprintf(f, "CM_ SG_ %lu %s \"%s\";\n", id,
                     tire_can_messages[m].signals[TIRE_CAN_STATUS_FIRST_SIGNAL + k].name, what[k]);
         }
+    } else if (m == (unsigned)TIRE_MSG_SOIL_SINKAGE || m == (unsigned)TIRE_MSG_SOIL_SHEAR) {
+        fprintf(f, "CM_ BO_ %lu \"%s half of a soil set, for every wheel: the node applies a set when TireSoilSinkage "
+                   "and TireSoilShear with the same Counter come within %u ms, in either order; a set with a value in "
+                   "error, not available or out of range, or one the wheel cannot take, is rejected and the soil kept "
+                   "(TireNodeStatus page 5: SoilSetsAccepted, SoilSetsRejected, SoilSetResult).\";\n",
+                id, m == (unsigned)TIRE_MSG_SOIL_SINKAGE ? "Bekker's n, k_c, k_phi: the pressure-sinkage"
+                                                         : "c, phi (Mohr-Coulomb) and K (Janosi-Hanamoto): the shear",
+                TIRE_NODE_SOIL_PAIR_MS);
     } else if (m == (unsigned)TIRE_MSG_COUNT) {
         fprintf(f, "CM_ BO_ %lu \"J1939-81 Address Claimed: the node's NAME, at start-up and in answer to a Request "
                    "(PGN 59904) for PGN 60928; from source address 254 it is Cannot Claim.\";\n", id);
