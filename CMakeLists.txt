@@ -51,7 +51,7 @@ string(REPLACE "_" "-" _tire_libname "tire-${_tire_variant}")
 
 file(GLOB _tire_core_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_LIST_DIR}/core/*/*.c")
 # The public headers; the others in core/ are internal to the library.
-set(_tire_public_headers core/tire.h core/tire_abi.h core/tire_lssvm.h core/tire_q.h core/tire_can.h core/tire_j1939.h core/tire_node.h)
+set(_tire_public_headers core/tire.h core/tire_abi.h core/tire_lssvm.h core/tire_q.h core/tire_can.h core/tire_j1939.h core/tire_node.h core/tire_soil_id.h)
 if(TIRE_WITH_DEFAULT_MODEL AND TIRE_MODEL_M0)
     list(APPEND _tire_core_sources "${CMAKE_CURRENT_LIST_DIR}/gen/m0/tire_lssvm_model.c")
 elseif(TIRE_WITH_DEFAULT_MODEL)

@@ -88,15 +88,15 @@ $(BUILD)/m0map/model-provenance.c: $(M0_MAP_SRC)
 	$(provenance_of)
 $(BUILD)/m0map/model-provenance.o: $(BUILD)/m0map/model-provenance.c
 	$(CC) $(CFLAGS_ALL) $(INC_tools-lib) -c $< -o $@
-$(BUILD)/m0map/tire-sim: $(call objs,f32,tools/sim/tire-sim.c $(TOOL_SRC) $(CORE_SRC) $(M0_MAP_SRC)) $(BUILD)/m0map/model-provenance.o
+$(BUILD)/m0map/tire-sim: $(call objs,f32,tools/sim/tire-sim.c tools/sim/identify.c $(TOOL_SRC) $(CORE_SRC) $(M0_MAP_SRC)) $(BUILD)/m0map/model-provenance.o
 	$(CC) $(OPT) $^ -lm -o $@
-$(BUILD)/m0map/f64/tire-sim: $(call objs,f64,tools/sim/tire-sim.c $(TOOL_SRC) $(CORE_SRC) $(M0_MAP_SRC)) $(BUILD)/m0map/model-provenance.o
+$(BUILD)/m0map/f64/tire-sim: $(call objs,f64,tools/sim/tire-sim.c tools/sim/identify.c $(TOOL_SRC) $(CORE_SRC) $(M0_MAP_SRC)) $(BUILD)/m0map/model-provenance.o
 	@mkdir -p $(dir $@)
 	$(CC) $(OPT) $^ -lm -o $@
 
-$(BUILD)/tire-sim: $(call objs,f32,tools/sim/tire-sim.c $(TOOL_SRC)) $(BUILD)/model-provenance.o $(BUILD)/libtire-f32.a
+$(BUILD)/tire-sim: $(call objs,f32,tools/sim/tire-sim.c tools/sim/identify.c $(TOOL_SRC)) $(BUILD)/model-provenance.o $(BUILD)/libtire-f32.a
 	$(CC) $(OPT) $^ -lm -o $@
-$(BUILD)/f64/tire-sim: $(call objs,f64,tools/sim/tire-sim.c $(TOOL_SRC)) $(BUILD)/model-provenance.o $(BUILD)/libtire-f64.a
+$(BUILD)/f64/tire-sim: $(call objs,f64,tools/sim/tire-sim.c tools/sim/identify.c $(TOOL_SRC)) $(BUILD)/model-provenance.o $(BUILD)/libtire-f64.a
 	$(CC) $(OPT) $^ -lm -o $@
 
 # Host-only tools run over the double core: they produce data and tables.

@@ -30,6 +30,7 @@ int main(void)
     suite_terrain();
     suite_model();
     suite_contact();
+    suite_soil_id();
     suite_lssvm();
     suite_can();
     suite_node();

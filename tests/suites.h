@@ -7,6 +7,7 @@ void suite_math(void);
 void suite_terrain(void);
 void suite_model(void);
 void suite_contact(void);
+void suite_soil_id(void);
 void suite_lssvm(void);
 void suite_can(void);
 void suite_fixed(void);

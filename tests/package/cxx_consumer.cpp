@@ -9,6 +9,7 @@
 #include "tire_lssvm.h"
 #include "tire_node.h"
 #include "tire_q.h"
+#include "tire_soil_id.h"
 
 #include <cstdio>
 

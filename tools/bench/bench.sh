@@ -548,6 +548,8 @@ say ""
 
 . tools/bench/bench-train.sh # the trainer: peers, M, optimizers, CV, envelope, figures (docs/training.md)
 
+. tools/bench/bench-identify.sh # online soil identification: accuracy against the true tyre, M4F cost (docs/identification.md)
+
 step "accuracy at the bus against the true tyre, and the accuracy-cost front"
 bash tools/bench/bench-accuracy.sh --cost tools/bench/front-cost.txt --bench-log "$work/target-m4.txt" \
     --work "$work/accuracy" >"$work/accuracy.md"

@@ -12,20 +12,24 @@ const char scenario_header[] =
     "t_s,wheel,ground_speed_mps,wheel_speed_radps,load_N,pressure_kPa,drive_torque_Nm";
 
 #define SCENARIO_COLUMNS 7U
+/* With the optional sinkage column of scenario_open_measured. */
+#define SCENARIO_COLUMNS_MEASURED 8U
 
-static const char *const scenario_columns[SCENARIO_COLUMNS] = {
-    "t_s", "wheel", "ground_speed_mps", "wheel_speed_radps", "load_N", "pressure_kPa", "drive_torque_Nm"};
+static const char *const scenario_columns[SCENARIO_COLUMNS_MEASURED] = {
+    "t_s", "wheel", "ground_speed_mps", "wheel_speed_radps", "load_N", "pressure_kPa", "drive_torque_Nm",
+    "sinkage_m"};
 
 /* What an input column may hold: the core clamps and flags anything beyond
  * its own ranges, so only values no sensor or bus could give are refused. */
-static const double scenario_limit[SCENARIO_COLUMNS][2] = {
+static const double scenario_limit[SCENARIO_COLUMNS_MEASURED][2] = {
     {0.0, SCENARIO_T_MAX_S},
     {0.0, SCENARIO_WHEELS - 1U},
     {-SCENARIO_INPUT_MAX, SCENARIO_INPUT_MAX},
     {-SCENARIO_INPUT_MAX, SCENARIO_INPUT_MAX},
     {-SCENARIO_INPUT_MAX, SCENARIO_INPUT_MAX},
     {0.0, SCENARIO_INPUT_MAX},
-    {-SCENARIO_INPUT_MAX, SCENARIO_INPUT_MAX}};
+    {-SCENARIO_INPUT_MAX, SCENARIO_INPUT_MAX},
+    {0.0, SCENARIO_INPUT_MAX}};
 
 static void scenario_fail(const scenario_reader_t *r, const char *what)
 {
@@ -100,21 +104,22 @@ bool scenario_next(scenario_reader_t *r, scenario_row_t *row)
             continue;
         }
         const char *hint = csv_separator_hint(r->buf);
-        char *fields[8];
+        const size_t columns = r->columns;
+        char *fields[SCENARIO_COLUMNS_MEASURED + 1U];
         size_t n = 0;
         char *p = r->buf;
         fields[n++] = p;
         while ((p = strchr(p, ',')) != NULL) {
             *p++ = '\0';
-            if (n == 8) {
+            if (n == columns + 1U) {
                 break;
             }
             fields[n++] = p;
         }
-        if (n != SCENARIO_COLUMNS) {
+        if (n != columns) {
             char msg[160];
-            snprintf(msg, sizeof msg, "expected %u columns, found %s%zu%s", SCENARIO_COLUMNS,
-                     (n == 8) ? "more than " : "", (n == 8) ? (size_t)SCENARIO_COLUMNS : n, hint);
+            snprintf(msg, sizeof msg, "expected %zu columns, found %s%zu%s", columns,
+                     (n == columns + 1U) ? "more than " : "", (n == columns + 1U) ? columns : n, hint);
             scenario_fail(r, msg);
         }
         row->t_s = scenario_field(r, fields[0], 0U);
@@ -140,6 +145,8 @@ bool scenario_next(scenario_reader_t *r, scenario_row_t *row)
         row->input.drive_torque_valid = fields[6][0] != '\0';
         row->input.drive_torque_nm =
             row->input.drive_torque_valid ? (tire_real_t)scenario_field(r, fields[6], 6U) : TIRE_R(0.0);
+        row->sinkage_m = (columns == SCENARIO_COLUMNS_MEASURED && fields[7][0] != '\0')
+                             ? scenario_field(r, fields[7], 7U) : (double)NAN;
         return true;
     }
     if (ferror(r->file)) {
@@ -152,12 +159,15 @@ bool scenario_next(scenario_reader_t *r, scenario_row_t *row)
 }
 
 
-bool scenario_open(scenario_reader_t *r, const char *path, const char *prog)
+/* scenario_open, and with measured true scenario_open_measured: the
+ * sinkage column may follow the others. */
+static bool scenario_open_with(scenario_reader_t *r, const char *path, const char *prog, bool measured)
 {
     memset(r, 0, sizeof *r);
     r->name = path;
     r->prog = prog;
     r->last_t = 0.0;
+    r->columns = SCENARIO_COLUMNS;
     r->file = (strcmp(path, "-") == 0) ? stdin : fopen(path, "r");
     if (r->file == NULL) {
         fprintf(stderr, "%s: cannot open scenario '%s': %s\n", prog, path, strerror(errno));
@@ -171,13 +181,30 @@ bool scenario_open(scenario_reader_t *r, const char *path, const char *prog)
     if (csv_has_bom(r->buf)) {
         scenario_fail(r, csv_bom_what);
     }
-    if (strcmp(r->buf, scenario_header) != 0) {
+    const size_t base = strlen(scenario_header);
+    if (measured && strncmp(r->buf, scenario_header, base) == 0 && r->buf[base] == ',' &&
+        strcmp(r->buf + base + 1U, scenario_columns[SCENARIO_COLUMNS]) == 0) {
+        r->columns = SCENARIO_COLUMNS_MEASURED;
+    } else if (strcmp(r->buf, scenario_header) != 0) {
         fprintf(stderr, "%s: %s:1: header must be exactly%s\n  %s\n", prog, path, csv_separator_hint(r->buf),
                 scenario_header);
+        if (measured) {
+            fprintf(stderr, "  or that and ,%s\n", scenario_columns[SCENARIO_COLUMNS]);
+        }
         scenario_close(r);
         return false;
     }
     return true;
+}
+
+bool scenario_open(scenario_reader_t *r, const char *path, const char *prog)
+{
+    return scenario_open_with(r, path, prog, false);
+}
+
+bool scenario_open_measured(scenario_reader_t *r, const char *path, const char *prog)
+{
+    return scenario_open_with(r, path, prog, true);
 }
 
 void scenario_close(scenario_reader_t *r)

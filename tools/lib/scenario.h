@@ -11,7 +11,8 @@
  * refused. Comma-separated decimal numbers, no BOM, no NUL byte, no hex
  * floats or denormals (csvnum.h). Errors print "PROG: FILE:LINE: what", or
  * "PROG: FILE:LINE:COLUMN: column NAME: what" for a field, and exit with
- * status 1.
+ * status 1. A measured scenario (tire-sim identify) may carry one more
+ * column, sinkage_m, read by scenario_open_measured only.
  */
 #ifndef SCENARIO_H
 #define SCENARIO_H
@@ -29,6 +30,7 @@ typedef struct {
     double t_s;
     unsigned wheel;
     tire_input_t input;
+    double sinkage_m; /* the sinkage column of scenario_open_measured; NaN when absent or empty */
 } scenario_row_t;
 
 typedef struct {
@@ -38,6 +40,7 @@ typedef struct {
     unsigned line;
     double last_t;
     unsigned long rows; /* data rows read so far */
+    size_t columns;     /* 7, or 8 with the sinkage column */
     char buf[512];
 } scenario_reader_t;
 
@@ -45,6 +48,9 @@ extern const char scenario_header[];
 
 /* Opens path ("-": stdin) and checks the header; false (message printed) on failure. */
 bool scenario_open(scenario_reader_t *r, const char *path, const char *prog);
+/* The same, for a measured scenario: the header may end in ",sinkage_m",
+ * the measured sinkage (m, >= 0; empty = not measured). */
+bool scenario_open_measured(scenario_reader_t *r, const char *path, const char *prog);
 /* Next row; false at the end of the file. */
 bool scenario_next(scenario_reader_t *r, scenario_row_t *row);
 void scenario_close(scenario_reader_t *r);

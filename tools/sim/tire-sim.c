@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "identify.h"
 #include "model-provenance.h"
 #include "outfile.h"
 #include "rig.h"
@@ -36,6 +37,7 @@ static const char help[] =
     "usage: tire-sim sweep --soil ID --load RANGE --slip RANGE [options]\n"
     "       tire-sim run --scenario FILE [options]\n"
     "       tire-sim reference [--out FILE]      (double build only)\n"
+    "       tire-sim identify --scenario FILE [--soil ID] [--tire FILE]\n"
     "\n"
     "RANGE is a value or start:stop:step, both ends included (SI units).\n"
     "\n"
@@ -74,10 +76,16 @@ static const char help[] =
     "  --no-stagger       refresh every wheel at the same ticks\n"
     "  --input-hold-ms T  ramp each changed input in over T ms, 0 .. 1000 (the bus's input cycle;\n"
     "                     default 0: inputs used as they arrive)\n"
+    "identify options (docs/identification.md):\n"
+    "  --scenario FILE    run's CSV, drive_torque_Nm the measured torque, and optionally a last\n"
+    "                     column sinkage_m (m; empty = not measured)\n"
+    "  --soil ID          the initial guess (default lete; --soil-set changes it)\n"
     "\n"
     "sweep prints: soil,model,load_N,slip,sinkage_m,drawbar_pull_N,torque_Nm,motion_resistance_N,vertical_force_N\n"
     "run prints:   t_s,wheel,drawbar_pull_N,vertical_force_N,torque_Nm,motion_resistance_N,\n"
     "              rolling_resistance_torque_Nm,sinkage_m,slip,status\n"
+    "identify prints: a row a wheel, then confidence=C wheel=W and, last, the soil as --soil-set\n"
+    "              words: n=.. k_c=.. k_phi=.. c_pa=.. phi_deg=.. K_m=.. (progress on stderr)\n"
     "\n"
     "  -h, --help         this text; --version: the program's version and the trained map's provenance\n"
     "Exit status: 0 done, 1 a bad scenario file, an unwritable output or a point that did not settle,\n"
@@ -176,7 +184,7 @@ static void soil_set(tire_soil_t *soil, const char *assignment)
 
 /* Which command each option belongs to: an option of another command is an
  * error, not silently ignored (sweep --scenario used to run the sweep). */
-enum { CMD_SWEEP = 1, CMD_RUN = 2, CMD_REFERENCE = 4 };
+enum { CMD_SWEEP = 1, CMD_RUN = 2, CMD_REFERENCE = 4, CMD_IDENTIFY = 8 };
 
 enum {
     OPT_SOIL, OPT_SOIL_SET, OPT_MODEL, OPT_TICK_MS, OPT_REFRESH_MS, OPT_INPUT_HOLD_MS, OPT_LOAD, OPT_SLIP, OPT_SPEED,
@@ -206,6 +214,11 @@ static const unsigned option_commands[OPT_COUNT] = {
     [OPT_NO_STAGGER] = CMD_RUN,           [OPT_STEP_THETA] = CMD_SWEEP | CMD_RUN,
     [OPT_TIRE] = CMD_SWEEP | CMD_RUN,
 };
+/* The options identify takes: a table of its own, so that the other
+ * commands' messages name the commands they always named. */
+static const bool identify_takes[OPT_COUNT] = {
+    [OPT_SOIL] = true, [OPT_SOIL_SET] = true, [OPT_SCENARIO] = true, [OPT_TIRE] = true,
+};
 static const cli_program_t program = {"tire-sim", help, options, OPT_COUNT, model_provenance, false};
 
 static unsigned command_bit(const char *command)
@@ -219,7 +232,10 @@ static unsigned command_bit(const char *command)
     if (strcmp(command, "reference") == 0) {
         return CMD_REFERENCE;
     }
-    die_usage("unknown command '%s' (sweep, run, reference)", command);
+    if (strcmp(command, "identify") == 0) {
+        return CMD_IDENTIFY;
+    }
+    die_usage("unknown command '%s' (sweep, run, reference, identify)", command);
     return 0;
 }
 
@@ -247,7 +263,8 @@ static void command_names(unsigned commands, char *out, size_t size)
 /* Dies unless option k belongs to the command. */
 static void check_command(int k, const char *command, unsigned command_bits)
 {
-    if ((option_commands[k] & command_bits) == 0U) {
+    const bool takes = (command_bits == CMD_IDENTIFY) ? identify_takes[k] : ((option_commands[k] & command_bits) != 0U);
+    if (!takes) {
         char owners[64];
         char msg[160];
         command_names(option_commands[k], owners, sizeof owners);
@@ -339,7 +356,7 @@ static void parse_options(int argc, char **argv, sim_options_t *o)
     }
     if (o->command[0] == '-') { /* --help, --version; any other option is no command */
         (void)cli_next_option(&program, argc, argv, &val, &first);
-        die_usage("unknown command '%s' (sweep, run, reference)", o->command);
+        die_usage("unknown command '%s' (sweep, run, reference, identify)", o->command);
     }
     const unsigned command_bits = command_bit(o->command);
     /* Soil overrides apply after --soil whatever their order on the line. */
@@ -628,6 +645,13 @@ int main(int argc, char **argv)
     if (strcmp(o.command, "reference") == 0) {
         return cli_close_stdout("tire-sim", cmd_reference(&o));
     }
-    die_usage("unknown command '%s' (sweep, run, reference)", o.command);
+    if (strcmp(o.command, "identify") == 0) {
+        if (o.scenario == NULL) {
+            die_usage("identify needs --scenario FILE%s", "");
+        }
+        const identify_options_t io = {o.scenario, tire_soil_name(o.soil_id), o.soil, o.tire.wheel};
+        return cli_close_stdout("tire-sim", identify_run(&io));
+    }
+    die_usage("unknown command '%s' (sweep, run, reference, identify)", o.command);
     return SIM_EXIT_USAGE;
 }
