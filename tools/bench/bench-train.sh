@@ -153,7 +153,7 @@ for m in 16 32 64 128; do
     mkdir -p "$work/m$m"
     "$TRAIN" --data "$work/d31.csv" --test "$work/t31.csv" --max-sv "$m" --quiet --emit "$work/m$m" 2>/dev/null >"$work/m.txt"
     # the cost of this M: the same bench, linked against this model
-    ${CC:-cc} -O2 -std=c99 -Icore -I"$work/m$m" -Itools/lib -Itools/bench tools/bench/bench-core.c tools/bench/bench-lssvm-ref.c tools/lib/cli.c core/*.c "$work/m$m/tire_lssvm_model.c" -lm -o "$work/bench-m$m"
+    ${CC:-cc} -O2 -std=c99 -Icore -I"$work/m$m" -Itools/lib -Itools/bench tools/bench/bench-core.c tools/bench/bench-lssvm-ref.c tools/lib/cli.c core/*/*.c "$work/m$m/tire_lssvm_model.c" -lm -o "$work/bench-m$m"
     ns=$("$work/bench-m$m" time | awk -F, '$1 == "eval" { print $3 }')
     say "| $m | $(field cv_mse "$work/m.txt") | $(nrmse3 "$work/m.txt") | $(bound3 "$work/m.txt") | $(awk '/^alpha_ratio/ { print $2 " / " $3 " / " $4 }' "$work/m.txt") | $ns |"
 done

@@ -363,7 +363,7 @@ say "## Flash, RAM and stack per target (static, from the build; $(arm-none-eabi
 say ""
 say "tests/target/size.sh, the figures \`make size\` checks for the M4F (budgets: core + model 49152 B"
 say "of flash as the firmware links them, with nothing in RAM; firmware state 2560 B; stack 1024 B)."
-say "Core + model: core/*.c and gen/tire_lssvm_model.c compiled for the target at -O2"
+say "Core + model: core/*/*.c and gen/tire_lssvm_model.c compiled for the target at -O2"
 say "-ffunction-sections; *linked*: the bytes of their functions and constants in the golden firmware"
 say "image (--gc-sections: what a float node keeps), *every object*: all of them linked relocatably"
 say "(the integer soil path of docs/fixed-point.md included); .text + .rodata (flash). On the M3 the core calls libgcc's soft-float routines: they are"
