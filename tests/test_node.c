@@ -678,7 +678,7 @@ static void test_node_soil_set_rejected(void)
     } bad[] = {{0, 0.0499, true, TIRE_NODE_SOIL_SET_RANGE},  {0, 2.0001, true, TIRE_NODE_SOIL_SET_RANGE},
                {4, 60.001, true, TIRE_NODE_SOIL_SET_RANGE},  {5, 0.00009, true, TIRE_NODE_SOIL_SET_RANGE},
                {1, -100.0, true, TIRE_NODE_SOIL_SET_FIT},    {5, 0.012, false, TIRE_NODE_SOIL_SET_NOT_AVAILABLE},
-               {1, 0.0, false, TIRE_NODE_SOIL_SET_NOT_AVAILABLE}, {3, NAN, true, TIRE_NODE_SOIL_SET_ERROR}};
+               {1, 0.0, false, TIRE_NODE_SOIL_SET_NOT_AVAILABLE}, {3, (double)NAN, true, TIRE_NODE_SOIL_SET_ERROR}};
     uint8_t set_counter = 0;
     for (unsigned k = 0; k < sizeof bad / sizeof bad[0]; k++) {
         tire_real_t v[6];
