@@ -434,8 +434,6 @@ check "bad CSV: a negative pressure refused" expect 1 "negp.csv:18:7: column p_k
 # --name: two maps under their own symbols, their provenance naming their
 # data and tyre, linked into one program beside the default one.
 two_maps() {
-    LIB=${LIB:-$BUILD/libtire-f32.a}
-    [ -f "$LIB" ] || { echo "$LIB missing (make all)"; return 1; }
     rm -rf "$tmp/maps"
     "$TRAIN" --data "$tmp/d200.csv" --max-sv 8 --iterations 2 --quiet --name front --emit "$tmp/maps/front" >/dev/null || return 1
     "$TRAIN" --data "$tmp/d.csv" --max-sv 12 --iterations 2 --quiet --name rear --tire tires/table1.tire \
@@ -462,7 +460,8 @@ int main(void)
 }
 C
     cc -std=c99 -Wall -Wextra -Werror -Icore -I"$tmp/maps/front" -I"$tmp/maps/rear" -DTIRE_REAL_DOUBLE=0 "$tmp/maps/main.c" \
-        "$tmp/maps/front/tire_lssvm_front.c" "$tmp/maps/rear/tire_lssvm_rear.c" "$LIB" -lm -o "$tmp/maps/two" || return 1
+        "$tmp/maps/front/tire_lssvm_front.c" "$tmp/maps/rear/tire_lssvm_rear.c" core/*/*.c gen/tire_lssvm_model.c \
+        -lm -o "$tmp/maps/two" || return 1 # the core from source: the same in the sanitizer's tree
     "$tmp/maps/two" | tee "$tmp/maps/out.txt"
     grep -q '^map 0: 8 support vectors' "$tmp/maps/out.txt" && grep -q '^map 1: 12 support vectors' "$tmp/maps/out.txt" &&
         grep -q '^map 2: 64 support vectors' "$tmp/maps/out.txt"
